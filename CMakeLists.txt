@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(texel LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+
+find_package(Vulkan REQUIRED)
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+include(cmake/Shaders.cmake)
+include(cmake/Modules.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+add_subdirectory(passes)
+add_subdirectory(tools)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,12 @@
+# One static library per engine module; each is the .cpp files below its folder.
+texel_module(texel_core_cpu core)
+texel_module(texel_vk vk texel_core_cpu Vulkan::Vulkan)
+texel_module(texel_memory memory texel_vk)
+texel_module(texel_resources resources texel_memory)
+texel_module(texel_graph graph texel_resources)
+texel_module(texel_io io texel_core_cpu OpenImageIO::OpenImageIO)
+texel_module(texel_mesh mesh texel_core_cpu glm::glm tinyobjloader::tinyobjloader)
+texel_module(texel_reference reference texel_core_cpu glm::glm)
+texel_module(texel_scene scene texel_mesh tomlplusplus::tomlplusplus glm::glm)
+add_library(texel_engine INTERFACE)
+target_link_libraries(texel_engine INTERFACE texel_graph texel_io texel_mesh texel_reference texel_scene)
