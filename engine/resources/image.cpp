@@ -1,0 +1,146 @@
+#include "engine/resources/image.h"
+
+#include "engine/vk/check.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace texel {
+
+uint32_t fullMipCount(uint32_t w, uint32_t h, uint32_t d) {
+    uint32_t m = std::max({w, h, d}), levels = 1;
+    while (m > 1) {
+        m /= 2;
+        ++levels;
+    }
+    return levels;
+}
+
+bool isDepthFormat(VkFormat f) {
+    return f == VK_FORMAT_D32_SFLOAT || f == VK_FORMAT_D24_UNORM_S8_UINT ||
+           f == VK_FORMAT_D16_UNORM || f == VK_FORMAT_D32_SFLOAT_S8_UINT;
+}
+
+VkImageAspectFlags aspectOf(VkFormat f) {
+    return isDepthFormat(f) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+}
+
+uint32_t formatSize(VkFormat f) {
+    switch (f) {
+    case VK_FORMAT_R8_UNORM:
+    case VK_FORMAT_R8_SRGB: return 1;
+    case VK_FORMAT_R8G8_UNORM: return 2;
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_B8G8R8A8_UNORM:
+    case VK_FORMAT_B8G8R8A8_SRGB:
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_R32_UINT:
+    case VK_FORMAT_R16G16_SFLOAT:
+    case VK_FORMAT_D32_SFLOAT: return 4;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+    case VK_FORMAT_R32G32_SFLOAT: return 8;
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+    case VK_FORMAT_R32G32B32A32_UINT: return 16;
+    case VK_FORMAT_R16_SFLOAT: return 2;
+    default: throw Error("formatSize: format " + std::to_string(int(f)) + " is not supported");
+    }
+}
+
+Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& name)
+    : allocator_(&allocator), desc_(descIn), name_(name) {
+    Context& ctx = allocator.context();
+    ImageDesc& d = desc_;
+    if (d.kind == ImageKind::Cube) d.layers = 6;
+    if (d.kind != ImageKind::Image3D) d.depth = 1;
+    if (d.mipLevels == 0) d.mipLevels = fullMipCount(d.width, d.height, d.depth);
+    const uint32_t limit = d.kind == ImageKind::Image3D ? ctx.features().maxImageDimension3D
+                           : d.kind == ImageKind::Cube  ? ctx.features().maxImageDimensionCube
+                                                        : ctx.features().maxImageDimension2D;
+    if (d.width == 0 || d.height == 0 || d.depth == 0)
+        throw InputError("image '" + name + "': size " + std::to_string(d.width) + "x" +
+                         std::to_string(d.height) + " is empty");
+    if (std::max({d.width, d.height, d.depth}) > limit)
+        throw InputError("image '" + name + "': " + std::to_string(d.width) + "x" +
+                         std::to_string(d.height) + " exceeds the device limit of " +
+                         std::to_string(limit));
+
+    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    info.imageType = d.kind == ImageKind::Image3D ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
+    info.format = d.format;
+    info.extent = {d.width, d.height, d.depth};
+    info.mipLevels = d.mipLevels;
+    info.arrayLayers = d.layers;
+    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = d.usage;
+    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    if (d.kind == ImageKind::Cube) info.flags |= VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
+    if (d.mutableFormat) info.flags |= VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
+    TEXEL_VK(vkCreateImage(ctx.device(), &info, nullptr, &image_));
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(ctx.device(), image_, &req);
+    allocation_ = allocator.allocate(req, MemoryUsage::DeviceLocal, false, name);
+    TEXEL_VK(vkBindImageMemory(ctx.device(), image_, allocation_.memory, allocation_.offset));
+    ctx.setName(VK_OBJECT_TYPE_IMAGE, uint64_t(image_), name);
+
+    auto makeView = [&](VkImageViewType type, uint32_t baseMip, uint32_t mips) {
+        VkImageViewCreateInfo v{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        v.image = image_;
+        v.viewType = type;
+        v.format = d.format;
+        v.subresourceRange = {aspectOf(d.format), baseMip, mips, 0, d.layers};
+        VkImageView view;
+        TEXEL_VK(vkCreateImageView(ctx.device(), &v, nullptr, &view));
+        return view;
+    };
+    VkImageViewType wholeType = VK_IMAGE_VIEW_TYPE_2D, levelType = VK_IMAGE_VIEW_TYPE_2D;
+    switch (d.kind) {
+    case ImageKind::Image2D: break;
+    case ImageKind::Cube:
+        wholeType = VK_IMAGE_VIEW_TYPE_CUBE;
+        levelType = VK_IMAGE_VIEW_TYPE_2D_ARRAY; // storage writes address faces as layers
+        break;
+    case ImageKind::Image3D: wholeType = levelType = VK_IMAGE_VIEW_TYPE_3D; break;
+    case ImageKind::Array2D: wholeType = levelType = VK_IMAGE_VIEW_TYPE_2D_ARRAY; break;
+    }
+    view_ = makeView(wholeType, 0, d.mipLevels);
+    ctx.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(view_), name);
+    for (uint32_t m = 0; m < d.mipLevels; ++m) mipViews_.push_back(makeView(levelType, m, 1));
+}
+
+Image::~Image() { release(); }
+
+Image::Image(Image&& o) noexcept { *this = std::move(o); }
+
+Image& Image::operator=(Image&& o) noexcept {
+    if (this != &o) {
+        release();
+        allocator_ = std::exchange(o.allocator_, nullptr);
+        image_ = std::exchange(o.image_, VK_NULL_HANDLE);
+        view_ = std::exchange(o.view_, VK_NULL_HANDLE);
+        mipViews_ = std::move(o.mipViews_);
+        allocation_ = std::exchange(o.allocation_, Allocation{});
+        desc_ = o.desc_;
+        name_ = std::move(o.name_);
+    }
+    return *this;
+}
+
+void Image::release() {
+    if (!image_) return;
+    VkDevice device = allocator_->context().device();
+    for (VkImageView v : mipViews_) vkDestroyImageView(device, v, nullptr);
+    mipViews_.clear();
+    vkDestroyImageView(device, view_, nullptr);
+    vkDestroyImage(device, image_, nullptr);
+    allocator_->free(allocation_);
+    image_ = VK_NULL_HANDLE;
+}
+
+VkExtent3D Image::extent(uint32_t level) const {
+    return {std::max(1u, desc_.width >> level), std::max(1u, desc_.height >> level),
+            std::max(1u, desc_.depth >> level)};
+}
+
+} // namespace texel
