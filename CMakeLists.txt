@@ -12,7 +12,10 @@ add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
-find_package(OpenImageIO REQUIRED)
+# Debian 12's OpenImageIO CMake config names files the package does not ship (opencv4,
+# PyImath), so it is found through pkg-config instead.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO Imath)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
