@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace texel {
 
@@ -62,6 +63,12 @@ class Context {
     void beginLabel(VkCommandBuffer cmd, const std::string& name) const;
     void endLabel(VkCommandBuffer cmd) const;
 
+    // VK_KHR_push_descriptor entry point (descriptors are pushed per draw, no pools).
+    void pushDescriptorSet(VkCommandBuffer cmd, VkPipelineBindPoint bindPoint, VkPipelineLayout layout,
+                           uint32_t set, uint32_t count, const VkWriteDescriptorSet* writes) const {
+        cmdPushDescriptorSet_(cmd, bindPoint, layout, set, count, writes);
+    }
+
     // Names of every physical device, for error messages and --device.
     static std::vector<std::string> listDevices();
 
@@ -86,6 +93,7 @@ class Context {
     PFN_vkSetDebugUtilsObjectNameEXT setObjectName_ = nullptr;
     PFN_vkCmdBeginDebugUtilsLabelEXT cmdBeginLabel_ = nullptr;
     PFN_vkCmdEndDebugUtilsLabelEXT cmdEndLabel_ = nullptr;
+    PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet_ = nullptr;
 };
 
 } // namespace texel

@@ -1,0 +1,36 @@
+#pragma once
+// Samplers are few and immutable: the cache creates each distinct one once and owns it.
+#include "engine/vk/context.h"
+
+#include <map>
+#include <tuple>
+
+namespace texel {
+
+struct SamplerDesc {
+    VkFilter magFilter = VK_FILTER_LINEAR;
+    VkFilter minFilter = VK_FILTER_LINEAR;
+    VkSamplerMipmapMode mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    float maxAnisotropy = 1.0f; // > 1 enables anisotropic filtering when the device has it
+    float maxLod = VK_LOD_CLAMP_NONE;
+
+    auto key() const { return std::tie(magFilter, minFilter, mipmapMode, addressMode, maxAnisotropy, maxLod); }
+    bool operator<(const SamplerDesc& o) const { return key() < o.key(); }
+};
+
+class SamplerCache {
+  public:
+    explicit SamplerCache(Context& context) : context_(context) {}
+    ~SamplerCache();
+    SamplerCache(const SamplerCache&) = delete;
+    SamplerCache& operator=(const SamplerCache&) = delete;
+
+    VkSampler get(const SamplerDesc& desc);
+
+  private:
+    Context& context_;
+    std::map<SamplerDesc, VkSampler> samplers_;
+};
+
+} // namespace texel

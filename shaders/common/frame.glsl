@@ -1,0 +1,23 @@
+// Per-frame data shared by the mesh passes: camera and lights (std140 uniform, set 0 binding 0),
+// and per-draw data in push constants. Must match engine/render/frame_data.h.
+#ifndef TEXEL_FRAME_GLSL
+#define TEXEL_FRAME_GLSL
+
+#define TEXEL_MAX_LIGHTS 4
+
+layout(set = 0, binding = 0, std140) uniform Frame {
+    mat4 viewProj;
+    vec4 cameraPosition;             // xyz
+    vec4 lightVector[TEXEL_MAX_LIGHTS]; // w = 0: xyz is the direction light travels; w = 1: position
+    vec4 lightColor[TEXEL_MAX_LIGHTS];  // rgb = color * intensity
+    ivec4 lightCount;                // x
+} frame;
+
+layout(push_constant, std430) uniform Draw {
+    mat4 model;
+    vec4 color;        // rgb multiplies the base texture
+    vec4 shading;      // x ambient, y specular, z shininess
+    vec4 uvTransform;  // xy scale
+} draw;
+
+#endif
