@@ -1,0 +1,77 @@
+#pragma once
+// Plain description of what to render: camera, lights, meshes with materials, output settings.
+// Produced by loadScene() (scene_loader.h) from TOML; every field here is already validated
+// and every path is absolute, so consumers never re-check the user's input.
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace texel {
+
+// Pinhole camera looking from position at target.
+struct Camera {
+    glm::vec3 position{0, 1, 4}, target{0, 0, 0}, up{0, 1, 0};
+    float fov = 45; // vertical field of view, degrees, in (0, 180)
+    float near = 0.1f, far = 100.f;
+};
+
+// A directional light uses `direction`, a point light uses `position`; the other is ignored.
+struct Light {
+    enum class Type { Directional, Point } type = Type::Directional;
+    glm::vec3 direction{-1, -1, -1}; // the direction the light travels (not towards the light)
+    glm::vec3 position{0, 4, 0};
+    glm::vec3 color{1, 1, 1};
+    float intensity = 1;
+};
+
+// Surface appearance: a texture modulated by a colour, lit with a Blinn-Phong style model.
+struct Material {
+    // A built-in function texture name (see builtinTextureNames()) OR an absolute image path.
+    std::string texture = "checker";
+    glm::vec3 color{1, 1, 1}; // multiplies the texture
+    float ambient = 0.1f, specular = 0.25f, shininess = 32;
+    glm::vec2 uvScale{1, 1};
+    std::string filter = "trilinear"; // one of textureFilterNames()
+};
+
+// One object in the scene: either a procedural shape or an OBJ file, placed by a transform.
+struct MeshInstance {
+    std::string shape;          // plane|cube|sphere|cylinder|torus; empty when file is set
+    std::filesystem::path file; // OBJ, absolute (resolved relative to the scene file's folder)
+    glm::vec3 translate{0}, rotate{0} /* Euler degrees, applied X then Y then Z */, scale{1, 1, 1};
+    Material material;
+
+    // Object-to-world matrix: translate * rotateZ * rotateY * rotateX * scale.
+    glm::mat4 transform() const;
+};
+
+// Image produced by a render.
+struct Output {
+    uint32_t width = 1280, height = 720;
+    glm::vec3 background{0.05f, 0.05f, 0.08f};
+    float exposure = 1;
+};
+
+struct Scene {
+    std::string name;
+    std::string technique = "forward";
+    Camera camera;
+    std::vector<Light> lights;
+    std::vector<MeshInstance> meshes;
+    Output output;
+    std::filesystem::path baseDir; // absolute folder relative paths were resolved against
+};
+
+// Names of the procedural textures the renderer generates itself ("checker", "uv-grid", ...).
+// Any other Material::texture value is an image path.
+const std::vector<std::string>& builtinTextureNames();
+bool isBuiltinTexture(const std::string& name);
+
+// Names accepted for MeshInstance::shape and Material::filter.
+const std::vector<std::string>& shapeNames();
+const std::vector<std::string>& textureFilterNames();
+
+} // namespace texel

@@ -1,0 +1,173 @@
+#include "engine/scene/scene_convert.h"
+
+#include "engine/scene/toml_reader.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+
+namespace texel {
+
+namespace {
+
+bool oneOf(const std::string& value, const std::vector<std::string>& names) {
+    return std::find(names.begin(), names.end(), value) != names.end();
+}
+
+bool allAtLeast(const glm::vec3& v, float lo) { return v.x >= lo && v.y >= lo && v.z >= lo; }
+
+std::filesystem::path resolve(const std::filesystem::path& base, const std::string& path) {
+    return (base / path).lexically_normal();
+}
+
+Camera readCamera(const TableReader& r) {
+    Camera c;
+    r.vec3("position", c.position);
+    r.vec3("target", c.target);
+    r.vec3("up", c.up);
+    if (r.number("fov", c.fov) && !(c.fov > 0 && c.fov < 180))
+        r.fail("fov", "must be between 0 and 180 degrees (exclusive), got " + formatNumber(c.fov));
+    if (r.number("near", c.near) && !(c.near > 0))
+        r.fail("near", "must be greater than 0, got " + formatNumber(c.near));
+    if (r.number("far", c.far) && !(c.far > c.near))
+        r.fail("far", "must be greater than near (" + formatNumber(c.near) + "), got " +
+                          formatNumber(c.far));
+    if (!(c.far > c.near))
+        r.fail("near", "must be less than far (" + formatNumber(c.far) + ")");
+    glm::vec3 view = c.target - c.position;
+    if (glm::length(view) == 0)
+        r.fail(r.has("target") ? "target" : "position", "must differ from camera position/target");
+    if (glm::length(glm::cross(view, c.up)) <= 1e-6f * glm::length(view) * glm::length(c.up))
+        r.fail(r.has("up") ? "up" : "target",
+               "makes the view direction parallel to 'up' (or 'up' is zero)");
+    return c;
+}
+
+Light readLight(const TableReader& r) {
+    Light l;
+    std::string type;
+    if (r.string("type", type)) {
+        if (type == "directional")
+            l.type = Light::Type::Directional;
+        else if (type == "point")
+            l.type = Light::Type::Point;
+        else
+            r.fail("type", "unknown light type '" + type + "' (known: directional, point)");
+    }
+    r.vec3("direction", l.direction);
+    r.vec3("position", l.position);
+    if (r.vec3("color", l.color) && !allAtLeast(l.color, 0))
+        r.fail("color", "components must be >= 0");
+    if (r.number("intensity", l.intensity) && !(l.intensity >= 0))
+        r.fail("intensity", "must be >= 0, got " + formatNumber(l.intensity));
+    if (l.type == Light::Type::Directional && glm::length(l.direction) == 0)
+        r.fail("direction", "must not be zero for a directional light");
+    return l;
+}
+
+Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir) {
+    Material m;
+    if (r.string("texture", m.texture)) {
+        if (m.texture.empty())
+            r.fail("texture", "must not be empty (built-in: " + joinNames(builtinTextureNames()) +
+                                  ", or an image path)");
+        // Existence is the texture loader's to report; here we only make the path absolute.
+        if (!isBuiltinTexture(m.texture))
+            m.texture = resolve(baseDir, m.texture).string();
+    }
+    if (r.vec3("color", m.color) && !allAtLeast(m.color, 0))
+        r.fail("color", "components must be >= 0");
+    if (r.number("ambient", m.ambient) && !(m.ambient >= 0 && m.ambient <= 1))
+        r.fail("ambient", "must be between 0 and 1, got " + formatNumber(m.ambient));
+    if (r.number("specular", m.specular) && !(m.specular >= 0))
+        r.fail("specular", "must be >= 0, got " + formatNumber(m.specular));
+    if (r.number("shininess", m.shininess) && !(m.shininess > 0))
+        r.fail("shininess", "must be greater than 0, got " + formatNumber(m.shininess));
+    if (r.vec2("uv_scale", m.uvScale) && (m.uvScale.x == 0 || m.uvScale.y == 0))
+        r.fail("uv_scale", "components must not be 0");
+    if (r.string("filter", m.filter) && !oneOf(m.filter, textureFilterNames()))
+        r.fail("filter", "unknown filter '" + m.filter + "' (known: " +
+                             joinNames(textureFilterNames()) + ")");
+    return m;
+}
+
+MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir) {
+    MeshInstance mesh;
+    std::string file;
+    bool hasShape = r.string("shape", mesh.shape);
+    bool hasFile = r.string("file", file);
+    if (hasShape == hasFile)
+        r.failTable(hasShape ? "sets both 'shape' and 'file'; give exactly one"
+                             : "needs exactly one of 'shape' or 'file'");
+    if (hasShape && !oneOf(mesh.shape, shapeNames()))
+        r.fail("shape", "unknown shape '" + mesh.shape + "' (known: " + joinNames(shapeNames()) +
+                            ")");
+    if (hasFile) {
+        if (file.empty())
+            r.fail("file", "must not be empty");
+        mesh.file = resolve(baseDir, file);
+    }
+    r.vec3("translate", mesh.translate);
+    r.vec3("rotate", mesh.rotate);
+    // Zero collapses the mesh and a negative factor flips its winding (culling would hide it).
+    if (r.vec3("scale", mesh.scale) && !(mesh.scale.x > 0 && mesh.scale.y > 0 && mesh.scale.z > 0))
+        r.fail("scale", "components must be greater than 0");
+    if (const toml::table* t = r.table("material")) {
+        TableReader mr(*t, r.dotted("material"),
+                       {"texture", "color", "ambient", "specular", "shininess", "uv_scale", "filter"},
+                       r.fallback());
+        mesh.material = readMaterial(mr, baseDir);
+    }
+    return mesh;
+}
+
+Output readOutput(const TableReader& r) {
+    Output o;
+    constexpr uint32_t maxSize = 16384;
+    for (auto [key, value] : {std::pair{"width", &o.width}, std::pair{"height", &o.height}})
+        if (r.integer(key, *value) && (*value == 0 || *value > maxSize))
+            r.fail(key, "must be between 1 and " + std::to_string(maxSize) + ", got " +
+                            std::to_string(*value));
+    if (r.vec3("background", o.background) && !allAtLeast(o.background, 0))
+        r.fail("background", "components must be >= 0");
+    if (r.number("exposure", o.exposure) && !(o.exposure > 0))
+        r.fail("exposure", "must be greater than 0, got " + formatNumber(o.exposure));
+    return o;
+}
+
+} // namespace
+
+Scene convertScene(const toml::table& root, const std::string& label,
+                   const std::filesystem::path& baseDir) {
+    Scene scene;
+    scene.baseDir = baseDir;
+    TableReader r(root, "", {"name", "technique", "camera", "light", "mesh", "output"}, label);
+    r.string("name", scene.name);
+    if (r.string("technique", scene.technique) && scene.technique.empty())
+        r.fail("technique", "must not be empty");
+
+    if (const toml::table* t = r.table("camera"))
+        scene.camera = readCamera(
+            TableReader(*t, "camera", {"position", "target", "up", "fov", "near", "far"}, label));
+
+    if (const toml::array* lights = r.tableArray("light")) {
+        for (size_t i = 0; i < lights->size(); ++i) {
+            TableReader lr(*lights->get(i)->as_table(), "light." + std::to_string(i),
+                           {"type", "direction", "position", "color", "intensity"}, label);
+            scene.lights.push_back(readLight(lr));
+        }
+    }
+    if (const toml::array* meshes = r.tableArray("mesh")) {
+        for (size_t i = 0; i < meshes->size(); ++i) {
+            TableReader mr(*meshes->get(i)->as_table(), "mesh." + std::to_string(i),
+                           {"shape", "file", "translate", "rotate", "scale", "material"}, label);
+            scene.meshes.push_back(readMesh(mr, baseDir));
+        }
+    }
+    if (const toml::table* t = r.table("output"))
+        scene.output = readOutput(
+            TableReader(*t, "output", {"width", "height", "background", "exposure"}, label));
+    return scene;
+}
+
+} // namespace texel

@@ -1,0 +1,23 @@
+#pragma once
+// Entry point for turning a scene file (or built-in scene name) plus --set overrides into a
+// validated Scene. The TOML format is documented in docs/scene.md.
+#include "engine/scene/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace texel {
+
+// `fileOrBuiltin` is a built-in scene name (builtinSceneNames()) or a path to a TOML file.
+// `overrides` are "KEY=VALUE" strings (see scene_overrides.h), applied before validation.
+// Throws InputError (one line naming file:line or the override, and the dotted key) for a
+// missing file, TOML syntax error, unknown key, wrong type or out-of-range value.
+Scene loadScene(const std::string& fileOrBuiltin, const std::vector<std::string>& overrides = {});
+
+// Same, from TOML text already in memory; `label` names it in messages and relative paths
+// resolve against `baseDir`.
+Scene loadSceneText(std::string_view text, const std::string& label,
+                    const std::filesystem::path& baseDir,
+                    const std::vector<std::string>& overrides = {});
+
+} // namespace texel

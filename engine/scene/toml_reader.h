@@ -1,0 +1,65 @@
+#pragma once
+// Strict, typed access to one TOML table for the scene converter.
+// Every table declares its known keys up front so a typo is reported instead of ignored,
+// and every failure becomes a one-line InputError naming where the value came from and its
+// full dotted key (the same spelling --set accepts, e.g. "mesh.0.material.texture").
+#include <glm/glm.hpp>
+#include <toml++/toml.h>
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace texel {
+
+// "scene.toml:12" for a node parsed from a file, "--set camera.fov=abc" for an override
+// (overrides are parsed with that text as their source path). Nodes without a source
+// (tables created by an override) borrow it from their first child; else `fallback`.
+std::string locateNode(const toml::node& node, const std::string& fallback);
+
+// TOML's own word for a node's type, for "expected a number, got string" messages.
+std::string_view tomlTypeName(const toml::node& node);
+
+class TableReader {
+  public:
+    // `prefix` is the table's dotted name ("" for the root, "mesh.0" for the first mesh).
+    // Throws InputError at once if the table holds a key outside `known`.
+    TableReader(const toml::table& table, std::string prefix, std::vector<std::string_view> known,
+                std::string fallback);
+
+    // Each reader leaves `out` untouched and returns false when the key is absent.
+    bool number(std::string_view key, float& out) const; // integer or float
+    bool integer(std::string_view key, uint32_t& out) const;
+    bool string(std::string_view key, std::string& out) const;
+    bool vec2(std::string_view key, glm::vec2& out) const;
+    bool vec3(std::string_view key, glm::vec3& out) const;
+    const toml::table* table(std::string_view key) const;      // null when absent
+    const toml::array* tableArray(std::string_view key) const; // array of tables ([[key]])
+
+    bool has(std::string_view key) const { return table_.contains(key); }
+    std::string dotted(std::string_view key) const;
+    const std::string& prefix() const { return prefix_; }
+    const std::string& fallback() const { return fallback_; }
+
+    // "LOCATION: 'prefix.key' <what>" located at the key's value.
+    [[noreturn]] void fail(std::string_view key, const std::string& what) const;
+    // "LOCATION: 'prefix' <what>" located at the table itself.
+    [[noreturn]] void failTable(const std::string& what) const;
+
+  private:
+    const toml::node& node(std::string_view key) const { return *table_.get(key); }
+    void numbers(std::string_view key, float* out, size_t count) const;
+
+    const toml::table& table_;
+    std::string prefix_;
+    std::string fallback_;
+};
+
+// Shortest readable text for a number in a message ("200", "0.5").
+std::string formatNumber(double value);
+// "a, b, c" for the "(known: ...)" parts of messages.
+std::string joinNames(const std::vector<std::string_view>& names);
+std::string joinNames(const std::vector<std::string>& names);
+
+} // namespace texel
