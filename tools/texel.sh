@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# texel's one entry point for set-up:
+#   tools/texel.sh render [texel-render options]   install, build, render (default: texel.png)
+#   tools/texel.sh test [ctest options]            install, build, run the whole test suite
+#   tools/texel.sh build                           install and build only
+# Missing Debian packages are installed when run as root; otherwise the one apt-get line
+# needed is printed and the script exits non-zero.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${TEXEL_BUILD_DIR:-$root/build}"
+
+packages=(
+    cmake ninja-build g++ pkg-config
+    libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
+    libglm-dev libglfw3-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
+    libtinyobjloader-dev libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+install_missing() {
+    local missing=()
+    for p in "${packages[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
+    done
+    [ ${#missing[@]} -eq 0 ] && return 0
+    if [ "$(id -u)" -ne 0 ]; then
+        echo "texel: missing Debian packages; run: sudo apt-get install -y ${missing[*]}" >&2
+        exit 1
+    fi
+    echo "texel: installing ${missing[*]}" >&2
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+configure_and_build() {
+    if [ ! -f "$build/build.ninja" ]; then
+        cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    fi
+    cmake --build "$build" -j2
+}
+
+command="${1:-}"
+[ $# -gt 0 ] && shift
+case "$command" in
+render)
+    install_missing
+    configure_and_build
+    exec "$build/tools/texel-render" "$@"
+    ;;
+test)
+    install_missing
+    configure_and_build
+    cd "$build"
+    exec ctest --output-on-failure --timeout 600 "$@"
+    ;;
+build)
+    install_missing
+    configure_and_build
+    ;;
+*)
+    echo "usage: tools/texel.sh render [texel-render options] | test [ctest options] | build" >&2
+    exit 2
+    ;;
+esac
