@@ -1,0 +1,116 @@
+#include "engine/io/load_image.h"
+
+#include "engine/core/error.h"
+#include "engine/io/color.h"
+#include "engine/io/convert.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+#include <system_error>
+
+namespace texel {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lowerExtension(const fs::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
+}
+
+// OIIO error strings can span lines; our messages are one line.
+std::string oneLine(std::string s) {
+    std::replace(s.begin(), s.end(), '\n', ' ');
+    while (!s.empty() && s.back() == ' ')
+        s.pop_back();
+    return s.empty() ? "unknown error" : s;
+}
+
+[[noreturn]] void fail(const fs::path& path, const std::string& problem) {
+    throw InputError(path.string() + ": " + problem);
+}
+
+const char* const kFormats[] = {"png", "jpeg", "bmp", "tiff", "openexr", "hdr"};
+
+} // namespace
+
+bool isSupportedImageExtension(const fs::path& path) {
+    std::string ext = lowerExtension(path);
+    for (const char* e : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".exr", ".hdr"})
+        if (ext == e)
+            return true;
+    return false;
+}
+
+ImageData loadImage(const fs::path& path, const LoadOptions& options) {
+    std::error_code ec;
+    if (!fs::exists(path, ec))
+        fail(path, "no such file");
+    if (fs::is_directory(path, ec))
+        fail(path, "is a directory, not an image file");
+    if (!isSupportedImageExtension(path))
+        fail(path, "unsupported image format '" + path.extension().string() +
+                       "' (supported: .png .jpg .jpeg .bmp .tif .tiff .exr .hdr)");
+    if (options.channels > 4)
+        throw Error("loadImage: " + std::to_string(options.channels) + " channels requested (expected 0-4)");
+
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in)
+        fail(path, "cannot read image: " + oneLine(OIIO::geterror()));
+    std::string format = in->format_name();
+    if (std::find(std::begin(kFormats), std::end(kFormats), format) == std::end(kFormats))
+        fail(path, "unsupported image format '" + format + "'");
+
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        fail(path, "image has zero size (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                       ", " + std::to_string(spec.nchannels) + " channels)");
+    if (spec.depth > 1)
+        fail(path, "volume images are not supported");
+    if (options.maxDimension && (static_cast<uint32_t>(spec.width) > options.maxDimension ||
+                                 static_cast<uint32_t>(spec.height) > options.maxDimension))
+        fail(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) + " exceeds the device limit of " +
+                       std::to_string(options.maxDimension));
+
+    // Extra channels beyond RGBA are not read at all.
+    uint32_t fileChannels = static_cast<uint32_t>(std::min(spec.nchannels, 4));
+    bool isFloatFile = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
+                       spec.format.basetype == OIIO::TypeDesc::HALF ||
+                       spec.format.basetype == OIIO::TypeDesc::DOUBLE || format == "openexr" || format == "hdr";
+    bool srgbFile = !isFloatFile && options.fileIsSRGB.value_or(options.colorSpace == ColorSpace::SRGB);
+    bool is8bit = spec.format.basetype == OIIO::TypeDesc::UINT8;
+
+    ImageData src;
+    if (is8bit) {
+        src = ImageData::make(spec.width, spec.height, fileChannels, PixelType::U8,
+                              srgbFile ? ColorSpace::SRGB : ColorSpace::Linear);
+        if (!in->read_image(0, 0, 0, static_cast<int>(fileChannels), OIIO::TypeDesc::UINT8, src.bytes.data()))
+            fail(path, "corrupt or truncated image: " + oneLine(in->geterror()));
+    } else {
+        // 16-bit integer files come back normalized to [0,1]; float files as they are.
+        src = ImageData::make(spec.width, spec.height, fileChannels, PixelType::F32, ColorSpace::Linear);
+        if (!in->read_image(0, 0, 0, static_cast<int>(fileChannels), OIIO::TypeDesc::FLOAT, src.bytes.data()))
+            fail(path, "corrupt or truncated image: " + oneLine(in->geterror()));
+        if (srgbFile) {
+            float* v = src.data<float>();
+            size_t n = static_cast<size_t>(src.width) * src.height;
+            for (size_t p = 0; p < n; ++p)
+                for (uint32_t c = 0; c < fileChannels; ++c)
+                    if (!isAlphaChannel(fileChannels, c))
+                        v[p * fileChannels + c] = srgbToLinear(v[p * fileChannels + c]);
+        }
+    }
+    in->close();
+
+    ColorSpace outSpace = options.type == PixelType::U8 ? options.colorSpace : ColorSpace::Linear;
+    if (src.type == options.type && src.colorSpace == outSpace &&
+        (options.channels == 0 || options.channels == src.channels))
+        return src;
+    return convert(src, options.type, outSpace, options.channels);
+}
+
+} // namespace texel

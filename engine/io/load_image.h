@@ -1,0 +1,49 @@
+#pragma once
+// Loading image files (PNG, JPEG, BMP, TIFF, OpenEXR incl. DWAB, Radiance HDR) into ImageData.
+//
+// How values are interpreted (see also engine/io/convert.h):
+//  - Integer files (8/16-bit PNG, JPEG, BMP, TIFF) hold encoded values. Whether they are
+//    sRGB-encoded is LoadOptions::fileIsSRGB, which defaults to (colorSpace == SRGB):
+//    a color map is sRGB, a height/normal map is raw data.
+//  - Float files (EXR, HDR, float TIFF) always hold linear values.
+//  - Result for type U8: colorSpace as requested. When the file is 8-bit and its encoding matches
+//    colorSpace (the usual case) the bytes are the file's bytes, unchanged. Otherwise values are
+//    decoded to linear and re-encoded (float files: clamped to [0,1], sRGB-encoded for SRGB).
+//  - Result for F16/F32: always linear light, colorSpace = Linear. sRGB-encoded integer files are
+//    linearized with the exact sRGB EOTF; linear integer files give value / max (e.g. / 255).
+// Alpha is never sRGB-decoded.
+#include "engine/core/image_data.h"
+
+#include <filesystem>
+#include <optional>
+
+namespace texel {
+
+struct LoadOptions {
+    PixelType type = PixelType::U8;
+    // What the map is: SRGB = a color map, Linear = data (height, normal, mask, HDR).
+    ColorSpace colorSpace = ColorSpace::SRGB;
+    // Overrides whether the file's integer values are sRGB-encoded; unset = (colorSpace == SRGB).
+    std::optional<bool> fileIsSRGB;
+    // 0 keeps the file's channel count; 1-4 converts (gray -> RGB, alpha = 1, extra dropped).
+    uint32_t channels = 0;
+    // 0 = no limit; otherwise width or height above it is an InputError (e.g. the device limit).
+    uint32_t maxDimension = 0;
+};
+
+// Throws InputError (one line naming the file) for a missing, unreadable, corrupt, empty,
+// unsupported or too large file.
+ImageData loadImage(const std::filesystem::path& path, const LoadOptions& options = {});
+
+// Shorthands for the common cases.
+inline ImageData loadColorMap(const std::filesystem::path& path, PixelType type = PixelType::U8) {
+    return loadImage(path, LoadOptions{type, ColorSpace::SRGB});
+}
+inline ImageData loadDataMap(const std::filesystem::path& path, PixelType type = PixelType::U8) {
+    return loadImage(path, LoadOptions{type, ColorSpace::Linear});
+}
+
+// True for the extensions loadImage accepts (.png .jpg .jpeg .bmp .tif .tiff .exr .hdr).
+bool isSupportedImageExtension(const std::filesystem::path& path);
+
+} // namespace texel
