@@ -52,7 +52,7 @@ Light readLight(const TableReader& r) {
         else if (type == "point")
             l.type = Light::Type::Point;
         else
-            r.fail("type", "unknown light type '" + type + "' (known: directional, point)");
+            r.fail("type", "must be one of directional, point; got '" + type + "'");
     }
     r.vec3("direction", l.direction);
     r.vec3("position", l.position);
@@ -86,8 +86,8 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
     if (r.vec2("uv_scale", m.uvScale) && (m.uvScale.x == 0 || m.uvScale.y == 0))
         r.fail("uv_scale", "components must not be 0");
     if (r.string("filter", m.filter) && !oneOf(m.filter, textureFilterNames()))
-        r.fail("filter", "unknown filter '" + m.filter + "' (known: " +
-                             joinNames(textureFilterNames()) + ")");
+        r.fail("filter", "must be one of " + joinNames(textureFilterNames()) + "; got '" +
+                             m.filter + "'");
     return m;
 }
 
@@ -100,8 +100,7 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
         r.failTable(hasShape ? "sets both 'shape' and 'file'; give exactly one"
                              : "needs exactly one of 'shape' or 'file'");
     if (hasShape && !oneOf(mesh.shape, shapeNames()))
-        r.fail("shape", "unknown shape '" + mesh.shape + "' (known: " + joinNames(shapeNames()) +
-                            ")");
+        r.fail("shape", "must be one of " + joinNames(shapeNames()) + "; got '" + mesh.shape + "'");
     if (hasFile) {
         if (file.empty())
             r.fail("file", "must not be empty");

@@ -50,7 +50,8 @@ Scene loadScene(const std::string& fileOrBuiltin, const std::vector<std::string>
     Scene scene;
     if (!builtin.empty()) {
         // Built-ins reference no files; relative paths set by overrides resolve from the cwd.
-        scene = loadSceneText(builtin, fileOrBuiltin, std::filesystem::current_path(), overrides);
+        scene = loadSceneText(builtin, "builtin:" + fileOrBuiltin, std::filesystem::current_path(),
+                              overrides);
     } else {
         std::string text = readWholeFile(fileOrBuiltin);
         std::filesystem::path folder = std::filesystem::path(fileOrBuiltin).parent_path();

@@ -4,6 +4,7 @@
 #include "engine/scene/scene.h"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace texel {
@@ -11,7 +12,8 @@ namespace texel {
 // `fileOrBuiltin` is a built-in scene name (builtinSceneNames()) or a path to a TOML file.
 // `overrides` are "KEY=VALUE" strings (see scene_overrides.h), applied before validation.
 // Throws InputError (one line naming file:line or the override, and the dotted key) for a
-// missing file, TOML syntax error, unknown key, wrong type or out-of-range value.
+// missing file, TOML syntax error, unknown key, wrong type or out-of-range value. Built-in
+// scenes are named "builtin:NAME" in messages.
 Scene loadScene(const std::string& fileOrBuiltin, const std::vector<std::string>& overrides = {});
 
 // Same, from TOML text already in memory; `label` names it in messages and relative paths

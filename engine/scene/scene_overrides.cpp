@@ -104,8 +104,9 @@ void setPath(toml::node& node, const std::vector<std::string>& parts, size_t i,
         setPath(*a->get(index), parts, i + 1, value, where, here);
         return;
     }
-    throw InputError(where + ": '" + done + "' holds a " + std::string(tomlTypeName(node)) +
-                     ", not a table, so it has no key '" + part + "'");
+    throw InputError(where + ": '" + done + "' is a value of type " +
+                     std::string(tomlTypeName(node)) + ", not a table, so it has no key '" + part +
+                     "'");
 }
 
 void applyOne(toml::table& root, const std::string& text) {

@@ -169,18 +169,18 @@ void TableReader::numbers(std::string_view key, float* out, size_t count) const 
 bool TableReader::vec2(std::string_view key, glm::vec2& out) const {
     if (!has(key))
         return false;
-    glm::vec2 v;
-    numbers(key, &v.x, 2);
-    out = v;
+    float v[2];
+    numbers(key, v, 2);
+    out = glm::vec2(v[0], v[1]);
     return true;
 }
 
 bool TableReader::vec3(std::string_view key, glm::vec3& out) const {
     if (!has(key))
         return false;
-    glm::vec3 v;
-    numbers(key, &v.x, 3);
-    out = v;
+    float v[3];
+    numbers(key, v, 3);
+    out = glm::vec3(v[0], v[1], v[2]);
     return true;
 }
 
@@ -197,10 +197,19 @@ const toml::array* TableReader::tableArray(std::string_view key) const {
     if (!has(key))
         return nullptr;
     const toml::node& n = node(key);
-    if (!n.is_array_of_tables() && !(n.is_array() && n.as_array()->empty()))
-        fail(key, "must be an array of tables ([[" + dotted(key) + "]]), got " +
-                      std::string(tomlTypeName(n)));
-    return n.as_array();
+    std::string expected = "must be an array of tables ([[" + dotted(key) + "]]), got ";
+    const toml::array* a = n.as_array();
+    if (!a)
+        fail(key, expected + std::string(tomlTypeName(n)));
+    for (size_t i = 0; i < a->size(); ++i) {
+        const toml::node& e = *a->get(i);
+        // Point at the element: an override may have replaced just that one.
+        if (!e.is_table())
+            throw InputError(locateNode(e, locateNode(n, fallback_)) + ": '" + dotted(key) + "' " +
+                             expected + std::string(tomlTypeName(e)) + " at index " +
+                             std::to_string(i));
+    }
+    return a;
 }
 
 } // namespace texel

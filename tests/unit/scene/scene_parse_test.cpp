@@ -1,0 +1,205 @@
+// Parsing complete scene files: every key lands in the right field, paths resolve, and the
+// built-in scenes and the documented example load.
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/scene_loader.h"
+#include "scene_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace texel {
+namespace {
+
+const char* fullScene = R"(name = "full"
+technique = "forward"
+
+[camera]
+position = [1, 2, 3]
+target = [0, 0.5, 0]
+up = [0, 1, 0]
+fov = 60
+near = 0.5
+far = 50
+
+[[light]]
+type = "directional"
+direction = [0, -1, 0]
+color = [1, 0.5, 0.25]
+intensity = 2
+
+[[light]]
+type = "point"
+position = [1, 5, 1]
+intensity = 0.5
+
+[[mesh]]
+shape = "torus"
+translate = [1, 0, -1]
+rotate = [0, 45, 0]
+scale = [2, 2, 2]
+[mesh.material]
+texture = "stripes"
+color = [0.5, 0.6, 0.7]
+ambient = 0.2
+specular = 0.8
+shininess = 16
+uv_scale = [4, 2]
+filter = "nearest"
+
+[[mesh]]
+file = "models/teapot.obj"
+[mesh.material]
+texture = "textures/wood.png"
+
+[output]
+width = 640
+height = 480
+background = [0.1, 0.2, 0.3]
+exposure = 1.5
+)";
+
+TEST(SceneParse, FullExample) {
+    test::ScratchDir dir;
+    Scene s = loadScene(dir.write("full.toml", fullScene), {});
+    EXPECT_EQ(s.name, "full");
+    EXPECT_EQ(s.technique, "forward");
+    EXPECT_EQ(s.camera.position, glm::vec3(1, 2, 3));
+    EXPECT_EQ(s.camera.target, glm::vec3(0, 0.5f, 0));
+    EXPECT_FLOAT_EQ(s.camera.fov, 60);
+    EXPECT_FLOAT_EQ(s.camera.near, 0.5f);
+    EXPECT_FLOAT_EQ(s.camera.far, 50);
+
+    ASSERT_EQ(s.lights.size(), 2u);
+    EXPECT_EQ(s.lights[0].type, Light::Type::Directional);
+    EXPECT_EQ(s.lights[0].direction, glm::vec3(0, -1, 0));
+    EXPECT_EQ(s.lights[0].color, glm::vec3(1, 0.5f, 0.25f));
+    EXPECT_FLOAT_EQ(s.lights[0].intensity, 2);
+    EXPECT_EQ(s.lights[1].type, Light::Type::Point);
+    EXPECT_EQ(s.lights[1].position, glm::vec3(1, 5, 1));
+    EXPECT_FLOAT_EQ(s.lights[1].intensity, 0.5f);
+
+    ASSERT_EQ(s.meshes.size(), 2u);
+    const MeshInstance& torus = s.meshes[0];
+    EXPECT_EQ(torus.shape, "torus");
+    EXPECT_EQ(torus.translate, glm::vec3(1, 0, -1));
+    EXPECT_EQ(torus.rotate, glm::vec3(0, 45, 0));
+    EXPECT_EQ(torus.scale, glm::vec3(2));
+    EXPECT_EQ(torus.material.texture, "stripes");
+    EXPECT_EQ(torus.material.color, glm::vec3(0.5f, 0.6f, 0.7f));
+    EXPECT_FLOAT_EQ(torus.material.ambient, 0.2f);
+    EXPECT_FLOAT_EQ(torus.material.specular, 0.8f);
+    EXPECT_FLOAT_EQ(torus.material.shininess, 16);
+    EXPECT_EQ(torus.material.uvScale, glm::vec2(4, 2));
+    EXPECT_EQ(torus.material.filter, "nearest");
+
+    EXPECT_EQ(s.output.width, 640u);
+    EXPECT_EQ(s.output.height, 480u);
+    EXPECT_EQ(s.output.background, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_FLOAT_EQ(s.output.exposure, 1.5f);
+}
+
+TEST(SceneParse, RelativePathsResolveAgainstSceneFolder) {
+    test::ScratchDir dir;
+    std::string file = dir.write("scenes/sub/full.toml", fullScene);
+    Scene s = loadScene(file, {});
+    std::filesystem::path folder = std::filesystem::absolute(dir.path() / "scenes/sub");
+    EXPECT_TRUE(s.baseDir.is_absolute());
+    EXPECT_EQ(s.meshes[1].file, (folder / "models/teapot.obj").lexically_normal());
+    EXPECT_TRUE(s.meshes[1].shape.empty());
+    EXPECT_EQ(s.meshes[1].material.texture, (folder / "textures/wood.png").lexically_normal().string());
+    // Built-in texture names are left alone.
+    EXPECT_EQ(s.meshes[0].material.texture, "stripes");
+
+    std::string up = dir.write("scenes/sub/up.toml", "[[mesh]]\nfile = \"../../a.obj\"\n"
+                                                     "material.texture = \"/abs/img.png\"\n");
+    Scene u = loadScene(up, {});
+    EXPECT_EQ(u.meshes[0].file, (std::filesystem::absolute(dir.path()) / "a.obj").lexically_normal());
+    EXPECT_EQ(u.meshes[0].material.texture, "/abs/img.png");
+}
+
+TEST(SceneParse, RelativeSceneArgumentGivesAbsolutePaths) {
+    test::ScratchDir dir;
+    dir.write("rel.toml", "[[mesh]]\nfile = \"m.obj\"\n");
+    std::filesystem::path old = std::filesystem::current_path();
+    std::filesystem::current_path(dir.path());
+    Scene s = loadScene("rel.toml", {});
+    std::filesystem::current_path(old);
+    EXPECT_EQ(s.meshes[0].file, (std::filesystem::absolute(dir.path()) / "m.obj").lexically_normal());
+}
+
+TEST(SceneBuiltin, AllLoadAndNeedNoFiles) {
+    std::vector<std::string> names = builtinSceneNames();
+    for (const char* required : {"default", "quad", "sphere"})
+        EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
+    for (const std::string& name : names) {
+        Scene s = loadScene(name, {});
+        EXPECT_EQ(s.name, name);
+        EXPECT_FALSE(s.meshes.empty()) << name;
+        for (const MeshInstance& m : s.meshes) {
+            EXPECT_TRUE(m.file.empty()) << name;
+            EXPECT_TRUE(isBuiltinTexture(m.material.texture)) << name << ": " << m.material.texture;
+        }
+    }
+}
+
+TEST(SceneBuiltin, DefaultIsLitTexturedAndLooksDown) {
+    Scene s = loadScene("default", {});
+    EXPECT_EQ(s.output.width, 1280u);
+    EXPECT_EQ(s.output.height, 720u);
+    EXPECT_FALSE(s.lights.empty());
+    EXPECT_GT(s.camera.position.y, s.camera.target.y);
+    std::set<std::string> textures;
+    for (const MeshInstance& m : s.meshes)
+        textures.insert(m.material.texture);
+    for (const char* t : {"checker", "uv-grid", "stripes"})
+        EXPECT_TRUE(textures.count(t)) << t;
+}
+
+TEST(SceneBuiltin, QuadAndSphere) {
+    Scene q = loadScene("quad", {});
+    ASSERT_EQ(q.meshes.size(), 1u);
+    EXPECT_EQ(q.meshes[0].shape, "plane");
+    EXPECT_EQ(q.meshes[0].material.texture, "checker");
+    // The plane's +Y normal must turn towards the camera on +Z.
+    glm::vec4 n = q.meshes[0].transform() * glm::vec4(0, 1, 0, 0);
+    EXPECT_GT(glm::dot(glm::normalize(glm::vec3(n)), glm::normalize(q.camera.position)), 0.99f);
+
+    Scene s = loadScene("sphere", {});
+    ASSERT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.meshes[0].shape, "sphere");
+    EXPECT_EQ(s.meshes[0].material.texture, "white");
+    EXPECT_LT(s.output.background.x, 0.1f);
+}
+
+TEST(SceneBuiltin, UnknownNameIsTreatedAsFile) {
+    EXPECT_TRUE(builtinSceneText("nope").empty());
+    EXPECT_FALSE(builtinSceneText("default").empty());
+}
+
+// The example in docs/scene.md must stay a valid scene.
+TEST(SceneParse, DocumentedExampleLoads) {
+    const char* source = std::getenv("TEXEL_SOURCE_DIR");
+    if (!source)
+        GTEST_SKIP() << "TEXEL_SOURCE_DIR not set";
+    std::ifstream in(std::filesystem::path(source) / "docs/scene.md");
+    ASSERT_TRUE(in) << "docs/scene.md missing";
+    std::stringstream all;
+    all << in.rdbuf();
+    std::string doc = all.str();
+    size_t start = doc.find("```toml\n");
+    ASSERT_NE(start, std::string::npos) << "no ```toml example in docs/scene.md";
+    start += 8;
+    size_t end = doc.find("```", start);
+    ASSERT_NE(end, std::string::npos);
+    test::ScratchDir dir;
+    Scene s = loadScene(dir.write("example.toml", doc.substr(start, end - start)), {});
+    EXPECT_FALSE(s.meshes.empty());
+}
+
+} // namespace
+} // namespace texel
