@@ -7,8 +7,8 @@ namespace texel {
 
 namespace {
 
-// Placement assumes the procedural shapes are unit-sized around the origin (fit in
-// [-0.5, 0.5]^3) and the plane lies in XZ facing +Y.
+// Placement follows engine/mesh/shapes.h: every shape fits in [-1, 1]^3 around the origin
+// and the plane lies in XZ facing +Y.
 
 // A small lit room: checker floor, uv-grid sphere, striped torus and cube, sun plus a warm
 // point light. Exercises every texture kind and both light types.
@@ -34,16 +34,16 @@ intensity = 0.6
 
 [[mesh]]
 shape = "plane"
-scale = [8.0, 1.0, 8.0]
+scale = [5.0, 1.0, 5.0]
 [mesh.material]
 texture = "checker"
-uv_scale = [8.0, 8.0]
+uv_scale = [5.0, 5.0]
 specular = 0.05
 
 [[mesh]]
 shape = "sphere"
 translate = [-1.4, 0.7, 0.0]
-scale = [1.4, 1.4, 1.4]
+scale = [0.7, 0.7, 0.7]
 [mesh.material]
 texture = "uv-grid"
 specular = 0.5
@@ -53,7 +53,7 @@ shininess = 64
 shape = "torus"
 translate = [1.4, 0.7, 0.0]
 rotate = [60.0, 0.0, 0.0]
-scale = [1.4, 1.4, 1.4]
+scale = [0.7, 0.7, 0.7]
 [mesh.material]
 texture = "stripes"
 color = [0.9, 0.5, 0.3]
@@ -62,6 +62,7 @@ color = [0.9, 0.5, 0.3]
 shape = "cube"
 translate = [0.0, 0.5, -1.8]
 rotate = [0.0, 30.0, 0.0]
+scale = [0.5, 0.5, 0.5]
 [mesh.material]
 texture = "stripes"
 color = [0.4, 0.7, 1.0]
@@ -72,7 +73,7 @@ width = 1280
 height = 720
 )";
 
-// One unit plane stood up to face the camera and fill the middle of the view, flat-lit so
+// The 2x2 plane stood up to face the camera, filling the middle 80% of the view, flat-lit so
 // its texels reach the image unchanged: the conformance tests' reference target.
 constexpr std::string_view quadScene = R"(name = "quad"
 
@@ -84,7 +85,6 @@ fov = 45
 [[mesh]]
 shape = "plane"
 rotate = [90.0, 0.0, 0.0]
-scale = [1.6, 1.0, 1.6]
 [mesh.material]
 texture = "checker"
 ambient = 1.0

@@ -4,9 +4,11 @@
 #include "engine/scene/scene_loader.h"
 #include "scene_test_util.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -168,6 +170,16 @@ TEST(SceneBuiltin, QuadAndSphere) {
     // The plane's +Y normal must turn towards the camera on +Z.
     glm::vec4 n = q.meshes[0].transform() * glm::vec4(0, 1, 0, 0);
     EXPECT_GT(glm::dot(glm::normalize(glm::vec3(n)), glm::normalize(q.camera.position)), 0.99f);
+    // Its corners (shapes.h: the plane is 2x2) land well inside the square view, not past it.
+    const Camera& c = q.camera;
+    glm::mat4 viewProj = glm::perspective(glm::radians(c.fov), 1.f, c.near, c.far) *
+                         glm::lookAt(c.position, c.target, c.up) * q.meshes[0].transform();
+    for (glm::vec4 corner : {glm::vec4(-1, 0, -1, 1), glm::vec4(1, 0, 1, 1)}) {
+        glm::vec4 clip = viewProj * corner;
+        EXPECT_GT(std::abs(clip.x / clip.w), 0.5f);
+        EXPECT_LT(std::abs(clip.x / clip.w), 0.95f);
+        EXPECT_LT(std::abs(clip.y / clip.w), 0.95f);
+    }
 
     Scene s = loadScene("sphere", {});
     ASSERT_EQ(s.meshes.size(), 1u);
