@@ -1,4 +1,7 @@
 include(GoogleTest)
+# The harness every GPU test uses: validation-checked context fixture and image comparison.
+add_library(texel_test_harness STATIC harness/gpu_test.cpp harness/image_check.cpp)
+target_link_libraries(texel_test_harness PUBLIC texel_engine GTest::gtest)
 # One test executable per area; each is every .cpp in its folder.
 texel_test(unit_graph unit unit/graph texel_graph)
 texel_test(unit_io unit unit/io texel_io)
@@ -6,4 +9,9 @@ texel_test(unit_mesh unit unit/mesh texel_mesh)
 texel_test(unit_reference unit unit/reference texel_reference texel_io)
 texel_test(unit_scene unit unit/scene texel_scene)
 texel_test(unit_memory conformance unit/memory texel_resources)
-add_subdirectory(conformance)
+texel_test(conformance conformance conformance texel_passes texel_test_harness)
+texel_test(cli_errors unit cli)
+if(TARGET cli_errors)
+    target_compile_definitions(cli_errors PRIVATE TEXEL_RENDER_EXE="$<TARGET_FILE:texel-render>")
+    add_dependencies(cli_errors texel-render)
+endif()

@@ -1,0 +1,44 @@
+#include "engine/render/frame_data.h"
+
+#include "engine/core/error.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdio>
+
+namespace texel {
+
+glm::mat4 viewMatrix(const Camera& c) { return glm::lookAtRH(c.position, c.target, c.up); }
+
+glm::mat4 projectionMatrix(const Camera& c, float aspect) {
+    glm::mat4 p = glm::perspectiveRH_ZO(glm::radians(c.fov), aspect, c.near, c.far);
+    p[1][1] *= -1.0f; // Vulkan's framebuffer y points down
+    return p;
+}
+
+FrameUniforms makeFrameUniforms(const Scene& scene, float aspect) {
+    FrameUniforms u{};
+    u.viewProj = projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera);
+    u.cameraPosition = glm::vec4(scene.camera.position, 1.0f);
+    if (scene.lights.size() > size_t(kMaxLights))
+        throw InputError("scene '" + scene.name + "': " + std::to_string(scene.lights.size()) +
+                         " lights, at most " + std::to_string(kMaxLights) + " are supported");
+    int n = 0;
+    for (const Light& l : scene.lights) {
+        u.lightVector[n] = l.type == Light::Type::Directional ? glm::vec4(glm::normalize(l.direction), 0.0f)
+                                                              : glm::vec4(l.position, 1.0f);
+        u.lightColor[n] = glm::vec4(l.color * l.intensity, 0.0f);
+        ++n;
+    }
+    u.lightCount = glm::ivec4(n, 0, 0, 0);
+    return u;
+}
+
+DrawConstants makeDrawConstants(const MeshInstance& mesh) {
+    const Material& m = mesh.material;
+    return DrawConstants{mesh.transform(), glm::vec4(m.color, 1.0f),
+                         glm::vec4(m.ambient, m.specular, m.shininess, 0.0f),
+                         glm::vec4(m.uvScale, 0.0f, 0.0f)};
+}
+
+} // namespace texel

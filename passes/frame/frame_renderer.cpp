@@ -1,0 +1,41 @@
+#include "passes/frame/frame_renderer.h"
+
+#include "engine/render/upload.h"
+
+namespace texel {
+
+FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene)
+    : ctx_(ctx), allocator_(allocator), samplers_(ctx),
+      technique_(findTechnique(scene.technique).create(ctx, samplers_)), tonemap_(ctx, samplers_),
+      frameBuffer_(allocator, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                   MemoryUsage::Upload, "frame uniforms") {
+    gpuScene_ = std::make_unique<GpuScene>(ctx, allocator, scene);
+}
+
+RenderResult FrameRenderer::render(const RenderRequest& request) {
+    const Output& out = gpuScene_->scene().output;
+    const VkExtent2D extent{out.width, out.height};
+    FrameUniforms uniforms = gpuScene_->frameUniforms(float(out.width) / float(out.height));
+    frameBuffer_.write(&uniforms, sizeof(uniforms));
+
+    RenderGraph graph;
+    BufferHandle frame = graph.importBuffer(frameBuffer_.name(), frameBuffer_.handle(), frameBuffer_.size());
+    ImageHandle hdr = technique_->record(graph, *gpuScene_, frame, extent);
+    ImageHandle display = tonemap_.record(graph, hdr, out.exposure, ToneMap::Clamp);
+    Readback displayReadback(allocator_, graph, display, graph.imageDesc(display), "display");
+    std::unique_ptr<Readback> hdrReadback;
+    if (request.readHdr)
+        hdrReadback = std::make_unique<Readback>(allocator_, graph, hdr, graph.imageDesc(hdr), "hdr");
+
+    RunOptions options;
+    options.timings = request.timings;
+    options.submitPerPass = request.submitPerPass;
+    RenderResult result;
+    result.timings = graph.run(ctx_, allocator_, options);
+    result.graphDump = graph.dump();
+    result.display = displayReadback.result();
+    if (hdrReadback) result.hdr = hdrReadback->result();
+    return result;
+}
+
+} // namespace texel

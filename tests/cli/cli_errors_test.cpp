@@ -1,0 +1,119 @@
+// texel-render's contract for bad input: exit code 2, exactly one line on stderr naming what is
+// at fault, and no output file (not even a partial one). Runs the real binary.
+#include "engine/core/image_data.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+    int exitCode;
+    std::string stderrText;
+};
+
+Run run(const std::string& args) {
+    // stdout is dropped; stderr is what the user would see.
+    const std::string command = std::string(TEXEL_RENDER_EXE) + " " + args + " 2>&1 >/dev/null";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string text;
+    std::array<char, 512> buf;
+    while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) text.append(buf.data(), n);
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
+
+size_t lineCount(const std::string& s) {
+    size_t n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+class CliErrors : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir = fs::temp_directory_path() / ("texel_cli_" + std::to_string(::getpid()) + "_" +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir);
+        out = dir / "out.png";
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    fs::path write(const std::string& name, const std::string& content) {
+        std::ofstream(dir / name, std::ios::binary) << content;
+        return dir / name;
+    }
+    // A one-mesh scene using `texture`.
+    fs::path sceneWithTexture(const fs::path& texture) {
+        return write("scene.toml", "[[mesh]]\nshape = \"plane\"\n[mesh.material]\ntexture = \"" +
+                                       texture.string() + "\"\n[output]\nwidth = 64\nheight = 64\n");
+    }
+    // Expects exit 2, one line mentioning `mention`, no output file left behind.
+    void expectInputError(const std::string& args, const std::string& mention) {
+        const Run r = run(args + " -o " + out.string());
+        std::printf("[ stderr   ] %s", r.stderrText.c_str());
+        EXPECT_EQ(r.exitCode, 2) << r.stderrText;
+        EXPECT_EQ(lineCount(r.stderrText), 1u) << r.stderrText;
+        EXPECT_NE(r.stderrText.find(mention), std::string::npos) << "message should name " << mention;
+        EXPECT_FALSE(fs::exists(out)) << "an output file was written";
+        for (const auto& e : fs::directory_iterator(dir))
+            EXPECT_EQ(e.path().string().find("out.png"), std::string::npos) << "leftover " << e.path();
+    }
+
+    fs::path dir, out;
+};
+
+TEST_F(CliErrors, MissingSceneFile) { expectInputError((dir / "nope.toml").string(), "nope.toml"); }
+
+TEST_F(CliErrors, UnknownSceneKey) {
+    const fs::path scene = write("bad.toml", "[camera]\nfovv = 40\n");
+    expectInputError(scene.string(), "fovv");
+}
+
+TEST_F(CliErrors, UnknownTechnique) { expectInputError("quad --technique nonesuch", "nonesuch"); }
+
+TEST_F(CliErrors, UnknownOption) { expectInputError("--no-such-option", "--no-such-option"); }
+
+TEST_F(CliErrors, BadOverride) { expectInputError("quad --set camera.fov=abc", "camera.fov"); }
+
+TEST_F(CliErrors, UnsupportedOutputFormat) {
+    const Run r = run("quad -o " + (dir / "out.jpg").string());
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(lineCount(r.stderrText), 1u) << r.stderrText;
+    EXPECT_FALSE(fs::exists(dir / "out.jpg"));
+}
+
+TEST_F(CliErrors, MissingTexture) {
+    expectInputError(sceneWithTexture(dir / "absent.png").string(), "absent.png");
+}
+
+TEST_F(CliErrors, CorruptPng) {
+    // A valid PNG signature followed by garbage: the decoder must fail cleanly.
+    const fs::path png = write("corrupt.png", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(200, 'x'));
+    expectInputError(sceneWithTexture(png).string(), "corrupt.png");
+}
+
+TEST_F(CliErrors, TextureLargerThanDeviceLimit) {
+    // 16385 x 1 exceeds lavapipe's (and most GPUs') maxImageDimension2D of 16384. Written as a
+    // tiny PGM so the test needs no image library.
+    std::string pgm = "P5\n16385 1\n255\n" + std::string(16385, '\x80');
+    const fs::path big = write("wide.pgm", pgm);
+    expectInputError(sceneWithTexture(big).string(), "wide.pgm");
+}
+
+TEST_F(CliErrors, GoodRenderWritesFile) {
+    const Run r = run("quad --width 64 --height 48 -o " + out.string());
+    EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_TRUE(fs::exists(out));
+}
+
+} // namespace

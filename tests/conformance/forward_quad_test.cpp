@@ -1,0 +1,91 @@
+// The forward pass on a textured quad facing the camera, against a CPU reference that
+// ray-casts the quad, computes (u, v) from the plane's documented parametrization and samples
+// the same texture with an independent bilinear filter (engine/reference).
+#include "engine/io/save_image.h"
+#include "engine/io/color.h"
+#include "engine/io/convert.h"
+#include "engine/reference/sampling.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "tests/conformance/camera_rays.h"
+#include "tests/harness/gpu_test.h"
+#include "tests/harness/image_check.h"
+
+#include <random>
+
+namespace texel::test {
+namespace {
+
+constexpr uint32_t kSize = 128;
+constexpr float kQuadSize = 1.0f; // makePlane(2) scaled by 0.5: P = (u - 1/2, 0, v - 1/2)
+
+// A small random sRGB texture: magnified ~6x, so bilinear weights matter everywhere and any
+// mirror or transpose of the mapping shows.
+ImageData randomTexture(uint32_t size, uint32_t seed) {
+    ImageData img = ImageData::make(size, size, 4, PixelType::U8, ColorSpace::SRGB);
+    std::mt19937 rng(seed);
+    for (size_t i = 0; i < img.bytes.size(); ++i)
+        img.bytes[i] = std::byte(i % 4 == 3 ? 255 : rng() % 256);
+    return img;
+}
+
+class ForwardQuad : public GpuTest {};
+
+TEST_F(ForwardQuad, MatchesBilinearReference) {
+    const std::filesystem::path texPath = testOutputDir() / "forward_quad_texture.png";
+    const ImageData texture = randomTexture(8, 7);
+    saveImage(texPath, texture);
+
+    const std::string toml = R"(
+[camera]
+position = [0.0, 0.0, 2.0]
+target = [0.0, 0.0, 0.0]
+fov = 45
+[[mesh]]
+shape = "plane"
+rotate = [90.0, 0.0, 0.0]
+scale = [0.5, 0.5, 0.5]
+[mesh.material]
+texture = ")" + texPath.string() + R"("
+filter = "bilinear"
+ambient = 1.0
+specular = 0.0
+[output]
+width = 128
+height = 128
+background = [0.0, 0.0, 0.0]
+)";
+    Scene scene = loadSceneText(toml, "forward_quad", testOutputDir());
+    ASSERT_TRUE(scene.lights.empty());
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    const ImageData gpu = renderer.render().display;
+
+    // Reference: ray-plane intersection; rotateX(90) maps the plane to z = 0 with
+    // world x = (u - 1/2) * size and world y = -(v - 1/2) * size.
+    const ImageData linearTexture = convert(texture, PixelType::F32, ColorSpace::Linear, 4);
+    ImageData reference = ImageData::make(kSize, kSize, 4, PixelType::U8, ColorSpace::SRGB);
+    ImageData mask = ImageData::make(kSize, kSize, 1, PixelType::U8, ColorSpace::Linear);
+    const float pixelInUV = 2.0f * std::tan(glm::radians(22.5f)) * 2.0f / kSize / kQuadSize;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const Ray ray = pixelRay(scene.camera, kSize, kSize, x, y);
+            const float t = -ray.origin.z / ray.direction.z;
+            const glm::vec3 p = ray.origin + t * ray.direction;
+            const glm::vec2 uv(p.x / kQuadSize + 0.5f, -p.y / kQuadSize + 0.5f);
+            const bool inside = uv.x >= 0 && uv.x <= 1 && uv.y >= 0 && uv.y <= 1;
+            glm::vec4 c = inside ? sampleBilinear(linearTexture, uv, Wrap::Repeat) : glm::vec4(0, 0, 0, 1);
+            uint8_t* out = reference.data<uint8_t>() + (y * kSize + x) * 4;
+            for (int i = 0; i < 3; ++i)
+                out[i] = uint8_t(std::lround(std::clamp(linearToSrgb(c[i]), 0.0f, 1.0f) * 255.0f));
+            out[3] = 255;
+            // Pixels whose centre is within 1.5 pixels of the quad's edge are coverage
+            // decisions, not texturing: leave them out.
+            const float edge = std::min({uv.x, 1 - uv.x, uv.y, 1 - uv.y});
+            mask.data<uint8_t>()[y * kSize + x] = std::abs(edge) > 1.5f * pixelInUV ? 255 : 0;
+        }
+    // lavapipe filters 8-bit sRGB texels at reduced (8-bit) weight precision; 3/255 covers it.
+    checkImage("forward_quad", gpu, reference, Tolerance{3.0 / 255.0, 0.0, 1.5 / 255.0}, &mask);
+}
+
+} // namespace
+} // namespace texel::test

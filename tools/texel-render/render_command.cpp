@@ -1,0 +1,77 @@
+#include "tools/texel-render/render_command.h"
+
+#include "engine/core/error.h"
+#include "engine/io/save_image.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace texel {
+namespace {
+
+bool hasExtension(const std::string& path, const char* ext) {
+    std::string e = std::filesystem::path(path).extension().string();
+    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return e == ext;
+}
+
+void printTimings(const std::vector<PassTiming>& timings, const std::string& device) {
+    if (timings.empty()) {
+        std::printf("GPU timings: not available on %s (no timestamp support)\n", device.c_str());
+        return;
+    }
+    double total = 0;
+    bool approximate = false;
+    std::printf("GPU time per pass on %s:\n", device.c_str());
+    for (const PassTiming& t : timings) {
+        std::printf("  %-32s %9.3f ms%s\n", t.name.c_str(), t.ms, t.approximate ? "  ~" : "");
+        total += t.ms;
+        approximate = approximate || t.approximate;
+    }
+    std::printf("  %-32s %9.3f ms\n", "total", total);
+    if (approximate)
+        std::printf("  ~ approximate: lavapipe bins draws and rasterizes later, so graphics passes'\n"
+                    "    timestamps within one submit misattribute time; --exact-timings submits each pass alone\n");
+}
+
+} // namespace
+
+int runRender(const RenderCommand& cmd) {
+    const bool exr = hasExtension(cmd.output, ".exr");
+    if (!exr && !hasExtension(cmd.output, ".png"))
+        throw InputError("-o " + cmd.output + ": output must end in .png or .exr");
+
+    // All user input is checked before the (slow) device is created.
+    Scene scene = loadScene(cmd.scene, cmd.overrides);
+    findTechnique(scene.technique);
+
+    ContextOptions options;
+    options.validation = cmd.validate;
+    options.deviceName = cmd.device;
+    Context ctx(options);
+    Allocator allocator(ctx);
+    RenderResult result;
+    {
+        FrameRenderer renderer(ctx, allocator, scene);
+        RenderRequest request;
+        request.readHdr = exr;
+        request.timings = cmd.timings || cmd.exactTimings;
+        request.submitPerPass = cmd.exactTimings;
+        result = renderer.render(request);
+    }
+    saveImage(cmd.output, exr ? result.hdr : result.display);
+
+    if (cmd.dumpGraph) std::printf("%s\n", result.graphDump.c_str());
+    if (cmd.timings || cmd.exactTimings) printTimings(result.timings, ctx.deviceName());
+    if (cmd.validate && ctx.validationLog().anyProblems()) {
+        std::fprintf(stderr, "texel-render: the validation layer reported %zu warning(s) and %zu error(s)\n",
+                     ctx.validationLog().count(ValidationLog::Warning),
+                     ctx.validationLog().count(ValidationLog::Error));
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace texel
