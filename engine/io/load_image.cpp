@@ -58,9 +58,12 @@ ImageData loadImage(const fs::path& path, const LoadOptions& options) {
     if (options.channels > 4)
         throw Error("loadImage: " + std::to_string(options.channels) + " channels requested (expected 0-4)");
 
-    auto in = OIIO::ImageInput::open(path.string());
+    // Alpha comes back as stored: OIIO would otherwise premultiply PNG/TIFF color by alpha.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path.string(), &config);
     if (!in)
-        fail(path, "cannot read image: " + oneLine(OIIO::geterror()));
+        fail(path, "unreadable or corrupt image: " + oneLine(OIIO::geterror()));
     std::string format = in->format_name();
     if (std::find(std::begin(kFormats), std::end(kFormats), format) == std::end(kFormats))
         fail(path, "unsupported image format '" + format + "'");

@@ -49,6 +49,8 @@ void write(const fs::path& tmp, const fs::path& target, const char* format, cons
     static const std::vector<std::string> names[4] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
     spec.channelnames = names[img.channels - 1];
     spec.alpha_channel = img.channels == 2 ? 1 : img.channels == 4 ? 3 : -1;
+    // Our pixels are not premultiplied; without this OIIO would un-premultiply them for PNG.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     if (std::string(format) == "openexr")
         spec.attribute("compression", "zip");
     else

@@ -37,7 +37,9 @@ void appendGrid(Mesh& mesh, uint32_t segU, uint32_t segV, const Surface& surface
     auto emit = [&](uint32_t a, uint32_t b, uint32_t c) {
         const glm::vec3 &pa = mesh.vertices[a].position, &pb = mesh.vertices[b].position,
                         &pc = mesh.vertices[c].position;
-        if (pa == pb || pb == pc || pc == pa)
+        // Collapsed corners (poles): zero area, or an angle too thin to have a normal.
+        glm::vec3 e1 = pb - pa, e2 = pc - pa;
+        if (glm::length(glm::cross(e1, e2)) <= 1e-6f * glm::length(e1) * glm::length(e2))
             return;
         mesh.indices.insert(mesh.indices.end(), {a, b, c});
     };
@@ -121,8 +123,10 @@ Mesh makeSphere(float radius, uint32_t segmentsU, uint32_t segmentsV) {
     Mesh m;
     appendGrid(m, std::max(segmentsU, 3u), std::max(segmentsV, 2u), [=](float u, float v) {
         float phi = phiOf(u), theta = kPi * v;
-        glm::vec3 n = std::sin(theta) * around(phi) + glm::vec3(0.0f, std::cos(theta), 0.0f);
-        glm::vec3 dPdv = std::cos(theta) * around(phi) - glm::vec3(0.0f, std::sin(theta), 0.0f);
+        // Exact poles: sin(pi) is not 0 in float, which would leave slivers instead of a point.
+        float st = v == 1.0f ? 0.0f : std::sin(theta), ct = v == 1.0f ? -1.0f : std::cos(theta);
+        glm::vec3 n = st * around(phi) + glm::vec3(0.0f, ct, 0.0f);
+        glm::vec3 dPdv = ct * around(phi) - glm::vec3(0.0f, st, 0.0f);
         return SurfacePoint{radius * n, n, eastward(phi), dPdv};
     });
     return named(std::move(m), "sphere");

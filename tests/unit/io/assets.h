@@ -1,0 +1,48 @@
+#pragma once
+// Locating the shared test assets and scratch folders for the io tests.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+namespace texel::test {
+
+// TEXEL_ASSETS, else $TEXEL_SOURCE_DIR/../shared/assets; empty path when neither exists.
+inline std::filesystem::path assetsDir() {
+    namespace fs = std::filesystem;
+    if (const char* env = std::getenv("TEXEL_ASSETS"); env && fs::is_directory(env))
+        return env;
+    if (const char* src = std::getenv("TEXEL_SOURCE_DIR")) {
+        fs::path p = fs::path(src) / ".." / "shared" / "assets";
+        if (fs::is_directory(p))
+            return fs::weakly_canonical(p);
+    }
+    return {};
+}
+
+// A fresh empty folder for one test, removed when the object goes away.
+struct ScratchDir {
+    std::filesystem::path path;
+    ScratchDir() {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        path = std::filesystem::temp_directory_path() /
+               ("texel_io_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+                std::to_string(::getpid()));
+        std::filesystem::remove_all(path);
+        std::filesystem::create_directories(path);
+    }
+    ~ScratchDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+};
+
+} // namespace texel::test
+
+#define TEXEL_REQUIRE_ASSETS(dir)                                                              \
+    const std::filesystem::path dir = ::texel::test::assetsDir();                              \
+    if (dir.empty())                                                                           \
+        GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS or place them at "          \
+                        "$TEXEL_SOURCE_DIR/../shared/assets)"
