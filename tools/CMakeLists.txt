@@ -2,3 +2,8 @@ add_executable(texel-render texel-render/main.cpp texel-render/render_command.cp
 target_link_libraries(texel-render PRIVATE texel_passes CLI11::CLI11)
 # build/tools/texel-render, where tools/texel.sh looks for it.
 set_target_properties(texel-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
+# Benchmarks (not part of the test suite): GPU timestamps, reported as ratios in BENCHMARKS.md.
+add_executable(texel-bench-frame bench/frame_bench.cpp)
+target_link_libraries(texel-bench-frame PRIVATE texel_passes benchmark::benchmark)
+set_target_properties(texel-bench-frame PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

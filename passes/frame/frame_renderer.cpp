@@ -19,6 +19,7 @@ RenderResult FrameRenderer::render(const RenderRequest& request) {
     frameBuffer_.write(&uniforms, sizeof(uniforms));
 
     RenderGraph graph;
+    graph.useTransientCache(transients_);
     BufferHandle frame = graph.importBuffer(frameBuffer_.name(), frameBuffer_.handle(), frameBuffer_.size());
     ImageHandle hdr = technique_->record(graph, *gpuScene_, frame, extent);
     ImageHandle display = tonemap_.record(graph, hdr, out.exposure, ToneMap::Clamp);

@@ -3,6 +3,7 @@
 // Used by texel-render and by the conformance tests, so both see the same path.
 #include "engine/core/image_data.h"
 #include "engine/graph/render_graph.h"
+#include "engine/graph/transient_cache.h"
 #include "engine/render/gpu_scene.h"
 #include "passes/technique.h"
 #include "passes/tonemap/tonemap_pass.h"
@@ -40,6 +41,8 @@ class FrameRenderer {
     std::unique_ptr<Technique> technique_;
     TonemapPass tonemap_;
     Buffer frameBuffer_;
+    // Frames reuse their transient images instead of re-creating them.
+    std::shared_ptr<TransientCache> transients_ = std::make_shared<TransientCache>();
 };
 
 } // namespace texel
