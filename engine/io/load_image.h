@@ -11,7 +11,8 @@
 //    decoded to linear and re-encoded (float files: clamped to [0,1], sRGB-encoded for SRGB).
 //  - Result for F16/F32: always linear light, colorSpace = Linear. sRGB-encoded integer files are
 //    linearized with the exact sRGB EOTF; linear integer files give value / max (e.g. / 255).
-// Alpha is never sRGB-decoded.
+// Alpha is never sRGB-decoded, nor premultiplied. Pixels come as stored: EXIF orientation is
+// not applied, and float values are not clamped (lossy DWAB EXRs hold slightly negative ones).
 #include "engine/core/image_data.h"
 
 #include <filesystem>

@@ -9,7 +9,7 @@
 
 using namespace texel;
 
-TEST(IoColor, SrgbSpotValues) {
+TEST(IoTestColor, SrgbSpotValues) {
     EXPECT_NEAR(srgbToLinear(0.5f), 0.214041f, 1e-6f);
     EXPECT_EQ(srgbToLinear(0.0f), 0.0f);
     EXPECT_NEAR(srgbToLinear(1.0f), 1.0f, 1e-7f);
@@ -19,14 +19,14 @@ TEST(IoColor, SrgbSpotValues) {
     EXPECT_NEAR(linearToSrgb(0.18f), 0.461356f, 1e-6f);
 }
 
-TEST(IoColor, SrgbRoundTripsEvery8BitValue) {
+TEST(IoTestColor, SrgbRoundTripsEvery8BitValue) {
     for (int i = 0; i < 256; ++i) {
         float e = i / 255.0f;
         EXPECT_EQ(std::lround(linearToSrgb(srgbToLinear(e)) * 255.0f), i) << i;
     }
 }
 
-TEST(IoColor, HalfConversion) {
+TEST(IoTestColor, HalfConversion) {
     EXPECT_EQ(floatToHalf(1.0f), 0x3c00);
     EXPECT_EQ(floatToHalf(-2.0f), 0xc000);
     EXPECT_EQ(halfToFloat(0x3555), 0.333251953125f);
@@ -42,7 +42,7 @@ ImageData grayU8(std::initializer_list<uint8_t> values, ColorSpace cs) {
 }
 } // namespace
 
-TEST(IoConvert, GrayToRgbaExpandsAndAddsOpaqueAlpha) {
+TEST(IoTestConvert, GrayToRgbaExpandsAndAddsOpaqueAlpha) {
     ImageData g = grayU8({0, 128, 255}, ColorSpace::SRGB);
     ImageData rgba = convert(g, PixelType::U8, ColorSpace::SRGB, 4);
     ASSERT_EQ(rgba.channels, 4u);
@@ -55,7 +55,7 @@ TEST(IoConvert, GrayToRgbaExpandsAndAddsOpaqueAlpha) {
     }
 }
 
-TEST(IoConvert, SrgbBytesToFloatAreLinearized) {
+TEST(IoTestConvert, SrgbBytesToFloatAreLinearized) {
     ImageData g = grayU8({0, 128, 255}, ColorSpace::SRGB);
     ImageData f = convert(g, PixelType::F32, ColorSpace::Linear, 2);
     const float* p = f.data<float>();
@@ -65,13 +65,13 @@ TEST(IoConvert, SrgbBytesToFloatAreLinearized) {
     EXPECT_EQ(p[1], 1.0f);  // added alpha is exactly 1, not sRGB-decoded
 }
 
-TEST(IoConvert, LinearBytesToFloatAreNotLinearized) {
+TEST(IoTestConvert, LinearBytesToFloatAreNotLinearized) {
     ImageData g = grayU8({128}, ColorSpace::Linear);
     ImageData f = convert(g, PixelType::F32, ColorSpace::Linear);
     EXPECT_FLOAT_EQ(f.data<float>()[0], 128 / 255.0f);
 }
 
-TEST(IoConvert, AlphaIsNeverSrgbEncoded) {
+TEST(IoTestConvert, AlphaIsNeverSrgbEncoded) {
     ImageData f = ImageData::make(1, 1, 4, PixelType::F32, ColorSpace::Linear);
     float v[4] = {0.2158605f, 0.0f, 2.0f, 0.5f};
     std::memcpy(f.bytes.data(), v, sizeof v);
@@ -83,7 +83,7 @@ TEST(IoConvert, AlphaIsNeverSrgbEncoded) {
     EXPECT_EQ(p[3], 128);  // alpha 0.5 quantized directly
 }
 
-TEST(IoConvert, DropsExtraChannelsAndRejectsBadImages) {
+TEST(IoTestConvert, DropsExtraChannelsAndRejectsBadImages) {
     ImageData f = ImageData::make(1, 1, 4, PixelType::F32, ColorSpace::Linear);
     float v[4] = {0.1f, 0.2f, 0.3f, 0.4f};
     std::memcpy(f.bytes.data(), v, sizeof v);

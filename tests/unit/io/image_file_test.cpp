@@ -58,9 +58,9 @@ std::string messageOf(const std::function<void()>& f) {
 
 } // namespace
 
-class IoRoundTrip : public ::testing::TestWithParam<uint32_t> {};
+class IoTestRoundTrip : public ::testing::TestWithParam<uint32_t> {};
 
-TEST_P(IoRoundTrip, PngU8IsExact) {
+TEST_P(IoTestRoundTrip, PngU8IsExact) {
     test::ScratchDir dir;
     uint32_t c = GetParam();
     ImageData img = randomImage(37, 19, c, PixelType::U8, ColorSpace::SRGB, 1 + c);
@@ -73,7 +73,7 @@ TEST_P(IoRoundTrip, PngU8IsExact) {
     EXPECT_TRUE(back.bytes == img.bytes);
 }
 
-TEST_P(IoRoundTrip, ExrF32IsExact) {
+TEST_P(IoTestRoundTrip, ExrF32IsExact) {
     test::ScratchDir dir;
     uint32_t c = GetParam();
     ImageData img = randomImage(23, 11, c, PixelType::F32, ColorSpace::Linear, 10 + c);
@@ -84,7 +84,7 @@ TEST_P(IoRoundTrip, ExrF32IsExact) {
     EXPECT_TRUE(back.bytes == img.bytes);
 }
 
-TEST_P(IoRoundTrip, ExrF16IsExact) {
+TEST_P(IoTestRoundTrip, ExrF16IsExact) {
     test::ScratchDir dir;
     uint32_t c = GetParam();
     ImageData img = randomImage(23, 11, c, PixelType::F16, ColorSpace::Linear, 20 + c);
@@ -94,9 +94,9 @@ TEST_P(IoRoundTrip, ExrF16IsExact) {
     EXPECT_TRUE(back.bytes == img.bytes);
 }
 
-INSTANTIATE_TEST_SUITE_P(Channels, IoRoundTrip, ::testing::Values(1u, 2u, 3u, 4u));
+INSTANTIATE_TEST_SUITE_P(Channels, IoTestRoundTrip, ::testing::Values(1u, 2u, 3u, 4u));
 
-TEST(IoLoad, SrgbPngAsFloatIsLinearizedAndLinearPngIsNot) {
+TEST(IoTestLoad, SrgbPngAsFloatIsLinearizedAndLinearPngIsNot) {
     test::ScratchDir dir;
     ImageData img = ImageData::make(2, 1, 1, PixelType::U8, ColorSpace::SRGB);
     img.data<uint8_t>()[0] = 128;
@@ -114,7 +114,7 @@ TEST(IoLoad, SrgbPngAsFloatIsLinearizedAndLinearPngIsNot) {
     EXPECT_FLOAT_EQ(loadImage(dir.path / "g.png", o).data<float>()[0], 128 / 255.0f);
 }
 
-TEST(IoLoad, GrayPngExpandsToRgba) {
+TEST(IoTestLoad, GrayPngExpandsToRgba) {
     test::ScratchDir dir;
     ImageData img = randomImage(5, 3, 1, PixelType::U8, ColorSpace::Linear, 7);
     saveImage(dir.path / "g.png", img);
@@ -132,7 +132,7 @@ TEST(IoLoad, GrayPngExpandsToRgba) {
     }
 }
 
-TEST(IoSave, FloatToPngIsSrgbEncodedOnlyWhenLabelledSrgb) {
+TEST(IoTestSave, FloatToPngIsSrgbEncodedOnlyWhenLabelledSrgb) {
     test::ScratchDir dir;
     ImageData f = ImageData::make(1, 1, 3, PixelType::F32, ColorSpace::SRGB);
     float v[3] = {0.2158605f, 1.5f, -1.0f};
@@ -147,7 +147,7 @@ TEST(IoSave, FloatToPngIsSrgbEncodedOnlyWhenLabelledSrgb) {
     EXPECT_EQ(loadImage(dir.path / "l.png", {PixelType::U8, ColorSpace::Linear}).data<uint8_t>()[0], 55);
 }
 
-TEST(IoSave, CreatesMissingParentAndOverwrites) {
+TEST(IoTestSave, CreatesMissingParentAndOverwrites) {
     test::ScratchDir dir;
     fs::path p = dir.path / "sub" / "deeper" / "x.png";
     saveImage(p, randomImage(4, 4, 3, PixelType::U8, ColorSpace::SRGB, 1));
@@ -157,14 +157,14 @@ TEST(IoSave, CreatesMissingParentAndOverwrites) {
     EXPECT_EQ(listFolder(p.parent_path()).size(), 1u);  // no temporary left behind
 }
 
-TEST(IoErrors, MissingFile) {
+TEST(IoTestErrors, MissingFile) {
     test::ScratchDir dir;
     std::string msg = messageOf([&] { loadImage(dir.path / "nope.png"); });
     EXPECT_NE(msg.find("nope.png"), std::string::npos) << msg;
     EXPECT_NE(msg.find("no such file"), std::string::npos) << msg;
 }
 
-TEST(IoErrors, TruncatedPngIsAnInputErrorNamingTheFile) {
+TEST(IoTestErrors, TruncatedPngIsAnInputErrorNamingTheFile) {
     test::ScratchDir dir;
     saveImage(dir.path / "full.png", randomImage(64, 64, 3, PixelType::U8, ColorSpace::SRGB, 3));
     std::ifstream in(dir.path / "full.png", std::ios::binary);
@@ -176,14 +176,14 @@ TEST(IoErrors, TruncatedPngIsAnInputErrorNamingTheFile) {
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
 
-TEST(IoErrors, GarbagePngIsAnInputError) {
+TEST(IoTestErrors, GarbagePngIsAnInputError) {
     test::ScratchDir dir;
     std::ofstream(dir.path / "junk.png") << "this is not a png file at all";
     std::string msg = messageOf([&] { loadImage(dir.path / "junk.png"); });
     EXPECT_NE(msg.find("junk.png"), std::string::npos) << msg;
 }
 
-TEST(IoErrors, UnsupportedFormatAndUnknownSaveExtension) {
+TEST(IoTestErrors, UnsupportedFormatAndUnknownSaveExtension) {
     test::ScratchDir dir;
     std::ofstream(dir.path / "a.xyz") << "data";
     std::string msg = messageOf([&] { loadImage(dir.path / "a.xyz"); });
@@ -194,14 +194,14 @@ TEST(IoErrors, UnsupportedFormatAndUnknownSaveExtension) {
     EXPECT_TRUE(listFolder(dir.path).size() == 1u);  // only a.xyz
 }
 
-TEST(IoErrors, ZeroSizeSaveIsAnInputError) {
+TEST(IoTestErrors, ZeroSizeSaveIsAnInputError) {
     test::ScratchDir dir;
     ImageData empty = ImageData::make(0, 4, 3, PixelType::U8, ColorSpace::SRGB);
     EXPECT_THROW(saveImage(dir.path / "e.png", empty), InputError);
     EXPECT_TRUE(listFolder(dir.path).empty());
 }
 
-TEST(IoErrors, FailedSaveLeavesNoTemporaryFile) {
+TEST(IoTestErrors, FailedSaveLeavesNoTemporaryFile) {
     test::ScratchDir dir;
     // The target is a non-empty folder: writing the temporary works, the final rename fails.
     fs::create_directories(dir.path / "out.png" / "keep");
@@ -212,7 +212,7 @@ TEST(IoErrors, FailedSaveLeavesNoTemporaryFile) {
     EXPECT_TRUE(fs::is_directory(dir.path / "out.png"));
 }
 
-TEST(IoErrors, MaxDimension) {
+TEST(IoTestErrors, MaxDimension) {
     test::ScratchDir dir;
     saveImage(dir.path / "wide.png", randomImage(40, 3, 1, PixelType::U8, ColorSpace::Linear, 1));
     LoadOptions o;
@@ -223,7 +223,7 @@ TEST(IoErrors, MaxDimension) {
     EXPECT_EQ(loadImage(dir.path / "wide.png", o).width, 40u);
 }
 
-TEST(IoAssets, CastellWallJpeg) {
+TEST(IoTestAssets, CastellWallJpeg) {
     TEXEL_REQUIRE_ASSETS(assets);
     ImageData img = loadImage(assets / "castell_wall" / "castell_wall_gk_v01_cc.jpg");
     EXPECT_EQ(img.width, 1024u);
@@ -236,7 +236,7 @@ TEST(IoAssets, CastellWallJpeg) {
     EXPECT_LT(std::to_integer<int>(*lo) + 50, std::to_integer<int>(*hi));
 }
 
-TEST(IoAssets, RockwallHeightBmpIsOneChannel) {
+TEST(IoTestAssets, RockwallHeightBmpIsOneChannel) {
     TEXEL_REQUIRE_ASSETS(assets);
     ImageData img = loadImage(assets / "rockwall" / "rockwall_height.bmp", {PixelType::U8, ColorSpace::Linear});
     EXPECT_EQ(img.width, 256u);
@@ -247,7 +247,7 @@ TEST(IoAssets, RockwallHeightBmpIsOneChannel) {
     EXPECT_FLOAT_EQ(f.data<float>()[1000], std::to_integer<int>(img.bytes[1000]) / 255.0f);
 }
 
-TEST(IoAssets, CourtyardExrDwabIsFloatHdr) {
+TEST(IoTestAssets, CourtyardExrDwabIsFloatHdr) {
     TEXEL_REQUIRE_ASSETS(assets);
     ImageData img = loadImage(assets / "equirect" / "courtyard.exr", {PixelType::F32, ColorSpace::Linear});
     EXPECT_EQ(img.width, 1024u);

@@ -47,7 +47,7 @@ std::string errorOf(const fs::path& p) {
 
 } // namespace
 
-TEST(MeshObj, QuadWithUVsIsTriangulatedWithFlippedVAndTangents) {
+TEST(MeshTestObj, QuadWithUVsIsTriangulatedWithFlippedVAndTangents) {
     // A unit quad in the XY plane facing +Z; vt t = 0 at the bottom (OBJ convention).
     TempObj f("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
               "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
@@ -68,7 +68,7 @@ TEST(MeshObj, QuadWithUVsIsTriangulatedWithFlippedVAndTangents) {
     }
 }
 
-TEST(MeshObj, FileNormalsAreKeptAndMissingOnesSmoothed) {
+TEST(MeshTestObj, FileNormalsAreKeptAndMissingOnesSmoothed) {
     // Two triangles folded along the x axis; the first has explicit (deliberately odd) normals.
     TempObj f("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 2\n"
               "f 1//1 2//1 3//1\n"
@@ -88,7 +88,7 @@ TEST(MeshObj, FileNormalsAreKeptAndMissingOnesSmoothed) {
         EXPECT_NEAR(glm::dot(glm::vec3(v.tangent), v.normal), 0.0f, 1e-6f);
 }
 
-TEST(MeshObj, Errors) {
+TEST(MeshTestObj, Errors) {
     std::string msg = errorOf("/nonexistent/dir/missing.obj");
     EXPECT_NE(msg.find("missing.obj"), std::string::npos) << msg;
     {
@@ -104,7 +104,7 @@ TEST(MeshObj, Errors) {
     }
 }
 
-TEST(MeshObj, Bunny) {
+TEST(MeshTestObj, Bunny) {
     fs::path assets = assetsDir();
     if (assets.empty())
         GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS)";
@@ -124,7 +124,7 @@ TEST(MeshObj, Bunny) {
     EXPECT_GT(outward, 0.8 * m.vertices.size());
 }
 
-TEST(MeshObj, Teapot) {
+TEST(MeshTestObj, Teapot) {
     fs::path assets = assetsDir();
     if (assets.empty())
         GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS)";

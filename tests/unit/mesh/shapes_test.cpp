@@ -50,13 +50,13 @@ std::vector<Mesh> allShapes() {
 
 } // namespace
 
-TEST(MeshShapes, PositionsFollowTheDocumentedParametrization) {
+TEST(MeshTestShapes, PositionsFollowTheDocumentedParametrization) {
     for (const Case& c : curvedCases())
         for (const Vertex& v : c.mesh.vertices)
             ASSERT_LT(glm::length(v.position - c.P(v.uv.x, v.uv.y)), 1e-5f) << c.name;
 }
 
-TEST(MeshShapes, NormalsAreUnitAndMatchTheAnalyticNormal) {
+TEST(MeshTestShapes, NormalsAreUnitAndMatchTheAnalyticNormal) {
     for (const Case& c : curvedCases()) {
         for (const Vertex& v : c.mesh.vertices) {
             ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-5f) << c.name;
@@ -72,7 +72,7 @@ TEST(MeshShapes, NormalsAreUnitAndMatchTheAnalyticNormal) {
     }
 }
 
-TEST(MeshShapes, TangentIsDPduAndBitangentSignMatchesDPdv) {
+TEST(MeshTestShapes, TangentIsDPduAndBitangentSignMatchesDPdv) {
     for (const Case& c : curvedCases()) {
         for (const Vertex& v : c.mesh.vertices) {
             float h = 1e-3f;
@@ -90,7 +90,7 @@ TEST(MeshShapes, TangentIsDPduAndBitangentSignMatchesDPdv) {
     }
 }
 
-TEST(MeshShapes, PlaneAndCubeFacesHaveDocumentedFrames) {
+TEST(MeshTestShapes, PlaneAndCubeFacesHaveDocumentedFrames) {
     Mesh p = makePlane(2.0f, 3);
     EXPECT_EQ(p.vertices.size(), 16u);
     EXPECT_EQ(p.triangleCount(), 18u);
@@ -115,7 +115,7 @@ TEST(MeshShapes, PlaneAndCubeFacesHaveDocumentedFrames) {
     }
 }
 
-TEST(MeshShapes, TrianglesAreCounterClockwiseFromOutside) {
+TEST(MeshTestShapes, TrianglesAreCounterClockwiseFromOutside) {
     for (const Mesh& m : allShapes()) {
         ASSERT_EQ(m.indices.size() % 3, 0u);
         for (size_t t = 0; t < m.indices.size(); t += 3) {
@@ -129,7 +129,7 @@ TEST(MeshShapes, TrianglesAreCounterClockwiseFromOutside) {
     }
 }
 
-TEST(MeshShapes, ClosedShapesEncloseTheirVolume) {
+TEST(MeshTestShapes, ClosedShapesEncloseTheirVolume) {
     // Signed volume of a closed, outward-wound mesh is positive and equals the solid's volume.
     auto volume = [](const Mesh& m) {
         double v = 0;
@@ -146,7 +146,7 @@ TEST(MeshShapes, ClosedShapesEncloseTheirVolume) {
     EXPECT_NEAR(volume(makeTorus(0.7f, 0.3f, 128, 64)), 2.0 * kPi * kPi * 0.7 * 0.09, 0.01);
 }
 
-TEST(MeshShapes, UVsCoverTheUnitSquareAndSeamIsDuplicated) {
+TEST(MeshTestShapes, UVsCoverTheUnitSquareAndSeamIsDuplicated) {
     for (const Mesh& m : allShapes()) {
         EXPECT_TRUE(m.hasUVs);
         EXPECT_TRUE(m.hasTangents);
@@ -171,7 +171,7 @@ TEST(MeshShapes, UVsCoverTheUnitSquareAndSeamIsDuplicated) {
     }
 }
 
-TEST(MeshShapes, SphereRadiusAndBounds) {
+TEST(MeshTestShapes, SphereRadiusAndBounds) {
     Mesh s = makeSphere(2.5f, 32, 16);
     for (const Vertex& v : s.vertices)
         ASSERT_NEAR(glm::length(v.position), 2.5f, 1e-5f);
@@ -182,7 +182,7 @@ TEST(MeshShapes, SphereRadiusAndBounds) {
     EXPECT_EQ(s.vertices.size(), 33u * 17u);
 }
 
-TEST(MeshShapes, MakeShapeByNameFitsTheUnitBox) {
+TEST(MeshTestShapes, MakeShapeByNameFitsTheUnitBox) {
     for (const char* name : {"plane", "cube", "sphere", "cylinder", "torus"}) {
         Mesh m = makeShape(name);
         EXPECT_EQ(m.name, name);
