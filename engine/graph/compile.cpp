@@ -1,0 +1,247 @@
+// compile(): validate -> cull -> order -> barriers (barriers.cpp) -> lifetimes.
+#include "engine/graph/render_graph.h"
+
+#include "engine/core/error.h"
+
+#include <algorithm>
+
+namespace texel {
+namespace {
+
+std::string v(uint32_t version) { return "v" + std::to_string(version); }
+
+const char* kindName(ResourceKind k) { return k == ResourceKind::Image ? "image" : "buffer"; }
+
+} // namespace
+
+void RenderGraph::compile() {
+    validate();
+    cull();
+    order();
+    deriveBarriers();
+    computeLifetimes();
+    compiled_ = true;
+}
+
+// --- validate -------------------------------------------------------------------------------
+// Replays the declarations in order, tracking each resource's current version, so every error
+// can name the pass, the resource and both versions.
+void RenderGraph::validate() const {
+    std::vector<uint32_t> imageVersion(images_.size(), 0), bufferVersion(buffers_.size(), 0);
+    for (const PassNode& pass : nodes_) {
+        if (!pass.execute)
+            throw Error("render graph: pass '" + pass.name + "' has no execute function");
+        for (const ResourceUse& use : pass.uses) validateUse(pass, use, imageVersion, bufferVersion);
+
+        // Within one pass a subresource may be used several ways only in one layout.
+        for (size_t a = 0; a < pass.uses.size(); ++a) {
+            for (size_t b = a + 1; b < pass.uses.size(); ++b) {
+                const ResourceUse &x = pass.uses[a], &y = pass.uses[b];
+                if (x.kind != ResourceKind::Image || y.kind != ResourceKind::Image || x.index != y.index)
+                    continue;
+                const ImageDesc& d = images_[x.index].desc;
+                auto end = [](uint32_t base, uint32_t count, uint32_t total) {
+                    return count == Subresource::ALL ? total : base + count;
+                };
+                const bool mipsOverlap = x.range.baseMip < end(y.range.baseMip, y.range.mipCount, d.mipLevels) &&
+                                         y.range.baseMip < end(x.range.baseMip, x.range.mipCount, d.mipLevels);
+                const bool layersOverlap =
+                    x.range.baseLayer < end(y.range.baseLayer, y.range.layerCount, d.layers) &&
+                    y.range.baseLayer < end(x.range.baseLayer, x.range.layerCount, d.layers);
+                const AccessInfo &ix = accessInfo(x.access), &iy = accessInfo(y.access);
+                if (mipsOverlap && layersOverlap && ix.layout != iy.layout)
+                    throw Error("render graph: pass '" + pass.name + "' uses image '" +
+                                images_[x.index].name + "' as both " + ix.name + " (" +
+                                layoutName(ix.layout) + ") and " + iy.name + " (" +
+                                layoutName(iy.layout) + ") on overlapping mips/layers");
+            }
+        }
+        // This pass's writes make the next versions current.
+        for (const ResourceUse& use : pass.uses) {
+            if (!use.write) continue;
+            auto& current = use.kind == ResourceKind::Image ? imageVersion[use.index] : bufferVersion[use.index];
+            current = std::max(current, use.newVersion);
+        }
+    }
+
+    for (const ImageNode& image : images_) {
+        if (image.versions.exported && !image.imported && image.versions.current == 0)
+            throw Error("render graph: transient image '" + image.name +
+                        "' is exported but no pass writes it");
+    }
+    for (const BufferNode& buffer : buffers_) {
+        if (buffer.versions.exported && !buffer.imported && buffer.versions.current == 0)
+            throw Error("render graph: transient buffer '" + buffer.name +
+                        "' is exported but no pass writes it");
+    }
+}
+
+void RenderGraph::validateUse(const PassNode& pass, const ResourceUse& use,
+                              const std::vector<uint32_t>& imageVersion,
+                              const std::vector<uint32_t>& bufferVersion) const {
+    const std::string where = "render graph: pass '" + pass.name + "' ";
+    const char* kind = kindName(use.kind);
+    const size_t count = use.kind == ResourceKind::Image ? images_.size() : buffers_.size();
+    if (use.index == UINT32_MAX)
+        throw Error(where + "uses an invalid (default-constructed) " + kind + " handle");
+    if (use.graph != serial_)
+        throw Error(where + "uses a " + kind + " handle from another RenderGraph (index " +
+                    std::to_string(use.index) + ")");
+    if (use.index >= count)
+        throw Error(where + "uses " + kind + " handle index " + std::to_string(use.index) +
+                    ", but the graph has " + std::to_string(count) + " " + kind + "s");
+
+    const bool isImage = use.kind == ResourceKind::Image;
+    const std::string& name = isImage ? images_[use.index].name : buffers_[use.index].name;
+    const uint32_t current = isImage ? imageVersion[use.index] : bufferVersion[use.index];
+    const std::string res = std::string(kind) + " '" + name + "'";
+    const AccessInfo& info = accessInfo(use.access);
+
+    if (isImage ? !info.images : !info.buffers)
+        throw Error(where + "uses " + res + " as " + info.name + ", which is a " +
+                    (isImage ? "buffer" : "image") + "-only access");
+    if (use.write != info.writes)
+        throw Error(where + (use.write ? "writes " : "reads ") + res + " as " + info.name +
+                    ", which " + (info.writes ? "writes; use write()" : "only reads; use read()"));
+
+    if (use.version != current) {
+        // Who wrote a version is found by looking for the pass whose write produced it.
+        auto writerOf = [&](uint32_t version) -> const PassNode* {
+            for (const PassNode& p : nodes_)
+                for (const ResourceUse& u : p.uses)
+                    if (u.write && u.kind == use.kind && u.index == use.index && u.graph == serial_ &&
+                        u.newVersion == version)
+                        return &p;
+            return nullptr;
+        };
+        if (use.version > current) {
+            const PassNode* self = writerOf(use.version);
+            if (self == &pass)
+                throw Error(where + "uses " + res + " " + v(use.version) +
+                            ", the version it writes itself; declare its reads with the handle "
+                            "from before the write (" + v(current) + ")");
+            throw Error(where + "uses " + res + " " + v(use.version) + ", which does not exist yet (" +
+                        v(current) + " is current); is the handle from another graph?");
+        }
+        const PassNode* next = writerOf(use.version + 1);
+        const std::string by = next ? " by pass '" + next->name + "'" : "";
+        if (use.write)
+            throw Error("render graph: passes '" + (next ? next->name : std::string("?")) + "' and '" +
+                        pass.name + "' both write " + res + " " + v(use.version) +
+                        "; a write returns a new handle, pass that one on (" + v(current) +
+                        " is current)");
+        throw Error(where + "reads " + res + " " + v(use.version) + ", which is stale: it was "
+                    "overwritten" + by + " and " + v(current) + " is current");
+    }
+
+    if (isImage) {
+        const ImageDesc& d = images_[use.index].desc;
+        const Subresource& r = use.range;
+        const uint32_t mipEnd = r.mipCount == Subresource::ALL ? d.mipLevels : r.baseMip + r.mipCount;
+        const uint32_t layerEnd = r.layerCount == Subresource::ALL ? d.layers : r.baseLayer + r.layerCount;
+        if (r.baseMip >= d.mipLevels || mipEnd > d.mipLevels || r.mipCount == 0)
+            throw Error(where + "uses " + res + " mips [" + std::to_string(r.baseMip) + ", " +
+                        std::to_string(mipEnd) + ") but it has " + std::to_string(d.mipLevels) + " mips");
+        if (r.baseLayer >= d.layers || layerEnd > d.layers || r.layerCount == 0)
+            throw Error(where + "uses " + res + " layers [" + std::to_string(r.baseLayer) + ", " +
+                        std::to_string(layerEnd) + ") but it has " + std::to_string(d.layers) + " layers");
+        if (use.attachment && pass.kind != PassKind::Graphics)
+            throw Error(where + "declares " + res + " as an attachment, but it is not a Graphics pass");
+    }
+}
+
+// --- cull -----------------------------------------------------------------------------------
+// Walks the passes backwards from the sinks (exported resources' final versions and passes with
+// side effects): a pass is kept when it produces a needed version; then what it reads, and the
+// version it overwrites when that write keeps earlier contents, become needed too.
+void RenderGraph::cull() {
+    std::vector<std::vector<bool>> imageNeeded(images_.size()), bufferNeeded(buffers_.size());
+    for (size_t i = 0; i < images_.size(); ++i) {
+        const Versions& ver = images_[i].versions;
+        imageNeeded[i].assign(ver.current + 1, false);
+        if (ver.exported) imageNeeded[i][ver.current] = true;
+    }
+    for (size_t i = 0; i < buffers_.size(); ++i) {
+        const Versions& ver = buffers_[i].versions;
+        bufferNeeded[i].assign(ver.current + 1, false);
+        if (ver.exported) bufferNeeded[i][ver.current] = true;
+    }
+    auto needed = [&](const ResourceUse& u) -> std::vector<bool>::reference {
+        auto& list = u.kind == ResourceKind::Image ? imageNeeded[u.index] : bufferNeeded[u.index];
+        return list[u.write ? u.newVersion : u.version];
+    };
+    auto neededBefore = [&](const ResourceUse& u) -> std::vector<bool>::reference {
+        auto& list = u.kind == ResourceKind::Image ? imageNeeded[u.index] : bufferNeeded[u.index];
+        return list[u.version];
+    };
+
+    for (size_t p = nodes_.size(); p-- > 0;) {
+        PassNode& pass = nodes_[p];
+        pass.kept = pass.sideEffect;
+        for (const ResourceUse& u : pass.uses)
+            if (u.write && needed(u)) pass.kept = true;
+        if (!pass.kept) continue;
+        for (const ResourceUse& u : pass.uses)
+            if (!u.write || u.keepsPrevious) neededBefore(u) = true;
+    }
+
+    // Record who produced each version (for dump() and error messages).
+    for (ImageNode& image : images_) image.versions.producer.assign(image.versions.current + 1, Lifetime::NONE);
+    for (BufferNode& buffer : buffers_) buffer.versions.producer.assign(buffer.versions.current + 1, Lifetime::NONE);
+    culled_.clear();
+    for (size_t p = 0; p < nodes_.size(); ++p) {
+        for (const ResourceUse& u : nodes_[p].uses) {
+            if (!u.write) continue;
+            Versions& ver = u.kind == ResourceKind::Image ? images_[u.index].versions : buffers_[u.index].versions;
+            ver.producer[u.newVersion] = uint32_t(p);
+        }
+        if (!nodes_[p].kept) culled_.push_back(nodes_[p].name);
+    }
+}
+
+// --- order ----------------------------------------------------------------------------------
+// Kept passes run in declaration order: a setup can only name versions written by passes added
+// before it, so declaration order is already a valid topological order, and it is the order a
+// reader of the code expects.
+void RenderGraph::order() {
+    passes_.clear();
+    for (size_t p = 0; p < nodes_.size(); ++p) {
+        const PassNode& node = nodes_[p];
+        if (!node.kept) continue;
+        CompiledPass cp;
+        cp.declIndex = uint32_t(p);
+        cp.name = node.name;
+        cp.kind = node.kind;
+        cp.sideEffect = node.sideEffect;
+        cp.uses = node.uses;
+        passes_.push_back(std::move(cp));
+    }
+}
+
+// --- lifetimes and usage --------------------------------------------------------------------
+void RenderGraph::computeLifetimes() {
+    for (ImageNode& image : images_) {
+        image.versions.life = {};
+        image.usage = image.imported ? image.external.desc.usage : image.desc.usage;
+    }
+    for (BufferNode& buffer : buffers_) {
+        buffer.versions.life = {};
+        buffer.usage = buffer.desc.usage;
+    }
+    for (uint32_t p = 0; p < passes_.size(); ++p) {
+        for (const ResourceUse& u : passes_[p].uses) {
+            Lifetime& life = u.kind == ResourceKind::Image ? images_[u.index].versions.life
+                                                           : buffers_[u.index].versions.life;
+            if (life.first == Lifetime::NONE) life.first = p;
+            life.last = p;
+            if (u.kind == ResourceKind::Image) images_[u.index].usage |= accessInfo(u.access).imageUsage;
+            else buffers_[u.index].usage |= accessInfo(u.access).bufferUsage;
+        }
+    }
+    for (ImageNode& image : images_)
+        if (image.versions.exported) image.usage |= accessInfo(image.versions.finalAccess).imageUsage;
+    for (BufferNode& buffer : buffers_)
+        if (buffer.versions.exported) buffer.usage |= accessInfo(buffer.versions.finalAccess).bufferUsage;
+}
+
+} // namespace texel

@@ -1,0 +1,228 @@
+// execute() / run(): physical transients, then per kept pass: label, timestamps, one
+// vkCmdPipelineBarrier2, dynamic rendering for graphics passes, the pass's own commands.
+#include "engine/graph/render_graph.h"
+
+#include "engine/core/error.h"
+#include "engine/graph/transient_cache.h"
+
+#include <chrono>
+#include <cstdio>
+
+namespace texel {
+namespace {
+
+VkImageAspectFlags barrierAspect(VkFormat format) {
+    // A combined depth/stencil image changes layout for both aspects at once.
+    if (format == VK_FORMAT_D24_UNORM_S8_UINT || format == VK_FORMAT_D32_SFLOAT_S8_UINT ||
+        format == VK_FORMAT_D16_UNORM_S8_UINT)
+        return VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
+    return aspectOf(format);
+}
+
+VkAttachmentLoadOp loadOp(const AttachmentLoad& load) {
+    switch (load.op) {
+    case AttachmentLoad::Op::Clear: return VK_ATTACHMENT_LOAD_OP_CLEAR;
+    case AttachmentLoad::Op::Load: return VK_ATTACHMENT_LOAD_OP_LOAD;
+    case AttachmentLoad::Op::DontCare: return VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    }
+    return VK_ATTACHMENT_LOAD_OP_LOAD;
+}
+
+// Image views need at least one view-capable usage; an image only ever copied or blitted has
+// none, yet texel::Image always creates views. SAMPLED is the cheapest such usage to add.
+constexpr VkImageUsageFlags kViewUsages =
+    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
+
+} // namespace
+
+void RenderGraph::createTransients(Context& context, Allocator& allocator) {
+    (void)context;
+    if (!cache_) cache_ = std::make_shared<TransientCache>();
+    cache_->beginFrame();
+    physicalImages_.assign(images_.size(), {});
+    physicalBuffers_.assign(buffers_.size(), {});
+    for (size_t i = 0; i < images_.size(); ++i) {
+        const ImageNode& node = images_[i];
+        PhysicalImage& p = physicalImages_[i];
+        if (node.imported) {
+            p = {node.external.image, node.external.view, node.external.mipViews};
+            continue;
+        }
+        if (!node.versions.life.used() && !node.versions.exported) continue; // only culled passes use it
+        ImageDesc desc = node.desc;
+        desc.usage = node.usage;
+        if ((desc.usage & kViewUsages) == 0) desc.usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
+        Image& image = cache_->image(allocator, node.name, desc); // named after the resource
+        p.image = image.handle();
+        p.view = image.view();
+        for (uint32_t m = 0; m < desc.mipLevels; ++m) p.mipViews.push_back(image.mipView(m));
+    }
+    for (size_t i = 0; i < buffers_.size(); ++i) {
+        const BufferNode& node = buffers_[i];
+        if (node.imported) {
+            physicalBuffers_[i].buffer = node.external;
+            continue;
+        }
+        if (!node.versions.life.used() && !node.versions.exported) continue;
+        physicalBuffers_[i].buffer =
+            cache_->buffer(allocator, node.name, node.desc.size, node.usage, node.desc.memory).handle();
+    }
+}
+
+void RenderGraph::recordBarriers(const std::vector<BarrierRecord>& barriers, VkCommandBuffer cmd) const {
+    if (barriers.empty()) return;
+    std::vector<VkImageMemoryBarrier2> imageBarriers;
+    std::vector<VkBufferMemoryBarrier2> bufferBarriers;
+    for (const BarrierRecord& r : barriers) {
+        if (r.kind == ResourceKind::Image) {
+            VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+            b.srcStageMask = r.srcStage;
+            b.srcAccessMask = r.srcAccess;
+            b.dstStageMask = r.dstStage;
+            b.dstAccessMask = r.dstAccess;
+            b.oldLayout = r.oldLayout;
+            b.newLayout = r.newLayout;
+            b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+            b.image = physicalImages_[r.index].image;
+            b.subresourceRange = {barrierAspect(images_[r.index].desc.format), r.range.baseMip,
+                                  r.range.mipCount, r.range.baseLayer, r.range.layerCount};
+            imageBarriers.push_back(b);
+        } else {
+            VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+            b.srcStageMask = r.srcStage;
+            b.srcAccessMask = r.srcAccess;
+            b.dstStageMask = r.dstStage;
+            b.dstAccessMask = r.dstAccess;
+            b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+            b.buffer = physicalBuffers_[r.index].buffer;
+            b.offset = 0;
+            b.size = VK_WHOLE_SIZE;
+            bufferBarriers.push_back(b);
+        }
+    }
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.imageMemoryBarrierCount = uint32_t(imageBarriers.size());
+    dep.pImageMemoryBarriers = imageBarriers.data();
+    dep.bufferMemoryBarrierCount = uint32_t(bufferBarriers.size());
+    dep.pBufferMemoryBarriers = bufferBarriers.data();
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void RenderGraph::beginRendering(const CompiledPass& pass, VkCommandBuffer cmd) const {
+    std::vector<VkRenderingAttachmentInfo> colors;
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    bool hasDepth = false;
+    VkExtent2D extent{0, 0};
+    for (const ResourceUse& u : pass.uses) {
+        if (!u.attachment || u.kind != ResourceKind::Image) continue;
+        const ImageNode& node = images_[u.index];
+        const PhysicalImage& p = physicalImages_[u.index];
+        const uint32_t mip = u.range.baseMip;
+        VkImageView view = node.desc.mipLevels == 1 ? p.view : VK_NULL_HANDLE;
+        if (!view && mip < p.mipViews.size()) view = p.mipViews[mip];
+        if (!view)
+            throw Error("render graph: pass '" + pass.name + "' renders to mip " + std::to_string(mip) +
+                        " of '" + node.name + "', which has no view for that level");
+        const VkExtent2D e{std::max(1u, node.desc.width >> mip), std::max(1u, node.desc.height >> mip)};
+        if (extent.width == 0) extent = e;
+        // Attachments of different sizes: render the area they all cover.
+        extent = {std::min(extent.width, e.width), std::min(extent.height, e.height)};
+
+        VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        a.imageView = view;
+        a.imageLayout = accessInfo(u.access).layout;
+        a.loadOp = loadOp(*u.attachment);
+        a.storeOp = u.write ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_NONE;
+        a.clearValue = u.attachment->clear;
+        if (u.access == Access::ColorAttachment) {
+            colors.push_back(a);
+        } else {
+            if (hasDepth)
+                throw Error("render graph: pass '" + pass.name + "' declares two depth attachments");
+            depth = a;
+            hasDepth = true;
+        }
+    }
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, extent};
+    info.layerCount = 1;
+    info.colorAttachmentCount = uint32_t(colors.size());
+    info.pColorAttachments = colors.data();
+    info.pDepthAttachment = hasDepth ? &depth : nullptr;
+    vkCmdBeginRendering(cmd, &info);
+    // Positive height, origin top-left: texel's shaders are written for Vulkan's y-down clip space.
+    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+void RenderGraph::recordPass(Context& context, uint32_t passIndex, VkCommandBuffer cmd,
+                             GpuTimer* timer, bool approximateTimes) {
+    const CompiledPass& pass = passes_[passIndex];
+    const PassNode& node = nodes_[pass.declIndex];
+    context.beginLabel(cmd, pass.name);
+    const bool timed = timer && timer->available();
+    const uint32_t slot = timed ? timer->begin(cmd, pass.name, approximateTimes) : 0;
+    recordBarriers(pass.barriers, cmd);
+    bool rendering = false;
+    if (pass.kind == PassKind::Graphics)
+        for (const ResourceUse& u : pass.uses) rendering = rendering || u.attachment.has_value();
+    if (rendering) beginRendering(pass, cmd);
+    node.execute(PassResources(*this, context, pass.declIndex), cmd);
+    if (rendering) vkCmdEndRendering(cmd);
+    if (timed) timer->end(cmd, slot);
+    context.endLabel(cmd);
+}
+
+void RenderGraph::execute(Context& context, Allocator& allocator, VkCommandBuffer cmd, GpuTimer* timer) {
+    if (!compiled_) compile();
+    createTransients(context, allocator);
+    if (timer) timer->reset(cmd);
+    for (uint32_t p = 0; p < passes_.size(); ++p) {
+        // llvmpipe bins draws and rasterizes later, so timestamps between graphics passes in one
+        // command buffer misattribute time (LAVAPIPE.md): flag them.
+        recordPass(context, p, cmd, timer, passes_[p].kind == PassKind::Graphics);
+    }
+    if (!finalBarriers_.empty()) {
+        context.beginLabel(cmd, "render graph exports");
+        recordBarriers(finalBarriers_, cmd);
+        context.endLabel(cmd);
+    }
+}
+
+std::vector<PassTiming> RenderGraph::run(Context& context, Allocator& allocator, RunOptions options) {
+    if (!compiled_) compile();
+    std::unique_ptr<GpuTimer> timer;
+    if (options.timings) {
+        if (context.features().timestamps)
+            timer = std::make_unique<GpuTimer>(context, uint32_t(passes_.size()) + 1);
+        else
+            std::fprintf(stderr, "render graph: %s has no timestamp queries; pass timings skipped\n",
+                         context.deviceName().c_str());
+    }
+    if (!options.submitPerPass) {
+        context.submitAndWait([&](VkCommandBuffer cmd) { execute(context, allocator, cmd, timer.get()); });
+        return timer ? timer->results() : std::vector<PassTiming>{};
+    }
+
+    // One submit-and-wait per pass: nothing else is in flight, so the pass's time is exact.
+    createTransients(context, allocator);
+    std::vector<double> wallMs(passes_.size());
+    for (uint32_t p = 0; p < passes_.size(); ++p) {
+        const auto start = std::chrono::steady_clock::now();
+        context.submitAndWait([&](VkCommandBuffer cmd) {
+            if (p == 0 && timer) timer->reset(cmd);
+            recordPass(context, p, cmd, timer.get(), false);
+            if (p + 1 == passes_.size()) recordBarriers(finalBarriers_, cmd);
+        });
+        wallMs[p] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+    if (passes_.empty() && !finalBarriers_.empty())
+        context.submitAndWait([&](VkCommandBuffer cmd) { recordBarriers(finalBarriers_, cmd); });
+    (void)wallMs;
+    return timer ? timer->results() : std::vector<PassTiming>{};
+}
+
+} // namespace texel

@@ -1,0 +1,14 @@
+#include "engine/graph/resource_desc.h"
+
+namespace texel {
+
+ExternalImage external(const Image& image) {
+    ExternalImage e;
+    e.image = image.handle();
+    e.view = image.view();
+    e.desc = image.desc(); // Image resolves mipLevels = 0 and cube layers at creation
+    for (uint32_t m = 0; m < e.desc.mipLevels; ++m) e.mipViews.push_back(image.mipView(m));
+    return e;
+}
+
+} // namespace texel

@@ -1,0 +1,79 @@
+#include "engine/graph/pass_resources.h"
+
+#include "engine/core/error.h"
+#include "engine/graph/render_graph.h"
+
+#include <algorithm>
+
+namespace texel {
+namespace {
+
+template <class Node>
+void requireDeclared(const std::vector<ResourceUse>& uses, ResourceKind kind, uint32_t index,
+                     const std::string& pass, const Node& node, const char* call) {
+    const bool declared = std::any_of(uses.begin(), uses.end(), [&](const ResourceUse& u) {
+        return u.kind == kind && u.index == index;
+    });
+    if (!declared)
+        throw Error("render graph: pass '" + pass + "' calls " + call + "('" + node.name +
+                    "') but did not declare it in its setup");
+}
+
+} // namespace
+
+const std::string& PassResources::passName() const { return graph_.nodes_[pass_].name; }
+
+// Every accessor checks the handle and that the pass declared it: an undeclared resource has no
+// barrier protecting it, which is the kind of bug that otherwise only shows as wrong pixels.
+void PassResources::check(ImageHandle h, const char* call) const {
+    const auto& node = graph_.imageNode(h, call);
+    requireDeclared(graph_.nodes_[pass_].uses, ResourceKind::Image, h.index, passName(), node, call);
+}
+
+void PassResources::check(BufferHandle h, const char* call) const {
+    const auto& node = graph_.bufferNode(h, call);
+    requireDeclared(graph_.nodes_[pass_].uses, ResourceKind::Buffer, h.index, passName(), node, call);
+}
+
+VkImage PassResources::image(ImageHandle h) const {
+    check(h, "image");
+    return graph_.physicalImages_.at(h.index).image;
+}
+
+VkImageView PassResources::view(ImageHandle h) const {
+    check(h, "view");
+    return graph_.physicalImages_.at(h.index).view;
+}
+
+VkImageView PassResources::mipView(ImageHandle h, uint32_t level) const {
+    check(h, "mipView");
+    const auto& views = graph_.physicalImages_.at(h.index).mipViews;
+    if (level >= views.size())
+        throw Error("render graph: pass '" + passName() + "' asks for mip view " +
+                    std::to_string(level) + " of '" + graph_.images_[h.index].name + "', which has " +
+                    std::to_string(views.size()) + " mip views");
+    return views[level];
+}
+
+const ImageDesc& PassResources::desc(ImageHandle h) const {
+    check(h, "desc");
+    return graph_.images_[h.index].desc;
+}
+
+VkExtent2D PassResources::extent(ImageHandle h, uint32_t mip) const {
+    check(h, "extent");
+    const ImageDesc& d = graph_.images_[h.index].desc;
+    return {std::max(1u, d.width >> mip), std::max(1u, d.height >> mip)};
+}
+
+VkBuffer PassResources::buffer(BufferHandle h) const {
+    check(h, "buffer");
+    return graph_.physicalBuffers_.at(h.index).buffer;
+}
+
+VkDeviceSize PassResources::size(BufferHandle h) const {
+    check(h, "size");
+    return graph_.buffers_[h.index].desc.size;
+}
+
+} // namespace texel

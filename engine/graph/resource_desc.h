@@ -1,0 +1,56 @@
+#pragma once
+// What a render-graph resource is: its description, where an imported one comes from, the state
+// it is in when the graph starts, and which part of it (mips, layers) a pass touches.
+#include "engine/graph/access.h"
+#include "engine/resources/image.h"
+
+#include <vector>
+
+namespace texel {
+
+class Buffer;
+
+// A range of mip levels and array layers. ALL = "to the end of the image".
+struct Subresource {
+    static constexpr uint32_t ALL = UINT32_MAX;
+    uint32_t baseMip = 0, mipCount = ALL;
+    uint32_t baseLayer = 0, layerCount = ALL;
+
+    static Subresource mip(uint32_t level) { return {level, 1, 0, ALL}; }
+    static Subresource mips(uint32_t base, uint32_t count) { return {base, count, 0, ALL}; }
+    friend bool operator==(const Subresource&, const Subresource&) = default;
+};
+
+// The synchronization state an imported resource is in when the graph begins. The default
+// (UNDEFINED, no prior work) means "contents may be discarded".
+struct ImageState {
+    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 access = VK_ACCESS_2_NONE;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+
+    // The state a previous graph left the image in with exportImage(h, access).
+    static ImageState after(Access a) {
+        const AccessInfo& i = accessInfo(a);
+        return {i.stage, i.access, i.layout};
+    }
+};
+
+// An image owned outside the graph (a texture, a swapchain image). mipViews may be empty when
+// no pass asks for per-level views.
+struct ExternalImage {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    std::vector<VkImageView> mipViews;
+    ImageDesc desc; // mipLevels and layers must be the real counts (not 0)
+};
+
+ExternalImage external(const Image& image);
+
+// A transient buffer: its usage flags are OR-ed with what its declared accesses need.
+struct BufferDesc {
+    VkDeviceSize size = 0;
+    VkBufferUsageFlags usage = 0;
+    MemoryUsage memory = MemoryUsage::DeviceLocal;
+};
+
+} // namespace texel
