@@ -207,9 +207,11 @@ std::vector<PassTiming> RenderGraph::run(Context& context, Allocator& allocator,
         return timer ? timer->results() : std::vector<PassTiming>{};
     }
 
-    // One submit-and-wait per pass: nothing else is in flight, so the pass's time is exact.
+    // One submit-and-wait per pass: nothing else is in flight, so each pass's time is its own.
+    // Compute and transfer passes keep their timestamps (right on lavapipe); a graphics pass
+    // gets the wall time of its submit-and-wait, since llvmpipe may rasterize binned draws
+    // after the closing timestamp. That includes the submit overhead (~80 us on lavapipe).
     createTransients(context, allocator);
-    std::vector<double> wallMs(passes_.size());
     for (uint32_t p = 0; p < passes_.size(); ++p) {
         const auto start = std::chrono::steady_clock::now();
         context.submitAndWait([&](VkCommandBuffer cmd) {
@@ -217,12 +219,27 @@ std::vector<PassTiming> RenderGraph::run(Context& context, Allocator& allocator,
             recordPass(context, p, cmd, timer.get(), false);
             if (p + 1 == passes_.size()) recordBarriers(finalBarriers_, cmd);
         });
-        wallMs[p] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const double wallMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        if (timer && passes_[p].kind == PassKind::Graphics) timer->overrideMs(p, wallMs, false);
     }
     if (passes_.empty() && !finalBarriers_.empty())
         context.submitAndWait([&](VkCommandBuffer cmd) { recordBarriers(finalBarriers_, cmd); });
-    (void)wallMs;
     return timer ? timer->results() : std::vector<PassTiming>{};
+}
+
+VkImage RenderGraph::physicalImage(ImageHandle image) const {
+    imageNode(image, "physicalImage");
+    if (physicalImages_.size() != images_.size())
+        throw Error("render graph: physicalImage() needs execute() first");
+    return physicalImages_[image.index].image;
+}
+
+VkBuffer RenderGraph::physicalBuffer(BufferHandle buffer) const {
+    bufferNode(buffer, "physicalBuffer");
+    if (physicalBuffers_.size() != buffers_.size())
+        throw Error("render graph: physicalBuffer() needs execute() first");
+    return physicalBuffers_[buffer.index].buffer;
 }
 
 } // namespace texel

@@ -38,8 +38,10 @@ struct BufferState {
 
 struct RunOptions {
     bool timings = false;
-    // Submit and wait for each pass on its own: slower, but each pass's time is exact even for
-    // graphics work on lavapipe (see /work/shared/LAVAPIPE.md).
+    // Submit and wait for each pass on its own: slower, but each pass's time is its own even for
+    // graphics work on lavapipe (see /work/shared/LAVAPIPE.md): graphics passes then report the
+    // wall time of their submit-and-wait (incl. ~80 us overhead), others their timestamps.
+    // Without it, graphics passes' timings are flagged approximate.
     bool submitPerPass = false;
 };
 
@@ -93,12 +95,16 @@ class RenderGraph {
     // --- execute ---------------------------------------------------------------------------
     // Compiles if needed, creates the transients, and records every kept pass into `cmd`
     // (label, optional timestamps, barriers, dynamic rendering for graphics passes), then the
-    // barriers to the exported states.
+    // barriers to the exported states. `timer`, if given, is reset and gets one region per pass.
     void execute(Context& context, Allocator& allocator, VkCommandBuffer cmd,
                  GpuTimer* timer = nullptr);
     // execute() into its own command buffer(s), submitted and waited for. Returns per-pass
     // timings when options.timings (empty, with a one-line notice, without device timestamps).
     std::vector<PassTiming> run(Context& context, Allocator& allocator, RunOptions options = {});
+    // After execute(): the Vulkan object behind a resource (e.g. an exported transient the
+    // caller copies from). VK_NULL_HANDLE for a transient that no kept pass uses.
+    VkImage physicalImage(ImageHandle image) const;
+    VkBuffer physicalBuffer(BufferHandle buffer) const;
     // Shares physical transients with other graphs (e.g. the same graph rebuilt every frame).
     void useTransientCache(std::shared_ptr<TransientCache> cache);
 
