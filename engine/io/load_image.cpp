@@ -1,4 +1,5 @@
 #include "engine/io/load_image.h"
+#include "engine/io/quiet_stderr.h"
 
 #include "engine/core/error.h"
 #include "engine/io/color.h"
@@ -61,6 +62,7 @@ ImageData loadImage(const fs::path& path, const LoadOptions& options) {
     // Alpha comes back as stored: OIIO would otherwise premultiply PNG/TIFF color by alpha.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
+    QuietStderr quiet; // the decoder's own messages; ours below name the file and the cause
     auto in = OIIO::ImageInput::open(path.string(), &config);
     if (!in)
         fail(path, "unreadable or corrupt image: " + oneLine(OIIO::geterror()));

@@ -1,10 +1,12 @@
 // texel-render's contract for bad input: exit code 2, exactly one line on stderr naming what is
 // at fault, and no output file (not even a partial one). Runs the real binary.
-#include "engine/core/image_data.h"
+
+#include "engine/io/save_image.h"
 
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -16,12 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
     int exitCode;
     std::string stderrText;
 };
 
-Run run(const std::string& args) {
+CliRun runTexelRender(const std::string& args) {
     // stdout is dropped; stderr is what the user would see.
     const std::string command = std::string(TEXEL_RENDER_EXE) + " " + args + " 2>&1 >/dev/null";
     FILE* pipe = popen(command.c_str(), "r");
@@ -59,7 +61,7 @@ class CliErrors : public ::testing::Test {
     }
     // Expects exit 2, one line mentioning `mention`, no output file left behind.
     void expectInputError(const std::string& args, const std::string& mention) {
-        const Run r = run(args + " -o " + out.string());
+        const CliRun r = runTexelRender(args + " -o " + out.string());
         std::printf("[ stderr   ] %s", r.stderrText.c_str());
         EXPECT_EQ(r.exitCode, 2) << r.stderrText;
         EXPECT_EQ(lineCount(r.stderrText), 1u) << r.stderrText;
@@ -86,7 +88,7 @@ TEST_F(CliErrors, UnknownOption) { expectInputError("--no-such-option", "--no-su
 TEST_F(CliErrors, BadOverride) { expectInputError("quad --set camera.fov=abc", "camera.fov"); }
 
 TEST_F(CliErrors, UnsupportedOutputFormat) {
-    const Run r = run("quad -o " + (dir / "out.jpg").string());
+    const CliRun r = runTexelRender("quad -o " + (dir / "out.jpg").string());
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_EQ(lineCount(r.stderrText), 1u) << r.stderrText;
     EXPECT_FALSE(fs::exists(dir / "out.jpg"));
@@ -103,15 +105,14 @@ TEST_F(CliErrors, CorruptPng) {
 }
 
 TEST_F(CliErrors, TextureLargerThanDeviceLimit) {
-    // 16385 x 1 exceeds lavapipe's (and most GPUs') maxImageDimension2D of 16384. Written as a
-    // tiny PGM so the test needs no image library.
-    std::string pgm = "P5\n16385 1\n255\n" + std::string(16385, '\x80');
-    const fs::path big = write("wide.pgm", pgm);
-    expectInputError(sceneWithTexture(big).string(), "wide.pgm");
+    // 16385 x 1 exceeds lavapipe's (and most GPUs') maxImageDimension2D of 16384.
+    const fs::path big = dir / "wide.png";
+    texel::saveImage(big, texel::ImageData::make(16385, 1, 4, texel::PixelType::U8, texel::ColorSpace::SRGB));
+    expectInputError(sceneWithTexture(big).string(), "exceeds the device limit");
 }
 
 TEST_F(CliErrors, GoodRenderWritesFile) {
-    const Run r = run("quad --width 64 --height 48 -o " + out.string());
+    const CliRun r = runTexelRender("quad --width 64 --height 48 -o " + out.string());
     EXPECT_EQ(r.exitCode, 0) << r.stderrText;
     EXPECT_TRUE(fs::exists(out));
 }

@@ -31,6 +31,13 @@ ImageData randomImage(uint32_t w, uint32_t h, uint32_t channels, PixelType type,
     return img;
 }
 
+std::string formatName(const ::testing::TestParamInfo<RoundTrip::ParamType>& info) {
+    const PixelType type = std::get<0>(info.param);
+    const char* t = type == PixelType::U8 ? "U8" : type == PixelType::F16 ? "F16" : "F32";
+    return std::string(t) + (std::get<1>(info.param) == ColorSpace::SRGB ? "_sRGB_" : "_linear_") +
+           std::to_string(std::get<2>(info.param)) + "ch";
+}
+
 TEST_P(RoundTrip, IsBitExact) {
     const auto [type, colorSpace, channels] = GetParam();
     const ImageData source = randomImage(37, 23, channels, type, colorSpace);
@@ -38,7 +45,7 @@ TEST_P(RoundTrip, IsBitExact) {
     desc.format = vkFormatFor(source);
     desc.width = source.width;
     desc.height = source.height;
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     Image image(allocator(), desc, "roundtrip");
 
     RenderGraph upload;
@@ -69,7 +76,8 @@ INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip,
                                            std::make_tuple(PixelType::U8, ColorSpace::Linear, 1u),
                                            std::make_tuple(PixelType::F16, ColorSpace::Linear, 4u),
                                            std::make_tuple(PixelType::F32, ColorSpace::Linear, 4u),
-                                           std::make_tuple(PixelType::F32, ColorSpace::Linear, 1u)));
+                                           std::make_tuple(PixelType::F32, ColorSpace::Linear, 1u)),
+                         formatName);
 
 } // namespace
 } // namespace texel::test

@@ -104,7 +104,7 @@ TEST(MeshTestObj, Errors) {
     }
 }
 
-TEST(MeshTestObj, Bunny) {
+TEST(MeshTestAssets, Bunny) {
     fs::path assets = assetsDir();
     if (assets.empty())
         GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS)";
@@ -124,7 +124,7 @@ TEST(MeshTestObj, Bunny) {
     EXPECT_GT(outward, 0.8 * m.vertices.size());
 }
 
-TEST(MeshTestObj, Teapot) {
+TEST(MeshTestAssets, Teapot) {
     fs::path assets = assetsDir();
     if (assets.empty())
         GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS)";
