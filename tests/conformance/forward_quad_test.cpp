@@ -83,8 +83,10 @@ background = [0.0, 0.0, 0.0]
             const float edge = std::min({uv.x, 1 - uv.x, uv.y, 1 - uv.y});
             mask.data<uint8_t>()[y * kSize + x] = std::abs(edge) > 1.5f * pixelInUV ? 255 : 0;
         }
-    // lavapipe filters 8-bit sRGB texels at reduced (8-bit) weight precision; 3/255 covers it.
-    checkImage("forward_quad", gpu, reference, Tolerance{3.0 / 255.0, 0.0, 1.5 / 255.0}, &mask);
+    // GPUs blend with reduced-precision (typically 8-bit) bilinear weights and round the sRGB
+    // encode once more: measured on lavapipe, max 1/255 (RMSE 0.0008). Every pixel must be
+    // within 1.5/255 — a mirrored, shifted or nearest-filtered mapping misses by far more.
+    checkImage("forward_quad", gpu, reference, Tolerance{1.5 / 255.0, 0.0, 1.0 / 255.0}, &mask);
 }
 
 } // namespace
