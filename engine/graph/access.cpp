@@ -50,8 +50,7 @@ constexpr std::array<AccessInfo, size_t(Access::Count)> kTable = {{
 }};
 // clang-format on
 
-std::string joinBits(uint64_t mask,
-                     std::initializer_list<std::pair<uint64_t, const char*>> names) {
+std::string joinBits(uint64_t mask, std::initializer_list<std::pair<uint64_t, const char*>> names) {
     if (mask == 0) return "NONE";
     std::string out;
     for (const auto& [bit, name] : names) {
@@ -75,7 +74,8 @@ std::string joinBits(uint64_t mask,
 
 const AccessInfo& accessInfo(Access access) {
     const size_t i = size_t(access);
-    if (i >= kTable.size()) throw Error("accessInfo: access value " + std::to_string(i) + " is out of range");
+    if (i >= kTable.size())
+        throw Error("accessInfo: access value " + std::to_string(i) + " is out of range");
     return kTable[i];
 }
 
@@ -89,64 +89,76 @@ VkAccessFlags2 writeBits(VkAccessFlags2 access) {
 
 const char* layoutName(VkImageLayout layout) {
     switch (layout) {
-    case VK_IMAGE_LAYOUT_UNDEFINED: return "UNDEFINED";
-    case VK_IMAGE_LAYOUT_GENERAL: return "GENERAL";
-    case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL: return "COLOR_ATTACHMENT";
-    case VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL: return "DEPTH_STENCIL_ATTACHMENT";
-    case VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL: return "DEPTH_STENCIL_READ_ONLY";
-    case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL: return "SHADER_READ_ONLY";
-    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL: return "TRANSFER_SRC";
-    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL: return "TRANSFER_DST";
-    case VK_IMAGE_LAYOUT_PREINITIALIZED: return "PREINITIALIZED";
-    case VK_IMAGE_LAYOUT_PRESENT_SRC_KHR: return "PRESENT_SRC";
-    case VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL: return "READ_ONLY";
-    case VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL: return "ATTACHMENT";
-    default: return "OTHER_LAYOUT";
+    case VK_IMAGE_LAYOUT_UNDEFINED:
+        return "UNDEFINED";
+    case VK_IMAGE_LAYOUT_GENERAL:
+        return "GENERAL";
+    case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL:
+        return "COLOR_ATTACHMENT";
+    case VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL:
+        return "DEPTH_STENCIL_ATTACHMENT";
+    case VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL:
+        return "DEPTH_STENCIL_READ_ONLY";
+    case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL:
+        return "SHADER_READ_ONLY";
+    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL:
+        return "TRANSFER_SRC";
+    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL:
+        return "TRANSFER_DST";
+    case VK_IMAGE_LAYOUT_PREINITIALIZED:
+        return "PREINITIALIZED";
+    case VK_IMAGE_LAYOUT_PRESENT_SRC_KHR:
+        return "PRESENT_SRC";
+    case VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL:
+        return "READ_ONLY";
+    case VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL:
+        return "ATTACHMENT";
+    default:
+        return "OTHER_LAYOUT";
     }
 }
 
 std::string stageNames(VkPipelineStageFlags2 stages) {
-    return joinBits(
-        stages, {{VK_PIPELINE_STAGE_2_PRE_RASTERIZATION_SHADERS_BIT, "PRE_RASTER_SHADERS"},
-                 {VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT, "EARLY_TESTS"},
-                 {VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, "LATE_TESTS"},
-                 {VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, "TOP"},
-                 {VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, "DRAW_INDIRECT"},
-                 {VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT, "VERTEX_INPUT"},
-                 {VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, "VERTEX"},
-                 {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, "FRAGMENT"},
-                 {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, "COLOR_OUTPUT"},
-                 {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, "COMPUTE"},
-                 {VK_PIPELINE_STAGE_2_TRANSFER_BIT, "TRANSFER"},
-                 {VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, "BOTTOM"},
-                 {VK_PIPELINE_STAGE_2_HOST_BIT, "HOST"},
-                 {VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, "ALL_GRAPHICS"},
-                 {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, "ALL_COMMANDS"},
-                 {VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, "INDEX_INPUT"},
-                 {VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, "VERTEX_ATTRIBUTE_INPUT"}});
+    return joinBits(stages,
+                    {{VK_PIPELINE_STAGE_2_PRE_RASTERIZATION_SHADERS_BIT, "PRE_RASTER_SHADERS"},
+                     {VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT, "EARLY_TESTS"},
+                     {VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, "LATE_TESTS"},
+                     {VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, "TOP"},
+                     {VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, "DRAW_INDIRECT"},
+                     {VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT, "VERTEX_INPUT"},
+                     {VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, "VERTEX"},
+                     {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, "FRAGMENT"},
+                     {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, "COLOR_OUTPUT"},
+                     {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, "COMPUTE"},
+                     {VK_PIPELINE_STAGE_2_TRANSFER_BIT, "TRANSFER"},
+                     {VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, "BOTTOM"},
+                     {VK_PIPELINE_STAGE_2_HOST_BIT, "HOST"},
+                     {VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, "ALL_GRAPHICS"},
+                     {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, "ALL_COMMANDS"},
+                     {VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, "INDEX_INPUT"},
+                     {VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, "VERTEX_ATTRIBUTE_INPUT"}});
 }
 
 std::string accessNames(VkAccessFlags2 access) {
-    return joinBits(
-        access, {{VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT, "INDIRECT_READ"},
-                 {VK_ACCESS_2_INDEX_READ_BIT, "INDEX_READ"},
-                 {VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT, "VERTEX_ATTRIBUTE_READ"},
-                 {VK_ACCESS_2_UNIFORM_READ_BIT, "UNIFORM_READ"},
-                 {VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, "SAMPLED_READ"},
-                 {VK_ACCESS_2_SHADER_STORAGE_READ_BIT, "STORAGE_READ"},
-                 {VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, "STORAGE_WRITE"},
-                 {VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT, "COLOR_READ"},
-                 {VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, "COLOR_WRITE"},
-                 {VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, "DEPTH_READ"},
-                 {VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, "DEPTH_WRITE"},
-                 {VK_ACCESS_2_TRANSFER_READ_BIT, "TRANSFER_READ"},
-                 {VK_ACCESS_2_TRANSFER_WRITE_BIT, "TRANSFER_WRITE"},
-                 {VK_ACCESS_2_HOST_READ_BIT, "HOST_READ"},
-                 {VK_ACCESS_2_HOST_WRITE_BIT, "HOST_WRITE"},
-                 {VK_ACCESS_2_SHADER_READ_BIT, "SHADER_READ"},
-                 {VK_ACCESS_2_SHADER_WRITE_BIT, "SHADER_WRITE"},
-                 {VK_ACCESS_2_MEMORY_READ_BIT, "MEMORY_READ"},
-                 {VK_ACCESS_2_MEMORY_WRITE_BIT, "MEMORY_WRITE"}});
+    return joinBits(access, {{VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT, "INDIRECT_READ"},
+                             {VK_ACCESS_2_INDEX_READ_BIT, "INDEX_READ"},
+                             {VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT, "VERTEX_ATTRIBUTE_READ"},
+                             {VK_ACCESS_2_UNIFORM_READ_BIT, "UNIFORM_READ"},
+                             {VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, "SAMPLED_READ"},
+                             {VK_ACCESS_2_SHADER_STORAGE_READ_BIT, "STORAGE_READ"},
+                             {VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, "STORAGE_WRITE"},
+                             {VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT, "COLOR_READ"},
+                             {VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, "COLOR_WRITE"},
+                             {VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, "DEPTH_READ"},
+                             {VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, "DEPTH_WRITE"},
+                             {VK_ACCESS_2_TRANSFER_READ_BIT, "TRANSFER_READ"},
+                             {VK_ACCESS_2_TRANSFER_WRITE_BIT, "TRANSFER_WRITE"},
+                             {VK_ACCESS_2_HOST_READ_BIT, "HOST_READ"},
+                             {VK_ACCESS_2_HOST_WRITE_BIT, "HOST_WRITE"},
+                             {VK_ACCESS_2_SHADER_READ_BIT, "SHADER_READ"},
+                             {VK_ACCESS_2_SHADER_WRITE_BIT, "SHADER_WRITE"},
+                             {VK_ACCESS_2_MEMORY_READ_BIT, "MEMORY_READ"},
+                             {VK_ACCESS_2_MEMORY_WRITE_BIT, "MEMORY_WRITE"}});
 }
 
 } // namespace texel

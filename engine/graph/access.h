@@ -47,7 +47,9 @@ struct AccessInfo {
 };
 
 const AccessInfo& accessInfo(Access access);
-inline const char* accessName(Access access) { return accessInfo(access).name; }
+inline const char* accessName(Access access) {
+    return accessInfo(access).name;
+}
 
 // The write bits of an access mask: only writes need an availability operation, so a barrier's
 // source access is the previous writer's mask with its read bits dropped.

@@ -41,12 +41,10 @@ void mergePieces(const std::vector<Piece>& pieces, const std::string& name, uint
     for (const Piece& p : pieces) {
         if (!runs.empty()) {
             BarrierRecord& last = runs.back();
-            const bool sameBarrier = last.srcStage == p.barrier.srcStage &&
-                                     last.srcAccess == p.barrier.srcAccess &&
-                                     last.oldLayout == p.barrier.oldLayout &&
-                                     last.dstStage == p.barrier.dstStage &&
-                                     last.dstAccess == p.barrier.dstAccess &&
-                                     last.newLayout == p.barrier.newLayout;
+            const bool sameBarrier =
+                last.srcStage == p.barrier.srcStage && last.srcAccess == p.barrier.srcAccess &&
+                last.oldLayout == p.barrier.oldLayout && last.dstStage == p.barrier.dstStage &&
+                last.dstAccess == p.barrier.dstAccess && last.newLayout == p.barrier.newLayout;
             if (sameBarrier && last.range.baseMip == p.mip &&
                 last.range.baseLayer + last.range.layerCount == p.layer) {
                 ++last.range.layerCount;
@@ -61,10 +59,11 @@ void mergePieces(const std::vector<Piece>& pieces, const std::string& name, uint
         for (size_t i = first; i < out.size() && !merged; ++i) {
             BarrierRecord& o = out[i];
             if (o.range.baseMip + o.range.mipCount == run.range.baseMip &&
-                o.range.baseLayer == run.range.baseLayer && o.range.layerCount == run.range.layerCount &&
-                o.srcStage == run.srcStage && o.srcAccess == run.srcAccess &&
-                o.oldLayout == run.oldLayout && o.dstStage == run.dstStage &&
-                o.dstAccess == run.dstAccess && o.newLayout == run.newLayout) {
+                o.range.baseLayer == run.range.baseLayer &&
+                o.range.layerCount == run.range.layerCount && o.srcStage == run.srcStage &&
+                o.srcAccess == run.srcAccess && o.oldLayout == run.oldLayout &&
+                o.dstStage == run.dstStage && o.dstAccess == run.dstAccess &&
+                o.newLayout == run.newLayout) {
                 ++o.range.mipCount;
                 merged = true;
             }
@@ -101,12 +100,13 @@ void RenderGraph::deriveBarriers() {
     std::vector<SyncState> bufferStates(buffers_.size());
     for (size_t i = 0; i < buffers_.size(); ++i)
         if (buffers_[i].imported)
-            bufferStates[i] = SyncState::initial(buffers_[i].initial.stage, buffers_[i].initial.access,
-                                                 VK_IMAGE_LAYOUT_UNDEFINED);
+            bufferStates[i] = SyncState::initial(
+                buffers_[i].initial.stage, buffers_[i].initial.access, VK_IMAGE_LAYOUT_UNDEFINED);
 
     // Applies one pass's combined uses (keyed by resource, ordered so output is deterministic).
     auto apply = [&](const std::map<std::pair<uint32_t, uint32_t>, SyncUse>& imageUses,
-                     const std::map<uint32_t, SyncUse>& bufferUses, std::vector<BarrierRecord>& out) {
+                     const std::map<uint32_t, SyncUse>& bufferUses,
+                     std::vector<BarrierRecord>& out) {
         uint32_t current = UINT32_MAX;
         std::vector<Piece> pieces;
         auto flush = [&] {
@@ -121,13 +121,15 @@ void RenderGraph::deriveBarriers() {
             }
             const uint32_t layers = images_[image].desc.layers;
             SyncBarrier b;
-            if (imageStates[image][sub].apply(use, true, b)) pieces.push_back({sub / layers, sub % layers, b});
+            if (imageStates[image][sub].apply(use, true, b))
+                pieces.push_back({sub / layers, sub % layers, b});
         }
         flush();
         for (const auto& [buffer, use] : bufferUses) {
             SyncBarrier b;
             if (bufferStates[buffer].apply(use, false, b))
-                out.push_back(record(ResourceKind::Buffer, buffers_[buffer].name, buffer, {0, 1, 0, 1}, b));
+                out.push_back(
+                    record(ResourceKind::Buffer, buffers_[buffer].name, buffer, {0, 1, 0, 1}, b));
         }
     };
 
@@ -156,10 +158,12 @@ void RenderGraph::deriveBarriers() {
     for (uint32_t i = 0; i < images_.size(); ++i) {
         if (!images_[i].versions.exported) continue;
         const AccessInfo& info = accessInfo(images_[i].versions.finalAccess);
-        for (uint32_t s = 0; s < imageStates[i].size(); ++s) addUse(imageUses[{i, s}], info);
+        for (uint32_t s = 0; s < imageStates[i].size(); ++s)
+            addUse(imageUses[{i, s}], info);
     }
     for (uint32_t i = 0; i < buffers_.size(); ++i)
-        if (buffers_[i].versions.exported) addUse(bufferUses[i], accessInfo(buffers_[i].versions.finalAccess));
+        if (buffers_[i].versions.exported)
+            addUse(bufferUses[i], accessInfo(buffers_[i].versions.finalAccess));
     finalBarriers_.clear();
     apply(imageUses, bufferUses, finalBarriers_);
 }
@@ -170,7 +174,8 @@ std::string BarrierRecord::describe() const {
         s += " mips " + std::to_string(range.baseMip);
         if (range.mipCount > 1) s += ".." + std::to_string(range.baseMip + range.mipCount - 1);
         s += " layers " + std::to_string(range.baseLayer);
-        if (range.layerCount > 1) s += ".." + std::to_string(range.baseLayer + range.layerCount - 1);
+        if (range.layerCount > 1)
+            s += ".." + std::to_string(range.baseLayer + range.layerCount - 1);
     }
     s += ": " + stageNames(srcStage) + "/" + accessNames(srcAccess);
     if (kind == ResourceKind::Image) s += std::string("/") + layoutName(oldLayout);
@@ -181,9 +186,12 @@ std::string BarrierRecord::describe() const {
 
 const char* passKindName(PassKind kind) {
     switch (kind) {
-    case PassKind::Graphics: return "graphics";
-    case PassKind::Compute: return "compute";
-    case PassKind::Transfer: return "transfer";
+    case PassKind::Graphics:
+        return "graphics";
+    case PassKind::Compute:
+        return "compute";
+    case PassKind::Transfer:
+        return "transfer";
     }
     return "?";
 }

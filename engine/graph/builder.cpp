@@ -7,7 +7,8 @@ namespace texel {
 namespace {
 
 bool coversWhole(const Subresource& r, const ImageDesc& d) {
-    const bool allMips = r.baseMip == 0 && (r.mipCount == Subresource::ALL || r.mipCount >= d.mipLevels);
+    const bool allMips =
+        r.baseMip == 0 && (r.mipCount == Subresource::ALL || r.mipCount >= d.mipLevels);
     const bool allLayers =
         r.baseLayer == 0 && (r.layerCount == Subresource::ALL || r.layerCount >= d.layers);
     return allMips && allLayers;
@@ -31,7 +32,8 @@ ImageHandle PassBuilder::declare(ImageHandle image, Access access, Subresource r
     use.attachment = attachment;
     const bool known = image.graph == graph_.serial_ && image.index < graph_.images_.size();
     if (write) {
-        use.newVersion = known ? graph_.images_[image.index].versions.current + 1 : image.version + 1;
+        use.newVersion =
+            known ? graph_.images_[image.index].versions.current + 1 : image.version + 1;
         // The previous version still matters unless this write replaces all of it: a partial
         // (per-mip) write keeps the other levels, a Load or read-modify-write keeps the texels.
         const bool replaces = accessInfo(access).access == writeBits(accessInfo(access).access) ||
@@ -74,7 +76,8 @@ BufferHandle PassBuilder::write(BufferHandle buffer, Access access) {
     use.graph = buffer.graph;
     use.version = buffer.version;
     const bool known = buffer.graph == graph_.serial_ && buffer.index < graph_.buffers_.size();
-    use.newVersion = known ? graph_.buffers_[buffer.index].versions.current + 1 : buffer.version + 1;
+    use.newVersion =
+        known ? graph_.buffers_[buffer.index].versions.current + 1 : buffer.version + 1;
     use.access = access;
     use.write = true;
     // Buffers have no sub-ranges here, so a pure write is taken to replace the contents.
@@ -85,9 +88,12 @@ BufferHandle PassBuilder::write(BufferHandle buffer, Access access) {
 
 ImageHandle PassBuilder::sample(ImageHandle image, VkShaderStageFlagBits stage, Subresource range) {
     switch (stage) {
-    case VK_SHADER_STAGE_FRAGMENT_BIT: return read(image, Access::SampledFragment, range);
-    case VK_SHADER_STAGE_VERTEX_BIT: return read(image, Access::SampledVertex, range);
-    case VK_SHADER_STAGE_COMPUTE_BIT: return read(image, Access::SampledCompute, range);
+    case VK_SHADER_STAGE_FRAGMENT_BIT:
+        return read(image, Access::SampledFragment, range);
+    case VK_SHADER_STAGE_VERTEX_BIT:
+        return read(image, Access::SampledVertex, range);
+    case VK_SHADER_STAGE_COMPUTE_BIT:
+        return read(image, Access::SampledCompute, range);
     default:
         throw Error("render graph: pass '" + passName() +
                     "': sample() supports the vertex, fragment and compute stages only");
@@ -129,8 +135,12 @@ ImageHandle PassBuilder::depthRead(ImageHandle image) {
                    AttachmentLoad::load());
 }
 
-void PassBuilder::sideEffect() { graph_.nodes_[pass_].sideEffect = true; }
+void PassBuilder::sideEffect() {
+    graph_.nodes_[pass_].sideEffect = true;
+}
 
-const std::string& PassBuilder::passName() const { return graph_.nodes_[pass_].name; }
+const std::string& PassBuilder::passName() const {
+    return graph_.nodes_[pass_].name;
+}
 
 } // namespace texel

@@ -22,7 +22,8 @@ class PassBuilder {
     [[nodiscard]] BufferHandle write(BufferHandle buffer, Access access);
 
     // Sampled read in the shader stage `stage` (VERTEX, FRAGMENT or COMPUTE).
-    ImageHandle sample(ImageHandle image, VkShaderStageFlagBits stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+    ImageHandle sample(ImageHandle image,
+                       VkShaderStageFlagBits stage = VK_SHADER_STAGE_FRAGMENT_BIT,
                        Subresource range = {});
     ImageHandle storageRead(ImageHandle image, Subresource range = {});
     [[nodiscard]] ImageHandle storageWrite(ImageHandle image, Subresource range = {});
@@ -35,8 +36,8 @@ class PassBuilder {
     [[nodiscard]] ImageHandle colorAttachment(ImageHandle image,
                                               AttachmentLoad load = AttachmentLoad::dontCare(),
                                               uint32_t mip = 0);
-    [[nodiscard]] ImageHandle depthAttachment(ImageHandle image,
-                                              AttachmentLoad load = AttachmentLoad::clearDepth(1.0f));
+    [[nodiscard]] ImageHandle
+    depthAttachment(ImageHandle image, AttachmentLoad load = AttachmentLoad::clearDepth(1.0f));
     [[nodiscard]] ImageHandle depthAttachment(ImageHandle image, float clearDepth) {
         return depthAttachment(image, AttachmentLoad::clearDepth(clearDepth));
     }

@@ -8,9 +8,13 @@
 namespace texel {
 namespace {
 
-std::string v(uint32_t version) { return "v" + std::to_string(version); }
+std::string v(uint32_t version) {
+    return "v" + std::to_string(version);
+}
 
-const char* kindName(ResourceKind k) { return k == ResourceKind::Image ? "image" : "buffer"; }
+const char* kindName(ResourceKind k) {
+    return k == ResourceKind::Image ? "image" : "buffer";
+}
 
 } // namespace
 
@@ -31,20 +35,23 @@ void RenderGraph::validate() const {
     for (const PassNode& pass : nodes_) {
         if (!pass.execute)
             throw Error("render graph: pass '" + pass.name + "' has no execute function");
-        for (const ResourceUse& use : pass.uses) validateUse(pass, use, imageVersion, bufferVersion);
+        for (const ResourceUse& use : pass.uses)
+            validateUse(pass, use, imageVersion, bufferVersion);
 
         // Within one pass a subresource may be used several ways only in one layout.
         for (size_t a = 0; a < pass.uses.size(); ++a) {
             for (size_t b = a + 1; b < pass.uses.size(); ++b) {
                 const ResourceUse &x = pass.uses[a], &y = pass.uses[b];
-                if (x.kind != ResourceKind::Image || y.kind != ResourceKind::Image || x.index != y.index)
+                if (x.kind != ResourceKind::Image || y.kind != ResourceKind::Image ||
+                    x.index != y.index)
                     continue;
                 const ImageDesc& d = images_[x.index].desc;
                 auto end = [](uint32_t base, uint32_t count, uint32_t total) {
                     return count == Subresource::ALL ? total : base + count;
                 };
-                const bool mipsOverlap = x.range.baseMip < end(y.range.baseMip, y.range.mipCount, d.mipLevels) &&
-                                         y.range.baseMip < end(x.range.baseMip, x.range.mipCount, d.mipLevels);
+                const bool mipsOverlap =
+                    x.range.baseMip < end(y.range.baseMip, y.range.mipCount, d.mipLevels) &&
+                    y.range.baseMip < end(x.range.baseMip, x.range.mipCount, d.mipLevels);
                 const bool layersOverlap =
                     x.range.baseLayer < end(y.range.baseLayer, y.range.layerCount, d.layers) &&
                     y.range.baseLayer < end(x.range.baseLayer, x.range.layerCount, d.layers);
@@ -59,7 +66,8 @@ void RenderGraph::validate() const {
         // This pass's writes make the next versions current.
         for (const ResourceUse& use : pass.uses) {
             if (!use.write) continue;
-            auto& current = use.kind == ResourceKind::Image ? imageVersion[use.index] : bufferVersion[use.index];
+            auto& current = use.kind == ResourceKind::Image ? imageVersion[use.index]
+                                                            : bufferVersion[use.index];
             current = std::max(current, use.newVersion);
         }
     }
@@ -109,8 +117,8 @@ void RenderGraph::validateUse(const PassNode& pass, const ResourceUse& use,
         auto writerOf = [&](uint32_t version) -> const PassNode* {
             for (const PassNode& p : nodes_)
                 for (const ResourceUse& u : p.uses)
-                    if (u.write && u.kind == use.kind && u.index == use.index && u.graph == serial_ &&
-                        u.newVersion == version)
+                    if (u.write && u.kind == use.kind && u.index == use.index &&
+                        u.graph == serial_ && u.newVersion == version)
                         return &p;
             return nullptr;
         };
@@ -119,34 +127,43 @@ void RenderGraph::validateUse(const PassNode& pass, const ResourceUse& use,
             if (self == &pass)
                 throw Error(where + "uses " + res + " " + v(use.version) +
                             ", the version it writes itself; declare its reads with the handle "
-                            "from before the write (" + v(current) + ")");
-            throw Error(where + "uses " + res + " " + v(use.version) + ", which does not exist yet (" +
-                        v(current) + " is current); is the handle from another graph?");
+                            "from before the write (" +
+                            v(current) + ")");
+            throw Error(where + "uses " + res + " " + v(use.version) +
+                        ", which does not exist yet (" + v(current) +
+                        " is current); is the handle from another graph?");
         }
         const PassNode* next = writerOf(use.version + 1);
         const std::string by = next ? " by pass '" + next->name + "'" : "";
         if (use.write)
-            throw Error("render graph: passes '" + (next ? next->name : std::string("?")) + "' and '" +
-                        pass.name + "' both write " + res + " " + v(use.version) +
+            throw Error("render graph: passes '" + (next ? next->name : std::string("?")) +
+                        "' and '" + pass.name + "' both write " + res + " " + v(use.version) +
                         "; a write returns a new handle, pass that one on (" + v(current) +
                         " is current)");
-        throw Error(where + "reads " + res + " " + v(use.version) + ", which is stale: it was "
-                    "overwritten" + by + " and " + v(current) + " is current");
+        throw Error(where + "reads " + res + " " + v(use.version) +
+                    ", which is stale: it was "
+                    "overwritten" +
+                    by + " and " + v(current) + " is current");
     }
 
     if (isImage) {
         const ImageDesc& d = images_[use.index].desc;
         const Subresource& r = use.range;
-        const uint32_t mipEnd = r.mipCount == Subresource::ALL ? d.mipLevels : r.baseMip + r.mipCount;
-        const uint32_t layerEnd = r.layerCount == Subresource::ALL ? d.layers : r.baseLayer + r.layerCount;
+        const uint32_t mipEnd =
+            r.mipCount == Subresource::ALL ? d.mipLevels : r.baseMip + r.mipCount;
+        const uint32_t layerEnd =
+            r.layerCount == Subresource::ALL ? d.layers : r.baseLayer + r.layerCount;
         if (r.baseMip >= d.mipLevels || mipEnd > d.mipLevels || r.mipCount == 0)
             throw Error(where + "uses " + res + " mips [" + std::to_string(r.baseMip) + ", " +
-                        std::to_string(mipEnd) + ") but it has " + std::to_string(d.mipLevels) + " mips");
+                        std::to_string(mipEnd) + ") but it has " + std::to_string(d.mipLevels) +
+                        " mips");
         if (r.baseLayer >= d.layers || layerEnd > d.layers || r.layerCount == 0)
             throw Error(where + "uses " + res + " layers [" + std::to_string(r.baseLayer) + ", " +
-                        std::to_string(layerEnd) + ") but it has " + std::to_string(d.layers) + " layers");
+                        std::to_string(layerEnd) + ") but it has " + std::to_string(d.layers) +
+                        " layers");
         if (use.attachment && pass.kind != PassKind::Graphics)
-            throw Error(where + "declares " + res + " as an attachment, but it is not a Graphics pass");
+            throw Error(where + "declares " + res +
+                        " as an attachment, but it is not a Graphics pass");
     }
 }
 
@@ -186,13 +203,16 @@ void RenderGraph::cull() {
     }
 
     // Record who produced each version (for dump() and error messages).
-    for (ImageNode& image : images_) image.versions.producer.assign(image.versions.current + 1, Lifetime::NONE);
-    for (BufferNode& buffer : buffers_) buffer.versions.producer.assign(buffer.versions.current + 1, Lifetime::NONE);
+    for (ImageNode& image : images_)
+        image.versions.producer.assign(image.versions.current + 1, Lifetime::NONE);
+    for (BufferNode& buffer : buffers_)
+        buffer.versions.producer.assign(buffer.versions.current + 1, Lifetime::NONE);
     culled_.clear();
     for (size_t p = 0; p < nodes_.size(); ++p) {
         for (const ResourceUse& u : nodes_[p].uses) {
             if (!u.write) continue;
-            Versions& ver = u.kind == ResourceKind::Image ? images_[u.index].versions : buffers_[u.index].versions;
+            Versions& ver = u.kind == ResourceKind::Image ? images_[u.index].versions
+                                                          : buffers_[u.index].versions;
             ver.producer[u.newVersion] = uint32_t(p);
         }
         if (!nodes_[p].kept) culled_.push_back(nodes_[p].name);
@@ -234,14 +254,18 @@ void RenderGraph::computeLifetimes() {
                                                            : buffers_[u.index].versions.life;
             if (life.first == Lifetime::NONE) life.first = p;
             life.last = p;
-            if (u.kind == ResourceKind::Image) images_[u.index].usage |= accessInfo(u.access).imageUsage;
-            else buffers_[u.index].usage |= accessInfo(u.access).bufferUsage;
+            if (u.kind == ResourceKind::Image)
+                images_[u.index].usage |= accessInfo(u.access).imageUsage;
+            else
+                buffers_[u.index].usage |= accessInfo(u.access).bufferUsage;
         }
     }
     for (ImageNode& image : images_)
-        if (image.versions.exported) image.usage |= accessInfo(image.versions.finalAccess).imageUsage;
+        if (image.versions.exported)
+            image.usage |= accessInfo(image.versions.finalAccess).imageUsage;
     for (BufferNode& buffer : buffers_)
-        if (buffer.versions.exported) buffer.usage |= accessInfo(buffer.versions.finalAccess).bufferUsage;
+        if (buffer.versions.exported)
+            buffer.usage |= accessInfo(buffer.versions.finalAccess).bufferUsage;
 }
 
 } // namespace texel

@@ -47,7 +47,7 @@ struct ResourceUse {
     uint32_t version = 0;        // version the handle named
     uint32_t newVersion = 0;     // version produced (== version for reads)
     Access access = Access::SampledFragment;
-    Subresource range;           // images only
+    Subresource range; // images only
     bool write = false;
     // Whether the previous contents matter: false only for writes that replace everything they
     // cover (clear / don't-care attachments, transfer and storage writes of the whole image).

@@ -8,7 +8,8 @@ namespace {
 
 std::string rangeText(const Subresource& r) {
     auto part = [](uint32_t base, uint32_t count) {
-        if (count == Subresource::ALL) return base == 0 ? std::string("all") : std::to_string(base) + "..";
+        if (count == Subresource::ALL)
+            return base == 0 ? std::string("all") : std::to_string(base) + "..";
         if (count == 1) return std::to_string(base);
         return std::to_string(base) + ".." + std::to_string(base + count - 1);
     };
@@ -17,9 +18,12 @@ std::string rangeText(const Subresource& r) {
 
 const char* loadText(const AttachmentLoad& load) {
     switch (load.op) {
-    case AttachmentLoad::Op::Clear: return " (clear)";
-    case AttachmentLoad::Op::Load: return " (load)";
-    case AttachmentLoad::Op::DontCare: return " (dont-care)";
+    case AttachmentLoad::Op::Clear:
+        return " (clear)";
+    case AttachmentLoad::Op::Load:
+        return " (load)";
+    case AttachmentLoad::Op::DontCare:
+        return " (dont-care)";
     }
     return "";
 }
@@ -53,10 +57,13 @@ std::string RenderGraph::dump() const {
             if (u.attachment) os << loadText(*u.attachment);
             os << "\n";
         }
-        for (const BarrierRecord& b : pass.barriers) os << "  barrier " << b.describe() << "\n";
+        for (const BarrierRecord& b : pass.barriers)
+            os << "  barrier " << b.describe() << "\n";
     }
-    for (const std::string& name : culled_) os << "culled '" << name << "'\n";
-    for (const BarrierRecord& b : finalBarriers_) os << "final barrier " << b.describe() << "\n";
+    for (const std::string& name : culled_)
+        os << "culled '" << name << "'\n";
+    for (const BarrierRecord& b : finalBarriers_)
+        os << "final barrier " << b.describe() << "\n";
     auto lifetime = [&](const Lifetime& life) {
         if (!life.used()) return std::string("unused");
         return "passes " + std::to_string(life.first) + ".." + std::to_string(life.last);
@@ -65,13 +72,15 @@ std::string RenderGraph::dump() const {
         os << (image.imported ? "imported" : "transient") << " image '" << image.name << "' "
            << image.desc.width << "x" << image.desc.height << " mips " << image.desc.mipLevels
            << " layers " << image.desc.layers << ": " << lifetime(image.versions.life);
-        if (image.versions.exported) os << ", exported as " << accessName(image.versions.finalAccess);
+        if (image.versions.exported)
+            os << ", exported as " << accessName(image.versions.finalAccess);
         os << "\n";
     }
     for (const BufferNode& buffer : buffers_) {
         os << (buffer.imported ? "imported" : "transient") << " buffer '" << buffer.name << "' "
            << buffer.desc.size << " bytes: " << lifetime(buffer.versions.life);
-        if (buffer.versions.exported) os << ", exported as " << accessName(buffer.versions.finalAccess);
+        if (buffer.versions.exported)
+            os << ", exported as " << accessName(buffer.versions.finalAccess);
         os << "\n";
     }
     return os.str();
@@ -95,18 +104,22 @@ std::string RenderGraph::graphviz() const {
         os << "  " << id << " [shape=box, label=" << quoted(pass.name)
            << (pass.kept ? "" : ", style=dashed, color=gray") << "];\n";
         for (const ResourceUse& u : pass.uses) {
-            if (!u.write || u.keepsPrevious) os << "  " << versionNode(u, u.version) << " -> " << id << ";\n";
-            if (u.write) os << "  " << id << " -> " << versionNode(u, u.newVersion)
-                            << " [label=" << quoted(accessName(u.access)) << "];\n";
+            if (!u.write || u.keepsPrevious)
+                os << "  " << versionNode(u, u.version) << " -> " << id << ";\n";
+            if (u.write)
+                os << "  " << id << " -> " << versionNode(u, u.newVersion)
+                   << " [label=" << quoted(accessName(u.access)) << "];\n";
         }
     }
     for (const ImageNode& image : images_)
         if (image.versions.exported)
-            os << "  " << quoted("image:" + image.name + " v" + std::to_string(image.versions.current))
+            os << "  "
+               << quoted("image:" + image.name + " v" + std::to_string(image.versions.current))
                << " [shape=doublecircle];\n";
     for (const BufferNode& buffer : buffers_)
         if (buffer.versions.exported)
-            os << "  " << quoted("buffer:" + buffer.name + " v" + std::to_string(buffer.versions.current))
+            os << "  "
+               << quoted("buffer:" + buffer.name + " v" + std::to_string(buffer.versions.current))
                << " [shape=doublecircle];\n";
     os << "}\n";
     return os.str();

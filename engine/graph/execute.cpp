@@ -21,9 +21,12 @@ VkImageAspectFlags barrierAspect(VkFormat format) {
 
 VkAttachmentLoadOp loadOp(const AttachmentLoad& load) {
     switch (load.op) {
-    case AttachmentLoad::Op::Clear: return VK_ATTACHMENT_LOAD_OP_CLEAR;
-    case AttachmentLoad::Op::Load: return VK_ATTACHMENT_LOAD_OP_LOAD;
-    case AttachmentLoad::Op::DontCare: return VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    case AttachmentLoad::Op::Clear:
+        return VK_ATTACHMENT_LOAD_OP_CLEAR;
+    case AttachmentLoad::Op::Load:
+        return VK_ATTACHMENT_LOAD_OP_LOAD;
+    case AttachmentLoad::Op::DontCare:
+        return VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     }
     return VK_ATTACHMENT_LOAD_OP_LOAD;
 }
@@ -36,8 +39,7 @@ constexpr VkImageUsageFlags kViewUsages =
 
 } // namespace
 
-void RenderGraph::createTransients(Context& context, Allocator& allocator) {
-    (void)context;
+void RenderGraph::createTransients(Allocator& allocator) {
     if (!cache_) cache_ = std::make_shared<TransientCache>();
     cache_->beginFrame();
     physicalImages_.assign(images_.size(), {});
@@ -49,14 +51,16 @@ void RenderGraph::createTransients(Context& context, Allocator& allocator) {
             p = {node.external.image, node.external.view, node.external.mipViews};
             continue;
         }
-        if (!node.versions.life.used() && !node.versions.exported) continue; // only culled passes use it
+        if (!node.versions.life.used() && !node.versions.exported)
+            continue; // only culled passes use it
         ImageDesc desc = node.desc;
         desc.usage = node.usage;
         if ((desc.usage & kViewUsages) == 0) desc.usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
         Image& image = cache_->image(allocator, node.name, desc); // named after the resource
         p.image = image.handle();
         p.view = image.view();
-        for (uint32_t m = 0; m < desc.mipLevels; ++m) p.mipViews.push_back(image.mipView(m));
+        for (uint32_t m = 0; m < desc.mipLevels; ++m)
+            p.mipViews.push_back(image.mipView(m));
     }
     for (size_t i = 0; i < buffers_.size(); ++i) {
         const BufferNode& node = buffers_[i];
@@ -66,11 +70,13 @@ void RenderGraph::createTransients(Context& context, Allocator& allocator) {
         }
         if (!node.versions.life.used() && !node.versions.exported) continue;
         physicalBuffers_[i].buffer =
-            cache_->buffer(allocator, node.name, node.desc.size, node.usage, node.desc.memory).handle();
+            cache_->buffer(allocator, node.name, node.desc.size, node.usage, node.desc.memory)
+                .handle();
     }
 }
 
-void RenderGraph::recordBarriers(const std::vector<BarrierRecord>& barriers, VkCommandBuffer cmd) const {
+void RenderGraph::recordBarriers(const std::vector<BarrierRecord>& barriers,
+                                 VkCommandBuffer cmd) const {
     if (barriers.empty()) return;
     std::vector<VkImageMemoryBarrier2> imageBarriers;
     std::vector<VkBufferMemoryBarrier2> bufferBarriers;
@@ -122,9 +128,11 @@ void RenderGraph::beginRendering(const CompiledPass& pass, VkCommandBuffer cmd) 
         VkImageView view = node.desc.mipLevels == 1 ? p.view : VK_NULL_HANDLE;
         if (!view && mip < p.mipViews.size()) view = p.mipViews[mip];
         if (!view)
-            throw Error("render graph: pass '" + pass.name + "' renders to mip " + std::to_string(mip) +
-                        " of '" + node.name + "', which has no view for that level");
-        const VkExtent2D e{std::max(1u, node.desc.width >> mip), std::max(1u, node.desc.height >> mip)};
+            throw Error("render graph: pass '" + pass.name + "' renders to mip " +
+                        std::to_string(mip) + " of '" + node.name +
+                        "', which has no view for that level");
+        const VkExtent2D e{std::max(1u, node.desc.width >> mip),
+                           std::max(1u, node.desc.height >> mip)};
         if (extent.width == 0) extent = e;
         // Attachments of different sizes: render the area they all cover.
         extent = {std::min(extent.width, e.width), std::min(extent.height, e.height)};
@@ -139,7 +147,8 @@ void RenderGraph::beginRendering(const CompiledPass& pass, VkCommandBuffer cmd) 
             colors.push_back(a);
         } else {
             if (hasDepth)
-                throw Error("render graph: pass '" + pass.name + "' declares two depth attachments");
+                throw Error("render graph: pass '" + pass.name +
+                            "' declares two depth attachments");
             depth = a;
             hasDepth = true;
         }
@@ -168,7 +177,8 @@ void RenderGraph::recordPass(Context& context, uint32_t passIndex, VkCommandBuff
     recordBarriers(pass.barriers, cmd);
     bool rendering = false;
     if (pass.kind == PassKind::Graphics)
-        for (const ResourceUse& u : pass.uses) rendering = rendering || u.attachment.has_value();
+        for (const ResourceUse& u : pass.uses)
+            rendering = rendering || u.attachment.has_value();
     if (rendering) beginRendering(pass, cmd);
     node.execute(PassResources(*this, context, pass.declIndex), cmd);
     if (rendering) vkCmdEndRendering(cmd);
@@ -176,9 +186,10 @@ void RenderGraph::recordPass(Context& context, uint32_t passIndex, VkCommandBuff
     context.endLabel(cmd);
 }
 
-void RenderGraph::execute(Context& context, Allocator& allocator, VkCommandBuffer cmd, GpuTimer* timer) {
+void RenderGraph::execute(Context& context, Allocator& allocator, VkCommandBuffer cmd,
+                          GpuTimer* timer) {
     if (!compiled_) compile();
-    createTransients(context, allocator);
+    createTransients(allocator);
     if (timer) timer->reset(cmd);
     for (uint32_t p = 0; p < passes_.size(); ++p) {
         // llvmpipe bins draws and rasterizes later, so timestamps between graphics passes in one
@@ -192,18 +203,21 @@ void RenderGraph::execute(Context& context, Allocator& allocator, VkCommandBuffe
     }
 }
 
-std::vector<PassTiming> RenderGraph::run(Context& context, Allocator& allocator, RunOptions options) {
+std::vector<PassTiming> RenderGraph::run(Context& context, Allocator& allocator,
+                                         RunOptions options) {
     if (!compiled_) compile();
     std::unique_ptr<GpuTimer> timer;
     if (options.timings) {
         if (context.features().timestamps)
             timer = std::make_unique<GpuTimer>(context, uint32_t(passes_.size()) + 1);
         else
-            std::fprintf(stderr, "render graph: %s has no timestamp queries; pass timings skipped\n",
+            std::fprintf(stderr,
+                         "render graph: %s has no timestamp queries; pass timings skipped\n",
                          context.deviceName().c_str());
     }
     if (!options.submitPerPass) {
-        context.submitAndWait([&](VkCommandBuffer cmd) { execute(context, allocator, cmd, timer.get()); });
+        context.submitAndWait(
+            [&](VkCommandBuffer cmd) { execute(context, allocator, cmd, timer.get()); });
         return timer ? timer->results() : std::vector<PassTiming>{};
     }
 
@@ -211,7 +225,7 @@ std::vector<PassTiming> RenderGraph::run(Context& context, Allocator& allocator,
     // Compute and transfer passes keep their timestamps (right on lavapipe); a graphics pass
     // gets the wall time of its submit-and-wait, since llvmpipe may rasterize binned draws
     // after the closing timestamp. That includes the submit overhead (~80 us on lavapipe).
-    createTransients(context, allocator);
+    createTransients(allocator);
     for (uint32_t p = 0; p < passes_.size(); ++p) {
         const auto start = std::chrono::steady_clock::now();
         context.submitAndWait([&](VkCommandBuffer cmd) {
@@ -220,7 +234,8 @@ std::vector<PassTiming> RenderGraph::run(Context& context, Allocator& allocator,
             if (p + 1 == passes_.size()) recordBarriers(finalBarriers_, cmd);
         });
         const double wallMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
         if (timer && passes_[p].kind == PassKind::Graphics) timer->overrideMs(p, wallMs, false);
     }
     if (passes_.empty() && !finalBarriers_.empty())

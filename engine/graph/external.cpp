@@ -7,7 +7,8 @@ ExternalImage external(const Image& image) {
     e.image = image.handle();
     e.view = image.view();
     e.desc = image.desc(); // Image resolves mipLevels = 0 and cube layers at creation
-    for (uint32_t m = 0; m < e.desc.mipLevels; ++m) e.mipViews.push_back(image.mipView(m));
+    for (uint32_t m = 0; m < e.desc.mipLevels; ++m)
+        e.mipViews.push_back(image.mipView(m));
     return e;
 }
 

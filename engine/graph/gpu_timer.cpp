@@ -5,7 +5,8 @@
 
 namespace texel {
 
-GpuTimer::GpuTimer(Context& context, uint32_t maxRegions) : context_(context), maxRegions_(maxRegions) {
+GpuTimer::GpuTimer(Context& context, uint32_t maxRegions)
+    : context_(context), maxRegions_(maxRegions) {
     if (!context.features().timestamps) return;
     VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -25,7 +26,8 @@ void GpuTimer::reset(VkCommandBuffer cmd) {
 
 uint32_t GpuTimer::begin(VkCommandBuffer cmd, const std::string& name, bool approximate) {
     if (regions_.size() >= maxRegions_)
-        throw Error("GpuTimer: more than " + std::to_string(maxRegions_) + " regions (at '" + name + "')");
+        throw Error("GpuTimer: more than " + std::to_string(maxRegions_) + " regions (at '" + name +
+                    "')");
     const uint32_t slot = uint32_t(regions_.size());
     regions_.push_back({name, approximate});
     // ALL_COMMANDS: the timestamp is written once all earlier commands have finished, so the

@@ -9,8 +9,7 @@
 
 namespace texel {
 
-template <class Tag>
-struct Handle {
+template <class Tag> struct Handle {
     uint32_t index = UINT32_MAX;
     uint32_t version = 0;
     uint32_t graph = 0; // serial of the RenderGraph that created it (0 = none)

@@ -21,18 +21,22 @@ void requireDeclared(const std::vector<ResourceUse>& uses, ResourceKind kind, ui
 
 } // namespace
 
-const std::string& PassResources::passName() const { return graph_.nodes_[pass_].name; }
+const std::string& PassResources::passName() const {
+    return graph_.nodes_[pass_].name;
+}
 
 // Every accessor checks the handle and that the pass declared it: an undeclared resource has no
 // barrier protecting it, which is the kind of bug that otherwise only shows as wrong pixels.
 void PassResources::check(ImageHandle h, const char* call) const {
     const auto& node = graph_.imageNode(h, call);
-    requireDeclared(graph_.nodes_[pass_].uses, ResourceKind::Image, h.index, passName(), node, call);
+    requireDeclared(graph_.nodes_[pass_].uses, ResourceKind::Image, h.index, passName(), node,
+                    call);
 }
 
 void PassResources::check(BufferHandle h, const char* call) const {
     const auto& node = graph_.bufferNode(h, call);
-    requireDeclared(graph_.nodes_[pass_].uses, ResourceKind::Buffer, h.index, passName(), node, call);
+    requireDeclared(graph_.nodes_[pass_].uses, ResourceKind::Buffer, h.index, passName(), node,
+                    call);
 }
 
 VkImage PassResources::image(ImageHandle h) const {
@@ -50,8 +54,8 @@ VkImageView PassResources::mipView(ImageHandle h, uint32_t level) const {
     const auto& views = graph_.physicalImages_.at(h.index).mipViews;
     if (level >= views.size())
         throw Error("render graph: pass '" + passName() + "' asks for mip view " +
-                    std::to_string(level) + " of '" + graph_.images_[h.index].name + "', which has " +
-                    std::to_string(views.size()) + " mip views");
+                    std::to_string(level) + " of '" + graph_.images_[h.index].name +
+                    "', which has " + std::to_string(views.size()) + " mip views");
     return views[level];
 }
 

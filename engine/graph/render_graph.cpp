@@ -121,9 +121,11 @@ void RenderGraph::endPass(uint32_t pass, std::unique_ptr<PassDataBase> data, Exe
     for (const ResourceUse& use : node.uses) {
         if (!use.write) continue;
         if (use.kind == ResourceKind::Image && use.index < images_.size() && use.graph == serial_)
-            images_[use.index].versions.current = std::max(images_[use.index].versions.current, use.newVersion);
+            images_[use.index].versions.current =
+                std::max(images_[use.index].versions.current, use.newVersion);
         if (use.kind == ResourceKind::Buffer && use.index < buffers_.size() && use.graph == serial_)
-            buffers_[use.index].versions.current = std::max(buffers_[use.index].versions.current, use.newVersion);
+            buffers_[use.index].versions.current =
+                std::max(buffers_[use.index].versions.current, use.newVersion);
     }
 }
 
@@ -152,8 +154,7 @@ const RenderGraph::BufferNode& RenderGraph::bufferNode(BufferHandle h, const cha
 }
 
 void RenderGraph::requireCompiled(const char* what) const {
-    if (!compiled_)
-        throw Error(std::string("render graph: ") + what + " needs compile() first");
+    if (!compiled_) throw Error(std::string("render graph: ") + what + " needs compile() first");
 }
 
 const std::vector<CompiledPass>& RenderGraph::passes() const {

@@ -7,7 +7,8 @@
 //   ImageHandle color = graph.createImage("color", {.width = 64, .height = 64});
 //   struct Clear { ImageHandle out; };
 //   auto& clear = graph.addPass<Clear>("clear", PassKind::Graphics,
-//       [&](PassBuilder& b, Clear& d) { d.out = b.colorAttachment(color, AttachmentLoad::clearColor(1, 0, 0, 1)); },
+//       [&](PassBuilder& b, Clear& d) { d.out = b.colorAttachment(color,
+//       AttachmentLoad::clearColor(1, 0, 0, 1)); },
 //       [](const PassResources&, const Clear&, VkCommandBuffer) {});
 //   graph.exportImage(clear.out, Access::TransferSrc);
 //   graph.run(ctx, allocator);
@@ -115,10 +116,7 @@ class RenderGraph {
     struct PassDataBase {
         virtual ~PassDataBase() = default;
     };
-    template <class Data>
-    struct PassData : PassDataBase {
-        Data data{};
-    };
+    template <class Data> struct PassData : PassDataBase { Data data{}; };
     using ExecuteFn = std::function<void(const PassResources&, VkCommandBuffer)>;
 
     struct PassNode {
@@ -181,7 +179,7 @@ class RenderGraph {
     void computeLifetimes();
 
     // execute helpers (execute.cpp)
-    void createTransients(Context& context, Allocator& allocator);
+    void createTransients(Allocator& allocator);
     void recordPass(Context& context, uint32_t passIndex, VkCommandBuffer cmd, GpuTimer* timer,
                     bool approximateTimes);
     void recordBarriers(const std::vector<BarrierRecord>& barriers, VkCommandBuffer cmd) const;
@@ -218,7 +216,7 @@ const Data& RenderGraph::addPass(const std::string& name, PassKind kind, Setup&&
     setup(builder, data);
     endPass(pass, std::move(holder),
             [exec = std::forward<Execute>(execute), &data](const PassResources& resources,
-                                                            VkCommandBuffer cmd) {
+                                                           VkCommandBuffer cmd) {
                 exec(resources, static_cast<const Data&>(data), cmd);
             });
     return data;

@@ -6,7 +6,8 @@
 
 namespace texel {
 
-SyncState SyncState::initial(VkPipelineStageFlags2 stage, VkAccessFlags2 access, VkImageLayout layout) {
+SyncState SyncState::initial(VkPipelineStageFlags2 stage, VkAccessFlags2 access,
+                             VkImageLayout layout) {
     SyncState s;
     s.layout = layout;
     if (writeBits(access) != 0) {
@@ -27,7 +28,8 @@ bool SyncState::visibleTo(VkPipelineStageFlags2 stage, VkAccessFlags2 access) co
     for (VkPipelineStageFlags2 rest = stage; rest != 0; rest &= rest - 1) {
         const VkPipelineStageFlags2 bit = rest & (~rest + 1);
         bool covered = false;
-        for (const auto& [s, a] : visible) covered = covered || ((s & bit) && (access & ~a) == 0);
+        for (const auto& [s, a] : visible)
+            covered = covered || ((s & bit) && (access & ~a) == 0);
         if (!covered) return false;
     }
     return true;

@@ -40,7 +40,8 @@ struct SyncState {
     std::vector<std::pair<VkPipelineStageFlags2, VkAccessFlags2>> visible;
 
     // The state of an imported resource that `stage`/`access` last touched.
-    static SyncState initial(VkPipelineStageFlags2 stage, VkAccessFlags2 access, VkImageLayout layout);
+    static SyncState initial(VkPipelineStageFlags2 stage, VkAccessFlags2 access,
+                             VkImageLayout layout);
 
     // Applies `use`; returns true and fills `barrier` if a barrier must precede it.
     // `hasLayout` = false for buffers (layouts ignored).

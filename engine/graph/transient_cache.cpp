@@ -31,8 +31,8 @@ Buffer& TransientCache::buffer(Allocator& allocator, const std::string& name, Vk
             return *e.buffer;
         }
     }
-    buffers_.push_back(
-        {name, size, usage, memory, std::make_unique<Buffer>(allocator, size, usage, memory, name), frame_});
+    buffers_.push_back({name, size, usage, memory,
+                        std::make_unique<Buffer>(allocator, size, usage, memory, name), frame_});
     return *buffers_.back().buffer;
 }
 

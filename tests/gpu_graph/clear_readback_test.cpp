@@ -51,7 +51,8 @@ TEST_F(GpuGraph, ClearedTransientCopiedToExportedBuffer) {
     const ColorOut& clear = g.addPass<ColorOut>(
         "clear", PassKind::Graphics,
         [&](PassBuilder& b, ColorOut& d) {
-            d.image = b.colorAttachment(color, AttachmentLoad::clearColor(0.25f, 0.5f, 0.75f, 1.0f));
+            d.image =
+                b.colorAttachment(color, AttachmentLoad::clearColor(0.25f, 0.5f, 0.75f, 1.0f));
         },
         [](const PassResources&, const ColorOut&, VkCommandBuffer) {}); // the load op clears
     addCopyToBuffer(g, clear.image, out, W, H);
@@ -61,10 +62,11 @@ TEST_F(GpuGraph, ClearedTransientCopiedToExportedBuffer) {
     size_t wrong = 0;
     for (uint32_t i = 0; i < W * H; ++i) {
         const uint8_t want[4] = {64, 128, 191, 255}; // round(0.25*255)=64, 0.75*255=191.25
-        for (int c = 0; c < 4; ++c) wrong += std::abs(int(p[4 * i + c]) - int(want[c])) > 1;
+        for (int c = 0; c < 4; ++c)
+            wrong += std::abs(int(p[4 * i + c]) - int(want[c])) > 1;
     }
-    EXPECT_EQ(wrong, 0u) << "first texel " << int(p[0]) << "," << int(p[1]) << "," << int(p[2]) << ","
-                         << int(p[3]);
+    EXPECT_EQ(wrong, 0u) << "first texel " << int(p[0]) << "," << int(p[1]) << "," << int(p[2])
+                         << "," << int(p[3]);
     EXPECT_NE(g.imageUsage(color) & VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 0u);
 }
 
@@ -79,11 +81,15 @@ TEST_F(GpuGraph, LoadKeepsEarlierPassAndRenderingIsActiveInsideThePass) {
     BufferHandle out = g.importBuffer("readback", readback.handle(), readback.size());
     const ColorOut& red = g.addPass<ColorOut>(
         "clear red", PassKind::Graphics,
-        [&](PassBuilder& b, ColorOut& d) { d.image = b.colorAttachment(color, AttachmentLoad::clearColor(1, 0, 0, 1)); },
+        [&](PassBuilder& b, ColorOut& d) {
+            d.image = b.colorAttachment(color, AttachmentLoad::clearColor(1, 0, 0, 1));
+        },
         [](const PassResources&, const ColorOut&, VkCommandBuffer) {});
     const ColorOut& green = g.addPass<ColorOut>(
         "left half green", PassKind::Graphics,
-        [&](PassBuilder& b, ColorOut& d) { d.image = b.colorAttachment(red.image, AttachmentLoad::load()); },
+        [&](PassBuilder& b, ColorOut& d) {
+            d.image = b.colorAttachment(red.image, AttachmentLoad::load());
+        },
         [=](const PassResources& r, const ColorOut& d, VkCommandBuffer cmd) {
             const VkExtent2D e = r.extent(d.image);
             VkClearAttachment a{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
@@ -111,7 +117,9 @@ TEST_F(GpuGraph, ExportedTransferSrcImageIsCopiedByTheCaller) {
     ImageHandle color = g.createImage("exported color", rgba8(W, H));
     const ColorOut& clear = g.addPass<ColorOut>(
         "clear", PassKind::Graphics,
-        [&](PassBuilder& b, ColorOut& d) { d.image = b.colorAttachment(color, AttachmentLoad::clearColor(0, 0, 1, 1)); },
+        [&](PassBuilder& b, ColorOut& d) {
+            d.image = b.colorAttachment(color, AttachmentLoad::clearColor(0, 0, 1, 1));
+        },
         [](const PassResources&, const ColorOut&, VkCommandBuffer) {});
     g.exportImage(clear.image, Access::TransferSrc);
     g.run(ctx(), allocator());
@@ -121,8 +129,8 @@ TEST_F(GpuGraph, ExportedTransferSrcImageIsCopiedByTheCaller) {
                     "caller readback");
     ctx().submitAndWait([&](VkCommandBuffer cmd) {
         const VkBufferImageCopy region = copyRegion(W, H);
-        vkCmdCopyImageToBuffer(cmd, g.physicalImage(clear.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               readback.handle(), 1, &region);
+        vkCmdCopyImageToBuffer(cmd, g.physicalImage(clear.image),
+                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1, &region);
     });
     const uint8_t* p = mapped(readback);
     EXPECT_EQ(int(p[0]), 0);
@@ -158,7 +166,9 @@ TEST_F(GpuGraph, ReexecutingReusesTransients) {
     ImageHandle color = g.createImage("reused", rgba8(4, 4));
     const ColorOut& clear = g.addPass<ColorOut>(
         "clear", PassKind::Graphics,
-        [&](PassBuilder& b, ColorOut& d) { d.image = b.colorAttachment(color, AttachmentLoad::clearColor(0, 0, 0, 1)); },
+        [&](PassBuilder& b, ColorOut& d) {
+            d.image = b.colorAttachment(color, AttachmentLoad::clearColor(0, 0, 0, 1));
+        },
         [](const PassResources&, const ColorOut&, VkCommandBuffer) {});
     g.exportImage(clear.image, Access::SampledFragment);
     g.run(ctx(), allocator());
@@ -173,12 +183,18 @@ TEST_F(GpuGraph, UndeclaredResourceInExecuteIsAnError) {
     ImageHandle b = g.createImage("not declared", rgba8(4, 4));
     const ColorOut& other = g.addPass<ColorOut>(
         "make b", PassKind::Graphics,
-        [&](PassBuilder& pb, ColorOut& d) { d.image = pb.colorAttachment(b, AttachmentLoad::clearColor(0, 0, 0, 1)); },
+        [&](PassBuilder& pb, ColorOut& d) {
+            d.image = pb.colorAttachment(b, AttachmentLoad::clearColor(0, 0, 0, 1));
+        },
         [](const PassResources&, const ColorOut&, VkCommandBuffer) {});
     const ColorOut& pass = g.addPass<ColorOut>(
         "sneaky", PassKind::Graphics,
-        [&](PassBuilder& pb, ColorOut& d) { d.image = pb.colorAttachment(a, AttachmentLoad::clearColor(0, 0, 0, 1)); },
-        [&](const PassResources& r, const ColorOut&, VkCommandBuffer) { (void)r.image(other.image); });
+        [&](PassBuilder& pb, ColorOut& d) {
+            d.image = pb.colorAttachment(a, AttachmentLoad::clearColor(0, 0, 0, 1));
+        },
+        [&](const PassResources& r, const ColorOut&, VkCommandBuffer) {
+            (void)r.image(other.image);
+        });
     g.exportImage(pass.image, Access::SampledFragment);
     g.exportImage(other.image, Access::SampledFragment);
     try {

@@ -34,10 +34,11 @@ class GpuGraph : public ::testing::Test {
     static void expectNoValidationMessages() {
         const ValidationLog& log = context_->validationLog();
         std::string text;
-        for (const std::string& m : log.messages()) text += "\n  " + m;
-        EXPECT_FALSE(log.anyProblems()) << "validation said " << log.count(ValidationLog::Error)
-                                        << " error(s), " << log.count(ValidationLog::Warning)
-                                        << " warning(s):" << text;
+        for (const std::string& m : log.messages())
+            text += "\n  " + m;
+        EXPECT_FALSE(log.anyProblems())
+            << "validation said " << log.count(ValidationLog::Error) << " error(s), "
+            << log.count(ValidationLog::Warning) << " warning(s):" << text;
     }
 
     static Context& ctx() { return *context_; }
@@ -59,7 +60,8 @@ inline ImageDesc rgba8(uint32_t w, uint32_t h, uint32_t mips = 1) {
     return d;
 }
 
-inline VkBufferImageCopy copyRegion(uint32_t w, uint32_t h, uint32_t mip = 0, VkDeviceSize offset = 0,
+inline VkBufferImageCopy copyRegion(uint32_t w, uint32_t h, uint32_t mip = 0,
+                                    VkDeviceSize offset = 0,
                                     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT) {
     VkBufferImageCopy r{};
     r.bufferOffset = offset;

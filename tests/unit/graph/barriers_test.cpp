@@ -20,7 +20,8 @@ struct Expect {
 void expectBarriers(const std::vector<BarrierRecord>& got, const std::vector<Expect>& want,
                     const std::string& where) {
     std::string all;
-    for (const BarrierRecord& b : got) all += "\n  " + b.describe();
+    for (const BarrierRecord& b : got)
+        all += "\n  " + b.describe();
     ASSERT_EQ(got.size(), want.size()) << where << ":" << all;
     for (size_t i = 0; i < want.size(); ++i) {
         const BarrierRecord& b = got[i];
@@ -29,12 +30,18 @@ void expectBarriers(const std::vector<BarrierRecord>& got, const std::vector<Exp
         EXPECT_EQ(b.resource, w.resource);
         EXPECT_EQ(b.range.baseMip, w.baseMip);
         EXPECT_EQ(b.range.mipCount, w.mipCount);
-        EXPECT_EQ(b.srcStage, w.srcStage) << stageNames(b.srcStage) << " vs " << stageNames(w.srcStage);
-        EXPECT_EQ(b.srcAccess, w.srcAccess) << accessNames(b.srcAccess) << " vs " << accessNames(w.srcAccess);
-        EXPECT_EQ(b.oldLayout, w.oldLayout) << layoutName(b.oldLayout) << " vs " << layoutName(w.oldLayout);
-        EXPECT_EQ(b.dstStage, w.dstStage) << stageNames(b.dstStage) << " vs " << stageNames(w.dstStage);
-        EXPECT_EQ(b.dstAccess, w.dstAccess) << accessNames(b.dstAccess) << " vs " << accessNames(w.dstAccess);
-        EXPECT_EQ(b.newLayout, w.newLayout) << layoutName(b.newLayout) << " vs " << layoutName(w.newLayout);
+        EXPECT_EQ(b.srcStage, w.srcStage)
+            << stageNames(b.srcStage) << " vs " << stageNames(w.srcStage);
+        EXPECT_EQ(b.srcAccess, w.srcAccess)
+            << accessNames(b.srcAccess) << " vs " << accessNames(w.srcAccess);
+        EXPECT_EQ(b.oldLayout, w.oldLayout)
+            << layoutName(b.oldLayout) << " vs " << layoutName(w.oldLayout);
+        EXPECT_EQ(b.dstStage, w.dstStage)
+            << stageNames(b.dstStage) << " vs " << stageNames(w.dstStage);
+        EXPECT_EQ(b.dstAccess, w.dstAccess)
+            << accessNames(b.dstAccess) << " vs " << accessNames(w.dstAccess);
+        EXPECT_EQ(b.newLayout, w.newLayout)
+            << layoutName(b.newLayout) << " vs " << layoutName(w.newLayout);
     }
 }
 
@@ -42,7 +49,8 @@ constexpr auto NONE_S = VK_PIPELINE_STAGE_2_NONE;
 constexpr auto NONE_A = VK_ACCESS_2_NONE;
 constexpr auto UNDEF = VK_IMAGE_LAYOUT_UNDEFINED;
 constexpr auto COLOR_OUT = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-constexpr auto COLOR_RW = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+constexpr auto COLOR_RW =
+    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
 constexpr auto COLOR_W = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
 constexpr auto COLOR_L = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
 constexpr auto FRAG = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
@@ -76,8 +84,8 @@ TEST(GraphBarriers, ColorThenSampledThenExportedTransferSrc) {
     g.exportImage(post.image, Access::SampledFragment);
     g.compile();
     ASSERT_EQ(g.passes().size(), 2u);
-    expectBarriers(g.barriersBefore(0), {{"scene", 0, 1, NONE_S, NONE_A, UNDEF, COLOR_OUT, COLOR_RW, COLOR_L}},
-                   "draw");
+    expectBarriers(g.barriersBefore(0),
+                   {{"scene", 0, 1, NONE_S, NONE_A, UNDEF, COLOR_OUT, COLOR_RW, COLOR_L}}, "draw");
     expectBarriers(g.barriersBefore(1),
                    {{"scene", 0, 1, COLOR_OUT, COLOR_W, COLOR_L, FRAG, SAMPLED, READ_ONLY},
                     {"out", 0, 1, NONE_S, NONE_A, UNDEF, COLOR_OUT, COLOR_RW, COLOR_L}},
@@ -93,8 +101,9 @@ TEST(GraphBarriers, ColorThenSampledThenExportedTransferSrc) {
 TEST(GraphBarriers, MipChainTouchesOnlyTheRightLevels) {
     RenderGraph g;
     ImageHandle tex = g.createImage("tex", colorDesc(64, 4));
-    const Out& upload = pass(g, "upload", PassKind::Transfer,
-                             [&](PassBuilder& b, Out& o) { o.image = b.transferDst(tex, Subresource::mip(0)); });
+    const Out& upload = pass(g, "upload", PassKind::Transfer, [&](PassBuilder& b, Out& o) {
+        o.image = b.transferDst(tex, Subresource::mip(0));
+    });
     ImageHandle h = upload.image;
     for (uint32_t i = 0; i < 3; ++i) {
         h = pass(g, "down" + std::to_string(i), PassKind::Compute, [&](PassBuilder& b, Out& o) {
@@ -105,8 +114,8 @@ TEST(GraphBarriers, MipChainTouchesOnlyTheRightLevels) {
     g.exportImage(h, Access::SampledFragment);
     g.compile();
     ASSERT_EQ(g.passes().size(), 4u);
-    expectBarriers(g.barriersBefore(0), {{"tex", 0, 1, NONE_S, NONE_A, UNDEF, TRANSFER, T_WRITE, T_DST}},
-                   "upload");
+    expectBarriers(g.barriersBefore(0),
+                   {{"tex", 0, 1, NONE_S, NONE_A, UNDEF, TRANSFER, T_WRITE, T_DST}}, "upload");
     expectBarriers(g.barriersBefore(1),
                    {{"tex", 0, 1, TRANSFER, T_WRITE, T_DST, COMPUTE, SAMPLED, READ_ONLY},
                     {"tex", 1, 1, NONE_S, NONE_A, UNDEF, COMPUTE, S_WRITE, GENERAL}},
@@ -159,8 +168,9 @@ TEST(GraphBarriers, MipChainWithStorageReadsKeepsGeneralLayout) {
 TEST(GraphBarriers, ReadAfterReadNoBarrierWriteAfterReadExecutionOnly) {
     RenderGraph g;
     ImageHandle img = g.createImage("img", colorDesc());
-    ImageHandle v1 = pass(g, "write", PassKind::Compute,
-                          [&](PassBuilder& b, Out& o) { o.image = b.storageWrite(img); }).image;
+    ImageHandle v1 = pass(g, "write", PassKind::Compute, [&](PassBuilder& b, Out& o) {
+                         o.image = b.storageWrite(img);
+                     }).image;
     pass(g, "read1", PassKind::Compute, [&](PassBuilder& b, Out&) {
         b.storageRead(v1);
         b.sideEffect();
@@ -169,25 +179,28 @@ TEST(GraphBarriers, ReadAfterReadNoBarrierWriteAfterReadExecutionOnly) {
         b.storageRead(v1);
         b.sideEffect();
     });
-    ImageHandle v2 = pass(g, "overwrite", PassKind::Compute,
-                          [&](PassBuilder& b, Out& o) { o.image = b.storageWrite(v1); }).image;
+    ImageHandle v2 = pass(g, "overwrite", PassKind::Compute, [&](PassBuilder& b, Out& o) {
+                         o.image = b.storageWrite(v1);
+                     }).image;
     g.exportImage(v2, Access::StorageReadCompute);
     g.compile();
     ASSERT_EQ(g.passes().size(), 4u);
-    expectBarriers(g.barriersBefore(1), {{"img", 0, 1, COMPUTE, S_WRITE, GENERAL, COMPUTE, S_READ, GENERAL}},
-                   "read1");
+    expectBarriers(g.barriersBefore(1),
+                   {{"img", 0, 1, COMPUTE, S_WRITE, GENERAL, COMPUTE, S_READ, GENERAL}}, "read1");
     expectBarriers(g.barriersBefore(2), {}, "read2");
-    expectBarriers(g.barriersBefore(3), {{"img", 0, 1, COMPUTE, NONE_A, GENERAL, COMPUTE, S_WRITE, GENERAL}},
+    expectBarriers(g.barriersBefore(3),
+                   {{"img", 0, 1, COMPUTE, NONE_A, GENERAL, COMPUTE, S_WRITE, GENERAL}},
                    "overwrite");
-    expectBarriers(g.finalBarriers(), {{"img", 0, 1, COMPUTE, S_WRITE, GENERAL, COMPUTE, S_READ, GENERAL}},
-                   "exports");
+    expectBarriers(g.finalBarriers(),
+                   {{"img", 0, 1, COMPUTE, S_WRITE, GENERAL, COMPUTE, S_READ, GENERAL}}, "exports");
 }
 
 TEST(GraphBarriers, BufferReadersAccumulateAndLaterWriteWaitsForAll) {
     RenderGraph g;
     BufferHandle buf = g.createBuffer("vertices", {1024});
-    BufferHandle v1 = pass(g, "fill", PassKind::Transfer,
-                           [&](PassBuilder& b, Out& o) { o.buffer = b.write(buf, Access::TransferDst); }).buffer;
+    BufferHandle v1 = pass(g, "fill", PassKind::Transfer, [&](PassBuilder& b, Out& o) {
+                          o.buffer = b.write(buf, Access::TransferDst);
+                      }).buffer;
     for (const char* name : {"draw", "draw again"})
         pass(g, name, PassKind::Graphics, [&](PassBuilder& b, Out&) {
             b.read(v1, Access::VertexBuffer);
@@ -197,23 +210,26 @@ TEST(GraphBarriers, BufferReadersAccumulateAndLaterWriteWaitsForAll) {
         b.read(v1, Access::StorageBufferReadCompute);
         b.sideEffect();
     });
-    BufferHandle v2 = pass(g, "refill", PassKind::Transfer,
-                           [&](PassBuilder& b, Out& o) { o.buffer = b.write(v1, Access::TransferDst); }).buffer;
+    BufferHandle v2 = pass(g, "refill", PassKind::Transfer, [&](PassBuilder& b, Out& o) {
+                          o.buffer = b.write(v1, Access::TransferDst);
+                      }).buffer;
     g.exportBuffer(v2, Access::HostRead);
     g.compile();
     ASSERT_EQ(g.passes().size(), 5u);
     const auto VERTEX_IN = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT;
     const auto V_READ = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT;
     expectBarriers(g.barriersBefore(0), {}, "fill"); // fresh buffer: nothing to wait for
-    expectBarriers(g.barriersBefore(1), {{"vertices", 0, 1, TRANSFER, T_WRITE, UNDEF, VERTEX_IN, V_READ, UNDEF}},
+    expectBarriers(g.barriersBefore(1),
+                   {{"vertices", 0, 1, TRANSFER, T_WRITE, UNDEF, VERTEX_IN, V_READ, UNDEF}},
                    "draw");
     expectBarriers(g.barriersBefore(2), {}, "draw again");
     // A reader in another stage still needs the write made visible to it.
-    expectBarriers(g.barriersBefore(3), {{"vertices", 0, 1, TRANSFER, T_WRITE, UNDEF, COMPUTE, S_READ, UNDEF}},
-                   "cull");
-    expectBarriers(g.barriersBefore(4),
-                   {{"vertices", 0, 1, VERTEX_IN | COMPUTE, NONE_A, UNDEF, TRANSFER, T_WRITE, UNDEF}},
-                   "refill");
+    expectBarriers(g.barriersBefore(3),
+                   {{"vertices", 0, 1, TRANSFER, T_WRITE, UNDEF, COMPUTE, S_READ, UNDEF}}, "cull");
+    expectBarriers(
+        g.barriersBefore(4),
+        {{"vertices", 0, 1, VERTEX_IN | COMPUTE, NONE_A, UNDEF, TRANSFER, T_WRITE, UNDEF}},
+        "refill");
     expectBarriers(g.finalBarriers(),
                    {{"vertices", 0, 1, TRANSFER, T_WRITE, UNDEF, VK_PIPELINE_STAGE_2_HOST_BIT,
                      VK_ACCESS_2_HOST_READ_BIT, UNDEF}},
@@ -233,8 +249,8 @@ TEST(GraphBarriers, ImportedTextureAlreadySampledNeedsNoBarrier) {
                       }).image;
     g.exportImage(out, Access::TransferSrc);
     g.compile();
-    expectBarriers(g.barriersBefore(0), {{"target", 0, 1, NONE_S, NONE_A, UNDEF, COLOR_OUT, COLOR_RW, COLOR_L}},
-                   "draw");
+    expectBarriers(g.barriersBefore(0),
+                   {{"target", 0, 1, NONE_S, NONE_A, UNDEF, COLOR_OUT, COLOR_RW, COLOR_L}}, "draw");
 }
 
 TEST(GraphBarriers, DepthAttachmentAndPresent) {
@@ -252,16 +268,18 @@ TEST(GraphBarriers, DepthAttachmentAndPresent) {
                       }).image;
     g.exportImage(out, Access::Present);
     g.compile();
-    const auto TESTS = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-    const auto DEPTH_RW =
-        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    const auto TESTS =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    const auto DEPTH_RW = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     expectBarriers(g.barriersBefore(0),
                    {{"swapchain", 0, 1, NONE_S, NONE_A, UNDEF, COLOR_OUT, COLOR_RW, COLOR_L},
                     {"depth", 0, 1, NONE_S, NONE_A, UNDEF, TESTS, DEPTH_RW,
                      VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL}},
                    "forward");
     expectBarriers(g.finalBarriers(),
-                   {{"swapchain", 0, 1, COLOR_OUT, COLOR_W, COLOR_L, NONE_S, NONE_A, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR}},
+                   {{"swapchain", 0, 1, COLOR_OUT, COLOR_W, COLOR_L, NONE_S, NONE_A,
+                     VK_IMAGE_LAYOUT_PRESENT_SRC_KHR}},
                    "exports");
     // The depth buffer is not exported: its pass is kept through the color output only.
     EXPECT_EQ(g.lifetime(depth).first, 0u);

@@ -67,8 +67,9 @@ TEST(GraphCulling, PartialWriteKeepsEarlierWriterOfOtherMips) {
     // Writing mip 1 does not replace mip 0, so the pass that wrote mip 0 stays.
     RenderGraph g;
     ImageHandle img = g.createImage("chain", colorDesc(64, 2));
-    const Out& w0 = pass(g, "write mip 0", PassKind::Transfer,
-                         [&](PassBuilder& b, Out& o) { o.image = b.transferDst(img, Subresource::mip(0)); });
+    const Out& w0 = pass(g, "write mip 0", PassKind::Transfer, [&](PassBuilder& b, Out& o) {
+        o.image = b.transferDst(img, Subresource::mip(0));
+    });
     const Out& w1 = pass(g, "write mip 1", PassKind::Compute, [&](PassBuilder& b, Out& o) {
         o.image = b.storageWrite(w0.image, Subresource::mip(1));
     });
@@ -99,7 +100,8 @@ TEST(GraphCulling, FullOverwriteCullsEarlierWriter) {
 TEST(GraphCulling, OrderIsDeclarationOrderOfKeptPasses) {
     RenderGraph g;
     std::vector<ImageHandle> imgs;
-    for (int i = 0; i < 4; ++i) imgs.push_back(g.createImage("img" + std::to_string(i), colorDesc()));
+    for (int i = 0; i < 4; ++i)
+        imgs.push_back(g.createImage("img" + std::to_string(i), colorDesc()));
     const Out& p0 = pass(g, "p0", PassKind::Graphics,
                          [&](PassBuilder& b, Out& o) { o.image = b.colorAttachment(imgs[0]); });
     pass(g, "culled", PassKind::Graphics,

@@ -41,15 +41,15 @@ inline int passIndex(const RenderGraph& graph, const std::string& name) {
 }
 
 // Runs `fn`, expecting texel::Error whose message contains every string in `parts`.
-template <class Fn>
-void expectError(Fn&& fn, std::initializer_list<std::string> parts) {
+template <class Fn> void expectError(Fn&& fn, std::initializer_list<std::string> parts) {
     try {
         fn();
         ADD_FAILURE() << "expected texel::Error";
     } catch (const Error& e) {
         const std::string message = e.what();
         for (const std::string& p : parts)
-            EXPECT_NE(message.find(p), std::string::npos) << "'" << p << "' missing from: " << message;
+            EXPECT_NE(message.find(p), std::string::npos)
+                << "'" << p << "' missing from: " << message;
     }
 }
 

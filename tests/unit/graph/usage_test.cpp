@@ -15,8 +15,10 @@ TEST(GraphUsage, TableRowsAreConsistent) {
         }
     }
     EXPECT_EQ(accessInfo(Access::SampledFragment).layout, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    EXPECT_EQ(accessInfo(Access::StorageWriteCompute).imageUsage, VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT));
-    EXPECT_EQ(accessInfo(Access::IndexBuffer).bufferUsage, VkBufferUsageFlags(VK_BUFFER_USAGE_INDEX_BUFFER_BIT));
+    EXPECT_EQ(accessInfo(Access::StorageWriteCompute).imageUsage,
+              VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT));
+    EXPECT_EQ(accessInfo(Access::IndexBuffer).bufferUsage,
+              VkBufferUsageFlags(VK_BUFFER_USAGE_INDEX_BUFFER_BIT));
     EXPECT_EQ(accessInfo(Access::Present).layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
 }
 
@@ -27,8 +29,9 @@ TEST(GraphUsage, TransientUsageIsUnionOfAccesses) {
     ImageHandle img = g.createImage("img", d);
     ImageHandle other = g.createImage("other", colorDesc());
     BufferHandle buf = g.createBuffer("buf", {256, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT});
-    ImageHandle v1 = pass(g, "draw", PassKind::Graphics,
-                          [&](PassBuilder& b, Out& o) { o.image = b.colorAttachment(img); }).image;
+    ImageHandle v1 = pass(g, "draw", PassKind::Graphics, [&](PassBuilder& b, Out& o) {
+                         o.image = b.colorAttachment(img);
+                     }).image;
     const Out& post = pass(g, "post", PassKind::Graphics, [&](PassBuilder& b, Out& o) {
         b.sample(v1);
         o.image = b.colorAttachment(other);
@@ -41,9 +44,11 @@ TEST(GraphUsage, TransientUsageIsUnionOfAccesses) {
     g.exportImage(v1, Access::TransferSrc);
     g.exportImage(post.image, Access::SampledFragment);
     g.compile();
-    EXPECT_EQ(g.imageUsage(img), VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                                                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
-    EXPECT_EQ(g.imageUsage(other), VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT));
+    EXPECT_EQ(g.imageUsage(img),
+              VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+    EXPECT_EQ(g.imageUsage(other),
+              VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT));
     EXPECT_EQ(g.bufferUsage(buf), VkBufferUsageFlags(VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT |
                                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                                                      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT));
@@ -72,8 +77,9 @@ TEST(GraphDump, ContainsPassesCulledBarriersAndLifetimes) {
     g.exportImage(v, Access::SampledFragment);
     g.compile();
     const std::string text = g.dump();
-    for (const char* s : {"gbuffer", "culled 'unused pass'", "albedo", "v0->v1", "ColorAttachment",
-                          "(clear)", "barrier albedo", "final barrier", "passes 0..0", "exported as SampledFragment"})
+    for (const char* s :
+         {"gbuffer", "culled 'unused pass'", "albedo", "v0->v1", "ColorAttachment", "(clear)",
+          "barrier albedo", "final barrier", "passes 0..0", "exported as SampledFragment"})
         EXPECT_NE(text.find(s), std::string::npos) << "missing '" << s << "' in:\n" << text;
     const std::string dot = g.graphviz();
     EXPECT_NE(dot.find("digraph"), std::string::npos);

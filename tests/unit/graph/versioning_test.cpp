@@ -76,19 +76,22 @@ TEST(GraphVersioning, WrongKindOfAccessAndSubresourceRange) {
     {
         RenderGraph g;
         ImageHandle img = g.createImage("img", colorDesc());
-        pass(g, "p", PassKind::Graphics, [&](PassBuilder& b, Out&) { b.read(img, Access::VertexBuffer); });
+        pass(g, "p", PassKind::Graphics,
+             [&](PassBuilder& b, Out&) { b.read(img, Access::VertexBuffer); });
         expectError([&] { g.compile(); }, {"'p'", "img", "VertexBuffer", "buffer-only"});
     }
     {
         RenderGraph g;
         ImageHandle img = g.createImage("img", colorDesc(64, 3));
-        pass(g, "p", PassKind::Compute, [&](PassBuilder& b, Out&) { b.storageRead(img, Subresource::mip(3)); });
+        pass(g, "p", PassKind::Compute,
+             [&](PassBuilder& b, Out&) { b.storageRead(img, Subresource::mip(3)); });
         expectError([&] { g.compile(); }, {"'p'", "img", "3 mips"});
     }
     {
         RenderGraph g;
         ImageHandle img = g.createImage("img", colorDesc());
-        pass(g, "p", PassKind::Graphics, [&](PassBuilder& b, Out&) { b.read(img, Access::TransferDst); });
+        pass(g, "p", PassKind::Graphics,
+             [&](PassBuilder& b, Out&) { b.read(img, Access::TransferDst); });
         expectError([&] { g.compile(); }, {"'p'", "img", "TransferDst", "write()"});
     }
 }
