@@ -21,10 +21,10 @@ function(texel_test name label dir)
     endif()
     add_executable(${name} ${sources})
     target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-    # Suites named *Assets* use ../shared/assets: they get the `assets` label as well.
+    # Suites named *Assets* use ../shared/assets: they are labelled `assets` instead.
     gtest_discover_tests(${name} TEST_FILTER "-*Assets*" PROPERTIES LABELS ${label}
         ENVIRONMENT "TEXEL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
     gtest_discover_tests(${name} TEST_FILTER "*Assets*" TEST_SUFFIX ".assets"
-        PROPERTIES LABELS "${label}\\;assets"
+        PROPERTIES LABELS assets
         ENVIRONMENT "TEXEL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
 endfunction()
