@@ -7,3 +7,9 @@ set_target_properties(texel-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_
 add_executable(texel-bench-frame bench/frame_bench.cpp)
 target_link_libraries(texel-bench-frame PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-frame PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
+# texel-view: the same frames in a GLFW window.
+add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp texel-view/swapchain.cpp
+               texel-view/orbit_camera.cpp)
+target_link_libraries(texel-view PRIVATE texel_passes CLI11::CLI11 glfw)
+set_target_properties(texel-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

@@ -15,6 +15,7 @@ packages=(
     libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
     libglm-dev libglfw3-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
     libtinyobjloader-dev libgtest-dev libgmock-dev libbenchmark-dev
+    xvfb xauth  # texel-view's window test runs under a virtual X display
 )
 
 install_missing() {

@@ -37,6 +37,7 @@ ImageData shapeOf(VkFormat format, uint32_t w, uint32_t h) {
     auto make = [&](uint32_t c, PixelType t, ColorSpace cs) { return ImageData{w, h, c, t, cs, {}}; };
     switch (format) {
     case VK_FORMAT_R8G8B8A8_SRGB: return make(4, PixelType::U8, ColorSpace::SRGB);
+    case VK_FORMAT_B8G8R8A8_SRGB: return make(4, PixelType::U8, ColorSpace::SRGB); // caller swaps R, B
     case VK_FORMAT_R8G8B8A8_UNORM: return make(4, PixelType::U8, ColorSpace::Linear);
     case VK_FORMAT_R8_UNORM: return make(1, PixelType::U8, ColorSpace::Linear);
     case VK_FORMAT_R8_SRGB: return make(1, PixelType::U8, ColorSpace::SRGB);

@@ -65,7 +65,7 @@ Context::Context(const ContextOptions& options) {
     log_.setEcho(options.echoValidation);
     createInstance(options);
     pickPhysicalDevice(options.deviceName);
-    createDevice();
+    createDevice(options.swapchain);
 }
 
 Context::~Context() {
@@ -93,6 +93,11 @@ void Context::createInstance(const ContextOptions& options) {
     std::vector<const char*> extensions;
     const bool debugUtils = hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     if (debugUtils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    for (const std::string& e : options.instanceExtensions) {
+        if (!hasInstanceExtension(e.c_str()))
+            throw Error("the Vulkan instance lacks " + e + " (needed for a window)");
+        extensions.push_back(e.c_str());
+    }
     if (options.validation) {
         if (!hasLayer(kValidationLayer))
             throw Error("validation requested but VK_LAYER_KHRONOS_validation is not installed "
@@ -182,7 +187,7 @@ void Context::pickPhysicalDevice(const std::string& wanted) {
     features_.minStorageBufferOffsetAlignment = limits.minStorageBufferOffsetAlignment;
 }
 
-void Context::createDevice() {
+void Context::createDevice(bool swapchain) {
     // One queue family that does graphics + compute (+ transfer implicitly): enough for
     // a renderer whose frames are one command buffer, and all lavapipe has.
     uint32_t count = 0;
@@ -236,13 +241,18 @@ void Context::createDevice() {
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
 
-    const char* extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    std::vector<const char*> extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    if (swapchain) {
+        if (!hasDeviceExtension(physical_, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+            throw Error(deviceName_ + ": VK_KHR_swapchain is not supported");
+        extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    }
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &want;
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queueInfo;
-    info.enabledExtensionCount = 1;
-    info.ppEnabledExtensionNames = extensions;
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     TEXEL_VK(vkCreateDevice(physical_, &info, nullptr, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
     cmdPushDescriptorSet_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(

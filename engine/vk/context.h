@@ -17,6 +17,9 @@ struct ContextOptions {
     bool validation = false;     // Khronos validation layer + synchronization validation
     std::string deviceName;      // substring of the device name; empty = best available
     bool echoValidation = true;  // print validation messages as they arrive
+    // For a window: the surface extensions GLFW asks for, and VK_KHR_swapchain on the device.
+    std::vector<std::string> instanceExtensions;
+    bool swapchain = false;
 };
 
 // Optional features: queried once, enabled when present, so passes can fall back with a notice.
@@ -75,7 +78,7 @@ class Context {
   private:
     void createInstance(const ContextOptions& options);
     void pickPhysicalDevice(const std::string& wanted);
-    void createDevice();
+    void createDevice(bool swapchain);
 
     ValidationLog log_;
     bool validation_ = false;

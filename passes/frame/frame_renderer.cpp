@@ -4,25 +4,36 @@
 
 namespace texel {
 
-FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene)
+FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
+                             VkFormat displayFormat)
     : ctx_(ctx), allocator_(allocator), samplers_(ctx),
-      technique_(findTechnique(scene.technique).create(ctx, samplers_)), tonemap_(ctx, samplers_),
+      technique_(findTechnique(scene.technique).create(ctx, samplers_)),
+      tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera),
       frameBuffer_(allocator, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                    MemoryUsage::Upload, "frame uniforms") {
     gpuScene_ = std::make_unique<GpuScene>(ctx, allocator, scene);
 }
 
-RenderResult FrameRenderer::render(const RenderRequest& request) {
-    const Output& out = gpuScene_->scene().output;
-    const VkExtent2D extent{out.width, out.height};
-    FrameUniforms uniforms = gpuScene_->frameUniforms(float(out.width) / float(out.height));
+ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display,
+                                    ImageHandle* hdrOut) {
+    Scene view = gpuScene_->scene();
+    view.camera = camera_;
+    const FrameUniforms uniforms = makeFrameUniforms(view, float(extent.width) / float(extent.height));
     frameBuffer_.write(&uniforms, sizeof(uniforms));
 
-    RenderGraph graph;
     graph.useTransientCache(transients_);
     BufferHandle frame = graph.importBuffer(frameBuffer_.name(), frameBuffer_.handle(), frameBuffer_.size());
     ImageHandle hdr = technique_->record(graph, *gpuScene_, frame, extent);
-    ImageHandle display = tonemap_.record(graph, hdr, out.exposure, ToneMap::Clamp);
+    if (hdrOut) *hdrOut = hdr;
+    const Output& out = gpuScene_->scene().output;
+    return tonemap_.record(graph, hdr, out.exposure, ToneMap::Clamp, display);
+}
+
+RenderResult FrameRenderer::render(const RenderRequest& request) {
+    const Output& out = gpuScene_->scene().output;
+    RenderGraph graph;
+    ImageHandle hdr;
+    ImageHandle display = addFrame(graph, VkExtent2D{out.width, out.height}, {}, &hdr);
     Readback displayReadback(allocator_, graph, display, graph.imageDesc(display), "display");
     std::unique_ptr<Readback> hdrReadback;
     if (request.readHdr)

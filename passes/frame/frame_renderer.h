@@ -29,9 +29,23 @@ struct RenderResult {
 
 class FrameRenderer {
   public:
-    FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene);
+    // `displayFormat` is the format of the tonemapped output (a swapchain's, for a window).
+    FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
+                  VkFormat displayFormat = kDisplayFormat);
+
+    // Offscreen: renders, reads the display image (and optionally HDR) back.
     RenderResult render(const RenderRequest& request = {});
+
+    // Adds one frame to `graph`: technique, then tonemap into `display` (a new transient when
+    // not valid). Writes the frame uniforms, so the previous frame must have finished.
+    // Returns the display image handle and, through `hdr`, the radiance image.
+    ImageHandle addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display = {},
+                         ImageHandle* hdr = nullptr);
+
     const GpuScene& gpuScene() const { return *gpuScene_; }
+    const Camera& camera() const { return camera_; }
+    void setCamera(const Camera& camera) { camera_ = camera; }
+    const std::shared_ptr<TransientCache>& transients() const { return transients_; }
 
   private:
     Context& ctx_;
@@ -40,6 +54,7 @@ class FrameRenderer {
     std::unique_ptr<GpuScene> gpuScene_;
     std::unique_ptr<Technique> technique_;
     TonemapPass tonemap_;
+    Camera camera_;
     Buffer frameBuffer_;
     // Frames reuse their transient images instead of re-creating them.
     std::shared_ptr<TransientCache> transients_ = std::make_shared<TransientCache>();

@@ -1,0 +1,33 @@
+#include "tools/texel-view/orbit_camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace texel {
+
+OrbitCamera::OrbitCamera(const Camera& start) : base_(start) {
+    const glm::vec3 d = start.position - start.target;
+    distance_ = glm::length(d);
+    yaw_ = std::atan2(d.x, d.z);
+    pitch_ = std::asin(std::clamp(d.y / distance_, -1.0f, 1.0f));
+}
+
+void OrbitCamera::drag(double dx, double dy) {
+    yaw_ -= float(dx) * 0.01f;
+    // Stop short of the poles so the up vector never lines up with the view direction.
+    pitch_ = std::clamp(pitch_ + float(dy) * 0.01f, -1.5f, 1.5f);
+}
+
+void OrbitCamera::zoom(double steps) {
+    distance_ = std::clamp(distance_ * std::pow(0.9f, float(steps)), base_.near * 2.0f, base_.far * 0.5f);
+}
+
+Camera OrbitCamera::camera() const {
+    Camera c = base_;
+    c.position = c.target + distance_ * glm::vec3(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_),
+                                                  std::cos(pitch_) * std::cos(yaw_));
+    c.up = glm::vec3(0, 1, 0);
+    return c;
+}
+
+} // namespace texel

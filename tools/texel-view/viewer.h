@@ -1,0 +1,21 @@
+#pragma once
+// texel-view's window loop: each frame is one render graph (technique, tonemap into the
+// acquired swapchain image, exported for presentation), one submit, one present.
+#include "engine/scene/scene.h"
+
+#include <string>
+
+namespace texel {
+
+struct ViewerOptions {
+    Scene scene;
+    bool validate = false;
+    std::string device;
+    uint32_t frames = 0;        // stop after this many frames (0 = until closed)
+    std::string screenshot;     // write the last frame here (PNG) before exiting
+};
+
+// Returns the exit code (1 when --validate saw validation messages).
+int runViewer(const ViewerOptions& options);
+
+} // namespace texel
