@@ -1,9 +1,11 @@
 // compile(): validate -> cull -> order -> barriers (barriers.cpp) -> lifetimes.
+#include <cstdio>
 #include "engine/graph/render_graph.h"
 
 #include "engine/core/error.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace texel {
 namespace {
@@ -84,6 +86,14 @@ void RenderGraph::validate() const {
     }
 }
 
+namespace {
+std::string hex(uint32_t value) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%x", value);
+    return buf;
+}
+} // namespace
+
 void RenderGraph::validateUse(const PassNode& pass, const ResourceUse& use,
                               const std::vector<uint32_t>& imageVersion,
                               const std::vector<uint32_t>& bufferVersion) const {
@@ -161,6 +171,13 @@ void RenderGraph::validateUse(const PassNode& pass, const ResourceUse& use,
             throw Error(where + "uses " + res + " layers [" + std::to_string(r.baseLayer) + ", " +
                         std::to_string(layerEnd) + ") but it has " + std::to_string(d.layers) +
                         " layers");
+        // An imported image's usage flags are fixed: catch a missing one here, naming the pass,
+        // rather than as a validation error at record time.
+        const ImageNode& node = images_[use.index];
+        if (node.imported && (node.external.desc.usage & info.imageUsage) != info.imageUsage)
+            throw Error(where + "uses " + res + " as " + info.name +
+                        ", but the image was created without the usage flags that needs (0x" +
+                        hex(info.imageUsage & ~node.external.desc.usage) + ")");
         if (use.attachment && pass.kind != PassKind::Graphics)
             throw Error(where + "declares " + res +
                         " as an attachment, but it is not a Graphics pass");

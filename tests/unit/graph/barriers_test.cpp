@@ -241,6 +241,7 @@ TEST(GraphBarriers, ImportedTextureAlreadySampledNeedsNoBarrier) {
     ExternalImage ext;
     ext.image = reinterpret_cast<VkImage>(uintptr_t(0x1234));
     ext.desc = colorDesc(32, 1);
+    ext.desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     ImageHandle tex = g.importImage("texture", ext, ImageState::after(Access::SampledFragment));
     ImageHandle target = g.createImage("target", colorDesc());
     ImageHandle out = pass(g, "draw", PassKind::Graphics, [&](PassBuilder& b, Out& o) {
@@ -258,6 +259,7 @@ TEST(GraphBarriers, DepthAttachmentAndPresent) {
     ExternalImage swap;
     swap.image = reinterpret_cast<VkImage>(uintptr_t(0x99));
     swap.desc = colorDesc(32, 1);
+    swap.desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
     ImageHandle back = g.importImage("swapchain", swap);
     ImageDesc dd = colorDesc(32, 1);
     dd.format = VK_FORMAT_D32_SFLOAT;

@@ -125,3 +125,35 @@ TEST(GraphVersioning, QueriesBeforeCompileAreErrors) {
     RenderGraph g;
     expectError([&] { (void)g.passes(); }, {"compile()"});
 }
+
+namespace texel {
+namespace {
+
+TEST(GraphVersioning, ImportedImageWithoutTheNeededUsageIsAnErrorNamingPassAndImage) {
+    RenderGraph g;
+    ExternalImage ext;
+    ext.image = reinterpret_cast<VkImage>(uintptr_t(0x42));
+    ext.desc = colorDesc(16, 1);
+    ext.desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT; // no TRANSFER_DST
+    ImageHandle tex = g.importImage("texture", ext);
+    struct Data {
+        ImageHandle image;
+    };
+    const Data& d = g.addPass<Data>(
+        "upload", PassKind::Transfer,
+        [&](PassBuilder& b, Data& data) { data.image = b.write(tex, Access::TransferDst); },
+        [](const PassResources&, const Data&, VkCommandBuffer) {});
+    g.exportImage(d.image, Access::SampledFragment);
+    try {
+        g.compile();
+        FAIL() << "compile() accepted a TransferDst write to an image without TRANSFER_DST usage";
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("'upload'"), std::string::npos) << m;
+        EXPECT_NE(m.find("'texture'"), std::string::npos) << m;
+        EXPECT_NE(m.find("TransferDst"), std::string::npos) << m;
+    }
+}
+
+} // namespace
+} // namespace texel
