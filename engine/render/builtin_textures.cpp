@@ -51,7 +51,23 @@ ImageData makeBuiltinTexture(const std::string& name, uint32_t size) {
             return Rgb{uint8_t(40 + 200 * u), uint8_t(40 + 200 * v), uint8_t(u < 0.5f ? 200 : 60)};
         });
     }
-    throw InputError("unknown built-in texture '" + name + "' (built-in: checker, uv-grid, stripes, white)");
+    if (name == "grid") {
+        // Thin dark lines every 1/8 on a light ground.
+        const uint32_t cell = size / 8;
+        return fill(size, [cell](float, float, uint32_t x, uint32_t y) {
+            return (x % cell < 2 || y % cell < 2) ? Rgb{30, 30, 30} : Rgb{220, 220, 220};
+        });
+    }
+    throw InputError("unknown built-in texture '" + name + "' (built-in: checker, uv-grid, stripes, white, grid)");
+}
+
+FunctionTexture functionTextureOf(const std::string& texture) {
+    if (texture == "checker") return FunctionTexture::Checker;
+    if (texture == "stripes") return FunctionTexture::Stripes;
+    if (texture == "grid") return FunctionTexture::Grid;
+    if (texture == "uv-grid") return FunctionTexture::UvGrid;
+    if (texture == "white") return FunctionTexture::White;
+    return FunctionTexture::Image;
 }
 
 } // namespace texel

@@ -1,6 +1,7 @@
 #include "engine/render/frame_data.h"
 
 #include "engine/core/error.h"
+#include "engine/render/builtin_textures.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -39,6 +40,27 @@ DrawConstants makeDrawConstants(const MeshInstance& mesh) {
     return DrawConstants{mesh.transform(), glm::vec4(m.color, 1.0f),
                          glm::vec4(m.ambient, m.specular, m.shininess, 0.0f),
                          glm::vec4(m.uvScale, 0.0f, 0.0f)};
+}
+
+ProjectionBasis projectionBasis(glm::vec3 axis) {
+    const glm::vec3 a = glm::normalize(axis);
+    glm::vec3 up(0, 1, 0);
+    if (std::abs(a.y) > 0.999f) up = a.y > 0 ? glm::vec3(0, 0, -1) : glm::vec3(0, 0, 1);
+    const glm::vec3 r = glm::normalize(glm::cross(up, a));
+    return {r, glm::cross(a, r), a};
+}
+
+MappingUniforms makeMappingUniforms(const Material& m) {
+    MappingUniforms u{};
+    const ProjectionBasis b = projectionBasis(m.projectionAxis);
+    const glm::vec3 rows[3] = {b.r, b.u, b.a};
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec3 row = rows[i] / m.projectionScale;
+        u.toFrame[i] = glm::vec4(row, -glm::dot(row, m.projectionCenter));
+    }
+    u.mode = glm::ivec4(int(m.mapping), int(m.inverse), int(m.seam), int(functionTextureOf(m.texture)));
+    u.params = glm::vec4(m.triplanarSharpness, 0, 0, 0);
+    return u;
 }
 
 } // namespace texel

@@ -26,6 +26,25 @@ struct DrawConstants {
 };
 static_assert(sizeof(DrawConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
 
+// Per-draw texture-mapping parameters (std140 uniform, set 0 binding 2 of the forward pass):
+// they do not fit next to DrawConstants in 128 bytes of push constants.
+struct MappingUniforms {
+    // Rows of the affine object -> projection-frame transform:
+    //   q_i = dot(toFrame[i].xyz, p) + toFrame[i].w,  q = B^T (p - centre) / scale,
+    // B = (R, U, A): A the normalized axis, R, U completing a right-handed frame (projectionFrame).
+    glm::vec4 toFrame[3];
+    glm::ivec4 mode;  // x Mapping, y MappingInverse, z SeamHandling, w FunctionTexture
+    glm::vec4 params; // x triplanar sharpness
+};
+
+// The projection frame's basis for an axis: A = normalize(axis); "up" reference +Y, or -Z / +Z
+// when A is (anti)parallel to Y; R = normalize(cross(up, A)), U = cross(A, R). For A = +Z this
+// is the lecture's frame (R = X, U = Y); for the default A = +Y it is R = X, U = -Z.
+struct ProjectionBasis {
+    glm::vec3 r, u, a;
+};
+ProjectionBasis projectionBasis(glm::vec3 axis);
+
 // Vulkan-convention projection: right-handed view looking down -Z, depth in [0,1], and the
 // y axis flipped so +Y is up in the image.
 glm::mat4 viewMatrix(const Camera& camera);
@@ -33,5 +52,6 @@ glm::mat4 projectionMatrix(const Camera& camera, float aspect);
 
 FrameUniforms makeFrameUniforms(const Scene& scene, float aspect);
 DrawConstants makeDrawConstants(const MeshInstance& mesh);
+MappingUniforms makeMappingUniforms(const Material& material);
 
 } // namespace texel

@@ -1,6 +1,7 @@
 #pragma once
 // A Scene made ready for the GPU: meshes in device-local vertex/index buffers, textures as
-// sampled images with full mip chains, and the per-draw constants. Uploading runs one
+// sampled images with full mip chains (function textures are evaluated in the shader), and the
+// per-draw constants and mapping uniforms. Uploading runs one
 // render graph of transfer passes; afterwards every resource is in its sampled/vertex state.
 #include "engine/render/frame_data.h"
 #include "engine/resources/buffer.h"
@@ -22,7 +23,8 @@ struct GpuMesh {
 
 struct GpuDraw {
     const GpuMesh* mesh = nullptr;
-    const Image* texture = nullptr;
+    const Image* texture = nullptr; // a 1x1 placeholder for function textures (not sampled)
+    const Buffer* mapping = nullptr; // MappingUniforms, uniform buffer
     DrawConstants constants;
     const MeshInstance* instance = nullptr;
 };
@@ -38,6 +40,7 @@ class GpuScene {
   private:
     Scene scene_;
     std::vector<std::unique_ptr<GpuMesh>> meshes_;
+    std::vector<std::unique_ptr<Buffer>> mappings_; // one MappingUniforms per draw
     std::map<std::string, std::unique_ptr<Image>> textures_; // by built-in name or path
     std::vector<GpuDraw> draws_;
 };

@@ -16,7 +16,8 @@ glm::mat4 MeshInstance::transform() const {
 }
 
 const std::vector<std::string>& builtinTextureNames() {
-    static const std::vector<std::string> names{"checker", "uv-grid", "stripes", "white"};
+    // All are evaluated per fragment (shaders/common/function_textures.glsl).
+    static const std::vector<std::string> names{"checker", "uv-grid", "stripes", "white", "grid"};
     return names;
 }
 
@@ -26,7 +27,7 @@ bool isBuiltinTexture(const std::string& name) {
 }
 
 const std::vector<std::string>& shapeNames() {
-    static const std::vector<std::string> names{"plane", "cube", "sphere", "cylinder", "torus"};
+    static const std::vector<std::string> names{"plane", "cube", "sphere", "cylinder", "torus", "teapot"};
     return names;
 }
 
@@ -34,5 +35,22 @@ const std::vector<std::string>& textureFilterNames() {
     static const std::vector<std::string> names{"nearest", "bilinear", "trilinear", "anisotropic"};
     return names;
 }
+
+const std::vector<std::string>& mappingNames() {
+    static const std::vector<std::string> names{"uv", "planar", "cylindrical", "spherical", "cube", "triplanar"};
+    return names;
+}
+
+const std::vector<std::string>& mappingInverseNames() {
+    static const std::vector<std::string> names{"exact", "lecture"};
+    return names;
+}
+
+const std::vector<std::string>& seamHandlingNames() {
+    static const std::vector<std::string> names{"fixed", "naive"};
+    return names;
+}
+
+const std::string& nameOf(Mapping m) { return mappingNames().at(size_t(m)); }
 
 } // namespace texel

@@ -27,6 +27,19 @@ struct Light {
     float intensity = 1;
 };
 
+// How a surface point gets its texture coordinate (docs/mapping.md has every formula).
+//   UV: the mesh's per-vertex coordinates (the surface parameters of the built-in shapes).
+//   Planar, Cylindrical, Spherical, Cube: computed per fragment from the object-space position
+//   in the projection frame (axis, centre, scale); Triplanar blends three planar projections
+//   by the normal.
+enum class Mapping { UV, Planar, Cylindrical, Spherical, Cube, Triplanar };
+// Exact: the true inverse of the lecture's forward parametrization (atan2 / polar angle).
+// Lecture: the slide's rational "反求参数" formulas exactly as written (cylindrical, spherical).
+enum class MappingInverse { Exact, Lecture };
+// Fixed: seam-free derivatives (analytic gradients through the atan2 jump and the cube's face
+// edges, passed to textureGrad). Naive: implicit derivatives, so the seam artefact shows.
+enum class SeamHandling { Fixed, Naive };
+
 // Surface appearance: a texture modulated by a colour, lit with a Blinn-Phong style model.
 struct Material {
     // A built-in function texture name (see builtinTextureNames()) OR an absolute image path.
@@ -35,11 +48,20 @@ struct Material {
     float ambient = 0.1f, specular = 0.25f, shininess = 32;
     glm::vec2 uvScale{1, 1};
     std::string filter = "trilinear"; // one of textureFilterNames()
+
+    Mapping mapping = Mapping::UV;
+    MappingInverse inverse = MappingInverse::Exact;
+    SeamHandling seam = SeamHandling::Fixed;
+    // Object space: q = frame * (p - projectionCenter) / projectionScale, frame's z = axis.
+    glm::vec3 projectionAxis{0, 1, 0}; // not zero; normalized when the frame is built
+    glm::vec3 projectionCenter{0, 0, 0};
+    float projectionScale = 1; // > 0
+    float triplanarSharpness = 4; // blend weights |n_i|^k, k > 0
 };
 
 // One object in the scene: either a procedural shape or an OBJ file, placed by a transform.
 struct MeshInstance {
-    std::string shape;          // plane|cube|sphere|cylinder|torus; empty when file is set
+    std::string shape;          // plane|cube|sphere|cylinder|torus|teapot; empty when file is set
     std::filesystem::path file; // OBJ, absolute (resolved relative to the scene file's folder)
     glm::vec3 translate{0}, rotate{0} /* Euler degrees, applied X then Y then Z */, scale{1, 1, 1};
     Material material;
@@ -69,6 +91,12 @@ struct Scene {
 // Any other Material::texture value is an image path.
 const std::vector<std::string>& builtinTextureNames();
 bool isBuiltinTexture(const std::string& name);
+
+// Names of the enums above as scene files spell them ("uv", "planar", ...), in enum order.
+const std::vector<std::string>& mappingNames();
+const std::vector<std::string>& mappingInverseNames();
+const std::vector<std::string>& seamHandlingNames();
+const std::string& nameOf(Mapping m);
 
 // Names accepted for MeshInstance::shape and Material::filter.
 const std::vector<std::string>& shapeNames();

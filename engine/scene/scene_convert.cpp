@@ -14,6 +14,18 @@ bool oneOf(const std::string& value, const std::vector<std::string>& names) {
     return std::find(names.begin(), names.end(), value) != names.end();
 }
 
+// Reads `key` as one of `names` into the enum `out` (names are in enum order).
+template <class E>
+void readEnum(const TableReader& r, std::string_view key, const std::vector<std::string>& names, E& out) {
+    std::string value;
+    if (!r.string(key, value))
+        return;
+    auto it = std::find(names.begin(), names.end(), value);
+    if (it == names.end())
+        r.fail(key, "must be one of " + joinNames(names) + "; got '" + value + "'");
+    out = E(it - names.begin());
+}
+
 bool allAtLeast(const glm::vec3& v, float lo) { return v.x >= lo && v.y >= lo && v.z >= lo; }
 
 std::filesystem::path resolve(const std::filesystem::path& base, const std::string& path) {
@@ -88,6 +100,22 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
     if (r.string("filter", m.filter) && !oneOf(m.filter, textureFilterNames()))
         r.fail("filter", "must be one of " + joinNames(textureFilterNames()) + "; got '" +
                              m.filter + "'");
+    readEnum(r, "mapping", mappingNames(), m.mapping);
+    readEnum(r, "inverse", mappingInverseNames(), m.inverse);
+    readEnum(r, "seam", seamHandlingNames(), m.seam);
+    // The lecture gives inverse formulas for the cylinder and the sphere only.
+    if (m.inverse == MappingInverse::Lecture && m.mapping != Mapping::Cylindrical &&
+        m.mapping != Mapping::Spherical)
+        r.fail("inverse", "'lecture' needs mapping cylindrical or spherical (the lecture's formulas), "
+                          "mapping is '" + nameOf(m.mapping) + "'");
+    // A zero axis has no direction to project along (and normalizing it gives NaN).
+    if (r.vec3("projection_axis", m.projectionAxis) && !(glm::length(m.projectionAxis) > 1e-6f))
+        r.fail("projection_axis", "must not be zero");
+    r.vec3("projection_center", m.projectionCenter);
+    if (r.number("projection_scale", m.projectionScale) && !(m.projectionScale > 0))
+        r.fail("projection_scale", "must be greater than 0, got " + formatNumber(m.projectionScale));
+    if (r.number("triplanar_sharpness", m.triplanarSharpness) && !(m.triplanarSharpness > 0))
+        r.fail("triplanar_sharpness", "must be greater than 0, got " + formatNumber(m.triplanarSharpness));
     return m;
 }
 
@@ -113,7 +141,9 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
         r.fail("scale", "components must be greater than 0");
     if (const toml::table* t = r.table("material")) {
         TableReader mr(*t, r.dotted("material"),
-                       {"texture", "color", "ambient", "specular", "shininess", "uv_scale", "filter"},
+                       {"texture", "color", "ambient", "specular", "shininess", "uv_scale", "filter",
+                        "mapping", "inverse", "seam", "projection_axis", "projection_center",
+                        "projection_scale", "triplanar_sharpness"},
                        r.fallback());
         mesh.material = readMaterial(mr, baseDir);
     }

@@ -16,7 +16,8 @@ ForwardPass::ForwardPass(Context& ctx, SamplerCache& samplers)
     desc.shaders = {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
                     {spirvOf(spv_forward_mesh_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
     desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+                     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                     {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     desc.pushConstantBytes = sizeof(DrawConstants);
     desc.vertices.stride = sizeof(Vertex);
     desc.vertices.attributes = {
@@ -55,7 +56,7 @@ ImageHandle ForwardPass::record(RenderGraph& graph, const GpuScene& scene, Buffe
     struct Data {
         ImageHandle color, depth;
         BufferHandle frame;
-        std::vector<BufferHandle> vertices, indices;
+        std::vector<BufferHandle> vertices, indices, mappings;
         std::vector<ImageHandle> textures;
     };
     ImageDesc colorDesc{ImageKind::Image2D, kHdrFormat, extent.width, extent.height};
@@ -65,9 +66,11 @@ ImageHandle ForwardPass::record(RenderGraph& graph, const GpuScene& scene, Buffe
     const glm::vec3 bg = scene.scene().output.background;
 
     // The draws' buffers and textures are imported so the graph knows the pass reads them.
-    std::vector<BufferHandle> vertices, indices;
+    std::vector<BufferHandle> vertices, indices, mappings;
     std::vector<ImageHandle> textures;
     for (const GpuDraw& d : scene.draws()) {
+        mappings.push_back(graph.importBuffer(d.mapping->name(), d.mapping->handle(), d.mapping->size(),
+                                              BufferState::after(Access::UniformGraphics)));
         vertices.push_back(graph.importBuffer(d.mesh->vertices.name(), d.mesh->vertices.handle(),
                                               d.mesh->vertices.size(), BufferState::after(Access::VertexBuffer)));
         indices.push_back(graph.importBuffer(d.mesh->indices.name(), d.mesh->indices.handle(),
@@ -89,6 +92,7 @@ ImageHandle ForwardPass::record(RenderGraph& graph, const GpuScene& scene, Buffe
                 out.vertices.push_back(b.read(vertices[i], Access::VertexBuffer));
                 out.indices.push_back(b.read(indices[i], Access::IndexBuffer));
                 out.textures.push_back(b.read(textures[i], Access::SampledFragment));
+                out.mappings.push_back(b.read(mappings[i], Access::UniformGraphics));
             }
         },
         [this, &scene, samplers](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
@@ -98,7 +102,9 @@ ImageHandle ForwardPass::record(RenderGraph& graph, const GpuScene& scene, Buffe
                 const GpuDraw& draw = scene.draws()[i];
                 VkDescriptorImageInfo tex{samplers[i], res.view(d.textures[i]),
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {bufferWrite(0, &frameInfo), imageWrite(1, &tex)};
+                VkDescriptorBufferInfo mappingInfo{res.buffer(d.mappings[i]), 0, sizeof(MappingUniforms)};
+                VkWriteDescriptorSet writes[] = {bufferWrite(0, &frameInfo), imageWrite(1, &tex),
+                                                 bufferWrite(2, &mappingInfo)};
                 pipeline_.push(cmd, writes);
                 pipeline_.pushConstants(cmd, draw.constants);
                 VkBuffer vb = res.buffer(d.vertices[i]);

@@ -1,6 +1,8 @@
 #pragma once
-// The forward pass: draws every mesh of a GpuScene with its base texture (UV mapping,
-// trilinear sampling) and Blinn-Phong lighting into an HDR color target with depth.
+// The forward pass: draws every mesh of a GpuScene with its base texture and Blinn-Phong
+// lighting into an HDR color target with depth. The texture is an image or a function texture
+// (function_textures.glsl); its coordinate comes from the material's mapping, computed per
+// fragment (uv, planar, cylindrical, spherical, cube, triplanar: mapping.glsl, docs/mapping.md).
 // It is the pass later techniques extend or replace.
 #include "engine/graph/render_graph.h"
 #include "engine/render/gpu_scene.h"

@@ -70,8 +70,8 @@ TEST(SceneDefaults, TransformOrder) {
 
 TEST(SceneDefaults, BuiltinTextureNames) {
     const auto& names = builtinTextureNames();
-    ASSERT_EQ(names.size(), 4u);
-    for (const char* n : {"checker", "uv-grid", "stripes", "white"})
+    ASSERT_EQ(names.size(), 5u);
+    for (const char* n : {"checker", "uv-grid", "stripes", "white", "grid"})
         EXPECT_TRUE(isBuiltinTexture(n)) << n;
     EXPECT_FALSE(isBuiltinTexture("wood.png"));
 }

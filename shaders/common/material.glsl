@@ -1,0 +1,22 @@
+// Per-draw texture-mapping parameters of the forward pass (std140 uniform, set 0 binding 2).
+// Must match MappingUniforms in engine/render/frame_data.h.
+#ifndef TEXEL_MATERIAL_GLSL
+#define TEXEL_MATERIAL_GLSL
+
+layout(set = 0, binding = 2, std140) uniform Mapping {
+    vec4 toFrame[3]; // rows of the affine object -> projection-frame transform
+    ivec4 mode;      // x mapping, y inverse, z seam, w function texture (TEXEL_FN_*)
+    vec4 params;     // x triplanar sharpness
+} mapping;
+
+vec3 toProjectionFrame(vec3 p) {
+    return vec3(dot(mapping.toFrame[0].xyz, p) + mapping.toFrame[0].w,
+                dot(mapping.toFrame[1].xyz, p) + mapping.toFrame[1].w,
+                dot(mapping.toFrame[2].xyz, p) + mapping.toFrame[2].w);
+}
+// Directions rotate with the frame only (its scale is uniform).
+vec3 toProjectionFrameDirection(vec3 d) {
+    return vec3(dot(mapping.toFrame[0].xyz, d), dot(mapping.toFrame[1].xyz, d), dot(mapping.toFrame[2].xyz, d));
+}
+
+#endif
