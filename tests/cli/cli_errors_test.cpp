@@ -111,10 +111,26 @@ TEST_F(CliErrors, TextureLargerThanDeviceLimit) {
     expectInputError(sceneWithTexture(big).string(), "exceeds the device limit");
 }
 
-TEST_F(CliErrors, GoodRenderWritesFile) {
-    const CliRun r = runTexelRender("quad --width 64 --height 48 -o " + out.string());
+TEST_F(CliErrors, GoodRenderWritesFileWithNoValidationMessages) {
+    // --validate exits 1 if the layer (with synchronization validation) said anything.
+    const CliRun r = runTexelRender("default --validate --width 96 --height 64 -o " + out.string());
     EXPECT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_EQ(r.stderrText, "");
     EXPECT_TRUE(fs::exists(out));
+}
+
+TEST_F(CliErrors, TimingsListEveryPass) {
+    const std::string command = std::string(TEXEL_RENDER_EXE) + " quad --timings --width 64 --height 64 -o " +
+                                out.string() + " 2>/dev/null";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string text;
+    std::array<char, 512> buf;
+    while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) text.append(buf.data(), n);
+    EXPECT_EQ(pclose(pipe), 0);
+    std::printf("%s", text.c_str());
+    for (const char* pass : {"forward", "tonemap", "readback display", "total"})
+        EXPECT_NE(text.find(pass), std::string::npos) << "no timing line for " << pass;
+    EXPECT_NE(text.find(" ms"), std::string::npos);
 }
 
 } // namespace
