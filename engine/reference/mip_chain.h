@@ -23,6 +23,22 @@ struct MipChain {
 // The input must be linear (see requireLinearImage).
 MipChain buildMipChain(const ImageData& linearImage);
 
+// How one level of a stored chain is reduced from the level above it.
+enum class MipReduce {
+    Box,      // the area-weighted box of buildMipChain
+    Lanczos2, // Lanczos-windowed sinc (a = 2) stretched by the size ratio, clamp to edge
+    Min,      // min / max over the texels the box touches (height-map bound chains)
+    Max,
+};
+
+// A chain as a GPU generator stores it: every level in level0's pixel type and colour space,
+// each computed from the previous *stored* level (decode sRGB -> filter in double -> encode ->
+// round to nearest), so it goes through the same quantization as a GPU chain. 8-bit sRGB is
+// decoded and re-encoded (RGB; alpha is linear). Channels 1-4; levels[0] is a copy of level0.
+std::vector<ImageData> buildStoredMipChain(const ImageData& level0, MipReduce reduce);
+// One step of that chain: the next (stored) level of `level`.
+ImageData reduceStoredLevel(const ImageData& level, MipReduce reduce);
+
 // Number of levels of a full chain for a width x height image: floor(log2(max)) + 1.
 uint32_t mipLevelCount(uint32_t width, uint32_t height);
 

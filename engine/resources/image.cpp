@@ -76,7 +76,10 @@ Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& n
     info.usage = d.usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     if (d.kind == ImageKind::Cube) info.flags |= VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
-    if (d.mutableFormat) info.flags |= VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
+    // EXTENDED_USAGE: usages only some view format supports (STORAGE on an sRGB image, written
+    // through a UNORM view) are allowed on a mutable-format image.
+    if (d.mutableFormat)
+        info.flags |= VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT | VK_IMAGE_CREATE_EXTENDED_USAGE_BIT;
     TEXEL_VK(vkCreateImage(ctx.device(), &info, nullptr, &image_));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device(), image_, &req);
@@ -84,8 +87,17 @@ Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& n
     TEXEL_VK(vkBindImageMemory(ctx.device(), image_, allocation_.memory, allocation_.offset));
     ctx.setName(VK_OBJECT_TYPE_IMAGE, uint64_t(image_), name);
 
+    // The image's own-format views cannot carry usages that format lacks (e.g. STORAGE on
+    // sRGB): restrict them; other-format views (storageMipView) carry those usages instead.
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), d.format, &props);
+    VkImageViewUsageCreateInfo viewUsage{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
+    viewUsage.usage = d.usage;
+    if (!(props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
+        viewUsage.usage &= ~VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT);
     auto makeView = [&](VkImageViewType type, uint32_t baseMip, uint32_t mips) {
         VkImageViewCreateInfo v{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        if (viewUsage.usage != d.usage) v.pNext = &viewUsage;
         v.image = image_;
         v.viewType = type;
         v.format = d.format;

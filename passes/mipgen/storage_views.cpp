@@ -1,0 +1,52 @@
+#include "passes/mipgen/storage_views.h"
+
+#include "engine/vk/check.h"
+
+namespace texel {
+
+bool isSrgbFormat(VkFormat f) {
+    return f == VK_FORMAT_R8G8B8A8_SRGB || f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_R8_SRGB;
+}
+
+VkFormat storageFormat(VkFormat f) {
+    switch (f) {
+    case VK_FORMAT_R8G8B8A8_SRGB:
+        return VK_FORMAT_R8G8B8A8_UNORM;
+    case VK_FORMAT_B8G8R8A8_SRGB:
+        return VK_FORMAT_B8G8R8A8_UNORM;
+    case VK_FORMAT_R8_SRGB:
+        return VK_FORMAT_R8_UNORM;
+    default:
+        return f;
+    }
+}
+
+StorageViews::~StorageViews() {
+    for (const Entry& e : views_)
+        vkDestroyImageView(device_, e.view, nullptr);
+}
+
+VkImageView StorageViews::level(Context& ctx, VkImage image, const ImageDesc& desc,
+                                uint32_t level) {
+    for (const Entry& e : views_)
+        if (e.image == image && e.level == level) return e.view;
+    VkImageViewCreateInfo v{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    v.image = image;
+    v.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+    v.format = storageFormat(desc.format);
+    const uint32_t layers = desc.kind == ImageKind::Cube ? 6 : desc.layers;
+    v.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, layers};
+    // Sampled (texelFetch of the level read) and storage (the level written) only, so the view
+    // stays valid whatever else the image's usage holds.
+    VkImageViewUsageCreateInfo usage{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
+    usage.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    v.pNext = &usage;
+    VkImageView view;
+    TEXEL_VK(vkCreateImageView(ctx.device(), &v, nullptr, &view));
+    ctx.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(view),
+                "storage view mip " + std::to_string(level));
+    views_.push_back({image, level, view});
+    return view;
+}
+
+} // namespace texel
