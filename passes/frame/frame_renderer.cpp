@@ -45,6 +45,7 @@ RenderResult FrameRenderer::render(const RenderRequest& request) {
     RenderResult result;
     result.timings = graph.run(ctx_, allocator_, options);
     result.graphDump = graph.dump();
+    result.graphDot = graph.graphviz();
     result.display = displayReadback.result();
     if (hdrReadback) result.hdr = hdrReadback->result();
     return result;

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     app.add_flag("--exact-timings", cmd.exactTimings,
                  "like --timings, but submit each pass alone so graphics passes are timed exactly");
     app.add_flag("--dump-graph", cmd.dumpGraph, "print the compiled render graph");
+    app.add_option("--graphviz", cmd.graphvizFile, "write the compiled render graph as graphviz dot to FILE");
     app.add_flag("--list", list, "list techniques and built-in scenes");
 
     try {

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 namespace texel {
 namespace {
@@ -15,6 +16,17 @@ bool hasExtension(const std::string& path, const char* ext) {
     std::string e = std::filesystem::path(path).extension().string();
     for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
     return e == ext;
+}
+
+// Written whole or not at all, like the images.
+void writeTextFile(const std::string& path, const std::string& text) {
+    const std::filesystem::path target(path), temp = target.string() + ".tmp";
+    {
+        std::ofstream out(temp, std::ios::binary);
+        out << text;
+        if (!out) throw InputError(path + ": cannot write");
+    }
+    std::filesystem::rename(temp, target);
 }
 
 void printTimings(const std::vector<PassTiming>& timings, const std::string& device) {
@@ -64,6 +76,7 @@ int runRender(const RenderCommand& cmd) {
     saveImage(cmd.output, exr ? result.hdr : result.display);
 
     if (cmd.dumpGraph) std::printf("%s\n", result.graphDump.c_str());
+    if (!cmd.graphvizFile.empty()) writeTextFile(cmd.graphvizFile, result.graphDot);
     if (cmd.timings || cmd.exactTimings) printTimings(result.timings, ctx.deviceName());
     if (cmd.validate && ctx.validationLog().anyProblems()) {
         std::fprintf(stderr, "texel-render: the validation layer reported %zu warning(s) and %zu error(s)\n",

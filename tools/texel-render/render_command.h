@@ -14,6 +14,7 @@ struct RenderCommand {
     bool timings = false;
     bool exactTimings = false;
     bool dumpGraph = false;
+    std::string graphvizFile; // write the compiled graph as graphviz dot here
 };
 
 // Renders as asked and writes the output file. Returns the process exit code; throws
