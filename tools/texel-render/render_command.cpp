@@ -36,7 +36,7 @@ void printTimings(const std::vector<PassTiming>& timings, const std::string& dev
     }
     double total = 0;
     bool approximate = false;
-    std::printf("GPU time per pass on %s:\n", device.c_str());
+    std::printf("GPU time per pass on %s (steady state, after a warm-up frame):\n", device.c_str());
     for (const PassTiming& t : timings) {
         std::printf("  %-32s %9.3f ms%s\n", t.name.c_str(), t.ms, t.approximate ? "  ~" : "");
         total += t.ms;
@@ -71,6 +71,9 @@ int runRender(const RenderCommand& cmd) {
         request.readHdr = exr;
         request.timings = cmd.timings || cmd.exactTimings;
         request.submitPerPass = cmd.exactTimings;
+        // The first frame pays for llvmpipe's shader compilation and transient creation; timings
+        // are of a second, steady-state frame.
+        if (request.timings) renderer.render();
         result = renderer.render(request);
     }
     saveImage(cmd.output, exr ? result.hdr : result.display);
