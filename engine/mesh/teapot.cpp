@@ -76,7 +76,7 @@ Mesh makeTeapot(int segments, bool keepUVs) {
         auto emit = [&](uint32_t a, uint32_t b, uint32_t c) {
             const glm::vec3 e = glm::cross(mesh.vertices[b].position - mesh.vertices[a].position,
                                            mesh.vertices[c].position - mesh.vertices[a].position);
-            if (glm::length(e) < 1e-10f) return; // collapsed rows give zero-area triangles
+            if (glm::length(e) < 1e-7f) return; // collapsed rows: zero area up to rounding (real ones ~1e-3)
             mesh.indices.insert(mesh.indices.end(), {a, b, c});
         };
         // (i, j) -> (i, j+1) is +Pu, (i, j) -> (i+1, j) is +Pv: CCW about Pu x Pv.
