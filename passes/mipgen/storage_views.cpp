@@ -28,24 +28,34 @@ StorageViews::~StorageViews() {
 
 VkImageView StorageViews::level(Context& ctx, VkImage image, const ImageDesc& desc,
                                 uint32_t level) {
+    return make(ctx, image, desc, level, true);
+}
+
+VkImageView StorageViews::sampled2D(Context& ctx, VkImage image, const ImageDesc& desc) {
+    return make(ctx, image, desc, 0, false);
+}
+
+VkImageView StorageViews::make(Context& ctx, VkImage image, const ImageDesc& desc,
+                               uint32_t level, bool array) {
     for (const Entry& e : views_)
-        if (e.image == image && e.level == level) return e.view;
+        if (e.image == image && e.level == level && e.array == array) return e.view;
     VkImageViewCreateInfo v{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     v.image = image;
-    v.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+    v.viewType = array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     v.format = storageFormat(desc.format);
-    const uint32_t layers = desc.kind == ImageKind::Cube ? 6 : desc.layers;
+    const uint32_t layers = !array ? 1 : desc.kind == ImageKind::Cube ? 6 : desc.layers;
     v.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, layers};
     // Sampled (texelFetch of the level read) and storage (the level written) only, so the view
     // stays valid whatever else the image's usage holds.
     VkImageViewUsageCreateInfo usage{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
-    usage.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    usage.usage = array ? VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT
+                        : VK_IMAGE_USAGE_SAMPLED_BIT;
     v.pNext = &usage;
     VkImageView view;
     TEXEL_VK(vkCreateImageView(ctx.device(), &v, nullptr, &view));
     ctx.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(view),
                 "storage view mip " + std::to_string(level));
-    views_.push_back({image, level, view});
+    views_.push_back({image, level, array, view});
     return view;
 }
 

@@ -28,10 +28,16 @@ class StorageViews {
     // usable as a sampled and a storage image (the image needs both usages).
     VkImageView level(Context& ctx, VkImage image, const ImageDesc& desc, uint32_t level);
 
+    // A 2D view of mip 0, layer 0, in storageFormat(), for sampling (texelFetch of stored bytes).
+    VkImageView sampled2D(Context& ctx, VkImage image, const ImageDesc& desc);
+
   private:
+    VkImageView make(Context& ctx, VkImage image, const ImageDesc& desc, uint32_t level,
+                     bool array);
     struct Entry {
         VkImage image;
         uint32_t level;
+        bool array;
         VkImageView view;
     };
     VkDevice device_;

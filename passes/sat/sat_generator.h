@@ -1,0 +1,54 @@
+#pragma once
+// SatGenerator: the summed-area table (Crow 1984) of an image, by compute passes in the render
+// graph: S(x, y) = sum of texels (x', y') with x' <= x, y' <= y, per channel.
+//
+// Two O(n) scans: one invocation per row, then one per column (or per 4 columns as a uvec4).
+// - 8-bit sources (R8, R8G8, RGBA8 UNORM, RGBA8 sRGB read as its stored bytes): uint32 sums of
+//   the 0..255 values, exact up to 4096x4096 (255 * 4096^2 < 2^32).
+// - float sources (R16F, R32F, RGBA16F, RGBA32F): float32 sums of (texel - image mean), Hensley
+//   et al. 2005; the mean (vec4) goes to its own buffer. A box sum is then
+//   S(x1,y1) - S(x0,y1) - S(x1,y0) + S(x0,y0) + mean * area.
+// Layout: row-major, `channels` (1 or 4; 2-channel sources use 4) 32-bit values per texel.
+//
+//   SatGenerator sat(ctx);
+//   SatLayout layout = satLayout(desc);            // sizes the buffers
+//   auto out = sat.record(graph, image, desc, tableHandle, meanHandle);
+#include "engine/graph/render_graph.h"
+#include "engine/render/pipeline.h"
+
+namespace texel {
+
+struct SatLayout {
+    uint32_t width = 0, height = 0;
+    uint32_t channels = 1; // 32-bit values per texel: 1 or 4
+    bool integer = true;   // uint32 (8-bit source) or float32 minus the mean
+    VkDeviceSize bytes = 0;
+};
+
+// Throws InputError naming `name` for sources SatGenerator cannot take (size 0 or over
+// 4096x4096 for 8-bit sources, unsupported format, not a single-layer 2D image).
+SatLayout satLayout(const ImageDesc& source, const std::string& name = "image");
+
+class SatGenerator {
+  public:
+    explicit SatGenerator(Context& ctx);
+    ~SatGenerator();
+    SatGenerator(const SatGenerator&) = delete;
+    SatGenerator& operator=(const SatGenerator&) = delete;
+
+    struct Result {
+        BufferHandle table;
+        BufferHandle mean; // float sources only
+    };
+    // Adds the passes reading mip 0 of `source` and writing `table` (>= satLayout().bytes, with
+    // STORAGE usage) and, for float sources, `mean` (16 bytes). Returns the handles written.
+    Result record(RenderGraph& graph, ImageHandle source, const ImageDesc& desc, BufferHandle table,
+                  BufferHandle mean = {}, const std::string& name = "image");
+
+  private:
+    Context& ctx_;
+    Pipeline rows_, columns_, meanRows_, meanTotal_;
+    VkSampler sampler_ = VK_NULL_HANDLE;
+};
+
+} // namespace texel
