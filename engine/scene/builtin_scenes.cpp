@@ -119,10 +119,138 @@ height = 512
 background = [0.02, 0.02, 0.03]
 )";
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 3> scenes{{
+// The lecture's cylindrical mapping (docs/mapping.md): the same uv-grid cylinder with the
+// exact inverse (left: u = atan2 / 2pi, the image wraps once, upright) and the slide's
+// "反求参数" formula (right: u = x / (1 + |y|), stereographic, folded: both halves of the
+// circle show the same [-1, 1] range, mirrored about the axis plane facing the viewer).
+// The projection centre and scale map the side's height 2 onto v in [0, 1].
+constexpr std::string_view mappingCylinderScene = R"(name = "mapping-cylinder"
+
+[camera]
+position = [0.0, 1.6, 5.2]
+target = [0.0, 0.0, 0.0]
+fov = 40
+
+[[light]]
+type = "directional"
+direction = [-0.3, -0.5, -1.0]
+
+[[mesh]]
+shape = "cylinder"
+translate = [-1.25, 0.0, 0.0]
+rotate = [0.0, 30.0, 0.0]
+[mesh.material]
+texture = "uv-grid"
+mapping = "cylindrical"
+inverse = "exact"
+projection_center = [0.0, -1.0, 0.0]
+projection_scale = 2.0
+ambient = 0.35
+specular = 0.1
+
+[[mesh]]
+shape = "cylinder"
+translate = [1.25, 0.0, 0.0]
+rotate = [0.0, 30.0, 0.0]
+[mesh.material]
+texture = "uv-grid"
+mapping = "cylindrical"
+inverse = "lecture"
+projection_center = [0.0, -1.0, 0.0]
+projection_scale = 2.0
+ambient = 0.35
+specular = 0.1
+
+[output]
+width = 512
+height = 288
+background = [0.02, 0.02, 0.03]
+)";
+
+// The lecture's spherical mapping: exact inverse (left: longitude and polar angle, the
+// whole image from pole to pole) against the slide's formula (right: (x, y) / (1 + |z|), the
+// stereographic projection of each hemisphere onto the unit disc, seen here from above the
+// pole so the disc shows; z is the projection axis +Y).
+constexpr std::string_view mappingSphereScene = R"(name = "mapping-sphere"
+
+[camera]
+position = [0.0, 3.0, 4.2]
+target = [0.0, 0.0, 0.0]
+fov = 40
+
+[[light]]
+type = "directional"
+direction = [-0.3, -1.0, -0.6]
+
+[[mesh]]
+shape = "sphere"
+translate = [-1.2, 0.0, 0.0]
+[mesh.material]
+texture = "uv-grid"
+mapping = "spherical"
+inverse = "exact"
+ambient = 0.35
+specular = 0.2
+
+[[mesh]]
+shape = "sphere"
+translate = [1.2, 0.0, 0.0]
+[mesh.material]
+texture = "uv-grid"
+mapping = "spherical"
+inverse = "lecture"
+ambient = 0.35
+specular = 0.2
+
+[output]
+width = 512
+height = 288
+background = [0.02, 0.02, 0.03]
+)";
+
+// Newell's teapot tessellated from its Bezier patches without texture coordinates: it can
+// only be textured by a projection mapping (spherical here; try --set material.mapping=
+// planar|cylindrical|cube|triplanar). Needs no files.
+constexpr std::string_view mappingTeapotScene = R"(name = "mapping-teapot"
+
+[camera]
+position = [0.0, 1.1, 3.0]
+target = [0.0, 0.05, 0.0]
+fov = 38
+
+[[light]]
+type = "directional"
+direction = [-0.5, -1.0, -0.7]
+
+[[light]]
+type = "point"
+position = [2.0, 2.0, 2.0]
+color = [1.0, 0.85, 0.7]
+intensity = 2.0
+
+[[mesh]]
+shape = "teapot"
+rotate = [0.0, -20.0, 0.0]
+[mesh.material]
+texture = "checker"
+mapping = "spherical"
+ambient = 0.25
+specular = 0.4
+shininess = 48
+
+[output]
+width = 512
+height = 320
+background = [0.02, 0.02, 0.03]
+)";
+
+constexpr std::array<std::pair<std::string_view, std::string_view>, 6> scenes{{
     {"default", defaultScene},
     {"quad", quadScene},
     {"sphere", sphereScene},
+    {"mapping-cylinder", mappingCylinderScene},
+    {"mapping-sphere", mappingSphereScene},
+    {"mapping-teapot", mappingTeapotScene},
 }};
 
 } // namespace
