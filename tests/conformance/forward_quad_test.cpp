@@ -10,24 +10,14 @@
 #include "tests/conformance/camera_rays.h"
 #include "tests/harness/gpu_test.h"
 #include "tests/harness/image_check.h"
+#include "tests/harness/test_textures.h"
 
-#include <random>
 
 namespace texel::test {
 namespace {
 
 constexpr uint32_t kSize = 128;
 constexpr float kQuadSize = 1.0f; // makePlane(2) scaled by 0.5: P = (u - 1/2, 0, v - 1/2)
-
-// A small random sRGB texture: magnified ~6x, so bilinear weights matter everywhere and any
-// mirror or transpose of the mapping shows.
-ImageData randomTexture(uint32_t size, uint32_t seed) {
-    ImageData img = ImageData::make(size, size, 4, PixelType::U8, ColorSpace::SRGB);
-    std::mt19937 rng(seed);
-    for (size_t i = 0; i < img.bytes.size(); ++i)
-        img.bytes[i] = std::byte(i % 4 == 3 ? 255 : rng() % 256);
-    return img;
-}
 
 class ForwardQuad : public GpuTest {};
 

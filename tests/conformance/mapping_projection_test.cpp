@@ -12,12 +12,12 @@
 #include "engine/reference/sampling.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
-#include "tests/conformance/mapping_raycast.h"
+#include "tests/conformance/mapping_reference.h"
 #include "tests/harness/gpu_test.h"
 #include "tests/harness/image_check.h"
+#include "tests/harness/test_textures.h"
 
 #include <map>
-#include <random>
 
 namespace texel::test {
 namespace {
@@ -45,21 +45,6 @@ ShapeSetup setupOf(const std::string& shape) {
     if (shape == "cylinder") return {"[0.0, 1.0, 0.0]", "[0.0, -1.0, 0.0]", 2.0f};
     if (shape == "teapot") return {"[0.3, 1.0, 0.2]", "[0.0, 0.1, 0.0]", 0.8f};
     return {"[0.0, 1.0, 0.0]", "[0.0, 0.0, 0.0]", 1.0f};
-}
-
-ImageData randomTexture(uint32_t size, uint32_t seed) {
-    ImageData img = ImageData::make(size, size, 4, PixelType::U8, ColorSpace::SRGB);
-    std::mt19937 rng(seed);
-    for (size_t i = 0; i < img.bytes.size(); ++i) img.bytes[i] = std::byte(i % 4 == 3 ? 255 : rng() % 256);
-    return img;
-}
-
-ref::MapMode modeOf(const std::string& m) {
-    if (m == "planar") return ref::MapMode::Planar;
-    if (m == "cylindrical") return ref::MapMode::Cylindrical;
-    if (m == "spherical") return ref::MapMode::Spherical;
-    if (m == "cube") return ref::MapMode::Cube;
-    return ref::MapMode::Triplanar;
 }
 
 class MappingProjection : public GpuTest, public ::testing::WithParamInterface<Case> {};
@@ -98,49 +83,14 @@ background = [0.0, 0.0, 0.0]
     const ImageData gpu = renderer.render().display;
 
     const Mesh mesh = c.shape == "teapot" ? makeTeapot(8, false) : makeShape(c.shape);
-    const std::vector<Hit> hits = MeshRaycaster(mesh, scene.meshes[0].transform()).castImage(scene.camera, kSize, kSize);
-    const Material& m = scene.meshes[0].material;
-    const ref::Frame frame = ref::makeFrame(glm::dvec3(m.projectionAxis), glm::dvec3(m.projectionCenter), m.projectionScale);
     const ImageData linear = convert(texture, PixelType::F32, ColorSpace::Linear, 4);
-    const ref::MapMode mode = modeOf(c.mapping);
-
-    ImageData reference = ImageData::make(kSize, kSize, 4, PixelType::U8, ColorSpace::SRGB);
-    ImageData mask = ImageData::make(kSize, kSize, 1, PixelType::U8, ColorSpace::Linear);
-    uint64_t covered = 0;
-    for (uint32_t y = 0; y < kSize; ++y)
-        for (uint32_t x = 0; x < kSize; ++x) {
-            const Hit& h = hits[y * kSize + x];
-            glm::dvec3 color(0);
-            bool compare = interiorPixel(hits, kSize, kSize, x, y);
-            if (h.hit) {
-                const glm::dvec3 q = frame.point(h.position);
-                auto sample = [&](glm::dvec2 uv) { return glm::dvec3(sampleBilinear(linear, glm::vec2(uv), Wrap::Repeat)); };
-                if (mode == ref::MapMode::Triplanar) {
-                    const ref::TriplanarSample t = ref::triplanar(q, frame.direction(h.normal), m.triplanarSharpness);
-                    for (int i = 0; i < 3; ++i) color += t.weight[i] * sample(t.uv[i]);
-                } else {
-                    color = sample(ref::textureCoordinate(mode, c.lecture, q));
-                }
-                // Where the coordinate itself is discontinuous or singular, a 1e-6 difference in
-                // the interpolated position flips the result: the cube's face edges, the axis
-                // (cylindrical, spherical: u undefined).
-                const double rho = std::hypot(q.x, q.y) / (mode == ref::MapMode::Spherical ? glm::length(q) : 1.0);
-                if ((mode == ref::MapMode::Cylindrical || mode == ref::MapMode::Spherical) && rho < 0.01) compare = false;
-                if (mode == ref::MapMode::Cube) {
-                    glm::dvec3 a = glm::abs(q);
-                    std::sort(&a[0], &a[0] + 3);
-                    if (a[2] - a[1] < 1e-3 * a[2]) compare = false;
-                }
-            }
-            storeSrgb(reference, x, y, color);
-            mask.data<uint8_t>()[y * kSize + x] = compare ? 255 : 0;
-            covered += compare;
-        }
+    const ProjectionReference ref = projectionReference(mesh, scene, linear, kSize, kSize);
+    const uint64_t covered = ref.compared;
     std::printf("[ measured ] %s: %llu interior pixels compared\n", caseName(c).c_str(), (unsigned long long)covered);
     EXPECT_GT(covered, c.shape == "teapot" ? 2000u : 5000u); // the teapot is low: ~2,200 pixels
     // Tolerance as forward_quad: the GPU's 8-bit bilinear weights and one more rounding of the
     // sRGB encode give up to 1/255; a wrong frame, mirror, offset or formula misses by far more.
-    checkImage("mapping_" + caseName(c), gpu, reference, Tolerance{1.5 / 255.0, 0.0, 1.0 / 255.0}, &mask);
+    checkImage("mapping_" + caseName(c), gpu, ref.image, Tolerance{1.5 / 255.0, 0.0, 1.0 / 255.0}, &ref.mask);
 }
 
 std::vector<Case> allCases() {
