@@ -1,0 +1,59 @@
+#pragma once
+// The command-line options texel-render and texel-view share: which scene, how to change it,
+// which device, validation. Both tools parse them the same way and report errors alike.
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace texel {
+
+struct SceneOptions {
+    std::string scene = "default"; // a TOML file or a built-in scene name
+    std::vector<std::string> sets; // --set KEY=VALUE, in order
+    uint32_t width = 0, height = 0;
+    std::string technique;
+    std::string device;
+    bool validate = false;
+
+    // --set overrides plus those that --width, --height and --technique stand for.
+    std::vector<std::string> overrides() const {
+        std::vector<std::string> all = sets;
+        if (width) all.push_back("output.width=" + std::to_string(width));
+        if (height) all.push_back("output.height=" + std::to_string(height));
+        if (!technique.empty()) all.push_back("technique=\"" + technique + "\"");
+        return all;
+    }
+};
+
+inline void addSceneOptions(CLI::App& app, SceneOptions& o) {
+    app.add_option("scene", o.scene, "scene TOML file or built-in scene name (see texel-render --list)")
+        ->capture_default_str();
+    app.add_option("--width", o.width, "image width in pixels (overrides output.width)");
+    app.add_option("--height", o.height, "image height in pixels (overrides output.height)");
+    app.add_option("--technique", o.technique, "technique to render with (see texel-render --list)");
+    app.add_option("--set", o.sets,
+                   "override a scene key: KEY=VALUE, e.g. camera.fov=40; material.KEY=V sets KEY on "
+                   "every mesh's material (repeatable)");
+    app.add_option("--device", o.device, "use the Vulkan device whose name contains NAME");
+    app.add_flag("--validate", o.validate,
+                 "enable the Khronos validation layer (with synchronization validation); exit 1 if it "
+                 "reports anything");
+}
+
+// Parses; returns -1 to go on, else the exit code (0 after --help, 2 for a usage error).
+inline int parseCommandLine(CLI::App& app, int argc, char** argv, const char* tool) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::printf("%s", app.help().c_str());
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "%s: %s (see --help)\n", tool, e.what());
+        return 2;
+    }
+    return -1;
+}
+
+} // namespace texel
