@@ -13,3 +13,10 @@ add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp texel-view/s
                texel-view/orbit_camera.cpp)
 target_link_libraries(texel-view PRIVATE texel_passes CLI11::CLI11 glfw)
 set_target_properties(texel-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
+# Antialiasing benchmarks (issue 4): mip chain and summed-area table vs blit / CPU / bandwidth.
+add_executable(texel-bench-mip bench/mip_bench.cpp)
+target_link_libraries(texel-bench-mip PRIVATE texel_passes benchmark::benchmark)
+add_executable(texel-bench-sat bench/sat_bench.cpp)
+target_link_libraries(texel-bench-sat PRIVATE texel_passes benchmark::benchmark)
+set_target_properties(texel-bench-mip texel-bench-sat PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

@@ -5,6 +5,7 @@
 #include "passes/mipgen/compute_spirv.h"
 #include "passes/mipgen/storage_views.h"
 #include "shaders/mipgen/downsample.comp.h"
+#include "shaders/mipgen/downsample_lanczos.comp.h"
 
 #include <memory>
 
@@ -50,14 +51,18 @@ MipFilter parseMipFilter(const std::string& name) {
 }
 
 MipGenerator::MipGenerator(Context& ctx) : ctx_(ctx) {
-    ComputePipelineDesc d;
-    d.name = "mipgen downsample";
-    const std::vector<uint32_t> code = withLiteralLocalSize(spirvOf(spv_mipgen_downsample_comp));
-    d.shader = {code, VK_SHADER_STAGE_COMPUTE_BIT};
-    d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-                  {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
-    d.pushConstantBytes = sizeof(DownsampleParams);
-    downsample_ = createComputePipeline(ctx, d);
+    auto make = [&](const char* name, std::span<const uint32_t> spirv) {
+        ComputePipelineDesc d;
+        d.name = name;
+        const std::vector<uint32_t> code = withLiteralLocalSize(spirv);
+        d.shader = {code, VK_SHADER_STAGE_COMPUTE_BIT};
+        d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+                      {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
+        d.pushConstantBytes = sizeof(DownsampleParams);
+        return createComputePipeline(ctx, d);
+    };
+    downsample_ = make("mipgen downsample", spirvOf(spv_mipgen_downsample_comp));
+    lanczos_ = make("mipgen downsample lanczos", spirvOf(spv_mipgen_downsample_lanczos_comp));
     VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO}; // texelFetch ignores its state
     s.magFilter = s.minFilter = VK_FILTER_NEAREST;
     s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
@@ -132,9 +137,11 @@ ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const Im
                                                  {int32_t(t.width), int32_t(t.height)},
                                                  uint32_t(filter),
                                                  srgb ? 1u : 0u};
-                        downsample_.bind(cmd);
-                        downsample_.push(cmd, writes);
-                        downsample_.pushConstants(cmd, p);
+                        const Pipeline& pipeline =
+                            filter == MipFilter::Lanczos ? lanczos_ : downsample_;
+                        pipeline.bind(cmd);
+                        pipeline.push(cmd, writes);
+                        pipeline.pushConstants(cmd, p);
                         vkCmdDispatch(cmd, (t.width + 7) / 8, (t.height + 7) / 8, layerCount(desc));
                     })
                 .image;

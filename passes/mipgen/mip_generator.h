@@ -42,7 +42,7 @@ class MipGenerator {
 
   private:
     Context& ctx_;
-    Pipeline downsample_;
+    Pipeline downsample_, lanczos_; // box/min/max; Lanczos
     VkSampler sampler_ = VK_NULL_HANDLE;
 };
 

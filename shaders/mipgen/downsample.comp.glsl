@@ -1,13 +1,14 @@
 #version 460
-// One mip level from the level above it, for every layer of a 2D / cube / 2D-array image
+// One mip level from the level above it (box, min or max), for every layer of a 2D / cube / 2D-array image
 // (gl_GlobalInvocationID.z = layer). Filters:
 //   0 box     — the lecture's square filter. Per axis, n source texels shrink to m = max(1, n/2):
 //               n even: taps 2d, 2d+1 with weights 1/2, 1/2; n odd (n = 2m+1): taps 2d, 2d+1,
 //               2d+2 with weights (m-d)/n, m/n, (d+1)/n, the area each source texel shares
 //               with destination texel d (polyphase box; no texel dropped or counted twice);
 //               n = 1: the texel itself.
-//   1 lanczos — Lanczos-windowed sinc, a = 2, stretched by the scale n/m, clamp to edge.
 //   2 min / 3 max — over the box filter's taps (conservative height-map bounds).
+// (Lanczos is downsample_lanczos.comp.glsl: its tap arrays made this shader ~40x slower per
+// workgroup on lavapipe even when not taken.)
 // sRGB data arrives through a UNORM view: decoded here, filtered in linear light, re-encoded.
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
@@ -40,65 +41,34 @@ void boxTaps(int d, int n, int m, out int first, out vec3 w) {
     else w = vec3(float(m - d), float(m), float(d + 1)) / float(n);
 }
 
-const float PI = 3.14159265358979;
-float lanczos2(float x) {
-    x = abs(x);
-    if (x < 1e-6) return 1.0;
-    if (x >= 2.0) return 0.0;
-    float px = PI * x;
-    return 2.0 * sin(px) * sin(px * 0.5) / (px * px);
-}
-
-const int MAX_TAPS = 10;
-// Lanczos taps on one axis: destination centre c = (d + 0.5) n / m in source texels, kernel
-// stretched by s = n / m, source texel j (centre j + 0.5) weighted L((j + 0.5 - c) / s).
-int lanczosTaps(int d, int n, int m, out int first, out float w[MAX_TAPS]) {
-    float s = float(n) / float(m), c = (float(d) + 0.5) * s, r = 2.0 * s;
-    first = int(ceil(c - r - 0.5));
-    int last = int(floor(c + r - 0.5));
-    int count = min(last - first + 1, MAX_TAPS);
-    float sum = 0.0;
-    for (int i = 0; i < MAX_TAPS; ++i) {
-        w[i] = i < count ? lanczos2((float(first + i) + 0.5 - c) / s) : 0.0;
-        sum += w[i];
-    }
-    for (int i = 0; i < MAX_TAPS; ++i) w[i] /= sum;
-    return count;
+vec4 reduce(vec4 acc, vec4 t, float w) {
+    if (w <= 0.0) return acc;
+    return pc.filterMode == 2u ? min(acc, t) : pc.filterMode == 3u ? max(acc, t) : acc + w * t;
 }
 
 void main() {
     ivec3 p = ivec3(gl_GlobalInvocationID);
     if (p.x >= pc.dstSize.x || p.y >= pc.dstSize.y) return;
-    vec4 result = vec4(0.0);
-    if (pc.filterMode == 1u) {
-        int fx, fy;
-        float wx[MAX_TAPS], wy[MAX_TAPS];
-        int nx = lanczosTaps(p.x, pc.srcSize.x, pc.dstSize.x, fx, wx);
-        int ny = lanczosTaps(p.y, pc.srcSize.y, pc.dstSize.y, fy, wy);
-        for (int j = 0; j < ny; ++j) {
-            int y = clamp(fy + j, 0, pc.srcSize.y - 1);
-            vec4 row = vec4(0.0);
-            for (int i = 0; i < nx; ++i)
-                row += wx[i] * load(clamp(fx + i, 0, pc.srcSize.x - 1), y, p.z);
-            result += wy[j] * row;
-        }
+    vec4 result;
+    if (pc.filterMode == 0u && (pc.srcSize.x & 1) == 0 && (pc.srcSize.y & 1) == 0) {
+        // Both axes even: the plain 2x2 average (most levels of most textures).
+        ivec2 s = 2 * p.xy;
+        result = 0.25 * (load(s.x, s.y, p.z) + load(s.x + 1, s.y, p.z) + load(s.x, s.y + 1, p.z) +
+                         load(s.x + 1, s.y + 1, p.z));
     } else {
         int fx, fy;
         vec3 wx, wy;
         boxTaps(p.x, pc.srcSize.x, pc.dstSize.x, fx, wx);
         boxTaps(p.y, pc.srcSize.y, pc.dstSize.y, fy, wy);
-        int tx = wx.z > 0.0 ? 3 : wx.y > 0.0 ? 2 : 1;
-        int ty = wy.z > 0.0 ? 3 : wy.y > 0.0 ? 2 : 1;
-        if (pc.filterMode == 0u) {
-            for (int j = 0; j < ty; ++j)
-                for (int i = 0; i < tx; ++i) result += (wx[i] * wy[j]) * load(fx + i, fy + j, p.z);
-        } else {
-            result = load(fx, fy, p.z);
-            for (int j = 0; j < ty; ++j)
-                for (int i = 0; i < tx; ++i) {
-                    vec4 t = load(fx + i, fy + j, p.z);
-                    result = pc.filterMode == 2u ? min(result, t) : max(result, t);
-                }
+        // Unrolled 3x3 (zero weights skipped); min/max start from the first tap.
+        result = pc.filterMode == 0u ? vec4(0.0) : load(fx, fy, p.z);
+        for (int j = 0; j < 3; ++j) {
+            float w = j == 0 ? wy.x : j == 1 ? wy.y : wy.z;
+            if (w <= 0.0) continue;
+            int y = fy + j;
+            result = reduce(result, load(fx, y, p.z), w * wx.x);
+            if (wx.y > 0.0) result = reduce(result, load(fx + 1, y, p.z), w * wx.y);
+            if (wx.z > 0.0) result = reduce(result, load(fx + 2, y, p.z), w * wx.z);
         }
     }
     if (pc.srgb != 0u) {

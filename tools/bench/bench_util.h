@@ -1,0 +1,80 @@
+#pragma once
+// Shared by the antialiasing benchmarks (mip_bench, sat_bench): one lavapipe device, the sum of a
+// graph's GPU timestamps, the memcpy bandwidth measured in the same run, and a results table
+// printed as ratios after Google Benchmark has run (medians of this process only).
+#include "engine/graph/render_graph.h"
+#include "engine/memory/allocator.h"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace texel::bench {
+
+struct Device {
+    Context ctx;
+    Allocator allocator{ctx};
+};
+
+inline Device& device() {
+    static Device d;
+    return d;
+}
+
+inline double totalMs(const std::vector<PassTiming>& timings) {
+    double sum = 0;
+    for (const PassTiming& t : timings)
+        sum += t.ms;
+    return sum;
+}
+
+// Every iteration's time (ms) of each benchmark, for the ratio table.
+inline std::map<std::string, std::vector<double>>& samples() {
+    static std::map<std::string, std::vector<double>> s;
+    return s;
+}
+
+inline void record(benchmark::State& state, const std::string& key, double ms) {
+    state.SetIterationTime(ms / 1000.0);
+    samples()[key].push_back(ms);
+}
+
+inline double median(const std::string& key) {
+    std::vector<double> v = samples()[key];
+    if (v.empty()) return 0;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+
+// memcpy of 64 MiB: read + write bandwidth in bytes per ms (a memcpy moves 2x its size).
+inline void memcpyBenchmark(benchmark::State& state) {
+    const size_t bytes = size_t(64) << 20;
+    std::vector<char> a(bytes, 1), b(bytes, 2);
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        std::memcpy(b.data(), a.data(), bytes);
+        benchmark::DoNotOptimize(b.data());
+        benchmark::ClobberMemory();
+        record(state, "memcpy",
+               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                   .count());
+    }
+}
+
+inline double readWriteBytesPerMs() {
+    return 2.0 * double(size_t(64) << 20) / median("memcpy");
+}
+
+template <class F> double cpuMs(F&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace texel::bench
