@@ -212,6 +212,9 @@ void Context::createDevice(bool swapchain) {
     vkGetPhysicalDeviceFeatures2(physical_, &have);
     if (!have13.dynamicRendering) throw Error(deviceName_ + ": dynamicRendering is not supported");
     if (!have13.synchronization2) throw Error(deviceName_ + ": synchronization2 is not supported");
+    // glslang's SPIR-V 1.6 (vulkan1.3 target) declares compute workgroup sizes with LocalSizeId,
+    // which needs maintenance4 (a required Vulkan 1.3 feature).
+    if (!have13.maintenance4) throw Error(deviceName_ + ": maintenance4 is not supported");
     if (!hasDeviceExtension(physical_, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME))
         throw Error(deviceName_ + ": VK_KHR_push_descriptor is not supported");
 
@@ -223,6 +226,7 @@ void Context::createDevice(bool swapchain) {
     VkPhysicalDeviceVulkan13Features want13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     want13.dynamicRendering = VK_TRUE;
     want13.synchronization2 = VK_TRUE;
+    want13.maintenance4 = VK_TRUE;
     VkPhysicalDeviceVulkan12Features want12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     want12.pNext = &want13;
     want12.hostQueryReset = VK_TRUE;
