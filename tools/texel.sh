@@ -53,7 +53,7 @@ test)
     install_missing
     configure_and_build
     cd "$build"
-    exec ctest --output-on-failure --timeout 600 "$@"
+    exec ctest --output-on-failure --timeout 600 -j2 "$@"
     ;;
 build)
     install_missing
