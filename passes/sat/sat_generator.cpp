@@ -2,7 +2,6 @@
 
 #include "engine/core/error.h"
 #include "engine/vk/check.h"
-#include "passes/mipgen/compute_spirv.h"
 #include "passes/mipgen/storage_views.h"
 #include "shaders/sat/columns.comp.h"
 #include "shaders/sat/mean_rows.comp.h"
@@ -30,8 +29,7 @@ Pipeline computePipeline(Context& ctx, const char* name, std::span<const uint32_
                          std::vector<VkDescriptorType> bindings, uint32_t pushBytes) {
     ComputePipelineDesc d;
     d.name = name;
-    const std::vector<uint32_t> code = withLiteralLocalSize(spirv);
-    d.shader = {code, VK_SHADER_STAGE_COMPUTE_BIT};
+    d.shader = {spirv, VK_SHADER_STAGE_COMPUTE_BIT};
     for (uint32_t i = 0; i < bindings.size(); ++i)
         d.bindings.push_back({i, bindings[i], VK_SHADER_STAGE_COMPUTE_BIT});
     d.pushConstantBytes = pushBytes;
