@@ -2,11 +2,18 @@
 
 #include "engine/core/error.h"
 #include "engine/vk/check.h"
-#include "passes/mipgen/compute_spirv.h"
 #include "passes/mipgen/storage_views.h"
-#include "shaders/mipgen/downsample.comp.h"
 #include "shaders/mipgen/downsample_lanczos.comp.h"
+#include "shaders/mipgen/downsample_rgba16f.comp.h"
+#include "shaders/mipgen/downsample_rgba16f_even.comp.h"
+#include "shaders/mipgen/downsample_rgba32f.comp.h"
+#include "shaders/mipgen/downsample_rgba32f_even.comp.h"
+#include "shaders/mipgen/downsample_rgba8.comp.h"
+#include "shaders/mipgen/downsample_rgba8_even.comp.h"
+#include "shaders/mipgen/downsample_rgba8_srgb.comp.h"
+#include "shaders/mipgen/downsample_rgba8_srgb_even.comp.h"
 
+#include <algorithm>
 #include <memory>
 
 namespace texel {
@@ -51,22 +58,51 @@ MipFilter parseMipFilter(const std::string& name) {
 }
 
 MipGenerator::MipGenerator(Context& ctx) : ctx_(ctx) {
-    auto make = [&](const char* name, std::span<const uint32_t> spirv) {
-        ComputePipelineDesc d;
-        d.name = name;
-        const std::vector<uint32_t> code = withLiteralLocalSize(spirv);
-        d.shader = {code, VK_SHADER_STAGE_COMPUTE_BIT};
-        d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-                      {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
-        d.pushConstantBytes = sizeof(DownsampleParams);
-        return createComputePipeline(ctx, d);
-    };
-    downsample_ = make("mipgen downsample", spirvOf(spv_mipgen_downsample_comp));
-    lanczos_ = make("mipgen downsample lanczos", spirvOf(spv_mipgen_downsample_lanczos_comp));
+    ComputePipelineDesc d;
+    d.name = "mipgen downsample lanczos";
+    d.shader = {spirvOf(spv_mipgen_downsample_lanczos_comp), VK_SHADER_STAGE_COMPUTE_BIT};
+    d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+                  {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
+    d.pushConstantBytes = sizeof(DownsampleParams);
+    lanczos_ = createComputePipeline(ctx, d);
     VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO}; // texelFetch ignores its state
     s.magFilter = s.minFilter = VK_FILTER_NEAREST;
     s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     TEXEL_VK(vkCreateSampler(ctx.device(), &s, nullptr, &sampler_));
+}
+
+// The box/min/max shader for a format and path (even: both source sizes even, box filter),
+// created on first use: one small shader per variant (docs/antialiasing.md, "Performance").
+const Pipeline& MipGenerator::boxPipeline(VkFormat format, bool even) {
+    const int key = int(format) * 2 + (even ? 1 : 0);
+    auto it = box_.find(key);
+    if (it != box_.end()) return it->second;
+    std::span<const uint32_t> code;
+    switch (format) {
+    case VK_FORMAT_R8G8B8A8_SRGB:
+        code = even ? spirvOf(spv_mipgen_downsample_rgba8_srgb_even_comp)
+                    : spirvOf(spv_mipgen_downsample_rgba8_srgb_comp);
+        break;
+    case VK_FORMAT_R8G8B8A8_UNORM:
+        code = even ? spirvOf(spv_mipgen_downsample_rgba8_even_comp)
+                    : spirvOf(spv_mipgen_downsample_rgba8_comp);
+        break;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        code = even ? spirvOf(spv_mipgen_downsample_rgba16f_even_comp)
+                    : spirvOf(spv_mipgen_downsample_rgba16f_comp);
+        break;
+    default:
+        code = even ? spirvOf(spv_mipgen_downsample_rgba32f_even_comp)
+                    : spirvOf(spv_mipgen_downsample_rgba32f_comp);
+        break;
+    }
+    ComputePipelineDesc d;
+    d.name = std::string("mipgen downsample ") + (even ? "even " : "") + std::to_string(int(format));
+    d.shader = {code, VK_SHADER_STAGE_COMPUTE_BIT};
+    d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                  {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
+    d.pushConstantBytes = sizeof(DownsampleParams);
+    return box_.emplace(key, createComputePipeline(ctx_, d)).first->second;
 }
 
 MipGenerator::~MipGenerator() {
@@ -108,7 +144,14 @@ ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const Im
     struct Data {
         ImageHandle image;
     };
+    const bool lanczos = filter == MipFilter::Lanczos;
     for (uint32_t level = 1; level < desc.mipLevels; ++level) {
+        const uint32_t sw = std::max(1u, desc.width >> (level - 1)),
+                       sh = std::max(1u, desc.height >> (level - 1));
+        const Pipeline* pipeline =
+            lanczos ? &lanczos_
+                    : &boxPipeline(desc.format, filter == MipFilter::Box && sw % 2 == 0 &&
+                                                    sh % 2 == 0);
         image =
             graph
                 .addPass<Data>(
@@ -116,20 +159,28 @@ ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const Im
                         std::to_string(level),
                     PassKind::Compute,
                     [&](PassBuilder& b, Data& d) {
-                        b.sample(image, VK_SHADER_STAGE_COMPUTE_BIT, Subresource::mip(level - 1));
+                        // Lanczos samples (texelFetch); the box shaders imageLoad with a format.
+                        if (lanczos)
+                            b.sample(image, VK_SHADER_STAGE_COMPUTE_BIT,
+                                     Subresource::mip(level - 1));
+                        else
+                            b.storageRead(image, Subresource::mip(level - 1));
                         d.image = b.storageWrite(image, Subresource::mip(level));
                     },
-                    [this, views, desc, level, filter, srgb](const PassResources& res,
-                                                             const Data& d, VkCommandBuffer cmd) {
+                    [this, views, desc, level, filter, srgb, lanczos,
+                     pipeline](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
                         const VkImage img = res.image(d.image);
                         const VkDescriptorImageInfo src{
-                            sampler_, views->level(res.context(), img, desc, level - 1),
-                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                            lanczos ? sampler_ : VK_NULL_HANDLE,
+                            views->level(res.context(), img, desc, level - 1),
+                            lanczos ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
+                                    : VK_IMAGE_LAYOUT_GENERAL};
                         const VkDescriptorImageInfo dst{
                             VK_NULL_HANDLE, views->level(res.context(), img, desc, level),
                             VK_IMAGE_LAYOUT_GENERAL};
                         const VkWriteDescriptorSet writes[] = {
-                            imageWrite(0, &src),
+                            lanczos ? imageWrite(0, &src)
+                                    : imageWrite(0, &src, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
                             imageWrite(1, &dst, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)};
                         const VkExtent2D s = res.extent(d.image, level - 1),
                                          t = res.extent(d.image, level);
@@ -137,11 +188,9 @@ ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const Im
                                                  {int32_t(t.width), int32_t(t.height)},
                                                  uint32_t(filter),
                                                  srgb ? 1u : 0u};
-                        const Pipeline& pipeline =
-                            filter == MipFilter::Lanczos ? lanczos_ : downsample_;
-                        pipeline.bind(cmd);
-                        pipeline.push(cmd, writes);
-                        pipeline.pushConstants(cmd, p);
+                        pipeline->bind(cmd);
+                        pipeline->push(cmd, writes);
+                        pipeline->pushConstants(cmd, p);
                         vkCmdDispatch(cmd, (t.width + 7) / 8, (t.height + 7) / 8, layerCount(desc));
                     })
                 .image;

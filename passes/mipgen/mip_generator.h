@@ -14,6 +14,8 @@
 #include "engine/graph/render_graph.h"
 #include "engine/render/pipeline.h"
 
+#include <map>
+
 namespace texel {
 
 enum class MipFilter {
@@ -41,8 +43,11 @@ class MipGenerator {
     void requireSupported(const ImageDesc& desc, const std::string& name) const;
 
   private:
+    const Pipeline& boxPipeline(VkFormat format, bool even);
+
     Context& ctx_;
-    Pipeline downsample_, lanczos_; // box/min/max; Lanczos
+    std::map<int, Pipeline> box_; // box/min/max shaders by format and path, made on first use
+    Pipeline lanczos_;
     VkSampler sampler_ = VK_NULL_HANDLE;
 };
 

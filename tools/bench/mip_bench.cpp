@@ -87,6 +87,19 @@ void BM_MipComputeBox(benchmark::State& state) {
         record(state, "compute", runChain(chain));
 }
 
+// The same chain of the same bytes read as linear RGBA8 UNORM: no sRGB decode / encode.
+void BM_MipComputeBoxUnorm(benchmark::State& state) {
+    MipGenerator mips(device().ctx);
+    ImageDesc desc = target().desc;
+    desc.format = VK_FORMAT_R8G8B8A8_UNORM; // the image is mutable; the pass uses UNORM views anyway
+    auto chain = [&](RenderGraph& g, ImageHandle h) {
+        return mips.record(g, h, desc, MipFilter::Box, "bench");
+    };
+    runChain(chain);
+    for (auto _ : state)
+        record(state, "compute unorm", runChain(chain));
+}
+
 void BM_MipComputeLanczos(benchmark::State& state) {
     MipGenerator mips(device().ctx);
     auto chain = [&](RenderGraph& g, ImageHandle h) {
@@ -151,6 +164,7 @@ void BM_Memcpy64MiB(benchmark::State& state) {
 
 BENCHMARK(BM_Memcpy64MiB)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_MipComputeBox)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_MipComputeBoxUnorm)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_MipBlitChain)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_MipComputeLanczos)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_MipCpuLoop)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
@@ -168,7 +182,7 @@ int main(int argc, char** argv) {
     std::printf(
         "  memcpy bandwidth (read+write)  %.1f GB/s -> bandwidth bound %.2f ms (%.1f MB moved)\n",
         readWriteBytesPerMs() / 1e6, bound, chainBytes() / 1e6);
-    for (const char* k : {"compute", "blit", "compute lanczos", "cpu"})
+    for (const char* k : {"compute", "compute unorm", "blit", "compute lanczos", "cpu"})
         if (median(k) > 0)
             std::printf("  %-16s %8.2f ms  = %5.2fx bound  = %5.2fx blit\n", k, median(k),
                         median(k) / bound, median("blit") > 0 ? median(k) / median("blit") : 0.0);
