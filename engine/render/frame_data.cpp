@@ -5,6 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace texel {
@@ -20,7 +21,7 @@ glm::mat4 projectionMatrix(const Camera& c, float aspect) {
 FrameUniforms makeFrameUniforms(const Scene& scene, float aspect) {
     FrameUniforms u{};
     u.viewProj = projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera);
-    u.cameraPosition = glm::vec4(scene.camera.position, 1.0f);
+    u.cameraPosition = glm::vec4(scene.camera.position, scene.camera.far); // w: far (filters.glsl)
     if (scene.lights.size() > size_t(kMaxLights))
         throw InputError("scene '" + scene.name + "': " + std::to_string(scene.lights.size()) +
                          " lights, at most " + std::to_string(kMaxLights) + " are supported");
@@ -60,7 +61,19 @@ MappingUniforms makeMappingUniforms(const Material& m) {
     }
     u.mode = glm::ivec4(int(m.mapping), int(m.inverse), int(m.seam), int(functionTextureOf(m.texture)));
     u.params = glm::vec4(m.triplanarSharpness, 0, 0, 0);
+    u.filter = glm::ivec4(int(textureFilterOf(m.filter)), 0, 0, 0);
     return u;
+}
+
+TextureFilter textureFilterOf(const std::string& name) {
+    const auto& names = textureFilterNames();
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) {
+        std::string known;
+        for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+        throw InputError("material.filter '" + name + "' is not one of " + known);
+    }
+    return TextureFilter(it - names.begin());
 }
 
 } // namespace texel

@@ -12,7 +12,7 @@ constexpr int kMaxLights = 4;
 
 struct FrameUniforms {
     glm::mat4 viewProj;
-    glm::vec4 cameraPosition;
+    glm::vec4 cameraPosition; // xyz; w = camera far distance
     glm::vec4 lightVector[kMaxLights]; // w = 0 directional (travel direction), 1 point (position)
     glm::vec4 lightColor[kMaxLights];
     glm::ivec4 lightCount;
@@ -35,7 +35,12 @@ struct MappingUniforms {
     glm::vec4 toFrame[3];
     glm::ivec4 mode;  // x Mapping, y MappingInverse, z SeamHandling, w FunctionTexture
     glm::vec4 params; // x triplanar sharpness
+    glm::ivec4 filter; // x TextureFilter (shaders/common/filters.glsl)
 };
+
+// Material::filter as the shader's TEXEL_FILTER_* value (the index in textureFilterNames()).
+enum class TextureFilter : int { Nearest = 0, Bilinear, Trilinear, Anisotropic, Sat, Reference };
+TextureFilter textureFilterOf(const std::string& name);
 
 // The projection frame's basis for an axis: A = normalize(axis); "up" reference +Y, or -Z / +Z
 // when A is (anti)parallel to Y; R = normalize(cross(up, A)), U = cross(A, R). For A = +Z this

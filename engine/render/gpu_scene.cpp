@@ -1,5 +1,6 @@
 #include "engine/render/gpu_scene.h"
 
+#include "engine/core/error.h"
 #include "engine/io/load_image.h"
 #include "engine/mesh/obj_loader.h"
 #include "engine/mesh/shapes.h"
@@ -14,8 +15,14 @@ namespace {
 // descriptor set is the same for every draw.
 const std::string kFunctionTexture = "function texture placeholder";
 
+// Baked textures: a function texture's pattern as a 256x256 image (texel count small enough that
+// the lecture's effects show on a plane receding to the horizon, with no file needed).
+constexpr uint32_t kBakedTextureSize = 256;
+
 ImageData loadMaterialTexture(const Context& ctx, const std::string& texture) {
     if (texture == kFunctionTexture) return makeBuiltinTexture("white", 1);
+    if (isBakedTexture(texture))
+        return makeBuiltinTexture(texture.substr(kBakedTexturePrefix.size()), kBakedTextureSize);
     // Color maps are sRGB-encoded; the GPU decodes them when sampling an _SRGB format.
     LoadOptions options;
     options.type = PixelType::U8;
@@ -25,11 +32,25 @@ ImageData loadMaterialTexture(const Context& ctx, const std::string& texture) {
     return loadImage(texture, options);
 }
 
+// The SAT's buffers; the forward pass fills them once, in the first frame that uses them.
+std::unique_ptr<GpuSat> makeSatBuffers(Allocator& allocator, VkDeviceSize tableBytes, const std::string& name) {
+    auto sat = std::make_unique<GpuSat>();
+    const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    sat->table = Buffer(allocator, tableBytes, usage, MemoryUsage::DeviceLocal, name + " SAT");
+    sat->mean = Buffer(allocator, 16, usage, MemoryUsage::DeviceLocal, name + " SAT mean");
+    return sat;
+}
+
 } // namespace
 
 GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene) : scene_(scene) {
     RenderGraph graph;
     Uploader uploader(allocator);
+    // Every draw binds a SAT; draws that do not filter with one get this zero placeholder.
+    noSat_ = makeSatBuffers(allocator, 16, "no");
+    const float zeros[4] = {0, 0, 0, 0};
+    uploader.uploadBuffer(graph, noSat_->table, zeros, 16, Access::StorageBufferReadGraphics);
+    uploader.uploadBuffer(graph, noSat_->mean, zeros, 16, Access::StorageBufferReadGraphics);
 
     for (const MeshInstance& instance : scene_.meshes) {
         // The teapot is built here rather than in makeShape: it is Newell's patch data
@@ -50,7 +71,7 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene) : sce
         uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes, Access::IndexBuffer);
 
         const std::string& texName =
-            isBuiltinTexture(instance.material.texture) ? kFunctionTexture : instance.material.texture;
+            isFunctionTexture(instance.material.texture) ? kFunctionTexture : instance.material.texture;
         if (!textures_.count(texName)) {
             ImageData data = loadMaterialTexture(ctx, texName);
             ImageDesc desc;
@@ -64,13 +85,23 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene) : sce
             uploader.uploadImage(graph, *image, data);
             textures_.emplace(texName, std::move(image));
         }
+        const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;
+        if (wantsSat && !sats_.count(texName)) {
+            const Image& image = *textures_.at(texName);
+            // float32 sums of 4096^2 texels keep ~1e-3 of a texel's value (docs/filtering.md).
+            if (uint64_t(image.desc().width) * image.desc().height > 4096ull * 4096ull)
+                throw InputError("material.filter 'sat': texture '" + texName + "' has more than 4096x4096 texels");
+            const VkDeviceSize bytes = VkDeviceSize(image.desc().width) * image.desc().height * 16;
+            sats_.emplace(texName, makeSatBuffers(allocator, bytes, texName));
+        }
         const MappingUniforms mapping = makeMappingUniforms(instance.material);
         auto mappingBuffer = std::make_unique<Buffer>(
             allocator, sizeof(MappingUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
             MemoryUsage::DeviceLocal, name + " mapping");
         uploader.uploadBuffer(graph, *mappingBuffer, &mapping, sizeof(mapping), Access::UniformGraphics);
-        draws_.push_back({gpu.get(), textures_.at(texName).get(), mappingBuffer.get(), makeDrawConstants(instance),
-                          &instance});
+        const GpuSat* sat = wantsSat ? sats_.at(texName).get() : noSat_.get();
+        draws_.push_back({gpu.get(), textures_.at(texName).get(), mappingBuffer.get(), sat,
+                          makeDrawConstants(instance), &instance});
         mappings_.push_back(std::move(mappingBuffer));
         meshes_.push_back(std::move(gpu));
     }

@@ -244,13 +244,52 @@ height = 320
 background = [0.02, 0.02, 0.03]
 )";
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 6> scenes{{
+// The lecture's antialiasing figure ("纹理反走样"): two long planes receding towards the horizon,
+// the checkerboard function texture on the left, the same kind of pattern as an image texture
+// (baked uv-grid, 256x256, mipmapped) on the right. Flat-lit (ambient 1, no lights) so the
+// display shows the filtered texture itself; `--set material.filter=...` picks the filter.
+constexpr std::string_view filterPlaneScene = R"(name = "filter-plane"
+
+[camera]
+position = [0.0, 1.0, 0.0]
+target = [0.0, -1.0, -10.0]
+fov = 45
+far = 200
+
+[[mesh]]
+shape = "plane"
+translate = [-2.02, 0.0, -50.0]
+scale = [2.0, 1.0, 50.0]
+[mesh.material]
+texture = "checker"
+uv_scale = [2.0, 50.0]
+ambient = 1.0
+specular = 0.0
+
+[[mesh]]
+shape = "plane"
+translate = [2.02, 0.0, -50.0]
+scale = [2.0, 1.0, 50.0]
+[mesh.material]
+texture = "baked:uv-grid"
+uv_scale = [1.0, 25.0]
+ambient = 1.0
+specular = 0.0
+
+[output]
+width = 512
+height = 256
+background = [0.02, 0.02, 0.03]
+)";
+
+constexpr std::array<std::pair<std::string_view, std::string_view>, 7> scenes{{
     {"default", defaultScene},
     {"quad", quadScene},
     {"sphere", sphereScene},
     {"mapping-cylinder", mappingCylinderScene},
     {"mapping-sphere", mappingSphereScene},
     {"mapping-teapot", mappingTeapotScene},
+    {"filter-plane", filterPlaneScene},
 }};
 
 } // namespace

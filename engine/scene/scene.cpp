@@ -21,10 +21,16 @@ const std::vector<std::string>& builtinTextureNames() {
     return names;
 }
 
-bool isBuiltinTexture(const std::string& name) {
+bool isFunctionTexture(const std::string& name) {
     const auto& names = builtinTextureNames();
     return std::find(names.begin(), names.end(), name) != names.end();
 }
+
+bool isBakedTexture(const std::string& name) {
+    return name.starts_with(kBakedTexturePrefix) && isFunctionTexture(name.substr(kBakedTexturePrefix.size()));
+}
+
+bool isBuiltinTexture(const std::string& name) { return isFunctionTexture(name) || isBakedTexture(name); }
 
 const std::vector<std::string>& shapeNames() {
     static const std::vector<std::string> names{"plane", "cube", "sphere", "cylinder", "torus", "teapot"};
@@ -32,7 +38,7 @@ const std::vector<std::string>& shapeNames() {
 }
 
 const std::vector<std::string>& textureFilterNames() {
-    static const std::vector<std::string> names{"nearest", "bilinear", "trilinear", "anisotropic"};
+    static const std::vector<std::string> names{"nearest", "bilinear", "trilinear", "anisotropic", "sat", "reference"};
     return names;
 }
 

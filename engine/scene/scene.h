@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace texel {
@@ -47,7 +48,10 @@ struct Material {
     glm::vec3 color{1, 1, 1}; // multiplies the texture
     float ambient = 0.1f, specular = 0.25f, shininess = 32;
     glm::vec2 uvScale{1, 1};
-    std::string filter = "trilinear"; // one of textureFilterNames()
+    // One of textureFilterNames(): nearest, bilinear, trilinear, anisotropic (samplers), sat
+    // (summed-area table over the footprint's bounding box), reference (the lecture's exact
+    // quadrilateral average, slow). docs/filtering.md.
+    std::string filter = "trilinear";
 
     Mapping mapping = Mapping::UV;
     MappingInverse inverse = MappingInverse::Exact;
@@ -87,9 +91,15 @@ struct Scene {
     std::filesystem::path baseDir; // absolute folder relative paths were resolved against
 };
 
-// Names of the procedural textures the renderer generates itself ("checker", "uv-grid", ...).
-// Any other Material::texture value is an image path.
+// Names of the procedural textures the renderer generates itself ("checker", "uv-grid", ...),
+// evaluated per fragment as function textures.
 const std::vector<std::string>& builtinTextureNames();
+bool isFunctionTexture(const std::string& name);
+// "baked:NAME" (NAME a function texture): the same pattern baked into a 256x256 sRGB image and
+// sampled like an image file (mipmaps, samplers, SAT) -- an image texture that needs no file.
+inline constexpr std::string_view kBakedTexturePrefix = "baked:";
+bool isBakedTexture(const std::string& name);
+// A function texture or a baked one; any other Material::texture value is an image path.
 bool isBuiltinTexture(const std::string& name);
 
 // Names of the enums above as scene files spell them ("uv", "planar", ...), in enum order.

@@ -4,10 +4,21 @@
 // (function_textures.glsl); its coordinate comes from the material's mapping, computed per
 // fragment (uv, planar, cylindrical, spherical, cube, triplanar: mapping.glsl, docs/mapping.md).
 // It is the pass later techniques extend or replace.
+//
+// Filters (material.filter, docs/filtering.md): nearest/bilinear/trilinear/anisotropic are
+// samplers; `sat` averages the footprint's bounding box with a summed-area table (Crow 1984)
+// that this pass generates once, in the first frame that needs it (a blit of level 0 to a linear
+// RGBA32F transient, then passes/sat); `reference` integrates the texture over the pixel's
+// exact quadrilateral in the fragment shader (slow).
 #include "engine/graph/render_graph.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/render/pipeline.h"
 #include "engine/resources/sampler_cache.h"
+#include "passes/sat/sat_generator.h"
+
+#include <array>
+#include <memory>
+#include <set>
 
 namespace texel {
 
@@ -25,9 +36,22 @@ class ForwardPass {
 
   private:
     VkSampler samplerFor(const Material& material) const;
-    Pipeline pipeline_;
+    // Adds the passes filling `sat` from `texture` (level 0): blit to linear RGBA32F, SAT.
+    SatGenerator::Result recordSat(RenderGraph& graph, ImageHandle texture, const Image& image,
+                                   const GpuSat& sat) const;
+    // One pipeline per fragment-shader variant (shaders/common/forward_mesh_frag.glsl).
+    struct FilterVariant {
+        enum { Samplers = 0, Sat = 1, Reference = 2 };
+    };
+    static int variantOf(const Material& material);
+    const Pipeline& pipelineFor(int variant) const; // created on first use
+    Context& ctx_;
+    mutable std::array<std::unique_ptr<Pipeline>, 3> pipelines_;
     SamplerCache& samplers_;
     float maxAnisotropy_;
+    // Filled on first use; record() is const for the frame loop, the SAT cache is not.
+    mutable std::unique_ptr<SatGenerator> satGenerator_;
+    mutable std::set<const GpuSat*> generated_;
 };
 
 } // namespace texel

@@ -7,7 +7,7 @@
 
 layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 viewProj;
-    vec4 cameraPosition;             // xyz
+    vec4 cameraPosition;             // xyz, w = the far plane's distance
     vec4 lightVector[TEXEL_MAX_LIGHTS]; // w = 0: xyz is the direction light travels; w = 1: position
     vec4 lightColor[TEXEL_MAX_LIGHTS];  // rgb = color * intensity
     ivec4 lightCount;                // x

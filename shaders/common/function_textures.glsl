@@ -21,14 +21,19 @@ vec3 srgbBytes(float r, float g, float b) { return srgbToLinear(vec3(r, g, b) / 
 
 // Antiderivative of the square wave s = +1 on [2k, 2k+1), -1 on [2k+1, 2k+2): a triangle wave.
 vec2 squareWaveIntegral(vec2 x) { return 1.0 - abs(2.0 * fract(0.5 * x) - 1.0); }
-// Mean of s over [x - w/2, x + w/2] (w > 0).
+// Mean of s over [x - w/2, x + w/2]; the point value where w is below 1e-4 cells (a difference
+// of antiderivatives that close is float rounding, not an average).
 vec2 squareWaveMean(vec2 x, vec2 w) {
-    return (squareWaveIntegral(x + 0.5 * w) - squareWaveIntegral(x - 0.5 * w)) / w;
+    vec2 point = 1.0 - 2.0 * step(0.5, fract(0.5 * x));
+    vec2 box = (squareWaveIntegral(x + 0.5 * w) - squareWaveIntegral(x - 0.5 * w)) / w;
+    return mix(box, point, lessThan(w, vec2(1e-4)));
 }
 // Antiderivative of the line indicator [fract(x) < width].
 vec2 lineIntegral(vec2 x, float width) { return floor(x) * width + min(fract(x), vec2(width)); }
 vec2 lineMean(vec2 x, vec2 w, float width) {
-    return (lineIntegral(x + 0.5 * w, width) - lineIntegral(x - 0.5 * w, width)) / w;
+    vec2 point = vec2(lessThan(fract(x), vec2(width)));
+    vec2 box = (lineIntegral(x + 0.5 * w, width) - lineIntegral(x - 0.5 * w, width)) / w;
+    return mix(box, point, lessThan(w, vec2(1e-4)));
 }
 
 // Footprint of p = uv * cells in cell units, never zero (a point sample is the limit w -> 0).
@@ -69,12 +74,27 @@ vec3 uvGridTexture(vec2 uv, vec2 dx, vec2 dy) {
     return mix(base, vec3(1.0), gridCoverage(uv, dx, dy, 8.0, 3.0 / 64.0));
 }
 
+// dx = dy = 0 is a point sample (unfiltered: what nearest and bilinear mean for a function).
 vec3 functionTexture(int fn, vec2 uv, vec2 dx, vec2 dy) {
     if (fn == TEXEL_FN_CHECKER) return checkerTexture(uv, dx, dy);
     if (fn == TEXEL_FN_STRIPES) return stripesTexture(uv, dx, dy);
     if (fn == TEXEL_FN_GRID) return gridTexture(uv, dx, dy);
     if (fn == TEXEL_FN_UV_GRID) return uvGridTexture(uv, dx, dy);
     return vec3(1.0);
+}
+
+// The anisotropic filter's analogue for function textures: the footprint parallelogram cut into
+// k = ceil(|major| / |minor|) (at most 16) pieces along its longer side, each box-filtered over
+// its own bounding box, averaged -- as an anisotropic sampler takes k probes along the major
+// axis, so the blur across the minor axis stays one pixel wide.
+vec3 functionTextureAnisotropic(int fn, vec2 uv, vec2 dx, vec2 dy) {
+    bool xMajor = dot(dx, dx) >= dot(dy, dy);
+    vec2 major = xMajor ? dx : dy, minor = xMajor ? dy : dx;
+    int k = clamp(int(ceil(length(major) / max(length(minor), 1e-12))), 1, 16);
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < k; ++i)
+        sum += functionTexture(fn, uv + ((float(i) + 0.5) / float(k) - 0.5) * major, major / float(k), minor);
+    return sum / float(k);
 }
 
 #endif
