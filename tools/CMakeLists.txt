@@ -20,3 +20,8 @@ target_link_libraries(texel-bench-mip PRIVATE texel_passes benchmark::benchmark)
 add_executable(texel-bench-sat bench/sat_bench.cpp)
 target_link_libraries(texel-bench-sat PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-mip texel-bench-sat PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
+# Filter cost (issue 4): each material.filter on filter-plane at 1280x720, as a ratio to trilinear.
+add_executable(texel-bench-filter bench/filter_bench.cpp)
+target_link_libraries(texel-bench-filter PRIVATE texel_passes benchmark::benchmark)
+set_target_properties(texel-bench-filter PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
