@@ -1,4 +1,5 @@
-add_executable(texel-render texel-render/main.cpp texel-render/render_command.cpp)
+add_executable(texel-render texel-render/main.cpp texel-render/render_command.cpp
+               texel-render/mip_layout_command.cpp)
 target_link_libraries(texel-render PRIVATE texel_passes CLI11::CLI11)
 # build/tools/texel-render, where tools/texel.sh looks for it.
 set_target_properties(texel-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

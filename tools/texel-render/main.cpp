@@ -3,9 +3,11 @@
 #include "engine/scene/builtin_scenes.h"
 #include "passes/technique.h"
 #include "tools/common/scene_options.h"
+#include "tools/texel-render/mip_layout_command.h"
 #include "tools/texel-render/render_command.h"
 
 #include <cstdio>
+#include <cstring>
 
 namespace {
 
@@ -20,6 +22,7 @@ void printList() {
 } // namespace
 
 int main(int argc, char** argv) {
+    if (argc > 1 && std::strcmp(argv[1], "mip-layout") == 0) return texel::mipLayoutMain(argc, argv);
     texel::RenderCommand cmd;
     texel::SceneOptions scene;
     bool list = false;
