@@ -7,6 +7,8 @@
 #include "shaders/sat/mean_rows.comp.h"
 #include "shaders/sat/mean_total.comp.h"
 #include "shaders/sat/rows.comp.h"
+#include "shaders/sat/strip_offsets.comp.h"
+#include "shaders/sat/strips.comp.h"
 
 #include <memory>
 
@@ -20,6 +22,11 @@ struct RowParams {
 struct ColumnParams {
     int32_t columns, height;
     uint32_t vectors, floatMode;
+};
+struct StripParams {
+    int32_t width, height;
+    uint32_t channels;
+    int32_t strips;
 };
 struct MeanParams {
     int32_t width, height;
@@ -96,6 +103,20 @@ SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
                                 {SAMPLER, SSBO}, sizeof(MeanParams));
     meanTotal_ = computePipeline(ctx, "sat mean total", spirvOf(spv_sat_mean_total_comp),
                                  {SSBO, SSBO}, sizeof(MeanParams));
+    // The strip pass scans a workgroup of 8 with one subgroup operation: it needs subgroup
+    // arithmetic in compute and subgroups of at least 8 (lavapipe: exactly 8).
+    VkPhysicalDeviceSubgroupProperties sub{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    props.pNext = &sub;
+    vkGetPhysicalDeviceProperties2(ctx.physicalDevice(), &props);
+    stripsSupported_ = sub.subgroupSize >= 8 && (sub.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
+                       (sub.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT);
+    if (stripsSupported_) {
+        stripOffsets_ = computePipeline(ctx, "sat strip offsets", spirvOf(spv_sat_strip_offsets_comp),
+                                        {SSBO, SSBO, SSBO}, sizeof(StripParams));
+        strips_ = computePipeline(ctx, "sat strips", spirvOf(spv_sat_strips_comp),
+                                  {SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
+    }
     VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO}; // texelFetch ignores its state
     s.magFilter = s.minFilter = VK_FILTER_NEAREST;
     s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
@@ -117,6 +138,10 @@ SatGenerator::Result SatGenerator::record(RenderGraph& graph, ImageHandle source
     auto views = std::make_shared<StorageViews>(ctx_.device());
 
     Result result;
+    if (useStrips(desc, layout)) {
+        result.table = recordStrips(graph, source, desc, layout, table, name);
+        return result;
+    }
     if (!layout.integer) {
         BufferHandle rowMeans =
             graph.createBuffer(name + " SAT row means", {VkDeviceSize(layout.height) * 16, 0});
@@ -250,6 +275,99 @@ SatGenerator::Result SatGenerator::record(RenderGraph& graph, ImageHandle source
                 })
             .out;
     return result;
+}
+
+bool SatGenerator::useStrips(const ImageDesc& desc, const SatLayout& layout) const {
+    if (!stripsSupported_ || !layout.integer || !(desc.usage & VK_IMAGE_USAGE_TRANSFER_SRC_BIT))
+        return false;
+    if (desc.format == VK_FORMAT_R8_UNORM) return desc.width % 4 == 0;
+    return desc.format == VK_FORMAT_R8G8B8A8_UNORM || desc.format == VK_FORMAT_R8G8B8A8_SRGB;
+}
+
+// The fast integer path: copy the source's bytes to a buffer (a transfer, ~memcpy), per-row
+// exclusive sums of 32-texel strips, then one pass down each strip writing every entry once.
+BufferHandle SatGenerator::recordStrips(RenderGraph& graph, ImageHandle source,
+                                        const ImageDesc& desc, const SatLayout& layout,
+                                        BufferHandle table, const std::string& name) {
+    const uint32_t texelBytes = layout.channels == 1 ? 1 : 4;
+    const VkDeviceSize srcBytes = VkDeviceSize(layout.width) * layout.height * texelBytes;
+    const StripParams params{int32_t(layout.width), int32_t(layout.height), layout.channels,
+                             int32_t((layout.width + 31) / 32)};
+    const VkDeviceSize offsetBytes =
+        VkDeviceSize(params.strips) * layout.height * (layout.channels == 1 ? 4 : 16);
+
+    BufferHandle bytes = graph.createBuffer(name + " SAT source bytes", {srcBytes, 0});
+    struct Copy {
+        ImageHandle src;
+        BufferHandle dst;
+    };
+    bytes = graph
+                .addPass<Copy>(
+                    "sat copy source " + name, PassKind::Transfer,
+                    [&](PassBuilder& b, Copy& d) {
+                        d.src = b.transferSrc(source, Subresource::mip(0));
+                        d.dst = b.write(bytes, Access::TransferDst);
+                    },
+                    [desc](const PassResources& res, const Copy& d, VkCommandBuffer cmd) {
+                        VkBufferImageCopy region{};
+                        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                        region.imageExtent = {desc.width, desc.height, 1};
+                        vkCmdCopyImageToBuffer(cmd, res.image(d.src),
+                                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                               res.buffer(d.dst), 1, &region);
+                    })
+                .dst;
+
+    BufferHandle offsets = graph.createBuffer(name + " SAT strip offsets", {offsetBytes, 0});
+    struct Offsets {
+        BufferHandle src, out;
+    };
+    offsets = graph
+                  .addPass<Offsets>(
+                      "sat strip offsets " + name, PassKind::Compute,
+                      [&](PassBuilder& b, Offsets& d) {
+                          d.src = b.read(bytes, Access::StorageBufferReadCompute);
+                          d.out = b.write(offsets, Access::StorageBufferWriteCompute);
+                      },
+                      [this, params](const PassResources& res, const Offsets& d,
+                                     VkCommandBuffer cmd) {
+                          const VkDescriptorBufferInfo src{res.buffer(d.src), 0, VK_WHOLE_SIZE};
+                          const VkDescriptorBufferInfo out{res.buffer(d.out), 0, VK_WHOLE_SIZE};
+                          const VkWriteDescriptorSet w[] = {bufferWrite(0, &src, SSBO),
+                                                            bufferWrite(1, &out, SSBO),
+                                                            bufferWrite(2, &out, SSBO)};
+                          stripOffsets_.bind(cmd);
+                          stripOffsets_.push(cmd, w);
+                          stripOffsets_.pushConstants(cmd, params);
+                          vkCmdDispatch(cmd, groups(uint32_t(params.height)), 1, 1);
+                      })
+                  .out;
+
+    struct Strips {
+        BufferHandle src, offsets, out;
+    };
+    return graph
+        .addPass<Strips>(
+            "sat strips " + name, PassKind::Compute,
+            [&](PassBuilder& b, Strips& d) {
+                d.src = b.read(bytes, Access::StorageBufferReadCompute);
+                d.offsets = b.read(offsets, Access::StorageBufferReadCompute);
+                d.out = b.write(table, Access::StorageBufferWriteCompute);
+            },
+            [this, params, layout](const PassResources& res, const Strips& d, VkCommandBuffer cmd) {
+                const VkDescriptorBufferInfo src{res.buffer(d.src), 0, VK_WHOLE_SIZE};
+                const VkDescriptorBufferInfo off{res.buffer(d.offsets), 0, VK_WHOLE_SIZE};
+                const VkDescriptorBufferInfo out{res.buffer(d.out), 0, layout.bytes};
+                const VkWriteDescriptorSet w[] = {
+                    bufferWrite(0, &src, SSBO), bufferWrite(1, &off, SSBO),
+                    bufferWrite(2, &off, SSBO), bufferWrite(3, &out, SSBO),
+                    bufferWrite(4, &out, SSBO)};
+                strips_.bind(cmd);
+                strips_.push(cmd, w);
+                strips_.pushConstants(cmd, params);
+                vkCmdDispatch(cmd, uint32_t(params.strips), 1, 1);
+            })
+        .out;
 }
 
 } // namespace texel

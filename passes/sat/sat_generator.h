@@ -2,7 +2,12 @@
 // SatGenerator: the summed-area table (Crow 1984) of an image, by compute passes in the render
 // graph: S(x, y) = sum of texels (x', y') with x' <= x, y' <= y, per channel.
 //
-// Two O(n) scans: one invocation per row, then one per column (or per 4 columns as a uvec4).
+// Fast integer path (R8 with width % 4 == 0, RGBA8 UNORM/sRGB, source with TRANSFER_SRC usage,
+// subgroup arithmetic): the source bytes are copied to a buffer, one pass stores each row's
+// exclusive sums of 32-texel strips, and one pass walks down every strip (a workgroup of 8 = one
+// subgroup, 4 texels per invocation, the row prefix by a subgroup scan) writing each entry once.
+// Otherwise two O(n) scans: one invocation per row, then one per column (or per 4 columns as a
+// uvec4).
 // - 8-bit sources (R8, R8G8, RGBA8 UNORM, RGBA8 sRGB read as its stored bytes): uint32 sums of
 //   the 0..255 values, exact up to 4096x4096 (255 * 4096^2 < 2^32).
 // - float sources (R16F, R32F, RGBA16F, RGBA32F): float32 sums of (texel - image mean), Hensley
@@ -46,8 +51,14 @@ class SatGenerator {
                   BufferHandle mean = {}, const std::string& name = "image");
 
   private:
+    bool useStrips(const ImageDesc& desc, const SatLayout& layout) const;
+    BufferHandle recordStrips(RenderGraph& graph, ImageHandle source, const ImageDesc& desc,
+                              const SatLayout& layout, BufferHandle table, const std::string& name);
+
     Context& ctx_;
     Pipeline rows_, columns_, meanRows_, meanTotal_;
+    Pipeline stripOffsets_, strips_; // the fast integer path
+    bool stripsSupported_ = false;
     VkSampler sampler_ = VK_NULL_HANDLE;
 };
 

@@ -24,13 +24,17 @@ struct SatRun {
     float mean[4] = {0, 0, 0, 0};
 };
 
-SatRun runSat(Context& ctx, Allocator& alloc, const ImageData& src, VkFormat format) {
+// transferSrc: give the source TRANSFER_SRC usage, which lets 8-bit sources take the fast
+// strip path (passes/sat/sat_generator.h); without it they take the row + column scans.
+SatRun runSat(Context& ctx, Allocator& alloc, const ImageData& src, VkFormat format,
+              bool transferSrc = false) {
     ImageDesc desc;
     desc.format = format;
     desc.width = src.width;
     desc.height = src.height;
     desc.mutableFormat = format == VK_FORMAT_R8G8B8A8_SRGB;
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                 (transferSrc ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
     Image image(alloc, desc, "sat source");
     SatRun run;
     run.layout = satLayout(desc, "sat source");
@@ -70,15 +74,15 @@ class SatInteger : public GpuTest,
                    public ::testing::WithParamInterface<std::tuple<uint32_t, uint32_t, VkFormat>> {
 };
 
-TEST_P(SatInteger, EqualsCpuTableExactly) {
-    const auto [w, h, format] = GetParam();
+void expectExactIntegerTable(Context& ctx, Allocator& alloc, uint32_t w, uint32_t h,
+                             VkFormat format, bool transferSrc) {
     const uint32_t channels = format == VK_FORMAT_R8_UNORM ? 1 : 4;
     // Values 200..255 push the largest sums close to 2^32 at 4096^2.
     const ImageData src = randomU8(
         w, h, channels, format == VK_FORMAT_R8G8B8A8_SRGB ? ColorSpace::SRGB : ColorSpace::Linear,
         200, w + h);
     const auto t0 = std::chrono::steady_clock::now();
-    const SatRun gpu = runSat(ctx(), allocator(), src, format);
+    const SatRun gpu = runSat(ctx, alloc, src, format, transferSrc);
     const auto ref = satInteger(src);
     ASSERT_EQ(gpu.layout.channels, channels);
     ASSERT_EQ(gpu.table.size(), ref.size());
@@ -87,11 +91,46 @@ TEST_P(SatInteger, EqualsCpuTableExactly) {
         differ += gpu.table[i] != ref[i];
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("[ measured ] integer SAT %ux%u x%u: %zu of %zu entries differ; largest %llu (2^32 "
+    std::printf("[ measured ] integer SAT (%s) %ux%u x%u: %zu of %zu entries differ; largest %llu (2^32 "
                 "= %llu); %.0f ms incl. CPU reference\n",
-                w, h, channels, differ, ref.size(), (unsigned long long)ref.back(), 1ull << 32, ms);
+                transferSrc ? "strips" : "scans", w, h, channels, differ, ref.size(), (unsigned long long)ref.back(), 1ull << 32, ms);
     EXPECT_EQ(differ, 0u);
 }
+
+TEST_P(SatInteger, EqualsCpuTableExactly) {
+    const auto [w, h, format] = GetParam();
+    expectExactIntegerTable(ctx(), allocator(), w, h, format, false);
+}
+
+// The same with TRANSFER_SRC on the source: the strip path where it applies (R8 with
+// width % 4 == 0, RGBA8), partial last strips included; 37x23 R8 still takes the scans.
+class SatIntegerStrips
+    : public GpuTest,
+      public ::testing::WithParamInterface<std::tuple<uint32_t, uint32_t, VkFormat>> {};
+
+TEST_P(SatIntegerStrips, EqualsCpuTableExactly) {
+    const auto [w, h, format] = GetParam();
+    expectExactIntegerTable(ctx(), allocator(), w, h, format, true);
+}
+
+auto satCaseName = [](const auto& info) {
+    return std::to_string(std::get<0>(info.param)) + "x" + std::to_string(std::get<1>(info.param)) +
+           "_" +
+           (std::get<2>(info.param) == VK_FORMAT_R8_UNORM         ? "r8"
+            : std::get<2>(info.param) == VK_FORMAT_R8G8B8A8_SRGB ? "rgba8_srgb"
+                                                                 : "rgba8");
+};
+
+INSTANTIATE_TEST_SUITE_P(Strips, SatIntegerStrips,
+                         ::testing::Values(std::make_tuple(4096u, 4096u, VK_FORMAT_R8_UNORM),
+                                           std::make_tuple(1024u, 1024u, VK_FORMAT_R8G8B8A8_UNORM),
+                                           std::make_tuple(300u, 157u, VK_FORMAT_R8_UNORM),
+                                           std::make_tuple(4u, 1u, VK_FORMAT_R8_UNORM),
+                                           std::make_tuple(37u, 23u, VK_FORMAT_R8_UNORM),
+                                           std::make_tuple(301u, 157u, VK_FORMAT_R8G8B8A8_UNORM),
+                                           std::make_tuple(1u, 5u, VK_FORMAT_R8G8B8A8_UNORM),
+                                           std::make_tuple(64u, 48u, VK_FORMAT_R8G8B8A8_SRGB)),
+                         satCaseName);
 
 INSTANTIATE_TEST_SUITE_P(Sizes, SatInteger,
                          ::testing::Values(std::make_tuple(4096u, 4096u, VK_FORMAT_R8_UNORM),

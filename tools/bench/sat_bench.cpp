@@ -6,6 +6,7 @@
 #include "passes/mipgen/mip_io.h"
 #include "passes/sat/sat_generator.h"
 
+#include <cstdlib>
 #include <deque>
 #include <random>
 
@@ -20,16 +21,19 @@ struct SatSource {
     Buffer table;
 };
 
-SatSource& source(uint32_t channels) {
-    static std::map<uint32_t, SatSource> sources;
-    auto it = sources.find(channels);
+// strips = true: the source has TRANSFER_SRC usage, so SatGenerator takes its fast strip path;
+// false: the row + column scans (the path before, and the one float sources take).
+SatSource& source(uint32_t channels, bool strips = true) {
+    static std::map<std::pair<uint32_t, bool>, SatSource> sources;
+    auto it = sources.find({channels, strips});
     if (it != sources.end()) return it->second;
     Device& d = device();
-    SatSource& s = sources[channels];
+    SatSource& s = sources[{channels, strips}];
     ImageDesc desc;
     desc.format = channels == 1 ? VK_FORMAT_R8_UNORM : VK_FORMAT_R8G8B8A8_UNORM;
     desc.width = desc.height = kSize;
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                 (strips ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
     s.image = Image(d.allocator, desc, "bench sat source");
     s.data = ImageData::make(kSize, kSize, channels, PixelType::U8, ColorSpace::Linear);
     std::mt19937 rng(3);
@@ -46,9 +50,9 @@ SatSource& source(uint32_t channels) {
     return s;
 }
 
-double satGpuMs(SatGenerator& sat, uint32_t channels) {
+double satGpuMs(SatGenerator& sat, uint32_t channels, bool strips = true) {
     Device& d = device();
-    SatSource& s = source(channels);
+    SatSource& s = source(channels, strips);
     RenderGraph g;
     ImageHandle h = g.importImage("bench sat source", external(s.image),
                                   ImageState::after(Access::SampledFragment));
@@ -57,7 +61,11 @@ double satGpuMs(SatGenerator& sat, uint32_t channels) {
     g.exportBuffer(out.table, Access::StorageBufferReadGraphics);
     RunOptions options;
     options.timings = true;
-    return totalMs(g.run(d.ctx, d.allocator, options));
+    const auto timings = g.run(d.ctx, d.allocator, options);
+    if (std::getenv("TEXEL_BENCH_PASSES")) // per-pass GPU times, for finding the slow one
+        for (const PassTiming& t : timings)
+            std::printf("    %-40s %8.2f ms\n", t.name.c_str(), t.ms);
+    return totalMs(timings);
 }
 
 void BM_SatCompute(benchmark::State& state) {
@@ -66,6 +74,14 @@ void BM_SatCompute(benchmark::State& state) {
     satGpuMs(sat, channels); // warm-up
     for (auto _ : state)
         record(state, "compute x" + std::to_string(channels), satGpuMs(sat, channels));
+}
+
+void BM_SatComputeScans(benchmark::State& state) {
+    const uint32_t channels = uint32_t(state.range(0));
+    SatGenerator sat(device().ctx);
+    satGpuMs(sat, channels, false);
+    for (auto _ : state)
+        record(state, "scans x" + std::to_string(channels), satGpuMs(sat, channels, false));
 }
 
 // Plain CPU scan: running row sum plus the row above.
@@ -102,6 +118,12 @@ BENCHMARK(BM_SatCompute)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(10);
+BENCHMARK(BM_SatComputeScans)
+    ->Arg(1)
+    ->Arg(4)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 BENCHMARK(BM_SatCpu)->Arg(1)->Arg(4)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
 
 } // namespace
@@ -119,10 +141,11 @@ int main(int argc, char** argv) {
         const double bytes = double(kSize) * kSize * c * (1 + 4); // read 8-bit, write uint32
         const double bound = bytes / readWriteBytesPerMs();
         const std::string k = std::to_string(c);
-        std::printf("  %u channel(s): bound %.2f ms | compute %.2f ms = %.2fx bound | cpu %.2f ms "
-                    "= %.2fx bound\n",
+        std::printf("  %u channel(s): bound %.2f ms | compute (strips) %.2f ms = %.2fx bound | "
+                    "compute (row+column scans) %.2f ms = %.2fx bound | cpu %.2f ms = %.2fx bound\n",
                     c, bound, median("compute x" + k), median("compute x" + k) / bound,
-                    median("cpu x" + k), median("cpu x" + k) / bound);
+                    median("scans x" + k), median("scans x" + k) / bound, median("cpu x" + k),
+                    median("cpu x" + k) / bound);
     }
     return 0;
 }
