@@ -34,13 +34,20 @@ layout(push_constant) uniform Params {
 // UNORM chain), and pow() is exp2(log2()) per channel. Instead, sqrt range reduction and short
 // Chebyshev fits (monomial coefficients, Horner), branch-free (both sides, then a select); sqrt
 // is the expensive instruction, so as few as the accuracy allows.
-// Decode, c > 0.04045: ((c + 0.055) / 1.055)^2.4 = x^2 * y^0.8, y = sqrt(x) in [0.296, 1],
-// y^0.8 by degree 6: max relative error over the 256 codes 5.1e-6 (< 0.001 LSB re-encoded).
+// Decode, c > 0.04045: ((c + 0.055) / 1.055)^2.4 by two degree-6 Chebyshev fits in c, on
+// [0.04045, 0.3) and [0.3, 1] (coefficients picked per lane by a select; no sqrt): max relative
+// error over the 256 codes 8.6e-6 (< 0.001 LSB re-encoded). (One sqrt + one fit measured the same
+// within noise; encode's three sqrts cost about as much as the four texels' decodes.)
 vec3 toLinear(vec3 c) {
-    vec3 x = (c + 0.055) * (1.0 / 1.055), y = sqrt(x);
-    vec3 h = (((((-0.09955551 * y + 0.47979474) * y - 0.99678344) * y + 1.19240344) * y -
-               0.98357499) * y + 1.37532294) * y + 0.03239200;
-    return mix(x * x * h, c * (1.0 / 12.92), lessThanEqual(c, vec3(0.04045)));
+    bvec3 hi = greaterThanEqual(c, vec3(0.3));
+    vec3 h = mix(vec3(-1.05933642), vec3(-1.65306590e-02), hi);
+    h = h * c + mix(vec3(1.60745251), vec3(9.04725417e-02), hi);
+    h = h * c + mix(vec3(-1.22696686), vec3(-2.40831167e-01), hi);
+    h = h * c + mix(vec3(9.55352783e-01), vec3(5.77504694e-01), hi);
+    h = h * c + mix(vec3(4.73355740e-01), vec3(5.64805806e-01), hi);
+    h = h * c + mix(vec3(3.60267758e-02), vec3(2.28882413e-02), hi);
+    h = h * c + mix(vec3(8.38942127e-04), vec3(1.69044756e-03), hi);
+    return mix(h, c * (1.0 / 12.92), lessThanEqual(c, vec3(0.04045)));
 }
 // Encode, l > 0.0031308: 1.055 l^(1/2.4) - 0.055 with l^(5/12) = t^3 * t^(1/3), t = l^(1/8)
 // (three sqrts) in [0.486, 1], t^(1/3) by degree 5: max error over [0.0031308, 1] 3.1e-4 LSB
