@@ -26,7 +26,11 @@ template <class T> std::unique_ptr<Technique> make(Context& ctx, SamplerCache& s
 
 const std::vector<TechniqueInfo>& techniques() {
     static const std::vector<TechniqueInfo> list = {
-        {"forward", "base texture (image or function; uv, planar, cylindrical, spherical, cube or triplanar mapping; nearest, bilinear, trilinear, anisotropic, sat or reference filter), Blinn-Phong lighting", make<ForwardTechnique>},
+        {"forward",
+         "base texture (image or function; uv, planar, cylindrical, spherical, cube or triplanar "
+         "mapping; nearest, bilinear, trilinear, anisotropic, sat or reference filter), "
+         "Blinn-Phong lighting",
+         make<ForwardTechnique>},
     };
     return list;
 }

@@ -20,7 +20,9 @@ struct ImageData {
     ColorSpace colorSpace = ColorSpace::Linear;
     std::vector<std::byte> bytes;
 
-    static size_t typeSize(PixelType t) { return t == PixelType::U8 ? 1 : t == PixelType::F16 ? 2 : 4; }
+    static size_t typeSize(PixelType t) {
+        return t == PixelType::U8 ? 1 : t == PixelType::F16 ? 2 : 4;
+    }
     size_t pixelSize() const { return typeSize(type) * channels; }
     size_t rowSize() const { return pixelSize() * width; }
     size_t byteSize() const { return rowSize() * height; }

@@ -1,6 +1,6 @@
 // compile(): validate -> cull -> order -> barriers (barriers.cpp) -> lifetimes.
-#include <cstdio>
 #include "engine/graph/render_graph.h"
+#include <cstdio>
 
 #include "engine/core/error.h"
 

@@ -23,27 +23,26 @@ const std::array<float, 256>& srgbDecodeTable() {
 }
 
 uint8_t quantize(float v) {
-    if (!(v > 0.0f))  // also catches NaN
+    if (!(v > 0.0f)) // also catches NaN
         return 0;
-    if (v >= 1.0f)
-        return 255;
+    if (v >= 1.0f) return 255;
     return static_cast<uint8_t>(std::lround(v * 255.0f));
 }
 
 // Which source channel feeds target channel `o`; -1 means "constant 1" (a missing alpha).
 int sourceChannel(uint32_t srcChannels, uint32_t dstChannels, uint32_t o) {
-    if (isAlphaChannel(dstChannels, o))
-        return srcChannels == 2 ? 1 : srcChannels == 4 ? 3 : -1;
-    if (srcChannels <= 2)  // gray (+alpha): every color channel is the gray value
+    if (isAlphaChannel(dstChannels, o)) return srcChannels == 2 ? 1 : srcChannels == 4 ? 3 : -1;
+    if (srcChannels <= 2) // gray (+alpha): every color channel is the gray value
         return 0;
-    return static_cast<int>(o);  // o < 3 here, and the source has r, g, b
+    return static_cast<int>(o); // o < 3 here, and the source has r, g, b
 }
 
 } // namespace
 
 void checkImage(const ImageData& img, const char* what) {
     if (img.channels < 1 || img.channels > 4)
-        throw Error(std::string(what) + ": " + std::to_string(img.channels) + " channels (expected 1-4)");
+        throw Error(std::string(what) + ": " + std::to_string(img.channels) +
+                    " channels (expected 1-4)");
     if (img.bytes.size() != img.byteSize())
         throw Error(std::string(what) + ": holds " + std::to_string(img.bytes.size()) + " bytes, " +
                     std::to_string(img.width) + "x" + std::to_string(img.height) + " needs " +
@@ -69,13 +68,13 @@ float readLinear(const ImageData& img, uint32_t x, uint32_t y, uint32_t c) {
 
 ImageData convert(const ImageData& img, PixelType type, ColorSpace colorSpace, uint32_t channels) {
     checkImage(img, "convert");
-    if (channels == 0)
-        channels = img.channels;
+    if (channels == 0) channels = img.channels;
     if (channels > 4)
         throw Error("convert: " + std::to_string(channels) + " channels requested (expected 0-4)");
     ImageData out = ImageData::make(img.width, img.height, channels, type, colorSpace);
     // Bytes that already mean the same thing are copied, so U8 -> U8 is exact.
-    bool sameU8 = img.type == PixelType::U8 && type == PixelType::U8 && img.colorSpace == colorSpace;
+    bool sameU8 =
+        img.type == PixelType::U8 && type == PixelType::U8 && img.colorSpace == colorSpace;
     bool sameF16 = img.type == PixelType::F16 && type == PixelType::F16;
     std::array<int, 4> from{};
     for (uint32_t o = 0; o < channels; ++o)

@@ -17,7 +17,8 @@ namespace texel {
 // Returns img as (type, colorSpace, channels); channels 0 keeps img.channels.
 // Float -> U8 clamps to [0,1] and rounds to nearest; NaN becomes 0.
 // Throws Error when img is inconsistent (bytes size, channels outside 1-4).
-ImageData convert(const ImageData& img, PixelType type, ColorSpace colorSpace, uint32_t channels = 0);
+ImageData convert(const ImageData& img, PixelType type, ColorSpace colorSpace,
+                  uint32_t channels = 0);
 
 // Reads channel c of pixel (x,y) as a linear value (U8 sRGB decoded, U8 linear / 255).
 float readLinear(const ImageData& img, uint32_t x, uint32_t y, uint32_t c);

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 
 std::string lowerExtension(const fs::path& path) {
     std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext;
 }
 
@@ -42,63 +43,65 @@ const char* const kFormats[] = {"png", "jpeg", "bmp", "tiff", "openexr", "hdr"};
 bool isSupportedImageExtension(const fs::path& path) {
     std::string ext = lowerExtension(path);
     for (const char* e : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".exr", ".hdr"})
-        if (ext == e)
-            return true;
+        if (ext == e) return true;
     return false;
 }
 
 ImageData loadImage(const fs::path& path, const LoadOptions& options) {
     std::error_code ec;
-    if (!fs::exists(path, ec))
-        fail(path, "no such file");
-    if (fs::is_directory(path, ec))
-        fail(path, "is a directory, not an image file");
+    if (!fs::exists(path, ec)) fail(path, "no such file");
+    if (fs::is_directory(path, ec)) fail(path, "is a directory, not an image file");
     if (!isSupportedImageExtension(path))
         fail(path, "unsupported image format '" + path.extension().string() +
                        "' (supported: .png .jpg .jpeg .bmp .tif .tiff .exr .hdr)");
     if (options.channels > 4)
-        throw Error("loadImage: " + std::to_string(options.channels) + " channels requested (expected 0-4)");
+        throw Error("loadImage: " + std::to_string(options.channels) +
+                    " channels requested (expected 0-4)");
 
     // Alpha comes back as stored: OIIO would otherwise premultiply PNG/TIFF color by alpha.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     QuietStderr quiet; // the decoder's own messages; ours below name the file and the cause
     auto in = OIIO::ImageInput::open(path.string(), &config);
-    if (!in)
-        fail(path, "unreadable or corrupt image: " + oneLine(OIIO::geterror()));
+    if (!in) fail(path, "unreadable or corrupt image: " + oneLine(OIIO::geterror()));
     std::string format = in->format_name();
     if (std::find(std::begin(kFormats), std::end(kFormats), format) == std::end(kFormats))
         fail(path, "unsupported image format '" + format + "'");
 
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        fail(path, "image has zero size (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                       ", " + std::to_string(spec.nchannels) + " channels)");
-    if (spec.depth > 1)
-        fail(path, "volume images are not supported");
+        fail(path, "image has zero size (" + std::to_string(spec.width) + "x" +
+                       std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) +
+                       " channels)");
+    if (spec.depth > 1) fail(path, "volume images are not supported");
     if (options.maxDimension && (static_cast<uint32_t>(spec.width) > options.maxDimension ||
                                  static_cast<uint32_t>(spec.height) > options.maxDimension))
-        fail(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) + " exceeds the device limit of " +
-                       std::to_string(options.maxDimension));
+        fail(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                       " exceeds the device limit of " + std::to_string(options.maxDimension));
 
     // Extra channels beyond RGBA are not read at all.
     uint32_t fileChannels = static_cast<uint32_t>(std::min(spec.nchannels, 4));
     bool isFloatFile = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
                        spec.format.basetype == OIIO::TypeDesc::HALF ||
-                       spec.format.basetype == OIIO::TypeDesc::DOUBLE || format == "openexr" || format == "hdr";
-    bool srgbFile = !isFloatFile && options.fileIsSRGB.value_or(options.colorSpace == ColorSpace::SRGB);
+                       spec.format.basetype == OIIO::TypeDesc::DOUBLE || format == "openexr" ||
+                       format == "hdr";
+    bool srgbFile =
+        !isFloatFile && options.fileIsSRGB.value_or(options.colorSpace == ColorSpace::SRGB);
     bool is8bit = spec.format.basetype == OIIO::TypeDesc::UINT8;
 
     ImageData src;
     if (is8bit) {
         src = ImageData::make(spec.width, spec.height, fileChannels, PixelType::U8,
                               srgbFile ? ColorSpace::SRGB : ColorSpace::Linear);
-        if (!in->read_image(0, 0, 0, static_cast<int>(fileChannels), OIIO::TypeDesc::UINT8, src.bytes.data()))
+        if (!in->read_image(0, 0, 0, static_cast<int>(fileChannels), OIIO::TypeDesc::UINT8,
+                            src.bytes.data()))
             fail(path, "corrupt or truncated image: " + oneLine(in->geterror()));
     } else {
         // 16-bit integer files come back normalized to [0,1]; float files as they are.
-        src = ImageData::make(spec.width, spec.height, fileChannels, PixelType::F32, ColorSpace::Linear);
-        if (!in->read_image(0, 0, 0, static_cast<int>(fileChannels), OIIO::TypeDesc::FLOAT, src.bytes.data()))
+        src = ImageData::make(spec.width, spec.height, fileChannels, PixelType::F32,
+                              ColorSpace::Linear);
+        if (!in->read_image(0, 0, 0, static_cast<int>(fileChannels), OIIO::TypeDesc::FLOAT,
+                            src.bytes.data()))
             fail(path, "corrupt or truncated image: " + oneLine(in->geterror()));
         if (srgbFile) {
             float* v = src.data<float>();

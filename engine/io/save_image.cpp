@@ -25,8 +25,8 @@ std::string oneLine(std::string s) {
 // Unique among threads and processes writing into the same folder.
 fs::path temporaryName(const fs::path& target) {
     static std::atomic<unsigned> counter{0};
-    std::string name = "." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "_" +
-                       std::to_string(counter++);
+    std::string name = "." + target.filename().string() + ".tmp" + std::to_string(::getpid()) +
+                       "_" + std::to_string(counter++);
     return target.parent_path() / name;
 }
 
@@ -44,9 +44,10 @@ struct TempFile {
 
 void write(const fs::path& tmp, const fs::path& target, const char* format, const ImageData& img,
            OIIO::TypeDesc fileType) {
-    OIIO::ImageSpec spec(static_cast<int>(img.width), static_cast<int>(img.height), static_cast<int>(img.channels),
-                         fileType);
-    static const std::vector<std::string> names[4] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
+    OIIO::ImageSpec spec(static_cast<int>(img.width), static_cast<int>(img.height),
+                         static_cast<int>(img.channels), fileType);
+    static const std::vector<std::string> names[4] = {
+        {"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
     spec.channelnames = names[img.channels - 1];
     spec.alpha_channel = img.channels == 2 ? 1 : img.channels == 4 ? 3 : -1;
     // Our pixels are not premultiplied; without this OIIO would un-premultiply them for PNG.
@@ -58,11 +59,13 @@ void write(const fs::path& tmp, const fs::path& target, const char* format, cons
 
     auto out = OIIO::ImageOutput::create(format);
     if (!out)
-        throw Error(target.string() + ": cannot create " + format + " writer: " + oneLine(OIIO::geterror()));
+        throw Error(target.string() + ": cannot create " + format +
+                    " writer: " + oneLine(OIIO::geterror()));
     OIIO::TypeDesc memType = img.type == PixelType::U8    ? OIIO::TypeDesc::UINT8
                              : img.type == PixelType::F16 ? OIIO::TypeDesc::HALF
                                                           : OIIO::TypeDesc::FLOAT;
-    if (!out->open(tmp.string(), spec) || !out->write_image(memType, img.bytes.data()) || !out->close())
+    if (!out->open(tmp.string(), spec) || !out->write_image(memType, img.bytes.data()) ||
+        !out->close())
         throw Error(target.string() + ": cannot write image: " + oneLine(out->geterror()));
 }
 
@@ -70,19 +73,20 @@ void write(const fs::path& tmp, const fs::path& target, const char* format, cons
 
 void saveImage(const fs::path& path, const ImageData& image) {
     std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     if (ext != ".png" && ext != ".exr")
-        throw InputError(path.string() + ": cannot save images as '" + ext + "' (supported: .png .exr)");
+        throw InputError(path.string() + ": cannot save images as '" + ext +
+                         "' (supported: .png .exr)");
     if (image.empty())
-        throw InputError(path.string() + ": cannot save an image of zero size (" + std::to_string(image.width) +
-                         "x" + std::to_string(image.height) + ")");
+        throw InputError(path.string() + ": cannot save an image of zero size (" +
+                         std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
     checkImage(image, path.string().c_str());
 
     std::error_code ec;
     if (!path.parent_path().empty()) {
         fs::create_directories(path.parent_path(), ec);
-        if (ec)
-            throw Error(path.string() + ": cannot create folder: " + ec.message());
+        if (ec) throw Error(path.string() + ": cannot create folder: " + ec.message());
     }
 
     TempFile tmp{temporaryName(path)};
@@ -90,7 +94,8 @@ void saveImage(const fs::path& path, const ImageData& image) {
         if (image.type == PixelType::U8)
             write(tmp.path, path, "png", image, OIIO::TypeDesc::UINT8);
         else
-            write(tmp.path, path, "png", convert(image, PixelType::U8, image.colorSpace), OIIO::TypeDesc::UINT8);
+            write(tmp.path, path, "png", convert(image, PixelType::U8, image.colorSpace),
+                  OIIO::TypeDesc::UINT8);
     } else {
         if (image.type == PixelType::U8)
             write(tmp.path, path, "openexr", convert(image, PixelType::F16, ColorSpace::Linear),
@@ -100,8 +105,7 @@ void saveImage(const fs::path& path, const ImageData& image) {
                   image.type == PixelType::F16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
     }
     fs::rename(tmp.path, path, ec);
-    if (ec)
-        throw Error(path.string() + ": cannot replace file: " + ec.message());
+    if (ec) throw Error(path.string() + ": cannot replace file: " + ec.message());
     tmp.keep = true;
 }
 

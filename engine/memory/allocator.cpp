@@ -26,7 +26,9 @@ uint32_t Allocator::chooseMemoryType(uint32_t typeBits, MemoryUsage usage,
     const VkPhysicalDeviceMemoryProperties& props = context_.memoryProperties();
     VkMemoryPropertyFlags required = 0, preferred = 0;
     switch (usage) {
-    case MemoryUsage::DeviceLocal: preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
+    case MemoryUsage::DeviceLocal:
+        preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+        break;
     case MemoryUsage::Upload:
         required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
         preferred = VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
@@ -44,12 +46,14 @@ uint32_t Allocator::chooseMemoryType(uint32_t typeBits, MemoryUsage usage,
                          (props.memoryTypes[best].propertyFlags & preferred) != preferred))
             best = int(i);
     }
-    if (best < 0) throw Error(name + ": no Vulkan memory type fits (type bits " +
-                              std::to_string(typeBits) + ")");
+    if (best < 0)
+        throw Error(name + ": no Vulkan memory type fits (type bits " + std::to_string(typeBits) +
+                    ")");
     return uint32_t(best);
 }
 
-uint32_t Allocator::createBlock(uint32_t memoryType, VkDeviceSize size, bool linear, bool dedicated) {
+uint32_t Allocator::createBlock(uint32_t memoryType, VkDeviceSize size, bool linear,
+                                bool dedicated) {
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = size;
     info.memoryTypeIndex = memoryType;
@@ -122,7 +126,8 @@ Allocation Allocator::allocate(const VkMemoryRequirements& req, MemoryUsage usag
     };
 
     if (aligned.size > blockSize_ / 2) {
-        const uint32_t b = createBlock(type, alignUp(aligned.size, aligned.alignment), linear, true);
+        const uint32_t b =
+            createBlock(type, alignUp(aligned.size, aligned.alignment), linear, true);
         blocks_[b].freeRanges.clear();
         return finish(b, 0);
     }
@@ -184,6 +189,8 @@ void Allocator::invalidate(const Allocation& a) const {
     TEXEL_VK(vkInvalidateMappedMemoryRanges(context_.device(), 1, &range));
 }
 
-MemoryStats Allocator::stats() const { return stats_; }
+MemoryStats Allocator::stats() const {
+    return stats_;
+}
 
 } // namespace texel

@@ -3,8 +3,7 @@
 namespace texel {
 
 Bounds computeBounds(const Mesh& mesh) {
-    if (mesh.vertices.empty())
-        return {};
+    if (mesh.vertices.empty()) return {};
     Bounds b{mesh.vertices[0].position, mesh.vertices[0].position};
     for (const Vertex& v : mesh.vertices) {
         b.min = glm::min(b.min, v.position);

@@ -23,9 +23,9 @@ struct Vertex {
 
 struct Mesh {
     std::vector<Vertex> vertices;
-    std::vector<uint32_t> indices;  // triangle list, CCW front faces seen from outside
-    bool hasUVs = false;            // false: uv is zero and meaningless
-    bool hasTangents = false;       // false: tangent is an arbitrary unit vector orthogonal to normal
+    std::vector<uint32_t> indices; // triangle list, CCW front faces seen from outside
+    bool hasUVs = false;           // false: uv is zero and meaningless
+    bool hasTangents = false; // false: tangent is an arbitrary unit vector orthogonal to normal
     std::string name;
 
     size_t triangleCount() const { return indices.size() / 3; }

@@ -13,9 +13,9 @@ constexpr float kPi = 3.14159265358979323846f;
 
 struct SurfacePoint {
     glm::vec3 position;
-    glm::vec3 normal;   // unit, outward
-    glm::vec3 tangent;  // unit, direction of dP/du
-    glm::vec3 dPdv;     // only its direction matters: it fixes the tangent sign
+    glm::vec3 normal;  // unit, outward
+    glm::vec3 tangent; // unit, direction of dP/du
+    glm::vec3 dPdv;    // only its direction matters: it fixes the tangent sign
 };
 
 using Surface = std::function<SurfacePoint(float u, float v)>;
@@ -39,8 +39,7 @@ void appendGrid(Mesh& mesh, uint32_t segU, uint32_t segV, const Surface& surface
                         &pc = mesh.vertices[c].position;
         // Collapsed corners (poles): zero area, or an angle too thin to have a normal.
         glm::vec3 e1 = pb - pa, e2 = pc - pa;
-        if (glm::length(glm::cross(e1, e2)) <= 1e-6f * glm::length(e1) * glm::length(e2))
-            return;
+        if (glm::length(glm::cross(e1, e2)) <= 1e-6f * glm::length(e1) * glm::length(e2)) return;
         mesh.indices.insert(mesh.indices.end(), {a, b, c});
     };
     for (uint32_t j = 0; j < segV; ++j) {
@@ -53,13 +52,20 @@ void appendGrid(Mesh& mesh, uint32_t segU, uint32_t segV, const Surface& surface
     }
 }
 
-float phiOf(float u) { return 2.0f * kPi * (u - 0.5f); }
+float phiOf(float u) {
+    return 2.0f * kPi * (u - 0.5f);
+}
 
-glm::vec3 around(float phi) { return {std::sin(phi), 0.0f, std::cos(phi)}; }  // outward at phi
-glm::vec3 eastward(float phi) { return {std::cos(phi), 0.0f, -std::sin(phi)}; }  // d(around)/dphi
+glm::vec3 around(float phi) {
+    return {std::sin(phi), 0.0f, std::cos(phi)};
+} // outward at phi
+glm::vec3 eastward(float phi) {
+    return {std::cos(phi), 0.0f, -std::sin(phi)};
+} // d(around)/dphi
 
 // One flat square face: centre c, right (u) and down (v) unit axes, side length size.
-void appendFace(Mesh& mesh, glm::vec3 c, glm::vec3 right, glm::vec3 down, float size, uint32_t segments) {
+void appendFace(Mesh& mesh, glm::vec3 c, glm::vec3 right, glm::vec3 down, float size,
+                uint32_t segments) {
     glm::vec3 n = glm::cross(down, right);
     appendGrid(mesh, segments, segments, [=](float u, float v) {
         return SurfacePoint{c + size * ((u - 0.5f) * right + (v - 0.5f) * down), n, right, down};
@@ -71,7 +77,9 @@ void appendCap(Mesh& mesh, float radius, float y, bool up, uint32_t segments) {
     glm::vec3 n(0.0f, up ? 1.0f : -1.0f, 0.0f);
     glm::vec3 down(0.0f, 0.0f, up ? 1.0f : -1.0f);
     float w = glm::dot(glm::cross(n, glm::vec3(1, 0, 0)), down) < 0.0f ? -1.0f : 1.0f;
-    auto uvOf = [&](glm::vec3 p) { return glm::vec2(0.5f + p.x / (2 * radius), 0.5f + glm::dot(p, down) / (2 * radius)); };
+    auto uvOf = [&](glm::vec3 p) {
+        return glm::vec2(0.5f + p.x / (2 * radius), 0.5f + glm::dot(p, down) / (2 * radius));
+    };
     uint32_t centre = static_cast<uint32_t>(mesh.vertices.size());
     glm::vec3 cp(0.0f, y, 0.0f);
     mesh.vertices.push_back({cp, n, glm::vec4(1, 0, 0, w), uvOf(cp)});
@@ -160,16 +168,11 @@ Mesh makeTorus(float majorRadius, float minorRadius, uint32_t segmentsU, uint32_
 }
 
 Mesh makeShape(const std::string& name) {
-    if (name == "plane")
-        return makePlane();
-    if (name == "cube")
-        return makeCube();
-    if (name == "sphere")
-        return makeSphere();
-    if (name == "cylinder")
-        return makeCylinder();
-    if (name == "torus")
-        return makeTorus();
+    if (name == "plane") return makePlane();
+    if (name == "cube") return makeCube();
+    if (name == "sphere") return makeSphere();
+    if (name == "cylinder") return makeCylinder();
+    if (name == "torus") return makeTorus();
     throw InputError("unknown shape '" + name + "' (valid: plane, cube, sphere, cylinder, torus)");
 }
 

@@ -36,7 +36,8 @@ Mesh makeSphere(float radius = 1.0f, uint32_t segmentsU = 64, uint32_t segmentsV
 // Caps (optional, separate vertices, hard edge) are mapped planarly onto the disc's bounding
 // square: top (+Y) u = 1/2 + x / 2r, v = 1/2 + z / 2r, T = +X (like makePlane);
 // bottom (-Y) u = 1/2 + x / 2r, v = 1/2 - z / 2r, T = +X (like the cube's bottom face).
-Mesh makeCylinder(float radius = 1.0f, float height = 2.0f, uint32_t segments = 64, bool caps = true);
+Mesh makeCylinder(float radius = 1.0f, float height = 2.0f, uint32_t segments = 64,
+                  bool caps = true);
 
 // Torus around the Y axis; majorRadius R to the tube centre, minorRadius r of the tube (r < R).
 // theta = 2*pi*v (v = 0 at the outer equator, moving down the outside first).

@@ -20,7 +20,7 @@ void computeSmoothNormals(Mesh& mesh) {
         const glm::vec3& a = mesh.vertices[mesh.indices[t]].position;
         const glm::vec3& b = mesh.vertices[mesh.indices[t + 1]].position;
         const glm::vec3& c = mesh.vertices[mesh.indices[t + 2]].position;
-        glm::vec3 n = glm::cross(b - a, c - a);  // length = 2 * area: the weighting we want
+        glm::vec3 n = glm::cross(b - a, c - a); // length = 2 * area: the weighting we want
         for (const glm::vec3* p : {&a, &b, &c})
             sums[key(*p)] += n;
     }
@@ -41,18 +41,15 @@ void computeTangents(Mesh& mesh) {
             glm::vec3 e1 = v1.position - v0.position, e2 = v2.position - v0.position;
             glm::vec2 d1 = v1.uv - v0.uv, d2 = v2.uv - v0.uv;
             float det = d1.x * d2.y - d2.x * d1.y;
-            if (std::abs(det) < 1e-12f)
-                continue;  // degenerate UVs: no gradient to contribute
+            if (std::abs(det) < 1e-12f) continue; // degenerate UVs: no gradient to contribute
             // Solve e = dPdu * du + dPdv * dv for the triangle's two edges.
             glm::vec3 tu = (e1 * d2.y - e2 * d1.y) / det;
             glm::vec3 tv = (e2 * d1.x - e1 * d2.x) / det;
             // Weight by position-space area so that a few tiny triangles don't dominate.
             float area = 0.5f * glm::length(glm::cross(e1, e2));
             float lu = glm::length(tu), lv = glm::length(tv);
-            if (lu > 0.0f)
-                tu *= area / lu;
-            if (lv > 0.0f)
-                tv *= area / lv;
+            if (lu > 0.0f) tu *= area / lu;
+            if (lv > 0.0f) tv *= area / lv;
             for (uint32_t i : {i0, i1, i2}) {
                 dPdu[i] += tu;
                 dPdv[i] += tv;

@@ -17,7 +17,9 @@ namespace {
 constexpr glm::vec3 kCentre(0.2625f, 0.0f, 1.575f);
 constexpr float kScale = 2.0f / 6.525f;
 
-glm::vec3 toTexel(glm::vec3 p) { return glm::vec3(p.x, p.z, -p.y); } // z-up -> y-up
+glm::vec3 toTexel(glm::vec3 p) {
+    return glm::vec3(p.x, p.z, -p.y);
+} // z-up -> y-up
 
 void bernstein(float t, float b[4], float d[4]) {
     const float s = 1.0f - t;
@@ -59,7 +61,8 @@ Mesh makeTeapot(int segments, bool keepUVs) {
                 glm::vec3 tangent = s.du;
                 if (glm::length(normal) < 1e-6f * glm::length(s.dv) * glm::length(s.dv)) {
                     // A collapsed row: take the frame just inside the patch.
-                    const PatchSample t = evalTeapotPatch(patch, u, v < 0.5f ? 1e-3f : 1.0f - 1e-3f);
+                    const PatchSample t =
+                        evalTeapotPatch(patch, u, v < 0.5f ? 1e-3f : 1.0f - 1e-3f);
                     normal = glm::cross(t.du, t.dv);
                     tangent = t.du;
                 }
@@ -76,7 +79,8 @@ Mesh makeTeapot(int segments, bool keepUVs) {
         auto emit = [&](uint32_t a, uint32_t b, uint32_t c) {
             const glm::vec3 e = glm::cross(mesh.vertices[b].position - mesh.vertices[a].position,
                                            mesh.vertices[c].position - mesh.vertices[a].position);
-            if (glm::length(e) < 1e-7f) return; // collapsed rows: zero area up to rounding (real ones ~1e-3)
+            if (glm::length(e) < 1e-7f)
+                return; // collapsed rows: zero area up to rounding (real ones ~1e-3)
             mesh.indices.insert(mesh.indices.end(), {a, b, c});
         };
         // (i, j) -> (i, j+1) is +Pu, (i, j) -> (i+1, j) is +Pv: CCW about Pu x Pv.

@@ -48,19 +48,22 @@ double heightAt(const Polygon& p, double x) {
 // vertices' x, between them h is linear, so A is a trapezoid sum.
 glm::dvec3 rowIntegral(const PeriodicTexels& tex, const Polygon& p, int64_t row, double& area) {
     std::vector<double> xs;
-    for (const glm::dvec2& v : p) xs.push_back(v.x);
+    for (const glm::dvec2& v : p)
+        xs.push_back(v.x);
     std::sort(xs.begin(), xs.end());
     xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
     if (xs.size() < 2) return glm::dvec3(0);
     std::vector<double> hs(xs.size()), cumulative(xs.size(), 0.0);
-    for (size_t k = 0; k < xs.size(); ++k) hs[k] = heightAt(p, xs[k]);
+    for (size_t k = 0; k < xs.size(); ++k)
+        hs[k] = heightAt(p, xs[k]);
     for (size_t k = 1; k < xs.size(); ++k)
         cumulative[k] = cumulative[k - 1] + 0.5 * (hs[k] + hs[k - 1]) * (xs[k] - xs[k - 1]);
     size_t k = 0;
     auto areaLeftOf = [&](double x) { // x non-decreasing over the calls
         if (x <= xs.front()) return 0.0;
         if (x >= xs.back()) return cumulative.back();
-        while (xs[k + 1] < x) ++k;
+        while (xs[k + 1] < x)
+            ++k;
         const double t = (x - xs[k]) / (xs[k + 1] - xs[k]);
         const double h = hs[k] + t * (hs[k + 1] - hs[k]);
         return cumulative[k] + 0.5 * (hs[k] + h) * (x - xs[k]);
@@ -124,7 +127,8 @@ glm::dvec3 polygonAverage(const PeriodicTexels& tex, std::span<const glm::dvec2>
     if (polygon.empty()) throw Error("exact footprint reference: empty polygon");
     const Polygon poly(polygon.begin(), polygon.end());
     double ymin = INFINITY, ymax = -INFINITY;
-    for (const glm::dvec2& v : poly) ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
+    for (const glm::dvec2& v : poly)
+        ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
     glm::dvec3 sum(0);
     double area = 0;
     for (int64_t j = int64_t(std::floor(ymin)); j < int64_t(std::ceil(ymax)); ++j) {

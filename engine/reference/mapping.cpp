@@ -6,7 +6,9 @@
 namespace texel::ref {
 namespace {
 
-double wrap01(double u) { return u - std::floor(u); }
+double wrap01(double u) {
+    return u - std::floor(u);
+}
 
 // Right and up of cube face `axis` with outward sign `sign`, seen from outside: side faces
 // (x, y) have up = +z, right = z x n; the top (+z) has up +y, the bottom up -y, right +x.
@@ -24,14 +26,18 @@ void faceFrame(int axis, double sign, dvec3& right, dvec3& up) {
 
 } // namespace
 
-dvec3 cylinderPoint(double u, double v) { return {std::cos(2 * kPi * u), std::sin(2 * kPi * u), v}; }
-
-dvec3 spherePoint(double u, double v) {
-    return {std::cos(2 * kPi * u) * std::cos(2 * kPi * v), std::sin(2 * kPi * u) * std::cos(2 * kPi * v),
-            std::sin(2 * kPi * v)};
+dvec3 cylinderPoint(double u, double v) {
+    return {std::cos(2 * kPi * u), std::sin(2 * kPi * u), v};
 }
 
-dvec2 cylinderInverseExact(dvec3 p) { return {wrap01(std::atan2(p.y, p.x) / (2 * kPi)), p.z}; }
+dvec3 spherePoint(double u, double v) {
+    return {std::cos(2 * kPi * u) * std::cos(2 * kPi * v),
+            std::sin(2 * kPi * u) * std::cos(2 * kPi * v), std::sin(2 * kPi * v)};
+}
+
+dvec2 cylinderInverseExact(dvec3 p) {
+    return {wrap01(std::atan2(p.y, p.x) / (2 * kPi)), p.z};
+}
 
 dvec2 sphereInverseExact(dvec3 p) {
     const double z = std::clamp(p.z / glm::length(p), -1.0, 1.0);
@@ -53,8 +59,12 @@ dvec2 sphereInverseLecture(dvec3 p) {
     return {k * x, k * y};
 }
 
-dvec2 cylinderLectureClosedForm(dvec3 p) { return {p.x / (1 + std::abs(p.y)), p.z}; }
-dvec2 sphereLectureClosedForm(dvec3 p) { return dvec2(p.x, p.y) / (1 + std::abs(p.z)); }
+dvec2 cylinderLectureClosedForm(dvec3 p) {
+    return {p.x / (1 + std::abs(p.y)), p.z};
+}
+dvec2 sphereLectureClosedForm(dvec3 p) {
+    return dvec2(p.x, p.y) / (1 + std::abs(p.z));
+}
 
 dvec3 upperHalfCircleFromStereo(double s, double z) {
     return {2 * s / (1 + s * s), (1 - s * s) / (1 + s * s), z};
@@ -70,7 +80,9 @@ dvec3 Frame::point(dvec3 p) const {
     return dvec3(glm::dot(d, r), glm::dot(d, u), glm::dot(d, a)) / scale;
 }
 
-dvec3 Frame::direction(dvec3 d) const { return {glm::dot(d, r), glm::dot(d, u), glm::dot(d, a)}; }
+dvec3 Frame::direction(dvec3 d) const {
+    return {glm::dot(d, r), glm::dot(d, u), glm::dot(d, a)};
+}
 
 Frame makeFrame(dvec3 axis, dvec3 centre, double scale) {
     Frame f;
@@ -115,7 +127,8 @@ dvec2 textureCoordinate(MapMode mode, bool lecture, dvec3 q) {
         const double m = q[axis];
         dvec3 right, up;
         faceFrame(axis, m < 0 ? -1.0 : 1.0, right, up);
-        return {0.5 + 0.5 * glm::dot(q, right) / std::abs(m), 0.5 - 0.5 * glm::dot(q, up) / std::abs(m)};
+        return {0.5 + 0.5 * glm::dot(q, right) / std::abs(m),
+                0.5 - 0.5 * glm::dot(q, up) / std::abs(m)};
     }
     default:
         return {0, 0};
@@ -133,7 +146,8 @@ TriplanarSample triplanar(dvec3 q, dvec3 n, double k) {
         s.weight[i] = std::pow(std::abs(n[i]), k);
         sum += s.weight[i];
     }
-    for (double& w : s.weight) w /= sum;
+    for (double& w : s.weight)
+        w /= sum;
     return s;
 }
 

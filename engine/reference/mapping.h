@@ -50,8 +50,8 @@ dvec2 sphereInverseLecture(dvec3 p);
 
 // Their closed forms as documented above, and the stereographic maps' own inverses
 // (upper half circle / upper hemisphere from [-1, 1] / the unit disc).
-dvec2 cylinderLectureClosedForm(dvec3 p); // (x / (1 + |y|), z)
-dvec2 sphereLectureClosedForm(dvec3 p);   // (x, y) / (1 + |z|)
+dvec2 cylinderLectureClosedForm(dvec3 p);            // (x / (1 + |y|), z)
+dvec2 sphereLectureClosedForm(dvec3 p);              // (x, y) / (1 + |z|)
 dvec3 upperHalfCircleFromStereo(double s, double z); // (2s, 1 - s^2) / (1 + s^2), z
 dvec3 upperHemisphereFromStereo(dvec2 st);           // (2s, 2t, 1 - s^2 - t^2) / (1 + s^2 + t^2)
 

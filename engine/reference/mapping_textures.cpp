@@ -46,17 +46,22 @@ double srgbByteToLinear(double byte) {
     return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
-glm::dvec2 footprintWidth(glm::dvec2 dx, glm::dvec2 dy) { return glm::abs(dx) + glm::abs(dy); }
+glm::dvec2 footprintWidth(glm::dvec2 dx, glm::dvec2 dy) {
+    return glm::abs(dx) + glm::abs(dy);
+}
 
 glm::dvec3 functionTexture(const std::string& name, glm::dvec2 uv, glm::dvec2 w) {
     if (name == "white") return {1, 1, 1};
     if (name == "checker") {
-        const double light = 0.5 + 0.5 * squareWaveMean(uv.x * 8, w.x * 8) * squareWaveMean(uv.y * 8, w.y * 8);
+        const double light =
+            0.5 + 0.5 * squareWaveMean(uv.x * 8, w.x * 8) * squareWaveMean(uv.y * 8, w.y * 8);
         return glm::mix(srgb(40, 40, 40), srgb(230, 230, 230), light);
     }
     if (name == "stripes")
-        return glm::mix(srgb(200, 60, 40), srgb(240, 210, 120), 0.5 + 0.5 * squareWaveMean(uv.x * 16, w.x * 16));
-    if (name == "grid") return glm::mix(srgb(220, 220, 220), srgb(30, 30, 30), gridCoverage(uv, w, 1.0 / 32));
+        return glm::mix(srgb(200, 60, 40), srgb(240, 210, 120),
+                        0.5 + 0.5 * squareWaveMean(uv.x * 16, w.x * 16));
+    if (name == "grid")
+        return glm::mix(srgb(220, 220, 220), srgb(30, 30, 30), gridCoverage(uv, w, 1.0 / 32));
     if (name == "uv-grid") {
         const glm::dvec2 f = uv - glm::floor(uv);
         glm::dvec3 base = srgb(40 + 200 * f.x, 40 + 200 * f.y, f.x < 0.5 ? 200 : 60);

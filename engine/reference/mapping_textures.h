@@ -3,7 +3,8 @@
 // pattern box-filtered over an axis-aligned footprint of widths w (in uv units; w -> 0 is a
 // point sample), computed from the patterns' antiderivatives. Results are linear RGB.
 //   checker: 8 x 8 cells per unit uv, cell (0, 0) light (sRGB 230), others alternate with
-//            dark (sRGB 40): light fraction = 1/2 + 1/2 mean(s(8u)) mean(s(8v)), s = +-1 square wave
+//            dark (sRGB 40): light fraction = 1/2 + 1/2 mean(s(8u)) mean(s(8v)), s = +-1 square
+//            wave
 //   stripes: 16 along u, sRGB (240, 210, 120) then (200, 60, 40)
 //   grid:    lines 1/32 of a cell wide at the start of each of 8 cells per axis, sRGB 30 on 220
 //   uv-grid: sRGB (40 + 200 u, 40 + 200 v, u < 1/2 ? 200 : 60) (u, v = fract), white lines 3/64

@@ -22,8 +22,7 @@ glm::vec4 fetchWrapped(const ImageData& image, int i, int j, Wrap wrap) {
 // floor() of a huge or non-finite coordinate does not fit an int; clamp it well outside any
 // image so every wrap mode still yields a valid texel.
 int floorToInt(float x) {
-    if (!std::isfinite(x))
-        return 0;
+    if (!std::isfinite(x)) return 0;
     return static_cast<int>(std::clamp(std::floor(x), -1.0e9f, 1.0e9f));
 }
 
@@ -58,10 +57,11 @@ glm::vec4 sampleBilinear(const ImageData& image, glm::vec2 uv, Wrap wrap) {
     float alpha = std::isfinite(u) ? u - std::floor(u) : 0.0f;
     float beta = std::isfinite(v) ? v - std::floor(v) : 0.0f;
     glm::vec4 t00 = fetchWrapped(image, i0, j0, wrap), t10 = fetchWrapped(image, i0 + 1, j0, wrap);
-    glm::vec4 t01 = fetchWrapped(image, i0, j0 + 1, wrap), t11 = fetchWrapped(image, i0 + 1, j0 + 1, wrap);
+    glm::vec4 t01 = fetchWrapped(image, i0, j0 + 1, wrap),
+              t11 = fetchWrapped(image, i0 + 1, j0 + 1, wrap);
     // Written as weighted sums (not nested mix) so that texel centres return texels exactly.
-    return (1.0f - alpha) * (1.0f - beta) * t00 + alpha * (1.0f - beta) * t10 + (1.0f - alpha) * beta * t01 +
-           alpha * beta * t11;
+    return (1.0f - alpha) * (1.0f - beta) * t00 + alpha * (1.0f - beta) * t10 +
+           (1.0f - alpha) * beta * t01 + alpha * beta * t11;
 }
 
 } // namespace texel

@@ -6,7 +6,8 @@
 //   Unnormalized coordinates: u = s * width, v = t * height.
 //   Nearest:  i = floor(u), j = floor(v).
 //   Linear:   i0 = floor(u - 0.5), i1 = i0 + 1, alpha = frac(u - 0.5) (same for j, beta),
-//             result = lerp(lerp(T[i0,j0], T[i1,j0], alpha), lerp(T[i0,j1], T[i1,j1], alpha), beta).
+//             result = lerp(lerp(T[i0,j0], T[i1,j0], alpha), lerp(T[i0,j1], T[i1,j1], alpha),
+//             beta).
 // Wrapping is applied to the integer texel coordinates i, j (not to s, t).
 // Images must be linear (see requireLinearImage); texels read as in fetchTexel.
 #include "engine/core/image_data.h"

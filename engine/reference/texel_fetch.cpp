@@ -28,7 +28,8 @@ glm::vec4 fetchTexel(const ImageData& image, uint32_t x, uint32_t y) {
 }
 
 ImageData toFloatRGBA(const ImageData& image) {
-    ImageData out = ImageData::make(image.width, image.height, 4, PixelType::F32, ColorSpace::Linear);
+    ImageData out =
+        ImageData::make(image.width, image.height, 4, PixelType::F32, ColorSpace::Linear);
     glm::vec4* px = out.data<glm::vec4>();
     for (uint32_t y = 0; y < image.height; ++y)
         for (uint32_t x = 0; x < image.width; ++x)
@@ -38,11 +39,10 @@ ImageData toFloatRGBA(const ImageData& image) {
 
 void requireLinearImage(const ImageData& image, const char* what) {
     if (image.channels < 1 || image.channels > 4 || image.bytes.size() != image.byteSize())
-        throw Error(std::string(what) + ": inconsistent image (" + std::to_string(image.width) + "x" +
-                    std::to_string(image.height) + "x" + std::to_string(image.channels) + ", " +
-                    std::to_string(image.bytes.size()) + " bytes)");
-    if (image.empty())
-        throw Error(std::string(what) + ": empty image");
+        throw Error(std::string(what) + ": inconsistent image (" + std::to_string(image.width) +
+                    "x" + std::to_string(image.height) + "x" + std::to_string(image.channels) +
+                    ", " + std::to_string(image.bytes.size()) + " bytes)");
+    if (image.empty()) throw Error(std::string(what) + ": empty image");
     if (image.type == PixelType::U8 && image.colorSpace == ColorSpace::SRGB)
         throw Error(std::string(what) + ": sRGB-encoded 8-bit image; convert it to linear first");
 }

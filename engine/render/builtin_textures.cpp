@@ -2,8 +2,8 @@
 
 #include "engine/core/error.h"
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <functional>
 
 namespace texel {
@@ -11,7 +11,8 @@ namespace {
 
 using Rgb = std::array<uint8_t, 3>;
 
-ImageData fill(uint32_t size, const std::function<Rgb(float u, float v, uint32_t x, uint32_t y)>& f) {
+ImageData fill(uint32_t size,
+               const std::function<Rgb(float u, float v, uint32_t x, uint32_t y)>& f) {
     ImageData img = ImageData::make(size, size, 4, PixelType::U8, ColorSpace::SRGB);
     uint8_t* p = img.data<uint8_t>();
     for (uint32_t y = 0; y < size; ++y)
@@ -26,7 +27,8 @@ ImageData fill(uint32_t size, const std::function<Rgb(float u, float v, uint32_t
 } // namespace
 
 ImageData makeBuiltinTexture(const std::string& name, uint32_t size) {
-    if (name == "white") return fill(size, [](float, float, uint32_t, uint32_t) { return Rgb{255, 255, 255}; });
+    if (name == "white")
+        return fill(size, [](float, float, uint32_t, uint32_t) { return Rgb{255, 255, 255}; });
     if (name == "checker") {
         // 8x8 squares: the lecture's "方格地毯".
         const uint32_t cell = size / 8;
@@ -58,7 +60,8 @@ ImageData makeBuiltinTexture(const std::string& name, uint32_t size) {
             return (x % cell < 2 || y % cell < 2) ? Rgb{30, 30, 30} : Rgb{220, 220, 220};
         });
     }
-    throw InputError("unknown built-in texture '" + name + "' (built-in: checker, uv-grid, stripes, white, grid)");
+    throw InputError("unknown built-in texture '" + name +
+                     "' (built-in: checker, uv-grid, stripes, white, grid)");
 }
 
 FunctionTexture functionTextureOf(const std::string& texture) {

@@ -15,7 +15,14 @@ ImageData makeBuiltinTexture(const std::string& name, uint32_t size = 512);
 
 // Which shader function a material's texture is; Image for anything that is not built in.
 // The values are the shader's TEXEL_FN_* constants (function_textures.glsl).
-enum class FunctionTexture : int { Image = 0, Checker = 1, Stripes = 2, Grid = 3, UvGrid = 4, White = 5 };
+enum class FunctionTexture : int {
+    Image = 0,
+    Checker = 1,
+    Stripes = 2,
+    Grid = 3,
+    UvGrid = 4,
+    White = 5
+};
 FunctionTexture functionTextureOf(const std::string& texture);
 
 } // namespace texel

@@ -10,7 +10,9 @@
 
 namespace texel {
 
-glm::mat4 viewMatrix(const Camera& c) { return glm::lookAtRH(c.position, c.target, c.up); }
+glm::mat4 viewMatrix(const Camera& c) {
+    return glm::lookAtRH(c.position, c.target, c.up);
+}
 
 glm::mat4 projectionMatrix(const Camera& c, float aspect) {
     glm::mat4 p = glm::perspectiveRH_ZO(glm::radians(c.fov), aspect, c.near, c.far);
@@ -27,8 +29,9 @@ FrameUniforms makeFrameUniforms(const Scene& scene, float aspect) {
                          " lights, at most " + std::to_string(kMaxLights) + " are supported");
     int n = 0;
     for (const Light& l : scene.lights) {
-        u.lightVector[n] = l.type == Light::Type::Directional ? glm::vec4(glm::normalize(l.direction), 0.0f)
-                                                              : glm::vec4(l.position, 1.0f);
+        u.lightVector[n] = l.type == Light::Type::Directional
+                               ? glm::vec4(glm::normalize(l.direction), 0.0f)
+                               : glm::vec4(l.position, 1.0f);
         u.lightColor[n] = glm::vec4(l.color * l.intensity, 0.0f);
         ++n;
     }
@@ -59,7 +62,8 @@ MappingUniforms makeMappingUniforms(const Material& m) {
         const glm::vec3 row = rows[i] / m.projectionScale;
         u.toFrame[i] = glm::vec4(row, -glm::dot(row, m.projectionCenter));
     }
-    u.mode = glm::ivec4(int(m.mapping), int(m.inverse), int(m.seam), int(functionTextureOf(m.texture)));
+    u.mode =
+        glm::ivec4(int(m.mapping), int(m.inverse), int(m.seam), int(functionTextureOf(m.texture)));
     u.params = glm::vec4(m.triplanarSharpness, 0, 0, 0);
     u.filter = glm::ivec4(int(textureFilterOf(m.filter)), 0, 0, 0);
     return u;
@@ -70,7 +74,8 @@ TextureFilter textureFilterOf(const std::string& name) {
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) {
         std::string known;
-        for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+        for (const std::string& n : names)
+            known += (known.empty() ? "" : ", ") + n;
         throw InputError("material.filter '" + name + "' is not one of " + known);
     }
     return TextureFilter(it - names.begin());

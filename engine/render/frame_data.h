@@ -12,7 +12,7 @@ constexpr int kMaxLights = 4;
 
 struct FrameUniforms {
     glm::mat4 viewProj;
-    glm::vec4 cameraPosition; // xyz; w = camera far distance
+    glm::vec4 cameraPosition;          // xyz; w = camera far distance
     glm::vec4 lightVector[kMaxLights]; // w = 0 directional (travel direction), 1 point (position)
     glm::vec4 lightColor[kMaxLights];
     glm::ivec4 lightCount;
@@ -33,8 +33,8 @@ struct MappingUniforms {
     //   q_i = dot(toFrame[i].xyz, p) + toFrame[i].w,  q = B^T (p - centre) / scale,
     // B = (R, U, A): A the normalized axis, R, U completing a right-handed frame (projectionFrame).
     glm::vec4 toFrame[3];
-    glm::ivec4 mode;  // x Mapping, y MappingInverse, z SeamHandling, w FunctionTexture
-    glm::vec4 params; // x triplanar sharpness
+    glm::ivec4 mode;   // x Mapping, y MappingInverse, z SeamHandling, w FunctionTexture
+    glm::vec4 params;  // x triplanar sharpness
     glm::ivec4 filter; // x TextureFilter (shaders/common/filters.glsl)
 };
 

@@ -33,9 +33,11 @@ ImageData loadMaterialTexture(const Context& ctx, const std::string& texture) {
 }
 
 // The SAT's buffers; the forward pass fills them once, in the first frame that uses them.
-std::unique_ptr<GpuSat> makeSatBuffers(Allocator& allocator, VkDeviceSize tableBytes, const std::string& name) {
+std::unique_ptr<GpuSat> makeSatBuffers(Allocator& allocator, VkDeviceSize tableBytes,
+                                       const std::string& name) {
     auto sat = std::make_unique<GpuSat>();
-    const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    const VkBufferUsageFlags usage =
+        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     sat->table = Buffer(allocator, tableBytes, usage, MemoryUsage::DeviceLocal, name + " SAT");
     sat->mean = Buffer(allocator, 16, usage, MemoryUsage::DeviceLocal, name + " SAT mean");
     return sat;
@@ -55,23 +57,28 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene) : sce
     for (const MeshInstance& instance : scene_.meshes) {
         // The teapot is built here rather than in makeShape: it is Newell's patch data
         // tessellated without UVs, for the projection mappings (engine/mesh/teapot.h).
-        Mesh mesh = !instance.file.empty() ? loadObj(instance.file)
+        Mesh mesh = !instance.file.empty()       ? loadObj(instance.file)
                     : instance.shape == "teapot" ? makeTeapot(8, false)
                                                  : makeShape(instance.shape);
         const std::string name = mesh.name.empty() ? instance.shape : mesh.name;
         auto gpu = std::make_unique<GpuMesh>();
         const VkDeviceSize vbytes = mesh.vertices.size() * sizeof(Vertex);
         const VkDeviceSize ibytes = mesh.indices.size() * sizeof(uint32_t);
-        gpu->vertices = Buffer(allocator, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+        gpu->vertices = Buffer(allocator, vbytes,
+                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                MemoryUsage::DeviceLocal, name + " vertices");
-        gpu->indices = Buffer(allocator, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+        gpu->indices = Buffer(allocator, ibytes,
+                              VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                               MemoryUsage::DeviceLocal, name + " indices");
         gpu->indexCount = uint32_t(mesh.indices.size());
-        uploader.uploadBuffer(graph, gpu->vertices, mesh.vertices.data(), vbytes, Access::VertexBuffer);
-        uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes, Access::IndexBuffer);
+        uploader.uploadBuffer(graph, gpu->vertices, mesh.vertices.data(), vbytes,
+                              Access::VertexBuffer);
+        uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes,
+                              Access::IndexBuffer);
 
-        const std::string& texName =
-            isFunctionTexture(instance.material.texture) ? kFunctionTexture : instance.material.texture;
+        const std::string& texName = isFunctionTexture(instance.material.texture)
+                                         ? kFunctionTexture
+                                         : instance.material.texture;
         if (!textures_.count(texName)) {
             ImageData data = loadMaterialTexture(ctx, texName);
             ImageDesc desc;
@@ -90,15 +97,18 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene) : sce
             const Image& image = *textures_.at(texName);
             // float32 sums of 4096^2 texels keep ~1e-3 of a texel's value (docs/filtering.md).
             if (uint64_t(image.desc().width) * image.desc().height > 4096ull * 4096ull)
-                throw InputError("material.filter 'sat': texture '" + texName + "' has more than 4096x4096 texels");
+                throw InputError("material.filter 'sat': texture '" + texName +
+                                 "' has more than 4096x4096 texels");
             const VkDeviceSize bytes = VkDeviceSize(image.desc().width) * image.desc().height * 16;
             sats_.emplace(texName, makeSatBuffers(allocator, bytes, texName));
         }
         const MappingUniforms mapping = makeMappingUniforms(instance.material);
-        auto mappingBuffer = std::make_unique<Buffer>(
-            allocator, sizeof(MappingUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-            MemoryUsage::DeviceLocal, name + " mapping");
-        uploader.uploadBuffer(graph, *mappingBuffer, &mapping, sizeof(mapping), Access::UniformGraphics);
+        auto mappingBuffer = std::make_unique<Buffer>(allocator, sizeof(MappingUniforms),
+                                                      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT |
+                                                          VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                      MemoryUsage::DeviceLocal, name + " mapping");
+        uploader.uploadBuffer(graph, *mappingBuffer, &mapping, sizeof(mapping),
+                              Access::UniformGraphics);
         const GpuSat* sat = wantsSat ? sats_.at(texName).get() : noSat_.get();
         draws_.push_back({gpu.get(), textures_.at(texName).get(), mappingBuffer.get(), sat,
                           makeDrawConstants(instance), &instance});

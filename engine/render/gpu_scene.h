@@ -34,7 +34,7 @@ struct GpuSat {
 
 struct GpuDraw {
     const GpuMesh* mesh = nullptr;
-    const Image* texture = nullptr; // a 1x1 placeholder for function textures (not sampled)
+    const Image* texture = nullptr;  // a 1x1 placeholder for function textures (not sampled)
     const Buffer* mapping = nullptr; // MappingUniforms, uniform buffer
     const GpuSat* sat = nullptr;     // the texture's SAT, or a 1-texel placeholder (not read)
     DrawConstants constants;
@@ -54,7 +54,7 @@ class GpuScene {
   private:
     Scene scene_;
     std::vector<std::unique_ptr<GpuMesh>> meshes_;
-    std::vector<std::unique_ptr<Buffer>> mappings_; // one MappingUniforms per draw
+    std::vector<std::unique_ptr<Buffer>> mappings_;          // one MappingUniforms per draw
     std::map<std::string, std::unique_ptr<Image>> textures_; // by built-in name or path
     std::map<std::string, std::unique_ptr<GpuSat>> sats_;    // by texture, for filter = sat
     std::unique_ptr<GpuSat> noSat_;                          // bound where no SAT is read

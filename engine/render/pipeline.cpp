@@ -20,7 +20,8 @@ VkShaderModule createModule(Context& ctx, std::span<const uint32_t> spirv) {
 void createLayouts(Context& ctx, const std::vector<DescriptorBinding>& bindings, uint32_t pushBytes,
                    VkDescriptorSetLayout& set, VkPipelineLayout& layout) {
     std::vector<VkDescriptorSetLayoutBinding> b;
-    for (const DescriptorBinding& d : bindings) b.push_back({d.binding, d.type, 1, d.stages, nullptr});
+    for (const DescriptorBinding& d : bindings)
+        b.push_back({d.binding, d.type, 1, d.stages, nullptr});
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     setInfo.bindingCount = uint32_t(b.size());
@@ -42,9 +43,13 @@ Pipeline::Pipeline(Context& ctx, VkPipeline p, VkPipelineLayout l, VkDescriptorS
                    VkPipelineBindPoint bp)
     : ctx_(&ctx), pipeline_(p), layout_(l), set_(s), bindPoint_(bp) {}
 
-Pipeline::~Pipeline() { release(); }
+Pipeline::~Pipeline() {
+    release();
+}
 
-Pipeline::Pipeline(Pipeline&& o) noexcept { *this = std::move(o); }
+Pipeline::Pipeline(Pipeline&& o) noexcept {
+    *this = std::move(o);
+}
 
 Pipeline& Pipeline::operator=(Pipeline&& o) noexcept {
     if (this != &o) {
@@ -87,27 +92,33 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
     }
 
     VkVertexInputBindingDescription binding{0, d.vertices.stride, VK_VERTEX_INPUT_RATE_VERTEX};
-    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkPipelineVertexInputStateCreateInfo vertexInput{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     if (d.vertices.stride) {
         vertexInput.vertexBindingDescriptionCount = 1;
         vertexInput.pVertexBindingDescriptions = &binding;
         vertexInput.vertexAttributeDescriptionCount = uint32_t(d.vertices.attributes.size());
         vertexInput.pVertexAttributeDescriptions = d.vertices.attributes.data();
     }
-    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    VkPipelineInputAssemblyStateCreateInfo assembly{
+        VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = d.topology;
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    VkPipelineViewportStateCreateInfo viewport{
+        VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    VkPipelineRasterizationStateCreateInfo raster{
+        VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.polygonMode = VK_POLYGON_MODE_FILL;
     raster.cullMode = d.cullMode;
     // Projection flips y (Vulkan clip space is y-down), so CCW-from-outside stays front-facing.
     raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    VkPipelineMultisampleStateCreateInfo multisample{
+        VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    VkPipelineDepthStencilStateCreateInfo depth{
+        VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = d.depthFormat != VK_FORMAT_UNDEFINED && d.depthTest;
     depth.depthWriteEnable = d.depthFormat != VK_FORMAT_UNDEFINED && d.depthWrite;
     depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
@@ -126,7 +137,8 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
             b.alphaBlendOp = VK_BLEND_OP_ADD;
         }
     }
-    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    VkPipelineColorBlendStateCreateInfo blend{
+        VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = uint32_t(blends.size());
     blend.pAttachments = blends.data();
     VkDynamicState dynamics[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
@@ -153,8 +165,10 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
     info.pDynamicState = &dynamic;
     info.layout = layout;
     VkPipeline pipeline;
-    VkResult result = vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
-    for (VkShaderModule m : modules) vkDestroyShaderModule(ctx.device(), m, nullptr);
+    VkResult result =
+        vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    for (VkShaderModule m : modules)
+        vkDestroyShaderModule(ctx.device(), m, nullptr);
     TEXEL_VK(result);
     ctx.setName(VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline), d.name);
     return Pipeline(ctx, pipeline, layout, set, VK_PIPELINE_BIND_POINT_GRAPHICS);
@@ -172,14 +186,16 @@ Pipeline createComputePipeline(Context& ctx, const ComputePipelineDesc& d) {
     info.stage.pName = "main";
     info.layout = layout;
     VkPipeline pipeline;
-    VkResult result = vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    VkResult result =
+        vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
     vkDestroyShaderModule(ctx.device(), module, nullptr);
     TEXEL_VK(result);
     ctx.setName(VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline), d.name);
     return Pipeline(ctx, pipeline, layout, set, VK_PIPELINE_BIND_POINT_COMPUTE);
 }
 
-VkWriteDescriptorSet imageWrite(uint32_t binding, const VkDescriptorImageInfo* info, VkDescriptorType type) {
+VkWriteDescriptorSet imageWrite(uint32_t binding, const VkDescriptorImageInfo* info,
+                                VkDescriptorType type) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = binding;
     w.descriptorCount = 1;
@@ -188,7 +204,8 @@ VkWriteDescriptorSet imageWrite(uint32_t binding, const VkDescriptorImageInfo* i
     return w;
 }
 
-VkWriteDescriptorSet bufferWrite(uint32_t binding, const VkDescriptorBufferInfo* info, VkDescriptorType type) {
+VkWriteDescriptorSet bufferWrite(uint32_t binding, const VkDescriptorBufferInfo* info,
+                                 VkDescriptorType type) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = binding;
     w.descriptorCount = 1;

@@ -16,8 +16,11 @@ struct ShaderCode {
     VkShaderStageFlagBits stage;
 };
 
-// Wraps a compiled-in SPIR-V array: ShaderCode{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT}.
-template <size_t N> std::span<const uint32_t> spirvOf(const uint32_t (&words)[N]) { return {words, N}; }
+// Wraps a compiled-in SPIR-V array: ShaderCode{spirvOf(spv_forward_mesh_vert),
+// VK_SHADER_STAGE_VERTEX_BIT}.
+template <size_t N> std::span<const uint32_t> spirvOf(const uint32_t (&words)[N]) {
+    return {words, N};
+}
 
 struct DescriptorBinding {
     uint32_t binding;
@@ -62,7 +65,7 @@ struct GraphicsPipelineDesc {
     std::vector<ShaderCode> shaders;
     std::vector<DescriptorBinding> bindings;
     uint32_t pushConstantBytes = 0;
-    VertexLayout vertices;                      // empty = no vertex input (full-screen pass)
+    VertexLayout vertices; // empty = no vertex input (full-screen pass)
     std::vector<VkFormat> colorFormats;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED; // UNDEFINED = no depth
     bool depthTest = true;

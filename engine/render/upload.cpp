@@ -34,22 +34,37 @@ namespace {
 
 // The ImageData shape that a texel of `format` reads back into.
 ImageData shapeOf(VkFormat format, uint32_t w, uint32_t h) {
-    auto make = [&](uint32_t c, PixelType t, ColorSpace cs) { return ImageData{w, h, c, t, cs, {}}; };
+    auto make = [&](uint32_t c, PixelType t, ColorSpace cs) {
+        return ImageData{w, h, c, t, cs, {}};
+    };
     switch (format) {
-    case VK_FORMAT_R8G8B8A8_SRGB: return make(4, PixelType::U8, ColorSpace::SRGB);
-    case VK_FORMAT_B8G8R8A8_SRGB: return make(4, PixelType::U8, ColorSpace::SRGB); // caller swaps R, B
-    case VK_FORMAT_R8G8B8A8_UNORM: return make(4, PixelType::U8, ColorSpace::Linear);
-    case VK_FORMAT_R8_UNORM: return make(1, PixelType::U8, ColorSpace::Linear);
-    case VK_FORMAT_R8_SRGB: return make(1, PixelType::U8, ColorSpace::SRGB);
-    case VK_FORMAT_R8G8_UNORM: return make(2, PixelType::U8, ColorSpace::Linear);
-    case VK_FORMAT_R16G16B16A16_SFLOAT: return make(4, PixelType::F16, ColorSpace::Linear);
-    case VK_FORMAT_R16G16_SFLOAT: return make(2, PixelType::F16, ColorSpace::Linear);
-    case VK_FORMAT_R16_SFLOAT: return make(1, PixelType::F16, ColorSpace::Linear);
-    case VK_FORMAT_R32G32B32A32_SFLOAT: return make(4, PixelType::F32, ColorSpace::Linear);
-    case VK_FORMAT_R32G32_SFLOAT: return make(2, PixelType::F32, ColorSpace::Linear);
+    case VK_FORMAT_R8G8B8A8_SRGB:
+        return make(4, PixelType::U8, ColorSpace::SRGB);
+    case VK_FORMAT_B8G8R8A8_SRGB:
+        return make(4, PixelType::U8, ColorSpace::SRGB); // caller swaps R, B
+    case VK_FORMAT_R8G8B8A8_UNORM:
+        return make(4, PixelType::U8, ColorSpace::Linear);
+    case VK_FORMAT_R8_UNORM:
+        return make(1, PixelType::U8, ColorSpace::Linear);
+    case VK_FORMAT_R8_SRGB:
+        return make(1, PixelType::U8, ColorSpace::SRGB);
+    case VK_FORMAT_R8G8_UNORM:
+        return make(2, PixelType::U8, ColorSpace::Linear);
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        return make(4, PixelType::F16, ColorSpace::Linear);
+    case VK_FORMAT_R16G16_SFLOAT:
+        return make(2, PixelType::F16, ColorSpace::Linear);
+    case VK_FORMAT_R16_SFLOAT:
+        return make(1, PixelType::F16, ColorSpace::Linear);
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+        return make(4, PixelType::F32, ColorSpace::Linear);
+    case VK_FORMAT_R32G32_SFLOAT:
+        return make(2, PixelType::F32, ColorSpace::Linear);
     case VK_FORMAT_R32_SFLOAT:
-    case VK_FORMAT_D32_SFLOAT: return make(1, PixelType::F32, ColorSpace::Linear);
-    default: throw Error("readback: format " + std::to_string(int(format)) + " is not supported");
+    case VK_FORMAT_D32_SFLOAT:
+        return make(1, PixelType::F32, ColorSpace::Linear);
+    default:
+        throw Error("readback: format " + std::to_string(int(format)) + " is not supported");
     }
 }
 
@@ -90,7 +105,8 @@ ImageHandle Uploader::uploadImage(RenderGraph& graph, Image& target, const Image
     // Layers (cube faces) are stacked vertically in level0: height = image height * layers.
     if (level0.width != desc.width || level0.height != desc.height * desc.layers * desc.depth ||
         level0.pixelSize() != formatSize(desc.format))
-        throw Error("upload '" + target.name() + "': data does not match the image's size or format");
+        throw Error("upload '" + target.name() +
+                    "': data does not match the image's size or format");
     Buffer& staging = stage(level0.bytes.data(), bytes, target.name());
 
     struct Copy {
@@ -125,7 +141,8 @@ ImageHandle Uploader::uploadImage(RenderGraph& graph, Image& target, const Image
                 b.read(image, Access::TransferSrc, Subresource{level - 1, 1});
                 data.image = b.write(image, Access::TransferDst, Subresource{level, 1});
             },
-            [desc, level, &target](const PassResources& res, const Blit& data, VkCommandBuffer cmd) {
+            [desc, level, &target](const PassResources& res, const Blit& data,
+                                   VkCommandBuffer cmd) {
                 VkExtent3D s = target.extent(level - 1), d = target.extent(level);
                 VkImageBlit region{};
                 region.srcSubresource = {aspectOf(desc.format), level - 1, 0, desc.layers};
@@ -142,8 +159,8 @@ ImageHandle Uploader::uploadImage(RenderGraph& graph, Image& target, const Image
     return image;
 }
 
-Readback::Readback(Allocator& allocator, RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
-                   const std::string& name, uint32_t level, uint32_t layer) {
+Readback::Readback(Allocator& allocator, RenderGraph& graph, ImageHandle image,
+                   const ImageDesc& desc, const std::string& name, uint32_t level, uint32_t layer) {
     const uint32_t w = std::max(1u, desc.width >> level), h = std::max(1u, desc.height >> level);
     layout_ = shapeOf(desc.format, w, h);
     const VkDeviceSize bytes = layout_.byteSize();

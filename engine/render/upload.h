@@ -19,13 +19,15 @@ class Uploader {
   public:
     explicit Uploader(Allocator& allocator) : allocator_(allocator) {}
 
-    // Adds a pass copying `data` into `target` (device-local), left in `finalAccess` after the graph.
-    BufferHandle uploadBuffer(RenderGraph& graph, Buffer& target, const void* data, VkDeviceSize bytes,
-                              Access finalAccess);
+    // Adds a pass copying `data` into `target` (device-local), left in `finalAccess` after the
+    // graph.
+    BufferHandle uploadBuffer(RenderGraph& graph, Buffer& target, const void* data,
+                              VkDeviceSize bytes, Access finalAccess);
 
     // Adds a pass copying `level0` into mip 0 (layers, e.g. cube faces, stacked vertically in
-    // `level0`: its height is the image height times the layer count), then, when the image has more mips, one blit pass per level
-    // (linear filter; for sRGB formats the blit filters in linear space). Returns the final handle.
+    // `level0`: its height is the image height times the layer count), then, when the image has
+    // more mips, one blit pass per level (linear filter; for sRGB formats the blit filters in
+    // linear space). Returns the final handle.
     ImageHandle uploadImage(RenderGraph& graph, Image& target, const ImageData& level0);
 
   private:

@@ -28,8 +28,10 @@ VkImageAspectFlags aspectOf(VkFormat f) {
 uint32_t formatSize(VkFormat f) {
     switch (f) {
     case VK_FORMAT_R8_UNORM:
-    case VK_FORMAT_R8_SRGB: return 1;
-    case VK_FORMAT_R8G8_UNORM: return 2;
+    case VK_FORMAT_R8_SRGB:
+        return 1;
+    case VK_FORMAT_R8G8_UNORM:
+        return 2;
     case VK_FORMAT_R8G8B8A8_UNORM:
     case VK_FORMAT_R8G8B8A8_SRGB:
     case VK_FORMAT_B8G8R8A8_UNORM:
@@ -37,13 +39,18 @@ uint32_t formatSize(VkFormat f) {
     case VK_FORMAT_R32_SFLOAT:
     case VK_FORMAT_R32_UINT:
     case VK_FORMAT_R16G16_SFLOAT:
-    case VK_FORMAT_D32_SFLOAT: return 4;
+    case VK_FORMAT_D32_SFLOAT:
+        return 4;
     case VK_FORMAT_R16G16B16A16_SFLOAT:
-    case VK_FORMAT_R32G32_SFLOAT: return 8;
+    case VK_FORMAT_R32G32_SFLOAT:
+        return 8;
     case VK_FORMAT_R32G32B32A32_SFLOAT:
-    case VK_FORMAT_R32G32B32A32_UINT: return 16;
-    case VK_FORMAT_R16_SFLOAT: return 2;
-    default: throw Error("formatSize: format " + std::to_string(int(f)) + " is not supported");
+    case VK_FORMAT_R32G32B32A32_UINT:
+        return 16;
+    case VK_FORMAT_R16_SFLOAT:
+        return 2;
+    default:
+        throw Error("formatSize: format " + std::to_string(int(f)) + " is not supported");
     }
 }
 
@@ -108,22 +115,32 @@ Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& n
     };
     VkImageViewType wholeType = VK_IMAGE_VIEW_TYPE_2D, levelType = VK_IMAGE_VIEW_TYPE_2D;
     switch (d.kind) {
-    case ImageKind::Image2D: break;
+    case ImageKind::Image2D:
+        break;
     case ImageKind::Cube:
         wholeType = VK_IMAGE_VIEW_TYPE_CUBE;
         levelType = VK_IMAGE_VIEW_TYPE_2D_ARRAY; // storage writes address faces as layers
         break;
-    case ImageKind::Image3D: wholeType = levelType = VK_IMAGE_VIEW_TYPE_3D; break;
-    case ImageKind::Array2D: wholeType = levelType = VK_IMAGE_VIEW_TYPE_2D_ARRAY; break;
+    case ImageKind::Image3D:
+        wholeType = levelType = VK_IMAGE_VIEW_TYPE_3D;
+        break;
+    case ImageKind::Array2D:
+        wholeType = levelType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+        break;
     }
     view_ = makeView(wholeType, 0, d.mipLevels);
     ctx.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(view_), name);
-    for (uint32_t m = 0; m < d.mipLevels; ++m) mipViews_.push_back(makeView(levelType, m, 1));
+    for (uint32_t m = 0; m < d.mipLevels; ++m)
+        mipViews_.push_back(makeView(levelType, m, 1));
 }
 
-Image::~Image() { release(); }
+Image::~Image() {
+    release();
+}
 
-Image::Image(Image&& o) noexcept { *this = std::move(o); }
+Image::Image(Image&& o) noexcept {
+    *this = std::move(o);
+}
 
 Image& Image::operator=(Image&& o) noexcept {
     if (this != &o) {
@@ -142,7 +159,8 @@ Image& Image::operator=(Image&& o) noexcept {
 void Image::release() {
     if (!image_) return;
     VkDevice device = allocator_->context().device();
-    for (VkImageView v : mipViews_) vkDestroyImageView(device, v, nullptr);
+    for (VkImageView v : mipViews_)
+        vkDestroyImageView(device, v, nullptr);
     mipViews_.clear();
     vkDestroyImageView(device, view_, nullptr);
     vkDestroyImage(device, image_, nullptr);

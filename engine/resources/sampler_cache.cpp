@@ -7,7 +7,8 @@
 namespace texel {
 
 SamplerCache::~SamplerCache() {
-    for (auto& [desc, sampler] : samplers_) vkDestroySampler(context_.device(), sampler, nullptr);
+    for (auto& [desc, sampler] : samplers_)
+        vkDestroySampler(context_.device(), sampler, nullptr);
 }
 
 VkSampler SamplerCache::get(const SamplerDesc& desc) {
@@ -19,7 +20,8 @@ VkSampler SamplerCache::get(const SamplerDesc& desc) {
     info.addressModeU = info.addressModeV = info.addressModeW = desc.addressMode;
     const bool aniso = desc.maxAnisotropy > 1.0f && context_.features().samplerAnisotropy;
     info.anisotropyEnable = aniso;
-    info.maxAnisotropy = aniso ? std::min(desc.maxAnisotropy, context_.features().maxAnisotropy) : 1.0f;
+    info.maxAnisotropy =
+        aniso ? std::min(desc.maxAnisotropy, context_.features().maxAnisotropy) : 1.0f;
     info.minLod = 0.0f;
     info.maxLod = desc.maxLod;
     info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK;

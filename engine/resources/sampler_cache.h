@@ -15,7 +15,9 @@ struct SamplerDesc {
     float maxAnisotropy = 1.0f; // > 1 enables anisotropic filtering when the device has it
     float maxLod = VK_LOD_CLAMP_NONE;
 
-    auto key() const { return std::tie(magFilter, minFilter, mipmapMode, addressMode, maxAnisotropy, maxLod); }
+    auto key() const {
+        return std::tie(magFilter, minFilter, mipmapMode, addressMode, maxAnisotropy, maxLod);
+    }
     bool operator<(const SamplerDesc& o) const { return key() < o.key(); }
 };
 

@@ -303,8 +303,7 @@ std::vector<std::string> builtinSceneNames() {
 
 std::string_view builtinSceneText(std::string_view name) {
     for (const auto& [n, text] : scenes)
-        if (n == name)
-            return text;
+        if (n == name) return text;
     return {};
 }
 

@@ -27,23 +27,29 @@ bool isFunctionTexture(const std::string& name) {
 }
 
 bool isBakedTexture(const std::string& name) {
-    return name.starts_with(kBakedTexturePrefix) && isFunctionTexture(name.substr(kBakedTexturePrefix.size()));
+    return name.starts_with(kBakedTexturePrefix) &&
+           isFunctionTexture(name.substr(kBakedTexturePrefix.size()));
 }
 
-bool isBuiltinTexture(const std::string& name) { return isFunctionTexture(name) || isBakedTexture(name); }
+bool isBuiltinTexture(const std::string& name) {
+    return isFunctionTexture(name) || isBakedTexture(name);
+}
 
 const std::vector<std::string>& shapeNames() {
-    static const std::vector<std::string> names{"plane", "cube", "sphere", "cylinder", "torus", "teapot"};
+    static const std::vector<std::string> names{"plane",    "cube",  "sphere",
+                                                "cylinder", "torus", "teapot"};
     return names;
 }
 
 const std::vector<std::string>& textureFilterNames() {
-    static const std::vector<std::string> names{"nearest", "bilinear", "trilinear", "anisotropic", "sat", "reference"};
+    static const std::vector<std::string> names{"nearest",     "bilinear", "trilinear",
+                                                "anisotropic", "sat",      "reference"};
     return names;
 }
 
 const std::vector<std::string>& mappingNames() {
-    static const std::vector<std::string> names{"uv", "planar", "cylindrical", "spherical", "cube", "triplanar"};
+    static const std::vector<std::string> names{"uv",        "planar", "cylindrical",
+                                                "spherical", "cube",   "triplanar"};
     return names;
 }
 
@@ -57,6 +63,8 @@ const std::vector<std::string>& seamHandlingNames() {
     return names;
 }
 
-const std::string& nameOf(Mapping m) { return mappingNames().at(size_t(m)); }
+const std::string& nameOf(Mapping m) {
+    return mappingNames().at(size_t(m));
+}
 
 } // namespace texel

@@ -59,7 +59,7 @@ struct Material {
     // Object space: q = frame * (p - projectionCenter) / projectionScale, frame's z = axis.
     glm::vec3 projectionAxis{0, 1, 0}; // not zero; normalized when the frame is built
     glm::vec3 projectionCenter{0, 0, 0};
-    float projectionScale = 1; // > 0
+    float projectionScale = 1;    // > 0
     float triplanarSharpness = 4; // blend weights |n_i|^k, k > 0
 };
 

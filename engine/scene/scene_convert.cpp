@@ -16,17 +16,19 @@ bool oneOf(const std::string& value, const std::vector<std::string>& names) {
 
 // Reads `key` as one of `names` into the enum `out` (names are in enum order).
 template <class E>
-void readEnum(const TableReader& r, std::string_view key, const std::vector<std::string>& names, E& out) {
+void readEnum(const TableReader& r, std::string_view key, const std::vector<std::string>& names,
+              E& out) {
     std::string value;
-    if (!r.string(key, value))
-        return;
+    if (!r.string(key, value)) return;
     auto it = std::find(names.begin(), names.end(), value);
     if (it == names.end())
         r.fail(key, "must be one of " + joinNames(names) + "; got '" + value + "'");
     out = E(it - names.begin());
 }
 
-bool allAtLeast(const glm::vec3& v, float lo) { return v.x >= lo && v.y >= lo && v.z >= lo; }
+bool allAtLeast(const glm::vec3& v, float lo) {
+    return v.x >= lo && v.y >= lo && v.z >= lo;
+}
 
 std::filesystem::path resolve(const std::filesystem::path& base, const std::string& path) {
     return (base / path).lexically_normal();
@@ -44,8 +46,7 @@ Camera readCamera(const TableReader& r) {
     if (r.number("far", c.far) && !(c.far > c.near))
         r.fail("far", "must be greater than near (" + formatNumber(c.near) + "), got " +
                           formatNumber(c.far));
-    if (!(c.far > c.near))
-        r.fail("near", "must be less than far (" + formatNumber(c.far) + ")");
+    if (!(c.far > c.near)) r.fail("near", "must be less than far (" + formatNumber(c.far) + ")");
     glm::vec3 view = c.target - c.position;
     if (glm::length(view) == 0)
         r.fail(r.has("target") ? "target" : "position", "must differ from camera position/target");
@@ -84,8 +85,7 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
             r.fail("texture", "must not be empty (built-in: " + joinNames(builtinTextureNames()) +
                                   ", or an image path)");
         // Existence is the texture loader's to report; here we only make the path absolute.
-        if (!isBuiltinTexture(m.texture))
-            m.texture = resolve(baseDir, m.texture).string();
+        if (!isBuiltinTexture(m.texture)) m.texture = resolve(baseDir, m.texture).string();
     }
     if (r.vec3("color", m.color) && !allAtLeast(m.color, 0))
         r.fail("color", "components must be >= 0");
@@ -98,24 +98,28 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
     if (r.vec2("uv_scale", m.uvScale) && (m.uvScale.x == 0 || m.uvScale.y == 0))
         r.fail("uv_scale", "components must not be 0");
     if (r.string("filter", m.filter) && !oneOf(m.filter, textureFilterNames()))
-        r.fail("filter", "must be one of " + joinNames(textureFilterNames()) + "; got '" +
-                             m.filter + "'");
+        r.fail("filter",
+               "must be one of " + joinNames(textureFilterNames()) + "; got '" + m.filter + "'");
     readEnum(r, "mapping", mappingNames(), m.mapping);
     readEnum(r, "inverse", mappingInverseNames(), m.inverse);
     readEnum(r, "seam", seamHandlingNames(), m.seam);
     // The lecture gives inverse formulas for the cylinder and the sphere only.
     if (m.inverse == MappingInverse::Lecture && m.mapping != Mapping::Cylindrical &&
         m.mapping != Mapping::Spherical)
-        r.fail("inverse", "'lecture' needs mapping cylindrical or spherical (the lecture's formulas), "
-                          "mapping is '" + nameOf(m.mapping) + "'");
+        r.fail("inverse",
+               "'lecture' needs mapping cylindrical or spherical (the lecture's formulas), "
+               "mapping is '" +
+                   nameOf(m.mapping) + "'");
     // A zero axis has no direction to project along (and normalizing it gives NaN).
     if (r.vec3("projection_axis", m.projectionAxis) && !(glm::length(m.projectionAxis) > 1e-6f))
         r.fail("projection_axis", "must not be zero");
     r.vec3("projection_center", m.projectionCenter);
     if (r.number("projection_scale", m.projectionScale) && !(m.projectionScale > 0))
-        r.fail("projection_scale", "must be greater than 0, got " + formatNumber(m.projectionScale));
+        r.fail("projection_scale",
+               "must be greater than 0, got " + formatNumber(m.projectionScale));
     if (r.number("triplanar_sharpness", m.triplanarSharpness) && !(m.triplanarSharpness > 0))
-        r.fail("triplanar_sharpness", "must be greater than 0, got " + formatNumber(m.triplanarSharpness));
+        r.fail("triplanar_sharpness",
+               "must be greater than 0, got " + formatNumber(m.triplanarSharpness));
     return m;
 }
 
@@ -130,8 +134,7 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
     if (hasShape && !oneOf(mesh.shape, shapeNames()))
         r.fail("shape", "must be one of " + joinNames(shapeNames()) + "; got '" + mesh.shape + "'");
     if (hasFile) {
-        if (file.empty())
-            r.fail("file", "must not be empty");
+        if (file.empty()) r.fail("file", "must not be empty");
         mesh.file = resolve(baseDir, file);
     }
     r.vec3("translate", mesh.translate);
@@ -141,9 +144,9 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
         r.fail("scale", "components must be greater than 0");
     if (const toml::table* t = r.table("material")) {
         TableReader mr(*t, r.dotted("material"),
-                       {"texture", "color", "ambient", "specular", "shininess", "uv_scale", "filter",
-                        "mapping", "inverse", "seam", "projection_axis", "projection_center",
-                        "projection_scale", "triplanar_sharpness"},
+                       {"texture", "color", "ambient", "specular", "shininess", "uv_scale",
+                        "filter", "mapping", "inverse", "seam", "projection_axis",
+                        "projection_center", "projection_scale", "triplanar_sharpness"},
                        r.fallback());
         mesh.material = readMaterial(mr, baseDir);
     }

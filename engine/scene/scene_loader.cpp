@@ -23,8 +23,7 @@ std::string readWholeFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
-    if (!in && !in.eof())
-        throw InputError(path + ": cannot read scene file");
+    if (!in && !in.eof()) throw InputError(path + ": cannot read scene file");
     return text.str();
 }
 
@@ -57,8 +56,7 @@ Scene loadScene(const std::string& fileOrBuiltin, const std::vector<std::string>
         std::filesystem::path folder = std::filesystem::path(fileOrBuiltin).parent_path();
         scene = loadSceneText(text, fileOrBuiltin, folder.empty() ? "." : folder, overrides);
     }
-    if (scene.name.empty())
-        scene.name = std::filesystem::path(fileOrBuiltin).stem().string();
+    if (scene.name.empty()) scene.name = std::filesystem::path(fileOrBuiltin).stem().string();
     return scene;
 }
 

@@ -15,15 +15,13 @@ std::vector<std::string> splitKey(const std::string& key) {
     while (true) {
         size_t dot = key.find('.', start);
         parts.push_back(key.substr(start, dot - start));
-        if (dot == std::string::npos)
-            return parts;
+        if (dot == std::string::npos) return parts;
         start = dot + 1;
     }
 }
 
 bool parseIndex(const std::string& text, size_t& out) {
-    if (text.empty())
-        return false;
+    if (text.empty()) return false;
     auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
     return ec == std::errc() && end == text.data() + text.size();
 }
@@ -52,8 +50,7 @@ std::string quoted(const std::string& text) {
 toml::table parseValue(const std::string& value, const std::string& where) {
     try {
         toml::table doc = toml::parse("v = " + value, std::string_view(where));
-        if (doc.size() == 1)
-            return doc;
+        if (doc.size() == 1) return doc;
     } catch (const toml::parse_error&) {
     }
     // Not a single TOML value (e.g. uv-grid, textures/wood.png): the user meant a string.
@@ -66,8 +63,7 @@ void setPath(toml::node& node, const std::vector<std::string>& parts, size_t i,
     const std::string& part = parts[i];
     bool last = i + 1 == parts.size();
     std::string here = done.empty() ? part : done + "." + part;
-    if (part.empty())
-        throw InputError(where + ": empty key segment in '" + here + "'");
+    if (part.empty()) throw InputError(where + ": empty key segment in '" + here + "'");
 
     if (toml::table* t = node.as_table()) {
         if (last) {
@@ -94,8 +90,7 @@ void setPath(toml::node& node, const std::vector<std::string>& parts, size_t i,
         if (index > a->size())
             throw InputError(where + ": index " + part + " is past the end of '" + done + "' (" +
                              std::to_string(a->size()) + " elements)");
-        if (index == a->size())
-            a->push_back(toml::table{}); // appending, e.g. a second light
+        if (index == a->size()) a->push_back(toml::table{}); // appending, e.g. a second light
         if (last) {
             toml::table doc = parseValue(value, where);
             doc["v"].node()->visit([&](auto& v) { a->replace(a->begin() + index, std::move(v)); });
@@ -125,16 +120,13 @@ void applyOne(toml::table& root, const std::string& text) {
         if (parts.size() < 2)
             throw InputError(where + ": 'material' needs a key, e.g. material.texture=uv-grid");
         toml::array* meshes = root["mesh"].as_array();
-        if (!meshes)
-            return; // no meshes, nothing to set
+        if (!meshes) return; // no meshes, nothing to set
         std::vector<std::string> rest(parts.begin() + 1, parts.end());
         for (size_t m = 0; m < meshes->size(); ++m) {
             toml::table* mesh = meshes->get(m)->as_table();
-            if (!mesh)
-                continue; // the converter reports the malformed mesh list
+            if (!mesh) continue; // the converter reports the malformed mesh list
             std::string prefix = "mesh." + std::to_string(m);
-            if (!mesh->contains("material"))
-                mesh->insert("material", toml::table{});
+            if (!mesh->contains("material")) mesh->insert("material", toml::table{});
             setPath(*mesh->get("material"), rest, 0, value, where, prefix + ".material");
         }
         return;

@@ -11,29 +11,24 @@ namespace {
 // Located text of a node that carries its own source, or empty.
 std::string ownLocation(const toml::node& node) {
     const toml::source_region& src = node.source();
-    if (!src.path || src.path->empty())
-        return {};
+    if (!src.path || src.path->empty()) return {};
     // Overrides are parsed with "--set KEY=VALUE" as their path; a line number would mislead.
-    if (src.path->rfind("--set ", 0) == 0)
-        return *src.path;
+    if (src.path->rfind("--set ", 0) == 0) return *src.path;
     return *src.path + ":" + std::to_string(src.begin.line);
 }
 
 std::string descendantLocation(const toml::node& node) {
     std::string own = ownLocation(node);
-    if (!own.empty())
-        return own;
+    if (!own.empty()) return own;
     if (const toml::table* t = node.as_table()) {
         for (const auto& [key, child] : *t) {
             std::string found = descendantLocation(child);
-            if (!found.empty())
-                return found;
+            if (!found.empty()) return found;
         }
     } else if (const toml::array* a = node.as_array()) {
         for (const toml::node& child : *a) {
             std::string found = descendantLocation(child);
-            if (!found.empty())
-                return found;
+            if (!found.empty()) return found;
         }
     }
     return {};
@@ -48,16 +43,26 @@ std::string locateNode(const toml::node& node, const std::string& fallback) {
 
 std::string_view tomlTypeName(const toml::node& node) {
     switch (node.type()) {
-    case toml::node_type::table: return "table";
-    case toml::node_type::array: return "array";
-    case toml::node_type::string: return "string";
-    case toml::node_type::integer: return "integer";
-    case toml::node_type::floating_point: return "float";
-    case toml::node_type::boolean: return "boolean";
-    case toml::node_type::date: return "date";
-    case toml::node_type::time: return "time";
-    case toml::node_type::date_time: return "date-time";
-    default: return "nothing";
+    case toml::node_type::table:
+        return "table";
+    case toml::node_type::array:
+        return "array";
+    case toml::node_type::string:
+        return "string";
+    case toml::node_type::integer:
+        return "integer";
+    case toml::node_type::floating_point:
+        return "float";
+    case toml::node_type::boolean:
+        return "boolean";
+    case toml::node_type::date:
+        return "date";
+    case toml::node_type::time:
+        return "time";
+    case toml::node_type::date_time:
+        return "date-time";
+    default:
+        return "nothing";
     }
 }
 
@@ -70,8 +75,7 @@ std::string formatNumber(double value) {
 std::string joinNames(const std::vector<std::string_view>& names) {
     std::string out;
     for (std::string_view n : names) {
-        if (!out.empty())
-            out += ", ";
+        if (!out.empty()) out += ", ";
         out += n;
     }
     return out;
@@ -88,16 +92,14 @@ TableReader::TableReader(const toml::table& table, std::string prefix,
         bool ok = false;
         for (std::string_view k : known)
             ok = ok || key.str() == k;
-        if (ok)
-            continue;
+        if (ok) continue;
         // The key's own source is exact for file keys; override-made keys have none.
         std::string where = ownLocation(value);
         if (where.empty() && key.source().path && !key.source().path->empty())
             where = *key.source().path + ":" + std::to_string(key.source().begin.line);
-        if (where.empty())
-            where = locateNode(value, fallback_);
-        throw InputError(where + ": unknown key '" + dotted(key.str()) + "' (known: " +
-                         joinNames(known) + ")");
+        if (where.empty()) where = locateNode(value, fallback_);
+        throw InputError(where + ": unknown key '" + dotted(key.str()) +
+                         "' (known: " + joinNames(known) + ")");
     }
 }
 
@@ -117,21 +119,17 @@ void TableReader::failTable(const std::string& what) const {
 }
 
 bool TableReader::number(std::string_view key, float& out) const {
-    if (!has(key))
-        return false;
+    if (!has(key)) return false;
     const toml::node& n = node(key);
-    if (!n.is_number())
-        fail(key, "must be a number, got " + std::string(tomlTypeName(n)));
+    if (!n.is_number()) fail(key, "must be a number, got " + std::string(tomlTypeName(n)));
     out = static_cast<float>(n.value<double>().value());
     return true;
 }
 
 bool TableReader::integer(std::string_view key, uint32_t& out) const {
-    if (!has(key))
-        return false;
+    if (!has(key)) return false;
     const toml::node& n = node(key);
-    if (!n.is_integer())
-        fail(key, "must be an integer, got " + std::string(tomlTypeName(n)));
+    if (!n.is_integer()) fail(key, "must be an integer, got " + std::string(tomlTypeName(n)));
     int64_t v = n.as_integer()->get();
     if (v < 0 || v > int64_t(UINT32_MAX))
         fail(key, "must be a non-negative 32-bit integer, got " + std::to_string(v));
@@ -140,11 +138,9 @@ bool TableReader::integer(std::string_view key, uint32_t& out) const {
 }
 
 bool TableReader::string(std::string_view key, std::string& out) const {
-    if (!has(key))
-        return false;
+    if (!has(key)) return false;
     const toml::node& n = node(key);
-    if (!n.is_string())
-        fail(key, "must be a string, got " + std::string(tomlTypeName(n)));
+    if (!n.is_string()) fail(key, "must be a string, got " + std::string(tomlTypeName(n)));
     out = n.as_string()->get();
     return true;
 }
@@ -153,8 +149,7 @@ void TableReader::numbers(std::string_view key, float* out, size_t count) const 
     const toml::node& n = node(key);
     const toml::array* a = n.as_array();
     std::string expected = "must be an array of " + std::to_string(count) + " numbers";
-    if (!a)
-        fail(key, expected + ", got " + std::string(tomlTypeName(n)));
+    if (!a) fail(key, expected + ", got " + std::string(tomlTypeName(n)));
     if (a->size() != count)
         fail(key, expected + ", got " + std::to_string(a->size()) + " elements");
     for (size_t i = 0; i < count; ++i) {
@@ -167,8 +162,7 @@ void TableReader::numbers(std::string_view key, float* out, size_t count) const 
 }
 
 bool TableReader::vec2(std::string_view key, glm::vec2& out) const {
-    if (!has(key))
-        return false;
+    if (!has(key)) return false;
     float v[2];
     numbers(key, v, 2);
     out = glm::vec2(v[0], v[1]);
@@ -176,8 +170,7 @@ bool TableReader::vec2(std::string_view key, glm::vec2& out) const {
 }
 
 bool TableReader::vec3(std::string_view key, glm::vec3& out) const {
-    if (!has(key))
-        return false;
+    if (!has(key)) return false;
     float v[3];
     numbers(key, v, 3);
     out = glm::vec3(v[0], v[1], v[2]);
@@ -185,22 +178,18 @@ bool TableReader::vec3(std::string_view key, glm::vec3& out) const {
 }
 
 const toml::table* TableReader::table(std::string_view key) const {
-    if (!has(key))
-        return nullptr;
+    if (!has(key)) return nullptr;
     const toml::node& n = node(key);
-    if (!n.is_table())
-        fail(key, "must be a table, got " + std::string(tomlTypeName(n)));
+    if (!n.is_table()) fail(key, "must be a table, got " + std::string(tomlTypeName(n)));
     return n.as_table();
 }
 
 const toml::array* TableReader::tableArray(std::string_view key) const {
-    if (!has(key))
-        return nullptr;
+    if (!has(key)) return nullptr;
     const toml::node& n = node(key);
     std::string expected = "must be an array of tables ([[" + dotted(key) + "]]), got ";
     const toml::array* a = n.as_array();
-    if (!a)
-        fail(key, expected + std::string(tomlTypeName(n)));
+    if (!a) fail(key, expected + std::string(tomlTypeName(n)));
     for (size_t i = 0; i < a->size(); ++i) {
         const toml::node& e = *a->get(i);
         // Point at the element: an override may have replaced just that one.

@@ -17,8 +17,9 @@ bool hasLayer(const char* name) {
     vkEnumerateInstanceLayerProperties(&count, nullptr);
     std::vector<VkLayerProperties> layers(count);
     vkEnumerateInstanceLayerProperties(&count, layers.data());
-    return std::any_of(layers.begin(), layers.end(),
-                       [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+    return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) {
+        return std::strcmp(l.layerName, name) == 0;
+    });
 }
 
 bool hasInstanceExtension(const char* name) {
@@ -51,11 +52,16 @@ std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
 
 int typeRank(VkPhysicalDeviceType type) {
     switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
-    default: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+        return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+        return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+        return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+        return 3;
+    default:
+        return 4;
     }
 }
 
@@ -145,7 +151,8 @@ void Context::createInstance(const ContextOptions& options) {
 
 void Context::pickPhysicalDevice(const std::string& wanted) {
     std::vector<VkPhysicalDevice> devices = physicalDevices(instance_);
-    if (devices.empty()) throw Error("no Vulkan device found (install mesa-vulkan-drivers for lavapipe)");
+    if (devices.empty())
+        throw Error("no Vulkan device found (install mesa-vulkan-drivers for lavapipe)");
 
     std::string names;
     VkPhysicalDevice best = VK_NULL_HANDLE;
@@ -166,7 +173,8 @@ void Context::pickPhysicalDevice(const std::string& wanted) {
     }
     if (!best) {
         if (!wanted.empty())
-            throw InputError("--device " + wanted + ": no Vulkan 1.3 device matches (have: " + names + ")");
+            throw InputError("--device " + wanted +
+                             ": no Vulkan 1.3 device matches (have: " + names + ")");
         throw Error("no Vulkan 1.3 device (have: " + names + ")");
     }
     physical_ = best;
@@ -199,7 +207,8 @@ void Context::createDevice(bool swapchain) {
         const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
         if ((families[i].queueFlags & need) == need) {
             queueFamily_ = i;
-            features_.timestamps = families[i].timestampValidBits > 0 && features_.timestampPeriodNs > 0;
+            features_.timestamps =
+                families[i].timestampValidBits > 0 && features_.timestampPeriodNs > 0;
             found = true;
             break;
         }
@@ -236,8 +245,10 @@ void Context::createDevice(bool swapchain) {
     want.features.geometryShader = have.features.geometryShader;
     want.features.samplerAnisotropy = have.features.samplerAnisotropy;
     want.features.fillModeNonSolid = have.features.fillModeNonSolid;
-    want.features.shaderStorageImageWriteWithoutFormat = have.features.shaderStorageImageWriteWithoutFormat;
-    want.features.shaderStorageImageReadWithoutFormat = have.features.shaderStorageImageReadWithoutFormat;
+    want.features.shaderStorageImageWriteWithoutFormat =
+        have.features.shaderStorageImageWriteWithoutFormat;
+    want.features.shaderStorageImageReadWithoutFormat =
+        have.features.shaderStorageImageReadWithoutFormat;
 
     float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -14,9 +14,9 @@
 namespace texel {
 
 struct ContextOptions {
-    bool validation = false;     // Khronos validation layer + synchronization validation
-    std::string deviceName;      // substring of the device name; empty = best available
-    bool echoValidation = true;  // print validation messages as they arrive
+    bool validation = false;    // Khronos validation layer + synchronization validation
+    std::string deviceName;     // substring of the device name; empty = best available
+    bool echoValidation = true; // print validation messages as they arrive
     // For a window: the surface extensions GLFW asks for, and VK_KHR_swapchain on the device.
     std::vector<std::string> instanceExtensions;
     bool swapchain = false;
@@ -67,8 +67,9 @@ class Context {
     void endLabel(VkCommandBuffer cmd) const;
 
     // VK_KHR_push_descriptor entry point (descriptors are pushed per draw, no pools).
-    void pushDescriptorSet(VkCommandBuffer cmd, VkPipelineBindPoint bindPoint, VkPipelineLayout layout,
-                           uint32_t set, uint32_t count, const VkWriteDescriptorSet* writes) const {
+    void pushDescriptorSet(VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
+                           VkPipelineLayout layout, uint32_t set, uint32_t count,
+                           const VkWriteDescriptorSet* writes) const {
         cmdPushDescriptorSet_(cmd, bindPoint, layout, set, count, writes);
     }
 

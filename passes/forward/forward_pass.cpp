@@ -3,9 +3,9 @@
 #include "engine/core/error.h"
 #include "engine/mesh/mesh.h"
 #include "shaders/forward/mesh.frag.h"
+#include "shaders/forward/mesh.vert.h"
 #include "shaders/forward/mesh_reference.frag.h"
 #include "shaders/forward/mesh_sat.frag.h"
-#include "shaders/forward/mesh.vert.h"
 
 #include <cstddef>
 #include <map>
@@ -13,26 +13,30 @@
 namespace texel {
 
 ForwardPass::ForwardPass(Context& ctx, SamplerCache& samplers)
-    : ctx_(ctx), samplers_(samplers), maxAnisotropy_(ctx.features().samplerAnisotropy ? 16.0f : 1.0f) {
+    : ctx_(ctx), samplers_(samplers),
+      maxAnisotropy_(ctx.features().samplerAnisotropy ? 16.0f : 1.0f) {
     pipelineFor(FilterVariant::Samplers); // the common one up front; the others on first use
 }
 
 int ForwardPass::variantOf(const Material& m) {
     const TextureFilter f = textureFilterOf(m.filter);
-    return f == TextureFilter::Sat ? FilterVariant::Sat : f == TextureFilter::Reference ? FilterVariant::Reference
-                                                                                       : FilterVariant::Samplers;
+    return f == TextureFilter::Sat         ? FilterVariant::Sat
+           : f == TextureFilter::Reference ? FilterVariant::Reference
+                                           : FilterVariant::Samplers;
 }
 
 const Pipeline& ForwardPass::pipelineFor(int variant) const {
     if (pipelines_[variant]) return *pipelines_[variant];
-    const std::span<const uint32_t> fragments[3] = {spirvOf(spv_forward_mesh_frag), spirvOf(spv_forward_mesh_sat_frag),
+    const std::span<const uint32_t> fragments[3] = {spirvOf(spv_forward_mesh_frag),
+                                                    spirvOf(spv_forward_mesh_sat_frag),
                                                     spirvOf(spv_forward_mesh_reference_frag)};
     const char* names[3] = {"forward", "forward sat", "forward reference"};
     GraphicsPipelineDesc desc;
     desc.name = names[variant];
     desc.shaders = {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
                     {fragments[variant], VK_SHADER_STAGE_FRAGMENT_BIT}};
-    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
                      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                      {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
                      {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
@@ -70,14 +74,15 @@ VkSampler ForwardPass::samplerFor(const Material& m) const {
         s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
         s.maxLod = 0.0f;
     } else if (m.filter != "trilinear" && m.filter != "sat") {
-        throw InputError("material.filter '" + m.filter + "' is not supported by the forward technique "
+        throw InputError("material.filter '" + m.filter +
+                         "' is not supported by the forward technique "
                          "(nearest, bilinear, trilinear, anisotropic, sat, reference)");
     }
     return samplers_.get(s);
 }
 
-SatGenerator::Result ForwardPass::recordSat(RenderGraph& graph, ImageHandle texture, const Image& image,
-                                            const GpuSat& sat) const {
+SatGenerator::Result ForwardPass::recordSat(RenderGraph& graph, ImageHandle texture,
+                                            const Image& image, const GpuSat& sat) const {
     if (!satGenerator_) satGenerator_ = std::make_unique<SatGenerator>(ctx_);
     const std::string name = image.name();
     // The texture's level 0 decoded to linear floats by a same-size NEAREST blit (vkCmdBlitImage
@@ -101,7 +106,8 @@ SatGenerator::Result ForwardPass::recordSat(RenderGraph& graph, ImageHandle text
                          VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
                          region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
                          region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                         region.srcOffsets[1] = region.dstOffsets[1] = {int32_t(size.width), int32_t(size.height), 1};
+                         region.srcOffsets[1] =
+                             region.dstOffsets[1] = {int32_t(size.width), int32_t(size.height), 1};
                          VkBlitImageInfo2 info{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
                          info.srcImage = res.image(d.src);
                          info.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
@@ -140,14 +146,17 @@ ImageHandle ForwardPass::record(RenderGraph& graph, const GpuScene& scene, Buffe
     std::map<const GpuSat*, SatGenerator::Result> sats;
     for (const GpuDraw& d : scene.draws()) {
         if (!importedTextures.count(d.texture))
-            importedTextures[d.texture] = graph.importImage(d.texture->name(), external(*d.texture),
-                                                            ImageState::after(Access::SampledFragment));
+            importedTextures[d.texture] =
+                graph.importImage(d.texture->name(), external(*d.texture),
+                                  ImageState::after(Access::SampledFragment));
         const ImageHandle texture = importedTextures.at(d.texture);
         if (!sats.count(d.sat)) {
             if (generated_.count(d.sat) || d.sat == scene.noSat()) {
                 const BufferState ready = BufferState::after(Access::StorageBufferReadGraphics);
-                sats[d.sat] = {graph.importBuffer(d.sat->table.name(), d.sat->table.handle(), d.sat->table.size(), ready),
-                               graph.importBuffer(d.sat->mean.name(), d.sat->mean.handle(), d.sat->mean.size(), ready)};
+                sats[d.sat] = {graph.importBuffer(d.sat->table.name(), d.sat->table.handle(),
+                                                  d.sat->table.size(), ready),
+                               graph.importBuffer(d.sat->mean.name(), d.sat->mean.handle(),
+                                                  d.sat->mean.size(), ready)};
             } else {
                 sats[d.sat] = recordSat(graph, texture, *d.texture, *d.sat);
                 generated_.insert(d.sat);
@@ -156,12 +165,15 @@ ImageHandle ForwardPass::record(RenderGraph& graph, const GpuScene& scene, Buffe
         satTables.push_back(sats.at(d.sat).table);
         satMeans.push_back(sats.at(d.sat).mean);
         textures.push_back(texture);
-        mappings.push_back(graph.importBuffer(d.mapping->name(), d.mapping->handle(), d.mapping->size(),
+        mappings.push_back(graph.importBuffer(d.mapping->name(), d.mapping->handle(),
+                                              d.mapping->size(),
                                               BufferState::after(Access::UniformGraphics)));
         vertices.push_back(graph.importBuffer(d.mesh->vertices.name(), d.mesh->vertices.handle(),
-                                              d.mesh->vertices.size(), BufferState::after(Access::VertexBuffer)));
+                                              d.mesh->vertices.size(),
+                                              BufferState::after(Access::VertexBuffer)));
         indices.push_back(graph.importBuffer(d.mesh->indices.name(), d.mesh->indices.handle(),
-                                             d.mesh->indices.size(), BufferState::after(Access::IndexBuffer)));
+                                             d.mesh->indices.size(),
+                                             BufferState::after(Access::IndexBuffer)));
     }
 
     std::vector<VkSampler> samplers;
@@ -174,7 +186,8 @@ ImageHandle ForwardPass::record(RenderGraph& graph, const GpuScene& scene, Buffe
     const Data& data = graph.addPass<Data>(
         "forward", PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {
-            out.color = b.colorAttachment(color, AttachmentLoad::clearColor(bg.r, bg.g, bg.b, 1.0f));
+            out.color =
+                b.colorAttachment(color, AttachmentLoad::clearColor(bg.r, bg.g, bg.b, 1.0f));
             out.depth = b.depthAttachment(depth, 1.0f);
             out.frame = b.read(frame, Access::UniformGraphics);
             for (size_t i = 0; i < vertices.size(); ++i) {
@@ -186,13 +199,15 @@ ImageHandle ForwardPass::record(RenderGraph& graph, const GpuScene& scene, Buffe
                 out.satMeans.push_back(b.read(satMeans[i], Access::StorageBufferReadGraphics));
             }
         },
-        [&scene, samplers, pipelines](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+        [&scene, samplers, pipelines](const PassResources& res, const Data& d,
+                                      VkCommandBuffer cmd) {
             VkDescriptorBufferInfo frameInfo{res.buffer(d.frame), 0, sizeof(FrameUniforms)};
             for (size_t i = 0; i < scene.draws().size(); ++i) {
                 const GpuDraw& draw = scene.draws()[i];
                 VkDescriptorImageInfo tex{samplers[i], res.view(d.textures[i]),
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorBufferInfo mappingInfo{res.buffer(d.mappings[i]), 0, sizeof(MappingUniforms)};
+                VkDescriptorBufferInfo mappingInfo{res.buffer(d.mappings[i]), 0,
+                                                   sizeof(MappingUniforms)};
                 VkDescriptorBufferInfo satInfo{res.buffer(d.satTables[i]), 0, VK_WHOLE_SIZE};
                 VkDescriptorBufferInfo meanInfo{res.buffer(d.satMeans[i]), 0, 16};
                 VkWriteDescriptorSet writes[] = {

@@ -18,11 +18,13 @@ ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, Image
                                     ImageHandle* hdrOut) {
     Scene view = gpuScene_->scene();
     view.camera = camera_;
-    const FrameUniforms uniforms = makeFrameUniforms(view, float(extent.width) / float(extent.height));
+    const FrameUniforms uniforms =
+        makeFrameUniforms(view, float(extent.width) / float(extent.height));
     frameBuffer_.write(&uniforms, sizeof(uniforms));
 
     graph.useTransientCache(transients_);
-    BufferHandle frame = graph.importBuffer(frameBuffer_.name(), frameBuffer_.handle(), frameBuffer_.size());
+    BufferHandle frame =
+        graph.importBuffer(frameBuffer_.name(), frameBuffer_.handle(), frameBuffer_.size());
     ImageHandle hdr = technique_->record(graph, *gpuScene_, frame, extent);
     if (hdrOut) *hdrOut = hdr;
     const Output& out = gpuScene_->scene().output;
@@ -37,7 +39,8 @@ RenderResult FrameRenderer::render(const RenderRequest& request) {
     Readback displayReadback(allocator_, graph, display, graph.imageDesc(display), "display");
     std::unique_ptr<Readback> hdrReadback;
     if (request.readHdr)
-        hdrReadback = std::make_unique<Readback>(allocator_, graph, hdr, graph.imageDesc(hdr), "hdr");
+        hdrReadback =
+            std::make_unique<Readback>(allocator_, graph, hdr, graph.imageDesc(hdr), "hdr");
 
     RunOptions options;
     options.timings = request.timings;

@@ -24,8 +24,8 @@ struct RenderResult {
     ImageData display; // 8-bit sRGB RGBA
     ImageData hdr;     // RGBA16F linear, when requested
     std::vector<PassTiming> timings;
-    std::string graphDump;     // RenderGraph::dump() of the frame
-    std::string graphDot;      // RenderGraph::graphviz() of the frame
+    std::string graphDump; // RenderGraph::dump() of the frame
+    std::string graphDot;  // RenderGraph::graphviz() of the frame
 };
 
 class FrameRenderer {

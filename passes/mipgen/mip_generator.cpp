@@ -97,7 +97,8 @@ const Pipeline& MipGenerator::boxPipeline(VkFormat format, bool even) {
         break;
     }
     ComputePipelineDesc d;
-    d.name = std::string("mipgen downsample ") + (even ? "even " : "") + std::to_string(int(format));
+    d.name =
+        std::string("mipgen downsample ") + (even ? "even " : "") + std::to_string(int(format));
     d.shader = {code, VK_SHADER_STAGE_COMPUTE_BIT};
     d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                   {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
@@ -149,9 +150,9 @@ ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const Im
         const uint32_t sw = std::max(1u, desc.width >> (level - 1)),
                        sh = std::max(1u, desc.height >> (level - 1));
         const Pipeline* pipeline =
-            lanczos ? &lanczos_
-                    : &boxPipeline(desc.format, filter == MipFilter::Box && sw % 2 == 0 &&
-                                                    sh % 2 == 0);
+            lanczos
+                ? &lanczos_
+                : &boxPipeline(desc.format, filter == MipFilter::Box && sw % 2 == 0 && sh % 2 == 0);
         image =
             graph
                 .addPass<Data>(

@@ -35,8 +35,8 @@ VkImageView StorageViews::sampled2D(Context& ctx, VkImage image, const ImageDesc
     return make(ctx, image, desc, 0, false);
 }
 
-VkImageView StorageViews::make(Context& ctx, VkImage image, const ImageDesc& desc,
-                               uint32_t level, bool array) {
+VkImageView StorageViews::make(Context& ctx, VkImage image, const ImageDesc& desc, uint32_t level,
+                               bool array) {
     for (const Entry& e : views_)
         if (e.image == image && e.level == level && e.array == array) return e.view;
     VkImageViewCreateInfo v{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};

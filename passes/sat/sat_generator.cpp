@@ -109,11 +109,13 @@ SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
     VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
     props.pNext = &sub;
     vkGetPhysicalDeviceProperties2(ctx.physicalDevice(), &props);
-    stripsSupported_ = sub.subgroupSize >= 8 && (sub.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
+    stripsSupported_ = sub.subgroupSize >= 8 &&
+                       (sub.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
                        (sub.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT);
     if (stripsSupported_) {
-        stripOffsets_ = computePipeline(ctx, "sat strip offsets", spirvOf(spv_sat_strip_offsets_comp),
-                                        {SSBO, SSBO, SSBO}, sizeof(StripParams));
+        stripOffsets_ =
+            computePipeline(ctx, "sat strip offsets", spirvOf(spv_sat_strip_offsets_comp),
+                            {SSBO, SSBO, SSBO}, sizeof(StripParams));
         strips_ = computePipeline(ctx, "sat strips", spirvOf(spv_sat_strips_comp),
                                   {SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
     }
@@ -322,26 +324,26 @@ BufferHandle SatGenerator::recordStrips(RenderGraph& graph, ImageHandle source,
     struct Offsets {
         BufferHandle src, out;
     };
-    offsets = graph
-                  .addPass<Offsets>(
-                      "sat strip offsets " + name, PassKind::Compute,
-                      [&](PassBuilder& b, Offsets& d) {
-                          d.src = b.read(bytes, Access::StorageBufferReadCompute);
-                          d.out = b.write(offsets, Access::StorageBufferWriteCompute);
-                      },
-                      [this, params](const PassResources& res, const Offsets& d,
-                                     VkCommandBuffer cmd) {
-                          const VkDescriptorBufferInfo src{res.buffer(d.src), 0, VK_WHOLE_SIZE};
-                          const VkDescriptorBufferInfo out{res.buffer(d.out), 0, VK_WHOLE_SIZE};
-                          const VkWriteDescriptorSet w[] = {bufferWrite(0, &src, SSBO),
-                                                            bufferWrite(1, &out, SSBO),
-                                                            bufferWrite(2, &out, SSBO)};
-                          stripOffsets_.bind(cmd);
-                          stripOffsets_.push(cmd, w);
-                          stripOffsets_.pushConstants(cmd, params);
-                          vkCmdDispatch(cmd, groups(uint32_t(params.height)), 1, 1);
-                      })
-                  .out;
+    offsets =
+        graph
+            .addPass<Offsets>(
+                "sat strip offsets " + name, PassKind::Compute,
+                [&](PassBuilder& b, Offsets& d) {
+                    d.src = b.read(bytes, Access::StorageBufferReadCompute);
+                    d.out = b.write(offsets, Access::StorageBufferWriteCompute);
+                },
+                [this, params](const PassResources& res, const Offsets& d, VkCommandBuffer cmd) {
+                    const VkDescriptorBufferInfo src{res.buffer(d.src), 0, VK_WHOLE_SIZE};
+                    const VkDescriptorBufferInfo out{res.buffer(d.out), 0, VK_WHOLE_SIZE};
+                    const VkWriteDescriptorSet w[] = {bufferWrite(0, &src, SSBO),
+                                                      bufferWrite(1, &out, SSBO),
+                                                      bufferWrite(2, &out, SSBO)};
+                    stripOffsets_.bind(cmd);
+                    stripOffsets_.push(cmd, w);
+                    stripOffsets_.pushConstants(cmd, params);
+                    vkCmdDispatch(cmd, groups(uint32_t(params.height)), 1, 1);
+                })
+            .out;
 
     struct Strips {
         BufferHandle src, offsets, out;

@@ -38,7 +38,8 @@ ImageHandle TonemapPass::record(RenderGraph& graph, ImageHandle hdr, float expos
     };
     if (!target.valid()) {
         const ImageDesc& src = graph.imageDesc(hdr);
-        target = graph.createImage("display", ImageDesc{ImageKind::Image2D, format_, src.width, src.height});
+        target = graph.createImage("display",
+                                   ImageDesc{ImageKind::Image2D, format_, src.width, src.height});
     }
     struct Params {
         float exposure;
@@ -52,7 +53,8 @@ ImageHandle TonemapPass::record(RenderGraph& graph, ImageHandle hdr, float expos
         },
         [this, params](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             pipeline_.bind(cmd);
-            VkDescriptorImageInfo info{sampler_, res.view(d.hdr), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            VkDescriptorImageInfo info{sampler_, res.view(d.hdr),
+                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             VkWriteDescriptorSet writes[] = {imageWrite(0, &info)};
             pipeline_.push(cmd, writes);
             pipeline_.pushConstants(cmd, params);

@@ -29,22 +29,25 @@ CliRun runTexelRender(const std::string& args) {
     FILE* pipe = popen(command.c_str(), "r");
     std::string text;
     std::array<char, 512> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) text.append(buf.data(), n);
+    while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
+        text.append(buf.data(), n);
     const int status = pclose(pipe);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
 }
 
 size_t lineCount(const std::string& s) {
     size_t n = 0;
-    for (char c : s) n += c == '\n';
+    for (char c : s)
+        n += c == '\n';
     return n;
 }
 
 class CliErrors : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("texel_cli_" + std::to_string(::getpid()) + "_" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir = fs::temp_directory_path() /
+              ("texel_cli_" + std::to_string(::getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir);
         out = dir / "out.png";
     }
@@ -57,7 +60,8 @@ class CliErrors : public ::testing::Test {
     // A one-mesh scene using `texture`.
     fs::path sceneWithTexture(const fs::path& texture) {
         return write("scene.toml", "[[mesh]]\nshape = \"plane\"\n[mesh.material]\ntexture = \"" +
-                                       texture.string() + "\"\n[output]\nwidth = 64\nheight = 64\n");
+                                       texture.string() +
+                                       "\"\n[output]\nwidth = 64\nheight = 64\n");
     }
     // Expects exit 2, one line mentioning `mention`, no output file left behind.
     void expectInputError(const std::string& args, const std::string& mention) {
@@ -65,27 +69,37 @@ class CliErrors : public ::testing::Test {
         std::printf("[ stderr   ] %s", r.stderrText.c_str());
         EXPECT_EQ(r.exitCode, 2) << r.stderrText;
         EXPECT_EQ(lineCount(r.stderrText), 1u) << r.stderrText;
-        EXPECT_NE(r.stderrText.find(mention), std::string::npos) << "message should name " << mention;
+        EXPECT_NE(r.stderrText.find(mention), std::string::npos)
+            << "message should name " << mention;
         EXPECT_FALSE(fs::exists(out)) << "an output file was written";
         for (const auto& e : fs::directory_iterator(dir))
-            EXPECT_EQ(e.path().string().find("out.png"), std::string::npos) << "leftover " << e.path();
+            EXPECT_EQ(e.path().string().find("out.png"), std::string::npos)
+                << "leftover " << e.path();
     }
 
     fs::path dir, out;
 };
 
-TEST_F(CliErrors, MissingSceneFile) { expectInputError((dir / "nope.toml").string(), "nope.toml"); }
+TEST_F(CliErrors, MissingSceneFile) {
+    expectInputError((dir / "nope.toml").string(), "nope.toml");
+}
 
 TEST_F(CliErrors, UnknownSceneKey) {
     const fs::path scene = write("bad.toml", "[camera]\nfovv = 40\n");
     expectInputError(scene.string(), "fovv");
 }
 
-TEST_F(CliErrors, UnknownTechnique) { expectInputError("quad --technique nonesuch", "nonesuch"); }
+TEST_F(CliErrors, UnknownTechnique) {
+    expectInputError("quad --technique nonesuch", "nonesuch");
+}
 
-TEST_F(CliErrors, UnknownOption) { expectInputError("--no-such-option", "--no-such-option"); }
+TEST_F(CliErrors, UnknownOption) {
+    expectInputError("--no-such-option", "--no-such-option");
+}
 
-TEST_F(CliErrors, BadOverride) { expectInputError("quad --set camera.fov=abc", "camera.fov"); }
+TEST_F(CliErrors, BadOverride) {
+    expectInputError("quad --set camera.fov=abc", "camera.fov");
+}
 
 TEST_F(CliErrors, UnsupportedOutputFormat) {
     const CliRun r = runTexelRender("quad -o " + (dir / "out.jpg").string());
@@ -100,14 +114,16 @@ TEST_F(CliErrors, MissingTexture) {
 
 TEST_F(CliErrors, CorruptPng) {
     // A valid PNG signature followed by garbage: the decoder must fail cleanly.
-    const fs::path png = write("corrupt.png", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(200, 'x'));
+    const fs::path png =
+        write("corrupt.png", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(200, 'x'));
     expectInputError(sceneWithTexture(png).string(), "corrupt.png");
 }
 
 TEST_F(CliErrors, TextureLargerThanDeviceLimit) {
     // 16385 x 1 exceeds lavapipe's (and most GPUs') maxImageDimension2D of 16384.
     const fs::path big = dir / "wide.png";
-    texel::saveImage(big, texel::ImageData::make(16385, 1, 4, texel::PixelType::U8, texel::ColorSpace::SRGB));
+    texel::saveImage(
+        big, texel::ImageData::make(16385, 1, 4, texel::PixelType::U8, texel::ColorSpace::SRGB));
     expectInputError(sceneWithTexture(big).string(), "exceeds the device limit");
 }
 
@@ -120,12 +136,14 @@ TEST_F(CliErrors, GoodRenderWritesFileWithNoValidationMessages) {
 }
 
 TEST_F(CliErrors, TimingsListEveryPass) {
-    const std::string command = std::string(TEXEL_RENDER_EXE) + " quad --timings --width 64 --height 64 -o " +
-                                out.string() + " 2>/dev/null";
+    const std::string command = std::string(TEXEL_RENDER_EXE) +
+                                " quad --timings --width 64 --height 64 -o " + out.string() +
+                                " 2>/dev/null";
     FILE* pipe = popen(command.c_str(), "r");
     std::string text;
     std::array<char, 512> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) text.append(buf.data(), n);
+    while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
+        text.append(buf.data(), n);
     EXPECT_EQ(pclose(pipe), 0);
     std::printf("%s", text.c_str());
     for (const char* pass : {"forward", "tonemap", "readback display", "total"})

@@ -37,14 +37,16 @@ ToolRun mipLayout(const std::string& args) {
     FILE* pipe = popen(command.c_str(), "r");
     std::string text;
     std::array<char, 512> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) text.append(buf.data(), n);
+    while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
+        text.append(buf.data(), n);
     const int status = pclose(pipe);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
 }
 
 size_t lines(const std::string& s) {
     size_t n = 0;
-    for (char c : s) n += c == '\n';
+    for (char c : s)
+        n += c == '\n';
     return n;
 }
 
@@ -94,7 +96,8 @@ class MipLayout : public ::testing::Test {
     fs::path randomPng(uint32_t w, uint32_t h) {
         ImageData img = ImageData::make(w, h, 4, PixelType::U8, ColorSpace::SRGB);
         std::mt19937 rng(11);
-        for (std::byte& b : img.bytes) b = std::byte(rng());
+        for (std::byte& b : img.bytes)
+            b = std::byte(rng());
         const fs::path p = dir / "in.png";
         texel::saveImage(p, img);
         return p;
@@ -115,7 +118,7 @@ class MipLayout : public ::testing::Test {
 TEST_F(MipLayout, WilliamsQuadrantsHoldTheChainsChannels) {
     const fs::path in = randomPng(32, 16);
     const ToolRun r = mipLayout(in.string() + " --validate --levels " + (dir / "levels").string() +
-                            " -o " + out.string());
+                                " -o " + out.string());
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
     EXPECT_EQ(r.stderrText, "");
     const ImageData layout = texel::loadImage(out, {PixelType::U8, ColorSpace::SRGB});
@@ -127,7 +130,8 @@ TEST_F(MipLayout, WilliamsQuadrantsHoldTheChainsChannels) {
     for (size_t m = 0; m < cpu.size(); ++m) {
         char name[32];
         std::snprintf(name, sizeof name, "level_%02zu.png", m);
-        const ImageData level = texel::loadImage(dir / "levels" / name, {PixelType::U8, ColorSpace::SRGB});
+        const ImageData level =
+            texel::loadImage(dir / "levels" / name, {PixelType::U8, ColorSpace::SRGB});
         const ImageData& ref = cpu[m];
         ASSERT_EQ(level.width, ref.width);
         ASSERT_EQ(level.height, ref.height);
@@ -157,7 +161,7 @@ TEST_F(MipLayout, WilliamsQuadrantsHoldTheChainsChannels) {
 TEST_F(MipLayout, PyramidPutsLevelsSideBySide) {
     const fs::path in = randomPng(16, 8);
     const ToolRun r = mipLayout(in.string() + " --style pyramid --validate --levels " +
-                            (dir / "levels").string() + " -o " + out.string());
+                                (dir / "levels").string() + " -o " + out.string());
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
     const ImageData layout = texel::loadImage(out, {PixelType::U8, ColorSpace::SRGB});
     ASSERT_EQ(layout.width, 16u + 8 + 4 + 2 + 1);
@@ -166,7 +170,8 @@ TEST_F(MipLayout, PyramidPutsLevelsSideBySide) {
     for (size_t m = 0; m < 5; ++m) {
         char name[32];
         std::snprintf(name, sizeof name, "level_%02zu.png", m);
-        const ImageData level = texel::loadImage(dir / "levels" / name, {PixelType::U8, ColorSpace::SRGB});
+        const ImageData level =
+            texel::loadImage(dir / "levels" / name, {PixelType::U8, ColorSpace::SRGB});
         for (uint32_t y = 0; y < level.height; ++y)
             for (uint32_t x = 0; x < level.width; ++x)
                 for (uint32_t c = 0; c < 4; ++c)
@@ -175,11 +180,14 @@ TEST_F(MipLayout, PyramidPutsLevelsSideBySide) {
     }
 }
 
-TEST_F(MipLayout, MissingInput) { expectInputError((dir / "absent.png").string(), "absent.png"); }
+TEST_F(MipLayout, MissingInput) {
+    expectInputError((dir / "absent.png").string(), "absent.png");
+}
 
 TEST_F(MipLayout, CorruptInput) {
     const fs::path p = dir / "corrupt.png";
-    std::ofstream(p, std::ios::binary) << std::string("\x89PNG\r\n\x1a\n", 8) << std::string(100, 'x');
+    std::ofstream(p, std::ios::binary)
+        << std::string("\x89PNG\r\n\x1a\n", 8) << std::string(100, 'x');
     expectInputError(p.string(), "corrupt.png");
 }
 

@@ -40,17 +40,19 @@ struct GroundPlane {
 
     // Texel coordinates of world point p, or nothing off the plane (with a margin in uv).
     std::optional<glm::dvec2> texelAt(glm::dvec3 p, double margin = 0.0) const {
-        const glm::dvec2 uv((( p.x - translate.x) / scale.x + 1.0) / 2.0, ((p.z - translate.z) / scale.z + 1.0) / 2.0);
-        if (uv.x < margin || uv.x > 1 - margin || uv.y < margin || uv.y > 1 - margin) return std::nullopt;
+        const glm::dvec2 uv(((p.x - translate.x) / scale.x + 1.0) / 2.0,
+                            ((p.z - translate.z) / scale.z + 1.0) / 2.0);
+        if (uv.x < margin || uv.x > 1 - margin || uv.y < margin || uv.y > 1 - margin)
+            return std::nullopt;
         return uv * uvScale * texels.texelsPerUv;
     }
 };
 
 struct FootprintReference {
-    ImageData display;             // 8-bit sRGB RGBA, the exact filter's result (background elsewhere)
-    std::vector<ImageData> masks;  // per plane: 255 where all four corners are on it and the
-                                   // footprint is at most maxTexels texels
-    std::vector<double> texels;    // per pixel: its footprint's area in texels (0 off the planes)
+    ImageData display; // 8-bit sRGB RGBA, the exact filter's result (background elsewhere)
+    std::vector<ImageData> masks; // per plane: 255 where all four corners are on it and the
+                                  // footprint is at most maxTexels texels
+    std::vector<double> texels;   // per pixel: its footprint's area in texels (0 off the planes)
 };
 
 // `textures[i]` are the texels of the scene's mesh i (all `plane` meshes with rotate = 0).
@@ -61,7 +63,8 @@ inline FootprintReference exactFootprintImage(const Scene& scene, const Camera& 
     std::vector<GroundPlane> planes;
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         const MeshInstance& m = scene.meshes[i];
-        planes.push_back({glm::dvec3(m.translate), glm::dvec3(m.scale), glm::dvec2(m.material.uvScale), textures[i]});
+        planes.push_back({glm::dvec3(m.translate), glm::dvec3(m.scale),
+                          glm::dvec2(m.material.uvScale), textures[i]});
     }
     FootprintReference out;
     out.display = ImageData::make(w, h, 4, PixelType::U8, ColorSpace::SRGB);
@@ -87,7 +90,8 @@ inline FootprintReference exactFootprintImage(const Scene& scene, const Camera& 
                 glm::dvec2 quad[4];
                 bool inside = true;
                 for (int k = 0; k < 4 && inside; ++k) {
-                    const auto p = hits[c[k]] ? planes[pi].texelAt(*hits[c[k]], 1e-3) : std::nullopt;
+                    const auto p =
+                        hits[c[k]] ? planes[pi].texelAt(*hits[c[k]], 1e-3) : std::nullopt;
                     inside = p.has_value();
                     if (inside) quad[k] = *p;
                 }
@@ -97,7 +101,8 @@ inline FootprintReference exactFootprintImage(const Scene& scene, const Camera& 
                 const glm::dvec3 linear = ref::polygonAverage(planes[pi].texels, quad);
                 uint8_t* px = out.display.data<uint8_t>() + (size_t(y) * w + x) * 4;
                 for (int k = 0; k < 3; ++k)
-                    px[k] = uint8_t(std::lround(std::clamp(linearToSrgb(float(linear[k])), 0.0f, 1.0f) * 255.0f));
+                    px[k] = uint8_t(std::lround(
+                        std::clamp(linearToSrgb(float(linear[k])), 0.0f, 1.0f) * 255.0f));
                 px[3] = 255;
                 out.masks[pi].data<uint8_t>()[size_t(y) * w + x] = 255;
             }

@@ -27,7 +27,8 @@ constexpr uint32_t kTexels = 16;
 ImageData randomTexture(uint32_t size, uint32_t seed) {
     ImageData img = ImageData::make(size, size, 4, PixelType::U8, ColorSpace::SRGB);
     std::mt19937 rng(seed);
-    for (size_t i = 0; i < img.bytes.size(); ++i) img.bytes[i] = std::byte(i % 4 == 3 ? 255 : rng() % 256);
+    for (size_t i = 0; i < img.bytes.size(); ++i)
+        img.bytes[i] = std::byte(i % 4 == 3 ? 255 : rng() % 256);
     return img;
 }
 
@@ -37,13 +38,16 @@ TEST(FilterExactReference, AlignedBoxIsTheTexelMean) {
     const ref::PeriodicTexels tex = ref::texelsOfImage(randomTexture(8, 3));
     glm::dvec3 mean(0);
     for (int y = 2; y < 5; ++y)
-        for (int x = 1; x < 7; ++x) mean += tex.at(x, y);
+        for (int x = 1; x < 7; ++x)
+            mean += tex.at(x, y);
     mean /= 18.0;
     const glm::dvec3 box = ref::boxAverage(tex, {1, 2}, {7, 5});
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(box[k], mean[k], 1e-12);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(box[k], mean[k], 1e-12);
     // Repeat: the same box one period (8 texels) to the left and up, and one straddling the edge.
     const glm::dvec3 shifted = ref::boxAverage(tex, {-7, -6}, {-1, -3});
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(shifted[k], mean[k], 1e-12);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(shifted[k], mean[k], 1e-12);
 }
 
 TEST(FilterExactReference, QuadrilateralMatchesDenseSupersampling) {
@@ -59,15 +63,19 @@ TEST(FilterExactReference, QuadrilateralMatchesDenseSupersampling) {
         for (int i = 0; i < n; ++i) {
             const double s = (i + 0.5) / n, t = (j + 0.5) / n;
             const glm::dvec2 p = glm::mix(glm::mix(q[0], q[1], s), glm::mix(q[3], q[2], s), t);
-            const glm::dvec2 ds = glm::mix(q[1] - q[0], q[2] - q[3], t), dt = glm::mix(q[3] - q[0], q[2] - q[1], s);
+            const glm::dvec2 ds = glm::mix(q[1] - q[0], q[2] - q[3], t),
+                             dt = glm::mix(q[3] - q[0], q[2] - q[1], s);
             const double w = std::abs(ds.x * dt.y - ds.y * dt.x);
             sum += w * tex.at(int64_t(std::floor(p.x)), int64_t(std::floor(p.y)));
             weights += w;
         }
     const glm::dvec3 dense = sum / weights;
     double worst = 0;
-    for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(dense[k] - exact[k]));
-    std::printf("[ measured ] exact polygon average vs 4M-sample supersampling: max diff %.2e (tolerance 1e-3)\n", worst);
+    for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(dense[k] - exact[k]));
+    std::printf("[ measured ] exact polygon average vs 4M-sample supersampling: max diff %.2e "
+                "(tolerance 1e-3)\n",
+                worst);
     EXPECT_LT(worst, 1e-3);
     EXPECT_NEAR(ref::polygonArea(q), weights / (double(n) * n), 1e-6);
 }
@@ -99,7 +107,8 @@ INSTANTIATE_TEST_SUITE_P(Footprints, FilterSat,
 TEST_P(FilterSat, MatchesBoxAverageOfLinearTexels) {
     const SatCase c = GetParam();
     const ImageData texture = randomTexture(kTexels, 11);
-    const std::filesystem::path texPath = testOutputDir() / (std::string("filter_sat_texture_") + c.name + ".png");
+    const std::filesystem::path texPath =
+        testOutputDir() / (std::string("filter_sat_texture_") + c.name + ".png");
     saveImage(texPath, texture);
     const ref::PeriodicTexels texels = ref::texelsOfImage(texture);
     {
@@ -114,9 +123,11 @@ shape = "plane"
 rotate = [90.0, 0.0, 0.0]
 scale = [0.5, 0.5, 0.5]
 [mesh.material]
-texture = ")" + texPath.string() + R"("
+texture = ")" + texPath.string() +
+                                 R"("
 filter = "sat"
-uv_scale = [)" + scale + ", " + scale + R"(]
+uv_scale = [)" + scale + ", " + scale +
+                                 R"(]
 ambient = 1.0
 specular = 0.0
 [output]
@@ -137,23 +148,28 @@ background = [0.0, 0.0, 0.0]
         };
         ImageData reference = ImageData::make(kSize, kSize, 4, PixelType::U8, ColorSpace::SRGB);
         ImageData mask = ImageData::make(kSize, kSize, 1, PixelType::U8, ColorSpace::Linear);
-        const glm::dvec2 duvdx = uvAt(1.5, 0.5) - uvAt(0.5, 0.5), duvdy = uvAt(0.5, 1.5) - uvAt(0.5, 0.5);
-        const glm::dvec2 width = glm::max((glm::abs(duvdx) + glm::abs(duvdy)) * double(c.uvScale * kTexels), glm::dvec2(1.0));
+        const glm::dvec2 duvdx = uvAt(1.5, 0.5) - uvAt(0.5, 0.5),
+                         duvdy = uvAt(0.5, 1.5) - uvAt(0.5, 0.5);
+        const glm::dvec2 width = glm::max(
+            (glm::abs(duvdx) + glm::abs(duvdy)) * double(c.uvScale * kTexels), glm::dvec2(1.0));
         for (uint32_t y = 0; y < kSize; ++y)
             for (uint32_t x = 0; x < kSize; ++x) {
                 const glm::dvec2 uv = uvAt(x + 0.5, y + 0.5);
                 const glm::dvec2 centre = uv * double(c.uvScale * kTexels);
-                const glm::dvec3 linear = ref::boxAverage(texels, centre - 0.5 * width, centre + 0.5 * width);
+                const glm::dvec3 linear =
+                    ref::boxAverage(texels, centre - 0.5 * width, centre + 0.5 * width);
                 uint8_t* out = reference.data<uint8_t>() + (size_t(y) * kSize + x) * 4;
                 for (int k = 0; k < 3; ++k)
-                    out[k] = uint8_t(std::lround(std::clamp(linearToSrgb(float(linear[k])), 0.0f, 1.0f) * 255.0f));
+                    out[k] = uint8_t(std::lround(
+                        std::clamp(linearToSrgb(float(linear[k])), 0.0f, 1.0f) * 255.0f));
                 out[3] = 255;
                 const double edge = std::min({uv.x, 1 - uv.x, uv.y, 1 - uv.y});
                 mask.data<uint8_t>()[y * kSize + x] = edge > 1.5 * std::abs(duvdx.x) ? 255 : 0;
             }
         // float32 SAT minus the mean and the GPU's float footprint: measured max 1/255 (see the
         // printed line); a clamped (not split) wrap or an sRGB-byte SAT misses by far more.
-        checkImage(std::string("filter_sat_") + c.name, gpu, reference, Tolerance{1.5 / 255.0, 0.0, 0.75 / 255.0}, &mask);
+        checkImage(std::string("filter_sat_") + c.name, gpu, reference,
+                   Tolerance{1.5 / 255.0, 0.0, 0.75 / 255.0}, &mask);
 
         // The alternative the table avoids: a SAT of the stored sRGB bytes averages encoded values.
         ImageData bytesAsLinear = texture;
@@ -163,12 +179,15 @@ background = [0.0, 0.0, 0.0]
         for (uint32_t y = 0; y < kSize; ++y)
             for (uint32_t x = 0; x < kSize; ++x) {
                 const glm::dvec2 centre = uvAt(x + 0.5, y + 0.5) * double(c.uvScale * kTexels);
-                const glm::dvec3 v = ref::boxAverage(encoded, centre - 0.5 * width, centre + 0.5 * width);
+                const glm::dvec3 v =
+                    ref::boxAverage(encoded, centre - 0.5 * width, centre + 0.5 * width);
                 for (int k = 0; k < 3; ++k)
-                    encodedMean.data<uint8_t>()[(size_t(y) * kSize + x) * 4 + k] = uint8_t(std::lround(v[k] * 255.0));
+                    encodedMean.data<uint8_t>()[(size_t(y) * kSize + x) * 4 + k] =
+                        uint8_t(std::lround(v[k] * 255.0));
             }
         const ImageDiff wrong = compareImages(encodedMean, reference, 1.5 / 255.0, &mask);
-        std::printf("[ measured ] %s: a SAT of sRGB bytes instead of linear values would give RMSE %.4f (%.1f/255)\n",
+        std::printf("[ measured ] %s: a SAT of sRGB bytes instead of linear values would give RMSE "
+                    "%.4f (%.1f/255)\n",
                     c.name, wrong.rmse, wrong.rmse * 255.0);
     }
 }

@@ -1,9 +1,9 @@
 // The forward pass on a textured quad facing the camera, against a CPU reference that
 // ray-casts the quad, computes (u, v) from the plane's documented parametrization and samples
 // the same texture with an independent bilinear filter (engine/reference).
-#include "engine/io/save_image.h"
 #include "engine/io/color.h"
 #include "engine/io/convert.h"
+#include "engine/io/save_image.h"
 #include "engine/reference/sampling.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
@@ -11,7 +11,6 @@
 #include "tests/harness/gpu_test.h"
 #include "tests/harness/image_check.h"
 #include "tests/harness/test_textures.h"
-
 
 namespace texel::test {
 namespace {
@@ -36,7 +35,8 @@ shape = "plane"
 rotate = [90.0, 0.0, 0.0]
 scale = [0.5, 0.5, 0.5]
 [mesh.material]
-texture = ")" + texPath.string() + R"("
+texture = ")" + texPath.string() +
+                             R"("
 filter = "bilinear"
 ambient = 1.0
 specular = 0.0
@@ -63,7 +63,8 @@ background = [0.0, 0.0, 0.0]
             const glm::vec3 p = ray.origin + t * ray.direction;
             const glm::vec2 uv(p.x / kQuadSize + 0.5f, -p.y / kQuadSize + 0.5f);
             const bool inside = uv.x >= 0 && uv.x <= 1 && uv.y >= 0 && uv.y <= 1;
-            glm::vec4 c = inside ? sampleBilinear(linearTexture, uv, Wrap::Repeat) : glm::vec4(0, 0, 0, 1);
+            glm::vec4 c =
+                inside ? sampleBilinear(linearTexture, uv, Wrap::Repeat) : glm::vec4(0, 0, 0, 1);
             uint8_t* out = reference.data<uint8_t>() + (y * kSize + x) * 4;
             for (int i = 0; i < 3; ++i)
                 out[i] = uint8_t(std::lround(std::clamp(linearToSrgb(c[i]), 0.0f, 1.0f) * 255.0f));

@@ -21,8 +21,8 @@ constexpr uint32_t kSize = 128;
 
 class MappingAssets : public GpuTest, public ::testing::WithParamInterface<const char*> {};
 
-std::string sceneText(const std::string& mesh, const std::string& texture, const std::string& mapping,
-                      const std::string& frame) {
+std::string sceneText(const std::string& mesh, const std::string& texture,
+                      const std::string& mapping, const std::string& frame) {
     return R"(
 [camera]
 position = [1.2, 1.6, 3.0]
@@ -32,12 +32,15 @@ fov = 42
 )" + mesh + R"(
 rotate = [10.0, 25.0, 0.0]
 [mesh.material]
-texture = ")" + texture + R"("
+texture = ")" +
+           texture + R"("
 filter = "bilinear"
 ambient = 1.0
 specular = 0.0
-mapping = ")" + mapping + R"("
-)" + frame + R"(
+mapping = ")" +
+           mapping + R"("
+)" + frame +
+           R"(
 [output]
 width = 128
 height = 128
@@ -53,16 +56,17 @@ TEST_P(MappingAssets, TeapotObjWithoutUVs) {
     const ImageData texture = randomTexture(8, 23);
     saveImage(texPath, texture);
     const std::string mesh = "file = \"" + obj.string() + "\"\nscale = [0.0625, 0.0625, 0.0625]";
-    const Scene scene = loadSceneText(sceneText(mesh, texPath.string(), GetParam(),
-                                                "projection_axis = [0.0, 1.0, 0.2]\nprojection_scale = 12.0"),
-                                      "mapping_assets", testOutputDir());
+    const Scene scene =
+        loadSceneText(sceneText(mesh, texPath.string(), GetParam(),
+                                "projection_axis = [0.0, 1.0, 0.2]\nprojection_scale = 12.0"),
+                      "mapping_assets", testOutputDir());
     FrameRenderer renderer(ctx(), allocator(), scene);
     const ImageData gpu = renderer.render().display;
 
     const Mesh teapot = loadObj(obj);
     ASSERT_FALSE(teapot.hasUVs);
-    const ProjectionReference ref =
-        projectionReference(teapot, scene, convert(texture, PixelType::F32, ColorSpace::Linear, 4), kSize, kSize);
+    const ProjectionReference ref = projectionReference(
+        teapot, scene, convert(texture, PixelType::F32, ColorSpace::Linear, 4), kSize, kSize);
     std::printf("[ measured ] teapot.obj %s: %llu interior pixels compared\n", GetParam(),
                 (unsigned long long)ref.compared);
     EXPECT_GT(ref.compared, 2000u);
@@ -72,7 +76,8 @@ TEST_P(MappingAssets, TeapotObjWithoutUVs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Mappings, MappingAssets,
-                         ::testing::Values("planar", "cylindrical", "spherical", "cube", "triplanar"));
+                         ::testing::Values("planar", "cylindrical", "spherical", "cube",
+                                           "triplanar"));
 
 // earth.jpg (512x256, equirectangular) on the unit sphere with the exact spherical inverse.
 // At 128^2 the texture is slightly minified in the middle (~80 px for 256 columns), so the
@@ -83,8 +88,9 @@ class MappingAssetsEarth : public GpuTest {};
 TEST_F(MappingAssetsEarth, EarthJpgOnASphere) {
     TEXEL_REQUIRE_ASSETS();
     const std::filesystem::path earth = assetsDir() / "earth" / "earth.jpg";
-    const Scene scene = loadSceneText(sceneText("shape = \"sphere\"", earth.string(), "spherical", ""),
-                                      "mapping_assets_earth", testOutputDir());
+    const Scene scene =
+        loadSceneText(sceneText("shape = \"sphere\"", earth.string(), "spherical", ""),
+                      "mapping_assets_earth", testOutputDir());
     FrameRenderer renderer(ctx(), allocator(), scene);
     const ImageData gpu = renderer.render().display;
 
@@ -93,9 +99,11 @@ TEST_F(MappingAssetsEarth, EarthJpgOnASphere) {
     options.colorSpace = ColorSpace::SRGB; // a colour map: decoded to linear
     options.channels = 4;
     const ImageData linear = loadImage(earth, options);
-    const ProjectionReference ref = projectionReference(makeShape("sphere"), scene, linear, kSize, kSize);
+    const ProjectionReference ref =
+        projectionReference(makeShape("sphere"), scene, linear, kSize, kSize);
     EXPECT_GT(ref.compared, 5000u);
-    checkImage("mapping_assets_earth", gpu, ref.image, Tolerance{1.5 / 255.0, 0.0, 1.0 / 255.0}, &ref.mask);
+    checkImage("mapping_assets_earth", gpu, ref.image, Tolerance{1.5 / 255.0, 0.0, 1.0 / 255.0},
+               &ref.mask);
 }
 
 } // namespace

@@ -45,15 +45,17 @@ background = [0.0, 0.0, 0.0]
     const Mesh mesh = makeShape(c.shape);
     const MeshRaycaster caster(mesh, scene.meshes[0].transform());
     const Material& m = scene.meshes[0].material;
-    const ref::Frame frame = ref::makeFrame(glm::dvec3(m.projectionAxis), glm::dvec3(m.projectionCenter), m.projectionScale);
+    const ref::Frame frame = ref::makeFrame(glm::dvec3(m.projectionAxis),
+                                            glm::dvec3(m.projectionCenter), m.projectionScale);
 
     auto expected = [&](uint32_t x, uint32_t y, bool& hit) {
         const Hit h = caster.cast(pixelRay(scene.camera, kSize, kSize, x, y));
         hit = h.hit;
         glm::dvec2 uv = c.mapping == "uv" ? h.uv
-                        : ref::textureCoordinate(c.mapping == "spherical" ? ref::MapMode::Spherical
-                                                                          : ref::MapMode::Cylindrical,
-                                                 false, frame.point(h.position));
+                                          : ref::textureCoordinate(c.mapping == "spherical"
+                                                                       ? ref::MapMode::Spherical
+                                                                       : ref::MapMode::Cylindrical,
+                                                                   false, frame.point(h.position));
         return uv - glm::floor(uv);
     };
     // A pixel of the 9x9 block around (x, y) inside a grid cell by the reference coordinate,
@@ -67,7 +69,8 @@ background = [0.0, 0.0, 0.0]
             want = expected(px, py, hit);
             if (!hit) continue;
             const glm::dvec2 cell = want * 8.0 - glm::floor(want * 8.0);
-            if (cell.x < 0.12 || cell.x > 0.94 || cell.y < 0.12 || cell.y > 0.94 || (want.x < 0.125 && want.y < 0.125))
+            if (cell.x < 0.12 || cell.x > 0.94 || cell.y < 0.12 || cell.y > 0.94 ||
+                (want.x < 0.125 && want.y < 0.125))
                 continue;
             const uint8_t* p = gpu.data<uint8_t>() + (py * kSize + px) * 4;
             uv = glm::dvec2((p[0] - 40.0) / 200.0, (p[1] - 40.0) / 200.0);
@@ -86,13 +89,16 @@ background = [0.0, 0.0, 0.0]
         for (int i = 0; i < 3; ++i) {
             const uint32_t x = mid - step + i * step, y = mid - step + j * step;
             glm::dvec2 want;
-            ASSERT_TRUE(decode(x, y, at[j][i], want)) << "no grid-cell pixel near " << x << "," << y;
+            ASSERT_TRUE(decode(x, y, at[j][i], want))
+                << "no grid-cell pixel near " << x << "," << y;
             worst = std::max(worst, glm::length(at[j][i] - want));
             ++checked;
         }
-    std::printf("[ measured ] %s/%s: |decoded uv - reference uv| <= %.4f over %d known pixels; u %.3f -> %.3f "
+    std::printf("[ measured ] %s/%s: |decoded uv - reference uv| <= %.4f over %d known pixels; u "
+                "%.3f -> %.3f "
                 "left to right, v %.3f -> %.3f top to bottom\n",
-                c.shape.c_str(), c.mapping.c_str(), worst, checked, at[1][0].x, at[1][2].x, at[0][1].y, at[2][1].y);
+                c.shape.c_str(), c.mapping.c_str(), worst, checked, at[1][0].x, at[1][2].x,
+                at[0][1].y, at[2][1].y);
     // One sRGB byte is 1/200 of u; rounding in the sRGB decode/encode and the 8-bit output
     // stay within a few bytes: 0.02 (a mirror or a half-turn offset is off by ~0.1 to 1).
     EXPECT_LT(worst, 0.02);
@@ -103,20 +109,21 @@ background = [0.0, 0.0, 0.0]
 }
 
 const std::string kFront = "[camera]\nposition = [0.0, 0.0, 3.5]\ntarget = [0.0, 0.0, 0.0]\n";
-const std::string kAbove = "[camera]\nposition = [0.0, 3.5, 0.0]\ntarget = [0.0, 0.0, 0.0]\nup = [0.0, 0.0, -1.0]\n";
+const std::string kAbove =
+    "[camera]\nposition = [0.0, 3.5, 0.0]\ntarget = [0.0, 0.0, 0.0]\nup = [0.0, 0.0, -1.0]\n";
 
-INSTANTIATE_TEST_SUITE_P(Surfaces, MappingOrientation,
-                         ::testing::Values(OrientationCase{"plane", "uv", kAbove}, OrientationCase{"sphere", "uv", kFront},
-                                           OrientationCase{"cylinder", "uv", kFront},
-                                           OrientationCase{"torus", "uv", kFront},
-                                           OrientationCase{"cube", "uv", kFront},
-                                           OrientationCase{"sphere", "spherical", kFront},
-                                           OrientationCase{"sphere", "cylindrical", kFront,
-                                                           // v = (1 - y) / 2: the sphere once, top to bottom
-                                                           "projection_center = [0.0, -1.0, 0.0]\nprojection_scale = 2.0\n"}),
-                         [](const ::testing::TestParamInfo<OrientationCase>& info) {
-                             return info.param.shape + "_" + info.param.mapping;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Surfaces, MappingOrientation,
+    ::testing::Values(
+        OrientationCase{"plane", "uv", kAbove}, OrientationCase{"sphere", "uv", kFront},
+        OrientationCase{"cylinder", "uv", kFront}, OrientationCase{"torus", "uv", kFront},
+        OrientationCase{"cube", "uv", kFront}, OrientationCase{"sphere", "spherical", kFront},
+        OrientationCase{"sphere", "cylindrical", kFront,
+                        // v = (1 - y) / 2: the sphere once, top to bottom
+                        "projection_center = [0.0, -1.0, 0.0]\nprojection_scale = 2.0\n"}),
+    [](const ::testing::TestParamInfo<OrientationCase>& info) {
+        return info.param.shape + "_" + info.param.mapping;
+    });
 
 } // namespace
 } // namespace texel::test

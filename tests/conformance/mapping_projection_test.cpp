@@ -64,15 +64,20 @@ fov = 42
 shape = ")") + c.shape + R"("
 rotate = [10.0, 25.0, 0.0]
 [mesh.material]
-texture = ")" + texPath.string() + R"("
+texture = ")" + texPath.string() +
+                             R"("
 filter = "bilinear"
 ambient = 1.0
 specular = 0.0
 mapping = ")" + c.mapping + R"("
-inverse = ")" + (c.lecture ? "lecture" : "exact") + R"("
-projection_axis = )" + setup.axis + R"(
-projection_center = )" + setup.centre + R"(
-projection_scale = )" + std::to_string(setup.scale) + R"(
+inverse = ")" + (c.lecture ? "lecture" : "exact") +
+                             R"("
+projection_axis = )" + setup.axis +
+                             R"(
+projection_center = )" + setup.centre +
+                             R"(
+projection_scale = )" + std::to_string(setup.scale) +
+                             R"(
 [output]
 width = 128
 height = 128
@@ -86,11 +91,13 @@ background = [0.0, 0.0, 0.0]
     const ImageData linear = convert(texture, PixelType::F32, ColorSpace::Linear, 4);
     const ProjectionReference ref = projectionReference(mesh, scene, linear, kSize, kSize);
     const uint64_t covered = ref.compared;
-    std::printf("[ measured ] %s: %llu interior pixels compared\n", caseName(c).c_str(), (unsigned long long)covered);
+    std::printf("[ measured ] %s: %llu interior pixels compared\n", caseName(c).c_str(),
+                (unsigned long long)covered);
     EXPECT_GT(covered, c.shape == "teapot" ? 2000u : 5000u); // the teapot is low: ~2,200 pixels
     // Tolerance as forward_quad: the GPU's 8-bit bilinear weights and one more rounding of the
     // sRGB encode give up to 1/255; a wrong frame, mirror, offset or formula misses by far more.
-    checkImage("mapping_" + caseName(c), gpu, ref.image, Tolerance{1.5 / 255.0, 0.0, 1.0 / 255.0}, &ref.mask);
+    checkImage("mapping_" + caseName(c), gpu, ref.image, Tolerance{1.5 / 255.0, 0.0, 1.0 / 255.0},
+               &ref.mask);
 }
 
 std::vector<Case> allCases() {
@@ -105,7 +112,9 @@ std::vector<Case> allCases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, MappingProjection, ::testing::ValuesIn(allCases()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return caseName(info.param); });
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                             return caseName(info.param);
+                         });
 
 } // namespace
 } // namespace texel::test

@@ -28,7 +28,8 @@ struct Hit {
 
 class MeshRaycaster {
   public:
-    MeshRaycaster(const Mesh& mesh, const glm::mat4& model) : mesh_(mesh), model_(model), inverse_(glm::inverse(model)) {
+    MeshRaycaster(const Mesh& mesh, const glm::mat4& model)
+        : mesh_(mesh), model_(model), inverse_(glm::inverse(model)) {
         for (size_t first = 0; first < mesh.indices.size(); first += 3 * kRun) {
             Box b;
             const size_t last = std::min(mesh.indices.size(), first + 3 * kRun);
@@ -50,7 +51,8 @@ class MeshRaycaster {
         double bestB1 = 0, bestB2 = 0;
         for (size_t run = 0; run < boxes_.size(); ++run) {
             if (!boxes_[run].hit(o, d, bestT)) continue;
-            const size_t first = run * 3 * kRun, last = std::min(mesh_.indices.size(), first + 3 * kRun);
+            const size_t first = run * 3 * kRun,
+                         last = std::min(mesh_.indices.size(), first + 3 * kRun);
             for (size_t i = first; i < last; i += 3) {
                 // Moller-Trumbore in double.
                 const glm::dvec3 a = mesh_.vertices[mesh_.indices[i]].position;
@@ -76,11 +78,14 @@ class MeshRaycaster {
         const Vertex& c = mesh_.vertices[mesh_.indices[bestTri + 2]];
         const double b0 = 1 - bestB1 - bestB2;
         best.t = bestT;
-        best.position = b0 * glm::dvec3(a.position) + bestB1 * glm::dvec3(b.position) + bestB2 * glm::dvec3(c.position);
-        best.normal = b0 * glm::dvec3(a.normal) + bestB1 * glm::dvec3(b.normal) + bestB2 * glm::dvec3(c.normal);
+        best.position = b0 * glm::dvec3(a.position) + bestB1 * glm::dvec3(b.position) +
+                        bestB2 * glm::dvec3(c.position);
+        best.normal = b0 * glm::dvec3(a.normal) + bestB1 * glm::dvec3(b.normal) +
+                      bestB2 * glm::dvec3(c.normal);
         best.uv = b0 * glm::dvec2(a.uv) + bestB1 * glm::dvec2(b.uv) + bestB2 * glm::dvec2(c.uv);
         // Back faces (by winding, as gl_FrontFacing decides) get the flipped normal.
-        const glm::dvec3 geometric = glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position));
+        const glm::dvec3 geometric =
+            glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position));
         if (glm::dot(geometric, glm::dvec3(d)) > 0) best.normal = -best.normal;
         return best;
     }
@@ -89,7 +94,8 @@ class MeshRaycaster {
     std::vector<Hit> castImage(const Camera& camera, uint32_t width, uint32_t height) const {
         std::vector<Hit> hits(size_t(width) * height);
         for (uint32_t y = 0; y < height; ++y)
-            for (uint32_t x = 0; x < width; ++x) hits[y * width + x] = cast(pixelRay(camera, width, height, x, y));
+            for (uint32_t x = 0; x < width; ++x)
+                hits[y * width + x] = cast(pixelRay(camera, width, height, x, y));
         return hits;
     }
 
@@ -116,7 +122,8 @@ class MeshRaycaster {
 
 // Pixels whose 4-neighbours all hit at about the same depth: away from silhouettes and
 // occlusion edges, where coverage (not texturing) decides the colour.
-inline bool interiorPixel(const std::vector<Hit>& hits, uint32_t w, uint32_t h, uint32_t x, uint32_t y) {
+inline bool interiorPixel(const std::vector<Hit>& hits, uint32_t w, uint32_t h, uint32_t x,
+                          uint32_t y) {
     if (x == 0 || y == 0 || x + 1 >= w || y + 1 >= h || !hits[y * w + x].hit) return false;
     const float t = hits[y * w + x].t;
     for (auto [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
@@ -130,7 +137,8 @@ inline bool interiorPixel(const std::vector<Hit>& hits, uint32_t w, uint32_t h, 
 inline void storeSrgb(ImageData& image, uint32_t x, uint32_t y, glm::dvec3 linear) {
     uint8_t* out = image.data<uint8_t>() + (size_t(y) * image.width + x) * 4;
     for (int i = 0; i < 3; ++i)
-        out[i] = uint8_t(std::lround(std::clamp(linearToSrgb(float(linear[i])), 0.0f, 1.0f) * 255.0f));
+        out[i] =
+            uint8_t(std::lround(std::clamp(linearToSrgb(float(linear[i])), 0.0f, 1.0f) * 255.0f));
     out[3] = 255;
 }
 

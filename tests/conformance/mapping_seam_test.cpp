@@ -31,7 +31,8 @@ struct SeamResult {
     ImageDiff diff;
 };
 
-SeamResult renderAndMeasure(Context& ctx, Allocator& allocator, const std::string& mapping, const std::string& seam) {
+SeamResult renderAndMeasure(Context& ctx, Allocator& allocator, const std::string& mapping,
+                            const std::string& seam) {
     const std::string toml = R"(
 [camera]
 position = [3.2, 0.0, 0.0]
@@ -56,10 +57,13 @@ background = [0.0, 0.0, 0.0]
     const ImageData gpu = renderer.render().display;
 
     const Mesh mesh = makeShape("sphere");
-    if (std::getenv("TEXEL_SAVE_SEAM")) saveImage(testOutputDir() / ("seam_" + mapping + "_" + seam + ".png"), gpu);
-    const std::vector<Hit> hits = MeshRaycaster(mesh, scene.meshes[0].transform()).castImage(scene.camera, kSize, kSize);
+    if (std::getenv("TEXEL_SAVE_SEAM"))
+        saveImage(testOutputDir() / ("seam_" + mapping + "_" + seam + ".png"), gpu);
+    const std::vector<Hit> hits =
+        MeshRaycaster(mesh, scene.meshes[0].transform()).castImage(scene.camera, kSize, kSize);
     const ref::Frame frame = ref::makeFrame({0, 1, 0}, {0, 0, 0}, 1);
-    const ref::MapMode mode = mapping == "spherical" ? ref::MapMode::Spherical : ref::MapMode::Cylindrical;
+    const ref::MapMode mode =
+        mapping == "spherical" ? ref::MapMode::Spherical : ref::MapMode::Cylindrical;
     auto uvAt = [&](uint32_t x, uint32_t y) {
         return ref::textureCoordinate(mode, false, frame.point(hits[y * kSize + x].position));
     };
@@ -77,7 +81,8 @@ background = [0.0, 0.0, 0.0]
         for (uint32_t x = 0; x < kSize; ++x) {
             // The quad's pixel pair, like dFdx/dFdy: (x0, x0 + 1) and (y0, y0 + 1).
             const uint32_t x0 = x & ~1u, y0 = y & ~1u;
-            bool compare = interiorPixel(hits, kSize, kSize, x, y) && interiorPixel(hits, kSize, kSize, x0, y0) &&
+            bool compare = interiorPixel(hits, kSize, kSize, x, y) &&
+                           interiorPixel(hits, kSize, kSize, x0, y0) &&
                            hits[y * kSize + x0 + 1].hit && hits[(y0 + 1) * kSize + x].hit;
             glm::dvec3 color(0);
             if (hits[y * kSize + x].hit) {
@@ -99,7 +104,8 @@ background = [0.0, 0.0, 0.0]
                 const uint8_t* a = gpu.data<uint8_t>() + (y * kSize + x) * 4;
                 const uint8_t* b = reference.data<uint8_t>() + (y * kSize + x) * 4;
                 double e = 0;
-                for (int i = 0; i < 3; ++i) e += std::abs(int(a[i]) - int(b[i])) / 255.0 / 3.0;
+                for (int i = 0; i < 3; ++i)
+                    e += std::abs(int(a[i]) - int(b[i])) / 255.0 / 3.0;
                 columnSum[x] += e;
                 ++columnCount[x];
             }
@@ -108,7 +114,8 @@ background = [0.0, 0.0, 0.0]
     std::vector<double> means;
     std::vector<uint32_t> columns;
     for (uint32_t x = 0; x < kSize; ++x)
-        if (columnCount[x] >= 8) means.push_back(columnSum[x] / columnCount[x]), columns.push_back(x);
+        if (columnCount[x] >= 8)
+            means.push_back(columnSum[x] / columnCount[x]), columns.push_back(x);
     std::vector<double> sorted = means;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     r.median = sorted[sorted.size() / 2];
@@ -117,8 +124,11 @@ background = [0.0, 0.0, 0.0]
     r.column = columns[worst];
     // The whole image too, for the record (and saved when the fixed version fails).
     r.diff = checkImage("mapping_seam_" + mapping + "_" + seam, gpu, reference,
-                        seam == "fixed" ? Tolerance{8.0 / 255.0, 0.01, 2.0 / 255.0} : Tolerance{1.0, 1.0, 1.0}, &mask);
-    std::printf("[ measured ] seam %s/%s: worst column %u stands out by %.4f (mean |diff| there %.4f, median "
+                        seam == "fixed" ? Tolerance{8.0 / 255.0, 0.01, 2.0 / 255.0}
+                                        : Tolerance{1.0, 1.0, 1.0},
+                        &mask);
+    std::printf("[ measured ] seam %s/%s: worst column %u stands out by %.4f (mean |diff| there "
+                "%.4f, median "
                 "column %.4f)\n",
                 mapping.c_str(), seam.c_str(), r.column, r.standout, means[worst], r.median);
     return r;

@@ -9,15 +9,17 @@
 namespace texel::test {
 namespace {
 
-class RoundTrip : public GpuTest,
-                  public ::testing::WithParamInterface<std::tuple<PixelType, ColorSpace, uint32_t>> {};
+class RoundTrip
+    : public GpuTest,
+      public ::testing::WithParamInterface<std::tuple<PixelType, ColorSpace, uint32_t>> {};
 
 ImageData randomImage(uint32_t w, uint32_t h, uint32_t channels, PixelType type, ColorSpace cs) {
     ImageData img = ImageData::make(w, h, channels, type, cs);
     std::mt19937 rng(42);
     if (type == PixelType::F32) {
         std::uniform_real_distribution<float> d(-10.0f, 10.0f);
-        for (size_t i = 0; i < img.byteSize() / 4; ++i) img.data<float>()[i] = d(rng);
+        for (size_t i = 0; i < img.byteSize() / 4; ++i)
+            img.data<float>()[i] = d(rng);
     } else if (type == PixelType::F16) {
         // Any finite half: exponent field 0..30 (31 would be inf/NaN, which may be canonicalized).
         for (size_t i = 0; i < img.byteSize() / 2; ++i) {
@@ -26,7 +28,8 @@ ImageData randomImage(uint32_t w, uint32_t h, uint32_t channels, PixelType type,
             img.data<uint16_t>()[i] = bits;
         }
     } else {
-        for (std::byte& b : img.bytes) b = std::byte(rng());
+        for (std::byte& b : img.bytes)
+            b = std::byte(rng());
     }
     return img;
 }
@@ -45,7 +48,8 @@ TEST_P(RoundTrip, IsBitExact) {
     desc.format = vkFormatFor(source);
     desc.width = source.width;
     desc.height = source.height;
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     Image image(allocator(), desc, "roundtrip");
 
     RenderGraph upload;
@@ -55,7 +59,8 @@ TEST_P(RoundTrip, IsBitExact) {
 
     // A second graph picks the image up in the state the first left it in.
     RenderGraph read;
-    ImageHandle h = read.importImage("roundtrip", external(image), ImageState::after(Access::SampledFragment));
+    ImageHandle h =
+        read.importImage("roundtrip", external(image), ImageState::after(Access::SampledFragment));
     Readback readback(allocator(), read, h, image.desc(), "roundtrip");
     read.run(ctx(), allocator(), {});
     const ImageData back = readback.result();
@@ -65,7 +70,8 @@ TEST_P(RoundTrip, IsBitExact) {
     ASSERT_EQ(back.channels, source.channels);
     ASSERT_EQ(back.type, source.type);
     size_t differing = 0;
-    for (size_t i = 0; i < source.bytes.size(); ++i) differing += back.bytes[i] != source.bytes[i];
+    for (size_t i = 0; i < source.bytes.size(); ++i)
+        differing += back.bytes[i] != source.bytes[i];
     std::printf("[ measured ] round trip %ux%u x%u: %zu of %zu bytes differ\n", source.width,
                 source.height, channels, differing, source.bytes.size());
     EXPECT_EQ(differing, 0u);

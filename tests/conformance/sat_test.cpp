@@ -91,9 +91,11 @@ void expectExactIntegerTable(Context& ctx, Allocator& alloc, uint32_t w, uint32_
         differ += gpu.table[i] != ref[i];
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("[ measured ] integer SAT (%s) %ux%u x%u: %zu of %zu entries differ; largest %llu (2^32 "
-                "= %llu); %.0f ms incl. CPU reference\n",
-                transferSrc ? "strips" : "scans", w, h, channels, differ, ref.size(), (unsigned long long)ref.back(), 1ull << 32, ms);
+    std::printf(
+        "[ measured ] integer SAT (%s) %ux%u x%u: %zu of %zu entries differ; largest %llu (2^32 "
+        "= %llu); %.0f ms incl. CPU reference\n",
+        transferSrc ? "strips" : "scans", w, h, channels, differ, ref.size(),
+        (unsigned long long)ref.back(), 1ull << 32, ms);
     EXPECT_EQ(differ, 0u);
 }
 
@@ -116,7 +118,7 @@ TEST_P(SatIntegerStrips, EqualsCpuTableExactly) {
 auto satCaseName = [](const auto& info) {
     return std::to_string(std::get<0>(info.param)) + "x" + std::to_string(std::get<1>(info.param)) +
            "_" +
-           (std::get<2>(info.param) == VK_FORMAT_R8_UNORM         ? "r8"
+           (std::get<2>(info.param) == VK_FORMAT_R8_UNORM        ? "r8"
             : std::get<2>(info.param) == VK_FORMAT_R8G8B8A8_SRGB ? "rgba8_srgb"
                                                                  : "rgba8");
 };

@@ -31,7 +31,8 @@ specular = 0.0
 width = 128
 height = 128
 background = [0.0, 0.0, 0.0]
-)", "sphere_silhouette", testOutputDir());
+)",
+                                "sphere_silhouette", testOutputDir());
     FrameRenderer renderer(ctx(), allocator(), scene);
     const ImageData gpu = renderer.render().display;
 

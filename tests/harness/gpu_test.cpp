@@ -20,16 +20,20 @@ void GpuTest::TearDownTestSuite() {
     context_.reset();
 }
 
-void GpuTest::SetUp() { context_->validationLog().clear(); }
+void GpuTest::SetUp() {
+    context_->validationLog().clear();
+}
 
 void GpuTest::TearDown() {
     vkDeviceWaitIdle(context_->device());
     const ValidationLog& log = context_->validationLog();
     if (log.anyProblems()) {
         std::string text;
-        for (const std::string& m : log.messages()) text += "\n  " + m;
+        for (const std::string& m : log.messages())
+            text += "\n  " + m;
         ADD_FAILURE() << "validation layer reported " << log.count(ValidationLog::Error)
-                      << " error(s), " << log.count(ValidationLog::Warning) << " warning(s):" << text;
+                      << " error(s), " << log.count(ValidationLog::Warning)
+                      << " warning(s):" << text;
     }
 }
 
@@ -40,7 +44,8 @@ std::filesystem::path sourceDir() {
 
 std::filesystem::path testOutputDir() {
     const char* dir = std::getenv("TEXEL_TEST_OUTPUT");
-    std::filesystem::path p = dir ? std::filesystem::path(dir) : std::filesystem::current_path() / "test-output";
+    std::filesystem::path p =
+        dir ? std::filesystem::path(dir) : std::filesystem::current_path() / "test-output";
     std::filesystem::create_directories(p);
     return p;
 }
@@ -51,7 +56,8 @@ std::filesystem::path assetsDir() {
         return std::filesystem::is_directory(p) ? p : std::filesystem::path();
     }
     std::filesystem::path p = sourceDir() / ".." / "shared" / "assets";
-    return std::filesystem::is_directory(p) ? std::filesystem::canonical(p) : std::filesystem::path();
+    return std::filesystem::is_directory(p) ? std::filesystem::canonical(p)
+                                            : std::filesystem::path();
 }
 
 } // namespace texel::test

@@ -19,9 +19,9 @@ ImageDiff checkImage(const std::string& name, const ImageData& gpu, const ImageD
         saveImage(dir / (name + "_gpu.png"), gpu);
         saveImage(dir / (name + "_reference.png"), reference);
         saveImage(dir / (name + "_diff.png"), differenceImage(gpu, reference, 8.0));
-        ADD_FAILURE() << name << ": " << describe(diff) << " exceeds tolerance (over " << tol.threshold
-                      << " allowed on " << tol.maxFractionOver * 100 << "% of pixels, RMSE <= "
-                      << tol.maxRmse << "); images in " << dir.string();
+        ADD_FAILURE() << name << ": " << describe(diff) << " exceeds tolerance (over "
+                      << tol.threshold << " allowed on " << tol.maxFractionOver * 100
+                      << "% of pixels, RMSE <= " << tol.maxRmse << "); images in " << dir.string();
     }
     return diff;
 }

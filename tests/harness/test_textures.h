@@ -10,7 +10,8 @@ namespace texel::test {
 inline ImageData randomTexture(uint32_t size, uint32_t seed) {
     ImageData img = ImageData::make(size, size, 4, PixelType::U8, ColorSpace::SRGB);
     std::mt19937 rng(seed);
-    for (size_t i = 0; i < img.bytes.size(); ++i) img.bytes[i] = std::byte(i % 4 == 3 ? 255 : rng() % 256);
+    for (size_t i = 0; i < img.bytes.size(); ++i)
+        img.bytes[i] = std::byte(i % 4 == 3 ? 255 : rng() % 256);
     return img;
 }
 

@@ -20,14 +20,17 @@ int runCommand(const std::string& command) {
 }
 
 TEST(Viewer, PresentsTheSameFrameAsTheOffscreenRenderer) {
-    if (runCommand("command -v xvfb-run") != 0) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    if (runCommand("command -v xvfb-run") != 0)
+        GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
     const fs::path dir = fs::temp_directory_path() / ("texel_viewer_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string size = " quad --width 96 --height 64 ";
-    const std::string window = (dir / "window.png").string(), offscreen = (dir / "offscreen.png").string();
+    const std::string window = (dir / "window.png").string(),
+                      offscreen = (dir / "offscreen.png").string();
 
     ASSERT_EQ(runCommand("xvfb-run -a -s '-screen 0 640x480x24' " TEXEL_VIEW_EXE + size +
-                         "--validate --frames 3 --screenshot " + window), 0)
+                         "--validate --frames 3 --screenshot " + window),
+              0)
         << "texel-view failed or the validation layer reported something";
     ASSERT_EQ(runCommand(TEXEL_RENDER_EXE + size + "--validate -o " + offscreen), 0);
 

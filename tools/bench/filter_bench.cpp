@@ -16,21 +16,28 @@
 namespace texel {
 namespace {
 
-const std::vector<std::string> kFilters{"nearest", "bilinear", "trilinear", "anisotropic", "sat", "reference"};
+const std::vector<std::string> kFilters{"nearest",     "bilinear", "trilinear",
+                                        "anisotropic", "sat",      "reference"};
 
 void BM_FilterFrame(benchmark::State& state) {
     const std::string filter = kFilters[size_t(state.range(0))];
     state.SetLabel(filter);
-    Scene scene = loadScene("filter-plane", {"output.width=1280", "output.height=720", "material.filter=" + filter});
+    Scene scene = loadScene(
+        "filter-plane", {"output.width=1280", "output.height=720", "material.filter=" + filter});
     bench::Device& d = bench::device();
     FrameRenderer renderer(d.ctx, d.allocator, scene);
     renderer.render(); // warm-up
     RenderRequest request;
     request.timings = true;
-    for (auto _ : state) bench::record(state, filter, bench::totalMs(renderer.render(request).timings));
+    for (auto _ : state)
+        bench::record(state, filter, bench::totalMs(renderer.render(request).timings));
 }
 
-BENCHMARK(BM_FilterFrame)->DenseRange(0, 4)->Iterations(10)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FilterFrame)
+    ->DenseRange(0, 4)
+    ->Iterations(10)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FilterFrame)->Arg(5)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 } // namespace
@@ -40,11 +47,14 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     const double trilinear = texel::bench::median("trilinear");
-    std::printf("\nfilter-plane 1280x720, whole frame (forward + tonemap + copy), median GPU ms and ratio to trilinear:\n");
+    std::printf("\nfilter-plane 1280x720, whole frame (forward + tonemap + copy), median GPU ms "
+                "and ratio to trilinear:\n");
     std::printf("| filter | median ms | ratio |\n|---|---|---|\n");
     for (const std::string& f : texel::kFilters) {
         const double ms = texel::bench::median(f);
-        if (ms > 0) std::printf("| %s | %.2f | %.2fx |\n", f.c_str(), ms, trilinear > 0 ? ms / trilinear : 0.0);
+        if (ms > 0)
+            std::printf("| %s | %.2f | %.2fx |\n", f.c_str(), ms,
+                        trilinear > 0 ? ms / trilinear : 0.0);
     }
     benchmark::Shutdown();
     return 0;

@@ -4,9 +4,9 @@
 // Time is the sum of the graph's GPU timestamps over the frame's command buffer. On lavapipe
 // only a command buffer's total is right for graphics work (LAVAPIPE.md), so per-pass numbers
 // are not used here.
+#include "engine/graph/transient_cache.h"
 #include "engine/render/pipeline.h"
 #include "engine/scene/scene_loader.h"
-#include "engine/graph/transient_cache.h"
 #include "passes/frame/frame_renderer.h"
 #include "shaders/bench/constant.frag.h"
 #include "shaders/tonemap/fullscreen.vert.h"
@@ -30,7 +30,8 @@ Device& device() {
 
 double totalMs(const std::vector<PassTiming>& timings) {
     double sum = 0;
-    for (const PassTiming& t : timings) sum += t.ms;
+    for (const PassTiming& t : timings)
+        sum += t.ms;
     return sum;
 }
 
@@ -41,7 +42,8 @@ void BM_DefaultSceneFrame(benchmark::State& state) {
     renderer.render(); // warm-up: pipelines, transients
     RenderRequest request;
     request.timings = true;
-    for (auto _ : state) state.SetIterationTime(totalMs(renderer.render(request).timings) / 1000.0);
+    for (auto _ : state)
+        state.SetIterationTime(totalMs(renderer.render(request).timings) / 1000.0);
 }
 
 // Baseline: one full-screen triangle writing a constant colour, blended so llvmpipe cannot
@@ -68,7 +70,9 @@ void BM_TrivialFullscreenPass(benchmark::State& state) {
         };
         const Data& data = graph.addPass<Data>(
             "constant", PassKind::Graphics,
-            [&](PassBuilder& b, Data& out) { out.out = b.colorAttachment(image, AttachmentLoad::clearColor(0, 0, 0, 1)); },
+            [&](PassBuilder& b, Data& out) {
+                out.out = b.colorAttachment(image, AttachmentLoad::clearColor(0, 0, 0, 1));
+            },
             [&](const PassResources&, const Data&, VkCommandBuffer cmd) {
                 pipeline.bind(cmd);
                 vkCmdDraw(cmd, 3, 1, 0, 0);
@@ -79,10 +83,14 @@ void BM_TrivialFullscreenPass(benchmark::State& state) {
         return totalMs(graph.run(d.ctx, d.allocator, options));
     };
     frame(false);
-    for (auto _ : state) state.SetIterationTime(frame(true) / 1000.0);
+    for (auto _ : state)
+        state.SetIterationTime(frame(true) / 1000.0);
 }
 
-BENCHMARK(BM_TrivialFullscreenPass)->Args({1280, 720})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrivialFullscreenPass)
+    ->Args({1280, 720})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DefaultSceneFrame)->Args({1280, 720})->UseManualTime()->Unit(benchmark::kMillisecond);
 
 } // namespace

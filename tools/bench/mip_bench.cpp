@@ -91,7 +91,8 @@ void BM_MipComputeBox(benchmark::State& state) {
 void BM_MipComputeBoxUnorm(benchmark::State& state) {
     MipGenerator mips(device().ctx);
     ImageDesc desc = target().desc;
-    desc.format = VK_FORMAT_R8G8B8A8_UNORM; // the image is mutable; the pass uses UNORM views anyway
+    desc.format =
+        VK_FORMAT_R8G8B8A8_UNORM; // the image is mutable; the pass uses UNORM views anyway
     auto chain = [&](RenderGraph& g, ImageHandle h) {
         return mips.record(g, h, desc, MipFilter::Box, "bench");
     };

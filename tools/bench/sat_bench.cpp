@@ -141,11 +141,12 @@ int main(int argc, char** argv) {
         const double bytes = double(kSize) * kSize * c * (1 + 4); // read 8-bit, write uint32
         const double bound = bytes / readWriteBytesPerMs();
         const std::string k = std::to_string(c);
-        std::printf("  %u channel(s): bound %.2f ms | compute (strips) %.2f ms = %.2fx bound | "
-                    "compute (row+column scans) %.2f ms = %.2fx bound | cpu %.2f ms = %.2fx bound\n",
-                    c, bound, median("compute x" + k), median("compute x" + k) / bound,
-                    median("scans x" + k), median("scans x" + k) / bound, median("cpu x" + k),
-                    median("cpu x" + k) / bound);
+        std::printf(
+            "  %u channel(s): bound %.2f ms | compute (strips) %.2f ms = %.2fx bound | "
+            "compute (row+column scans) %.2f ms = %.2fx bound | cpu %.2f ms = %.2fx bound\n",
+            c, bound, median("compute x" + k), median("compute x" + k) / bound,
+            median("scans x" + k), median("scans x" + k) / bound, median("cpu x" + k),
+            median("cpu x" + k) / bound);
     }
     return 0;
 }

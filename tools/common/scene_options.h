@@ -28,18 +28,22 @@ struct SceneOptions {
 };
 
 inline void addSceneOptions(CLI::App& app, SceneOptions& o) {
-    app.add_option("scene", o.scene, "scene TOML file or built-in scene name (see texel-render --list)")
+    app.add_option("scene", o.scene,
+                   "scene TOML file or built-in scene name (see texel-render --list)")
         ->capture_default_str();
     app.add_option("--width", o.width, "image width in pixels (overrides output.width)");
     app.add_option("--height", o.height, "image height in pixels (overrides output.height)");
-    app.add_option("--technique", o.technique, "technique to render with (see texel-render --list)");
-    app.add_option("--set", o.sets,
-                   "override a scene key: KEY=VALUE, e.g. camera.fov=40; material.KEY=V sets KEY on "
-                   "every mesh's material (repeatable)");
+    app.add_option("--technique", o.technique,
+                   "technique to render with (see texel-render --list)");
+    app.add_option(
+        "--set", o.sets,
+        "override a scene key: KEY=VALUE, e.g. camera.fov=40; material.KEY=V sets KEY on "
+        "every mesh's material (repeatable)");
     app.add_option("--device", o.device, "use the Vulkan device whose name contains NAME");
-    app.add_flag("--validate", o.validate,
-                 "enable the Khronos validation layer (with synchronization validation); exit 1 if it "
-                 "reports anything");
+    app.add_flag(
+        "--validate", o.validate,
+        "enable the Khronos validation layer (with synchronization validation); exit 1 if it "
+        "reports anything");
 }
 
 // Parses; returns -1 to go on, else the exit code (0 after --help, 2 for a usage error).

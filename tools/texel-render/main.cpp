@@ -16,26 +16,31 @@ void printList() {
     for (const texel::TechniqueInfo& t : texel::techniques())
         std::printf("  %-16s %s\n", t.name.c_str(), t.description.c_str());
     std::printf("built-in scenes (use the name where a scene file would go):\n");
-    for (const std::string& s : texel::builtinSceneNames()) std::printf("  %s\n", s.c_str());
+    for (const std::string& s : texel::builtinSceneNames())
+        std::printf("  %s\n", s.c_str());
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc > 1 && std::strcmp(argv[1], "mip-layout") == 0) return texel::mipLayoutMain(argc, argv);
+    if (argc > 1 && std::strcmp(argv[1], "mip-layout") == 0)
+        return texel::mipLayoutMain(argc, argv);
     texel::RenderCommand cmd;
     texel::SceneOptions scene;
     bool list = false;
 
-    CLI::App app{"texel-render: render a texel scene offscreen (Vulkan; lavapipe when there is no GPU)"};
+    CLI::App app{
+        "texel-render: render a texel scene offscreen (Vulkan; lavapipe when there is no GPU)"};
     texel::addSceneOptions(app, scene);
-    app.add_option("-o,--output", cmd.output, "output image: .png (sRGB display) or .exr (linear HDR)")
+    app.add_option("-o,--output", cmd.output,
+                   "output image: .png (sRGB display) or .exr (linear HDR)")
         ->capture_default_str();
     app.add_flag("--timings", cmd.timings, "print each pass's GPU time");
     app.add_flag("--exact-timings", cmd.exactTimings,
                  "like --timings, but submit each pass alone so graphics passes are timed exactly");
     app.add_flag("--dump-graph", cmd.dumpGraph, "print the compiled render graph");
-    app.add_option("--graphviz", cmd.graphvizFile, "write the compiled render graph as graphviz dot to FILE");
+    app.add_option("--graphviz", cmd.graphvizFile,
+                   "write the compiled render graph as graphviz dot to FILE");
     app.add_flag("--list", list, "list techniques and built-in scenes");
     if (int code = texel::parseCommandLine(app, argc, argv, "texel-render"); code >= 0) return code;
     if (list) {

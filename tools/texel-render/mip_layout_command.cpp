@@ -25,13 +25,15 @@ namespace fs = std::filesystem;
 
 bool isFloatFile(const fs::path& p) {
     std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext == ".exr" || ext == ".hdr";
 }
 
 std::string lowerExtension(const fs::path& p) {
     std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext;
 }
 
@@ -179,20 +181,23 @@ int mipLayoutMain(int argc, char** argv) {
     MipLayoutCommand cmd;
     CLI::App app{"texel-render mip-layout: a mip chain generated on the GPU, in Williams' layout "
                  "or as a side-by-side pyramid"};
-    app.add_option("input", cmd.input, "input image (PNG/JPEG/...: sRGB colour; EXR/HDR: linear float)")
+    app.add_option("input", cmd.input,
+                   "input image (PNG/JPEG/...: sRGB colour; EXR/HDR: linear float)")
         ->required();
     app.add_option("-o,--output", cmd.output, "output image (.png or .exr)")->required();
     app.add_option("--style", cmd.style, "williams (R, G, B quadrants + next level) or pyramid")
         ->check(CLI::IsMember({"williams", "pyramid"}))
         ->capture_default_str();
-    app.add_option("--levels", cmd.levelsDir,
-                   "also write each level to DIR/level_00.png, level_01.png, ... (EXR for float input)");
+    app.add_option(
+        "--levels", cmd.levelsDir,
+        "also write each level to DIR/level_00.png, level_01.png, ... (EXR for float input)");
     app.add_option("--filter", cmd.filter, "box (the lecture's) or lanczos")
         ->check(CLI::IsMember({"box", "lanczos"}))
         ->capture_default_str();
     app.add_option("--device", cmd.device, "use the Vulkan device whose name contains NAME");
-    app.add_flag("--validate", cmd.validate,
-                 "enable validation (with synchronization validation); exit 1 if it reports anything");
+    app.add_flag(
+        "--validate", cmd.validate,
+        "enable validation (with synchronization validation); exit 1 if it reports anything");
     // argv[1] is "mip-layout": parse the rest.
     std::vector<char*> args{argv[0]};
     for (int i = 2; i < argc; ++i)

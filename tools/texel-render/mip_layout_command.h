@@ -1,7 +1,7 @@
 #pragma once
-// `texel-render mip-layout IN -o OUT [--style williams|pyramid] [--levels DIR] [--filter box|lanczos]`:
-// the lecture's storage representation of a mip chain, from the chain the GPU generates
-// (passes/mipgen). See README "Mipmaps" and docs/antialiasing.md.
+// `texel-render mip-layout IN -o OUT [--style williams|pyramid] [--levels DIR] [--filter
+// box|lanczos]`: the lecture's storage representation of a mip chain, from the chain the GPU
+// generates (passes/mipgen). See README "Mipmaps" and docs/antialiasing.md.
 //
 // williams (Williams 1983, "Pyramidal Parametrics"): an image twice the input's size; level m
 //   (w_m x h_m) has its R channel at (ox, oy), G at (ox + w_m, oy), B at (ox, oy + h_m), each

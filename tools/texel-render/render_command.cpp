@@ -14,7 +14,8 @@ namespace {
 
 bool hasExtension(const std::string& path, const char* ext) {
     std::string e = std::filesystem::path(path).extension().string();
-    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : e)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
     return e == ext;
 }
 
@@ -44,8 +45,10 @@ void printTimings(const std::vector<PassTiming>& timings, const std::string& dev
     }
     std::printf("  %-32s %9.3f ms\n", "total", total);
     if (approximate)
-        std::printf("  ~ approximate: lavapipe bins draws and rasterizes later, so graphics passes'\n"
-                    "    timestamps within one submit misattribute time; --exact-timings submits each pass alone\n");
+        std::printf(
+            "  ~ approximate: lavapipe bins draws and rasterizes later, so graphics passes'\n"
+            "    timestamps within one submit misattribute time; --exact-timings submits each pass "
+            "alone\n");
 }
 
 } // namespace
@@ -82,9 +85,10 @@ int runRender(const RenderCommand& cmd) {
     if (!cmd.graphvizFile.empty()) writeTextFile(cmd.graphvizFile, result.graphDot);
     if (cmd.timings || cmd.exactTimings) printTimings(result.timings, ctx.deviceName());
     if (cmd.validate && ctx.validationLog().anyProblems()) {
-        std::fprintf(stderr, "texel-render: the validation layer reported %zu warning(s) and %zu error(s)\n",
-                     ctx.validationLog().count(ValidationLog::Warning),
-                     ctx.validationLog().count(ValidationLog::Error));
+        std::fprintf(
+            stderr, "texel-render: the validation layer reported %zu warning(s) and %zu error(s)\n",
+            ctx.validationLog().count(ValidationLog::Warning),
+            ctx.validationLog().count(ValidationLog::Error));
         return 1;
     }
     return 0;

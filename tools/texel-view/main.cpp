@@ -12,10 +12,13 @@ int main(int argc, char** argv) {
     texel::SceneOptions scene;
     texel::ViewerOptions options;
 
-    CLI::App app{"texel-view: show a texel scene in a window; drag to orbit, scroll to zoom, Esc to quit"};
+    CLI::App app{
+        "texel-view: show a texel scene in a window; drag to orbit, scroll to zoom, Esc to quit"};
     texel::addSceneOptions(app, scene);
-    app.add_option("--frames", options.frames, "close after this many frames (0 = run until closed)");
-    app.add_option("--screenshot", options.screenshot, "write the last frame shown to this PNG (needs --frames)");
+    app.add_option("--frames", options.frames,
+                   "close after this many frames (0 = run until closed)");
+    app.add_option("--screenshot", options.screenshot,
+                   "write the last frame shown to this PNG (needs --frames)");
     if (int code = texel::parseCommandLine(app, argc, argv, "texel-view"); code >= 0) return code;
     options.device = scene.device;
     options.validate = scene.validate;

@@ -19,13 +19,15 @@ void OrbitCamera::drag(double dx, double dy) {
 }
 
 void OrbitCamera::zoom(double steps) {
-    distance_ = std::clamp(distance_ * std::pow(0.9f, float(steps)), base_.near * 2.0f, base_.far * 0.5f);
+    distance_ =
+        std::clamp(distance_ * std::pow(0.9f, float(steps)), base_.near * 2.0f, base_.far * 0.5f);
 }
 
 Camera OrbitCamera::camera() const {
     Camera c = base_;
-    c.position = c.target + distance_ * glm::vec3(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_),
-                                                  std::cos(pitch_) * std::cos(yaw_));
+    c.position =
+        c.target + distance_ * glm::vec3(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_),
+                                         std::cos(pitch_) * std::cos(yaw_));
     c.up = glm::vec3(0, 1, 0);
     return c;
 }

@@ -9,13 +9,15 @@ namespace texel {
 Swapchain::Swapchain(Context& ctx, VkSurfaceKHR surface, VkExtent2D wanted)
     : ctx_(ctx), surface_(surface) {
     VkBool32 supported = VK_FALSE;
-    TEXEL_VK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physicalDevice(), ctx.queueFamily(), surface, &supported));
+    TEXEL_VK(vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physicalDevice(), ctx.queueFamily(), surface,
+                                                  &supported));
     if (!supported) throw Error(ctx.deviceName() + ": its queue cannot present to this window");
 
     uint32_t count = 0;
     TEXEL_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice(), surface, &count, nullptr));
     std::vector<VkSurfaceFormatKHR> formats(count);
-    TEXEL_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice(), surface, &count, formats.data()));
+    TEXEL_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice(), surface, &count,
+                                                  formats.data()));
     if (formats.empty()) throw Error("the window surface offers no formats");
     auto srgb = std::find_if(formats.begin(), formats.end(), [](const VkSurfaceFormatKHR& f) {
         return (f.format == VK_FORMAT_B8G8R8A8_SRGB || f.format == VK_FORMAT_R8G8B8A8_SRGB) &&
@@ -34,7 +36,8 @@ Swapchain::~Swapchain() {
 }
 
 void Swapchain::destroyViews() {
-    for (ExternalImage& i : images_) vkDestroyImageView(ctx_.device(), i.view, nullptr);
+    for (ExternalImage& i : images_)
+        vkDestroyImageView(ctx_.device(), i.view, nullptr);
     images_.clear();
 }
 
@@ -51,8 +54,10 @@ void Swapchain::create(VkExtent2D wanted, VkSwapchainKHR old) {
     TEXEL_VK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx_.physicalDevice(), surface_, &caps));
     extent_ = caps.currentExtent.width != UINT32_MAX
                   ? caps.currentExtent
-                  : VkExtent2D{std::clamp(wanted.width, caps.minImageExtent.width, caps.maxImageExtent.width),
-                               std::clamp(wanted.height, caps.minImageExtent.height, caps.maxImageExtent.height)};
+                  : VkExtent2D{std::clamp(wanted.width, caps.minImageExtent.width,
+                                          caps.maxImageExtent.width),
+                               std::clamp(wanted.height, caps.minImageExtent.height,
+                                          caps.maxImageExtent.height)};
     uint32_t count = std::max(caps.minImageCount, 2u);
     if (caps.maxImageCount) count = std::min(count, caps.maxImageCount);
 
@@ -91,8 +96,8 @@ void Swapchain::create(VkExtent2D wanted, VkSwapchainKHR old) {
         e.image = images[i];
         e.view = view;
         e.mipViews = {view};
-        e.desc = ImageDesc{ImageKind::Image2D, format_, extent_.width, extent_.height, 1, 1, 1,
-                           usage};
+        e.desc =
+            ImageDesc{ImageKind::Image2D, format_, extent_.width, extent_.height, 1, 1, 1, usage};
         images_.push_back(e);
     }
 }

@@ -87,11 +87,13 @@ struct FrameSync {
     void resize(size_t images) {
         destroySemaphores();
         acquired = makeSemaphore();
-        for (size_t i = 0; i < images; ++i) rendered.push_back(makeSemaphore());
+        for (size_t i = 0; i < images; ++i)
+            rendered.push_back(makeSemaphore());
     }
     void destroySemaphores() {
         if (acquired) vkDestroySemaphore(ctx.device(), acquired, nullptr);
-        for (VkSemaphore s : rendered) vkDestroySemaphore(ctx.device(), s, nullptr);
+        for (VkSemaphore s : rendered)
+            vkDestroySemaphore(ctx.device(), s, nullptr);
         rendered.clear();
         acquired = VK_NULL_HANDLE;
     }
@@ -105,7 +107,8 @@ struct FrameSync {
 
 ImageData swapRedBlue(ImageData img) {
     uint8_t* p = img.data<uint8_t>();
-    for (size_t i = 0; i < size_t(img.width) * img.height; ++i) std::swap(p[i * 4], p[i * 4 + 2]);
+    for (size_t i = 0; i < size_t(img.width) * img.height; ++i)
+        std::swap(p[i * 4], p[i * 4 + 2]);
     return img;
 }
 
@@ -124,7 +127,8 @@ int runViewer(const ViewerOptions& options) {
     ctxOptions.swapchain = true;
     uint32_t extCount = 0;
     const char** exts = glfwGetRequiredInstanceExtensions(&extCount);
-    for (uint32_t i = 0; i < extCount; ++i) ctxOptions.instanceExtensions.emplace_back(exts[i]);
+    for (uint32_t i = 0; i < extCount; ++i)
+        ctxOptions.instanceExtensions.emplace_back(exts[i]);
 
     const Scene& scene = options.scene;
     Window window(scene.output.width, scene.output.height, "texel-view — " + scene.name);
@@ -150,7 +154,8 @@ int runViewer(const ViewerOptions& options) {
         auto start = std::chrono::steady_clock::now();
         uint32_t frame = 0, framesThisSecond = 0;
         bool resized = false;
-        while (!glfwWindowShouldClose(window.window) && (options.frames == 0 || frame < options.frames)) {
+        while (!glfwWindowShouldClose(window.window) &&
+               (options.frames == 0 || frame < options.frames)) {
             glfwPollEvents();
             int w = 0, h = 0;
             glfwGetFramebufferSize(window.window, &w, &h);
@@ -158,7 +163,8 @@ int runViewer(const ViewerOptions& options) {
                 glfwWaitEvents();
                 continue;
             }
-            if (resized || uint32_t(w) != swapchain.extent().width || uint32_t(h) != swapchain.extent().height) {
+            if (resized || uint32_t(w) != swapchain.extent().width ||
+                uint32_t(h) != swapchain.extent().height) {
                 swapchain.recreate(VkExtent2D{uint32_t(w), uint32_t(h)});
                 sync.resize(swapchain.imageCount());
                 resized = false;
@@ -185,7 +191,8 @@ int runViewer(const ViewerOptions& options) {
             ImageHandle display = renderer.addFrame(graph, swapchain.extent(), target);
             std::unique_ptr<Readback> shot;
             if (last && !options.screenshot.empty())
-                shot = std::make_unique<Readback>(allocator, graph, display, swapchain.image(index).desc, "screenshot");
+                shot = std::make_unique<Readback>(allocator, graph, display,
+                                                  swapchain.image(index).desc, "screenshot");
             graph.exportImage(display, Access::Present);
 
             TEXEL_VK(vkResetCommandBuffer(sync.cmd, 0));
@@ -220,21 +227,26 @@ int runViewer(const ViewerOptions& options) {
             present.pSwapchains = &sc;
             present.pImageIndices = &index;
             VkResult presented = vkQueuePresentKHR(ctx.queue(), &present);
-            if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) resized = true;
-            else TEXEL_VK(presented);
+            if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR)
+                resized = true;
+            else
+                TEXEL_VK(presented);
 
             if (shot) {
                 TEXEL_VK(vkWaitForFences(ctx.device(), 1, &sync.fence, VK_TRUE, UINT64_MAX));
                 ImageData image = shot->result();
-                if (swapchain.format() == VK_FORMAT_B8G8R8A8_SRGB) image = swapRedBlue(std::move(image));
+                if (swapchain.format() == VK_FORMAT_B8G8R8A8_SRGB)
+                    image = swapRedBlue(std::move(image));
                 saveImage(options.screenshot, image);
             }
             ++frame;
             ++framesThisSecond;
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const double seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             if (seconds >= 1.0) {
                 const std::string title = "texel-view — " + scene.name + " — " +
-                                          std::to_string(int(framesThisSecond / seconds + 0.5)) + " fps";
+                                          std::to_string(int(framesThisSecond / seconds + 0.5)) +
+                                          " fps";
                 glfwSetWindowTitle(window.window, title.c_str());
                 start = std::chrono::steady_clock::now();
                 framesThisSecond = 0;
@@ -243,8 +255,10 @@ int runViewer(const ViewerOptions& options) {
         vkDeviceWaitIdle(ctx.device());
     }
     if (options.validate && ctx.validationLog().anyProblems()) {
-        std::fprintf(stderr, "texel-view: the validation layer reported %zu warning(s) and %zu error(s)\n",
-                     ctx.validationLog().count(ValidationLog::Warning), ctx.validationLog().count(ValidationLog::Error));
+        std::fprintf(stderr,
+                     "texel-view: the validation layer reported %zu warning(s) and %zu error(s)\n",
+                     ctx.validationLog().count(ValidationLog::Warning),
+                     ctx.validationLog().count(ValidationLog::Error));
         return 1;
     }
     return 0;

@@ -11,8 +11,8 @@ struct ViewerOptions {
     Scene scene;
     bool validate = false;
     std::string device;
-    uint32_t frames = 0;        // stop after this many frames (0 = until closed)
-    std::string screenshot;     // write the last frame here (PNG) before exiting
+    uint32_t frames = 0;    // stop after this many frames (0 = until closed)
+    std::string screenshot; // write the last frame here (PNG) before exiting
 };
 
 // Returns the exit code (1 when --validate saw validation messages).

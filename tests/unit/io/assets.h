@@ -12,12 +12,10 @@ namespace texel::test {
 // TEXEL_ASSETS, else $TEXEL_SOURCE_DIR/../shared/assets; empty path when neither exists.
 inline std::filesystem::path assetsDir() {
     namespace fs = std::filesystem;
-    if (const char* env = std::getenv("TEXEL_ASSETS"); env && fs::is_directory(env))
-        return env;
+    if (const char* env = std::getenv("TEXEL_ASSETS"); env && fs::is_directory(env)) return env;
     if (const char* src = std::getenv("TEXEL_SOURCE_DIR")) {
         fs::path p = fs::path(src) / ".." / "shared" / "assets";
-        if (fs::is_directory(p))
-            return fs::weakly_canonical(p);
+        if (fs::is_directory(p)) return fs::weakly_canonical(p);
     }
     return {};
 }
@@ -41,8 +39,8 @@ struct ScratchDir {
 
 } // namespace texel::test
 
-#define TEXEL_REQUIRE_ASSETS(dir)                                                              \
-    const std::filesystem::path dir = ::texel::test::assetsDir();                              \
-    if (dir.empty())                                                                           \
-        GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS or place them at "          \
-                        "$TEXEL_SOURCE_DIR/../shared/assets)"
+#define TEXEL_REQUIRE_ASSETS(dir)                                                                  \
+    const std::filesystem::path dir = ::texel::test::assetsDir();                                  \
+    if (dir.empty())                                                                               \
+    GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS or place them at "                  \
+                    "$TEXEL_SOURCE_DIR/../shared/assets)"

@@ -62,7 +62,7 @@ TEST(IoTestConvert, SrgbBytesToFloatAreLinearized) {
     EXPECT_NEAR(p[2], srgbToLinear(128 / 255.0f), 1e-7f);
     EXPECT_NEAR(p[2], 0.2158605f, 1e-6f);
     EXPECT_EQ(p[4], 1.0f);
-    EXPECT_EQ(p[1], 1.0f);  // added alpha is exactly 1, not sRGB-decoded
+    EXPECT_EQ(p[1], 1.0f); // added alpha is exactly 1, not sRGB-decoded
 }
 
 TEST(IoTestConvert, LinearBytesToFloatAreNotLinearized) {
@@ -77,10 +77,10 @@ TEST(IoTestConvert, AlphaIsNeverSrgbEncoded) {
     std::memcpy(f.bytes.data(), v, sizeof v);
     ImageData u = convert(f, PixelType::U8, ColorSpace::SRGB);
     const uint8_t* p = u.data<uint8_t>();
-    EXPECT_EQ(p[0], 128);  // decoded 128/255, encoded back
+    EXPECT_EQ(p[0], 128); // decoded 128/255, encoded back
     EXPECT_EQ(p[1], 0);
-    EXPECT_EQ(p[2], 255);  // clamped
-    EXPECT_EQ(p[3], 128);  // alpha 0.5 quantized directly
+    EXPECT_EQ(p[2], 255); // clamped
+    EXPECT_EQ(p[3], 128); // alpha 0.5 quantized directly
 }
 
 TEST(IoTestConvert, DropsExtraChannelsAndRejectsBadImages) {

@@ -14,7 +14,7 @@ using namespace texel;
 TEST(IoTestFormats, Tiff16BitColorMapIsLinearizedAsFloatAndRequantizedAsU8) {
     test::ScratchDir dir;
     std::string path = (dir.path / "t.tif").string();
-    const uint16_t px[3] = {0, 32896, 65535};  // 32896 / 65535 = 128 / 255
+    const uint16_t px[3] = {0, 32896, 65535}; // 32896 / 65535 = 128 / 255
     auto out = OIIO::ImageOutput::create(path);
     ASSERT_TRUE(out);
     OIIO::ImageSpec spec(3, 1, 1, OIIO::TypeDesc::UINT16);
@@ -26,7 +26,7 @@ TEST(IoTestFormats, Tiff16BitColorMapIsLinearizedAsFloatAndRequantizedAsU8) {
     EXPECT_NEAR(f.data<float>()[1], srgbToLinear(128.0f / 255.0f), 1e-6f);
     EXPECT_EQ(f.data<float>()[2], 1.0f);
     ImageData u = loadImage(path, {PixelType::U8, ColorSpace::SRGB});
-    EXPECT_EQ(u.data<uint8_t>()[1], 128);  // decoded then re-encoded: same value back
+    EXPECT_EQ(u.data<uint8_t>()[1], 128); // decoded then re-encoded: same value back
     ImageData raw = loadImage(path, {PixelType::F32, ColorSpace::Linear});
     EXPECT_NEAR(raw.data<float>()[1], 32896.0f / 65535.0f, 1e-6f);
 }
@@ -48,7 +48,7 @@ TEST(IoTestFormats, RadianceHdrIsLinearFloat) {
     EXPECT_NEAR(p[0], 1.0f, 0.01f);
     EXPECT_NEAR(p[1], 0.5f, 0.01f);
     EXPECT_NEAR(p[2], 0.25f, 0.01f);
-    EXPECT_NEAR(p[3], 128.0f, 1.0f);  // HDR: far above 1
+    EXPECT_NEAR(p[3], 128.0f, 1.0f); // HDR: far above 1
 }
 
 TEST(IoTestAssets, NoisePngGrayExpandsToRgb) {

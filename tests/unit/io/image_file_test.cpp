@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <random>
 
 using namespace texel;
@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // Random content so a round trip that loses or reorders anything is caught.
-ImageData randomImage(uint32_t w, uint32_t h, uint32_t c, PixelType t, ColorSpace cs, uint32_t seed) {
+ImageData randomImage(uint32_t w, uint32_t h, uint32_t c, PixelType t, ColorSpace cs,
+                      uint32_t seed) {
     ImageData img = ImageData::make(w, h, c, t, cs);
     std::mt19937 rng(seed);
     size_t n = static_cast<size_t>(w) * h * c;
@@ -30,7 +31,8 @@ ImageData randomImage(uint32_t w, uint32_t h, uint32_t c, PixelType t, ColorSpac
             img.data<uint8_t>()[i] = static_cast<uint8_t>(rng() & 0xff);
             break;
         case PixelType::F16:
-            img.data<uint16_t>()[i] = floatToHalf(std::uniform_real_distribution<float>(-4.0f, 40.0f)(rng));
+            img.data<uint16_t>()[i] =
+                floatToHalf(std::uniform_real_distribution<float>(-4.0f, 40.0f)(rng));
             break;
         case PixelType::F32:
             img.data<float>()[i] = std::uniform_real_distribution<float>(-4.0f, 40.0f)(rng);
@@ -144,7 +146,8 @@ TEST(IoTestSave, FloatToPngIsSrgbEncodedOnlyWhenLabelledSrgb) {
     EXPECT_EQ(s.data<uint8_t>()[2], 0);
     f.colorSpace = ColorSpace::Linear;
     saveImage(dir.path / "l.png", f);
-    EXPECT_EQ(loadImage(dir.path / "l.png", {PixelType::U8, ColorSpace::Linear}).data<uint8_t>()[0], 55);
+    EXPECT_EQ(loadImage(dir.path / "l.png", {PixelType::U8, ColorSpace::Linear}).data<uint8_t>()[0],
+              55);
 }
 
 TEST(IoTestSave, CreatesMissingParentAndOverwrites) {
@@ -154,7 +157,7 @@ TEST(IoTestSave, CreatesMissingParentAndOverwrites) {
     ImageData second = randomImage(4, 4, 3, PixelType::U8, ColorSpace::SRGB, 2);
     saveImage(p, second);
     EXPECT_TRUE(loadImage(p).bytes == second.bytes);
-    EXPECT_EQ(listFolder(p.parent_path()).size(), 1u);  // no temporary left behind
+    EXPECT_EQ(listFolder(p.parent_path()).size(), 1u); // no temporary left behind
 }
 
 TEST(IoTestErrors, MissingFile) {
@@ -170,7 +173,8 @@ TEST(IoTestErrors, TruncatedPngIsAnInputErrorNamingTheFile) {
     std::ifstream in(dir.path / "full.png", std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     ASSERT_GT(bytes.size(), 200u);
-    std::ofstream(dir.path / "cut.png", std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+    std::ofstream(dir.path / "cut.png", std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
     std::string msg = messageOf([&] { loadImage(dir.path / "cut.png"); });
     EXPECT_NE(msg.find("cut.png"), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
@@ -189,9 +193,11 @@ TEST(IoTestErrors, UnsupportedFormatAndUnknownSaveExtension) {
     std::string msg = messageOf([&] { loadImage(dir.path / "a.xyz"); });
     EXPECT_NE(msg.find("a.xyz"), std::string::npos) << msg;
     EXPECT_NE(msg.find("unsupported"), std::string::npos) << msg;
-    msg = messageOf([&] { saveImage(dir.path / "out.webp", randomImage(2, 2, 3, PixelType::U8, ColorSpace::SRGB, 1)); });
+    msg = messageOf([&] {
+        saveImage(dir.path / "out.webp", randomImage(2, 2, 3, PixelType::U8, ColorSpace::SRGB, 1));
+    });
     EXPECT_NE(msg.find("out.webp"), std::string::npos) << msg;
-    EXPECT_TRUE(listFolder(dir.path).size() == 1u);  // only a.xyz
+    EXPECT_TRUE(listFolder(dir.path).size() == 1u); // only a.xyz
 }
 
 TEST(IoTestErrors, ZeroSizeSaveIsAnInputError) {
@@ -205,7 +211,9 @@ TEST(IoTestErrors, FailedSaveLeavesNoTemporaryFile) {
     test::ScratchDir dir;
     // The target is a non-empty folder: writing the temporary works, the final rename fails.
     fs::create_directories(dir.path / "out.png" / "keep");
-    EXPECT_THROW(saveImage(dir.path / "out.png", randomImage(8, 8, 4, PixelType::U8, ColorSpace::SRGB, 5)), Error);
+    EXPECT_THROW(
+        saveImage(dir.path / "out.png", randomImage(8, 8, 4, PixelType::U8, ColorSpace::SRGB, 5)),
+        Error);
     auto entries = listFolder(dir.path);
     ASSERT_EQ(entries.size(), 1u);
     EXPECT_EQ(entries[0], fs::path("out.png"));
@@ -238,18 +246,21 @@ TEST(IoTestAssets, CastellWallJpeg) {
 
 TEST(IoTestAssets, RockwallHeightBmpIsOneChannel) {
     TEXEL_REQUIRE_ASSETS(assets);
-    ImageData img = loadImage(assets / "rockwall" / "rockwall_height.bmp", {PixelType::U8, ColorSpace::Linear});
+    ImageData img =
+        loadImage(assets / "rockwall" / "rockwall_height.bmp", {PixelType::U8, ColorSpace::Linear});
     EXPECT_EQ(img.width, 256u);
     EXPECT_EQ(img.height, 256u);
     EXPECT_EQ(img.channels, 1u);
     EXPECT_EQ(img.colorSpace, ColorSpace::Linear);
-    ImageData f = loadImage(assets / "rockwall" / "rockwall_height.bmp", {PixelType::F32, ColorSpace::Linear});
+    ImageData f = loadImage(assets / "rockwall" / "rockwall_height.bmp",
+                            {PixelType::F32, ColorSpace::Linear});
     EXPECT_FLOAT_EQ(f.data<float>()[1000], std::to_integer<int>(img.bytes[1000]) / 255.0f);
 }
 
 TEST(IoTestAssets, CourtyardExrDwabIsFloatHdr) {
     TEXEL_REQUIRE_ASSETS(assets);
-    ImageData img = loadImage(assets / "equirect" / "courtyard.exr", {PixelType::F32, ColorSpace::Linear});
+    ImageData img =
+        loadImage(assets / "equirect" / "courtyard.exr", {PixelType::F32, ColorSpace::Linear});
     EXPECT_EQ(img.width, 1024u);
     EXPECT_EQ(img.height, 512u);
     EXPECT_EQ(img.channels, 3u);
@@ -260,12 +271,11 @@ TEST(IoTestAssets, CourtyardExrDwabIsFloatHdr) {
     for (size_t i = 0; i < n * 3; ++i) {
         float v = img.data<float>()[i];
         ASSERT_TRUE(std::isfinite(v));
-        ASSERT_GT(v, -0.01f);  // DWAB is lossy: values a little below 0 do occur (min -0.0032)
+        ASSERT_GT(v, -0.01f); // DWAB is lossy: values a little below 0 do occur (min -0.0032)
         maxV = std::max(maxV, v);
-        if (i % 3 == 0)
-            sumR += v;
+        if (i % 3 == 0) sumR += v;
     }
     // oiiotool --printstats: max 55.56, mean red 0.6373.
     EXPECT_NEAR(sumR / n, 0.6373, 0.002);
-    EXPECT_NEAR(maxV, 55.5625f, 0.01f);  // high dynamic range survived (not clamped)
+    EXPECT_NEAR(maxV, 55.5625f, 0.01f); // high dynamic range survived (not clamped)
 }

@@ -31,7 +31,8 @@ TEST(MappingIdentities, CylinderExactInverse) {
             const dvec3 p = cylinderPoint(u, v);
             worstBack = std::max(worstBack, glm::length(cylinderPoint(uv.x, uv.y) - p));
         }
-    std::printf("[ measured ] cylinder exact: |inverse(C(u,v)) - (u,v)| <= %.3g, |C(inverse(p)) - p| <= %.3g\n",
+    std::printf("[ measured ] cylinder exact: |inverse(C(u,v)) - (u,v)| <= %.3g, |C(inverse(p)) - "
+                "p| <= %.3g\n",
                 worst, worstBack);
     EXPECT_LT(worst, kTolerance);
     EXPECT_LT(worstBack, kTolerance);
@@ -47,7 +48,8 @@ TEST(MappingIdentities, SphereExactInverseOnItsHalfPeriod) {
             worst = std::max({worst, wrapDistance(uv.x, u), std::abs(uv.y - v)});
             worstBack = std::max(worstBack, glm::length(spherePoint(uv.x, uv.y) - p));
         }
-    std::printf("[ measured ] sphere exact: |inverse(S(u,v)) - (u,v)| <= %.3g, |S(inverse(p)) - p| <= %.3g\n",
+    std::printf("[ measured ] sphere exact: |inverse(S(u,v)) - (u,v)| <= %.3g, |S(inverse(p)) - p| "
+                "<= %.3g\n",
                 worst, worstBack);
     EXPECT_LT(worst, kTolerance);
     EXPECT_LT(worstBack, kTolerance);
@@ -60,8 +62,10 @@ TEST(MappingIdentities, ExactSphereTextureCoordinateIsPolarAngle) {
     double worst = 0;
     for (int j = 1; j < kSamples; ++j) {
         const double theta = kPi * j / kSamples;
-        const dvec3 q(std::sin(theta) * std::cos(1.0), std::sin(theta) * std::sin(1.0), std::cos(theta));
-        worst = std::max(worst, std::abs(textureCoordinate(MapMode::Spherical, false, q).y - theta / kPi));
+        const dvec3 q(std::sin(theta) * std::cos(1.0), std::sin(theta) * std::sin(1.0),
+                      std::cos(theta));
+        worst = std::max(worst,
+                         std::abs(textureCoordinate(MapMode::Spherical, false, q).y - theta / kPi));
     }
     std::printf("[ measured ] sphere exact texture v vs polar angle / pi: %.3g\n", worst);
     EXPECT_LT(worst, kTolerance);
@@ -74,15 +78,19 @@ TEST(MappingIdentities, CylinderLectureIsHalfCircleStereographic) {
         for (int j = 0; j <= 8; ++j) {
             const double u = (i + 0.5) / kSamples, z = j / 8.0;
             const dvec3 p = cylinderPoint(u, z);
-            if (std::abs(p.x) < 1e-12 || std::abs(p.y) < 1e-12) continue; // the slide's special cases
+            if (std::abs(p.x) < 1e-12 || std::abs(p.y) < 1e-12)
+                continue; // the slide's special cases
             const dvec2 lecture = cylinderInverseLecture(p);
-            worstClosed = std::max(worstClosed, glm::length(lecture - cylinderLectureClosedForm(p)));
-            // Stereographic from the opposite pole: it recovers (x, |y|), the point folded onto y >= 0.
+            worstClosed =
+                std::max(worstClosed, glm::length(lecture - cylinderLectureClosedForm(p)));
+            // Stereographic from the opposite pole: it recovers (x, |y|), the point folded onto y
+            // >= 0.
             const dvec3 back = upperHalfCircleFromStereo(lecture.x, lecture.y);
             worstBack = std::max(worstBack, glm::length(back - dvec3(p.x, std::abs(p.y), p.z)));
             folded += p.y < 0;
         }
-    std::printf("[ measured ] cylinder lecture vs x/(1+|y|): %.3g; stereographic inverse recovers (x,|y|,z) to %.3g\n",
+    std::printf("[ measured ] cylinder lecture vs x/(1+|y|): %.3g; stereographic inverse recovers "
+                "(x,|y|,z) to %.3g\n",
                 worstClosed, worstBack);
     EXPECT_LT(worstClosed, kTolerance);
     EXPECT_LT(worstBack, kTolerance);
@@ -108,7 +116,8 @@ TEST(MappingIdentities, SphereLectureIsStereographic) {
             worstBack = std::max(worstBack, glm::length(back - dvec3(p.x, p.y, std::abs(p.z))));
             worstRadius = std::max(worstRadius, glm::length(lecture) - 1.0); // inside the unit disc
         }
-    std::printf("[ measured ] sphere lecture vs (x,y)/(1+|z|): %.3g; inverse stereographic recovers (x,y,|z|) to "
+    std::printf("[ measured ] sphere lecture vs (x,y)/(1+|z|): %.3g; inverse stereographic "
+                "recovers (x,y,|z|) to "
                 "%.3g; max |(u,v)| - 1 = %.3g\n",
                 worstClosed, worstBack, worstRadius);
     EXPECT_LT(worstClosed, kTolerance);
@@ -121,7 +130,8 @@ TEST(MappingIdentities, SphereLectureIsStereographic) {
 }
 
 TEST(MappingIdentities, FrameIsRightHandedAndLectureForZ) {
-    for (dvec3 axis : {dvec3(0, 1, 0), dvec3(0, 0, 1), dvec3(1, 2, 3), dvec3(0, -1, 0), dvec3(-1, 0, 0)}) {
+    for (dvec3 axis :
+         {dvec3(0, 1, 0), dvec3(0, 0, 1), dvec3(1, 2, 3), dvec3(0, -1, 0), dvec3(-1, 0, 0)}) {
         const Frame f = makeFrame(axis, dvec3(0), 1);
         EXPECT_NEAR(glm::dot(glm::cross(f.r, f.u), f.a), 1.0, 1e-12);
         EXPECT_NEAR(glm::dot(f.r, f.u), 0.0, 1e-12);
@@ -137,11 +147,13 @@ TEST(MappingIdentities, PlanarAndCubeOnTheirUnitShapes) {
     // Planar along A: the (R, U) square [-1,1]^2 onto [0,1]^2, top row at +U.
     EXPECT_EQ(textureCoordinate(MapMode::Planar, false, dvec3(-1, 1, 0.3)), dvec2(0, 0));
     EXPECT_EQ(textureCoordinate(MapMode::Planar, false, dvec3(1, -1, -0.3)), dvec2(1, 1));
-    // Cube: on the face x = 1 seen from +x (up z, right y), (y, z) / x = (-1/2, 1/2) is uv (1/4, 1/4).
+    // Cube: on the face x = 1 seen from +x (up z, right y), (y, z) / x = (-1/2, 1/2) is uv (1/4,
+    // 1/4).
     EXPECT_EQ(textureCoordinate(MapMode::Cube, false, dvec3(2, -1, 1)), dvec2(0.25, 0.25));
     // Central projection: scaling q does not move the coordinate.
     const dvec3 q(0.3, -0.7, 0.2);
-    EXPECT_LT(glm::length(textureCoordinate(MapMode::Cube, false, q) - textureCoordinate(MapMode::Cube, false, 3.0 * q)),
+    EXPECT_LT(glm::length(textureCoordinate(MapMode::Cube, false, q) -
+                          textureCoordinate(MapMode::Cube, false, 3.0 * q)),
               1e-12);
 }
 

@@ -24,11 +24,15 @@ TEST(MappingSceneKeys, Defaults) {
 
 TEST(MappingSceneKeys, ParseEveryValue) {
     for (size_t i = 0; i < mappingNames().size(); ++i)
-        EXPECT_EQ(int(sphereWith({"material.mapping=" + mappingNames()[i]}).meshes[0].material.mapping), int(i));
-    const Material m = sphereWith({"material.mapping=spherical", "material.inverse=lecture", "material.seam=naive",
-                                   "material.projection_axis=[0, 0, 2]", "material.projection_center=[1, 2, 3]",
-                                   "material.projection_scale=0.5", "material.triplanar_sharpness=8"})
-                           .meshes[0].material;
+        EXPECT_EQ(
+            int(sphereWith({"material.mapping=" + mappingNames()[i]}).meshes[0].material.mapping),
+            int(i));
+    const Material m =
+        sphereWith({"material.mapping=spherical", "material.inverse=lecture", "material.seam=naive",
+                    "material.projection_axis=[0, 0, 2]", "material.projection_center=[1, 2, 3]",
+                    "material.projection_scale=0.5", "material.triplanar_sharpness=8"})
+            .meshes[0]
+            .material;
     EXPECT_EQ(m.mapping, Mapping::Spherical);
     EXPECT_EQ(m.inverse, MappingInverse::Lecture);
     EXPECT_EQ(m.seam, SeamHandling::Naive);
@@ -41,15 +45,24 @@ TEST(MappingSceneKeys, ParseEveryValue) {
 TEST(MappingSceneKeys, BadValuesAreOneLineInputErrors) {
     const std::string unknown = inputErrorOf([] { sphereWith({"material.mapping=conical"}); });
     EXPECT_NE(unknown.find("mesh.0.material.mapping"), std::string::npos) << unknown;
-    EXPECT_NE(unknown.find("uv, planar, cylindrical, spherical, cube, triplanar"), std::string::npos) << unknown;
-    const std::string zero = inputErrorOf([] { sphereWith({"material.projection_axis=[0, 0, 0]"}); });
-    EXPECT_NE(zero.find("mesh.0.material.projection_axis' must not be zero"), std::string::npos) << zero;
-    const std::string lecture = inputErrorOf([] { sphereWith({"material.mapping=planar", "material.inverse=lecture"}); });
+    EXPECT_NE(unknown.find("uv, planar, cylindrical, spherical, cube, triplanar"),
+              std::string::npos)
+        << unknown;
+    const std::string zero =
+        inputErrorOf([] { sphereWith({"material.projection_axis=[0, 0, 0]"}); });
+    EXPECT_NE(zero.find("mesh.0.material.projection_axis' must not be zero"), std::string::npos)
+        << zero;
+    const std::string lecture = inputErrorOf([] {
+        sphereWith({"material.mapping=planar", "material.inverse=lecture"});
+    });
     EXPECT_NE(lecture.find("mesh.0.material.inverse"), std::string::npos) << lecture;
-    EXPECT_NE(inputErrorOf([] { sphereWith({"material.seam=smart"}); }).find("fixed, naive"), std::string::npos);
-    EXPECT_NE(inputErrorOf([] { sphereWith({"material.projection_scale=0"}); }).find("projection_scale"),
+    EXPECT_NE(inputErrorOf([] { sphereWith({"material.seam=smart"}); }).find("fixed, naive"),
               std::string::npos);
-    for (const std::string& e : {unknown, zero, lecture}) EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    EXPECT_NE(
+        inputErrorOf([] { sphereWith({"material.projection_scale=0"}); }).find("projection_scale"),
+        std::string::npos);
+    for (const std::string& e : {unknown, zero, lecture})
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
 } // namespace

@@ -18,9 +18,14 @@ TEST(Teapot, AnalyticDerivativesMatchDifferences) {
         for (float u = 0.1f; u < 0.95f; u += 0.2f)
             for (float v = 0.1f; v < 0.95f; v += 0.2f) {
                 const PatchSample s = evalTeapotPatch(patch, u, v);
-                const glm::vec3 du = (evalTeapotPatch(patch, u + h, v).position - evalTeapotPatch(patch, u - h, v).position) / (2 * h);
-                const glm::vec3 dv = (evalTeapotPatch(patch, u, v + h).position - evalTeapotPatch(patch, u, v - h).position) / (2 * h);
-                worst = std::max({worst, double(glm::length(du - s.du)), double(glm::length(dv - s.dv))});
+                const glm::vec3 du = (evalTeapotPatch(patch, u + h, v).position -
+                                      evalTeapotPatch(patch, u - h, v).position) /
+                                     (2 * h);
+                const glm::vec3 dv = (evalTeapotPatch(patch, u, v + h).position -
+                                      evalTeapotPatch(patch, u, v - h).position) /
+                                     (2 * h);
+                worst = std::max(
+                    {worst, double(glm::length(du - s.du)), double(glm::length(dv - s.dv))});
             }
     // Central differences of a cubic have error h^2/6 |P'''| ~ 1e-6 here, plus float rounding
     // of the difference ~ 1e-7 / h = 1e-4.
@@ -41,13 +46,15 @@ TEST(Teapot, ClosedOrientedAndFitsTheUnitBox) {
         const Vertex& c = m.vertices[m.indices[t + 2]];
         volume += glm::dot(a.position, glm::cross(b.position, c.position)) / 6.0;
         // The winding agrees with the analytic normals.
-        inward += glm::dot(glm::cross(b.position - a.position, c.position - a.position), a.normal + b.normal + c.normal) < 0;
+        inward += glm::dot(glm::cross(b.position - a.position, c.position - a.position),
+                           a.normal + b.normal + c.normal) < 0;
     }
     for (const Vertex& v : m.vertices) {
         lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
         EXPECT_EQ(v.uv, glm::vec2(0));
     }
-    std::printf("[ measured ] teapot: %zu triangles, signed volume %.4f, bounds (%.3f %.3f %.3f)..(%.3f %.3f %.3f)\n",
+    std::printf("[ measured ] teapot: %zu triangles, signed volume %.4f, bounds (%.3f %.3f "
+                "%.3f)..(%.3f %.3f %.3f)\n",
                 m.triangleCount(), volume, lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
     EXPECT_EQ(inward, 0);
     EXPECT_GT(volume, 0.1); // outward normals (and the spout on +X, the lid on +Y)

@@ -81,7 +81,8 @@ TEST_F(AllocatorTest, LargeRequestsGetDedicatedBlocksThatAreReleased) {
 TEST_F(AllocatorTest, BuffersAndImagesNeverShareABlock) {
     // bufferImageGranularity is honoured by keeping linear and optimal resources apart.
     Allocator a(*ctx_, 1 << 20);
-    Allocation buffer = a.allocate(requirements(1000, 16), MemoryUsage::DeviceLocal, true, "buffer");
+    Allocation buffer =
+        a.allocate(requirements(1000, 16), MemoryUsage::DeviceLocal, true, "buffer");
     Allocation image = a.allocate(requirements(1000, 16), MemoryUsage::DeviceLocal, false, "image");
     EXPECT_NE(buffer.memory, image.memory);
     EXPECT_EQ(a.stats().blocks, 2u);
@@ -118,7 +119,8 @@ TEST_F(AllocatorTest, ImagesGetAViewPerMipLevel) {
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     Image image(a, desc, "chain");
     EXPECT_EQ(image.desc().mipLevels, 7u);
-    for (uint32_t m = 0; m < 7; ++m) EXPECT_NE(image.mipView(m), VK_NULL_HANDLE);
+    for (uint32_t m = 0; m < 7; ++m)
+        EXPECT_NE(image.mipView(m), VK_NULL_HANDLE);
     EXPECT_EQ(image.extent(6).width, 1u);
     EXPECT_EQ(image.extent(3).height, 2u);
 }

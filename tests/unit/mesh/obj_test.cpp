@@ -13,11 +13,9 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path assetsDir() {
-    if (const char* env = std::getenv("TEXEL_ASSETS"); env && fs::is_directory(env))
-        return env;
+    if (const char* env = std::getenv("TEXEL_ASSETS"); env && fs::is_directory(env)) return env;
     if (const char* src = std::getenv("TEXEL_SOURCE_DIR"))
-        if (fs::path p = fs::path(src) / ".." / "shared" / "assets"; fs::is_directory(p))
-            return p;
+        if (fs::path p = fs::path(src) / ".." / "shared" / "assets"; fs::is_directory(p)) return p;
     return {};
 }
 
@@ -58,9 +56,9 @@ TEST(MeshTestObj, QuadWithUVsIsTriangulatedWithFlippedVAndTangents) {
     EXPECT_TRUE(m.hasUVs);
     EXPECT_TRUE(m.hasTangents);
     for (const Vertex& v : m.vertices) {
-        EXPECT_NEAR(glm::distance(v.normal, glm::vec3(0, 0, 1)), 0.0f, 1e-6f);  // generated, CCW
+        EXPECT_NEAR(glm::distance(v.normal, glm::vec3(0, 0, 1)), 0.0f, 1e-6f); // generated, CCW
         EXPECT_FLOAT_EQ(v.uv.x, v.position.x);
-        EXPECT_FLOAT_EQ(v.uv.y, 1.0f - v.position.y);  // Vulkan: v = 0 at the top
+        EXPECT_FLOAT_EQ(v.uv.y, 1.0f - v.position.y); // Vulkan: v = 0 at the top
         EXPECT_NEAR(glm::distance(glm::vec3(v.tangent), glm::vec3(1, 0, 0)), 0.0f, 1e-6f);
         // dP/dv points down (-Y) because v grows downwards.
         glm::vec3 b = v.tangent.w * glm::cross(v.normal, glm::vec3(v.tangent));
@@ -76,9 +74,9 @@ TEST(MeshTestObj, FileNormalsAreKeptAndMissingOnesSmoothed) {
     Mesh m = loadObj(f.path);
     EXPECT_FALSE(m.hasUVs);
     EXPECT_FALSE(m.hasTangents);
-    ASSERT_EQ(m.vertices.size(), 6u);  // corners with and without normals are distinct vertices
+    ASSERT_EQ(m.vertices.size(), 6u); // corners with and without normals are distinct vertices
     for (size_t i = 0; i < 3; ++i)
-        EXPECT_EQ(m.vertices[m.indices[i]].normal, glm::vec3(0, 0, 1));  // normalized file normal
+        EXPECT_EQ(m.vertices[m.indices[i]].normal, glm::vec3(0, 0, 1)); // normalized file normal
     // Second triangle (1, 4, 2) lies in the XZ plane; CCW gives +Y. Its vertices 1 and 2 also
     // touch the first triangle (+Z, equal area), so they get the area-weighted mean.
     glm::vec3 n4 = m.vertices[m.indices[4]].normal, n1 = m.vertices[m.indices[3]].normal;
@@ -106,8 +104,7 @@ TEST(MeshTestObj, Errors) {
 
 TEST(MeshTestAssets, Bunny) {
     fs::path assets = assetsDir();
-    if (assets.empty())
-        GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS)";
+    if (assets.empty()) GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS)";
     Mesh m = loadObj(assets / "meshes" / "bunny.obj");
     EXPECT_EQ(m.name, "bunny");
     EXPECT_EQ(m.vertices.size(), 1839u);
@@ -126,8 +123,7 @@ TEST(MeshTestAssets, Bunny) {
 
 TEST(MeshTestAssets, Teapot) {
     fs::path assets = assetsDir();
-    if (assets.empty())
-        GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS)";
+    if (assets.empty()) GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS)";
     Mesh m = loadObj(assets / "meshes" / "teapot.obj");
     EXPECT_EQ(m.vertices.size(), 792u);
     EXPECT_EQ(m.triangleCount(), 992u);

@@ -20,7 +20,8 @@ glm::vec3 spherePoint(float u, float v) {
 }
 glm::vec3 torusPoint(float u, float v, float R, float r) {
     float phi = 2 * kPi * (u - 0.5f), theta = 2 * kPi * v;
-    return {(R + r * std::cos(theta)) * std::sin(phi), -r * std::sin(theta), (R + r * std::cos(theta)) * std::cos(phi)};
+    return {(R + r * std::cos(theta)) * std::sin(phi), -r * std::sin(theta),
+            (R + r * std::cos(theta)) * std::cos(phi)};
 }
 glm::vec3 cylinderPoint(float u, float v, float r, float h) {
     float phi = 2 * kPi * (u - 0.5f);
@@ -30,22 +31,24 @@ glm::vec3 cylinderPoint(float u, float v, float r, float h) {
 struct Case {
     const char* name;
     Mesh mesh;
-    std::function<glm::vec3(float, float)> P;  // parametrization of the curved part (null: planar)
+    std::function<glm::vec3(float, float)> P; // parametrization of the curved part (null: planar)
     bool onSurface(const Vertex& v) const { return v.normal.y > -0.999f && v.normal.y < 0.999f; }
 };
 
 std::vector<Case> curvedCases() {
     return {
-        {"sphere", makeSphere(1.5f, 24, 12), [](float u, float v) { return 1.5f * spherePoint(u, v); }},
-        {"torus", makeTorus(0.7f, 0.3f, 24, 16), [](float u, float v) { return torusPoint(u, v, 0.7f, 0.3f); }},
+        {"sphere", makeSphere(1.5f, 24, 12),
+         [](float u, float v) { return 1.5f * spherePoint(u, v); }},
+        {"torus", makeTorus(0.7f, 0.3f, 24, 16),
+         [](float u, float v) { return torusPoint(u, v, 0.7f, 0.3f); }},
         {"cylinder", makeCylinder(0.5f, 2.0f, 24, false),
          [](float u, float v) { return cylinderPoint(u, v, 0.5f, 2.0f); }},
     };
 }
 
 std::vector<Mesh> allShapes() {
-    return {makePlane(2.0f, 4), makeCube(2.0f), makeSphere(1.0f, 16, 8), makeCylinder(1.0f, 2.0f, 16, true),
-            makeTorus(0.7f, 0.3f, 16, 8)};
+    return {makePlane(2.0f, 4), makeCube(2.0f), makeSphere(1.0f, 16, 8),
+            makeCylinder(1.0f, 2.0f, 16, true), makeTorus(0.7f, 0.3f, 16, 8)};
 }
 
 } // namespace
@@ -60,13 +63,16 @@ TEST(MeshTestShapes, NormalsAreUnitAndMatchTheAnalyticNormal) {
     for (const Case& c : curvedCases()) {
         for (const Vertex& v : c.mesh.vertices) {
             ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-5f) << c.name;
-            // Analytic normal by finite differences: outward = dP/dv x dP/du (the shared orientation).
+            // Analytic normal by finite differences: outward = dP/dv x dP/du (the shared
+            // orientation).
             float h = 1e-3f;
             float u = std::clamp(v.uv.x, h, 1 - h), w = std::clamp(v.uv.y, h, 1 - h);
             glm::vec3 du = c.P(u + h, w) - c.P(u - h, w), dv = c.P(u, w + h) - c.P(u, w - h);
             glm::vec3 n = glm::normalize(glm::cross(dv, du));
-            if (v.uv.y > 0.01f && v.uv.y < 0.99f) {  // sphere poles: the difference quotient collapses
-                ASSERT_GT(glm::dot(n, v.normal), 0.999f) << c.name << " at uv " << v.uv.x << "," << v.uv.y;
+            if (v.uv.y > 0.01f &&
+                v.uv.y < 0.99f) { // sphere poles: the difference quotient collapses
+                ASSERT_GT(glm::dot(n, v.normal), 0.999f)
+                    << c.name << " at uv " << v.uv.x << "," << v.uv.y;
             }
         }
     }
@@ -106,11 +112,11 @@ TEST(MeshTestShapes, PlaneAndCubeFacesHaveDocumentedFrames) {
     for (const Vertex& v : c.vertices) {
         // Every face frame: P moves along T as u grows and along w*cross(N,T) as v grows.
         glm::vec3 t(v.tangent), b = v.tangent.w * glm::cross(v.normal, t);
-        glm::vec3 centre = v.normal;  // face centre of a size-2 cube
+        glm::vec3 centre = v.normal; // face centre of a size-2 cube
         glm::vec3 expected = centre + 2.0f * (v.uv.x - 0.5f) * t + 2.0f * (v.uv.y - 0.5f) * b;
         EXPECT_LT(glm::length(v.position - expected), 1e-6f);
         if (std::abs(v.normal.y) < 0.5f) {
-            EXPECT_LT(b.y, -0.99f);  // side faces: v runs down, so images appear upright
+            EXPECT_LT(b.y, -0.99f); // side faces: v runs down, so images appear upright
         }
     }
 }
@@ -134,7 +140,8 @@ TEST(MeshTestShapes, ClosedShapesEncloseTheirVolume) {
     auto volume = [](const Mesh& m) {
         double v = 0;
         for (size_t t = 0; t < m.indices.size(); t += 3) {
-            glm::dvec3 a = m.vertices[m.indices[t]].position, b = m.vertices[m.indices[t + 1]].position,
+            glm::dvec3 a = m.vertices[m.indices[t]].position,
+                       b = m.vertices[m.indices[t + 1]].position,
                        c = m.vertices[m.indices[t + 2]].position;
             v += glm::dot(a, glm::cross(b, c)) / 6.0;
         }
@@ -157,14 +164,14 @@ TEST(MeshTestShapes, UVsCoverTheUnitSquareAndSeamIsDuplicated) {
         }
         EXPECT_EQ(lo, glm::vec2(0.0f)) << m.name;
         EXPECT_EQ(hi, glm::vec2(1.0f)) << m.name;
-        if (m.name == "plane" || m.name == "cube")
-            continue;
+        if (m.name == "plane" || m.name == "cube") continue;
         // No triangle spans more than half the texture: nothing interpolates across a seam.
         for (size_t t = 0; t < m.indices.size(); t += 3) {
             if (std::abs(m.vertices[m.indices[t]].normal.y) == 1.0f && m.name == "cylinder")
-                continue;  // planar-mapped caps
+                continue; // planar-mapped caps
             for (int k = 0; k < 3; ++k) {
-                glm::vec2 d = m.vertices[m.indices[t + k]].uv - m.vertices[m.indices[t + (k + 1) % 3]].uv;
+                glm::vec2 d =
+                    m.vertices[m.indices[t + k]].uv - m.vertices[m.indices[t + (k + 1) % 3]].uv;
                 ASSERT_LT(std::abs(d.x), 0.5f) << m.name;
             }
         }

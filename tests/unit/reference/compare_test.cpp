@@ -32,8 +32,8 @@ TEST(ReferenceCompare, IdenticalImagesHaveInfinitePsnr) {
 
 TEST(ReferenceCompare, KnownDifferences) {
     ImageData a = grayF32(4, 4, 0.5f), b = a;
-    b.data<float>()[4 * 2 + 3] = 0.6f;  // (3, 2)
-    b.data<float>()[1] = 0.52f;         // (1, 0)
+    b.data<float>()[4 * 2 + 3] = 0.6f; // (3, 2)
+    b.data<float>()[1] = 0.52f;        // (1, 0)
     ImageDiff d = compareImages(a, b, 0.05);
     EXPECT_NEAR(d.maxAbs, 0.1, 1e-6);
     EXPECT_EQ(d.worstX, 3u);
@@ -47,7 +47,7 @@ TEST(ReferenceCompare, KnownDifferences) {
 
 TEST(ReferenceCompare, U8ReadsAsValueOver255AndTypesMayDiffer) {
     ImageData a = ImageData::make(1, 1, 1, PixelType::U8, ColorSpace::SRGB);
-    a.data<uint8_t>()[0] = 51;  // 0.2, compared as stored (no sRGB decoding)
+    a.data<uint8_t>()[0] = 51; // 0.2, compared as stored (no sRGB decoding)
     ImageData b = grayF32(1, 1, 0.25f);
     EXPECT_NEAR(compareImages(a, b, 0.01).maxAbs, 0.05, 1e-6);
 }
@@ -81,14 +81,14 @@ TEST(ReferenceCompare, ShapeMismatchIsAnError) {
 TEST(ReferenceCompare, DifferenceImageScalesAndClamps) {
     ImageData a = ImageData::make(2, 1, 4, PixelType::F32, ColorSpace::Linear), b = a;
     float* pb = b.data<float>();
-    pb[0] = 0.1f;      // red of pixel 0 differs by 0.1
-    pb[4 + 3] = 0.5f;  // alpha of pixel 1 differs by 0.5
+    pb[0] = 0.1f;     // red of pixel 0 differs by 0.1
+    pb[4 + 3] = 0.5f; // alpha of pixel 1 differs by 0.5
     ImageData d = differenceImage(a, b, 4.0);
     ASSERT_EQ(d.channels, 3u);
     ASSERT_EQ(d.type, PixelType::U8);
     const uint8_t* p = d.data<uint8_t>();
-    EXPECT_EQ(p[0], 102);  // 0.4 * 255
+    EXPECT_EQ(p[0], 102); // 0.4 * 255
     EXPECT_EQ(p[1], 0);
-    EXPECT_EQ(p[3], 255);  // alpha 0.5 * 4 clamps, shown in all three
+    EXPECT_EQ(p[3], 255); // alpha 0.5 * 4 clamps, shown in all three
     EXPECT_EQ(p[5], 255);
 }

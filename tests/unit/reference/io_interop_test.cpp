@@ -21,5 +21,5 @@ TEST(ReferenceIo, SrgbColorMapSamplesLinearly) {
     EXPECT_FLOAT_EQ(mid.r, 0.5f);
     EXPECT_FLOAT_EQ(mid.a, 1.0f);
     ImageData half = convert(lin, PixelType::F16, ColorSpace::Linear);
-    EXPECT_EQ(compareImages(lin, half, 0.0).maxAbs, 0.0);  // 0 and 1 are exact in half
+    EXPECT_EQ(compareImages(lin, half, 0.0).maxAbs, 0.0); // 0 and 1 are exact in half
 }

@@ -19,7 +19,9 @@ ImageData ramp(uint32_t w, uint32_t h) {
 }
 
 // The value ramp() puts at texel (x, y).
-glm::vec4 T(uint32_t x, uint32_t y) { return glm::vec4(float(x), float(y), float(x + 10 * y), 1.0f); }
+glm::vec4 T(uint32_t x, uint32_t y) {
+    return glm::vec4(float(x), float(y), float(x + 10 * y), 1.0f);
+}
 
 glm::vec2 centre(uint32_t x, uint32_t y, uint32_t w, uint32_t h) {
     return {(x + 0.5f) / float(w), (y + 0.5f) / float(h)};
@@ -51,9 +53,9 @@ TEST(ReferenceSampling, BilinearAtTexelCentresIsExact) {
 
 TEST(ReferenceSampling, BilinearHalfwayIsTheMean) {
     ImageData img = ramp(4, 4);
-    glm::vec2 uvX((2.0f) / 4.0f, 1.5f / 4.0f);  // between texels (1,1) and (2,1)
+    glm::vec2 uvX((2.0f) / 4.0f, 1.5f / 4.0f); // between texels (1,1) and (2,1)
     EXPECT_EQ(sampleBilinear(img, uvX, Wrap::Repeat), 0.5f * (T(1, 1) + T(2, 1)));
-    glm::vec2 uvXY(2.0f / 4.0f, 2.0f / 4.0f);  // corner shared by (1,1) (2,1) (1,2) (2,2)
+    glm::vec2 uvXY(2.0f / 4.0f, 2.0f / 4.0f); // corner shared by (1,1) (2,1) (1,2) (2,2)
     EXPECT_EQ(sampleBilinear(img, uvXY, Wrap::Repeat),
               0.25f * (T(1, 1) + T(2, 1) + T(1, 2) + T(2, 2)));
     // A quarter of the way: weights 0.75 / 0.25.
@@ -66,7 +68,7 @@ TEST(ReferenceSampling, BilinearHalfwayIsTheMean) {
 
 TEST(ReferenceSampling, EdgesDependOnTheWrapMode) {
     ImageData img = ramp(4, 4);
-    glm::vec2 uv(0.0f, 0.5f / 4.0f);  // left edge of row 0: halfway between columns -1 and 0
+    glm::vec2 uv(0.0f, 0.5f / 4.0f); // left edge of row 0: halfway between columns -1 and 0
     EXPECT_EQ(sampleBilinear(img, uv, Wrap::Repeat), 0.5f * (T(3, 0) + T(0, 0)));
     EXPECT_EQ(sampleBilinear(img, uv, Wrap::ClampToEdge), T(0, 0));
     EXPECT_EQ(sampleBilinear(img, uv, Wrap::MirroredRepeat), T(0, 0));
@@ -84,9 +86,10 @@ TEST(ReferenceSampling, MissingComponentsAndTypes) {
     ImageData g = ImageData::make(2, 1, 1, PixelType::U8, ColorSpace::Linear);
     g.data<uint8_t>()[0] = 0;
     g.data<uint8_t>()[1] = 255;
-    EXPECT_EQ(sampleBilinear(g, {0.5f, 0.5f}, Wrap::ClampToEdge), glm::vec4(0.5f, 0.0f, 0.0f, 1.0f));
+    EXPECT_EQ(sampleBilinear(g, {0.5f, 0.5f}, Wrap::ClampToEdge),
+              glm::vec4(0.5f, 0.0f, 0.0f, 1.0f));
     g.colorSpace = ColorSpace::SRGB;
-    EXPECT_THROW(sampleBilinear(g, {0.5f, 0.5f}), Error);  // must be linearized first
+    EXPECT_THROW(sampleBilinear(g, {0.5f, 0.5f}), Error); // must be linearized first
 }
 
 TEST(ReferenceMips, LevelSizesFollowFloorHalving) {

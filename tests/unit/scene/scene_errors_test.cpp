@@ -16,7 +16,8 @@ struct BadScene {
 };
 
 const BadScene badScenes[] = {
-    {"unknown top-level key", "name = \"x\"\ntechnic = \"forward\"\n", 2, "'technic'", "known: name"},
+    {"unknown top-level key", "name = \"x\"\ntechnic = \"forward\"\n", 2, "'technic'",
+     "known: name"},
     {"unknown camera key", "[camera]\nfvo = 40\n", 2, "'camera.fvo'", "known: position"},
     {"unknown material table", "[[mesh]]\nshape = \"cube\"\n[mesh.materal]\ntexture = \"x\"\n", 3,
      "'mesh.0.materal'", "unknown key"},
@@ -36,14 +37,18 @@ const BadScene badScenes[] = {
     {"far before near", "[camera]\nnear = 5\nfar = 1\n", 3, "'camera.far'", "greater than near"},
     {"width zero", "[output]\nwidth = 0\n", 2, "'output.width'", "between 1 and 16384"},
     {"height too big", "[output]\nheight = 16385\n", 2, "'output.height'", "16384"},
-    {"zero scale", "[[mesh]]\nshape = \"cube\"\nscale = [1, 0, 1]\n", 3, "'mesh.0.scale'", "greater than 0"},
-    {"negative scale", "[[mesh]]\nshape = \"cube\"\nscale = [-1, 1, 1]\n", 3, "'mesh.0.scale'", "greater than 0"},
-    {"unknown light type", "[[light]]\ntype = \"spot\"\n", 2, "'light.0.type'", "directional, point"},
+    {"zero scale", "[[mesh]]\nshape = \"cube\"\nscale = [1, 0, 1]\n", 3, "'mesh.0.scale'",
+     "greater than 0"},
+    {"negative scale", "[[mesh]]\nshape = \"cube\"\nscale = [-1, 1, 1]\n", 3, "'mesh.0.scale'",
+     "greater than 0"},
+    {"unknown light type", "[[light]]\ntype = \"spot\"\n", 2, "'light.0.type'",
+     "directional, point"},
     {"unknown shape", "[[mesh]]\nshape = \"cone\"\n", 2, "'mesh.0.shape'", "plane, cube"},
     {"unknown filter", "[[mesh]]\nshape = \"cube\"\nmaterial.filter = \"fuzzy\"\n", 3,
      "'mesh.0.material.filter'", "trilinear"},
     {"negative intensity", "[[light]]\nintensity = -1\n", 2, "'light.0.intensity'", ">= 0"},
-    {"mesh without shape or file", "\n[[mesh]]\ntranslate = [0, 0, 0]\n", 2, "'mesh.0'", "exactly one"},
+    {"mesh without shape or file", "\n[[mesh]]\ntranslate = [0, 0, 0]\n", 2, "'mesh.0'",
+     "exactly one"},
     {"mesh with shape and file", "[[mesh]]\nshape = \"cube\"\nfile = \"a.obj\"\n", 1, "'mesh.0'",
      "both"},
     {"toml syntax error", "[camera]\nfov = 40\nposition = [1, 2\n", 3, "", ""},
@@ -64,8 +69,9 @@ TEST(SceneErrors, BadFilesNameFileLineAndKey) {
 
 TEST(SceneErrors, MissingFileListsBuiltins) {
     std::string msg = test::inputErrorOf([] { loadScene("no/such/scene.toml", {}); });
-    EXPECT_EQ(msg, "no/such/scene.toml: no such scene file (built-in scenes: default, quad, sphere, "
-                   "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane)");
+    EXPECT_EQ(msg,
+              "no/such/scene.toml: no such scene file (built-in scenes: default, quad, sphere, "
+              "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane)");
 }
 
 struct BadOverride {
@@ -93,7 +99,8 @@ const BadOverride badOverrides[] = {
 
 TEST(SceneErrors, BadOverridesNameTheOverride) {
     test::ScratchDir dir;
-    std::string file = dir.write("ok.toml", "[camera]\nfov = 40\n[[light]]\n[[mesh]]\nshape = \"cube\"\n");
+    std::string file =
+        dir.write("ok.toml", "[camera]\nfov = 40\n[[light]]\n[[mesh]]\nshape = \"cube\"\n");
     for (const BadOverride& bad : badOverrides) {
         SCOPED_TRACE(bad.what);
         std::string msg = test::inputErrorOf([&] { loadScene(file, {bad.set}); });

@@ -113,14 +113,16 @@ TEST(SceneParse, RelativePathsResolveAgainstSceneFolder) {
     EXPECT_TRUE(s.baseDir.is_absolute());
     EXPECT_EQ(s.meshes[1].file, (folder / "models/teapot.obj").lexically_normal());
     EXPECT_TRUE(s.meshes[1].shape.empty());
-    EXPECT_EQ(s.meshes[1].material.texture, (folder / "textures/wood.png").lexically_normal().string());
+    EXPECT_EQ(s.meshes[1].material.texture,
+              (folder / "textures/wood.png").lexically_normal().string());
     // Built-in texture names are left alone.
     EXPECT_EQ(s.meshes[0].material.texture, "stripes");
 
     std::string up = dir.write("scenes/sub/up.toml", "[[mesh]]\nfile = \"../../a.obj\"\n"
                                                      "material.texture = \"/abs/img.png\"\n");
     Scene u = loadScene(up, {});
-    EXPECT_EQ(u.meshes[0].file, (std::filesystem::absolute(dir.path()) / "a.obj").lexically_normal());
+    EXPECT_EQ(u.meshes[0].file,
+              (std::filesystem::absolute(dir.path()) / "a.obj").lexically_normal());
     EXPECT_EQ(u.meshes[0].material.texture, "/abs/img.png");
 }
 
@@ -131,7 +133,8 @@ TEST(SceneParse, RelativeSceneArgumentGivesAbsolutePaths) {
     std::filesystem::current_path(dir.path());
     Scene s = loadScene("rel.toml", {});
     std::filesystem::current_path(old);
-    EXPECT_EQ(s.meshes[0].file, (std::filesystem::absolute(dir.path()) / "m.obj").lexically_normal());
+    EXPECT_EQ(s.meshes[0].file,
+              (std::filesystem::absolute(dir.path()) / "m.obj").lexically_normal());
 }
 
 TEST(SceneBuiltin, AllLoadAndNeedNoFiles) {
@@ -196,8 +199,7 @@ TEST(SceneBuiltin, UnknownNameIsTreatedAsFile) {
 // The example in docs/scene.md must stay a valid scene.
 TEST(SceneParse, DocumentedExampleLoads) {
     const char* source = std::getenv("TEXEL_SOURCE_DIR");
-    if (!source)
-        GTEST_SKIP() << "TEXEL_SOURCE_DIR not set";
+    if (!source) GTEST_SKIP() << "TEXEL_SOURCE_DIR not set";
     std::ifstream in(std::filesystem::path(source) / "docs/scene.md");
     ASSERT_TRUE(in) << "docs/scene.md missing";
     std::stringstream all;
