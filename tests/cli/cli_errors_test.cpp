@@ -3,6 +3,8 @@
 
 #include "engine/io/save_image.h"
 
+#include "tests/cli/tool_run.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -18,29 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int exitCode;
-    std::string stderrText;
-};
-
-CliRun runTexelRender(const std::string& args) {
-    // stdout is dropped; stderr is what the user would see.
-    const std::string command = std::string(TEXEL_RENDER_EXE) + " " + args + " 2>&1 >/dev/null";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string text;
-    std::array<char, 512> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
-        text.append(buf.data(), n);
-    const int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
-}
-
-size_t lineCount(const std::string& s) {
-    size_t n = 0;
-    for (char c : s)
-        n += c == '\n';
-    return n;
-}
+using texel::test::lineCount;
+using texel::test::runTexelRender;
+using CliRun = texel::test::ToolRun;
 
 class CliErrors : public ::testing::Test {
   protected:

@@ -6,6 +6,8 @@
 #include "engine/io/load_image.h"
 #include "engine/io/save_image.h"
 
+#include "tests/cli/tool_run.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -26,28 +28,14 @@ using texel::ColorSpace;
 using texel::ImageData;
 using texel::PixelType;
 
-struct ToolRun {
-    int exitCode;
-    std::string stderrText;
-};
+using texel::test::ToolRun;
 
 ToolRun mipLayout(const std::string& args) {
-    const std::string command =
-        std::string(TEXEL_RENDER_EXE) + " mip-layout " + args + " 2>&1 >/dev/null";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string text;
-    std::array<char, 512> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
-        text.append(buf.data(), n);
-    const int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+    return texel::test::runTexelRender("mip-layout " + args);
 }
 
 size_t lines(const std::string& s) {
-    size_t n = 0;
-    for (char c : s)
-        n += c == '\n';
-    return n;
+    return texel::test::lineCount(s);
 }
 
 uint8_t at(const ImageData& img, uint32_t x, uint32_t y, uint32_t c) {
