@@ -8,10 +8,13 @@
 // >= 8 of them); a column "stands out" by its mean minus the median over columns. With
 // seam = naive the derivative across the jump is ~1, the footprint spans all 8 cells and the
 // seam column turns flat grey; with seam = fixed no column may stand out.
+#include "engine/io/convert.h"
 #include "engine/io/save_image.h"
 #include "engine/mesh/shapes.h"
 #include "engine/reference/mapping.h"
 #include "engine/reference/mapping_textures.h"
+#include "engine/reference/mip_chain.h"
+#include "engine/render/builtin_textures.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/mapping_raycast.h"
@@ -31,8 +34,12 @@ struct SeamResult {
     ImageDiff diff;
 };
 
+// texture: "checker" (the analytic function, box-filtered over the footprint) or
+// "baked:checker" (the same pattern as a 256^2 image, mipmapped, sampled trilinearly: the
+// case where the jump makes the sampler pick the smallest mip).
 SeamResult renderAndMeasure(Context& ctx, Allocator& allocator, const std::string& mapping,
-                            const std::string& seam) {
+                            const std::string& seam, const std::string& texture) {
+    const bool image = texture != "checker";
     const std::string toml = R"(
 [camera]
 position = [3.2, 0.0, 0.0]
@@ -42,7 +49,8 @@ fov = 45
 shape = "sphere"
 rotate = [0.0, 0.6, 0.0]
 [mesh.material]
-texture = "checker"
+texture = ")" + texture + R"("
+filter = "trilinear"
 ambient = 1.0
 specular = 0.0
 mapping = ")" + mapping + R"("
@@ -73,6 +81,13 @@ background = [0.0, 0.0, 0.0]
         return d;
     };
 
+    // The image case's reference: the CPU box mip chain of the same baked pixels, sampled
+    // trilinearly at the isotropic level of detail of the true footprint (Vulkan's
+    // lambda = log2 max(|dx|, |dy|) in texels).
+    constexpr uint32_t kBakedSize = 256;
+    const MipChain chain = image ? buildMipChain(convert(makeBuiltinTexture("checker", kBakedSize),
+                                                         PixelType::F32, ColorSpace::Linear, 4))
+                                 : MipChain{};
     ImageData reference = ImageData::make(kSize, kSize, 4, PixelType::U8, ColorSpace::SRGB);
     ImageData mask = ImageData::make(kSize, kSize, 1, PixelType::U8, ColorSpace::Linear);
     std::vector<double> columnSum(kSize, 0.0);
@@ -87,13 +102,19 @@ background = [0.0, 0.0, 0.0]
             glm::dvec3 color(0);
             if (hits[y * kSize + x].hit) {
                 const glm::dvec2 uv = uvAt(x, y);
-                glm::dvec2 w(1.0);
+                glm::dvec2 w(1.0), dx(0.0), dy(0.0);
                 if (compare) {
-                    const glm::dvec2 dx = difference(uvAt(x0, y), uvAt(x0 + 1, y));
-                    const glm::dvec2 dy = difference(uvAt(x, y0), uvAt(x, y0 + 1));
+                    dx = difference(uvAt(x0, y), uvAt(x0 + 1, y));
+                    dy = difference(uvAt(x, y0), uvAt(x, y0 + 1));
                     w = ref::footprintWidth(dx, dy);
                 }
-                color = ref::functionTexture("checker", uv, w);
+                if (image) {
+                    const double rho = std::max(glm::length(dx), glm::length(dy)) * kBakedSize;
+                    const float lod = float(std::log2(std::max(rho, 1e-6)));
+                    color = glm::dvec3(sampleTrilinear(chain, glm::vec2(uv), lod, Wrap::Repeat));
+                } else {
+                    color = ref::functionTexture("checker", uv, w);
+                }
                 // Within a pixel of the poles u sweeps a whole turn: nothing to compare there.
                 const glm::dvec3 q = frame.point(hits[y * kSize + x].position);
                 if (std::hypot(q.x, q.y) < 0.05) compare = false;
@@ -123,32 +144,51 @@ background = [0.0, 0.0, 0.0]
     r.standout = means[worst] - r.median;
     r.column = columns[worst];
     // The whole image too, for the record (and saved when the fixed version fails).
-    r.diff = checkImage("mapping_seam_" + mapping + "_" + seam, gpu, reference,
-                        seam == "fixed" ? Tolerance{8.0 / 255.0, 0.01, 2.0 / 255.0}
-                                        : Tolerance{1.0, 1.0, 1.0},
-                        &mask);
-    std::printf("[ measured ] seam %s/%s: worst column %u stands out by %.4f (mean |diff| there "
+    // Image: the GPU's level of detail is an approximation of the true footprint's (and its
+    // 8-bit filtering), so the whole-image bound is looser; the column measure is what matters.
+    const Tolerance fixedTolerance = image ? Tolerance{16.0 / 255.0, 0.02, 4.0 / 255.0}
+                                           : Tolerance{8.0 / 255.0, 0.01, 2.0 / 255.0};
+    r.diff =
+        checkImage("mapping_seam_" + mapping + "_" + seam + (image ? "_image" : ""), gpu, reference,
+                   seam == "fixed" ? fixedTolerance : Tolerance{1.0, 1.0, 1.0}, &mask);
+    std::printf("[ measured ] seam %s/%s %s: worst column %u stands out by %.4f (mean |diff| there "
                 "%.4f, median "
                 "column %.4f)\n",
-                mapping.c_str(), seam.c_str(), r.column, r.standout, means[worst], r.median);
+                mapping.c_str(), seam.c_str(), texture.c_str(), r.column, r.standout, means[worst],
+                r.median);
     return r;
 }
 
-class MappingSeam : public GpuTest, public ::testing::WithParamInterface<std::string> {};
+class MappingSeam : public GpuTest,
+                    public ::testing::WithParamInterface<std::tuple<std::string, std::string>> {};
 
 TEST_P(MappingSeam, FixedHasNoStandoutColumnNaiveDoes) {
-    const SeamResult fixed = renderAndMeasure(ctx(), allocator(), GetParam(), "fixed");
-    const SeamResult naive = renderAndMeasure(ctx(), allocator(), GetParam(), "naive");
+    const auto& [mapping, texture] = GetParam();
+    const SeamResult fixed = renderAndMeasure(ctx(), allocator(), mapping, "fixed", texture);
+    const SeamResult naive = renderAndMeasure(ctx(), allocator(), mapping, "naive", texture);
     // The seam is at the image centre (u = 0 faces +X, where the camera is).
     EXPECT_NEAR(double(naive.column), kSize / 2.0, 2.0);
     // A grey column over black/white checks is off by ~0.3 on average (measured 0.30-0.32); the
     // fixed one only by footprint differences at cell edges near the silhouette (measured
     // 0.005-0.006, 5x under the bound).
-    EXPECT_GT(naive.standout, 0.15);
+    // Image textures (trilinear): naive picks the smallest mips on the seam column, measured
+    // 0.22 (spherical) and 0.066 (cylindrical, whose seam pixels keep more of the pattern);
+    // fixed 0.005-0.006. So: naive > 0.05 and at least 5x the fixed version.
+    const bool image = texture != "checker";
+    EXPECT_GT(naive.standout, image ? 0.05 : 0.15);
+    EXPECT_GT(naive.standout, 5.0 * fixed.standout);
     EXPECT_LT(fixed.standout, 0.03);
 }
 
-INSTANTIATE_TEST_SUITE_P(Mappings, MappingSeam, ::testing::Values("spherical", "cylindrical"));
+std::string seamCaseName(const ::testing::TestParamInfo<MappingSeam::ParamType>& info) {
+    return std::get<0>(info.param) +
+           (std::get<1>(info.param) == "checker" ? "_function" : "_image");
+}
+
+INSTANTIATE_TEST_SUITE_P(Mappings, MappingSeam,
+                         ::testing::Combine(::testing::Values("spherical", "cylindrical"),
+                                            ::testing::Values("checker", "baked:checker")),
+                         seamCaseName);
 
 } // namespace
 } // namespace texel::test
