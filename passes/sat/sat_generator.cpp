@@ -9,6 +9,8 @@
 #include "shaders/sat/rows.comp.h"
 #include "shaders/sat/strip_offsets.comp.h"
 #include "shaders/sat/strips.comp.h"
+#include "shaders/sat/strips_blocked.comp.h"
+#include "shaders/sat/strips_blocked4.comp.h"
 
 #include <memory>
 
@@ -45,6 +47,11 @@ Pipeline computePipeline(Context& ctx, const char* name, std::span<const uint32_
 
 constexpr VkDescriptorType SAMPLER = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                            SSBO = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+
+// strips_blocked.comp.glsl: K strips of 32 texels per workgroup (keep the two equal).
+constexpr uint32_t kStripsK = 16;
+// strips_blocked4.comp.glsl: the same for RGBA8.
+constexpr uint32_t kStrips4K = 4;
 
 uint32_t groups(uint32_t n) {
     return (n + 7) / 8;
@@ -118,6 +125,12 @@ SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
                             {SSBO, SSBO, SSBO}, sizeof(StripParams));
         strips_ = computePipeline(ctx, "sat strips", spirvOf(spv_sat_strips_comp),
                                   {SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
+        stripsBlocked_ =
+            computePipeline(ctx, "sat strips blocked", spirvOf(spv_sat_strips_blocked_comp),
+                            {SSBO, SSBO, SSBO}, sizeof(StripParams));
+        stripsBlocked4_ =
+            computePipeline(ctx, "sat strips blocked rgba8", spirvOf(spv_sat_strips_blocked4_comp),
+                            {SSBO, SSBO, SSBO}, sizeof(StripParams));
     }
     VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO}; // texelFetch ignores its state
     s.magFilter = s.minFilter = VK_FILTER_NEAREST;
@@ -286,39 +299,45 @@ bool SatGenerator::useStrips(const ImageDesc& desc, const SatLayout& layout) con
     return desc.format == VK_FORMAT_R8G8B8A8_UNORM || desc.format == VK_FORMAT_R8G8B8A8_SRGB;
 }
 
-// The fast integer path: copy the source's bytes to a buffer (a transfer, ~memcpy), per-row
-// exclusive sums of 32-texel strips, then one pass down each strip writing every entry once.
-BufferHandle SatGenerator::recordStrips(RenderGraph& graph, ImageHandle source,
-                                        const ImageDesc& desc, const SatLayout& layout,
-                                        BufferHandle table, const std::string& name) {
+// The source image's bytes, tightly packed row-major, in a transient buffer (a transfer).
+BufferHandle SatGenerator::copySourceBytes(RenderGraph& graph, ImageHandle source,
+                                           const ImageDesc& desc, const SatLayout& layout,
+                                           const std::string& name) {
     const uint32_t texelBytes = layout.channels == 1 ? 1 : 4;
     const VkDeviceSize srcBytes = VkDeviceSize(layout.width) * layout.height * texelBytes;
-    const StripParams params{int32_t(layout.width), int32_t(layout.height), layout.channels,
-                             int32_t((layout.width + 31) / 32)};
-    const VkDeviceSize offsetBytes =
-        VkDeviceSize(params.strips) * layout.height * (layout.channels == 1 ? 4 : 16);
-
     BufferHandle bytes = graph.createBuffer(name + " SAT source bytes", {srcBytes, 0});
     struct Copy {
         ImageHandle src;
         BufferHandle dst;
     };
-    bytes = graph
-                .addPass<Copy>(
-                    "sat copy source " + name, PassKind::Transfer,
-                    [&](PassBuilder& b, Copy& d) {
-                        d.src = b.transferSrc(source, Subresource::mip(0));
-                        d.dst = b.write(bytes, Access::TransferDst);
-                    },
-                    [desc](const PassResources& res, const Copy& d, VkCommandBuffer cmd) {
-                        VkBufferImageCopy region{};
-                        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                        region.imageExtent = {desc.width, desc.height, 1};
-                        vkCmdCopyImageToBuffer(cmd, res.image(d.src),
-                                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                               res.buffer(d.dst), 1, &region);
-                    })
-                .dst;
+    return graph
+        .addPass<Copy>(
+            "sat copy source " + name, PassKind::Transfer,
+            [&](PassBuilder& b, Copy& d) {
+                d.src = b.transferSrc(source, Subresource::mip(0));
+                d.dst = b.write(bytes, Access::TransferDst);
+            },
+            [desc](const PassResources& res, const Copy& d, VkCommandBuffer cmd) {
+                VkBufferImageCopy region{};
+                region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                region.imageExtent = {desc.width, desc.height, 1};
+                vkCmdCopyImageToBuffer(cmd, res.image(d.src), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                       res.buffer(d.dst), 1, &region);
+            })
+        .dst;
+}
+
+// The fast integer path: copy the source's bytes to a buffer (a transfer, ~memcpy), per-row
+// exclusive sums of 32-texel strips, then one pass down each strip writing every entry once.
+BufferHandle SatGenerator::recordStrips(RenderGraph& graph, ImageHandle source,
+                                        const ImageDesc& desc, const SatLayout& layout,
+                                        BufferHandle table, const std::string& name) {
+    const StripParams params{int32_t(layout.width), int32_t(layout.height), layout.channels,
+                             int32_t((layout.width + 31) / 32)};
+    const VkDeviceSize offsetBytes =
+        VkDeviceSize(params.strips) * layout.height * (layout.channels == 1 ? 4 : 16);
+
+    const BufferHandle bytes = copySourceBytes(graph, source, desc, layout, name);
 
     BufferHandle offsets = graph.createBuffer(name + " SAT strip offsets", {offsetBytes, 0});
     struct Offsets {
@@ -345,6 +364,10 @@ BufferHandle SatGenerator::recordStrips(RenderGraph& graph, ImageHandle source,
                 })
             .out;
 
+    // Rows of whole blocks of K strips (R8: 16, RGBA8: 4) take the blocked shaders: a workgroup
+    // owns K adjacent strips, so each row step touches K times more contiguous bytes.
+    const uint32_t blockK = layout.channels == 1 ? kStripsK : kStrips4K;
+    const bool blocked = layout.width % (32 * blockK) == 0;
     struct Strips {
         BufferHandle src, offsets, out;
     };
@@ -356,7 +379,8 @@ BufferHandle SatGenerator::recordStrips(RenderGraph& graph, ImageHandle source,
                 d.offsets = b.read(offsets, Access::StorageBufferReadCompute);
                 d.out = b.write(table, Access::StorageBufferWriteCompute);
             },
-            [this, params, layout](const PassResources& res, const Strips& d, VkCommandBuffer cmd) {
+            [this, params, layout, blocked, blockK](const PassResources& res, const Strips& d,
+                                                    VkCommandBuffer cmd) {
                 const VkDescriptorBufferInfo src{res.buffer(d.src), 0, VK_WHOLE_SIZE};
                 const VkDescriptorBufferInfo off{res.buffer(d.offsets), 0, VK_WHOLE_SIZE};
                 const VkDescriptorBufferInfo out{res.buffer(d.out), 0, layout.bytes};
@@ -364,6 +388,17 @@ BufferHandle SatGenerator::recordStrips(RenderGraph& graph, ImageHandle source,
                     bufferWrite(0, &src, SSBO), bufferWrite(1, &off, SSBO),
                     bufferWrite(2, &off, SSBO), bufferWrite(3, &out, SSBO),
                     bufferWrite(4, &out, SSBO)};
+                if (blocked) {
+                    const VkWriteDescriptorSet wb[] = {bufferWrite(0, &src, SSBO),
+                                                       bufferWrite(1, &off, SSBO),
+                                                       bufferWrite(2, &out, SSBO)};
+                    const Pipeline& p = layout.channels == 1 ? stripsBlocked_ : stripsBlocked4_;
+                    p.bind(cmd);
+                    p.push(cmd, wb);
+                    p.pushConstants(cmd, params);
+                    vkCmdDispatch(cmd, uint32_t(params.strips) / blockK, 1, 1);
+                    return;
+                }
                 strips_.bind(cmd);
                 strips_.push(cmd, w);
                 strips_.pushConstants(cmd, params);

@@ -6,6 +6,8 @@
 // subgroup arithmetic): the source bytes are copied to a buffer, one pass stores each row's
 // exclusive sums of 32-texel strips, and one pass walks down every strip (a workgroup of 8 = one
 // subgroup, 4 texels per invocation, the row prefix by a subgroup scan) writing each entry once.
+// Widths that are a multiple of 512 (R8) or 128 (RGBA8) give a workgroup 16 (4) adjacent strips,
+// so each row step touches contiguous bytes (strips_blocked*.comp.glsl; ~2x faster on lavapipe).
 // Otherwise two O(n) scans: one invocation per row, then one per column (or per 4 columns as a
 // uvec4).
 // - 8-bit sources (R8, R8G8, RGBA8 UNORM, RGBA8 sRGB read as its stored bytes): uint32 sums of
@@ -52,12 +54,14 @@ class SatGenerator {
 
   private:
     bool useStrips(const ImageDesc& desc, const SatLayout& layout) const;
+    BufferHandle copySourceBytes(RenderGraph& graph, ImageHandle source, const ImageDesc& desc,
+                                 const SatLayout& layout, const std::string& name);
     BufferHandle recordStrips(RenderGraph& graph, ImageHandle source, const ImageDesc& desc,
                               const SatLayout& layout, BufferHandle table, const std::string& name);
 
     Context& ctx_;
     Pipeline rows_, columns_, meanRows_, meanTotal_;
-    Pipeline stripOffsets_, strips_; // the fast integer path
+    Pipeline stripOffsets_, strips_, stripsBlocked_, stripsBlocked4_; // the strip path
     bool stripsSupported_ = false;
     VkSampler sampler_ = VK_NULL_HANDLE;
 };

@@ -131,7 +131,10 @@ INSTANTIATE_TEST_SUITE_P(Strips, SatIntegerStrips,
                                            std::make_tuple(37u, 23u, VK_FORMAT_R8_UNORM),
                                            std::make_tuple(301u, 157u, VK_FORMAT_R8G8B8A8_UNORM),
                                            std::make_tuple(1u, 5u, VK_FORMAT_R8G8B8A8_UNORM),
-                                           std::make_tuple(64u, 48u, VK_FORMAT_R8G8B8A8_SRGB)),
+                                           std::make_tuple(64u, 48u, VK_FORMAT_R8G8B8A8_SRGB),
+                                           // blocked strip shaders (width % 512, % 128)
+                                           std::make_tuple(1536u, 7u, VK_FORMAT_R8_UNORM),
+                                           std::make_tuple(128u, 3u, VK_FORMAT_R8G8B8A8_SRGB)),
                          satCaseName);
 
 INSTANTIATE_TEST_SUITE_P(Sizes, SatInteger,
