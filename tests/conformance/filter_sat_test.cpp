@@ -12,6 +12,7 @@
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/filter_reference.h"
+#include "tests/conformance/quad_scene.h"
 #include "tests/harness/gpu_test.h"
 #include "tests/harness/image_check.h"
 
@@ -113,28 +114,8 @@ TEST_P(FilterSat, MatchesBoxAverageOfLinearTexels) {
     const ref::PeriodicTexels texels = ref::texelsOfImage(texture);
     {
         const std::string scale = std::to_string(c.uvScale);
-        const std::string toml = R"(
-[camera]
-position = [0.0, 0.0, 2.0]
-target = [0.0, 0.0, 0.0]
-fov = 45
-[[mesh]]
-shape = "plane"
-rotate = [90.0, 0.0, 0.0]
-scale = [0.5, 0.5, 0.5]
-[mesh.material]
-texture = ")" + texPath.string() +
-                                 R"("
-filter = "sat"
-uv_scale = [)" + scale + ", " + scale +
-                                 R"(]
-ambient = 1.0
-specular = 0.0
-[output]
-width = 128
-height = 128
-background = [0.0, 0.0, 0.0]
-)";
+        const std::string toml = facingQuadScene(
+            texPath.string(), "filter = \"sat\"\nuv_scale = [" + scale + ", " + scale + "]");
         Scene scene = loadSceneText(toml, "filter_sat", testOutputDir());
         FrameRenderer renderer(ctx(), allocator(), scene);
         const ImageData gpu = renderer.render().display;

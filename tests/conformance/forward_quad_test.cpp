@@ -8,6 +8,7 @@
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/camera_rays.h"
+#include "tests/conformance/quad_scene.h"
 #include "tests/harness/gpu_test.h"
 #include "tests/harness/image_check.h"
 #include "tests/harness/test_textures.h"
@@ -25,26 +26,7 @@ TEST_F(ForwardQuad, MatchesBilinearReference) {
     const ImageData texture = randomTexture(8, 7);
     saveImage(texPath, texture);
 
-    const std::string toml = R"(
-[camera]
-position = [0.0, 0.0, 2.0]
-target = [0.0, 0.0, 0.0]
-fov = 45
-[[mesh]]
-shape = "plane"
-rotate = [90.0, 0.0, 0.0]
-scale = [0.5, 0.5, 0.5]
-[mesh.material]
-texture = ")" + texPath.string() +
-                             R"("
-filter = "bilinear"
-ambient = 1.0
-specular = 0.0
-[output]
-width = 128
-height = 128
-background = [0.0, 0.0, 0.0]
-)";
+    const std::string toml = facingQuadScene(texPath.string(), "filter = \"bilinear\"");
     Scene scene = loadSceneText(toml, "forward_quad", testOutputDir());
     ASSERT_TRUE(scene.lights.empty());
     FrameRenderer renderer(ctx(), allocator(), scene);
