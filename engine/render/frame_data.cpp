@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace texel {
@@ -41,9 +42,11 @@ FrameUniforms makeFrameUniforms(const Scene& scene, float aspect) {
 
 DrawConstants makeDrawConstants(const MeshInstance& mesh) {
     const Material& m = mesh.material;
+    // uv' = R(uv_rotate) (uv_scale * uv): the columns of R * diag(uv_scale).
+    const float a = glm::radians(m.uvRotate), c = std::cos(a), s = std::sin(a);
+    const glm::vec4 uvTransform(m.uvScale.x * glm::vec2(c, s), m.uvScale.y * glm::vec2(-s, c));
     return DrawConstants{mesh.transform(), glm::vec4(m.color, 1.0f),
-                         glm::vec4(m.ambient, m.specular, m.shininess, 0.0f),
-                         glm::vec4(m.uvScale, 0.0f, 0.0f)};
+                         glm::vec4(m.ambient, m.specular, m.shininess, 0.0f), uvTransform};
 }
 
 ProjectionBasis projectionBasis(glm::vec3 axis) {

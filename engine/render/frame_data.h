@@ -22,7 +22,7 @@ struct DrawConstants {
     glm::mat4 model;
     glm::vec4 color;
     glm::vec4 shading;     // ambient, specular, shininess, unused
-    glm::vec4 uvTransform; // scale xy
+    glm::vec4 uvTransform; // 2x2 column-major: R(uv_rotate) * diag(uv_scale) (xy, zw columns)
 };
 static_assert(sizeof(DrawConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
 

@@ -48,6 +48,9 @@ struct Material {
     glm::vec3 color{1, 1, 1}; // multiplies the texture
     float ambient = 0.1f, specular = 0.25f, shininess = 32;
     glm::vec2 uvScale{1, 1};
+    // Degrees, counter-clockwise in (u, v): the scaled coordinate uv_scale * uv is rotated about
+    // (0, 0), so the texture turns on the surface without shear (docs/mapping.md).
+    float uvRotate = 0;
     // One of textureFilterNames(): nearest, bilinear, trilinear, anisotropic (samplers), sat
     // (summed-area table over the footprint's bounding box), reference (the lecture's exact
     // quadrilateral average, slow). docs/filtering.md.

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace texel {
 
@@ -97,6 +98,8 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
         r.fail("shininess", "must be greater than 0, got " + formatNumber(m.shininess));
     if (r.vec2("uv_scale", m.uvScale) && (m.uvScale.x == 0 || m.uvScale.y == 0))
         r.fail("uv_scale", "components must not be 0");
+    if (r.number("uv_rotate", m.uvRotate) && !std::isfinite(m.uvRotate))
+        r.fail("uv_rotate", "must be a finite number of degrees, got " + formatNumber(m.uvRotate));
     if (r.string("filter", m.filter) && !oneOf(m.filter, textureFilterNames()))
         r.fail("filter",
                "must be one of " + joinNames(textureFilterNames()) + "; got '" + m.filter + "'");
@@ -145,7 +148,7 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
     if (const toml::table* t = r.table("material")) {
         TableReader mr(*t, r.dotted("material"),
                        {"texture", "color", "ambient", "specular", "shininess", "uv_scale",
-                        "filter", "mapping", "inverse", "seam", "projection_axis",
+                        "uv_rotate", "filter", "mapping", "inverse", "seam", "projection_axis",
                         "projection_center", "projection_scale", "triplanar_sharpness"},
                        r.fallback());
         mesh.material = readMaterial(mr, baseDir);

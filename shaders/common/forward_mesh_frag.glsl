@@ -61,14 +61,15 @@ vec3 referenceFilter(int fn, vec2 uv, vec2 dx, vec2 dy) {
 }
 #endif
 
-// The material's texture (image or function) at a mapped coordinate, tiled by uv_scale, filtered
-// as material.filter says (docs/filtering.md). `implicitLod`: sample images with implicit
-// derivatives (UV mapping, and the naive seam mode, whose point is to show what implicit
-// derivatives do at the atan2 jump). The filter is uniform per draw, so derivatives taken in
-// its branches are in uniform control flow.
+// The material's texture (image or function) at a mapped coordinate, tiled by uv_scale and turned
+// by uv_rotate (one linear map, applied to the derivatives too), filtered as material.filter says
+// (docs/filtering.md). `implicitLod`: sample images with implicit derivatives (UV mapping, and
+// the naive seam mode, whose point is to show what implicit derivatives do at the atan2 jump).
+// The filter is uniform per draw, so derivatives taken in its branches are in uniform control
+// flow.
 vec3 albedoAt(MappedUV m, bool implicitLod) {
-    vec2 scale = draw.uvTransform.xy;
-    vec2 uv = m.uv * scale, dx = m.dx * scale, dy = m.dy * scale;
+    mat2 t = mat2(draw.uvTransform.xy, draw.uvTransform.zw);
+    vec2 uv = t * m.uv, dx = t * m.dx, dy = t * m.dy;
     int fn = mapping.mode.w;
 #if TEXEL_FORWARD_VARIANT == 2
     return referenceFilter(fn, uv, dx, dy);

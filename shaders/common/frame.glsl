@@ -17,7 +17,7 @@ layout(push_constant, std430) uniform Draw {
     mat4 model;
     vec4 color;        // rgb multiplies the base texture
     vec4 shading;      // x ambient, y specular, z shininess
-    vec4 uvTransform;  // xy scale
+    vec4 uvTransform;  // mat2 columns xy, zw: R(uv_rotate) * diag(uv_scale)
 } draw;
 
 #endif

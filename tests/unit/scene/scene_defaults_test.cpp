@@ -22,6 +22,7 @@ TEST(SceneDefaults, StructDefaults) {
     EXPECT_EQ(m.texture, "checker");
     EXPECT_EQ(m.filter, "trilinear");
     EXPECT_EQ(m.uvScale, glm::vec2(1, 1));
+    EXPECT_EQ(m.uvRotate, 0.0f);
     Light l;
     EXPECT_EQ(l.type, Light::Type::Directional);
 }

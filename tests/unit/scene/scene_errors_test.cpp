@@ -46,6 +46,8 @@ const BadScene badScenes[] = {
     {"unknown shape", "[[mesh]]\nshape = \"cone\"\n", 2, "'mesh.0.shape'", "plane, cube"},
     {"unknown filter", "[[mesh]]\nshape = \"cube\"\nmaterial.filter = \"fuzzy\"\n", 3,
      "'mesh.0.material.filter'", "trilinear"},
+    {"infinite uv_rotate", "[[mesh]]\nshape = \"cube\"\nmaterial.uv_rotate = inf\n", 3,
+     "'mesh.0.material.uv_rotate'", "finite"},
     {"negative intensity", "[[light]]\nintensity = -1\n", 2, "'light.0.intensity'", ">= 0"},
     {"mesh without shape or file", "\n[[mesh]]\ntranslate = [0, 0, 0]\n", 2, "'mesh.0'",
      "exactly one"},

@@ -51,6 +51,7 @@ ambient = 0.2
 specular = 0.8
 shininess = 16
 uv_scale = [4, 2]
+uv_rotate = 30
 filter = "nearest"
 
 [[mesh]]
@@ -97,6 +98,7 @@ TEST(SceneParse, FullExample) {
     EXPECT_FLOAT_EQ(torus.material.specular, 0.8f);
     EXPECT_FLOAT_EQ(torus.material.shininess, 16);
     EXPECT_EQ(torus.material.uvScale, glm::vec2(4, 2));
+    EXPECT_FLOAT_EQ(torus.material.uvRotate, 30);
     EXPECT_EQ(torus.material.filter, "nearest");
 
     EXPECT_EQ(s.output.width, 640u);
