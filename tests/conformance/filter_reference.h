@@ -31,11 +31,19 @@ inline void cornerRay(const Camera& c, uint32_t width, uint32_t height, double p
     direction = forward + sx * right + sy * up; // depth-normalized: t is the view depth
 }
 
+// The material's texture-coordinate transform, uv' = R(uv_rotate) (uv_scale * uv), in double
+// (the forward pass's draw.uvTransform, engine/render/frame_data.cpp).
+inline glm::dmat2 uvTransformOf(const Material& m) {
+    const double a = glm::radians(double(m.uvRotate)), c = std::cos(a), s = std::sin(a);
+    return glm::dmat2(glm::dvec2(c, s) * double(m.uvScale.x),
+                      glm::dvec2(-s, c) * double(m.uvScale.y));
+}
+
 // A `plane` mesh of the scene lying in y = translate.y (rotate = 0): its texture as texels and
 // the map from a world point to texel coordinates.
 struct GroundPlane {
     glm::dvec3 translate, scale;
-    glm::dvec2 uvScale;
+    glm::dmat2 uvTransform; // uvTransformOf(material)
     ref::PeriodicTexels texels;
 
     // Texel coordinates of world point p, or nothing off the plane (with a margin in uv).
@@ -44,7 +52,7 @@ struct GroundPlane {
                             ((p.z - translate.z) / scale.z + 1.0) / 2.0);
         if (uv.x < margin || uv.x > 1 - margin || uv.y < margin || uv.y > 1 - margin)
             return std::nullopt;
-        return uv * uvScale * texels.texelsPerUv;
+        return (uvTransform * uv) * texels.texelsPerUv;
     }
 };
 
@@ -63,8 +71,8 @@ inline FootprintReference exactFootprintImage(const Scene& scene, const Camera& 
     std::vector<GroundPlane> planes;
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         const MeshInstance& m = scene.meshes[i];
-        planes.push_back({glm::dvec3(m.translate), glm::dvec3(m.scale),
-                          glm::dvec2(m.material.uvScale), textures[i]});
+        planes.push_back(
+            {glm::dvec3(m.translate), glm::dvec3(m.scale), uvTransformOf(m.material), textures[i]});
     }
     FootprintReference out;
     out.display = ImageData::make(w, h, 4, PixelType::U8, ColorSpace::SRGB);
