@@ -11,10 +11,24 @@
 #include "shaders/sat/strips.comp.h"
 #include "shaders/sat/strips_blocked.comp.h"
 #include "shaders/sat/strips_blocked4.comp.h"
+#include "shaders/sat/strips_lane.comp.h"
+#include "shaders/sat/strips_lane4.comp.h"
+#include <cstdlib>
+#include <cstring>
 
 #include <memory>
 
 namespace texel {
+
+// The source image as the SAT shaders sample it: an sRGB image through its UNORM view, so
+// texelFetch returns the stored bytes.
+struct SatSource {
+    ImageHandle handle;
+    ImageDesc desc;
+    std::shared_ptr<StorageViews> views;
+    VkSampler sampler; // texelFetch ignores its state
+};
+
 namespace {
 
 struct RowParams {
@@ -55,6 +69,67 @@ constexpr uint32_t kStrips4K = 4;
 
 uint32_t groups(uint32_t n) {
     return (n + 7) / 8;
+}
+
+// What one shader binding of a SAT pass sees: the source (sampled), the pass's i-th input
+// buffer, or its output buffer. A buffer may be bound twice (as uint[] and as uvec4[]).
+struct Bind {
+    enum Kind { Image, In, Out } kind;
+    uint32_t index = 0;
+};
+constexpr Bind kImage{Bind::Image}, kIn0{Bind::In, 0}, kIn1{Bind::In, 1}, kOut{Bind::Out};
+
+// The shape every SAT compute pass shares: an optional sampled source, storage buffers in, one
+// storage buffer out, push constants, one dispatch of `groupCount` workgroups. Returns the
+// output's next version.
+template <class Params>
+BufferHandle computePass(RenderGraph& graph, const std::string& name, const Pipeline& pipeline,
+                         const SatSource* source, std::vector<BufferHandle> in, BufferHandle out,
+                         std::vector<Bind> bindings, Params params, uint32_t groupCount) {
+    struct Data {
+        ImageHandle src;
+        std::vector<BufferHandle> in;
+        BufferHandle out;
+    };
+    const SatSource src = source ? *source : SatSource{};
+    return graph
+        .addPass<Data>(
+            name, PassKind::Compute,
+            [&](PassBuilder& b, Data& d) {
+                if (src.handle.valid()) d.src = b.sample(src.handle, VK_SHADER_STAGE_COMPUTE_BIT);
+                for (BufferHandle h : in)
+                    d.in.push_back(b.read(h, Access::StorageBufferReadCompute));
+                d.out = b.write(out, Access::StorageBufferWriteCompute);
+            },
+            [&pipeline, src, bindings, params, groupCount](const PassResources& res, const Data& d,
+                                                           VkCommandBuffer cmd) {
+                VkDescriptorImageInfo image{};
+                if (d.src.valid()) {
+                    image.sampler = src.sampler;
+                    image.imageView =
+                        isSrgbFormat(src.desc.format)
+                            ? src.views->sampled2D(res.context(), res.image(d.src), src.desc)
+                            : res.view(d.src);
+                    image.imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+                }
+                std::vector<VkDescriptorBufferInfo> buffers(bindings.size());
+                std::vector<VkWriteDescriptorSet> writes;
+                for (uint32_t i = 0; i < bindings.size(); ++i) {
+                    const Bind& bind = bindings[i];
+                    if (bind.kind == Bind::Image) {
+                        writes.push_back(imageWrite(i, &image));
+                        continue;
+                    }
+                    const BufferHandle h = bind.kind == Bind::Out ? d.out : d.in.at(bind.index);
+                    buffers[i] = {res.buffer(h), 0, VK_WHOLE_SIZE};
+                    writes.push_back(bufferWrite(i, &buffers[i], SSBO));
+                }
+                pipeline.bind(cmd);
+                pipeline.push(cmd, writes);
+                pipeline.pushConstants(cmd, params);
+                vkCmdDispatch(cmd, groupCount, 1, 1);
+            })
+        .out;
 }
 
 } // namespace
@@ -148,67 +223,21 @@ SatGenerator::Result SatGenerator::record(RenderGraph& graph, ImageHandle source
     const SatLayout layout = satLayout(desc, name);
     if (!layout.integer && !mean.valid())
         throw Error("summed-area table of '" + name + "': a float source needs a mean buffer");
-    const bool srgb = desc.format == VK_FORMAT_R8G8B8A8_SRGB;
-    // An sRGB source is read through a UNORM view: the table sums its stored bytes.
-    auto views = std::make_shared<StorageViews>(ctx_.device());
+    const SatSource src{source, desc, std::make_shared<StorageViews>(ctx_.device()), sampler_};
 
     Result result;
     if (useStrips(desc, layout)) {
-        result.table = recordStrips(graph, source, desc, layout, table, name);
+        result.table = recordStrips(graph, src, layout, table, name);
         return result;
     }
+    const MeanParams meanParams{int32_t(layout.width), int32_t(layout.height)};
     if (!layout.integer) {
         BufferHandle rowMeans =
             graph.createBuffer(name + " SAT row means", {VkDeviceSize(layout.height) * 16, 0});
-        struct RowMeans {
-            ImageHandle src;
-            BufferHandle out;
-        };
-        rowMeans =
-            graph
-                .addPass<RowMeans>(
-                    "sat mean rows " + name, PassKind::Compute,
-                    [&](PassBuilder& b, RowMeans& d) {
-                        d.src = b.sample(source, VK_SHADER_STAGE_COMPUTE_BIT);
-                        d.out = b.write(rowMeans, Access::StorageBufferWriteCompute);
-                    },
-                    [this, layout](const PassResources& res, const RowMeans& d,
-                                   VkCommandBuffer cmd) {
-                        const VkDescriptorImageInfo src{sampler_, res.view(d.src),
-                                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                        const VkDescriptorBufferInfo out{res.buffer(d.out), 0, VK_WHOLE_SIZE};
-                        const VkWriteDescriptorSet w[] = {imageWrite(0, &src),
-                                                          bufferWrite(1, &out, SSBO)};
-                        meanRows_.bind(cmd);
-                        meanRows_.push(cmd, w);
-                        meanRows_.pushConstants(
-                            cmd, MeanParams{int32_t(layout.width), int32_t(layout.height)});
-                        vkCmdDispatch(cmd, groups(layout.height), 1, 1);
-                    })
-                .out;
-        struct Total {
-            BufferHandle in, out;
-        };
-        mean =
-            graph
-                .addPass<Total>(
-                    "sat mean " + name, PassKind::Compute,
-                    [&](PassBuilder& b, Total& d) {
-                        d.in = b.read(rowMeans, Access::StorageBufferReadCompute);
-                        d.out = b.write(mean, Access::StorageBufferWriteCompute);
-                    },
-                    [this, layout](const PassResources& res, const Total& d, VkCommandBuffer cmd) {
-                        const VkDescriptorBufferInfo in{res.buffer(d.in), 0, VK_WHOLE_SIZE};
-                        const VkDescriptorBufferInfo out{res.buffer(d.out), 0, 16};
-                        const VkWriteDescriptorSet w[] = {bufferWrite(0, &in, SSBO),
-                                                          bufferWrite(1, &out, SSBO)};
-                        meanTotal_.bind(cmd);
-                        meanTotal_.push(cmd, w);
-                        meanTotal_.pushConstants(
-                            cmd, MeanParams{int32_t(layout.width), int32_t(layout.height)});
-                        vkCmdDispatch(cmd, 1, 1, 1);
-                    })
-                .out;
+        rowMeans = computePass(graph, "sat mean rows " + name, meanRows_, &src, {}, rowMeans,
+                               {kImage, kOut}, meanParams, groups(layout.height));
+        mean = computePass(graph, "sat mean " + name, meanTotal_, nullptr, {rowMeans}, mean,
+                           {kIn0, kOut}, meanParams, 1);
         result.mean = mean;
     } else {
         // The rows shader reads a mean only in float mode, but a bound buffer is still needed.
@@ -227,68 +256,20 @@ SatGenerator::Result SatGenerator::record(RenderGraph& graph, ImageHandle source
     }
 
     BufferHandle rows = graph.createBuffer(name + " SAT rows", {layout.bytes, 0});
-    struct Rows {
-        ImageHandle src;
-        BufferHandle mean, out;
-    };
-    rows = graph
-               .addPass<Rows>(
-                   "sat rows " + name, PassKind::Compute,
-                   [&](PassBuilder& b, Rows& d) {
-                       d.src = b.sample(source, VK_SHADER_STAGE_COMPUTE_BIT);
-                       d.mean = b.read(mean, Access::StorageBufferReadCompute);
-                       d.out = b.write(rows, Access::StorageBufferWriteCompute);
-                   },
-                   [this, layout, views, desc, srgb](const PassResources& res, const Rows& d,
-                                                     VkCommandBuffer cmd) {
-                       const VkImageView view =
-                           srgb ? views->sampled2D(res.context(), res.image(d.src), desc)
-                                : res.view(d.src);
-                       const VkDescriptorImageInfo src{sampler_, view,
-                                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                       const VkDescriptorBufferInfo out{res.buffer(d.out), 0, layout.bytes};
-                       const VkDescriptorBufferInfo m{res.buffer(d.mean), 0, 16};
-                       const VkWriteDescriptorSet w[] = {
-                           imageWrite(0, &src), bufferWrite(1, &out, SSBO),
-                           bufferWrite(2, &out, SSBO), bufferWrite(3, &m, SSBO)};
-                       rows_.bind(cmd);
-                       rows_.push(cmd, w);
-                       rows_.pushConstants(cmd,
-                                           RowParams{int32_t(layout.width), int32_t(layout.height),
-                                                     layout.channels, layout.integer ? 0u : 1u});
-                       vkCmdDispatch(cmd, groups(layout.height), 1, 1);
-                   })
-               .out;
-
-    struct Columns {
-        BufferHandle in, out;
-    };
-    result.table =
-        graph
-            .addPass<Columns>(
-                "sat columns " + name, PassKind::Compute,
-                [&](PassBuilder& b, Columns& d) {
-                    d.in = b.read(rows, Access::StorageBufferReadCompute);
-                    d.out = b.write(table, Access::StorageBufferWriteCompute);
-                },
-                [this, layout](const PassResources& res, const Columns& d, VkCommandBuffer cmd) {
-                    const bool vectors = layout.channels == 4 || layout.width % 4 == 0;
-                    const uint32_t columns = layout.channels == 4 ? layout.width
-                                             : vectors            ? layout.width / 4
-                                                                  : layout.width;
-                    const VkDescriptorBufferInfo in{res.buffer(d.in), 0, layout.bytes};
-                    const VkDescriptorBufferInfo out{res.buffer(d.out), 0, layout.bytes};
-                    const VkWriteDescriptorSet w[] = {
-                        bufferWrite(0, &in, SSBO), bufferWrite(1, &in, SSBO),
-                        bufferWrite(2, &out, SSBO), bufferWrite(3, &out, SSBO)};
-                    columns_.bind(cmd);
-                    columns_.push(cmd, w);
-                    columns_.pushConstants(
-                        cmd, ColumnParams{int32_t(columns), int32_t(layout.height),
-                                          vectors ? 1u : 0u, layout.integer ? 0u : 1u});
-                    vkCmdDispatch(cmd, groups(columns), 1, 1);
-                })
-            .out;
+    rows = computePass(graph, "sat rows " + name, rows_, &src, {mean}, rows,
+                       {kImage, kOut, kOut, kIn0},
+                       RowParams{int32_t(layout.width), int32_t(layout.height), layout.channels,
+                                 layout.integer ? 0u : 1u},
+                       groups(layout.height));
+    const bool vectors = layout.channels == 4 || layout.width % 4 == 0;
+    const uint32_t columns = layout.channels == 4 ? layout.width
+                             : vectors            ? layout.width / 4
+                                                  : layout.width;
+    result.table = computePass(graph, "sat columns " + name, columns_, nullptr, {rows}, table,
+                               {kIn0, kIn0, kOut, kOut},
+                               ColumnParams{int32_t(columns), int32_t(layout.height),
+                                            vectors ? 1u : 0u, layout.integer ? 0u : 1u},
+                               groups(columns));
     return result;
 }
 
@@ -300,9 +281,8 @@ bool SatGenerator::useStrips(const ImageDesc& desc, const SatLayout& layout) con
 }
 
 // The source image's bytes, tightly packed row-major, in a transient buffer (a transfer).
-BufferHandle SatGenerator::copySourceBytes(RenderGraph& graph, ImageHandle source,
-                                           const ImageDesc& desc, const SatLayout& layout,
-                                           const std::string& name) {
+BufferHandle SatGenerator::copySourceBytes(RenderGraph& graph, const SatSource& src,
+                                           const SatLayout& layout, const std::string& name) {
     const uint32_t texelBytes = layout.channels == 1 ? 1 : 4;
     const VkDeviceSize srcBytes = VkDeviceSize(layout.width) * layout.height * texelBytes;
     BufferHandle bytes = graph.createBuffer(name + " SAT source bytes", {srcBytes, 0});
@@ -314,13 +294,14 @@ BufferHandle SatGenerator::copySourceBytes(RenderGraph& graph, ImageHandle sourc
         .addPass<Copy>(
             "sat copy source " + name, PassKind::Transfer,
             [&](PassBuilder& b, Copy& d) {
-                d.src = b.transferSrc(source, Subresource::mip(0));
+                d.src = b.transferSrc(src.handle, Subresource::mip(0));
                 d.dst = b.write(bytes, Access::TransferDst);
             },
-            [desc](const PassResources& res, const Copy& d, VkCommandBuffer cmd) {
+            [extent = VkExtent3D{layout.width, layout.height, 1}](
+                const PassResources& res, const Copy& d, VkCommandBuffer cmd) {
                 VkBufferImageCopy region{};
                 region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                region.imageExtent = {desc.width, desc.height, 1};
+                region.imageExtent = extent;
                 vkCmdCopyImageToBuffer(cmd, res.image(d.src), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                        res.buffer(d.dst), 1, &region);
             })
@@ -329,82 +310,28 @@ BufferHandle SatGenerator::copySourceBytes(RenderGraph& graph, ImageHandle sourc
 
 // The fast integer path: copy the source's bytes to a buffer (a transfer, ~memcpy), per-row
 // exclusive sums of 32-texel strips, then one pass down each strip writing every entry once.
-BufferHandle SatGenerator::recordStrips(RenderGraph& graph, ImageHandle source,
-                                        const ImageDesc& desc, const SatLayout& layout,
-                                        BufferHandle table, const std::string& name) {
+BufferHandle SatGenerator::recordStrips(RenderGraph& graph, const SatSource& src,
+                                        const SatLayout& layout, BufferHandle table,
+                                        const std::string& name) {
     const StripParams params{int32_t(layout.width), int32_t(layout.height), layout.channels,
                              int32_t((layout.width + 31) / 32)};
+    const BufferHandle bytes = copySourceBytes(graph, src, layout, name);
     const VkDeviceSize offsetBytes =
         VkDeviceSize(params.strips) * layout.height * (layout.channels == 1 ? 4 : 16);
-
-    const BufferHandle bytes = copySourceBytes(graph, source, desc, layout, name);
-
     BufferHandle offsets = graph.createBuffer(name + " SAT strip offsets", {offsetBytes, 0});
-    struct Offsets {
-        BufferHandle src, out;
-    };
-    offsets =
-        graph
-            .addPass<Offsets>(
-                "sat strip offsets " + name, PassKind::Compute,
-                [&](PassBuilder& b, Offsets& d) {
-                    d.src = b.read(bytes, Access::StorageBufferReadCompute);
-                    d.out = b.write(offsets, Access::StorageBufferWriteCompute);
-                },
-                [this, params](const PassResources& res, const Offsets& d, VkCommandBuffer cmd) {
-                    const VkDescriptorBufferInfo src{res.buffer(d.src), 0, VK_WHOLE_SIZE};
-                    const VkDescriptorBufferInfo out{res.buffer(d.out), 0, VK_WHOLE_SIZE};
-                    const VkWriteDescriptorSet w[] = {bufferWrite(0, &src, SSBO),
-                                                      bufferWrite(1, &out, SSBO),
-                                                      bufferWrite(2, &out, SSBO)};
-                    stripOffsets_.bind(cmd);
-                    stripOffsets_.push(cmd, w);
-                    stripOffsets_.pushConstants(cmd, params);
-                    vkCmdDispatch(cmd, groups(uint32_t(params.height)), 1, 1);
-                })
-            .out;
+    offsets = computePass(graph, "sat strip offsets " + name, stripOffsets_, nullptr, {bytes},
+                          offsets, {kIn0, kOut, kOut}, params, groups(layout.height));
 
     // Rows of whole blocks of K strips (R8: 16, RGBA8: 4) take the blocked shaders: a workgroup
     // owns K adjacent strips, so each row step touches K times more contiguous bytes.
     const uint32_t blockK = layout.channels == 1 ? kStripsK : kStrips4K;
-    const bool blocked = layout.width % (32 * blockK) == 0;
-    struct Strips {
-        BufferHandle src, offsets, out;
-    };
-    return graph
-        .addPass<Strips>(
-            "sat strips " + name, PassKind::Compute,
-            [&](PassBuilder& b, Strips& d) {
-                d.src = b.read(bytes, Access::StorageBufferReadCompute);
-                d.offsets = b.read(offsets, Access::StorageBufferReadCompute);
-                d.out = b.write(table, Access::StorageBufferWriteCompute);
-            },
-            [this, params, layout, blocked, blockK](const PassResources& res, const Strips& d,
-                                                    VkCommandBuffer cmd) {
-                const VkDescriptorBufferInfo src{res.buffer(d.src), 0, VK_WHOLE_SIZE};
-                const VkDescriptorBufferInfo off{res.buffer(d.offsets), 0, VK_WHOLE_SIZE};
-                const VkDescriptorBufferInfo out{res.buffer(d.out), 0, layout.bytes};
-                const VkWriteDescriptorSet w[] = {
-                    bufferWrite(0, &src, SSBO), bufferWrite(1, &off, SSBO),
-                    bufferWrite(2, &off, SSBO), bufferWrite(3, &out, SSBO),
-                    bufferWrite(4, &out, SSBO)};
-                if (blocked) {
-                    const VkWriteDescriptorSet wb[] = {bufferWrite(0, &src, SSBO),
-                                                       bufferWrite(1, &off, SSBO),
-                                                       bufferWrite(2, &out, SSBO)};
-                    const Pipeline& p = layout.channels == 1 ? stripsBlocked_ : stripsBlocked4_;
-                    p.bind(cmd);
-                    p.push(cmd, wb);
-                    p.pushConstants(cmd, params);
-                    vkCmdDispatch(cmd, uint32_t(params.strips) / blockK, 1, 1);
-                    return;
-                }
-                strips_.bind(cmd);
-                strips_.push(cmd, w);
-                strips_.pushConstants(cmd, params);
-                vkCmdDispatch(cmd, uint32_t(params.strips), 1, 1);
-            })
-        .out;
+    if (layout.width % (32 * blockK) == 0)
+        return computePass(graph, "sat strips " + name,
+                           layout.channels == 1 ? stripsBlocked_ : stripsBlocked4_, nullptr,
+                           {bytes, offsets}, table, {kIn0, kIn1, kOut}, params,
+                           uint32_t(params.strips) / blockK);
+    return computePass(graph, "sat strips " + name, strips_, nullptr, {bytes, offsets}, table,
+                       {kIn0, kIn1, kIn1, kOut, kOut}, params, uint32_t(params.strips));
 }
 
 } // namespace texel

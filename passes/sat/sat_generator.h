@@ -36,6 +36,8 @@ struct SatLayout {
 // 4096x4096 for 8-bit sources, unsupported format, not a single-layer 2D image).
 SatLayout satLayout(const ImageDesc& source, const std::string& name = "image");
 
+struct SatSource; // sat_generator.cpp: the source as the shaders sample it
+
 class SatGenerator {
   public:
     explicit SatGenerator(Context& ctx);
@@ -54,10 +56,10 @@ class SatGenerator {
 
   private:
     bool useStrips(const ImageDesc& desc, const SatLayout& layout) const;
-    BufferHandle copySourceBytes(RenderGraph& graph, ImageHandle source, const ImageDesc& desc,
-                                 const SatLayout& layout, const std::string& name);
-    BufferHandle recordStrips(RenderGraph& graph, ImageHandle source, const ImageDesc& desc,
-                              const SatLayout& layout, BufferHandle table, const std::string& name);
+    BufferHandle copySourceBytes(RenderGraph& graph, const SatSource& src, const SatLayout& layout,
+                                 const std::string& name);
+    BufferHandle recordStrips(RenderGraph& graph, const SatSource& src, const SatLayout& layout,
+                              BufferHandle table, const std::string& name);
 
     Context& ctx_;
     Pipeline rows_, columns_, meanRows_, meanTotal_;

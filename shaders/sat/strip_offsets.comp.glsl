@@ -3,20 +3,11 @@
 // invocation per row sums each 32-texel strip of its row and stores the exclusive prefix of those
 // sums, offsets[y * strips + s] = sum of texels of row y left of strip s. Sources are 8-bit: one
 // byte (channels = 1) or four (RGBA8, channels = 4) per texel, rows tightly packed.
-layout(local_size_x = 8) in;
+#extension GL_GOOGLE_include_directive : require
+#include "strip_common.inc"
 
-layout(set = 0, binding = 0) readonly buffer Source { uint src[]; };
 layout(set = 0, binding = 1) writeonly buffer Offsets1 { uint offsets1[]; };
 layout(set = 0, binding = 2) writeonly buffer Offsets4 { uvec4 offsets4[]; };
-
-layout(push_constant) uniform Params {
-    int width;
-    int height;
-    uint channels; // 1: width % 4 == 0, four texels per uint; 4: one texel per uint
-    int strips;    // ceil(width / 32)
-} pc;
-
-uvec4 bytes(uint v) { return uvec4(v & 0xffu, (v >> 8) & 0xffu, (v >> 16) & 0xffu, v >> 24); }
 
 void main() {
     int y = int(gl_GlobalInvocationID.x);

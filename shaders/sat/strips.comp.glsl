@@ -5,23 +5,13 @@
 // invocations' sums (no shared memory, no barrier) and the strip's offset from pass 1 give the
 // row prefix R(x, y); a running sum per column gives S(x, y) = sum_{y' <= y} R(x, y'). Each
 // table entry is written once. Channels = 1: one uvec4 store per row and invocation.
-#extension GL_KHR_shader_subgroup_arithmetic : require
-layout(local_size_x = 8) in;
+#extension GL_GOOGLE_include_directive : require
+#include "strip_common.inc"
 
-layout(set = 0, binding = 0) readonly buffer Source { uint src[]; };
 layout(set = 0, binding = 1) readonly buffer Offsets1 { uint offsets1[]; };
 layout(set = 0, binding = 2) readonly buffer Offsets4 { uvec4 offsets4[]; };
 layout(set = 0, binding = 3) writeonly buffer Table1 { uvec4 table1x4[]; }; // 1 channel: 4 texels
 layout(set = 0, binding = 4) writeonly buffer Table4 { uvec4 table4[]; };   // 4 channels: 1 texel
-
-layout(push_constant) uniform Params {
-    int width;
-    int height;
-    uint channels;
-    int strips;
-} pc;
-
-uvec4 bytes(uint v) { return uvec4(v & 0xffu, (v >> 8) & 0xffu, (v >> 16) & 0xffu, v >> 24); }
 
 void main() {
     uint strip = gl_WorkGroupID.x;

@@ -3,23 +3,13 @@
 // full strips), but a workgroup of 8 (one subgroup on lavapipe) owns K adjacent 32-texel strips,
 // so each row step reads 32 * K and writes 128 * K contiguous bytes (llvmpipe's per-lane scalar
 // accesses are much cheaper with that locality than with one 128-byte run per 16 KB row).
-#extension GL_KHR_shader_subgroup_arithmetic : require
-layout(local_size_x = 8) in;
+#extension GL_GOOGLE_include_directive : require
+#include "strip_common.inc"
 
-layout(set = 0, binding = 0) readonly buffer Source { uint src[]; };
 layout(set = 0, binding = 1) readonly buffer Offsets1 { uint offsets1[]; };
 layout(set = 0, binding = 2) writeonly buffer Table1 { uvec4 table1x4[]; };
 
-layout(push_constant) uniform Params {
-    int width;
-    int height;
-    uint channels;
-    int strips;
-} pc;
-
 const uint K = 16u;
-
-uvec4 bytes(uint v) { return uvec4(v & 0xffu, (v >> 8) & 0xffu, (v >> 16) & 0xffu, v >> 24); }
 
 void main() {
     uint strip0 = gl_WorkGroupID.x * K;

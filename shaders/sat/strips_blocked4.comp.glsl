@@ -2,23 +2,13 @@
 // Integer SAT, strip path for RGBA8 with width % (32 * K) == 0: as strips.comp.glsl (channels = 4,
 // full strips), but a workgroup of 8 (one subgroup on lavapipe) owns K adjacent 32-texel strips,
 // so each row step reads 128 * K and writes 512 * K contiguous bytes (see strips_blocked).
-#extension GL_KHR_shader_subgroup_arithmetic : require
-layout(local_size_x = 8) in;
+#extension GL_GOOGLE_include_directive : require
+#include "strip_common.inc"
 
-layout(set = 0, binding = 0) readonly buffer Source { uint src[]; };
 layout(set = 0, binding = 1) readonly buffer Offsets4 { uvec4 offsets4[]; };
 layout(set = 0, binding = 2) writeonly buffer Table4 { uvec4 table4[]; };
 
-layout(push_constant) uniform Params {
-    int width;
-    int height;
-    uint channels;
-    int strips;
-} pc;
-
 const uint K = 4u;
-
-uvec4 bytes(uint v) { return uvec4(v & 0xffu, (v >> 8) & 0xffu, (v >> 16) & 0xffu, v >> 24); }
 
 void main() {
     uint strip0 = gl_WorkGroupID.x * K;
