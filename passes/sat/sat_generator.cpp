@@ -8,14 +8,12 @@
 #include "shaders/sat/mean_total.comp.h"
 #include "shaders/sat/rows.comp.h"
 #include "shaders/sat/strip_offsets.comp.h"
+#include "shaders/sat/strip_offsets_wide.comp.h"
 #include "shaders/sat/strips.comp.h"
-#include "shaders/sat/strips_blocked.comp.h"
-#include "shaders/sat/strips_blocked4.comp.h"
 #include "shaders/sat/strips_lane.comp.h"
 #include "shaders/sat/strips_lane4.comp.h"
-#include <cstdlib>
-#include <cstring>
 
+#include <algorithm>
 #include <memory>
 
 namespace texel {
@@ -43,6 +41,7 @@ struct StripParams {
     int32_t width, height;
     uint32_t channels;
     int32_t strips;
+    int32_t splitRow; // RGBA8 tables: rows from here on are bound as a second buffer range
 };
 struct MeanParams {
     int32_t width, height;
@@ -62,11 +61,6 @@ Pipeline computePipeline(Context& ctx, const char* name, std::span<const uint32_
 constexpr VkDescriptorType SAMPLER = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                            SSBO = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
-// strips_blocked.comp.glsl: K strips of 32 texels per workgroup (keep the two equal).
-constexpr uint32_t kStripsK = 16;
-// strips_blocked4.comp.glsl: the same for RGBA8.
-constexpr uint32_t kStrips4K = 4;
-
 uint32_t groups(uint32_t n) {
     return (n + 7) / 8;
 }
@@ -77,7 +71,14 @@ struct Bind {
     enum Kind { Image, In, Out } kind;
     uint32_t index = 0;
 };
-constexpr Bind kImage{Bind::Image}, kIn0{Bind::In, 0}, kIn1{Bind::In, 1}, kOut{Bind::Out};
+constexpr Bind kImage{Bind::Image}, kIn0{Bind::In, 0}, kIn1{Bind::In, 1}, kOut{Bind::Out},
+    kOutBottom{Bind::Out, 1};
+
+// How the output is bound: its first `bytes`, or (split > 0) bytes [0, split) as kOut and
+// [split, bytes) as kOutBottom — one binding may cover at most maxStorageBufferRange.
+struct OutRange {
+    VkDeviceSize bytes = VK_WHOLE_SIZE, split = 0;
+};
 
 // The shape every SAT compute pass shares: an optional sampled source, storage buffers in, one
 // storage buffer out, push constants, one dispatch of `groupCount` workgroups. Returns the
@@ -85,7 +86,8 @@ constexpr Bind kImage{Bind::Image}, kIn0{Bind::In, 0}, kIn1{Bind::In, 1}, kOut{B
 template <class Params>
 BufferHandle computePass(RenderGraph& graph, const std::string& name, const Pipeline& pipeline,
                          const SatSource* source, std::vector<BufferHandle> in, BufferHandle out,
-                         std::vector<Bind> bindings, Params params, uint32_t groupCount) {
+                         std::vector<Bind> bindings, Params params, uint32_t groupCount,
+                         OutRange outRange = {}) {
     struct Data {
         ImageHandle src;
         std::vector<BufferHandle> in;
@@ -101,8 +103,8 @@ BufferHandle computePass(RenderGraph& graph, const std::string& name, const Pipe
                     d.in.push_back(b.read(h, Access::StorageBufferReadCompute));
                 d.out = b.write(out, Access::StorageBufferWriteCompute);
             },
-            [&pipeline, src, bindings, params, groupCount](const PassResources& res, const Data& d,
-                                                           VkCommandBuffer cmd) {
+            [&pipeline, src, bindings, params, groupCount,
+             outRange](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
                 VkDescriptorImageInfo image{};
                 if (d.src.valid()) {
                     image.sampler = src.sampler;
@@ -120,8 +122,15 @@ BufferHandle computePass(RenderGraph& graph, const std::string& name, const Pipe
                         writes.push_back(imageWrite(i, &image));
                         continue;
                     }
-                    const BufferHandle h = bind.kind == Bind::Out ? d.out : d.in.at(bind.index);
-                    buffers[i] = {res.buffer(h), 0, VK_WHOLE_SIZE};
+                    if (bind.kind == Bind::In) {
+                        buffers[i] = {res.buffer(d.in.at(bind.index)), 0, VK_WHOLE_SIZE};
+                    } else if (outRange.split == 0) {
+                        buffers[i] = {res.buffer(d.out), 0, outRange.bytes};
+                    } else {
+                        const bool bottom = bind.index == 1;
+                        buffers[i] = {res.buffer(d.out), bottom ? outRange.split : 0,
+                                      bottom ? outRange.bytes - outRange.split : outRange.split};
+                    }
                     writes.push_back(bufferWrite(i, &buffers[i], SSBO));
                 }
                 pipeline.bind(cmd);
@@ -191,6 +200,9 @@ SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
     VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
     props.pNext = &sub;
     vkGetPhysicalDeviceProperties2(ctx.physicalDevice(), &props);
+    maxStorageRange_ = props.properties.limits.maxStorageBufferRange;
+    storageAlignment_ =
+        std::max<VkDeviceSize>(1, props.properties.limits.minStorageBufferOffsetAlignment);
     stripsSupported_ = sub.subgroupSize >= 8 &&
                        (sub.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
                        (sub.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT);
@@ -199,13 +211,15 @@ SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
             computePipeline(ctx, "sat strip offsets", spirvOf(spv_sat_strip_offsets_comp),
                             {SSBO, SSBO, SSBO}, sizeof(StripParams));
         strips_ = computePipeline(ctx, "sat strips", spirvOf(spv_sat_strips_comp),
-                                  {SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
-        stripsBlocked_ =
-            computePipeline(ctx, "sat strips blocked", spirvOf(spv_sat_strips_blocked_comp),
+                                  {SSBO, SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
+        stripOffsetsWide_ =
+            computePipeline(ctx, "sat strip offsets wide", spirvOf(spv_sat_strip_offsets_wide_comp),
                             {SSBO, SSBO, SSBO}, sizeof(StripParams));
-        stripsBlocked4_ =
-            computePipeline(ctx, "sat strips blocked rgba8", spirvOf(spv_sat_strips_blocked4_comp),
-                            {SSBO, SSBO, SSBO}, sizeof(StripParams));
+        stripsLane_ = computePipeline(ctx, "sat strips lane", spirvOf(spv_sat_strips_lane_comp),
+                                      {SSBO, SSBO, SSBO}, sizeof(StripParams));
+        stripsLane4_ =
+            computePipeline(ctx, "sat strips lane rgba8", spirvOf(spv_sat_strips_lane4_comp),
+                            {SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
     }
     VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO}; // texelFetch ignores its state
     s.magFilter = s.minFilter = VK_FILTER_NEAREST;
@@ -309,29 +323,46 @@ BufferHandle SatGenerator::copySourceBytes(RenderGraph& graph, const SatSource& 
 }
 
 // The fast integer path: copy the source's bytes to a buffer (a transfer, ~memcpy), per-row
-// exclusive sums of 32-texel strips, then one pass down each strip writing every entry once.
+// exclusive sums of 32-texel strips, then one pass down the strips writing every entry once.
 BufferHandle SatGenerator::recordStrips(RenderGraph& graph, const SatSource& src,
                                         const SatLayout& layout, BufferHandle table,
                                         const std::string& name) {
+    // The table in at most two bindings (4096^2 RGBA8: 256 MB, lavapipe's limit is 128 MB).
+    const VkDeviceSize rowBytes = VkDeviceSize(layout.width) * layout.channels * 4;
+    uint32_t splitRow = layout.height;
+    OutRange out{layout.bytes, 0};
+    if (layout.bytes > maxStorageRange_) {
+        splitRow = uint32_t(maxStorageRange_ / rowBytes);
+        while (splitRow > 0 && (splitRow * rowBytes) % storageAlignment_ != 0)
+            --splitRow;
+        out.split = splitRow * rowBytes;
+        if (splitRow == 0 || layout.bytes - out.split > maxStorageRange_)
+            throw Error("summed-area table of '" + name + "': " + std::to_string(layout.bytes) +
+                        " bytes do not fit two storage-buffer bindings");
+    }
     const StripParams params{int32_t(layout.width), int32_t(layout.height), layout.channels,
-                             int32_t((layout.width + 31) / 32)};
+                             int32_t((layout.width + 31) / 32), int32_t(splitRow)};
     const BufferHandle bytes = copySourceBytes(graph, src, layout, name);
     const VkDeviceSize offsetBytes =
         VkDeviceSize(params.strips) * layout.height * (layout.channels == 1 ? 4 : 16);
     BufferHandle offsets = graph.createBuffer(name + " SAT strip offsets", {offsetBytes, 0});
-    offsets = computePass(graph, "sat strip offsets " + name, stripOffsets_, nullptr, {bytes},
-                          offsets, {kIn0, kOut, kOut}, params, groups(layout.height));
+    // Rows of whole uvec4s (R8: width % 16, RGBA8: width % 4) are read 16 bytes at a time.
+    const bool wideRows = layout.width % (layout.channels == 1 ? 16 : 4) == 0;
+    offsets = computePass(graph, "sat strip offsets " + name,
+                          wideRows ? stripOffsetsWide_ : stripOffsets_, nullptr, {bytes}, offsets,
+                          {kIn0, kOut, kOut}, params, groups(layout.height));
 
-    // Rows of whole blocks of K strips (R8: 16, RGBA8: 4) take the blocked shaders: a workgroup
-    // owns K adjacent strips, so each row step touches K times more contiguous bytes.
-    const uint32_t blockK = layout.channels == 1 ? kStripsK : kStrips4K;
-    if (layout.width % (32 * blockK) == 0)
-        return computePass(graph, "sat strips " + name,
-                           layout.channels == 1 ? stripsBlocked_ : stripsBlocked4_, nullptr,
-                           {bytes, offsets}, table, {kIn0, kIn1, kOut}, params,
-                           uint32_t(params.strips) / blockK);
+    // Rows of whole strips: an invocation per strip (strips_lane*.comp.glsl, no subgroup scan,
+    // uvec4 loads). Otherwise a workgroup per strip with a subgroup scan (strips.comp.glsl).
+    const uint32_t strips = uint32_t(params.strips);
+    if (layout.width % 32 == 0 && layout.channels == 1)
+        return computePass(graph, "sat strips " + name, stripsLane_, nullptr, {bytes, offsets},
+                           table, {kIn0, kIn1, kOut}, params, groups(strips), out);
+    if (layout.width % 32 == 0)
+        return computePass(graph, "sat strips " + name, stripsLane4_, nullptr, {bytes, offsets},
+                           table, {kIn0, kIn1, kOut, kOutBottom}, params, groups(strips), out);
     return computePass(graph, "sat strips " + name, strips_, nullptr, {bytes, offsets}, table,
-                       {kIn0, kIn1, kIn1, kOut, kOut}, params, uint32_t(params.strips));
+                       {kIn0, kIn1, kIn1, kOut, kOut, kOutBottom}, params, strips, out);
 }
 
 } // namespace texel

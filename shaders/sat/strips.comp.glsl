@@ -12,6 +12,17 @@ layout(set = 0, binding = 1) readonly buffer Offsets1 { uint offsets1[]; };
 layout(set = 0, binding = 2) readonly buffer Offsets4 { uvec4 offsets4[]; };
 layout(set = 0, binding = 3) writeonly buffer Table1 { uvec4 table1x4[]; }; // 1 channel: 4 texels
 layout(set = 0, binding = 4) writeonly buffer Table4 { uvec4 table4[]; };   // 4 channels: 1 texel
+layout(set = 0, binding = 5) writeonly buffer Table4Bottom { uvec4 bottom4[]; }; // rows >= split
+
+// 4 channels: entry i (row-major texel index) of the table, split at row pc.splitRow over two
+// bindings (a 4096^2 table is more than maxStorageBufferRange allows one binding).
+void store4(uint i, uvec4 v) {
+    uint first = uint(pc.splitRow) * uint(pc.width);
+    if (i < first)
+        table4[i] = v;
+    else
+        bottom4[i - first] = v;
+}
 
 void main() {
     uint strip = gl_WorkGroupID.x;
@@ -54,10 +65,10 @@ void main() {
             c1 += t1 + before;
             c2 += t2 + before;
             c3 += t3 + before;
-            table4[i] = c0;
-            table4[i + 1u] = c1;
-            table4[i + 2u] = c2;
-            table4[i + 3u] = c3;
+            store4(i, c0);
+            store4(i + 1u, c1);
+            store4(i + 2u, c2);
+            store4(i + 3u, c3);
         }
     } else {
         uvec4 c0 = uvec4(0u), c1 = uvec4(0u), c2 = uvec4(0u), c3 = uvec4(0u);
@@ -73,10 +84,10 @@ void main() {
             c1 += t1 + before;
             c2 += t2 + before;
             c3 += t3 + before;
-            if (x0 < w) table4[i] = c0;
-            if (x0 + 1u < w) table4[i + 1u] = c1;
-            if (x0 + 2u < w) table4[i + 2u] = c2;
-            if (x0 + 3u < w) table4[i + 3u] = c3;
+            if (x0 < w) store4(i, c0);
+            if (x0 + 1u < w) store4(i + 1u, c1);
+            if (x0 + 2u < w) store4(i + 2u, c2);
+            if (x0 + 3u < w) store4(i + 3u, c3);
         }
     }
 }

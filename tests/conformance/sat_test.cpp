@@ -125,6 +125,7 @@ auto satCaseName = [](const auto& info) {
 
 INSTANTIATE_TEST_SUITE_P(Strips, SatIntegerStrips,
                          ::testing::Values(std::make_tuple(4096u, 4096u, VK_FORMAT_R8_UNORM),
+                                           std::make_tuple(4096u, 4096u, VK_FORMAT_R8G8B8A8_UNORM),
                                            std::make_tuple(1024u, 1024u, VK_FORMAT_R8G8B8A8_UNORM),
                                            std::make_tuple(300u, 157u, VK_FORMAT_R8_UNORM),
                                            std::make_tuple(4u, 1u, VK_FORMAT_R8_UNORM),
@@ -132,9 +133,19 @@ INSTANTIATE_TEST_SUITE_P(Strips, SatIntegerStrips,
                                            std::make_tuple(301u, 157u, VK_FORMAT_R8G8B8A8_UNORM),
                                            std::make_tuple(1u, 5u, VK_FORMAT_R8G8B8A8_UNORM),
                                            std::make_tuple(64u, 48u, VK_FORMAT_R8G8B8A8_SRGB),
-                                           // blocked strip shaders (width % 512, % 128)
+                                           // width % 32 == 0: an invocation per strip
+                                           // (strips_lane*), some with a partial last workgroup
                                            std::make_tuple(1536u, 7u, VK_FORMAT_R8_UNORM),
-                                           std::make_tuple(128u, 3u, VK_FORMAT_R8G8B8A8_SRGB)),
+                                           std::make_tuple(96u, 5u, VK_FORMAT_R8_UNORM),
+                                           std::make_tuple(128u, 3u, VK_FORMAT_R8G8B8A8_SRGB),
+                                           std::make_tuple(288u, 4u, VK_FORMAT_R8G8B8A8_UNORM),
+                                           // rows of whole uvec4s, partial last strip (offsets
+                                           // 16 bytes at a time, strips.comp)
+                                           std::make_tuple(48u, 5u, VK_FORMAT_R8_UNORM),
+                                           std::make_tuple(36u, 9u, VK_FORMAT_R8G8B8A8_UNORM),
+                                           // a table over maxStorageBufferRange (128 MB on
+                                           // lavapipe): bound as two ranges, split by rows
+                                           std::make_tuple(4095u, 4096u, VK_FORMAT_R8G8B8A8_UNORM)),
                          satCaseName);
 
 INSTANTIATE_TEST_SUITE_P(Sizes, SatInteger,
