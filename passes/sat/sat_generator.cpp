@@ -12,6 +12,7 @@
 #include "shaders/sat/strips.comp.h"
 #include "shaders/sat/strips_lane.comp.h"
 #include "shaders/sat/strips_lane4.comp.h"
+#include "shaders/sat/strips_wide.comp.h"
 
 #include <algorithm>
 #include <memory>
@@ -57,6 +58,9 @@ Pipeline computePipeline(Context& ctx, const char* name, std::span<const uint32_
     d.pushConstantBytes = pushBytes;
     return createComputePipeline(ctx, d);
 }
+
+// strips_wide.comp.glsl: 128-texel groups per workgroup (keep the two equal).
+constexpr uint32_t kWideGroups = 4;
 
 constexpr VkDescriptorType SAMPLER = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                            SSBO = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -215,6 +219,8 @@ SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
         stripOffsetsWide_ =
             computePipeline(ctx, "sat strip offsets wide", spirvOf(spv_sat_strip_offsets_wide_comp),
                             {SSBO, SSBO, SSBO}, sizeof(StripParams));
+        stripsWide_ = computePipeline(ctx, "sat strips wide", spirvOf(spv_sat_strips_wide_comp),
+                                      {SSBO, SSBO, SSBO}, sizeof(StripParams));
         stripsLane_ = computePipeline(ctx, "sat strips lane", spirvOf(spv_sat_strips_lane_comp),
                                       {SSBO, SSBO, SSBO}, sizeof(StripParams));
         stripsLane4_ =
@@ -352,9 +358,15 @@ BufferHandle SatGenerator::recordStrips(RenderGraph& graph, const SatSource& src
                           wideRows ? stripOffsetsWide_ : stripOffsets_, nullptr, {bytes}, offsets,
                           {kIn0, kOut, kOut}, params, groups(layout.height));
 
-    // Rows of whole strips: an invocation per strip (strips_lane*.comp.glsl, no subgroup scan,
-    // uvec4 loads). Otherwise a workgroup per strip with a subgroup scan (strips.comp.glsl).
+    // R8 rows of whole 512-texel blocks: strips_wide.comp.glsl (a workgroup per block, 16-byte
+    // loads, stores of adjacent invocations adjacent). Other rows of whole strips: an invocation
+    // per strip (strips_lane*.comp.glsl, 16-byte loads, no subgroup scan). Otherwise a workgroup
+    // per strip with a subgroup scan (strips.comp.glsl).
     const uint32_t strips = uint32_t(params.strips);
+    if (layout.width % (128 * kWideGroups) == 0 && layout.channels == 1)
+        return computePass(graph, "sat strips " + name, stripsWide_, nullptr, {bytes, offsets},
+                           table, {kIn0, kIn1, kOut}, params, layout.width / (128 * kWideGroups),
+                           out);
     if (layout.width % 32 == 0 && layout.channels == 1)
         return computePass(graph, "sat strips " + name, stripsLane_, nullptr, {bytes, offsets},
                            table, {kIn0, kIn1, kOut}, params, groups(strips), out);

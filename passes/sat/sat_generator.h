@@ -5,12 +5,13 @@
 // Fast integer path (R8 with width % 4 == 0, RGBA8 UNORM/sRGB, source with TRANSFER_SRC usage,
 // subgroup arithmetic): the source bytes are copied to a buffer, one pass stores each row's
 // exclusive sums of 32-texel strips, and one pass walks down the strips writing each entry once.
-// Widths % 32 == 0: one invocation per strip, 16-byte loads and stores, no subgroup operation
-// (strips_lane*.comp.glsl); other widths: a workgroup of 8 (one subgroup) per strip, 4 texels
-// per invocation, the row prefix by a subgroup scan (strips.comp.glsl). On lavapipe the table's
-// 16-byte stores are most of the time (llvmpipe runs each storage-buffer access as a loop over
-// the 8 lanes). Otherwise two O(n) scans: one invocation per row, then one per column (or per 4
-// columns as a uvec4).
+// R8 widths % 512 == 0: a workgroup of 8 (one subgroup) per 512 texels, 16 per invocation and
+// row, the row prefix by a subgroup scan (strips_wide.comp.glsl); other widths % 32 == 0: one
+// invocation per strip, 16-byte loads and stores, no subgroup operation (strips_lane*); the
+// rest: a workgroup per strip, 4 texels per invocation, a subgroup scan (strips.comp.glsl). On
+// lavapipe the table's 16-byte stores are most of the time (llvmpipe runs each storage-buffer
+// access as a loop over the 8 lanes). Otherwise two O(n) scans: one invocation per row, then one
+// per column (or per 4 columns as a uvec4).
 // - 8-bit sources (R8, R8G8, RGBA8 UNORM, RGBA8 sRGB read as its stored bytes): uint32 sums of
 //   the 0..255 values, exact up to 4096x4096 (255 * 4096^2 < 2^32).
 // - float sources (R16F, R32F, RGBA16F, RGBA32F): float32 sums of (texel - image mean), Hensley
@@ -64,7 +65,8 @@ class SatGenerator {
 
     Context& ctx_;
     Pipeline rows_, columns_, meanRows_, meanTotal_;
-    Pipeline stripOffsets_, stripOffsetsWide_, strips_, stripsLane_, stripsLane4_; // strip path
+    Pipeline stripOffsets_, stripOffsetsWide_, strips_, stripsWide_, stripsLane_,
+        stripsLane4_; // strip path
     bool stripsSupported_ = false;
     VkDeviceSize maxStorageRange_ = 0, storageAlignment_ = 1; // limits of one storage binding
     VkSampler sampler_ = VK_NULL_HANDLE;
