@@ -28,15 +28,22 @@ struct SatSource {
     VkSampler sampler; // texelFetch ignores its state
 };
 
+// Where a buffer bound as Top and Bottom ranges splits (bytes == 0: both are the whole buffer).
+struct SatSplit {
+    VkDeviceSize bytes = 0;
+};
+
 namespace {
 
 struct RowParams {
     int32_t width, height;
     uint32_t channels, floatMode;
+    uint32_t splitWord; // rows/table: 32-bit words from here on are in the bottom binding
 };
 struct ColumnParams {
     int32_t columns, height;
     uint32_t vectors, floatMode;
+    uint32_t splitWord;
 };
 struct StripParams {
     int32_t width, height;
@@ -70,19 +77,17 @@ uint32_t groups(uint32_t n) {
 }
 
 // What one shader binding of a SAT pass sees: the source (sampled), the pass's i-th input
-// buffer, or its output buffer. A buffer may be bound twice (as uint[] and as uvec4[]).
+// buffer, or its output buffer. A buffer may be bound twice (as uint[] and as uvec4[]). Buffers
+// over maxStorageBufferRange (128 MB on lavapipe; a 4096^2 x4 table is 256 MB) are bound as two
+// ranges split at SatSplit::bytes: Top = [0, split), Bottom = [split, end).
 struct Bind {
     enum Kind { Image, In, Out } kind;
     uint32_t index = 0;
+    enum Part { Whole, Top, Bottom } part = Whole;
 };
 constexpr Bind kImage{Bind::Image}, kIn0{Bind::In, 0}, kIn1{Bind::In, 1}, kOut{Bind::Out},
-    kOutBottom{Bind::Out, 1};
-
-// How the output is bound: its first `bytes`, or (split > 0) bytes [0, split) as kOut and
-// [split, bytes) as kOutBottom — one binding may cover at most maxStorageBufferRange.
-struct OutRange {
-    VkDeviceSize bytes = VK_WHOLE_SIZE, split = 0;
-};
+    kIn0Top{Bind::In, 0, Bind::Top}, kIn0Bottom{Bind::In, 0, Bind::Bottom},
+    kOutTop{Bind::Out, 0, Bind::Top}, kOutBottom{Bind::Out, 0, Bind::Bottom};
 
 // The shape every SAT compute pass shares: an optional sampled source, storage buffers in, one
 // storage buffer out, push constants, one dispatch of `groupCount` workgroups. Returns the
@@ -91,7 +96,7 @@ template <class Params>
 BufferHandle computePass(RenderGraph& graph, const std::string& name, const Pipeline& pipeline,
                          const SatSource* source, std::vector<BufferHandle> in, BufferHandle out,
                          std::vector<Bind> bindings, Params params, uint32_t groupCount,
-                         OutRange outRange = {}) {
+                         SatSplit split = {}) {
     struct Data {
         ImageHandle src;
         std::vector<BufferHandle> in;
@@ -108,7 +113,7 @@ BufferHandle computePass(RenderGraph& graph, const std::string& name, const Pipe
                 d.out = b.write(out, Access::StorageBufferWriteCompute);
             },
             [&pipeline, src, bindings, params, groupCount,
-             outRange](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+             split](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
                 VkDescriptorImageInfo image{};
                 if (d.src.valid()) {
                     image.sampler = src.sampler;
@@ -126,15 +131,10 @@ BufferHandle computePass(RenderGraph& graph, const std::string& name, const Pipe
                         writes.push_back(imageWrite(i, &image));
                         continue;
                     }
-                    if (bind.kind == Bind::In) {
-                        buffers[i] = {res.buffer(d.in.at(bind.index)), 0, VK_WHOLE_SIZE};
-                    } else if (outRange.split == 0) {
-                        buffers[i] = {res.buffer(d.out), 0, outRange.bytes};
-                    } else {
-                        const bool bottom = bind.index == 1;
-                        buffers[i] = {res.buffer(d.out), bottom ? outRange.split : 0,
-                                      bottom ? outRange.bytes - outRange.split : outRange.split};
-                    }
+                    const BufferHandle h = bind.kind == Bind::Out ? d.out : d.in.at(bind.index);
+                    buffers[i] = {res.buffer(h), 0, VK_WHOLE_SIZE};
+                    if (split.bytes && bind.part == Bind::Top) buffers[i].range = split.bytes;
+                    if (split.bytes && bind.part == Bind::Bottom) buffers[i].offset = split.bytes;
                     writes.push_back(bufferWrite(i, &buffers[i], SSBO));
                 }
                 pipeline.bind(cmd);
@@ -191,9 +191,10 @@ SatLayout satLayout(const ImageDesc& d, const std::string& name) {
 
 SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
     rows_ = computePipeline(ctx, "sat rows", spirvOf(spv_sat_rows_comp),
-                            {SAMPLER, SSBO, SSBO, SSBO}, sizeof(RowParams));
-    columns_ = computePipeline(ctx, "sat columns", spirvOf(spv_sat_columns_comp),
-                               {SSBO, SSBO, SSBO, SSBO}, sizeof(ColumnParams));
+                            {SAMPLER, SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(RowParams));
+    columns_ =
+        computePipeline(ctx, "sat columns", spirvOf(spv_sat_columns_comp),
+                        {SSBO, SSBO, SSBO, SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(ColumnParams));
     meanRows_ = computePipeline(ctx, "sat mean rows", spirvOf(spv_sat_mean_rows_comp),
                                 {SAMPLER, SSBO}, sizeof(MeanParams));
     meanTotal_ = computePipeline(ctx, "sat mean total", spirvOf(spv_sat_mean_total_comp),
@@ -276,21 +277,40 @@ SatGenerator::Result SatGenerator::record(RenderGraph& graph, ImageHandle source
     }
 
     BufferHandle rows = graph.createBuffer(name + " SAT rows", {layout.bytes, 0});
+    const SatSplit split = splitFor(layout, name);
+    const uint32_t splitWord = split.bytes ? uint32_t(split.bytes / 4) : ~0u;
     rows = computePass(graph, "sat rows " + name, rows_, &src, {mean}, rows,
-                       {kImage, kOut, kOut, kIn0},
+                       {kImage, kOutTop, kOutTop, kIn0, kOutBottom, kOutBottom},
                        RowParams{int32_t(layout.width), int32_t(layout.height), layout.channels,
-                                 layout.integer ? 0u : 1u},
-                       groups(layout.height));
+                                 layout.integer ? 0u : 1u, splitWord},
+                       groups(layout.height), split);
     const bool vectors = layout.channels == 4 || layout.width % 4 == 0;
     const uint32_t columns = layout.channels == 4 ? layout.width
                              : vectors            ? layout.width / 4
                                                   : layout.width;
-    result.table = computePass(graph, "sat columns " + name, columns_, nullptr, {rows}, table,
-                               {kIn0, kIn0, kOut, kOut},
-                               ColumnParams{int32_t(columns), int32_t(layout.height),
-                                            vectors ? 1u : 0u, layout.integer ? 0u : 1u},
-                               groups(columns));
+    result.table = computePass(
+        graph, "sat columns " + name, columns_, nullptr, {rows}, table,
+        {kIn0Top, kIn0Top, kOutTop, kOutTop, kIn0Bottom, kIn0Bottom, kOutBottom, kOutBottom},
+        ColumnParams{int32_t(columns), int32_t(layout.height), vectors ? 1u : 0u,
+                     layout.integer ? 0u : 1u, splitWord},
+        groups(columns), split);
     return result;
+}
+
+// Tables (and the scans' rows buffer, the same size) over one storage binding's range are bound
+// as two ranges split at a row boundary; two always suffice for 8-bit sources (<= 256 MB, the
+// limit is >= 128 MB). Larger float tables are refused.
+SatSplit SatGenerator::splitFor(const SatLayout& layout, const std::string& name) const {
+    if (layout.bytes <= maxStorageRange_) return {};
+    const VkDeviceSize rowBytes = VkDeviceSize(layout.width) * layout.channels * 4;
+    VkDeviceSize rows = maxStorageRange_ / rowBytes;
+    while (rows > 0 && (rows * rowBytes) % storageAlignment_ != 0)
+        --rows;
+    if (rows == 0 || layout.bytes - rows * rowBytes > maxStorageRange_)
+        throw InputError("summed-area table of '" + name + "': " + std::to_string(layout.bytes) +
+                         " bytes are more than two storage-buffer bindings of " +
+                         std::to_string(maxStorageRange_) + " bytes");
+    return {rows * rowBytes};
 }
 
 bool SatGenerator::useStrips(const ImageDesc& desc, const SatLayout& layout) const {
@@ -333,21 +353,11 @@ BufferHandle SatGenerator::copySourceBytes(RenderGraph& graph, const SatSource& 
 BufferHandle SatGenerator::recordStrips(RenderGraph& graph, const SatSource& src,
                                         const SatLayout& layout, BufferHandle table,
                                         const std::string& name) {
-    // The table in at most two bindings (4096^2 RGBA8: 256 MB, lavapipe's limit is 128 MB).
-    const VkDeviceSize rowBytes = VkDeviceSize(layout.width) * layout.channels * 4;
-    uint32_t splitRow = layout.height;
-    OutRange out{layout.bytes, 0};
-    if (layout.bytes > maxStorageRange_) {
-        splitRow = uint32_t(maxStorageRange_ / rowBytes);
-        while (splitRow > 0 && (splitRow * rowBytes) % storageAlignment_ != 0)
-            --splitRow;
-        out.split = splitRow * rowBytes;
-        if (splitRow == 0 || layout.bytes - out.split > maxStorageRange_)
-            throw Error("summed-area table of '" + name + "': " + std::to_string(layout.bytes) +
-                        " bytes do not fit two storage-buffer bindings");
-    }
-    const StripParams params{int32_t(layout.width), int32_t(layout.height), layout.channels,
-                             int32_t((layout.width + 31) / 32), int32_t(splitRow)};
+    const SatSplit split = splitFor(layout, name);
+    const StripParams params{
+        int32_t(layout.width), int32_t(layout.height), layout.channels,
+        int32_t((layout.width + 31) / 32),
+        int32_t(split.bytes ? split.bytes / (VkDeviceSize(layout.width) * 16) : layout.height)};
     const BufferHandle bytes = copySourceBytes(graph, src, layout, name);
     const VkDeviceSize offsetBytes =
         VkDeviceSize(params.strips) * layout.height * (layout.channels == 1 ? 4 : 16);
@@ -365,16 +375,15 @@ BufferHandle SatGenerator::recordStrips(RenderGraph& graph, const SatSource& src
     const uint32_t strips = uint32_t(params.strips);
     if (layout.width % (128 * kWideGroups) == 0 && layout.channels == 1)
         return computePass(graph, "sat strips " + name, stripsWide_, nullptr, {bytes, offsets},
-                           table, {kIn0, kIn1, kOut}, params, layout.width / (128 * kWideGroups),
-                           out);
+                           table, {kIn0, kIn1, kOut}, params, layout.width / (128 * kWideGroups));
     if (layout.width % 32 == 0 && layout.channels == 1)
         return computePass(graph, "sat strips " + name, stripsLane_, nullptr, {bytes, offsets},
-                           table, {kIn0, kIn1, kOut}, params, groups(strips), out);
+                           table, {kIn0, kIn1, kOut}, params, groups(strips));
     if (layout.width % 32 == 0)
         return computePass(graph, "sat strips " + name, stripsLane4_, nullptr, {bytes, offsets},
-                           table, {kIn0, kIn1, kOut, kOutBottom}, params, groups(strips), out);
+                           table, {kIn0, kIn1, kOutTop, kOutBottom}, params, groups(strips), split);
     return computePass(graph, "sat strips " + name, strips_, nullptr, {bytes, offsets}, table,
-                       {kIn0, kIn1, kIn1, kOut, kOut, kOutBottom}, params, strips, out);
+                       {kIn0, kIn1, kIn1, kOutTop, kOutTop, kOutBottom}, params, strips, split);
 }
 
 } // namespace texel

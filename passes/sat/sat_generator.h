@@ -18,6 +18,8 @@
 //   et al. 2005; the mean (vec4) goes to its own buffer. A box sum is then
 //   S(x1,y1) - S(x0,y1) - S(x1,y0) + S(x0,y0) + mean * area.
 // Layout: row-major, `channels` (1 or 4; 2-channel sources use 4) 32-bit values per texel.
+// A table over maxStorageBufferRange (128 MB on lavapipe: 4096^2 x4 is 256 MB) is bound as two
+// ranges split at a row; record() throws InputError for tables over two ranges (large floats).
 //
 //   SatGenerator sat(ctx);
 //   SatLayout layout = satLayout(desc);            // sizes the buffers
@@ -39,6 +41,7 @@ struct SatLayout {
 SatLayout satLayout(const ImageDesc& source, const std::string& name = "image");
 
 struct SatSource; // sat_generator.cpp: the source as the shaders sample it
+struct SatSplit;  // sat_generator.cpp: a buffer bound as two ranges
 
 class SatGenerator {
   public:
@@ -58,6 +61,7 @@ class SatGenerator {
 
   private:
     bool useStrips(const ImageDesc& desc, const SatLayout& layout) const;
+    SatSplit splitFor(const SatLayout& layout, const std::string& name) const;
     BufferHandle copySourceBytes(RenderGraph& graph, const SatSource& src, const SatLayout& layout,
                                  const std::string& name);
     BufferHandle recordStrips(RenderGraph& graph, const SatSource& src, const SatLayout& layout,

@@ -10,13 +10,30 @@ layout(set = 0, binding = 0) uniform sampler2D source;
 layout(set = 0, binding = 1) writeonly buffer Rows4 { uvec4 rows4[]; };
 layout(set = 0, binding = 2) writeonly buffer Rows1 { uint rows1[]; };
 layout(set = 0, binding = 3) readonly buffer Mean { vec4 mean; };
+// Tables over one binding's range: 32-bit words from pc.splitWord on (a row boundary) go here.
+layout(set = 0, binding = 4) writeonly buffer Rows4Bottom { uvec4 rows4b[]; };
+layout(set = 0, binding = 5) writeonly buffer Rows1Bottom { uint rows1b[]; };
 
 layout(push_constant) uniform Params {
     int width;
     int height;
     uint channels; // 1 or 4
     uint floatMode;
+    uint splitWord; // ~0u: one binding
 } pc;
+
+void put4(uint i, uvec4 v) { // i in uvec4s
+    if (i < pc.splitWord / 4u)
+        rows4[i] = v;
+    else
+        rows4b[i - pc.splitWord / 4u] = v;
+}
+void put1(uint i, uint v) {
+    if (i < pc.splitWord)
+        rows1[i] = v;
+    else
+        rows1b[i - pc.splitWord] = v;
+}
 
 uvec4 value(int x, int y) {
     vec4 t = texelFetch(source, ivec2(x, y), 0);
@@ -36,7 +53,7 @@ void main() {
     if (pc.channels == 4u) {
         for (int x = 0; x < pc.width; ++x) {
             acc = add(acc, value(x, y));
-            rows4[row + uint(x)] = acc;
+            put4(row + uint(x), acc);
         }
     } else if ((pc.width & 3) == 0) {
         for (int x = 0; x < pc.width; x += 4) {
@@ -45,12 +62,12 @@ void main() {
                 acc = add(acc, value(x + i, y));
                 v[i] = acc.x;
             }
-            rows4[(row + uint(x)) / 4u] = v;
+            put4((row + uint(x)) / 4u, v);
         }
     } else {
         for (int x = 0; x < pc.width; ++x) {
             acc = add(acc, value(x, y));
-            rows1[row + uint(x)] = acc.x;
+            put1(row + uint(x), acc.x);
         }
     }
 }

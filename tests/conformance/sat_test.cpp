@@ -226,7 +226,10 @@ INSTANTIATE_TEST_SUITE_P(
     Sizes, SatFloat,
     ::testing::Values(std::make_tuple(1024u, 1024u, VK_FORMAT_R32_SFLOAT),
                       std::make_tuple(257u, 129u, VK_FORMAT_R16G16B16A16_SFLOAT),
-                      std::make_tuple(512u, 512u, VK_FORMAT_R32G32B32A32_SFLOAT)),
+                      std::make_tuple(512u, 512u, VK_FORMAT_R32G32B32A32_SFLOAT),
+                      // a table over maxStorageBufferRange (134.6 MB > 128 MiB on lavapipe):
+                      // rows and table bound as two ranges
+                      std::make_tuple(2900u, 2900u, VK_FORMAT_R32G32B32A32_SFLOAT)),
     [](const auto& info) {
         return std::to_string(std::get<0>(info.param)) + "x" +
                std::to_string(std::get<1>(info.param)) + "_" +
