@@ -66,6 +66,8 @@ Pipeline computePipeline(Context& ctx, const char* name, std::span<const uint32_
     return createComputePipeline(ctx, d);
 }
 
+// columns.comp.glsl: 8-column groups of uvec4 columns per workgroup (keep the two equal).
+constexpr uint32_t kColumnGroups = 32;
 // strips_wide.comp.glsl: 128-texel groups per workgroup (keep the two equal).
 constexpr uint32_t kWideGroups = 4;
 
@@ -293,7 +295,7 @@ SatGenerator::Result SatGenerator::record(RenderGraph& graph, ImageHandle source
         {kIn0Top, kIn0Top, kOutTop, kOutTop, kIn0Bottom, kIn0Bottom, kOutBottom, kOutBottom},
         ColumnParams{int32_t(columns), int32_t(layout.height), vectors ? 1u : 0u,
                      layout.integer ? 0u : 1u, splitWord},
-        groups(columns), split);
+        vectors ? (columns + 8 * kColumnGroups - 1) / (8 * kColumnGroups) : groups(columns), split);
     return result;
 }
 

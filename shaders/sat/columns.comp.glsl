@@ -1,6 +1,7 @@
 #version 460
-// SAT pass 2: one invocation per column (or per four columns, as a uvec4, for 1-channel tables
-// with width % 4 == 0) adds the row prefix sums top to bottom: S(x, y) = sum_{y' <= y} R(x, y').
+// SAT pass 2: adds the row prefix sums top to bottom, S(x, y) = sum_{y' <= y} R(x, y'), per
+// uvec4 column (4-channel tables, and 1-channel tables with width % 4 == 0, four columns in one)
+// or per column (other 1-channel tables, one invocation per column).
 layout(local_size_x = 8) in;
 
 layout(set = 0, binding = 0) readonly buffer Rows4 { uvec4 rows4[]; };
@@ -37,37 +38,50 @@ void put1(uint i, uint v) {
         table1b[i - pc.splitWord] = v;
 }
 
+// Vector tables: a workgroup owns K * 8 adjacent uvec4 columns (invocation i: columns i, i + 8,
+// ...), so each row step reads and writes 128 * K contiguous bytes; one column per invocation
+// (128 bytes per row step and workgroup) was ~3x slower on lavapipe.
+const uint K = 32u; // sat_generator.cpp: kColumnGroups
+
 void main() {
-    int x = int(gl_GlobalInvocationID.x);
-    if (x >= pc.columns) return;
     uint stride = uint(pc.columns);
     if (pc.vectors != 0u) {
+        uint x0 = gl_WorkGroupID.x * 8u * K + gl_LocalInvocationID.x;
+        bool full = (gl_WorkGroupID.x + 1u) * 8u * K <= stride; // no column past the edge
         if (pc.floatMode != 0u) {
-            vec4 acc = vec4(0.0);
-            for (uint y = 0u, i = uint(x); y < uint(pc.height); ++y, i += stride) {
-                acc += uintBitsToFloat(get4(i));
-                put4(i, floatBitsToUint(acc));
-            }
+            vec4 acc[K];
+            for (uint k = 0u; k < K; ++k) acc[k] = vec4(0.0);
+            for (uint y = 0u, row = x0; y < uint(pc.height); ++y, row += stride)
+                for (uint k = 0u; k < K; ++k)
+                    if (full || x0 + 8u * k < stride) {
+                        acc[k] += uintBitsToFloat(get4(row + 8u * k));
+                        put4(row + 8u * k, floatBitsToUint(acc[k]));
+                    }
         } else {
-            uvec4 acc = uvec4(0u);
-            for (uint y = 0u, i = uint(x); y < uint(pc.height); ++y, i += stride) {
-                acc += get4(i);
-                put4(i, acc);
-            }
+            uvec4 acc[K];
+            for (uint k = 0u; k < K; ++k) acc[k] = uvec4(0u);
+            for (uint y = 0u, row = x0; y < uint(pc.height); ++y, row += stride)
+                for (uint k = 0u; k < K; ++k)
+                    if (full || x0 + 8u * k < stride) {
+                        acc[k] += get4(row + 8u * k);
+                        put4(row + 8u * k, acc[k]);
+                    }
+        }
+        return;
+    }
+    int x = int(gl_GlobalInvocationID.x);
+    if (x >= pc.columns) return;
+    if (pc.floatMode != 0u) {
+        float acc = 0.0;
+        for (uint y = 0u, i = uint(x); y < uint(pc.height); ++y, i += stride) {
+            acc += uintBitsToFloat(get1(i));
+            put1(i, floatBitsToUint(acc));
         }
     } else {
-        if (pc.floatMode != 0u) {
-            float acc = 0.0;
-            for (uint y = 0u, i = uint(x); y < uint(pc.height); ++y, i += stride) {
-                acc += uintBitsToFloat(get1(i));
-                put1(i, floatBitsToUint(acc));
-            }
-        } else {
-            uint acc = 0u;
-            for (uint y = 0u, i = uint(x); y < uint(pc.height); ++y, i += stride) {
-                acc += get1(i);
-                put1(i, acc);
-            }
+        uint acc = 0u;
+        for (uint y = 0u, i = uint(x); y < uint(pc.height); ++y, i += stride) {
+            acc += get1(i);
+            put1(i, acc);
         }
     }
 }
