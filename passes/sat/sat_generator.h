@@ -10,8 +10,8 @@
 // invocation per strip, 16-byte loads and stores, no subgroup operation (strips_lane*); the
 // rest: a workgroup per strip, 4 texels per invocation, a subgroup scan (strips.comp.glsl). On
 // lavapipe the table's 16-byte stores are most of the time (llvmpipe runs each storage-buffer
-// access as a loop over the 8 lanes). Otherwise two O(n) scans: one invocation per row, then one
-// per column (or per 4 columns as a uvec4).
+// access as a loop over the 8 lanes). Otherwise two O(n) scans: one invocation per row, then
+// down the columns (uvec4 columns, 256 adjacent ones per workgroup, where the layout allows).
 // - 8-bit sources (R8, R8G8, RGBA8 UNORM, RGBA8 sRGB read as its stored bytes): uint32 sums of
 //   the 0..255 values, exact up to 4096x4096 (255 * 4096^2 < 2^32).
 // - float sources (R16F, R32F, RGBA16F, RGBA32F): float32 sums of (texel - image mean), Hensley
