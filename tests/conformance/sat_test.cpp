@@ -150,6 +150,8 @@ INSTANTIATE_TEST_SUITE_P(Strips, SatIntegerStrips,
 
 INSTANTIATE_TEST_SUITE_P(Sizes, SatInteger,
                          ::testing::Values(std::make_tuple(4096u, 4096u, VK_FORMAT_R8_UNORM),
+                                           // rows buffer and table bound as two ranges
+                                           std::make_tuple(4096u, 4096u, VK_FORMAT_R8G8B8A8_UNORM),
                                            std::make_tuple(37u, 23u, VK_FORMAT_R8_UNORM),
                                            std::make_tuple(301u, 157u, VK_FORMAT_R8G8B8A8_UNORM),
                                            std::make_tuple(64u, 48u, VK_FORMAT_R8G8B8A8_SRGB)),
