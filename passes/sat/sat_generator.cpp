@@ -28,9 +28,10 @@ struct SatSource {
     VkSampler sampler; // texelFetch ignores its state
 };
 
-// Where a buffer bound as Top and Bottom ranges splits (bytes == 0: both are the whole buffer).
+// A buffer bound as Top and Bottom ranges: the first `total` bytes (the table may be larger),
+// split at `bytes` (0: no split, Top and Bottom are both [0, total)).
 struct SatSplit {
-    VkDeviceSize bytes = 0;
+    VkDeviceSize bytes = 0, total = VK_WHOLE_SIZE;
 };
 
 namespace {
@@ -135,8 +136,10 @@ BufferHandle computePass(RenderGraph& graph, const std::string& name, const Pipe
                     }
                     const BufferHandle h = bind.kind == Bind::Out ? d.out : d.in.at(bind.index);
                     buffers[i] = {res.buffer(h), 0, VK_WHOLE_SIZE};
+                    if (bind.part != Bind::Whole) buffers[i].range = split.total;
                     if (split.bytes && bind.part == Bind::Top) buffers[i].range = split.bytes;
-                    if (split.bytes && bind.part == Bind::Bottom) buffers[i].offset = split.bytes;
+                    if (split.bytes && bind.part == Bind::Bottom)
+                        buffers[i] = {res.buffer(h), split.bytes, split.total - split.bytes};
                     writes.push_back(bufferWrite(i, &buffers[i], SSBO));
                 }
                 pipeline.bind(cmd);
@@ -303,7 +306,7 @@ SatGenerator::Result SatGenerator::record(RenderGraph& graph, ImageHandle source
 // as two ranges split at a row boundary; two always suffice for 8-bit sources (<= 256 MB, the
 // limit is >= 128 MB). Larger float tables are refused.
 SatSplit SatGenerator::splitFor(const SatLayout& layout, const std::string& name) const {
-    if (layout.bytes <= maxStorageRange_) return {};
+    if (layout.bytes <= maxStorageRange_) return {0, layout.bytes};
     const VkDeviceSize rowBytes = VkDeviceSize(layout.width) * layout.channels * 4;
     VkDeviceSize rows = maxStorageRange_ / rowBytes;
     while (rows > 0 && (rows * rowBytes) % storageAlignment_ != 0)
@@ -312,7 +315,7 @@ SatSplit SatGenerator::splitFor(const SatLayout& layout, const std::string& name
         throw InputError("summed-area table of '" + name + "': " + std::to_string(layout.bytes) +
                          " bytes are more than two storage-buffer bindings of " +
                          std::to_string(maxStorageRange_) + " bytes");
-    return {rows * rowBytes};
+    return {rows * rowBytes, layout.bytes};
 }
 
 bool SatGenerator::useStrips(const ImageDesc& desc, const SatLayout& layout) const {
@@ -377,10 +380,11 @@ BufferHandle SatGenerator::recordStrips(RenderGraph& graph, const SatSource& src
     const uint32_t strips = uint32_t(params.strips);
     if (layout.width % (128 * kWideGroups) == 0 && layout.channels == 1)
         return computePass(graph, "sat strips " + name, stripsWide_, nullptr, {bytes, offsets},
-                           table, {kIn0, kIn1, kOut}, params, layout.width / (128 * kWideGroups));
+                           table, {kIn0, kIn1, kOutTop}, params, layout.width / (128 * kWideGroups),
+                           split);
     if (layout.width % 32 == 0 && layout.channels == 1)
         return computePass(graph, "sat strips " + name, stripsLane_, nullptr, {bytes, offsets},
-                           table, {kIn0, kIn1, kOut}, params, groups(strips));
+                           table, {kIn0, kIn1, kOutTop}, params, groups(strips), split);
     if (layout.width % 32 == 0)
         return computePass(graph, "sat strips " + name, stripsLane4_, nullptr, {bytes, offsets},
                            table, {kIn0, kIn1, kOutTop, kOutBottom}, params, groups(strips), split);

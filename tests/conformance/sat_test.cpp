@@ -11,6 +11,7 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -26,8 +27,9 @@ struct SatRun {
 
 // transferSrc: give the source TRANSFER_SRC usage, which lets 8-bit sources take the fast
 // strip path (passes/sat/sat_generator.h); without it they take the row + column scans.
+// tableBytes: the table buffer's size if larger than the layout needs (the table may be larger).
 SatRun runSat(Context& ctx, Allocator& alloc, const ImageData& src, VkFormat format,
-              bool transferSrc = false) {
+              bool transferSrc = false, VkDeviceSize tableBytes = 0) {
     ImageDesc desc;
     desc.format = format;
     desc.width = src.width;
@@ -38,8 +40,8 @@ SatRun runSat(Context& ctx, Allocator& alloc, const ImageData& src, VkFormat for
     Image image(alloc, desc, "sat source");
     SatRun run;
     run.layout = satLayout(desc, "sat source");
-    Buffer table(alloc, run.layout.bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::Readback,
-                 "sat table");
+    Buffer table(alloc, std::max(run.layout.bytes, tableBytes), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                 MemoryUsage::Readback, "sat table");
     Buffer mean(alloc, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::Readback, "sat mean");
 
     RenderGraph graph;
@@ -237,6 +239,18 @@ INSTANTIATE_TEST_SUITE_P(
                std::to_string(std::get<1>(info.param)) + "_" +
                std::to_string(int(std::get<2>(info.param)));
     });
+
+class SatIntegerStripsLargeBuffer : public GpuTest {};
+
+// A table buffer larger than one storage binding may cover, for a small table: only the table's
+// bytes are bound (any validation message fails the test), and the entries are exact.
+TEST_F(SatIntegerStripsLargeBuffer, TableBufferOverBindingLimit) {
+    const ImageData src = randomU8(512, 64, 1, ColorSpace::Linear, 200, 7);
+    const SatRun gpu =
+        runSat(ctx(), allocator(), src, VK_FORMAT_R8_UNORM, true, VkDeviceSize(160) << 20);
+    const auto ref = satInteger(src);
+    EXPECT_TRUE(std::equal(gpu.table.begin(), gpu.table.end(), ref.begin(), ref.end()));
+}
 
 class SatErrors : public GpuTest {};
 
