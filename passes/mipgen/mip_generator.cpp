@@ -6,12 +6,16 @@
 #include "shaders/mipgen/downsample_lanczos.comp.h"
 #include "shaders/mipgen/downsample_rgba16f.comp.h"
 #include "shaders/mipgen/downsample_rgba16f_even.comp.h"
+#include "shaders/mipgen/downsample_rgba16f_levels3.comp.h"
 #include "shaders/mipgen/downsample_rgba32f.comp.h"
 #include "shaders/mipgen/downsample_rgba32f_even.comp.h"
+#include "shaders/mipgen/downsample_rgba32f_levels3.comp.h"
 #include "shaders/mipgen/downsample_rgba8.comp.h"
 #include "shaders/mipgen/downsample_rgba8_even.comp.h"
+#include "shaders/mipgen/downsample_rgba8_levels3.comp.h"
 #include "shaders/mipgen/downsample_rgba8_srgb.comp.h"
 #include "shaders/mipgen/downsample_rgba8_srgb_even.comp.h"
+#include "shaders/mipgen/downsample_rgba8_srgb_levels3.comp.h"
 
 #include <algorithm>
 #include <memory>
@@ -30,6 +34,10 @@ bool supportedFormat(VkFormat f) {
     return f == VK_FORMAT_R8G8B8A8_SRGB || f == VK_FORMAT_R8G8B8A8_UNORM ||
            f == VK_FORMAT_R16G16B16A16_SFLOAT || f == VK_FORMAT_R32G32B32A32_SFLOAT;
 }
+
+struct Levels3Params {
+    int32_t dstSize[2]; // of the third level written
+};
 
 uint32_t layerCount(const ImageDesc& d) {
     return d.kind == ImageKind::Cube ? 6 : d.layers;
@@ -106,6 +114,34 @@ const Pipeline& MipGenerator::boxPipeline(VkFormat format, bool even) {
     return box_.emplace(key, createComputePipeline(ctx_, d)).first->second;
 }
 
+// The three-levels-per-dispatch box shader of a format (downsample_levels3.inc), made on first use.
+const Pipeline& MipGenerator::levels3Pipeline(VkFormat format) {
+    auto it = levels3_.find(int(format));
+    if (it != levels3_.end()) return it->second;
+    std::span<const uint32_t> code;
+    switch (format) {
+    case VK_FORMAT_R8G8B8A8_SRGB:
+        code = spirvOf(spv_mipgen_downsample_rgba8_srgb_levels3_comp);
+        break;
+    case VK_FORMAT_R8G8B8A8_UNORM:
+        code = spirvOf(spv_mipgen_downsample_rgba8_levels3_comp);
+        break;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        code = spirvOf(spv_mipgen_downsample_rgba16f_levels3_comp);
+        break;
+    default:
+        code = spirvOf(spv_mipgen_downsample_rgba32f_levels3_comp);
+        break;
+    }
+    ComputePipelineDesc d;
+    d.name = "mipgen downsample levels3 " + std::to_string(int(format));
+    d.shader = {code, VK_SHADER_STAGE_COMPUTE_BIT};
+    for (uint32_t b = 0; b < 4; ++b) // the source level, then the three levels written
+        d.bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT});
+    d.pushConstantBytes = sizeof(Levels3Params);
+    return levels3_.emplace(int(format), createComputePipeline(ctx_, d)).first->second;
+}
+
 MipGenerator::~MipGenerator() {
     vkDestroySampler(ctx_.device(), sampler_, nullptr);
 }
@@ -132,71 +168,124 @@ void MipGenerator::requireSupported(const ImageDesc& d, const std::string& name)
         throw InputError(what + "cube faces must be square");
 }
 
+// Three levels per dispatch where the source level's sides are multiples of 8 and three levels
+// remain (box filter); one level per dispatch otherwise.
+bool MipGenerator::takesThreeLevels(const ImageDesc& desc, MipFilter filter, uint32_t level) {
+    const uint32_t sw = std::max(1u, desc.width >> (level - 1)),
+                   sh = std::max(1u, desc.height >> (level - 1));
+    return filter == MipFilter::Box && !perLevelOnly_ && level + 2 < desc.mipLevels &&
+           sw % 8 == 0 && sh % 8 == 0;
+}
+
 ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const ImageDesc& descIn,
                                  MipFilter filter, const std::string& name) {
     ImageDesc desc = descIn;
     requireSupported(desc, name);
     if (desc.mipLevels == 0) desc.mipLevels = fullMipCount(desc.width, desc.height);
     if (desc.kind == ImageKind::Cube) desc.layers = 6;
-    if (desc.mipLevels == 1) return image;
-
     auto views = std::make_shared<StorageViews>(ctx_.device());
-    const bool srgb = isSrgbFormat(desc.format);
+    for (uint32_t level = 1; level < desc.mipLevels;) {
+        if (takesThreeLevels(desc, filter, level)) {
+            image = recordThreeLevels(graph, image, desc, level, views, name);
+            level += 3;
+        } else {
+            image = recordLevel(graph, image, desc, filter, level, views, name);
+            level += 1;
+        }
+    }
+    return image;
+}
+
+ImageHandle MipGenerator::recordThreeLevels(RenderGraph& graph, ImageHandle image,
+                                            const ImageDesc& desc, uint32_t level,
+                                            std::shared_ptr<StorageViews> views,
+                                            const std::string& name) {
     struct Data {
         ImageHandle image;
     };
+    const Pipeline* pipeline = &levels3Pipeline(desc.format);
+    return graph
+        .addPass<Data>(
+            "mipgen box " + name + " levels " + std::to_string(level) + "-" +
+                std::to_string(level + 2),
+            PassKind::Compute,
+            [&](PassBuilder& b, Data& d) {
+                b.storageRead(image, Subresource::mip(level - 1));
+                d.image = b.storageWrite(image, Subresource::mips(level, 3));
+            },
+            [views, desc, level, pipeline](const PassResources& res, const Data& d,
+                                           VkCommandBuffer cmd) {
+                const VkImage img = res.image(d.image);
+                VkDescriptorImageInfo infos[4];
+                VkWriteDescriptorSet writes[4];
+                for (uint32_t i = 0; i < 4; ++i) {
+                    infos[i] = {VK_NULL_HANDLE,
+                                views->level(res.context(), img, desc, level - 1 + i),
+                                VK_IMAGE_LAYOUT_GENERAL};
+                    writes[i] = imageWrite(i, &infos[i], VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+                }
+                const VkExtent2D t = res.extent(d.image, level + 2);
+                const Levels3Params p{{int32_t(t.width), int32_t(t.height)}};
+                pipeline->bind(cmd);
+                pipeline->push(cmd, writes);
+                pipeline->pushConstants(cmd, p);
+                vkCmdDispatch(cmd, (t.width + 7) / 8, t.height, layerCount(desc)); // 8x1 groups
+            })
+        .image;
+}
+
+ImageHandle MipGenerator::recordLevel(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
+                                      MipFilter filter, uint32_t level,
+                                      std::shared_ptr<StorageViews> views,
+                                      const std::string& name) {
+    struct Data {
+        ImageHandle image;
+    };
+    const bool srgb = isSrgbFormat(desc.format);
     const bool lanczos = filter == MipFilter::Lanczos;
-    for (uint32_t level = 1; level < desc.mipLevels; ++level) {
-        const uint32_t sw = std::max(1u, desc.width >> (level - 1)),
-                       sh = std::max(1u, desc.height >> (level - 1));
-        const Pipeline* pipeline =
-            lanczos
-                ? &lanczos_
+    const uint32_t sw = std::max(1u, desc.width >> (level - 1)),
+                   sh = std::max(1u, desc.height >> (level - 1));
+    const Pipeline* pipeline =
+        lanczos ? &lanczos_
                 : &boxPipeline(desc.format, filter == MipFilter::Box && sw % 2 == 0 && sh % 2 == 0);
-        image =
-            graph
-                .addPass<Data>(
-                    "mipgen " + std::string(mipFilterName(filter)) + " " + name + " level " +
-                        std::to_string(level),
-                    PassKind::Compute,
-                    [&](PassBuilder& b, Data& d) {
-                        // Lanczos samples (texelFetch); the box shaders imageLoad with a format.
-                        if (lanczos)
-                            b.sample(image, VK_SHADER_STAGE_COMPUTE_BIT,
-                                     Subresource::mip(level - 1));
-                        else
-                            b.storageRead(image, Subresource::mip(level - 1));
-                        d.image = b.storageWrite(image, Subresource::mip(level));
-                    },
-                    [this, views, desc, level, filter, srgb, lanczos,
-                     pipeline](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-                        const VkImage img = res.image(d.image);
-                        const VkDescriptorImageInfo src{
-                            lanczos ? sampler_ : VK_NULL_HANDLE,
-                            views->level(res.context(), img, desc, level - 1),
-                            lanczos ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
-                                    : VK_IMAGE_LAYOUT_GENERAL};
-                        const VkDescriptorImageInfo dst{
-                            VK_NULL_HANDLE, views->level(res.context(), img, desc, level),
-                            VK_IMAGE_LAYOUT_GENERAL};
-                        const VkWriteDescriptorSet writes[] = {
-                            lanczos ? imageWrite(0, &src)
-                                    : imageWrite(0, &src, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
-                            imageWrite(1, &dst, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)};
-                        const VkExtent2D s = res.extent(d.image, level - 1),
-                                         t = res.extent(d.image, level);
-                        const DownsampleParams p{{int32_t(s.width), int32_t(s.height)},
-                                                 {int32_t(t.width), int32_t(t.height)},
-                                                 uint32_t(filter),
-                                                 srgb ? 1u : 0u};
-                        pipeline->bind(cmd);
-                        pipeline->push(cmd, writes);
-                        pipeline->pushConstants(cmd, p);
-                        vkCmdDispatch(cmd, (t.width + 7) / 8, (t.height + 7) / 8, layerCount(desc));
-                    })
-                .image;
-    }
-    return image;
+    return graph
+        .addPass<Data>(
+            "mipgen " + std::string(mipFilterName(filter)) + " " + name + " level " +
+                std::to_string(level),
+            PassKind::Compute,
+            [&](PassBuilder& b, Data& d) {
+                // Lanczos samples (texelFetch); the box shaders imageLoad with a format.
+                if (lanczos)
+                    b.sample(image, VK_SHADER_STAGE_COMPUTE_BIT, Subresource::mip(level - 1));
+                else
+                    b.storageRead(image, Subresource::mip(level - 1));
+                d.image = b.storageWrite(image, Subresource::mip(level));
+            },
+            [this, views, desc, level, filter, srgb, lanczos,
+             pipeline](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+                const VkImage img = res.image(d.image);
+                const VkDescriptorImageInfo src{lanczos ? sampler_ : VK_NULL_HANDLE,
+                                                views->level(res.context(), img, desc, level - 1),
+                                                lanczos ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
+                                                        : VK_IMAGE_LAYOUT_GENERAL};
+                const VkDescriptorImageInfo dst{VK_NULL_HANDLE,
+                                                views->level(res.context(), img, desc, level),
+                                                VK_IMAGE_LAYOUT_GENERAL};
+                const VkWriteDescriptorSet writes[] = {
+                    lanczos ? imageWrite(0, &src)
+                            : imageWrite(0, &src, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
+                    imageWrite(1, &dst, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)};
+                const VkExtent2D s = res.extent(d.image, level - 1), t = res.extent(d.image, level);
+                const DownsampleParams p{{int32_t(s.width), int32_t(s.height)},
+                                         {int32_t(t.width), int32_t(t.height)},
+                                         uint32_t(filter),
+                                         srgb ? 1u : 0u};
+                pipeline->bind(cmd);
+                pipeline->push(cmd, writes);
+                pipeline->pushConstants(cmd, p);
+                vkCmdDispatch(cmd, (t.width + 7) / 8, (t.height + 7) / 8, layerCount(desc));
+            })
+        .image;
 }
 
 } // namespace texel

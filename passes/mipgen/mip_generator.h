@@ -1,6 +1,6 @@
 #pragma once
 // MipGenerator: fills every mip level of an image from level 0 with compute passes in the
-// render graph (one pass per level, per-mip subresource handles, no hand-written barriers).
+// render graph (per-mip subresource handles, no hand-written barriers).
 // 2D, cube (each face) and 2D-array images; RGBA8 sRGB (decoded, filtered in linear light,
 // re-encoded through a UNORM storage view), RGBA8 UNORM, RGBA16F, RGBA32F; any size (odd
 // dimensions use the 3-tap polyphase box, 1xN and Nx1 go down to 1x1).
@@ -15,8 +15,11 @@
 #include "engine/render/pipeline.h"
 
 #include <map>
+#include <memory>
 
 namespace texel {
+
+class StorageViews;
 
 enum class MipFilter {
     Box,     // the lecture's square (2x2, 3-tap for odd sizes) filter
@@ -34,19 +37,35 @@ class MipGenerator {
     MipGenerator(const MipGenerator&) = delete;
     MipGenerator& operator=(const MipGenerator&) = delete;
 
-    // Adds one compute pass per level 1..mipLevels-1 of `image` (all layers), each reading the
-    // level above; returns the handle after the last. desc.mipLevels = 0 means the full chain.
+    // Adds compute passes filling levels 1..mipLevels-1 of `image` (all layers) from the level
+    // above; returns the handle after the last. desc.mipLevels = 0 means the full chain. Box
+    // chains take three levels per pass where the sizes allow (sides multiples of 8), one per
+    // pass otherwise; both give the same chain of stored levels.
     ImageHandle record(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
                        MipFilter filter = MipFilter::Box, const std::string& name = "image");
+
+    // One level per pass always (the fallback path; for tests and benchmarks).
+    void setPerLevelOnly(bool perLevelOnly) { perLevelOnly_ = perLevelOnly; }
 
     // Throws InputError naming `name` unless record() can handle `desc` on this device.
     void requireSupported(const ImageDesc& desc, const std::string& name) const;
 
   private:
     const Pipeline& boxPipeline(VkFormat format, bool even);
+    const Pipeline& levels3Pipeline(VkFormat format);
+
+    bool takesThreeLevels(const ImageDesc& desc, MipFilter filter, uint32_t level);
+    ImageHandle recordLevel(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
+                            MipFilter filter, uint32_t level, std::shared_ptr<StorageViews> views,
+                            const std::string& name);
+    ImageHandle recordThreeLevels(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
+                                  uint32_t level, std::shared_ptr<StorageViews> views,
+                                  const std::string& name);
 
     Context& ctx_;
-    std::map<int, Pipeline> box_; // box/min/max shaders by format and path, made on first use
+    std::map<int, Pipeline> box_;     // box/min/max shaders by format and path, made on first use
+    std::map<int, Pipeline> levels3_; // three-level box shaders by format
+    bool perLevelOnly_ = false;
     Pipeline lanczos_;
     VkSampler sampler_ = VK_NULL_HANDLE;
 };

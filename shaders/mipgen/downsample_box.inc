@@ -2,8 +2,8 @@
 // build compiles *.glsl only). One mip level from the level above it, every layer
 // (gl_GlobalInvocationID.z = layer). Before including, define:
 //   FMT   the storage format qualifier of the level views: rgba8, rgba16f or rgba32f
-//   SRGB  1: the rgba8 bytes are sRGB codes — decoded by a 256-entry table, filtered in linear
-//         light, re-encoded (IEC 61966-2-1); 0: linear data
+//   SRGB  1: the rgba8 bytes are sRGB codes — decoded, filtered in linear light, re-encoded
+//         (IEC 61966-2-1, srgb.glsl); 0: linear data
 //   EVEN  1: both source dimensions are even and the filter is the box: the plain 2x2 average
 //         (most levels of most textures); 0: the general path below (filterMode 0/2/3).
 // Filters (general path, per axis n source texels -> m = max(1, n/2)):
@@ -13,7 +13,7 @@
 //               n = 1: the texel itself.
 //   2 min / 3 max — over the box filter's taps (conservative height-map bounds).
 // Why this shape (lavapipe, docs/antialiasing.md): format-qualified imageLoad instead of
-// texelFetch through a sampler, a decode table instead of pow(), and one small shader per
+// texelFetch through a sampler, polynomial fits instead of pow(), and one small shader per
 // format and path (llvmpipe pays for a shader's size in every workgroup).
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
@@ -28,43 +28,14 @@ layout(push_constant) uniform Params {
 } pc;
 
 #if SRGB
-// sRGB decode and encode (IEC 61966-2-1) without pow() or a table — both were slow here:
-// llvmpipe makes a dynamically indexed constant array a 256-way branch ladder (it never finished
-// compiling), a table in a storage buffer costs a scalar gather per lane (the chain took 4x the
-// UNORM chain), and pow() is exp2(log2()) per channel. Instead, sqrt range reduction and short
-// Chebyshev fits (monomial coefficients, Horner), branch-free (both sides, then a select); sqrt
-// is the expensive instruction, so as few as the accuracy allows.
-// Decode, c > 0.04045: ((c + 0.055) / 1.055)^2.4 by two degree-6 Chebyshev fits in c, on
-// [0.04045, 0.3) and [0.3, 1] (coefficients picked per lane by a select; no sqrt): max relative
-// error over the 256 codes 8.6e-6 (< 0.001 LSB re-encoded). (One sqrt + one fit measured the same
-// within noise; encode's three sqrts cost about as much as the four texels' decodes.)
-vec3 toLinear(vec3 c) {
-    bvec3 hi = greaterThanEqual(c, vec3(0.3));
-    vec3 h = mix(vec3(-1.05933642), vec3(-1.65306590e-02), hi);
-    h = h * c + mix(vec3(1.60745251), vec3(9.04725417e-02), hi);
-    h = h * c + mix(vec3(-1.22696686), vec3(-2.40831167e-01), hi);
-    h = h * c + mix(vec3(9.55352783e-01), vec3(5.77504694e-01), hi);
-    h = h * c + mix(vec3(4.73355740e-01), vec3(5.64805806e-01), hi);
-    h = h * c + mix(vec3(3.60267758e-02), vec3(2.28882413e-02), hi);
-    h = h * c + mix(vec3(8.38942127e-04), vec3(1.69044756e-03), hi);
-    return mix(h, c * (1.0 / 12.92), lessThanEqual(c, vec3(0.04045)));
-}
-// Encode, l > 0.0031308: 1.055 l^(1/2.4) - 0.055 with l^(5/12) = t^3 * t^(1/3), t = l^(1/8)
-// (three sqrts) in [0.486, 1], t^(1/3) by degree 5: max error over [0.0031308, 1] 3.1e-4 LSB
-// (8-bit code units), float rounding included. The conformance tests measure the whole chain.
-vec3 toSrgb(vec3 l) {
-    vec3 t = sqrt(sqrt(sqrt(l)));
-    vec3 h = ((((0.13560352 * t - 0.63981056) * t + 1.28885281) * t - 1.49176717) * t +
-              1.33167362) * t + 0.37544876;
-    return mix(1.055 * (t * t * t * h) - 0.055, l * 12.92, lessThanEqual(l, vec3(0.0031308)));
-}
+#include "srgb.glsl"
 vec4 load(int x, int y, int layer) {
     vec4 t = imageLoad(srcLevel, ivec3(x, y, layer));
-    return vec4(toLinear(t.rgb), t.a);
+    return vec4(srgbToLinear(t.rgb), t.a);
 }
 vec4 encode(vec4 v) {
     vec3 l = clamp(v.rgb, 0.0, 1.0);
-    return vec4(toSrgb(l), v.a);
+    return vec4(linearToSrgb(l), v.a);
 }
 #else
 vec4 load(int x, int y, int layer) { return imageLoad(srcLevel, ivec3(x, y, layer)); }

@@ -76,9 +76,15 @@ double errorOf(const ImageData& gpu, const ImageData& ref, size_t i) {
 
 class Mipgen : public GpuTest, public ::testing::WithParamInterface<Case> {};
 
-// Runs level-0 upload -> chain (compute or blit) -> readback of every level and layer.
+enum class Chain {
+    Compute,         // MipGenerator as used: three levels per pass where the sizes allow
+    ComputePerLevel, // MipGenerator's one-level-per-pass fallback only
+    Blit,            // the vkCmdBlitImage chain
+};
+
+// Runs level-0 upload -> chain -> readback of every level and layer.
 std::vector<std::vector<ImageData>> generate(Allocator& alloc, Context& ctx, const Case& c,
-                                             const ImageData& level0, bool blit) {
+                                             const ImageData& level0, Chain chain) {
     ImageDesc desc;
     desc.kind = c.kind;
     desc.format = c.format;
@@ -97,7 +103,9 @@ std::vector<std::vector<ImageData>> generate(Allocator& alloc, Context& ctx, con
     ImageHandle h = graph.importImage(c.name, external(image));
     h = uploadLevel0(graph, alloc, staging, h, desc, level0);
     MipGenerator mips(ctx);
-    h = blit ? recordBlitChain(graph, h, desc) : mips.record(graph, h, desc, c.filter, c.name);
+    mips.setPerLevelOnly(chain == Chain::ComputePerLevel);
+    h = chain == Chain::Blit ? recordBlitChain(graph, h, desc)
+                             : mips.record(graph, h, desc, c.filter, c.name);
     std::vector<std::vector<std::unique_ptr<Readback>>> reads(desc.layers);
     for (uint32_t layer = 0; layer < desc.layers; ++layer)
         for (uint32_t m = 0; m < desc.mipLevels; ++m)
@@ -119,7 +127,7 @@ TEST_P(Mipgen, EveryLevelMatchesCpuReference) {
     const ColorSpace cs =
         c.format == VK_FORMAT_R8G8B8A8_SRGB ? ColorSpace::SRGB : ColorSpace::Linear;
     const ImageData level0 = randomLevel0(c.width, c.height * layers, pixelType(c.format), cs, 7);
-    const auto gpu = generate(allocator(), ctx(), Case{c}, level0, false);
+    const auto gpu = generate(allocator(), ctx(), Case{c}, level0, Chain::Compute);
     const MipReduce reduce = c.filter == MipFilter::Box       ? MipReduce::Box
                              : c.filter == MipFilter::Lanczos ? MipReduce::Lanczos2
                              : c.filter == MipFilter::Min     ? MipReduce::Min
@@ -207,8 +215,8 @@ TEST_F(MipgenBlit, DifferenceFromComputeChainIsReported) {
         const ColorSpace cs =
             c.format == VK_FORMAT_R8G8B8A8_SRGB ? ColorSpace::SRGB : ColorSpace::Linear;
         const ImageData level0 = randomLevel0(c.width, c.height, PixelType::U8, cs, 11);
-        const auto compute = generate(allocator(), ctx(), c, level0, false);
-        const auto blit = generate(allocator(), ctx(), c, level0, true);
+        const auto compute = generate(allocator(), ctx(), c, level0, Chain::Compute);
+        const auto blit = generate(allocator(), ctx(), c, level0, Chain::Blit);
         for (size_t m = 1; m < compute[0].size(); ++m) {
             double worst = 0, sum = 0;
             const size_t n = size_t(compute[0][m].width) * compute[0][m].height * 4;
@@ -221,6 +229,48 @@ TEST_F(MipgenBlit, DifferenceFromComputeChainIsReported) {
                 "[ measured ] %s level %zu (%ux%u): blit vs compute max %.0f LSB, mean %.3f LSB\n",
                 c.name, m, compute[0][m].width, compute[0][m].height, worst, sum / n);
         }
+    }
+}
+
+class MipgenPaths : public GpuTest {};
+
+// The three-levels-per-pass shaders round every level to its stored format before the next, so
+// they compute the same chain as the per-level fallback; what differs is lavapipe's format
+// conversions against the shader's own rounding (and, for sRGB, the sampler's decode against the
+// shader's): one LSB for 8-bit formats; for RGBA16F (packHalf2x16 against the store's
+// conversion) as much as the whole-chain limit of the reference test, 4 half ULPs.
+TEST_F(MipgenPaths, ThreeLevelPassesMatchPerLevelChain) {
+    for (const Case& c :
+         {Case{"paths_srgb_64x48", ImageKind::Image2D, VK_FORMAT_R8G8B8A8_SRGB, 64, 48, 1},
+          Case{"paths_srgb_array_24x16x2", ImageKind::Array2D, VK_FORMAT_R8G8B8A8_SRGB, 24, 16, 2},
+          Case{"paths_unorm_64x48", ImageKind::Image2D, VK_FORMAT_R8G8B8A8_UNORM, 64, 48, 1},
+          Case{"paths_f16_cube_16", ImageKind::Cube, VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16, 6},
+          Case{"paths_f32_40x16", ImageKind::Image2D, VK_FORMAT_R32G32B32A32_SFLOAT, 40, 16, 1}}) {
+        const uint32_t layers = c.kind == ImageKind::Cube ? 6 : c.layers;
+        const ColorSpace cs =
+            c.format == VK_FORMAT_R8G8B8A8_SRGB ? ColorSpace::SRGB : ColorSpace::Linear;
+        const ImageData level0 =
+            randomLevel0(c.width, c.height * layers, pixelType(c.format), cs, 5);
+        const auto grouped = generate(allocator(), ctx(), c, level0, Chain::Compute);
+        const auto perLevel = generate(allocator(), ctx(), c, level0, Chain::ComputePerLevel);
+        const PixelType type = pixelType(c.format);
+        const double limit = type == PixelType::F32 ? 1e-6 : type == PixelType::F16 ? 4.0 : 1.0;
+        double worst = 0;
+        size_t differing = 0, total = 0;
+        for (uint32_t layer = 0; layer < layers; ++layer)
+            for (size_t m = 1; m < grouped[layer].size(); ++m) {
+                const size_t n = size_t(grouped[layer][m].width) * grouped[layer][m].height * 4;
+                for (size_t i = 0; i < n; ++i) {
+                    const double e = errorOf(grouped[layer][m], perLevel[layer][m], i);
+                    worst = std::max(worst, e);
+                    differing += e > 0 ? 1 : 0;
+                }
+                total += n;
+            }
+        EXPECT_LE(worst, limit) << c.name;
+        std::printf("[ measured ] %s: three-level passes vs per-level chain: max %.3g, %zu of %zu "
+                    "values differ\n",
+                    c.name, worst, differing, total);
     }
 }
 

@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,10 +29,15 @@ inline Device& device() {
     return d;
 }
 
+// The sum of a run's per-pass GPU times; with TEXEL_BENCH_PASSES set, each pass's time is
+// printed too (for finding the slow one).
 inline double totalMs(const std::vector<PassTiming>& timings) {
     double sum = 0;
-    for (const PassTiming& t : timings)
+    for (const PassTiming& t : timings) {
         sum += t.ms;
+        if (std::getenv("TEXEL_BENCH_PASSES"))
+            std::printf("    %-48s %8.3f ms\n", t.name.c_str(), t.ms);
+    }
     return sum;
 }
 
@@ -69,6 +76,13 @@ inline void memcpyBenchmark(benchmark::State& state) {
 
 inline double readWriteBytesPerMs() {
     return 2.0 * double(size_t(64) << 20) / median("memcpy");
+}
+
+// CPU time of the whole process (every thread, lavapipe's workers included), in ms.
+inline double processCpuMs() {
+    timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
 }
 
 template <class F> double cpuMs(F&& f) {

@@ -4,6 +4,7 @@
 // measured in the same run. GPU times are sums of per-pass timestamps (right for compute and
 // transfer work on lavapipe, LAVAPIPE.md). Prints the ratio table after the benchmarks.
 #include "bench_util.h"
+#include "engine/graph/transient_cache.h"
 #include "engine/io/color.h"
 #include "passes/mipgen/mip_generator.h"
 #include "passes/mipgen/mip_io.h"
@@ -64,17 +65,34 @@ double chainBytes() {
     return bytes;
 }
 
-template <class Record> double runChain(Record&& recordChain) {
+// GPU time (timestamps) of one chain, and the CPU time the process spent on it: lavapipe runs the
+// "GPU" on the CPU's threads, so the CPU time is the work done, which another process loading
+// the machine hardly changes (the GPU time then grows with the wait for a core).
+struct ChainTime {
+    double gpuMs, cpuMs;
+};
+
+template <class Record> ChainTime runChain(Record&& recordChain) {
     Device& d = device();
     MipTarget& t = target();
+    // Transients (e.g. a staging copy of level 0) stay allocated across runs, as in a renderer.
+    static auto transients = std::make_shared<TransientCache>();
     RenderGraph g;
+    g.useTransientCache(transients);
     ImageHandle h = g.importImage("bench mip target", external(t.image),
                                   ImageState::after(Access::SampledFragment));
     h = recordChain(g, h);
     g.exportImage(h, Access::SampledFragment);
     RunOptions options;
     options.timings = true;
-    return totalMs(g.run(d.ctx, d.allocator, options));
+    const double cpu0 = processCpuMs();
+    const double gpu = totalMs(g.run(d.ctx, d.allocator, options));
+    return {gpu, processCpuMs() - cpu0};
+}
+
+void recordChain(benchmark::State& state, const std::string& key, ChainTime t) {
+    record(state, key, t.gpuMs);
+    samples()[key + " cpu"].push_back(t.cpuMs);
 }
 
 void BM_MipComputeBox(benchmark::State& state) {
@@ -84,7 +102,20 @@ void BM_MipComputeBox(benchmark::State& state) {
     };
     runChain(chain); // warm-up: llvmpipe compiles shader variants on first use
     for (auto _ : state)
-        record(state, "compute", runChain(chain));
+        recordChain(state, "compute", runChain(chain));
+}
+
+// The same chain with one dispatch per level (the fallback path for sizes that are not
+// multiples of 8).
+void BM_MipComputeBoxPerLevel(benchmark::State& state) {
+    MipGenerator mips(device().ctx);
+    mips.setPerLevelOnly(true);
+    auto chain = [&](RenderGraph& g, ImageHandle h) {
+        return mips.record(g, h, target().desc, MipFilter::Box, "bench");
+    };
+    runChain(chain);
+    for (auto _ : state)
+        recordChain(state, "compute per level", runChain(chain));
 }
 
 // The same chain of the same bytes read as linear RGBA8 UNORM: no sRGB decode / encode.
@@ -98,7 +129,7 @@ void BM_MipComputeBoxUnorm(benchmark::State& state) {
     };
     runChain(chain);
     for (auto _ : state)
-        record(state, "compute unorm", runChain(chain));
+        recordChain(state, "compute unorm", runChain(chain));
 }
 
 void BM_MipComputeLanczos(benchmark::State& state) {
@@ -108,7 +139,7 @@ void BM_MipComputeLanczos(benchmark::State& state) {
     };
     runChain(chain);
     for (auto _ : state)
-        record(state, "compute lanczos", runChain(chain));
+        recordChain(state, "compute lanczos", runChain(chain));
 }
 
 void BM_MipBlitChain(benchmark::State& state) {
@@ -117,7 +148,7 @@ void BM_MipBlitChain(benchmark::State& state) {
     };
     runChain(chain);
     for (auto _ : state)
-        record(state, "blit", runChain(chain));
+        recordChain(state, "blit", runChain(chain));
 }
 
 // The plain CPU loop: decode by table, 2x2 average in float, encode with linearToSrgb (exact).
@@ -164,9 +195,10 @@ void BM_Memcpy64MiB(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Memcpy64MiB)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
-BENCHMARK(BM_MipComputeBox)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK(BM_MipComputeBoxUnorm)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK(BM_MipBlitChain)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_MipComputeBox)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_MipComputeBoxPerLevel)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_MipComputeBoxUnorm)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_MipBlitChain)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_MipComputeLanczos)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_MipCpuLoop)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
@@ -183,9 +215,16 @@ int main(int argc, char** argv) {
     std::printf(
         "  memcpy bandwidth (read+write)  %.1f GB/s -> bandwidth bound %.2f ms (%.1f MB moved)\n",
         readWriteBytesPerMs() / 1e6, bound, chainBytes() / 1e6);
-    for (const char* k : {"compute", "compute unorm", "blit", "compute lanczos", "cpu"})
-        if (median(k) > 0)
-            std::printf("  %-16s %8.2f ms  = %5.2fx bound  = %5.2fx blit\n", k, median(k),
-                        median(k) / bound, median("blit") > 0 ? median(k) / median("blit") : 0.0);
+    const double blit = median("blit"), blitCpu = median("blit cpu");
+    for (const std::string k :
+         {"compute", "compute per level", "compute unorm", "blit", "compute lanczos", "cpu"}) {
+        if (median(k) <= 0) continue;
+        std::printf("  %-18s %8.2f ms  = %5.2fx bound  = %5.2fx blit", k.c_str(), median(k),
+                    median(k) / bound, blit > 0 ? median(k) / blit : 0.0);
+        if (median(k + " cpu") > 0)
+            std::printf("   | CPU time %7.2f ms = %5.2fx blit's", median(k + " cpu"),
+                        blitCpu > 0 ? median(k + " cpu") / blitCpu : 0.0);
+        std::printf("\n");
+    }
     return 0;
 }
