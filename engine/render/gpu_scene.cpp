@@ -45,7 +45,9 @@ std::unique_ptr<GpuSat> makeSatBuffers(Allocator& allocator, VkDeviceSize tableB
 
 } // namespace
 
-GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene) : scene_(scene) {
+GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
+                   const MipChainRecorder& mips)
+    : scene_(scene) {
     RenderGraph graph;
     Uploader uploader(allocator);
     // Every draw binds a SAT; draws that do not filter with one get this zero placeholder.
@@ -88,8 +90,9 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene) : sce
             desc.mipLevels = 0; // full chain
             desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+            if (mips && mips.takes(desc)) mips.prepare(desc);
             auto image = std::make_unique<Image>(allocator, desc, texName);
-            uploader.uploadImage(graph, *image, data);
+            uploader.uploadImage(graph, *image, data, mips);
             textures_.emplace(texName, std::move(image));
         }
         const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;

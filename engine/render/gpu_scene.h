@@ -5,6 +5,7 @@
 // per-draw constants and mapping uniforms. Uploading runs one
 // render graph of transfer passes; afterwards every resource is in its sampled/vertex state.
 #include "engine/render/frame_data.h"
+#include "engine/render/upload.h"
 #include "engine/resources/buffer.h"
 #include "engine/resources/image.h"
 #include "engine/scene/scene.h"
@@ -43,7 +44,10 @@ struct GpuDraw {
 
 class GpuScene {
   public:
-    GpuScene(Context& ctx, Allocator& allocator, const Scene& scene);
+    // Image textures get their mip chains from `mips` where it takes them (the compute box chain
+    // of passes/mipgen, from FrameRenderer), otherwise from vkCmdBlitImage.
+    GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
+             const MipChainRecorder& mips = {});
 
     const Scene& scene() const { return scene_; }
     const std::vector<GpuDraw>& draws() const { return draws_; }

@@ -99,7 +99,8 @@ BufferHandle Uploader::uploadBuffer(RenderGraph& graph, Buffer& target, const vo
     return d.dst;
 }
 
-ImageHandle Uploader::uploadImage(RenderGraph& graph, Image& target, const ImageData& level0) {
+ImageHandle Uploader::uploadImage(RenderGraph& graph, Image& target, const ImageData& level0,
+                                  const MipChainRecorder& mips) {
     const ImageDesc& desc = target.desc();
     const VkDeviceSize bytes = level0.byteSize();
     // Layers (cube faces) are stacked vertically in level0: height = image height * layers.
@@ -129,6 +130,11 @@ ImageHandle Uploader::uploadImage(RenderGraph& graph, Image& target, const Image
                                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
         });
     image = copy.dst;
+    if (desc.mipLevels > 1 && mips && mips.takes(desc)) {
+        image = mips.record(graph, image, desc, target.name());
+        graph.exportImage(image, Access::SampledFragment);
+        return image;
+    }
 
     // Mip chain by blits: read level i, write level i+1 (per-mip handles, no hand barriers).
     for (uint32_t level = 1; level < desc.mipLevels; ++level) {

@@ -7,6 +7,7 @@
 #include "engine/resources/image.h"
 
 #include <deque>
+#include <functional>
 #include <string>
 
 namespace texel {
@@ -14,6 +15,20 @@ namespace texel {
 // The Vulkan format that holds an ImageData of this type/channels/colour space.
 // 3-channel data has no widely supported format: convert to 4 channels first.
 VkFormat vkFormatFor(const ImageData& image);
+
+// Another way to fill an image's mip chain than blits. The engine cannot depend on passes/, so
+// the compute generator (passes/mipgen) comes in from above as one of these (FrameRenderer
+// supplies it).
+struct MipChainRecorder {
+    // Whether it takes an image of this description (format, kind, size)...
+    std::function<bool(const ImageDesc&)> takes;
+    // ...and what the image then needs beyond SAMPLED | TRANSFER (usage, mutableFormat).
+    std::function<void(ImageDesc&)> prepare;
+    // Records the chain of an image whose level 0 has been written; returns the final handle.
+    std::function<ImageHandle(RenderGraph&, ImageHandle, const ImageDesc&, const std::string&)>
+        record;
+    explicit operator bool() const { return bool(record); }
+};
 
 class Uploader {
   public:
@@ -26,9 +41,11 @@ class Uploader {
 
     // Adds a pass copying `level0` into mip 0 (layers, e.g. cube faces, stacked vertically in
     // `level0`: its height is the image height times the layer count), then, when the image has
-    // more mips, one blit pass per level (linear filter; for sRGB formats the blit filters in
-    // linear space). Returns the final handle.
-    ImageHandle uploadImage(RenderGraph& graph, Image& target, const ImageData& level0);
+    // more mips, the chain: by `mips` when given and it takes the image, else one blit pass per
+    // level (linear filter; for sRGB formats the blit filters in linear space). Returns the
+    // final handle.
+    ImageHandle uploadImage(RenderGraph& graph, Image& target, const ImageData& level0,
+                            const MipChainRecorder& mips = {});
 
   private:
     Buffer& stage(const void* data, VkDeviceSize bytes, const std::string& name);

@@ -146,6 +146,17 @@ MipGenerator::~MipGenerator() {
     vkDestroySampler(ctx_.device(), sampler_, nullptr);
 }
 
+bool MipGenerator::takes(const ImageDesc& d) const {
+    ImageDesc withUsage = d;
+    withUsage.mutableFormat = true;
+    try {
+        requireSupported(withUsage, "");
+        return true;
+    } catch (const InputError&) {
+        return false;
+    }
+}
+
 void MipGenerator::requireSupported(const ImageDesc& d, const std::string& name) const {
     const std::string what = "mip generation of '" + name + "': ";
     if (d.width == 0 || d.height == 0)

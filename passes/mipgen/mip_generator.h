@@ -47,6 +47,10 @@ class MipGenerator {
     // One level per pass always (the fallback path; for tests and benchmarks).
     void setPerLevelOnly(bool perLevelOnly) { perLevelOnly_ = perLevelOnly; }
 
+    // Whether record() takes an image of this format, kind and size (an image made for it also
+    // needs STORAGE usage and, if sRGB, mutableFormat).
+    bool takes(const ImageDesc& desc) const;
+
     // Throws InputError naming `name` unless record() can handle `desc` on this device.
     void requireSupported(const ImageDesc& desc, const std::string& name) const;
 
