@@ -3,7 +3,6 @@
 #include "engine/core/error.h"
 #include "engine/vk/check.h"
 #include "passes/mipgen/storage_views.h"
-#include "shaders/mipgen/downsample_lanczos.comp.h"
 #include "shaders/mipgen/downsample_rgba16f.comp.h"
 #include "shaders/mipgen/downsample_rgba16f_even.comp.h"
 #include "shaders/mipgen/downsample_rgba16f_levels3.comp.h"
@@ -16,6 +15,10 @@
 #include "shaders/mipgen/downsample_rgba8_srgb.comp.h"
 #include "shaders/mipgen/downsample_rgba8_srgb_even.comp.h"
 #include "shaders/mipgen/downsample_rgba8_srgb_levels3.comp.h"
+#include "shaders/mipgen/lanczos_columns.comp.h"
+#include "shaders/mipgen/lanczos_rows_rgba16f.comp.h"
+#include "shaders/mipgen/lanczos_rows_rgba32f.comp.h"
+#include "shaders/mipgen/lanczos_rows_rgba8.comp.h"
 
 #include <algorithm>
 #include <memory>
@@ -67,16 +70,12 @@ MipFilter parseMipFilter(const std::string& name) {
 
 MipGenerator::MipGenerator(Context& ctx) : ctx_(ctx) {
     ComputePipelineDesc d;
-    d.name = "mipgen downsample lanczos";
-    d.shader = {spirvOf(spv_mipgen_downsample_lanczos_comp), VK_SHADER_STAGE_COMPUTE_BIT};
-    d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+    d.name = "mipgen lanczos columns";
+    d.shader = {spirvOf(spv_mipgen_lanczos_columns_comp), VK_SHADER_STAGE_COMPUTE_BIT};
+    d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                   {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
     d.pushConstantBytes = sizeof(DownsampleParams);
-    lanczos_ = createComputePipeline(ctx, d);
-    VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO}; // texelFetch ignores its state
-    s.magFilter = s.minFilter = VK_FILTER_NEAREST;
-    s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    TEXEL_VK(vkCreateSampler(ctx.device(), &s, nullptr, &sampler_));
+    lanczosColumns_ = createComputePipeline(ctx, d);
 }
 
 // The box/min/max shader for a format and path (even: both source sizes even, box filter),
@@ -142,8 +141,92 @@ const Pipeline& MipGenerator::levels3Pipeline(VkFormat format) {
     return levels3_.emplace(int(format), createComputePipeline(ctx_, d)).first->second;
 }
 
-MipGenerator::~MipGenerator() {
-    vkDestroySampler(ctx_.device(), sampler_, nullptr);
+MipGenerator::~MipGenerator() = default;
+
+// The horizontal Lanczos shader for a source format (lanczos_rows.inc), made on first use.
+const Pipeline& MipGenerator::lanczosRowsPipeline(VkFormat format) {
+    auto it = lanczosRows_.find(int(format));
+    if (it != lanczosRows_.end()) return it->second;
+    ComputePipelineDesc d;
+    d.name = "mipgen lanczos rows " + std::to_string(int(format));
+    d.shader = {
+        format == VK_FORMAT_R16G16B16A16_SFLOAT   ? spirvOf(spv_mipgen_lanczos_rows_rgba16f_comp)
+        : format == VK_FORMAT_R32G32B32A32_SFLOAT ? spirvOf(spv_mipgen_lanczos_rows_rgba32f_comp)
+                                                  : spirvOf(spv_mipgen_lanczos_rows_rgba8_comp),
+        VK_SHADER_STAGE_COMPUTE_BIT};
+    d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                  {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
+    d.pushConstantBytes = sizeof(DownsampleParams);
+    return lanczosRows_.emplace(int(format), createComputePipeline(ctx_, d)).first->second;
+}
+
+// One Lanczos level as two passes: rows (source -> linear RGBA32F, m_x x n_y, a transient),
+// then columns (-> the level).
+ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle image,
+                                             const ImageDesc& desc, uint32_t level,
+                                             std::shared_ptr<StorageViews> views,
+                                             const std::string& name) {
+    const uint32_t sw = std::max(1u, desc.width >> (level - 1)),
+                   sh = std::max(1u, desc.height >> (level - 1));
+    const uint32_t tw = std::max(1u, desc.width >> level), th = std::max(1u, desc.height >> level);
+    const DownsampleParams params{{int32_t(sw), int32_t(sh)},
+                                  {int32_t(tw), int32_t(th)},
+                                  uint32_t(MipFilter::Lanczos),
+                                  isSrgbFormat(desc.format) ? 1u : 0u};
+    ImageDesc rowsDesc;
+    rowsDesc.kind = ImageKind::Array2D;
+    rowsDesc.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+    rowsDesc.width = tw;
+    rowsDesc.height = sh;
+    rowsDesc.layers = layerCount(desc);
+    rowsDesc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT; // StorageViews' views
+    const std::string what = "mipgen lanczos " + name + " level " + std::to_string(level);
+    ImageHandle rows = graph.createImage(what + " rows", rowsDesc);
+    struct Data {
+        ImageHandle src, dst;
+    };
+    // Binds the two storage views and dispatches one invocation per texel of `extent`.
+    auto dispatch = [views, params](const Pipeline* pipeline, VkImageView src, VkImageView dst,
+                                    VkExtent2D extent, uint32_t layers, VkCommandBuffer cmd) {
+        const VkDescriptorImageInfo s{VK_NULL_HANDLE, src, VK_IMAGE_LAYOUT_GENERAL},
+            t{VK_NULL_HANDLE, dst, VK_IMAGE_LAYOUT_GENERAL};
+        const VkWriteDescriptorSet writes[] = {imageWrite(0, &s, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
+                                               imageWrite(1, &t, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)};
+        pipeline->bind(cmd);
+        pipeline->push(cmd, writes);
+        pipeline->pushConstants(cmd, params);
+        vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, layers);
+    };
+    const Pipeline* rowsPipeline = &lanczosRowsPipeline(desc.format);
+    rows = graph
+               .addPass<Data>(
+                   what + " rows", PassKind::Compute,
+                   [&](PassBuilder& b, Data& d) {
+                       d.src = b.storageRead(image, Subresource::mip(level - 1));
+                       d.dst = b.storageWrite(rows);
+                   },
+                   [=](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+                       dispatch(rowsPipeline,
+                                views->level(res.context(), res.image(d.src), desc, level - 1),
+                                views->level(res.context(), res.image(d.dst), rowsDesc, 0),
+                                {tw, sh}, rowsDesc.layers, cmd);
+                   })
+               .dst;
+    const Pipeline* columnsPipeline = &lanczosColumns_;
+    return graph
+        .addPass<Data>(
+            what + " columns", PassKind::Compute,
+            [&](PassBuilder& b, Data& d) {
+                d.src = b.storageRead(rows);
+                d.dst = b.storageWrite(image, Subresource::mip(level));
+            },
+            [=](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+                dispatch(columnsPipeline,
+                         views->level(res.context(), res.image(d.src), rowsDesc, 0),
+                         views->level(res.context(), res.image(d.dst), desc, level), {tw, th},
+                         rowsDesc.layers, cmd);
+            })
+        .dst;
 }
 
 bool MipGenerator::takes(const ImageDesc& d) const {
@@ -199,6 +282,9 @@ ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const Im
         if (takesThreeLevels(desc, filter, level)) {
             image = recordThreeLevels(graph, image, desc, level, views, name);
             level += 3;
+        } else if (filter == MipFilter::Lanczos) {
+            image = recordLanczosLevel(graph, image, desc, level, views, name);
+            level += 1;
         } else {
             image = recordLevel(graph, image, desc, filter, level, views, name);
             level += 1;
@@ -245,6 +331,7 @@ ImageHandle MipGenerator::recordThreeLevels(RenderGraph& graph, ImageHandle imag
         .image;
 }
 
+// One box / min / max level per pass (the general shaders handle odd sizes).
 ImageHandle MipGenerator::recordLevel(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
                                       MipFilter filter, uint32_t level,
                                       std::shared_ptr<StorageViews> views,
@@ -253,38 +340,30 @@ ImageHandle MipGenerator::recordLevel(RenderGraph& graph, ImageHandle image, con
         ImageHandle image;
     };
     const bool srgb = isSrgbFormat(desc.format);
-    const bool lanczos = filter == MipFilter::Lanczos;
     const uint32_t sw = std::max(1u, desc.width >> (level - 1)),
                    sh = std::max(1u, desc.height >> (level - 1));
     const Pipeline* pipeline =
-        lanczos ? &lanczos_
-                : &boxPipeline(desc.format, filter == MipFilter::Box && sw % 2 == 0 && sh % 2 == 0);
+        &boxPipeline(desc.format, filter == MipFilter::Box && sw % 2 == 0 && sh % 2 == 0);
     return graph
         .addPass<Data>(
             "mipgen " + std::string(mipFilterName(filter)) + " " + name + " level " +
                 std::to_string(level),
             PassKind::Compute,
             [&](PassBuilder& b, Data& d) {
-                // Lanczos samples (texelFetch); the box shaders imageLoad with a format.
-                if (lanczos)
-                    b.sample(image, VK_SHADER_STAGE_COMPUTE_BIT, Subresource::mip(level - 1));
-                else
-                    b.storageRead(image, Subresource::mip(level - 1));
+                b.storageRead(image, Subresource::mip(level - 1));
                 d.image = b.storageWrite(image, Subresource::mip(level));
             },
-            [this, views, desc, level, filter, srgb, lanczos,
-             pipeline](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            [views, desc, level, filter, srgb, pipeline](const PassResources& res, const Data& d,
+                                                         VkCommandBuffer cmd) {
                 const VkImage img = res.image(d.image);
-                const VkDescriptorImageInfo src{lanczos ? sampler_ : VK_NULL_HANDLE,
+                const VkDescriptorImageInfo src{VK_NULL_HANDLE,
                                                 views->level(res.context(), img, desc, level - 1),
-                                                lanczos ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
-                                                        : VK_IMAGE_LAYOUT_GENERAL};
+                                                VK_IMAGE_LAYOUT_GENERAL};
                 const VkDescriptorImageInfo dst{VK_NULL_HANDLE,
                                                 views->level(res.context(), img, desc, level),
                                                 VK_IMAGE_LAYOUT_GENERAL};
                 const VkWriteDescriptorSet writes[] = {
-                    lanczos ? imageWrite(0, &src)
-                            : imageWrite(0, &src, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
+                    imageWrite(0, &src, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
                     imageWrite(1, &dst, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)};
                 const VkExtent2D s = res.extent(d.image, level - 1), t = res.extent(d.image, level);
                 const DownsampleParams p{{int32_t(s.width), int32_t(s.height)},

@@ -57,6 +57,10 @@ class MipGenerator {
   private:
     const Pipeline& boxPipeline(VkFormat format, bool even);
     const Pipeline& levels3Pipeline(VkFormat format);
+    const Pipeline& lanczosRowsPipeline(VkFormat format);
+    ImageHandle recordLanczosLevel(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
+                                   uint32_t level, std::shared_ptr<StorageViews> views,
+                                   const std::string& name);
 
     bool takesThreeLevels(const ImageDesc& desc, MipFilter filter, uint32_t level);
     ImageHandle recordLevel(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
@@ -70,8 +74,8 @@ class MipGenerator {
     std::map<int, Pipeline> box_;     // box/min/max shaders by format and path, made on first use
     std::map<int, Pipeline> levels3_; // three-level box shaders by format
     bool perLevelOnly_ = false;
-    Pipeline lanczos_;
-    VkSampler sampler_ = VK_NULL_HANDLE;
+    std::map<int, Pipeline> lanczosRows_; // horizontal Lanczos shaders by source format
+    Pipeline lanczosColumns_;
 };
 
 } // namespace texel

@@ -193,6 +193,8 @@ INSTANTIATE_TEST_SUITE_P(
     Filters, Mipgen,
     ::testing::Values(Case{"srgb_lanczos_64", K2D, SRGB, 64, 64, 1, MipFilter::Lanczos},
                       Case{"f32_lanczos_37x21", K2D, F32, 37, 21, 1, MipFilter::Lanczos},
+                      Case{"f16_lanczos_array_20x12x3", ARRAY, F16, 20, 12, 3, MipFilter::Lanczos},
+                      Case{"unorm_lanczos_cube_12", CUBE, UNORM, 12, 12, 6, MipFilter::Lanczos},
                       Case{"unorm_min_37x23", K2D, UNORM, 37, 23, 1, MipFilter::Min},
                       Case{"f32_max_33x20", K2D, F32, 33, 20, 1, MipFilter::Max}),
     [](const auto& info) { return std::string(info.param.name); });
