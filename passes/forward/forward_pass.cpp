@@ -87,6 +87,15 @@ SatGenerator::Result ForwardPass::recordSat(RenderGraph& graph, ImageHandle text
     const std::string name = image.name();
     // The texture's level 0 decoded to linear floats by a same-size NEAREST blit (vkCmdBlitImage
     // converts sRGB to linear on read): the SAT must sum linear values, not sRGB bytes.
+    auto canBlit = [&](VkFormat f, VkFormatFeatureFlags feature) {
+        VkFormatProperties props;
+        vkGetPhysicalDeviceFormatProperties(ctx_.physicalDevice(), f, &props);
+        return (props.optimalTilingFeatures & feature) != 0;
+    };
+    if (!canBlit(image.desc().format, VK_FORMAT_FEATURE_BLIT_SRC_BIT) ||
+        !canBlit(VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_FEATURE_BLIT_DST_BIT))
+        throw InputError("material.filter 'sat': this device cannot blit texture '" + name +
+                         "' into RGBA32F (needed to build its table from linear values)");
     ImageDesc linearDesc{ImageKind::Image2D, VK_FORMAT_R32G32B32A32_SFLOAT, image.desc().width,
                          image.desc().height};
     linearDesc.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
