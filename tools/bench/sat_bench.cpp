@@ -89,10 +89,7 @@ double satGpuMs(SatGenerator& sat, VkFormat format, bool strips,
     RunOptions options;
     options.timings = true;
     const auto timings = g.run(d.ctx, d.allocator, options);
-    if (std::getenv("TEXEL_BENCH_PASSES")) // per-pass GPU times, for finding the slow one
-        for (const PassTiming& t : timings)
-            std::printf("    %-40s %8.2f ms\n", t.name.c_str(), t.ms);
-    return totalMs(timings);
+    return totalMs(timings); // prints each pass with TEXEL_BENCH_PASSES set
 }
 
 // key: the row of the ratio table; strips / warm / floats pick the path and the transients.
