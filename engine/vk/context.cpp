@@ -231,6 +231,7 @@ void Context::createDevice(bool swapchain) {
     features_.geometryShader = have.features.geometryShader;
     features_.samplerAnisotropy = have.features.samplerAnisotropy;
     features_.fillModeNonSolid = have.features.fillModeNonSolid;
+    features_.shaderInt64 = have.features.shaderInt64;
 
     VkPhysicalDeviceVulkan13Features want13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     want13.dynamicRendering = VK_TRUE;
@@ -245,6 +246,7 @@ void Context::createDevice(bool swapchain) {
     want.features.geometryShader = have.features.geometryShader;
     want.features.samplerAnisotropy = have.features.samplerAnisotropy;
     want.features.fillModeNonSolid = have.features.fillModeNonSolid;
+    want.features.shaderInt64 = have.features.shaderInt64;
     want.features.shaderStorageImageWriteWithoutFormat =
         have.features.shaderStorageImageWriteWithoutFormat;
     want.features.shaderStorageImageReadWithoutFormat =

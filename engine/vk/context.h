@@ -28,6 +28,7 @@ struct DeviceFeatures {
     bool geometryShader = false;
     bool samplerAnisotropy = false;
     bool fillModeNonSolid = false;
+    bool shaderInt64 = false; // 64-bit integers in shaders (passes/sat: 8-byte table stores)
     bool timestamps = false;
     float timestampPeriodNs = 1.0f;
     float maxAnisotropy = 1.0f;
