@@ -9,10 +9,13 @@
 #include "shaders/sat/rows.comp.h"
 #include "shaders/sat/strip_offsets.comp.h"
 #include "shaders/sat/strip_offsets_wide.comp.h"
+#include "shaders/sat/strip_offsets_wide64.comp.h"
 #include "shaders/sat/strips.comp.h"
 #include "shaders/sat/strips_lane.comp.h"
 #include "shaders/sat/strips_lane4.comp.h"
+#include "shaders/sat/strips_lane4_64.comp.h"
 #include "shaders/sat/strips_wide.comp.h"
+#include "shaders/sat/strips_wide64.comp.h"
 
 #include <algorithm>
 #include <memory>
@@ -232,6 +235,17 @@ SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
         stripsLane4_ =
             computePipeline(ctx, "sat strips lane rgba8", spirvOf(spv_sat_strips_lane4_comp),
                             {SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
+        if (ctx.features().shaderInt64) {
+            stripOffsetsWide64_ = computePipeline(ctx, "sat strip offsets wide int64",
+                                                  spirvOf(spv_sat_strip_offsets_wide64_comp),
+                                                  {SSBO, SSBO, SSBO}, sizeof(StripParams));
+            stripsWide64_ =
+                computePipeline(ctx, "sat strips wide int64", spirvOf(spv_sat_strips_wide64_comp),
+                                {SSBO, SSBO, SSBO}, sizeof(StripParams));
+            stripsLane4_64_ = computePipeline(ctx, "sat strips lane rgba8 int64",
+                                              spirvOf(spv_sat_strips_lane4_64_comp),
+                                              {SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
+        }
     }
     VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO}; // texelFetch ignores its state
     s.magFilter = s.minFilter = VK_FILTER_NEAREST;
@@ -369,9 +383,14 @@ BufferHandle SatGenerator::recordStrips(RenderGraph& graph, const SatSource& src
     BufferHandle offsets = graph.createBuffer(name + " SAT strip offsets", {offsetBytes, 0});
     // Rows of whole uvec4s (R8: width % 16, RGBA8: width % 4) are read 16 bytes at a time.
     const bool wideRows = layout.width % (layout.channels == 1 ? 16 : 4) == 0;
-    offsets = computePass(graph, "sat strip offsets " + name,
-                          wideRows ? stripOffsetsWide_ : stripOffsets_, nullptr, {bytes}, offsets,
-                          {kIn0, kOut, kOut}, params, groups(layout.height));
+    // 64-bit accesses where the device has them (the *64 pipelines exist only then).
+    const bool access64 = !access32Only_ && ctx_.features().shaderInt64;
+    offsets =
+        computePass(graph, "sat strip offsets " + name,
+                    !wideRows  ? stripOffsets_
+                    : access64 ? stripOffsetsWide64_
+                               : stripOffsetsWide_,
+                    nullptr, {bytes}, offsets, {kIn0, kOut, kOut}, params, groups(layout.height));
 
     // R8 rows of whole 512-texel blocks: strips_wide.comp.glsl (a workgroup per block, 16-byte
     // loads, stores of adjacent invocations adjacent). Other rows of whole strips: an invocation
@@ -379,15 +398,16 @@ BufferHandle SatGenerator::recordStrips(RenderGraph& graph, const SatSource& src
     // per strip with a subgroup scan (strips.comp.glsl).
     const uint32_t strips = uint32_t(params.strips);
     if (layout.width % (128 * kWideGroups) == 0 && layout.channels == 1)
-        return computePass(graph, "sat strips " + name, stripsWide_, nullptr, {bytes, offsets},
-                           table, {kIn0, kIn1, kOutTop}, params, layout.width / (128 * kWideGroups),
-                           split);
+        return computePass(graph, "sat strips " + name, access64 ? stripsWide64_ : stripsWide_,
+                           nullptr, {bytes, offsets}, table, {kIn0, kIn1, kOutTop}, params,
+                           layout.width / (128 * kWideGroups), split);
     if (layout.width % 32 == 0 && layout.channels == 1)
         return computePass(graph, "sat strips " + name, stripsLane_, nullptr, {bytes, offsets},
                            table, {kIn0, kIn1, kOutTop}, params, groups(strips), split);
     if (layout.width % 32 == 0)
-        return computePass(graph, "sat strips " + name, stripsLane4_, nullptr, {bytes, offsets},
-                           table, {kIn0, kIn1, kOutTop, kOutBottom}, params, groups(strips), split);
+        return computePass(graph, "sat strips " + name, access64 ? stripsLane4_64_ : stripsLane4_,
+                           nullptr, {bytes, offsets}, table, {kIn0, kIn1, kOutTop, kOutBottom},
+                           params, groups(strips), split);
     return computePass(graph, "sat strips " + name, strips_, nullptr, {bytes, offsets}, table,
                        {kIn0, kIn1, kIn1, kOutTop, kOutTop, kOutBottom}, params, strips, split);
 }

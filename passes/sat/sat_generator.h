@@ -10,8 +10,10 @@
 // invocation per strip, 16-byte loads and stores, no subgroup operation (strips_lane*); the
 // rest: a workgroup per strip, 4 texels per invocation, a subgroup scan (strips.comp.glsl). On
 // lavapipe the table's 16-byte stores are most of the time (llvmpipe runs each storage-buffer
-// access as a loop over the 8 lanes). Otherwise two O(n) scans: one invocation per row, then
-// down the columns (uvec4 columns, 256 adjacent ones per workgroup, where the layout allows).
+// access as a loop over the 8 lanes, per component). With shaderInt64, strip_offsets_wide,
+// strips_wide and strips_lane4 access 16 bytes as two 64-bit components, not four 32-bit ones
+// (their *64 variants). Otherwise two O(n) scans: one invocation per row, then down the columns
+// (uvec4 columns, 256 adjacent ones per workgroup, where the layout allows).
 // - 8-bit sources (R8, R8G8, RGBA8 UNORM, RGBA8 sRGB read as its stored bytes): uint32 sums of
 //   the 0..255 values, exact up to 4096x4096 (255 * 4096^2 < 2^32).
 // - float sources (R16F, R32F, RGBA16F, RGBA32F): float32 sums of (texel - image mean), Hensley
@@ -59,6 +61,10 @@ class SatGenerator {
     Result record(RenderGraph& graph, ImageHandle source, const ImageDesc& desc, BufferHandle table,
                   BufferHandle mean = {}, const std::string& name = "image");
 
+    // Strip shaders with 32-bit accesses only, even with shaderInt64 (the fallback path; for tests
+    // and benchmarks).
+    void set32BitAccessOnly(bool only) { access32Only_ = only; }
+
   private:
     bool useStrips(const ImageDesc& desc, const SatLayout& layout) const;
     SatSplit splitFor(const SatLayout& layout, const std::string& name) const;
@@ -71,7 +77,9 @@ class SatGenerator {
     Pipeline rows_, columns_, meanRows_, meanTotal_;
     Pipeline stripOffsets_, stripOffsetsWide_, strips_, stripsWide_, stripsLane_,
         stripsLane4_; // strip path
-    bool stripsSupported_ = false;
+    Pipeline stripOffsetsWide64_, stripsWide64_,
+        stripsLane4_64_; // the same with 64-bit accesses (shaderInt64)
+    bool stripsSupported_ = false, access32Only_ = false;
     VkDeviceSize maxStorageRange_ = 0, storageAlignment_ = 1; // limits of one storage binding
     VkSampler sampler_ = VK_NULL_HANDLE;
 };

@@ -5,8 +5,22 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 layout(local_size_x = 8) in;
 
+// ACCESS_64 (the *64 variants, devices with shaderInt64): 16-byte buffer elements are u64vec2,
+// not uvec4: the same bytes in the same place, but two 64-bit accesses instead of four 32-bit
+// ones (llvmpipe runs each component of a storage-buffer access as its own loop over the lanes).
+#ifdef ACCESS_64
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#define VEC16 u64vec2
+VEC16 to16(uvec4 v) { return u64vec2(packUint2x32(v.xy), packUint2x32(v.zw)); }
+uvec4 from16(VEC16 v) { return uvec4(unpackUint2x32(v.x), unpackUint2x32(v.y)); }
+#else
+#define VEC16 uvec4
+VEC16 to16(uvec4 v) { return v; }
+uvec4 from16(VEC16 v) { return v; }
+#endif
+
 #ifdef SOURCE_UVEC4
-layout(set = 0, binding = 0) readonly buffer Source { uvec4 src4[]; };
+layout(set = 0, binding = 0) readonly buffer Source { VEC16 src4[]; }; // read with from16()
 #else
 layout(set = 0, binding = 0) readonly buffer Source { uint src[]; };
 #endif

@@ -23,7 +23,7 @@ void main() {
         uint q = (y * words) / 4u + strip * 2u; // uvec4 of 16 source bytes
         uint t = y * words + strip * 8u;        // uvec4 of 4 table entries
         for (uint j = 0u; j < 2u; ++j) {
-            uvec4 v = src4[q + j];
+            uvec4 v = from16(src4[q + j]);
             for (uint m = 0u; m < 4u; ++m) {
                 uvec4 b = bytes(v[m]);
                 uvec4 prefix = run + uvec4(b.x, b.x + b.y, b.x + b.y + b.z, b.x + b.y + b.z + b.w);

@@ -28,8 +28,9 @@ struct SatRun {
 // transferSrc: give the source TRANSFER_SRC usage, which lets 8-bit sources take the fast
 // strip path (passes/sat/sat_generator.h); without it they take the row + column scans.
 // tableBytes: the table buffer's size if larger than the layout needs (the table may be larger).
+// access32Only: the strip shaders' 32-bit fallback even where the device has shaderInt64.
 SatRun runSat(Context& ctx, Allocator& alloc, const ImageData& src, VkFormat format,
-              bool transferSrc = false, VkDeviceSize tableBytes = 0) {
+              bool transferSrc = false, VkDeviceSize tableBytes = 0, bool access32Only = false) {
     ImageDesc desc;
     desc.format = format;
     desc.width = src.width;
@@ -49,6 +50,7 @@ SatRun runSat(Context& ctx, Allocator& alloc, const ImageData& src, VkFormat for
     ImageHandle h = graph.importImage("sat source", external(image));
     h = uploadLevel0(graph, alloc, staging, h, image.desc(), src);
     SatGenerator sat(ctx);
+    sat.set32BitAccessOnly(access32Only);
     const auto out = sat.record(graph, h, image.desc(),
                                 graph.importBuffer("sat table", table.handle(), table.size()),
                                 graph.importBuffer("sat mean", mean.handle(), 16), "sat source");
@@ -77,14 +79,14 @@ class SatInteger : public GpuTest,
 };
 
 void expectExactIntegerTable(Context& ctx, Allocator& alloc, uint32_t w, uint32_t h,
-                             VkFormat format, bool transferSrc) {
+                             VkFormat format, bool transferSrc, bool access32Only = false) {
     const uint32_t channels = format == VK_FORMAT_R8_UNORM ? 1 : 4;
     // Values 200..255 push the largest sums close to 2^32 at 4096^2.
     const ImageData src = randomU8(
         w, h, channels, format == VK_FORMAT_R8G8B8A8_SRGB ? ColorSpace::SRGB : ColorSpace::Linear,
         200, w + h);
     const auto t0 = std::chrono::steady_clock::now();
-    const SatRun gpu = runSat(ctx, alloc, src, format, transferSrc);
+    const SatRun gpu = runSat(ctx, alloc, src, format, transferSrc, 0, access32Only);
     const auto ref = satInteger(src);
     ASSERT_EQ(gpu.layout.channels, channels);
     ASSERT_EQ(gpu.table.size(), ref.size());
@@ -94,10 +96,13 @@ void expectExactIntegerTable(Context& ctx, Allocator& alloc, uint32_t w, uint32_
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::printf(
-        "[ measured ] integer SAT (%s) %ux%u x%u: %zu of %zu entries differ; largest %llu (2^32 "
+        "[ measured ] integer SAT (%s%s) %ux%u x%u: %zu of %zu entries differ; largest %llu (2^32 "
         "= %llu); %.0f ms incl. CPU reference\n",
-        transferSrc ? "strips" : "scans", w, h, channels, differ, ref.size(),
-        (unsigned long long)ref.back(), 1ull << 32, ms);
+        transferSrc ? "strips" : "scans",
+        !transferSrc                                  ? ""
+        : access32Only || !ctx.features().shaderInt64 ? ", 32-bit accesses only"
+                                                      : ", int64 variants where they apply",
+        w, h, channels, differ, ref.size(), (unsigned long long)ref.back(), 1ull << 32, ms);
     EXPECT_EQ(differ, 0u);
 }
 
@@ -115,6 +120,18 @@ class SatIntegerStrips
 TEST_P(SatIntegerStrips, EqualsCpuTableExactly) {
     const auto [w, h, format] = GetParam();
     expectExactIntegerTable(ctx(), allocator(), w, h, format, true);
+}
+
+// The strip path with 32-bit accesses only (the fallback for devices without shaderInt64; the
+// cases above take the 64-bit variants where the device has the feature, as lavapipe does):
+// strips_wide (R8, width % 512) and strips_lane4 (RGBA8, width % 32; 4096^2 split in two ranges).
+class SatIntegerStrips32
+    : public GpuTest,
+      public ::testing::WithParamInterface<std::tuple<uint32_t, uint32_t, VkFormat>> {};
+
+TEST_P(SatIntegerStrips32, EqualsCpuTableExactly) {
+    const auto [w, h, format] = GetParam();
+    expectExactIntegerTable(ctx(), allocator(), w, h, format, true, true);
 }
 
 auto satCaseName = [](const auto& info) {
@@ -148,6 +165,13 @@ INSTANTIATE_TEST_SUITE_P(Strips, SatIntegerStrips,
                                            // a table over maxStorageBufferRange (128 MB on
                                            // lavapipe): bound as two ranges, split by rows
                                            std::make_tuple(4095u, 4096u, VK_FORMAT_R8G8B8A8_UNORM)),
+                         satCaseName);
+
+INSTANTIATE_TEST_SUITE_P(Strips, SatIntegerStrips32,
+                         ::testing::Values(std::make_tuple(4096u, 4096u, VK_FORMAT_R8_UNORM),
+                                           std::make_tuple(4096u, 4096u, VK_FORMAT_R8G8B8A8_UNORM),
+                                           std::make_tuple(1024u, 8u, VK_FORMAT_R8_UNORM),
+                                           std::make_tuple(288u, 4u, VK_FORMAT_R8G8B8A8_UNORM)),
                          satCaseName);
 
 INSTANTIATE_TEST_SUITE_P(Sizes, SatInteger,
