@@ -3,7 +3,8 @@
 // against a plain single-threaded -O2 CPU scan and the bandwidth bound: source bytes read +
 // table bytes written / memcpy read+write bandwidth of the same run. GPU times are sums of
 // per-pass timestamps (right for compute work on lavapipe). Scratch buffers are reused between
-// runs (a TransientCache, as the frame renderer keeps) except in the "cold transients" row.
+// runs (a TransientCache, as the frame renderer keeps) except in the "cold transients" row. The
+// "32-bit accesses" row forces the strip shaders' fallback (SatGenerator::set32BitAccessOnly).
 #include "bench_util.h"
 #include "engine/graph/transient_cache.h"
 #include "passes/mipgen/mip_io.h"
@@ -94,10 +95,11 @@ double satGpuMs(SatGenerator& sat, VkFormat format, bool strips,
 
 // key: the row of the ratio table; strips / warm / floats pick the path and the transients.
 void runSat(benchmark::State& state, const std::string& key, bool strips, bool warm,
-            bool floats = false) {
+            bool floats = false, bool access32Only = false) {
     const uint32_t channels = uint32_t(state.range(0));
     const VkFormat format = formatOf(channels, floats);
     SatGenerator sat(device().ctx);
+    sat.set32BitAccessOnly(access32Only);
     auto transients = warm ? std::make_shared<TransientCache>() : nullptr;
     satGpuMs(sat, format, strips, transients); // warm-up: pipelines, and the cache if any
     for (auto _ : state)
@@ -107,6 +109,9 @@ void runSat(benchmark::State& state, const std::string& key, bool strips, bool w
 
 void BM_SatCompute(benchmark::State& state) {
     runSat(state, "compute", true, true);
+}
+void BM_SatComputeAccess32(benchmark::State& state) {
+    runSat(state, "compute 32-bit", true, true, false, true);
 }
 void BM_SatComputeColdTransients(benchmark::State& state) {
     runSat(state, "compute cold", true, false);
@@ -121,8 +126,7 @@ void BM_SatFloat(benchmark::State& state) {
 // Plain CPU scan: running row sum plus the row above.
 void BM_SatCpu(benchmark::State& state) {
     const uint32_t c = uint32_t(state.range(0));
-    const uint8_t* src =
-        reinterpret_cast<const uint8_t*>(source(formatOf(c)).data.bytes.data());
+    const uint8_t* src = reinterpret_cast<const uint8_t*>(source(formatOf(c)).data.bytes.data());
     std::vector<uint32_t> sat(size_t(kSize) * kSize * c);
     for (auto _ : state) {
         const double ms = cpuMs([&] {
@@ -153,6 +157,12 @@ BENCHMARK(BM_SatCompute)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(10);
+BENCHMARK(BM_SatComputeAccess32)
+    ->Arg(1)
+    ->Arg(4)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10);
 BENCHMARK(BM_SatComputeColdTransients)
     ->Arg(1)
     ->Arg(4)
@@ -165,7 +175,12 @@ BENCHMARK(BM_SatComputeScans)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
-BENCHMARK(BM_SatFloat)->Arg(1)->Arg(4)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_SatFloat)
+    ->Arg(1)
+    ->Arg(4)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
 BENCHMARK(BM_SatCpu)->Arg(1)->Arg(4)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
 
 } // namespace
@@ -188,9 +203,10 @@ int main(int argc, char** argv) {
         const double bytes = double(kSize) * kSize * c * (1 + 4); // read 8-bit, write uint32
         const double bound = bytes / readWriteBytesPerMs();
         const std::string k = " x" + std::to_string(c);
-        std::printf("  %u channel(s): bound %.2f ms | strips %s | strips, cold transients %s | "
-                    "row+column scans %s | cpu %s\n",
+        std::printf("  %u channel(s): bound %.2f ms | strips %s | strips, 32-bit accesses %s | "
+                    "strips, cold transients %s | row+column scans %s | cpu %s\n",
                     c, bound, ratio("compute" + k, bound).c_str(),
+                    ratio("compute 32-bit" + k, bound).c_str(),
                     ratio("compute cold" + k, bound).c_str(), ratio("scans" + k, bound).c_str(),
                     ratio("cpu" + k, bound).c_str());
     }
