@@ -90,9 +90,11 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
             desc.mipLevels = 0; // full chain
             desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-            if (mips && mips.takes(desc)) mips.prepare(desc);
+            // Decided once: the image is made for the chain that fills it.
+            const bool computeChain = mips && mips.takes(desc);
+            if (computeChain) mips.prepare(desc);
             auto image = std::make_unique<Image>(allocator, desc, texName);
-            uploader.uploadImage(graph, *image, data, mips);
+            uploader.uploadImage(graph, *image, data, computeChain ? mips : MipChainRecorder{});
             textures_.emplace(texName, std::move(image));
         }
         const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;
@@ -103,6 +105,13 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
                 throw InputError("material.filter 'sat': texture '" + texName +
                                  "' has more than 4096x4096 texels");
             const VkDeviceSize bytes = VkDeviceSize(image.desc().width) * image.desc().height * 16;
+            // The forward pass reads the table through one storage-buffer binding.
+            if (bytes > ctx.features().maxStorageBufferRange)
+                throw InputError("material.filter 'sat': the table of texture '" + texName + "' (" +
+                                 std::to_string(bytes >> 20) +
+                                 " MiB) exceeds this device's storage-buffer range of " +
+                                 std::to_string(ctx.features().maxStorageBufferRange >> 20) +
+                                 " MiB");
             sats_.emplace(texName, makeSatBuffers(allocator, bytes, texName));
         }
         const MappingUniforms mapping = makeMappingUniforms(instance.material);

@@ -3,7 +3,8 @@
 // sampled images with full mip chains (function textures are evaluated in the shader; "baked:"
 // textures are generated images), summed-area tables of the images a `sat` material uses, and the
 // per-draw constants and mapping uniforms. Uploading runs one
-// render graph of transfer passes; afterwards every resource is in its sampled/vertex state.
+// render graph (transfer passes, and compute passes for mip chains); afterwards every resource is
+// in its sampled/vertex state.
 #include "engine/render/frame_data.h"
 #include "engine/render/upload.h"
 #include "engine/resources/buffer.h"

@@ -130,7 +130,7 @@ ImageHandle Uploader::uploadImage(RenderGraph& graph, Image& target, const Image
                                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
         });
     image = copy.dst;
-    if (desc.mipLevels > 1 && mips && mips.takes(desc)) {
+    if (desc.mipLevels > 1 && mips) {
         image = mips.record(graph, image, desc, target.name());
         graph.exportImage(image, Access::SampledFragment);
         return image;

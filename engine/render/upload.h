@@ -27,7 +27,7 @@ struct MipChainRecorder {
     // Records the chain of an image whose level 0 has been written; returns the final handle.
     std::function<ImageHandle(RenderGraph&, ImageHandle, const ImageDesc&, const std::string&)>
         record;
-    explicit operator bool() const { return bool(record); }
+    explicit operator bool() const { return takes && prepare && record; }
 };
 
 class Uploader {
@@ -41,9 +41,9 @@ class Uploader {
 
     // Adds a pass copying `level0` into mip 0 (layers, e.g. cube faces, stacked vertically in
     // `level0`: its height is the image height times the layer count), then, when the image has
-    // more mips, the chain: by `mips` when given and it takes the image, else one blit pass per
-    // level (linear filter; for sRGB formats the blit filters in linear space). Returns the
-    // final handle.
+    // more mips, the chain: by `mips` when given (the image made for it: see
+    // MipChainRecorder), else one blit pass per level (linear filter; for sRGB formats the blit
+    // filters in linear space). Returns the final handle.
     ImageHandle uploadImage(RenderGraph& graph, Image& target, const ImageData& level0,
                             const MipChainRecorder& mips = {});
 

@@ -193,6 +193,7 @@ void Context::pickPhysicalDevice(const std::string& wanted) {
     features_.nonCoherentAtomSize = limits.nonCoherentAtomSize;
     features_.minUniformBufferOffsetAlignment = limits.minUniformBufferOffsetAlignment;
     features_.minStorageBufferOffsetAlignment = limits.minStorageBufferOffsetAlignment;
+    features_.maxStorageBufferRange = limits.maxStorageBufferRange;
 }
 
 void Context::createDevice(bool swapchain) {
@@ -232,6 +233,7 @@ void Context::createDevice(bool swapchain) {
     features_.samplerAnisotropy = have.features.samplerAnisotropy;
     features_.fillModeNonSolid = have.features.fillModeNonSolid;
     features_.shaderInt64 = have.features.shaderInt64;
+    features_.storageImageWriteWithoutFormat = have.features.shaderStorageImageWriteWithoutFormat;
 
     VkPhysicalDeviceVulkan13Features want13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     want13.dynamicRendering = VK_TRUE;

@@ -29,6 +29,7 @@ struct DeviceFeatures {
     bool samplerAnisotropy = false;
     bool fillModeNonSolid = false;
     bool shaderInt64 = false; // 64-bit integers in shaders (passes/sat: 8-byte table stores)
+    bool storageImageWriteWithoutFormat = false; // passes/mipgen's Lanczos columns
     bool timestamps = false;
     float timestampPeriodNs = 1.0f;
     float maxAnisotropy = 1.0f;
@@ -39,6 +40,7 @@ struct DeviceFeatures {
     VkDeviceSize nonCoherentAtomSize = 1;
     VkDeviceSize minUniformBufferOffsetAlignment = 1;
     VkDeviceSize minStorageBufferOffsetAlignment = 1;
+    VkDeviceSize maxStorageBufferRange = 0;
 };
 
 class Context {

@@ -1,6 +1,7 @@
 #include "passes/frame/frame_renderer.h"
 
 #include "engine/render/upload.h"
+#include "passes/mipgen/mip_generator.h"
 
 namespace texel {
 
@@ -8,19 +9,18 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
                              VkFormat displayFormat)
     : ctx_(ctx), allocator_(allocator), samplers_(ctx),
       technique_(findTechnique(scene.technique).create(ctx, samplers_)),
-      tonemap_(ctx, samplers_, displayFormat), mipGenerator_(ctx), camera_(scene.camera),
+      tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera),
       frameBuffer_(allocator, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                    MemoryUsage::Upload, "frame uniforms") {
     // Scene textures get the compute box chain (exact box weights for odd sizes, sRGB averaged in
     // linear light) wherever passes/mipgen takes them; the rest keep blits.
+    // GpuScene runs its upload graph before it returns, so the generator can be local.
+    MipGenerator mipGenerator(ctx);
     MipChainRecorder mips;
-    mips.takes = [this](const ImageDesc& d) { return mipGenerator_.takes(d); };
-    mips.prepare = [](ImageDesc& d) {
-        d.usage |= VK_IMAGE_USAGE_STORAGE_BIT;
-        d.mutableFormat = true; // sRGB levels are written through UNORM views
-    };
-    mips.record = [this](RenderGraph& g, ImageHandle h, const ImageDesc& d, const std::string& n) {
-        return mipGenerator_.record(g, h, d, MipFilter::Box, n);
+    mips.takes = [&](const ImageDesc& d) { return mipGenerator.takes(d); };
+    mips.prepare = MipGenerator::prepareImage;
+    mips.record = [&](RenderGraph& g, ImageHandle h, const ImageDesc& d, const std::string& n) {
+        return mipGenerator.record(g, h, d, MipFilter::Box, n);
     };
     gpuScene_ = std::make_unique<GpuScene>(ctx, allocator, scene, mips);
 }

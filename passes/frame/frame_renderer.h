@@ -5,7 +5,6 @@
 #include "engine/graph/render_graph.h"
 #include "engine/graph/transient_cache.h"
 #include "engine/render/gpu_scene.h"
-#include "passes/mipgen/mip_generator.h"
 #include "passes/technique.h"
 #include "passes/tonemap/tonemap_pass.h"
 
@@ -56,7 +55,6 @@ class FrameRenderer {
     std::unique_ptr<GpuScene> gpuScene_;
     std::unique_ptr<Technique> technique_;
     TonemapPass tonemap_;
-    MipGenerator mipGenerator_; // scene textures' mip chains
     Camera camera_;
     Buffer frameBuffer_;
     // Frames reuse their transient images instead of re-creating them.

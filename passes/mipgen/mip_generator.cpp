@@ -1,7 +1,6 @@
 #include "passes/mipgen/mip_generator.h"
 
 #include "engine/core/error.h"
-#include "engine/vk/check.h"
 #include "passes/mipgen/storage_views.h"
 #include "shaders/mipgen/downsample_rgba16f.comp.h"
 #include "shaders/mipgen/downsample_rgba16f_even.comp.h"
@@ -68,14 +67,24 @@ MipFilter parseMipFilter(const std::string& name) {
     throw InputError("mip filter '" + name + "' is not one of box, lanczos, min, max");
 }
 
-MipGenerator::MipGenerator(Context& ctx) : ctx_(ctx) {
+MipGenerator::MipGenerator(Context& ctx) : ctx_(ctx) {}
+
+void MipGenerator::prepareImage(ImageDesc& desc) {
+    desc.usage |= VK_IMAGE_USAGE_STORAGE_BIT;
+    if (isSrgbFormat(desc.format)) desc.mutableFormat = true; // written through UNORM views
+}
+
+// The vertical Lanczos shader (one for every format: it stores without a format), on first use.
+const Pipeline& MipGenerator::lanczosColumnsPipeline() {
+    if (lanczosColumns_) return *lanczosColumns_;
     ComputePipelineDesc d;
     d.name = "mipgen lanczos columns";
     d.shader = {spirvOf(spv_mipgen_lanczos_columns_comp), VK_SHADER_STAGE_COMPUTE_BIT};
     d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                   {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
     d.pushConstantBytes = sizeof(DownsampleParams);
-    lanczosColumns_ = createComputePipeline(ctx, d);
+    lanczosColumns_ = std::make_unique<Pipeline>(createComputePipeline(ctx_, d));
+    return *lanczosColumns_;
 }
 
 // The box/min/max shader for a format and path (even: both source sizes even, box filter),
@@ -141,8 +150,6 @@ const Pipeline& MipGenerator::levels3Pipeline(VkFormat format) {
     return levels3_.emplace(int(format), createComputePipeline(ctx_, d)).first->second;
 }
 
-MipGenerator::~MipGenerator() = default;
-
 // The horizontal Lanczos shader for a source format (lanczos_rows.inc), made on first use.
 const Pipeline& MipGenerator::lanczosRowsPipeline(VkFormat format) {
     auto it = lanczosRows_.find(int(format));
@@ -179,15 +186,15 @@ ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle ima
     rowsDesc.width = tw;
     rowsDesc.height = sh;
     rowsDesc.layers = layerCount(desc);
-    rowsDesc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT; // StorageViews' views
+    rowsDesc.usage = VK_IMAGE_USAGE_STORAGE_BIT;
     const std::string what = "mipgen lanczos " + name + " level " + std::to_string(level);
     ImageHandle rows = graph.createImage(what + " rows", rowsDesc);
     struct Data {
         ImageHandle src, dst;
     };
     // Binds the two storage views and dispatches one invocation per texel of `extent`.
-    auto dispatch = [views, params](const Pipeline* pipeline, VkImageView src, VkImageView dst,
-                                    VkExtent2D extent, uint32_t layers, VkCommandBuffer cmd) {
+    auto dispatch = [params](const Pipeline* pipeline, VkImageView src, VkImageView dst,
+                             VkExtent2D extent, uint32_t layers, VkCommandBuffer cmd) {
         const VkDescriptorImageInfo s{VK_NULL_HANDLE, src, VK_IMAGE_LAYOUT_GENERAL},
             t{VK_NULL_HANDLE, dst, VK_IMAGE_LAYOUT_GENERAL};
         const VkWriteDescriptorSet writes[] = {imageWrite(0, &s, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
@@ -212,7 +219,7 @@ ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle ima
                                 {tw, sh}, rowsDesc.layers, cmd);
                    })
                .dst;
-    const Pipeline* columnsPipeline = &lanczosColumns_;
+    const Pipeline* columnsPipeline = &lanczosColumnsPipeline();
     return graph
         .addPass<Data>(
             what + " columns", PassKind::Compute,
@@ -230,10 +237,10 @@ ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle ima
 }
 
 bool MipGenerator::takes(const ImageDesc& d) const {
-    ImageDesc withUsage = d;
-    withUsage.mutableFormat = true;
+    ImageDesc prepared = d;
+    prepareImage(prepared);
     try {
-        requireSupported(withUsage, "");
+        requireSupported(prepared, "");
         return true;
     } catch (const InputError&) {
         return false;
@@ -275,6 +282,10 @@ ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const Im
                                  MipFilter filter, const std::string& name) {
     ImageDesc desc = descIn;
     requireSupported(desc, name);
+    if (filter == MipFilter::Lanczos && !ctx_.features().storageImageWriteWithoutFormat)
+        throw InputError("mip generation of '" + name +
+                         "': the Lanczos filter needs shaderStorageImageWriteWithoutFormat, "
+                         "which this device lacks");
     if (desc.mipLevels == 0) desc.mipLevels = fullMipCount(desc.width, desc.height);
     if (desc.kind == ImageKind::Cube) desc.layers = 6;
     auto views = std::make_shared<StorageViews>(ctx_.device());

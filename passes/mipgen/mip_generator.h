@@ -9,8 +9,8 @@
 //   ImageHandle h = graph.importImage("albedo", external(image));   // level 0 filled
 //   h = mips.record(graph, h, image.desc(), MipFilter::Box);
 //
-// The image needs SAMPLED and STORAGE usage (an sRGB one also mutableFormat = true) and its level 0
-// written by an earlier pass (or an imported state). See docs/antialiasing.md.
+// The image needs STORAGE usage (an sRGB one also mutableFormat = true; prepareImage) and its level
+// 0 written by an earlier pass (or an imported state). See docs/antialiasing.md.
 #include "engine/graph/render_graph.h"
 #include "engine/render/pipeline.h"
 
@@ -33,23 +33,25 @@ MipFilter parseMipFilter(const std::string& name); // "box" | "lanczos" | "min" 
 class MipGenerator {
   public:
     explicit MipGenerator(Context& ctx);
-    ~MipGenerator();
     MipGenerator(const MipGenerator&) = delete;
     MipGenerator& operator=(const MipGenerator&) = delete;
 
     // Adds compute passes filling levels 1..mipLevels-1 of `image` (all layers) from the level
     // above; returns the handle after the last. desc.mipLevels = 0 means the full chain. Box
     // chains take three levels per pass where the sizes allow (sides multiples of 8), one per
-    // pass otherwise; both give the same chain of stored levels.
+    // pass otherwise; both give the chain of stored levels (the same within 1 LSB / 4 half ULPs:
+    // lavapipe's format conversions against the shader's rounding).
     ImageHandle record(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
                        MipFilter filter = MipFilter::Box, const std::string& name = "image");
 
     // One level per pass always (the fallback path; for tests and benchmarks).
     void setPerLevelOnly(bool perLevelOnly) { perLevelOnly_ = perLevelOnly; }
 
-    // Whether record() takes an image of this format, kind and size (an image made for it also
-    // needs STORAGE usage and, if sRGB, mutableFormat).
+    // Whether record() takes an image of this format, kind and size, once made with
+    // prepareImage() (which adds the usage and flags record() needs: STORAGE, and for sRGB
+    // mutableFormat).
     bool takes(const ImageDesc& desc) const;
+    static void prepareImage(ImageDesc& desc);
 
     // Throws InputError naming `name` unless record() can handle `desc` on this device.
     void requireSupported(const ImageDesc& desc, const std::string& name) const;
@@ -75,7 +77,8 @@ class MipGenerator {
     std::map<int, Pipeline> levels3_; // three-level box shaders by format
     bool perLevelOnly_ = false;
     std::map<int, Pipeline> lanczosRows_; // horizontal Lanczos shaders by source format
-    Pipeline lanczosColumns_;
+    const Pipeline& lanczosColumnsPipeline();
+    std::unique_ptr<Pipeline> lanczosColumns_;
 };
 
 } // namespace texel

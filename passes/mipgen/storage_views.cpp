@@ -45,11 +45,11 @@ VkImageView StorageViews::make(Context& ctx, VkImage image, const ImageDesc& des
     v.format = storageFormat(desc.format);
     const uint32_t layers = !array ? 1 : desc.kind == ImageKind::Cube ? 6 : desc.layers;
     v.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, layers};
-    // Sampled (texelFetch of the level read) and storage (the level written) only, so the view
-    // stays valid whatever else the image's usage holds.
+    // Storage (level views: read and written with imageLoad/imageStore) or sampled (sampled2D:
+    // texelFetch of stored bytes) only, so the view stays valid whatever else the image's usage
+    // holds.
     VkImageViewUsageCreateInfo usage{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
-    usage.usage = array ? VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT
-                        : VK_IMAGE_USAGE_SAMPLED_BIT;
+    usage.usage = array ? VK_IMAGE_USAGE_STORAGE_BIT : VK_IMAGE_USAGE_SAMPLED_BIT;
     v.pNext = &usage;
     VkImageView view;
     TEXEL_VK(vkCreateImageView(ctx.device(), &v, nullptr, &view));

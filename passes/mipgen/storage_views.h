@@ -25,7 +25,7 @@ class StorageViews {
     StorageViews& operator=(const StorageViews&) = delete;
 
     // A 2D_ARRAY view of mip `level`, every layer (cube faces are layers), in storageFormat(),
-    // usable as a sampled and a storage image (the image needs both usages).
+    // usable as a storage image (the image needs STORAGE usage).
     VkImageView level(Context& ctx, VkImage image, const ImageDesc& desc, uint32_t level);
 
     // A 2D view of mip 0, layer 0, in storageFormat(), for sampling (texelFetch of stored bytes).

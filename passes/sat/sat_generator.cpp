@@ -72,7 +72,7 @@ Pipeline computePipeline(Context& ctx, const char* name, std::span<const uint32_
 
 // columns.comp.glsl: 8-column groups of uvec4 columns per workgroup (keep the two equal).
 constexpr uint32_t kColumnGroups = 32;
-// strips_wide.comp.glsl: 128-texel groups per workgroup (keep the two equal).
+// strips_wide.inc: 128-texel groups per workgroup (keep the two equal).
 constexpr uint32_t kWideGroups = 4;
 
 constexpr VkDescriptorType SAMPLER = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
@@ -376,7 +376,8 @@ BufferHandle SatGenerator::recordStrips(RenderGraph& graph, const SatSource& src
     const StripParams params{
         int32_t(layout.width), int32_t(layout.height), layout.channels,
         int32_t((layout.width + 31) / 32),
-        int32_t(split.bytes ? split.bytes / (VkDeviceSize(layout.width) * 16) : layout.height)};
+        int32_t(split.bytes ? split.bytes / (VkDeviceSize(layout.width) * layout.channels * 4)
+                            : layout.height)};
     const BufferHandle bytes = copySourceBytes(graph, src, layout, name);
     const VkDeviceSize offsetBytes =
         VkDeviceSize(params.strips) * layout.height * (layout.channels == 1 ? 4 : 16);

@@ -5,8 +5,9 @@
 // Fast integer path (R8 with width % 4 == 0, RGBA8 UNORM/sRGB, source with TRANSFER_SRC usage,
 // subgroup arithmetic): the source bytes are copied to a buffer, one pass stores each row's
 // exclusive sums of 32-texel strips, and one pass walks down the strips writing each entry once.
-// R8 widths % 512 == 0: a workgroup of 8 (one subgroup) per 512 texels, 16 per invocation and
-// row, the row prefix by a subgroup scan (strips_wide.comp.glsl); other widths % 32 == 0: one
+// R8 widths % 512 == 0: a workgroup of 8 (one subgroup) per 512 texels, i.e. four 128-texel
+// groups of 16 texels per invocation and row, the row prefix by a subgroup scan (strips_wide);
+// other widths % 32 == 0: one
 // invocation per strip, 16-byte loads and stores, no subgroup operation (strips_lane*); the
 // rest: a workgroup per strip, 4 texels per invocation, a subgroup scan (strips.comp.glsl). On
 // lavapipe the table's 16-byte stores are most of the time (llvmpipe runs each storage-buffer

@@ -6,7 +6,8 @@
 // memory and barriers, which are expensive on lavapipe (LAVAPIPE.md). Only the source level is
 // read from memory, once.
 // Each value is rounded to the stored format before it feeds the next level (stored()), so the
-// result is the chain of stored levels that the per-level shaders compute.
+// result is the chain of stored levels that the per-level shaders compute (within 1 LSB / 4 half
+// ULPs: lavapipe's own format conversions round slightly differently).
 // Before including, define FMT (rgba8, rgba16f, rgba32f), SRGB (1: the rgba8 bytes are sRGB
 // codes), UNORM8 (1: 8-bit normalized) and HALF (1: 16-bit float).
 // Workgroups are 8x1, so a workgroup's invocations read 8 adjacent source rows (8x8 keeps 64 rows

@@ -4,7 +4,7 @@
 // scan of the invocations' sums and the group's offset from pass 1 (the offset of its first
 // 32-texel strip) and stores 4 uvec4s of running column sums. Adjacent invocations store
 // adjacent 64-byte runs, so each row step writes 512 * K contiguous bytes: measured faster than
-// one invocation per strip (strips_lane, 512-byte gaps between invocations' stores) and than
+// one invocation per strip (strips_lane, 128-byte gaps between invocations' stores) and than
 // 4 texels per invocation (4x the loads and scans).
 // The body of strips_wide.comp.glsl and strips_wide64.comp.glsl (ACCESS_64: 64-bit accesses).
 #define SOURCE_UVEC4

@@ -10,7 +10,6 @@
 #include "passes/mipgen/mip_io.h"
 #include "passes/sat/sat_generator.h"
 
-#include <cstdlib>
 #include <deque>
 #include <random>
 
