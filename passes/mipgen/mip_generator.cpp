@@ -74,25 +74,24 @@ void MipGenerator::prepareImage(ImageDesc& desc) {
     if (isSrgbFormat(desc.format)) desc.mutableFormat = true; // written through UNORM views
 }
 
-// The vertical Lanczos shader (one for every format: it stores without a format), on first use.
-const Pipeline& MipGenerator::lanczosColumnsPipeline() {
-    if (lanczosColumns_) return *lanczosColumns_;
+// A compute pipeline with `storageImages` storage-image bindings, made on first use and kept by
+// name: one small shader per format and path (llvmpipe pays for a shader's size in every
+// workgroup; docs/antialiasing.md).
+const Pipeline& MipGenerator::pipeline(const std::string& name, std::span<const uint32_t> code,
+                                       uint32_t storageImages, uint32_t pushConstantBytes) {
+    auto it = pipelines_.find(name);
+    if (it != pipelines_.end()) return it->second;
     ComputePipelineDesc d;
-    d.name = "mipgen lanczos columns";
-    d.shader = {spirvOf(spv_mipgen_lanczos_columns_comp), VK_SHADER_STAGE_COMPUTE_BIT};
-    d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                  {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
-    d.pushConstantBytes = sizeof(DownsampleParams);
-    lanczosColumns_ = std::make_unique<Pipeline>(createComputePipeline(ctx_, d));
-    return *lanczosColumns_;
+    d.name = name;
+    d.shader = {code, VK_SHADER_STAGE_COMPUTE_BIT};
+    for (uint32_t b = 0; b < storageImages; ++b)
+        d.bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT});
+    d.pushConstantBytes = pushConstantBytes;
+    return pipelines_.emplace(name, createComputePipeline(ctx_, d)).first->second;
 }
 
-// The box/min/max shader for a format and path (even: both source sizes even, box filter),
-// created on first use: one small shader per variant (docs/antialiasing.md, "Performance").
+// The box/min/max shader for a format and path (even: both source sizes even, box filter).
 const Pipeline& MipGenerator::boxPipeline(VkFormat format, bool even) {
-    const int key = int(format) * 2 + (even ? 1 : 0);
-    auto it = box_.find(key);
-    if (it != box_.end()) return it->second;
     std::span<const uint32_t> code;
     switch (format) {
     case VK_FORMAT_R8G8B8A8_SRGB:
@@ -112,20 +111,14 @@ const Pipeline& MipGenerator::boxPipeline(VkFormat format, bool even) {
                     : spirvOf(spv_mipgen_downsample_rgba32f_comp);
         break;
     }
-    ComputePipelineDesc d;
-    d.name =
-        std::string("mipgen downsample ") + (even ? "even " : "") + std::to_string(int(format));
-    d.shader = {code, VK_SHADER_STAGE_COMPUTE_BIT};
-    d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                  {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
-    d.pushConstantBytes = sizeof(DownsampleParams);
-    return box_.emplace(key, createComputePipeline(ctx_, d)).first->second;
+    return pipeline(std::string("mipgen downsample ") + (even ? "even " : "") +
+                        std::to_string(int(format)),
+                    code, 2, sizeof(DownsampleParams));
 }
 
-// The three-levels-per-dispatch box shader of a format (downsample_levels3.inc), made on first use.
+// The three-levels-per-dispatch box shader of a format (downsample_levels3.inc): the source
+// level, then the three levels written.
 const Pipeline& MipGenerator::levels3Pipeline(VkFormat format) {
-    auto it = levels3_.find(int(format));
-    if (it != levels3_.end()) return it->second;
     std::span<const uint32_t> code;
     switch (format) {
     case VK_FORMAT_R8G8B8A8_SRGB:
@@ -141,30 +134,24 @@ const Pipeline& MipGenerator::levels3Pipeline(VkFormat format) {
         code = spirvOf(spv_mipgen_downsample_rgba32f_levels3_comp);
         break;
     }
-    ComputePipelineDesc d;
-    d.name = "mipgen downsample levels3 " + std::to_string(int(format));
-    d.shader = {code, VK_SHADER_STAGE_COMPUTE_BIT};
-    for (uint32_t b = 0; b < 4; ++b) // the source level, then the three levels written
-        d.bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT});
-    d.pushConstantBytes = sizeof(Levels3Params);
-    return levels3_.emplace(int(format), createComputePipeline(ctx_, d)).first->second;
+    return pipeline("mipgen downsample levels3 " + std::to_string(int(format)), code, 4,
+                    sizeof(Levels3Params));
 }
 
-// The horizontal Lanczos shader for a source format (lanczos_rows.inc), made on first use.
+// The horizontal Lanczos shader for a source format (lanczos_rows.inc).
 const Pipeline& MipGenerator::lanczosRowsPipeline(VkFormat format) {
-    auto it = lanczosRows_.find(int(format));
-    if (it != lanczosRows_.end()) return it->second;
-    ComputePipelineDesc d;
-    d.name = "mipgen lanczos rows " + std::to_string(int(format));
-    d.shader = {
+    return pipeline(
+        "mipgen lanczos rows " + std::to_string(int(format)),
         format == VK_FORMAT_R16G16B16A16_SFLOAT   ? spirvOf(spv_mipgen_lanczos_rows_rgba16f_comp)
         : format == VK_FORMAT_R32G32B32A32_SFLOAT ? spirvOf(spv_mipgen_lanczos_rows_rgba32f_comp)
                                                   : spirvOf(spv_mipgen_lanczos_rows_rgba8_comp),
-        VK_SHADER_STAGE_COMPUTE_BIT};
-    d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                  {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
-    d.pushConstantBytes = sizeof(DownsampleParams);
-    return lanczosRows_.emplace(int(format), createComputePipeline(ctx_, d)).first->second;
+        2, sizeof(DownsampleParams));
+}
+
+// The vertical Lanczos shader: one for every format, as it stores without a format.
+const Pipeline& MipGenerator::lanczosColumnsPipeline() {
+    return pipeline("mipgen lanczos columns", spirvOf(spv_mipgen_lanczos_columns_comp), 2,
+                    sizeof(DownsampleParams));
 }
 
 // One Lanczos level as two passes: rows (source -> linear RGBA32F, m_x x n_y, a transient),

@@ -16,6 +16,8 @@
 
 #include <map>
 #include <memory>
+#include <span>
+#include <string>
 
 namespace texel {
 
@@ -57,9 +59,12 @@ class MipGenerator {
     void requireSupported(const ImageDesc& desc, const std::string& name) const;
 
   private:
+    const Pipeline& pipeline(const std::string& name, std::span<const uint32_t> code,
+                             uint32_t storageImages, uint32_t pushConstantBytes);
     const Pipeline& boxPipeline(VkFormat format, bool even);
     const Pipeline& levels3Pipeline(VkFormat format);
     const Pipeline& lanczosRowsPipeline(VkFormat format);
+    const Pipeline& lanczosColumnsPipeline();
     ImageHandle recordLanczosLevel(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
                                    uint32_t level, std::shared_ptr<StorageViews> views,
                                    const std::string& name);
@@ -73,12 +78,8 @@ class MipGenerator {
                                   const std::string& name);
 
     Context& ctx_;
-    std::map<int, Pipeline> box_;     // box/min/max shaders by format and path, made on first use
-    std::map<int, Pipeline> levels3_; // three-level box shaders by format
+    std::map<std::string, Pipeline> pipelines_; // by name, made on first use
     bool perLevelOnly_ = false;
-    std::map<int, Pipeline> lanczosRows_; // horizontal Lanczos shaders by source format
-    const Pipeline& lanczosColumnsPipeline();
-    std::unique_ptr<Pipeline> lanczosColumns_;
 };
 
 } // namespace texel
