@@ -20,6 +20,7 @@
 #include "shaders/mipgen/lanczos_rows_rgba8.comp.h"
 
 #include <algorithm>
+#include <initializer_list>
 #include <memory>
 
 namespace texel {
@@ -40,6 +41,26 @@ bool supportedFormat(VkFormat f) {
 struct Levels3Params {
     int32_t dstSize[2]; // of the third level written
 };
+
+// Binds `views` as storage images 0..n-1, pushes `params` and dispatches `groups` (x, y) times
+// every layer: the shape of every mipgen pass.
+template <class Params>
+void dispatchOverViews(VkCommandBuffer cmd, const Pipeline& pipeline,
+                       std::initializer_list<VkImageView> views, const Params& params,
+                       VkExtent2D groups, uint32_t layers) {
+    VkDescriptorImageInfo infos[4];
+    VkWriteDescriptorSet writes[4];
+    uint32_t n = 0;
+    for (VkImageView v : views) {
+        infos[n] = {VK_NULL_HANDLE, v, VK_IMAGE_LAYOUT_GENERAL};
+        writes[n] = imageWrite(n, &infos[n], VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+        ++n;
+    }
+    pipeline.bind(cmd);
+    pipeline.push(cmd, std::span<const VkWriteDescriptorSet>(writes, n));
+    pipeline.pushConstants(cmd, params);
+    vkCmdDispatch(cmd, groups.width, groups.height, layers);
+}
 
 uint32_t layerCount(const ImageDesc& d) {
     return d.kind == ImageKind::Cube ? 6 : d.layers;
@@ -179,18 +200,8 @@ ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle ima
     struct Data {
         ImageHandle src, dst;
     };
-    // Binds the two storage views and dispatches one invocation per texel of `extent`.
-    auto dispatch = [params](const Pipeline* pipeline, VkImageView src, VkImageView dst,
-                             VkExtent2D extent, uint32_t layers, VkCommandBuffer cmd) {
-        const VkDescriptorImageInfo s{VK_NULL_HANDLE, src, VK_IMAGE_LAYOUT_GENERAL},
-            t{VK_NULL_HANDLE, dst, VK_IMAGE_LAYOUT_GENERAL};
-        const VkWriteDescriptorSet writes[] = {imageWrite(0, &s, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
-                                               imageWrite(1, &t, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)};
-        pipeline->bind(cmd);
-        pipeline->push(cmd, writes);
-        pipeline->pushConstants(cmd, params);
-        vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, layers);
-    };
+    // One invocation per texel of `extent`, 8x8 groups.
+    auto groups = [](uint32_t w, uint32_t h) { return VkExtent2D{(w + 7) / 8, (h + 7) / 8}; };
     const Pipeline* rowsPipeline = &lanczosRowsPipeline(desc.format);
     rows = graph
                .addPass<Data>(
@@ -200,10 +211,11 @@ ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle ima
                        d.dst = b.storageWrite(rows);
                    },
                    [=](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-                       dispatch(rowsPipeline,
-                                views->level(res.context(), res.image(d.src), desc, level - 1),
-                                views->level(res.context(), res.image(d.dst), rowsDesc, 0),
-                                {tw, sh}, rowsDesc.layers, cmd);
+                       dispatchOverViews(
+                           cmd, *rowsPipeline,
+                           {views->level(res.context(), res.image(d.src), desc, level - 1),
+                            views->level(res.context(), res.image(d.dst), rowsDesc, 0)},
+                           params, groups(tw, sh), rowsDesc.layers);
                    })
                .dst;
     const Pipeline* columnsPipeline = &lanczosColumnsPipeline();
@@ -215,10 +227,10 @@ ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle ima
                 d.dst = b.storageWrite(image, Subresource::mip(level));
             },
             [=](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-                dispatch(columnsPipeline,
-                         views->level(res.context(), res.image(d.src), rowsDesc, 0),
-                         views->level(res.context(), res.image(d.dst), desc, level), {tw, th},
-                         rowsDesc.layers, cmd);
+                dispatchOverViews(cmd, *columnsPipeline,
+                                  {views->level(res.context(), res.image(d.src), rowsDesc, 0),
+                                   views->level(res.context(), res.image(d.dst), desc, level)},
+                                  params, groups(tw, th), rowsDesc.layers);
             })
         .dst;
 }
@@ -311,20 +323,12 @@ ImageHandle MipGenerator::recordThreeLevels(RenderGraph& graph, ImageHandle imag
             [views, desc, level, pipeline](const PassResources& res, const Data& d,
                                            VkCommandBuffer cmd) {
                 const VkImage img = res.image(d.image);
-                VkDescriptorImageInfo infos[4];
-                VkWriteDescriptorSet writes[4];
-                for (uint32_t i = 0; i < 4; ++i) {
-                    infos[i] = {VK_NULL_HANDLE,
-                                views->level(res.context(), img, desc, level - 1 + i),
-                                VK_IMAGE_LAYOUT_GENERAL};
-                    writes[i] = imageWrite(i, &infos[i], VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
-                }
+                auto view = [&](uint32_t m) { return views->level(res.context(), img, desc, m); };
                 const VkExtent2D t = res.extent(d.image, level + 2);
                 const Levels3Params p{{int32_t(t.width), int32_t(t.height)}};
-                pipeline->bind(cmd);
-                pipeline->push(cmd, writes);
-                pipeline->pushConstants(cmd, p);
-                vkCmdDispatch(cmd, (t.width + 7) / 8, t.height, layerCount(desc)); // 8x1 groups
+                dispatchOverViews(cmd, *pipeline,
+                                  {view(level - 1), view(level), view(level + 1), view(level + 2)},
+                                  p, {(t.width + 7) / 8, t.height}, layerCount(desc)); // 8x1
             })
         .image;
 }
@@ -354,24 +358,15 @@ ImageHandle MipGenerator::recordLevel(RenderGraph& graph, ImageHandle image, con
             [views, desc, level, filter, srgb, pipeline](const PassResources& res, const Data& d,
                                                          VkCommandBuffer cmd) {
                 const VkImage img = res.image(d.image);
-                const VkDescriptorImageInfo src{VK_NULL_HANDLE,
-                                                views->level(res.context(), img, desc, level - 1),
-                                                VK_IMAGE_LAYOUT_GENERAL};
-                const VkDescriptorImageInfo dst{VK_NULL_HANDLE,
-                                                views->level(res.context(), img, desc, level),
-                                                VK_IMAGE_LAYOUT_GENERAL};
-                const VkWriteDescriptorSet writes[] = {
-                    imageWrite(0, &src, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
-                    imageWrite(1, &dst, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)};
                 const VkExtent2D s = res.extent(d.image, level - 1), t = res.extent(d.image, level);
                 const DownsampleParams p{{int32_t(s.width), int32_t(s.height)},
                                          {int32_t(t.width), int32_t(t.height)},
                                          uint32_t(filter),
                                          srgb ? 1u : 0u};
-                pipeline->bind(cmd);
-                pipeline->push(cmd, writes);
-                pipeline->pushConstants(cmd, p);
-                vkCmdDispatch(cmd, (t.width + 7) / 8, (t.height + 7) / 8, layerCount(desc));
+                dispatchOverViews(cmd, *pipeline,
+                                  {views->level(res.context(), img, desc, level - 1),
+                                   views->level(res.context(), img, desc, level)},
+                                  p, {(t.width + 7) / 8, (t.height + 7) / 8}, layerCount(desc));
             })
         .image;
 }
