@@ -1,7 +1,10 @@
 #include "engine/render/pipeline.h"
 
+#include "engine/core/error.h"
 #include "engine/vk/check.h"
 
+#include <cstring>
+#include <set>
 #include <utility>
 
 namespace texel {
@@ -35,6 +38,131 @@ void createLayouts(Context& ctx, const std::vector<DescriptorBinding>& bindings,
     info.pushConstantRangeCount = pushBytes ? 1 : 0;
     info.pPushConstantRanges = &range;
     TEXEL_VK(vkCreatePipelineLayout(ctx.device(), &info, nullptr, &layout));
+}
+
+const char* stageName(VkShaderStageFlagBits stage) {
+    switch (stage) {
+    case VK_SHADER_STAGE_VERTEX_BIT:
+        return "vertex";
+    case VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT:
+        return "tessellation control";
+    case VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT:
+        return "tessellation evaluation";
+    case VK_SHADER_STAGE_GEOMETRY_BIT:
+        return "geometry";
+    case VK_SHADER_STAGE_FRAGMENT_BIT:
+        return "fragment";
+    default:
+        return "non-graphics";
+    }
+}
+
+// Desc mistakes are Errors; what this device cannot do is an InputError (the user picked the
+// technique or the device). Both name the pipeline. Returns whether it is tessellated.
+bool checkGraphicsDesc(Context& ctx, const GraphicsPipelineDesc& d) {
+    const std::string who = "pipeline '" + d.name + "': ";
+    VkShaderStageFlags present = 0;
+    for (const ShaderCode& s : d.shaders) {
+        if (present & s.stage) throw Error(who + "two " + stageName(s.stage) + " shaders");
+        present |= s.stage;
+    }
+    const DeviceFeatures& f = ctx.features();
+    auto need = [&](bool have, const std::string& what, const char* feature) {
+        if (!have)
+            throw InputError(who + what + " needs the " + feature + " feature, which " +
+                             ctx.deviceName() + " lacks");
+    };
+    const bool tesc = present & VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT;
+    const bool tese = present & VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT;
+    if (tesc != tese) throw Error(who + "tessellation needs a control and an evaluation shader");
+    if (tesc) {
+        need(f.tessellationShader, "tessellation", "tessellationShader");
+        // TRIANGLE_LIST is the default, i.e. "not set": tessellation replaces it.
+        if (d.topology != VK_PRIMITIVE_TOPOLOGY_PATCH_LIST &&
+            d.topology != VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST)
+            throw Error(who + "a tessellated pipeline's topology must be PATCH_LIST");
+        VkPhysicalDeviceProperties props;
+        vkGetPhysicalDeviceProperties(ctx.physicalDevice(), &props);
+        const uint32_t maxPoints = props.limits.maxTessellationPatchSize;
+        if (d.patchControlPoints == 0 || d.patchControlPoints > maxPoints)
+            throw Error(who + "patchControlPoints " + std::to_string(d.patchControlPoints) +
+                        " is not in 1.." + std::to_string(maxPoints));
+    } else if (d.topology == VK_PRIMITIVE_TOPOLOGY_PATCH_LIST) {
+        throw Error(who + "PATCH_LIST topology without tessellation shaders");
+    }
+    if (present & VK_SHADER_STAGE_GEOMETRY_BIT)
+        need(f.geometryShader, "a geometry shader", "geometryShader");
+    if (d.polygonMode != VK_POLYGON_MODE_FILL)
+        need(f.fillModeNonSolid, "a LINE or POINT polygon mode", "fillModeNonSolid");
+    if (d.depthBias.enable && d.depthBias.clamp != 0.0f)
+        need(f.depthBiasClamp, "a depth bias clamp", "depthBiasClamp");
+    if (!d.colorBlends.empty()) {
+        if (d.alphaBlend) throw Error(who + "set alphaBlend or colorBlends, not both");
+        if (d.colorBlends.size() != d.colorFormats.size())
+            throw Error(who + std::to_string(d.colorBlends.size()) + " colorBlends for " +
+                        std::to_string(d.colorFormats.size()) + " colour attachments");
+    }
+    std::set<uint32_t> bindings;
+    if (d.vertices.stride) bindings.insert(0);
+    for (const VertexBinding& b : d.vertexBindings)
+        if (!bindings.insert(b.binding).second)
+            throw Error(who + "vertex binding " + std::to_string(b.binding) +
+                        " is declared twice (`vertices` is binding 0)");
+    return tesc;
+}
+
+VkPipelineShaderStageCreateInfo stageInfo(VkShaderStageFlagBits stage, VkShaderModule module,
+                                          const VkSpecializationInfo* spec) {
+    VkPipelineShaderStageCreateInfo st{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    st.stage = stage;
+    st.module = module;
+    st.pName = "main";
+    st.pSpecializationInfo = spec;
+    return st;
+}
+
+// The vertex input state with the arrays it points into (hence not copyable).
+class VertexInput {
+  public:
+    explicit VertexInput(const GraphicsPipelineDesc& d) {
+        if (d.vertices.stride)
+            add(0, d.vertices.stride, VK_VERTEX_INPUT_RATE_VERTEX, d.vertices.attributes);
+        for (const VertexBinding& b : d.vertexBindings)
+            add(b.binding, b.stride, b.inputRate, b.attributes);
+        state_.vertexBindingDescriptionCount = uint32_t(bindings_.size());
+        state_.pVertexBindingDescriptions = bindings_.data();
+        state_.vertexAttributeDescriptionCount = uint32_t(attributes_.size());
+        state_.pVertexAttributeDescriptions = attributes_.data();
+    }
+    VertexInput(const VertexInput&) = delete;
+    VertexInput& operator=(const VertexInput&) = delete;
+    const VkPipelineVertexInputStateCreateInfo* state() const { return &state_; }
+
+  private:
+    void add(uint32_t binding, uint32_t stride, VkVertexInputRate rate,
+             const std::vector<VkVertexInputAttributeDescription>& attributes) {
+        bindings_.push_back({binding, stride, rate});
+        for (VkVertexInputAttributeDescription a : attributes) {
+            a.binding = binding;
+            attributes_.push_back(a);
+        }
+    }
+    std::vector<VkVertexInputBindingDescription> bindings_;
+    std::vector<VkVertexInputAttributeDescription> attributes_;
+    VkPipelineVertexInputStateCreateInfo state_{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+};
+
+std::vector<VkPipelineColorBlendAttachmentState> blendStates(const GraphicsPipelineDesc& d) {
+    std::vector<ColorBlend> wanted = d.colorBlends;
+    if (wanted.empty())
+        wanted.assign(d.colorFormats.size(),
+                      d.alphaBlend ? ColorBlend::alpha() : ColorBlend::opaque());
+    std::vector<VkPipelineColorBlendAttachmentState> out;
+    for (const ColorBlend& c : wanted)
+        out.push_back({c.enable, c.srcColor, c.dstColor, c.colorOp, c.srcAlpha, c.dstAlpha,
+                       c.alphaOp, c.writeMask});
+    return out;
 }
 
 } // namespace
@@ -76,43 +204,41 @@ void Pipeline::push(VkCommandBuffer cmd, std::span<const VkWriteDescriptorSet> w
 }
 
 Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
+    const bool tessellated = checkGraphicsDesc(ctx, d);
     VkDescriptorSetLayout set;
     VkPipelineLayout layout;
     createLayouts(ctx, d.bindings, d.pushConstantBytes, set, layout);
 
+    const VkSpecializationInfo spec = d.specialization.info();
     std::vector<VkShaderModule> modules;
     std::vector<VkPipelineShaderStageCreateInfo> stages;
     for (const ShaderCode& s : d.shaders) {
         modules.push_back(createModule(ctx, s.spirv));
-        VkPipelineShaderStageCreateInfo st{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-        st.stage = s.stage;
-        st.module = modules.back();
-        st.pName = "main";
-        stages.push_back(st);
+        stages.push_back(
+            stageInfo(s.stage, modules.back(), d.specialization.empty() ? nullptr : &spec));
     }
 
-    VkVertexInputBindingDescription binding{0, d.vertices.stride, VK_VERTEX_INPUT_RATE_VERTEX};
-    VkPipelineVertexInputStateCreateInfo vertexInput{
-        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    if (d.vertices.stride) {
-        vertexInput.vertexBindingDescriptionCount = 1;
-        vertexInput.pVertexBindingDescriptions = &binding;
-        vertexInput.vertexAttributeDescriptionCount = uint32_t(d.vertices.attributes.size());
-        vertexInput.pVertexAttributeDescriptions = d.vertices.attributes.data();
-    }
+    const VertexInput vertices(d);
     VkPipelineInputAssemblyStateCreateInfo assembly{
         VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = d.topology;
+    assembly.topology = tessellated ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : d.topology;
+    VkPipelineTessellationStateCreateInfo tessellation{
+        VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO};
+    tessellation.patchControlPoints = d.patchControlPoints;
     VkPipelineViewportStateCreateInfo viewport{
         VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
     VkPipelineRasterizationStateCreateInfo raster{
         VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.polygonMode = d.polygonMode;
     raster.cullMode = d.cullMode;
     // Projection flips y (Vulkan clip space is y-down), so CCW-from-outside stays front-facing.
     raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.depthBiasEnable = d.depthBias.enable;
+    raster.depthBiasConstantFactor = d.depthBias.constant;
+    raster.depthBiasSlopeFactor = d.depthBias.slope;
+    raster.depthBiasClamp = d.depthBias.clamp;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{
         VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
@@ -121,22 +247,9 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
         VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = d.depthFormat != VK_FORMAT_UNDEFINED && d.depthTest;
     depth.depthWriteEnable = d.depthFormat != VK_FORMAT_UNDEFINED && d.depthWrite;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    depth.depthCompareOp = d.depthCompareOp;
 
-    std::vector<VkPipelineColorBlendAttachmentState> blends(d.colorFormats.size());
-    for (auto& b : blends) {
-        b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                           VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-        if (d.alphaBlend) {
-            b.blendEnable = VK_TRUE;
-            b.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-            b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-            b.colorBlendOp = VK_BLEND_OP_ADD;
-            b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-            b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-            b.alphaBlendOp = VK_BLEND_OP_ADD;
-        }
-    }
+    const std::vector<VkPipelineColorBlendAttachmentState> blends = blendStates(d);
     VkPipelineColorBlendStateCreateInfo blend{
         VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = uint32_t(blends.size());
@@ -155,8 +268,9 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
     info.pNext = &rendering;
     info.stageCount = uint32_t(stages.size());
     info.pStages = stages.data();
-    info.pVertexInputState = &vertexInput;
+    info.pVertexInputState = vertices.state();
     info.pInputAssemblyState = &assembly;
+    info.pTessellationState = tessellated ? &tessellation : nullptr;
     info.pViewportState = &viewport;
     info.pRasterizationState = &raster;
     info.pMultisampleState = &multisample;
@@ -180,10 +294,9 @@ Pipeline createComputePipeline(Context& ctx, const ComputePipelineDesc& d) {
     createLayouts(ctx, d.bindings, d.pushConstantBytes, set, layout);
     VkShaderModule module = createModule(ctx, d.shader.spirv);
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    info.stage.module = module;
-    info.stage.pName = "main";
+    const VkSpecializationInfo spec = d.specialization.info();
+    info.stage =
+        stageInfo(VK_SHADER_STAGE_COMPUTE_BIT, module, d.specialization.empty() ? nullptr : &spec);
     info.layout = layout;
     VkPipeline pipeline;
     VkResult result =
@@ -192,6 +305,50 @@ Pipeline createComputePipeline(Context& ctx, const ComputePipelineDesc& d) {
     TEXEL_VK(result);
     ctx.setName(VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline), d.name);
     return Pipeline(ctx, pipeline, layout, set, VK_PIPELINE_BIND_POINT_COMPUTE);
+}
+
+ColorBlend ColorBlend::alpha() {
+    ColorBlend b;
+    b.enable = true;
+    b.srcColor = VK_BLEND_FACTOR_SRC_ALPHA;
+    b.dstColor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    b.srcAlpha = VK_BLEND_FACTOR_ONE;
+    b.dstAlpha = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    return b;
+}
+
+ColorBlend ColorBlend::additive() {
+    ColorBlend b;
+    b.enable = true;
+    b.dstColor = VK_BLEND_FACTOR_ONE;
+    b.dstAlpha = VK_BLEND_FACTOR_ONE;
+    return b;
+}
+
+void SpecializationConstants::set(uint32_t id, int32_t value) {
+    uint32_t word;
+    std::memcpy(&word, &value, 4);
+    setWord(id, word);
+}
+
+void SpecializationConstants::set(uint32_t id, float value) {
+    uint32_t word;
+    std::memcpy(&word, &value, 4);
+    setWord(id, word);
+}
+
+void SpecializationConstants::setWord(uint32_t id, uint32_t word) {
+    for (size_t i = 0; i < entries_.size(); ++i)
+        if (entries_[i].constantID == id) {
+            words_[i] = word; // setting an id again replaces its value
+            return;
+        }
+    entries_.push_back({id, uint32_t(4 * words_.size()), 4});
+    words_.push_back(word);
+}
+
+VkSpecializationInfo SpecializationConstants::info() const {
+    return {uint32_t(entries_.size()), entries_.data(), 4 * words_.size(), words_.data()};
 }
 
 VkWriteDescriptorSet imageWrite(uint32_t binding, const VkDescriptorImageInfo* info,

@@ -232,6 +232,7 @@ void Context::createDevice(bool swapchain) {
     features_.geometryShader = have.features.geometryShader;
     features_.samplerAnisotropy = have.features.samplerAnisotropy;
     features_.fillModeNonSolid = have.features.fillModeNonSolid;
+    features_.depthBiasClamp = have.features.depthBiasClamp;
     features_.shaderInt64 = have.features.shaderInt64;
     features_.storageImageWriteWithoutFormat = have.features.shaderStorageImageWriteWithoutFormat;
 
@@ -248,6 +249,7 @@ void Context::createDevice(bool swapchain) {
     want.features.geometryShader = have.features.geometryShader;
     want.features.samplerAnisotropy = have.features.samplerAnisotropy;
     want.features.fillModeNonSolid = have.features.fillModeNonSolid;
+    want.features.depthBiasClamp = have.features.depthBiasClamp;
     want.features.shaderInt64 = have.features.shaderInt64;
     want.features.shaderStorageImageWriteWithoutFormat =
         have.features.shaderStorageImageWriteWithoutFormat;
