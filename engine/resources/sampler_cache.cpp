@@ -24,7 +24,9 @@ VkSampler SamplerCache::get(const SamplerDesc& desc) {
         aniso ? std::min(desc.maxAnisotropy, context_.features().maxAnisotropy) : 1.0f;
     info.minLod = 0.0f;
     info.maxLod = desc.maxLod;
-    info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK;
+    info.compareEnable = desc.compareEnable;
+    info.compareOp = desc.compareOp;
+    info.borderColor = desc.borderColor;
     VkSampler sampler;
     TEXEL_VK(vkCreateSampler(context_.device(), &info, nullptr, &sampler));
     samplers_.emplace(desc, sampler);
