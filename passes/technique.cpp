@@ -1,22 +1,11 @@
 #include "passes/technique.h"
 
 #include "engine/core/error.h"
+#include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
 
 namespace texel {
 namespace {
-
-class ForwardTechnique : public Technique {
-  public:
-    ForwardTechnique(Context& ctx, SamplerCache& samplers) : pass_(ctx, samplers) {}
-    ImageHandle record(RenderGraph& graph, const GpuScene& scene, BufferHandle frame,
-                       VkExtent2D extent) const override {
-        return pass_.record(graph, scene, frame, extent);
-    }
-
-  private:
-    ForwardPass pass_;
-};
 
 template <class T> std::unique_ptr<Technique> make(Context& ctx, SamplerCache& samplers) {
     return std::make_unique<T>(ctx, samplers);
@@ -29,8 +18,14 @@ const std::vector<TechniqueInfo>& techniques() {
         {"forward",
          "base texture (image or function; uv, planar, cylindrical, spherical, cube or triplanar "
          "mapping; nearest, bilinear, trilinear, anisotropic, sat or reference filter), "
-         "Blinn-Phong lighting",
-         make<ForwardTechnique>},
+         "Blinn-Phong lighting with shadows",
+         {},
+         make<ForwardPass>},
+        {"facets",
+         "the material colour, flat-shaded by each triangle's own normal (Blinn-Phong with "
+         "shadows), or that normal as a colour; no texture",
+         facetsParams(),
+         make<FacetsTechnique>},
     };
     return list;
 }
@@ -42,6 +37,24 @@ const TechniqueInfo& findTechnique(const std::string& name) {
         known += (known.empty() ? "" : ", ") + t.name;
     }
     throw InputError("unknown technique '" + name + "' (known: " + known + ")");
+}
+
+void checkTechniques(Scene& scene) {
+    if (scene.technique.empty()) throw InputError("'technique' must not be empty");
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        Material& m = scene.meshes[i].material;
+        const std::string prefix = "mesh." + std::to_string(i) + ".material";
+        const bool own = !m.technique.empty();
+        if (!own) m.technique = scene.technique;
+        const TechniqueInfo* info = nullptr;
+        try {
+            info = &findTechnique(m.technique);
+        } catch (const InputError& e) {
+            throw InputError("'" + (own ? prefix + ".technique" : std::string("technique")) +
+                             "': " + e.what());
+        }
+        m.params.check(info->params, info->name, prefix);
+    }
 }
 
 } // namespace texel

@@ -1,34 +1,64 @@
 #pragma once
-// A technique turns a GpuScene into linear HDR radiance; the frame renderer then resolves it
-// for display. Techniques are selected by name (`--technique NAME`, `technique = "NAME"`),
-// and this registry is the single list of them.
+// A surface technique draws the meshes whose material names it into the frame's shared HDR
+// colour and depth targets (FrameResources). Techniques are selected per mesh
+// (`mesh.N.material.technique`, default the scene's `technique` / `--technique`), declare their
+// own material parameters, and this registry is the single list of them.
 #include "engine/graph/render_graph.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/resources/sampler_cache.h"
+#include "engine/scene/technique_params.h"
+#include "passes/frame/frame_resources.h"
 
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 namespace texel {
 
+// One light's layer of the frame's shadow maps, for a technique's own depth-only pass.
+struct ShadowTarget {
+    ImageHandle* map;     // FrameResources::shadowMaps; a pass writing it stores the new version
+    uint32_t layer = 0;   // the light's layer
+    glm::mat4 viewProj{}; // world -> the light's clip space
+    VkExtent2D extent{};
+};
+
 class Technique {
   public:
     virtual ~Technique() = default;
-    // Adds the technique's passes; returns the HDR radiance image of size `extent`.
-    virtual ImageHandle record(RenderGraph& graph, const GpuScene& scene, BufferHandle frame,
-                               VkExtent2D extent) const = 0;
+    // Blended techniques draw after every opaque one (and do not cast shadows by default).
+    virtual bool blended() const { return false; }
+    // Creates the pipeline variants `draws` need, so no pipeline is compiled on a frame's path.
+    virtual void prepare(const GpuScene& /*scene*/, std::span<const uint32_t> /*draws*/) const {}
+    // Adds the passes drawing `draws` (indices into scene.draws()) into frame.hdr/frame.depth;
+    // each pass takes frame.colorLoad()/depthLoad() and stores the versions it writes back.
+    virtual void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                        std::span<const uint32_t> draws) const = 0;
+    // A technique whose geometry differs from its mesh (displaced, shells, relief depth) draws
+    // its own depth-only variant into `target` (loading the layer); false = the shadow pass
+    // draws the mesh as it is.
+    virtual bool recordsOwnShadow() const { return false; }
+    virtual void recordShadow(RenderGraph& /*graph*/, ShadowTarget& /*target*/,
+                              const FrameResources& /*frame*/, const GpuScene& /*scene*/,
+                              std::span<const uint32_t> /*draws*/) const {}
 };
 
 struct TechniqueInfo {
     std::string name;
     std::string description;
+    std::vector<ParamDecl> params; // its material parameters (docs/scene.md lists them)
     std::function<std::unique_ptr<Technique>(Context&, SamplerCache&)> create;
 };
 
 const std::vector<TechniqueInfo>& techniques();
 // InputError naming the technique and listing the known ones.
 const TechniqueInfo& findTechnique(const std::string& name);
+
+// Resolves each mesh's technique (its material's, else the scene's), checks that it exists and
+// that the material's technique parameters are the ones it declares, and fills in their
+// defaults. One InputError line naming the mesh and key otherwise.
+void checkTechniques(Scene& scene);
 
 } // namespace texel

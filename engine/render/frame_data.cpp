@@ -34,6 +34,7 @@ FrameUniforms makeFrameUniforms(const Scene& scene, float aspect) {
                                ? glm::vec4(glm::normalize(l.direction), 0.0f)
                                : glm::vec4(l.position, 1.0f);
         u.lightColor[n] = glm::vec4(l.color * l.intensity, 0.0f);
+        u.shadow[n] = glm::vec4(-1.0f, 0.0f, 0.0f, 0.0f);
         ++n;
     }
     u.lightCount = glm::ivec4(n, 0, 0, 0);

@@ -16,6 +16,10 @@ struct FrameUniforms {
     glm::vec4 lightVector[kMaxLights]; // w = 0 directional (travel direction), 1 point (position)
     glm::vec4 lightColor[kMaxLights];
     glm::ivec4 lightCount;
+    // Shadow maps (lighting.glsl): world -> light clip space, and per light x = its layer of
+    // the shadow-map array (-1: no shadow), y = PCF radius in texels, z = 1 / map size.
+    glm::mat4 shadowViewProj[kMaxLights];
+    glm::vec4 shadow[kMaxLights];
 };
 
 struct DrawConstants {
@@ -55,6 +59,7 @@ ProjectionBasis projectionBasis(glm::vec3 axis);
 glm::mat4 viewMatrix(const Camera& camera);
 glm::mat4 projectionMatrix(const Camera& camera, float aspect);
 
+// Camera and lights; every light's shadow slot says "no shadow" (FrameRenderer fills them).
 FrameUniforms makeFrameUniforms(const Scene& scene, float aspect);
 DrawConstants makeDrawConstants(const MeshInstance& mesh);
 MappingUniforms makeMappingUniforms(const Material& material);

@@ -32,7 +32,7 @@ ImageData loadMaterialTexture(const Context& ctx, const std::string& texture) {
     return loadImage(texture, options);
 }
 
-// The SAT's buffers; the forward pass fills them once, in the first frame that uses them.
+// The SAT's buffers; the SatRecorder fills them in the upload.
 std::unique_ptr<GpuSat> makeSatBuffers(Allocator& allocator, VkDeviceSize tableBytes,
                                        const std::string& name) {
     auto sat = std::make_unique<GpuSat>();
@@ -43,10 +43,38 @@ std::unique_ptr<GpuSat> makeSatBuffers(Allocator& allocator, VkDeviceSize tableB
     return sat;
 }
 
+const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshes,
+                          Allocator& allocator, Uploader& uploader, RenderGraph& graph,
+                          const MeshInstance& instance) {
+    const std::string key = instance.file.empty() ? "shape:" + instance.shape
+                                                  : "file:" + instance.file.string();
+    if (meshes.count(key)) return *meshes.at(key);
+    // The teapot is built here rather than in makeShape: it is Newell's patch data
+    // tessellated without UVs, for the projection mappings (engine/mesh/teapot.h).
+    Mesh mesh = !instance.file.empty()       ? loadObj(instance.file)
+                : instance.shape == "teapot" ? makeTeapot(8, false)
+                                             : makeShape(instance.shape);
+    const std::string name = mesh.name.empty() ? instance.shape : mesh.name;
+    auto gpu = std::make_unique<GpuMesh>();
+    const VkDeviceSize vbytes = mesh.vertices.size() * sizeof(Vertex);
+    const VkDeviceSize ibytes = mesh.indices.size() * sizeof(uint32_t);
+    gpu->vertices = Buffer(allocator, vbytes,
+                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           MemoryUsage::DeviceLocal, name + " vertices");
+    gpu->indices = Buffer(allocator, ibytes,
+                          VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          MemoryUsage::DeviceLocal, name + " indices");
+    gpu->indexCount = uint32_t(mesh.indices.size());
+    gpu->bounds = computeBounds(mesh);
+    uploader.uploadBuffer(graph, gpu->vertices, mesh.vertices.data(), vbytes, Access::VertexBuffer);
+    uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes, Access::IndexBuffer);
+    return *meshes.emplace(key, std::move(gpu)).first->second;
+}
+
 } // namespace
 
 GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
-                   const MipChainRecorder& mips)
+                   const MipChainRecorder& mips, const SatRecorder& satRecorder)
     : scene_(scene) {
     RenderGraph graph;
     Uploader uploader(allocator);
@@ -56,27 +84,10 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
     uploader.uploadBuffer(graph, noSat_->table, zeros, 16, Access::StorageBufferReadGraphics);
     uploader.uploadBuffer(graph, noSat_->mean, zeros, 16, Access::StorageBufferReadGraphics);
 
+    std::map<std::string, ImageHandle> uploaded; // this graph's handle of each texture
     for (const MeshInstance& instance : scene_.meshes) {
-        // The teapot is built here rather than in makeShape: it is Newell's patch data
-        // tessellated without UVs, for the projection mappings (engine/mesh/teapot.h).
-        Mesh mesh = !instance.file.empty()       ? loadObj(instance.file)
-                    : instance.shape == "teapot" ? makeTeapot(8, false)
-                                                 : makeShape(instance.shape);
-        const std::string name = mesh.name.empty() ? instance.shape : mesh.name;
-        auto gpu = std::make_unique<GpuMesh>();
-        const VkDeviceSize vbytes = mesh.vertices.size() * sizeof(Vertex);
-        const VkDeviceSize ibytes = mesh.indices.size() * sizeof(uint32_t);
-        gpu->vertices = Buffer(allocator, vbytes,
-                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                               MemoryUsage::DeviceLocal, name + " vertices");
-        gpu->indices = Buffer(allocator, ibytes,
-                              VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                              MemoryUsage::DeviceLocal, name + " indices");
-        gpu->indexCount = uint32_t(mesh.indices.size());
-        uploader.uploadBuffer(graph, gpu->vertices, mesh.vertices.data(), vbytes,
-                              Access::VertexBuffer);
-        uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes,
-                              Access::IndexBuffer);
+        const GpuMesh& gpu = uploadMesh(meshes_, allocator, uploader, graph, instance);
+        const std::string name = gpu.vertices.name().substr(0, gpu.vertices.name().rfind(' '));
 
         const std::string& texName = isFunctionTexture(instance.material.texture)
                                          ? kFunctionTexture
@@ -94,7 +105,8 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
             const bool computeChain = mips && mips.takes(desc);
             if (computeChain) mips.prepare(desc);
             auto image = std::make_unique<Image>(allocator, desc, texName);
-            uploader.uploadImage(graph, *image, data, computeChain ? mips : MipChainRecorder{});
+            uploaded[texName] =
+                uploader.uploadImage(graph, *image, data, computeChain ? mips : MipChainRecorder{});
             textures_.emplace(texName, std::move(image));
         }
         const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;
@@ -112,7 +124,13 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
                                  " MiB) exceeds this device's storage-buffer range of " +
                                  std::to_string(ctx.features().maxStorageBufferRange >> 20) +
                                  " MiB");
-            sats_.emplace(texName, makeSatBuffers(allocator, bytes, texName));
+            if (!satRecorder) throw Error("GpuScene: a sat material needs a SatRecorder");
+            auto sat = makeSatBuffers(allocator, bytes, texName);
+            // Precomputed once here, in the upload: frames only read it.
+            satRecorder(graph, uploaded.at(texName), image,
+                        graph.importBuffer(sat->table.name(), sat->table.handle(), bytes),
+                        graph.importBuffer(sat->mean.name(), sat->mean.handle(), 16));
+            sats_.emplace(texName, std::move(sat));
         }
         const MappingUniforms mapping = makeMappingUniforms(instance.material);
         auto mappingBuffer = std::make_unique<Buffer>(allocator, sizeof(MappingUniforms),
@@ -122,12 +140,55 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
         uploader.uploadBuffer(graph, *mappingBuffer, &mapping, sizeof(mapping),
                               Access::UniformGraphics);
         const GpuSat* sat = wantsSat ? sats_.at(texName).get() : noSat_.get();
-        draws_.push_back({gpu.get(), textures_.at(texName).get(), mappingBuffer.get(), sat,
+        draws_.push_back({&gpu, textures_.at(texName).get(), mappingBuffer.get(), sat,
                           makeDrawConstants(instance), &instance});
         mappings_.push_back(std::move(mappingBuffer));
-        meshes_.push_back(std::move(gpu));
     }
     graph.run(ctx, allocator, {});
+}
+
+SceneResources GpuScene::import(RenderGraph& graph) const {
+    std::map<const void*, BufferHandle> buffers;
+    std::map<const Image*, ImageHandle> images;
+    auto buffer = [&](const Buffer& b, Access state) {
+        auto it = buffers.find(&b);
+        if (it != buffers.end()) return it->second;
+        return buffers[&b] =
+                   graph.importBuffer(b.name(), b.handle(), b.size(), BufferState::after(state));
+    };
+    SceneResources out;
+    for (const GpuDraw& d : draws_) {
+        DrawResources r;
+        r.vertices = buffer(d.mesh->vertices, Access::VertexBuffer);
+        r.indices = buffer(d.mesh->indices, Access::IndexBuffer);
+        r.mapping = buffer(*d.mapping, Access::UniformGraphics);
+        r.satTable = buffer(d.sat->table, Access::StorageBufferReadGraphics);
+        r.satMean = buffer(d.sat->mean, Access::StorageBufferReadGraphics);
+        if (!images.count(d.texture))
+            images[d.texture] = graph.importImage(d.texture->name(), external(*d.texture),
+                                                  ImageState::after(Access::SampledFragment));
+        r.texture = images.at(d.texture);
+        out.draws.push_back(r);
+    }
+    return out;
+}
+
+Bounds GpuScene::worldBounds() const {
+    Bounds world;
+    bool first = true;
+    for (const GpuDraw& d : draws_) {
+        const glm::mat4 model = d.constants.model;
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::vec3 c((corner & 1) ? d.mesh->bounds.max.x : d.mesh->bounds.min.x,
+                              (corner & 2) ? d.mesh->bounds.max.y : d.mesh->bounds.min.y,
+                              (corner & 4) ? d.mesh->bounds.max.z : d.mesh->bounds.min.z);
+            const glm::vec3 p = glm::vec3(model * glm::vec4(c, 1.0f));
+            world.min = first ? p : glm::min(world.min, p);
+            world.max = first ? p : glm::max(world.max, p);
+            first = false;
+        }
+    }
+    return world;
 }
 
 } // namespace texel

@@ -1,16 +1,19 @@
 #pragma once
-// A Scene made ready for the GPU: meshes in device-local vertex/index buffers, textures as
-// sampled images with full mip chains (function textures are evaluated in the shader; "baked:"
-// textures are generated images), summed-area tables of the images a `sat` material uses, and the
-// per-draw constants and mapping uniforms. Uploading runs one
-// render graph (transfer passes, and compute passes for mip chains); afterwards every resource is
-// in its sampled/vertex state.
+// A Scene made ready for the GPU: meshes in device-local vertex/index buffers (one upload per
+// distinct shape or file, shared by every draw of it), textures as sampled images with full mip
+// chains (function textures are evaluated in the shader; "baked:" textures are generated
+// images), summed-area tables of the images a `sat` material uses, and the per-draw constants
+// and mapping uniforms. Uploading runs one render graph (transfer passes, compute passes for mip
+// chains and the per-asset precomputation such as SATs); afterwards every resource is in its
+// sampled/vertex/storage-read state, and import() hands a frame's graph all of them at once.
+#include "engine/mesh/mesh.h"
 #include "engine/render/frame_data.h"
 #include "engine/render/upload.h"
 #include "engine/resources/buffer.h"
 #include "engine/resources/image.h"
 #include "engine/scene/scene.h"
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -22,13 +25,13 @@ struct GpuMesh {
     Buffer vertices;
     Buffer indices;
     uint32_t indexCount = 0;
+    Bounds bounds; // object space
 };
 
 // Storage for the summed-area table of an image texture's linear values (filter = sat): float32
 // RGBA per texel of (texel - mean), row-major, and the mean (vec4), as passes/sat writes them.
-// The forward pass generates it once, in its first frame (ForwardPass::record): the SAT of the
-// stored sRGB bytes would average encoded values, so it is built from a linear RGBA32F copy of
-// level 0 (docs/filtering.md).
+// Filled in the upload by the SatRecorder (the SAT of the stored sRGB bytes would average
+// encoded values, so it is built from a linear RGBA32F copy of level 0; docs/filtering.md).
 struct GpuSat {
     Buffer table;
     Buffer mean;
@@ -43,22 +46,42 @@ struct GpuDraw {
     const MeshInstance* instance = nullptr;
 };
 
+// Records the passes filling a texture's SAT buffers from its (uploaded) level 0. The engine
+// cannot depend on passes/, so passes/sat comes in from above (FrameRenderer supplies it).
+using SatRecorder = std::function<void(RenderGraph&, ImageHandle texture, const Image& image,
+                                       BufferHandle table, BufferHandle mean)>;
+
+// A draw's resources as handles of one frame's graph (GpuScene::import).
+struct DrawResources {
+    BufferHandle vertices, indices, mapping, satTable, satMean;
+    ImageHandle texture;
+};
+struct SceneResources {
+    std::vector<DrawResources> draws; // parallel to GpuScene::draws()
+};
+
 class GpuScene {
   public:
     // Image textures get their mip chains from `mips` where it takes them (the compute box chain
-    // of passes/mipgen, from FrameRenderer), otherwise from vkCmdBlitImage.
+    // of passes/mipgen, from FrameRenderer), otherwise from vkCmdBlitImage. Textures of `sat`
+    // materials get their tables from `sat` (required when a material filters with one).
     GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
-             const MipChainRecorder& mips = {});
+             const MipChainRecorder& mips = {}, const SatRecorder& sat = {});
 
     const Scene& scene() const { return scene_; }
     const std::vector<GpuDraw>& draws() const { return draws_; }
+    // Imports every buffer and image the draws use into `graph`, each once, in the state the
+    // upload left it in.
+    SceneResources import(RenderGraph& graph) const;
+    // World-space bounds of every draw (shadow maps are fitted to them).
+    Bounds worldBounds() const;
     // The zero placeholder bound as the SAT of draws that do not filter with one.
     const GpuSat* noSat() const { return noSat_.get(); }
     FrameUniforms frameUniforms(float aspect) const { return makeFrameUniforms(scene_, aspect); }
 
   private:
     Scene scene_;
-    std::vector<std::unique_ptr<GpuMesh>> meshes_;
+    std::map<std::string, std::unique_ptr<GpuMesh>> meshes_; // by shape name or file path
     std::vector<std::unique_ptr<Buffer>> mappings_;          // one MappingUniforms per draw
     std::map<std::string, std::unique_ptr<Image>> textures_; // by built-in name or path
     std::map<std::string, std::unique_ptr<GpuSat>> sats_;    // by texture, for filter = sat

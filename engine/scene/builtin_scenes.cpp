@@ -282,7 +282,72 @@ height = 256
 background = [0.02, 0.02, 0.03]
 )";
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 7> scenes{{
+// Several surface techniques in one frame, with a shadow-casting sun: forward-textured floor and
+// sphere, a flat-shaded (facets, lit) cube and a torus showing its facet normals. The objects
+// stand apart on the screen, so each one's pixels can be compared with its solo render.
+constexpr std::string_view composeScene = R"(name = "compose"
+technique = "forward"
+
+[camera]
+position = [0.0, 3.0, 6.5]
+target = [0.0, 0.4, 0.0]
+fov = 40
+
+[[light]]
+type = "directional"
+direction = [-0.5, -1.0, -0.35]
+color = [1.0, 0.97, 0.92]
+intensity = 1.0
+shadow = true
+
+[[light]]
+type = "point"
+position = [2.0, 3.0, 3.0]
+color = [0.6, 0.7, 1.0]
+intensity = 0.5
+
+[[mesh]]
+shape = "plane"
+scale = [4.0, 1.0, 3.0]
+[mesh.material]
+texture = "checker"
+uv_scale = [4.0, 3.0]
+specular = 0.05
+
+[[mesh]]
+shape = "sphere"
+translate = [-1.7, 0.75, 0.2]
+scale = [0.7, 0.7, 0.7]
+[mesh.material]
+texture = "uv-grid"
+specular = 0.5
+shininess = 64
+
+[[mesh]]
+shape = "cube"
+translate = [0.0, 0.55, -0.4]
+rotate = [0.0, 35.0, 0.0]
+scale = [0.55, 0.55, 0.55]
+[mesh.material]
+technique = "facets"
+color = [0.95, 0.55, 0.25]
+
+[[mesh]]
+shape = "torus"
+translate = [1.75, 0.75, 0.2]
+rotate = [70.0, 0.0, 0.0]
+scale = [0.65, 0.65, 0.65]
+[mesh.material]
+technique = "facets"
+facets_view = "normals"
+
+[output]
+width = 640
+height = 360
+background = [0.04, 0.04, 0.06]
+)";
+
+constexpr std::array<std::pair<std::string_view, std::string_view>, 8> scenes{{
     {"default", defaultScene},
     {"quad", quadScene},
     {"sphere", sphereScene},
@@ -290,6 +355,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 7> scenes{{
     {"mapping-sphere", mappingSphereScene},
     {"mapping-teapot", mappingTeapotScene},
     {"filter-plane", filterPlaneScene},
+    {"compose", composeScene},
 }};
 
 } // namespace

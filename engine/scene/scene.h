@@ -2,6 +2,8 @@
 // Plain description of what to render: camera, lights, meshes with materials, output settings.
 // Produced by loadScene() (scene_loader.h) from TOML; every field here is already validated
 // and every path is absolute, so consumers never re-check the user's input.
+#include "engine/scene/technique_params.h"
+
 #include <glm/glm.hpp>
 
 #include <cstdint>
@@ -26,6 +28,13 @@ struct Light {
     glm::vec3 position{0, 4, 0};
     glm::vec3 color{1, 1, 1};
     float intensity = 1;
+    // Shadow map (directional lights only; docs/scene.md): a depth map rendered from the light,
+    // orthographic and fitted to the scene's bounds, read with PCF by every opaque technique.
+    bool shadow = false;
+    uint32_t shadowMapSize = 2048;   // texels per side
+    uint32_t shadowPcf = 3;          // PCF kernel width in texels (odd)
+    float shadowSlopeBias = 1.5f;    // depth bias: slope factor (vkCmdSetDepthBias)
+    float shadowConstantBias = 2.0f; // depth bias: constant factor, in units of the depth format
 };
 
 // How a surface point gets its texture coordinate (docs/mapping.md has every formula).
@@ -42,7 +51,13 @@ enum class MappingInverse { Exact, Lecture };
 enum class SeamHandling { Fixed, Naive };
 
 // Surface appearance: a texture modulated by a colour, lit with a Blinn-Phong style model.
+// What every technique shares is here; a technique's own parameters are in `params`.
 struct Material {
+    // The surface technique drawing this mesh; empty = the scene's `technique`.
+    std::string technique;
+    // Declared by the technique (passes/technique.cpp), checked by checkTechniques().
+    TechniqueParams params;
+
     // A built-in function texture name (see builtinTextureNames()) OR an absolute image path.
     std::string texture = "checker";
     glm::vec3 color{1, 1, 1}; // multiplies the texture

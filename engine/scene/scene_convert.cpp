@@ -76,11 +76,53 @@ Light readLight(const TableReader& r) {
         r.fail("intensity", "must be >= 0, got " + formatNumber(l.intensity));
     if (l.type == Light::Type::Directional && glm::length(l.direction) == 0)
         r.fail("direction", "must not be zero for a directional light");
+    if (r.has("shadow")) {
+        if (!r.at("shadow").is_boolean()) r.fail("shadow", "must be true or false");
+        l.shadow = r.at("shadow").value<bool>().value();
+        if (l.shadow && l.type != Light::Type::Directional)
+            r.fail("shadow", "is implemented for directional lights only (docs/scene.md)");
+    }
+    if (r.integer("shadow_map_size", l.shadowMapSize) &&
+        !(l.shadowMapSize >= 16 && l.shadowMapSize <= 8192))
+        r.fail("shadow_map_size",
+               "must be between 16 and 8192, got " + std::to_string(l.shadowMapSize));
+    if (r.integer("shadow_pcf", l.shadowPcf) &&
+        !(l.shadowPcf >= 1 && l.shadowPcf <= 9 && l.shadowPcf % 2 == 1))
+        r.fail("shadow_pcf", "must be an odd kernel width from 1 to 9, got " +
+                                 std::to_string(l.shadowPcf));
+    if (r.number("shadow_slope_bias", l.shadowSlopeBias) &&
+        !(l.shadowSlopeBias >= 0 && l.shadowSlopeBias <= 100))
+        r.fail("shadow_slope_bias",
+               "must be between 0 and 100, got " + formatNumber(l.shadowSlopeBias));
+    if (r.number("shadow_constant_bias", l.shadowConstantBias) &&
+        !(l.shadowConstantBias >= 0 && l.shadowConstantBias <= 10000))
+        r.fail("shadow_constant_bias",
+               "must be between 0 and 10000, got " + formatNumber(l.shadowConstantBias));
     return l;
+}
+
+// A key the shared material does not know: kept raw for the mesh's technique to check.
+void readTechniqueParam(const TableReader& r, const std::string& key, Material& m) {
+    const toml::node& n = r.at(key);
+    ParamValue value;
+    if (n.is_boolean())
+        value = n.value<bool>().value();
+    else if (n.is_number())
+        value = n.value<double>().value();
+    else if (n.is_string())
+        value = n.value<std::string>().value();
+    else
+        r.fail(key, "must be a boolean, number or string (a technique parameter), got " +
+                        std::string(tomlTypeName(n)));
+    m.params.setRaw(key, value, r.locate(key));
 }
 
 Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir) {
     Material m;
+    if (r.string("technique", m.technique) && m.technique.empty())
+        r.fail("technique", "must not be empty (omit it for the scene's technique)");
+    for (const std::string& key : r.otherKeys())
+        readTechniqueParam(r, key, m);
     if (r.string("texture", m.texture)) {
         if (m.texture.empty())
             r.fail("texture", "must not be empty (built-in: " + joinNames(builtinTextureNames()) +
@@ -146,11 +188,13 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
     if (r.vec3("scale", mesh.scale) && !(mesh.scale.x > 0 && mesh.scale.y > 0 && mesh.scale.z > 0))
         r.fail("scale", "components must be greater than 0");
     if (const toml::table* t = r.table("material")) {
-        TableReader mr(*t, r.dotted("material"),
-                       {"texture", "color", "ambient", "specular", "shininess", "uv_scale",
-                        "uv_rotate", "filter", "mapping", "inverse", "seam", "projection_axis",
-                        "projection_center", "projection_scale", "triplanar_sharpness"},
-                       r.fallback());
+        // Other keys are the technique's parameters (TechniqueParams).
+        TableReader mr = TableReader::allowingOthers(
+            *t, r.dotted("material"),
+            {"technique", "texture", "color", "ambient", "specular", "shininess", "uv_scale",
+             "uv_rotate", "filter", "mapping", "inverse", "seam", "projection_axis",
+             "projection_center", "projection_scale", "triplanar_sharpness"},
+            r.fallback());
         mesh.material = readMaterial(mr, baseDir);
     }
     return mesh;
@@ -188,7 +232,10 @@ Scene convertScene(const toml::table& root, const std::string& label,
     if (const toml::array* lights = r.tableArray("light")) {
         for (size_t i = 0; i < lights->size(); ++i) {
             TableReader lr(*lights->get(i)->as_table(), "light." + std::to_string(i),
-                           {"type", "direction", "position", "color", "intensity"}, label);
+                           {"type", "direction", "position", "color", "intensity", "shadow",
+                            "shadow_map_size", "shadow_pcf", "shadow_slope_bias",
+                            "shadow_constant_bias"},
+                           label);
             scene.lights.push_back(readLight(lr));
         }
     }

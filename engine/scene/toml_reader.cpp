@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace texel {
@@ -87,8 +88,32 @@ std::string joinNames(const std::vector<std::string>& names) {
 
 TableReader::TableReader(const toml::table& table, std::string prefix,
                          std::vector<std::string_view> known, std::string fallback)
-    : table_(table), prefix_(std::move(prefix)), fallback_(std::move(fallback)) {
+    : TableReader(table, std::move(prefix), std::move(known), std::move(fallback), true) {}
+
+TableReader TableReader::allowingOthers(const toml::table& table, std::string prefix,
+                                        std::vector<std::string_view> known,
+                                        std::string fallback) {
+    return TableReader(table, std::move(prefix), std::move(known), std::move(fallback), false);
+}
+
+std::vector<std::string> TableReader::otherKeys() const {
+    std::vector<std::string> out;
+    for (const auto& [key, value] : table_)
+        if (std::find(known_.begin(), known_.end(), key.str()) == known_.end())
+            out.emplace_back(key.str());
+    return out;
+}
+
+std::string TableReader::locate(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    return n ? locateNode(*n, fallback_) : locateNode(table_, fallback_);
+}
+
+TableReader::TableReader(const toml::table& table, std::string prefix,
+                         std::vector<std::string_view> known, std::string fallback, bool strict)
+    : table_(table), known_(known), prefix_(std::move(prefix)), fallback_(std::move(fallback)) {
     for (const auto& [key, value] : table_) {
+        if (!strict) break;
         bool ok = false;
         for (std::string_view k : known)
             ok = ok || key.str() == k;

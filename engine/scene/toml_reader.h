@@ -27,6 +27,14 @@ class TableReader {
     // Throws InputError at once if the table holds a key outside `known`.
     TableReader(const toml::table& table, std::string prefix, std::vector<std::string_view> known,
                 std::string fallback);
+    // Keys outside `known` are not an error here: otherKeys() hands them to the caller (a
+    // material's technique parameters, checked against the technique's declaration later).
+    static TableReader allowingOthers(const toml::table& table, std::string prefix,
+                                      std::vector<std::string_view> known, std::string fallback);
+    std::vector<std::string> otherKeys() const;
+    const toml::node& at(std::string_view key) const { return node(key); }
+    // Where the key's value came from ("scene.toml:12", "--set KEY=VALUE").
+    std::string locate(std::string_view key) const;
 
     // Each reader leaves `out` untouched and returns false when the key is absent.
     bool number(std::string_view key, float& out) const; // integer or float
@@ -48,10 +56,13 @@ class TableReader {
     [[noreturn]] void failTable(const std::string& what) const;
 
   private:
+    TableReader(const toml::table& table, std::string prefix, std::vector<std::string_view> known,
+                std::string fallback, bool strict);
     const toml::node& node(std::string_view key) const { return *table_.get(key); }
     void numbers(std::string_view key, float* out, size_t count) const;
 
     const toml::table& table_;
+    std::vector<std::string_view> known_;
     std::string prefix_;
     std::string fallback_;
 };

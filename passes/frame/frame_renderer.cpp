@@ -2,13 +2,23 @@
 
 #include "engine/render/upload.h"
 #include "passes/mipgen/mip_generator.h"
+#include "passes/sat/texture_sat.h"
+
+#include <algorithm>
 
 namespace texel {
+namespace {
+
+Scene checked(Scene scene) {
+    checkTechniques(scene);
+    return scene;
+}
+
+} // namespace
 
 FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
                              VkFormat displayFormat)
-    : ctx_(ctx), allocator_(allocator), samplers_(ctx),
-      technique_(findTechnique(scene.technique).create(ctx, samplers_)),
+    : ctx_(ctx), allocator_(allocator), samplers_(ctx), shadows_(ctx, samplers_),
       tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera),
       frameBuffer_(allocator, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                    MemoryUsage::Upload, "frame uniforms") {
@@ -22,24 +32,82 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     mips.record = [&](RenderGraph& g, ImageHandle h, const ImageDesc& d, const std::string& n) {
         return mipGenerator.record(g, h, d, MipFilter::Box, n);
     };
-    gpuScene_ = std::make_unique<GpuScene>(ctx, allocator, scene, mips);
+    TextureSat textureSat(ctx);
+    SatRecorder sat = [&](RenderGraph& g, ImageHandle texture, const Image& image,
+                          BufferHandle table, BufferHandle mean) {
+        textureSat.record(g, texture, image, table, mean);
+    };
+    gpuScene_ = std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips, sat);
+
+    // One instance per technique the meshes use, owning their draws.
+    const std::vector<GpuDraw>& draws = gpuScene_->draws();
+    std::vector<std::string> names;
+    for (uint32_t i = 0; i < draws.size(); ++i) {
+        const std::string& name = draws[i].instance->material.technique;
+        auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end()) {
+            names.push_back(name);
+            techniques_.push_back({findTechnique(name).create(ctx, samplers_), {}});
+            it = names.end() - 1;
+        }
+        techniques_[it - names.begin()].draws.push_back(i);
+    }
+    std::stable_partition(techniques_.begin(), techniques_.end(),
+                          [](const TechniqueDraws& t) { return !t.technique->blended(); });
+
+    shadowPlan_ = planShadows(gpuScene_->scene(), gpuScene_->worldBounds());
+    for (const TechniqueDraws& t : techniques_) {
+        if (t.technique->blended()) continue; // blended surfaces do not cast by default
+        if (t.technique->recordsOwnShadow())
+            casters_.own.push_back({t.technique.get(), t.draws});
+        else
+            casters_.meshDraws.insert(casters_.meshDraws.end(), t.draws.begin(), t.draws.end());
+    }
+    // Pipelines are created here, not on the first frame's path.
+    shadows_.prepare(shadowPlan_);
+    for (const TechniqueDraws& t : techniques_)
+        t.technique->prepare(*gpuScene_, t.draws);
 }
 
 ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display,
                                     ImageHandle* hdrOut) {
     Scene view = gpuScene_->scene();
     view.camera = camera_;
-    const FrameUniforms uniforms =
-        makeFrameUniforms(view, float(extent.width) / float(extent.height));
+    FrameUniforms uniforms = makeFrameUniforms(view, float(extent.width) / float(extent.height));
+    applyShadowPlan(shadowPlan_, uniforms);
     frameBuffer_.write(&uniforms, sizeof(uniforms));
 
     graph.useTransientCache(transients_);
-    BufferHandle frame =
+    FrameResources frame;
+    frame.extent = extent;
+    frame.background = view.output.background;
+    frame.uniforms =
         graph.importBuffer(frameBuffer_.name(), frameBuffer_.handle(), frameBuffer_.size());
-    ImageHandle hdr = technique_->record(graph, *gpuScene_, frame, extent);
-    if (hdrOut) *hdrOut = hdr;
-    const Output& out = gpuScene_->scene().output;
-    return tonemap_.record(graph, hdr, out.exposure, ToneMap::Clamp, display);
+    frame.hdr = graph.createImage("hdr color", {ImageKind::Image2D, kHdrFormat, extent.width,
+                                                extent.height});
+    frame.depth = graph.createImage("depth", {ImageKind::Image2D, kDepthFormat, extent.width,
+                                              extent.height});
+    frame.scene = gpuScene_->import(graph);
+    shadows_.record(graph, frame, *gpuScene_, shadowPlan_, casters_);
+    for (const TechniqueDraws& t : techniques_)
+        t.technique->record(graph, frame, *gpuScene_, t.draws);
+    if (!frame.drawn()) clearColor(graph, frame); // a scene without meshes shows its background
+    if (hdrOut) *hdrOut = frame.hdr;
+    return tonemap_.record(graph, frame.hdr, view.output.exposure, ToneMap::Clamp, display);
+}
+
+void FrameRenderer::clearColor(RenderGraph& graph, FrameResources& frame) {
+    struct Data {
+        ImageHandle color;
+    };
+    frame.hdr = graph
+                    .addPass<Data>(
+                        "clear", PassKind::Graphics,
+                        [&](PassBuilder& b, Data& d) {
+                            d.color = b.colorAttachment(frame.hdr, frame.colorLoad());
+                        },
+                        [](const PassResources&, const Data&, VkCommandBuffer) {})
+                    .color;
 }
 
 RenderResult FrameRenderer::render(const RenderRequest& request) {

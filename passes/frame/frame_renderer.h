@@ -1,10 +1,13 @@
 #pragma once
-// Renders one frame of a scene offscreen: upload (once), technique, tonemap, readback.
-// Used by texel-render and by the conformance tests, so both see the same path.
+// Renders one frame of a scene offscreen: upload (once), then per frame the shared pre-passes
+// (shadow maps), every surface technique the scene's meshes use (opaque ones, then blended
+// ones, all into the same HDR colour and depth targets), tonemap, readback.
+// Used by texel-render, texel-view and the conformance tests, so all see the same path.
 #include "engine/core/image_data.h"
 #include "engine/graph/render_graph.h"
 #include "engine/graph/transient_cache.h"
 #include "engine/render/gpu_scene.h"
+#include "passes/shadow/shadow_pass.h"
 #include "passes/technique.h"
 #include "passes/tonemap/tonemap_pass.h"
 
@@ -31,14 +34,17 @@ struct RenderResult {
 class FrameRenderer {
   public:
     // `displayFormat` is the format of the tonemapped output (a swapchain's, for a window).
+    // Resolves the meshes' techniques (checkTechniques: InputError for unknown ones or their
+    // parameters), uploads the scene and creates every pipeline its first frame needs.
     FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
                   VkFormat displayFormat = kDisplayFormat);
 
     // Offscreen: renders, reads the display image (and optionally HDR) back.
     RenderResult render(const RenderRequest& request = {});
 
-    // Adds one frame to `graph`: technique, then tonemap into `display` (a new transient when
-    // not valid). Writes the frame uniforms, so the previous frame must have finished.
+    // Adds one frame to `graph`: shadow maps, techniques, then tonemap into `display` (a new
+    // transient when not valid). Writes the frame uniforms, so the previous frame must have
+    // finished.
     // Returns the display image handle and, through `hdr`, the radiance image.
     ImageHandle addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display = {},
                          ImageHandle* hdr = nullptr);
@@ -49,11 +55,21 @@ class FrameRenderer {
     const std::shared_ptr<TransientCache>& transients() const { return transients_; }
 
   private:
+    static void clearColor(RenderGraph& graph, FrameResources& frame);
     Context& ctx_;
     Allocator& allocator_;
     SamplerCache samplers_;
     std::unique_ptr<GpuScene> gpuScene_;
-    std::unique_ptr<Technique> technique_;
+    // The techniques the scene uses, each with the draws it owns, in drawing order (opaque
+    // first, in the order meshes name them; blended after).
+    struct TechniqueDraws {
+        std::unique_ptr<Technique> technique;
+        std::vector<uint32_t> draws;
+    };
+    std::vector<TechniqueDraws> techniques_;
+    ShadowPass shadows_;
+    ShadowPlan shadowPlan_;
+    ShadowCasters casters_;
     TonemapPass tonemap_;
     Camera camera_;
     Buffer frameBuffer_;

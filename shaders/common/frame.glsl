@@ -11,6 +11,8 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 lightVector[TEXEL_MAX_LIGHTS]; // w = 0: xyz is the direction light travels; w = 1: position
     vec4 lightColor[TEXEL_MAX_LIGHTS];  // rgb = color * intensity
     ivec4 lightCount;                // x
+    mat4 shadowViewProj[TEXEL_MAX_LIGHTS]; // world -> the light's clip space
+    vec4 shadow[TEXEL_MAX_LIGHTS];   // x layer (-1 = none), y PCF radius (texels), z 1 / map size
 } frame;
 
 layout(push_constant, std430) uniform Draw {

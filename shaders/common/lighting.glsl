@@ -1,14 +1,52 @@
 // Blinn-Phong lighting (Blinn 1977): diffuse N.L plus specular (N.H)^shininess per light,
-// point lights fall off with the inverse square of distance.
+// point lights fall off with the inverse square of distance; lights with a shadow map are
+// attenuated by percentage-closer filtering of it (Reeves et al. 1987).
 #ifndef TEXEL_LIGHTING_GLSL
 #define TEXEL_LIGHTING_GLSL
 #include "frame.glsl"
+
+// One layer per shadowed light; compare op LESS_OR_EQUAL, LINEAR (each tap is itself a 2x2
+// bilinear PCF), clamped to a border of depth 1 (outside the map is lit). Must match
+// kShadowMapsBinding (passes/frame/frame_resources.h).
+layout(set = 0, binding = 15) uniform sampler2DArrayShadow shadowMaps;
+
+// Fraction of light i reaching `position`: the mean of a (2r+1)^2 grid of comparisons around
+// the point's texel in the light's map. The map was rendered with slope-scaled depth bias,
+// which covers the receiver's slope across one texel (the bilinear comparison's footprint);
+// the grid's outer taps are further away, so each tap's reference depth follows the receiver's
+// plane to that tap (receiver-plane depth bias, Isidoro 2006): dz/d(uv) from the screen-space
+// derivatives of the map coordinates. Call it in uniform control flow (it differentiates).
+float shadowVisibility(int i, vec3 position) {
+    vec4 s = frame.shadow[i];
+    if (s.x < 0.0) return 1.0;
+    vec4 clip = frame.shadowViewProj[i] * vec4(position, 1.0);
+    vec3 map = vec3(clip.xy / clip.w * 0.5 + 0.5, clip.z / clip.w);
+    vec3 dx = dFdx(map), dy = dFdy(map);
+    // dz = g . d(uv) along both screen axes: [dx.xy; dy.xy] g = (dx.z, dy.z).
+    mat2 rows = transpose(mat2(dx.xy, dy.xy));
+    float det = determinant(rows);
+    vec2 g = abs(det) > 1e-20 ? inverse(rows) * vec2(dx.z, dy.z) : vec2(0.0);
+    int r = int(s.y);
+    // Receivers nearly edge-on to the light would extrapolate far: limit the tilt to the
+    // depth change of 64 texels per texel.
+    float maxSlope = 64.0 * s.z;
+    float sum = 0.0;
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x) {
+            vec2 offset = vec2(x, y) * s.z;
+            float ref = map.z + clamp(dot(g, offset), -maxSlope, maxSlope);
+            sum += texture(shadowMaps, vec4(map.xy + offset, s.x, ref));
+        }
+    return sum / float((2 * r + 1) * (2 * r + 1));
+}
 
 vec3 blinnPhong(vec3 albedo, vec3 position, vec3 normal) {
     vec3 n = normalize(normal);
     vec3 v = normalize(frame.cameraPosition.xyz - position);
     vec3 result = draw.shading.x * albedo;
     for (int i = 0; i < frame.lightCount.x; ++i) {
+        // Before any per-fragment branch: shadowVisibility takes derivatives.
+        float visibility = shadowVisibility(i, position);
         vec3 l;
         vec3 radiance = frame.lightColor[i].rgb;
         if (frame.lightVector[i].w == 0.0) {
@@ -20,6 +58,7 @@ vec3 blinnPhong(vec3 albedo, vec3 position, vec3 normal) {
         }
         float nl = max(dot(n, l), 0.0);
         if (nl <= 0.0) continue;
+        radiance *= visibility;
         vec3 h = normalize(l + v);
         float spec = draw.shading.y * pow(max(dot(n, h), 0.0), draw.shading.z);
         result += radiance * (albedo * nl + vec3(spec));

@@ -75,6 +75,32 @@ TEST_F(CliErrors, UnknownTechnique) {
     expectInputError("quad --technique nonesuch", "nonesuch");
 }
 
+// Per-mesh techniques: the unknown name, and a parameter the mesh's technique does not take,
+// are named with their mesh and key.
+TEST_F(CliErrors, UnknownMeshTechnique) {
+    expectInputError("compose --set mesh.1.material.technique=nonesuch",
+                     "'mesh.1.material.technique': unknown technique 'nonesuch'");
+}
+
+TEST_F(CliErrors, ParameterOfAnotherTechnique) {
+    // facets_view belongs to facets; mesh 0 is drawn by forward.
+    expectInputError("compose --set mesh.0.material.facets_view=normals",
+                     "'mesh.0.material.facets_view' is not a parameter of technique 'forward'");
+}
+
+TEST_F(CliErrors, BadTechniqueParameterValue) {
+    expectInputError("compose --set mesh.3.material.facets_view=sideways",
+                     "'mesh.3.material.facets_view' must be one of lit, normals");
+}
+
+TEST_F(CliErrors, MisspeltMaterialKey) {
+    expectInputError("quad --set material.filtr=nearest", "'mesh.0.material.filtr'");
+}
+
+TEST_F(CliErrors, ShadowOnPointLight) {
+    expectInputError("default --set light.1.shadow=true", "'light.1.shadow'");
+}
+
 TEST_F(CliErrors, UnknownOption) {
     expectInputError("--no-such-option", "--no-such-option");
 }

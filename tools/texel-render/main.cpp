@@ -13,8 +13,12 @@ namespace {
 
 void printList() {
     std::printf("techniques:\n");
-    for (const texel::TechniqueInfo& t : texel::techniques())
+    for (const texel::TechniqueInfo& t : texel::techniques()) {
         std::printf("  %-16s %s\n", t.name.c_str(), t.description.c_str());
+        for (const texel::ParamDecl& p : t.params)
+            std::printf("    material.%s: %s. %s\n", p.name.c_str(), texel::describeParam(p).c_str(),
+                        p.doc.c_str());
+    }
     std::printf("built-in scenes (use the name where a scene file would go):\n");
     for (const std::string& s : texel::builtinSceneNames())
         std::printf("  %s\n", s.c_str());

@@ -60,7 +60,7 @@ int runRender(const RenderCommand& cmd) {
 
     // All user input is checked before the (slow) device is created.
     Scene scene = loadScene(cmd.scene, cmd.overrides);
-    findTechnique(scene.technique);
+    checkTechniques(scene);
 
     ContextOptions options;
     options.validation = cmd.validate;

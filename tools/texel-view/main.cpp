@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
         if (!options.screenshot.empty() && options.frames == 0)
             throw texel::InputError("--screenshot needs --frames N (the frame to capture)");
         options.scene = texel::loadScene(scene.scene, scene.overrides());
-        texel::findTechnique(options.scene.technique);
+        texel::checkTechniques(options.scene);
         return texel::runViewer(options);
     } catch (const texel::InputError& e) {
         std::fprintf(stderr, "texel-view: %s\n", e.what());

@@ -21,8 +21,8 @@ const BadScene badScenes[] = {
     {"unknown camera key", "[camera]\nfvo = 40\n", 2, "'camera.fvo'", "known: position"},
     {"unknown material table", "[[mesh]]\nshape = \"cube\"\n[mesh.materal]\ntexture = \"x\"\n", 3,
      "'mesh.0.materal'", "unknown key"},
-    {"unknown material key", "[[mesh]]\nshape = \"cube\"\n[mesh.material]\ntextur = \"x\"\n", 4,
-     "'mesh.0.material.textur'", "known: texture"},
+    // An unknown [mesh.material] key is a technique parameter until the mesh's technique says
+    // otherwise: technique_params_test.cpp and tests/cli (MisspeltMaterialKey).
     {"unknown key in second light", "[[light]]\n[[light]]\nintensty = 2\n", 3, "'light.1.intensty'",
      "unknown key"},
     {"string for number", "[camera]\nfov = \"wide\"\n", 2, "'camera.fov'", "got string"},
@@ -73,7 +73,7 @@ TEST(SceneErrors, MissingFileListsBuiltins) {
     std::string msg = test::inputErrorOf([] { loadScene("no/such/scene.toml", {}); });
     EXPECT_EQ(msg,
               "no/such/scene.toml: no such scene file (built-in scenes: default, quad, sphere, "
-              "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane)");
+              "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane, compose)");
 }
 
 struct BadOverride {
@@ -95,7 +95,6 @@ const BadOverride badOverrides[] = {
     {"brackets", "light[0].intensity=2", "light.0.intensity"},
     {"into a number", "camera.fov.x=1", "'camera.fov' is a value of type integer"},
     {"material without key", "material=3", "needs a key"},
-    {"material unknown key", "material.txture=x", "unknown key 'mesh.0.material.txture'"},
     {"vector wrong length", "camera.position=[0,1]", "'camera.position' must be an array of 3"},
 };
 

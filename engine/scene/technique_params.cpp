@@ -1,0 +1,123 @@
+#include "engine/scene/technique_params.h"
+
+#include "engine/core/error.h"
+#include "engine/scene/toml_reader.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace texel {
+
+namespace {
+
+std::string valueText(const ParamValue& v) {
+    if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+    if (const double* d = std::get_if<double>(&v)) return formatNumber(*d);
+    return "'" + std::get<std::string>(v) + "'";
+}
+
+const char* typeName(const ParamValue& v) {
+    return std::holds_alternative<bool>(v)     ? "boolean"
+           : std::holds_alternative<double>(v) ? "number"
+                                               : "string";
+}
+
+const ParamDecl* findDecl(const std::vector<ParamDecl>& decls, const std::string& name) {
+    for (const ParamDecl& d : decls)
+        if (d.name == name) return &d;
+    return nullptr;
+}
+
+// What is wrong with `v` for `d`, or empty.
+std::string problem(const ParamDecl& d, const ParamValue& v) {
+    switch (d.type) {
+    case ParamType::Bool:
+        if (!std::holds_alternative<bool>(v)) return "must be a boolean";
+        return {};
+    case ParamType::Int:
+    case ParamType::Float: {
+        const double* x = std::get_if<double>(&v);
+        if (!x) return std::string("must be a number");
+        if (!std::isfinite(*x)) return "must be finite";
+        if (d.type == ParamType::Int && *x != std::floor(*x)) return "must be an integer";
+        if (*x < d.min || *x > d.max)
+            return "must be between " + formatNumber(d.min) + " and " + formatNumber(d.max);
+        return {};
+    }
+    case ParamType::Choice: {
+        const std::string* s = std::get_if<std::string>(&v);
+        if (!s || std::find(d.choices.begin(), d.choices.end(), *s) == d.choices.end())
+            return "must be one of " + joinNames(d.choices);
+        return {};
+    }
+    }
+    return {};
+}
+
+} // namespace
+
+std::string describeParam(const ParamDecl& d) {
+    switch (d.type) {
+    case ParamType::Bool:
+        return "boolean, default " + valueText(d.defaultValue);
+    case ParamType::Int:
+    case ParamType::Float:
+        return std::string(d.type == ParamType::Int ? "integer" : "number") + " in [" +
+               formatNumber(d.min) + ", " + formatNumber(d.max) + "], default " +
+               valueText(d.defaultValue);
+    case ParamType::Choice:
+        return "one of " + joinNames(d.choices) + "; default " + valueText(d.defaultValue);
+    }
+    return {};
+}
+
+void TechniqueParams::setRaw(const std::string& name, ParamValue value, std::string where) {
+    values_[name] = std::move(value);
+    where_[name] = std::move(where);
+}
+
+void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::string& technique,
+                            const std::string& prefix) {
+    for (const auto& [name, value] : values_) {
+        const std::string where = where_.count(name) ? where_.at(name) + ": " : "";
+        const std::string key = "'" + prefix + "." + name + "'";
+        const ParamDecl* d = findDecl(decls, name);
+        if (!d) {
+            std::vector<std::string> names;
+            for (const ParamDecl& p : decls)
+                names.push_back(p.name);
+            throw InputError(where + key + " is not a parameter of technique '" + technique +
+                             "' (" +
+                             (names.empty() ? "it takes none" : "it takes " + joinNames(names)) +
+                             "; or a misspelt material key)");
+        }
+        const std::string bad = problem(*d, value);
+        if (!bad.empty())
+            throw InputError(where + key + " " + bad + ", got " + typeName(value) + " " +
+                             valueText(value));
+    }
+    for (const ParamDecl& d : decls)
+        if (!values_.count(d.name)) values_[d.name] = d.defaultValue;
+    where_.clear();
+}
+
+const ParamValue& TechniqueParams::at(const std::string& name) const {
+    auto it = values_.find(name);
+    if (it == values_.end())
+        throw Error("technique parameter '" + name + "' was not declared (or not checked)");
+    return it->second;
+}
+
+double TechniqueParams::number(const std::string& name) const {
+    return std::get<double>(at(name));
+}
+
+bool TechniqueParams::flag(const std::string& name) const {
+    return std::get<bool>(at(name));
+}
+
+const std::string& TechniqueParams::choice(const std::string& name) const {
+    return std::get<std::string>(at(name));
+}
+
+} // namespace texel

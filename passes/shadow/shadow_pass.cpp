@@ -1,0 +1,129 @@
+#include "passes/shadow/shadow_pass.h"
+
+#include "engine/core/error.h"
+#include "engine/render/shadow_fit.h"
+#include "passes/frame/mesh_draw.h"
+#include "shaders/shadow/depth.vert.h"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace texel {
+
+ShadowPlan planShadows(const Scene& scene, const Bounds& worldBounds) {
+    ShadowPlan plan;
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& l = scene.lights[i];
+        if (!l.shadow) continue;
+        // The loader refuses shadows on point lights (docs/scene.md).
+        if (l.type != Light::Type::Directional)
+            throw InputError("light." + std::to_string(i) +
+                             ".shadow: shadow maps are implemented for directional lights only");
+        plan.layers.push_back({int(i), fitDirectionalShadow(l.direction, worldBounds),
+                               l.shadowSlopeBias, l.shadowConstantBias, l.shadowPcf});
+        plan.size = std::max(plan.size, l.shadowMapSize);
+    }
+    return plan;
+}
+
+void applyShadowPlan(const ShadowPlan& plan, FrameUniforms& u) {
+    for (size_t layer = 0; layer < plan.layers.size(); ++layer) {
+        const ShadowPlan::Caster& c = plan.layers[layer];
+        u.shadowViewProj[c.light] = c.viewProj;
+        u.shadow[c.light] =
+            glm::vec4(float(layer), float((c.pcf - 1) / 2), 1.0f / float(plan.size), 0.0f);
+    }
+}
+
+ShadowPass::ShadowPass(Context& ctx, SamplerCache& samplers) : ctx_(ctx) {
+    SamplerDesc s;
+    s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    s.maxLod = 0.0f;
+    s.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+    s.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE; // depth 1: outside the map is lit
+    s.compareEnable = true;
+    s.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    sampler_ = samplers.get(s);
+}
+
+const Pipeline& ShadowPass::pipelineFor(float slope, float constant) const {
+    auto& slot = pipelines_[{slope, constant}];
+    if (slot) return *slot;
+    GraphicsPipelineDesc desc;
+    desc.name = "shadow caster";
+    desc.shaders = {{spirvOf(spv_shadow_depth_vert), VK_SHADER_STAGE_VERTEX_BIT}};
+    desc.pushConstantBytes = sizeof(glm::mat4);
+    desc.vertices.stride = sizeof(Vertex);
+    desc.vertices.attributes = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))}};
+    desc.depthFormat = kDepthFormat;
+    // Both faces cast: planes and open meshes have no back to cull.
+    desc.cullMode = VK_CULL_MODE_NONE;
+    desc.depthBias.enable = true;
+    desc.depthBias.slope = slope;
+    desc.depthBias.constant = constant;
+    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
+    return *slot;
+}
+
+void ShadowPass::prepare(const ShadowPlan& plan) const {
+    for (const ShadowPlan::Caster& c : plan.layers)
+        pipelineFor(c.slopeBias, c.constantBias);
+}
+
+void ShadowPass::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                        const ShadowPlan& plan, const ShadowCasters& casters) const {
+    frame.shadowSampler = sampler_;
+    ImageDesc desc{ImageKind::Array2D, kDepthFormat, plan.size, plan.size};
+    desc.layers = std::max<uint32_t>(1, uint32_t(plan.layers.size()));
+    ImageHandle maps = graph.createImage("shadow maps", desc);
+    struct Data {
+        ImageHandle map;
+        std::vector<DrawResources> draws;
+    };
+    if (plan.layers.size() > 1)
+        throw InputError("only one light may cast shadows for now"); // per-layer views pending
+    if (plan.empty()) {
+        maps = graph
+                   .addPass<Data>(
+                       "shadow maps (none)", PassKind::Graphics,
+                       [&](PassBuilder& b, Data& d) {
+                           d.map = b.depthAttachment(maps, AttachmentLoad::clearDepth(1.0f));
+                       },
+                       [](const PassResources&, const Data&, VkCommandBuffer) {})
+                   .map;
+        frame.shadowMaps = maps;
+        return;
+    }
+    for (uint32_t layer = 0; layer < plan.layers.size(); ++layer) {
+        const ShadowPlan::Caster& c = plan.layers[layer];
+        const Pipeline& pipeline = pipelineFor(c.slopeBias, c.constantBias);
+        std::vector<glm::mat4> mvp;
+        for (uint32_t i : casters.meshDraws)
+            mvp.push_back(c.viewProj * scene.draws()[i].constants.model);
+        const Data& data = graph.addPass<Data>(
+            "shadow map light " + std::to_string(c.light), PassKind::Graphics,
+            [&](PassBuilder& b, Data& d) {
+                d.map = b.depthAttachment(maps, AttachmentLoad::clearDepth(1.0f));
+                for (uint32_t i : casters.meshDraws) {
+                    readMesh(b, frame.scene.draws[i]);
+                    d.draws.push_back(frame.scene.draws[i]);
+                }
+            },
+            [&scene, &pipeline, mvp, indices = casters.meshDraws](
+                const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+                pipeline.bind(cmd);
+                for (size_t k = 0; k < indices.size(); ++k) {
+                    pipeline.pushConstants(cmd, mvp[k]);
+                    drawMesh(cmd, res, d.draws[k], scene.draws()[indices[k]]);
+                }
+            });
+        maps = data.map;
+        ShadowTarget target{&maps, layer, c.viewProj, {plan.size, plan.size}};
+        for (const auto& [technique, draws] : casters.own)
+            technique->recordShadow(graph, target, frame, scene, draws);
+    }
+    frame.shadowMaps = maps;
+}
+
+} // namespace texel

@@ -1,0 +1,80 @@
+// Technique parameters: the scene keeps a material's unknown keys raw (with where they came
+// from) and TechniqueParams::check holds them to a technique's declaration.
+#include "engine/scene/scene_loader.h"
+#include "engine/scene/technique_params.h"
+#include "tests/unit/scene/scene_test_util.h"
+
+#include <gtest/gtest.h>
+
+namespace texel {
+namespace {
+
+std::vector<ParamDecl> decls() {
+    ParamDecl scale{"bump_scale", ParamType::Float, 1.0, 0.0, 10.0, {}, "height scale"};
+    ParamDecl shells{"shells", ParamType::Int, 16.0, 1.0, 64.0, {}, "shell count"};
+    ParamDecl mode{"mode", ParamType::Choice, std::string("a"), 0, 0, {"a", "b"}, "a mode"};
+    ParamDecl on{"shadowed", ParamType::Bool, true, 0, 0, {}, "casts shadows"};
+    return {scale, shells, mode, on};
+}
+
+Scene withMaterial(const std::string& material) {
+    return loadSceneText("[[mesh]]\nshape = \"plane\"\n[mesh.material]\n" + material, "t.toml",
+                         ".");
+}
+
+TEST(TechniqueParams, LoaderKeepsUnknownMaterialKeysForTheTechnique) {
+    Scene s = withMaterial("technique = \"bumpy\"\nbump_scale = 2.5\nmode = \"b\"\n");
+    EXPECT_EQ(s.meshes[0].material.technique, "bumpy");
+    TechniqueParams p = s.meshes[0].material.params;
+    p.check(decls(), "bumpy", "mesh.0.material");
+    EXPECT_EQ(p.number("bump_scale"), 2.5);
+    EXPECT_EQ(p.choice("mode"), "b");
+    EXPECT_EQ(p.integer("shells"), 16); // defaults filled in
+    EXPECT_TRUE(p.flag("shadowed"));
+}
+
+TEST(TechniqueParams, UndeclaredKeyNamesMeshKeyTechniqueAndLine) {
+    Scene s = withMaterial("texture = \"checker\"\nbump_scal = 2.5\n");
+    const std::string msg = test::inputErrorOf(
+        [&] { s.meshes[0].material.params.check(decls(), "bumpy", "mesh.0.material"); });
+    EXPECT_EQ(msg, "t.toml:5: 'mesh.0.material.bump_scal' is not a parameter of technique 'bumpy' "
+                   "(it takes bump_scale, shells, mode, shadowed; or a misspelt material key)");
+}
+
+TEST(TechniqueParams, ValuesAreHeldToTheirDeclaration) {
+    auto error = [](const std::string& line) {
+        Scene s = withMaterial(line + "\n");
+        return test::inputErrorOf(
+            [&] { s.meshes[0].material.params.check(decls(), "bumpy", "mesh.0.material"); });
+    };
+    EXPECT_NE(error("bump_scale = 11").find("must be between 0 and 10, got number 11"),
+              std::string::npos);
+    EXPECT_NE(error("bump_scale = \"big\"").find("must be a number"), std::string::npos);
+    EXPECT_NE(error("shells = 2.5").find("must be an integer"), std::string::npos);
+    EXPECT_NE(error("mode = \"c\"").find("must be one of a, b, got string 'c'"),
+              std::string::npos);
+    EXPECT_NE(error("shadowed = 1").find("must be a boolean"), std::string::npos);
+    EXPECT_NE(error("bump_scale = nan").find("must be finite"), std::string::npos);
+}
+
+TEST(TechniqueParams, ArraysAreNotParameters) {
+    const std::string msg = test::inputErrorOf([] { withMaterial("offsets = [1, 2]\n"); });
+    EXPECT_NE(msg.find("'mesh.0.material.offsets' must be a boolean, number or string"),
+              std::string::npos);
+}
+
+TEST(TechniqueParams, OverridesCarryTheirOption) {
+    Scene s = loadScene("quad", {"material.bump_scale=20"});
+    const std::string msg = test::inputErrorOf(
+        [&] { s.meshes[0].material.params.check(decls(), "bumpy", "mesh.0.material"); });
+    EXPECT_EQ(msg.rfind("--set material.bump_scale=20: 'mesh.0.material.bump_scale'", 0), 0u)
+        << msg;
+}
+
+TEST(TechniqueParams, DescribedForDocs) {
+    EXPECT_EQ(describeParam(decls()[0]), "number in [0, 10], default 1");
+    EXPECT_EQ(describeParam(decls()[2]), "one of a, b; default 'a'");
+}
+
+} // namespace
+} // namespace texel

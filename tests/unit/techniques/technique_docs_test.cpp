@@ -1,0 +1,38 @@
+// A technique declares its parameters once; docs/scene.md must list each one as declared
+// (name, type/range/default as describeParam() words them, and its one line of doc).
+#include "passes/technique.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace texel {
+namespace {
+
+std::string sceneDoc() {
+    const char* root = std::getenv("TEXEL_SOURCE_DIR");
+    std::ifstream in(std::string(root ? root : ".") + "/docs/scene.md");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+TEST(TechniqueDocs, SceneDocListsEveryDeclaredParameter) {
+    const std::string doc = sceneDoc();
+    ASSERT_FALSE(doc.empty()) << "docs/scene.md not found (TEXEL_SOURCE_DIR)";
+    for (const TechniqueInfo& t : techniques()) {
+        EXPECT_NE(doc.find("| `" + t.name + "` |"), std::string::npos)
+            << "technique " << t.name << " missing from docs/scene.md";
+        for (const ParamDecl& p : t.params) {
+            const std::string row = "| `" + t.name + "` | `" + p.name + "` | " +
+                                    describeParam(p) + " | " + p.doc + " |";
+            EXPECT_NE(doc.find(row), std::string::npos) << "docs/scene.md should have the row\n"
+                                                        << row;
+        }
+    }
+}
+
+} // namespace
+} // namespace texel
