@@ -1,1 +1,44 @@
+# Shaders (cmake/Shaders.cmake):
+# - Every <technique>/<name>.<stage>.glsl is one shader: build/shaders/<technique>/<name>.<stage>.h
+#   holding `spv_<technique>_<name>_<stage>`. common/ holds includes; *.inc files are includes too.
+# - A shader built in several variants is one source listed here with texel_shader_variants():
+#     texel_shader_variants(<technique>/<name>.<stage>.glsl  VARIANT "DEFINES"  VARIANT "DEFINES" ...)
+#   Each VARIANT is compiled with its DEFINES (a quoted list "A=1;B=x", passed as -DA=1 -DB=x;
+#   "" for none) to build/shaders/<technique>/<name>_VARIANT.<stage>.h holding
+#   `spv_<technique>_<name>_VARIANT_<stage>`. A listed source is compiled only as its variants,
+#   never as a plain shader; its comment says which macros it expects.
+# Variants by defines, not by wrapper files (STYLE.md point 13). List them before
+# texel_compile_shaders().
+
+# One mip level from the one above: box (or min/max) general path, and the plain 2x2 average for
+# even sizes.
+texel_shader_variants(mipgen/downsample.comp.glsl
+    rgba8            "FMT=rgba8;SRGB=0;EVEN=0"
+    rgba8_even       "FMT=rgba8;SRGB=0;EVEN=1"
+    rgba8_srgb       "FMT=rgba8;SRGB=1;EVEN=0"
+    rgba8_srgb_even  "FMT=rgba8;SRGB=1;EVEN=1"
+    rgba16f          "FMT=rgba16f;SRGB=0;EVEN=0"
+    rgba16f_even     "FMT=rgba16f;SRGB=0;EVEN=1"
+    rgba32f          "FMT=rgba32f;SRGB=0;EVEN=0"
+    rgba32f_even     "FMT=rgba32f;SRGB=0;EVEN=1")
+
+# Three box levels per dispatch.
+texel_shader_variants(mipgen/downsample_levels3.comp.glsl
+    rgba8            "FMT=rgba8;SRGB=0;UNORM8=1;HALF=0"
+    rgba8_srgb       "FMT=rgba8;SRGB=1;UNORM8=1;HALF=0"
+    rgba16f          "FMT=rgba16f;SRGB=0;UNORM8=0;HALF=1"
+    rgba32f          "FMT=rgba32f;SRGB=0;UNORM8=0;HALF=0")
+
+# The horizontal Lanczos half, per source format.
+texel_shader_variants(mipgen/lanczos_rows.comp.glsl
+    rgba8            "FMT=rgba8"
+    rgba16f          "FMT=rgba16f"
+    rgba32f          "FMT=rgba32f")
+
+# Integer SAT strip passes with 16-byte buffer elements: 32-bit accesses, or 64-bit ones
+# (u64vec2, devices with shaderInt64).
+texel_shader_variants(sat/strip_offsets_wide.comp.glsl  32 ""  64 "ACCESS_64")
+texel_shader_variants(sat/strips_wide.comp.glsl         32 ""  64 "ACCESS_64")
+texel_shader_variants(sat/strips_lane4.comp.glsl        32 ""  64 "ACCESS_64")
+
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

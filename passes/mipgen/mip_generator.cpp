@@ -2,18 +2,18 @@
 
 #include "engine/core/error.h"
 #include "passes/mipgen/storage_views.h"
+#include "shaders/mipgen/downsample_levels3_rgba16f.comp.h"
+#include "shaders/mipgen/downsample_levels3_rgba32f.comp.h"
+#include "shaders/mipgen/downsample_levels3_rgba8.comp.h"
+#include "shaders/mipgen/downsample_levels3_rgba8_srgb.comp.h"
 #include "shaders/mipgen/downsample_rgba16f.comp.h"
 #include "shaders/mipgen/downsample_rgba16f_even.comp.h"
-#include "shaders/mipgen/downsample_rgba16f_levels3.comp.h"
 #include "shaders/mipgen/downsample_rgba32f.comp.h"
 #include "shaders/mipgen/downsample_rgba32f_even.comp.h"
-#include "shaders/mipgen/downsample_rgba32f_levels3.comp.h"
 #include "shaders/mipgen/downsample_rgba8.comp.h"
 #include "shaders/mipgen/downsample_rgba8_even.comp.h"
-#include "shaders/mipgen/downsample_rgba8_levels3.comp.h"
 #include "shaders/mipgen/downsample_rgba8_srgb.comp.h"
 #include "shaders/mipgen/downsample_rgba8_srgb_even.comp.h"
-#include "shaders/mipgen/downsample_rgba8_srgb_levels3.comp.h"
 #include "shaders/mipgen/lanczos_columns.comp.h"
 #include "shaders/mipgen/lanczos_rows_rgba16f.comp.h"
 #include "shaders/mipgen/lanczos_rows_rgba32f.comp.h"
@@ -137,22 +137,22 @@ const Pipeline& MipGenerator::boxPipeline(VkFormat format, bool even) {
                     code, 2, sizeof(DownsampleParams));
 }
 
-// The three-levels-per-dispatch box shader of a format (downsample_levels3.inc): the source
+// The three-levels-per-dispatch box shader of a format (downsample_levels3.comp.glsl): the source
 // level, then the three levels written.
 const Pipeline& MipGenerator::levels3Pipeline(VkFormat format) {
     std::span<const uint32_t> code;
     switch (format) {
     case VK_FORMAT_R8G8B8A8_SRGB:
-        code = spirvOf(spv_mipgen_downsample_rgba8_srgb_levels3_comp);
+        code = spirvOf(spv_mipgen_downsample_levels3_rgba8_srgb_comp);
         break;
     case VK_FORMAT_R8G8B8A8_UNORM:
-        code = spirvOf(spv_mipgen_downsample_rgba8_levels3_comp);
+        code = spirvOf(spv_mipgen_downsample_levels3_rgba8_comp);
         break;
     case VK_FORMAT_R16G16B16A16_SFLOAT:
-        code = spirvOf(spv_mipgen_downsample_rgba16f_levels3_comp);
+        code = spirvOf(spv_mipgen_downsample_levels3_rgba16f_comp);
         break;
     default:
-        code = spirvOf(spv_mipgen_downsample_rgba32f_levels3_comp);
+        code = spirvOf(spv_mipgen_downsample_levels3_rgba32f_comp);
         break;
     }
     return pipeline("mipgen downsample levels3 " + std::to_string(int(format)), code, 4,

@@ -8,14 +8,14 @@
 #include "shaders/sat/mean_total.comp.h"
 #include "shaders/sat/rows.comp.h"
 #include "shaders/sat/strip_offsets.comp.h"
-#include "shaders/sat/strip_offsets_wide.comp.h"
-#include "shaders/sat/strip_offsets_wide64.comp.h"
+#include "shaders/sat/strip_offsets_wide_32.comp.h"
+#include "shaders/sat/strip_offsets_wide_64.comp.h"
 #include "shaders/sat/strips.comp.h"
 #include "shaders/sat/strips_lane.comp.h"
-#include "shaders/sat/strips_lane4.comp.h"
+#include "shaders/sat/strips_lane4_32.comp.h"
 #include "shaders/sat/strips_lane4_64.comp.h"
-#include "shaders/sat/strips_wide.comp.h"
-#include "shaders/sat/strips_wide64.comp.h"
+#include "shaders/sat/strips_wide_32.comp.h"
+#include "shaders/sat/strips_wide_64.comp.h"
 
 #include <algorithm>
 #include <memory>
@@ -225,22 +225,22 @@ SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
                             {SSBO, SSBO, SSBO}, sizeof(StripParams));
         strips_ = computePipeline(ctx, "sat strips", spirvOf(spv_sat_strips_comp),
                                   {SSBO, SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
-        stripOffsetsWide_ =
-            computePipeline(ctx, "sat strip offsets wide", spirvOf(spv_sat_strip_offsets_wide_comp),
-                            {SSBO, SSBO, SSBO}, sizeof(StripParams));
-        stripsWide_ = computePipeline(ctx, "sat strips wide", spirvOf(spv_sat_strips_wide_comp),
+        stripOffsetsWide_ = computePipeline(ctx, "sat strip offsets wide",
+                                            spirvOf(spv_sat_strip_offsets_wide_32_comp),
+                                            {SSBO, SSBO, SSBO}, sizeof(StripParams));
+        stripsWide_ = computePipeline(ctx, "sat strips wide", spirvOf(spv_sat_strips_wide_32_comp),
                                       {SSBO, SSBO, SSBO}, sizeof(StripParams));
         stripsLane_ = computePipeline(ctx, "sat strips lane", spirvOf(spv_sat_strips_lane_comp),
                                       {SSBO, SSBO, SSBO}, sizeof(StripParams));
         stripsLane4_ =
-            computePipeline(ctx, "sat strips lane rgba8", spirvOf(spv_sat_strips_lane4_comp),
+            computePipeline(ctx, "sat strips lane rgba8", spirvOf(spv_sat_strips_lane4_32_comp),
                             {SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
         if (ctx.features().shaderInt64) {
             stripOffsetsWide64_ = computePipeline(ctx, "sat strip offsets wide int64",
-                                                  spirvOf(spv_sat_strip_offsets_wide64_comp),
+                                                  spirvOf(spv_sat_strip_offsets_wide_64_comp),
                                                   {SSBO, SSBO, SSBO}, sizeof(StripParams));
             stripsWide64_ =
-                computePipeline(ctx, "sat strips wide int64", spirvOf(spv_sat_strips_wide64_comp),
+                computePipeline(ctx, "sat strips wide int64", spirvOf(spv_sat_strips_wide_64_comp),
                                 {SSBO, SSBO, SSBO}, sizeof(StripParams));
             stripsLane4_64_ = computePipeline(ctx, "sat strips lane rgba8 int64",
                                               spirvOf(spv_sat_strips_lane4_64_comp),

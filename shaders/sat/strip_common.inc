@@ -5,7 +5,7 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 layout(local_size_x = 8) in;
 
-// ACCESS_64 (the *64 variants, devices with shaderInt64): 16-byte buffer elements are u64vec2,
+// ACCESS_64 (the *_64 variants, devices with shaderInt64): 16-byte buffer elements are u64vec2,
 // not uvec4: the same bytes in the same place, but two 64-bit accesses instead of four 32-bit
 // ones (llvmpipe runs each component of a storage-buffer access as its own loop over the lanes).
 #ifdef ACCESS_64

@@ -1,9 +1,12 @@
-// Included by lanczos_rows_<format>.comp.glsl: the horizontal half of the separable Lanczos
-// reduction (lanczos_taps.inc): source level n_x x n_y -> linear RGBA32F m_x x n_y, every layer.
+#version 460
+// The horizontal half of the separable Lanczos reduction (lanczos_taps.inc): source level
+// n_x x n_y -> linear RGBA32F m_x x n_y, every layer.
 // The source is decoded once per tap here (sRGB codes to linear light), so the vertical half
 // (lanczos_columns.comp.glsl) filters linear floats. Two 1D passes take 2 x ~8 taps per texel
 // where one 2D pass took ~64, each decoded again.
-// Before including, define FMT (rgba8, rgba16f, rgba32f).
+// Built as the variants lanczos_rows_<format> (shaders/CMakeLists.txt), which define FMT (rgba8,
+// rgba16f, rgba32f).
+#extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
 layout(set = 0, binding = 0, FMT) uniform readonly image2DArray srcLevel;

@@ -1,20 +1,22 @@
-// Included by downsample_<format>[_srgb]_levels3.comp.glsl: three box-filtered mip levels in one
-// dispatch, for a source level whose width and height are multiples of 8 (every layer,
-// gl_GlobalInvocationID.z = layer). Each invocation owns an 8x8 tile of the source and writes
-// its 4x4, 2x2 and 1x1 texels of the next three levels, keeping each level's values in registers
-// for the next one: the single-pass-downsampler idea (AMD FidelityFX SPD) without its shared
-// memory and barriers, which are expensive on lavapipe (LAVAPIPE.md). Only the source level is
-// read from memory, once.
+#version 460
+// Three box-filtered mip levels in one dispatch, for a source level whose width and height are
+// multiples of 8 (every layer, gl_GlobalInvocationID.z = layer). Each invocation owns an 8x8 tile
+// of the source and writes its 4x4, 2x2 and 1x1 texels of the next three levels, keeping each
+// level's values in registers for the next one: the single-pass-downsampler idea (AMD FidelityFX
+// SPD) without its shared memory and barriers, which are expensive on lavapipe (LAVAPIPE.md).
+// Only the source level is read from memory, once.
 // Each value is rounded to the stored format before it feeds the next level (stored()), so the
 // result is the chain of stored levels that the per-level shaders compute (within 1 LSB / 4 half
 // ULPs: lavapipe's own format conversions round slightly differently).
-// Before including, define FMT (rgba8, rgba16f, rgba32f), SRGB (1: the rgba8 bytes are sRGB
-// codes), UNORM8 (1: 8-bit normalized) and HALF (1: 16-bit float).
+// Built as the variants downsample_levels3_<format>[_srgb] (shaders/CMakeLists.txt), which define
+// FMT (rgba8, rgba16f, rgba32f), SRGB (1: the rgba8 bytes are sRGB codes), UNORM8 (1: 8-bit
+// normalized) and HALF (1: 16-bit float).
 // Workgroups are 8x1, so a workgroup's invocations read 8 adjacent source rows (8x8 keeps 64 rows
 // in flight and measured slower). Measured alternatives, dropped (docs/antialiasing.md): one
 // bilinear tap per 2x2 block on the sRGB view (the sampler decodes, then filters) cost the same
 // CPU time as four imageLoads decoded by hand; reading level 0 from a buffer copy (four texels
 // per load) cost more, copy included.
+#extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 1, local_size_z = 1) in;
 
 layout(set = 0, binding = 0, FMT) uniform readonly image2DArray srcLevel;

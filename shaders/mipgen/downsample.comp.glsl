@@ -1,6 +1,6 @@
-// Included by the downsample_<format>[_srgb][_even].comp.glsl variants (not a shader itself: the
-// build compiles *.glsl only). One mip level from the level above it, every layer
-// (gl_GlobalInvocationID.z = layer). Before including, define:
+#version 460
+// One mip level from the level above it, every layer (gl_GlobalInvocationID.z = layer).
+// Built as the variants downsample_<format>[_srgb][_even] (shaders/CMakeLists.txt), which define:
 //   FMT   the storage format qualifier of the level views: rgba8, rgba16f or rgba32f
 //   SRGB  1: the rgba8 bytes are sRGB codes — decoded, filtered in linear light, re-encoded
 //         (IEC 61966-2-1, srgb.glsl); 0: linear data
@@ -15,6 +15,7 @@
 // Why this shape (lavapipe, docs/antialiasing.md): format-qualified imageLoad instead of
 // texelFetch through a sampler, polynomial fits instead of pow(), and one small shader per
 // format and path (llvmpipe pays for a shader's size in every workgroup).
+#extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
 layout(set = 0, binding = 0, FMT) uniform readonly image2DArray srcLevel;

@@ -1,5 +1,0 @@
-#version 460
-// See lanczos_rows.inc.
-#extension GL_GOOGLE_include_directive : require
-#define FMT rgba32f
-#include "lanczos_rows.inc"
