@@ -159,7 +159,7 @@ const Pipeline& MipGenerator::levels3Pipeline(VkFormat format) {
                     sizeof(Levels3Params));
 }
 
-// The horizontal Lanczos shader for a source format (lanczos_rows.inc).
+// The horizontal Lanczos shader for a source format (lanczos_rows.comp.glsl).
 const Pipeline& MipGenerator::lanczosRowsPipeline(VkFormat format) {
     return pipeline(
         "mipgen lanczos rows " + std::to_string(int(format)),

@@ -72,7 +72,7 @@ Pipeline computePipeline(Context& ctx, const char* name, std::span<const uint32_
 
 // columns.comp.glsl: 8-column groups of uvec4 columns per workgroup (keep the two equal).
 constexpr uint32_t kColumnGroups = 32;
-// strips_wide.inc: 128-texel groups per workgroup (keep the two equal).
+// strips_wide.comp.glsl: 128-texel groups per workgroup (keep the two equal).
 constexpr uint32_t kWideGroups = 4;
 
 constexpr VkDescriptorType SAMPLER = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,

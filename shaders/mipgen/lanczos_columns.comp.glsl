@@ -1,6 +1,6 @@
 #version 460
 // The vertical half of the separable Lanczos reduction (lanczos_taps.inc): the linear RGBA32F
-// rows of lanczos_rows.inc (m_x x n_y) -> mip level m_x x m_y, every layer; sRGB re-encoded,
+// rows of lanczos_rows.comp.glsl (m_x x n_y) -> mip level m_x x m_y, every layer; sRGB re-encoded,
 // written through the level's storage view (without a format: one shader for every format).
 #extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
