@@ -52,8 +52,10 @@ const char* stageName(VkShaderStageFlagBits stage) {
         return "geometry";
     case VK_SHADER_STAGE_FRAGMENT_BIT:
         return "fragment";
+    case VK_SHADER_STAGE_COMPUTE_BIT:
+        return "compute";
     default:
-        return "non-graphics";
+        return "other";
     }
 }
 
@@ -63,6 +65,8 @@ bool checkGraphicsDesc(Context& ctx, const GraphicsPipelineDesc& d) {
     const std::string who = "pipeline '" + d.name + "': ";
     VkShaderStageFlags present = 0;
     for (const ShaderCode& s : d.shaders) {
+        if (!(s.stage & VK_SHADER_STAGE_ALL_GRAPHICS))
+            throw Error(who + "a graphics pipeline takes no " + stageName(s.stage) + " shader");
         if (present & s.stage) throw Error(who + "two " + stageName(s.stage) + " shaders");
         present |= s.stage;
     }
@@ -101,6 +105,9 @@ bool checkGraphicsDesc(Context& ctx, const GraphicsPipelineDesc& d) {
         if (d.colorBlends.size() != d.colorFormats.size())
             throw Error(who + std::to_string(d.colorBlends.size()) + " colorBlends for " +
                         std::to_string(d.colorFormats.size()) + " colour attachments");
+        for (const ColorBlend& b : d.colorBlends)
+            if (!(b == d.colorBlends.front()))
+                need(f.independentBlend, "attachments blending differently", "independentBlend");
     }
     std::set<uint32_t> bindings;
     if (d.vertices.stride) bindings.insert(0);

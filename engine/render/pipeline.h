@@ -89,6 +89,7 @@ struct ColorBlend {
                                       VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
 
     static ColorBlend opaque() { return {}; }
+    friend bool operator==(const ColorBlend&, const ColorBlend&) = default;
     static ColorBlend alpha();
     static ColorBlend additive();
 };
@@ -130,8 +131,8 @@ class SpecializationConstants {
 // them to the attachments' extent). Shader stages may be vertex, tessellation control +
 // evaluation (both or neither), geometry and fragment (omit it for a depth-only pass).
 // Desc mistakes throw Error naming the pipeline; a feature the device lacks (tessellation,
-// geometry, non-fill polygon mode, depth-bias clamp) throws InputError naming the pipeline and
-// the feature.
+// geometry, non-fill polygon mode, depth-bias clamp, differing ColorBlends) throws InputError
+// naming the pipeline and the feature.
 struct GraphicsPipelineDesc {
     std::string name;
     std::vector<ShaderCode> shaders;

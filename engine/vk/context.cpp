@@ -233,6 +233,7 @@ void Context::createDevice(bool swapchain) {
     features_.samplerAnisotropy = have.features.samplerAnisotropy;
     features_.fillModeNonSolid = have.features.fillModeNonSolid;
     features_.depthBiasClamp = have.features.depthBiasClamp;
+    features_.independentBlend = have.features.independentBlend;
     features_.shaderInt64 = have.features.shaderInt64;
     features_.storageImageWriteWithoutFormat = have.features.shaderStorageImageWriteWithoutFormat;
 
@@ -250,6 +251,7 @@ void Context::createDevice(bool swapchain) {
     want.features.samplerAnisotropy = have.features.samplerAnisotropy;
     want.features.fillModeNonSolid = have.features.fillModeNonSolid;
     want.features.depthBiasClamp = have.features.depthBiasClamp;
+    want.features.independentBlend = have.features.independentBlend;
     want.features.shaderInt64 = have.features.shaderInt64;
     want.features.shaderStorageImageWriteWithoutFormat =
         have.features.shaderStorageImageWriteWithoutFormat;

@@ -28,8 +28,9 @@ struct DeviceFeatures {
     bool geometryShader = false;
     bool samplerAnisotropy = false;
     bool fillModeNonSolid = false;
-    bool depthBiasClamp = false; // GraphicsPipelineDesc::depthBias.clamp (shadow maps)
-    bool shaderInt64 = false; // 64-bit integers in shaders (passes/sat: 8-byte table stores)
+    bool depthBiasClamp = false;   // GraphicsPipelineDesc::depthBias.clamp (shadow maps)
+    bool independentBlend = false; // colour attachments with different ColorBlends
+    bool shaderInt64 = false;      // 64-bit integers in shaders (passes/sat: 8-byte table stores)
     bool storageImageWriteWithoutFormat = false; // passes/mipgen's Lanczos columns
     bool timestamps = false;
     float timestampPeriodNs = 1.0f;
