@@ -1,0 +1,7 @@
+#version 460
+layout(location = 0) in vec4 colour;
+layout(location = 0) out vec4 outColour;
+
+void main() {
+    outColour = colour;
+}
