@@ -83,6 +83,21 @@ std::optional<float> hitBox(const Ray& r, glm::vec3 lo, glm::vec3 hi) {
 
 using Occluder = std::function<std::optional<float>(const Ray&)>;
 
+// A cube of side 1 standing on the plane, axis-aligned: the mesh and its analytic occluder.
+constexpr const char* kBox = R"(
+[[mesh]]
+shape = "cube"
+translate = [0.0, 0.5, 0.0]
+scale = [0.5, 0.5, 0.5]
+[mesh.material]
+texture = "white"
+ambient = 0.0
+specular = 0.0
+)";
+std::optional<float> hitUnitBox(const Ray& r) {
+    return hitBox(r, glm::vec3(-0.5f, 0.0f, -0.5f), glm::vec3(0.5f, 1.0f, 0.5f));
+}
+
 struct Mask {
     // Per pixel: -1 not a visible plane pixel, 0 lit, 1 shadowed.
     std::vector<int> plane;
@@ -232,19 +247,8 @@ specular = 0.0
 // The detectors detect: without depth bias the lit plane shows acne, and with a far too large
 // bias the box's shadow comes loose from its base (peter-panning).
 TEST_F(Shadows, BiasExtremesShowAcneAndPeterPanning) {
-    const std::string box = R"(
-[[mesh]]
-shape = "cube"
-translate = [0.0, 0.5, 0.0]
-scale = [0.5, 0.5, 0.5]
-[mesh.material]
-texture = "white"
-ambient = 0.0
-specular = 0.0
-)";
-    const Mask mask = cpuMask(loadSceneText(sceneText(box), "box", ".").camera, [](const Ray& r) {
-        return hitBox(r, glm::vec3(-0.5f, 0.0f, -0.5f), glm::vec3(0.5f, 1.0f, 0.5f));
-    });
+    const std::string box = kBox;
+    const Mask mask = cpuMask(loadSceneText(sceneText(box), "box", ".").camera, hitUnitBox);
     auto run = [&](const char* what, float slope, float constant) {
         std::string text = sceneText(box);
         text.replace(text.find("shadow = true"), 13,
@@ -260,20 +264,8 @@ specular = 0.0
 }
 
 TEST_F(Shadows, BoxOnPlaneHasNoContactGap) {
-    // A unit cube scaled to 1 x 1 x 1 (half 0.5) standing on the plane, axis-aligned.
-    const glm::vec3 lo(-0.5f, 0.0f, -0.5f), hi(0.5f, 1.0f, 0.5f);
-    const Scene scene = loadSceneText(sceneText(R"(
-[[mesh]]
-shape = "cube"
-translate = [0.0, 0.5, 0.0]
-scale = [0.5, 0.5, 0.5]
-[mesh.material]
-texture = "white"
-ambient = 0.0
-specular = 0.0
-)"),
-                                      "shadow_box", testOutputDir());
-    const Mask mask = cpuMask(scene.camera, [&](const Ray& r) { return hitBox(r, lo, hi); });
+    const Scene scene = loadSceneText(sceneText(kBox), "shadow_box", testOutputDir());
+    const Mask mask = cpuMask(scene.camera, hitUnitBox);
     const Comparison c = compare(renderHdr(ctx(), allocator(), scene), mask);
     print("box on plane", c);
     EXPECT_GT(c.shadowed, 250u);
