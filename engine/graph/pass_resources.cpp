@@ -67,7 +67,7 @@ const ImageDesc& PassResources::desc(ImageHandle h) const {
 VkExtent2D PassResources::extent(ImageHandle h, uint32_t mip) const {
     check(h, "extent");
     const ImageDesc& d = graph_.images_[h.index].desc;
-    return {std::max(1u, d.width >> mip), std::max(1u, d.height >> mip)};
+    return mipExtent2D(d, mip);
 }
 
 VkBuffer PassResources::buffer(BufferHandle h) const {

@@ -11,13 +11,6 @@ namespace {
 // Serial 0 is "no graph", so default handles never match a real graph.
 std::atomic<uint32_t> nextSerial{1};
 
-ImageDesc resolved(ImageDesc d) {
-    if (d.kind == ImageKind::Cube) d.layers = 6;
-    if (d.kind != ImageKind::Image3D) d.depth = 1;
-    if (d.mipLevels == 0) d.mipLevels = fullMipCount(d.width, d.height, d.depth);
-    return d;
-}
-
 } // namespace
 
 RenderGraph::RenderGraph() : serial_(nextSerial.fetch_add(1)) {}
@@ -29,7 +22,7 @@ ImageHandle RenderGraph::createImage(const std::string& name, const ImageDesc& d
     invalidate();
     ImageNode node;
     node.name = name;
-    node.desc = resolved(desc);
+    node.desc = resolvedDesc(desc);
     node.versions.producer.push_back(Lifetime::NONE); // v0: nobody wrote it
     images_.push_back(std::move(node));
     return {uint32_t(images_.size() - 1), 0, serial_};
@@ -45,7 +38,7 @@ ImageHandle RenderGraph::importImage(const std::string& name, const ExternalImag
     invalidate();
     ImageNode node;
     node.name = name;
-    node.desc = resolved(image.desc);
+    node.desc = resolvedDesc(image.desc);
     node.imported = true;
     node.external = image;
     node.initial = initial;

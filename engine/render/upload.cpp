@@ -167,7 +167,7 @@ ImageHandle Uploader::uploadImage(RenderGraph& graph, Image& target, const Image
 
 Readback::Readback(Allocator& allocator, RenderGraph& graph, ImageHandle image,
                    const ImageDesc& desc, const std::string& name, uint32_t level, uint32_t layer) {
-    const uint32_t w = std::max(1u, desc.width >> level), h = std::max(1u, desc.height >> level);
+    const uint32_t w = mipSize(desc.width, level), h = mipSize(desc.height, level);
     layout_ = shapeOf(desc.format, w, h);
     const VkDeviceSize bytes = layout_.byteSize();
     buffer_ = Buffer(allocator, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback,

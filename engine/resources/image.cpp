@@ -16,6 +16,26 @@ uint32_t fullMipCount(uint32_t w, uint32_t h, uint32_t d) {
     return levels;
 }
 
+uint32_t mipSize(uint32_t size, uint32_t level) {
+    return level >= 32 ? 1u : std::max(1u, size >> level);
+}
+
+VkExtent3D mipExtent(const ImageDesc& d, uint32_t level) {
+    return {mipSize(d.width, level), mipSize(d.height, level),
+            d.kind == ImageKind::Image3D ? mipSize(d.depth, level) : 1u};
+}
+
+uint32_t layerCount(const ImageDesc& d) {
+    return d.kind == ImageKind::Cube ? 6u : d.layers;
+}
+
+ImageDesc resolvedDesc(ImageDesc d) {
+    d.layers = layerCount(d);
+    if (d.kind != ImageKind::Image3D) d.depth = 1;
+    if (d.mipLevels == 0) d.mipLevels = fullMipCount(d.width, d.height, d.depth);
+    return d;
+}
+
 bool isDepthFormat(VkFormat f) {
     return f == VK_FORMAT_D32_SFLOAT || f == VK_FORMAT_D24_UNORM_S8_UINT ||
            f == VK_FORMAT_D16_UNORM || f == VK_FORMAT_D32_SFLOAT_S8_UINT;
@@ -55,12 +75,9 @@ uint32_t formatSize(VkFormat f) {
 }
 
 Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& name)
-    : allocator_(&allocator), desc_(descIn), name_(name) {
+    : allocator_(&allocator), desc_(resolvedDesc(descIn)), name_(name) {
     Context& ctx = allocator.context();
-    ImageDesc& d = desc_;
-    if (d.kind == ImageKind::Cube) d.layers = 6;
-    if (d.kind != ImageKind::Image3D) d.depth = 1;
-    if (d.mipLevels == 0) d.mipLevels = fullMipCount(d.width, d.height, d.depth);
+    const ImageDesc& d = desc_;
     const uint32_t limit = d.kind == ImageKind::Image3D ? ctx.features().maxImageDimension3D
                            : d.kind == ImageKind::Cube  ? ctx.features().maxImageDimensionCube
                                                         : ctx.features().maxImageDimension2D;
@@ -71,6 +88,10 @@ Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& n
         throw InputError("image '" + name + "': " + std::to_string(d.width) + "x" +
                          std::to_string(d.height) + " exceeds the device limit of " +
                          std::to_string(limit));
+    // A 2D view may hold only one layer, so a layered 2D image would have no whole view.
+    if ((d.kind == ImageKind::Image2D || d.kind == ImageKind::Image3D) && d.layers != 1)
+        throw Error("image '" + name + "': " + std::to_string(d.layers) +
+                    " layers need ImageKind::Array2D (or Cube)");
 
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = d.kind == ImageKind::Image3D ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
@@ -102,13 +123,14 @@ Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& n
     viewUsage.usage = d.usage;
     if (!(props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
         viewUsage.usage &= ~VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT);
-    auto makeView = [&](VkImageViewType type, uint32_t baseMip, uint32_t mips) {
+    auto makeView = [&](VkImageViewType type, uint32_t baseMip, uint32_t mips, uint32_t baseLayer,
+                        uint32_t layers) {
         VkImageViewCreateInfo v{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         if (viewUsage.usage != d.usage) v.pNext = &viewUsage;
         v.image = image_;
         v.viewType = type;
         v.format = d.format;
-        v.subresourceRange = {aspectOf(d.format), baseMip, mips, 0, d.layers};
+        v.subresourceRange = {aspectOf(d.format), baseMip, mips, baseLayer, layers};
         VkImageView view;
         TEXEL_VK(vkCreateImageView(ctx.device(), &v, nullptr, &view));
         return view;
@@ -128,10 +150,28 @@ Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& n
         wholeType = levelType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
         break;
     }
-    view_ = makeView(wholeType, 0, d.mipLevels);
+    view_ = makeView(wholeType, 0, d.mipLevels, 0, d.layers);
     ctx.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(view_), name);
     for (uint32_t m = 0; m < d.mipLevels; ++m)
-        mipViews_.push_back(makeView(levelType, m, 1));
+        mipViews_.push_back(makeView(levelType, m, 1, 0, d.layers));
+    // Rendering into one layer (a shadow-map cascade, a cube face) needs a view of just that
+    // layer. Made here, once, so no pass creates a view while recording (STYLE.md point 14).
+    constexpr VkImageUsageFlags kAttachment =
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    if (d.layers > 1 && (d.usage & kAttachment))
+        for (uint32_t m = 0; m < d.mipLevels; ++m)
+            for (uint32_t l = 0; l < d.layers; ++l)
+                layerViews_.push_back(makeView(VK_IMAGE_VIEW_TYPE_2D, m, 1, l, 1));
+}
+
+VkImageView Image::layerView(uint32_t level, uint32_t layer) const {
+    if (layerViews_.empty() || level >= desc_.mipLevels || layer >= desc_.layers)
+        throw Error("image '" + name_ + "': no view of mip " + std::to_string(level) + " layer " +
+                    std::to_string(layer) +
+                    (layerViews_.empty()
+                         ? " (layer views need several layers and an attachment usage)"
+                         : " (out of range)"));
+    return layerViews_[size_t(level) * desc_.layers + layer];
 }
 
 Image::~Image() {
@@ -149,6 +189,7 @@ Image& Image::operator=(Image&& o) noexcept {
         image_ = std::exchange(o.image_, VK_NULL_HANDLE);
         view_ = std::exchange(o.view_, VK_NULL_HANDLE);
         mipViews_ = std::move(o.mipViews_);
+        layerViews_ = std::move(o.layerViews_);
         allocation_ = std::exchange(o.allocation_, Allocation{});
         desc_ = o.desc_;
         name_ = std::move(o.name_);
@@ -162,6 +203,9 @@ void Image::release() {
     for (VkImageView v : mipViews_)
         vkDestroyImageView(device, v, nullptr);
     mipViews_.clear();
+    for (VkImageView v : layerViews_)
+        vkDestroyImageView(device, v, nullptr);
+    layerViews_.clear();
     vkDestroyImageView(device, view_, nullptr);
     vkDestroyImage(device, image_, nullptr);
     allocator_->free(allocation_);
@@ -169,8 +213,7 @@ void Image::release() {
 }
 
 VkExtent3D Image::extent(uint32_t level) const {
-    return {std::max(1u, desc_.width >> level), std::max(1u, desc_.height >> level),
-            std::max(1u, desc_.depth >> level)};
+    return mipExtent(desc_, level);
 }
 
 } // namespace texel

@@ -1,6 +1,7 @@
 #pragma once
 // A VkImage with its memory and views: one view of the whole image (2D, cube, 3D or array,
-// all mips) and one view per mip level (so a compute pass can read level i and write i+1).
+// all mips), one view per mip level (so a compute pass can read level i and write i+1), and,
+// for a renderable array or cube, one 2D view per (mip, layer) to render into a single layer.
 #include "engine/memory/allocator.h"
 
 #include <string>
@@ -22,6 +23,19 @@ struct ImageDesc {
 };
 
 uint32_t fullMipCount(uint32_t width, uint32_t height, uint32_t depth = 1);
+// The one place a level's size is computed: max(1, size >> level) per axis (Vulkan spec,
+// "Image mip level sizing"). depth is 1 for everything but Image3D.
+uint32_t mipSize(uint32_t size, uint32_t level);
+VkExtent3D mipExtent(const ImageDesc& desc, uint32_t level);
+inline VkExtent2D mipExtent2D(const ImageDesc& desc, uint32_t level) {
+    const VkExtent3D e = mipExtent(desc, level);
+    return {e.width, e.height};
+}
+// Array layers: always 6 for a cube (whatever desc.layers says), desc.layers otherwise.
+uint32_t layerCount(const ImageDesc& desc);
+// desc with what creation derives filled in: cube layers, depth 1 unless 3D, the full chain
+// for mipLevels = 0. Image and the render graph both describe images this way.
+ImageDesc resolvedDesc(ImageDesc desc);
 VkImageAspectFlags aspectOf(VkFormat format);
 bool isDepthFormat(VkFormat format);
 // Bytes per texel of the uncompressed formats texel uses; throws Error for others.
@@ -38,6 +52,10 @@ class Image {
     VkImage handle() const { return image_; }
     VkImageView view() const { return view_; }
     VkImageView mipView(uint32_t level) const { return mipViews_.at(level); }
+    // A 2D view of one layer (cube face) of one mip, for rendering into it. Made with the image
+    // when it has several layers and an attachment usage; Error otherwise.
+    VkImageView layerView(uint32_t level, uint32_t layer) const;
+    bool hasLayerViews() const { return !layerViews_.empty(); }
     const ImageDesc& desc() const { return desc_; }
     VkImageAspectFlags aspect() const { return aspectOf(desc_.format); }
     VkExtent3D extent(uint32_t level = 0) const;
@@ -50,6 +68,7 @@ class Image {
     VkImage image_ = VK_NULL_HANDLE;
     VkImageView view_ = VK_NULL_HANDLE;
     std::vector<VkImageView> mipViews_;
+    std::vector<VkImageView> layerViews_; // [level * layers + layer]
     Allocation allocation_;
     ImageDesc desc_;
     std::string name_;

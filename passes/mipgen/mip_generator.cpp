@@ -62,10 +62,6 @@ void dispatchOverViews(VkCommandBuffer cmd, const Pipeline& pipeline,
     vkCmdDispatch(cmd, groups.width, groups.height, layers);
 }
 
-uint32_t layerCount(const ImageDesc& d) {
-    return d.kind == ImageKind::Cube ? 6 : d.layers;
-}
-
 } // namespace
 
 const char* mipFilterName(MipFilter f) {
@@ -181,9 +177,8 @@ ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle ima
                                              const ImageDesc& desc, uint32_t level,
                                              std::shared_ptr<StorageViews> views,
                                              const std::string& name) {
-    const uint32_t sw = std::max(1u, desc.width >> (level - 1)),
-                   sh = std::max(1u, desc.height >> (level - 1));
-    const uint32_t tw = std::max(1u, desc.width >> level), th = std::max(1u, desc.height >> level);
+    const uint32_t sw = mipSize(desc.width, level - 1), sh = mipSize(desc.height, level - 1);
+    const uint32_t tw = mipSize(desc.width, level), th = mipSize(desc.height, level);
     const DownsampleParams params{{int32_t(sw), int32_t(sh)},
                                   {int32_t(tw), int32_t(th)},
                                   uint32_t(MipFilter::Lanczos),
@@ -271,8 +266,7 @@ void MipGenerator::requireSupported(const ImageDesc& d, const std::string& name)
 // Three levels per dispatch where the source level's sides are multiples of 8 and three levels
 // remain (box filter); one level per dispatch otherwise.
 bool MipGenerator::takesThreeLevels(const ImageDesc& desc, MipFilter filter, uint32_t level) {
-    const uint32_t sw = std::max(1u, desc.width >> (level - 1)),
-                   sh = std::max(1u, desc.height >> (level - 1));
+    const uint32_t sw = mipSize(desc.width, level - 1), sh = mipSize(desc.height, level - 1);
     return filter == MipFilter::Box && !perLevelOnly_ && level + 2 < desc.mipLevels &&
            sw % 8 == 0 && sh % 8 == 0;
 }
@@ -286,7 +280,7 @@ ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const Im
                          "': the Lanczos filter needs shaderStorageImageWriteWithoutFormat, "
                          "which this device lacks");
     if (desc.mipLevels == 0) desc.mipLevels = fullMipCount(desc.width, desc.height);
-    if (desc.kind == ImageKind::Cube) desc.layers = 6;
+    desc.layers = layerCount(desc);
     auto views = std::make_shared<StorageViews>(ctx_.device());
     for (uint32_t level = 1; level < desc.mipLevels;) {
         if (takesThreeLevels(desc, filter, level)) {
@@ -342,8 +336,7 @@ ImageHandle MipGenerator::recordLevel(RenderGraph& graph, ImageHandle image, con
         ImageHandle image;
     };
     const bool srgb = isSrgbFormat(desc.format);
-    const uint32_t sw = std::max(1u, desc.width >> (level - 1)),
-                   sh = std::max(1u, desc.height >> (level - 1));
+    const uint32_t sw = mipSize(desc.width, level - 1), sh = mipSize(desc.height, level - 1);
     const Pipeline* pipeline =
         &boxPipeline(desc.format, filter == MipFilter::Box && sw % 2 == 0 && sh % 2 == 0);
     return graph

@@ -6,7 +6,7 @@ namespace texel {
 
 ImageHandle uploadLevel0(RenderGraph& graph, Allocator& allocator, std::deque<Buffer>& staging,
                          ImageHandle target, const ImageDesc& desc, const ImageData& level0) {
-    const uint32_t layers = desc.kind == ImageKind::Cube ? 6 : desc.layers;
+    const uint32_t layers = layerCount(desc);
     if (level0.width != desc.width || level0.height != desc.height * layers ||
         level0.pixelSize() != formatSize(desc.format))
         throw Error("uploadLevel0 '" + graph.name(target) +
@@ -38,7 +38,7 @@ ImageHandle uploadLevel0(RenderGraph& graph, Allocator& allocator, std::deque<Bu
 }
 
 ImageHandle recordBlitChain(RenderGraph& graph, ImageHandle image, const ImageDesc& desc) {
-    const uint32_t layers = desc.kind == ImageKind::Cube ? 6 : desc.layers;
+    const uint32_t layers = layerCount(desc);
     struct Blit {
         ImageHandle image;
     };

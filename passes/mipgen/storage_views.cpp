@@ -43,7 +43,7 @@ VkImageView StorageViews::make(Context& ctx, VkImage image, const ImageDesc& des
     v.image = image;
     v.viewType = array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     v.format = storageFormat(desc.format);
-    const uint32_t layers = !array ? 1 : desc.kind == ImageKind::Cube ? 6 : desc.layers;
+    const uint32_t layers = array ? layerCount(desc) : 1;
     v.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, layers};
     // Storage (level views: read and written with imageLoad/imageStore) or sampled (sampled2D:
     // texelFetch of stored bytes) only, so the view stays valid whatever else the image's usage

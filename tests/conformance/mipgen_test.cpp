@@ -123,7 +123,7 @@ std::vector<std::vector<ImageData>> generate(Allocator& alloc, Context& ctx, con
 
 TEST_P(Mipgen, EveryLevelMatchesCpuReference) {
     const Case& c = GetParam();
-    const uint32_t layers = c.kind == ImageKind::Cube ? 6 : c.layers;
+    const uint32_t layers = layerCount({.kind = c.kind, .layers = c.layers});
     const ColorSpace cs =
         c.format == VK_FORMAT_R8G8B8A8_SRGB ? ColorSpace::SRGB : ColorSpace::Linear;
     const ImageData level0 = randomLevel0(c.width, c.height * layers, pixelType(c.format), cs, 7);
@@ -248,7 +248,7 @@ TEST_F(MipgenPaths, ThreeLevelPassesMatchPerLevelChain) {
           Case{"paths_unorm_64x48", ImageKind::Image2D, VK_FORMAT_R8G8B8A8_UNORM, 64, 48, 1},
           Case{"paths_f16_cube_16", ImageKind::Cube, VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16, 6},
           Case{"paths_f32_40x16", ImageKind::Image2D, VK_FORMAT_R32G32B32A32_SFLOAT, 40, 16, 1}}) {
-        const uint32_t layers = c.kind == ImageKind::Cube ? 6 : c.layers;
+        const uint32_t layers = layerCount({.kind = c.kind, .layers = c.layers});
         const ColorSpace cs =
             c.format == VK_FORMAT_R8G8B8A8_SRGB ? ColorSpace::SRGB : ColorSpace::Linear;
         const ImageData level0 =

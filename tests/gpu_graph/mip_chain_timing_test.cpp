@@ -92,7 +92,7 @@ ImageHandle buildChain(RenderGraph& g, Buffer& staging, Image& texture, Buffer& 
 VkDeviceSize chainBytes(uint32_t levels) {
     VkDeviceSize bytes = 0;
     for (uint32_t m = 0; m < levels; ++m)
-        bytes += VkDeviceSize(std::max(1u, kSize >> m)) * std::max(1u, kSize >> m) * 4;
+        bytes += VkDeviceSize(mipSize(kSize, m)) * mipSize(kSize, m) * 4;
     return bytes;
 }
 

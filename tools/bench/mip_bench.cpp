@@ -58,8 +58,8 @@ MipTarget& target() {
 double chainBytes() {
     double bytes = 0;
     for (uint32_t m = 0; m + 1 < target().desc.mipLevels; ++m) {
-        const double w = std::max(1u, kSize >> m), h = w;
-        const double w1 = std::max(1u, kSize >> (m + 1)), h1 = w1;
+        const double w = mipSize(kSize, m), h = w;
+        const double w1 = mipSize(kSize, m + 1), h1 = w1;
         bytes += 4 * (w * h + w1 * h1);
     }
     return bytes;
