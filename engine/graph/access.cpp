@@ -11,8 +11,9 @@ namespace texel {
 namespace {
 
 // Stage sets used by more than one row. Uniform/storage reads "from graphics" may come from any
-// shader before rasterization or from the fragment shader; naming all of them is the only
-// choice that is right for every pipeline a pass might bind.
+// shader before rasterization (vertex, tessellation control/evaluation, geometry) or from the
+// fragment shader; naming all of them is the only choice that is right for every pipeline a pass
+// might bind. Sampled reads are per stage, because sample() is told the stage.
 constexpr VkPipelineStageFlags2 kGraphicsShaders =
     VK_PIPELINE_STAGE_2_PRE_RASTERIZATION_SHADERS_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
 constexpr VkPipelineStageFlags2 kDepthTests =
@@ -25,8 +26,12 @@ constexpr std::array<AccessInfo, size_t(Access::Count)> kTable = {{
     // name                       stage                                        access                                                   layout                                            writes images buffers imageUsage                                      bufferUsage
     {"SampledFragment",           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,         false, true,  false, VK_IMAGE_USAGE_SAMPLED_BIT,                  0},
     {"SampledVertex",             VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,         false, true,  false, VK_IMAGE_USAGE_SAMPLED_BIT,                  0},
+    {"SampledTessellationControl", VK_PIPELINE_STAGE_2_TESSELLATION_CONTROL_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,         false, true,  false, VK_IMAGE_USAGE_SAMPLED_BIT,                  0},
+    {"SampledTessellationEvaluation", VK_PIPELINE_STAGE_2_TESSELLATION_EVALUATION_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,         false, true,  false, VK_IMAGE_USAGE_SAMPLED_BIT,                  0},
+    {"SampledGeometry",           VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT,      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,         false, true,  false, VK_IMAGE_USAGE_SAMPLED_BIT,                  0},
     {"SampledCompute",            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,         false, true,  false, VK_IMAGE_USAGE_SAMPLED_BIT,                  0},
     {"StorageReadCompute",        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,       VK_ACCESS_2_SHADER_STORAGE_READ_BIT,                     VK_IMAGE_LAYOUT_GENERAL,                          false, true,  false, VK_IMAGE_USAGE_STORAGE_BIT,                  0},
+    {"StorageReadGraphics",       kGraphicsShaders,                             VK_ACCESS_2_SHADER_STORAGE_READ_BIT,                     VK_IMAGE_LAYOUT_GENERAL,                          false, true,  false, VK_IMAGE_USAGE_STORAGE_BIT,                  0},
     {"StorageWriteCompute",       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,                    VK_IMAGE_LAYOUT_GENERAL,                          true,  true,  false, VK_IMAGE_USAGE_STORAGE_BIT,                  0},
     {"StorageReadWriteCompute",   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,       VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL,       true,  true,  false, VK_IMAGE_USAGE_STORAGE_BIT,                  0},
     // Load/clear ops and blending read the attachment in the same stage, hence READ|WRITE.
@@ -127,6 +132,9 @@ std::string stageNames(VkPipelineStageFlags2 stages) {
                      {VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, "DRAW_INDIRECT"},
                      {VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT, "VERTEX_INPUT"},
                      {VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, "VERTEX"},
+                     {VK_PIPELINE_STAGE_2_TESSELLATION_CONTROL_SHADER_BIT, "TESS_CONTROL"},
+                     {VK_PIPELINE_STAGE_2_TESSELLATION_EVALUATION_SHADER_BIT, "TESS_EVALUATION"},
+                     {VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT, "GEOMETRY"},
                      {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, "FRAGMENT"},
                      {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, "COLOR_OUTPUT"},
                      {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, "COMPUTE"},

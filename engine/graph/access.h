@@ -11,8 +11,13 @@ namespace texel {
 enum class Access {
     SampledFragment,
     SampledVertex,
+    SampledTessellationControl,
+    SampledTessellationEvaluation,
+    SampledGeometry,
     SampledCompute,
     StorageReadCompute,
+    // Storage-image read from any graphics shader stage (vertex ... fragment).
+    StorageReadGraphics,
     StorageWriteCompute,
     StorageReadWriteCompute,
     ColorAttachment,
@@ -27,6 +32,7 @@ enum class Access {
     UniformCompute,
     StorageBufferReadCompute,
     StorageBufferWriteCompute,
+    // Vertex, tessellation, geometry and fragment shaders (PRE_RASTERIZATION_SHADERS | FRAGMENT).
     StorageBufferReadGraphics,
     HostRead, // final state of a readback buffer
     Present,  // final state of a swapchain image

@@ -14,6 +14,12 @@ bool coversWhole(const Subresource& r, const ImageDesc& d) {
     return allMips && allLayers;
 }
 
+// One mip of one layer, or of all layers (layered rendering).
+Subresource attachmentRange(uint32_t mip, uint32_t layer) {
+    if (layer == PassBuilder::allLayers) return {mip, 1, 0, Subresource::ALL};
+    return {mip, 1, layer, 1};
+}
+
 } // namespace
 
 // Declarations are recorded as given; compile()'s validate stage reports bad handles with the
@@ -92,16 +98,32 @@ ImageHandle PassBuilder::sample(ImageHandle image, VkShaderStageFlagBits stage, 
         return read(image, Access::SampledFragment, range);
     case VK_SHADER_STAGE_VERTEX_BIT:
         return read(image, Access::SampledVertex, range);
+    case VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT:
+        return read(image, Access::SampledTessellationControl, range);
+    case VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT:
+        return read(image, Access::SampledTessellationEvaluation, range);
+    case VK_SHADER_STAGE_GEOMETRY_BIT:
+        return read(image, Access::SampledGeometry, range);
     case VK_SHADER_STAGE_COMPUTE_BIT:
         return read(image, Access::SampledCompute, range);
     default:
         throw Error("render graph: pass '" + passName() +
-                    "': sample() supports the vertex, fragment and compute stages only");
+                    "': sample() takes one shader stage: vertex, tessellation control or "
+                    "evaluation, geometry, fragment or compute");
     }
 }
 
 ImageHandle PassBuilder::storageRead(ImageHandle image, Subresource range) {
     return read(image, Access::StorageReadCompute, range);
+}
+
+ImageHandle PassBuilder::storageRead(ImageHandle image, VkShaderStageFlagBits stage,
+                                     Subresource range) {
+    if (stage == VK_SHADER_STAGE_COMPUTE_BIT) return read(image, Access::StorageReadCompute, range);
+    if ((stage & VK_SHADER_STAGE_ALL_GRAPHICS) == 0 || (stage & (stage - 1)) != 0)
+        throw Error("render graph: pass '" + passName() +
+                    "': storageRead() takes one shader stage (compute or a graphics stage)");
+    return read(image, Access::StorageReadGraphics, range);
 }
 
 ImageHandle PassBuilder::storageWrite(ImageHandle image, Subresource range) {
@@ -120,18 +142,17 @@ ImageHandle PassBuilder::transferDst(ImageHandle image, Subresource range) {
     return write(image, Access::TransferDst, range);
 }
 
-ImageHandle PassBuilder::colorAttachment(ImageHandle image, AttachmentLoad load, uint32_t mip) {
-    return declare(image, Access::ColorAttachment, Subresource{mip, 1, 0, Subresource::ALL}, true,
-                   load);
+ImageHandle PassBuilder::colorAttachment(ImageHandle image, AttachmentLoad load, uint32_t mip,
+                                         uint32_t layer) {
+    return declare(image, Access::ColorAttachment, attachmentRange(mip, layer), true, load);
 }
 
-ImageHandle PassBuilder::depthAttachment(ImageHandle image, AttachmentLoad load) {
-    return declare(image, Access::DepthAttachment, Subresource{0, 1, 0, Subresource::ALL}, true,
-                   load);
+ImageHandle PassBuilder::depthAttachment(ImageHandle image, AttachmentLoad load, uint32_t layer) {
+    return declare(image, Access::DepthAttachment, attachmentRange(0, layer), true, load);
 }
 
-ImageHandle PassBuilder::depthRead(ImageHandle image) {
-    return declare(image, Access::DepthRead, Subresource{0, 1, 0, Subresource::ALL}, false,
+ImageHandle PassBuilder::depthRead(ImageHandle image, uint32_t layer) {
+    return declare(image, Access::DepthRead, attachmentRange(0, layer), false,
                    AttachmentLoad::load());
 }
 

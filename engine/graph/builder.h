@@ -21,28 +21,44 @@ class PassBuilder {
     BufferHandle read(BufferHandle buffer, Access access);
     [[nodiscard]] BufferHandle write(BufferHandle buffer, Access access);
 
-    // Sampled read in the shader stage `stage` (VERTEX, FRAGMENT or COMPUTE).
+    // Sampled read in the shader stage `stage`: VERTEX, TESSELLATION_CONTROL,
+    // TESSELLATION_EVALUATION, GEOMETRY, FRAGMENT or COMPUTE. A texture read in several stages
+    // of one pass is declared once per stage.
     ImageHandle sample(ImageHandle image,
                        VkShaderStageFlagBits stage = VK_SHADER_STAGE_FRAGMENT_BIT,
                        Subresource range = {});
+    // Storage-image read (imageLoad) in a compute pass, or with a graphics stage in any
+    // graphics shader (StorageReadGraphics waits for all of them, like storage buffers do).
     ImageHandle storageRead(ImageHandle image, Subresource range = {});
+    ImageHandle storageRead(ImageHandle image, VkShaderStageFlagBits stage, Subresource range = {});
     [[nodiscard]] ImageHandle storageWrite(ImageHandle image, Subresource range = {});
     [[nodiscard]] ImageHandle storageReadWrite(ImageHandle image, Subresource range = {});
     ImageHandle transferSrc(ImageHandle image, Subresource range = {});
     [[nodiscard]] ImageHandle transferDst(ImageHandle image, Subresource range = {});
 
     // Attachments of a Graphics pass: the graph begins dynamic rendering with them (in the
-    // order declared) and always stores. `mip` picks the level rendered to.
+    // order declared) and always stores. `mip` picks the level rendered to. `layer` picks one
+    // array layer or cube face: only that subresource is declared (so passes writing different
+    // layers get per-layer barriers) and the graph renders through the Image's 2D view of it.
+    // With allLayers the whole level is declared and rendering is layered (layerCount = the
+    // image's layers; a shader picks the layer with gl_Layer, else layer 0 is drawn; the load
+    // op applies to every layer).
+    static constexpr uint32_t allLayers = Subresource::ALL;
     [[nodiscard]] ImageHandle colorAttachment(ImageHandle image,
                                               AttachmentLoad load = AttachmentLoad::dontCare(),
-                                              uint32_t mip = 0);
+                                              uint32_t mip = 0, uint32_t layer = allLayers);
     [[nodiscard]] ImageHandle
-    depthAttachment(ImageHandle image, AttachmentLoad load = AttachmentLoad::clearDepth(1.0f));
-    [[nodiscard]] ImageHandle depthAttachment(ImageHandle image, float clearDepth) {
-        return depthAttachment(image, AttachmentLoad::clearDepth(clearDepth));
+    depthAttachment(ImageHandle image, AttachmentLoad load = AttachmentLoad::clearDepth(1.0f),
+                    uint32_t layer = allLayers);
+    [[nodiscard]] ImageHandle depthAttachment(ImageHandle image, float clearDepth,
+                                              uint32_t layer = allLayers) {
+        return depthAttachment(image, AttachmentLoad::clearDepth(clearDepth), layer);
     }
-    // Depth test against `image` without writing it (read-only depth attachment).
-    ImageHandle depthRead(ImageHandle image);
+    // Depth test against `image` (mip 0; one layer or all) without writing it: a read-only
+    // depth attachment in DEPTH_STENCIL_READ_ONLY_OPTIMAL, loaded, stored with STORE_OP_NONE.
+    // Sampling the same layer in this pass is a layout conflict compile() reports (the table
+    // gives sampling SHADER_READ_ONLY); sample another layer, or in a later pass.
+    ImageHandle depthRead(ImageHandle image, uint32_t layer = allLayers);
 
     // The pass has effects the graph cannot see (readback by the host, a query): never cull it.
     void sideEffect();

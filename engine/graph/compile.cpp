@@ -181,6 +181,14 @@ void RenderGraph::validateUse(const PassNode& pass, const ResourceUse& use,
         if (use.attachment && pass.kind != PassKind::Graphics)
             throw Error(where + "declares " + res +
                         " as an attachment, but it is not a Graphics pass");
+        // Rendering goes through one view: a level view (all layers) or a one-layer view, so an
+        // attachment range must be one of those or barriers would cover what is not rendered.
+        const bool oneLayerOrAll = r.layerCount == 1 || r.layerCount == Subresource::ALL ||
+                                   (r.baseLayer == 0 && r.layerCount == d.layers);
+        if (use.attachment && (r.mipCount != 1 || !oneLayerOrAll))
+            throw Error(where + "declares " + res +
+                        " as an attachment over several mips or a part of its layers; an "
+                        "attachment is one mip of one layer or of all layers");
     }
 }
 

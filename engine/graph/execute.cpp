@@ -37,6 +37,12 @@ constexpr VkImageUsageFlags kViewUsages =
     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
 
+// A declared attachment covering every layer renders layered; anything else is one layer
+// (validate() allows nothing in between).
+bool allLayers(const Subresource& r, const ImageDesc& d) {
+    return r.layerCount == Subresource::ALL || (r.baseLayer == 0 && r.layerCount == d.layers);
+}
+
 } // namespace
 
 void RenderGraph::createTransients(Allocator& allocator) {
@@ -48,7 +54,8 @@ void RenderGraph::createTransients(Allocator& allocator) {
         const ImageNode& node = images_[i];
         PhysicalImage& p = physicalImages_[i];
         if (node.imported) {
-            p = {node.external.image, node.external.view, node.external.mipViews};
+            p = {node.external.image, node.external.view, node.external.mipViews,
+                 node.external.layerViews};
             continue;
         }
         if (!node.versions.life.used() && !node.versions.exported)
@@ -61,6 +68,10 @@ void RenderGraph::createTransients(Allocator& allocator) {
         p.view = image.view();
         for (uint32_t m = 0; m < desc.mipLevels; ++m)
             p.mipViews.push_back(image.mipView(m));
+        if (image.hasLayerViews())
+            for (uint32_t m = 0; m < desc.mipLevels; ++m)
+                for (uint32_t l = 0; l < desc.layers; ++l)
+                    p.layerViews.push_back(image.layerView(m, l));
     }
     for (size_t i = 0; i < buffers_.size(); ++i) {
         const BufferNode& node = buffers_[i];
@@ -115,27 +126,48 @@ void RenderGraph::recordBarriers(const std::vector<BarrierRecord>& barriers,
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+// The view a declared attachment renders through: a level view for a whole level (all layers;
+// for a cube or array it is a 2D_ARRAY view, which layered rendering needs), the Image's 2D view
+// of one layer for a single layer of a layered image.
+VkImageView RenderGraph::attachmentView(const CompiledPass& pass, const ResourceUse& u) const {
+    const ImageNode& node = images_[u.index];
+    const PhysicalImage& p = physicalImages_[u.index];
+    const uint32_t mip = u.range.baseMip;
+    const bool oneLayer = !allLayers(u.range, node.desc);
+    std::string what = "mip " + std::to_string(mip);
+    VkImageView view = VK_NULL_HANDLE;
+    if (oneLayer) {
+        what += " layer " + std::to_string(u.range.baseLayer);
+        const size_t i = size_t(mip) * node.desc.layers + u.range.baseLayer;
+        if (i < p.layerViews.size()) view = p.layerViews[i];
+    } else if (mip < p.mipViews.size()) {
+        view = p.mipViews[mip];
+    } else if (node.desc.mipLevels == 1) {
+        view = p.view;
+    }
+    if (!view)
+        throw Error("render graph: pass '" + pass.name + "' renders to " + what + " of '" +
+                    node.name + "', which has no view for it" +
+                    (oneLayer ? " (an imported image needs ExternalImage::layerViews)" : ""));
+    return view;
+}
+
 void RenderGraph::beginRendering(const CompiledPass& pass, VkCommandBuffer cmd) const {
     std::vector<VkRenderingAttachmentInfo> colors;
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     bool hasDepth = false;
     VkExtent2D extent{0, 0};
+    uint32_t layerCount = UINT32_MAX;
     for (const ResourceUse& u : pass.uses) {
         if (!u.attachment || u.kind != ResourceKind::Image) continue;
         const ImageNode& node = images_[u.index];
-        const PhysicalImage& p = physicalImages_[u.index];
-        const uint32_t mip = u.range.baseMip;
-        VkImageView view = node.desc.mipLevels == 1 ? p.view : VK_NULL_HANDLE;
-        if (!view && mip < p.mipViews.size()) view = p.mipViews[mip];
-        if (!view)
-            throw Error("render graph: pass '" + pass.name + "' renders to mip " +
-                        std::to_string(mip) + " of '" + node.name +
-                        "', which has no view for that level");
-        const VkExtent2D e{std::max(1u, node.desc.width >> mip),
-                           std::max(1u, node.desc.height >> mip)};
+        const uint32_t layers = allLayers(u.range, node.desc) ? node.desc.layers : 1;
+        const VkImageView view = attachmentView(pass, u);
+        const VkExtent2D e = mipExtent2D(node.desc, u.range.baseMip);
         if (extent.width == 0) extent = e;
         // Attachments of different sizes: render the area they all cover.
         extent = {std::min(extent.width, e.width), std::min(extent.height, e.height)};
+        layerCount = std::min(layerCount, layers);
 
         VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
         a.imageView = view;
@@ -155,7 +187,7 @@ void RenderGraph::beginRendering(const CompiledPass& pass, VkCommandBuffer cmd) 
     }
     VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
     info.renderArea = {{0, 0}, extent};
-    info.layerCount = 1;
+    info.layerCount = layerCount;
     info.colorAttachmentCount = uint32_t(colors.size());
     info.pColorAttachments = colors.data();
     info.pDepthAttachment = hasDepth ? &depth : nullptr;

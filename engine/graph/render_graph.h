@@ -13,6 +13,11 @@
 //   graph.exportImage(clear.out, Access::TransferSrc);
 //   graph.run(ctx, allocator);
 //
+// Declarations name subresources: a pass may write one mip (Subresource::mip) or render into one
+// layer of an array or cube (colorAttachment(img, load, mip, layer), depthAttachment(img, load,
+// layer)), and barriers are derived per (mip, layer), so e.g. two shadow passes write layers 0
+// and 1 of one depth array and a later pass samples the whole array.
+//
 // Building and compiling need no device, so tests assert culling, order and the exact barriers.
 #include "engine/graph/builder.h"
 #include "engine/graph/compiled.h"
@@ -97,6 +102,7 @@ class RenderGraph {
     // Compiles if needed, creates the transients, and records every kept pass into `cmd`
     // (label, optional timestamps, barriers, dynamic rendering for graphics passes), then the
     // barriers to the exported states. `timer`, if given, is reset and gets one region per pass.
+    // Views (whole, per mip, per mip and layer) are the Images' own, made with them.
     void execute(Context& context, Allocator& allocator, VkCommandBuffer cmd,
                  GpuTimer* timer = nullptr);
     // execute() into its own command buffer(s), submitted and waited for. Returns per-pass
@@ -159,6 +165,7 @@ class RenderGraph {
         VkImage image = VK_NULL_HANDLE;
         VkImageView view = VK_NULL_HANDLE;
         std::vector<VkImageView> mipViews;
+        std::vector<VkImageView> layerViews; // [mip * layers + layer]; owned by the Image
     };
     struct PhysicalBuffer {
         VkBuffer buffer = VK_NULL_HANDLE;
@@ -184,6 +191,7 @@ class RenderGraph {
                     bool approximateTimes);
     void recordBarriers(const std::vector<BarrierRecord>& barriers, VkCommandBuffer cmd) const;
     void beginRendering(const CompiledPass& pass, VkCommandBuffer cmd) const;
+    VkImageView attachmentView(const CompiledPass& pass, const ResourceUse& use) const;
 
     const ImageNode& imageNode(ImageHandle h, const char* what) const;
     const BufferNode& bufferNode(BufferHandle h, const char* what) const;

@@ -18,6 +18,8 @@ struct Subresource {
 
     static Subresource mip(uint32_t level) { return {level, 1, 0, ALL}; }
     static Subresource mips(uint32_t base, uint32_t count) { return {base, count, 0, ALL}; }
+    // All mips of one layer (e.g. sampling one shadow cascade).
+    static Subresource layer(uint32_t layer) { return {0, ALL, layer, 1}; }
     friend bool operator==(const Subresource&, const Subresource&) = default;
 };
 
@@ -36,11 +38,13 @@ struct ImageState {
 };
 
 // An image owned outside the graph (a texture, a swapchain image). mipViews may be empty when
-// no pass asks for per-level views.
+// no pass asks for per-level views, layerViews when no pass renders into a single layer.
 struct ExternalImage {
     VkImage image = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
     std::vector<VkImageView> mipViews;
+    // 2D views of one layer of one mip, [mip * layers + layer] (Image::layerView).
+    std::vector<VkImageView> layerViews;
     ImageDesc desc; // mipLevels and layers must be the real counts (not 0)
 };
 
