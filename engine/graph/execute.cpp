@@ -84,6 +84,9 @@ void RenderGraph::createTransients(Allocator& allocator) {
             cache_->buffer(allocator, node.name, node.desc.size, node.usage, node.desc.memory)
                 .handle();
     }
+    // This execution has claimed what it needs; what no recent execution claimed goes (see
+    // TransientCache for why that is safe), so a resized viewer does not pile up old sizes.
+    cache_->trim();
 }
 
 void RenderGraph::recordBarriers(const std::vector<BarrierRecord>& barriers,

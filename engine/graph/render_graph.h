@@ -102,7 +102,8 @@ class RenderGraph {
     // Compiles if needed, creates the transients, and records every kept pass into `cmd`
     // (label, optional timestamps, barriers, dynamic rendering for graphics passes), then the
     // barriers to the exported states. `timer`, if given, is reset and gets one region per pass.
-    // Views (whole, per mip, per mip and layer) are the Images' own, made with them.
+    // Views (whole, per mip, per mip and layer) are the Images' own, made with them; the
+    // transient cache is trimmed of entries recent executions did not claim (TransientCache).
     void execute(Context& context, Allocator& allocator, VkCommandBuffer cmd,
                  GpuTimer* timer = nullptr);
     // execute() into its own command buffer(s), submitted and waited for. Returns per-pass

@@ -19,6 +19,7 @@ Image& TransientCache::image(Allocator& allocator, const std::string& name, cons
         }
     }
     images_.push_back({name, desc, std::make_unique<Image>(allocator, desc, name), frame_});
+    ++created_;
     return *images_.back().image;
 }
 
@@ -33,12 +34,14 @@ Buffer& TransientCache::buffer(Allocator& allocator, const std::string& name, Vk
     }
     buffers_.push_back({name, size, usage, memory,
                         std::make_unique<Buffer>(allocator, size, usage, memory, name), frame_});
+    ++created_;
     return *buffers_.back().buffer;
 }
 
 void TransientCache::trim() {
-    std::erase_if(images_, [&](const ImageEntry& e) { return e.frame != frame_; });
-    std::erase_if(buffers_, [&](const BufferEntry& e) { return e.frame != frame_; });
+    auto stale = [&](uint64_t claimed) { return frame_ - claimed >= keep_; };
+    std::erase_if(images_, [&](const ImageEntry& e) { return stale(e.frame); });
+    std::erase_if(buffers_, [&](const BufferEntry& e) { return stale(e.frame); });
 }
 
 } // namespace texel
