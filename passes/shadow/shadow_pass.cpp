@@ -81,8 +81,6 @@ void ShadowPass::record(RenderGraph& graph, FrameResources& frame, const GpuScen
         ImageHandle map;
         std::vector<DrawResources> draws;
     };
-    if (plan.layers.size() > 1)
-        throw InputError("only one light may cast shadows for now"); // per-layer views pending
     if (plan.empty()) {
         maps = graph
                    .addPass<Data>(
@@ -104,7 +102,7 @@ void ShadowPass::record(RenderGraph& graph, FrameResources& frame, const GpuScen
         const Data& data = graph.addPass<Data>(
             "shadow map light " + std::to_string(c.light), PassKind::Graphics,
             [&](PassBuilder& b, Data& d) {
-                d.map = b.depthAttachment(maps, AttachmentLoad::clearDepth(1.0f));
+                d.map = b.depthAttachment(maps, AttachmentLoad::clearDepth(1.0f), layer);
                 for (uint32_t i : casters.meshDraws) {
                     readMesh(b, frame.scene.draws[i]);
                     d.draws.push_back(frame.scene.draws[i]);

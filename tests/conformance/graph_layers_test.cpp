@@ -34,22 +34,23 @@ TEST_F(GraphLayers, PerLayerDepthThenDepthTestOnlyThenShadowArraySampling) {
         c, {.name = "graphtest depth tested",
             .shaders = {{spirvOf(spv_graphtest_ramp_vert), VK_SHADER_STAGE_VERTEX_BIT},
                         {spirvOf(spv_graphtest_white_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+            .cullMode = VK_CULL_MODE_NONE,
             .colorFormats = {VK_FORMAT_R8G8B8A8_UNORM},
             .depthFormat = VK_FORMAT_D32_SFLOAT,
             .depthTest = true,
-            .depthWrite = false,
-            .cullMode = VK_CULL_MODE_NONE});
+            .depthWrite = false});
     Pipeline shadowLookup = createGraphicsPipeline(
         c,
         {.name = "graphtest shadow layers",
          .shaders = {{spirvOf(spv_graphtest_ramp_vert), VK_SHADER_STAGE_VERTEX_BIT},
                      {spirvOf(spv_graphtest_shadow_layers_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
          .bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+         .cullMode = VK_CULL_MODE_NONE,
          .colorFormats = {VK_FORMAT_R8G8B8A8_UNORM},
          .depthTest = false,
-         .depthWrite = false,
-         .cullMode = VK_CULL_MODE_NONE});
-    // A comparison sampler (SamplerCache has none); nearest, so each lookup is one 0/1 result.
+         .depthWrite = false});
+    // A comparison sampler made by hand (written before SamplerCache had compareEnable);
+    // nearest, so each lookup is one 0/1 result.
     VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     si.magFilter = si.minFilter = VK_FILTER_NEAREST;
     si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;

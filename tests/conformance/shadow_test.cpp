@@ -104,7 +104,7 @@ struct Mask {
     std::vector<bool> occluder; // the occluder itself covers the pixel
 };
 
-Mask cpuMask(const Camera& camera, const Occluder& occluder) {
+Mask cpuMask(const Camera& camera, const Occluder& occluder, glm::vec3 lightDir = kLightDir) {
     Mask m{std::vector<int>(kSize * kSize, -1), std::vector<bool>(kSize * kSize, false)};
     for (uint32_t y = 0; y < kSize; ++y)
         for (uint32_t x = 0; x < kSize; ++x) {
@@ -118,7 +118,7 @@ Mask cpuMask(const Camera& camera, const Occluder& occluder) {
             if (tPlane <= 0) continue;
             const glm::vec3 p = ray.origin + tPlane * ray.direction;
             if (std::abs(p.x) > kPlaneHalf || std::abs(p.z) > kPlaneHalf) continue;
-            m.plane[y * kSize + x] = occluder(Ray{p, -kLightDir}) ? 1 : 0;
+            m.plane[y * kSize + x] = occluder(Ray{p, -lightDir}) ? 1 : 0;
         }
     return m;
 }
@@ -242,6 +242,46 @@ specular = 0.0
                 (unsigned long long)sphereLit, (unsigned long long)sphereAcne);
     EXPECT_GT(sphereLit, 300u);
     EXPECT_EQ(sphereAcne, 0u);
+}
+
+// Two shadowed lights: each renders its own layer of the shadow-map array, and each plane pixel
+// receives the sum of the lights that reach it.
+TEST_F(Shadows, TwoLightsEachCastTheirOwnShadow) {
+    const glm::vec3 second = glm::normalize(glm::vec3(0.6f, -1.0f, 0.2f));
+    std::string text = sceneText(kBox);
+    text.replace(text.find("[[mesh]]"), 8, R"([[light]]
+type = "directional"
+direction = [0.6, -1.0, 0.2]
+intensity = 0.5
+shadow = true
+[[mesh]])");
+    const Scene scene = loadSceneText(text, "shadow_two_lights", testOutputDir());
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    RenderRequest request;
+    request.readHdr = true;
+    const RenderResult result = renderer.render(request);
+    EXPECT_NE(result.graphDump.find("'shadow map light 1'"), std::string::npos);
+    EXPECT_NE(result.graphDump.find("DepthAttachment mips 0 layers 1 (clear)"), std::string::npos)
+        << "the second light renders layer 1";
+    const Mask first = cpuMask(scene.camera, hitUnitBox, kLightDir);
+    const Mask other = cpuMask(scene.camera, hitUnitBox, second);
+    uint64_t compared = 0, wrong = 0, inBoth = 0;
+    for (int y = 0; y < int(kSize); ++y)
+        for (int x = 0; x < int(kSize); ++x) {
+            const int a = first.plane[y * kSize + x], b = other.plane[y * kSize + x];
+            if (a < 0 || nearEdge(first, x, y, 2) || nearEdge(other, x, y, 2)) continue;
+            const float want = (a ? 0.0f : -kLightDir.y) + (b ? 0.0f : -0.5f * second.y);
+            const float got = halfToFloat(result.hdr.data<uint16_t>()[(y * kSize + x) * 4]);
+            ++compared;
+            inBoth += a && b;
+            wrong += std::abs(got - want) > 0.01f;
+        }
+    std::printf("[ measured ] two shadowed lights: %llu plane pixels compared, %llu off by more "
+                "than 0.01 (%llu in both shadows)\n",
+                (unsigned long long)compared, (unsigned long long)wrong,
+                (unsigned long long)inBoth);
+    EXPECT_GT(compared, 20000u);
+    EXPECT_EQ(wrong, 0u);
 }
 
 // The detectors detect: without depth bias the lit plane shows acne, and with a far too large
