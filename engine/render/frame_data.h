@@ -9,6 +9,9 @@
 namespace texel {
 
 constexpr int kMaxLights = 4;
+// A directional light's shadow map is one layer of the shadow-map array, a point light's six
+// (cube faces +X, -X, +Y, -Y, +Z, -Z).
+constexpr int kMaxShadowLayers = 6 * kMaxLights;
 
 struct FrameUniforms {
     glm::mat4 viewProj;
@@ -16,10 +19,11 @@ struct FrameUniforms {
     glm::vec4 lightVector[kMaxLights]; // w = 0 directional (travel direction), 1 point (position)
     glm::vec4 lightColor[kMaxLights];
     glm::ivec4 lightCount;
-    // Shadow maps (lighting.glsl): world -> light clip space, and per light x = its layer of
-    // the shadow-map array (-1: no shadow), y = PCF radius in texels, z = 1 / map size.
-    glm::mat4 shadowViewProj[kMaxLights];
+    // Shadow maps (lighting.glsl): per light x = its first layer of the shadow-map array
+    // (-1: no shadow), y = PCF radius in texels, z = 1 / map size, w = 0 directional (one
+    // layer), 1 point (six, by the major axis of position - light); per layer world -> clip.
     glm::vec4 shadow[kMaxLights];
+    glm::mat4 shadowLayerViewProj[kMaxShadowLayers];
 };
 
 struct DrawConstants {

@@ -79,8 +79,6 @@ Light readLight(const TableReader& r) {
     if (r.has("shadow")) {
         if (!r.at("shadow").is_boolean()) r.fail("shadow", "must be true or false");
         l.shadow = r.at("shadow").value<bool>().value();
-        if (l.shadow && l.type != Light::Type::Directional)
-            r.fail("shadow", "is implemented for directional lights only (docs/scene.md)");
     }
     if (r.integer("shadow_map_size", l.shadowMapSize) &&
         !(l.shadowMapSize >= 16 && l.shadowMapSize <= 8192))

@@ -15,23 +15,27 @@ ShadowPlan planShadows(const Scene& scene, const Bounds& worldBounds) {
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& l = scene.lights[i];
         if (!l.shadow) continue;
-        // The loader refuses shadows on point lights (docs/scene.md).
-        if (l.type != Light::Type::Directional)
-            throw InputError("light." + std::to_string(i) +
-                             ".shadow: shadow maps are implemented for directional lights only");
-        plan.layers.push_back({int(i), fitDirectionalShadow(l.direction, worldBounds),
-                               l.shadowSlopeBias, l.shadowConstantBias, l.shadowPcf});
+        ShadowPlan::Caster c{int(i), l.type == Light::Type::Point, plan.layerCount, {},
+                             l.shadowSlopeBias, l.shadowConstantBias, l.shadowPcf};
+        if (c.point) {
+            const auto faces = fitPointShadow(l.position, worldBounds);
+            c.faces.assign(faces.begin(), faces.end());
+        } else {
+            c.faces = {fitDirectionalShadow(l.direction, worldBounds)};
+        }
+        plan.layerCount += uint32_t(c.faces.size());
+        plan.casters.push_back(c);
         plan.size = std::max(plan.size, l.shadowMapSize);
     }
     return plan;
 }
 
 void applyShadowPlan(const ShadowPlan& plan, FrameUniforms& u) {
-    for (size_t layer = 0; layer < plan.layers.size(); ++layer) {
-        const ShadowPlan::Caster& c = plan.layers[layer];
-        u.shadowViewProj[c.light] = c.viewProj;
-        u.shadow[c.light] =
-            glm::vec4(float(layer), float((c.pcf - 1) / 2), 1.0f / float(plan.size), 0.0f);
+    for (const ShadowPlan::Caster& c : plan.casters) {
+        for (size_t f = 0; f < c.faces.size(); ++f)
+            u.shadowLayerViewProj[c.firstLayer + f] = c.faces[f];
+        u.shadow[c.light] = glm::vec4(float(c.firstLayer), float((c.pcf - 1) / 2),
+                                      1.0f / float(plan.size), c.point ? 1.0f : 0.0f);
     }
 }
 
@@ -67,7 +71,7 @@ const Pipeline& ShadowPass::pipelineFor(float slope, float constant) const {
 }
 
 void ShadowPass::prepare(const ShadowPlan& plan) const {
-    for (const ShadowPlan::Caster& c : plan.layers)
+    for (const ShadowPlan::Caster& c : plan.casters)
         pipelineFor(c.slopeBias, c.constantBias);
 }
 
@@ -75,7 +79,7 @@ void ShadowPass::record(RenderGraph& graph, FrameResources& frame, const GpuScen
                         const ShadowPlan& plan, const ShadowCasters& casters) const {
     frame.shadowSampler = sampler_;
     ImageDesc desc{ImageKind::Array2D, kDepthFormat, plan.size, plan.size};
-    desc.layers = std::max<uint32_t>(1, uint32_t(plan.layers.size()));
+    desc.layers = std::max<uint32_t>(1, plan.layerCount);
     ImageHandle maps = graph.createImage("shadow maps", desc);
     struct Data {
         ImageHandle map;
@@ -93,33 +97,38 @@ void ShadowPass::record(RenderGraph& graph, FrameResources& frame, const GpuScen
         frame.shadowMaps = maps;
         return;
     }
-    for (uint32_t layer = 0; layer < plan.layers.size(); ++layer) {
-        const ShadowPlan::Caster& c = plan.layers[layer];
+    static const char* kFaces[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+    for (const ShadowPlan::Caster& c : plan.casters) {
         const Pipeline& pipeline = pipelineFor(c.slopeBias, c.constantBias);
-        std::vector<glm::mat4> mvp;
-        for (uint32_t i : casters.meshDraws)
-            mvp.push_back(c.viewProj * scene.draws()[i].constants.model);
-        const Data& data = graph.addPass<Data>(
-            "shadow map light " + std::to_string(c.light), PassKind::Graphics,
-            [&](PassBuilder& b, Data& d) {
-                d.map = b.depthAttachment(maps, AttachmentLoad::clearDepth(1.0f), layer);
-                for (uint32_t i : casters.meshDraws) {
-                    readMesh(b, frame.scene.draws[i]);
-                    d.draws.push_back(frame.scene.draws[i]);
-                }
-            },
-            [&scene, &pipeline, mvp, indices = casters.meshDraws](
-                const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-                pipeline.bind(cmd);
-                for (size_t k = 0; k < indices.size(); ++k) {
-                    pipeline.pushConstants(cmd, mvp[k]);
-                    drawMesh(cmd, res, d.draws[k], scene.draws()[indices[k]]);
-                }
-            });
-        maps = data.map;
-        ShadowTarget target{&maps, layer, c.viewProj, {plan.size, plan.size}};
-        for (const auto& [technique, draws] : casters.own)
-            technique->recordShadow(graph, target, frame, scene, draws);
+        for (uint32_t f = 0; f < c.faces.size(); ++f) {
+            const uint32_t layer = c.firstLayer + f;
+            std::vector<glm::mat4> mvp;
+            for (uint32_t i : casters.meshDraws)
+                mvp.push_back(c.faces[f] * scene.draws()[i].constants.model);
+            const std::string name = "shadow map light " + std::to_string(c.light) +
+                                     (c.point ? std::string(" face ") + kFaces[f] : "");
+            const Data& data = graph.addPass<Data>(
+                name, PassKind::Graphics,
+                [&](PassBuilder& b, Data& d) {
+                    d.map = b.depthAttachment(maps, AttachmentLoad::clearDepth(1.0f), layer);
+                    for (uint32_t i : casters.meshDraws) {
+                        readMesh(b, frame.scene.draws[i]);
+                        d.draws.push_back(frame.scene.draws[i]);
+                    }
+                },
+                [&scene, &pipeline, mvp, indices = casters.meshDraws](
+                    const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+                    pipeline.bind(cmd);
+                    for (size_t k = 0; k < indices.size(); ++k) {
+                        pipeline.pushConstants(cmd, mvp[k]);
+                        drawMesh(cmd, res, d.draws[k], scene.draws()[indices[k]]);
+                    }
+                });
+            maps = data.map;
+            ShadowTarget target{&maps, layer, c.faces[f], {plan.size, plan.size}};
+            for (const auto& [technique, draws] : casters.own)
+                technique->recordShadow(graph, target, frame, scene, draws);
+        }
     }
     frame.shadowMaps = maps;
 }

@@ -5,7 +5,8 @@
 // all techniques: meshes are drawn as they are, except by techniques that record their own
 // depth-only variant (Technique::recordsOwnShadow).
 //
-// Directional lights only: orthographic, fitted to the scene's world bounds (shadow_fit.h).
+// Directional lights: one orthographic layer; point lights: six perspective layers, the cube's
+// faces; both fitted to the scene's world bounds (shadow_fit.h).
 // Depth bias is slope-scaled (shadow_slope_bias, shadow_constant_bias per light), applied by
 // the rasterizer while the map is rendered.
 #include "engine/render/frame_data.h"
@@ -23,14 +24,17 @@ namespace texel {
 // Which lights cast shadows, in which layer, seen how; fixed for a scene.
 struct ShadowPlan {
     struct Caster {
-        int light;          // index in Scene::lights
-        glm::mat4 viewProj; // world -> the light's clip space
+        int light;                   // index in Scene::lights
+        bool point;                  // six layers (cube faces) instead of one
+        uint32_t firstLayer;         // in the shadow-map array
+        std::vector<glm::mat4> faces; // per layer: world -> clip space
         float slopeBias, constantBias;
         uint32_t pcf; // kernel width
     };
-    std::vector<Caster> layers; // one per shadowed light, in light order
-    uint32_t size = 1;          // texels per side of every layer: the largest shadow_map_size
-    bool empty() const { return layers.empty(); }
+    std::vector<Caster> casters; // one per shadowed light, in light order
+    uint32_t layerCount = 0;
+    uint32_t size = 1; // texels per side of every layer: the largest shadow_map_size
+    bool empty() const { return casters.empty(); }
 };
 
 ShadowPlan planShadows(const Scene& scene, const Bounds& worldBounds);

@@ -4,6 +4,7 @@
 #define TEXEL_FRAME_GLSL
 
 #define TEXEL_MAX_LIGHTS 4
+#define TEXEL_MAX_SHADOW_LAYERS 24
 
 layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 viewProj;
@@ -11,8 +12,10 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 lightVector[TEXEL_MAX_LIGHTS]; // w = 0: xyz is the direction light travels; w = 1: position
     vec4 lightColor[TEXEL_MAX_LIGHTS];  // rgb = color * intensity
     ivec4 lightCount;                // x
-    mat4 shadowViewProj[TEXEL_MAX_LIGHTS]; // world -> the light's clip space
-    vec4 shadow[TEXEL_MAX_LIGHTS];   // x layer (-1 = none), y PCF radius (texels), z 1 / map size
+    // Per light: x first layer (-1 = none), y PCF radius (texels), z 1 / map size, w 0 directional
+    // (one layer) or 1 point (six: +X, -X, +Y, -Y, +Z, -Z by the major axis of p - light).
+    vec4 shadow[TEXEL_MAX_LIGHTS];
+    mat4 shadowLayerViewProj[TEXEL_MAX_SHADOW_LAYERS]; // world -> each layer's clip space
 } frame;
 
 layout(push_constant, std430) uniform Draw {

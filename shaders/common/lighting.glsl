@@ -11,7 +11,8 @@
 layout(set = 0, binding = 15) uniform sampler2DArrayShadow shadowMaps;
 
 // Fraction of light i reaching `position`: the mean of a (2r+1)^2 grid of comparisons around
-// the point's texel in the light's map. The map was rendered with slope-scaled depth bias,
+// the point's texel in the light's map (a point light's: the cube face the point is seen in;
+// taps past a face's edge read the border and count as lit). The map was rendered with slope-scaled depth bias,
 // which covers the receiver's slope across one texel (the bilinear comparison's footprint);
 // the grid's outer taps are further away, so each tap's reference depth follows the receiver's
 // plane to that tap (receiver-plane depth bias, Isidoro 2006): dz/d(uv) from the screen-space
@@ -19,13 +20,22 @@ layout(set = 0, binding = 15) uniform sampler2DArrayShadow shadowMaps;
 float shadowVisibility(int i, vec3 position) {
     vec4 s = frame.shadow[i];
     if (s.x < 0.0) return 1.0;
-    vec4 clip = frame.shadowViewProj[i] * vec4(position, 1.0);
+    int layer = int(s.x);
+    if (s.w == 1.0) {
+        // A point light's cube face: the major axis of the direction from the light.
+        vec3 d = position - frame.lightVector[i].xyz, a = abs(d);
+        int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+        layer += 2 * axis + (d[axis] < 0.0 ? 1 : 0);
+    }
+    vec4 clip = frame.shadowLayerViewProj[layer] * vec4(position, 1.0);
     vec3 map = vec3(clip.xy / clip.w * 0.5 + 0.5, clip.z / clip.w);
     vec3 dx = dFdx(map), dy = dFdy(map);
     // dz = g . d(uv) along both screen axes: [dx.xy; dy.xy] g = (dx.z, dy.z).
     mat2 rows = transpose(mat2(dx.xy, dy.xy));
     float det = determinant(rows);
     vec2 g = abs(det) > 1e-20 ? inverse(rows) * vec2(dx.z, dy.z) : vec2(0.0);
+    // Where a 2x2 quad straddles two cube faces its derivatives mix two projections: no plane.
+    if (fwidth(float(layer)) > 0.0) g = vec2(0.0);
     int r = int(s.y);
     // Receivers nearly edge-on to the light would extrapolate far: limit the tilt to the
     // depth change of 64 texels per texel.
@@ -35,7 +45,7 @@ float shadowVisibility(int i, vec3 position) {
         for (int x = -r; x <= r; ++x) {
             vec2 offset = vec2(x, y) * s.z;
             float ref = map.z + clamp(dot(g, offset), -maxSlope, maxSlope);
-            sum += texture(shadowMaps, vec4(map.xy + offset, s.x, ref));
+            sum += texture(shadowMaps, vec4(map.xy + offset, float(layer), ref));
         }
     return sum / float((2 * r + 1) * (2 * r + 1));
 }

@@ -97,8 +97,8 @@ TEST_F(CliErrors, MisspeltMaterialKey) {
     expectInputError("quad --set material.filtr=nearest", "'mesh.0.material.filtr'");
 }
 
-TEST_F(CliErrors, ShadowOnPointLight) {
-    expectInputError("default --set light.1.shadow=true", "'light.1.shadow'");
+TEST_F(CliErrors, EvenShadowKernel) {
+    expectInputError("default --set light.0.shadow_pcf=2", "'light.0.shadow_pcf'");
 }
 
 TEST_F(CliErrors, UnknownOption) {

@@ -284,6 +284,78 @@ shadow = true
     EXPECT_EQ(wrong, 0u);
 }
 
+// A point light: six cube-face layers; the plane's lit radiance is N.L / d^2 at each point, and
+// the CPU ray toward the light position decides the shadow.
+TEST_F(Shadows, PointLightMatchesRayCast) {
+    const glm::vec3 light(0.8f, 3.0f, 0.6f), center(0.3f, 1.0f, 0.2f);
+    const float intensity = 9.0f, radius = 0.6f;
+    std::string text = sceneText(R"(
+[[mesh]]
+shape = "sphere"
+translate = [0.3, 1.0, 0.2]
+scale = [0.6, 0.6, 0.6]
+[mesh.material]
+texture = "white"
+ambient = 0.0
+specular = 0.0
+)");
+    const std::string directional = "type = \"directional\"";
+    text.replace(text.find(directional), directional.size(),
+                 "type = \"point\"\nposition = [0.8, 3.0, 0.6]\nintensity = 9.0");
+    const Scene scene = loadSceneText(text, "shadow_point", testOutputDir());
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    RenderRequest request;
+    request.readHdr = true;
+    const RenderResult result = renderer.render(request);
+    EXPECT_NE(result.graphDump.find("'shadow map light 0 face -Y'"), std::string::npos);
+
+    // The CPU mask, and the expected lit radiance, per plane pixel.
+    Mask mask{std::vector<int>(kSize * kSize, -1), std::vector<bool>(kSize * kSize, false)};
+    std::vector<float> lit(kSize * kSize, 0.0f);
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const Ray ray = pixelRay(scene.camera, kSize, kSize, x, y);
+            const float tPlane = -ray.origin.y / ray.direction.y;
+            const std::optional<float> tSphere = hitSphere(ray, center, radius);
+            if (tSphere && *tSphere < tPlane) {
+                mask.occluder[y * kSize + x] = true;
+                continue;
+            }
+            const glm::vec3 p = ray.origin + tPlane * ray.direction;
+            if (std::abs(p.x) > kPlaneHalf || std::abs(p.z) > kPlaneHalf) continue;
+            const glm::vec3 toLight = light - p;
+            const float d = glm::length(toLight);
+            const std::optional<float> t = hitSphere(Ray{p, toLight / d}, center, radius);
+            mask.plane[y * kSize + x] = t && *t < d ? 1 : 0;
+            lit[y * kSize + x] = intensity * (toLight.y / d) / (d * d);
+        }
+    uint64_t compared = 0, shadowed = 0, mismatched = 0, acne = 0;
+    float worstAcne = 1.0f; // the darkest lit pixel, as a fraction of its expected radiance
+    for (int y = 0; y < int(kSize); ++y)
+        for (int x = 0; x < int(kSize); ++x) {
+            const int want = mask.plane[y * kSize + x];
+            if (want < 0 || nearEdge(mask, x, y, 2)) continue;
+            const float r = halfToFloat(result.hdr.data<uint16_t>()[(y * kSize + x) * 4]);
+            const float expected = lit[y * kSize + x];
+            ++compared;
+            shadowed += want;
+            mismatched += (r < 0.5f * expected ? 1 : 0) != want;
+            acne += want == 0 && r < 0.99f * expected;
+            if (want == 0) worstAcne = std::min(worstAcne, r / expected);
+        }
+    std::printf("[ measured ] point light: %llu plane pixels compared (not within 2 px of the "
+                "edge), %llu shadowed, %llu mismatched, acne %llu (darkest lit pixel %.3f of "
+                "its radiance)\n",
+                (unsigned long long)compared, (unsigned long long)shadowed,
+                (unsigned long long)mismatched, (unsigned long long)acne, worstAcne);
+    EXPECT_GT(shadowed, 500u);
+    EXPECT_EQ(mismatched, 0u);
+    // Where a pixel quad straddles two cube faces the receiver-plane bias is off (lighting.glsl)
+    // and the outer PCF taps of a steep receiver may darken it slightly: a few seam pixels.
+    EXPECT_LE(acne, 40u);
+    EXPECT_GT(worstAcne, 0.75f);
+}
+
 // The detectors detect: without depth bias the lit plane shows acne, and with a far too large
 // bias the box's shadow comes loose from its base (peter-panning).
 TEST_F(Shadows, BiasExtremesShowAcneAndPeterPanning) {

@@ -38,5 +38,24 @@ TEST(ShadowFit, BoundsFitInsideTheMapAndDepthRange) {
     }
 }
 
+// Each point of the bounds is inside the cube face of its major axis (seen from the light),
+// within that face's depth range.
+TEST(ShadowFit, PointLightFacesCoverTheirOctants) {
+    const Bounds bounds{{-3.0f, 0.0f, -3.0f}, {3.0f, 2.0f, 3.0f}};
+    const glm::vec3 light(0.8f, 3.0f, 0.6f);
+    const auto faces = fitPointShadow(light, bounds);
+    for (float x = -3.0f; x <= 3.0f; x += 0.5f)
+        for (float y = 0.0f; y <= 2.0f; y += 0.5f)
+            for (float z = -3.0f; z <= 3.0f; z += 0.5f) {
+                const glm::vec3 p(x, y, z), d = p - light, a = glm::abs(d);
+                const int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+                const glm::vec3 c = clipOf(faces[2 * axis + (d[axis] < 0 ? 1 : 0)], p);
+                EXPECT_LE(std::abs(c.x), 1.0001f) << x << " " << y << " " << z;
+                EXPECT_LE(std::abs(c.y), 1.0001f);
+                EXPECT_GE(c.z, 0.0f);
+                EXPECT_LE(c.z, 1.0f);
+            }
+}
+
 } // namespace
 } // namespace texel

@@ -27,8 +27,6 @@ const BadScene badScenes[] = {
      "unknown key"},
     {"string for number", "[camera]\nfov = \"wide\"\n", 2, "'camera.fov'", "got string"},
     {"shadow not a boolean", "[[light]]\nshadow = 1\n", 2, "'light.0.shadow'", "true or false"},
-    {"shadow on a point light", "[[light]]\ntype = \"point\"\nshadow = true\n", 3,
-     "'light.0.shadow'", "directional lights only"},
     {"even PCF kernel", "[[light]]\nshadow_pcf = 4\n", 2, "'light.0.shadow_pcf'", "odd"},
     {"tiny shadow map", "[[light]]\nshadow_map_size = 8\n", 2, "'light.0.shadow_map_size'",
      "between 16 and 8192"},
