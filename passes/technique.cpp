@@ -1,6 +1,7 @@
 #include "passes/technique.h"
 
 #include "engine/core/error.h"
+#include "passes/bump/bump_technique.h"
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
 
@@ -26,6 +27,12 @@ const std::vector<TechniqueInfo>& techniques() {
          "shadows), or that normal as a colour; no texture",
          facetsParams(),
          make<FacetsTechnique>},
+        {"bump",
+         "Blinn bump mapping: the base texture at the mesh uv, lit (with shadows) by the "
+         "lecture's perturbed normal N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N) of a built-in "
+         "height field",
+         bumpParams(),
+         make<BumpTechnique>},
     };
     return list;
 }

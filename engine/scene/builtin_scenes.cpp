@@ -347,7 +347,75 @@ height = 360
 background = [0.04, 0.04, 0.06]
 )";
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 8> scenes{{
+// Bump mapping (the lecture's "几何纹理之法向扰动法"): the three built-in height fields, each on a
+// surface whose Pu, Pv are exact: domes on the floor, sine bumps on the sphere, raised boxes on
+// the torus; under a low shadow-casting sun, so the relief shows in the shading while the
+// outlines and shadows stay smooth (bump mapping does not move the surface).
+constexpr std::string_view bumpScene = R"(name = "bump"
+technique = "bump"
+
+[camera]
+position = [0.0, 2.6, 5.2]
+target = [0.0, 0.55, 0.0]
+fov = 40
+
+[[light]]
+type = "directional"
+direction = [-0.8, -0.55, -0.35]
+color = [1.0, 0.96, 0.9]
+intensity = 1.1
+shadow = true
+
+[[light]]
+type = "point"
+position = [2.5, 2.5, 3.0]
+color = [0.55, 0.65, 1.0]
+intensity = 1.5
+
+[[mesh]]
+shape = "plane"
+scale = [3.5, 1.0, 2.5]
+[mesh.material]
+texture = "white"
+color = [0.8, 0.75, 0.7]
+uv_scale = [7.0, 5.0]
+height = "dome"
+height_scale = 0.15
+specular = 0.1
+
+[[mesh]]
+shape = "sphere"
+translate = [-1.2, 0.8, 0.1]
+scale = [0.8, 0.8, 0.8]
+[mesh.material]
+texture = "white"
+color = [0.85, 0.35, 0.25]
+uv_scale = [16.0, 8.0]
+height = "sine"
+height_scale = 0.04
+specular = 0.4
+shininess = 48
+
+[[mesh]]
+shape = "torus"
+translate = [1.3, 0.55, 0.2]
+rotate = [60.0, 0.0, 0.0]
+scale = [0.8, 0.8, 0.8]
+[mesh.material]
+texture = "white"
+color = [0.3, 0.55, 0.85]
+uv_scale = [12.0, 4.0]
+height = "box"
+height_scale = 0.02
+specular = 0.3
+
+[output]
+width = 640
+height = 360
+background = [0.04, 0.04, 0.06]
+)";
+
+constexpr std::array<std::pair<std::string_view, std::string_view>, 9> scenes{{
     {"default", defaultScene},
     {"quad", quadScene},
     {"sphere", sphereScene},
@@ -356,6 +424,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 8> scenes{{
     {"mapping-teapot", mappingTeapotScene},
     {"filter-plane", filterPlaneScene},
     {"compose", composeScene},
+    {"bump", bumpScene},
 }};
 
 } // namespace

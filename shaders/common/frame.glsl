@@ -20,6 +20,11 @@ layout(push_constant, std430) uniform Draw {
     vec4 color;        // rgb multiplies the base texture
     vec4 shading;      // x ambient, y specular, z shininess
     vec4 uvTransform;  // mat2 columns xy, zw: R(uv_rotate) * diag(uv_scale)
+#ifdef TEXEL_DRAW_TECHNIQUE_VEC4
+    // A technique's own per-draw vec4 after DrawConstants (bump: height_scale, height_bias),
+    // filling the 128 bytes every device guarantees; the technique pushes the larger struct.
+    vec4 technique;
+#endif
 } draw;
 
 #endif

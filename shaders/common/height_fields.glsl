@@ -1,0 +1,49 @@
+// Built-in height fields ("几何纹理": a gray height map, darker = lower), as functions of the
+// tiled coordinate s = uv_transform * uv with period 1 in both axes, valued in [0, 1] (0 the
+// lowest, 1 the highest), each with its exact gradient dh/ds. CPU mirror for tests:
+// tests/conformance/bump_reference.h (written from the formulas below, not from this file).
+//   sine: h = (1 + sin(2 pi s) sin(2 pi t)) / 2, an egg crate of bumps and dips.
+//   dome: h = (1 - r^2)^2 inside the circle of radius 1/2 around each tile's centre
+//         (r = 2 |fract(s) - 1/2|), 0 outside: a smooth (C1) round bump per tile.
+//   box:  h = b(fract(s)) b(fract(t)), b(x) = smoothstep(0.2, 0.3, x) - smoothstep(0.7, 0.8, x):
+//         a raised square on the middle half of each tile, its edges smoothstep ramps 0.1 tile
+//         wide (a true step has a zero derivative almost everywhere: nothing to bump).
+#ifndef TEXEL_HEIGHT_FIELDS_GLSL
+#define TEXEL_HEIGHT_FIELDS_GLSL
+
+#define TEXEL_HEIGHT_IMAGE 0
+#define TEXEL_HEIGHT_SINE 1
+#define TEXEL_HEIGHT_DOME 2
+#define TEXEL_HEIGHT_BOX 3
+
+const float kHeightPi = 3.14159265358979;
+
+vec2 sineHeightGradient(vec2 s) {
+    vec2 a = 2.0 * kHeightPi * s;
+    return kHeightPi * vec2(cos(a.x) * sin(a.y), sin(a.x) * cos(a.y));
+}
+
+vec2 domeHeightGradient(vec2 s) {
+    vec2 d = fract(s) - 0.5;
+    float r2 = 4.0 * dot(d, d);
+    // d(r^2)/ds = 8 d; dh/ds = 2 (1 - r^2) * -(8 d).
+    return r2 < 1.0 ? -16.0 * (1.0 - r2) * d : vec2(0.0);
+}
+
+// smoothstep(e0, e1, x) and its derivative 6 t (1 - t) / (e1 - e0).
+vec2 smoothstepAndSlope(float e0, float e1, float x) {
+    float t = clamp((x - e0) / (e1 - e0), 0.0, 1.0);
+    return vec2(t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t) / (e1 - e0));
+}
+
+vec2 boxProfile(float x) { // (b, db/dx)
+    return smoothstepAndSlope(0.2, 0.3, x) - smoothstepAndSlope(0.7, 0.8, x);
+}
+
+vec2 boxHeightGradient(vec2 s) {
+    vec2 f = fract(s);
+    vec2 bs = boxProfile(f.x), bt = boxProfile(f.y);
+    return vec2(bs.y * bt.x, bs.x * bt.y);
+}
+
+#endif
