@@ -1,0 +1,321 @@
+// technique = "bump" against the CPU reference of bump_reference.h (the lecture's formula, every
+// derivative by central differences of the documented h and P in double precision). Each
+// pixel's camera ray (camera_rays.h, no projection matrix) is intersected with the plane or,
+// for the sphere, with the triangles of makeSphere() (so the reference and the GPU shade the
+// same surface point, at the barycentric uv the rasterizer interpolates); the GPU's normals
+// (bump_view = "normals", read back from the RGBA16F target) and lit radiance must match:
+//  - plane, each height function: normal angle and N.L radiance (white, ambient 0, specular 0,
+//    one directional light); the wrong-sign normal (perturbation reversed) must NOT match, and
+//    the normal must lean away from rising height;
+//  - a cube's top face, through the tangent-frame path (Pu, Pv lengths from the screen-space
+//    Jacobian), against the plane's formula;
+//  - sphere with a non-uniform scale: exact Pu, Pv with their lengths and the model's inverse
+//    transpose; and the table of the lecture's "F small" approximation against the displaced
+//    surface's exact normal as height_scale grows.
+#include "engine/io/color.h"
+#include "engine/mesh/shapes.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "tests/conformance/bump_reference.h"
+#include "tests/conformance/camera_rays.h"
+#include "tests/harness/gpu_test.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <cstdio>
+#include <optional>
+#include <string>
+
+namespace texel::test {
+namespace {
+
+class Bump : public GpuTest {};
+
+constexpr uint32_t kSize = 128;
+const glm::dvec3 kLightDir = glm::normalize(glm::dvec3(-0.5, -1.0, -0.3)); // travel direction
+
+std::string planeScene(const std::string& height, const std::string& view) {
+    return R"(
+technique = "bump"
+[camera]
+position = [0.0, 3.2, 2.4]
+target = [0.0, 0.0, 0.0]
+fov = 45
+[[light]]
+type = "directional"
+direction = [-0.5, -1.0, -0.3]
+[[mesh]]
+shape = "plane"
+scale = [1.5, 1.0, 1.5]
+[mesh.material]
+texture = "white"
+ambient = 0.0
+specular = 0.0
+uv_scale = [3.0, 3.0]
+height_scale = 0.06
+height = ")" +
+           height + R"("
+bump_view = ")" +
+           view + R"("
+[output]
+width = 128
+height = 128
+background = [0.0, 0.0, 0.0]
+)";
+}
+
+ImageData renderHdr(Context& ctx, Allocator& allocator, const Scene& scene) {
+    FrameRenderer renderer(ctx, allocator, scene);
+    RenderRequest request;
+    request.readHdr = true;
+    return renderer.render(request).hdr;
+}
+
+glm::dvec4 pixel(const ImageData& hdr, uint32_t x, uint32_t y) {
+    const uint16_t* p = hdr.data<uint16_t>() + (y * kSize + x) * 4;
+    return {halfToFloat(p[0]), halfToFloat(p[1]), halfToFloat(p[2]), halfToFloat(p[3])};
+}
+
+// The GPU's world normal from bump_view = "normals"; nullopt where the background shows.
+std::optional<glm::dvec3> gpuNormal(const ImageData& hdr, uint32_t x, uint32_t y) {
+    const glm::dvec3 n = 2.0 * glm::dvec3(pixel(hdr, x, y)) - 1.0;
+    if (std::abs(glm::length(n) - 1.0) > 0.05) return std::nullopt;
+    return glm::normalize(n);
+}
+
+double degreesBetween(glm::dvec3 a, glm::dvec3 b) {
+    return glm::degrees(std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)));
+}
+
+struct Stats {
+    uint64_t pixels = 0;
+    double max = 0, sum = 0;
+    void add(double e) {
+        ++pixels;
+        max = std::max(max, e);
+        sum += e;
+    }
+    double mean() const { return pixels ? sum / double(pixels) : 0.0; }
+};
+
+// A plane pixel: its object-space uv, or nullopt off the plane (or within 2 % of its edge,
+// where a pixel may be half covered).
+std::optional<glm::dvec2> planeUV(const Camera& camera, uint32_t x, uint32_t y, double half) {
+    const Ray r = pixelRay(camera, kSize, kSize, x, y);
+    const double t = -double(r.origin.y) / double(r.direction.y);
+    if (t <= 0) return std::nullopt;
+    const glm::dvec3 p = glm::dvec3(r.origin) + t * glm::dvec3(r.direction);
+    if (std::abs(p.x) > 0.98 * half || std::abs(p.z) > 0.98 * half) return std::nullopt;
+    // World x = half * 2 (u - 1/2) (the plane's P scaled), likewise z and v.
+    return glm::dvec2(p.x / half * 0.5 + 0.5, p.z / half * 0.5 + 0.5);
+}
+
+// World normal of an object-space normal under scale(s) (the inverse transpose: n / s).
+glm::dvec3 toWorld(glm::dvec3 n, glm::dvec3 s) {
+    return glm::normalize(n / s);
+}
+
+TEST_F(Bump, PlaneNormalsAndRadianceMatchLectureFormula) {
+    const double half = 1.5;
+    for (const char* height : {"sine", "dome", "box"}) {
+        const Scene normalsScene =
+            loadSceneText(planeScene(height, "normals"), "bump_plane", testOutputDir());
+        const Scene litScene =
+            loadSceneText(planeScene(height, "lit"), "bump_plane", testOutputDir());
+        const ImageData normals = renderHdr(ctx(), allocator(), normalsScene);
+        const ImageData lit = renderHdr(ctx(), allocator(), litScene);
+        const bump::HeightField field{height, {3.0, 3.0}, 0.06, 0.0};
+        Stats angle, flippedAngle, radiance;
+        uint64_t tilted = 0, wrongLean = 0, missing = 0;
+        for (uint32_t y = 0; y < kSize; ++y)
+            for (uint32_t x = 0; x < kSize; ++x) {
+                const std::optional<glm::dvec2> uv = planeUV(normalsScene.camera, x, y, half);
+                if (!uv) continue;
+                const bump::Normals want = bump::normalsAt(bump::plane(), field, *uv);
+                const glm::dvec3 scale(half, 1.0, half);
+                const glm::dvec3 n = toWorld(want.lecture, scale);
+                const std::optional<glm::dvec3> got = gpuNormal(normals, x, y);
+                if (!got) {
+                    ++missing;
+                    continue;
+                }
+                angle.add(degreesBetween(*got, n));
+                flippedAngle.add(degreesBetween(*got, toWorld(want.flipped, scale)));
+                // Up is the outward normal: where h rises towards +u (+x), the normal leans
+                // towards -x.
+                if (std::abs(n.x) > 0.05) {
+                    ++tilted;
+                    if ((got->x < 0) != (n.x < 0)) ++wrongLean;
+                }
+                const double expected = std::max(glm::dot(n, -kLightDir), 0.0);
+                radiance.add(std::abs(pixel(lit, x, y).r - expected));
+            }
+        std::printf("[ measured ] bump plane '%s', %llu pixels: normal angle error max %.3f deg, "
+                    "mean %.4f deg; N.L radiance error max %.5f, mean %.6f; the wrong-sign "
+                    "normal is off by %.2f deg on average (max %.2f); %llu tilted pixels, %llu "
+                    "leaning the wrong way\n",
+                    height, (unsigned long long)angle.pixels, angle.max, angle.mean(), radiance.max,
+                    radiance.mean(), flippedAngle.mean(), flippedAngle.max,
+                    (unsigned long long)tilted, (unsigned long long)wrongLean);
+        EXPECT_EQ(missing, 0u) << height;
+        EXPECT_GT(angle.pixels, 5000u) << height;
+        // Measured ~0.08 deg max, 0.03 mean (16-bit float normals, float uv interpolation),
+        // and 0.0005 in N.L (one half-float step near 1): asserted with a 3x margin.
+        EXPECT_LT(angle.max, 0.25) << height;
+        EXPECT_LT(angle.mean(), 0.1) << height;
+        EXPECT_LT(radiance.max, 0.002) << height;
+        EXPECT_LT(radiance.mean(), 0.001) << height;
+        // The reversed perturbation would be far off: the test can tell the signs apart.
+        EXPECT_GT(flippedAngle.mean(), 10 * angle.mean() + 1.0) << height;
+        EXPECT_GT(tilted, 1000u) << height;
+        EXPECT_EQ(wrongLean, 0u) << height;
+    }
+}
+
+// A mesh without an analytic parametrization: the cube's top face (u along +X, v along +Z, side
+// 2, like the plane) goes through the tangent frame with Pu, Pv lengths from the screen-space
+// Jacobian, so it must shade like the analytic plane.
+TEST_F(Bump, CubeTopFaceFromTangentFrameMatchesPlaneFormula) {
+    std::string text = planeScene("dome", "normals");
+    text.replace(text.find("shape = \"plane\""), 15, "shape = \"cube\" ");
+    text.replace(text.find("scale = [1.5, 1.0, 1.5]"), 23, "scale = [1.5, 0.5, 1.5]");
+    const Scene scene = loadSceneText(text, "bump_cube", testOutputDir());
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    const bump::HeightField field{"dome", {3.0, 3.0}, 0.06, 0.0};
+    const double half = 1.5, top = 0.5;
+    Stats angle;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const Ray r = pixelRay(scene.camera, kSize, kSize, x, y);
+            const double t = (top - double(r.origin.y)) / double(r.direction.y);
+            const glm::dvec3 p = glm::dvec3(r.origin) + t * glm::dvec3(r.direction);
+            if (t <= 0 || std::abs(p.x) > 0.98 * half || std::abs(p.z) > 0.98 * half) continue;
+            const glm::dvec2 uv(p.x / half * 0.5 + 0.5, p.z / half * 0.5 + 0.5);
+            const bump::Normals want = bump::normalsAt(bump::plane(), field, uv);
+            const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
+            ASSERT_TRUE(got) << x << ", " << y;
+            angle.add(degreesBetween(*got, toWorld(want.lecture, glm::dvec3(half, top, half))));
+        }
+    std::printf("[ measured ] bump cube top face (tangent frame, Jacobian lengths), %llu "
+                "pixels: normal angle error max %.3f deg, mean %.4f deg\n",
+                (unsigned long long)angle.pixels, angle.max, angle.mean());
+    EXPECT_GT(angle.pixels, 3000u);
+    EXPECT_LT(angle.max, 0.25);
+    EXPECT_LT(angle.mean(), 0.1);
+}
+
+// Ray against the object-space triangles of makeSphere(): the hit's barycentric uv.
+struct SphereMesh {
+    Mesh mesh = makeSphere();
+    std::optional<glm::dvec2> hit(glm::dvec3 o, glm::dvec3 d) const {
+        // Bounding sphere (the mesh is inscribed in the unit sphere).
+        const double b = glm::dot(o, d), c = glm::dot(o, o) - 1.0;
+        if (b * b - glm::dot(d, d) * c < 0) return std::nullopt;
+        double best = 1e300;
+        std::optional<glm::dvec2> uv;
+        for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+            const Vertex& a = mesh.vertices[mesh.indices[i]];
+            const Vertex& v1 = mesh.vertices[mesh.indices[i + 1]];
+            const Vertex& v2 = mesh.vertices[mesh.indices[i + 2]];
+            const glm::dvec3 p0(a.position), e1 = glm::dvec3(v1.position) - p0,
+                                             e2 = glm::dvec3(v2.position) - p0;
+            // Moller-Trumbore.
+            const glm::dvec3 q = glm::cross(d, e2);
+            const double det = glm::dot(e1, q);
+            if (std::abs(det) < 1e-14) continue;
+            const glm::dvec3 s = o - p0;
+            const double bu = glm::dot(s, q) / det;
+            if (bu < 0 || bu > 1) continue;
+            const glm::dvec3 r = glm::cross(s, e1);
+            const double bv = glm::dot(d, r) / det;
+            if (bv < 0 || bu + bv > 1) continue;
+            const double t = glm::dot(e2, r) / det;
+            if (t <= 0 || t >= best) continue;
+            best = t;
+            uv = (1 - bu - bv) * glm::dvec2(a.uv) + bu * glm::dvec2(v1.uv) + bv * glm::dvec2(v2.uv);
+        }
+        return uv;
+    }
+};
+
+std::string sphereScene(double heightScale) {
+    return R"(
+technique = "bump"
+[camera]
+position = [0.6, 1.2, 3.6]
+target = [0.0, 0.0, 0.0]
+fov = 40
+[[mesh]]
+shape = "sphere"
+scale = [1.2, 0.9, 1.0]
+[mesh.material]
+texture = "white"
+uv_scale = [12.0, 6.0]
+height = "sine"
+bump_view = "normals"
+height_scale = )" +
+           std::to_string(heightScale) +
+           R"(
+[output]
+width = 128
+height = 128
+background = [0.0, 0.0, 0.0]
+)";
+}
+
+TEST_F(Bump, SphereNormalsMatchLectureFormulaAndShowTheSmallFApproximation) {
+    const glm::dvec3 scale(1.2, 0.9, 1.0);
+    const SphereMesh sphere;
+    // Which pixels hit the sphere, and where (uv): the same for every height_scale.
+    const Scene first = loadSceneText(sphereScene(0.01), "bump_sphere", testOutputDir());
+    std::vector<std::optional<glm::dvec2>> hits(kSize * kSize);
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const Ray r = pixelRay(first.camera, kSize, kSize, x, y);
+            // Object space of translate 0, rotate 0, scale s: o / s, d / s.
+            hits[y * kSize + x] =
+                sphere.hit(glm::dvec3(r.origin) / scale, glm::dvec3(r.direction) / scale);
+        }
+    std::printf("[ measured ] bump sphere (sine, uv_scale 12 x 6, scale 1.2 x 0.9 x 1): GPU "
+                "normal vs the lecture formula and vs the displaced surface's exact normal\n"
+                "  height_scale | pixels | lecture: max deg, mean deg | exact: max deg, mean "
+                "deg | mean bump tilt deg\n");
+    double previousExact = 0;
+    for (double heightScale : {0.01, 0.04, 0.16}) {
+        const Scene scene = loadSceneText(sphereScene(heightScale), "bump_sphere", testOutputDir());
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        const bump::HeightField field{"sine", {12.0, 6.0}, heightScale, 0.0};
+        Stats lecture, exact, tilt;
+        uint64_t missing = 0;
+        for (uint32_t y = 0; y < kSize; ++y)
+            for (uint32_t x = 0; x < kSize; ++x) {
+                const std::optional<glm::dvec2>& uv = hits[y * kSize + x];
+                if (!uv) continue;
+                // The poles: Pu -> 0 and the formula degenerates (Blinn's pole artefact).
+                if (std::abs(std::cos(bump::kPi * uv->y)) > 0.95) continue;
+                const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
+                if (!got) {
+                    ++missing; // a pixel the rasterizer left to the background (the outline)
+                    continue;
+                }
+                const bump::Normals want = bump::normalsAt(bump::sphere(), field, *uv);
+                lecture.add(degreesBetween(*got, toWorld(want.lecture, scale)));
+                exact.add(degreesBetween(*got, toWorld(want.exact, scale)));
+                tilt.add(degreesBetween(toWorld(want.lecture, scale),
+                                        toWorld(bump::sphere().normal(*uv), scale)));
+            }
+        std::printf("  %12.2f | %6llu | %12.3f, %8.4f | %10.3f, %8.4f | %8.2f\n", heightScale,
+                    (unsigned long long)lecture.pixels, lecture.max, lecture.mean(), exact.max,
+                    exact.mean(), tilt.mean());
+        EXPECT_LE(missing, 20u);
+        EXPECT_GT(lecture.pixels, 4000u);
+        EXPECT_LT(lecture.max, 0.25) << heightScale; // measured ~0.08
+        EXPECT_LT(lecture.mean(), 0.1) << heightScale;
+        // The dropped F Nu, F Nv terms: the exact normal departs as F grows.
+        EXPECT_GT(exact.mean(), previousExact) << heightScale;
+        previousExact = exact.mean();
+    }
+}
+
+} // namespace
+} // namespace texel::test
