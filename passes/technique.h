@@ -31,7 +31,9 @@ class Technique {
     // Blended techniques draw after every opaque one (and do not cast shadows by default).
     virtual bool blended() const { return false; }
     // Creates the pipeline variants `draws` need, so no pipeline is compiled on a frame's path.
-    virtual void prepare(const GpuScene& /*scene*/, std::span<const uint32_t> /*draws*/) const {}
+    // `variant` is what every FrameResources::variant of this scene will say.
+    virtual void prepare(const GpuScene& /*scene*/, std::span<const uint32_t> /*draws*/,
+                         const FrameVariant& /*variant*/) const {}
     // Adds the passes drawing `draws` (indices into scene.draws()) into frame.hdr/frame.depth;
     // each pass takes frame.colorLoad()/depthLoad() and stores the versions it writes back.
     virtual void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,

@@ -30,14 +30,19 @@ std::vector<ParamDecl> facetsParams() {
 
 FacetsTechnique::FacetsTechnique(Context& ctx, SamplerCache&) : ctx_(ctx) {}
 
-const Pipeline& FacetsTechnique::pipelineFor(const Material& material) const {
+const Pipeline& FacetsTechnique::pipelineFor(const Material& material,
+                                             const FrameVariant& variant) const {
     const int view = viewOf(material);
-    if (pipelines_[view]) return *pipelines_[view];
+    // The normals view is unlit: shadows do not change its code.
+    const bool shadows = view == 0 && variant.shadows;
+    std::unique_ptr<Pipeline>& slot = pipelines_[{view, shadows}];
+    if (slot) return *slot;
     GraphicsPipelineDesc desc;
-    desc.name = "facets " + kViews[view];
+    desc.name = "facets " + kViews[view] + (shadows ? "" : " unshadowed");
     desc.shaders = {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
                     {spirvOf(spv_facets_facets_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
     desc.specialization.set(0, int32_t(view));
+    specializeLighting(desc.specialization, FrameVariant{.shadows = shadows});
     desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
                      shadowMapsBinding()};
@@ -46,13 +51,14 @@ const Pipeline& FacetsTechnique::pipelineFor(const Material& material) const {
     desc.colorFormats = {kHdrFormat};
     desc.depthFormat = kDepthFormat;
     desc.cullMode = VK_CULL_MODE_NONE; // open surfaces are seen from both sides
-    pipelines_[view] = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
-    return *pipelines_[view];
+    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
+    return *slot;
 }
 
-void FacetsTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws) const {
+void FacetsTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                              const FrameVariant& variant) const {
     for (uint32_t i : draws)
-        pipelineFor(scene.draws()[i].instance->material);
+        pipelineFor(scene.draws()[i].instance->material, variant);
 }
 
 void FacetsTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
@@ -64,7 +70,7 @@ void FacetsTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
     };
     std::vector<const Pipeline*> pipelines;
     for (uint32_t i : draws)
-        pipelines.push_back(&pipelineFor(scene.draws()[i].instance->material));
+        pipelines.push_back(&pipelineFor(scene.draws()[i].instance->material, frame.variant));
     const Data& data = graph.addPass<Data>(
         "facets", PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {

@@ -5,8 +5,9 @@
 #include "engine/render/pipeline.h"
 #include "passes/technique.h"
 
-#include <array>
+#include <map>
 #include <memory>
+#include <utility>
 
 namespace texel {
 
@@ -16,14 +17,16 @@ std::vector<ParamDecl> facetsParams();
 class FacetsTechnique : public Technique {
   public:
     FacetsTechnique(Context& ctx, SamplerCache& samplers);
-    void prepare(const GpuScene& scene, std::span<const uint32_t> draws) const override;
+    void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                 const FrameVariant& variant) const override;
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                 std::span<const uint32_t> draws) const override;
 
   private:
-    const Pipeline& pipelineFor(const Material& material) const; // a variant per view
+    // A pipeline per (view, shadows) (facets.frag.glsl's VIEW, lighting.glsl's TEXEL_SHADOWS).
+    const Pipeline& pipelineFor(const Material& material, const FrameVariant& variant) const;
     Context& ctx_;
-    mutable std::array<std::unique_ptr<Pipeline>, 2> pipelines_;
+    mutable std::map<std::pair<int, bool>, std::unique_ptr<Pipeline>> pipelines_;
 };
 
 } // namespace texel

@@ -1,39 +1,82 @@
 #include "passes/forward/forward_pass.h"
 
 #include "engine/core/error.h"
+#include "engine/render/builtin_textures.h"
 #include "engine/render/mesh_vertex_layout.h"
 #include "passes/frame/mesh_draw.h"
 #include "shaders/forward/mesh.frag.h"
 #include "shaders/forward/mesh.vert.h"
-#include "shaders/forward/mesh_reference.frag.h"
-#include "shaders/forward/mesh_sat.frag.h"
 
+#include <string>
 
 namespace texel {
+namespace {
+
+// shaders/forward/mesh.frag.glsl's constant_id values.
+enum SpecId : uint32_t { kUber = 0, kMapping, kInverse, kSeam, kFunction, kFilter };
+
+std::string nameOf(const ForwardPass::Variant& v) {
+    std::string name = "forward";
+    if (v.frame.uber) name += " uber";
+    name += " map" + std::to_string(v.mapping) + " inv" + std::to_string(v.inverse) + " seam" +
+            std::to_string(v.seam) + " fn" + std::to_string(v.function) + " filter" +
+            std::to_string(v.filter);
+    if (!v.frame.shadows) name += " unshadowed";
+    return name;
+}
+
+} // namespace
 
 ForwardPass::ForwardPass(Context& ctx, SamplerCache& samplers)
     : ctx_(ctx), samplers_(samplers),
-      maxAnisotropy_(ctx.features().samplerAnisotropy ? 16.0f : 1.0f) {
-    pipelineFor(FilterVariant::Samplers); // the common one up front; the others on first use
+      maxAnisotropy_(ctx.features().samplerAnisotropy ? 16.0f : 1.0f) {}
+
+ForwardPass::Variant ForwardPass::variantOf(const Material& m, const FrameVariant& frame) {
+    const TextureFilter filter = textureFilterOf(m.filter);
+    const FunctionTexture fn = functionTextureOf(m.texture);
+    Variant v;
+    v.frame = frame;
+    if (frame.uber) {
+        // One pipeline per filter family, the rest read from MappingUniforms at run time.
+        v.filter = int(filter == TextureFilter::Sat || filter == TextureFilter::Reference
+                           ? filter
+                           : TextureFilter::Trilinear);
+        return v;
+    }
+    v.mapping = int(m.mapping);
+    // The inverse matters for the cylinder and sphere only; the seam for every projection
+    // (uv mapping uses implicit derivatives whatever it says).
+    if (m.mapping == Mapping::Cylindrical || m.mapping == Mapping::Spherical)
+        v.inverse = int(m.inverse);
+    if (m.mapping != Mapping::UV) v.seam = int(m.seam);
+    v.function = int(fn);
+    v.filter = int(filter);
+    if (fn == FunctionTexture::Image) {
+        // The sampler does the filtering: the four sampler filters run the same shader code.
+        if (filter != TextureFilter::Sat && filter != TextureFilter::Reference)
+            v.filter = int(TextureFilter::Trilinear);
+    } else {
+        // Functions: nearest = bilinear (a point sample), sat = trilinear (the analytic box).
+        if (filter == TextureFilter::Bilinear) v.filter = int(TextureFilter::Nearest);
+        if (filter == TextureFilter::Sat) v.filter = int(TextureFilter::Trilinear);
+    }
+    return v;
 }
 
-int ForwardPass::variantOf(const Material& m) {
-    const TextureFilter f = textureFilterOf(m.filter);
-    return f == TextureFilter::Sat         ? FilterVariant::Sat
-           : f == TextureFilter::Reference ? FilterVariant::Reference
-                                           : FilterVariant::Samplers;
-}
-
-const Pipeline& ForwardPass::pipelineFor(int variant) const {
-    if (pipelines_[variant]) return *pipelines_[variant];
-    const std::span<const uint32_t> fragments[3] = {spirvOf(spv_forward_mesh_frag),
-                                                    spirvOf(spv_forward_mesh_sat_frag),
-                                                    spirvOf(spv_forward_mesh_reference_frag)};
-    const char* names[3] = {"forward", "forward sat", "forward reference"};
+const Pipeline& ForwardPass::pipelineFor(const Variant& v) const {
+    std::unique_ptr<Pipeline>& slot = pipelines_[v];
+    if (slot) return *slot;
     GraphicsPipelineDesc desc;
-    desc.name = names[variant];
+    desc.name = nameOf(v);
     desc.shaders = {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                    {fragments[variant], VK_SHADER_STAGE_FRAGMENT_BIT}};
+                    {spirvOf(spv_forward_mesh_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+    desc.specialization.set(kUber, v.frame.uber);
+    desc.specialization.set(kMapping, int32_t(v.mapping));
+    desc.specialization.set(kInverse, int32_t(v.inverse));
+    desc.specialization.set(kSeam, int32_t(v.seam));
+    desc.specialization.set(kFunction, int32_t(v.function));
+    desc.specialization.set(kFilter, int32_t(v.filter));
+    specializeLighting(desc.specialization, v.frame);
     desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
                      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
@@ -48,8 +91,8 @@ const Pipeline& ForwardPass::pipelineFor(int variant) const {
     // Open surfaces (a plane, an OBJ with holes) are seen from both sides; the shader flips
     // the normal of back faces.
     desc.cullMode = VK_CULL_MODE_NONE;
-    pipelines_[variant] = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
-    return *pipelines_[variant];
+    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
+    return *slot;
 }
 
 VkSampler ForwardPass::samplerFor(const Material& m) const {
@@ -76,9 +119,10 @@ VkSampler ForwardPass::samplerFor(const Material& m) const {
     return samplers_.get(s);
 }
 
-void ForwardPass::prepare(const GpuScene& scene, std::span<const uint32_t> draws) const {
+void ForwardPass::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                          const FrameVariant& variant) const {
     for (uint32_t i : draws)
-        pipelineFor(variantOf(scene.draws()[i].instance->material));
+        pipelineFor(variantOf(scene.draws()[i].instance->material, variant));
 }
 
 void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
@@ -92,7 +136,8 @@ void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuSce
     std::vector<const Pipeline*> pipelines;
     for (uint32_t i : draws) {
         samplers.push_back(samplerFor(scene.draws()[i].instance->material));
-        pipelines.push_back(&pipelineFor(variantOf(scene.draws()[i].instance->material)));
+        pipelines.push_back(
+            &pipelineFor(variantOf(scene.draws()[i].instance->material, frame.variant)));
     }
     const Data& data = graph.addPass<Data>(
         "forward", PassKind::Graphics,

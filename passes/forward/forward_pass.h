@@ -9,10 +9,15 @@
 // samplers; `sat` averages the footprint's bounding box with a summed-area table (Crow 1984)
 // that GpuScene's upload precomputes (passes/sat/texture_sat.h); `reference` integrates the
 // texture over the pixel's exact quadrilateral in the fragment shader (slow).
+//
+// One fragment shader (shaders/forward/mesh.frag.glsl) whose per-draw choices -- mapping,
+// inverse, seam, function texture, filter -- are specialization constants: a pipeline per
+// combination the scene's draws use, all created by prepare().
 #include "engine/render/pipeline.h"
 #include "passes/technique.h"
 
-#include <array>
+#include <compare>
+#include <map>
 #include <memory>
 
 namespace texel {
@@ -21,21 +26,28 @@ class ForwardPass : public Technique {
   public:
     ForwardPass(Context& ctx, SamplerCache& samplers);
 
-    void prepare(const GpuScene& scene, std::span<const uint32_t> draws) const override;
+    void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                 const FrameVariant& variant) const override;
     // One graphics pass drawing `draws` into frame.hdr/depth, reading the shadow maps.
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                 std::span<const uint32_t> draws) const override;
 
+    // The fragment shader's specialization constants for one draw, reduced to the choices its
+    // code depends on (e.g. the seam for UV mapping, the sampler filter for an image), so draws
+    // that run the same code share a pipeline. Public for tests.
+    struct Variant {
+        int mapping = 0, inverse = 0, seam = 0, function = 0, filter = 0; // TEXEL_* values
+        FrameVariant frame;
+        auto operator<=>(const Variant&) const = default;
+    };
+    static Variant variantOf(const Material& material, const FrameVariant& frame);
+    size_t pipelineCount() const { return pipelines_.size(); }
+
   private:
     VkSampler samplerFor(const Material& material) const;
-    // One pipeline per fragment-shader variant (shaders/common/forward_mesh_frag.glsl).
-    struct FilterVariant {
-        enum { Samplers = 0, Sat = 1, Reference = 2 };
-    };
-    static int variantOf(const Material& material);
-    const Pipeline& pipelineFor(int variant) const; // created on first use
+    const Pipeline& pipelineFor(const Variant& variant) const; // created on first use
     Context& ctx_;
-    mutable std::array<std::unique_ptr<Pipeline>, 3> pipelines_;
+    mutable std::map<Variant, std::unique_ptr<Pipeline>> pipelines_;
     SamplerCache& samplers_;
     float maxAnisotropy_;
 };

@@ -17,7 +17,7 @@ Scene checked(Scene scene) {
 } // namespace
 
 FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
-                             VkFormat displayFormat)
+                             VkFormat displayFormat, const FrameRendererOptions& options)
     : ctx_(ctx), allocator_(allocator), samplers_(ctx), shadows_(ctx, samplers_),
       tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera),
       frameBuffer_(allocator, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -63,10 +63,12 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
         else
             casters_.meshDraws.insert(casters_.meshDraws.end(), t.draws.begin(), t.draws.end());
     }
+    variant_.shadows = !shadowPlan_.empty();
+    variant_.uber = options.uberShaders;
     // Pipelines are created here, not on the first frame's path.
     shadows_.prepare(shadowPlan_);
     for (const TechniqueDraws& t : techniques_)
-        t.technique->prepare(*gpuScene_, t.draws);
+        t.technique->prepare(*gpuScene_, t.draws, variant_);
 }
 
 ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display,
@@ -80,6 +82,7 @@ ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, Image
     graph.useTransientCache(transients_);
     FrameResources frame;
     frame.extent = extent;
+    frame.variant = variant_;
     frame.background = view.output.background;
     frame.uniforms =
         graph.importBuffer(frameBuffer_.name(), frameBuffer_.handle(), frameBuffer_.size());

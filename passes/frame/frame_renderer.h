@@ -31,13 +31,19 @@ struct RenderResult {
     std::string graphDot;  // RenderGraph::graphviz() of the frame
 };
 
+struct FrameRendererOptions {
+    // Measurement only (texel-bench-frame): FrameVariant::uber.
+    bool uberShaders = false;
+};
+
 class FrameRenderer {
   public:
     // `displayFormat` is the format of the tonemapped output (a swapchain's, for a window).
     // Resolves the meshes' techniques (checkTechniques: InputError for unknown ones or their
     // parameters), uploads the scene and creates every pipeline its first frame needs.
     FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
-                  VkFormat displayFormat = kDisplayFormat);
+                  VkFormat displayFormat = kDisplayFormat,
+                  const FrameRendererOptions& options = {});
 
     // Offscreen: renders, reads the display image (and optionally HDR) back.
     RenderResult render(const RenderRequest& request = {});
@@ -69,6 +75,7 @@ class FrameRenderer {
     std::vector<TechniqueDraws> techniques_;
     ShadowPass shadows_;
     ShadowPlan shadowPlan_;
+    FrameVariant variant_; // from the shadow plan and the options, fixed at construction
     ShadowCasters casters_;
     TonemapPass tonemap_;
     Camera camera_;

@@ -7,6 +7,8 @@
 #include "engine/render/gpu_scene.h"
 #include "engine/render/pipeline.h"
 
+#include <compare>
+
 #include <glm/glm.hpp>
 
 namespace texel {
@@ -22,8 +24,29 @@ inline DescriptorBinding shadowMapsBinding() {
             VK_SHADER_STAGE_FRAGMENT_BIT};
 }
 
+// Pipeline choices that hold for every frame of a scene, which lit techniques turn into
+// specialization constants: FrameRenderer fixes them before Technique::prepare (which creates
+// the pipelines) and copies them into every FrameResources (so record() picks the same ones).
+struct FrameVariant {
+    // Some light has a shadow map. False compiles lighting.glsl's PCF loop out
+    // (specializeLighting); the picture is the same, as no light's slot names a layer then.
+    bool shadows = true;
+    // Measurement only (texel-bench-frame): the forward shader reads its per-draw choices from
+    // uniforms and branches on them at run time (its UBER constant) instead of one pipeline per
+    // combination of choices.
+    bool uber = false;
+    auto operator<=>(const FrameVariant&) const = default;
+};
+
+// lighting.glsl's TEXEL_SHADOWS; ids below it are the techniques' own.
+constexpr uint32_t kShadowsConstantId = 64;
+inline void specializeLighting(SpecializationConstants& constants, const FrameVariant& variant) {
+    constants.set(kShadowsConstantId, variant.shadows);
+}
+
 struct FrameResources {
     VkExtent2D extent{};
+    FrameVariant variant;
     BufferHandle uniforms; // FrameUniforms: camera, lights, shadow matrices (frame_data.h)
     ImageHandle hdr;       // linear HDR radiance, kHdrFormat
     ImageHandle depth;     // kDepthFormat

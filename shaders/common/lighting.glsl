@@ -10,6 +10,11 @@
 // kShadowMapsBinding (passes/frame/frame_resources.h).
 layout(set = 0, binding = 15) uniform sampler2DArrayShadow shadowMaps;
 
+// False when the frame has no shadow maps (FrameVariant::shadows, set by the technique's
+// pipeline as kShadowsConstantId in passes/frame/frame_resources.h): the PCF loop compiles out.
+// Every light's slot then says "no shadow" anyway, so the picture is the same either way.
+layout(constant_id = 64) const bool TEXEL_SHADOWS = true;
+
 // Fraction of light i reaching `position`: the mean of a (2r+1)^2 grid of comparisons around
 // the point's texel in the light's map. The map was rendered with slope-scaled depth bias,
 // which covers the receiver's slope across one texel (the bilinear comparison's footprint);
@@ -17,6 +22,7 @@ layout(set = 0, binding = 15) uniform sampler2DArrayShadow shadowMaps;
 // plane to that tap (receiver-plane depth bias, Isidoro 2006): dz/d(uv) from the screen-space
 // derivatives of the map coordinates. Call it in uniform control flow (it differentiates).
 float shadowVisibility(int i, vec3 position) {
+    if (!TEXEL_SHADOWS) return 1.0;
     vec4 s = frame.shadow[i];
     if (s.x < 0.0) return 1.0;
     vec4 clip = frame.shadowViewProj[i] * vec4(position, 1.0);

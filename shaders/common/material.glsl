@@ -5,6 +5,8 @@
 
 layout(set = 0, binding = 2, std140) uniform Mapping {
     vec4 toFrame[3]; // rows of the affine object -> projection-frame transform
+    // The choices below are specialization constants of the forward shader; it reads them
+    // from here only in its UBER (measurement) mode.
     ivec4 mode;      // x mapping, y inverse, z seam, w function texture (TEXEL_FN_*)
     vec4 params;     // x triplanar sharpness
     ivec4 filtering; // x TEXEL_FILTER_* (filters.glsl)

@@ -1,70 +1,97 @@
-// texel-bench-frame: GPU time of a whole frame of a scene against a trivial full-screen pass
-// of the same size, measured in one run (the ratio is the result; machines here are noisy).
+// texel-bench-frame: GPU time of whole frames of built-in scenes against baselines measured in
+// the same run (the ratios are the result; machines here are noisy).
 //
 // Time is the sum of the graph's GPU timestamps over the frame's command buffer. On lavapipe
 // only a command buffer's total is right for graphics work (LAVAPIPE.md), so per-pass numbers
-// are not used here.
+// come from RunOptions::submitPerPass (each pass submitted and waited for on its own).
+// Each benchmark renders its cases in turn, one frame each per iteration, so a burst of load
+// from another process hits all of them alike; medians per case are printed as tables at the
+// end (BENCHMARKS.md, "The frame").
+//   default/1280x720   the default scene: variant pipelines, the uber shader, the trivial pass
+//   size/WxH           the default scene and the trivial pass at 320x180, 1280x720, 2560x1440,
+//                      with wall-clock phases of FrameRenderer::render and per-pass times
+//   compose            the compose scene with and without shadows, against forward alone
+//   compose_perpass    its shadow pass alone at shadow_map_size 1024 and 2048
+//   first_frame        FrameRenderer construction (upload, pipelines) and the first render
+#include "bench_util.h"
 #include "engine/graph/transient_cache.h"
 #include "engine/render/pipeline.h"
+#include "engine/render/upload.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "shaders/bench/constant.frag.h"
 #include "shaders/tonemap/fullscreen.vert.h"
 
-#include <benchmark/benchmark.h>
-
+#include <functional>
 #include <memory>
+#include <utility>
 
 namespace texel {
 namespace {
 
-struct Device {
-    Context ctx;
-    Allocator allocator{ctx};
-};
+using bench::device;
+using bench::median;
+using bench::samples;
+using Clock = std::chrono::steady_clock;
 
-Device& device() {
-    static Device d;
-    return d;
+double msSince(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-double totalMs(const std::vector<PassTiming>& timings) {
+double gpuMs(const std::vector<PassTiming>& timings) {
     double sum = 0;
     for (const PassTiming& t : timings)
         sum += t.ms;
     return sum;
 }
 
-void BM_DefaultSceneFrame(benchmark::State& state) {
-    Scene scene = loadScene("default", {"output.width=" + std::to_string(state.range(0)),
-                                        "output.height=" + std::to_string(state.range(1))});
-    FrameRenderer renderer(device().ctx, device().allocator, scene);
-    renderer.render(); // warm-up: pipelines, transients
-    RenderRequest request;
-    request.timings = true;
-    for (auto _ : state)
-        state.SetIterationTime(totalMs(renderer.render(request).timings) / 1000.0);
+std::string sizeName(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+std::vector<std::string> sizeSets(int w, int h, std::vector<std::string> more = {}) {
+    more.push_back("output.width=" + std::to_string(w));
+    more.push_back("output.height=" + std::to_string(h));
+    return more;
+}
+
+// One case of a benchmark: renders a frame, returns its GPU ms.
+struct Case {
+    std::string key;
+    std::function<double()> frame;
+};
+
+// Every iteration renders each case once, in turn (after one warm-up frame each).
+void runCases(benchmark::State& state, std::vector<Case>& cases) {
+    for (Case& c : cases)
+        c.frame();
+    for (auto _ : state) {
+        double total = 0;
+        for (Case& c : cases) {
+            const double ms = c.frame();
+            samples()[c.key].push_back(ms);
+            total += ms;
+        }
+        state.SetIterationTime(total / 1000.0);
+    }
 }
 
 // Baseline: one full-screen triangle writing a constant colour, blended so llvmpipe cannot
 // skip the shading (LAVAPIPE.md: opaque overdraw is dropped per tile).
-void BM_TrivialFullscreenPass(benchmark::State& state) {
-    Device& d = device();
-    GraphicsPipelineDesc desc;
-    desc.name = "constant";
-    desc.shaders = {{spirvOf(spv_tonemap_fullscreen_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                    {spirvOf(spv_bench_constant_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
-    desc.colorFormats = {VK_FORMAT_R8G8B8A8_SRGB};
-    desc.cullMode = VK_CULL_MODE_NONE;
-    desc.alphaBlend = true;
-    Pipeline pipeline = createGraphicsPipeline(d.ctx, desc);
-    const ImageDesc target{ImageKind::Image2D, VK_FORMAT_R8G8B8A8_SRGB, uint32_t(state.range(0)),
-                           uint32_t(state.range(1))};
-    auto cache = std::make_shared<TransientCache>();
-    auto frame = [&](bool timed) {
+class TrivialPass {
+  public:
+    TrivialPass(uint32_t w, uint32_t h) : target_{ImageKind::Image2D, VK_FORMAT_R8G8B8A8_SRGB, w, h} {
+        GraphicsPipelineDesc desc;
+        desc.name = "constant";
+        desc.shaders = {{spirvOf(spv_tonemap_fullscreen_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                        {spirvOf(spv_bench_constant_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+        desc.colorFormats = {VK_FORMAT_R8G8B8A8_SRGB};
+        desc.cullMode = VK_CULL_MODE_NONE;
+        desc.alphaBlend = true;
+        pipeline_ = createGraphicsPipeline(device().ctx, desc);
+    }
+    double frame() {
         RenderGraph graph;
-        graph.useTransientCache(cache);
-        ImageHandle image = graph.createImage("constant target", target);
+        graph.useTransientCache(cache_);
+        ImageHandle image = graph.createImage("constant target", target_);
         struct Data {
             ImageHandle out;
         };
@@ -74,26 +101,256 @@ void BM_TrivialFullscreenPass(benchmark::State& state) {
                 out.out = b.colorAttachment(image, AttachmentLoad::clearColor(0, 0, 0, 1));
             },
             [&](const PassResources&, const Data&, VkCommandBuffer cmd) {
-                pipeline.bind(cmd);
+                pipeline_.bind(cmd);
                 vkCmdDraw(cmd, 3, 1, 0, 0);
             });
         graph.exportImage(data.out, Access::SampledFragment);
         RunOptions options;
-        options.timings = timed;
-        return totalMs(graph.run(d.ctx, d.allocator, options));
-    };
-    frame(false);
-    for (auto _ : state)
-        state.SetIterationTime(frame(true) / 1000.0);
+        options.timings = true;
+        return gpuMs(graph.run(device().ctx, device().allocator, options));
+    }
+
+  private:
+    ImageDesc target_;
+    Pipeline pipeline_;
+    std::shared_ptr<TransientCache> cache_ = std::make_shared<TransientCache>();
+};
+
+std::unique_ptr<FrameRenderer> renderer(const Scene& scene, bool uber = false) {
+    FrameRendererOptions options;
+    options.uberShaders = uber;
+    return std::make_unique<FrameRenderer>(device().ctx, device().allocator, scene,
+                                           kDisplayFormat, options);
 }
 
-BENCHMARK(BM_TrivialFullscreenPass)
+double timedFrame(FrameRenderer& r) {
+    RenderRequest request;
+    request.timings = true;
+    return gpuMs(r.render(request).timings);
+}
+
+// What FrameRenderer::render does, step by step, with a wall-clock timer around each step
+// (recorded under "<prefix> <phase>"). Returns the GPU ms.
+double phasedFrame(FrameRenderer& r, const std::string& prefix) {
+    auto& s = samples();
+    const Output& out = r.gpuScene().scene().output;
+    const auto start = Clock::now();
+    auto t = start;
+    auto phase = [&](const char* name) {
+        s[prefix + " " + name].push_back(msSince(t));
+        t = Clock::now();
+    };
+    RenderGraph graph;
+    ImageHandle display = r.addFrame(graph, VkExtent2D{out.width, out.height});
+    phase("addFrame (uniforms, graph build)");
+    Readback readback(device().allocator, graph, display, graph.imageDesc(display), "display");
+    phase("readback buffer + pass");
+    graph.compile();
+    phase("graph compile");
+    RunOptions options;
+    options.timings = true;
+    const double gpu = gpuMs(graph.run(device().ctx, device().allocator, options));
+    const double runMs = msSince(t);
+    phase("run (record, submit, wait)");
+    s[prefix + " run minus GPU"].push_back(runMs - gpu);
+    const std::string dump = graph.dump(), dot = graph.graphviz();
+    benchmark::DoNotOptimize(dump.data());
+    benchmark::DoNotOptimize(dot.data());
+    phase("dump + graphviz");
+    const ImageData image = readback.result();
+    benchmark::DoNotOptimize(image.bytes.data());
+    phase("readback to ImageData");
+    s[prefix + " wall total"].push_back(msSince(start));
+    return gpu;
+}
+
+// Per-pass times with each pass submitted alone (graphics: wall time of its submit-and-wait,
+// incl. ~80 us of submit overhead), recorded under "<prefix> <pass name>".
+void perPassFrame(FrameRenderer& r, const std::string& prefix) {
+    RenderRequest request;
+    request.timings = true;
+    request.submitPerPass = true;
+    for (const PassTiming& t : r.render(request).timings)
+        samples()[prefix + " " + t.name].push_back(t.ms);
+}
+
+void BM_DefaultScene(benchmark::State& state) {
+    const int w = int(state.range(0)), h = int(state.range(1));
+    const Scene scene = loadScene("default", sizeSets(w, h));
+    auto variants = renderer(scene), uber = renderer(scene, true);
+    TrivialPass trivial(w, h);
+    const std::string n = sizeName(w, h);
+    std::vector<Case> cases = {{"default " + n + " variants", [&] { return timedFrame(*variants); }},
+                               {"default " + n + " uber", [&] { return timedFrame(*uber); }},
+                               {"trivial " + n, [&] { return trivial.frame(); }}};
+    runCases(state, cases);
+}
+
+void BM_Size(benchmark::State& state) {
+    const int w = int(state.range(0)), h = int(state.range(1));
+    const Scene scene = loadScene("default", sizeSets(w, h));
+    auto r = renderer(scene);
+    TrivialPass trivial(w, h);
+    const std::string n = sizeName(w, h);
+    std::vector<Case> cases = {{"size " + n + " frame", [&] { return phasedFrame(*r, "phase " + n); }},
+                               {"size " + n + " trivial", [&] { return trivial.frame(); }},
+                               {"size " + n + " perpass", [&] {
+                                    perPassFrame(*r, "perpass " + n);
+                                    return 0.0;
+                                }}};
+    runCases(state, cases);
+}
+
+// The compose scene (forward + facets meshes, a shadow-casting sun) and the same meshes all
+// drawn by forward (as tests/conformance/compose_test.cpp's TechniquesAreDifferent).
+Scene composeScene(bool facets, std::vector<std::string> sets) {
+    if (!facets) {
+        sets.push_back("mesh.2.material.technique=forward");
+        sets.push_back("mesh.3.material.technique=forward");
+    }
+    Scene scene = loadScene("compose", sizeSets(1280, 720, sets));
+    if (!facets) scene.meshes[3].material.params = {}; // facets_view belongs to facets
+    return scene;
+}
+
+void BM_Compose(benchmark::State& state) {
+    const std::vector<std::string> noShadow = {"light.0.shadow=false"};
+    const std::vector<std::string> map1024 = {"light.0.shadow_map_size=1024"};
+    auto mixed = renderer(composeScene(true, {})), mixedNo = renderer(composeScene(true, noShadow)),
+         mixed1024 = renderer(composeScene(true, map1024));
+    auto forward = renderer(composeScene(false, {})),
+         forwardNo = renderer(composeScene(false, noShadow));
+    std::vector<Case> cases = {
+        {"compose shadows 2048", [&] { return timedFrame(*mixed); }},
+        {"compose shadows 1024", [&] { return timedFrame(*mixed1024); }},
+        {"compose no shadows", [&] { return timedFrame(*mixedNo); }},
+        {"compose forward-only shadows 2048", [&] { return timedFrame(*forward); }},
+        {"compose forward-only no shadows", [&] { return timedFrame(*forwardNo); }}};
+    runCases(state, cases);
+}
+
+void BM_ComposePerPass(benchmark::State& state) {
+    auto r2048 = renderer(composeScene(true, {}));
+    auto r1024 = renderer(composeScene(true, {"light.0.shadow_map_size=1024"}));
+    std::vector<Case> cases = {{"cpp 2048", [&] {
+                                    perPassFrame(*r2048, "compose perpass 2048");
+                                    return 0.0;
+                                }},
+                               {"cpp 1024", [&] {
+                                    perPassFrame(*r1024, "compose perpass 1024");
+                                    return 0.0;
+                                }}};
+    runCases(state, cases);
+}
+
+// Wall-clock: construction (scene upload, SATs, pipeline creation) and the first render(),
+// then the steady state of render() on the same renderer.
+void BM_FirstFrame(benchmark::State& state) {
+    const bool uber = state.range(0) != 0;
+    const std::string key = std::string("first_frame ") + (uber ? "uber" : "variants");
+    const Scene scene = loadScene("default", {});
+    for (auto _ : state) {
+        auto t0 = Clock::now();
+        auto r = renderer(scene, uber);
+        samples()[key + " construct"].push_back(msSince(t0));
+        t0 = Clock::now();
+        r->render();
+        samples()[key + " first render"].push_back(msSince(t0));
+        for (int i = 0; i < 3; ++i) {
+            t0 = Clock::now();
+            r->render();
+            samples()[key + " steady render"].push_back(msSince(t0));
+        }
+        state.SetIterationTime(0.001);
+    }
+}
+
+BENCHMARK(BM_DefaultScene)->Args({1280, 720})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Size)
+    ->Args({320, 180})
     ->Args({1280, 720})
+    ->Args({2560, 1440})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_DefaultSceneFrame)->Args({1280, 720})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Compose)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ComposePerPass)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FirstFrame)->Arg(0)->Arg(1)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+bool has(const std::string& key) { return samples().count(key) && !samples()[key].empty(); }
+
+void printTables() {
+    std::printf("\nMedians of this run (GPU ms unless marked wall)\n");
+    if (has("default 1280x720 variants")) {
+        const double v = median("default 1280x720 variants"), u = median("default 1280x720 uber"),
+                     t = median("trivial 1280x720");
+        std::printf("\n| default 1280x720 | median ms | / trivial | / variants |\n|---|---|---|---|\n");
+        std::printf("| variants | %.2f | %.1fx | 1 |\n", v, v / t);
+        std::printf("| uber | %.2f | %.1fx | %.2fx |\n", u, u / t, u / v);
+        std::printf("| trivial pass | %.2f | 1 | %.3fx |\n", t, t / v);
+    }
+    const std::pair<int, int> sizes[] = {{320, 180}, {1280, 720}, {2560, 1440}};
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int n = 0;
+    for (auto [w, h] : sizes) {
+        const std::string s = sizeName(w, h);
+        if (!has("size " + s + " frame")) continue;
+        const double f = median("size " + s + " frame"), t = median("size " + s + " trivial");
+        if (n == 0)
+            std::printf("\n| default scene | frame GPU ms | trivial ms | frame / trivial |\n"
+                        "|---|---|---|---|\n");
+        std::printf("| %s | %.2f | %.2f | %.1fx |\n", s.c_str(), f, t, f / t);
+        const double px = double(w) * h / 1e6;
+        sx += px, sy += f, sxx += px * px, sxy += px * f, ++n;
+    }
+    if (n >= 2) {
+        const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+        const double fixed = (sy - slope * sx) / n;
+        std::printf("\nleast-squares fit over the sizes: frame GPU ms = %.2f + %.2f per Mpixel "
+                    "(1280x720: fixed %.0f %%)\n",
+                    fixed, slope, 100.0 * fixed / (fixed + slope * 0.9216));
+    }
+    // Phases and per-pass times, every key that starts with the prefix.
+    for (const char* prefix : {"phase ", "perpass ", "compose perpass "}) {
+        bool any = false;
+        for (const auto& [key, values] : samples()) {
+            if (key.rfind(prefix, 0) != 0) continue;
+            if (!any)
+                std::printf("\n| %s(wall ms for phases; submit-per-pass ms) | median |\n|---|---|\n",
+                            prefix);
+            any = true;
+            std::printf("| %s | %.3f |\n", key.c_str() + std::strlen(prefix), median(key));
+        }
+    }
+    if (has("compose shadows 2048")) {
+        const double f = median("compose forward-only shadows 2048"),
+                     fn = median("compose forward-only no shadows");
+        std::printf("\n| compose 1280x720 | median ms | / forward alone (same shadows) |\n"
+                    "|---|---|---|\n");
+        for (const char* k : {"compose shadows 2048", "compose shadows 1024", "compose no shadows",
+                              "compose forward-only shadows 2048",
+                              "compose forward-only no shadows"}) {
+            const bool noShadow = std::strstr(k, "no shadows") != nullptr;
+            std::printf("| %s | %.2f | %.2fx |\n", k, median(k), median(k) / (noShadow ? fn : f));
+        }
+        std::printf("shadows' cost (frame with - without): 2048 %.2f ms, 1024 %.2f ms\n",
+                    median("compose shadows 2048") - median("compose no shadows"),
+                    median("compose shadows 1024") - median("compose no shadows"));
+    }
+    for (const char* k : {"first_frame variants", "first_frame uber"}) {
+        const std::string key(k);
+        if (!has(key + " construct")) continue;
+        std::printf("%s (wall): construct %.0f ms, first render %.0f ms, steady render %.1f ms\n",
+                    k, median(key + " construct"), median(key + " first render"),
+                    median(key + " steady render"));
+    }
+}
 
 } // namespace
 } // namespace texel
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    texel::printTables();
+    return 0;
+}
