@@ -265,14 +265,20 @@ void BM_FirstFrame(benchmark::State& state) {
     }
 }
 
-BENCHMARK(BM_DefaultScene)->Args({1280, 720})->UseManualTime()->Unit(benchmark::kMillisecond);
+// Fixed iteration counts: every case gets the same number of frames, enough for a median.
+BENCHMARK(BM_DefaultScene)
+    ->Args({1280, 720})
+    ->Iterations(9)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Size)
     ->Args({320, 180})
     ->Args({1280, 720})
     ->Args({2560, 1440})
+    ->Iterations(9)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Compose)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Compose)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ComposePerPass)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FirstFrame)->Arg(0)->Arg(1)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
 
