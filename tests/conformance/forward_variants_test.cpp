@@ -52,7 +52,8 @@ TEST_F(ForwardVariants, SameAsUberShaderForEveryMapping) {
 
 TEST_F(ForwardVariants, SameAsUberShaderForEveryFilter) {
     // filter-plane: a function texture (checker) and an image (uv-grid).
-    for (const char* filter : {"nearest", "bilinear", "trilinear", "anisotropic", "sat", "reference"})
+    for (const char* filter :
+         {"nearest", "bilinear", "trilinear", "anisotropic", "sat", "reference"})
         expectSameAsUber(ctx(), allocator(), "filter-plane",
                          {std::string("material.filter=") + filter});
 }

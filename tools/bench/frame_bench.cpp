@@ -45,7 +45,9 @@ double gpuMs(const std::vector<PassTiming>& timings) {
     return sum;
 }
 
-std::string sizeName(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+std::string sizeName(int w, int h) {
+    return std::to_string(w) + "x" + std::to_string(h);
+}
 
 std::vector<std::string> sizeSets(int w, int h, std::vector<std::string> more = {}) {
     more.push_back("output.width=" + std::to_string(w));
@@ -78,7 +80,8 @@ void runCases(benchmark::State& state, std::vector<Case>& cases) {
 // skip the shading (LAVAPIPE.md: opaque overdraw is dropped per tile).
 class TrivialPass {
   public:
-    TrivialPass(uint32_t w, uint32_t h) : target_{ImageKind::Image2D, VK_FORMAT_R8G8B8A8_SRGB, w, h} {
+    TrivialPass(uint32_t w, uint32_t h)
+        : target_{ImageKind::Image2D, VK_FORMAT_R8G8B8A8_SRGB, w, h} {
         GraphicsPipelineDesc desc;
         desc.name = "constant";
         desc.shaders = {{spirvOf(spv_tonemap_fullscreen_vert), VK_SHADER_STAGE_VERTEX_BIT},
@@ -119,8 +122,8 @@ class TrivialPass {
 std::unique_ptr<FrameRenderer> renderer(const Scene& scene, bool uber = false) {
     FrameRendererOptions options;
     options.uberShaders = uber;
-    return std::make_unique<FrameRenderer>(device().ctx, device().allocator, scene,
-                                           kDisplayFormat, options);
+    return std::make_unique<FrameRenderer>(device().ctx, device().allocator, scene, kDisplayFormat,
+                                           options);
 }
 
 double timedFrame(FrameRenderer& r) {
@@ -180,9 +183,10 @@ void BM_DefaultScene(benchmark::State& state) {
     auto variants = renderer(scene), uber = renderer(scene, true);
     TrivialPass trivial(w, h);
     const std::string n = sizeName(w, h);
-    std::vector<Case> cases = {{"default " + n + " variants", [&] { return timedFrame(*variants); }},
-                               {"default " + n + " uber", [&] { return timedFrame(*uber); }},
-                               {"trivial " + n, [&] { return trivial.frame(); }}};
+    std::vector<Case> cases = {
+        {"default " + n + " variants", [&] { return timedFrame(*variants); }},
+        {"default " + n + " uber", [&] { return timedFrame(*uber); }},
+        {"trivial " + n, [&] { return trivial.frame(); }}};
     runCases(state, cases);
 }
 
@@ -192,12 +196,13 @@ void BM_Size(benchmark::State& state) {
     auto r = renderer(scene);
     TrivialPass trivial(w, h);
     const std::string n = sizeName(w, h);
-    std::vector<Case> cases = {{"size " + n + " frame", [&] { return phasedFrame(*r, "phase " + n); }},
-                               {"size " + n + " trivial", [&] { return trivial.frame(); }},
-                               {"size " + n + " perpass", [&] {
-                                    perPassFrame(*r, "perpass " + n);
-                                    return 0.0;
-                                }}};
+    std::vector<Case> cases = {
+        {"size " + n + " frame", [&] { return phasedFrame(*r, "phase " + n); }},
+        {"size " + n + " trivial", [&] { return trivial.frame(); }},
+        {"size " + n + " perpass", [&] {
+             perPassFrame(*r, "perpass " + n);
+             return 0.0;
+         }}};
     runCases(state, cases);
 }
 
@@ -232,7 +237,8 @@ void BM_Compose(benchmark::State& state) {
 void BM_ComposePerPass(benchmark::State& state) {
     auto r2048 = renderer(composeScene(true, {}));
     auto r1024 = renderer(composeScene(true, {"light.0.shadow_map_size=1024"}));
-    std::vector<Case> cases = {{"cpp 2048", [&] {
+    std::vector<Case> cases = {{"cpp 2048",
+                                [&] {
                                     perPassFrame(*r2048, "compose perpass 2048");
                                     return 0.0;
                                 }},
@@ -280,16 +286,24 @@ BENCHMARK(BM_Size)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Compose)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ComposePerPass)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FirstFrame)->Arg(0)->Arg(1)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FirstFrame)
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
-bool has(const std::string& key) { return samples().count(key) && !samples()[key].empty(); }
+bool has(const std::string& key) {
+    return samples().count(key) && !samples()[key].empty();
+}
 
 void printTables() {
     std::printf("\nMedians of this run (GPU ms unless marked wall)\n");
     if (has("default 1280x720 variants")) {
         const double v = median("default 1280x720 variants"), u = median("default 1280x720 uber"),
                      t = median("trivial 1280x720");
-        std::printf("\n| default 1280x720 | median ms | / trivial | / variants |\n|---|---|---|---|\n");
+        std::printf(
+            "\n| default 1280x720 | median ms | / trivial | / variants |\n|---|---|---|---|\n");
         std::printf("| variants | %.2f | %.1fx | 1 |\n", v, v / t);
         std::printf("| uber | %.2f | %.1fx | %.2fx |\n", u, u / t, u / v);
         std::printf("| trivial pass | %.2f | 1 | %.3fx |\n", t, t / v);
@@ -321,8 +335,9 @@ void printTables() {
         for (const auto& [key, values] : samples()) {
             if (key.rfind(prefix, 0) != 0) continue;
             if (!any)
-                std::printf("\n| %s(wall ms for phases; submit-per-pass ms) | median |\n|---|---|\n",
-                            prefix);
+                std::printf(
+                    "\n| %s(wall ms for phases; submit-per-pass ms) | median |\n|---|---|\n",
+                    prefix);
             any = true;
             std::printf("| %s | %.3f |\n", key.c_str() + std::strlen(prefix), median(key));
         }
@@ -332,9 +347,9 @@ void printTables() {
                      fn = median("compose forward-only no shadows");
         std::printf("\n| compose 1280x720 | median ms | / forward alone (same shadows) |\n"
                     "|---|---|---|\n");
-        for (const char* k : {"compose shadows 2048", "compose shadows 1024", "compose no shadows",
-                              "compose forward-only shadows 2048",
-                              "compose forward-only no shadows"}) {
+        for (const char* k :
+             {"compose shadows 2048", "compose shadows 1024", "compose no shadows",
+              "compose forward-only shadows 2048", "compose forward-only no shadows"}) {
             const bool noShadow = std::strstr(k, "no shadows") != nullptr;
             std::printf("| %s | %.2f | %.2fx |\n", k, median(k), median(k) / (noShadow ? fn : f));
         }
