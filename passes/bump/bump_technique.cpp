@@ -2,7 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
-#include "engine/render/mesh_vertex_layout.h"
+#include "passes/frame/surface_pass.h"
 #include "passes/frame/mesh_draw.h"
 #include "shaders/bump/bump.frag.h"
 #include "shaders/bump/bump.vert.h"
@@ -69,7 +69,8 @@ std::vector<ParamDecl> bumpParams() {
 BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)
     : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})) {}
 
-const Pipeline& BumpTechnique::pipelineFor(const MeshInstance& mesh) const {
+const Pipeline& BumpTechnique::pipelineFor(const MeshInstance& mesh,
+                                           const FrameVariant& variant) const {
     const Material& m = mesh.material;
     if (mesh.shape == "teapot")
         throw InputError("technique 'bump' needs the mesh's uv (Pu, Pv): the teapot has none");
@@ -84,40 +85,33 @@ const Pipeline& BumpTechnique::pipelineFor(const MeshInstance& mesh) const {
     const int height = 1 + indexOf(kHeights, m.params.choice("height"));
     const int albedo = int(functionTextureOf(m.texture));
     const int view = indexOf(kViews, m.params.choice("bump_view"));
-    const int key = ((surface * 8 + height) * 16 + albedo) * 2 + view;
+    const int key = (((surface * 8 + height) * 16 + albedo) * 2 + view) * 2 + variant.shadows;
     std::unique_ptr<Pipeline>& slot = pipelines_[key];
     if (slot) return *slot;
-    GraphicsPipelineDesc desc;
-    desc.name = "bump " + m.params.choice("height") + " " + kViews[view];
-    desc.shaders = {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                    {spirvOf(spv_bump_bump_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+    GraphicsPipelineDesc desc = surfacePipelineDesc(
+        "bump " + m.params.choice("height") + " " + kViews[view],
+        {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
+         {spirvOf(spv_bump_bump_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+        {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+        sizeof(BumpConstants), variant);
     desc.specialization.set(0, int32_t(surface));
     desc.specialization.set(1, int32_t(height));
     desc.specialization.set(2, int32_t(albedo));
     desc.specialization.set(3, int32_t(view));
-    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     shadowMapsBinding()};
-    desc.pushConstantBytes = sizeof(BumpConstants);
-    desc.vertices = meshVertexLayout();
-    desc.colorFormats = {kHdrFormat};
-    desc.depthFormat = kDepthFormat;
-    desc.cullMode = VK_CULL_MODE_NONE; // open surfaces are seen from both sides
     slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
     return *slot;
 }
 
-void BumpTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws) const {
+void BumpTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                            const FrameVariant& variant) const {
     for (uint32_t i : draws)
-        pipelineFor(*scene.draws()[i].instance);
+        pipelineFor(*scene.draws()[i].instance, variant);
 }
 
 void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                            std::span<const uint32_t> draws) const {
     struct Data {
-        ImageHandle color, depth, shadowMaps;
-        BufferHandle frame;
+        SurfaceTargets targets;
         std::vector<DrawResources> draws;
     };
     std::vector<const Pipeline*> pipelines;
@@ -125,17 +119,14 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
     for (uint32_t i : draws) {
         const GpuDraw& draw = scene.draws()[i];
         const TechniqueParams& p = draw.instance->material.params;
-        pipelines.push_back(&pipelineFor(*draw.instance));
+        pipelines.push_back(&pipelineFor(*draw.instance, frame.variant));
         constants.push_back({draw.constants, glm::vec4(float(p.number("height_scale")),
                                                        float(p.number("height_bias")), 0, 0)});
     }
     const Data& data = graph.addPass<Data>(
         "bump", PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {
-            out.color = b.colorAttachment(frame.hdr, frame.colorLoad());
-            out.depth = b.depthAttachment(frame.depth, frame.depthLoad());
-            out.frame = b.read(frame.uniforms, Access::UniformGraphics);
-            out.shadowMaps = b.read(frame.shadowMaps, Access::SampledFragment);
+            out.targets = SurfaceTargets::declare(b, frame);
             for (uint32_t i : draws) {
                 const DrawResources& r = frame.scene.draws[i];
                 readMesh(b, r);
@@ -143,26 +134,23 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
                 out.draws.push_back(r);
             }
         },
-        [&scene, pipelines, constants, sampler = sampler_, shadowSampler = frame.shadowSampler,
+        [&scene, pipelines, constants, sampler = sampler_,
          indices = std::vector<uint32_t>(draws.begin(), draws.end())](
             const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            VkDescriptorBufferInfo frameInfo{res.buffer(d.frame), 0, sizeof(FrameUniforms)};
-            VkDescriptorImageInfo shadowInfo{shadowSampler, res.view(d.shadowMaps),
-                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            const SurfaceDescriptors frameSet(res, d.targets);
             for (size_t k = 0; k < indices.size(); ++k) {
                 const GpuDraw& draw = scene.draws()[indices[k]];
                 VkDescriptorImageInfo tex{sampler, res.view(d.draws[k].texture),
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {bufferWrite(0, &frameInfo), imageWrite(1, &tex),
-                                                 imageWrite(kShadowMapsBinding, &shadowInfo)};
+                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
+                                                 frameSet.shadowMapsWrite()};
                 pipelines[k]->bind(cmd);
                 pipelines[k]->push(cmd, writes);
                 pipelines[k]->pushConstants(cmd, constants[k]);
                 drawMesh(cmd, res, d.draws[k], draw);
             }
         });
-    frame.hdr = data.color;
-    frame.depth = data.depth;
+    data.targets.storeInto(frame);
 }
 
 } // namespace texel

@@ -26,13 +26,14 @@ static_assert(sizeof(BumpConstants) <= 128, "push constants must fit the guarant
 class BumpTechnique : public Technique {
   public:
     BumpTechnique(Context& ctx, SamplerCache& samplers);
-    void prepare(const GpuScene& scene, std::span<const uint32_t> draws) const override;
+    void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                 const FrameVariant& variant) const override;
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                 std::span<const uint32_t> draws) const override;
 
   private:
     // A variant per (surface, height function, base texture function, view) in use.
-    const Pipeline& pipelineFor(const MeshInstance& mesh) const;
+    const Pipeline& pipelineFor(const MeshInstance& mesh, const FrameVariant& variant) const;
     Context& ctx_;
     VkSampler sampler_;
     mutable std::map<int, std::unique_ptr<Pipeline>> pipelines_;

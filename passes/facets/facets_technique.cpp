@@ -1,7 +1,7 @@
 #include "passes/facets/facets_technique.h"
 
-#include "engine/render/mesh_vertex_layout.h"
 #include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_pass.h"
 #include "shaders/facets/facets.frag.h"
 #include "shaders/forward/mesh.vert.h"
 
@@ -37,20 +37,12 @@ const Pipeline& FacetsTechnique::pipelineFor(const Material& material,
     const bool shadows = view == 0 && variant.shadows;
     std::unique_ptr<Pipeline>& slot = pipelines_[{view, shadows}];
     if (slot) return *slot;
-    GraphicsPipelineDesc desc;
-    desc.name = "facets " + kViews[view] + (shadows ? "" : " unshadowed");
-    desc.shaders = {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                    {spirvOf(spv_facets_facets_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+    GraphicsPipelineDesc desc = surfacePipelineDesc(
+        "facets " + kViews[view] + (shadows ? "" : " unshadowed"),
+        {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
+         {spirvOf(spv_facets_facets_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+        {}, sizeof(DrawConstants), FrameVariant{.shadows = shadows});
     desc.specialization.set(0, int32_t(view));
-    specializeLighting(desc.specialization, FrameVariant{.shadows = shadows});
-    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                     shadowMapsBinding()};
-    desc.pushConstantBytes = sizeof(DrawConstants);
-    desc.vertices = meshVertexLayout();
-    desc.colorFormats = {kHdrFormat};
-    desc.depthFormat = kDepthFormat;
-    desc.cullMode = VK_CULL_MODE_NONE; // open surfaces are seen from both sides
     slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
     return *slot;
 }
@@ -64,8 +56,7 @@ void FacetsTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
 void FacetsTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                              std::span<const uint32_t> draws) const {
     struct Data {
-        ImageHandle color, depth, shadowMaps;
-        BufferHandle frame;
+        SurfaceTargets targets;
         std::vector<DrawResources> draws;
     };
     std::vector<const Pipeline*> pipelines;
@@ -74,23 +65,16 @@ void FacetsTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
     const Data& data = graph.addPass<Data>(
         "facets", PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {
-            out.color = b.colorAttachment(frame.hdr, frame.colorLoad());
-            out.depth = b.depthAttachment(frame.depth, frame.depthLoad());
-            out.frame = b.read(frame.uniforms, Access::UniformGraphics);
-            out.shadowMaps = b.read(frame.shadowMaps, Access::SampledFragment);
+            out.targets = SurfaceTargets::declare(b, frame);
             for (uint32_t i : draws) {
                 readMesh(b, frame.scene.draws[i]);
                 out.draws.push_back(frame.scene.draws[i]);
             }
         },
-        [&scene, pipelines, shadowSampler = frame.shadowSampler,
-         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
+        [&scene, pipelines, indices = std::vector<uint32_t>(draws.begin(), draws.end())](
             const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            VkDescriptorBufferInfo frameInfo{res.buffer(d.frame), 0, sizeof(FrameUniforms)};
-            VkDescriptorImageInfo shadowInfo{shadowSampler, res.view(d.shadowMaps),
-                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-            VkWriteDescriptorSet writes[] = {bufferWrite(0, &frameInfo),
-                                             imageWrite(kShadowMapsBinding, &shadowInfo)};
+            const SurfaceDescriptors frameSet(res, d.targets);
+            VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), frameSet.shadowMapsWrite()};
             for (size_t k = 0; k < indices.size(); ++k) {
                 const GpuDraw& draw = scene.draws()[indices[k]];
                 pipelines[k]->bind(cmd);
@@ -99,8 +83,7 @@ void FacetsTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
                 drawMesh(cmd, res, d.draws[k], draw);
             }
         });
-    frame.hdr = data.color;
-    frame.depth = data.depth;
+    data.targets.storeInto(frame);
 }
 
 } // namespace texel

@@ -2,7 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
-#include "engine/render/mesh_vertex_layout.h"
+#include "passes/frame/surface_pass.h"
 #include "passes/frame/mesh_draw.h"
 #include "shaders/forward/mesh.frag.h"
 #include "shaders/forward/mesh.vert.h"
@@ -66,31 +66,23 @@ ForwardPass::Variant ForwardPass::variantOf(const Material& m, const FrameVarian
 const Pipeline& ForwardPass::pipelineFor(const Variant& v) const {
     std::unique_ptr<Pipeline>& slot = pipelines_[v];
     if (slot) return *slot;
-    GraphicsPipelineDesc desc;
-    desc.name = nameOf(v);
-    desc.shaders = {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                    {spirvOf(spv_forward_mesh_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+    // Open surfaces (a plane, an OBJ with holes) are seen from both sides; the shader flips
+    // the normal of back faces.
+    GraphicsPipelineDesc desc = surfacePipelineDesc(
+        nameOf(v),
+        {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
+         {spirvOf(spv_forward_mesh_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+        {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+         {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+         {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+        sizeof(DrawConstants), v.frame);
     desc.specialization.set(kUber, v.frame.uber);
     desc.specialization.set(kMapping, int32_t(v.mapping));
     desc.specialization.set(kInverse, int32_t(v.inverse));
     desc.specialization.set(kSeam, int32_t(v.seam));
     desc.specialization.set(kFunction, int32_t(v.function));
     desc.specialization.set(kFilter, int32_t(v.filter));
-    specializeLighting(desc.specialization, v.frame);
-    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     shadowMapsBinding()};
-    desc.pushConstantBytes = sizeof(DrawConstants);
-    desc.vertices = meshVertexLayout();
-    desc.colorFormats = {kHdrFormat};
-    desc.depthFormat = kDepthFormat;
-    // Open surfaces (a plane, an OBJ with holes) are seen from both sides; the shader flips
-    // the normal of back faces.
-    desc.cullMode = VK_CULL_MODE_NONE;
     slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
     return *slot;
 }
@@ -128,8 +120,7 @@ void ForwardPass::prepare(const GpuScene& scene, std::span<const uint32_t> draws
 void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                          std::span<const uint32_t> draws) const {
     struct Data {
-        ImageHandle color, depth, shadowMaps;
-        BufferHandle frame;
+        SurfaceTargets targets;
         std::vector<DrawResources> draws;
     };
     std::vector<VkSampler> samplers;
@@ -142,10 +133,7 @@ void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuSce
     const Data& data = graph.addPass<Data>(
         "forward", PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {
-            out.color = b.colorAttachment(frame.hdr, frame.colorLoad());
-            out.depth = b.depthAttachment(frame.depth, frame.depthLoad());
-            out.frame = b.read(frame.uniforms, Access::UniformGraphics);
-            out.shadowMaps = b.read(frame.shadowMaps, Access::SampledFragment);
+            out.targets = SurfaceTargets::declare(b, frame);
             for (uint32_t i : draws) {
                 const DrawResources& r = frame.scene.draws[i];
                 readMesh(b, r);
@@ -156,12 +144,10 @@ void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuSce
                 out.draws.push_back(r);
             }
         },
-        [&scene, samplers, pipelines, shadowSampler = frame.shadowSampler,
+        [&scene, samplers, pipelines,
          indices = std::vector<uint32_t>(draws.begin(), draws.end())](
             const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            VkDescriptorBufferInfo frameInfo{res.buffer(d.frame), 0, sizeof(FrameUniforms)};
-            VkDescriptorImageInfo shadowInfo{shadowSampler, res.view(d.shadowMaps),
-                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            const SurfaceDescriptors frameSet(res, d.targets);
             for (size_t k = 0; k < indices.size(); ++k) {
                 const GpuDraw& draw = scene.draws()[indices[k]];
                 const DrawResources& r = d.draws[k];
@@ -172,12 +158,12 @@ void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuSce
                 VkDescriptorBufferInfo satInfo{res.buffer(r.satTable), 0, VK_WHOLE_SIZE};
                 VkDescriptorBufferInfo meanInfo{res.buffer(r.satMean), 0, 16};
                 VkWriteDescriptorSet writes[] = {
-                    bufferWrite(0, &frameInfo),
+                    frameSet.uniformsWrite(),
                     imageWrite(1, &tex),
                     bufferWrite(2, &mappingInfo),
                     bufferWrite(3, &satInfo, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
                     bufferWrite(4, &meanInfo, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
-                    imageWrite(kShadowMapsBinding, &shadowInfo)};
+                    frameSet.shadowMapsWrite()};
                 const Pipeline& pipeline = *pipelines[k];
                 pipeline.bind(cmd);
                 pipeline.push(cmd, writes);
@@ -185,8 +171,7 @@ void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuSce
                 drawMesh(cmd, res, r, draw);
             }
         });
-    frame.hdr = data.color;
-    frame.depth = data.depth;
+    data.targets.storeInto(frame);
 }
 
 } // namespace texel

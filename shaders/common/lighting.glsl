@@ -5,7 +5,7 @@
 #define TEXEL_LIGHTING_GLSL
 #include "frame.glsl"
 
-// One layer per shadowed light; compare op LESS_OR_EQUAL, LINEAR (each tap is itself a 2x2
+// One layer per shadowed directional light, six per point light; compare op LESS_OR_EQUAL, LINEAR (each tap is itself a 2x2
 // bilinear PCF), clamped to a border of depth 1 (outside the map is lit). Must match
 // kShadowMapsBinding (passes/frame/frame_resources.h).
 layout(set = 0, binding = 15) uniform sampler2DArrayShadow shadowMaps;
@@ -17,8 +17,9 @@ layout(constant_id = 64) const bool TEXEL_SHADOWS = true;
 
 // Fraction of light i reaching `position`: the mean of a (2r+1)^2 grid of comparisons around
 // the point's texel in the light's map (a point light's: the cube face the point is seen in;
-// taps past a face's edge read the border and count as lit). The map was rendered with slope-scaled depth bias,
-// which covers the receiver's slope across one texel (the bilinear comparison's footprint);
+// taps past a face's edge read the border and count as lit). The map was rendered with
+// slope-scaled depth bias, which covers the receiver's slope across one texel (the bilinear
+// comparison's footprint);
 // the grid's outer taps are further away, so each tap's reference depth follows the receiver's
 // plane to that tap (receiver-plane depth bias, Isidoro 2006): dz/d(uv) from the screen-space
 // derivatives of the map coordinates. Call it in uniform control flow (it differentiates).
