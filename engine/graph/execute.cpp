@@ -54,8 +54,8 @@ void RenderGraph::createTransients(Allocator& allocator) {
         const ImageNode& node = images_[i];
         PhysicalImage& p = physicalImages_[i];
         if (node.imported) {
-            p = {node.external.image, node.external.view, node.external.mipViews,
-                 node.external.layerViews};
+            const ExternalImage& e = node.external;
+            p = {e.image, e.view, e.mipViews, e.layerViews, e.storageViews, e.storedBytesView};
             continue;
         }
         if (!node.versions.life.used() && !node.versions.exported)
@@ -72,6 +72,10 @@ void RenderGraph::createTransients(Allocator& allocator) {
             for (uint32_t m = 0; m < desc.mipLevels; ++m)
                 for (uint32_t l = 0; l < desc.layers; ++l)
                     p.layerViews.push_back(image.layerView(m, l));
+        if (image.hasStorageViews())
+            for (uint32_t m = 0; m < desc.mipLevels; ++m)
+                p.storageViews.push_back(image.storageView(m));
+        if (image.hasStoredBytesView()) p.storedBytesView = image.storedBytesView();
     }
     for (size_t i = 0; i < buffers_.size(); ++i) {
         const BufferNode& node = buffers_[i];

@@ -13,6 +13,10 @@ ExternalImage external(const Image& image) {
         for (uint32_t m = 0; m < e.desc.mipLevels; ++m)
             for (uint32_t l = 0; l < e.desc.layers; ++l)
                 e.layerViews.push_back(image.layerView(m, l));
+    if (image.hasStorageViews())
+        for (uint32_t m = 0; m < e.desc.mipLevels; ++m)
+            e.storageViews.push_back(image.storageView(m));
+    if (image.hasStoredBytesView()) e.storedBytesView = image.storedBytesView();
     return e;
 }
 

@@ -59,6 +59,29 @@ VkImageView PassResources::mipView(ImageHandle h, uint32_t level) const {
     return views[level];
 }
 
+VkImageView PassResources::storageView(ImageHandle h, uint32_t level) const {
+    check(h, "storageView");
+    const auto& views = graph_.physicalImages_.at(h.index).storageViews;
+    if (level >= views.size())
+        throw Error("render graph: pass '" + passName() + "' asks for storage view " +
+                    std::to_string(level) + " of '" + graph_.images_[h.index].name +
+                    "', which has " + std::to_string(views.size()) +
+                    " storage views (they need STORAGE usage, a 2D, cube or array image, and "
+                    "mutableFormat for sRGB; an import needs ExternalImage::storageViews)");
+    return views[level];
+}
+
+VkImageView PassResources::storedBytesView(ImageHandle h) const {
+    check(h, "storedBytesView");
+    const VkImageView view = graph_.physicalImages_.at(h.index).storedBytesView;
+    if (!view)
+        throw Error("render graph: pass '" + passName() + "' asks for the stored-bytes view of '" +
+                    graph_.images_[h.index].name +
+                    "', which has none (made for a mutable-format sRGB image with SAMPLED usage; "
+                    "an import needs ExternalImage::storedBytesView)");
+    return view;
+}
+
 const ImageDesc& PassResources::desc(ImageHandle h) const {
     check(h, "desc");
     return graph_.images_[h.index].desc;

@@ -17,6 +17,11 @@ class PassResources {
     VkImage image(ImageHandle h) const;
     VkImageView view(ImageHandle h) const;
     VkImageView mipView(ImageHandle h, uint32_t level) const;
+    // Image::storageView of a transient (made with the image, which has STORAGE usage when a
+    // pass declares a storage access) or of an import whose ExternalImage carries it.
+    VkImageView storageView(ImageHandle h, uint32_t level) const;
+    // Image::storedBytesView: mip 0 of an sRGB image sampled as UNORM (its stored bytes).
+    VkImageView storedBytesView(ImageHandle h) const;
     const ImageDesc& desc(ImageHandle h) const;
     VkExtent2D extent(ImageHandle h, uint32_t mip = 0) const;
     VkBuffer buffer(BufferHandle h) const;

@@ -166,7 +166,9 @@ class RenderGraph {
         VkImage image = VK_NULL_HANDLE;
         VkImageView view = VK_NULL_HANDLE;
         std::vector<VkImageView> mipViews;
-        std::vector<VkImageView> layerViews; // [mip * layers + layer]; owned by the Image
+        std::vector<VkImageView> layerViews;   // [mip * layers + layer]; owned by the Image
+        std::vector<VkImageView> storageViews; // [mip], in storageFormat(); owned by the Image
+        VkImageView storedBytesView = VK_NULL_HANDLE;
     };
     struct PhysicalBuffer {
         VkBuffer buffer = VK_NULL_HANDLE;

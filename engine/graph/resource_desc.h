@@ -37,14 +37,21 @@ struct ImageState {
     }
 };
 
-// An image owned outside the graph (a texture, a swapchain image). mipViews may be empty when
-// no pass asks for per-level views, layerViews when no pass renders into a single layer.
+// An image owned outside the graph (a texture, a swapchain image), with the views the Image
+// made (external(Image) copies them all). mipViews may be empty when no pass asks for
+// per-level views, layerViews when no pass renders into a single layer, storageViews and
+// storedBytesView when no pass stores to it or reads its bytes; asking for a missing one in
+// execute is an Error naming the pass and the image.
 struct ExternalImage {
     VkImage image = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
     std::vector<VkImageView> mipViews;
     // 2D views of one layer of one mip, [mip * layers + layer] (Image::layerView).
     std::vector<VkImageView> layerViews;
+    // Per-mip 2D_ARRAY storage views in storageFormat() (Image::storageView).
+    std::vector<VkImageView> storageViews;
+    // Mip 0, layer 0 sampled in storageFormat(): an sRGB image's bytes (Image::storedBytesView).
+    VkImageView storedBytesView = VK_NULL_HANDLE;
     ImageDesc desc; // mipLevels and layers must be the real counts (not 0)
 };
 

@@ -74,6 +74,23 @@ uint32_t formatSize(VkFormat f) {
     }
 }
 
+bool isSrgbFormat(VkFormat f) {
+    return f == VK_FORMAT_R8G8B8A8_SRGB || f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_R8_SRGB;
+}
+
+VkFormat storageFormat(VkFormat f) {
+    switch (f) {
+    case VK_FORMAT_R8G8B8A8_SRGB:
+        return VK_FORMAT_R8G8B8A8_UNORM;
+    case VK_FORMAT_B8G8R8A8_SRGB:
+        return VK_FORMAT_B8G8R8A8_UNORM;
+    case VK_FORMAT_R8_SRGB:
+        return VK_FORMAT_R8_UNORM;
+    default:
+        return f;
+    }
+}
+
 Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& name)
     : allocator_(&allocator), desc_(resolvedDesc(descIn)), name_(name) {
     Context& ctx = allocator.context();
@@ -116,7 +133,7 @@ Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& n
     ctx.setName(VK_OBJECT_TYPE_IMAGE, uint64_t(image_), name);
 
     // The image's own-format views cannot carry usages that format lacks (e.g. STORAGE on
-    // sRGB): restrict them; other-format views (storageMipView) carry those usages instead.
+    // sRGB): restrict them; other-format views (storageView) carry those usages instead.
     VkFormatProperties props;
     vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), d.format, &props);
     VkImageViewUsageCreateInfo viewUsage{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
@@ -133,6 +150,24 @@ Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& n
         v.subresourceRange = {aspectOf(d.format), baseMip, mips, baseLayer, layers};
         VkImageView view;
         TEXEL_VK(vkCreateImageView(ctx.device(), &v, nullptr, &view));
+        return view;
+    };
+    // A view in storageFormat() with one usage only (STORAGE or SAMPLED), so it stays valid
+    // whatever else the image's usage holds.
+    const VkFormat storeFormat = storageFormat(d.format);
+    auto makeStoreFormatView = [&](VkImageViewType type, uint32_t mip, uint32_t layers,
+                                   VkImageUsageFlags usage, const std::string& what) {
+        VkImageViewUsageCreateInfo only{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
+        only.usage = usage;
+        VkImageViewCreateInfo v{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        v.pNext = &only;
+        v.image = image_;
+        v.viewType = type;
+        v.format = storeFormat;
+        v.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 1, 0, layers};
+        VkImageView view;
+        TEXEL_VK(vkCreateImageView(ctx.device(), &v, nullptr, &view));
+        ctx.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(view), name + " " + what);
         return view;
     };
     VkImageViewType wholeType = VK_IMAGE_VIEW_TYPE_2D, levelType = VK_IMAGE_VIEW_TYPE_2D;
@@ -162,6 +197,44 @@ Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& n
         for (uint32_t m = 0; m < d.mipLevels; ++m)
             for (uint32_t l = 0; l < d.layers; ++l)
                 layerViews_.push_back(makeView(VK_IMAGE_VIEW_TYPE_2D, m, 1, l, 1));
+
+    // Compute passes store through these (mipgen: every level of a 2D, cube or array image as
+    // 2D_ARRAY, which its shaders bind). An sRGB image may only have UNORM views if it is
+    // mutable-format; a 3D image has no 2D_ARRAY views without 2D_ARRAY_COMPATIBLE.
+    const bool otherFormat = storeFormat != d.format;
+    VkFormatProperties storeProps;
+    vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), storeFormat, &storeProps);
+    if ((d.usage & VK_IMAGE_USAGE_STORAGE_BIT) && d.kind != ImageKind::Image3D &&
+        !isDepthFormat(d.format) && (d.mutableFormat || !otherFormat) &&
+        (storeProps.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
+        for (uint32_t m = 0; m < d.mipLevels; ++m)
+            storageViews_.push_back(makeStoreFormatView(VK_IMAGE_VIEW_TYPE_2D_ARRAY, m, d.layers,
+                                                        VK_IMAGE_USAGE_STORAGE_BIT,
+                                                        "storage mip " + std::to_string(m)));
+    // Passes that read an sRGB image's bytes (a summed-area table of the 0..255 codes) sample
+    // mip 0, layer 0 through its UNORM twin.
+    if (otherFormat && d.mutableFormat && (d.usage & VK_IMAGE_USAGE_SAMPLED_BIT) &&
+        d.kind != ImageKind::Image3D)
+        storedBytesView_ = makeStoreFormatView(VK_IMAGE_VIEW_TYPE_2D, 0, 1,
+                                               VK_IMAGE_USAGE_SAMPLED_BIT, "stored bytes");
+}
+
+VkImageView Image::storageView(uint32_t level) const {
+    if (level >= storageViews_.size())
+        throw Error("image '" + name_ + "': no storage view of mip " + std::to_string(level) +
+                    (storageViews_.empty()
+                         ? " (storage views need STORAGE usage, a 2D, cube or array image, a "
+                           "storable format, and mutableFormat for sRGB)"
+                         : " (out of range)"));
+    return storageViews_[level];
+}
+
+VkImageView Image::storedBytesView() const {
+    if (!storedBytesView_)
+        throw Error("image '" + name_ +
+                    "': no stored-bytes view (made for a mutable-format sRGB image with SAMPLED "
+                    "usage only)");
+    return storedBytesView_;
 }
 
 VkImageView Image::layerView(uint32_t level, uint32_t layer) const {
@@ -190,6 +263,8 @@ Image& Image::operator=(Image&& o) noexcept {
         view_ = std::exchange(o.view_, VK_NULL_HANDLE);
         mipViews_ = std::move(o.mipViews_);
         layerViews_ = std::move(o.layerViews_);
+        storageViews_ = std::move(o.storageViews_);
+        storedBytesView_ = std::exchange(o.storedBytesView_, VK_NULL_HANDLE);
         allocation_ = std::exchange(o.allocation_, Allocation{});
         desc_ = o.desc_;
         name_ = std::move(o.name_);
@@ -206,6 +281,11 @@ void Image::release() {
     for (VkImageView v : layerViews_)
         vkDestroyImageView(device, v, nullptr);
     layerViews_.clear();
+    for (VkImageView v : storageViews_)
+        vkDestroyImageView(device, v, nullptr);
+    storageViews_.clear();
+    if (storedBytesView_) vkDestroyImageView(device, storedBytesView_, nullptr);
+    storedBytesView_ = VK_NULL_HANDLE;
     vkDestroyImageView(device, view_, nullptr);
     vkDestroyImage(device, image_, nullptr);
     allocator_->free(allocation_);

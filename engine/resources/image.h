@@ -2,6 +2,9 @@
 // A VkImage with its memory and views: one view of the whole image (2D, cube, 3D or array,
 // all mips), one view per mip level (so a compute pass can read level i and write i+1), and,
 // for a renderable array or cube, one 2D view per (mip, layer) to render into a single layer.
+// A storage image also has per-mip storage views in storageFormat() (an sRGB one is written
+// through its UNORM twin), and a mutable-format sRGB image a view that samples its stored bytes.
+// Every view is made in the constructor, so no pass creates one while recording (STYLE.md 14).
 #include "engine/memory/allocator.h"
 
 #include <string>
@@ -40,6 +43,10 @@ VkImageAspectFlags aspectOf(VkFormat format);
 bool isDepthFormat(VkFormat format);
 // Bytes per texel of the uncompressed formats texel uses; throws Error for others.
 uint32_t formatSize(VkFormat format);
+bool isSrgbFormat(VkFormat format);
+// The format a storage view of `format` uses: sRGB -> the UNORM format with the same layout
+// (lavapipe, like most drivers, cannot store to sRGB); others as they are.
+VkFormat storageFormat(VkFormat format);
 
 class Image {
   public:
@@ -56,6 +63,17 @@ class Image {
     // when it has several layers and an attachment usage; Error otherwise.
     VkImageView layerView(uint32_t level, uint32_t layer) const;
     bool hasLayerViews() const { return !layerViews_.empty(); }
+    // A 2D_ARRAY view of one mip, every layer (cube faces are layers), in storageFormat(), with
+    // STORAGE usage only: what compute shaders imageLoad/imageStore. Made with the image when it
+    // has STORAGE usage, is not 3D, storageFormat() supports storage images, and (for a format
+    // with a different storage format, i.e. sRGB) mutableFormat is set; Error otherwise.
+    VkImageView storageView(uint32_t level) const;
+    bool hasStorageViews() const { return !storageViews_.empty(); }
+    // A 2D view of mip 0, layer 0, in storageFormat(), with SAMPLED usage only: texelFetch gives
+    // the stored bytes, not decoded sRGB. Made for a mutable-format sRGB 2D or array image with
+    // SAMPLED usage (other formats' own views already sample their bytes); Error otherwise.
+    VkImageView storedBytesView() const;
+    bool hasStoredBytesView() const { return storedBytesView_ != VK_NULL_HANDLE; }
     const ImageDesc& desc() const { return desc_; }
     VkImageAspectFlags aspect() const { return aspectOf(desc_.format); }
     VkExtent3D extent(uint32_t level = 0) const;
@@ -68,7 +86,9 @@ class Image {
     VkImage image_ = VK_NULL_HANDLE;
     VkImageView view_ = VK_NULL_HANDLE;
     std::vector<VkImageView> mipViews_;
-    std::vector<VkImageView> layerViews_; // [level * layers + layer]
+    std::vector<VkImageView> layerViews_;   // [level * layers + layer]
+    std::vector<VkImageView> storageViews_; // [level], in storageFormat()
+    VkImageView storedBytesView_ = VK_NULL_HANDLE;
     Allocation allocation_;
     ImageDesc desc_;
     std::string name_;

@@ -1,7 +1,6 @@
 #include "passes/mipgen/mip_generator.h"
 
 #include "engine/core/error.h"
-#include "passes/mipgen/storage_views.h"
 #include "shaders/mipgen/downsample_levels3_rgba16f.comp.h"
 #include "shaders/mipgen/downsample_levels3_rgba32f.comp.h"
 #include "shaders/mipgen/downsample_levels3_rgba8.comp.h"
@@ -21,7 +20,6 @@
 
 #include <algorithm>
 #include <initializer_list>
-#include <memory>
 
 namespace texel {
 namespace {
@@ -175,7 +173,6 @@ const Pipeline& MipGenerator::lanczosColumnsPipeline() {
 // then columns (-> the level).
 ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle image,
                                              const ImageDesc& desc, uint32_t level,
-                                             std::shared_ptr<StorageViews> views,
                                              const std::string& name) {
     const uint32_t sw = mipSize(desc.width, level - 1), sh = mipSize(desc.height, level - 1);
     const uint32_t tw = mipSize(desc.width, level), th = mipSize(desc.height, level);
@@ -208,9 +205,8 @@ ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle ima
                    [=](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
                        dispatchOverViews(
                            cmd, *rowsPipeline,
-                           {views->level(res.context(), res.image(d.src), desc, level - 1),
-                            views->level(res.context(), res.image(d.dst), rowsDesc, 0)},
-                           params, groups(tw, sh), rowsDesc.layers);
+                           {res.storageView(d.src, level - 1), res.storageView(d.dst, 0)}, params,
+                           groups(tw, sh), rowsDesc.layers);
                    })
                .dst;
     const Pipeline* columnsPipeline = &lanczosColumnsPipeline();
@@ -223,8 +219,7 @@ ImageHandle MipGenerator::recordLanczosLevel(RenderGraph& graph, ImageHandle ima
             },
             [=](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
                 dispatchOverViews(cmd, *columnsPipeline,
-                                  {views->level(res.context(), res.image(d.src), rowsDesc, 0),
-                                   views->level(res.context(), res.image(d.dst), desc, level)},
+                                  {res.storageView(d.src, 0), res.storageView(d.dst, level)},
                                   params, groups(tw, th), rowsDesc.layers);
             })
         .dst;
@@ -281,16 +276,15 @@ ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const Im
                          "which this device lacks");
     if (desc.mipLevels == 0) desc.mipLevels = fullMipCount(desc.width, desc.height);
     desc.layers = layerCount(desc);
-    auto views = std::make_shared<StorageViews>(ctx_.device());
     for (uint32_t level = 1; level < desc.mipLevels;) {
         if (takesThreeLevels(desc, filter, level)) {
-            image = recordThreeLevels(graph, image, desc, level, views, name);
+            image = recordThreeLevels(graph, image, desc, level, name);
             level += 3;
         } else if (filter == MipFilter::Lanczos) {
-            image = recordLanczosLevel(graph, image, desc, level, views, name);
+            image = recordLanczosLevel(graph, image, desc, level, name);
             level += 1;
         } else {
-            image = recordLevel(graph, image, desc, filter, level, views, name);
+            image = recordLevel(graph, image, desc, filter, level, name);
             level += 1;
         }
     }
@@ -299,7 +293,6 @@ ImageHandle MipGenerator::record(RenderGraph& graph, ImageHandle image, const Im
 
 ImageHandle MipGenerator::recordThreeLevels(RenderGraph& graph, ImageHandle image,
                                             const ImageDesc& desc, uint32_t level,
-                                            std::shared_ptr<StorageViews> views,
                                             const std::string& name) {
     struct Data {
         ImageHandle image;
@@ -314,10 +307,8 @@ ImageHandle MipGenerator::recordThreeLevels(RenderGraph& graph, ImageHandle imag
                 b.storageRead(image, Subresource::mip(level - 1));
                 d.image = b.storageWrite(image, Subresource::mips(level, 3));
             },
-            [views, desc, level, pipeline](const PassResources& res, const Data& d,
-                                           VkCommandBuffer cmd) {
-                const VkImage img = res.image(d.image);
-                auto view = [&](uint32_t m) { return views->level(res.context(), img, desc, m); };
+            [desc, level, pipeline](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+                auto view = [&](uint32_t m) { return res.storageView(d.image, m); };
                 const VkExtent2D t = res.extent(d.image, level + 2);
                 const Levels3Params p{{int32_t(t.width), int32_t(t.height)}};
                 dispatchOverViews(cmd, *pipeline,
@@ -329,9 +320,7 @@ ImageHandle MipGenerator::recordThreeLevels(RenderGraph& graph, ImageHandle imag
 
 // One box / min / max level per pass (the general shaders handle odd sizes).
 ImageHandle MipGenerator::recordLevel(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
-                                      MipFilter filter, uint32_t level,
-                                      std::shared_ptr<StorageViews> views,
-                                      const std::string& name) {
+                                      MipFilter filter, uint32_t level, const std::string& name) {
     struct Data {
         ImageHandle image;
     };
@@ -348,18 +337,17 @@ ImageHandle MipGenerator::recordLevel(RenderGraph& graph, ImageHandle image, con
                 b.storageRead(image, Subresource::mip(level - 1));
                 d.image = b.storageWrite(image, Subresource::mip(level));
             },
-            [views, desc, level, filter, srgb, pipeline](const PassResources& res, const Data& d,
-                                                         VkCommandBuffer cmd) {
-                const VkImage img = res.image(d.image);
+            [desc, level, filter, srgb, pipeline](const PassResources& res, const Data& d,
+                                                  VkCommandBuffer cmd) {
                 const VkExtent2D s = res.extent(d.image, level - 1), t = res.extent(d.image, level);
                 const DownsampleParams p{{int32_t(s.width), int32_t(s.height)},
                                          {int32_t(t.width), int32_t(t.height)},
                                          uint32_t(filter),
                                          srgb ? 1u : 0u};
-                dispatchOverViews(cmd, *pipeline,
-                                  {views->level(res.context(), img, desc, level - 1),
-                                   views->level(res.context(), img, desc, level)},
-                                  p, {(t.width + 7) / 8, (t.height + 7) / 8}, layerCount(desc));
+                dispatchOverViews(
+                    cmd, *pipeline,
+                    {res.storageView(d.image, level - 1), res.storageView(d.image, level)}, p,
+                    {(t.width + 7) / 8, (t.height + 7) / 8}, layerCount(desc));
             })
         .image;
 }

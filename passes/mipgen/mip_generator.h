@@ -10,18 +10,16 @@
 //   h = mips.record(graph, h, image.desc(), MipFilter::Box);
 //
 // The image needs STORAGE usage (an sRGB one also mutableFormat = true; prepareImage) and its level
-// 0 written by an earlier pass (or an imported state). See docs/antialiasing.md.
+// 0 written by an earlier pass (or an imported state); the passes bind the Image's storage views
+// (PassResources::storageView), an import's included. See docs/antialiasing.md.
 #include "engine/graph/render_graph.h"
 #include "engine/render/pipeline.h"
 
 #include <map>
-#include <memory>
 #include <span>
 #include <string>
 
 namespace texel {
-
-class StorageViews;
 
 enum class MipFilter {
     Box,     // the lecture's square (2x2, 3-tap for odd sizes) filter
@@ -66,16 +64,13 @@ class MipGenerator {
     const Pipeline& lanczosRowsPipeline(VkFormat format);
     const Pipeline& lanczosColumnsPipeline();
     ImageHandle recordLanczosLevel(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
-                                   uint32_t level, std::shared_ptr<StorageViews> views,
-                                   const std::string& name);
+                                   uint32_t level, const std::string& name);
 
     bool takesThreeLevels(const ImageDesc& desc, MipFilter filter, uint32_t level);
     ImageHandle recordLevel(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
-                            MipFilter filter, uint32_t level, std::shared_ptr<StorageViews> views,
-                            const std::string& name);
+                            MipFilter filter, uint32_t level, const std::string& name);
     ImageHandle recordThreeLevels(RenderGraph& graph, ImageHandle image, const ImageDesc& desc,
-                                  uint32_t level, std::shared_ptr<StorageViews> views,
-                                  const std::string& name);
+                                  uint32_t level, const std::string& name);
 
     Context& ctx_;
     std::map<std::string, Pipeline> pipelines_; // by name, made on first use

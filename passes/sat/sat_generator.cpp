@@ -2,7 +2,6 @@
 
 #include "engine/core/error.h"
 #include "engine/vk/check.h"
-#include "passes/mipgen/storage_views.h"
 #include "shaders/sat/columns.comp.h"
 #include "shaders/sat/mean_rows.comp.h"
 #include "shaders/sat/mean_total.comp.h"
@@ -18,16 +17,14 @@
 #include "shaders/sat/strips_wide_64.comp.h"
 
 #include <algorithm>
-#include <memory>
 
 namespace texel {
 
-// The source image as the SAT shaders sample it: an sRGB image through its UNORM view, so
-// texelFetch returns the stored bytes.
+// The source image as the SAT shaders sample it: an sRGB image through the Image's stored-bytes
+// (UNORM) view, so texelFetch returns the stored bytes.
 struct SatSource {
     ImageHandle handle;
     ImageDesc desc;
-    std::shared_ptr<StorageViews> views;
     VkSampler sampler; // texelFetch ignores its state
 };
 
@@ -123,10 +120,8 @@ BufferHandle computePass(RenderGraph& graph, const std::string& name, const Pipe
                 VkDescriptorImageInfo image{};
                 if (d.src.valid()) {
                     image.sampler = src.sampler;
-                    image.imageView =
-                        isSrgbFormat(src.desc.format)
-                            ? src.views->sampled2D(res.context(), res.image(d.src), src.desc)
-                            : res.view(d.src);
+                    image.imageView = isSrgbFormat(src.desc.format) ? res.storedBytesView(d.src)
+                                                                    : res.view(d.src);
                     image.imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
                 }
                 std::vector<VkDescriptorBufferInfo> buffers(bindings.size());
@@ -263,7 +258,7 @@ SatGenerator::Result SatGenerator::record(RenderGraph& graph, ImageHandle source
     const SatLayout layout = satLayout(desc, name);
     if (!layout.integer && !mean.valid())
         throw Error("summed-area table of '" + name + "': a float source needs a mean buffer");
-    const SatSource src{source, desc, std::make_shared<StorageViews>(ctx_.device()), sampler_};
+    const SatSource src{source, desc, sampler_};
 
     Result result;
     if (useStrips(desc, layout)) {
