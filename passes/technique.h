@@ -19,7 +19,9 @@ namespace texel {
 
 // One light's layer of the frame's shadow maps, for a technique's own depth-only pass.
 struct ShadowTarget {
-    ImageHandle* map;     // FrameResources::shadowMaps; a pass writing it stores the new version
+    // The shadow maps' current version; a pass writing it stores the new version here. Valid
+    // during recordShadow() only: capture the handle's value, not this pointer, in an execute.
+    ImageHandle* map;
     uint32_t layer = 0;   // the light's layer
     glm::mat4 viewProj{}; // world -> the light's clip space
     VkExtent2D extent{};

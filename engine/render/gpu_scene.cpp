@@ -66,6 +66,7 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
                           MemoryUsage::DeviceLocal, name + " indices");
     gpu->indexCount = uint32_t(mesh.indices.size());
     gpu->bounds = computeBounds(mesh);
+    gpu->hasUVs = mesh.hasUVs;
     uploader.uploadBuffer(graph, gpu->vertices, mesh.vertices.data(), vbytes, Access::VertexBuffer);
     uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes, Access::IndexBuffer);
     return *meshes.emplace(key, std::move(gpu)).first->second;

@@ -25,7 +25,8 @@ struct GpuMesh {
     Buffer vertices;
     Buffer indices;
     uint32_t indexCount = 0;
-    Bounds bounds; // object space
+    Bounds bounds;      // object space
+    bool hasUVs = true; // false: an OBJ without texture coordinates (uv is zero)
 };
 
 // Storage for the summed-area table of an image texture's linear values (filter = sat): float32

@@ -28,8 +28,9 @@ struct Light {
     glm::vec3 position{0, 4, 0};
     glm::vec3 color{1, 1, 1};
     float intensity = 1;
-    // Shadow map (directional lights only; docs/scene.md): a depth map rendered from the light,
-    // orthographic and fitted to the scene's bounds, read with PCF by every opaque technique.
+    // Shadow map (docs/scene.md): depth rendered from the light and fitted to the scene's
+    // bounds (directional: one orthographic layer; point: six cube faces), read with PCF by
+    // every opaque technique.
     bool shadow = false;
     uint32_t shadowMapSize = 2048;   // texels per side
     uint32_t shadowPcf = 3;          // PCF kernel width in texels (odd)

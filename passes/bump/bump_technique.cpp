@@ -104,8 +104,17 @@ const Pipeline& BumpTechnique::pipelineFor(const MeshInstance& mesh,
 
 void BumpTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                             const FrameVariant& variant) const {
-    for (uint32_t i : draws)
-        pipelineFor(*scene.draws()[i].instance, variant);
+    // Draw i is mesh i of the scene: name it in the message.
+    for (uint32_t i : draws) {
+        try {
+            if (!scene.draws()[i].mesh->hasUVs)
+                throw InputError("technique 'bump' needs the mesh's uv (Pu, Pv): this OBJ has "
+                                 "no texture coordinates");
+            pipelineFor(*scene.draws()[i].instance, variant);
+        } catch (const InputError& e) {
+            throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
+        }
+    }
 }
 
 void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,

@@ -41,6 +41,12 @@ void applyShadowPlan(const ShadowPlan& plan, FrameUniforms& u) {
 
 ShadowPass::ShadowPass(Context& ctx, SamplerCache& samplers) : ctx_(ctx) {
     SamplerDesc s;
+    // Each tap a bilinear 2x2 comparison where the device can filter the depth format (Vulkan
+    // does not guarantee it for D32_SFLOAT); one comparison per tap otherwise.
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), kDepthFormat, &props);
+    if (!(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT))
+        s.magFilter = s.minFilter = VK_FILTER_NEAREST;
     s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
     s.maxLod = 0.0f;
     s.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;

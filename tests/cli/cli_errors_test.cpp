@@ -97,6 +97,16 @@ TEST_F(CliErrors, MisspeltMaterialKey) {
     expectInputError("quad --set material.filtr=nearest", "'mesh.0.material.filtr'");
 }
 
+// Bump mapping needs Pu, Pv from the mesh's uv: an OBJ without texture coordinates is refused,
+// naming the mesh (it would otherwise draw NaN normals).
+TEST_F(CliErrors, BumpOnObjWithoutUv) {
+    write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const fs::path scene = write("bump.toml", "[[mesh]]\nfile = \"tri.obj\"\n[mesh.material]\n"
+                                              "technique = \"bump\"\n[output]\nwidth = 32\n"
+                                              "height = 32\n");
+    expectInputError(scene.string(), "'mesh.0': technique 'bump' needs the mesh's uv");
+}
+
 TEST_F(CliErrors, EvenShadowKernel) {
     expectInputError("default --set light.0.shadow_pcf=2", "'light.0.shadow_pcf'");
 }
