@@ -3,6 +3,7 @@
 #include "engine/core/error.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace texel {
@@ -147,7 +148,11 @@ bool TableReader::number(std::string_view key, float& out) const {
     if (!has(key)) return false;
     const toml::node& n = node(key);
     if (!n.is_number()) fail(key, "must be a number, got " + std::string(tomlTypeName(n)));
-    out = static_cast<float>(n.value<double>().value());
+    const double v = n.value<double>().value();
+    // One place for every scene number: nan and inf pass range checks written as comparisons.
+    if (!std::isfinite(v) || !std::isfinite(static_cast<float>(v)))
+        fail(key, "must be a finite number, got " + formatNumber(v));
+    out = static_cast<float>(v);
     return true;
 }
 
@@ -182,7 +187,11 @@ void TableReader::numbers(std::string_view key, float* out, size_t count) const 
         if (!e.is_number())
             fail(key, expected + ", element " + std::to_string(i) + " is " +
                           std::string(tomlTypeName(e)));
-        out[i] = static_cast<float>(e.value<double>().value());
+        const double v = e.value<double>().value();
+        if (!std::isfinite(v) || !std::isfinite(static_cast<float>(v)))
+            fail(key, expected + ", element " + std::to_string(i) + " is " + formatNumber(v) +
+                          " (not a finite number)");
+        out[i] = static_cast<float>(v);
     }
 }
 
