@@ -51,6 +51,9 @@ ImageData loadImage(const fs::path& path, const LoadOptions& options) {
     std::error_code ec;
     if (!fs::exists(path, ec)) fail(path, "no such file");
     if (fs::is_directory(path, ec)) fail(path, "is a directory, not an image file");
+    // A FIFO or device would block the decoder or feed it without end.
+    if (!fs::is_regular_file(path, ec))
+        fail(path, "is not a regular file (a FIFO, device or socket), not an image file");
     if (!isSupportedImageExtension(path))
         fail(path, "unsupported image format '" + path.extension().string() +
                        "' (supported: .png .jpg .jpeg .bmp .tif .tiff .exr .hdr)");

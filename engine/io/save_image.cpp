@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/convert.h"
+#include "engine/io/quiet_stderr.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -67,6 +68,14 @@ void write(const fs::path& tmp, const fs::path& target, const char* format, cons
     if (!out->open(tmp.string(), spec) || !out->write_image(memType, img.bytes.data()) ||
         !out->close())
         throw Error(target.string() + ": cannot write image: " + oneLine(out->geterror()));
+    // Writers do not always report a short write (a full disk, a file-size limit): decode the
+    // file back whole before it may replace the target.
+    QuietStderr quiet; // a truncated file's decoder messages; ours names the file
+    auto in = OIIO::ImageInput::open(tmp.string());
+    std::vector<float> check(size_t(img.width) * img.height * img.channels);
+    if (!in || !in->read_image(0, 0, 0, int(img.channels), OIIO::TypeDesc::FLOAT, check.data()))
+        throw Error(target.string() + ": cannot write image: the written file does not read "
+                                      "back whole (disk full or file-size limit?)");
 }
 
 } // namespace

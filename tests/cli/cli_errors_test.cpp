@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -105,6 +106,13 @@ TEST_F(CliErrors, BumpOnObjWithoutUv) {
                                               "technique = \"bump\"\n[output]\nwidth = 32\n"
                                               "height = 32\n");
     expectInputError(scene.string(), "'mesh.0': technique 'bump' needs the mesh's uv");
+}
+
+// A FIFO where a texture should be is refused at once (it used to block the decoder forever).
+TEST_F(CliErrors, FifoAsTexture) {
+    const fs::path fifo = dir / "pipe.png";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    expectInputError("quad --set material.texture=" + fifo.string(), "not a regular file");
 }
 
 TEST_F(CliErrors, EvenShadowKernel) {
