@@ -60,7 +60,7 @@ void checkTechniques(Scene& scene) {
             throw InputError("'" + (own ? prefix + ".technique" : std::string("technique")) +
                              "': " + e.what());
         }
-        m.params.check(info->params, info->name, prefix);
+        m.params.check(info->params, info->name, prefix, scene.baseDir);
     }
 }
 

@@ -32,6 +32,41 @@ ImageData loadMaterialTexture(const Context& ctx, const std::string& texture) {
     return loadImage(texture, options);
 }
 
+// A technique parameter's image file, stored as data (engine/scene/technique_params.h).
+ImageData loadParamImage(const Context& ctx, const ParamImage& image) {
+    LoadOptions options;
+    options.colorSpace = ColorSpace::Linear;
+    options.fileIsSRGB = false;
+    options.maxDimension = ctx.features().maxImageDimension2D;
+    if (image.kind == MapKind::Height) {
+        options.type = PixelType::F32; // 16-bit height maps keep their precision
+        options.channels = 1;          // a colour file's red channel
+    } else {
+        options.type = PixelType::U8;
+        options.channels = 4;
+    }
+    return loadImage(image.path, options);
+}
+
+// A sampled image with a full mip chain, its level 0 uploaded from `data`; returns its handle
+// in `graph`.
+ImageHandle uploadSampledImage(Allocator& allocator, Uploader& uploader, RenderGraph& graph,
+                               const MipChainRecorder& mips, const ImageData& data,
+                               const std::string& name, std::unique_ptr<Image>& out) {
+    ImageDesc desc;
+    desc.format = vkFormatFor(data);
+    desc.width = data.width;
+    desc.height = data.height;
+    desc.mipLevels = 0; // full chain
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    // Decided once: the image is made for the chain that fills it.
+    const bool computeChain = mips && mips.takes(desc);
+    if (computeChain) mips.prepare(desc);
+    out = std::make_unique<Image>(allocator, desc, name);
+    return uploader.uploadImage(graph, *out, data, computeChain ? mips : MipChainRecorder{});
+}
+
 // The SAT's buffers; the SatRecorder fills them in the upload.
 std::unique_ptr<GpuSat> makeSatBuffers(Allocator& allocator, VkDeviceSize tableBytes,
                                        const std::string& name) {
@@ -93,22 +128,18 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
         const std::string& texName = isFunctionTexture(instance.material.texture)
                                          ? kFunctionTexture
                                          : instance.material.texture;
-        if (!textures_.count(texName)) {
-            ImageData data = loadMaterialTexture(ctx, texName);
-            ImageDesc desc;
-            desc.format = vkFormatFor(data);
-            desc.width = data.width;
-            desc.height = data.height;
-            desc.mipLevels = 0; // full chain
-            desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                         VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-            // Decided once: the image is made for the chain that fills it.
-            const bool computeChain = mips && mips.takes(desc);
-            if (computeChain) mips.prepare(desc);
-            auto image = std::make_unique<Image>(allocator, desc, texName);
-            uploaded[texName] =
-                uploader.uploadImage(graph, *image, data, computeChain ? mips : MipChainRecorder{});
-            textures_.emplace(texName, std::move(image));
+        if (!textures_.count(texName))
+            uploaded[texName] = uploadSampledImage(allocator, uploader, graph, mips,
+                                                   loadMaterialTexture(ctx, texName), texName,
+                                                   textures_[texName]);
+        std::map<std::string, const Image*> images;
+        for (const ParamImage& p : instance.material.params.images()) {
+            const std::string key =
+                (p.kind == MapKind::Height ? "height:" : "normal:") + p.path.string();
+            if (!paramImages_.count(key))
+                uploadSampledImage(allocator, uploader, graph, mips, loadParamImage(ctx, p),
+                                   p.path.filename().string(), paramImages_[key]);
+            images[p.param] = paramImages_.at(key).get();
         }
         const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;
         if (wantsSat && !sats_.count(texName)) {
@@ -142,7 +173,7 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
                               Access::UniformGraphics);
         const GpuSat* sat = wantsSat ? sats_.at(texName).get() : noSat_.get();
         draws_.push_back({&gpu, textures_.at(texName).get(), mappingBuffer.get(), sat,
-                          makeDrawConstants(instance), &instance});
+                          makeDrawConstants(instance), &instance, std::move(images)});
         mappings_.push_back(std::move(mappingBuffer));
     }
     graph.run(ctx, allocator, {});
@@ -157,6 +188,12 @@ SceneResources GpuScene::import(RenderGraph& graph) const {
         return buffers[&b] =
                    graph.importBuffer(b.name(), b.handle(), b.size(), BufferState::after(state));
     };
+    auto image = [&](const Image& i) {
+        auto it = images.find(&i);
+        if (it != images.end()) return it->second;
+        return images[&i] = graph.importImage(i.name(), external(i),
+                                              ImageState::after(Access::SampledFragment));
+    };
     SceneResources out;
     for (const GpuDraw& d : draws_) {
         DrawResources r;
@@ -165,10 +202,9 @@ SceneResources GpuScene::import(RenderGraph& graph) const {
         r.mapping = buffer(*d.mapping, Access::UniformGraphics);
         r.satTable = buffer(d.sat->table, Access::StorageBufferReadGraphics);
         r.satMean = buffer(d.sat->mean, Access::StorageBufferReadGraphics);
-        if (!images.count(d.texture))
-            images[d.texture] = graph.importImage(d.texture->name(), external(*d.texture),
-                                                  ImageState::after(Access::SampledFragment));
-        r.texture = images.at(d.texture);
+        r.texture = image(*d.texture);
+        for (const auto& [param, img] : d.images)
+            r.images[param] = image(*img);
         out.draws.push_back(r);
     }
     return out;

@@ -4,7 +4,8 @@
 // chains (function textures are evaluated in the shader; "baked:" textures are generated
 // images), summed-area tables of the images a `sat` material uses, and the per-draw constants
 // and mapping uniforms. Uploading runs one render graph (transfer passes, compute passes for mip
-// chains and the per-asset precomputation such as SATs); afterwards every resource is in its
+// chains and the per-asset precomputation such as SATs), and the image files named by technique
+// parameters (height and normal maps); afterwards every resource is in its
 // sampled/vertex/storage-read state, and import() hands a frame's graph all of them at once.
 #include "engine/mesh/mesh.h"
 #include "engine/render/frame_data.h"
@@ -45,6 +46,9 @@ struct GpuDraw {
     const GpuSat* sat = nullptr;     // the texture's SAT, or a 1-texel placeholder (not read)
     DrawConstants constants;
     const MeshInstance* instance = nullptr;
+    // The material's Image technique parameters that name files (TechniqueParams::images()),
+    // by parameter name: heights as R32_SFLOAT, normal maps as R8G8B8A8_UNORM, full mip chains.
+    std::map<std::string, const Image*> images;
 };
 
 // Records the passes filling a texture's SAT buffers from its (uploaded) level 0. The engine
@@ -56,6 +60,7 @@ using SatRecorder = std::function<void(RenderGraph&, ImageHandle texture, const 
 struct DrawResources {
     BufferHandle vertices, indices, mapping, satTable, satMean;
     ImageHandle texture;
+    std::map<std::string, ImageHandle> images; // GpuDraw::images, by parameter name
 };
 struct SceneResources {
     std::vector<DrawResources> draws; // parallel to GpuScene::draws()
@@ -85,6 +90,7 @@ class GpuScene {
     std::map<std::string, std::unique_ptr<GpuMesh>> meshes_; // by shape name or file path
     std::vector<std::unique_ptr<Buffer>> mappings_;          // one MappingUniforms per draw
     std::map<std::string, std::unique_ptr<Image>> textures_; // by built-in name or path
+    std::map<std::string, std::unique_ptr<Image>> paramImages_; // by kind and path
     std::map<std::string, std::unique_ptr<GpuSat>> sats_;    // by texture, for filter = sat
     std::unique_ptr<GpuSat> noSat_;                          // bound where no SAT is read
     std::vector<GpuDraw> draws_;

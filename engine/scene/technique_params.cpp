@@ -1,6 +1,7 @@
 #include "engine/scene/technique_params.h"
 
 #include "engine/core/error.h"
+#include "engine/io/load_image.h"
 #include "engine/scene/toml_reader.h"
 
 #include <algorithm>
@@ -50,8 +51,31 @@ std::string problem(const ParamDecl& d, const ParamValue& v) {
             return "must be one of " + joinNames(d.choices);
         return {};
     }
+    case ParamType::Image:
+        if (!std::holds_alternative<std::string>(v)) return "must be a string";
+        return {};
     }
     return {};
+}
+
+bool isChoice(const ParamDecl& d, const std::string& s) {
+    return std::find(d.choices.begin(), d.choices.end(), s) != d.choices.end();
+}
+
+// What is wrong with the image file `path` names, or empty.
+std::string imageProblem(const std::filesystem::path& path) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status)) return "no such file";
+    if (!std::filesystem::is_regular_file(status)) return "not a regular file";
+    if (!isSupportedImageExtension(path))
+        return "not an image file (.png, .jpg, .jpeg, .bmp, .tif, .tiff, .exr, .hdr)";
+    return {};
+}
+
+std::string imageAlternatives(const ParamDecl& d) {
+    return d.choices.empty() ? "an image file" : "one of " + joinNames(d.choices) +
+                                                     " or an image file";
 }
 
 } // namespace
@@ -67,6 +91,8 @@ std::string describeParam(const ParamDecl& d) {
                valueText(d.defaultValue);
     case ParamType::Choice:
         return "one of " + joinNames(d.choices) + "; default " + valueText(d.defaultValue);
+    case ParamType::Image:
+        return imageAlternatives(d) + "; default " + valueText(d.defaultValue);
     }
     return {};
 }
@@ -77,8 +103,9 @@ void TechniqueParams::setRaw(const std::string& name, ParamValue value, std::str
 }
 
 void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::string& technique,
-                            const std::string& prefix) {
-    for (const auto& [name, value] : values_) {
+                            const std::string& prefix, const std::filesystem::path& baseDir) {
+    images_.clear();
+    for (auto& [name, value] : values_) {
         const std::string where = where_.count(name) ? where_.at(name) + ": " : "";
         const std::string key = "'" + prefix + "." + name + "'";
         const ParamDecl* d = findDecl(decls, name);
@@ -95,6 +122,20 @@ void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::stri
         if (!bad.empty())
             throw InputError(where + key + " " + bad + ", got " + typeName(value) + " " +
                              valueText(value));
+        if (d->type == ParamType::Image && !isChoice(*d, std::get<std::string>(value))) {
+            std::filesystem::path path = std::get<std::string>(value);
+            if (path.empty())
+                throw InputError(where + key + " must be " + imageAlternatives(*d) +
+                                 ", got ''");
+            if (path.is_relative()) path = baseDir / path;
+            path = path.lexically_normal();
+            const std::string bad = imageProblem(path);
+            if (!bad.empty())
+                throw InputError(where + key + " must be " + imageAlternatives(*d) + ": '" +
+                                 path.string() + "': " + bad);
+            value = path.string();
+            images_.push_back({name, path, d->mapKind});
+        }
     }
     for (const ParamDecl& d : decls)
         if (!values_.count(d.name)) values_[d.name] = d.defaultValue;
@@ -118,6 +159,13 @@ bool TechniqueParams::flag(const std::string& name) const {
 
 const std::string& TechniqueParams::choice(const std::string& name) const {
     return std::get<std::string>(at(name));
+}
+
+bool TechniqueParams::isImage(const std::string& name) const {
+    at(name); // declared
+    for (const ParamImage& image : images_)
+        if (image.param == name) return true;
+    return false;
 }
 
 } // namespace texel

@@ -7,6 +7,7 @@
 //   [mesh.material]
 //   technique = "normals"     # the surface technique (default: the scene's `technique`)
 //   normal_space = "object"   # a parameter that technique declares
+#include <filesystem>
 #include <map>
 #include <string>
 #include <variant>
@@ -14,7 +15,16 @@
 
 namespace texel {
 
-enum class ParamType { Bool, Int, Float, Choice };
+// Image: a path to an image file (relative paths are resolved against the scene's folder), or
+// one of `choices`, the technique's built-in alternatives (e.g. a height function).
+enum class ParamType { Bool, Int, Float, Choice, Image };
+
+// What an Image parameter's file holds, which decides how it is loaded and stored
+// (engine/render/gpu_scene.cpp): never sRGB-decoded, mip chains averaged as data.
+enum class MapKind {
+    Height, // gray, one channel, float32: the file's value / max (black 0, white 1)
+    Normal, // RGB (A ignored), 8-bit UNORM: a tangent-space normal n * 0.5 + 0.5
+};
 
 using ParamValue = std::variant<bool, double, std::string>;
 
@@ -23,12 +33,20 @@ struct ParamDecl {
     ParamType type = ParamType::Float;
     ParamValue defaultValue = 0.0;
     double min = -1e30, max = 1e30;   // inclusive, for Int and Float
-    std::vector<std::string> choices; // for Choice
+    std::vector<std::string> choices; // for Choice; for Image, its built-in alternatives
     std::string doc;                  // one line
+    MapKind mapKind = MapKind::Height; // for Image
 };
 
 // "float in [0, 1], default 0.5" / "one of world, object; default world".
 std::string describeParam(const ParamDecl& decl);
+
+// An Image parameter whose value is a file (not a built-in choice), after check().
+struct ParamImage {
+    std::string param;
+    std::filesystem::path path; // absolute
+    MapKind kind = MapKind::Height;
+};
 
 // A mesh material's technique parameters. Before checkParams they are what the scene file and
 // --set gave (with where each came from, for error messages); after it, every declared
@@ -45,18 +63,24 @@ class TechniqueParams {
     int integer(const std::string& name) const { return int(number(name)); }
     bool flag(const std::string& name) const;
     const std::string& choice(const std::string& name) const;
+    // For an Image parameter: true when its value is a file path (then choice() is the path).
+    bool isImage(const std::string& name) const;
+    // Every Image parameter whose value is a file, for the upload.
+    const std::vector<ParamImage>& images() const { return images_; }
 
     // Checks every raw value against `decls` and fills in the defaults. `prefix` is the
     // material's dotted key ("mesh.2.material"): errors are one InputError line naming
     // "LOCATION: 'mesh.2.material.KEY'" and what is wrong, including a key the technique does
-    // not take.
+    // not take. Image paths are resolved against `baseDir` and must name an existing regular
+    // file with a supported image extension (whether it decodes is the upload's to report).
     void check(const std::vector<ParamDecl>& decls, const std::string& technique,
-               const std::string& prefix);
+               const std::string& prefix, const std::filesystem::path& baseDir = {});
 
   private:
     const ParamValue& at(const std::string& name) const;
     std::map<std::string, ParamValue> values_;
     std::map<std::string, std::string> where_;
+    std::vector<ParamImage> images_;
 };
 
 } // namespace texel

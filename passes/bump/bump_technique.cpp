@@ -4,14 +4,13 @@
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/frame/mesh_draw.h"
+#include "passes/height/height_field.h"
 #include "shaders/bump/bump.frag.h"
 #include "shaders/bump/bump.vert.h"
 
 namespace texel {
 namespace {
 
-// Index = TEXEL_HEIGHT_* - 1 (0 is kept for height images).
-const std::vector<std::string> kHeights = {"sine", "dome", "box"};
 const std::vector<std::string> kViews = {"lit", "normals"};
 
 // The shader's SURFACE: 0 the mesh's tangent frame, else a built-in shape's exact Pu, Pv.
@@ -28,28 +27,9 @@ int indexOf(const std::vector<std::string>& names, const std::string& name) {
     throw Error("bump: '" + name + "' was not checked against its declaration");
 }
 
-ParamDecl number(const char* name, double min, double max, double value, const char* doc) {
-    ParamDecl d;
-    d.name = name;
-    d.type = ParamType::Float;
-    d.min = min;
-    d.max = max;
-    d.defaultValue = value;
-    d.doc = doc;
-    return d;
-}
-
 } // namespace
 
 std::vector<ParamDecl> bumpParams() {
-    ParamDecl height;
-    height.name = "height";
-    height.type = ParamType::Choice;
-    height.choices = kHeights;
-    height.defaultValue = std::string("sine");
-    height.doc = "the height field h in [0, 1] over each tile of uv_scale * uv: sine (egg-crate "
-                 "bumps and dips), dome (a round bump per tile), box (a raised square with "
-                 "smoothstep edges); exact derivatives";
     ParamDecl view;
     view.name = "bump_view";
     view.type = ParamType::Choice;
@@ -57,13 +37,9 @@ std::vector<ParamDecl> bumpParams() {
     view.defaultValue = std::string("lit");
     view.doc = "lit: the base texture lit with the perturbed normal; normals: that world-space "
                "normal as a colour (n * 0.5 + 0.5)";
-    return {height,
-            number("height_scale", 0.0, 10.0, 0.02,
-                   "object units from h = 0 to h = 1, along the outward normal"),
-            number("height_bias", -1.0, 1.0, 0.0,
-                   "added to h before scaling, F = height_scale * (h + height_bias); moves the "
-                   "surface, not its slope, so a bump-mapped image does not change"),
-            view};
+    std::vector<ParamDecl> params = heightFieldParams();
+    params.push_back(view);
+    return params;
 }
 
 BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)
@@ -82,17 +58,18 @@ const Pipeline& BumpTechnique::pipelineFor(const MeshInstance& mesh,
                          "material.filter must be 'trilinear', got '" +
                          m.filter + "'");
     const int surface = surfaceOf(mesh);
-    const int height = 1 + indexOf(kHeights, m.params.choice("height"));
+    const int height = heightFieldKind(m);
     const int albedo = int(functionTextureOf(m.texture));
     const int view = indexOf(kViews, m.params.choice("bump_view"));
     const int key = (((surface * 8 + height) * 16 + albedo) * 2 + view) * 2 + variant.shadows;
     std::unique_ptr<Pipeline>& slot = pipelines_[key];
     if (slot) return *slot;
     GraphicsPipelineDesc desc = surfacePipelineDesc(
-        "bump " + m.params.choice("height") + " " + kViews[view],
+        "bump " + heightFieldName(m) + " " + kViews[view],
         {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_bump_bump_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-        {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+        {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
         sizeof(BumpConstants), variant);
     desc.specialization.set(0, int32_t(surface));
     desc.specialization.set(1, int32_t(height));
@@ -140,6 +117,7 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
                 const DrawResources& r = frame.scene.draws[i];
                 readMesh(b, r);
                 b.read(r.texture, Access::SampledFragment);
+                if (r.images.count("height")) b.read(r.images.at("height"), Access::SampledFragment);
                 out.draws.push_back(r);
             }
         },
@@ -149,9 +127,16 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
             const SurfaceDescriptors frameSet(res, d.targets);
             for (size_t k = 0; k < indices.size(); ++k) {
                 const GpuDraw& draw = scene.draws()[indices[k]];
-                VkDescriptorImageInfo tex{sampler, res.view(d.draws[k].texture),
+                const DrawResources& r = d.draws[k];
+                VkDescriptorImageInfo tex{sampler, res.view(r.texture),
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                // A function height field reads no image: the base texture stands in.
+                auto height = r.images.find("height");
+                VkDescriptorImageInfo heightMap{
+                    sampler, res.view(height != r.images.end() ? height->second : r.texture),
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
+                                                 imageWrite(2, &heightMap),
                                                  frameSet.shadowMapsWrite()};
                 pipelines[k]->bind(cmd);
                 pipelines[k]->push(cmd, writes);

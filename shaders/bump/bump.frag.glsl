@@ -12,7 +12,7 @@
 // Specialization constants (one pipeline per combination used):
 //   SURFACE 0: Pu, Pv from the mesh's tangent frame, lengths from screen-space derivatives;
 //           1 plane, 2 sphere, 3 torus: exact Pu, Pv of the built-in shape's parametrization.
-//   HEIGHT  TEXEL_HEIGHT_* (height_fields.glsl).   ALBEDO  TEXEL_FN_* of the base texture.
+//   HEIGHT  TEXEL_HEIGHT_* (height_fields.glsl): a function, or the height image at binding 2.   ALBEDO  TEXEL_FN_* of the base texture.
 //   VIEW    0 lit (Blinn-Phong with shadows), 1 the world normal as a colour, n * 0.5 + 0.5.
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "function_textures.glsl"
@@ -30,6 +30,7 @@ layout(constant_id = 3) const int VIEW = 0;
 #define TEXEL_SURFACE_TORUS 3
 
 layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
+layout(set = 0, binding = 2) uniform sampler2D heightMap;   // HEIGHT == TEXEL_HEIGHT_IMAGE
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec2 uv;
@@ -97,7 +98,9 @@ vec2 heightGradient(vec2 uv) {
     mat2 t = mat2(draw.uvTransform.xy, draw.uvTransform.zw);
     vec2 s = t * uv;
     vec2 g = vec2(0.0);
-    if (HEIGHT == TEXEL_HEIGHT_SINE) {
+    if (HEIGHT == TEXEL_HEIGHT_IMAGE) {
+        g = imageHeightGradient(heightMap, s, textureQueryLod(heightMap, s).x);
+    } else if (HEIGHT == TEXEL_HEIGHT_SINE) {
         g = sineHeightGradient(s);
     } else if (HEIGHT == TEXEL_HEIGHT_DOME) {
         g = domeHeightGradient(s);

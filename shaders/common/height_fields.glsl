@@ -1,6 +1,6 @@
 // Built-in height fields ("几何纹理": a gray height map, darker = lower), as functions of the
 // tiled coordinate s = uv_transform * uv with period 1 in both axes, valued in [0, 1] (0 the
-// lowest, 1 the highest), each with its exact gradient dh/ds. CPU mirror for tests:
+// lowest, 1 the highest), each with its exact gradient dh/ds; and height images. CPU mirror for tests:
 // tests/conformance/bump_reference.h (written from the formulas below, not from this file).
 //   sine: h = (1 + sin(2 pi s) sin(2 pi t)) / 2, an egg crate of bumps and dips.
 //   dome: h = (1 - r^2)^2 inside the circle of radius 1/2 around each tile's centre
@@ -44,6 +44,21 @@ vec2 boxHeightGradient(vec2 s) {
     vec2 f = fract(s);
     vec2 bs = boxProfile(f.x), bt = boxProfile(f.y);
     return vec2(bs.y * bt.x, bs.x * bt.y);
+}
+
+// A height image: h is its (red) value, the image spanning one tile of s with repeat wrapping.
+// dh/ds by central differences one texel of the mip level being sampled apart, at that level:
+// `lod` is the level trilinear filtering reads (textureQueryLod(map, s).x, clamped to the
+// chain), so a minified field is differentiated at the scale it is seen (no aliasing of its
+// slope), and a magnified one a level-0 texel apart. A fractional lod steps 2^lod level-0 texels
+// and blends the two levels, so the step changes continuously with distance.
+vec2 imageHeightGradient(sampler2D map, vec2 s, float lod) {
+    vec2 step = exp2(lod) / vec2(textureSize(map, 0));
+    float east = textureLod(map, s + vec2(step.x, 0.0), lod).r;
+    float west = textureLod(map, s - vec2(step.x, 0.0), lod).r;
+    float north = textureLod(map, s + vec2(0.0, step.y), lod).r;
+    float south = textureLod(map, s - vec2(0.0, step.y), lod).r;
+    return vec2(east - west, north - south) / (2.0 * step);
 }
 
 #endif

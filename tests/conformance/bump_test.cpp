@@ -13,6 +13,7 @@
 //    transpose; and the table of the lecture's "F small" approximation against the displaced
 //    surface's exact normal as height_scale grows.
 #include "engine/io/color.h"
+#include "engine/io/save_image.h"
 #include "engine/mesh/shapes.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
@@ -261,6 +262,53 @@ width = 128
 height = 128
 background = [0.0, 0.0, 0.0]
 )";
+}
+
+// A height image of the sine field, its texels the exact h at their centres (float EXR, so the
+// only error is the sampling): the GPU's central differences one texel apart must converge to the
+// exact derivative as the image's resolution rises. One tile spans the plane (uv_scale 1), about
+// 100 pixels, so every resolution here is magnified (mip level 0, a level-0 texel step).
+TEST_F(Bump, HeightImageCentralDifferencesConvergeToExactDerivative) {
+    const double half = 1.5;
+    const bump::HeightField field{"sine", {1.0, 1.0}, 0.06, 0.0};
+    double previousMean = 1e9;
+    for (uint32_t n : {8u, 16u, 32u, 64u}) {
+        ImageData image = ImageData::make(n, n, 1, PixelType::F32, ColorSpace::Linear);
+        for (uint32_t j = 0; j < n; ++j)
+            for (uint32_t i = 0; i < n; ++i)
+                image.data<float>()[j * n + i] = float(bump::height(
+                    "sine", glm::dvec2((i + 0.5) / double(n), (j + 0.5) / double(n))));
+        const std::filesystem::path file =
+            testOutputDir() / ("sine_height_" + std::to_string(n) + ".exr");
+        saveImage(file, image);
+        std::string text = planeScene("sine", "normals");
+        text.replace(text.find("height = \"sine\""), 15, "height = \"" + file.string() + "\"");
+        text.replace(text.find("uv_scale = [3.0, 3.0]"), 21, "uv_scale = [1.0, 1.0]");
+        const Scene scene = loadSceneText(text, "bump_height_image", testOutputDir());
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        Stats angle;
+        for (uint32_t y = 0; y < kSize; ++y)
+            for (uint32_t x = 0; x < kSize; ++x) {
+                const std::optional<glm::dvec2> uv = planeUV(scene.camera, x, y, half);
+                if (!uv) continue;
+                const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
+                ASSERT_TRUE(got) << n << ": " << x << ", " << y;
+                const bump::Normals want = bump::normalsAt(bump::plane(), field, *uv);
+                angle.add(degreesBetween(*got, toWorld(want.lecture, glm::dvec3(half, 1, half))));
+            }
+        std::printf("[ measured ] bump height image %ux%u of the sine field, %llu pixels: "
+                    "normal angle error against the exact derivative max %.3f deg, mean %.4f "
+                    "deg\n",
+                    n, n, (unsigned long long)angle.pixels, angle.max, angle.mean());
+        EXPECT_GT(angle.pixels, 5000u);
+        // Central differences of a bilinear reconstruction: second order. Measured 0.47, 0.13,
+        // 0.047, 0.034 deg mean for 8..64 (3.5x, 2.8x, then the ~0.03 deg floor of the
+        // half-float normal target that the function fields also show): each doubling up to
+        // 32 must cut the error at least 2x, and 64 must reach the floor.
+        if (n <= 32) EXPECT_LT(angle.mean(), previousMean / 2.0) << n;
+        previousMean = angle.mean();
+    }
+    EXPECT_LT(previousMean, 0.06);
 }
 
 TEST_F(Bump, SphereNormalsMatchLectureFormulaAndShowTheSmallFApproximation) {

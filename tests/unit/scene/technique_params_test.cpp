@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 namespace texel {
 namespace {
 
@@ -69,6 +72,44 @@ TEST(TechniqueParams, OverridesCarryTheirOption) {
         [&] { s.meshes[0].material.params.check(decls(), "bumpy", "mesh.0.material"); });
     EXPECT_EQ(msg.rfind("--set material.bump_scale=20: 'mesh.0.material.bump_scale'", 0), 0u)
         << msg;
+}
+
+// An Image parameter is a built-in choice or a path to an existing image file, resolved against
+// the scene's folder; only paths are listed for the upload.
+TEST(TechniqueParams, ImagesAreChoicesOrExistingImageFiles) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "texel_params";
+    std::filesystem::create_directories(dir / "maps");
+    { std::ofstream(dir / "maps" / "h.png") << "not decoded here"; }
+    ParamDecl height{"height", ParamType::Image, std::string("sine"), 0, 0, {"sine"}, "h"};
+    auto check = [&](const std::string& value) {
+        Scene s = loadSceneText("[[mesh]]\nshape = \"plane\"\n[mesh.material]\nheight = \"" +
+                                    value + "\"\n",
+                                "t.toml", dir);
+        s.meshes[0].material.params.check({height}, "bumpy", "mesh.0.material", dir);
+        return s.meshes[0].material.params;
+    };
+    const TechniqueParams builtin = check("sine");
+    EXPECT_FALSE(builtin.isImage("height"));
+    EXPECT_TRUE(builtin.images().empty());
+    const TechniqueParams file = check("maps/h.png");
+    EXPECT_TRUE(file.isImage("height"));
+    ASSERT_EQ(file.images().size(), 1u);
+    EXPECT_EQ(file.images()[0].path, dir / "maps" / "h.png");
+    EXPECT_EQ(file.choice("height"), (dir / "maps" / "h.png").string());
+    auto error = [&](const std::string& value) {
+        return test::inputErrorOf([&] { check(value); });
+    };
+    EXPECT_NE(error("maps/none.png").find("'mesh.0.material.height' must be one of sine or an "
+                                          "image file: '" +
+                                          (dir / "maps" / "none.png").string() +
+                                          "': no such file"),
+              std::string::npos)
+        << error("maps/none.png");
+    EXPECT_NE(error("maps").find("not a regular file"), std::string::npos);
+    { std::ofstream(dir / "maps" / "h.txt") << "x"; }
+    EXPECT_NE(error("maps/h.txt").find("not an image file"), std::string::npos);
+    EXPECT_NE(error("").find("must be one of sine or an image file, got ''"), std::string::npos);
+    EXPECT_EQ(describeParam(height), "one of sine or an image file; default 'sine'");
 }
 
 TEST(TechniqueParams, DescribedForDocs) {

@@ -1,0 +1,28 @@
+#pragma once
+// The height field F(u, v) that every geometric-texture technique reads (bump, normal from
+// height, displacement, parallax, relief): the same three material keys mean the same relief
+// for all of them.
+//   height        a built-in function with exact derivatives (shaders/common/height_fields.glsl)
+//                 or a gray image file (black 0, white 1; a colour file's red channel)
+//   height_scale  object units from h = 0 to h = 1, along the outward normal (height is up)
+//   height_bias   F = height_scale * (h + height_bias)
+// The field tiles like the base texture: h is read at s = uv_rotate * uv_scale * uv, one image
+// (or one function period) per unit of s.
+#include "engine/scene/scene.h"
+#include "engine/scene/technique_params.h"
+
+#include <vector>
+
+namespace texel {
+
+// height, height_scale, height_bias, in that order.
+std::vector<ParamDecl> heightFieldParams();
+
+// The shader's TEXEL_HEIGHT_* constant for the material's `height` (TEXEL_HEIGHT_IMAGE for a
+// file).
+int heightFieldKind(const Material& material);
+
+// "sine", ... or the image's file name, for pipeline and pass names.
+std::string heightFieldName(const Material& material);
+
+} // namespace texel
