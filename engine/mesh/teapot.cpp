@@ -29,6 +29,16 @@ void bernstein(float t, float b[4], float d[4]) {
 
 } // namespace
 
+std::vector<glm::vec4> teapotControlPoints() {
+    std::vector<glm::vec4> points;
+    for (int patch = 0; patch < kTeapotPatchCount; ++patch)
+        for (int k = 0; k < 16; ++k) {
+            const float* c = kControlPoints[kPatches[patch][k]];
+            points.emplace_back(toTexel(glm::vec3(c[0], c[1], c[2]) - kCentre) * kScale, 1.0f);
+        }
+    return points;
+}
+
 PatchSample evalTeapotPatch(int patch, float u, float v) {
     float bu[4], du[4], bv[4], dv[4];
     bernstein(u, bu, du);

@@ -15,6 +15,8 @@
 namespace texel {
 
 constexpr int kTeapotPatchCount = 32;
+// The segments per patch side of the teapot texel draws (GpuScene): (8 + 1)^2 vertices a patch.
+constexpr int kTeapotSegments = 8;
 
 struct PatchSample {
     glm::vec3 position, du, dv; // P, Pu, Pv in texel's frame (after the turn and scale)
@@ -22,6 +24,11 @@ struct PatchSample {
 
 // Patch `patch` (0..31) at (u, v).
 PatchSample evalTeapotPatch(int patch, float u, float v);
+
+// The 16 control points C_ij of every patch in texel's frame (after the turn and scale, which
+// are affine, so the patches they span are the same), patch-major, index i * 4 + j (i along v,
+// j along u), w = 1: what a shader needs to evaluate P, Pu, Pv exactly.
+std::vector<glm::vec4> teapotControlPoints();
 
 // Every patch tessellated into segments x segments quads (own vertices per patch, analytic
 // normals and tangents, triangles CCW about Pu x Pv, degenerate triangles dropped). With

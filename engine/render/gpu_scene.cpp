@@ -84,11 +84,12 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
     const std::string key = instance.file.empty() ? "shape:" + instance.shape
                                                   : "file:" + instance.file.string();
     if (meshes.count(key)) return *meshes.at(key);
-    // The teapot is built here rather than in makeShape: it is Newell's patch data
-    // tessellated without UVs, for the projection mappings (engine/mesh/teapot.h).
-    Mesh mesh = !instance.file.empty()       ? loadObj(instance.file)
-                : instance.shape == "teapot" ? makeTeapot(8, false)
-                                             : makeShape(instance.shape);
+    // The teapot is built here rather than in makeShape: it is Newell's patch data, each patch
+    // with its own (u, v) as texture coordinates (engine/mesh/teapot.h).
+    const bool teapot = instance.file.empty() && instance.shape == "teapot";
+    Mesh mesh = !instance.file.empty() ? loadObj(instance.file)
+                : teapot               ? makeTeapot(kTeapotSegments, true)
+                                       : makeShape(instance.shape);
     const std::string name = mesh.name.empty() ? instance.shape : mesh.name;
     auto gpu = std::make_unique<GpuMesh>();
     const VkDeviceSize vbytes = mesh.vertices.size() * sizeof(Vertex);
@@ -104,6 +105,16 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
     gpu->hasUVs = mesh.hasUVs;
     uploader.uploadBuffer(graph, gpu->vertices, mesh.vertices.data(), vbytes, Access::VertexBuffer);
     uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes, Access::IndexBuffer);
+    if (teapot) {
+        const std::vector<glm::vec4> points = teapotControlPoints();
+        const VkDeviceSize bytes = points.size() * sizeof(glm::vec4);
+        gpu->patches = Buffer(allocator, bytes,
+                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              MemoryUsage::DeviceLocal, "teapot patches");
+        gpu->verticesPerPatch = (kTeapotSegments + 1) * (kTeapotSegments + 1);
+        uploader.uploadBuffer(graph, gpu->patches, points.data(), bytes,
+                              Access::StorageBufferReadGraphics);
+    }
     return *meshes.emplace(key, std::move(gpu)).first->second;
 }
 
@@ -203,6 +214,8 @@ SceneResources GpuScene::import(RenderGraph& graph) const {
         r.satTable = buffer(d.sat->table, Access::StorageBufferReadGraphics);
         r.satMean = buffer(d.sat->mean, Access::StorageBufferReadGraphics);
         r.texture = image(*d.texture);
+        if (d.mesh->verticesPerPatch)
+            r.patches = buffer(d.mesh->patches, Access::StorageBufferReadGraphics);
         for (const auto& [param, img] : d.images)
             r.images[param] = image(*img);
         out.draws.push_back(r);

@@ -28,6 +28,11 @@ struct GpuMesh {
     uint32_t indexCount = 0;
     Bounds bounds;      // object space
     bool hasUVs = true; // false: an OBJ without texture coordinates (uv is zero)
+    // The teapot only: its Bezier control points (teapotControlPoints(), storage buffer), and
+    // how many consecutive vertices each patch has, so a shader finds a vertex's patch as
+    // gl_VertexIndex / verticesPerPatch and can evaluate the exact surface there.
+    Buffer patches;
+    uint32_t verticesPerPatch = 0;
 };
 
 // Storage for the summed-area table of an image texture's linear values (filter = sat): float32
@@ -61,6 +66,7 @@ struct DrawResources {
     BufferHandle vertices, indices, mapping, satTable, satMean;
     ImageHandle texture;
     std::map<std::string, ImageHandle> images; // GpuDraw::images, by parameter name
+    BufferHandle patches;                      // GpuMesh::patches; invalid for other meshes
 };
 struct SceneResources {
     std::vector<DrawResources> draws; // parallel to GpuScene::draws()

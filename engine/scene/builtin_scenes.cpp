@@ -208,9 +208,9 @@ height = 288
 background = [0.02, 0.02, 0.03]
 )";
 
-// Newell's teapot tessellated from its Bezier patches without texture coordinates: it can
-// only be textured by a projection mapping (spherical here; try --set material.mapping=
-// planar|cylindrical|cube|triplanar). Needs no files.
+// Newell's teapot tessellated from its Bezier patches, textured by a projection mapping
+// (spherical here; try --set material.mapping=planar|cylindrical|cube|triplanar; its uv are
+// each patch's own (u, v)). Needs no files.
 constexpr std::string_view mappingTeapotScene = R"(name = "mapping-teapot"
 
 [camera]
@@ -415,7 +415,119 @@ height = 360
 background = [0.04, 0.04, 0.06]
 )";
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 9> scenes{{
+// Bump mapping on the sphere's exact parametrization: the three built-in height fields, one
+// sphere each, under a low shadow-casting sun, so the lit side shows the relief and the
+// terminator and silhouette show that bump mapping does not move the surface.
+constexpr std::string_view bumpSphereScene = R"(name = "bump-sphere"
+technique = "bump"
+
+[camera]
+position = [0.0, 1.2, 5.4]
+target = [0.0, 0.0, 0.0]
+fov = 38
+
+[[light]]
+type = "directional"
+direction = [-0.9, -0.35, -0.45]
+intensity = 1.2
+shadow = true
+
+[[mesh]]
+shape = "sphere"
+translate = [-2.1, 0.0, 0.0]
+scale = [0.9, 0.9, 0.9]
+[mesh.material]
+texture = "white"
+color = [0.85, 0.4, 0.3]
+uv_scale = [16.0, 8.0]
+height = "sine"
+height_scale = 0.03
+specular = 0.4
+shininess = 48
+
+[[mesh]]
+shape = "sphere"
+scale = [0.9, 0.9, 0.9]
+[mesh.material]
+texture = "white"
+color = [0.85, 0.8, 0.7]
+uv_scale = [12.0, 6.0]
+height = "dome"
+height_scale = 0.04
+specular = 0.4
+shininess = 48
+
+[[mesh]]
+shape = "sphere"
+translate = [2.1, 0.0, 0.0]
+scale = [0.9, 0.9, 0.9]
+[mesh.material]
+texture = "white"
+color = [0.3, 0.55, 0.85]
+uv_scale = [16.0, 8.0]
+height = "box"
+height_scale = 0.01
+specular = 0.4
+shininess = 48
+
+[output]
+width = 640
+height = 300
+background = [0.04, 0.04, 0.06]
+)";
+
+// Bump mapping through the teapot's Bezier patches (exact Pu, Pv per patch; each patch's own
+// (u, v) tiles the field), hammered with domes, on a bumped floor.
+constexpr std::string_view bumpTeapotScene = R"(name = "bump-teapot"
+technique = "bump"
+
+[camera]
+position = [0.0, 1.3, 3.2]
+target = [0.0, 0.1, 0.0]
+fov = 38
+
+[[light]]
+type = "directional"
+direction = [-0.6, -1.0, -0.5]
+intensity = 1.1
+shadow = true
+
+[[light]]
+type = "point"
+position = [2.0, 1.5, 2.0]
+color = [0.6, 0.7, 1.0]
+intensity = 1.5
+
+[[mesh]]
+shape = "teapot"
+rotate = [0.0, -20.0, 0.0]
+[mesh.material]
+texture = "white"
+color = [0.8, 0.6, 0.35]
+uv_scale = [4.0, 4.0]
+height = "dome"
+height_scale = 0.006
+specular = 0.6
+shininess = 64
+
+[[mesh]]
+shape = "plane"
+translate = [0.0, -0.52, 0.0]
+scale = [3.0, 1.0, 3.0]
+[mesh.material]
+texture = "white"
+color = [0.6, 0.62, 0.65]
+uv_scale = [12.0, 12.0]
+height = "sine"
+height_scale = 0.01
+
+[output]
+width = 512
+height = 320
+background = [0.04, 0.04, 0.06]
+)";
+
+constexpr std::array<std::pair<std::string_view, std::string_view>, 11> scenes{{
     {"default", defaultScene},
     {"quad", quadScene},
     {"sphere", sphereScene},
@@ -425,6 +537,8 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 9> scenes{{
     {"filter-plane", filterPlaneScene},
     {"compose", composeScene},
     {"bump", bumpScene},
+    {"bump-sphere", bumpSphereScene},
+    {"bump-teapot", bumpTeapotScene},
 }};
 
 } // namespace

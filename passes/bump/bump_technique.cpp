@@ -1,6 +1,7 @@
 #include "passes/bump/bump_technique.h"
 
 #include "engine/core/error.h"
+#include "engine/mesh/teapot.h"
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/frame/mesh_draw.h"
@@ -15,9 +16,12 @@ const std::vector<std::string> kViews = {"lit", "normals"};
 
 // The shader's SURFACE: 0 the mesh's tangent frame, else a built-in shape's exact Pu, Pv.
 int surfaceOf(const MeshInstance& mesh) {
+    if (!mesh.file.empty()) return 0;
     if (mesh.shape == "plane") return 1;
     if (mesh.shape == "sphere") return 2;
     if (mesh.shape == "torus") return 3;
+    if (mesh.shape == "teapot") return 4;
+    if (mesh.shape == "cylinder") return 5;
     return 0;
 }
 
@@ -48,8 +52,6 @@ BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)
 const Pipeline& BumpTechnique::pipelineFor(const MeshInstance& mesh,
                                            const FrameVariant& variant) const {
     const Material& m = mesh.material;
-    if (mesh.shape == "teapot")
-        throw InputError("technique 'bump' needs the mesh's uv (Pu, Pv): the teapot has none");
     if (m.mapping != Mapping::UV)
         throw InputError("technique 'bump' draws with the mesh's uv: material.mapping must be "
                          "'uv'");
@@ -69,12 +71,14 @@ const Pipeline& BumpTechnique::pipelineFor(const MeshInstance& mesh,
         {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_bump_bump_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
         {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}},
         sizeof(BumpConstants), variant);
     desc.specialization.set(0, int32_t(surface));
     desc.specialization.set(1, int32_t(height));
     desc.specialization.set(2, int32_t(albedo));
     desc.specialization.set(3, int32_t(view));
+    desc.specialization.set(4, int32_t((kTeapotSegments + 1) * (kTeapotSegments + 1)));
     slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
     return *slot;
 }
@@ -118,6 +122,10 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
                 readMesh(b, r);
                 b.read(r.texture, Access::SampledFragment);
                 if (r.images.count("height")) b.read(r.images.at("height"), Access::SampledFragment);
+                // Binding 3: the teapot's patches; for other meshes (which read none) the SAT
+                // placeholder, a zero storage buffer (bump filters trilinearly: no real SAT).
+                b.read(r.patches.valid() ? r.patches : r.satTable,
+                       Access::StorageBufferReadGraphics);
                 out.draws.push_back(r);
             }
         },
@@ -135,8 +143,11 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
                 VkDescriptorImageInfo heightMap{
                     sampler, res.view(height != r.images.end() ? height->second : r.texture),
                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkDescriptorBufferInfo patches{
+                    res.buffer(r.patches.valid() ? r.patches : r.satTable), 0, VK_WHOLE_SIZE};
                 VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
                                                  imageWrite(2, &heightMap),
+                                                 bufferWrite(3, &patches, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
                                                  frameSet.shadowMapsWrite()};
                 pipelines[k]->bind(cmd);
                 pipelines[k]->push(cmd, writes);

@@ -11,7 +11,9 @@
 // outward for any parametrization. Height up = along the outward N.
 // Specialization constants (one pipeline per combination used):
 //   SURFACE 0: Pu, Pv from the mesh's tangent frame, lengths from screen-space derivatives;
-//           1 plane, 2 sphere, 3 torus: exact Pu, Pv of the built-in shape's parametrization.
+//           1 plane, 2 sphere, 3 torus, 5 cylinder: exact Pu, Pv of the built-in shape's
+//           parametrization; 4 teapot: Pu, Pv of its Bezier patch, evaluated from the control
+//           points at the fragment's (u, v).
 //   HEIGHT  TEXEL_HEIGHT_* (height_fields.glsl): a function, or the height image at binding 2.   ALBEDO  TEXEL_FN_* of the base texture.
 //   VIEW    0 lit (Blinn-Phong with shadows), 1 the world normal as a colour, n * 0.5 + 0.5.
 #define TEXEL_DRAW_TECHNIQUE_VEC4
@@ -28,15 +30,22 @@ layout(constant_id = 3) const int VIEW = 0;
 #define TEXEL_SURFACE_PLANE 1
 #define TEXEL_SURFACE_SPHERE 2
 #define TEXEL_SURFACE_TORUS 3
+#define TEXEL_SURFACE_TEAPOT 4
+#define TEXEL_SURFACE_CYLINDER 5
 
 layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
 layout(set = 0, binding = 2) uniform sampler2D heightMap;   // HEIGHT == TEXEL_HEIGHT_IMAGE
+// SURFACE teapot: 16 control points per patch, index i * 4 + j (i along v, j along u).
+layout(set = 0, binding = 3, std430) readonly buffer BezierPatches {
+    vec4 controlPoints[];
+};
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec2 uv;
 layout(location = 2) in vec3 objectPosition;
 layout(location = 3) in vec3 objectNormal;
 layout(location = 4) in vec4 objectTangent;
+layout(location = 5) flat in int bezierPatch;
 
 layout(location = 0) out vec4 outColor; // linear HDR radiance
 
@@ -64,11 +73,53 @@ SurfaceFrame analyticFrame(vec2 uv) {
         f.pv = kHeightPi * (ct * around - vec3(0.0, st, 0.0));
         return f;
     }
+    if (SURFACE == TEXEL_SURFACE_CYLINDER && abs(objectNormal.y) > 0.5) {
+        // A cap, y = +-1: P = (2 (u - 1/2), y, 2 (v - 1/2) y) (the top's v runs to +Z).
+        float y = sign(objectNormal.y);
+        f.n = vec3(0.0, y, 0.0);
+        f.pu = vec3(2.0, 0.0, 0.0);
+        f.pv = vec3(0.0, 0.0, 2.0 * y);
+        return f;
+    }
+    if (SURFACE == TEXEL_SURFACE_CYLINDER) { // side: P = (sin phi, 1 - 2 v, cos phi)
+        f.n = around;
+        f.pu = 2.0 * kHeightPi * east;
+        f.pv = vec3(0.0, -2.0, 0.0);
+        return f;
+    }
     // Torus, R = 0.7, r = 0.3: P = (R + r cos th) around(phi) - r sin th Y.
     float theta = 2.0 * kHeightPi * uv.y, st = sin(theta), ct = cos(theta);
     f.n = ct * around - vec3(0.0, st, 0.0);
     f.pu = 2.0 * kHeightPi * (0.7 + 0.3 * ct) * east;
     f.pv = 2.0 * kHeightPi * 0.3 * (-st * around - vec3(0.0, ct, 0.0));
+    return f;
+}
+
+// The cubic Bernstein polynomials at t and their derivatives.
+void bernstein(float t, out vec4 b, out vec4 d) {
+    float s = 1.0 - t;
+    b = vec4(s * s * s, 3.0 * t * s * s, 3.0 * t * t * s, t * t * t);
+    d = vec4(-3.0 * s * s, 3.0 * s * s - 6.0 * t * s, 6.0 * t * s - 3.0 * t * t, 3.0 * t * t);
+}
+
+// Newell's teapot: patch P(u, v) = sum_ij B_i(v) B_j(u) C_ij, so Pu = sum B_i(v) B_j'(u) C_ij and
+// Pv = sum B_i'(v) B_j(u) C_ij, exactly (engine/mesh/teapot.h). N = Pu x Pv is outward; where
+// a row collapses (the knob, the bottom's centre) Pu = 0 and the vertex normal stands in.
+SurfaceFrame teapotFrame(vec2 uv) {
+    vec4 bu, du, bv, dv;
+    bernstein(uv.x, bu, du);
+    bernstein(uv.y, bv, dv);
+    SurfaceFrame f;
+    f.pu = vec3(0.0);
+    f.pv = vec3(0.0);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            vec3 c = controlPoints[bezierPatch * 16 + i * 4 + j].xyz;
+            f.pu += bv[i] * du[j] * c;
+            f.pv += dv[i] * bu[j] * c;
+        }
+    vec3 n = cross(f.pu, f.pv);
+    f.n = length(n) > 1e-6 * dot(f.pv, f.pv) ? normalize(n) : normalize(objectNormal);
     return f;
 }
 
@@ -124,6 +175,8 @@ void main() {
     SurfaceFrame f;
     if (SURFACE == TEXEL_SURFACE_MESH) {
         f = meshFrame(dpdx, dpdy, duvdx, duvdy);
+    } else if (SURFACE == TEXEL_SURFACE_TEAPOT) {
+        f = teapotFrame(uv);
     } else {
         f = analyticFrame(uv);
     }

@@ -15,6 +15,9 @@ layout(location = 1) out vec2 uv;
 layout(location = 2) out vec3 objectPosition;
 layout(location = 3) out vec3 objectNormal;
 layout(location = 4) out vec4 objectTangent; // w: bitangent = w * cross(N, T), along dP/dv
+layout(location = 5) flat out int bezierPatch;      // SURFACE teapot: the Bezier patch drawn
+
+layout(constant_id = 4) const int VERTICES_PER_PATCH = 81; // GpuMesh::verticesPerPatch
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
@@ -23,5 +26,6 @@ void main() {
     objectPosition = inPosition;
     objectNormal = inNormal;
     objectTangent = inTangent;
+    bezierPatch = gl_VertexIndex / VERTICES_PER_PATCH; // the teapot's patches own consecutive vertices
     gl_Position = frame.viewProj * world;
 }

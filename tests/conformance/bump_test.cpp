@@ -15,6 +15,7 @@
 #include "engine/io/color.h"
 #include "engine/io/save_image.h"
 #include "engine/mesh/shapes.h"
+#include "engine/mesh/teapot.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/bump_reference.h"
@@ -205,15 +206,25 @@ TEST_F(Bump, CubeTopFaceFromTangentFrameMatchesPlaneFormula) {
     EXPECT_LT(angle.mean(), 0.1);
 }
 
-// Ray against the object-space triangles of makeSphere(): the hit's barycentric uv.
-struct SphereMesh {
-    Mesh mesh = makeSphere();
-    std::optional<glm::dvec2> hit(glm::dvec3 o, glm::dvec3 d) const {
-        // Bounding sphere (the mesh is inscribed in the unit sphere).
-        const double b = glm::dot(o, d), c = glm::dot(o, o) - 1.0;
+// Ray against a mesh's object-space triangles: the hit's barycentric uv and the index of the
+// hit triangle's first vertex.
+struct MeshHit {
+    glm::dvec2 uv;
+    uint32_t vertex = 0;
+    bool front = true; // the ray sees the triangle's counter-clockwise (front) side
+};
+struct TriangleMesh {
+    Mesh mesh;
+    double radius = 0; // of a bounding sphere about the origin
+    explicit TriangleMesh(Mesh m) : mesh(std::move(m)) {
+        for (const Vertex& v : mesh.vertices)
+            radius = std::max(radius, glm::length(glm::dvec3(v.position)));
+    }
+    std::optional<MeshHit> hit(glm::dvec3 o, glm::dvec3 d) const {
+        const double b = glm::dot(o, d), c = glm::dot(o, o) - radius * radius * 1.0001;
         if (b * b - glm::dot(d, d) * c < 0) return std::nullopt;
         double best = 1e300;
-        std::optional<glm::dvec2> uv;
+        std::optional<MeshHit> out;
         for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
             const Vertex& a = mesh.vertices[mesh.indices[i]];
             const Vertex& v1 = mesh.vertices[mesh.indices[i + 1]];
@@ -233,9 +244,11 @@ struct SphereMesh {
             const double t = glm::dot(e2, r) / det;
             if (t <= 0 || t >= best) continue;
             best = t;
-            uv = (1 - bu - bv) * glm::dvec2(a.uv) + bu * glm::dvec2(v1.uv) + bv * glm::dvec2(v2.uv);
+            out = MeshHit{(1 - bu - bv) * glm::dvec2(a.uv) + bu * glm::dvec2(v1.uv) +
+                              bv * glm::dvec2(v2.uv),
+                          mesh.indices[i], det > 0};
         }
-        return uv;
+        return out;
     }
 };
 
@@ -313,7 +326,7 @@ TEST_F(Bump, HeightImageCentralDifferencesConvergeToExactDerivative) {
 
 TEST_F(Bump, SphereNormalsMatchLectureFormulaAndShowTheSmallFApproximation) {
     const glm::dvec3 scale(1.2, 0.9, 1.0);
-    const SphereMesh sphere;
+    const TriangleMesh sphere(makeSphere());
     // Which pixels hit the sphere, and where (uv): the same for every height_scale.
     const Scene first = loadSceneText(sphereScene(0.01), "bump_sphere", testOutputDir());
     std::vector<std::optional<glm::dvec2>> hits(kSize * kSize);
@@ -321,8 +334,9 @@ TEST_F(Bump, SphereNormalsMatchLectureFormulaAndShowTheSmallFApproximation) {
         for (uint32_t x = 0; x < kSize; ++x) {
             const Ray r = pixelRay(first.camera, kSize, kSize, x, y);
             // Object space of translate 0, rotate 0, scale s: o / s, d / s.
-            hits[y * kSize + x] =
+            const std::optional<MeshHit> hit =
                 sphere.hit(glm::dvec3(r.origin) / scale, glm::dvec3(r.direction) / scale);
+            if (hit) hits[y * kSize + x] = hit->uv;
         }
     std::printf("[ measured ] bump sphere (sine, uv_scale 12 x 6, scale 1.2 x 0.9 x 1): GPU "
                 "normal vs the lecture formula and vs the displaced surface's exact normal\n"
@@ -362,6 +376,107 @@ TEST_F(Bump, SphereNormalsMatchLectureFormulaAndShowTheSmallFApproximation) {
         // The dropped F Nu, F Nv terms: the exact normal departs as F grows.
         EXPECT_GT(exact.mean(), previousExact) << heightScale;
         previousExact = exact.mean();
+    }
+}
+
+// A Bezier patch of the teapot in double precision, from its control points alone: the
+// reference's P(u, v), so normalsAt differentiates the patch numerically, independently of the
+// shader's Bernstein derivatives.
+bump::Surface teapotPatch(const std::vector<glm::vec4>& points, uint32_t patch) {
+    auto basis = [](double t) {
+        const double s = 1 - t;
+        return std::array<double, 4>{s * s * s, 3 * t * s * s, 3 * t * t * s, t * t * t};
+    };
+    auto point = [&points, patch, basis](glm::dvec2 uv) {
+        const auto bu = basis(uv.x), bv = basis(uv.y);
+        glm::dvec3 p(0);
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j)
+                p += bv[i] * bu[j] * glm::dvec3(points[patch * 16 + i * 4 + j]);
+        return p;
+    };
+    auto normal = [point](glm::dvec2 uv) {
+        const double e = 1e-6;
+        return glm::normalize(glm::cross(point(uv + glm::dvec2(e, 0)) - point(uv - glm::dvec2(e, 0)),
+                                         point(uv + glm::dvec2(0, e)) - point(uv - glm::dvec2(0, e))));
+    };
+    return {point, normal};
+}
+
+// The cylinder's side, P = (sin phi, 1 - 2 v, cos phi) with phi = 2 pi (u - 1/2), and its caps,
+// P = (2 (u - 1/2), +-1, +-2 (v - 1/2)) (engine/mesh/shapes.h).
+bump::Surface cylinderSurface(bool cap, double y) {
+    if (cap)
+        return {[y](glm::dvec2 uv) { return glm::dvec3(2 * (uv.x - 0.5), y, 2 * y * (uv.y - 0.5)); },
+                [y](glm::dvec2) { return glm::dvec3(0, y, 0); }};
+    auto around = [](glm::dvec2 uv) {
+        const double phi = 2 * bump::kPi * (uv.x - 0.5);
+        return glm::dvec3(std::sin(phi), 0, std::cos(phi));
+    };
+    return {[around](glm::dvec2 uv) { return around(uv) + glm::dvec3(0, 1 - 2 * uv.y, 0); },
+            around};
+}
+
+// The teapot's exact Bezier Pu, Pv (SURFACE teapot) and the cylinder's side and caps (SURFACE
+// cylinder) against the lecture's formula on the reference surfaces above, at each pixel's
+// ray-cast hit on the same triangles the GPU draws.
+TEST_F(Bump, TeapotAndCylinderNormalsMatchLectureFormula) {
+    const std::vector<glm::vec4> points = teapotControlPoints();
+    for (const char* shape : {"teapot", "cylinder"}) {
+        const bool teapot = std::string(shape) == "teapot";
+        std::string text = sphereScene(0.01);
+        text.replace(text.find("shape = \"sphere\""), 16, std::string("shape = \"") + shape + "\"");
+        text.replace(text.find("uv_scale = [12.0, 6.0]"), 22,
+                     teapot ? "uv_scale = [2.0, 2.0]" : "uv_scale = [8.0, 4.0]");
+        const Scene scene = loadSceneText(text, "bump_shapes", testOutputDir());
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        const TriangleMesh mesh(teapot ? makeTeapot(kTeapotSegments, true) : makeCylinder());
+        const glm::dvec3 scale(1.2, 0.9, 1.0);
+        const bump::HeightField field{"sine", teapot ? glm::dvec2(2, 2) : glm::dvec2(8, 4), 0.01,
+                                      0.0};
+        const uint32_t perPatch = (kTeapotSegments + 1) * (kTeapotSegments + 1);
+        Stats angle;
+        uint64_t missing = 0, degenerate = 0;
+        for (uint32_t y = 0; y < kSize; ++y)
+            for (uint32_t x = 0; x < kSize; ++x) {
+                const Ray r = pixelRay(scene.camera, kSize, kSize, x, y);
+                const std::optional<MeshHit> hit =
+                    mesh.hit(glm::dvec3(r.origin) / scale, glm::dvec3(r.direction) / scale);
+                if (!hit) continue;
+                const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
+                if (!got) {
+                    ++missing; // an outline pixel the rasterizer left to the background
+                    continue;
+                }
+                const glm::dvec3 vertexNormal(mesh.mesh.vertices[hit->vertex].normal);
+                const bump::Surface surface =
+                    teapot ? teapotPatch(points, hit->vertex / perPatch)
+                           : cylinderSurface(std::abs(vertexNormal.y) > 0.5, vertexNormal.y);
+                // Where a patch row collapses (the knob, the bottom) Pu -> 0 and the formula
+                // degenerates: skip pixels within 2 % of such an edge.
+                const double e = 1e-4;
+                const double pu = glm::length(surface.point(hit->uv + glm::dvec2(e, 0)) -
+                                              surface.point(hit->uv - glm::dvec2(e, 0)));
+                const double pv = glm::length(surface.point(hit->uv + glm::dvec2(0, e)) -
+                                              surface.point(hit->uv - glm::dvec2(0, e)));
+                if (pu < 0.02 * pv || hit->uv.y < 0.02 || hit->uv.y > 0.98) {
+                    ++degenerate;
+                    continue;
+                }
+                const bump::Normals want = bump::normalsAt(surface, field, hit->uv);
+                // The inside (seen through the rim, the spout) is lit with the flipped normal.
+                const double facing = hit->front ? 1.0 : -1.0;
+                angle.add(degreesBetween(*got, facing * toWorld(want.lecture, scale)));
+            }
+        std::printf("[ measured ] bump %s (exact Pu, Pv): %llu pixels, normal angle error max "
+                    "%.3f deg, mean %.4f deg (%llu outline pixels missing, %llu near collapsed "
+                    "rows skipped)\n",
+                    shape, (unsigned long long)angle.pixels, angle.max, angle.mean(),
+                    (unsigned long long)missing, (unsigned long long)degenerate);
+        EXPECT_GT(angle.pixels, 2000u) << shape;
+        EXPECT_LE(missing, 40u) << shape;
+        EXPECT_LT(angle.mean(), 0.1) << shape;
+        EXPECT_LT(angle.max, 0.25) << shape; // measured 0.075 for both, like the plane
     }
 }
 
