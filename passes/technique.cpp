@@ -32,7 +32,8 @@ const std::vector<TechniqueInfo>& techniques() {
          "lecture's perturbed normal N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N) of a built-in "
          "height field",
          bumpParams(),
-         make<BumpTechnique>},
+         make<BumpTechnique>,
+         checkBumpMesh},
     };
     return list;
 }
@@ -61,6 +62,13 @@ void checkTechniques(Scene& scene) {
                              "': " + e.what());
         }
         m.params.check(info->params, info->name, prefix, scene.baseDir);
+        if (info->checkMesh) {
+            try {
+                info->checkMesh(scene.meshes[i]);
+            } catch (const InputError& e) {
+                throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
+            }
+        }
     }
 }
 

@@ -54,6 +54,9 @@ struct TechniqueInfo {
     std::string description;
     std::vector<ParamDecl> params; // its material parameters (docs/scene.md lists them)
     std::function<std::unique_ptr<Technique>(Context&, SamplerCache&)> create;
+    // Optional: refuses (InputError, without the mesh's name) a mesh whose other material keys
+    // the technique cannot draw, before any device exists; its parameters are checked by then.
+    std::function<void(const MeshInstance&)> checkMesh;
 };
 
 const std::vector<TechniqueInfo>& techniques();
@@ -62,7 +65,8 @@ const TechniqueInfo& findTechnique(const std::string& name);
 
 // Resolves each mesh's technique (its material's, else the scene's), checks that it exists and
 // that the material's technique parameters are the ones it declares, and fills in their
-// defaults. One InputError line naming the mesh and key otherwise.
+// defaults, then runs the technique's checkMesh. One InputError line naming the mesh and key
+// otherwise.
 void checkTechniques(Scene& scene);
 
 } // namespace texel

@@ -46,11 +46,7 @@ std::vector<ParamDecl> bumpParams() {
     return params;
 }
 
-BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)
-    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})) {}
-
-const Pipeline& BumpTechnique::pipelineFor(const MeshInstance& mesh,
-                                           const FrameVariant& variant) const {
+void checkBumpMesh(const MeshInstance& mesh) {
     const Material& m = mesh.material;
     if (m.mapping != Mapping::UV)
         throw InputError("technique 'bump' draws with the mesh's uv: material.mapping must be "
@@ -59,13 +55,27 @@ const Pipeline& BumpTechnique::pipelineFor(const MeshInstance& mesh,
         throw InputError("technique 'bump' samples its base texture trilinearly: "
                          "material.filter must be 'trilinear', got '" +
                          m.filter + "'");
+}
+
+BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)
+    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})) {}
+
+int BumpTechnique::variantOf(const MeshInstance& mesh, const FrameVariant& variant) {
+    const Material& m = mesh.material;
     const int surface = surfaceOf(mesh);
     const int height = heightFieldKind(m);
     const int albedo = int(functionTextureOf(m.texture));
     const int view = indexOf(kViews, m.params.choice("bump_view"));
-    const int key = (((surface * 8 + height) * 16 + albedo) * 2 + view) * 2 + variant.shadows;
-    std::unique_ptr<Pipeline>& slot = pipelines_[key];
-    if (slot) return *slot;
+    return (((surface * 8 + height) * 16 + albedo) * 2 + view) * 2 + variant.shadows;
+}
+
+Pipeline BumpTechnique::createPipeline(const MeshInstance& mesh,
+                                       const FrameVariant& variant) const {
+    const Material& m = mesh.material;
+    const int surface = surfaceOf(mesh);
+    const int height = heightFieldKind(m);
+    const int albedo = int(functionTextureOf(m.texture));
+    const int view = indexOf(kViews, m.params.choice("bump_view"));
     GraphicsPipelineDesc desc = surfacePipelineDesc(
         "bump " + heightFieldName(m) + " " + kViews[view],
         {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
@@ -79,8 +89,7 @@ const Pipeline& BumpTechnique::pipelineFor(const MeshInstance& mesh,
     desc.specialization.set(2, int32_t(albedo));
     desc.specialization.set(3, int32_t(view));
     desc.specialization.set(4, int32_t((kTeapotSegments + 1) * (kTeapotSegments + 1)));
-    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
-    return *slot;
+    return createGraphicsPipeline(ctx_, desc);
 }
 
 void BumpTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
@@ -91,7 +100,9 @@ void BumpTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> dra
             if (!scene.draws()[i].mesh->hasUVs)
                 throw InputError("technique 'bump' needs the mesh's uv (Pu, Pv): this OBJ has "
                                  "no texture coordinates");
-            pipelineFor(*scene.draws()[i].instance, variant);
+            const MeshInstance& mesh = *scene.draws()[i].instance;
+            pipelines_.prepare(variantOf(mesh, variant),
+                               [&] { return createPipeline(mesh, variant); });
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
         }
@@ -109,7 +120,7 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
     for (uint32_t i : draws) {
         const GpuDraw& draw = scene.draws()[i];
         const TechniqueParams& p = draw.instance->material.params;
-        pipelines.push_back(&pipelineFor(*draw.instance, frame.variant));
+        pipelines.push_back(&pipelines_.at(variantOf(*draw.instance, frame.variant), "bump"));
         constants.push_back({draw.constants, glm::vec4(float(p.number("height_scale")),
                                                        float(p.number("height_bias")), 0, 0)});
     }

@@ -6,6 +6,7 @@
 // (shaders/common/height_fields.glsl); Pu, Pv are exact for the built-in plane, sphere and torus
 // and come from the mesh's tangent frame otherwise (shaders/bump/bump.frag.glsl).
 #include "engine/render/pipeline.h"
+#include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"
 
 #include <map>
@@ -15,6 +16,8 @@ namespace texel {
 
 // Its material parameters (TechniqueParams): height, height_scale, height_bias, bump_view.
 std::vector<ParamDecl> bumpParams();
+// Refuses a mesh whose mapping is not uv or whose base texture is not filtered trilinearly.
+void checkBumpMesh(const MeshInstance& mesh);
 
 // DrawConstants followed by the technique's vec4 (frame.glsl, TEXEL_DRAW_TECHNIQUE_VEC4).
 struct BumpConstants {
@@ -33,10 +36,11 @@ class BumpTechnique : public Technique {
 
   private:
     // A variant per (surface, height function, base texture function, view) in use.
-    const Pipeline& pipelineFor(const MeshInstance& mesh, const FrameVariant& variant) const;
+    static int variantOf(const MeshInstance& mesh, const FrameVariant& variant);
+    Pipeline createPipeline(const MeshInstance& mesh, const FrameVariant& variant) const;
     Context& ctx_;
     VkSampler sampler_;
-    mutable std::map<int, std::unique_ptr<Pipeline>> pipelines_;
+    mutable PipelineVariants<int> pipelines_;
 };
 
 } // namespace texel

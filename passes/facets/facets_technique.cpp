@@ -30,27 +30,29 @@ std::vector<ParamDecl> facetsParams() {
 
 FacetsTechnique::FacetsTechnique(Context& ctx, SamplerCache&) : ctx_(ctx) {}
 
-const Pipeline& FacetsTechnique::pipelineFor(const Material& material,
-                                             const FrameVariant& variant) const {
+std::pair<int, bool> FacetsTechnique::variantOf(const Material& material,
+                                                const FrameVariant& variant) {
     const int view = viewOf(material);
-    // The normals view is unlit: shadows do not change its code.
-    const bool shadows = view == 0 && variant.shadows;
-    std::unique_ptr<Pipeline>& slot = pipelines_[{view, shadows}];
-    if (slot) return *slot;
+    return {view, view == 0 && variant.shadows};
+}
+
+Pipeline FacetsTechnique::createPipeline(std::pair<int, bool> key) const {
+    const auto [view, shadows] = key;
     GraphicsPipelineDesc desc = surfacePipelineDesc(
         "facets " + kViews[view] + (shadows ? "" : " unshadowed"),
         {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_facets_facets_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
         {}, sizeof(DrawConstants), FrameVariant{.shadows = shadows});
     desc.specialization.set(0, int32_t(view));
-    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
-    return *slot;
+    return createGraphicsPipeline(ctx_, desc);
 }
 
 void FacetsTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                               const FrameVariant& variant) const {
-    for (uint32_t i : draws)
-        pipelineFor(scene.draws()[i].instance->material, variant);
+    for (uint32_t i : draws) {
+        const auto key = variantOf(scene.draws()[i].instance->material, variant);
+        pipelines_.prepare(key, [&] { return createPipeline(key); });
+    }
 }
 
 void FacetsTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
@@ -61,7 +63,9 @@ void FacetsTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
     };
     std::vector<const Pipeline*> pipelines;
     for (uint32_t i : draws)
-        pipelines.push_back(&pipelineFor(scene.draws()[i].instance->material, frame.variant));
+        pipelines.push_back(
+            &pipelines_.at(variantOf(scene.draws()[i].instance->material, frame.variant),
+                           "facets"));
     const Data& data = graph.addPass<Data>(
         "facets", PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {

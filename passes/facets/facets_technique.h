@@ -3,6 +3,7 @@
 // as a colour. A second surface technique beside forward: it shows per-mesh techniques in one
 // frame (the `compose` scene) and is a debugging view of the geometry a mesh really has.
 #include "engine/render/pipeline.h"
+#include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"
 
 #include <map>
@@ -24,9 +25,11 @@ class FacetsTechnique : public Technique {
 
   private:
     // A pipeline per (view, shadows) (facets.frag.glsl's VIEW, lighting.glsl's TEXEL_SHADOWS).
-    const Pipeline& pipelineFor(const Material& material, const FrameVariant& variant) const;
+    // (view, shadows): the normals view is unlit, so shadows do not change its code.
+    static std::pair<int, bool> variantOf(const Material& material, const FrameVariant& variant);
+    Pipeline createPipeline(std::pair<int, bool> key) const;
     Context& ctx_;
-    mutable std::map<std::pair<int, bool>, std::unique_ptr<Pipeline>> pipelines_;
+    mutable PipelineVariants<std::pair<int, bool>> pipelines_;
 };
 
 } // namespace texel

@@ -63,9 +63,7 @@ ForwardPass::Variant ForwardPass::variantOf(const Material& m, const FrameVarian
     return v;
 }
 
-const Pipeline& ForwardPass::pipelineFor(const Variant& v) const {
-    std::unique_ptr<Pipeline>& slot = pipelines_[v];
-    if (slot) return *slot;
+Pipeline ForwardPass::createPipeline(const Variant& v) const {
     // Open surfaces (a plane, an OBJ with holes) are seen from both sides; the shader flips
     // the normal of back faces.
     GraphicsPipelineDesc desc = surfacePipelineDesc(
@@ -83,8 +81,7 @@ const Pipeline& ForwardPass::pipelineFor(const Variant& v) const {
     desc.specialization.set(kSeam, int32_t(v.seam));
     desc.specialization.set(kFunction, int32_t(v.function));
     desc.specialization.set(kFilter, int32_t(v.filter));
-    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
-    return *slot;
+    return createGraphicsPipeline(ctx_, desc);
 }
 
 VkSampler ForwardPass::samplerFor(const Material& m) const {
@@ -113,8 +110,10 @@ VkSampler ForwardPass::samplerFor(const Material& m) const {
 
 void ForwardPass::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                           const FrameVariant& variant) const {
-    for (uint32_t i : draws)
-        pipelineFor(variantOf(scene.draws()[i].instance->material, variant));
+    for (uint32_t i : draws) {
+        const Variant v = variantOf(scene.draws()[i].instance->material, variant);
+        pipelines_.prepare(v, [&] { return createPipeline(v); });
+    }
 }
 
 void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
@@ -128,7 +127,8 @@ void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuSce
     for (uint32_t i : draws) {
         samplers.push_back(samplerFor(scene.draws()[i].instance->material));
         pipelines.push_back(
-            &pipelineFor(variantOf(scene.draws()[i].instance->material, frame.variant)));
+            &pipelines_.at(variantOf(scene.draws()[i].instance->material, frame.variant),
+                           "forward"));
     }
     const Data& data = graph.addPass<Data>(
         "forward", PassKind::Graphics,

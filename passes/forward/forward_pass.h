@@ -14,6 +14,7 @@
 // inverse, seam, function texture, filter -- are specialization constants: a pipeline per
 // combination the scene's draws use, all created by prepare().
 #include "engine/render/pipeline.h"
+#include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"
 
 #include <compare>
@@ -45,9 +46,9 @@ class ForwardPass : public Technique {
 
   private:
     VkSampler samplerFor(const Material& material) const;
-    const Pipeline& pipelineFor(const Variant& variant) const; // created on first use
+    Pipeline createPipeline(const Variant& variant) const;
     Context& ctx_;
-    mutable std::map<Variant, std::unique_ptr<Pipeline>> pipelines_;
+    mutable PipelineVariants<Variant> pipelines_;
     SamplerCache& samplers_;
     float maxAnisotropy_;
 };
