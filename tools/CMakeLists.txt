@@ -26,3 +26,8 @@ set_target_properties(texel-bench-mip texel-bench-sat PROPERTIES RUNTIME_OUTPUT_
 add_executable(texel-bench-filter bench/filter_bench.cpp)
 target_link_libraries(texel-bench-filter PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-filter PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
+# Surface techniques' frame time as ratios to forward on one scene (issue 9 onwards).
+add_executable(texel-bench-techniques bench/technique_bench.cpp)
+target_link_libraries(texel-bench-techniques PRIVATE texel_passes benchmark::benchmark)
+set_target_properties(texel-bench-techniques PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

@@ -13,7 +13,7 @@
 //   compose            the compose scene with and without shadows, against forward alone
 //   compose_perpass    its shadow pass alone at shadow_map_size 1024 and 2048
 //   first_frame        FrameRenderer construction (upload, pipelines) and the first render
-#include "bench_util.h"
+#include "frame_cases.h"
 #include "engine/graph/transient_cache.h"
 #include "engine/render/pipeline.h"
 #include "engine/render/upload.h"
@@ -29,20 +29,18 @@
 namespace texel {
 namespace {
 
+using bench::Case;
 using bench::device;
+using bench::gpuMs;
+using bench::renderer;
+using bench::runCases;
+using bench::timedFrame;
 using bench::median;
 using bench::samples;
 using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-double gpuMs(const std::vector<PassTiming>& timings) {
-    double sum = 0;
-    for (const PassTiming& t : timings)
-        sum += t.ms;
-    return sum;
 }
 
 std::string sizeName(int w, int h) {
@@ -53,27 +51,6 @@ std::vector<std::string> sizeSets(int w, int h, std::vector<std::string> more = 
     more.push_back("output.width=" + std::to_string(w));
     more.push_back("output.height=" + std::to_string(h));
     return more;
-}
-
-// One case of a benchmark: renders a frame, returns its GPU ms.
-struct Case {
-    std::string key;
-    std::function<double()> frame;
-};
-
-// Every iteration renders each case once, in turn (after one warm-up frame each).
-void runCases(benchmark::State& state, std::vector<Case>& cases) {
-    for (Case& c : cases)
-        c.frame();
-    for (auto _ : state) {
-        double total = 0;
-        for (Case& c : cases) {
-            const double ms = c.frame();
-            samples()[c.key].push_back(ms);
-            total += ms;
-        }
-        state.SetIterationTime(total / 1000.0);
-    }
 }
 
 // Baseline: one full-screen triangle writing a constant colour, blended so llvmpipe cannot
@@ -118,19 +95,6 @@ class TrivialPass {
     Pipeline pipeline_;
     std::shared_ptr<TransientCache> cache_ = std::make_shared<TransientCache>();
 };
-
-std::unique_ptr<FrameRenderer> renderer(const Scene& scene, bool uber = false) {
-    FrameRendererOptions options;
-    options.uberShaders = uber;
-    return std::make_unique<FrameRenderer>(device().ctx, device().allocator, scene, kDisplayFormat,
-                                           options);
-}
-
-double timedFrame(FrameRenderer& r) {
-    RenderRequest request;
-    request.timings = true;
-    return gpuMs(r.render(request).timings);
-}
 
 // What FrameRenderer::render does, step by step, with a wall-clock timer around each step
 // (recorded under "<prefix> <phase>"). Returns the GPU ms.

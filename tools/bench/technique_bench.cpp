@@ -1,0 +1,129 @@
+// texel-bench-techniques: the frame time of each surface technique on the same scene, as a
+// ratio to the forward technique measured in the same run (BENCHMARKS.md, "Techniques").
+//
+// The scene (below) is a floor, a sphere and a torus under one light at 1280x720, textured
+// with a uv-grid image; each case draws every mesh with one technique, its parameters set on
+// every material (--set material.KEY=V). Cases run in turn, one frame each per iteration, so
+// load from other processes hits them alike. Shadows are off in the per-technique table (the
+// technique's own cost) and on in a second pair. Cases that read ../shared/assets are skipped
+// when it is not there (TEXEL_ASSETS overrides its path).
+#include "engine/scene/scene_loader.h"
+#include "frame_cases.h"
+
+#include <filesystem>
+
+namespace texel {
+namespace {
+
+using bench::Case;
+using bench::median;
+
+constexpr std::string_view kScene = R"(
+[camera]
+position = [0.0, 2.4, 4.6]
+target = [0.0, 0.4, 0.0]
+fov = 42
+[[light]]
+type = "directional"
+direction = [-0.7, -0.6, -0.4]
+[[light]]
+type = "point"
+position = [2.0, 2.5, 2.5]
+intensity = 1.5
+[[mesh]]
+shape = "plane"
+scale = [3.0, 1.0, 2.2]
+[mesh.material]
+texture = "baked:uv-grid"
+uv_scale = [6.0, 4.0]
+[[mesh]]
+shape = "sphere"
+translate = [-1.0, 0.8, 0.0]
+scale = [0.8, 0.8, 0.8]
+[mesh.material]
+texture = "baked:uv-grid"
+uv_scale = [8.0, 4.0]
+[[mesh]]
+shape = "torus"
+translate = [1.2, 0.6, 0.2]
+rotate = [60.0, 0.0, 0.0]
+scale = [0.8, 0.8, 0.8]
+[mesh.material]
+texture = "baked:uv-grid"
+uv_scale = [8.0, 3.0]
+[output]
+width = 1280
+height = 720
+)";
+
+std::filesystem::path assets() {
+    const char* env = std::getenv("TEXEL_ASSETS");
+    return env ? std::filesystem::path(env) : std::filesystem::path("../shared/assets");
+}
+
+struct Technique {
+    std::string label;
+    std::vector<std::string> sets; // besides technique=...
+    bool needsAssets = false;
+};
+
+// The techniques compared; `forward` first (the baseline).
+std::vector<Technique> techniqueCases() {
+    const std::string rock = (assets() / "rockwall" / "rockwall_height.bmp").string();
+    return {
+        {"forward", {"technique=forward"}},
+        {"bump sine (function)", {"technique=bump", "material.height=sine"}},
+        {"bump rockwall (height image)", {"technique=bump", "material.height=" + rock}, true},
+    };
+}
+
+bool available(const Technique& t) {
+    return !t.needsAssets || std::filesystem::exists(assets());
+}
+
+void BM_Techniques(benchmark::State& state) {
+    std::vector<std::unique_ptr<FrameRenderer>> renderers;
+    std::vector<Case> cases;
+    const std::vector<Technique> list = techniqueCases();
+    for (size_t i = 0; i < list.size(); ++i) {
+        const Technique& t = list[i];
+        if (!available(t)) continue;
+        for (bool shadows : {false, true}) {
+            if (shadows && i > 1) continue; // the shadowed pair: forward and the next one
+            std::vector<std::string> sets = t.sets;
+            if (shadows) sets.push_back("light.0.shadow=true");
+            const Scene scene = loadSceneText(kScene, "technique_bench", ".", sets);
+            renderers.push_back(bench::renderer(scene));
+            FrameRenderer& r = *renderers.back();
+            cases.push_back({t.label + (shadows ? " shadows" : ""),
+                             [&r] { return bench::timedFrame(r); }});
+        }
+    }
+    bench::runCases(state, cases);
+}
+
+BENCHMARK(BM_Techniques)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+void printTable() {
+    const double forward = median("forward"), forwardShadows = median("forward shadows");
+    std::printf("\n| technique, 1280x720 | frame GPU ms | / forward |\n|---|---|---|\n");
+    for (const Technique& t : techniqueCases()) {
+        if (!available(t)) continue;
+        std::printf("| %s | %.2f | %.2fx |\n", t.label.c_str(), median(t.label),
+                    median(t.label) / forward);
+    }
+    const std::string second = techniqueCases()[1].label + " shadows";
+    std::printf("| forward, shadow map 2048 | %.2f | 1 (shadowed) |\n", forwardShadows);
+    std::printf("| %s, shadow map 2048 | %.2f | %.2fx (shadowed) |\n",
+                techniqueCases()[1].label.c_str(), median(second), median(second) / forwardShadows);
+}
+
+} // namespace
+} // namespace texel
+
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    texel::printTable();
+    return 0;
+}
