@@ -108,6 +108,15 @@ TEST_F(CliErrors, BumpOnObjWithoutUv) {
     expectInputError(scene.string(), "'mesh.0': technique 'bump' needs the mesh's uv");
 }
 
+// A height image is checked like a texture: a missing file before any device exists, a corrupt
+// one when it is decoded, each one line naming the key or the file.
+TEST_F(CliErrors, BumpHeightImageMissingOrCorrupt) {
+    expectInputError("bump --set mesh.0.material.height=" + (dir / "none.png").string(),
+                     "'mesh.0.material.height' must be one of sine, dome, box or an image file");
+    const fs::path corrupt = write("corrupt.png", "not a png at all");
+    expectInputError("bump --set mesh.0.material.height=" + corrupt.string(), "corrupt.png");
+}
+
 // A FIFO where a texture should be is refused at once (it used to block the decoder forever).
 TEST_F(CliErrors, FifoAsTexture) {
     const fs::path fifo = dir / "pipe.png";

@@ -68,7 +68,11 @@ struct HeightField {
     std::string name;
     dvec2 uvScale{1, 1};
     double scale = 0.02, bias = 0.0; // F = scale * (h + bias)
-    double at(dvec2 uv) const { return scale * (height(name, uv * uvScale) + bias); }
+    std::function<double(dvec2 s)> h; // overrides `name` (e.g. a sampled image) when set
+    double at(dvec2 uv) const {
+        const dvec2 s = uv * uvScale;
+        return scale * ((h ? h(s) : height(name, s)) + bias);
+    }
 };
 
 // Object-space normals at (u, v).

@@ -13,6 +13,7 @@
 //    transpose; and the table of the lecture's "F small" approximation against the displaced
 //    surface's exact normal as height_scale grows.
 #include "engine/io/color.h"
+#include "engine/io/load_image.h"
 #include "engine/io/save_image.h"
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
@@ -376,6 +377,82 @@ TEST_F(Bump, SphereNormalsMatchLectureFormulaAndShowTheSmallFApproximation) {
         // The dropped F Nu, F Nv terms: the exact normal departs as F grows.
         EXPECT_GT(exact.mean(), previousExact) << heightScale;
         previousExact = exact.mean();
+    }
+}
+
+// Real height images (../shared/assets): castell_wall's 1024^2 JPEG and rockwall's 256^2 BMP,
+// read as data. The CPU reference loads the file itself, samples it bilinearly with repeat
+// (texel centres at (i + 1/2) / N, row 0 at v = 0) and takes central differences one texel
+// apart; uv_scale stretches 48 texels over the plane so every pixel magnifies (mip level 0),
+// where the GPU's step is one level-0 texel too. Catches a flipped image, a wrong channel or
+// scale, an sRGB decode of data.
+TEST_F(Bump, HeightImageAssetsMatchCpuCentralDifferences) {
+    TEXEL_REQUIRE_ASSETS();
+    const double half = 1.5;
+    for (const std::filesystem::path& file :
+         {assetsDir() / "castell_wall" / "castell_wall_gk_v01_hm.jpg",
+          assetsDir() / "rockwall" / "rockwall_height.bmp"}) {
+        const ImageData image = loadDataMap(file, PixelType::U8);
+        const uint32_t n = image.width;
+        ASSERT_EQ(image.height, n);
+        const double tile = 48.0 / n;
+        auto texel = [&](int64_t i, int64_t j) {
+            i = ((i % n) + n) % n;
+            j = ((j % n) + n) % n;
+            return double(image.data<uint8_t>()[(size_t(j) * n + size_t(i)) * image.channels]) / 255.0;
+        };
+        auto bilinear = [&](glm::dvec2 s) {
+            const double x = s.x * n - 0.5, y = s.y * n - 0.5;
+            const double fx = std::floor(x), fy = std::floor(y);
+            const double a = x - fx, b = y - fy;
+            const int64_t i = int64_t(fx), j = int64_t(fy);
+            return (1 - b) * ((1 - a) * texel(i, j) + a * texel(i + 1, j)) +
+                   b * ((1 - a) * texel(i, j + 1) + a * texel(i + 1, j + 1));
+        };
+        std::string text = planeScene("sine", "normals");
+        text.replace(text.find("height = \"sine\""), 15, "height = \"" + file.string() + "\"");
+        const std::string scale = std::to_string(tile);
+        text.replace(text.find("uv_scale = [3.0, 3.0]"), 21,
+                     "uv_scale = [" + scale + ", " + scale + "]");
+        // The same relief per texel for both: slopes of a few degrees.
+        const double heightScale = 0.01 / tile;
+        text.replace(text.find("height_scale = 0.06"), 19,
+                     "height_scale = " + std::to_string(heightScale));
+        const Scene scene = loadSceneText(text, "bump_assets", testOutputDir());
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        Stats angle, tilt;
+        for (uint32_t y = 0; y < kSize; ++y)
+            for (uint32_t x = 0; x < kSize; ++x) {
+                const std::optional<glm::dvec2> uv = planeUV(scene.camera, x, y, half);
+                if (!uv) continue;
+                const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
+                ASSERT_TRUE(got) << file << ": " << x << ", " << y;
+                // dF/du = height_scale * tile * dh/ds, dh/ds by central differences 1/n apart.
+                const glm::dvec2 s = *uv * tile;
+                const double step = 1.0 / n;
+                const double fu = heightScale * tile *
+                                  (bilinear(s + glm::dvec2(step, 0)) -
+                                   bilinear(s - glm::dvec2(step, 0))) / (2 * step);
+                const double fv = heightScale * tile *
+                                  (bilinear(s + glm::dvec2(0, step)) -
+                                   bilinear(s - glm::dvec2(0, step))) / (2 * step);
+                // The plane: Pu = (2, 0, 0), Pv = (0, 0, 2), N = +Y; the lecture's formula
+                // oriented outward gives (-2 Fu, 4, -2 Fv).
+                const glm::dvec3 want = toWorld(glm::dvec3(-2 * fu, 4, -2 * fv), {half, 1, half});
+                angle.add(degreesBetween(*got, want));
+                tilt.add(degreesBetween(want, glm::dvec3(0, 1, 0)));
+            }
+        std::printf("[ measured ] bump height image %s (%ux%u, 48 texels over the plane), %llu "
+                    "pixels: normal angle error max %.3f deg, mean %.4f deg; mean tilt of the "
+                    "reference %.2f deg\n",
+                    file.filename().c_str(), n, n, (unsigned long long)angle.pixels, angle.max,
+                    angle.mean(), tilt.mean());
+        EXPECT_GT(angle.pixels, 5000u);
+        EXPECT_GT(tilt.mean(), 1.0) << "the test must see relief";
+        // Measured 0.08 deg max, 0.03 mean for both (the half-float floor of the function
+        // fields): asserted with a 3x margin.
+        EXPECT_LT(angle.mean(), 0.1);
+        EXPECT_LT(angle.max, 0.25);
     }
 }
 
