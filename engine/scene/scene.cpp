@@ -67,4 +67,19 @@ const std::string& nameOf(Mapping m) {
     return mappingNames().at(size_t(m));
 }
 
+const std::vector<std::string>& decalPatternNames() {
+    static const std::vector<std::string> names{"solid", "dome", "box"};
+    return names;
+}
+
+const std::vector<std::string>& decalKindNames() {
+    static const std::vector<std::string> names{"polygon", "projected"};
+    return names;
+}
+
+const std::vector<std::string>& decalOutlineNames() {
+    static const std::vector<std::string> names{"quad", "hull"};
+    return names;
+}
+
 } // namespace texel

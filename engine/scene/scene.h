@@ -93,6 +93,30 @@ struct MeshInstance {
     glm::mat4 transform() const;
 };
 
+// Surface detail drawn over a mesh after the opaque techniques (passes/decal, docs/scene.md
+// "[[decal]]"): a pattern in the decal's own square coordinates (s, t) in [0, 1]^2, placed on
+// the target mesh at a centre with a size and a rotation about the surface normal there.
+//   Polygon: the lecture's detail polygons ("表面细节多边形"): polygons built from the pattern's
+//            alpha (its quad or the convex outline of its alpha), cut out of the target's
+//            triangles by projection along the normal, drawn with slope-scaled depth bias.
+//   Projected: a box projected onto the depth buffer (a screen-space decal).
+struct Decal {
+    enum class Kind { Polygon, Projected } kind = Kind::Polygon;
+    enum class Outline { Quad, Hull } outline = Outline::Hull; // Polygon only
+    uint32_t mesh = 0;                                         // index into Scene::meshes
+    // The centre: a uv of the target mesh, or (hasPosition) the mesh point closest to a world
+    // position.
+    glm::vec2 uv{0.5f, 0.5f};
+    bool hasPosition = false;
+    glm::vec3 position{0.0f};
+    glm::vec2 size{0.5f, 0.5f};   // world units along s and t, > 0
+    float depth = 0;              // world units along the normal, > 0; 0 = max(size) / 2
+    float rotate = 0;             // degrees, counter-clockwise about the normal from the mesh's u
+    std::string pattern = "dome"; // decalPatternNames()
+    glm::vec3 color{0.8f, 0.2f, 0.1f};
+    float opacity = 1; // in [0, 1], multiplies the pattern's alpha
+};
+
 // Image produced by a render.
 struct Output {
     uint32_t width = 1280, height = 720;
@@ -106,6 +130,7 @@ struct Scene {
     Camera camera;
     std::vector<Light> lights;
     std::vector<MeshInstance> meshes;
+    std::vector<Decal> decals;
     Output output;
     std::filesystem::path baseDir; // absolute folder relative paths were resolved against
 };
@@ -126,6 +151,11 @@ const std::vector<std::string>& mappingNames();
 const std::vector<std::string>& mappingInverseNames();
 const std::vector<std::string>& seamHandlingNames();
 const std::string& nameOf(Mapping m);
+
+// Decal::pattern values ("solid", "dome", "box"), Decal::Kind and Decal::Outline names.
+const std::vector<std::string>& decalPatternNames();
+const std::vector<std::string>& decalKindNames();
+const std::vector<std::string>& decalOutlineNames();
 
 // Names accepted for MeshInstance::shape and Material::filter.
 const std::vector<std::string>& shapeNames();

@@ -198,6 +198,36 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
     return mesh;
 }
 
+// After the meshes: `mesh` must name one of them.
+Decal readDecal(const TableReader& r, size_t meshCount) {
+    Decal d;
+    readEnum(r, "kind", decalKindNames(), d.kind);
+    readEnum(r, "outline", decalOutlineNames(), d.outline);
+    if (!r.has("mesh")) r.failTable("needs 'mesh', the index of the [[mesh]] it is attached to");
+    r.integer("mesh", d.mesh);
+    if (d.mesh >= meshCount)
+        r.fail("mesh", "names no mesh: " + std::to_string(d.mesh) + " (the scene has " +
+                           std::to_string(meshCount) + " meshes, 0-based)");
+    if (r.has("uv") && r.has("position"))
+        r.failTable("sets both 'uv' and 'position'; give at most one (the centre)");
+    r.vec2("uv", d.uv);
+    d.hasPosition = r.vec3("position", d.position);
+    if (r.vec2("size", d.size) && !(d.size.x > 0 && d.size.y > 0))
+        r.fail("size", "components must be greater than 0");
+    if (r.number("depth", d.depth) && !(d.depth > 0))
+        r.fail("depth", "must be greater than 0, got " + formatNumber(d.depth));
+    if (d.depth == 0) d.depth = 0.5f * std::max(d.size.x, d.size.y);
+    r.number("rotate", d.rotate);
+    if (r.string("pattern", d.pattern) && !oneOf(d.pattern, decalPatternNames()))
+        r.fail("pattern",
+               "must be one of " + joinNames(decalPatternNames()) + "; got '" + d.pattern + "'");
+    if (r.vec3("color", d.color) && !allAtLeast(d.color, 0))
+        r.fail("color", "components must be >= 0");
+    if (r.number("opacity", d.opacity) && !(d.opacity >= 0 && d.opacity <= 1))
+        r.fail("opacity", "must be between 0 and 1, got " + formatNumber(d.opacity));
+    return d;
+}
+
 Output readOutput(const TableReader& r) {
     Output o;
     constexpr uint32_t maxSize = 16384;
@@ -218,7 +248,8 @@ Scene convertScene(const toml::table& root, const std::string& label,
                    const std::filesystem::path& baseDir) {
     Scene scene;
     scene.baseDir = baseDir;
-    TableReader r(root, "", {"name", "technique", "camera", "light", "mesh", "output"}, label);
+    TableReader r(root, "", {"name", "technique", "camera", "light", "mesh", "decal", "output"},
+                  label);
     r.string("name", scene.name);
     if (r.string("technique", scene.technique) && scene.technique.empty())
         r.fail("technique", "must not be empty");
@@ -242,6 +273,15 @@ Scene convertScene(const toml::table& root, const std::string& label,
             TableReader mr(*meshes->get(i)->as_table(), "mesh." + std::to_string(i),
                            {"shape", "file", "translate", "rotate", "scale", "material"}, label);
             scene.meshes.push_back(readMesh(mr, baseDir));
+        }
+    }
+    if (const toml::array* decals = r.tableArray("decal")) {
+        for (size_t i = 0; i < decals->size(); ++i) {
+            TableReader dr(*decals->get(i)->as_table(), "decal." + std::to_string(i),
+                           {"kind", "mesh", "uv", "position", "size", "depth", "rotate", "pattern",
+                            "color", "opacity", "outline"},
+                           label);
+            scene.decals.push_back(readDecal(dr, scene.meshes.size()));
         }
     }
     if (const toml::table* t = r.table("output"))

@@ -69,10 +69,13 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     shadows_.prepare(shadowPlan_);
     for (const TechniqueDraws& t : techniques_)
         t.technique->prepare(*gpuScene_, t.draws, variant_);
+    if (!scene.decals.empty())
+        decals_ = std::make_unique<DecalRenderer>(ctx, allocator, samplers_, *gpuScene_, variant_,
+                                                  options.decals);
 }
 
 ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display,
-                                    ImageHandle* hdrOut) {
+                                    ImageHandle* hdrOut, ImageHandle* depthOut) {
     Scene view = gpuScene_->scene();
     view.camera = camera_;
     FrameUniforms uniforms = makeFrameUniforms(view, float(extent.width) / float(extent.height));
@@ -92,10 +95,15 @@ ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, Image
                                               extent.height});
     frame.scene = gpuScene_->import(graph);
     shadows_.record(graph, frame, *gpuScene_, shadowPlan_, casters_);
+    // Decals go over the opaque surfaces and under the blended ones.
     for (const TechniqueDraws& t : techniques_)
-        t.technique->record(graph, frame, *gpuScene_, t.draws);
+        if (!t.technique->blended()) t.technique->record(graph, frame, *gpuScene_, t.draws);
+    if (decals_) decals_->record(graph, frame);
+    for (const TechniqueDraws& t : techniques_)
+        if (t.technique->blended()) t.technique->record(graph, frame, *gpuScene_, t.draws);
     if (!frame.drawn()) clearColor(graph, frame); // a scene without meshes shows its background
     if (hdrOut) *hdrOut = frame.hdr;
+    if (depthOut) *depthOut = frame.depth;
     return tonemap_.record(graph, frame.hdr, view.output.exposure, ToneMap::Clamp, display);
 }
 
@@ -116,13 +124,17 @@ void FrameRenderer::clearColor(RenderGraph& graph, FrameResources& frame) {
 RenderResult FrameRenderer::render(const RenderRequest& request) {
     const Output& out = gpuScene_->scene().output;
     RenderGraph graph;
-    ImageHandle hdr;
-    ImageHandle display = addFrame(graph, VkExtent2D{out.width, out.height}, {}, &hdr);
+    ImageHandle hdr, depth;
+    ImageHandle display = addFrame(graph, VkExtent2D{out.width, out.height}, {}, &hdr, &depth);
     Readback displayReadback(allocator_, graph, display, graph.imageDesc(display), "display");
     std::unique_ptr<Readback> hdrReadback;
     if (request.readHdr)
         hdrReadback =
             std::make_unique<Readback>(allocator_, graph, hdr, graph.imageDesc(hdr), "hdr");
+    std::unique_ptr<Readback> depthReadback;
+    if (request.readDepth)
+        depthReadback =
+            std::make_unique<Readback>(allocator_, graph, depth, graph.imageDesc(depth), "depth");
 
     RunOptions options;
     options.timings = request.timings;
@@ -133,6 +145,7 @@ RenderResult FrameRenderer::render(const RenderRequest& request) {
     result.graphDot = graph.graphviz();
     result.display = displayReadback.result();
     if (hdrReadback) result.hdr = hdrReadback->result();
+    if (depthReadback) result.depth = depthReadback->result();
     return result;
 }
 

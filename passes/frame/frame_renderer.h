@@ -7,6 +7,7 @@
 #include "engine/graph/render_graph.h"
 #include "engine/graph/transient_cache.h"
 #include "engine/render/gpu_scene.h"
+#include "passes/decal/decal_renderer.h"
 #include "passes/shadow/shadow_pass.h"
 #include "passes/technique.h"
 #include "passes/tonemap/tonemap_pass.h"
@@ -21,11 +22,13 @@ struct RenderRequest {
     bool readHdr = false;       // also read back the linear HDR image (for EXR output)
     bool timings = false;       // GPU timestamps per pass
     bool submitPerPass = false; // exact per-pass graphics times on lavapipe (see LAVAPIPE.md)
+    bool readDepth = false;     // also read back the frame's depth (D32 as float, for tests)
 };
 
 struct RenderResult {
     ImageData display; // 8-bit sRGB RGBA
     ImageData hdr;     // RGBA16F linear, when requested
+    ImageData depth;   // one float channel, when requested
     std::vector<PassTiming> timings;
     std::string graphDump; // RenderGraph::dump() of the frame
     std::string graphDot;  // RenderGraph::graphviz() of the frame
@@ -34,6 +37,8 @@ struct RenderResult {
 struct FrameRendererOptions {
     // Measurement only (texel-bench-frame): FrameVariant::uber.
     bool uberShaders = false;
+    // Tests only: passes/decal's knobs (detail polygons writing depth, their bias).
+    DecalOptions decals;
 };
 
 class FrameRenderer {
@@ -53,7 +58,7 @@ class FrameRenderer {
     // finished.
     // Returns the display image handle and, through `hdr`, the radiance image.
     ImageHandle addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display = {},
-                         ImageHandle* hdr = nullptr);
+                         ImageHandle* hdr = nullptr, ImageHandle* depth = nullptr);
 
     const GpuScene& gpuScene() const { return *gpuScene_; }
     const Camera& camera() const { return camera_; }
@@ -73,6 +78,7 @@ class FrameRenderer {
         std::vector<uint32_t> draws;
     };
     std::vector<TechniqueDraws> techniques_;
+    std::unique_ptr<DecalRenderer> decals_; // drawn after the opaque techniques
     ShadowPass shadows_;
     ShadowPlan shadowPlan_;
     FrameVariant variant_; // from the shadow plan and the options, fixed at construction

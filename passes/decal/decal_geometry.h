@@ -1,0 +1,63 @@
+#pragma once
+// The CPU half of decals (passes/decal): where a decal sits on its target mesh, and the
+// lecture's detail polygons ("表面细节多边形": "根据待生成的纹理构造细节多边形, 将细节多边形贴到
+// 物体表面") -- polygons built from the pattern's alpha, attached to the surface by cutting them
+// out of the target's own triangles, so they lie in the surface's planes exactly (up to float
+// rounding) instead of on chords of a curved surface.
+//
+// The decal frame at centre C: N the surface normal there, T the mesh's dP/du turned by
+// `rotate` about N (counter-clockwise from u towards v), B = w N x T along dP/dv turned the same
+// way. A point p has decal coordinates
+//   s = (p - C).T / size.x + 1/2,   t = (p - C).B / size.y + 1/2,   d = (p - C).N
+// -- an orthographic projection along N, so (s, t) on a flat target is an undistorted copy of
+// the pattern, and an image's row 0 (t = 0) lies towards -v as on a texture-mapped mesh.
+#include "engine/mesh/mesh.h"
+#include "engine/scene/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace texel {
+
+struct DecalFrame {
+    glm::vec3 center{0.0f}, t{1, 0, 0}, b{0, 0, 1}, n{0, 1, 0}; // world space, orthonormal
+    glm::vec2 size{1.0f};
+    float depth = 1; // the slab |d| <= depth / 2 is the decal's (its box along N)
+
+    // (s, t, d) of a world point.
+    glm::vec3 local(const glm::vec3& p) const {
+        const glm::vec3 q = p - center;
+        return {glm::dot(q, t) / size.x + 0.5f, glm::dot(q, b) / size.y + 0.5f, glm::dot(q, n)};
+    }
+    // World -> the unit box [0, 1]^2 x [-1/2, 1/2] (s, t, d / depth): the projected decal's.
+    glm::mat4 worldToBox() const;
+};
+
+// The pattern's alpha at (s, t) (shaders/decal/patterns.inc has the same formulas):
+//   solid 1; dome (1 - r^2)^2 for r = 2 |(s, t) - 1/2| < 1; box b(s) b(t) with
+//   b(x) = smoothstep(0.2, 0.3, x) - smoothstep(0.7, 0.8, x) -- one tile of the height fields
+//   of the same names (shaders/common/height_fields.glsl), so bump mapping shows the same shape.
+float decalPatternAlpha(const std::string& pattern, glm::vec2 st);
+
+// The CPU mesh the GPU draws for a MeshInstance (engine/render/gpu_scene.cpp builds the same).
+Mesh meshOf(const MeshInstance& instance);
+
+// The decal's frame on `mesh` drawn with `model`. InputError naming `key` ("decal.N") when its
+// uv lies on no triangle of the mesh, or the mesh has no uv and no position is given.
+DecalFrame placeDecal(const Decal& decal, const Mesh& mesh, const glm::mat4& model,
+                      const std::string& key);
+
+// The detail polygon's outline in (s, t), counter-clockwise: the bounding quad of the pattern's
+// alpha > 0 (Outline::Quad) or the convex hull of the alpha > 0 cells of a 64 x 64 grid over
+// [0, 1]^2 (Outline::Hull), which cuts away only alpha below 1/512.
+std::vector<glm::vec2> decalOutline(const Decal& decal);
+
+// The detail polygons: the target's triangles facing N (N.face > 0) clipped to the outline (in
+// (s, t)) and to the slab |d| <= depth / 2, as a triangle list of object-space vertices (the
+// target's own model matrix draws them), each interpolated from its triangle's vertices with the
+// same weights (position, normal, tangent), its uv the decal's (s, t).
+std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<glm::vec2>& outline,
+                                   const Mesh& mesh, const glm::mat4& model);
+
+} // namespace texel

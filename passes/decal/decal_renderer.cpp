@@ -1,0 +1,187 @@
+#include "passes/decal/decal_renderer.h"
+
+#include "engine/core/error.h"
+#include "passes/decal/decal_geometry.h"
+#include "passes/frame/surface_pass.h"
+#include "shaders/decal/polygon.frag.h"
+#include "shaders/decal/projected.frag.h"
+#include "shaders/decal/projected.vert.h"
+#include "shaders/forward/mesh.vert.h"
+
+#include <algorithm>
+
+namespace texel {
+namespace {
+
+// TEXEL_DECAL_* of shaders/decal/patterns.inc: the index in decalPatternNames().
+int32_t patternConstant(const std::string& pattern) {
+    const auto& names = decalPatternNames();
+    return int32_t(std::find(names.begin(), names.end(), pattern) - names.begin());
+}
+
+// Box -> world for the unit box of DecalFrame::worldToBox.
+glm::mat4 boxToWorld(const DecalFrame& f) {
+    glm::mat4 m(1.0f);
+    m[0] = glm::vec4(f.t * f.size.x, 0.0f);
+    m[1] = glm::vec4(f.b * f.size.y, 0.0f);
+    m[2] = glm::vec4(f.n * f.depth, 0.0f);
+    m[3] = glm::vec4(f.center - 0.5f * glm::vec3(m[0] + m[1]), 1.0f);
+    return m;
+}
+
+} // namespace
+
+DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& samplers,
+                             const GpuScene& scene, const FrameVariant& variant,
+                             const DecalOptions& options)
+    : writeDepth_(options.writeDepth) {
+    const Scene& s = scene.scene();
+    if (s.decals.empty()) return;
+    SamplerDesc nearest;
+    nearest.magFilter = nearest.minFilter = VK_FILTER_NEAREST;
+    nearest.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    nearest.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    depthSampler_ = samplers.get(nearest);
+
+    // One pipeline per (form, pattern) the decals use.
+    std::map<std::pair<Decal::Kind, int32_t>, const Pipeline*> made;
+    auto pipelineFor = [&](const Decal& d) {
+        const std::pair key{d.kind, patternConstant(d.pattern)};
+        if (auto it = made.find(key); it != made.end()) return it->second;
+        GraphicsPipelineDesc desc;
+        if (d.kind == Decal::Kind::Polygon) {
+            desc = surfacePipelineDesc(
+                "detail polygons " + d.pattern,
+                {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                 {spirvOf(spv_decal_polygon_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+                {}, sizeof(DrawConstants), variant);
+            desc.depthWrite = options.writeDepth;
+            desc.depthBias = options.polygonBias;
+            desc.alphaBlend = true;
+        } else {
+            desc.name = "projected decal " + d.pattern;
+            desc.shaders = {{spirvOf(spv_decal_projected_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                            {spirvOf(spv_decal_projected_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+            desc.bindings = {
+                {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                 VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+                {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+            desc.pushConstantBytes = sizeof(DrawConstants);
+            desc.colorFormats = {kHdrFormat};
+            // The box's far faces: one fragment per pixel, also with the camera inside the box.
+            desc.cullMode = VK_CULL_MODE_FRONT_BIT;
+            // Multiplicative: dst * src (shaders/decal/projected.frag.glsl); alpha kept.
+            ColorBlend multiply;
+            multiply.enable = true;
+            multiply.srcColor = VK_BLEND_FACTOR_DST_COLOR;
+            multiply.dstColor = VK_BLEND_FACTOR_ZERO;
+            multiply.srcAlpha = VK_BLEND_FACTOR_ZERO;
+            multiply.dstAlpha = VK_BLEND_FACTOR_ONE;
+            desc.colorBlends = {multiply};
+        }
+        desc.specialization.set(0, key.second);
+        pipelines_.push_back(std::make_unique<Pipeline>(createGraphicsPipeline(ctx, desc)));
+        return made[key] = pipelines_.back().get();
+    };
+
+    std::vector<Vertex> vertices;
+    for (size_t i = 0; i < s.decals.size(); ++i) {
+        const Decal& d = s.decals[i];
+        const std::string key = "decal." + std::to_string(i);
+        const MeshInstance& target = s.meshes.at(d.mesh);
+        const glm::mat4 model = target.transform();
+        const Mesh mesh = meshOf(target);
+        const DecalFrame frame = placeDecal(d, mesh, model, key);
+        DrawConstants constants = scene.draws().at(d.mesh).constants;
+        constants.color = glm::vec4(d.color, d.opacity);
+        if (d.kind == Decal::Kind::Polygon) {
+            const std::vector<Vertex> polygons =
+                detailPolygons(frame, decalOutline(d), mesh, model);
+            if (polygons.empty()) continue; // the outline misses the mesh: nothing to draw
+            polygons_.push_back(
+                {pipelineFor(d), constants, uint32_t(vertices.size()), uint32_t(polygons.size())});
+            vertices.insert(vertices.end(), polygons.begin(), polygons.end());
+        } else {
+            constants.model = boxToWorld(frame);
+            projected_.push_back({pipelineFor(d), constants});
+        }
+    }
+    polygonVertexCount_ = uint32_t(vertices.size());
+    if (!vertices.empty()) {
+        const VkDeviceSize bytes = vertices.size() * sizeof(Vertex);
+        vertices_ = Buffer(allocator, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUsage::Upload,
+                           "detail polygons");
+        vertices_.write(vertices.data(), bytes);
+        vertices_.flush();
+    }
+}
+
+void DecalRenderer::record(RenderGraph& graph, FrameResources& frame) const {
+    if (!polygons_.empty()) recordPolygons(graph, frame);
+    if (!projected_.empty()) recordProjected(graph, frame);
+}
+
+void DecalRenderer::recordPolygons(RenderGraph& graph, FrameResources& frame) const {
+    struct Data {
+        SurfaceTargets targets;
+        BufferHandle vertices;
+    };
+    const BufferHandle vertices =
+        graph.importBuffer(vertices_.name(), vertices_.handle(), vertices_.size());
+    const Data& data = graph.addPass<Data>(
+        "detail polygons", PassKind::Graphics,
+        [&](PassBuilder& b, Data& out) {
+            SurfaceTargets& t = out.targets;
+            t.color = b.colorAttachment(frame.hdr, frame.colorLoad());
+            // Tested against the surface, not written (decals over decals do not fight).
+            t.depth = writeDepth_ ? b.depthAttachment(frame.depth, frame.depthLoad())
+                                  : b.depthRead(frame.depth);
+            t.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
+            t.shadowMaps = b.read(frame.shadowMaps, Access::SampledFragment);
+            t.shadowSampler = frame.shadowSampler;
+            out.vertices = b.read(vertices, Access::VertexBuffer);
+        },
+        [this](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            const SurfaceDescriptors frameSet(res, d.targets);
+            VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), frameSet.shadowMapsWrite()};
+            VkBuffer vb = res.buffer(d.vertices);
+            VkDeviceSize offset = 0;
+            vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+            for (const PolygonDraw& p : polygons_) {
+                p.pipeline->bind(cmd);
+                p.pipeline->push(cmd, writes);
+                p.pipeline->pushConstants(cmd, p.constants);
+                vkCmdDraw(cmd, p.vertexCount, 1, p.firstVertex, 0);
+            }
+        });
+    data.targets.storeInto(frame);
+}
+
+void DecalRenderer::recordProjected(RenderGraph& graph, FrameResources& frame) const {
+    struct Data {
+        ImageHandle color, depth;
+        BufferHandle uniforms;
+    };
+    const Data& data = graph.addPass<Data>(
+        "projected decals", PassKind::Graphics,
+        [&](PassBuilder& b, Data& out) {
+            out.color = b.colorAttachment(frame.hdr, frame.colorLoad());
+            out.depth = b.sample(frame.depth, VK_SHADER_STAGE_FRAGMENT_BIT);
+            out.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
+        },
+        [this](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            const VkDescriptorBufferInfo uniforms{res.buffer(d.uniforms), 0, sizeof(FrameUniforms)};
+            const VkDescriptorImageInfo depth{depthSampler_, res.view(d.depth),
+                                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(1, &depth)};
+            for (const ProjectedDraw& p : projected_) {
+                p.pipeline->bind(cmd);
+                p.pipeline->push(cmd, writes);
+                p.pipeline->pushConstants(cmd, p.constants);
+                vkCmdDraw(cmd, 36, 1, 0, 0);
+            }
+        });
+    frame.hdr = data.color;
+}
+
+} // namespace texel
