@@ -4,6 +4,7 @@
 #include "passes/bump/bump_technique.h"
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
+#include "passes/pattern/pattern_technique.h"
 
 namespace texel {
 namespace {
@@ -33,6 +34,11 @@ const std::vector<TechniqueInfo>& techniques() {
          "height field",
          bumpParams(),
          make<BumpTechnique>},
+        {"pattern",
+         "texture mapping of a decal pattern (solid, dome, box) tiled over the mesh uv, "
+         "Blinn-Phong lit with shadows: the detail-methods scene's texture-mapped surface",
+         patternParams(),
+         make<PatternTechnique>},
     };
     return list;
 }

@@ -1,0 +1,95 @@
+#include "passes/pattern/pattern_technique.h"
+
+#include "engine/core/error.h"
+#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_pass.h"
+#include "shaders/forward/mesh.vert.h"
+#include "shaders/pattern/pattern.frag.h"
+
+#include <algorithm>
+
+namespace texel {
+namespace {
+
+// TEXEL_DECAL_*: the index in decalPatternNames().
+int patternOf(const Material& m) {
+    const std::string& p = m.params.choice("pattern");
+    const auto& names = decalPatternNames();
+    return int(std::find(names.begin(), names.end(), p) - names.begin());
+}
+
+} // namespace
+
+std::vector<ParamDecl> patternParams() {
+    ParamDecl pattern;
+    pattern.name = "pattern";
+    pattern.type = ParamType::Choice;
+    pattern.choices = decalPatternNames();
+    pattern.defaultValue = std::string("dome");
+    pattern.doc = "the decal pattern tiled over uv_scale * uv (as [[decal]] pattern): white where "
+                  "its alpha is 0, the material colour where it is 1";
+    return {pattern};
+}
+
+PatternTechnique::PatternTechnique(Context& ctx, SamplerCache&) : ctx_(ctx) {}
+
+const Pipeline& PatternTechnique::pipelineFor(const Material& material,
+                                              const FrameVariant& variant) const {
+    const int pattern = patternOf(material);
+    std::unique_ptr<Pipeline>& slot = pipelines_[{pattern, variant.shadows}];
+    if (slot) return *slot;
+    GraphicsPipelineDesc desc =
+        surfacePipelineDesc("pattern " + decalPatternNames()[pattern],
+                            {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                             {spirvOf(spv_pattern_pattern_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+                            {}, sizeof(DrawConstants), FrameVariant{.shadows = variant.shadows});
+    desc.specialization.set(0, int32_t(pattern));
+    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
+    return *slot;
+}
+
+void PatternTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                               const FrameVariant& variant) const {
+    for (uint32_t i : draws) {
+        const GpuDraw& draw = scene.draws()[i];
+        if (!draw.mesh->hasUVs)
+            throw InputError("'mesh." + std::to_string(i) +
+                             "': technique 'pattern' draws with the mesh's uv: it has none");
+        pipelineFor(draw.instance->material, variant);
+    }
+}
+
+void PatternTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                              std::span<const uint32_t> draws) const {
+    struct Data {
+        SurfaceTargets targets;
+        std::vector<DrawResources> draws;
+    };
+    std::vector<const Pipeline*> pipelines;
+    for (uint32_t i : draws)
+        pipelines.push_back(&pipelineFor(scene.draws()[i].instance->material, frame.variant));
+    const Data& data = graph.addPass<Data>(
+        "pattern", PassKind::Graphics,
+        [&](PassBuilder& b, Data& out) {
+            out.targets = SurfaceTargets::declare(b, frame);
+            for (uint32_t i : draws) {
+                readMesh(b, frame.scene.draws[i]);
+                out.draws.push_back(frame.scene.draws[i]);
+            }
+        },
+        [&scene, pipelines, indices = std::vector<uint32_t>(draws.begin(), draws.end())](
+            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            const SurfaceDescriptors frameSet(res, d.targets);
+            VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), frameSet.shadowMapsWrite()};
+            for (size_t k = 0; k < indices.size(); ++k) {
+                const GpuDraw& draw = scene.draws()[indices[k]];
+                pipelines[k]->bind(cmd);
+                pipelines[k]->push(cmd, writes);
+                pipelines[k]->pushConstants(cmd, draw.constants);
+                drawMesh(cmd, res, d.draws[k], draw);
+            }
+        });
+    data.targets.storeInto(frame);
+}
+
+} // namespace texel

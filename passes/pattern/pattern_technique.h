@@ -1,0 +1,34 @@
+#pragma once
+// The pattern technique: a decal pattern (solid, dome, box; shaders/decal/patterns.inc)
+// texture-mapped over the mesh's uv, tiled by uv_scale like the height fields. It is the
+// "texture mapping" of the lecture's three ways of simulating surface detail (detail polygons,
+// texture mapping, bump mapping) drawn side by side in the `detail-methods` scene, so the three
+// show one pattern.
+#include "engine/render/pipeline.h"
+#include "passes/technique.h"
+
+#include <map>
+#include <memory>
+#include <utility>
+
+namespace texel {
+
+// Its material parameters: pattern.
+std::vector<ParamDecl> patternParams();
+
+class PatternTechnique : public Technique {
+  public:
+    PatternTechnique(Context& ctx, SamplerCache& samplers);
+    void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                 const FrameVariant& variant) const override;
+    void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                std::span<const uint32_t> draws) const override;
+
+  private:
+    // A pipeline per (pattern, shadows).
+    const Pipeline& pipelineFor(const Material& material, const FrameVariant& variant) const;
+    Context& ctx_;
+    mutable std::map<std::pair<int, bool>, std::unique_ptr<Pipeline>> pipelines_;
+};
+
+} // namespace texel
