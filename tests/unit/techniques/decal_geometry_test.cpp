@@ -1,0 +1,103 @@
+// passes/decal's CPU half: the detail polygons are the target's triangles cut to the outline,
+// so on a plane they lie in it and cover exactly size.x * size.y; the hull outline of a pattern
+// holds its alpha > 0 region and little more; a decal centre off the mesh is an input error
+// naming the key.
+#include "engine/core/error.h"
+#include "engine/mesh/shapes.h"
+#include "passes/decal/decal_geometry.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace texel {
+namespace {
+
+double area(const std::vector<Vertex>& tris, const glm::mat4& model) {
+    double sum = 0;
+    for (size_t i = 0; i + 2 < tris.size(); i += 3) {
+        const glm::vec3 a = glm::vec3(model * glm::vec4(tris[i].position, 1));
+        const glm::vec3 b = glm::vec3(model * glm::vec4(tris[i + 1].position, 1));
+        const glm::vec3 c = glm::vec3(model * glm::vec4(tris[i + 2].position, 1));
+        sum += 0.5 * glm::length(glm::cross(b - a, c - a));
+    }
+    return sum;
+}
+
+TEST(DecalGeometry, QuadOnAPlaneCoversItsSizeInThePlane) {
+    const Mesh plane = makePlane(2.0f, 4);
+    const glm::mat4 model = glm::scale(glm::mat4(1.0f), glm::vec3(1.5f, 1.0f, 1.5f));
+    Decal d;
+    d.pattern = "solid";
+    d.outline = Decal::Outline::Quad;
+    d.uv = {0.4f, 0.55f};
+    d.size = {1.2f, 0.7f};
+    d.rotate = 30;
+    d.depth = 0.5f;
+    const DecalFrame f = placeDecal(d, plane, model, "decal.0");
+    EXPECT_NEAR(f.center.x, 3 * (0.4 - 0.5), 1e-5);
+    EXPECT_NEAR(f.center.z, 3 * (0.55 - 0.5), 1e-5);
+    EXPECT_NEAR(f.n.y, 1.0, 1e-6);
+    const std::vector<Vertex> tris = detailPolygons(f, decalOutline(d), plane, model);
+    ASSERT_FALSE(tris.empty());
+    EXPECT_NEAR(area(tris, model), 1.2 * 0.7, 1e-4);
+    for (const Vertex& v : tris) {
+        EXPECT_EQ(v.position.y, 0.0f); // in the plane, not above it
+        EXPECT_GE(v.uv.x, -1e-5f);
+        EXPECT_LE(v.uv.x, 1 + 1e-5f);
+        EXPECT_GE(v.uv.y, -1e-5f);
+        EXPECT_LE(v.uv.y, 1 + 1e-5f);
+    }
+}
+
+TEST(DecalGeometry, HullHoldsTheDomeAndLittleMore) {
+    Decal d;
+    d.pattern = "dome";
+    const std::vector<glm::vec2> hull = decalOutline(d);
+    ASSERT_GE(hull.size(), 8u);
+    double a = 0;
+    for (size_t i = 0; i < hull.size(); ++i) {
+        const glm::vec2 p = hull[i], q = hull[(i + 1) % hull.size()];
+        a += 0.5 * (p.x * q.y - p.y * q.x); // counter-clockwise: positive
+        EXPECT_LE(glm::length(p - glm::vec2(0.5f)), 0.5f + 1.5f / 64.0f);
+    }
+    const double circle = 3.14159265358979 * 0.25;
+    std::printf("[ measured ] dome hull: %zu vertices, area %.4f (circle %.4f)\n", hull.size(), a,
+                circle);
+    EXPECT_GT(a, circle);
+    EXPECT_LT(a, circle * 1.1);
+    d.outline = Decal::Outline::Quad;
+    d.pattern = "box"; // alpha > 0 on (0.2, 0.8)^2
+    const std::vector<glm::vec2> quad = decalOutline(d);
+    ASSERT_EQ(quad.size(), 4u);
+    EXPECT_NEAR(quad[0].x, 0.1875, 1e-6); // the 64-grid cell holding 0.2
+    EXPECT_NEAR(quad[2].x, 0.8125, 1e-6);
+}
+
+TEST(DecalGeometry, CentreOffTheMeshNamesTheKey) {
+    const Mesh plane = makePlane();
+    Decal d;
+    d.uv = {1.5f, 0.5f};
+    try {
+        placeDecal(d, plane, glm::mat4(1.0f), "decal.3");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("'decal.3.uv'"), std::string::npos) << e.what();
+    }
+}
+
+TEST(DecalGeometry, PositionFindsTheClosestPointAndNormal) {
+    const Mesh sphere = makeSphere(1.0f, 64, 32);
+    Decal d;
+    d.hasPosition = true;
+    d.position = {0.0f, 0.0f, 3.0f}; // in front: the closest point is (0, 0, 1)
+    const DecalFrame f = placeDecal(d, sphere, glm::mat4(1.0f), "decal.0");
+    EXPECT_NEAR(f.center.z, 1.0, 1e-3);
+    EXPECT_NEAR(f.n.z, 1.0, 1e-3);
+    EXPECT_NEAR(glm::dot(f.t, f.n), 0.0, 1e-5);
+    EXPECT_NEAR(glm::dot(f.b, f.n), 0.0, 1e-5);
+}
+
+} // namespace
+} // namespace texel
