@@ -415,7 +415,156 @@ height = 360
 background = [0.04, 0.04, 0.06]
 )";
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 9> scenes{{
+// The lecture's three ways of simulating surface detail ("模拟物体表面细节": 表面细节多边形,
+// 纹理映射, 法向扰动法) with one pattern, a dome per tile of 3 x 3 on three upright panels: detail
+// polygons (nine dome decals cut out of the left panel), texture mapping (technique "pattern",
+// middle) and bump mapping (technique "bump", height "dome", right); plus a projected decal
+// (a box projected onto the depth buffer) across the floor and the foot of the middle panel.
+// A low sun from the left casts shadows and rakes the bumps.
+constexpr std::string_view detailMethodsScene = R"(name = "detail-methods"
+
+[camera]
+position = [0.0, 1.6, 4.6]
+target = [0.0, 0.55, 0.0]
+fov = 40
+
+[[light]]
+type = "directional"
+direction = [0.8, -0.6, -0.5]
+color = [1.0, 0.96, 0.9]
+intensity = 1.1
+shadow = true
+
+[[light]]
+type = "point"
+position = [-1.0, 2.5, 3.0]
+color = [0.55, 0.65, 1.0]
+intensity = 1.2
+
+[[mesh]]
+shape = "plane"
+scale = [3.5, 1.0, 2.0]
+[mesh.material]
+texture = "checker"
+uv_scale = [7.0, 4.0]
+color = [0.75, 0.75, 0.75]
+specular = 0.05
+
+[[mesh]]
+shape = "plane"
+translate = [-1.35, 0.7, 0.0]
+rotate = [90.0, 12.0, 0.0]
+scale = [0.6, 1.0, 0.6]
+[mesh.material]
+texture = "white"
+color = [0.9, 0.9, 0.9]
+specular = 0.2
+
+[[mesh]]
+shape = "plane"
+translate = [0.0, 0.7, -0.15]
+rotate = [90.0, 0.0, 0.0]
+scale = [0.6, 1.0, 0.6]
+[mesh.material]
+technique = "pattern"
+pattern = "dome"
+uv_scale = [3.0, 3.0]
+color = [0.8, 0.2, 0.1]
+specular = 0.2
+
+[[mesh]]
+shape = "plane"
+translate = [1.35, 0.7, 0.0]
+rotate = [90.0, -12.0, 0.0]
+scale = [0.6, 1.0, 0.6]
+[mesh.material]
+technique = "bump"
+texture = "white"
+color = [0.9, 0.9, 0.9]
+uv_scale = [3.0, 3.0]
+height = "dome"
+height_scale = 0.12
+specular = 0.2
+
+[[decal]]
+mesh = 1
+uv = [0.1667, 0.1667]
+size = [0.4, 0.4]
+pattern = "dome"
+color = [0.8, 0.2, 0.1]
+
+[[decal]]
+mesh = 1
+uv = [0.5000, 0.1667]
+size = [0.4, 0.4]
+pattern = "dome"
+color = [0.8, 0.2, 0.1]
+
+[[decal]]
+mesh = 1
+uv = [0.8333, 0.1667]
+size = [0.4, 0.4]
+pattern = "dome"
+color = [0.8, 0.2, 0.1]
+
+[[decal]]
+mesh = 1
+uv = [0.1667, 0.5000]
+size = [0.4, 0.4]
+pattern = "dome"
+color = [0.8, 0.2, 0.1]
+
+[[decal]]
+mesh = 1
+uv = [0.5000, 0.5000]
+size = [0.4, 0.4]
+pattern = "dome"
+color = [0.8, 0.2, 0.1]
+
+[[decal]]
+mesh = 1
+uv = [0.8333, 0.5000]
+size = [0.4, 0.4]
+pattern = "dome"
+color = [0.8, 0.2, 0.1]
+
+[[decal]]
+mesh = 1
+uv = [0.1667, 0.8333]
+size = [0.4, 0.4]
+pattern = "dome"
+color = [0.8, 0.2, 0.1]
+
+[[decal]]
+mesh = 1
+uv = [0.5000, 0.8333]
+size = [0.4, 0.4]
+pattern = "dome"
+color = [0.8, 0.2, 0.1]
+
+[[decal]]
+mesh = 1
+uv = [0.8333, 0.8333]
+size = [0.4, 0.4]
+pattern = "dome"
+color = [0.8, 0.2, 0.1]
+
+[[decal]]
+mesh = 0
+kind = "projected"
+position = [0.0, 0.0, 0.15]
+size = [2.2, 1.3]
+depth = 0.9
+pattern = "dome"
+color = [0.15, 0.35, 1.0]
+
+[output]
+width = 640
+height = 360
+background = [0.04, 0.04, 0.06]
+)";
+
+constexpr std::array<std::pair<std::string_view, std::string_view>, 10> scenes{{
     {"default", defaultScene},
     {"quad", quadScene},
     {"sphere", sphereScene},
@@ -425,6 +574,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 9> scenes{{
     {"filter-plane", filterPlaneScene},
     {"compose", composeScene},
     {"bump", bumpScene},
+    {"detail-methods", detailMethodsScene},
 }};
 
 } // namespace
