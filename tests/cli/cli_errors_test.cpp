@@ -108,6 +108,31 @@ TEST_F(CliErrors, BumpOnObjWithoutUv) {
     expectInputError(scene.string(), "'mesh.0': technique 'bump' needs the mesh's uv");
 }
 
+// Decals (docs/scene.md "[[decal]]"): the key at fault is named, for the loader's checks and for
+// placing the decal on its mesh (which needs the mesh).
+TEST_F(CliErrors, DecalUnknownMesh) {
+    expectInputError("detail-methods --set decal.0.mesh=9", "'decal.0.mesh' names no mesh: 9");
+}
+
+TEST_F(CliErrors, DecalZeroSize) {
+    expectInputError("detail-methods --set decal.1.size=[0.5,0]", "'decal.1.size'");
+}
+
+TEST_F(CliErrors, DecalNonFiniteRotation) {
+    expectInputError("detail-methods --set decal.0.rotate=nan", "'decal.0.rotate'");
+}
+
+TEST_F(CliErrors, DecalUvOffTheMesh) {
+    expectInputError("detail-methods --set decal.0.uv=[1.5,0.5]", "'decal.0.uv'");
+}
+
+TEST_F(CliErrors, DecalWithoutMesh) {
+    const fs::path scene = write("decal.toml", "[[mesh]]\nshape = \"plane\"\n[[decal]]\n"
+                                               "size = [0.5, 0.5]\n[output]\nwidth = 32\n"
+                                               "height = 32\n");
+    expectInputError(scene.string(), "'decal.0' needs 'mesh'");
+}
+
 // A FIFO where a texture should be is refused at once (it used to block the decoder forever).
 TEST_F(CliErrors, FifoAsTexture) {
     const fs::path fifo = dir / "pipe.png";
