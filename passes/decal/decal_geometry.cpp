@@ -118,20 +118,6 @@ template <class F> std::vector<ClipVertex> clip(const std::vector<ClipVertex>& i
 
 } // namespace
 
-glm::mat4 DecalFrame::worldToBox() const {
-    // Rows (s, t, d / depth, 1) of the affine map; glm is column-major: m[column][row].
-    glm::mat4 m(0.0f);
-    const glm::vec3 rows[3] = {t / size.x, b / size.y, n / depth};
-    const float offsets[3] = {0.5f, 0.5f, 0.0f};
-    for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c)
-            m[c][r] = rows[r][c];
-        m[3][r] = offsets[r] - glm::dot(rows[r], center);
-    }
-    m[3][3] = 1.0f;
-    return m;
-}
-
 float decalPatternAlpha(const std::string& pattern, glm::vec2 st) {
     if (st.x < 0 || st.x > 1 || st.y < 0 || st.y > 1) return 0;
     if (pattern == "dome") {

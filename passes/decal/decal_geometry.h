@@ -30,8 +30,6 @@ struct DecalFrame {
         const glm::vec3 q = p - center;
         return {glm::dot(q, t) / size.x + 0.5f, glm::dot(q, b) / size.y + 0.5f, glm::dot(q, n)};
     }
-    // World -> the unit box [0, 1]^2 x [-1/2, 1/2] (s, t, d / depth): the projected decal's.
-    glm::mat4 worldToBox() const;
 };
 
 // The pattern's alpha at (s, t) (shaders/decal/patterns.inc has the same formulas):

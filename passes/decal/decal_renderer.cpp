@@ -24,7 +24,10 @@ glm::mat4 boxToWorld(const DecalFrame& f) {
     glm::mat4 m(1.0f);
     m[0] = glm::vec4(f.t * f.size.x, 0.0f);
     m[1] = glm::vec4(f.b * f.size.y, 0.0f);
-    m[2] = glm::vec4(f.n * f.depth, 0.0f);
+    // Right-handed whatever the mesh's tangent sign (B = w N x T): the box is symmetric in d,
+    // so d may run along -N, and its faces keep the winding the pipeline culls by.
+    const float hand = glm::dot(glm::cross(f.t, f.b), f.n) < 0 ? -1.0f : 1.0f;
+    m[2] = glm::vec4(hand * f.n * f.depth, 0.0f);
     m[3] = glm::vec4(f.center - 0.5f * glm::vec3(m[0] + m[1]), 1.0f);
     return m;
 }

@@ -8,7 +8,8 @@
 
 layout(location = 0) flat out mat4 clipToBox;
 
-// 12 triangles of the unit cube, corners as bits (x = bit 0, y = bit 1, z = bit 2).
+// 12 triangles of the unit cube, corners as bits (x = bit 0, y = bit 1, z = bit 2), front faces
+// outside (in the pipeline's sense, through the y-flipped projection) for a right-handed box.
 const int kCorners[36] = int[](0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3,
                                6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5);
 

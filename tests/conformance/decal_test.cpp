@@ -345,13 +345,24 @@ ProjectedStats checkProjected(Context& ctx, Allocator& allocator, const std::str
 }
 
 TEST_F(Decals, ProjectedBoxMatchesTheCpuProjectionOnAPlane) {
-    for (double elevation : {50.0, 12.0}) {
-        const Camera cam = orbit(elevation, 3.2);
-        const Frame f = planeFrame({0.55, 0.4}, {1.2, 0.8}, -30, 0.6);
-        const std::string name = "decal_projected_plane_" + std::to_string(int(elevation));
-        const ProjectedStats s =
-            checkProjected(ctx(), allocator(), name, cam, Surface{}, f,
-                           "uv = [0.55, 0.4]\nsize = [1.2, 0.8]\nrotate = -30\ndepth = 0.6");
+    struct Case {
+        double elevation;
+        glm::dvec2 uv, size;
+        double rotate, depth;
+    };
+    // The last one holds the camera (a box's far faces are what it draws).
+    for (const Case& c : {Case{50, {0.55, 0.4}, {1.2, 0.8}, -30, 0.6},
+                          Case{12, {0.55, 0.4}, {1.2, 0.8}, -30, 0.6},
+                          Case{50, {0.55, 0.4}, {1.0, 5.0}, 0, 8.0}}) {
+        const Camera cam = orbit(c.elevation, 3.2);
+        const Frame f = planeFrame(c.uv, c.size, c.rotate, c.depth);
+        const std::string name = "decal_projected_plane_" + std::to_string(int(c.elevation)) +
+                                 "_depth" + std::to_string(int(c.depth * 10));
+        auto num = [](double v) { return std::to_string(v); };
+        const ProjectedStats s = checkProjected(
+            ctx(), allocator(), name, cam, Surface{}, f,
+            "uv = [" + num(c.uv.x) + ", " + num(c.uv.y) + "]\nsize = [" + num(c.size.x) + ", " +
+                num(c.size.y) + "]\nrotate = " + num(c.rotate) + "\ndepth = " + num(c.depth));
         EXPECT_GT(s.inside, 100) << name;
         EXPECT_EQ(s.missing, 0) << name;
         EXPECT_EQ(s.touchedOutside, 0) << name;
