@@ -351,9 +351,9 @@ TEST_F(Decals, ProjectedBoxMatchesTheCpuProjectionOnAPlane) {
         double rotate, depth;
     };
     // The last one holds the camera (a box's far faces are what it draws).
-    for (const Case& c : {Case{50, {0.55, 0.4}, {1.2, 0.8}, -30, 0.6},
-                          Case{12, {0.55, 0.4}, {1.2, 0.8}, -30, 0.6},
-                          Case{50, {0.55, 0.4}, {1.0, 5.0}, 0, 8.0}}) {
+    for (const Case& c :
+         {Case{50, {0.55, 0.4}, {1.2, 0.8}, -30, 0.6}, Case{12, {0.55, 0.4}, {1.2, 0.8}, -30, 0.6},
+          Case{50, {0.55, 0.4}, {1.0, 5.0}, 0, 8.0}}) {
         const Camera cam = orbit(c.elevation, 3.2);
         const Frame f = planeFrame(c.uv, c.size, c.rotate, c.depth);
         const std::string name = "decal_projected_plane_" + std::to_string(int(c.elevation)) +
