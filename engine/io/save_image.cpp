@@ -2,16 +2,15 @@
 
 #include "engine/core/error.h"
 #include "engine/io/convert.h"
+#include "engine/io/output_files.h"
 #include "engine/io/quiet_stderr.h"
 
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 
 namespace texel {
 namespace {
@@ -22,26 +21,6 @@ std::string oneLine(std::string s) {
     std::replace(s.begin(), s.end(), '\n', ' ');
     return s.empty() ? "unknown error" : s;
 }
-
-// Unique among threads and processes writing into the same folder.
-fs::path temporaryName(const fs::path& target) {
-    static std::atomic<unsigned> counter{0};
-    std::string name = "." + target.filename().string() + ".tmp" + std::to_string(::getpid()) +
-                       "_" + std::to_string(counter++);
-    return target.parent_path() / name;
-}
-
-// Removes the temporary file unless released; keeps failure paths from leaking it.
-struct TempFile {
-    fs::path path;
-    bool keep = false;
-    ~TempFile() {
-        if (!keep) {
-            std::error_code ec;
-            fs::remove(path, ec);
-        }
-    }
-};
 
 void write(const fs::path& tmp, const fs::path& target, const char* format, const ImageData& img,
            OIIO::TypeDesc fileType) {
@@ -78,44 +57,55 @@ void write(const fs::path& tmp, const fs::path& target, const char* format, cons
                                       "back whole (disk full or file-size limit?)");
 }
 
-} // namespace
-
-void saveImage(const fs::path& path, const ImageData& image) {
+std::string lowerExtension(const fs::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return std::tolower(c); });
-    if (ext != ".png" && ext != ".exr")
-        throw InputError(path.string() + ": cannot save images as '" + ext +
-                         "' (supported: .png .exr)");
+    return ext;
+}
+
+void checkImageOutput(const fs::path& path, const ImageData& image) {
+    checkImageOutputPath(path);
     if (image.empty())
         throw InputError(path.string() + ": cannot save an image of zero size (" +
                          std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
     checkImage(image, path.string().c_str());
+}
 
-    std::error_code ec;
-    if (!path.parent_path().empty()) {
-        fs::create_directories(path.parent_path(), ec);
-        if (ec) throw Error(path.string() + ": cannot create folder: " + ec.message());
-    }
+} // namespace
 
-    TempFile tmp{temporaryName(path)};
+void saveImage(OutputBatch& batch, const fs::path& path, const ImageData& image) {
+    checkImageOutput(path, image);
+    const fs::path tmp = batch.stage(path);
+    const std::string ext = lowerExtension(path);
     if (ext == ".png") {
         if (image.type == PixelType::U8)
-            write(tmp.path, path, "png", image, OIIO::TypeDesc::UINT8);
+            write(tmp, path, "png", image, OIIO::TypeDesc::UINT8);
         else
-            write(tmp.path, path, "png", convert(image, PixelType::U8, image.colorSpace),
+            write(tmp, path, "png", convert(image, PixelType::U8, image.colorSpace),
                   OIIO::TypeDesc::UINT8);
     } else {
         if (image.type == PixelType::U8)
-            write(tmp.path, path, "openexr", convert(image, PixelType::F16, ColorSpace::Linear),
+            write(tmp, path, "openexr", convert(image, PixelType::F16, ColorSpace::Linear),
                   OIIO::TypeDesc::HALF);
         else
-            write(tmp.path, path, "openexr", image,
+            write(tmp, path, "openexr", image,
                   image.type == PixelType::F16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
     }
-    fs::rename(tmp.path, path, ec);
-    if (ec) throw Error(path.string() + ": cannot replace file: " + ec.message());
-    tmp.keep = true;
+}
+
+void saveImage(const fs::path& path, const ImageData& image) {
+    OutputBatch batch;
+    saveImage(batch, path, image);
+    batch.commit();
+}
+
+void checkImageOutputPath(const fs::path& path) {
+    const std::string ext = lowerExtension(path);
+    if (ext != ".png" && ext != ".exr")
+        throw InputError(path.string() + ": cannot save images as '" + ext +
+                         "' (supported: .png .exr)");
+    checkOutputPath(path);
 }
 
 } // namespace texel

@@ -14,8 +14,9 @@ struct ToolRun {
     std::string stderrText;
 };
 
-inline ToolRun runTexelRender(const std::string& args) {
-    const std::string command = std::string(TEXEL_RENDER_EXE) + " " + args + " 2>&1 >/dev/null";
+// Runs a shell command, capturing its stderr.
+inline ToolRun runShell(const std::string& shellCommand) {
+    const std::string command = shellCommand + " 2>&1 >/dev/null";
     FILE* pipe = popen(command.c_str(), "r");
     std::string text;
     std::array<char, 512> buf;
@@ -23,6 +24,17 @@ inline ToolRun runTexelRender(const std::string& args) {
         text.append(buf.data(), n);
     const int status = pclose(pipe);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
+
+inline ToolRun runTexelRender(const std::string& args) {
+    return runShell(std::string(TEXEL_RENDER_EXE) + " " + args);
+}
+
+// texel-render under a file-size limit of `kib` KiB with SIGXFSZ ignored, so writes past it fail
+// with EFBIG as on a full disk (`args` must not hold single quotes).
+inline ToolRun runTexelRenderWithFileSizeLimit(unsigned kib, const std::string& args) {
+    return runShell("bash -c 'trap \"\" XFSZ; ulimit -f " + std::to_string(kib) + "; exec " +
+                    TEXEL_RENDER_EXE + " " + args + "'");
 }
 
 inline size_t lineCount(const std::string& s) {

@@ -106,22 +106,37 @@ int run(const MipLayoutCommand& cmd) {
     if (outExt != ".png" && outExt != ".exr")
         throw InputError("output '" + cmd.output + "': use .png or .exr");
     const bool floatInput = isFloatFile(cmd.input);
+    auto levelPath = [&](size_t m) {
+        char file[32];
+        std::snprintf(file, sizeof file, "level_%02zu.%s", m, floatInput ? "exr" : "png");
+        return fs::path(cmd.levelsDir) / file;
+    };
+    // Every destination is checked before any work; the files are written all or none.
+    checkImageOutputPath(cmd.output);
+    if (!cmd.levelsDir.empty()) {
+        std::error_code ec;
+        if (fs::exists(cmd.levelsDir, ec) && !fs::is_directory(cmd.levelsDir, ec))
+            throw InputError("--levels " + cmd.levelsDir + ": is not a folder");
+        checkOutputPath(levelPath(0));
+    }
     LoadOptions load;
     load.type = floatInput ? PixelType::F32 : PixelType::U8;
     load.colorSpace = floatInput ? ColorSpace::Linear : ColorSpace::SRGB;
     load.channels = 4;
     const ImageData level0 = loadImage(cmd.input, load);
+    if (!cmd.levelsDir.empty())
+        for (uint32_t m = 0, size = std::max(level0.width, level0.height); size; ++m, size /= 2)
+            checkOutputPath(levelPath(m));
 
     const std::vector<ImageData> levels = generateLevels(cmd, level0, floatInput);
     ImageData layout = cmd.style == "pyramid" ? pyramidLayout(levels) : williamsLayout(levels);
     if (floatInput && outExt == ".png") layout.colorSpace = ColorSpace::SRGB; // display encode
+    OutputBatch outputs;
     if (!cmd.levelsDir.empty())
-        for (size_t m = 0; m < levels.size(); ++m) {
-            char file[32];
-            std::snprintf(file, sizeof file, "level_%02zu.%s", m, floatInput ? "exr" : "png");
-            saveImage(fs::path(cmd.levelsDir) / file, levels[m]);
-        }
-    saveImage(cmd.output, layout);
+        for (size_t m = 0; m < levels.size(); ++m)
+            saveImage(outputs, levelPath(m), levels[m]);
+    saveImage(outputs, cmd.output, layout);
+    outputs.commit();
     std::printf("mip-layout: %u levels of %ux%u (%s, %s) -> %s\n", unsigned(levels.size()),
                 level0.width, level0.height, cmd.filter.c_str(), cmd.style.c_str(),
                 cmd.output.c_str());

@@ -7,7 +7,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 namespace texel {
 namespace {
@@ -17,17 +16,6 @@ bool hasExtension(const std::string& path, const char* ext) {
     for (char& c : e)
         c = char(std::tolower(static_cast<unsigned char>(c)));
     return e == ext;
-}
-
-// Written whole or not at all, like the images.
-void writeTextFile(const std::string& path, const std::string& text) {
-    const std::filesystem::path target(path), temp = target.string() + ".tmp";
-    {
-        std::ofstream out(temp, std::ios::binary);
-        out << text;
-        if (!out) throw InputError(path + ": cannot write");
-    }
-    std::filesystem::rename(temp, target);
 }
 
 void printTimings(const std::vector<PassTiming>& timings, const std::string& device) {
@@ -57,6 +45,14 @@ int runRender(const RenderCommand& cmd) {
     const bool exr = hasExtension(cmd.output, ".exr");
     if (!exr && !hasExtension(cmd.output, ".png"))
         throw InputError("-o " + cmd.output + ": output must end in .png or .exr");
+    // Every destination is checked before any work, and the files are written all or none.
+    checkImageOutputPath(cmd.output);
+    if (!cmd.graphvizFile.empty()) {
+        checkOutputPath(cmd.graphvizFile);
+        if (std::filesystem::path(cmd.graphvizFile).lexically_normal() ==
+            std::filesystem::path(cmd.output).lexically_normal())
+            throw InputError("--graphviz " + cmd.graphvizFile + ": the same file as -o");
+    }
 
     // All user input is checked before the (slow) device is created.
     Scene scene = loadScene(cmd.scene, cmd.overrides);
@@ -79,10 +75,12 @@ int runRender(const RenderCommand& cmd) {
         if (request.timings) renderer.render();
         result = renderer.render(request);
     }
-    saveImage(cmd.output, exr ? result.hdr : result.display);
+    OutputBatch outputs;
+    saveImage(outputs, cmd.output, exr ? result.hdr : result.display);
+    if (!cmd.graphvizFile.empty()) stageTextFile(outputs, cmd.graphvizFile, result.graphDot);
+    outputs.commit();
 
     if (cmd.dumpGraph) std::printf("%s\n", result.graphDump.c_str());
-    if (!cmd.graphvizFile.empty()) writeTextFile(cmd.graphvizFile, result.graphDot);
     if (cmd.timings || cmd.exactTimings) printTimings(result.timings, ctx.deviceName());
     if (cmd.validate && ctx.validationLog().anyProblems()) {
         std::fprintf(

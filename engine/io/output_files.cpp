@@ -1,0 +1,130 @@
+#include "engine/io/output_files.h"
+
+#include "engine/core/error.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <system_error>
+
+namespace texel {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path folderOf(const fs::path& path) {
+    return path.parent_path().empty() ? fs::path(".") : path.parent_path();
+}
+
+// The permissions a file created by open(2) would get; mkstemp makes 0600.
+mode_t defaultFileMode() {
+    static const mode_t mode = [] {
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        return mode_t(0666 & ~mask);
+    }();
+    return mode;
+}
+
+} // namespace
+
+void checkOutputPath(const fs::path& path) {
+    if (path.empty()) throw InputError("an output path is empty");
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (fs::is_directory(st))
+        throw InputError(path.string() + ": is a directory, not a file that can be written");
+    if (fs::exists(st) && !fs::is_regular_file(st))
+        throw InputError(path.string() +
+                         ": is not a regular file (a FIFO, device or socket); only regular "
+                         "files are replaced");
+    // The folder, or the nearest ancestor that exists when folders are to be created.
+    fs::path folder = folderOf(path);
+    while (!fs::exists(folder, ec) && folder.has_parent_path() && folder.parent_path() != folder)
+        folder = folder.parent_path();
+    if (!fs::exists(folder, ec)) folder = ".";
+    if (!fs::is_directory(folder, ec))
+        throw InputError(path.string() + ": " + folder.string() + " is not a folder");
+    if (::access(folder.c_str(), W_OK | X_OK) != 0)
+        throw InputError(path.string() + ": cannot write in folder " + folder.string() + ": " +
+                         std::strerror(errno));
+}
+
+OutputBatch::~OutputBatch() {
+    if (committed_) return;
+    std::error_code ec;
+    for (const Staged& s : staged_)
+        fs::remove(s.temp, ec);
+    for (auto f = createdFolders_.rbegin(); f != createdFolders_.rend(); ++f)
+        fs::remove(*f, ec); // only while empty
+}
+
+fs::path OutputBatch::stage(const fs::path& target) {
+    checkOutputPath(target);
+    for (const Staged& s : staged_)
+        if (s.target == target) throw InputError(target.string() + ": written twice in one run");
+
+    // Create the missing folders top-down, remembering them for the destructor.
+    std::vector<fs::path> missing;
+    std::error_code ec;
+    for (fs::path f = folderOf(target); !f.empty() && !fs::exists(f, ec); f = f.parent_path()) {
+        missing.push_back(f);
+        if (!f.has_parent_path() || f.parent_path() == f) break;
+    }
+    for (auto f = missing.rbegin(); f != missing.rend(); ++f) {
+        if (!fs::create_directory(*f, ec) && ec)
+            throw Error(target.string() + ": cannot create folder " + f->string() + ": " +
+                        ec.message());
+        createdFolders_.push_back(*f);
+    }
+
+    // mkstemp creates the name exclusively: unique among threads, processes and leftovers.
+    std::string name =
+        (folderOf(target) / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0)
+        throw Error(target.string() + ": cannot create a temporary file beside it: " +
+                    std::strerror(errno));
+    ::fchmod(fd, defaultFileMode());
+    ::close(fd);
+    staged_.push_back({target, name});
+    return name;
+}
+
+void OutputBatch::commit() {
+    // Again, just before: a target may have changed while the run was working.
+    for (const Staged& s : staged_)
+        checkOutputPath(s.target);
+    for (const Staged& s : staged_) {
+        std::error_code ec;
+        fs::rename(s.temp, s.target, ec);
+        if (ec) throw Error(s.target.string() + ": cannot replace file: " + ec.message());
+    }
+    committed_ = true;
+}
+
+void stageTextFile(OutputBatch& batch, const fs::path& target, const std::string& text) {
+    const fs::path temp = batch.stage(target);
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    if (fd < 0) throw Error(target.string() + ": cannot write: " + std::strerror(errno));
+    size_t done = 0;
+    int error = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            error = n < 0 ? errno : ENOSPC;
+            break;
+        }
+        done += size_t(n);
+    }
+    if (::close(fd) != 0 && !error) error = errno;
+    if (error)
+        throw Error(target.string() + ": cannot write: " + std::strerror(error) +
+                    " (disk full or file-size limit?)");
+}
+
+} // namespace texel

@@ -1,0 +1,159 @@
+// The output contract of texel-render and its mip-layout command: a run writes all its files
+// (-o, --graphviz, --levels) or none of them; a failure leaves every output path as it was
+// (absent, or byte-identical to before) and no temporary behind; only regular files are
+// replaced. Runs the real binary, under a file-size limit where a write must fail part-way.
+#include "engine/core/image_data.h"
+#include "engine/io/save_image.h"
+
+#include "tests/cli/tool_run.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using texel::test::lineCount;
+using texel::test::runTexelRender;
+using texel::test::runTexelRenderWithFileSizeLimit;
+using texel::test::ToolRun;
+
+class CliOutputs : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir = fs::temp_directory_path() /
+              ("texel_outputs_" + std::to_string(::getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir);
+        out = dir / "out.png";
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    static std::string contents(const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        return {std::istreambuf_iterator<char>(in), {}};
+    }
+    fs::path writeFile(const std::string& name, const std::string& text) {
+        std::ofstream(dir / name, std::ios::binary) << text;
+        return dir / name;
+    }
+    // A 64x64 noise PNG: its layout (4x the pixels, incompressible) is far larger than it.
+    fs::path noisePng() {
+        auto img = texel::ImageData::make(64, 64, 4, texel::PixelType::U8, texel::ColorSpace::SRGB);
+        std::mt19937 rng(5);
+        for (std::byte& b : img.bytes)
+            b = std::byte(rng());
+        texel::saveImage(dir / "in.png", img);
+        return dir / "in.png";
+    }
+    // Nothing in `dir` but `expected` (no temporary, no partial file).
+    void expectOnly(std::initializer_list<std::string> expected) {
+        for (const auto& e : fs::directory_iterator(dir)) {
+            const std::string name = e.path().filename().string();
+            EXPECT_NE(std::find(expected.begin(), expected.end(), name), expected.end())
+                << "left behind: " << e.path();
+        }
+    }
+    static void expectFailure(const ToolRun& r, int code, const std::string& mention) {
+        std::printf("[ stderr   ] %s", r.stderrText.c_str());
+        EXPECT_EQ(r.exitCode, code) << r.stderrText;
+        EXPECT_EQ(lineCount(r.stderrText), 1u) << r.stderrText;
+        EXPECT_NE(r.stderrText.find(mention), std::string::npos) << "should name " << mention;
+    }
+
+    fs::path dir, out;
+};
+
+// A bad --graphviz destination is found before anything is written: -o keeps its old file.
+TEST_F(CliOutputs, BadGraphvizPathKeepsOutput) {
+    writeFile("out.png", "previous");
+    writeFile("plain", "a file, not a folder");
+    expectFailure(runTexelRender("quad --width 32 --height 32 -o " + out.string() +
+                                 " --graphviz " + (dir / "plain" / "g.dot").string()),
+                  2, "is not a folder");
+    EXPECT_EQ(contents(out), "previous");
+    expectOnly({"out.png", "plain"});
+}
+
+// A FIFO, a directory or a device at an output path is an input error, never replaced.
+TEST_F(CliOutputs, NonRegularOutputIsInputError) {
+    ASSERT_EQ(::mkfifo(out.c_str(), 0600), 0);
+    expectFailure(runTexelRender("quad --width 32 --height 32 -o " + out.string()), 2,
+                  "not a regular file");
+    EXPECT_TRUE(fs::is_fifo(out));
+    fs::remove(out);
+
+    fs::create_directory(out);
+    expectFailure(runTexelRender("quad --width 32 --height 32 -o " + out.string()), 2,
+                  "is a directory");
+    EXPECT_TRUE(fs::is_directory(out));
+
+    expectFailure(runTexelRender("quad --width 32 --height 32 -o " + (dir / "o.png").string() +
+                                 " --graphviz /dev/null"),
+                  2, "/dev/null");
+    EXPECT_TRUE(fs::is_character_file("/dev/null"));
+    expectOnly({"out.png"});
+}
+
+// A file-size limit (as a full disk) makes the PNG write fail part-way: exit 1 naming the file,
+// the old file intact, --graphviz not written either, no temporary left.
+TEST_F(CliOutputs, FileSizeLimitKeepsOldFiles) {
+    writeFile("out.png", "previous");
+    const fs::path dot = dir / "graph.dot";
+    expectFailure(runTexelRenderWithFileSizeLimit(
+                      8, "default --width 400 --height 300 -o " + out.string() + " --graphviz " +
+                             dot.string()),
+                  1, out.string());
+    EXPECT_EQ(contents(out), "previous");
+    EXPECT_FALSE(fs::exists(dot));
+    expectOnly({"out.png"});
+}
+
+// mip-layout: a failing -o leaves no --levels files, before the work (a FIFO) and part-way
+// through the writes (the layout past the file-size limit, after the levels were written).
+TEST_F(CliOutputs, MipLayoutFailingOutputWritesNoLevels) {
+    const fs::path in = noisePng();
+    const fs::path levels = dir / "levels";
+    ASSERT_EQ(::mkfifo(out.c_str(), 0600), 0);
+    expectFailure(runTexelRender("mip-layout " + in.string() + " --levels " + levels.string() +
+                                 " -o " + out.string()),
+                  2, "not a regular file");
+    EXPECT_FALSE(fs::exists(levels));
+    fs::remove(out);
+
+    writeFile("out.png", "previous");
+    // level_00 (~17 KiB) fits in 24 KiB, the 128x128 layout does not.
+    expectFailure(runTexelRenderWithFileSizeLimit(24, "mip-layout " + in.string() + " --levels " +
+                                                          levels.string() + " -o " +
+                                                          out.string()),
+                  1, out.string());
+    EXPECT_EQ(contents(out), "previous");
+    EXPECT_FALSE(fs::exists(levels)) << "the levels folder this run created is removed";
+    expectOnly({"out.png", "in.png"});
+}
+
+// The good path writes every file, with the permissions of a newly created file (not mkstemp's
+// 0600).
+TEST_F(CliOutputs, AllFilesWrittenOnSuccess) {
+    const fs::path dot = dir / "graph.dot";
+    const ToolRun r = runTexelRender("quad --width 32 --height 32 -o " + out.string() +
+                                     " --graphviz " + dot.string());
+    ASSERT_EQ(r.exitCode, 0) << r.stderrText;
+    EXPECT_NE(contents(dot).find("digraph"), std::string::npos);
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    struct stat st {};
+    ASSERT_EQ(::stat(out.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask);
+    expectOnly({"out.png", "graph.dot"});
+}
+
+} // namespace
