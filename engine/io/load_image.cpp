@@ -2,6 +2,7 @@
 #include "engine/io/quiet_stderr.h"
 
 #include "engine/core/error.h"
+#include "engine/core/input_file.h"
 #include "engine/io/color.h"
 #include "engine/io/convert.h"
 
@@ -9,6 +10,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <new>
 #include <string>
 #include <system_error>
 
@@ -38,6 +41,8 @@ std::string oneLine(std::string s) {
 
 const char* const kFormats[] = {"png", "jpeg", "bmp", "tiff", "openexr", "hdr"};
 
+ImageData decode(const fs::path& path, const LoadOptions& options);
+
 } // namespace
 
 bool isSupportedImageExtension(const fs::path& path) {
@@ -48,12 +53,17 @@ bool isSupportedImageExtension(const fs::path& path) {
 }
 
 ImageData loadImage(const fs::path& path, const LoadOptions& options) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) fail(path, "no such file");
-    if (fs::is_directory(path, ec)) fail(path, "is a directory, not an image file");
-    // A FIFO or device would block the decoder or feed it without end.
-    if (!fs::is_regular_file(path, ec))
-        fail(path, "is not a regular file (a FIFO, device or socket), not an image file");
+    checkInputFile(path, "an image file", kMaxImageFileBytes);
+    try {
+        return decode(path, options);
+    } catch (const std::bad_alloc&) {
+        throw Error(path.string() + ": out of memory while loading an image file");
+    }
+}
+
+namespace {
+
+ImageData decode(const fs::path& path, const LoadOptions& options) {
     if (!isSupportedImageExtension(path))
         fail(path, "unsupported image format '" + path.extension().string() +
                        "' (supported: .png .jpg .jpeg .bmp .tif .tiff .exr .hdr)");
@@ -81,6 +91,12 @@ ImageData loadImage(const fs::path& path, const LoadOptions& options) {
                                  static_cast<uint32_t>(spec.height) > options.maxDimension))
         fail(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                        " exceeds the device limit of " + std::to_string(options.maxDimension));
+    // Before any pixel memory is allocated: the header's claim is bounded, not trusted.
+    if (static_cast<uint32_t>(spec.width) > kMaxImageDimension ||
+        static_cast<uint32_t>(spec.height) > kMaxImageDimension)
+        fail(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                       " exceeds texel's limit of " + std::to_string(kMaxImageDimension) +
+                       " texels per side");
 
     // Extra channels beyond RGBA are not read at all.
     uint32_t fileChannels = static_cast<uint32_t>(std::min(spec.nchannels, 4));
@@ -123,5 +139,7 @@ ImageData loadImage(const fs::path& path, const LoadOptions& options) {
         return src;
     return convert(src, options.type, outSpace, options.channels);
 }
+
+} // namespace
 
 } // namespace texel

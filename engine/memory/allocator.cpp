@@ -53,7 +53,7 @@ uint32_t Allocator::chooseMemoryType(uint32_t typeBits, MemoryUsage usage,
 }
 
 uint32_t Allocator::createBlock(uint32_t memoryType, VkDeviceSize size, bool linear,
-                                bool dedicated) {
+                                bool dedicated, const std::string& name) {
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = size;
     info.memoryTypeIndex = memoryType;
@@ -62,7 +62,14 @@ uint32_t Allocator::createBlock(uint32_t memoryType, VkDeviceSize size, bool lin
     block.memoryType = memoryType;
     block.linear = linear;
     block.dedicated = dedicated;
-    TEXEL_VK(vkAllocateMemory(context_.device(), &info, nullptr, &block.memory));
+    const VkResult result = vkAllocateMemory(context_.device(), &info, nullptr, &block.memory);
+    // Running out is the user's scene being too big for the device: say for what, and how much.
+    if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
+        throw Error(name + ": out of " +
+                    (result == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "device" : "host") +
+                    " memory allocating " + std::to_string((size + (1u << 20) - 1) >> 20) +
+                    " MiB (" + vkResultName(result) + ")");
+    TEXEL_VK(result);
     const VkMemoryPropertyFlags flags =
         context_.memoryProperties().memoryTypes[memoryType].propertyFlags;
     if (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
@@ -127,7 +134,7 @@ Allocation Allocator::allocate(const VkMemoryRequirements& req, MemoryUsage usag
 
     if (aligned.size > blockSize_ / 2) {
         const uint32_t b =
-            createBlock(type, alignUp(aligned.size, aligned.alignment), linear, true);
+            createBlock(type, alignUp(aligned.size, aligned.alignment), linear, true, name);
         blocks_[b].freeRanges.clear();
         return finish(b, 0);
     }
@@ -137,7 +144,7 @@ Allocation Allocator::allocate(const VkMemoryRequirements& req, MemoryUsage usag
         VkDeviceSize offset;
         if (tryAllocate(b, aligned, offset)) return finish(i, offset);
     }
-    const uint32_t b = createBlock(type, blockSize_, linear, false);
+    const uint32_t b = createBlock(type, blockSize_, linear, false, name);
     VkDeviceSize offset = 0;
     tryAllocate(blocks_[b], aligned, offset);
     return finish(b, offset);

@@ -77,7 +77,8 @@ class Allocator {
 
     uint32_t chooseMemoryType(uint32_t typeBits, MemoryUsage usage, const std::string& name) const;
     bool tryAllocate(Block& block, const VkMemoryRequirements& req, VkDeviceSize& offset);
-    uint32_t createBlock(uint32_t memoryType, VkDeviceSize size, bool linear, bool dedicated);
+    uint32_t createBlock(uint32_t memoryType, VkDeviceSize size, bool linear, bool dedicated,
+                         const std::string& name);
 
     Context& context_;
     VkDeviceSize blockSize_;

@@ -1,12 +1,15 @@
 #include "engine/mesh/obj_loader.h"
 
 #include "engine/core/error.h"
+#include "engine/core/input_file.h"
 #include "engine/mesh/tangents.h"
 
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <new>
 #include <map>
 #include <system_error>
 #include <tuple>
@@ -24,19 +27,97 @@ namespace fs = std::filesystem;
     throw InputError(path.string() + ": " + p);
 }
 
-} // namespace
+std::vector<std::string_view> words(std::string_view line) {
+    std::vector<std::string_view> out;
+    size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+            ++i;
+        size_t j = i;
+        while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r')
+            ++j;
+        if (j > i) out.push_back(line.substr(i, j - i));
+        i = j;
+    }
+    return out;
+}
 
-Mesh loadObj(const fs::path& path) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) fail(path, "no such file");
-    if (fs::is_directory(path, ec)) fail(path, "is a directory, not an OBJ file");
+// tinyobjloader reads "nan" and "inf" as 0 and wraps indices past 32 bits, so the text is
+// checked here first, line by line, with the exact parsers of <charconv>: every number of a
+// v/vn/vt line finite and within kMaxObjCoordinate, every index of an f/l/p line an integer
+// that names an existing vertex, uv or normal (negative ones relative to the line, as in OBJ).
+void checkObjText(const fs::path& path, std::string_view text) {
+    enum Kind { Position, Uv, Normal };
+    size_t total[3] = {0, 0, 0};
+    for (int pass = 0; pass < 2; ++pass) {
+        size_t seen[3] = {0, 0, 0};
+        size_t lineNo = 0;
+        for (size_t start = 0; start < text.size();) {
+            size_t end = text.find('\n', start);
+            if (end == std::string_view::npos) end = text.size();
+            std::string_view line = text.substr(start, end - start);
+            start = end + 1;
+            ++lineNo;
+            if (const size_t hash = line.find('#'); hash != std::string_view::npos)
+                line = line.substr(0, hash);
+            const std::vector<std::string_view> w = words(line);
+            if (w.empty()) continue;
+            const auto at = [&](const std::string& what) {
+                fail(path, "line " + std::to_string(lineNo) + ": " + what);
+            };
+            const Kind kind = w[0] == "vt" ? Uv : w[0] == "vn" ? Normal : Position;
+            if (w[0] == "v" || w[0] == "vt" || w[0] == "vn") {
+                ++seen[kind];
+                if (pass == 1) continue;
+                for (size_t k = 1; k < w.size(); ++k) {
+                    const std::string_view t = w[k].substr(w[k][0] == '+'); // from_chars: no '+'
+                    double v = 0;
+                    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+                    if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v))
+                        at("'" + std::string(w[0]) + "' value '" + std::string(w[k]) +
+                           "' is not a finite number");
+                    if (std::abs(v) > kMaxObjCoordinate)
+                        at("'" + std::string(w[0]) + "' value " + std::string(w[k]) +
+                           " is beyond the limit of 1e9");
+                }
+            } else if (pass == 1 && (w[0] == "f" || w[0] == "l" || w[0] == "p")) {
+                static const char* names[3] = {"vertex", "texture coordinate", "normal"};
+                for (size_t k = 1; k < w.size(); ++k) {
+                    // v, v/vt, v//vn, v/vt/vn
+                    std::string_view rest = w[k];
+                    for (int part = 0; part < 3 && !rest.empty(); ++part) {
+                        const size_t slash = rest.find('/');
+                        const std::string_view num = rest.substr(0, slash);
+                        rest = slash == std::string_view::npos ? std::string_view()
+                                                               : rest.substr(slash + 1);
+                        if (num.empty() && part > 0) continue;
+                        int64_t index = 0;
+                        const auto [ptr, ec] =
+                            std::from_chars(num.data(), num.data() + num.size(), index);
+                        if (ec != std::errc() || ptr != num.data() + num.size() || index == 0)
+                            at("face index '" + std::string(w[k]) + "' is not a valid index");
+                        // Positive indices may refer ahead; negative ones count back from here.
+                        const size_t count = index > 0 ? total[part] : seen[part];
+                        const uint64_t magnitude = index > 0 ? uint64_t(index) : uint64_t(-index);
+                        if (magnitude > count)
+                            at("face index " + std::string(num) + " refers to a missing " +
+                               names[part] + " (" + std::to_string(count) + " defined)");
+                    }
+                }
+            }
+        }
+        std::copy(seen, seen + 3, total);
+    }
+}
 
+Mesh loadObjText(const fs::path& path, const std::string& text) {
+    checkObjText(path, text);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
     config.mtl_search_path = path.parent_path().string();
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path.string(), config))
+    if (!reader.ParseFromString(text, "", config))
         fail(path, "cannot parse OBJ: " +
                        (reader.Error().empty() ? std::string("unknown error") : reader.Error()));
 
@@ -122,6 +203,17 @@ Mesh loadObj(const fs::path& path) {
             v.uv = glm::vec2(0.0f);
     computeTangents(mesh);
     return mesh;
+}
+
+} // namespace
+
+Mesh loadObj(const fs::path& path) {
+    const std::string text = readInputFile(path, "an OBJ file", kMaxObjFileBytes);
+    try {
+        return loadObjText(path, text);
+    } catch (const std::bad_alloc&) {
+        throw Error(path.string() + ": out of memory while loading an OBJ file");
+    }
 }
 
 } // namespace texel

@@ -1,6 +1,7 @@
 #include "engine/scene/scene_loader.h"
 
 #include "engine/core/error.h"
+#include "engine/core/input_file.h"
 #include "engine/scene/builtin_scenes.h"
 #include "engine/scene/scene_convert.h"
 #include "engine/scene/scene_overrides.h"
@@ -8,8 +9,6 @@
 
 #include <toml++/toml.h>
 
-#include <fstream>
-#include <sstream>
 
 namespace texel {
 
@@ -17,14 +16,10 @@ namespace {
 
 std::string readWholeFile(const std::string& path) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
+    if (!std::filesystem::exists(path, ec))
         throw InputError(path + ": no such scene file (built-in scenes: " +
                          joinNames(builtinSceneNames()) + ")");
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in && !in.eof()) throw InputError(path + ": cannot read scene file");
-    return text.str();
+    return readInputFile(path, "a scene file", kMaxSceneFileBytes);
 }
 
 } // namespace

@@ -10,6 +10,10 @@ namespace texel {
 
 namespace {
 
+// Every scene number's magnitude bound: far below float's 3.4e38, so sums, squares and matrix
+// products of scene values (a translate times a scale, a squared distance) stay finite.
+constexpr double kMaxSceneNumber = 1e9;
+
 // Located text of a node that carries its own source, or empty.
 std::string ownLocation(const toml::node& node) {
     const toml::source_region& src = node.source();
@@ -152,6 +156,8 @@ bool TableReader::number(std::string_view key, float& out) const {
     // One place for every scene number: nan and inf pass range checks written as comparisons.
     if (!std::isfinite(v) || !std::isfinite(static_cast<float>(v)))
         fail(key, "must be a finite number, got " + formatNumber(v));
+    if (std::abs(v) > kMaxSceneNumber)
+        fail(key, "must be within -1e9..1e9, got " + formatNumber(v));
     out = static_cast<float>(v);
     return true;
 }
@@ -191,6 +197,9 @@ void TableReader::numbers(std::string_view key, float* out, size_t count) const 
         if (!std::isfinite(v) || !std::isfinite(static_cast<float>(v)))
             fail(key, expected + ", element " + std::to_string(i) + " is " + formatNumber(v) +
                           " (not a finite number)");
+        if (std::abs(v) > kMaxSceneNumber)
+            fail(key, expected + ", element " + std::to_string(i) + " is " + formatNumber(v) +
+                          " (beyond -1e9..1e9)");
         out[i] = static_cast<float>(v);
     }
 }

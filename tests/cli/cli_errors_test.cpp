@@ -115,6 +115,25 @@ TEST_F(CliErrors, FifoAsTexture) {
     expectInputError("quad --set material.texture=" + fifo.string(), "not a regular file");
 }
 
+// Every input path is checked before it is opened: an OBJ that is a FIFO, a device or a folder
+// (the scene file itself too) is one line, not a hang or unbounded memory.
+TEST_F(CliErrors, NonRegularInputFiles) {
+    const fs::path fifo = dir / "pipe.obj";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    for (const std::string& obj : {fifo.string(), std::string("/dev/zero"), dir.string()}) {
+        const fs::path scene = write("obj.toml", "[[mesh]]\nfile = \"" + obj + "\"\n");
+        expectInputError(scene.string(), obj + ": is");
+    }
+    expectInputError("/dev/zero", "/dev/zero: is not a regular file");
+}
+
+// The OBJ's text is checked before tinyobjloader reads it (which takes nan as 0).
+TEST_F(CliErrors, NonFiniteObjVertex) {
+    write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+    const fs::path scene = write("nan.toml", "[[mesh]]\nfile = \"nan.obj\"\n");
+    expectInputError(scene.string(), "nan.obj: line 2: 'v' value 'nan' is not a finite number");
+}
+
 TEST_F(CliErrors, EvenShadowKernel) {
     expectInputError("default --set light.0.shadow_pcf=2", "'light.0.shadow_pcf'");
 }

@@ -205,7 +205,7 @@ TEST_F(MipLayout, BadStyleOrFilter) {
 TEST_F(MipLayout, OverDeviceLimit) {
     const fs::path big = dir / "wide.png";
     texel::saveImage(big, ImageData::make(16385, 1, 4, PixelType::U8, ColorSpace::SRGB));
-    expectInputError(big.string(), "exceeds the device limit");
+    expectInputError(big.string(), "16385x1 exceeds");
 }
 
 } // namespace

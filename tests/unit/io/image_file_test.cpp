@@ -220,6 +220,25 @@ TEST(IoTestErrors, FailedSaveLeavesNoTemporaryFile) {
     EXPECT_TRUE(fs::is_directory(dir.path / "out.png"));
 }
 
+// A header's size claim is bounded before any pixel memory is allocated.
+TEST(IoTestErrors, HeaderDimensionsPastTheLimit) {
+    test::ScratchDir dir;
+    // A 54-byte BMP header claiming 20000 x 20000 24-bit pixels, with no pixels.
+    std::string bmp(54, '\0');
+    auto put32 = [&](size_t at, uint32_t v) {
+        for (int k = 0; k < 4; ++k)
+            bmp[at + k] = char((v >> (8 * k)) & 0xff);
+    };
+    bmp[0] = 'B', bmp[1] = 'M';
+    put32(2, 54), put32(10, 54), put32(14, 40), put32(18, 20000), put32(22, 20000);
+    bmp[26] = 1, bmp[28] = 24;
+    std::ofstream(dir.path / "huge.bmp", std::ios::binary) << bmp;
+    std::string msg = messageOf([&] { loadImage(dir.path / "huge.bmp"); });
+    EXPECT_NE(msg.find("huge.bmp: 20000x20000 exceeds texel's limit of 16384"),
+              std::string::npos)
+        << msg;
+}
+
 TEST(IoTestErrors, MaxDimension) {
     test::ScratchDir dir;
     saveImage(dir.path / "wide.png", randomImage(40, 3, 1, PixelType::U8, ColorSpace::Linear, 1));

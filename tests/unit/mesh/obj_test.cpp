@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 using namespace texel;
@@ -131,4 +132,45 @@ TEST(MeshTestAssets, Teapot) {
         ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-5f);
     for (uint32_t i : m.indices)
         ASSERT_LT(i, m.vertices.size());
+}
+
+// tinyobjloader reads nan/inf as 0 and wraps indices past 32 bits: the text is checked first,
+// and every such line is refused naming the file and line.
+TEST(MeshTestObj, NonFiniteValuesAndIndicesPastTheVerticesAreRefusedWithTheirLine) {
+    const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    const struct {
+        std::string text, mention;
+    } cases[] = {
+        {"v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "line 1: 'v' value 'nan' is not a finite"},
+        {"v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n", "line 2: 'v' value 'inf' is not a finite"},
+        {tri + "vn 0 0 -infinity\nf 1//1 2//1 3//1\n", "line 4: 'vn' value '-infinity'"},
+        {tri + "vt 0 NaN\nf 1/1 2/1 3/1\n", "line 4: 'vt' value 'NaN'"},
+        {tri + "v 1e30 0 0\nf 1 2 3\n", "line 4: 'v' value 1e30 is beyond the limit"},
+        {tri + "f 1 2 1e20\n", "line 4: face index '1e20' is not a valid index"},
+        {tri + "f 1 2 4294967299\n", "line 4: face index 4294967299 refers to a missing vertex"},
+        {tri + "f 1 2 99999999999999999999999\n", "line 4: face index '9999"},
+        {tri + "f 1 2 0\n", "line 4: face index '0' is not a valid index"},
+        {tri + "f -1 -2 -4\n", "line 4: face index -4 refers to a missing vertex"},
+        {tri + "vt 0 0\nf 1/1 2/2 3/1\n", "line 5: face index 2 refers to a missing texture"},
+        {tri + "f 1//1 2//1 3//1\n", "line 4: face index 1 refers to a missing normal"},
+    };
+    for (const auto& c : cases) {
+        TempObj f(c.text);
+        const std::string msg = errorOf(f.path);
+        EXPECT_NE(msg.find(f.path.filename().string() + ": " + c.mention), std::string::npos)
+            << msg << "\nfor\n" << c.text;
+    }
+    TempObj ok(tri + "v +0.5 -1e-3 2E2\nf -4 -3 -2\nf 1 2 4\n");
+    EXPECT_EQ(loadObj(ok.path).triangleCount(), 2u);
+}
+
+// Every input path is checked before it is opened: a FIFO, a device or a folder would block
+// the parser or feed it without end.
+TEST(MeshTestObj, NonRegularFilesAreRefusedBeforeOpening) {
+    EXPECT_NE(errorOf("/dev/zero").find("/dev/zero: is not a regular file"), std::string::npos);
+    EXPECT_NE(errorOf("/tmp").find("/tmp: is a directory"), std::string::npos);
+    const fs::path fifo = fs::temp_directory_path() / ("texel_fifo_" + std::to_string(::getpid()));
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_NE(errorOf(fifo).find("is not a regular file"), std::string::npos);
+    fs::remove(fifo);
 }

@@ -1,0 +1,27 @@
+#pragma once
+// Every input file texel reads goes through here before it is opened: it must exist, be a
+// regular file (a FIFO or device would block the reader or feed it without end) and be no
+// larger than the documented limit of its kind (README, "Limits"). Running out of memory while
+// a file is read becomes an Error naming the file.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace texel {
+
+// Documented input limits (README.md, "Limits").
+inline constexpr uintmax_t kMaxSceneFileBytes = 4u << 20;   // 4 MiB of TOML
+inline constexpr uintmax_t kMaxObjFileBytes = 512u << 20;   // 512 MiB of OBJ text
+inline constexpr uintmax_t kMaxImageFileBytes = 1u << 30;   // 1 GiB per image file
+inline constexpr uint32_t kMaxImageDimension = 16384;       // texels per side, per the header
+inline constexpr double kMaxObjCoordinate = 1e9;            // |v|, |vt|, |vn| components in an OBJ
+
+// InputError "PATH: <problem>" unless `path` is a regular file of at most `maxBytes`;
+// `what` names the kind in messages ("a scene file", "an OBJ file", "an image file").
+void checkInputFile(const std::filesystem::path& path, const char* what, uintmax_t maxBytes);
+
+// checkInputFile, then the whole file; InputError if it cannot be read, Error if memory runs out.
+std::string readInputFile(const std::filesystem::path& path, const char* what,
+                          uintmax_t maxBytes);
+
+} // namespace texel
