@@ -131,7 +131,26 @@ ImageData decode(const fs::path& path, const LoadOptions& options) {
                         v[p * fileChannels + c] = srgbToLinear(v[p * fileChannels + c]);
         }
     }
+    // libjpeg warns about a truncated or damaged file ("Premature end of JPEG file"), fills the
+    // rest with grey and read_image succeeds; OpenImageIO keeps the warning as the reader's
+    // error text. A decoder that had something to say, or printed it, read no whole image.
+    const std::string warned = in->geterror();
+    const std::string printed = quiet.captured();
     in->close();
+    if (!warned.empty() || !printed.empty())
+        fail(path, "corrupt or truncated image: " + oneLine(warned.empty() ? printed : warned));
+    if (src.type == PixelType::F32) {
+        const float* v = src.data<float>();
+        const size_t n = size_t(src.width) * src.height * src.channels;
+        for (size_t i = 0; i < n; ++i)
+            if (!std::isfinite(v[i])) {
+                const size_t texel = i / src.channels;
+                fail(path, "texel (" + std::to_string(texel % src.width) + ", " +
+                               std::to_string(texel / src.width) + ") is " +
+                               (std::isnan(v[i]) ? "NaN" : "infinite") +
+                               ": non-finite texels are not accepted");
+            }
+    }
 
     ColorSpace outSpace = options.type == PixelType::U8 ? options.colorSpace : ColorSpace::Linear;
     if (src.type == options.type && src.colorSpace == outSpace &&

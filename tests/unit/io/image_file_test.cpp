@@ -5,6 +5,7 @@
 #include "engine/io/load_image.h"
 #include "engine/io/save_image.h"
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -218,6 +219,38 @@ TEST(IoTestErrors, FailedSaveLeavesNoTemporaryFile) {
     ASSERT_EQ(entries.size(), 1u);
     EXPECT_EQ(entries[0], fs::path("out.png"));
     EXPECT_TRUE(fs::is_directory(dir.path / "out.png"));
+}
+
+// libjpeg fills a truncated JPEG with grey and reports success with a warning: the warning is
+// corrupt input.
+TEST(IoTestErrors, TruncatedJpegIsAnInputError) {
+    test::ScratchDir dir;
+    const ImageData img = randomImage(64, 64, 3, PixelType::U8, ColorSpace::SRGB, 9);
+    auto out = OIIO::ImageOutput::create("jpeg");
+    ASSERT_TRUE(out && out->open((dir.path / "full.jpg").string(),
+                                 OIIO::ImageSpec(64, 64, 3, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, img.bytes.data()) && out->close());
+    EXPECT_EQ(loadImage(dir.path / "full.jpg").width, 64u);
+    std::ifstream in(dir.path / "full.jpg", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(dir.path / "cut.jpg", std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 2 / 3));
+    std::string msg = messageOf([&] { loadImage(dir.path / "cut.jpg"); });
+    EXPECT_NE(msg.find("cut.jpg: corrupt or truncated image"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
+// NaN and infinite texels in float files are refused (not replaced): a render or a mip chain
+// would spread them. The message names the file and the first such texel.
+TEST(IoTestErrors, NonFiniteTexelsInFloatFilesAreRefused) {
+    test::ScratchDir dir;
+    for (const float bad : {std::nanf(""), INFINITY, -INFINITY}) {
+        ImageData img = randomImage(8, 4, 3, PixelType::F32, ColorSpace::Linear, 2);
+        img.data<float>()[(2 * 8 + 5) * 3 + 1] = bad;
+        saveImage(dir.path / "bad.exr", img);
+        std::string msg = messageOf([&] { loadImage(dir.path / "bad.exr", {PixelType::F32}); });
+        EXPECT_NE(msg.find("bad.exr: texel (5, 2) is "), std::string::npos) << msg;
+    }
 }
 
 // A header's size claim is bounded before any pixel memory is allocated.
