@@ -120,7 +120,9 @@ void applyOne(toml::table& root, const std::string& text) {
         if (parts.size() < 2)
             throw InputError(where + ": 'material' needs a key, e.g. material.texture=uv-grid");
         toml::array* meshes = root["mesh"].as_array();
-        if (!meshes) return; // no meshes, nothing to set
+        // Silently setting nothing would hide a mistake (a key that is never checked).
+        if (!meshes || meshes->empty())
+            throw InputError(where + ": the scene has no meshes, so no material to set");
         std::vector<std::string> rest(parts.begin() + 1, parts.end());
         for (size_t m = 0; m < meshes->size(); ++m) {
             toml::table* mesh = meshes->get(m)->as_table();

@@ -134,6 +134,26 @@ TEST_F(CliErrors, NonFiniteObjVertex) {
     expectInputError(scene.string(), "nan.obj: line 2: 'v' value 'nan' is not a finite number");
 }
 
+// Options that used to be dropped without a word are input errors naming the option.
+TEST_F(CliErrors, OptionsAreNeverSilentlyIgnored) {
+    expectInputError("quad --width 0", "--width: must be at least 1");
+    expectInputError("quad --height 00", "--height: must be at least 1");
+    expectInputError("quad --technique ''", "--technique");
+    const fs::path empty = write("empty.toml", "[camera]\nfov = 40\n");
+    expectInputError(empty.string() + " --set material.bogus=1",
+                     "--set material.bogus=1: the scene has no meshes");
+}
+
+// Whatever the input holds, the error is one line: control characters in values, keys and
+// paths are escaped; a --set value that is not UTF-8 is refused naming the option.
+TEST_F(CliErrors, ErrorTextIsOneLineWhateverTheInput) {
+    expectInputError("quad --set \"$(printf 'camera.fov=a\\nb\\rc')\"", "camera.fov=a\\nb\\rc");
+    expectInputError("quad --set \"$(printf 'camera.f\\tov=1')\"", "camera.f\\tov");
+    expectInputError("\"$(printf '" + dir.string() + "/new\\nline.toml')\"", "new\\nline.toml");
+    expectInputError("quad --set \"$(printf 'name=\\377')\"", "--set");
+    expectInputError("quad --technique \"$(printf 'x\\033[31m')\"", "unknown technique '\"x\\x1b[31m");
+}
+
 TEST_F(CliErrors, EvenShadowKernel) {
     expectInputError("default --set light.0.shadow_pcf=2", "'light.0.shadow_pcf'");
 }

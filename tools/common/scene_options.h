@@ -1,6 +1,8 @@
 #pragma once
 // The command-line options texel-render and texel-view share: which scene, how to change it,
 // which device, validation. Both tools parse them the same way and report errors alike.
+#include "engine/core/error.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -27,18 +29,41 @@ struct SceneOptions {
     }
 };
 
+// Option values are text the scene reads as TOML, which must be UTF-8.
+inline const CLI::Validator& utf8Text() {
+    static const CLI::Validator v(
+        [](std::string& s) {
+            return isValidUtf8(s) ? std::string() : "not valid UTF-8: '" + s + "'";
+        },
+        "UTF-8");
+    return v;
+}
+
 inline void addSceneOptions(CLI::App& app, SceneOptions& o) {
     app.add_option("scene", o.scene,
                    "scene TOML file or built-in scene name (see texel-render --list)")
         ->capture_default_str();
-    app.add_option("--width", o.width, "image width in pixels (overrides output.width)");
-    app.add_option("--height", o.height, "image height in pixels (overrides output.height)");
-    app.add_option("--technique", o.technique,
-                   "technique to render with (see texel-render --list)");
+    // 0 and "" would mean "not given" below: refused here rather than silently ignored.
+    const CLI::Validator atLeastOne(
+        [](std::string& s) {
+            return s.find_first_not_of("0 ") == std::string::npos ? "must be at least 1, got " + s
+                                                                    : std::string();
+        },
+        "PIXELS");
+    app.add_option("--width", o.width, "image width in pixels (overrides output.width)")
+        ->check(atLeastOne);
+    app.add_option("--height", o.height, "image height in pixels (overrides output.height)")
+        ->check(atLeastOne);
+    app.add_option("--technique", o.technique, "technique to render with (see texel-render --list)")
+        ->check(CLI::Validator(
+            [](std::string& s) { return s.empty() ? std::string("must not be empty") : ""; },
+            "NAME"))
+        ->check(utf8Text());
     app.add_option(
-        "--set", o.sets,
-        "override a scene key: KEY=VALUE, e.g. camera.fov=40; material.KEY=V sets KEY on "
-        "every mesh's material (repeatable)");
+           "--set", o.sets,
+           "override a scene key: KEY=VALUE, e.g. camera.fov=40; material.KEY=V sets KEY on "
+           "every mesh's material (repeatable)")
+        ->check(utf8Text());
     app.add_option("--device", o.device, "use the Vulkan device whose name contains NAME");
     app.add_flag(
         "--validate", o.validate,
@@ -54,7 +79,7 @@ inline int parseCommandLine(CLI::App& app, int argc, char** argv, const char* to
         std::printf("%s", app.help().c_str());
         return 0;
     } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "%s: %s (see --help)\n", tool, e.what());
+        std::fprintf(stderr, "%s: %s (see --help)\n", tool, printable(e.what()).c_str());
         return 2;
     }
     return -1;

@@ -2,6 +2,7 @@
 #include "engine/core/error.h"
 #include "engine/scene/builtin_scenes.h"
 #include "passes/technique.h"
+#include "tools/common/run_tool.h"
 #include "tools/common/scene_options.h"
 #include "tools/texel-render/mip_layout_command.h"
 #include "tools/texel-render/render_command.h"
@@ -56,13 +57,5 @@ int main(int argc, char** argv) {
     cmd.device = scene.device;
     cmd.validate = scene.validate;
 
-    try {
-        return texel::runRender(cmd);
-    } catch (const texel::InputError& e) {
-        std::fprintf(stderr, "texel-render: %s\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "texel-render: %s\n", e.what());
-        return 1;
-    }
+    return texel::runTool("texel-render", [&] { return texel::runRender(cmd); });
 }

@@ -7,6 +7,7 @@
 #include "engine/render/upload.h"
 #include "passes/mipgen/mip_generator.h"
 #include "passes/mipgen/mip_io.h"
+#include "tools/common/run_tool.h"
 #include "tools/common/scene_options.h"
 
 #include <CLI/CLI.hpp>
@@ -220,15 +221,7 @@ int mipLayoutMain(int argc, char** argv) {
     if (int code = parseCommandLine(app, int(args.size()), args.data(), "texel-render mip-layout");
         code >= 0)
         return code;
-    try {
-        return run(cmd);
-    } catch (const InputError& e) {
-        std::fprintf(stderr, "texel-render mip-layout: %s\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "texel-render mip-layout: %s\n", e.what());
-        return 1;
-    }
+    return runTool("texel-render mip-layout", [&] { return run(cmd); });
 }
 
 } // namespace texel

@@ -1,8 +1,10 @@
 // texel-view: a window onto a texel scene (GLFW; lavapipe or a GPU). Drag with the left mouse
 // button to orbit, scroll to zoom, Esc to quit.
 #include "engine/core/error.h"
+#include "engine/io/save_image.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/technique.h"
+#include "tools/common/run_tool.h"
 #include "tools/common/scene_options.h"
 #include "tools/texel-view/viewer.h"
 
@@ -22,17 +24,12 @@ int main(int argc, char** argv) {
     if (int code = texel::parseCommandLine(app, argc, argv, "texel-view"); code >= 0) return code;
     options.device = scene.device;
     options.validate = scene.validate;
-    try {
+    return texel::runTool("texel-view", [&] {
         if (!options.screenshot.empty() && options.frames == 0)
             throw texel::InputError("--screenshot needs --frames N (the frame to capture)");
+        if (!options.screenshot.empty()) texel::checkImageOutputPath(options.screenshot);
         options.scene = texel::loadScene(scene.scene, scene.overrides());
         texel::checkTechniques(options.scene);
         return texel::runViewer(options);
-    } catch (const texel::InputError& e) {
-        std::fprintf(stderr, "texel-view: %s\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "texel-view: %s\n", e.what());
-        return 1;
-    }
+    });
 }
