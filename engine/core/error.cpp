@@ -12,10 +12,14 @@ size_t utf8Length(std::string_view text, size_t i) {
     if (b < 0x80) return 1;
     size_t n;
     uint32_t cp;
-    if (b >= 0xC2 && b <= 0xDF) n = 2, cp = b & 0x1F;
-    else if (b >= 0xE0 && b <= 0xEF) n = 3, cp = b & 0x0F;
-    else if (b >= 0xF0 && b <= 0xF4) n = 4, cp = b & 0x07;
-    else return 0;
+    if (b >= 0xC2 && b <= 0xDF)
+        n = 2, cp = b & 0x1F;
+    else if (b >= 0xE0 && b <= 0xEF)
+        n = 3, cp = b & 0x0F;
+    else if (b >= 0xF0 && b <= 0xF4)
+        n = 4, cp = b & 0x07;
+    else
+        return 0;
     if (i + n > text.size()) return 0;
     for (size_t k = 1; k < n; ++k) {
         if ((byte(i + k) & 0xC0) != 0x80) return 0;
@@ -53,10 +57,14 @@ std::string printable(std::string_view text) {
                 continue;
             }
         }
-        if (n == 1 && b >= 0x20 && b != 0x7F) out += char(b);
-        else if (b == '\n') out += "\\n";
-        else if (b == '\r') out += "\\r";
-        else if (b == '\t') out += "\\t";
+        if (n == 1 && b >= 0x20 && b != 0x7F)
+            out += char(b);
+        else if (b == '\n')
+            out += "\\n";
+        else if (b == '\r')
+            out += "\\r";
+        else if (b == '\t')
+            out += "\\t";
         else {
             out += "\\x";
             out += hex[b >> 4];

@@ -24,8 +24,9 @@ void checkInputFile(const fs::path& path, const char* what, uintmax_t maxBytes) 
     const uintmax_t size = fs::file_size(path, ec);
     if (ec) throw InputError(path.string() + ": cannot read: " + ec.message());
     if (size > maxBytes)
-        throw InputError(path.string() + ": " + std::to_string(size) + " bytes, over the limit of " +
-                         std::to_string(maxBytes) + " bytes for " + std::string(what));
+        throw InputError(path.string() + ": " + std::to_string(size) +
+                         " bytes, over the limit of " + std::to_string(maxBytes) + " bytes for " +
+                         std::string(what));
 }
 
 std::string readInputFile(const fs::path& path, const char* what, uintmax_t maxBytes) {

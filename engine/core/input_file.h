@@ -10,18 +10,17 @@
 namespace texel {
 
 // Documented input limits (README.md, "Limits").
-inline constexpr uintmax_t kMaxSceneFileBytes = 4u << 20;   // 4 MiB of TOML
-inline constexpr uintmax_t kMaxObjFileBytes = 512u << 20;   // 512 MiB of OBJ text
-inline constexpr uintmax_t kMaxImageFileBytes = 1u << 30;   // 1 GiB per image file
-inline constexpr uint32_t kMaxImageDimension = 16384;       // texels per side, per the header
-inline constexpr double kMaxObjCoordinate = 1e9;            // |v|, |vt|, |vn| components in an OBJ
+inline constexpr uintmax_t kMaxSceneFileBytes = 4u << 20; // 4 MiB of TOML
+inline constexpr uintmax_t kMaxObjFileBytes = 512u << 20; // 512 MiB of OBJ text
+inline constexpr uintmax_t kMaxImageFileBytes = 1u << 30; // 1 GiB per image file
+inline constexpr uint32_t kMaxImageDimension = 16384;     // texels per side, per the header
+inline constexpr double kMaxObjCoordinate = 1e9;          // |v|, |vt|, |vn| components in an OBJ
 
 // InputError "PATH: <problem>" unless `path` is a regular file of at most `maxBytes`;
 // `what` names the kind in messages ("a scene file", "an OBJ file", "an image file").
 void checkInputFile(const std::filesystem::path& path, const char* what, uintmax_t maxBytes);
 
 // checkInputFile, then the whole file; InputError if it cannot be read, Error if memory runs out.
-std::string readInputFile(const std::filesystem::path& path, const char* what,
-                          uintmax_t maxBytes);
+std::string readInputFile(const std::filesystem::path& path, const char* what, uintmax_t maxBytes);
 
 } // namespace texel

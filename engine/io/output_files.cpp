@@ -86,8 +86,8 @@ fs::path OutputBatch::stage(const fs::path& target) {
         (folderOf(target) / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
     const int fd = ::mkstemp(name.data());
     if (fd < 0)
-        throw Error(target.string() + ": cannot create a temporary file beside it: " +
-                    std::strerror(errno));
+        throw Error(target.string() +
+                    ": cannot create a temporary file beside it: " + std::strerror(errno));
     ::fchmod(fd, defaultFileMode());
     ::close(fd);
     staged_.push_back({target, name});

@@ -52,8 +52,8 @@ uint32_t Allocator::chooseMemoryType(uint32_t typeBits, MemoryUsage usage,
     return uint32_t(best);
 }
 
-uint32_t Allocator::createBlock(uint32_t memoryType, VkDeviceSize size, bool linear,
-                                bool dedicated, const std::string& name) {
+uint32_t Allocator::createBlock(uint32_t memoryType, VkDeviceSize size, bool linear, bool dedicated,
+                                const std::string& name) {
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = size;
     info.memoryTypeIndex = memoryType;

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <new>
 #include <map>
+#include <new>
 #include <system_error>
 #include <tuple>
 

@@ -9,7 +9,6 @@
 
 #include <toml++/toml.h>
 
-
 namespace texel {
 
 namespace {

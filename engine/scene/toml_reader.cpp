@@ -96,8 +96,7 @@ TableReader::TableReader(const toml::table& table, std::string prefix,
     : TableReader(table, std::move(prefix), std::move(known), std::move(fallback), true) {}
 
 TableReader TableReader::allowingOthers(const toml::table& table, std::string prefix,
-                                        std::vector<std::string_view> known,
-                                        std::string fallback) {
+                                        std::vector<std::string_view> known, std::string fallback) {
     return TableReader(table, std::move(prefix), std::move(known), std::move(fallback), false);
 }
 

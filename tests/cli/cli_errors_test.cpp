@@ -151,7 +151,8 @@ TEST_F(CliErrors, ErrorTextIsOneLineWhateverTheInput) {
     expectInputError("quad --set \"$(printf 'camera.f\\tov=1')\"", "camera.f\\tov");
     expectInputError("\"$(printf '" + dir.string() + "/new\\nline.toml')\"", "new\\nline.toml");
     expectInputError("quad --set \"$(printf 'name=\\377')\"", "--set");
-    expectInputError("quad --technique \"$(printf 'x\\033[31m')\"", "unknown technique '\"x\\x1b[31m");
+    expectInputError("quad --technique \"$(printf 'x\\033[31m')\"",
+                     "unknown technique '\"x\\x1b[31m");
 }
 
 TEST_F(CliErrors, EvenShadowKernel) {

@@ -76,8 +76,8 @@ class CliOutputs : public ::testing::Test {
 TEST_F(CliOutputs, BadGraphvizPathKeepsOutput) {
     writeFile("out.png", "previous");
     writeFile("plain", "a file, not a folder");
-    expectFailure(runTexelRender("quad --width 32 --height 32 -o " + out.string() +
-                                 " --graphviz " + (dir / "plain" / "g.dot").string()),
+    expectFailure(runTexelRender("quad --width 32 --height 32 -o " + out.string() + " --graphviz " +
+                                 (dir / "plain" / "g.dot").string()),
                   2, "is not a folder");
     EXPECT_EQ(contents(out), "previous");
     expectOnly({"out.png", "plain"});
@@ -108,9 +108,9 @@ TEST_F(CliOutputs, NonRegularOutputIsInputError) {
 TEST_F(CliOutputs, FileSizeLimitKeepsOldFiles) {
     writeFile("out.png", "previous");
     const fs::path dot = dir / "graph.dot";
-    expectFailure(runTexelRenderWithFileSizeLimit(
-                      8, "default --width 400 --height 300 -o " + out.string() + " --graphviz " +
-                             dot.string()),
+    expectFailure(runTexelRenderWithFileSizeLimit(8, "default --width 400 --height 300 -o " +
+                                                         out.string() + " --graphviz " +
+                                                         dot.string()),
                   1, out.string());
     EXPECT_EQ(contents(out), "previous");
     EXPECT_FALSE(fs::exists(dot));
@@ -132,8 +132,7 @@ TEST_F(CliOutputs, MipLayoutFailingOutputWritesNoLevels) {
     writeFile("out.png", "previous");
     // level_00 (~17 KiB) fits in 24 KiB, the 128x128 layout does not.
     expectFailure(runTexelRenderWithFileSizeLimit(24, "mip-layout " + in.string() + " --levels " +
-                                                          levels.string() + " -o " +
-                                                          out.string()),
+                                                          levels.string() + " -o " + out.string()),
                   1, out.string());
     EXPECT_EQ(contents(out), "previous");
     EXPECT_FALSE(fs::exists(levels)) << "the levels folder this run created is removed";

@@ -47,7 +47,7 @@ inline void addSceneOptions(CLI::App& app, SceneOptions& o) {
     const CLI::Validator atLeastOne(
         [](std::string& s) {
             return s.find_first_not_of("0 ") == std::string::npos ? "must be at least 1, got " + s
-                                                                    : std::string();
+                                                                  : std::string();
         },
         "PIXELS");
     app.add_option("--width", o.width, "image width in pixels (overrides output.width)")

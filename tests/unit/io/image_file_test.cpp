@@ -267,8 +267,7 @@ TEST(IoTestErrors, HeaderDimensionsPastTheLimit) {
     bmp[26] = 1, bmp[28] = 24;
     std::ofstream(dir.path / "huge.bmp", std::ios::binary) << bmp;
     std::string msg = messageOf([&] { loadImage(dir.path / "huge.bmp"); });
-    EXPECT_NE(msg.find("huge.bmp: 20000x20000 exceeds texel's limit of 16384"),
-              std::string::npos)
+    EXPECT_NE(msg.find("huge.bmp: 20000x20000 exceeds texel's limit of 16384"), std::string::npos)
         << msg;
 }
 

@@ -158,7 +158,8 @@ TEST(MeshTestObj, NonFiniteValuesAndIndicesPastTheVerticesAreRefusedWithTheirLin
         TempObj f(c.text);
         const std::string msg = errorOf(f.path);
         EXPECT_NE(msg.find(f.path.filename().string() + ": " + c.mention), std::string::npos)
-            << msg << "\nfor\n" << c.text;
+            << msg << "\nfor\n"
+            << c.text;
     }
     TempObj ok(tri + "v +0.5 -1e-3 2E2\nf -4 -3 -2\nf 1 2 4\n");
     EXPECT_EQ(loadObj(ok.path).triangleCount(), 2u);
