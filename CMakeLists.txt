@@ -9,6 +9,14 @@ if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+# AddressSanitizer + UndefinedBehaviorSanitizer (tools/texel.sh test --sanitize; its own build
+# folder). Leaks from the Vulkan driver are suppressed by tools/sanitize/lsan.supp.
+option(TEXEL_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(TEXEL_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
