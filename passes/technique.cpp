@@ -4,6 +4,7 @@
 #include "passes/bump/bump_technique.h"
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
+#include "passes/normal/normal_technique.h"
 
 namespace texel {
 namespace {
@@ -33,6 +34,12 @@ const std::vector<TechniqueInfo>& techniques() {
          "height field",
          bumpParams(),
          make<BumpTechnique>},
+        {"normal",
+         "tangent-space normal mapping: the base texture at the mesh uv, lit (with shadows) by a "
+         "normal map's normal in the surface's T, B, N frame (OpenGL or DirectX green), the map "
+         "an image file or derived from a height field by a compute pass",
+         normalParams(),
+         make<NormalTechnique>},
     };
     return list;
 }

@@ -41,4 +41,7 @@ texel_shader_variants(sat/strip_offsets_wide.comp.glsl  32 ""  64 "ACCESS_64")
 texel_shader_variants(sat/strips_wide.comp.glsl         32 ""  64 "ACCESS_64")
 texel_shader_variants(sat/strips_lane4.comp.glsl        32 ""  64 "ACCESS_64")
 
+# The derived normal map: from a height image, or from a built-in height function.
+texel_shader_variants(normal/derive.comp.glsl  image "IMAGE=1"  function "IMAGE=0")
+
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

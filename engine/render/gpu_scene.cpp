@@ -110,7 +110,8 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
 } // namespace
 
 GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
-                   const MipChainRecorder& mips, const SatRecorder& satRecorder)
+                   const MipChainRecorder& mips, const SatRecorder& satRecorder,
+                   const DerivedImageRecorder& derived)
     : scene_(scene) {
     RenderGraph graph;
     Uploader uploader(allocator);
@@ -121,6 +122,7 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
     uploader.uploadBuffer(graph, noSat_->mean, zeros, 16, Access::StorageBufferReadGraphics);
 
     std::map<std::string, ImageHandle> uploaded; // this graph's handle of each texture
+    std::map<const Image*, ImageHandle> uploadedParams; // ... and of each parameter image
     for (const MeshInstance& instance : scene_.meshes) {
         const GpuMesh& gpu = uploadMesh(meshes_, allocator, uploader, graph, instance);
         const std::string name = gpu.vertices.name().substr(0, gpu.vertices.name().rfind(' '));
@@ -136,11 +138,30 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
         for (const ParamImage& p : instance.material.params.images()) {
             const std::string key =
                 (p.kind == MapKind::Height ? "height:" : "normal:") + p.path.string();
-            if (!paramImages_.count(key))
-                uploadSampledImage(allocator, uploader, graph, mips, loadParamImage(ctx, p),
-                                   p.path.filename().string(), paramImages_[key]);
+            if (!paramImages_.count(key)) {
+                const ImageHandle h =
+                    uploadSampledImage(allocator, uploader, graph, mips, loadParamImage(ctx, p),
+                                       p.path.filename().string(), paramImages_[key]);
+                uploadedParams[paramImages_.at(key).get()] = h;
+            }
             images[p.param] = paramImages_.at(key).get();
         }
+        // Derived images: precomputed once here, in the upload, from the images above.
+        const auto height = images.find("height");
+        const Image* heightImage = height != images.end() ? height->second : nullptr;
+        if (derived)
+            if (std::optional<DerivedImage> d = derived.plan(instance.material, heightImage)) {
+                if (!derivedImages_.count(d->key)) {
+                    auto image = std::make_unique<Image>(allocator, d->desc, d->name);
+                    ImageHandle h =
+                        derived.record(graph, instance.material,
+                                       heightImage ? uploadedParams.at(heightImage) : ImageHandle{},
+                                       graph.importImage(image->name(), external(*image)), d->desc);
+                    graph.exportImage(h, Access::SampledFragment);
+                    derivedImages_[d->key] = std::move(image);
+                }
+                images[d->param] = derivedImages_.at(d->key).get();
+            }
         const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;
         if (wantsSat && !sats_.count(texName)) {
             const Image& image = *textures_.at(texName);

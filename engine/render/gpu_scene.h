@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,8 @@ struct GpuDraw {
     DrawConstants constants;
     const MeshInstance* instance = nullptr;
     // The material's Image technique parameters that name files (TechniqueParams::images()),
-    // by parameter name: heights as R32_SFLOAT, normal maps as R8G8B8A8_UNORM, full mip chains.
+    // by parameter name: heights as R32_SFLOAT, normal maps as R8G8B8A8_UNORM, full mip chains;
+    // and the images it derives (DerivedImageRecorder).
     std::map<std::string, const Image*> images;
 };
 
@@ -55,6 +57,26 @@ struct GpuDraw {
 // cannot depend on passes/, so passes/sat comes in from above (FrameRenderer supplies it).
 using SatRecorder = std::function<void(RenderGraph&, ImageHandle texture, const Image& image,
                                        BufferHandle table, BufferHandle mean)>;
+
+// An image a material derives on the GPU from its other inputs, once per asset in the upload
+// (normal_map = "derived": a normal map from the height field, passes/normal). The engine cannot
+// depend on passes/, so FrameRenderer supplies the recorder.
+struct DerivedImage {
+    std::string param; // bound as GpuDraw::images[param]
+    std::string key;   // materials with equal keys share one image
+    std::string name;  // of the image, for debug labels
+    ImageDesc desc;    // made by GpuScene with these usages, every level filled by record()
+};
+struct DerivedImageRecorder {
+    // The image `material` derives, or nullopt; `height` is its uploaded height image or null.
+    std::function<std::optional<DerivedImage>(const Material&, const Image* height)> plan;
+    // Records the passes filling every level of `target` (`height`: the height image's handle,
+    // invalid without one); returns the final handle.
+    std::function<ImageHandle(RenderGraph&, const Material&, ImageHandle height, ImageHandle target,
+                              const ImageDesc&)>
+        record;
+    explicit operator bool() const { return plan && record; }
+};
 
 // A draw's resources as handles of one frame's graph (GpuScene::import).
 struct DrawResources {
@@ -72,7 +94,8 @@ class GpuScene {
     // of passes/mipgen, from FrameRenderer), otherwise from vkCmdBlitImage. Textures of `sat`
     // materials get their tables from `sat` (required when a material filters with one).
     GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
-             const MipChainRecorder& mips = {}, const SatRecorder& sat = {});
+             const MipChainRecorder& mips = {}, const SatRecorder& sat = {},
+             const DerivedImageRecorder& derived = {});
 
     const Scene& scene() const { return scene_; }
     const std::vector<GpuDraw>& draws() const { return draws_; }
@@ -94,6 +117,8 @@ class GpuScene {
     std::map<std::string, std::unique_ptr<GpuSat>> sats_;    // by texture, for filter = sat
     std::unique_ptr<GpuSat> noSat_;                          // bound where no SAT is read
     std::vector<GpuDraw> draws_;
+    // By DerivedImage::key.
+    std::map<std::string, std::unique_ptr<Image>> derivedImages_;
 };
 
 } // namespace texel

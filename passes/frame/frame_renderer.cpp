@@ -2,6 +2,7 @@
 
 #include "engine/render/upload.h"
 #include "passes/mipgen/mip_generator.h"
+#include "passes/normal/normal_map_generator.h"
 #include "passes/sat/texture_sat.h"
 
 #include <algorithm>
@@ -37,7 +38,9 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
                           BufferHandle table, BufferHandle mean) {
         textureSat.record(g, texture, image, table, mean);
     };
-    gpuScene_ = std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips, sat);
+    NormalMapGenerator normalMaps(ctx, samplers_, mipGenerator);
+    gpuScene_ = std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips, sat,
+                                           normalMaps.recorder());
 
     // One instance per technique the meshes use, owning their draws.
     const std::vector<GpuDraw>& draws = gpuScene_->draws();

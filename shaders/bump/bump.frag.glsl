@@ -10,24 +10,22 @@
 // gives the inward normal there: N~ is multiplied by the sign of (Pu x Pv) . N, which makes it
 // outward for any parametrization. Height up = along the outward N.
 // Specialization constants (one pipeline per combination used):
-//   SURFACE 0: Pu, Pv from the mesh's tangent frame, lengths from screen-space derivatives;
-//           1 plane, 2 sphere, 3 torus: exact Pu, Pv of the built-in shape's parametrization.
-//   HEIGHT  TEXEL_HEIGHT_* (height_fields.glsl): a function, or the height image at binding 2.   ALBEDO  TEXEL_FN_* of the base texture.
+//   SURFACE 0: Pu, Pv from the mesh's tangent frame, lengths from screen-space derivatives
+//           (mesh_frame.glsl); 1 plane, 2 sphere, 3 torus: exact Pu, Pv of the built-in
+//           shape's parametrization (parametric_surfaces.glsl).
+//   HEIGHT  TEXEL_HEIGHT_* (height_fields.glsl): a function, or the height image at binding 2.
+//   ALBEDO  TEXEL_FN_* of the base texture.
 //   VIEW    0 lit (Blinn-Phong with shadows), 1 the world normal as a colour, n * 0.5 + 0.5.
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "function_textures.glsl"
 #include "height_fields.glsl"
 #include "lighting.glsl"
+#include "mesh_frame.glsl"
 
 layout(constant_id = 0) const int SURFACE = 0;
 layout(constant_id = 1) const int HEIGHT = TEXEL_HEIGHT_SINE;
 layout(constant_id = 2) const int ALBEDO = TEXEL_FN_WHITE;
 layout(constant_id = 3) const int VIEW = 0;
-
-#define TEXEL_SURFACE_MESH 0
-#define TEXEL_SURFACE_PLANE 1
-#define TEXEL_SURFACE_SPHERE 2
-#define TEXEL_SURFACE_TORUS 3
 
 layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
 layout(set = 0, binding = 2) uniform sampler2D heightMap;   // HEIGHT == TEXEL_HEIGHT_IMAGE
@@ -39,58 +37,6 @@ layout(location = 3) in vec3 objectNormal;
 layout(location = 4) in vec4 objectTangent;
 
 layout(location = 0) out vec4 outColor; // linear HDR radiance
-
-struct SurfaceFrame {
-    vec3 pu, pv; // dP/du, dP/dv in object space, with their lengths
-    vec3 n;      // unit outward normal
-};
-
-// The built-in shapes at their default sizes (makeShape): phi = 2 pi (u - 1/2), so
-// d(phi)/du = 2 pi; the sphere's theta = pi v, the torus's theta = 2 pi v.
-SurfaceFrame analyticFrame(vec2 uv) {
-    SurfaceFrame f;
-    if (SURFACE == TEXEL_SURFACE_PLANE) { // P = 2 (u - 1/2, 0, v - 1/2)
-        f.pu = vec3(2.0, 0.0, 0.0);
-        f.pv = vec3(0.0, 0.0, 2.0);
-        f.n = vec3(0.0, 1.0, 0.0);
-        return f;
-    }
-    float phi = 2.0 * kHeightPi * (uv.x - 0.5);
-    vec3 around = vec3(sin(phi), 0.0, cos(phi)), east = vec3(cos(phi), 0.0, -sin(phi));
-    if (SURFACE == TEXEL_SURFACE_SPHERE) { // P = (sin th sin phi, cos th, sin th cos phi)
-        float theta = kHeightPi * uv.y, st = sin(theta), ct = cos(theta);
-        f.n = st * around + vec3(0.0, ct, 0.0);
-        f.pu = 2.0 * kHeightPi * st * east;
-        f.pv = kHeightPi * (ct * around - vec3(0.0, st, 0.0));
-        return f;
-    }
-    // Torus, R = 0.7, r = 0.3: P = (R + r cos th) around(phi) - r sin th Y.
-    float theta = 2.0 * kHeightPi * uv.y, st = sin(theta), ct = cos(theta);
-    f.n = ct * around - vec3(0.0, st, 0.0);
-    f.pu = 2.0 * kHeightPi * (0.7 + 0.3 * ct) * east;
-    f.pv = 2.0 * kHeightPi * 0.3 * (-st * around - vec3(0.0, ct, 0.0));
-    return f;
-}
-
-// Any mesh: the screen-space derivatives of position and uv give the triangle's Jacobian,
-// [dP/dx dP/dy] = [Pu Pv] [duv/dx duv/dy], so [Pu Pv] = [dP/dx dP/dy] [duv/dx duv/dy]^-1
-// (constant over the triangle). Their lengths scale the interpolated tangent T and bitangent
-// w (N x T), whose directions vary smoothly across triangles.
-SurfaceFrame meshFrame(vec3 dpdx, vec3 dpdy, vec2 duvdx, vec2 duvdy) {
-    SurfaceFrame f;
-    f.n = normalize(objectNormal);
-    vec3 t = normalize(objectTangent.xyz);
-    vec3 b = objectTangent.w * cross(f.n, t);
-    float det = duvdx.x * duvdy.y - duvdx.y * duvdy.x;
-    vec3 pu = vec3(0.0), pv = vec3(0.0);
-    if (abs(det) > 1e-30) {
-        pu = (dpdx * duvdy.y - dpdy * duvdx.y) / det;
-        pv = (dpdy * duvdx.x - dpdx * duvdy.x) / det;
-    }
-    f.pu = length(pu) * t;
-    f.pv = length(pv) * b;
-    return f;
-}
 
 // (dF/du, dF/dv): F = height_scale * (h(T uv) + height_bias), T = uv_rotate * uv_scale, so
 // grad_uv F = height_scale * T^T grad_s h (the bias drops out).
@@ -123,17 +69,12 @@ void main() {
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
     SurfaceFrame f;
     if (SURFACE == TEXEL_SURFACE_MESH) {
-        f = meshFrame(dpdx, dpdy, duvdx, duvdy);
+        f = meshFrame(objectPosition, objectNormal, objectTangent, dpdx, dpdy, duvdx, duvdy);
     } else {
-        f = analyticFrame(uv);
+        f = analyticFrame(SURFACE, uv);
     }
     vec2 g = heightGradient(uv);
-    vec3 c = cross(f.pu, f.pv);
-    float side = dot(c, f.n) < 0.0 ? -1.0 : 1.0;
-    vec3 bumped = side * (c + g.x * cross(f.n, f.pv) + g.y * cross(f.pu, f.n));
-    mat3 m = mat3(draw.model);
-    mat3 cofactor = mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
-    vec3 n = normalize(cofactor * bumped);
+    vec3 n = worldNormal(draw.model, perturbedNormal(f, g));
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);

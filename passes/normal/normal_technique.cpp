@@ -1,0 +1,185 @@
+#include "passes/normal/normal_technique.h"
+
+#include "engine/core/error.h"
+#include "engine/render/builtin_textures.h"
+#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_pass.h"
+#include "passes/height/height_field.h"
+#include "shaders/normal/normal.frag.h"
+// The vertex stage is bump's: the same outputs (world position, uv, object-space frame) and the
+// same push-constant layout (DrawConstants + one vec4).
+#include "shaders/bump/bump.vert.h"
+
+namespace texel {
+namespace {
+
+const std::vector<std::string> kViews = {"lit", "normals"};
+const std::vector<std::string> kGreen = {"opengl", "directx"};
+
+// The shader's SURFACE (parametric_surfaces.glsl): 0 the mesh's tangent frame, else a built-in
+// shape's exact Pu, Pv.
+int surfaceOf(const MeshInstance& mesh) {
+    if (mesh.shape == "plane") return 1;
+    if (mesh.shape == "sphere") return 2;
+    if (mesh.shape == "torus") return 3;
+    return 0;
+}
+
+int indexOf(const std::vector<std::string>& names, const std::string& name) {
+    for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return int(i);
+    throw Error("normal: '" + name + "' was not checked against its declaration");
+}
+
+struct NormalConstants {
+    DrawConstants draw;
+    glm::vec4 unused; // the bump vertex shader's push-constant layout
+};
+static_assert(sizeof(NormalConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
+
+} // namespace
+
+std::vector<ParamDecl> normalParams() {
+    ParamDecl map;
+    map.name = "normal_map";
+    map.type = ParamType::Image;
+    map.mapKind = MapKind::Normal;
+    map.choices = {"derived"};
+    map.defaultValue = std::string("derived");
+    map.doc = "a tangent-space normal map image (rgb = n * 0.5 + 0.5, read as data, trilinear "
+              "with a box mip chain, renormalized), or derived: computed once in the upload from "
+              "height (central differences of an image), n = normalize(-a dh/ds, a dh/dt, 1) "
+              "with a = height_scale * abs(uv_scale) / 2, which equals bump's normal on the "
+              "built-in plane";
+    ParamDecl green;
+    green.name = "normal_green";
+    green.type = ParamType::Choice;
+    green.choices = kGreen;
+    green.defaultValue = std::string("opengl");
+    green.doc = "the normal map file's green convention: opengl, +green points up the image "
+                "(towards -v); directx, down the image (+v); derived maps are opengl whatever "
+                "this says";
+    ParamDecl view;
+    view.name = "normal_view";
+    view.type = ParamType::Choice;
+    view.choices = kViews;
+    view.defaultValue = std::string("lit");
+    view.doc = "lit: the base texture lit with the mapped normal; normals: that world-space "
+               "normal as a colour (n * 0.5 + 0.5)";
+    std::vector<ParamDecl> params = heightFieldParams();
+    params.push_back(map);
+    params.push_back(green);
+    params.push_back(view);
+    return params;
+}
+
+NormalTechnique::NormalTechnique(Context& ctx, SamplerCache& samplers)
+    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})) {}
+
+const Pipeline& NormalTechnique::pipelineFor(const MeshInstance& mesh,
+                                             const FrameVariant& variant) const {
+    const Material& m = mesh.material;
+    if (mesh.shape == "teapot")
+        throw InputError("technique 'normal' needs the mesh's uv (a tangent frame): the teapot "
+                         "has none");
+    if (m.mapping != Mapping::UV)
+        throw InputError("technique 'normal' draws with the mesh's uv: material.mapping must be "
+                         "'uv'");
+    if (m.filter != "trilinear")
+        throw InputError("technique 'normal' samples its textures trilinearly: material.filter "
+                         "must be 'trilinear', got '" +
+                         m.filter + "'");
+    // A rotated normal map would need its tangent-space xy rotated into the mesh's T, B.
+    if (m.uvRotate != 0.0f)
+        throw InputError("technique 'normal' reads the normal map along the mesh's u and v: "
+                         "material.uv_rotate must be 0");
+    const int surface = surfaceOf(mesh);
+    const int albedo = int(functionTextureOf(m.texture));
+    const int view = indexOf(kViews, m.params.choice("normal_view"));
+    // A derived map is written in the OpenGL convention.
+    const bool file = m.params.isImage("normal_map");
+    const int green = file ? indexOf(kGreen, m.params.choice("normal_green")) : 0;
+    const int key = (((surface * 16 + albedo) * 2 + view) * 2 + green) * 2 + variant.shadows;
+    std::unique_ptr<Pipeline>& slot = pipelines_[key];
+    if (slot) return *slot;
+    GraphicsPipelineDesc desc = surfacePipelineDesc(
+        "normal " + kGreen[green] + " " + kViews[view],
+        {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
+         {spirvOf(spv_normal_normal_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+        {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+        sizeof(NormalConstants), variant);
+    desc.specialization.set(0, int32_t(surface));
+    desc.specialization.set(2, int32_t(albedo));
+    desc.specialization.set(3, int32_t(view));
+    desc.specialization.set(4, int32_t(green));
+    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
+    return *slot;
+}
+
+void NormalTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                              const FrameVariant& variant) const {
+    // Draw i is mesh i of the scene: name it in the message.
+    for (uint32_t i : draws) {
+        try {
+            if (!scene.draws()[i].mesh->hasUVs)
+                throw InputError("technique 'normal' needs the mesh's uv (a tangent frame): this "
+                                 "OBJ has no texture coordinates");
+            if (!scene.draws()[i].images.count("normal_map"))
+                throw Error("technique 'normal': the upload made no normal map");
+            pipelineFor(*scene.draws()[i].instance, variant);
+        } catch (const InputError& e) {
+            throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
+        }
+    }
+}
+
+void NormalTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                             std::span<const uint32_t> draws) const {
+    struct Data {
+        SurfaceTargets targets;
+        std::vector<DrawResources> draws;
+    };
+    std::vector<const Pipeline*> pipelines;
+    std::vector<NormalConstants> constants;
+    for (uint32_t i : draws) {
+        const GpuDraw& draw = scene.draws()[i];
+        pipelines.push_back(&pipelineFor(*draw.instance, frame.variant));
+        constants.push_back({draw.constants, glm::vec4(0)});
+    }
+    const Data& data = graph.addPass<Data>(
+        "normal", PassKind::Graphics,
+        [&](PassBuilder& b, Data& out) {
+            out.targets = SurfaceTargets::declare(b, frame);
+            for (uint32_t i : draws) {
+                const DrawResources& r = frame.scene.draws[i];
+                readMesh(b, r);
+                b.read(r.texture, Access::SampledFragment);
+                b.read(r.images.at("normal_map"), Access::SampledFragment);
+                out.draws.push_back(r);
+            }
+        },
+        [&scene, pipelines, constants, sampler = sampler_,
+         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
+            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            const SurfaceDescriptors frameSet(res, d.targets);
+            for (size_t k = 0; k < indices.size(); ++k) {
+                const GpuDraw& draw = scene.draws()[indices[k]];
+                const DrawResources& r = d.draws[k];
+                VkDescriptorImageInfo tex{sampler, res.view(r.texture),
+                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkDescriptorImageInfo normalMap{sampler, res.view(r.images.at("normal_map")),
+                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
+                                                 imageWrite(2, &normalMap),
+                                                 frameSet.shadowMapsWrite()};
+                pipelines[k]->bind(cmd);
+                pipelines[k]->push(cmd, writes);
+                pipelines[k]->pushConstants(cmd, constants[k]);
+                drawMesh(cmd, res, d.draws[k], draw);
+            }
+        });
+    data.targets.storeInto(frame);
+}
+
+} // namespace texel

@@ -1,0 +1,70 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Tangent-space normal mapping: the normal map holds, per texel, a unit normal n_t in the
+// frame of the surface's tangent T (along +u, the image's +x), bitangent B (along +v: v = 0 is
+// the image's top row, so +v runs DOWN the image) and outward normal N, encoded as
+// rgb = n_t * 0.5 + 0.5. Decoded n_t = normalize(2 rgb - 1) (a mip level's averaged normals are
+// shorter than 1), then in object space
+//   n = n_t.r T + g_v B + n_t.b N,   g_v = -green (OpenGL: green points up the image, towards -v)
+//                                    g_v = +green (DirectX: green points down the image, +v)
+// carried to world space like bump's normal (the cofactor of the model matrix). T, B, N are
+// the unit directions of Pu, Pv and N exactly as bump uses them (parametric_surfaces.glsl for
+// the built-in shapes, mesh_frame.glsl otherwise); a
+// negative uv_scale mirrors the image, so that axis's component changes sign. The normal map is
+// read at s = uv_scale * uv (uv_rotate must be 0), trilinear, like the base texture.
+// Specialization constants (one pipeline per combination used):
+//   SURFACE TEXEL_SURFACE_* (parametric_surfaces.glsl).   ALBEDO TEXEL_FN_* of the base texture.
+//   VIEW    0 lit (Blinn-Phong with shadows), 1 the world normal as a colour, n * 0.5 + 0.5.
+//   GREEN   0 OpenGL (+Y up the image), 1 DirectX (+Y down the image).
+#define TEXEL_DRAW_TECHNIQUE_VEC4
+#include "function_textures.glsl"
+#include "lighting.glsl"
+#include "mesh_frame.glsl"
+
+layout(constant_id = 0) const int SURFACE = 0;
+layout(constant_id = 2) const int ALBEDO = TEXEL_FN_WHITE;
+layout(constant_id = 3) const int VIEW = 0;
+layout(constant_id = 4) const int GREEN = 0;
+
+layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
+layout(set = 0, binding = 2) uniform sampler2D normalMap;   // R8G8B8A8_UNORM, n_t * 0.5 + 0.5
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec2 uv;
+layout(location = 2) in vec3 objectPosition;
+layout(location = 3) in vec3 objectNormal;
+layout(location = 4) in vec4 objectTangent;
+
+layout(location = 0) out vec4 outColor; // linear HDR radiance
+
+vec3 albedo(mat2 t, vec2 duvdx, vec2 duvdy) {
+    if (ALBEDO == TEXEL_FN_IMAGE) return texture(baseTexture, t * uv).rgb;
+    return functionTexture(ALBEDO, t * uv, t * duvdx, t * duvdy);
+}
+
+void main() {
+    vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
+    SurfaceFrame f;
+    if (SURFACE == TEXEL_SURFACE_MESH) {
+        f = meshFrame(objectPosition, objectNormal, objectTangent, dFdx(objectPosition),
+                      dFdy(objectPosition), duvdx, duvdy);
+    } else {
+        f = analyticFrame(SURFACE, uv);
+    }
+    mat2 t = mat2(draw.uvTransform.xy, draw.uvTransform.zw); // diag(uv_scale)
+    vec3 m = normalize(texture(normalMap, t * uv).rgb * 2.0 - 1.0);
+    float alongV = GREEN == 0 ? -m.g : m.g;
+    // sign(uv_scale): a mirrored axis runs the image backwards along T or B.
+    vec2 mirror = vec2(t[0][0] < 0.0 ? -1.0 : 1.0, t[1][1] < 0.0 ? -1.0 : 1.0);
+    // Pu, Pv may be 0 at a degenerate point (a pole): fall back to the unperturbed normal.
+    vec3 tu = dot(f.pu, f.pu) > 0.0 ? normalize(f.pu) : vec3(0.0);
+    vec3 tv = dot(f.pv, f.pv) > 0.0 ? normalize(f.pv) : vec3(0.0);
+    vec3 objectN = mirror.x * m.r * tu + mirror.y * alongV * tv + m.b * f.n;
+    vec3 n = worldNormal(draw.model, objectN);
+    if (!gl_FrontFacing) n = -n;
+    if (VIEW == 1) {
+        outColor = vec4(n * 0.5 + 0.5, 1.0);
+    } else {
+        outColor = vec4(blinnPhong(albedo(t, duvdx, duvdy) * draw.color.rgb, worldPosition, n), 1.0);
+    }
+}
