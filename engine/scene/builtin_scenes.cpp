@@ -415,7 +415,79 @@ height = 360
 background = [0.04, 0.04, 0.06]
 )";
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 9> scenes{{
+// Bump mapping and normal mapping of one height field, side by side (issue 9): the same raised
+// boxes with smoothstep edges on two planes, left `bump` (the lecture's formula, exact
+// derivatives), right `normal` with the normal map derived from the same keys by the compute
+// pass (a 256^2 map, then trilinear); on the plane the two are the same normal by construction
+// (docs/scene.md, "normal"), so any difference is the map's sampling. A sphere with a derived
+// map shows the tangent frame of a curved surface. No files: the castell_wall version with a
+// given normal map is docs/scenes/normal-wall.toml.
+constexpr std::string_view normalScene = R"(name = "normal"
+technique = "normal"
+
+[camera]
+position = [0.0, 3.4, 4.6]
+target = [0.0, 0.0, 0.2]
+fov = 40
+
+[[light]]
+type = "directional"
+direction = [-0.7, -0.6, -0.4]
+color = [1.0, 0.96, 0.9]
+intensity = 1.1
+shadow = true
+
+[[light]]
+type = "point"
+position = [2.0, 2.0, 3.0]
+color = [0.55, 0.65, 1.0]
+intensity = 1.2
+
+[[mesh]]
+shape = "plane"
+translate = [-1.05, 0.0, 0.0]
+scale = [1.0, 1.0, 1.6]
+[mesh.material]
+technique = "bump"
+texture = "white"
+color = [0.8, 0.75, 0.7]
+uv_scale = [3.0, 5.0]
+height = "box"
+height_scale = 0.03
+specular = 0.2
+
+[[mesh]]
+shape = "plane"
+translate = [1.05, 0.0, 0.0]
+scale = [1.0, 1.0, 1.6]
+[mesh.material]
+texture = "white"
+color = [0.8, 0.75, 0.7]
+uv_scale = [3.0, 5.0]
+height = "box"
+height_scale = 0.03
+specular = 0.2
+
+[[mesh]]
+shape = "sphere"
+translate = [0.0, 0.55, -0.9]
+scale = [0.5, 0.5, 0.5]
+[mesh.material]
+texture = "white"
+color = [0.85, 0.35, 0.25]
+uv_scale = [12.0, 6.0]
+height = "dome"
+height_scale = 0.02
+specular = 0.4
+shininess = 48
+
+[output]
+width = 640
+height = 360
+background = [0.04, 0.04, 0.06]
+)";
+
+constexpr std::array<std::pair<std::string_view, std::string_view>, 10> scenes{{
     {"default", defaultScene},
     {"quad", quadScene},
     {"sphere", sphereScene},
@@ -425,6 +497,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 9> scenes{{
     {"filter-plane", filterPlaneScene},
     {"compose", composeScene},
     {"bump", bumpScene},
+    {"normal", normalScene},
 }};
 
 } // namespace

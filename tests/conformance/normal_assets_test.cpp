@@ -10,6 +10,8 @@
 #include "tests/harness/gpu_test.h"
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace texel::test {
@@ -152,6 +154,36 @@ TEST_F(NormalAssets, CastellWallGivenMapAgreesWithDerivedOnlyInItsConvention) {
             EXPECT_GT(z, 0.9);
         else
             EXPECT_LT(z, 0.5);
+    }
+}
+
+// docs/scenes/normal-wall.toml (the README's picture: bump, derived and given normal map of
+// castell_wall in one frame) renders validation-clean, at a quarter of its size.
+TEST_F(NormalAssets, NormalWallSceneFileRenders) {
+    TEXEL_REQUIRE_ASSETS();
+    std::ifstream in(sourceDir() / "docs" / "scenes" / "normal-wall.toml");
+    ASSERT_TRUE(in) << "docs/scenes/normal-wall.toml";
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // Its paths expect the project next to shared/: point them at the assets found here.
+    const std::string relative = "../../../shared/assets";
+    for (size_t at; (at = text.find(relative)) != std::string::npos;)
+        text.replace(at, relative.size(), assetsDir().string());
+    text.replace(text.find("width = 960"), 11, "width = 240");
+    text.replace(text.find("height = 360"), 12, "height = 90");
+    const Scene scene = loadSceneText(text, "normal-wall", testOutputDir());
+    ASSERT_EQ(scene.meshes.size(), 3u);
+    const ImageData image = render(ctx(), allocator(), scene, false);
+    saveImage(testOutputDir() / "normal_wall_scene.png", image);
+    // Every panel shows: the middle row differs from the background (pixel 0, 0) across
+    // most of each third.
+    const uint8_t* background = image.data<uint8_t>();
+    for (uint32_t third = 0; third < 3; ++third) {
+        uint32_t wall = 0;
+        for (uint32_t x = third * 80 + 20; x < third * 80 + 60; ++x) {
+            const uint8_t* p = image.data<uint8_t>() + (45 * image.width + x) * 4;
+            if (p[0] != background[0] || p[1] != background[1] || p[2] != background[2]) ++wall;
+        }
+        EXPECT_GT(wall, 30u) << "panel " << third;
     }
 }
 
