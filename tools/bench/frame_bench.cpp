@@ -13,6 +13,7 @@
 //   compose            the compose scene with and without shadows, against forward alone
 //   compose_perpass    its shadow pass alone at shadow_map_size 1024 and 2048
 //   first_frame        FrameRenderer construction (upload, pipelines) and the first render
+//   techniques         the bump scene at 1280x720 drawn by forward, bump and normal (derived maps)
 #include "bench_util.h"
 #include "engine/graph/transient_cache.h"
 #include "engine/render/pipeline.h"
@@ -249,6 +250,35 @@ void BM_ComposePerPass(benchmark::State& state) {
     runCases(state, cases);
 }
 
+// The bump scene (plane, sphere, torus; a shadow-casting sun, a point light) with every mesh
+// drawn by one technique: forward (the base texture only), bump (the lecture's normal of
+// built-in fields) and normal (the normal maps derived from the same fields, 256^2, trilinear).
+Scene techniqueScene(const std::string& technique, bool shadow = true) {
+    std::vector<std::string> sets = {"technique=" + technique};
+    if (!shadow) sets.push_back("light.0.shadow=false");
+    Scene scene = loadScene("bump", sizeSets(1280, 720, sets));
+    if (technique == "forward")
+        for (MeshInstance& m : scene.meshes)
+            m.material.params = {}; // the height keys belong to the height techniques
+    return scene;
+}
+
+void BM_Techniques(benchmark::State& state) {
+    auto forward = renderer(techniqueScene("forward")), bump = renderer(techniqueScene("bump")),
+         normal = renderer(techniqueScene("normal"));
+    auto forwardNo = renderer(techniqueScene("forward", false)),
+         bumpNo = renderer(techniqueScene("bump", false)),
+         normalNo = renderer(techniqueScene("normal", false));
+    std::vector<Case> cases = {
+        {"technique forward", [&] { return timedFrame(*forward); }},
+        {"technique bump", [&] { return timedFrame(*bump); }},
+        {"technique normal", [&] { return timedFrame(*normal); }},
+        {"technique forward no shadow", [&] { return timedFrame(*forwardNo); }},
+        {"technique bump no shadow", [&] { return timedFrame(*bumpNo); }},
+        {"technique normal no shadow", [&] { return timedFrame(*normalNo); }}};
+    runCases(state, cases);
+}
+
 // Wall-clock: construction (scene upload, SATs, pipeline creation) and the first render(),
 // then the steady state of render() on the same renderer.
 void BM_FirstFrame(benchmark::State& state) {
@@ -286,6 +316,7 @@ BENCHMARK(BM_Size)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Compose)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ComposePerPass)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Techniques)->Iterations(9)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FirstFrame)
     ->Arg(0)
     ->Arg(1)
@@ -356,6 +387,19 @@ void printTables() {
         std::printf("shadows' cost (frame with - without): 2048 %.2f ms, 1024 %.2f ms\n",
                     median("compose shadows 2048") - median("compose no shadows"),
                     median("compose shadows 1024") - median("compose no shadows"));
+    }
+    if (has("technique forward")) {
+        std::printf(
+            "\n| bump scene 1280x720 | median ms | / forward | / bump |\n|---|---|---|---|\n");
+        for (const char* suffix : {"", " no shadow"}) {
+            const std::string f = std::string("technique forward") + suffix,
+                              b = std::string("technique bump") + suffix;
+            for (const char* t : {"forward", "bump", "normal"}) {
+                const std::string k = std::string("technique ") + t + suffix;
+                std::printf("| %s%s | %.2f | %.2fx | %.2fx |\n", t, suffix, median(k),
+                            median(k) / median(f), median(k) / median(b));
+            }
+        }
     }
     for (const char* k : {"first_frame variants", "first_frame uber"}) {
         const std::string key(k);
