@@ -108,6 +108,16 @@ TEST_F(CliErrors, BumpOnObjWithoutUv) {
     expectInputError(scene.string(), "'mesh.0': technique 'bump' needs the mesh's uv");
 }
 
+// Normal mapping's input errors: a rotated map (its xy would need rotating into T, B), a green
+// convention that does not exist, a normal map that does not decode.
+TEST_F(CliErrors, NormalMappingBadInput) {
+    expectInputError("normal --set mesh.1.material.uv_rotate=30", "'mesh.1': technique 'normal'");
+    expectInputError("normal --set mesh.1.material.normal_green=up", "normal_green");
+    write("bad.png", "not an image\n");
+    expectInputError("normal --set mesh.1.material.normal_map=" + (dir / "bad.png").string(),
+                     "bad.png");
+}
+
 // A FIFO where a texture should be is refused at once (it used to block the decoder forever).
 TEST_F(CliErrors, FifoAsTexture) {
     const fs::path fifo = dir / "pipe.png";
