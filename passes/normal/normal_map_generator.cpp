@@ -16,6 +16,7 @@ struct DeriveParams {
     glm::vec2 strength;
 };
 
+// GpuScene asks about every material; only the normal technique declares normal_map.
 bool wantsDerived(const Material& m) {
     return m.technique == "normal" && !m.params.isImage("normal_map") &&
            m.params.choice("normal_map") == "derived";

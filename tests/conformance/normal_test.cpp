@@ -222,6 +222,44 @@ TEST_F(Normal, GivenAndDerivedMapsOfAnalyticFieldMatchExactNormals) {
     }
 }
 
+// A mesh without an analytic frame: the cube's top face (u along +X, v along +Z, side 2, like
+// the plane) goes through the interpolated tangent frame (T, w N x T), so the same file must
+// shade it like the plane.
+TEST_F(Normal, CubeTopFaceFromTangentFrameMatchesExactNormals) {
+    const std::filesystem::path file = writeNormalMap(kSine, 64, false, "normal_cube_opengl");
+    std::string text =
+        planeScene("normal", "normal_map = \"" + file.string() + "\"\nnormal_view = \"normals\"");
+    text.replace(text.find("shape = \"plane\""), 15, "shape = \"cube\" ");
+    text.replace(text.find("scale = [1.5, 1.0, 1.5]"), 23, "scale = [1.5, 0.5, 1.5]");
+    const Scene scene = loadSceneText(text, "normal_cube", testOutputDir());
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    const double top = 0.5;
+    Stats angle;
+    uint64_t missing = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const Ray r = pixelRay(scene.camera, kSize, kSize, x, y);
+            const double t = (top - double(r.origin.y)) / double(r.direction.y);
+            const glm::dvec3 p = glm::dvec3(r.origin) + t * glm::dvec3(r.direction);
+            if (t <= 0 || std::abs(p.x) > 0.98 * kHalf || std::abs(p.z) > 0.98 * kHalf) continue;
+            const glm::dvec2 uv(p.x / kHalf * 0.5 + 0.5, p.z / kHalf * 0.5 + 0.5);
+            const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
+            if (!got) {
+                ++missing;
+                continue;
+            }
+            const glm::dvec3 n = bump::normalsAt(bump::plane(), kSine, uv).exact;
+            angle.add(degreesBetween(*got, glm::normalize(n / glm::dvec3(kHalf, top, kHalf))));
+        }
+    std::printf("[ measured ] normal cube top face (tangent frame), %llu pixels: angle to the "
+                "exact normal max %.3f deg, mean %.4f deg\n",
+                (unsigned long long)angle.pixels, angle.max, angle.mean());
+    EXPECT_EQ(missing, 0u);
+    EXPECT_GT(angle.pixels, 3000u);
+    EXPECT_LT(angle.max, 1.5);
+    EXPECT_LT(angle.mean(), 0.5);
+}
+
 // The lecture's three ways on one surface: bump of a height image, the normal map derived from
 // that image by the compute pass, and a given normal map (a file of the exact normals).
 TEST_F(Normal, BumpDerivedAndGivenMapsAgreeOnTheSamePlane) {

@@ -86,7 +86,7 @@ TEST(SceneErrors, MissingFileListsBuiltins) {
     std::string msg = test::inputErrorOf([] { loadScene("no/such/scene.toml", {}); });
     EXPECT_EQ(msg,
               "no/such/scene.toml: no such scene file (built-in scenes: default, quad, sphere, "
-              "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane, compose, bump)");
+              "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane, compose, bump, normal)");
 }
 
 struct BadOverride {
