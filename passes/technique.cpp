@@ -5,6 +5,7 @@
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
 #include "passes/pattern/pattern_technique.h"
+#include "passes/normal/normal_technique.h"
 
 namespace texel {
 namespace {
@@ -40,6 +41,12 @@ const std::vector<TechniqueInfo>& techniques() {
          "Blinn-Phong lit with shadows: the detail-methods scene's texture-mapped surface",
          patternParams(),
          make<PatternTechnique>},
+        {"normal",
+         "tangent-space normal mapping: the base texture at the mesh uv, lit (with shadows) by a "
+         "normal map's normal in the surface's T, B, N frame (OpenGL or DirectX green), the map "
+         "an image file or derived from a height field by a compute pass",
+         normalParams(),
+         make<NormalTechnique>},
     };
     return list;
 }

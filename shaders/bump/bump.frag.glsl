@@ -20,18 +20,13 @@
 #include "function_textures.glsl"
 #include "height_fields.glsl"
 #include "lighting.glsl"
+#include "mesh_frame.glsl"
+#include "parametric_surfaces.glsl"
 
 layout(constant_id = 0) const int SURFACE = 0;
 layout(constant_id = 1) const int HEIGHT = TEXEL_HEIGHT_SINE;
 layout(constant_id = 2) const int ALBEDO = TEXEL_FN_WHITE;
 layout(constant_id = 3) const int VIEW = 0;
-
-#define TEXEL_SURFACE_MESH 0
-#define TEXEL_SURFACE_PLANE 1
-#define TEXEL_SURFACE_SPHERE 2
-#define TEXEL_SURFACE_TORUS 3
-#define TEXEL_SURFACE_TEAPOT 4
-#define TEXEL_SURFACE_CYLINDER 5
 
 layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
 layout(set = 0, binding = 2) uniform sampler2D heightMap;   // HEIGHT == TEXEL_HEIGHT_IMAGE
@@ -49,50 +44,20 @@ layout(location = 5) flat in int bezierPatch;
 
 layout(location = 0) out vec4 outColor; // linear HDR radiance
 
-struct SurfaceFrame {
-    vec3 pu, pv; // dP/du, dP/dv in object space, with their lengths
-    vec3 n;      // unit outward normal
-};
-
-// The built-in shapes at their default sizes (makeShape): phi = 2 pi (u - 1/2), so
-// d(phi)/du = 2 pi; the sphere's theta = pi v, the torus's theta = 2 pi v.
-SurfaceFrame analyticFrame(vec2 uv) {
-    SurfaceFrame f;
-    if (SURFACE == TEXEL_SURFACE_PLANE) { // P = 2 (u - 1/2, 0, v - 1/2)
-        f.pu = vec3(2.0, 0.0, 0.0);
-        f.pv = vec3(0.0, 0.0, 2.0);
-        f.n = vec3(0.0, 1.0, 0.0);
-        return f;
-    }
-    float phi = 2.0 * kHeightPi * (uv.x - 0.5);
-    vec3 around = vec3(sin(phi), 0.0, cos(phi)), east = vec3(cos(phi), 0.0, -sin(phi));
-    if (SURFACE == TEXEL_SURFACE_SPHERE) { // P = (sin th sin phi, cos th, sin th cos phi)
-        float theta = kHeightPi * uv.y, st = sin(theta), ct = cos(theta);
-        f.n = st * around + vec3(0.0, ct, 0.0);
-        f.pu = 2.0 * kHeightPi * st * east;
-        f.pv = kHeightPi * (ct * around - vec3(0.0, st, 0.0));
-        return f;
-    }
+// The built-in shapes' exact frames (parametric_surfaces.glsl), except the cylinder's caps,
+// y = +-1: P = (2 (u - 1/2), y, 2 (v - 1/2) y) (the top's v runs to +Z), told apart from its
+// side by the interpolated normal.
+SurfaceFrame shapeFrame(vec2 uv) {
     if (SURFACE == TEXEL_SURFACE_CYLINDER && abs(objectNormal.y) > 0.5) {
-        // A cap, y = +-1: P = (2 (u - 1/2), y, 2 (v - 1/2) y) (the top's v runs to +Z).
         float y = sign(objectNormal.y);
+        SurfaceFrame f;
+        f.p = vec3(2.0 * uv.x - 1.0, y, (2.0 * uv.y - 1.0) * y);
         f.n = vec3(0.0, y, 0.0);
         f.pu = vec3(2.0, 0.0, 0.0);
         f.pv = vec3(0.0, 0.0, 2.0 * y);
         return f;
     }
-    if (SURFACE == TEXEL_SURFACE_CYLINDER) { // side: P = (sin phi, 1 - 2 v, cos phi)
-        f.n = around;
-        f.pu = 2.0 * kHeightPi * east;
-        f.pv = vec3(0.0, -2.0, 0.0);
-        return f;
-    }
-    // Torus, R = 0.7, r = 0.3: P = (R + r cos th) around(phi) - r sin th Y.
-    float theta = 2.0 * kHeightPi * uv.y, st = sin(theta), ct = cos(theta);
-    f.n = ct * around - vec3(0.0, st, 0.0);
-    f.pu = 2.0 * kHeightPi * (0.7 + 0.3 * ct) * east;
-    f.pv = 2.0 * kHeightPi * 0.3 * (-st * around - vec3(0.0, ct, 0.0));
-    return f;
+    return analyticFrame(SURFACE, uv);
 }
 
 // The cubic Bernstein polynomials at t and their derivatives.
@@ -110,6 +75,7 @@ SurfaceFrame teapotFrame(vec2 uv) {
     bernstein(uv.x, bu, du);
     bernstein(uv.y, bv, dv);
     SurfaceFrame f;
+    f.p = objectPosition;
     f.pu = vec3(0.0);
     f.pv = vec3(0.0);
     for (int i = 0; i < 4; ++i)
@@ -123,26 +89,6 @@ SurfaceFrame teapotFrame(vec2 uv) {
     return f;
 }
 
-// Any mesh: the screen-space derivatives of position and uv give the triangle's Jacobian,
-// [dP/dx dP/dy] = [Pu Pv] [duv/dx duv/dy], so [Pu Pv] = [dP/dx dP/dy] [duv/dx duv/dy]^-1
-// (constant over the triangle). Their lengths scale the interpolated tangent T and bitangent
-// w (N x T), whose directions vary smoothly across triangles.
-SurfaceFrame meshFrame(vec3 dpdx, vec3 dpdy, vec2 duvdx, vec2 duvdy) {
-    SurfaceFrame f;
-    f.n = normalize(objectNormal);
-    vec3 t = normalize(objectTangent.xyz);
-    vec3 b = objectTangent.w * cross(f.n, t);
-    float det = duvdx.x * duvdy.y - duvdx.y * duvdy.x;
-    vec3 pu = vec3(0.0), pv = vec3(0.0);
-    if (abs(det) > 1e-30) {
-        pu = (dpdx * duvdy.y - dpdy * duvdx.y) / det;
-        pv = (dpdy * duvdx.x - dpdx * duvdy.x) / det;
-    }
-    f.pu = length(pu) * t;
-    f.pv = length(pv) * b;
-    return f;
-}
-
 // (dF/du, dF/dv): F = height_scale * (h(T uv) + height_bias), T = uv_rotate * uv_scale, so
 // grad_uv F = height_scale * T^T grad_s h (the bias drops out).
 vec2 heightGradient(vec2 uv) {
@@ -151,12 +97,8 @@ vec2 heightGradient(vec2 uv) {
     vec2 g = vec2(0.0);
     if (HEIGHT == TEXEL_HEIGHT_IMAGE) {
         g = imageHeightGradient(heightMap, s, textureQueryLod(heightMap, s).x);
-    } else if (HEIGHT == TEXEL_HEIGHT_SINE) {
-        g = sineHeightGradient(s);
-    } else if (HEIGHT == TEXEL_HEIGHT_DOME) {
-        g = domeHeightGradient(s);
-    } else if (HEIGHT == TEXEL_HEIGHT_BOX) {
-        g = boxHeightGradient(s);
+    } else {
+        g = heightFieldGradient(HEIGHT, s);
     }
     return draw.technique.x * (transpose(t) * g);
 }
@@ -174,19 +116,13 @@ void main() {
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
     SurfaceFrame f;
     if (SURFACE == TEXEL_SURFACE_MESH) {
-        f = meshFrame(dpdx, dpdy, duvdx, duvdy);
+        f = meshFrame(objectPosition, objectNormal, objectTangent, dpdx, dpdy, duvdx, duvdy);
     } else if (SURFACE == TEXEL_SURFACE_TEAPOT) {
         f = teapotFrame(uv);
     } else {
-        f = analyticFrame(uv);
+        f = shapeFrame(uv);
     }
-    vec2 g = heightGradient(uv);
-    vec3 c = cross(f.pu, f.pv);
-    float side = dot(c, f.n) < 0.0 ? -1.0 : 1.0;
-    vec3 bumped = side * (c + g.x * cross(f.n, f.pv) + g.y * cross(f.pu, f.n));
-    mat3 m = mat3(draw.model);
-    mat3 cofactor = mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
-    vec3 n = normalize(cofactor * bumped);
+    vec3 n = worldNormal(draw.model, perturbedNormal(f, heightGradient(uv)));
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);

@@ -70,10 +70,15 @@ struct Technique {
 // The techniques compared; `forward` first (the baseline).
 std::vector<Technique> techniqueCases() {
     const std::string rock = (assets() / "rockwall" / "rockwall_height.bmp").string();
+    const std::string castell = (assets() / "castell_wall" / "castell_wall_gk_v01_nm.jpg").string();
     return {
         {"forward", {"technique=forward"}},
         {"bump sine (function)", {"technique=bump", "material.height=sine"}},
         {"bump rockwall (height image)", {"technique=bump", "material.height=" + rock}, true},
+        {"normal, map derived from sine", {"technique=normal", "material.height=sine"}},
+        {"normal, castell_wall normal map",
+         {"technique=normal", "material.normal_map=" + castell, "material.normal_green=directx"},
+         true},
     };
 }
 

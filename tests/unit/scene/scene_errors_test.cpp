@@ -90,7 +90,7 @@ TEST(SceneErrors, MissingFileListsBuiltins) {
     EXPECT_EQ(msg,
               "no/such/scene.toml: no such scene file (built-in scenes: default, quad, sphere, "
               "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane, compose, bump, "
-              "bump-sphere, bump-teapot, detail-methods)");
+              "bump-sphere, bump-teapot, detail-methods, normal)");
 }
 
 struct BadOverride {
