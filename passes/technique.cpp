@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "passes/bump/bump_technique.h"
+#include "passes/displacement/displacement_technique.h"
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
 
@@ -33,6 +34,12 @@ const std::vector<TechniqueInfo>& techniques() {
          "height field",
          bumpParams(),
          make<BumpTechnique>},
+        {"displacement",
+         "the built-in plane, sphere or torus moved along its normal by a built-in height field "
+         "(P~ = P + F N), by tessellation with screen-space edge levels or a dense vertex grid; "
+         "lit with the displaced surface's normal, casting displaced shadows",
+         displacementParams(),
+         make<DisplacementTechnique>},
     };
     return list;
 }

@@ -25,6 +25,7 @@ struct ShadowTarget {
     uint32_t layer = 0;   // the light's layer
     glm::mat4 viewProj{}; // world -> the light's clip space
     VkExtent2D extent{};
+    float slopeBias = 0.0f, constantBias = 0.0f; // the light's depth bias (DepthBias)
 };
 
 class Technique {

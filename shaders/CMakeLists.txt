@@ -41,4 +41,9 @@ texel_shader_variants(sat/strip_offsets_wide.comp.glsl  32 ""  64 "ACCESS_64")
 texel_shader_variants(sat/strips_wide.comp.glsl         32 ""  64 "ACCESS_64")
 texel_shader_variants(sat/strips_lane4.comp.glsl        32 ""  64 "ACCESS_64")
 
+# Displacement's vertex-generating stages, plain or also appending every vertex to a storage
+# buffer (CAPTURE, for the conformance tests' position check).
+texel_shader_variants(displacement/displace.tese.glsl  plain ""  capture "CAPTURE=1")
+texel_shader_variants(displacement/displace.vert.glsl  plain ""  capture "CAPTURE=1")
+
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

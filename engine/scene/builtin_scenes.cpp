@@ -415,7 +415,102 @@ height = 360
 background = [0.04, 0.04, 0.06]
 )";
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 9> scenes{{
+// Displacement by tessellation (the lecture's "GPU Displacement map"): a plane of domes really
+// raised, lit from low so the domes cast shadows on each other and their outlines rise above
+// the far edge; --set material.displacement_wireframe=true shows the adaptive triangles.
+constexpr std::string_view displacementPlaneScene = R"(name = "displacement-plane"
+technique = "displacement"
+
+[camera]
+position = [0.0, 1.5, 3.4]
+target = [0.0, 0.0, -0.2]
+fov = 45
+
+[[light]]
+type = "directional"
+direction = [-0.75, -0.4, -0.5]
+color = [1.0, 0.96, 0.9]
+intensity = 1.2
+shadow = true
+
+[[mesh]]
+shape = "plane"
+scale = [2.5, 2.5, 2.5]
+[mesh.material]
+texture = "white"
+color = [0.8, 0.75, 0.7]
+uv_scale = [6.0, 6.0]
+height = "dome"
+height_scale = 0.12
+specular = 0.15
+tess_edge_pixels = 8.0
+
+[output]
+width = 640
+height = 360
+background = [0.04, 0.04, 0.06]
+)";
+
+// Bump mapping and displacement of the same height field side by side: the shading agrees
+// (both use the lecture's normal of the displaced surface), the outline and the shadow only
+// move with displacement.
+constexpr std::string_view bumpVsDisplacementScene = R"(name = "bump-vs-displacement"
+
+[camera]
+position = [0.0, 1.6, 4.6]
+target = [0.0, 0.6, 0.0]
+fov = 40
+
+[[light]]
+type = "directional"
+direction = [-0.45, -0.5, -0.75]
+color = [1.0, 0.96, 0.9]
+intensity = 1.2
+shadow = true
+
+[[mesh]]
+shape = "plane"
+scale = [3.5, 1.0, 2.5]
+[mesh.material]
+texture = "white"
+color = [0.75, 0.75, 0.75]
+specular = 0.0
+
+[[mesh]]
+shape = "sphere"
+translate = [-1.05, 0.95, 0.0]
+scale = [0.8, 0.8, 0.8]
+[mesh.material]
+technique = "bump"
+texture = "white"
+color = [0.85, 0.4, 0.25]
+uv_scale = [12.0, 6.0]
+height = "sine"
+height_scale = 0.12
+height_bias = -0.5
+specular = 0.3
+
+[[mesh]]
+shape = "sphere"
+translate = [1.05, 0.95, 0.0]
+scale = [0.8, 0.8, 0.8]
+[mesh.material]
+technique = "displacement"
+texture = "white"
+color = [0.85, 0.4, 0.25]
+uv_scale = [12.0, 6.0]
+height = "sine"
+height_scale = 0.12
+height_bias = -0.5
+specular = 0.3
+
+[output]
+width = 640
+height = 360
+background = [0.04, 0.04, 0.06]
+)";
+
+constexpr std::array<std::pair<std::string_view, std::string_view>, 11> scenes{{
     {"default", defaultScene},
     {"quad", quadScene},
     {"sphere", sphereScene},
@@ -425,6 +520,8 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 9> scenes{{
     {"filter-plane", filterPlaneScene},
     {"compose", composeScene},
     {"bump", bumpScene},
+    {"displacement-plane", displacementPlaneScene},
+    {"bump-vs-displacement", bumpVsDisplacementScene},
 }};
 
 } // namespace

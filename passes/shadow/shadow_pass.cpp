@@ -132,6 +132,8 @@ void ShadowPass::record(RenderGraph& graph, FrameResources& frame, const GpuScen
                 });
             maps = data.map;
             ShadowTarget target{&maps, layer, c.faces[f], {plan.size, plan.size}};
+            target.slopeBias = c.slopeBias;
+            target.constantBias = c.constantBias;
             for (const auto& [technique, draws] : casters.own)
                 technique->recordShadow(graph, target, frame, scene, draws);
         }

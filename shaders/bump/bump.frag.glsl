@@ -18,16 +18,12 @@
 #include "function_textures.glsl"
 #include "height_fields.glsl"
 #include "lighting.glsl"
+#include "parametric_surfaces.glsl"
 
 layout(constant_id = 0) const int SURFACE = 0;
 layout(constant_id = 1) const int HEIGHT = TEXEL_HEIGHT_SINE;
 layout(constant_id = 2) const int ALBEDO = TEXEL_FN_WHITE;
 layout(constant_id = 3) const int VIEW = 0;
-
-#define TEXEL_SURFACE_MESH 0
-#define TEXEL_SURFACE_PLANE 1
-#define TEXEL_SURFACE_SPHERE 2
-#define TEXEL_SURFACE_TORUS 3
 
 layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
 
@@ -39,44 +35,13 @@ layout(location = 4) in vec4 objectTangent;
 
 layout(location = 0) out vec4 outColor; // linear HDR radiance
 
-struct SurfaceFrame {
-    vec3 pu, pv; // dP/du, dP/dv in object space, with their lengths
-    vec3 n;      // unit outward normal
-};
-
-// The built-in shapes at their default sizes (makeShape): phi = 2 pi (u - 1/2), so
-// d(phi)/du = 2 pi; the sphere's theta = pi v, the torus's theta = 2 pi v.
-SurfaceFrame analyticFrame(vec2 uv) {
-    SurfaceFrame f;
-    if (SURFACE == TEXEL_SURFACE_PLANE) { // P = 2 (u - 1/2, 0, v - 1/2)
-        f.pu = vec3(2.0, 0.0, 0.0);
-        f.pv = vec3(0.0, 0.0, 2.0);
-        f.n = vec3(0.0, 1.0, 0.0);
-        return f;
-    }
-    float phi = 2.0 * kHeightPi * (uv.x - 0.5);
-    vec3 around = vec3(sin(phi), 0.0, cos(phi)), east = vec3(cos(phi), 0.0, -sin(phi));
-    if (SURFACE == TEXEL_SURFACE_SPHERE) { // P = (sin th sin phi, cos th, sin th cos phi)
-        float theta = kHeightPi * uv.y, st = sin(theta), ct = cos(theta);
-        f.n = st * around + vec3(0.0, ct, 0.0);
-        f.pu = 2.0 * kHeightPi * st * east;
-        f.pv = kHeightPi * (ct * around - vec3(0.0, st, 0.0));
-        return f;
-    }
-    // Torus, R = 0.7, r = 0.3: P = (R + r cos th) around(phi) - r sin th Y.
-    float theta = 2.0 * kHeightPi * uv.y, st = sin(theta), ct = cos(theta);
-    f.n = ct * around - vec3(0.0, st, 0.0);
-    f.pu = 2.0 * kHeightPi * (0.7 + 0.3 * ct) * east;
-    f.pv = 2.0 * kHeightPi * 0.3 * (-st * around - vec3(0.0, ct, 0.0));
-    return f;
-}
-
 // Any mesh: the screen-space derivatives of position and uv give the triangle's Jacobian,
 // [dP/dx dP/dy] = [Pu Pv] [duv/dx duv/dy], so [Pu Pv] = [dP/dx dP/dy] [duv/dx duv/dy]^-1
 // (constant over the triangle). Their lengths scale the interpolated tangent T and bitangent
 // w (N x T), whose directions vary smoothly across triangles.
 SurfaceFrame meshFrame(vec3 dpdx, vec3 dpdy, vec2 duvdx, vec2 duvdy) {
     SurfaceFrame f;
+    f.p = objectPosition;
     f.n = normalize(objectNormal);
     vec3 t = normalize(objectTangent.xyz);
     vec3 b = objectTangent.w * cross(f.n, t);
@@ -96,14 +61,7 @@ SurfaceFrame meshFrame(vec3 dpdx, vec3 dpdy, vec2 duvdx, vec2 duvdy) {
 vec2 heightGradient(vec2 uv) {
     mat2 t = mat2(draw.uvTransform.xy, draw.uvTransform.zw);
     vec2 s = t * uv;
-    vec2 g = vec2(0.0);
-    if (HEIGHT == TEXEL_HEIGHT_SINE) {
-        g = sineHeightGradient(s);
-    } else if (HEIGHT == TEXEL_HEIGHT_DOME) {
-        g = domeHeightGradient(s);
-    } else if (HEIGHT == TEXEL_HEIGHT_BOX) {
-        g = boxHeightGradient(s);
-    }
+    vec2 g = heightFieldGradient(HEIGHT, s);
     return draw.technique.x * (transpose(t) * g);
 }
 
@@ -122,15 +80,9 @@ void main() {
     if (SURFACE == TEXEL_SURFACE_MESH) {
         f = meshFrame(dpdx, dpdy, duvdx, duvdy);
     } else {
-        f = analyticFrame(uv);
+        f = analyticFrame(SURFACE, uv);
     }
-    vec2 g = heightGradient(uv);
-    vec3 c = cross(f.pu, f.pv);
-    float side = dot(c, f.n) < 0.0 ? -1.0 : 1.0;
-    vec3 bumped = side * (c + g.x * cross(f.n, f.pv) + g.y * cross(f.pu, f.n));
-    mat3 m = mat3(draw.model);
-    mat3 cofactor = mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
-    vec3 n = normalize(cofactor * bumped);
+    vec3 n = worldNormal(draw.model, perturbedNormal(f, heightGradient(uv)));
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);

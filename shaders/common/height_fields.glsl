@@ -46,4 +46,46 @@ vec2 boxHeightGradient(vec2 s) {
     return vec2(bs.y * bt.x, bs.x * bt.y);
 }
 
+// The values h(s) of the same fields (displacement moves the surface by them).
+float sineHeight(vec2 s) {
+    vec2 a = 2.0 * kHeightPi * s;
+    return 0.5 * (1.0 + sin(a.x) * sin(a.y));
+}
+
+float domeHeight(vec2 s) {
+    vec2 d = fract(s) - 0.5;
+    float r2 = 4.0 * dot(d, d);
+    return r2 < 1.0 ? (1.0 - r2) * (1.0 - r2) : 0.0;
+}
+
+float boxHeight(vec2 s) {
+    vec2 f = fract(s);
+    return boxProfile(f.x).x * boxProfile(f.y).x;
+}
+
+// By TEXEL_HEIGHT_* (a constant in every caller): h(s) and dh/ds.
+float heightFieldValue(int kind, vec2 s) {
+    if (kind == TEXEL_HEIGHT_SINE) return sineHeight(s);
+    if (kind == TEXEL_HEIGHT_DOME) return domeHeight(s);
+    if (kind == TEXEL_HEIGHT_BOX) return boxHeight(s);
+    return 0.0;
+}
+
+vec2 heightFieldGradient(int kind, vec2 s) {
+    if (kind == TEXEL_HEIGHT_SINE) return sineHeightGradient(s);
+    if (kind == TEXEL_HEIGHT_DOME) return domeHeightGradient(s);
+    if (kind == TEXEL_HEIGHT_BOX) return boxHeightGradient(s);
+    return vec2(0.0);
+}
+
+// An upper bound of |dh/ds| (for culling displaced patches conservatively): sine pi
+// (|(cos a sin b, sin a cos b)| <= 1); dome max 8 r (1 - r^2) = 16 / (3 sqrt 3) < 3.08; box
+// each component at most max|b'| = 1.5 / 0.1 = 15, so |grad| <= 15 sqrt 2 < 21.22.
+float heightFieldSlopeBound(int kind) {
+    if (kind == TEXEL_HEIGHT_SINE) return kHeightPi;
+    if (kind == TEXEL_HEIGHT_DOME) return 3.08;
+    if (kind == TEXEL_HEIGHT_BOX) return 21.22;
+    return 0.0;
+}
+
 #endif

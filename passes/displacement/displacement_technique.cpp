@@ -1,0 +1,339 @@
+#include "passes/displacement/displacement_technique.h"
+
+#include "engine/core/error.h"
+#include "engine/render/builtin_textures.h"
+#include "passes/frame/surface_pass.h"
+#include "shaders/displacement/displace.frag.h"
+#include "shaders/displacement/displace.tesc.h"
+#include "shaders/displacement/displace_plain.tese.h"
+#include "shaders/displacement/displace_plain.vert.h"
+#include "shaders/displacement/patch.vert.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace texel {
+namespace {
+
+// Index = TEXEL_HEIGHT_* - 1, as the bump technique's.
+const std::vector<std::string> kHeights = {"sine", "dome", "box"};
+const std::vector<std::string> kPaths = {"tessellation", "vertex"};
+const std::vector<std::string> kViews = {"lit", "normals"};
+
+int indexOf(const std::vector<std::string>& names, const std::string& name) {
+    for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return int(i);
+    throw Error("displacement: '" + name + "' was not checked against its declaration");
+}
+
+ParamDecl param(const char* name, ParamType type, double min, double max, ParamValue value,
+                const char* doc) {
+    ParamDecl d;
+    d.name = name;
+    d.type = type;
+    d.min = min;
+    d.max = max;
+    d.defaultValue = value;
+    d.doc = doc;
+    return d;
+}
+
+ParamDecl choice(const char* name, const std::vector<std::string>& choices, const char* doc) {
+    ParamDecl d;
+    d.name = name;
+    d.type = ParamType::Choice;
+    d.choices = choices;
+    d.defaultValue = choices.front();
+    d.doc = doc;
+    return d;
+}
+
+// Spec constant ids shared by the displacement shaders (their layout(constant_id) lines).
+enum : uint32_t {
+    kSurface = 0,
+    kHeight = 1,
+    kAlbedo = 2,
+    kView = 3,
+    kGridU = 4,
+    kGridV = 5,
+    kMaxLevel = 6,
+    kUniformLevel = 7,
+    kCull = 8,
+    kCullBack = 9,
+    kShadow = 10,
+};
+
+constexpr int kViewWire = 2; // displace.frag.glsl's VIEW for the wireframe's lines
+
+} // namespace
+
+std::vector<ParamDecl> displacementParams() {
+    std::vector<ParamDecl> out;
+    for (const ParamDecl& d : bumpParams())
+        if (d.name == "height" || d.name == "height_scale" || d.name == "height_bias")
+            out.push_back(d);
+    out.push_back(choice("displacement_path", kPaths,
+                         "tessellation: quad patches subdivided by the control shader; vertex: "
+                         "a dense grid displaced in the vertex shader"));
+    out.push_back(param("tess_edge_pixels", ParamType::Float, 0.25, 1000.0, 8.0,
+                        "tessellation's target length of a generated edge on screen, pixels "
+                        "(each patch edge's level = its projected length / this)"));
+    out.push_back(param("tess_max_level", ParamType::Int, 1.0, 64.0, 64.0,
+                        "largest tessellation level (also limited by the device's "
+                        "maxTessellationGenerationLevel)"));
+    out.push_back(param("tess_uniform_level", ParamType::Float, 0.0, 64.0, 0.0,
+                        "0: adaptive levels from tess_edge_pixels; else this level on every "
+                        "edge of every patch"));
+    out.push_back(param("tess_patches", ParamType::Int, 1.0, 256.0, 16.0,
+                        "tessellation's patch grid: patches per side of the (u, v) square"));
+    out.push_back(param("vertex_grid", ParamType::Int, 1.0, 2048.0, 256.0,
+                        "the vertex path's grid: cells per side of the (u, v) square, two "
+                        "triangles each"));
+    out.push_back(param("displacement_cull", ParamType::Bool, 0.0, 1.0, true,
+                        "tessellation drops patches outside the view (padded by the largest "
+                        "displacement) and back-facing ones of closed shapes"));
+    out.push_back(param("displacement_wireframe", ParamType::Bool, 0.0, 1.0, false,
+                        "draw the generated triangles' edges over the surface"));
+    out.push_back(choice("displacement_view", kViews,
+                         "lit: the base texture lit with the displaced surface's normal; "
+                         "normals: that world-space normal as a colour (n * 0.5 + 0.5)"));
+    return out;
+}
+
+DisplacementTechnique::DisplacementTechnique(Context& ctx, SamplerCache& samplers)
+    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})) {
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(ctx.physicalDevice(), &props);
+    deviceMaxLevel_ = props.limits.maxTessellationGenerationLevel;
+}
+
+DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& mesh) const {
+    const Material& m = mesh.material;
+    const TechniqueParams& p = m.params;
+    Shape s;
+    if (mesh.shape == "plane")
+        s.surface = 1;
+    else if (mesh.shape == "sphere")
+        s.surface = 2;
+    else if (mesh.shape == "torus")
+        s.surface = 3;
+    else
+        throw InputError("technique 'displacement' displaces the exact built-in plane, sphere "
+                         "or torus: shape must be one of these, got '" +
+                         (mesh.shape.empty() ? mesh.file.string() : mesh.shape) + "'");
+    if (m.mapping != Mapping::UV)
+        throw InputError("technique 'displacement' draws with the shape's uv: material.mapping "
+                         "must be 'uv'");
+    if (m.filter != "trilinear")
+        throw InputError("technique 'displacement' samples its base texture trilinearly: "
+                         "material.filter must be 'trilinear', got '" +
+                         m.filter + "'");
+    s.tessellated =
+        p.choice("displacement_path") == "tessellation" && ctx_.features().tessellationShader;
+    s.height = 1 + indexOf(kHeights, p.choice("height"));
+    s.albedo = int(functionTextureOf(m.texture));
+    s.view = indexOf(kViews, p.choice("displacement_view"));
+    s.grid = s.tessellated ? p.integer("tess_patches") : p.integer("vertex_grid");
+    s.maxLevel = float(std::min<uint32_t>(uint32_t(p.integer("tess_max_level")), deviceMaxLevel_));
+    s.uniformLevel = std::min(float(p.number("tess_uniform_level")), s.maxLevel);
+    s.cull = p.flag("displacement_cull");
+    s.cullBack = s.cull && s.surface != 1; // sphere and torus are closed
+    s.wireframe = p.flag("displacement_wireframe");
+    if (!s.tessellated) s.maxLevel = s.uniformLevel = 0, s.cull = s.cullBack = false;
+    return s;
+}
+
+uint32_t DisplacementTechnique::vertexCount(const Shape& s) {
+    return uint32_t(s.grid) * uint32_t(s.grid) * (s.tessellated ? 1u : 6u);
+}
+
+const Pipeline& DisplacementTechnique::pipelineFor(const Key& key) const {
+    std::unique_ptr<Pipeline>& slot = pipelines_[key];
+    if (slot) return *slot;
+    const Shape& s = key.shape;
+    std::vector<ShaderCode> shaders;
+    if (s.tessellated) {
+        shaders = {
+            {spirvOf(spv_displacement_patch_vert), VK_SHADER_STAGE_VERTEX_BIT},
+            {spirvOf(spv_displacement_displace_tesc), VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT},
+            {spirvOf(spv_displacement_displace_plain_tese),
+             VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT}};
+    } else {
+        shaders = {{spirvOf(spv_displacement_displace_plain_vert), VK_SHADER_STAGE_VERTEX_BIT}};
+    }
+    const char* kinds[] = {"", " wireframe", " shadow caster"};
+    const std::string name = std::string("displacement ") + kPaths[s.tessellated ? 0 : 1] + " " +
+                             kHeights[s.height - 1] + kinds[int(key.kind)];
+    GraphicsPipelineDesc desc;
+    if (key.kind == Kind::Shadow) {
+        desc.name = name;
+        desc.shaders = shaders;
+        desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS}};
+        desc.pushConstantBytes = sizeof(DisplacementConstants);
+        desc.depthFormat = kDepthFormat;
+        desc.cullMode = VK_CULL_MODE_NONE;
+        desc.depthBias.enable = true;
+        desc.depthBias.slope = key.slopeBias;
+        desc.depthBias.constant = key.constantBias;
+    } else {
+        shaders.push_back({spirvOf(spv_displacement_displace_frag), VK_SHADER_STAGE_FRAGMENT_BIT});
+        desc = surfacePipelineDesc(
+            name, shaders,
+            {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+            sizeof(DisplacementConstants), FrameVariant{key.shadows});
+        desc.bindings[0].stages = VK_SHADER_STAGE_ALL_GRAPHICS;
+        desc.vertices = {}; // the shaders make their vertices from indices
+        if (key.kind == Kind::Wireframe) {
+            desc.polygonMode = VK_POLYGON_MODE_LINE;
+            // Lines over the triangles they outline: pulled a little towards the camera.
+            desc.depthBias.enable = true;
+            desc.depthBias.constant = -2.0f;
+            desc.depthBias.slope = -1.0f;
+        }
+    }
+    if (s.tessellated) desc.patchControlPoints = 1;
+    SpecializationConstants& c = desc.specialization;
+    c.set(kSurface, int32_t(s.surface));
+    c.set(kHeight, int32_t(s.height));
+    c.set(kAlbedo, int32_t(s.albedo));
+    c.set(kView, int32_t(key.kind == Kind::Wireframe ? kViewWire : s.view));
+    c.set(kGridU, int32_t(s.grid));
+    c.set(kGridV, int32_t(s.grid));
+    c.set(kMaxLevel, s.maxLevel);
+    c.set(kUniformLevel, s.uniformLevel);
+    c.set(kCull, s.cull);
+    c.set(kCullBack, s.cullBack);
+    c.set(kShadow, key.kind == Kind::Shadow);
+    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
+    return *slot;
+}
+
+void DisplacementTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                                    const FrameVariant& variant) const {
+    std::vector<std::pair<float, float>> biases;
+    for (const Light& l : scene.scene().lights)
+        if (l.shadow) biases.push_back({l.shadowSlopeBias, l.shadowConstantBias});
+    for (uint32_t i : draws) {
+        const MeshInstance& mesh = *scene.draws()[i].instance;
+        try {
+            const Shape s = shapeOf(mesh);
+            if (!s.tessellated &&
+                mesh.material.params.choice("displacement_path") == "tessellation" && !noticed_) {
+                std::fprintf(stderr, "texel: displacement: this device has no tessellation "
+                                     "shaders; drawing displacement_path = \"vertex\"\n");
+                noticed_ = true;
+            }
+            pipelineFor({s, Kind::Surface, variant.shadows, 0, 0});
+            if (s.wireframe) pipelineFor({s, Kind::Wireframe, variant.shadows, 0, 0});
+            for (const auto& [slope, constant] : biases)
+                pipelineFor({s, Kind::Shadow, false, slope, constant});
+        } catch (const InputError& e) {
+            throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
+        }
+    }
+}
+
+DisplacementConstants DisplacementTechnique::constantsOf(const GpuDraw& draw,
+                                                         const FrameResources& frame,
+                                                         float shadowLayer) const {
+    const TechniqueParams& p = draw.instance->material.params;
+    // The control shader multiplies this by |row 1 of viewProj| = 1 / tan(fov / 2) (the view
+    // matrix's rows are unit vectors), which makes it the focal length in pixels over the
+    // target: the camera may change between frames, the image height may too.
+    const float levelScale =
+        float(frame.extent.height) / (2.0f * float(p.number("tess_edge_pixels")));
+    return {draw.constants, glm::vec4(float(p.number("height_scale")),
+                                      float(p.number("height_bias")), levelScale, shadowLayer)};
+}
+
+void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                                   std::span<const uint32_t> draws) const {
+    struct Item {
+        const Pipeline* surface;
+        const Pipeline* wireframe; // null without the wireframe
+        DisplacementConstants constants;
+        uint32_t vertices;
+        DrawResources resources;
+    };
+    struct Data {
+        SurfaceTargets targets;
+        std::vector<ImageHandle> textures;
+    };
+    std::vector<Item> items;
+    for (uint32_t i : draws) {
+        const GpuDraw& draw = scene.draws()[i];
+        const Shape s = shapeOf(*draw.instance);
+        items.push_back({&pipelineFor({s, Kind::Surface, frame.variant.shadows, 0, 0}),
+                         s.wireframe
+                             ? &pipelineFor({s, Kind::Wireframe, frame.variant.shadows, 0, 0})
+                             : nullptr,
+                         constantsOf(draw, frame, 0.0f), vertexCount(s), frame.scene.draws[i]});
+    }
+    const Data& data = graph.addPass<Data>(
+        "displacement", PassKind::Graphics,
+        [&](PassBuilder& b, Data& out) {
+            out.targets = SurfaceTargets::declare(b, frame);
+            for (const Item& item : items)
+                out.textures.push_back(b.read(item.resources.texture, Access::SampledFragment));
+        },
+        [items, sampler = sampler_](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            const SurfaceDescriptors frameSet(res, d.targets);
+            for (size_t k = 0; k < items.size(); ++k) {
+                VkDescriptorImageInfo tex{sampler, res.view(d.textures[k]),
+                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
+                                                 frameSet.shadowMapsWrite()};
+                for (const Pipeline* p : {items[k].surface, items[k].wireframe}) {
+                    if (!p) continue;
+                    p->bind(cmd);
+                    p->push(cmd, writes);
+                    p->pushConstants(cmd, items[k].constants);
+                    vkCmdDraw(cmd, items[k].vertices, 1, 0, 0);
+                }
+            }
+        });
+    data.targets.storeInto(frame);
+}
+
+void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
+                                         const FrameResources& frame, const GpuScene& scene,
+                                         std::span<const uint32_t> draws) const {
+    struct Item {
+        const Pipeline* pipeline;
+        DisplacementConstants constants;
+        uint32_t vertices;
+    };
+    struct Data {
+        ImageHandle map;
+        BufferHandle uniforms;
+    };
+    std::vector<Item> items;
+    for (uint32_t i : draws) {
+        const GpuDraw& draw = scene.draws()[i];
+        const Shape s = shapeOf(*draw.instance);
+        items.push_back(
+            {&pipelineFor({s, Kind::Shadow, false, target.slopeBias, target.constantBias}),
+             constantsOf(draw, frame, float(target.layer)), vertexCount(s)});
+    }
+    const uint32_t layer = target.layer;
+    const Data& data = graph.addPass<Data>(
+        "displacement shadow layer " + std::to_string(layer), PassKind::Graphics,
+        [&](PassBuilder& b, Data& d) {
+            d.map = b.depthAttachment(*target.map, AttachmentLoad::load(), layer);
+            d.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
+        },
+        [items](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            VkDescriptorBufferInfo uniforms{res.buffer(d.uniforms), 0, sizeof(FrameUniforms)};
+            VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms)};
+            for (const Item& item : items) {
+                item.pipeline->bind(cmd);
+                item.pipeline->push(cmd, writes);
+                item.pipeline->pushConstants(cmd, item.constants);
+                vkCmdDraw(cmd, item.vertices, 1, 0, 0);
+            }
+        });
+    *target.map = data.map;
+}
+
+} // namespace texel

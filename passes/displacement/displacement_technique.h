@@ -1,0 +1,78 @@
+#pragma once
+// The displacement technique (the lecture's "几何纹理" and "GPU Displacement map"): the built-in
+// plane, sphere or torus really moved F(u, v) along its normal, P~ = P + F N, with the same
+// height fields, F and shading normal as the bump technique (N~ = Pu x Pv + Fu (N x Pv) +
+// Fv (Pu x N)) — but silhouettes, depth and shadows change too. Two ways to make the dense
+// geometry (displacement_path):
+//  - tessellation: a grid of quad patches over (u, v), each edge's level from its projected
+//    length (tess_edge_pixels per triangle edge), culled against the frustum and, on closed
+//    shapes, when back-facing even after displacement (shaders/displacement/displace.tesc.glsl);
+//  - vertex: a vertex_grid x vertex_grid grid of cells generated in the vertex shader, which
+//    displaces each vertex (the lecture's vertex texturing).
+// Both evaluate the exact shape at each vertex's (u, v) (shaders/common/displaced_surface.glsl),
+// so the mesh's own triangles are not used. A device without tessellation shaders draws the
+// vertex path (one notice on stderr). Its depth-only variant draws the shadow maps.
+#include "engine/render/pipeline.h"
+#include "passes/bump/bump_technique.h"
+#include "passes/technique.h"
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace texel {
+
+// height, height_scale, height_bias (the bump technique's declarations), displacement_path,
+// tess_edge_pixels, tess_max_level, tess_uniform_level, tess_patches, vertex_grid,
+// displacement_cull, displacement_wireframe, displacement_view.
+std::vector<ParamDecl> displacementParams();
+
+// DrawConstants and the technique's vec4: x height_scale, y height_bias, z the focal length
+// in pixels over tess_edge_pixels (edge level = world length * z / distance), w the shadow
+// layer in a shadow pass.
+using DisplacementConstants = BumpConstants;
+
+class DisplacementTechnique : public Technique {
+  public:
+    DisplacementTechnique(Context& ctx, SamplerCache& samplers);
+    void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                 const FrameVariant& variant) const override;
+    void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                std::span<const uint32_t> draws) const override;
+    bool recordsOwnShadow() const override { return true; }
+    void recordShadow(RenderGraph& graph, ShadowTarget& target, const FrameResources& frame,
+                      const GpuScene& scene, std::span<const uint32_t> draws) const override;
+
+    // What one draw is made of; the key of its pipelines.
+    struct Shape {
+        bool tessellated = true;
+        int surface = 1, height = 1, albedo = 0, view = 0;
+        int grid = 16; // patches or vertex cells per side
+        float maxLevel = 64, uniformLevel = 0;
+        bool cull = true, cullBack = false, wireframe = false;
+        auto operator<=>(const Shape&) const = default;
+    };
+    Shape shapeOf(const MeshInstance& mesh) const;
+    // Vertices of one draw of `shape` (patches, or 6 per cell).
+    static uint32_t vertexCount(const Shape& shape);
+
+  private:
+    enum class Kind { Surface, Wireframe, Shadow };
+    struct Key {
+        Shape shape;
+        Kind kind;
+        bool shadows;
+        float slopeBias, constantBias;
+        auto operator<=>(const Key&) const = default;
+    };
+    const Pipeline& pipelineFor(const Key& key) const;
+    DisplacementConstants constantsOf(const GpuDraw& draw, const FrameResources& frame,
+                                      float shadowLayer) const;
+    Context& ctx_;
+    VkSampler sampler_;
+    uint32_t deviceMaxLevel_ = 64;
+    mutable bool noticed_ = false;
+    mutable std::map<Key, std::unique_ptr<Pipeline>> pipelines_;
+};
+
+} // namespace texel

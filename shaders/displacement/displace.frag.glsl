@@ -1,0 +1,46 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Shading of the displaced surface (both paths): lit with the normal of the displaced
+// surface, the lecture's N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N) at the fragment's (u, v)
+// with the shape's exact Pu, Pv (parametric_surfaces.glsl) and the field's exact gradient:
+// the bump technique's normal, now on geometry that really moved.
+//   VIEW 0 lit (Blinn-Phong with shadows), 1 the world normal as a colour (n * 0.5 + 0.5),
+//        2 the wireframe's lines (a constant colour).
+#define TEXEL_DRAW_TECHNIQUE_VEC4
+#include "displaced_surface.glsl"
+#include "function_textures.glsl"
+#include "lighting.glsl"
+
+layout(constant_id = 0) const int SURFACE = TEXEL_SURFACE_PLANE;
+layout(constant_id = 1) const int HEIGHT = TEXEL_HEIGHT_SINE;
+layout(constant_id = 2) const int ALBEDO = TEXEL_FN_WHITE;
+layout(constant_id = 3) const int VIEW = 0;
+
+layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec2 uv;
+
+layout(location = 0) out vec4 outColor; // linear HDR radiance
+
+vec3 albedo(vec2 duvdx, vec2 duvdy) {
+    mat2 t = heightTransform();
+    if (ALBEDO == TEXEL_FN_IMAGE) return texture(baseTexture, t * uv).rgb;
+    return functionTexture(ALBEDO, t * uv, t * duvdx, t * duvdy);
+}
+
+void main() {
+    if (VIEW == 2) {
+        outColor = vec4(1.0, 0.85, 0.2, 1.0);
+        return;
+    }
+    vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
+    SurfaceFrame f = analyticFrame(SURFACE, uv);
+    vec3 n = worldNormal(draw.model, perturbedNormal(f, heightOffsetGradient(HEIGHT, uv)));
+    if (!gl_FrontFacing) n = -n;
+    if (VIEW == 1) {
+        outColor = vec4(n * 0.5 + 0.5, 1.0);
+    } else {
+        outColor = vec4(blinnPhong(albedo(duvdx, duvdy) * draw.color.rgb, worldPosition, n), 1.0);
+    }
+}

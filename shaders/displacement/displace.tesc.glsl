@@ -1,0 +1,137 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Displacement by tessellation, control stage: one quad patch per cell of a GRID_U x GRID_V
+// grid over the shape's (u, v) square. Each edge's level is its projected length in pixels
+// over the target (levelScale(): the focal length in pixels / tess_edge_pixels): the edge's
+// chord between its two displaced end points, over the camera's distance to its midpoint (the
+// edge seen as a sphere of its length, so an edge seen end-on still counts). A shared edge is
+// computed from the same two points by both patches, so both give it the same level and the
+// surface stays crack-free. Clamped to [1, MAX_LEVEL] (tess_max_level and the device limit);
+// UNIFORM_LEVEL > 0 replaces it everywhere (the benchmark's reference).
+// Culling (levels 0 drop the patch; CULL): a patch whose bounding sphere, padded by the largest
+// displacement, is outside a frustum plane; and, on closed shapes (CULL_BACK), a patch that is
+// back-facing at every point even after displacement (the test below).
+#define TEXEL_DRAW_TECHNIQUE_VEC4
+#include "displaced_surface.glsl"
+
+layout(vertices = 1) out;
+
+layout(constant_id = 0) const int SURFACE = TEXEL_SURFACE_PLANE;
+layout(constant_id = 1) const int HEIGHT = TEXEL_HEIGHT_SINE;
+layout(constant_id = 4) const int GRID_U = 16;
+layout(constant_id = 5) const int GRID_V = 16;
+layout(constant_id = 6) const float MAX_LEVEL = 64.0;
+layout(constant_id = 7) const float UNIFORM_LEVEL = 0.0;
+layout(constant_id = 8) const bool CULL = true;
+layout(constant_id = 9) const bool CULL_BACK = false;
+layout(constant_id = 10) const bool SHADOW = false;
+
+vec3 toWorld(vec3 p) { return (draw.model * vec4(p, 1.0)).xyz; }
+
+// The camera's focal length in pixels over the target: draw.technique.z = image height / (2
+// tess_edge_pixels) times 1 / tan(fov / 2) = |row 1 of viewProj| (the view's rows are unit).
+float levelScale() {
+    mat4 m = frame.viewProj;
+    return draw.technique.z * length(vec3(m[0][1], m[1][1], m[2][1]));
+}
+
+float edgeLevel(vec3 a, vec3 b, float scale) {
+    float d = max(distance(frame.cameraPosition.xyz, 0.5 * (a + b)), 1e-6);
+    return clamp(distance(a, b) * scale / d, 1.0, MAX_LEVEL);
+}
+
+bool outsideFrustum(vec3 centre, float radius) {
+    mat4 m = clipFromWorld(SHADOW);
+    vec4 r0 = vec4(m[0][0], m[1][0], m[2][0], m[3][0]);
+    vec4 r1 = vec4(m[0][1], m[1][1], m[2][1], m[3][1]);
+    vec4 r2 = vec4(m[0][2], m[1][2], m[2][2], m[3][2]);
+    vec4 r3 = vec4(m[0][3], m[1][3], m[2][3], m[3][3]);
+    // Vulkan clip space: -w <= x, y <= w, 0 <= z <= w (Gribb and Hartmann's planes).
+    vec4 planes[6] = vec4[6](r3 + r0, r3 - r0, r3 + r1, r3 - r1, r2, r3 - r2);
+    for (int i = 0; i < 6; ++i)
+        if (dot(planes[i].xyz, centre) + planes[i].w < -radius * length(planes[i].xyz))
+            return true;
+    return false;
+}
+
+// Back-facing everywhere, in object space. At a point P~ = P + F N of the patch with normal
+// N~ = N + t (t tangent to the undisplaced surface, |t| = |grad_S F| <= tan a, the normal's
+// largest tilt), the camera E sees the back when
+//   dot(N~, E - P~) = dot(N, E - P) - F + dot(t, E - P) <= dot(N, E - P) + Fmax + tan a |E - P|
+// is negative. That bound is checked at the corners and the centre with a margin for how
+// much it can change inside the patch (radius * (curvature |E - P| + 1 + tan a)). tan a is
+// |grad_uv F| / min(|Pu|, |Pv|) (Pu, Pv are orthogonal on these shapes) with 25 % to spare for
+// the F Nu terms the formula drops; infinite at the sphere's poles, which are never culled.
+bool backFacing(vec2 uvs[5], float radius) {
+    vec3 eye = (inverse(draw.model) * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
+    mat2 t = heightTransform();
+    float gradBound = abs(draw.technique.x) * length(vec4(t[0], t[1])) *
+                      heightFieldSlopeBound(HEIGHT);
+    float minSpeed = SURFACE == TEXEL_SURFACE_PLANE ? 2.0 : 2.0 * kSurfacePi * 0.3;
+    float curvature = SURFACE == TEXEL_SURFACE_PLANE ? 0.0 : (SURFACE == TEXEL_SURFACE_SPHERE ? 1.0 : 1.0 / 0.3);
+    SurfaceFrame f[5];
+    for (int i = 0; i < 5; ++i) {
+        f[i] = analyticFrame(SURFACE, uvs[i]);
+        if (SURFACE == TEXEL_SURFACE_SPHERE) minSpeed = min(minSpeed, length(f[i].pu));
+    }
+    if (SURFACE == TEXEL_SURFACE_SPHERE) minSpeed = min(minSpeed, kSurfacePi);
+    if (minSpeed <= 1e-6) return false;
+    float tilt = 1.25 * gradBound / minSpeed;
+    float fMax = maxHeightOffset();
+    for (int i = 0; i < 5; ++i) {
+        float away = distance(eye, f[i].p);
+        float margin = radius * (curvature * away + 1.0 + tilt);
+        if (dot(f[i].n, eye - f[i].p) + fMax + tilt * away >= -margin) return false;
+    }
+    return true;
+}
+
+void main() {
+    if (gl_InvocationID != 0) return;
+    const ivec2 cells = ivec2(GRID_U, GRID_V);
+    ivec2 cell = ivec2(gl_PrimitiveID % GRID_U, gl_PrimitiveID / GRID_U);
+    vec2 c00 = gridPoint(cell, cells), c10 = gridPoint(cell + ivec2(1, 0), cells);
+    vec2 c01 = gridPoint(cell + ivec2(0, 1), cells), c11 = gridPoint(cell + ivec2(1, 1), cells);
+    vec3 p00 = toWorld(displacedPoint(SURFACE, HEIGHT, c00));
+    vec3 p10 = toWorld(displacedPoint(SURFACE, HEIGHT, c10));
+    vec3 p01 = toWorld(displacedPoint(SURFACE, HEIGHT, c01));
+    vec3 p11 = toWorld(displacedPoint(SURFACE, HEIGHT, c11));
+
+    if (CULL) {
+        // Around the undisplaced centre: the undisplaced corners' farthest, 10 % for the
+        // surface's bulge between them, plus the largest displacement in world units.
+        vec2 uvc = 0.5 * (c00 + c11);
+        vec3 centre = analyticFrame(SURFACE, uvc).p;
+        float radius = 0.0;
+        vec2 uvs[5] = vec2[5](c00, c10, c01, c11, uvc);
+        for (int i = 0; i < 4; ++i)
+            radius = max(radius, distance(centre, analyticFrame(SURFACE, uvs[i]).p));
+        radius *= 1.1;
+        mat3 m = mat3(draw.model);
+        float scale = max(length(m[0]), max(length(m[1]), length(m[2])));
+        bool cull = outsideFrustum(toWorld(centre), scale * (radius + maxHeightOffset()));
+        if (CULL_BACK && !SHADOW && !cull) cull = backFacing(uvs, radius);
+        if (cull) {
+            gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = 0.0;
+            gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;
+            gl_TessLevelInner[0] = gl_TessLevelInner[1] = 0.0;
+            return;
+        }
+    }
+    // Outer levels of a quad: 0 the edge u = 0, 1 v = 0, 2 u = 1, 3 v = 1 (of the domain,
+    // which the evaluation shader maps onto the cell's u, v).
+    vec4 outer;
+    if (UNIFORM_LEVEL > 0.0) {
+        outer = vec4(UNIFORM_LEVEL);
+    } else {
+        float k = levelScale();
+        outer = vec4(edgeLevel(p00, p01, k), edgeLevel(p00, p10, k), edgeLevel(p10, p11, k),
+                     edgeLevel(p01, p11, k));
+    }
+    gl_TessLevelOuter[0] = outer.x;
+    gl_TessLevelOuter[1] = outer.y;
+    gl_TessLevelOuter[2] = outer.z;
+    gl_TessLevelOuter[3] = outer.w;
+    gl_TessLevelInner[0] = max(outer.y, outer.w); // along u
+    gl_TessLevelInner[1] = max(outer.x, outer.z); // along v
+}
