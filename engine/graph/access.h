@@ -34,6 +34,8 @@ enum class Access {
     StorageBufferWriteCompute,
     // Vertex, tessellation, geometry and fragment shaders (PRE_RASTERIZATION_SHADERS | FRAGMENT).
     StorageBufferReadGraphics,
+    // Read-write (atomics) from the same stages: a graphics pass appending to a buffer.
+    StorageBufferReadWriteGraphics,
     HostRead, // final state of a readback buffer
     Present,  // final state of a swapchain image
     Count

@@ -230,6 +230,7 @@ void Context::createDevice(bool swapchain) {
 
     features_.tessellationShader = have.features.tessellationShader;
     features_.geometryShader = have.features.geometryShader;
+    features_.vertexPipelineStoresAndAtomics = have.features.vertexPipelineStoresAndAtomics;
     features_.samplerAnisotropy = have.features.samplerAnisotropy;
     features_.fillModeNonSolid = have.features.fillModeNonSolid;
     features_.depthBiasClamp = have.features.depthBiasClamp;
@@ -248,6 +249,7 @@ void Context::createDevice(bool swapchain) {
     want.pNext = &want12;
     want.features.tessellationShader = have.features.tessellationShader;
     want.features.geometryShader = have.features.geometryShader;
+    want.features.vertexPipelineStoresAndAtomics = have.features.vertexPipelineStoresAndAtomics;
     want.features.samplerAnisotropy = have.features.samplerAnisotropy;
     want.features.fillModeNonSolid = have.features.fillModeNonSolid;
     want.features.depthBiasClamp = have.features.depthBiasClamp;

@@ -26,6 +26,7 @@ struct ContextOptions {
 struct DeviceFeatures {
     bool tessellationShader = false;
     bool geometryShader = false;
+    bool vertexPipelineStoresAndAtomics = false; // storage writes before rasterization (tests)
     bool samplerAnisotropy = false;
     bool fillModeNonSolid = false;
     bool depthBiasClamp = false;   // GraphicsPipelineDesc::depthBias.clamp (shadow maps)

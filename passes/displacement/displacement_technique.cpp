@@ -19,7 +19,7 @@ namespace {
 // Index = TEXEL_HEIGHT_* - 1, as the bump technique's.
 const std::vector<std::string> kHeights = {"sine", "dome", "box"};
 const std::vector<std::string> kPaths = {"tessellation", "vertex"};
-const std::vector<std::string> kViews = {"lit", "normals"};
+const std::vector<std::string> kViews = {"lit", "normals", "facing"};
 
 int indexOf(const std::vector<std::string>& names, const std::string& name) {
     for (size_t i = 0; i < names.size(); ++i)
@@ -64,7 +64,7 @@ enum : uint32_t {
     kShadow = 10,
 };
 
-constexpr int kViewWire = 2; // displace.frag.glsl's VIEW for the wireframe's lines
+constexpr int kViewWire = 3; // displace.frag.glsl's VIEW for the wireframe's lines
 
 } // namespace
 
@@ -97,7 +97,8 @@ std::vector<ParamDecl> displacementParams() {
                         "draw the generated triangles' edges over the surface"));
     out.push_back(choice("displacement_view", kViews,
                          "lit: the base texture lit with the displaced surface's normal; "
-                         "normals: that world-space normal as a colour (n * 0.5 + 0.5)"));
+                         "normals: that world-space normal as a colour (n * 0.5 + 0.5); facing: "
+                         "front faces green, back faces red (a closed surface shows no red)"));
     return out;
 }
 
@@ -148,6 +149,21 @@ uint32_t DisplacementTechnique::vertexCount(const Shape& s) {
     return uint32_t(s.grid) * uint32_t(s.grid) * (s.tessellated ? 1u : 6u);
 }
 
+void DisplacementTechnique::specialize(SpecializationConstants& c, const Shape& s, int view,
+                                       bool shadow) {
+    c.set(kSurface, int32_t(s.surface));
+    c.set(kHeight, int32_t(s.height));
+    c.set(kAlbedo, int32_t(s.albedo));
+    c.set(kView, int32_t(view));
+    c.set(kGridU, int32_t(s.grid));
+    c.set(kGridV, int32_t(s.grid));
+    c.set(kMaxLevel, s.maxLevel);
+    c.set(kUniformLevel, s.uniformLevel);
+    c.set(kCull, s.cull);
+    c.set(kCullBack, s.cullBack);
+    c.set(kShadow, shadow);
+}
+
 const Pipeline& DisplacementTechnique::pipelineFor(const Key& key) const {
     std::unique_ptr<Pipeline>& slot = pipelines_[key];
     if (slot) return *slot;
@@ -193,18 +209,8 @@ const Pipeline& DisplacementTechnique::pipelineFor(const Key& key) const {
         }
     }
     if (s.tessellated) desc.patchControlPoints = 1;
-    SpecializationConstants& c = desc.specialization;
-    c.set(kSurface, int32_t(s.surface));
-    c.set(kHeight, int32_t(s.height));
-    c.set(kAlbedo, int32_t(s.albedo));
-    c.set(kView, int32_t(key.kind == Kind::Wireframe ? kViewWire : s.view));
-    c.set(kGridU, int32_t(s.grid));
-    c.set(kGridV, int32_t(s.grid));
-    c.set(kMaxLevel, s.maxLevel);
-    c.set(kUniformLevel, s.uniformLevel);
-    c.set(kCull, s.cull);
-    c.set(kCullBack, s.cullBack);
-    c.set(kShadow, key.kind == Kind::Shadow);
+    specialize(desc.specialization, s, key.kind == Kind::Wireframe ? kViewWire : s.view,
+               key.kind == Kind::Shadow);
     slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
     return *slot;
 }
@@ -234,15 +240,13 @@ void DisplacementTechnique::prepare(const GpuScene& scene, std::span<const uint3
     }
 }
 
-DisplacementConstants DisplacementTechnique::constantsOf(const GpuDraw& draw,
-                                                         const FrameResources& frame,
-                                                         float shadowLayer) const {
+DisplacementConstants DisplacementTechnique::constantsOf(const GpuDraw& draw, VkExtent2D extent,
+                                                         float shadowLayer) {
     const TechniqueParams& p = draw.instance->material.params;
     // The control shader multiplies this by |row 1 of viewProj| = 1 / tan(fov / 2) (the view
     // matrix's rows are unit vectors), which makes it the focal length in pixels over the
     // target: the camera may change between frames, the image height may too.
-    const float levelScale =
-        float(frame.extent.height) / (2.0f * float(p.number("tess_edge_pixels")));
+    const float levelScale = float(extent.height) / (2.0f * float(p.number("tess_edge_pixels")));
     return {draw.constants, glm::vec4(float(p.number("height_scale")),
                                       float(p.number("height_bias")), levelScale, shadowLayer)};
 }
@@ -264,11 +268,11 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
     for (uint32_t i : draws) {
         const GpuDraw& draw = scene.draws()[i];
         const Shape s = shapeOf(*draw.instance);
-        items.push_back({&pipelineFor({s, Kind::Surface, frame.variant.shadows, 0, 0}),
-                         s.wireframe
-                             ? &pipelineFor({s, Kind::Wireframe, frame.variant.shadows, 0, 0})
-                             : nullptr,
-                         constantsOf(draw, frame, 0.0f), vertexCount(s), frame.scene.draws[i]});
+        items.push_back(
+            {&pipelineFor({s, Kind::Surface, frame.variant.shadows, 0, 0}),
+             s.wireframe ? &pipelineFor({s, Kind::Wireframe, frame.variant.shadows, 0, 0})
+                         : nullptr,
+             constantsOf(draw, frame.extent, 0.0f), vertexCount(s), frame.scene.draws[i]});
     }
     const Data& data = graph.addPass<Data>(
         "displacement", PassKind::Graphics,
@@ -314,7 +318,7 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         const Shape s = shapeOf(*draw.instance);
         items.push_back(
             {&pipelineFor({s, Kind::Shadow, false, target.slopeBias, target.constantBias}),
-             constantsOf(draw, frame, float(target.layer)), vertexCount(s)});
+             constantsOf(draw, frame.extent, float(target.layer)), vertexCount(s)});
     }
     const uint32_t layer = target.layer;
     const Data& data = graph.addPass<Data>(

@@ -55,6 +55,12 @@ class DisplacementTechnique : public Technique {
     Shape shapeOf(const MeshInstance& mesh) const;
     // Vertices of one draw of `shape` (patches, or 6 per cell).
     static uint32_t vertexCount(const Shape& shape);
+    // The shaders' specialization constants for `shape` (`view`: displace.frag.glsl's VIEW).
+    static void specialize(SpecializationConstants& constants, const Shape& shape, int view,
+                           bool shadow);
+    // The push constants of `draw` in a frame of `extent` (shadowLayer: in a shadow pass).
+    static DisplacementConstants constantsOf(const GpuDraw& draw, VkExtent2D extent,
+                                             float shadowLayer);
 
   private:
     enum class Kind { Surface, Wireframe, Shadow };
@@ -66,8 +72,6 @@ class DisplacementTechnique : public Technique {
         auto operator<=>(const Key&) const = default;
     };
     const Pipeline& pipelineFor(const Key& key) const;
-    DisplacementConstants constantsOf(const GpuDraw& draw, const FrameResources& frame,
-                                      float shadowLayer) const;
     Context& ctx_;
     VkSampler sampler_;
     uint32_t deviceMaxLevel_ = 64;

@@ -5,7 +5,8 @@
 // with the shape's exact Pu, Pv (parametric_surfaces.glsl) and the field's exact gradient:
 // the bump technique's normal, now on geometry that really moved.
 //   VIEW 0 lit (Blinn-Phong with shadows), 1 the world normal as a colour (n * 0.5 + 0.5),
-//        2 the wireframe's lines (a constant colour).
+//        2 which side is seen: front faces green, back faces red (on a closed surface seen
+//        from outside any red pixel is a crack or a dropped patch), 3 the wireframe's lines.
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "displaced_surface.glsl"
 #include "function_textures.glsl"
@@ -30,8 +31,12 @@ vec3 albedo(vec2 duvdx, vec2 duvdy) {
 }
 
 void main() {
-    if (VIEW == 2) {
+    if (VIEW == 3) {
         outColor = vec4(1.0, 0.85, 0.2, 1.0);
+        return;
+    }
+    if (VIEW == 2) {
+        outColor = gl_FrontFacing ? vec4(0.0, 1.0, 0.0, 1.0) : vec4(1.0, 0.0, 0.0, 1.0);
         return;
     }
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);

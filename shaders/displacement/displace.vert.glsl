@@ -28,8 +28,9 @@ layout(set = 0, binding = 3, std430) buffer Captured {
 #endif
 
 // The corners of a cell's two triangles, wound like the tessellator's triangles (front faces
-// outward; clockwise in (u, v) as the shapes are parametrized with Pv x Pu outward).
-const ivec2 kCorners[6] = ivec2[6](ivec2(0, 0), ivec2(1, 1), ivec2(1, 0), ivec2(0, 0),
+// outward; clockwise in (u, v) as the shapes are parametrized with Pv x Pu outward), split
+// along the (1, 0)-(0, 1) diagonal (closer to the tessellator's image than the other one).
+const ivec2 kCorners[6] = ivec2[6](ivec2(0, 0), ivec2(0, 1), ivec2(1, 0), ivec2(1, 0),
                                    ivec2(0, 1), ivec2(1, 1));
 
 void main() {

@@ -1,0 +1,83 @@
+#pragma once
+// CPU reference for displacement, written from the documented definitions (docs/scene.md,
+// "displacement"; engine/mesh/shapes.h), not from the shaders: the displaced surface
+// P~ = P + F(u, v) N of the built-in shapes, and a ray march of it for silhouettes and shadows.
+// The height values and the plane and sphere come from bump_reference.h (also independent).
+#include "tests/conformance/bump_reference.h"
+#include "tests/conformance/camera_rays.h"
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <optional>
+
+namespace texel::test::displace {
+
+using bump::dvec2;
+using bump::dvec3;
+using bump::kPi;
+
+// Torus, R = 0.7, r = 0.3, theta = 2 pi v:
+//   P = ((R + r cos th) sin phi, -r sin th, (R + r cos th) cos phi), N = (cos th sin phi,
+//   -sin th, cos th cos phi).
+inline bump::Surface torus() {
+    auto frame = [](dvec2 uv, bool normal) {
+        const double phi = 2 * kPi * (uv.x - 0.5), theta = 2 * kPi * uv.y;
+        const dvec3 around(std::sin(phi), 0.0, std::cos(phi));
+        if (normal) return std::cos(theta) * around - dvec3(0, std::sin(theta), 0);
+        return (0.7 + 0.3 * std::cos(theta)) * around - dvec3(0, 0.3 * std::sin(theta), 0);
+    };
+    return {[=](dvec2 uv) { return frame(uv, false); }, [=](dvec2 uv) { return frame(uv, true); }};
+}
+
+inline dvec3 displaced(const bump::Surface& s, const bump::HeightField& f, dvec2 uv) {
+    return s.point(uv) + f.at(uv) * s.normal(uv);
+}
+
+// A unit sphere at `centre` displaced by f: radius 1 + F(u, v) in the direction d from the
+// centre, whose parameters are those of the sphere's point d (theta = acos d.y, phi =
+// atan2(d.x, d.z), u = phi / 2 pi + 1/2, v = theta / pi).
+struct DisplacedSphere {
+    glm::dvec3 centre{0.0};
+    bump::HeightField field;
+    double maxOffset() const {
+        return std::abs(field.scale) * std::max(std::abs(field.bias), std::abs(1 + field.bias));
+    }
+    // Signed: negative inside.
+    double inside(glm::dvec3 x) const {
+        const dvec3 d = x - centre;
+        const double r = glm::length(d);
+        if (r < 1e-12) return -1.0;
+        const dvec3 n = d / r;
+        const double v = std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi;
+        const double u = std::atan2(n.x, n.z) / (2 * kPi) + 0.5;
+        return r - (1.0 + field.at({u, v}));
+    }
+    // First hit along the ray (t > tMin): marched in steps of `step` inside the bounding sphere
+    // of radius 1 + max |F|, then refined by bisection.
+    std::optional<double> hit(glm::dvec3 origin, glm::dvec3 dir, double step = 1e-3,
+                              double tMin = 1e-4) const {
+        const double bound = 1.0 + maxOffset() + 1e-3;
+        const dvec3 o = origin - centre;
+        const double b = glm::dot(o, dir), c = glm::dot(o, o) - bound * bound;
+        const double disc = b * b - c;
+        if (disc < 0) return std::nullopt;
+        double t = std::max(tMin, -b - std::sqrt(disc));
+        const double tEnd = -b + std::sqrt(disc);
+        double prev = t;
+        for (; t <= tEnd; t += step) {
+            if (inside(origin + t * dir) <= 0) {
+                double lo = prev, hi = t;
+                for (int i = 0; i < 40; ++i) {
+                    const double mid = 0.5 * (lo + hi);
+                    (inside(origin + mid * dir) <= 0 ? hi : lo) = mid;
+                }
+                return hi;
+            }
+            prev = t;
+        }
+        return std::nullopt;
+    }
+};
+
+} // namespace texel::test::displace
