@@ -108,6 +108,17 @@ TEST_F(CliErrors, BumpOnObjWithoutUv) {
     expectInputError(scene.string(), "'mesh.0': technique 'bump' needs the mesh's uv");
 }
 
+TEST_F(CliErrors, DisplacementBadInput) {
+    expectInputError("displacement-plane --set material.tess_edge_pixels=0",
+                     "'mesh.0.material.tess_edge_pixels' must be between 0.25 and 1000");
+    expectInputError("displacement-plane --set material.height_scale=nan",
+                     "'mesh.0.material.height_scale' must be finite");
+    expectInputError("displacement-plane --set material.height_scale=inf",
+                     "'mesh.0.material.height_scale' must be finite");
+    expectInputError("displacement-plane --set mesh.0.shape=cube",
+                     "'mesh.0': technique 'displacement' displaces the exact built-in plane");
+}
+
 // A FIFO where a texture should be is refused at once (it used to block the decoder forever).
 TEST_F(CliErrors, FifoAsTexture) {
     const fs::path fifo = dir / "pipe.png";
