@@ -32,6 +32,41 @@ ImageData loadMaterialTexture(const Context& ctx, const std::string& texture) {
     return loadImage(texture, options);
 }
 
+// A technique parameter's image file, stored as data (engine/scene/technique_params.h).
+ImageData loadParamImage(const Context& ctx, const ParamImage& image) {
+    LoadOptions options;
+    options.colorSpace = ColorSpace::Linear;
+    options.fileIsSRGB = false;
+    options.maxDimension = ctx.features().maxImageDimension2D;
+    if (image.kind == MapKind::Height) {
+        options.type = PixelType::F32; // 16-bit height maps keep their precision
+        options.channels = 1;          // a colour file's red channel
+    } else {
+        options.type = PixelType::U8;
+        options.channels = 4;
+    }
+    return loadImage(image.path, options);
+}
+
+// A sampled image with a full mip chain, its level 0 uploaded from `data`; returns its handle
+// in `graph`.
+ImageHandle uploadSampledImage(Allocator& allocator, Uploader& uploader, RenderGraph& graph,
+                               const MipChainRecorder& mips, const ImageData& data,
+                               const std::string& name, std::unique_ptr<Image>& out) {
+    ImageDesc desc;
+    desc.format = vkFormatFor(data);
+    desc.width = data.width;
+    desc.height = data.height;
+    desc.mipLevels = 0; // full chain
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    // Decided once: the image is made for the chain that fills it.
+    const bool computeChain = mips && mips.takes(desc);
+    if (computeChain) mips.prepare(desc);
+    out = std::make_unique<Image>(allocator, desc, name);
+    return uploader.uploadImage(graph, *out, data, computeChain ? mips : MipChainRecorder{});
+}
+
 // The SAT's buffers; the SatRecorder fills them in the upload.
 std::unique_ptr<GpuSat> makeSatBuffers(Allocator& allocator, VkDeviceSize tableBytes,
                                        const std::string& name) {
@@ -49,11 +84,12 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
     const std::string key = instance.file.empty() ? "shape:" + instance.shape
                                                   : "file:" + instance.file.string();
     if (meshes.count(key)) return *meshes.at(key);
-    // The teapot is built here rather than in makeShape: it is Newell's patch data
-    // tessellated without UVs, for the projection mappings (engine/mesh/teapot.h).
-    Mesh mesh = !instance.file.empty()       ? loadObj(instance.file)
-                : instance.shape == "teapot" ? makeTeapot(8, false)
-                                             : makeShape(instance.shape);
+    // The teapot is built here rather than in makeShape: it is Newell's patch data, each patch
+    // with its own (u, v) as texture coordinates (engine/mesh/teapot.h).
+    const bool teapot = instance.file.empty() && instance.shape == "teapot";
+    Mesh mesh = !instance.file.empty() ? loadObj(instance.file)
+                : teapot               ? makeTeapot(kTeapotSegments, true)
+                                       : makeShape(instance.shape);
     const std::string name = mesh.name.empty() ? instance.shape : mesh.name;
     auto gpu = std::make_unique<GpuMesh>();
     const VkDeviceSize vbytes = mesh.vertices.size() * sizeof(Vertex);
@@ -69,6 +105,16 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
     gpu->hasUVs = mesh.hasUVs;
     uploader.uploadBuffer(graph, gpu->vertices, mesh.vertices.data(), vbytes, Access::VertexBuffer);
     uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes, Access::IndexBuffer);
+    if (teapot) {
+        const std::vector<glm::vec4> points = teapotControlPoints();
+        const VkDeviceSize bytes = points.size() * sizeof(glm::vec4);
+        gpu->patches = Buffer(allocator, bytes,
+                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              MemoryUsage::DeviceLocal, "teapot patches");
+        gpu->verticesPerPatch = (kTeapotSegments + 1) * (kTeapotSegments + 1);
+        uploader.uploadBuffer(graph, gpu->patches, points.data(), bytes,
+                              Access::StorageBufferReadGraphics);
+    }
     return *meshes.emplace(key, std::move(gpu)).first->second;
 }
 
@@ -93,22 +139,18 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
         const std::string& texName = isFunctionTexture(instance.material.texture)
                                          ? kFunctionTexture
                                          : instance.material.texture;
-        if (!textures_.count(texName)) {
-            ImageData data = loadMaterialTexture(ctx, texName);
-            ImageDesc desc;
-            desc.format = vkFormatFor(data);
-            desc.width = data.width;
-            desc.height = data.height;
-            desc.mipLevels = 0; // full chain
-            desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                         VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-            // Decided once: the image is made for the chain that fills it.
-            const bool computeChain = mips && mips.takes(desc);
-            if (computeChain) mips.prepare(desc);
-            auto image = std::make_unique<Image>(allocator, desc, texName);
-            uploaded[texName] =
-                uploader.uploadImage(graph, *image, data, computeChain ? mips : MipChainRecorder{});
-            textures_.emplace(texName, std::move(image));
+        if (!textures_.count(texName))
+            uploaded[texName] = uploadSampledImage(allocator, uploader, graph, mips,
+                                                   loadMaterialTexture(ctx, texName), texName,
+                                                   textures_[texName]);
+        std::map<std::string, const Image*> images;
+        for (const ParamImage& p : instance.material.params.images()) {
+            const std::string key =
+                (p.kind == MapKind::Height ? "height:" : "normal:") + p.path.string();
+            if (!paramImages_.count(key))
+                uploadSampledImage(allocator, uploader, graph, mips, loadParamImage(ctx, p),
+                                   p.path.filename().string(), paramImages_[key]);
+            images[p.param] = paramImages_.at(key).get();
         }
         const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;
         if (wantsSat && !sats_.count(texName)) {
@@ -142,7 +184,7 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
                               Access::UniformGraphics);
         const GpuSat* sat = wantsSat ? sats_.at(texName).get() : noSat_.get();
         draws_.push_back({&gpu, textures_.at(texName).get(), mappingBuffer.get(), sat,
-                          makeDrawConstants(instance), &instance});
+                          makeDrawConstants(instance), &instance, std::move(images)});
         mappings_.push_back(std::move(mappingBuffer));
     }
     graph.run(ctx, allocator, {});
@@ -157,6 +199,12 @@ SceneResources GpuScene::import(RenderGraph& graph) const {
         return buffers[&b] =
                    graph.importBuffer(b.name(), b.handle(), b.size(), BufferState::after(state));
     };
+    auto image = [&](const Image& i) {
+        auto it = images.find(&i);
+        if (it != images.end()) return it->second;
+        return images[&i] = graph.importImage(i.name(), external(i),
+                                              ImageState::after(Access::SampledFragment));
+    };
     SceneResources out;
     for (const GpuDraw& d : draws_) {
         DrawResources r;
@@ -165,10 +213,11 @@ SceneResources GpuScene::import(RenderGraph& graph) const {
         r.mapping = buffer(*d.mapping, Access::UniformGraphics);
         r.satTable = buffer(d.sat->table, Access::StorageBufferReadGraphics);
         r.satMean = buffer(d.sat->mean, Access::StorageBufferReadGraphics);
-        if (!images.count(d.texture))
-            images[d.texture] = graph.importImage(d.texture->name(), external(*d.texture),
-                                                  ImageState::after(Access::SampledFragment));
-        r.texture = images.at(d.texture);
+        r.texture = image(*d.texture);
+        if (d.mesh->verticesPerPatch)
+            r.patches = buffer(d.mesh->patches, Access::StorageBufferReadGraphics);
+        for (const auto& [param, img] : d.images)
+            r.images[param] = image(*img);
         out.draws.push_back(r);
     }
     return out;

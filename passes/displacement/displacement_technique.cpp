@@ -3,6 +3,7 @@
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/surface_pass.h"
+#include "passes/height/height_field.h"
 #include "shaders/displacement/displace.frag.h"
 #include "shaders/displacement/displace.tesc.h"
 #include "shaders/displacement/displace_plain.tese.h"
@@ -16,8 +17,6 @@
 namespace texel {
 namespace {
 
-// Index = TEXEL_HEIGHT_* - 1, as the bump technique's.
-const std::vector<std::string> kHeights = {"sine", "dome", "box"};
 const std::vector<std::string> kPaths = {"tessellation", "vertex"};
 const std::vector<std::string> kViews = {"lit", "normals", "facing"};
 
@@ -66,13 +65,24 @@ enum : uint32_t {
 
 constexpr int kViewWire = 3; // displace.frag.glsl's VIEW for the wireframe's lines
 
+// Declares the draw's height image (binding 2) for the stages that read it: where vertices are
+// made and the fragment shader. A function height field reads none: the base texture stands in.
+ImageHandle readHeight(PassBuilder& b, const DrawResources& r, bool tessellated) {
+    auto it = r.images.find("height");
+    const ImageHandle image = it != r.images.end() ? it->second : r.texture;
+    if (tessellated) {
+        b.read(image, Access::SampledTessellationControl);
+        b.read(image, Access::SampledTessellationEvaluation);
+    } else {
+        b.read(image, Access::SampledVertex);
+    }
+    return b.read(image, Access::SampledFragment);
+}
+
 } // namespace
 
 std::vector<ParamDecl> displacementParams() {
-    std::vector<ParamDecl> out;
-    for (const ParamDecl& d : bumpParams())
-        if (d.name == "height" || d.name == "height_scale" || d.name == "height_bias")
-            out.push_back(d);
+    std::vector<ParamDecl> out = heightFieldParams();
     out.push_back(choice("displacement_path", kPaths,
                          "tessellation: quad patches subdivided by the control shader; vertex: "
                          "a dense grid displaced in the vertex shader"));
@@ -132,14 +142,16 @@ DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& 
                          m.filter + "'");
     s.tessellated =
         p.choice("displacement_path") == "tessellation" && ctx_.features().tessellationShader;
-    s.height = 1 + indexOf(kHeights, p.choice("height"));
+    s.height = heightFieldKind(m);
     s.albedo = int(functionTextureOf(m.texture));
     s.view = indexOf(kViews, p.choice("displacement_view"));
     s.grid = s.tessellated ? p.integer("tess_patches") : p.integer("vertex_grid");
     s.maxLevel = float(std::min<uint32_t>(uint32_t(p.integer("tess_max_level")), deviceMaxLevel_));
     s.uniformLevel = std::min(float(p.number("tess_uniform_level")), s.maxLevel);
     s.cull = p.flag("displacement_cull");
-    s.cullBack = s.cull && s.surface != 1; // sphere and torus are closed
+    // Sphere and torus are closed; a height image's slopes are not bounded (the shader skips
+    // back-patch culling for images as well).
+    s.cullBack = s.cull && s.surface != 1 && s.height != 0;
     s.wireframe = p.flag("displacement_wireframe");
     if (!s.tessellated) s.maxLevel = s.uniformLevel = 0, s.cull = s.cullBack = false;
     return s;
@@ -180,12 +192,15 @@ const Pipeline& DisplacementTechnique::pipelineFor(const Key& key) const {
     }
     const char* kinds[] = {"", " wireframe", " shadow caster"};
     const std::string name = std::string("displacement ") + kPaths[s.tessellated ? 0 : 1] + " " +
-                             kHeights[s.height - 1] + kinds[int(key.kind)];
+                             (s.height == 0 ? std::string("image") : std::to_string(s.height)) +
+                             kinds[int(key.kind)];
     GraphicsPipelineDesc desc;
     if (key.kind == Kind::Shadow) {
         desc.name = name;
         desc.shaders = shaders;
-        desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS}};
+        desc.bindings = {
+            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
+            {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_ALL_GRAPHICS}};
         desc.pushConstantBytes = sizeof(DisplacementConstants);
         desc.depthFormat = kDepthFormat;
         desc.cullMode = VK_CULL_MODE_NONE;
@@ -196,7 +211,8 @@ const Pipeline& DisplacementTechnique::pipelineFor(const Key& key) const {
         shaders.push_back({spirvOf(spv_displacement_displace_frag), VK_SHADER_STAGE_FRAGMENT_BIT});
         desc = surfacePipelineDesc(
             name, shaders,
-            {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+            {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+             {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_ALL_GRAPHICS}},
             sizeof(DisplacementConstants), FrameVariant{key.shadows});
         desc.bindings[0].stages = VK_SHADER_STAGE_ALL_GRAPHICS;
         desc.vertices = {}; // the shaders make their vertices from indices
@@ -259,34 +275,41 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
         DisplacementConstants constants;
         uint32_t vertices;
         DrawResources resources;
+        bool tessellated;
     };
     struct Data {
         SurfaceTargets targets;
-        std::vector<ImageHandle> textures;
+        std::vector<ImageHandle> textures, heights;
     };
     std::vector<Item> items;
     for (uint32_t i : draws) {
         const GpuDraw& draw = scene.draws()[i];
         const Shape s = shapeOf(*draw.instance);
-        items.push_back(
-            {&pipelineFor({s, Kind::Surface, frame.variant.shadows, 0, 0}),
-             s.wireframe ? &pipelineFor({s, Kind::Wireframe, frame.variant.shadows, 0, 0})
-                         : nullptr,
-             constantsOf(draw, frame.extent, 0.0f), vertexCount(s), frame.scene.draws[i]});
+        items.push_back({&pipelineFor({s, Kind::Surface, frame.variant.shadows, 0, 0}),
+                         s.wireframe
+                             ? &pipelineFor({s, Kind::Wireframe, frame.variant.shadows, 0, 0})
+                             : nullptr,
+                         constantsOf(draw, frame.extent, 0.0f), vertexCount(s),
+                         frame.scene.draws[i], s.tessellated});
     }
     const Data& data = graph.addPass<Data>(
         "displacement", PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {
             out.targets = SurfaceTargets::declare(b, frame);
-            for (const Item& item : items)
+            for (const Item& item : items) {
                 out.textures.push_back(b.read(item.resources.texture, Access::SampledFragment));
+                out.heights.push_back(readHeight(b, item.resources, item.tessellated));
+            }
         },
         [items, sampler = sampler_](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             const SurfaceDescriptors frameSet(res, d.targets);
             for (size_t k = 0; k < items.size(); ++k) {
                 VkDescriptorImageInfo tex{sampler, res.view(d.textures[k]),
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkDescriptorImageInfo height{sampler, res.view(d.heights[k]),
+                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
+                                                 imageWrite(2, &height),
                                                  frameSet.shadowMapsWrite()};
                 for (const Pipeline* p : {items[k].surface, items[k].wireframe}) {
                     if (!p) continue;
@@ -307,10 +330,13 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         const Pipeline* pipeline;
         DisplacementConstants constants;
         uint32_t vertices;
+        DrawResources resources;
+        bool tessellated;
     };
     struct Data {
         ImageHandle map;
         BufferHandle uniforms;
+        std::vector<ImageHandle> heights;
     };
     std::vector<Item> items;
     for (uint32_t i : draws) {
@@ -318,7 +344,8 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         const Shape s = shapeOf(*draw.instance);
         items.push_back(
             {&pipelineFor({s, Kind::Shadow, false, target.slopeBias, target.constantBias}),
-             constantsOf(draw, frame.extent, float(target.layer)), vertexCount(s)});
+             constantsOf(draw, frame.extent, float(target.layer)), vertexCount(s),
+             frame.scene.draws[i], s.tessellated});
     }
     const uint32_t layer = target.layer;
     const Data& data = graph.addPass<Data>(
@@ -326,11 +353,16 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         [&](PassBuilder& b, Data& d) {
             d.map = b.depthAttachment(*target.map, AttachmentLoad::load(), layer);
             d.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
+            for (const Item& item : items)
+                d.heights.push_back(readHeight(b, item.resources, item.tessellated));
         },
-        [items](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+        [items, sampler = sampler_](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             VkDescriptorBufferInfo uniforms{res.buffer(d.uniforms), 0, sizeof(FrameUniforms)};
-            VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms)};
-            for (const Item& item : items) {
+            for (size_t k = 0; k < items.size(); ++k) {
+                const Item& item = items[k];
+                VkDescriptorImageInfo height{sampler, res.view(d.heights[k]),
+                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(2, &height)};
                 item.pipeline->bind(cmd);
                 item.pipeline->push(cmd, writes);
                 item.pipeline->pushConstants(cmd, item.constants);

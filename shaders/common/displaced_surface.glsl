@@ -10,14 +10,31 @@
 #include "height_fields.glsl"
 #include "parametric_surfaces.glsl"
 
+// HEIGHT == TEXEL_HEIGHT_IMAGE: the height image (R32_SFLOAT with its mip chain), repeating
+// over each tile of s.
+layout(set = 0, binding = 2) uniform sampler2D heightMap;
+
 mat2 heightTransform() { return mat2(draw.uvTransform.xy, draw.uvTransform.zw); }
 
-// F(u, v), object units along N.
-float heightOffset(int kind, vec2 uv) {
-    return draw.technique.x * (heightFieldValue(kind, heightTransform() * uv) + draw.technique.y);
+// The explicit level of detail to read a height image at where generated vertices are
+// `spacing` apart in (u, v): the level whose texels are that far apart (0 when the vertices
+// are denser than the image), so a coarse mesh does not alias the image's detail.
+float heightLod(float spacing) {
+    mat2 t = heightTransform();
+    vec2 size = vec2(textureSize(heightMap, 0));
+    float texelsPerUv = max(length(t[0] * size), length(t[1] * size));
+    return max(0.0, log2(texelsPerUv * spacing));
 }
 
-// (dF/du, dF/dv) = height_scale * T^T grad_s h (the bias drops out).
+// F(u, v), object units along N; `lod` is used by height images only.
+float heightOffset(int kind, vec2 uv, float lod) {
+    vec2 s = heightTransform() * uv;
+    float h = kind == TEXEL_HEIGHT_IMAGE ? textureLod(heightMap, s, lod).r : heightFieldValue(kind, s);
+    return draw.technique.x * (h + draw.technique.y);
+}
+
+// (dF/du, dF/dv) = height_scale * T^T grad_s h (the bias drops out); built-in functions only
+// (a height image's is the fragment shader's, with the level it is seen at).
 vec2 heightOffsetGradient(int kind, vec2 uv) {
     mat2 t = heightTransform();
     return draw.technique.x * (transpose(t) * heightFieldGradient(kind, t * uv));
@@ -29,10 +46,10 @@ float maxHeightOffset() {
 }
 
 // P~(u, v) = P + F N in object space, evaluated with the seams closed.
-vec3 displacedPoint(int surface, int kind, vec2 uv) {
+vec3 displacedPoint(int surface, int kind, vec2 uv, float lod) {
     vec2 w = closeSeams(surface, uv);
     SurfaceFrame f = analyticFrame(surface, w);
-    return f.p + heightOffset(kind, w) * f.n;
+    return f.p + heightOffset(kind, w, lod) * f.n;
 }
 
 // Point (a, b) of a grid of cells x cells over [0, 1]^2: the same floats wherever the point is

@@ -10,6 +10,8 @@
 #define TEXEL_SURFACE_PLANE 1
 #define TEXEL_SURFACE_SPHERE 2
 #define TEXEL_SURFACE_TORUS 3
+#define TEXEL_SURFACE_TEAPOT 4   // Bezier patches: not here (shaders/bump/bump.frag.glsl)
+#define TEXEL_SURFACE_CYLINDER 5 // the side here; the caps need the mesh's normal
 
 const float kSurfacePi = 3.14159265358979;
 
@@ -19,7 +21,8 @@ struct SurfaceFrame {
     vec3 n;      // unit outward normal
 };
 
-// `surface` is one of TEXEL_SURFACE_PLANE, _SPHERE, _TORUS (a constant in every caller).
+// `surface` is one of TEXEL_SURFACE_PLANE, _SPHERE, _TORUS, _CYLINDER (its side) (a constant
+// in every caller).
 SurfaceFrame analyticFrame(int surface, vec2 uv) {
     SurfaceFrame f;
     if (surface == TEXEL_SURFACE_PLANE) { // P = 2 (u - 1/2, 0, v - 1/2)
@@ -37,6 +40,13 @@ SurfaceFrame analyticFrame(int surface, vec2 uv) {
         f.p = f.n;
         f.pu = 2.0 * kSurfacePi * st * east;
         f.pv = kSurfacePi * (ct * around - vec3(0.0, st, 0.0));
+        return f;
+    }
+    if (surface == TEXEL_SURFACE_CYLINDER) { // side: P = (sin phi, 1 - 2 v, cos phi)
+        f.n = around;
+        f.p = around + vec3(0.0, 1.0 - 2.0 * uv.y, 0.0);
+        f.pu = 2.0 * kSurfacePi * east;
+        f.pv = vec3(0.0, -2.0, 0.0);
         return f;
     }
     // Torus, R = 0.7, r = 0.3: P = (R + r cos th) around(phi) - r sin th Y.

@@ -41,7 +41,16 @@ void main() {
     }
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
     SurfaceFrame f = analyticFrame(SURFACE, uv);
-    vec3 n = worldNormal(draw.model, perturbedNormal(f, heightOffsetGradient(HEIGHT, uv)));
+    vec2 g;
+    if (HEIGHT == TEXEL_HEIGHT_IMAGE) { // as the bump technique: at the level it is seen at
+        mat2 t = heightTransform();
+        vec2 s = t * uv;
+        g = draw.technique.x *
+            (transpose(t) * imageHeightGradient(heightMap, s, textureQueryLod(heightMap, s).x));
+    } else {
+        g = heightOffsetGradient(HEIGHT, uv);
+    }
+    vec3 n = worldNormal(draw.model, perturbedNormal(f, g));
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);

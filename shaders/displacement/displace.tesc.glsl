@@ -92,10 +92,12 @@ void main() {
     ivec2 cell = ivec2(gl_PrimitiveID % GRID_U, gl_PrimitiveID / GRID_U);
     vec2 c00 = gridPoint(cell, cells), c10 = gridPoint(cell + ivec2(1, 0), cells);
     vec2 c01 = gridPoint(cell + ivec2(0, 1), cells), c11 = gridPoint(cell + ivec2(1, 1), cells);
-    vec3 p00 = toWorld(displacedPoint(SURFACE, HEIGHT, c00));
-    vec3 p10 = toWorld(displacedPoint(SURFACE, HEIGHT, c10));
-    vec3 p01 = toWorld(displacedPoint(SURFACE, HEIGHT, c01));
-    vec3 p11 = toWorld(displacedPoint(SURFACE, HEIGHT, c11));
+    // Corners are shared by four patches: read at one level for all (the finest edges').
+    float cornerLod = heightLod(1.0 / (float(GRID_U) * (UNIFORM_LEVEL > 0.0 ? UNIFORM_LEVEL : MAX_LEVEL)));
+    vec3 p00 = toWorld(displacedPoint(SURFACE, HEIGHT, c00, cornerLod));
+    vec3 p10 = toWorld(displacedPoint(SURFACE, HEIGHT, c10, cornerLod));
+    vec3 p01 = toWorld(displacedPoint(SURFACE, HEIGHT, c01, cornerLod));
+    vec3 p11 = toWorld(displacedPoint(SURFACE, HEIGHT, c11, cornerLod));
 
     if (CULL) {
         // Around the undisplaced centre: the undisplaced corners' farthest, 10 % for the
@@ -110,7 +112,9 @@ void main() {
         mat3 m = mat3(draw.model);
         float scale = max(length(m[0]), max(length(m[1]), length(m[2])));
         bool cull = outsideFrustum(toWorld(centre), scale * (radius + maxHeightOffset()));
-        if (CULL_BACK && !SHADOW && !cull) cull = backFacing(uvs, radius);
+        // A height image's slopes are not bounded here: no back-patch culling then.
+        if (CULL_BACK && !SHADOW && HEIGHT != TEXEL_HEIGHT_IMAGE && !cull)
+            cull = backFacing(uvs, radius);
         if (cull) {
             gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = 0.0;
             gl_TessLevelOuter[2] = gl_TessLevelOuter[3] = 0.0;

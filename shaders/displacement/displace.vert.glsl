@@ -38,7 +38,9 @@ void main() {
     ivec2 cell = ivec2(cellIndex % GRID_U, cellIndex / GRID_U);
     vec2 p = gridPoint(cell + kCorners[gl_VertexIndex % 6], ivec2(GRID_U, GRID_V));
     uv = p;
-    vec4 world = draw.model * vec4(displacedPoint(SURFACE, HEIGHT, p), 1.0);
+    // A height image at the level whose texels are a cell apart.
+    vec4 world =
+        draw.model * vec4(displacedPoint(SURFACE, HEIGHT, p, heightLod(1.0 / float(GRID_U))), 1.0);
     worldPosition = world.xyz;
     gl_Position = clipFromWorld(SHADOW) * world;
 #ifdef CAPTURE
