@@ -26,3 +26,8 @@ set_target_properties(texel-bench-mip texel-bench-sat PROPERTIES RUNTIME_OUTPUT_
 add_executable(texel-bench-filter bench/filter_bench.cpp)
 target_link_libraries(texel-bench-filter PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-filter PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
+# Displacement (issue 9): adaptive vs uniform tessellation, cost per edge target, the frame.
+add_executable(texel-bench-displacement bench/displacement_bench.cpp)
+target_link_libraries(texel-bench-displacement PRIVATE texel_passes)
+set_target_properties(texel-bench-displacement PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

@@ -9,6 +9,7 @@
 //  - a displaced sphere's silhouette and its shadow match a CPU ray march of r = 1 + F(u, v)
 //    and differ from the undisplaced sphere's.
 #include "engine/io/color.h"
+#include "engine/io/save_image.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/render/upload.h"
 #include "engine/resources/sampler_cache.h"
@@ -29,6 +30,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -579,6 +581,60 @@ specular = 0.0
     EXPECT_GT(shadowPixels, 500u);
     EXPECT_LE(displaced.mismatched, 5u);
     EXPECT_GT(round.mismatched, 300u);
+}
+
+// A height image (smooth random gray texels, read with explicit levels of detail where vertices are
+// made, a different level per patch edge) keeps the sphere closed too, at uniform and adaptive
+// levels; culling (frustum only, for images) draws the same image as none.
+TEST_F(Displacement, HeightImageKeepsTheSurfaceClosed) {
+    // Random values on an 8 x 8 grid, interpolated bilinearly (periodic) to 64 x 64 texels:
+    // rough, but without spikes that would fold the surface over itself at coarse levels.
+    ImageData gray = ImageData::make(64, 64, 1, PixelType::U8, ColorSpace::Linear);
+    std::mt19937 rng(9);
+    float grid[8][8];
+    for (auto& row : grid)
+        for (float& v : row)
+            v = float(rng() % 256);
+    for (uint32_t y = 0; y < 64; ++y)
+        for (uint32_t x = 0; x < 64; ++x) {
+            const float fx = x / 8.0f, fy = y / 8.0f;
+            const int x0 = int(fx), y0 = int(fy);
+            const float ax = fx - x0, ay = fy - y0;
+            const float v =
+                (1 - ay) * ((1 - ax) * grid[y0][x0] + ax * grid[y0][(x0 + 1) % 8]) +
+                ay * ((1 - ax) * grid[(y0 + 1) % 8][x0] + ax * grid[(y0 + 1) % 8][(x0 + 1) % 8]);
+            gray.bytes[y * 64 + x] = std::byte(uint8_t(v));
+        }
+    const std::filesystem::path file = testOutputDir() / "displacement_height.png";
+    std::filesystem::create_directories(file.parent_path());
+    saveImage(file, gray);
+    const char* levels[] = {"tess_uniform_level = 3.0\n", "tess_edge_pixels = 2.0\n",
+                            "tess_edge_pixels = 10.0\n"};
+    const std::string camera = cameraText({0.35f, 1.05f, 0.9f}, {-0.6f, -0.2f, -0.9f}, 70);
+    for (const char* path : {"tessellation", "vertex"})
+        for (const char* level : levels) {
+            if (std::string(path) == "vertex" && level != levels[0]) continue;
+            const std::string material = "height = \"" + file.string() +
+                                         "\"\nuv_scale = [2.0, 1.0]\nheight_scale = 0.15\n"
+                                         "height_bias = -0.5\ndisplacement_view = \"facing\"\n"
+                                         "displacement_path = \"" +
+                                         path + "\"\n" + level;
+            const RenderResult culled =
+                render(sceneText(camera, meshText("sphere", material), 128), "displacement_image");
+            const RenderResult unculled =
+                render(sceneText(camera,
+                                 meshText("sphere", material + "displacement_cull = false\n"), 128),
+                       "displacement_image");
+            const Watertightness w = watertightness(culled.hdr);
+            std::string levelText(level);
+            levelText.pop_back();
+            print(std::string("sphere with a height image, ") + path + ", " + levelText, w);
+            EXPECT_GT(w.covered, 2000u);
+            EXPECT_EQ(w.clustered, 0u) << path << " " << level;
+            EXPECT_LE(w.backFaces, 4u) << path << " " << level;
+            EXPECT_EQ(w.holes, 0u) << path << " " << level;
+            EXPECT_EQ(culled.hdr.bytes, unculled.hdr.bytes) << path << " " << level;
+        }
 }
 
 } // namespace
