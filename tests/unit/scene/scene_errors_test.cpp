@@ -37,8 +37,8 @@ const BadScene badScenes[] = {
      "between 16 and 8192"},
     {"negative bias", "[[light]]\nshadow_slope_bias = -1\n", 2, "'light.0.shadow_slope_bias'",
      "between 0 and 100"},
-    {"empty mesh technique", "[[mesh]]\nshape = \"cube\"\n[mesh.material]\ntechnique = \"\"\n",
-     4, "'mesh.0.material.technique'", "must not be empty"},
+    {"empty mesh technique", "[[mesh]]\nshape = \"cube\"\n[mesh.material]\ntechnique = \"\"\n", 4,
+     "'mesh.0.material.technique'", "must not be empty"},
     {"vector too short", "[camera]\n\nposition = [1, 2]\n", 3, "'camera.position'", "3 numbers"},
     {"vector with a string", "[output]\nbackground = [0, \"a\", 0]\n", 2, "'output.background'",
      "element 1"},
@@ -86,7 +86,9 @@ TEST(SceneErrors, MissingFileListsBuiltins) {
     std::string msg = test::inputErrorOf([] { loadScene("no/such/scene.toml", {}); });
     EXPECT_EQ(msg,
               "no/such/scene.toml: no such scene file (built-in scenes: default, quad, sphere, "
-              "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane, compose, bump, bump-sphere, bump-teapot)");
+              "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane, compose, bump, "
+              "bump-sphere, bump-teapot, displacement-plane, "
+              "bump-vs-displacement)");
 }
 
 struct BadOverride {
