@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "passes/bump/bump_technique.h"
+#include "passes/displacement/displacement_technique.h"
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
 #include "passes/pattern/pattern_technique.h"
@@ -47,6 +48,12 @@ const std::vector<TechniqueInfo>& techniques() {
          "an image file or derived from a height field by a compute pass",
          normalParams(),
          make<NormalTechnique>},
+        {"displacement",
+         "the built-in plane, sphere or torus moved along its normal by a built-in height field "
+         "(P~ = P + F N), by tessellation with screen-space edge levels or a dense vertex grid; "
+         "lit with the displaced surface's normal, casting displaced shadows",
+         displacementParams(),
+         make<DisplacementTechnique>},
     };
     return list;
 }

@@ -90,7 +90,8 @@ TEST(SceneErrors, MissingFileListsBuiltins) {
     EXPECT_EQ(msg,
               "no/such/scene.toml: no such scene file (built-in scenes: default, quad, sphere, "
               "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane, compose, bump, "
-              "bump-sphere, bump-teapot, detail-methods, normal)");
+              "bump-sphere, bump-teapot, detail-methods, normal, displacement-plane, "
+              "bump-vs-displacement)");
 }
 
 struct BadOverride {

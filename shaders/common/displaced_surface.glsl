@@ -1,0 +1,64 @@
+// The displaced surface of the displacement technique ("几何纹理": P~ = P + F N): a built-in
+// parametric shape (parametric_surfaces.glsl) moved F(u, v) along its outward normal, with
+//   F = height_scale * (h(T uv) + height_bias),  T = R(uv_rotate) diag(uv_scale),
+// h a built-in height field (height_fields.glsl): the same F as the bump technique. Include
+// after defining TEXEL_DRAW_TECHNIQUE_VEC4: draw.technique = (height_scale, height_bias,
+// level scale, shadow layer).
+#ifndef TEXEL_DISPLACED_SURFACE_GLSL
+#define TEXEL_DISPLACED_SURFACE_GLSL
+#include "frame.glsl"
+#include "height_fields.glsl"
+#include "parametric_surfaces.glsl"
+
+// HEIGHT == TEXEL_HEIGHT_IMAGE: the height image (R32_SFLOAT with its mip chain), repeating
+// over each tile of s.
+layout(set = 0, binding = 2) uniform sampler2D heightMap;
+
+mat2 heightTransform() { return mat2(draw.uvTransform.xy, draw.uvTransform.zw); }
+
+// The explicit level of detail to read a height image at where generated vertices are
+// `spacing` apart in (u, v): the level whose texels are that far apart (0 when the vertices
+// are denser than the image), so a coarse mesh does not alias the image's detail.
+float heightLod(float spacing) {
+    mat2 t = heightTransform();
+    vec2 size = vec2(textureSize(heightMap, 0));
+    float texelsPerUv = max(length(t[0] * size), length(t[1] * size));
+    return max(0.0, log2(texelsPerUv * spacing));
+}
+
+// F(u, v), object units along N; `lod` is used by height images only.
+float heightOffset(int kind, vec2 uv, float lod) {
+    vec2 s = heightTransform() * uv;
+    float h = kind == TEXEL_HEIGHT_IMAGE ? textureLod(heightMap, s, lod).r : heightFieldValue(kind, s);
+    return draw.technique.x * (h + draw.technique.y);
+}
+
+// (dF/du, dF/dv) = height_scale * T^T grad_s h (the bias drops out); built-in functions only
+// (a height image's is the fragment shader's, with the level it is seen at).
+vec2 heightOffsetGradient(int kind, vec2 uv) {
+    mat2 t = heightTransform();
+    return draw.technique.x * (transpose(t) * heightFieldGradient(kind, t * uv));
+}
+
+// max |F| over h in [0, 1].
+float maxHeightOffset() {
+    return abs(draw.technique.x) * max(abs(draw.technique.y), abs(1.0 + draw.technique.y));
+}
+
+// P~(u, v) = P + F N in object space, evaluated with the seams closed.
+vec3 displacedPoint(int surface, int kind, vec2 uv, float lod) {
+    vec2 w = closeSeams(surface, uv);
+    SurfaceFrame f = analyticFrame(surface, w);
+    return f.p + heightOffset(kind, w, lod) * f.n;
+}
+
+// Point (a, b) of a grid of cells x cells over [0, 1]^2: the same floats wherever the point is
+// generated (patch corners, both sides of a shared edge, the vertex path's grid).
+vec2 gridPoint(ivec2 corner, ivec2 cells) { return vec2(corner) / vec2(cells); }
+
+// The camera's clip space, or a shadow layer's (draw.technique.w) in a shadow pass.
+mat4 clipFromWorld(bool shadow) {
+    return shadow ? frame.shadowLayerViewProj[int(draw.technique.w)] : frame.viewProj;
+}
+
+#endif
