@@ -79,9 +79,6 @@ NormalTechnique::NormalTechnique(Context& ctx, SamplerCache& samplers)
 const Pipeline& NormalTechnique::pipelineFor(const MeshInstance& mesh,
                                              const FrameVariant& variant) const {
     const Material& m = mesh.material;
-    if (mesh.shape == "teapot")
-        throw InputError("technique 'normal' needs the mesh's uv (a tangent frame): the teapot "
-                         "has none");
     if (m.mapping != Mapping::UV)
         throw InputError("technique 'normal' draws with the mesh's uv: material.mapping must be "
                          "'uv'");
