@@ -176,9 +176,11 @@ void DisplacementTechnique::specialize(SpecializationConstants& c, const Shape& 
     c.set(kShadow, shadow);
 }
 
-const Pipeline& DisplacementTechnique::pipelineFor(const Key& key) const {
-    std::unique_ptr<Pipeline>& slot = pipelines_[key];
-    if (slot) return *slot;
+void DisplacementTechnique::preparePipeline(const Key& key) const {
+    pipelines_.prepare(key, [&] { return createPipeline(key); });
+}
+
+Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
     const Shape& s = key.shape;
     std::vector<ShaderCode> shaders;
     if (s.tessellated) {
@@ -227,8 +229,7 @@ const Pipeline& DisplacementTechnique::pipelineFor(const Key& key) const {
     if (s.tessellated) desc.patchControlPoints = 1;
     specialize(desc.specialization, s, key.kind == Kind::Wireframe ? kViewWire : s.view,
                key.kind == Kind::Shadow);
-    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
-    return *slot;
+    return createGraphicsPipeline(ctx_, desc);
 }
 
 void DisplacementTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
@@ -246,10 +247,10 @@ void DisplacementTechnique::prepare(const GpuScene& scene, std::span<const uint3
                                      "shaders; drawing displacement_path = \"vertex\"\n");
                 noticed_ = true;
             }
-            pipelineFor({s, Kind::Surface, variant.shadows, 0, 0});
-            if (s.wireframe) pipelineFor({s, Kind::Wireframe, variant.shadows, 0, 0});
+            preparePipeline({s, Kind::Surface, variant.shadows, 0, 0});
+            if (s.wireframe) preparePipeline({s, Kind::Wireframe, variant.shadows, 0, 0});
             for (const auto& [slope, constant] : biases)
-                pipelineFor({s, Kind::Shadow, false, slope, constant});
+                preparePipeline({s, Kind::Shadow, false, slope, constant});
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
         }
@@ -285,12 +286,13 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
     for (uint32_t i : draws) {
         const GpuDraw& draw = scene.draws()[i];
         const Shape s = shapeOf(*draw.instance);
-        items.push_back({&pipelineFor({s, Kind::Surface, frame.variant.shadows, 0, 0}),
-                         s.wireframe
-                             ? &pipelineFor({s, Kind::Wireframe, frame.variant.shadows, 0, 0})
-                             : nullptr,
-                         constantsOf(draw, frame.extent, 0.0f), vertexCount(s),
-                         frame.scene.draws[i], s.tessellated});
+        items.push_back(
+            {&pipelines_.at({s, Kind::Surface, frame.variant.shadows, 0, 0}, "displacement"),
+             s.wireframe
+                 ? &pipelines_.at({s, Kind::Wireframe, frame.variant.shadows, 0, 0}, "displacement")
+                 : nullptr,
+             constantsOf(draw, frame.extent, 0.0f), vertexCount(s), frame.scene.draws[i],
+             s.tessellated});
     }
     const Data& data = graph.addPass<Data>(
         "displacement", PassKind::Graphics,
@@ -343,7 +345,8 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         const GpuDraw& draw = scene.draws()[i];
         const Shape s = shapeOf(*draw.instance);
         items.push_back(
-            {&pipelineFor({s, Kind::Shadow, false, target.slopeBias, target.constantBias}),
+            {&pipelines_.at({s, Kind::Shadow, false, target.slopeBias, target.constantBias},
+                            "displacement"),
              constantsOf(draw, frame.extent, float(target.layer)), vertexCount(s),
              frame.scene.draws[i], s.tessellated});
     }

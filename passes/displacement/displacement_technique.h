@@ -14,6 +14,7 @@
 // vertex path (one notice on stderr). Its depth-only variant draws the shadow maps.
 #include "engine/render/pipeline.h"
 #include "passes/bump/bump_technique.h"
+#include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"
 
 #include <map>
@@ -71,12 +72,13 @@ class DisplacementTechnique : public Technique {
         float slopeBias, constantBias;
         auto operator<=>(const Key&) const = default;
     };
-    const Pipeline& pipelineFor(const Key& key) const;
+    void preparePipeline(const Key& key) const; // in prepare(); record() looks it up
+    Pipeline createPipeline(const Key& key) const;
     Context& ctx_;
     VkSampler sampler_;
     uint32_t deviceMaxLevel_ = 64;
     mutable bool noticed_ = false;
-    mutable std::map<Key, std::unique_ptr<Pipeline>> pipelines_;
+    mutable PipelineVariants<Key> pipelines_;
 };
 
 } // namespace texel

@@ -76,8 +76,8 @@ std::vector<ParamDecl> normalParams() {
 NormalTechnique::NormalTechnique(Context& ctx, SamplerCache& samplers)
     : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})) {}
 
-const Pipeline& NormalTechnique::pipelineFor(const MeshInstance& mesh,
-                                             const FrameVariant& variant) const {
+const Pipeline& NormalTechnique::pipelineFor(const MeshInstance& mesh, const FrameVariant& variant,
+                                             bool create) const {
     const Material& m = mesh.material;
     if (m.mapping != Mapping::UV)
         throw InputError("technique 'normal' draws with the mesh's uv: material.mapping must be "
@@ -97,21 +97,21 @@ const Pipeline& NormalTechnique::pipelineFor(const MeshInstance& mesh,
     const bool file = m.params.isImage("normal_map");
     const int green = file ? indexOf(kGreen, m.params.choice("normal_green")) : 0;
     const int key = (((surface * 16 + albedo) * 2 + view) * 2 + green) * 2 + variant.shadows;
-    std::unique_ptr<Pipeline>& slot = pipelines_[key];
-    if (slot) return *slot;
-    GraphicsPipelineDesc desc = surfacePipelineDesc(
-        "normal " + kGreen[green] + " " + kViews[view],
-        {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
-         {spirvOf(spv_normal_normal_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-        {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
-        sizeof(NormalConstants), variant);
-    desc.specialization.set(0, int32_t(surface));
-    desc.specialization.set(2, int32_t(albedo));
-    desc.specialization.set(3, int32_t(view));
-    desc.specialization.set(4, int32_t(green));
-    slot = std::make_unique<Pipeline>(createGraphicsPipeline(ctx_, desc));
-    return *slot;
+    if (!create) return pipelines_.at(key, "normal");
+    return pipelines_.prepare(key, [&] {
+        GraphicsPipelineDesc desc = surfacePipelineDesc(
+            "normal " + kGreen[green] + " " + kViews[view],
+            {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
+             {spirvOf(spv_normal_normal_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+            {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+             {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+            sizeof(NormalConstants), variant);
+        desc.specialization.set(0, int32_t(surface));
+        desc.specialization.set(2, int32_t(albedo));
+        desc.specialization.set(3, int32_t(view));
+        desc.specialization.set(4, int32_t(green));
+        return createGraphicsPipeline(ctx_, desc);
+    });
 }
 
 void NormalTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
@@ -124,7 +124,7 @@ void NormalTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
                                  "OBJ has no texture coordinates");
             if (!scene.draws()[i].images.count("normal_map"))
                 throw Error("technique 'normal': the upload made no normal map");
-            pipelineFor(*scene.draws()[i].instance, variant);
+            pipelineFor(*scene.draws()[i].instance, variant, true);
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
         }
@@ -141,7 +141,7 @@ void NormalTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
     std::vector<NormalConstants> constants;
     for (uint32_t i : draws) {
         const GpuDraw& draw = scene.draws()[i];
-        pipelines.push_back(&pipelineFor(*draw.instance, frame.variant));
+        pipelines.push_back(&pipelineFor(*draw.instance, frame.variant, false));
         constants.push_back({draw.constants, glm::vec4(0)});
     }
     const Data& data = graph.addPass<Data>(

@@ -8,6 +8,7 @@
 // (passes/normal/normal_map_generator.h), so bump, derived and given normal maps can be compared
 // on the same surface (docs/scene.md, "normal").
 #include "engine/render/pipeline.h"
+#include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"
 
 #include <map>
@@ -29,10 +30,12 @@ class NormalTechnique : public Technique {
 
   private:
     // A variant per (surface, base texture function, view, green convention) in use.
-    const Pipeline& pipelineFor(const MeshInstance& mesh, const FrameVariant& variant) const;
+    // prepare() creates it (`create`), record() only looks it up.
+    const Pipeline& pipelineFor(const MeshInstance& mesh, const FrameVariant& variant,
+                                bool create) const;
     Context& ctx_;
     VkSampler sampler_;
-    mutable std::map<int, std::unique_ptr<Pipeline>> pipelines_;
+    mutable PipelineVariants<int> pipelines_;
 };
 
 } // namespace texel
