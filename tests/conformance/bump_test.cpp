@@ -319,7 +319,9 @@ TEST_F(Bump, HeightImageCentralDifferencesConvergeToExactDerivative) {
         // 0.047, 0.034 deg mean for 8..64 (3.5x, 2.8x, then the ~0.03 deg floor of the
         // half-float normal target that the function fields also show): each doubling up to
         // 32 must cut the error at least 2x, and 64 must reach the floor.
-        if (n <= 32) EXPECT_LT(angle.mean(), previousMean / 2.0) << n;
+        if (n <= 32) {
+            EXPECT_LT(angle.mean(), previousMean / 2.0) << n;
+        }
         previousMean = angle.mean();
     }
     EXPECT_LT(previousMean, 0.06);
