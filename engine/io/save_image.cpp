@@ -50,9 +50,12 @@ void write(const fs::path& tmp, const fs::path& target, const char* format, cons
     // Writers do not always report a short write (a full disk, a file-size limit): decode the
     // file back whole before it may replace the target.
     QuietStderr quiet; // a truncated file's decoder messages; ours names the file
-    auto in = OIIO::ImageInput::open(tmp.string());
+    // The temporary's name ends in a random suffix, not the format's extension: name the reader
+    // (found by content, a stray plugin could claim the file and fail now and then).
+    auto in = OIIO::ImageInput::create(format);
+    OIIO::ImageSpec readSpec;
     std::vector<float> check(size_t(img.width) * img.height * img.channels);
-    if (!in || !in->read_image(0, 0, 0, int(img.channels), OIIO::TypeDesc::FLOAT, check.data()))
+    if (!in || !in->open(tmp.string(), readSpec) || !in->read_image(0, 0, 0, int(img.channels), OIIO::TypeDesc::FLOAT, check.data()))
         throw Error(target.string() + ": cannot write image: the written file does not read "
                                       "back whole (disk full or file-size limit?)");
 }
