@@ -7,12 +7,22 @@
 #include "passes/forward/forward_pass.h"
 #include "passes/pattern/pattern_technique.h"
 #include "passes/normal/normal_technique.h"
+#include "passes/parallax/parallax_technique.h"
 
 namespace texel {
 namespace {
 
 template <class T> std::unique_ptr<Technique> make(Context& ctx, SamplerCache& samplers) {
     return std::make_unique<T>(ctx, samplers);
+}
+
+// The parallax family: one technique class, one registry entry per method.
+TechniqueInfo parallaxInfo(const char* name, const char* description, ParallaxMethod method) {
+    return {name, description, parallaxParams(method),
+            [method](Context& ctx, SamplerCache& samplers) -> std::unique_ptr<Technique> {
+                return std::make_unique<ParallaxTechnique>(ctx, samplers, method);
+            },
+            checkParallaxMesh};
 }
 
 } // namespace
@@ -54,6 +64,27 @@ const std::vector<TechniqueInfo>& techniques() {
          "lit with the displaced surface's normal, casting displaced shadows",
          displacementParams(),
          make<DisplacementTechnique>},
+        parallaxInfo("parallax",
+                     "parallax mapping (Kaneko 2001): the base texture and bump's normal at the "
+                     "uv offset by one height lookup along the view, F(s0) V.xy / V.z",
+                     ParallaxMethod::Parallax),
+        parallaxInfo("parallax-limited",
+                     "parallax mapping with offset limiting (Welsh 2004): the offset F(s0) V.xy, "
+                     "bounded at grazing angles",
+                     ParallaxMethod::Limited),
+        parallaxInfo("steep",
+                     "steep parallax mapping (McGuire 2005): a linear march through height "
+                     "layers, shaded at the first sample under the field",
+                     ParallaxMethod::Steep),
+        parallaxInfo("pom",
+                     "parallax occlusion mapping (Tatarchuk 2006): a linear search with more "
+                     "layers at grazing angles, then the secant between the last two samples; "
+                     "fades to normal mapping with distance",
+                     ParallaxMethod::Pom),
+        parallaxInfo("relief",
+                     "relief mapping (Policarpo 2005): a linear search then a binary search of "
+                     "the view ray against the height field",
+                     ParallaxMethod::Relief),
     };
     return list;
 }

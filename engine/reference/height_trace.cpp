@@ -102,7 +102,10 @@ std::optional<HeightHit> traceHeight(const HeightSurface& surface, glm::dvec3 or
     }
     for (double t = t0 + step;; t += step) {
         const double tt = std::min(t, t1);
-        if (f(tt) <= 0.0) {
+        // At the slab's bottom the ray is at or under the field (h >= 0): a hit, whatever the
+        // round-off of f says there (a field flat at h = 0 makes f(t1) = +-1e-17).
+        const bool bottomReached = tt >= t1 && direction.y < 0.0 && t1 < maxT;
+        if (f(tt) <= 0.0 || bottomReached) {
             double lo = prev, hi = tt; // f(lo) > 0 >= f(hi)
             for (int i = 0; i < 80 && hi - lo > 1e-15 * std::max(1.0, hi); ++i) {
                 const double mid = 0.5 * (lo + hi);

@@ -1,0 +1,249 @@
+#include "passes/parallax/parallax_technique.h"
+
+#include "engine/core/error.h"
+#include "engine/render/builtin_textures.h"
+#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_pass.h"
+#include "passes/height/height_field.h"
+#include "shaders/parallax/parallax.frag.h"
+#include "shaders/parallax/parallax.vert.h"
+
+#include <cstring>
+
+namespace texel {
+namespace {
+
+const std::vector<std::string> kViews = {"lit", "normals", "hit", "albedo"};
+const std::vector<std::string> kStored = {"height", "depth"};
+const char* const kMethodNames[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
+
+// The shader's SURFACE: 0 the mesh's tangent frame, else a built-in shape's exact Pu, Pv
+// (the teapot and OBJ files use their tangent frames).
+int surfaceOf(const MeshInstance& mesh) {
+    if (!mesh.file.empty()) return 0;
+    if (mesh.shape == "plane") return 1;
+    if (mesh.shape == "sphere") return 2;
+    if (mesh.shape == "torus") return 3;
+    return 0;
+}
+
+int indexOf(const std::vector<std::string>& names, const std::string& name) {
+    for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return int(i);
+    throw Error("parallax: '" + name + "' was not checked against its declaration");
+}
+
+ParamDecl integer(const char* name, double min, double max, double value, const char* doc) {
+    ParamDecl d;
+    d.name = name;
+    d.type = ParamType::Int;
+    d.min = min;
+    d.max = max;
+    d.defaultValue = value;
+    d.doc = doc;
+    return d;
+}
+
+struct ParallaxConstants {
+    DrawConstants draw;
+    glm::vec4 field; // height_scale, height_bias
+};
+static_assert(sizeof(ParallaxConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
+
+} // namespace
+
+std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
+    std::vector<ParamDecl> params = heightFieldParams();
+    ParamDecl stored;
+    stored.name = "parallax_map";
+    stored.type = ParamType::Choice;
+    stored.choices = kStored;
+    stored.defaultValue = std::string("height");
+    stored.doc = "what a height image stores: height (white high, as bump and displacement read "
+                 "it) or depth (white deep, Policarpo's relief maps: h = 1 - value); built-in "
+                 "functions are heights either way";
+    params.push_back(stored);
+    switch (method) {
+    case ParallaxMethod::Parallax:
+    case ParallaxMethod::Limited:
+        break;
+    case ParallaxMethod::Steep:
+        params.push_back(integer("parallax_steps", 1, 256, 32,
+                                 "layers of the linear march through the height slab"));
+        break;
+    case ParallaxMethod::Pom:
+        params.push_back(integer("parallax_steps", 1, 256, 32,
+                                 "layers of the linear search at grazing view (the most)"));
+        params.push_back(integer("parallax_min_steps", 1, 256, 8,
+                                 "layers when seen along the normal; in between mix(steps, "
+                                 "min_steps, cos view)"));
+        {
+            ParamDecl fade;
+            fade.name = "parallax_lod_fade";
+            fade.type = ParamType::Float;
+            fade.min = 0.0;
+            fade.max = 16.0;
+            fade.defaultValue = 6.0;
+            fade.doc = "the height map's mip level (built-in fields count as 256^2) beyond which "
+                       "the offset fades to plain normal mapping, over one level";
+            params.push_back(fade);
+        }
+        break;
+    case ParallaxMethod::Relief:
+        params.push_back(integer("parallax_steps", 1, 256, 24,
+                                 "layers of the linear search before the binary search"));
+        params.push_back(integer("relief_refine", 0, 16, 6,
+                                 "halvings of the last linear step (binary search)"));
+        break;
+    }
+    ParamDecl view;
+    view.name = "parallax_view";
+    view.type = ParamType::Choice;
+    view.choices = kViews;
+    view.defaultValue = std::string("lit");
+    view.doc = "lit: the base texture at the hit, lit with bump's normal there; normals: that "
+               "world-space normal as a colour; hit: (s - s0, z, 1), the found texture-coordinate "
+               "offset and height (object units) for tests; albedo: the base texture at the "
+               "hit, unlit";
+    params.push_back(view);
+    return params;
+}
+
+void checkParallaxMesh(const MeshInstance& mesh) {
+    const Material& m = mesh.material;
+    if (m.mapping != Mapping::UV)
+        throw InputError("technique '" + m.technique +
+                         "' follows the view ray in the mesh's uv: material.mapping must be 'uv'");
+    if (m.filter != "trilinear")
+        throw InputError("technique '" + m.technique +
+                         "' samples its textures trilinearly: material.filter must be "
+                         "'trilinear', got '" +
+                         m.filter + "'");
+}
+
+ParallaxTechnique::ParallaxTechnique(Context& ctx, SamplerCache& samplers, ParallaxMethod method)
+    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), method_(method) {}
+
+ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
+                                                const FrameVariant& variant) const {
+    const TechniqueParams& p = mesh.material.params;
+    // Parameters the method does not declare are absent: their constants keep a fixed value.
+    auto value = [&](const char* name) {
+        return p.values().count(name) ? int32_t(p.number(name)) : int32_t(0);
+    };
+    const float lodFade = p.values().count("parallax_lod_fade")
+                              ? float(p.number("parallax_lod_fade"))
+                              : 0.0f;
+    int32_t lodBits;
+    std::memcpy(&lodBits, &lodFade, sizeof lodBits);
+    return {int32_t(surfaceOf(mesh)),
+            int32_t(heightFieldKind(mesh.material)),
+            int32_t(functionTextureOf(mesh.material.texture)),
+            int32_t(indexOf(kViews, p.choice("parallax_view"))),
+            int32_t(method_),
+            value("parallax_steps"),
+            value("parallax_min_steps"),
+            value("relief_refine"),
+            int32_t(indexOf(kStored, p.choice("parallax_map"))),
+            lodBits,
+            int32_t(variant.shadows)};
+}
+
+Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& key,
+                                           const FrameVariant& variant) const {
+    GraphicsPipelineDesc desc = surfacePipelineDesc(
+        std::string(kMethodNames[key[4]]) + " " + heightFieldName(mesh.material) + " " +
+            kViews[key[3]],
+        {{spirvOf(spv_parallax_parallax_vert), VK_SHADER_STAGE_VERTEX_BIT},
+         {spirvOf(spv_parallax_parallax_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+        {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+        sizeof(ParallaxConstants), variant);
+    // The shader's constant ids (parallax.frag.glsl); 4 is unused.
+    desc.specialization.set(0, key[0]); // SURFACE
+    desc.specialization.set(1, key[1]); // HEIGHT
+    desc.specialization.set(2, key[2]); // ALBEDO
+    desc.specialization.set(3, key[3]); // VIEW
+    desc.specialization.set(5, key[4]); // METHOD
+    if (key[5] > 0) desc.specialization.set(6, key[5]); // STEPS
+    if (key[6] > 0) desc.specialization.set(7, key[6]); // MIN_STEPS
+    desc.specialization.set(8, key[7]);                 // REFINE
+    desc.specialization.set(9, key[8] != 0);            // DEPTH_MAP
+    float lodFade;
+    std::memcpy(&lodFade, &key[9], sizeof lodFade);
+    desc.specialization.set(10, lodFade); // LOD_FADE
+    return createGraphicsPipeline(ctx_, desc);
+}
+
+void ParallaxTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                                const FrameVariant& variant) const {
+    for (uint32_t i : draws) {
+        try {
+            if (!scene.draws()[i].mesh->hasUVs)
+                throw InputError("technique '" + std::string(kMethodNames[int(method_)]) +
+                                 "' needs the mesh's uv (a tangent frame): this OBJ has no "
+                                 "texture coordinates");
+            const MeshInstance& mesh = *scene.draws()[i].instance;
+            const Key key = keyOf(mesh, variant);
+            pipelines_.prepare(key, [&] { return createPipeline(mesh, key, variant); });
+        } catch (const InputError& e) {
+            throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
+        }
+    }
+}
+
+void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                               std::span<const uint32_t> draws) const {
+    struct Data {
+        SurfaceTargets targets;
+        std::vector<DrawResources> draws;
+    };
+    const char* name = kMethodNames[int(method_)];
+    std::vector<const Pipeline*> pipelines;
+    std::vector<ParallaxConstants> constants;
+    for (uint32_t i : draws) {
+        const GpuDraw& draw = scene.draws()[i];
+        const TechniqueParams& p = draw.instance->material.params;
+        pipelines.push_back(&pipelines_.at(keyOf(*draw.instance, frame.variant), name));
+        constants.push_back({draw.constants, glm::vec4(float(p.number("height_scale")),
+                                                       float(p.number("height_bias")), 0, 0)});
+    }
+    const Data& data = graph.addPass<Data>(
+        name, PassKind::Graphics,
+        [&](PassBuilder& b, Data& out) {
+            out.targets = SurfaceTargets::declare(b, frame);
+            for (uint32_t i : draws) {
+                const DrawResources& r = frame.scene.draws[i];
+                readMesh(b, r);
+                b.read(r.texture, Access::SampledFragment);
+                if (r.images.count("height")) b.read(r.images.at("height"), Access::SampledFragment);
+                out.draws.push_back(r);
+            }
+        },
+        [&scene, pipelines, constants, sampler = sampler_,
+         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
+            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            const SurfaceDescriptors frameSet(res, d.targets);
+            for (size_t k = 0; k < indices.size(); ++k) {
+                const GpuDraw& draw = scene.draws()[indices[k]];
+                const DrawResources& r = d.draws[k];
+                VkDescriptorImageInfo tex{sampler, res.view(r.texture),
+                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                // A function height field reads no image: the base texture stands in.
+                auto height = r.images.find("height");
+                VkDescriptorImageInfo heightMap{
+                    sampler, res.view(height != r.images.end() ? height->second : r.texture),
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
+                                                 imageWrite(2, &heightMap),
+                                                 frameSet.shadowMapsWrite()};
+                pipelines[k]->bind(cmd);
+                pipelines[k]->push(cmd, writes);
+                pipelines[k]->pushConstants(cmd, constants[k]);
+                drawMesh(cmd, res, d.draws[k], draw);
+            }
+        });
+    data.targets.storeInto(frame);
+}
+
+} // namespace texel

@@ -1,0 +1,47 @@
+#pragma once
+// The parallax family: parallax (Kaneko 2001), parallax-limited (Welsh 2004), steep (McGuire
+// 2005), pom (Tatarchuk 2006) and relief (Policarpo 2005) mapping — the view ray followed into
+// the material's height field (passes/height) in the fragment shader, the surface shaded where
+// it meets it. One shader (shaders/parallax/parallax.frag.glsl) whose method, step counts and
+// view are specialization constants; one technique object per method, each keeping its
+// pipeline variants. The mesh's geometry (outline, depth, shadow cast) stays the mesh's.
+#include "engine/render/pipeline.h"
+#include "passes/frame/pipeline_variants.h"
+#include "passes/technique.h"
+
+#include <array>
+
+namespace texel {
+
+enum class ParallaxMethod { Parallax, Limited, Steep, Pom, Relief };
+
+// Its material parameters, declared once for the family: the height field (heightFieldParams),
+// parallax_map, the step counts the method uses, parallax_view.
+std::vector<ParamDecl> parallaxParams(ParallaxMethod method);
+
+// Refuses the material keys the shader cannot follow (mapping, filter), before any device.
+void checkParallaxMesh(const MeshInstance& mesh);
+
+class ParallaxTechnique : public Technique {
+  public:
+    ParallaxTechnique(Context& ctx, SamplerCache& samplers, ParallaxMethod method);
+    void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                 const FrameVariant& variant) const override;
+    void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                std::span<const uint32_t> draws) const override;
+
+  private:
+    // Every specialization constant of a variant, in spec-id order; the variant's key.
+    // (surface, height, albedo, view, method, steps, min steps, refine, depth map, lod fade's
+    // bits, shadows).
+    using Key = std::array<int32_t, 11>;
+    Key keyOf(const MeshInstance& mesh, const FrameVariant& variant) const;
+    Pipeline createPipeline(const MeshInstance& mesh, const Key& key,
+                            const FrameVariant& variant) const;
+    Context& ctx_;
+    VkSampler sampler_;
+    ParallaxMethod method_;
+    mutable PipelineVariants<Key> pipelines_;
+};
+
+} // namespace texel

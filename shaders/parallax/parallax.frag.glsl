@@ -1,0 +1,200 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Parallax and relief mapping: the fragment's view ray is followed into the height field
+// below the mesh's surface and the surface is shaded where the ray meets it. The field is the
+// one bump and displacement use: the surface moved F = height_scale * (h + height_bias) along
+// its outward normal N (object units), so the relief spans the slab F in
+// [height_scale * height_bias, height_scale * (1 + height_bias)] around the mesh.
+//
+// In the tangent plane at the fragment (object space, T along Pu, B along Pv), the ray from the
+// eye through the fragment's point P0 is P(z) = P0 + d z / (d . N) at height z above the mesh
+// (d = P0 - eye), and its texture coordinate s(z) = s0 + k z with
+//   k = uv_transform * (d . Pu / |Pu|^2, d . Pv / |Pv|^2) / (d . N)
+// (ds per unit of height; d . N < 0 on the front side). The methods (METHOD):
+//   0 parallax          Kaneko et al. 2001: one lookup, s = s0 + F(s0) k.
+//   1 parallax-limited  Welsh 2004, offset limiting: s = s0 + F(s0) k |d . N| / |d| (the
+//                       offset no longer grows without bound at grazing angles).
+//   2 steep             McGuire & McGuire 2005: STEPS layers from the slab's top down; the first
+//                       sample under the surface.
+//   3 pom               Tatarchuk 2006: the same linear search with mix(STEPS, MIN_STEPS,
+//                       |cos view|) layers (more at grazing angles), then the intersection of
+//                       the segment between the last two samples with the linear interpolation
+//                       of the field between them (secant); beyond the mip level LOD_FADE it
+//                       fades to plain normal mapping (no offset) over one level.
+//   4 relief            Policarpo, Oliveira & Comba 2005: linear search of STEPS layers, then
+//                       REFINE halvings of the last step (binary search).
+// Texture gradients are those of s0, taken once before the march and passed to textureGrad:
+// implicit derivatives inside a loop that stops per pixel are undefined.
+// The shading normal is bump's (the lecture's N~ from the field's gradient) at the hit, and the
+// lighting and shadow lookup use the hit's position.
+// Specialization constants (one pipeline per combination used):
+//   SURFACE  TEXEL_SURFACE_* (0 mesh tangent frame, 1 plane, 2 sphere, 3 torus, 5 cylinder side)
+//   HEIGHT   TEXEL_HEIGHT_*      ALBEDO TEXEL_FN_* of the base texture
+//   VIEW     0 lit, 1 world normal as colour, 2 hit: (s - s0, z, 1), 3 albedo at the hit, unlit
+//   DEPTH_MAP the image holds depth (1 - h), Policarpo's convention, instead of height
+#define TEXEL_DRAW_TECHNIQUE_VEC4
+#include "function_textures.glsl"
+#include "height_fields.glsl"
+#include "lighting.glsl"
+#include "mesh_frame.glsl"
+
+layout(constant_id = 0) const int SURFACE = 0;
+layout(constant_id = 1) const int HEIGHT = TEXEL_HEIGHT_SINE;
+layout(constant_id = 2) const int ALBEDO = TEXEL_FN_WHITE;
+layout(constant_id = 3) const int VIEW = 0;
+layout(constant_id = 5) const int METHOD = 3;
+layout(constant_id = 6) const int STEPS = 32;
+layout(constant_id = 7) const int MIN_STEPS = 8;
+layout(constant_id = 8) const int REFINE = 6;
+layout(constant_id = 9) const bool DEPTH_MAP = false;
+layout(constant_id = 10) const float LOD_FADE = 6.0;
+
+#define METHOD_PARALLAX 0
+#define METHOD_LIMITED 1
+#define METHOD_STEEP 2
+#define METHOD_POM 3
+#define METHOD_RELIEF 4
+
+layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
+layout(set = 0, binding = 2) uniform sampler2D heightMap;   // HEIGHT == TEXEL_HEIGHT_IMAGE
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec2 uv;
+layout(location = 2) in vec3 objectPosition;
+layout(location = 3) in vec3 objectNormal;
+layout(location = 4) in vec4 objectTangent;
+layout(location = 5) flat in vec3 objectEye;
+
+layout(location = 0) out vec4 outColor; // linear HDR radiance
+
+// The field's h in [0, 1] (height, whatever the file stores).
+float fieldH(vec2 s, vec2 dsdx, vec2 dsdy) {
+    float h = HEIGHT == TEXEL_HEIGHT_IMAGE ? textureGrad(heightMap, s, dsdx, dsdy).r
+                                           : heightFieldValue(HEIGHT, s);
+    return DEPTH_MAP && HEIGHT == TEXEL_HEIGHT_IMAGE ? 1.0 - h : h;
+}
+
+// F(s) in object units.
+float fieldF(vec2 s, vec2 dsdx, vec2 dsdy) {
+    return draw.technique.x * (fieldH(s, dsdx, dsdy) + draw.technique.y);
+}
+
+// dh/ds at the hit (images: central differences at the level the footprint reads).
+vec2 fieldGradient(vec2 s, float lod) {
+    if (HEIGHT != TEXEL_HEIGHT_IMAGE) return heightFieldGradient(HEIGHT, s);
+    vec2 g = imageHeightGradient(heightMap, s, lod);
+    return DEPTH_MAP ? -g : g;
+}
+
+struct Hit {
+    vec2 s;
+    float z;
+};
+
+// The linear search shared by steep, pom and relief: `layers` steps from the slab's top to its
+// bottom. Returns the first sample at or under the surface in `hit` and the one before it
+// (above) in `above` (equal to `hit` when the ray meets the field at the top).
+void linearSearch(vec2 s0, vec2 k, int layers, vec2 dsdx, vec2 dsdy, out Hit hit, out Hit above,
+                  out float fHit, out float fAbove) {
+    float top = draw.technique.x * (1.0 + draw.technique.y);
+    float dz = draw.technique.x / float(layers);
+    Hit h = Hit(s0 + k * top, top);
+    float f = fieldF(h.s, dsdx, dsdy);
+    above = h;
+    fAbove = f;
+    // The bottom layer is always at or under the field: at most layers + 1 samples.
+    for (int i = 0; i < layers && h.z > f; ++i) {
+        above = h;
+        fAbove = f;
+        h.z -= dz;
+        h.s -= k * dz;
+        f = fieldF(h.s, dsdx, dsdy);
+    }
+    hit = h;
+    fHit = f;
+}
+
+Hit march(vec2 s0, vec2 k, float cosView, vec2 dsdx, vec2 dsdy) {
+    if (METHOD == METHOD_PARALLAX || METHOD == METHOD_LIMITED) {
+        float f0 = fieldF(s0, dsdx, dsdy);
+        float limit = METHOD == METHOD_LIMITED ? cosView : 1.0;
+        return Hit(s0 + k * f0 * limit, f0);
+    }
+    int layers = STEPS;
+    if (METHOD == METHOD_POM) layers = int(mix(float(STEPS), float(MIN_STEPS), cosView) + 0.5);
+    Hit hit, above;
+    float fHit, fAbove;
+    linearSearch(s0, k, max(layers, 1), dsdx, dsdy, hit, above, fHit, fAbove);
+    if (METHOD == METHOD_STEEP) return hit;
+    if (METHOD == METHOD_POM) {
+        // Where the ray's height minus the field, linear between the two samples, is 0.
+        float a = above.z - fAbove, b = hit.z - fHit; // a > 0 >= b (or the same sample)
+        float w = a - b > 0.0 ? a / (a - b) : 1.0;
+        return Hit(mix(above.s, hit.s, w), mix(above.z, hit.z, w));
+    }
+    // Relief: halve [above, hit] REFINE times, keeping the ray above at one end, under at the
+    // other; the answer is the middle of the last interval.
+    for (int i = 0; i < REFINE; ++i) {
+        Hit mid = Hit(0.5 * (above.s + hit.s), 0.5 * (above.z + hit.z));
+        if (mid.z <= fieldF(mid.s, dsdx, dsdy))
+            hit = mid;
+        else
+            above = mid;
+    }
+    return Hit(0.5 * (above.s + hit.s), 0.5 * (above.z + hit.z));
+}
+
+vec3 albedo(vec2 s, vec2 dsdx, vec2 dsdy) {
+    if (ALBEDO == TEXEL_FN_IMAGE) return textureGrad(baseTexture, s, dsdx, dsdy).rgb;
+    return functionTexture(ALBEDO, s, dsdx, dsdy);
+}
+
+// The mip level the footprint of s0 reads from the height image; a built-in function counts as
+// a 256^2 image (for the fade only).
+float footprintLod(vec2 dsdx, vec2 dsdy) {
+    vec2 size = HEIGHT == TEXEL_HEIGHT_IMAGE ? vec2(textureSize(heightMap, 0)) : vec2(256.0);
+    float rho = max(length(dsdx * size), length(dsdy * size));
+    return log2(max(rho, 1e-8));
+}
+
+void main() {
+    mat2 t = mat2(draw.uvTransform.xy, draw.uvTransform.zw); // R(uv_rotate) diag(uv_scale)
+    vec2 s0 = t * uv;
+    vec2 dsdx = dFdx(s0), dsdy = dFdy(s0);
+    float lod = HEIGHT == TEXEL_HEIGHT_IMAGE ? textureQueryLod(heightMap, s0).x : 0.0;
+    SurfaceFrame f;
+    if (SURFACE == TEXEL_SURFACE_MESH) {
+        f = meshFrame(objectPosition, objectNormal, objectTangent, dFdx(objectPosition),
+                      dFdy(objectPosition), dFdx(uv), dFdy(uv));
+    } else {
+        f = analyticFrame(SURFACE, uv);
+    }
+    vec3 d = objectPosition - objectEye;
+    float dn = dot(d, f.n);
+    float pu2 = dot(f.pu, f.pu), pv2 = dot(f.pv, f.pv);
+    Hit hit = Hit(s0, 0.0);
+    // The back side, edge-on views and degenerate frames (a pole) are shaded unmoved.
+    bool trace = dn < -1e-4 * length(d) && pu2 > 0.0 && pv2 > 0.0;
+    float fade = METHOD == METHOD_POM ? clamp(footprintLod(dsdx, dsdy) - LOD_FADE, 0.0, 1.0) : 0.0;
+    if (trace && fade < 1.0) {
+        vec2 k = t * vec2(dot(d, f.pu) / pu2, dot(d, f.pv) / pv2) / dn;
+        hit = march(s0, k, -dn / length(d), dsdx, dsdy);
+        hit.s = mix(hit.s, s0, fade);
+        hit.z = mix(hit.z, 0.0, fade);
+    }
+    // The hit's point: P0 + d z / (d . N).
+    vec3 objectHit = trace ? objectPosition + d * (hit.z / dn) : objectPosition;
+    vec3 worldHit = (draw.model * vec4(objectHit, 1.0)).xyz;
+    vec2 g = draw.technique.x * (transpose(t) * fieldGradient(hit.s, lod));
+    vec3 n = worldNormal(draw.model, perturbedNormal(f, g));
+    if (!gl_FrontFacing) n = -n;
+    if (VIEW == 1) {
+        outColor = vec4(n * 0.5 + 0.5, 1.0);
+    } else if (VIEW == 2) {
+        outColor = vec4(hit.s - s0, hit.z, 1.0);
+    } else if (VIEW == 3) {
+        outColor = vec4(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, 1.0);
+    } else {
+        outColor = vec4(blinnPhong(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, worldHit, n), 1.0);
+    }
+}

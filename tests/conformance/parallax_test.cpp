@@ -1,0 +1,78 @@
+// The parallax family (parallax, parallax-limited, steep, pom, relief) against the exact CPU
+// ray-heightfield reference (engine/reference/height_trace.h), on a plane carrying the built-in
+// sine and box fields, near the normal (20 degrees) and at a grazing 70 degrees. Per method:
+// the texture-coordinate error of the hit (the `hit` view: s - s0) in texels (1/256 of a tile
+// for the built-in fields), mean and 95th percentile, the error of the hit's height, and the
+// RMSE of the unlit base texture at the hit (the `albedo` view, a checker) against the
+// reference's texture at its hit. Asserted: at grazing, relief <= pom < steep < parallax-limited
+// and parallax (mean error), and relief within a texel at the 95th percentile.
+#include "tests/conformance/parallax_reference.h"
+
+#include <map>
+
+namespace texel::test {
+namespace {
+
+using namespace parallax;
+
+class Parallax : public GpuTest {};
+
+constexpr double kTexelsPerTile = 256.0;
+// The hit view's resolution: half floats keep 11 bits of s - s0 (offsets up to ~0.3 tiles).
+constexpr double kReadbackTexels = 0.05;
+const char* const kMethods[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
+
+Errors measureMethod(Context& ctx, Allocator& allocator, const View& view,
+                     const std::string& technique, const std::vector<PixelRef>& pixels,
+                     const std::string& extra, double texelsPerTile) {
+    const Scene hitScene = loadSceneText(
+        planeScene(view, technique, "parallax_view = \"hit\"\n" + extra), "parallax_hit",
+        testOutputDir());
+    const Scene albedoScene = loadSceneText(
+        planeScene(view, technique, "parallax_view = \"albedo\"\n" + extra), "parallax_albedo",
+        testOutputDir());
+    return measure(pixels, renderHdr(ctx, allocator, hitScene),
+                   renderHdr(ctx, allocator, albedoScene), texelsPerTile);
+}
+
+void printRow(const char* field, const View& view, const std::string& method, const Errors& e) {
+    std::printf("[ measured ] %-5s %2.0f deg %-16s  uv error mean %7.3f  p95 %7.3f texels  "
+                "height error %.5f  albedo RMSE %.4f  (%zu px)\n",
+                field, view.degrees, method.c_str(), e.meanTexels, e.p95Texels, e.depthMean,
+                e.rmse, e.pixels);
+}
+
+void checkField(Context& ctx, Allocator& allocator, const char* field) {
+    for (double degrees : {20.0, 70.0}) {
+        View view;
+        view.degrees = degrees;
+        view.height = field;
+        const Scene scene =
+            loadSceneText(planeScene(view, "relief", ""), "parallax_ref", testOutputDir());
+        const std::vector<PixelRef> pixels = referencePixels(
+            scene, surfaceOf(view, ref::builtinHeight(field), 1.0 / 1024.0), view.uvScale);
+        ASSERT_GT(pixels.size(), 4000u);
+        std::map<std::string, Errors> errors;
+        for (const char* m : kMethods) {
+            errors[m] = measureMethod(ctx, allocator, view, m, pixels, "", kTexelsPerTile);
+            printRow(field, view, m, errors[m]);
+            EXPECT_GT(errors[m].pixels, pixels.size() * 99 / 100) << m;
+        }
+        if (degrees < 45.0) continue;
+        SCOPED_TRACE(std::string(field) + " at grazing");
+        // Both are at the read-back's resolution here (s - s0 in half floats: 2^-11 of offsets
+        // up to ~0.3 tiles, 0.04 texel): relief may not be worse than pom beyond it.
+        EXPECT_LE(errors["relief"].meanTexels, errors["pom"].meanTexels + kReadbackTexels);
+        EXPECT_LT(errors["pom"].meanTexels, errors["steep"].meanTexels);
+        EXPECT_LT(errors["steep"].meanTexels, errors["parallax-limited"].meanTexels);
+        EXPECT_LT(errors["steep"].meanTexels, errors["parallax"].meanTexels);
+        EXPECT_LE(errors["relief"].p95Texels, 1.0);
+    }
+}
+
+TEST_F(Parallax, SineFieldErrorsAgainstExactTrace) { checkField(ctx(), allocator(), "sine"); }
+
+TEST_F(Parallax, BoxFieldErrorsAgainstExactTrace) { checkField(ctx(), allocator(), "box"); }
+
+} // namespace
+} // namespace texel::test
