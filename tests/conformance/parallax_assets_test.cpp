@@ -1,0 +1,98 @@
+// The parallax family on real height maps (../shared/assets, label `assets`; skipped without
+// them): rockwall_height.bmp (256^2) and castell_wall's _hm (1024^2) against the exact trace of
+// their bilinear surfaces. A 20^2-texel crop from each image's centre (its texels unchanged,
+// written as a float EXR, repeating) covers the plane, magnified, so the GPU reads level 0 as
+// the reference does — the reference is the level-0 surface; a minified view would compare a
+// mip level with it. Errors in the image's own texels; at grazing, relief and pom must beat
+// steep, steep the one-lookup methods, and relief stay within a texel at the 95th percentile.
+#include "engine/io/save_image.h"
+#include "engine/io/load_image.h"
+#include "tests/conformance/parallax_reference.h"
+
+#include <map>
+
+namespace texel::test {
+namespace {
+
+using namespace parallax;
+
+class ParallaxAssets : public GpuTest {};
+
+const char* const kMethods[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
+
+// `fullOrder`: also steep < parallax, parallax-limited. Not asserted on castell_wall's centre
+// crop: it is smooth at this depth, and steep's layers (its error is half a layer) are then
+// coarser than one Kaneko lookup (measured 0.12 vs 0.05 texel at 70 degrees).
+void checkImage(Context& ctx, Allocator& allocator, const char* label,
+                const std::filesystem::path& file, bool fullOrder) {
+    LoadOptions options;
+    options.colorSpace = ColorSpace::Linear;
+    options.fileIsSRGB = false;
+    options.type = PixelType::F32;
+    options.channels = 1; // the red channel, as the upload reads a height map
+    const ImageData image = loadImage(file, options);
+    constexpr uint32_t kCrop = 20;
+    ImageData crop = ImageData::make(kCrop, kCrop, 1, PixelType::F32, ColorSpace::Linear);
+    const uint32_t x0 = image.width / 2 - kCrop / 2, y0 = image.height / 2 - kCrop / 2;
+    std::vector<float> texels;
+    for (uint32_t y = 0; y < kCrop; ++y)
+        for (uint32_t x = 0; x < kCrop; ++x) {
+            const float v = image.data<float>()[(y0 + y) * image.width + x0 + x];
+            crop.data<float>()[y * kCrop + x] = v;
+            texels.push_back(v);
+        }
+    const std::filesystem::path cropFile =
+        testOutputDir() / (std::string("parallax_crop_") + label + ".exr");
+    saveImage(cropFile, crop);
+    const ref::HeightFunction h = ref::bilinearHeight(texels, int(kCrop), int(kCrop));
+    const double texelsPerTile = double(kCrop);
+    for (double degrees : {20.0, 70.0}) {
+        View view;
+        view.degrees = degrees;
+        view.height = cropFile.string();
+        view.uvScale = 1.0;     // the crop's 20 texels across the plane
+        view.heightScale = 0.3; // 3 texels deep (the plane: 10 texels per unit)
+        const Scene scene =
+            loadSceneText(planeScene(view, "relief", ""), "parallax_asset_ref", testOutputDir());
+        const std::vector<PixelRef> pixels = referencePixels(
+            scene, surfaceOf(view, h, 0.25 / texelsPerTile), view.uvScale);
+        ASSERT_GT(pixels.size(), 4000u);
+        std::map<std::string, Errors> errors;
+        for (const char* m : kMethods) {
+            const Scene hit = loadSceneText(planeScene(view, m, "parallax_view = \"hit\""),
+                                            "parallax_asset_hit", testOutputDir());
+            const Scene albedo = loadSceneText(planeScene(view, m, "parallax_view = \"albedo\""),
+                                               "parallax_asset_albedo", testOutputDir());
+            errors[m] = measure(pixels, renderHdr(ctx, allocator, hit),
+                                renderHdr(ctx, allocator, albedo), texelsPerTile);
+            const Errors& e = errors[m];
+            std::printf("[ measured ] %-8s %2.0f deg %-16s  uv error mean %7.3f  p95 %7.3f "
+                        "texels  height error %.5f  albedo RMSE %.4f  (%zu px)\n",
+                        label, degrees, m, e.meanTexels, e.p95Texels, e.depthMean, e.rmse,
+                        e.pixels);
+        }
+        if (degrees < 45.0) continue;
+        SCOPED_TRACE(std::string(label) + " at grazing");
+        EXPECT_LT(errors["relief"].meanTexels, errors["steep"].meanTexels);
+        EXPECT_LT(errors["pom"].meanTexels, errors["steep"].meanTexels);
+        if (fullOrder) {
+            EXPECT_LT(errors["steep"].meanTexels, errors["parallax"].meanTexels);
+            EXPECT_LT(errors["steep"].meanTexels, errors["parallax-limited"].meanTexels);
+        }
+        EXPECT_LE(errors["relief"].p95Texels, 1.0);
+    }
+}
+
+TEST_F(ParallaxAssets, RockwallHeightAgainstExactTrace) {
+    TEXEL_REQUIRE_ASSETS();
+    checkImage(ctx(), allocator(), "rockwall", assetsDir() / "rockwall" / "rockwall_height.bmp", true);
+}
+
+TEST_F(ParallaxAssets, CastellWallHeightAgainstExactTrace) {
+    TEXEL_REQUIRE_ASSETS();
+    checkImage(ctx(), allocator(), "castell", assetsDir() / "castell_wall" /
+                                                  "castell_wall_gk_v01_hm.jpg", false);
+}
+
+} // namespace
+} // namespace texel::test
