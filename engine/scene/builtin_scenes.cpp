@@ -843,7 +843,101 @@ height = 360
 background = [0.04, 0.04, 0.06]
 )";
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 15> scenes{{
+// The parallax family side by side (issue 10), left to right parallax, parallax-limited, steep,
+// pom, relief: the same raised boxes (box field, carved below the mesh: height_bias = -1) seen
+// at a low angle, where the one-lookup methods smear the boxes' walls, steep shows its layers
+// and pom and relief show the walls and their occlusion (errors in BENCHMARKS.md, "Parallax").
+constexpr std::string_view parallaxCompareScene = R"(name = "parallax-compare"
+technique = "relief"
+
+[camera]
+position = [0.0, 1.25, 2.7]
+target = [0.0, 0.0, -0.1]
+fov = 45
+
+[[light]]
+type = "directional"
+direction = [-0.5, -0.8, -0.45]
+color = [1.0, 0.96, 0.9]
+intensity = 1.1
+
+[[mesh]]
+shape = "plane"
+translate = [-2.0, 0.0, 0.0]
+scale = [0.45, 1.0, 1.35]
+[mesh.material]
+technique = "parallax"
+texture = "checker"
+color = [0.9, 0.85, 0.8]
+uv_scale = [1.0, 3.0]
+height = "box"
+height_scale = 0.12
+height_bias = -1.0
+specular = 0.2
+
+[[mesh]]
+shape = "plane"
+translate = [-1.0, 0.0, 0.0]
+scale = [0.45, 1.0, 1.35]
+[mesh.material]
+technique = "parallax-limited"
+texture = "checker"
+color = [0.9, 0.85, 0.8]
+uv_scale = [1.0, 3.0]
+height = "box"
+height_scale = 0.12
+height_bias = -1.0
+specular = 0.2
+
+[[mesh]]
+shape = "plane"
+translate = [0.0, 0.0, 0.0]
+scale = [0.45, 1.0, 1.35]
+[mesh.material]
+technique = "steep"
+texture = "checker"
+color = [0.9, 0.85, 0.8]
+uv_scale = [1.0, 3.0]
+height = "box"
+height_scale = 0.12
+height_bias = -1.0
+specular = 0.2
+
+[[mesh]]
+shape = "plane"
+translate = [1.0, 0.0, 0.0]
+scale = [0.45, 1.0, 1.35]
+[mesh.material]
+technique = "pom"
+texture = "checker"
+color = [0.9, 0.85, 0.8]
+uv_scale = [1.0, 3.0]
+height = "box"
+height_scale = 0.12
+height_bias = -1.0
+specular = 0.2
+
+[[mesh]]
+shape = "plane"
+translate = [2.0, 0.0, 0.0]
+scale = [0.45, 1.0, 1.35]
+[mesh.material]
+technique = "relief"
+texture = "checker"
+color = [0.9, 0.85, 0.8]
+uv_scale = [1.0, 3.0]
+height = "box"
+height_scale = 0.12
+height_bias = -1.0
+specular = 0.2
+
+[output]
+width = 800
+height = 360
+background = [0.04, 0.04, 0.06]
+)";
+
+constexpr std::array<std::pair<std::string_view, std::string_view>, 16> scenes{{
     {"default", defaultScene},
     {"quad", quadScene},
     {"sphere", sphereScene},
@@ -859,6 +953,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 15> scenes{{
     {"normal", normalScene},
     {"displacement-plane", displacementPlaneScene},
     {"bump-vs-displacement", bumpVsDisplacementScene},
+    {"parallax-compare", parallaxCompareScene},
 }};
 
 } // namespace

@@ -15,6 +15,7 @@ namespace {
 
 const std::vector<std::string> kViews = {"lit", "normals", "hit", "albedo"};
 const std::vector<std::string> kStored = {"height", "depth"};
+const std::vector<std::string> kGreen = {"opengl", "directx"};
 const char* const kMethodNames[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
 
 // The shader's SURFACE: 0 the mesh's tangent frame, else a built-in shape's exact Pu, Pv
@@ -63,6 +64,24 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
                  "it) or depth (white deep, Policarpo's relief maps: h = 1 - value); built-in "
                  "functions are heights either way";
     params.push_back(stored);
+    ParamDecl map;
+    map.name = "normal_map";
+    map.type = ParamType::Image;
+    map.mapKind = MapKind::Normal;
+    map.choices = {"height"};
+    map.defaultValue = std::string("height");
+    map.doc = "the shading normal at the hit: height, bump's normal from the height field's "
+              "gradient there; or a tangent-space normal map image read at the hit (as the "
+              "normal technique reads it)";
+    params.push_back(map);
+    ParamDecl green;
+    green.name = "normal_green";
+    green.type = ParamType::Choice;
+    green.choices = kGreen;
+    green.defaultValue = std::string("opengl");
+    green.doc = "a normal map file's green convention: opengl, +green up the image (towards "
+                "-v); directx, down the image (+v)";
+    params.push_back(green);
     switch (method) {
     case ParallaxMethod::Parallax:
     case ParallaxMethod::Limited:
@@ -119,6 +138,11 @@ void checkParallaxMesh(const MeshInstance& mesh) {
                          "' samples its textures trilinearly: material.filter must be "
                          "'trilinear', got '" +
                          m.filter + "'");
+    // A rotated normal map would need its tangent-space xy rotated into the mesh's T, B.
+    if (m.params.isImage("normal_map") && m.uvRotate != 0.0f)
+        throw InputError("technique '" + m.technique +
+                         "' reads a normal map along the mesh's u and v: material.uv_rotate "
+                         "must be 0");
 }
 
 ParallaxTechnique::ParallaxTechnique(Context& ctx, SamplerCache& samplers, ParallaxMethod method)
@@ -146,7 +170,9 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
             value("relief_refine"),
             int32_t(indexOf(kStored, p.choice("parallax_map"))),
             lodBits,
-            int32_t(variant.shadows)};
+            int32_t(variant.shadows),
+            // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
+            p.isImage("normal_map") ? 1 + indexOf(kGreen, p.choice("normal_green")) : 0};
 }
 
 Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& key,
@@ -157,7 +183,8 @@ Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& 
         {{spirvOf(spv_parallax_parallax_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_parallax_parallax_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
         {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
         sizeof(ParallaxConstants), variant);
     // The shader's constant ids (parallax.frag.glsl); 4 is unused.
     desc.specialization.set(0, key[0]); // SURFACE
@@ -172,6 +199,7 @@ Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& 
     float lodFade;
     std::memcpy(&lodFade, &key[9], sizeof lodFade);
     desc.specialization.set(10, lodFade); // LOD_FADE
+    desc.specialization.set(11, key[11]); // NORMAL_MAP
     return createGraphicsPipeline(ctx_, desc);
 }
 
@@ -216,7 +244,8 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
                 const DrawResources& r = frame.scene.draws[i];
                 readMesh(b, r);
                 b.read(r.texture, Access::SampledFragment);
-                if (r.images.count("height")) b.read(r.images.at("height"), Access::SampledFragment);
+                for (const char* image : {"height", "normal_map"})
+                    if (r.images.count(image)) b.read(r.images.at(image), Access::SampledFragment);
                 out.draws.push_back(r);
             }
         },
@@ -234,8 +263,13 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
                 VkDescriptorImageInfo heightMap{
                     sampler, res.view(height != r.images.end() ? height->second : r.texture),
                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                auto normal = r.images.find("normal_map");
+                VkDescriptorImageInfo normalMap{
+                    sampler, res.view(normal != r.images.end() ? normal->second : r.texture),
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
                                                  imageWrite(2, &heightMap),
+                                                 imageWrite(3, &normalMap),
                                                  frameSet.shadowMapsWrite()};
                 pipelines[k]->bind(cmd);
                 pipelines[k]->push(cmd, writes);

@@ -16,7 +16,7 @@ namespace texel {
 enum class ParallaxMethod { Parallax, Limited, Steep, Pom, Relief };
 
 // Its material parameters, declared once for the family: the height field (heightFieldParams),
-// parallax_map, the step counts the method uses, parallax_view.
+// parallax_map, normal_map, normal_green, the step counts the method uses, parallax_view.
 std::vector<ParamDecl> parallaxParams(ParallaxMethod method);
 
 // Refuses the material keys the shader cannot follow (mapping, filter), before any device.
@@ -33,8 +33,8 @@ class ParallaxTechnique : public Technique {
   private:
     // Every specialization constant of a variant, in spec-id order; the variant's key.
     // (surface, height, albedo, view, method, steps, min steps, refine, depth map, lod fade's
-    // bits, shadows).
-    using Key = std::array<int32_t, 11>;
+    // bits, shadows, normal map).
+    using Key = std::array<int32_t, 12>;
     Key keyOf(const MeshInstance& mesh, const FrameVariant& variant) const;
     Pipeline createPipeline(const MeshInstance& mesh, const Key& key,
                             const FrameVariant& variant) const;

@@ -25,13 +25,16 @@
 //                       REFINE halvings of the last step (binary search).
 // Texture gradients are those of s0, taken once before the march and passed to textureGrad:
 // implicit derivatives inside a loop that stops per pixel are undefined.
-// The shading normal is bump's (the lecture's N~ from the field's gradient) at the hit, and the
-// lighting and shadow lookup use the hit's position.
+// The shading normal is bump's (the lecture's N~ from the field's gradient) at the hit, or a
+// tangent-space normal map's there (read as the normal technique reads it). Lighting and the
+// shadow lookup use the mesh's point (the shadow maps hold the mesh, not the relief).
 // Specialization constants (one pipeline per combination used):
 //   SURFACE  TEXEL_SURFACE_* (0 mesh tangent frame, 1 plane, 2 sphere, 3 torus, 5 cylinder side)
 //   HEIGHT   TEXEL_HEIGHT_*      ALBEDO TEXEL_FN_* of the base texture
 //   VIEW     0 lit, 1 world normal as colour, 2 hit: (s - s0, z, 1), 3 albedo at the hit, unlit
 //   DEPTH_MAP the image holds depth (1 - h), Policarpo's convention, instead of height
+//   NORMAL_MAP 0 the normal from the height field, 1 a normal map with OpenGL green (up the
+//            image), 2 with DirectX green (down the image)
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "function_textures.glsl"
 #include "height_fields.glsl"
@@ -48,6 +51,7 @@ layout(constant_id = 7) const int MIN_STEPS = 8;
 layout(constant_id = 8) const int REFINE = 6;
 layout(constant_id = 9) const bool DEPTH_MAP = false;
 layout(constant_id = 10) const float LOD_FADE = 6.0;
+layout(constant_id = 11) const int NORMAL_MAP = 0;
 
 #define METHOD_PARALLAX 0
 #define METHOD_LIMITED 1
@@ -57,6 +61,7 @@ layout(constant_id = 10) const float LOD_FADE = 6.0;
 
 layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
 layout(set = 0, binding = 2) uniform sampler2D heightMap;   // HEIGHT == TEXEL_HEIGHT_IMAGE
+layout(set = 0, binding = 3) uniform sampler2D normalMap;   // NORMAL_MAP > 0: n_t * 0.5 + 0.5
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec2 uv;
@@ -182,11 +187,20 @@ void main() {
         hit.s = mix(hit.s, s0, fade);
         hit.z = mix(hit.z, 0.0, fade);
     }
-    // The hit's point: P0 + d z / (d . N).
-    vec3 objectHit = trace ? objectPosition + d * (hit.z / dn) : objectPosition;
-    vec3 worldHit = (draw.model * vec4(objectHit, 1.0)).xyz;
-    vec2 g = draw.technique.x * (transpose(t) * fieldGradient(hit.s, lod));
-    vec3 n = worldNormal(draw.model, perturbedNormal(f, g));
+    vec3 objectN;
+    if (NORMAL_MAP == 0) {
+        vec2 g = draw.technique.x * (transpose(t) * fieldGradient(hit.s, lod));
+        objectN = perturbedNormal(f, g);
+    } else {
+        // As shaders/normal/normal.frag.glsl: n = r T + g_v B + b N, a mirrored axis flips.
+        vec3 m = normalize(textureGrad(normalMap, hit.s, dsdx, dsdy).rgb * 2.0 - 1.0);
+        float alongV = NORMAL_MAP == 1 ? -m.g : m.g;
+        vec2 mirror = vec2(t[0][0] < 0.0 ? -1.0 : 1.0, t[1][1] < 0.0 ? -1.0 : 1.0);
+        vec3 tu = pu2 > 0.0 ? f.pu / sqrt(pu2) : vec3(0.0);
+        vec3 tv = pv2 > 0.0 ? f.pv / sqrt(pv2) : vec3(0.0);
+        objectN = mirror.x * m.r * tu + mirror.y * alongV * tv + m.b * f.n;
+    }
+    vec3 n = worldNormal(draw.model, objectN);
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);
@@ -195,6 +209,9 @@ void main() {
     } else if (VIEW == 3) {
         outColor = vec4(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, 1.0);
     } else {
-        outColor = vec4(blinnPhong(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, worldHit, n), 1.0);
+        // Lit at the mesh's point, not the hit's: the shadow maps hold the mesh, which lies
+        // above a relief carved below it (height_bias < 0) and would shadow every hit.
+        outColor = vec4(blinnPhong(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, worldPosition, n),
+                        1.0);
     }
 }

@@ -91,7 +91,7 @@ TEST(SceneErrors, MissingFileListsBuiltins) {
               "no/such/scene.toml: no such scene file (built-in scenes: default, quad, sphere, "
               "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane, compose, bump, "
               "bump-sphere, bump-teapot, detail-methods, normal, displacement-plane, "
-              "bump-vs-displacement)");
+              "bump-vs-displacement, parallax-compare)");
 }
 
 struct BadOverride {
