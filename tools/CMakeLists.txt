@@ -36,3 +36,7 @@ set_target_properties(texel-bench-techniques PROPERTIES RUNTIME_OUTPUT_DIRECTORY
 add_executable(texel-bench-displacement bench/displacement_bench.cpp)
 target_link_libraries(texel-bench-displacement PRIVATE texel_passes)
 set_target_properties(texel-bench-displacement PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+# Parallax and relief mapping (issue 10): each method's frame time against normal mapping.
+add_executable(texel-bench-parallax bench/parallax_bench.cpp)
+target_link_libraries(texel-bench-parallax PRIVATE texel_passes benchmark::benchmark)
+set_target_properties(texel-bench-parallax PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

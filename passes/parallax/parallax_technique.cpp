@@ -13,7 +13,8 @@
 namespace texel {
 namespace {
 
-const std::vector<std::string> kViews = {"lit", "normals", "hit", "albedo"};
+const std::vector<std::string> kViews = {"lit", "normals", "hit", "albedo", "shadow"};
+const std::vector<std::string> kShadows = {"none", "hard", "soft"};
 const std::vector<std::string> kStored = {"height", "depth"};
 const std::vector<std::string> kGreen = {"opengl", "directx"};
 const char* const kMethodNames[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
@@ -115,6 +116,28 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
                                  "halvings of the last linear step (binary search)"));
         break;
     }
+    if (method == ParallaxMethod::Pom || method == ParallaxMethod::Relief) {
+        ParamDecl shadow;
+        shadow.name = "parallax_shadow";
+        shadow.type = ParamType::Choice;
+        shadow.choices = kShadows;
+        shadow.defaultValue = std::string("none");
+        shadow.doc = "self-shadowing: the ray from the hit toward each light marched through the "
+                     "field; hard: occluded if any sample is under it; soft (Tatarchuk 2006): "
+                     "1 - max (F - z) / (softness * distance)";
+        params.push_back(shadow);
+        params.push_back(integer("parallax_shadow_steps", 1, 256, 16,
+                                 "samples of the shadow ray from the hit to the slab's top"));
+        ParamDecl softness;
+        softness.name = "parallax_shadow_softness";
+        softness.type = ParamType::Float;
+        softness.min = 0.01;
+        softness.max = 10.0;
+        softness.defaultValue = 0.3;
+        softness.doc = "soft shadows: a blocker this much higher than the ray per unit of "
+                       "distance along it blocks the light fully (the penumbra's slope)";
+        params.push_back(softness);
+    }
     ParamDecl view;
     view.name = "parallax_view";
     view.type = ParamType::Choice;
@@ -123,7 +146,7 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
     view.doc = "lit: the base texture at the hit, lit with bump's normal there; normals: that "
                "world-space normal as a colour; hit: (s - s0, z, 1), the found texture-coordinate "
                "offset and height (object units) for tests; albedo: the base texture at the "
-               "hit, unlit";
+               "hit, unlit; shadow: the self-shadow visibility of light 0 in red";
     params.push_back(view);
     return params;
 }
@@ -160,6 +183,11 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
                               : 0.0f;
     int32_t lodBits;
     std::memcpy(&lodBits, &lodFade, sizeof lodBits);
+    const float softness = p.values().count("parallax_shadow_softness")
+                               ? float(p.number("parallax_shadow_softness"))
+                               : 0.0f;
+    int32_t softBits;
+    std::memcpy(&softBits, &softness, sizeof softBits);
     return {int32_t(surfaceOf(mesh)),
             int32_t(heightFieldKind(mesh.material)),
             int32_t(functionTextureOf(mesh.material.texture)),
@@ -172,7 +200,11 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
             lodBits,
             int32_t(variant.shadows),
             // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
-            p.isImage("normal_map") ? 1 + indexOf(kGreen, p.choice("normal_green")) : 0};
+            p.isImage("normal_map") ? 1 + indexOf(kGreen, p.choice("normal_green")) : 0,
+            p.values().count("parallax_shadow") ? indexOf(kShadows, p.choice("parallax_shadow"))
+                                                : 0,
+            value("parallax_shadow_steps"),
+            softBits};
 }
 
 Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& key,
@@ -200,6 +232,11 @@ Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& 
     std::memcpy(&lodFade, &key[9], sizeof lodFade);
     desc.specialization.set(10, lodFade); // LOD_FADE
     desc.specialization.set(11, key[11]); // NORMAL_MAP
+    desc.specialization.set(12, key[12]); // SHADOW
+    if (key[13] > 0) desc.specialization.set(13, key[13]); // SHADOW_STEPS
+    float softness;
+    std::memcpy(&softness, &key[14], sizeof softness);
+    if (softness > 0.0f) desc.specialization.set(14, softness); // SOFTNESS
     return createGraphicsPipeline(ctx_, desc);
 }
 

@@ -75,6 +75,11 @@ vec3 blinnPhong(vec3 albedo, vec3 position, vec3 normal) {
         }
         float nl = max(dot(n, l), 0.0);
         if (nl <= 0.0) continue;
+#ifdef TEXEL_LIGHT_VISIBILITY
+        // A technique's own occlusion of light i (parallax self-shadowing), defined before the
+        // include as a function of (i, l).
+        visibility *= TEXEL_LIGHT_VISIBILITY(i, l);
+#endif
         radiance *= visibility;
         vec3 h = normalize(l + v);
         float spec = draw.shading.y * pow(max(dot(n, h), 0.0), draw.shading.z);

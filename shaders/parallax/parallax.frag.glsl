@@ -31,11 +31,19 @@
 // Specialization constants (one pipeline per combination used):
 //   SURFACE  TEXEL_SURFACE_* (0 mesh tangent frame, 1 plane, 2 sphere, 3 torus, 5 cylinder side)
 //   HEIGHT   TEXEL_HEIGHT_*      ALBEDO TEXEL_FN_* of the base texture
-//   VIEW     0 lit, 1 world normal as colour, 2 hit: (s - s0, z, 1), 3 albedo at the hit, unlit
+//   VIEW     0 lit, 1 world normal as colour, 2 hit: (s - s0, z, 1), 3 albedo at the hit, unlit,
+//            4 shadow: (self-shadow visibility of light 0, 0, 0, 1)
 //   DEPTH_MAP the image holds depth (1 - h), Policarpo's convention, instead of height
 //   NORMAL_MAP 0 the normal from the height field, 1 a normal map with OpenGL green (up the
 //            image), 2 with DirectX green (down the image)
+//   SHADOW   self-shadowing (pom, relief): 0 none; 1 hard, the ray from the hit toward each
+//            light marched in SHADOW_STEPS steps to the slab's top, occluded if any sample is
+//            under the field; 2 soft (Tatarchuk 2006): 1 - the largest (F - z) / (SOFTNESS t)
+//            over the samples, t the distance travelled in the tangent plane (a blocker's
+//            penumbra widens with distance)
 #define TEXEL_DRAW_TECHNIQUE_VEC4
+#define TEXEL_LIGHT_VISIBILITY selfShadow
+float selfShadow(int light, vec3 l);
 #include "function_textures.glsl"
 #include "height_fields.glsl"
 #include "lighting.glsl"
@@ -52,6 +60,9 @@ layout(constant_id = 8) const int REFINE = 6;
 layout(constant_id = 9) const bool DEPTH_MAP = false;
 layout(constant_id = 10) const float LOD_FADE = 6.0;
 layout(constant_id = 11) const int NORMAL_MAP = 0;
+layout(constant_id = 12) const int SHADOW = 0;
+layout(constant_id = 13) const int SHADOW_STEPS = 16;
+layout(constant_id = 14) const float SOFTNESS = 0.5;
 
 #define METHOD_PARALLAX 0
 #define METHOD_LIMITED 1
@@ -95,6 +106,15 @@ struct Hit {
     vec2 s;
     float z;
 };
+
+// What selfShadow() needs from main(): the hit, the tangent frame, s's gradients and the world
+// -> object map of directions.
+Hit gHit;
+vec3 gPu, gPv, gN, gObjectHit;
+mat2 gT;
+mat3 gWorldToObject;
+vec2 gDsdx, gDsdy;
+bool gTraced = false;
 
 // The linear search shared by steep, pom and relief: `layers` steps from the slab's top to its
 // bottom. Returns the first sample at or under the surface in `hit` and the one before it
@@ -149,6 +169,34 @@ Hit march(vec2 s0, vec2 k, float cosView, vec2 dsdx, vec2 dsdy) {
     return Hit(0.5 * (above.s + hit.s), 0.5 * (above.z + hit.z));
 }
 
+// The light's visibility from the hit through the height field (SHADOW), `l` the world
+// direction to the light.
+float selfShadow(int light, vec3 l) {
+    if (SHADOW == 0 || !gTraced) return 1.0;
+    vec3 lo = gWorldToObject * l;
+    float ln = dot(lo, gN);
+    if (ln <= 0.0) return 0.0; // the light is under the tangent plane
+    // s per unit of height along the ray up toward the light.
+    vec2 k = gT * vec2(dot(lo, gPu) / dot(gPu, gPu), dot(lo, gPv) / dot(gPv, gPv)) / ln;
+    float top = draw.technique.x * (1.0 + draw.technique.y);
+    float dz = (top - gHit.z) / float(SHADOW_STEPS);
+    if (dz <= 0.0) return 1.0;
+    // Tangent-plane distance per unit of height (object units), for the soft penumbra.
+    float along = length(lo - ln * gN) / ln;
+    float worst = 0.0;
+    for (int i = 1; i <= SHADOW_STEPS; ++i) {
+        float z = gHit.z + dz * float(i);
+        float above = fieldF(gHit.s + k * (dz * float(i)), gDsdx, gDsdy) - z;
+        if (SHADOW == 1) {
+            // A hair of tolerance: the hit itself is only as exact as the method.
+            if (above > 1e-4 * draw.technique.x) return 0.0;
+        } else {
+            worst = max(worst, above / (SOFTNESS * max(along * dz * float(i), 1e-6)));
+        }
+    }
+    return SHADOW == 1 ? 1.0 : 1.0 - clamp(worst, 0.0, 1.0);
+}
+
 vec3 albedo(vec2 s, vec2 dsdx, vec2 dsdy) {
     if (ALBEDO == TEXEL_FN_IMAGE) return textureGrad(baseTexture, s, dsdx, dsdy).rgb;
     return functionTexture(ALBEDO, s, dsdx, dsdy);
@@ -187,6 +235,15 @@ void main() {
         hit.s = mix(hit.s, s0, fade);
         hit.z = mix(hit.z, 0.0, fade);
     }
+    gHit = hit;
+    gTraced = trace;
+    gPu = f.pu;
+    gPv = f.pv;
+    gN = f.n;
+    gT = t;
+    gDsdx = dsdx;
+    gDsdy = dsdy;
+    gWorldToObject = inverse(mat3(draw.model));
     vec3 objectN;
     if (NORMAL_MAP == 0) {
         vec2 g = draw.technique.x * (transpose(t) * fieldGradient(hit.s, lod));
@@ -206,6 +263,10 @@ void main() {
         outColor = vec4(n * 0.5 + 0.5, 1.0);
     } else if (VIEW == 2) {
         outColor = vec4(hit.s - s0, hit.z, 1.0);
+    } else if (VIEW == 4) {
+        vec3 l = frame.lightVector[0].w == 0.0 ? normalize(-frame.lightVector[0].xyz)
+                                               : normalize(frame.lightVector[0].xyz - worldPosition);
+        outColor = vec4(selfShadow(0, l), 0.0, 0.0, 1.0);
     } else if (VIEW == 3) {
         outColor = vec4(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, 1.0);
     } else {

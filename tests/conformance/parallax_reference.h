@@ -30,6 +30,7 @@ struct View {
     double uvScale = 2.0;
     std::string height = "sine"; // a built-in field or an image path
     double heightScale = 0.1, heightBias = -0.5;
+    glm::dvec3 lightDirection{-0.4, -1.0, -0.5}; // the direction the light travels
 };
 
 inline std::string planeScene(const View& v, const std::string& technique,
@@ -43,7 +44,9 @@ inline std::string planeScene(const View& v, const std::string& technique,
                   v.heightBias);
     return "technique = \"" + technique + "\"\n[camera]\nposition = " + camera +
            "\ntarget = [0.0, 0.0, 0.0]\nfov = 40\n[[light]]\ntype = \"directional\"\n"
-           "direction = [-0.4, -1.0, -0.5]\n[[mesh]]\nshape = \"plane\"\n[mesh.material]\n"
+           "direction = [" + std::to_string(v.lightDirection.x) + ", " +
+           std::to_string(v.lightDirection.y) + ", " + std::to_string(v.lightDirection.z) +
+           "]\n[[mesh]]\nshape = \"plane\"\n[mesh.material]\n"
            "texture = \"checker\"\nambient = 0.0\nspecular = 0.0\nuv_scale = [" +
            std::to_string(v.uvScale) + ", " + std::to_string(v.uvScale) + "]\nheight = \"" +
            v.height + "\"\n" + field + material +

@@ -76,3 +76,60 @@ TEST_F(Parallax, BoxFieldErrorsAgainstExactTrace) { checkField(ctx(), allocator(
 
 } // namespace
 } // namespace texel::test
+
+namespace texel::test {
+namespace {
+
+using namespace parallax;
+
+class ParallaxShadow : public GpuTest {};
+
+// Hard self-shadowing of pom and relief against the reference's occlusion test from its own
+// hit toward the light (engine/reference/height_trace.h): the fraction of pixels that disagree.
+// Disagreement is expected only where the shadow ray grazes a ridge (the boundary), so the rate
+// is small but not zero: each GPU shadow ray starts at the method's hit and takes
+// parallax_shadow_steps samples.
+TEST_F(ParallaxShadow, HardShadowsMatchReferenceOcclusion) {
+    // A low light (20 degrees above the plane, from +x), so the fields shadow themselves.
+    const glm::dvec3 travels = glm::normalize(glm::dvec3(-0.94, -0.34, 0.0));
+    const glm::dvec3 toLight = -travels;
+    for (const char* field : {"sine", "box"})
+        for (double degrees : {20.0, 70.0}) {
+            View view;
+            view.degrees = degrees;
+            view.height = field;
+            view.lightDirection = travels;
+            const Scene scene =
+                loadSceneText(planeScene(view, "relief", ""), "parallax_ref", testOutputDir());
+            const ref::HeightSurface surface =
+                surfaceOf(view, ref::builtinHeight(field), 1.0 / 1024.0);
+            const std::vector<PixelRef> pixels = referencePixels(scene, surface, view.uvScale);
+            std::vector<bool> occluded;
+            size_t shadowed = 0;
+            for (const PixelRef& p : pixels) {
+                occluded.push_back(ref::heightOccluded(surface, p.hit.position, toLight));
+                shadowed += occluded.back();
+            }
+            for (const char* m : {"pom", "relief"}) {
+                const Scene s = loadSceneText(
+                    planeScene(view, m,
+                               "parallax_view = \"shadow\"\nparallax_shadow = \"hard\"\n"
+                               "parallax_shadow_steps = 32"),
+                    "parallax_shadow", testOutputDir());
+                const ImageData hdr = renderHdr(ctx(), allocator(), s);
+                size_t wrong = 0;
+                for (size_t i = 0; i < pixels.size(); ++i) {
+                    const bool gpu = texelOf(hdr, pixels[i].x, pixels[i].y).r < 0.5;
+                    wrong += gpu != occluded[i];
+                }
+                const double rate = double(wrong) / double(pixels.size());
+                std::printf("[ measured ] %-5s %2.0f deg %-6s hard self-shadow: %zu of %zu px "
+                            "shadowed in the reference, mismatch %.2f %%\n",
+                            field, degrees, m, shadowed, pixels.size(), 100.0 * rate);
+                EXPECT_LT(rate, 0.03) << field << " " << degrees << " " << m;
+            }
+        }
+}
+
+} // namespace
+} // namespace texel::test
