@@ -48,4 +48,8 @@ texel_shader_variants(normal/derive.comp.glsl  image "IMAGE=1"  function "IMAGE=
 texel_shader_variants(displacement/displace.tese.glsl  plain ""  capture "CAPTURE=1")
 texel_shader_variants(displacement/displace.vert.glsl  plain ""  capture "CAPTURE=1")
 
+# The parallax family's fragment shader, plain or writing gl_FragDepth from the hit
+# (parallax_depth: a variant, since writing depth turns early depth tests off).
+texel_shader_variants(parallax/parallax.frag.glsl  plain ""  depth "DEPTH_WRITE=1")
+
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

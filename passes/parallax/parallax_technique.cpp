@@ -5,7 +5,8 @@
 #include "passes/frame/mesh_draw.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
-#include "shaders/parallax/parallax.frag.h"
+#include "shaders/parallax/parallax_depth.frag.h"
+#include "shaders/parallax/parallax_plain.frag.h"
 #include "shaders/parallax/parallax.vert.h"
 
 #include <cstring>
@@ -138,6 +139,13 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
                        "distance along it blocks the light fully (the penumbra's slope)";
         params.push_back(softness);
     }
+    ParamDecl depth;
+    depth.name = "parallax_depth";
+    depth.type = ParamType::Bool;
+    depth.defaultValue = false;
+    depth.doc = "depth correction: write the hit's depth (gl_FragDepth), so the relief meets "
+                "other geometry where it is; turns early depth tests off for the mesh";
+    params.push_back(depth);
     ParamDecl view;
     view.name = "parallax_view";
     view.type = ParamType::Choice;
@@ -204,7 +212,8 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
             p.values().count("parallax_shadow") ? indexOf(kShadows, p.choice("parallax_shadow"))
                                                 : 0,
             value("parallax_shadow_steps"),
-            softBits};
+            softBits,
+            int32_t(p.flag("parallax_depth"))};
 }
 
 Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& key,
@@ -213,7 +222,9 @@ Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& 
         std::string(kMethodNames[key[4]]) + " " + heightFieldName(mesh.material) + " " +
             kViews[key[3]],
         {{spirvOf(spv_parallax_parallax_vert), VK_SHADER_STAGE_VERTEX_BIT},
-         {spirvOf(spv_parallax_parallax_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+         {key[15] ? spirvOf(spv_parallax_parallax_depth_frag)
+                  : spirvOf(spv_parallax_parallax_plain_frag),
+          VK_SHADER_STAGE_FRAGMENT_BIT}},
         {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
          {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
          {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},

@@ -33,8 +33,8 @@ class ParallaxTechnique : public Technique {
   private:
     // Every specialization constant of a variant, in spec-id order; the variant's key.
     // (surface, height, albedo, view, method, steps, min steps, refine, depth map, lod fade's
-    // bits, shadows, normal map, self-shadow, its steps, its softness's bits).
-    using Key = std::array<int32_t, 15>;
+    // bits, shadows, normal map, self-shadow, its steps, its softness's bits, depth write).
+    using Key = std::array<int32_t, 16>;
     Key keyOf(const MeshInstance& mesh, const FrameVariant& variant) const;
     Pipeline createPipeline(const MeshInstance& mesh, const Key& key,
                             const FrameVariant& variant) const;

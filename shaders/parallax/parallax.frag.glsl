@@ -34,6 +34,8 @@
 //   VIEW     0 lit, 1 world normal as colour, 2 hit: (s - s0, z, 1), 3 albedo at the hit, unlit,
 //            4 shadow: (self-shadow visibility of light 0, 0, 0, 1)
 //   DEPTH_MAP the image holds depth (1 - h), Policarpo's convention, instead of height
+// Built in two variants (shaders/CMakeLists.txt): plain, and DEPTH_WRITE, which writes the hit's
+// depth to gl_FragDepth (depth correction: the relief meets other geometry where it really is).
 //   NORMAL_MAP 0 the normal from the height field, 1 a normal map with OpenGL green (up the
 //            image), 2 with DirectX green (down the image)
 //   SHADOW   self-shadowing (pom, relief): 0 none; 1 hard, the ray from the hit toward each
@@ -244,6 +246,12 @@ void main() {
     gDsdx = dsdx;
     gDsdy = dsdy;
     gWorldToObject = inverse(mat3(draw.model));
+#ifdef DEPTH_WRITE
+    // The hit's point P0 + d z / (d . N), projected as the vertex shader projects the mesh.
+    vec3 objectHit = trace ? objectPosition + d * (hit.z / dn) : objectPosition;
+    vec4 clip = frame.viewProj * (draw.model * vec4(objectHit, 1.0));
+    gl_FragDepth = clamp(clip.z / clip.w, 0.0, 1.0);
+#endif
     vec3 objectN;
     if (NORMAL_MAP == 0) {
         vec2 g = draw.technique.x * (transpose(t) * fieldGradient(hit.s, lod));
