@@ -16,9 +16,13 @@ double smoothstep(double e0, double e1, double x) {
 }
 
 // The box field's profile across a tile: up on [0.2, 0.3], down on [0.7, 0.8].
-double boxProfile(double x) { return smoothstep(0.2, 0.3, x) - smoothstep(0.7, 0.8, x); }
+double boxProfile(double x) {
+    return smoothstep(0.2, 0.3, x) - smoothstep(0.7, 0.8, x);
+}
 
-double fract(double x) { return x - std::floor(x); }
+double fract(double x) {
+    return x - std::floor(x);
+}
 
 // How far the ray moves in s per unit of t, from the surface's own s(x, z) (affine in every
 // use, so a difference over one unit of x and z is exact).

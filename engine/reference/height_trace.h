@@ -43,7 +43,7 @@ struct HeightSurface {
 };
 
 struct HeightHit {
-    double t = 0.0;       // along the ray, origin + t * direction
+    double t = 0.0;        // along the ray, origin + t * direction
     glm::dvec3 position{}; // on the surface
     glm::dvec2 s{};        // the field's coordinate there
 };

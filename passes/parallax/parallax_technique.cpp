@@ -5,9 +5,9 @@
 #include "passes/frame/mesh_draw.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
+#include "shaders/parallax/parallax.vert.h"
 #include "shaders/parallax/parallax_depth.frag.h"
 #include "shaders/parallax/parallax_plain.frag.h"
-#include "shaders/parallax/parallax.vert.h"
 
 #include <cstring>
 
@@ -113,8 +113,8 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
     case ParallaxMethod::Relief:
         params.push_back(integer("parallax_steps", 1, 256, 24,
                                  "layers of the linear search before the binary search"));
-        params.push_back(integer("relief_refine", 0, 16, 6,
-                                 "halvings of the last linear step (binary search)"));
+        params.push_back(
+            integer("relief_refine", 0, 16, 6, "halvings of the last linear step (binary search)"));
         break;
     }
     if (method == ParallaxMethod::Pom || method == ParallaxMethod::Relief) {
@@ -186,9 +186,8 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
     auto value = [&](const char* name) {
         return p.values().count(name) ? int32_t(p.number(name)) : int32_t(0);
     };
-    const float lodFade = p.values().count("parallax_lod_fade")
-                              ? float(p.number("parallax_lod_fade"))
-                              : 0.0f;
+    const float lodFade =
+        p.values().count("parallax_lod_fade") ? float(p.number("parallax_lod_fade")) : 0.0f;
     int32_t lodBits;
     std::memcpy(&lodBits, &lodFade, sizeof lodBits);
     const float softness = p.values().count("parallax_shadow_softness")
@@ -196,24 +195,16 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
                                : 0.0f;
     int32_t softBits;
     std::memcpy(&softBits, &softness, sizeof softBits);
-    return {int32_t(surfaceOf(mesh)),
-            int32_t(heightFieldKind(mesh.material)),
+    return {int32_t(surfaceOf(mesh)), int32_t(heightFieldKind(mesh.material)),
             int32_t(functionTextureOf(mesh.material.texture)),
-            int32_t(indexOf(kViews, p.choice("parallax_view"))),
-            int32_t(method_),
-            value("parallax_steps"),
-            value("parallax_min_steps"),
-            value("relief_refine"),
-            int32_t(indexOf(kStored, p.choice("parallax_map"))),
-            lodBits,
-            int32_t(variant.shadows),
+            int32_t(indexOf(kViews, p.choice("parallax_view"))), int32_t(method_),
+            value("parallax_steps"), value("parallax_min_steps"), value("relief_refine"),
+            int32_t(indexOf(kStored, p.choice("parallax_map"))), lodBits, int32_t(variant.shadows),
             // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
             p.isImage("normal_map") ? 1 + indexOf(kGreen, p.choice("normal_green")) : 0,
             p.values().count("parallax_shadow") ? indexOf(kShadows, p.choice("parallax_shadow"))
                                                 : 0,
-            value("parallax_shadow_steps"),
-            softBits,
-            int32_t(p.flag("parallax_depth"))};
+            value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth"))};
 }
 
 Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& key,
@@ -230,20 +221,20 @@ Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& 
          {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
         sizeof(ParallaxConstants), variant);
     // The shader's constant ids (parallax.frag.glsl); 4 is unused.
-    desc.specialization.set(0, key[0]); // SURFACE
-    desc.specialization.set(1, key[1]); // HEIGHT
-    desc.specialization.set(2, key[2]); // ALBEDO
-    desc.specialization.set(3, key[3]); // VIEW
-    desc.specialization.set(5, key[4]); // METHOD
+    desc.specialization.set(0, key[0]);                 // SURFACE
+    desc.specialization.set(1, key[1]);                 // HEIGHT
+    desc.specialization.set(2, key[2]);                 // ALBEDO
+    desc.specialization.set(3, key[3]);                 // VIEW
+    desc.specialization.set(5, key[4]);                 // METHOD
     if (key[5] > 0) desc.specialization.set(6, key[5]); // STEPS
     if (key[6] > 0) desc.specialization.set(7, key[6]); // MIN_STEPS
     desc.specialization.set(8, key[7]);                 // REFINE
     desc.specialization.set(9, key[8] != 0);            // DEPTH_MAP
     float lodFade;
     std::memcpy(&lodFade, &key[9], sizeof lodFade);
-    desc.specialization.set(10, lodFade); // LOD_FADE
-    desc.specialization.set(11, key[11]); // NORMAL_MAP
-    desc.specialization.set(12, key[12]); // SHADOW
+    desc.specialization.set(10, lodFade);                  // LOD_FADE
+    desc.specialization.set(11, key[11]);                  // NORMAL_MAP
+    desc.specialization.set(12, key[12]);                  // SHADOW
     if (key[13] > 0) desc.specialization.set(13, key[13]); // SHADOW_STEPS
     float softness;
     std::memcpy(&softness, &key[14], sizeof softness);
@@ -315,10 +306,9 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
                 VkDescriptorImageInfo normalMap{
                     sampler, res.view(normal != r.images.end() ? normal->second : r.texture),
                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
-                                                 imageWrite(2, &heightMap),
-                                                 imageWrite(3, &normalMap),
-                                                 frameSet.shadowMapsWrite()};
+                VkWriteDescriptorSet writes[] = {
+                    frameSet.uniformsWrite(), imageWrite(1, &tex), imageWrite(2, &heightMap),
+                    imageWrite(3, &normalMap), frameSet.shadowMapsWrite()};
                 pipelines[k]->bind(cmd);
                 pipelines[k]->push(cmd, writes);
                 pipelines[k]->pushConstants(cmd, constants[k]);

@@ -5,10 +5,12 @@
 // the reference does — the reference is the level-0 surface; a minified view would compare a
 // mip level with it. Errors in the image's own texels; at grazing, relief and pom must beat
 // steep, steep the one-lookup methods, and relief stay within a texel at the 95th percentile.
-#include "engine/io/save_image.h"
 #include "engine/io/load_image.h"
+#include "engine/io/save_image.h"
 #include "tests/conformance/parallax_reference.h"
 
+#include <fstream>
+#include <iterator>
 #include <map>
 
 namespace texel::test {
@@ -54,8 +56,8 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
         view.heightScale = 0.3; // 3 texels deep (the plane: 10 texels per unit)
         const Scene scene =
             loadSceneText(planeScene(view, "relief", ""), "parallax_asset_ref", testOutputDir());
-        const std::vector<PixelRef> pixels = referencePixels(
-            scene, surfaceOf(view, h, 0.25 / texelsPerTile), view.uvScale);
+        const std::vector<PixelRef> pixels =
+            referencePixels(scene, surfaceOf(view, h, 0.25 / texelsPerTile), view.uvScale);
         ASSERT_GT(pixels.size(), 4000u);
         std::map<std::string, Errors> errors;
         for (const char* m : kMethods) {
@@ -85,13 +87,41 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
 
 TEST_F(ParallaxAssets, RockwallHeightAgainstExactTrace) {
     TEXEL_REQUIRE_ASSETS();
-    checkImage(ctx(), allocator(), "rockwall", assetsDir() / "rockwall" / "rockwall_height.bmp", true);
+    checkImage(ctx(), allocator(), "rockwall", assetsDir() / "rockwall" / "rockwall_height.bmp",
+               true);
 }
 
 TEST_F(ParallaxAssets, CastellWallHeightAgainstExactTrace) {
     TEXEL_REQUIRE_ASSETS();
-    checkImage(ctx(), allocator(), "castell", assetsDir() / "castell_wall" /
-                                                  "castell_wall_gk_v01_hm.jpg", false);
+    checkImage(ctx(), allocator(), "castell",
+               assetsDir() / "castell_wall" / "castell_wall_gk_v01_hm.jpg", false);
+}
+
+// docs/scenes/parallax-wall.toml and relief-rockwall.toml (the README's pictures) render
+// validation-clean at a quarter of their size, the relief covering the middle of the image.
+TEST_F(ParallaxAssets, SceneFilesRender) {
+    TEXEL_REQUIRE_ASSETS();
+    for (const char* name : {"parallax-wall", "relief-rockwall"}) {
+        std::ifstream in(sourceDir() / "docs" / "scenes" / (std::string(name) + ".toml"));
+        ASSERT_TRUE(in) << name;
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        // Their paths expect the project next to shared/: point them at the assets found here.
+        const std::string relative = "../../../shared/assets";
+        for (size_t at; (at = text.find(relative)) != std::string::npos;)
+            text.replace(at, relative.size(), assetsDir().string());
+        const Scene full = loadSceneText(text, name, testOutputDir());
+        const std::string size = "\n[output]\nwidth = " + std::to_string(full.output.width / 4) +
+                                 "\nheight = " + std::to_string(full.output.height / 4) + "\n";
+        text = text.substr(0, text.find("[output]")) + size;
+        const Scene scene = loadSceneText(text, name, testOutputDir());
+        FrameRenderer renderer(ctx(), allocator(), scene);
+        const ImageData image = renderer.render().display;
+        // The centre pixel is the relief, not the background.
+        const uint8_t* c =
+            image.data<uint8_t>() + ((image.height / 2) * image.width + image.width / 2) * 4;
+        const uint8_t* b = image.data<uint8_t>();
+        EXPECT_TRUE(c[0] != b[0] || c[1] != b[1] || c[2] != b[2]) << name;
+    }
 }
 
 } // namespace

@@ -57,23 +57,22 @@ TEST_F(ParallaxDepth, HitDepthAndIntersectionWithFloorMatchTrace) {
     for (const char* m : {"pom", "relief"})
         for (bool correct : {false, true}) {
             // The scene text ends in [output]: the floor mesh goes before it.
-            std::string text = planeScene(view, m,
-                                          std::string("parallax_view = \"hit\"\nparallax_depth = ") +
-                                              (correct ? "true" : "false"));
+            std::string text =
+                planeScene(view, m,
+                           std::string("parallax_view = \"hit\"\nparallax_depth = ") +
+                               (correct ? "true" : "false"));
             const size_t at = text.find("\n[output]");
             const std::string withFloor = text.substr(0, at) + floor + text.substr(at);
             const RenderResult alone = renderWithDepth(
-                ctx(), allocator(),
-                loadSceneText(text, "parallax_depth_alone", testOutputDir()));
-            const RenderResult both = renderWithDepth(
-                ctx(), allocator(),
-                loadSceneText(withFloor, "parallax_depth_floor", testOutputDir()));
+                ctx(), allocator(), loadSceneText(text, "parallax_depth_alone", testOutputDir()));
+            const RenderResult both =
+                renderWithDepth(ctx(), allocator(),
+                                loadSceneText(withFloor, "parallax_depth_floor", testOutputDir()));
             double depthErr = 0, depthMax = 0;
             size_t wrong = 0;
             for (size_t i = 0; i < pixels.size(); ++i) {
                 const PixelRef& p = pixels[i];
-                const double z =
-                    viewDistance(cam, alone.depth.data<float>()[p.y * kSize + p.x]);
+                const double z = viewDistance(cam, alone.depth.data<float>()[p.y * kSize + p.x]);
                 const double want = glm::dot(p.hit.position - glm::dvec3(cam.position), forward);
                 depthErr += std::abs(z - want);
                 depthMax = std::max(depthMax, std::abs(z - want));

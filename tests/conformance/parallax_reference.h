@@ -44,8 +44,9 @@ inline std::string planeScene(const View& v, const std::string& technique,
                   v.heightBias);
     return "technique = \"" + technique + "\"\n[camera]\nposition = " + camera +
            "\ntarget = [0.0, 0.0, 0.0]\nfov = 40\n[[light]]\ntype = \"directional\"\n"
-           "direction = [" + std::to_string(v.lightDirection.x) + ", " +
-           std::to_string(v.lightDirection.y) + ", " + std::to_string(v.lightDirection.z) +
+           "direction = [" +
+           std::to_string(v.lightDirection.x) + ", " + std::to_string(v.lightDirection.y) + ", " +
+           std::to_string(v.lightDirection.z) +
            "]\n[[mesh]]\nshape = \"plane\"\n[mesh.material]\n"
            "texture = \"checker\"\nambient = 0.0\nspecular = 0.0\nuv_scale = [" +
            std::to_string(v.uvScale) + ", " + std::to_string(v.uvScale) + "]\nheight = \"" +
@@ -68,8 +69,8 @@ inline glm::dvec4 texelOf(const ImageData& hdr, uint32_t x, uint32_t y) {
 // The reference's answer at one pixel.
 struct PixelRef {
     uint32_t x = 0, y = 0;
-    glm::dvec2 s0{};    // where the pixel's ray meets the mesh (the plane y = 0)
-    ref::HeightHit hit; // where it meets the height field
+    glm::dvec2 s0{};     // where the pixel's ray meets the mesh (the plane y = 0)
+    ref::HeightHit hit;  // where it meets the height field
     glm::dvec3 albedo{}; // the base texture at the hit, box-filtered over s0's footprint
 };
 
@@ -96,8 +97,8 @@ inline std::vector<PixelRef> referencePixels(const Scene& scene, const ref::Heig
             if (!hit) continue;
             PixelRef p;
             p.x = x, p.y = y, p.s0 = *s0, p.hit = *hit;
-            p.albedo = ref::functionTexture("checker", hit->s,
-                                            ref::footprintWidth(*sx - *s0, *sy - *s0));
+            p.albedo =
+                ref::functionTexture("checker", hit->s, ref::footprintWidth(*sx - *s0, *sy - *s0));
             out.push_back(p);
         }
     return out;
@@ -146,7 +147,8 @@ inline Errors measure(const std::vector<PixelRef>& pixels, const ImageData& hitV
     e.pixels = texels.size();
     if (texels.empty()) return e;
     double sum = 0;
-    for (double t : texels) sum += t;
+    for (double t : texels)
+        sum += t;
     e.meanTexels = sum / double(texels.size());
     e.p95Texels = percentile(texels, 0.95);
     e.rmse = std::sqrt(sq / double(texels.size()));

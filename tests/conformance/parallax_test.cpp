@@ -25,12 +25,12 @@ const char* const kMethods[] = {"parallax", "parallax-limited", "steep", "pom", 
 Errors measureMethod(Context& ctx, Allocator& allocator, const View& view,
                      const std::string& technique, const std::vector<PixelRef>& pixels,
                      const std::string& extra, double texelsPerTile) {
-    const Scene hitScene = loadSceneText(
-        planeScene(view, technique, "parallax_view = \"hit\"\n" + extra), "parallax_hit",
-        testOutputDir());
-    const Scene albedoScene = loadSceneText(
-        planeScene(view, technique, "parallax_view = \"albedo\"\n" + extra), "parallax_albedo",
-        testOutputDir());
+    const Scene hitScene =
+        loadSceneText(planeScene(view, technique, "parallax_view = \"hit\"\n" + extra),
+                      "parallax_hit", testOutputDir());
+    const Scene albedoScene =
+        loadSceneText(planeScene(view, technique, "parallax_view = \"albedo\"\n" + extra),
+                      "parallax_albedo", testOutputDir());
     return measure(pixels, renderHdr(ctx, allocator, hitScene),
                    renderHdr(ctx, allocator, albedoScene), texelsPerTile);
 }
@@ -38,8 +38,8 @@ Errors measureMethod(Context& ctx, Allocator& allocator, const View& view,
 void printRow(const char* field, const View& view, const std::string& method, const Errors& e) {
     std::printf("[ measured ] %-5s %2.0f deg %-16s  uv error mean %7.3f  p95 %7.3f texels  "
                 "height error %.5f  albedo RMSE %.4f  (%zu px)\n",
-                field, view.degrees, method.c_str(), e.meanTexels, e.p95Texels, e.depthMean,
-                e.rmse, e.pixels);
+                field, view.degrees, method.c_str(), e.meanTexels, e.p95Texels, e.depthMean, e.rmse,
+                e.pixels);
 }
 
 void checkField(Context& ctx, Allocator& allocator, const char* field) {
@@ -70,9 +70,13 @@ void checkField(Context& ctx, Allocator& allocator, const char* field) {
     }
 }
 
-TEST_F(Parallax, SineFieldErrorsAgainstExactTrace) { checkField(ctx(), allocator(), "sine"); }
+TEST_F(Parallax, SineFieldErrorsAgainstExactTrace) {
+    checkField(ctx(), allocator(), "sine");
+}
 
-TEST_F(Parallax, BoxFieldErrorsAgainstExactTrace) { checkField(ctx(), allocator(), "box"); }
+TEST_F(Parallax, BoxFieldErrorsAgainstExactTrace) {
+    checkField(ctx(), allocator(), "box");
+}
 
 } // namespace
 } // namespace texel::test

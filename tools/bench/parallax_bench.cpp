@@ -56,14 +56,14 @@ std::vector<Method> methods() {
         {"parallax-limited", {"technique=parallax-limited"}},
         {"steep (32 layers)", {"technique=steep"}},
         {"pom (8..32 layers)", {"technique=pom"}},
-        {"pom (4..16)", {"technique=pom", "material.parallax_steps=16",
-                         "material.parallax_min_steps=4"}},
-        {"pom (16..64)", {"technique=pom", "material.parallax_steps=64",
-                          "material.parallax_min_steps=16"}},
+        {"pom (4..16)",
+         {"technique=pom", "material.parallax_steps=16", "material.parallax_min_steps=4"}},
+        {"pom (16..64)",
+         {"technique=pom", "material.parallax_steps=64", "material.parallax_min_steps=16"}},
         {"relief (24 + 6)", {"technique=relief"}},
         {"relief (12 + 6)", {"technique=relief", "material.parallax_steps=12"}},
-        {"relief (48 + 8)", {"technique=relief", "material.parallax_steps=48",
-                             "material.relief_refine=8"}},
+        {"relief (48 + 8)",
+         {"technique=relief", "material.parallax_steps=48", "material.relief_refine=8"}},
     };
 }
 

@@ -30,8 +30,8 @@ TEST(HeightTrace, FlatFieldHitsItsPlane) {
 TEST(HeightTrace, FindsRidgeThinnerThanCoarseSteps) {
     // A ridge 1/200 of a tile wide at s.x = 0.6, full height; a grazing ray crossing it just
     // below its top must stop on it, not on the floor behind.
-    HeightSurface s = planeOf([](glm::dvec2 p) { return std::abs(p.x - 0.6) < 0.0025 ? 1.0 : 0.0; },
-                              0.1);
+    HeightSurface s =
+        planeOf([](glm::dvec2 p) { return std::abs(p.x - 0.6) < 0.0025 ? 1.0 : 0.0; }, 0.1);
     s.featureS = 1.0 / 400.0;
     const glm::dvec3 o(-1.0, 0.15, 0.0), d = glm::normalize(glm::dvec3(1.0, -0.06, 0.0));
     const std::optional<HeightHit> hit = traceHeight(s, o, d);
@@ -56,8 +56,8 @@ TEST(HeightTrace, HitLiesOnTheSurface) {
 
 TEST(HeightTrace, StepShadowsTheFloorBehindIt) {
     // A wall of full height at s.x in [0.5, 0.6]; light from +x, 45 degrees up.
-    const HeightSurface s = planeOf(
-        [](glm::dvec2 p) { return p.x >= 0.5 && p.x <= 0.6 ? 1.0 : 0.0; }, 0.1);
+    const HeightSurface s =
+        planeOf([](glm::dvec2 p) { return p.x >= 0.5 && p.x <= 0.6 ? 1.0 : 0.0; }, 0.1);
     const glm::dvec3 toLight = glm::normalize(glm::dvec3(1.0, 1.0, 0.0));
     // The floor at x = -0.05 (s = 0.475) is 0.05 in x before the wall (which starts at x = 0):
     // the ray rises 0.05 there, below the wall's 0.1: shadowed. At x = -0.15 it clears it.
