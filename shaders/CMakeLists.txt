@@ -50,6 +50,8 @@ texel_shader_variants(displacement/displace.vert.glsl  plain ""  capture "CAPTUR
 
 # The parallax family's fragment shader, plain or writing gl_FragDepth from the hit
 # (parallax_depth: a variant, since writing depth turns early depth tests off).
-texel_shader_variants(parallax/parallax.frag.glsl  plain ""  depth "DEPTH_WRITE=1")
+# The shadow caster draws the relief into the shadow maps (its vertex stage projects for the light).
+texel_shader_variants(parallax/parallax.frag.glsl  plain ""  depth "DEPTH_WRITE=1"  caster "SHADOW_CASTER=1")
+texel_shader_variants(parallax/parallax.vert.glsl  plain ""  caster "SHADOW_CASTER=1")
 
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

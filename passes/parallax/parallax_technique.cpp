@@ -5,9 +5,11 @@
 #include "passes/frame/mesh_draw.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
-#include "shaders/parallax/parallax.vert.h"
+#include "shaders/parallax/parallax_caster.frag.h"
+#include "shaders/parallax/parallax_caster.vert.h"
 #include "shaders/parallax/parallax_depth.frag.h"
 #include "shaders/parallax/parallax_plain.frag.h"
+#include "shaders/parallax/parallax_plain.vert.h"
 
 #include <cstring>
 
@@ -52,6 +54,28 @@ struct ParallaxConstants {
     glm::vec4 field; // height_scale, height_bias
 };
 static_assert(sizeof(ParallaxConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
+
+// The shader's constant ids (parallax.frag.glsl) from a variant's key; 4 is unused.
+template <class K> void specialize(SpecializationConstants& c, const K& key) {
+    c.set(0, key[0]);                 // SURFACE
+    c.set(1, key[1]);                 // HEIGHT
+    c.set(2, key[2]);                 // ALBEDO
+    c.set(3, key[3]);                 // VIEW
+    c.set(5, key[4]);                 // METHOD
+    if (key[5] > 0) c.set(6, key[5]); // STEPS
+    if (key[6] > 0) c.set(7, key[6]); // MIN_STEPS
+    c.set(8, key[7]);                 // REFINE
+    c.set(9, key[8] != 0);            // DEPTH_MAP
+    float lodFade;
+    std::memcpy(&lodFade, &key[9], sizeof lodFade);
+    c.set(10, lodFade);                  // LOD_FADE
+    c.set(11, key[11]);                  // NORMAL_MAP
+    c.set(12, key[12]);                  // SHADOW
+    if (key[13] > 0) c.set(13, key[13]); // SHADOW_STEPS
+    float softness;
+    std::memcpy(&softness, &key[14], sizeof softness);
+    if (softness > 0.0f) c.set(14, softness); // SOFTNESS
+}
 
 } // namespace
 
@@ -212,7 +236,7 @@ Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& 
     GraphicsPipelineDesc desc = surfacePipelineDesc(
         std::string(kMethodNames[key[4]]) + " " + heightFieldName(mesh.material) + " " +
             kViews[key[3]],
-        {{spirvOf(spv_parallax_parallax_vert), VK_SHADER_STAGE_VERTEX_BIT},
+        {{spirvOf(spv_parallax_parallax_plain_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {key[15] ? spirvOf(spv_parallax_parallax_depth_frag)
                   : spirvOf(spv_parallax_parallax_plain_frag),
           VK_SHADER_STAGE_FRAGMENT_BIT}},
@@ -220,25 +244,42 @@ Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& 
          {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
          {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
         sizeof(ParallaxConstants), variant);
-    // The shader's constant ids (parallax.frag.glsl); 4 is unused.
-    desc.specialization.set(0, key[0]);                 // SURFACE
-    desc.specialization.set(1, key[1]);                 // HEIGHT
-    desc.specialization.set(2, key[2]);                 // ALBEDO
-    desc.specialization.set(3, key[3]);                 // VIEW
-    desc.specialization.set(5, key[4]);                 // METHOD
-    if (key[5] > 0) desc.specialization.set(6, key[5]); // STEPS
-    if (key[6] > 0) desc.specialization.set(7, key[6]); // MIN_STEPS
-    desc.specialization.set(8, key[7]);                 // REFINE
-    desc.specialization.set(9, key[8] != 0);            // DEPTH_MAP
-    float lodFade;
-    std::memcpy(&lodFade, &key[9], sizeof lodFade);
-    desc.specialization.set(10, lodFade);                  // LOD_FADE
-    desc.specialization.set(11, key[11]);                  // NORMAL_MAP
-    desc.specialization.set(12, key[12]);                  // SHADOW
-    if (key[13] > 0) desc.specialization.set(13, key[13]); // SHADOW_STEPS
-    float softness;
-    std::memcpy(&softness, &key[14], sizeof softness);
-    if (softness > 0.0f) desc.specialization.set(14, softness); // SOFTNESS
+    specialize(desc.specialization, key);
+    return createGraphicsPipeline(ctx_, desc);
+}
+
+ParallaxTechnique::CasterKey ParallaxTechnique::casterKeyOf(const MeshInstance& mesh,
+                                                            float slopeBias,
+                                                            float constantBias) const {
+    const Key k = keyOf(mesh, FrameVariant{});
+    CasterKey c{};
+    std::copy(k.begin(), k.end(), c.begin());
+    c[3] = 0;  // view
+    c[10] = 0; // shadows
+    std::memcpy(&c[16], &slopeBias, sizeof(float));
+    std::memcpy(&c[17], &constantBias, sizeof(float));
+    return c;
+}
+
+Pipeline ParallaxTechnique::createCaster(const MeshInstance& mesh, const CasterKey& key) const {
+    GraphicsPipelineDesc desc;
+    desc.name =
+        std::string(kMethodNames[key[4]]) + " " + heightFieldName(mesh.material) + " shadow caster";
+    desc.shaders = {{spirvOf(spv_parallax_parallax_caster_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                    {spirvOf(spv_parallax_parallax_caster_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+                     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                     {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    desc.pushConstantBytes = sizeof(ParallaxConstants);
+    desc.vertices = meshVertexLayout();
+    desc.depthFormat = kDepthFormat;
+    desc.cullMode = VK_CULL_MODE_NONE;
+    desc.depthBias.enable = true;
+    std::memcpy(&desc.depthBias.slope, &key[16], sizeof(float));
+    std::memcpy(&desc.depthBias.constant, &key[17], sizeof(float));
+    specialize(desc.specialization, key);
     return createGraphicsPipeline(ctx_, desc);
 }
 
@@ -253,6 +294,11 @@ void ParallaxTechnique::prepare(const GpuScene& scene, std::span<const uint32_t>
             const MeshInstance& mesh = *scene.draws()[i].instance;
             const Key key = keyOf(mesh, variant);
             pipelines_.prepare(key, [&] { return createPipeline(mesh, key, variant); });
+            for (const Light& l : scene.scene().lights)
+                if (l.shadow) {
+                    const CasterKey c = casterKeyOf(mesh, l.shadowSlopeBias, l.shadowConstantBias);
+                    casters_.prepare(c, [&] { return createCaster(mesh, c); });
+                }
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
         }
@@ -316,6 +362,71 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
             }
         });
     data.targets.storeInto(frame);
+}
+
+void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
+                                     const FrameResources& frame, const GpuScene& scene,
+                                     std::span<const uint32_t> draws) const {
+    struct Data {
+        ImageHandle map;
+        BufferHandle uniforms;
+        std::vector<DrawResources> draws;
+    };
+    const char* name = kMethodNames[int(method_)];
+    std::vector<const Pipeline*> pipelines;
+    std::vector<ParallaxConstants> constants;
+    for (uint32_t i : draws) {
+        const GpuDraw& draw = scene.draws()[i];
+        const TechniqueParams& p = draw.instance->material.params;
+        pipelines.push_back(
+            &casters_.at(casterKeyOf(*draw.instance, target.slopeBias, target.constantBias), name));
+        // Without depth correction the mesh casts as it is: a slab of no thickness.
+        const float scale = p.flag("parallax_depth") ? float(p.number("height_scale")) : 0.0f;
+        constants.push_back({draw.constants, glm::vec4(scale, float(p.number("height_bias")),
+                                                       float(target.layer), 0)});
+    }
+    const uint32_t layer = target.layer;
+    const Data& data = graph.addPass<Data>(
+        std::string(name) + " shadow layer " + std::to_string(layer), PassKind::Graphics,
+        [&](PassBuilder& b, Data& d) {
+            d.map = b.depthAttachment(*target.map, AttachmentLoad::load(), layer);
+            d.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
+            for (uint32_t i : draws) {
+                const DrawResources& r = frame.scene.draws[i];
+                readMesh(b, r);
+                b.read(r.texture, Access::SampledFragment);
+                for (const char* image : {"height", "normal_map"})
+                    if (r.images.count(image)) b.read(r.images.at(image), Access::SampledFragment);
+                d.draws.push_back(r);
+            }
+        },
+        [&scene, pipelines, constants, sampler = sampler_,
+         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
+            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            VkDescriptorBufferInfo uniforms{res.buffer(d.uniforms), 0, sizeof(FrameUniforms)};
+            for (size_t k = 0; k < indices.size(); ++k) {
+                const GpuDraw& draw = scene.draws()[indices[k]];
+                const DrawResources& r = d.draws[k];
+                VkDescriptorImageInfo tex{sampler, res.view(r.texture),
+                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                auto height = r.images.find("height");
+                VkDescriptorImageInfo heightMap{
+                    sampler, res.view(height != r.images.end() ? height->second : r.texture),
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                auto normal = r.images.find("normal_map");
+                VkDescriptorImageInfo normalMap{
+                    sampler, res.view(normal != r.images.end() ? normal->second : r.texture),
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(1, &tex),
+                                                 imageWrite(2, &heightMap),
+                                                 imageWrite(3, &normalMap)};
+                pipelines[k]->bind(cmd);
+                pipelines[k]->push(cmd, writes);
+                pipelines[k]->pushConstants(cmd, constants[k]);
+                drawMesh(cmd, res, d.draws[k], draw);
+            }
+        });
+    *target.map = data.map;
 }
 
 } // namespace texel

@@ -29,6 +29,11 @@ class ParallaxTechnique : public Technique {
                  const FrameVariant& variant) const override;
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                 std::span<const uint32_t> draws) const override;
+    // The shadow maps get the relief of meshes with parallax_depth (the SHADOW_CASTER variant
+    // marches the light's ray), the others' mesh as it is.
+    bool recordsOwnShadow() const override { return true; }
+    void recordShadow(RenderGraph& graph, ShadowTarget& target, const FrameResources& frame,
+                      const GpuScene& scene, std::span<const uint32_t> draws) const override;
 
   private:
     // Every specialization constant of a variant, in spec-id order; the variant's key.
@@ -38,6 +43,11 @@ class ParallaxTechnique : public Technique {
     Key keyOf(const MeshInstance& mesh, const FrameVariant& variant) const;
     Pipeline createPipeline(const MeshInstance& mesh, const Key& key,
                             const FrameVariant& variant) const;
+    // A caster: the variant's key (view and shadows 0) and the light's depth bias's bits.
+    using CasterKey = std::array<int32_t, 18>;
+    CasterKey casterKeyOf(const MeshInstance& mesh, float slopeBias, float constantBias) const;
+    Pipeline createCaster(const MeshInstance& mesh, const CasterKey& key) const;
+    mutable PipelineVariants<CasterKey> casters_;
     Context& ctx_;
     VkSampler sampler_;
     ParallaxMethod method_;

@@ -34,8 +34,11 @@
 //   VIEW     0 lit, 1 world normal as colour, 2 hit: (s - s0, z, 1), 3 albedo at the hit, unlit,
 //            4 shadow: (self-shadow visibility of light 0, 0, 0, 1)
 //   DEPTH_MAP the image holds depth (1 - h), Policarpo's convention, instead of height
-// Built in two variants (shaders/CMakeLists.txt): plain, and DEPTH_WRITE, which writes the hit's
-// depth to gl_FragDepth (depth correction: the relief meets other geometry where it really is).
+// Built in three variants (shaders/CMakeLists.txt): plain; DEPTH_WRITE, which writes the hit's
+// depth to gl_FragDepth (depth correction: the relief meets other geometry where it really is)
+// and is then lit and shadowed at the hit; SHADOW_CASTER, depth only, the ray the light's
+// (parallax.vert.glsl), writing the hit's depth in the shadow map with the rasterizer's depth
+// bias carried over, so the relief casts its own shadow.
 //   NORMAL_MAP 0 the normal from the height field, 1 a normal map with OpenGL green (up the
 //            image), 2 with DirectX green (down the image)
 //   SHADOW   self-shadowing (pom, relief): 0 none; 1 hard, the ray from the hit toward each
@@ -82,8 +85,11 @@ layout(location = 2) in vec3 objectPosition;
 layout(location = 3) in vec3 objectNormal;
 layout(location = 4) in vec4 objectTangent;
 layout(location = 5) flat in vec3 objectEye;
-
+#ifdef SHADOW_CASTER
+layout(location = 6) flat in vec3 objectRay; // a directional light's direction, else 0
+#else
 layout(location = 0) out vec4 outColor; // linear HDR radiance
+#endif
 
 // The field's h in [0, 1] (height, whatever the file stores).
 float fieldH(vec2 s, vec2 dsdx, vec2 dsdy) {
@@ -225,6 +231,9 @@ void main() {
         f = analyticFrame(SURFACE, uv);
     }
     vec3 d = objectPosition - objectEye;
+#ifdef SHADOW_CASTER
+    if (dot(objectRay, objectRay) > 0.0) d = objectRay;
+#endif
     float dn = dot(d, f.n);
     float pu2 = dot(f.pu, f.pu), pv2 = dot(f.pv, f.pv);
     Hit hit = Hit(s0, 0.0);
@@ -246,10 +255,21 @@ void main() {
     gDsdx = dsdx;
     gDsdy = dsdy;
     gWorldToObject = inverse(mat3(draw.model));
-#ifdef DEPTH_WRITE
-    // The hit's point P0 + d z / (d . N), projected as the vertex shader projects the mesh.
+    // The hit's point P0 + d z / (d . N).
     vec3 objectHit = trace ? objectPosition + d * (hit.z / dn) : objectPosition;
-    vec4 clip = frame.viewProj * (draw.model * vec4(objectHit, 1.0));
+    vec3 worldHit = (draw.model * vec4(objectHit, 1.0)).xyz;
+#ifdef SHADOW_CASTER
+    // The light's clip space; gl_FragCoord.z is the mesh's depth plus the pipeline's depth bias,
+    // which a written depth would lose: carry it over.
+    mat4 lightClip = frame.shadowLayerViewProj[int(draw.technique.z)];
+    vec4 meshClip = lightClip * vec4(worldPosition, 1.0), hitClip = lightClip * vec4(worldHit, 1.0);
+    gl_FragDepth =
+        clamp(hitClip.z / hitClip.w + (gl_FragCoord.z - meshClip.z / meshClip.w), 0.0, 1.0);
+    return;
+#endif
+#ifdef DEPTH_WRITE
+    // Projected as the vertex shader projects the mesh.
+    vec4 clip = frame.viewProj * vec4(worldHit, 1.0);
     gl_FragDepth = clamp(clip.z / clip.w, 0.0, 1.0);
 #endif
     vec3 objectN;
@@ -265,6 +285,7 @@ void main() {
         vec3 tv = pv2 > 0.0 ? f.pv / sqrt(pv2) : vec3(0.0);
         objectN = mirror.x * m.r * tu + mirror.y * alongV * tv + m.b * f.n;
     }
+#ifndef SHADOW_CASTER
     vec3 n = worldNormal(draw.model, objectN);
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
@@ -278,9 +299,15 @@ void main() {
     } else if (VIEW == 3) {
         outColor = vec4(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, 1.0);
     } else {
-        // Lit at the mesh's point, not the hit's: the shadow maps hold the mesh, which lies
-        // above a relief carved below it (height_bias < 0) and would shadow every hit.
-        outColor = vec4(blinnPhong(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, worldPosition, n),
-                        1.0);
+#ifdef DEPTH_WRITE
+        // The shadow maps hold the relief (SHADOW_CASTER): lit and shadowed at the hit.
+        vec3 litAt = worldHit;
+#else
+        // At the mesh's point: the shadow maps hold the mesh, which lies above a relief carved
+        // below it (height_bias < 0) and would shadow every hit.
+        vec3 litAt = worldPosition;
+#endif
+        outColor = vec4(blinnPhong(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, litAt, n), 1.0);
     }
+#endif
 }

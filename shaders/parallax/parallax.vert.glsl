@@ -17,6 +17,12 @@ layout(location = 2) out vec3 objectPosition;
 layout(location = 3) out vec3 objectNormal;
 layout(location = 4) out vec4 objectTangent; // w: bitangent = w * cross(N, T), along dP/dv
 layout(location = 5) flat out vec3 objectEye;
+#ifdef SHADOW_CASTER
+// SHADOW_CASTER (shaders/CMakeLists.txt): drawn into shadow-map layer draw.technique.z, the ray
+// the light's: a directional light's direction in object space here (objectEye unused), else 0
+// and objectEye the point light's position.
+layout(location = 6) flat out vec3 objectRay;
+#endif
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
@@ -26,6 +32,20 @@ void main() {
     objectNormal = inNormal;
     objectTangent = inTangent;
     // The same for every vertex of the draw; a vertex is far cheaper than a fragment here.
+#ifdef SHADOW_CASTER
+    int layer = int(draw.technique.z);
+    // The light whose layers hold this one (frame.shadow[i]: first layer, 1 or 6 layers).
+    int light = 0;
+    for (int i = 0; i < frame.lightCount.x; ++i) {
+        vec4 s = frame.shadow[i];
+        if (s.x >= 0.0 && layer >= int(s.x) && layer < int(s.x) + (s.w == 1.0 ? 6 : 1)) light = i;
+    }
+    vec4 lv = frame.lightVector[light];
+    objectRay = lv.w == 0.0 ? inverse(mat3(draw.model)) * lv.xyz : vec3(0.0);
+    objectEye = (inverse(draw.model) * vec4(lv.w == 0.0 ? vec3(0.0) : lv.xyz, 1.0)).xyz;
+    gl_Position = frame.shadowLayerViewProj[layer] * world;
+#else
     objectEye = (inverse(draw.model) * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
     gl_Position = frame.viewProj * world;
+#endif
 }

@@ -98,3 +98,64 @@ TEST_F(ParallaxDepth, HitDepthAndIntersectionWithFloorMatchTrace) {
 
 } // namespace
 } // namespace texel::test
+
+namespace texel::test {
+namespace {
+
+using namespace parallax;
+
+class ParallaxCaster : public GpuTest {};
+
+// With depth correction the relief is drawn into the shadow maps (the SHADOW_CASTER variant)
+// and lit at its hit, so the shadow map shadows the relief by itself: the lit image with the
+// light's shadow map over the same image without it (white, no ambient or specular: the
+// light's visibility) against the reference's occlusion test from its hit. Shadow maps blur and
+// offset an edge by a few of their texels (PCF 3, slope-scaled bias), so boundary pixels differ.
+TEST_F(ParallaxCaster, ReliefShadowsItselfThroughTheShadowMap) {
+    View view;
+    view.degrees = 40.0;
+    view.height = "box";
+    view.heightScale = 0.1;
+    view.heightBias = -1.0;
+    view.lightDirection = glm::normalize(glm::dvec3(-0.94, -0.34, 0.0)); // 20 degrees up
+    const glm::dvec3 toLight = -view.lightDirection;
+    const Scene refScene =
+        loadSceneText(planeScene(view, "relief", ""), "parallax_caster_ref", testOutputDir());
+    const ref::HeightSurface surface = surfaceOf(view, ref::builtinHeight("box"), 1.0 / 1024.0);
+    const std::vector<PixelRef> pixels = referencePixels(refScene, surface, view.uvScale);
+    ASSERT_GT(pixels.size(), 4000u);
+    for (const char* m : {"pom", "relief"})
+        for (bool depth : {true, false}) {
+            const std::string keys =
+                std::string("texture = \"white\"\nparallax_depth = ") + (depth ? "true" : "false");
+            std::string text = planeScene(view, m, keys);
+            // The base text says texture = "checker": the later key would be a duplicate.
+            text.replace(text.find("texture = \"checker\"\n"), 20, "");
+            std::string shadowed = text;
+            shadowed.replace(shadowed.find("type = \"directional\"\n"), 21,
+                             "type = \"directional\"\nshadow = true\n");
+            const ImageData lit = renderHdr(
+                ctx(), allocator(), loadSceneText(shadowed, "parallax_caster", testOutputDir()));
+            const ImageData open = renderHdr(
+                ctx(), allocator(), loadSceneText(text, "parallax_caster_open", testOutputDir()));
+            size_t wrong = 0, counted = 0, shadowedRef = 0;
+            for (const PixelRef& p : pixels) {
+                const double unshadowed = texelOf(open, p.x, p.y).r;
+                if (unshadowed < 0.05) continue; // facing away from the light: no shadow to see
+                const bool gpu = texelOf(lit, p.x, p.y).r < 0.5 * unshadowed;
+                const bool want = ref::heightOccluded(surface, p.hit.position, toLight);
+                ++counted;
+                shadowedRef += want;
+                wrong += gpu != want;
+            }
+            const double rate = double(wrong) / double(std::max<size_t>(counted, 1));
+            std::printf("[ measured ] %-6s depth correction %-3s: shadow-map shadow vs the "
+                        "reference's occlusion: %zu of %zu lit-facing px shadowed in the "
+                        "reference, mismatch %.2f %%\n",
+                        m, depth ? "on" : "off", shadowedRef, counted, 100.0 * rate);
+            if (depth) EXPECT_LT(rate, 0.05) << m;
+        }
+}
+
+} // namespace
+} // namespace texel::test
