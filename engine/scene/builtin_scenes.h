@@ -1,13 +1,14 @@
 #pragma once
 // Scenes compiled into the binary so tools and tests run without any asset files.
-// Each is ordinary scene TOML (see docs/scene.md) using only procedural textures and shapes.
+// Each is a scenes/NAME.toml file: ordinary scene TOML (docs/scene.md) using only procedural
+// textures and shapes.
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace texel {
 
-// "default", "quad", "sphere", ... in a stable order.
+// The scenes in scenes/*.toml ("default", "quad", "sphere", ...), sorted by name.
 std::vector<std::string> builtinSceneNames();
 
 // The TOML text of a built-in scene, or an empty view when `name` is not one.

@@ -1,4 +1,5 @@
 // Every way a scene can be wrong yields one InputError line naming the place and the key.
+#include "engine/scene/builtin_scenes.h"
 #include "engine/scene/scene_loader.h"
 #include "scene_test_util.h"
 
@@ -87,11 +88,11 @@ TEST(SceneErrors, BadFilesNameFileLineAndKey) {
 
 TEST(SceneErrors, MissingFileListsBuiltins) {
     std::string msg = test::inputErrorOf([] { loadScene("no/such/scene.toml", {}); });
-    EXPECT_EQ(msg,
-              "no/such/scene.toml: no such scene file (built-in scenes: default, quad, sphere, "
-              "mapping-cylinder, mapping-sphere, mapping-teapot, filter-plane, compose, bump, "
-              "bump-sphere, bump-teapot, detail-methods, normal, displacement-plane, "
-              "bump-vs-displacement)");
+    std::string names;
+    for (const std::string& name : builtinSceneNames())
+        names += (names.empty() ? "" : ", ") + name;
+    EXPECT_EQ(msg, "no/such/scene.toml: no such scene file (built-in scenes: " + names + ")");
+    EXPECT_NE(msg.find("bump-vs-displacement, compose, default"), std::string::npos) << msg;
 }
 
 struct BadOverride {
