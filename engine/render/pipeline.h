@@ -47,6 +47,9 @@ class Pipeline {
     template <class T> void pushConstants(VkCommandBuffer cmd, const T& value) const {
         vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_ALL, 0, sizeof(T), &value);
     }
+    void pushConstantBytes(VkCommandBuffer cmd, const void* data, uint32_t bytes) const {
+        if (bytes) vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_ALL, 0, bytes, data);
+    }
 
   private:
     void release();

@@ -4,7 +4,7 @@
 #include "engine/mesh/teapot.h"
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/surface_pass.h"
-#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_draws.h"
 #include "passes/height/height_field.h"
 #include "shaders/bump/bump.frag.h"
 #include "shaders/bump/bump.vert.h"
@@ -111,62 +111,26 @@ void BumpTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> dra
 
 void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                            std::span<const uint32_t> draws) const {
-    struct Data {
-        SurfaceTargets targets;
-        std::vector<DrawResources> draws;
-    };
-    std::vector<const Pipeline*> pipelines;
-    std::vector<BumpConstants> constants;
+    std::vector<SurfaceDraw> list;
     for (uint32_t i : draws) {
         const GpuDraw& draw = scene.draws()[i];
+        const DrawResources& r = frame.scene.draws[i];
         const TechniqueParams& p = draw.instance->material.params;
-        pipelines.push_back(&pipelines_.at(variantOf(*draw.instance, frame.variant), "bump"));
-        constants.push_back({draw.constants, glm::vec4(float(p.number("height_scale")),
-                                                       float(p.number("height_bias")), 0, 0)});
+        SurfaceDraw& d = list.emplace_back();
+        d.index = i;
+        d.pipeline = &pipelines_.at(variantOf(*draw.instance, frame.variant), "bump");
+        d.setConstants(BumpConstants{draw.constants, glm::vec4(float(p.number("height_scale")),
+                                                               float(p.number("height_bias")), 0, 0)});
+        // A function height field reads no image: the base texture stands in. Binding 3: the
+        // teapot's patches; for other meshes (which read none) the SAT placeholder, a zero
+        // storage buffer (bump filters trilinearly: no real SAT).
+        auto height = r.images.find("height");
+        d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
+                      SurfaceBinding::sampled(2, height != r.images.end() ? height->second : r.texture,
+                                              sampler_),
+                      SurfaceBinding::storage(3, r.patches.valid() ? r.patches : r.satTable)};
     }
-    const Data& data = graph.addPass<Data>(
-        "bump", PassKind::Graphics,
-        [&](PassBuilder& b, Data& out) {
-            out.targets = SurfaceTargets::declare(b, frame);
-            for (uint32_t i : draws) {
-                const DrawResources& r = frame.scene.draws[i];
-                readMesh(b, r);
-                b.read(r.texture, Access::SampledFragment);
-                if (r.images.count("height")) b.read(r.images.at("height"), Access::SampledFragment);
-                // Binding 3: the teapot's patches; for other meshes (which read none) the SAT
-                // placeholder, a zero storage buffer (bump filters trilinearly: no real SAT).
-                b.read(r.patches.valid() ? r.patches : r.satTable,
-                       Access::StorageBufferReadGraphics);
-                out.draws.push_back(r);
-            }
-        },
-        [&scene, pipelines, constants, sampler = sampler_,
-         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
-            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            const SurfaceDescriptors frameSet(res, d.targets);
-            for (size_t k = 0; k < indices.size(); ++k) {
-                const GpuDraw& draw = scene.draws()[indices[k]];
-                const DrawResources& r = d.draws[k];
-                VkDescriptorImageInfo tex{sampler, res.view(r.texture),
-                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                // A function height field reads no image: the base texture stands in.
-                auto height = r.images.find("height");
-                VkDescriptorImageInfo heightMap{
-                    sampler, res.view(height != r.images.end() ? height->second : r.texture),
-                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorBufferInfo patches{
-                    res.buffer(r.patches.valid() ? r.patches : r.satTable), 0, VK_WHOLE_SIZE};
-                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
-                                                 imageWrite(2, &heightMap),
-                                                 bufferWrite(3, &patches, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
-                                                 frameSet.shadowMapsWrite()};
-                pipelines[k]->bind(cmd);
-                pipelines[k]->push(cmd, writes);
-                pipelines[k]->pushConstants(cmd, constants[k]);
-                drawMesh(cmd, res, d.draws[k], draw);
-            }
-        });
-    data.targets.storeInto(frame);
+    addSurfacePass(graph, frame, scene, "bump", std::move(list));
 }
 
 } // namespace texel

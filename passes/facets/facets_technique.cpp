@@ -1,6 +1,6 @@
 #include "passes/facets/facets_technique.h"
 
-#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
 #include "shaders/facets/facets.frag.h"
 #include "shaders/forward/mesh.vert.h"
@@ -57,37 +57,15 @@ void FacetsTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
 
 void FacetsTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                              std::span<const uint32_t> draws) const {
-    struct Data {
-        SurfaceTargets targets;
-        std::vector<DrawResources> draws;
-    };
-    std::vector<const Pipeline*> pipelines;
-    for (uint32_t i : draws)
-        pipelines.push_back(
-            &pipelines_.at(variantOf(scene.draws()[i].instance->material, frame.variant),
-                           "facets"));
-    const Data& data = graph.addPass<Data>(
-        "facets", PassKind::Graphics,
-        [&](PassBuilder& b, Data& out) {
-            out.targets = SurfaceTargets::declare(b, frame);
-            for (uint32_t i : draws) {
-                readMesh(b, frame.scene.draws[i]);
-                out.draws.push_back(frame.scene.draws[i]);
-            }
-        },
-        [&scene, pipelines, indices = std::vector<uint32_t>(draws.begin(), draws.end())](
-            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            const SurfaceDescriptors frameSet(res, d.targets);
-            VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), frameSet.shadowMapsWrite()};
-            for (size_t k = 0; k < indices.size(); ++k) {
-                const GpuDraw& draw = scene.draws()[indices[k]];
-                pipelines[k]->bind(cmd);
-                pipelines[k]->push(cmd, writes);
-                pipelines[k]->pushConstants(cmd, draw.constants);
-                drawMesh(cmd, res, d.draws[k], draw);
-            }
-        });
-    data.targets.storeInto(frame);
+    std::vector<SurfaceDraw> list;
+    for (uint32_t i : draws) {
+        const GpuDraw& draw = scene.draws()[i];
+        SurfaceDraw& d = list.emplace_back();
+        d.index = i;
+        d.pipeline = &pipelines_.at(variantOf(draw.instance->material, frame.variant), "facets");
+        d.setConstants(draw.constants);
+    }
+    addSurfacePass(graph, frame, scene, "facets", std::move(list));
 }
 
 } // namespace texel

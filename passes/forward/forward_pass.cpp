@@ -3,7 +3,7 @@
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/surface_pass.h"
-#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_draws.h"
 #include "shaders/forward/mesh.frag.h"
 #include "shaders/forward/mesh.vert.h"
 
@@ -118,60 +118,21 @@ void ForwardPass::prepare(const GpuScene& scene, std::span<const uint32_t> draws
 
 void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                          std::span<const uint32_t> draws) const {
-    struct Data {
-        SurfaceTargets targets;
-        std::vector<DrawResources> draws;
-    };
-    std::vector<VkSampler> samplers;
-    std::vector<const Pipeline*> pipelines;
+    std::vector<SurfaceDraw> list;
     for (uint32_t i : draws) {
-        samplers.push_back(samplerFor(scene.draws()[i].instance->material));
-        pipelines.push_back(
-            &pipelines_.at(variantOf(scene.draws()[i].instance->material, frame.variant),
-                           "forward"));
+        const GpuDraw& draw = scene.draws()[i];
+        const DrawResources& r = frame.scene.draws[i];
+        const Material& m = draw.instance->material;
+        SurfaceDraw& d = list.emplace_back();
+        d.index = i;
+        d.pipeline = &pipelines_.at(variantOf(m, frame.variant), "forward");
+        d.setConstants(draw.constants);
+        d.bindings = {SurfaceBinding::sampled(1, r.texture, samplerFor(m)),
+                      SurfaceBinding::uniform(2, r.mapping, sizeof(MappingUniforms)),
+                      SurfaceBinding::storage(3, r.satTable),
+                      SurfaceBinding::storage(4, r.satMean, 16)};
     }
-    const Data& data = graph.addPass<Data>(
-        "forward", PassKind::Graphics,
-        [&](PassBuilder& b, Data& out) {
-            out.targets = SurfaceTargets::declare(b, frame);
-            for (uint32_t i : draws) {
-                const DrawResources& r = frame.scene.draws[i];
-                readMesh(b, r);
-                b.read(r.texture, Access::SampledFragment);
-                b.read(r.mapping, Access::UniformGraphics);
-                b.read(r.satTable, Access::StorageBufferReadGraphics);
-                b.read(r.satMean, Access::StorageBufferReadGraphics);
-                out.draws.push_back(r);
-            }
-        },
-        [&scene, samplers, pipelines,
-         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
-            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            const SurfaceDescriptors frameSet(res, d.targets);
-            for (size_t k = 0; k < indices.size(); ++k) {
-                const GpuDraw& draw = scene.draws()[indices[k]];
-                const DrawResources& r = d.draws[k];
-                VkDescriptorImageInfo tex{samplers[k], res.view(r.texture),
-                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorBufferInfo mappingInfo{res.buffer(r.mapping), 0,
-                                                   sizeof(MappingUniforms)};
-                VkDescriptorBufferInfo satInfo{res.buffer(r.satTable), 0, VK_WHOLE_SIZE};
-                VkDescriptorBufferInfo meanInfo{res.buffer(r.satMean), 0, 16};
-                VkWriteDescriptorSet writes[] = {
-                    frameSet.uniformsWrite(),
-                    imageWrite(1, &tex),
-                    bufferWrite(2, &mappingInfo),
-                    bufferWrite(3, &satInfo, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
-                    bufferWrite(4, &meanInfo, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
-                    frameSet.shadowMapsWrite()};
-                const Pipeline& pipeline = *pipelines[k];
-                pipeline.bind(cmd);
-                pipeline.push(cmd, writes);
-                pipeline.pushConstants(cmd, draw.constants);
-                drawMesh(cmd, res, r, draw);
-            }
-        });
-    data.targets.storeInto(frame);
+    addSurfacePass(graph, frame, scene, "forward", std::move(list));
 }
 
 } // namespace texel

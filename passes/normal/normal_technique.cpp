@@ -2,7 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
-#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
 #include "shaders/normal/normal.frag.h"
@@ -133,50 +133,18 @@ void NormalTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
 
 void NormalTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                              std::span<const uint32_t> draws) const {
-    struct Data {
-        SurfaceTargets targets;
-        std::vector<DrawResources> draws;
-    };
-    std::vector<const Pipeline*> pipelines;
-    std::vector<NormalConstants> constants;
+    std::vector<SurfaceDraw> list;
     for (uint32_t i : draws) {
         const GpuDraw& draw = scene.draws()[i];
-        pipelines.push_back(&pipelineFor(*draw.instance, frame.variant, false));
-        constants.push_back({draw.constants, glm::vec4(0)});
+        const DrawResources& r = frame.scene.draws[i];
+        SurfaceDraw& d = list.emplace_back();
+        d.index = i;
+        d.pipeline = &pipelineFor(*draw.instance, frame.variant, false);
+        d.setConstants(NormalConstants{draw.constants, glm::vec4(0)});
+        d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
+                      SurfaceBinding::sampled(2, r.images.at("normal_map"), sampler_)};
     }
-    const Data& data = graph.addPass<Data>(
-        "normal", PassKind::Graphics,
-        [&](PassBuilder& b, Data& out) {
-            out.targets = SurfaceTargets::declare(b, frame);
-            for (uint32_t i : draws) {
-                const DrawResources& r = frame.scene.draws[i];
-                readMesh(b, r);
-                b.read(r.texture, Access::SampledFragment);
-                b.read(r.images.at("normal_map"), Access::SampledFragment);
-                out.draws.push_back(r);
-            }
-        },
-        [&scene, pipelines, constants, sampler = sampler_,
-         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
-            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            const SurfaceDescriptors frameSet(res, d.targets);
-            for (size_t k = 0; k < indices.size(); ++k) {
-                const GpuDraw& draw = scene.draws()[indices[k]];
-                const DrawResources& r = d.draws[k];
-                VkDescriptorImageInfo tex{sampler, res.view(r.texture),
-                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorImageInfo normalMap{sampler, res.view(r.images.at("normal_map")),
-                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
-                                                 imageWrite(2, &normalMap),
-                                                 frameSet.shadowMapsWrite()};
-                pipelines[k]->bind(cmd);
-                pipelines[k]->push(cmd, writes);
-                pipelines[k]->pushConstants(cmd, constants[k]);
-                drawMesh(cmd, res, d.draws[k], draw);
-            }
-        });
-    data.targets.storeInto(frame);
+    addSurfacePass(graph, frame, scene, "normal", std::move(list));
 }
 
 } // namespace texel

@@ -1,7 +1,7 @@
 #include "passes/pattern/pattern_technique.h"
 
 #include "engine/core/error.h"
-#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
 #include "shaders/forward/mesh.vert.h"
 #include "shaders/pattern/pattern.frag.h"
@@ -57,37 +57,16 @@ void PatternTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> 
 }
 
 void PatternTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
-                              std::span<const uint32_t> draws) const {
-    struct Data {
-        SurfaceTargets targets;
-        std::vector<DrawResources> draws;
-    };
-    std::vector<const Pipeline*> pipelines;
-    for (uint32_t i : draws)
-        pipelines.push_back(&pipelines_.at(
-            {patternOf(scene.draws()[i].instance->material), frame.variant.shadows}, "pattern"));
-    const Data& data = graph.addPass<Data>(
-        "pattern", PassKind::Graphics,
-        [&](PassBuilder& b, Data& out) {
-            out.targets = SurfaceTargets::declare(b, frame);
-            for (uint32_t i : draws) {
-                readMesh(b, frame.scene.draws[i]);
-                out.draws.push_back(frame.scene.draws[i]);
-            }
-        },
-        [&scene, pipelines, indices = std::vector<uint32_t>(draws.begin(), draws.end())](
-            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            const SurfaceDescriptors frameSet(res, d.targets);
-            VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), frameSet.shadowMapsWrite()};
-            for (size_t k = 0; k < indices.size(); ++k) {
-                const GpuDraw& draw = scene.draws()[indices[k]];
-                pipelines[k]->bind(cmd);
-                pipelines[k]->push(cmd, writes);
-                pipelines[k]->pushConstants(cmd, draw.constants);
-                drawMesh(cmd, res, d.draws[k], draw);
-            }
-        });
-    data.targets.storeInto(frame);
+                             std::span<const uint32_t> draws) const {
+    std::vector<SurfaceDraw> list;
+    for (uint32_t i : draws) {
+        const GpuDraw& draw = scene.draws()[i];
+        SurfaceDraw& d = list.emplace_back();
+        d.index = i;
+        d.pipeline = &pipelines_.at({patternOf(draw.instance->material), frame.variant.shadows}, "pattern");
+        d.setConstants(draw.constants);
+    }
+    addSurfacePass(graph, frame, scene, "pattern", std::move(list));
 }
 
 } // namespace texel

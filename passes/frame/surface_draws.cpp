@@ -1,0 +1,88 @@
+#include "passes/frame/surface_draws.h"
+
+#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_pass.h"
+
+namespace texel {
+namespace {
+
+Access accessOf(SurfaceBinding::Kind kind) {
+    switch (kind) {
+    case SurfaceBinding::Kind::SampledImage: return Access::SampledFragment;
+    case SurfaceBinding::Kind::UniformBuffer: return Access::UniformGraphics;
+    case SurfaceBinding::Kind::StorageBuffer: return Access::StorageBufferReadGraphics;
+    }
+    return Access::SampledFragment;
+}
+
+// The descriptor writes of one draw; the infos they point at live as long as this object.
+class DrawDescriptors {
+  public:
+    DrawDescriptors(const PassResources& res, const SurfaceDescriptors& frameSet,
+                    const std::vector<SurfaceBinding>& bindings) {
+        images_.reserve(bindings.size());
+        buffers_.reserve(bindings.size());
+        writes_.push_back(frameSet.uniformsWrite());
+        for (const SurfaceBinding& b : bindings) {
+            if (b.kind == SurfaceBinding::Kind::SampledImage) {
+                images_.push_back({b.sampler, res.view(b.image),
+                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+                writes_.push_back(imageWrite(b.binding, &images_.back()));
+            } else {
+                buffers_.push_back({res.buffer(b.buffer), 0, b.range});
+                writes_.push_back(bufferWrite(b.binding, &buffers_.back(),
+                                              b.kind == SurfaceBinding::Kind::UniformBuffer
+                                                  ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                                  : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER));
+            }
+        }
+        writes_.push_back(frameSet.shadowMapsWrite());
+    }
+    const std::vector<VkWriteDescriptorSet>& writes() const { return writes_; }
+
+  private:
+    std::vector<VkDescriptorImageInfo> images_;
+    std::vector<VkDescriptorBufferInfo> buffers_;
+    std::vector<VkWriteDescriptorSet> writes_;
+};
+
+} // namespace
+
+void addSurfacePass(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                    const std::string& name, std::vector<SurfaceDraw> draws) {
+    struct Data {
+        SurfaceTargets targets;
+        std::vector<DrawResources> meshes; // parallel to draws
+    };
+    const Data& data = graph.addPass<Data>(
+        name, PassKind::Graphics,
+        [&](PassBuilder& b, Data& out) {
+            out.targets = SurfaceTargets::declare(b, frame);
+            for (const SurfaceDraw& draw : draws) {
+                const DrawResources& r = frame.scene.draws[draw.index];
+                readMesh(b, r);
+                for (const SurfaceBinding& binding : draw.bindings) {
+                    if (binding.kind == SurfaceBinding::Kind::SampledImage)
+                        b.read(binding.image, accessOf(binding.kind));
+                    else
+                        b.read(binding.buffer, accessOf(binding.kind));
+                }
+                out.meshes.push_back(r);
+            }
+        },
+        [&scene, draws](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            const SurfaceDescriptors frameSet(res, d.targets);
+            for (size_t k = 0; k < draws.size(); ++k) {
+                const SurfaceDraw& draw = draws[k];
+                const DrawDescriptors descriptors(res, frameSet, draw.bindings);
+                draw.pipeline->bind(cmd);
+                draw.pipeline->push(cmd, descriptors.writes());
+                draw.pipeline->pushConstantBytes(cmd, draw.constants.data(),
+                                                 uint32_t(draw.constants.size()));
+                drawMesh(cmd, res, d.meshes[k], scene.draws()[draw.index]);
+            }
+        });
+    data.targets.storeInto(frame);
+}
+
+} // namespace texel

@@ -1,0 +1,57 @@
+#pragma once
+// The graphics pass every plain surface technique records: its draws, each a mesh with its own
+// pipeline variant, push constants and bindings, into the frame's HDR colour and depth
+// (surface_pass.h has the targets and the pipeline state they share). A technique builds the
+// list of SurfaceDraws; this declares what they read to the graph and issues them, so the
+// setup and the descriptor writes cannot disagree.
+#include "engine/graph/render_graph.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/pipeline.h"
+#include "passes/frame/frame_resources.h"
+
+#include <cstddef>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace texel {
+
+// One of the technique's own descriptors (the frame's uniforms and shadow maps are added).
+struct SurfaceBinding {
+    enum class Kind { SampledImage, UniformBuffer, StorageBuffer };
+    uint32_t binding = 0;
+    Kind kind = Kind::SampledImage;
+    ImageHandle image;               // SampledImage: read by the fragment stage
+    VkSampler sampler = VK_NULL_HANDLE;
+    BufferHandle buffer;             // UniformBuffer / StorageBuffer: read by graphics stages
+    VkDeviceSize range = VK_WHOLE_SIZE;
+
+    static SurfaceBinding sampled(uint32_t binding, ImageHandle image, VkSampler sampler) {
+        return {binding, Kind::SampledImage, image, sampler, {}, VK_WHOLE_SIZE};
+    }
+    static SurfaceBinding uniform(uint32_t binding, BufferHandle buffer, VkDeviceSize range) {
+        return {binding, Kind::UniformBuffer, {}, VK_NULL_HANDLE, buffer, range};
+    }
+    static SurfaceBinding storage(uint32_t binding, BufferHandle buffer,
+                                  VkDeviceSize range = VK_WHOLE_SIZE) {
+        return {binding, Kind::StorageBuffer, {}, VK_NULL_HANDLE, buffer, range};
+    }
+};
+
+struct SurfaceDraw {
+    uint32_t index = 0; // into GpuScene::draws() and FrameResources::scene.draws
+    const Pipeline* pipeline = nullptr;
+    std::vector<SurfaceBinding> bindings;
+    std::vector<std::byte> constants; // push constants, at offset 0
+
+    template <class T> void setConstants(const T& value) {
+        constants.resize(sizeof(T));
+        std::memcpy(constants.data(), &value, sizeof(T));
+    }
+};
+
+// Adds the pass `name` drawing `draws` in order; frame.hdr/depth move to its output versions.
+void addSurfacePass(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                    const std::string& name, std::vector<SurfaceDraw> draws);
+
+} // namespace texel
