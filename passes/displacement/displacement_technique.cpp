@@ -65,6 +65,14 @@ enum : uint32_t {
 
 constexpr int kViewWire = 3; // displace.frag.glsl's VIEW for the wireframe's lines
 
+// displace.tese.glsl's spacing (its layout line), for the bound on the points a patch makes.
+constexpr TessSpacing kSpacing = TessSpacing::FractionalOdd;
+
+void drawBatches(VkCommandBuffer cmd, const std::vector<PatchBatch>& batches) {
+    for (const PatchBatch& b : batches)
+        vkCmdDraw(cmd, b.count, 1, b.first, 0);
+}
+
 // Declares the draw's height image (binding 2) for the stages that read it: where vertices are
 // made and the fragment shader. A function height field reads none: the base texture stands in.
 ImageHandle readHeight(PassBuilder& b, const DrawResources& r, bool tessellated) {
@@ -159,6 +167,12 @@ DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& 
 
 uint32_t DisplacementTechnique::vertexCount(const Shape& s) {
     return uint32_t(s.grid) * uint32_t(s.grid) * (s.tessellated ? 1u : 6u);
+}
+
+std::vector<PatchBatch> DisplacementTechnique::batchesOf(const Shape& s) const {
+    if (!s.tessellated) return {{0, vertexCount(s)}};
+    const float level = s.uniformLevel > 0 ? s.uniformLevel : s.maxLevel;
+    return patchBatches(vertexCount(s), quadDomainPointBound(level, kSpacing, deviceMaxLevel_));
 }
 
 void DisplacementTechnique::specialize(SpecializationConstants& c, const Shape& s, int view,
@@ -274,7 +288,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
         const Pipeline* surface;
         const Pipeline* wireframe; // null without the wireframe
         DisplacementConstants constants;
-        uint32_t vertices;
+        std::vector<PatchBatch> batches;
         DrawResources resources;
         bool tessellated;
     };
@@ -291,7 +305,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
              s.wireframe
                  ? &pipelines_.at({s, Kind::Wireframe, frame.variant.shadows, 0, 0}, "displacement")
                  : nullptr,
-             constantsOf(draw, frame.extent, 0.0f), vertexCount(s), frame.scene.draws[i],
+             constantsOf(draw, frame.extent, 0.0f), batchesOf(s), frame.scene.draws[i],
              s.tessellated});
     }
     const Data& data = graph.addPass<Data>(
@@ -318,7 +332,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
                     p->bind(cmd);
                     p->push(cmd, writes);
                     p->pushConstants(cmd, items[k].constants);
-                    vkCmdDraw(cmd, items[k].vertices, 1, 0, 0);
+                    drawBatches(cmd, items[k].batches);
                 }
             }
         });
@@ -331,7 +345,7 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
     struct Item {
         const Pipeline* pipeline;
         DisplacementConstants constants;
-        uint32_t vertices;
+        std::vector<PatchBatch> batches;
         DrawResources resources;
         bool tessellated;
     };
@@ -347,7 +361,7 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         items.push_back(
             {&pipelines_.at({s, Kind::Shadow, false, target.slopeBias, target.constantBias},
                             "displacement"),
-             constantsOf(draw, frame.extent, float(target.layer)), vertexCount(s),
+             constantsOf(draw, frame.extent, float(target.layer)), batchesOf(s),
              frame.scene.draws[i], s.tessellated});
     }
     const uint32_t layer = target.layer;
@@ -369,7 +383,7 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
                 item.pipeline->bind(cmd);
                 item.pipeline->push(cmd, writes);
                 item.pipeline->pushConstants(cmd, item.constants);
-                vkCmdDraw(cmd, item.vertices, 1, 0, 0);
+                drawBatches(cmd, item.batches);
             }
         });
     *target.map = data.map;

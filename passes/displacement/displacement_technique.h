@@ -14,6 +14,7 @@
 // vertex path (one notice on stderr). Its depth-only variant draws the shadow maps.
 #include "engine/render/pipeline.h"
 #include "passes/bump/bump_technique.h"
+#include "passes/displacement/patch_batches.h"
 #include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"
 
@@ -54,8 +55,11 @@ class DisplacementTechnique : public Technique {
         auto operator<=>(const Shape&) const = default;
     };
     Shape shapeOf(const MeshInstance& mesh) const;
-    // Vertices of one draw of `shape` (patches, or 6 per cell).
+    // Vertices of `shape` (patches, or 6 per cell).
     static uint32_t vertexCount(const Shape& shape);
+    // The draws `shape` is drawn in: consecutive vertex ranges, each within what lavapipe's
+    // tessellator can index (patch_batches.h); the vertex path in one.
+    std::vector<PatchBatch> batchesOf(const Shape& shape) const;
     // The shaders' specialization constants for `shape` (`view`: displace.frag.glsl's VIEW).
     static void specialize(SpecializationConstants& constants, const Shape& shape, int view,
                            bool shadow);

@@ -1,13 +1,14 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Displacement by tessellation, control stage: one quad patch per cell of a GRID_U x GRID_V
-// grid over the shape's (u, v) square. Each edge's level is its projected length in pixels
-// over the target (levelScale(): the focal length in pixels / tess_edge_pixels): the edge's
-// chord between its two displaced end points, over the camera's distance to its midpoint (the
-// edge seen as a sphere of its length, so an edge seen end-on still counts). A shared edge is
-// computed from the same two points by both patches, so both give it the same level and the
-// surface stays crack-free. Clamped to [1, MAX_LEVEL] (tess_max_level and the device limit);
-// UNIFORM_LEVEL > 0 replaces it everywhere (the benchmark's reference).
+// grid over the shape's (u, v) square (its index from patch.vert.glsl). Each edge's level is
+// its projected length in pixels over the target (levelScale(): the focal length in pixels /
+// tess_edge_pixels): the edge's chord between its two displaced end points, over the camera's
+// distance to its midpoint (the edge seen as a sphere of its length, so an edge seen end-on
+// still counts). A shared edge is computed from the same two points by both patches, so both
+// give it the same level and the surface stays crack-free. Clamped to [1, MAX_LEVEL]
+// (tess_max_level and the device limit); UNIFORM_LEVEL > 0 replaces it everywhere (the
+// benchmark's reference).
 // Culling (levels 0 drop the patch; CULL): a patch whose bounding sphere, padded by the largest
 // displacement, is outside a frustum plane; and, on closed shapes (CULL_BACK), a patch that is
 // back-facing at every point even after displacement (the test below).
@@ -15,6 +16,9 @@
 #include "displaced_surface.glsl"
 
 layout(vertices = 1) out;
+
+layout(location = 0) in int patchIndexIn[]; // the patch's index in the grid (patch.vert.glsl)
+layout(location = 0) patch out int patchIndex;
 
 layout(constant_id = 0) const int SURFACE = TEXEL_SURFACE_PLANE;
 layout(constant_id = 1) const int HEIGHT = TEXEL_HEIGHT_SINE;
@@ -88,8 +92,9 @@ bool backFacing(vec2 uvs[5], float radius) {
 
 void main() {
     if (gl_InvocationID != 0) return;
+    patchIndex = patchIndexIn[0];
     const ivec2 cells = ivec2(GRID_U, GRID_V);
-    ivec2 cell = ivec2(gl_PrimitiveID % GRID_U, gl_PrimitiveID / GRID_U);
+    ivec2 cell = ivec2(patchIndex % GRID_U, patchIndex / GRID_U);
     vec2 c00 = gridPoint(cell, cells), c10 = gridPoint(cell + ivec2(1, 0), cells);
     vec2 c01 = gridPoint(cell + ivec2(0, 1), cells), c11 = gridPoint(cell + ivec2(1, 1), cells);
     // Corners are shared by four patches: read at one level for all (the finest edges').

@@ -21,6 +21,8 @@ layout(constant_id = 6) const float MAX_LEVEL = 64.0;
 layout(constant_id = 7) const float UNIFORM_LEVEL = 0.0;
 layout(constant_id = 10) const bool SHADOW = false;
 
+layout(location = 0) patch in int patchIndex; // from the control stage
+
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec2 uv;
 
@@ -35,7 +37,7 @@ layout(set = 0, binding = 3, std430) buffer Captured {
 
 void main() {
     const ivec2 cells = ivec2(GRID_U, GRID_V);
-    ivec2 cell = ivec2(gl_PrimitiveID % GRID_U, gl_PrimitiveID / GRID_U);
+    ivec2 cell = ivec2(patchIndex % GRID_U, patchIndex / GRID_U);
     vec2 c0 = gridPoint(cell, cells), c1 = gridPoint(cell + ivec2(1), cells);
     precise vec2 x = gl_TessCoord.xy;
     precise vec2 p = c0 * (1.0 - x) + c1 * x;

@@ -5,7 +5,8 @@
 //  - closed displaced meshes have no cracks or dropped patches: in the "facing" view no back
 //    face and no hole shows, at uniform levels and at adaptive levels that vary across a
 //    grazing close-up, and culling on or off draws the same image;
-//  - the two paths draw the same image at the same effective resolution;
+//  - the two paths draw the same image at the same effective resolution, also when the
+//    tessellated grid is over what one lavapipe draw can index (it is split into draws);
 //  - a displaced sphere's silhouette and its shadow match a CPU ray march of r = 1 + F(u, v)
 //    and differ from the undisplaced sphere's.
 #include "engine/io/color.h"
@@ -15,6 +16,7 @@
 #include "engine/resources/sampler_cache.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/displacement/displacement_technique.h"
+#include "passes/displacement/patch_batches.h"
 #include "passes/frame/frame_renderer.h"
 #include "passes/frame/frame_resources.h"
 #include "shaders/displacement/displace.tesc.h"
@@ -429,6 +431,42 @@ TEST_F(Displacement, TessellationAndVertexPathsAgreeAtEqualResolution) {
     t.maxFractionOver = 0.015;
     t.maxRmse = 0.02;
     const ImageDiff d = checkImage("displacement_paths", tess.display, vert.display, t);
+    (void)d;
+}
+
+// lavapipe numbers a draw's tessellated vertices with 16-bit indices (patch_batches.h): 5 x 5
+// patches at level 63 make 102 400 points, over the 65 536 one draw can index, so the technique
+// splits them into two draws. In one draw the later patches' triangles join the wrong vertices
+// (flat sheets across the plane). The image must match the vertex path's grid of the same
+// points (5 x 63 cells), as in the test above; at 96 x 96 the tessellation stays cheap.
+TEST_F(Displacement, TessellationOverLavapipesIndexLimitDrawsWhole) {
+    const std::string camera = cameraText({0.2f, 2.0f, 1.5f}, {0, 0, 0}, 55);
+    const std::string lights = "[[light]]\ntype = \"directional\"\ndirection = [-0.5, -0.6, "
+                               "-0.7]\n";
+    const std::string material = "height = \"dome\"\nuv_scale = [3.0, 3.0]\n"
+                                 "height_scale = 0.15\nspecular = 0.2\n";
+    const uint32_t points = 25 * quadDomainPointBound(63.0f, TessSpacing::FractionalOdd, 64);
+    const RenderResult tess =
+        render(sceneText(camera,
+                         lights + meshText("plane", material + "tess_patches = 5\n"
+                                                               "tess_uniform_level = 63.0\n"),
+                         96),
+               "displacement_index_limit");
+    const RenderResult vert =
+        render(sceneText(camera,
+                         lights + meshText("plane", material + "displacement_path = \"vertex\"\n"
+                                                               "vertex_grid = 315\n"),
+                         96),
+               "displacement_index_limit");
+    std::printf("[ measured ] 5 x 5 patches at level 63: %u tessellated points, %zu draws of at "
+                "most %u\n",
+                points, patchBatches(25, points / 25).size(), kTessPointsPerDraw);
+    EXPECT_GT(points, kTessPointsPerDraw) << "the case should exceed lavapipe's index range";
+    Tolerance t;
+    t.threshold = 4.0 / 255.0;
+    t.maxFractionOver = 0.015;
+    t.maxRmse = 0.02;
+    const ImageDiff d = checkImage("displacement_index_limit", tess.display, vert.display, t);
     (void)d;
 }
 
