@@ -61,6 +61,7 @@ enum : uint32_t {
     kCull = 8,
     kCullBack = 9,
     kShadow = 10,
+    kErrorLevels = 11,
 };
 
 constexpr int kViewWire = 3; // displace.frag.glsl's VIEW for the wireframe's lines
@@ -97,6 +98,10 @@ std::vector<ParamDecl> displacementParams() {
     out.push_back(param("tess_edge_pixels", ParamType::Float, 0.25, 1000.0, 8.0,
                         "tessellation's target length of a generated edge on screen, pixels "
                         "(each patch edge's level = its projected length / this)"));
+    out.push_back(param("tess_error_pixels", ParamType::Float, 0.0, 100.0, 0.0,
+                        "0: levels from tess_edge_pixels; else each patch edge's (and inside's) "
+                        "level from how far its flat triangles may stray from the displaced "
+                        "surface on screen, pixels (tess_edge_pixels is then unused)"));
     out.push_back(param("tess_max_level", ParamType::Int, 1.0, 64.0, 64.0,
                         "largest tessellation level (also limited by the device's "
                         "maxTessellationGenerationLevel)"));
@@ -156,12 +161,14 @@ DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& 
     s.grid = s.tessellated ? p.integer("tess_patches") : p.integer("vertex_grid");
     s.maxLevel = float(std::min<uint32_t>(uint32_t(p.integer("tess_max_level")), deviceMaxLevel_));
     s.uniformLevel = std::min(float(p.number("tess_uniform_level")), s.maxLevel);
+    s.errorLevels = p.number("tess_error_pixels") > 0.0;
     s.cull = p.flag("displacement_cull");
     // Sphere and torus are closed; a height image's slopes are not bounded (the shader skips
     // back-patch culling for images as well).
     s.cullBack = s.cull && s.surface != 1 && s.height != 0;
     s.wireframe = p.flag("displacement_wireframe");
-    if (!s.tessellated) s.maxLevel = s.uniformLevel = 0, s.cull = s.cullBack = false;
+    if (!s.tessellated)
+        s.maxLevel = s.uniformLevel = 0, s.cull = s.cullBack = s.errorLevels = false;
     return s;
 }
 
@@ -188,6 +195,7 @@ void DisplacementTechnique::specialize(SpecializationConstants& c, const Shape& 
     c.set(kCull, s.cull);
     c.set(kCullBack, s.cullBack);
     c.set(kShadow, shadow);
+    c.set(kErrorLevels, s.errorLevels);
 }
 
 void DisplacementTechnique::preparePipeline(const Key& key) const {
@@ -277,7 +285,9 @@ DisplacementConstants DisplacementTechnique::constantsOf(const GpuDraw& draw, Vk
     // The control shader multiplies this by |row 1 of viewProj| = 1 / tan(fov / 2) (the view
     // matrix's rows are unit vectors), which makes it the focal length in pixels over the
     // target: the camera may change between frames, the image height may too.
-    const float levelScale = float(extent.height) / (2.0f * float(p.number("tess_edge_pixels")));
+    const double error = p.number("tess_error_pixels");
+    const double target = error > 0.0 ? error : p.number("tess_edge_pixels");
+    const float levelScale = float(double(extent.height) / (2.0 * target));
     return {draw.constants, glm::vec4(float(p.number("height_scale")),
                                       float(p.number("height_bias")), levelScale, shadowLayer)};
 }

@@ -5,8 +5,10 @@
 // Fv (Pu x N)) — but silhouettes, depth and shadows change too. Two ways to make the dense
 // geometry (displacement_path):
 //  - tessellation: a grid of quad patches over (u, v), each edge's level from its projected
-//    length (tess_edge_pixels per triangle edge), culled against the frustum and, on closed
-//    shapes, when back-facing even after displacement (shaders/displacement/displace.tesc.glsl);
+//    length (tess_edge_pixels per triangle edge) or from how far flat triangles would stray
+//    from the displaced surface on screen (tess_error_pixels), culled against the frustum and, on
+//    closed shapes, when back-facing even after displacement
+//    (shaders/displacement/displace.tesc.glsl);
 //  - vertex: a vertex_grid x vertex_grid grid of cells generated in the vertex shader, which
 //    displaces each vertex (the lecture's vertex texturing).
 // Both evaluate the exact shape at each vertex's (u, v) (shaders/common/displaced_surface.glsl),
@@ -25,13 +27,14 @@
 namespace texel {
 
 // height, height_scale, height_bias (the bump technique's declarations), displacement_path,
-// tess_edge_pixels, tess_max_level, tess_uniform_level, tess_patches, vertex_grid,
-// displacement_cull, displacement_wireframe, displacement_view.
+// tess_edge_pixels, tess_error_pixels, tess_max_level, tess_uniform_level, tess_patches,
+// vertex_grid, displacement_cull, displacement_wireframe, displacement_view.
 std::vector<ParamDecl> displacementParams();
 
 // DrawConstants and the technique's vec4: x height_scale, y height_bias, z the focal length
-// in pixels over tess_edge_pixels (edge level = world length * z / distance), w the shadow
-// layer in a shadow pass.
+// in pixels over the target, tess_edge_pixels (edge level = world length * z / distance) or
+// tess_error_pixels (level = sqrt(world error * z / distance)), w the shadow layer in a shadow
+// pass.
 using DisplacementConstants = BumpConstants;
 
 class DisplacementTechnique : public Technique {
@@ -52,6 +55,7 @@ class DisplacementTechnique : public Technique {
         int grid = 16; // patches or vertex cells per side
         float maxLevel = 64, uniformLevel = 0;
         bool cull = true, cullBack = false, wireframe = false;
+        bool errorLevels = false; // levels from screen-space error (tess_error_pixels)
         auto operator<=>(const Shape&) const = default;
     };
     Shape shapeOf(const MeshInstance& mesh) const;

@@ -7,8 +7,9 @@
 // distance to its midpoint (the edge seen as a sphere of its length, so an edge seen end-on
 // still counts). A shared edge is computed from the same two points by both patches, so both
 // give it the same level and the surface stays crack-free. Clamped to [1, MAX_LEVEL]
-// (tess_max_level and the device limit); UNIFORM_LEVEL > 0 replaces it everywhere (the
-// benchmark's reference).
+// (tess_max_level and the device limit); ERROR_LEVELS replaces the length by the flat
+// triangles' screen-space error (below); UNIFORM_LEVEL > 0 puts one level everywhere (the
+// benchmark's baseline).
 // Culling (levels 0 drop the patch; CULL): a patch whose bounding sphere, padded by the largest
 // displacement, is outside a frustum plane; and, on closed shapes (CULL_BACK), a patch that is
 // back-facing at every point even after displacement (the test below).
@@ -29,6 +30,7 @@ layout(constant_id = 7) const float UNIFORM_LEVEL = 0.0;
 layout(constant_id = 8) const bool CULL = true;
 layout(constant_id = 9) const bool CULL_BACK = false;
 layout(constant_id = 10) const bool SHADOW = false;
+layout(constant_id = 11) const bool ERROR_LEVELS = false;
 
 vec3 toWorld(vec3 p) { return (draw.model * vec4(p, 1.0)).xyz; }
 
@@ -42,6 +44,45 @@ float levelScale() {
 float edgeLevel(vec3 a, vec3 b, float scale) {
     float d = max(distance(frame.cameraPosition.xyz, 0.5 * (a + b)), 1e-6);
     return clamp(distance(a, b) * scale / d, 1.0, MAX_LEVEL);
+}
+
+// Screen-space error levels (ERROR_LEVELS, tess_error_pixels): from how far the flat triangles
+// stray from the displaced surface, not from how long their edges are. A smooth curve's chord
+// over a span s deviates from it by about s^2 |curvature| / 8, so an edge whose chord deviates
+// e pixels, cut into n segments, leaves e / n^2: n = sqrt(e / target). e is measured at the
+// edge's quarter points (the same floats from both patches sharing the edge: still crack-free)
+// and projected as edgeLevel() projects a length (over the camera's distance to its midpoint;
+// the deviation's full 3D length, so a deviation along the view ray counts too). A flat edge
+// gets level 1 whatever its size. The model holds while a patch is smaller than the height
+// field's bumps (the default 16 x 16 patches over 6 dome tiles); a bump narrower than a
+// quarter of a patch can be missed.
+const float kQuarter[3] = float[3](0.25, 0.5, 0.75);
+
+vec3 surfaceAt(vec2 uv, float lod) { return toWorld(displacedPoint(SURFACE, HEIGHT, uv, lod)); }
+
+float errorLevel(float worldError, vec3 at, float scale) {
+    float d = max(distance(frame.cameraPosition.xyz, at), 1e-6);
+    return clamp(sqrt(worldError * scale / d), 1.0, MAX_LEVEL);
+}
+
+float edgeErrorLevel(vec2 a, vec2 b, vec3 pa, vec3 pb, float scale, float lod) {
+    float e = 0.0;
+    for (int i = 0; i < 3; ++i)
+        e = max(e, distance(surfaceAt(mix(a, b, kQuarter[i]), lod), mix(pa, pb, kQuarter[i])));
+    return errorLevel(e, 0.5 * (pa + pb), scale);
+}
+
+// The inside: the 3 x 3 quarter points against the bilinear patch through the corners.
+float innerErrorLevel(vec2 c00, vec2 c11, vec3 p00, vec3 p10, vec3 p01, vec3 p11, float scale,
+                      float lod) {
+    float e = 0.0;
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) {
+            vec2 t = vec2(kQuarter[i], kQuarter[j]);
+            vec3 bilinear = mix(mix(p00, p10, t.x), mix(p01, p11, t.x), t.y);
+            e = max(e, distance(surfaceAt(mix(c00, c11, t), lod), bilinear));
+        }
+    return errorLevel(e, 0.25 * (p00 + p10 + p01 + p11), scale);
 }
 
 bool outsideFrustum(vec3 centre, float radius) {
@@ -129,9 +170,20 @@ void main() {
     }
     // Outer levels of a quad: 0 the edge u = 0, 1 v = 0, 2 u = 1, 3 v = 1 (of the domain,
     // which the evaluation shader maps onto the cell's u, v).
+    // Edges are always walked from the lower grid point to the higher, so a shared edge is
+    // the same call from both patches.
     vec4 outer;
+    float inside = 1.0;
     if (UNIFORM_LEVEL > 0.0) {
         outer = vec4(UNIFORM_LEVEL);
+    } else if (ERROR_LEVELS) {
+        float k = levelScale();
+        float lod = heightLod(0.25 / float(GRID_U)); // the samples' spacing
+        outer = vec4(edgeErrorLevel(c00, c01, p00, p01, k, lod),
+                     edgeErrorLevel(c00, c10, p00, p10, k, lod),
+                     edgeErrorLevel(c10, c11, p10, p11, k, lod),
+                     edgeErrorLevel(c01, c11, p01, p11, k, lod));
+        inside = innerErrorLevel(c00, c11, p00, p10, p01, p11, k, lod);
     } else {
         float k = levelScale();
         outer = vec4(edgeLevel(p00, p01, k), edgeLevel(p00, p10, k), edgeLevel(p10, p11, k),
@@ -141,6 +193,6 @@ void main() {
     gl_TessLevelOuter[1] = outer.y;
     gl_TessLevelOuter[2] = outer.z;
     gl_TessLevelOuter[3] = outer.w;
-    gl_TessLevelInner[0] = max(outer.y, outer.w); // along u
-    gl_TessLevelInner[1] = max(outer.x, outer.z); // along v
+    gl_TessLevelInner[0] = max(inside, max(outer.y, outer.w)); // along u
+    gl_TessLevelInner[1] = max(inside, max(outer.x, outer.z)); // along v
 }

@@ -338,12 +338,14 @@ TEST_F(Displacement, ClosedMeshesHaveNoCracksAtAnyLevel) {
         float fov;
     };
     // The close-up grazes the surface, so edge levels run from the maximum near the camera to
-    // a few at the far side (adaptive levels that differ across the screen).
+    // a few at the far side (adaptive levels that differ across the screen); levels from the
+    // screen-space error also differ between flat and curved parts.
     const View views[] = {{"whole", {0.6f, 1.2f, 3.2f}, {0, 0, 0}, 40},
                           {"close-up", {0.35f, 1.05f, 0.9f}, {-0.6f, -0.2f, -0.9f}, 70}};
     const char* levels[] = {"tess_uniform_level = 1.0\n", "tess_uniform_level = 2.0\n",
                             "tess_uniform_level = 5.0\n", "tess_uniform_level = 16.0\n",
-                            "tess_edge_pixels = 3.0\n",   "tess_edge_pixels = 12.0\n"};
+                            "tess_edge_pixels = 3.0\n",   "tess_edge_pixels = 12.0\n",
+                            "tess_error_pixels = 0.3\n"};
     for (const Shape& s : shapes)
         for (const View& v : views)
             for (const char* level : levels) {
