@@ -12,13 +12,24 @@
 // The control shader picks the levels on the GPU, so the split uses an upper bound: every
 // patch at the largest level it can be given. Draws are consecutive ranges of patch indices
 // (the patch's index is the draw's firstVertex plus its own: patch.vert.glsl).
+//
+// Draws are kept far below that limit, because lavapipe tessellates much faster in small
+// draws. Measured at 1280x720 (displacement-plane, 3 interleaved rounds, load ~10 on 2
+// cores): 4 x 4 patches at level 63 in 1 draw 1245-1387 ms, in draws of at most 16 384 points
+// 435-567 ms, 8192 401-542 ms, 4096 (a patch a draw) 268-307 ms; the 2 px edge target
+// 2556-3004, 1072-1624, 786-1164 and 929-1211 ms. Why was not pinned down (each draw's
+// evaluation run builds all its vertices before they are drawn, and 65 536 of them do not
+// stay in cache: a guess).
 #include <cstdint>
 #include <vector>
 
 namespace texel {
 
-// Domain points lavapipe's evaluation run may number in one draw (16-bit indices).
-constexpr uint32_t kTessPointsPerDraw = 65536;
+// Domain points lavapipe's evaluation run can number in one draw (16-bit indices).
+constexpr uint32_t kTessIndexLimit = 65536;
+// Domain points the technique puts in one draw at most (see above: faster than the limit).
+constexpr uint32_t kTessPointsPerDraw = 4096;
+static_assert(kTessPointsPerDraw <= kTessIndexLimit);
 
 enum class TessSpacing { Equal, FractionalOdd, FractionalEven };
 
@@ -37,7 +48,8 @@ struct PatchBatch {
 };
 
 // `patches` patches in consecutive draws of at most `pointsPerDraw / pointsPerPatch` patches
-// each (at least one a draw); none for no patches.
+// each (at least one a draw, which stays within kTessIndexLimit: a quad patch has at most
+// 65^2 points); none for no patches.
 std::vector<PatchBatch> patchBatches(uint32_t patches, uint32_t pointsPerPatch,
                                      uint32_t pointsPerDraw = kTessPointsPerDraw);
 

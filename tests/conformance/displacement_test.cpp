@@ -438,9 +438,10 @@ TEST_F(Displacement, TessellationAndVertexPathsAgreeAtEqualResolution) {
 
 // lavapipe numbers a draw's tessellated vertices with 16-bit indices (patch_batches.h): 5 x 5
 // patches at level 63 make 102 400 points, over the 65 536 one draw can index, so the technique
-// splits them into two draws. In one draw the later patches' triangles join the wrong vertices
-// (flat sheets across the plane). The image must match the vertex path's grid of the same
-// points (5 x 63 cells), as in the test above; at 96 x 96 the tessellation stays cheap.
+// splits them (into a draw per patch, its batch size). In one draw the later patches' triangles
+// join the wrong vertices (flat sheets across the plane). The image must match the vertex path's
+// grid of the same points (5 x 63 cells), as in the test above; at 96 x 96 the tessellation stays
+// cheap.
 TEST_F(Displacement, TessellationOverLavapipesIndexLimitDrawsWhole) {
     const std::string camera = cameraText({0.2f, 2.0f, 1.5f}, {0, 0, 0}, 55);
     const std::string lights = "[[light]]\ntype = \"directional\"\ndirection = [-0.5, -0.6, "
@@ -460,10 +461,10 @@ TEST_F(Displacement, TessellationOverLavapipesIndexLimitDrawsWhole) {
                                                                "vertex_grid = 315\n"),
                          96),
                "displacement_index_limit");
-    std::printf("[ measured ] 5 x 5 patches at level 63: %u tessellated points, %zu draws of at "
-                "most %u\n",
-                points, patchBatches(25, points / 25).size(), kTessPointsPerDraw);
-    EXPECT_GT(points, kTessPointsPerDraw) << "the case should exceed lavapipe's index range";
+    std::printf("[ measured ] 5 x 5 patches at level 63: %u tessellated points (one draw can "
+                "index %u), drawn in %zu draws\n",
+                points, kTessIndexLimit, patchBatches(25, points / 25).size());
+    EXPECT_GT(points, kTessIndexLimit) << "the case should exceed lavapipe's index range";
     Tolerance t;
     t.threshold = 4.0 / 255.0;
     t.maxFractionOver = 0.015;
