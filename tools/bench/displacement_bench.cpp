@@ -1,7 +1,8 @@
 // Displacement on lavapipe (issue 9): the displacement-plane scene at 1280x720.
-//  1. adaptive tessellation vs uniform level 64 on the same plane: GPU time and image error
-//     against a very dense reference (the vertex path on a 2048^2 grid);
-//  2. tessellation cost as the target edge length shrinks;
+//  1. adaptive tessellation (levels from edge length or from screen-space error) vs uniform
+//     level 64 on the same plane: GPU time and image error against a very dense reference
+//     (the vertex path on a 2048^2 grid);
+//  2. tessellation cost as the target shrinks;
 //  3. triangles per second (uniform levels with culling off, where the count is exact);
 //  4. the frame (with its shadow map) by forward, bump, tessellated and vertex displacement.
 // GPU time = the sum of the frame's timestamps (a command buffer's total is right on lavapipe,
@@ -113,52 +114,72 @@ int main(int argc, char** argv) {
         return a;
     };
 
-    // 1 + 2 + 3: tessellation alone (no shadow map), 16 x 16 patches.
+    // 1 + 2 + 3: tessellation alone (no shadow map), 16 x 16 patches unless named.
     std::vector<Case> tess;
     Case reference{
         "reference: vertex path, 2048^2 grid",
         with(noShadow, {"material.displacement_path=vertex", "material.vertex_grid=2048"}),
         2.0 * 2048 * 2048};
     tess.push_back(std::move(reference));
-    // Uniform level 64 on 4 x 4 patches (131k triangles; on 16 x 16 patches, 2.1M triangles, a
-    // frame takes minutes: llvmpipe tessellates ~0.1 M triangles/s at high levels).
+    // The baselines: uniform level 64 on the adaptive cases' own 16 x 16 patches (2.1 M
+    // triangles before culling), and on 4 x 4 patches (131 k), the earlier baseline.
     const std::string four = "material.tess_patches=4";
+    const std::string noCull = "material.displacement_cull=false";
+    tess.push_back(
+        {"uniform level 64, 16x16 patches", with(noShadow, {"material.tess_uniform_level=64"})});
     tess.push_back({"uniform level 64, 4x4 patches",
                     with(noShadow, {four, "material.tess_uniform_level=64"})});
+    tess.push_back({"uniform level 64, 8x8 patches",
+                    with(noShadow, {"material.tess_patches=8", "material.tess_uniform_level=64"})});
+    // Exact triangle counts (no culling; fractional odd spacing draws level 64 as 63).
     tess.push_back({"uniform level 64, 4x4 patches, no culling",
-                    with(noShadow, {four, "material.tess_uniform_level=64",
-                                    "material.displacement_cull=false"}),
-                    16.0 * 2 * 64 * 64});
-    tess.push_back(
-        {"uniform level 15, 16x16 patches, no culling",
-         with(noShadow, {"material.tess_uniform_level=15", "material.displacement_cull=false"}),
-         256.0 * 2 * 15 * 15});
-    tess.push_back({"adaptive, 8 px per edge, 4x4 patches",
-                    with(noShadow, {four, "material.tess_edge_pixels=8"})});
-    for (const char* px : {"4", "8", "16", "32"})
-        tess.push_back({std::string("adaptive, ") + px + " px per edge, 16x16 patches",
+                    with(noShadow, {four, "material.tess_uniform_level=64", noCull}),
+                    16.0 * 2 * 63 * 63});
+    tess.push_back({"uniform level 31, 16x16 patches, no culling",
+                    with(noShadow, {"material.tess_uniform_level=31", noCull}),
+                    256.0 * 2 * 31 * 31});
+    tess.push_back({"uniform level 15, 16x16 patches, no culling",
+                    with(noShadow, {"material.tess_uniform_level=15", noCull}),
+                    256.0 * 2 * 15 * 15});
+    // The frame without tessellation work to speak of: its fixed cost.
+    tess.push_back({"uniform level 1, 16x16 patches, no culling",
+                    with(noShadow, {"material.tess_uniform_level=1", noCull}), 256.0 * 2});
+    for (const char* px : {"1", "2", "3", "4", "6", "8", "16", "32"})
+        tess.push_back({std::string("edge length ") + px + " px",
                         with(noShadow, {std::string("material.tess_edge_pixels=") + px})});
+    for (const char* px : {"0.02", "0.05", "0.1", "0.25", "0.5", "1"})
+        tess.push_back({std::string("screen error ") + px + " px",
+                        with(noShadow, {std::string("material.tess_error_pixels=") + px})});
     tess.push_back(
-        {"vertex path, 512^2 grid, no culling",
+        {"vertex path, 512^2 grid",
          with(noShadow, {"material.displacement_path=vertex", "material.vertex_grid=512"}),
          2.0 * 512 * 512});
     run(ctx, allocator, tess, rounds, true);
-    const double uniform64 = median(tess[1].ms);
-    std::printf("\n(ratios to \"uniform level 64, 4x4 patches\")\n");
-    std::printf("\n1280x720, displacement-plane without its shadow map; %d rounds, medians\n",
+    const double uniform16 = median(tess[1].ms), uniform4 = median(tess[2].ms);
+    // The frame's cost without tessellation to speak of (clear, tonemap, readback).
+    double fixedMs = 0;
+    for (const Case& c : tess)
+        if (c.name.rfind("uniform level 1,", 0) == 0) fixedMs = median(c.ms);
+    const double error16 = rmse(tess[1].image, tess[0].image);
+    const double error4 = rmse(tess[2].image, tess[0].image);
+    std::printf("\n1280x720, displacement-plane without its shadow map; %d rounds, medians; "
+                "error = RMSE vs the reference\n",
                 rounds);
-    std::printf("| case | GPU ms | / uniform 64 | RMSE vs reference | Mtriangles/s |\n");
-    std::printf("|---|---|---|---|---|\n");
+    std::printf("| case | GPU ms | above level 1 | / uniform 64 (16x16) | / uniform 64 (4x4) | "
+                "RMSE | RMSE / uniform 64 (16x16) | RMSE / uniform 64 (4x4) | M triangles/s |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (const Case& c : tess) {
+        const double e = rmse(c.image, tess[0].image);
         if (c.ms.empty()) {
-            std::printf("| %s | (drawn once, not timed) | | 0 | |\n", c.name.c_str());
+            std::printf("| %s | (drawn once, not timed) | | | | 0 | | | |\n", c.name.c_str());
             continue;
         }
         const double ms = median(c.ms);
         char tri[32] = "";
-        if (c.triangles > 0) std::snprintf(tri, sizeof tri, "%.1f", c.triangles / ms / 1000.0);
-        std::printf("| %s | %.1f | %.3f | %.4f | %s |\n", c.name.c_str(), ms, ms / uniform64,
-                    rmse(c.image, tess[0].image), tri);
+        if (c.triangles > 0) std::snprintf(tri, sizeof tri, "%.2f", c.triangles / ms / 1000.0);
+        std::printf("| %s | %.1f | %.1f | %.3f | %.3f | %.4f | %.2f | %.2f | %s |\n",
+                    c.name.c_str(), ms, ms - fixedMs, ms / uniform16, ms / uniform4, e, e / error16,
+                    e / error4, tri);
     }
 
     // 4: the whole frame, with the scene's shadow map.
