@@ -159,6 +159,10 @@ TEST_F(CliErrors, DisplacementBadInput) {
                      "'mesh.0.material.height_scale' must be finite");
     expectInputError("displacement-plane --set material.height_scale=inf",
                      "'mesh.0.material.height_scale' must be finite");
+    expectInputError("displacement-plane --set material.tess_error_pixels=-0.5",
+                     "'mesh.0.material.tess_error_pixels' must be between 0 and 100");
+    expectInputError("displacement-plane --set material.tess_error_pixels=nan",
+                     "'mesh.0.material.tess_error_pixels' must be finite");
     expectInputError("displacement-plane --set mesh.0.shape=cube",
                      "'mesh.0': technique 'displacement' displaces the exact built-in plane");
 }
