@@ -61,9 +61,18 @@ enum : uint32_t {
     kCull = 8,
     kCullBack = 9,
     kShadow = 10,
+    kErrorLevels = 11,
 };
 
 constexpr int kViewWire = 3; // displace.frag.glsl's VIEW for the wireframe's lines
+
+// displace.tese.glsl's spacing (its layout line), for the bound on the points a patch makes.
+constexpr TessSpacing kSpacing = TessSpacing::FractionalOdd;
+
+void drawBatches(VkCommandBuffer cmd, const std::vector<PatchBatch>& batches) {
+    for (const PatchBatch& b : batches)
+        vkCmdDraw(cmd, b.count, 1, b.first, 0);
+}
 
 // Declares the draw's height image (binding 2) for the stages that read it: where vertices are
 // made and the fragment shader. A function height field reads none: the base texture stands in.
@@ -89,6 +98,10 @@ std::vector<ParamDecl> displacementParams() {
     out.push_back(param("tess_edge_pixels", ParamType::Float, 0.25, 1000.0, 8.0,
                         "tessellation's target length of a generated edge on screen, pixels "
                         "(each patch edge's level = its projected length / this)"));
+    out.push_back(param("tess_error_pixels", ParamType::Float, 0.0, 100.0, 0.0,
+                        "0: levels from tess_edge_pixels; else each patch edge's (and inside's) "
+                        "level from how far its flat triangles may stray from the displaced "
+                        "surface on screen, pixels (tess_edge_pixels is then unused)"));
     out.push_back(param("tess_max_level", ParamType::Int, 1.0, 64.0, 64.0,
                         "largest tessellation level (also limited by the device's "
                         "maxTessellationGenerationLevel)"));
@@ -148,17 +161,25 @@ DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& 
     s.grid = s.tessellated ? p.integer("tess_patches") : p.integer("vertex_grid");
     s.maxLevel = float(std::min<uint32_t>(uint32_t(p.integer("tess_max_level")), deviceMaxLevel_));
     s.uniformLevel = std::min(float(p.number("tess_uniform_level")), s.maxLevel);
+    s.errorLevels = p.number("tess_error_pixels") > 0.0;
     s.cull = p.flag("displacement_cull");
     // Sphere and torus are closed; a height image's slopes are not bounded (the shader skips
     // back-patch culling for images as well).
     s.cullBack = s.cull && s.surface != 1 && s.height != 0;
     s.wireframe = p.flag("displacement_wireframe");
-    if (!s.tessellated) s.maxLevel = s.uniformLevel = 0, s.cull = s.cullBack = false;
+    if (!s.tessellated)
+        s.maxLevel = s.uniformLevel = 0, s.cull = s.cullBack = s.errorLevels = false;
     return s;
 }
 
 uint32_t DisplacementTechnique::vertexCount(const Shape& s) {
     return uint32_t(s.grid) * uint32_t(s.grid) * (s.tessellated ? 1u : 6u);
+}
+
+std::vector<PatchBatch> DisplacementTechnique::batchesOf(const Shape& s) const {
+    if (!s.tessellated) return {{0, vertexCount(s)}};
+    const float level = s.uniformLevel > 0 ? s.uniformLevel : s.maxLevel;
+    return patchBatches(vertexCount(s), quadDomainPointBound(level, kSpacing, deviceMaxLevel_));
 }
 
 void DisplacementTechnique::specialize(SpecializationConstants& c, const Shape& s, int view,
@@ -174,6 +195,7 @@ void DisplacementTechnique::specialize(SpecializationConstants& c, const Shape& 
     c.set(kCull, s.cull);
     c.set(kCullBack, s.cullBack);
     c.set(kShadow, shadow);
+    c.set(kErrorLevels, s.errorLevels);
 }
 
 void DisplacementTechnique::preparePipeline(const Key& key) const {
@@ -263,7 +285,9 @@ DisplacementConstants DisplacementTechnique::constantsOf(const GpuDraw& draw, Vk
     // The control shader multiplies this by |row 1 of viewProj| = 1 / tan(fov / 2) (the view
     // matrix's rows are unit vectors), which makes it the focal length in pixels over the
     // target: the camera may change between frames, the image height may too.
-    const float levelScale = float(extent.height) / (2.0f * float(p.number("tess_edge_pixels")));
+    const double error = p.number("tess_error_pixels");
+    const double target = error > 0.0 ? error : p.number("tess_edge_pixels");
+    const float levelScale = float(double(extent.height) / (2.0 * target));
     return {draw.constants, glm::vec4(float(p.number("height_scale")),
                                       float(p.number("height_bias")), levelScale, shadowLayer)};
 }
@@ -274,7 +298,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
         const Pipeline* surface;
         const Pipeline* wireframe; // null without the wireframe
         DisplacementConstants constants;
-        uint32_t vertices;
+        std::vector<PatchBatch> batches;
         DrawResources resources;
         bool tessellated;
     };
@@ -291,7 +315,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
              s.wireframe
                  ? &pipelines_.at({s, Kind::Wireframe, frame.variant.shadows, 0, 0}, "displacement")
                  : nullptr,
-             constantsOf(draw, frame.extent, 0.0f), vertexCount(s), frame.scene.draws[i],
+             constantsOf(draw, frame.extent, 0.0f), batchesOf(s), frame.scene.draws[i],
              s.tessellated});
     }
     const Data& data = graph.addPass<Data>(
@@ -318,7 +342,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
                     p->bind(cmd);
                     p->push(cmd, writes);
                     p->pushConstants(cmd, items[k].constants);
-                    vkCmdDraw(cmd, items[k].vertices, 1, 0, 0);
+                    drawBatches(cmd, items[k].batches);
                 }
             }
         });
@@ -331,7 +355,7 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
     struct Item {
         const Pipeline* pipeline;
         DisplacementConstants constants;
-        uint32_t vertices;
+        std::vector<PatchBatch> batches;
         DrawResources resources;
         bool tessellated;
     };
@@ -347,7 +371,7 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         items.push_back(
             {&pipelines_.at({s, Kind::Shadow, false, target.slopeBias, target.constantBias},
                             "displacement"),
-             constantsOf(draw, frame.extent, float(target.layer)), vertexCount(s),
+             constantsOf(draw, frame.extent, float(target.layer)), batchesOf(s),
              frame.scene.draws[i], s.tessellated});
     }
     const uint32_t layer = target.layer;
@@ -369,7 +393,7 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
                 item.pipeline->bind(cmd);
                 item.pipeline->push(cmd, writes);
                 item.pipeline->pushConstants(cmd, item.constants);
-                vkCmdDraw(cmd, item.vertices, 1, 0, 0);
+                drawBatches(cmd, item.batches);
             }
         });
     *target.map = data.map;
