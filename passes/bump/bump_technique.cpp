@@ -124,10 +124,8 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
         // A function height field reads no image: the base texture stands in. Binding 3: the
         // teapot's patches; for other meshes (which read none) the SAT placeholder, a zero
         // storage buffer (bump filters trilinearly: no real SAT).
-        auto height = r.images.find("height");
         d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
-                      SurfaceBinding::sampled(2, height != r.images.end() ? height->second : r.texture,
-                                              sampler_),
+                      SurfaceBinding::sampled(2, imageOrTexture(r, "height"), sampler_),
                       SurfaceBinding::storage(3, r.patches.valid() ? r.patches : r.satTable)};
     }
     addSurfacePass(graph, frame, scene, "bump", std::move(list));

@@ -50,6 +50,13 @@ struct SurfaceDraw {
     }
 };
 
+// The draw's image for parameter `name`, or its base texture where the parameter names a
+// built-in function (the shader reads no image then, but the binding must hold one).
+inline ImageHandle imageOrTexture(const DrawResources& r, const std::string& name) {
+    auto it = r.images.find(name);
+    return it != r.images.end() ? it->second : r.texture;
+}
+
 // Adds the pass `name` drawing `draws` in order; frame.hdr/depth move to its output versions.
 void addSurfacePass(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                     const std::string& name, std::vector<SurfaceDraw> draws);

@@ -3,6 +3,7 @@
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
 #include "shaders/parallax/parallax_caster.frag.h"
@@ -307,61 +308,23 @@ void ParallaxTechnique::prepare(const GpuScene& scene, std::span<const uint32_t>
 
 void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                                std::span<const uint32_t> draws) const {
-    struct Data {
-        SurfaceTargets targets;
-        std::vector<DrawResources> draws;
-    };
     const char* name = kMethodNames[int(method_)];
-    std::vector<const Pipeline*> pipelines;
-    std::vector<ParallaxConstants> constants;
+    std::vector<SurfaceDraw> list;
     for (uint32_t i : draws) {
         const GpuDraw& draw = scene.draws()[i];
+        const DrawResources& r = frame.scene.draws[i];
         const TechniqueParams& p = draw.instance->material.params;
-        pipelines.push_back(&pipelines_.at(keyOf(*draw.instance, frame.variant), name));
-        constants.push_back({draw.constants, glm::vec4(float(p.number("height_scale")),
-                                                       float(p.number("height_bias")), 0, 0)});
+        SurfaceDraw& d = list.emplace_back();
+        d.index = i;
+        d.pipeline = &pipelines_.at(keyOf(*draw.instance, frame.variant), name);
+        d.setConstants(ParallaxConstants{draw.constants,
+                                         glm::vec4(float(p.number("height_scale")),
+                                                   float(p.number("height_bias")), 0, 0)});
+        d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
+                      SurfaceBinding::sampled(2, imageOrTexture(r, "height"), sampler_),
+                      SurfaceBinding::sampled(3, imageOrTexture(r, "normal_map"), sampler_)};
     }
-    const Data& data = graph.addPass<Data>(
-        name, PassKind::Graphics,
-        [&](PassBuilder& b, Data& out) {
-            out.targets = SurfaceTargets::declare(b, frame);
-            for (uint32_t i : draws) {
-                const DrawResources& r = frame.scene.draws[i];
-                readMesh(b, r);
-                b.read(r.texture, Access::SampledFragment);
-                for (const char* image : {"height", "normal_map"})
-                    if (r.images.count(image)) b.read(r.images.at(image), Access::SampledFragment);
-                out.draws.push_back(r);
-            }
-        },
-        [&scene, pipelines, constants, sampler = sampler_,
-         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
-            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            const SurfaceDescriptors frameSet(res, d.targets);
-            for (size_t k = 0; k < indices.size(); ++k) {
-                const GpuDraw& draw = scene.draws()[indices[k]];
-                const DrawResources& r = d.draws[k];
-                VkDescriptorImageInfo tex{sampler, res.view(r.texture),
-                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                // A function height field reads no image: the base texture stands in.
-                auto height = r.images.find("height");
-                VkDescriptorImageInfo heightMap{
-                    sampler, res.view(height != r.images.end() ? height->second : r.texture),
-                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                auto normal = r.images.find("normal_map");
-                VkDescriptorImageInfo normalMap{
-                    sampler, res.view(normal != r.images.end() ? normal->second : r.texture),
-                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {
-                    frameSet.uniformsWrite(), imageWrite(1, &tex), imageWrite(2, &heightMap),
-                    imageWrite(3, &normalMap), frameSet.shadowMapsWrite()};
-                pipelines[k]->bind(cmd);
-                pipelines[k]->push(cmd, writes);
-                pipelines[k]->pushConstants(cmd, constants[k]);
-                drawMesh(cmd, res, d.draws[k], draw);
-            }
-        });
-    data.targets.storeInto(frame);
+    addSurfacePass(graph, frame, scene, name, std::move(list));
 }
 
 void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
@@ -409,14 +372,11 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
                 const DrawResources& r = d.draws[k];
                 VkDescriptorImageInfo tex{sampler, res.view(r.texture),
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                auto height = r.images.find("height");
-                VkDescriptorImageInfo heightMap{
-                    sampler, res.view(height != r.images.end() ? height->second : r.texture),
-                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                auto normal = r.images.find("normal_map");
-                VkDescriptorImageInfo normalMap{
-                    sampler, res.view(normal != r.images.end() ? normal->second : r.texture),
-                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkDescriptorImageInfo heightMap{sampler, res.view(imageOrTexture(r, "height")),
+                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkDescriptorImageInfo normalMap{sampler,
+                                                res.view(imageOrTexture(r, "normal_map")),
+                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(1, &tex),
                                                  imageWrite(2, &heightMap),
                                                  imageWrite(3, &normalMap)};
