@@ -121,8 +121,8 @@ int main(int argc, char** argv) {
         with(noShadow, {"material.displacement_path=vertex", "material.vertex_grid=2048"}),
         2.0 * 2048 * 2048};
     tess.push_back(std::move(reference));
-    // The baselines: uniform level 64 on the adaptive cases' own 16 x 16 patches (2.1 M
-    // triangles before culling), and on 4 x 4 patches (131 k), the earlier baseline.
+    // The baselines: uniform level 64 on the adaptive cases' own 16 x 16 patches (2.0 M
+    // triangles before culling), and on 4 x 4 patches (127 k), the earlier baseline.
     const std::string four = "material.tess_patches=4";
     const std::string noCull = "material.displacement_cull=false";
     tess.push_back(
