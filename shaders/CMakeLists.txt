@@ -48,4 +48,9 @@ texel_shader_variants(normal/derive.comp.glsl  image "IMAGE=1"  function "IMAGE=
 texel_shader_variants(displacement/displace.tese.glsl  plain ""  capture "CAPTURE=1")
 texel_shader_variants(displacement/displace.vert.glsl  plain ""  capture "CAPTURE=1")
 
+# Decal patterns: the built-in functions, or an image pattern (its sampler binding).
+texel_shader_variants(decal/polygon.frag.glsl    function "IMAGE=0"  image "IMAGE=1")
+texel_shader_variants(decal/projected.frag.glsl  function "IMAGE=0"  image "IMAGE=1")
+texel_shader_variants(pattern/pattern.frag.glsl  function "IMAGE=0"  image "IMAGE=1")
+
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

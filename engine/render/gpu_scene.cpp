@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/load_image.h"
+#include "engine/io/load_pattern.h"
 #include "engine/mesh/obj_loader.h"
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
@@ -38,6 +39,8 @@ ImageData loadParamImage(const Context& ctx, const ParamImage& image) {
     options.colorSpace = ColorSpace::Linear;
     options.fileIsSRGB = false;
     options.maxDimension = ctx.features().maxImageDimension2D;
+    if (image.kind == MapKind::Pattern)
+        return patternTexture(loadPatternImage(image.path, options.maxDimension));
     if (image.kind == MapKind::Height) {
         options.type = PixelType::F32; // 16-bit height maps keep their precision
         options.channels = 1;          // a colour file's red channel
@@ -147,11 +150,20 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
                                                    textures_[texName]);
         std::map<std::string, const Image*> images;
         for (const ParamImage& p : instance.material.params.images()) {
-            const std::string key =
-                (p.kind == MapKind::Height ? "height:" : "normal:") + p.path.string();
+            const std::string key = (p.kind == MapKind::Height   ? "height:"
+                                     : p.kind == MapKind::Normal ? "normal:"
+                                                                 : "pattern:") +
+                                    p.path.string();
             if (!paramImages_.count(key)) {
+                ImageData data;
+                try {
+                    data = loadParamImage(ctx, p);
+                } catch (const InputError& e) { // one line naming the key as well as the file
+                    throw InputError("'mesh." + std::to_string(&instance - scene_.meshes.data()) +
+                                     ".material." + p.param + "': " + e.what());
+                }
                 const ImageHandle h =
-                    uploadSampledImage(allocator, uploader, graph, mips, loadParamImage(ctx, p),
+                    uploadSampledImage(allocator, uploader, graph, mips, data,
                                        p.path.filename().string(), paramImages_[key]);
                 uploadedParams[paramImages_.at(key).get()] = h;
             }

@@ -78,7 +78,7 @@ const std::vector<std::string>& decalKindNames() {
 }
 
 const std::vector<std::string>& decalOutlineNames() {
-    static const std::vector<std::string> names{"quad", "hull"};
+    static const std::vector<std::string> names{"quad", "hull", "traced"};
     return names;
 }
 

@@ -97,13 +97,16 @@ struct MeshInstance {
 // "[[decal]]"): a pattern in the decal's own square coordinates (s, t) in [0, 1]^2, placed on
 // the target mesh at a centre with a size and a rotation about the surface normal there.
 //   Polygon: the lecture's detail polygons ("表面细节多边形"): polygons built from the pattern's
-//            alpha (its quad or the convex outline of its alpha), cut out of the target's
-//            triangles by projection along the normal, drawn with slope-scaled depth bias.
+//            alpha (its quad, the convex hull of its alpha or the outline traced from it), cut
+//            out of the target's triangles by projection along the normal, drawn with
+//            slope-scaled depth bias.
 //   Projected: a box projected onto the depth buffer (a screen-space decal).
 struct Decal {
     enum class Kind { Polygon, Projected } kind = Kind::Polygon;
-    enum class Outline { Quad, Hull } outline = Outline::Hull; // Polygon only
-    uint32_t mesh = 0;                                         // index into Scene::meshes
+    enum class Outline { Quad, Hull, Traced } outline = Outline::Hull; // Polygon only
+    float outlineThreshold = 1.0f / 512; // Traced: the outline of alpha > this, in [0, 1)
+    float outlineTolerance = 0.5f;       // Traced: simplified within this many texels, >= 0
+    uint32_t mesh = 0;                   // index into Scene::meshes
     // The centre: a uv of the target mesh, or (hasPosition) the mesh point closest to a world
     // position.
     glm::vec2 uv{0.5f, 0.5f};
@@ -112,7 +115,8 @@ struct Decal {
     glm::vec2 size{0.5f, 0.5f};   // world units along s and t, > 0
     float depth = 0;              // world units along the normal, > 0; 0 = max(size) / 2
     float rotate = 0;             // degrees, counter-clockwise about the normal from the mesh's u
-    std::string pattern = "dome"; // decalPatternNames()
+    std::string pattern = "dome"; // decalPatternNames(), or an image file (then patternImage)
+    std::filesystem::path patternImage; // absolute; empty for a built-in pattern
     glm::vec3 color{0.8f, 0.2f, 0.1f};
     float opacity = 1; // in [0, 1], multiplies the pattern's alpha
 };

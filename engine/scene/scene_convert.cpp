@@ -1,5 +1,6 @@
 #include "engine/scene/scene_convert.h"
 
+#include "engine/scene/technique_params.h"
 #include "engine/scene/toml_reader.h"
 
 #include <glm/geometric.hpp>
@@ -199,7 +200,7 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
 }
 
 // After the meshes: `mesh` must name one of them.
-Decal readDecal(const TableReader& r, size_t meshCount) {
+Decal readDecal(const TableReader& r, size_t meshCount, const std::filesystem::path& baseDir) {
     Decal d;
     readEnum(r, "kind", decalKindNames(), d.kind);
     readEnum(r, "outline", decalOutlineNames(), d.outline);
@@ -218,9 +219,24 @@ Decal readDecal(const TableReader& r, size_t meshCount) {
         r.fail("depth", "must be greater than 0, got " + formatNumber(d.depth));
     if (d.depth == 0) d.depth = 0.5f * std::max(d.size.x, d.size.y);
     r.number("rotate", d.rotate);
-    if (r.string("pattern", d.pattern) && !oneOf(d.pattern, decalPatternNames()))
-        r.fail("pattern",
-               "must be one of " + joinNames(decalPatternNames()) + "; got '" + d.pattern + "'");
+    if (r.string("pattern", d.pattern) && !oneOf(d.pattern, decalPatternNames())) {
+        // An image file (engine/io/load_pattern.h); whether it decodes is passes/decal's to say.
+        const std::string expected =
+            "must be one of " + joinNames(decalPatternNames()) + " or an image file";
+        if (d.pattern.empty()) r.fail("pattern", expected + ", got ''");
+        d.patternImage = resolve(baseDir, d.pattern);
+        const std::string bad = imageFileProblem(d.patternImage);
+        if (!bad.empty())
+            r.fail("pattern", expected + ": '" + d.patternImage.string() + "': " + bad);
+        d.pattern = d.patternImage.string();
+    }
+    if (r.number("outline_threshold", d.outlineThreshold) &&
+        !(d.outlineThreshold >= 0 && d.outlineThreshold < 1))
+        r.fail("outline_threshold", "must be in [0, 1), got " + formatNumber(d.outlineThreshold));
+    if (r.number("outline_tolerance", d.outlineTolerance) &&
+        !(d.outlineTolerance >= 0 && d.outlineTolerance <= 64))
+        r.fail("outline_tolerance",
+               "must be between 0 and 64 texels, got " + formatNumber(d.outlineTolerance));
     if (r.vec3("color", d.color) && !allAtLeast(d.color, 0))
         r.fail("color", "components must be >= 0");
     if (r.number("opacity", d.opacity) && !(d.opacity >= 0 && d.opacity <= 1))
@@ -279,9 +295,10 @@ Scene convertScene(const toml::table& root, const std::string& label,
         for (size_t i = 0; i < decals->size(); ++i) {
             TableReader dr(*decals->get(i)->as_table(), "decal." + std::to_string(i),
                            {"kind", "mesh", "uv", "position", "size", "depth", "rotate", "pattern",
-                            "color", "opacity", "outline"},
+                            "color", "opacity", "outline", "outline_threshold",
+                            "outline_tolerance"},
                            label);
-            scene.decals.push_back(readDecal(dr, scene.meshes.size()));
+            scene.decals.push_back(readDecal(dr, scene.meshes.size(), baseDir));
         }
     }
     if (const toml::table* t = r.table("output"))

@@ -62,8 +62,9 @@ bool isChoice(const ParamDecl& d, const std::string& s) {
     return std::find(d.choices.begin(), d.choices.end(), s) != d.choices.end();
 }
 
-// What is wrong with the image file `path` names, or empty.
-std::string imageProblem(const std::filesystem::path& path) {
+} // namespace
+
+std::string imageFileProblem(const std::filesystem::path& path) {
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
     if (!std::filesystem::exists(status)) return "no such file";
@@ -73,9 +74,11 @@ std::string imageProblem(const std::filesystem::path& path) {
     return {};
 }
 
+namespace {
+
 std::string imageAlternatives(const ParamDecl& d) {
-    return d.choices.empty() ? "an image file" : "one of " + joinNames(d.choices) +
-                                                     " or an image file";
+    return d.choices.empty() ? "an image file"
+                             : "one of " + joinNames(d.choices) + " or an image file";
 }
 
 } // namespace
@@ -125,11 +128,10 @@ void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::stri
         if (d->type == ParamType::Image && !isChoice(*d, std::get<std::string>(value))) {
             std::filesystem::path path = std::get<std::string>(value);
             if (path.empty())
-                throw InputError(where + key + " must be " + imageAlternatives(*d) +
-                                 ", got ''");
+                throw InputError(where + key + " must be " + imageAlternatives(*d) + ", got ''");
             if (path.is_relative()) path = baseDir / path;
             path = path.lexically_normal();
-            const std::string bad = imageProblem(path);
+            const std::string bad = imageFileProblem(path);
             if (!bad.empty())
                 throw InputError(where + key + " must be " + imageAlternatives(*d) + ": '" +
                                  path.string() + "': " + bad);

@@ -24,6 +24,9 @@ enum class ParamType { Bool, Int, Float, Choice, Image };
 enum class MapKind {
     Height, // gray, one channel, float32: the file's value / max (black 0, white 1)
     Normal, // RGB (A ignored), 8-bit UNORM: a tangent-space normal n * 0.5 + 0.5
+    // RGBA, 8-bit sRGB RGB with linear alpha: a surface-detail pattern, alpha its coverage
+    // (engine/io/load_pattern.h says how a file without alpha gives one)
+    Pattern,
 };
 
 using ParamValue = std::variant<bool, double, std::string>;
@@ -40,6 +43,11 @@ struct ParamDecl {
 
 // "float in [0, 1], default 0.5" / "one of world, object; default world".
 std::string describeParam(const ParamDecl& decl);
+
+// What is wrong with the image file `path` names (missing, not a regular file, not an image
+// extension), or empty; whether it decodes is the loader's to report. The [[decal]] reader
+// checks its `pattern` files with it too.
+std::string imageFileProblem(const std::filesystem::path& path);
 
 // An Image parameter whose value is a file (not a built-in choice), after check().
 struct ParamImage {

@@ -4,6 +4,7 @@
 #include "engine/mesh/obj_loader.h"
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
+#include "passes/decal/polygon_triangulate.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -200,35 +201,81 @@ DecalFrame placeDecal(const Decal& decal, const Mesh& mesh, const glm::mat4& mod
     return f;
 }
 
-std::vector<glm::vec2> decalOutline(const Decal& decal) {
-    constexpr int kCells = 64, kSamples = 4; // samples per cell side, corners included
-    std::vector<glm::vec2> corners;
-    glm::vec2 lo{1.0f}, hi{0.0f};
-    for (int y = 0; y < kCells; ++y)
-        for (int x = 0; x < kCells; ++x) {
-            bool covered = false;
-            for (int j = 0; j <= kSamples && !covered; ++j)
-                for (int i = 0; i <= kSamples && !covered; ++i) {
-                    const glm::vec2 st =
-                        (glm::vec2(x, y) + glm::vec2(i, j) / float(kSamples)) / float(kCells);
-                    covered = decalPatternAlpha(decal.pattern, st) > 1.0f / 512.0f;
-                }
-            if (!covered) continue;
-            const glm::vec2 c0 = glm::vec2(x, y) / float(kCells);
-            const glm::vec2 c1 = glm::vec2(x + 1, y + 1) / float(kCells);
-            lo = glm::min(lo, c0), hi = glm::max(hi, c1);
-            for (glm::vec2 c : {c0, glm::vec2(c1.x, c0.y), c1, glm::vec2(c0.x, c1.y)})
-                corners.push_back(c);
-        }
-    if (corners.empty()) return {};
-    if (decal.outline == Decal::Outline::Quad) return {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
-    return convexHull(std::move(corners));
+AlphaGrid patternAlpha(const Decal& decal, const ImageData* image) {
+    AlphaGrid g;
+    if (image) {
+        g.width = image->width, g.height = image->height;
+        g.values.resize(size_t(g.width) * g.height);
+        const float* v = image->data<float>();
+        for (size_t p = 0; p < g.values.size(); ++p)
+            g.values[p] = v[4 * p + 3];
+        return g;
+    }
+    g.width = g.height = kFunctionPatternTexels;
+    g.values.resize(size_t(g.width) * g.height);
+    for (uint32_t y = 0; y < g.height; ++y)
+        for (uint32_t x = 0; x < g.width; ++x)
+            g.values[size_t(y) * g.width + x] = decalPatternAlpha(
+                decal.pattern, (glm::vec2(x, y) + 0.5f) / float(kFunctionPatternTexels));
+    return g;
 }
 
-std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<glm::vec2>& outline,
+std::vector<ConvexPiece> decalOutline(const Decal& decal, const AlphaGrid& alpha) {
+    if (decal.outline == Decal::Outline::Traced) {
+        const std::vector<Loop> loops =
+            simplifyOutline(traceOutline(alpha, decal.outlineThreshold), decal.outlineTolerance,
+                            alpha.width, alpha.height);
+        std::vector<ConvexPiece> pieces;
+        for (const Triangle2& t : triangulateRegion(loops))
+            pieces.push_back({t[0], t[1], t[2]});
+        return pieces;
+    }
+    constexpr float kCutoff = 1.0f / 512.0f;
+    std::vector<glm::vec2> corners;
+    glm::vec2 lo{1.0f}, hi{0.0f};
+    auto cover = [&](glm::vec2 c0, glm::vec2 c1) {
+        c0 = glm::clamp(c0, 0.0f, 1.0f), c1 = glm::clamp(c1, 0.0f, 1.0f);
+        lo = glm::min(lo, c0), hi = glm::max(hi, c1);
+        for (glm::vec2 c : {c0, glm::vec2(c1.x, c0.y), c1, glm::vec2(c0.x, c1.y)})
+            corners.push_back(c);
+    };
+    if (!decal.patternImage.empty()) {
+        const glm::vec2 texel(1.0f / float(alpha.width), 1.0f / float(alpha.height));
+        for (uint32_t y = 0; y < alpha.height; ++y)
+            for (uint32_t x = 0; x < alpha.width; ++x)
+                if (alpha.at(x, y) > kCutoff)
+                    cover((glm::vec2(x, y) - 0.5f) * texel, (glm::vec2(x, y) + 1.5f) * texel);
+    } else {
+        constexpr int kCells = 64, kSamples = 4; // samples per cell side, corners included
+        for (int y = 0; y < kCells; ++y)
+            for (int x = 0; x < kCells; ++x) {
+                bool covered = false;
+                for (int j = 0; j <= kSamples && !covered; ++j)
+                    for (int i = 0; i <= kSamples && !covered; ++i) {
+                        const glm::vec2 st =
+                            (glm::vec2(x, y) + glm::vec2(i, j) / float(kSamples)) / float(kCells);
+                        covered = decalPatternAlpha(decal.pattern, st) > kCutoff;
+                    }
+                if (covered)
+                    cover(glm::vec2(x, y) / float(kCells), glm::vec2(x + 1, y + 1) / float(kCells));
+            }
+    }
+    if (corners.empty()) return {};
+    if (decal.outline == Decal::Outline::Quad) return {{lo, {hi.x, lo.y}, hi, {lo.x, hi.y}}};
+    return {convexHull(std::move(corners))};
+}
+
+std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<ConvexPiece>& pieces,
                                    const Mesh& mesh, const glm::mat4& model) {
     std::vector<Vertex> out;
-    if (outline.size() < 3) return out;
+    // Each piece's bounds, to skip the pieces a triangle cannot reach.
+    std::vector<std::pair<glm::vec2, glm::vec2>> bounds;
+    for (const ConvexPiece& piece : pieces) {
+        glm::vec2 lo(INFINITY), hi(-INFINITY);
+        for (glm::vec2 p : piece)
+            lo = glm::min(lo, p), hi = glm::max(hi, p);
+        bounds.push_back({lo, hi});
+    }
     const float half = 0.5f * frame.depth;
     for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         const std::array<const Vertex*, 3> v = {&mesh.vertices[mesh.indices[i]],
@@ -244,11 +291,15 @@ std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<gl
                                         {frame.local(w[2]), {0, 0, 1}}};
         poly = clip(poly, [&](glm::vec3 l) { return l.z + half; });
         poly = clip(poly, [&](glm::vec3 l) { return half - l.z; });
-        for (size_t e = 0; e < outline.size() && poly.size() >= 3; ++e) {
-            const glm::vec2 a = outline[e], b = outline[(e + 1) % outline.size()];
-            poly = clip(poly, [&](glm::vec3 l) { return cross2(b - a, glm::vec2(l) - a); });
-        }
+        // The pattern's square: traced pieces may reach past it by rounding.
+        poly = clip(poly, [](glm::vec3 l) { return l.x; });
+        poly = clip(poly, [](glm::vec3 l) { return 1 - l.x; });
+        poly = clip(poly, [](glm::vec3 l) { return l.y; });
+        poly = clip(poly, [](glm::vec3 l) { return 1 - l.y; });
         if (poly.size() < 3) continue;
+        glm::vec2 lo(INFINITY), hi(-INFINITY);
+        for (const ClipVertex& c : poly)
+            lo = glm::min(lo, glm::vec2(c.local)), hi = glm::max(hi, glm::vec2(c.local));
         auto vertex = [&](const ClipVertex& c) {
             Vertex r;
             r.position = glm::vec3(0.0f);
@@ -265,10 +316,27 @@ std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<gl
             r.uv = glm::vec2(c.local);
             return r;
         };
-        for (size_t k = 1; k + 1 < poly.size(); ++k) {
-            out.push_back(vertex(poly[0]));
-            out.push_back(vertex(poly[k]));
-            out.push_back(vertex(poly[k + 1]));
+        for (size_t p = 0; p < pieces.size(); ++p) {
+            if (bounds[p].first.x > hi.x || bounds[p].second.x < lo.x || bounds[p].first.y > hi.y ||
+                bounds[p].second.y < lo.y)
+                continue;
+            std::vector<ClipVertex> cut = poly;
+            const ConvexPiece& piece = pieces[p];
+            for (size_t e = 0; e < piece.size() && cut.size() >= 3; ++e) {
+                // An edge two pieces share is evaluated from the same end in both (the sign
+                // flipped), so both cut the triangle at the same points, to the last bit.
+                glm::vec2 a = piece[e], b = piece[(e + 1) % piece.size()];
+                const bool swap = b.x < a.x || (b.x == a.x && b.y < a.y);
+                if (swap) std::swap(a, b);
+                const float sign = swap ? -1.0f : 1.0f;
+                cut =
+                    clip(cut, [&](glm::vec3 l) { return sign * cross2(b - a, glm::vec2(l) - a); });
+            }
+            for (size_t k = 1; k + 1 < cut.size(); ++k) {
+                out.push_back(vertex(cut[0]));
+                out.push_back(vertex(cut[k]));
+                out.push_back(vertex(cut[k + 1]));
+            }
         }
     }
     return out;

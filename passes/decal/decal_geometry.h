@@ -11,8 +11,10 @@
 //   s = (p - C).T / size.x + 1/2,   t = (p - C).B / size.y + 1/2,   d = (p - C).N
 // -- an orthographic projection along N, so (s, t) on a flat target is an undistorted copy of
 // the pattern, and an image's row 0 (t = 0) lies towards -v as on a texture-mapped mesh.
+#include "engine/core/image_data.h"
 #include "engine/mesh/mesh.h"
 #include "engine/scene/scene.h"
+#include "passes/decal/outline_trace.h"
 
 #include <glm/glm.hpp>
 
@@ -46,16 +48,35 @@ Mesh meshOf(const MeshInstance& instance);
 DecalFrame placeDecal(const Decal& decal, const Mesh& mesh, const glm::mat4& model,
                       const std::string& key);
 
-// The detail polygon's outline in (s, t), counter-clockwise: the bounding quad of the pattern's
-// alpha > 0 (Outline::Quad) or the convex hull of the alpha > 0 cells of a 64 x 64 grid over
-// [0, 1]^2 (Outline::Hull), which cuts away only alpha below 1/512.
-std::vector<glm::vec2> decalOutline(const Decal& decal);
+// Texels per side of the grid a built-in pattern is sampled on for a traced outline (its
+// outline_tolerance is in these texels).
+inline constexpr uint32_t kFunctionPatternTexels = 256;
 
-// The detail polygons: the target's triangles facing N (N.face > 0) clipped to the outline (in
-// (s, t)) and to the slab |d| <= depth / 2, as a triangle list of object-space vertices (the
-// target's own model matrix draws them), each interpolated from its triangle's vertices with the
-// same weights (position, normal, tangent), its uv the decal's (s, t).
-std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<glm::vec2>& outline,
+// The alpha a traced outline follows: an image pattern's alpha channel (`image`, linear RGBA
+// from loadPatternImage), or a built-in pattern at the texel centres of a
+// kFunctionPatternTexels grid.
+AlphaGrid patternAlpha(const Decal& decal, const ImageData* image);
+
+// A convex polygon in (s, t), counter-clockwise.
+using ConvexPiece = std::vector<glm::vec2>;
+
+// The detail polygon's region in (s, t) as convex pieces that do not overlap:
+//   Outline::Quad: one, the bounding square of the pattern's alpha > 1/512;
+//   Outline::Hull: one, the convex hull of that region;
+//   Outline::Traced: the triangles of the outline traced at alpha > outline_threshold and
+//     simplified within outline_tolerance texels (outline_trace.h), concave, in pieces, with
+//     holes (polygon_triangulate.h).
+// For a built-in pattern, Quad and Hull take the cells of a 64 x 64 grid over [0, 1]^2 where
+// any of 5 x 5 samples has alpha > 1/512; for an image, its texels with alpha > 1/512, each
+// grown by half a texel (the reach of bilinear filtering).
+std::vector<ConvexPiece> decalOutline(const Decal& decal, const AlphaGrid& alpha);
+
+// The detail polygons: the target's triangles facing N (N.face > 0) clipped to the slab
+// |d| <= depth / 2, to the square [0, 1]^2 and to each piece (in (s, t)), as a triangle list of
+// object-space vertices (the target's own model matrix draws them), each interpolated from its
+// triangle's vertices with the same weights (position, normal, tangent), its uv the decal's
+// (s, t).
+std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<ConvexPiece>& pieces,
                                    const Mesh& mesh, const glm::mat4& model);
 
 } // namespace texel

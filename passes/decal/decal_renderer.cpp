@@ -1,11 +1,15 @@
 #include "passes/decal/decal_renderer.h"
 
 #include "engine/core/error.h"
+#include "engine/io/load_pattern.h"
+#include "engine/render/upload.h"
 #include "passes/decal/decal_geometry.h"
 #include "passes/frame/surface_pass.h"
-#include "shaders/decal/polygon.frag.h"
-#include "shaders/decal/projected.frag.h"
+#include "shaders/decal/polygon_function.frag.h"
+#include "shaders/decal/polygon_image.frag.h"
 #include "shaders/decal/projected.vert.h"
+#include "shaders/decal/projected_function.frag.h"
+#include "shaders/decal/projected_image.frag.h"
 #include "shaders/forward/mesh.vert.h"
 
 #include <algorithm>
@@ -13,10 +17,11 @@
 namespace texel {
 namespace {
 
-// TEXEL_DECAL_* of shaders/decal/patterns.inc: the index in decalPatternNames().
-int32_t patternConstant(const std::string& pattern) {
+// TEXEL_DECAL_* of shaders/decal/patterns.inc: the index in decalPatternNames(); an image
+// pattern is one past them (its own shader variant).
+int32_t patternConstant(const Decal& d) {
     const auto& names = decalPatternNames();
-    return int32_t(std::find(names.begin(), names.end(), pattern) - names.begin());
+    return int32_t(std::find(names.begin(), names.end(), d.pattern) - names.begin());
 }
 
 // Box -> world for the unit box of DecalFrame::worldToBox.
@@ -45,30 +50,47 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
     nearest.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
     nearest.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     depthSampler_ = samplers.get(nearest);
+    // The pattern images as the outline tracer reads them: bilinear, clamped to the edge.
+    SamplerDesc pattern;
+    pattern.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    patternSampler_ = samplers.get(pattern);
+    loadPatternImages(ctx, allocator, s);
 
     // One pipeline per (form, pattern) the decals use.
     std::map<std::pair<Decal::Kind, int32_t>, const Pipeline*> made;
     auto pipelineFor = [&](const Decal& d) {
-        const std::pair key{d.kind, patternConstant(d.pattern)};
+        const bool image = !d.patternImage.empty();
+        const std::pair key{d.kind, patternConstant(d)};
         if (auto it = made.find(key); it != made.end()) return it->second;
+        const std::string name = image ? "image" : d.pattern;
+        const VkShaderStageFlagBits fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
         GraphicsPipelineDesc desc;
         if (d.kind == Decal::Kind::Polygon) {
             desc = surfacePipelineDesc(
-                "detail polygons " + d.pattern,
+                "detail polygons " + name,
                 {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                 {spirvOf(spv_decal_polygon_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-                {}, sizeof(DrawConstants), variant);
+                 {image ? spirvOf(spv_decal_polygon_image_frag)
+                        : spirvOf(spv_decal_polygon_function_frag),
+                  fragment}},
+                image
+                    ? std::vector<DescriptorBinding>{{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                                      fragment}}
+                    : std::vector<DescriptorBinding>{},
+                sizeof(DrawConstants), variant);
             desc.depthWrite = options.writeDepth;
             desc.depthBias = options.polygonBias;
             desc.alphaBlend = true;
         } else {
-            desc.name = "projected decal " + d.pattern;
+            desc.name = "projected decal " + name;
             desc.shaders = {{spirvOf(spv_decal_projected_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                            {spirvOf(spv_decal_projected_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
-            desc.bindings = {
-                {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                 VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+                            {image ? spirvOf(spv_decal_projected_image_frag)
+                                   : spirvOf(spv_decal_projected_function_frag),
+                             fragment}};
+            desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                              VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+                             {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment}};
+            if (image)
+                desc.bindings.push_back({2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment});
             desc.pushConstantBytes = sizeof(DrawConstants);
             desc.colorFormats = {kHdrFormat};
             // The box's far faces: one fragment per pixel, also with the camera inside the box.
@@ -97,16 +119,19 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
         const DecalFrame frame = placeDecal(d, mesh, model, key);
         DrawConstants constants = scene.draws().at(d.mesh).constants;
         constants.color = glm::vec4(d.color, d.opacity);
+        const PatternImage* image =
+            d.patternImage.empty() ? nullptr : &patternImages_.at(d.patternImage.string());
         if (d.kind == Decal::Kind::Polygon) {
+            const AlphaGrid alpha = patternAlpha(d, image ? &image->pattern : nullptr);
             const std::vector<Vertex> polygons =
-                detailPolygons(frame, decalOutline(d), mesh, model);
+                detailPolygons(frame, decalOutline(d, alpha), mesh, model);
             if (polygons.empty()) continue; // the outline misses the mesh: nothing to draw
-            polygons_.push_back(
-                {pipelineFor(d), constants, uint32_t(vertices.size()), uint32_t(polygons.size())});
+            polygons_.push_back({pipelineFor(d), constants, uint32_t(vertices.size()),
+                                 uint32_t(polygons.size()), image ? image->gpu.get() : nullptr});
             vertices.insert(vertices.end(), polygons.begin(), polygons.end());
         } else {
             constants.model = boxToWorld(frame);
-            projected_.push_back({pipelineFor(d), constants});
+            projected_.push_back({pipelineFor(d), constants, image ? image->gpu.get() : nullptr});
         }
     }
     polygonVertexCount_ = uint32_t(vertices.size());
@@ -119,15 +144,54 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
     }
 }
 
-void DecalRenderer::record(RenderGraph& graph, FrameResources& frame) const {
-    if (!polygons_.empty()) recordPolygons(graph, frame);
-    if (!projected_.empty()) recordProjected(graph, frame);
+void DecalRenderer::loadPatternImages(Context& ctx, Allocator& allocator, const Scene& s) {
+    RenderGraph graph;
+    Uploader uploader(allocator);
+    for (size_t i = 0; i < s.decals.size(); ++i) {
+        const Decal& d = s.decals[i];
+        if (d.patternImage.empty() || patternImages_.count(d.patternImage.string())) continue;
+        PatternImage image;
+        try {
+            image.pattern = loadPatternImage(d.patternImage, ctx.features().maxImageDimension2D);
+        } catch (const InputError& e) {
+            throw InputError("'decal." + std::to_string(i) + ".pattern': " + e.what());
+        }
+        const ImageData texels = patternTexture(image.pattern);
+        ImageDesc desc;
+        desc.format = vkFormatFor(texels);
+        desc.width = texels.width;
+        desc.height = texels.height;
+        desc.mipLevels = 0; // full chain, blitted (sRGB blits filter in linear light)
+        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                     VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        image.gpu = std::make_unique<Image>(allocator, desc,
+                                            "decal pattern " + d.patternImage.filename().string());
+        uploader.uploadImage(graph, *image.gpu, texels);
+        patternImages_.emplace(d.patternImage.string(), std::move(image));
+    }
+    if (!patternImages_.empty()) graph.run(ctx, allocator, {});
 }
 
-void DecalRenderer::recordPolygons(RenderGraph& graph, FrameResources& frame) const {
+std::map<const Image*, ImageHandle> DecalRenderer::importPatterns(RenderGraph& graph) const {
+    std::map<const Image*, ImageHandle> out;
+    for (const auto& [path, image] : patternImages_)
+        out[image.gpu.get()] = graph.importImage(image.gpu->name(), external(*image.gpu),
+                                                 ImageState::after(Access::SampledFragment));
+    return out;
+}
+
+void DecalRenderer::record(RenderGraph& graph, FrameResources& frame) const {
+    const std::map<const Image*, ImageHandle> patterns = importPatterns(graph);
+    if (!polygons_.empty()) recordPolygons(graph, frame, patterns);
+    if (!projected_.empty()) recordProjected(graph, frame, patterns);
+}
+
+void DecalRenderer::recordPolygons(RenderGraph& graph, FrameResources& frame,
+                                   const std::map<const Image*, ImageHandle>& patterns) const {
     struct Data {
         SurfaceTargets targets;
         BufferHandle vertices;
+        std::vector<ImageHandle> patterns; // per draw; invalid for a built-in pattern
     };
     const BufferHandle vertices =
         graph.importBuffer(vertices_.name(), vertices_.handle(), vertices_.size());
@@ -143,16 +207,28 @@ void DecalRenderer::recordPolygons(RenderGraph& graph, FrameResources& frame) co
             t.shadowMaps = b.read(frame.shadowMaps, Access::SampledFragment);
             t.shadowSampler = frame.shadowSampler;
             out.vertices = b.read(vertices, Access::VertexBuffer);
+            std::map<const Image*, ImageHandle> read;
+            for (const PolygonDraw& p : polygons_) {
+                if (p.pattern && !read.count(p.pattern))
+                    read[p.pattern] = b.read(patterns.at(p.pattern), Access::SampledFragment);
+                out.patterns.push_back(p.pattern ? read.at(p.pattern) : ImageHandle{});
+            }
         },
         [this](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             const SurfaceDescriptors frameSet(res, d.targets);
-            VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), frameSet.shadowMapsWrite()};
             VkBuffer vb = res.buffer(d.vertices);
             VkDeviceSize offset = 0;
             vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-            for (const PolygonDraw& p : polygons_) {
+            for (size_t k = 0; k < polygons_.size(); ++k) {
+                const PolygonDraw& p = polygons_[k];
+                const bool image = d.patterns[k].valid();
+                const VkDescriptorImageInfo map{patternSampler_,
+                                                image ? res.view(d.patterns[k]) : VK_NULL_HANDLE,
+                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(),
+                                                 frameSet.shadowMapsWrite(), imageWrite(1, &map)};
                 p.pipeline->bind(cmd);
-                p.pipeline->push(cmd, writes);
+                p.pipeline->push(cmd, std::span(writes, image ? 3 : 2));
                 p.pipeline->pushConstants(cmd, p.constants);
                 vkCmdDraw(cmd, p.vertexCount, 1, p.firstVertex, 0);
             }
@@ -160,10 +236,12 @@ void DecalRenderer::recordPolygons(RenderGraph& graph, FrameResources& frame) co
     data.targets.storeInto(frame);
 }
 
-void DecalRenderer::recordProjected(RenderGraph& graph, FrameResources& frame) const {
+void DecalRenderer::recordProjected(RenderGraph& graph, FrameResources& frame,
+                                    const std::map<const Image*, ImageHandle>& patterns) const {
     struct Data {
         ImageHandle color, depth;
         BufferHandle uniforms;
+        std::vector<ImageHandle> patterns; // per draw; invalid for a built-in pattern
     };
     const Data& data = graph.addPass<Data>(
         "projected decals", PassKind::Graphics,
@@ -171,15 +249,27 @@ void DecalRenderer::recordProjected(RenderGraph& graph, FrameResources& frame) c
             out.color = b.colorAttachment(frame.hdr, frame.colorLoad());
             out.depth = b.sample(frame.depth, VK_SHADER_STAGE_FRAGMENT_BIT);
             out.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
+            std::map<const Image*, ImageHandle> read;
+            for (const ProjectedDraw& p : projected_) {
+                if (p.pattern && !read.count(p.pattern))
+                    read[p.pattern] = b.read(patterns.at(p.pattern), Access::SampledFragment);
+                out.patterns.push_back(p.pattern ? read.at(p.pattern) : ImageHandle{});
+            }
         },
         [this](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             const VkDescriptorBufferInfo uniforms{res.buffer(d.uniforms), 0, sizeof(FrameUniforms)};
             const VkDescriptorImageInfo depth{depthSampler_, res.view(d.depth),
                                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-            VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(1, &depth)};
-            for (const ProjectedDraw& p : projected_) {
+            for (size_t k = 0; k < projected_.size(); ++k) {
+                const ProjectedDraw& p = projected_[k];
+                const bool image = d.patterns[k].valid();
+                const VkDescriptorImageInfo map{patternSampler_,
+                                                image ? res.view(d.patterns[k]) : VK_NULL_HANDLE,
+                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(1, &depth),
+                                                 imageWrite(2, &map)};
                 p.pipeline->bind(cmd);
-                p.pipeline->push(cmd, writes);
+                p.pipeline->push(cmd, std::span(writes, image ? 3 : 2));
                 p.pipeline->pushConstants(cmd, p.constants);
                 vkCmdDraw(cmd, 36, 1, 0, 0);
             }

@@ -10,11 +10,13 @@
 //     (the graph orders the passes and makes the barrier from their declared accesses),
 //     reconstructs each pixel's world point, and tints the pixels whose point is inside.
 // Every pipeline (one per pattern and form) is made by the constructor, before the first frame.
+#include "engine/core/image_data.h"
 #include "engine/memory/allocator.h"
 #include "engine/render/frame_data.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/render/pipeline.h"
 #include "engine/resources/buffer.h"
+#include "engine/resources/image.h"
 #include "engine/resources/sampler_cache.h"
 #include "passes/frame/frame_resources.h"
 
@@ -60,13 +62,27 @@ class DecalRenderer {
         const Pipeline* pipeline;
         DrawConstants constants; // the target's, colour = the decal's (a = opacity)
         uint32_t firstVertex, vertexCount;
+        const Image* pattern; // an image pattern, or null for a built-in
     };
     struct ProjectedDraw {
         const Pipeline* pipeline;
         DrawConstants constants; // model = box -> world
+        const Image* pattern;
     };
-    void recordPolygons(RenderGraph& graph, FrameResources& frame) const;
-    void recordProjected(RenderGraph& graph, FrameResources& frame) const;
+    // An image pattern: as loaded (linear RGBA, which the outline is traced from) and on the
+    // GPU (R8G8B8A8_SRGB with a full mip chain).
+    struct PatternImage {
+        ImageData pattern;
+        std::unique_ptr<Image> gpu;
+    };
+    // Loads and uploads every decal's pattern image, once per file; InputError naming
+    // "decal.N.pattern" when one does not load.
+    void loadPatternImages(Context& ctx, Allocator& allocator, const Scene& scene);
+    std::map<const Image*, ImageHandle> importPatterns(RenderGraph& graph) const;
+    void recordPolygons(RenderGraph& graph, FrameResources& frame,
+                        const std::map<const Image*, ImageHandle>& patterns) const;
+    void recordProjected(RenderGraph& graph, FrameResources& frame,
+                         const std::map<const Image*, ImageHandle>& patterns) const;
 
     std::vector<std::unique_ptr<Pipeline>> pipelines_;
     std::vector<PolygonDraw> polygons_;
@@ -75,6 +91,8 @@ class DecalRenderer {
     uint32_t polygonVertexCount_ = 0;
     bool writeDepth_ = false;
     VkSampler depthSampler_ = VK_NULL_HANDLE;
+    VkSampler patternSampler_ = VK_NULL_HANDLE;
+    std::map<std::string, PatternImage> patternImages_; // by path
 };
 
 } // namespace texel

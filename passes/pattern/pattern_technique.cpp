@@ -4,15 +4,18 @@
 #include "passes/frame/mesh_draw.h"
 #include "passes/frame/surface_pass.h"
 #include "shaders/forward/mesh.vert.h"
-#include "shaders/pattern/pattern.frag.h"
+#include "shaders/pattern/pattern_function.frag.h"
+#include "shaders/pattern/pattern_image.frag.h"
 
 #include <algorithm>
 
 namespace texel {
 namespace {
 
-// TEXEL_DECAL_*: the index in decalPatternNames().
+// TEXEL_DECAL_*: the index in decalPatternNames(); past them (kImagePattern) an image.
+const int kImagePattern = int(decalPatternNames().size());
 int patternOf(const Material& m) {
+    if (m.params.isImage("pattern")) return kImagePattern;
     const std::string& p = m.params.choice("pattern");
     const auto& names = decalPatternNames();
     return int(std::find(names.begin(), names.end(), p) - names.begin());
@@ -23,22 +26,32 @@ int patternOf(const Material& m) {
 std::vector<ParamDecl> patternParams() {
     ParamDecl pattern;
     pattern.name = "pattern";
-    pattern.type = ParamType::Choice;
+    pattern.type = ParamType::Image;
+    pattern.mapKind = MapKind::Pattern;
     pattern.choices = decalPatternNames();
     pattern.defaultValue = std::string("dome");
-    pattern.doc = "the decal pattern tiled over uv_scale * uv (as [[decal]] pattern): white where "
-                  "its alpha is 0, the material colour where it is 1";
+    pattern.doc = "the decal pattern tiled over uv_scale * uv (as [[decal]] pattern, a built-in "
+                  "or an image): white where its alpha is 0, the material colour (times an image's "
+                  "RGB) where it is 1";
     return {pattern};
 }
 
-PatternTechnique::PatternTechnique(Context& ctx, SamplerCache&) : ctx_(ctx) {}
+// Image patterns tile: repeat addressing, trilinear.
+PatternTechnique::PatternTechnique(Context& ctx, SamplerCache& samplers)
+    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})) {}
 
 Pipeline PatternTechnique::createPipeline(int pattern, const FrameVariant& variant) const {
-    GraphicsPipelineDesc desc =
-        surfacePipelineDesc("pattern " + decalPatternNames()[pattern],
-                            {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                             {spirvOf(spv_pattern_pattern_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-                            {}, sizeof(DrawConstants), FrameVariant{.shadows = variant.shadows});
+    const bool image = pattern == kImagePattern;
+    GraphicsPipelineDesc desc = surfacePipelineDesc(
+        "pattern " + (image ? std::string("image") : decalPatternNames()[pattern]),
+        {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
+         {image ? spirvOf(spv_pattern_pattern_image_frag)
+                : spirvOf(spv_pattern_pattern_function_frag),
+          VK_SHADER_STAGE_FRAGMENT_BIT}},
+        image ? std::vector<DescriptorBinding>{{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                                VK_SHADER_STAGE_FRAGMENT_BIT}}
+              : std::vector<DescriptorBinding>{},
+        sizeof(DrawConstants), FrameVariant{.shadows = variant.shadows});
     desc.specialization.set(0, int32_t(pattern));
     return createGraphicsPipeline(ctx_, desc);
 }
@@ -71,18 +84,30 @@ void PatternTechnique::record(RenderGraph& graph, FrameResources& frame, const G
         [&](PassBuilder& b, Data& out) {
             out.targets = SurfaceTargets::declare(b, frame);
             for (uint32_t i : draws) {
-                readMesh(b, frame.scene.draws[i]);
-                out.draws.push_back(frame.scene.draws[i]);
+                const DrawResources& r = frame.scene.draws[i];
+                readMesh(b, r);
+                if (r.images.count("pattern"))
+                    b.read(r.images.at("pattern"), Access::SampledFragment);
+                out.draws.push_back(r);
             }
         },
-        [&scene, pipelines, indices = std::vector<uint32_t>(draws.begin(), draws.end())](
+        [&scene, pipelines, sampler = sampler_,
+         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
             const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             const SurfaceDescriptors frameSet(res, d.targets);
-            VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), frameSet.shadowMapsWrite()};
             for (size_t k = 0; k < indices.size(); ++k) {
                 const GpuDraw& draw = scene.draws()[indices[k]];
+                const auto image = d.draws[k].images.find("pattern");
+                VkDescriptorImageInfo map{sampler,
+                                          image != d.draws[k].images.end() ? res.view(image->second)
+                                                                           : VK_NULL_HANDLE,
+                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(),
+                                                 frameSet.shadowMapsWrite(), imageWrite(1, &map)};
                 pipelines[k]->bind(cmd);
-                pipelines[k]->push(cmd, writes);
+                // Built-in patterns' pipelines have no binding 1.
+                pipelines[k]->push(cmd,
+                                   std::span(writes, image != d.draws[k].images.end() ? 3 : 2));
                 pipelines[k]->pushConstants(cmd, draw.constants);
                 drawMesh(cmd, res, d.draws[k], draw);
             }

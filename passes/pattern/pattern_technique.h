@@ -1,5 +1,6 @@
 #pragma once
-// The pattern technique: a decal pattern (solid, dome, box; shaders/decal/patterns.inc)
+// The pattern technique: a decal pattern (solid, dome, box or an image;
+// shaders/decal/patterns.inc)
 // texture-mapped over the mesh's uv, tiled by uv_scale like the height fields. It is the
 // "texture mapping" of the lecture's three ways of simulating surface detail (detail polygons,
 // texture mapping, bump mapping) drawn side by side in the `detail-methods` scene, so the three
@@ -29,6 +30,7 @@ class PatternTechnique : public Technique {
     // A pipeline per (pattern, shadows).
     Pipeline createPipeline(int pattern, const FrameVariant& variant) const;
     Context& ctx_;
+    VkSampler sampler_;
     mutable PipelineVariants<std::pair<int, bool>> pipelines_;
 };
 

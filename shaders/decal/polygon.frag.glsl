@@ -1,8 +1,11 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Detail polygons (passes/decal): the pattern's alpha at the polygon's decal coordinates (its
-// uv), the decal colour lit like the surface it lies on (Blinn-Phong with shadows, the target's
-// interpolated normal), blended over it ("over", straight alpha). PATTERN is TEXEL_DECAL_*.
+// uv), the decal colour (times an image pattern's RGB) lit like the surface it lies on
+// (Blinn-Phong with shadows, the target's interpolated normal), blended over it ("over",
+// straight alpha). PATTERN is TEXEL_DECAL_*; variants: IMAGE=0 the built-in functions, IMAGE=1
+// an image pattern at binding 1.
+#define PATTERN_BINDING 1
 #include "lighting.glsl"
 #include "patterns.inc"
 
@@ -16,7 +19,9 @@ layout(location = 0) out vec4 outColor; // linear HDR radiance, alpha = coverage
 
 void main() {
     vec3 n = gl_FrontFacing ? worldNormal : -worldNormal;
-    // Lighting first: its shadow lookup takes derivatives (uniform control flow).
-    vec3 lit = blinnPhong(draw.color.rgb, worldPosition, n);
-    outColor = vec4(lit, decalAlpha(PATTERN, st) * draw.color.a);
+    // Derivatives and lighting first: the shadow lookup takes derivatives too (uniform control
+    // flow).
+    vec4 pattern = decalPattern(PATTERN, st, dFdx(st), dFdy(st));
+    vec3 lit = blinnPhong(draw.color.rgb * pattern.rgb, worldPosition, n);
+    outColor = vec4(lit, pattern.a * draw.color.a);
 }

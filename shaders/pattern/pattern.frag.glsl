@@ -3,8 +3,11 @@
 // The pattern technique: texture mapping of a decal pattern (shaders/decal/patterns.inc), the
 // lecture's second way of simulating surface detail beside detail polygons and bump mapping
 // (the `detail-methods` scene). The pattern tiles s = R(uv_rotate) diag(uv_scale) uv, one tile
-// per unit like the height fields; albedo = mix(white, material colour, alpha); Blinn-Phong lit
-// with shadows. PATTERN is TEXEL_DECAL_*.
+// per unit like the height fields; albedo = mix(white, material colour * tint, alpha);
+// Blinn-Phong lit with shadows. PATTERN is TEXEL_DECAL_*; variants: IMAGE=0 the built-in
+// functions, IMAGE=1 an image pattern at binding 1 (sampled with repeat addressing and the
+// derivatives of s itself, not of fract(s), so tile seams pick no coarse mip level).
+#define PATTERN_BINDING 1
 #include "lighting.glsl"
 #include "../decal/patterns.inc"
 
@@ -18,7 +21,8 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
     vec2 s = mat2(draw.uvTransform.xy, draw.uvTransform.zw) * uv;
-    float alpha = decalAlpha(PATTERN, fract(s));
+    vec4 pattern = decalPattern(PATTERN, fract(s), dFdx(s), dFdy(s));
     vec3 n = gl_FrontFacing ? worldNormal : -worldNormal;
-    outColor = vec4(blinnPhong(mix(vec3(1.0), draw.color.rgb, alpha), worldPosition, n), 1.0);
+    vec3 albedo = mix(vec3(1.0), draw.color.rgb * pattern.rgb, pattern.a);
+    outColor = vec4(blinnPhong(albedo, worldPosition, n), 1.0);
 }

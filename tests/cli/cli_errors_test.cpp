@@ -152,6 +152,24 @@ TEST_F(CliErrors, NormalMappingBadInput) {
                      "bad.png");
 }
 
+// Pattern images (decals and technique pattern): a missing file is refused when the scene
+// loads, one that does not decode when it is loaded; either way one line naming the key.
+TEST_F(CliErrors, PatternImageBadInput) {
+    write("bad.png", "not an image\n");
+    const std::string bad = (dir / "bad.png").string();
+    expectInputError("detail-methods --set decal.0.pattern=" + (dir / "none.png").string(),
+                     "'decal.0.pattern' must be one of solid, dome, box or an image file");
+    expectInputError("detail-methods --set decal.0.pattern=" + bad, "'decal.0.pattern': ");
+    expectInputError("detail-methods --set decal.9.pattern=" + bad, "'decal.9.pattern': ");
+    expectInputError("detail-methods --set mesh.2.material.pattern=" + bad,
+                     "'mesh.2.material.pattern': ");
+    expectInputError(
+        "detail-methods --set decal.0.outline=traced --set decal.0.outline_threshold=1",
+        "'decal.0.outline_threshold' must be in [0, 1)");
+    expectInputError("detail-methods --set decal.0.outline_tolerance=-1",
+                     "'decal.0.outline_tolerance' must be between 0 and 64");
+}
+
 TEST_F(CliErrors, DisplacementBadInput) {
     expectInputError("displacement-plane --set material.tess_edge_pixels=0",
                      "'mesh.0.material.tess_edge_pixels' must be between 0.25 and 1000");

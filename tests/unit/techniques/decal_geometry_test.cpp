@@ -39,7 +39,8 @@ TEST(DecalGeometry, QuadOnAPlaneCoversItsSizeInThePlane) {
     EXPECT_NEAR(f.center.x, 3 * (0.4 - 0.5), 1e-5);
     EXPECT_NEAR(f.center.z, 3 * (0.55 - 0.5), 1e-5);
     EXPECT_NEAR(f.n.y, 1.0, 1e-6);
-    const std::vector<Vertex> tris = detailPolygons(f, decalOutline(d), plane, model);
+    const std::vector<Vertex> tris =
+        detailPolygons(f, decalOutline(d, patternAlpha(d, nullptr)), plane, model);
     ASSERT_FALSE(tris.empty());
     EXPECT_NEAR(area(tris, model), 1.2 * 0.7, 1e-4);
     for (const Vertex& v : tris) {
@@ -54,7 +55,9 @@ TEST(DecalGeometry, QuadOnAPlaneCoversItsSizeInThePlane) {
 TEST(DecalGeometry, HullHoldsTheDomeAndLittleMore) {
     Decal d;
     d.pattern = "dome";
-    const std::vector<glm::vec2> hull = decalOutline(d);
+    const std::vector<ConvexPiece> pieces = decalOutline(d, patternAlpha(d, nullptr));
+    ASSERT_EQ(pieces.size(), 1u);
+    const std::vector<glm::vec2>& hull = pieces[0];
     ASSERT_GE(hull.size(), 8u);
     double a = 0;
     for (size_t i = 0; i < hull.size(); ++i) {
@@ -69,7 +72,9 @@ TEST(DecalGeometry, HullHoldsTheDomeAndLittleMore) {
     EXPECT_LT(a, circle * 1.1);
     d.outline = Decal::Outline::Quad;
     d.pattern = "box"; // alpha > 0 on (0.2, 0.8)^2
-    const std::vector<glm::vec2> quad = decalOutline(d);
+    const std::vector<ConvexPiece> quads = decalOutline(d, patternAlpha(d, nullptr));
+    ASSERT_EQ(quads.size(), 1u);
+    const std::vector<glm::vec2>& quad = quads[0];
     ASSERT_EQ(quad.size(), 4u);
     EXPECT_NEAR(quad[0].x, 0.1875, 1e-6); // the 64-grid cell holding 0.2
     EXPECT_NEAR(quad[2].x, 0.8125, 1e-6);
