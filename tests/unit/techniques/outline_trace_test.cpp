@@ -341,5 +341,48 @@ TEST(OutlineTrace, NoiseAssetTracesWithHoles) {
     }
 }
 
+// A real height map as the pattern (the detail-methods-image scene's): castell_wall's stones
+// at gray > 1/2, many concave pieces, traced within a texel; area against the sampled
+// reference and the triangulation's, and the time it takes at 1024^2.
+TEST(OutlineTrace, CastellWallHeightMapTraces) {
+    const std::filesystem::path assets = test::assetsDir();
+    if (assets.empty()) GTEST_SKIP() << "assets folder not found (set TEXEL_ASSETS)";
+    const ImageData wall = loadPatternImage(assets / "castell_wall" / "castell_wall_gk_v01_hm.jpg");
+    Decal d;
+    d.patternImage = "wall";
+    const AlphaGrid alpha = patternAlpha(d, &wall);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<Loop> traced = traceOutline(alpha, 0.5f);
+    const auto t1 = std::chrono::steady_clock::now();
+    const std::vector<Loop> loops = simplifyOutline(traced, 1.0f, alpha.width, alpha.height);
+    const auto t2 = std::chrono::steady_clock::now();
+    const std::vector<Triangle2> tris = triangulateRegion(loops);
+    const auto t3 = std::chrono::steady_clock::now();
+    auto ms = [](auto a, auto b) {
+        return std::chrono::duration<double, std::milli>(b - a).count();
+    };
+    size_t holes = 0, vertices = 0, tracedVertices = 0;
+    for (const Loop& l : loops)
+        holes += signedArea(l) < 0, vertices += l.size();
+    for (const Loop& l : traced)
+        tracedVertices += l.size();
+    double triArea = 0;
+    for (const Triangle2& t : tris)
+        triArea += 0.5 * ((double(t[1].x) - t[0].x) * (double(t[2].y) - t[0].y) -
+                          (double(t[2].x) - t[0].x) * (double(t[1].y) - t[0].y));
+    const double ref = referenceArea(alpha, 0.5f), area = loopsArea(loops);
+    const double texel = 1.0 / (double(alpha.width) * alpha.height);
+    const double per = perimeter(traced, glm::vec2(alpha.width, alpha.height));
+    std::printf("[ measured ] castell_wall_hm at gray > 0.5: %zu loops (%zu holes), %zu -> %zu "
+                "vertices, %zu triangles; trace %.0f ms, simplify %.0f ms, triangulate %.0f ms; "
+                "area %.5f, reference %.5f (%+.0f texels over %.0f texels of outline), "
+                "triangles %.5f\n",
+                loops.size(), holes, tracedVertices, vertices, tris.size(), ms(t0, t1), ms(t1, t2),
+                ms(t2, t3), area, ref, (area - ref) / texel, per, triArea);
+    EXPECT_GT(loops.size() - holes, 20u);
+    EXPECT_NEAR(triArea, area, 1e-5);
+    EXPECT_NEAR(area, ref, (0.125 + 1.0) * per * texel);
+}
+
 } // namespace
 } // namespace texel
