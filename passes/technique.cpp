@@ -38,7 +38,7 @@ const std::vector<TechniqueInfo>& techniques() {
          make<BumpTechnique>,
          checkBumpMesh},
         {"pattern",
-         "texture mapping of a decal pattern (solid, dome, box) tiled over the mesh uv, "
+         "texture mapping of a decal pattern (solid, dome, box or an image) tiled over the mesh uv, "
          "Blinn-Phong lit with shadows: the detail-methods scene's texture-mapped surface",
          patternParams(),
          make<PatternTechnique>},
