@@ -9,6 +9,7 @@
 // only when its 5 x 5 rays within a pixel of its centre agree. The polygons write their (biased)
 // depth (a test knob), so a pixel shows a polygon where its depth moved towards the camera,
 // whatever the pattern's alpha there: holes and stray pixels are the outline's, not the alpha's.
+// A built-in pattern traced (the dome at 1/2) is judged the same way against its exact circle.
 #include "engine/core/image_data.h"
 #include "engine/scene/scene_loader.h"
 #include "tests/conformance/decal_reference.h"
@@ -52,12 +53,13 @@ std::filesystem::path writePattern() {
     return path;
 }
 
-// 1 surely inside the traced region, 0 surely outside (or off the decal), -1 unsure.
-int classify(const Frame& f, const Surface& s, glm::dvec3 p) {
-    const glm::dvec3 l = f.local(p);
-    const bool facing = !s.sphere || glm::dot(p, f.n) > 0;
-    if (!facing || l.x < 0 || l.x > 1 || l.y < 0 || l.y > 1 || std::abs(l.z) > f.depth / 2)
-        return 0;
+// Where the traced region surely is at decal coordinates (s, t): 1 surely inside, 0 surely
+// outside, -1 unsure.
+using Region = std::function<int(glm::dvec2)>;
+
+// The binary texels' region: within m texels of (s, t) all set, or none.
+int texelRegion(glm::dvec2 st) {
+    const glm::dvec2 l = st;
     const double m = 0.5 + kTolerance + 0.1;
     const double x = l.x * kTexels, y = l.y * kTexels;
     // Texels within m (clamped to the image: the sampler clamps to the edge).
@@ -72,7 +74,17 @@ int classify(const Frame& f, const Surface& s, glm::dvec3 p) {
     return set == all ? 1 : set == 0 ? 0 : -1;
 }
 
-std::vector<int> cpuMask(const Camera& cam, const Surface& s, const Frame& f) {
+// On the decal (the slab, the square, the facing side) and in the region there.
+int classify(const Frame& f, const Surface& s, const Region& region, glm::dvec3 p) {
+    const glm::dvec3 l = f.local(p);
+    const bool facing = !s.sphere || glm::dot(p, f.n) > 0;
+    if (!facing || l.x < 0 || l.x > 1 || l.y < 0 || l.y > 1 || std::abs(l.z) > f.depth / 2)
+        return 0;
+    return region(glm::dvec2(l));
+}
+
+std::vector<int> cpuMask(const Camera& cam, const Surface& s, const Frame& f,
+                         const Region& region) {
     std::vector<int> mask(kSize * kSize);
     for (uint32_t y = 0; y < kSize; ++y)
         for (uint32_t x = 0; x < kSize; ++x) {
@@ -80,7 +92,7 @@ std::vector<int> cpuMask(const Camera& cam, const Surface& s, const Frame& f) {
             for (int j = -2; j <= 2; ++j)
                 for (int i = -2; i <= 2; ++i) {
                     const auto p = s.hit(rayAt(cam, x + 0.5 + 0.5 * i, y + 0.5 + 0.5 * j));
-                    const int c = p ? classify(f, s, *p) : 0;
+                    const int c = p ? classify(f, s, region, *p) : 0;
                     in += c == 1, out += c == 0;
                 }
             mask[y * kSize + x] = in == 25 ? 1 : out == 25 ? 0 : -1;
@@ -110,18 +122,18 @@ struct Stats {
 };
 
 Stats check(Context& ctx, Allocator& allocator, const std::string& name, const Camera& cam,
-            const Surface& surface, const Frame& f, const std::string& decal) {
-    const std::filesystem::path pattern = writePattern();
+            const Surface& surface, const Frame& f, const std::string& decal,
+            const Region& region = texelRegion, std::string pattern = {}) {
+    if (pattern.empty()) pattern = writePattern().string();
     const Scene scene = loadSceneText(
-        sceneText(cam, surface.sphere, "pattern = \"" + pattern.string() + "\"\n" + decal), name,
-        ".");
+        sceneText(cam, surface.sphere, "pattern = \"" + pattern + "\"\n" + decal), name, ".");
     Scene bare = scene;
     bare.decals.clear();
     DecalOptions probe;
     probe.writeDepth = true;
     const RenderResult with = render(ctx, allocator, scene, probe);
     const RenderResult without = render(ctx, allocator, bare);
-    const std::vector<int> cpu = cpuMask(cam, surface, f);
+    const std::vector<int> cpu = cpuMask(cam, surface, f, region);
     const float* dz1 = with.depth.data<float>();
     const float* dz0 = without.depth.data<float>();
     auto present = [&](size_t p) { return dz1[p] < dz0[p]; };
@@ -165,6 +177,24 @@ TEST_F(TracedDecals, NoHolesNoStrayPixelsOnASphere) {
     const Stats s = check(ctx(), allocator(), "decal_traced_sphere", cam, Surface{true, 0.8}, f,
                           "uv = [0.5, 0.5]\nsize = [1.0, 1.0]\ndepth = 0.6");
     EXPECT_GT(s.inside, 200);
+    EXPECT_EQ(s.holes, 0);
+    EXPECT_EQ(s.stray, 0);
+}
+
+// A built-in pattern traced: the dome (1 - r^2)^2, r = 2 |(s, t) - 1/2|, exceeds 1/2 inside
+// r^2 = 1 - sqrt(1/2), a circle of radius 0.2706 in (s, t); judged 1.5 texels of the 256-texel
+// grid inside and outside it (half a texel of tolerance, the chords, the bilinear sampling).
+TEST_F(TracedDecals, TracedDomeIsItsCircle) {
+    const double radius = 0.5 * std::sqrt(1 - std::sqrt(0.5)), margin = 1.5 / 256;
+    const Region circle = [&](glm::dvec2 st) {
+        const double d = glm::length(st - 0.5);
+        return d < radius - margin ? 1 : d > radius + margin ? 0 : -1;
+    };
+    const Camera cam = orbit(50, 3.2);
+    const Frame f = planeFrame({0.5, 0.5}, {2.4, 2.4}, 0, 1.0);
+    const Stats s = check(ctx(), allocator(), "decal_traced_dome", cam, Surface{}, f,
+                          "uv = [0.5, 0.5]\nsize = [2.4, 2.4]\ndepth = 1.0", circle, "dome");
+    EXPECT_GT(s.inside, 1000);
     EXPECT_EQ(s.holes, 0);
     EXPECT_EQ(s.stray, 0);
 }
