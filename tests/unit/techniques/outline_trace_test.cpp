@@ -273,6 +273,31 @@ TEST(OutlineTrace, NothingAboveTheThresholdTracesNothing) {
     EXPECT_NEAR(signedArea(simplifyOutline(full, 0.5f, 8, 8)[0]), 1.0, 1e-6);
 }
 
+// The smallest images: one texel above the threshold is the whole square (clamped to the edge),
+// below it nothing; and an image's quad and hull hold its alpha > 0 texels grown by half a
+// texel (the reach of bilinear filtering), clamped to the square.
+TEST(OutlineTrace, OneTexelAndImageQuadHull) {
+    Decal d;
+    d.patternImage = "one";
+    d.outline = Decal::Outline::Traced;
+    d.outlineThreshold = 0.5f;
+    const AlphaGrid one{1, 1, {1.0f}}, none{1, 1, {0.25f}};
+    double area = 0;
+    for (const ConvexPiece& p : decalOutline(d, one))
+        area += signedArea(p);
+    EXPECT_NEAR(area, 1.0, 1e-6);
+    EXPECT_TRUE(decalOutline(d, none).empty());
+    const AlphaGrid dot = letters({"....", ".#..", "....", "...."});
+    d.outline = Decal::Outline::Quad;
+    const std::vector<ConvexPiece> quad = decalOutline(d, dot);
+    ASSERT_EQ(quad.size(), 1u);
+    EXPECT_NEAR(signedArea(quad[0]), 0.5 * 0.5, 1e-6); // texel 1 grown: [0.125, 0.625]^2
+    d.outline = Decal::Outline::Hull;
+    const std::vector<ConvexPiece> hull = decalOutline(d, dot);
+    ASSERT_EQ(hull.size(), 1u);
+    EXPECT_NEAR(signedArea(hull[0]), 0.5 * 0.5, 1e-6);
+}
+
 TEST(OutlineTrace, DetailPolygonsOfATracedOutlineCoverItsArea) {
     // The decal level: a plane larger than the decal, the letters traced; the polygons' area in
     // world units is the region's times size.x * size.y.
