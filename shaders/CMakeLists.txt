@@ -53,4 +53,10 @@ texel_shader_variants(decal/polygon.frag.glsl    function "IMAGE=0"  image "IMAG
 texel_shader_variants(decal/projected.frag.glsl  function "IMAGE=0"  image "IMAGE=1")
 texel_shader_variants(pattern/pattern.frag.glsl  function "IMAGE=0"  image "IMAGE=1")
 
+# The parallax family's fragment shader, plain or writing gl_FragDepth from the hit
+# (parallax_depth: a variant, since writing depth turns early depth tests off).
+# The shadow caster draws the relief into the shadow maps (its vertex stage projects for the light).
+texel_shader_variants(parallax/parallax.frag.glsl  plain ""  depth "DEPTH_WRITE=1"  caster "SHADOW_CASTER=1")
+texel_shader_variants(parallax/parallax.vert.glsl  plain ""  caster "SHADOW_CASTER=1")
+
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

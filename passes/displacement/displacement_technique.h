@@ -5,8 +5,10 @@
 // Fv (Pu x N)) — but silhouettes, depth and shadows change too. Two ways to make the dense
 // geometry (displacement_path):
 //  - tessellation: a grid of quad patches over (u, v), each edge's level from its projected
-//    length (tess_edge_pixels per triangle edge), culled against the frustum and, on closed
-//    shapes, when back-facing even after displacement (shaders/displacement/displace.tesc.glsl);
+//    length (tess_edge_pixels per triangle edge) or from how far flat triangles would stray
+//    from the displaced surface on screen (tess_error_pixels), culled against the frustum and, on
+//    closed shapes, when back-facing even after displacement
+//    (shaders/displacement/displace.tesc.glsl);
 //  - vertex: a vertex_grid x vertex_grid grid of cells generated in the vertex shader, which
 //    displaces each vertex (the lecture's vertex texturing).
 // Both evaluate the exact shape at each vertex's (u, v) (shaders/common/displaced_surface.glsl),
@@ -14,6 +16,7 @@
 // vertex path (one notice on stderr). Its depth-only variant draws the shadow maps.
 #include "engine/render/pipeline.h"
 #include "passes/bump/bump_technique.h"
+#include "passes/displacement/patch_batches.h"
 #include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"
 
@@ -24,13 +27,14 @@
 namespace texel {
 
 // height, height_scale, height_bias (the bump technique's declarations), displacement_path,
-// tess_edge_pixels, tess_max_level, tess_uniform_level, tess_patches, vertex_grid,
-// displacement_cull, displacement_wireframe, displacement_view.
+// tess_edge_pixels, tess_error_pixels, tess_max_level, tess_uniform_level, tess_patches,
+// vertex_grid, displacement_cull, displacement_wireframe, displacement_view.
 std::vector<ParamDecl> displacementParams();
 
 // DrawConstants and the technique's vec4: x height_scale, y height_bias, z the focal length
-// in pixels over tess_edge_pixels (edge level = world length * z / distance), w the shadow
-// layer in a shadow pass.
+// in pixels over the target, tess_edge_pixels (edge level = world length * z / distance) or
+// tess_error_pixels (level = sqrt(world error * z / distance)), w the shadow layer in a shadow
+// pass.
 using DisplacementConstants = BumpConstants;
 
 class DisplacementTechnique : public Technique {
@@ -51,11 +55,15 @@ class DisplacementTechnique : public Technique {
         int grid = 16; // patches or vertex cells per side
         float maxLevel = 64, uniformLevel = 0;
         bool cull = true, cullBack = false, wireframe = false;
+        bool errorLevels = false; // levels from screen-space error (tess_error_pixels)
         auto operator<=>(const Shape&) const = default;
     };
     Shape shapeOf(const MeshInstance& mesh) const;
-    // Vertices of one draw of `shape` (patches, or 6 per cell).
+    // Vertices of `shape` (patches, or 6 per cell).
     static uint32_t vertexCount(const Shape& shape);
+    // The draws `shape` is drawn in: consecutive vertex ranges, each within what lavapipe's
+    // tessellator can index (patch_batches.h); the vertex path in one.
+    std::vector<PatchBatch> batchesOf(const Shape& shape) const;
     // The shaders' specialization constants for `shape` (`view`: displace.frag.glsl's VIEW).
     static void specialize(SpecializationConstants& constants, const Shape& shape, int view,
                            bool shadow);

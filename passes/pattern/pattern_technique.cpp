@@ -1,7 +1,7 @@
 #include "passes/pattern/pattern_technique.h"
 
 #include "engine/core/error.h"
-#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
 #include "shaders/forward/mesh.vert.h"
 #include "shaders/pattern/pattern_function.frag.h"
@@ -71,48 +71,20 @@ void PatternTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> 
 
 void PatternTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                               std::span<const uint32_t> draws) const {
-    struct Data {
-        SurfaceTargets targets;
-        std::vector<DrawResources> draws;
-    };
-    std::vector<const Pipeline*> pipelines;
-    for (uint32_t i : draws)
-        pipelines.push_back(&pipelines_.at(
-            {patternOf(scene.draws()[i].instance->material), frame.variant.shadows}, "pattern"));
-    const Data& data = graph.addPass<Data>(
-        "pattern", PassKind::Graphics,
-        [&](PassBuilder& b, Data& out) {
-            out.targets = SurfaceTargets::declare(b, frame);
-            for (uint32_t i : draws) {
-                const DrawResources& r = frame.scene.draws[i];
-                readMesh(b, r);
-                if (r.images.count("pattern"))
-                    b.read(r.images.at("pattern"), Access::SampledFragment);
-                out.draws.push_back(r);
-            }
-        },
-        [&scene, pipelines, sampler = sampler_,
-         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
-            const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            const SurfaceDescriptors frameSet(res, d.targets);
-            for (size_t k = 0; k < indices.size(); ++k) {
-                const GpuDraw& draw = scene.draws()[indices[k]];
-                const auto image = d.draws[k].images.find("pattern");
-                VkDescriptorImageInfo map{sampler,
-                                          image != d.draws[k].images.end() ? res.view(image->second)
-                                                                           : VK_NULL_HANDLE,
-                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(),
-                                                 frameSet.shadowMapsWrite(), imageWrite(1, &map)};
-                pipelines[k]->bind(cmd);
-                // Built-in patterns' pipelines have no binding 1.
-                pipelines[k]->push(cmd,
-                                   std::span(writes, image != d.draws[k].images.end() ? 3 : 2));
-                pipelines[k]->pushConstants(cmd, draw.constants);
-                drawMesh(cmd, res, d.draws[k], draw);
-            }
-        });
-    data.targets.storeInto(frame);
+    std::vector<SurfaceDraw> list;
+    for (uint32_t i : draws) {
+        const GpuDraw& draw = scene.draws()[i];
+        SurfaceDraw& d = list.emplace_back();
+        d.index = i;
+        d.pipeline = &pipelines_.at({patternOf(draw.instance->material), frame.variant.shadows},
+                                    "pattern");
+        d.setConstants(draw.constants);
+        // An image pattern's pipeline has binding 1; the built-in functions' have none.
+        const DrawResources& r = frame.scene.draws[i];
+        if (auto image = r.images.find("pattern"); image != r.images.end())
+            d.bindings = {SurfaceBinding::sampled(1, image->second, sampler_)};
+    }
+    addSurfacePass(graph, frame, scene, "pattern", std::move(list));
 }
 
 } // namespace texel
