@@ -48,6 +48,11 @@ texel_shader_variants(normal/derive.comp.glsl  image "IMAGE=1"  function "IMAGE=
 texel_shader_variants(displacement/displace.tese.glsl  plain ""  capture "CAPTURE=1")
 texel_shader_variants(displacement/displace.vert.glsl  plain ""  capture "CAPTURE=1")
 
+# Decal patterns: the built-in functions, or an image pattern (its sampler binding).
+texel_shader_variants(decal/polygon.frag.glsl    function "IMAGE=0"  image "IMAGE=1")
+texel_shader_variants(decal/projected.frag.glsl  function "IMAGE=0"  image "IMAGE=1")
+texel_shader_variants(pattern/pattern.frag.glsl  function "IMAGE=0"  image "IMAGE=1")
+
 # The parallax family's fragment shader, plain or writing gl_FragDepth from the hit
 # (parallax_depth: a variant, since writing depth turns early depth tests off).
 # The shadow caster draws the relief into the shadow maps (its vertex stage projects for the light).
