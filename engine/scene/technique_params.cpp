@@ -163,6 +163,14 @@ const std::string& TechniqueParams::choice(const std::string& name) const {
     return std::get<std::string>(at(name));
 }
 
+int TechniqueParams::choiceIndex(const std::string& name,
+                                 const std::vector<std::string>& choices) const {
+    const std::string& value = choice(name);
+    for (size_t i = 0; i < choices.size(); ++i)
+        if (choices[i] == value) return int(i);
+    throw Error("'" + name + "' = '" + value + "' is not among the choices its technique knows");
+}
+
 bool TechniqueParams::isImage(const std::string& name) const {
     at(name); // declared
     for (const ParamImage& image : images_)

@@ -71,6 +71,9 @@ class TechniqueParams {
     int integer(const std::string& name) const { return int(number(name)); }
     bool flag(const std::string& name) const;
     const std::string& choice(const std::string& name) const;
+    // The position of choice(name) in `choices` (a technique's list, in its shader's order);
+    // texel::Error when it is not there (the declaration and the list disagree).
+    int choiceIndex(const std::string& name, const std::vector<std::string>& choices) const;
     // For an Image parameter: true when its value is a file path (then choice() is the path).
     bool isImage(const std::string& name) const;
     // Every Image parameter whose value is a file, for the upload.

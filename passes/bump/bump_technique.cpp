@@ -5,6 +5,7 @@
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/frame/surface_draws.h"
+#include "passes/frame/parametric_surface.h"
 #include "passes/height/height_field.h"
 #include "shaders/bump/bump.frag.h"
 #include "shaders/bump/bump.vert.h"
@@ -13,23 +14,6 @@ namespace texel {
 namespace {
 
 const std::vector<std::string> kViews = {"lit", "normals"};
-
-// The shader's SURFACE: 0 the mesh's tangent frame, else a built-in shape's exact Pu, Pv.
-int surfaceOf(const MeshInstance& mesh) {
-    if (!mesh.file.empty()) return 0;
-    if (mesh.shape == "plane") return 1;
-    if (mesh.shape == "sphere") return 2;
-    if (mesh.shape == "torus") return 3;
-    if (mesh.shape == "teapot") return 4;
-    if (mesh.shape == "cylinder") return 5;
-    return 0;
-}
-
-int indexOf(const std::vector<std::string>& names, const std::string& name) {
-    for (size_t i = 0; i < names.size(); ++i)
-        if (names[i] == name) return int(i);
-    throw Error("bump: '" + name + "' was not checked against its declaration");
-}
 
 } // namespace
 
@@ -62,20 +46,20 @@ BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)
 
 int BumpTechnique::variantOf(const MeshInstance& mesh, const FrameVariant& variant) {
     const Material& m = mesh.material;
-    const int surface = surfaceOf(mesh);
+    const int surface = int(parametricSurfaceOf(mesh, true));
     const int height = heightFieldKind(m);
     const int albedo = int(functionTextureOf(m.texture));
-    const int view = indexOf(kViews, m.params.choice("bump_view"));
+    const int view = m.params.choiceIndex("bump_view", kViews);
     return (((surface * 8 + height) * 16 + albedo) * 2 + view) * 2 + variant.shadows;
 }
 
 Pipeline BumpTechnique::createPipeline(const MeshInstance& mesh,
                                        const FrameVariant& variant) const {
     const Material& m = mesh.material;
-    const int surface = surfaceOf(mesh);
+    const int surface = int(parametricSurfaceOf(mesh, true));
     const int height = heightFieldKind(m);
     const int albedo = int(functionTextureOf(m.texture));
-    const int view = indexOf(kViews, m.params.choice("bump_view"));
+    const int view = m.params.choiceIndex("bump_view", kViews);
     GraphicsPipelineDesc desc = surfacePipelineDesc(
         "bump " + heightFieldName(m) + " " + kViews[view],
         {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},

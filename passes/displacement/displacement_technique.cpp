@@ -20,12 +20,6 @@ namespace {
 const std::vector<std::string> kPaths = {"tessellation", "vertex"};
 const std::vector<std::string> kViews = {"lit", "normals", "facing"};
 
-int indexOf(const std::vector<std::string>& names, const std::string& name) {
-    for (size_t i = 0; i < names.size(); ++i)
-        if (names[i] == name) return int(i);
-    throw Error("displacement: '" + name + "' was not checked against its declaration");
-}
-
 ParamDecl param(const char* name, ParamType type, double min, double max, ParamValue value,
                 const char* doc) {
     ParamDecl d;
@@ -157,7 +151,7 @@ DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& 
         p.choice("displacement_path") == "tessellation" && ctx_.features().tessellationShader;
     s.height = heightFieldKind(m);
     s.albedo = int(functionTextureOf(m.texture));
-    s.view = indexOf(kViews, p.choice("displacement_view"));
+    s.view = p.choiceIndex("displacement_view", kViews);
     s.grid = s.tessellated ? p.integer("tess_patches") : p.integer("vertex_grid");
     s.maxLevel = float(std::min<uint32_t>(uint32_t(p.integer("tess_max_level")), deviceMaxLevel_));
     s.uniformLevel = std::min(float(p.number("tess_uniform_level")), s.maxLevel);

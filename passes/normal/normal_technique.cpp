@@ -4,6 +4,7 @@
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
+#include "passes/frame/parametric_surface.h"
 #include "passes/height/height_field.h"
 #include "shaders/normal/normal.frag.h"
 // The vertex stage is bump's: the same outputs (world position, uv, object-space frame) and the
@@ -15,21 +16,6 @@ namespace {
 
 const std::vector<std::string> kViews = {"lit", "normals"};
 const std::vector<std::string> kGreen = {"opengl", "directx"};
-
-// The shader's SURFACE (parametric_surfaces.glsl): 0 the mesh's tangent frame, else a built-in
-// shape's exact Pu, Pv.
-int surfaceOf(const MeshInstance& mesh) {
-    if (mesh.shape == "plane") return 1;
-    if (mesh.shape == "sphere") return 2;
-    if (mesh.shape == "torus") return 3;
-    return 0;
-}
-
-int indexOf(const std::vector<std::string>& names, const std::string& name) {
-    for (size_t i = 0; i < names.size(); ++i)
-        if (names[i] == name) return int(i);
-    throw Error("normal: '" + name + "' was not checked against its declaration");
-}
 
 struct NormalConstants {
     DrawConstants draw;
@@ -90,12 +76,12 @@ const Pipeline& NormalTechnique::pipelineFor(const MeshInstance& mesh, const Fra
     if (m.uvRotate != 0.0f)
         throw InputError("technique 'normal' reads the normal map along the mesh's u and v: "
                          "material.uv_rotate must be 0");
-    const int surface = surfaceOf(mesh);
+    const int surface = int(parametricSurfaceOf(mesh, false));
     const int albedo = int(functionTextureOf(m.texture));
-    const int view = indexOf(kViews, m.params.choice("normal_view"));
+    const int view = m.params.choiceIndex("normal_view", kViews);
     // A derived map is written in the OpenGL convention.
     const bool file = m.params.isImage("normal_map");
-    const int green = file ? indexOf(kGreen, m.params.choice("normal_green")) : 0;
+    const int green = file ? m.params.choiceIndex("normal_green", kGreen) : 0;
     const int key = (((surface * 16 + albedo) * 2 + view) * 2 + green) * 2 + variant.shadows;
     if (!create) return pipelines_.at(key, "normal");
     return pipelines_.prepare(key, [&] {

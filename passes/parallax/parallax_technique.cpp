@@ -5,6 +5,7 @@
 #include "passes/frame/mesh_draw.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
+#include "passes/frame/parametric_surface.h"
 #include "passes/height/height_field.h"
 #include "shaders/parallax/parallax_caster.frag.h"
 #include "shaders/parallax/parallax_caster.vert.h"
@@ -22,22 +23,6 @@ const std::vector<std::string> kShadows = {"none", "hard", "soft"};
 const std::vector<std::string> kStored = {"height", "depth"};
 const std::vector<std::string> kGreen = {"opengl", "directx"};
 const char* const kMethodNames[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
-
-// The shader's SURFACE: 0 the mesh's tangent frame, else a built-in shape's exact Pu, Pv
-// (the teapot and OBJ files use their tangent frames).
-int surfaceOf(const MeshInstance& mesh) {
-    if (!mesh.file.empty()) return 0;
-    if (mesh.shape == "plane") return 1;
-    if (mesh.shape == "sphere") return 2;
-    if (mesh.shape == "torus") return 3;
-    return 0;
-}
-
-int indexOf(const std::vector<std::string>& names, const std::string& name) {
-    for (size_t i = 0; i < names.size(); ++i)
-        if (names[i] == name) return int(i);
-    throw Error("parallax: '" + name + "' was not checked against its declaration");
-}
 
 ParamDecl integer(const char* name, double min, double max, double value, const char* doc) {
     ParamDecl d;
@@ -220,14 +205,14 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
                                : 0.0f;
     int32_t softBits;
     std::memcpy(&softBits, &softness, sizeof softBits);
-    return {int32_t(surfaceOf(mesh)), int32_t(heightFieldKind(mesh.material)),
+    return {int32_t(int(parametricSurfaceOf(mesh, false))), int32_t(heightFieldKind(mesh.material)),
             int32_t(functionTextureOf(mesh.material.texture)),
-            int32_t(indexOf(kViews, p.choice("parallax_view"))), int32_t(method_),
+            int32_t(p.choiceIndex("parallax_view", kViews)), int32_t(method_),
             value("parallax_steps"), value("parallax_min_steps"), value("relief_refine"),
-            int32_t(indexOf(kStored, p.choice("parallax_map"))), lodBits, int32_t(variant.shadows),
+            int32_t(p.choiceIndex("parallax_map", kStored)), lodBits, int32_t(variant.shadows),
             // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
-            p.isImage("normal_map") ? 1 + indexOf(kGreen, p.choice("normal_green")) : 0,
-            p.values().count("parallax_shadow") ? indexOf(kShadows, p.choice("parallax_shadow"))
+            p.isImage("normal_map") ? 1 + p.choiceIndex("normal_green", kGreen) : 0,
+            p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows)
                                                 : 0,
             value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth"))};
 }
