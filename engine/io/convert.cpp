@@ -102,7 +102,9 @@ ImageData convert(const ImageData& img, PixelType type, ColorSpace colorSpace, u
                     out.data<uint8_t>()[di] = quantize(v);
                     break;
                 case PixelType::F16:
-                    out.data<uint16_t>()[di] = floatToHalf(v);
+                    // Saturated: beyond +-65504 a half is infinite, a texel the loader
+                    // would have refused had the file held it (an HDR sun easily exceeds it).
+                    out.data<uint16_t>()[di] = floatToHalf(std::clamp(v, -65504.0f, 65504.0f));
                     break;
                 case PixelType::F32:
                     out.data<float>()[di] = v;

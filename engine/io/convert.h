@@ -15,7 +15,8 @@
 namespace texel {
 
 // Returns img as (type, colorSpace, channels); channels 0 keeps img.channels.
-// Float -> U8 clamps to [0,1] and rounds to nearest; NaN becomes 0.
+// Float -> U8 clamps to [0,1] and rounds to nearest; NaN becomes 0. Float -> F16 saturates at
+// +-65504, the largest finite half, so a finite texel never becomes infinite.
 // Throws Error when img is inconsistent (bytes size, channels outside 1-4).
 ImageData convert(const ImageData& img, PixelType type, ColorSpace colorSpace,
                   uint32_t channels = 0);

@@ -139,7 +139,21 @@ ImageData decode(const fs::path& path, const LoadOptions& options) {
     in->close();
     if (!warned.empty() || !printed.empty())
         fail(path, "corrupt or truncated image: " + oneLine(warned.empty() ? printed : warned));
-    if (src.type == PixelType::F32) {
+    return finishDecodedImage(path, std::move(src), options);
+}
+
+} // namespace
+
+ImageData finishDecodedImage(const fs::path& path, ImageData src, const LoadOptions& options) {
+    const bool u8 = src.type == PixelType::U8, f32 = src.type == PixelType::F32;
+    if (!(u8 || (f32 && src.colorSpace == ColorSpace::Linear)) || src.empty() || src.channels < 1 ||
+        src.channels > 4 || src.bytes.size() != src.byteSize())
+        throw Error("finishDecodedImage: " + path.string() +
+                    ": not a decoded image (U8, or linear F32, with 1-4 channels)");
+    if (options.channels > 4)
+        throw Error("loadImage: " + std::to_string(options.channels) +
+                    " channels requested (expected 0-4)");
+    if (f32) {
         const float* v = src.data<float>();
         const size_t n = size_t(src.width) * src.height * src.channels;
         for (size_t i = 0; i < n; ++i)
@@ -158,7 +172,5 @@ ImageData decode(const fs::path& path, const LoadOptions& options) {
         return src;
     return convert(src, options.type, outSpace, options.channels);
 }
-
-} // namespace
 
 } // namespace texel

@@ -36,6 +36,14 @@ struct LoadOptions {
 // unsupported or too large file.
 ImageData loadImage(const std::filesystem::path& path, const LoadOptions& options = {});
 
+// The part of loadImage after the decoder, for an image already in memory: `decoded` holds what
+// a file held -- U8 in the file's encoding (colorSpace says which), or F32 linear, 1-4
+// channels. Non-finite float texels are an InputError naming `path` and the texel; the result
+// is converted as `options` asks (maxDimension is the header check's, not applied here).
+// loadImage ends with it; the image fuzz target (fuzz/) and tests drive it without a file.
+ImageData finishDecodedImage(const std::filesystem::path& path, ImageData decoded,
+                             const LoadOptions& options);
+
 // Shorthands for the common cases.
 inline ImageData loadColorMap(const std::filesystem::path& path, PixelType type = PixelType::U8) {
     return loadImage(path, LoadOptions{type, ColorSpace::SRGB});

@@ -42,6 +42,36 @@ std::vector<std::string_view> words(std::string_view line) {
     return out;
 }
 
+// The text both the check below and tinyobjloader read, so they cannot disagree on what a line
+// holds: line ends made '\n' (tinyobjloader also ends a line at a lone '\r', which the check
+// would have read as a space) and comments, '#' to the end of the line, removed (tinyobjloader
+// only knows them at a line's start and reads "v #0 1e20" as the vertex (0, 1e20, 0), which a
+// check skipping the comment never saw). A NUL byte, where tinyobjloader's C-string scanning
+// would end a line early, is an InputError.
+std::string normalizedObjText(const fs::path& path, const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    size_t lineNo = 1;
+    bool inComment = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        char c = text[i];
+        if (c == '\r') {
+            if (i + 1 < text.size() && text[i + 1] == '\n') continue;
+            c = '\n';
+        }
+        if (c == '\0')
+            fail(path, "line " + std::to_string(lineNo) + ": a NUL byte (not an OBJ text file)");
+        if (c == '\n') {
+            ++lineNo;
+            inComment = false;
+        } else if (c == '#') {
+            inComment = true;
+        }
+        if (!inComment) out.push_back(c);
+    }
+    return out;
+}
+
 // tinyobjloader reads "nan" and "inf" as 0 and wraps indices past 32 bits, so the text is
 // checked here first, line by line, with the exact parsers of <charconv>: every number of a
 // v/vn/vt line finite and within kMaxObjCoordinate, every index of an f/l/p line an integer
@@ -58,8 +88,6 @@ void checkObjText(const fs::path& path, std::string_view text) {
             std::string_view line = text.substr(start, end - start);
             start = end + 1;
             ++lineNo;
-            if (const size_t hash = line.find('#'); hash != std::string_view::npos)
-                line = line.substr(0, hash);
             const std::vector<std::string_view> w = words(line);
             if (w.empty()) continue;
             const auto at = [&](const std::string& what) {
@@ -110,7 +138,10 @@ void checkObjText(const fs::path& path, std::string_view text) {
     }
 }
 
-Mesh loadObjText(const fs::path& path, const std::string& text) {
+} // namespace
+
+Mesh loadObjText(const fs::path& path, const std::string& original) {
+    const std::string text = normalizedObjText(path, original);
     checkObjText(path, text);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
@@ -204,8 +235,6 @@ Mesh loadObjText(const fs::path& path, const std::string& text) {
     computeTangents(mesh);
     return mesh;
 }
-
-} // namespace
 
 Mesh loadObj(const fs::path& path) {
     const std::string text = readInputFile(path, "an OBJ file", kMaxObjFileBytes);

@@ -10,11 +10,16 @@
 #include "engine/mesh/mesh.h"
 
 #include <filesystem>
+#include <string>
 
 namespace texel {
 
 // Throws InputError (one line naming the file) for a missing, unreadable or corrupt file,
 // out-of-range indices, or a file without triangles.
 Mesh loadObj(const std::filesystem::path& path);
+
+// The same from OBJ text already in memory (loadObj reads the file and calls it); `path` names
+// it in messages and is not opened. Materials are ignored, so no other file is read either.
+Mesh loadObjText(const std::filesystem::path& path, const std::string& text);
 
 } // namespace texel

@@ -54,7 +54,11 @@ toml::table parseValue(const std::string& value, const std::string& where) {
     } catch (const toml::parse_error&) {
     }
     // Not a single TOML value (e.g. uv-grid, textures/wood.png): the user meant a string.
-    return toml::parse("v = " + quoted(value), std::string_view(where));
+    try {
+        return toml::parse("v = " + quoted(value), std::string_view(where));
+    } catch (const toml::parse_error& e) { // quoted() makes any UTF-8 text a valid string
+        throw InputError(where + ": " + std::string(e.description()));
+    }
 }
 
 // Sets `parts[i..]` below `node` to the value of `text`. `done` is the dotted path so far.
@@ -106,6 +110,8 @@ void setPath(toml::node& node, const std::vector<std::string>& parts, size_t i,
 
 void applyOne(toml::table& root, const std::string& text) {
     std::string where = "--set " + text;
+    // TOML text is UTF-8: toml++ would throw its own parse error from the string fallback.
+    if (!isValidUtf8(text)) throw InputError(where + ": not valid UTF-8");
     size_t eq = text.find('=');
     if (eq == std::string::npos || eq == 0)
         throw InputError(where + ": malformed override, expected KEY=VALUE (e.g. camera.fov=40)");

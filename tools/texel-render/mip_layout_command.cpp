@@ -24,37 +24,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool isFloatFile(const fs::path& p) {
-    std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
-    return ext == ".exr" || ext == ".hdr";
-}
-
 std::string lowerExtension(const fs::path& p) {
     std::string ext = p.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return std::tolower(c); });
     return ext;
-}
-
-// Component k of texel (x, y) copied from `src` to `dst` (same PixelType).
-void copyComponent(const ImageData& src, uint32_t sx, uint32_t sy, uint32_t sk, ImageData& dst,
-                   uint32_t dx, uint32_t dy, uint32_t dk) {
-    const size_t bytes = ImageData::typeSize(src.type);
-    std::memcpy(dst.bytes.data() + (size_t(dy) * dst.width + dx) * dst.pixelSize() + dk * bytes,
-                src.bytes.data() + (size_t(sy) * src.width + sx) * src.pixelSize() + sk * bytes,
-                bytes);
-}
-
-void setComponent(ImageData& img, uint32_t x, uint32_t y, uint32_t k, float value) {
-    const size_t i = (size_t(y) * img.width + x) * img.channels + k;
-    if (img.type == PixelType::U8)
-        img.data<uint8_t>()[i] = uint8_t(std::clamp(value, 0.0f, 1.0f) * 255.0f + 0.5f);
-    else if (img.type == PixelType::F32)
-        img.data<float>()[i] = value;
-    else
-        throw Error("mip-layout: half-float levels are not supported");
 }
 
 std::vector<ImageData> generateLevels(const MipLayoutCommand& cmd, const ImageData& level0,
@@ -103,39 +77,21 @@ std::vector<ImageData> generateLevels(const MipLayoutCommand& cmd, const ImageDa
 }
 
 int run(const MipLayoutCommand& cmd) {
+    // Every input and destination is checked before the device is made.
+    const MipLayoutPlan plan = planMipLayout(cmd);
+    const ImageData& level0 = plan.level0;
+    const bool floatInput = plan.floatInput;
     const std::string outExt = lowerExtension(cmd.output);
-    if (outExt != ".png" && outExt != ".exr")
-        throw InputError("output '" + cmd.output + "': use .png or .exr");
-    const bool floatInput = isFloatFile(cmd.input);
-    auto levelPath = [&](size_t m) {
-        char file[32];
-        std::snprintf(file, sizeof file, "level_%02zu.%s", m, floatInput ? "exr" : "png");
-        return fs::path(cmd.levelsDir) / file;
-    };
-    // Every destination is checked before any work; the files are written all or none.
-    checkImageOutputPath(cmd.output);
-    if (!cmd.levelsDir.empty()) {
-        std::error_code ec;
-        if (fs::exists(cmd.levelsDir, ec) && !fs::is_directory(cmd.levelsDir, ec))
-            throw InputError("--levels " + cmd.levelsDir + ": is not a folder");
-        checkOutputPath(levelPath(0));
-    }
-    LoadOptions load;
-    load.type = floatInput ? PixelType::F32 : PixelType::U8;
-    load.colorSpace = floatInput ? ColorSpace::Linear : ColorSpace::SRGB;
-    load.channels = 4;
-    const ImageData level0 = loadImage(cmd.input, load);
-    if (!cmd.levelsDir.empty())
-        for (uint32_t m = 0, size = std::max(level0.width, level0.height); size; ++m, size /= 2)
-            checkOutputPath(levelPath(m));
 
     const std::vector<ImageData> levels = generateLevels(cmd, level0, floatInput);
     ImageData layout = cmd.style == "pyramid" ? pyramidLayout(levels) : williamsLayout(levels);
     if (floatInput && outExt == ".png") layout.colorSpace = ColorSpace::SRGB; // display encode
     OutputBatch outputs;
-    if (!cmd.levelsDir.empty())
-        for (size_t m = 0; m < levels.size(); ++m)
-            saveImage(outputs, levelPath(m), levels[m]);
+    if (plan.levelPaths.size() != (cmd.levelsDir.empty() ? 0 : levels.size()))
+        throw Error("mip-layout: the device made " + std::to_string(levels.size()) +
+                    " levels, the plan has " + std::to_string(plan.levelPaths.size()));
+    for (size_t m = 0; m < plan.levelPaths.size(); ++m)
+        saveImage(outputs, plan.levelPaths.at(m), levels[m]);
     saveImage(outputs, cmd.output, layout);
     outputs.commit();
     std::printf("mip-layout: %u levels of %ux%u (%s, %s) -> %s\n", unsigned(levels.size()),
@@ -145,53 +101,6 @@ int run(const MipLayoutCommand& cmd) {
 }
 
 } // namespace
-
-ImageData williamsLayout(const std::vector<ImageData>& levels) {
-    if (levels.empty()) throw Error("williamsLayout: no levels");
-    // 2w x 2h for square images; a non-square chain keeps 1 texel on its short axis for its last
-    // levels, so the recursion can overhang by a few texels: take the bounding box.
-    uint32_t width = 0, height = 0;
-    for (uint32_t m = 0, ox = 0, oy = 0; m < levels.size(); ++m) {
-        width = std::max(width, ox + 2 * levels[m].width);
-        height = std::max(height, oy + 2 * levels[m].height);
-        ox += levels[m].width;
-        oy += levels[m].height;
-    }
-    const ImageData& l0 = levels[0];
-    ImageData out = ImageData::make(width, height, 4, l0.type, l0.colorSpace);
-    for (uint32_t y = 0; y < out.height; ++y)
-        for (uint32_t x = 0; x < out.width; ++x)
-            setComponent(out, x, y, 3, 1.0f); // opaque black
-    uint32_t ox = 0, oy = 0;
-    for (const ImageData& level : levels) {
-        const uint32_t w = level.width, h = level.height;
-        const uint32_t at[3][2] = {{ox, oy}, {ox + w, oy}, {ox, oy + h}}; // R, G, B
-        for (uint32_t c = 0; c < 3; ++c)
-            for (uint32_t y = 0; y < h; ++y)
-                for (uint32_t x = 0; x < w; ++x)
-                    copyComponent(level, x, y, c, out, at[c][0] + x, at[c][1] + y, c);
-        ox += w;
-        oy += h;
-    }
-    return out;
-}
-
-ImageData pyramidLayout(const std::vector<ImageData>& levels) {
-    if (levels.empty()) throw Error("pyramidLayout: no levels");
-    uint32_t width = 0;
-    for (const ImageData& l : levels)
-        width += l.width;
-    const ImageData& l0 = levels[0];
-    ImageData out = ImageData::make(width, l0.height, 4, l0.type, l0.colorSpace);
-    uint32_t ox = 0;
-    for (const ImageData& level : levels) {
-        for (uint32_t y = 0; y < level.height; ++y)
-            std::memcpy(out.bytes.data() + (size_t(y) * out.width + ox) * out.pixelSize(),
-                        level.bytes.data() + size_t(y) * level.rowSize(), level.rowSize());
-        ox += level.width;
-    }
-    return out;
-}
 
 int mipLayoutMain(int argc, char** argv) {
     MipLayoutCommand cmd;

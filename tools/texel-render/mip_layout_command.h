@@ -12,24 +12,12 @@
 // --levels DIR: every generated level as DIR/level_00.png, level_01.png, ... (EXR for float
 //   input: .exr / .hdr files, generated as RGBA32F).
 // 8-bit input is a colour map: RGBA8 sRGB, filtered in linear light.
-#include "engine/core/image_data.h"
-
-#include <string>
-#include <vector>
+#include "tools/texel-render/mip_layout_plan.h"
 
 namespace texel {
-
-struct MipLayoutCommand {
-    std::string input, output, style = "williams", levelsDir, filter = "box", device;
-    bool validate = false;
-};
 
 // Runs `texel-render mip-layout ...` (argv[1] == "mip-layout"); returns the exit code:
 // 0, 2 for bad input or usage (one line on stderr, no output written), 1 otherwise.
 int mipLayoutMain(int argc, char** argv);
-
-// The layouts, on the host, from the levels (all the same PixelType, 4 channels).
-ImageData williamsLayout(const std::vector<ImageData>& levels);
-ImageData pyramidLayout(const std::vector<ImageData>& levels);
 
 } // namespace texel

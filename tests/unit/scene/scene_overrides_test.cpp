@@ -94,5 +94,15 @@ TEST(SceneOverrides, SwitchMeshFromShapeToFileNeedsBoth) {
     EXPECT_EQ(s.meshes[0].shape, "cube");
 }
 
+// Found by fuzz/scene_fuzzer: a value that is not UTF-8 made toml++'s own parse error escape
+// the loader (not an InputError) through the bare-string fallback.
+TEST(SceneOverrides, FuzzValueThatIsNotUtf8IsAnInputErrorNamingTheOverride) {
+    const std::string bad = "mesh.0.scale=[1e9, 1\xbb, 1]";
+    EXPECT_EQ(test::inputErrorOf([&] { loadSceneText(twoMeshes, "t.toml", ".", {bad}); }),
+              "--set " + bad + ": not valid UTF-8");
+    EXPECT_EQ(test::inputErrorOf([&] { loadSceneText(twoMeshes, "t.toml", ".", {"na\xffme=1"}); }),
+              "--set na\xffme=1: not valid UTF-8");
+}
+
 } // namespace
 } // namespace texel

@@ -1,0 +1,149 @@
+#include "tools/texel-render/mip_layout_plan.h"
+
+#include "engine/core/error.h"
+#include "engine/io/load_image.h"
+#include "engine/io/output_files.h"
+#include "engine/io/save_image.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstring>
+#include <system_error>
+
+namespace texel {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lowerExtension(const fs::path& p) {
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    return ext;
+}
+
+bool isFloatFile(const fs::path& p) {
+    const std::string ext = lowerExtension(p);
+    return ext == ".exr" || ext == ".hdr";
+}
+
+// Component k of texel (x, y) copied from `src` to `dst` (same PixelType).
+void copyComponent(const ImageData& src, uint32_t sx, uint32_t sy, uint32_t sk, ImageData& dst,
+                   uint32_t dx, uint32_t dy, uint32_t dk) {
+    const size_t bytes = ImageData::typeSize(src.type);
+    std::memcpy(dst.bytes.data() + (size_t(dy) * dst.width + dx) * dst.pixelSize() + dk * bytes,
+                src.bytes.data() + (size_t(sy) * src.width + sx) * src.pixelSize() + sk * bytes,
+                bytes);
+}
+
+void setComponent(ImageData& img, uint32_t x, uint32_t y, uint32_t k, float value) {
+    const size_t i = (size_t(y) * img.width + x) * img.channels + k;
+    if (img.type == PixelType::U8)
+        img.data<uint8_t>()[i] = uint8_t(std::clamp(value, 0.0f, 1.0f) * 255.0f + 0.5f);
+    else if (img.type == PixelType::F32)
+        img.data<float>()[i] = value;
+    else
+        throw Error("mip-layout: half-float levels are not supported");
+}
+
+} // namespace
+
+uint32_t mipLevelCount(uint32_t width, uint32_t height) {
+    uint32_t count = 0;
+    for (uint32_t size = std::max(width, height); size; size /= 2)
+        ++count;
+    return count;
+}
+
+MipLayoutPlan planMipLayout(const MipLayoutCommand& cmd) {
+    const std::string outExt = lowerExtension(cmd.output);
+    if (outExt != ".png" && outExt != ".exr")
+        throw InputError("output '" + cmd.output + "': use .png or .exr");
+    // The command line checks these too; a caller that skips it gets the same contract.
+    if (cmd.style != "williams" && cmd.style != "pyramid")
+        throw InputError("--style " + cmd.style + ": use williams or pyramid");
+    if (cmd.filter != "box" && cmd.filter != "lanczos")
+        throw InputError("--filter " + cmd.filter + ": use box or lanczos");
+    MipLayoutPlan plan;
+    plan.floatInput = isFloatFile(cmd.input);
+    auto levelPath = [&](size_t m) {
+        char file[32];
+        std::snprintf(file, sizeof file, "level_%02zu.%s", m, plan.floatInput ? "exr" : "png");
+        return fs::path(cmd.levelsDir) / file;
+    };
+    // Every destination is checked before the input is read; the files are written all or none.
+    checkImageOutputPath(cmd.output);
+    if (!cmd.levelsDir.empty()) {
+        std::error_code ec;
+        if (fs::exists(cmd.levelsDir, ec) && !fs::is_directory(cmd.levelsDir, ec))
+            throw InputError("--levels " + cmd.levelsDir + ": is not a folder");
+        checkOutputPath(levelPath(0));
+    }
+    LoadOptions load;
+    load.type = plan.floatInput ? PixelType::F32 : PixelType::U8;
+    load.colorSpace = plan.floatInput ? ColorSpace::Linear : ColorSpace::SRGB;
+    load.channels = 4;
+    plan.level0 = loadImage(cmd.input, load);
+    if (!cmd.levelsDir.empty())
+        for (uint32_t m = 0; m < mipLevelCount(plan.level0.width, plan.level0.height); ++m) {
+            plan.levelPaths.push_back(levelPath(m));
+            checkOutputPath(plan.levelPaths.back());
+            // Caught here, not when the files are staged after the GPU has done its work.
+            std::error_code ec;
+            if (fs::weakly_canonical(plan.levelPaths.back(), ec) ==
+                fs::weakly_canonical(cmd.output, ec))
+                throw InputError("-o " + cmd.output + ": is also a --levels file (" +
+                                 plan.levelPaths.back().string() + ")");
+        }
+    return plan;
+}
+
+ImageData williamsLayout(const std::vector<ImageData>& levels) {
+    if (levels.empty()) throw Error("williamsLayout: no levels");
+    // 2w x 2h for square images; a non-square chain keeps 1 texel on its short axis for its last
+    // levels, so the recursion can overhang by a few texels: take the bounding box.
+    uint32_t width = 0, height = 0;
+    for (uint32_t m = 0, ox = 0, oy = 0; m < levels.size(); ++m) {
+        width = std::max(width, ox + 2 * levels[m].width);
+        height = std::max(height, oy + 2 * levels[m].height);
+        ox += levels[m].width;
+        oy += levels[m].height;
+    }
+    const ImageData& l0 = levels[0];
+    ImageData out = ImageData::make(width, height, 4, l0.type, l0.colorSpace);
+    for (uint32_t y = 0; y < out.height; ++y)
+        for (uint32_t x = 0; x < out.width; ++x)
+            setComponent(out, x, y, 3, 1.0f); // opaque black
+    uint32_t ox = 0, oy = 0;
+    for (const ImageData& level : levels) {
+        const uint32_t w = level.width, h = level.height;
+        const uint32_t at[3][2] = {{ox, oy}, {ox + w, oy}, {ox, oy + h}}; // R, G, B
+        for (uint32_t c = 0; c < 3; ++c)
+            for (uint32_t y = 0; y < h; ++y)
+                for (uint32_t x = 0; x < w; ++x)
+                    copyComponent(level, x, y, c, out, at[c][0] + x, at[c][1] + y, c);
+        ox += w;
+        oy += h;
+    }
+    return out;
+}
+
+ImageData pyramidLayout(const std::vector<ImageData>& levels) {
+    if (levels.empty()) throw Error("pyramidLayout: no levels");
+    uint32_t width = 0;
+    for (const ImageData& l : levels)
+        width += l.width;
+    const ImageData& l0 = levels[0];
+    ImageData out = ImageData::make(width, l0.height, 4, l0.type, l0.colorSpace);
+    uint32_t ox = 0;
+    for (const ImageData& level : levels) {
+        for (uint32_t y = 0; y < level.height; ++y)
+            std::memcpy(out.bytes.data() + (size_t(y) * out.width + ox) * out.pixelSize(),
+                        level.bytes.data() + size_t(y) * level.rowSize(), level.rowSize());
+        ox += level.width;
+    }
+    return out;
+}
+
+} // namespace texel
