@@ -17,6 +17,21 @@ if(TEXEL_SANITIZE)
                         -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets in fuzz/ (tools/texel.sh fuzz). Clang only; implies TEXEL_SANITIZE, and
+# every library gets libFuzzer's coverage instrumentation, so this one build serves both the
+# fuzz targets and the sanitizer test run.
+option(TEXEL_FUZZ "build the libFuzzer targets in fuzz/ (clang, with ASan + UBSan)" OFF)
+if(TEXEL_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "TEXEL_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+    endif()
+    if(NOT TEXEL_SANITIZE)
+        add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                            -fno-sanitize-recover=undefined)
+        add_link_options(-fsanitize=address,undefined)
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
@@ -41,3 +56,6 @@ add_subdirectory(tools)
 
 enable_testing()
 add_subdirectory(tests)
+if(TEXEL_FUZZ)
+    add_subdirectory(fuzz)
+endif()

@@ -2,8 +2,12 @@
 # texel's one entry point for set-up:
 #   tools/texel.sh render [texel-render options]   install, build, render (default: texel.png)
 #   tools/texel.sh test [ctest options]            install, build, run the whole test suite
-#   tools/texel.sh test --sanitize [ctest options] the same with ASan + UBSan, in build-sanitize,
-#                                                  unit and conformance suites (not in CI: slow)
+#   tools/texel.sh test --sanitize [ctest options] the same with clang, ASan + UBSan, in
+#                                                  build-sanitize: unit and conformance suites
+#   tools/texel.sh test --sanitize-ci              the sanitizer suites CI runs (README, "CI")
+#   tools/texel.sh fuzz TARGET [libFuzzer options] run one fuzz target (fuzz/) from its seeds,
+#                                                  in the same build-sanitize build
+#   tools/texel.sh fuzz smoke [SECONDS]            every target for SECONDS (default 30) each
 #   tools/texel.sh build                           install and build only
 # Missing Debian packages are installed when run as root; otherwise the one apt-get line
 # needed is printed and the script exits non-zero.
@@ -19,10 +23,12 @@ packages=(
     libtinyobjloader-dev libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth  # texel-view's window test runs under a virtual X display
 )
+# The sanitizer and fuzzing build (build-sanitize): clang with libFuzzer's runtime.
+sanitize_packages=(clang-14 libclang-rt-14-dev)
 
 install_missing() {
     local missing=()
-    for p in "${packages[@]}"; do
+    for p in "${packages[@]}" "$@"; do
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
     done
     [ ${#missing[@]} -eq 0 ] && return 0
@@ -43,6 +49,56 @@ configure_and_build() {
     cmake --build "$build" -j2
 }
 
+fuzz_targets=(scene_fuzzer obj_fuzzer image_fuzzer mip_layout_fuzzer)
+# What --sanitize-ci builds and runs (README, "CI"): every unit suite (the fuzz targets' seeds
+# and regressions among them, and the CLI suite, which runs texel-render on lavapipe), and of
+# the GPU conformance suites the render graph's (gpu_graph: every barrier kind, uploads,
+# readbacks, storage views, mip chains) and device memory's (unit_memory).
+sanitize_ci_targets=(fuzzers unit_graph unit_io unit_mesh unit_reference unit_scene unit_mapping
+                     unit_render unit_techniques cli_errors gpu_graph unit_memory)
+sanitize_ci_conformance='^(GpuGraph|AllocatorTest)\.'
+
+# The clang ASan + UBSan build in build-sanitize, which holds the test suites and the fuzz
+# targets alike; the arguments name the ninja targets (default: everything). A fresh one is
+# built at -O1 with line tables only, quicker to compile than -O2 -g; stack traces keep
+# their file:line.
+use_sanitize_build() {
+    install_missing "${sanitize_packages[@]}"
+    build="${TEXEL_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
+    # Leaks that Mesa/LLVM/the Vulkan loader keep until exit are suppressed (the file says
+    # which and why); texel's own leaks, and every ASan/UBSan error, fail the test. Set
+    # before the build too: test discovery runs the instrumented test binaries.
+    export LSAN_OPTIONS="suppressions=$root/tools/sanitize/lsan.supp:print_suppressions=0"
+    # Full unwinding: the fast one stops in libstdc++ and the suppressions never match.
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+    if [ ! -f "$build/build.ninja" ]; then
+        CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+            -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
+            -DTEXEL_SANITIZE=ON -DTEXEL_FUZZ=ON
+    fi
+    if [ $# -gt 0 ]; then
+        cmake --build "$build" -j2 --target "$@"
+    else
+        cmake --build "$build" -j2
+    fi
+}
+
+# One fuzz target from a working corpus in the build folder, seeded from fuzz/corpus (the
+# seeds in the repository are never written to); a crash is saved to build-sanitize/crashes/.
+run_fuzzer() {
+    local name="$1"
+    shift
+    local corpus="$build/fuzz-corpus/$name" crashes="$build/crashes/$name/"
+    local dict="$root/fuzz/dict/${name%_fuzzer}.dict"
+    mkdir -p "$corpus" "$crashes"
+    # Leaks are the sanitizer run's to find; here a leak report would stop the fuzzer on
+    # Mesa-free code that never leaks, so only errors and contract violations count.
+    ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" \
+        "$build/fuzz/$name" -artifact_prefix="$crashes" -rss_limit_mb=2560 \
+        ${dict:+$( [ -f "$dict" ] && echo "-dict=$dict")} "$@" "$corpus" "$root/fuzz/corpus/$name"
+}
+
 command="${1:-}"
 [ $# -gt 0 ] && shift
 case "$command" in
@@ -52,31 +108,52 @@ render)
     exec "$build/tools/texel-render" "$@"
     ;;
 test)
-    install_missing
-    if [ "${1:-}" = "--sanitize" ]; then
+    case "${1:-}" in
+    --sanitize)
         shift
-        build="${TEXEL_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
-        # Leaks that Mesa/LLVM/the Vulkan loader keep until exit are suppressed (the file says
-        # which and why); texel's own leaks, and every ASan/UBSan error, fail the test. Set
-        # before the build too: test discovery runs the instrumented test binaries.
-        export LSAN_OPTIONS="suppressions=$root/tools/sanitize/lsan.supp:print_suppressions=0"
-        # Full unwinding: the fast one stops in libstdc++ and the suppressions never match.
-        export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0"
-        export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-        configure_and_build -DTEXEL_SANITIZE=ON
+        use_sanitize_build
         cd "$build"
         exec ctest --output-on-failure --timeout 1800 -j2 -L 'unit|conformance' "$@"
-    fi
+        ;;
+    --sanitize-ci)
+        shift
+        use_sanitize_build "${sanitize_ci_targets[@]}"
+        cd "$build"
+        ctest --output-on-failure --timeout 1800 -j2 -L unit "$@"
+        exec ctest --output-on-failure --timeout 1800 -j2 -L conformance \
+            -R "$sanitize_ci_conformance" "$@"
+        ;;
+    esac
+    install_missing
     configure_and_build
     cd "$build"
     exec ctest --output-on-failure --timeout 600 -j2 "$@"
+    ;;
+fuzz)
+    use_sanitize_build fuzzers
+    target="${1:-}"
+    [ $# -gt 0 ] && shift
+    if [ "$target" = smoke ]; then
+        seconds="${1:-30}"
+        for t in "${fuzz_targets[@]}"; do
+            run_fuzzer "$t" -max_total_time="$seconds" -print_final_stats=1
+        done
+        echo "texel: fuzz smoke: ${#fuzz_targets[@]} targets, ${seconds} s each, no crash"
+    elif [ -x "$build/fuzz/$target" ]; then
+        run_fuzzer "$target" "$@"
+    else
+        echo "usage: tools/texel.sh fuzz smoke [SECONDS] | fuzz TARGET [libFuzzer options]" \
+             "(targets: ${fuzz_targets[*]})" >&2
+        exit 2
+    fi
     ;;
 build)
     install_missing
     configure_and_build
     ;;
 *)
-    echo "usage: tools/texel.sh render [texel-render options] | test [ctest options] | build" >&2
+    echo "usage: tools/texel.sh render [texel-render options] | test [--sanitize] [ctest options]" \
+         "| fuzz smoke [SECONDS] | fuzz TARGET [libFuzzer options] | build" >&2
     exit 2
     ;;
 esac
