@@ -7,6 +7,7 @@
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
 #include "engine/render/builtin_textures.h"
+#include "engine/render/sampled_image.h"
 #include "engine/render/upload.h"
 
 namespace texel {
@@ -49,25 +50,6 @@ ImageData loadParamImage(const Context& ctx, const ParamImage& image) {
         options.channels = 4;
     }
     return loadImage(image.path, options);
-}
-
-// A sampled image with a full mip chain, its level 0 uploaded from `data`; returns its handle
-// in `graph`.
-ImageHandle uploadSampledImage(Allocator& allocator, Uploader& uploader, RenderGraph& graph,
-                               const MipChainRecorder& mips, const ImageData& data,
-                               const std::string& name, std::unique_ptr<Image>& out) {
-    ImageDesc desc;
-    desc.format = vkFormatFor(data);
-    desc.width = data.width;
-    desc.height = data.height;
-    desc.mipLevels = 0; // full chain
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    // Decided once: the image is made for the chain that fills it.
-    const bool computeChain = mips && mips.takes(desc);
-    if (computeChain) mips.prepare(desc);
-    out = std::make_unique<Image>(allocator, desc, name);
-    return uploader.uploadImage(graph, *out, data, computeChain ? mips : MipChainRecorder{});
 }
 
 // The SAT's buffers; the SatRecorder fills them in the upload.

@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/load_pattern.h"
+#include "engine/render/sampled_image.h"
 #include "engine/render/upload.h"
 #include "passes/decal/decal_geometry.h"
 #include "passes/frame/surface_pass.h"
@@ -134,7 +135,6 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
             projected_.push_back({pipelineFor(d), constants, image ? image->gpu.get() : nullptr});
         }
     }
-    polygonVertexCount_ = uint32_t(vertices.size());
     if (!vertices.empty()) {
         const VkDeviceSize bytes = vertices.size() * sizeof(Vertex);
         vertices_ = Buffer(allocator, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUsage::Upload,
@@ -156,17 +156,10 @@ void DecalRenderer::loadPatternImages(Context& ctx, Allocator& allocator, const 
         } catch (const InputError& e) {
             throw InputError("'decal." + std::to_string(i) + ".pattern': " + e.what());
         }
-        const ImageData texels = patternTexture(image.pattern);
-        ImageDesc desc;
-        desc.format = vkFormatFor(texels);
-        desc.width = texels.width;
-        desc.height = texels.height;
-        desc.mipLevels = 0; // full chain, blitted (sRGB blits filter in linear light)
-        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                     VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-        image.gpu = std::make_unique<Image>(allocator, desc,
-                                            "decal pattern " + d.patternImage.filename().string());
-        uploader.uploadImage(graph, *image.gpu, texels);
+        // The chain by blits (sRGB blits filter in linear light; alpha stays linear).
+        uploadSampledImage(allocator, uploader, graph, MipChainRecorder{},
+                           patternTexture(image.pattern),
+                           "decal pattern " + d.patternImage.filename().string(), image.gpu);
         patternImages_.emplace(d.patternImage.string(), std::move(image));
     }
     if (!patternImages_.empty()) graph.run(ctx, allocator, {});

@@ -55,7 +55,6 @@ class DecalRenderer {
     void record(RenderGraph& graph, FrameResources& frame) const;
 
     // How many detail-polygon triangles the decals became (for tests and the log).
-    size_t polygonTriangles() const { return polygonVertexCount_ / 3; }
 
   private:
     struct PolygonDraw {
@@ -88,7 +87,6 @@ class DecalRenderer {
     std::vector<PolygonDraw> polygons_;
     std::vector<ProjectedDraw> projected_;
     Buffer vertices_; // every detail polygon, host-visible, written once
-    uint32_t polygonVertexCount_ = 0;
     bool writeDepth_ = false;
     VkSampler depthSampler_ = VK_NULL_HANDLE;
     VkSampler patternSampler_ = VK_NULL_HANDLE;
