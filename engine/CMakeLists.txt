@@ -1,5 +1,9 @@
 # One static library per engine module; each is the .cpp files below its folder.
 texel_module(texel_core_cpu core)
+# The shared assets' default place (engine/core/assets_folder.h): next to this source tree.
+cmake_path(SET default_assets_folder NORMALIZE "${PROJECT_SOURCE_DIR}/../shared/assets")
+set_source_files_properties(core/assets_folder.cpp PROPERTIES
+    COMPILE_DEFINITIONS "TEXEL_DEFAULT_ASSETS_FOLDER=\"${default_assets_folder}\"")
 texel_module(texel_vk vk texel_core_cpu Vulkan::Vulkan)
 texel_module(texel_memory memory texel_vk)
 texel_module(texel_resources resources texel_memory)

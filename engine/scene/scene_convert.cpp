@@ -1,5 +1,7 @@
 #include "engine/scene/scene_convert.h"
 
+#include "engine/core/error.h"
+#include "engine/scene/scene_paths.h"
 #include "engine/scene/technique_params.h"
 #include "engine/scene/toml_reader.h"
 
@@ -32,8 +34,14 @@ bool allAtLeast(const glm::vec3& v, float lo) {
     return v.x >= lo && v.y >= lo && v.z >= lo;
 }
 
-std::filesystem::path resolve(const std::filesystem::path& base, const std::string& path) {
-    return (base / path).lexically_normal();
+// resolveScenePath, its complaint (an "assets:" path without an assets folder) as key's.
+std::filesystem::path resolve(const TableReader& r, std::string_view key,
+                              const std::filesystem::path& base, const std::string& path) {
+    try {
+        return resolveScenePath(base, path);
+    } catch (const InputError& e) {
+        r.fail(key, e.what());
+    }
 }
 
 Camera readCamera(const TableReader& r) {
@@ -127,7 +135,7 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
             r.fail("texture", "must not be empty (built-in: " + joinNames(builtinTextureNames()) +
                                   ", or an image path)");
         // Existence is the texture loader's to report; here we only make the path absolute.
-        if (!isBuiltinTexture(m.texture)) m.texture = resolve(baseDir, m.texture).string();
+        if (!isBuiltinTexture(m.texture)) m.texture = resolve(r, "texture", baseDir, m.texture).string();
     }
     if (r.vec3("color", m.color) && !allAtLeast(m.color, 0))
         r.fail("color", "components must be >= 0");
@@ -179,7 +187,7 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
         r.fail("shape", "must be one of " + joinNames(shapeNames()) + "; got '" + mesh.shape + "'");
     if (hasFile) {
         if (file.empty()) r.fail("file", "must not be empty");
-        mesh.file = resolve(baseDir, file);
+        mesh.file = resolve(r, "file", baseDir, file);
     }
     r.vec3("translate", mesh.translate);
     r.vec3("rotate", mesh.rotate);
@@ -224,7 +232,7 @@ Decal readDecal(const TableReader& r, size_t meshCount, const std::filesystem::p
         const std::string expected =
             "must be one of " + joinNames(decalPatternNames()) + " or an image file";
         if (d.pattern.empty()) r.fail("pattern", expected + ", got ''");
-        d.patternImage = resolve(baseDir, d.pattern);
+        d.patternImage = resolve(r, "pattern", baseDir, d.pattern);
         const std::string bad = imageFileProblem(d.patternImage);
         if (!bad.empty())
             r.fail("pattern", expected + ": '" + d.patternImage.string() + "': " + bad);

@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/load_image.h"
+#include "engine/scene/scene_paths.h"
 #include "engine/scene/toml_reader.h"
 
 #include <algorithm>
@@ -126,11 +127,15 @@ void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::stri
             throw InputError(where + key + " " + bad + ", got " + typeName(value) + " " +
                              valueText(value));
         if (d->type == ParamType::Image && !isChoice(*d, std::get<std::string>(value))) {
-            std::filesystem::path path = std::get<std::string>(value);
-            if (path.empty())
+            const std::string& text = std::get<std::string>(value);
+            if (text.empty())
                 throw InputError(where + key + " must be " + imageAlternatives(*d) + ", got ''");
-            if (path.is_relative()) path = baseDir / path;
-            path = path.lexically_normal();
+            std::filesystem::path path;
+            try {
+                path = resolveScenePath(baseDir, text);
+            } catch (const InputError& e) {
+                throw InputError(where + key + " " + e.what());
+            }
             const std::string bad = imageFileProblem(path);
             if (!bad.empty())
                 throw InputError(where + key + " must be " + imageAlternatives(*d) + ": '" +

@@ -7,7 +7,6 @@
 #include "tests/conformance/decal_reference.h"
 
 #include <cstring>
-#include <fstream>
 
 namespace texel::test {
 namespace {
@@ -16,16 +15,9 @@ class DecalAssets : public GpuTest {};
 
 TEST_F(DecalAssets, DetailMethodsImageSceneFileRenders) {
     TEXEL_REQUIRE_ASSETS();
-    std::ifstream in(sourceDir() / "docs" / "scenes" / "detail-methods-image.toml");
-    ASSERT_TRUE(in) << "docs/scenes/detail-methods-image.toml";
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    // Its paths expect the project next to shared/: point them at the assets found here.
-    const std::string relative = "../../../shared/assets";
-    for (size_t at; (at = text.find(relative)) != std::string::npos;)
-        text.replace(at, relative.size(), assetsDir().string());
-    text.replace(text.find("width = 640"), 11, "width = 160");
-    text.replace(text.find("height = 360"), 12, "height = 90");
-    const Scene scene = loadSceneText(text, "detail-methods-image", testOutputDir());
+    const Scene scene =
+        loadScene((sourceDir() / "docs" / "scenes" / "detail-methods-image.toml").string(),
+                  {"output.width=160", "output.height=90"});
     ASSERT_EQ(scene.decals.size(), 2u);
     Scene bare = scene;
     bare.decals.erase(bare.decals.begin()); // the detail polygons

@@ -366,8 +366,9 @@ TEST_F(Displacement, ClosedMeshesHaveNoCracksAtAnyLevel) {
                 EXPECT_EQ(w.clustered, 0u) << s.name << " " << v.name << " " << level;
                 EXPECT_LE(w.backFaces, 4u) << s.name << " " << v.name << " " << level;
                 // The torus's hole is background enclosed by the torus: only the sphere has none.
-                if (std::string(s.name) == "sphere")
+                if (std::string(s.name) == "sphere") {
                     EXPECT_EQ(w.holes, 0u) << v.name << " " << level;
+                }
                 // Culling only drops what cannot be seen.
                 EXPECT_EQ(culled.hdr.bytes, unculled.hdr.bytes)
                     << "culling changed the image: " << s.name << " " << v.name << " " << level;

@@ -10,8 +10,6 @@
 #include "tests/harness/gpu_test.h"
 
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 namespace texel::test {
@@ -161,16 +159,8 @@ TEST_F(NormalAssets, CastellWallGivenMapAgreesWithDerivedOnlyInItsConvention) {
 // castell_wall in one frame) renders validation-clean, at a quarter of its size.
 TEST_F(NormalAssets, NormalWallSceneFileRenders) {
     TEXEL_REQUIRE_ASSETS();
-    std::ifstream in(sourceDir() / "docs" / "scenes" / "normal-wall.toml");
-    ASSERT_TRUE(in) << "docs/scenes/normal-wall.toml";
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    // Its paths expect the project next to shared/: point them at the assets found here.
-    const std::string relative = "../../../shared/assets";
-    for (size_t at; (at = text.find(relative)) != std::string::npos;)
-        text.replace(at, relative.size(), assetsDir().string());
-    text.replace(text.find("width = 960"), 11, "width = 240");
-    text.replace(text.find("height = 360"), 12, "height = 90");
-    const Scene scene = loadSceneText(text, "normal-wall", testOutputDir());
+    const Scene scene = loadScene((sourceDir() / "docs" / "scenes" / "normal-wall.toml").string(),
+                                  {"output.width=240", "output.height=90"});
     ASSERT_EQ(scene.meshes.size(), 3u);
     const ImageData image = render(ctx(), allocator(), scene, false);
     saveImage(testOutputDir() / "normal_wall_scene.png", image);

@@ -9,8 +9,6 @@
 #include "engine/io/save_image.h"
 #include "tests/conformance/parallax_reference.h"
 
-#include <fstream>
-#include <iterator>
 #include <map>
 
 namespace texel::test {
@@ -97,23 +95,16 @@ TEST_F(ParallaxAssets, CastellWallHeightAgainstExactTrace) {
                assetsDir() / "castell_wall" / "castell_wall_gk_v01_hm.jpg", false);
 }
 
-// docs/scenes/parallax-wall.toml and relief-rockwall.toml (the README's pictures) render
-// validation-clean at a quarter of their size, the relief covering the middle of the image.
-TEST_F(ParallaxAssets, SceneFilesRender) {
+// The built-in scenes parallax-wall and relief-rockwall (the README's pictures, assets: paths)
+// render validation-clean at a quarter of their size, the relief covering the middle of the
+// image.
+TEST_F(ParallaxAssets, BuiltinScenesRender) {
     TEXEL_REQUIRE_ASSETS();
     for (const char* name : {"parallax-wall", "relief-rockwall"}) {
-        std::ifstream in(sourceDir() / "docs" / "scenes" / (std::string(name) + ".toml"));
-        ASSERT_TRUE(in) << name;
-        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        // Their paths expect the project next to shared/: point them at the assets found here.
-        const std::string relative = "../../../shared/assets";
-        for (size_t at; (at = text.find(relative)) != std::string::npos;)
-            text.replace(at, relative.size(), assetsDir().string());
-        const Scene full = loadSceneText(text, name, testOutputDir());
-        const std::string size = "\n[output]\nwidth = " + std::to_string(full.output.width / 4) +
-                                 "\nheight = " + std::to_string(full.output.height / 4) + "\n";
-        text = text.substr(0, text.find("[output]")) + size;
-        const Scene scene = loadSceneText(text, name, testOutputDir());
+        const Scene full = loadScene(name, {});
+        const Scene scene =
+            loadScene(name, {"output.width=" + std::to_string(full.output.width / 4),
+                             "output.height=" + std::to_string(full.output.height / 4)});
         FrameRenderer renderer(ctx(), allocator(), scene);
         const ImageData image = renderer.render().display;
         // The centre pixel is the relief, not the background.

@@ -153,7 +153,9 @@ TEST_F(ParallaxCaster, ReliefShadowsItselfThroughTheShadowMap) {
                         "reference's occlusion: %zu of %zu lit-facing px shadowed in the "
                         "reference, mismatch %.2f %%\n",
                         m, depth ? "on" : "off", shadowedRef, counted, 100.0 * rate);
-            if (depth) EXPECT_LT(rate, 0.05) << m;
+            if (depth) {
+                EXPECT_LT(rate, 0.05) << m;
+            }
         }
 }
 

@@ -1,5 +1,7 @@
 #include "tests/harness/gpu_test.h"
 
+#include "engine/core/assets_folder.h"
+
 #include <cstdlib>
 
 namespace texel::test {
@@ -51,13 +53,7 @@ std::filesystem::path testOutputDir() {
 }
 
 std::filesystem::path assetsDir() {
-    if (const char* dir = std::getenv("TEXEL_ASSETS")) {
-        std::filesystem::path p(dir);
-        return std::filesystem::is_directory(p) ? p : std::filesystem::path();
-    }
-    std::filesystem::path p = sourceDir() / ".." / "shared" / "assets";
-    return std::filesystem::is_directory(p) ? std::filesystem::canonical(p)
-                                            : std::filesystem::path();
+    return existingAssetsFolder();
 }
 
 } // namespace texel::test

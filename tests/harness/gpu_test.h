@@ -29,7 +29,7 @@ class GpuTest : public ::testing::Test {
 
 // Where failing tests write their images: <build>/test-output (TEXEL_TEST_OUTPUT overrides).
 std::filesystem::path testOutputDir();
-// TEXEL_ASSETS, else <source>/../shared/assets when it exists; empty when absent.
+// The shared assets folder (engine/core/assets_folder.h); empty when absent.
 std::filesystem::path assetsDir();
 // TEXEL_SOURCE_DIR (set by CTest).
 std::filesystem::path sourceDir();

@@ -1,23 +1,18 @@
 #pragma once
 // Locating the shared test assets and scratch folders for the io tests.
+#include "engine/core/assets_folder.h"
+
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <unistd.h>
 
 namespace texel::test {
 
-// TEXEL_ASSETS, else $TEXEL_SOURCE_DIR/../shared/assets; empty path when neither exists.
+// The shared assets folder (engine/core/assets_folder.h); empty path when absent.
 inline std::filesystem::path assetsDir() {
-    namespace fs = std::filesystem;
-    if (const char* env = std::getenv("TEXEL_ASSETS"); env && fs::is_directory(env)) return env;
-    if (const char* src = std::getenv("TEXEL_SOURCE_DIR")) {
-        fs::path p = fs::path(src) / ".." / "shared" / "assets";
-        if (fs::is_directory(p)) return fs::weakly_canonical(p);
-    }
-    return {};
+    return existingAssetsFolder();
 }
 
 // A fresh empty folder for one test, removed when the object goes away.
@@ -43,4 +38,4 @@ struct ScratchDir {
     const std::filesystem::path dir = ::texel::test::assetsDir();                                  \
     if (dir.empty())                                                                               \
     GTEST_SKIP() << "shared assets not found (set TEXEL_ASSETS or place them at "                  \
-                    "$TEXEL_SOURCE_DIR/../shared/assets)"
+                    "../shared/assets next to the source tree)"

@@ -1,9 +1,9 @@
+#include "engine/core/assets_folder.h"
 #include "engine/core/error.h"
 #include "engine/mesh/obj_loader.h"
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -14,10 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path assetsDir() {
-    if (const char* env = std::getenv("TEXEL_ASSETS"); env && fs::is_directory(env)) return env;
-    if (const char* src = std::getenv("TEXEL_SOURCE_DIR"))
-        if (fs::path p = fs::path(src) / ".." / "shared" / "assets"; fs::is_directory(p)) return p;
-    return {};
+    return existingAssetsFolder();
 }
 
 // Writes text to a per-test temporary file and removes it afterwards.

@@ -1,7 +1,9 @@
 // Parsing complete scene files: every key lands in the right field, paths resolve, and the
 // built-in scenes and the documented example load.
+#include "engine/core/assets_folder.h"
 #include "engine/scene/builtin_scenes.h"
 #include "engine/scene/scene_loader.h"
+#include "engine/scene/scene_paths.h"
 #include "scene_test_util.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -139,19 +141,45 @@ TEST(SceneParse, RelativeSceneArgumentGivesAbsolutePaths) {
               (std::filesystem::absolute(dir.path()) / "m.obj").lexically_normal());
 }
 
-TEST(SceneBuiltin, AllLoadAndNeedNoFiles) {
+// Built-ins need no files but the shared assets, and name those as "assets:" paths (the ones
+// that do are loaded only when the assets are here; without them they fail naming the folder).
+TEST(SceneBuiltin, AllLoadNeedingNoFilesButShared) {
     std::vector<std::string> names = builtinSceneNames();
-    for (const char* required : {"default", "quad", "sphere"})
+    for (const char* required : {"default", "quad", "sphere", "parallax-wall", "relief-rockwall"})
         EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
+    const std::filesystem::path assets = existingAssetsFolder();
     for (const std::string& name : names) {
+        if (builtinSceneText(name).find(kAssetsPrefix) != std::string_view::npos &&
+            assets.empty())
+            continue;
         Scene s = loadScene(name, {});
         EXPECT_EQ(s.name, name);
         EXPECT_FALSE(s.meshes.empty()) << name;
         for (const MeshInstance& m : s.meshes) {
             EXPECT_TRUE(m.file.empty()) << name;
-            EXPECT_TRUE(isBuiltinTexture(m.material.texture)) << name << ": " << m.material.texture;
+            const std::string& t = m.material.texture;
+            EXPECT_TRUE(isBuiltinTexture(t) ||
+                        t.rfind(std::filesystem::absolute(assets).lexically_normal().string(),
+                                0) == 0)
+                << name << ": " << t;
         }
     }
+}
+
+TEST(SceneBuiltin, SharedPathsNeedTheirFolder) {
+    const char* old = std::getenv("TEXEL_ASSETS");
+    const std::string saved = old ? old : "";
+    setenv("TEXEL_ASSETS", "/no/such/assets", 1);
+    std::string msg = test::inputErrorOf([] { loadScene("relief-rockwall", {}); });
+    if (old)
+        setenv("TEXEL_ASSETS", saved.c_str(), 1);
+    else
+        unsetenv("TEXEL_ASSETS");
+    EXPECT_NE(msg.find("builtin:relief-rockwall:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'assets:rockwall/"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("no assets folder at '/no/such/assets' (set TEXEL_ASSETS"),
+              std::string::npos)
+        << msg;
 }
 
 TEST(SceneBuiltin, DefaultIsLitTexturedAndLooksDown) {
