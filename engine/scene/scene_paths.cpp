@@ -12,9 +12,10 @@ std::filesystem::path resolveScenePath(const std::filesystem::path& baseDir,
     const std::filesystem::path folder = assetsFolder();
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec))
-        throw InputError("'" + path + "' names the shared assets, but there is no "
-                         "assets folder at '" + folder.string() +
-                         "' (set TEXEL_ASSETS to the folder holding them)");
+        throw InputError("'" + path +
+                         "' names the shared assets, but there is no "
+                         "assets folder at '" +
+                         folder.string() + "' (set TEXEL_ASSETS to the folder holding them)");
     return (std::filesystem::absolute(folder) / path.substr(prefix.size())).lexically_normal();
 }
 
