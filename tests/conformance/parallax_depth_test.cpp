@@ -111,6 +111,9 @@ class ParallaxCaster : public GpuTest {};
 // light's shadow map over the same image without it (white, no ambient or specular: the
 // light's visibility) against the reference's occlusion test from its hit. Shadow maps blur and
 // offset an edge by a few of their texels (PCF 3, slope-scaled bias), so boundary pixels differ.
+// A directional light 20 degrees up, and a point light 20 degrees up over the middle (its six-face
+// cube map, the caster's rays diverging from the light's position; intensity 20 against its
+// 1 / d^2 falloff over the 4.3 units).
 TEST_F(ParallaxCaster, ReliefShadowsItselfThroughTheShadowMap) {
     View view;
     view.degrees = 40.0;
@@ -118,45 +121,59 @@ TEST_F(ParallaxCaster, ReliefShadowsItselfThroughTheShadowMap) {
     view.heightScale = 0.1;
     view.heightBias = -1.0;
     view.lightDirection = glm::normalize(glm::dvec3(-0.94, -0.34, 0.0)); // 20 degrees up
-    const glm::dvec3 toLight = -view.lightDirection;
+    const glm::dvec3 pointLight(-4.0, 4.0 * std::tan(20.0 * 3.14159265358979 / 180.0), 0.0);
     const Scene refScene =
         loadSceneText(planeScene(view, "relief", ""), "parallax_caster_ref", testOutputDir());
     const ref::HeightSurface surface = surfaceOf(view, ref::builtinHeight("box"), 1.0 / 1024.0);
     const std::vector<PixelRef> pixels = referencePixels(refScene, surface, view.uvScale);
     ASSERT_GT(pixels.size(), 4000u);
-    for (const char* m : {"pom", "relief"})
-        for (bool depth : {true, false}) {
-            const std::string keys =
-                std::string("texture = \"white\"\nparallax_depth = ") + (depth ? "true" : "false");
-            std::string text = planeScene(view, m, keys);
-            // The base text says texture = "checker": the later key would be a duplicate.
-            text.replace(text.find("texture = \"checker\"\n"), 20, "");
-            std::string shadowed = text;
-            shadowed.replace(shadowed.find("type = \"directional\"\n"), 21,
-                             "type = \"directional\"\nshadow = true\n");
-            const ImageData lit = renderHdr(
-                ctx(), allocator(), loadSceneText(shadowed, "parallax_caster", testOutputDir()));
-            const ImageData open = renderHdr(
-                ctx(), allocator(), loadSceneText(text, "parallax_caster_open", testOutputDir()));
-            size_t wrong = 0, counted = 0, shadowedRef = 0;
-            for (const PixelRef& p : pixels) {
-                const double unshadowed = texelOf(open, p.x, p.y).r;
-                if (unshadowed < 0.05) continue; // facing away from the light: no shadow to see
-                const bool gpu = texelOf(lit, p.x, p.y).r < 0.5 * unshadowed;
-                const bool want = ref::heightOccluded(surface, p.hit.position, toLight);
-                ++counted;
-                shadowedRef += want;
-                wrong += gpu != want;
+    for (bool point : {false, true})
+        for (const char* m : {"pom", "relief"})
+            for (bool depth : {true, false}) {
+                const std::string keys = std::string("texture = \"white\"\nparallax_depth = ") +
+                                         (depth ? "true" : "false");
+                std::string text = planeScene(view, m, keys);
+                // The base text says texture = "checker": the later key would be a duplicate.
+                text.replace(text.find("texture = \"checker\"\n"), 20, "");
+                if (point) {
+                    char light[96];
+                    std::snprintf(
+                        light, sizeof light,
+                        "type = \"point\"\nposition = [%.9g, %.9g, 0.0]\nintensity = 20.0\n",
+                        pointLight.x, pointLight.y);
+                    text.replace(text.find("type = \"directional\"\n"), 21, light);
+                }
+                const std::string type = point ? "type = \"point\"\n" : "type = \"directional\"\n";
+                std::string shadowed = text;
+                shadowed.replace(shadowed.find(type), type.size(), type + "shadow = true\n");
+                const ImageData lit =
+                    renderHdr(ctx(), allocator(),
+                              loadSceneText(shadowed, "parallax_caster", testOutputDir()));
+                const ImageData open =
+                    renderHdr(ctx(), allocator(),
+                              loadSceneText(text, "parallax_caster_open", testOutputDir()));
+                size_t wrong = 0, counted = 0, shadowedRef = 0;
+                for (const PixelRef& p : pixels) {
+                    const double unshadowed = texelOf(open, p.x, p.y).r;
+                    if (unshadowed < 0.05) continue; // facing away from the light: no shadow to see
+                    const bool gpu = texelOf(lit, p.x, p.y).r < 0.5 * unshadowed;
+                    const glm::dvec3 toLight =
+                        point ? glm::normalize(pointLight - p.hit.position) : -view.lightDirection;
+                    const bool want = ref::heightOccluded(surface, p.hit.position, toLight);
+                    ++counted;
+                    shadowedRef += want;
+                    wrong += gpu != want;
+                }
+                const double rate = double(wrong) / double(std::max<size_t>(counted, 1));
+                std::printf("[ measured ] %-6s %-11s light, depth correction %-3s: shadow-map "
+                            "shadow vs the reference's occlusion: %zu of %zu lit-facing px "
+                            "shadowed in the reference, mismatch %.2f %%\n",
+                            m, point ? "point" : "directional", depth ? "on" : "off", shadowedRef,
+                            counted, 100.0 * rate);
+                if (depth) {
+                    EXPECT_LT(rate, 0.05) << m << (point ? " point" : " directional");
+                }
             }
-            const double rate = double(wrong) / double(std::max<size_t>(counted, 1));
-            std::printf("[ measured ] %-6s depth correction %-3s: shadow-map shadow vs the "
-                        "reference's occlusion: %zu of %zu lit-facing px shadowed in the "
-                        "reference, mismatch %.2f %%\n",
-                        m, depth ? "on" : "off", shadowedRef, counted, 100.0 * rate);
-            if (depth) {
-                EXPECT_LT(rate, 0.05) << m;
-            }
-        }
 }
 
 } // namespace
