@@ -84,6 +84,50 @@ std::string imageAlternatives(const ParamDecl& d) {
 
 } // namespace
 
+ParamDecl numberParam(std::string name, double min, double max, double value, std::string doc) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.type = ParamType::Float;
+    d.min = min;
+    d.max = max;
+    d.defaultValue = value;
+    d.doc = std::move(doc);
+    return d;
+}
+
+ParamDecl integerParam(std::string name, int min, int max, int value, std::string doc) {
+    ParamDecl d = numberParam(std::move(name), min, max, value, std::move(doc));
+    d.type = ParamType::Int;
+    return d;
+}
+
+ParamDecl boolParam(std::string name, bool value, std::string doc) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.type = ParamType::Bool;
+    d.defaultValue = value;
+    d.doc = std::move(doc);
+    return d;
+}
+
+ParamDecl choiceParam(std::string name, std::vector<std::string> choices, std::string doc) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.type = ParamType::Choice;
+    d.defaultValue = choices.at(0);
+    d.choices = std::move(choices);
+    d.doc = std::move(doc);
+    return d;
+}
+
+ParamDecl imageParam(std::string name, MapKind kind, std::vector<std::string> builtins,
+                     std::string doc) {
+    ParamDecl d = choiceParam(std::move(name), std::move(builtins), std::move(doc));
+    d.type = ParamType::Image;
+    d.mapKind = kind;
+    return d;
+}
+
 std::string describeParam(const ParamDecl& d) {
     switch (d.type) {
     case ParamType::Bool:

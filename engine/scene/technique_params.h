@@ -35,11 +35,21 @@ struct ParamDecl {
     std::string name; // the material key, snake_case
     ParamType type = ParamType::Float;
     ParamValue defaultValue = 0.0;
-    double min = -1e30, max = 1e30;   // inclusive, for Int and Float
-    std::vector<std::string> choices; // for Choice; for Image, its built-in alternatives
-    std::string doc;                  // one line
+    double min = -1e30, max = 1e30;    // inclusive, for Int and Float
+    std::vector<std::string> choices;  // for Choice; for Image, its built-in alternatives
+    std::string doc;                   // one line
     MapKind mapKind = MapKind::Height; // for Image
 };
+
+// One declaration a call, for the techniques' lists (passes/*/..._technique.cpp).
+ParamDecl numberParam(std::string name, double min, double max, double value, std::string doc);
+ParamDecl integerParam(std::string name, int min, int max, int value, std::string doc);
+ParamDecl boolParam(std::string name, bool value, std::string doc);
+// The default is the first choice.
+ParamDecl choiceParam(std::string name, std::vector<std::string> choices, std::string doc);
+// A file of `kind`, or one of `builtins` (the default is the first).
+ParamDecl imageParam(std::string name, MapKind kind, std::vector<std::string> builtins,
+                     std::string doc);
 
 // "float in [0, 1], default 0.5" / "one of world, object; default world".
 std::string describeParam(const ParamDecl& decl);

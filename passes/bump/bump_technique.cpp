@@ -3,9 +3,9 @@
 #include "engine/core/error.h"
 #include "engine/mesh/teapot.h"
 #include "engine/render/builtin_textures.h"
-#include "passes/frame/surface_pass.h"
-#include "passes/frame/surface_draws.h"
 #include "passes/frame/parametric_surface.h"
+#include "passes/frame/surface_draws.h"
+#include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
 #include "shaders/bump/bump.frag.h"
 #include "shaders/bump/bump.vert.h"
@@ -18,15 +18,10 @@ const std::vector<std::string> kViews = {"lit", "normals"};
 } // namespace
 
 std::vector<ParamDecl> bumpParams() {
-    ParamDecl view;
-    view.name = "bump_view";
-    view.type = ParamType::Choice;
-    view.choices = kViews;
-    view.defaultValue = std::string("lit");
-    view.doc = "lit: the base texture lit with the perturbed normal; normals: that world-space "
-               "normal as a colour (n * 0.5 + 0.5)";
     std::vector<ParamDecl> params = heightFieldParams();
-    params.push_back(view);
+    params.push_back(choiceParam("bump_view", kViews,
+                                 "lit: the base texture lit with the perturbed normal; normals: "
+                                 "that world-space normal as a colour (n * 0.5 + 0.5)"));
     return params;
 }
 
@@ -103,8 +98,9 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
         d.pipeline = &pipelines_.at(variantOf(*draw.instance, frame.variant), "bump");
-        d.setConstants(BumpConstants{draw.constants, glm::vec4(float(p.number("height_scale")),
-                                                               float(p.number("height_bias")), 0, 0)});
+        d.setConstants(
+            BumpConstants{draw.constants, glm::vec4(float(p.number("height_scale")),
+                                                    float(p.number("height_bias")), 0, 0)});
         // A function height field reads no image: the base texture stands in. Binding 3: the
         // teapot's patches; for other meshes (which read none) the SAT placeholder, a zero
         // storage buffer (bump filters trilinearly: no real SAT).

@@ -20,28 +20,6 @@ namespace {
 const std::vector<std::string> kPaths = {"tessellation", "vertex"};
 const std::vector<std::string> kViews = {"lit", "normals", "facing"};
 
-ParamDecl param(const char* name, ParamType type, double min, double max, ParamValue value,
-                const char* doc) {
-    ParamDecl d;
-    d.name = name;
-    d.type = type;
-    d.min = min;
-    d.max = max;
-    d.defaultValue = value;
-    d.doc = doc;
-    return d;
-}
-
-ParamDecl choice(const char* name, const std::vector<std::string>& choices, const char* doc) {
-    ParamDecl d;
-    d.name = name;
-    d.type = ParamType::Choice;
-    d.choices = choices;
-    d.defaultValue = choices.front();
-    d.doc = doc;
-    return d;
-}
-
 // Spec constant ids shared by the displacement shaders (their layout(constant_id) lines).
 enum : uint32_t {
     kSurface = 0,
@@ -86,36 +64,39 @@ ImageHandle readHeight(PassBuilder& b, const DrawResources& r, bool tessellated)
 
 std::vector<ParamDecl> displacementParams() {
     std::vector<ParamDecl> out = heightFieldParams();
-    out.push_back(choice("displacement_path", kPaths,
-                         "tessellation: quad patches subdivided by the control shader; vertex: "
-                         "a dense grid displaced in the vertex shader"));
-    out.push_back(param("tess_edge_pixels", ParamType::Float, 0.25, 1000.0, 8.0,
-                        "tessellation's target length of a generated edge on screen, pixels "
-                        "(each patch edge's level = its projected length / this)"));
-    out.push_back(param("tess_error_pixels", ParamType::Float, 0.0, 100.0, 0.0,
-                        "0: levels from tess_edge_pixels; else each patch edge's (and inside's) "
-                        "level from how far its flat triangles may stray from the displaced "
-                        "surface on screen, pixels (tess_edge_pixels is then unused)"));
-    out.push_back(param("tess_max_level", ParamType::Int, 1.0, 64.0, 64.0,
-                        "largest tessellation level (also limited by the device's "
-                        "maxTessellationGenerationLevel)"));
-    out.push_back(param("tess_uniform_level", ParamType::Float, 0.0, 64.0, 0.0,
-                        "0: adaptive levels from tess_edge_pixels; else this level on every "
-                        "edge of every patch"));
-    out.push_back(param("tess_patches", ParamType::Int, 1.0, 256.0, 16.0,
-                        "tessellation's patch grid: patches per side of the (u, v) square"));
-    out.push_back(param("vertex_grid", ParamType::Int, 1.0, 2048.0, 256.0,
-                        "the vertex path's grid: cells per side of the (u, v) square, two "
-                        "triangles each"));
-    out.push_back(param("displacement_cull", ParamType::Bool, 0.0, 1.0, true,
-                        "tessellation drops patches outside the view (padded by the largest "
-                        "displacement) and back-facing ones of closed shapes"));
-    out.push_back(param("displacement_wireframe", ParamType::Bool, 0.0, 1.0, false,
-                        "draw the generated triangles' edges over the surface"));
-    out.push_back(choice("displacement_view", kViews,
-                         "lit: the base texture lit with the displaced surface's normal; "
-                         "normals: that world-space normal as a colour (n * 0.5 + 0.5); facing: "
-                         "front faces green, back faces red (a closed surface shows no red)"));
+    out.push_back(
+        choiceParam("displacement_path", kPaths,
+                    "tessellation: quad patches subdivided by the control shader; vertex: "
+                    "a dense grid displaced in the vertex shader"));
+    out.push_back(numberParam("tess_edge_pixels", 0.25, 1000.0, 8.0,
+                              "tessellation's target length of a generated edge on screen, pixels "
+                              "(each patch edge's level = its projected length / this)"));
+    out.push_back(
+        numberParam("tess_error_pixels", 0.0, 100.0, 0.0,
+                    "0: levels from tess_edge_pixels; else each patch edge's (and inside's) "
+                    "level from how far its flat triangles may stray from the displaced "
+                    "surface on screen, pixels (tess_edge_pixels is then unused)"));
+    out.push_back(integerParam("tess_max_level", 1, 64, 64,
+                               "largest tessellation level (also limited by the device's "
+                               "maxTessellationGenerationLevel)"));
+    out.push_back(numberParam("tess_uniform_level", 0.0, 64.0, 0.0,
+                              "0: adaptive levels from tess_edge_pixels; else this level on every "
+                              "edge of every patch"));
+    out.push_back(integerParam("tess_patches", 1, 256, 16,
+                               "tessellation's patch grid: patches per side of the (u, v) square"));
+    out.push_back(integerParam("vertex_grid", 1, 2048, 256,
+                               "the vertex path's grid: cells per side of the (u, v) square, two "
+                               "triangles each"));
+    out.push_back(boolParam("displacement_cull", true,
+                            "tessellation drops patches outside the view (padded by the largest "
+                            "displacement) and back-facing ones of closed shapes"));
+    out.push_back(boolParam("displacement_wireframe", false,
+                            "draw the generated triangles' edges over the surface"));
+    out.push_back(
+        choiceParam("displacement_view", kViews,
+                    "lit: the base texture lit with the displaced surface's normal; "
+                    "normals: that world-space normal as a colour (n * 0.5 + 0.5); facing: "
+                    "front faces green, back faces red (a closed surface shows no red)"));
     return out;
 }
 

@@ -18,14 +18,9 @@ int viewOf(const Material& m) {
 } // namespace
 
 std::vector<ParamDecl> facetsParams() {
-    ParamDecl view;
-    view.name = "facets_view";
-    view.type = ParamType::Choice;
-    view.choices = kViews;
-    view.defaultValue = std::string("lit");
-    view.doc = "lit: the material colour, flat-shaded and lit; normals: the facet normal as a "
-               "colour (n * 0.5 + 0.5)";
-    return {view};
+    return {choiceParam("facets_view", kViews,
+                        "lit: the material colour, flat-shaded and lit; normals: the facet normal "
+                        "as a colour (n * 0.5 + 0.5)")};
 }
 
 FacetsTechnique::FacetsTechnique(Context& ctx, SamplerCache&) : ctx_(ctx) {}
@@ -38,11 +33,11 @@ std::pair<int, bool> FacetsTechnique::variantOf(const Material& material,
 
 Pipeline FacetsTechnique::createPipeline(std::pair<int, bool> key) const {
     const auto [view, shadows] = key;
-    GraphicsPipelineDesc desc = surfacePipelineDesc(
-        "facets " + kViews[view] + (shadows ? "" : " unshadowed"),
-        {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
-         {spirvOf(spv_facets_facets_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-        {}, sizeof(DrawConstants), FrameVariant{.shadows = shadows});
+    GraphicsPipelineDesc desc =
+        surfacePipelineDesc("facets " + kViews[view] + (shadows ? "" : " unshadowed"),
+                            {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                             {spirvOf(spv_facets_facets_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+                            {}, sizeof(DrawConstants), FrameVariant{.shadows = shadows});
     desc.specialization.set(0, int32_t(view));
     return createGraphicsPipeline(ctx_, desc);
 }

@@ -2,9 +2,9 @@
 
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
+#include "passes/frame/parametric_surface.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
-#include "passes/frame/parametric_surface.h"
 #include "passes/height/height_field.h"
 #include "shaders/normal/normal.frag.h"
 // The vertex stage is bump's: the same outputs (world position, uv, object-space frame) and the
@@ -26,36 +26,20 @@ static_assert(sizeof(NormalConstants) <= 128, "push constants must fit the guara
 } // namespace
 
 std::vector<ParamDecl> normalParams() {
-    ParamDecl map;
-    map.name = "normal_map";
-    map.type = ParamType::Image;
-    map.mapKind = MapKind::Normal;
-    map.choices = {"derived"};
-    map.defaultValue = std::string("derived");
-    map.doc = "a tangent-space normal map image (rgb = n * 0.5 + 0.5, read as data, trilinear "
-              "with a box mip chain, renormalized), or derived: computed once in the upload from "
-              "height (central differences of an image), n = normalize(-a dh/ds, a dh/dt, 1) "
-              "with a = height_scale * abs(uv_scale) / 2, which equals bump's normal on the "
-              "built-in plane";
-    ParamDecl green;
-    green.name = "normal_green";
-    green.type = ParamType::Choice;
-    green.choices = kGreen;
-    green.defaultValue = std::string("opengl");
-    green.doc = "the normal map file's green convention: opengl, +green points up the image "
-                "(towards -v); directx, down the image (+v); derived maps are opengl whatever "
-                "this says";
-    ParamDecl view;
-    view.name = "normal_view";
-    view.type = ParamType::Choice;
-    view.choices = kViews;
-    view.defaultValue = std::string("lit");
-    view.doc = "lit: the base texture lit with the mapped normal; normals: that world-space "
-               "normal as a colour (n * 0.5 + 0.5)";
     std::vector<ParamDecl> params = heightFieldParams();
-    params.push_back(map);
-    params.push_back(green);
-    params.push_back(view);
+    params.push_back(imageParam(
+        "normal_map", MapKind::Normal, {"derived"},
+        "a tangent-space normal map image (rgb = n * 0.5 + 0.5, read as data, trilinear with a "
+        "box mip chain, renormalized), or derived: computed once in the upload from height "
+        "(central differences of an image), n = normalize(-a dh/ds, a dh/dt, 1) with a = "
+        "height_scale * abs(uv_scale) / 2, which equals bump's normal on the built-in plane"));
+    params.push_back(choiceParam("normal_green", kGreen,
+                                 "the normal map file's green convention: opengl, +green points "
+                                 "up the image (towards -v); directx, down the image (+v); "
+                                 "derived maps are opengl whatever this says"));
+    params.push_back(choiceParam("normal_view", kViews,
+                                 "lit: the base texture lit with the mapped normal; normals: "
+                                 "that world-space normal as a colour (n * 0.5 + 0.5)"));
     return params;
 }
 

@@ -24,15 +24,12 @@ int patternOf(const Material& m) {
 } // namespace
 
 std::vector<ParamDecl> patternParams() {
-    ParamDecl pattern;
-    pattern.name = "pattern";
-    pattern.type = ParamType::Image;
-    pattern.mapKind = MapKind::Pattern;
-    pattern.choices = decalPatternNames();
-    pattern.defaultValue = std::string("dome");
-    pattern.doc = "the decal pattern tiled over uv_scale * uv (as [[decal]] pattern, a built-in "
-                  "or an image): white where its alpha is 0, the material colour (times an image's "
-                  "RGB) where it is 1";
+    ParamDecl pattern = imageParam(
+        "pattern", MapKind::Pattern, decalPatternNames(),
+        "the decal pattern tiled over uv_scale * uv (as [[decal]] pattern, a built-in or an "
+        "image): white where its alpha is 0, the material colour (times an image's RGB) where "
+        "it is 1");
+    pattern.defaultValue = std::string("dome"); // the decals' default shape, not the first
     return {pattern};
 }
 
@@ -76,8 +73,8 @@ void PatternTechnique::record(RenderGraph& graph, FrameResources& frame, const G
         const GpuDraw& draw = scene.draws()[i];
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
-        d.pipeline = &pipelines_.at({patternOf(draw.instance->material), frame.variant.shadows},
-                                    "pattern");
+        d.pipeline =
+            &pipelines_.at({patternOf(draw.instance->material), frame.variant.shadows}, "pattern");
         d.setConstants(draw.constants);
         // An image pattern's pipeline has binding 1; the built-in functions' have none.
         const DrawResources& r = frame.scene.draws[i];
