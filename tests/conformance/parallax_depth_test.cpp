@@ -16,19 +16,6 @@ using namespace parallax;
 
 class ParallaxDepth : public GpuTest {};
 
-RenderResult renderWithDepth(Context& ctx, Allocator& allocator, const Scene& scene) {
-    FrameRenderer renderer(ctx, allocator, scene);
-    RenderRequest request;
-    request.readHdr = true;
-    request.readDepth = true;
-    return renderer.render(request);
-}
-
-// Distance along the camera's forward axis of a depth-buffer value.
-double viewDistance(const Camera& c, double depth) {
-    const double n = c.near, f = c.far;
-    return f * n / (f - depth * (f - n));
-}
 
 TEST_F(ParallaxDepth, HitDepthAndIntersectionWithFloorMatchTrace) {
     View view;

@@ -20,20 +20,6 @@ using namespace parallax;
 
 class ParallaxDisplacement : public GpuTest {};
 
-RenderResult renderWithDepth(Context& ctx, Allocator& allocator, const Scene& scene) {
-    FrameRenderer renderer(ctx, allocator, scene);
-    RenderRequest request;
-    request.readHdr = true;
-    request.readDepth = true;
-    return renderer.render(request);
-}
-
-// parallax_depth_test.cpp's documented perspective: depth = far (z - near) / (z (far - near)).
-double viewDistance(const Camera& c, float depth) {
-    const double n = c.near, f = c.far;
-    return f * n / (f - double(depth) * (f - n));
-}
-
 struct Agreement {
     size_t inside = 0, compared = 0, edges = 0; // inside: hits within the displaced mesh
     double depthMean = 0, depthP95 = 0, colourRmse = 0, colourP95 = 0;

@@ -61,6 +61,22 @@ inline ImageData renderHdr(Context& ctx, Allocator& allocator, const Scene& scen
     return renderer.render(request).hdr;
 }
 
+// The frame with its HDR image and depth buffer read back.
+inline RenderResult renderWithDepth(Context& ctx, Allocator& allocator, const Scene& scene) {
+    FrameRenderer renderer(ctx, allocator, scene);
+    RenderRequest request;
+    request.readHdr = true;
+    request.readDepth = true;
+    return renderer.render(request);
+}
+
+// Distance along the camera's forward axis of a depth-buffer value, by the documented
+// perspective: depth = far (z - near) / (z (far - near)).
+inline double viewDistance(const Camera& c, double depth) {
+    const double n = c.near, f = c.far;
+    return f * n / (f - depth * (f - n));
+}
+
 inline glm::dvec4 texelOf(const ImageData& hdr, uint32_t x, uint32_t y) {
     const uint16_t* p = hdr.data<uint16_t>() + (y * kSize + x) * 4;
     return {halfToFloat(p[0]), halfToFloat(p[1]), halfToFloat(p[2]), halfToFloat(p[3])};
