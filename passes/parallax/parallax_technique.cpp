@@ -3,9 +3,9 @@
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/mesh_draw.h"
+#include "passes/frame/parametric_surface.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
-#include "passes/frame/parametric_surface.h"
 #include "passes/height/height_field.h"
 #include "shaders/parallax/parallax_caster.frag.h"
 #include "shaders/parallax/parallax_caster.vert.h"
@@ -22,6 +22,7 @@ const std::vector<std::string> kViews = {"lit", "normals", "hit", "albedo", "sha
 const std::vector<std::string> kShadows = {"none", "hard", "soft"};
 const std::vector<std::string> kStored = {"height", "depth"};
 const std::vector<std::string> kGreen = {"opengl", "directx"};
+const std::vector<std::string> kSilhouettes = {"none", "exact"};
 const char* const kMethodNames[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
 
 ParamDecl integer(const char* name, double min, double max, double value, const char* doc) {
@@ -61,6 +62,21 @@ template <class K> void specialize(SpecializationConstants& c, const K& key) {
     float softness;
     std::memcpy(&softness, &key[14], sizeof softness);
     if (softness > 0.0f) c.set(14, softness); // SOFTNESS
+    c.set(15, key[16]);                       // SILHOUETTE
+}
+
+// parallax_silhouette = "exact": the surface whose shell the shader marches
+// (TEXEL_SURFACE_SPHERE or _CYLINDER), else 0.
+ParametricSurface silhouetteOf(const MeshInstance& mesh) {
+    const TechniqueParams& p = mesh.material.params;
+    if (!p.values().count("parallax_silhouette") ||
+        p.choiceIndex("parallax_silhouette", kSilhouettes) == 0)
+        return ParametricSurface::MeshFrame;
+    if (mesh.file.empty() && mesh.shape == "sphere") return ParametricSurface::Sphere;
+    if (mesh.file.empty() && mesh.shape == "cylinder") return ParametricSurface::Cylinder;
+    throw InputError("technique '" + mesh.material.technique +
+                     "': parallax_silhouette = \"exact\" marches the shell of the built-in "
+                     "sphere or cylinder: the mesh must be shape \"sphere\" or \"cylinder\"");
 }
 
 } // namespace
@@ -127,6 +143,18 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
             integer("relief_refine", 0, 16, 6, "halvings of the last linear step (binary search)"));
         break;
     }
+    if (method != ParallaxMethod::Parallax && method != ParallaxMethod::Limited) {
+        ParamDecl silhouette;
+        silhouette.name = "parallax_silhouette";
+        silhouette.type = ParamType::Choice;
+        silhouette.choices = kSilhouettes;
+        silhouette.defaultValue = std::string("none");
+        silhouette.doc = "none: the mesh's outline; exact (the built-in sphere and cylinder "
+                         "side): the ray marched through the relief's curved shell at the "
+                         "surface's own (u, v) and height, the pixel discarded where it leaves "
+                         "the shell without meeting the field, in the shadow caster too";
+        params.push_back(silhouette);
+    }
     if (method == ParallaxMethod::Pom || method == ParallaxMethod::Relief) {
         ParamDecl shadow;
         shadow.name = "parallax_shadow";
@@ -179,6 +207,7 @@ void checkParallaxMesh(const MeshInstance& mesh) {
                          "' samples its textures trilinearly: material.filter must be "
                          "'trilinear', got '" +
                          m.filter + "'");
+    silhouetteOf(mesh); // refuses a shape without a shell to march
     // A rotated normal map would need its tangent-space xy rotated into the mesh's T, B.
     if (m.params.isImage("normal_map") && m.uvRotate != 0.0f)
         throw InputError("technique '" + m.technique +
@@ -212,9 +241,9 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
             int32_t(p.choiceIndex("parallax_map", kStored)), lodBits, int32_t(variant.shadows),
             // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
             p.isImage("normal_map") ? 1 + p.choiceIndex("normal_green", kGreen) : 0,
-            p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows)
-                                                : 0,
-            value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth"))};
+            p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows) : 0,
+            value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth")),
+            int32_t(int(silhouetteOf(mesh)))};
 }
 
 Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& key,
@@ -242,8 +271,8 @@ ParallaxTechnique::CasterKey ParallaxTechnique::casterKeyOf(const MeshInstance& 
     std::copy(k.begin(), k.end(), c.begin());
     c[3] = 0;  // view
     c[10] = 0; // shadows
-    std::memcpy(&c[16], &slopeBias, sizeof(float));
-    std::memcpy(&c[17], &constantBias, sizeof(float));
+    std::memcpy(&c[17], &slopeBias, sizeof(float));
+    std::memcpy(&c[18], &constantBias, sizeof(float));
     return c;
 }
 
@@ -263,8 +292,8 @@ Pipeline ParallaxTechnique::createCaster(const MeshInstance& mesh, const CasterK
     desc.depthFormat = kDepthFormat;
     desc.cullMode = VK_CULL_MODE_NONE;
     desc.depthBias.enable = true;
-    std::memcpy(&desc.depthBias.slope, &key[16], sizeof(float));
-    std::memcpy(&desc.depthBias.constant, &key[17], sizeof(float));
+    std::memcpy(&desc.depthBias.slope, &key[17], sizeof(float));
+    std::memcpy(&desc.depthBias.constant, &key[18], sizeof(float));
     specialize(desc.specialization, key);
     return createGraphicsPipeline(ctx_, desc);
 }
@@ -302,9 +331,9 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
         d.pipeline = &pipelines_.at(keyOf(*draw.instance, frame.variant), name);
-        d.setConstants(ParallaxConstants{draw.constants,
-                                         glm::vec4(float(p.number("height_scale")),
-                                                   float(p.number("height_bias")), 0, 0)});
+        d.setConstants(
+            ParallaxConstants{draw.constants, glm::vec4(float(p.number("height_scale")),
+                                                        float(p.number("height_bias")), 0, 0)});
         d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
                       SurfaceBinding::sampled(2, imageOrTexture(r, "height"), sampler_),
                       SurfaceBinding::sampled(3, imageOrTexture(r, "normal_map"), sampler_)};
@@ -328,8 +357,14 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
         const TechniqueParams& p = draw.instance->material.params;
         pipelines.push_back(
             &casters_.at(casterKeyOf(*draw.instance, target.slopeBias, target.constantBias), name));
-        // Without depth correction the mesh casts as it is: a slab of no thickness.
-        const float scale = p.flag("parallax_depth") ? float(p.number("height_scale")) : 0.0f;
+        // Without depth correction the mesh casts as it is: a slab of no thickness. With
+        // silhouettes the relief casts (the caster discards where the light's ray leaves the
+        // shell), so the shadow has the relief's outline; the mesh is lit at its own point,
+        // above a carved relief, so it does not shadow itself.
+        const float scale =
+            p.flag("parallax_depth") || silhouetteOf(*draw.instance) != ParametricSurface::MeshFrame
+                ? float(p.number("height_scale"))
+                : 0.0f;
         constants.push_back({draw.constants, glm::vec4(scale, float(p.number("height_bias")),
                                                        float(target.layer), 0)});
     }
@@ -359,8 +394,7 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkDescriptorImageInfo heightMap{sampler, res.view(imageOrTexture(r, "height")),
                                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorImageInfo normalMap{sampler,
-                                                res.view(imageOrTexture(r, "normal_map")),
+                VkDescriptorImageInfo normalMap{sampler, res.view(imageOrTexture(r, "normal_map")),
                                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(1, &tex),
                                                  imageWrite(2, &heightMap),

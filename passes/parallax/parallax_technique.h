@@ -4,7 +4,9 @@
 // the material's height field (passes/height) in the fragment shader, the surface shaded where
 // it meets it. One shader (shaders/parallax/parallax.frag.glsl) whose method, step counts and
 // view are specialization constants; one technique object per method, each keeping its
-// pipeline variants. The mesh's geometry (outline, depth, shadow cast) stays the mesh's.
+// pipeline variants. The mesh's geometry (outline, depth, shadow cast) stays the mesh's, unless
+// parallax_depth writes the hit's depth or parallax_silhouette cuts the sphere's or cylinder's
+// outline to the relief's.
 #include "engine/render/pipeline.h"
 #include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"
@@ -38,13 +40,14 @@ class ParallaxTechnique : public Technique {
   private:
     // Every specialization constant of a variant, in spec-id order; the variant's key.
     // (surface, height, albedo, view, method, steps, min steps, refine, depth map, lod fade's
-    // bits, shadows, normal map, self-shadow, its steps, its softness's bits, depth write).
-    using Key = std::array<int32_t, 16>;
+    // bits, shadows, normal map, self-shadow, its steps, its softness's bits, depth write,
+    // silhouette's surface).
+    using Key = std::array<int32_t, 17>;
     Key keyOf(const MeshInstance& mesh, const FrameVariant& variant) const;
     Pipeline createPipeline(const MeshInstance& mesh, const Key& key,
                             const FrameVariant& variant) const;
     // A caster: the variant's key (view and shadows 0) and the light's depth bias's bits.
-    using CasterKey = std::array<int32_t, 18>;
+    using CasterKey = std::array<int32_t, 19>;
     CasterKey casterKeyOf(const MeshInstance& mesh, float slopeBias, float constantBias) const;
     Pipeline createCaster(const MeshInstance& mesh, const CasterKey& key) const;
     mutable PipelineVariants<CasterKey> casters_;

@@ -46,6 +46,11 @@
 //            under the field; 2 soft (Tatarchuk 2006): 1 - the largest (F - z) / (SOFTNESS t)
 //            over the samples, t the distance travelled in the tangent plane (a blocker's
 //            penumbra widens with distance)
+//   SILHOUETTE 0: the ray in the fragment's tangent plane, the mesh's outline; TEXEL_SURFACE_SPHERE
+//            or _CYLINDER (parallax_silhouette = "exact", steep/pom/relief on the built-in
+//            sphere or the cylinder's side): the ray marched through the curved shell of the
+//            relief (curved_shell.inc), the fragment discarded where it leaves the shell without
+//            meeting the field, so the relief has its own outline (and, in the caster, shadow)
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #define TEXEL_LIGHT_VISIBILITY selfShadow
 float selfShadow(int light, vec3 l);
@@ -68,6 +73,7 @@ layout(constant_id = 11) const int NORMAL_MAP = 0;
 layout(constant_id = 12) const int SHADOW = 0;
 layout(constant_id = 13) const int SHADOW_STEPS = 16;
 layout(constant_id = 14) const float SOFTNESS = 0.5;
+layout(constant_id = 15) const int SILHOUETTE = 0;
 
 #define METHOD_PARALLAX 0
 #define METHOD_LIMITED 1
@@ -123,6 +129,8 @@ mat2 gT;
 mat3 gWorldToObject;
 vec2 gDsdx, gDsdy;
 bool gTraced = false;
+
+#include "curved_shell.inc"
 
 // The linear search shared by steep, pom and relief: `layers` steps from the slab's top to its
 // bottom. Returns the first sample at or under the surface in `hit` and the one before it
@@ -239,12 +247,39 @@ void main() {
     Hit hit = Hit(s0, 0.0);
     // The back side, edge-on views and degenerate frames (a pole) are shaded unmoved.
     bool trace = dn < -1e-4 * length(d) && pu2 > 0.0 && pv2 > 0.0;
-    float fade = METHOD == METHOD_POM ? clamp(footprintLod(dsdx, dsdy) - LOD_FADE, 0.0, 1.0) : 0.0;
-    if (trace && fade < 1.0) {
-        vec2 k = t * vec2(dot(d, f.pu) / pu2, dot(d, f.pv) / pv2) / dn;
-        hit = march(s0, k, -dn / length(d), dsdx, dsdy);
-        hit.s = mix(hit.s, s0, fade);
-        hit.z = mix(hit.z, 0.0, fade);
+    // The shell march (SILHOUETTE) on the sphere and the cylinder's side (its caps are planes).
+    bool shell = SILHOUETTE != 0 &&
+                 (SILHOUETTE != TEXEL_SURFACE_CYLINDER || abs(normalize(objectNormal).y) < 0.5);
+    // A cap met from inside the cylinder: the ray came in through the side, which decides.
+    if (SILHOUETTE == TEXEL_SURFACE_CYLINDER && !shell && !gl_FrontFacing) discard;
+    vec3 objectHit = objectPosition;
+    if (shell) {
+        // Any side, any angle: the span along the ray is the shell's, not the fragment's. No
+        // lod fade (it would move the outline with distance).
+        int layers = STEPS;
+        if (METHOD == METHOD_POM)
+            layers = int(mix(float(STEPS), float(MIN_STEPS), abs(dn) / length(d)) + 0.5);
+        ShellHit sh;
+        if (!shellMarch(SILHOUETTE, objectPosition, normalize(d), t, max(layers, 1), dsdx, dsdy,
+                        sh))
+            discard;
+        hit = Hit(sh.s, sh.z);
+        objectHit = sh.p;
+        f = analyticFrame(SILHOUETTE, sh.uv); // the frame where the ray met the relief
+        pu2 = dot(f.pu, f.pu);
+        pv2 = dot(f.pv, f.pv);
+        trace = true;
+    } else {
+        float fade =
+            METHOD == METHOD_POM ? clamp(footprintLod(dsdx, dsdy) - LOD_FADE, 0.0, 1.0) : 0.0;
+        if (trace && fade < 1.0) {
+            vec2 k = t * vec2(dot(d, f.pu) / pu2, dot(d, f.pv) / pv2) / dn;
+            hit = march(s0, k, -dn / length(d), dsdx, dsdy);
+            hit.s = mix(hit.s, s0, fade);
+            hit.z = mix(hit.z, 0.0, fade);
+        }
+        // The hit's point P0 + d z / (d . N).
+        if (trace) objectHit = objectPosition + d * (hit.z / dn);
     }
     gHit = hit;
     gTraced = trace;
@@ -255,8 +290,6 @@ void main() {
     gDsdx = dsdx;
     gDsdy = dsdy;
     gWorldToObject = inverse(mat3(draw.model));
-    // The hit's point P0 + d z / (d . N).
-    vec3 objectHit = trace ? objectPosition + d * (hit.z / dn) : objectPosition;
     vec3 worldHit = (draw.model * vec4(objectHit, 1.0)).xyz;
 #ifdef SHADOW_CASTER
     // The light's clip space; gl_FragCoord.z is the mesh's depth plus the pipeline's depth bias,
@@ -287,7 +320,7 @@ void main() {
     }
 #ifndef SHADOW_CASTER
     vec3 n = worldNormal(draw.model, objectN);
-    if (!gl_FrontFacing) n = -n;
+    if (!gl_FrontFacing && !shell) n = -n; // a shell's hit is always seen from outside
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);
     } else if (VIEW == 2) {
