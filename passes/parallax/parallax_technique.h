@@ -31,8 +31,8 @@ class ParallaxTechnique : public Technique {
                  const FrameVariant& variant) const override;
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                 std::span<const uint32_t> draws) const override;
-    // The shadow maps get the relief of meshes with parallax_depth (the SHADOW_CASTER variant
-    // marches the light's ray), the others' mesh as it is.
+    // The shadow maps get the relief of meshes with parallax_depth or parallax_silhouette (the
+    // SHADOW_CASTER variant marches the light's ray), the others' mesh as it is.
     bool recordsOwnShadow() const override { return true; }
     void recordShadow(RenderGraph& graph, ShadowTarget& target, const FrameResources& frame,
                       const GpuScene& scene, std::span<const uint32_t> draws) const override;

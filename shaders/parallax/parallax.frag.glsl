@@ -27,7 +27,8 @@
 // implicit derivatives inside a loop that stops per pixel are undefined.
 // The shading normal is bump's (the lecture's N~ from the field's gradient) at the hit, or a
 // tangent-space normal map's there (read as the normal technique reads it). Lighting and the
-// shadow lookup use the mesh's point (the shadow maps hold the mesh, not the relief).
+// shadow lookup use the mesh's point (the shadow maps hold the mesh, not the relief), or the
+// hit's with DEPTH_WRITE or SILHOUETTE (the shadow maps then hold the relief).
 // Specialization constants (one pipeline per combination used):
 //   SURFACE  TEXEL_SURFACE_* (0 mesh tangent frame, 1 plane, 2 sphere, 3 torus, 5 cylinder side)
 //   HEIGHT   TEXEL_HEIGHT_*      ALBEDO TEXEL_FN_* of the base texture
@@ -337,8 +338,9 @@ void main() {
         vec3 litAt = worldHit;
 #else
         // At the mesh's point: the shadow maps hold the mesh, which lies above a relief carved
-        // below it (height_bias < 0) and would shadow every hit.
-        vec3 litAt = worldPosition;
+        // below it (height_bias < 0) and would shadow every hit. With SILHOUETTE they hold the
+        // relief (which reaches above the inscribed mesh at its top): at the hit.
+        vec3 litAt = SILHOUETTE != 0 ? worldHit : worldPosition;
 #endif
         outColor = vec4(blinnPhong(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, litAt, n), 1.0);
     }

@@ -220,5 +220,124 @@ TEST_F(ParallaxSilhouette, CarvedCylinderOutlineMatchesDisplacedCylinder) {
     runShell(ctx(), allocator(), s);
 }
 
+// The shadow caster marches the light's ray through the shell likewise: the carved sphere's
+// shadow on a floor has the relief's notched outline, against the reference's shadow test (a
+// floor point is in shadow when the ray toward the light meets the displaced solid), not the
+// mesh's round one. Shadow maps offset and blur an edge by a few of their texels (PCF, bias), so
+// the comparison leaves out pixels within 2 px of the reference's edge.
+TEST_F(ParallaxSilhouette, CasterShadowHasTheReliefsOutline) {
+    constexpr uint32_t kShadowSize = 160;
+    const glm::dvec3 centre(0.0, 1.4, 0.0);
+    const glm::dvec3 toLight = -glm::normalize(glm::dvec3(-0.3, -1.0, -0.2));
+    displace::DisplacedSphere sphere;
+    sphere.centre = centre;
+    sphere.field = {"box", {8, 4}, 0.15, -1.0};
+    const std::string base = R"(technique = "relief"
+[camera]
+position = [-0.3, 4.6, 2.4]
+target = [-0.42, 0.0, -0.28]
+fov = 36
+[[light]]
+type = "directional"
+direction = [-0.3, -1.0, -0.2]
+shadow = true
+shadow_map_size = 2048
+[[mesh]]
+shape = "plane"
+scale = [3.0, 1.0, 3.0]
+[mesh.material]
+technique = "forward"
+texture = "white"
+ambient = 0.0
+specular = 0.0
+[[mesh]]
+shape = "sphere"
+translate = [0.0, 1.4, 0.0]
+[mesh.material]
+texture = "white"
+ambient = 0.0
+specular = 0.0
+uv_scale = [8.0, 4.0]
+height = "box"
+height_scale = 0.15
+height_bias = -1.0
+)";
+    const std::string output =
+        "[output]\nwidth = 160\nheight = 160\nbackground = [0.0, 0.0, 0.0]\n";
+    const Scene refScene =
+        loadSceneText(base + output, "parallax_silhouette_shadow_ref", testOutputDir());
+    std::vector<int> want(kShadowSize * kShadowSize, -1); // -1 not the floor, 0 lit, 1 shadowed
+    std::vector<bool> round(want.size(), false);
+    size_t shadowPixels = 0;
+    for (uint32_t y = 0; y < kShadowSize; ++y)
+        for (uint32_t x = 0; x < kShadowSize; ++x) {
+            const Ray r = pixelRay(refScene.camera, kShadowSize, kShadowSize, x, y);
+            const glm::dvec3 o(r.origin), d(r.direction);
+            const double tPlane = -o.y / d.y;
+            if (tPlane <= 0) continue;
+            const glm::dvec3 p = o + tPlane * d;
+            if (std::abs(p.x) > 3.0 || std::abs(p.z) > 3.0) continue;
+            const glm::dvec3 q = o - centre;
+            const double b = glm::dot(q, d), c = glm::dot(q, q) - 1.01 * 1.01;
+            if (b * b - c >= 0) continue; // the sphere's outline, either version
+            const glm::dvec3 pc = p - centre;
+            const double bl = glm::dot(pc, toLight), cl = glm::dot(pc, pc) - 1.0;
+            const size_t i = y * kShadowSize + x;
+            want[i] = sphere.hit(p, toLight, 2e-3).has_value();
+            round[i] = bl * bl - cl >= 0 && -bl > 0;
+            shadowPixels += want[i];
+        }
+    auto nearEdge = [&](int x, int y) {
+        const int v = want[size_t(y) * kShadowSize + size_t(x)];
+        for (int dy = -2; dy <= 2; ++dy)
+            for (int dx = -2; dx <= 2; ++dx) {
+                const int nx = x + dx, ny = y + dy;
+                if (nx < 0 || ny < 0 || nx >= int(kShadowSize) || ny >= int(kShadowSize)) continue;
+                const int w = want[size_t(ny) * kShadowSize + size_t(nx)];
+                if (w >= 0 && w != v) return true;
+            }
+        return false;
+    };
+    const double lit = toLight.y; // N.L on the floor: white, intensity 1
+    struct Case {
+        const char* label;
+        bool exact;
+        const char* keys;
+    };
+    for (const Case& k :
+         {Case{"silhouette off", false, "parallax_silhouette = \"none\"\n"},
+          Case{"silhouette on, depth off", true, "parallax_silhouette = \"exact\"\n"},
+          Case{"silhouette on, depth on", true,
+               "parallax_silhouette = \"exact\"\nparallax_depth = true\n"}}) {
+        const char* keys = k.keys;
+        const Scene scene =
+            loadSceneText(base + keys + output, "parallax_silhouette_shadow", testOutputDir());
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        size_t compared = 0, wrong = 0, wrongRound = 0;
+        for (uint32_t y = 0; y < kShadowSize; ++y)
+            for (uint32_t x = 0; x < kShadowSize; ++x) {
+                const size_t i = y * kShadowSize + x;
+                if (want[i] < 0 || nearEdge(int(x), int(y))) continue;
+                const uint16_t* px = hdr.data<uint16_t>() + i * 4;
+                const bool gpu = double(halfToFloat(px[0])) < 0.5 * lit;
+                ++compared;
+                wrong += gpu != (want[i] == 1);
+                wrongRound += gpu != round[i];
+            }
+        std::printf("[ measured ] caster, %s: %zu floor px compared (%zu shadowed in the "
+                    "reference), %zu differ from the relief's shadow (%.2f %%), %zu from the "
+                    "mesh's round one\n",
+                    k.label, compared, shadowPixels, wrong,
+                    100.0 * double(wrong) / double(compared), wrongRound);
+        ASSERT_GT(shadowPixels, 500u);
+        if (k.exact) {
+            EXPECT_GT(wrongRound, 50u) << k.label; // the notches are there to see
+            EXPECT_LT(double(wrong), 0.1 * double(wrongRound)) << k.label;
+        } else {
+            EXPECT_LT(double(wrongRound), 0.1 * double(wrong)) << k.label;
+        }
+    }
+}
+
 } // namespace
 } // namespace texel::test
