@@ -11,9 +11,8 @@
 // (height bottom = height_scale * height_bias) and the outer one (top = height_scale * (1 +
 // height_bias)): a ray that reaches the inner surface has met the field before it, one that
 // misses it crosses the shell from entry to exit and has met the field only if a sample between
-// is under it. Both surfaces are quadrics of the base's axis, so the span is closed-form; the
-// same ray gives the same answer from a front and a back fragment (front-face discards do not
-// let the far side show through a hit).
+// is under it. Both surfaces are quadrics of the base's axis, so the span is closed-form (and
+// independent of where on the ray the fragment lies).
 #ifndef TEXEL_CURVED_SHELL_GLSL
 #define TEXEL_CURVED_SHELL_GLSL
 

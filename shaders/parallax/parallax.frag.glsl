@@ -228,6 +228,11 @@ float footprintLod(vec2 dsdx, vec2 dsdy) {
 }
 
 void main() {
+    // SILHOUETTE: the sphere and the cylinder are closed and convex, so a ray that meets a back
+    // face met a front face first, whose march decides (a hit is nearer than the back face, a
+    // miss discards both): back faces (the cylinder's caps seen from inside too) are dropped
+    // before any work. The whole quad is one primitive's, so derivatives stay defined.
+    if (SILHOUETTE != 0 && !gl_FrontFacing) discard;
     mat2 t = mat2(draw.uvTransform.xy, draw.uvTransform.zw); // R(uv_rotate) diag(uv_scale)
     vec2 s0 = t * uv;
     vec2 dsdx = dFdx(s0), dsdy = dFdy(s0);
@@ -251,8 +256,6 @@ void main() {
     // The shell march (SILHOUETTE) on the sphere and the cylinder's side (its caps are planes).
     bool shell = SILHOUETTE != 0 &&
                  (SILHOUETTE != TEXEL_SURFACE_CYLINDER || abs(normalize(objectNormal).y) < 0.5);
-    // A cap met from inside the cylinder: the ray came in through the side, which decides.
-    if (SILHOUETTE == TEXEL_SURFACE_CYLINDER && !shell && !gl_FrontFacing) discard;
     vec3 objectHit = objectPosition;
     if (shell) {
         // Any side, any angle: the span along the ray is the shell's, not the fragment's. No
@@ -321,7 +324,7 @@ void main() {
     }
 #ifndef SHADOW_CASTER
     vec3 n = worldNormal(draw.model, objectN);
-    if (!gl_FrontFacing && !shell) n = -n; // a shell's hit is always seen from outside
+    if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);
     } else if (VIEW == 2) {

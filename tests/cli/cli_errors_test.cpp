@@ -185,6 +185,19 @@ TEST_F(CliErrors, DisplacementBadInput) {
                      "'mesh.0': technique 'displacement' displaces the exact built-in plane");
 }
 
+// parallax_silhouette marches the shell of the built-in sphere or cylinder only, and only the
+// marching methods take it.
+TEST_F(CliErrors, ParallaxSilhouetteBadInput) {
+    expectInputError("parallax-silhouette --set mesh.2.shape=torus",
+                     "'mesh.2': technique 'relief': parallax_silhouette = \"exact\" marches the "
+                     "shell of the built-in sphere or cylinder");
+    expectInputError("parallax-compare --set mesh.4.material.parallax_silhouette=exact",
+                     "'mesh.4': technique 'relief': parallax_silhouette");
+    expectInputError("parallax-compare --set mesh.0.material.parallax_silhouette=exact",
+                     "'mesh.0.material.parallax_silhouette' is not a parameter of technique "
+                     "'parallax'");
+}
+
 // A FIFO where a texture should be is refused at once (it used to block the decoder forever).
 TEST_F(CliErrors, FifoAsTexture) {
     const fs::path fifo = dir / "pipe.png";

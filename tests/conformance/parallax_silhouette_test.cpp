@@ -1,8 +1,8 @@
-// Silhouettes on curved surfaces (parallax_silhouette = "exact"): pom and relief on the built-in
-// sphere and cylinder with a relief carved below the mesh (height_bias = -1), against a CPU ray
-// march of the exactly displaced solid, radius 1 + F(u, v) (displacement_reference.h, written
-// from the shapes' documented maps, not from the shader): per pixel, whether the ray meets it
-// (coverage), where (its height above the base, and its (u, v) from the depth the GPU wrote at
+// Silhouettes on curved surfaces (parallax_silhouette = "exact"): steep, pom and relief on the
+// built-in sphere and cylinder with a relief carved below the mesh (height_bias = -1), against a
+// CPU ray march of the exactly displaced solid, radius 1 + F(u, v) (displacement_reference.h,
+// written from the shapes' documented maps, not from the shader): per pixel, whether the ray meets
+// it (coverage), where (its height above the base, and its (u, v) from the depth the GPU wrote at
 // the hit) and at what view distance.
 //  - Coverage: pixels where the GPU (drawn or not: the depth buffer) and the reference disagree,
 //    as a % of the silhouette band (rays passing within the relief's depth of the base surface:
@@ -127,7 +127,7 @@ void runShell(Context& ctx, Allocator& allocator, const Shell& s) {
     const Scene refScene =
         loadSceneText(shellScene(s, "relief", ""), "parallax_silhouette_ref", testOutputDir());
     const std::vector<std::optional<double>> want = referenceHits(s, refScene.camera);
-    for (const char* method : {"pom", "relief"})
+    for (const char* method : {"steep", "pom", "relief"})
         for (bool silhouette : {false, true})
             for (bool depth : {false, true}) {
                 const std::string keys =
@@ -156,14 +156,16 @@ void runShell(Context& ctx, Allocator& allocator, const Shell& s) {
                 std::printf("\n");
                 ASSERT_GT(m.band, 1000u);
                 ASSERT_GT(m.inside, 3000u);
+                // Steep stops at the first sample under the field: half a layer off.
+                const double loose = std::string(method) == "steep" ? 4.0 : 1.0;
                 if (silhouette) {
                     EXPECT_LT(ofBand, 2.0) << method;
                     EXPECT_LT(perOutline, 0.1) << method;
-                    EXPECT_LT(m.heightMean, 0.001) << method;
+                    EXPECT_LT(m.heightMean, 0.001 * loose) << method;
                     if (depth) {
-                        EXPECT_LT(m.uvMean, 0.5) << method;
-                        EXPECT_LT(m.uvP95, 1.5) << method;
-                        EXPECT_LT(m.depthMean, 0.002) << method;
+                        EXPECT_LT(m.uvMean, 0.5 * loose) << method;
+                        EXPECT_LT(m.uvP95, 1.5 * loose) << method;
+                        EXPECT_LT(m.depthMean, 0.002 * loose) << method;
                     }
                 } else {
                     // The mesh's outline: the carved notches are all drawn.
