@@ -3,9 +3,9 @@
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/mesh_draw.h"
-#include "passes/frame/parametric_surface.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
+#include "passes/frame/parametric_surface.h"
 #include "passes/height/height_field.h"
 #include "shaders/parallax/parallax_caster.frag.h"
 #include "shaders/parallax/parallax_caster.vert.h"
@@ -241,7 +241,8 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
             int32_t(p.choiceIndex("parallax_map", kStored)), lodBits, int32_t(variant.shadows),
             // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
             p.isImage("normal_map") ? 1 + p.choiceIndex("normal_green", kGreen) : 0,
-            p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows) : 0,
+            p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows)
+                                                : 0,
             value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth")),
             int32_t(int(silhouetteOf(mesh)))};
 }
@@ -331,9 +332,9 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
         d.pipeline = &pipelines_.at(keyOf(*draw.instance, frame.variant), name);
-        d.setConstants(
-            ParallaxConstants{draw.constants, glm::vec4(float(p.number("height_scale")),
-                                                        float(p.number("height_bias")), 0, 0)});
+        d.setConstants(ParallaxConstants{draw.constants,
+                                         glm::vec4(float(p.number("height_scale")),
+                                                   float(p.number("height_bias")), 0, 0)});
         d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
                       SurfaceBinding::sampled(2, imageOrTexture(r, "height"), sampler_),
                       SurfaceBinding::sampled(3, imageOrTexture(r, "normal_map"), sampler_)};
@@ -359,8 +360,8 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
             &casters_.at(casterKeyOf(*draw.instance, target.slopeBias, target.constantBias), name));
         // Without depth correction the mesh casts as it is: a slab of no thickness. With
         // silhouettes the relief casts (the caster discards where the light's ray leaves the
-        // shell), so the shadow has the relief's outline; the mesh is lit at its own point,
-        // above a carved relief, so it does not shadow itself.
+        // shell), so the shadow has the relief's outline, and the mesh is lit at its hit (its
+        // relief's top is above the inscribed mesh: lit at the mesh, that would shadow it).
         const float scale =
             p.flag("parallax_depth") || silhouetteOf(*draw.instance) != ParametricSurface::MeshFrame
                 ? float(p.number("height_scale"))
@@ -394,7 +395,8 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkDescriptorImageInfo heightMap{sampler, res.view(imageOrTexture(r, "height")),
                                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorImageInfo normalMap{sampler, res.view(imageOrTexture(r, "normal_map")),
+                VkDescriptorImageInfo normalMap{sampler,
+                                                res.view(imageOrTexture(r, "normal_map")),
                                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(1, &tex),
                                                  imageWrite(2, &heightMap),

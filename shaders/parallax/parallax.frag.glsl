@@ -251,12 +251,19 @@ void main() {
     float dn = dot(d, f.n);
     float pu2 = dot(f.pu, f.pu), pv2 = dot(f.pv, f.pv);
     Hit hit = Hit(s0, 0.0);
-    // The back side, edge-on views and degenerate frames (a pole) are shaded unmoved.
-    bool trace = dn < -1e-4 * length(d) && pu2 > 0.0 && pv2 > 0.0;
     // The shell march (SILHOUETTE) on the sphere and the cylinder's side (its caps are planes).
     bool shell = SILHOUETTE != 0 &&
                  (SILHOUETTE != TEXEL_SURFACE_CYLINDER || abs(normalize(objectNormal).y) < 0.5);
-    vec3 objectHit = objectPosition;
+    // The back side, edge-on views and degenerate frames (a pole) are shaded unmoved.
+    bool trace = !shell && dn < -1e-4 * length(d) && pu2 > 0.0 && pv2 > 0.0;
+    float fade = METHOD == METHOD_POM ? clamp(footprintLod(dsdx, dsdy) - LOD_FADE, 0.0, 1.0) : 0.0;
+    if (trace && fade < 1.0) {
+        vec2 k = t * vec2(dot(d, f.pu) / pu2, dot(d, f.pv) / pv2) / dn;
+        hit = march(s0, k, -dn / length(d), dsdx, dsdy);
+        hit.s = mix(hit.s, s0, fade);
+        hit.z = mix(hit.z, 0.0, fade);
+    }
+    vec3 shellPoint = objectPosition;
     if (shell) {
         // Any side, any angle: the span along the ray is the shell's, not the fragment's. No
         // lod fade (it would move the outline with distance).
@@ -268,25 +275,13 @@ void main() {
                         sh))
             discard;
         hit = Hit(sh.s, sh.z);
-        objectHit = sh.p;
+        shellPoint = sh.p;
         f = analyticFrame(SILHOUETTE, sh.uv); // the frame where the ray met the relief
         pu2 = dot(f.pu, f.pu);
         pv2 = dot(f.pv, f.pv);
-        trace = true;
-    } else {
-        float fade =
-            METHOD == METHOD_POM ? clamp(footprintLod(dsdx, dsdy) - LOD_FADE, 0.0, 1.0) : 0.0;
-        if (trace && fade < 1.0) {
-            vec2 k = t * vec2(dot(d, f.pu) / pu2, dot(d, f.pv) / pv2) / dn;
-            hit = march(s0, k, -dn / length(d), dsdx, dsdy);
-            hit.s = mix(hit.s, s0, fade);
-            hit.z = mix(hit.z, 0.0, fade);
-        }
-        // The hit's point P0 + d z / (d . N).
-        if (trace) objectHit = objectPosition + d * (hit.z / dn);
     }
     gHit = hit;
-    gTraced = trace;
+    gTraced = trace || shell;
     gPu = f.pu;
     gPv = f.pv;
     gN = f.n;
@@ -294,6 +289,9 @@ void main() {
     gDsdx = dsdx;
     gDsdy = dsdy;
     gWorldToObject = inverse(mat3(draw.model));
+    // The hit's point P0 + d z / (d . N).
+    vec3 objectHit = trace ? objectPosition + d * (hit.z / dn) : objectPosition;
+    if (shell) objectHit = shellPoint;
     vec3 worldHit = (draw.model * vec4(objectHit, 1.0)).xyz;
 #ifdef SHADOW_CASTER
     // The light's clip space; gl_FragCoord.z is the mesh's depth plus the pipeline's depth bias,
