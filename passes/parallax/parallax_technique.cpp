@@ -66,7 +66,7 @@ template <class K> void specialize(SpecializationConstants& c, const K& key) {
 }
 
 // parallax_silhouette = "exact": the surface whose shell the shader marches
-// (TEXEL_SURFACE_SPHERE or _CYLINDER), else 0.
+// (TEXEL_SURFACE_SPHERE, _CYLINDER or _TORUS), else 0.
 ParametricSurface silhouetteOf(const MeshInstance& mesh) {
     const TechniqueParams& p = mesh.material.params;
     if (!p.values().count("parallax_silhouette") ||
@@ -74,9 +74,11 @@ ParametricSurface silhouetteOf(const MeshInstance& mesh) {
         return ParametricSurface::MeshFrame;
     if (mesh.file.empty() && mesh.shape == "sphere") return ParametricSurface::Sphere;
     if (mesh.file.empty() && mesh.shape == "cylinder") return ParametricSurface::Cylinder;
+    if (mesh.file.empty() && mesh.shape == "torus") return ParametricSurface::Torus;
     throw InputError("technique '" + mesh.material.technique +
                      "': parallax_silhouette = \"exact\" marches the shell of the built-in "
-                     "sphere or cylinder: the mesh must be shape \"sphere\" or \"cylinder\"");
+                     "sphere, cylinder or torus: the mesh must be shape \"sphere\", "
+                     "\"cylinder\" or \"torus\"");
 }
 
 } // namespace
@@ -149,8 +151,8 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
         silhouette.type = ParamType::Choice;
         silhouette.choices = kSilhouettes;
         silhouette.defaultValue = std::string("none");
-        silhouette.doc = "none: the mesh's outline; exact (the built-in sphere and cylinder "
-                         "side): the ray marched through the relief's curved shell at the "
+        silhouette.doc = "none: the mesh's outline; exact (the built-in sphere, cylinder side "
+                         "and torus): the ray marched through the relief's curved shell at the "
                          "surface's own (u, v) and height, the pixel discarded where it leaves "
                          "the shell without meeting the field, in the shadow caster too";
         params.push_back(silhouette);

@@ -5,8 +5,8 @@
 // it meets it. One shader (shaders/parallax/parallax.frag.glsl) whose method, step counts and
 // view are specialization constants; one technique object per method, each keeping its
 // pipeline variants. The mesh's geometry (outline, depth, shadow cast) stays the mesh's, unless
-// parallax_depth writes the hit's depth or parallax_silhouette cuts the sphere's or cylinder's
-// outline to the relief's.
+// parallax_depth writes the hit's depth or parallax_silhouette cuts the sphere's, cylinder's
+// or torus's outline to the relief's.
 #include "engine/render/pipeline.h"
 #include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"

@@ -47,11 +47,12 @@
 //            under the field; 2 soft (Tatarchuk 2006): 1 - the largest (F - z) / (SOFTNESS t)
 //            over the samples, t the distance travelled in the tangent plane (a blocker's
 //            penumbra widens with distance)
-//   SILHOUETTE 0: the ray in the fragment's tangent plane, the mesh's outline; TEXEL_SURFACE_SPHERE
-//            or _CYLINDER (parallax_silhouette = "exact", steep/pom/relief on the built-in
-//            sphere or the cylinder's side): the ray marched through the curved shell of the
-//            relief (curved_shell.inc), the fragment discarded where it leaves the shell without
-//            meeting the field, so the relief has its own outline (and, in the caster, shadow)
+//   SILHOUETTE 0: the ray in the fragment's tangent plane, the mesh's outline;
+//            TEXEL_SURFACE_SPHERE, _CYLINDER or _TORUS (parallax_silhouette = "exact",
+//            steep/pom/relief on the built-in sphere, the cylinder's side or the torus): the ray
+//            marched through the curved shell of the relief (curved_shell.inc), the fragment
+//            discarded where it leaves the shell without meeting the field, so the relief has
+//            its own outline (and, in the caster, shadow)
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #define TEXEL_LIGHT_VISIBILITY selfShadow
 float selfShadow(int light, vec3 l);
@@ -228,10 +229,11 @@ float footprintLod(vec2 dsdx, vec2 dsdy) {
 }
 
 void main() {
-    // SILHOUETTE: the sphere and the cylinder are closed and convex, so a ray that meets a back
-    // face met a front face first, whose march decides (a hit is nearer than the back face, a
-    // miss discards both): back faces (the cylinder's caps seen from inside too) are dropped
-    // before any work. The whole quad is one primitive's, so derivatives stay defined.
+    // SILHOUETTE: the shapes are closed, so a ray that meets a back face met a front face just
+    // before it (the same tube crossing, on the torus), whose march decides (a hit is nearer
+    // than the back face, a miss discards both): back faces (the cylinder's caps seen from
+    // inside too) are dropped before any work. The whole quad is one primitive's, so
+    // derivatives stay defined.
     if (SILHOUETTE != 0 && !gl_FrontFacing) discard;
     mat2 t = mat2(draw.uvTransform.xy, draw.uvTransform.zw); // R(uv_rotate) diag(uv_scale)
     vec2 s0 = t * uv;
@@ -251,7 +253,7 @@ void main() {
     float dn = dot(d, f.n);
     float pu2 = dot(f.pu, f.pu), pv2 = dot(f.pv, f.pv);
     Hit hit = Hit(s0, 0.0);
-    // The shell march (SILHOUETTE) on the sphere and the cylinder's side (its caps are planes).
+    // The shell march (SILHOUETTE) on the sphere, torus and cylinder's side (its caps are planes).
     bool shell = SILHOUETTE != 0 &&
                  (SILHOUETTE != TEXEL_SURFACE_CYLINDER || abs(normalize(objectNormal).y) < 0.5);
     // The back side, edge-on views and degenerate frames (a pole) are shaded unmoved.

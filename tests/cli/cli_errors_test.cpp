@@ -185,12 +185,12 @@ TEST_F(CliErrors, DisplacementBadInput) {
                      "'mesh.0': technique 'displacement' displaces the exact built-in plane");
 }
 
-// parallax_silhouette marches the shell of the built-in sphere or cylinder only, and only the
-// marching methods take it.
+// parallax_silhouette marches the shell of the built-in sphere, cylinder or torus only, and only
+// the marching methods take it.
 TEST_F(CliErrors, ParallaxSilhouetteBadInput) {
-    expectInputError("parallax-silhouette --set mesh.2.shape=torus",
+    expectInputError("parallax-silhouette --set mesh.2.shape=cube",
                      "'mesh.2': technique 'relief': parallax_silhouette = \"exact\" marches the "
-                     "shell of the built-in sphere or cylinder");
+                     "shell of the built-in sphere, cylinder or torus");
     expectInputError("parallax-compare --set mesh.4.material.parallax_silhouette=exact",
                      "'mesh.4': technique 'relief': parallax_silhouette");
     expectInputError("parallax-compare --set mesh.0.material.parallax_silhouette=exact",

@@ -95,6 +95,34 @@ struct DisplacedSphere {
     }
 };
 
+// The built-in torus (R = 0.7, r = 0.3, torus() above) displaced by f: tube radius 0.3 + F(u, v)
+// about the centre circle, u from phi, v = theta / 2 pi with (|xz| - R, y) = |q| (cos theta,
+// -sin theta).
+struct DisplacedTorus {
+    bump::HeightField field;
+    double maxOffset() const {
+        return std::abs(field.scale) * std::max(std::abs(field.bias), std::abs(1 + field.bias));
+    }
+    dvec2 uvAt(glm::dvec3 x) const {
+        const glm::dvec2 q(std::hypot(x.x, x.z) - 0.7, x.y);
+        const double v = std::atan2(-q.y, q.x) / (2 * kPi);
+        return {aroundU(x), v < 0 ? v + 1 : v};
+    }
+    double inside(glm::dvec3 x) const {
+        const glm::dvec2 q(std::hypot(x.x, x.z) - 0.7, x.y);
+        return glm::length(q) - (0.3 + field.at(uvAt(x)));
+    }
+    // First hit along the ray: marched inside the bounding sphere of radius 1 + max |F|.
+    std::optional<double> hit(glm::dvec3 origin, glm::dvec3 dir, double step = 1e-3) const {
+        const double bound = 1.0 + maxOffset() + 1e-3;
+        const double b = glm::dot(origin, dir), c = glm::dot(origin, origin) - bound * bound;
+        const double disc = b * b - c;
+        if (disc < 0) return std::nullopt;
+        const double t = std::max(0.0, -b - std::sqrt(disc)), tEnd = -b + std::sqrt(disc);
+        return marchInto([this](glm::dvec3 x) { return inside(x); }, origin, dir, t, tEnd, step);
+    }
+};
+
 // The built-in cylinder's side (radius 1 around +Y, y in [-1, 1]: P = (sin phi, 1 - 2 v,
 // cos phi)) displaced by f: radius 1 + F(u, v) at height y, u from phi, v = (1 - y) / 2; the
 // solid ends at |y| = 1 (its caps not displaced: a ray is outside there).

@@ -30,6 +30,9 @@ struct Shell {
     std::function<glm::dvec2(glm::dvec3)> uvAt;
     // Whether the ray meets the undisplaced solid of radius `radius` (the band's test).
     std::function<bool(const Ray&, double radius)> meets;
+    // The hit's tolerances' factor (the torus: texels ~5x denser per unit of surface at its
+    // inner equator than the sphere's, and longer spans through a shell a third of its tube).
+    double looseness = 1.0;
 };
 
 std::string shellScene(const Shell& s, const std::string& method, const std::string& keys) {
@@ -67,9 +70,21 @@ struct Measured {
     double heightMean = 0, uvMean = 0, uvP95 = 0, depthMean = 0, depthMax = 0;
 };
 
+// The silhouette band: rays passing within the relief's depth (and 0.01) of the base surface,
+// the only pixels the relief can add or remove.
+std::vector<bool> bandOf(const Shell& s, const Camera& cam) {
+    std::vector<bool> band(kSize * kSize);
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const Ray r = pixelRay(cam, kSize, kSize, x, y);
+            band[y * kSize + x] = s.meets(r, 1.0 + 0.01) && !s.meets(r, 1.0 - kScale - 0.01);
+        }
+    return band;
+}
+
 Measured measureShell(const Shell& s, const Camera& cam,
-                      const std::vector<std::optional<double>>& want, const RenderResult& gpu,
-                      bool depthWritten) {
+                      const std::vector<std::optional<double>>& want, const std::vector<bool>& band,
+                      const RenderResult& gpu, bool depthWritten) {
     Measured m;
     const glm::dvec3 eye(cam.position);
     const glm::dvec3 forward = glm::normalize(glm::dvec3(cam.target - cam.position));
@@ -82,7 +97,7 @@ Measured measureShell(const Shell& s, const Camera& cam,
     for (uint32_t y = 0; y < kSize; ++y)
         for (uint32_t x = 0; x < kSize; ++x) {
             const Ray r = pixelRay(cam, kSize, kSize, x, y);
-            const bool inBand = s.meets(r, 1.0 + 0.01) && !s.meets(r, 1.0 - kScale - 0.01);
+            const bool inBand = band[y * kSize + x];
             const std::optional<double>& t = want[y * kSize + x];
             const glm::dvec4 h = texelOf(gpu.hdr, x, y);
             // Drawn: the depth buffer's clear value (1, the far plane) was replaced.
@@ -98,8 +113,11 @@ Measured measureShell(const Shell& s, const Camera& cam,
             const glm::dvec3 p = eye + *t * d;
             if (s.shape == "sphere" && std::abs(p.y) > 0.9) continue; // u undefined at the poles
             ++m.inside;
-            const double baseDistance = s.shape == "sphere" ? glm::length(p) : std::hypot(p.x, p.z);
-            height += std::abs(h.z - (baseDistance - 1.0));
+            const double rho = std::hypot(p.x, p.z);
+            const double above = s.shape == "sphere"     ? glm::length(p) - 1.0
+                                 : s.shape == "cylinder" ? rho - 1.0
+                                                         : std::hypot(rho - 0.7, p.y) - 0.3;
+            height += std::abs(h.z - above);
             if (!depthWritten) continue;
             // The GPU's hit: its view distance along the forward axis, back along the ray.
             const double n = cam.near, f = cam.far;
@@ -127,6 +145,7 @@ void runShell(Context& ctx, Allocator& allocator, const Shell& s) {
     const Scene refScene =
         loadSceneText(shellScene(s, "relief", ""), "parallax_silhouette_ref", testOutputDir());
     const std::vector<std::optional<double>> want = referenceHits(s, refScene.camera);
+    const std::vector<bool> band = bandOf(s, refScene.camera);
     for (const char* method : {"steep", "pom", "relief"})
         for (bool silhouette : {false, true})
             for (bool depth : {false, true}) {
@@ -140,7 +159,7 @@ void runShell(Context& ctx, Allocator& allocator, const Shell& s) {
                 request.readHdr = true;
                 request.readDepth = true;
                 const RenderResult gpu = renderer.render(request);
-                const Measured m = measureShell(s, scene.camera, want, gpu, depth);
+                const Measured m = measureShell(s, scene.camera, want, band, gpu, depth);
                 const double ofBand = 100.0 * double(m.mismatch) / double(m.band);
                 const double perOutline = double(m.mismatch) / double(m.outline);
                 std::printf("[ measured ] %-8s %-4s %-6s silhouette %-4s depth %-3s: coverage "
@@ -157,7 +176,7 @@ void runShell(Context& ctx, Allocator& allocator, const Shell& s) {
                 ASSERT_GT(m.band, 1000u);
                 ASSERT_GT(m.inside, 3000u);
                 // Steep stops at the first sample under the field: half a layer off.
-                const double loose = std::string(method) == "steep" ? 4.0 : 1.0;
+                const double loose = (std::string(method) == "steep" ? 4.0 : 1.0) * s.looseness;
                 if (silhouette) {
                     EXPECT_LT(ofBand, 2.0) << method;
                     EXPECT_LT(perOutline, 0.1) << method;
@@ -339,6 +358,36 @@ height_bias = -1.0
             EXPECT_LT(double(wrongRound), 0.1 * double(wrong)) << k.label;
         }
     }
+}
+
+// The torus: its span is searched for along the ray (not a quadric) and its march starts at
+// the mesh. The same camera, a little above the torus's plane: the relief's outline on the outer
+// equator, and where the ray crosses the tube twice, the second crossing behind a gap.
+TEST_F(ParallaxSilhouette, CarvedTorusOutlineMatchesDisplacedTorus) {
+    displace::DisplacedTorus torus;
+    torus.field.name = "box";
+    torus.field.uvScale = {16, 4};
+    torus.field.scale = kScale;
+    torus.field.bias = -1.0;
+    // The undisplaced tube of radius `radius`, marched (a quartic otherwise).
+    auto meetsTube = [](const Ray& r, double radius) {
+        const glm::dvec3 o(r.origin), d(r.direction);
+        const double b = glm::dot(o, d), c = glm::dot(o, o) - 1.1 * 1.1, disc = b * b - c;
+        if (disc < 0) return false;
+        for (double t = -b - std::sqrt(disc); t < -b + std::sqrt(disc); t += 2e-3) {
+            const glm::dvec3 p = o + t * d;
+            if (std::hypot(std::hypot(p.x, p.z) - 0.7, p.y) < radius) return true;
+        }
+        return false;
+    };
+    Shell s{"torus",
+            "box",
+            {16, 4},
+            [torus](glm::dvec3 o, glm::dvec3 d) { return torus.hit(o, d); },
+            [torus](glm::dvec3 p) { return torus.uvAt(p); },
+            [meetsTube](const Ray& r, double radius) { return meetsTube(r, radius - 0.7); },
+            5.0};
+    runShell(ctx(), allocator(), s);
 }
 
 } // namespace
