@@ -22,6 +22,7 @@ const std::vector<std::string> kViews = {"lit", "normals", "hit", "albedo", "sha
 const std::vector<std::string> kShadows = {"none", "hard", "soft"};
 const std::vector<std::string> kStored = {"height", "depth"};
 const std::vector<std::string> kGreen = {"opengl", "directx"};
+const std::vector<std::string> kSilhouettes = {"none", "exact"};
 const char* const kMethodNames[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
 
 ParamDecl integer(const char* name, double min, double max, double value, const char* doc) {
@@ -61,6 +62,23 @@ template <class K> void specialize(SpecializationConstants& c, const K& key) {
     float softness;
     std::memcpy(&softness, &key[14], sizeof softness);
     if (softness > 0.0f) c.set(14, softness); // SOFTNESS
+    c.set(15, key[16]);                       // SILHOUETTE
+}
+
+// parallax_silhouette = "exact": the surface whose shell the shader marches
+// (TEXEL_SURFACE_SPHERE, _CYLINDER or _TORUS), else 0.
+ParametricSurface silhouetteOf(const MeshInstance& mesh) {
+    const TechniqueParams& p = mesh.material.params;
+    if (!p.values().count("parallax_silhouette") ||
+        p.choiceIndex("parallax_silhouette", kSilhouettes) == 0)
+        return ParametricSurface::MeshFrame;
+    if (mesh.file.empty() && mesh.shape == "sphere") return ParametricSurface::Sphere;
+    if (mesh.file.empty() && mesh.shape == "cylinder") return ParametricSurface::Cylinder;
+    if (mesh.file.empty() && mesh.shape == "torus") return ParametricSurface::Torus;
+    throw InputError("technique '" + mesh.material.technique +
+                     "': parallax_silhouette = \"exact\" marches the shell of the built-in "
+                     "sphere, cylinder or torus: the mesh must be shape \"sphere\", "
+                     "\"cylinder\" or \"torus\"");
 }
 
 } // namespace
@@ -127,6 +145,18 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
             integer("relief_refine", 0, 16, 6, "halvings of the last linear step (binary search)"));
         break;
     }
+    if (method != ParallaxMethod::Parallax && method != ParallaxMethod::Limited) {
+        ParamDecl silhouette;
+        silhouette.name = "parallax_silhouette";
+        silhouette.type = ParamType::Choice;
+        silhouette.choices = kSilhouettes;
+        silhouette.defaultValue = std::string("none");
+        silhouette.doc = "none: the mesh's outline; exact (the built-in sphere, cylinder side "
+                         "and torus): the ray marched through the relief's curved shell at the "
+                         "surface's own (u, v) and height, the pixel discarded where it leaves "
+                         "the shell without meeting the field, in the shadow caster too";
+        params.push_back(silhouette);
+    }
     if (method == ParallaxMethod::Pom || method == ParallaxMethod::Relief) {
         ParamDecl shadow;
         shadow.name = "parallax_shadow";
@@ -179,6 +209,7 @@ void checkParallaxMesh(const MeshInstance& mesh) {
                          "' samples its textures trilinearly: material.filter must be "
                          "'trilinear', got '" +
                          m.filter + "'");
+    silhouetteOf(mesh); // refuses a shape without a shell to march
     // A rotated normal map would need its tangent-space xy rotated into the mesh's T, B.
     if (m.params.isImage("normal_map") && m.uvRotate != 0.0f)
         throw InputError("technique '" + m.technique +
@@ -214,7 +245,8 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
             p.isImage("normal_map") ? 1 + p.choiceIndex("normal_green", kGreen) : 0,
             p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows)
                                                 : 0,
-            value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth"))};
+            value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth")),
+            int32_t(int(silhouetteOf(mesh)))};
 }
 
 Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& key,
@@ -242,8 +274,8 @@ ParallaxTechnique::CasterKey ParallaxTechnique::casterKeyOf(const MeshInstance& 
     std::copy(k.begin(), k.end(), c.begin());
     c[3] = 0;  // view
     c[10] = 0; // shadows
-    std::memcpy(&c[16], &slopeBias, sizeof(float));
-    std::memcpy(&c[17], &constantBias, sizeof(float));
+    std::memcpy(&c[17], &slopeBias, sizeof(float));
+    std::memcpy(&c[18], &constantBias, sizeof(float));
     return c;
 }
 
@@ -263,8 +295,8 @@ Pipeline ParallaxTechnique::createCaster(const MeshInstance& mesh, const CasterK
     desc.depthFormat = kDepthFormat;
     desc.cullMode = VK_CULL_MODE_NONE;
     desc.depthBias.enable = true;
-    std::memcpy(&desc.depthBias.slope, &key[16], sizeof(float));
-    std::memcpy(&desc.depthBias.constant, &key[17], sizeof(float));
+    std::memcpy(&desc.depthBias.slope, &key[17], sizeof(float));
+    std::memcpy(&desc.depthBias.constant, &key[18], sizeof(float));
     specialize(desc.specialization, key);
     return createGraphicsPipeline(ctx_, desc);
 }
@@ -328,8 +360,14 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
         const TechniqueParams& p = draw.instance->material.params;
         pipelines.push_back(
             &casters_.at(casterKeyOf(*draw.instance, target.slopeBias, target.constantBias), name));
-        // Without depth correction the mesh casts as it is: a slab of no thickness.
-        const float scale = p.flag("parallax_depth") ? float(p.number("height_scale")) : 0.0f;
+        // Without depth correction the mesh casts as it is: a slab of no thickness. With
+        // silhouettes the relief casts (the caster discards where the light's ray leaves the
+        // shell), so the shadow has the relief's outline, and the mesh is lit at its hit (its
+        // relief's top is above the inscribed mesh: lit at the mesh, that would shadow it).
+        const float scale =
+            p.flag("parallax_depth") || silhouetteOf(*draw.instance) != ParametricSurface::MeshFrame
+                ? float(p.number("height_scale"))
+                : 0.0f;
         constants.push_back({draw.constants, glm::vec4(scale, float(p.number("height_bias")),
                                                        float(target.layer), 0)});
     }

@@ -27,7 +27,8 @@
 // implicit derivatives inside a loop that stops per pixel are undefined.
 // The shading normal is bump's (the lecture's N~ from the field's gradient) at the hit, or a
 // tangent-space normal map's there (read as the normal technique reads it). Lighting and the
-// shadow lookup use the mesh's point (the shadow maps hold the mesh, not the relief).
+// shadow lookup use the mesh's point (the shadow maps hold the mesh, not the relief), or the
+// hit's with DEPTH_WRITE or SILHOUETTE (the shadow maps then hold the relief).
 // Specialization constants (one pipeline per combination used):
 //   SURFACE  TEXEL_SURFACE_* (0 mesh tangent frame, 1 plane, 2 sphere, 3 torus, 5 cylinder side)
 //   HEIGHT   TEXEL_HEIGHT_*      ALBEDO TEXEL_FN_* of the base texture
@@ -46,6 +47,12 @@
 //            under the field; 2 soft (Tatarchuk 2006): 1 - the largest (F - z) / (SOFTNESS t)
 //            over the samples, t the distance travelled in the tangent plane (a blocker's
 //            penumbra widens with distance)
+//   SILHOUETTE 0: the ray in the fragment's tangent plane, the mesh's outline;
+//            TEXEL_SURFACE_SPHERE, _CYLINDER or _TORUS (parallax_silhouette = "exact",
+//            steep/pom/relief on the built-in sphere, the cylinder's side or the torus): the ray
+//            marched through the curved shell of the relief (curved_shell.inc), the fragment
+//            discarded where it leaves the shell without meeting the field, so the relief has
+//            its own outline (and, in the caster, shadow)
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #define TEXEL_LIGHT_VISIBILITY selfShadow
 float selfShadow(int light, vec3 l);
@@ -68,6 +75,7 @@ layout(constant_id = 11) const int NORMAL_MAP = 0;
 layout(constant_id = 12) const int SHADOW = 0;
 layout(constant_id = 13) const int SHADOW_STEPS = 16;
 layout(constant_id = 14) const float SOFTNESS = 0.5;
+layout(constant_id = 15) const int SILHOUETTE = 0;
 
 #define METHOD_PARALLAX 0
 #define METHOD_LIMITED 1
@@ -123,6 +131,8 @@ mat2 gT;
 mat3 gWorldToObject;
 vec2 gDsdx, gDsdy;
 bool gTraced = false;
+
+#include "curved_shell.inc"
 
 // The linear search shared by steep, pom and relief: `layers` steps from the slab's top to its
 // bottom. Returns the first sample at or under the surface in `hit` and the one before it
@@ -219,6 +229,12 @@ float footprintLod(vec2 dsdx, vec2 dsdy) {
 }
 
 void main() {
+    // SILHOUETTE: the shapes are closed, so a ray that meets a back face met a front face just
+    // before it (the same tube crossing, on the torus), whose march decides (a hit is nearer
+    // than the back face, a miss discards both): back faces (the cylinder's caps seen from
+    // inside too) are dropped before any work. The whole quad is one primitive's, so
+    // derivatives stay defined.
+    if (SILHOUETTE != 0 && !gl_FrontFacing) discard;
     mat2 t = mat2(draw.uvTransform.xy, draw.uvTransform.zw); // R(uv_rotate) diag(uv_scale)
     vec2 s0 = t * uv;
     vec2 dsdx = dFdx(s0), dsdy = dFdy(s0);
@@ -237,8 +253,11 @@ void main() {
     float dn = dot(d, f.n);
     float pu2 = dot(f.pu, f.pu), pv2 = dot(f.pv, f.pv);
     Hit hit = Hit(s0, 0.0);
+    // The shell march (SILHOUETTE) on the sphere, torus and cylinder's side (its caps are planes).
+    bool shell = SILHOUETTE != 0 &&
+                 (SILHOUETTE != TEXEL_SURFACE_CYLINDER || abs(normalize(objectNormal).y) < 0.5);
     // The back side, edge-on views and degenerate frames (a pole) are shaded unmoved.
-    bool trace = dn < -1e-4 * length(d) && pu2 > 0.0 && pv2 > 0.0;
+    bool trace = !shell && dn < -1e-4 * length(d) && pu2 > 0.0 && pv2 > 0.0;
     float fade = METHOD == METHOD_POM ? clamp(footprintLod(dsdx, dsdy) - LOD_FADE, 0.0, 1.0) : 0.0;
     if (trace && fade < 1.0) {
         vec2 k = t * vec2(dot(d, f.pu) / pu2, dot(d, f.pv) / pv2) / dn;
@@ -246,8 +265,25 @@ void main() {
         hit.s = mix(hit.s, s0, fade);
         hit.z = mix(hit.z, 0.0, fade);
     }
+    vec3 shellPoint = objectPosition;
+    if (shell) {
+        // Any side, any angle: the span along the ray is the shell's, not the fragment's. No
+        // lod fade (it would move the outline with distance).
+        int layers = STEPS;
+        if (METHOD == METHOD_POM)
+            layers = int(mix(float(STEPS), float(MIN_STEPS), abs(dn) / length(d)) + 0.5);
+        ShellHit sh;
+        if (!shellMarch(SILHOUETTE, objectPosition, normalize(d), t, max(layers, 1), dsdx, dsdy,
+                        sh))
+            discard;
+        hit = Hit(sh.s, sh.z);
+        shellPoint = sh.p;
+        f = analyticFrame(SILHOUETTE, sh.uv); // the frame where the ray met the relief
+        pu2 = dot(f.pu, f.pu);
+        pv2 = dot(f.pv, f.pv);
+    }
     gHit = hit;
-    gTraced = trace;
+    gTraced = trace || shell;
     gPu = f.pu;
     gPv = f.pv;
     gN = f.n;
@@ -257,6 +293,7 @@ void main() {
     gWorldToObject = inverse(mat3(draw.model));
     // The hit's point P0 + d z / (d . N).
     vec3 objectHit = trace ? objectPosition + d * (hit.z / dn) : objectPosition;
+    if (shell) objectHit = shellPoint;
     vec3 worldHit = (draw.model * vec4(objectHit, 1.0)).xyz;
 #ifdef SHADOW_CASTER
     // The light's clip space; gl_FragCoord.z is the mesh's depth plus the pipeline's depth bias,
@@ -304,8 +341,9 @@ void main() {
         vec3 litAt = worldHit;
 #else
         // At the mesh's point: the shadow maps hold the mesh, which lies above a relief carved
-        // below it (height_bias < 0) and would shadow every hit.
-        vec3 litAt = worldPosition;
+        // below it (height_bias < 0) and would shadow every hit. With SILHOUETTE they hold the
+        // relief (which reaches above the inscribed mesh at its top): at the hit.
+        vec3 litAt = SILHOUETTE != 0 ? worldHit : worldPosition;
 #endif
         outColor = vec4(blinnPhong(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, litAt, n), 1.0);
     }
