@@ -58,5 +58,8 @@ texel_shader_variants(pattern/pattern.frag.glsl  function "IMAGE=0"  image "IMAG
 # The shadow caster draws the relief into the shadow maps (its vertex stage projects for the light).
 texel_shader_variants(parallax/parallax.frag.glsl  plain ""  depth "DEPTH_WRITE=1"  caster "SHADOW_CASTER=1")
 texel_shader_variants(parallax/parallax.vert.glsl  plain ""  caster "SHADOW_CASTER=1")
+# Level 0 of relief's max-mip quadtree (relief_accel = "quadtree"): from a height image or a
+# built-in function.
+texel_shader_variants(parallax/height_max.comp.glsl  image "IMAGE=1"  function "IMAGE=0")
 
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -107,7 +107,7 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
 
 GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
                    const MipChainRecorder& mips, const SatRecorder& satRecorder,
-                   const DerivedImageRecorder& derived)
+                   const std::vector<DerivedImageRecorder>& derivedRecorders)
     : scene_(scene) {
     RenderGraph graph;
     Uploader uploader(allocator);
@@ -154,7 +154,7 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
         // Derived images: precomputed once here, in the upload, from the images above.
         const auto height = images.find("height");
         const Image* heightImage = height != images.end() ? height->second : nullptr;
-        if (derived)
+        for (const DerivedImageRecorder& derived : derivedRecorders)
             if (std::optional<DerivedImage> d = derived.plan(instance.material, heightImage)) {
                 if (!derivedImages_.count(d->key)) {
                     auto image = std::make_unique<Image>(allocator, d->desc, d->name);

@@ -64,8 +64,9 @@ using SatRecorder = std::function<void(RenderGraph&, ImageHandle texture, const 
                                        BufferHandle table, BufferHandle mean)>;
 
 // An image a material derives on the GPU from its other inputs, once per asset in the upload
-// (normal_map = "derived": a normal map from the height field, passes/normal). The engine cannot
-// depend on passes/, so FrameRenderer supplies the recorder.
+// (normal_map = "derived": a normal map from the height field, passes/normal; relief's max-mip
+// quadtree, passes/parallax). The engine cannot depend on passes/, so FrameRenderer supplies the
+// recorders; each may add one image per material.
 struct DerivedImage {
     std::string param; // bound as GpuDraw::images[param]
     std::string key;   // materials with equal keys share one image
@@ -101,7 +102,7 @@ class GpuScene {
     // materials get their tables from `sat` (required when a material filters with one).
     GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
              const MipChainRecorder& mips = {}, const SatRecorder& sat = {},
-             const DerivedImageRecorder& derived = {});
+             const std::vector<DerivedImageRecorder>& derived = {});
 
     const Scene& scene() const { return scene_; }
     const std::vector<GpuDraw>& draws() const { return draws_; }

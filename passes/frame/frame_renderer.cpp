@@ -3,6 +3,7 @@
 #include "engine/render/upload.h"
 #include "passes/mipgen/mip_generator.h"
 #include "passes/normal/normal_map_generator.h"
+#include "passes/parallax/height_max.h"
 #include "passes/sat/texture_sat.h"
 
 #include <algorithm>
@@ -39,8 +40,10 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
         textureSat.record(g, texture, image, table, mean);
     };
     NormalMapGenerator normalMaps(ctx, samplers_, mipGenerator);
-    gpuScene_ = std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips, sat,
-                                           normalMaps.recorder());
+    HeightMaxChain heightMax(ctx, samplers_, mipGenerator);
+    gpuScene_ = std::make_unique<GpuScene>(
+        ctx, allocator, checked(scene), mips, sat,
+        std::vector<DerivedImageRecorder>{normalMaps.recorder(), heightMax.recorder()});
 
     // One instance per technique the meshes use, owning their draws.
     const std::vector<GpuDraw>& draws = gpuScene_->draws();

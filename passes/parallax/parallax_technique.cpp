@@ -22,6 +22,7 @@ const std::vector<std::string> kViews = {"lit", "normals", "hit", "albedo", "sha
 const std::vector<std::string> kShadows = {"none", "hard", "soft"};
 const std::vector<std::string> kStored = {"height", "depth"};
 const std::vector<std::string> kGreen = {"opengl", "directx"};
+const std::vector<std::string> kAccel = {"none", "quadtree"};
 const char* const kMethodNames[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
 
 ParamDecl integer(const char* name, double min, double max, double value, const char* doc) {
@@ -61,6 +62,8 @@ template <class K> void specialize(SpecializationConstants& c, const K& key) {
     float softness;
     std::memcpy(&softness, &key[14], sizeof softness);
     if (softness > 0.0f) c.set(14, softness); // SOFTNESS
+    c.set(15, key[16]);                       // ACCEL
+    if (key[17] > 0) c.set(16, key[17]);      // QUADTREE_STEPS
 }
 
 } // namespace
@@ -125,6 +128,21 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
                                  "layers of the linear search before the binary search"));
         params.push_back(
             integer("relief_refine", 0, 16, 6, "halvings of the last linear step (binary search)"));
+        {
+            ParamDecl accel;
+            accel.name = "relief_accel";
+            accel.type = ParamType::Choice;
+            accel.choices = kAccel;
+            accel.defaultValue = std::string("none");
+            accel.doc = "none: the linear and binary search; quadtree (Drobot 2009): the ray "
+                        "skips the nodes of a max-mip quadtree of the field it passes above "
+                        "(built once in the upload) and meets the level-0 bilinear surface "
+                        "exactly in the cells it does not (parallax_steps, relief_refine unused)";
+            params.push_back(accel);
+        }
+        params.push_back(integer("relief_quadtree_steps", 1, 1024, 128,
+                                 "quadtree: most nodes visited per ray (a ray needing more stops "
+                                 "where it got to)"));
         break;
     }
     if (method == ParallaxMethod::Pom || method == ParallaxMethod::Relief) {
@@ -214,7 +232,9 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
             p.isImage("normal_map") ? 1 + p.choiceIndex("normal_green", kGreen) : 0,
             p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows)
                                                 : 0,
-            value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth"))};
+            value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth")),
+            p.values().count("relief_accel") ? p.choiceIndex("relief_accel", kAccel) : 0,
+            value("relief_quadtree_steps")};
 }
 
 Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& key,
@@ -228,7 +248,8 @@ Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& 
           VK_SHADER_STAGE_FRAGMENT_BIT}},
         {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
          {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
         sizeof(ParallaxConstants), variant);
     specialize(desc.specialization, key);
     return createGraphicsPipeline(ctx_, desc);
@@ -242,8 +263,8 @@ ParallaxTechnique::CasterKey ParallaxTechnique::casterKeyOf(const MeshInstance& 
     std::copy(k.begin(), k.end(), c.begin());
     c[3] = 0;  // view
     c[10] = 0; // shadows
-    std::memcpy(&c[16], &slopeBias, sizeof(float));
-    std::memcpy(&c[17], &constantBias, sizeof(float));
+    std::memcpy(&c[18], &slopeBias, sizeof(float));
+    std::memcpy(&c[19], &constantBias, sizeof(float));
     return c;
 }
 
@@ -257,14 +278,15 @@ Pipeline ParallaxTechnique::createCaster(const MeshInstance& mesh, const CasterK
                       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
                      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                      {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+                     {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                     {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
     desc.pushConstantBytes = sizeof(ParallaxConstants);
     desc.vertices = meshVertexLayout();
     desc.depthFormat = kDepthFormat;
     desc.cullMode = VK_CULL_MODE_NONE;
     desc.depthBias.enable = true;
-    std::memcpy(&desc.depthBias.slope, &key[16], sizeof(float));
-    std::memcpy(&desc.depthBias.constant, &key[17], sizeof(float));
+    std::memcpy(&desc.depthBias.slope, &key[18], sizeof(float));
+    std::memcpy(&desc.depthBias.constant, &key[19], sizeof(float));
     specialize(desc.specialization, key);
     return createGraphicsPipeline(ctx_, desc);
 }
@@ -307,7 +329,8 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
                                                    float(p.number("height_bias")), 0, 0)});
         d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
                       SurfaceBinding::sampled(2, imageOrTexture(r, "height"), sampler_),
-                      SurfaceBinding::sampled(3, imageOrTexture(r, "normal_map"), sampler_)};
+                      SurfaceBinding::sampled(3, imageOrTexture(r, "normal_map"), sampler_),
+                      SurfaceBinding::sampled(4, imageOrTexture(r, "height_max"), sampler_)};
     }
     addSurfacePass(graph, frame, scene, name, std::move(list));
 }
@@ -343,7 +366,7 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
                 const DrawResources& r = frame.scene.draws[i];
                 readMesh(b, r);
                 b.read(r.texture, Access::SampledFragment);
-                for (const char* image : {"height", "normal_map"})
+                for (const char* image : {"height", "normal_map", "height_max"})
                     if (r.images.count(image)) b.read(r.images.at(image), Access::SampledFragment);
                 d.draws.push_back(r);
             }
@@ -362,9 +385,13 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
                 VkDescriptorImageInfo normalMap{sampler,
                                                 res.view(imageOrTexture(r, "normal_map")),
                                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkDescriptorImageInfo heightMax{sampler,
+                                                res.view(imageOrTexture(r, "height_max")),
+                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(1, &tex),
                                                  imageWrite(2, &heightMap),
-                                                 imageWrite(3, &normalMap)};
+                                                 imageWrite(3, &normalMap),
+                                                 imageWrite(4, &heightMax)};
                 pipelines[k]->bind(cmd);
                 pipelines[k]->push(cmd, writes);
                 pipelines[k]->pushConstants(cmd, constants[k]);

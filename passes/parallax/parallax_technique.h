@@ -38,13 +38,14 @@ class ParallaxTechnique : public Technique {
   private:
     // Every specialization constant of a variant, in spec-id order; the variant's key.
     // (surface, height, albedo, view, method, steps, min steps, refine, depth map, lod fade's
-    // bits, shadows, normal map, self-shadow, its steps, its softness's bits, depth write).
-    using Key = std::array<int32_t, 16>;
+    // bits, shadows, normal map, self-shadow, its steps, its softness's bits, depth write,
+    // relief's acceleration, its quadtree steps).
+    using Key = std::array<int32_t, 18>;
     Key keyOf(const MeshInstance& mesh, const FrameVariant& variant) const;
     Pipeline createPipeline(const MeshInstance& mesh, const Key& key,
                             const FrameVariant& variant) const;
     // A caster: the variant's key (view and shadows 0) and the light's depth bias's bits.
-    using CasterKey = std::array<int32_t, 18>;
+    using CasterKey = std::array<int32_t, 20>;
     CasterKey casterKeyOf(const MeshInstance& mesh, float slopeBias, float constantBias) const;
     Pipeline createCaster(const MeshInstance& mesh, const CasterKey& key) const;
     mutable PipelineVariants<CasterKey> casters_;

@@ -22,7 +22,8 @@
 //                       of the field between them (secant); beyond the mip level LOD_FADE it
 //                       fades to plain normal mapping (no offset) over one level.
 //   4 relief            Policarpo, Oliveira & Comba 2005: linear search of STEPS layers, then
-//                       REFINE halvings of the last step (binary search).
+//                       REFINE halvings of the last step (binary search). ACCEL 1: the search
+//                       skips empty space down a max-mip quadtree instead (relief_quadtree.inc).
 // Texture gradients are those of s0, taken once before the march and passed to textureGrad:
 // implicit derivatives inside a loop that stops per pixel are undefined.
 // The shading normal is bump's (the lecture's N~ from the field's gradient) at the hit, or a
@@ -68,6 +69,7 @@ layout(constant_id = 11) const int NORMAL_MAP = 0;
 layout(constant_id = 12) const int SHADOW = 0;
 layout(constant_id = 13) const int SHADOW_STEPS = 16;
 layout(constant_id = 14) const float SOFTNESS = 0.5;
+layout(constant_id = 15) const int ACCEL = 0;
 
 #define METHOD_PARALLAX 0
 #define METHOD_LIMITED 1
@@ -147,7 +149,10 @@ void linearSearch(vec2 s0, vec2 k, int layers, vec2 dsdx, vec2 dsdy, out Hit hit
     fHit = f;
 }
 
+#include "relief_quadtree.inc"
+
 Hit march(vec2 s0, vec2 k, float cosView, vec2 dsdx, vec2 dsdy) {
+    if (METHOD == METHOD_RELIEF && ACCEL == 1) return quadtreeSearch(s0, k);
     if (METHOD == METHOD_PARALLAX || METHOD == METHOD_LIMITED) {
         float f0 = fieldF(s0, dsdx, dsdy);
         float limit = METHOD == METHOD_LIMITED ? cosView : 1.0;

@@ -4,7 +4,9 @@
 // written as a float EXR, repeating) covers the plane, magnified, so the GPU reads level 0 as
 // the reference does — the reference is the level-0 surface; a minified view would compare a
 // mip level with it. Errors in the image's own texels; at grazing, relief and pom must beat
-// steep, steep the one-lookup methods, and relief stay within a texel at the 95th percentile.
+// steep, steep the one-lookup methods, and relief stay within a texel at the 95th percentile;
+// relief through its max-mip quadtree (relief_accel = "quadtree") within a texel at the 95th
+// percentile at both angles and no worse than relief beyond kQuadtreeSlack (mean).
 #include "engine/io/load_image.h"
 #include "engine/io/save_image.h"
 #include "tests/conformance/parallax_reference.h"
@@ -20,7 +22,11 @@ using namespace parallax;
 
 class ParallaxAssets : public GpuTest {};
 
-const char* const kMethods[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
+// Relief's accelerated search is relief with one key: "relief quadtree".
+const char* const kMethods[] = {"parallax", "parallax-limited", "steep",
+                                "pom",      "relief",           "relief quadtree"};
+// How much worse (mean, texels) the quadtree's hit may be than relief's: measured TBD.
+constexpr double kQuadtreeSlack = 0.05;
 
 // `fullOrder`: also steep < parallax, parallax-limited. Not asserted on castell_wall's centre
 // crop: it is smooth at this depth, and steep's layers (its error is half a layer) are then
@@ -61,10 +67,15 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
         ASSERT_GT(pixels.size(), 4000u);
         std::map<std::string, Errors> errors;
         for (const char* m : kMethods) {
-            const Scene hit = loadSceneText(planeScene(view, m, "parallax_view = \"hit\""),
-                                            "parallax_asset_hit", testOutputDir());
-            const Scene albedo = loadSceneText(planeScene(view, m, "parallax_view = \"albedo\""),
-                                               "parallax_asset_albedo", testOutputDir());
+            const bool quadtree = std::string(m) == "relief quadtree";
+            const std::string technique = quadtree ? "relief" : m;
+            const std::string key = quadtree ? "relief_accel = \"quadtree\"\n" : "";
+            const Scene hit =
+                loadSceneText(planeScene(view, technique, key + "parallax_view = \"hit\""),
+                              "parallax_asset_hit", testOutputDir());
+            const Scene albedo =
+                loadSceneText(planeScene(view, technique, key + "parallax_view = \"albedo\""),
+                              "parallax_asset_albedo", testOutputDir());
             errors[m] = measure(pixels, renderHdr(ctx, allocator, hit),
                                 renderHdr(ctx, allocator, albedo), texelsPerTile);
             const Errors& e = errors[m];
@@ -72,6 +83,13 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
                         "texels  height error %.5f  albedo RMSE %.4f  (%zu px)\n",
                         label, degrees, m, e.meanTexels, e.p95Texels, e.depthMean, e.rmse,
                         e.pixels);
+        }
+        {
+            SCOPED_TRACE(std::string(label) + " " + std::to_string(int(degrees)) + " quadtree");
+            const Errors& q = errors["relief quadtree"];
+            EXPECT_GT(q.pixels, pixels.size() * 99 / 100);
+            EXPECT_LE(q.meanTexels, errors["relief"].meanTexels + kQuadtreeSlack);
+            EXPECT_LE(q.p95Texels, 1.0);
         }
         if (degrees < 45.0) continue;
         SCOPED_TRACE(std::string(label) + " at grazing");

@@ -5,7 +5,10 @@
 // for the built-in fields), mean and 95th percentile, the error of the hit's height, and the
 // RMSE of the unlit base texture at the hit (the `albedo` view, a checker) against the
 // reference's texture at its hit. Asserted: at grazing, relief <= pom < steep < parallax-limited
-// and parallax (mean error), and relief within a texel at the 95th percentile.
+// and parallax (mean error), and relief within a texel at the 95th percentile; relief through
+// its max-mip quadtree (relief_accel = "quadtree", the function's bilinear surface on a 256^2
+// grid) at both angles within a texel at the 95th percentile and no worse than relief beyond
+// kQuadtreeSlack (mean).
 #include "tests/conformance/parallax_reference.h"
 
 #include <map>
@@ -21,6 +24,11 @@ constexpr double kTexelsPerTile = 256.0;
 // The hit view's resolution: half floats keep 11 bits of s - s0 (offsets up to ~0.3 tiles).
 constexpr double kReadbackTexels = 0.05;
 const char* const kMethods[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
+// Relief's accelerated search: not a technique, relief with one key.
+const char* const kQuadtree = "relief quadtree";
+const char* const kQuadtreeKey = "relief_accel = \"quadtree\"\n";
+// How much worse (mean, texels) the quadtree's hit may be than relief's: measured TBD.
+constexpr double kQuadtreeSlack = 0.05;
 
 Errors measureMethod(Context& ctx, Allocator& allocator, const View& view,
                      const std::string& technique, const std::vector<PixelRef>& pixels,
@@ -57,6 +65,15 @@ void checkField(Context& ctx, Allocator& allocator, const char* field) {
             errors[m] = measureMethod(ctx, allocator, view, m, pixels, "", kTexelsPerTile);
             printRow(field, view, m, errors[m]);
             EXPECT_GT(errors[m].pixels, pixels.size() * 99 / 100) << m;
+        }
+        errors[kQuadtree] =
+            measureMethod(ctx, allocator, view, "relief", pixels, kQuadtreeKey, kTexelsPerTile);
+        printRow(field, view, kQuadtree, errors[kQuadtree]);
+        {
+            SCOPED_TRACE(std::string(field) + " " + std::to_string(int(degrees)) + " quadtree");
+            EXPECT_GT(errors[kQuadtree].pixels, pixels.size() * 99 / 100);
+            EXPECT_LE(errors[kQuadtree].meanTexels, errors["relief"].meanTexels + kQuadtreeSlack);
+            EXPECT_LE(errors[kQuadtree].p95Texels, 1.0);
         }
         if (degrees < 45.0) continue;
         SCOPED_TRACE(std::string(field) + " at grazing");

@@ -1,7 +1,8 @@
 // texel-bench-parallax: the frame time of each parallax method as a ratio to plain normal
 // mapping (the normal map derived from the same height image) measured in the same run, at
-// 1280x720, near the normal (20 degrees) and grazing (70 degrees), and how pom and relief grow
-// with their step counts (BENCHMARKS.md, "Parallax and relief mapping").
+// 1280x720, near the normal (20 degrees) and grazing (70 degrees), how pom and relief grow
+// with their step counts, and relief's quadtree search (relief_accel = "quadtree") as a ratio to
+// plain relief at its default settings (BENCHMARKS.md, "Parallax and relief mapping").
 //
 // The scene is one large floor filling the whole view at both angles (fragment cost only),
 // rockwall's colour and 256^2 height map (a built-in sine field without ../shared/assets;
@@ -64,6 +65,7 @@ std::vector<Method> methods() {
         {"relief (12 + 6)", {"technique=relief", "material.parallax_steps=12"}},
         {"relief (48 + 8)",
          {"technique=relief", "material.parallax_steps=48", "material.relief_refine=8"}},
+        {"relief quadtree", {"technique=relief", "material.relief_accel=quadtree"}},
     };
 }
 
@@ -98,6 +100,13 @@ void printTable() {
         std::printf("| %s | %.2f | %.2fx | %.2f | %.2fx |\n", m.label.c_str(), a, a / base20, b,
                     b / base70);
     }
+    // The accelerated search against plain relief at its defaults, in the same run.
+    const std::vector<Method> all = methods();
+    const Method& relief = all[7];
+    const Method& quadtree = all.back();
+    std::printf("\n%s / %s: %.2fx at 20 deg, %.2fx at 70 deg\n", quadtree.label.c_str(),
+                relief.label.c_str(), median(key(quadtree, 20)) / median(key(relief, 20)),
+                median(key(quadtree, 70)) / median(key(relief, 70)));
 }
 
 } // namespace
