@@ -5,6 +5,8 @@
 // it meets it. One shader (shaders/parallax/parallax.frag.glsl) whose method, step counts and
 // view are specialization constants; one technique object per method, each keeping its
 // pipeline variants. The mesh's geometry (outline, depth, shadow cast) stays the mesh's.
+// Relief's search can instead run down a max-mip quadtree (relief_accel = "quadtree", the
+// image passes/parallax/height_max.h derives in the upload, bound as "height_max").
 #include "engine/render/pipeline.h"
 #include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"

@@ -47,6 +47,8 @@
 //            under the field; 2 soft (Tatarchuk 2006): 1 - the largest (F - z) / (SOFTNESS t)
 //            over the samples, t the distance travelled in the tangent plane (a blocker's
 //            penumbra widens with distance)
+//   ACCEL    relief's search: 0 linear + binary; 1 the max-mip quadtree (relief_quadtree.inc,
+//            binding 4), at most QUADTREE_STEPS nodes per ray
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #define TEXEL_LIGHT_VISIBILITY selfShadow
 float selfShadow(int light, vec3 l);

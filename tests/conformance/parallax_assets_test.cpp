@@ -6,7 +6,7 @@
 // mip level with it. Errors in the image's own texels; at grazing, relief and pom must beat
 // steep, steep the one-lookup methods, and relief stay within a texel at the 95th percentile;
 // relief through its max-mip quadtree (relief_accel = "quadtree") within a texel at the 95th
-// percentile at both angles and no worse than relief beyond kQuadtreeSlack (mean).
+// percentile at both angles (kQuadtreeP95) and no worse than relief beyond kQuadtreeSlack (mean).
 #include "engine/io/load_image.h"
 #include "engine/io/save_image.h"
 #include "tests/conformance/parallax_reference.h"
@@ -25,8 +25,10 @@ class ParallaxAssets : public GpuTest {};
 // Relief's accelerated search is relief with one key: "relief quadtree".
 const char* const kMethods[] = {"parallax", "parallax-limited", "steep",
                                 "pom",      "relief",           "relief quadtree"};
-// How much worse (mean, texels) the quadtree's hit may be than relief's: measured TBD.
-constexpr double kQuadtreeSlack = 0.05;
+// The quadtree's hit may be worse than relief's by this (mean, texels): measured better or equal
+// at every row (BENCHMARKS.md); and its 95th percentile, measured at most 0.002.
+constexpr double kQuadtreeSlack = 0.005;
+constexpr double kQuadtreeP95 = 0.02;
 
 // `fullOrder`: also steep < parallax, parallax-limited. Not asserted on castell_wall's centre
 // crop: it is smooth at this depth, and steep's layers (its error is half a layer) are then
@@ -89,7 +91,7 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
             const Errors& q = errors["relief quadtree"];
             EXPECT_GT(q.pixels, pixels.size() * 99 / 100);
             EXPECT_LE(q.meanTexels, errors["relief"].meanTexels + kQuadtreeSlack);
-            EXPECT_LE(q.p95Texels, 1.0);
+            EXPECT_LE(q.p95Texels, kQuadtreeP95);
         }
         if (degrees < 45.0) continue;
         SCOPED_TRACE(std::string(label) + " at grazing");
