@@ -2,7 +2,8 @@
 // mapping (the normal map derived from the same height image) measured in the same run, at
 // 1280x720, near the normal (20 degrees) and grazing (70 degrees), how pom and relief grow
 // with their step counts, and relief's quadtree search (relief_accel = "quadtree") as a ratio to
-// plain relief at its default settings (BENCHMARKS.md, "Parallax and relief mapping").
+// plain relief at its default settings, on rockwall and on the sparse box field (BENCHMARKS.md,
+// "Parallax and relief mapping").
 //
 // The scene is one large floor filling the whole view at both angles (fragment cost only),
 // rockwall's colour and 256^2 height map (a built-in sine field without ../shared/assets;
@@ -66,6 +67,14 @@ std::vector<Method> methods() {
         {"relief (48 + 8)",
          {"technique=relief", "material.parallax_steps=48", "material.relief_refine=8"}},
         {"relief quadtree", {"technique=relief", "material.relief_accel=quadtree"}},
+        // Relief without its searches (one layer, no halving): what any search is added to.
+        {"relief (1 + 0): no search",
+         {"technique=relief", "material.parallax_steps=1", "material.relief_refine=0"}},
+        // A sparse field: box's raised squares cover a quarter of each tile, the rest is the
+        // slab's bottom, which relief's layers walk down to and the quadtree skips.
+        {"relief (24 + 6), box field", {"technique=relief", "material.height=box"}},
+        {"relief quadtree, box field",
+         {"technique=relief", "material.relief_accel=quadtree", "material.height=box"}},
     };
 }
 
@@ -102,11 +111,14 @@ void printTable() {
     }
     // The accelerated search against plain relief at its defaults, in the same run.
     const std::vector<Method> all = methods();
-    const Method& relief = all[7];
-    const Method& quadtree = all.back();
-    std::printf("\n%s / %s: %.2fx at 20 deg, %.2fx at 70 deg\n", quadtree.label.c_str(),
-                relief.label.c_str(), median(key(quadtree, 20)) / median(key(relief, 20)),
-                median(key(quadtree, 70)) / median(key(relief, 70)));
+    for (size_t q : {size_t(10), all.size() - 1}) {
+        const Method& quadtree = all[q];
+        const Method& relief = all[q == 10 ? 7 : q - 1];
+        std::printf("\n%s / %s: %.2fx at 20 deg, %.2fx at 70 deg", quadtree.label.c_str(),
+                    relief.label.c_str(), median(key(quadtree, 20)) / median(key(relief, 20)),
+                    median(key(quadtree, 70)) / median(key(relief, 70)));
+    }
+    std::printf("\n");
 }
 
 } // namespace
