@@ -1,14 +1,19 @@
 #pragma once
 // Relief's max-mip quadtree (relief_accel = "quadtree"; Drobot 2009, quadtree displacement
-// mapping): an R32F image whose texel at level L bounds h from above over its node of the
-// field, built once per asset in GpuScene's upload (a DerivedImageRecorder, supplied by
-// FrameRenderer): level 0 by a compute pass (shaders/parallax/height_max.comp.glsl), then
-// passes/mipgen's max chain (MipFilter::Max) above it. The relief shader skips every node the
-// ray passes above (shaders/parallax/relief_quadtree.inc).
-// Level 0's cells: for a height image, the cells between its texel centres (the image's size,
-// offset half a texel), over which the level-0 bilinear surface is bounded exactly by the four
-// corner texels; for a built-in function, kFunctionMaxSize^2 cells of the tile, bounded by
-// dense samples plus the function's slope bound.
+// mapping): an RGBA32F image built once per asset in GpuScene's upload (a DerivedImageRecorder,
+// supplied by FrameRenderer). Level 0, by a compute pass (shaders/parallax/height_max.comp.glsl),
+// holds each cell's four corner heights: the cells between a height image's texel centres (its
+// size, offset half a texel), over which its level-0 bilinear surface is exactly the corners'
+// interpolation; or kFunctionMaxSize^2 cells of a built-in function's tile, whose bilinear
+// interpolation is then the surface traced. passes/mipgen's max chain (MipFilter::Max, per
+// channel) goes above it, so max(r, g, b, a) of a level-L texel bounds h over its node. The
+// relief shader skips every node the ray passes above and meets the level-0 patches exactly
+// (shaders/parallax/relief_quadtree.inc).
+// Why the quadtree rather than relaxed cone-step maps (Policarpo & Oliveira 2007): its
+// precompute is one pass over the texels plus mipgen's max chain (a cone map searches a window
+// around every texel, O(N^2 w^2), slow on lavapipe for a 1024^2 map and a wide window), and its
+// bound is exact, so the search is conservative with no tuning (a relaxed cone may overshoot
+// and needs a binary search after it).
 #include "engine/render/gpu_scene.h"
 #include "engine/render/pipeline.h"
 #include "engine/resources/sampler_cache.h"
