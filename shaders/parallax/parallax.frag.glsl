@@ -194,13 +194,19 @@ float selfShadow(int light, vec3 l) {
     // s per unit of height along the ray up toward the light.
     vec2 k = gT * vec2(dot(lo, gPu) / dot(gPu, gPu), dot(lo, gPv) / dot(gPv, gPv)) / ln;
     float top = draw.technique.x * (1.0 + draw.technique.y);
-    float dz = (top - gHit.z) / float(SHADOW_STEPS);
+    // The quadtree's hit is on the level-0 surface; the march below reads the footprint's
+    // trilinear field, which lies above it in a minified groove: start on that field, or the
+    // hit shadows itself (dark speckles in the distance).
+    float z0 = METHOD == METHOD_RELIEF && ACCEL == 1
+                   ? max(gHit.z, fieldF(gHit.s, gDsdx, gDsdy))
+                   : gHit.z;
+    float dz = (top - z0) / float(SHADOW_STEPS);
     if (dz <= 0.0) return 1.0;
     // Tangent-plane distance per unit of height (object units), for the soft penumbra.
     float along = length(lo - ln * gN) / ln;
     float worst = 0.0;
     for (int i = 1; i <= SHADOW_STEPS; ++i) {
-        float z = gHit.z + dz * float(i);
+        float z = z0 + dz * float(i);
         float above = fieldF(gHit.s + k * (dz * float(i)), gDsdx, gDsdy) - z;
         if (SHADOW == 1) {
             // A hair of tolerance: the hit itself is only as exact as the method.
