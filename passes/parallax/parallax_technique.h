@@ -6,7 +6,9 @@
 // view are specialization constants; one technique object per method, each keeping its
 // pipeline variants. The mesh's geometry (outline, depth, shadow cast) stays the mesh's, unless
 // parallax_depth writes the hit's depth or parallax_silhouette cuts the sphere's, cylinder's
-// or torus's outline to the relief's.
+// or torus's outline to the relief's. Relief's search can instead run down a max-mip quadtree
+// (relief_accel = "quadtree", the image passes/parallax/height_max.h derives in the upload,
+// bound as "height_max").
 #include "engine/render/pipeline.h"
 #include "passes/frame/pipeline_variants.h"
 #include "passes/technique.h"
@@ -41,13 +43,13 @@ class ParallaxTechnique : public Technique {
     // Every specialization constant of a variant, in spec-id order; the variant's key.
     // (surface, height, albedo, view, method, steps, min steps, refine, depth map, lod fade's
     // bits, shadows, normal map, self-shadow, its steps, its softness's bits, depth write,
-    // silhouette's surface).
-    using Key = std::array<int32_t, 17>;
+    // silhouette's surface, relief's acceleration, its quadtree steps).
+    using Key = std::array<int32_t, 19>;
     Key keyOf(const MeshInstance& mesh, const FrameVariant& variant) const;
     Pipeline createPipeline(const MeshInstance& mesh, const Key& key,
                             const FrameVariant& variant) const;
     // A caster: the variant's key (view and shadows 0) and the light's depth bias's bits.
-    using CasterKey = std::array<int32_t, 19>;
+    using CasterKey = std::array<int32_t, 21>;
     CasterKey casterKeyOf(const MeshInstance& mesh, float slopeBias, float constantBias) const;
     Pipeline createCaster(const MeshInstance& mesh, const CasterKey& key) const;
     mutable PipelineVariants<CasterKey> casters_;

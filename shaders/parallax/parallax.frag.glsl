@@ -22,7 +22,8 @@
 //                       of the field between them (secant); beyond the mip level LOD_FADE it
 //                       fades to plain normal mapping (no offset) over one level.
 //   4 relief            Policarpo, Oliveira & Comba 2005: linear search of STEPS layers, then
-//                       REFINE halvings of the last step (binary search).
+//                       REFINE halvings of the last step (binary search). ACCEL 1: the search
+//                       skips empty space down a max-mip quadtree instead (relief_quadtree.inc).
 // Texture gradients are those of s0, taken once before the march and passed to textureGrad:
 // implicit derivatives inside a loop that stops per pixel are undefined.
 // The shading normal is bump's (the lecture's N~ from the field's gradient) at the hit, or a
@@ -53,6 +54,8 @@
 //            marched through the curved shell of the relief (curved_shell.inc), the fragment
 //            discarded where it leaves the shell without meeting the field, so the relief has
 //            its own outline (and, in the caster, shadow)
+//   ACCEL    relief's search: 0 linear + binary; 1 the max-mip quadtree (relief_quadtree.inc,
+//            binding 4), at most QUADTREE_STEPS nodes per ray
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #define TEXEL_LIGHT_VISIBILITY selfShadow
 float selfShadow(int light, vec3 l);
@@ -76,6 +79,7 @@ layout(constant_id = 12) const int SHADOW = 0;
 layout(constant_id = 13) const int SHADOW_STEPS = 16;
 layout(constant_id = 14) const float SOFTNESS = 0.5;
 layout(constant_id = 15) const int SILHOUETTE = 0;
+layout(constant_id = 16) const int ACCEL = 0;
 
 #define METHOD_PARALLAX 0
 #define METHOD_LIMITED 1
@@ -157,7 +161,10 @@ void linearSearch(vec2 s0, vec2 k, int layers, vec2 dsdx, vec2 dsdy, out Hit hit
     fHit = f;
 }
 
+#include "relief_quadtree.inc"
+
 Hit march(vec2 s0, vec2 k, float cosView, vec2 dsdx, vec2 dsdy) {
+    if (METHOD == METHOD_RELIEF && ACCEL == 1) return quadtreeSearch(s0, k);
     if (METHOD == METHOD_PARALLAX || METHOD == METHOD_LIMITED) {
         float f0 = fieldF(s0, dsdx, dsdy);
         float limit = METHOD == METHOD_LIMITED ? cosView : 1.0;
@@ -197,13 +204,19 @@ float selfShadow(int light, vec3 l) {
     // s per unit of height along the ray up toward the light.
     vec2 k = gT * vec2(dot(lo, gPu) / dot(gPu, gPu), dot(lo, gPv) / dot(gPv, gPv)) / ln;
     float top = draw.technique.x * (1.0 + draw.technique.y);
-    float dz = (top - gHit.z) / float(SHADOW_STEPS);
+    // The quadtree's hit is on the level-0 surface; the march below reads the footprint's
+    // trilinear field, which lies above it in a minified groove: start on that field, or the
+    // hit shadows itself (dark speckles in the distance).
+    float z0 = METHOD == METHOD_RELIEF && ACCEL == 1
+                   ? max(gHit.z, fieldF(gHit.s, gDsdx, gDsdy))
+                   : gHit.z;
+    float dz = (top - z0) / float(SHADOW_STEPS);
     if (dz <= 0.0) return 1.0;
     // Tangent-plane distance per unit of height (object units), for the soft penumbra.
     float along = length(lo - ln * gN) / ln;
     float worst = 0.0;
     for (int i = 1; i <= SHADOW_STEPS; ++i) {
-        float z = gHit.z + dz * float(i);
+        float z = z0 + dz * float(i);
         float above = fieldF(gHit.s + k * (dz * float(i)), gDsdx, gDsdy) - z;
         if (SHADOW == 1) {
             // A hair of tolerance: the hit itself is only as exact as the method.
