@@ -3,9 +3,9 @@
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/mesh_draw.h"
+#include "passes/frame/parametric_surface.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
-#include "passes/frame/parametric_surface.h"
 #include "passes/height/height_field.h"
 #include "shaders/parallax/parallax_caster.frag.h"
 #include "shaders/parallax/parallax_caster.vert.h"
@@ -25,17 +25,6 @@ const std::vector<std::string> kGreen = {"opengl", "directx"};
 const std::vector<std::string> kSilhouettes = {"none", "exact"};
 const std::vector<std::string> kAccel = {"none", "quadtree"};
 const char* const kMethodNames[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
-
-ParamDecl integer(const char* name, double min, double max, double value, const char* doc) {
-    ParamDecl d;
-    d.name = name;
-    d.type = ParamType::Int;
-    d.min = min;
-    d.max = max;
-    d.defaultValue = value;
-    d.doc = doc;
-    return d;
-}
 
 struct ParallaxConstants {
     DrawConstants draw;
@@ -88,132 +77,83 @@ ParametricSurface silhouetteOf(const MeshInstance& mesh) {
 
 std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
     std::vector<ParamDecl> params = heightFieldParams();
-    ParamDecl stored;
-    stored.name = "parallax_map";
-    stored.type = ParamType::Choice;
-    stored.choices = kStored;
-    stored.defaultValue = std::string("height");
-    stored.doc = "what a height image stores: height (white high, as bump and displacement read "
-                 "it) or depth (white deep, Policarpo's relief maps: h = 1 - value); built-in "
-                 "functions are heights either way";
-    params.push_back(stored);
-    ParamDecl map;
-    map.name = "normal_map";
-    map.type = ParamType::Image;
-    map.mapKind = MapKind::Normal;
-    map.choices = {"height"};
-    map.defaultValue = std::string("height");
-    map.doc = "the shading normal at the hit: height, bump's normal from the height field's "
-              "gradient there; or a tangent-space normal map image read at the hit (as the "
-              "normal technique reads it)";
-    params.push_back(map);
-    ParamDecl green;
-    green.name = "normal_green";
-    green.type = ParamType::Choice;
-    green.choices = kGreen;
-    green.defaultValue = std::string("opengl");
-    green.doc = "a normal map file's green convention: opengl, +green up the image (towards "
-                "-v); directx, down the image (+v)";
-    params.push_back(green);
+    params.push_back(
+        choiceParam("parallax_map", kStored,
+                    "what a height image stores: height (white high, as bump and "
+                    "displacement read it) or depth (white deep, Policarpo's relief "
+                    "maps: h = 1 - value); built-in functions are heights either way"));
+    params.push_back(imageParam("normal_map", MapKind::Normal, {"height"},
+                                "the shading normal at the hit: height, bump's normal from the "
+                                "height field's gradient there; or a tangent-space normal map "
+                                "image read at the hit (as the normal technique reads it)"));
+    params.push_back(choiceParam("normal_green", kGreen,
+                                 "a normal map file's green convention: opengl, +green up the "
+                                 "image (towards -v); directx, down the image (+v)"));
     switch (method) {
     case ParallaxMethod::Parallax:
     case ParallaxMethod::Limited:
         break;
     case ParallaxMethod::Steep:
-        params.push_back(integer("parallax_steps", 1, 256, 32,
-                                 "layers of the linear march through the height slab"));
+        params.push_back(integerParam("parallax_steps", 1, 256, 32,
+                                      "layers of the linear march through the height slab"));
         break;
     case ParallaxMethod::Pom:
-        params.push_back(integer("parallax_steps", 1, 256, 32,
-                                 "layers of the linear search at grazing view (the most)"));
-        params.push_back(integer("parallax_min_steps", 1, 256, 8,
-                                 "layers when seen along the normal; in between mix(steps, "
-                                 "min_steps, cos view)"));
-        {
-            ParamDecl fade;
-            fade.name = "parallax_lod_fade";
-            fade.type = ParamType::Float;
-            fade.min = 0.0;
-            fade.max = 16.0;
-            fade.defaultValue = 6.0;
-            fade.doc = "the height map's mip level (built-in fields count as 256^2) beyond which "
-                       "the offset fades to plain normal mapping, over one level";
-            params.push_back(fade);
-        }
+        params.push_back(integerParam("parallax_steps", 1, 256, 32,
+                                      "layers of the linear search at grazing view (the most)"));
+        params.push_back(integerParam("parallax_min_steps", 1, 256, 8,
+                                      "layers when seen along the normal; in between mix(steps, "
+                                      "min_steps, cos view)"));
+        params.push_back(numberParam("parallax_lod_fade", 0.0, 16.0, 6.0,
+                                     "the height map's mip level (built-in fields count as "
+                                     "256^2) beyond which the offset fades to plain normal "
+                                     "mapping, over one level"));
         break;
     case ParallaxMethod::Relief:
-        params.push_back(integer("parallax_steps", 1, 256, 24,
-                                 "layers of the linear search before the binary search"));
-        params.push_back(
-            integer("relief_refine", 0, 16, 6, "halvings of the last linear step (binary search)"));
-        {
-            ParamDecl accel;
-            accel.name = "relief_accel";
-            accel.type = ParamType::Choice;
-            accel.choices = kAccel;
-            accel.defaultValue = std::string("none");
-            accel.doc = "none: the linear and binary search; quadtree (Drobot 2009): the ray "
-                        "skips the nodes of a max-mip quadtree of the field it passes above "
-                        "(built once in the upload) and meets the level-0 bilinear surface "
-                        "exactly in the cells it does not (parallax_steps, relief_refine unused)";
-            params.push_back(accel);
-        }
-        params.push_back(integer("relief_quadtree_steps", 1, 1024, 128,
-                                 "quadtree: most nodes visited per ray (a ray needing more stops "
-                                 "where it got to)"));
+        params.push_back(integerParam("parallax_steps", 1, 256, 24,
+                                      "layers of the linear search before the binary search"));
+        params.push_back(integerParam("relief_refine", 0, 16, 6,
+                                      "halvings of the last linear step (binary search)"));
+        params.push_back(choiceParam(
+            "relief_accel", kAccel,
+            "none: the linear and binary search; quadtree (Drobot 2009): the ray skips the nodes "
+            "of a max-mip quadtree of the field it passes above (built once in the upload) and "
+            "meets the level-0 bilinear surface exactly in the cells it does not "
+            "(parallax_steps, relief_refine unused)"));
+        params.push_back(integerParam("relief_quadtree_steps", 1, 1024, 128,
+                                      "quadtree: most nodes visited per ray (a ray needing more "
+                                      "stops where it got to)"));
         break;
     }
-    if (method != ParallaxMethod::Parallax && method != ParallaxMethod::Limited) {
-        ParamDecl silhouette;
-        silhouette.name = "parallax_silhouette";
-        silhouette.type = ParamType::Choice;
-        silhouette.choices = kSilhouettes;
-        silhouette.defaultValue = std::string("none");
-        silhouette.doc = "none: the mesh's outline; exact (the built-in sphere, cylinder side "
-                         "and torus): the ray marched through the relief's curved shell at the "
-                         "surface's own (u, v) and height, the pixel discarded where it leaves "
-                         "the shell without meeting the field, in the shadow caster too";
-        params.push_back(silhouette);
-    }
+    if (method != ParallaxMethod::Parallax && method != ParallaxMethod::Limited)
+        params.push_back(choiceParam(
+            "parallax_silhouette", kSilhouettes,
+            "none: the mesh's outline; exact (the built-in sphere, cylinder side and torus): the "
+            "ray marched through the relief's curved shell at the surface's own (u, v) and "
+            "height, the pixel discarded where it leaves the shell without meeting the field, in "
+            "the shadow caster too"));
     if (method == ParallaxMethod::Pom || method == ParallaxMethod::Relief) {
-        ParamDecl shadow;
-        shadow.name = "parallax_shadow";
-        shadow.type = ParamType::Choice;
-        shadow.choices = kShadows;
-        shadow.defaultValue = std::string("none");
-        shadow.doc = "self-shadowing: the ray from the hit toward each light marched through the "
-                     "field; hard: occluded if any sample is under it; soft (Tatarchuk 2006): "
-                     "1 - max (F - z) / (softness * distance)";
-        params.push_back(shadow);
-        params.push_back(integer("parallax_shadow_steps", 1, 256, 16,
-                                 "samples of the shadow ray from the hit to the slab's top"));
-        ParamDecl softness;
-        softness.name = "parallax_shadow_softness";
-        softness.type = ParamType::Float;
-        softness.min = 0.01;
-        softness.max = 10.0;
-        softness.defaultValue = 0.3;
-        softness.doc = "soft shadows: a blocker this much higher than the ray per unit of "
-                       "distance along it blocks the light fully (the penumbra's slope)";
-        params.push_back(softness);
+        params.push_back(choiceParam(
+            "parallax_shadow", kShadows,
+            "self-shadowing: the ray from the hit toward each light marched through the field; "
+            "hard: occluded if any sample is under it; soft (Tatarchuk 2006): 1 - max (F - z) / "
+            "(softness * distance)"));
+        params.push_back(integerParam("parallax_shadow_steps", 1, 256, 16,
+                                      "samples of the shadow ray from the hit to the slab's top"));
+        params.push_back(numberParam("parallax_shadow_softness", 0.01, 10.0, 0.3,
+                                     "soft shadows: a blocker this much higher than the ray per "
+                                     "unit of distance along it blocks the light fully (the "
+                                     "penumbra's slope)"));
     }
-    ParamDecl depth;
-    depth.name = "parallax_depth";
-    depth.type = ParamType::Bool;
-    depth.defaultValue = false;
-    depth.doc = "depth correction: write the hit's depth (gl_FragDepth), so the relief meets "
-                "other geometry where it is; turns early depth tests off for the mesh";
-    params.push_back(depth);
-    ParamDecl view;
-    view.name = "parallax_view";
-    view.type = ParamType::Choice;
-    view.choices = kViews;
-    view.defaultValue = std::string("lit");
-    view.doc = "lit: the base texture at the hit, lit with bump's normal there; normals: that "
-               "world-space normal as a colour; hit: (s - s0, z, 1), the found texture-coordinate "
-               "offset and height (object units) for tests; albedo: the base texture at the "
-               "hit, unlit; shadow: the self-shadow visibility of light 0 in red";
-    params.push_back(view);
+    params.push_back(boolParam("parallax_depth", false,
+                               "depth correction: write the hit's depth (gl_FragDepth), so the "
+                               "relief meets other geometry where it is; turns early depth tests "
+                               "off for the mesh"));
+    params.push_back(choiceParam(
+        "parallax_view", kViews,
+        "lit: the base texture at the hit, lit with bump's normal there; normals: that "
+        "world-space normal as a colour; hit: (s - s0, z, 1), the found texture-coordinate "
+        "offset and height (object units) for tests; albedo: the base texture at the hit, unlit; "
+        "shadow: the self-shadow visibility of light 0 in red"));
     return params;
 }
 
@@ -261,8 +201,7 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
             int32_t(p.choiceIndex("parallax_map", kStored)), lodBits, int32_t(variant.shadows),
             // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
             p.isImage("normal_map") ? 1 + p.choiceIndex("normal_green", kGreen) : 0,
-            p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows)
-                                                : 0,
+            p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows) : 0,
             value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth")),
             int32_t(int(silhouetteOf(mesh))),
             p.values().count("relief_accel") ? p.choiceIndex("relief_accel", kAccel) : 0,
@@ -356,9 +295,9 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
         d.pipeline = &pipelines_.at(keyOf(*draw.instance, frame.variant), name);
-        d.setConstants(ParallaxConstants{draw.constants,
-                                         glm::vec4(float(p.number("height_scale")),
-                                                   float(p.number("height_bias")), 0, 0)});
+        d.setConstants(
+            ParallaxConstants{draw.constants, glm::vec4(float(p.number("height_scale")),
+                                                        float(p.number("height_bias")), 0, 0)});
         d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
                       SurfaceBinding::sampled(2, imageOrTexture(r, "height"), sampler_),
                       SurfaceBinding::sampled(3, imageOrTexture(r, "normal_map"), sampler_),
@@ -420,16 +359,13 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkDescriptorImageInfo heightMap{sampler, res.view(imageOrTexture(r, "height")),
                                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorImageInfo normalMap{sampler,
-                                                res.view(imageOrTexture(r, "normal_map")),
+                VkDescriptorImageInfo normalMap{sampler, res.view(imageOrTexture(r, "normal_map")),
                                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorImageInfo heightMax{sampler,
-                                                res.view(imageOrTexture(r, "height_max")),
+                VkDescriptorImageInfo heightMax{sampler, res.view(imageOrTexture(r, "height_max")),
                                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(1, &tex),
-                                                 imageWrite(2, &heightMap),
-                                                 imageWrite(3, &normalMap),
-                                                 imageWrite(4, &heightMax)};
+                VkWriteDescriptorSet writes[] = {
+                    bufferWrite(0, &uniforms), imageWrite(1, &tex), imageWrite(2, &heightMap),
+                    imageWrite(3, &normalMap), imageWrite(4, &heightMax)};
                 pipelines[k]->bind(cmd);
                 pipelines[k]->push(cmd, writes);
                 pipelines[k]->pushConstants(cmd, constants[k]);
