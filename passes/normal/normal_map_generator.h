@@ -12,13 +12,9 @@
 // bump's normal of the same keys. On other surfaces it is a tangent-space map like any other:
 // its slopes do not follow the surface's size.
 // The map has the height image's size, or kFunctionNormalMapSize^2 for a built-in function.
-#include "engine/render/gpu_scene.h"
-#include "engine/render/pipeline.h"
-#include "engine/resources/sampler_cache.h"
-#include "passes/mipgen/mip_generator.h"
+#include "passes/height/height_image_pass.h"
 
 #include <glm/glm.hpp>
-#include <map>
 
 namespace texel {
 
@@ -29,9 +25,7 @@ glm::vec2 derivedNormalStrength(const Material& material);
 
 class NormalMapGenerator {
   public:
-    // texelFetch ignores the sampler's filter: any sampler fills the height's descriptor.
-    NormalMapGenerator(Context& ctx, SamplerCache& samplers, MipGenerator& mips)
-        : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), mips_(mips) {}
+    NormalMapGenerator(Context& ctx, SamplerCache& samplers, MipGenerator& mips);
     // What a material with normal_map = "derived" needs (nullopt for any other material).
     std::optional<DerivedImage> plan(const Material& material, const Image* height) const;
     // Level 0 of `target` from the height field, then its mip chain; returns the final handle.
@@ -41,11 +35,8 @@ class NormalMapGenerator {
     DerivedImageRecorder recorder();
 
   private:
-    const Pipeline& pipeline(int heightKind);
-    Context& ctx_;
-    VkSampler sampler_;
     MipGenerator& mips_;
-    std::map<int, Pipeline> pipelines_; // by TEXEL_HEIGHT_*
+    HeightImagePass pass_;
 };
 
 } // namespace texel

@@ -14,12 +14,7 @@
 // around every texel, O(N^2 w^2), slow on lavapipe for a 1024^2 map and a wide window), and its
 // bound is exact, so the search is conservative with no tuning (a relaxed cone may overshoot
 // and needs a binary search after it).
-#include "engine/render/gpu_scene.h"
-#include "engine/render/pipeline.h"
-#include "engine/resources/sampler_cache.h"
-#include "passes/mipgen/mip_generator.h"
-
-#include <map>
+#include "passes/height/height_image_pass.h"
 
 namespace texel {
 
@@ -30,9 +25,7 @@ bool wantsHeightMax(const Material& material);
 
 class HeightMaxChain {
   public:
-    // texelFetch ignores the sampler's filter: any sampler fills the height's descriptor.
-    HeightMaxChain(Context& ctx, SamplerCache& samplers, MipGenerator& mips)
-        : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), mips_(mips) {}
+    HeightMaxChain(Context& ctx, SamplerCache& samplers, MipGenerator& mips);
     // The image a quadtree material needs, bound as "height_max" (nullopt for other materials).
     std::optional<DerivedImage> plan(const Material& material, const Image* height) const;
     // Level 0 of `target` from the height field, then the max chain; returns the final handle.
@@ -42,11 +35,8 @@ class HeightMaxChain {
     DerivedImageRecorder recorder();
 
   private:
-    const Pipeline& pipeline(int heightKind);
-    Context& ctx_;
-    VkSampler sampler_;
     MipGenerator& mips_;
-    std::map<int, Pipeline> pipelines_; // by TEXEL_HEIGHT_*
+    HeightImagePass pass_;
 };
 
 } // namespace texel
