@@ -30,6 +30,18 @@ DerivedImage heightDerivedImage(std::string param, std::string key, std::string 
                                 VkFormat format, uint32_t width, uint32_t height,
                                 const MipGenerator& mips);
 
+// The DerivedImageRecorder GpuScene takes from an object with GpuScene's plan() and record();
+// `source` must outlive the upload.
+template <class Source> DerivedImageRecorder derivedImageRecorder(Source& source) {
+    DerivedImageRecorder r;
+    r.plan = [&source](const Material& m, const Image* height) { return source.plan(m, height); };
+    r.record = [&source](RenderGraph& g, const Material& m, ImageHandle height, ImageHandle target,
+                         const ImageDesc& desc) {
+        return source.record(g, m, height, target, desc);
+    };
+    return r;
+}
+
 class HeightImagePass {
   public:
     // texelFetch ignores the sampler's filter: any sampler fills the height's descriptor.

@@ -51,11 +51,7 @@ ImageHandle HeightMaxChain::record(RenderGraph& graph, const Material& material,
 }
 
 DerivedImageRecorder HeightMaxChain::recorder() {
-    DerivedImageRecorder r;
-    r.plan = [this](const Material& m, const Image* height) { return plan(m, height); };
-    r.record = [this](RenderGraph& g, const Material& m, ImageHandle height, ImageHandle target,
-                      const ImageDesc& desc) { return record(g, m, height, target, desc); };
-    return r;
+    return derivedImageRecorder(*this);
 }
 
 } // namespace texel
