@@ -68,8 +68,11 @@ use_sanitize_build() {
     # which and why); texel's own leaks, and every ASan/UBSan error, fail the test. Set
     # before the build too: test discovery runs the instrumented test binaries.
     export LSAN_OPTIONS="suppressions=$root/tools/sanitize/lsan.supp:print_suppressions=0"
-    # Full unwinding: the fast one stops in libstdc++ and the suppressions never match.
-    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0"
+    # Fast (frame-pointer) unwinding on malloc: the slow one, through libgcc, deadlocks once
+    # llvmpipe's JIT has registered its EH frames (tools/sanitize/README.md). The driver's
+    # frames it needs for the suppressions are there: keepDriverMapped (engine/vk) keeps the
+    # driver's libraries mapped until LSan runs.
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=1"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     if [ ! -f "$build/build.ninja" ]; then
         CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -1,6 +1,7 @@
 #include "engine/vk/context.h"
 
 #include "engine/vk/check.h"
+#include "engine/vk/keep_driver_mapped.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -68,6 +69,7 @@ int typeRank(VkPhysicalDeviceType type) {
 } // namespace
 
 Context::Context(const ContextOptions& options) {
+    keepDriverMapped(); // sanitizer builds: so LeakSanitizer can name the driver's blocks
     log_.setEcho(options.echoValidation);
     createInstance(options);
     pickPhysicalDevice(options.deviceName);
