@@ -50,13 +50,21 @@ configure_and_build() {
 }
 
 fuzz_targets=(scene_fuzzer obj_fuzzer image_fuzzer mip_layout_fuzzer)
-# What --sanitize-ci builds and runs (README, "CI"): the device-free unit suites, the fuzz
-# targets' seeds and regressions among them. Not yet the GPU suites: under this build, GPU work
-# on lavapipe was seen to hang in the fence wait (texel-render mip-layout from the CLI suite,
-# 2026-12-16, not yet understood), and a hang would hold CI until ctest's timeout.
+# What --sanitize-ci builds and runs (README, "CI"): every device-free unit suite (the fuzz
+# targets' seeds and regressions among them), then a GPU subset on lavapipe: the whole GPU
+# suite under ASan is several times CI's budget. The subset: the graph and allocator suites,
+# one quick test per pass family, and CLI renders (texel-render and mip-layout).
 sanitize_ci_targets=(fuzzers unit_graph unit_io unit_mesh unit_reference unit_scene unit_mapping
-                     unit_render unit_techniques)
-
+                     unit_render unit_techniques unit_memory gpu_graph gpu_conformance cli_errors)
+sanitize_ci_gpu_tests=(
+    'GpuGraph\.' 'AllocatorTest\.' 'GraphLayers\.' 'ForwardQuad\.' 'Bump\.CubeTopFace'
+    'Normal\.CubeTopFace' 'PipelineKinds\.Tessellated' 'Displacement\.GeneratedVertices'
+    'Shadows\.SphereAbovePlane' 'Decals\.ProjectedBoxMatchesTheCpuProjectionOnASphere'
+    'TracedDecals\.TracedDome' 'MipgenPaths\.' 'PatternImage\.' 'Compose\.OneShadowPass'
+    'Parallax\.BoxField' 'SatIntegerStripsLargeBuffer\.' 'Footprints/FilterSat\..*/magnified '
+    'Shapes/MappingProjection\..*/sphere_spherical '
+    'CliErrors\.GoodRender' 'MipLayout\.(Pyramid|Williams)'
+)
 # The clang ASan + UBSan build in build-sanitize, which holds the test suites and the fuzz
 # targets alike; the arguments name the ninja targets (default: everything). A fresh one is
 # built at -O1 with line tables only, quicker to compile than -O2 -g; stack traces keep
@@ -121,7 +129,10 @@ test)
         shift
         use_sanitize_build "${sanitize_ci_targets[@]}"
         cd "$build"
-        exec ctest --output-on-failure --timeout 600 -j2 -L unit -E '^(CliErrors|MipLayout|OutputFiles)' "$@"
+        ctest --output-on-failure --timeout 600 -j2 -L unit -E '^(CliErrors|MipLayout|CliOutputs)\.' \
+            "$@"
+        gpu_tests="$(IFS='|'; echo "${sanitize_ci_gpu_tests[*]}")"
+        exec ctest --output-on-failure --timeout 600 -j2 -R "^($gpu_tests)" "$@"
         ;;
     esac
     install_missing
