@@ -61,7 +61,7 @@ sanitize_ci_gpu_tests=(
     'Normal\.CubeTopFace' 'PipelineKinds\.Tessellated' 'Displacement\.GeneratedVertices'
     'Shadows\.SphereAbovePlane' 'Decals\.ProjectedBoxMatchesTheCpuProjectionOnASphere'
     'TracedDecals\.TracedDome' 'MipgenPaths\.' 'PatternImage\.' 'Compose\.OneShadowPass'
-    'Parallax\.BoxField' 'SatIntegerStripsLargeBuffer\.' 'Footprints/FilterSat\..*/magnified '
+    'ParallaxDepth\.' 'SatIntegerStripsLargeBuffer\.' 'Footprints/FilterSat\..*/magnified '
     'Shapes/MappingProjection\..*/sphere_spherical '
     'CliErrors\.GoodRender' 'MipLayout\.(Pyramid|Williams)'
 )
