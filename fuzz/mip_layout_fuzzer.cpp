@@ -39,7 +39,10 @@ std::set<std::string> listing(const fs::path& dir) {
 
 bool claimsHugeImage(const fs::path& file) {
     QuietStderr quiet;
-    auto in = OIIO::ImageInput::create(file.string());
+    // The reader loadImage uses, alone: ImageInput::create(filename) would try every other.
+    const char* reader = imageReaderName(file);
+    if (!reader) return false;
+    auto in = OIIO::ImageInput::create(reader);
     OIIO::ImageSpec spec;
     if (!in || !in->open(file.string(), spec)) return false;
     const uint64_t w = uint64_t(std::max(in->spec().width, 0));

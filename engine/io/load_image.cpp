@@ -11,9 +11,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <fstream>
 #include <new>
 #include <string>
+#include <string_view>
 #include <system_error>
+#include <vector>
 
 namespace texel {
 namespace {
@@ -39,17 +42,60 @@ std::string oneLine(std::string s) {
     throw InputError(path.string() + ": " + problem);
 }
 
-const char* const kFormats[] = {"png", "jpeg", "bmp", "tiff", "openexr", "hdr"};
+// The formats texel reads: OpenImageIO's reader name, a name for messages, the extensions that
+// select it and the file signatures that identify it (TIFF: little/big endian, classic/BigTIFF;
+// Radiance: "#?RADIANCE" or "#?RGBE", both "#?").
+struct FileFormat {
+    const char* reader;
+    const char* label;
+    std::vector<std::string_view> extensions, signatures;
+};
+
+const std::vector<FileFormat>& fileFormats() {
+    using namespace std::string_view_literals;
+    static const std::vector<FileFormat> formats = {
+        {"png", "PNG", {".png"}, {"\x89PNG\r\n\x1a\n"sv}},
+        {"jpeg", "JPEG", {".jpg", ".jpeg"}, {"\xff\xd8\xff"sv}},
+        {"bmp", "BMP", {".bmp"}, {"BM"sv}},
+        {"tiff", "TIFF", {".tif", ".tiff"}, {"II*\0"sv, "MM\0*"sv, "II+\0"sv, "MM\0+"sv}},
+        {"openexr", "OpenEXR", {".exr"}, {"\x76\x2f\x31\x01"sv}},
+        {"hdr", "Radiance HDR", {".hdr"}, {"#?"sv}},
+    };
+    return formats;
+}
+
+const FileFormat* formatOfExtension(const fs::path& path) {
+    const std::string ext = lowerExtension(path);
+    for (const FileFormat& f : fileFormats())
+        for (std::string_view e : f.extensions)
+            if (ext == e) return &f;
+    return nullptr;
+}
+
+// The format whose signature the file starts with, if any: for a clear message when the
+// extension's reader refuses a file of another format.
+const FileFormat* formatOfContents(const fs::path& path) {
+    char head[16] = {};
+    std::ifstream in(path, std::ios::binary);
+    in.read(head, sizeof head);
+    const std::string_view bytes(head, size_t(std::max<std::streamsize>(in.gcount(), 0)));
+    for (const FileFormat& f : fileFormats())
+        for (std::string_view sig : f.signatures)
+            if (bytes.substr(0, sig.size()) == sig) return &f;
+    return nullptr;
+}
 
 ImageData decode(const fs::path& path, const LoadOptions& options);
 
 } // namespace
 
 bool isSupportedImageExtension(const fs::path& path) {
-    std::string ext = lowerExtension(path);
-    for (const char* e : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".exr", ".hdr"})
-        if (ext == e) return true;
-    return false;
+    return formatOfExtension(path) != nullptr;
+}
+
+const char* imageReaderName(const fs::path& path) {
+    const FileFormat* f = formatOfExtension(path);
+    return f ? f->reader : nullptr;
 }
 
 ImageData loadImage(const fs::path& path, const LoadOptions& options) {
@@ -64,7 +110,8 @@ ImageData loadImage(const fs::path& path, const LoadOptions& options) {
 namespace {
 
 ImageData decode(const fs::path& path, const LoadOptions& options) {
-    if (!isSupportedImageExtension(path))
+    const FileFormat* format = formatOfExtension(path);
+    if (!format)
         fail(path, "unsupported image format '" + path.extension().string() +
                        "' (supported: .png .jpg .jpeg .bmp .tif .tiff .exr .hdr)");
     if (options.channels > 4)
@@ -75,11 +122,24 @@ ImageData decode(const fs::path& path, const LoadOptions& options) {
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     QuietStderr quiet; // the decoder's own messages; ours below name the file and the cause
-    auto in = OIIO::ImageInput::open(path.string(), &config);
-    if (!in) fail(path, "unreadable or corrupt image: " + oneLine(OIIO::geterror()));
-    std::string format = in->format_name();
-    if (std::find(std::begin(kFormats), std::end(kFormats), format) == std::end(kFormats))
-        fail(path, "unsupported image format '" + format + "'");
+    // Only the extension's reader is tried. ImageInput::open(filename) would, once that reader
+    // refuses the file, try every other reader OpenImageIO has (LibRaw's among them, which
+    // allocates and clears megabytes per attempt) -- slow on every corrupt file, and it would
+    // load a file whose contents and extension disagree as whatever it turned out to be.
+    // Created by reader name, ImageInput::create opens nothing and tries nothing else.
+    auto in = OIIO::ImageInput::create(format->reader);
+    if (!in)
+        fail(path, std::string("no ") + format->label + " reader: " + oneLine(OIIO::geterror()));
+    OIIO::ImageSpec opened;
+    if (!in->open(path.string(), opened, config)) {
+        const std::string why = oneLine(in->geterror());
+        const FileFormat* actual = formatOfContents(path);
+        if (actual && actual != format)
+            fail(path, std::string("its contents are ") + actual->label + ", but its extension '" +
+                           path.extension().string() + "' says " + format->label +
+                           ": rename it to " + std::string(actual->extensions[0]));
+        fail(path, "unreadable or corrupt image: " + why);
+    }
 
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
@@ -102,8 +162,9 @@ ImageData decode(const fs::path& path, const LoadOptions& options) {
     uint32_t fileChannels = static_cast<uint32_t>(std::min(spec.nchannels, 4));
     bool isFloatFile = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
                        spec.format.basetype == OIIO::TypeDesc::HALF ||
-                       spec.format.basetype == OIIO::TypeDesc::DOUBLE || format == "openexr" ||
-                       format == "hdr";
+                       spec.format.basetype == OIIO::TypeDesc::DOUBLE ||
+                       format->reader == std::string_view("openexr") ||
+                       format->reader == std::string_view("hdr");
     bool srgbFile =
         !isFloatFile && options.fileIsSRGB.value_or(options.colorSpace == ColorSpace::SRGB);
     bool is8bit = spec.format.basetype == OIIO::TypeDesc::UINT8;

@@ -33,7 +33,7 @@ struct LoadOptions {
 };
 
 // Throws InputError (one line naming the file) for a missing, unreadable, corrupt, empty,
-// unsupported or too large file.
+// unsupported or too large file, or one whose contents are not of its extension's format.
 ImageData loadImage(const std::filesystem::path& path, const LoadOptions& options = {});
 
 // The part of loadImage after the decoder, for an image already in memory: `decoded` holds what
@@ -54,5 +54,10 @@ inline ImageData loadDataMap(const std::filesystem::path& path, PixelType type =
 
 // True for the extensions loadImage accepts (.png .jpg .jpeg .bmp .tif .tiff .exr .hdr).
 bool isSupportedImageExtension(const std::filesystem::path& path);
+
+// The one OpenImageIO reader loadImage opens `path` with, chosen by its extension ("png",
+// "jpeg", "bmp", "tiff", "openexr", "hdr"), or nullptr for an unsupported one. No other reader
+// is tried: a file whose contents are of another format is an InputError saying which.
+const char* imageReaderName(const std::filesystem::path& path);
 
 } // namespace texel

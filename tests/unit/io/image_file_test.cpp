@@ -188,6 +188,28 @@ TEST(IoTestErrors, GarbagePngIsAnInputError) {
     EXPECT_NE(msg.find("junk.png"), std::string::npos) << msg;
 }
 
+// Only the extension's reader is tried (OpenImageIO would try all of its others, LibRaw's
+// among them): a PNG named .jpg is an input error saying what the file holds, and a file of no
+// supported format keeps the reader's own message.
+TEST(IoTestErrors, ContentsOfAnotherFormatThanTheExtensionSays) {
+    test::ScratchDir dir;
+    saveImage(dir.path / "a.png", randomImage(4, 4, 3, PixelType::U8, ColorSpace::SRGB, 4));
+    fs::copy_file(dir.path / "a.png", dir.path / "a.jpg");
+    std::string msg = messageOf([&] { loadImage(dir.path / "a.jpg"); });
+    EXPECT_NE(msg.find("a.jpg: its contents are PNG, but its extension '.jpg' says JPEG: "
+                       "rename it to .png"),
+              std::string::npos)
+        << msg;
+    saveImage(dir.path / "b.exr", randomImage(4, 4, 3, PixelType::F32, ColorSpace::Linear, 4));
+    fs::copy_file(dir.path / "b.exr", dir.path / "b.tif");
+    msg = messageOf([&] { loadImage(dir.path / "b.tif"); });
+    EXPECT_NE(msg.find("b.tif: its contents are OpenEXR, but"), std::string::npos) << msg;
+    std::ofstream(dir.path / "c.bmp") << "GIF89a, not a BMP";
+    msg = messageOf([&] { loadImage(dir.path / "c.bmp"); });
+    EXPECT_NE(msg.find("c.bmp: unreadable or corrupt image"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
 TEST(IoTestErrors, UnsupportedFormatAndUnknownSaveExtension) {
     test::ScratchDir dir;
     std::ofstream(dir.path / "a.xyz") << "data";
