@@ -13,8 +13,15 @@ texel_test(unit_memory conformance unit/memory texel_resources)
 texel_test(gpu_conformance conformance conformance texel_passes texel_test_harness)
 texel_test(cli_errors unit cli texel_io texel_mip_layout_plan)
 if(TARGET cli_errors)
-    target_compile_definitions(cli_errors PRIVATE TEXEL_RENDER_EXE="$<TARGET_FILE:texel-render>")
-    add_dependencies(cli_errors texel-render)
+    # Preloaded into texel-render to make one rename of its output commit fail. Not
+    # instrumented: it is loaded before the sanitizer runtime of an instrumented binary.
+    add_library(texel_fail_rename MODULE cli/preload/fail_rename.cpp)
+    target_compile_options(texel_fail_rename PRIVATE -fno-sanitize=all)
+    target_link_options(texel_fail_rename PRIVATE -fno-sanitize=all)
+    target_link_libraries(texel_fail_rename PRIVATE ${CMAKE_DL_LIBS})
+    target_compile_definitions(cli_errors PRIVATE TEXEL_RENDER_EXE="$<TARGET_FILE:texel-render>"
+        TEXEL_FAIL_RENAME_LIB="$<TARGET_FILE:texel_fail_rename>")
+    add_dependencies(cli_errors texel-render texel_fail_rename)
 endif()
 texel_test(viewer conformance viewer texel_io texel_reference)
 if(TARGET viewer)

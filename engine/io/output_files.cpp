@@ -94,16 +94,93 @@ fs::path OutputBatch::stage(const fs::path& target) {
     return name;
 }
 
+namespace {
+
+// A new hard link to `file` under a unique name beside it (".NAME.old.XXXXXX"), or, where the
+// file system has no hard links, a copy; empty when neither can be made (errno says why).
+fs::path keepBackup(const fs::path& file) {
+    const std::string base = (folderOf(file) / ("." + file.filename().string() + ".old.")).string();
+    // mkstemp's names are unique only as files it creates; link(2) needs a name that does not
+    // exist, so the name is reserved, freed and linked, again if another process took it.
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        std::string name = base + "XXXXXX";
+        const int fd = ::mkstemp(name.data());
+        if (fd < 0) return {};
+        ::close(fd);
+        ::unlink(name.c_str());
+        if (::link(file.c_str(), name.c_str()) == 0) return name;
+        if (errno == EEXIST) continue;
+        std::error_code ec; // no hard links here (EPERM, ENOTSUP, EXDEV...): a copy will do
+        if (fs::copy_file(file, name, fs::copy_options::overwrite_existing, ec)) return name;
+        const int error = ec.value();
+        ::unlink(name.c_str());
+        errno = error;
+        return {};
+    }
+    errno = EEXIST;
+    return {};
+}
+
+} // namespace
+
 void OutputBatch::commit() {
     // Again, just before: a target may have changed while the run was working.
     for (const Staged& s : staged_)
         checkOutputPath(s.target);
-    for (const Staged& s : staged_) {
+    // Every target that exists is kept under a backup name first (a hard link: the target
+    // itself stays in place until its rename replaces it), so a rename that fails part-way can
+    // put back the ones already replaced.
+    std::vector<fs::path> backups(staged_.size());
+    auto removeBackups = [&] {
+        for (const fs::path& b : backups)
+            if (!b.empty()) ::unlink(b.c_str());
+    };
+    for (size_t i = 0; i < staged_.size(); ++i) {
         std::error_code ec;
-        fs::rename(s.temp, s.target, ec);
-        if (ec) throw Error(s.target.string() + ": cannot replace file: " + ec.message());
+        if (!fs::exists(fs::symlink_status(staged_[i].target, ec))) continue;
+        backups[i] = keepBackup(staged_[i].target);
+        if (backups[i].empty()) {
+            const int error = errno;
+            removeBackups();
+            throw Error(
+                staged_[i].target.string() +
+                ": cannot keep the previous file while replacing it: " + std::strerror(error));
+        }
+    }
+    for (size_t i = 0; i < staged_.size(); ++i) {
+        if (::rename(staged_[i].temp.c_str(), staged_[i].target.c_str()) != 0)
+            rollBack(i, backups,
+                     staged_[i].target.string() + ": cannot replace file: " + std::strerror(errno));
     }
     committed_ = true;
+    removeBackups();
+}
+
+void OutputBatch::rollBack(size_t failed, std::vector<fs::path>& backups, const std::string& why) {
+    // Targets 0..failed-1 hold this run's files: each goes back to its backup (a rename, so
+    // the old file returns whole, inode, permissions and all) or, if it was absent, is removed.
+    std::string unrestored;
+    for (size_t j = failed; j-- > 0;) {
+        const fs::path& target = staged_[j].target;
+        const bool ok = backups[j].empty() ? ::unlink(target.c_str()) == 0 || errno == ENOENT
+                                           : ::rename(backups[j].c_str(), target.c_str()) == 0;
+        if (ok) {
+            backups[j].clear();
+            continue;
+        }
+        unrestored += "; could not restore " + target.string() +
+                      (backups[j].empty() ? std::string(" (it was absent)")
+                                          : " (its previous file is " + backups[j].string() + ")") +
+                      ": " + std::strerror(errno);
+        backups[j].clear(); // kept for the user: it is the only copy of the old file
+    }
+    for (size_t j = failed; j < backups.size(); ++j)
+        if (!backups[j].empty()) ::unlink(backups[j].c_str());
+    // The temporaries (those renamed away are gone already) and created folders go with the
+    // destructor.
+    throw Error(why + (unrestored.empty()
+                           ? "; the files already replaced were put back: every output is as it was"
+                           : unrestored));
 }
 
 void stageTextFile(OutputBatch& batch, const fs::path& target, const std::string& text) {

@@ -17,12 +17,14 @@
 #include <iterator>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace {
 
 namespace fs = std::filesystem;
 using texel::test::lineCount;
 using texel::test::runTexelRender;
+using texel::test::runTexelRenderFailingRenameTo;
 using texel::test::runTexelRenderWithFileSizeLimit;
 using texel::test::ToolRun;
 
@@ -139,10 +141,62 @@ TEST_F(CliOutputs, MipLayoutFailingOutputWritesNoLevels) {
     expectOnly({"out.png", "in.png"});
 }
 
+ino_t inodeOf(const fs::path& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0 ? st.st_ino : 0;
+}
+
+// The commit's second rename fails (-o was already replaced): -o is put back -- the very file it
+// was, byte-identical -- --graphviz keeps its old file, and no temporary or backup is left.
+// With -o absent before, it is absent after.
+TEST_F(CliOutputs, RenameFailingPartWayPutsBackTheReplacedFiles) {
+    const fs::path dot = dir / "graph.dot";
+    writeFile("out.png", "previous");
+    writeFile("graph.dot", "previous graph");
+    const ino_t outInode = inodeOf(out);
+    const std::string args =
+        "quad --width 32 --height 32 -o " + out.string() + " --graphviz " + dot.string();
+    expectFailure(runTexelRenderFailingRenameTo(dot.string(), args), 1,
+                  dot.string() + ": cannot replace file: Input/output error; the files already "
+                                 "replaced were put back");
+    EXPECT_EQ(contents(out), "previous");
+    EXPECT_EQ(inodeOf(out), outInode);
+    EXPECT_EQ(contents(dot), "previous graph");
+    expectOnly({"out.png", "graph.dot"});
+
+    fs::remove(out);
+    expectFailure(runTexelRenderFailingRenameTo(dot.string(), args), 1, dot.string());
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(contents(dot), "previous graph");
+    expectOnly({"graph.dot"});
+}
+
+// mip-layout renames its --levels files, then -o: -o failing puts back the one level that
+// existed, removes the others and the levels folder's new files, and leaves -o as it was.
+TEST_F(CliOutputs, MipLayoutRenameFailingLastPutsBackEveryLevel) {
+    const fs::path in = noisePng();
+    const fs::path levels = dir / "levels";
+    fs::create_directory(levels);
+    std::ofstream(levels / "level_01.png") << "previous level 1";
+    writeFile("out.png", "previous");
+    expectFailure(runTexelRenderFailingRenameTo(out.string(), "mip-layout " + in.string() +
+                                                                  " --levels " + levels.string() +
+                                                                  " -o " + out.string()),
+                  1, out.string() + ": cannot replace file");
+    EXPECT_EQ(contents(out), "previous");
+    EXPECT_EQ(contents(levels / "level_01.png"), "previous level 1");
+    std::vector<std::string> left;
+    for (const auto& e : fs::directory_iterator(levels))
+        left.push_back(e.path().filename().string());
+    EXPECT_EQ(left, std::vector<std::string>{"level_01.png"});
+    expectOnly({"out.png", "in.png", "levels"});
+}
+
 // The good path writes every file, with the permissions of a newly created file (not mkstemp's
-// 0600).
+// 0600), and leaves no backup of the files it replaced.
 TEST_F(CliOutputs, AllFilesWrittenOnSuccess) {
     const fs::path dot = dir / "graph.dot";
+    writeFile("out.png", "previous");
     const ToolRun r = runTexelRender("quad --width 32 --height 32 -o " + out.string() +
                                      " --graphviz " + dot.string());
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;

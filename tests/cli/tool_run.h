@@ -37,6 +37,18 @@ inline ToolRun runTexelRenderWithFileSizeLimit(unsigned kib, const std::string& 
                     TEXEL_RENDER_EXE + " " + args + "'");
 }
 
+#ifdef TEXEL_FAIL_RENAME_LIB
+// texel-render with every rename(2) onto `target` failing (EIO), by the preloaded library
+// tests/cli/preload/fail_rename.cpp; in an instrumented build the sanitizer runtime is told not
+// to insist on coming first. `target` and `args` must not hold single quotes.
+inline ToolRun runTexelRenderFailingRenameTo(const std::string& target, const std::string& args) {
+    return runShell(std::string("ASAN_OPTIONS=${ASAN_OPTIONS:-}:verify_asan_link_order=0 "
+                                "LD_PRELOAD='") +
+                    TEXEL_FAIL_RENAME_LIB + "' TEXEL_TEST_FAIL_RENAME_TO='" + target + "' " +
+                    TEXEL_RENDER_EXE + " " + args);
+}
+#endif
+
 inline size_t lineCount(const std::string& s) {
     size_t n = 0;
     for (char c : s)
