@@ -1,5 +1,6 @@
 #include "engine/memory/allocator.h"
 
+#include "engine/core/out_of_memory.h"
 #include "engine/vk/check.h"
 
 #include <algorithm>
@@ -65,10 +66,10 @@ uint32_t Allocator::createBlock(uint32_t memoryType, VkDeviceSize size, bool lin
     const VkResult result = vkAllocateMemory(context_.device(), &info, nullptr, &block.memory);
     // Running out is the user's scene being too big for the device: say for what, and how much.
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
-        throw Error(name + ": out of " +
-                    (result == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "device" : "host") +
-                    " memory allocating " + std::to_string((size + (1u << 20) - 1) >> 20) +
-                    " MiB (" + vkResultName(result) + ")");
+        throw OutOfMemoryError(
+            name + ": out of " + (result == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "device" : "host") +
+            " memory allocating " + std::to_string((size + (1u << 20) - 1) >> 20) + " MiB (" +
+            vkResultName(result) + ")");
     TEXEL_VK(result);
     const VkMemoryPropertyFlags flags =
         context_.memoryProperties().memoryTypes[memoryType].propertyFlags;

@@ -1,5 +1,7 @@
 #include "engine/vk/check.h"
 
+#include "engine/core/out_of_memory.h"
+
 #include <string>
 
 namespace texel {
@@ -39,6 +41,9 @@ void vkCheck(VkResult result, const char* call) {
     if (result >= 0) return;
     std::string name(call);
     if (auto paren = name.find('('); paren != std::string::npos) name.resize(paren);
+    // Out of memory is reported with the stage it happened in (engine/core/out_of_memory.h).
+    if (result == VK_ERROR_OUT_OF_HOST_MEMORY || result == VK_ERROR_OUT_OF_DEVICE_MEMORY)
+        throw OutOfMemoryError(name + " failed: " + vkResultName(result));
     throw Error(name + " failed: " + vkResultName(result));
 }
 

@@ -192,6 +192,30 @@ TEST_F(CliOutputs, MipLayoutRenameFailingLastPutsBackEveryLevel) {
     expectOnly({"out.png", "in.png", "levels"});
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define TEXEL_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TEXEL_ASAN 1
+#endif
+#endif
+
+// Out of memory outside the loaders: under a 2.5 GiB address-space limit (texel-render on
+// lavapipe reserves ~1.4 GiB of it to start), a 16384x16384 frame cannot get its 1-2 GiB images.
+// One line naming the stage, exit 1, and -o keeps its old file.
+TEST_F(CliOutputs, OutOfMemoryNamesTheStageAndWritesNothing) {
+#ifdef TEXEL_ASAN
+    GTEST_SKIP() << "AddressSanitizer's shadow memory does not fit under ulimit -v";
+#endif
+    writeFile("out.png", "previous");
+    const ToolRun r =
+        texel::test::runShell(std::string("bash -c 'ulimit -v 2621440; exec ") + TEXEL_RENDER_EXE +
+                              " quad --width 16384 --height 16384 -o " + out.string() + "'");
+    expectFailure(r, 1, "texel-render: out of memory while ");
+    EXPECT_EQ(contents(out), "previous");
+    expectOnly({"out.png"});
+}
+
 // The good path writes every file, with the permissions of a newly created file (not mkstemp's
 // 0600), and leaves no backup of the files it replaced.
 TEST_F(CliOutputs, AllFilesWrittenOnSuccess) {

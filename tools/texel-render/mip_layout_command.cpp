@@ -1,6 +1,7 @@
 #include "tools/texel-render/mip_layout_command.h"
 
 #include "engine/core/error.h"
+#include "engine/core/out_of_memory.h"
 #include "engine/io/load_image.h"
 #include "engine/io/save_image.h"
 #include "engine/memory/allocator.h"
@@ -83,17 +84,24 @@ int run(const MipLayoutCommand& cmd) {
     const bool floatInput = plan.floatInput;
     const std::string outExt = lowerExtension(cmd.output);
 
-    const std::vector<ImageData> levels = generateLevels(cmd, level0, floatInput);
-    ImageData layout = cmd.style == "pyramid" ? pyramidLayout(levels) : williamsLayout(levels);
+    // Running out of memory names the stage (the input's loading names the file itself).
+    const std::vector<ImageData> levels =
+        duringStage("generating the mip chain of " + cmd.input + " on the device",
+                    [&] { return generateLevels(cmd, level0, floatInput); });
+    ImageData layout = duringStage("assembling the layout", [&] {
+        return cmd.style == "pyramid" ? pyramidLayout(levels) : williamsLayout(levels);
+    });
     if (floatInput && outExt == ".png") layout.colorSpace = ColorSpace::SRGB; // display encode
-    OutputBatch outputs;
     if (plan.levelPaths.size() != (cmd.levelsDir.empty() ? 0 : levels.size()))
         throw Error("mip-layout: the device made " + std::to_string(levels.size()) +
                     " levels, the plan has " + std::to_string(plan.levelPaths.size()));
-    for (size_t m = 0; m < plan.levelPaths.size(); ++m)
-        saveImage(outputs, plan.levelPaths.at(m), levels[m]);
-    saveImage(outputs, cmd.output, layout);
-    outputs.commit();
+    duringStage("writing the output files", [&] {
+        OutputBatch outputs;
+        for (size_t m = 0; m < plan.levelPaths.size(); ++m)
+            saveImage(outputs, plan.levelPaths.at(m), levels[m]);
+        saveImage(outputs, cmd.output, layout);
+        outputs.commit();
+    });
     std::printf("mip-layout: %u levels of %ux%u (%s, %s) -> %s\n", unsigned(levels.size()),
                 level0.width, level0.height, cmd.filter.c_str(), cmd.style.c_str(),
                 cmd.output.c_str());

@@ -1,12 +1,14 @@
 #include "tools/texel-render/render_command.h"
 
 #include "engine/core/error.h"
+#include "engine/core/out_of_memory.h"
 #include "engine/io/save_image.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 namespace texel {
 namespace {
@@ -55,16 +57,20 @@ int runRender(const RenderCommand& cmd) {
     }
 
     // All user input is checked before the (slow) device is created.
-    Scene scene = loadScene(cmd.scene, cmd.overrides);
+    Scene scene = duringStage("loading the scene " + cmd.scene,
+                              [&] { return loadScene(cmd.scene, cmd.overrides); });
     checkTechniques(scene);
 
     ContextOptions options;
     options.validation = cmd.validate;
     options.deviceName = cmd.device;
-    Context ctx(options);
+    // Running out of memory names the stage; FrameRenderer names its own finer ones.
+    const std::unique_ptr<Context> context = duringStage(
+        "creating the Vulkan device", [&] { return std::make_unique<Context>(options); });
+    Context& ctx = *context;
     Allocator allocator(ctx);
     RenderResult result;
-    {
+    duringStage("rendering the scene", [&] {
         FrameRenderer renderer(ctx, allocator, scene);
         RenderRequest request;
         request.readHdr = exr;
@@ -74,11 +80,13 @@ int runRender(const RenderCommand& cmd) {
         // are of a second, steady-state frame.
         if (request.timings) renderer.render();
         result = renderer.render(request);
-    }
-    OutputBatch outputs;
-    saveImage(outputs, cmd.output, exr ? result.hdr : result.display);
-    if (!cmd.graphvizFile.empty()) stageTextFile(outputs, cmd.graphvizFile, result.graphDot);
-    outputs.commit();
+    });
+    duringStage("writing the output files", [&] {
+        OutputBatch outputs;
+        saveImage(outputs, cmd.output, exr ? result.hdr : result.display);
+        if (!cmd.graphvizFile.empty()) stageTextFile(outputs, cmd.graphvizFile, result.graphDot);
+        outputs.commit();
+    });
 
     if (cmd.dumpGraph) std::printf("%s\n", result.graphDump.c_str());
     if (cmd.timings || cmd.exactTimings) printTimings(result.timings, ctx.deviceName());

@@ -1,6 +1,7 @@
 // texel-view: a window onto a texel scene (GLFW; lavapipe or a GPU). Drag with the left mouse
 // button to orbit, scroll to zoom, Esc to quit.
 #include "engine/core/error.h"
+#include "engine/core/out_of_memory.h"
 #include "engine/io/save_image.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/technique.h"
@@ -28,8 +29,12 @@ int main(int argc, char** argv) {
         if (!options.screenshot.empty() && options.frames == 0)
             throw texel::InputError("--screenshot needs --frames N (the frame to capture)");
         if (!options.screenshot.empty()) texel::checkImageOutputPath(options.screenshot);
-        options.scene = texel::loadScene(scene.scene, scene.overrides());
+        options.scene = texel::duringStage("loading the scene " + scene.scene, [&] {
+            return texel::loadScene(scene.scene, scene.overrides());
+        });
         texel::checkTechniques(options.scene);
-        return texel::runViewer(options);
+        // FrameRenderer names its own stages (uploading, pipelines); the rest is this one.
+        return texel::duringStage("showing the scene in the window",
+                                  [&] { return texel::runViewer(options); });
     });
 }
