@@ -128,10 +128,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!f[4].empty()) cmd.filter = f[4];
     const fs::path& dir = privateTempDir();
     const std::set<std::string> before = listing(dir);
-    // Only a plain name in the private folder is written, never a path the input chose.
+    // Only a plain name in the private folder is written, never a path the input chose. A name
+    // the file system refuses (longer than NAME_MAX) is not written: exists() would throw.
+    std::error_code ec;
     const bool writeInput = !cmd.input.empty() && cmd.input.find('/') == std::string::npos &&
                             cmd.input != "." && cmd.input != ".." &&
-                            isSupportedImageExtension(cmd.input) && !fs::exists(cmd.input);
+                            isSupportedImageExtension(cmd.input) && !fs::exists(cmd.input, ec) &&
+                            !ec;
     if (writeInput) std::ofstream(dir / cmd.input, std::ios::binary) << f[5];
     const std::set<std::string> withInput = listing(dir);
     if (writeInput && claimsHugeImage(dir / cmd.input)) {

@@ -15,6 +15,9 @@ namespace fs = std::filesystem;
 void checkInputFile(const fs::path& path, const char* what, uintmax_t maxBytes) {
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
+    // "No such file" only when that is why: a name too long or a folder not searchable says so.
+    if (ec && st.type() != fs::file_type::not_found)
+        throw InputError(path.string() + ": cannot open: " + ec.message());
     if (!fs::exists(st)) throw InputError(path.string() + ": no such file");
     if (fs::is_directory(st))
         throw InputError(path.string() + ": is a directory, not " + std::string(what));

@@ -77,3 +77,15 @@ TEST(MipLayoutPlan, OutputThatIsAlsoALevelFileIsRefusedBeforeTheGpuRuns) {
     cmd.output = (s.dir / "levels" / "." / "level_01.png").string();
     EXPECT_NE(errorOf(cmd).find("is also a --levels file"), std::string::npos) << errorOf(cmd);
 }
+
+// Found by mip_layout_fuzzer (fuzz/regressions/mip_layout_fuzzer/input-name-too-long): an input
+// name past NAME_MAX made the target's own std::filesystem::exists() throw; planMipLayout
+// says why it cannot open the file, rather than "no such file".
+TEST(MipLayoutPlan, InputNameTooLongIsAnInputErrorSayingSo) {
+    Scratch s;
+    MipLayoutCommand cmd;
+    cmd.input = (s.dir / (std::string(300, 'f') + ".hdr")).string();
+    cmd.output = (s.dir / "out.png").string();
+    const std::string msg = errorOf(cmd);
+    EXPECT_NE(msg.find(": cannot open: File name too long"), std::string::npos) << msg;
+}
