@@ -95,8 +95,10 @@ void checkPlan(const MipLayoutCommand& cmd, const MipLayoutPlan& plan) {
     else {
         require(plan.levelPaths.size() == mipLevelCount(l0.width, l0.height),
                 "not one --levels path per level");
+        // As folders: "levels/" and "levels" name the same one (a trailing '/' once failed here).
+        const auto folder = [](const fs::path& f) { return (f / "").lexically_normal(); };
         for (const fs::path& p : plan.levelPaths)
-            require(p.parent_path() == fs::path(cmd.levelsDir) && p != fs::path(cmd.output),
+            require(folder(p.parent_path()) == folder(cmd.levelsDir) && p != fs::path(cmd.output),
                     "level path " + p.string() + " outside --levels or equal to -o");
     }
     if (size_t(l0.width) * l0.height <= (1u << 16)) checkLayouts(l0); // as the skip above

@@ -89,3 +89,18 @@ TEST(MipLayoutPlan, InputNameTooLongIsAnInputErrorSayingSo) {
     const std::string msg = errorOf(cmd);
     EXPECT_NE(msg.find(": cannot open: File name too long"), std::string::npos) << msg;
 }
+
+// Found by mip_layout_fuzzer (fuzz/regressions/mip_layout_fuzzer/levels-folder-trailing-slash):
+// --levels with a trailing '/' puts each level in that folder; the target's own check had
+// compared the folder's spelling.
+TEST(MipLayoutPlan, LevelsFolderWithTrailingSlash) {
+    Scratch s;
+    MipLayoutCommand cmd;
+    cmd.input = (s.dir / "in.png").string();
+    cmd.output = (s.dir / "out.png").string();
+    cmd.levelsDir = (s.dir / "levels").string() + "/";
+    const MipLayoutPlan plan = planMipLayout(cmd);
+    ASSERT_EQ(plan.levelPaths.size(), 3u);
+    EXPECT_EQ(plan.levelPaths[0].lexically_normal(), s.dir / "levels" / "level_00.png");
+    EXPECT_FALSE(fs::exists(s.dir / "levels")) << "the plan wrote something";
+}

@@ -1,7 +1,9 @@
 // The output contract of texel-render and its mip-layout command: a run writes all its files
 // (-o, --graphviz, --levels) or none of them; a failure leaves every output path as it was
 // (absent, or byte-identical to before) and no temporary behind; only regular files are
-// replaced. Runs the real binary, under a file-size limit where a write must fail part-way.
+// replaced. Runs the real binary, under a file-size limit where a write must fail part-way,
+// with one rename of the commit failing (tests/cli/preload/fail_rename.cpp), or under an
+// address-space limit where memory must run out.
 #include "engine/core/image_data.h"
 #include "engine/io/save_image.h"
 
