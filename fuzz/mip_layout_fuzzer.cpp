@@ -39,7 +39,10 @@ std::set<std::string> listing(const fs::path& dir) {
 
 bool claimsHugeImage(const fs::path& file) {
     QuietStderr quiet;
-    auto in = OIIO::ImageInput::create(file.string());
+    // The reader loadImage uses, alone: ImageInput::create(filename) would try every other.
+    const char* reader = imageReaderName(file);
+    if (!reader) return false;
+    auto in = OIIO::ImageInput::create(reader);
     OIIO::ImageSpec spec;
     if (!in || !in->open(file.string(), spec)) return false;
     const uint64_t w = uint64_t(std::max(in->spec().width, 0));
@@ -92,8 +95,10 @@ void checkPlan(const MipLayoutCommand& cmd, const MipLayoutPlan& plan) {
     else {
         require(plan.levelPaths.size() == mipLevelCount(l0.width, l0.height),
                 "not one --levels path per level");
+        // As folders: "levels/" and "levels" name the same one (a trailing '/' once failed here).
+        const auto folder = [](const fs::path& f) { return (f / "").lexically_normal(); };
         for (const fs::path& p : plan.levelPaths)
-            require(p.parent_path() == fs::path(cmd.levelsDir) && p != fs::path(cmd.output),
+            require(folder(p.parent_path()) == folder(cmd.levelsDir) && p != fs::path(cmd.output),
                     "level path " + p.string() + " outside --levels or equal to -o");
     }
     if (size_t(l0.width) * l0.height <= (1u << 16)) checkLayouts(l0); // as the skip above
@@ -125,10 +130,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!f[4].empty()) cmd.filter = f[4];
     const fs::path& dir = privateTempDir();
     const std::set<std::string> before = listing(dir);
-    // Only a plain name in the private folder is written, never a path the input chose.
+    // Only a plain name in the private folder is written, never a path the input chose. A name
+    // the file system refuses (longer than NAME_MAX) is not written: exists() would throw.
+    std::error_code ec;
     const bool writeInput = !cmd.input.empty() && cmd.input.find('/') == std::string::npos &&
                             cmd.input != "." && cmd.input != ".." &&
-                            isSupportedImageExtension(cmd.input) && !fs::exists(cmd.input);
+                            isSupportedImageExtension(cmd.input) && !fs::exists(cmd.input, ec) &&
+                            !ec;
     if (writeInput) std::ofstream(dir / cmd.input, std::ios::binary) << f[5];
     const std::set<std::string> withInput = listing(dir);
     if (writeInput && claimsHugeImage(dir / cmd.input)) {

@@ -77,3 +77,30 @@ TEST(MipLayoutPlan, OutputThatIsAlsoALevelFileIsRefusedBeforeTheGpuRuns) {
     cmd.output = (s.dir / "levels" / "." / "level_01.png").string();
     EXPECT_NE(errorOf(cmd).find("is also a --levels file"), std::string::npos) << errorOf(cmd);
 }
+
+// Found by mip_layout_fuzzer (fuzz/regressions/mip_layout_fuzzer/input-name-too-long): an input
+// name past NAME_MAX made the target's own std::filesystem::exists() throw; planMipLayout
+// says why it cannot open the file, rather than "no such file".
+TEST(MipLayoutPlan, InputNameTooLongIsAnInputErrorSayingSo) {
+    Scratch s;
+    MipLayoutCommand cmd;
+    cmd.input = (s.dir / (std::string(300, 'f') + ".hdr")).string();
+    cmd.output = (s.dir / "out.png").string();
+    const std::string msg = errorOf(cmd);
+    EXPECT_NE(msg.find(": cannot open: File name too long"), std::string::npos) << msg;
+}
+
+// Found by mip_layout_fuzzer (fuzz/regressions/mip_layout_fuzzer/levels-folder-trailing-slash):
+// --levels with a trailing '/' puts each level in that folder; the target's own check had
+// compared the folder's spelling.
+TEST(MipLayoutPlan, LevelsFolderWithTrailingSlash) {
+    Scratch s;
+    MipLayoutCommand cmd;
+    cmd.input = (s.dir / "in.png").string();
+    cmd.output = (s.dir / "out.png").string();
+    cmd.levelsDir = (s.dir / "levels").string() + "/";
+    const MipLayoutPlan plan = planMipLayout(cmd);
+    ASSERT_EQ(plan.levelPaths.size(), 3u);
+    EXPECT_EQ(plan.levelPaths[0].lexically_normal(), s.dir / "levels" / "level_00.png");
+    EXPECT_FALSE(fs::exists(s.dir / "levels")) << "the plan wrote something";
+}
