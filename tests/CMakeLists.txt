@@ -1,15 +1,18 @@
 include(GoogleTest)
-# The harness every GPU test uses: validation-checked context fixture and image comparison.
+# What every GPU fixture checks of the validation layer (harness/validation_check.h).
+add_library(texel_validation_check STATIC harness/validation_check.cpp)
+target_link_libraries(texel_validation_check PUBLIC texel_memory GTest::gtest)
+# The harness every GPU-path test uses: validation-checked context fixture and image comparison.
 add_library(texel_test_harness STATIC harness/gpu_test.cpp harness/image_check.cpp)
-target_link_libraries(texel_test_harness PUBLIC texel_engine GTest::gtest)
+target_link_libraries(texel_test_harness PUBLIC texel_engine texel_validation_check GTest::gtest)
 # One test executable per area; each is every .cpp in its folder.
 texel_test(unit_graph unit unit/graph texel_graph)
-texel_test(gpu_graph conformance gpu_graph texel_graph)
+texel_test(gpu_graph conformance gpu_graph texel_graph texel_validation_check)
 texel_test(unit_io unit unit/io texel_io)
 texel_test(unit_mesh unit unit/mesh texel_mesh)
 texel_test(unit_reference unit unit/reference texel_reference texel_io)
 texel_test(unit_scene unit unit/scene texel_scene)
-texel_test(unit_memory conformance unit/memory texel_resources)
+texel_test(unit_memory conformance unit/memory texel_resources texel_validation_check)
 texel_test(gpu_conformance conformance conformance texel_passes texel_test_harness)
 texel_test(cli_errors unit cli texel_io texel_mip_layout_plan)
 if(TARGET cli_errors)

@@ -19,6 +19,30 @@ fs::path folderOf(const fs::path& path) {
     return path.parent_path().empty() ? fs::path(".") : path.parent_path();
 }
 
+// The temporary (".NAME.tmp.XXXXXX") and the backup (".NAME.old.XXXXXX") made beside a
+// target have names this many bytes longer than the target's own.
+constexpr size_t kSideNameExtra = 12;
+
+// Every name in `path` must fit the folder's limit (NAME_MAX, 255 on Linux file systems), and
+// the file's own name with room for the temporary's: checked here, before any work, rather
+// than found when the temporary is created after a render.
+void checkNameLengths(const fs::path& path, const fs::path& existingFolder) {
+    const long limit = ::pathconf(existingFolder.c_str(), _PC_NAME_MAX);
+    if (limit <= 0) return; // no limit the system will state
+    for (const fs::path& part : path.parent_path())
+        if (part.string().size() > size_t(limit))
+            throw InputError(path.string() + ": the folder name " + part.string().substr(0, 16) +
+                             "... is " + std::to_string(part.string().size()) +
+                             " bytes; the file system allows " + std::to_string(limit));
+    const size_t length = path.filename().string().size();
+    if (length + kSideNameExtra > size_t(limit))
+        throw InputError(path.string() + ": the file name is " + std::to_string(length) +
+                         " bytes; the file system allows " + std::to_string(limit) +
+                         ", and texel writes a temporary beside it whose name is " +
+                         std::to_string(kSideNameExtra) + " bytes longer (at most " +
+                         std::to_string(limit - long(kSideNameExtra)) + " bytes)");
+}
+
 // The permissions a file created by open(2) would get; mkstemp makes 0600.
 mode_t defaultFileMode() {
     static const mode_t mode = [] {
@@ -51,6 +75,7 @@ void checkOutputPath(const fs::path& path) {
     if (::access(folder.c_str(), W_OK | X_OK) != 0)
         throw InputError(path.string() + ": cannot write in folder " + folder.string() + ": " +
                          std::strerror(errno));
+    checkNameLengths(path, folder);
 }
 
 OutputBatch::~OutputBatch() {

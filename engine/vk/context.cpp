@@ -70,7 +70,7 @@ int typeRank(VkPhysicalDeviceType type) {
 
 Context::Context(const ContextOptions& options) {
     keepDriverMapped(); // sanitizer builds: so LeakSanitizer can name the driver's blocks
-    log_.setEcho(options.echoValidation);
+    log_->setEcho(options.echoValidation);
     createInstance(options);
     pickPhysicalDevice(options.deviceName);
     createDevice(options.swapchain);
@@ -121,7 +121,7 @@ void Context::createInstance(const ContextOptions& options) {
     VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
     features.enabledValidationFeatureCount = 1;
     features.pEnabledValidationFeatures = enables;
-    VkDebugUtilsMessengerCreateInfoEXT messengerInfo = ValidationLog::messengerInfo(&log_);
+    VkDebugUtilsMessengerCreateInfoEXT messengerInfo = ValidationLog::messengerInfo(log_.get());
     if (validation_) features.pNext = &messengerInfo; // also catches instance creation messages
 
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};

@@ -62,7 +62,10 @@ class Context {
     const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memory_; }
     const std::string& deviceName() const { return deviceName_; }
     bool validationEnabled() const { return validation_; }
-    ValidationLog& validationLog() { return log_; }
+    ValidationLog& validationLog() { return *log_; }
+    // The same log, kept alive by the caller past this context: what the layer says while the
+    // device and instance are destroyed (objects left alive) arrives after ~Context has begun.
+    std::shared_ptr<ValidationLog> sharedValidationLog() const { return log_; }
 
     // Records `record` into a fresh primary command buffer, submits it and waits for it.
     void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
@@ -87,7 +90,7 @@ class Context {
     void pickPhysicalDevice(const std::string& wanted);
     void createDevice(bool swapchain);
 
-    ValidationLog log_;
+    std::shared_ptr<ValidationLog> log_ = std::make_shared<ValidationLog>();
     bool validation_ = false;
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

@@ -49,6 +49,12 @@ std::vector<std::string> ValidationLog::messages() const {
     return kept_;
 }
 
+std::string ValidationLog::summary() const {
+    std::lock_guard lock(mutex_);
+    return "the validation layer reported " + std::to_string(counts_[Warning]) +
+           " warning(s) and " + std::to_string(counts_[Error]) + " error(s)";
+}
+
 void ValidationLog::clear() {
     std::lock_guard lock(mutex_);
     counts_ = {};

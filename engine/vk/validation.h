@@ -19,6 +19,8 @@ class ValidationLog {
     bool anyProblems() const;
     size_t count(Severity s) const;
     std::vector<std::string> messages() const;
+    // "the validation layer reported W warning(s) and E error(s)", for a tool's error line.
+    std::string summary() const;
     void clear();
     // When set, each warning/error is also printed to stderr as it arrives.
     void setEcho(bool echo) { echo_ = echo; }

@@ -107,6 +107,18 @@ TEST_F(CliOutputs, NonRegularOutputIsInputError) {
     expectOnly({"out.png"});
 }
 
+// A name that fits NAME_MAX but leaves no room for its temporary's (12 bytes longer) is an input
+// error before the render, as is a folder name past NAME_MAX; nothing is created.
+TEST_F(CliOutputs, NameTooLongForItsTemporaryIsInputError) {
+    const fs::path longName = dir / (std::string(240, 'n') + ".png"); // 244 + 12 > 255
+    expectFailure(runTexelRender("quad --width 32 --height 32 -o " + longName.string()), 2,
+                  "the file name is 244 bytes");
+    const fs::path longFolder = dir / std::string(300, 'd') / "out.png";
+    expectFailure(runTexelRender("quad --width 32 --height 32 -o " + longFolder.string()), 2,
+                  "is 300 bytes");
+    expectOnly({});
+}
+
 // A file-size limit (as a full disk) makes the PNG write fail part-way: exit 1 naming the file,
 // the old file intact, --graphviz not written either, no temporary left.
 TEST_F(CliOutputs, FileSizeLimitKeepsOldFiles) {

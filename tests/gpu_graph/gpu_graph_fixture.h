@@ -1,11 +1,13 @@
 #pragma once
 // Fixture for the render graph's GPU tests: one lavapipe context per suite with validation and
-// synchronization validation on; a test fails if the layer said anything at all.
+// synchronization validation on; a test fails if the layer said anything at all, the suite if
+// it said anything while the context was destroyed.
 #include "engine/core/error.h"
 #include "engine/graph/render_graph.h"
 #include "engine/memory/allocator.h"
 #include "engine/resources/buffer.h"
 #include "engine/vk/context.h"
+#include "tests/harness/validation_check.h"
 
 #include <gtest/gtest.h>
 
@@ -16,29 +18,17 @@ namespace texel::test {
 class GpuGraph : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        ContextOptions options;
-        options.validation = true;
-        options.echoValidation = false;
-        context_ = std::make_unique<Context>(options);
+        context_ = openValidatedContext();
         allocator_ = std::make_unique<Allocator>(*context_);
     }
-    static void TearDownTestSuite() {
-        allocator_.reset();
-        context_.reset();
-    }
+    static void TearDownTestSuite() { closeValidatedContext(allocator_, context_); }
     void SetUp() override { context_->validationLog().clear(); }
     void TearDown() override {
         vkDeviceWaitIdle(context_->device());
         expectNoValidationMessages();
     }
     static void expectNoValidationMessages() {
-        const ValidationLog& log = context_->validationLog();
-        std::string text;
-        for (const std::string& m : log.messages())
-            text += "\n  " + m;
-        EXPECT_FALSE(log.anyProblems())
-            << "validation said " << log.count(ValidationLog::Error) << " error(s), "
-            << log.count(ValidationLog::Warning) << " warning(s):" << text;
+        expectLayerSilent(context_->validationLog(), "during the test");
     }
 
     static Context& ctx() { return *context_; }

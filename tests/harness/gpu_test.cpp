@@ -1,6 +1,7 @@
 #include "tests/harness/gpu_test.h"
 
 #include "engine/core/assets_folder.h"
+#include "tests/harness/validation_check.h"
 
 #include <cstdlib>
 
@@ -10,16 +11,12 @@ std::unique_ptr<Context> GpuTest::context_;
 std::unique_ptr<Allocator> GpuTest::allocator_;
 
 void GpuTest::SetUpTestSuite() {
-    ContextOptions options;
-    options.validation = true; // always: any validation message fails the test
-    options.echoValidation = false;
-    context_ = std::make_unique<Context>(options);
+    context_ = openValidatedContext();
     allocator_ = std::make_unique<Allocator>(*context_);
 }
 
 void GpuTest::TearDownTestSuite() {
-    allocator_.reset();
-    context_.reset();
+    closeValidatedContext(allocator_, context_);
 }
 
 void GpuTest::SetUp() {
@@ -28,15 +25,7 @@ void GpuTest::SetUp() {
 
 void GpuTest::TearDown() {
     vkDeviceWaitIdle(context_->device());
-    const ValidationLog& log = context_->validationLog();
-    if (log.anyProblems()) {
-        std::string text;
-        for (const std::string& m : log.messages())
-            text += "\n  " + m;
-        ADD_FAILURE() << "validation layer reported " << log.count(ValidationLog::Error)
-                      << " error(s), " << log.count(ValidationLog::Warning)
-                      << " warning(s):" << text;
-    }
+    expectLayerSilent(context_->validationLog(), "during the test");
 }
 
 std::filesystem::path sourceDir() {

@@ -1,7 +1,8 @@
 #pragma once
 // GoogleTest fixture for GPU-path tests: one lavapipe context per test suite with the Khronos
 // validation layer and synchronization validation on. After every test the fixture fails the
-// test if the layer said anything, and prints what it said.
+// test if the layer said anything, and prints what it said; after the suite, if it said
+// anything while the context was destroyed (a Vulkan object left alive).
 #include "engine/memory/allocator.h"
 #include "engine/vk/context.h"
 

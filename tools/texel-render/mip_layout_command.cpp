@@ -32,12 +32,8 @@ std::string lowerExtension(const fs::path& p) {
     return ext;
 }
 
-std::vector<ImageData> generateLevels(const MipLayoutCommand& cmd, const ImageData& level0,
-                                      bool floatInput) {
-    ContextOptions options;
-    options.validation = cmd.validate;
-    options.deviceName = cmd.device;
-    Context ctx(options);
+std::vector<ImageData> generateOnDevice(Context& ctx, const MipLayoutCommand& cmd,
+                                        const ImageData& level0, bool floatInput) {
     Allocator allocator(ctx);
     MipGenerator mips(ctx);
 
@@ -69,11 +65,22 @@ std::vector<ImageData> generateLevels(const MipLayoutCommand& cmd, const ImageDa
         levels.push_back(r->result());
         levels.back().colorSpace = level0.colorSpace;
     }
-    if (cmd.validate && ctx.validationLog().anyProblems())
-        throw Error("the validation layer reported " +
-                    std::to_string(ctx.validationLog().count(ValidationLog::Warning)) +
-                    " warning(s) and " +
-                    std::to_string(ctx.validationLog().count(ValidationLog::Error)) + " error(s)");
+    return levels;
+}
+
+std::vector<ImageData> generateLevels(const MipLayoutCommand& cmd, const ImageData& level0,
+                                      bool floatInput) {
+    ContextOptions options;
+    options.validation = cmd.validate;
+    options.deviceName = cmd.device;
+    std::vector<ImageData> levels;
+    std::shared_ptr<ValidationLog> validation;
+    {
+        Context ctx(options);
+        validation = ctx.sharedValidationLog();
+        levels = generateOnDevice(ctx, cmd, level0, floatInput);
+    } // the device is destroyed here: the layer reports any Vulkan object left alive
+    if (cmd.validate && validation->anyProblems()) throw Error(validation->summary());
     return levels;
 }
 

@@ -64,23 +64,28 @@ int runRender(const RenderCommand& cmd) {
     ContextOptions options;
     options.validation = cmd.validate;
     options.deviceName = cmd.device;
-    // Running out of memory names the stage; FrameRenderer names its own finer ones.
-    const std::unique_ptr<Context> context = duringStage(
-        "creating the Vulkan device", [&] { return std::make_unique<Context>(options); });
-    Context& ctx = *context;
-    Allocator allocator(ctx);
     RenderResult result;
-    duringStage("rendering the scene", [&] {
-        FrameRenderer renderer(ctx, allocator, scene);
-        RenderRequest request;
-        request.readHdr = exr;
-        request.timings = cmd.timings || cmd.exactTimings;
-        request.submitPerPass = cmd.exactTimings;
-        // The first frame pays for llvmpipe's shader compilation and transient creation; timings
-        // are of a second, steady-state frame.
-        if (request.timings) renderer.render();
-        result = renderer.render(request);
-    });
+    std::string deviceName;
+    std::shared_ptr<ValidationLog> validation;
+    {
+        // Running out of memory names the stage; FrameRenderer names its own finer ones.
+        const std::unique_ptr<Context> context = duringStage(
+            "creating the Vulkan device", [&] { return std::make_unique<Context>(options); });
+        validation = context->sharedValidationLog();
+        deviceName = context->deviceName();
+        Allocator allocator(*context);
+        duringStage("rendering the scene", [&] {
+            FrameRenderer renderer(*context, allocator, scene);
+            RenderRequest request;
+            request.readHdr = exr;
+            request.timings = cmd.timings || cmd.exactTimings;
+            request.submitPerPass = cmd.exactTimings;
+            // The first frame pays for llvmpipe's shader compilation and transient creation;
+            // timings are of a second, steady-state frame.
+            if (request.timings) renderer.render();
+            result = renderer.render(request);
+        });
+    } // the device is destroyed here: the layer reports any Vulkan object left alive
     duringStage("writing the output files", [&] {
         OutputBatch outputs;
         saveImage(outputs, cmd.output, exr ? result.hdr : result.display);
@@ -89,12 +94,9 @@ int runRender(const RenderCommand& cmd) {
     });
 
     if (cmd.dumpGraph) std::printf("%s\n", result.graphDump.c_str());
-    if (cmd.timings || cmd.exactTimings) printTimings(result.timings, ctx.deviceName());
-    if (cmd.validate && ctx.validationLog().anyProblems()) {
-        std::fprintf(
-            stderr, "texel-render: the validation layer reported %zu warning(s) and %zu error(s)\n",
-            ctx.validationLog().count(ValidationLog::Warning),
-            ctx.validationLog().count(ValidationLog::Error));
+    if (cmd.timings || cmd.exactTimings) printTimings(result.timings, deviceName);
+    if (cmd.validate && validation->anyProblems()) {
+        std::fprintf(stderr, "texel-render: %s\n", validation->summary().c_str());
         return 1;
     }
     return 0;

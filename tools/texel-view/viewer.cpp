@@ -112,27 +112,9 @@ ImageData swapRedBlue(ImageData img) {
     return img;
 }
 
-} // namespace
-
-int runViewer(const ViewerOptions& options) {
-    if (!glfwInit()) throw Error("GLFW could not initialize (no display? try xvfb-run)");
-    struct GlfwTerminate {
-        ~GlfwTerminate() { glfwTerminate(); }
-    } terminate;
-    if (!glfwVulkanSupported()) throw Error("GLFW found no Vulkan loader");
-
-    ContextOptions ctxOptions;
-    ctxOptions.validation = options.validate;
-    ctxOptions.deviceName = options.device;
-    ctxOptions.swapchain = true;
-    uint32_t extCount = 0;
-    const char** exts = glfwGetRequiredInstanceExtensions(&extCount);
-    for (uint32_t i = 0; i < extCount; ++i)
-        ctxOptions.instanceExtensions.emplace_back(exts[i]);
-
+// Shows the scene's frames in `window` until it is closed (or options.frames are shown).
+void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
     const Scene& scene = options.scene;
-    Window window(scene.output.width, scene.output.height, "texel-view — " + scene.name);
-    Context ctx(ctxOptions);
     VkSurfaceKHR surface;
     TEXEL_VK(glfwCreateWindowSurface(ctx.instance(), window.window, nullptr, &surface));
     struct SurfaceGuard {
@@ -254,11 +236,36 @@ int runViewer(const ViewerOptions& options) {
         }
         vkDeviceWaitIdle(ctx.device());
     }
-    if (options.validate && ctx.validationLog().anyProblems()) {
-        std::fprintf(stderr,
-                     "texel-view: the validation layer reported %zu warning(s) and %zu error(s)\n",
-                     ctx.validationLog().count(ValidationLog::Warning),
-                     ctx.validationLog().count(ValidationLog::Error));
+}
+
+} // namespace
+
+int runViewer(const ViewerOptions& options) {
+    if (!glfwInit()) throw Error("GLFW could not initialize (no display? try xvfb-run)");
+    struct GlfwTerminate {
+        ~GlfwTerminate() { glfwTerminate(); }
+    } terminate;
+    if (!glfwVulkanSupported()) throw Error("GLFW found no Vulkan loader");
+
+    ContextOptions ctxOptions;
+    ctxOptions.validation = options.validate;
+    ctxOptions.deviceName = options.device;
+    ctxOptions.swapchain = true;
+    uint32_t extCount = 0;
+    const char** exts = glfwGetRequiredInstanceExtensions(&extCount);
+    for (uint32_t i = 0; i < extCount; ++i)
+        ctxOptions.instanceExtensions.emplace_back(exts[i]);
+
+    const Scene& scene = options.scene;
+    Window window(scene.output.width, scene.output.height, "texel-view — " + scene.name);
+    std::shared_ptr<ValidationLog> validation;
+    {
+        Context ctx(ctxOptions);
+        validation = ctx.sharedValidationLog();
+        showFrames(options, window, ctx);
+    } // the device is destroyed here: the layer reports any Vulkan object left alive
+    if (options.validate && validation->anyProblems()) {
+        std::fprintf(stderr, "texel-view: %s\n", validation->summary().c_str());
         return 1;
     }
     return 0;

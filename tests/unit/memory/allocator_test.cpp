@@ -4,6 +4,7 @@
 #include "engine/memory/allocator.h"
 #include "engine/resources/buffer.h"
 #include "engine/resources/image.h"
+#include "tests/harness/validation_check.h"
 
 #include <gtest/gtest.h>
 
@@ -15,17 +16,9 @@ namespace {
 
 class AllocatorTest : public ::testing::Test {
   protected:
-    static void SetUpTestSuite() {
-        ContextOptions options;
-        options.validation = true;
-        options.echoValidation = false;
-        ctx_ = std::make_unique<Context>(options);
-    }
-    static void TearDownTestSuite() { ctx_.reset(); }
-    void TearDown() override {
-        EXPECT_FALSE(ctx_->validationLog().anyProblems());
-        ctx_->validationLog().clear();
-    }
+    static void SetUpTestSuite() { ctx_ = test::openValidatedContext(); }
+    static void TearDownTestSuite() { test::closeValidatedContext(ctx_); }
+    void TearDown() override { test::expectLayerSilent(ctx_->validationLog(), "during the test"); }
     static VkMemoryRequirements requirements(VkDeviceSize size, VkDeviceSize alignment) {
         const uint32_t allTypes = (1u << ctx_->memoryProperties().memoryTypeCount) - 1;
         return {size, alignment, allTypes};
