@@ -21,6 +21,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/bump_reference.h"
 #include "tests/conformance/camera_rays.h"
+#include "tests/conformance/plane_normals.h"
 #include "tests/harness/gpu_test.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -67,55 +68,8 @@ background = [0.0, 0.0, 0.0]
 )";
 }
 
-ImageData renderHdr(Context& ctx, Allocator& allocator, const Scene& scene) {
-    FrameRenderer renderer(ctx, allocator, scene);
-    RenderRequest request;
-    request.readHdr = true;
-    return renderer.render(request).hdr;
-}
-
-glm::dvec4 pixel(const ImageData& hdr, uint32_t x, uint32_t y) {
-    const uint16_t* p = hdr.data<uint16_t>() + (y * kSize + x) * 4;
-    return {halfToFloat(p[0]), halfToFloat(p[1]), halfToFloat(p[2]), halfToFloat(p[3])};
-}
-
-// The GPU's world normal from bump_view = "normals"; nullopt where the background shows.
-std::optional<glm::dvec3> gpuNormal(const ImageData& hdr, uint32_t x, uint32_t y) {
-    const glm::dvec3 n = 2.0 * glm::dvec3(pixel(hdr, x, y)) - 1.0;
-    if (std::abs(glm::length(n) - 1.0) > 0.05) return std::nullopt;
-    return glm::normalize(n);
-}
-
-double degreesBetween(glm::dvec3 a, glm::dvec3 b) {
-    return glm::degrees(std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)));
-}
-
-struct Stats {
-    uint64_t pixels = 0;
-    double max = 0, sum = 0;
-    void add(double e) {
-        ++pixels;
-        max = std::max(max, e);
-        sum += e;
-    }
-    double mean() const { return pixels ? sum / double(pixels) : 0.0; }
-};
-
-// A plane pixel: its object-space uv, or nullopt off the plane (or within 2 % of its edge,
-// where a pixel may be half covered).
 std::optional<glm::dvec2> planeUV(const Camera& camera, uint32_t x, uint32_t y, double half) {
-    const Ray r = pixelRay(camera, kSize, kSize, x, y);
-    const double t = -double(r.origin.y) / double(r.direction.y);
-    if (t <= 0) return std::nullopt;
-    const glm::dvec3 p = glm::dvec3(r.origin) + t * glm::dvec3(r.direction);
-    if (std::abs(p.x) > 0.98 * half || std::abs(p.z) > 0.98 * half) return std::nullopt;
-    // World x = half * 2 (u - 1/2) (the plane's P scaled), likewise z and v.
-    return glm::dvec2(p.x / half * 0.5 + 0.5, p.z / half * 0.5 + 0.5);
-}
-
-// World normal of an object-space normal under scale(s) (the inverse transpose: n / s).
-glm::dvec3 toWorld(glm::dvec3 n, glm::dvec3 s) {
-    return glm::normalize(n / s);
+    return test::planeUV(camera, kSize, x, y, half);
 }
 
 TEST_F(Bump, PlaneNormalsAndRadianceMatchLectureFormula) {
@@ -128,7 +82,7 @@ TEST_F(Bump, PlaneNormalsAndRadianceMatchLectureFormula) {
         const ImageData normals = renderHdr(ctx(), allocator(), normalsScene);
         const ImageData lit = renderHdr(ctx(), allocator(), litScene);
         const bump::HeightField field{height, {3.0, 3.0}, 0.06, 0.0};
-        Stats angle, flippedAngle, radiance;
+        ErrorStats angle, flippedAngle, radiance;
         uint64_t tilted = 0, wrongLean = 0, missing = 0;
         for (uint32_t y = 0; y < kSize; ++y)
             for (uint32_t x = 0; x < kSize; ++x) {
@@ -151,7 +105,7 @@ TEST_F(Bump, PlaneNormalsAndRadianceMatchLectureFormula) {
                     if ((got->x < 0) != (n.x < 0)) ++wrongLean;
                 }
                 const double expected = std::max(glm::dot(n, -kLightDir), 0.0);
-                radiance.add(std::abs(pixel(lit, x, y).r - expected));
+                radiance.add(std::abs(hdrTexel(lit, x, y).r - expected));
             }
         std::printf("[ measured ] bump plane '%s', %llu pixels: normal angle error max %.3f deg, "
                     "mean %.4f deg; N.L radiance error max %.5f, mean %.6f; the wrong-sign "
@@ -186,7 +140,7 @@ TEST_F(Bump, CubeTopFaceFromTangentFrameMatchesPlaneFormula) {
     const ImageData hdr = renderHdr(ctx(), allocator(), scene);
     const bump::HeightField field{"dome", {3.0, 3.0}, 0.06, 0.0};
     const double half = 1.5, top = 0.5;
-    Stats angle;
+    ErrorStats angle;
     for (uint32_t y = 0; y < kSize; ++y)
         for (uint32_t x = 0; x < kSize; ++x) {
             const Ray r = pixelRay(scene.camera, kSize, kSize, x, y);
@@ -300,7 +254,7 @@ TEST_F(Bump, HeightImageCentralDifferencesConvergeToExactDerivative) {
         text.replace(text.find("uv_scale = [3.0, 3.0]"), 21, "uv_scale = [1.0, 1.0]");
         const Scene scene = loadSceneText(text, "bump_height_image", testOutputDir());
         const ImageData hdr = renderHdr(ctx(), allocator(), scene);
-        Stats angle;
+        ErrorStats angle;
         for (uint32_t y = 0; y < kSize; ++y)
             for (uint32_t x = 0; x < kSize; ++x) {
                 const std::optional<glm::dvec2> uv = planeUV(scene.camera, x, y, half);
@@ -350,7 +304,7 @@ TEST_F(Bump, SphereNormalsMatchLectureFormulaAndShowTheSmallFApproximation) {
         const Scene scene = loadSceneText(sphereScene(heightScale), "bump_sphere", testOutputDir());
         const ImageData hdr = renderHdr(ctx(), allocator(), scene);
         const bump::HeightField field{"sine", {12.0, 6.0}, heightScale, 0.0};
-        Stats lecture, exact, tilt;
+        ErrorStats lecture, exact, tilt;
         uint64_t missing = 0;
         for (uint32_t y = 0; y < kSize; ++y)
             for (uint32_t x = 0; x < kSize; ++x) {
@@ -422,7 +376,7 @@ TEST_F(Bump, HeightImageAssetsMatchCpuCentralDifferences) {
                      "height_scale = " + std::to_string(heightScale));
         const Scene scene = loadSceneText(text, "bump_assets", testOutputDir());
         const ImageData hdr = renderHdr(ctx(), allocator(), scene);
-        Stats angle, tilt;
+        ErrorStats angle, tilt;
         for (uint32_t y = 0; y < kSize; ++y)
             for (uint32_t x = 0; x < kSize; ++x) {
                 const std::optional<glm::dvec2> uv = planeUV(scene.camera, x, y, half);
@@ -514,7 +468,7 @@ TEST_F(Bump, TeapotAndCylinderNormalsMatchLectureFormula) {
         const bump::HeightField field{"sine", teapot ? glm::dvec2(2, 2) : glm::dvec2(8, 4), 0.01,
                                       0.0};
         const uint32_t perPatch = (kTeapotSegments + 1) * (kTeapotSegments + 1);
-        Stats angle;
+        ErrorStats angle;
         uint64_t missing = 0, degenerate = 0;
         for (uint32_t y = 0; y < kSize; ++y)
             for (uint32_t x = 0; x < kSize; ++x) {

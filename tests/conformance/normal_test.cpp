@@ -18,6 +18,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/bump_reference.h"
 #include "tests/conformance/camera_rays.h"
+#include "tests/conformance/plane_normals.h"
 #include "tests/harness/gpu_test.h"
 
 #include <cstdio>
@@ -66,49 +67,13 @@ background = [0.0, 0.0, 0.0]
 )";
 }
 
-ImageData renderHdr(Context& ctx, Allocator& allocator, const Scene& scene) {
-    FrameRenderer renderer(ctx, allocator, scene);
-    RenderRequest request;
-    request.readHdr = true;
-    return renderer.render(request).hdr;
-}
-
-std::optional<glm::dvec3> gpuNormal(const ImageData& hdr, uint32_t x, uint32_t y) {
-    const uint16_t* p = hdr.data<uint16_t>() + (y * kSize + x) * 4;
-    const glm::dvec3 n =
-        2.0 * glm::dvec3(halfToFloat(p[0]), halfToFloat(p[1]), halfToFloat(p[2])) - 1.0;
-    if (std::abs(glm::length(n) - 1.0) > 0.05) return std::nullopt;
-    return glm::normalize(n);
-}
-
-double degreesBetween(glm::dvec3 a, glm::dvec3 b) {
-    return glm::degrees(std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)));
-}
-
-struct Stats {
-    uint64_t pixels = 0;
-    double max = 0, sum = 0;
-    void add(double e) {
-        ++pixels;
-        max = std::max(max, e);
-        sum += e;
-    }
-    double mean() const { return pixels ? sum / double(pixels) : 0.0; }
-};
-
-// The plane's uv under pixel (x, y), or nullopt off it (or within 2 % of its edge).
 std::optional<glm::dvec2> planeUV(const Camera& camera, uint32_t x, uint32_t y) {
-    const Ray r = pixelRay(camera, kSize, kSize, x, y);
-    const double t = -double(r.origin.y) / double(r.direction.y);
-    if (t <= 0) return std::nullopt;
-    const glm::dvec3 p = glm::dvec3(r.origin) + t * glm::dvec3(r.direction);
-    if (std::abs(p.x) > 0.98 * kHalf || std::abs(p.z) > 0.98 * kHalf) return std::nullopt;
-    return glm::dvec2(p.x / kHalf * 0.5 + 0.5, p.z / kHalf * 0.5 + 0.5);
+    return test::planeUV(camera, kSize, x, y, kHalf);
 }
 
 // Object -> world normal under the plane's scale (the inverse transpose).
 glm::dvec3 toWorld(glm::dvec3 n) {
-    return glm::normalize(n / glm::dvec3(kHalf, 1.0, kHalf));
+    return test::toWorld(n, glm::dvec3(kHalf, 1.0, kHalf));
 }
 
 // The documented encoding of an object-space normal of the plane (T = +x along u, B = +z along
@@ -155,8 +120,8 @@ std::filesystem::path writeHeightImage(const std::string& function, uint32_t w, 
 
 // Angles between the GPU's normals and `want(uv)` over the plane's pixels.
 template <class Want>
-Stats compare(const Scene& scene, const ImageData& hdr, Want want, uint64_t* missing = nullptr) {
-    Stats s;
+ErrorStats compare(const Scene& scene, const ImageData& hdr, Want want, uint64_t* missing = nullptr) {
+    ErrorStats s;
     for (uint32_t y = 0; y < kSize; ++y)
         for (uint32_t x = 0; x < kSize; ++x) {
             const std::optional<glm::dvec2> uv = planeUV(scene.camera, x, y);
@@ -172,8 +137,8 @@ Stats compare(const Scene& scene, const ImageData& hdr, Want want, uint64_t* mis
 }
 
 // Angles between two renders' normals over the plane's pixels.
-Stats compareRenders(const Scene& scene, const ImageData& a, const ImageData& b) {
-    Stats s;
+ErrorStats compareRenders(const Scene& scene, const ImageData& a, const ImageData& b) {
+    ErrorStats s;
     for (uint32_t y = 0; y < kSize; ++y)
         for (uint32_t x = 0; x < kSize; ++x) {
             if (!planeUV(scene.camera, x, y)) continue;
@@ -206,11 +171,11 @@ TEST_F(Normal, GivenAndDerivedMapsOfAnalyticFieldMatchExactNormals) {
             "normal_plane", testOutputDir());
         const ImageData hdr = renderHdr(ctx(), allocator(), scene);
         uint64_t missing = 0;
-        const Stats angle = compare(
+        const ErrorStats angle = compare(
             scene, hdr,
             [](glm::dvec2 uv) { return toWorld(bump::normalsAt(bump::plane(), kSine, uv).exact); },
             &missing);
-        const Stats tilt = compare(scene, hdr, [](glm::dvec2) { return glm::dvec3(0, 1, 0); });
+        const ErrorStats tilt = compare(scene, hdr, [](glm::dvec2) { return glm::dvec3(0, 1, 0); });
         std::printf("[ measured ] normal plane, %s, %llu pixels: angle to the exact normal max "
                     "%.3f deg, mean %.4f deg (the normals tilt %.2f deg on average)\n",
                     c.what, (unsigned long long)angle.pixels, angle.max, angle.mean(), tilt.mean());
@@ -234,7 +199,7 @@ TEST_F(Normal, CubeTopFaceFromTangentFrameMatchesExactNormals) {
     const Scene scene = loadSceneText(text, "normal_cube", testOutputDir());
     const ImageData hdr = renderHdr(ctx(), allocator(), scene);
     const double top = 0.5;
-    Stats angle;
+    ErrorStats angle;
     uint64_t missing = 0;
     for (uint32_t y = 0; y < kSize; ++y)
         for (uint32_t x = 0; x < kSize; ++x) {
@@ -277,9 +242,9 @@ TEST_F(Normal, BumpDerivedAndGivenMapsAgreeOnTheSamePlane) {
     const ImageData bumped = renderHdr(ctx(), allocator(), bumpScene);
     const ImageData derived = renderHdr(ctx(), allocator(), derivedScene);
     const ImageData mapped = renderHdr(ctx(), allocator(), givenScene);
-    const Stats bd = compareRenders(bumpScene, bumped, derived);
-    const Stats bg = compareRenders(bumpScene, bumped, mapped);
-    const Stats dg = compareRenders(bumpScene, derived, mapped);
+    const ErrorStats bd = compareRenders(bumpScene, bumped, derived);
+    const ErrorStats bg = compareRenders(bumpScene, bumped, mapped);
+    const ErrorStats dg = compareRenders(bumpScene, derived, mapped);
     std::printf("[ measured ] sine height image 64x64, height_scale 0.3, on the plane: angle "
                 "between bump and derived normal map max %.3f deg, mean %.4f; bump and given "
                 "map max %.3f, mean %.4f; derived and given max %.3f, mean %.4f (%llu pixels)\n",
@@ -324,13 +289,13 @@ TEST_F(Normal, GreenConventionFlipsTheBitangentComponent) {
                                      c.readAs + "\"\nnormal_view = \"normals\""),
             "normal_green", testOutputDir());
         const ImageData hdr = renderHdr(ctx(), allocator(), scene);
-        const Stats right = compare(scene, hdr, exact), mirrored = compare(scene, hdr, flipped);
+        const ErrorStats right = compare(scene, hdr, exact), mirrored = compare(scene, hdr, flipped);
         std::printf("[ measured ] %s file read as %s: angle to the exact normal mean %.4f deg "
                     "(max %.3f), to the bitangent-flipped one mean %.4f deg (max %.3f)\n",
                     c.fileGreen, c.readAs, right.mean(), right.max, mirrored.mean(), mirrored.max);
         const bool same = std::string(c.fileGreen) == c.readAs;
-        const Stats& match = same ? right : mirrored;
-        const Stats& other = same ? mirrored : right;
+        const ErrorStats& match = same ? right : mirrored;
+        const ErrorStats& other = same ? mirrored : right;
         EXPECT_LT(match.mean(), 0.5) << c.fileGreen << " as " << c.readAs;
         EXPECT_LT(match.max, 1.5) << c.fileGreen << " as " << c.readAs;
         // The wrong convention is far off (the field tilts ~13 deg along B on average).

@@ -9,6 +9,7 @@
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/camera_rays.h"
+#include "tests/conformance/frame_readback.h"
 #include "tests/harness/gpu_test.h"
 
 #include <algorithm>
@@ -52,22 +53,6 @@ inline std::string planeScene(const View& v, const std::string& technique,
            std::to_string(v.uvScale) + ", " + std::to_string(v.uvScale) + "]\nheight = \"" +
            v.height + "\"\n" + field + material +
            "\n[output]\nwidth = 128\nheight = 128\nbackground = [0.0, 0.0, 0.0]\n";
-}
-
-inline ImageData renderHdr(Context& ctx, Allocator& allocator, const Scene& scene) {
-    FrameRenderer renderer(ctx, allocator, scene);
-    RenderRequest request;
-    request.readHdr = true;
-    return renderer.render(request).hdr;
-}
-
-// The frame with its HDR image and depth buffer read back.
-inline RenderResult renderWithDepth(Context& ctx, Allocator& allocator, const Scene& scene) {
-    FrameRenderer renderer(ctx, allocator, scene);
-    RenderRequest request;
-    request.readHdr = true;
-    request.readDepth = true;
-    return renderer.render(request);
 }
 
 // Distance along the camera's forward axis of a depth-buffer value, by the documented

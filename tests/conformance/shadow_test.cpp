@@ -11,6 +11,7 @@
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/camera_rays.h"
+#include "tests/conformance/frame_readback.h"
 #include "tests/harness/gpu_test.h"
 
 #include <glm/glm.hpp>
@@ -174,13 +175,6 @@ Comparison compare(const ImageData& hdr, const Mask& m) {
             if (want == 0 && r < 0.99f * lit) ++c.acne;
         }
     return c;
-}
-
-ImageData renderHdr(Context& ctx, Allocator& allocator, const Scene& scene) {
-    FrameRenderer renderer(ctx, allocator, scene);
-    RenderRequest request;
-    request.readHdr = true;
-    return renderer.render(request).hdr;
 }
 
 void print(const char* what, const Comparison& c) {
