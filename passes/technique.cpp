@@ -25,10 +25,8 @@ TechniqueInfo parallaxInfo(const char* name, const char* description, ParallaxMe
             checkParallaxMesh};
 }
 
-} // namespace
-
-const std::vector<TechniqueInfo>& techniques() {
-    static const std::vector<TechniqueInfo> list = {
+std::vector<TechniqueInfo>& registry() {
+    static std::vector<TechniqueInfo> list = {
         {"forward",
          "base texture (image or function; uv, planar, cylindrical, spherical, cube or triplanar "
          "mapping; nearest, bilinear, trilinear, anisotropic, sat or reference filter), "
@@ -81,6 +79,18 @@ const std::vector<TechniqueInfo>& techniques() {
                      ParallaxMethod::Relief),
     };
     return list;
+}
+
+} // namespace
+
+const std::vector<TechniqueInfo>& techniques() {
+    return registry();
+}
+
+void registerTechnique(TechniqueInfo info) {
+    for (const TechniqueInfo& t : registry())
+        if (t.name == info.name) throw Error("technique '" + info.name + "' is registered twice");
+    registry().push_back(std::move(info));
 }
 
 const TechniqueInfo& findTechnique(const std::string& name) {

@@ -31,8 +31,11 @@ struct ShadowTarget {
 class Technique {
   public:
     virtual ~Technique() = default;
-    // Blended techniques draw after every opaque one (and do not cast shadows by default).
+    // Blended techniques draw after every opaque one (FrameStage::Blended).
     virtual bool blended() const { return false; }
+    // Whether its draws cast shadows (as meshes, or by recordShadow when recordsOwnShadow):
+    // opaque techniques do; a blended one (fur's shells) says so itself.
+    virtual bool castsShadows() const { return !blended(); }
     // Creates the pipeline variants `draws` need, so no pipeline is compiled on a frame's path.
     // `variant` is what every FrameResources::variant of this scene will say.
     virtual void prepare(const GpuScene& /*scene*/, std::span<const uint32_t> /*draws*/,
@@ -61,6 +64,9 @@ struct TechniqueInfo {
 };
 
 const std::vector<TechniqueInfo>& techniques();
+// Adds a technique defined outside passes/technique.cpp (tests' own techniques); its name must
+// be new. Not thread-safe: register before any scene is checked.
+void registerTechnique(TechniqueInfo info);
 // InputError naming the technique and listing the known ones.
 const TechniqueInfo& findTechnique(const std::string& name);
 

@@ -156,6 +156,10 @@ ImageHandle PassBuilder::depthRead(ImageHandle image, uint32_t layer) {
                    AttachmentLoad::load());
 }
 
+void PassBuilder::frontFace(VkFrontFace face) {
+    graph_.nodes_[pass_].frontFace = face;
+}
+
 void PassBuilder::sideEffect() {
     graph_.nodes_[pass_].sideEffect = true;
 }

@@ -60,6 +60,12 @@ class PassBuilder {
     // gives sampling SHADER_READ_ONLY); sample another layer, or in a later pass.
     ImageHandle depthRead(ImageHandle image, uint32_t layer = allLayers);
 
+    // Which winding is front-facing in this graphics pass (gl_FrontFacing): counter-clockwise
+    // unless set. A view whose view matrix mirrors (det < 0: a planar mirror's virtual camera,
+    // a cube-map face) reverses the winding on screen and renders with clockwise. Every
+    // pipeline takes the front face as dynamic state; the graph sets it when rendering begins.
+    void frontFace(VkFrontFace face);
+
     // The pass has effects the graph cannot see (readback by the host, a query): never cull it.
     void sideEffect();
 

@@ -258,6 +258,7 @@ void RenderGraph::order() {
         cp.name = node.name;
         cp.kind = node.kind;
         cp.sideEffect = node.sideEffect;
+        cp.frontFace = node.frontFace;
         cp.uses = node.uses;
         passes_.push_back(std::move(cp));
     }

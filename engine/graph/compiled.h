@@ -77,6 +77,7 @@ struct CompiledPass {
     std::string name;
     PassKind kind = PassKind::Graphics;
     bool sideEffect = false;
+    VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE; // PassBuilder::frontFace
     std::vector<ResourceUse> uses;
     std::vector<BarrierRecord> barriers; // recorded before the pass, as one vkCmdPipelineBarrier2
 };

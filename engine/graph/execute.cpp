@@ -204,6 +204,7 @@ void RenderGraph::beginRendering(const CompiledPass& pass, VkCommandBuffer cmd) 
     const VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdSetFrontFace(cmd, pass.frontFace);
 }
 
 void RenderGraph::recordPass(Context& context, uint32_t passIndex, VkCommandBuffer cmd,

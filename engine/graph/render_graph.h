@@ -130,6 +130,7 @@ class RenderGraph {
         std::string name;
         PassKind kind;
         bool sideEffect = false;
+        VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
         std::vector<ResourceUse> uses;
         std::unique_ptr<PassDataBase> data;
         ExecuteFn execute;

@@ -22,9 +22,20 @@ glm::mat4 projectionMatrix(const Camera& c, float aspect) {
 }
 
 FrameUniforms makeFrameUniforms(const Scene& scene, float aspect) {
+    FrameUniforms u = makeLightUniforms(scene);
+    setViewUniforms(u, projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera),
+                    scene.camera.position, scene.camera.far);
+    return u;
+}
+
+void setViewUniforms(FrameUniforms& u, const glm::mat4& viewProj, glm::vec3 eye, float far) {
+    u.viewProj = viewProj;
+    u.invViewProj = glm::inverse(viewProj);
+    u.cameraPosition = glm::vec4(eye, far); // w: far (filters.glsl)
+}
+
+FrameUniforms makeLightUniforms(const Scene& scene) {
     FrameUniforms u{};
-    u.viewProj = projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera);
-    u.cameraPosition = glm::vec4(scene.camera.position, scene.camera.far); // w: far (filters.glsl)
     if (scene.lights.size() > size_t(kMaxLights))
         throw InputError("scene '" + scene.name + "': " + std::to_string(scene.lights.size()) +
                          " lights, at most " + std::to_string(kMaxLights) + " are supported");

@@ -24,6 +24,8 @@ struct FrameUniforms {
     // layer), 1 point (six, by the major axis of position - light); per layer world -> clip.
     glm::vec4 shadow[kMaxLights];
     glm::mat4 shadowLayerViewProj[kMaxShadowLayers];
+    // The inverse of viewProj: clip space -> world (a background's ray through a pixel).
+    glm::mat4 invViewProj;
 };
 
 struct DrawConstants {
@@ -65,6 +67,10 @@ glm::mat4 projectionMatrix(const Camera& camera, float aspect);
 
 // Camera and lights; every light's shadow slot says "no shadow" (FrameRenderer fills them).
 FrameUniforms makeFrameUniforms(const Scene& scene, float aspect);
+// The lights alone (camera fields zero): what every view of a frame shares.
+FrameUniforms makeLightUniforms(const Scene& scene);
+// The camera fields: viewProj, its inverse, the eye and the far distance.
+void setViewUniforms(FrameUniforms& uniforms, const glm::mat4& viewProj, glm::vec3 eye, float far);
 DrawConstants makeDrawConstants(const MeshInstance& mesh);
 MappingUniforms makeMappingUniforms(const Material& material);
 

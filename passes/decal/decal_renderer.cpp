@@ -189,12 +189,12 @@ void DecalRenderer::recordPolygons(RenderGraph& graph, FrameResources& frame,
     const BufferHandle vertices =
         graph.importBuffer(vertices_.name(), vertices_.handle(), vertices_.size());
     const Data& data = graph.addPass<Data>(
-        "detail polygons", PassKind::Graphics,
+        frame.passName("detail polygons"), PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {
             SurfaceTargets& t = out.targets;
-            t.color = b.colorAttachment(frame.hdr, frame.colorLoad());
+            t.color = frame.colorAttachment(b);
             // Tested against the surface, not written (decals over decals do not fight).
-            t.depth = writeDepth_ ? b.depthAttachment(frame.depth, frame.depthLoad())
+            t.depth = writeDepth_ ? frame.depthAttachment(b)
                                   : b.depthRead(frame.depth);
             t.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
             t.shadowMaps = b.read(frame.shadowMaps, Access::SampledFragment);
@@ -237,9 +237,9 @@ void DecalRenderer::recordProjected(RenderGraph& graph, FrameResources& frame,
         std::vector<ImageHandle> patterns; // per draw; invalid for a built-in pattern
     };
     const Data& data = graph.addPass<Data>(
-        "projected decals", PassKind::Graphics,
+        frame.passName("projected decals"), PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {
-            out.color = b.colorAttachment(frame.hdr, frame.colorLoad());
+            out.color = frame.colorAttachment(b);
             out.depth = b.sample(frame.depth, VK_SHADER_STAGE_FRAGMENT_BIT);
             out.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
             std::map<const Image*, ImageHandle> read;

@@ -294,7 +294,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
              s.tessellated});
     }
     const Data& data = graph.addPass<Data>(
-        "displacement", PassKind::Graphics,
+        frame.passName("displacement"), PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {
             out.targets = SurfaceTargets::declare(b, frame);
             for (const Item& item : items) {

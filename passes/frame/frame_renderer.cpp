@@ -22,9 +22,7 @@ Scene checked(Scene scene) {
 FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
                              VkFormat displayFormat, const FrameRendererOptions& options)
     : ctx_(ctx), allocator_(allocator), samplers_(ctx), shadows_(ctx, samplers_),
-      tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera),
-      frameBuffer_(allocator, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                   MemoryUsage::Upload, "frame uniforms") {
+      tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera) {
     // Scene textures get the compute box chain (exact box weights for odd sizes, sRGB averaged in
     // linear light) wherever passes/mipgen takes them; the rest keep blits.
     // GpuScene runs its upload graph before it returns, so the generator can be local.
@@ -57,7 +55,7 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
             auto it = std::find(names.begin(), names.end(), name);
             if (it == names.end()) {
                 names.push_back(name);
-                techniques_.push_back({findTechnique(name).create(ctx_, samplers_), {}});
+                techniques_.push_back({name, findTechnique(name).create(ctx_, samplers_), {}});
                 it = names.end() - 1;
             }
             techniques_[it - names.begin()].draws.push_back(i);
@@ -67,7 +65,7 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
 
         shadowPlan_ = planShadows(gpuScene_->scene(), gpuScene_->worldBounds());
         for (const TechniqueDraws& t : techniques_) {
-            if (t.technique->blended()) continue; // blended surfaces do not cast by default
+            if (!t.technique->castsShadows()) continue;
             if (t.technique->recordsOwnShadow())
                 casters_.own.push_back({t.technique.get(), t.draws});
             else
@@ -83,39 +81,140 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
             decals_ = std::make_unique<DecalRenderer>(ctx_, allocator_, samplers_, *gpuScene_,
                                                       variant_, options.decals);
     });
+    enterTechniqueStages();
+}
+
+void FrameRenderer::enterTechniqueStages() {
+    // The techniques are looked up when a view is recorded, so the stages follow changes to
+    // which technique draws what.
+    for (const bool blended : {false, true})
+        addStage(blended ? FrameStage::Blended : FrameStage::Opaque,
+                 blended ? "blended techniques" : "opaque techniques",
+                 [this, blended](RenderGraph& g, FrameResources& v) {
+                     for (const TechniqueDraws& t : techniques_) {
+                         if (t.technique->blended() != blended) continue;
+                         const std::vector<uint32_t> shown = v.shown(t.draws);
+                         if (!shown.empty()) t.technique->record(g, v, *gpuScene_, shown);
+                     }
+                 });
+    addStage(FrameStage::Decals, "decals", [this](RenderGraph& g, FrameResources& v) {
+        if (decals_) decals_->record(g, v);
+    });
+}
+
+void FrameRenderer::addStage(FrameStage stage, std::string name, StageRecorder record) {
+    // After the last entry of the same or an earlier stage.
+    auto at = std::find_if(stages_.begin(), stages_.end(),
+                           [stage](const StageEntry& e) { return e.stage > stage; });
+    stages_.insert(at, StageEntry{stage, std::move(name), std::move(record)});
+}
+
+namespace {
+
+// The view's FrameUniforms in a buffer of the graph's, written by a transfer pass: each view has
+// its own, and no host buffer is shared between frames.
+BufferHandle writeUniforms(RenderGraph& graph, const std::string& name, const FrameUniforms& u) {
+    struct Data {
+        BufferHandle buffer;
+    };
+    const BufferHandle buffer =
+        graph.createBuffer(name, {sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT});
+    return graph
+        .addPass<Data>(
+            "write " + name, PassKind::Transfer,
+            [&](PassBuilder& b, Data& d) { d.buffer = b.write(buffer, Access::TransferDst); },
+            [u](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+                static_assert(sizeof(FrameUniforms) % 4 == 0 && sizeof(FrameUniforms) <= 65536,
+                              "vkCmdUpdateBuffer's limits");
+                vkCmdUpdateBuffer(cmd, res.buffer(d.buffer), 0, sizeof(u), &u);
+            })
+        .buffer;
+}
+
+FrameUniforms viewUniforms(const FrameUniforms& lights, const ViewCamera& camera) {
+    FrameUniforms u = lights;
+    setViewUniforms(u, camera.viewProj(), camera.position, camera.far);
+    return u;
+}
+
+} // namespace
+
+FrameRenderer::FrameShared FrameRenderer::beginFrame(RenderGraph& graph, VkExtent2D extent) {
+    graph.useTransientCache(transients_);
+    FrameShared shared;
+    shared.lights = makeLightUniforms(gpuScene_->scene());
+    applyShadowPlan(shadowPlan_, shared.lights);
+    shared.mainExtent = extent;
+    shared.mainUniforms =
+        writeUniforms(graph, "frame uniforms", viewUniforms(shared.lights, mainView(extent).camera));
+    shared.scene = gpuScene_->import(graph);
+    // The shadow stage: the casters read the main view's uniforms (their light's matrices).
+    FrameResources casters;
+    casters.variant = variant_;
+    casters.uniforms = shared.mainUniforms;
+    casters.scene = shared.scene;
+    shadows_.record(graph, casters, *gpuScene_, shadowPlan_, casters_);
+    shared.shadowMaps = casters.shadowMaps;
+    shared.shadowSampler = casters.shadowSampler;
+    return shared;
+}
+
+ViewDesc FrameRenderer::mainView(VkExtent2D extent) const {
+    ViewDesc view;
+    view.camera = ViewCamera::of(camera_, float(extent.width) / float(extent.height));
+    view.extent = extent;
+    return view;
+}
+
+ViewOutput FrameRenderer::recordView(RenderGraph& graph, const FrameShared& shared,
+                                     const ViewDesc& desc, bool nested) const {
+    FrameResources frame;
+    frame.extent = desc.extent;
+    frame.variant = variant_;
+    frame.background = gpuScene_->scene().output.background;
+    frame.camera = desc.camera;
+    frame.frontFace =
+        desc.camera.mirrored() ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    frame.viewName = desc.name;
+    const bool main = desc.name.empty();
+    frame.uniforms = main ? shared.mainUniforms
+                          : writeUniforms(graph, desc.name + " uniforms",
+                                          viewUniforms(shared.lights, desc.camera));
+    const std::string prefix = main ? "" : desc.name + " ";
+    frame.hdr = desc.color.valid()
+                    ? desc.color
+                    : graph.createImage(prefix + "hdr color", {ImageKind::Image2D, kHdrFormat,
+                                                               desc.extent.width,
+                                                               desc.extent.height});
+    frame.hdrLayer = desc.layer;
+    frame.depth = graph.createImage(prefix + "depth", {ImageKind::Image2D, kDepthFormat,
+                                                       desc.extent.width, desc.extent.height});
+    frame.shadowMaps = shared.shadowMaps;
+    frame.shadowSampler = shared.shadowSampler;
+    frame.scene = shared.scene;
+    if (!desc.hidden.empty()) {
+        frame.hidden.assign(gpuScene_->draws().size(), false);
+        for (uint32_t i : desc.hidden)
+            if (i < frame.hidden.size()) frame.hidden[i] = true;
+    }
+    if (!nested)
+        frame.recordView = [this, &shared](RenderGraph& g, const ViewDesc& v) {
+            return recordView(g, shared, v, true);
+        };
+    for (const StageEntry& stage : stages_)
+        stage.record(graph, frame);
+    if (!frame.drawn()) clearColor(graph, frame); // nothing drawn: the background
+    return {frame.hdr, frame.depth};
 }
 
 ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display,
                                     ImageHandle* hdrOut, ImageHandle* depthOut) {
-    Scene view = gpuScene_->scene();
-    view.camera = camera_;
-    FrameUniforms uniforms = makeFrameUniforms(view, float(extent.width) / float(extent.height));
-    applyShadowPlan(shadowPlan_, uniforms);
-    frameBuffer_.write(&uniforms, sizeof(uniforms));
-
-    graph.useTransientCache(transients_);
-    FrameResources frame;
-    frame.extent = extent;
-    frame.variant = variant_;
-    frame.background = view.output.background;
-    frame.uniforms =
-        graph.importBuffer(frameBuffer_.name(), frameBuffer_.handle(), frameBuffer_.size());
-    frame.hdr = graph.createImage("hdr color",
-                                  {ImageKind::Image2D, kHdrFormat, extent.width, extent.height});
-    frame.depth =
-        graph.createImage("depth", {ImageKind::Image2D, kDepthFormat, extent.width, extent.height});
-    frame.scene = gpuScene_->import(graph);
-    shadows_.record(graph, frame, *gpuScene_, shadowPlan_, casters_);
-    // Decals go over the opaque surfaces and under the blended ones.
-    for (const TechniqueDraws& t : techniques_)
-        if (!t.technique->blended()) t.technique->record(graph, frame, *gpuScene_, t.draws);
-    if (decals_) decals_->record(graph, frame);
-    for (const TechniqueDraws& t : techniques_)
-        if (t.technique->blended()) t.technique->record(graph, frame, *gpuScene_, t.draws);
-    if (!frame.drawn()) clearColor(graph, frame); // a scene without meshes shows its background
-    if (hdrOut) *hdrOut = frame.hdr;
-    if (depthOut) *depthOut = frame.depth;
-    return tonemap_.record(graph, frame.hdr, view.output.exposure, ToneMap::Clamp, display);
+    const FrameShared shared = beginFrame(graph, extent);
+    const ViewOutput main = recordView(graph, shared, mainView(extent));
+    if (hdrOut) *hdrOut = main.color;
+    if (depthOut) *depthOut = main.depth;
+    return tonemap_.record(graph, main.color, gpuScene_->scene().output.exposure, ToneMap::Clamp,
+                           display);
 }
 
 void FrameRenderer::clearColor(RenderGraph& graph, FrameResources& frame) {
@@ -124,9 +223,9 @@ void FrameRenderer::clearColor(RenderGraph& graph, FrameResources& frame) {
     };
     frame.hdr = graph
                     .addPass<Data>(
-                        "clear", PassKind::Graphics,
+                        frame.passName("clear"), PassKind::Graphics,
                         [&](PassBuilder& b, Data& d) {
-                            d.color = b.colorAttachment(frame.hdr, frame.colorLoad());
+                            d.color = frame.colorAttachment(b);
                         },
                         [](const PassResources&, const Data&, VkCommandBuffer) {})
                     .color;

@@ -1,13 +1,15 @@
 #pragma once
-// Renders one frame of a scene offscreen: upload (once), then per frame the shared pre-passes
-// (shadow maps), every surface technique the scene's meshes use (opaque ones, then blended
-// ones, all into the same HDR colour and depth targets), tonemap, readback.
-// Used by texel-render, texel-view and the conformance tests, so all see the same path.
+// Renders frames of a scene: upload (once), then per frame the shared pre-passes (shadow maps),
+// one or more views — each the frame's stages (frame_stages.h: background, opaque techniques,
+// decals, blended techniques) recorded for one camera into one target — and tonemapping of the
+// main view. Used by texel-render, texel-view and the conformance tests, so all see one path.
 #include "engine/core/image_data.h"
 #include "engine/graph/render_graph.h"
 #include "engine/graph/transient_cache.h"
 #include "engine/render/gpu_scene.h"
 #include "passes/decal/decal_renderer.h"
+#include "passes/frame/frame_stages.h"
+#include "passes/frame/view.h"
 #include "passes/shadow/shadow_pass.h"
 #include "passes/technique.h"
 #include "passes/tonemap/tonemap_pass.h"
@@ -53,12 +55,37 @@ class FrameRenderer {
     // Offscreen: renders, reads the display image (and optionally HDR) back.
     RenderResult render(const RenderRequest& request = {});
 
-    // Adds one frame to `graph`: shadow maps, techniques, then tonemap into `display` (a new
-    // transient when not valid). Writes the frame uniforms, so the previous frame must have
-    // finished.
+    // Adds one frame to `graph`: beginFrame, the main camera's view, then tonemap into
+    // `display` (a new transient when not valid). Everything per frame is written by the graph
+    // (view uniforms included), so frames may be in flight together.
     // Returns the display image handle and, through `hdr`, the radiance image.
     ImageHandle addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display = {},
                          ImageHandle* hdr = nullptr, ImageHandle* depth = nullptr);
+
+    // What every view of one frame shares: the scene's resources, the shadow maps (recorded
+    // by beginFrame) and the lights' uniforms.
+    struct FrameShared {
+        SceneResources scene;
+        ImageHandle shadowMaps;
+        VkSampler shadowSampler = VK_NULL_HANDLE;
+        FrameUniforms lights; // lights and shadow slots; camera fields set per view
+        BufferHandle mainUniforms; // the main camera's, also read by the shadow casters
+        VkExtent2D mainExtent{};
+    };
+    // The parts of addFrame, for callers recording other views in the same graph: imports the
+    // scene, records the shadow maps, writes the main camera's uniforms (at `extent`'s aspect).
+    FrameShared beginFrame(RenderGraph& graph, VkExtent2D extent);
+    // The main camera's view of the frame `shared` began.
+    ViewDesc mainView(VkExtent2D extent) const;
+    // Records the stages for `view` (its own uniforms, its colour target or a new transient, a
+    // depth transient); a technique may record further views from inside it
+    // (FrameResources::recordView), one level deep.
+    ViewOutput recordView(RenderGraph& graph, const FrameShared& shared, const ViewDesc& view,
+                          bool nested = false) const;
+
+    // Adds `record` to every view's `stage`, after the entries already there (techniques are
+    // entered at construction: opaque ones, decals, blended ones).
+    void addStage(FrameStage stage, std::string name, StageRecorder record);
 
     const GpuScene& gpuScene() const { return *gpuScene_; }
     const Camera& camera() const { return camera_; }
@@ -67,6 +94,7 @@ class FrameRenderer {
 
   private:
     static void clearColor(RenderGraph& graph, FrameResources& frame);
+    void enterTechniqueStages();
     Context& ctx_;
     Allocator& allocator_;
     SamplerCache samplers_;
@@ -74,6 +102,7 @@ class FrameRenderer {
     // The techniques the scene uses, each with the draws it owns, in drawing order (opaque
     // first, in the order meshes name them; blended after).
     struct TechniqueDraws {
+        std::string name;
         std::unique_ptr<Technique> technique;
         std::vector<uint32_t> draws;
     };
@@ -85,7 +114,7 @@ class FrameRenderer {
     ShadowCasters casters_;
     TonemapPass tonemap_;
     Camera camera_;
-    Buffer frameBuffer_;
+    std::vector<StageEntry> stages_; // in stage order, then in the order added
     // Frames reuse their transient images instead of re-creating them.
     std::shared_ptr<TransientCache> transients_ = std::make_shared<TransientCache>();
 };

@@ -1,13 +1,19 @@
 #pragma once
-// The typed resources of one frame, owned by FrameRenderer and handed to every technique (the
-// blackboard of STYLE.md point 15): a technique reads what it needs from here and draws into
-// `hdr` and `depth`, storing the versions its passes return back, so the graph orders the
-// techniques by these accesses rather than by the order of calls.
+// The typed resources of one view of a frame, owned by FrameRenderer and handed to every
+// technique (the blackboard of STYLE.md point 15): a technique reads what it needs from here and
+// draws into `hdr` and `depth`, storing the versions its passes return back, so the graph orders
+// the techniques by these accesses rather than by the order of calls. The main camera's view and
+// every extra view (passes/frame/view.h) get one each; the shadow maps and the scene's
+// resources are the frame's, shared by all its views.
 #include "engine/graph/render_graph.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/render/pipeline.h"
+#include "passes/frame/view.h"
 
 #include <compare>
+#include <span>
+#include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -47,9 +53,21 @@ inline void specializeLighting(SpecializationConstants& constants, const FrameVa
 struct FrameResources {
     VkExtent2D extent{};
     FrameVariant variant;
-    BufferHandle uniforms; // FrameUniforms: camera, lights, shadow matrices (frame_data.h)
-    ImageHandle hdr;       // linear HDR radiance, kHdrFormat
-    ImageHandle depth;     // kDepthFormat
+    // FrameUniforms of this view: camera, lights, shadow matrices (frame_data.h).
+    BufferHandle uniforms;
+    ImageHandle hdr;   // linear HDR radiance, kHdrFormat (whole, or layer hdrLayer of it)
+    ImageHandle depth; // kDepthFormat, 2D
+    uint32_t hdrLayer = PassBuilder::allLayers;
+    // The view's camera and what follows from it: mirrored views render with clockwise front
+    // faces, so gl_FrontFacing (by which shaders flip normals) means the same in every view.
+    ViewCamera camera;
+    VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    std::string viewName; // empty for the main view
+    // Indexed by draw: true for the draws this view leaves out (ViewDesc::hidden).
+    std::vector<bool> hidden;
+    // Records another view of the scene into the same graph (sharing the shadow maps); empty
+    // inside views recorded this way (one level: a mirror seen in a mirror is not reflected).
+    ViewRecorder recordView;
     // Depth 2D array, one layer per shadowed light (FrameUniforms::shadow), read with a
     // comparison sampler; a cleared 1-layer map when no light casts shadows.
     ImageHandle shadowMaps;
@@ -70,6 +88,28 @@ struct FrameResources {
         return AttachmentLoad::clearDepth(1.0f);
     }
     bool drawn() const { return colorCleared_; }
+
+    // In a graphics pass's setup: the view's colour (its layer) and depth as attachments, with
+    // the view's front face. Store the returned versions back into hdr / depth.
+    [[nodiscard]] ImageHandle colorAttachment(PassBuilder& b) {
+        b.frontFace(frontFace);
+        return b.colorAttachment(hdr, colorLoad(), 0, hdrLayer);
+    }
+    [[nodiscard]] ImageHandle depthAttachment(PassBuilder& b) {
+        b.frontFace(frontFace);
+        return b.depthAttachment(depth, depthLoad());
+    }
+    // A pass name in this view: "forward" in the main view, "mirror: forward" in another.
+    std::string passName(const std::string& name) const {
+        return viewName.empty() ? name : viewName + ": " + name;
+    }
+    // The subset of `draws` this view shows.
+    std::vector<uint32_t> shown(std::span<const uint32_t> draws) const {
+        std::vector<uint32_t> out;
+        for (uint32_t i : draws)
+            if (i >= hidden.size() || !hidden[i]) out.push_back(i);
+        return out;
+    }
 
   private:
     bool colorCleared_ = false, depthCleared_ = false;

@@ -6,6 +6,15 @@
 namespace texel {
 namespace {
 
+// One sampled read per stage that samples the image.
+void declareSampled(PassBuilder& b, const SurfaceBinding& binding) {
+    for (VkShaderStageFlagBits stage :
+         {VK_SHADER_STAGE_VERTEX_BIT, VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT,
+          VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, VK_SHADER_STAGE_GEOMETRY_BIT,
+          VK_SHADER_STAGE_FRAGMENT_BIT})
+        if (binding.stages & stage) b.sample(binding.image, stage);
+}
+
 Access accessOf(SurfaceBinding::Kind kind) {
     switch (kind) {
     case SurfaceBinding::Kind::SampledImage: return Access::SampledFragment;
@@ -55,7 +64,7 @@ void addSurfacePass(RenderGraph& graph, FrameResources& frame, const GpuScene& s
         std::vector<DrawResources> meshes; // parallel to draws
     };
     const Data& data = graph.addPass<Data>(
-        name, PassKind::Graphics,
+        frame.passName(name), PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {
             out.targets = SurfaceTargets::declare(b, frame);
             for (const SurfaceDraw& draw : draws) {
@@ -63,7 +72,7 @@ void addSurfacePass(RenderGraph& graph, FrameResources& frame, const GpuScene& s
                 readMesh(b, r);
                 for (const SurfaceBinding& binding : draw.bindings) {
                     if (binding.kind == SurfaceBinding::Kind::SampledImage)
-                        b.read(binding.image, accessOf(binding.kind));
+                        declareSampled(b, binding);
                     else
                         b.read(binding.buffer, accessOf(binding.kind));
                 }
@@ -79,7 +88,7 @@ void addSurfacePass(RenderGraph& graph, FrameResources& frame, const GpuScene& s
                 draw.pipeline->push(cmd, descriptors.writes());
                 draw.pipeline->pushConstantBytes(cmd, draw.constants.data(),
                                                  uint32_t(draw.constants.size()));
-                drawMesh(cmd, res, d.meshes[k], scene.draws()[draw.index]);
+                drawMesh(cmd, res, d.meshes[k], scene.draws()[draw.index], draw.instances);
             }
         });
     data.targets.storeInto(frame);

@@ -21,13 +21,17 @@ struct SurfaceBinding {
     enum class Kind { SampledImage, UniformBuffer, StorageBuffer };
     uint32_t binding = 0;
     Kind kind = Kind::SampledImage;
-    ImageHandle image;               // SampledImage: read by the fragment stage
+    ImageHandle image;               // SampledImage: read by `stages`
     VkSampler sampler = VK_NULL_HANDLE;
     BufferHandle buffer;             // UniformBuffer / StorageBuffer: read by graphics stages
     VkDeviceSize range = VK_WHOLE_SIZE;
+    // The shader stages sampling `image` (each declared to the graph, so a vertex, geometry or
+    // tessellation stage's reads are ordered after the image's writes too).
+    VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT;
 
-    static SurfaceBinding sampled(uint32_t binding, ImageHandle image, VkSampler sampler) {
-        return {binding, Kind::SampledImage, image, sampler, {}, VK_WHOLE_SIZE};
+    static SurfaceBinding sampled(uint32_t binding, ImageHandle image, VkSampler sampler,
+                                  VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT) {
+        return {binding, Kind::SampledImage, image, sampler, {}, VK_WHOLE_SIZE, stages};
     }
     static SurfaceBinding uniform(uint32_t binding, BufferHandle buffer, VkDeviceSize range) {
         return {binding, Kind::UniformBuffer, {}, VK_NULL_HANDLE, buffer, range};
@@ -43,6 +47,7 @@ struct SurfaceDraw {
     const Pipeline* pipeline = nullptr;
     std::vector<SurfaceBinding> bindings;
     std::vector<std::byte> constants; // push constants, at offset 0
+    uint32_t instances = 1;           // instanced draws (fur's shells: one instance a shell)
 
     template <class T> void setConstants(const T& value) {
         constants.resize(sizeof(T));

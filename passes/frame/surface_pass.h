@@ -42,8 +42,8 @@ struct SurfaceTargets {
     // In a pass's setup.
     static SurfaceTargets declare(PassBuilder& b, FrameResources& frame) {
         SurfaceTargets t;
-        t.color = b.colorAttachment(frame.hdr, frame.colorLoad());
-        t.depth = b.depthAttachment(frame.depth, frame.depthLoad());
+        t.color = frame.colorAttachment(b);
+        t.depth = frame.depthAttachment(b);
         t.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
         t.shadowMaps = b.read(frame.shadowMaps, Access::SampledFragment);
         t.shadowSampler = frame.shadowSampler;

@@ -16,6 +16,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     // (one layer) or 1 point (six: +X, -X, +Y, -Y, +Z, -Z by the major axis of p - light).
     vec4 shadow[TEXEL_MAX_LIGHTS];
     mat4 shadowLayerViewProj[TEXEL_MAX_SHADOW_LAYERS]; // world -> each layer's clip space
+    mat4 invViewProj;                // clip space -> world
 } frame;
 
 layout(push_constant, std430) uniform Draw {

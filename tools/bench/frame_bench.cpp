@@ -13,6 +13,9 @@
 //   compose            the compose scene with and without shadows, against forward alone
 //   compose_perpass    its shadow pass alone at shadow_map_size 1024 and 2048
 //   first_frame        FrameRenderer construction (upload, pipelines) and the first render
+//   views              the default scene with a second view of it in the same graph, against
+//                      one frame alone (the second view's cost / a separate frame's)
+//   many_meshes        100 meshes: wall time of the CPU side of a frame (graph build, compile)
 #include "frame_cases.h"
 #include "engine/graph/transient_cache.h"
 #include "engine/render/pipeline.h"
@@ -213,6 +216,83 @@ void BM_ComposePerPass(benchmark::State& state) {
     runCases(state, cases);
 }
 
+// The default scene's frame with a second full-size view recorded in the same graph (the
+// main camera's from elsewhere, exported so it is not culled).
+double twoViewFrame(FrameRenderer& r) {
+    const Output& out = r.gpuScene().scene().output;
+    const VkExtent2D extent{out.width, out.height};
+    RenderGraph graph;
+    ImageHandle display = r.addFrame(graph, extent);
+    graph.exportImage(display, Access::TransferSrc);
+    // addFrame began the frame; the second view shares nothing but the scene with it here, so
+    // it pays its own shadow maps: begin a frame for it too, as a second separate frame would.
+    const FrameRenderer::FrameShared shared = r.beginFrame(graph, extent);
+    ViewDesc second = r.mainView(extent);
+    second.name = "second";
+    second.camera.view = second.camera.view * glm::mat4(glm::mat3(-1, 0, 0, 0, 1, 0, 0, 0, -1));
+    graph.exportImage(r.recordView(graph, shared, second).color, Access::SampledFragment);
+    RunOptions options;
+    options.timings = true;
+    return gpuMs(graph.run(device().ctx, device().allocator, options));
+}
+
+// The same frame with the second view sharing the first's shadow maps (what a mirror or a
+// cube view inside a frame does).
+double sharedTwoViewFrame(FrameRenderer& r) {
+    const Output& out = r.gpuScene().scene().output;
+    const VkExtent2D extent{out.width, out.height};
+    RenderGraph graph;
+    const FrameRenderer::FrameShared shared = r.beginFrame(graph, extent);
+    graph.exportImage(r.recordView(graph, shared, r.mainView(extent)).color,
+                      Access::SampledFragment);
+    ViewDesc second = r.mainView(extent);
+    second.name = "second";
+    second.camera.view = second.camera.view * glm::mat4(glm::mat3(-1, 0, 0, 0, 1, 0, 0, 0, -1));
+    graph.exportImage(r.recordView(graph, shared, second).color, Access::SampledFragment);
+    RunOptions options;
+    options.timings = true;
+    return gpuMs(graph.run(device().ctx, device().allocator, options));
+}
+
+void BM_Views(benchmark::State& state) {
+    const Scene scene = loadScene("default", sizeSets(1280, 720));
+    auto r = renderer(scene);
+    std::vector<Case> cases = {
+        {"views one frame", [&] { return timedFrame(*r); }},
+        {"views two frames in one graph", [&] { return twoViewFrame(*r); }},
+        {"views two views, shared shadows", [&] { return sharedTwoViewFrame(*r); }}};
+    runCases(state, cases);
+}
+
+// 100 meshes (ten rows of spheres, cubes and tori over the default scene's plane): the wall
+// time of the CPU side of a frame, addFrame (uniforms, every technique's record) and compile.
+void BM_ManyMeshes(benchmark::State& state) {
+    std::string text = "[camera]\nposition = [0.0, 8.0, 12.0]\n[[light]]\nshadow = true\n"
+                       "[output]\nwidth = 320\nheight = 180\n";
+    const char* shapes[] = {"sphere", "cube", "torus"};
+    const char* techniques[] = {"forward", "bump", "normal", "facets"};
+    for (int i = 0; i < 100; ++i)
+        text += "[[mesh]]\nshape = \"" + std::string(shapes[i % 3]) + "\"\ntranslate = [" +
+                std::to_string((i % 10) - 4.5) + ", 0.5, " + std::to_string((i / 10) - 4.5) +
+                "]\nscale = [0.3, 0.3, 0.3]\n[mesh.material]\ntechnique = \"" +
+                techniques[i % 4] + "\"\n";
+    const Scene scene = loadSceneText(text, "many_meshes", std::filesystem::current_path());
+    auto r = renderer(scene);
+    for (auto _ : state) {
+        auto t0 = Clock::now();
+        RenderGraph graph;
+        ImageHandle display = r->addFrame(graph, VkExtent2D{320, 180});
+        graph.exportImage(display, Access::TransferSrc);
+        samples()["many_meshes addFrame"].push_back(msSince(t0));
+        auto t1 = Clock::now();
+        graph.compile();
+        samples()["many_meshes compile"].push_back(msSince(t1));
+        samples()["many_meshes CPU side"].push_back(msSince(t0));
+        graph.run(device().ctx, device().allocator);
+        state.SetIterationTime(0.001);
+    }
+}
+
 // Wall-clock: construction (scene upload, SATs, pipeline creation) and the first render(),
 // then the steady state of render() on the same renderer.
 void BM_FirstFrame(benchmark::State& state) {
@@ -250,6 +330,8 @@ BENCHMARK(BM_Size)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Compose)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ComposePerPass)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Views)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ManyMeshes)->Iterations(9)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FirstFrame)
     ->Arg(0)
     ->Arg(1)
@@ -321,6 +403,21 @@ void printTables() {
                     median("compose shadows 2048") - median("compose no shadows"),
                     median("compose shadows 1024") - median("compose no shadows"));
     }
+    if (has("views one frame")) {
+        const double one = median("views one frame"), two = median("views two frames in one graph"),
+                     shared = median("views two views, shared shadows");
+        std::printf("\n| views, default 1280x720 | median ms | / 2 separate frames |\n"
+                    "|---|---|---|\n| one frame | %.2f | %.3fx |\n"
+                    "| two frames in one graph (second view + its own shadows) | %.2f | %.3fx |\n"
+                    "| two views sharing the shadow maps | %.2f | %.3fx |\n",
+                    one, 0.5, two, two / (2 * one), shared, shared / (2 * one));
+        std::printf("second view's cost / a separate frame: %.3fx (own shadows), %.3fx (shared)\n",
+                    (two - one) / one, (shared - one) / one);
+    }
+    if (has("many_meshes CPU side"))
+        std::printf("\n100 meshes (wall ms): addFrame %.3f, compile %.3f, CPU side %.3f\n",
+                    median("many_meshes addFrame"), median("many_meshes compile"),
+                    median("many_meshes CPU side"));
     for (const char* k : {"first_frame variants", "first_frame uber"}) {
         const std::string key(k);
         if (!has(key + " construct")) continue;
