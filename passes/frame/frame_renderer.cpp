@@ -148,8 +148,11 @@ FrameRenderer::FrameShared FrameRenderer::beginFrame(RenderGraph& graph, VkExten
     shared.mainUniforms =
         writeUniforms(graph, "frame uniforms", viewUniforms(shared.lights, mainView(extent).camera));
     shared.scene = gpuScene_->import(graph);
-    // The shadow stage: the casters read the main view's uniforms (their light's matrices).
+    // The shadow stage: the casters read the main view's uniforms (their light's matrices) and
+    // extent (tessellated casters take their levels from the main camera's pixels).
     FrameResources casters;
+    casters.extent = extent;
+    casters.camera = mainView(extent).camera;
     casters.variant = variant_;
     casters.uniforms = shared.mainUniforms;
     casters.scene = shared.scene;

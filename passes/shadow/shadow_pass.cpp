@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <string>
 
 namespace texel {
 
@@ -76,6 +77,14 @@ const Pipeline& ShadowPass::pipelineFor(float slope, float constant) const {
     return *slot;
 }
 
+const Pipeline& ShadowPass::preparedFor(float slope, float constant) const {
+    const auto it = pipelines_.find({slope, constant});
+    if (it == pipelines_.end())
+        throw Error("shadow pass: no caster pipeline for depth bias (" + std::to_string(slope) +
+                    ", " + std::to_string(constant) + "); prepare() was not given this plan");
+    return *it->second;
+}
+
 void ShadowPass::prepare(const ShadowPlan& plan) const {
     for (const ShadowPlan::Caster& c : plan.casters)
         pipelineFor(c.slopeBias, c.constantBias);
@@ -105,7 +114,7 @@ void ShadowPass::record(RenderGraph& graph, FrameResources& frame, const GpuScen
     }
     static const char* kFaces[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
     for (const ShadowPlan::Caster& c : plan.casters) {
-        const Pipeline& pipeline = pipelineFor(c.slopeBias, c.constantBias);
+        const Pipeline& pipeline = preparedFor(c.slopeBias, c.constantBias);
         for (uint32_t f = 0; f < c.faces.size(); ++f) {
             const uint32_t layer = c.firstLayer + f;
             std::vector<glm::mat4> mvp;

@@ -59,7 +59,11 @@ class ShadowPass {
                 const ShadowPlan& plan, const ShadowCasters& casters) const;
 
   private:
+    // Creates the pipeline for a depth bias (prepare only).
     const Pipeline& pipelineFor(float slope, float constant) const;
+    // The prepared pipeline; an Error if prepare() did not create it (never a compile while
+    // a frame is recorded).
+    const Pipeline& preparedFor(float slope, float constant) const;
     Context& ctx_;
     VkSampler sampler_;
     mutable std::map<std::pair<float, float>, std::unique_ptr<Pipeline>> pipelines_;

@@ -7,6 +7,9 @@
 //    rays, lit the same, so pixel-exact up to the flip; front faces must follow the mirroring.
 //  - An oblique near plane removes exactly the geometry behind the plane: coverage against a CPU
 //    ray cast of the cube (camera_rays.h, no projection matrix).
+//  - A view's hidden draws are absent: it equals a separate render of the scene without them.
+//  - An image a view made during the frame reaches a later draw: a stage renders a view into
+//    an image and hands it to a quad's texture; the quad shows it texel for texel.
 //  - Cube views: six 90-degree views into the faces of a cube image equal six separate renders
 //    (flipped: a cube face is seen from inside), and markers placed in known directions land in
 //    the face and texel that the specification's face-selection table gives (cubeFaceOf).
@@ -437,6 +440,93 @@ background = [0.0, 0.0, 0.0]
         EXPECT_GT(brightest, 0.9) << "face " << t.face;
         EXPECT_LT(glm::length(got / brightest - glm::dvec3(m.color)), 0.02) << "face " << t.face;
     }
+}
+
+TEST_F(Views, HiddenDrawsAreLeftOut) {
+    // No shadows: a hidden mesh still casts into the frame's shared shadow maps (a mirror's
+    // shadow stays), which a scene without it would not have.
+    std::string text = kTechniquesScene;
+    text.replace(text.find("shadow = true"), 13, "shadow = false");
+    const Scene scene = loadSceneText(text, "views_hidden", testOutputDir());
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    ViewDesc view;
+    view.name = "without the sphere and the torus";
+    view.camera = ViewCamera::of(secondCamera(), aspectOf(scene));
+    view.extent = {scene.output.width, scene.output.height};
+    view.hidden = {1, 3};
+    const ViewRenders views = renderViews(renderer, allocator(), ctx(), scene, {view});
+
+    Scene without = scene;
+    without.meshes.erase(without.meshes.begin() + 3);
+    without.meshes.erase(without.meshes.begin() + 1);
+    without.camera = secondCamera();
+    const ImageData reference = renderHdr(ctx(), allocator(), without);
+    const Difference d = compareHdr(views.extra[0], reference);
+    std::printf("  view hiding meshes 1 and 3 vs the scene without them: %u pixels differ (max "
+                "%.3g)\n",
+                d.pixels, d.max);
+    EXPECT_EQ(views.extra[0].bytes, reference.bytes);
+}
+
+TEST_F(Views, AnImageMadeDuringTheFrameReachesADraw) {
+    // A 64x64 frame looking straight down at the plane [-1, 1]^2 that fills it exactly
+    // (tan(fov / 2) = 1 / height): pixel (x, y) sees uv ((x + 0.5) / 64, (y + 0.5) / 64), a texel
+    // centre of a 64x64 texture, so nearest sampling shows each texel once. Unlit (ambient 1),
+    // the quad's pixels are its texture's.
+    const Scene scene = loadSceneText(R"(
+[camera]
+position = [0.0, 2.414213562, 0.0]
+target = [0.0, 0.0, 0.0]
+up = [0.0, 0.0, -1.0]
+fov = 45
+[[mesh]]
+shape = "plane"
+[mesh.material]
+texture = "white"
+filter = "nearest"
+ambient = 1.0
+specular = 0.0
+[[mesh]]
+shape = "sphere"
+translate = [0.0, -3.0, 0.0]
+[mesh.material]
+texture = "uv-grid"
+ambient = 1.0
+[output]
+width = 64
+height = 64
+background = [0.2, 0.1, 0.0]
+)",
+                                      "views_render_to_texture", testOutputDir());
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    // The picture on the quad: the scene (its sphere; the quad hidden) from a side camera.
+    Camera side;
+    side.position = {3.0f, -2.0f, 2.0f};
+    side.target = {0.0f, -3.0f, 0.0f};
+    const VkExtent2D extent{64, 64};
+    renderer.addStage(FrameStage::Background, "picture on the quad",
+                      [&](RenderGraph& graph, FrameResources& view) {
+                          if (!view.recordView) return; // not inside the picture itself
+                          ViewDesc picture;
+                          picture.name = "picture";
+                          picture.camera = ViewCamera::of(side, 1.0f);
+                          picture.extent = extent;
+                          picture.hidden = {0};
+                          view.scene.draws[0].texture = view.recordView(graph, picture).color;
+                      });
+    ViewDesc alone;
+    alone.name = "picture alone";
+    alone.camera = ViewCamera::of(side, 1.0f);
+    alone.extent = extent;
+    alone.hidden = {0};
+    const ViewRenders views = renderViews(renderer, allocator(), ctx(), scene, {alone});
+    const ImageData& onQuad = views.main;
+    const ImageData& picture = views.extra[0];
+    const Difference d = compareHdr(onQuad, picture);
+    std::printf("  the quad's pixels vs the picture rendered alone: %u of 4096 differ (max %.3g)\n",
+                d.pixels, d.max);
+    EXPECT_EQ(d.pixels, 0u);
+    EXPECT_GT(compareHdr(picture, flippedX(picture)).pixels, 500u); // not a symmetric picture
 }
 
 } // namespace
