@@ -472,7 +472,8 @@ TEST_F(Views, AnImageMadeDuringTheFrameReachesADraw) {
     // A 64x64 frame looking straight down at the plane [-1, 1]^2 that fills it exactly
     // (tan(fov / 2) = 1 / height): pixel (x, y) sees uv ((x + 0.5) / 64, (y + 0.5) / 64), a texel
     // centre of a 64x64 texture, so nearest sampling shows each texel once. Unlit (ambient 1),
-    // the quad's pixels are its texture's.
+    // the quad's pixels are its texture's. Its texture is an image (a function texture reads
+    // none), which the stage replaces with the view's.
     const Scene scene = loadSceneText(R"(
 [camera]
 position = [0.0, 2.414213562, 0.0]
@@ -482,7 +483,7 @@ fov = 45
 [[mesh]]
 shape = "plane"
 [mesh.material]
-texture = "white"
+texture = "baked:checker"
 filter = "nearest"
 ambient = 1.0
 specular = 0.0
