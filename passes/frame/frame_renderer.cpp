@@ -74,7 +74,7 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
         variant_.shadows = !shadowPlan_.empty();
         variant_.uber = options.uberShaders;
         // Pipelines are created here, not on the first frame's path.
-        shadows_.prepare(shadowPlan_);
+        shadows_.prepare(shadowPlan_, allocator_);
         for (const TechniqueDraws& t : techniques_)
             t.technique->prepare(*gpuScene_, t.draws, variant_);
         if (!scene.decals.empty())

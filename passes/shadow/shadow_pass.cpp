@@ -85,33 +85,46 @@ const Pipeline& ShadowPass::preparedFor(float slope, float constant) const {
     return *it->second;
 }
 
-void ShadowPass::prepare(const ShadowPlan& plan) const {
+void ShadowPass::prepare(const ShadowPlan& plan, Allocator& allocator) const {
     for (const ShadowPlan::Caster& c : plan.casters)
         pipelineFor(c.slopeBias, c.constantBias);
+    if (!plan.empty() || noShadows_) return;
+    // Without casters every frame binds one 1x1 layer of depth 1 (every lookup lit; shaders
+    // skip it then, TEXEL_SHADOWS = false): cleared once here instead of a pass every frame.
+    ImageDesc desc{ImageKind::Array2D, kDepthFormat, 1, 1};
+    desc.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    noShadows_ = std::make_unique<Image>(allocator, desc, "shadow maps (none)");
+    RenderGraph graph;
+    struct Data {
+        ImageHandle map;
+    };
+    const ImageHandle map = graph.importImage(noShadows_->name(), external(*noShadows_));
+    const Data& cleared = graph.addPass<Data>(
+        "clear shadow maps (none)", PassKind::Graphics,
+        [&](PassBuilder& b, Data& d) {
+            d.map = b.depthAttachment(map, AttachmentLoad::clearDepth(1.0f));
+        },
+        [](const PassResources&, const Data&, VkCommandBuffer) {});
+    graph.exportImage(cleared.map, Access::SampledFragment);
+    graph.run(ctx_, allocator);
 }
 
 void ShadowPass::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                         const ShadowPlan& plan, const ShadowCasters& casters) const {
     frame.shadowSampler = sampler_;
+    if (plan.empty()) {
+        if (!noShadows_) throw Error("shadow pass: record() before prepare() of an empty plan");
+        frame.shadowMaps = graph.importImage(noShadows_->name(), external(*noShadows_),
+                                             ImageState::after(Access::SampledFragment));
+        return;
+    }
     ImageDesc desc{ImageKind::Array2D, kDepthFormat, plan.size, plan.size};
-    desc.layers = std::max<uint32_t>(1, plan.layerCount);
+    desc.layers = plan.layerCount;
     ImageHandle maps = graph.createImage("shadow maps", desc);
     struct Data {
         ImageHandle map;
         std::vector<DrawResources> draws;
     };
-    if (plan.empty()) {
-        maps = graph
-                   .addPass<Data>(
-                       "shadow maps (none)", PassKind::Graphics,
-                       [&](PassBuilder& b, Data& d) {
-                           d.map = b.depthAttachment(maps, AttachmentLoad::clearDepth(1.0f));
-                       },
-                       [](const PassResources&, const Data&, VkCommandBuffer) {})
-                   .map;
-        frame.shadowMaps = maps;
-        return;
-    }
     static const char* kFaces[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
     for (const ShadowPlan::Caster& c : plan.casters) {
         const Pipeline& pipeline = preparedFor(c.slopeBias, c.constantBias);

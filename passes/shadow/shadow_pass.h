@@ -51,10 +51,11 @@ struct ShadowCasters {
 class ShadowPass {
   public:
     ShadowPass(Context& ctx, SamplerCache& samplers);
-    // Creates the depth-only pipelines the plan needs.
-    void prepare(const ShadowPlan& plan) const;
-    // Sets frame.shadowMaps (and its sampler): the plan's maps, or a cleared 1x1 layer when
-    // the plan is empty (so shaders bind the same resources either way).
+    // Creates the depth-only pipelines the plan needs; for an empty plan, the cleared 1x1 layer
+    // every frame then binds (made and cleared once, here).
+    void prepare(const ShadowPlan& plan, Allocator& allocator) const;
+    // Sets frame.shadowMaps (and its sampler): the plan's maps, or the cleared 1x1 layer when
+    // the plan is empty (so shaders bind the same resources either way, with no pass a frame).
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                 const ShadowPlan& plan, const ShadowCasters& casters) const;
 
@@ -67,6 +68,7 @@ class ShadowPass {
     Context& ctx_;
     VkSampler sampler_;
     mutable std::map<std::pair<float, float>, std::unique_ptr<Pipeline>> pipelines_;
+    mutable std::unique_ptr<Image> noShadows_; // the empty plan's map, depth 1, sampled state
 };
 
 } // namespace texel
