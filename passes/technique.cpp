@@ -97,8 +97,11 @@ void checkTechniques(Scene& scene) {
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         Material& m = scene.meshes[i].material;
         const std::string prefix = "mesh." + std::to_string(i) + ".material";
-        const bool own = !m.technique.empty();
+        // A technique checkTechniques filled in earlier follows the scene's (a re-check after a
+        // live change of `technique`).
+        const bool own = !m.technique.empty() && !m.techniqueFromScene;
         if (!own) m.technique = scene.technique;
+        m.techniqueFromScene = !own;
         const TechniqueInfo* info = nullptr;
         try {
             info = &findTechnique(m.technique);

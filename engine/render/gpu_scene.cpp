@@ -103,106 +103,211 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
     return *meshes.emplace(key, std::move(gpu)).first->second;
 }
 
+std::string paramImageKey(const ParamImage& p) {
+    return (p.kind == MapKind::Height   ? "height:"
+            : p.kind == MapKind::Normal ? "normal:"
+                                        : "pattern:") +
+           p.path.string();
+}
+
+const std::string& textureNameOf(const Material& material) {
+    return isFunctionTexture(material.texture) ? kFunctionTexture : material.texture;
+}
+
+// A parameter image's load error as one line naming the key as well as the file.
+ImageData loadParamImageFor(const Context& ctx, const ParamImage& p, size_t mesh) {
+    try {
+        return loadParamImage(ctx, p);
+    } catch (const InputError& e) {
+        throw InputError("'mesh." + std::to_string(mesh) + ".material." + p.param + "': " +
+                         e.what());
+    }
+}
+
 } // namespace
+
+struct GpuScene::Upload {
+    explicit Upload(Allocator& allocator) : uploader(allocator) {}
+    RenderGraph graph;
+    Uploader uploader;
+    bool recorded = false;                          // anything to run
+    std::map<std::string, ImageHandle> textures;    // this graph's handle of each texture
+    std::map<const Image*, ImageHandle> params;     // ... and of each parameter image
+};
 
 GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
                    const MipChainRecorder& mips, const SatRecorder& satRecorder,
                    const std::vector<DerivedImageRecorder>& derivedRecorders)
-    : scene_(scene) {
-    RenderGraph graph;
-    Uploader uploader(allocator);
+    : ctx_(ctx), allocator_(allocator), scene_(scene) {
+    Upload up(allocator);
     // Every draw binds a SAT; draws that do not filter with one get this zero placeholder.
     noSat_ = makeSatBuffers(allocator, 16, "no");
     const float zeros[4] = {0, 0, 0, 0};
-    uploader.uploadBuffer(graph, noSat_->table, zeros, 16, Access::StorageBufferReadGraphics);
-    uploader.uploadBuffer(graph, noSat_->mean, zeros, 16, Access::StorageBufferReadGraphics);
+    up.uploader.uploadBuffer(up.graph, noSat_->table, zeros, 16, Access::StorageBufferReadGraphics);
+    up.uploader.uploadBuffer(up.graph, noSat_->mean, zeros, 16, Access::StorageBufferReadGraphics);
 
-    std::map<std::string, ImageHandle> uploaded; // this graph's handle of each texture
-    std::map<const Image*, ImageHandle> uploadedParams; // ... and of each parameter image
-    for (const MeshInstance& instance : scene_.meshes) {
-        const GpuMesh& gpu = uploadMesh(meshes_, allocator, uploader, graph, instance);
-        const std::string name = gpu.vertices.name().substr(0, gpu.vertices.name().rfind(' '));
+    Preloaded none; // the constructor decodes each file as it comes to it
+    draws_.resize(scene_.meshes.size());
+    for (size_t i = 0; i < scene_.meshes.size(); ++i)
+        buildDraw(up, none, i, draws_[i], nullptr, mips, satRecorder, derivedRecorders);
+    up.graph.run(ctx, allocator, {});
+}
 
-        const std::string& texName = isFunctionTexture(instance.material.texture)
-                                         ? kFunctionTexture
-                                         : instance.material.texture;
-        if (!textures_.count(texName))
-            uploaded[texName] = uploadSampledImage(allocator, uploader, graph, mips,
-                                                   loadMaterialTexture(ctx, texName), texName,
-                                                   textures_[texName]);
-        std::map<std::string, const Image*> images;
-        for (const ParamImage& p : instance.material.params.images()) {
-            const std::string key = (p.kind == MapKind::Height   ? "height:"
-                                     : p.kind == MapKind::Normal ? "normal:"
-                                                                 : "pattern:") +
-                                    p.path.string();
-            if (!paramImages_.count(key)) {
-                ImageData data;
-                try {
-                    data = loadParamImage(ctx, p);
-                } catch (const InputError& e) { // one line naming the key as well as the file
-                    throw InputError("'mesh." + std::to_string(&instance - scene_.meshes.data()) +
-                                     ".material." + p.param + "': " + e.what());
-                }
-                const ImageHandle h =
-                    uploadSampledImage(allocator, uploader, graph, mips, data,
-                                       p.path.filename().string(), paramImages_[key]);
-                uploadedParams[paramImages_.at(key).get()] = h;
-            }
-            images[p.param] = paramImages_.at(key).get();
-        }
-        // Derived images: precomputed once here, in the upload, from the images above.
-        const auto height = images.find("height");
-        const Image* heightImage = height != images.end() ? height->second : nullptr;
-        for (const DerivedImageRecorder& derived : derivedRecorders)
-            if (std::optional<DerivedImage> d = derived.plan(instance.material, heightImage)) {
-                if (!derivedImages_.count(d->key)) {
-                    auto image = std::make_unique<Image>(allocator, d->desc, d->name);
-                    ImageHandle h =
-                        derived.record(graph, instance.material,
-                                       heightImage ? uploadedParams.at(heightImage) : ImageHandle{},
-                                       graph.importImage(image->name(), external(*image)), d->desc);
-                    graph.exportImage(h, Access::SampledFragment);
-                    derivedImages_[d->key] = std::move(image);
-                }
-                images[d->param] = derivedImages_.at(d->key).get();
-            }
-        const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;
-        if (wantsSat && !sats_.count(texName)) {
-            const Image& image = *textures_.at(texName);
-            // float32 sums of 4096^2 texels keep ~1e-3 of a texel's value (docs/filtering.md).
-            if (uint64_t(image.desc().width) * image.desc().height > 4096ull * 4096ull)
-                throw InputError("material.filter 'sat': texture '" + texName +
-                                 "' has more than 4096x4096 texels");
-            const VkDeviceSize bytes = VkDeviceSize(image.desc().width) * image.desc().height * 16;
-            // The forward pass reads the table through one storage-buffer binding.
-            if (bytes > ctx.features().maxStorageBufferRange)
-                throw InputError("material.filter 'sat': the table of texture '" + texName + "' (" +
-                                 std::to_string(bytes >> 20) +
-                                 " MiB) exceeds this device's storage-buffer range of " +
-                                 std::to_string(ctx.features().maxStorageBufferRange >> 20) +
-                                 " MiB");
-            if (!satRecorder) throw Error("GpuScene: a sat material needs a SatRecorder");
-            auto sat = makeSatBuffers(allocator, bytes, texName);
-            // Precomputed once here, in the upload: frames only read it.
-            satRecorder(graph, uploaded.at(texName), image,
-                        graph.importBuffer(sat->table.name(), sat->table.handle(), bytes),
-                        graph.importBuffer(sat->mean.name(), sat->mean.handle(), 16));
-            sats_.emplace(texName, std::move(sat));
-        }
-        const MappingUniforms mapping = makeMappingUniforms(instance.material);
-        auto mappingBuffer = std::make_unique<Buffer>(allocator, sizeof(MappingUniforms),
-                                                      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT |
-                                                          VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                                      MemoryUsage::DeviceLocal, name + " mapping");
-        uploader.uploadBuffer(graph, *mappingBuffer, &mapping, sizeof(mapping),
-                              Access::UniformGraphics);
-        const GpuSat* sat = wantsSat ? sats_.at(texName).get() : noSat_.get();
-        draws_.push_back({&gpu, textures_.at(texName).get(), mappingBuffer.get(), sat,
-                          makeDrawConstants(instance), &instance, std::move(images)});
-        mappings_.push_back(std::move(mappingBuffer));
+void GpuScene::checkSatSize(const std::string& texName, uint32_t width, uint32_t height) const {
+    // float32 sums of 4096^2 texels keep ~1e-3 of a texel's value (docs/filtering.md).
+    if (uint64_t(width) * height > 4096ull * 4096ull)
+        throw InputError("material.filter 'sat': texture '" + texName +
+                         "' has more than 4096x4096 texels");
+    const VkDeviceSize bytes = VkDeviceSize(width) * height * 16;
+    // The forward pass reads the table through one storage-buffer binding.
+    if (bytes > ctx_.features().maxStorageBufferRange)
+        throw InputError("material.filter 'sat': the table of texture '" + texName + "' (" +
+                         std::to_string(bytes >> 20) +
+                         " MiB) exceeds this device's storage-buffer range of " +
+                         std::to_string(ctx_.features().maxStorageBufferRange >> 20) + " MiB");
+}
+
+void GpuScene::preload(const MeshInstance& instance, size_t index, Preloaded& out) const {
+    const std::string& texName = textureNameOf(instance.material);
+    if (!textures_.count(texName) && !out.textures.count(texName))
+        out.textures[texName] = loadMaterialTexture(ctx_, texName);
+    for (const ParamImage& p : instance.material.params.images()) {
+        const std::string key = paramImageKey(p);
+        if (!paramImages_.count(key) && !out.params.count(key))
+            out.params[key] = loadParamImageFor(ctx_, p, index);
     }
-    graph.run(ctx, allocator, {});
+    if (instance.material.filter == "sat" && texName != kFunctionTexture && !sats_.count(texName)) {
+        if (textures_.count(texName))
+            checkSatSize(texName, textures_.at(texName)->desc().width,
+                         textures_.at(texName)->desc().height);
+        else
+            checkSatSize(texName, out.textures.at(texName).width, out.textures.at(texName).height);
+    }
+}
+
+void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw& draw,
+                         Buffer* mapping, const MipChainRecorder& mips,
+                         const SatRecorder& satRecorder,
+                         const std::vector<DerivedImageRecorder>& derivedRecorders) {
+    const MeshInstance& instance = scene_.meshes[index];
+    RenderGraph& graph = up.graph;
+    const GpuMesh& gpu = uploadMesh(meshes_, allocator_, up.uploader, graph, instance);
+    const std::string name = gpu.vertices.name().substr(0, gpu.vertices.name().rfind(' '));
+
+    const std::string& texName = textureNameOf(instance.material);
+    if (!textures_.count(texName)) {
+        auto it = preloaded.textures.find(texName);
+        const ImageData data =
+            it != preloaded.textures.end() ? std::move(it->second) : loadMaterialTexture(ctx_, texName);
+        up.textures[texName] = uploadSampledImage(allocator_, up.uploader, graph, mips, data,
+                                                  texName, textures_[texName]);
+        up.recorded = true;
+    }
+    std::map<std::string, const Image*> images;
+    for (const ParamImage& p : instance.material.params.images()) {
+        const std::string key = paramImageKey(p);
+        if (!paramImages_.count(key)) {
+            auto it = preloaded.params.find(key);
+            const ImageData data = it != preloaded.params.end() ? std::move(it->second)
+                                                                : loadParamImageFor(ctx_, p, index);
+            const ImageHandle h = uploadSampledImage(allocator_, up.uploader, graph, mips, data,
+                                                     p.path.filename().string(), paramImages_[key]);
+            up.params[paramImages_.at(key).get()] = h;
+            up.recorded = true;
+        }
+        images[p.param] = paramImages_.at(key).get();
+    }
+    // Derived images: precomputed once here, in the upload, from the images above.
+    const auto height = images.find("height");
+    const Image* heightImage = height != images.end() ? height->second : nullptr;
+    for (const DerivedImageRecorder& derived : derivedRecorders)
+        if (std::optional<DerivedImage> d = derived.plan(instance.material, heightImage)) {
+            if (!derivedImages_.count(d->key)) {
+                // A height image uploaded by an earlier graph is imported in its final state.
+                ImageHandle heightHandle;
+                if (heightImage) {
+                    auto it = up.params.find(heightImage);
+                    heightHandle = it != up.params.end()
+                                       ? it->second
+                                       : up.params[heightImage] = graph.importImage(
+                                             heightImage->name(), external(*heightImage),
+                                             ImageState::after(Access::SampledFragment));
+                }
+                auto image = std::make_unique<Image>(allocator_, d->desc, d->name);
+                ImageHandle h =
+                    derived.record(graph, instance.material, heightHandle,
+                                   graph.importImage(image->name(), external(*image)), d->desc);
+                graph.exportImage(h, Access::SampledFragment);
+                derivedImages_[d->key] = std::move(image);
+                up.recorded = true;
+            }
+            images[d->param] = derivedImages_.at(d->key).get();
+        }
+    const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;
+    if (wantsSat && !sats_.count(texName)) {
+        const Image& image = *textures_.at(texName);
+        checkSatSize(texName, image.desc().width, image.desc().height);
+        const VkDeviceSize bytes = VkDeviceSize(image.desc().width) * image.desc().height * 16;
+        if (!satRecorder) throw Error("GpuScene: a sat material needs a SatRecorder");
+        auto sat = makeSatBuffers(allocator_, bytes, texName);
+        ImageHandle texture;
+        auto it = up.textures.find(texName);
+        texture = it != up.textures.end()
+                      ? it->second
+                      : up.textures[texName] =
+                            graph.importImage(image.name(), external(image),
+                                              ImageState::after(Access::SampledFragment));
+        // Precomputed once here, in the upload: frames only read it.
+        satRecorder(graph, texture, image,
+                    graph.importBuffer(sat->table.name(), sat->table.handle(), bytes),
+                    graph.importBuffer(sat->mean.name(), sat->mean.handle(), 16));
+        sats_.emplace(texName, std::move(sat));
+        up.recorded = true;
+    }
+    // Host-visible, so a live change of a mapping value is a write, not an upload graph.
+    const MappingUniforms uniforms = makeMappingUniforms(instance.material);
+    if (!mapping) {
+        auto buffer = std::make_unique<Buffer>(allocator_, sizeof(MappingUniforms),
+                                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                               MemoryUsage::Upload, name + " mapping");
+        mapping = buffer.get();
+        mappings_.push_back(std::move(buffer));
+    }
+    mapping->write(&uniforms, sizeof(uniforms));
+    const GpuSat* sat = wantsSat ? sats_.at(texName).get() : noSat_.get();
+    draw = {&gpu, textures_.at(texName).get(), mapping, sat, makeDrawConstants(instance),
+            &instance, std::move(images)};
+}
+
+void GpuScene::setSceneValues(const Scene& next) {
+    std::vector<MeshInstance> meshes = std::move(scene_.meshes);
+    scene_ = next;
+    scene_.meshes = std::move(meshes); // the draws point at these; updateMeshes changes them
+}
+
+void GpuScene::updateMeshes(const Scene& next, const std::vector<uint32_t>& changed,
+                            const MipChainRecorder& mips, const SatRecorder& sat,
+                            const std::vector<DerivedImageRecorder>& derived) {
+    for (uint32_t i : changed) {
+        const MeshInstance &now = scene_.meshes.at(i), &then = next.meshes.at(i);
+        if (now.shape != then.shape || now.file != then.file)
+            throw Error("GpuScene::updateMeshes: mesh " + std::to_string(i) +
+                        " changes its geometry (a new GpuScene's job)");
+    }
+    // Every file is decoded (and may fail) before anything changes.
+    Preloaded preloaded;
+    for (uint32_t i : changed)
+        preload(next.meshes[i], i, preloaded);
+    Upload up(allocator_);
+    for (uint32_t i : changed) {
+        scene_.meshes[i] = next.meshes[i]; // in place: draws_[i].instance stays valid
+        Buffer* mapping = const_cast<Buffer*>(draws_[i].mapping);
+        buildDraw(up, preloaded, i, draws_[i], mapping, mips, sat, derived);
+    }
+    if (up.recorded) {
+        up.graph.run(ctx_, allocator_, {});
+        ++uploadGraphs_;
+    }
 }
 
 SceneResources GpuScene::import(RenderGraph& graph) const {

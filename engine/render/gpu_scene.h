@@ -105,6 +105,26 @@ class GpuScene {
              const std::vector<DerivedImageRecorder>& derived = {});
 
     const Scene& scene() const { return scene_; }
+
+    // Live changes (FrameRenderer::apply), between frames: no frame using this scene may be in
+    // flight. `next` is the whole scene after the change, already checked (checkTechniques).
+    //
+    // Everything but the meshes (camera, lights, output, decals, scene technique): values, the
+    // next frame reads them.
+    void setSceneValues(const Scene& next);
+    // Each listed mesh takes `next.meshes[i]` (same shape or file: the geometry is not
+    // re-uploaded). Its draw constants and mapping uniforms are rewritten in place (host
+    // writes, no upload graph); textures and technique-parameter images it names that are not
+    // uploaded yet are loaded, uploaded with their mip chains, SATs and derived images
+    // (DerivedImageRecorder, planned again for the new material) in one graph, which runs only
+    // when something was new. Every file is read and checked before any device object changes,
+    // so an InputError (a file that does not decode, a SAT too large) leaves the scene as it
+    // was. Images no draw names any more stay cached (switching back is free).
+    void updateMeshes(const Scene& next, const std::vector<uint32_t>& meshes,
+                      const MipChainRecorder& mips = {}, const SatRecorder& sat = {},
+                      const std::vector<DerivedImageRecorder>& derived = {});
+    // How many upload graphs updateMeshes has run (tests: a value change runs none).
+    uint32_t uploadGraphsRun() const { return uploadGraphs_; }
     const std::vector<GpuDraw>& draws() const { return draws_; }
     // Imports every buffer and image the draws use into `graph`, each once, in the state the
     // upload left it in.
@@ -116,6 +136,22 @@ class GpuScene {
     FrameUniforms frameUniforms(float aspect) const { return makeFrameUniforms(scene_, aspect); }
 
   private:
+    struct Upload; // one upload graph's state (gpu_scene.cpp)
+    // Images decoded ahead of the graph (updateMeshes), by texture name or parameter key.
+    struct Preloaded {
+        std::map<std::string, ImageData> textures, params;
+    };
+    // Fills `draw` for `instance` (mesh index `index`), recording what is new into `up`.
+    void buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw& draw,
+                   Buffer* mapping, const MipChainRecorder& mips, const SatRecorder& sat,
+                   const std::vector<DerivedImageRecorder>& derived);
+    // Decodes what `instance` names that is not uploaded yet and checks its SAT's size.
+    void preload(const MeshInstance& instance, size_t index, Preloaded& out) const;
+    void checkSatSize(const std::string& texture, uint32_t width, uint32_t height) const;
+
+    Context& ctx_;
+    Allocator& allocator_;
+    uint32_t uploadGraphs_ = 0;
     Scene scene_;
     std::map<std::string, std::unique_ptr<GpuMesh>> meshes_; // by shape name or file path
     std::vector<std::unique_ptr<Buffer>> mappings_;          // one MappingUniforms per draw

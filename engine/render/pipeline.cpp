@@ -1,6 +1,7 @@
 #include "engine/render/pipeline.h"
 
 #include "engine/core/error.h"
+#include "engine/render/pipeline_count.h"
 #include "engine/vk/check.h"
 
 #include <cstring>
@@ -211,6 +212,7 @@ void Pipeline::push(VkCommandBuffer cmd, std::span<const VkWriteDescriptorSet> w
 }
 
 Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
+    notePipelineCreation(d.name);
     const bool tessellated = checkGraphicsDesc(ctx, d);
     VkDescriptorSetLayout set;
     VkPipelineLayout layout;
@@ -296,6 +298,7 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
 }
 
 Pipeline createComputePipeline(Context& ctx, const ComputePipelineDesc& d) {
+    notePipelineCreation(d.name);
     VkDescriptorSetLayout set;
     VkPipelineLayout layout;
     createLayouts(ctx, d.bindings, d.pushConstantBytes, set, layout);

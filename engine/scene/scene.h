@@ -56,6 +56,9 @@ enum class SeamHandling { Fixed, Naive };
 struct Material {
     // The surface technique drawing this mesh; empty = the scene's `technique`.
     std::string technique;
+    // Set by checkTechniques when `technique` was empty and it filled in the scene's: a scene
+    // written back (sceneToToml) leaves the key out, so a later `technique = ...` still reaches it.
+    bool techniqueFromScene = false;
     // Declared by the technique (passes/technique.cpp), checked by checkTechniques().
     TechniqueParams params;
 

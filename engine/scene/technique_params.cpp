@@ -105,6 +105,7 @@ ParamDecl boolParam(std::string name, bool value, std::string doc) {
     ParamDecl d;
     d.name = std::move(name);
     d.type = ParamType::Bool;
+    d.change = ParamChange::Pipeline;
     d.defaultValue = value;
     d.doc = std::move(doc);
     return d;
@@ -114,6 +115,7 @@ ParamDecl choiceParam(std::string name, std::vector<std::string> choices, std::s
     ParamDecl d;
     d.name = std::move(name);
     d.type = ParamType::Choice;
+    d.change = ParamChange::Pipeline;
     d.defaultValue = choices.at(0);
     d.choices = std::move(choices);
     d.doc = std::move(doc);
@@ -124,8 +126,14 @@ ParamDecl imageParam(std::string name, MapKind kind, std::vector<std::string> bu
                      std::string doc) {
     ParamDecl d = choiceParam(std::move(name), std::move(builtins), std::move(doc));
     d.type = ParamType::Image;
+    d.change = ParamChange::Image;
     d.mapKind = kind;
     return d;
+}
+
+ParamDecl specialized(ParamDecl decl) {
+    decl.change = ParamChange::Pipeline;
+    return decl;
 }
 
 std::string describeParam(const ParamDecl& d) {
@@ -148,6 +156,7 @@ std::string describeParam(const ParamDecl& d) {
 void TechniqueParams::setRaw(const std::string& name, ParamValue value, std::string where) {
     values_[name] = std::move(value);
     where_[name] = std::move(where);
+    given_.insert(name);
 }
 
 void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::string& technique,

@@ -9,6 +9,7 @@
 //   normal_space = "object"   # a parameter that technique declares
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -31,6 +32,12 @@ enum class MapKind {
 
 using ParamValue = std::variant<bool, double, std::string>;
 
+// What a live change of a parameter costs (FrameRenderer::apply, docs/architecture.md "Live
+// changes"): Value = read in record or a uniform/push constant, next frame; Pipeline = a
+// specialization constant or build-time variant, so the draw's pipeline is created during the
+// change; Image = a file uploaded (and the images derived from it re-derived).
+enum class ParamChange { Value, Pipeline, Image };
+
 struct ParamDecl {
     std::string name; // the material key, snake_case
     ParamType type = ParamType::Float;
@@ -39,6 +46,9 @@ struct ParamDecl {
     std::vector<std::string> choices;  // for Choice; for Image, its built-in alternatives
     std::string doc;                   // one line
     MapKind mapKind = MapKind::Height; // for Image
+    // The builders set it from the type (numbers Value; bools and choices Pipeline; images
+    // Image); a technique whose number is a specialization constant says so with specialized().
+    ParamChange change = ParamChange::Value;
 };
 
 // One declaration a call, for the techniques' lists (passes/*/..._technique.cpp).
@@ -50,6 +60,10 @@ ParamDecl choiceParam(std::string name, std::vector<std::string> choices, std::s
 // A file of `kind`, or one of `builtins` (the default is the first).
 ParamDecl imageParam(std::string name, MapKind kind, std::vector<std::string> builtins,
                      std::string doc);
+
+// `decl` with change = Pipeline: a number the technique's shaders take as a specialization
+// constant (a loop bound, a step count), so changing it live creates a pipeline.
+ParamDecl specialized(ParamDecl decl);
 
 // "float in [0, 1], default 0.5" / "one of world, object; default world".
 std::string describeParam(const ParamDecl& decl);
@@ -74,6 +88,9 @@ class TechniqueParams {
     void setRaw(const std::string& name, ParamValue value, std::string where);
     bool empty() const { return values_.empty(); }
     const std::map<std::string, ParamValue>& values() const { return values_; }
+    // The names the scene file or --set gave (setRaw), not the defaults check() filled in: what
+    // sceneToToml writes back, so a live change re-checks exactly what the user wrote.
+    bool given(const std::string& name) const { return given_.count(name) != 0; }
 
     // Typed access after checkParams; throws texel::Error for a name the technique did not
     // declare (a programming error, not the user's).
@@ -101,6 +118,7 @@ class TechniqueParams {
     const ParamValue& at(const std::string& name) const;
     std::map<std::string, ParamValue> values_;
     std::map<std::string, std::string> where_;
+    std::set<std::string> given_;
     std::vector<ParamImage> images_;
 };
 

@@ -1,13 +1,16 @@
 #include "passes/frame/frame_renderer.h"
 
 #include "engine/core/out_of_memory.h"
+#include "engine/render/pipeline_count.h"
 #include "engine/render/upload.h"
+#include "engine/scene/scene_write.h"
 #include "passes/mipgen/mip_generator.h"
 #include "passes/normal/normal_map_generator.h"
 #include "passes/parallax/height_max.h"
 #include "passes/sat/texture_sat.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace texel {
 namespace {
@@ -21,62 +24,36 @@ Scene checked(Scene scene) {
 
 FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
                              VkFormat displayFormat, const FrameRendererOptions& options)
-    : ctx_(ctx), allocator_(allocator), samplers_(ctx), shadows_(ctx, samplers_),
-      tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera),
+    : ctx_(ctx), allocator_(allocator), samplers_(ctx), options_(options),
+      shadows_(ctx, samplers_), tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera),
       frameBuffer_(allocator, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                    MemoryUsage::Upload, "frame uniforms") {
     // Scene textures get the compute box chain (exact box weights for odd sizes, sRGB averaged in
-    // linear light) wherever passes/mipgen takes them; the rest keep blits.
-    // GpuScene runs its upload graph before it returns, so the generator can be local.
-    MipGenerator mipGenerator(ctx);
-    MipChainRecorder mips;
-    mips.takes = [&](const ImageDesc& d) { return mipGenerator.takes(d); };
-    mips.prepare = MipGenerator::prepareImage;
-    mips.record = [&](RenderGraph& g, ImageHandle h, const ImageDesc& d, const std::string& n) {
-        return mipGenerator.record(g, h, d, MipFilter::Box, n);
+    // linear light) wherever passes/mipgen takes them; the rest keep blits. The generators stay:
+    // a live change may upload or derive images (apply).
+    mipGenerator_ = std::make_unique<MipGenerator>(ctx);
+    mips_.takes = [this](const ImageDesc& d) { return mipGenerator_->takes(d); };
+    mips_.prepare = MipGenerator::prepareImage;
+    mips_.record = [this](RenderGraph& g, ImageHandle h, const ImageDesc& d,
+                          const std::string& n) {
+        return mipGenerator_->record(g, h, d, MipFilter::Box, n);
     };
-    TextureSat textureSat(ctx);
-    SatRecorder sat = [&](RenderGraph& g, ImageHandle texture, const Image& image,
-                          BufferHandle table,
-                          BufferHandle mean) { textureSat.record(g, texture, image, table, mean); };
-    NormalMapGenerator normalMaps(ctx, samplers_, mipGenerator);
-    HeightMaxChain heightMax(ctx, samplers_, mipGenerator);
+    textureSat_ = std::make_unique<TextureSat>(ctx);
+    sat_ = [this](RenderGraph& g, ImageHandle texture, const Image& image, BufferHandle table,
+                  BufferHandle mean) { textureSat_->record(g, texture, image, table, mean); };
+    normalMaps_ = std::make_unique<NormalMapGenerator>(ctx, samplers_, *mipGenerator_);
+    heightMax_ = std::make_unique<HeightMaxChain>(ctx, samplers_, *mipGenerator_);
+    derived_ = {normalMaps_->recorder(), heightMax_->recorder()};
     duringStage("uploading the scene's meshes and textures", [&] {
-        gpuScene_ = std::make_unique<GpuScene>(
-            ctx, allocator, checked(scene), mips, sat,
-            std::vector<DerivedImageRecorder>{normalMaps.recorder(), heightMax.recorder()});
+        gpuScene_ =
+            std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_);
     });
     // Technique instances, shadow plan, pipelines (created here, not on the first frame's path)
     // and decals.
     duringStage("creating the techniques' pipelines", [&] {
-        // One instance per technique the meshes use, owning their draws.
-        const std::vector<GpuDraw>& draws = gpuScene_->draws();
-        std::vector<std::string> names;
-        for (uint32_t i = 0; i < draws.size(); ++i) {
-            const std::string& name = draws[i].instance->material.technique;
-            auto it = std::find(names.begin(), names.end(), name);
-            if (it == names.end()) {
-                names.push_back(name);
-                techniques_.push_back({findTechnique(name).create(ctx_, samplers_), {}});
-                it = names.end() - 1;
-            }
-            techniques_[it - names.begin()].draws.push_back(i);
-        }
-        std::stable_partition(techniques_.begin(), techniques_.end(),
-                              [](const TechniqueDraws& t) { return !t.technique->blended(); });
-
-        shadowPlan_ = planShadows(gpuScene_->scene(), gpuScene_->worldBounds());
-        for (const TechniqueDraws& t : techniques_) {
-            if (t.technique->blended()) continue; // blended surfaces do not cast by default
-            if (t.technique->recordsOwnShadow())
-                casters_.own.push_back({t.technique.get(), t.draws});
-            else
-                casters_.meshDraws.insert(casters_.meshDraws.end(), t.draws.begin(), t.draws.end());
-        }
-        variant_.shadows = !shadowPlan_.empty();
+        assignTechniques();
         variant_.uber = options.uberShaders;
-        // Pipelines are created here, not on the first frame's path.
-        shadows_.prepare(shadowPlan_);
+        planShadowMaps();
         for (const TechniqueDraws& t : techniques_)
             t.technique->prepare(*gpuScene_, t.draws, variant_);
         if (!scene.decals.empty())
@@ -85,8 +62,109 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     });
 }
 
+FrameRenderer::~FrameRenderer() = default;
+
+std::vector<std::string> FrameRenderer::assignTechniques() {
+    std::vector<TechniqueDraws> previous = std::move(techniques_);
+    techniques_.clear();
+    std::vector<std::string> created;
+    const std::vector<GpuDraw>& draws = gpuScene_->draws();
+    for (uint32_t i = 0; i < draws.size(); ++i) {
+        const std::string& name = draws[i].instance->material.technique;
+        auto it = std::find_if(techniques_.begin(), techniques_.end(),
+                               [&](const TechniqueDraws& t) { return t.name == name; });
+        if (it == techniques_.end()) {
+            auto old = std::find_if(previous.begin(), previous.end(),
+                                    [&](const TechniqueDraws& t) { return t.name == name; });
+            std::unique_ptr<Technique> technique;
+            if (old != previous.end()) {
+                technique = std::move(old->technique);
+            } else {
+                technique = findTechnique(name).create(ctx_, samplers_);
+                created.push_back(name);
+            }
+            techniques_.push_back({name, std::move(technique), {}});
+            it = techniques_.end() - 1;
+        }
+        it->draws.push_back(i);
+    }
+    // Instances no mesh uses any more are destroyed with `previous` (no frame is in flight).
+    std::stable_partition(techniques_.begin(), techniques_.end(),
+                          [](const TechniqueDraws& t) { return !t.technique->blended(); });
+    casters_ = {};
+    for (const TechniqueDraws& t : techniques_) {
+        if (t.technique->blended()) continue; // blended surfaces do not cast by default
+        if (t.technique->recordsOwnShadow())
+            casters_.own.push_back({t.technique.get(), t.draws});
+        else
+            casters_.meshDraws.insert(casters_.meshDraws.end(), t.draws.begin(), t.draws.end());
+    }
+    return created;
+}
+
+void FrameRenderer::planShadowMaps() {
+    shadowPlan_ = planShadows(gpuScene_->scene(), gpuScene_->worldBounds());
+    variant_.shadows = !shadowPlan_.empty();
+    shadows_.prepare(shadowPlan_); // pipelines here, not on the first frame's path
+}
+
+ChangeResult FrameRenderer::apply(const std::vector<std::string>& changes) {
+    const auto start = std::chrono::steady_clock::now();
+    const uint64_t pipelinesBefore = pipelinesCreated();
+    const uint32_t uploadsBefore = gpuScene_->uploadGraphsRun();
+    ChangeResult result;
+
+    // Checks, on the CPU only: the loader's (changedScene), the techniques', what may change.
+    Scene before = gpuScene_->scene();
+    before.camera = camera_;
+    Scene after = changedScene(before, changes);
+    checkTechniques(after);
+    result.plan = planSceneChange(before, after);
+    const SceneChangePlan plan = result.plan;
+
+    // The device: images first (their files are decoded and checked before anything changes,
+    // so an InputError there still leaves the renderer as it was), then values.
+    if (!plan.meshes.empty()) gpuScene_->updateMeshes(after, plan.meshes, mips_, sat_, derived_);
+    gpuScene_->setSceneValues(after);
+    camera_ = after.camera;
+
+    std::vector<std::string> created;
+    if (!plan.techniqueMoves.empty()) created = assignTechniques();
+    const FrameVariant variant = variant_;
+    if (plan.lights || plan.transforms || !plan.techniqueMoves.empty()) planShadowMaps();
+    if (variant_ != variant) {
+        // Shadows on or off: lighting.glsl's TEXEL_SHADOWS in every lit pipeline.
+        for (const TechniqueDraws& t : techniques_)
+            t.technique->prepare(*gpuScene_, t.draws, variant_);
+    } else if (!plan.meshes.empty()) {
+        // The changed meshes only, each in its (new) technique; a new instance prepares all
+        // of its draws, which are exactly the moved ones.
+        for (const TechniqueDraws& t : techniques_) {
+            std::vector<uint32_t> subset;
+            for (uint32_t d : t.draws)
+                if (std::binary_search(plan.meshes.begin(), plan.meshes.end(), d))
+                    subset.push_back(d);
+            if (!subset.empty()) t.technique->prepare(*gpuScene_, subset, variant_);
+        }
+    }
+    // Decals are placed on their meshes when made, and specialized by the frame variant.
+    if (decals_ && (plan.transforms || variant_ != variant))
+        decals_ = std::make_unique<DecalRenderer>(ctx_, allocator_, samplers_, *gpuScene_,
+                                                  variant_, options_.decals);
+
+    result.pipelinesCreated = pipelinesCreated() - pipelinesBefore;
+    result.uploadGraphs = gpuScene_->uploadGraphsRun() - uploadsBefore;
+    // A value a derived image follows (a derived normal map's height_scale) costs a derivation.
+    if (result.uploadGraphs) result.plan.kind = std::max(result.plan.kind, ChangeKind::Image);
+    result.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
+    return result;
+}
+
 ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display,
                                     ImageHandle* hdrOut, ImageHandle* depthOut) {
+    NoPipelineCreation noCompiles("FrameRenderer::addFrame"); // prepare() made them all
     Scene view = gpuScene_->scene();
     view.camera = camera_;
     FrameUniforms uniforms = makeFrameUniforms(view, float(extent.width) / float(extent.height));
@@ -156,7 +234,10 @@ RenderResult FrameRenderer::render(const RenderRequest& request) {
     // Compiling the graph, creating its transient images and buffers, recording and submitting.
     result.timings = duringStage("rendering the frame (" + std::to_string(out.width) + "x" +
                                      std::to_string(out.height) + ")",
-                                 [&] { return graph.run(ctx_, allocator_, options); });
+                                 [&] {
+                                     NoPipelineCreation noCompiles("the frame's recording");
+                                     return graph.run(ctx_, allocator_, options);
+                                 });
     duringStage("reading the frame back", [&] {
         result.graphDump = graph.dump();
         result.graphDot = graph.graphviz();

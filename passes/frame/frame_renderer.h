@@ -8,6 +8,7 @@
 #include "engine/graph/transient_cache.h"
 #include "engine/render/gpu_scene.h"
 #include "passes/decal/decal_renderer.h"
+#include "passes/frame/scene_change.h"
 #include "passes/shadow/shadow_pass.h"
 #include "passes/technique.h"
 #include "passes/tonemap/tonemap_pass.h"
@@ -41,6 +42,19 @@ struct FrameRendererOptions {
     DecalOptions decals;
 };
 
+// What one FrameRenderer::apply did.
+struct ChangeResult {
+    SceneChangePlan plan;          // what changed and its cost class
+    uint64_t pipelinesCreated = 0; // during the change (specialization constants, techniques)
+    uint32_t uploadGraphs = 0;     // image uploads / derivations run (0 or 1)
+    double milliseconds = 0;       // wall time of the whole change
+};
+
+class MipGenerator;
+class TextureSat;
+class NormalMapGenerator;
+class HeightMaxChain;
+
 class FrameRenderer {
   public:
     // `displayFormat` is the format of the tonemapped output (a swapchain's, for a window).
@@ -49,6 +63,23 @@ class FrameRenderer {
     FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
                   VkFormat displayFormat = kDisplayFormat,
                   const FrameRendererOptions& options = {});
+    ~FrameRenderer();
+
+    // Live changes, between frames (the previous frame must have finished, as for addFrame):
+    // each "KEY=VALUE" in --set's syntax (engine/scene/scene_overrides.h), applied in order as
+    // one batch. The changed scene is checked exactly as loading checks it (the loader's value
+    // checks, then checkTechniques) before anything on the device changes: a bad change is an
+    // InputError and leaves the renderer as it was. Then each part does the least work it needs
+    // (SceneChangePlan): camera, lights, exposure, background are values for the next frame
+    // (lights re-plan the shadow maps); a material value rewrites the draw's constants or
+    // mapping uniforms; a specialization constant creates that draw's pipeline here, never on a
+    // frame's path; an image parameter or texture is uploaded and what derives from it derived
+    // again; a mesh's technique moves that draw to the other technique's instance (created and
+    // prepared if new). A mesh's shape or file, the mesh count and decals cannot change live.
+    ChangeResult apply(const std::vector<std::string>& changes);
+    ChangeResult set(const std::string& key, const std::string& value) {
+        return apply({key + "=" + value});
+    }
 
     // Offscreen: renders, reads the display image (and optionally HDR) back.
     RenderResult render(const RenderRequest& request = {});
@@ -67,13 +98,28 @@ class FrameRenderer {
 
   private:
     static void clearColor(RenderGraph& graph, FrameResources& frame);
+    // Gives every draw to the instance of its material's technique, in drawing order (opaque
+    // first, in the order meshes name them; blended after), reusing the instances there are
+    // and creating the missing ones; returns the created ones' names. Then the shadow casters.
+    std::vector<std::string> assignTechniques();
+    void planShadowMaps(); // shadowPlan_ and its pipelines, variant_.shadows
     Context& ctx_;
     Allocator& allocator_;
     SamplerCache samplers_;
+    FrameRendererOptions options_;
+    // The upload's generators, kept for live changes that upload or derive images.
+    std::unique_ptr<MipGenerator> mipGenerator_;
+    std::unique_ptr<TextureSat> textureSat_;
+    std::unique_ptr<NormalMapGenerator> normalMaps_;
+    std::unique_ptr<HeightMaxChain> heightMax_;
+    MipChainRecorder mips_;
+    SatRecorder sat_;
+    std::vector<DerivedImageRecorder> derived_;
     std::unique_ptr<GpuScene> gpuScene_;
     // The techniques the scene uses, each with the draws it owns, in drawing order (opaque
     // first, in the order meshes name them; blended after).
     struct TechniqueDraws {
+        std::string name;
         std::unique_ptr<Technique> technique;
         std::vector<uint32_t> draws;
     };
@@ -81,7 +127,7 @@ class FrameRenderer {
     std::unique_ptr<DecalRenderer> decals_; // drawn after the opaque techniques
     ShadowPass shadows_;
     ShadowPlan shadowPlan_;
-    FrameVariant variant_; // from the shadow plan and the options, fixed at construction
+    FrameVariant variant_; // from the shadow plan and the options
     ShadowCasters casters_;
     TonemapPass tonemap_;
     Camera camera_;

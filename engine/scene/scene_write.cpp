@@ -1,0 +1,142 @@
+#include "engine/scene/scene_write.h"
+
+#include "engine/scene/scene_convert.h"
+#include "engine/scene/scene_overrides.h"
+
+#include <variant>
+
+namespace texel {
+namespace {
+
+// float -> double -> float is exact, so every number reads back as the same float.
+toml::array vec(const glm::vec2& v) {
+    return toml::array{double(v.x), double(v.y)};
+}
+toml::array vec(const glm::vec3& v) {
+    return toml::array{double(v.x), double(v.y), double(v.z)};
+}
+double num(float f) {
+    return double(f);
+}
+int64_t integer(uint32_t u) {
+    return int64_t(u);
+}
+
+toml::table cameraTable(const Camera& c) {
+    return toml::table{{"position", vec(c.position)}, {"target", vec(c.target)},
+                       {"up", vec(c.up)},             {"fov", num(c.fov)},
+                       {"near", num(c.near)},         {"far", num(c.far)}};
+}
+
+toml::table lightTable(const Light& l) {
+    return toml::table{
+        {"type", l.type == Light::Type::Point ? "point" : "directional"},
+        {"direction", vec(l.direction)},
+        {"position", vec(l.position)},
+        {"color", vec(l.color)},
+        {"intensity", num(l.intensity)},
+        {"shadow", l.shadow},
+        {"shadow_map_size", integer(l.shadowMapSize)},
+        {"shadow_pcf", integer(l.shadowPcf)},
+        {"shadow_slope_bias", num(l.shadowSlopeBias)},
+        {"shadow_constant_bias", num(l.shadowConstantBias)},
+    };
+}
+
+toml::table materialTable(const Material& m, bool complete) {
+    toml::table t{
+        {"texture", m.texture},
+        {"color", vec(m.color)},
+        {"ambient", num(m.ambient)},
+        {"specular", num(m.specular)},
+        {"shininess", num(m.shininess)},
+        {"uv_scale", vec(m.uvScale)},
+        {"uv_rotate", num(m.uvRotate)},
+        {"filter", m.filter},
+        {"mapping", mappingNames().at(size_t(m.mapping))},
+        {"inverse", mappingInverseNames().at(size_t(m.inverse))},
+        {"seam", seamHandlingNames().at(size_t(m.seam))},
+        {"projection_axis", vec(m.projectionAxis)},
+        {"projection_center", vec(m.projectionCenter)},
+        {"projection_scale", num(m.projectionScale)},
+        {"triplanar_sharpness", num(m.triplanarSharpness)},
+    };
+    if (!m.technique.empty() && (complete || !m.techniqueFromScene))
+        t.insert("technique", m.technique);
+    for (const auto& [name, value] : m.params.values()) {
+        if (!complete && !m.params.given(name)) continue;
+        std::visit([&, &name = name](const auto& v) { t.insert(name, v); }, value);
+    }
+    return t;
+}
+
+toml::table meshTable(const MeshInstance& mesh) {
+    toml::table t{{"translate", vec(mesh.translate)},
+                  {"rotate", vec(mesh.rotate)},
+                  {"scale", vec(mesh.scale)},
+                  {"material", materialTable(mesh.material, false)}};
+    if (mesh.file.empty())
+        t.insert("shape", mesh.shape);
+    else
+        t.insert("file", mesh.file.string());
+    return t;
+}
+
+toml::table decalTable(const Decal& d) {
+    toml::table t{
+        {"kind", decalKindNames().at(size_t(d.kind))},
+        {"outline", decalOutlineNames().at(size_t(d.outline))},
+        {"outline_threshold", num(d.outlineThreshold)},
+        {"outline_tolerance", num(d.outlineTolerance)},
+        {"mesh", integer(d.mesh)},
+        {"size", vec(d.size)},
+        {"depth", num(d.depth)},
+        {"rotate", num(d.rotate)},
+        {"pattern", d.patternImage.empty() ? d.pattern : d.patternImage.string()},
+        {"color", vec(d.color)},
+        {"opacity", num(d.opacity)},
+    };
+    if (d.hasPosition)
+        t.insert("position", vec(d.position));
+    else
+        t.insert("uv", vec(d.uv));
+    return t;
+}
+
+} // namespace
+
+toml::table materialToToml(const Material& material, bool complete) {
+    return materialTable(material, complete);
+}
+
+Scene changedScene(const Scene& scene, const std::vector<std::string>& overrides) {
+    toml::table root = sceneToToml(scene);
+    applyOverrides(root, overrides);
+    // Nodes written here have no source: only the overrides' nodes can be wrong, and they
+    // carry their "--set KEY=VALUE" text.
+    Scene next = convertScene(root, "the scene", scene.baseDir);
+    if (next.name.empty()) next.name = scene.name;
+    return next;
+}
+
+toml::table sceneToToml(const Scene& scene) {
+    toml::table root{{"technique", scene.technique}, {"camera", cameraTable(scene.camera)}};
+    if (!scene.name.empty()) root.insert("name", scene.name);
+    toml::array lights, meshes, decals;
+    for (const Light& l : scene.lights)
+        lights.push_back(lightTable(l));
+    for (const MeshInstance& m : scene.meshes)
+        meshes.push_back(meshTable(m));
+    for (const Decal& d : scene.decals)
+        decals.push_back(decalTable(d));
+    if (!lights.empty()) root.insert("light", std::move(lights));
+    if (!meshes.empty()) root.insert("mesh", std::move(meshes));
+    if (!decals.empty()) root.insert("decal", std::move(decals));
+    root.insert("output", toml::table{{"width", integer(scene.output.width)},
+                                      {"height", integer(scene.output.height)},
+                                      {"background", vec(scene.output.background)},
+                                      {"exposure", num(scene.output.exposure)}});
+    return root;
+}
+
+} // namespace texel

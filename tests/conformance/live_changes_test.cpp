@@ -1,0 +1,198 @@
+// Live changes (FrameRenderer::apply): for every kind of change (value, specialization
+// constant, image and derived image, technique) the frame after the change is byte-identical to
+// a fresh FrameRenderer's frame of the changed scene (the scene loaded with the same --set
+// options); a bad change is an InputError and leaves the frame as it was; no pipeline is
+// created while a frame is built or recorded. Each case prints what the change cost.
+#include "engine/core/error.h"
+#include "engine/render/pipeline.h"
+#include "engine/render/pipeline_count.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "tests/harness/gpu_test.h"
+
+#include <cstdio>
+#include <fstream>
+
+namespace texel::test {
+namespace {
+
+class LiveChanges : public GpuTest {};
+
+// A forward floor, a sphere normal-mapped from a derived map, a relief tile with its quadtree,
+// under a shadow-casting sun: every kind of change has something to act on. 96x96.
+const char* kScene = R"(
+[camera]
+position = [0.0, 1.6, 2.6]
+target = [0.0, 0.1, 0.0]
+fov = 50
+[[light]]
+type = "directional"
+direction = [-0.4, -1.0, -0.3]
+shadow = true
+shadow_map_size = 256
+[[mesh]]
+shape = "plane"
+scale = [2.0, 1.0, 2.0]
+[mesh.material]
+texture = "checker"
+uv_scale = [2.0, 2.0]
+[[mesh]]
+shape = "sphere"
+translate = [-0.6, 0.4, 0.0]
+scale = [0.35, 0.35, 0.35]
+[mesh.material]
+technique = "normal"
+texture = "uv-grid"
+height = "sine"
+normal_map = "derived"
+height_scale = 0.05
+[[mesh]]
+shape = "plane"
+translate = [0.6, 0.2, 0.2]
+scale = [0.4, 1.0, 0.4]
+[mesh.material]
+technique = "relief"
+texture = "checker"
+height = "box"
+height_scale = 0.1
+height_bias = -1.0
+relief_accel = "quadtree"
+[output]
+width = 96
+height = 96
+)";
+
+Scene baseScene(const std::vector<std::string>& overrides = {}) {
+    return loadSceneText(kScene, "live_changes", testOutputDir(), overrides);
+}
+
+ImageData freshRender(Context& ctx, Allocator& allocator, const std::vector<std::string>& changes) {
+    FrameRenderer fresh(ctx, allocator, baseScene(changes));
+    return fresh.render().display;
+}
+
+// Applies `changes` to a renderer of the base scene that has drawn a frame, checks the next
+// frame against a fresh renderer of the changed scene, byte for byte; returns what it cost.
+ChangeResult expectSameAsFresh(Context& ctx, Allocator& allocator,
+                               const std::vector<std::string>& changes) {
+    FrameRenderer live(ctx, allocator, baseScene());
+    const ImageData before = live.render().display;
+    const ChangeResult result = live.apply(changes);
+    const uint64_t pipelines = pipelinesCreated();
+    const ImageData after = live.render().display;
+    EXPECT_EQ(pipelinesCreated(), pipelines) << "a frame after the change created a pipeline";
+    const ImageData fresh = freshRender(ctx, allocator, changes);
+    EXPECT_EQ(after.bytes, fresh.bytes) << "the changed frame differs from a fresh renderer's";
+    EXPECT_NE(after.bytes, before.bytes) << "the change changed nothing on screen";
+    std::string keys;
+    for (const std::string& k : result.plan.keys)
+        keys += (keys.empty() ? "" : ", ") + k;
+    std::printf("[ measured ] %s: kind %s, %llu pipelines, %u upload graphs, %.2f ms; "
+                "identical to a fresh renderer: %s\n",
+                keys.c_str(), changeKindName(result.plan.kind),
+                (unsigned long long)result.pipelinesCreated, result.uploadGraphs,
+                result.milliseconds, after.bytes == fresh.bytes ? "yes" : "no");
+    return result;
+}
+
+TEST_F(LiveChanges, ValuesAreFreeAndMatchAFreshRenderer) {
+    const ChangeResult r = expectSameAsFresh(
+        ctx(), allocator(),
+        {"mesh.0.material.color=[1.0, 0.6, 0.3]", "material.ambient=0.3",
+         "mesh.2.material.uv_scale=[2.0, 2.0]", "light.0.intensity=0.8", "output.exposure=1.3",
+         "output.background=[0.2, 0.1, 0.0]", "camera.fov=45", "mesh.0.translate=[0.0, -0.05, 0.0]"});
+    EXPECT_EQ(r.plan.kind, ChangeKind::Value);
+    EXPECT_EQ(r.pipelinesCreated, 0u);
+    EXPECT_EQ(r.uploadGraphs, 0u);
+}
+
+TEST_F(LiveChanges, ASpecializationConstantCreatesItsPipelineDuringTheChange) {
+    const ChangeResult r = expectSameAsFresh(ctx(), allocator(), {"mesh.0.material.filter=nearest"});
+    EXPECT_EQ(r.plan.kind, ChangeKind::Pipeline);
+    EXPECT_GE(r.pipelinesCreated, 1u);
+    EXPECT_EQ(r.uploadGraphs, 0u);
+    const ChangeResult accel =
+        expectSameAsFresh(ctx(), allocator(), {"mesh.2.material.relief_accel=none"});
+    EXPECT_EQ(accel.plan.kind, ChangeKind::Pipeline);
+    EXPECT_GE(accel.pipelinesCreated, 1u);
+}
+
+TEST_F(LiveChanges, AnImageIsUploadedAndDerivedImagesAreDerivedAgain) {
+    // The sphere's derived normal map from another height field; relief's quadtree too.
+    const ChangeResult derived = expectSameAsFresh(
+        ctx(), allocator(), {"mesh.1.material.height=dome", "mesh.2.material.height=sine"});
+    EXPECT_EQ(derived.plan.kind, ChangeKind::Image);
+    EXPECT_EQ(derived.uploadGraphs, 1u);
+    // height_scale is a value, but the derived normal map's strength follows it.
+    const ChangeResult strength =
+        expectSameAsFresh(ctx(), allocator(), {"mesh.1.material.height_scale=0.1"});
+    EXPECT_EQ(strength.plan.kind, ChangeKind::Image);
+    EXPECT_EQ(strength.uploadGraphs, 1u);
+    // A base texture that is an image (baked: no file needed).
+    const ChangeResult texture =
+        expectSameAsFresh(ctx(), allocator(), {"mesh.0.material.texture=baked:uv-grid"});
+    EXPECT_EQ(texture.plan.kind, ChangeKind::Image);
+    EXPECT_EQ(texture.uploadGraphs, 1u);
+}
+
+TEST_F(LiveChanges, ATechniqueChangeMovesOnlyThatMesh) {
+    // To a technique the scene does not use yet (a new instance)...
+    const ChangeResult created =
+        expectSameAsFresh(ctx(), allocator(), {"mesh.0.material.technique=facets"});
+    EXPECT_EQ(created.plan.kind, ChangeKind::Technique);
+    EXPECT_EQ(created.plan.meshes, std::vector<uint32_t>{0});
+    // ... and to one it uses (the forward instance goes, its only mesh gone).
+    expectSameAsFresh(ctx(), allocator(), {"mesh.0.material.technique=normal"});
+}
+
+TEST_F(LiveChanges, ABadChangeIsAnInputErrorAndChangesNothing) {
+    const std::filesystem::path garbage = testOutputDir() / "live_changes_garbage.png";
+    std::filesystem::create_directories(testOutputDir());
+    std::ofstream(garbage) << "not a png";
+    FrameRenderer live(ctx(), allocator(), baseScene());
+    const ImageData before = live.render().display;
+    const std::vector<std::vector<std::string>> bad = {
+        {"mesh.0.material.ambient=2"},                              // the loader's range check
+        {"mesh.0.material.height_scale=0.1"},                       // forward takes no height
+        {"mesh.1.material.height=" + garbage.string()},             // decoded only at upload
+        {"mesh.0.material.color=[0.5, 0.5, 0.5]", "mesh.0.shape=cube"}, // not live; nothing applied
+        {"mesh.3.shape=cube"},                                       // a new mesh
+        {"mesh.0.material.technique=bump", "mesh.0.material.mapping=planar"}, // bump's check
+    };
+    for (const std::vector<std::string>& change : bad) {
+        try {
+            live.apply(change);
+            ADD_FAILURE() << change.back() << " was accepted";
+        } catch (const InputError& e) {
+            std::printf("[ measured ] refused %s: %s\n", change.back().c_str(), e.what());
+        }
+        EXPECT_EQ(live.render().display.bytes, before.bytes) << change.back();
+    }
+}
+
+TEST_F(LiveChanges, NoPipelineIsCreatedWhileAFrameIsBuiltOrRecorded) {
+    // The guard itself: a pipeline creation inside it is an Error naming where.
+    {
+        NoPipelineCreation guard("this test's frame");
+        GraphicsPipelineDesc desc;
+        desc.name = "missed variant";
+        EXPECT_THROW(createGraphicsPipeline(ctx(), desc), Error);
+    }
+    // FrameRenderer builds (addFrame) and records (render) under it; a frame after every kind
+    // of change creates nothing.
+    FrameRenderer live(ctx(), allocator(), baseScene());
+    for (const std::vector<std::string>& change :
+         std::vector<std::vector<std::string>>{{"material.ambient=0.2"},
+                                               {"mesh.0.material.mapping=planar"},
+                                               {"mesh.1.material.height=box"},
+                                               {"mesh.0.material.technique=facets"},
+                                               {"light.0.shadow=false"}}) {
+        live.apply(change);
+        const uint64_t before = pipelinesCreated();
+        live.render();
+        EXPECT_EQ(pipelinesCreated(), before) << change[0];
+    }
+}
+
+} // namespace
+} // namespace texel::test
