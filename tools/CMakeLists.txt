@@ -14,7 +14,7 @@ set_target_properties(texel-bench-frame PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${C
 
 # texel-view: the same frames in a GLFW window.
 add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp texel-view/swapchain.cpp
-               texel-view/orbit_camera.cpp)
+               texel-view/orbit_camera.cpp texel-view/live_script.cpp)
 target_link_libraries(texel-view PRIVATE texel_passes CLI11::CLI11 glfw)
 set_target_properties(texel-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 namespace {
 
@@ -38,6 +39,46 @@ TEST(Viewer, PresentsTheSameFrameAsTheOffscreenRenderer) {
     const texel::ImageDiff diff = texel::compareImages(a, b, 0.5 / 255.0);
     std::printf("[ measured ] window vs offscreen: %s\n", texel::describe(diff).c_str());
     EXPECT_EQ(diff.maxAbs, 0.0);
+    fs::remove_all(dir);
+}
+
+// Live changes through --script (FrameRenderer::apply): a material value before frame 1, a
+// technique before frame 2; the frame shown after them equals texel-render's frame of the scene
+// with the same --set options.
+TEST(Viewer, AScriptChangesAMaterialValueAndATechniqueLive) {
+    if (runCommand("command -v xvfb-run") != 0)
+        GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const fs::path dir =
+        fs::temp_directory_path() / ("texel_viewer_script_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string script = (dir / "changes.txt").string();
+    std::ofstream(script) << "# a value, then a technique\n"
+                             "1 mesh.0.material.color=[1.0,0.5,0.25] material.ambient=0.4\n"
+                             "2 mesh.0.material.technique=facets\n";
+    const std::string size = " quad --width 96 --height 64 ";
+    const std::string window = (dir / "window.png").string(),
+                      offscreen = (dir / "offscreen.png").string();
+    ASSERT_EQ(runCommand("xvfb-run -a -s '-screen 0 640x480x24' " TEXEL_VIEW_EXE + size +
+                         "--validate --frames 4 --script " + script + " --screenshot " + window),
+              0)
+        << "texel-view failed or the validation layer reported something";
+    ASSERT_EQ(runCommand(TEXEL_RENDER_EXE + size +
+                         "--set mesh.0.material.color=[1.0,0.5,0.25] --set material.ambient=0.4 "
+                         "--set mesh.0.material.technique=facets --validate -o " + offscreen),
+              0);
+    const texel::ImageData a = texel::loadImage(window), b = texel::loadImage(offscreen);
+    const texel::ImageDiff diff = texel::compareImages(a, b, 0.5 / 255.0);
+    std::printf("[ measured ] window after the script vs offscreen with --set: %s\n",
+                texel::describe(diff).c_str());
+    EXPECT_EQ(diff.maxAbs, 0.0);
+
+    // A refused change is an input error naming the script's line, and nothing is written.
+    std::ofstream(script) << "1 mesh.0.material.ambient=2\n";
+    const std::string refused = (dir / "refused.png").string();
+    EXPECT_EQ(runCommand("xvfb-run -a -s '-screen 0 640x480x24' " TEXEL_VIEW_EXE + size +
+                         "--frames 3 --script " + script + " --screenshot " + refused),
+              2);
+    EXPECT_FALSE(fs::exists(refused));
     fs::remove_all(dir);
 }
 

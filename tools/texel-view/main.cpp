@@ -1,5 +1,5 @@
 // texel-view: a window onto a texel scene (GLFW; lavapipe or a GPU). Drag with the left mouse
-// button to orbit, scroll to zoom, Esc to quit.
+// button to orbit, scroll to zoom, Esc to quit; T and A and --script change it live.
 #include "engine/core/error.h"
 #include "engine/core/out_of_memory.h"
 #include "engine/io/save_image.h"
@@ -15,13 +15,22 @@ int main(int argc, char** argv) {
     texel::SceneOptions scene;
     texel::ViewerOptions options;
 
+    std::string script;
     CLI::App app{
-        "texel-view: show a texel scene in a window; drag to orbit, scroll to zoom, Esc to quit"};
+        "texel-view: show a texel scene in a window; drag to orbit, scroll to zoom, Esc to quit.\n"
+        "Live changes (no restart): T gives every mesh the next technique that takes it, A raises "
+        "every material's ambient by 0.1; --script applies --set changes at given frames. Each "
+        "change prints its kind (value, pipeline, image, technique) and its cost."};
     texel::addSceneOptions(app, scene);
     app.add_option("--frames", options.frames,
                    "close after this many frames (0 = run until closed)");
     app.add_option("--screenshot", options.screenshot,
                    "write the last frame shown to this PNG (needs --frames)");
+    app.add_option("--script", script,
+                   "live changes: a file of lines 'FRAME KEY=VALUE [KEY=VALUE ...]' (--set's "
+                   "syntax, no blanks inside a value; '#' comments), each line one batch applied "
+                   "just before frame FRAME (counted from 0); a refused change is an input error")
+        ->check(texel::utf8Text());
     if (int code = texel::parseCommandLine(app, argc, argv, "texel-view"); code >= 0) return code;
     options.device = scene.device;
     options.validate = scene.validate;
@@ -33,6 +42,7 @@ int main(int argc, char** argv) {
             return texel::loadScene(scene.scene, scene.overrides());
         });
         texel::checkTechniques(options.scene);
+        if (!script.empty()) options.script = texel::loadLiveScript(script, options.frames);
         // FrameRenderer names its own stages (uploading, pipelines); the rest is this one.
         return texel::duringStage("showing the scene in the window",
                                   [&] { return texel::runViewer(options); });

@@ -1,9 +1,11 @@
 #include "tools/texel-view/viewer.h"
 
+#include "engine/core/error.h"
 #include "engine/io/save_image.h"
 #include "engine/render/upload.h"
 #include "engine/vk/check.h"
 #include "passes/frame/frame_renderer.h"
+#include "passes/technique.h"
 #include "tools/texel-view/orbit_camera.h"
 #include "tools/texel-view/swapchain.h"
 
@@ -22,6 +24,7 @@ struct Input {
     OrbitCamera orbit;
     bool dragging = false;
     double lastX = 0, lastY = 0;
+    std::vector<int> keys; // live-change keys pressed since the last frame (T, A)
 };
 
 void installCallbacks(GLFWwindow* window, Input* input) {
@@ -40,7 +43,10 @@ void installCallbacks(GLFWwindow* window, Input* input) {
         static_cast<Input*>(glfwGetWindowUserPointer(w))->orbit.zoom(dy);
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
-        if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
+        if (action != GLFW_PRESS) return;
+        if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
+        if (key == GLFW_KEY_T || key == GLFW_KEY_A)
+            static_cast<Input*>(glfwGetWindowUserPointer(w))->keys.push_back(key);
     });
 }
 
@@ -105,6 +111,45 @@ struct FrameSync {
     }
 };
 
+void printChange(const std::string& what, const ChangeResult& r) {
+    std::printf("texel-view: %s: %s change, %llu pipelines created, %u upload graphs, %.2f ms\n",
+                what.c_str(), changeKindName(r.plan.kind),
+                (unsigned long long)r.pipelinesCreated, r.uploadGraphs, r.milliseconds);
+    std::fflush(stdout);
+}
+
+// The live-change keys: T gives every mesh the next technique (in texel-render --list's order)
+// that accepts all of them; A raises every material's ambient by 0.1 (back to 0 past 1).
+// A refused change prints its one line and changes nothing.
+void applyKey(FrameRenderer& renderer, int key) {
+    const Scene& scene = renderer.gpuScene().scene();
+    if (scene.meshes.empty()) return;
+    const Material& first = scene.meshes[0].material;
+    if (key == GLFW_KEY_A) {
+        const float ambient = first.ambient + 0.1f > 1.0001f ? 0.0f : first.ambient + 0.1f;
+        const std::string change = "material.ambient=" + std::to_string(ambient);
+        try {
+            printChange("A: " + change, renderer.apply({change}));
+        } catch (const InputError& e) {
+            std::fprintf(stderr, "texel-view: A: %s\n", printable(e.what()).c_str());
+        }
+        return;
+    }
+    const std::vector<TechniqueInfo>& list = techniques();
+    size_t at = 0;
+    while (at < list.size() && list[at].name != first.technique)
+        ++at;
+    for (size_t step = 1; step < list.size(); ++step) {
+        const std::string change = "material.technique=" + list[(at + step) % list.size()].name;
+        try {
+            printChange("T: " + change, renderer.apply({change}));
+            return;
+        } catch (const InputError& e) {
+            std::fprintf(stderr, "texel-view: T: %s\n", printable(e.what()).c_str());
+        }
+    }
+}
+
 ImageData swapRedBlue(ImageData img) {
     uint8_t* p = img.data<uint8_t>();
     for (size_t i = 0; i < size_t(img.width) * img.height; ++i)
@@ -135,6 +180,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
 
         auto start = std::chrono::steady_clock::now();
         uint32_t frame = 0, framesThisSecond = 0;
+        size_t nextStep = 0; // options.script[nextStep] is the next batch to apply
         bool resized = false;
         while (!glfwWindowShouldClose(window.window) &&
                (options.frames == 0 || frame < options.frames)) {
@@ -161,6 +207,27 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             }
             TEXEL_VK(acquire);
             TEXEL_VK(vkResetFences(ctx.device(), 1, &sync.fence));
+
+            // Live changes, with no frame in flight: the script's for this frame, then keys.
+            bool cameraChanged = false;
+            for (; nextStep < options.script.size() && options.script[nextStep].frame <= frame;
+                 ++nextStep) {
+                const ScriptStep& step = options.script[nextStep];
+                ChangeResult r;
+                try {
+                    r = renderer.apply(step.changes);
+                } catch (const InputError& e) {
+                    throw InputError(step.where + ": " + e.what());
+                }
+                std::string what = "frame " + std::to_string(frame);
+                for (const std::string& c : step.changes)
+                    what += " " + c;
+                printChange(what, r);
+                cameraChanged = cameraChanged || r.plan.camera;
+            }
+            for (int key : std::exchange(input.keys, {}))
+                applyKey(renderer, key);
+            if (cameraChanged) input.orbit = OrbitCamera(renderer.camera());
 
             const bool last = options.frames && frame + 1 == options.frames;
             renderer.setCamera(input.orbit.camera());

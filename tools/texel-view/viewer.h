@@ -2,6 +2,7 @@
 // texel-view's window loop: each frame is one render graph (technique, tonemap into the
 // acquired swapchain image, exported for presentation), one submit, one present.
 #include "engine/scene/scene.h"
+#include "tools/texel-view/live_script.h"
 
 #include <string>
 
@@ -13,6 +14,7 @@ struct ViewerOptions {
     std::string device;
     uint32_t frames = 0;    // stop after this many frames (0 = until closed)
     std::string screenshot; // write the last frame here (PNG) before exiting
+    std::vector<ScriptStep> script; // --script: live changes before given frames
 };
 
 // Returns the exit code (1 when --validate saw validation messages).
