@@ -1,0 +1,90 @@
+// The scene a live change gives (changedScene on a checked scene, FrameRenderer::apply's first
+// step) is the scene a fresh load with the same --set options gives, for every built-in scene;
+// planSceneChange classifies each key by its cost and refuses what cannot change live.
+#include "engine/core/error.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/scene_loader.h"
+#include "engine/scene/scene_write.h"
+#include "passes/frame/scene_change.h"
+#include "passes/technique.h"
+
+#include <gtest/gtest.h>
+
+namespace texel {
+namespace {
+
+Scene checkedScene(const std::string& name, const std::vector<std::string>& overrides = {}) {
+    Scene s = loadScene(name, overrides);
+    checkTechniques(s);
+    return s;
+}
+
+Scene changed(const Scene& scene, const std::vector<std::string>& overrides) {
+    Scene s = changedScene(scene, overrides);
+    checkTechniques(s);
+    return s;
+}
+
+TEST(SceneChange, WritingACheckedSceneBackLosesNothing) {
+    for (const std::string& name : builtinSceneNames()) {
+        const Scene scene = checkedScene(name);
+        EXPECT_EQ(sceneToToml(changed(scene, {})), sceneToToml(scene)) << name;
+    }
+}
+
+TEST(SceneChange, AChangeGivesTheSceneAFreshLoadWithTheSameSetGives) {
+    const std::vector<std::vector<std::string>> changes = {
+        {"camera.fov=30"},
+        {"material.ambient=0.5", "light.0.intensity=2"},
+        {"technique=facets"}, // reaches every mesh that took the scene's technique
+        {"mesh.0.material.technique=forward"},
+        {"light.1.type=point", "light.1.position=[0,3,0]"}, // appends a light
+        {"output.exposure=2", "output.background=[1,0,0]"},
+    };
+    int compared = 0;
+    for (const std::string& name : {std::string("default"), std::string("compose"),
+                                    std::string("normal")})
+        for (const std::vector<std::string>& change : changes) {
+            const Scene scene = checkedScene(name);
+            Scene fresh;
+            try {
+                fresh = checkedScene(name, change);
+            } catch (const InputError&) { // e.g. a technique that refuses one of the meshes
+                EXPECT_THROW(changed(scene, change), InputError) << name << " " << change[0];
+                continue;
+            }
+            EXPECT_EQ(sceneToToml(changed(scene, change)), sceneToToml(fresh))
+                << name << " " << change[0];
+            ++compared;
+        }
+    EXPECT_GE(compared, 15); // most changes apply to every one of the scenes
+}
+
+TEST(SceneChange, KeysAreClassifiedByTheirCost) {
+    const Scene scene = checkedScene("compose");
+    auto kind = [&](const std::vector<std::string>& change) {
+        return planSceneChange(scene, changed(scene, change)).kind;
+    };
+    EXPECT_EQ(kind({}), ChangeKind::None);
+    EXPECT_EQ(kind({"camera.fov=30"}), ChangeKind::Value);
+    EXPECT_EQ(kind({"light.0.intensity=2"}), ChangeKind::Value);
+    EXPECT_EQ(kind({"output.exposure=2"}), ChangeKind::Value);
+    EXPECT_EQ(kind({"mesh.0.material.color=[1,0,0]"}), ChangeKind::Value);
+    EXPECT_EQ(kind({"mesh.0.translate=[0,1,0]"}), ChangeKind::Value);
+    EXPECT_EQ(kind({"mesh.0.material.mapping=planar"}), ChangeKind::Pipeline);
+    EXPECT_EQ(kind({"mesh.0.material.texture=baked:checker"}), ChangeKind::Image);
+    EXPECT_EQ(kind({"mesh.0.material.technique=facets"}), ChangeKind::Technique);
+    const SceneChangePlan plan =
+        planSceneChange(scene, changed(scene, {"mesh.1.material.color=[1,0,0]"}));
+    EXPECT_EQ(plan.meshes, std::vector<uint32_t>{1});
+    EXPECT_FALSE(plan.camera || plan.lights || plan.output || plan.transforms);
+}
+
+TEST(SceneChange, WhatNeedsANewRendererIsRefused) {
+    const Scene scene = checkedScene("compose");
+    EXPECT_THROW(planSceneChange(scene, changed(scene, {"mesh.0.shape=torus"})), InputError);
+    EXPECT_THROW(planSceneChange(scene, changed(scene, {"mesh.4.shape=cube"})), InputError);
+}
+
+} // namespace
+} // namespace texel
