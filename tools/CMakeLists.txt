@@ -43,3 +43,7 @@ set_target_properties(texel-bench-displacement PROPERTIES RUNTIME_OUTPUT_DIRECTO
 add_executable(texel-bench-parallax bench/parallax_bench.cpp)
 target_link_libraries(texel-bench-parallax PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-parallax PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+# Live changes (FrameRenderer::apply) against a frame of the same scene (BENCHMARKS.md).
+add_executable(texel-bench-live bench/live_bench.cpp)
+target_link_libraries(texel-bench-live PRIVATE texel_passes benchmark::benchmark)
+set_target_properties(texel-bench-live PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

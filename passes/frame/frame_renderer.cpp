@@ -67,6 +67,9 @@ FrameRenderer::~FrameRenderer() = default;
 std::vector<std::string> FrameRenderer::assignTechniques() {
     std::vector<TechniqueDraws> previous = std::move(techniques_);
     techniques_.clear();
+    for (TechniqueDraws& t : idle_)
+        previous.push_back(std::move(t));
+    idle_.clear();
     std::vector<std::string> created;
     const std::vector<GpuDraw>& draws = gpuScene_->draws();
     for (uint32_t i = 0; i < draws.size(); ++i) {
@@ -88,7 +91,9 @@ std::vector<std::string> FrameRenderer::assignTechniques() {
         }
         it->draws.push_back(i);
     }
-    // Instances no mesh uses any more are destroyed with `previous` (no frame is in flight).
+    // Instances no mesh uses any more wait, with their pipelines, for a mesh to come back.
+    for (TechniqueDraws& t : previous)
+        if (t.technique) idle_.push_back({t.name, std::move(t.technique), {}});
     std::stable_partition(techniques_.begin(), techniques_.end(),
                           [](const TechniqueDraws& t) { return !t.technique->blended(); });
     casters_ = {};

@@ -124,6 +124,7 @@ class FrameRenderer {
         std::vector<uint32_t> draws;
     };
     std::vector<TechniqueDraws> techniques_;
+    std::vector<TechniqueDraws> idle_; // instances a live change left without draws
     std::unique_ptr<DecalRenderer> decals_; // drawn after the opaque techniques
     ShadowPass shadows_;
     ShadowPlan shadowPlan_;

@@ -154,6 +154,10 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
         "world-space normal as a colour; hit: (s - s0, z, 1), the found texture-coordinate "
         "offset and height (object units) for tests; albedo: the base texture at the hit, unlit; "
         "shadow: the self-shadow visibility of light 0 in red"));
+    // The numbers keyOf() makes specialization constants: a live change creates a pipeline.
+    for (ParamDecl& d : params)
+        if (d.type != ParamType::Image && d.name != "height_scale" && d.name != "height_bias")
+            d = specialized(std::move(d));
     return params;
 }
 

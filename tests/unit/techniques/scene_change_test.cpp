@@ -74,6 +74,16 @@ TEST(SceneChange, KeysAreClassifiedByTheirCost) {
     EXPECT_EQ(kind({"mesh.0.material.mapping=planar"}), ChangeKind::Pipeline);
     EXPECT_EQ(kind({"mesh.0.material.texture=baked:checker"}), ChangeKind::Image);
     EXPECT_EQ(kind({"mesh.0.material.technique=facets"}), ChangeKind::Technique);
+    // Technique parameters by their declaration (ParamDecl::change): steep's step count is a
+    // specialization constant, its height scale a push constant, its height field an image.
+    const Scene parallax = checkedScene("parallax-compare");
+    ASSERT_EQ(parallax.meshes[2].material.technique, "steep");
+    auto parallaxKind = [&](const std::string& change) {
+        return planSceneChange(parallax, changed(parallax, {change})).kind;
+    };
+    EXPECT_EQ(parallaxKind("mesh.2.material.parallax_steps=12"), ChangeKind::Pipeline);
+    EXPECT_EQ(parallaxKind("mesh.2.material.height_scale=0.05"), ChangeKind::Value);
+    EXPECT_EQ(parallaxKind("mesh.2.material.height=dome"), ChangeKind::Image);
     const SceneChangePlan plan =
         planSceneChange(scene, changed(scene, {"mesh.1.material.color=[1,0,0]"}));
     EXPECT_EQ(plan.meshes, std::vector<uint32_t>{1});
