@@ -159,7 +159,9 @@ ChangeResult FrameRenderer::apply(const std::vector<std::string>& changes) {
 
     result.pipelinesCreated = pipelinesCreated() - pipelinesBefore;
     result.uploadGraphs = gpuScene_->uploadGraphsRun() - uploadsBefore;
-    // A value a derived image follows (a derived normal map's height_scale) costs a derivation.
+    // The class is what the change cost: a value a derived image follows (a derived normal
+    // map's height_scale) costs a derivation, shadows switched on or off every lit pipeline.
+    if (result.pipelinesCreated) result.plan.kind = std::max(result.plan.kind, ChangeKind::Pipeline);
     if (result.uploadGraphs) result.plan.kind = std::max(result.plan.kind, ChangeKind::Image);
     result.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)

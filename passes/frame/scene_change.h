@@ -31,7 +31,9 @@ struct SceneChangePlan {
     std::vector<uint32_t> meshes;
     std::vector<uint32_t> techniqueMoves; // of those, whose technique changed
     bool transforms = false;              // a mesh moved: world bounds, shadow fit, decals
-    ChangeKind kind = ChangeKind::None;   // the costliest class in the batch
+    // The costliest class in the batch, by the declarations; FrameRenderer::apply raises it to
+    // what the change cost (pipelines created, images derived).
+    ChangeKind kind = ChangeKind::None;
     std::vector<std::string> keys;        // what changed, dotted ("mesh.0.material.color")
 };
 

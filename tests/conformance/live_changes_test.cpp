@@ -106,6 +106,19 @@ TEST_F(LiveChanges, ValuesAreFreeAndMatchAFreshRenderer) {
     EXPECT_EQ(r.uploadGraphs, 0u);
 }
 
+TEST_F(LiveChanges, LightsRePlanTheShadowMaps) {
+    // The fit and the map's size follow the light; a second light is appended.
+    const ChangeResult moved = expectSameAsFresh(
+        ctx(), allocator(),
+        {"light.0.direction=[-0.2,-1.0,-0.5]", "light.0.shadow_map_size=128",
+         "light.1.type=point", "light.1.position=[1.0,2.0,1.0]", "light.1.intensity=0.5"});
+    EXPECT_EQ(moved.plan.kind, ChangeKind::Value);
+    // Shadows off: every lit pipeline loses lighting.glsl's PCF loop (FrameVariant::shadows).
+    const ChangeResult off = expectSameAsFresh(ctx(), allocator(), {"light.0.shadow=false"});
+    EXPECT_GE(off.pipelinesCreated, 1u);
+    EXPECT_EQ(off.plan.kind, ChangeKind::Pipeline);
+}
+
 TEST_F(LiveChanges, ASpecializationConstantCreatesItsPipelineDuringTheChange) {
     const ChangeResult r = expectSameAsFresh(ctx(), allocator(), {"mesh.0.material.filter=nearest"});
     EXPECT_EQ(r.plan.kind, ChangeKind::Pipeline);

@@ -59,7 +59,6 @@ int run(int rounds) {
         const auto& [mapping, filter] = combos.at(size_t(i) % combos.size());
         timedChange(*r, "pipeline: mapping + filter, new",
                     {"mesh.1.material.mapping=" + mapping, "mesh.1.material.filter=" + filter});
-        samples()["frame after a pipeline change"].push_back(bench::timedFrame(*r));
         timedChange(*r, "pipeline: back to uv + trilinear, cached",
                     {"mesh.1.material.mapping=uv", "mesh.1.material.filter=trilinear"});
         timedChange(*r, "texture: baked image", {"mesh.2.material.texture=baked:stripes"});
@@ -69,23 +68,21 @@ int run(int rounds) {
     }
     const double frame = median("frame");
     std::printf("\nMedians of %d rounds, default scene 1280x720, light 0 shadowed\n\n", rounds);
-    std::printf("frame: %.2f GPU ms; after a value change %.2f (%.3fx); after a pipeline "
-                "change %.2f (%.3fx)\n\n",
+    std::printf("frame: %.2f GPU ms; the frame right after a value change %.2f (%.3fx)\n\n",
                 frame, median("frame after a value change"),
-                median("frame after a value change") / frame,
-                median("frame after a pipeline change"),
-                median("frame after a pipeline change") / frame);
+                median("frame after a value change") / frame);
     std::printf("| change (apply, wall) | median ms | / frame GPU ms | pipelines | upload graphs "
-                "| first round ms |\n|---|---|---|---|---|---|\n");
+                "| first round: ms, pipelines, upload graphs |\n|---|---|---|---|---|---|\n");
     for (const char* key :
          {"value: material colour", "value: camera fov", "value: light intensity (shadow re-plan)",
           "value: exposure", "pipeline: mapping + filter, new",
           "pipeline: back to uv + trilinear, cached", "texture: baked image",
           "texture: back to the function", "technique: to facets", "technique: back to forward"}) {
         const std::string k(key);
-        std::printf("| %s | %.3f | %.4fx | %.0f | %.0f | %.2f |\n", key, median(k),
+        std::printf("| %s | %.3f | %.4fx | %.0f | %.0f | %.2f, %.0f, %.0f |\n", key, median(k),
                     median(k) / frame, median(k + " pipelines"), median(k + " uploads"),
-                    samples()[k].front());
+                    samples()[k].front(), samples()[k + " pipelines"].front(),
+                    samples()[k + " uploads"].front());
     }
     return 0;
 }
