@@ -136,7 +136,9 @@ ChangeResult FrameRenderer::apply(const std::vector<std::string>& changes) {
     std::vector<std::string> created;
     if (!plan.techniqueMoves.empty()) created = assignTechniques();
     const FrameVariant variant = variant_;
-    if (plan.lights || plan.transforms || !plan.techniqueMoves.empty()) planShadowMaps();
+    // The plan fits the maps to the lights and the scene's bounds; which draws cast is
+    // casters_, made again by assignTechniques.
+    if (plan.shadows || plan.transforms) planShadowMaps();
     if (variant_ != variant) {
         // Shadows on or off: lighting.glsl's TEXEL_SHADOWS in every lit pipeline.
         for (const TechniqueDraws& t : techniques_)

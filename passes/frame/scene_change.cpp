@@ -32,6 +32,12 @@ ChangeKind paramKind(const std::string& technique, const std::string& key) {
     return sharedMaterialKey(key);
 }
 
+toml::table lightTable(const Light& l) {
+    Scene one;
+    one.lights = {l};
+    return *sceneToToml(one)["light"][0].as_table();
+}
+
 bool sameCamera(const Camera& a, const Camera& b) {
     return a.position == b.position && a.target == b.target && a.up == b.up && a.fov == b.fov &&
            a.near == b.near && a.far == b.far;
@@ -70,6 +76,13 @@ SceneChangePlan planSceneChange(const Scene& before, const Scene& after) {
     if (a["light"] != b["light"]) {
         plan.lights = true;
         note(ChangeKind::Value, "light");
+        plan.shadows = before.lights.size() != after.lights.size();
+        for (size_t i = 0; i < before.lights.size() && !plan.shadows; ++i) {
+            Light l = after.lights[i];
+            l.color = before.lights[i].color;
+            l.intensity = before.lights[i].intensity;
+            plan.shadows = lightTable(l) != lightTable(before.lights[i]);
+        }
     }
     if (a["output"] != b["output"]) {
         plan.output = true;

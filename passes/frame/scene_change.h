@@ -24,7 +24,9 @@ const char* changeKindName(ChangeKind kind);
 
 struct SceneChangePlan {
     bool camera = false;
-    bool lights = false; // any light value: the shadow plan is made again
+    bool lights = false;  // any light value (the frame uniforms)
+    bool shadows = false; // a light's type, direction, position, shadow settings or count: the
+                          // shadow plan is made again (colour and intensity leave it)
     bool output = false; // exposure, background, size
     // Meshes whose instance changed (transform or material), ascending: GpuScene::updateMeshes
     // and, for their material, the technique's prepare().

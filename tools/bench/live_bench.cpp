@@ -4,8 +4,9 @@
 // The default scene at 1280x720 with light 0 casting a shadow. Each round renders a frame (GPU
 // ms, the sum of its timestamps: on lavapipe only a command buffer's total is right) and makes
 // every kind of change once, timing apply() by the wall clock:
-//   value        mesh 1's colour (draw constants), the camera's fov, light 0's intensity
-//                (shadow re-plan), the exposure; then the next frame's GPU time
+//   value        mesh 1's colour (draw constants), the camera's fov, light 0's intensity, its
+//                direction (the shadow map re-fitted), the exposure; then the next frame's GPU
+//                time
 //   pipeline     mesh 1's mapping and filter set to a combination no draw used before: the
 //                forward pipeline is created during the change (per pipeline created)
 //   cached       the same kind of change back to a combination prepared earlier: no pipeline
@@ -53,8 +54,11 @@ int run(int rounds) {
                     {std::string("mesh.1.material.color=") + (odd ? "[1,1,1]" : "[1,0.6,0.3]")});
         samples()["frame after a value change"].push_back(bench::timedFrame(*r));
         timedChange(*r, "value: camera fov", {std::string("camera.fov=") + (odd ? "45" : "40")});
-        timedChange(*r, "value: light intensity (shadow re-plan)",
+        timedChange(*r, "value: light intensity",
                     {std::string("light.0.intensity=") + (odd ? "1" : "0.8")});
+        timedChange(*r, "value: light direction (shadow re-plan)",
+                    {std::string("light.0.direction=") +
+                     (odd ? "[-0.4,-1.0,-0.6]" : "[-0.3,-1.0,-0.6]")});
         timedChange(*r, "value: exposure", {std::string("output.exposure=") + (odd ? "1" : "1.2")});
         const auto& [mapping, filter] = combos.at(size_t(i) % combos.size());
         timedChange(*r, "pipeline: mapping + filter, new",
@@ -74,7 +78,8 @@ int run(int rounds) {
     std::printf("| change (apply, wall) | median ms | / frame GPU ms | pipelines | upload graphs "
                 "| first round: ms, pipelines, upload graphs |\n|---|---|---|---|---|---|\n");
     for (const char* key :
-         {"value: material colour", "value: camera fov", "value: light intensity (shadow re-plan)",
+         {"value: material colour", "value: camera fov", "value: light intensity",
+          "value: light direction (shadow re-plan)",
           "value: exposure", "pipeline: mapping + filter, new",
           "pipeline: back to uv + trilinear, cached", "texture: baked image",
           "texture: back to the function", "technique: to facets", "technique: back to forward"}) {

@@ -88,6 +88,10 @@ TEST(SceneChange, KeysAreClassifiedByTheirCost) {
         planSceneChange(scene, changed(scene, {"mesh.1.material.color=[1,0,0]"}));
     EXPECT_EQ(plan.meshes, std::vector<uint32_t>{1});
     EXPECT_FALSE(plan.camera || plan.lights || plan.output || plan.transforms);
+    // Colour and intensity leave the shadow plan; a direction or a shadow setting does not.
+    EXPECT_FALSE(planSceneChange(scene, changed(scene, {"light.0.intensity=2"})).shadows);
+    EXPECT_TRUE(planSceneChange(scene, changed(scene, {"light.0.direction=[0,-1,0.1]"})).shadows);
+    EXPECT_TRUE(planSceneChange(scene, changed(scene, {"light.0.shadow_pcf=5"})).shadows);
 }
 
 TEST(SceneChange, WhatNeedsANewRendererIsRefused) {
