@@ -154,8 +154,13 @@ ChangeResult FrameRenderer::apply(const std::vector<std::string>& changes) {
             if (!subset.empty()) t.technique->prepare(*gpuScene_, subset, variant_);
         }
     }
-    // Decals are placed on their meshes when made, and specialized by the frame variant.
-    if (decals_ && (plan.transforms || variant_ != variant))
+    // Decals are placed on their meshes, with their shading constants, when made, and
+    // specialized by the frame variant.
+    bool targetChanged = plan.transforms;
+    for (const Decal& d : gpuScene_->scene().decals)
+        targetChanged = targetChanged ||
+                        std::binary_search(plan.meshes.begin(), plan.meshes.end(), d.mesh);
+    if (decals_ && (targetChanged || variant_ != variant))
         decals_ = std::make_unique<DecalRenderer>(ctx_, allocator_, samplers_, *gpuScene_,
                                                   variant_, options_.decals);
 

@@ -158,6 +158,28 @@ TEST_F(LiveChanges, ATechniqueChangeMovesOnlyThatMesh) {
     expectSameAsFresh(ctx(), allocator(), {"mesh.0.material.technique=normal"});
 }
 
+TEST_F(LiveChanges, DecalsFollowTheirMesh) {
+    // detail-methods: detail polygons and a projected decal on mesh 1; its shading and its
+    // place reach them as in a fresh renderer.
+    const std::vector<std::string> small = {"output.width=96", "output.height=64"};
+    for (const std::vector<std::string>& change :
+         std::vector<std::vector<std::string>>{{"mesh.1.material.specular=0.6"},
+                                               {"mesh.1.translate=[-1.2,0.75,0.0]"}}) {
+        FrameRenderer live(ctx(), allocator(), loadScene("detail-methods", small));
+        const ImageData before = live.render().display;
+        const ChangeResult r = live.apply(change);
+        const ImageData after = live.render().display;
+        std::vector<std::string> all = small;
+        all.insert(all.end(), change.begin(), change.end());
+        FrameRenderer fresh(ctx(), allocator(), loadScene("detail-methods", all));
+        EXPECT_EQ(after.bytes, fresh.render().display.bytes) << change[0];
+        EXPECT_NE(after.bytes, before.bytes) << change[0];
+        std::printf("[ measured ] detail-methods %s: kind %s, %llu pipelines, %.2f ms\n",
+                    change[0].c_str(), changeKindName(r.plan.kind),
+                    (unsigned long long)r.pipelinesCreated, r.milliseconds);
+    }
+}
+
 TEST_F(LiveChanges, ABadChangeIsAnInputErrorAndChangesNothing) {
     const std::filesystem::path garbage = testOutputDir() / "live_changes_garbage.png";
     std::filesystem::create_directories(testOutputDir());
