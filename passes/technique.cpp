@@ -43,7 +43,7 @@ const std::vector<TechniqueInfo>& techniques() {
          "Blinn bump mapping: the base texture at the mesh uv, lit (with shadows) by the "
          "lecture's perturbed normal N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N) of a built-in "
          "height field",
-         bumpParams(), make<BumpTechnique>, checkBumpMesh},
+         bumpParams(), make<BumpTechnique>},
         {"pattern",
          "texture mapping of a decal pattern (solid, dome, box or an image) tiled over the mesh uv, "
          "Blinn-Phong lit with shadows: the detail-methods scene's texture-mapped surface",
@@ -52,12 +52,12 @@ const std::vector<TechniqueInfo>& techniques() {
          "tangent-space normal mapping: the base texture at the mesh uv, lit (with shadows) by a "
          "normal map's normal in the surface's T, B, N frame (OpenGL or DirectX green), the map "
          "an image file or derived from a height field by a compute pass",
-         normalParams(), make<NormalTechnique>},
+         normalParams(), make<NormalTechnique>, checkNormalMesh},
         {"displacement",
          "the built-in plane, sphere or torus moved along its normal by a built-in height field "
          "(P~ = P + F N), by tessellation with screen-space edge levels or a dense vertex grid; "
          "lit with the displaced surface's normal, casting displaced shadows",
-         displacementParams(), make<DisplacementTechnique>},
+         displacementParams(), make<DisplacementTechnique>, checkDisplacementMesh},
         parallaxInfo("parallax",
                      "parallax mapping (Kaneko 2001): the base texture and bump's normal at the "
                      "uv offset by one height lookup along the view, F(s0) V.xy / V.z",

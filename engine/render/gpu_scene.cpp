@@ -116,6 +116,14 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
     const float zeros[4] = {0, 0, 0, 0};
     uploader.uploadBuffer(graph, noSat_->table, zeros, 16, Access::StorageBufferReadGraphics);
     uploader.uploadBuffer(graph, noSat_->mean, zeros, 16, Access::StorageBufferReadGraphics);
+    // The material module's 3D texture binding holds this until solid textures exist.
+    {
+        ImageDesc desc;
+        desc.kind = ImageKind::Image3D;
+        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        solidPlaceholder_ = std::make_unique<Image>(allocator, desc, "solid texture placeholder");
+        uploader.uploadImage(graph, *solidPlaceholder_, makeBuiltinTexture("white", 1));
+    }
 
     std::map<std::string, ImageHandle> uploaded; // this graph's handle of each texture
     std::map<const Image*, ImageHandle> uploadedParams; // ... and of each parameter image
@@ -221,8 +229,10 @@ SceneResources GpuScene::import(RenderGraph& graph) const {
                                               ImageState::after(Access::SampledFragment));
     };
     SceneResources out;
+    const ImageHandle solid = image(*solidPlaceholder_);
     for (const GpuDraw& d : draws_) {
         DrawResources r;
+        r.solid = solid;
         r.vertices = buffer(d.mesh->vertices, Access::VertexBuffer);
         r.indices = buffer(d.mesh->indices, Access::IndexBuffer);
         r.mapping = buffer(*d.mapping, Access::UniformGraphics);

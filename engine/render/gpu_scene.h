@@ -90,6 +90,9 @@ struct DrawResources {
     ImageHandle texture;
     std::map<std::string, ImageHandle> images; // GpuDraw::images, by parameter name
     BufferHandle patches;                      // GpuMesh::patches; invalid for other meshes
+    // The material module's sampler3D (binding 5): GpuScene's 1x1x1 placeholder until solid
+    // textures exist (passes/material/surface_material.h).
+    ImageHandle solid;
 };
 struct SceneResources {
     std::vector<DrawResources> draws; // parallel to GpuScene::draws()
@@ -123,6 +126,7 @@ class GpuScene {
     std::map<std::string, std::unique_ptr<Image>> paramImages_; // by kind and path
     std::map<std::string, std::unique_ptr<GpuSat>> sats_;    // by texture, for filter = sat
     std::unique_ptr<GpuSat> noSat_;                          // bound where no SAT is read
+    std::unique_ptr<Image> solidPlaceholder_; // 1x1x1 3D, white: DrawResources::solid
     std::vector<GpuDraw> draws_;
     // By DerivedImage::key.
     std::map<std::string, std::unique_ptr<Image>> derivedImages_;

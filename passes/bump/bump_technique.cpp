@@ -25,49 +25,29 @@ std::vector<ParamDecl> bumpParams() {
     return params;
 }
 
-void checkBumpMesh(const MeshInstance& mesh) {
-    const Material& m = mesh.material;
-    if (m.mapping != Mapping::UV)
-        throw InputError("technique 'bump' draws with the mesh's uv: material.mapping must be "
-                         "'uv'");
-    if (m.filter != "trilinear")
-        throw InputError("technique 'bump' samples its base texture trilinearly: "
-                         "material.filter must be 'trilinear', got '" +
-                         m.filter + "'");
-}
-
 BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)
-    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})) {}
+    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), materialSamplers_(ctx, samplers) {}
 
-int BumpTechnique::variantOf(const MeshInstance& mesh, const FrameVariant& variant) {
+BumpTechnique::Key BumpTechnique::keyOf(const MeshInstance& mesh, const FrameVariant& variant) {
     const Material& m = mesh.material;
-    const int surface = int(parametricSurfaceOf(mesh, true));
-    const int height = heightFieldKind(m);
-    const int albedo = int(functionTextureOf(m.texture));
-    const int view = m.params.choiceIndex("bump_view", kViews);
-    return (((surface * 8 + height) * 16 + albedo) * 2 + view) * 2 + variant.shadows;
+    return {int(parametricSurfaceOf(mesh, true)), heightFieldKind(m),
+            m.params.choiceIndex("bump_view", kViews), MaterialKey::of(m), variant.shadows};
 }
 
-Pipeline BumpTechnique::createPipeline(const MeshInstance& mesh,
-                                       const FrameVariant& variant) const {
-    const Material& m = mesh.material;
-    const int surface = int(parametricSurfaceOf(mesh, true));
-    const int height = heightFieldKind(m);
-    const int albedo = int(functionTextureOf(m.texture));
-    const int view = m.params.choiceIndex("bump_view", kViews);
+Pipeline BumpTechnique::createPipeline(const Key& key, const std::string& heightName) const {
+    std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
+    bindings.push_back({6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    bindings.push_back({7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
     GraphicsPipelineDesc desc = surfacePipelineDesc(
-        "bump " + heightFieldName(m) + " " + kViews[view],
+        "bump " + heightName + " " + kViews[key.view] + " " + key.material.name(),
         {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_bump_bump_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-        {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}},
-        sizeof(BumpConstants), variant);
-    desc.specialization.set(0, int32_t(surface));
-    desc.specialization.set(1, int32_t(height));
-    desc.specialization.set(2, int32_t(albedo));
-    desc.specialization.set(3, int32_t(view));
+        bindings, sizeof(BumpConstants), FrameVariant{.shadows = key.shadows});
+    desc.specialization.set(0, int32_t(key.surface));
+    desc.specialization.set(1, int32_t(key.height));
+    desc.specialization.set(3, int32_t(key.view));
     desc.specialization.set(4, int32_t((kTeapotSegments + 1) * (kTeapotSegments + 1)));
+    key.material.specialize(desc.specialization);
     return createGraphicsPipeline(ctx_, desc);
 }
 
@@ -80,8 +60,15 @@ void BumpTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> dra
                 throw InputError("technique 'bump' needs the mesh's uv (Pu, Pv): this OBJ has "
                                  "no texture coordinates");
             const MeshInstance& mesh = *scene.draws()[i].instance;
-            pipelines_.prepare(variantOf(mesh, variant),
-                               [&] { return createPipeline(mesh, variant); });
+            const TechniqueParams& p = mesh.material.params;
+            const Key key = keyOf(mesh, variant);
+            Resolved r;
+            r.pipeline = &pipelines_.prepare(
+                key, [&] { return createPipeline(key, heightFieldName(mesh.material)); });
+            r.baseSampler = materialSamplers_.of(mesh.material);
+            r.height = glm::vec4(float(p.number("height_scale")), float(p.number("height_bias")),
+                                 0, 0);
+            resolved_.set(i, r);
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
         }
@@ -92,21 +79,19 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
                            std::span<const uint32_t> draws) const {
     std::vector<SurfaceDraw> list;
     for (uint32_t i : draws) {
-        const GpuDraw& draw = scene.draws()[i];
+        const Resolved& s = resolved_.at(i, "bump");
         const DrawResources& r = frame.scene.draws[i];
-        const TechniqueParams& p = draw.instance->material.params;
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
-        d.pipeline = &pipelines_.at(variantOf(*draw.instance, frame.variant), "bump");
-        d.setConstants(
-            BumpConstants{draw.constants, glm::vec4(float(p.number("height_scale")),
-                                                    float(p.number("height_bias")), 0, 0)});
-        // A function height field reads no image: the base texture stands in. Binding 3: the
+        d.pipeline = s.pipeline;
+        d.setConstants(BumpConstants{scene.draws()[i].constants, s.height});
+        // A function height field reads no image: the base texture stands in. Binding 7: the
         // teapot's patches; for other meshes (which read none) the SAT placeholder, a zero
-        // storage buffer (bump filters trilinearly: no real SAT).
-        d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
-                      SurfaceBinding::sampled(2, imageOrTexture(r, "height"), sampler_),
-                      SurfaceBinding::storage(3, r.patches.valid() ? r.patches : r.satTable)};
+        // storage buffer.
+        d.bindings = materialBindings(r, s.baseSampler, sampler_);
+        d.bindings.push_back(SurfaceBinding::sampled(6, imageOrTexture(r, "height"), sampler_));
+        d.bindings.push_back(
+            SurfaceBinding::storage(7, r.patches.valid() ? r.patches : r.satTable));
     }
     addSurfacePass(graph, frame, scene, "bump", std::move(list));
 }

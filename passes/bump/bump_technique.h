@@ -4,9 +4,13 @@
 // N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N), while the geometry (silhouette, shadow, depth)
 // stays the mesh's. Height fields are built-in functions with exact derivatives
 // (shaders/common/height_fields.glsl); Pu, Pv are exact for the built-in plane, sphere and torus
-// and come from the mesh's tangent frame otherwise (shaders/bump/bump.frag.glsl).
+// and come from the mesh's tangent frame otherwise (shaders/bump/bump.frag.glsl). The base
+// colour is the material module's (passes/material): any mapping and filter, since only the
+// tangent frame needs the mesh's uv.
 #include "engine/render/pipeline.h"
 #include "passes/frame/pipeline_variants.h"
+#include "passes/frame/resolved_draws.h"
+#include "passes/material/surface_material.h"
 #include "passes/technique.h"
 
 #include <map>
@@ -16,8 +20,6 @@ namespace texel {
 
 // Its material parameters (TechniqueParams): height, height_scale, height_bias, bump_view.
 std::vector<ParamDecl> bumpParams();
-// Refuses a mesh whose mapping is not uv or whose base texture is not filtered trilinearly.
-void checkBumpMesh(const MeshInstance& mesh);
 
 // DrawConstants followed by the technique's vec4 (frame.glsl, TEXEL_DRAW_TECHNIQUE_VEC4).
 struct BumpConstants {
@@ -35,12 +37,26 @@ class BumpTechnique : public Technique {
                 std::span<const uint32_t> draws) const override;
 
   private:
-    // A variant per (surface, height function, base texture function, view) in use.
-    static int variantOf(const MeshInstance& mesh, const FrameVariant& variant);
-    Pipeline createPipeline(const MeshInstance& mesh, const FrameVariant& variant) const;
+    // A variant per (surface, height function, view, material) in use.
+    struct Key {
+        int surface = 0, height = 0, view = 0;
+        MaterialKey material;
+        bool shadows = true;
+        auto operator<=>(const Key&) const = default;
+    };
+    // One draw's choices, resolved by prepare().
+    struct Resolved {
+        const Pipeline* pipeline = nullptr;
+        VkSampler baseSampler = VK_NULL_HANDLE;
+        glm::vec4 height{0.0f}; // BumpConstants::height
+    };
+    static Key keyOf(const MeshInstance& mesh, const FrameVariant& variant);
+    Pipeline createPipeline(const Key& key, const std::string& heightName) const;
     Context& ctx_;
-    VkSampler sampler_;
-    mutable PipelineVariants<int> pipelines_;
+    VkSampler sampler_; // the height image's (trilinear)
+    MaterialSamplers materialSamplers_;
+    mutable PipelineVariants<Key> pipelines_;
+    mutable ResolvedDraws<Resolved> resolved_;
 };
 
 } // namespace texel

@@ -4,6 +4,7 @@
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
+#include "passes/material/binding_writes.h"
 #include "shaders/displacement/displace.frag.h"
 #include "shaders/displacement/displace.tesc.h"
 #include "shaders/displacement/displace_plain.tese.h"
@@ -24,7 +25,6 @@ const std::vector<std::string> kViews = {"lit", "normals", "facing"};
 enum : uint32_t {
     kSurface = 0,
     kHeight = 1,
-    kAlbedo = 2,
     kView = 3,
     kGridU = 4,
     kGridV = 5,
@@ -46,7 +46,7 @@ void drawBatches(VkCommandBuffer cmd, const std::vector<PatchBatch>& batches) {
         vkCmdDraw(cmd, b.count, 1, b.first, 0);
 }
 
-// Declares the draw's height image (binding 2) for the stages that read it: where vertices are
+// Declares the draw's height image (binding 6) for the stages that read it: where vertices are
 // made and the fragment shader. A function height field reads none: the base texture stands in.
 ImageHandle readHeight(PassBuilder& b, const DrawResources& r, bool tessellated) {
     auto it = r.images.find("height");
@@ -100,24 +100,10 @@ std::vector<ParamDecl> displacementParams() {
     return out;
 }
 
-DisplacementTechnique::DisplacementTechnique(Context& ctx, SamplerCache& samplers)
-    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})) {
-    VkPhysicalDeviceProperties props;
-    vkGetPhysicalDeviceProperties(ctx.physicalDevice(), &props);
-    deviceMaxLevel_ = props.limits.maxTessellationGenerationLevel;
-}
-
-DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& mesh) const {
+void checkDisplacementMesh(const MeshInstance& mesh) {
     const Material& m = mesh.material;
-    const TechniqueParams& p = m.params;
-    Shape s;
-    if (mesh.shape == "plane")
-        s.surface = 1;
-    else if (mesh.shape == "sphere")
-        s.surface = 2;
-    else if (mesh.shape == "torus")
-        s.surface = 3;
-    else
+    if (!mesh.file.empty() ||
+        (mesh.shape != "plane" && mesh.shape != "sphere" && mesh.shape != "torus"))
         throw InputError("technique 'displacement' displaces the exact built-in plane, sphere "
                          "or torus: shape must be one of these, got '" +
                          (mesh.shape.empty() ? mesh.file.string() : mesh.shape) + "'");
@@ -128,10 +114,25 @@ DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& 
         throw InputError("technique 'displacement' samples its base texture trilinearly: "
                          "material.filter must be 'trilinear', got '" +
                          m.filter + "'");
+}
+
+DisplacementTechnique::DisplacementTechnique(Context& ctx, SamplerCache& samplers)
+    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), materialSamplers_(ctx, samplers) {
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(ctx.physicalDevice(), &props);
+    deviceMaxLevel_ = props.limits.maxTessellationGenerationLevel;
+}
+
+DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& mesh) const {
+    const Material& m = mesh.material;
+    const TechniqueParams& p = m.params;
+    checkDisplacementMesh(mesh); // checkTechniques ran it; shapeOf is public (tests)
+    Shape s;
+    s.surface = mesh.shape == "plane" ? 1 : mesh.shape == "sphere" ? 2 : 3;
     s.tessellated =
         p.choice("displacement_path") == "tessellation" && ctx_.features().tessellationShader;
     s.height = heightFieldKind(m);
-    s.albedo = int(functionTextureOf(m.texture));
+    s.material = MaterialKey::of(m);
     s.view = p.choiceIndex("displacement_view", kViews);
     s.grid = s.tessellated ? p.integer("tess_patches") : p.integer("vertex_grid");
     s.maxLevel = float(std::min<uint32_t>(uint32_t(p.integer("tess_max_level")), deviceMaxLevel_));
@@ -161,7 +162,6 @@ void DisplacementTechnique::specialize(SpecializationConstants& c, const Shape& 
                                        bool shadow) {
     c.set(kSurface, int32_t(s.surface));
     c.set(kHeight, int32_t(s.height));
-    c.set(kAlbedo, int32_t(s.albedo));
     c.set(kView, int32_t(view));
     c.set(kGridU, int32_t(s.grid));
     c.set(kGridV, int32_t(s.grid));
@@ -171,10 +171,11 @@ void DisplacementTechnique::specialize(SpecializationConstants& c, const Shape& 
     c.set(kCullBack, s.cullBack);
     c.set(kShadow, shadow);
     c.set(kErrorLevels, s.errorLevels);
+    s.material.specialize(c);
 }
 
-void DisplacementTechnique::preparePipeline(const Key& key) const {
-    pipelines_.prepare(key, [&] { return createPipeline(key); });
+const Pipeline& DisplacementTechnique::preparePipeline(const Key& key) const {
+    return pipelines_.prepare(key, [&] { return createPipeline(key); });
 }
 
 Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
@@ -197,9 +198,9 @@ Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
     if (key.kind == Kind::Shadow) {
         desc.name = name;
         desc.shaders = shaders;
-        desc.bindings = {
-            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
-            {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_ALL_GRAPHICS}};
+        desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
+                         {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                          VK_SHADER_STAGE_ALL_GRAPHICS}};
         desc.pushConstantBytes = sizeof(DisplacementConstants);
         desc.depthFormat = kDepthFormat;
         desc.cullMode = VK_CULL_MODE_NONE;
@@ -208,11 +209,11 @@ Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
         desc.depthBias.constant = key.constantBias;
     } else {
         shaders.push_back({spirvOf(spv_displacement_displace_frag), VK_SHADER_STAGE_FRAGMENT_BIT});
-        desc = surfacePipelineDesc(
-            name, shaders,
-            {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-             {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_ALL_GRAPHICS}},
-            sizeof(DisplacementConstants), FrameVariant{key.shadows});
+        std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
+        bindings.push_back({kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                            VK_SHADER_STAGE_ALL_GRAPHICS});
+        desc = surfacePipelineDesc(name, shaders, bindings, sizeof(DisplacementConstants),
+                                   FrameVariant{key.shadows});
         desc.bindings[0].stages = VK_SHADER_STAGE_ALL_GRAPHICS;
         desc.vertices = {}; // the shaders make their vertices from indices
         if (key.kind == Kind::Wireframe) {
@@ -237,34 +238,52 @@ void DisplacementTechnique::prepare(const GpuScene& scene, std::span<const uint3
     for (uint32_t i : draws) {
         const MeshInstance& mesh = *scene.draws()[i].instance;
         try {
-            const Shape s = shapeOf(mesh);
+            Resolved r;
+            r.shape = shapeOf(mesh);
+            const Shape& s = r.shape;
             if (!s.tessellated &&
                 mesh.material.params.choice("displacement_path") == "tessellation" && !noticed_) {
                 std::fprintf(stderr, "texel: displacement: this device has no tessellation "
                                      "shaders; drawing displacement_path = \"vertex\"\n");
                 noticed_ = true;
             }
-            preparePipeline({s, Kind::Surface, variant.shadows, 0, 0});
-            if (s.wireframe) preparePipeline({s, Kind::Wireframe, variant.shadows, 0, 0});
+            r.surface = &preparePipeline({s, Kind::Surface, variant.shadows, 0, 0});
+            if (s.wireframe)
+                r.wireframe = &preparePipeline({s, Kind::Wireframe, variant.shadows, 0, 0});
             for (const auto& [slope, constant] : biases)
-                preparePipeline({s, Kind::Shadow, false, slope, constant});
+                r.shadow[{slope, constant}] =
+                    &preparePipeline({s, Kind::Shadow, false, slope, constant});
+            r.batches = batchesOf(s);
+            resolveNumbers(mesh.material.params, r);
+            r.baseSampler = materialSamplers_.of(mesh.material);
+            resolved_.set(i, std::move(r));
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
         }
     }
 }
 
-DisplacementConstants DisplacementTechnique::constantsOf(const GpuDraw& draw, VkExtent2D extent,
-                                                         float shadowLayer) {
-    const TechniqueParams& p = draw.instance->material.params;
+void DisplacementTechnique::resolveNumbers(const TechniqueParams& p, Resolved& r) {
+    r.field = glm::vec2(float(p.number("height_scale")), float(p.number("height_bias")));
+    const double error = p.number("tess_error_pixels");
+    r.levelTarget = error > 0.0 ? error : p.number("tess_edge_pixels");
+}
+
+DisplacementConstants DisplacementTechnique::constantsFrom(const DrawConstants& draw,
+                                                           const Resolved& r, VkExtent2D extent,
+                                                           float shadowLayer) {
     // The control shader multiplies this by |row 1 of viewProj| = 1 / tan(fov / 2) (the view
     // matrix's rows are unit vectors), which makes it the focal length in pixels over the
     // target: the camera may change between frames, the image height may too.
-    const double error = p.number("tess_error_pixels");
-    const double target = error > 0.0 ? error : p.number("tess_edge_pixels");
-    const float levelScale = float(double(extent.height) / (2.0 * target));
-    return {draw.constants, glm::vec4(float(p.number("height_scale")),
-                                      float(p.number("height_bias")), levelScale, shadowLayer)};
+    const float levelScale = float(double(extent.height) / (2.0 * r.levelTarget));
+    return {draw, glm::vec4(r.field.x, r.field.y, levelScale, shadowLayer)};
+}
+
+DisplacementConstants DisplacementTechnique::constantsOf(const GpuDraw& draw, VkExtent2D extent,
+                                                         float shadowLayer) {
+    Resolved r;
+    resolveNumbers(draw.instance->material.params, r);
+    return constantsFrom(draw.constants, r, extent, shadowLayer);
 }
 
 void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
@@ -273,51 +292,48 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
         const Pipeline* surface;
         const Pipeline* wireframe; // null without the wireframe
         DisplacementConstants constants;
-        std::vector<PatchBatch> batches;
+        const std::vector<PatchBatch>* batches; // the technique's, alive while it is
         DrawResources resources;
         bool tessellated;
+        std::vector<SurfaceBinding> material; // the material module's bindings
     };
     struct Data {
         SurfaceTargets targets;
-        std::vector<ImageHandle> textures, heights;
+        std::vector<ImageHandle> heights;
     };
     std::vector<Item> items;
     for (uint32_t i : draws) {
-        const GpuDraw& draw = scene.draws()[i];
-        const Shape s = shapeOf(*draw.instance);
-        items.push_back(
-            {&pipelines_.at({s, Kind::Surface, frame.variant.shadows, 0, 0}, "displacement"),
-             s.wireframe
-                 ? &pipelines_.at({s, Kind::Wireframe, frame.variant.shadows, 0, 0}, "displacement")
-                 : nullptr,
-             constantsOf(draw, frame.extent, 0.0f), batchesOf(s), frame.scene.draws[i],
-             s.tessellated});
+        const Resolved& r = resolved_.at(i, "displacement");
+        const DrawResources& resources = frame.scene.draws[i];
+        items.push_back({r.surface, r.wireframe,
+                         constantsFrom(scene.draws()[i].constants, r, frame.extent, 0.0f),
+                         &r.batches, resources, r.shape.tessellated,
+                         materialBindings(resources, r.baseSampler, sampler_)});
     }
     const Data& data = graph.addPass<Data>(
         "displacement", PassKind::Graphics,
         [&](PassBuilder& b, Data& out) {
             out.targets = SurfaceTargets::declare(b, frame);
             for (const Item& item : items) {
-                out.textures.push_back(b.read(item.resources.texture, Access::SampledFragment));
+                readBindings(b, item.material);
                 out.heights.push_back(readHeight(b, item.resources, item.tessellated));
             }
         },
         [items, sampler = sampler_](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             const SurfaceDescriptors frameSet(res, d.targets);
             for (size_t k = 0; k < items.size(); ++k) {
-                VkDescriptorImageInfo tex{sampler, res.view(d.textures[k]),
-                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                BindingWrites writes(res, items[k].material);
+                writes.add(frameSet.uniformsWrite());
+                writes.add(frameSet.shadowMapsWrite());
                 VkDescriptorImageInfo height{sampler, res.view(d.heights[k]),
                                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {frameSet.uniformsWrite(), imageWrite(1, &tex),
-                                                 imageWrite(2, &height),
-                                                 frameSet.shadowMapsWrite()};
+                writes.add(imageWrite(kDisplacementHeightBinding, &height));
                 for (const Pipeline* p : {items[k].surface, items[k].wireframe}) {
                     if (!p) continue;
                     p->bind(cmd);
-                    p->push(cmd, writes);
+                    p->push(cmd, writes.writes());
                     p->pushConstants(cmd, items[k].constants);
-                    drawBatches(cmd, items[k].batches);
+                    drawBatches(cmd, *items[k].batches);
                 }
             }
         });
@@ -330,7 +346,7 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
     struct Item {
         const Pipeline* pipeline;
         DisplacementConstants constants;
-        std::vector<PatchBatch> batches;
+        const std::vector<PatchBatch>* batches;
         DrawResources resources;
         bool tessellated;
     };
@@ -341,13 +357,14 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
     };
     std::vector<Item> items;
     for (uint32_t i : draws) {
-        const GpuDraw& draw = scene.draws()[i];
-        const Shape s = shapeOf(*draw.instance);
-        items.push_back(
-            {&pipelines_.at({s, Kind::Shadow, false, target.slopeBias, target.constantBias},
-                            "displacement"),
-             constantsOf(draw, frame.extent, float(target.layer)), batchesOf(s),
-             frame.scene.draws[i], s.tessellated});
+        const Resolved& r = resolved_.at(i, "displacement");
+        auto caster = r.shadow.find({target.slopeBias, target.constantBias});
+        if (caster == r.shadow.end())
+            throw Error("displacement: recordShadow() needs a caster prepare() did not make");
+        items.push_back({caster->second,
+                         constantsFrom(scene.draws()[i].constants, r, frame.extent,
+                                       float(target.layer)),
+                         &r.batches, frame.scene.draws[i], r.shape.tessellated});
     }
     const uint32_t layer = target.layer;
     const Data& data = graph.addPass<Data>(
@@ -364,11 +381,12 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
                 const Item& item = items[k];
                 VkDescriptorImageInfo height{sampler, res.view(d.heights[k]),
                                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms), imageWrite(2, &height)};
+                VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms),
+                                                 imageWrite(kDisplacementHeightBinding, &height)};
                 item.pipeline->bind(cmd);
                 item.pipeline->push(cmd, writes);
                 item.pipeline->pushConstants(cmd, item.constants);
-                drawBatches(cmd, item.batches);
+                drawBatches(cmd, *item.batches);
             }
         });
     *target.map = data.map;

@@ -18,6 +18,8 @@
 #include "passes/bump/bump_technique.h"
 #include "passes/displacement/patch_batches.h"
 #include "passes/frame/pipeline_variants.h"
+#include "passes/frame/resolved_draws.h"
+#include "passes/material/surface_material.h"
 #include "passes/technique.h"
 
 #include <map>
@@ -30,6 +32,14 @@ namespace texel {
 // tess_edge_pixels, tess_error_pixels, tess_max_level, tess_uniform_level, tess_patches,
 // vertex_grid, displacement_cull, displacement_wireframe, displacement_view.
 std::vector<ParamDecl> displacementParams();
+// Refuses what the technique cannot draw, before any device: a shape other than the built-in
+// plane, sphere or torus, a mapping other than uv (its vertices carry no object-space position
+// for the material module) or a filter other than trilinear.
+void checkDisplacementMesh(const MeshInstance& mesh);
+
+// Its own bindings (after the material module's 1-5): the height image, read where vertices
+// are made and by the fragment shader; CAPTURE's storage buffer (tests).
+constexpr uint32_t kDisplacementHeightBinding = 6, kDisplacementCaptureBinding = 7;
 
 // DrawConstants and the technique's vec4: x height_scale, y height_bias, z the focal length
 // in pixels over the target, tess_edge_pixels (edge level = world length * z / distance) or
@@ -51,7 +61,8 @@ class DisplacementTechnique : public Technique {
     // What one draw is made of; the key of its pipelines.
     struct Shape {
         bool tessellated = true;
-        int surface = 1, height = 1, albedo = 0, view = 0;
+        int surface = 1, height = 1, view = 0;
+        MaterialKey material;
         int grid = 16; // patches or vertex cells per side
         float maxLevel = 64, uniformLevel = 0;
         bool cull = true, cullBack = false, wireframe = false;
@@ -80,10 +91,27 @@ class DisplacementTechnique : public Technique {
         float slopeBias, constantBias;
         auto operator<=>(const Key&) const = default;
     };
-    void preparePipeline(const Key& key) const; // in prepare(); record() looks it up
+    const Pipeline& preparePipeline(const Key& key) const; // in prepare()
     Pipeline createPipeline(const Key& key) const;
+    // One draw's choices, resolved by prepare().
+    struct Resolved {
+        Shape shape;
+        const Pipeline* surface = nullptr;
+        const Pipeline* wireframe = nullptr; // null without the wireframe
+        // Shadow casters by the light's (slope, constant) depth bias.
+        std::map<std::pair<float, float>, const Pipeline*> shadow;
+        std::vector<PatchBatch> batches;
+        glm::vec2 field{0.0f};   // height_scale, height_bias
+        double levelTarget = 8;  // tess_error_pixels if > 0, else tess_edge_pixels
+        VkSampler baseSampler = VK_NULL_HANDLE;
+    };
+    static DisplacementConstants constantsFrom(const DrawConstants& draw, const Resolved& r,
+                                               VkExtent2D extent, float shadowLayer);
+    static void resolveNumbers(const TechniqueParams& p, Resolved& r);
     Context& ctx_;
     VkSampler sampler_;
+    MaterialSamplers materialSamplers_;
+    mutable ResolvedDraws<Resolved> resolved_;
     uint32_t deviceMaxLevel_ = 64;
     mutable bool noticed_ = false;
     mutable PipelineVariants<Key> pipelines_;

@@ -43,45 +43,29 @@ std::vector<ParamDecl> normalParams() {
     return params;
 }
 
-NormalTechnique::NormalTechnique(Context& ctx, SamplerCache& samplers)
-    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})) {}
-
-const Pipeline& NormalTechnique::pipelineFor(const MeshInstance& mesh, const FrameVariant& variant,
-                                             bool create) const {
-    const Material& m = mesh.material;
-    if (m.mapping != Mapping::UV)
-        throw InputError("technique 'normal' draws with the mesh's uv: material.mapping must be "
-                         "'uv'");
-    if (m.filter != "trilinear")
-        throw InputError("technique 'normal' samples its textures trilinearly: material.filter "
-                         "must be 'trilinear', got '" +
-                         m.filter + "'");
+void checkNormalMesh(const MeshInstance& mesh) {
     // A rotated normal map would need its tangent-space xy rotated into the mesh's T, B.
-    if (m.uvRotate != 0.0f)
+    if (mesh.material.uvRotate != 0.0f)
         throw InputError("technique 'normal' reads the normal map along the mesh's u and v: "
                          "material.uv_rotate must be 0");
-    const int surface = int(parametricSurfaceOf(mesh, false));
-    const int albedo = int(functionTextureOf(m.texture));
-    const int view = m.params.choiceIndex("normal_view", kViews);
-    // A derived map is written in the OpenGL convention.
-    const bool file = m.params.isImage("normal_map");
-    const int green = file ? m.params.choiceIndex("normal_green", kGreen) : 0;
-    const int key = (((surface * 16 + albedo) * 2 + view) * 2 + green) * 2 + variant.shadows;
-    if (!create) return pipelines_.at(key, "normal");
-    return pipelines_.prepare(key, [&] {
-        GraphicsPipelineDesc desc = surfacePipelineDesc(
-            "normal " + kGreen[green] + " " + kViews[view],
-            {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
-             {spirvOf(spv_normal_normal_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-            {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-             {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
-            sizeof(NormalConstants), variant);
-        desc.specialization.set(0, int32_t(surface));
-        desc.specialization.set(2, int32_t(albedo));
-        desc.specialization.set(3, int32_t(view));
-        desc.specialization.set(4, int32_t(green));
-        return createGraphicsPipeline(ctx_, desc);
-    });
+}
+
+NormalTechnique::NormalTechnique(Context& ctx, SamplerCache& samplers)
+    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), materialSamplers_(ctx, samplers) {}
+
+Pipeline NormalTechnique::createPipeline(const Key& key) const {
+    std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
+    bindings.push_back({6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    GraphicsPipelineDesc desc = surfacePipelineDesc(
+        "normal " + kGreen[key.green] + " " + kViews[key.view] + " " + key.material.name(),
+        {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
+         {spirvOf(spv_normal_normal_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+        bindings, sizeof(NormalConstants), FrameVariant{.shadows = key.shadows});
+    desc.specialization.set(0, int32_t(key.surface));
+    desc.specialization.set(3, int32_t(key.view));
+    desc.specialization.set(4, int32_t(key.green));
+    key.material.specialize(desc.specialization);
+    return createGraphicsPipeline(ctx_, desc);
 }
 
 void NormalTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
@@ -94,7 +78,16 @@ void NormalTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
                                  "OBJ has no texture coordinates");
             if (!scene.draws()[i].images.count("normal_map"))
                 throw Error("technique 'normal': the upload made no normal map");
-            pipelineFor(*scene.draws()[i].instance, variant, true);
+            const MeshInstance& mesh = *scene.draws()[i].instance;
+            const Material& m = mesh.material;
+            // A derived map is written in the OpenGL convention.
+            const bool file = m.params.isImage("normal_map");
+            const Key key{int(parametricSurfaceOf(mesh, false)),
+                          m.params.choiceIndex("normal_view", kViews),
+                          file ? m.params.choiceIndex("normal_green", kGreen) : 0,
+                          MaterialKey::of(m), variant.shadows};
+            resolved_.set(i, {&pipelines_.prepare(key, [&] { return createPipeline(key); }),
+                              materialSamplers_.of(m)});
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
         }
@@ -105,14 +98,14 @@ void NormalTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
                              std::span<const uint32_t> draws) const {
     std::vector<SurfaceDraw> list;
     for (uint32_t i : draws) {
-        const GpuDraw& draw = scene.draws()[i];
+        const Resolved& s = resolved_.at(i, "normal");
         const DrawResources& r = frame.scene.draws[i];
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
-        d.pipeline = &pipelineFor(*draw.instance, frame.variant, false);
-        d.setConstants(NormalConstants{draw.constants, glm::vec4(0)});
-        d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
-                      SurfaceBinding::sampled(2, r.images.at("normal_map"), sampler_)};
+        d.pipeline = s.pipeline;
+        d.setConstants(NormalConstants{scene.draws()[i].constants, glm::vec4(0)});
+        d.bindings = materialBindings(r, s.baseSampler, sampler_);
+        d.bindings.push_back(SurfaceBinding::sampled(6, r.images.at("normal_map"), sampler_));
     }
     addSurfacePass(graph, frame, scene, "normal", std::move(list));
 }

@@ -9,6 +9,8 @@
 // on the same surface (docs/scene.md, "normal").
 #include "engine/render/pipeline.h"
 #include "passes/frame/pipeline_variants.h"
+#include "passes/frame/resolved_draws.h"
+#include "passes/material/surface_material.h"
 #include "passes/technique.h"
 
 #include <map>
@@ -19,6 +21,9 @@ namespace texel {
 // Its material parameters: height, height_scale, height_bias (heightFieldParams, read by the
 // derived map), normal_map, normal_green, normal_view.
 std::vector<ParamDecl> normalParams();
+// Refuses a rotated uv (the normal map is read along the mesh's u and v), before any device.
+// The base colour is the material module's: any mapping and filter.
+void checkNormalMesh(const MeshInstance& mesh);
 
 class NormalTechnique : public Technique {
   public:
@@ -29,13 +34,23 @@ class NormalTechnique : public Technique {
                 std::span<const uint32_t> draws) const override;
 
   private:
-    // A variant per (surface, base texture function, view, green convention) in use.
-    // prepare() creates it (`create`), record() only looks it up.
-    const Pipeline& pipelineFor(const MeshInstance& mesh, const FrameVariant& variant,
-                                bool create) const;
+    // A variant per (surface, view, green convention, material) in use.
+    struct Key {
+        int surface = 0, view = 0, green = 0;
+        MaterialKey material;
+        bool shadows = true;
+        auto operator<=>(const Key&) const = default;
+    };
+    struct Resolved {
+        const Pipeline* pipeline = nullptr;
+        VkSampler baseSampler = VK_NULL_HANDLE;
+    };
+    Pipeline createPipeline(const Key& key) const;
     Context& ctx_;
-    VkSampler sampler_;
-    mutable PipelineVariants<int> pipelines_;
+    VkSampler sampler_; // the normal map's (trilinear)
+    MaterialSamplers materialSamplers_;
+    mutable PipelineVariants<Key> pipelines_;
+    mutable ResolvedDraws<Resolved> resolved_;
 };
 
 } // namespace texel

@@ -7,6 +7,7 @@
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
+#include "passes/material/binding_writes.h"
 #include "shaders/parallax/parallax_caster.frag.h"
 #include "shaders/parallax/parallax_caster.vert.h"
 #include "shaders/parallax/parallax_depth.frag.h"
@@ -32,11 +33,12 @@ struct ParallaxConstants {
 };
 static_assert(sizeof(ParallaxConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
 
-// The shader's constant ids (parallax.frag.glsl) from a variant's key; 4 is unused.
-template <class K> void specialize(SpecializationConstants& c, const K& key) {
+// The shader's constant ids (parallax.frag.glsl) from a variant's key; 2 and 4 are unused.
+template <class K> void specialize(SpecializationConstants& c, const K& k) {
+    const auto& key = k.c;
+    k.material.specialize(c);
     c.set(0, key[0]);                 // SURFACE
     c.set(1, key[1]);                 // HEIGHT
-    c.set(2, key[2]);                 // ALBEDO
     c.set(3, key[3]);                 // VIEW
     c.set(5, key[4]);                 // METHOD
     if (key[5] > 0) c.set(6, key[5]); // STEPS
@@ -176,7 +178,8 @@ void checkParallaxMesh(const MeshInstance& mesh) {
 }
 
 ParallaxTechnique::ParallaxTechnique(Context& ctx, SamplerCache& samplers, ParallaxMethod method)
-    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), method_(method) {}
+    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), materialSamplers_(ctx, samplers),
+      method_(method) {}
 
 ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
                                                 const FrameVariant& variant) const {
@@ -194,8 +197,10 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
                                : 0.0f;
     int32_t softBits;
     std::memcpy(&softBits, &softness, sizeof softBits);
-    return {int32_t(int(parametricSurfaceOf(mesh, false))), int32_t(heightFieldKind(mesh.material)),
-            int32_t(functionTextureOf(mesh.material.texture)),
+    Key key;
+    key.material = MaterialKey::of(mesh.material);
+    key.c = {int32_t(int(parametricSurfaceOf(mesh, false))), int32_t(heightFieldKind(mesh.material)),
+            0,
             int32_t(p.choiceIndex("parallax_view", kViews)), int32_t(method_),
             value("parallax_steps"), value("parallax_min_steps"), value("relief_refine"),
             int32_t(p.choiceIndex("parallax_map", kStored)), lodBits, int32_t(variant.shadows),
@@ -206,51 +211,63 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
             int32_t(int(silhouetteOf(mesh))),
             p.values().count("relief_accel") ? p.choiceIndex("relief_accel", kAccel) : 0,
             value("relief_quadtree_steps")};
+    return key;
 }
 
-Pipeline ParallaxTechnique::createPipeline(const MeshInstance& mesh, const Key& key,
+// The technique's own bindings after the material module's: height, normal map, height max.
+std::vector<DescriptorBinding> parallaxBindings() {
+    std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
+    for (uint32_t b : {6u, 7u, 8u})
+        bindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                            VK_SHADER_STAGE_FRAGMENT_BIT});
+    return bindings;
+}
+
+std::vector<SurfaceBinding> ownBindings(const DrawResources& r, VkSampler sampler) {
+    return {SurfaceBinding::sampled(6, imageOrTexture(r, "height"), sampler),
+            SurfaceBinding::sampled(7, imageOrTexture(r, "normal_map"), sampler),
+            SurfaceBinding::sampled(8, imageOrTexture(r, "height_max"), sampler)};
+}
+
+Pipeline ParallaxTechnique::createPipeline(const std::string& heightName, const Key& k,
                                            const FrameVariant& variant) const {
+    const auto& key = k.c;
     GraphicsPipelineDesc desc = surfacePipelineDesc(
-        std::string(kMethodNames[key[4]]) + " " + heightFieldName(mesh.material) + " " +
-            kViews[key[3]],
+        std::string(kMethodNames[key[4]]) + " " + heightName + " " + kViews[key[3]] + " " +
+            k.material.name(),
         {{spirvOf(spv_parallax_parallax_plain_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {key[15] ? spirvOf(spv_parallax_parallax_depth_frag)
                   : spirvOf(spv_parallax_parallax_plain_frag),
           VK_SHADER_STAGE_FRAGMENT_BIT}},
-        {{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
-        sizeof(ParallaxConstants), variant);
-    specialize(desc.specialization, key);
+        parallaxBindings(), sizeof(ParallaxConstants), variant);
+    specialize(desc.specialization, k);
     return createGraphicsPipeline(ctx_, desc);
 }
 
-ParallaxTechnique::CasterKey ParallaxTechnique::casterKeyOf(const MeshInstance& mesh,
-                                                            float slopeBias,
-                                                            float constantBias) const {
-    const Key k = keyOf(mesh, FrameVariant{});
-    CasterKey c{};
-    std::copy(k.begin(), k.end(), c.begin());
+ParallaxTechnique::CasterKey ParallaxTechnique::casterKeyOf(const Key& k, float slopeBias,
+                                                            float constantBias) {
+    CasterKey out;
+    out.material = k.material;
+    auto& c = out.c;
+    std::copy(k.c.begin(), k.c.end(), c.begin());
     c[3] = 0;  // view
     c[10] = 0; // shadows
     std::memcpy(&c[19], &slopeBias, sizeof(float));
     std::memcpy(&c[20], &constantBias, sizeof(float));
-    return c;
+    return out;
 }
 
-Pipeline ParallaxTechnique::createCaster(const MeshInstance& mesh, const CasterKey& key) const {
+Pipeline ParallaxTechnique::createCaster(const std::string& heightName,
+                                         const CasterKey& k) const {
+    const auto& key = k.c;
     GraphicsPipelineDesc desc;
-    desc.name =
-        std::string(kMethodNames[key[4]]) + " " + heightFieldName(mesh.material) + " shadow caster";
+    desc.name = std::string(kMethodNames[key[4]]) + " " + heightName + " shadow caster";
     desc.shaders = {{spirvOf(spv_parallax_parallax_caster_vert), VK_SHADER_STAGE_VERTEX_BIT},
                     {spirvOf(spv_parallax_parallax_caster_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
     desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT}};
+    for (const DescriptorBinding& b : parallaxBindings())
+        desc.bindings.push_back(b);
     desc.pushConstantBytes = sizeof(ParallaxConstants);
     desc.vertices = meshVertexLayout();
     desc.depthFormat = kDepthFormat;
@@ -258,7 +275,7 @@ Pipeline ParallaxTechnique::createCaster(const MeshInstance& mesh, const CasterK
     desc.depthBias.enable = true;
     std::memcpy(&desc.depthBias.slope, &key[19], sizeof(float));
     std::memcpy(&desc.depthBias.constant, &key[20], sizeof(float));
-    specialize(desc.specialization, key);
+    specialize(desc.specialization, k);
     return createGraphicsPipeline(ctx_, desc);
 }
 
@@ -271,13 +288,30 @@ void ParallaxTechnique::prepare(const GpuScene& scene, std::span<const uint32_t>
                                  "' needs the mesh's uv (a tangent frame): this OBJ has no "
                                  "texture coordinates");
             const MeshInstance& mesh = *scene.draws()[i].instance;
+            const TechniqueParams& p = mesh.material.params;
+            const std::string heightName = heightFieldName(mesh.material);
             const Key key = keyOf(mesh, variant);
-            pipelines_.prepare(key, [&] { return createPipeline(mesh, key, variant); });
+            Resolved r;
+            r.pipeline = &pipelines_.prepare(
+                key, [&] { return createPipeline(heightName, key, variant); });
             for (const Light& l : scene.scene().lights)
                 if (l.shadow) {
-                    const CasterKey c = casterKeyOf(mesh, l.shadowSlopeBias, l.shadowConstantBias);
-                    casters_.prepare(c, [&] { return createCaster(mesh, c); });
+                    const CasterKey c = casterKeyOf(key, l.shadowSlopeBias, l.shadowConstantBias);
+                    r.casters[{l.shadowSlopeBias, l.shadowConstantBias}] =
+                        &casters_.prepare(c, [&] { return createCaster(heightName, c); });
                 }
+            r.field = glm::vec2(float(p.number("height_scale")), float(p.number("height_bias")));
+            // Without depth correction the mesh casts as it is: a slab of no thickness. With
+            // silhouettes the relief casts (the caster discards where the light's ray leaves
+            // the shell), so the shadow has the relief's outline, and the mesh is lit at its hit
+            // (its relief's top is above the inscribed mesh: lit at the mesh, that would shadow
+            // it).
+            r.casterScale =
+                p.flag("parallax_depth") || silhouetteOf(mesh) != ParametricSurface::MeshFrame
+                    ? r.field.x
+                    : 0.0f;
+            r.baseSampler = materialSamplers_.of(mesh.material);
+            resolved_.set(i, std::move(r));
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
         }
@@ -289,19 +323,16 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
     const char* name = kMethodNames[int(method_)];
     std::vector<SurfaceDraw> list;
     for (uint32_t i : draws) {
-        const GpuDraw& draw = scene.draws()[i];
+        const Resolved& s = resolved_.at(i, name);
         const DrawResources& r = frame.scene.draws[i];
-        const TechniqueParams& p = draw.instance->material.params;
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
-        d.pipeline = &pipelines_.at(keyOf(*draw.instance, frame.variant), name);
-        d.setConstants(
-            ParallaxConstants{draw.constants, glm::vec4(float(p.number("height_scale")),
-                                                        float(p.number("height_bias")), 0, 0)});
-        d.bindings = {SurfaceBinding::sampled(1, r.texture, sampler_),
-                      SurfaceBinding::sampled(2, imageOrTexture(r, "height"), sampler_),
-                      SurfaceBinding::sampled(3, imageOrTexture(r, "normal_map"), sampler_),
-                      SurfaceBinding::sampled(4, imageOrTexture(r, "height_max"), sampler_)};
+        d.pipeline = s.pipeline;
+        d.setConstants(ParallaxConstants{scene.draws()[i].constants,
+                                         glm::vec4(s.field.x, s.field.y, 0, 0)});
+        d.bindings = materialBindings(r, s.baseSampler, sampler_);
+        for (const SurfaceBinding& b : ownBindings(r, sampler_))
+            d.bindings.push_back(b);
     }
     addSurfacePass(graph, frame, scene, name, std::move(list));
 }
@@ -309,29 +340,32 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
 void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
                                      const FrameResources& frame, const GpuScene& scene,
                                      std::span<const uint32_t> draws) const {
+    struct Item {
+        const Pipeline* pipeline;
+        ParallaxConstants constants;
+        std::vector<SurfaceBinding> bindings; // the material module's and the technique's
+        DrawResources resources;
+    };
     struct Data {
         ImageHandle map;
         BufferHandle uniforms;
-        std::vector<DrawResources> draws;
     };
     const char* name = kMethodNames[int(method_)];
-    std::vector<const Pipeline*> pipelines;
-    std::vector<ParallaxConstants> constants;
+    std::vector<Item> items;
     for (uint32_t i : draws) {
-        const GpuDraw& draw = scene.draws()[i];
-        const TechniqueParams& p = draw.instance->material.params;
-        pipelines.push_back(
-            &casters_.at(casterKeyOf(*draw.instance, target.slopeBias, target.constantBias), name));
-        // Without depth correction the mesh casts as it is: a slab of no thickness. With
-        // silhouettes the relief casts (the caster discards where the light's ray leaves the
-        // shell), so the shadow has the relief's outline, and the mesh is lit at its hit (its
-        // relief's top is above the inscribed mesh: lit at the mesh, that would shadow it).
-        const float scale =
-            p.flag("parallax_depth") || silhouetteOf(*draw.instance) != ParametricSurface::MeshFrame
-                ? float(p.number("height_scale"))
-                : 0.0f;
-        constants.push_back({draw.constants, glm::vec4(scale, float(p.number("height_bias")),
-                                                       float(target.layer), 0)});
+        const Resolved& s = resolved_.at(i, name);
+        auto caster = s.casters.find({target.slopeBias, target.constantBias});
+        if (caster == s.casters.end())
+            throw Error(std::string(name) +
+                        ": recordShadow() needs a caster prepare() did not make");
+        const DrawResources& r = frame.scene.draws[i];
+        Item item{caster->second,
+                  {scene.draws()[i].constants,
+                   glm::vec4(s.casterScale, s.field.y, float(target.layer), 0)},
+                  materialBindings(r, s.baseSampler, sampler_), r};
+        for (const SurfaceBinding& b : ownBindings(r, sampler_))
+            item.bindings.push_back(b);
+        items.push_back(std::move(item));
     }
     const uint32_t layer = target.layer;
     const Data& data = graph.addPass<Data>(
@@ -339,37 +373,22 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
         [&](PassBuilder& b, Data& d) {
             d.map = b.depthAttachment(*target.map, AttachmentLoad::load(), layer);
             d.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
-            for (uint32_t i : draws) {
-                const DrawResources& r = frame.scene.draws[i];
-                readMesh(b, r);
-                b.read(r.texture, Access::SampledFragment);
-                for (const char* image : {"height", "normal_map", "height_max"})
-                    if (r.images.count(image)) b.read(r.images.at(image), Access::SampledFragment);
-                d.draws.push_back(r);
+            for (const Item& item : items) {
+                readMesh(b, item.resources);
+                readBindings(b, item.bindings);
             }
         },
-        [&scene, pipelines, constants, sampler = sampler_,
-         indices = std::vector<uint32_t>(draws.begin(), draws.end())](
+        [&scene, items, indices = std::vector<uint32_t>(draws.begin(), draws.end())](
             const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             VkDescriptorBufferInfo uniforms{res.buffer(d.uniforms), 0, sizeof(FrameUniforms)};
-            for (size_t k = 0; k < indices.size(); ++k) {
-                const GpuDraw& draw = scene.draws()[indices[k]];
-                const DrawResources& r = d.draws[k];
-                VkDescriptorImageInfo tex{sampler, res.view(r.texture),
-                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorImageInfo heightMap{sampler, res.view(imageOrTexture(r, "height")),
-                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorImageInfo normalMap{sampler, res.view(imageOrTexture(r, "normal_map")),
-                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkDescriptorImageInfo heightMax{sampler, res.view(imageOrTexture(r, "height_max")),
-                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {
-                    bufferWrite(0, &uniforms), imageWrite(1, &tex), imageWrite(2, &heightMap),
-                    imageWrite(3, &normalMap), imageWrite(4, &heightMax)};
-                pipelines[k]->bind(cmd);
-                pipelines[k]->push(cmd, writes);
-                pipelines[k]->pushConstants(cmd, constants[k]);
-                drawMesh(cmd, res, d.draws[k], draw);
+            for (size_t k = 0; k < items.size(); ++k) {
+                const Item& item = items[k];
+                BindingWrites writes(res, item.bindings);
+                writes.add(bufferWrite(0, &uniforms));
+                item.pipeline->bind(cmd);
+                item.pipeline->push(cmd, writes.writes());
+                item.pipeline->pushConstants(cmd, item.constants);
+                drawMesh(cmd, res, item.resources, scene.draws()[indices[k]]);
             }
         });
     *target.map = data.map;

@@ -11,9 +11,12 @@
 // bound as "height_max").
 #include "engine/render/pipeline.h"
 #include "passes/frame/pipeline_variants.h"
+#include "passes/frame/resolved_draws.h"
+#include "passes/material/surface_material.h"
 #include "passes/technique.h"
 
 #include <array>
+#include <map>
 
 namespace texel {
 
@@ -23,7 +26,9 @@ enum class ParallaxMethod { Parallax, Limited, Steep, Pom, Relief };
 // parallax_map, normal_map, normal_green, the step counts the method uses, parallax_view.
 std::vector<ParamDecl> parallaxParams(ParallaxMethod method);
 
-// Refuses the material keys the shader cannot follow (mapping, filter), before any device.
+// Refuses the material keys the shader cannot follow (mapping, filter: the view ray is followed
+// in the mesh's uv, and the base colour read at the hit with s0's derivatives), before any
+// device.
 void checkParallaxMesh(const MeshInstance& mesh);
 
 class ParallaxTechnique : public Technique {
@@ -40,23 +45,43 @@ class ParallaxTechnique : public Technique {
                       const GpuScene& scene, std::span<const uint32_t> draws) const override;
 
   private:
-    // Every specialization constant of a variant, in spec-id order; the variant's key.
-    // (surface, height, albedo, view, method, steps, min steps, refine, depth map, lod fade's
-    // bits, shadows, normal map, self-shadow, its steps, its softness's bits, depth write,
-    // silhouette's surface, relief's acceleration, its quadtree steps).
-    using Key = std::array<int32_t, 19>;
+    // Every specialization constant of a variant, in spec-id order, and the material's; the
+    // variant's key. (surface, height, unused (was the albedo), view, method, steps, min steps,
+    // refine, depth map, lod fade's bits, shadows, normal map, self-shadow, its steps, its
+    // softness's bits, depth write, silhouette's surface, relief's acceleration, its quadtree
+    // steps).
+    struct Key {
+        std::array<int32_t, 19> c{};
+        MaterialKey material;
+        auto operator<=>(const Key&) const = default;
+    };
     Key keyOf(const MeshInstance& mesh, const FrameVariant& variant) const;
-    Pipeline createPipeline(const MeshInstance& mesh, const Key& key,
+    Pipeline createPipeline(const std::string& heightName, const Key& key,
                             const FrameVariant& variant) const;
     // A caster: the variant's key (view and shadows 0) and the light's depth bias's bits.
-    using CasterKey = std::array<int32_t, 21>;
-    CasterKey casterKeyOf(const MeshInstance& mesh, float slopeBias, float constantBias) const;
-    Pipeline createCaster(const MeshInstance& mesh, const CasterKey& key) const;
+    struct CasterKey {
+        std::array<int32_t, 21> c{};
+        MaterialKey material;
+        auto operator<=>(const CasterKey&) const = default;
+    };
+    static CasterKey casterKeyOf(const Key& key, float slopeBias, float constantBias);
+    Pipeline createCaster(const std::string& heightName, const CasterKey& key) const;
+    // One draw's choices, resolved by prepare().
+    struct Resolved {
+        const Pipeline* pipeline = nullptr;
+        // Shadow casters by the light's (slope, constant) depth bias.
+        std::map<std::pair<float, float>, const Pipeline*> casters;
+        glm::vec2 field{0.0f};   // height_scale, height_bias
+        float casterScale = 0.0f; // the height_scale the caster marches with (0: the mesh's)
+        VkSampler baseSampler = VK_NULL_HANDLE;
+    };
     mutable PipelineVariants<CasterKey> casters_;
     Context& ctx_;
     VkSampler sampler_;
+    MaterialSamplers materialSamplers_;
     ParallaxMethod method_;
     mutable PipelineVariants<Key> pipelines_;
+    mutable ResolvedDraws<Resolved> resolved_;
 };
 
 } // namespace texel

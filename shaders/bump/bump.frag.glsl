@@ -9,29 +9,28 @@
 // The texel shapes are parametrized with Pv x Pu outward (engine/mesh/shapes.h), so the formula
 // gives the inward normal there: N~ is multiplied by the sign of (Pu x Pv) . N, which makes it
 // outward for any parametrization. Height up = along the outward N.
-// Specialization constants (one pipeline per combination used):
+// The base colour is the material module's (surface_material.glsl: any mapping and filter, its
+// constants 40-47, bindings 1-5). Specialization constants (one pipeline per combination used):
 //   SURFACE 0: Pu, Pv from the mesh's tangent frame, lengths from screen-space derivatives;
 //           1 plane, 2 sphere, 3 torus, 5 cylinder: exact Pu, Pv of the built-in shape's
 //           parametrization; 4 teapot: Pu, Pv of its Bezier patch, evaluated from the control
 //           points at the fragment's (u, v).
-//   HEIGHT  TEXEL_HEIGHT_* (height_fields.glsl): a function, or the height image at binding 2.   ALBEDO  TEXEL_FN_* of the base texture.
+//   HEIGHT  TEXEL_HEIGHT_* (height_fields.glsl): a function, or the height image at binding 6.
 //   VIEW    0 lit (Blinn-Phong with shadows), 1 the world normal as a colour, n * 0.5 + 0.5.
 #define TEXEL_DRAW_TECHNIQUE_VEC4
-#include "function_textures.glsl"
 #include "height_fields.glsl"
 #include "lighting.glsl"
 #include "mesh_frame.glsl"
 #include "parametric_surfaces.glsl"
+#include "surface_material.glsl"
 
 layout(constant_id = 0) const int SURFACE = 0;
 layout(constant_id = 1) const int HEIGHT = TEXEL_HEIGHT_SINE;
-layout(constant_id = 2) const int ALBEDO = TEXEL_FN_WHITE;
 layout(constant_id = 3) const int VIEW = 0;
 
-layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
-layout(set = 0, binding = 2) uniform sampler2D heightMap;   // HEIGHT == TEXEL_HEIGHT_IMAGE
+layout(set = 0, binding = 6) uniform sampler2D heightMap; // HEIGHT == TEXEL_HEIGHT_IMAGE
 // SURFACE teapot: 16 control points per patch, index i * 4 + j (i along v, j along u).
-layout(set = 0, binding = 3, std430) readonly buffer BezierPatches {
+layout(set = 0, binding = 7, std430) readonly buffer BezierPatches {
     vec4 controlPoints[];
 };
 
@@ -103,14 +102,6 @@ vec2 heightGradient(vec2 uv) {
     return draw.technique.x * (transpose(t) * g);
 }
 
-// The base texture at the mesh uv, tiled like the forward pass (uv_scale, uv_rotate): images
-// trilinear with implicit derivatives, functions with their analytic box filter.
-vec3 albedo(vec2 duvdx, vec2 duvdy) {
-    mat2 t = mat2(draw.uvTransform.xy, draw.uvTransform.zw);
-    if (ALBEDO == TEXEL_FN_IMAGE) return texture(baseTexture, t * uv).rgb;
-    return functionTexture(ALBEDO, t * uv, t * duvdx, t * duvdy);
-}
-
 void main() {
     vec3 dpdx = dFdx(objectPosition), dpdy = dFdy(objectPosition);
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
@@ -127,6 +118,8 @@ void main() {
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);
     } else {
-        outColor = vec4(blinnPhong(albedo(duvdx, duvdy) * draw.color.rgb, worldPosition, n), 1.0);
+        SurfacePoint p = SurfacePoint(uv, duvdx, duvdy, objectPosition, objectNormal, worldPosition,
+                                      gl_FrontFacing);
+        outColor = vec4(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n), 1.0);
     }
 }

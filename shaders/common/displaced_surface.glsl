@@ -12,7 +12,7 @@
 
 // HEIGHT == TEXEL_HEIGHT_IMAGE: the height image (R32_SFLOAT with its mip chain), repeating
 // over each tile of s.
-layout(set = 0, binding = 2) uniform sampler2D heightMap;
+layout(set = 0, binding = 6) uniform sampler2D heightMap;
 
 mat2 heightTransform() { return mat2(draw.uvTransform.xy, draw.uvTransform.zw); }
 

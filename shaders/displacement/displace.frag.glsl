@@ -3,32 +3,25 @@
 // Shading of the displaced surface (both paths): lit with the normal of the displaced
 // surface, the lecture's N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N) at the fragment's (u, v)
 // with the shape's exact Pu, Pv (parametric_surfaces.glsl) and the field's exact gradient:
-// the bump technique's normal, now on geometry that really moved.
+// the bump technique's normal, now on geometry that really moved. The base colour is the
+// material module's (surface_material.glsl) at the shape's uv (the technique keeps uv mapping:
+// its vertices carry no object-space position).
 //   VIEW 0 lit (Blinn-Phong with shadows), 1 the world normal as a colour (n * 0.5 + 0.5),
 //        2 which side is seen: front faces green, back faces red (on a closed surface seen
 //        from outside any red pixel is a crack or a dropped patch), 3 the wireframe's lines.
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "displaced_surface.glsl"
-#include "function_textures.glsl"
 #include "lighting.glsl"
+#include "surface_material.glsl"
 
 layout(constant_id = 0) const int SURFACE = TEXEL_SURFACE_PLANE;
 layout(constant_id = 1) const int HEIGHT = TEXEL_HEIGHT_SINE;
-layout(constant_id = 2) const int ALBEDO = TEXEL_FN_WHITE;
 layout(constant_id = 3) const int VIEW = 0;
-
-layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec2 uv;
 
 layout(location = 0) out vec4 outColor; // linear HDR radiance
-
-vec3 albedo(vec2 duvdx, vec2 duvdy) {
-    mat2 t = heightTransform();
-    if (ALBEDO == TEXEL_FN_IMAGE) return texture(baseTexture, t * uv).rgb;
-    return functionTexture(ALBEDO, t * uv, t * duvdx, t * duvdy);
-}
 
 void main() {
     if (VIEW == 3) {
@@ -55,6 +48,9 @@ void main() {
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);
     } else {
-        outColor = vec4(blinnPhong(albedo(duvdx, duvdy) * draw.color.rgb, worldPosition, n), 1.0);
+        // UV mapping only (DisplacementTechnique's check): the object-space inputs are unused.
+        SurfacePoint p = SurfacePoint(uv, duvdx, duvdy, vec3(0.0), vec3(0.0), worldPosition,
+                                      gl_FrontFacing);
+        outColor = vec4(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n), 1.0);
     }
 }

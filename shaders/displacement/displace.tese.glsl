@@ -27,7 +27,7 @@ layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec2 uv;
 
 #ifdef CAPTURE
-layout(set = 0, binding = 3, std430) buffer Captured {
+layout(set = 0, binding = 7, std430) buffer Captured {
     uint count;
     uint capacity;
     uint pad0, pad1;

@@ -13,21 +13,20 @@
 // negative uv_scale mirrors the image, so that axis's component changes sign. The normal map is
 // read at s = uv_scale * uv (uv_rotate must be 0), trilinear, like the base texture.
 // Specialization constants (one pipeline per combination used):
-//   SURFACE TEXEL_SURFACE_* (parametric_surfaces.glsl).   ALBEDO TEXEL_FN_* of the base texture.
+//   SURFACE TEXEL_SURFACE_* (parametric_surfaces.glsl).
+// The base colour is the material module's (surface_material.glsl: any mapping and filter).
 //   VIEW    0 lit (Blinn-Phong with shadows), 1 the world normal as a colour, n * 0.5 + 0.5.
 //   GREEN   0 OpenGL (+Y up the image), 1 DirectX (+Y down the image).
 #define TEXEL_DRAW_TECHNIQUE_VEC4
-#include "function_textures.glsl"
 #include "lighting.glsl"
 #include "mesh_frame.glsl"
+#include "surface_material.glsl"
 
 layout(constant_id = 0) const int SURFACE = 0;
-layout(constant_id = 2) const int ALBEDO = TEXEL_FN_WHITE;
 layout(constant_id = 3) const int VIEW = 0;
 layout(constant_id = 4) const int GREEN = 0;
 
-layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
-layout(set = 0, binding = 2) uniform sampler2D normalMap;   // R8G8B8A8_UNORM, n_t * 0.5 + 0.5
+layout(set = 0, binding = 6) uniform sampler2D normalMap; // R8G8B8A8_UNORM, n_t * 0.5 + 0.5
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec2 uv;
@@ -36,11 +35,6 @@ layout(location = 3) in vec3 objectNormal;
 layout(location = 4) in vec4 objectTangent;
 
 layout(location = 0) out vec4 outColor; // linear HDR radiance
-
-vec3 albedo(mat2 t, vec2 duvdx, vec2 duvdy) {
-    if (ALBEDO == TEXEL_FN_IMAGE) return texture(baseTexture, t * uv).rgb;
-    return functionTexture(ALBEDO, t * uv, t * duvdx, t * duvdy);
-}
 
 void main() {
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
@@ -65,6 +59,8 @@ void main() {
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);
     } else {
-        outColor = vec4(blinnPhong(albedo(t, duvdx, duvdy) * draw.color.rgb, worldPosition, n), 1.0);
+        SurfacePoint p = SurfacePoint(uv, duvdx, duvdy, objectPosition, objectNormal, worldPosition,
+                                      gl_FrontFacing);
+        outColor = vec4(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n), 1.0);
     }
 }

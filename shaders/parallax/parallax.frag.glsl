@@ -32,7 +32,8 @@
 // hit's with DEPTH_WRITE or SILHOUETTE (the shadow maps then hold the relief).
 // Specialization constants (one pipeline per combination used):
 //   SURFACE  TEXEL_SURFACE_* (0 mesh tangent frame, 1 plane, 2 sphere, 3 torus, 5 cylinder side)
-//   HEIGHT   TEXEL_HEIGHT_*      ALBEDO TEXEL_FN_* of the base texture
+//   HEIGHT   TEXEL_HEIGHT_*; the base colour is the material module's (surface_material.glsl)
+//            at the hit, with s0's derivatives
 //   VIEW     0 lit, 1 world normal as colour, 2 hit: (s - s0, z, 1), 3 albedo at the hit, unlit,
 //            4 shadow: (self-shadow visibility of light 0, 0, 0, 1)
 //   DEPTH_MAP the image holds depth (1 - h), Policarpo's convention, instead of height
@@ -55,18 +56,17 @@
 //            discarded where it leaves the shell without meeting the field, so the relief has
 //            its own outline (and, in the caster, shadow)
 //   ACCEL    relief's search: 0 linear + binary; 1 the max-mip quadtree (relief_quadtree.inc,
-//            binding 4), at most QUADTREE_STEPS nodes per ray
+//            binding 8), at most QUADTREE_STEPS nodes per ray
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #define TEXEL_LIGHT_VISIBILITY selfShadow
 float selfShadow(int light, vec3 l);
-#include "function_textures.glsl"
 #include "height_fields.glsl"
 #include "lighting.glsl"
 #include "mesh_frame.glsl"
+#include "surface_material.glsl"
 
 layout(constant_id = 0) const int SURFACE = 0;
 layout(constant_id = 1) const int HEIGHT = TEXEL_HEIGHT_SINE;
-layout(constant_id = 2) const int ALBEDO = TEXEL_FN_WHITE;
 layout(constant_id = 3) const int VIEW = 0;
 layout(constant_id = 5) const int METHOD = 3;
 layout(constant_id = 6) const int STEPS = 32;
@@ -87,9 +87,8 @@ layout(constant_id = 16) const int ACCEL = 0;
 #define METHOD_POM 3
 #define METHOD_RELIEF 4
 
-layout(set = 0, binding = 1) uniform sampler2D baseTexture; // sRGB formats decode to linear
-layout(set = 0, binding = 2) uniform sampler2D heightMap;   // HEIGHT == TEXEL_HEIGHT_IMAGE
-layout(set = 0, binding = 3) uniform sampler2D normalMap;   // NORMAL_MAP > 0: n_t * 0.5 + 0.5
+layout(set = 0, binding = 6) uniform sampler2D heightMap; // HEIGHT == TEXEL_HEIGHT_IMAGE
+layout(set = 0, binding = 7) uniform sampler2D normalMap; // NORMAL_MAP > 0: n_t * 0.5 + 0.5
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec2 uv;
@@ -228,9 +227,10 @@ float selfShadow(int light, vec3 l) {
     return SHADOW == 1 ? 1.0 : 1.0 - clamp(worst, 0.0, 1.0);
 }
 
+// The base colour at the hit: the material module's texture at s (uv mapping; s already
+// tiled and offset), with s0's derivatives (implicit ones after the march are undefined).
 vec3 albedo(vec2 s, vec2 dsdx, vec2 dsdy) {
-    if (ALBEDO == TEXEL_FN_IMAGE) return textureGrad(baseTexture, s, dsdx, dsdy).rgb;
-    return functionTexture(ALBEDO, s, dsdx, dsdy);
+    return materialTextureAt(s, dsdx, dsdy, false, worldPosition);
 }
 
 // The mip level the footprint of s0 reads from the height image; a built-in function counts as

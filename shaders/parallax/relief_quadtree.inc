@@ -19,7 +19,7 @@
 // step and no filtered lookup in the loop (a textureGrad or a binary search inside it is paid
 // on every step).
 // Expects Hit, HEIGHT and draw.technique from parallax.frag.glsl.
-layout(set = 0, binding = 4) uniform sampler2D heightMax; // RGBA32F, the max chain
+layout(set = 0, binding = 8) uniform sampler2D heightMax; // RGBA32F, the max chain
 layout(constant_id = 17) const int QUADTREE_STEPS = 128;
 
 // The first root in [0, tMax] of a t^2 + b t + c (c > 0: starting above), or -1.

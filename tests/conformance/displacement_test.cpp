@@ -133,8 +133,10 @@ class Displacement : public GpuTest {
         }
         desc.bindings = {
             {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
-            {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_ALL_GRAPHICS},
-            {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS}};
+            {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+             VK_SHADER_STAGE_ALL_GRAPHICS},
+            {kDisplacementCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+             VK_SHADER_STAGE_ALL_GRAPHICS}};
         desc.pushConstantBytes = sizeof(DisplacementConstants);
         desc.depthFormat = kDepthFormat;
         desc.cullMode = VK_CULL_MODE_NONE;
@@ -160,7 +162,7 @@ class Displacement : public GpuTest {
             g.importBuffer("captured vertices", points.handle(), points.size(), written);
         const ImageHandle depth = g.createImage(
             "capture depth", {ImageKind::Image2D, kDepthFormat, extent.width, extent.height});
-        // Binding 2: the height image, or (function fields) the base texture standing in.
+        // The height image, or (function fields) the base texture standing in.
         const DrawResources scene0 = gpu.import(g).draws[0];
         const ImageHandle heightImage =
             scene0.images.count("height") ? scene0.images.at("height") : scene0.texture;
@@ -189,8 +191,8 @@ class Displacement : public GpuTest {
                 VkDescriptorImageInfo h{sampler, res.view(d.height),
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkWriteDescriptorSet writes[] = {
-                    bufferWrite(0, &u), imageWrite(2, &h),
-                    bufferWrite(3, &p, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)};
+                    bufferWrite(0, &u), imageWrite(kDisplacementHeightBinding, &h),
+                    bufferWrite(kDisplacementCaptureBinding, &p, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)};
                 pipeline.bind(cmd);
                 pipeline.push(cmd, writes);
                 pipeline.pushConstants(cmd, constants);

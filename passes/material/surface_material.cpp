@@ -1,0 +1,115 @@
+#include "passes/material/surface_material.h"
+
+#include "engine/core/error.h"
+#include "engine/render/builtin_textures.h"
+#include "engine/render/frame_data.h"
+
+namespace texel {
+namespace {
+
+// surface_material.glsl's constant_id values.
+enum : uint32_t {
+    kUberId = kFirstMaterialConstantId,
+    kMappingId,
+    kInverseId,
+    kSeamId,
+    kFunctionId,
+    kFilterId,
+};
+static_assert(kFilterId <= kLastMaterialConstantId);
+
+} // namespace
+
+MaterialKey MaterialKey::of(const Material& m, bool uber) {
+    const TextureFilter filter = textureFilterOf(m.filter);
+    const FunctionTexture fn = functionTextureOf(m.texture);
+    MaterialKey k;
+    if (uber) {
+        // One pipeline per filter family, the rest read from MappingUniforms at run time.
+        k.uber = true;
+        k.filter = int(filter == TextureFilter::Sat || filter == TextureFilter::Reference
+                           ? filter
+                           : TextureFilter::Trilinear);
+        return k;
+    }
+    k.mapping = int(m.mapping);
+    // The inverse matters for the cylinder and sphere only; the seam for every projection
+    // (uv mapping uses implicit derivatives whatever it says).
+    if (m.mapping == Mapping::Cylindrical || m.mapping == Mapping::Spherical)
+        k.inverse = int(m.inverse);
+    if (m.mapping != Mapping::UV) k.seam = int(m.seam);
+    k.function = int(fn);
+    k.filter = int(filter);
+    if (fn == FunctionTexture::Image) {
+        // The sampler does the filtering: the four sampler filters run the same shader code.
+        if (filter != TextureFilter::Sat && filter != TextureFilter::Reference)
+            k.filter = int(TextureFilter::Trilinear);
+    } else {
+        // Functions: nearest = bilinear (a point sample), sat = trilinear (the analytic box).
+        if (filter == TextureFilter::Bilinear) k.filter = int(TextureFilter::Nearest);
+        if (filter == TextureFilter::Sat) k.filter = int(TextureFilter::Trilinear);
+    }
+    return k;
+}
+
+void MaterialKey::specialize(SpecializationConstants& c) const {
+    c.set(kUberId, uber);
+    c.set(kMappingId, int32_t(mapping));
+    c.set(kInverseId, int32_t(inverse));
+    c.set(kSeamId, int32_t(seam));
+    c.set(kFunctionId, int32_t(function));
+    c.set(kFilterId, int32_t(filter));
+}
+
+std::string MaterialKey::name() const {
+    return std::string(uber ? "uber " : "") + "map" + std::to_string(mapping) + " inv" +
+           std::to_string(inverse) + " seam" + std::to_string(seam) + " fn" +
+           std::to_string(function) + " filter" + std::to_string(filter);
+}
+
+std::vector<DescriptorBinding> materialDescriptorBindings() {
+    const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+    return {{kBaseTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment},
+            {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fragment},
+            {kSatTableBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fragment},
+            {kSatMeanBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, fragment},
+            {kSolidTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment}};
+}
+
+MaterialSamplers::MaterialSamplers(Context& ctx, SamplerCache& samplers)
+    : samplers_(samplers), maxAnisotropy_(ctx.features().samplerAnisotropy ? 16.0f : 1.0f) {}
+
+VkSampler MaterialSamplers::of(const Material& m) const {
+    SamplerDesc s; // trilinear, repeat
+    if (m.filter == "nearest") {
+        s.magFilter = s.minFilter = VK_FILTER_NEAREST;
+        s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+        s.maxLod = 0.0f;
+    } else if (m.filter == "bilinear") {
+        s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+        s.maxLod = 0.0f;
+    } else if (m.filter == "anisotropic") {
+        s.maxAnisotropy = maxAnisotropy_;
+    } else if (m.filter == "reference") {
+        // texelFetch of level 0 only; the sampler's state is not used.
+        s.magFilter = s.minFilter = VK_FILTER_NEAREST;
+        s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+        s.maxLod = 0.0f;
+    } else if (m.filter != "trilinear" && m.filter != "sat") {
+        throw InputError("material.filter '" + m.filter +
+                         "' is not supported (nearest, bilinear, trilinear, anisotropic, sat, "
+                         "reference)");
+    }
+    return samplers_.get(s);
+}
+
+std::vector<SurfaceBinding> materialBindings(const DrawResources& r, VkSampler baseSampler,
+                                             VkSampler solidSampler) {
+    return {SurfaceBinding::sampled(kBaseTextureBinding, r.texture, baseSampler),
+            SurfaceBinding::uniform(kMappingBinding, r.mapping, sizeof(MappingUniforms)),
+            SurfaceBinding::storage(kSatTableBinding, r.satTable),
+            SurfaceBinding::storage(kSatMeanBinding, r.satMean, 16),
+            SurfaceBinding::sampled(kSolidTextureBinding, r.solid, solidSampler)};
+}
+
+} // namespace texel

@@ -1,0 +1,70 @@
+#pragma once
+// The C++ side of the material module (shaders/common/surface_material.glsl), the one source
+// of every surface technique's base colour: a typed MaterialKey resolved once from a Material
+// (the mapping, inverse, seam, function texture and filter, reduced to the choices the shader's
+// code depends on), the module's fixed descriptor bindings and specialization-constant ids,
+// and a draw's descriptors for them. A technique's pipeline key holds a MaterialKey, its
+// pipeline layout adds materialDescriptorBindings(), its draws materialBindings(); its own
+// bindings are kFirstTechniqueBinding..kLastTechniqueBinding, its own constant ids below
+// kFirstMaterialConstantId (docs/architecture.md, "The material module").
+#include "engine/render/gpu_scene.h"
+#include "engine/render/pipeline.h"
+#include "engine/resources/sampler_cache.h"
+#include "engine/scene/scene.h"
+#include "passes/frame/surface_draws.h"
+
+#include <compare>
+#include <string>
+#include <vector>
+
+namespace texel {
+
+// The module's bindings (set 0); 0 is the frame's uniforms, 15 the shadow maps.
+constexpr uint32_t kBaseTextureBinding = 1;  // sampler2D
+constexpr uint32_t kMappingBinding = 2;      // MappingUniforms
+constexpr uint32_t kSatTableBinding = 3;     // storage buffer
+constexpr uint32_t kSatMeanBinding = 4;      // storage buffer
+constexpr uint32_t kSolidTextureBinding = 5; // sampler3D (a placeholder until solid textures)
+constexpr uint32_t kFirstTechniqueBinding = 6, kLastTechniqueBinding = 14;
+
+// The module's specialization constants: ids 40..47 (40 UBER, 41 MAPPING, 42 INVERSE, 43 SEAM,
+// 44 FUNCTION, 45 FILTER; 46, 47 reserved). A technique's own ids are below 40.
+constexpr uint32_t kFirstMaterialConstantId = 40, kLastMaterialConstantId = 47;
+
+struct MaterialKey {
+    // The shader's TEXEL_MAP_*, TEXEL_INVERSE_*, TEXEL_SEAM_*, TEXEL_FN_*, TEXEL_FILTER_* values.
+    int mapping = 0, inverse = 0, seam = 0, function = 0, filter = 2;
+    // Measurement only (FrameVariant::uber, forward): choices read from MappingUniforms at run
+    // time; the key then keeps only the filter family.
+    bool uber = false;
+    auto operator<=>(const MaterialKey&) const = default;
+
+    // Draws that run the same code share a key (e.g. the seam is ignored for uv mapping, the
+    // four sampler filters of an image are one key: the sampler filters).
+    static MaterialKey of(const Material& material, bool uber = false);
+    // Sets constant ids 40..45.
+    void specialize(SpecializationConstants& constants) const;
+    // For pipeline names: "map0 inv0 seam0 fn1 filter2".
+    std::string name() const;
+};
+
+// The module's bindings for a pipeline's layout (fragment stage).
+std::vector<DescriptorBinding> materialDescriptorBindings();
+
+// The base texture's sampler for a material's filter: created once per filter (SamplerCache).
+class MaterialSamplers {
+  public:
+    MaterialSamplers(Context& ctx, SamplerCache& samplers);
+    // InputError naming the filter when no technique knows it (checked by the scene before).
+    VkSampler of(const Material& material) const;
+
+  private:
+    SamplerCache& samplers_;
+    float maxAnisotropy_;
+};
+
+// One draw's descriptors for the module's bindings, in binding order.
+std::vector<SurfaceBinding> materialBindings(const DrawResources& r, VkSampler baseSampler,
+                                             VkSampler solidSampler);
+
+} // namespace texel
