@@ -36,7 +36,8 @@ BumpTechnique::Key BumpTechnique::keyOf(const MeshInstance& mesh, const FrameVar
 
 Pipeline BumpTechnique::createPipeline(const Key& key, const std::string& heightName) const {
     std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
-    bindings.push_back({6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    bindings.push_back(
+        {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
     bindings.push_back({7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
     GraphicsPipelineDesc desc = surfacePipelineDesc(
         "bump " + heightName + " " + kViews[key.view] + " " + key.material.name(),
@@ -66,8 +67,8 @@ void BumpTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> dra
             r.pipeline = &pipelines_.prepare(
                 key, [&] { return createPipeline(key, heightFieldName(mesh.material)); });
             r.baseSampler = materialSamplers_.of(mesh.material);
-            r.height = glm::vec4(float(p.number("height_scale")), float(p.number("height_bias")),
-                                 0, 0);
+            r.height =
+                glm::vec4(float(p.number("height_scale")), float(p.number("height_bias")), 0, 0);
             resolved_.set(i, r);
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());

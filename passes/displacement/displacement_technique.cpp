@@ -361,10 +361,10 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         auto caster = r.shadow.find({target.slopeBias, target.constantBias});
         if (caster == r.shadow.end())
             throw Error("displacement: recordShadow() needs a caster prepare() did not make");
-        items.push_back({caster->second,
-                         constantsFrom(scene.draws()[i].constants, r, frame.extent,
-                                       float(target.layer)),
-                         &r.batches, frame.scene.draws[i], r.shape.tessellated});
+        items.push_back(
+            {caster->second,
+             constantsFrom(scene.draws()[i].constants, r, frame.extent, float(target.layer)),
+             &r.batches, frame.scene.draws[i], r.shape.tessellated});
     }
     const uint32_t layer = target.layer;
     const Data& data = graph.addPass<Data>(

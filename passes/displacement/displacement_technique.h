@@ -101,8 +101,8 @@ class DisplacementTechnique : public Technique {
         // Shadow casters by the light's (slope, constant) depth bias.
         std::map<std::pair<float, float>, const Pipeline*> shadow;
         std::vector<PatchBatch> batches;
-        glm::vec2 field{0.0f};   // height_scale, height_bias
-        double levelTarget = 8;  // tess_error_pixels if > 0, else tess_edge_pixels
+        glm::vec2 field{0.0f};  // height_scale, height_bias
+        double levelTarget = 8; // tess_error_pixels if > 0, else tess_edge_pixels
         VkSampler baseSampler = VK_NULL_HANDLE;
     };
     static DisplacementConstants constantsFrom(const DrawConstants& draw, const Resolved& r,

@@ -46,7 +46,7 @@ void FacetsTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
                               const FrameVariant& variant) const {
     for (uint32_t i : draws) {
         const auto key = variantOf(scene.draws()[i].instance->material, variant);
-        pipelines_.prepare(key, [&] { return createPipeline(key); });
+        resolved_.set(i, &pipelines_.prepare(key, [&] { return createPipeline(key); }));
     }
 }
 
@@ -54,11 +54,10 @@ void FacetsTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
                              std::span<const uint32_t> draws) const {
     std::vector<SurfaceDraw> list;
     for (uint32_t i : draws) {
-        const GpuDraw& draw = scene.draws()[i];
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
-        d.pipeline = &pipelines_.at(variantOf(draw.instance->material, frame.variant), "facets");
-        d.setConstants(draw.constants);
+        d.pipeline = resolved_.at(i, "facets");
+        d.setConstants(scene.draws()[i].constants);
     }
     addSurfacePass(graph, frame, scene, "facets", std::move(list));
 }

@@ -4,6 +4,7 @@
 // frame (the `compose` scene) and is a debugging view of the geometry a mesh really has.
 #include "engine/render/pipeline.h"
 #include "passes/frame/pipeline_variants.h"
+#include "passes/frame/resolved_draws.h"
 #include "passes/technique.h"
 
 #include <map>
@@ -30,6 +31,7 @@ class FacetsTechnique : public Technique {
     Pipeline createPipeline(std::pair<int, bool> key) const;
     Context& ctx_;
     mutable PipelineVariants<std::pair<int, bool>> pipelines_;
+    mutable ResolvedDraws<const Pipeline*> resolved_; // each draw's pipeline, by prepare()
 };
 
 } // namespace texel

@@ -29,11 +29,11 @@ ForwardPass::Variant ForwardPass::variantOf(const Material& m, const FrameVarian
 Pipeline ForwardPass::createPipeline(const Variant& v) const {
     // Open surfaces (a plane, an OBJ with holes) are seen from both sides; the shader flips
     // the normal of back faces.
-    GraphicsPipelineDesc desc = surfacePipelineDesc(
-        nameOf(v),
-        {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
-         {spirvOf(spv_forward_mesh_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-        materialDescriptorBindings(), sizeof(DrawConstants), v.frame);
+    GraphicsPipelineDesc desc =
+        surfacePipelineDesc(nameOf(v),
+                            {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                             {spirvOf(spv_forward_mesh_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+                            materialDescriptorBindings(), sizeof(DrawConstants), v.frame);
     v.material.specialize(desc.specialization);
     return createGraphicsPipeline(ctx_, desc);
 }

@@ -55,7 +55,8 @@ NormalTechnique::NormalTechnique(Context& ctx, SamplerCache& samplers)
 
 Pipeline NormalTechnique::createPipeline(const Key& key) const {
     std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
-    bindings.push_back({6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    bindings.push_back(
+        {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
     GraphicsPipelineDesc desc = surfacePipelineDesc(
         "normal " + kGreen[key.green] + " " + kViews[key.view] + " " + key.material.name(),
         {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},

@@ -199,18 +199,18 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
     std::memcpy(&softBits, &softness, sizeof softBits);
     Key key;
     key.material = MaterialKey::of(mesh.material);
-    key.c = {int32_t(int(parametricSurfaceOf(mesh, false))), int32_t(heightFieldKind(mesh.material)),
-            0,
-            int32_t(p.choiceIndex("parallax_view", kViews)), int32_t(method_),
-            value("parallax_steps"), value("parallax_min_steps"), value("relief_refine"),
-            int32_t(p.choiceIndex("parallax_map", kStored)), lodBits, int32_t(variant.shadows),
-            // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
-            p.isImage("normal_map") ? 1 + p.choiceIndex("normal_green", kGreen) : 0,
-            p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows) : 0,
-            value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth")),
-            int32_t(int(silhouetteOf(mesh))),
-            p.values().count("relief_accel") ? p.choiceIndex("relief_accel", kAccel) : 0,
-            value("relief_quadtree_steps")};
+    key.c = {int32_t(int(parametricSurfaceOf(mesh, false))),
+             int32_t(heightFieldKind(mesh.material)), 0,
+             int32_t(p.choiceIndex("parallax_view", kViews)), int32_t(method_),
+             value("parallax_steps"), value("parallax_min_steps"), value("relief_refine"),
+             int32_t(p.choiceIndex("parallax_map", kStored)), lodBits, int32_t(variant.shadows),
+             // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
+             p.isImage("normal_map") ? 1 + p.choiceIndex("normal_green", kGreen) : 0,
+             p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows) : 0,
+             value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth")),
+             int32_t(int(silhouetteOf(mesh))),
+             p.values().count("relief_accel") ? p.choiceIndex("relief_accel", kAccel) : 0,
+             value("relief_quadtree_steps")};
     return key;
 }
 
@@ -218,8 +218,8 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
 std::vector<DescriptorBinding> parallaxBindings() {
     std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
     for (uint32_t b : {6u, 7u, 8u})
-        bindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                            VK_SHADER_STAGE_FRAGMENT_BIT});
+        bindings.push_back(
+            {b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
     return bindings;
 }
 
@@ -257,8 +257,7 @@ ParallaxTechnique::CasterKey ParallaxTechnique::casterKeyOf(const Key& k, float 
     return out;
 }
 
-Pipeline ParallaxTechnique::createCaster(const std::string& heightName,
-                                         const CasterKey& k) const {
+Pipeline ParallaxTechnique::createCaster(const std::string& heightName, const CasterKey& k) const {
     const auto& key = k.c;
     GraphicsPipelineDesc desc;
     desc.name = std::string(kMethodNames[key[4]]) + " " + heightName + " shadow caster";
@@ -292,8 +291,8 @@ void ParallaxTechnique::prepare(const GpuScene& scene, std::span<const uint32_t>
             const std::string heightName = heightFieldName(mesh.material);
             const Key key = keyOf(mesh, variant);
             Resolved r;
-            r.pipeline = &pipelines_.prepare(
-                key, [&] { return createPipeline(heightName, key, variant); });
+            r.pipeline =
+                &pipelines_.prepare(key, [&] { return createPipeline(heightName, key, variant); });
             for (const Light& l : scene.scene().lights)
                 if (l.shadow) {
                     const CasterKey c = casterKeyOf(key, l.shadowSlopeBias, l.shadowConstantBias);
@@ -328,8 +327,8 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
         d.pipeline = s.pipeline;
-        d.setConstants(ParallaxConstants{scene.draws()[i].constants,
-                                         glm::vec4(s.field.x, s.field.y, 0, 0)});
+        d.setConstants(
+            ParallaxConstants{scene.draws()[i].constants, glm::vec4(s.field.x, s.field.y, 0, 0)});
         d.bindings = materialBindings(r, s.baseSampler, sampler_);
         for (const SurfaceBinding& b : ownBindings(r, sampler_))
             d.bindings.push_back(b);
@@ -362,7 +361,8 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
         Item item{caster->second,
                   {scene.draws()[i].constants,
                    glm::vec4(s.casterScale, s.field.y, float(target.layer), 0)},
-                  materialBindings(r, s.baseSampler, sampler_), r};
+                  materialBindings(r, s.baseSampler, sampler_),
+                  r};
         for (const SurfaceBinding& b : ownBindings(r, sampler_))
             item.bindings.push_back(b);
         items.push_back(std::move(item));

@@ -71,7 +71,7 @@ class ParallaxTechnique : public Technique {
         const Pipeline* pipeline = nullptr;
         // Shadow casters by the light's (slope, constant) depth bias.
         std::map<std::pair<float, float>, const Pipeline*> casters;
-        glm::vec2 field{0.0f};   // height_scale, height_bias
+        glm::vec2 field{0.0f};    // height_scale, height_bias
         float casterScale = 0.0f; // the height_scale the caster marches with (0: the mesh's)
         VkSampler baseSampler = VK_NULL_HANDLE;
     };

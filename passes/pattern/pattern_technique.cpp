@@ -45,7 +45,7 @@ Pipeline PatternTechnique::createPipeline(int pattern, const FrameVariant& varia
          {image ? spirvOf(spv_pattern_pattern_image_frag)
                 : spirvOf(spv_pattern_pattern_function_frag),
           VK_SHADER_STAGE_FRAGMENT_BIT}},
-        image ? std::vector<DescriptorBinding>{{1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+        image ? std::vector<DescriptorBinding>{{6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                                 VK_SHADER_STAGE_FRAGMENT_BIT}}
               : std::vector<DescriptorBinding>{},
         sizeof(DrawConstants), FrameVariant{.shadows = variant.shadows});
@@ -61,8 +61,8 @@ void PatternTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> 
             throw InputError("'mesh." + std::to_string(i) +
                              "': technique 'pattern' draws with the mesh's uv: it has none");
         const int pattern = patternOf(draw.instance->material);
-        pipelines_.prepare({pattern, variant.shadows},
-                           [&] { return createPipeline(pattern, variant); });
+        resolved_.set(i, &pipelines_.prepare({pattern, variant.shadows},
+                                             [&] { return createPipeline(pattern, variant); }));
     }
 }
 
@@ -70,16 +70,15 @@ void PatternTechnique::record(RenderGraph& graph, FrameResources& frame, const G
                               std::span<const uint32_t> draws) const {
     std::vector<SurfaceDraw> list;
     for (uint32_t i : draws) {
-        const GpuDraw& draw = scene.draws()[i];
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
-        d.pipeline =
-            &pipelines_.at({patternOf(draw.instance->material), frame.variant.shadows}, "pattern");
-        d.setConstants(draw.constants);
-        // An image pattern's pipeline has binding 1; the built-in functions' have none.
+        d.pipeline = resolved_.at(i, "pattern");
+        d.setConstants(scene.draws()[i].constants);
+        // An image pattern's pipeline has binding 6 (a technique's first own binding, after the
+        // material module's 1-5, which the pattern does not use); the functions' have none.
         const DrawResources& r = frame.scene.draws[i];
         if (auto image = r.images.find("pattern"); image != r.images.end())
-            d.bindings = {SurfaceBinding::sampled(1, image->second, sampler_)};
+            d.bindings = {SurfaceBinding::sampled(6, image->second, sampler_)};
     }
     addSurfacePass(graph, frame, scene, "pattern", std::move(list));
 }

@@ -7,6 +7,7 @@
 // show one pattern.
 #include "engine/render/pipeline.h"
 #include "passes/frame/pipeline_variants.h"
+#include "passes/frame/resolved_draws.h"
 #include "passes/technique.h"
 
 #include <map>
@@ -32,6 +33,7 @@ class PatternTechnique : public Technique {
     Context& ctx_;
     VkSampler sampler_;
     mutable PipelineVariants<std::pair<int, bool>> pipelines_;
+    mutable ResolvedDraws<const Pipeline*> resolved_; // each draw's pipeline, by prepare()
 };
 
 } // namespace texel

@@ -5,9 +5,9 @@
 // (the `detail-methods` scene). The pattern tiles s = R(uv_rotate) diag(uv_scale) uv, one tile
 // per unit like the height fields; albedo = mix(white, material colour * tint, alpha);
 // Blinn-Phong lit with shadows. PATTERN is TEXEL_DECAL_*; variants: IMAGE=0 the built-in
-// functions, IMAGE=1 an image pattern at binding 1 (sampled with repeat addressing and the
+// functions, IMAGE=1 an image pattern at binding 6 (sampled with repeat addressing and the
 // derivatives of s itself, not of fract(s), so tile seams pick no coarse mip level).
-#define PATTERN_BINDING 1
+#define PATTERN_BINDING 6 // the technique bindings 6-14 (the material module owns 1-5)
 #include "lighting.glsl"
 #include "../decal/patterns.inc"
 

@@ -131,12 +131,11 @@ class Displacement : public GpuTest {
             desc.shaders = {
                 {spirvOf(spv_displacement_displace_capture_vert), VK_SHADER_STAGE_VERTEX_BIT}};
         }
-        desc.bindings = {
-            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
-            {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-             VK_SHADER_STAGE_ALL_GRAPHICS},
-            {kDisplacementCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-             VK_SHADER_STAGE_ALL_GRAPHICS}};
+        desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
+                         {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                          VK_SHADER_STAGE_ALL_GRAPHICS},
+                         {kDisplacementCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                          VK_SHADER_STAGE_ALL_GRAPHICS}};
         desc.pushConstantBytes = sizeof(DisplacementConstants);
         desc.depthFormat = kDepthFormat;
         desc.cullMode = VK_CULL_MODE_NONE;
@@ -190,9 +189,10 @@ class Displacement : public GpuTest {
                 VkDescriptorBufferInfo p{res.buffer(d.points), 0, VK_WHOLE_SIZE};
                 VkDescriptorImageInfo h{sampler, res.view(d.height),
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {
-                    bufferWrite(0, &u), imageWrite(kDisplacementHeightBinding, &h),
-                    bufferWrite(kDisplacementCaptureBinding, &p, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)};
+                VkWriteDescriptorSet writes[] = {bufferWrite(0, &u),
+                                                 imageWrite(kDisplacementHeightBinding, &h),
+                                                 bufferWrite(kDisplacementCaptureBinding, &p,
+                                                             VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)};
                 pipeline.bind(cmd);
                 pipeline.push(cmd, writes);
                 pipeline.pushConstants(cmd, constants);

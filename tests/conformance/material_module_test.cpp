@@ -26,9 +26,8 @@ constexpr uint32_t kWidth = 128, kHeight = 96;
 // A plane receding from the camera (minified towards the top, so mip levels and filters
 // matter), or the sphere (for the projection mappings), textured by `texture` through
 // `mapping` and `filter`, drawn by `technique` with its height flattened.
-Scene flatScene(const std::string& shape, const std::string& technique,
-                const std::string& texture, const std::string& mapping,
-                const std::string& filter) {
+Scene flatScene(const std::string& shape, const std::string& technique, const std::string& texture,
+                const std::string& mapping, const std::string& filter) {
     std::string own;
     if (technique == "bump") own = "height = \"sine\"\nheight_scale = 0.0\n";
     if (technique == "normal")
@@ -41,12 +40,14 @@ Scene flatScene(const std::string& shape, const std::string& technique,
     const bool plane = shape == "plane";
     const std::string text = std::string(R"(
 [camera]
-position = )") + (plane ? "[0.0, 0.9, 2.2]" : "[0.0, 0.6, 2.6]") + R"(
+position = )") + (plane ? "[0.0, 0.9, 2.2]" : "[0.0, 0.6, 2.6]") +
+                             R"(
 target = [0.0, 0.0, -0.3]
 fov = 45
 [[mesh]]
 shape = ")" + shape + R"("
-scale = )" + (plane ? "[2.0, 1.0, 2.0]" : "[0.9, 0.9, 0.9]") + R"(
+scale = )" + (plane ? "[2.0, 1.0, 2.0]" : "[0.9, 0.9, 0.9]") +
+                             R"(
 [mesh.material]
 technique = ")" + technique + R"("
 texture = ")" + texture + R"("
@@ -57,8 +58,10 @@ ambient = 1.0
 specular = 0.0
 )" + own + R"(
 [output]
-width = )" + std::to_string(kWidth) + R"(
-height = )" + std::to_string(kHeight) + R"(
+width = )" + std::to_string(kWidth) +
+                             R"(
+height = )" + std::to_string(kHeight) +
+                             R"(
 background = [0.0, 0.0, 0.0]
 )";
     return loadSceneText(text, "material-module", ".");
@@ -114,8 +117,8 @@ TEST_F(MaterialModule, ImageTextureIsTheSameInEveryTechnique) {
 }
 
 TEST_F(MaterialModule, FunctionTextureIsTheSameInEveryTechnique) {
-    expectSameAlbedo(ctx(), allocator(), "plane", {"bump", "normal"}, "checker", "uv",
-                     "trilinear", 0.0);
+    expectSameAlbedo(ctx(), allocator(), "plane", {"bump", "normal"}, "checker", "uv", "trilinear",
+                     0.0);
 }
 
 // The parallax family reads the module's texture at its hit s (= s0 here) with explicit
