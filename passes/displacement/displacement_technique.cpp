@@ -101,19 +101,11 @@ std::vector<ParamDecl> displacementParams() {
 }
 
 void checkDisplacementMesh(const MeshInstance& mesh) {
-    const Material& m = mesh.material;
     if (!mesh.file.empty() ||
         (mesh.shape != "plane" && mesh.shape != "sphere" && mesh.shape != "torus"))
         throw InputError("technique 'displacement' displaces the exact built-in plane, sphere "
                          "or torus: shape must be one of these, got '" +
                          (mesh.shape.empty() ? mesh.file.string() : mesh.shape) + "'");
-    if (m.mapping != Mapping::UV)
-        throw InputError("technique 'displacement' draws with the shape's uv: material.mapping "
-                         "must be 'uv'");
-    if (m.filter != "trilinear")
-        throw InputError("technique 'displacement' samples its base texture trilinearly: "
-                         "material.filter must be 'trilinear', got '" +
-                         m.filter + "'");
 }
 
 DisplacementTechnique::DisplacementTechnique(Context& ctx, SamplerCache& samplers)

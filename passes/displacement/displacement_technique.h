@@ -33,8 +33,8 @@ namespace texel {
 // vertex_grid, displacement_cull, displacement_wireframe, displacement_view.
 std::vector<ParamDecl> displacementParams();
 // Refuses what the technique cannot draw, before any device: a shape other than the built-in
-// plane, sphere or torus, a mapping other than uv (its vertices carry no object-space position
-// for the material module) or a filter other than trilinear.
+// plane, sphere or torus. The base colour is the material module's: any mapping and filter
+// (from the displaced point and normal).
 void checkDisplacementMesh(const MeshInstance& mesh);
 
 // Its own bindings (after the material module's 1-5): the height image, read where vertices

@@ -164,11 +164,6 @@ void checkParallaxMesh(const MeshInstance& mesh) {
     if (m.mapping != Mapping::UV)
         throw InputError("technique '" + m.technique +
                          "' follows the view ray in the mesh's uv: material.mapping must be 'uv'");
-    if (m.filter != "trilinear")
-        throw InputError("technique '" + m.technique +
-                         "' samples its textures trilinearly: material.filter must be "
-                         "'trilinear', got '" +
-                         m.filter + "'");
     silhouetteOf(mesh); // refuses a shape without a shell to march
     // A rotated normal map would need its tangent-space xy rotated into the mesh's T, B.
     if (m.params.isImage("normal_map") && m.uvRotate != 0.0f)

@@ -26,9 +26,9 @@ enum class ParallaxMethod { Parallax, Limited, Steep, Pom, Relief };
 // parallax_map, normal_map, normal_green, the step counts the method uses, parallax_view.
 std::vector<ParamDecl> parallaxParams(ParallaxMethod method);
 
-// Refuses the material keys the shader cannot follow (mapping, filter: the view ray is followed
-// in the mesh's uv, and the base colour read at the hit with s0's derivatives), before any
-// device.
+// Refuses the material keys the shader cannot follow, before any device: a mapping other than
+// uv (the view ray is followed in the mesh's uv). The base colour at the hit is the material
+// module's with s0's derivatives, any filter.
 void checkParallaxMesh(const MeshInstance& mesh);
 
 class ParallaxTechnique : public Technique {

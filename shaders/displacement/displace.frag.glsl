@@ -4,8 +4,8 @@
 // surface, the lecture's N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N) at the fragment's (u, v)
 // with the shape's exact Pu, Pv (parametric_surfaces.glsl) and the field's exact gradient:
 // the bump technique's normal, now on geometry that really moved. The base colour is the
-// material module's (surface_material.glsl) at the shape's uv (the technique keeps uv mapping:
-// its vertices carry no object-space position).
+// material module's (surface_material.glsl: any mapping and filter), from the shape's uv, the
+// displaced point P~ and that normal in object space.
 //   VIEW 0 lit (Blinn-Phong with shadows), 1 the world normal as a colour (n * 0.5 + 0.5),
 //        2 which side is seen: front faces green, back faces red (on a closed surface seen
 //        from outside any red pixel is a crack or a dropped patch), 3 the wireframe's lines.
@@ -20,6 +20,7 @@ layout(constant_id = 3) const int VIEW = 0;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec2 uv;
+layout(location = 2) in vec3 objectPosition; // P~
 
 layout(location = 0) out vec4 outColor; // linear HDR radiance
 
@@ -43,13 +44,13 @@ void main() {
     } else {
         g = heightOffsetGradient(HEIGHT, uv);
     }
-    vec3 n = worldNormal(draw.model, perturbedNormal(f, g));
+    vec3 objectN = perturbedNormal(f, g);
+    vec3 n = worldNormal(draw.model, objectN);
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);
     } else {
-        // UV mapping only (DisplacementTechnique's check): the object-space inputs are unused.
-        SurfacePoint p = SurfacePoint(uv, duvdx, duvdy, vec3(0.0), vec3(0.0), worldPosition,
+        SurfacePoint p = SurfacePoint(uv, duvdx, duvdy, objectPosition, objectN, worldPosition,
                                       gl_FrontFacing);
         outColor = vec4(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n), 1.0);
     }

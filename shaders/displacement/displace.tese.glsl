@@ -25,6 +25,7 @@ layout(location = 0) patch in int patchIndex; // from the control stage
 
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec2 uv;
+layout(location = 2) out vec3 objectPosition; // P~, for the material module's mappings
 
 #ifdef CAPTURE
 layout(set = 0, binding = 7, std430) buffer Captured {
@@ -56,7 +57,8 @@ void main() {
         level = x.y == 0.0 ? gl_TessLevelOuter[1] : gl_TessLevelOuter[3];
     }
     float lod = heightLod(1.0 / (float(GRID_U) * level));
-    vec4 world = draw.model * vec4(displacedPoint(SURFACE, HEIGHT, p, lod), 1.0);
+    objectPosition = displacedPoint(SURFACE, HEIGHT, p, lod);
+    vec4 world = draw.model * vec4(objectPosition, 1.0);
     worldPosition = world.xyz;
     gl_Position = clipFromWorld(SHADOW) * world;
 #ifdef CAPTURE

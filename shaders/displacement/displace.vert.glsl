@@ -17,6 +17,7 @@ layout(constant_id = 10) const bool SHADOW = false;
 
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec2 uv;
+layout(location = 2) out vec3 objectPosition; // P~, for the material module's mappings
 
 #ifdef CAPTURE
 layout(set = 0, binding = 7, std430) buffer Captured {
@@ -39,8 +40,8 @@ void main() {
     vec2 p = gridPoint(cell + kCorners[gl_VertexIndex % 6], ivec2(GRID_U, GRID_V));
     uv = p;
     // A height image at the level whose texels are a cell apart.
-    vec4 world =
-        draw.model * vec4(displacedPoint(SURFACE, HEIGHT, p, heightLod(1.0 / float(GRID_U))), 1.0);
+    objectPosition = displacedPoint(SURFACE, HEIGHT, p, heightLod(1.0 / float(GRID_U)));
+    vec4 world = draw.model * vec4(objectPosition, 1.0);
     worldPosition = world.xyz;
     gl_Position = clipFromWorld(SHADOW) * world;
 #ifdef CAPTURE

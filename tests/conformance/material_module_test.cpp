@@ -134,6 +134,17 @@ TEST_F(MaterialModule, ParallaxFamilyAgreesToGradientRounding) {
                      1.0 / 255.0);
 }
 
+// The parallax family takes any filter for the base colour now (its ray stays in uv): the
+// module's filters with s0's explicit derivatives.
+TEST_F(MaterialModule, ParallaxFamilyTakesAnyFilter) {
+    expectSameAlbedo(ctx(), allocator(), "plane", {"pom", "relief"}, "baked:uv-grid", "uv",
+                     "anisotropic", 1.0 / 255.0);
+    expectSameAlbedo(ctx(), allocator(), "plane", {"pom", "relief"}, "baked:uv-grid", "uv", "sat",
+                     1.0 / 255.0);
+    expectSameAlbedo(ctx(), allocator(), "plane", {"parallax"}, "checker", "uv", "nearest",
+                     1.0 / 255.0);
+}
+
 // Displacement makes its own grid of the plane (tess_uniform_level), not the mesh's two
 // triangles: the same surface, but uv and its derivatives are interpolated over other
 // triangles, so they round differently; the albedo agrees to that rounding (measured ~0.0005,
@@ -143,6 +154,17 @@ TEST_F(MaterialModule, DisplacedPlaneAgreesToInterpolationRounding) {
                      "trilinear", 1.0 / 255.0);
     expectSameAlbedo(ctx(), allocator(), "plane", {"displacement"}, "checker", "uv", "trilinear",
                      1.0 / 255.0);
+}
+
+// Displacement takes any mapping and filter now: its vertices carry the displaced point P~ and
+// the fragment shader the displaced normal, which the module's projections read.
+TEST_F(MaterialModule, DisplacementTakesAnyMappingAndFilter) {
+    expectSameAlbedo(ctx(), allocator(), "plane", {"displacement"}, "baked:uv-grid", "planar",
+                     "sat", 1.0 / 255.0);
+    expectSameAlbedo(ctx(), allocator(), "plane", {"displacement"}, "uv-grid", "triplanar",
+                     "anisotropic", 1.0 / 255.0);
+    expectSameAlbedo(ctx(), allocator(), "plane", {"displacement"}, "baked:uv-grid", "cube",
+                     "bilinear", 1.0 / 255.0);
 }
 
 // Bump and normal mapping take any mapping and filter for the base colour now (their tangent
