@@ -23,9 +23,9 @@ int64_t integer(uint32_t u) {
 }
 
 toml::table cameraTable(const Camera& c) {
-    return toml::table{{"position", vec(c.position)}, {"target", vec(c.target)},
-                       {"up", vec(c.up)},             {"fov", num(c.fov)},
-                       {"near", num(c.near)},         {"far", num(c.far)}};
+    return toml::table{
+        {"position", vec(c.position)}, {"target", vec(c.target)}, {"up", vec(c.up)},
+        {"fov", num(c.fov)},           {"near", num(c.near)},     {"far", num(c.far)}};
 }
 
 toml::table lightTable(const Light& l) {

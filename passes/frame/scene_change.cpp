@@ -13,10 +13,16 @@ namespace {
 // mapping uniforms are written in place (GpuScene::updateMeshes); mapping, inverse, seam and
 // filter are the forward shader's specialization constants; a texture may be a new upload.
 ChangeKind sharedMaterialKey(const std::string& key) {
-    static const std::vector<std::string> values = {
-        "color",    "ambient",         "specular",          "shininess",
-        "uv_scale", "uv_rotate",       "projection_axis",   "projection_center",
-        "projection_scale", "triplanar_sharpness"};
+    static const std::vector<std::string> values = {"color",
+                                                    "ambient",
+                                                    "specular",
+                                                    "shininess",
+                                                    "uv_scale",
+                                                    "uv_rotate",
+                                                    "projection_axis",
+                                                    "projection_center",
+                                                    "projection_scale",
+                                                    "triplanar_sharpness"};
     if (std::find(values.begin(), values.end(), key) != values.end()) return ChangeKind::Value;
     if (key == "texture") return ChangeKind::Image;
     if (key == "technique") return ChangeKind::Technique;
@@ -47,11 +53,16 @@ bool sameCamera(const Camera& a, const Camera& b) {
 
 const char* changeKindName(ChangeKind kind) {
     switch (kind) {
-    case ChangeKind::None: return "none";
-    case ChangeKind::Value: return "value";
-    case ChangeKind::Pipeline: return "pipeline";
-    case ChangeKind::Image: return "image";
-    case ChangeKind::Technique: return "technique";
+    case ChangeKind::None:
+        return "none";
+    case ChangeKind::Value:
+        return "value";
+    case ChangeKind::Pipeline:
+        return "pipeline";
+    case ChangeKind::Image:
+        return "image";
+    case ChangeKind::Technique:
+        return "technique";
     }
     return "?";
 }
@@ -92,7 +103,8 @@ SceneChangePlan planSceneChange(const Scene& before, const Scene& after) {
         const MeshInstance &m0 = before.meshes[i], &m1 = after.meshes[i];
         const std::string mesh = "mesh." + std::to_string(i);
         if (m0.shape != m1.shape || m0.file != m1.file)
-            throw InputError("'" + mesh + "' cannot change its shape or file while rendering "
+            throw InputError("'" + mesh +
+                             "' cannot change its shape or file while rendering "
                              "(restart with --set)");
         bool changed = false;
         if (m0.translate != m1.translate || m0.rotate != m1.rotate || m0.scale != m1.scale) {

@@ -27,7 +27,7 @@ struct SceneChangePlan {
     bool lights = false;  // any light value (the frame uniforms)
     bool shadows = false; // a light's type, direction, position, shadow settings or count: the
                           // shadow plan is made again (colour and intensity leave it)
-    bool output = false; // exposure, background, size
+    bool output = false;  // exposure, background, size
     // Meshes whose instance changed (transform or material), ascending: GpuScene::updateMeshes
     // and, for their material, the technique's prepare().
     std::vector<uint32_t> meshes;
@@ -36,7 +36,7 @@ struct SceneChangePlan {
     // The costliest class in the batch, by the declarations; FrameRenderer::apply raises it to
     // what the change cost (pipelines created, images derived).
     ChangeKind kind = ChangeKind::None;
-    std::vector<std::string> keys;        // what changed, dotted ("mesh.0.material.color")
+    std::vector<std::string> keys; // what changed, dotted ("mesh.0.material.color")
 };
 
 // `before` and `after` are checked scenes (checkTechniques). InputError for what cannot change

@@ -96,11 +96,12 @@ ChangeResult expectSameAsFresh(Context& ctx, Allocator& allocator,
 }
 
 TEST_F(LiveChanges, ValuesAreFreeAndMatchAFreshRenderer) {
-    const ChangeResult r = expectSameAsFresh(
-        ctx(), allocator(),
-        {"mesh.0.material.color=[1.0, 0.6, 0.3]", "material.ambient=0.3",
-         "mesh.2.material.uv_scale=[2.0, 2.0]", "light.0.intensity=0.8", "output.exposure=1.3",
-         "output.background=[0.2, 0.1, 0.0]", "camera.fov=45", "mesh.0.translate=[0.0, -0.05, 0.0]"});
+    const ChangeResult r =
+        expectSameAsFresh(ctx(), allocator(),
+                          {"mesh.0.material.color=[1.0, 0.6, 0.3]", "material.ambient=0.3",
+                           "mesh.2.material.uv_scale=[2.0, 2.0]", "light.0.intensity=0.8",
+                           "output.exposure=1.3", "output.background=[0.2, 0.1, 0.0]",
+                           "camera.fov=45", "mesh.0.translate=[0.0, -0.05, 0.0]"});
     EXPECT_EQ(r.plan.kind, ChangeKind::Value);
     EXPECT_EQ(r.pipelinesCreated, 0u);
     EXPECT_EQ(r.uploadGraphs, 0u);
@@ -110,8 +111,8 @@ TEST_F(LiveChanges, LightsRePlanTheShadowMaps) {
     // The fit and the map's size follow the light; a second light is appended.
     const ChangeResult moved = expectSameAsFresh(
         ctx(), allocator(),
-        {"light.0.direction=[-0.2,-1.0,-0.5]", "light.0.shadow_map_size=128",
-         "light.1.type=point", "light.1.position=[1.0,2.0,1.0]", "light.1.intensity=0.5"});
+        {"light.0.direction=[-0.2,-1.0,-0.5]", "light.0.shadow_map_size=128", "light.1.type=point",
+         "light.1.position=[1.0,2.0,1.0]", "light.1.intensity=0.5"});
     EXPECT_EQ(moved.plan.kind, ChangeKind::Value);
     // Shadows off: every lit pipeline loses lighting.glsl's PCF loop (FrameVariant::shadows).
     const ChangeResult off = expectSameAsFresh(ctx(), allocator(), {"light.0.shadow=false"});
@@ -120,7 +121,8 @@ TEST_F(LiveChanges, LightsRePlanTheShadowMaps) {
 }
 
 TEST_F(LiveChanges, ASpecializationConstantCreatesItsPipelineDuringTheChange) {
-    const ChangeResult r = expectSameAsFresh(ctx(), allocator(), {"mesh.0.material.filter=nearest"});
+    const ChangeResult r =
+        expectSameAsFresh(ctx(), allocator(), {"mesh.0.material.filter=nearest"});
     EXPECT_EQ(r.plan.kind, ChangeKind::Pipeline);
     EXPECT_GE(r.pipelinesCreated, 1u);
     EXPECT_EQ(r.uploadGraphs, 0u);
@@ -162,9 +164,8 @@ TEST_F(LiveChanges, DecalsFollowTheirMesh) {
     // detail-methods: detail polygons and a projected decal on mesh 1; its shading and its
     // place reach them as in a fresh renderer.
     const std::vector<std::string> small = {"output.width=96", "output.height=64"};
-    for (const std::vector<std::string>& change :
-         std::vector<std::vector<std::string>>{{"mesh.1.material.specular=0.6"},
-                                               {"mesh.1.translate=[-1.2,0.75,0.0]"}}) {
+    for (const std::vector<std::string>& change : std::vector<std::vector<std::string>>{
+             {"mesh.1.material.specular=0.6"}, {"mesh.1.translate=[-1.2,0.75,0.0]"}}) {
         FrameRenderer live(ctx(), allocator(), loadScene("detail-methods", small));
         const ImageData before = live.render().display;
         const ChangeResult r = live.apply(change);
@@ -187,11 +188,11 @@ TEST_F(LiveChanges, ABadChangeIsAnInputErrorAndChangesNothing) {
     FrameRenderer live(ctx(), allocator(), baseScene());
     const ImageData before = live.render().display;
     const std::vector<std::vector<std::string>> bad = {
-        {"mesh.0.material.ambient=2"},                              // the loader's range check
-        {"mesh.0.material.height_scale=0.1"},                       // forward takes no height
-        {"mesh.1.material.height=" + garbage.string()},             // decoded only at upload
+        {"mesh.0.material.ambient=2"},                                  // the loader's range check
+        {"mesh.0.material.height_scale=0.1"},                           // forward takes no height
+        {"mesh.1.material.height=" + garbage.string()},                 // decoded only at upload
         {"mesh.0.material.color=[0.5, 0.5, 0.5]", "mesh.0.shape=cube"}, // not live; nothing applied
-        {"mesh.3.shape=cube"},                                       // a new mesh
+        {"mesh.3.shape=cube"},                                          // a new mesh
         {"mesh.0.material.technique=bump", "mesh.0.material.mapping=planar"}, // bump's check
     };
     for (const std::vector<std::string>& change : bad) {

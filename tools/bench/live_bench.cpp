@@ -13,8 +13,8 @@
 //   texture      mesh 2's texture to a baked image (first time: upload and mip chain) and back
 //   technique    mesh 3 to facets and back to forward (the first move creates the instance)
 // Medians over the rounds are printed as a table (BENCHMARKS.md, "Live changes").
-#include "frame_cases.h"
 #include "engine/scene/scene_loader.h"
+#include "frame_cases.h"
 
 #include <chrono>
 #include <cstdio>
@@ -45,7 +45,8 @@ int run(int rounds) {
     std::vector<std::pair<std::string, std::string>> combos; // mapping, filter: new each round
     for (const char* m : {"planar", "cylindrical", "spherical", "cube", "triplanar", "uv"})
         for (const char* f : {"nearest", "bilinear", "anisotropic", "trilinear"})
-            if (!(std::string(m) == "uv" && std::string(f) == "trilinear")) combos.push_back({m, f});
+            if (!(std::string(m) == "uv" && std::string(f) == "trilinear"))
+                combos.push_back({m, f});
     bench::timedFrame(*r); // warm-up
     for (int i = 0; i < rounds; ++i) {
         samples()["frame"].push_back(bench::timedFrame(*r));
@@ -56,9 +57,9 @@ int run(int rounds) {
         timedChange(*r, "value: camera fov", {std::string("camera.fov=") + (odd ? "45" : "40")});
         timedChange(*r, "value: light intensity",
                     {std::string("light.0.intensity=") + (odd ? "1" : "0.8")});
-        timedChange(*r, "value: light direction (shadow re-plan)",
-                    {std::string("light.0.direction=") +
-                     (odd ? "[-0.4,-1.0,-0.6]" : "[-0.3,-1.0,-0.6]")});
+        timedChange(
+            *r, "value: light direction (shadow re-plan)",
+            {std::string("light.0.direction=") + (odd ? "[-0.4,-1.0,-0.6]" : "[-0.3,-1.0,-0.6]")});
         timedChange(*r, "value: exposure", {std::string("output.exposure=") + (odd ? "1" : "1.2")});
         const auto& [mapping, filter] = combos.at(size_t(i) % combos.size());
         timedChange(*r, "pipeline: mapping + filter, new",
@@ -72,17 +73,16 @@ int run(int rounds) {
     }
     const double frame = median("frame");
     std::printf("\nMedians of %d rounds, default scene 1280x720, light 0 shadowed\n\n", rounds);
-    std::printf("frame: %.2f GPU ms; the frame right after a value change %.2f (%.3fx)\n\n",
-                frame, median("frame after a value change"),
-                median("frame after a value change") / frame);
+    std::printf("frame: %.2f GPU ms; the frame right after a value change %.2f (%.3fx)\n\n", frame,
+                median("frame after a value change"), median("frame after a value change") / frame);
     std::printf("| change (apply, wall) | median ms | / frame GPU ms | pipelines | upload graphs "
                 "| first round: ms, pipelines, upload graphs |\n|---|---|---|---|---|---|\n");
     for (const char* key :
          {"value: material colour", "value: camera fov", "value: light intensity",
-          "value: light direction (shadow re-plan)",
-          "value: exposure", "pipeline: mapping + filter, new",
-          "pipeline: back to uv + trilinear, cached", "texture: baked image",
-          "texture: back to the function", "technique: to facets", "technique: back to forward"}) {
+          "value: light direction (shadow re-plan)", "value: exposure",
+          "pipeline: mapping + filter, new", "pipeline: back to uv + trilinear, cached",
+          "texture: baked image", "texture: back to the function", "technique: to facets",
+          "technique: back to forward"}) {
         const std::string k(key);
         std::printf("| %s | %.3f | %.4fx | %.0f | %.0f | %.2f, %.0f, %.0f |\n", key, median(k),
                     median(k) / frame, median(k + " pipelines"), median(k + " uploads"),

@@ -24,8 +24,10 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
         step.where = where;
         auto [end, ec] = std::from_chars(first.data(), first.data() + first.size(), step.frame);
         if (ec != std::errc() || end != first.data() + first.size())
-            throw InputError(where + ": expected FRAME KEY=VALUE ... (FRAME a frame number from "
-                                     "0), got '" + first + "'");
+            throw InputError(where +
+                             ": expected FRAME KEY=VALUE ... (FRAME a frame number from "
+                             "0), got '" +
+                             first + "'");
         if (frames && step.frame >= frames)
             throw InputError(where + ": frame " + first + " is never shown (--frames " +
                              std::to_string(frames) + " shows frames 0 to " +

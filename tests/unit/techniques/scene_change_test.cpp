@@ -42,8 +42,8 @@ TEST(SceneChange, AChangeGivesTheSceneAFreshLoadWithTheSameSetGives) {
         {"output.exposure=2", "output.background=[1,0,0]"},
     };
     int compared = 0;
-    for (const std::string& name : {std::string("default"), std::string("compose"),
-                                    std::string("normal")})
+    for (const std::string& name :
+         {std::string("default"), std::string("compose"), std::string("normal")})
         for (const std::vector<std::string>& change : changes) {
             const Scene scene = checkedScene(name);
             Scene fresh;
