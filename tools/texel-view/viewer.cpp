@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/save_image.h"
+#include "engine/render/pipeline_count.h"
 #include "engine/render/upload.h"
 #include "engine/vk/check.h"
 #include "passes/frame/frame_renderer.h"
@@ -248,7 +249,10 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
             begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
             TEXEL_VK(vkBeginCommandBuffer(sync.cmd, &begin));
-            graph.execute(ctx, allocator, sync.cmd);
+            {
+                NoPipelineCreation noCompiles("texel-view's frame recording");
+                graph.execute(ctx, allocator, sync.cmd);
+            }
             TEXEL_VK(vkEndCommandBuffer(sync.cmd));
 
             VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
