@@ -252,14 +252,34 @@ ChangeResult FrameRenderer::apply(const std::vector<std::string>& changes) {
     result.plan = planSceneChange(before, after);
     const SceneChangePlan plan = result.plan;
 
-    // The device: images first (their files are decoded and checked before anything changes,
-    // so an InputError there still leaves the renderer as it was), then values.
-    if (!plan.meshes.empty()) gpuScene_->updateMeshes(after, plan.meshes, mips_, sat_, derived_);
-    gpuScene_->setSceneValues(after);
-    camera_ = after.camera;
+    // The device. A technique's prepare() may still refuse a mesh (bump: an OBJ without uv):
+    // then the scene before the change is taken back, which needs no new image or pipeline.
+    try {
+        takeScene(after, plan);
+    } catch (const InputError&) {
+        takeScene(before, plan);
+        throw;
+    }
 
-    std::vector<std::string> created;
-    if (!plan.techniqueMoves.empty()) created = assignTechniques();
+    result.pipelinesCreated = pipelinesCreated() - pipelinesBefore;
+    result.uploadGraphs = gpuScene_->uploadGraphsRun() - uploadsBefore;
+    // The class is what the change cost: a value a derived image follows (a derived normal
+    // map's height_scale) costs a derivation, shadows switched on or off every lit pipeline.
+    if (result.pipelinesCreated) result.plan.kind = std::max(result.plan.kind, ChangeKind::Pipeline);
+    if (result.uploadGraphs) result.plan.kind = std::max(result.plan.kind, ChangeKind::Image);
+    result.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
+    return result;
+}
+
+void FrameRenderer::takeScene(const Scene& target, const SceneChangePlan& plan) {
+    // Images first: their files are decoded and checked before anything changes, so an
+    // InputError there leaves the renderer as it was.
+    if (!plan.meshes.empty()) gpuScene_->updateMeshes(target, plan.meshes, mips_, sat_, derived_);
+    gpuScene_->setSceneValues(target);
+    camera_ = target.camera;
+    if (!plan.techniqueMoves.empty()) assignTechniques();
     const FrameVariant variant = variant_;
     // The plan fits the maps to the lights and the scene's bounds; which draws cast is
     // casters_, made again by assignTechniques.
@@ -283,22 +303,11 @@ ChangeResult FrameRenderer::apply(const std::vector<std::string>& changes) {
     // specialized by the frame variant.
     bool targetChanged = plan.transforms;
     for (const Decal& d : gpuScene_->scene().decals)
-        targetChanged = targetChanged ||
-                        std::binary_search(plan.meshes.begin(), plan.meshes.end(), d.mesh);
+        targetChanged =
+            targetChanged || std::binary_search(plan.meshes.begin(), plan.meshes.end(), d.mesh);
     if (decals_ && (targetChanged || variant_ != variant))
         decals_ = std::make_unique<DecalRenderer>(ctx_, allocator_, samplers_, *gpuScene_,
                                                   variant_, options_.decals);
-
-    result.pipelinesCreated = pipelinesCreated() - pipelinesBefore;
-    result.uploadGraphs = gpuScene_->uploadGraphsRun() - uploadsBefore;
-    // The class is what the change cost: a value a derived image follows (a derived normal
-    // map's height_scale) costs a derivation, shadows switched on or off every lit pipeline.
-    if (result.pipelinesCreated) result.plan.kind = std::max(result.plan.kind, ChangeKind::Pipeline);
-    if (result.uploadGraphs) result.plan.kind = std::max(result.plan.kind, ChangeKind::Image);
-    result.milliseconds =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count();
-    return result;
 }
 
 ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display,

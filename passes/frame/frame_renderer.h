@@ -72,7 +72,8 @@ class FrameRenderer {
     // each "KEY=VALUE" in --set's syntax (engine/scene/scene_overrides.h), applied in order as
     // one batch. The changed scene is checked exactly as loading checks it (the loader's value
     // checks, then checkTechniques) before anything on the device changes: a bad change is an
-    // InputError and leaves the renderer as it was. Then each part does the least work it needs
+    // InputError and leaves the renderer as it was (so is one that a technique's prepare()
+    // refuses later: the scene before is taken back). Then each part does the least work it needs
     // (SceneChangePlan): camera, lights, exposure, background are values for the next frame
     // (lights re-plan the shadow maps); a material value rewrites the draw's constants or
     // mapping uniforms; a specialization constant creates that draw's pipeline here, never on a
@@ -131,6 +132,8 @@ class FrameRenderer {
     // and creating the missing ones; returns the created ones' names. Then the shadow casters.
     std::vector<std::string> assignTechniques();
     void planShadowMaps(); // shadowPlan_ and its pipelines, variant_.shadows
+    // apply()'s device part: `target` (checked) replaces the scene, doing what `plan` says.
+    void takeScene(const Scene& target, const SceneChangePlan& plan);
     void enterTechniqueStages();
     Context& ctx_;
     Allocator& allocator_;

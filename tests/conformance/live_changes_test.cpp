@@ -206,6 +206,28 @@ TEST_F(LiveChanges, ABadChangeIsAnInputErrorAndChangesNothing) {
     }
 }
 
+TEST_F(LiveChanges, AMeshATechniquesPrepareRefusesIsTakenBack) {
+    // bump needs the mesh's uv, which only the loaded OBJ can tell: its prepare() refuses the
+    // mesh after the scene checks passed, and the renderer takes the scene before back.
+    const std::filesystem::path obj = testOutputDir() / "live_changes_no_uv.obj";
+    std::filesystem::create_directories(testOutputDir());
+    std::ofstream(obj) << "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n";
+    const std::string text = "[camera]\nposition = [0.0, 0.0, 3.0]\n[[mesh]]\nfile = \"" +
+                             obj.string() +
+                             "\"\n[mesh.material]\ncolor = [0.8, 0.4, 0.2]\n"
+                             "[output]\nwidth = 64\nheight = 64\n";
+    FrameRenderer live(ctx(), allocator(), loadSceneText(text, "no_uv", testOutputDir()));
+    const ImageData before = live.render().display;
+    try {
+        live.apply({"mesh.0.material.technique=bump", "mesh.0.material.ambient=0.9"});
+        ADD_FAILURE() << "bump was accepted for a mesh without uv";
+    } catch (const InputError& e) {
+        std::printf("[ measured ] refused by prepare(): %s\n", e.what());
+    }
+    EXPECT_EQ(live.render().display.bytes, before.bytes);
+    EXPECT_EQ(live.gpuScene().scene().meshes[0].material.technique, "forward");
+}
+
 TEST_F(LiveChanges, NoPipelineIsCreatedWhileAFrameIsBuiltOrRecorded) {
     // The guard itself: a pipeline creation inside it is an Error naming where.
     {
