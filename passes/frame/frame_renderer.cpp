@@ -235,7 +235,8 @@ std::vector<std::string> FrameRenderer::assignTechniques() {
 void FrameRenderer::planShadowMaps() {
     shadowPlan_ = planShadows(gpuScene_->scene(), gpuScene_->worldBounds());
     variant_.shadows = !shadowPlan_.empty();
-    shadows_.prepare(shadowPlan_); // pipelines here, not on the first frame's path
+    // Pipelines (or the empty plan's cleared map) here, not on the first frame's path.
+    shadows_.prepare(shadowPlan_, allocator_);
 }
 
 ChangeResult FrameRenderer::apply(const std::vector<std::string>& changes) {

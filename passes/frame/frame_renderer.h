@@ -8,9 +8,9 @@
 #include "engine/graph/transient_cache.h"
 #include "engine/render/gpu_scene.h"
 #include "passes/decal/decal_renderer.h"
-#include "passes/frame/scene_change.h"
 #include "passes/frame/frame_stages.h"
 #include "passes/frame/view.h"
+#include "passes/frame/scene_change.h"
 #include "passes/shadow/shadow_pass.h"
 #include "passes/technique.h"
 #include "passes/tonemap/tonemap_pass.h"
@@ -74,9 +74,10 @@ class FrameRenderer {
     // checks, then checkTechniques) before anything on the device changes: a bad change is an
     // InputError and leaves the renderer as it was (so is one that a technique's prepare()
     // refuses later: the scene before is taken back). Then each part does the least work it needs
-    // (SceneChangePlan): camera, lights, exposure, background are values for the next frame
-    // (lights re-plan the shadow maps); a material value rewrites the draw's constants or
-    // mapping uniforms; a specialization constant creates that draw's pipeline here, never on a
+    // (SceneChangePlan): camera, lights, exposure, background are values for the next frame (a
+    // light's type, direction, position or shadow settings re-plan the shadow maps); a material
+    // value rewrites the draw's constants or mapping uniforms; a specialization constant
+    // creates that draw's pipeline here, never on a
     // frame's path; an image parameter or texture is uploaded and what derives from it derived
     // again; a mesh's technique moves that draw to the other technique's instance (created and
     // prepared if new). A mesh's shape or file, the mesh count and decals cannot change live.
@@ -127,6 +128,7 @@ class FrameRenderer {
 
   private:
     static void clearColor(RenderGraph& graph, FrameResources& frame);
+    void enterTechniqueStages();
     // Gives every draw to the instance of its material's technique, in drawing order (opaque
     // first, in the order meshes name them; blended after), reusing the instances there are
     // and creating the missing ones; returns the created ones' names. Then the shadow casters.
@@ -134,7 +136,6 @@ class FrameRenderer {
     void planShadowMaps(); // shadowPlan_ and its pipelines, variant_.shadows
     // apply()'s device part: `target` (checked) replaces the scene, doing what `plan` says.
     void takeScene(const Scene& target, const SceneChangePlan& plan);
-    void enterTechniqueStages();
     Context& ctx_;
     Allocator& allocator_;
     SamplerCache samplers_;
