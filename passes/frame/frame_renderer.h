@@ -67,14 +67,17 @@ class FrameRenderer {
                   const FrameRendererOptions& options = {});
     ~FrameRenderer();
 
-    // Live changes, between frames (the previous frame must have finished, as for addFrame):
+    // Live changes, between frames (no frame of this renderer may be in flight: frames read the
+    // draws' constants, uniforms and images this rewrites):
     // each "KEY=VALUE" in --set's syntax (engine/scene/scene_overrides.h), applied in order as
     // one batch. The changed scene is checked exactly as loading checks it (the loader's value
     // checks, then checkTechniques) before anything on the device changes: a bad change is an
-    // InputError and leaves the renderer as it was. Then each part does the least work it needs
-    // (SceneChangePlan): camera, lights, exposure, background are values for the next frame
-    // (lights re-plan the shadow maps); a material value rewrites the draw's constants or
-    // mapping uniforms; a specialization constant creates that draw's pipeline here, never on a
+    // InputError and leaves the renderer as it was (so is one that a technique's prepare()
+    // refuses later: the scene before is taken back). Then each part does the least work it needs
+    // (SceneChangePlan): camera, lights, exposure, background are values for the next frame (a
+    // light's type, direction, position or shadow settings re-plan the shadow maps); a material
+    // value rewrites the draw's constants or mapping uniforms; a specialization constant
+    // creates that draw's pipeline here, never on a
     // frame's path; an image parameter or texture is uploaded and what derives from it derived
     // again; a mesh's technique moves that draw to the other technique's instance (created and
     // prepared if new). A mesh's shape or file, the mesh count and decals cannot change live.
@@ -131,6 +134,8 @@ class FrameRenderer {
     // and creating the missing ones; returns the created ones' names. Then the shadow casters.
     std::vector<std::string> assignTechniques();
     void planShadowMaps(); // shadowPlan_ and its pipelines, variant_.shadows
+    // apply()'s device part: `target` (checked) replaces the scene, doing what `plan` says.
+    void takeScene(const Scene& target, const SceneChangePlan& plan);
     Context& ctx_;
     Allocator& allocator_;
     SamplerCache samplers_;
