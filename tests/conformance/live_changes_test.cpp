@@ -193,7 +193,8 @@ TEST_F(LiveChanges, ABadChangeIsAnInputErrorAndChangesNothing) {
         {"mesh.1.material.height=" + garbage.string()},                 // decoded only at upload
         {"mesh.0.material.color=[0.5, 0.5, 0.5]", "mesh.0.shape=cube"}, // not live; nothing applied
         {"mesh.3.shape=cube"},                                          // a new mesh
-        {"mesh.0.material.technique=bump", "mesh.0.material.mapping=planar"}, // bump's check
+        // The parallax family's check (its view ray is followed in uv).
+        {"mesh.0.material.technique=relief", "mesh.0.material.mapping=planar"},
     };
     for (const std::vector<std::string>& change : bad) {
         try {
