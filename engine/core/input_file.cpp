@@ -5,12 +5,60 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <new>
 #include <system_error>
+
+#include <sys/stat.h>
 
 namespace texel {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+std::mutex readMutex;
+std::map<std::string, InputFileRecord>& readFiles() { // by path as it was checked
+    static std::map<std::string, InputFileRecord> files;
+    return files;
+}
+
+bool identityOf(const fs::path& path, uintmax_t& device, uintmax_t& inode) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return false;
+    device = uintmax_t(st.st_dev);
+    inode = uintmax_t(st.st_ino);
+    return true;
+}
+
+// Kept once per path; a long process that reads many files that are then deleted (a fuzzer, a
+// test suite) drops the records of files that are gone, so the list stays as long as the
+// files that still exist.
+void recordRead(const fs::path& path, const char* what) {
+    InputFileRecord r{path, what};
+    if (!identityOf(path, r.device, r.inode)) return;
+    const std::lock_guard<std::mutex> lock(readMutex);
+    auto& files = readFiles();
+    files[path.string()] = r;
+    if (files.size() < 1024) return;
+    for (auto it = files.begin(); it != files.end();) {
+        uintmax_t device = 0, inode = 0;
+        const bool same = identityOf(it->second.path, device, inode) &&
+                          device == it->second.device && inode == it->second.inode;
+        it = same ? std::next(it) : files.erase(it);
+    }
+}
+
+} // namespace
+
+std::vector<InputFileRecord> inputFilesRead() {
+    const std::lock_guard<std::mutex> lock(readMutex);
+    std::vector<InputFileRecord> list;
+    for (const auto& [path, record] : readFiles())
+        list.push_back(record);
+    return list;
+}
 
 void checkInputFile(const fs::path& path, const char* what, uintmax_t maxBytes) {
     std::error_code ec;
@@ -30,6 +78,7 @@ void checkInputFile(const fs::path& path, const char* what, uintmax_t maxBytes) 
         throw InputError(path.string() + ": " + std::to_string(size) +
                          " bytes, over the limit of " + std::to_string(maxBytes) + " bytes for " +
                          std::string(what));
+    recordRead(path, what);
 }
 
 std::string readInputFile(const fs::path& path, const char* what, uintmax_t maxBytes) {

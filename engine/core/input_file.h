@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace texel {
 
@@ -19,6 +20,20 @@ inline constexpr double kMaxObjCoordinate = 1e9;          // |v|, |vt|, |vn| com
 // InputError "PATH: <problem>" unless `path` is a regular file of at most `maxBytes`;
 // `what` names the kind in messages ("a scene file", "an OBJ file", "an image file").
 void checkInputFile(const std::filesystem::path& path, const char* what, uintmax_t maxBytes);
+
+// A file checkInputFile accepted, as it was then: its identity (st_dev, st_ino) and what it
+// was read as. Every such file is recorded for the rest of the process, so an output is never
+// written over a file the run has read (engine/io/output_files.h: checkOutputsAreNotInputs and
+// OutputBatch::stage compare by identity). A new kind of input that goes through
+// checkInputFile is covered without further code.
+struct InputFileRecord {
+    std::filesystem::path path;
+    std::string what; // "an OBJ file"
+    uintmax_t device = 0, inode = 0;
+};
+// Every file checkInputFile has accepted in this process that still exists, each path once
+// (thread-safe).
+std::vector<InputFileRecord> inputFilesRead();
 
 // checkInputFile, then the whole file; InputError if it cannot be read, Error if memory runs out.
 std::string readInputFile(const std::filesystem::path& path, const char* what, uintmax_t maxBytes);

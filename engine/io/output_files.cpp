@@ -1,6 +1,7 @@
 #include "engine/io/output_files.h"
 
 #include "engine/core/error.h"
+#include "engine/core/input_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,6 +9,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <system_error>
 
 namespace texel {
@@ -53,7 +55,36 @@ mode_t defaultFileMode() {
     return mode;
 }
 
+struct FileIdentity {
+    dev_t device;
+    ino_t inode;
+    bool operator==(const FileIdentity&) const = default;
+};
+
+// What `path` resolves to (symbolic links followed), or nothing when it does not exist.
+std::optional<FileIdentity> identityOf(const fs::path& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+    return FileIdentity{st.st_dev, st.st_ino};
+}
+
 } // namespace
+
+void checkOutputsAreNotInputs(const std::vector<RunOutput>& outputs,
+                              const std::vector<RunInput>& inputs) {
+    std::vector<RunInput> all = inputs;
+    for (const InputFileRecord& r : inputFilesRead())
+        all.push_back({r.what, r.path});
+    for (const RunOutput& out : outputs) {
+        const std::optional<FileIdentity> target = identityOf(out.path);
+        if (!target) continue; // a new file replaces nothing
+        for (const RunInput& in : all)
+            if (identityOf(in.path) == target)
+                throw InputError(out.option + " " + out.path.string() + ": is the same file as " +
+                                 in.what + " (" + in.path.string() +
+                                 "), which this run reads; an output never replaces an input");
+    }
+}
 
 void checkOutputPath(const fs::path& path) {
     if (path.empty()) throw InputError("an output path is empty");
@@ -89,6 +120,7 @@ OutputBatch::~OutputBatch() {
 
 fs::path OutputBatch::stage(const fs::path& target) {
     checkOutputPath(target);
+    checkOutputsAreNotInputs({{"output", target}}, {});
     for (const Staged& s : staged_)
         if (s.target == target) throw InputError(target.string() + ": written twice in one run");
 

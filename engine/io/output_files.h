@@ -22,6 +22,27 @@ namespace texel {
 // is a writable folder.
 void checkOutputPath(const std::filesystem::path& path);
 
+// An output never replaces an input. A file the run reads, named for messages: `what` is the
+// key or option that names it ("mesh.0.material.texture", "the input image").
+struct RunInput {
+    std::string what;
+    std::filesystem::path path;
+};
+// A planned output: `option` is what names it ("-o", "--graphviz", "--levels").
+struct RunOutput {
+    std::string option;
+    std::filesystem::path path;
+};
+// InputError "OPTION PATH: is the same file as WHAT (PATH), which this run reads; ..." when an
+// output that exists is the same file as one of `inputs` or of the files read so far
+// (engine/core/input_file.h: inputFilesRead) -- by identity (st_dev and st_ino of what each path
+// resolves to), so hard links, symbolic links and any spelling of the path are caught. Called by
+// the tools where they plan their outputs, before any work; OutputBatch::stage checks each
+// target against the files read so far again, so an input read later (one a loader finds
+// itself) is never replaced either.
+void checkOutputsAreNotInputs(const std::vector<RunOutput>& outputs,
+                              const std::vector<RunInput>& inputs);
+
 class OutputBatch {
   public:
     OutputBatch() = default;

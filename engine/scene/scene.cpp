@@ -82,4 +82,22 @@ const std::vector<std::string>& decalOutlineNames() {
     return names;
 }
 
+std::vector<RunInput> sceneInputFiles(const Scene& scene) {
+    std::vector<RunInput> inputs;
+    if (!scene.file.empty()) inputs.push_back({"the scene file", scene.file});
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        const MeshInstance& mesh = scene.meshes[i];
+        const std::string prefix = "mesh." + std::to_string(i);
+        if (!mesh.file.empty()) inputs.push_back({prefix + ".file", mesh.file});
+        if (!isBuiltinTexture(mesh.material.texture))
+            inputs.push_back({prefix + ".material.texture", mesh.material.texture});
+        for (const ParamImage& image : mesh.material.params.images())
+            inputs.push_back({prefix + ".material." + image.param, image.path});
+    }
+    for (size_t i = 0; i < scene.decals.size(); ++i)
+        if (!scene.decals[i].patternImage.empty())
+            inputs.push_back({"decal." + std::to_string(i) + ".pattern", scene.decals[i].patternImage});
+    return inputs;
+}
+
 } // namespace texel

@@ -2,6 +2,7 @@
 // Plain description of what to render: camera, lights, meshes with materials, output settings.
 // Produced by loadScene() (scene_loader.h) from TOML; every field here is already validated
 // and every path is absolute, so consumers never re-check the user's input.
+#include "engine/io/output_files.h"
 #include "engine/scene/technique_params.h"
 
 #include <glm/glm.hpp>
@@ -137,7 +138,13 @@ struct Scene {
     std::vector<Decal> decals;
     Output output;
     std::filesystem::path baseDir; // absolute folder relative paths were resolved against
+    std::filesystem::path file;    // the scene file, absolute; empty for a built-in scene
 };
+
+// Every file the scene reads, each named by its key ("mesh.0.material.texture"): the scene file, mesh files, image textures, image parameters
+// (after checkTechniques), decal patterns. The tools compare their outputs with these before any
+// work (engine/io/output_files.h); a new kind of scene input adds its paths here.
+std::vector<RunInput> sceneInputFiles(const Scene& scene);
 
 // Names of the procedural textures the renderer generates itself ("checker", "uv-grid", ...),
 // evaluated per fragment as function textures.

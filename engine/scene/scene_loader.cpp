@@ -49,6 +49,7 @@ Scene loadScene(const std::string& fileOrBuiltin, const std::vector<std::string>
         std::string text = readWholeFile(fileOrBuiltin);
         std::filesystem::path folder = std::filesystem::path(fileOrBuiltin).parent_path();
         scene = loadSceneText(text, fileOrBuiltin, folder.empty() ? "." : folder, overrides);
+        scene.file = std::filesystem::absolute(fileOrBuiltin).lexically_normal();
     }
     if (scene.name.empty()) scene.name = std::filesystem::path(fileOrBuiltin).stem().string();
     return scene;

@@ -80,6 +80,9 @@ MipLayoutPlan planMipLayout(const MipLayoutCommand& cmd) {
             throw InputError("--levels " + cmd.levelsDir + ": is not a folder");
         checkOutputPath(levelPath(0));
     }
+    // An output never replaces the input (by identity: a link or another spelling too).
+    const std::vector<RunInput> input{{"the input image", cmd.input}};
+    checkOutputsAreNotInputs({{"-o", cmd.output}}, input);
     LoadOptions load;
     load.type = plan.floatInput ? PixelType::F32 : PixelType::U8;
     load.colorSpace = plan.floatInput ? ColorSpace::Linear : ColorSpace::SRGB;
@@ -89,6 +92,7 @@ MipLayoutPlan planMipLayout(const MipLayoutCommand& cmd) {
         for (uint32_t m = 0; m < mipLevelCount(plan.level0.width, plan.level0.height); ++m) {
             plan.levelPaths.push_back(levelPath(m));
             checkOutputPath(plan.levelPaths.back());
+            checkOutputsAreNotInputs({{"--levels", plan.levelPaths.back()}}, input);
             // Caught here, not when the files are staged after the GPU has done its work.
             std::error_code ec;
             if (fs::weakly_canonical(plan.levelPaths.back(), ec) ==

@@ -60,6 +60,10 @@ int runRender(const RenderCommand& cmd) {
     Scene scene = duringStage("loading the scene " + cmd.scene,
                               [&] { return loadScene(cmd.scene, cmd.overrides); });
     checkTechniques(scene);
+    // An output never replaces an input: compared by identity with every file the scene reads.
+    std::vector<RunOutput> outputs{{"-o", cmd.output}};
+    if (!cmd.graphvizFile.empty()) outputs.push_back({"--graphviz", cmd.graphvizFile});
+    checkOutputsAreNotInputs(outputs, sceneInputFiles(scene));
 
     ContextOptions options;
     options.validation = cmd.validate;

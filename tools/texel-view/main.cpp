@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
             return texel::loadScene(scene.scene, scene.overrides());
         });
         texel::checkTechniques(options.scene);
+        if (!options.screenshot.empty())
+            texel::checkOutputsAreNotInputs({{"--screenshot", options.screenshot}},
+                                            texel::sceneInputFiles(options.scene));
         // FrameRenderer names its own stages (uploading, pipelines); the rest is this one.
         return texel::duringStage("showing the scene in the window",
                                   [&] { return texel::runViewer(options); });
