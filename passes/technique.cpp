@@ -94,6 +94,12 @@ const TechniqueInfo& findTechnique(const std::string& name) {
 
 void checkTechniques(Scene& scene) {
     if (scene.technique.empty()) throw InputError("'technique' must not be empty");
+    // Checked whether or not a mesh uses it: a key that is never checked would hide a mistake.
+    try {
+        findTechnique(scene.technique);
+    } catch (const InputError& e) {
+        throw InputError(std::string("'technique': ") + e.what());
+    }
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         Material& m = scene.meshes[i].material;
         const std::string prefix = "mesh." + std::to_string(i) + ".material";

@@ -44,6 +44,22 @@ std::filesystem::path resolve(const TableReader& r, std::string_view key,
     }
 }
 
+// A key that only some modes of its table read (docs/scene.md says which): set in another mode
+// it would do nothing, so it is an input error naming the key, the mode that reads it and the
+// table's own.
+struct ModeKey {
+    std::string_view key;
+    bool read;            // whether this table's mode reads it
+    std::string readWhen; // "kind = 'polygon'"
+};
+void refuseUnreadKeys(const TableReader& r, std::initializer_list<ModeKey> keys,
+                      const std::string& mode) {
+    for (const ModeKey& k : keys)
+        if (r.has(k.key) && !k.read)
+            r.fail(k.key, "does nothing here: it is read only when " + k.readWhen + ", and " +
+                              mode);
+}
+
 Camera readCamera(const TableReader& r) {
     Camera c;
     r.vec3("position", c.position);
@@ -105,6 +121,18 @@ Light readLight(const TableReader& r) {
         !(l.shadowConstantBias >= 0 && l.shadowConstantBias <= 10000))
         r.fail("shadow_constant_bias",
                "must be between 0 and 10000, got " + formatNumber(l.shadowConstantBias));
+    const bool point = l.type == Light::Type::Point;
+    const std::string mode = std::string("this light has type = '") +
+                             (point ? "point" : "directional") + "' and shadow = " +
+                             (l.shadow ? "true" : "false");
+    refuseUnreadKeys(r,
+                     {{"direction", !point, "type = 'directional'"},
+                      {"position", point, "type = 'point'"},
+                      {"shadow_map_size", l.shadow, "shadow = true"},
+                      {"shadow_pcf", l.shadow, "shadow = true"},
+                      {"shadow_slope_bias", l.shadow, "shadow = true"},
+                      {"shadow_constant_bias", l.shadow, "shadow = true"}},
+                     mode);
     return l;
 }
 
@@ -249,6 +277,16 @@ Decal readDecal(const TableReader& r, size_t meshCount, const std::filesystem::p
         r.fail("color", "components must be >= 0");
     if (r.number("opacity", d.opacity) && !(d.opacity >= 0 && d.opacity <= 1))
         r.fail("opacity", "must be between 0 and 1, got " + formatNumber(d.opacity));
+    const bool polygon = d.kind == Decal::Kind::Polygon;
+    const bool traced = polygon && d.outline == Decal::Outline::Traced;
+    const std::string mode =
+        "this decal has kind = '" + decalKindNames()[size_t(d.kind)] + "'" +
+        (polygon ? " and outline = '" + decalOutlineNames()[size_t(d.outline)] + "'" : "");
+    refuseUnreadKeys(r,
+                     {{"outline", polygon, "kind = 'polygon'"},
+                      {"outline_threshold", traced, "kind = 'polygon' and outline = 'traced'"},
+                      {"outline_tolerance", traced, "kind = 'polygon' and outline = 'traced'"}},
+                     mode);
     return d;
 }
 

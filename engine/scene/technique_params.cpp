@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace texel {
 
@@ -128,7 +129,36 @@ ParamDecl imageParam(std::string name, MapKind kind, std::vector<std::string> bu
     return d;
 }
 
+namespace {
+
+// "displacement_path is tessellation", "normal_map is an image file", "relief_accel is a or b".
+std::string conditionText(const ParamCondition& c) {
+    if (c.imageFile) return c.param + " is an image file";
+    std::string text = c.param + " is ";
+    for (size_t i = 0; i < c.values.size(); ++i)
+        text += (i == 0 ? "" : i + 1 == c.values.size() ? " or " : ", ") + c.values[i];
+    return text;
+}
+
+std::string conditionsText(const ParamDecl& d) {
+    std::string text;
+    for (size_t i = 0; i < d.readOnlyWhen.size(); ++i)
+        text += (i == 0 ? "" : " and ") + conditionText(d.readOnlyWhen[i]);
+    return text;
+}
+
+std::string describeType(const ParamDecl& d);
+
+} // namespace
+
 std::string describeParam(const ParamDecl& d) {
+    if (d.readOnlyWhen.empty()) return describeType(d);
+    return describeType(d) + "; read only when " + conditionsText(d);
+}
+
+namespace {
+
+std::string describeType(const ParamDecl& d) {
     switch (d.type) {
     case ParamType::Bool:
         return "boolean, default " + valueText(d.defaultValue);
@@ -144,6 +174,8 @@ std::string describeParam(const ParamDecl& d) {
     }
     return {};
 }
+
+} // namespace
 
 void TechniqueParams::setRaw(const std::string& name, ParamValue value, std::string where) {
     values_[name] = std::move(value);
@@ -188,9 +220,34 @@ void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::stri
             images_.push_back({name, path, d->mapKind});
         }
     }
+    std::map<std::string, std::string> given; // the keys the scene set, with where
+    for (const auto& [name, value] : values_)
+        given[name] = where_.count(name) ? where_.at(name) + ": " : "";
     for (const ParamDecl& d : decls)
         if (!values_.count(d.name)) values_[d.name] = d.defaultValue;
     where_.clear();
+    // A mode-dependent key the scene set is read in this mode, or it would do nothing.
+    for (const auto& [name, where] : given) {
+        const ParamDecl& d = *findDecl(decls, name);
+        for (const ParamCondition& c : d.readOnlyWhen) {
+            const ParamDecl* mode = findDecl(decls, c.param);
+            if (!mode)
+                throw Error("technique '" + technique + "': '" + name +
+                            "' is read only when '" + c.param + "', which it does not declare");
+            const ParamValue& value = values_.at(c.param);
+            const bool holds =
+                c.imageFile ? isImage(c.param)
+                            : std::find(c.values.begin(), c.values.end(),
+                                        std::holds_alternative<std::string>(value)
+                                            ? std::get<std::string>(value)
+                                            : valueText(value)) != c.values.end();
+            if (!holds)
+                throw InputError(where + "'" + prefix + "." + name + "' does nothing here: " +
+                                 "technique '" + technique + "' reads it only when " +
+                                 conditionsText(d) + ", and " + c.param + " is " +
+                                 valueText(value) + (given.count(c.param) ? "" : " (its default)"));
+        }
+    }
 }
 
 const ParamValue& TechniqueParams::at(const std::string& name) const {

@@ -31,6 +31,15 @@ enum class MapKind {
 
 using ParamValue = std::variant<bool, double, std::string>;
 
+// When a mode-dependent parameter is read: another parameter of the same technique has one of
+// `values` (as the scene writes them: a choice's name, a number such
+// as "0"), or, with `imageFile`, is an image file rather than a built-in alternative.
+struct ParamCondition {
+    std::string param;
+    std::vector<std::string> values;
+    bool imageFile = false;
+};
+
 struct ParamDecl {
     std::string name; // the material key, snake_case
     ParamType type = ParamType::Float;
@@ -39,6 +48,20 @@ struct ParamDecl {
     std::vector<std::string> choices;  // for Choice; for Image, its built-in alternatives
     std::string doc;                   // one line
     MapKind mapKind = MapKind::Height; // for Image
+    // A mode-dependent parameter is read only while every one of these holds; a scene that sets
+    // it in another mode is an input error naming the key and the mode that would read it
+    // (it would do nothing). Empty: always read.
+    std::vector<ParamCondition> readOnlyWhen;
+
+    // Declaration helpers: `decl.readWhen("displacement_path", {"tessellation"})`.
+    ParamDecl& readWhen(std::string param, std::vector<std::string> values) {
+        readOnlyWhen.push_back({std::move(param), std::move(values), false});
+        return *this;
+    }
+    ParamDecl& readWhenImageFile(std::string param) {
+        readOnlyWhen.push_back({std::move(param), {}, true});
+        return *this;
+    }
 };
 
 // One declaration a call, for the techniques' lists (passes/*/..._technique.cpp).
@@ -51,7 +74,8 @@ ParamDecl choiceParam(std::string name, std::vector<std::string> choices, std::s
 ParamDecl imageParam(std::string name, MapKind kind, std::vector<std::string> builtins,
                      std::string doc);
 
-// "float in [0, 1], default 0.5" / "one of world, object; default world".
+// "float in [0, 1], default 0.5" / "one of world, object; default world", followed by
+// "; read only when X is a, b" for a mode-dependent parameter.
 std::string describeParam(const ParamDecl& decl);
 
 // What is wrong with the image file `path` names (missing, not a regular file, not an image
@@ -92,7 +116,8 @@ class TechniqueParams {
     // Checks every raw value against `decls` and fills in the defaults. `prefix` is the
     // material's dotted key ("mesh.2.material"): errors are one InputError line naming
     // "LOCATION: 'mesh.2.material.KEY'" and what is wrong, including a key the technique does
-    // not take. Image paths are resolved against `baseDir` and must name an existing regular
+    // not take, and a mode-dependent key set in a mode that does not read it
+    // (ParamDecl::readOnlyWhen). Image paths are resolved against `baseDir` and must name an existing regular
     // file with a supported image extension (whether it decodes is the upload's to report).
     void check(const std::vector<ParamDecl>& decls, const std::string& technique,
                const std::string& prefix, const std::filesystem::path& baseDir = {});

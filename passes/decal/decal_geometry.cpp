@@ -186,6 +186,17 @@ DecalFrame placeDecal(const Decal& decal, const Mesh& mesh, const glm::mat4& mod
     const glm::mat3 m3(model);
     DecalFrame f;
     f.center = worldPoint(model, p);
+    // Where the vertex normals cancel (a zero interpolated normal, which normalize would turn
+    // into NaN and the decal into nothing), the triangle's own normal by its winding is used.
+    if (!(glm::length(n) > 1e-6f)) {
+        const glm::vec3& a = mesh.vertices[mesh.indices[found]].position;
+        n = glm::cross(mesh.vertices[mesh.indices[found + 1]].position - a,
+                       mesh.vertices[mesh.indices[found + 2]].position - a);
+        if (!(glm::length(n) > 0.0f))
+            throw InputError("'" + key + "': " + meshName +
+                             "'s vertex normals cancel at the decal's centre and its triangle "
+                             "there has no area: the decal has no normal to lie along");
+    }
     f.n = glm::normalize(glm::transpose(glm::inverse(m3)) * n);
     glm::vec3 t = m3 * glm::vec3(tangent);
     t -= f.n * glm::dot(f.n, t);
@@ -310,6 +321,10 @@ std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<Co
                 r.normal += c.weights[k] * v[k]->normal;
                 t += c.weights[k] * glm::vec3(v[k]->tangent);
             }
+            // Vertex normals that cancel: the triangle's own normal (as placeDecal does).
+            if (!(glm::length(r.normal) > 1e-6f))
+                r.normal = glm::cross(v[1]->position - v[0]->position,
+                                      v[2]->position - v[0]->position);
             r.normal = glm::normalize(r.normal);
             r.tangent = glm::vec4(glm::length(t) > 0 ? glm::normalize(t) : glm::vec3(1, 0, 0),
                                   v[0]->tangent.w);

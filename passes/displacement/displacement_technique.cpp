@@ -70,26 +70,36 @@ std::vector<ParamDecl> displacementParams() {
                     "a dense grid displaced in the vertex shader"));
     out.push_back(numberParam("tess_edge_pixels", 0.25, 1000.0, 8.0,
                               "tessellation's target length of a generated edge on screen, pixels "
-                              "(each patch edge's level = its projected length / this)"));
+                              "(each patch edge's level = its projected length / this)")
+                      .readWhen("displacement_path", {"tessellation"})
+                      .readWhen("tess_uniform_level", {"0"})
+                      .readWhen("tess_error_pixels", {"0"}));
     out.push_back(
         numberParam("tess_error_pixels", 0.0, 100.0, 0.0,
                     "0: levels from tess_edge_pixels; else each patch edge's (and inside's) "
                     "level from how far its flat triangles may stray from the displaced "
-                    "surface on screen, pixels (tess_edge_pixels is then unused)"));
+                    "surface on screen, pixels (tess_edge_pixels is then unused)")
+            .readWhen("displacement_path", {"tessellation"})
+            .readWhen("tess_uniform_level", {"0"}));
     out.push_back(integerParam("tess_max_level", 1, 64, 64,
                                "largest tessellation level (also limited by the device's "
-                               "maxTessellationGenerationLevel)"));
+                               "maxTessellationGenerationLevel)")
+                      .readWhen("displacement_path", {"tessellation"}));
     out.push_back(numberParam("tess_uniform_level", 0.0, 64.0, 0.0,
                               "0: adaptive levels from tess_edge_pixels; else this level on every "
-                              "edge of every patch"));
+                              "edge of every patch")
+                      .readWhen("displacement_path", {"tessellation"}));
     out.push_back(integerParam("tess_patches", 1, 256, 16,
-                               "tessellation's patch grid: patches per side of the (u, v) square"));
+                               "tessellation's patch grid: patches per side of the (u, v) square")
+                      .readWhen("displacement_path", {"tessellation"}));
     out.push_back(integerParam("vertex_grid", 1, 2048, 256,
                                "the vertex path's grid: cells per side of the (u, v) square, two "
-                               "triangles each"));
+                               "triangles each")
+                      .readWhen("displacement_path", {"vertex"}));
     out.push_back(boolParam("displacement_cull", true,
                             "tessellation drops patches outside the view (padded by the largest "
-                            "displacement) and back-facing ones of closed shapes"));
+                            "displacement) and back-facing ones of closed shapes")
+                      .readWhen("displacement_path", {"tessellation"}));
     out.push_back(boolParam("displacement_wireframe", false,
                             "draw the generated triangles' edges over the surface"));
     out.push_back(

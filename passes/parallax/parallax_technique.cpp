@@ -81,14 +81,16 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
         choiceParam("parallax_map", kStored,
                     "what a height image stores: height (white high, as bump and "
                     "displacement read it) or depth (white deep, Policarpo's relief "
-                    "maps: h = 1 - value); built-in functions are heights either way"));
+                    "maps: h = 1 - value); built-in functions are heights either way")
+            .readWhenImageFile("height"));
     params.push_back(imageParam("normal_map", MapKind::Normal, {"height"},
                                 "the shading normal at the hit: height, bump's normal from the "
                                 "height field's gradient there; or a tangent-space normal map "
                                 "image read at the hit (as the normal technique reads it)"));
     params.push_back(choiceParam("normal_green", kGreen,
                                  "a normal map file's green convention: opengl, +green up the "
-                                 "image (towards -v); directx, down the image (+v)"));
+                                 "image (towards -v); directx, down the image (+v)")
+                          .readWhenImageFile("normal_map"));
     switch (method) {
     case ParallaxMethod::Parallax:
     case ParallaxMethod::Limited:
@@ -110,9 +112,11 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
         break;
     case ParallaxMethod::Relief:
         params.push_back(integerParam("parallax_steps", 1, 256, 24,
-                                      "layers of the linear search before the binary search"));
+                                      "layers of the linear search before the binary search")
+                             .readWhen("relief_accel", {"none"}));
         params.push_back(integerParam("relief_refine", 0, 16, 6,
-                                      "halvings of the last linear step (binary search)"));
+                                      "halvings of the last linear step (binary search)")
+                             .readWhen("relief_accel", {"none"}));
         params.push_back(choiceParam(
             "relief_accel", kAccel,
             "none: the linear and binary search; quadtree (Drobot 2009): the ray skips the nodes "
@@ -121,7 +125,8 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
             "(parallax_steps, relief_refine unused)"));
         params.push_back(integerParam("relief_quadtree_steps", 1, 1024, 128,
                                       "quadtree: most nodes visited per ray (a ray needing more "
-                                      "stops where it got to)"));
+                                      "stops where it got to)")
+                             .readWhen("relief_accel", {"quadtree"}));
         break;
     }
     if (method != ParallaxMethod::Parallax && method != ParallaxMethod::Limited)
@@ -138,11 +143,13 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
             "hard: occluded if any sample is under it; soft (Tatarchuk 2006): 1 - max (F - z) / "
             "(softness * distance)"));
         params.push_back(integerParam("parallax_shadow_steps", 1, 256, 16,
-                                      "samples of the shadow ray from the hit to the slab's top"));
+                                      "samples of the shadow ray from the hit to the slab's top")
+                             .readWhen("parallax_shadow", {"hard", "soft"}));
         params.push_back(numberParam("parallax_shadow_softness", 0.01, 10.0, 0.3,
                                      "soft shadows: a blocker this much higher than the ray per "
                                      "unit of distance along it blocks the light fully (the "
-                                     "penumbra's slope)"));
+                                     "penumbra's slope)")
+                             .readWhen("parallax_shadow", {"soft"}));
     }
     params.push_back(boolParam("parallax_depth", false,
                                "depth correction: write the hit's depth (gl_FragDepth), so the "

@@ -229,12 +229,15 @@ TEST_F(Displacement, GeneratedVerticesAreThePointPlusFAlongTheNormal) {
     for (const Case& c : cases)
         for (const char* path : {"tessellation", "vertex"}) {
             char material[512];
+            // Only the path's own keys: one the path does not read is an input error.
+            const bool tess = std::string(path) == "tessellation";
             std::snprintf(material, sizeof material,
                           "height = \"%s\"\nuv_scale = [%g, %g]\nheight_scale = %g\n"
-                          "height_bias = %g\ndisplacement_path = \"%s\"\ntess_patches = 8\n"
-                          "vertex_grid = 96\ntess_edge_pixels = 6.0\ndisplacement_cull = false\n",
+                          "height_bias = %g\ndisplacement_path = \"%s\"\n%s",
                           c.field.name.c_str(), c.field.uvScale.x, c.field.uvScale.y, c.field.scale,
-                          c.field.bias, path);
+                          c.field.bias, path,
+                          tess ? "tess_patches = 8\ntess_edge_pixels = 6.0\ndisplacement_cull = false\n"
+                               : "vertex_grid = 96\n");
             const std::string text =
                 sceneText(cameraText({0.4f, 1.6f, 2.6f}, {0, -0.3f, 0}, 45),
                           meshText(c.shape, material, "translate = [0.25, -0.5, 0.125]\n"), 128);
@@ -529,9 +532,11 @@ TEST_F(Displacement, SilhouetteMatchesRayMarchOfTheDisplacedSphere) {
                       meshText("sphere", std::string("height = \"sine\"\nuv_scale = [6.0, 3.0]\n"
                                                      "height_scale = 0.24\nheight_bias = -0.5\n"
                                                      "displacement_view = \"facing\"\n"
-                                                     "tess_edge_pixels = 4.0\nvertex_grid = 256\n"
                                                      "displacement_path = \"") +
-                                             path + "\"\n"),
+                                             path + "\"\n" +
+                                             (std::string(path) == "tessellation"
+                                                  ? "tess_edge_pixels = 4.0\n"
+                                                  : "vertex_grid = 256\n")),
                       kSize);
         const std::vector<bool> gpu = coverage(render(text, "displacement_silhouette").hdr);
         const MaskComparison withDisplacement = compareMasks(gpu, displaced, kSize, 1);

@@ -128,7 +128,10 @@ TEST_F(ParallaxCaster, ReliefShadowsItselfThroughTheShadowMap) {
                         light, sizeof light,
                         "type = \"point\"\nposition = [%.9g, %.9g, 0.0]\nintensity = 20.0\n",
                         pointLight.x, pointLight.y);
-                    text.replace(text.find("type = \"directional\"\n"), 21, light);
+                    // The type and direction lines (a point light reads no direction).
+                    const size_t type = text.find("type = \"directional\"\n");
+                    const size_t end = text.find('\n', text.find("direction = ", type)) + 1;
+                    text.replace(type, end - type, light);
                 }
                 const std::string type = point ? "type = \"point\"\n" : "type = \"directional\"\n";
                 std::string shadowed = text;

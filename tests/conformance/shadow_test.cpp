@@ -293,7 +293,8 @@ texture = "white"
 ambient = 0.0
 specular = 0.0
 )");
-    const std::string directional = "type = \"directional\"";
+    // The directional light's type and direction (a point light reads no direction).
+    const std::string directional = "type = \"directional\"\ndirection = [-0.4, -1.0, -0.3]";
     text.replace(text.find(directional), directional.size(),
                  "type = \"point\"\nposition = [0.8, 3.0, 0.6]\nintensity = 9.0");
     const Scene scene = loadSceneText(text, "shadow_point", testOutputDir());

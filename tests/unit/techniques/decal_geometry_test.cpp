@@ -104,5 +104,39 @@ TEST(DecalGeometry, PositionFindsTheClosestPointAndNormal) {
     EXPECT_NEAR(glm::dot(f.b, f.n), 0.0, 1e-5);
 }
 
+// Vertex normals that cancel (a zero interpolated normal) fall back to the triangle's own normal
+// by its winding, so the decal is drawn (docs/scene.md "[[decal]]"); a triangle without area
+// there as well is an input error naming the decal.
+TEST(DecalGeometry, CancellingVertexNormalsUseTheTriangleNormal) {
+    Mesh plane = makePlane(2.0f, 1);
+    // Normals that sum to zero wherever they are interpolated: the extreme case of cancelling.
+    for (Vertex& v : plane.vertices)
+        v.normal = glm::vec3(0.0f);
+    Decal d;
+    d.outline = Decal::Outline::Quad;
+    d.uv = {0.5f, 0.5f};
+    bool cancelled = false;
+    const DecalFrame f = placeDecal(d, plane, glm::mat4(1.0f), "decal.0");
+    EXPECT_TRUE(std::isfinite(f.n.x) && std::isfinite(f.n.y) && std::isfinite(f.n.z));
+    EXPECT_NEAR(std::abs(f.n.y), 1.0, 1e-5);
+    const std::vector<Vertex> tris =
+        detailPolygons(f, decalOutline(d, patternAlpha(d, nullptr)), plane, glm::mat4(1.0f));
+    for (const Vertex& v : tris) {
+        cancelled = cancelled || glm::length(v.normal) < 0.99f;
+        EXPECT_NEAR(glm::length(v.normal), 1.0, 1e-4);
+    }
+    EXPECT_FALSE(cancelled);
+    EXPECT_NEAR(area(tris, glm::mat4(1.0f)), 0.25, 1e-3) << "the whole 0.5 x 0.5 decal";
+
+    Mesh flat = plane; // every triangle collapsed to a line: no normal anywhere
+    for (Vertex& v : flat.vertices) v.position.z = v.position.x;
+    try {
+        placeDecal(d, flat, glm::mat4(1.0f), "decal.4");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("'decal.4'"), std::string::npos) << e.what();
+    }
+}
+
 } // namespace
 } // namespace texel

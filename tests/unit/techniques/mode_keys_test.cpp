@@ -1,0 +1,124 @@
+// Keys that do nothing are input errors: a technique parameter set in a mode that does not read
+// it (ParamDecl::readOnlyWhen), checked for every mode-dependent declaration of every technique
+// from the declarations themselves; the decal and light keys of other modes; a scene-level
+// technique that no mesh uses. Every built-in scene sets only keys its modes read.
+#include "engine/core/error.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/technique.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace texel {
+namespace {
+
+std::string inputErrorOf(const std::string& toml, const std::vector<std::string>& sets = {}) {
+    try {
+        Scene s = loadSceneText(toml, "test.toml", ".", sets);
+        checkTechniques(s);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return {};
+}
+
+const ParamDecl& declOf(const TechniqueInfo& t, const std::string& name) {
+    for (const ParamDecl& d : t.params)
+        if (d.name == name) return d;
+    throw Error("no " + name);
+}
+
+// A valid value of `mode` (a parameter a condition names) under which the condition fails, as
+// --set text; empty when there is none (the condition holds for every value).
+std::string failingValue(const ParamDecl& mode, const ParamCondition& c) {
+    if (c.imageFile) return {}; // the default, a built-in alternative, is not an image file
+    if (mode.type == ParamType::Choice) {
+        for (const std::string& choice : mode.choices)
+            if (std::find(c.values.begin(), c.values.end(), choice) == c.values.end())
+                return "\"" + choice + "\"";
+        return {};
+    }
+    // A number condition ("0"): the largest value is not it.
+    return std::to_string(int(mode.max));
+}
+
+TEST(ModeKeys, EveryModeDependentParameterSetInAnotherModeIsAnError) {
+    int checked = 0;
+    for (const TechniqueInfo& t : techniques())
+        for (const ParamDecl& d : t.params)
+            for (const ParamCondition& c : d.readOnlyWhen) {
+                const ParamDecl& mode = declOf(t, c.param);
+                const std::string value = failingValue(mode, c);
+                std::string set = "material." + d.name + "=";
+                set += std::holds_alternative<std::string>(d.defaultValue)
+                           ? "\"" + std::get<std::string>(d.defaultValue) + "\""
+                       : std::holds_alternative<bool>(d.defaultValue)
+                           ? (std::get<bool>(d.defaultValue) ? "true" : "false")
+                           : std::to_string(std::get<double>(d.defaultValue));
+                std::vector<std::string> sets = {"technique=\"" + t.name + "\"", set};
+                if (!value.empty()) sets.push_back("material." + c.param + "=" + value);
+                const std::string msg =
+                    inputErrorOf("[[mesh]]\nshape = \"plane\"\n", sets);
+                SCOPED_TRACE(t.name + " " + d.name + " with " + c.param + " = " + value);
+                EXPECT_NE(msg.find("'mesh.0.material." + d.name + "' does nothing here"),
+                          std::string::npos)
+                    << msg;
+                EXPECT_NE(msg.find(", and " + c.param + " is "), std::string::npos) << msg;
+                ++checked;
+            }
+    std::printf("[ checked  ] %d conditions of mode-dependent parameters\n", checked);
+    EXPECT_GE(checked, 20);
+}
+
+TEST(ModeKeys, ModeDependentParameterInItsModeIsAccepted) {
+    EXPECT_EQ(inputErrorOf("[[mesh]]\nshape = \"plane\"\n",
+                           {"technique=\"displacement\"", "material.displacement_path=\"vertex\"",
+                            "material.vertex_grid=64"}),
+              "");
+    EXPECT_EQ(inputErrorOf("[[mesh]]\nshape = \"plane\"\n",
+                           {"technique=\"relief\"", "material.relief_accel=\"quadtree\"",
+                            "material.relief_quadtree_steps=64"}),
+              "");
+}
+
+TEST(ModeKeys, DecalKeysOfAnotherOutlineOrKind) {
+    const std::string base = "[[mesh]]\nshape = \"plane\"\n[[decal]]\nmesh = 0\n";
+    std::string msg = inputErrorOf(base + "outline = \"hull\"\noutline_threshold = 0.5\n");
+    EXPECT_NE(msg.find("'decal.0.outline_threshold' does nothing here"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("outline = 'traced'"), std::string::npos) << msg;
+    msg = inputErrorOf(base + "outline_tolerance = 2\n"); // the default outline is hull
+    EXPECT_NE(msg.find("'decal.0.outline_tolerance' does nothing here"), std::string::npos) << msg;
+    msg = inputErrorOf(base + "kind = \"projected\"\noutline = \"quad\"\n");
+    EXPECT_NE(msg.find("'decal.0.outline' does nothing here"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("kind = 'projected'"), std::string::npos) << msg;
+    EXPECT_EQ(inputErrorOf(base + "outline = \"traced\"\noutline_tolerance = 2\n"), "");
+}
+
+TEST(ModeKeys, LightKeysOfAnotherType) {
+    std::string msg = inputErrorOf("[[light]]\ntype = \"point\"\ndirection = [0, -1, 0]\n");
+    EXPECT_NE(msg.find("'light.0.direction' does nothing here"), std::string::npos) << msg;
+    msg = inputErrorOf("[[light]]\nposition = [0, 1, 0]\n");
+    EXPECT_NE(msg.find("'light.0.position' does nothing here"), std::string::npos) << msg;
+    msg = inputErrorOf("[[light]]\nshadow_map_size = 512\n");
+    EXPECT_NE(msg.find("'light.0.shadow_map_size' does nothing here"), std::string::npos) << msg;
+    EXPECT_EQ(inputErrorOf("[[light]]\nshadow = true\nshadow_map_size = 512\n"), "");
+}
+
+// A scene-level technique is checked even when no mesh uses it.
+TEST(ModeKeys, SceneTechniqueWithoutMeshes) {
+    const std::string msg = inputErrorOf("technique = \"nonesuch\"\n");
+    EXPECT_NE(msg.find("'technique': unknown technique 'nonesuch'"), std::string::npos) << msg;
+}
+
+TEST(ModeKeys, EveryBuiltinSceneSetsOnlyKeysItsModesRead) {
+    for (const std::string& name : builtinSceneNames()) {
+        if (builtinSceneText(name).find("assets:") != std::string_view::npos) continue;
+        Scene s = loadScene(name, {});
+        EXPECT_NO_THROW(checkTechniques(s)) << name;
+    }
+}
+
+} // namespace
+} // namespace texel
