@@ -23,8 +23,10 @@ packages=(
     libtinyobjloader-dev libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth  # texel-view's window test runs under a virtual X display
 )
-# The sanitizer and fuzzing build (build-sanitize): clang with libFuzzer's runtime.
-sanitize_packages=(clang-14 libclang-rt-14-dev)
+# The sanitizer and fuzzing build (build-sanitize): clang with libFuzzer's runtime, and llvm-14
+# for llvm-symbolizer (without it ASan prints "invalid path to external symbolizer" and stack
+# traces without file:line).
+sanitize_packages=(clang-14 libclang-rt-14-dev llvm-14)
 
 install_missing() {
     local missing=()
@@ -81,6 +83,11 @@ use_sanitize_build() {
     # frames it needs for the suppressions are there: keepDriverMapped (engine/vk) keeps the
     # driver's libraries mapped until LSan runs.
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=1"
+    # llvm-14 installs llvm-symbolizer-14, not the plain name the runtimes look for on PATH.
+    local symbolizer=/usr/lib/llvm-14/bin/llvm-symbolizer
+    if [ -z "${ASAN_SYMBOLIZER_PATH:-}" ] && [ -x "$symbolizer" ]; then
+        export ASAN_SYMBOLIZER_PATH="$symbolizer" UBSAN_SYMBOLIZER_PATH="$symbolizer"
+    fi
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     if [ ! -f "$build/build.ninja" ]; then
         CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::mutex readMutex;
+bool remembering = false; // under readMutex
 std::map<std::string, InputFileRecord>& readFiles() { // by path as it was checked
     static std::map<std::string, InputFileRecord> files;
     return files;
@@ -36,9 +37,10 @@ bool identityOf(const fs::path& path, uintmax_t& device, uintmax_t& inode) {
 // test suite) drops the records of files that are gone, so the list stays as long as the
 // files that still exist.
 void recordRead(const fs::path& path, const char* what) {
+    const std::lock_guard<std::mutex> lock(readMutex);
+    if (!remembering) return;
     InputFileRecord r{path, what};
     if (!identityOf(path, r.device, r.inode)) return;
-    const std::lock_guard<std::mutex> lock(readMutex);
     auto& files = readFiles();
     files[path.string()] = r;
     if (files.size() < 1024) return;
@@ -51,6 +53,11 @@ void recordRead(const fs::path& path, const char* what) {
 }
 
 } // namespace
+
+void rememberInputFilesRead(bool on) {
+    const std::lock_guard<std::mutex> lock(readMutex);
+    remembering = on;
+}
 
 std::vector<InputFileRecord> inputFilesRead() {
     const std::lock_guard<std::mutex> lock(readMutex);

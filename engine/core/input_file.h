@@ -22,16 +22,18 @@ inline constexpr double kMaxObjCoordinate = 1e9;          // |v|, |vt|, |vn| com
 void checkInputFile(const std::filesystem::path& path, const char* what, uintmax_t maxBytes);
 
 // A file checkInputFile accepted, as it was then: its identity (st_dev, st_ino) and what it
-// was read as. Every such file is recorded for the rest of the process, so an output is never
-// written over a file the run has read (engine/io/output_files.h: checkOutputsAreNotInputs and
-// OutputBatch::stage compare by identity). A new kind of input that goes through
-// checkInputFile is covered without further code.
+// was read as. In a process that is one run of a tool (rememberInputFilesRead, which runTool
+// turns on), every such file is recorded, so an output is never written over a file the run
+// has read (engine/io/output_files.h: checkOutputsAreNotInputs and OutputBatch::stage compare
+// by identity); a new kind of input that goes through checkInputFile is covered without
+// further code. Off by default: a test suite or a fuzzer may well rewrite the files it reads.
 struct InputFileRecord {
     std::filesystem::path path;
     std::string what; // "an OBJ file"
     uintmax_t device = 0, inode = 0;
 };
-// Every file checkInputFile has accepted in this process that still exists, each path once
+void rememberInputFilesRead(bool on);
+// Every file checkInputFile has accepted while remembering that still exists, each path once
 // (thread-safe).
 std::vector<InputFileRecord> inputFilesRead();
 

@@ -180,6 +180,7 @@ std::string describeType(const ParamDecl& d) {
 void TechniqueParams::setRaw(const std::string& name, ParamValue value, std::string where) {
     values_[name] = std::move(value);
     where_[name] = std::move(where);
+    given_.insert(name);
 }
 
 void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::string& technique,
@@ -221,7 +222,7 @@ void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::stri
         }
     }
     std::map<std::string, std::string> given; // the keys the scene set, with where
-    for (const auto& [name, value] : values_)
+    for (const std::string& name : given_)
         given[name] = where_.count(name) ? where_.at(name) + ": " : "";
     for (const ParamDecl& d : decls)
         if (!values_.count(d.name)) values_[d.name] = d.defaultValue;

@@ -9,6 +9,7 @@
 //   normal_space = "object"   # a parameter that technique declares
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -126,6 +127,7 @@ class TechniqueParams {
     const ParamValue& at(const std::string& name) const;
     std::map<std::string, ParamValue> values_;
     std::map<std::string, std::string> where_;
+    std::set<std::string> given_; // the names setRaw set, not defaults: checked for their mode
     std::vector<ParamImage> images_;
 };
 

@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/load_pattern.h"
+#include "engine/render/device_budget.h"
 #include "engine/render/sampled_image.h"
 #include "engine/render/upload.h"
 #include "passes/decal/decal_geometry.h"
@@ -14,6 +15,8 @@
 #include "shaders/forward/mesh.vert.h"
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 
 namespace texel {
 namespace {
@@ -110,23 +113,51 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
         return made[key] = pipelines_.back().get();
     };
 
+    // Work shared by decals is done once: each target mesh built (its OBJ read) once, each
+    // outline (pattern, outline, threshold, tolerance) traced once.
+    std::map<uint32_t, Mesh> meshes;
+    using OutlineKey = std::tuple<std::string, Decal::Outline, float, float>;
+    std::map<OutlineKey, std::vector<ConvexPiece>> outlines;
+    // The detail polygons share one vertex buffer: checked against the device's largest
+    // allocation as it grows, so a scene asking for more is an input error naming the decal
+    // that passed it (not a crash in the driver, nor gigabytes built first).
+    const DeviceLimits limits = deviceLimits(ctx);
     std::vector<Vertex> vertices;
     for (size_t i = 0; i < s.decals.size(); ++i) {
         const Decal& d = s.decals[i];
         const std::string key = "decal." + std::to_string(i);
         const MeshInstance& target = s.meshes.at(d.mesh);
         const glm::mat4 model = target.transform();
-        const Mesh mesh = meshOf(target);
+        auto built = meshes.find(d.mesh);
+        if (built == meshes.end()) built = meshes.emplace(d.mesh, meshOf(target)).first;
+        const Mesh& mesh = built->second;
         const DecalFrame frame = placeDecal(d, mesh, model, key);
         DrawConstants constants = scene.draws().at(d.mesh).constants;
         constants.color = glm::vec4(d.color, d.opacity);
         const PatternImage* image =
             d.patternImage.empty() ? nullptr : &patternImages_.at(d.patternImage.string());
         if (d.kind == Decal::Kind::Polygon) {
-            const AlphaGrid alpha = patternAlpha(d, image ? &image->pattern : nullptr);
+            const bool traced = d.outline == Decal::Outline::Traced;
+            const OutlineKey outlineKey{d.pattern, d.outline, traced ? d.outlineThreshold : 0.0f,
+                                        traced ? d.outlineTolerance : 0.0f};
+            auto outline = outlines.find(outlineKey);
+            if (outline == outlines.end()) {
+                const AlphaGrid alpha = patternAlpha(d, image ? &image->pattern : nullptr);
+                outline = outlines.emplace(outlineKey, decalOutline(d, alpha)).first;
+            }
             const std::vector<Vertex> polygons =
-                detailPolygons(frame, decalOutline(d, alpha), mesh, model);
+                detailPolygons(frame, outline->second, mesh, model);
             if (polygons.empty()) continue; // the outline misses the mesh: nothing to draw
+            const size_t total = vertices.size() + polygons.size();
+            const std::string what = "the detail polygons of decals 0 to " + std::to_string(i) +
+                                     " (" + std::to_string(total) + " vertices)";
+            checkAllocation(limits, total * sizeof(Vertex), "'" + key + "'", what);
+            if (total * sizeof(Vertex) > kMaxDetailPolygonBytes)
+                throw InputError("'" + key + "': " + what + ", " +
+                                 std::to_string(sizeof(Vertex)) +
+                                 " bytes each, would exceed texel's budget of " +
+                                 std::to_string(kMaxDetailPolygonBytes >> 20) +
+                                 " MiB of detail polygons (README, \"Input limits\")");
             polygons_.push_back({pipelineFor(d), constants, uint32_t(vertices.size()),
                                  uint32_t(polygons.size()), image ? image->gpu.get() : nullptr});
             vertices.insert(vertices.end(), polygons.begin(), polygons.end());

@@ -26,6 +26,11 @@
 
 namespace texel {
 
+// The work budget of all decals' detail polygons together (README, "Input limits"): one vertex
+// buffer of at most this many bytes (48 bytes a vertex), also within the device's largest
+// allocation. Beyond it the scene is an input error naming the decal that passed it.
+inline constexpr size_t kMaxDetailPolygonBytes = size_t(1) << 30;
+
 // The detail polygons' depth bias, in the units of DepthBias (Vulkan "Depth Bias"): towards
 // the camera by 4 steps of the depth format plus 1/16 of the polygon's depth change per pixel.
 // The polygons are the surface's own triangles cut up and drawn with its model matrix, so their

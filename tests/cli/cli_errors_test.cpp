@@ -287,7 +287,7 @@ TEST_F(CliErrors, GoodRenderWritesFileWithNoValidationMessages) {
     // --validate exits 1 if the layer (with synchronization validation) said anything.
     const CliRun r = runTexelRender("default --validate --width 96 --height 64 -o " + out.string());
     EXPECT_EQ(r.exitCode, 0) << r.stderrText;
-    EXPECT_EQ(r.stderrText, "");
+    EXPECT_EQ(texel::test::texelMessages(r.stderrText), "") << r.stderrText;
     EXPECT_TRUE(fs::exists(out));
 }
 

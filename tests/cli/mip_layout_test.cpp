@@ -108,7 +108,7 @@ TEST_F(MipLayout, WilliamsQuadrantsHoldTheChainsChannels) {
     const ToolRun r = mipLayout(in.string() + " --validate --levels " + (dir / "levels").string() +
                                 " -o " + out.string());
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
-    EXPECT_EQ(r.stderrText, "");
+    EXPECT_EQ(texel::test::texelMessages(r.stderrText), "") << r.stderrText;
     const ImageData layout = texel::loadImage(out, {PixelType::U8, ColorSpace::SRGB});
     ASSERT_EQ(layout.width, 64u);
     ASSERT_EQ(layout.height, 33u); // 16 + 8 + 4 + 2 + 1 + 2x1: the 1x1 level's B below its R

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <string>
 
@@ -48,6 +49,28 @@ inline ToolRun runTexelRenderFailingRenameTo(const std::string& target, const st
                     TEXEL_RENDER_EXE + " " + args);
 }
 #endif
+
+// What texel itself wrote on stderr: every line but the sanitizer runtime's own, which begin
+// "==PID==" (in an instrumented build, e.g. "==12==WARNING: invalid path to external
+// symbolizer!" where llvm-symbolizer is missing). A sanitizer error still fails the run: it
+// aborts (abort_on_error=1), so the exit code shows it.
+inline std::string texelMessages(const std::string& stderrText) {
+    std::string kept;
+    size_t start = 0;
+    while (start < stderrText.size()) {
+        size_t end = stderrText.find('\n', start);
+        end = end == std::string::npos ? stderrText.size() : end + 1;
+        const std::string line = stderrText.substr(start, end - start);
+        size_t digits = 2;
+        while (digits < line.size() && std::isdigit(static_cast<unsigned char>(line[digits])))
+            ++digits;
+        const bool sanitizer = line.rfind("==", 0) == 0 && digits > 2 &&
+                               line.compare(digits, 2, "==") == 0;
+        if (!sanitizer) kept += line;
+        start = end;
+    }
+    return kept;
+}
 
 inline size_t lineCount(const std::string& s) {
     size_t n = 0;

@@ -4,6 +4,7 @@
 // value, path or name from the input can break it into several lines; exit 2 for an
 // InputError, 1 for anything else, and never an uncaught exception.
 #include "engine/core/error.h"
+#include "engine/core/input_file.h"
 
 #include <cstdio>
 #include <exception>
@@ -15,7 +16,10 @@ inline void reportError(const char* tool, const char* message) {
     std::fprintf(stderr, "%s: %s\n", tool, printable(message).c_str());
 }
 
+// The process is one run: every file it reads is kept from being overwritten by its outputs
+// (engine/core/input_file.h).
 template <class Body> int runTool(const char* tool, Body&& body) {
+    rememberInputFilesRead(true);
     try {
         return body();
     } catch (const InputError& e) {

@@ -3,6 +3,7 @@
 #include "engine/core/error.h"
 #include "engine/core/out_of_memory.h"
 #include "engine/io/save_image.h"
+#include "engine/render/device_budget.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 
@@ -77,6 +78,8 @@ int runRender(const RenderCommand& cmd) {
             "creating the Vulkan device", [&] { return std::make_unique<Context>(options); });
         validation = context->sharedValidationLog();
         deviceName = context->deviceName();
+        // What the scene asks of one allocation, before the device works (exit 2 naming the key).
+        checkSceneFitsDevice(scene, deviceLimits(*context));
         Allocator allocator(*context);
         duringStage("rendering the scene", [&] {
             FrameRenderer renderer(*context, allocator, scene);

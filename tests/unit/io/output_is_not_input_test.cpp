@@ -1,8 +1,9 @@
 // The identity check behind "an output never replaces an input" (engine/io/output_files.h):
-// every file a loader read is remembered by identity, and OutputBatch refuses to stage over it
+// in a tool's run every file a loader read is remembered by identity, and OutputBatch refuses to stage over it
 // even when the tool did not name it; a file that was read and then deleted is forgotten, so a
 // new file that happens to get its inode is written.
 #include "engine/core/error.h"
+#include "engine/core/input_file.h"
 #include "engine/io/load_image.h"
 #include "engine/io/output_files.h"
 #include "engine/io/save_image.h"
@@ -27,8 +28,12 @@ class OutputIsNotInputUnit : public ::testing::Test {
                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir);
         saveImage(dir / "in.png", ImageData::make(4, 4, 4, PixelType::U8, ColorSpace::SRGB));
+        rememberInputFilesRead(true); // as a tool's run does (runTool)
     }
-    void TearDown() override { fs::remove_all(dir); }
+    void TearDown() override {
+        rememberInputFilesRead(false);
+        fs::remove_all(dir);
+    }
     fs::path dir;
 };
 

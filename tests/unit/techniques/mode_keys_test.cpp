@@ -117,6 +117,8 @@ TEST(ModeKeys, EveryBuiltinSceneSetsOnlyKeysItsModesRead) {
         if (builtinSceneText(name).find("assets:") != std::string_view::npos) continue;
         Scene s = loadScene(name, {});
         EXPECT_NO_THROW(checkTechniques(s)) << name;
+        // Checked again as FrameRenderer does: the defaults filled in are not keys the scene set.
+        EXPECT_NO_THROW(checkTechniques(s)) << name << ", checked twice";
     }
 }
 
