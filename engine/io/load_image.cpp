@@ -157,6 +157,7 @@ ImageData decode(const fs::path& path, const LoadOptions& options) {
         fail(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                        " exceeds texel's limit of " + std::to_string(kMaxImageDimension) +
                        " texels per side");
+    if (options.checkSize) options.checkSize(uint32_t(spec.width), uint32_t(spec.height));
 
     // Extra channels beyond RGBA are not read at all.
     uint32_t fileChannels = static_cast<uint32_t>(std::min(spec.nchannels, 4));

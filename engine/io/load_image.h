@@ -16,6 +16,7 @@
 #include "engine/core/image_data.h"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 
 namespace texel {
@@ -30,6 +31,9 @@ struct LoadOptions {
     uint32_t channels = 0;
     // 0 = no limit; otherwise width or height above it is an InputError (e.g. the device limit).
     uint32_t maxDimension = 0;
+    // Called with the header's size before any pixel memory is allocated, to refuse (throw) a
+    // size the caller cannot use, e.g. mip-layout's layout that would pass the limit per side.
+    std::function<void(uint32_t width, uint32_t height)> checkSize;
 };
 
 // Throws InputError (one line naming the file) for a missing, unreadable, corrupt, empty,

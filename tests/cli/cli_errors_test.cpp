@@ -283,6 +283,29 @@ TEST_F(CliErrors, TextureLargerThanDeviceLimit) {
     expectInputError(sceneWithTexture(big).string(), "exceeds the device limit");
 }
 
+// What a scene asks of one device allocation is checked before the device works (exit 2 naming
+// the key), not found as "out of memory" in vkBindImageMemory: four shadowed point lights at
+// 8192 are 24 layers of 256 MiB, over lavapipe's 2 GiB maxMemoryAllocationSize.
+TEST_F(CliErrors, ShadowMapsOverTheDeviceAllocationLimit) {
+    std::string text = "[[mesh]]\nshape = \"sphere\"\n[output]\nwidth = 64\nheight = 64\n";
+    for (int i = 0; i < 4; ++i)
+        text += "[[light]]\ntype = \"point\"\nposition = [" + std::to_string(i) +
+                ", 3, 0]\nshadow = true\nshadow_map_size = 8192\n";
+    expectInputError(write("shadows.toml", text).string(),
+                     "'light.0.shadow_map_size': the shadow maps (24 layers of 8192x8192 D32)");
+}
+
+// Issue 25's crash: 10,000 decals covering a sphere, whose detail polygons passed the device's
+// 2 GiB allocation limit and crashed in llvmpipe. Refused with the decal that passes the budget
+// (README, "Input limits"), before any of it reaches the device.
+TEST_F(CliErrors, TenThousandDecalsAreRefusedNotACrash) {
+    std::string text = "[[mesh]]\nshape = \"sphere\"\n[output]\nwidth = 64\nheight = 64\n";
+    for (int i = 0; i < 10000; ++i)
+        text += "[[decal]]\nmesh = 0\nsize = [3, 3]\ndepth = 3\npattern = \"solid\"\n"
+                "outline = \"quad\"\n";
+    expectInputError(write("decals.toml", text).string(), "budget of 1024 MiB of detail polygons");
+}
+
 TEST_F(CliErrors, GoodRenderWritesFileWithNoValidationMessages) {
     // --validate exits 1 if the layer (with synchronization validation) said anything.
     const CliRun r = runTexelRender("default --validate --width 96 --height 64 -o " + out.string());

@@ -202,6 +202,15 @@ TEST_F(MipLayout, BadStyleOrFilter) {
     expectInputError(in.string() + " --filter gauss", "gauss");
 }
 
+// The layout is an image within 16384 per side too, refused from the input's header before its
+// texels are read: Williams' 2w x 2h for an input just over 8192 wide.
+TEST_F(MipLayout, LayoutOverTheLimitIsRefusedUpFront) {
+    const fs::path big = dir / "wide.png";
+    texel::saveImage(big, ImageData::make(8193, 1, 4, PixelType::U8, ColorSpace::SRGB));
+    expectInputError(big.string(), "would make a williams layout of about 16386x2");
+    expectInputError(big.string() + " --style pyramid", "over texel's limit of 16384");
+}
+
 TEST_F(MipLayout, OverDeviceLimit) {
     const fs::path big = dir / "wide.png";
     texel::saveImage(big, ImageData::make(16385, 1, 4, PixelType::U8, ColorSpace::SRGB));

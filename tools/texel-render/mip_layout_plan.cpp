@@ -1,6 +1,7 @@
 #include "tools/texel-render/mip_layout_plan.h"
 
 #include "engine/core/error.h"
+#include "engine/core/input_file.h"
 #include "engine/io/load_image.h"
 #include "engine/io/output_files.h"
 #include "engine/io/save_image.h"
@@ -87,6 +88,20 @@ MipLayoutPlan planMipLayout(const MipLayoutCommand& cmd) {
     load.type = plan.floatInput ? PixelType::F32 : PixelType::U8;
     load.colorSpace = plan.floatInput ? ColorSpace::Linear : ColorSpace::SRGB;
     load.channels = 4;
+    // The layout is refused from the header, before the input's texels are read: its size is
+    // known from the input's (2w x 2h for Williams', about 2w x h for the pyramid), and it is an
+    // image texel writes, within the same 16384 per side as every image.
+    load.checkSize = [&](uint32_t w, uint32_t h) {
+        const bool williams = cmd.style == "williams";
+        const uint64_t lw = 2 * uint64_t(w), lh = williams ? 2 * uint64_t(h) : h;
+        if (lw > kMaxImageDimension || lh > kMaxImageDimension)
+            throw InputError(cmd.input + ": " + std::to_string(w) + "x" + std::to_string(h) +
+                             " would make a " + cmd.style + " layout of about " +
+                             std::to_string(lw) + "x" + std::to_string(lh) +
+                             ", over texel's limit of " + std::to_string(kMaxImageDimension) +
+                             " texels per side (inputs up to " +
+                             std::to_string(kMaxImageDimension / 2) + " per side fit)");
+    };
     plan.level0 = loadImage(cmd.input, load);
     if (!cmd.levelsDir.empty())
         for (uint32_t m = 0; m < mipLevelCount(plan.level0.width, plan.level0.height); ++m) {
