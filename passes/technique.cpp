@@ -1,6 +1,7 @@
 #include "passes/technique.h"
 
 #include "engine/core/error.h"
+#include "engine/scene/toml_reader.h"
 #include "passes/bump/bump_technique.h"
 #include "passes/displacement/displacement_technique.h"
 #include "passes/facets/facets_technique.h"
@@ -8,6 +9,9 @@
 #include "passes/normal/normal_technique.h"
 #include "passes/parallax/parallax_technique.h"
 #include "passes/pattern/pattern_technique.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace texel {
 namespace {
@@ -23,6 +27,39 @@ TechniqueInfo parallaxInfo(const char* name, const char* description, ParallaxMe
                 return std::make_unique<ParallaxTechnique>(ctx, samplers, method);
             },
             checkParallaxMesh};
+}
+
+// The displacement technique's work budget (README, "Input limits"): the triangles its
+// tessellation can generate per frame for one mesh, from the scene alone. A uniform level is
+// exact: patches^2 x 2 x level^2; adaptive levels are bounded by the largest level and by the
+// frame, a surface covering it with edges of tess_edge_pixels (2 W H / edge^2 triangles).
+void checkTessellationBudget(const Scene& scene, size_t i) {
+    const TechniqueParams& p = scene.meshes[i].material.params;
+    if (p.choice("displacement_path") != "tessellation") return;
+    const double patches = p.integer("tess_patches"), maxLevel = p.integer("tess_max_level");
+    const double uniform = std::min(std::ceil(p.number("tess_uniform_level")), maxLevel);
+    const std::string prefix = "'mesh." + std::to_string(i) + ".material.";
+    double triangles = patches * patches * 2 * maxLevel * maxLevel;
+    std::string key = prefix + "tess_patches' with tess_max_level " + formatNumber(maxLevel);
+    if (uniform > 0) {
+        triangles = patches * patches * 2 * uniform * uniform;
+        key = prefix + "tess_uniform_level' " + formatNumber(uniform) + " on " +
+              formatNumber(patches) + "x" + formatNumber(patches) + " patches";
+    } else if (p.number("tess_error_pixels") == 0) {
+        const double edge = p.number("tess_edge_pixels");
+        const double screen =
+            2.0 * scene.output.width * scene.output.height / (edge * edge);
+        if (screen < triangles) {
+            triangles = screen;
+            key = prefix + "tess_edge_pixels' " + formatNumber(edge) + " at " +
+                  std::to_string(scene.output.width) + "x" + std::to_string(scene.output.height);
+        }
+    }
+    if (triangles > double(kMaxTessellatedTriangles))
+        throw InputError(key + " can generate " + std::to_string(uint64_t(triangles)) +
+                         " triangles per frame, over texel's budget of " +
+                         std::to_string(kMaxTessellatedTriangles) +
+                         " for one mesh (README, \"Input limits\")");
 }
 
 } // namespace
@@ -113,6 +150,7 @@ void checkTechniques(Scene& scene) {
                              "': " + e.what());
         }
         m.params.check(info->params, info->name, prefix, scene.baseDir);
+        if (info->name == "displacement") checkTessellationBudget(scene, i);
         if (info->checkMesh) {
             try {
                 info->checkMesh(scene.meshes[i]);

@@ -66,8 +66,13 @@ const TechniqueInfo& findTechnique(const std::string& name);
 
 // Resolves each mesh's technique (its material's, else the scene's), checks that it exists and
 // that the material's technique parameters are the ones it declares, and fills in their
-// defaults, then runs the technique's checkMesh. One InputError line naming the mesh and key
-// otherwise.
+// defaults, then runs the technique's checkMesh and the work budgets computed from the scene
+// (a displaced mesh's tessellated triangles per frame, kMaxTessellatedTriangles). One
+// InputError line naming the mesh and key otherwise.
 void checkTechniques(Scene& scene);
+
+// The most triangles the displacement technique's tessellation may generate for one mesh per
+// frame (README, "Input limits"): 256 x 256 patches at uniform level 64, 537 M, took 80 s.
+inline constexpr uint64_t kMaxTessellatedTriangles = uint64_t(1) << 24;
 
 } // namespace texel

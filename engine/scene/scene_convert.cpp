@@ -52,10 +52,21 @@ struct ModeKey {
     bool read;            // whether this table's mode reads it
     std::string readWhen; // "kind = 'polygon'"
 };
+bool fromOverride(const TableReader& r, std::string_view key) {
+    if (!r.has(key)) return false;
+    const auto& path = r.at(key).source().path;
+    return path && path->rfind("--set ", 0) == 0;
+}
+// `modeKeys` decide the mode: a --set of one of them that switches the mode leaves the file's
+// keys of the old mode unread, which is not the user's mistake (the file cannot be changed from
+// the command line), so those are let through.
 void refuseUnreadKeys(const TableReader& r, std::initializer_list<ModeKey> keys,
-                      const std::string& mode) {
+                      std::initializer_list<std::string_view> modeKeys, const std::string& mode) {
+    bool modeOverridden = false;
+    for (std::string_view m : modeKeys)
+        modeOverridden = modeOverridden || fromOverride(r, m);
     for (const ModeKey& k : keys)
-        if (r.has(k.key) && !k.read)
+        if (r.has(k.key) && !k.read && !(modeOverridden && !fromOverride(r, k.key)))
             r.fail(k.key, "does nothing here: it is read only when " + k.readWhen + ", and " +
                               mode);
 }
@@ -132,7 +143,7 @@ Light readLight(const TableReader& r) {
                       {"shadow_pcf", l.shadow, "shadow = true"},
                       {"shadow_slope_bias", l.shadow, "shadow = true"},
                       {"shadow_constant_bias", l.shadow, "shadow = true"}},
-                     mode);
+                     {"type", "shadow"}, mode);
     return l;
 }
 
@@ -286,7 +297,7 @@ Decal readDecal(const TableReader& r, size_t meshCount, const std::filesystem::p
                      {{"outline", polygon, "kind = 'polygon'"},
                       {"outline_threshold", traced, "kind = 'polygon' and outline = 'traced'"},
                       {"outline_tolerance", traced, "kind = 'polygon' and outline = 'traced'"}},
-                     mode);
+                     {"kind", "outline"}, mode);
     return d;
 }
 

@@ -242,6 +242,12 @@ void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::stri
                                         std::holds_alternative<std::string>(value)
                                             ? std::get<std::string>(value)
                                             : valueText(value)) != c.values.end();
+            // A --set that switches the mode leaves the file's keys of the old mode unread: not
+            // the user's mistake, as the file cannot be changed from the command line.
+            const auto overridden = [&](const std::string& n) {
+                return given.count(n) && given.at(n).rfind("--set ", 0) == 0;
+            };
+            if (!holds && overridden(c.param) && !overridden(name)) continue;
             if (!holds)
                 throw InputError(where + "'" + prefix + "." + name + "' does nothing here: " +
                                  "technique '" + technique + "' reads it only when " +

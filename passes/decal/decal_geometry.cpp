@@ -4,6 +4,7 @@
 #include "engine/mesh/obj_loader.h"
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
+#include "engine/scene/toml_reader.h"
 #include "passes/decal/polygon_triangulate.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -233,9 +234,30 @@ AlphaGrid patternAlpha(const Decal& decal, const ImageData* image) {
 
 std::vector<ConvexPiece> decalOutline(const Decal& decal, const AlphaGrid& alpha) {
     if (decal.outline == Decal::Outline::Traced) {
+        const std::vector<Loop> traced = traceOutline(alpha, decal.outlineThreshold);
+        // Tracing is linear in the texels; simplifying and triangulating grow much faster: with
+        // the vertices, and, as every hole is joined to its outer loop, with vertices x loops.
+        // Those are the budget (README, "Input limits").
+        size_t vertices = 0;
+        for (const Loop& loop : traced)
+            vertices += loop.size();
+        const std::string traced_ = "the outline traced at outline_threshold " +
+                                    formatNumber(decal.outlineThreshold) + " has " +
+                                    std::to_string(vertices) + " vertices in " +
+                                    std::to_string(traced.size()) + " loops";
+        const char* advice = " (a smoother or smaller pattern, a higher outline_threshold, or "
+                             "outline = 'hull' stays within it)";
+        if (vertices > kMaxTracedOutlineVertices)
+            throw InputError(traced_ + ", over texel's budget of " +
+                             std::to_string(kMaxTracedOutlineVertices) +
+                             " vertices for a traced outline" + advice);
+        if (vertices * traced.size() > kMaxTracedOutlineWork)
+            throw InputError(traced_ + ": vertices x loops = " +
+                             std::to_string(vertices * traced.size()) +
+                             ", over texel's budget of " + std::to_string(kMaxTracedOutlineWork) +
+                             " for a traced outline" + advice);
         const std::vector<Loop> loops =
-            simplifyOutline(traceOutline(alpha, decal.outlineThreshold), decal.outlineTolerance,
-                            alpha.width, alpha.height);
+            simplifyOutline(traced, decal.outlineTolerance, alpha.width, alpha.height);
         std::vector<ConvexPiece> pieces;
         for (const Triangle2& t : triangulateRegion(loops))
             pieces.push_back({t[0], t[1], t[2]});

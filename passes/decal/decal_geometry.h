@@ -69,7 +69,13 @@ using ConvexPiece = std::vector<glm::vec2>;
 // For a built-in pattern, Quad and Hull take the cells of a 64 x 64 grid over [0, 1]^2 where
 // any of 5 x 5 samples has alpha > 1/512; for an image, its texels with alpha > 1/512, each
 // grown by half a texel (the reach of bilinear filtering).
+// A traced outline with more than kMaxTracedOutlineVertices vertices before simplifying, or
+// vertices x loops over kMaxTracedOutlineWork, is an InputError (the work budget of README
+// "Input limits": simplifying and triangulating a 256^2 random-noise outline, 66,000 vertices in
+// 4,400 loops, took 33 s).
 std::vector<ConvexPiece> decalOutline(const Decal& decal, const AlphaGrid& alpha);
+inline constexpr size_t kMaxTracedOutlineVertices = size_t(1) << 17;
+inline constexpr size_t kMaxTracedOutlineWork = size_t(1) << 25;
 
 // The detail polygons: the target's triangles facing N (N.face > 0) clipped to the slab
 // |d| <= depth / 2, to the square [0, 1]^2 and to each piece (in (s, t)), as a triangle list of

@@ -143,7 +143,13 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
             auto outline = outlines.find(outlineKey);
             if (outline == outlines.end()) {
                 const AlphaGrid alpha = patternAlpha(d, image ? &image->pattern : nullptr);
-                outline = outlines.emplace(outlineKey, decalOutline(d, alpha)).first;
+                std::vector<ConvexPiece> pieces;
+                try {
+                    pieces = decalOutline(d, alpha);
+                } catch (const InputError& e) {
+                    throw InputError("'" + key + ".pattern': " + e.what());
+                }
+                outline = outlines.emplace(outlineKey, std::move(pieces)).first;
             }
             const std::vector<Vertex> polygons =
                 detailPolygons(frame, outline->second, mesh, model);

@@ -106,6 +106,41 @@ TEST(ModeKeys, LightKeysOfAnotherType) {
     EXPECT_EQ(inputErrorOf("[[light]]\nshadow = true\nshadow_map_size = 512\n"), "");
 }
 
+// A --set that switches the mode leaves the file's keys of the old mode unread: let through, as
+// the file cannot be changed from the command line; the same key given by --set is still an
+// error.
+TEST(ModeKeys, AnOverrideThatSwitchesTheModeLetsTheFilesKeysThrough) {
+    const std::string file = "[[mesh]]\nshape = \"plane\"\n[mesh.material]\n"
+                             "technique = \"displacement\"\ntess_edge_pixels = 4.0\n";
+    EXPECT_EQ(inputErrorOf(file, {"material.displacement_path=\"vertex\""}), "");
+    EXPECT_NE(inputErrorOf(file, {"material.displacement_path=\"vertex\"",
+                                  "material.tess_patches=8"})
+                  .find("'mesh.0.material.tess_patches' does nothing here"),
+              std::string::npos);
+    const std::string decal = "[[mesh]]\nshape = \"plane\"\n[[decal]]\nmesh = 0\n"
+                              "outline = \"traced\"\noutline_tolerance = 2\n";
+    EXPECT_EQ(inputErrorOf(decal, {"decal.0.outline=\"hull\""}), "");
+    EXPECT_EQ(inputErrorOf(decal, {"decal.0.kind=\"projected\""}), "");
+}
+
+// The tessellation budget, from the scene before any device: a uniform level exactly, adaptive
+// levels bounded by the largest level and by the frame.
+TEST(ModeKeys, TessellationOverItsBudget) {
+    const std::string plane = "[[mesh]]\nshape = \"plane\"\n";
+    std::string msg = inputErrorOf(plane, {"technique=\"displacement\"", "material.tess_patches=256",
+                                           "material.tess_uniform_level=64"});
+    EXPECT_NE(msg.find("'mesh.0.material.tess_uniform_level' 64 on 256x256 patches can generate "
+                       "536870912 triangles per frame"),
+              std::string::npos)
+        << msg;
+    msg = inputErrorOf(plane + "[output]\nwidth = 8192\nheight = 8192\n",
+                       {"technique=\"displacement\"", "material.tess_patches=256",
+                        "material.tess_edge_pixels=0.25"});
+    EXPECT_NE(msg.find("over texel's budget of 16777216"), std::string::npos) << msg;
+    EXPECT_EQ(inputErrorOf(plane, {"technique=\"displacement\"", "material.tess_uniform_level=64"}),
+              "");
+}
+
 // A scene-level technique is checked even when no mesh uses it.
 TEST(ModeKeys, SceneTechniqueWithoutMeshes) {
     const std::string msg = inputErrorOf("technique = \"nonesuch\"\n");
