@@ -113,9 +113,9 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
         return made[key] = pipelines_.back().get();
     };
 
-    // Work shared by decals is done once: each target mesh built (its OBJ read) once, each
-    // outline (pattern, outline, threshold, tolerance) traced once.
-    std::map<uint32_t, Mesh> meshes;
+    // Work shared by decals is done once: each target mesh file or shape built (an OBJ read)
+    // once, each outline (pattern, outline, threshold, tolerance) traced once.
+    std::map<std::string, Mesh> meshes; // by OBJ path or shape name: what meshOf reads
     using OutlineKey = std::tuple<std::string, Decal::Outline, float, float>;
     std::map<OutlineKey, std::vector<ConvexPiece>> outlines;
     // The detail polygons share one vertex buffer: checked against the device's largest
@@ -128,8 +128,9 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
         const std::string key = "decal." + std::to_string(i);
         const MeshInstance& target = s.meshes.at(d.mesh);
         const glm::mat4 model = target.transform();
-        auto built = meshes.find(d.mesh);
-        if (built == meshes.end()) built = meshes.emplace(d.mesh, meshOf(target)).first;
+        const std::string source = target.file.empty() ? target.shape : target.file.string();
+        auto built = meshes.find(source);
+        if (built == meshes.end()) built = meshes.emplace(source, meshOf(target)).first;
         const Mesh& mesh = built->second;
         const DecalFrame frame = placeDecal(d, mesh, model, key);
         DrawConstants constants = scene.draws().at(d.mesh).constants;
