@@ -179,8 +179,8 @@ std::string describeType(const ParamDecl& d) {
 
 void TechniqueParams::setRaw(const std::string& name, ParamValue value, std::string where) {
     values_[name] = std::move(value);
+    given_[name] = where;
     where_[name] = std::move(where);
-    given_.insert(name);
 }
 
 void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::string& technique,
@@ -221,9 +221,9 @@ void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::stri
             images_.push_back({name, path, d->mapKind});
         }
     }
-    std::map<std::string, std::string> given; // the keys the scene set, with where
-    for (const std::string& name : given_)
-        given[name] = where_.count(name) ? where_.at(name) + ": " : "";
+    std::map<std::string, std::string> given; // the keys the scene set, with "where: "
+    for (const auto& [name, where] : given_)
+        given[name] = where.empty() ? "" : where + ": ";
     for (const ParamDecl& d : decls)
         if (!values_.count(d.name)) values_[d.name] = d.defaultValue;
     where_.clear();

@@ -9,7 +9,6 @@
 //   normal_space = "object"   # a parameter that technique declares
 #include <filesystem>
 #include <map>
-#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -127,7 +126,9 @@ class TechniqueParams {
     const ParamValue& at(const std::string& name) const;
     std::map<std::string, ParamValue> values_;
     std::map<std::string, std::string> where_;
-    std::set<std::string> given_; // the names setRaw set, not defaults: checked for their mode
+    // The names setRaw set (not defaults) with where, kept after check: a second check (the
+    // frame renderer's) judges their modes as the first did.
+    std::map<std::string, std::string> given_;
     std::vector<ParamImage> images_;
 };
 

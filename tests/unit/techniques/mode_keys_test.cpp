@@ -18,6 +18,7 @@ std::string inputErrorOf(const std::string& toml, const std::vector<std::string>
     try {
         Scene s = loadSceneText(toml, "test.toml", ".", sets);
         checkTechniques(s);
+        checkTechniques(s); // again, as FrameRenderer does: the same verdict
     } catch (const InputError& e) {
         return e.what();
     }
