@@ -660,20 +660,23 @@ TEST_F(Displacement, HeightImageKeepsTheSurfaceClosed) {
     const std::string camera = cameraText({0.35f, 1.05f, 0.9f}, {-0.6f, -0.2f, -0.9f}, 70);
     for (const char* path : {"tessellation", "vertex"})
         for (const char* level : levels) {
-            if (std::string(path) == "vertex" && level != levels[0]) continue;
+            // The vertex path reads neither the levels nor culling (setting them is an error).
+            const bool vertex = std::string(path) == "vertex";
+            if (vertex && level != levels[0]) continue;
             const std::string material = "height = \"" + file.string() +
                                          "\"\nuv_scale = [2.0, 1.0]\nheight_scale = 0.15\n"
                                          "height_bias = -0.5\ndisplacement_view = \"facing\"\n"
                                          "displacement_path = \"" +
-                                         path + "\"\n" + level;
+                                         path + "\"\n" + (vertex ? "" : level);
             const RenderResult culled =
                 render(sceneText(camera, meshText("sphere", material), 128), "displacement_image");
-            const RenderResult unculled =
-                render(sceneText(camera,
-                                 meshText("sphere", material + "displacement_cull = false\n"), 128),
-                       "displacement_image");
+            const RenderResult unculled = render(
+                sceneText(camera,
+                          meshText("sphere", material + (vertex ? "" : "displacement_cull = false\n")),
+                          128),
+                "displacement_image");
             const Watertightness w = watertightness(culled.hdr);
-            std::string levelText(level);
+            std::string levelText(vertex ? "its default vertex_grid\n" : level);
             levelText.pop_back();
             print(std::string("sphere with a height image, ") + path + ", " + levelText, w);
             EXPECT_GT(w.covered, 2000u);

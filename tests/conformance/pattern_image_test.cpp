@@ -43,8 +43,9 @@ std::string sceneText(const std::string& material, const std::string& decal) {
 TEST_F(PatternImage, ThreeConsumersReadGrayAsLinearAlpha) {
     const std::string path = writeHalves().string();
     const std::string white = "texture = \"white\"\ncolor = [1.0, 1.0, 1.0]\n";
+    // outline is the detail polygons' only (a projected decal with it is an input error).
     const std::string decal = "[[decal]]\nmesh = 0\nuv = [0.5, 0.5]\nsize = [3.0, 3.0]\n"
-                              "color = [1.0, 0.0, 0.0]\noutline = \"quad\"\npattern = \"" +
+                              "color = [1.0, 0.0, 0.0]\npattern = \"" +
                               path + "\"\n";
     struct Case {
         const char* name;
@@ -54,7 +55,7 @@ TEST_F(PatternImage, ThreeConsumersReadGrayAsLinearAlpha) {
         {"pattern",
          sceneText("technique = \"pattern\"\ncolor = [1.0, 0.0, 0.0]\npattern = \"" + path + "\"\n",
                    "")},
-        {"polygons", sceneText(white, decal)},
+        {"polygons", sceneText(white, decal + "outline = \"quad\"\n")},
         {"projected", sceneText(white, decal + "kind = \"projected\"\ndepth = 1.0\n")},
     };
     for (const Case& c : cases) {
