@@ -98,6 +98,18 @@ const char* imageReaderName(const fs::path& path) {
     return f ? f->reader : nullptr;
 }
 
+std::optional<std::pair<uint32_t, uint32_t>> imageSize(const fs::path& path) {
+    const FileFormat* format = formatOfExtension(path);
+    std::error_code ec;
+    if (!format || !fs::is_regular_file(path, ec)) return std::nullopt;
+    QuietStderr quiet;
+    auto in = OIIO::ImageInput::create(format->reader);
+    OIIO::ImageSpec spec;
+    if (!in || !in->open(path.string(), spec)) return std::nullopt;
+    if (spec.width <= 0 || spec.height <= 0) return std::nullopt;
+    return std::pair{uint32_t(spec.width), uint32_t(spec.height)};
+}
+
 ImageData loadImage(const fs::path& path, const LoadOptions& options) {
     checkInputFile(path, "an image file", kMaxImageFileBytes);
     try {

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <utility>
 
 namespace texel {
 
@@ -35,6 +36,11 @@ struct LoadOptions {
     // size the caller cannot use, e.g. mip-layout's layout that would pass the limit per side.
     std::function<void(uint32_t width, uint32_t height)> checkSize;
 };
+
+// The width and height an image file's header states, read without its texels (by the reader
+// of its extension only); nothing when the file is missing or the header unreadable -- loadImage
+// says why when the file is loaded. For planning what its upload will need.
+std::optional<std::pair<uint32_t, uint32_t>> imageSize(const std::filesystem::path& path);
 
 // Throws InputError (one line naming the file) for a missing, unreadable, corrupt, empty,
 // unsupported or too large file, or one whose contents are not of its extension's format.

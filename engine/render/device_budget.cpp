@@ -1,11 +1,15 @@
 #include "engine/render/device_budget.h"
 
 #include "engine/core/error.h"
+#include "engine/io/load_image.h"
 
 #include <algorithm>
 
 namespace texel {
 namespace {
+
+void checkShadowMaps(const DeviceLimits& limits, uint32_t layers, uint32_t size, size_t largest);
+void checkSceneImages(const Scene& scene, const DeviceLimits& limits);
 
 std::string mib(VkDeviceSize bytes) {
     return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB";
@@ -47,7 +51,13 @@ void checkSceneFitsDevice(const Scene& scene, const DeviceLimits& limits) {
         layers += l.type == Light::Type::Point ? 6 : 1;
         if (l.shadowMapSize > size) size = l.shadowMapSize, largest = i;
     }
-    if (layers == 0) return;
+    if (layers > 0) checkShadowMaps(limits, layers, size, largest);
+    checkSceneImages(scene, limits);
+}
+
+namespace {
+
+void checkShadowMaps(const DeviceLimits& limits, uint32_t layers, uint32_t size, size_t largest) {
     const std::string key = "'light." + std::to_string(largest) + ".shadow_map_size'";
     if (limits.maxImage2D && size > limits.maxImage2D)
         throw InputError(key + ": " + std::to_string(size) + " is over the device's " +
@@ -59,5 +69,44 @@ void checkSceneFitsDevice(const Scene& scene, const DeviceLimits& limits) {
                     "the shadow maps (" + std::to_string(layers) + " layers of " +
                         std::to_string(size) + "x" + std::to_string(size) + " D32)");
 }
+
+void checkSceneImages(const Scene& scene, const DeviceLimits& limits) {
+    // One image (with its mip chain, 4/3 of level 0) per file, `texelBytes` a texel; the size
+    // from the file's header, before anything is loaded. A file whose header does not read is
+    // left to its loader to report.
+    auto check = [&](const std::filesystem::path& file, uint32_t texelBytes, const std::string& key,
+                     const std::string& what) {
+        const auto size = imageSize(file);
+        if (!size) return;
+        const VkDeviceSize bytes = VkDeviceSize(size->first) * size->second * texelBytes * 4 / 3;
+        checkAllocation(limits, bytes, key,
+                        what + " of " + std::to_string(size->first) + "x" +
+                            std::to_string(size->second) + " (" + file.filename().string() + ")");
+    };
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        const Material& m = scene.meshes[i].material;
+        const std::string prefix = "'mesh." + std::to_string(i) + ".material.";
+        if (!isBuiltinTexture(m.texture))
+            check(m.texture, 4, prefix + "texture'", "the RGBA8 texture with its mip chain");
+        for (const ParamImage& image : m.params.images()) {
+            // Height maps are R32F, normal maps and patterns RGBA8: 4 bytes a texel each.
+            check(image.path, 4, prefix + image.param + "'", "the image with its mip chain");
+            // The relief quadtree (passes/parallax/height_max.cpp): an RGBA32F max-mip chain
+            // at the height image's size.
+            if (image.param == "height" && m.technique == "relief" &&
+                m.params.values().count("relief_accel") &&
+                m.params.choice("relief_accel") == "quadtree")
+                check(image.path, 16, prefix + "relief_accel' = quadtree",
+                      "its RGBA32F max-mip quadtree of the height");
+        }
+    }
+    for (size_t i = 0; i < scene.decals.size(); ++i)
+        if (!scene.decals[i].patternImage.empty())
+            check(scene.decals[i].patternImage, 4,
+                  "'decal." + std::to_string(i) + ".pattern'",
+                  "the RGBA8 pattern with its mip chain");
+}
+
+} // namespace
 
 } // namespace texel

@@ -25,7 +25,9 @@ void checkAllocation(const DeviceLimits& limits, VkDeviceSize bytes, const std::
 // The allocations the scene alone decides, each against the limits: the frame's colour and
 // depth targets (output.width x output.height) and the shadow maps (one depth array of every
 // shadowed light's layers -- 1 per directional, 6 per point light -- at the largest
-// shadow_map_size). Decal geometry is checked as it is built (passes/decal).
+// shadow_map_size), and every image file the scene uploads, its size read from its header
+// (textures, image parameters with their mip chains, decal patterns, and the relief quadtree's
+// RGBA32F chain of its height). Decal geometry is checked as it is built (passes/decal).
 void checkSceneFitsDevice(const Scene& scene, const DeviceLimits& limits);
 
 } // namespace texel

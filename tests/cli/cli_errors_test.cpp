@@ -295,6 +295,19 @@ TEST_F(CliErrors, ShadowMapsOverTheDeviceAllocationLimit) {
                      "'light.0.shadow_map_size': the shadow maps (24 layers of 8192x8192 D32)");
 }
 
+// An image's upload is planned from its header: the relief quadtree of a 16384 x 8192 height
+// is an RGBA32F max-mip chain of 2.7 GiB, over the 2 GiB limit (it was exit 1, naming no file).
+TEST_F(CliErrors, ReliefQuadtreeOverTheDeviceAllocationLimit) {
+    const fs::path height = dir / "height.png";
+    texel::saveImage(height, texel::ImageData::make(16384, 8192, 1, texel::PixelType::U8,
+                                                    texel::ColorSpace::Linear));
+    expectInputError("quad --width 64 --height 64 --technique relief --set "
+                     "material.relief_accel=quadtree --set material.height=" +
+                         height.string(),
+                     "'mesh.0.material.relief_accel' = quadtree: its RGBA32F max-mip quadtree of "
+                     "the height of 16384x8192 (height.png) would be one allocation of 2731 MiB");
+}
+
 // Issue 25's crash: 10,000 decals covering a sphere, whose detail polygons passed the device's
 // 2 GiB allocation limit and crashed in llvmpipe. Refused with the decal that passes the budget
 // (README, "Input limits"), before any of it reaches the device.
