@@ -165,3 +165,19 @@ TEST_F(OutputIsNotInput, AnOutputBesideTheInputsIsWritten) {
 }
 
 } // namespace
+
+namespace {
+
+// The CLI tests that expect a quiet stderr read texel's own lines: a sanitizer runtime's
+// "==PID==" lines (a missing llvm-symbolizer on a bare Debian) are not texel's messages.
+TEST(ToolRun, TexelMessagesLeaveOutTheSanitizersLines) {
+    EXPECT_EQ(texel::test::texelMessages(
+                  "==4242==WARNING: invalid path to external symbolizer!\n"),
+              "");
+    EXPECT_EQ(texel::test::texelMessages("==1==WARNING: x\ntexel-render: a.png: no such file\n"),
+              "texel-render: a.png: no such file\n");
+    EXPECT_EQ(texel::test::texelMessages("validation error: VUID-x\n"), "validation error: VUID-x\n");
+    EXPECT_EQ(texel::test::texelMessages("== not a pid ==\n"), "== not a pid ==\n");
+}
+
+} // namespace
