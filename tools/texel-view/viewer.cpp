@@ -1,6 +1,7 @@
 #include "tools/texel-view/viewer.h"
 
 #include "engine/io/save_image.h"
+#include "engine/render/device_budget.h"
 #include "engine/render/upload.h"
 #include "engine/vk/check.h"
 #include "passes/frame/frame_renderer.h"
@@ -262,6 +263,8 @@ int runViewer(const ViewerOptions& options) {
     {
         Context ctx(ctxOptions);
         validation = ctx.sharedValidationLog();
+        // What the scene asks of one allocation, before the device works (exit 2 naming the key).
+        checkSceneFitsDevice(scene, deviceLimits(ctx));
         showFrames(options, window, ctx);
     } // the device is destroyed here: the layer reports any Vulkan object left alive
     if (options.validate && validation->anyProblems()) {
