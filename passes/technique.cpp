@@ -47,8 +47,7 @@ void checkTessellationBudget(const Scene& scene, size_t i) {
               formatNumber(patches) + "x" + formatNumber(patches) + " patches";
     } else if (p.number("tess_error_pixels") == 0) {
         const double edge = p.number("tess_edge_pixels");
-        const double screen =
-            2.0 * scene.output.width * scene.output.height / (edge * edge);
+        const double screen = 2.0 * scene.output.width * scene.output.height / (edge * edge);
         if (screen < triangles) {
             triangles = screen;
             key = prefix + "tess_edge_pixels' " + formatNumber(edge) + " at " +
@@ -82,7 +81,8 @@ const std::vector<TechniqueInfo>& techniques() {
          "height field",
          bumpParams(), make<BumpTechnique>, checkBumpMesh},
         {"pattern",
-         "texture mapping of a decal pattern (solid, dome, box or an image) tiled over the mesh uv, "
+         "texture mapping of a decal pattern (solid, dome, box or an image) tiled over the mesh "
+         "uv, "
          "Blinn-Phong lit with shadows: the detail-methods scene's texture-mapped surface",
          patternParams(), make<PatternTechnique>},
         {"normal",

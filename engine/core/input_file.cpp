@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::mutex readMutex;
-bool remembering = false; // under readMutex
+bool remembering = false;                             // under readMutex
 std::map<std::string, InputFileRecord>& readFiles() { // by path as it was checked
     static std::map<std::string, InputFileRecord> files;
     return files;

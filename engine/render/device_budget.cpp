@@ -18,7 +18,8 @@ std::string mib(VkDeviceSize bytes) {
 } // namespace
 
 DeviceLimits deviceLimits(const Context& ctx) {
-    VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+    VkPhysicalDeviceMaintenance3Properties m3{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
     VkPhysicalDeviceProperties2 p{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
     vkGetPhysicalDeviceProperties2(ctx.physicalDevice(), &p);
     DeviceLimits l;
@@ -102,8 +103,7 @@ void checkSceneImages(const Scene& scene, const DeviceLimits& limits) {
     }
     for (size_t i = 0; i < scene.decals.size(); ++i)
         if (!scene.decals[i].patternImage.empty())
-            check(scene.decals[i].patternImage, 4,
-                  "'decal." + std::to_string(i) + ".pattern'",
+            check(scene.decals[i].patternImage, 4, "'decal." + std::to_string(i) + ".pattern'",
                   "the RGBA8 pattern with its mip chain");
 }
 

@@ -96,7 +96,8 @@ std::vector<RunInput> sceneInputFiles(const Scene& scene) {
     }
     for (size_t i = 0; i < scene.decals.size(); ++i)
         if (!scene.decals[i].patternImage.empty())
-            inputs.push_back({"decal." + std::to_string(i) + ".pattern", scene.decals[i].patternImage});
+            inputs.push_back(
+                {"decal." + std::to_string(i) + ".pattern", scene.decals[i].patternImage});
     return inputs;
 }
 

@@ -141,9 +141,10 @@ struct Scene {
     std::filesystem::path file;    // the scene file, absolute; empty for a built-in scene
 };
 
-// Every file the scene reads, each named by its key ("mesh.0.material.texture"): the scene file, mesh files, image textures, image parameters
-// (after checkTechniques), decal patterns. The tools compare their outputs with these before any
-// work (engine/io/output_files.h); a new kind of scene input adds its paths here.
+// Every file the scene reads, each named by its key ("mesh.0.material.texture"): the scene file,
+// mesh files, image textures, image parameters (after checkTechniques), decal patterns. The tools
+// compare their outputs with these before any work (engine/io/output_files.h); a new kind of scene
+// input adds its paths here.
 std::vector<RunInput> sceneInputFiles(const Scene& scene);
 
 // Names of the procedural textures the renderer generates itself ("checker", "uv-grid", ...),

@@ -67,8 +67,8 @@ void refuseUnreadKeys(const TableReader& r, std::initializer_list<ModeKey> keys,
         modeOverridden = modeOverridden || fromOverride(r, m);
     for (const ModeKey& k : keys)
         if (r.has(k.key) && !k.read && !(modeOverridden && !fromOverride(r, k.key)))
-            r.fail(k.key, "does nothing here: it is read only when " + k.readWhen + ", and " +
-                              mode);
+            r.fail(k.key,
+                   "does nothing here: it is read only when " + k.readWhen + ", and " + mode);
 }
 
 Camera readCamera(const TableReader& r) {
@@ -122,8 +122,8 @@ Light readLight(const TableReader& r) {
                "must be between 16 and 8192, got " + std::to_string(l.shadowMapSize));
     if (r.integer("shadow_pcf", l.shadowPcf) &&
         !(l.shadowPcf >= 1 && l.shadowPcf <= 9 && l.shadowPcf % 2 == 1))
-        r.fail("shadow_pcf", "must be an odd kernel width from 1 to 9, got " +
-                                 std::to_string(l.shadowPcf));
+        r.fail("shadow_pcf",
+               "must be an odd kernel width from 1 to 9, got " + std::to_string(l.shadowPcf));
     if (r.number("shadow_slope_bias", l.shadowSlopeBias) &&
         !(l.shadowSlopeBias >= 0 && l.shadowSlopeBias <= 100))
         r.fail("shadow_slope_bias",
@@ -134,8 +134,8 @@ Light readLight(const TableReader& r) {
                "must be between 0 and 10000, got " + formatNumber(l.shadowConstantBias));
     const bool point = l.type == Light::Type::Point;
     const std::string mode = std::string("this light has type = '") +
-                             (point ? "point" : "directional") + "' and shadow = " +
-                             (l.shadow ? "true" : "false");
+                             (point ? "point" : "directional") +
+                             "' and shadow = " + (l.shadow ? "true" : "false");
     refuseUnreadKeys(r,
                      {{"direction", !point, "type = 'directional'"},
                       {"position", point, "type = 'point'"},
@@ -174,7 +174,8 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
             r.fail("texture", "must not be empty (built-in: " + joinNames(builtinTextureNames()) +
                                   ", or an image path)");
         // Existence is the texture loader's to report; here we only make the path absolute.
-        if (!isBuiltinTexture(m.texture)) m.texture = resolve(r, "texture", baseDir, m.texture).string();
+        if (!isBuiltinTexture(m.texture))
+            m.texture = resolve(r, "texture", baseDir, m.texture).string();
     }
     if (r.vec3("color", m.color) && !allAtLeast(m.color, 0))
         r.fail("color", "components must be >= 0");

@@ -233,15 +233,14 @@ void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::stri
         for (const ParamCondition& c : d.readOnlyWhen) {
             const ParamDecl* mode = findDecl(decls, c.param);
             if (!mode)
-                throw Error("technique '" + technique + "': '" + name +
-                            "' is read only when '" + c.param + "', which it does not declare");
+                throw Error("technique '" + technique + "': '" + name + "' is read only when '" +
+                            c.param + "', which it does not declare");
             const ParamValue& value = values_.at(c.param);
-            const bool holds =
-                c.imageFile ? isImage(c.param)
-                            : std::find(c.values.begin(), c.values.end(),
-                                        std::holds_alternative<std::string>(value)
-                                            ? std::get<std::string>(value)
-                                            : valueText(value)) != c.values.end();
+            const bool holds = c.imageFile ? isImage(c.param)
+                                           : std::find(c.values.begin(), c.values.end(),
+                                                       std::holds_alternative<std::string>(value)
+                                                           ? std::get<std::string>(value)
+                                                           : valueText(value)) != c.values.end();
             // A --set that switches the mode leaves the file's keys of the old mode unread: not
             // the user's mistake, as the file cannot be changed from the command line.
             const auto overridden = [&](const std::string& n) {
@@ -249,10 +248,10 @@ void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::stri
             };
             if (!holds && overridden(c.param) && !overridden(name)) continue;
             if (!holds)
-                throw InputError(where + "'" + prefix + "." + name + "' does nothing here: " +
-                                 "technique '" + technique + "' reads it only when " +
-                                 conditionsText(d) + ", and " + c.param + " is " +
-                                 valueText(value) + (given.count(c.param) ? "" : " (its default)"));
+                throw InputError(
+                    where + "'" + prefix + "." + name + "' does nothing here: " + "technique '" +
+                    technique + "' reads it only when " + conditionsText(d) + ", and " + c.param +
+                    " is " + valueText(value) + (given.count(c.param) ? "" : " (its default)"));
         }
     }
 }

@@ -117,8 +117,9 @@ class TechniqueParams {
     // material's dotted key ("mesh.2.material"): errors are one InputError line naming
     // "LOCATION: 'mesh.2.material.KEY'" and what is wrong, including a key the technique does
     // not take, and a mode-dependent key set in a mode that does not read it
-    // (ParamDecl::readOnlyWhen). Image paths are resolved against `baseDir` and must name an existing regular
-    // file with a supported image extension (whether it decodes is the upload's to report).
+    // (ParamDecl::readOnlyWhen). Image paths are resolved against `baseDir` and must name an
+    // existing regular file with a supported image extension (whether it decodes is the upload's to
+    // report).
     void check(const std::vector<ParamDecl>& decls, const std::string& technique,
                const std::string& prefix, const std::filesystem::path& baseDir = {});
 

@@ -252,8 +252,8 @@ std::vector<ConvexPiece> decalOutline(const Decal& decal, const AlphaGrid& alpha
                              std::to_string(kMaxTracedOutlineVertices) +
                              " vertices for a traced outline" + advice);
         if (vertices * traced.size() > kMaxTracedOutlineWork)
-            throw InputError(traced_ + ": vertices x loops = " +
-                             std::to_string(vertices * traced.size()) +
+            throw InputError(traced_ +
+                             ": vertices x loops = " + std::to_string(vertices * traced.size()) +
                              ", over texel's budget of " + std::to_string(kMaxTracedOutlineWork) +
                              " for a traced outline" + advice);
         const std::vector<Loop> loops =
@@ -345,8 +345,8 @@ std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<Co
             }
             // Vertex normals that cancel: the triangle's own normal (as placeDecal does).
             if (!(glm::length(r.normal) > 1e-6f))
-                r.normal = glm::cross(v[1]->position - v[0]->position,
-                                      v[2]->position - v[0]->position);
+                r.normal =
+                    glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position);
             r.normal = glm::normalize(r.normal);
             r.tangent = glm::vec4(glm::length(t) > 0 ? glm::normalize(t) : glm::vec3(1, 0, 0),
                                   v[0]->tangent.w);

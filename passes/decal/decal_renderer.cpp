@@ -160,8 +160,7 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
                                      " (" + std::to_string(total) + " vertices)";
             checkAllocation(limits, total * sizeof(Vertex), "'" + key + "'", what);
             if (total * sizeof(Vertex) > kMaxDetailPolygonBytes)
-                throw InputError("'" + key + "': " + what + ", " +
-                                 std::to_string(sizeof(Vertex)) +
+                throw InputError("'" + key + "': " + what + ", " + std::to_string(sizeof(Vertex)) +
                                  " bytes each, would exceed texel's budget of " +
                                  std::to_string(kMaxDetailPolygonBytes >> 20) +
                                  " MiB of detail polygons (README, \"Input limits\")");

@@ -37,7 +37,7 @@ std::vector<ParamDecl> normalParams() {
                                  "the normal map file's green convention: opengl, +green points "
                                  "up the image (towards -v); directx, down the image (+v); "
                                  "derived maps are opengl whatever this says")
-                          .readWhenImageFile("normal_map"));
+                         .readWhenImageFile("normal_map"));
     params.push_back(choiceParam("normal_view", kViews,
                                  "lit: the base texture lit with the mapped normal; normals: "
                                  "that world-space normal as a colour (n * 0.5 + 0.5)"));

@@ -77,12 +77,11 @@ ParametricSurface silhouetteOf(const MeshInstance& mesh) {
 
 std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
     std::vector<ParamDecl> params = heightFieldParams();
-    params.push_back(
-        choiceParam("parallax_map", kStored,
-                    "what a height image stores: height (white high, as bump and "
-                    "displacement read it) or depth (white deep, Policarpo's relief "
-                    "maps: h = 1 - value); built-in functions are heights either way")
-            .readWhenImageFile("height"));
+    params.push_back(choiceParam("parallax_map", kStored,
+                                 "what a height image stores: height (white high, as bump and "
+                                 "displacement read it) or depth (white deep, Policarpo's relief "
+                                 "maps: h = 1 - value); built-in functions are heights either way")
+                         .readWhenImageFile("height"));
     params.push_back(imageParam("normal_map", MapKind::Normal, {"height"},
                                 "the shading normal at the hit: height, bump's normal from the "
                                 "height field's gradient there; or a tangent-space normal map "
@@ -90,7 +89,7 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
     params.push_back(choiceParam("normal_green", kGreen,
                                  "a normal map file's green convention: opengl, +green up the "
                                  "image (towards -v); directx, down the image (+v)")
-                          .readWhenImageFile("normal_map"));
+                         .readWhenImageFile("normal_map"));
     switch (method) {
     case ParallaxMethod::Parallax:
     case ParallaxMethod::Limited:

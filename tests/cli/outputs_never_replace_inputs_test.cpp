@@ -55,8 +55,8 @@ class OutputIsNotInput : public ::testing::Test {
 
     // Runs `args`; expects exit 2 and one line naming `output` and `input`, with `kept` (the
     // input file) byte-identical and nothing else new in its folder.
-    void expectRefused(const std::string& args, const std::string& output,
-                       const std::string& input, const fs::path& kept) {
+    void expectRefused(const std::string& args, const std::string& output, const std::string& input,
+                       const fs::path& kept) {
         const std::string before = contents(kept);
         size_t filesBefore = 0;
         for (auto it = fs::directory_iterator(kept.parent_path()); it != fs::directory_iterator();
@@ -85,8 +85,8 @@ class OutputIsNotInput : public ::testing::Test {
 TEST_F(OutputIsNotInput, OutputIsTheTexture) {
     const fs::path wall = png("wall.png");
     const std::string args = "quad --width 32 --height 32 --set material.texture=" + wall.string();
-    expectRefused(args + " -o " + wall.string(), "-o " + wall.string(),
-                  "mesh.0.material.texture", wall);
+    expectRefused(args + " -o " + wall.string(), "-o " + wall.string(), "mesh.0.material.texture",
+                  wall);
     const std::string dotted = (dir / "sub" / ".." / "wall.png").string();
     expectRefused(args + " -o " + dotted, "-o " + dotted, wall.string(), wall);
     fs::create_hard_link(wall, dir / "hard.png");
@@ -108,10 +108,10 @@ TEST_F(OutputIsNotInput, OutputIsTheBumpHeightImage) {
 
 TEST_F(OutputIsNotInput, GraphvizIsTheDecalPattern) {
     const fs::path pattern = png("pattern.png");
-    expectRefused("detail-methods --width 32 --height 32 --set decal.0.pattern=" +
-                      pattern.string() + " -o " + (dir / "out.png").string() + " --graphviz " +
-                      pattern.string(),
-                  "--graphviz " + pattern.string(), "decal.0.pattern", pattern);
+    expectRefused(
+        "detail-methods --width 32 --height 32 --set decal.0.pattern=" + pattern.string() + " -o " +
+            (dir / "out.png").string() + " --graphviz " + pattern.string(),
+        "--graphviz " + pattern.string(), "decal.0.pattern", pattern);
     EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 
@@ -121,8 +121,8 @@ TEST_F(OutputIsNotInput, GraphvizIsTheObjOrTheSceneFile) {
     const fs::path scene =
         write("scene.toml", "[[mesh]]\nfile = \"tri.obj\"\n[output]\nwidth = 32\nheight = 32\n");
     const std::string out = " -o " + (dir / "out.png").string();
-    expectRefused(scene.string() + out + " --graphviz " + obj.string(), "--graphviz",
-                  "mesh.0.file", obj);
+    expectRefused(scene.string() + out + " --graphviz " + obj.string(), "--graphviz", "mesh.0.file",
+                  obj);
     expectRefused(scene.string() + out + " --graphviz " + scene.string(), "--graphviz",
                   "the scene file", scene);
     EXPECT_FALSE(fs::exists(dir / "out.png"));
@@ -138,8 +138,8 @@ TEST_F(OutputIsNotInput, OutputIsTheSceneFile) {
 
 TEST_F(OutputIsNotInput, MipLayoutOutputIsItsInput) {
     const fs::path input = png("in.png");
-    expectRefused("mip-layout " + input.string() + " -o " + input.string(),
-                  "-o " + input.string(), "the input image", input);
+    expectRefused("mip-layout " + input.string() + " -o " + input.string(), "-o " + input.string(),
+                  "the input image", input);
     fs::create_symlink(input, dir / "sub" / "link.png");
     expectRefused("mip-layout " + input.string() + " -o " + (dir / "sub" / "link.png").string(),
                   "link.png", "the input image", input);
@@ -158,8 +158,9 @@ TEST_F(OutputIsNotInput, MipLayoutLevelIsItsInput) {
 // The check compares files, not names: an output beside the inputs, a new file, is written.
 TEST_F(OutputIsNotInput, AnOutputBesideTheInputsIsWritten) {
     const fs::path wall = png("wall.png");
-    const ToolRun r = runTexelRender("quad --width 32 --height 32 --set material.texture=" +
-                                     wall.string() + " -o " + (dir / "wall2.png").string());
+    const ToolRun r =
+        runTexelRender("quad --width 32 --height 32 --set material.texture=" + wall.string() +
+                       " -o " + (dir / "wall2.png").string());
     EXPECT_EQ(r.exitCode, 0) << r.stderrText;
     EXPECT_TRUE(fs::exists(dir / "wall2.png"));
 }
@@ -171,12 +172,12 @@ namespace {
 // The CLI tests that expect a quiet stderr read texel's own lines: a sanitizer runtime's
 // "==PID==" lines (a missing llvm-symbolizer on a bare Debian) are not texel's messages.
 TEST(ToolRun, TexelMessagesLeaveOutTheSanitizersLines) {
-    EXPECT_EQ(texel::test::texelMessages(
-                  "==4242==WARNING: invalid path to external symbolizer!\n"),
+    EXPECT_EQ(texel::test::texelMessages("==4242==WARNING: invalid path to external symbolizer!\n"),
               "");
     EXPECT_EQ(texel::test::texelMessages("==1==WARNING: x\ntexel-render: a.png: no such file\n"),
               "texel-render: a.png: no such file\n");
-    EXPECT_EQ(texel::test::texelMessages("validation error: VUID-x\n"), "validation error: VUID-x\n");
+    EXPECT_EQ(texel::test::texelMessages("validation error: VUID-x\n"),
+              "validation error: VUID-x\n");
     EXPECT_EQ(texel::test::texelMessages("== not a pid ==\n"), "== not a pid ==\n");
 }
 

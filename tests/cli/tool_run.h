@@ -64,8 +64,8 @@ inline std::string texelMessages(const std::string& stderrText) {
         size_t digits = 2;
         while (digits < line.size() && std::isdigit(static_cast<unsigned char>(line[digits])))
             ++digits;
-        const bool sanitizer = line.rfind("==", 0) == 0 && digits > 2 &&
-                               line.compare(digits, 2, "==") == 0;
+        const bool sanitizer =
+            line.rfind("==", 0) == 0 && digits > 2 && line.compare(digits, 2, "==") == 0;
         if (!sanitizer) kept += line;
         start = end;
     }

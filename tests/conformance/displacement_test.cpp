@@ -231,13 +231,14 @@ TEST_F(Displacement, GeneratedVerticesAreThePointPlusFAlongTheNormal) {
             char material[512];
             // Only the path's own keys: one the path does not read is an input error.
             const bool tess = std::string(path) == "tessellation";
-            std::snprintf(material, sizeof material,
-                          "height = \"%s\"\nuv_scale = [%g, %g]\nheight_scale = %g\n"
-                          "height_bias = %g\ndisplacement_path = \"%s\"\n%s",
-                          c.field.name.c_str(), c.field.uvScale.x, c.field.uvScale.y, c.field.scale,
-                          c.field.bias, path,
-                          tess ? "tess_patches = 8\ntess_edge_pixels = 6.0\ndisplacement_cull = false\n"
-                               : "vertex_grid = 96\n");
+            std::snprintf(
+                material, sizeof material,
+                "height = \"%s\"\nuv_scale = [%g, %g]\nheight_scale = %g\n"
+                "height_bias = %g\ndisplacement_path = \"%s\"\n%s",
+                c.field.name.c_str(), c.field.uvScale.x, c.field.uvScale.y, c.field.scale,
+                c.field.bias, path,
+                tess ? "tess_patches = 8\ntess_edge_pixels = 6.0\ndisplacement_cull = false\n"
+                     : "vertex_grid = 96\n");
             const std::string text =
                 sceneText(cameraText({0.4f, 1.6f, 2.6f}, {0, -0.3f, 0}, 45),
                           meshText(c.shape, material, "translate = [0.25, -0.5, 0.125]\n"), 128);
@@ -527,17 +528,16 @@ TEST_F(Displacement, SilhouetteMatchesRayMarchOfTheDisplacedSphere) {
                 sphere.hit(glm::dvec3(r.origin), glm::dvec3(r.direction)).has_value();
         }
     for (const char* path : {"tessellation", "vertex"}) {
-        const std::string text =
-            sceneText(cameraText(camera.position, camera.target, camera.fov),
-                      meshText("sphere", std::string("height = \"sine\"\nuv_scale = [6.0, 3.0]\n"
-                                                     "height_scale = 0.24\nheight_bias = -0.5\n"
-                                                     "displacement_view = \"facing\"\n"
-                                                     "displacement_path = \"") +
-                                             path + "\"\n" +
-                                             (std::string(path) == "tessellation"
-                                                  ? "tess_edge_pixels = 4.0\n"
-                                                  : "vertex_grid = 256\n")),
-                      kSize);
+        const std::string text = sceneText(
+            cameraText(camera.position, camera.target, camera.fov),
+            meshText("sphere", std::string("height = \"sine\"\nuv_scale = [6.0, 3.0]\n"
+                                           "height_scale = 0.24\nheight_bias = -0.5\n"
+                                           "displacement_view = \"facing\"\n"
+                                           "displacement_path = \"") +
+                                   path + "\"\n" +
+                                   (std::string(path) == "tessellation" ? "tess_edge_pixels = 4.0\n"
+                                                                        : "vertex_grid = 256\n")),
+            kSize);
         const std::vector<bool> gpu = coverage(render(text, "displacement_silhouette").hdr);
         const MaskComparison withDisplacement = compareMasks(gpu, displaced, kSize, 1);
         const MaskComparison withoutDisplacement = compareMasks(gpu, plain, kSize, 1);
@@ -670,11 +670,12 @@ TEST_F(Displacement, HeightImageKeepsTheSurfaceClosed) {
                                          path + "\"\n" + (vertex ? "" : level);
             const RenderResult culled =
                 render(sceneText(camera, meshText("sphere", material), 128), "displacement_image");
-            const RenderResult unculled = render(
-                sceneText(camera,
-                          meshText("sphere", material + (vertex ? "" : "displacement_cull = false\n")),
-                          128),
-                "displacement_image");
+            const RenderResult unculled =
+                render(sceneText(camera,
+                                 meshText("sphere",
+                                          material + (vertex ? "" : "displacement_cull = false\n")),
+                                 128),
+                       "displacement_image");
             const Watertightness w = watertightness(culled.hdr);
             std::string levelText(vertex ? "its default vertex_grid\n" : level);
             levelText.pop_back();

@@ -1,7 +1,7 @@
 // The identity check behind "an output never replaces an input" (engine/io/output_files.h):
-// in a tool's run every file a loader read is remembered by identity, and OutputBatch refuses to stage over it
-// even when the tool did not name it; a file that was read and then deleted is forgotten, so a
-// new file that happens to get its inode is written.
+// in a tool's run every file a loader read is remembered by identity, and OutputBatch refuses to
+// stage over it even when the tool did not name it; a file that was read and then deleted is
+// forgotten, so a new file that happens to get its inode is written.
 #include "engine/core/error.h"
 #include "engine/core/input_file.h"
 #include "engine/io/load_image.h"

@@ -129,7 +129,8 @@ TEST(DecalGeometry, CancellingVertexNormalsUseTheTriangleNormal) {
     EXPECT_NEAR(area(tris, glm::mat4(1.0f)), 0.25, 1e-3) << "the whole 0.5 x 0.5 decal";
 
     Mesh flat = plane; // every triangle collapsed to a line: no normal anywhere
-    for (Vertex& v : flat.vertices) v.position.z = v.position.x;
+    for (Vertex& v : flat.vertices)
+        v.position.z = v.position.x;
     try {
         placeDecal(d, flat, glm::mat4(1.0f), "decal.4");
         FAIL() << "no error";

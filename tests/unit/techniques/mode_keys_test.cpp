@@ -60,8 +60,7 @@ TEST(ModeKeys, EveryModeDependentParameterSetInAnotherModeIsAnError) {
                            : std::to_string(std::get<double>(d.defaultValue));
                 std::vector<std::string> sets = {"technique=\"" + t.name + "\"", set};
                 if (!value.empty()) sets.push_back("material." + c.param + "=" + value);
-                const std::string msg =
-                    inputErrorOf("[[mesh]]\nshape = \"plane\"\n", sets);
+                const std::string msg = inputErrorOf("[[mesh]]\nshape = \"plane\"\n", sets);
                 SCOPED_TRACE(t.name + " " + d.name + " with " + c.param + " = " + value);
                 EXPECT_NE(msg.find("'mesh.0.material." + d.name + "' does nothing here"),
                           std::string::npos)
@@ -114,10 +113,10 @@ TEST(ModeKeys, AnOverrideThatSwitchesTheModeLetsTheFilesKeysThrough) {
     const std::string file = "[[mesh]]\nshape = \"plane\"\n[mesh.material]\n"
                              "technique = \"displacement\"\ntess_edge_pixels = 4.0\n";
     EXPECT_EQ(inputErrorOf(file, {"material.displacement_path=\"vertex\""}), "");
-    EXPECT_NE(inputErrorOf(file, {"material.displacement_path=\"vertex\"",
-                                  "material.tess_patches=8"})
-                  .find("'mesh.0.material.tess_patches' does nothing here"),
-              std::string::npos);
+    EXPECT_NE(
+        inputErrorOf(file, {"material.displacement_path=\"vertex\"", "material.tess_patches=8"})
+            .find("'mesh.0.material.tess_patches' does nothing here"),
+        std::string::npos);
     const std::string decal = "[[mesh]]\nshape = \"plane\"\n[[decal]]\nmesh = 0\n"
                               "outline = \"traced\"\noutline_tolerance = 2\n";
     EXPECT_EQ(inputErrorOf(decal, {"decal.0.outline=\"hull\""}), "");
@@ -128,8 +127,9 @@ TEST(ModeKeys, AnOverrideThatSwitchesTheModeLetsTheFilesKeysThrough) {
 // levels bounded by the largest level and by the frame.
 TEST(ModeKeys, TessellationOverItsBudget) {
     const std::string plane = "[[mesh]]\nshape = \"plane\"\n";
-    std::string msg = inputErrorOf(plane, {"technique=\"displacement\"", "material.tess_patches=256",
-                                           "material.tess_uniform_level=64"});
+    std::string msg =
+        inputErrorOf(plane, {"technique=\"displacement\"", "material.tess_patches=256",
+                             "material.tess_uniform_level=64"});
     EXPECT_NE(msg.find("'mesh.0.material.tess_uniform_level' 64 on 256x256 patches can generate "
                        "536870912 triangles per frame"),
               std::string::npos)
