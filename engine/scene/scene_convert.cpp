@@ -44,6 +44,33 @@ std::filesystem::path resolve(const TableReader& r, std::string_view key,
     }
 }
 
+// A key that only some modes of its table read (docs/scene.md says which): set in another mode
+// it would do nothing, so it is an input error naming the key, the mode that reads it and the
+// table's own.
+struct ModeKey {
+    std::string_view key;
+    bool read;            // whether this table's mode reads it
+    std::string readWhen; // "kind = 'polygon'"
+};
+bool fromOverride(const TableReader& r, std::string_view key) {
+    if (!r.has(key)) return false;
+    const auto& path = r.at(key).source().path;
+    return path && path->rfind("--set ", 0) == 0;
+}
+// `modeKeys` decide the mode: a --set of one of them that switches the mode leaves the file's
+// keys of the old mode unread, which is not the user's mistake (the file cannot be changed from
+// the command line), so those are let through.
+void refuseUnreadKeys(const TableReader& r, std::initializer_list<ModeKey> keys,
+                      std::initializer_list<std::string_view> modeKeys, const std::string& mode) {
+    bool modeOverridden = false;
+    for (std::string_view m : modeKeys)
+        modeOverridden = modeOverridden || fromOverride(r, m);
+    for (const ModeKey& k : keys)
+        if (r.has(k.key) && !k.read && !(modeOverridden && !fromOverride(r, k.key)))
+            r.fail(k.key,
+                   "does nothing here: it is read only when " + k.readWhen + ", and " + mode);
+}
+
 Camera readCamera(const TableReader& r) {
     Camera c;
     r.vec3("position", c.position);
@@ -95,8 +122,8 @@ Light readLight(const TableReader& r) {
                "must be between 16 and 8192, got " + std::to_string(l.shadowMapSize));
     if (r.integer("shadow_pcf", l.shadowPcf) &&
         !(l.shadowPcf >= 1 && l.shadowPcf <= 9 && l.shadowPcf % 2 == 1))
-        r.fail("shadow_pcf", "must be an odd kernel width from 1 to 9, got " +
-                                 std::to_string(l.shadowPcf));
+        r.fail("shadow_pcf",
+               "must be an odd kernel width from 1 to 9, got " + std::to_string(l.shadowPcf));
     if (r.number("shadow_slope_bias", l.shadowSlopeBias) &&
         !(l.shadowSlopeBias >= 0 && l.shadowSlopeBias <= 100))
         r.fail("shadow_slope_bias",
@@ -105,6 +132,18 @@ Light readLight(const TableReader& r) {
         !(l.shadowConstantBias >= 0 && l.shadowConstantBias <= 10000))
         r.fail("shadow_constant_bias",
                "must be between 0 and 10000, got " + formatNumber(l.shadowConstantBias));
+    const bool point = l.type == Light::Type::Point;
+    const std::string mode = std::string("this light has type = '") +
+                             (point ? "point" : "directional") +
+                             "' and shadow = " + (l.shadow ? "true" : "false");
+    refuseUnreadKeys(r,
+                     {{"direction", !point, "type = 'directional'"},
+                      {"position", point, "type = 'point'"},
+                      {"shadow_map_size", l.shadow, "shadow = true"},
+                      {"shadow_pcf", l.shadow, "shadow = true"},
+                      {"shadow_slope_bias", l.shadow, "shadow = true"},
+                      {"shadow_constant_bias", l.shadow, "shadow = true"}},
+                     {"type", "shadow"}, mode);
     return l;
 }
 
@@ -135,7 +174,8 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
             r.fail("texture", "must not be empty (built-in: " + joinNames(builtinTextureNames()) +
                                   ", or an image path)");
         // Existence is the texture loader's to report; here we only make the path absolute.
-        if (!isBuiltinTexture(m.texture)) m.texture = resolve(r, "texture", baseDir, m.texture).string();
+        if (!isBuiltinTexture(m.texture))
+            m.texture = resolve(r, "texture", baseDir, m.texture).string();
     }
     if (r.vec3("color", m.color) && !allAtLeast(m.color, 0))
         r.fail("color", "components must be >= 0");
@@ -249,6 +289,16 @@ Decal readDecal(const TableReader& r, size_t meshCount, const std::filesystem::p
         r.fail("color", "components must be >= 0");
     if (r.number("opacity", d.opacity) && !(d.opacity >= 0 && d.opacity <= 1))
         r.fail("opacity", "must be between 0 and 1, got " + formatNumber(d.opacity));
+    const bool polygon = d.kind == Decal::Kind::Polygon;
+    const bool traced = polygon && d.outline == Decal::Outline::Traced;
+    const std::string mode =
+        "this decal has kind = '" + decalKindNames()[size_t(d.kind)] + "'" +
+        (polygon ? " and outline = '" + decalOutlineNames()[size_t(d.outline)] + "'" : "");
+    refuseUnreadKeys(r,
+                     {{"outline", polygon, "kind = 'polygon'"},
+                      {"outline_threshold", traced, "kind = 'polygon' and outline = 'traced'"},
+                      {"outline_tolerance", traced, "kind = 'polygon' and outline = 'traced'"}},
+                     {"kind", "outline"}, mode);
     return d;
 }
 

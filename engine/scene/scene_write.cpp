@@ -28,19 +28,23 @@ toml::table cameraTable(const Camera& c) {
         {"fov", num(c.fov)},           {"near", num(c.near)},     {"far", num(c.far)}};
 }
 
+// Only the keys the light's type and shadow setting read: the loader refuses the others.
 toml::table lightTable(const Light& l) {
-    return toml::table{
-        {"type", l.type == Light::Type::Point ? "point" : "directional"},
-        {"direction", vec(l.direction)},
-        {"position", vec(l.position)},
+    const bool point = l.type == Light::Type::Point;
+    toml::table t{
+        {"type", point ? "point" : "directional"},
         {"color", vec(l.color)},
         {"intensity", num(l.intensity)},
         {"shadow", l.shadow},
-        {"shadow_map_size", integer(l.shadowMapSize)},
-        {"shadow_pcf", integer(l.shadowPcf)},
-        {"shadow_slope_bias", num(l.shadowSlopeBias)},
-        {"shadow_constant_bias", num(l.shadowConstantBias)},
     };
+    t.insert(point ? "position" : "direction", vec(point ? l.position : l.direction));
+    if (l.shadow) {
+        t.insert("shadow_map_size", integer(l.shadowMapSize));
+        t.insert("shadow_pcf", integer(l.shadowPcf));
+        t.insert("shadow_slope_bias", num(l.shadowSlopeBias));
+        t.insert("shadow_constant_bias", num(l.shadowConstantBias));
+    }
+    return t;
 }
 
 toml::table materialTable(const Material& m, bool complete) {
@@ -85,9 +89,6 @@ toml::table meshTable(const MeshInstance& mesh) {
 toml::table decalTable(const Decal& d) {
     toml::table t{
         {"kind", decalKindNames().at(size_t(d.kind))},
-        {"outline", decalOutlineNames().at(size_t(d.outline))},
-        {"outline_threshold", num(d.outlineThreshold)},
-        {"outline_tolerance", num(d.outlineTolerance)},
         {"mesh", integer(d.mesh)},
         {"size", vec(d.size)},
         {"depth", num(d.depth)},
@@ -100,6 +101,14 @@ toml::table decalTable(const Decal& d) {
         t.insert("position", vec(d.position));
     else
         t.insert("uv", vec(d.uv));
+    // The outline keys only where the decal's kind and outline read them.
+    if (d.kind == Decal::Kind::Polygon) {
+        t.insert("outline", decalOutlineNames().at(size_t(d.outline)));
+        if (d.outline == Decal::Outline::Traced) {
+            t.insert("outline_threshold", num(d.outlineThreshold));
+            t.insert("outline_tolerance", num(d.outlineTolerance));
+        }
+    }
     return t;
 }
 

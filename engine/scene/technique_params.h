@@ -37,6 +37,14 @@ using ParamValue = std::variant<bool, double, std::string>;
 // specialization constant or build-time variant, so the draw's pipeline is created during the
 // change; Image = a file uploaded (and the images derived from it re-derived).
 enum class ParamChange { Value, Pipeline, Image };
+// When a mode-dependent parameter is read: another parameter of the same technique has one of
+// `values` (as the scene writes them: a choice's name, a number such
+// as "0"), or, with `imageFile`, is an image file rather than a built-in alternative.
+struct ParamCondition {
+    std::string param;
+    std::vector<std::string> values;
+    bool imageFile = false;
+};
 
 struct ParamDecl {
     std::string name; // the material key, snake_case
@@ -49,6 +57,20 @@ struct ParamDecl {
     // The builders set it from the type (numbers Value; bools and choices Pipeline; images
     // Image); a technique whose number is a specialization constant says so with specialized().
     ParamChange change = ParamChange::Value;
+    // A mode-dependent parameter is read only while every one of these holds; a scene that sets
+    // it in another mode is an input error naming the key and the mode that would read it
+    // (it would do nothing). Empty: always read.
+    std::vector<ParamCondition> readOnlyWhen;
+
+    // Declaration helpers: `decl.readWhen("displacement_path", {"tessellation"})`.
+    ParamDecl& readWhen(std::string param, std::vector<std::string> values) {
+        readOnlyWhen.push_back({std::move(param), std::move(values), false});
+        return *this;
+    }
+    ParamDecl& readWhenImageFile(std::string param) {
+        readOnlyWhen.push_back({std::move(param), {}, true});
+        return *this;
+    }
 };
 
 // One declaration a call, for the techniques' lists (passes/*/..._technique.cpp).
@@ -65,7 +87,8 @@ ParamDecl imageParam(std::string name, MapKind kind, std::vector<std::string> bu
 // constant (a loop bound, a step count), so changing it live creates a pipeline.
 ParamDecl specialized(ParamDecl decl);
 
-// "float in [0, 1], default 0.5" / "one of world, object; default world".
+// "float in [0, 1], default 0.5" / "one of world, object; default world", followed by
+// "; read only when X is a, b" for a mode-dependent parameter.
 std::string describeParam(const ParamDecl& decl);
 
 // What is wrong with the image file `path` names (missing, not a regular file, not an image
@@ -109,8 +132,10 @@ class TechniqueParams {
     // Checks every raw value against `decls` and fills in the defaults. `prefix` is the
     // material's dotted key ("mesh.2.material"): errors are one InputError line naming
     // "LOCATION: 'mesh.2.material.KEY'" and what is wrong, including a key the technique does
-    // not take. Image paths are resolved against `baseDir` and must name an existing regular
-    // file with a supported image extension (whether it decodes is the upload's to report).
+    // not take, and a mode-dependent key set in a mode that does not read it
+    // (ParamDecl::readOnlyWhen). Image paths are resolved against `baseDir` and must name an
+    // existing regular file with a supported image extension (whether it decodes is the upload's to
+    // report).
     void check(const std::vector<ParamDecl>& decls, const std::string& technique,
                const std::string& prefix, const std::filesystem::path& baseDir = {});
 
@@ -118,7 +143,9 @@ class TechniqueParams {
     const ParamValue& at(const std::string& name) const;
     std::map<std::string, ParamValue> values_;
     std::map<std::string, std::string> where_;
-    std::set<std::string> given_;
+    // The names setRaw set (not defaults) with where, kept after check: a second check (the
+    // frame renderer's) judges their modes as the first did.
+    std::map<std::string, std::string> given_;
     std::vector<ParamImage> images_;
 };
 

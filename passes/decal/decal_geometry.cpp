@@ -4,6 +4,7 @@
 #include "engine/mesh/obj_loader.h"
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
+#include "engine/scene/toml_reader.h"
 #include "passes/decal/polygon_triangulate.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -186,6 +187,17 @@ DecalFrame placeDecal(const Decal& decal, const Mesh& mesh, const glm::mat4& mod
     const glm::mat3 m3(model);
     DecalFrame f;
     f.center = worldPoint(model, p);
+    // Where the vertex normals cancel (a zero interpolated normal, which normalize would turn
+    // into NaN and the decal into nothing), the triangle's own normal by its winding is used.
+    if (!(glm::length(n) > 1e-6f)) {
+        const glm::vec3& a = mesh.vertices[mesh.indices[found]].position;
+        n = glm::cross(mesh.vertices[mesh.indices[found + 1]].position - a,
+                       mesh.vertices[mesh.indices[found + 2]].position - a);
+        if (!(glm::length(n) > 0.0f))
+            throw InputError("'" + key + "': " + meshName +
+                             "'s vertex normals cancel at the decal's centre and its triangle "
+                             "there has no area: the decal has no normal to lie along");
+    }
     f.n = glm::normalize(glm::transpose(glm::inverse(m3)) * n);
     glm::vec3 t = m3 * glm::vec3(tangent);
     t -= f.n * glm::dot(f.n, t);
@@ -222,9 +234,30 @@ AlphaGrid patternAlpha(const Decal& decal, const ImageData* image) {
 
 std::vector<ConvexPiece> decalOutline(const Decal& decal, const AlphaGrid& alpha) {
     if (decal.outline == Decal::Outline::Traced) {
+        const std::vector<Loop> traced = traceOutline(alpha, decal.outlineThreshold);
+        // Tracing is linear in the texels; simplifying and triangulating grow much faster: with
+        // the vertices, and, as every hole is joined to its outer loop, with vertices x loops.
+        // Those are the budget (README, "Input limits").
+        size_t vertices = 0;
+        for (const Loop& loop : traced)
+            vertices += loop.size();
+        const std::string traced_ = "the outline traced at outline_threshold " +
+                                    formatNumber(decal.outlineThreshold) + " has " +
+                                    std::to_string(vertices) + " vertices in " +
+                                    std::to_string(traced.size()) + " loops";
+        const char* advice = " (a smoother or smaller pattern, a higher outline_threshold, or "
+                             "outline = 'hull' stays within it)";
+        if (vertices > kMaxTracedOutlineVertices)
+            throw InputError(traced_ + ", over texel's budget of " +
+                             std::to_string(kMaxTracedOutlineVertices) +
+                             " vertices for a traced outline" + advice);
+        if (vertices * traced.size() > kMaxTracedOutlineWork)
+            throw InputError(traced_ +
+                             ": vertices x loops = " + std::to_string(vertices * traced.size()) +
+                             ", over texel's budget of " + std::to_string(kMaxTracedOutlineWork) +
+                             " for a traced outline" + advice);
         const std::vector<Loop> loops =
-            simplifyOutline(traceOutline(alpha, decal.outlineThreshold), decal.outlineTolerance,
-                            alpha.width, alpha.height);
+            simplifyOutline(traced, decal.outlineTolerance, alpha.width, alpha.height);
         std::vector<ConvexPiece> pieces;
         for (const Triangle2& t : triangulateRegion(loops))
             pieces.push_back({t[0], t[1], t[2]});
@@ -310,6 +343,10 @@ std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<Co
                 r.normal += c.weights[k] * v[k]->normal;
                 t += c.weights[k] * glm::vec3(v[k]->tangent);
             }
+            // Vertex normals that cancel: the triangle's own normal (as placeDecal does).
+            if (!(glm::length(r.normal) > 1e-6f))
+                r.normal =
+                    glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position);
             r.normal = glm::normalize(r.normal);
             r.tangent = glm::vec4(glm::length(t) > 0 ? glm::normalize(t) : glm::vec3(1, 0, 0),
                                   v[0]->tangent.w);

@@ -108,7 +108,7 @@ TEST_F(MipLayout, WilliamsQuadrantsHoldTheChainsChannels) {
     const ToolRun r = mipLayout(in.string() + " --validate --levels " + (dir / "levels").string() +
                                 " -o " + out.string());
     ASSERT_EQ(r.exitCode, 0) << r.stderrText;
-    EXPECT_EQ(r.stderrText, "");
+    EXPECT_EQ(texel::test::texelMessages(r.stderrText), "") << r.stderrText;
     const ImageData layout = texel::loadImage(out, {PixelType::U8, ColorSpace::SRGB});
     ASSERT_EQ(layout.width, 64u);
     ASSERT_EQ(layout.height, 33u); // 16 + 8 + 4 + 2 + 1 + 2x1: the 1x1 level's B below its R
@@ -200,6 +200,15 @@ TEST_F(MipLayout, BadStyleOrFilter) {
     const fs::path in = randomPng(4, 4);
     expectInputError(in.string() + " --style mosaic", "mosaic");
     expectInputError(in.string() + " --filter gauss", "gauss");
+}
+
+// The layout is an image within 16384 per side too, refused from the input's header before its
+// texels are read: Williams' 2w x 2h for an input just over 8192 wide.
+TEST_F(MipLayout, LayoutOverTheLimitIsRefusedUpFront) {
+    const fs::path big = dir / "wide.png";
+    texel::saveImage(big, ImageData::make(8193, 1, 4, PixelType::U8, ColorSpace::SRGB));
+    expectInputError(big.string(), "would make a williams layout of about 16386x2");
+    expectInputError(big.string() + " --style pyramid", "over texel's limit of 16384");
 }
 
 TEST_F(MipLayout, OverDeviceLimit) {

@@ -446,7 +446,8 @@ TEST_F(Views, HiddenDrawsAreLeftOut) {
     // No shadows: a hidden mesh still casts into the frame's shared shadow maps (a mirror's
     // shadow stays), which a scene without it would not have.
     std::string text = kTechniquesScene;
-    text.replace(text.find("shadow = true"), 13, "shadow = false");
+    const std::string shadowed = "shadow = true\nshadow_map_size = 512";
+    text.replace(text.find(shadowed), shadowed.size(), "shadow = false");
     const Scene scene = loadSceneText(text, "views_hidden", testOutputDir());
     FrameRenderer renderer(ctx(), allocator(), scene);
     ViewDesc view;

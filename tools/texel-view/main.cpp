@@ -43,6 +43,9 @@ int main(int argc, char** argv) {
         });
         texel::checkTechniques(options.scene);
         if (!script.empty()) options.script = texel::loadLiveScript(script, options.frames);
+        if (!options.screenshot.empty())
+            texel::checkOutputsAreNotInputs({{"--screenshot", options.screenshot}},
+                                            texel::sceneInputFiles(options.scene));
         // FrameRenderer names its own stages (uploading, pipelines); the rest is this one.
         return texel::duringStage("showing the scene in the window",
                                   [&] { return texel::runViewer(options); });
