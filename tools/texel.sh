@@ -20,7 +20,8 @@ packages=(
     cmake ninja-build g++ pkg-config
     libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
     libglm-dev libglfw3-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
-    libtinyobjloader-dev libgtest-dev libgmock-dev libbenchmark-dev
+    libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+    assimp-testmodels  # broken and real glTF files the glTF tests read (they skip without it)
     xvfb xauth  # texel-view's window test runs under a virtual X display
 )
 # The sanitizer and fuzzing build (build-sanitize): clang with libFuzzer's runtime.

@@ -3,12 +3,19 @@
 #include "engine/core/error.h"
 #include "engine/io/load_image.h"
 #include "engine/io/load_pattern.h"
+#include "engine/mesh/gltf_loader.h"
 #include "engine/mesh/obj_loader.h"
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
 #include "engine/render/builtin_textures.h"
 #include "engine/render/sampled_image.h"
 #include "engine/render/upload.h"
+#include "engine/scene/model_images.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 namespace texel {
 namespace {
@@ -21,8 +28,40 @@ const std::string kFunctionTexture = "function texture placeholder";
 // the lecture's effects show on a plane receding to the horizon, with no file needed).
 constexpr uint32_t kBakedTextureSize = 256;
 
-ImageData loadMaterialTexture(const Context& ctx, const std::string& texture) {
+// An image a loaded model holds (engine/scene/model_images.h), as `space`: a glTF's images are
+// decoded at scene load as RGBA8 of the file's bytes, so only the label changes; a normal map
+// gets its normal_scale baked in (glTF 2.0 spec 3.9.3: n = normalize(n.xy * scale, n.z)).
+ImageData modelImage(const Context& ctx, const MeshInstance& instance, const std::string& text,
+                     ColorSpace space) {
+    const std::optional<ModelImageName> name = parseModelImageName(text);
+    if (!instance.model || instance.model->path != name->model ||
+        size_t(name->image) >= instance.model->images.size() ||
+        instance.model->images[size_t(name->image)].empty())
+        throw Error("GpuScene: '" + text + "' names no image of the mesh's model");
+    ImageData image = instance.model->images[size_t(name->image)];
+    image.colorSpace = space;
+    const uint32_t limit = ctx.features().maxImageDimension2D;
+    if (image.width > limit || image.height > limit)
+        throw InputError(text + ": " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height) + " exceeds the device limit of " +
+                         std::to_string(limit));
+    if (name->normalScale != 1) {
+        for (size_t t = 0; t + 3 < image.bytes.size(); t += 4) {
+            uint8_t* px = image.data<uint8_t>() + t;
+            glm::vec3 n = glm::vec3(px[0], px[1], px[2]) / 127.5f - 1.0f;
+            n = glm::vec3(n.x * name->normalScale, n.y * name->normalScale, n.z);
+            n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
+            for (int c = 0; c < 3; ++c)
+                px[c] = uint8_t(std::lround(std::clamp(n[c] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f));
+        }
+    }
+    return image;
+}
+
+ImageData loadMaterialTexture(const Context& ctx, const MeshInstance& instance,
+                              const std::string& texture) {
     if (texture == kFunctionTexture) return makeBuiltinTexture("white", 1);
+    if (isModelImageName(texture)) return modelImage(ctx, instance, texture, ColorSpace::SRGB);
     if (isBakedTexture(texture))
         return makeBuiltinTexture(texture.substr(kBakedTexturePrefix.size()), kBakedTextureSize);
     // Color maps are sRGB-encoded; the GPU decodes them when sampling an _SRGB format.
@@ -35,7 +74,13 @@ ImageData loadMaterialTexture(const Context& ctx, const std::string& texture) {
 }
 
 // A technique parameter's image file, stored as data (engine/scene/technique_params.h).
-ImageData loadParamImage(const Context& ctx, const ParamImage& image) {
+ImageData loadParamImage(const Context& ctx, const MeshInstance& instance,
+                         const ParamImage& image) {
+    if (isModelImageName(image.path.string())) {
+        if (image.kind != MapKind::Normal)
+            throw InputError(image.path.string() + ": a model's image serves only as a normal map");
+        return modelImage(ctx, instance, image.path.string(), ColorSpace::Linear);
+    }
     LoadOptions options;
     options.colorSpace = ColorSpace::Linear;
     options.fileIsSRGB = false;
@@ -66,13 +111,21 @@ std::unique_ptr<GpuSat> makeSatBuffers(Allocator& allocator, VkDeviceSize tableB
 const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshes,
                           Allocator& allocator, Uploader& uploader, RenderGraph& graph,
                           const MeshInstance& instance) {
-    const std::string key = instance.file.empty() ? "shape:" + instance.shape
-                                                  : "file:" + instance.file.string();
+    // A glTF primitive is keyed by its model's mesh (GltfModel::meshes): the nodes that draw the
+    // same primitive share one upload.
+    const GltfDraw* gltf =
+        instance.model ? &instance.model->draws.at(size_t(instance.modelDraw)) : nullptr;
+    const std::string key = gltf ? "gltf:" + instance.file.string() + "#scene=" +
+                                       std::to_string(instance.gltfScene) +
+                                       "#mesh=" + std::to_string(gltf->mesh)
+                            : instance.file.empty() ? "shape:" + instance.shape
+                                                    : "file:" + instance.file.string();
     if (meshes.count(key)) return *meshes.at(key);
     // The teapot is built here rather than in makeShape: it is Newell's patch data, each patch
     // with its own (u, v) as texture coordinates (engine/mesh/teapot.h).
     const bool teapot = instance.file.empty() && instance.shape == "teapot";
-    Mesh mesh = !instance.file.empty() ? loadObj(instance.file)
+    Mesh mesh = gltf                   ? instance.model->meshes.at(gltf->mesh)
+                : !instance.file.empty() ? loadObj(instance.file)
                 : teapot               ? makeTeapot(kTeapotSegments, true)
                                        : makeShape(instance.shape);
     const std::string name = mesh.name.empty() ? instance.shape : mesh.name;
@@ -128,7 +181,7 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
                                          : instance.material.texture;
         if (!textures_.count(texName))
             uploaded[texName] = uploadSampledImage(allocator, uploader, graph, mips,
-                                                   loadMaterialTexture(ctx, texName), texName,
+                                                   loadMaterialTexture(ctx, instance, texName), texName,
                                                    textures_[texName]);
         std::map<std::string, const Image*> images;
         for (const ParamImage& p : instance.material.params.images()) {
@@ -139,14 +192,17 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
             if (!paramImages_.count(key)) {
                 ImageData data;
                 try {
-                    data = loadParamImage(ctx, p);
+                    data = loadParamImage(ctx, instance, p);
                 } catch (const InputError& e) { // one line naming the key as well as the file
                     throw InputError("'mesh." + std::to_string(&instance - scene_.meshes.data()) +
                                      ".material." + p.param + "': " + e.what());
                 }
                 const ImageHandle h =
                     uploadSampledImage(allocator, uploader, graph, mips, data,
-                                       p.path.filename().string(), paramImages_[key]);
+                                       isModelImageName(p.path.string())
+                                           ? instance.file.filename().string() + " normal map"
+                                           : p.path.filename().string(),
+                                       paramImages_[key]);
                 uploadedParams[paramImages_.at(key).get()] = h;
             }
             images[p.param] = paramImages_.at(key).get();

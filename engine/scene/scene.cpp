@@ -1,5 +1,7 @@
 #include "engine/scene/scene.h"
 
+#include "engine/mesh/gltf_loader.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -12,7 +14,8 @@ glm::mat4 MeshInstance::transform() const {
     m = glm::rotate(m, glm::radians(rotate.z), glm::vec3(0, 0, 1));
     m = glm::rotate(m, glm::radians(rotate.y), glm::vec3(0, 1, 0));
     m = glm::rotate(m, glm::radians(rotate.x), glm::vec3(1, 0, 0));
-    return glm::scale(m, scale);
+    m = glm::scale(m, scale);
+    return model ? m * model->draws.at(size_t(modelDraw)).transform : m;
 }
 
 const std::vector<std::string>& builtinTextureNames() {

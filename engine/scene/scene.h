@@ -8,11 +8,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace texel {
+
+struct GltfModel; // engine/mesh/gltf_loader.h
 
 // Pinhole camera looking from position at target.
 struct Camera {
@@ -82,14 +85,22 @@ struct Material {
     float triplanarSharpness = 4; // blend weights |n_i|^k, k > 0
 };
 
-// One object in the scene: either a procedural shape or an OBJ file, placed by a transform.
+// One object in the scene: a procedural shape, an OBJ file or one primitive of a glTF file,
+// placed by a transform.
 struct MeshInstance {
     std::string shape;          // plane|cube|sphere|cylinder|torus|teapot; empty when file is set
-    std::filesystem::path file; // OBJ, absolute (resolved relative to the scene file's folder)
+    std::filesystem::path file; // OBJ/glTF, absolute (resolved relative to the scene file's folder)
     glm::vec3 translate{0}, rotate{0} /* Euler degrees, applied X then Y then Z */, scale{1, 1, 1};
     Material material;
+    // A glTF file's [[mesh]] becomes one MeshInstance per drawn primitive (docs/scene.md,
+    // "glTF models"): the loaded model, shared by all of them, and which of its draws
+    // (GltfModel::draws) this one is. Null / -1 for shapes and OBJ files.
+    std::shared_ptr<const GltfModel> model;
+    int modelDraw = -1;
+    int gltfScene = -1; // the entry's gltf_scene (-1: the file's default scene)
 
-    // Object-to-world matrix: translate * rotateZ * rotateY * rotateX * scale.
+    // Object-to-world matrix: translate * rotateZ * rotateY * rotateX * scale, times the glTF
+    // node hierarchy's transform of the draw for a glTF primitive.
     glm::mat4 transform() const;
 };
 
@@ -135,6 +146,9 @@ struct Scene {
     std::vector<Light> lights;
     std::vector<MeshInstance> meshes;
     std::vector<Decal> decals;
+    // What loading generated or ignored in the scene's model files, one line each (e.g. a glTF
+    // file's "ignored (not supported yet): animations"); the tools print them as warnings.
+    std::vector<std::string> notes;
     Output output;
     std::filesystem::path baseDir; // absolute folder relative paths were resolved against
 };

@@ -1,6 +1,8 @@
 #include "engine/scene/scene_convert.h"
 
 #include "engine/core/error.h"
+#include "engine/mesh/gltf_loader.h"
+#include "engine/scene/gltf_mesh.h"
 #include "engine/scene/scene_paths.h"
 #include "engine/scene/technique_params.h"
 #include "engine/scene/toml_reader.h"
@@ -9,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace texel {
 
@@ -124,8 +127,8 @@ void readTechniqueParam(const TableReader& r, const std::string& key, Material& 
     m.params.setRaw(key, value, r.locate(key));
 }
 
-Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir) {
-    Material m;
+// The material's keys over `m` (the defaults, or a glTF file's material).
+Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir, Material m) {
     if (r.string("technique", m.technique) && m.technique.empty())
         r.fail("technique", "must not be empty (omit it for the scene's technique)");
     for (const std::string& key : r.otherKeys())
@@ -175,6 +178,21 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
     return m;
 }
 
+// The mesh's [mesh.material] table over `start`.
+Material readMeshMaterial(const TableReader& r, const std::filesystem::path& baseDir,
+                          Material start) {
+    const toml::table* t = r.table("material");
+    if (!t) return start;
+    // Other keys are the technique's parameters (TechniqueParams).
+    TableReader mr = TableReader::allowingOthers(
+        *t, r.dotted("material"),
+        {"technique", "texture", "color", "ambient", "specular", "shininess", "uv_scale",
+         "uv_rotate", "filter", "mapping", "inverse", "seam", "projection_axis",
+         "projection_center", "projection_scale", "triplanar_sharpness"},
+        r.fallback());
+    return readMaterial(mr, baseDir, std::move(start));
+}
+
 MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir) {
     MeshInstance mesh;
     std::string file;
@@ -194,17 +212,37 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
     // Zero collapses the mesh and a negative factor flips its winding (culling would hide it).
     if (r.vec3("scale", mesh.scale) && !(mesh.scale.x > 0 && mesh.scale.y > 0 && mesh.scale.z > 0))
         r.fail("scale", "components must be greater than 0");
-    if (const toml::table* t = r.table("material")) {
-        // Other keys are the technique's parameters (TechniqueParams).
-        TableReader mr = TableReader::allowingOthers(
-            *t, r.dotted("material"),
-            {"technique", "texture", "color", "ambient", "specular", "shininess", "uv_scale",
-             "uv_rotate", "filter", "mapping", "inverse", "seam", "projection_axis",
-             "projection_center", "projection_scale", "triplanar_sharpness"},
-            r.fallback());
-        mesh.material = readMaterial(mr, baseDir);
+    if (r.has("gltf_scene")) {
+        uint32_t index = 0;
+        r.integer("gltf_scene", index);
+        if (!hasFile || !isGltfFile(mesh.file))
+            r.fail("gltf_scene", "needs a glTF 'file' (.gltf or .glb)");
+        mesh.gltfScene = int(index);
     }
+    mesh.material = readMeshMaterial(r, baseDir, Material{});
     return mesh;
+}
+
+// A [[mesh]] of a glTF file: its instances, one per drawn primitive (engine/scene/gltf_mesh.h);
+// each model file (and scene of it) is loaded once per scene file.
+std::vector<MeshInstance>
+readGltfMesh(const TableReader& r, const MeshInstance& entry, const std::string& technique,
+             const std::filesystem::path& baseDir,
+             std::map<std::pair<std::string, int>, std::shared_ptr<const GltfModel>>& models,
+             std::vector<std::string>& notes) {
+    auto& model = models[{entry.file.string(), entry.gltfScene}];
+    if (!model) {
+        try {
+            model = std::make_shared<const GltfModel>(loadGltf(entry.file, entry.gltfScene));
+        } catch (const InputError& e) {
+            r.fail("file", e.what());
+        }
+        for (const std::string& note : model->notes)
+            notes.push_back(entry.file.filename().string() + ": " + note);
+    }
+    return expandGltfMesh(entry, model, technique, [&](const Material& start) {
+        return readMeshMaterial(r, baseDir, start);
+    });
 }
 
 // After the meshes: `mesh` must name one of them.
@@ -292,11 +330,25 @@ Scene convertScene(const toml::table& root, const std::string& label,
             scene.lights.push_back(readLight(lr));
         }
     }
+    // A glTF entry's first primitive takes the entry's own place and the others go after every
+    // entry, so "mesh.N" (decals, --set, messages) still names the scene file's N-th [[mesh]].
+    std::vector<MeshInstance> morePrimitives;
+    std::map<std::pair<std::string, int>, std::shared_ptr<const GltfModel>> models;
     if (const toml::array* meshes = r.tableArray("mesh")) {
         for (size_t i = 0; i < meshes->size(); ++i) {
             TableReader mr(*meshes->get(i)->as_table(), "mesh." + std::to_string(i),
-                           {"shape", "file", "translate", "rotate", "scale", "material"}, label);
-            scene.meshes.push_back(readMesh(mr, baseDir));
+                           {"shape", "file", "translate", "rotate", "scale", "material",
+                            "gltf_scene"},
+                           label);
+            MeshInstance mesh = readMesh(mr, baseDir);
+            if (mesh.file.empty() || !isGltfFile(mesh.file)) {
+                scene.meshes.push_back(std::move(mesh));
+                continue;
+            }
+            std::vector<MeshInstance> primitives =
+                readGltfMesh(mr, mesh, scene.technique, baseDir, models, scene.notes);
+            scene.meshes.push_back(std::move(primitives.front()));
+            std::move(primitives.begin() + 1, primitives.end(), std::back_inserter(morePrimitives));
         }
     }
     if (const toml::array* decals = r.tableArray("decal")) {
@@ -309,6 +361,7 @@ Scene convertScene(const toml::table& root, const std::string& label,
             scene.decals.push_back(readDecal(dr, scene.meshes.size(), baseDir));
         }
     }
+    std::move(morePrimitives.begin(), morePrimitives.end(), std::back_inserter(scene.meshes));
     if (const toml::table* t = r.table("output"))
         scene.output = readOutput(
             TableReader(*t, "output", {"width", "height", "background", "exposure"}, label));

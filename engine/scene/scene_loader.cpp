@@ -2,6 +2,8 @@
 
 #include "engine/core/error.h"
 #include "engine/core/input_file.h"
+#include "engine/mesh/gltf_loader.h"
+#include "engine/scene/model_scene.h"
 #include "engine/scene/builtin_scenes.h"
 #include "engine/scene/scene_convert.h"
 #include "engine/scene/scene_overrides.h"
@@ -45,6 +47,8 @@ Scene loadScene(const std::string& fileOrBuiltin, const std::vector<std::string>
         // Built-ins reference no files; relative paths set by overrides resolve from the cwd.
         scene = loadSceneText(builtin, "builtin:" + fileOrBuiltin, std::filesystem::current_path(),
                               overrides);
+    } else if (isGltfFile(fileOrBuiltin)) {
+        return loadModelScene(fileOrBuiltin, overrides);
     } else {
         std::string text = readWholeFile(fileOrBuiltin);
         std::filesystem::path folder = std::filesystem::path(fileOrBuiltin).parent_path();

@@ -9,7 +9,8 @@
 
 namespace texel {
 
-// `fileOrBuiltin` is a built-in scene name (builtinSceneNames()) or a path to a TOML file.
+// `fileOrBuiltin` is a built-in scene name (builtinSceneNames()), a path to a TOML file, or a
+// .gltf/.glb model, rendered in a scene made for it (model_scene.h).
 // `overrides` are "KEY=VALUE" strings (see scene_overrides.h), applied before validation.
 // Throws InputError (one line naming file:line or the override, and the dotted key) for a
 // missing file, TOML syntax error, unknown key, wrong type or out-of-range value. Built-in

@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/load_image.h"
+#include "engine/scene/model_images.h"
 #include "engine/scene/scene_paths.h"
 #include "engine/scene/toml_reader.h"
 
@@ -174,6 +175,11 @@ void TechniqueParams::check(const std::vector<ParamDecl>& decls, const std::stri
             const std::string& text = std::get<std::string>(value);
             if (text.empty())
                 throw InputError(where + key + " must be " + imageAlternatives(*d) + ", got ''");
+            // An image inside a loaded model (a glTF's normal texture): GpuScene reads it there.
+            if (isModelImageName(text)) {
+                images_.push_back({name, text, d->mapKind});
+                continue;
+            }
             std::filesystem::path path;
             try {
                 path = resolveScenePath(baseDir, text);

@@ -1,6 +1,7 @@
 #include "passes/decal/decal_geometry.h"
 
 #include "engine/core/error.h"
+#include "engine/mesh/gltf_loader.h"
 #include "engine/mesh/obj_loader.h"
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
@@ -134,6 +135,8 @@ float decalPatternAlpha(const std::string& pattern, glm::vec2 st) {
 }
 
 Mesh meshOf(const MeshInstance& instance) {
+    // A glTF primitive's mesh was loaded with the scene (its node transform is in transform()).
+    if (instance.model) return instance.model->meshes.at(instance.model->draws.at(size_t(instance.modelDraw)).mesh);
     return !instance.file.empty()       ? loadObj(instance.file)
            : instance.shape == "teapot" ? makeTeapot(8, false)
                                         : makeShape(instance.shape);

@@ -60,6 +60,9 @@ int runRender(const RenderCommand& cmd) {
     Scene scene = duringStage("loading the scene " + cmd.scene,
                               [&] { return loadScene(cmd.scene, cmd.overrides); });
     checkTechniques(scene);
+    // What a model file's loading generated or ignored (docs/scene.md, "glTF models").
+    for (const std::string& note : scene.notes)
+        std::fprintf(stderr, "texel-render: note: %s\n", printable(note).c_str());
 
     ContextOptions options;
     options.validation = cmd.validate;

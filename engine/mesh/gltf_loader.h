@@ -1,0 +1,85 @@
+#pragma once
+// glTF 2.0 models (.gltf with its files, .gltf with data: URIs, .glb) through Debian's tinygltf,
+// into what texel draws: one Mesh per (glTF mesh, primitive) and one draw per node that uses it,
+// with the node hierarchy's transform, the primitive's material and the material's images.
+//  - The scene drawn: the file's default scene, else the given one; a file with no scene, a
+//    scene with nothing to draw and a node cycle are InputErrors.
+//  - Primitives: triangles, strips and fans (converted to triangle lists, glTF 2.0 spec 3.7.2.1);
+//    points and lines are refused. Indexed (u8/u16/u32) and non-indexed.
+//  - Attributes: POSITION; NORMAL (absent: flat normals, as the spec asks); TEXCOORD_0 (float or
+//    normalized u8/u16); TANGENT (absent: texel's UV-gradient tangents, computeTangents -- not
+//    MikkTSpace yet). glTF's uv already has v = 0 at the image's top row, as texel's.
+//  - Tangent sign: glTF's bitangent w * cross(N, T) points up the image (the normal map's +Y,
+//    towards -v); texel's points along +v (engine/mesh/mesh.h), so w is negated.
+//  - Images: decoded through OpenImageIO (gltf_images.h), never by tinygltf's own decoder;
+//    only those a material's base colour or normal texture uses are decoded.
+// Every problem is one InputError line "FILE: what is wrong" (naming the accessor, primitive,
+// node or image).
+#include "engine/core/image_data.h"
+#include "engine/mesh/mesh.h"
+
+#include <glm/glm.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace texel {
+
+// Input limits of glTF files (README "Input limits"): the .gltf/.glb file and each .bin or
+// image it names.
+inline constexpr uintmax_t kMaxGltfFileBytes = 1u << 30;
+
+// A glTF sampler's filters as texel's filter names (nearest / bilinear / trilinear); wrap modes
+// are kept for the record: texel samples with REPEAT.
+struct GltfSampler {
+    std::string filter = "trilinear";
+    int wrapS = 10497, wrapT = 10497; // GL enums; 10497 = REPEAT
+};
+
+struct GltfMaterial {
+    std::string name;
+    glm::vec4 baseColorFactor{1.0f};
+    int baseColorImage = -1; // GltfModel::images index, -1 = none
+    int baseColorTexCoord = 0;
+    GltfSampler baseColorSampler;
+    int normalImage = -1;
+    int normalTexCoord = 0;
+    float normalScale = 1;
+    bool doubleSided = false;
+};
+
+// One primitive drawn by one node.
+struct GltfDraw {
+    uint32_t mesh = 0;   // GltfModel::meshes index
+    int material = -1;   // GltfModel::materials index, -1 = the glTF default material
+    glm::mat4 transform; // the node's world transform (the hierarchy's composed)
+    std::string name;    // "node NAME, mesh NAME primitive P" for messages
+};
+
+struct GltfModel {
+    std::filesystem::path path;
+    std::vector<Mesh> meshes; // one per (glTF mesh, primitive) the scene draws
+    std::vector<GltfDraw> draws;
+    std::vector<GltfMaterial> materials;
+    // Decoded images (RGBA, 8 bits, the file's encoding, labelled sRGB); empty for images no
+    // drawn material uses.
+    std::vector<ImageData> images;
+    // One line each: what was generated or ignored ("NORMAL absent ...", "skins ignored").
+    std::vector<std::string> notes;
+};
+
+// True for a path ending .gltf or .glb (any case).
+bool isGltfFile(const std::filesystem::path& path);
+
+// Loads `scene` (-1: the file's default scene, or scene 0 when it names none).
+GltfModel loadGltf(const std::filesystem::path& path, int scene = -1);
+
+// The same from the bytes of a .gltf or .glb already in memory (loadGltf reads the file and calls
+// it); `path` names it in messages and locates the files it refers to.
+GltfModel loadGltfBytes(const std::filesystem::path& path, const std::string& bytes, int scene = -1);
+
+// World-space bounds of every draw of `model` under `transform`.
+Bounds gltfBounds(const GltfModel& model, const glm::mat4& transform = glm::mat4(1.0f));
+
+} // namespace texel

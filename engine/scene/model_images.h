@@ -1,0 +1,29 @@
+#pragma once
+// Names for images that live inside a loaded model file rather than in an image file of their
+// own (a glTF's embedded or buffer-view images, and its external ones, decoded at scene load):
+// "gltf:/abs/model.glb#image=N" -- as a Material::texture or an Image technique parameter's
+// value. GpuScene finds the pixels in the MeshInstance's model; an optional
+// "&normal_scale=S" asks for glTF's normalTexture.scale applied to a normal map
+// (n' = normalize(n.x * S, n.y * S, n.z), glTF 2.0 spec 3.9.3), baked into the uploaded map.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace texel {
+
+inline constexpr const char* kModelImagePrefix = "gltf:";
+
+struct ModelImageName {
+    std::filesystem::path model; // absolute
+    int image = 0;               // GltfModel::images index
+    float normalScale = 1;
+};
+
+std::string modelImageName(const ModelImageName& name);
+// Nullopt for any string not made by modelImageName.
+std::optional<ModelImageName> parseModelImageName(const std::string& text);
+inline bool isModelImageName(const std::string& text) {
+    return parseModelImageName(text).has_value();
+}
+
+} // namespace texel

@@ -1,0 +1,177 @@
+// glTF models on lavapipe (validation on), from Debian's assimp-testmodels (real files no one
+// here wrote; the tests skip where the package is absent):
+//  - BoxTextured as .gltf + files, as .gltf with data: URIs and as .glb renders the same image;
+//  - BoxTexcoords: the texture coordinate the GPU interpolates (shown by the uv-grid function
+//    texture put on it by the scene) equals a CPU ray cast through the file's own triangles and
+//    node transforms (gltf_reference.h, which does not use texel's loader);
+//  - 2CylinderEngine (many nodes, nested matrices), rendered through the model-file scene
+//    (`texel-render model.glb`'s camera): its silhouette matches the ray cast.
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "tests/conformance/gltf_reference.h"
+#include "tests/conformance/mapping_raycast.h"
+#include "tests/harness/gpu_test.h"
+
+#include <filesystem>
+#include <set>
+
+namespace texel::test {
+namespace {
+
+const std::filesystem::path kModels = "/usr/share/assimp/models/glTF2";
+
+#define SKIP_WITHOUT_MODELS()                                                                      \
+    if (!std::filesystem::is_directory(kModels))                                                   \
+    GTEST_SKIP() << kModels.string()                                                               \
+                 << " is absent: install Debian's assimp-testmodels (tools/texel.sh does)"
+
+class Gltf : public GpuTest {};
+
+std::string modelScene(const std::filesystem::path& file, const std::string& material,
+                       uint32_t size) {
+    return R"([camera]
+position = [1.7, 1.4, 2.4]
+target = [0.0, 0.0, 0.0]
+fov = 40
+[[light]]
+direction = [-0.5, -1.0, -0.7]
+[[mesh]]
+file = ")" + file.string() + R"("
+[mesh.material]
+)" + material + R"(
+[output]
+width = )" + std::to_string(size) +
+           "\nheight = " + std::to_string(size) + "\nbackground = [0.0, 0.0, 0.0]\n";
+}
+
+TEST_F(Gltf, BoxTexturedPackagingsRenderTheSameImage) {
+    SKIP_WITHOUT_MODELS();
+    constexpr uint32_t kSize = 96;
+    std::vector<ImageData> images;
+    for (const char* file : {"BoxTextured-glTF/BoxTextured.gltf",
+                             "BoxTextured-glTF-Embedded/BoxTextured.gltf",
+                             "BoxTextured-glTF-Binary/BoxTextured.glb"}) {
+        const Scene scene = loadSceneText(modelScene(kModels / file, "", kSize), file, kModels);
+        FrameRenderer renderer(ctx(), allocator(), scene);
+        images.push_back(renderer.render().display);
+    }
+    // The model covers a good part of the image, textured (not one flat colour).
+    size_t covered = 0;
+    std::set<uint32_t> colours;
+    for (size_t p = 0; p < size_t(kSize) * kSize; ++p) {
+        const uint8_t* px = images[0].data<uint8_t>() + p * 4;
+        if (px[0] || px[1] || px[2]) ++covered;
+        colours.insert(uint32_t(px[0]) << 16 | uint32_t(px[1]) << 8 | px[2]);
+    }
+    std::printf("[ measured ] BoxTextured: %zu of %u pixels covered, %zu colours\n", covered,
+                kSize * kSize, colours.size());
+    EXPECT_GT(covered, size_t(kSize) * kSize / 5);
+    EXPECT_GT(colours.size(), 50u);
+    for (size_t i = 1; i < images.size(); ++i) {
+        size_t differ = 0;
+        for (size_t b = 0; b < images[0].bytes.size(); ++b)
+            differ += images[i].bytes[b] != images[0].bytes[b];
+        std::printf("[ measured ] packaging %zu vs .gltf + files: %zu bytes differ\n", i, differ);
+        EXPECT_EQ(differ, 0u) << "packaging " << i;
+    }
+}
+
+TEST_F(Gltf, BoxTexcoordsUvMatchesTheRayCastThroughTheFilesTriangles) {
+    SKIP_WITHOUT_MODELS();
+    constexpr uint32_t kSize = 128;
+    const std::filesystem::path file = kModels / "BoxTexcoords-glTF/boxTexcoords.gltf";
+    // uv-grid: sRGB bytes red = 40 + 200 u, green = 40 + 200 v, white lines at multiples of 1/8.
+    const Scene scene = loadSceneText(
+        modelScene(file, "texture = \"uv-grid\"\nambient = 1.0\nspecular = 0.0", kSize),
+        "boxTexcoords", kModels);
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    const ImageData gpu = renderer.render().display;
+    const GltfReference reference(file);
+    // The reference is in the file's world space; the [[mesh]] adds no transform of its own.
+    const MeshRaycaster caster(reference.world, glm::mat4(1.0f));
+
+    double worst = 0;
+    int checked = 0, silhouette = 0;
+    for (uint32_t y = 2; y + 2 < kSize; y += 3)
+        for (uint32_t x = 2; x + 2 < kSize; x += 3) {
+            const Hit h = caster.cast(pixelRay(scene.camera, kSize, kSize, x, y));
+            const uint8_t* p = gpu.data<uint8_t>() + (size_t(y) * kSize + x) * 4;
+            const bool lit = p[0] || p[1] || p[2];
+            if (!h.hit) {
+                silhouette += lit;
+                continue;
+            }
+            // Away from grid lines, face edges and the silhouette: the 5x5 block around the
+            // pixel hits, with reference uvs all within one grid cell.
+            bool clean = true;
+            for (int k = 0; k < 25 && clean; ++k) {
+                const Hit n = caster.cast(pixelRay(scene.camera, kSize, kSize, x - 2 + k % 5,
+                                                   y - 2 + k / 5));
+                clean = n.hit && glm::length(n.uv - h.uv) < 0.04;
+            }
+            const glm::dvec2 uv = h.uv - glm::floor(h.uv);
+            const glm::dvec2 cell = uv * 8.0 - glm::floor(uv * 8.0);
+            if (!clean || cell.x < 0.15 || cell.x > 0.9 || cell.y < 0.15 || cell.y > 0.9) continue;
+            const glm::dvec2 decoded((p[0] - 40.0) / 200.0, (p[1] - 40.0) / 200.0);
+            worst = std::max(worst, glm::length(decoded - uv));
+            ++checked;
+        }
+    std::printf("[ measured ] boxTexcoords: |decoded uv - ray-cast uv| <= %.4f over %d pixels; "
+                "%d lit pixels where the ray cast misses\n",
+                worst, checked, silhouette);
+    EXPECT_GT(checked, 150);
+    // One sRGB byte is 1/200 of u; the 8-bit round trip stays within a few (as the mapping
+    // orientation tests): 0.02. A flipped v or a wrong transform is off by ~0.1 to 1.
+    EXPECT_LT(worst, 0.02);
+    EXPECT_EQ(silhouette, 0);
+}
+
+TEST_F(Gltf, TwoCylinderEngineSilhouetteMatchesTheRayCast) {
+    SKIP_WITHOUT_MODELS();
+    const std::filesystem::path file = kModels / "2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+    // The model-file scene (camera framing the bounds), flat white so coverage is unambiguous.
+    const Scene scene = loadScene(file.string(),
+                                  {"output.width=128", "output.height=96", "output.background=[0,0,0]",
+                                   "material.texture=white", "material.ambient=1.0",
+                                   "material.specular=0.0"});
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    const ImageData gpu = renderer.render().display;
+    const GltfReference reference(file);
+    const MeshRaycaster caster(reference.world, glm::mat4(1.0f));
+    const uint32_t w = 128, h = 96;
+    std::vector<uint8_t> want(size_t(w) * h), got(size_t(w) * h);
+    size_t covered = 0;
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            want[y * w + x] = caster.cast(pixelRay(scene.camera, w, h, x, y)).hit;
+            const uint8_t* p = gpu.data<uint8_t>() + (size_t(y) * w + x) * 4;
+            got[y * w + x] = p[0] > 0 || p[1] > 0 || p[2] > 0;
+            covered += want[y * w + x];
+        }
+    // A pixel may differ only on the reference silhouette (a neighbour of the other kind):
+    // rasterization samples the pixel centre as the ray does, but float paths differ at edges.
+    size_t differ = 0, inner = 0;
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            if (want[y * w + x] == got[y * w + x]) continue;
+            ++differ;
+            bool edge = false;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = int(x) + dx, ny = int(y) + dy;
+                    if (nx >= 0 && ny >= 0 && nx < int(w) && ny < int(h) &&
+                        want[size_t(ny) * w + size_t(nx)] != want[y * w + x])
+                        edge = true;
+                }
+            inner += !edge;
+        }
+    std::printf("[ measured ] 2CylinderEngine (%zu triangles): %zu of %zu covered pixels; %zu "
+                "differ, %zu of them off the silhouette\n",
+                reference.world.triangleCount(), covered, size_t(w) * h, differ, inner);
+    EXPECT_GT(covered, size_t(w) * h / 8);
+    EXPECT_EQ(inner, 0u);
+    EXPECT_LT(differ, covered / 50 + 10);
+}
+
+} // namespace
+} // namespace texel::test

@@ -1,0 +1,183 @@
+// The glTF loader on small files written here (every mode, index width and attribute encoding
+// the loader converts) and on Debian's assimp-testmodels (real files no one here wrote: the
+// BoxTextured packagings load to the same mesh and image; the broken ones are refused).
+#include "engine/core/error.h"
+#include "engine/mesh/gltf_loader.h"
+#include "engine/mesh/gltf_primitive.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace texel {
+namespace {
+
+const std::filesystem::path kModels = "/usr/share/assimp/models/glTF2";
+
+#define SKIP_WITHOUT_MODELS()                                                                      \
+    if (!std::filesystem::is_directory(kModels))                                                   \
+    GTEST_SKIP() << kModels.string()                                                               \
+                 << " is absent: install Debian's assimp-testmodels (tools/texel.sh does)"
+
+std::string base64(const std::vector<unsigned char>& bytes) {
+    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (size_t i = 0; i < bytes.size(); i += 3) {
+        const uint32_t n = uint32_t(bytes[i]) << 16 |
+                           (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0) |
+                           (i + 2 < bytes.size() ? uint32_t(bytes[i + 2]) : 0);
+        out += table[n >> 18 & 63];
+        out += table[n >> 12 & 63];
+        out += i + 1 < bytes.size() ? table[n >> 6 & 63] : '=';
+        out += i + 2 < bytes.size() ? table[n & 63] : '=';
+    }
+    return out;
+}
+
+template <class T> void append(std::vector<unsigned char>& buf, std::initializer_list<T> values) {
+    for (T v : values) {
+        unsigned char b[sizeof(T)];
+        std::memcpy(b, &v, sizeof v);
+        buf.insert(buf.end(), b, b + sizeof v);
+    }
+}
+
+// A one-mesh glTF whose buffer is a data: URI: a unit quad as 4 positions (bytes 0-47),
+// u16-normalized texcoords (48-63) and u8 indices (64-..), drawn in `mode` with `indices`.
+std::string quadGltf(int mode, std::initializer_list<uint8_t> indices, const std::string& node = "") {
+    std::vector<unsigned char> buf;
+    append<float>(buf, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0});
+    append<uint16_t>(buf, {0, 65535, 65535, 65535, 65535, 0, 0, 0});
+    append<uint8_t>(buf, indices);
+    while (buf.size() % 4)
+        buf.push_back(0);
+    const std::string n = std::to_string(indices.size());
+    return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+ "nodes":[{"mesh":0)" + node + R"(}],
+ "meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1},"indices":2,"mode":)" +
+           std::to_string(mode) + R"(}]}],
+ "buffers":[{"byteLength":)" + std::to_string(buf.size()) +
+           R"(,"uri":"data:application/octet-stream;base64,)" + base64(buf) + R"("}],
+ "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":16},
+                {"buffer":0,"byteOffset":64,"byteLength":)" + n + R"(}],
+ "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+              {"bufferView":1,"componentType":5123,"normalized":true,"count":4,"type":"VEC2"},
+              {"bufferView":2,"componentType":5121,"count":)" + n + R"(,"type":"SCALAR"}]})";
+}
+
+TEST(GltfPrimitive, StripsAndFansKeepTheFirstTrianglesWinding) {
+    // glTF 2.0 spec 3.7.2.1.
+    EXPECT_EQ(gltf::triangleList(5, {0, 1, 2, 3, 4}),
+              (std::vector<uint32_t>{0, 1, 2, 1, 3, 2, 2, 3, 4}));
+    EXPECT_EQ(gltf::triangleList(6, {0, 1, 2, 3}), (std::vector<uint32_t>{1, 2, 0, 2, 3, 0}));
+    EXPECT_EQ(gltf::triangleList(4, {0, 1, 2, 3, 4, 5}), (std::vector<uint32_t>{0, 1, 2, 3, 4, 5}));
+}
+
+TEST(GltfLoader, QuadInEveryTriangleModeGivesTheSameTwoTriangles) {
+    // The same two counter-clockwise triangles (seen from +z) as a list, a strip and a fan.
+    for (auto [mode, text] : {std::pair{4, quadGltf(4, {0, 1, 2, 0, 2, 3})},
+                              std::pair{5, quadGltf(5, {1, 2, 0, 3})},
+                              std::pair{6, quadGltf(6, {0, 1, 2, 3})}}) {
+        SCOPED_TRACE("mode " + std::to_string(mode));
+        const GltfModel model = loadGltfBytes("/tmp/quad.gltf", text);
+        ASSERT_EQ(model.draws.size(), 1u);
+        const Mesh& mesh = model.meshes[0];
+        ASSERT_EQ(mesh.triangleCount(), 2u);
+        EXPECT_TRUE(mesh.hasUVs);
+        for (size_t t = 0; t < 2; ++t) {
+            const glm::vec3 a = mesh.vertices[mesh.indices[3 * t]].position,
+                            b = mesh.vertices[mesh.indices[3 * t + 1]].position,
+                            c = mesh.vertices[mesh.indices[3 * t + 2]].position;
+            EXPECT_GT(glm::cross(b - a, c - a).z, 0) << "triangle " << t << " faces away";
+        }
+        // NORMAL absent: flat (+z), and said so.
+        for (const Vertex& v : mesh.vertices)
+            EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
+        ASSERT_FALSE(model.notes.empty());
+        EXPECT_NE(model.notes[0].find("flat normals"), std::string::npos) << model.notes[0];
+        // Normalized u16 texcoords: 65535 -> 1.
+        float maxU = 0;
+        for (const Vertex& v : mesh.vertices)
+            maxU = std::max(maxU, v.uv.x);
+        EXPECT_EQ(maxU, 1.0f);
+    }
+}
+
+TEST(GltfLoader, NodeTransformsCompose) {
+    const GltfModel model =
+        loadGltfBytes("/tmp/quad.gltf", quadGltf(4, {0, 1, 2, 0, 2, 3},
+                                                 R"(,"translation":[1,2,3],"scale":[2,2,2])"));
+    const Bounds b = gltfBounds(model);
+    EXPECT_EQ(b.min, glm::vec3(1, 2, 3));
+    EXPECT_EQ(b.max, glm::vec3(3, 4, 3));
+}
+
+TEST(GltfLoader, RefusesLinesAndBadIndices) {
+    EXPECT_THROW(loadGltfBytes("/tmp/q.gltf", quadGltf(1, {0, 1, 2, 3})), InputError);
+    try {
+        loadGltfBytes("/tmp/q.gltf", quadGltf(4, {0, 1, 9}));
+        FAIL() << "an index past the vertices loaded";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("index 2 is 9"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(loadGltfBytes("/tmp/q.gltf", quadGltf(4, {0, 1, 2, 3})), InputError);
+}
+
+TEST(GltfLoaderModels, BoxTexturedPackagingsLoadTheSameMeshAndImage) {
+    SKIP_WITHOUT_MODELS();
+    const GltfModel files = loadGltf(kModels / "BoxTextured-glTF/BoxTextured.gltf");
+    ASSERT_EQ(files.draws.size(), 1u);
+    ASSERT_EQ(files.meshes.size(), 1u);
+    EXPECT_EQ(files.meshes[0].triangleCount(), 12u);
+    EXPECT_TRUE(files.meshes[0].hasUVs);
+    const GltfMaterial& m = files.materials.at(size_t(files.draws[0].material));
+    ASSERT_GE(m.baseColorImage, 0);
+    const ImageData& image = files.images[size_t(m.baseColorImage)];
+    EXPECT_EQ(image.channels, 4u);
+    EXPECT_GT(image.width, 0u);
+    for (const char* other : {"BoxTextured-glTF-Embedded/BoxTextured.gltf",
+                              "BoxTextured-glTF-Binary/BoxTextured.glb"}) {
+        SCOPED_TRACE(other);
+        const GltfModel o = loadGltf(kModels / other);
+        ASSERT_EQ(o.meshes.size(), 1u);
+        ASSERT_EQ(o.meshes[0].vertices.size(), files.meshes[0].vertices.size());
+        EXPECT_EQ(o.meshes[0].indices, files.meshes[0].indices);
+        for (size_t i = 0; i < o.meshes[0].vertices.size(); ++i) {
+            EXPECT_EQ(o.meshes[0].vertices[i].position, files.meshes[0].vertices[i].position);
+            EXPECT_EQ(o.meshes[0].vertices[i].uv, files.meshes[0].vertices[i].uv);
+        }
+        EXPECT_EQ(o.draws[0].transform, files.draws[0].transform);
+        const GltfMaterial& om = o.materials.at(size_t(o.draws[0].material));
+        EXPECT_EQ(o.images[size_t(om.baseColorImage)].bytes, image.bytes);
+    }
+}
+
+TEST(GltfLoaderModels, BrokenFilesAreOneInputErrorNamingTheFile) {
+    SKIP_WITHOUT_MODELS();
+    for (const char* name :
+         {"IndexOutOfRange/IndexOutOfRange.gltf", "IndexOutOfRange/AllIndicesOutOfRange.gltf",
+          "wrongTypes/badArray.gltf", "wrongTypes/badExtension.gltf", "wrongTypes/badNumber.gltf",
+          "wrongTypes/badObject.gltf", "wrongTypes/badString.gltf", "wrongTypes/badUint.gltf",
+          "SchemaFailures/sceneWrongType.gltf", "MissingBin/BoxTextured.gltf",
+          "BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "IncorrectVertexArrays/Cube.gltf",
+          "TestNoRootNode/NoScene.gltf", "TestNoRootNode/SceneWithoutNodes.gltf",
+          "RecursiveNodes/RecursiveNodes.gltf"}) {
+        SCOPED_TRACE(name);
+        const std::string path = (kModels / name).string();
+        try {
+            loadGltf(path);
+            ADD_FAILURE() << "loaded";
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what.rfind(path, 0), 0u) << what;
+            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+            std::printf("  %s\n", what.c_str());
+        }
+    }
+}
+
+} // namespace
+} // namespace texel
