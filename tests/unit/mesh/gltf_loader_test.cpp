@@ -4,6 +4,7 @@
 #include "engine/core/error.h"
 #include "engine/mesh/gltf_loader.h"
 #include "engine/mesh/gltf_primitive.h"
+#include "engine/mesh/tangents.h"
 
 #include <gtest/gtest.h>
 
@@ -47,25 +48,47 @@ template <class T> void append(std::vector<unsigned char>& buf, std::initializer
 
 // A one-mesh glTF whose buffer is a data: URI: a unit quad as 4 positions (bytes 0-47),
 // u16-normalized texcoords (48-63) and u8 indices (64-..), drawn in `mode` with `indices`.
-std::string quadGltf(int mode, std::initializer_list<uint8_t> indices, const std::string& node = "") {
+// With `tangentW`, also a TANGENT (1, 0, 0, w) and a NORMAL (0, 0, 1) per vertex (bytes 64-175;
+// the indices after them).
+std::string quadGltf(int mode, std::initializer_list<uint8_t> indices, const std::string& node = "",
+                     float tangentW = 0) {
     std::vector<unsigned char> buf;
     append<float>(buf, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0});
     append<uint16_t>(buf, {0, 65535, 65535, 65535, 65535, 0, 0, 0});
+    if (tangentW != 0) {
+        for (int i = 0; i < 4; ++i)
+            append<float>(buf, {1, 0, 0, tangentW});
+        for (int i = 0; i < 4; ++i)
+            append<float>(buf, {0, 0, 1});
+    }
+    const size_t indexAt = buf.size();
     append<uint8_t>(buf, indices);
     while (buf.size() % 4)
         buf.push_back(0);
     const std::string n = std::to_string(indices.size());
+    const std::string tangent =
+        tangentW != 0 ? R"(,"NORMAL":4,"TANGENT":3)" : "";
+    const std::string extraViews =
+        tangentW != 0 ? R"(,{"buffer":0,"byteOffset":128,"byteLength":48},)"
+                        R"({"buffer":0,"byteOffset":64,"byteLength":64})"
+                      : "";
+    const std::string extraAccessors =
+        tangentW != 0 ? R"(,{"bufferView":4,"componentType":5126,"count":4,"type":"VEC4"},)"
+                        R"({"bufferView":3,"componentType":5126,"count":4,"type":"VEC3"})"
+                      : "";
     return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
  "nodes":[{"mesh":0)" + node + R"(}],
- "meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1},"indices":2,"mode":)" +
-           std::to_string(mode) + R"(}]}],
+ "meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1)" + tangent +
+           R"(},"indices":2,"mode":)" + std::to_string(mode) + R"(}]}],
  "buffers":[{"byteLength":)" + std::to_string(buf.size()) +
            R"(,"uri":"data:application/octet-stream;base64,)" + base64(buf) + R"("}],
  "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":16},
-                {"buffer":0,"byteOffset":64,"byteLength":)" + n + R"(}],
+                {"buffer":0,"byteOffset":)" + std::to_string(indexAt) + R"(,"byteLength":)" + n +
+           R"(})" + extraViews + R"(],
  "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
               {"bufferView":1,"componentType":5123,"normalized":true,"count":4,"type":"VEC2"},
-              {"bufferView":2,"componentType":5121,"count":)" + n + R"(,"type":"SCALAR"}]})";
+              {"bufferView":2,"componentType":5121,"count":)" + n + R"(,"type":"SCALAR"})" +
+           extraAccessors + "]}";
 }
 
 TEST(GltfPrimitive, StripsAndFansKeepTheFirstTrianglesWinding) {
@@ -103,6 +126,23 @@ TEST(GltfLoader, QuadInEveryTriangleModeGivesTheSameTwoTriangles) {
         for (const Vertex& v : mesh.vertices)
             maxU = std::max(maxU, v.uv.x);
         EXPECT_EQ(maxU, 1.0f);
+    }
+}
+
+TEST(GltfLoader, FileTangentsTakeTexelsBitangentSign) {
+    // The quad's u runs along +x and v down the image along -y. glTF: the bitangent
+    // w * cross(N, T) points up the image (+y), so w = +1 here; texel's points along dP/dv
+    // (-y), as computeTangents makes it from the uvs: the loaded w must be that one, -1.
+    GltfModel model =
+        loadGltfBytes("/tmp/quad.gltf", quadGltf(4, {0, 1, 2, 0, 2, 3}, "", 1.0f));
+    Mesh& mesh = model.meshes[0];
+    ASSERT_TRUE(mesh.hasTangents);
+    Mesh generated = mesh;
+    computeTangents(generated);
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        EXPECT_EQ(glm::vec3(mesh.vertices[i].tangent), glm::vec3(1, 0, 0));
+        EXPECT_EQ(mesh.vertices[i].tangent.w, -1.0f);
+        EXPECT_EQ(generated.vertices[i].tangent.w, mesh.vertices[i].tangent.w) << "vertex " << i;
     }
 }
 
