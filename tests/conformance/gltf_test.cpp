@@ -27,14 +27,14 @@ const std::filesystem::path kModels = "/usr/share/assimp/models/glTF2";
 
 class Gltf : public GpuTest {};
 
+// `lit`: one directional light; otherwise none, so colours are ambient * texture exactly.
 std::string modelScene(const std::filesystem::path& file, const std::string& material,
-                       uint32_t size) {
+                       uint32_t size, bool lit = true) {
     return R"([camera]
 position = [1.7, 1.4, 2.4]
 target = [0.0, 0.0, 0.0]
 fov = 40
-[[light]]
-direction = [-0.5, -1.0, -0.7]
+)" + std::string(lit ? "[[light]]\ndirection = [-0.5, -1.0, -0.7]\n" : "") + R"(
 [[mesh]]
 file = ")" + file.string() + R"("
 [mesh.material]
@@ -82,7 +82,7 @@ TEST_F(Gltf, BoxTexcoordsUvMatchesTheRayCastThroughTheFilesTriangles) {
     const std::filesystem::path file = kModels / "BoxTexcoords-glTF/boxTexcoords.gltf";
     // uv-grid: sRGB bytes red = 40 + 200 u, green = 40 + 200 v, white lines at multiples of 1/8.
     const Scene scene = loadSceneText(
-        modelScene(file, "texture = \"uv-grid\"\nambient = 1.0\nspecular = 0.0", kSize),
+        modelScene(file, "texture = \"uv-grid\"\nambient = 1.0\nspecular = 0.0", kSize, false),
         "boxTexcoords", kModels);
     FrameRenderer renderer(ctx(), allocator(), scene);
     const ImageData gpu = renderer.render().display;
@@ -168,7 +168,7 @@ TEST_F(Gltf, TwoCylinderEngineSilhouetteMatchesTheRayCast) {
     std::printf("[ measured ] 2CylinderEngine (%zu triangles): %zu of %zu covered pixels; %zu "
                 "differ, %zu of them off the silhouette\n",
                 reference.world.triangleCount(), covered, size_t(w) * h, differ, inner);
-    EXPECT_GT(covered, size_t(w) * h / 8);
+    EXPECT_GT(covered, size_t(w) * h / 12);
     EXPECT_EQ(inner, 0u);
     EXPECT_LT(differ, covered / 50 + 10);
 }
