@@ -1,6 +1,7 @@
 // glTF models on lavapipe (validation on), from Debian's assimp-testmodels (real files no one
 // here wrote; the tests skip where the package is absent):
-//  - BoxTextured as .gltf + files, as .gltf with data: URIs and as .glb renders the same image;
+//  - BoxTextured as .gltf + files, as .gltf with data: URIs, as .glb and with a
+//    pbrSpecularGlossiness material (ignored, with a note) renders the same image;
 //  - BoxTexcoords: the texture coordinate the GPU interpolates (shown by the uv-grid function
 //    texture put on it by the scene) equals a CPU ray cast through the file's own triangles and
 //    node transforms (gltf_reference.h, which does not use texel's loader);
@@ -50,8 +51,16 @@ TEST_F(Gltf, BoxTexturedPackagingsRenderTheSameImage) {
     std::vector<ImageData> images;
     for (const char* file : {"BoxTextured-glTF/BoxTextured.gltf",
                              "BoxTextured-glTF-Embedded/BoxTextured.gltf",
-                             "BoxTextured-glTF-Binary/BoxTextured.glb"}) {
+                             "BoxTextured-glTF-Binary/BoxTextured.glb",
+                             // Its KHR_materials_pbrSpecularGlossiness is ignored (a note says so);
+                             // the core material it also has is the same as the others'.
+                             "BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf"}) {
         const Scene scene = loadSceneText(modelScene(kModels / file, "", kSize), file, kModels);
+        if (std::string(file).find("Glossiness") != std::string::npos) {
+            EXPECT_EQ(scene.notes.size(), 2u); // TANGENT generated; the extension ignored
+            EXPECT_NE(scene.notes.back().find("KHR_materials_pbrSpecularGlossiness"),
+                      std::string::npos);
+        }
         FrameRenderer renderer(ctx(), allocator(), scene);
         images.push_back(renderer.render().display);
     }

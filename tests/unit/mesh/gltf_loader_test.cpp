@@ -2,6 +2,7 @@
 // the loader converts) and on Debian's assimp-testmodels (real files no one here wrote: the
 // BoxTextured packagings load to the same mesh and image; the broken ones are refused).
 #include "engine/core/error.h"
+#include "engine/core/input_file.h"
 #include "engine/mesh/gltf_loader.h"
 #include "engine/mesh/gltf_primitive.h"
 #include "engine/mesh/tangents.h"
@@ -217,6 +218,64 @@ TEST(GltfLoaderModels, BrokenFilesAreOneInputErrorNamingTheFile) {
             std::printf("  %s\n", what.c_str());
         }
     }
+}
+
+} // namespace
+} // namespace texel
+
+namespace texel {
+namespace {
+
+// The loader's message for `text` (a .gltf's JSON or a .glb's bytes), or "" when it loads.
+std::string refusal(const std::string& text, const std::string& name = "/tmp/t.gltf") {
+    try {
+        loadGltfBytes(name, text);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+    const size_t at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? s : s.replace(at, from.size(), to);
+}
+
+TEST(GltfLoaderErrors, AccessorPastItsViewImageMissingAndDataUriNotBase64) {
+    const std::string quad = quadGltf(4, {0, 1, 2, 0, 2, 3});
+    EXPECT_NE(refusal(replaced(quad, R"("count":4,"type":"VEC3")", R"("count":5,"type":"VEC3")"))
+                  .find("reach past buffer view 0"),
+              std::string::npos);
+    EXPECT_NE(refusal(replaced(quad, "base64,", "")).find("/tmp/t.gltf: "), std::string::npos);
+    // A base colour texture whose image file is not there.
+    const std::string textured =
+        replaced(replaced(quad, R"("mode":4})", R"("mode":4,"material":0})"), R"("buffers":)",
+                 R"("materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],)"
+                 R"("textures":[{"source":0}],"images":[{"uri":"no-such-image.png"}],"buffers":)");
+    const std::string missing = refusal(textured);
+    EXPECT_NE(missing.find("image 0 'no-such-image.png': no such file"), std::string::npos)
+        << missing;
+}
+
+TEST(GltfLoaderErrors, GlbWhoseLengthsLie) {
+    SKIP_WITHOUT_MODELS();
+    const std::string glb =
+        readInputFile(kModels / "BoxTextured-glTF-Binary/BoxTextured.glb", "a test model", 1 << 20);
+    ASSERT_EQ(refusal(glb, "/tmp/t.glb"), "");
+    auto patched = [&](size_t at, uint32_t value) {
+        std::string s = glb;
+        std::memcpy(s.data() + at, &value, 4);
+        return refusal(s, "/tmp/t.glb");
+    };
+    EXPECT_NE(patched(8, uint32_t(glb.size() + 4)).find("its header says"), std::string::npos);
+    EXPECT_NE(patched(12, uint32_t(glb.size())).find("JSON chunk's length"), std::string::npos);
+    // The BIN chunk (after the JSON chunk, padded to 4) claiming more than the file holds.
+    uint32_t jsonLength;
+    std::memcpy(&jsonLength, glb.data() + 12, 4);
+    const std::string bin = patched(20 + jsonLength, uint32_t(glb.size()));
+    EXPECT_NE(bin.find("/tmp/t.glb: "), std::string::npos) << bin;
+    std::printf("  %s\n", bin.c_str());
 }
 
 } // namespace
