@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 
 namespace texel::gltf {
 namespace {
@@ -52,10 +53,28 @@ struct Span {
     size_t stride = 0, elementBytes = 0;
 };
 
+// `bytes` bytes at `offset` in buffer view `index`, checked against the view and its buffer.
+const unsigned char* viewBytes(const tinygltf::Model& model, int index, size_t offset, size_t bytes,
+                               const std::function<void(const std::string&)>& fail) {
+    if (index < 0 || size_t(index) >= model.bufferViews.size())
+        fail("buffer view " + std::to_string(index) + " does not exist");
+    const tinygltf::BufferView& view = model.bufferViews[size_t(index)];
+    if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size())
+        fail("buffer view " + std::to_string(index) + " names buffer " +
+             std::to_string(view.buffer) + ", which does not exist");
+    const std::vector<unsigned char>& data = model.buffers[size_t(view.buffer)].data;
+    if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
+        fail("buffer view " + std::to_string(index) + " reaches past its buffer");
+    if (offset > view.byteLength || bytes > view.byteLength - offset)
+        fail(std::to_string(bytes) + " bytes at " + std::to_string(offset) +
+             " reach past buffer view " + std::to_string(index) + " (" +
+             std::to_string(view.byteLength) + " bytes)");
+    return data.data() + view.byteOffset + offset;
+}
+
 Span locate(const tinygltf::Model& model, const tinygltf::Accessor& a, int components,
             const std::string& file, const std::string& where) {
     auto fail = [&](const std::string& why) { throw InputError(file + ": " + where + ": " + why); };
-    if (a.sparse.isSparse) fail("sparse accessors are not supported yet");
     const size_t cbytes = componentBytes(a.componentType);
     if (cbytes == 0) fail("component type " + std::to_string(a.componentType) + " is not valid");
     if (componentsOf(a.type) != components)
@@ -120,17 +139,52 @@ std::vector<float> readFloats(const tinygltf::Model& model, int index, int compo
     const std::string where = "accessor " + std::to_string(index) + " (" + what + ")";
     const Span s = locate(model, a, components, file, where);
     std::vector<float> out(a.count * size_t(components), 0.0f);
-    if (!s.first) return out;
     const size_t cbytes = s.elementBytes / size_t(components);
-    for (size_t i = 0; i < a.count; ++i)
+    auto element = [&](const unsigned char* p, size_t i) {
         for (int c = 0; c < components; ++c) {
-            const float v = componentValue(s.first + i * s.stride + size_t(c) * cbytes,
-                                           a.componentType, a.normalized);
+            const float v = componentValue(p + size_t(c) * cbytes, a.componentType, a.normalized);
             if (!std::isfinite(v))
                 throw InputError(file + ": " + where + ": element " + std::to_string(i) + " is " +
                                  (std::isnan(v) ? "NaN" : "infinite"));
             out[i * size_t(components) + size_t(c)] = v;
         }
+    };
+    for (size_t i = 0; s.first && i < a.count; ++i)
+        element(s.first + i * s.stride, i);
+    if (a.sparse.isSparse) {
+        // Sparse substitution (spec 3.6.2.3): `count` (index, value) pairs over the base,
+        // indices strictly increasing, values tightly packed.
+        auto fail = [&](const std::string& why) {
+            throw InputError(file + ": " + where + ": sparse: " + why);
+        };
+        const int type = a.sparse.indices.componentType;
+        const size_t ibytes = type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
+                              : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                              : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
+                                                                              : 0;
+        if (ibytes == 0) fail("indices must be unsigned byte, short or int");
+        if (a.sparse.count < 1 || size_t(a.sparse.count) > a.count)
+            fail("count " + std::to_string(a.sparse.count) + " is not in 1.." +
+                 std::to_string(a.count));
+        const size_t n = size_t(a.sparse.count);
+        if (a.sparse.indices.byteOffset < 0 || a.sparse.values.byteOffset < 0)
+            fail("negative byte offset");
+        const unsigned char* indices = viewBytes(model, a.sparse.indices.bufferView,
+                                                 size_t(a.sparse.indices.byteOffset), n * ibytes, fail);
+        const unsigned char* values = viewBytes(model, a.sparse.values.bufferView,
+                                                size_t(a.sparse.values.byteOffset),
+                                                n * s.elementBytes, fail);
+        size_t previous = 0;
+        for (size_t k = 0; k < n; ++k) {
+            const unsigned char* p = indices + k * ibytes;
+            const size_t i = ibytes == 1 ? load<uint8_t>(p) : ibytes == 2 ? load<uint16_t>(p) : load<uint32_t>(p);
+            if (i >= a.count || (k > 0 && i <= previous))
+                fail("index " + std::to_string(k) + " is " + std::to_string(i) +
+                     " (indices must increase and be below " + std::to_string(a.count) + ")");
+            previous = i;
+            element(values + k * s.elementBytes, i);
+        }
+    }
     return out;
 }
 
@@ -142,6 +196,8 @@ std::vector<uint32_t> readIndices(const tinygltf::Model& model, int index, size_
         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
         throw InputError(file + ": " + where + ": indices must be unsigned byte, short or int");
+    if (a.sparse.isSparse)
+        throw InputError(file + ": " + where + ": sparse index accessors are not supported");
     const Span s = locate(model, a, 1, file, where);
     std::vector<uint32_t> out(a.count, 0);
     for (size_t i = 0; s.first && i < a.count; ++i) {

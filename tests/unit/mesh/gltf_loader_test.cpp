@@ -280,3 +280,34 @@ TEST(GltfLoaderErrors, GlbWhoseLengthsLie) {
 
 } // namespace
 } // namespace texel
+
+namespace texel {
+namespace {
+
+TEST(GltfLoader, SparseAccessorOverZeros) {
+    // POSITION without a buffer view (all zeros) and two sparse substitutions: vertices 1, 2.
+    std::vector<unsigned char> buf;
+    append<uint8_t>(buf, {1, 2, 0, 0});
+    append<float>(buf, {1, 0, 0, 0, 1, 0});
+    const std::string text = R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],
+ "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+ "buffers":[{"byteLength":28,"uri":"data:application/octet-stream;base64,)" + base64(buf) + R"("}],
+ "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":2},{"buffer":0,"byteOffset":4,"byteLength":24}],
+ "accessors":[{"componentType":5126,"count":3,"type":"VEC3","sparse":{"count":2,
+   "indices":{"bufferView":0,"componentType":5121},"values":{"bufferView":1}}}]})";
+    const GltfModel model = loadGltfBytes("/tmp/sparse.gltf", text);
+    const Mesh& mesh = model.meshes.at(0);
+    ASSERT_EQ(mesh.triangleCount(), 1u);
+    // Flat normals unweld the triangle in order: the positions as the file's vertices 0, 1, 2.
+    EXPECT_EQ(mesh.vertices[0].position, glm::vec3(0, 0, 0));
+    EXPECT_EQ(mesh.vertices[1].position, glm::vec3(1, 0, 0));
+    EXPECT_EQ(mesh.vertices[2].position, glm::vec3(0, 1, 0));
+    // Indices that do not increase are refused.
+    std::vector<unsigned char> bad = buf;
+    bad[1] = 1;
+    const std::string badText = replaced(text, base64(buf), base64(bad));
+    EXPECT_NE(refusal(badText).find("sparse: index 1 is 1"), std::string::npos) << refusal(badText);
+}
+
+} // namespace
+} // namespace texel
