@@ -25,5 +25,7 @@ texel_fuzzer(scene_fuzzer texel_scene texel_passes)
 texel_fuzzer(obj_fuzzer texel_mesh)
 texel_fuzzer(image_fuzzer texel_io)
 texel_fuzzer(mip_layout_fuzzer texel_mip_layout_plan)
+texel_fuzzer(gltf_fuzzer texel_mesh)
 
-add_custom_target(fuzzers DEPENDS scene_fuzzer obj_fuzzer image_fuzzer mip_layout_fuzzer)
+add_custom_target(fuzzers DEPENDS scene_fuzzer obj_fuzzer image_fuzzer mip_layout_fuzzer
+                                  gltf_fuzzer)

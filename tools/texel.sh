@@ -50,7 +50,7 @@ configure_and_build() {
     cmake --build "$build" -j2
 }
 
-fuzz_targets=(scene_fuzzer obj_fuzzer image_fuzzer mip_layout_fuzzer)
+fuzz_targets=(scene_fuzzer obj_fuzzer image_fuzzer mip_layout_fuzzer gltf_fuzzer)
 # What --sanitize-ci builds and runs (README, "CI"): every device-free unit suite (the fuzz
 # targets' seeds and regressions among them), then a GPU subset on lavapipe: the whole GPU
 # suite under ASan is several times CI's budget. The subset: the graph and allocator suites,

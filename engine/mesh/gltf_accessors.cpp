@@ -10,6 +10,9 @@
 namespace texel::gltf {
 namespace {
 
+// As OBJ coordinates (engine/core/input_file.h): beyond it, transforms overflow float.
+constexpr float kMaxGltfValue = 1e9f;
+
 size_t componentBytes(int componentType) {
     switch (componentType) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
@@ -146,6 +149,9 @@ std::vector<float> readFloats(const tinygltf::Model& model, int index, int compo
             if (!std::isfinite(v))
                 throw InputError(file + ": " + where + ": element " + std::to_string(i) + " is " +
                                  (std::isnan(v) ? "NaN" : "infinite"));
+            if (std::abs(v) > kMaxGltfValue)
+                throw InputError(file + ": " + where + ": element " + std::to_string(i) +
+                                 " is beyond texel's limit of 1e9");
             out[i * size_t(components) + size_t(c)] = v;
         }
     };

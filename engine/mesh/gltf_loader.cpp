@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -146,6 +147,10 @@ class Loader {
         }
         const tinygltf::Node& node = m_.nodes[size_t(index)];
         const glm::mat4 world = parent * localTransform(node);
+        for (int k = 0; k < 16; ++k)
+            if (!(std::abs(glm::value_ptr(world)[k]) <= 1e9f))
+                fail("node " + std::to_string(index) +
+                     "'s transform (composed with its parents') is not finite or beyond 1e9");
         if (node.skin >= 0) ignored_.insert("skins");
         if (node.camera >= 0) ignored_.insert("cameras");
         if (node.mesh >= 0) addMesh(index, node, world);

@@ -104,10 +104,12 @@ Mesh buildPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pri
             v.normal = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 1, 0);
         }
         if (!uvs.empty()) v.uv = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
-        if (!tangents.empty()) {
+        if (!tangents.empty() && !normals.empty()) {
             // glTF's bitangent (w * N x T) points up the image, texel's along +v: negate w.
-            const glm::vec3 t(tangents[4 * i], tangents[4 * i + 1], tangents[4 * i + 2]);
-            v.tangent = glm::vec4(glm::length(t) > 0 ? glm::normalize(t) : anyOrthogonal(v.normal),
+            // T made orthogonal to N (Gram-Schmidt), as texel's Vertex promises.
+            glm::vec3 t(tangents[4 * i], tangents[4 * i + 1], tangents[4 * i + 2]);
+            t -= v.normal * glm::dot(v.normal, t);
+            v.tangent = glm::vec4(glm::length(t) > 1e-6f ? glm::normalize(t) : anyOrthogonal(v.normal),
                                   tangents[4 * i + 3] < 0 ? 1.0f : -1.0f);
         }
     }
@@ -126,7 +128,9 @@ Mesh buildPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pri
         makeFlat(mesh);
         notes.flatNormals = true;
     }
-    if (!tangents.empty()) {
+    // Without NORMAL the file's tangents are ignored (spec 3.7.2.1): they belong to normals
+    // the file does not give.
+    if (!tangents.empty() && !normals.empty()) {
         mesh.hasTangents = true;
     } else if (mesh.hasUVs) {
         computeTangents(mesh);

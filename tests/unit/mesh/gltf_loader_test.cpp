@@ -311,3 +311,26 @@ TEST(GltfLoader, SparseAccessorOverZeros) {
 
 } // namespace
 } // namespace texel
+
+namespace texel {
+namespace {
+
+// The glTF fuzz target's seeds (fuzz/corpus/gltf_fuzzer) are valid models, so the fuzzer
+// starts from inputs that reach every stage of the loader.
+TEST(GltfLoader, FuzzSeedsLoad) {
+    const char* source = std::getenv("TEXEL_SOURCE_DIR");
+    if (!source) GTEST_SKIP() << "TEXEL_SOURCE_DIR not set";
+    size_t seeds = 0;
+    for (const auto& e :
+         std::filesystem::directory_iterator(std::filesystem::path(source) / "fuzz/corpus/gltf_fuzzer")) {
+        SCOPED_TRACE(e.path().string());
+        const GltfModel model = loadGltfBytes("/nonexistent-texel-fuzz/model.gltf",
+                                              readInputFile(e.path(), "a seed", 1 << 20));
+        EXPECT_FALSE(model.draws.empty());
+        ++seeds;
+    }
+    EXPECT_GE(seeds, 4u);
+}
+
+} // namespace
+} // namespace texel

@@ -1,0 +1,77 @@
+// libFuzzer target: the glTF loader on the bytes of a .gltf or .glb in memory (loadGltfBytes,
+// what loadGltf runs on the file's contents). The model's folder does not exist, so relative
+// URIs read nothing; data: URIs and a .glb's BIN chunk are the fuzzed buffers.
+// Contract: InputError, or a model with at least one draw, each naming a mesh and a material
+// that exist, finite node transforms, meshes of whole triangles whose indices name their
+// vertices, finite attributes, unit normals, unit tangents orthogonal to them with w = +-1,
+// and a decoded RGBA image for every texture a material uses.
+#include "engine/mesh/gltf_loader.h"
+#include "fuzz/fuzz_contract.h"
+
+#include <glm/geometric.hpp>
+
+namespace texel::fuzz {
+namespace {
+
+bool nearlyUnit(const glm::vec3& v) {
+    return std::abs(glm::length(v) - 1.0f) < 1e-3f;
+}
+
+void checkMesh(const Mesh& mesh) {
+    require(!mesh.indices.empty() && mesh.indices.size() % 3 == 0, "not a list of triangles");
+    for (uint32_t i : mesh.indices)
+        require(i < mesh.vertices.size(), "index " + std::to_string(i) + " names no vertex");
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const Vertex& v = mesh.vertices[i];
+        const std::string at = "vertex " + std::to_string(i);
+        for (int k = 0; k < 3; ++k) {
+            requireFinite(v.position[k], at + " position");
+            requireFinite(v.normal[k], at + " normal");
+            requireFinite(v.tangent[k], at + " tangent");
+        }
+        requireFinite(v.uv.x, at + " uv");
+        requireFinite(v.uv.y, at + " uv");
+        require(nearlyUnit(v.normal), at + ": normal is not unit length");
+        require(nearlyUnit(glm::vec3(v.tangent)), at + ": tangent is not unit length");
+        require(std::abs(glm::dot(v.normal, glm::vec3(v.tangent))) < 1e-3f,
+                at + ": tangent is not orthogonal to the normal");
+        require(v.tangent.w == 1.0f || v.tangent.w == -1.0f, at + ": tangent.w is not +-1");
+    }
+}
+
+void checkImage(const GltfModel& model, int index, const std::string& what) {
+    if (index < 0) return;
+    require(size_t(index) < model.images.size(), what + " names no image");
+    const ImageData& image = model.images[size_t(index)];
+    require(!image.empty() && image.channels == 4 && image.type == PixelType::U8 &&
+                image.bytes.size() == image.byteSize(),
+            what + ": image not decoded to RGBA8");
+}
+
+void checkModel(const GltfModel& model) {
+    require(!model.draws.empty(), "a model without draws");
+    for (const Mesh& mesh : model.meshes)
+        checkMesh(mesh);
+    for (const GltfDraw& d : model.draws) {
+        require(d.mesh < model.meshes.size(), "a draw names no mesh");
+        require(d.material < int(model.materials.size()), "a draw names no material");
+        for (int k = 0; k < 16; ++k)
+            requireFinite((&d.transform[0][0])[k], "a draw's transform");
+        if (d.material >= 0) {
+            const GltfMaterial& m = model.materials[size_t(d.material)];
+            checkImage(model, m.baseColorImage, "baseColorTexture");
+            checkImage(model, m.normalImage, "normalTexture");
+        }
+    }
+}
+
+} // namespace
+} // namespace texel::fuzz
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    using namespace texel;
+    const std::string bytes(reinterpret_cast<const char*>(data), size);
+    fuzz::inputErrorOrValid(
+        [&] { fuzz::checkModel(loadGltfBytes("/nonexistent-texel-fuzz/model.gltf", bytes)); });
+    return 0;
+}
