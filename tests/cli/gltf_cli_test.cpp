@@ -61,6 +61,19 @@ TEST_F(GltfCli, ModelFileRendersWithSetOverrides) {
     EXPECT_TRUE(fs::exists(out));
 }
 
+// A model that loads (with notes) but that the technique refuses: still exactly one line.
+TEST_F(GltfCli, TechniqueRefusingTheModelIsOneLine) {
+    const texel::test::ToolRun r = runTexelRender(
+        (kModels / "2CylinderEngine-glTF-Binary/2CylinderEngine.glb").string() +
+        " --set output.width=64 --set output.height=64 --set material.technique=normal -o " +
+        out.string());
+    std::printf("[ stderr   ] %s", r.stderrText.c_str());
+    EXPECT_EQ(r.exitCode, 2) << r.stderrText;
+    EXPECT_EQ(lineCount(r.stderrText), 1u) << r.stderrText;
+    EXPECT_NE(r.stderrText.find("needs the mesh's uv"), std::string::npos);
+    EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(GltfCli, IndexOutOfRange) {
     expectRefused("IndexOutOfRange/IndexOutOfRange.gltf", "index");
     expectRefused("IndexOutOfRange/AllIndicesOutOfRange.gltf", "index");

@@ -60,9 +60,6 @@ int runRender(const RenderCommand& cmd) {
     Scene scene = duringStage("loading the scene " + cmd.scene,
                               [&] { return loadScene(cmd.scene, cmd.overrides); });
     checkTechniques(scene);
-    // What a model file's loading generated or ignored (docs/scene.md, "glTF models").
-    for (const std::string& note : scene.notes)
-        std::fprintf(stderr, "texel-render: note: %s\n", printable(note).c_str());
 
     ContextOptions options;
     options.validation = cmd.validate;
@@ -96,6 +93,10 @@ int runRender(const RenderCommand& cmd) {
         outputs.commit();
     });
 
+    // What a model file's loading generated or ignored (docs/scene.md, "glTF models"); only
+    // now, so a run that fails prints its one error line and nothing else.
+    for (const std::string& note : scene.notes)
+        std::fprintf(stderr, "texel-render: note: %s\n", printable(note).c_str());
     if (cmd.dumpGraph) std::printf("%s\n", result.graphDump.c_str());
     if (cmd.timings || cmd.exactTimings) printTimings(result.timings, deviceName);
     if (cmd.validate && validation->anyProblems()) {

@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
             return texel::loadScene(scene.scene, scene.overrides());
         });
         texel::checkTechniques(options.scene);
+        // What a model file's loading generated or ignored (docs/scene.md, "glTF models").
+        for (const std::string& note : options.scene.notes)
+            std::fprintf(stderr, "texel-view: note: %s\n", texel::printable(note).c_str());
         // FrameRenderer names its own stages (uploading, pipelines); the rest is this one.
         return texel::duringStage("showing the scene in the window",
                                   [&] { return texel::runViewer(options); });
