@@ -16,12 +16,16 @@ constexpr float kMaxGltfValue = 1e9f;
 size_t componentBytes(int componentType) {
     switch (componentType) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return 2;
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0; // INT and DOUBLE are not glTF 2.0 accessor types
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return 4;
+    default:
+        return 0; // INT and DOUBLE are not glTF 2.0 accessor types
     }
 }
 
@@ -34,7 +38,8 @@ template <class T> T load(const unsigned char* p) {
 // One component as a float (glTF 2.0 spec 3.11, "normalized" integers).
 float componentValue(const unsigned char* p, int type, bool normalized) {
     switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return load<float>(p);
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return load<float>(p);
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
         return normalized ? load<uint8_t>(p) / 255.0f : float(load<uint8_t>(p));
     case TINYGLTF_COMPONENT_TYPE_BYTE:
@@ -90,14 +95,16 @@ Span locate(const tinygltf::Model& model, const tinygltf::Accessor& a, int compo
         fail("buffer view " + std::to_string(a.bufferView) + " does not exist");
     const tinygltf::BufferView& view = model.bufferViews[size_t(a.bufferView)];
     if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size())
-        fail("its buffer view names buffer " + std::to_string(view.buffer) + ", which does not exist");
+        fail("its buffer view names buffer " + std::to_string(view.buffer) +
+             ", which does not exist");
     const std::vector<unsigned char>& data = model.buffers[size_t(view.buffer)].data;
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-        fail("buffer view " + std::to_string(a.bufferView) + " (" + std::to_string(view.byteLength) +
-             " bytes at " + std::to_string(view.byteOffset) + ") reaches past its buffer's " +
-             std::to_string(data.size()) + " bytes");
+        fail("buffer view " + std::to_string(a.bufferView) + " (" +
+             std::to_string(view.byteLength) + " bytes at " + std::to_string(view.byteOffset) +
+             ") reaches past its buffer's " + std::to_string(data.size()) + " bytes");
     s.stride = view.byteStride ? view.byteStride : s.elementBytes;
-    if (s.stride < s.elementBytes) fail("byte stride " + std::to_string(s.stride) + " < element size");
+    if (s.stride < s.elementBytes)
+        fail("byte stride " + std::to_string(s.stride) + " < element size");
     if (a.count > 0) {
         // Overflow-free: offset + (count - 1) * stride + element <= length.
         const size_t length = view.byteLength;
@@ -116,14 +123,22 @@ Span locate(const tinygltf::Model& model, const tinygltf::Accessor& a, int compo
 
 int componentsOf(int type) {
     switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+        return 1;
+    case TINYGLTF_TYPE_VEC2:
+        return 2;
+    case TINYGLTF_TYPE_VEC3:
+        return 3;
+    case TINYGLTF_TYPE_VEC4:
+        return 4;
+    case TINYGLTF_TYPE_MAT2:
+        return 4;
+    case TINYGLTF_TYPE_MAT3:
+        return 9;
+    case TINYGLTF_TYPE_MAT4:
+        return 16;
+    default:
+        return 0;
     }
 }
 
@@ -167,7 +182,7 @@ std::vector<float> readFloats(const tinygltf::Model& model, int index, int compo
         const size_t ibytes = type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
                               : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
                               : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
-                                                                              : 0;
+                                                                               : 0;
         if (ibytes == 0) fail("indices must be unsigned byte, short or int");
         if (a.sparse.count < 1 || size_t(a.sparse.count) > a.count)
             fail("count " + std::to_string(a.sparse.count) + " is not in 1.." +
@@ -175,15 +190,18 @@ std::vector<float> readFloats(const tinygltf::Model& model, int index, int compo
         const size_t n = size_t(a.sparse.count);
         if (a.sparse.indices.byteOffset < 0 || a.sparse.values.byteOffset < 0)
             fail("negative byte offset");
-        const unsigned char* indices = viewBytes(model, a.sparse.indices.bufferView,
-                                                 size_t(a.sparse.indices.byteOffset), n * ibytes, fail);
-        const unsigned char* values = viewBytes(model, a.sparse.values.bufferView,
-                                                size_t(a.sparse.values.byteOffset),
-                                                n * s.elementBytes, fail);
+        const unsigned char* indices =
+            viewBytes(model, a.sparse.indices.bufferView, size_t(a.sparse.indices.byteOffset),
+                      n * ibytes, fail);
+        const unsigned char* values =
+            viewBytes(model, a.sparse.values.bufferView, size_t(a.sparse.values.byteOffset),
+                      n * s.elementBytes, fail);
         size_t previous = 0;
         for (size_t k = 0; k < n; ++k) {
             const unsigned char* p = indices + k * ibytes;
-            const size_t i = ibytes == 1 ? load<uint8_t>(p) : ibytes == 2 ? load<uint16_t>(p) : load<uint32_t>(p);
+            const size_t i = ibytes == 1   ? load<uint8_t>(p)
+                             : ibytes == 2 ? load<uint16_t>(p)
+                                           : load<uint32_t>(p);
             if (i >= a.count || (k > 0 && i <= previous))
                 fail("index " + std::to_string(k) + " is " + std::to_string(i) +
                      " (indices must increase and be below " + std::to_string(a.count) + ")");
@@ -210,7 +228,7 @@ std::vector<uint32_t> readIndices(const tinygltf::Model& model, int index, size_
         const unsigned char* p = s.first + i * s.stride;
         out[i] = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? load<uint8_t>(p)
                  : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? load<uint16_t>(p)
-                                                                            : load<uint32_t>(p);
+                                                                             : load<uint32_t>(p);
     }
     for (size_t i = 0; i < out.size(); ++i)
         if (out[i] >= vertexCount)

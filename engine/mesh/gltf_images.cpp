@@ -53,7 +53,8 @@ ImageData decodeImage(const std::vector<unsigned char>& bytes, const std::string
         fail("the image has no pixels");
     if (uint32_t(spec.width) > kMaxImageDimension || uint32_t(spec.height) > kMaxImageDimension)
         fail(std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-             " exceeds texel's limit of " + std::to_string(kMaxImageDimension) + " texels per side");
+             " exceeds texel's limit of " + std::to_string(kMaxImageDimension) +
+             " texels per side");
     const uint32_t channels = uint32_t(std::min(spec.nchannels, 4));
     ImageData src = ImageData::make(uint32_t(spec.width), uint32_t(spec.height), channels,
                                     PixelType::U8, ColorSpace::SRGB);

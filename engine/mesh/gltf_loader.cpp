@@ -48,7 +48,9 @@ bool fileExists(const std::string& path, void*) {
     std::error_code ec;
     return fs::is_regular_file(path, ec);
 }
-std::string expandNothing(const std::string& path, void*) { return path; }
+std::string expandNothing(const std::string& path, void*) {
+    return path;
+}
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                    void*) {
     try {
@@ -74,12 +76,12 @@ glm::mat4 localTransform(const tinygltf::Node& node) {
     }
     glm::mat4 m(1.0f);
     if (node.translation.size() == 3)
-        m = glm::translate(m, glm::vec3(node.translation[0], node.translation[1],
-                                        node.translation[2]));
+        m = glm::translate(
+            m, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
     if (node.rotation.size() == 4) // glTF: (x, y, z, w); glm::quat takes w first
-        m *= glm::mat4_cast(glm::normalize(glm::quat(float(node.rotation[3]), float(node.rotation[0]),
-                                                     float(node.rotation[1]),
-                                                     float(node.rotation[2]))));
+        m *= glm::mat4_cast(
+            glm::normalize(glm::quat(float(node.rotation[3]), float(node.rotation[0]),
+                                     float(node.rotation[1]), float(node.rotation[2]))));
     if (node.scale.size() == 3)
         m = glm::scale(m, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
     return m;
@@ -94,7 +96,8 @@ GltfSampler samplerOf(const tinygltf::Model& model, int textureIndex) {
     s.wrapT = g.wrapT;
     // texel's names: nearest = no interpolation, no mips; bilinear = linear, no mips; trilinear =
     // linear with mips. A mipmapped NEAREST min filter becomes trilinear (the nearest there is).
-    const bool mipmapped = g.minFilter == -1 || g.minFilter >= TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST;
+    const bool mipmapped =
+        g.minFilter == -1 || g.minFilter >= TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST;
     if (g.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST &&
         (g.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST || g.minFilter == -1))
         s.filter = "nearest";
@@ -105,7 +108,8 @@ GltfSampler samplerOf(const tinygltf::Model& model, int textureIndex) {
 
 class Loader {
   public:
-    Loader(const fs::path& path, tinygltf::Model& model) : path_(path), file_(path.string()), m_(model) {}
+    Loader(const fs::path& path, tinygltf::Model& model)
+        : path_(path), file_(path.string()), m_(model) {}
 
     GltfModel load(int sceneIndex) {
         out_.path = path_;
@@ -245,7 +249,8 @@ class Loader {
                 (g.emissiveFactor.size() == 3 &&
                  (g.emissiveFactor[0] > 0 || g.emissiveFactor[1] > 0 || g.emissiveFactor[2] > 0)))
                 ignored_.insert("emission");
-            if (pbr.metallicRoughnessTexture.index >= 0) ignored_.insert("metallic-roughness textures");
+            if (pbr.metallicRoughnessTexture.index >= 0)
+                ignored_.insert("metallic-roughness textures");
             if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty())
                 ignored_.insert("alpha mode " + g.alphaMode + " (drawn opaque)");
             for (const auto& [name, value] : g.extensions)
@@ -259,12 +264,17 @@ class Loader {
         if (!m_.animations.empty()) ignored_.insert("animations");
         if (!flatNormals_.empty())
             out_.notes.push_back("NORMAL absent in " + flatNormals_.front() +
-                                 (flatNormals_.size() > 1 ? " and " + std::to_string(flatNormals_.size() - 1) + " more" : "") +
+                                 (flatNormals_.size() > 1
+                                      ? " and " + std::to_string(flatNormals_.size() - 1) + " more"
+                                      : "") +
                                  ": flat normals generated, as glTF 2.0 asks");
         if (!generatedTangents_.empty())
-            out_.notes.push_back("TANGENT absent in " + generatedTangents_.front() +
-                                 (generatedTangents_.size() > 1 ? " and " + std::to_string(generatedTangents_.size() - 1) + " more" : "") +
-                                 ": tangents from texel's UV gradients (not MikkTSpace)");
+            out_.notes.push_back(
+                "TANGENT absent in " + generatedTangents_.front() +
+                (generatedTangents_.size() > 1
+                     ? " and " + std::to_string(generatedTangents_.size() - 1) + " more"
+                     : "") +
+                ": tangents from texel's UV gradients (not MikkTSpace)");
         if (!ignored_.empty()) {
             std::string list;
             for (const std::string& s : ignored_)
@@ -288,7 +298,8 @@ class Loader {
 
 bool isGltfFile(const fs::path& path) {
     std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext == ".gltf" || ext == ".glb";
 }
 
@@ -307,8 +318,8 @@ GltfModel loadGltfBytes(const fs::path& path, const std::string& bytes, int scen
         binary ? parser.LoadBinaryFromMemory(&model, &err, &warn,
                                              reinterpret_cast<const unsigned char*>(bytes.data()),
                                              unsigned(bytes.size()), base)
-               : parser.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()),
-                                            base);
+               : parser.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
+                                            unsigned(bytes.size()), base);
     if (!ok) throw InputError(path.string() + ": not a valid glTF 2.0 file: " + firstLine(err));
     if (!model.extensionsRequired.empty()) {
         std::string list;

@@ -77,7 +77,8 @@ GltfModel loadGltf(const std::filesystem::path& path, int scene = -1);
 
 // The same from the bytes of a .gltf or .glb already in memory (loadGltf reads the file and calls
 // it); `path` names it in messages and locates the files it refers to.
-GltfModel loadGltfBytes(const std::filesystem::path& path, const std::string& bytes, int scene = -1);
+GltfModel loadGltfBytes(const std::filesystem::path& path, const std::string& bytes,
+                        int scene = -1);
 
 // World-space bounds of every draw of `model` under `transform`.
 Bounds gltfBounds(const GltfModel& model, const glm::mat4& transform = glm::mat4(1.0f));

@@ -13,11 +13,16 @@ namespace {
 
 const char* modeName(int mode) {
     switch (mode) {
-    case TINYGLTF_MODE_POINTS: return "points";
-    case TINYGLTF_MODE_LINE: return "lines";
-    case TINYGLTF_MODE_LINE_LOOP: return "a line loop";
-    case TINYGLTF_MODE_LINE_STRIP: return "a line strip";
-    default: return "an unknown mode";
+    case TINYGLTF_MODE_POINTS:
+        return "points";
+    case TINYGLTF_MODE_LINE:
+        return "lines";
+    case TINYGLTF_MODE_LINE_LOOP:
+        return "a line loop";
+    case TINYGLTF_MODE_LINE_STRIP:
+        return "a line strip";
+    default:
+        return "an unknown mode";
     }
 }
 
@@ -34,7 +39,8 @@ void makeFlat(Mesh& mesh) {
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         Vertex v[3] = {mesh.vertices[mesh.indices[t]], mesh.vertices[mesh.indices[t + 1]],
                        mesh.vertices[mesh.indices[t + 2]]};
-        const glm::vec3 n = glm::cross(v[1].position - v[0].position, v[2].position - v[0].position);
+        const glm::vec3 n =
+            glm::cross(v[1].position - v[0].position, v[2].position - v[0].position);
         const float len = glm::length(n);
         for (Vertex& x : v) {
             x.normal = len > 0 ? n / len : glm::vec3(0, 1, 0);
@@ -109,8 +115,9 @@ Mesh buildPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pri
             // T made orthogonal to N (Gram-Schmidt), as texel's Vertex promises.
             glm::vec3 t(tangents[4 * i], tangents[4 * i + 1], tangents[4 * i + 2]);
             t -= v.normal * glm::dot(v.normal, t);
-            v.tangent = glm::vec4(glm::length(t) > 1e-6f ? glm::normalize(t) : anyOrthogonal(v.normal),
-                                  tangents[4 * i + 3] < 0 ? 1.0f : -1.0f);
+            v.tangent =
+                glm::vec4(glm::length(t) > 1e-6f ? glm::normalize(t) : anyOrthogonal(v.normal),
+                          tangents[4 * i + 3] < 0 ? 1.0f : -1.0f);
         }
     }
     std::vector<uint32_t> order(count);

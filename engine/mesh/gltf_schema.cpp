@@ -32,7 +32,8 @@ class Checker {
             });
             arrayOf(o, p, "nodes", [&](const std::string& q, const json& n) { node(q, n); });
             arrayOf(o, p, "meshes", [&](const std::string& q, const json& m) { mesh(q, m); });
-            arrayOf(o, p, "materials", [&](const std::string& q, const json& m) { material(q, m); });
+            arrayOf(o, p, "materials",
+                    [&](const std::string& q, const json& m) { material(q, m); });
             arrayOf(o, p, "textures", [&](const std::string& q, const json& t) {
                 uintKey(t, q, "sampler");
                 uintKey(t, q, "source");
@@ -47,7 +48,8 @@ class Checker {
                 for (const char* k : {"magFilter", "minFilter", "wrapS", "wrapT"})
                     uintKey(s, q, k);
             });
-            arrayOf(o, p, "accessors", [&](const std::string& q, const json& a) { accessor(q, a); });
+            arrayOf(o, p, "accessors",
+                    [&](const std::string& q, const json& a) { accessor(q, a); });
             arrayOf(o, p, "bufferViews", [&](const std::string& q, const json& v) {
                 uintKey(v, q, "buffer", true);
                 uintKey(v, q, "byteLength", true);
@@ -64,7 +66,8 @@ class Checker {
   private:
     using Visit = std::function<void(const std::string&, const json&)>;
 
-    [[noreturn]] void fail(const std::string& path, const std::string& what, const json& got) const {
+    [[noreturn]] void fail(const std::string& path, const std::string& what,
+                           const json& got) const {
         throw InputError(file_ + ": '" + path + "' " + what + ", got " + got.type_name());
     }
     static std::string at(const std::string& path, const std::string& key) {
@@ -133,9 +136,8 @@ class Checker {
         if (it == o.end()) return;
         if (!it->is_array()) fail(at(path, key), "must be an array", *it);
         if (size && it->size() != size)
-            throw InputError(file_ + ": '" + at(path, key) + "' must have " +
-                             std::to_string(size) + " elements, got " +
-                             std::to_string(it->size()));
+            throw InputError(file_ + ": '" + at(path, key) + "' must have " + std::to_string(size) +
+                             " elements, got " + std::to_string(it->size()));
         for (size_t i = 0; i < it->size(); ++i) {
             const json& v = (*it)[i];
             if (unsignedInts ? !v.is_number_unsigned() : !v.is_number())
@@ -161,14 +163,21 @@ class Checker {
     void mesh(const std::string& p, const json& m) {
         stringKey(m, p, "name");
         numbers(m, p, "weights", 0);
-        arrayOf(m, p, "primitives", [&](const std::string& q, const json& prim) {
-            objectKey(prim, q, "attributes", [&](const std::string& r, const json& a) {
-                for (auto it = a.begin(); it != a.end(); ++it)
-                    if (it.key() != "extensions" && it.key() != "extras") uintKey(a, r, it.key().c_str());
-            }, true);
-            for (const char* k : {"indices", "material", "mode"})
-                uintKey(prim, q, k);
-        }, true);
+        arrayOf(
+            m, p, "primitives",
+            [&](const std::string& q, const json& prim) {
+                objectKey(
+                    prim, q, "attributes",
+                    [&](const std::string& r, const json& a) {
+                        for (auto it = a.begin(); it != a.end(); ++it)
+                            if (it.key() != "extensions" && it.key() != "extras")
+                                uintKey(a, r, it.key().c_str());
+                    },
+                    true);
+                for (const char* k : {"indices", "material", "mode"})
+                    uintKey(prim, q, k);
+            },
+            true);
     }
     void textureInfo(const json& o, const std::string& p, const char* key,
                      const std::function<void(const std::string&, const json&)>& more = {}) {
@@ -218,7 +227,9 @@ std::string jsonOf(const std::string& bytes, const std::string& file) {
     if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) return bytes;
     // .glb (glTF 2.0 spec 4.4): a 12-byte header (magic, version, length), then chunks of
     // (length, type, data); the first is the JSON.
-    auto fail = [&](const std::string& why) { throw InputError(file + ": not a valid .glb: " + why); };
+    auto fail = [&](const std::string& why) {
+        throw InputError(file + ": not a valid .glb: " + why);
+    };
     if (bytes.size() < 20) fail("shorter than its header and first chunk header");
     if (le32(bytes, 4) != 2) fail("version " + std::to_string(le32(bytes, 4)) + ", expected 2");
     if (le32(bytes, 8) != bytes.size())

@@ -19,9 +19,9 @@ Material gltfMaterial(const GltfModel& model, int index, const std::string& tech
 // The instances of `entry` (a [[mesh]] of a glTF file, already read): one per draw of `model`.
 // `overScene(start)` applies the entry's [mesh.material] keys over `start`; `sceneTechnique` is
 // the scene's `technique`, used where the entry's material names none.
-std::vector<MeshInstance>
-expandGltfMesh(const MeshInstance& entry, std::shared_ptr<const GltfModel> model,
-               const std::string& sceneTechnique,
-               const std::function<Material(const Material&)>& overScene);
+std::vector<MeshInstance> expandGltfMesh(const MeshInstance& entry,
+                                         std::shared_ptr<const GltfModel> model,
+                                         const std::string& sceneTechnique,
+                                         const std::function<Material(const Material&)>& overScene);
 
 } // namespace texel

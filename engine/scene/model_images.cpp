@@ -7,7 +7,8 @@
 namespace texel {
 
 std::string modelImageName(const ModelImageName& name) {
-    std::string s = kModelImagePrefix + name.model.string() + "#image=" + std::to_string(name.image);
+    std::string s =
+        kModelImagePrefix + name.model.string() + "#image=" + std::to_string(name.image);
     if (name.normalScale != 1) s += "&normal_scale=" + formatNumber(name.normalScale);
     return s;
 }

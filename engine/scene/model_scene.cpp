@@ -44,7 +44,8 @@ std::string modelSceneText(const std::filesystem::path& model) {
          << "target = " << vec3Text(center) << "\n"
          << "fov = " << fov << "\n"
          << "near = " << formatNumber((distance - radius) * 0.5f) << "\n"
-         << "far = " << formatNumber((distance + radius) * 2.0f) << "\n\n"
+         << "far = " << formatNumber((distance + radius) * 2.0f)
+         << "\n\n"
          // The key light from the front left, above: its shadow falls back and to the right.
          << "[[light]]\ntype = \"directional\"\ndirection = [0.6, -1.0, -0.8]\nshadow = true\n\n"
          << "[[mesh]]\nfile = " << tomlString(std::filesystem::absolute(model).string()) << "\n";

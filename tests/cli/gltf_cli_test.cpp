@@ -36,9 +36,8 @@ class GltfCli : public ::testing::Test {
     void expectRefused(const std::string& model, const std::string& culprit) {
         SCOPED_TRACE(model);
         const fs::path path = kModels / model;
-        const texel::test::ToolRun r =
-            runTexelRender(path.string() + " --set output.width=64 --set output.height=64 -o " +
-                           out.string());
+        const texel::test::ToolRun r = runTexelRender(
+            path.string() + " --set output.width=64 --set output.height=64 -o " + out.string());
         std::printf("[ stderr   ] %s", r.stderrText.c_str());
         EXPECT_EQ(r.exitCode, 2) << r.stderrText;
         EXPECT_EQ(lineCount(r.stderrText), 1u) << r.stderrText;
@@ -80,20 +79,26 @@ TEST_F(GltfCli, IndexOutOfRange) {
 }
 
 TEST_F(GltfCli, WrongTypes) {
-    for (const char* f : {"badArray", "badExtension", "badNumber", "badObject", "badString",
-                          "badUint"})
+    for (const char* f :
+         {"badArray", "badExtension", "badNumber", "badObject", "badString", "badUint"})
         expectRefused(std::string("wrongTypes/") + f + ".gltf", ": ");
 }
 
-TEST_F(GltfCli, SchemaFailure) { expectRefused("SchemaFailures/sceneWrongType.gltf", "scene"); }
+TEST_F(GltfCli, SchemaFailure) {
+    expectRefused("SchemaFailures/sceneWrongType.gltf", "scene");
+}
 
-TEST_F(GltfCli, MissingBin) { expectRefused("MissingBin/BoxTextured.gltf", "BoxTextured0.bin"); }
+TEST_F(GltfCli, MissingBin) {
+    expectRefused("MissingBin/BoxTextured.gltf", "BoxTextured0.bin");
+}
 
 TEST_F(GltfCli, Infinites) {
     expectRefused("BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "infinite");
 }
 
-TEST_F(GltfCli, IncorrectVertexArrays) { expectRefused("IncorrectVertexArrays/Cube.gltf", "mesh"); }
+TEST_F(GltfCli, IncorrectVertexArrays) {
+    expectRefused("IncorrectVertexArrays/Cube.gltf", "mesh");
+}
 
 TEST_F(GltfCli, NoRootNode) {
     expectRefused("TestNoRootNode/NoScene.gltf", "no scene");

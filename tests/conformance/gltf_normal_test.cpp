@@ -38,20 +38,22 @@ std::filesystem::path writeQuad(const std::string& name, bool tangents, float sc
     }
     saveImage(dir / "normal.png", map);
     std::string bin;
-    put<float>(bin, {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}); // 0: positions, 48 bytes
-    put<float>(bin, {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1});     // 48: normals
-    put<float>(bin, {0, 1, 1, 1, 1, 0, 0, 0});                 // 96: uvs, 32 bytes
+    put<float>(bin, {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0});         // 0: positions, 48 bytes
+    put<float>(bin, {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1});             // 48: normals
+    put<float>(bin, {0, 1, 1, 1, 1, 0, 0, 0});                         // 96: uvs, 32 bytes
     put<float>(bin, {1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1}); // 128: tangents, 64
-    put<uint16_t>(bin, {0, 1, 2, 0, 2, 3});                           // 192: indices, 12
+    put<uint16_t>(bin, {0, 1, 2, 0, 2, 3});                            // 192: indices, 12
     std::ofstream(dir / "quad.bin", std::ios::binary) << bin;
     const float s = std::sqrt(0.5f); // 90 degrees about z: (0, 0, sin 45, cos 45)
     std::ofstream(dir / "quad.gltf") << R"({"asset":{"version":"2.0"},"scene":0,
  "scenes":[{"nodes":[0]}],
- "nodes":[{"mesh":0,"rotation":[0,0,)" << s << "," << s << R"(]}],
+ "nodes":[{"mesh":0,"rotation":[0,0,)"
+                                     << s << "," << s << R"(]}],
  "meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2)"
                                      << (tangents ? R"(,"TANGENT":3)" : "") << R"(},
    "indices":4,"material":0}]}],
- "materials":[{"normalTexture":{"index":0,"scale":)" << scale << R"(}}],
+ "materials":[{"normalTexture":{"index":0,"scale":)"
+                                     << scale << R"(}}],
  "textures":[{"source":0}],"images":[{"uri":"normal.png"}],
  "buffers":[{"uri":"quad.bin","byteLength":204}],
  "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":48},
@@ -68,8 +70,8 @@ std::filesystem::path writeQuad(const std::string& name, bool tangents, float sc
 class GltfNormal : public GpuTest {};
 
 TEST_F(GltfNormal, NormalTextureFollowsTheGltfTangentFrameAndScale) {
-    for (auto [tangents, scale] : {std::pair{true, 1.0f}, std::pair{false, 1.0f},
-                                   std::pair{true, 0.5f}}) {
+    for (auto [tangents, scale] :
+         {std::pair{true, 1.0f}, std::pair{false, 1.0f}, std::pair{true, 0.5f}}) {
         const std::string name = std::string("gltf_normal_") + (tangents ? "file" : "generated") +
                                  "_" + std::to_string(int(scale * 10));
         SCOPED_TRACE(name);

@@ -84,9 +84,12 @@ class GltfReference {
 
     uint32_t index(const tinygltf::Accessor& a, size_t i) const {
         switch (a.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return read<uint8_t>(a, i, 0);
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return read<uint16_t>(a, i, 0);
-        default: return read<uint32_t>(a, i, 0);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return read<uint8_t>(a, i, 0);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return read<uint16_t>(a, i, 0);
+        default:
+            return read<uint32_t>(a, i, 0);
         }
     }
 
@@ -97,7 +100,8 @@ class GltfReference {
             for (const tinygltf::Primitive& p : model_.meshes.at(size_t(node.mesh)).primitives) {
                 if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES)
                     throw std::runtime_error("reference: only triangle lists");
-                const tinygltf::Accessor& pos = model_.accessors.at(size_t(p.attributes.at("POSITION")));
+                const tinygltf::Accessor& pos =
+                    model_.accessors.at(size_t(p.attributes.at("POSITION")));
                 const auto uvIt = p.attributes.find("TEXCOORD_0");
                 const uint32_t base = uint32_t(world.vertices.size());
                 for (size_t i = 0; i < pos.count; ++i) {

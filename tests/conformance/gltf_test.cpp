@@ -35,26 +35,30 @@ std::string modelScene(const std::filesystem::path& file, const std::string& mat
 position = [1.7, 1.4, 2.4]
 target = [0.0, 0.0, 0.0]
 fov = 40
-)" + std::string(lit ? "[[light]]\ndirection = [-0.5, -1.0, -0.7]\n" : "") + R"(
+)" + std::string(lit ? "[[light]]\ndirection = [-0.5, -1.0, -0.7]\n" : "") +
+           R"(
 [[mesh]]
-file = ")" + file.string() + R"("
+file = ")" +
+           file.string() + R"("
 [mesh.material]
-)" + material + R"(
+)" + material +
+           R"(
 [output]
-width = )" + std::to_string(size) +
-           "\nheight = " + std::to_string(size) + "\nbackground = [0.0, 0.0, 0.0]\n";
+width = )" +
+           std::to_string(size) + "\nheight = " + std::to_string(size) +
+           "\nbackground = [0.0, 0.0, 0.0]\n";
 }
 
 TEST_F(Gltf, BoxTexturedPackagingsRenderTheSameImage) {
     SKIP_WITHOUT_MODELS();
     constexpr uint32_t kSize = 96;
     std::vector<ImageData> images;
-    for (const char* file : {"BoxTextured-glTF/BoxTextured.gltf",
-                             "BoxTextured-glTF-Embedded/BoxTextured.gltf",
-                             "BoxTextured-glTF-Binary/BoxTextured.glb",
-                             // Its KHR_materials_pbrSpecularGlossiness is ignored (a note says so);
-                             // the core material it also has is the same as the others'.
-                             "BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf"}) {
+    for (const char* file :
+         {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Embedded/BoxTextured.gltf",
+          "BoxTextured-glTF-Binary/BoxTextured.glb",
+          // Its KHR_materials_pbrSpecularGlossiness is ignored (a note says so);
+          // the core material it also has is the same as the others'.
+          "BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf"}) {
         const Scene scene = loadSceneText(modelScene(kModels / file, "", kSize), file, kModels);
         if (std::string(file).find("Glossiness") != std::string::npos) {
             EXPECT_EQ(scene.notes.size(), 2u); // TANGENT generated; the extension ignored
@@ -114,8 +118,8 @@ TEST_F(Gltf, BoxTexcoordsUvMatchesTheRayCastThroughTheFilesTriangles) {
             // pixel hits, with reference uvs all within one grid cell.
             bool clean = true;
             for (int k = 0; k < 25 && clean; ++k) {
-                const Hit n = caster.cast(pixelRay(scene.camera, kSize, kSize, x - 2 + k % 5,
-                                                   y - 2 + k / 5));
+                const Hit n =
+                    caster.cast(pixelRay(scene.camera, kSize, kSize, x - 2 + k % 5, y - 2 + k / 5));
                 clean = n.hit && glm::length(n.uv - h.uv) < 0.04;
             }
             const glm::dvec2 uv = h.uv - glm::floor(h.uv);
@@ -139,10 +143,9 @@ TEST_F(Gltf, TwoCylinderEngineSilhouetteMatchesTheRayCast) {
     SKIP_WITHOUT_MODELS();
     const std::filesystem::path file = kModels / "2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
     // The model-file scene (camera framing the bounds), flat white so coverage is unambiguous.
-    const Scene scene = loadScene(file.string(),
-                                  {"output.width=128", "output.height=96", "output.background=[0,0,0]",
-                                   "material.texture=white", "material.ambient=1.0",
-                                   "material.specular=0.0"});
+    const Scene scene = loadScene(
+        file.string(), {"output.width=128", "output.height=96", "output.background=[0,0,0]",
+                        "material.texture=white", "material.ambient=1.0", "material.specular=0.0"});
     FrameRenderer renderer(ctx(), allocator(), scene);
     const ImageData gpu = renderer.render().display;
     const GltfReference reference(file);

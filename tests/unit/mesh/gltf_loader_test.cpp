@@ -67,29 +67,30 @@ std::string quadGltf(int mode, std::initializer_list<uint8_t> indices, const std
     while (buf.size() % 4)
         buf.push_back(0);
     const std::string n = std::to_string(indices.size());
-    const std::string tangent =
-        tangentW != 0 ? R"(,"NORMAL":4,"TANGENT":3)" : "";
-    const std::string extraViews =
-        tangentW != 0 ? R"(,{"buffer":0,"byteOffset":128,"byteLength":48},)"
-                        R"({"buffer":0,"byteOffset":64,"byteLength":64})"
-                      : "";
+    const std::string tangent = tangentW != 0 ? R"(,"NORMAL":4,"TANGENT":3)" : "";
+    const std::string extraViews = tangentW != 0
+                                       ? R"(,{"buffer":0,"byteOffset":128,"byteLength":48},)"
+                                         R"({"buffer":0,"byteOffset":64,"byteLength":64})"
+                                       : "";
     const std::string extraAccessors =
         tangentW != 0 ? R"(,{"bufferView":4,"componentType":5126,"count":4,"type":"VEC4"},)"
                         R"({"bufferView":3,"componentType":5126,"count":4,"type":"VEC3"})"
                       : "";
     return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
- "nodes":[{"mesh":0)" + node + R"(}],
- "meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1)" + tangent +
-           R"(},"indices":2,"mode":)" + std::to_string(mode) + R"(}]}],
- "buffers":[{"byteLength":)" + std::to_string(buf.size()) +
-           R"(,"uri":"data:application/octet-stream;base64,)" + base64(buf) + R"("}],
+ "nodes":[{"mesh":0)" +
+           node + R"(}],
+ "meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1)" +
+           tangent + R"(},"indices":2,"mode":)" + std::to_string(mode) + R"(}]}],
+ "buffers":[{"byteLength":)" +
+           std::to_string(buf.size()) + R"(,"uri":"data:application/octet-stream;base64,)" +
+           base64(buf) + R"("}],
  "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":16},
-                {"buffer":0,"byteOffset":)" + std::to_string(indexAt) + R"(,"byteLength":)" + n +
-           R"(})" + extraViews + R"(],
+                {"buffer":0,"byteOffset":)" +
+           std::to_string(indexAt) + R"(,"byteLength":)" + n + R"(})" + extraViews + R"(],
  "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
               {"bufferView":1,"componentType":5123,"normalized":true,"count":4,"type":"VEC2"},
-              {"bufferView":2,"componentType":5121,"count":)" + n + R"(,"type":"SCALAR"})" +
-           extraAccessors + "]}";
+              {"bufferView":2,"componentType":5121,"count":)" +
+           n + R"(,"type":"SCALAR"})" + extraAccessors + "]}";
 }
 
 TEST(GltfPrimitive, StripsAndFansKeepTheFirstTrianglesWinding) {
@@ -102,9 +103,9 @@ TEST(GltfPrimitive, StripsAndFansKeepTheFirstTrianglesWinding) {
 
 TEST(GltfLoader, QuadInEveryTriangleModeGivesTheSameTwoTriangles) {
     // The same two counter-clockwise triangles (seen from +z) as a list, a strip and a fan.
-    for (auto [mode, text] : {std::pair{4, quadGltf(4, {0, 1, 2, 0, 2, 3})},
-                              std::pair{5, quadGltf(5, {1, 2, 0, 3})},
-                              std::pair{6, quadGltf(6, {0, 1, 2, 3})}}) {
+    for (auto [mode, text] :
+         {std::pair{4, quadGltf(4, {0, 1, 2, 0, 2, 3})}, std::pair{5, quadGltf(5, {1, 2, 0, 3})},
+          std::pair{6, quadGltf(6, {0, 1, 2, 3})}}) {
         SCOPED_TRACE("mode " + std::to_string(mode));
         const GltfModel model = loadGltfBytes("/tmp/quad.gltf", text);
         ASSERT_EQ(model.draws.size(), 1u);
@@ -134,8 +135,7 @@ TEST(GltfLoader, FileTangentsTakeTexelsBitangentSign) {
     // The quad's u runs along +x and v down the image along -y. glTF: the bitangent
     // w * cross(N, T) points up the image (+y), so w = +1 here; texel's points along dP/dv
     // (-y), as computeTangents makes it from the uvs: the loaded w must be that one, -1.
-    GltfModel model =
-        loadGltfBytes("/tmp/quad.gltf", quadGltf(4, {0, 1, 2, 0, 2, 3}, "", 1.0f));
+    GltfModel model = loadGltfBytes("/tmp/quad.gltf", quadGltf(4, {0, 1, 2, 0, 2, 3}, "", 1.0f));
     Mesh& mesh = model.meshes[0];
     ASSERT_TRUE(mesh.hasTangents);
     Mesh generated = mesh;
@@ -149,8 +149,8 @@ TEST(GltfLoader, FileTangentsTakeTexelsBitangentSign) {
 
 TEST(GltfLoader, NodeTransformsCompose) {
     const GltfModel model =
-        loadGltfBytes("/tmp/quad.gltf", quadGltf(4, {0, 1, 2, 0, 2, 3},
-                                                 R"(,"translation":[1,2,3],"scale":[2,2,2])"));
+        loadGltfBytes("/tmp/quad.gltf",
+                      quadGltf(4, {0, 1, 2, 0, 2, 3}, R"(,"translation":[1,2,3],"scale":[2,2,2])"));
     const Bounds b = gltfBounds(model);
     EXPECT_EQ(b.min, glm::vec3(1, 2, 3));
     EXPECT_EQ(b.max, glm::vec3(3, 4, 3));
@@ -291,7 +291,8 @@ TEST(GltfLoader, SparseAccessorOverZeros) {
     append<float>(buf, {1, 0, 0, 0, 1, 0});
     const std::string text = R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],
  "nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
- "buffers":[{"byteLength":28,"uri":"data:application/octet-stream;base64,)" + base64(buf) + R"("}],
+ "buffers":[{"byteLength":28,"uri":"data:application/octet-stream;base64,)" +
+                             base64(buf) + R"("}],
  "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":2},{"buffer":0,"byteOffset":4,"byteLength":24}],
  "accessors":[{"componentType":5126,"count":3,"type":"VEC3","sparse":{"count":2,
    "indices":{"bufferView":0,"componentType":5121},"values":{"bufferView":1}}}]})";
@@ -321,8 +322,8 @@ TEST(GltfLoader, FuzzSeedsLoad) {
     const char* source = std::getenv("TEXEL_SOURCE_DIR");
     if (!source) GTEST_SKIP() << "TEXEL_SOURCE_DIR not set";
     size_t seeds = 0;
-    for (const auto& e :
-         std::filesystem::directory_iterator(std::filesystem::path(source) / "fuzz/corpus/gltf_fuzzer")) {
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(source) /
+                                                             "fuzz/corpus/gltf_fuzzer")) {
         SCOPED_TRACE(e.path().string());
         const GltfModel model = loadGltfBytes("/nonexistent-texel-fuzz/model.gltf",
                                               readInputFile(e.path(), "a seed", 1 << 20));
