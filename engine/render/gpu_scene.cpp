@@ -115,8 +115,8 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
     // same primitive share one upload.
     const GltfDraw* gltf =
         instance.model ? &instance.model->draws.at(size_t(instance.modelDraw)) : nullptr;
-    const std::string key = gltf ? "gltf:" + instance.file.string() + "#scene=" +
-                                       std::to_string(instance.gltfScene) +
+    const std::string key = gltf ? "gltf:" + instance.file.string() +
+                                       "#scene=" + std::to_string(instance.gltfScene) +
                                        "#mesh=" + std::to_string(gltf->mesh)
                             : instance.file.empty() ? "shape:" + instance.shape
                                                     : "file:" + instance.file.string();
@@ -124,10 +124,10 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
     // The teapot is built here rather than in makeShape: it is Newell's patch data, each patch
     // with its own (u, v) as texture coordinates (engine/mesh/teapot.h).
     const bool teapot = instance.file.empty() && instance.shape == "teapot";
-    Mesh mesh = gltf                   ? instance.model->meshes.at(gltf->mesh)
+    Mesh mesh = gltf                     ? instance.model->meshes.at(gltf->mesh)
                 : !instance.file.empty() ? loadObj(instance.file)
-                : teapot               ? makeTeapot(kTeapotSegments, true)
-                                       : makeShape(instance.shape);
+                : teapot                 ? makeTeapot(kTeapotSegments, true)
+                                         : makeShape(instance.shape);
     const std::string name = mesh.name.empty() ? instance.shape : mesh.name;
     auto gpu = std::make_unique<GpuMesh>();
     const VkDeviceSize vbytes = mesh.vertices.size() * sizeof(Vertex);
@@ -181,8 +181,8 @@ GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
                                          : instance.material.texture;
         if (!textures_.count(texName))
             uploaded[texName] = uploadSampledImage(allocator, uploader, graph, mips,
-                                                   loadMaterialTexture(ctx, instance, texName), texName,
-                                                   textures_[texName]);
+                                                   loadMaterialTexture(ctx, instance, texName),
+                                                   texName, textures_[texName]);
         std::map<std::string, const Image*> images;
         for (const ParamImage& p : instance.material.params.images()) {
             const std::string key = (p.kind == MapKind::Height   ? "height:"

@@ -336,10 +336,9 @@ Scene convertScene(const toml::table& root, const std::string& label,
     std::map<std::pair<std::string, int>, std::shared_ptr<const GltfModel>> models;
     if (const toml::array* meshes = r.tableArray("mesh")) {
         for (size_t i = 0; i < meshes->size(); ++i) {
-            TableReader mr(*meshes->get(i)->as_table(), "mesh." + std::to_string(i),
-                           {"shape", "file", "translate", "rotate", "scale", "material",
-                            "gltf_scene"},
-                           label);
+            TableReader mr(
+                *meshes->get(i)->as_table(), "mesh." + std::to_string(i),
+                {"shape", "file", "translate", "rotate", "scale", "material", "gltf_scene"}, label);
             MeshInstance mesh = readMesh(mr, baseDir);
             if (mesh.file.empty() || !isGltfFile(mesh.file)) {
                 scene.meshes.push_back(std::move(mesh));

@@ -136,7 +136,8 @@ float decalPatternAlpha(const std::string& pattern, glm::vec2 st) {
 
 Mesh meshOf(const MeshInstance& instance) {
     // A glTF primitive's mesh was loaded with the scene (its node transform is in transform()).
-    if (instance.model) return instance.model->meshes.at(instance.model->draws.at(size_t(instance.modelDraw)).mesh);
+    if (instance.model)
+        return instance.model->meshes.at(instance.model->draws.at(size_t(instance.modelDraw)).mesh);
     return !instance.file.empty()       ? loadObj(instance.file)
            : instance.shape == "teapot" ? makeTeapot(8, false)
                                         : makeShape(instance.shape);

@@ -40,9 +40,10 @@ inline const CLI::Validator& utf8Text() {
 }
 
 inline void addSceneOptions(CLI::App& app, SceneOptions& o) {
-    app.add_option("scene", o.scene,
-                   "scene TOML file, built-in scene name (see texel-render --list), or a glTF model "
-                   "(.gltf/.glb) rendered with a camera and key light made for it")
+    app.add_option(
+           "scene", o.scene,
+           "scene TOML file, built-in scene name (see texel-render --list), or a glTF model "
+           "(.gltf/.glb) rendered with a camera and key light made for it")
         ->capture_default_str();
     // 0 and "" would mean "not given" below: refused here rather than silently ignored.
     const CLI::Validator atLeastOne(
