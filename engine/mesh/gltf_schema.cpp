@@ -61,6 +61,38 @@ class Checker {
                 uintKey(b, q, "byteLength", true);
             });
         });
+        views(j);
+    }
+
+    // Every buffer view within its buffer's byteLength (tinygltf makes each buffer's data
+    // exactly that long or fails), and every image's buffer view one that exists: tinygltf
+    // hands an image's view to the image loader without checking either.
+    void views(const json& j) {
+        const json empty = json::array();
+        const json& buffers = j.contains("buffers") ? j["buffers"] : empty;
+        const json& views = j.contains("bufferViews") ? j["bufferViews"] : empty;
+        for (size_t i = 0; i < views.size(); ++i) {
+            const json& v = views[i];
+            const std::string path = "bufferViews[" + std::to_string(i) + "]";
+            const uint64_t buffer = v["buffer"].get<uint64_t>();
+            if (buffer >= buffers.size())
+                throw InputError(file_ + ": '" + path + ".buffer' names buffer " +
+                                 std::to_string(buffer) + ", which does not exist");
+            const uint64_t size = buffers[buffer]["byteLength"].get<uint64_t>();
+            const uint64_t offset = v.value("byteOffset", uint64_t(0));
+            const uint64_t length = v["byteLength"].get<uint64_t>();
+            if (offset > size || length > size - offset)
+                throw InputError(file_ + ": '" + path + "' (" + std::to_string(length) +
+                                 " bytes at " + std::to_string(offset) + ") reaches past buffer " +
+                                 std::to_string(buffer) + "'s " + std::to_string(size) + " bytes");
+        }
+        if (!j.contains("images")) return;
+        for (size_t i = 0; i < j["images"].size(); ++i) {
+            const json& image = j["images"][i];
+            if (image.contains("bufferView") && image["bufferView"].get<uint64_t>() >= views.size())
+                throw InputError(file_ + ": 'images[" + std::to_string(i) +
+                                 "].bufferView' names a buffer view that does not exist");
+        }
     }
 
   private:

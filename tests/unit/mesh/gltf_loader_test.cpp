@@ -335,3 +335,26 @@ TEST(GltfLoader, FuzzSeedsLoad) {
 
 } // namespace
 } // namespace texel
+
+namespace texel {
+namespace {
+
+// Found by the glTF fuzz target (fuzz/regressions/gltf_fuzzer/image_view_past_buffer.glb):
+// tinygltf handed an image's buffer view past its buffer to the image callback unchecked.
+TEST(GltfLoaderErrors, BufferViewPastItsBufferIsRefusedBeforeTinygltfReadsIt) {
+    const std::string quad = quadGltf(4, {0, 1, 2, 0, 2, 3});
+    const std::string message = refusal(replaced(
+        quad, R"({"buffer":0,"byteOffset":48,"byteLength":16})",
+        R"({"buffer":0,"byteOffset":48,"byteLength":1600})"));
+    EXPECT_NE(message.find("'bufferViews[1]' (1600 bytes at 48) reaches past buffer 0"),
+              std::string::npos)
+        << message;
+    const std::string image = refusal(replaced(
+        quad, R"("buffers":)", R"("images":[{"bufferView":9,"mimeType":"image/png"}],"buffers":)"));
+    EXPECT_NE(image.find("'images[0].bufferView' names a buffer view that does not exist"),
+              std::string::npos)
+        << image;
+}
+
+} // namespace
+} // namespace texel
