@@ -96,8 +96,9 @@ TEST_F(GltfCli, Infinites) {
     expectRefused("BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "infinite");
 }
 
+// Its truncated meshes read from a buffer view that reaches past the buffer.
 TEST_F(GltfCli, IncorrectVertexArrays) {
-    expectRefused("IncorrectVertexArrays/Cube.gltf", "mesh");
+    expectRefused("IncorrectVertexArrays/Cube.gltf", "reaches past buffer 0");
 }
 
 TEST_F(GltfCli, NoRootNode) {
