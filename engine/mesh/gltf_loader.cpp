@@ -119,6 +119,7 @@ class Loader {
         if (out_.draws.empty())
             fail("the scene draws nothing (no node of scene " + std::to_string(sceneIndex_) +
                  " has a mesh with triangles)");
+        out_.cameras.resize(m_.cameras.size());
         readMaterials();
         noteIgnored();
         return std::move(out_);
@@ -156,12 +157,30 @@ class Loader {
                 fail("node " + std::to_string(index) +
                      "'s transform (composed with its parents') is not finite or beyond 1e9");
         if (node.skin >= 0) ignored_.insert("skins");
-        if (node.camera >= 0) ignored_.insert("cameras");
+        if (node.camera >= 0) placeCamera(index, node.camera, world);
         if (node.mesh >= 0) addMesh(index, node, world);
         ancestors_.push_back(index);
         for (int child : node.children)
             visit(child, world);
         ancestors_.pop_back();
+    }
+
+    void placeCamera(int nodeIndex, int camera, const glm::mat4& world) {
+        if (size_t(camera) >= m_.cameras.size())
+            fail("node " + std::to_string(nodeIndex) + " names camera " + std::to_string(camera) +
+                 ", which does not exist");
+        out_.cameras.resize(m_.cameras.size());
+        GltfCamera& c = out_.cameras[size_t(camera)];
+        if (c.placed) return;
+        const tinygltf::Camera& g = m_.cameras[size_t(camera)];
+        c.placed = true;
+        c.transform = world;
+        c.perspective = g.type != "orthographic";
+        if (c.perspective) {
+            c.yfov = float(g.perspective.yfov);
+            c.znear = float(g.perspective.znear);
+            c.zfar = float(g.perspective.zfar);
+        }
     }
 
     void addMesh(int nodeIndex, const tinygltf::Node& node, const glm::mat4& world) {

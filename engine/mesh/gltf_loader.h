@@ -57,11 +57,22 @@ struct GltfDraw {
     std::string name;    // "node NAME, mesh NAME primitive P" for messages
 };
 
+// One of the file's cameras (its `cameras` array), as placed by the first node of the drawn
+// scene that uses it (depth first); a camera looks down its node's -Z with +Y up.
+struct GltfCamera {
+    bool placed = false;          // false: no node of the drawn scene uses it
+    bool perspective = true;      // false: orthographic
+    glm::mat4 transform{1.0f};    // the node's world transform
+    float yfov = 0.8f;            // radians
+    float znear = 0.1f, zfar = 0; // zfar 0: infinite
+};
+
 struct GltfModel {
     std::filesystem::path path;
     std::vector<Mesh> meshes; // one per (glTF mesh, primitive) the scene draws
     std::vector<GltfDraw> draws;
     std::vector<GltfMaterial> materials;
+    std::vector<GltfCamera> cameras; // parallel to the file's `cameras`
     // Decoded images (RGBA, 8 bits, the file's encoding, labelled sRGB); empty for images no
     // drawn material uses.
     std::vector<ImageData> images;

@@ -56,6 +56,13 @@ class Checker {
                 for (const char* k : {"byteOffset", "byteStride", "target"})
                     uintKey(v, q, k);
             });
+            arrayOf(o, p, "cameras", [&](const std::string& q, const json& c) {
+                stringKey(c, q, "type", true);
+                objectKey(c, q, "perspective", [&](const std::string& r, const json& v) {
+                    for (const char* k : {"aspectRatio", "yfov", "znear", "zfar"})
+                        numberKey(v, r, k);
+                });
+            });
             arrayOf(o, p, "buffers", [&](const std::string& q, const json& b) {
                 stringKey(b, q, "uri");
                 uintKey(b, q, "byteLength", true);

@@ -37,7 +37,8 @@ ImageData modelImage(const Context& ctx, const MeshInstance& instance, const std
     if (!instance.model || instance.model->path != name->model ||
         size_t(name->image) >= instance.model->images.size() ||
         instance.model->images[size_t(name->image)].empty())
-        throw InputError("'" + text + "' names no image of this mesh's glTF model (a model's "
+        throw InputError("'" + text +
+                         "' names no image of this mesh's glTF model (a model's "
                          "images serve only the meshes loaded from it)");
     ImageData image = instance.model->images[size_t(name->image)];
     image.colorSpace = space;

@@ -1,7 +1,10 @@
 #include "engine/scene/gltf_mesh.h"
 
+#include "engine/core/error.h"
 #include "engine/mesh/gltf_loader.h"
 #include "engine/scene/model_images.h"
+
+#include <glm/gtc/constants.hpp>
 
 namespace texel {
 
@@ -43,6 +46,45 @@ expandGltfMesh(const MeshInstance& entry, std::shared_ptr<const GltfModel> model
         out.push_back(std::move(m));
     }
     return out;
+}
+
+Camera gltfCamera(const MeshInstance& entry, int index) {
+    const GltfModel& model = *entry.model;
+    const std::string file = model.path.filename().string();
+    if (size_t(index) >= model.cameras.size())
+        throw InputError(file + " has " + std::to_string(model.cameras.size()) +
+                         " cameras, so no camera " + std::to_string(index));
+    const GltfCamera& g = model.cameras[size_t(index)];
+    if (!g.placed)
+        throw InputError(file + ": no node of the drawn scene places camera " +
+                         std::to_string(index));
+    if (!g.perspective)
+        throw InputError(file + ": camera " + std::to_string(index) +
+                         " is orthographic; texel's cameras are perspective");
+    if (!(g.yfov > 0 && g.yfov < glm::pi<float>()) || !(g.znear > 0) ||
+        !(g.zfar == 0 || g.zfar > g.znear))
+        throw InputError(file + ": camera " + std::to_string(index) +
+                         " needs 0 < yfov < pi, znear > 0 and zfar > znear (or none)");
+    // The entry's own transform without the draw's node: MeshInstance::transform() of the
+    // entry with no model.
+    MeshInstance placement = entry;
+    placement.model = nullptr;
+    const glm::mat4 world = placement.transform() * g.transform;
+    Camera c;
+    c.position = glm::vec3(world * glm::vec4(0, 0, 0, 1));
+    const glm::vec3 forward = glm::vec3(world * glm::vec4(0, 0, -1, 0));
+    const glm::vec3 up = glm::vec3(world * glm::vec4(0, 1, 0, 0));
+    if (!(glm::length(forward) > 1e-6f) || !(glm::length(glm::cross(forward, up)) > 1e-6f))
+        throw InputError(file + ": camera " + std::to_string(index) +
+                         "'s node transform collapses its view direction");
+    c.target = c.position + glm::normalize(forward);
+    c.up = glm::normalize(up);
+    c.fov = glm::degrees(g.yfov);
+    c.near = g.znear;
+    // An infinite glTF projection: texel's is finite, 10^4 times the near plane out.
+    c.far = g.zfar > 0 ? g.zfar : g.znear * 1e4f;
+    c.gltf = index;
+    return c;
 }
 
 } // namespace texel

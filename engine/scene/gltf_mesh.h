@@ -24,4 +24,9 @@ std::vector<MeshInstance> expandGltfMesh(const MeshInstance& entry,
                                          const std::string& sceneTechnique,
                                          const std::function<Material(const Material&)>& overScene);
 
+// The camera `index` of `entry`'s model (a glTF [[mesh]]'s instance), placed by its node under
+// the entry's translate/rotate/scale. InputError (no location) when the model has no such
+// camera, no node of the drawn scene places it, or it is orthographic.
+Camera gltfCamera(const MeshInstance& entry, int index);
+
 } // namespace texel

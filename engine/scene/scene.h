@@ -22,6 +22,9 @@ struct Camera {
     glm::vec3 position{0, 1, 4}, target{0, 0, 0}, up{0, 1, 0};
     float fov = 45; // vertical field of view, degrees, in (0, 180)
     float near = 0.1f, far = 100.f;
+    // `gltf = N`: the camera N of the scene's first glTF mesh (docs/scene.md, "glTF models"),
+    // which then sets every field above; -1 = none.
+    int gltf = -1;
 };
 
 // A directional light uses `direction`, a point light uses `position`; the other is ignored.

@@ -49,6 +49,11 @@ std::filesystem::path resolve(const TableReader& r, std::string_view key,
 
 Camera readCamera(const TableReader& r) {
     Camera c;
+    if (r.has("gltf")) {
+        uint32_t index = 0;
+        r.integer("gltf", index);
+        c.gltf = int(index);
+    }
     r.vec3("position", c.position);
     r.vec3("target", c.target);
     r.vec3("up", c.up);
@@ -317,8 +322,8 @@ Scene convertScene(const toml::table& root, const std::string& label,
         r.fail("technique", "must not be empty");
 
     if (const toml::table* t = r.table("camera"))
-        scene.camera = readCamera(
-            TableReader(*t, "camera", {"position", "target", "up", "fov", "near", "far"}, label));
+        scene.camera = readCamera(TableReader(
+            *t, "camera", {"position", "target", "up", "fov", "near", "far", "gltf"}, label));
 
     if (const toml::array* lights = r.tableArray("light")) {
         for (size_t i = 0; i < lights->size(); ++i) {
@@ -358,6 +363,20 @@ Scene convertScene(const toml::table& root, const std::string& label,
                             "outline_tolerance"},
                            label);
             scene.decals.push_back(readDecal(dr, scene.meshes.size(), baseDir));
+        }
+    }
+    if (scene.camera.gltf >= 0) {
+        // The glTF file's camera replaces the [camera] table's other keys.
+        const TableReader cr(*r.table("camera"), "camera",
+                             {"position", "target", "up", "fov", "near", "far", "gltf"}, label);
+        const auto first = std::find_if(scene.meshes.begin(), scene.meshes.end(),
+                                        [](const MeshInstance& m) { return m.model != nullptr; });
+        if (first == scene.meshes.end())
+            cr.fail("gltf", "needs a [[mesh]] of a glTF file (its cameras); the scene has none");
+        try {
+            scene.camera = gltfCamera(*first, scene.camera.gltf);
+        } catch (const InputError& e) {
+            cr.fail("gltf", e.what());
         }
     }
     std::move(morePrimitives.begin(), morePrimitives.end(), std::back_inserter(scene.meshes));

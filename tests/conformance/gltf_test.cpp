@@ -6,7 +6,8 @@
 //    texture put on it by the scene) equals a CPU ray cast through the file's own triangles and
 //    node transforms (gltf_reference.h, which does not use texel's loader);
 //  - 2CylinderEngine (many nodes, nested matrices), rendered through the model-file scene
-//    (`texel-render model.glb`'s camera): its silhouette matches the ray cast.
+//    (`texel-render model.glb`'s camera): its silhouette matches the ray cast;
+//  - Cameras.gltf with camera.gltf = 0: the file's camera frames the image.
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/gltf_reference.h"
@@ -183,6 +184,46 @@ TEST_F(Gltf, TwoCylinderEngineSilhouetteMatchesTheRayCast) {
     EXPECT_GT(covered, size_t(w) * h / 12);
     EXPECT_EQ(inner, 0u);
     EXPECT_LT(differ, covered / 50 + 10);
+}
+
+// The Khronos "Cameras" sample: a square turned -45 degrees about x and a perspective camera
+// (yfov 0.7 rad) at (0.5, 0.5, 3) looking down -z. With camera.gltf = 0 the frame must be that
+// camera's: the silhouette matches the ray cast from the camera written here from the file's
+// numbers (not from texel's conversion), and the camera fields equal them.
+TEST_F(Gltf, FileCameraFramesTheSquareAsTheRayCastFromItsNumbers) {
+    SKIP_WITHOUT_MODELS();
+    const std::filesystem::path file = kModels / "cameras/Cameras.gltf";
+    const Scene scene = loadScene(file.string(), {"camera.gltf=0", "output.width=96",
+                                                  "output.height=96", "output.background=[0,0,0]",
+                                                  "material.ambient=1.0", "material.specular=0.0"});
+    Camera want;
+    want.position = glm::vec3(0.5f, 0.5f, 3.0f);
+    want.target = glm::vec3(0.5f, 0.5f, 2.0f);
+    want.fov = glm::degrees(0.7f);
+    EXPECT_LT(glm::length(scene.camera.position - want.position), 1e-5f);
+    EXPECT_LT(glm::length(scene.camera.target - want.target), 1e-5f);
+    EXPECT_LT(glm::length(scene.camera.up - glm::vec3(0, 1, 0)), 1e-5f);
+    EXPECT_NEAR(scene.camera.fov, want.fov, 1e-4f);
+    EXPECT_FLOAT_EQ(scene.camera.near, 0.01f);
+    EXPECT_FLOAT_EQ(scene.camera.far, 100.0f);
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    const ImageData gpu = renderer.render().display;
+    const GltfReference reference(file);
+    const MeshRaycaster caster(reference.world, glm::mat4(1.0f));
+    size_t covered = 0, differ = 0;
+    for (uint32_t y = 0; y < 96; ++y)
+        for (uint32_t x = 0; x < 96; ++x) {
+            const bool hit = caster.cast(pixelRay(want, 96, 96, x, y)).hit;
+            const uint8_t* p = gpu.data<uint8_t>() + (size_t(y) * 96 + x) * 4;
+            covered += hit;
+            differ += hit != (p[0] > 0 || p[1] > 0 || p[2] > 0);
+        }
+    std::printf("[ measured ] Cameras.gltf camera 0: %zu pixels covered, %zu differ from the ray "
+                "cast\n",
+                covered, differ);
+    EXPECT_GT(covered, 500u);
+    // Only pixels whose centre is within float noise of an edge can differ.
+    EXPECT_LE(differ, 4u);
 }
 
 } // namespace

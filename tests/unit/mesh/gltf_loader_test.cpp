@@ -343,9 +343,9 @@ namespace {
 // tinygltf handed an image's buffer view past its buffer to the image callback unchecked.
 TEST(GltfLoaderErrors, BufferViewPastItsBufferIsRefusedBeforeTinygltfReadsIt) {
     const std::string quad = quadGltf(4, {0, 1, 2, 0, 2, 3});
-    const std::string message = refusal(replaced(
-        quad, R"({"buffer":0,"byteOffset":48,"byteLength":16})",
-        R"({"buffer":0,"byteOffset":48,"byteLength":1600})"));
+    const std::string message =
+        refusal(replaced(quad, R"({"buffer":0,"byteOffset":48,"byteLength":16})",
+                         R"({"buffer":0,"byteOffset":48,"byteLength":1600})"));
     EXPECT_NE(message.find("'bufferViews[1]' (1600 bytes at 48) reaches past buffer 0"),
               std::string::npos)
         << message;

@@ -1,0 +1,83 @@
+// glTF [[mesh]] entries in the scene loader: one instance per drawn primitive with the file's
+// material under the scene's keys, the entry keeping its index, and camera.gltf. On Debian's
+// assimp-testmodels (skipped without them).
+#include "engine/core/error.h"
+#include "engine/mesh/gltf_loader.h"
+#include "engine/scene/model_images.h"
+#include "engine/scene/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace texel {
+namespace {
+
+const std::filesystem::path kModels = "/usr/share/assimp/models/glTF2";
+
+#define SKIP_WITHOUT_MODELS()                                                                      \
+    if (!std::filesystem::is_directory(kModels))                                                   \
+    GTEST_SKIP() << kModels.string()                                                               \
+                 << " is absent: install Debian's assimp-testmodels (tools/texel.sh does)"
+
+std::string refusal(const std::string& model, const std::vector<std::string>& overrides) {
+    try {
+        loadScene((kModels / model).string(), overrides);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(GltfScene, EnginePrimitivesFollowTheSceneFilesEntries) {
+    SKIP_WITHOUT_MODELS();
+    const std::string engine =
+        (kModels / "2CylinderEngine-glTF-Binary/2CylinderEngine.glb").string();
+    const Scene scene = loadSceneText("[[mesh]]\nfile = \"" + engine +
+                                          "\"\n[[mesh]]\nshape = \"plane\"\n[mesh.material]\n"
+                                          "color = [0.5, 0.5, 0.5]\n",
+                                      "t", "/");
+    // The plane keeps index 1; the engine's first primitive is mesh 0, the others follow.
+    ASSERT_GT(scene.meshes.size(), 3u);
+    EXPECT_NE(scene.meshes[0].model, nullptr);
+    EXPECT_EQ(scene.meshes[1].shape, "plane");
+    EXPECT_EQ(scene.meshes[1].material.color, glm::vec3(0.5f));
+    for (size_t i = 2; i < scene.meshes.size(); ++i)
+        EXPECT_EQ(scene.meshes[i].model, scene.meshes[0].model) << "one model, loaded once";
+    EXPECT_EQ(scene.meshes.size(), 1 + scene.meshes[0].model->draws.size());
+}
+
+TEST(GltfScene, SceneKeysOverrideTheFilesMaterial) {
+    SKIP_WITHOUT_MODELS();
+    const std::string box = (kModels / "BoxTextured-glTF-Binary/BoxTextured.glb").string();
+    const Scene file = loadScene(box, {});
+    ASSERT_EQ(file.meshes.size(), 1u);
+    EXPECT_TRUE(isModelImageName(file.meshes[0].material.texture))
+        << file.meshes[0].material.texture;
+    const Scene over = loadScene(
+        box, {"material.texture=uv-grid", "material.technique=relief", "material.height=dome"});
+    EXPECT_EQ(over.meshes[0].material.texture, "uv-grid");
+    EXPECT_EQ(over.meshes[0].material.technique, "relief");
+    EXPECT_NE(over.meshes[0].material.params.values().count("height"), 0u);
+}
+
+TEST(GltfScene, CameraGltfErrors) {
+    SKIP_WITHOUT_MODELS();
+    EXPECT_NE(refusal("cameras/Cameras.gltf", {"camera.gltf=1"}).find("orthographic"),
+              std::string::npos);
+    EXPECT_NE(refusal("cameras/Cameras.gltf", {"camera.gltf=7"}).find("has 2 cameras"),
+              std::string::npos);
+    EXPECT_NE(
+        refusal("BoxTextured-glTF-Binary/BoxTextured.glb", {"camera.gltf=0"}).find("'camera.gltf'"),
+        std::string::npos);
+    try {
+        loadSceneText("[camera]\ngltf = 0\n[[mesh]]\nshape = \"cube\"\n", "t.toml", "/");
+        FAIL() << "camera.gltf without a glTF mesh loaded";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("needs a [[mesh]] of a glTF file"), std::string::npos)
+            << e.what();
+    }
+}
+
+} // namespace
+} // namespace texel
