@@ -272,8 +272,6 @@ class Loader {
                 ignored_.insert("metallic-roughness textures");
             if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty())
                 ignored_.insert("alpha mode " + g.alphaMode + " (drawn opaque)");
-            for (const auto& [name, value] : g.extensions)
-                ignored_.insert("material extension " + name);
             if (m.baseColorTexCoord != 0 || (m.normalImage >= 0 && m.normalTexCoord != 0))
                 ignored_.insert("TEXCOORD_1 (textures read with TEXCOORD_0)");
         }
@@ -281,6 +279,9 @@ class Loader {
 
     void noteIgnored() {
         if (!m_.animations.empty()) ignored_.insert("animations");
+        // texel implements no extension yet (a required one is refused before this).
+        for (const std::string& e : m_.extensionsUsed)
+            ignored_.insert("extension " + e);
         if (!flatNormals_.empty())
             out_.notes.push_back("NORMAL absent in " + flatNormals_.front() +
                                  (flatNormals_.size() > 1
