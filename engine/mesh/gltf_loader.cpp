@@ -23,8 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Beyond this many drawn primitives a scene is refused: a node DAG can multiply draws without
-// bound (each node listed as the child of many), and every draw costs a GPU draw call.
+// Beyond this many drawn primitives a scene is refused: every draw costs a GPU draw call.
 constexpr size_t kMaxGltfDraws = 1u << 16;
 
 std::string firstLine(const std::string& s) {
@@ -150,6 +149,11 @@ class Loader {
                 cycle += std::to_string(*it) + " -> ";
             fail("the node hierarchy has a cycle (" + cycle + std::to_string(index) + ")");
         }
+        // A forest (spec 3.5.3): a node reached twice has two parents, and a hierarchy of such
+        // nodes would be walked an exponential number of times.
+        if (!visited_.insert(index).second)
+            fail("node " + std::to_string(index) +
+                 " has more than one parent (glTF nodes form disjoint trees)");
         const tinygltf::Node& node = m_.nodes[size_t(index)];
         const glm::mat4 world = parent * localTransform(node);
         for (int k = 0; k < 16; ++k)
@@ -309,6 +313,7 @@ class Loader {
     GltfModel out_;
     int sceneIndex_ = 0;
     std::vector<int> ancestors_;
+    std::set<int> visited_;
     std::map<std::pair<int, size_t>, uint32_t> meshIndex_;
     std::vector<std::string> flatNormals_, generatedTangents_;
     std::set<std::string> ignored_;

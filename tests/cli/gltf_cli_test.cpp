@@ -106,6 +106,14 @@ TEST_F(GltfCli, NoRootNode) {
     expectRefused("TestNoRootNode/SceneWithoutNodes.gltf", "draws nothing");
 }
 
+TEST_F(GltfCli, PointsAndLinesAreRefused) {
+    const std::string dir = "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_";
+    expectRefused(dir + "00.gltf", "draws points");
+    expectRefused(dir + "01.gltf", "draws lines");
+    expectRefused(dir + "09.gltf", "draws a line loop");
+    expectRefused(dir + "10.gltf", "draws a line strip");
+}
+
 TEST_F(GltfCli, RecursiveNodesAreACycleNotAHang) {
     expectRefused("RecursiveNodes/RecursiveNodes.gltf", "cycle");
 }

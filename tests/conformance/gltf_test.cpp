@@ -7,6 +7,8 @@
 //    node transforms (gltf_reference.h, which does not use texel's loader);
 //  - 2CylinderEngine (many nodes, nested matrices), rendered through the model-file scene
 //    (`texel-render model.glb`'s camera): its silhouette matches the ray cast;
+//  - the glTF Asset Generator's primitive modes (strips, fans, u8/u16/u32 indices) draw the
+//    same square as the plain triangle list;
 //  - Cameras.gltf with camera.gltf = 0: the file's camera frames the image.
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
@@ -184,6 +186,46 @@ TEST_F(Gltf, TwoCylinderEngineSilhouetteMatchesTheRayCast) {
     EXPECT_GT(covered, size_t(w) * h / 12);
     EXPECT_EQ(inner, 0u);
     EXPECT_LT(differ, covered / 50 + 10);
+}
+
+// The glTF Asset Generator's Mesh_PrimitiveMode files draw one square as a triangle list,
+// strip or fan, without indices or with u8/u16/u32 ones: each must cover exactly the pixels the
+// plain triangle list covers, shaded alike (float rounding aside).
+TEST_F(Gltf, PrimitiveModesDrawTheSameSquare) {
+    SKIP_WITHOUT_MODELS();
+    const std::filesystem::path dir = kModels / "glTF-Asset-Generator/Mesh_PrimitiveMode";
+    auto render = [&](const char* n) {
+        const std::string file =
+            (dir / ("Mesh_PrimitiveMode_" + std::string(n) + ".gltf")).string();
+        const Scene scene =
+            loadScene(file, {"output.width=64", "output.height=64", "output.background=[0,0,0]"});
+        FrameRenderer renderer(ctx(), allocator(), scene);
+        return renderer.render().display;
+    };
+    // 06: triangles; 04, 05: strip, fan; 13, 14, 15: triangles with u32, u8, u16 indices;
+    // 11, 12: indexed strip, fan.
+    const ImageData list = render("06");
+    size_t covered = 0;
+    for (size_t p = 0; p < size_t(64) * 64; ++p)
+        covered += list.data<uint8_t>()[p * 4] > 0;
+    EXPECT_GT(covered, 400u);
+    for (const char* n : {"04", "05", "11", "12", "13", "14", "15"}) {
+        const ImageData other = render(n);
+        size_t coverageDiffers = 0;
+        int worst = 0;
+        for (size_t p = 0; p < size_t(64) * 64; ++p) {
+            const uint8_t* a = list.data<uint8_t>() + p * 4;
+            const uint8_t* b = other.data<uint8_t>() + p * 4;
+            coverageDiffers += (a[0] > 0) != (b[0] > 0);
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(int(a[c]) - int(b[c])));
+        }
+        std::printf("[ measured ] Mesh_PrimitiveMode_%s vs _06 (triangle list): %zu of %zu "
+                    "covered pixels differ in coverage, colours within %d\n",
+                    n, coverageDiffers, covered, worst);
+        EXPECT_EQ(coverageDiffers, 0u) << n;
+        EXPECT_LE(worst, 2) << n;
+    }
 }
 
 // The Khronos "Cameras" sample: a square turned -45 degrees about x and a perspective camera

@@ -358,3 +358,20 @@ TEST(GltfLoaderErrors, BufferViewPastItsBufferIsRefusedBeforeTinygltfReadsIt) {
 
 } // namespace
 } // namespace texel
+
+namespace texel {
+namespace {
+
+// A node listed as the child of two nodes: refused, not drawn twice (nor, nested, 2^depth times).
+TEST(GltfLoaderErrors, NodeWithTwoParents) {
+    const std::string quad = quadGltf(4, {0, 1, 2, 0, 2, 3});
+    const std::string dag = replaced(quad, R"("scenes":[{"nodes":[0]}],
+ "nodes":[{"mesh":0}],)",
+                                     R"("scenes":[{"nodes":[1,2]}],
+ "nodes":[{"mesh":0},{"children":[0]},{"children":[0]}],)");
+    EXPECT_NE(refusal(dag).find("node 0 has more than one parent"), std::string::npos)
+        << refusal(dag);
+}
+
+} // namespace
+} // namespace texel
