@@ -25,10 +25,8 @@ TechniqueInfo parallaxInfo(const char* name, const char* description, ParallaxMe
             checkParallaxMesh};
 }
 
-} // namespace
-
-const std::vector<TechniqueInfo>& techniques() {
-    static const std::vector<TechniqueInfo> list = {
+std::vector<TechniqueInfo>& registry() {
+    static std::vector<TechniqueInfo> list = {
         {"forward",
          "base texture (image or function; uv, planar, cylindrical, spherical, cube or triplanar "
          "mapping; nearest, bilinear, trilinear, anisotropic, sat or reference filter), "
@@ -83,6 +81,18 @@ const std::vector<TechniqueInfo>& techniques() {
     return list;
 }
 
+} // namespace
+
+const std::vector<TechniqueInfo>& techniques() {
+    return registry();
+}
+
+void registerTechnique(TechniqueInfo info) {
+    for (const TechniqueInfo& t : registry())
+        if (t.name == info.name) throw Error("technique '" + info.name + "' is registered twice");
+    registry().push_back(std::move(info));
+}
+
 const TechniqueInfo& findTechnique(const std::string& name) {
     std::string known;
     for (const TechniqueInfo& t : techniques()) {
@@ -97,8 +107,11 @@ void checkTechniques(Scene& scene) {
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         Material& m = scene.meshes[i].material;
         const std::string prefix = "mesh." + std::to_string(i) + ".material";
-        const bool own = !m.technique.empty();
+        // A technique checkTechniques filled in earlier follows the scene's (a re-check after a
+        // live change of `technique`).
+        const bool own = !m.technique.empty() && !m.techniqueFromScene;
         if (!own) m.technique = scene.technique;
+        m.techniqueFromScene = !own;
         const TechniqueInfo* info = nullptr;
         try {
             info = &findTechnique(m.technique);

@@ -1,13 +1,16 @@
 #include "passes/frame/frame_renderer.h"
 
 #include "engine/core/out_of_memory.h"
+#include "engine/render/pipeline_count.h"
 #include "engine/render/upload.h"
+#include "engine/scene/scene_write.h"
 #include "passes/mipgen/mip_generator.h"
 #include "passes/normal/normal_map_generator.h"
 #include "passes/parallax/height_max.h"
 #include "passes/sat/texture_sat.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace texel {
 namespace {
@@ -21,101 +24,293 @@ Scene checked(Scene scene) {
 
 FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
                              VkFormat displayFormat, const FrameRendererOptions& options)
-    : ctx_(ctx), allocator_(allocator), samplers_(ctx), shadows_(ctx, samplers_),
-      tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera),
-      frameBuffer_(allocator, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                   MemoryUsage::Upload, "frame uniforms") {
+    : ctx_(ctx), allocator_(allocator), samplers_(ctx), options_(options),
+      shadows_(ctx, samplers_), tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera) {
     // Scene textures get the compute box chain (exact box weights for odd sizes, sRGB averaged in
-    // linear light) wherever passes/mipgen takes them; the rest keep blits.
-    // GpuScene runs its upload graph before it returns, so the generator can be local.
-    MipGenerator mipGenerator(ctx);
-    MipChainRecorder mips;
-    mips.takes = [&](const ImageDesc& d) { return mipGenerator.takes(d); };
-    mips.prepare = MipGenerator::prepareImage;
-    mips.record = [&](RenderGraph& g, ImageHandle h, const ImageDesc& d, const std::string& n) {
-        return mipGenerator.record(g, h, d, MipFilter::Box, n);
+    // linear light) wherever passes/mipgen takes them; the rest keep blits. The generators stay:
+    // a live change may upload or derive images (apply).
+    mipGenerator_ = std::make_unique<MipGenerator>(ctx);
+    mips_.takes = [this](const ImageDesc& d) { return mipGenerator_->takes(d); };
+    mips_.prepare = MipGenerator::prepareImage;
+    mips_.record = [this](RenderGraph& g, ImageHandle h, const ImageDesc& d,
+                          const std::string& n) {
+        return mipGenerator_->record(g, h, d, MipFilter::Box, n);
     };
-    TextureSat textureSat(ctx);
-    SatRecorder sat = [&](RenderGraph& g, ImageHandle texture, const Image& image,
-                          BufferHandle table,
-                          BufferHandle mean) { textureSat.record(g, texture, image, table, mean); };
-    NormalMapGenerator normalMaps(ctx, samplers_, mipGenerator);
-    HeightMaxChain heightMax(ctx, samplers_, mipGenerator);
+    textureSat_ = std::make_unique<TextureSat>(ctx);
+    sat_ = [this](RenderGraph& g, ImageHandle texture, const Image& image, BufferHandle table,
+                  BufferHandle mean) { textureSat_->record(g, texture, image, table, mean); };
+    normalMaps_ = std::make_unique<NormalMapGenerator>(ctx, samplers_, *mipGenerator_);
+    heightMax_ = std::make_unique<HeightMaxChain>(ctx, samplers_, *mipGenerator_);
+    derived_ = {normalMaps_->recorder(), heightMax_->recorder()};
     duringStage("uploading the scene's meshes and textures", [&] {
-        gpuScene_ = std::make_unique<GpuScene>(
-            ctx, allocator, checked(scene), mips, sat,
-            std::vector<DerivedImageRecorder>{normalMaps.recorder(), heightMax.recorder()});
+        gpuScene_ =
+            std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_);
     });
     // Technique instances, shadow plan, pipelines (created here, not on the first frame's path)
     // and decals.
     duringStage("creating the techniques' pipelines", [&] {
-        // One instance per technique the meshes use, owning their draws.
-        const std::vector<GpuDraw>& draws = gpuScene_->draws();
-        std::vector<std::string> names;
-        for (uint32_t i = 0; i < draws.size(); ++i) {
-            const std::string& name = draws[i].instance->material.technique;
-            auto it = std::find(names.begin(), names.end(), name);
-            if (it == names.end()) {
-                names.push_back(name);
-                techniques_.push_back({findTechnique(name).create(ctx_, samplers_), {}});
-                it = names.end() - 1;
-            }
-            techniques_[it - names.begin()].draws.push_back(i);
-        }
-        std::stable_partition(techniques_.begin(), techniques_.end(),
-                              [](const TechniqueDraws& t) { return !t.technique->blended(); });
-
-        shadowPlan_ = planShadows(gpuScene_->scene(), gpuScene_->worldBounds());
-        for (const TechniqueDraws& t : techniques_) {
-            if (t.technique->blended()) continue; // blended surfaces do not cast by default
-            if (t.technique->recordsOwnShadow())
-                casters_.own.push_back({t.technique.get(), t.draws});
-            else
-                casters_.meshDraws.insert(casters_.meshDraws.end(), t.draws.begin(), t.draws.end());
-        }
-        variant_.shadows = !shadowPlan_.empty();
+        assignTechniques();
         variant_.uber = options.uberShaders;
-        // Pipelines are created here, not on the first frame's path.
-        shadows_.prepare(shadowPlan_);
+        planShadowMaps();
         for (const TechniqueDraws& t : techniques_)
             t.technique->prepare(*gpuScene_, t.draws, variant_);
         if (!scene.decals.empty())
             decals_ = std::make_unique<DecalRenderer>(ctx_, allocator_, samplers_, *gpuScene_,
                                                       variant_, options.decals);
     });
+    enterTechniqueStages();
+}
+
+void FrameRenderer::enterTechniqueStages() {
+    // The techniques are looked up when a view is recorded, so the stages follow changes to
+    // which technique draws what.
+    for (const bool blended : {false, true})
+        addStage(blended ? FrameStage::Blended : FrameStage::Opaque,
+                 blended ? "blended techniques" : "opaque techniques",
+                 [this, blended](RenderGraph& g, FrameResources& v) {
+                     for (const TechniqueDraws& t : techniques_) {
+                         if (t.technique->blended() != blended) continue;
+                         const std::vector<uint32_t> shown = v.shown(t.draws);
+                         if (!shown.empty()) t.technique->record(g, v, *gpuScene_, shown);
+                     }
+                 });
+    addStage(FrameStage::Decals, "decals", [this](RenderGraph& g, FrameResources& v) {
+        if (decals_) decals_->record(g, v);
+    });
+}
+
+void FrameRenderer::addStage(FrameStage stage, std::string name, StageRecorder record) {
+    // After the last entry of the same or an earlier stage.
+    auto at = std::find_if(stages_.begin(), stages_.end(),
+                           [stage](const StageEntry& e) { return e.stage > stage; });
+    stages_.insert(at, StageEntry{stage, std::move(name), std::move(record)});
+}
+
+namespace {
+
+// The view's FrameUniforms in a buffer of the graph's, written by a transfer pass: each view has
+// its own, and no host buffer is shared between frames.
+BufferHandle writeUniforms(RenderGraph& graph, const std::string& name, const FrameUniforms& u) {
+    struct Data {
+        BufferHandle buffer;
+    };
+    const BufferHandle buffer =
+        graph.createBuffer(name, {sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT});
+    return graph
+        .addPass<Data>(
+            "write " + name, PassKind::Transfer,
+            [&](PassBuilder& b, Data& d) { d.buffer = b.write(buffer, Access::TransferDst); },
+            [u](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+                static_assert(sizeof(FrameUniforms) % 4 == 0 && sizeof(FrameUniforms) <= 65536,
+                              "vkCmdUpdateBuffer's limits");
+                vkCmdUpdateBuffer(cmd, res.buffer(d.buffer), 0, sizeof(u), &u);
+            })
+        .buffer;
+}
+
+FrameUniforms viewUniforms(const FrameUniforms& lights, const ViewCamera& camera) {
+    FrameUniforms u = lights;
+    setViewUniforms(u, camera.viewProj(), camera.position, camera.far);
+    return u;
+}
+
+} // namespace
+
+FrameRenderer::FrameShared FrameRenderer::beginFrame(RenderGraph& graph, VkExtent2D extent) {
+    graph.useTransientCache(transients_);
+    FrameShared shared;
+    shared.lights = makeLightUniforms(gpuScene_->scene());
+    applyShadowPlan(shadowPlan_, shared.lights);
+    shared.mainExtent = extent;
+    shared.mainUniforms =
+        writeUniforms(graph, "frame uniforms", viewUniforms(shared.lights, mainView(extent).camera));
+    shared.scene = gpuScene_->import(graph);
+    // The shadow stage: the casters read the main view's uniforms (their light's matrices) and
+    // extent (tessellated casters take their levels from the main camera's pixels).
+    FrameResources casters;
+    casters.extent = extent;
+    casters.camera = mainView(extent).camera;
+    casters.variant = variant_;
+    casters.uniforms = shared.mainUniforms;
+    casters.scene = shared.scene;
+    shadows_.record(graph, casters, *gpuScene_, shadowPlan_, casters_);
+    shared.shadowMaps = casters.shadowMaps;
+    shared.shadowSampler = casters.shadowSampler;
+    return shared;
+}
+
+ViewDesc FrameRenderer::mainView(VkExtent2D extent) const {
+    ViewDesc view;
+    view.camera = ViewCamera::of(camera_, float(extent.width) / float(extent.height));
+    view.extent = extent;
+    return view;
+}
+
+ViewOutput FrameRenderer::recordView(RenderGraph& graph, const FrameShared& shared,
+                                     const ViewDesc& desc, bool nested) const {
+    FrameResources frame;
+    frame.extent = desc.extent;
+    frame.variant = variant_;
+    frame.background = gpuScene_->scene().output.background;
+    frame.camera = desc.camera;
+    frame.frontFace =
+        desc.camera.mirrored() ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    frame.viewName = desc.name;
+    const bool main = desc.name.empty();
+    frame.uniforms = main ? shared.mainUniforms
+                          : writeUniforms(graph, desc.name + " uniforms",
+                                          viewUniforms(shared.lights, desc.camera));
+    const std::string prefix = main ? "" : desc.name + " ";
+    frame.hdr = desc.color.valid()
+                    ? desc.color
+                    : graph.createImage(prefix + "hdr color", {ImageKind::Image2D, kHdrFormat,
+                                                               desc.extent.width,
+                                                               desc.extent.height});
+    frame.hdrLayer = desc.layer;
+    frame.depth = graph.createImage(prefix + "depth", {ImageKind::Image2D, kDepthFormat,
+                                                       desc.extent.width, desc.extent.height});
+    frame.shadowMaps = shared.shadowMaps;
+    frame.shadowSampler = shared.shadowSampler;
+    frame.scene = shared.scene;
+    if (!desc.hidden.empty()) {
+        frame.hidden.assign(gpuScene_->draws().size(), false);
+        for (uint32_t i : desc.hidden)
+            if (i < frame.hidden.size()) frame.hidden[i] = true;
+    }
+    if (!nested)
+        frame.recordView = [this, &shared](RenderGraph& g, const ViewDesc& v) {
+            return recordView(g, shared, v, true);
+        };
+    for (const StageEntry& stage : stages_)
+        stage.record(graph, frame);
+    if (!frame.drawn()) clearColor(graph, frame); // nothing drawn: the background
+    return {frame.hdr, frame.depth};
+}
+
+FrameRenderer::~FrameRenderer() = default;
+
+std::vector<std::string> FrameRenderer::assignTechniques() {
+    std::vector<TechniqueDraws> previous = std::move(techniques_);
+    techniques_.clear();
+    for (TechniqueDraws& t : idle_)
+        previous.push_back(std::move(t));
+    idle_.clear();
+    std::vector<std::string> created;
+    const std::vector<GpuDraw>& draws = gpuScene_->draws();
+    for (uint32_t i = 0; i < draws.size(); ++i) {
+        const std::string& name = draws[i].instance->material.technique;
+        auto it = std::find_if(techniques_.begin(), techniques_.end(),
+                               [&](const TechniqueDraws& t) { return t.name == name; });
+        if (it == techniques_.end()) {
+            auto old = std::find_if(previous.begin(), previous.end(),
+                                    [&](const TechniqueDraws& t) { return t.name == name; });
+            std::unique_ptr<Technique> technique;
+            if (old != previous.end()) {
+                technique = std::move(old->technique);
+            } else {
+                technique = findTechnique(name).create(ctx_, samplers_);
+                created.push_back(name);
+            }
+            techniques_.push_back({name, std::move(technique), {}});
+            it = techniques_.end() - 1;
+        }
+        it->draws.push_back(i);
+    }
+    // Instances no mesh uses any more wait, with their pipelines, for a mesh to come back.
+    for (TechniqueDraws& t : previous)
+        if (t.technique) idle_.push_back({t.name, std::move(t.technique), {}});
+    std::stable_partition(techniques_.begin(), techniques_.end(),
+                          [](const TechniqueDraws& t) { return !t.technique->blended(); });
+    casters_ = {};
+    for (const TechniqueDraws& t : techniques_) {
+        if (!t.technique->castsShadows()) continue;
+        if (t.technique->recordsOwnShadow())
+            casters_.own.push_back({t.technique.get(), t.draws});
+        else
+            casters_.meshDraws.insert(casters_.meshDraws.end(), t.draws.begin(), t.draws.end());
+    }
+    return created;
+}
+
+void FrameRenderer::planShadowMaps() {
+    shadowPlan_ = planShadows(gpuScene_->scene(), gpuScene_->worldBounds());
+    variant_.shadows = !shadowPlan_.empty();
+    // Pipelines (or the empty plan's cleared map) here, not on the first frame's path.
+    shadows_.prepare(shadowPlan_, allocator_);
+}
+
+ChangeResult FrameRenderer::apply(const std::vector<std::string>& changes) {
+    const auto start = std::chrono::steady_clock::now();
+    const uint64_t pipelinesBefore = pipelinesCreated();
+    const uint32_t uploadsBefore = gpuScene_->uploadGraphsRun();
+    ChangeResult result;
+
+    // Checks, on the CPU only: the loader's (changedScene), the techniques', what may change.
+    Scene before = gpuScene_->scene();
+    before.camera = camera_;
+    Scene after = changedScene(before, changes);
+    checkTechniques(after);
+    result.plan = planSceneChange(before, after);
+    const SceneChangePlan plan = result.plan;
+
+    // The device: images first (their files are decoded and checked before anything changes,
+    // so an InputError there still leaves the renderer as it was), then values.
+    if (!plan.meshes.empty()) gpuScene_->updateMeshes(after, plan.meshes, mips_, sat_, derived_);
+    gpuScene_->setSceneValues(after);
+    camera_ = after.camera;
+
+    std::vector<std::string> created;
+    if (!plan.techniqueMoves.empty()) created = assignTechniques();
+    const FrameVariant variant = variant_;
+    // The plan fits the maps to the lights and the scene's bounds; which draws cast is
+    // casters_, made again by assignTechniques.
+    if (plan.shadows || plan.transforms) planShadowMaps();
+    if (variant_ != variant) {
+        // Shadows on or off: lighting.glsl's TEXEL_SHADOWS in every lit pipeline.
+        for (const TechniqueDraws& t : techniques_)
+            t.technique->prepare(*gpuScene_, t.draws, variant_);
+    } else if (!plan.meshes.empty()) {
+        // The changed meshes only, each in its (new) technique; a new instance prepares all
+        // of its draws, which are exactly the moved ones.
+        for (const TechniqueDraws& t : techniques_) {
+            std::vector<uint32_t> subset;
+            for (uint32_t d : t.draws)
+                if (std::binary_search(plan.meshes.begin(), plan.meshes.end(), d))
+                    subset.push_back(d);
+            if (!subset.empty()) t.technique->prepare(*gpuScene_, subset, variant_);
+        }
+    }
+    // Decals are placed on their meshes, with their shading constants, when made, and
+    // specialized by the frame variant.
+    bool targetChanged = plan.transforms;
+    for (const Decal& d : gpuScene_->scene().decals)
+        targetChanged = targetChanged ||
+                        std::binary_search(plan.meshes.begin(), plan.meshes.end(), d.mesh);
+    if (decals_ && (targetChanged || variant_ != variant))
+        decals_ = std::make_unique<DecalRenderer>(ctx_, allocator_, samplers_, *gpuScene_,
+                                                  variant_, options_.decals);
+
+    result.pipelinesCreated = pipelinesCreated() - pipelinesBefore;
+    result.uploadGraphs = gpuScene_->uploadGraphsRun() - uploadsBefore;
+    // The class is what the change cost: a value a derived image follows (a derived normal
+    // map's height_scale) costs a derivation, shadows switched on or off every lit pipeline.
+    if (result.pipelinesCreated) result.plan.kind = std::max(result.plan.kind, ChangeKind::Pipeline);
+    if (result.uploadGraphs) result.plan.kind = std::max(result.plan.kind, ChangeKind::Image);
+    result.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
+    return result;
 }
 
 ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display,
                                     ImageHandle* hdrOut, ImageHandle* depthOut) {
-    Scene view = gpuScene_->scene();
-    view.camera = camera_;
-    FrameUniforms uniforms = makeFrameUniforms(view, float(extent.width) / float(extent.height));
-    applyShadowPlan(shadowPlan_, uniforms);
-    frameBuffer_.write(&uniforms, sizeof(uniforms));
-
-    graph.useTransientCache(transients_);
-    FrameResources frame;
-    frame.extent = extent;
-    frame.variant = variant_;
-    frame.background = view.output.background;
-    frame.uniforms =
-        graph.importBuffer(frameBuffer_.name(), frameBuffer_.handle(), frameBuffer_.size());
-    frame.hdr = graph.createImage("hdr color",
-                                  {ImageKind::Image2D, kHdrFormat, extent.width, extent.height});
-    frame.depth =
-        graph.createImage("depth", {ImageKind::Image2D, kDepthFormat, extent.width, extent.height});
-    frame.scene = gpuScene_->import(graph);
-    shadows_.record(graph, frame, *gpuScene_, shadowPlan_, casters_);
-    // Decals go over the opaque surfaces and under the blended ones.
-    for (const TechniqueDraws& t : techniques_)
-        if (!t.technique->blended()) t.technique->record(graph, frame, *gpuScene_, t.draws);
-    if (decals_) decals_->record(graph, frame);
-    for (const TechniqueDraws& t : techniques_)
-        if (t.technique->blended()) t.technique->record(graph, frame, *gpuScene_, t.draws);
-    if (!frame.drawn()) clearColor(graph, frame); // a scene without meshes shows its background
-    if (hdrOut) *hdrOut = frame.hdr;
-    if (depthOut) *depthOut = frame.depth;
-    return tonemap_.record(graph, frame.hdr, view.output.exposure, ToneMap::Clamp, display);
+    NoPipelineCreation noCompiles("FrameRenderer::addFrame"); // prepare() made them all
+    const FrameShared shared = beginFrame(graph, extent);
+    const ViewOutput main = recordView(graph, shared, mainView(extent));
+    if (hdrOut) *hdrOut = main.color;
+    if (depthOut) *depthOut = main.depth;
+    return tonemap_.record(graph, main.color, gpuScene_->scene().output.exposure, ToneMap::Clamp,
+                           display);
 }
 
 void FrameRenderer::clearColor(RenderGraph& graph, FrameResources& frame) {
@@ -124,9 +319,9 @@ void FrameRenderer::clearColor(RenderGraph& graph, FrameResources& frame) {
     };
     frame.hdr = graph
                     .addPass<Data>(
-                        "clear", PassKind::Graphics,
+                        frame.passName("clear"), PassKind::Graphics,
                         [&](PassBuilder& b, Data& d) {
-                            d.color = b.colorAttachment(frame.hdr, frame.colorLoad());
+                            d.color = frame.colorAttachment(b);
                         },
                         [](const PassResources&, const Data&, VkCommandBuffer) {})
                     .color;
@@ -156,7 +351,10 @@ RenderResult FrameRenderer::render(const RenderRequest& request) {
     // Compiling the graph, creating its transient images and buffers, recording and submitting.
     result.timings = duringStage("rendering the frame (" + std::to_string(out.width) + "x" +
                                      std::to_string(out.height) + ")",
-                                 [&] { return graph.run(ctx_, allocator_, options); });
+                                 [&] {
+                                     NoPipelineCreation noCompiles("the frame's recording");
+                                     return graph.run(ctx_, allocator_, options);
+                                 });
     duringStage("reading the frame back", [&] {
         result.graphDump = graph.dump();
         result.graphDot = graph.graphviz();

@@ -1,13 +1,16 @@
 #pragma once
-// Renders one frame of a scene offscreen: upload (once), then per frame the shared pre-passes
-// (shadow maps), every surface technique the scene's meshes use (opaque ones, then blended
-// ones, all into the same HDR colour and depth targets), tonemap, readback.
-// Used by texel-render, texel-view and the conformance tests, so all see the same path.
+// Renders frames of a scene: upload (once), then per frame the shared pre-passes (shadow maps),
+// one or more views — each the frame's stages (frame_stages.h: background, opaque techniques,
+// decals, blended techniques) recorded for one camera into one target — and tonemapping of the
+// main view. Used by texel-render, texel-view and the conformance tests, so all see one path.
 #include "engine/core/image_data.h"
 #include "engine/graph/render_graph.h"
 #include "engine/graph/transient_cache.h"
 #include "engine/render/gpu_scene.h"
 #include "passes/decal/decal_renderer.h"
+#include "passes/frame/frame_stages.h"
+#include "passes/frame/view.h"
+#include "passes/frame/scene_change.h"
 #include "passes/shadow/shadow_pass.h"
 #include "passes/technique.h"
 #include "passes/tonemap/tonemap_pass.h"
@@ -41,6 +44,19 @@ struct FrameRendererOptions {
     DecalOptions decals;
 };
 
+// What one FrameRenderer::apply did.
+struct ChangeResult {
+    SceneChangePlan plan;          // what changed and its cost class
+    uint64_t pipelinesCreated = 0; // during the change (specialization constants, techniques)
+    uint32_t uploadGraphs = 0;     // image uploads / derivations run (0 or 1)
+    double milliseconds = 0;       // wall time of the whole change
+};
+
+class MipGenerator;
+class TextureSat;
+class NormalMapGenerator;
+class HeightMaxChain;
+
 class FrameRenderer {
   public:
     // `displayFormat` is the format of the tonemapped output (a swapchain's, for a window).
@@ -49,16 +65,58 @@ class FrameRenderer {
     FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
                   VkFormat displayFormat = kDisplayFormat,
                   const FrameRendererOptions& options = {});
+    ~FrameRenderer();
+
+    // Live changes, between frames (the previous frame must have finished, as for addFrame):
+    // each "KEY=VALUE" in --set's syntax (engine/scene/scene_overrides.h), applied in order as
+    // one batch. The changed scene is checked exactly as loading checks it (the loader's value
+    // checks, then checkTechniques) before anything on the device changes: a bad change is an
+    // InputError and leaves the renderer as it was. Then each part does the least work it needs
+    // (SceneChangePlan): camera, lights, exposure, background are values for the next frame
+    // (lights re-plan the shadow maps); a material value rewrites the draw's constants or
+    // mapping uniforms; a specialization constant creates that draw's pipeline here, never on a
+    // frame's path; an image parameter or texture is uploaded and what derives from it derived
+    // again; a mesh's technique moves that draw to the other technique's instance (created and
+    // prepared if new). A mesh's shape or file, the mesh count and decals cannot change live.
+    ChangeResult apply(const std::vector<std::string>& changes);
+    ChangeResult set(const std::string& key, const std::string& value) {
+        return apply({key + "=" + value});
+    }
 
     // Offscreen: renders, reads the display image (and optionally HDR) back.
     RenderResult render(const RenderRequest& request = {});
 
-    // Adds one frame to `graph`: shadow maps, techniques, then tonemap into `display` (a new
-    // transient when not valid). Writes the frame uniforms, so the previous frame must have
-    // finished.
+    // Adds one frame to `graph`: beginFrame, the main camera's view, then tonemap into
+    // `display` (a new transient when not valid). Everything per frame is written by the graph
+    // (view uniforms included), so frames may be in flight together.
     // Returns the display image handle and, through `hdr`, the radiance image.
     ImageHandle addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display = {},
                          ImageHandle* hdr = nullptr, ImageHandle* depth = nullptr);
+
+    // What every view of one frame shares: the scene's resources, the shadow maps (recorded
+    // by beginFrame) and the lights' uniforms.
+    struct FrameShared {
+        SceneResources scene;
+        ImageHandle shadowMaps;
+        VkSampler shadowSampler = VK_NULL_HANDLE;
+        FrameUniforms lights; // lights and shadow slots; camera fields set per view
+        BufferHandle mainUniforms; // the main camera's, also read by the shadow casters
+        VkExtent2D mainExtent{};
+    };
+    // The parts of addFrame, for callers recording other views in the same graph: imports the
+    // scene, records the shadow maps, writes the main camera's uniforms (at `extent`'s aspect).
+    FrameShared beginFrame(RenderGraph& graph, VkExtent2D extent);
+    // The main camera's view of the frame `shared` began.
+    ViewDesc mainView(VkExtent2D extent) const;
+    // Records the stages for `view` (its own uniforms, its colour target or a new transient, a
+    // depth transient); a technique may record further views from inside it
+    // (FrameResources::recordView), one level deep.
+    ViewOutput recordView(RenderGraph& graph, const FrameShared& shared, const ViewDesc& view,
+                          bool nested = false) const;
+
+    // Adds `record` to every view's `stage`, after the entries already there (techniques are
+    // entered at construction: opaque ones, decals, blended ones).
+    void addStage(FrameStage stage, std::string name, StageRecorder record);
 
     const GpuScene& gpuScene() const { return *gpuScene_; }
     const Camera& camera() const { return camera_; }
@@ -67,25 +125,42 @@ class FrameRenderer {
 
   private:
     static void clearColor(RenderGraph& graph, FrameResources& frame);
+    void enterTechniqueStages();
+    // Gives every draw to the instance of its material's technique, in drawing order (opaque
+    // first, in the order meshes name them; blended after), reusing the instances there are
+    // and creating the missing ones; returns the created ones' names. Then the shadow casters.
+    std::vector<std::string> assignTechniques();
+    void planShadowMaps(); // shadowPlan_ and its pipelines, variant_.shadows
     Context& ctx_;
     Allocator& allocator_;
     SamplerCache samplers_;
+    FrameRendererOptions options_;
+    // The upload's generators, kept for live changes that upload or derive images.
+    std::unique_ptr<MipGenerator> mipGenerator_;
+    std::unique_ptr<TextureSat> textureSat_;
+    std::unique_ptr<NormalMapGenerator> normalMaps_;
+    std::unique_ptr<HeightMaxChain> heightMax_;
+    MipChainRecorder mips_;
+    SatRecorder sat_;
+    std::vector<DerivedImageRecorder> derived_;
     std::unique_ptr<GpuScene> gpuScene_;
     // The techniques the scene uses, each with the draws it owns, in drawing order (opaque
     // first, in the order meshes name them; blended after).
     struct TechniqueDraws {
+        std::string name;
         std::unique_ptr<Technique> technique;
         std::vector<uint32_t> draws;
     };
     std::vector<TechniqueDraws> techniques_;
+    std::vector<TechniqueDraws> idle_; // instances a live change left without draws
     std::unique_ptr<DecalRenderer> decals_; // drawn after the opaque techniques
     ShadowPass shadows_;
     ShadowPlan shadowPlan_;
-    FrameVariant variant_; // from the shadow plan and the options, fixed at construction
+    FrameVariant variant_; // from the shadow plan and the options
     ShadowCasters casters_;
     TonemapPass tonemap_;
     Camera camera_;
-    Buffer frameBuffer_;
+    std::vector<StageEntry> stages_; // in stage order, then in the order added
     // Frames reuse their transient images instead of re-creating them.
     std::shared_ptr<TransientCache> transients_ = std::make_shared<TransientCache>();
 };
