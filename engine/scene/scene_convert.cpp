@@ -3,6 +3,7 @@
 #include "engine/core/error.h"
 #include "engine/mesh/gltf_loader.h"
 #include "engine/scene/gltf_mesh.h"
+#include "engine/scene/model_images.h"
 #include "engine/scene/scene_paths.h"
 #include "engine/scene/technique_params.h"
 #include "engine/scene/toml_reader.h"
@@ -143,7 +144,9 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
             r.fail("texture", "must not be empty (built-in: " + joinNames(builtinTextureNames()) +
                                   ", or an image path)");
         // Existence is the texture loader's to report; here we only make the path absolute.
-        if (!isBuiltinTexture(m.texture)) m.texture = resolve(r, "texture", baseDir, m.texture).string();
+        // An image inside a loaded model (written back by sceneToToml) names no file.
+        if (!isBuiltinTexture(m.texture) && !isModelImageName(m.texture))
+            m.texture = resolve(r, "texture", baseDir, m.texture).string();
     }
     if (r.vec3("color", m.color) && !allAtLeast(m.color, 0))
         r.fail("color", "components must be >= 0");
@@ -224,6 +227,14 @@ MeshInstance readMesh(const TableReader& r, const std::filesystem::path& baseDir
             r.fail("gltf_scene", "needs a glTF 'file' (.gltf or .glb)");
         mesh.gltfScene = int(index);
     }
+    // Written by sceneToToml (a live change's round trip): the entry is that one draw.
+    if (r.has("gltf_draw")) {
+        uint32_t index = 0;
+        r.integer("gltf_draw", index);
+        if (!hasFile || !isGltfFile(mesh.file))
+            r.fail("gltf_draw", "needs a glTF 'file' (.gltf or .glb)");
+        mesh.modelDraw = int(index);
+    }
     mesh.material = readMeshMaterial(r, baseDir, Material{});
     return mesh;
 }
@@ -245,9 +256,14 @@ readGltfMesh(const TableReader& r, const MeshInstance& entry, const std::string&
         for (const std::string& note : model->notes)
             notes.push_back(entry.file.filename().string() + ": " + note);
     }
-    return expandGltfMesh(entry, model, technique, [&](const Material& start) {
-        return readMeshMaterial(r, baseDir, start);
-    });
+    std::vector<MeshInstance> all =
+        expandGltfMesh(entry, model, technique,
+                       [&](const Material& start) { return readMeshMaterial(r, baseDir, start); });
+    if (entry.modelDraw < 0) return all;
+    if (size_t(entry.modelDraw) >= all.size())
+        r.fail("gltf_draw", "names no draw: " + std::to_string(entry.modelDraw) +
+                                " (the file draws " + std::to_string(all.size()) + ")");
+    return {all[size_t(entry.modelDraw)]};
 }
 
 // After the meshes: `mesh` must name one of them.
@@ -341,9 +357,10 @@ Scene convertScene(const toml::table& root, const std::string& label,
     std::map<std::pair<std::string, int>, std::shared_ptr<const GltfModel>> models;
     if (const toml::array* meshes = r.tableArray("mesh")) {
         for (size_t i = 0; i < meshes->size(); ++i) {
-            TableReader mr(
-                *meshes->get(i)->as_table(), "mesh." + std::to_string(i),
-                {"shape", "file", "translate", "rotate", "scale", "material", "gltf_scene"}, label);
+            TableReader mr(*meshes->get(i)->as_table(), "mesh." + std::to_string(i),
+                           {"shape", "file", "translate", "rotate", "scale", "material",
+                            "gltf_scene", "gltf_draw"},
+                           label);
             MeshInstance mesh = readMesh(mr, baseDir);
             if (mesh.file.empty() || !isGltfFile(mesh.file)) {
                 scene.meshes.push_back(std::move(mesh));

@@ -79,6 +79,12 @@ toml::table meshTable(const MeshInstance& mesh) {
         t.insert("shape", mesh.shape);
     else
         t.insert("file", mesh.file.string());
+    // A glTF primitive: which of the file's draws it is, so the scene reads back one instance
+    // per instance (not the whole file again for each).
+    if (mesh.model) {
+        t.insert("gltf_draw", integer(uint32_t(mesh.modelDraw)));
+        if (mesh.gltfScene >= 0) t.insert("gltf_scene", integer(uint32_t(mesh.gltfScene)));
+    }
     return t;
 }
 

@@ -5,6 +5,7 @@
 #include "engine/mesh/gltf_loader.h"
 #include "engine/scene/model_images.h"
 #include "engine/scene/scene_loader.h"
+#include "engine/scene/scene_write.h"
 
 #include <gtest/gtest.h>
 
@@ -77,6 +78,34 @@ TEST(GltfScene, CameraGltfErrors) {
         EXPECT_NE(std::string(e.what()).find("needs a [[mesh]] of a glTF file"), std::string::npos)
             << e.what();
     }
+}
+
+} // namespace
+} // namespace texel
+
+namespace texel {
+namespace {
+
+// A live change re-reads the scene from sceneToToml: a glTF scene must come back as the same
+// instances (one per draw, not the whole file again per instance), with the file's textures.
+TEST(GltfScene, LiveChangeRoundTripKeepsEveryPrimitiveOnce) {
+    SKIP_WITHOUT_MODELS();
+    const Scene before =
+        loadScene((kModels / "2CylinderEngine-glTF-Binary/2CylinderEngine.glb").string(), {});
+    const Scene after = changedScene(before, {"material.ambient=0.5"});
+    ASSERT_EQ(after.meshes.size(), before.meshes.size());
+    for (size_t i = 0; i < before.meshes.size(); ++i) {
+        EXPECT_EQ(after.meshes[i].modelDraw, before.meshes[i].modelDraw) << i;
+        EXPECT_EQ(after.meshes[i].material.texture, before.meshes[i].material.texture) << i;
+        EXPECT_EQ(after.meshes[i].transform(), before.meshes[i].transform()) << i;
+        EXPECT_EQ(after.meshes[i].material.ambient, 0.5f);
+    }
+    const std::string box = (kModels / "BoxTextured-glTF-Binary/BoxTextured.glb").string();
+    const Scene textured = loadScene(box, {"material.technique=normal"});
+    const Scene again = changedScene(textured, {"material.specular=0.5"});
+    ASSERT_EQ(again.meshes.size(), 1u);
+    EXPECT_TRUE(isModelImageName(again.meshes[0].material.texture))
+        << again.meshes[0].material.texture;
 }
 
 } // namespace
