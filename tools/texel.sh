@@ -20,7 +20,8 @@ packages=(
     cmake ninja-build g++ pkg-config
     libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
     libglm-dev libglfw3-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
-    libtinyobjloader-dev libgtest-dev libgmock-dev libbenchmark-dev
+    libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+    assimp-testmodels  # broken and real glTF files the glTF tests read (they skip without it)
     xvfb xauth  # texel-view's window test runs under a virtual X display
 )
 # The sanitizer and fuzzing build (build-sanitize): clang with libFuzzer's runtime, and llvm-14
@@ -51,7 +52,7 @@ configure_and_build() {
     cmake --build "$build" -j2
 }
 
-fuzz_targets=(scene_fuzzer obj_fuzzer image_fuzzer mip_layout_fuzzer)
+fuzz_targets=(scene_fuzzer obj_fuzzer image_fuzzer mip_layout_fuzzer gltf_fuzzer)
 # What --sanitize-ci builds and runs (README, "CI"): every device-free unit suite (the fuzz
 # targets' seeds and regressions among them), then a GPU subset on lavapipe: the whole GPU
 # suite under ASan is several times CI's budget. The subset: the graph and allocator suites,

@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
             return texel::loadScene(scene.scene, scene.overrides());
         });
         texel::checkTechniques(options.scene);
+        // What a model file's loading generated or ignored (docs/scene.md, "glTF models").
+        for (const std::string& note : options.scene.notes)
+            std::fprintf(stderr, "texel-view: note: %s\n", texel::printable(note).c_str());
         if (!script.empty()) options.script = texel::loadLiveScript(script, options.frames);
         if (!options.screenshot.empty())
             texel::checkOutputsAreNotInputs({{"--screenshot", options.screenshot}},
