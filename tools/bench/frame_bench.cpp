@@ -216,6 +216,24 @@ void BM_ComposePerPass(benchmark::State& state) {
     runCases(state, cases);
 }
 
+// The main camera turned half round about the world's y axis: another picture of the scene.
+ViewDesc secondView(const FrameRenderer& r, VkExtent2D extent) {
+    ViewDesc second = r.mainView(extent);
+    second.name = "second";
+    second.camera.view = second.camera.view * glm::mat4(glm::mat3(-1, 0, 0, 0, 1, 0, 0, 0, -1));
+    return second;
+}
+
+// Records a second view into `graph` (exported, so it is not culled) and runs the graph.
+double runWithSecondView(FrameRenderer& r, RenderGraph& graph,
+                         const FrameRenderer::FrameShared& shared, VkExtent2D extent) {
+    graph.exportImage(r.recordView(graph, shared, secondView(r, extent)).color,
+                      Access::SampledFragment);
+    RunOptions options;
+    options.timings = true;
+    return gpuMs(graph.run(device().ctx, device().allocator, options));
+}
+
 // The default scene's frame with a second full-size view recorded in the same graph (the
 // main camera's from elsewhere, exported so it is not culled).
 double twoViewFrame(FrameRenderer& r) {
@@ -226,14 +244,7 @@ double twoViewFrame(FrameRenderer& r) {
     graph.exportImage(display, Access::TransferSrc);
     // addFrame began the frame; the second view shares nothing but the scene with it here, so
     // it pays its own shadow maps: begin a frame for it too, as a second separate frame would.
-    const FrameRenderer::FrameShared shared = r.beginFrame(graph, extent);
-    ViewDesc second = r.mainView(extent);
-    second.name = "second";
-    second.camera.view = second.camera.view * glm::mat4(glm::mat3(-1, 0, 0, 0, 1, 0, 0, 0, -1));
-    graph.exportImage(r.recordView(graph, shared, second).color, Access::SampledFragment);
-    RunOptions options;
-    options.timings = true;
-    return gpuMs(graph.run(device().ctx, device().allocator, options));
+    return runWithSecondView(r, graph, r.beginFrame(graph, extent), extent);
 }
 
 // The same frame with the second view sharing the first's shadow maps (what a mirror or a
@@ -245,13 +256,7 @@ double sharedTwoViewFrame(FrameRenderer& r) {
     const FrameRenderer::FrameShared shared = r.beginFrame(graph, extent);
     graph.exportImage(r.recordView(graph, shared, r.mainView(extent)).color,
                       Access::SampledFragment);
-    ViewDesc second = r.mainView(extent);
-    second.name = "second";
-    second.camera.view = second.camera.view * glm::mat4(glm::mat3(-1, 0, 0, 0, 1, 0, 0, 0, -1));
-    graph.exportImage(r.recordView(graph, shared, second).color, Access::SampledFragment);
-    RunOptions options;
-    options.timings = true;
-    return gpuMs(graph.run(device().ctx, device().allocator, options));
+    return runWithSecondView(r, graph, shared, extent);
 }
 
 void BM_Views(benchmark::State& state) {
