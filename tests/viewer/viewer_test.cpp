@@ -20,6 +20,20 @@ int runCommand(const std::string& command) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// texel-view with `args` in a window of a new Xvfb server; its own exit code, which the
+// command writes to a file: xvfb-run's status would hide it behind xvfb-run's own set-up and
+// clean-up (it exits 5 when removing its temporary folder fails, seen once under ctest -j2).
+int runInWindow(const fs::path& dir, const std::string& args) {
+    const fs::path code = dir / "texel-view.exit";
+    fs::remove(code);
+    runCommand("xvfb-run -a -s '-screen 0 640x480x24' sh -c \"" TEXEL_VIEW_EXE + args +
+               "; echo \\$? > " + code.string() + "\"");
+    std::ifstream in(code);
+    int result = -1;
+    in >> result;
+    return result;
+}
+
 TEST(Viewer, PresentsTheSameFrameAsTheOffscreenRenderer) {
     if (runCommand("command -v xvfb-run") != 0)
         GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
@@ -29,9 +43,7 @@ TEST(Viewer, PresentsTheSameFrameAsTheOffscreenRenderer) {
     const std::string window = (dir / "window.png").string(),
                       offscreen = (dir / "offscreen.png").string();
 
-    ASSERT_EQ(runCommand("xvfb-run -a -s '-screen 0 640x480x24' " TEXEL_VIEW_EXE + size +
-                         "--validate --frames 3 --screenshot " + window),
-              0)
+    ASSERT_EQ(runInWindow(dir, size + "--validate --frames 3 --screenshot " + window), 0)
         << "texel-view failed or the validation layer reported something";
     ASSERT_EQ(runCommand(TEXEL_RENDER_EXE + size + "--validate -o " + offscreen), 0);
 
@@ -58,9 +70,10 @@ TEST(Viewer, AScriptChangesAMaterialValueAndATechniqueLive) {
     const std::string size = " quad --width 96 --height 64 ";
     const std::string window = (dir / "window.png").string(),
                       offscreen = (dir / "offscreen.png").string();
-    ASSERT_EQ(runCommand("xvfb-run -a -s '-screen 0 640x480x24' " TEXEL_VIEW_EXE + size +
-                         "--validate --frames 4 --script " + script + " --screenshot " + window),
-              0)
+    ASSERT_EQ(
+        runInWindow(dir, size + "--validate --frames 4 --script " + script + " --screenshot " +
+                             window),
+        0)
         << "texel-view failed or the validation layer reported something";
     ASSERT_EQ(runCommand(TEXEL_RENDER_EXE + size +
                          "--set mesh.0.material.color=[1.0,0.5,0.25] --set material.ambient=0.4 "
@@ -75,8 +88,7 @@ TEST(Viewer, AScriptChangesAMaterialValueAndATechniqueLive) {
     // A refused change is an input error naming the script's line, and nothing is written.
     std::ofstream(script) << "1 mesh.0.material.ambient=2\n";
     const std::string refused = (dir / "refused.png").string();
-    EXPECT_EQ(runCommand("xvfb-run -a -s '-screen 0 640x480x24' " TEXEL_VIEW_EXE + size +
-                         "--frames 3 --script " + script + " --screenshot " + refused),
+    EXPECT_EQ(runInWindow(dir, size + "--frames 3 --script " + script + " --screenshot " + refused),
               2);
     EXPECT_FALSE(fs::exists(refused));
     fs::remove_all(dir);
