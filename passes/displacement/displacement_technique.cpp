@@ -4,7 +4,6 @@
 #include "engine/render/builtin_textures.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
-#include "passes/material/binding_writes.h"
 #include "shaders/displacement/displace.frag.h"
 #include "shaders/displacement/displace.tesc.h"
 #include "shaders/displacement/displace_plain.tese.h"

@@ -15,47 +15,40 @@ void declareSampled(PassBuilder& b, const SurfaceBinding& binding) {
         if (binding.stages & stage) b.sample(binding.image, stage);
 }
 
-Access accessOf(SurfaceBinding::Kind kind) {
-    switch (kind) {
-    case SurfaceBinding::Kind::SampledImage: return Access::SampledFragment;
-    case SurfaceBinding::Kind::UniformBuffer: return Access::UniformGraphics;
-    case SurfaceBinding::Kind::StorageBuffer: return Access::StorageBufferReadGraphics;
+} // namespace
+
+void readBindings(PassBuilder& b, const std::vector<SurfaceBinding>& bindings) {
+    for (const SurfaceBinding& binding : bindings) {
+        switch (binding.kind) {
+        case SurfaceBinding::Kind::SampledImage:
+            declareSampled(b, binding);
+            break;
+        case SurfaceBinding::Kind::UniformBuffer:
+            b.read(binding.buffer, Access::UniformGraphics);
+            break;
+        case SurfaceBinding::Kind::StorageBuffer:
+            b.read(binding.buffer, Access::StorageBufferReadGraphics);
+            break;
+        }
     }
-    return Access::SampledFragment;
 }
 
-// The descriptor writes of one draw; the infos they point at live as long as this object.
-class DrawDescriptors {
-  public:
-    DrawDescriptors(const PassResources& res, const SurfaceDescriptors& frameSet,
-                    const std::vector<SurfaceBinding>& bindings) {
-        images_.reserve(bindings.size());
-        buffers_.reserve(bindings.size());
-        writes_.push_back(frameSet.uniformsWrite());
-        for (const SurfaceBinding& b : bindings) {
-            if (b.kind == SurfaceBinding::Kind::SampledImage) {
-                images_.push_back({b.sampler, res.view(b.image),
-                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-                writes_.push_back(imageWrite(b.binding, &images_.back()));
-            } else {
-                buffers_.push_back({res.buffer(b.buffer), 0, b.range});
-                writes_.push_back(bufferWrite(b.binding, &buffers_.back(),
-                                              b.kind == SurfaceBinding::Kind::UniformBuffer
-                                                  ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                  : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER));
-            }
+BindingWrites::BindingWrites(const PassResources& res,
+                             const std::vector<SurfaceBinding>& bindings) {
+    for (const SurfaceBinding& b : bindings) {
+        if (b.kind == SurfaceBinding::Kind::SampledImage) {
+            images_.push_back(
+                {b.sampler, res.view(b.image), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+            writes_.push_back(imageWrite(b.binding, &images_.back()));
+        } else {
+            buffers_.push_back({res.buffer(b.buffer), 0, b.range});
+            writes_.push_back(bufferWrite(b.binding, &buffers_.back(),
+                                          b.kind == SurfaceBinding::Kind::UniformBuffer
+                                              ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                              : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER));
         }
-        writes_.push_back(frameSet.shadowMapsWrite());
     }
-    const std::vector<VkWriteDescriptorSet>& writes() const { return writes_; }
-
-  private:
-    std::vector<VkDescriptorImageInfo> images_;
-    std::vector<VkDescriptorBufferInfo> buffers_;
-    std::vector<VkWriteDescriptorSet> writes_;
-};
-
-} // namespace
+}
 
 void addSurfacePass(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                     const std::string& name, std::vector<SurfaceDraw> draws) {
@@ -70,12 +63,7 @@ void addSurfacePass(RenderGraph& graph, FrameResources& frame, const GpuScene& s
             for (const SurfaceDraw& draw : draws) {
                 const DrawResources& r = frame.scene.draws[draw.index];
                 readMesh(b, r);
-                for (const SurfaceBinding& binding : draw.bindings) {
-                    if (binding.kind == SurfaceBinding::Kind::SampledImage)
-                        declareSampled(b, binding);
-                    else
-                        b.read(binding.buffer, accessOf(binding.kind));
-                }
+                readBindings(b, draw.bindings);
                 out.meshes.push_back(r);
             }
         },
@@ -83,7 +71,9 @@ void addSurfacePass(RenderGraph& graph, FrameResources& frame, const GpuScene& s
             const SurfaceDescriptors frameSet(res, d.targets);
             for (size_t k = 0; k < draws.size(); ++k) {
                 const SurfaceDraw& draw = draws[k];
-                const DrawDescriptors descriptors(res, frameSet, draw.bindings);
+                BindingWrites descriptors(res, draw.bindings);
+                descriptors.add(frameSet.uniformsWrite());
+                descriptors.add(frameSet.shadowMapsWrite());
                 draw.pipeline->bind(cmd);
                 draw.pipeline->push(cmd, descriptors.writes());
                 draw.pipeline->pushConstantBytes(cmd, draw.constants.data(),

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstring>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -21,9 +22,9 @@ struct SurfaceBinding {
     enum class Kind { SampledImage, UniformBuffer, StorageBuffer };
     uint32_t binding = 0;
     Kind kind = Kind::SampledImage;
-    ImageHandle image;               // SampledImage: read by `stages`
+    ImageHandle image; // SampledImage: read by `stages`
     VkSampler sampler = VK_NULL_HANDLE;
-    BufferHandle buffer;             // UniformBuffer / StorageBuffer: read by graphics stages
+    BufferHandle buffer; // UniformBuffer / StorageBuffer: read by graphics stages
     VkDeviceSize range = VK_WHOLE_SIZE;
     // The shader stages sampling `image` (each declared to the graph, so a vertex, geometry or
     // tessellation stage's reads are ordered after the image's writes too).
@@ -61,6 +62,25 @@ inline ImageHandle imageOrTexture(const DrawResources& r, const std::string& nam
     auto it = r.images.find(name);
     return it != r.images.end() ? it->second : r.texture;
 }
+
+// In a pass's setup: reads every binding's image (in each stage that samples it) or buffer.
+// addSurfacePass does this for its draws; a technique recording its own pass (displacement's
+// tessellation stages, parallax's shadow caster) calls it itself.
+void readBindings(PassBuilder& b, const std::vector<SurfaceBinding>& bindings);
+
+// In a pass's execute: the descriptor writes of `bindings`, plus any added; the infos they point
+// at live as long as this object.
+class BindingWrites {
+  public:
+    BindingWrites(const PassResources& res, const std::vector<SurfaceBinding>& bindings);
+    void add(const VkWriteDescriptorSet& write) { writes_.push_back(write); }
+    const std::vector<VkWriteDescriptorSet>& writes() const { return writes_; }
+
+  private:
+    std::deque<VkDescriptorImageInfo> images_; // a deque: pointers stay valid as it grows
+    std::deque<VkDescriptorBufferInfo> buffers_;
+    std::vector<VkWriteDescriptorSet> writes_;
+};
 
 // Adds the pass `name` drawing `draws` in order; frame.hdr/depth move to its output versions.
 void addSurfacePass(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,

@@ -7,7 +7,6 @@
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
-#include "passes/material/binding_writes.h"
 #include "shaders/parallax/parallax_caster.frag.h"
 #include "shaders/parallax/parallax_caster.vert.h"
 #include "shaders/parallax/parallax_depth.frag.h"
