@@ -163,7 +163,7 @@ void readTechniqueParam(const TableReader& r, const std::string& key, Material& 
     if (n.is_boolean())
         value = n.value<bool>().value();
     else if (n.is_number())
-        value = n.value<double>().value();
+        value = tomlNumber(n);
     else if (n.is_string())
         value = n.value<std::string>().value();
     else

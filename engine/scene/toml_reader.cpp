@@ -47,6 +47,11 @@ std::string locateNode(const toml::node& node, const std::string& fallback) {
     return found.empty() ? fallback : found;
 }
 
+double tomlNumber(const toml::node& n) {
+    if (const toml::value<int64_t>* i = n.as_integer()) return static_cast<double>(i->get());
+    return n.as_floating_point()->get();
+}
+
 std::string_view tomlTypeName(const toml::node& node) {
     switch (node.type()) {
     case toml::node_type::table:
@@ -151,7 +156,7 @@ bool TableReader::number(std::string_view key, float& out) const {
     if (!has(key)) return false;
     const toml::node& n = node(key);
     if (!n.is_number()) fail(key, "must be a number, got " + std::string(tomlTypeName(n)));
-    const double v = n.value<double>().value();
+    const double v = tomlNumber(n);
     // One place for every scene number: nan and inf pass range checks written as comparisons.
     if (!std::isfinite(v) || !std::isfinite(static_cast<float>(v)))
         fail(key, "must be a finite number, got " + formatNumber(v));
@@ -192,7 +197,7 @@ void TableReader::numbers(std::string_view key, float* out, size_t count) const 
         if (!e.is_number())
             fail(key, expected + ", element " + std::to_string(i) + " is " +
                           std::string(tomlTypeName(e)));
-        const double v = e.value<double>().value();
+        const double v = tomlNumber(e);
         if (!std::isfinite(v) || !std::isfinite(static_cast<float>(v)))
             fail(key, expected + ", element " + std::to_string(i) + " is " + formatNumber(v) +
                           " (not a finite number)");

@@ -21,6 +21,11 @@ std::string locateNode(const toml::node& node, const std::string& fallback);
 // TOML's own word for a node's type, for "expected a number, got string" messages.
 std::string_view tomlTypeName(const toml::node& node);
 
+// A number node's value as a double. toml++'s value<double>() is empty for an integer beyond
+// 2^53 (not exactly representable); here such an integer rounds, and the range checks that
+// follow refuse it with a message instead of an empty optional's exception. `n` must be a number.
+double tomlNumber(const toml::node& n);
+
 class TableReader {
   public:
     // `prefix` is the table's dotted name ("" for the root, "mesh.0" for the first mesh).

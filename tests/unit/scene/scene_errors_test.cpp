@@ -36,6 +36,11 @@ const BadScene badScenes[] = {
     {"translate past the bound", "[[mesh]]\nshape = \"cube\"\ntranslate = [1e30, 0, 0]\n", 3,
      "'mesh.0.translate'", "element 0 is 1e+30 (beyond -1e9..1e9)"},
     {"number past the bound", "[camera]\nfar = -2e9\n", 2, "'camera.far'", "within -1e9..1e9"},
+    // Integers beyond 2^53 have no exact double: toml++ hands back an empty optional for them.
+    {"integer past 2^53", "[camera]\nfar = 9007199254740993\n", 2, "'camera.far'",
+     "within -1e9..1e9"},
+    {"integer past 2^53 in a vector", "[camera]\nposition = [0, -9223372036854775808, 4]\n", 2,
+     "'camera.position'", "element 1"},
     {"even PCF kernel", "[[light]]\nshadow_pcf = 4\n", 2, "'light.0.shadow_pcf'", "odd"},
     {"tiny shadow map", "[[light]]\nshadow_map_size = 8\n", 2, "'light.0.shadow_map_size'",
      "between 16 and 8192"},

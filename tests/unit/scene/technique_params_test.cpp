@@ -58,6 +58,9 @@ TEST(TechniqueParams, ValuesAreHeldToTheirDeclaration) {
               std::string::npos);
     EXPECT_NE(error("shadowed = 1").find("must be a boolean"), std::string::npos);
     EXPECT_NE(error("bump_scale = nan").find("must be finite"), std::string::npos);
+    // Beyond 2^53: no exact double, which toml++ reports as an empty optional.
+    EXPECT_NE(error("shells = 9223372036854775807").find("must be between 1 and 64"),
+              std::string::npos);
 }
 
 TEST(TechniqueParams, ArraysAreNotParameters) {
