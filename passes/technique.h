@@ -36,6 +36,10 @@ class Technique {
     // Whether its draws cast shadows (as meshes, or by recordShadow when recordsOwnShadow):
     // opaque techniques do; a blended one (fur's shells) says so itself.
     virtual bool castsShadows() const { return !blended(); }
+    // Its colour pipelines come from surfacePipelineDesc and its fragment shaders end in
+    // frame.glsl's frameOutput, so it can draw straight into an 8-bit display target
+    // (FrameVariant::display) when the frame has no use for HDR. Opaque techniques only.
+    virtual bool writesDisplay() const { return false; }
     // Creates the pipeline variants `draws` need, so no pipeline is compiled on a frame's path.
     // `variant` is what every FrameResources::variant of this scene will say.
     virtual void prepare(const GpuScene& /*scene*/, std::span<const uint32_t> /*draws*/,

@@ -31,7 +31,7 @@ BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)
 BumpTechnique::Key BumpTechnique::keyOf(const MeshInstance& mesh, const FrameVariant& variant) {
     const Material& m = mesh.material;
     return {int(parametricSurfaceOf(mesh, true)), heightFieldKind(m),
-            m.params.choiceIndex("bump_view", kViews), MaterialKey::of(m), variant.shadows};
+            m.params.choiceIndex("bump_view", kViews), MaterialKey::of(m), variant};
 }
 
 Pipeline BumpTechnique::createPipeline(const Key& key, const std::string& heightName) const {
@@ -43,7 +43,7 @@ Pipeline BumpTechnique::createPipeline(const Key& key, const std::string& height
         "bump " + heightName + " " + kViews[key.view] + " " + key.material.name(),
         {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_bump_bump_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-        bindings, sizeof(BumpConstants), FrameVariant{.shadows = key.shadows});
+        bindings, sizeof(BumpConstants), key.frame);
     desc.specialization.set(0, int32_t(key.surface));
     desc.specialization.set(1, int32_t(key.height));
     desc.specialization.set(3, int32_t(key.view));

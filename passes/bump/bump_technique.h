@@ -31,6 +31,7 @@ static_assert(sizeof(BumpConstants) <= 128, "push constants must fit the guarant
 class BumpTechnique : public Technique {
   public:
     BumpTechnique(Context& ctx, SamplerCache& samplers);
+    bool writesDisplay() const override { return true; }
     void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                  const FrameVariant& variant) const override;
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
@@ -41,7 +42,7 @@ class BumpTechnique : public Technique {
     struct Key {
         int surface = 0, height = 0, view = 0;
         MaterialKey material;
-        bool shadows = true;
+        FrameVariant frame;
         auto operator<=>(const Key&) const = default;
     };
     // One draw's choices, resolved by prepare().

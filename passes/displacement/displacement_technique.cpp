@@ -214,7 +214,7 @@ Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
         bindings.push_back({kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                             VK_SHADER_STAGE_ALL_GRAPHICS});
         desc = surfacePipelineDesc(name, shaders, bindings, sizeof(DisplacementConstants),
-                                   FrameVariant{key.shadows});
+                                   key.frame);
         desc.bindings[0].stages = VK_SHADER_STAGE_ALL_GRAPHICS;
         desc.vertices = {}; // the shaders make their vertices from indices
         if (key.kind == Kind::Wireframe) {
@@ -248,12 +248,12 @@ void DisplacementTechnique::prepare(const GpuScene& scene, std::span<const uint3
                                      "shaders; drawing displacement_path = \"vertex\"\n");
                 noticed_ = true;
             }
-            r.surface = &preparePipeline({s, Kind::Surface, variant.shadows, 0, 0});
+            r.surface = &preparePipeline({s, Kind::Surface, variant, 0, 0});
             if (s.wireframe)
-                r.wireframe = &preparePipeline({s, Kind::Wireframe, variant.shadows, 0, 0});
+                r.wireframe = &preparePipeline({s, Kind::Wireframe, variant, 0, 0});
             for (const auto& [slope, constant] : biases)
                 r.shadow[{slope, constant}] =
-                    &preparePipeline({s, Kind::Shadow, false, slope, constant});
+                    &preparePipeline({s, Kind::Shadow, FrameVariant{}, slope, constant});
             r.batches = batchesOf(s);
             resolveNumbers(mesh.material.params, r);
             r.baseSampler = materialSamplers_.of(mesh.material);

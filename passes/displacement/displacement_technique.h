@@ -50,6 +50,7 @@ using DisplacementConstants = BumpConstants;
 class DisplacementTechnique : public Technique {
   public:
     DisplacementTechnique(Context& ctx, SamplerCache& samplers);
+    bool writesDisplay() const override { return true; }
     void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                  const FrameVariant& variant) const override;
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
@@ -87,7 +88,7 @@ class DisplacementTechnique : public Technique {
     struct Key {
         Shape shape;
         Kind kind;
-        bool shadows;
+        FrameVariant frame;
         float slopeBias, constantBias;
         auto operator<=>(const Key&) const = default;
     };

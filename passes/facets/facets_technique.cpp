@@ -25,19 +25,21 @@ std::vector<ParamDecl> facetsParams() {
 
 FacetsTechnique::FacetsTechnique(Context& ctx, SamplerCache&) : ctx_(ctx) {}
 
-std::pair<int, bool> FacetsTechnique::variantOf(const Material& material,
-                                                const FrameVariant& variant) {
+std::pair<int, FrameVariant> FacetsTechnique::variantOf(const Material& material,
+                                                        const FrameVariant& variant) {
     const int view = viewOf(material);
-    return {view, view == 0 && variant.shadows};
+    FrameVariant frame = variant;
+    frame.shadows = view == 0 && variant.shadows;
+    return {view, frame};
 }
 
-Pipeline FacetsTechnique::createPipeline(std::pair<int, bool> key) const {
-    const auto [view, shadows] = key;
+Pipeline FacetsTechnique::createPipeline(const std::pair<int, FrameVariant>& key) const {
+    const auto& [view, frame] = key;
     GraphicsPipelineDesc desc =
-        surfacePipelineDesc("facets " + kViews[view] + (shadows ? "" : " unshadowed"),
+        surfacePipelineDesc("facets " + kViews[view] + (frame.shadows ? "" : " unshadowed"),
                             {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
                              {spirvOf(spv_facets_facets_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-                            {}, sizeof(DrawConstants), FrameVariant{.shadows = shadows});
+                            {}, sizeof(DrawConstants), frame);
     desc.specialization.set(0, int32_t(view));
     return createGraphicsPipeline(ctx_, desc);
 }

@@ -19,18 +19,20 @@ std::vector<ParamDecl> facetsParams();
 class FacetsTechnique : public Technique {
   public:
     FacetsTechnique(Context& ctx, SamplerCache& samplers);
+    bool writesDisplay() const override { return true; }
     void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                  const FrameVariant& variant) const override;
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                 std::span<const uint32_t> draws) const override;
 
   private:
-    // A pipeline per (view, shadows) (facets.frag.glsl's VIEW, lighting.glsl's TEXEL_SHADOWS).
-    // (view, shadows): the normals view is unlit, so shadows do not change its code.
-    static std::pair<int, bool> variantOf(const Material& material, const FrameVariant& variant);
-    Pipeline createPipeline(std::pair<int, bool> key) const;
+    // A pipeline per (view, frame variant) (facets.frag.glsl's VIEW, lighting.glsl's
+    // constants): the normals view is unlit, so shadows do not change its code.
+    static std::pair<int, FrameVariant> variantOf(const Material& material,
+                                                  const FrameVariant& variant);
+    Pipeline createPipeline(const std::pair<int, FrameVariant>& key) const;
     Context& ctx_;
-    mutable PipelineVariants<std::pair<int, bool>> pipelines_;
+    mutable PipelineVariants<std::pair<int, FrameVariant>> pipelines_;
     mutable ResolvedDraws<const Pipeline*> resolved_; // each draw's pipeline, by prepare()
 };
 

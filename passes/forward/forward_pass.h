@@ -27,6 +27,8 @@ class ForwardPass : public Technique {
   public:
     ForwardPass(Context& ctx, SamplerCache& samplers);
 
+    bool writesDisplay() const override { return true; }
+
     void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                  const FrameVariant& variant) const override;
     // One graphics pass drawing `draws` into frame.hdr/depth, reading the shadow maps.

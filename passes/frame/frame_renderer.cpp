@@ -25,7 +25,8 @@ Scene checked(Scene scene) {
 FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
                              VkFormat displayFormat, const FrameRendererOptions& options)
     : ctx_(ctx), allocator_(allocator), samplers_(ctx), options_(options),
-      shadows_(ctx, samplers_), tonemap_(ctx, samplers_, displayFormat), camera_(scene.camera) {
+      shadows_(ctx, samplers_), tonemap_(ctx, samplers_, displayFormat),
+      displayFormat_(displayFormat), camera_(scene.camera) {
     // Scene textures get the compute box chain (exact box weights for odd sizes, sRGB averaged in
     // linear light) wherever passes/mipgen takes them; the rest keep blits. The generators stay:
     // a live change may upload or derive images (apply).
@@ -52,6 +53,7 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
         assignTechniques();
         variant_.uber = options.uberShaders;
         planShadowMaps();
+        fitVariant();
         for (const TechniqueDraws& t : techniques_)
             t.technique->prepare(*gpuScene_, t.draws, variant_);
         if (!scene.decals.empty())
@@ -59,6 +61,7 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
                                                       variant_, options.decals);
     });
     enterTechniqueStages();
+    techniqueStagesEntered_ = true;
 }
 
 void FrameRenderer::enterTechniqueStages() {
@@ -84,6 +87,11 @@ void FrameRenderer::addStage(FrameStage stage, std::string name, StageRecorder r
     auto at = std::find_if(stages_.begin(), stages_.end(),
                            [stage](const StageEntry& e) { return e.stage > stage; });
     stages_.insert(at, StageEntry{stage, std::move(name), std::move(record)});
+    if (!techniqueStagesEntered_) return; // the constructor's own
+    stagesAdded_ = true;
+    const FrameVariant before = variant_;
+    fitVariant();
+    if (variant_ != before) prepareAll(); // a stage of unknown needs: HDR
 }
 
 namespace {
@@ -152,6 +160,9 @@ ViewOutput FrameRenderer::recordView(RenderGraph& graph, const FrameShared& shar
     frame.extent = desc.extent;
     frame.variant = variant_;
     frame.background = gpuScene_->scene().output.background;
+    // The clear colour of a display target is what the tonemap pass would make of it.
+    if (drawsDisplayDirectly())
+        frame.background = glm::clamp(frame.background * variant_.exposure, 0.0f, 1.0f);
     frame.camera = desc.camera;
     frame.frontFace =
         desc.camera.mirrored() ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
@@ -163,9 +174,9 @@ ViewOutput FrameRenderer::recordView(RenderGraph& graph, const FrameShared& shar
     const std::string prefix = main ? "" : desc.name + " ";
     frame.hdr = desc.color.valid()
                     ? desc.color
-                    : graph.createImage(prefix + "hdr color", {ImageKind::Image2D, kHdrFormat,
-                                                               desc.extent.width,
-                                                               desc.extent.height});
+                    : graph.createImage(prefix + (drawsDisplayDirectly() ? "display" : "hdr color"),
+                                        {ImageKind::Image2D, variant_.colorFormat(),
+                                         desc.extent.width, desc.extent.height});
     frame.hdrLayer = desc.layer;
     frame.depth = graph.createImage(prefix + "depth", {ImageKind::Image2D, kDepthFormat,
                                                        desc.extent.width, desc.extent.height});
@@ -232,6 +243,24 @@ std::vector<std::string> FrameRenderer::assignTechniques() {
     return created;
 }
 
+void FrameRenderer::fitVariant() {
+    const Scene& scene = gpuScene_->scene();
+    variant_.lights = int32_t(std::min<size_t>(scene.lights.size(), kMaxLights));
+    bool direct = options_.directDisplay && !stagesAdded_ && scene.decals.empty();
+    for (const TechniqueDraws& t : techniques_)
+        direct = direct && t.technique->writesDisplay() && !t.technique->blended();
+    variant_.display = direct ? displayFormat_ : VK_FORMAT_UNDEFINED;
+    variant_.exposure = direct ? scene.output.exposure : 1.0f;
+}
+
+void FrameRenderer::prepareAll() {
+    for (const TechniqueDraws& t : techniques_)
+        t.technique->prepare(*gpuScene_, t.draws, variant_);
+    if (decals_)
+        decals_ = std::make_unique<DecalRenderer>(ctx_, allocator_, samplers_, *gpuScene_,
+                                                  variant_, options_.decals);
+}
+
 void FrameRenderer::planShadowMaps() {
     shadowPlan_ = planShadows(gpuScene_->scene(), gpuScene_->worldBounds());
     variant_.shadows = !shadowPlan_.empty();
@@ -285,8 +314,10 @@ void FrameRenderer::takeScene(const Scene& target, const SceneChangePlan& plan) 
     // The plan fits the maps to the lights and the scene's bounds; which draws cast is
     // casters_, made again by assignTechniques.
     if (plan.shadows || plan.transforms) planShadowMaps();
+    fitVariant();
     if (variant_ != variant) {
-        // Shadows on or off: lighting.glsl's TEXEL_SHADOWS in every lit pipeline.
+        // Shadows on or off, the light count, direct display or its exposure: lighting.glsl's
+        // and frame.glsl's constants in every lit pipeline.
         for (const TechniqueDraws& t : techniques_)
             t.technique->prepare(*gpuScene_, t.draws, variant_);
     } else if (!plan.meshes.empty()) {
@@ -315,6 +346,14 @@ ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, Image
                                     ImageHandle* hdrOut, ImageHandle* depthOut) {
     NoPipelineCreation noCompiles("FrameRenderer::addFrame"); // prepare() made them all
     const FrameShared shared = beginFrame(graph, extent);
+    if (drawsDisplayDirectly()) {
+        ViewDesc view = mainView(extent);
+        view.color = display;
+        const ViewOutput main = recordView(graph, shared, view);
+        if (hdrOut) *hdrOut = {};
+        if (depthOut) *depthOut = main.depth;
+        return main.color;
+    }
     const ViewOutput main = recordView(graph, shared, mainView(extent));
     if (hdrOut) *hdrOut = main.color;
     if (depthOut) *depthOut = main.depth;
@@ -338,6 +377,8 @@ void FrameRenderer::clearColor(RenderGraph& graph, FrameResources& frame) {
 
 RenderResult FrameRenderer::render(const RenderRequest& request) {
     const Output& out = gpuScene_->scene().output;
+    if (request.readHdr && drawsDisplayDirectly())
+        throw std::logic_error("FrameRenderer::render: no HDR image with direct display output");
     RenderGraph graph;
     ImageHandle hdr, depth;
     std::unique_ptr<Readback> displayReadback, hdrReadback, depthReadback;

@@ -42,6 +42,14 @@ struct FrameRendererOptions {
     bool uberShaders = false;
     // Tests only: passes/decal's knobs (detail polygons writing depth, their bias).
     DecalOptions decals;
+    // Draw the main view straight into the display format when nothing needs HDR radiance:
+    // every technique in use writesDisplay() and is opaque, no decals, no stage added after
+    // construction (FrameVariant::display). It saves the HDR target and the tonemap pass, and
+    // the picture is the tonemapped one within 1/255 (tests/conformance/direct_display_test).
+    // Without it, or when the scene does not qualify, frames render HDR then tonemap. A
+    // renderer with it cannot read HDR back (RenderRequest::readHdr): texel-render sets it for
+    // PNG output only.
+    bool directDisplay = false;
 };
 
 // What one FrameRenderer::apply did.
@@ -90,9 +98,11 @@ class FrameRenderer {
     RenderResult render(const RenderRequest& request = {});
 
     // Adds one frame to `graph`: beginFrame, the main camera's view, then tonemap into
-    // `display` (a new transient when not valid). Everything per frame is written by the graph
-    // (view uniforms included), so frames may be in flight together.
-    // Returns the display image handle and, through `hdr`, the radiance image.
+    // `display` (a new transient when not valid); with direct display, the view draws into
+    // `display` itself. Everything per frame is written by the graph (view uniforms included),
+    // so frames may be in flight together.
+    // Returns the display image handle and, through `hdr`, the radiance image (invalid with
+    // direct display: there is none).
     ImageHandle addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display = {},
                          ImageHandle* hdr = nullptr, ImageHandle* depth = nullptr);
 
@@ -125,6 +135,9 @@ class FrameRenderer {
     const Camera& camera() const { return camera_; }
     void setCamera(const Camera& camera) { camera_ = camera; }
     const std::shared_ptr<TransientCache>& transients() const { return transients_; }
+    // Whether frames draw straight into the display format (FrameRendererOptions::directDisplay
+    // and a scene that qualifies).
+    bool drawsDisplayDirectly() const { return variant_.display != VK_FORMAT_UNDEFINED; }
 
   private:
     static void clearColor(RenderGraph& graph, FrameResources& frame);
@@ -134,6 +147,10 @@ class FrameRenderer {
     // and creating the missing ones; returns the created ones' names. Then the shadow casters.
     std::vector<std::string> assignTechniques();
     void planShadowMaps(); // shadowPlan_ and its pipelines, variant_.shadows
+    // variant_'s light count, direct display and exposure, from the scene and the techniques.
+    void fitVariant();
+    // Every technique's pipelines (and the decals') for variant_, after it changed.
+    void prepareAll();
     // apply()'s device part: `target` (checked) replaces the scene, doing what `plan` says.
     void takeScene(const Scene& target, const SceneChangePlan& plan);
     Context& ctx_;
@@ -164,6 +181,9 @@ class FrameRenderer {
     FrameVariant variant_; // from the shadow plan and the options
     ShadowCasters casters_;
     TonemapPass tonemap_;
+    VkFormat displayFormat_;
+    bool techniqueStagesEntered_ = false;
+    bool stagesAdded_ = false; // a stage was added after construction (it may need HDR)
     Camera camera_;
     std::vector<StageEntry> stages_; // in stage order, then in the order added
     // Frames reuse their transient images instead of re-creating them.

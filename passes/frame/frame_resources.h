@@ -33,6 +33,7 @@ inline DescriptorBinding shadowMapsBinding() {
 // Pipeline choices that hold for every frame of a scene, which lit techniques turn into
 // specialization constants: FrameRenderer fixes them before Technique::prepare (which creates
 // the pipelines) and copies them into every FrameResources (so record() picks the same ones).
+// A technique's pipeline key holds the whole variant besides its own choices.
 struct FrameVariant {
     // Some light has a shadow map. False compiles lighting.glsl's PCF loop out
     // (specializeLighting); the picture is the same, as no light's slot names a layer then.
@@ -41,13 +42,32 @@ struct FrameVariant {
     // uniforms and branches on them at run time (its UBER constant) instead of one pipeline per
     // combination of choices.
     bool uber = false;
+    // The scene's light count, so lighting.glsl's loop over the lights has a constant bound
+    // (llvmpipe unrolls it and drops the empty slots); -1: the loop reads FrameUniforms' count.
+    int32_t lights = -1;
+    // Direct display output (FrameRendererOptions::directDisplay): when not UNDEFINED, the
+    // view's colour target is this 8-bit sRGB format and every surface shader writes
+    // clamp(radiance * exposure) itself (frame.glsl's frameOutput), which is what the separate
+    // tonemap pass would have made of the HDR image; no HDR image and no tonemap pass then.
+    VkFormat display = VK_FORMAT_UNDEFINED;
+    float exposure = 1.0f;
+
+    // The colour format of the view's target and of every surface pipeline.
+    VkFormat colorFormat() const { return display == VK_FORMAT_UNDEFINED ? kHdrFormat : display; }
     auto operator<=>(const FrameVariant&) const = default;
 };
 
-// lighting.glsl's TEXEL_SHADOWS; ids below it are the techniques' own.
+// lighting.glsl's TEXEL_SHADOWS and TEXEL_LIGHTS, frame.glsl's TEXEL_DISPLAY and
+// TEXEL_EXPOSURE; ids below 64 are the techniques' own.
 constexpr uint32_t kShadowsConstantId = 64;
+constexpr uint32_t kLightsConstantId = 65;
+constexpr uint32_t kDisplayConstantId = 66;
+constexpr uint32_t kExposureConstantId = 67;
 inline void specializeLighting(SpecializationConstants& constants, const FrameVariant& variant) {
     constants.set(kShadowsConstantId, variant.shadows);
+    constants.set(kLightsConstantId, variant.lights);
+    constants.set(kDisplayConstantId, variant.display != VK_FORMAT_UNDEFINED);
+    constants.set(kExposureConstantId, variant.exposure);
 }
 
 struct FrameResources {

@@ -1,6 +1,7 @@
 #pragma once
 // What every surface technique's graphics pass shares: it draws engine/mesh vertices into the
-// frame's HDR colour and depth targets (the first pass clears them), reads the frame uniforms
+// frame's colour (HDR, or the display: FrameVariant::display) and depth targets (the first pass
+// clears them), reads the frame uniforms
 // (binding 0) and the shadow maps (kShadowMapsBinding), and its pipelines see both faces.
 // A technique adds its own bindings, push constants and specialization constants.
 #include "engine/render/frame_data.h"
@@ -28,7 +29,7 @@ inline GraphicsPipelineDesc surfacePipelineDesc(std::string name, std::vector<Sh
     desc.pushConstantBytes = pushConstantBytes;
     specializeLighting(desc.specialization, variant);
     desc.vertices = meshVertexLayout();
-    desc.colorFormats = {kHdrFormat};
+    desc.colorFormats = {variant.colorFormat()};
     desc.depthFormat = kDepthFormat;
     desc.cullMode = VK_CULL_MODE_NONE; // open surfaces are seen from both sides
     return desc;

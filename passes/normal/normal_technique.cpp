@@ -62,7 +62,7 @@ Pipeline NormalTechnique::createPipeline(const Key& key) const {
         "normal " + kGreen[key.green] + " " + kViews[key.view] + " " + key.material.name(),
         {{spirvOf(spv_bump_bump_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_normal_normal_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-        bindings, sizeof(NormalConstants), FrameVariant{.shadows = key.shadows});
+        bindings, sizeof(NormalConstants), key.frame);
     desc.specialization.set(0, int32_t(key.surface));
     desc.specialization.set(3, int32_t(key.view));
     desc.specialization.set(4, int32_t(key.green));
@@ -87,7 +87,7 @@ void NormalTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
             const Key key{int(parametricSurfaceOf(mesh, false)),
                           m.params.choiceIndex("normal_view", kViews),
                           file ? m.params.choiceIndex("normal_green", kGreen) : 0,
-                          MaterialKey::of(m), variant.shadows};
+                          MaterialKey::of(m), variant};
             resolved_.set(i, {&pipelines_.prepare(key, [&] { return createPipeline(key); }),
                               materialSamplers_.of(m)});
         } catch (const InputError& e) {

@@ -28,6 +28,7 @@ void checkNormalMesh(const MeshInstance& mesh);
 class NormalTechnique : public Technique {
   public:
     NormalTechnique(Context& ctx, SamplerCache& samplers);
+    bool writesDisplay() const override { return true; }
     void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                  const FrameVariant& variant) const override;
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
@@ -38,7 +39,7 @@ class NormalTechnique : public Technique {
     struct Key {
         int surface = 0, view = 0, green = 0;
         MaterialKey material;
-        bool shadows = true;
+        FrameVariant frame;
         auto operator<=>(const Key&) const = default;
     };
     struct Resolved {

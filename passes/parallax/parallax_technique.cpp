@@ -203,6 +203,7 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
     std::memcpy(&softBits, &softness, sizeof softBits);
     Key key;
     key.material = MaterialKey::of(mesh.material);
+    key.frame = variant;
     key.c = {int32_t(int(parametricSurfaceOf(mesh, false))),
              int32_t(heightFieldKind(mesh.material)), 0,
              int32_t(p.choiceIndex("parallax_view", kViews)), int32_t(method_),
@@ -233,8 +234,7 @@ std::vector<SurfaceBinding> ownBindings(const DrawResources& r, VkSampler sample
             SurfaceBinding::sampled(8, imageOrTexture(r, "height_max"), sampler)};
 }
 
-Pipeline ParallaxTechnique::createPipeline(const std::string& heightName, const Key& k,
-                                           const FrameVariant& variant) const {
+Pipeline ParallaxTechnique::createPipeline(const std::string& heightName, const Key& k) const {
     const auto& key = k.c;
     GraphicsPipelineDesc desc = surfacePipelineDesc(
         std::string(kMethodNames[key[4]]) + " " + heightName + " " + kViews[key[3]] + " " +
@@ -243,7 +243,7 @@ Pipeline ParallaxTechnique::createPipeline(const std::string& heightName, const 
          {key[15] ? spirvOf(spv_parallax_parallax_depth_frag)
                   : spirvOf(spv_parallax_parallax_plain_frag),
           VK_SHADER_STAGE_FRAGMENT_BIT}},
-        parallaxBindings(), sizeof(ParallaxConstants), variant);
+        parallaxBindings(), sizeof(ParallaxConstants), k.frame);
     specialize(desc.specialization, k);
     return createGraphicsPipeline(ctx_, desc);
 }
@@ -296,7 +296,7 @@ void ParallaxTechnique::prepare(const GpuScene& scene, std::span<const uint32_t>
             const Key key = keyOf(mesh, variant);
             Resolved r;
             r.pipeline =
-                &pipelines_.prepare(key, [&] { return createPipeline(heightName, key, variant); });
+                &pipelines_.prepare(key, [&] { return createPipeline(heightName, key); });
             for (const Light& l : scene.scene().lights)
                 if (l.shadow) {
                     const CasterKey c = casterKeyOf(key, l.shadowSlopeBias, l.shadowConstantBias);

@@ -34,6 +34,7 @@ void checkParallaxMesh(const MeshInstance& mesh);
 class ParallaxTechnique : public Technique {
   public:
     ParallaxTechnique(Context& ctx, SamplerCache& samplers, ParallaxMethod method);
+    bool writesDisplay() const override { return true; }
     void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                  const FrameVariant& variant) const override;
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
@@ -53,11 +54,11 @@ class ParallaxTechnique : public Technique {
     struct Key {
         std::array<int32_t, 19> c{};
         MaterialKey material;
+        FrameVariant frame;
         auto operator<=>(const Key&) const = default;
     };
     Key keyOf(const MeshInstance& mesh, const FrameVariant& variant) const;
-    Pipeline createPipeline(const std::string& heightName, const Key& key,
-                            const FrameVariant& variant) const;
+    Pipeline createPipeline(const std::string& heightName, const Key& key) const;
     // A caster: the variant's key (view and shadows 0) and the light's depth bias's bits.
     struct CasterKey {
         std::array<int32_t, 21> c{};

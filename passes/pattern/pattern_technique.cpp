@@ -48,7 +48,7 @@ Pipeline PatternTechnique::createPipeline(int pattern, const FrameVariant& varia
         image ? std::vector<DescriptorBinding>{{6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                                 VK_SHADER_STAGE_FRAGMENT_BIT}}
               : std::vector<DescriptorBinding>{},
-        sizeof(DrawConstants), FrameVariant{.shadows = variant.shadows});
+        sizeof(DrawConstants), variant);
     desc.specialization.set(0, int32_t(pattern));
     return createGraphicsPipeline(ctx_, desc);
 }
@@ -61,7 +61,7 @@ void PatternTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> 
             throw InputError("'mesh." + std::to_string(i) +
                              "': technique 'pattern' draws with the mesh's uv: it has none");
         const int pattern = patternOf(draw.instance->material);
-        resolved_.set(i, &pipelines_.prepare({pattern, variant.shadows},
+        resolved_.set(i, &pipelines_.prepare({pattern, variant},
                                              [&] { return createPipeline(pattern, variant); }));
     }
 }

@@ -22,17 +22,18 @@ std::vector<ParamDecl> patternParams();
 class PatternTechnique : public Technique {
   public:
     PatternTechnique(Context& ctx, SamplerCache& samplers);
+    bool writesDisplay() const override { return true; }
     void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                  const FrameVariant& variant) const override;
     void record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
                 std::span<const uint32_t> draws) const override;
 
   private:
-    // A pipeline per (pattern, shadows).
+    // A pipeline per (pattern, frame variant).
     Pipeline createPipeline(int pattern, const FrameVariant& variant) const;
     Context& ctx_;
     VkSampler sampler_;
-    mutable PipelineVariants<std::pair<int, bool>> pipelines_;
+    mutable PipelineVariants<std::pair<int, FrameVariant>> pipelines_;
     mutable ResolvedDraws<const Pipeline*> resolved_; // each draw's pipeline, by prepare()
 };
 

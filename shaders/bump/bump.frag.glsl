@@ -41,7 +41,7 @@ layout(location = 3) in vec3 objectNormal;
 layout(location = 4) in vec4 objectTangent;
 layout(location = 5) flat in int bezierPatch;
 
-layout(location = 0) out vec4 outColor; // linear HDR radiance
+layout(location = 0) out vec4 outColor; // frameOutput: linear HDR radiance, or display
 
 // The built-in shapes' exact frames (parametric_surfaces.glsl), except the cylinder's caps,
 // y = +-1: P = (2 (u - 1/2), y, 2 (v - 1/2) y) (the top's v runs to +Z), told apart from its
@@ -116,10 +116,10 @@ void main() {
     vec3 n = worldNormal(draw.model, perturbedNormal(f, heightGradient(uv)));
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
-        outColor = vec4(n * 0.5 + 0.5, 1.0);
+        outColor = frameOutput(n * 0.5 + 0.5);
     } else {
         SurfacePoint p = SurfacePoint(uv, duvdx, duvdy, objectPosition, objectNormal, worldPosition,
                                       gl_FrontFacing);
-        outColor = vec4(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n), 1.0);
+        outColor = frameOutput(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n));
     }
 }

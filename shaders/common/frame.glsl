@@ -31,4 +31,16 @@ layout(push_constant, std430) uniform Draw {
 #endif
 } draw;
 
+// Direct display output (FrameVariant::display, passes/frame/frame_resources.h): the target is
+// 8-bit sRGB and the shader does the tonemap pass's work, clamp(radiance * exposure) (the
+// attachment's sRGB encoding follows on store). Else the target is linear HDR radiance.
+layout(constant_id = 66) const bool TEXEL_DISPLAY = false;
+layout(constant_id = 67) const float TEXEL_EXPOSURE = 1.0;
+
+// What a surface shader writes for `radiance` (every opaque technique's last line).
+vec4 frameOutput(vec3 radiance) {
+    if (TEXEL_DISPLAY) return vec4(clamp(radiance * TEXEL_EXPOSURE, 0.0, 1.0), 1.0);
+    return vec4(radiance, 1.0);
+}
+
 #endif

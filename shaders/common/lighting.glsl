@@ -14,6 +14,9 @@ layout(set = 0, binding = 15) uniform sampler2DArrayShadow shadowMaps;
 // pipeline as kShadowsConstantId in passes/frame/frame_resources.h): the PCF loop compiles out.
 // Every light's slot then says "no shadow" anyway, so the picture is the same either way.
 layout(constant_id = 64) const bool TEXEL_SHADOWS = true;
+// The scene's light count (FrameVariant::lights), so the light loop has a constant bound
+// (llvmpipe unrolls it and pays for no empty slot); -1: the loop reads frame.lightCount.
+layout(constant_id = 65) const int TEXEL_LIGHTS = -1;
 
 // Fraction of light i reaching `position`: the mean of a (2r+1)^2 grid of comparisons around
 // the point's texel in the light's map (a point light's: the cube face the point is seen in;
@@ -61,7 +64,8 @@ vec3 blinnPhong(vec3 albedo, vec3 position, vec3 normal) {
     vec3 n = normalize(normal);
     vec3 v = normalize(frame.cameraPosition.xyz - position);
     vec3 result = draw.shading.x * albedo;
-    for (int i = 0; i < frame.lightCount.x; ++i) {
+    int lights = TEXEL_LIGHTS >= 0 ? TEXEL_LIGHTS : frame.lightCount.x;
+    for (int i = 0; i < lights; ++i) {
         // Before any per-fragment branch: shadowVisibility takes derivatives.
         float visibility = shadowVisibility(i, position);
         vec3 l;

@@ -22,15 +22,15 @@ layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec2 uv;
 layout(location = 2) in vec3 objectPosition; // P~
 
-layout(location = 0) out vec4 outColor; // linear HDR radiance
+layout(location = 0) out vec4 outColor; // frameOutput: linear HDR radiance, or display
 
 void main() {
     if (VIEW == 3) {
-        outColor = vec4(1.0, 0.85, 0.2, 1.0);
+        outColor = frameOutput(vec3(1.0, 0.85, 0.2));
         return;
     }
     if (VIEW == 2) {
-        outColor = gl_FrontFacing ? vec4(0.0, 1.0, 0.0, 1.0) : vec4(1.0, 0.0, 0.0, 1.0);
+        outColor = gl_FrontFacing ? frameOutput(vec3(0.0, 1.0, 0.0)) : frameOutput(vec3(1.0, 0.0, 0.0));
         return;
     }
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
@@ -48,10 +48,10 @@ void main() {
     vec3 n = worldNormal(draw.model, objectN);
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
-        outColor = vec4(n * 0.5 + 0.5, 1.0);
+        outColor = frameOutput(n * 0.5 + 0.5);
     } else {
         SurfacePoint p = SurfacePoint(uv, duvdx, duvdy, objectPosition, objectN, worldPosition,
                                       gl_FrontFacing);
-        outColor = vec4(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n), 1.0);
+        outColor = frameOutput(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n));
     }
 }

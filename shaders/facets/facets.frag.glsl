@@ -11,13 +11,13 @@ layout(constant_id = 0) const int VIEW = 0;
 
 layout(location = 0) in vec3 worldPosition;
 
-layout(location = 0) out vec4 outColor; // linear HDR radiance
+layout(location = 0) out vec4 outColor; // frameOutput: linear HDR radiance, or display
 
 void main() {
     vec3 n = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
     if (dot(n, frame.cameraPosition.xyz - worldPosition) < 0.0) n = -n;
     if (VIEW == 1)
-        outColor = vec4(n * 0.5 + 0.5, 1.0);
+        outColor = frameOutput(n * 0.5 + 0.5);
     else
-        outColor = vec4(blinnPhong(draw.color.rgb, worldPosition, n), 1.0);
+        outColor = frameOutput(blinnPhong(draw.color.rgb, worldPosition, n));
 }

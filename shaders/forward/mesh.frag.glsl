@@ -15,12 +15,12 @@ layout(location = 2) in vec2 uv;
 layout(location = 3) in vec3 objectPosition;
 layout(location = 4) in vec3 objectNormal;
 
-layout(location = 0) out vec4 outColor; // linear HDR radiance
+layout(location = 0) out vec4 outColor; // frameOutput: linear HDR radiance, or display
 
 void main() {
     SurfacePoint p = SurfacePoint(uv, dFdx(uv), dFdy(uv), objectPosition, objectNormal,
                                   worldPosition, gl_FrontFacing);
     vec3 albedo = materialAlbedo(p) * draw.color.rgb;
     vec3 n = gl_FrontFacing ? worldNormal : -worldNormal;
-    outColor = vec4(blinnPhong(albedo, worldPosition, n), 1.0);
+    outColor = frameOutput(blinnPhong(albedo, worldPosition, n));
 }

@@ -34,7 +34,7 @@ layout(location = 2) in vec3 objectPosition;
 layout(location = 3) in vec3 objectNormal;
 layout(location = 4) in vec4 objectTangent;
 
-layout(location = 0) out vec4 outColor; // linear HDR radiance
+layout(location = 0) out vec4 outColor; // frameOutput: linear HDR radiance, or display
 
 void main() {
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
@@ -57,10 +57,10 @@ void main() {
     vec3 n = worldNormal(draw.model, objectN);
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
-        outColor = vec4(n * 0.5 + 0.5, 1.0);
+        outColor = frameOutput(n * 0.5 + 0.5);
     } else {
         SurfacePoint p = SurfacePoint(uv, duvdx, duvdy, objectPosition, objectNormal, worldPosition,
                                       gl_FrontFacing);
-        outColor = vec4(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n), 1.0);
+        outColor = frameOutput(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n));
     }
 }

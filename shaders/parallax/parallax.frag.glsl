@@ -99,7 +99,7 @@ layout(location = 5) flat in vec3 objectEye;
 #ifdef SHADOW_CASTER
 layout(location = 6) flat in vec3 objectRay; // a directional light's direction, else 0
 #else
-layout(location = 0) out vec4 outColor; // linear HDR radiance
+layout(location = 0) out vec4 outColor; // frameOutput: linear HDR radiance, or display
 #endif
 
 // The field's h in [0, 1] (height, whatever the file stores).
@@ -339,15 +339,15 @@ void main() {
     vec3 n = worldNormal(draw.model, objectN);
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
-        outColor = vec4(n * 0.5 + 0.5, 1.0);
+        outColor = frameOutput(n * 0.5 + 0.5);
     } else if (VIEW == 2) {
-        outColor = vec4(hit.s - s0, hit.z, 1.0);
+        outColor = frameOutput(vec3(hit.s - s0, hit.z));
     } else if (VIEW == 4) {
         vec3 l = frame.lightVector[0].w == 0.0 ? normalize(-frame.lightVector[0].xyz)
                                                : normalize(frame.lightVector[0].xyz - worldPosition);
-        outColor = vec4(selfShadow(0, l), 0.0, 0.0, 1.0);
+        outColor = frameOutput(vec3(selfShadow(0, l), 0.0, 0.0));
     } else if (VIEW == 3) {
-        outColor = vec4(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, 1.0);
+        outColor = frameOutput(albedo(hit.s, dsdx, dsdy) * draw.color.rgb);
     } else {
 #ifdef DEPTH_WRITE
         // The shadow maps hold the relief (SHADOW_CASTER): lit and shadowed at the hit.
@@ -358,7 +358,7 @@ void main() {
         // relief (which reaches above the inscribed mesh at its top): at the hit.
         vec3 litAt = SILHOUETTE != 0 ? worldHit : worldPosition;
 #endif
-        outColor = vec4(blinnPhong(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, litAt, n), 1.0);
+        outColor = frameOutput(blinnPhong(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, litAt, n));
     }
 #endif
 }

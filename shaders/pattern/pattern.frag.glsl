@@ -24,5 +24,5 @@ void main() {
     vec4 pattern = decalPattern(PATTERN, fract(s), dFdx(s), dFdy(s));
     vec3 n = gl_FrontFacing ? worldNormal : -worldNormal;
     vec3 albedo = mix(vec3(1.0), draw.color.rgb * pattern.rgb, pattern.a);
-    outColor = vec4(blinnPhong(albedo, worldPosition, n), 1.0);
+    outColor = frameOutput(blinnPhong(albedo, worldPosition, n));
 }

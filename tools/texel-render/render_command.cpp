@@ -82,7 +82,10 @@ int runRender(const RenderCommand& cmd) {
         checkSceneFitsDevice(scene, deviceLimits(*context));
         Allocator allocator(*context);
         duringStage("rendering the scene", [&] {
-            FrameRenderer renderer(*context, allocator, scene);
+            // A PNG needs no HDR radiance: the frame may draw straight into the display format.
+            FrameRendererOptions frameOptions;
+            frameOptions.directDisplay = !exr;
+            FrameRenderer renderer(*context, allocator, scene, kDisplayFormat, frameOptions);
             RenderRequest request;
             request.readHdr = exr;
             request.timings = cmd.timings || cmd.exactTimings;

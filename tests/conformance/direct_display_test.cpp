@@ -1,0 +1,148 @@
+// Direct display output (FrameRendererOptions::directDisplay, issue 24): when no pass needs HDR
+// radiance, the surface shaders write clamp(radiance * exposure) into the 8-bit sRGB target
+// themselves, and the frame has no HDR image and no tonemap pass. The reference is the other
+// path, HDR then the tonemap pass (whose own output is tested against CPU references across the
+// suite): the two PNGs must agree within 1/255 per channel, for every built-in scene. They differ
+// only where the HDR path's half-float rounding of radiance (a relative 2^-11) moves a value
+// across an 8-bit rounding boundary.
+#include "engine/io/color.h"
+#include "engine/scene/builtin_scenes.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "tests/harness/gpu_test.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace texel::test {
+namespace {
+
+class DirectDisplay : public GpuTest {};
+
+struct Difference {
+    int maxChannel = 0;     // the largest difference of one channel, in 1/255
+    uint32_t pixels = 0;    // pixels with any difference
+};
+
+Difference compare(const ImageData& a, const ImageData& b) {
+    Difference d;
+    for (size_t i = 0; i < a.bytes.size(); i += 4) {
+        bool differs = false;
+        for (size_t c = 0; c < 4; ++c) {
+            const int delta = std::abs(int(a.bytes[i + c]) - int(b.bytes[i + c]));
+            d.maxChannel = std::max(d.maxChannel, delta);
+            differs = differs || delta != 0;
+        }
+        d.pixels += differs;
+    }
+    return d;
+}
+
+struct Frame {
+    RenderResult result;
+    bool direct = false;
+};
+
+Frame render(Context& ctx, Allocator& allocator, const Scene& scene, bool direct) {
+    FrameRendererOptions options;
+    options.directDisplay = direct;
+    FrameRenderer renderer(ctx, allocator, scene, kDisplayFormat, options);
+    return {renderer.render(), renderer.drawsDisplayDirectly()};
+}
+
+bool hasTonemapPass(const RenderResult& r) { return r.graphDump.find("tonemap") != std::string::npos; }
+
+// Small frames: the comparison is per pixel, the size does not matter.
+const std::vector<std::string> kSmall = {"output.width=96", "output.height=64"};
+
+TEST_F(DirectDisplay, EveryBuiltInSceneGivesTheTonemappedPngWithin1Of255) {
+    int direct = 0;
+    for (const std::string& name : builtinSceneNames()) {
+        const Scene scene = loadScene(name, kSmall);
+        const Frame hdr = render(ctx(), allocator(), scene, false);
+        const Frame display = render(ctx(), allocator(), scene, true);
+        ASSERT_FALSE(hdr.direct);
+        ASSERT_TRUE(hasTonemapPass(hdr.result)) << name;
+        const Difference d = compare(hdr.result.display, display.result.display);
+        std::printf("  %-22s %-28s max %d/255, %u of %u pixels differ\n", name.c_str(),
+                    display.direct ? "direct" : "HDR (does not qualify)", d.maxChannel, d.pixels,
+                    hdr.result.display.width * hdr.result.display.height);
+        EXPECT_EQ(hasTonemapPass(display.result), !display.direct) << name;
+        EXPECT_LE(d.maxChannel, 1) << name;
+        // A scene that does not qualify renders exactly as without the option.
+        if (!display.direct) EXPECT_EQ(d.pixels, 0u) << name;
+        direct += display.direct;
+    }
+    // Decals and blended techniques keep HDR (compose has decals); the rest qualify.
+    EXPECT_GE(direct, 15);
+}
+
+// Where the two differ most often (the background of the mapping scenes and of sphere), the
+// direct path is the exact one: its background is the clear colour, encoded by the driver, while
+// the HDR path's goes through the tonemap shader's sRGB store, which llvmpipe approximates.
+TEST_F(DirectDisplay, TheBackgroundIsTheExactSrgbEncodingOfTheClearColour) {
+    const Scene scene = loadScene("sphere", kSmall);
+    const Frame hdr = render(ctx(), allocator(), scene, false);
+    const Frame display = render(ctx(), allocator(), scene, true);
+    ASSERT_TRUE(display.direct);
+    const glm::vec3 bg = scene.output.background;
+    for (int c = 0; c < 3; ++c) {
+        const int exact = int(std::lround(linearToSrgb(bg[c]) * 255.0f));
+        std::printf("  background channel %d = %.3f: exact %d, direct %d, HDR + tonemap %d\n", c,
+                    bg[c], exact, int(display.result.display.bytes[c]), int(hdr.result.display.bytes[c]));
+        EXPECT_EQ(int(display.result.display.bytes[c]), exact);
+    }
+}
+
+TEST_F(DirectDisplay, ExposureIsAppliedInTheShader) {
+    const Scene scene = loadScene("default", {"output.width=96", "output.height=64",
+                                              "output.exposure=2.5"});
+    const Frame hdr = render(ctx(), allocator(), scene, false);
+    const Frame display = render(ctx(), allocator(), scene, true);
+    ASSERT_TRUE(display.direct);
+    const Difference d = compare(hdr.result.display, display.result.display);
+    std::printf("  exposure 2.5: max %d/255, %u pixels differ\n", d.maxChannel, d.pixels);
+    EXPECT_LE(d.maxChannel, 1);
+}
+
+TEST_F(DirectDisplay, AStageAddedLaterTakesTheFrameBackToHdr) {
+    FrameRendererOptions options;
+    options.directDisplay = true;
+    FrameRenderer renderer(ctx(), allocator(), loadScene("quad", kSmall), kDisplayFormat, options);
+    ASSERT_TRUE(renderer.drawsDisplayDirectly());
+    const ImageData before = renderer.render().display;
+    bool ran = false;
+    renderer.addStage(FrameStage::Blended, "test stage",
+                      [&](RenderGraph&, FrameResources& view) {
+                          ran = true;
+                          EXPECT_EQ(view.variant.colorFormat(), kHdrFormat);
+                      });
+    EXPECT_FALSE(renderer.drawsDisplayDirectly());
+    const RenderResult after = renderer.render();
+    EXPECT_TRUE(ran);
+    EXPECT_TRUE(hasTonemapPass(after));
+    EXPECT_LE(compare(before, after.display).maxChannel, 1);
+}
+
+TEST_F(DirectDisplay, LiveExposureChangeRecreatesTheDisplayPipelines) {
+    FrameRendererOptions options;
+    options.directDisplay = true;
+    FrameRenderer renderer(ctx(), allocator(), loadScene("sphere", kSmall), kDisplayFormat,
+                           options);
+    ASSERT_TRUE(renderer.drawsDisplayDirectly());
+    const ChangeResult change = renderer.set("output.exposure", "0.5");
+    EXPECT_GT(change.pipelinesCreated, 0u); // TEXEL_EXPOSURE is a constant of every pipeline
+    const ImageData live = renderer.render().display;
+    const Frame reference = render(
+        ctx(), allocator(),
+        loadScene("sphere", {"output.width=96", "output.height=64", "output.exposure=0.5"}),
+        false);
+    const Difference d = compare(reference.result.display, live);
+    std::printf("  live exposure 0.5: max %d/255, %u pixels differ\n", d.maxChannel, d.pixels);
+    EXPECT_LE(d.maxChannel, 1);
+}
+
+} // namespace
+} // namespace texel::test

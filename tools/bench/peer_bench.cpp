@@ -1,0 +1,141 @@
+// texel-bench-peer: texel's frames of the work the peer (Sascha Willems' Vulkan samples, timed
+// by ../shared/peer/build_and_time.sh on this same lavapipe) renders in its `texture` and
+// `parallaxmapping` modes 1 and 4, at 1280x720, printed beside the peer's figures as ratios
+// (issue 24; BENCHMARKS.md, "Against the peer").
+//
+// The scenes copy the peer's: the 2x2 quad 2.5 in front of a fov-60 camera (27 % of the
+// screen), lit by one light, a 512^2-class texture with mips; the 10x10 floor seen from 1.25 up
+// at 45 degrees (the whole screen), castell_wall's colour and normal map; the same with
+// parallax occlusion mapping at a fixed 48 layers. No shadows (the peer has none).
+//
+// The peer's figures are its median ms per frame *including* acquire and present; texel's are
+// GPU ms per frame without present (the sum of the frame's timestamps), so a ratio <= 1 here is
+// texel doing the same work in at most the peer's time less its present. By default the peer's
+// figures are those of ../shared/LAVAPIPE.md; TEXEL_PEER_RESULTS=WORK/results_standin.tsv (the
+// script's output, run right before this bench) takes them from the same window instead.
+#include "engine/scene/scene_loader.h"
+#include "frame_cases.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace texel {
+namespace {
+
+using bench::Case;
+using bench::median;
+
+std::filesystem::path assets() {
+    const char* env = std::getenv("TEXEL_ASSETS");
+    return env ? std::filesystem::path(env) : std::filesystem::path("../shared/assets");
+}
+
+// An asset's path, or the built-in stand-in when ../shared/assets is absent.
+std::string asset(const std::string& rel, const std::string& standIn) {
+    const std::filesystem::path p = assets() / rel;
+    return std::filesystem::exists(p) ? p.string() : standIn;
+}
+
+const char* kOutput = "[output]\nwidth = 1280\nheight = 720\n";
+const char* kLight = "[[light]]\ntype = \"directional\"\ndirection = [-0.4, -0.6, -0.7]\n";
+
+std::string quadScene() {
+    return std::string("[camera]\nposition = [0.0, 0.0, 2.5]\ntarget = [0.0, 0.0, 0.0]\n"
+                       "fov = 60\n") +
+           kLight + "[[mesh]]\nshape = \"plane\"\nrotate = [90.0, 0.0, 0.0]\n"
+                    "[mesh.material]\ntexture = \"" +
+           asset("rockwall/rockwall.jpg", "baked:uv-grid") + "\"\n" + kOutput;
+}
+
+// `technique` and its extra material lines on the peer's floor.
+std::string floorScene(const std::string& technique, const std::string& extra) {
+    const std::string wall = "castell_wall/castell_wall_gk_v01_";
+    return std::string("[camera]\nposition = [0.0, 1.25, 0.0]\ntarget = [0.0, 0.0, -1.25]\n"
+                       "fov = 60\n") +
+           kLight + "[[mesh]]\nshape = \"plane\"\nscale = [5.0, 1.0, 5.0]\n[mesh.material]\n" +
+           "technique = \"" + technique + "\"\ntexture = \"" +
+           asset(wall + "cc.jpg", "baked:uv-grid") + "\"\n" + extra + kOutput;
+}
+
+struct PeerCase {
+    std::string label;
+    std::string peerConfig; // the row of build_and_time.sh's results
+    double peerMs;          // ../shared/LAVAPIPE.md, "A peer on the same stack"
+    std::string scene;
+};
+
+std::vector<PeerCase> cases() {
+    const std::string wall = "castell_wall/castell_wall_gk_v01_";
+    const std::string nm = asset(wall + "nm.jpg", "derived");
+    // castell_wall's map has green down the image (tests/conformance/normal_assets_test.cpp).
+    const std::string normalMap = "normal_map = \"" + nm + "\"\n" +
+                                  (nm == "derived" ? "" : "normal_green = \"directx\"\n");
+    const std::string height = "height = \"" + asset(wall + "hm.jpg", "sine") + "\"\n";
+    return {
+        {"textured lit quad (texture)", "texture", 5.67, quadScene()},
+        {"normal mapping, full screen (parallaxmapping 1)", "parallaxmapping/1-normal-mapping",
+         10.83, floorScene("normal", normalMap)},
+        {"POM 48 layers, full screen (parallaxmapping 4)", "parallaxmapping/4-POM(default)", 29.97,
+         floorScene("pom", height +
+                               "height_scale = 0.05\nparallax_steps = 48\n"
+                               "parallax_min_steps = 48\n")},
+    };
+}
+
+// The peer's median ms for `config` from TEXEL_PEER_RESULTS, or `fallback`.
+double peerMs(const std::string& config, double fallback, std::string& source) {
+    const char* path = std::getenv("TEXEL_PEER_RESULTS");
+    source = "../shared/LAVAPIPE.md";
+    if (!path) return fallback;
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream fields(line);
+        std::string name, ms;
+        if (std::getline(fields, name, '\t') && std::getline(fields, ms, '\t') && name == config) {
+            source = path;
+            return std::stod(ms);
+        }
+    }
+    return fallback;
+}
+
+void BM_Peer(benchmark::State& state) {
+    std::vector<std::unique_ptr<FrameRenderer>> renderers;
+    std::vector<Case> frames;
+    for (const PeerCase& c : cases()) {
+        renderers.push_back(bench::renderer(loadSceneText(c.scene, "peer_bench", ".")));
+        FrameRenderer& r = *renderers.back();
+        frames.push_back({c.label, [&r] {
+                              RenderRequest request;
+                              request.timings = true;
+                              return bench::totalMs(r.render(request).timings);
+                          }});
+    }
+    bench::runCases(state, frames);
+}
+
+BENCHMARK(BM_Peer)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+void printTable() {
+    std::printf("\n| the same work, 1280x720 | peer ms (with present) | texel GPU ms | texel / peer "
+                "|\n|---|---|---|---|\n");
+    std::string source;
+    for (const PeerCase& c : cases()) {
+        const double peer = peerMs(c.peerConfig, c.peerMs, source);
+        const double texel = median(c.label);
+        std::printf("| %s | %.2f | %.2f | %.2fx |\n", c.label.c_str(), peer, texel, texel / peer);
+    }
+    std::printf("\npeer figures from %s\n", source.c_str());
+}
+
+} // namespace
+} // namespace texel
+
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    texel::printTable();
+    return 0;
+}
