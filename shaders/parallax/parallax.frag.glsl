@@ -24,8 +24,9 @@
 //   4 relief            Policarpo, Oliveira & Comba 2005: linear search of STEPS layers, then
 //                       REFINE halvings of the last step (binary search). ACCEL 1: the search
 //                       skips empty space down a max-mip quadtree instead (relief_quadtree.inc).
-// Texture gradients are those of s0, taken once before the march and passed to textureGrad:
-// implicit derivatives inside a loop that stops per pixel are undefined.
+// Texture gradients are those of s0, taken once before the march (implicit derivatives inside a
+// loop that stops per pixel are undefined): the height is read at the one level they give
+// (textureLod at footprintLod), the colour and normal map with textureGrad.
 // The shading normal is bump's (the lecture's N~ from the field's gradient) at the hit, or a
 // tangent-space normal map's there (read as the normal technique reads it). Lighting and the
 // shadow lookup use the mesh's point (the shadow maps hold the mesh, not the relief), or the
@@ -102,9 +103,21 @@ layout(location = 6) flat in vec3 objectRay; // a directional light's direction,
 layout(location = 0) out vec4 outColor; // frameOutput: linear HDR radiance, or display
 #endif
 
-// The field's h in [0, 1] (height, whatever the file stores).
+// The mip level the footprint of s0 reads from the height image; a built-in function counts as
+// a 256^2 image (for the fade only).
+float footprintLod(vec2 dsdx, vec2 dsdy) {
+    vec2 size = HEIGHT == TEXEL_HEIGHT_IMAGE ? vec2(textureSize(heightMap, 0)) : vec2(256.0);
+    float rho = max(length(dsdx * size), length(dsdy * size));
+    return log2(max(rho, 1e-8));
+}
+
+// The field's h in [0, 1] (height, whatever the file stores). Every sample of one ray has s0's
+// gradients, so one level, the one textureGrad would take from them (the spec's
+// lambda = log2(rho_max)), serves them all: textureLod at footprintLod, which the compiler
+// hoists out of the march, instead of textureGrad's per-sample level (issue 24: cheaper on
+// llvmpipe, the same level).
 float fieldH(vec2 s, vec2 dsdx, vec2 dsdy) {
-    float h = HEIGHT == TEXEL_HEIGHT_IMAGE ? textureGrad(heightMap, s, dsdx, dsdy).r
+    float h = HEIGHT == TEXEL_HEIGHT_IMAGE ? textureLod(heightMap, s, footprintLod(dsdx, dsdy)).r
                                            : heightFieldValue(HEIGHT, s);
     return DEPTH_MAP && HEIGHT == TEXEL_HEIGHT_IMAGE ? 1.0 - h : h;
 }
@@ -233,13 +246,6 @@ vec3 albedo(vec2 s, vec2 dsdx, vec2 dsdy) {
     return materialTextureAt(s, dsdx, dsdy, false, worldPosition);
 }
 
-// The mip level the footprint of s0 reads from the height image; a built-in function counts as
-// a 256^2 image (for the fade only).
-float footprintLod(vec2 dsdx, vec2 dsdy) {
-    vec2 size = HEIGHT == TEXEL_HEIGHT_IMAGE ? vec2(textureSize(heightMap, 0)) : vec2(256.0);
-    float rho = max(length(dsdx * size), length(dsdy * size));
-    return log2(max(rho, 1e-8));
-}
 
 void main() {
     // SILHOUETTE: the shapes are closed, so a ray that meets a back face met a front face just

@@ -7,7 +7,8 @@
 // Each benchmark renders its cases in turn, one frame each per iteration, so a burst of load
 // from another process hits all of them alike; medians per case are printed as tables at the
 // end (BENCHMARKS.md, "The frame").
-//   default/1280x720   the default scene: variant pipelines, the uber shader, the trivial pass
+//   default/1280x720   the default scene: variant pipelines, the uber shader, direct display
+//                      output (FrameRendererOptions::directDisplay), the trivial pass
 //   size/WxH           the default scene and the trivial pass at 320x180, 1280x720, 2560x1440,
 //                      with wall-clock phases of FrameRenderer::render and per-pass times
 //   compose            the compose scene with and without shadows, against forward alone
@@ -147,12 +148,14 @@ void perPassFrame(FrameRenderer& r, const std::string& prefix) {
 void BM_DefaultScene(benchmark::State& state) {
     const int w = int(state.range(0)), h = int(state.range(1));
     const Scene scene = loadScene("default", sizeSets(w, h));
-    auto variants = renderer(scene), uber = renderer(scene, true);
+    auto variants = renderer(scene), uber = renderer(scene, true),
+         direct = renderer(scene, false, true);
     TrivialPass trivial(w, h);
     const std::string n = sizeName(w, h);
     std::vector<Case> cases = {
         {"default " + n + " variants", [&] { return timedFrame(*variants); }},
         {"default " + n + " uber", [&] { return timedFrame(*uber); }},
+        {"default " + n + " direct", [&] { return timedFrame(*direct); }},
         {"trivial " + n, [&] { return trivial.frame(); }}};
     runCases(state, cases);
 }
@@ -357,6 +360,9 @@ void printTables() {
             "\n| default 1280x720 | median ms | / trivial | / variants |\n|---|---|---|---|\n");
         std::printf("| variants | %.2f | %.1fx | 1 |\n", v, v / t);
         std::printf("| uber | %.2f | %.1fx | %.2fx |\n", u, u / t, u / v);
+        const double d = median("default 1280x720 direct");
+        std::printf("| variants, direct display (texel-render's PNG path) | %.2f | %.1fx | %.2fx |\n",
+                    d, d / t, d / v);
         std::printf("| trivial pass | %.2f | 1 | %.3fx |\n", t, t / v);
     }
     const std::pair<int, int> sizes[] = {{320, 180}, {1280, 720}, {2560, 1440}};

@@ -39,9 +39,12 @@ inline void runCases(benchmark::State& state, std::vector<Case>& cases) {
     }
 }
 
-inline std::unique_ptr<FrameRenderer> renderer(const Scene& scene, bool uber = false) {
+// `direct`: FrameRendererOptions::directDisplay, texel-render's path for a PNG.
+inline std::unique_ptr<FrameRenderer> renderer(const Scene& scene, bool uber = false,
+                                               bool direct = false) {
     FrameRendererOptions options;
     options.uberShaders = uber;
+    options.directDisplay = direct;
     return std::make_unique<FrameRenderer>(device().ctx, device().allocator, scene, kDisplayFormat,
                                            options);
 }

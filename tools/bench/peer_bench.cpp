@@ -104,15 +104,19 @@ double peerMs(const std::string& config, double fallback, std::string& source) {
 void BM_Peer(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<Case> frames;
-    for (const PeerCase& c : cases()) {
-        renderers.push_back(bench::renderer(loadSceneText(c.scene, "peer_bench", ".")));
-        FrameRenderer& r = *renderers.back();
-        frames.push_back({c.label, [&r] {
-                              RenderRequest request;
-                              request.timings = true;
-                              return bench::totalMs(r.render(request).timings);
-                          }});
-    }
+    for (const PeerCase& c : cases())
+        for (const bool direct : {true, false}) {
+            // Direct: texel-render's path for a PNG, straight into the display format; else
+            // HDR then the tonemap pass (EXR output, the viewer).
+            renderers.push_back(
+                bench::renderer(loadSceneText(c.scene, "peer_bench", "."), false, direct));
+            FrameRenderer& r = *renderers.back();
+            frames.push_back({c.label + (direct ? "" : " hdr"), [&r] {
+                                  RenderRequest request;
+                                  request.timings = true;
+                                  return bench::totalMs(r.render(request).timings);
+                              }});
+        }
     bench::runCases(state, frames);
 }
 
@@ -120,12 +124,13 @@ BENCHMARK(BM_Peer)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond
 
 void printTable() {
     std::printf("\n| the same work, 1280x720 | peer ms (with present) | texel GPU ms | texel / peer "
-                "|\n|---|---|---|---|\n");
+                "| texel HDR + tonemap ms | / peer |\n|---|---|---|---|---|---|\n");
     std::string source;
     for (const PeerCase& c : cases()) {
         const double peer = peerMs(c.peerConfig, c.peerMs, source);
-        const double texel = median(c.label);
-        std::printf("| %s | %.2f | %.2f | %.2fx |\n", c.label.c_str(), peer, texel, texel / peer);
+        const double texel = median(c.label), hdr = median(c.label + " hdr");
+        std::printf("| %s | %.2f | %.2f | %.2fx | %.2f | %.2fx |\n", c.label.c_str(), peer, texel,
+                    texel / peer, hdr, hdr / peer);
     }
     std::printf("\npeer figures from %s\n", source.c_str());
 }
