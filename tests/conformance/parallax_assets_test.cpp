@@ -20,9 +20,23 @@ using namespace parallax;
 
 class ParallaxAssets : public GpuTest {};
 
-// Relief's accelerated search is relief with one key: "relief quadtree".
-const char* const kMethods[] = {"parallax", "parallax-limited", "steep",
-                                "pom",      "relief",           "relief quadtree"};
+// Each method: its label, technique and extra material keys. "relief quadtree" is relief's
+// accelerated search; "pom 48 (peer)" the peer's method (issue 24: the parallaxmapping sample's
+// POM, 48 fixed layers and one linear interpolation, which texel-bench-peer times).
+struct Method {
+    const char* label;
+    const char* technique;
+    const char* keys;
+};
+const Method kMethods[] = {
+    {"parallax", "parallax", ""},
+    {"parallax-limited", "parallax-limited", ""},
+    {"steep", "steep", ""},
+    {"pom", "pom", ""},
+    {"pom 48 (peer)", "pom", "parallax_steps = 48\nparallax_min_steps = 48\n"},
+    {"relief", "relief", ""},
+    {"relief quadtree", "relief", "relief_accel = \"quadtree\"\n"},
+};
 // The quadtree's hit may be worse than relief's by this (mean, texels): measured better or equal
 // at every row (BENCHMARKS.md); and its 95th percentile, measured at most 0.002.
 constexpr double kQuadtreeSlack = 0.005;
@@ -66,10 +80,9 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
             referencePixels(scene, surfaceOf(view, h, 0.25 / texelsPerTile), view.uvScale);
         ASSERT_GT(pixels.size(), 4000u);
         std::map<std::string, Errors> errors;
-        for (const char* m : kMethods) {
-            const bool quadtree = std::string(m) == "relief quadtree";
-            const std::string technique = quadtree ? "relief" : m;
-            const std::string key = quadtree ? "relief_accel = \"quadtree\"\n" : "";
+        for (const Method& method : kMethods) {
+            const char* m = method.label;
+            const std::string technique = method.technique, key = method.keys;
             const Scene hit =
                 loadSceneText(planeScene(view, technique, key + "parallax_view = \"hit\""),
                               "parallax_asset_hit", testOutputDir());
@@ -79,7 +92,7 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
             errors[m] = measure(pixels, renderHdr(ctx, allocator, hit),
                                 renderHdr(ctx, allocator, albedo), texelsPerTile);
             const Errors& e = errors[m];
-            std::printf("[ measured ] %-8s %2.0f deg %-16s  uv error mean %7.3f  p95 %7.3f "
+            std::printf("[ measured ] %-8s %2.0f deg %-17s  uv error mean %7.3f  p95 %7.3f "
                         "texels  height error %.5f  albedo RMSE %.4f  (%zu px)\n",
                         label, degrees, m, e.meanTexels, e.p95Texels, e.depthMean, e.rmse,
                         e.pixels);
@@ -100,6 +113,11 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
             EXPECT_LT(errors["steep"].meanTexels, errors["parallax-limited"].meanTexels);
         }
         EXPECT_LE(errors["relief"].p95Texels, 1.0);
+        // Magnified (level 0 for both), the peer's 48 layers are as accurate as relief's 24 + 6
+        // halvings and its quadtree: all within a thousandth of a texel at grazing (measured
+        // 0.000-0.001 texel, printed above), far below what the 8-bit albedo shows.
+        EXPECT_LE(errors["relief quadtree"].meanTexels, errors["pom 48 (peer)"].meanTexels + 1e-3);
+        EXPECT_LE(errors["relief"].meanTexels, errors["pom 48 (peer)"].meanTexels + 1e-3);
     }
 }
 
