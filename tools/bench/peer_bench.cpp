@@ -6,7 +6,8 @@
 // The scenes copy the peer's: the 2x2 quad 2.5 in front of a fov-60 camera (27 % of the
 // screen), lit by one light, a 512^2-class texture with mips; the 10x10 floor seen from 1.25 up
 // at 45 degrees (the whole screen), castell_wall's colour and normal map; the same with
-// parallax occlusion mapping at a fixed 48 layers. No shadows (the peer has none).
+// parallax occlusion mapping at a fixed 48 layers through castell_wall's height map, shaded by
+// its normal map as the peer's is. No shadows (the peer has none).
 //
 // The peer's figures are its median ms per frame *including* acquire and present; texel's are
 // GPU ms per frame without present (the sum of the frame's timestamps), so a ratio <= 1 here is
@@ -77,7 +78,7 @@ std::vector<PeerCase> cases() {
         {"normal mapping, full screen (parallaxmapping 1)", "parallaxmapping/1-normal-mapping",
          10.83, floorScene("normal", normalMap)},
         {"POM 48 layers, full screen (parallaxmapping 4)", "parallaxmapping/4-POM(default)", 29.97,
-         floorScene("pom", height +
+         floorScene("pom", height + normalMap +
                                "height_scale = 0.05\nparallax_steps = 48\n"
                                "parallax_min_steps = 48\n")},
     };
