@@ -101,6 +101,12 @@ std::vector<RunInput> sceneInputFiles(const Scene& scene) {
         if (!scene.decals[i].patternImage.empty())
             inputs.push_back(
                 {"decal." + std::to_string(i) + ".pattern", scene.decals[i].patternImage});
+    const Environment& env = scene.environment;
+    if (env.source == Environment::Source::File)
+        inputs.push_back({"environment.file", env.file});
+    if (env.source == Environment::Source::Faces)
+        for (const std::filesystem::path& face : env.faces)
+            inputs.push_back({"environment.faces", face});
     return inputs;
 }
 

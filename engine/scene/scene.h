@@ -3,6 +3,7 @@
 // Produced by loadScene() (scene_loader.h) from TOML; every field here is already validated
 // and every path is absolute, so consumers never re-check the user's input.
 #include "engine/io/output_files.h"
+#include "engine/scene/environment.h"
 #include "engine/scene/technique_params.h"
 
 #include <glm/glm.hpp>
@@ -153,6 +154,7 @@ struct Scene {
     std::vector<Light> lights;
     std::vector<MeshInstance> meshes;
     std::vector<Decal> decals;
+    Environment environment; // `[environment]`; source None when the scene has none
     // What loading generated or ignored in the scene's model files, one line each (e.g. a glTF
     // file's "ignored (not supported yet): animations"); the tools print them as warnings.
     std::vector<std::string> notes;

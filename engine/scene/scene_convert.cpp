@@ -380,7 +380,8 @@ Scene convertScene(const toml::table& root, const std::string& label,
                    const std::filesystem::path& baseDir) {
     Scene scene;
     scene.baseDir = baseDir;
-    TableReader r(root, "", {"name", "technique", "camera", "light", "mesh", "decal", "output"},
+    TableReader r(root, "", {"name", "technique", "camera", "light", "mesh", "decal", "output",
+                                     "environment"},
                   label);
     r.string("name", scene.name);
     if (r.string("technique", scene.technique) && scene.technique.empty())
@@ -446,6 +447,12 @@ Scene convertScene(const toml::table& root, const std::string& label,
         }
     }
     std::move(morePrimitives.begin(), morePrimitives.end(), std::back_inserter(scene.meshes));
+    if (const toml::table* t = r.table("environment")) {
+        std::vector<std::string_view> keys;
+        for (const EnvironmentKey& k : environmentKeys())
+            keys.push_back(k.key);
+        scene.environment = readEnvironment(TableReader(*t, "environment", keys, label), baseDir);
+    }
     if (const toml::table* t = r.table("output"))
         scene.output = readOutput(
             TableReader(*t, "output", {"width", "height", "background", "exposure"}, label));

@@ -118,6 +118,21 @@ toml::table decalTable(const Decal& d) {
     return t;
 }
 
+// Faces as six paths, whichever key named them (faces_from finds the same files again).
+toml::table environmentTable(const Environment& e) {
+    toml::table t{{"rotation", num(e.rotation)},
+                  {"intensity", num(e.intensity)},
+                  {"background", e.background}};
+    if (e.source == Environment::Source::File) t.insert("file", e.file.string());
+    if (e.source == Environment::Source::Faces) {
+        toml::array faces;
+        for (const std::filesystem::path& f : e.faces)
+            faces.push_back(f.string());
+        t.insert("faces", std::move(faces));
+    }
+    return t;
+}
+
 } // namespace
 
 toml::table materialToToml(const Material& material, bool complete) {
@@ -147,6 +162,8 @@ toml::table sceneToToml(const Scene& scene) {
     if (!lights.empty()) root.insert("light", std::move(lights));
     if (!meshes.empty()) root.insert("mesh", std::move(meshes));
     if (!decals.empty()) root.insert("decal", std::move(decals));
+    if (scene.environment.present())
+        root.insert("environment", environmentTable(scene.environment));
     root.insert("output", toml::table{{"width", integer(scene.output.width)},
                                       {"height", integer(scene.output.height)},
                                       {"background", vec(scene.output.background)},

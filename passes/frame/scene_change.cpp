@@ -80,6 +80,8 @@ SceneChangePlan planSceneChange(const Scene& before, const Scene& after) {
                          std::to_string(after.meshes.size()) + "; restart with --set)");
     if (a["decal"] != b["decal"])
         throw InputError("decals cannot change while rendering (restart with --set)");
+    if (a["environment"] != b["environment"])
+        throw InputError("the environment cannot change while rendering yet (restart with --set)");
     if (!sameCamera(before.camera, after.camera)) {
         plan.camera = true;
         note(ChangeKind::Value, "camera");
