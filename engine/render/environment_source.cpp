@@ -37,6 +37,22 @@ void copyFace(const ImageData& src, uint32_t x0, uint32_t y0, uint32_t s, bool t
         }
 }
 
+// `image` (square) turned `quarters` quarter turns clockwise.
+ImageData turned(ImageData image, uint32_t quarters) {
+    const uint32_t n = image.width;
+    const size_t px = image.pixelSize();
+    for (uint32_t q = 0; q < quarters % 4; ++q) {
+        ImageData out = image;
+        // Clockwise: the new (x, y) is the old (y, n - 1 - x).
+        for (uint32_t y = 0; y < n; ++y)
+            for (uint32_t x = 0; x < n; ++x)
+                std::memcpy(out.bytes.data() + (size_t(y) * n + x) * px,
+                            image.bytes.data() + (size_t(n - 1 - x) * n + y) * px, px);
+        image = std::move(out);
+    }
+    return image;
+}
+
 } // namespace
 
 EnvironmentLayout environmentLayout(const std::string& file, uint32_t w, uint32_t h) {
@@ -110,7 +126,8 @@ EnvironmentSource loadEnvironmentSource(const Environment& env, uint32_t maxDime
                              env.faces[0].filename().string() + "); this one is " +
                              sizeText(face.width, face.height));
         }
-        copyFace(face, 0, 0, face.width, false, out.cubeLayers, kCubeLayerOfFace[f]);
+        copyFace(turned(std::move(face), env.faceTurns[f]), 0, 0, out.faceSize, false,
+                 out.cubeLayers, kCubeLayerOfFace[f]);
     }
     return out;
 }

@@ -22,7 +22,7 @@ const std::vector<EnvironmentKey>& environmentKeys() {
          "same size"},
         {"faces_from", "string", "—",
          "`folder/prefix`: the six files prefix + `posx`…`negz`, or `rt lf up dn bk ft`, or "
-         "`right left top bottom back front`, each with an image extension (front = −z)"},
+         "`right left top bottom back front`, each with an image extension (front = −z; the `rt`…`ft` skyboxes' up and down faces are turned a quarter, as Quake's and `assets:cubemap_irrlicht` draw them)"},
         {"rotation", "number", "`0`",
          "degrees about +y, counter-clockwise seen from above; finite"},
         {"intensity", "number", "`1`", "multiplies the environment's radiance, >= 0"},
@@ -32,12 +32,12 @@ const std::vector<EnvironmentKey>& environmentKeys() {
     return keys;
 }
 
-const std::vector<std::array<std::string, 6>>& cubeFaceNamings() {
+const std::vector<CubeFaceNaming>& cubeFaceNamings() {
     // CubeFace order: +X, -X, +Y, -Y, +Z, -Z; front is -Z, so "back" / "bk" is +Z.
-    static const std::vector<std::array<std::string, 6>> namings{
-        {"posx", "negx", "posy", "negy", "posz", "negz"},
-        {"rt", "lf", "up", "dn", "bk", "ft"},
-        {"right", "left", "top", "bottom", "back", "front"},
+    static const std::vector<CubeFaceNaming> namings{
+        {{"posx", "negx", "posy", "negy", "posz", "negz"}, {0, 0, 0, 0, 0, 0}},
+        {{"rt", "lf", "up", "dn", "bk", "ft"}, {0, 0, 1, 3, 0, 0}},
+        {{"right", "left", "top", "bottom", "back", "front"}, {0, 0, 0, 0, 0, 0}},
     };
     return namings;
 }
@@ -57,17 +57,18 @@ std::filesystem::path existingFace(const std::filesystem::path& prefix, const st
 
 } // namespace
 
-std::array<std::filesystem::path, 6> findCubeFaces(const std::filesystem::path& prefix) {
-    for (const auto& naming : cubeFaceNamings()) {
-        std::array<std::filesystem::path, 6> faces;
+CubeFaceFiles findCubeFaces(const std::filesystem::path& prefix) {
+    for (const CubeFaceNaming& naming : cubeFaceNamings()) {
+        CubeFaceFiles files;
+        files.turns = naming.turns;
         int found = 0;
         for (size_t f = 0; f < 6; ++f)
-            found += !(faces[f] = existingFace(prefix, naming[f])).empty();
-        if (found == 6) return faces;
+            found += !(files.faces[f] = existingFace(prefix, naming.suffixes[f])).empty();
+        if (found == 6) return files;
         if (found > 0)
             for (size_t f = 0; f < 6; ++f)
-                if (faces[f].empty())
-                    throw InputError("missing cube face '" + prefix.string() + naming[f] +
+                if (files.faces[f].empty())
+                    throw InputError("missing cube face '" + prefix.string() + naming.suffixes[f] +
                                      ".*' (the other faces of that naming exist)");
     }
     throw InputError("no cube faces '" + prefix.string() +
@@ -112,7 +113,10 @@ Environment readEnvironment(const TableReader& r, const std::filesystem::path& b
     if (r.string("faces_from", text)) {
         if (text.empty()) r.fail("faces_from", "must not be empty");
         try {
-            env.faces = findCubeFaces(resolveScenePath(baseDir, text));
+            env.facesFrom = resolveScenePath(baseDir, text);
+            const CubeFaceFiles files = findCubeFaces(env.facesFrom);
+            env.faces = files.faces;
+            env.faceTurns = files.turns;
         } catch (const InputError& e) {
             r.fail("faces_from", e.what());
         }

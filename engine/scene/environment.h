@@ -12,6 +12,7 @@
 // top row is +Y: d(u, v) = (sin(pi v) sin(phi), cos(pi v), -sin(pi v) cos(phi)),
 // phi = 2 pi (u - 0.5). docs/environment.md has the crosses' layouts.
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -29,6 +30,11 @@ struct Environment {
     std::filesystem::path file;
     // Source::Faces: six files in CubeFace order, absolute (from `faces` or `faces_from`).
     std::array<std::filesystem::path, 6> faces;
+    // Quarter turns clockwise that make each file the face texel's convention wants (a naming's
+    // own habit: the rt/lf/up/dn/bk/ft skyboxes draw up and down turned); 0 for `faces`.
+    std::array<uint8_t, 6> faceTurns{};
+    // `faces_from`'s prefix, resolved (written back instead of the six files); empty otherwise.
+    std::filesystem::path facesFrom;
     float rotation = 0;     // degrees about +y, counter-clockwise seen from above
     float intensity = 1;    // multiplies the environment's radiance, >= 0
     bool background = true; // drawn behind everything instead of output.background
@@ -45,13 +51,23 @@ const std::vector<EnvironmentKey>& environmentKeys();
 
 // The three face namings faces_from accepts, each six suffixes in CubeFace order:
 // Vulkan's posx..negz, the common rt/lf/up/dn/bk/ft and the lecture's right/left/top/bottom/
-// back/front. Front is -Z (what the default camera looks at), right is +X.
-const std::vector<std::array<std::string, 6>>& cubeFaceNamings();
+// back/front. Front is -Z (what the default camera looks at), right is +X. The rt..ft skyboxes
+// (Quake's habit, and ../shared/assets/cubemap_irrlicht) draw the up face with its top towards
+// +x and the down face with its top towards -x: turned a quarter clockwise / anticlockwise.
+struct CubeFaceNaming {
+    std::array<std::string, 6> suffixes;
+    std::array<uint8_t, 6> turns; // quarter turns clockwise to texel's convention
+};
+const std::vector<CubeFaceNaming>& cubeFaceNamings();
 
 // The six files `prefix` names (prefix + suffix + an image extension) in the first naming with
-// every face present. InputError naming the missing file when some naming is partly present,
-// or naming the prefix when none is.
-std::array<std::filesystem::path, 6> findCubeFaces(const std::filesystem::path& prefix);
+// every face present, with that naming's turns. InputError naming the missing file when some
+// naming is partly present, or naming the prefix when none is.
+struct CubeFaceFiles {
+    std::array<std::filesystem::path, 6> faces;
+    std::array<uint8_t, 6> turns{};
+};
+CubeFaceFiles findCubeFaces(const std::filesystem::path& prefix);
 
 // The `[environment]` table (its keys: environmentKeys()), paths resolved against `baseDir`.
 // Exactly one of file, faces, faces_from; every named file must exist and be an image file

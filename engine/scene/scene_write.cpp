@@ -118,13 +118,15 @@ toml::table decalTable(const Decal& d) {
     return t;
 }
 
-// Faces as six paths, whichever key named them (faces_from finds the same files again).
+// faces_from as its prefix (which finds the same files, with their naming's turns), else faces.
 toml::table environmentTable(const Environment& e) {
     toml::table t{{"rotation", num(e.rotation)},
                   {"intensity", num(e.intensity)},
                   {"background", e.background}};
     if (e.source == Environment::Source::File) t.insert("file", e.file.string());
-    if (e.source == Environment::Source::Faces) {
+    if (!e.facesFrom.empty()) {
+        t.insert("faces_from", e.facesFrom.string());
+    } else if (e.source == Environment::Source::Faces) {
         toml::array faces;
         for (const std::filesystem::path& f : e.faces)
             faces.push_back(f.string());

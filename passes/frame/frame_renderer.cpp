@@ -4,6 +4,8 @@
 #include "engine/render/pipeline_count.h"
 #include "engine/render/upload.h"
 #include "engine/scene/scene_write.h"
+#include "passes/envmap/background_pass.h"
+#include "passes/envmap/environment_map.h"
 #include "passes/mipgen/mip_generator.h"
 #include "passes/normal/normal_map_generator.h"
 #include "passes/parallax/height_max.h"
@@ -46,6 +48,16 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
         gpuScene_ =
             std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_);
     });
+    if (scene.environment.present())
+        duringStage("making the environment's cube map", [&] {
+            environment_ = std::make_unique<EnvironmentMap>(ctx, allocator, samplers_,
+                                                            scene.environment, mips_);
+            if (scene.environment.background) {
+                background_ = std::make_unique<BackgroundPass>(ctx);
+                addStage(FrameStage::Background, "environment background",
+                         [this](RenderGraph& g, FrameResources& v) { background_->record(g, v); });
+            }
+        });
     // Technique instances, shadow plan, pipelines (created here, not on the first frame's path)
     // and decals.
     duringStage("creating the techniques' pipelines", [&] {
@@ -125,6 +137,7 @@ FrameRenderer::FrameShared FrameRenderer::beginFrame(RenderGraph& graph, VkExten
     shared.mainUniforms =
         writeUniforms(graph, "frame uniforms", viewUniforms(shared.lights, mainView(extent).camera));
     shared.scene = gpuScene_->import(graph);
+    if (environment_) shared.environment = environment_->import(graph);
     // The shadow stage: the casters read the main view's uniforms (their light's matrices) and
     // extent (tessellated casters take their levels from the main camera's pixels).
     FrameResources casters;
@@ -172,6 +185,7 @@ ViewOutput FrameRenderer::recordView(RenderGraph& graph, const FrameShared& shar
     frame.shadowMaps = shared.shadowMaps;
     frame.shadowSampler = shared.shadowSampler;
     frame.scene = shared.scene;
+    frame.environment = shared.environment;
     if (!desc.hidden.empty()) {
         frame.hidden.assign(gpuScene_->draws().size(), false);
         for (uint32_t i : desc.hidden)

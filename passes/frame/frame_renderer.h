@@ -53,6 +53,8 @@ struct ChangeResult {
 };
 
 class MipGenerator;
+class EnvironmentMap;
+class BackgroundPass;
 class TextureSat;
 class NormalMapGenerator;
 class HeightMaxChain;
@@ -100,6 +102,7 @@ class FrameRenderer {
     // by beginFrame) and the lights' uniforms.
     struct FrameShared {
         SceneResources scene;
+        EnvironmentResources environment; // invalid handles when the scene has none
         ImageHandle shadowMaps;
         VkSampler shadowSampler = VK_NULL_HANDLE;
         FrameUniforms lights; // lights and shadow slots; camera fields set per view
@@ -122,6 +125,7 @@ class FrameRenderer {
     void addStage(FrameStage stage, std::string name, StageRecorder record);
 
     const GpuScene& gpuScene() const { return *gpuScene_; }
+    const EnvironmentMap* environment() const { return environment_.get(); }
     const Camera& camera() const { return camera_; }
     void setCamera(const Camera& camera) { camera_ = camera; }
     const std::shared_ptr<TransientCache>& transients() const { return transients_; }
@@ -149,6 +153,9 @@ class FrameRenderer {
     SatRecorder sat_;
     std::vector<DerivedImageRecorder> derived_;
     std::unique_ptr<GpuScene> gpuScene_;
+    // The scene's environment (passes/envmap), made once; its background pass when drawn.
+    std::unique_ptr<EnvironmentMap> environment_;
+    std::unique_ptr<BackgroundPass> background_;
     // The techniques the scene uses, each with the draws it owns, in drawing order (opaque
     // first, in the order meshes name them; blended after).
     struct TechniqueDraws {

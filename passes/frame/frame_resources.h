@@ -50,6 +50,19 @@ inline void specializeLighting(SpecializationConstants& constants, const FrameVa
     constants.set(kShadowsConstantId, variant.shadows);
 }
 
+// The scene's environment as one frame's graph sees it (passes/envmap/environment_map.h,
+// docs/environment.md): the cube with its mips, its lat-long and sphere maps, and the uniforms
+// (rotation, intensity, mip count) that shaders/common/environment.glsl reads. Handles are
+// invalid when the scene has no environment.
+struct EnvironmentResources {
+    ImageHandle cube, latLong, sphereMap; // sampled in their whole (every mip)
+    BufferHandle uniforms;                // EnvironmentUniforms, std140
+    VkSampler cubeSampler = VK_NULL_HANDLE, mapSampler = VK_NULL_HANDLE;
+    uint32_t mipLevels = 0; // the cube's
+    bool background = false; // drawn behind everything (FrameStage::Background)
+    bool present() const { return cube.valid(); }
+};
+
 struct FrameResources {
     VkExtent2D extent{};
     FrameVariant variant;
@@ -73,6 +86,7 @@ struct FrameResources {
     ImageHandle shadowMaps;
     VkSampler shadowSampler = VK_NULL_HANDLE;
     SceneResources scene; // the GpuScene's buffers and images, imported once
+    EnvironmentResources environment; // imported once per frame, shared by its views
     glm::vec3 background{0.0f};
 
     // The first pass to draw into hdr (depth) clears it to the background (far), the rest

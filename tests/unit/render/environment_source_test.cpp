@@ -73,6 +73,19 @@ TEST_F(EnvironmentSourceTest, SixFacesInLayerOrder) {
     EXPECT_EQ(texel(s, 0, 3, 5, 1), 5);
 }
 
+TEST_F(EnvironmentSourceTest, FaceTurnsAreClockwiseQuarters) {
+    Environment env = faces({{8, 8}, {8, 8}, {8, 8}, {8, 8}, {8, 8}, {8, 8}});
+    env.faceTurns[size_t(CubeFace::PosY)] = 1;
+    env.faceTurns[size_t(CubeFace::NegY)] = 3;
+    const EnvironmentSource s = loadEnvironmentSource(env);
+    // Clockwise: the file's top-left texel (0, 0) lands top-right; new (x, y) = old (y, 7 - x).
+    EXPECT_EQ(texel(s, kCubeLayerOfFace[size_t(CubeFace::PosY)], 1, 2, 0), 2);
+    EXPECT_EQ(texel(s, kCubeLayerOfFace[size_t(CubeFace::PosY)], 1, 2, 1), 6);
+    // Anticlockwise: new (x, y) = old (7 - y, x).
+    EXPECT_EQ(texel(s, kCubeLayerOfFace[size_t(CubeFace::NegY)], 1, 2, 0), 5);
+    EXPECT_EQ(texel(s, kCubeLayerOfFace[size_t(CubeFace::NegY)], 1, 2, 1), 1);
+}
+
 TEST_F(EnvironmentSourceTest, HorizontalCross) {
     Environment env;
     env.source = Environment::Source::File;

@@ -50,14 +50,16 @@ TEST(Environment, FileAndValues) {
 }
 
 TEST(Environment, FacesFromAcceptsEachNaming) {
-    for (const auto& naming : cubeFaceNamings()) {
+    for (const CubeFaceNaming& naming : cubeFaceNamings()) {
         ScratchDir dir;
-        for (const std::string& suffix : naming)
+        for (const std::string& suffix : naming.suffixes)
             dir.write("sky/box_" + suffix + ".png", "x");
         const Scene s = load(dir, "[environment]\nfaces_from = \"sky/box_\"\n");
         ASSERT_EQ(s.environment.source, Environment::Source::Faces);
         for (size_t f = 0; f < 6; ++f)
-            EXPECT_EQ(s.environment.faces[f], dir.path() / ("sky/box_" + naming[f] + ".png"));
+            EXPECT_EQ(s.environment.faces[f],
+                      dir.path() / ("sky/box_" + naming.suffixes[f] + ".png"));
+        EXPECT_EQ(s.environment.faceTurns, naming.turns);
     }
 }
 
@@ -69,6 +71,8 @@ TEST(Environment, IrrlichtNamesFrontAsMinusZ) {
     EXPECT_EQ(s.environment.faces[size_t(CubeFace::NegZ)].filename(), "irr_ft.jpg");
     EXPECT_EQ(s.environment.faces[size_t(CubeFace::PosZ)].filename(), "irr_bk.jpg");
     EXPECT_EQ(s.environment.faces[size_t(CubeFace::PosX)].filename(), "irr_rt.jpg");
+    EXPECT_EQ(s.environment.faceTurns[size_t(CubeFace::PosY)], 1); // up: its top towards +x
+    EXPECT_EQ(s.environment.faceTurns[size_t(CubeFace::NegY)], 3);
 }
 
 TEST(Environment, MissingFaceNamesIt) {

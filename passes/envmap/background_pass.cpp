@@ -1,0 +1,53 @@
+#include "passes/envmap/background_pass.h"
+
+#include "passes/envmap/environment_map.h"
+#include "shaders/envmap/background.frag.h"
+#include "shaders/envmap/background.vert.h"
+
+namespace texel {
+
+BackgroundPass::BackgroundPass(Context& ctx) {
+    GraphicsPipelineDesc desc;
+    desc.name = "environment background";
+    desc.shaders = {{spirvOf(spv_envmap_background_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                    {spirvOf(spv_envmap_background_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    for (const DescriptorBinding& b : environmentDescriptorBindings())
+        desc.bindings.push_back(b);
+    desc.colorFormats = {kHdrFormat};
+    desc.depthFormat = kDepthFormat;
+    desc.depthTest = true; // at the far plane: only where nothing nearer was drawn
+    desc.depthWrite = false;
+    desc.cullMode = VK_CULL_MODE_NONE;
+    pipeline_ = createGraphicsPipeline(ctx, desc);
+}
+
+void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
+    if (!view.environment.present()) return;
+    struct Data {
+        ImageHandle color, depth;
+        BufferHandle uniforms;
+    };
+    const EnvironmentResources env = view.environment;
+    const Data& data = graph.addPass<Data>(
+        view.passName("environment background"), PassKind::Graphics,
+        [&](PassBuilder& b, Data& d) {
+            d.color = view.colorAttachment(b);
+            d.depth = view.depthAttachment(b);
+            d.uniforms = b.read(view.uniforms, Access::UniformGraphics);
+            readEnvironment(b, env);
+        },
+        [this, env](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            pipeline_.bind(cmd);
+            VkDescriptorBufferInfo frame{res.buffer(d.uniforms), 0, VK_WHOLE_SIZE};
+            const EnvironmentWrites e(res, env);
+            VkWriteDescriptorSet writes[] = {bufferWrite(0, &frame), e.writes[0], e.writes[1],
+                                             e.writes[2], e.writes[3]};
+            pipeline_.push(cmd, writes);
+            vkCmdDraw(cmd, 3, 1, 0, 0);
+        });
+    view.hdr = data.color;
+    view.depth = data.depth;
+}
+
+} // namespace texel

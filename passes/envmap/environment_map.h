@@ -1,0 +1,63 @@
+#pragma once
+// The scene's environment on the GPU, made once when the renderer is made (docs/environment.md):
+// a cube (RGBA16F, full mip chain), and two 2D maps of it with mips, the lat-long map (the
+// file itself when it was one, else made from the cube) and the sphere map (made from the
+// cube), each by compute; the mips by the upload's MipChainRecorder (passes/mipgen's box
+// chain). Every view's FrameResources::environment holds their handles.
+#include "engine/render/pipeline.h"
+#include "engine/render/upload.h"
+#include "engine/resources/buffer.h"
+#include "engine/resources/image.h"
+#include "engine/resources/sampler_cache.h"
+#include "engine/scene/environment.h"
+#include "passes/frame/frame_resources.h"
+
+namespace texel {
+
+// Where a pass binds the environment (shaders/common/environment.glsl with
+// TEXEL_ENVIRONMENT_BINDINGS): uniforms, cube, lat-long map, sphere map, in the technique's own
+// range 6-14 (docs/architecture.md, the material module's table).
+constexpr uint32_t kEnvironmentBinding = 6;
+// The four bindings, read by `stages`.
+std::vector<DescriptorBinding> environmentDescriptorBindings(
+    VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT);
+// In a pass's setup: reads the environment's uniforms and images (in the fragment stage).
+void readEnvironment(PassBuilder& b, const EnvironmentResources& env);
+// In a pass's execute: the four descriptor writes; the infos live in `infos`.
+struct EnvironmentWrites {
+    VkDescriptorImageInfo images[3];
+    VkDescriptorBufferInfo buffer;
+    VkWriteDescriptorSet writes[4];
+    EnvironmentWrites(const PassResources& res, const EnvironmentResources& env);
+    EnvironmentWrites(const EnvironmentWrites&) = delete; // the writes point into it
+};
+
+// std140, binding kEnvironmentBinding of the passes that read the environment
+// (shaders/common/environment.glsl's EnvironmentUniforms).
+struct EnvironmentUniforms {
+    glm::vec4 rotation{1, 0, 0, 0}; // cos, sin of the rotation about +y
+    glm::vec4 params{1, 0, 0, 0};   // x intensity, y the cube's mip count
+};
+
+class EnvironmentMap {
+  public:
+    // Decodes the environment's files (InputError naming a bad one), runs the upload graphs.
+    EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache& samplers,
+                   const Environment& env, const MipChainRecorder& mips);
+
+    // Imports the images and the uniforms into a frame's graph, in their sampled state.
+    EnvironmentResources import(RenderGraph& graph) const;
+
+    const Image& cube() const { return cube_; }
+    const Image& latLong() const { return latLong_; }
+    const Image& sphereMap() const { return sphereMap_; }
+    const Environment& environment() const { return env_; }
+
+  private:
+    Environment env_;
+    Image cube_, latLong_, sphereMap_;
+    Buffer uniforms_;
+    VkSampler cubeSampler_ = VK_NULL_HANDLE, mapSampler_ = VK_NULL_HANDLE;
+};
+
+} // namespace texel
