@@ -4,6 +4,7 @@
 #include "engine/scene/toml_reader.h"
 #include "passes/bump/bump_technique.h"
 #include "passes/displacement/displacement_technique.h"
+#include "passes/envmap/envmap_technique.h"
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
 #include "passes/normal/normal_technique.h"
@@ -114,6 +115,11 @@ std::vector<TechniqueInfo>& registry() {
                      "relief mapping (Policarpo 2005): a linear search then a binary search of "
                      "the view ray against the height field",
                      ParallaxMethod::Relief),
+        {"envmap",
+         "environment mapping (Blinn and Newell): the view ray reflected at the surface looks up "
+         "the scene's [environment] (cube, lat-long or sphere map), Fresnel-weighted over the "
+         "lit base colour",
+         envmapParams(), make<EnvmapTechnique>},
     };
     return list;
 }
