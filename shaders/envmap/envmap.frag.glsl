@@ -36,6 +36,14 @@ vec3 environmentAlong(vec3 r) {
         vec2 dx = dFdx(t), dy = dFdy(t);
         dx.x -= round(dx.x); // across the seam u jumps by 1: the footprint does not
         dy.x -= round(dy.x);
+        // A row of the map at polar angle pi v is a circle of radius sin(pi v): its texels are
+        // that much narrower than they are wide, so the footprint's u extent in texels grows as
+        // 1 / sin towards the poles although its solid angle does not. Scaling it back keeps the
+        // level of detail the one the footprint's angular size asks for (else the polar caps
+        // blur over their whole ring); the rows there hold the same direction many times over.
+        float s = max(sin(ENV_PI * t.y), 1.0 / 1024.0);
+        dx.x *= s;
+        dy.x *= s;
         return env.params.x * textureGrad(envLatLong, t, dx, dy).rgb;
     }
     return env.params.x * texture(envSphereMap, envSphereMapUV(e)).rgb;
