@@ -1,0 +1,122 @@
+// The mirror sphere against a CPU reference: each pixel's view ray reflected off the analytic
+// unit sphere, the lat-long image sampled bilinearly at the exact reflected direction (turned by
+// the environment's rotation, times its intensity). GPU vs CPU RMSE is printed and bounded for
+// the cube, lat-long and sphere-map lookups; for the sphere map also by distance from the map's
+// centre (its texels cover more solid angle towards the rim, which looks up -z).
+#include "engine/io/save_image.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "tests/conformance/camera_rays.h"
+#include "tests/conformance/envmap_reference.h"
+#include "tests/conformance/frame_readback.h"
+#include "tests/harness/gpu_test.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdio>
+
+namespace texel::test {
+namespace {
+
+constexpr uint32_t kSize = 128;
+constexpr float kRotation = 30, kIntensity = 1.5f;
+
+// A smooth environment with structure in every direction (a few cycles around the horizon and
+// from pole to pole), as an RGBA32F lat-long image.
+ImageData syntheticLatLong(uint32_t w, uint32_t h) {
+    ImageData img = ImageData::make(w, h, 4, PixelType::F32, ColorSpace::Linear);
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            const glm::vec3 d =
+                latLongDirection((float(x) + 0.5f) / float(w), (float(y) + 0.5f) / float(h));
+            float* p = img.data<float>() + (size_t(y) * w + x) * 4;
+            p[0] = 0.5f + 0.4f * std::sin(3 * d.x + 1) * std::cos(2 * d.y);
+            p[1] = 0.5f + 0.4f * std::sin(4 * d.z - 2 * d.y);
+            p[2] = 0.5f + 0.3f * d.y + 0.15f * std::cos(5 * d.x * d.z);
+            p[3] = 1;
+        }
+    return img;
+}
+
+double sphereMapRadius(glm::vec3 r) {
+    // Miller and Hoffman's ball seen from +z: radius |r.xy| / sqrt(2 (1 + r.z)) (docs/environment.md)
+    return std::sqrt(double(r.x * r.x + r.y * r.y) / std::max(2.0 * (1.0 + r.z), 1e-12));
+}
+
+class EnvmapSphere : public GpuTest {};
+
+TEST_F(EnvmapSphere, MirrorSphereMatchesReflectedLatLongLookup) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_sphere";
+    std::filesystem::create_directories(dir);
+    const ImageData latLong = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", latLong);
+    const glm::mat3 turn = glm::mat3(glm::rotate(glm::mat4(1), glm::radians(-kRotation), {0, 1, 0}));
+
+    for (const char* lookup : {"cube", "latlong", "spheremap"}) {
+        char text[1024];
+        std::snprintf(text, sizeof text, R"([camera]
+position = [0, 0, 3.5]
+target = [0, 0, 0]
+fov = 40
+[environment]
+file = "%s"
+rotation = %g
+intensity = %g
+background = false
+[[mesh]]
+shape = "sphere"
+[mesh.material]
+technique = "envmap"
+env_lookup = "%s"
+[output]
+width = %u
+height = %u
+background = [0, 0, 0]
+)",
+                      (dir / "synthetic.exr").string().c_str(), kRotation, kIntensity, lookup,
+                      kSize, kSize);
+        const Scene scene = loadSceneText(text, "envmap_sphere", dir);
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        double sum = 0, bins[4] = {}, worst = 0;
+        uint64_t n = 0, binCount[4] = {};
+        for (uint32_t y = 0; y < kSize; ++y)
+            for (uint32_t x = 0; x < kSize; ++x) {
+                const Ray ray = pixelRay(scene.camera, kSize, kSize, x, y);
+                const auto hit = reflectOffUnitSphere(ray.origin, ray.direction);
+                // Off the silhouette: there the 64 x 32 mesh's interpolated normals and the
+                // reflection's fast change dominate the difference.
+                if (!hit || hit->cosView < 0.3f) continue;
+                const glm::vec3 want =
+                    kIntensity * sampleLatLong(latLong, latLongUV(turn * hit->reflected));
+                const glm::dvec4 got = hdrTexel(hdr, x, y);
+                const double e2 = (std::pow(got.r - want.r, 2) + std::pow(got.g - want.g, 2) +
+                                   std::pow(got.b - want.b, 2)) / 3;
+                sum += e2;
+                worst = std::max(worst, std::sqrt(e2));
+                ++n;
+                const int bin = std::min(3, int(sphereMapRadius(turn * hit->reflected) * 4));
+                bins[bin] += e2;
+                ++binCount[bin];
+            }
+        const double rmse = std::sqrt(sum / double(n));
+        std::printf("[ measured ] mirror sphere, %s lookup: RMSE %.5f over %llu pixels (worst "
+                    "pixel %.4f; radiance 0.1..1.35)\n",
+                    lookup, rmse, (unsigned long long)n, worst);
+        if (std::string(lookup) == "spheremap")
+            for (int b = 0; b < 4; ++b)
+                if (binCount[b])
+                    std::printf("[ measured ]   sphere-map radius %.2f-%.2f: RMSE %.5f over %llu "
+                                "pixels\n",
+                                b * 0.25, (b + 1) * 0.25, std::sqrt(bins[b] / double(binCount[b])),
+                                (unsigned long long)binCount[b]);
+        EXPECT_GT(n, 4000u);
+        // Bounds: the GPU's paths resample the map (lat-long -> cube -> screen, or -> sphere
+        // map), filter with mips over each pixel's footprint and store RGBA16F; the reference
+        // samples level 0 at the pixel centre's exact direction.
+        EXPECT_LT(rmse, std::string(lookup) == "spheremap" ? 0.02 : 0.01) << lookup;
+        if (rmse >= 0.01) saveImage(dir / (std::string(lookup) + "_render.exr"), hdr);
+    }
+}
+
+} // namespace
+} // namespace texel::test
