@@ -41,8 +41,8 @@ void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
             pipeline_.bind(cmd);
             VkDescriptorBufferInfo frame{res.buffer(d.uniforms), 0, VK_WHOLE_SIZE};
             const EnvironmentWrites e(res, env);
-            VkWriteDescriptorSet writes[] = {bufferWrite(0, &frame), e.writes[0], e.writes[1],
-                                             e.writes[2], e.writes[3]};
+            std::vector<VkWriteDescriptorSet> writes = {bufferWrite(0, &frame)};
+            writes.insert(writes.end(), std::begin(e.writes), std::end(e.writes));
             pipeline_.push(cmd, writes);
             vkCmdDraw(cmd, 3, 1, 0, 0);
         });

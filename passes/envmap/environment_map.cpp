@@ -4,6 +4,7 @@
 #include "engine/render/environment_source.h"
 #include "shaders/envmap/cube_to_map.comp.h"
 #include "shaders/envmap/latlong_to_cube.comp.h"
+#include "shaders/envmap/prefilter_ggx.comp.h"
 
 #include <cmath>
 
@@ -67,6 +68,38 @@ ImageHandle convertPass(RenderGraph& graph, const std::string& name, const Pipel
         .dst;
 }
 
+// One level `level` of the prefiltered cube from the whole source cube.
+template <class Push>
+ImageHandle prefilterPass(RenderGraph& graph, const std::string& name, const Pipeline& pipeline,
+                          VkSampler sampler, ImageHandle src, ImageHandle dst, uint32_t level,
+                          Push push) {
+    struct Data {
+        ImageHandle src, dst;
+    };
+    return graph
+        .addPass<Data>(
+            name, PassKind::Compute,
+            [&](PassBuilder& b, Data& d) {
+                d.src = b.sample(src, VK_SHADER_STAGE_COMPUTE_BIT);
+                d.dst = b.storageWrite(dst, Subresource::mip(level));
+            },
+            [&pipeline, sampler, push, level](const PassResources& res, const Data& d,
+                                              VkCommandBuffer cmd) {
+                pipeline.bind(cmd);
+                VkDescriptorImageInfo in{sampler, res.view(d.src),
+                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkDescriptorImageInfo out{VK_NULL_HANDLE, res.storageView(d.dst, level),
+                                          VK_IMAGE_LAYOUT_GENERAL};
+                VkWriteDescriptorSet writes[] = {
+                    imageWrite(0, &in), imageWrite(1, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)};
+                pipeline.push(cmd, writes);
+                pipeline.pushConstants(cmd, push);
+                const uint32_t groups = (uint32_t(push.size) + 7) / 8;
+                vkCmdDispatch(cmd, groups, groups, 6);
+            })
+        .dst;
+}
+
 ImageHandle importSampled(RenderGraph& graph, const Image& image) {
     return graph.importImage(image.name(), external(image),
                              ImageState::after(Access::SampledFragment));
@@ -78,7 +111,8 @@ std::vector<DescriptorBinding> environmentDescriptorBindings(VkShaderStageFlags 
     return {{kEnvironmentBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, stages},
             {kEnvironmentBinding + 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
             {kEnvironmentBinding + 2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
-            {kEnvironmentBinding + 3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages}};
+            {kEnvironmentBinding + 3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
+            {kEnvironmentBinding + 4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages}};
 }
 
 void readEnvironment(PassBuilder& b, const EnvironmentResources& env) {
@@ -86,6 +120,7 @@ void readEnvironment(PassBuilder& b, const EnvironmentResources& env) {
     b.sample(env.cube);
     b.sample(env.latLong);
     b.sample(env.sphereMap);
+    b.sample(env.prefiltered);
 }
 
 EnvironmentWrites::EnvironmentWrites(const PassResources& res, const EnvironmentResources& env) {
@@ -93,9 +128,10 @@ EnvironmentWrites::EnvironmentWrites(const PassResources& res, const Environment
     images[0] = {env.cubeSampler, res.view(env.cube), layout};
     images[1] = {env.mapSampler, res.view(env.latLong), layout};
     images[2] = {env.mapSampler, res.view(env.sphereMap), layout};
+    images[3] = {env.cubeSampler, res.view(env.prefiltered), layout};
     buffer = {res.buffer(env.uniforms), 0, sizeof(EnvironmentUniforms)};
     writes[0] = bufferWrite(kEnvironmentBinding, &buffer);
-    for (uint32_t i = 0; i < 3; ++i)
+    for (uint32_t i = 0; i < kEnvironmentBindingCount - 1; ++i)
         writes[i + 1] = imageWrite(kEnvironmentBinding + 1 + i, &images[i]);
 }
 
@@ -114,6 +150,15 @@ EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache&
                                        "environment lat-long");
     sphereMap_ = makeImage(allocator, mips, ImageKind::Image2D, 2 * s, 2 * s,
                            "environment sphere map");
+    {
+        ImageDesc desc{ImageKind::Cube, kEnvFormat, s, s};
+        // Down to 8x8 faces at most (a wide lobe still varies across a face), so a small cube
+        // has fewer, coarser roughness steps.
+        const uint32_t toEight = fullMipCount(s, s) > 3 ? fullMipCount(s, s) - 3 : 1;
+        desc.mipLevels = std::min(kPrefilteredLevels, toEight);
+        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
+        prefiltered_ = Image(allocator, resolvedDesc(desc), "environment prefiltered");
+    }
 
     SamplerDesc cubeSampler;
     cubeSampler.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
@@ -160,6 +205,21 @@ EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache&
     sphere = convertPass(graph, "environment cube to sphere map", toSphere, cubeSampler_, cube, sphere,
                      sphereMap_.desc(), glm::ivec2(2 * s, 2 * s));
     sphere = mips.record(graph, sphere, sphereMap_.desc(), sphereMap_.name());
+    // The roughness levels, each from the finished cube (its mips serve the wide lobes).
+    const Pipeline prefilter = computePipeline(ctx, "environment GGX prefilter",
+                                               spirvOf(spv_envmap_prefilter_ggx_comp), 16);
+    ImageHandle rough = graph.importImage(prefiltered_.name(), external(prefiltered_));
+    const uint32_t levels = prefiltered_.desc().mipLevels;
+    for (uint32_t k = 0; k < levels; ++k) {
+        struct Push {
+            int32_t size, sourceSize, sampleCount;
+            float roughness;
+        } push{int32_t(mipSize(s, k)), int32_t(s), int32_t(kPrefilterSamples),
+               levels > 1 ? float(k) / float(levels - 1) : 0.0f};
+        rough = prefilterPass(graph, "environment GGX prefilter level " + std::to_string(k),
+                              prefilter, cubeSampler_, cube, rough, k, push);
+    }
+    graph.exportImage(rough, Access::SampledFragment);
     graph.exportImage(cube, Access::SampledFragment);
     graph.exportImage(latLong, Access::SampledFragment);
     graph.exportImage(sphere, Access::SampledFragment);
@@ -168,7 +228,8 @@ EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache&
     EnvironmentUniforms u;
     const float radians = env.rotation * 3.14159265358979f / 180.0f;
     u.rotation = glm::vec4(std::cos(radians), std::sin(radians), 0, 0);
-    u.params = glm::vec4(env.intensity, float(cube_.desc().mipLevels), 0, 0);
+    u.params = glm::vec4(env.intensity, float(cube_.desc().mipLevels),
+                         float(prefiltered_.desc().mipLevels - 1), 0);
     uniforms_ = Buffer(allocator, sizeof(u), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                        MemoryUsage::Upload, "environment uniforms");
     uniforms_.write(&u, sizeof(u));
@@ -179,6 +240,7 @@ EnvironmentResources EnvironmentMap::import(RenderGraph& graph) const {
     r.cube = importSampled(graph, cube_);
     r.latLong = importSampled(graph, latLong_);
     r.sphereMap = importSampled(graph, sphereMap_);
+    r.prefiltered = importSampled(graph, prefiltered_);
     r.uniforms = graph.importBuffer(uniforms_.name(), uniforms_.handle(), uniforms_.size(),
                                     BufferState::after(Access::UniformGraphics));
     r.cubeSampler = cubeSampler_;

@@ -3,7 +3,8 @@
 // a cube (RGBA16F, full mip chain), and two 2D maps of it with mips, the lat-long map (the
 // file itself when it was one, else made from the cube) and the sphere map (made from the
 // cube), each by compute; the mips by the upload's MipChainRecorder (passes/mipgen's box
-// chain). Every view's FrameResources::environment holds their handles.
+// chain), and a roughness-prefiltered cube (a GGX lobe per level, importance-sampled:
+// shaders/envmap/prefilter_ggx.comp.glsl). Every view's FrameResources::environment holds their handles.
 #include "engine/render/pipeline.h"
 #include "engine/render/upload.h"
 #include "engine/resources/buffer.h"
@@ -16,18 +17,25 @@ namespace texel {
 
 // Where a pass binds the environment (shaders/common/environment.glsl with
 // TEXEL_ENVIRONMENT_BINDINGS): uniforms, cube, lat-long map, sphere map, in the technique's own
-// range 6-14 (docs/architecture.md, the material module's table).
+// range 6-14 (docs/architecture.md, the material module's table), and the roughness-
+// prefiltered cube.
 constexpr uint32_t kEnvironmentBinding = 6;
-// The four bindings, read by `stages`.
+constexpr uint32_t kEnvironmentBindingCount = 5;
+// Levels of the prefiltered cube at most (fewer for faces under 256^2: none smaller than 8^2):
+// level k is the GGX lobe of roughness k / (levels - 1).
+constexpr uint32_t kPrefilteredLevels = 6;
+// GGX samples per texel of each prefiltered level.
+constexpr uint32_t kPrefilterSamples = 128;
+// The five bindings, read by `stages`.
 std::vector<DescriptorBinding> environmentDescriptorBindings(
     VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT);
 // In a pass's setup: reads the environment's uniforms and images (in the fragment stage).
 void readEnvironment(PassBuilder& b, const EnvironmentResources& env);
-// In a pass's execute: the four descriptor writes; the infos live in `infos`.
+// In a pass's execute: the five descriptor writes; the infos live in this object.
 struct EnvironmentWrites {
-    VkDescriptorImageInfo images[3];
+    VkDescriptorImageInfo images[kEnvironmentBindingCount - 1];
     VkDescriptorBufferInfo buffer;
-    VkWriteDescriptorSet writes[4];
+    VkWriteDescriptorSet writes[kEnvironmentBindingCount];
     EnvironmentWrites(const PassResources& res, const EnvironmentResources& env);
     EnvironmentWrites(const EnvironmentWrites&) = delete; // the writes point into it
 };
@@ -36,7 +44,8 @@ struct EnvironmentWrites {
 // (shaders/common/environment.glsl's EnvironmentUniforms).
 struct EnvironmentUniforms {
     glm::vec4 rotation{1, 0, 0, 0}; // cos, sin of the rotation about +y
-    glm::vec4 params{1, 0, 0, 0};   // x intensity, y the cube's mip count
+    glm::vec4 params{1, 0, 0, 0};   // x intensity, y the cube's mip count, z the prefiltered
+                                    // cube's last level
 };
 
 class EnvironmentMap {
@@ -51,11 +60,12 @@ class EnvironmentMap {
     const Image& cube() const { return cube_; }
     const Image& latLong() const { return latLong_; }
     const Image& sphereMap() const { return sphereMap_; }
+    const Image& prefiltered() const { return prefiltered_; }
     const Environment& environment() const { return env_; }
 
   private:
     Environment env_;
-    Image cube_, latLong_, sphereMap_;
+    Image cube_, latLong_, sphereMap_, prefiltered_;
     Buffer uniforms_;
     VkSampler cubeSampler_ = VK_NULL_HANDLE, mapSampler_ = VK_NULL_HANDLE;
 };

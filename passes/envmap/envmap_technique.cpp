@@ -25,6 +25,13 @@ std::vector<ParamDecl> envmapParams() {
                     "the reflection's weight: none (1), or Schlick's f0 + (1 - f0)(1 - N.V)^5"),
         numberParam("f0", 0, 1, 0.04,
                     "Schlick's reflectance at normal incidence (fresnel = \"schlick\")"),
+        specialized(numberParam(
+                        "roughness", 0, 1, 0,
+                        "0: a perfect mirror; above, the environment over a GGX lobe of alpha = "
+                        "roughness^2 about R, from the cube prefiltered per level "
+                        "(importance-sampled, 128 samples a texel; levels at roughness 0, 0.2, "
+                        ".. 1, fewer for faces under 256^2, interpolated)"))
+            .readWhen("env_lookup", {"cube"}),
         numberParam("env_mix", 0, 1, 1,
                     "the reflection over the lit base colour: mix(lit, environment, env_mix * "
                     "fresnel); 1 with fresnel none shows the environment alone"),
@@ -39,13 +46,15 @@ Pipeline EnvmapTechnique::createPipeline(const Key& key) const {
     for (const DescriptorBinding& b : environmentDescriptorBindings())
         bindings.push_back(b);
     GraphicsPipelineDesc desc = surfacePipelineDesc(
-        "envmap " + kLookups[key.lookup] + " " + kFresnel[key.fresnel] + " " +
+        "envmap " + kLookups[key.lookup] + (key.rough ? " rough " : " ") + kFresnel[key.fresnel] +
+            " " +
             key.material.name(),
         {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_envmap_envmap_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
         bindings, sizeof(EnvmapConstants), FrameVariant{.shadows = key.shadows});
     desc.specialization.set(0, int32_t(key.lookup));
     desc.specialization.set(1, int32_t(key.fresnel));
+    desc.specialization.set(2, key.rough);
     key.material.specialize(desc.specialization);
     return createGraphicsPipeline(ctx_, desc);
 }
@@ -58,13 +67,15 @@ void EnvmapTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
                              "': technique 'envmap' reflects the scene's environment, and the "
                              "scene has no [environment]");
         const Material& m = scene.draws()[i].instance->material;
+        const float roughness = float(m.params.number("roughness"));
         const Key key{m.params.choiceIndex("env_lookup", kLookups),
-                      m.params.choiceIndex("fresnel", kFresnel), MaterialKey::of(m),
-                      variant.shadows};
+                      m.params.choiceIndex("fresnel", kFresnel), roughness > 0,
+                      MaterialKey::of(m), variant.shadows};
         Resolved r;
         r.pipeline = &pipelines_.prepare(key, [&] { return createPipeline(key); });
         r.baseSampler = materialSamplers_.of(m);
-        r.params = glm::vec4(float(m.params.number("f0")), float(m.params.number("env_mix")), 0, 0);
+        r.params = glm::vec4(float(m.params.number("f0")), float(m.params.number("env_mix")),
+                             roughness, 0);
         resolved_.set(i, r);
     }
 }
@@ -89,6 +100,8 @@ void EnvmapTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
             SurfaceBinding::sampled(kEnvironmentBinding + 2, env.latLong, env.mapSampler));
         d.bindings.push_back(
             SurfaceBinding::sampled(kEnvironmentBinding + 3, env.sphereMap, env.mapSampler));
+        d.bindings.push_back(
+            SurfaceBinding::sampled(kEnvironmentBinding + 4, env.prefiltered, env.cubeSampler));
     }
     addSurfacePass(graph, frame, scene, "envmap", std::move(list));
 }

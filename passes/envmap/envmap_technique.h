@@ -13,12 +13,12 @@
 
 namespace texel {
 
-// Its material parameters: env_lookup, fresnel, f0, env_mix.
+// Its material parameters: env_lookup, fresnel, f0, roughness, env_mix.
 std::vector<ParamDecl> envmapParams();
 
 struct EnvmapConstants {
     DrawConstants draw;
-    glm::vec4 params; // x f0, y env_mix
+    glm::vec4 params; // x f0, y env_mix, z roughness
 };
 static_assert(sizeof(EnvmapConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
 
@@ -33,6 +33,7 @@ class EnvmapTechnique : public Technique {
   private:
     struct Key {
         int lookup = 0, fresnel = 0;
+        bool rough = false; // roughness > 0: the prefiltered cube (ROUGH)
         MaterialKey material;
         bool shadows = true;
         auto operator<=>(const Key&) const = default;

@@ -56,6 +56,7 @@ inline void specializeLighting(SpecializationConstants& constants, const FrameVa
 // invalid when the scene has no environment.
 struct EnvironmentResources {
     ImageHandle cube, latLong, sphereMap; // sampled in their whole (every mip)
+    ImageHandle prefiltered; // GGX-prefiltered cube, a roughness per level
     BufferHandle uniforms;                // EnvironmentUniforms, std140
     VkSampler cubeSampler = VK_NULL_HANDLE, mapSampler = VK_NULL_HANDLE;
     uint32_t mipLevels = 0; // the cube's

@@ -64,16 +64,25 @@ vec3 envRotate(vec3 d, vec2 cs) {
 #ifdef TEXEL_ENVIRONMENT_BINDINGS
 layout(set = 0, binding = 6, std140) uniform EnvironmentUniforms {
     vec4 rotation; // cos, sin of the rotation about +y
-    vec4 params;   // x intensity, y the cube's mip count
+    vec4 params;   // x intensity, y the cube's mip count, z the prefiltered cube's last level
 } env;
 layout(set = 0, binding = 7) uniform samplerCube envCube;
 layout(set = 0, binding = 8) uniform sampler2D envLatLong;
 layout(set = 0, binding = 9) uniform sampler2D envSphereMap;
+// Level k holds the GGX lobe of roughness k / last level (prefilter_ggx.comp.glsl).
+layout(set = 0, binding = 10) uniform samplerCube envPrefiltered;
 
 // Radiance arriving from world direction d, by the cube (trilinear, the hardware's seamless
 // cube filtering), times the intensity.
 vec3 envCubeRadiance(vec3 d) {
     return env.params.x * texture(envCube, envCubeVector(envRotate(d, env.rotation.xy))).rgb;
+}
+
+// The environment over the GGX lobe of `roughness` about world direction r: the prefiltered
+// cube's levels, interpolated (roughness 0 = level 0 = the cube).
+vec3 envPrefilteredRadiance(vec3 r, float roughness) {
+    vec3 c = envCubeVector(envRotate(r, env.rotation.xy));
+    return env.params.x * textureLod(envPrefiltered, c, roughness * env.params.z).rgb;
 }
 #endif
 

@@ -7,6 +7,8 @@
 //   LOOKUP  0 the cube (trilinear, seamless), 1 the lat-long map (textureGrad with u's derivative
 //           wrapped across the seam), 2 the sphere map (Miller and Hoffman's mirror ball, made
 //           from the cube; its resolution falls towards the rim, which looks up -Z).
+//   ROUGH   roughness > 0 (cube only): the cube prefiltered over a GGX lobe per level
+//           (prefilter_ggx.comp.glsl), read at level roughness * last level.
 //   FRESNEL 0 none (the reflection's weight is 1), 1 Schlick's approximation
 //           F = f0 + (1 - f0) (1 - N.V)^5.
 // Out = mix(lit base colour, environment radiance, env_mix * F): with fresnel none and
@@ -19,6 +21,7 @@
 
 layout(constant_id = 0) const int LOOKUP = 0;
 layout(constant_id = 1) const int FRESNEL = 0;
+layout(constant_id = 2) const bool ROUGH = false;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
@@ -29,6 +32,7 @@ layout(location = 4) in vec3 objectNormal;
 layout(location = 0) out vec4 outColor; // linear HDR radiance
 
 vec3 environmentAlong(vec3 r) {
+    if (ROUGH) return envPrefilteredRadiance(r, draw.technique.z);
     if (LOOKUP == 0) return envCubeRadiance(r);
     vec3 e = envRotate(r, env.rotation.xy);
     if (LOOKUP == 1) {

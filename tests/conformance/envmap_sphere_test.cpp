@@ -14,6 +14,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cstdio>
+#include <random>
 
 namespace texel::test {
 namespace {
@@ -115,6 +116,87 @@ background = [0, 0, 0]
         // samples level 0 at the pixel centre's exact direction.
         EXPECT_LT(rmse, std::string(lookup) == "spheremap" ? 0.02 : 0.01) << lookup;
         if (rmse >= 0.01) saveImage(dir / (std::string(lookup) + "_render.exr"), hdr);
+    }
+}
+
+// The GGX lobe's prefiltered radiance about r by plain Monte Carlo (independent random half
+// vectors, not the GPU's Hammersley set, and the exact lat-long lookup at each direction, not
+// a mip): the split-sum definition docs/scene.md states, N = V = r,
+//   sum env(L) (N.L) / sum (N.L),  H ~ D_GGX(H) (N.H),  alpha = roughness^2.
+glm::vec3 lobeIntegral(const ImageData& latLong, glm::vec3 n, float roughness, std::mt19937& rng,
+                       int samples) {
+    std::uniform_real_distribution<float> u(0, 1);
+    const float a2 = std::pow(roughness, 4.0f);
+    const glm::vec3 up = std::abs(n.y) < 0.999f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    const glm::vec3 t = glm::normalize(glm::cross(up, n)), b = glm::cross(n, t);
+    glm::vec3 sum(0);
+    float weight = 0;
+    for (int i = 0; i < samples; ++i) {
+        const float phi = 2 * kPi * u(rng), x = u(rng);
+        const float cosT = std::sqrt((1 - x) / (1 + (a2 - 1) * x));
+        const float sinT = std::sqrt(std::max(0.0f, 1 - cosT * cosT));
+        const glm::vec3 h = sinT * std::cos(phi) * t + sinT * std::sin(phi) * b + cosT * n;
+        const glm::vec3 l = 2 * glm::dot(n, h) * h - n;
+        const float nl = glm::dot(n, l);
+        if (nl <= 0) continue;
+        sum += sampleLatLong(latLong, latLongUV(l)) * nl;
+        weight += nl;
+    }
+    return sum / weight;
+}
+
+TEST_F(EnvmapSphere, RoughSphereMatchesMonteCarloLobe) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_sphere";
+    std::filesystem::create_directories(dir);
+    const ImageData latLong = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", latLong);
+    std::mt19937 rng(19);
+    for (const float roughness : {0.4f, 0.5f, 1.0f}) {
+        char text[1024];
+        std::snprintf(text, sizeof text, R"([camera]
+position = [0, 0, 3.5]
+target = [0, 0, 0]
+fov = 40
+[environment]
+file = "%s"
+background = false
+[[mesh]]
+shape = "sphere"
+[mesh.material]
+technique = "envmap"
+roughness = %g
+[output]
+width = %u
+height = %u
+background = [0, 0, 0]
+)",
+                      (dir / "synthetic.exr").string().c_str(), roughness, kSize, kSize);
+        const Scene scene = loadSceneText(text, "envmap_rough", dir);
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        double sum = 0, worst = 0;
+        uint64_t n = 0;
+        for (uint32_t y = 2; y < kSize; y += 5)
+            for (uint32_t x = 2; x < kSize; x += 5) {
+                const Ray ray = pixelRay(scene.camera, kSize, kSize, x, y);
+                const auto hit = reflectOffUnitSphere(ray.origin, ray.direction);
+                if (!hit || hit->cosView < 0.3f) continue;
+                const glm::vec3 want = lobeIntegral(latLong, hit->reflected, roughness, rng, 4096);
+                const glm::dvec4 got = hdrTexel(hdr, x, y);
+                const double e2 = (std::pow(got.r - want.r, 2) + std::pow(got.g - want.g, 2) +
+                                   std::pow(got.b - want.b, 2)) / 3;
+                sum += e2;
+                worst = std::max(worst, std::sqrt(e2));
+                ++n;
+            }
+        const double rmse = std::sqrt(sum / double(n));
+        std::printf("[ measured ] rough sphere, roughness %g: RMSE %.5f against a 4096-sample "
+                    "Monte Carlo lobe over %llu pixels (worst %.4f)\n",
+                    roughness, rmse, (unsigned long long)n, worst);
+        EXPECT_GT(n, 250u);
+        // 128 filtered importance samples a texel, a level's texels (64^2 faces at level 0 down
+        // to 8^2 at roughness 1: levels 0, 1/3, 2/3, 1 for this small cube, so 0.4 and 0.5 are
+        // both read between two lobes) and the reference's own noise (4096 samples).
+        EXPECT_LT(rmse, 0.01) << roughness;
     }
 }
 
