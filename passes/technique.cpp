@@ -5,6 +5,7 @@
 #include "passes/bump/bump_technique.h"
 #include "passes/displacement/displacement_technique.h"
 #include "passes/envmap/envmap_technique.h"
+#include "passes/mirror/mirror_technique.h"
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
 #include "passes/normal/normal_technique.h"
@@ -120,6 +121,11 @@ std::vector<TechniqueInfo>& registry() {
          "the scene's [environment] (cube, lat-long or sphere map), Fresnel-weighted over the "
          "lit base colour",
          envmapParams(), make<EnvmapTechnique>},
+        {"mirror",
+         "a planar mirror by the virtual viewpoint: the whole frame recorded again for the camera "
+         "reflected about the mirror's plane (oblique near plane at the mirror), read at the "
+         "mirror's own pixels; on the built-in plane",
+         mirrorParams(), make<MirrorTechnique>, checkMirrorMesh},
     };
     return list;
 }

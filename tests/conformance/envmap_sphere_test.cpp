@@ -22,23 +22,6 @@ namespace {
 constexpr uint32_t kSize = 128;
 constexpr float kRotation = 30, kIntensity = 1.5f;
 
-// A smooth environment with structure in every direction (a few cycles around the horizon and
-// from pole to pole), as an RGBA32F lat-long image.
-ImageData syntheticLatLong(uint32_t w, uint32_t h) {
-    ImageData img = ImageData::make(w, h, 4, PixelType::F32, ColorSpace::Linear);
-    for (uint32_t y = 0; y < h; ++y)
-        for (uint32_t x = 0; x < w; ++x) {
-            const glm::vec3 d =
-                latLongDirection((float(x) + 0.5f) / float(w), (float(y) + 0.5f) / float(h));
-            float* p = img.data<float>() + (size_t(y) * w + x) * 4;
-            p[0] = 0.5f + 0.4f * std::sin(3 * d.x + 1) * std::cos(2 * d.y);
-            p[1] = 0.5f + 0.4f * std::sin(4 * d.z - 2 * d.y);
-            p[2] = 0.5f + 0.3f * d.y + 0.15f * std::cos(5 * d.x * d.z);
-            p[3] = 1;
-        }
-    return img;
-}
-
 double sphereMapRadius(glm::vec3 r) {
     // Miller and Hoffman's ball seen from +z: radius |r.xy| / sqrt(2 (1 + r.z)) (docs/environment.md)
     return std::sqrt(double(r.x * r.x + r.y * r.y) / std::max(2.0 * (1.0 + r.z), 1e-12));

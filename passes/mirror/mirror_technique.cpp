@@ -1,0 +1,95 @@
+#include "passes/mirror/mirror_technique.h"
+
+#include "engine/core/error.h"
+#include "passes/frame/surface_draws.h"
+#include "passes/frame/surface_pass.h"
+#include "shaders/forward/mesh.vert.h"
+#include "shaders/mirror/mirror.frag.h"
+
+#include <cmath>
+
+namespace texel {
+namespace {
+
+struct MirrorConstants {
+    DrawConstants draw;
+    glm::vec4 params; // xy 1 / the view's extent, z mirror_tint
+};
+static_assert(sizeof(MirrorConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
+
+} // namespace
+
+std::vector<ParamDecl> mirrorParams() {
+    return {numberParam("mirror_resolution", 0.05, 1, 1,
+                        "the reflected view's size as a fraction of the view's (each side)"),
+            numberParam("mirror_tint", 0, 1, 1,
+                        "the mirror's reflectance, times the material's color")};
+}
+
+void checkMirrorMesh(const MeshInstance& mesh) {
+    if (!mesh.file.empty() || mesh.shape != "plane")
+        throw InputError("technique 'mirror' needs a planar mesh: shape = \"plane\"");
+}
+
+std::optional<glm::vec4> mirrorPlane(const glm::mat4& model, glm::vec3 eye) {
+    // The built-in plane lies in y = 0 facing +y (engine/mesh/shapes.h).
+    glm::vec3 n = glm::normalize(glm::transpose(glm::inverse(glm::mat3(model))) * glm::vec3(0, 1, 0));
+    const glm::vec3 p = glm::vec3(model * glm::vec4(0, 0, 0, 1));
+    float d = -glm::dot(n, p);
+    const float side = glm::dot(n, eye) + d;
+    if (std::abs(side) < 1e-6f) return std::nullopt;
+    if (side < 0) n = -n, d = -d;
+    return glm::vec4(n, d);
+}
+
+MirrorTechnique::MirrorTechnique(Context& ctx, SamplerCache& samplers) : ctx_(ctx) {
+    SamplerDesc s;
+    s.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    sampler_ = samplers.get(s);
+    // Unlit: the pipeline does not depend on the frame's shadows.
+    GraphicsPipelineDesc desc = surfacePipelineDesc(
+        "mirror",
+        {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
+         {spirvOf(spv_mirror_mirror_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+        {{6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+        sizeof(MirrorConstants), FrameVariant{});
+    pipeline_ = createGraphicsPipeline(ctx, desc);
+}
+
+void MirrorTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                              const FrameVariant&) const {
+    for (uint32_t i : draws) {
+        const TechniqueParams& p = scene.draws()[i].instance->material.params;
+        resolved_.set(i, {float(p.number("mirror_resolution")), float(p.number("mirror_tint"))});
+    }
+}
+
+void MirrorTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                             std::span<const uint32_t> draws) const {
+    if (!frame.recordView) return; // inside a reflected view: one level deep
+    std::vector<SurfaceDraw> list;
+    for (uint32_t i : draws) {
+        const Resolved& s = resolved_.at(i, "mirror");
+        const auto plane = mirrorPlane(scene.draws()[i].constants.model, frame.camera.position);
+        if (!plane) continue; // seen edge-on from its own plane: nothing to reflect
+        ViewDesc view;
+        view.name = frame.passName("mirror " + std::to_string(i));
+        view.camera = withObliqueNearPlane(reflectedView(frame.camera, *plane), *plane);
+        view.extent = {std::max(1u, uint32_t(std::lround(frame.extent.width * s.resolution))),
+                       std::max(1u, uint32_t(std::lround(frame.extent.height * s.resolution)))};
+        view.hidden = {i};
+        const ViewOutput reflected = frame.recordView(graph, view);
+        SurfaceDraw& d = list.emplace_back();
+        d.index = i;
+        d.pipeline = &pipeline_;
+        d.setConstants(MirrorConstants{
+            scene.draws()[i].constants,
+            glm::vec4(1.0f / float(frame.extent.width), 1.0f / float(frame.extent.height), s.tint,
+                      0)});
+        d.bindings.push_back(SurfaceBinding::sampled(6, reflected.color, sampler_));
+    }
+    if (!list.empty()) addSurfacePass(graph, frame, scene, "mirror", std::move(list));
+}
+
+} // namespace texel

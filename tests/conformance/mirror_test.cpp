@@ -1,0 +1,158 @@
+// The planar mirror (technique = "mirror", the virtual viewpoint) against a CPU ray tracer of
+// the same small scene: a mirror floor, an unlit red sphere above it, the smooth synthetic
+// environment around. Each pixel's ray is followed to its first hit; on the floor it is
+// reflected and followed again (to the sphere, or out to the environment, sampled bilinearly).
+// Pixels within a pixel and a half of an outline are left out (rasterization and the 64 x 32
+// mesh decide those). And a green sphere behind the mirror (under the floor) must change
+// nothing: the oblique near plane keeps it out of the reflected view.
+#include "engine/io/save_image.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "tests/conformance/envmap_reference.h"
+#include "tests/conformance/frame_readback.h"
+#include "tests/harness/gpu_test.h"
+
+#include <cstdio>
+#include <cstring>
+
+namespace texel::test {
+namespace {
+
+constexpr uint32_t kW = 128, kH = 96;
+constexpr float kFloor = 3; // the floor's half size (plane scale)
+const glm::vec3 kCenter(0, 0.6f, 0);
+constexpr float kRadius = 0.5f;
+const glm::vec3 kRed(1.0f, 0.2f, 0.1f);
+
+std::string sceneText(const std::filesystem::path& env, bool hiddenSphere) {
+    std::string text = R"([camera]
+position = [0, 1.2, 3.5]
+target = [0, 0.2, 0]
+fov = 45
+[environment]
+file = ")" + env.string() + R"("
+[[mesh]]
+shape = "plane"
+scale = [3, 1, 3]
+[mesh.material]
+technique = "mirror"
+[[mesh]]
+shape = "sphere"
+translate = [0, 0.6, 0]
+scale = [0.5, 0.5, 0.5]
+[mesh.material]
+texture = "white"
+color = [1, 0.2, 0.1]
+ambient = 1
+specular = 0
+)";
+    if (hiddenSphere)
+        text += R"([[mesh]]
+shape = "sphere"
+translate = [0.8, -1.2, 0]
+scale = [0.5, 0.5, 0.5]
+[mesh.material]
+texture = "white"
+color = [0, 1, 0]
+ambient = 1
+specular = 0
+)";
+    return text + "[output]\nwidth = 128\nheight = 96\n";
+}
+
+// What the ray sees: 0 the environment, 1 the sphere, 2 the floor reflecting the environment,
+// 3 the floor reflecting the sphere; and its radiance.
+struct Traced {
+    int what = 0;
+    glm::vec3 color{0};
+};
+std::optional<float> sphereHit(glm::vec3 o, glm::vec3 d) {
+    const glm::vec3 oc = o - kCenter;
+    const float b = glm::dot(oc, d), c = glm::dot(oc, oc) - kRadius * kRadius;
+    const float disc = b * b - c;
+    if (disc <= 0) return std::nullopt;
+    const float t = -b - std::sqrt(disc);
+    return t > 1e-4f ? std::optional<float>(t) : std::nullopt;
+}
+Traced trace(const ImageData& env, glm::vec3 o, glm::vec3 d) {
+    const std::optional<float> ts = sphereHit(o, d);
+    std::optional<float> tf;
+    if (d.y < 0) {
+        const float t = -o.y / d.y;
+        const glm::vec3 p = o + t * d;
+        if (std::abs(p.x) <= kFloor && std::abs(p.z) <= kFloor) tf = t;
+    }
+    if (ts && (!tf || *ts < *tf)) return {1, kRed};
+    if (!tf) return {0, sampleLatLong(env, latLongUV(d))};
+    const glm::vec3 p = o + *tf * d, r(d.x, -d.y, d.z);
+    if (sphereHit(p, r)) return {3, kRed};
+    return {2, sampleLatLong(env, latLongUV(r))};
+}
+
+glm::vec3 rayAt(const Camera& c, float px, float py) {
+    const glm::vec3 forward = glm::normalize(c.target - c.position);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
+    const glm::vec3 up = glm::cross(right, forward);
+    const float halfH = std::tan(glm::radians(c.fov) * 0.5f), halfW = halfH * float(kW) / kH;
+    return glm::normalize(forward + (2 * px / kW - 1) * halfW * right +
+                          (1 - 2 * py / kH) * halfH * up);
+}
+
+class Mirror : public GpuTest {};
+
+TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
+    const std::filesystem::path dir = testOutputDir() / "mirror";
+    std::filesystem::create_directories(dir);
+    const ImageData env = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", env);
+    const Scene scene = loadSceneText(sceneText(dir / "synthetic.exr", false), "mirror", dir);
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+
+    const char* names[4] = {"environment", "sphere", "mirror: environment", "mirror: sphere"};
+    double sum[4] = {};
+    uint64_t count[4] = {}, bad = 0, checked = 0;
+    for (uint32_t y = 0; y < kH; ++y)
+        for (uint32_t x = 0; x < kW; ++x) {
+            const Traced t = trace(env, scene.camera.position,
+                                   rayAt(scene.camera, float(x) + 0.5f, float(y) + 0.5f));
+            bool edge = false;
+            for (float dy : {-1.5f, 0.0f, 1.5f})
+                for (float dx : {-1.5f, 0.0f, 1.5f})
+                    edge = edge || trace(env, scene.camera.position,
+                                         rayAt(scene.camera, float(x) + 0.5f + dx,
+                                               float(y) + 0.5f + dy))
+                                           .what != t.what;
+            if (edge) continue;
+            const glm::dvec4 got = hdrTexel(hdr, x, y);
+            const double e2 = (std::pow(got.r - t.color.r, 2) + std::pow(got.g - t.color.g, 2) +
+                               std::pow(got.b - t.color.b, 2)) / 3;
+            sum[t.what] += e2;
+            ++count[t.what];
+            ++checked;
+            bad += std::sqrt(e2) > 0.05;
+        }
+    for (int k = 0; k < 4; ++k) {
+        std::printf("[ measured ] mirror scene, %s: RMSE %.5f over %llu pixels\n", names[k],
+                    count[k] ? std::sqrt(sum[k] / double(count[k])) : 0.0,
+                    (unsigned long long)count[k]);
+        EXPECT_GT(count[k], 200u) << names[k];
+        EXPECT_LT(std::sqrt(sum[k] / double(std::max<uint64_t>(count[k], 1))), 0.01) << names[k];
+    }
+    std::printf("[ measured ] mirror scene: %llu of %llu pixels off by more than 0.05\n",
+                (unsigned long long)bad, (unsigned long long)checked);
+    EXPECT_LE(bad, checked / 200);
+
+    // Behind the mirror: the green sphere under the floor changes no pixel.
+    const Scene hidden = loadSceneText(sceneText(dir / "synthetic.exr", true), "mirror", dir);
+    const ImageData withHidden = renderHdr(ctx(), allocator(), hidden);
+    uint64_t changed = 0;
+    for (size_t i = 0; i < hdr.bytes.size(); i += 8)
+        changed += std::memcmp(hdr.bytes.data() + i, withHidden.bytes.data() + i, 8) != 0;
+    std::printf("[ measured ] a sphere behind the mirror changes %llu pixels\n",
+                (unsigned long long)changed);
+    EXPECT_EQ(changed, 0u);
+    if (bad > checked / 200) saveImage(dir / "mirror.exr", hdr);
+}
+
+} // namespace
+} // namespace texel::test
