@@ -100,5 +100,25 @@ TEST(SceneChange, WhatNeedsANewRendererIsRefused) {
     EXPECT_THROW(planSceneChange(scene, changed(scene, {"mesh.4.shape=cube"})), InputError);
 }
 
+// The environment is made once with the renderer (passes/envmap): a change of it is refused
+// with one line, not dropped.
+TEST(SceneChange, TheEnvironmentCannotChangeLive) {
+    Scene scene;
+    try {
+        scene = checkedScene("envmap-sphere");
+    } catch (const InputError& e) {
+        GTEST_SKIP() << "needs ../shared/assets: " << e.what();
+    }
+    try {
+        planSceneChange(scene, changed(scene, {"environment.rotation=90"}));
+        ADD_FAILURE() << "an environment change was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("environment cannot change"), std::string::npos)
+            << e.what();
+    }
+    // Other keys of such a scene still change live.
+    EXPECT_NO_THROW(planSceneChange(scene, changed(scene, {"camera.fov=30"})));
+}
+
 } // namespace
 } // namespace texel
