@@ -32,9 +32,11 @@ std::vector<ParamDecl> envmapParams() {
                         "(importance-sampled, 128 samples a texel; levels at roughness 0, 0.2, "
                         ".. 1, fewer for faces under 256^2, interpolated)"))
             .readWhen("env_lookup", {"cube"}),
-        numberParam("env_mix", 0, 1, 1,
-                    "the reflection over the lit base colour: mix(lit, environment, env_mix * "
-                    "fresnel); 1 with fresnel none shows the environment alone"),
+        // Specialized: 1 with fresnel none is the pipeline that computes no base colour.
+        specialized(numberParam("env_mix", 0, 1, 1,
+                                "the reflection over the lit base colour: mix(lit, environment, "
+                                "env_mix * fresnel); 1 with fresnel none shows the environment "
+                                "alone")),
     };
 }
 
@@ -46,8 +48,8 @@ Pipeline EnvmapTechnique::createPipeline(const Key& key) const {
     for (const DescriptorBinding& b : environmentDescriptorBindings())
         bindings.push_back(b);
     GraphicsPipelineDesc desc = surfacePipelineDesc(
-        "envmap " + kLookups[key.lookup] + (key.rough ? " rough " : " ") + kFresnel[key.fresnel] +
-            " " +
+        "envmap " + kLookups[key.lookup] + (key.rough ? " rough " : " ") +
+            (key.pure ? "pure " : "") + kFresnel[key.fresnel] + " " +
             key.material.name(),
         {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_envmap_envmap_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
@@ -55,6 +57,7 @@ Pipeline EnvmapTechnique::createPipeline(const Key& key) const {
     desc.specialization.set(0, int32_t(key.lookup));
     desc.specialization.set(1, int32_t(key.fresnel));
     desc.specialization.set(2, key.rough);
+    desc.specialization.set(3, key.pure);
     key.material.specialize(desc.specialization);
     return createGraphicsPipeline(ctx_, desc);
 }
@@ -68,9 +71,11 @@ void EnvmapTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
                              "scene has no [environment]");
         const Material& m = scene.draws()[i].instance->material;
         const float roughness = float(m.params.number("roughness"));
-        const Key key{m.params.choiceIndex("env_lookup", kLookups),
-                      m.params.choiceIndex("fresnel", kFresnel), roughness > 0,
-                      MaterialKey::of(m), variant.shadows};
+        const int fresnel = m.params.choiceIndex("fresnel", kFresnel);
+        const bool pure = fresnel == 0 && m.params.number("env_mix") == 1.0;
+        // The environment alone reads no base colour nor lights: one key for every material.
+        const Key key{m.params.choiceIndex("env_lookup", kLookups), fresnel, roughness > 0, pure,
+                      pure ? MaterialKey{} : MaterialKey::of(m), pure ? false : variant.shadows};
         Resolved r;
         r.pipeline = &pipelines_.prepare(key, [&] { return createPipeline(key); });
         r.baseSampler = materialSamplers_.of(m);

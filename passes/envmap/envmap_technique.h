@@ -34,6 +34,7 @@ class EnvmapTechnique : public Technique {
     struct Key {
         int lookup = 0, fresnel = 0;
         bool rough = false; // roughness > 0: the prefiltered cube (ROUGH)
+        bool pure = false;  // fresnel none, env_mix 1: the environment alone (PURE)
         MaterialKey material;
         bool shadows = true;
         auto operator<=>(const Key&) const = default;

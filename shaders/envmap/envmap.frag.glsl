@@ -22,6 +22,9 @@
 layout(constant_id = 0) const int LOOKUP = 0;
 layout(constant_id = 1) const int FRESNEL = 0;
 layout(constant_id = 2) const bool ROUGH = false;
+// fresnel none and env_mix 1: the output is the environment alone, so the lit base colour (a
+// texture lookup and the lights' loop) is not computed at all.
+layout(constant_id = 3) const bool PURE = false;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
@@ -59,8 +62,12 @@ void main() {
     vec3 n = normalize(gl_FrontFacing ? worldNormal : -worldNormal);
     vec3 v = normalize(frame.cameraPosition.xyz - worldPosition);
     vec3 r = reflect(-v, n);
-    vec3 lit = blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n);
     vec3 radiance = environmentAlong(r);
+    if (PURE) {
+        outColor = vec4(radiance, 1.0);
+        return;
+    }
+    vec3 lit = blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n);
     float f = 1.0;
     if (FRESNEL == 1) {
         float f0 = draw.technique.x;

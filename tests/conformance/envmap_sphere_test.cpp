@@ -102,6 +102,70 @@ background = [0, 0, 0]
     }
 }
 
+// fresnel = "schlick" and env_mix over the lit base: with no lights and ambient 1 the lit base is
+// the material colour c, so each pixel is mix(c, env(R), env_mix F), F = f0 + (1 - f0)(1 - N.V)^5
+// at the analytic sphere's normal.
+TEST_F(EnvmapSphere, SchlickFresnelOverTheLitBase) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_sphere";
+    std::filesystem::create_directories(dir);
+    const ImageData latLong = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", latLong);
+    const glm::vec3 base(0.2f, 0.3f, 0.8f);
+    constexpr float kF0 = 0.1f, kMix = 0.8f;
+    char text[1024];
+    std::snprintf(text, sizeof text, R"([camera]
+position = [0, 0, 3.5]
+target = [0, 0, 0]
+fov = 40
+[environment]
+file = "%s"
+background = false
+[[mesh]]
+shape = "sphere"
+[mesh.material]
+technique = "envmap"
+texture = "white"
+color = [%g, %g, %g]
+ambient = 1
+specular = 0
+fresnel = "schlick"
+f0 = %g
+env_mix = %g
+[output]
+width = %u
+height = %u
+background = [0, 0, 0]
+)",
+                  (dir / "synthetic.exr").string().c_str(), base.r, base.g, base.b, kF0, kMix,
+                  kSize, kSize);
+    const Scene scene = loadSceneText(text, "envmap_fresnel", dir);
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    double sum = 0, rim = 0;
+    uint64_t n = 0, rimCount = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const Ray ray = pixelRay(scene.camera, kSize, kSize, x, y);
+            const auto hit = reflectOffUnitSphere(ray.origin, ray.direction);
+            if (!hit || hit->cosView < 0.2f) continue;
+            const float f = kF0 + (1 - kF0) * std::pow(1 - hit->cosView, 5.0f);
+            const glm::vec3 want =
+                glm::mix(base, sampleLatLong(latLong, latLongUV(hit->reflected)), kMix * f);
+            const glm::dvec4 got = hdrTexel(hdr, x, y);
+            const double e2 = (std::pow(got.r - want.r, 2) + std::pow(got.g - want.g, 2) +
+                               std::pow(got.b - want.b, 2)) / 3;
+            sum += e2;
+            ++n;
+            if (hit->cosView < 0.5f) rim += e2, ++rimCount;
+        }
+    const double rmse = std::sqrt(sum / double(n));
+    std::printf("[ measured ] Schlick sphere (f0 %g, env_mix %g): RMSE %.5f over %llu pixels, "
+                "%.5f over the %llu where N.V < 0.5\n",
+                kF0, kMix, rmse, (unsigned long long)n, std::sqrt(rim / double(rimCount)),
+                (unsigned long long)rimCount);
+    EXPECT_GT(n, 4000u);
+    EXPECT_LT(rmse, 0.005); // the interpolated mesh normal against the analytic one, RGBA16F
+}
+
 // The GGX lobe's prefiltered radiance about r by plain Monte Carlo (independent random half
 // vectors, not the GPU's Hammersley set, and the exact lat-long lookup at each direction, not
 // a mip): the split-sum definition docs/scene.md states, N = V = r,
