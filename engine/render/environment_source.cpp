@@ -26,8 +26,8 @@ std::string sizeText(uint32_t w, uint32_t h) {
 
 // Copies the s x s square at (x0, y0) of `src` into layer `layer` of `dst`, turned 180 degrees
 // when `turn`.
-void copyFace(const ImageData& src, uint32_t x0, uint32_t y0, uint32_t s, bool turn,
-              ImageData& dst, uint32_t layer) {
+void copyFace(const ImageData& src, uint32_t x0, uint32_t y0, uint32_t s, bool turn, ImageData& dst,
+              uint32_t layer) {
     const size_t px = src.pixelSize();
     for (uint32_t y = 0; y < s; ++y)
         for (uint32_t x = 0; x < s; ++x) {
@@ -75,19 +75,19 @@ EnvironmentSource cubeFromCross(const std::string& file, const ImageData& cross)
         uint32_t col, row;
         bool turn;
     };
-    const std::array<Cell, 6> cells =
-        horizontal ? std::array<Cell, 6>{{{CubeFace::PosY, 1, 0, false},
-                                          {CubeFace::NegX, 0, 1, false},
-                                          {CubeFace::NegZ, 1, 1, false},
-                                          {CubeFace::PosX, 2, 1, false},
-                                          {CubeFace::PosZ, 3, 1, false},
-                                          {CubeFace::NegY, 1, 2, false}}}
-                   : std::array<Cell, 6>{{{CubeFace::PosY, 1, 0, false},
-                                          {CubeFace::NegX, 0, 1, false},
-                                          {CubeFace::NegZ, 1, 1, false},
-                                          {CubeFace::PosX, 2, 1, false},
-                                          {CubeFace::NegY, 1, 2, false},
-                                          {CubeFace::PosZ, 1, 3, true}}};
+    const std::array<Cell, 6> cells = horizontal
+                                          ? std::array<Cell, 6>{{{CubeFace::PosY, 1, 0, false},
+                                                                 {CubeFace::NegX, 0, 1, false},
+                                                                 {CubeFace::NegZ, 1, 1, false},
+                                                                 {CubeFace::PosX, 2, 1, false},
+                                                                 {CubeFace::PosZ, 3, 1, false},
+                                                                 {CubeFace::NegY, 1, 2, false}}}
+                                          : std::array<Cell, 6>{{{CubeFace::PosY, 1, 0, false},
+                                                                 {CubeFace::NegX, 0, 1, false},
+                                                                 {CubeFace::NegZ, 1, 1, false},
+                                                                 {CubeFace::PosX, 2, 1, false},
+                                                                 {CubeFace::NegY, 1, 2, false},
+                                                                 {CubeFace::PosZ, 1, 3, true}}};
     for (const Cell& c : cells)
         copyFace(cross, c.col * s, c.row * s, s, c.turn, out.cubeLayers,
                  kCubeLayerOfFace[size_t(c.face)]);

@@ -22,7 +22,9 @@ const std::vector<EnvironmentKey>& environmentKeys() {
          "same size"},
         {"faces_from", "string", "—",
          "`folder/prefix`: the six files prefix + `posx`…`negz`, or `rt lf up dn bk ft`, or "
-         "`right left top bottom back front`, each with an image extension (front = −z; the `rt`…`ft` skyboxes' up and down faces are turned a quarter, as Quake's and `assets:cubemap_irrlicht` draw them)"},
+         "`right left top bottom back front`, each with an image extension (front = −z; the "
+         "`rt`…`ft` skyboxes' up and down faces are turned a quarter, as Quake's and "
+         "`assets:cubemap_irrlicht` draw them)"},
         {"rotation", "number", "`0`",
          "degrees about +y, counter-clockwise seen from above; finite"},
         {"intensity", "number", "`1`", "multiplies the environment's radiance, >= 0"},

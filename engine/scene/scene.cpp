@@ -102,8 +102,7 @@ std::vector<RunInput> sceneInputFiles(const Scene& scene) {
             inputs.push_back(
                 {"decal." + std::to_string(i) + ".pattern", scene.decals[i].patternImage});
     const Environment& env = scene.environment;
-    if (env.source == Environment::Source::File)
-        inputs.push_back({"environment.file", env.file});
+    if (env.source == Environment::Source::File) inputs.push_back({"environment.file", env.file});
     if (env.source == Environment::Source::Faces)
         for (const std::filesystem::path& face : env.faces)
             inputs.push_back({"environment.faces", face});

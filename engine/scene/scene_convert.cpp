@@ -380,9 +380,9 @@ Scene convertScene(const toml::table& root, const std::string& label,
                    const std::filesystem::path& baseDir) {
     Scene scene;
     scene.baseDir = baseDir;
-    TableReader r(root, "", {"name", "technique", "camera", "light", "mesh", "decal", "output",
-                                     "environment"},
-                  label);
+    TableReader r(
+        root, "",
+        {"name", "technique", "camera", "light", "mesh", "decal", "output", "environment"}, label);
     r.string("name", scene.name);
     if (r.string("technique", scene.technique) && scene.technique.empty())
         r.fail("technique", "must not be empty");

@@ -39,8 +39,8 @@ Pipeline computePipeline(Context& ctx, const std::string& name, std::span<const 
 // invocation per texel in 8x8 groups; returns dst's new version.
 template <class Push>
 ImageHandle convertPass(RenderGraph& graph, const std::string& name, const Pipeline& pipeline,
-                    VkSampler sampler, ImageHandle src, ImageHandle dst, const ImageDesc& dstDesc,
-                    Push push) {
+                        VkSampler sampler, ImageHandle src, ImageHandle dst,
+                        const ImageDesc& dstDesc, Push push) {
     struct Data {
         ImageHandle src, dst;
     };
@@ -148,8 +148,8 @@ EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache&
                                        source.latLong.height, "environment lat-long")
                            : makeImage(allocator, mips, ImageKind::Image2D, 4 * s, 2 * s,
                                        "environment lat-long");
-    sphereMap_ = makeImage(allocator, mips, ImageKind::Image2D, 2 * s, 2 * s,
-                           "environment sphere map");
+    sphereMap_ =
+        makeImage(allocator, mips, ImageKind::Image2D, 2 * s, 2 * s, "environment sphere map");
     {
         ImageDesc desc{ImageKind::Cube, kEnvFormat, s, s};
         // Down to 8x8 faces at most (a wide lobe still varies across a face), so a small cube
@@ -192,18 +192,18 @@ EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache&
     ImageHandle latLong = fromLatLong ? importSampled(graph, latLong_)
                                       : graph.importImage(latLong_.name(), external(latLong_));
     if (fromLatLong) {
-        cube = convertPass(graph, "environment lat-long to cube", toCube, mapSampler_, latLong, cube,
-                       cube_.desc(), int32_t(s));
+        cube = convertPass(graph, "environment lat-long to cube", toCube, mapSampler_, latLong,
+                           cube, cube_.desc(), int32_t(s));
         cube = mips.record(graph, cube, cube_.desc(), cube_.name());
     } else {
         latLong = convertPass(graph, "environment cube to lat-long", toLatLong, cubeSampler_, cube,
-                          latLong, latLong_.desc(),
-                          glm::ivec2(latLong_.desc().width, latLong_.desc().height));
+                              latLong, latLong_.desc(),
+                              glm::ivec2(latLong_.desc().width, latLong_.desc().height));
         latLong = mips.record(graph, latLong, latLong_.desc(), latLong_.name());
     }
     ImageHandle sphere = graph.importImage(sphereMap_.name(), external(sphereMap_));
-    sphere = convertPass(graph, "environment cube to sphere map", toSphere, cubeSampler_, cube, sphere,
-                     sphereMap_.desc(), glm::ivec2(2 * s, 2 * s));
+    sphere = convertPass(graph, "environment cube to sphere map", toSphere, cubeSampler_, cube,
+                         sphere, sphereMap_.desc(), glm::ivec2(2 * s, 2 * s));
     sphere = mips.record(graph, sphere, sphereMap_.desc(), sphereMap_.name());
     // The roughness levels, each from the finished cube (its mips serve the wide lobes).
     const Pipeline prefilter = computePipeline(ctx, "environment GGX prefilter",

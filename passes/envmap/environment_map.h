@@ -4,7 +4,8 @@
 // file itself when it was one, else made from the cube) and the sphere map (made from the
 // cube), each by compute; the mips by the upload's MipChainRecorder (passes/mipgen's box
 // chain), and a roughness-prefiltered cube (a GGX lobe per level, importance-sampled:
-// shaders/envmap/prefilter_ggx.comp.glsl). Every view's FrameResources::environment holds their handles.
+// shaders/envmap/prefilter_ggx.comp.glsl). Every view's FrameResources::environment holds their
+// handles.
 #include "engine/render/pipeline.h"
 #include "engine/render/upload.h"
 #include "engine/resources/buffer.h"
@@ -27,8 +28,8 @@ constexpr uint32_t kPrefilteredLevels = 6;
 // GGX samples per texel of each prefiltered level.
 constexpr uint32_t kPrefilterSamples = 128;
 // The five bindings, read by `stages`.
-std::vector<DescriptorBinding> environmentDescriptorBindings(
-    VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT);
+std::vector<DescriptorBinding>
+environmentDescriptorBindings(VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT);
 // In a pass's setup: reads the environment's uniforms and images (in the fragment stage).
 void readEnvironment(PassBuilder& b, const EnvironmentResources& env);
 // In a pass's execute: the five descriptor writes; the infos live in this object.

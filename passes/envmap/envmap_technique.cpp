@@ -25,8 +25,8 @@ std::vector<ParamDecl> envmapParams() {
                     "the reflection's weight: none (1), or Schlick's f0 + (1 - f0)(1 - N.V)^5"),
         numberParam("f0", 0, 1, 0.04,
                     "Schlick's reflectance at normal incidence (fresnel = \"schlick\")"),
-        specialized(numberParam(
-                        "roughness", 0, 1, 0,
+        specialized(
+            numberParam("roughness", 0, 1, 0,
                         "0: a perfect mirror; above, the environment over a GGX lobe of alpha = "
                         "roughness^2 about R, from the cube prefiltered per level "
                         "(importance-sampled, 128 samples a texel; levels at roughness 0, 0.2, "
@@ -49,8 +49,7 @@ Pipeline EnvmapTechnique::createPipeline(const Key& key) const {
         bindings.push_back(b);
     GraphicsPipelineDesc desc = surfacePipelineDesc(
         "envmap " + kLookups[key.lookup] + (key.rough ? " rough " : " ") +
-            (key.pure ? "pure " : "") + kFresnel[key.fresnel] + " " +
-            key.material.name(),
+            (key.pure ? "pure " : "") + kFresnel[key.fresnel] + " " + key.material.name(),
         {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_envmap_envmap_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
         bindings, sizeof(EnvmapConstants), FrameVariant{.shadows = key.shadows});
@@ -74,8 +73,12 @@ void EnvmapTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
         const int fresnel = m.params.choiceIndex("fresnel", kFresnel);
         const bool pure = fresnel == 0 && m.params.number("env_mix") == 1.0;
         // The environment alone reads no base colour nor lights: one key for every material.
-        const Key key{m.params.choiceIndex("env_lookup", kLookups), fresnel, roughness > 0, pure,
-                      pure ? MaterialKey{} : MaterialKey::of(m), pure ? false : variant.shadows};
+        const Key key{m.params.choiceIndex("env_lookup", kLookups),
+                      fresnel,
+                      roughness > 0,
+                      pure,
+                      pure ? MaterialKey{} : MaterialKey::of(m),
+                      pure ? false : variant.shadows};
         Resolved r;
         r.pipeline = &pipelines_.prepare(key, [&] { return createPipeline(key); });
         r.baseSampler = materialSamplers_.of(m);

@@ -56,10 +56,10 @@ inline void specializeLighting(SpecializationConstants& constants, const FrameVa
 // invalid when the scene has no environment.
 struct EnvironmentResources {
     ImageHandle cube, latLong, sphereMap; // sampled in their whole (every mip)
-    ImageHandle prefiltered; // GGX-prefiltered cube, a roughness per level
+    ImageHandle prefiltered;              // GGX-prefiltered cube, a roughness per level
     BufferHandle uniforms;                // EnvironmentUniforms, std140
     VkSampler cubeSampler = VK_NULL_HANDLE, mapSampler = VK_NULL_HANDLE;
-    uint32_t mipLevels = 0; // the cube's
+    uint32_t mipLevels = 0;  // the cube's
     bool background = false; // drawn behind everything (FrameStage::Background)
     bool present() const { return cube.valid(); }
 };
@@ -86,7 +86,7 @@ struct FrameResources {
     // comparison sampler; a cleared 1-layer map when no light casts shadows.
     ImageHandle shadowMaps;
     VkSampler shadowSampler = VK_NULL_HANDLE;
-    SceneResources scene; // the GpuScene's buffers and images, imported once
+    SceneResources scene;             // the GpuScene's buffers and images, imported once
     EnvironmentResources environment; // imported once per frame, shared by its views
     glm::vec3 background{0.0f};
 

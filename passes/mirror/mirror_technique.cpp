@@ -33,7 +33,8 @@ void checkMirrorMesh(const MeshInstance& mesh) {
 
 std::optional<glm::vec4> mirrorPlane(const glm::mat4& model, glm::vec3 eye) {
     // The built-in plane lies in y = 0 facing +y (engine/mesh/shapes.h).
-    glm::vec3 n = glm::normalize(glm::transpose(glm::inverse(glm::mat3(model))) * glm::vec3(0, 1, 0));
+    glm::vec3 n =
+        glm::normalize(glm::transpose(glm::inverse(glm::mat3(model))) * glm::vec3(0, 1, 0));
     const glm::vec3 p = glm::vec3(model * glm::vec4(0, 0, 0, 1));
     float d = -glm::dot(n, p);
     const float side = glm::dot(n, eye) + d;
@@ -83,10 +84,9 @@ void MirrorTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
         SurfaceDraw& d = list.emplace_back();
         d.index = i;
         d.pipeline = &pipeline_;
-        d.setConstants(MirrorConstants{
-            scene.draws()[i].constants,
-            glm::vec4(1.0f / float(frame.extent.width), 1.0f / float(frame.extent.height), s.tint,
-                      0)});
+        d.setConstants(MirrorConstants{scene.draws()[i].constants,
+                                       glm::vec4(1.0f / float(frame.extent.width),
+                                                 1.0f / float(frame.extent.height), s.tint, 0)});
         d.bindings.push_back(SurfaceBinding::sampled(6, reflected.color, sampler_));
     }
     if (!list.empty()) addSurfacePass(graph, frame, scene, "mirror", std::move(list));

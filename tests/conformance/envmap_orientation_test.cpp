@@ -45,7 +45,8 @@ ImageData facePicture(CubeFace f) {
     ImageData img = ImageData::make(kFace, kFace, 4, PixelType::U8, ColorSpace::SRGB);
     for (uint32_t y = 0; y < kFace; ++y)
         for (uint32_t x = 0; x < kFace; ++x) {
-            const float a = (float(x) + 0.5f) / kFace * 2 - 1, b = (float(y) + 0.5f) / kFace * 2 - 1;
+            const float a = (float(x) + 0.5f) / kFace * 2 - 1,
+                        b = (float(y) + 0.5f) / kFace * 2 - 1;
             const glm::vec3 c = inMark(a, b) ? glm::vec3(1) : faceColor(f);
             uint8_t* p = img.data<uint8_t>() + (size_t(y) * kFace + x) * 4;
             p[0] = uint8_t(c.r * 255), p[1] = uint8_t(c.g * 255), p[2] = uint8_t(c.b * 255);
@@ -90,8 +91,7 @@ std::string writeSource(const std::string& kind, const std::filesystem::path& di
     // The rt..ft skyboxes hold up turned a quarter anticlockwise, down a quarter clockwise
     // (the loader turns them back; docs/environment.md).
     if (kind == "rt") return facesIn({"rt", "lf", "up", "dn", "bk", "ft"}, {0, 0, 3, 1, 0, 0});
-    if (kind == "right")
-        return facesIn({"right", "left", "top", "bottom", "back", "front"}, {});
+    if (kind == "right") return facesIn({"right", "left", "top", "bottom", "back", "front"}, {});
     if (kind == "hcross" || kind == "vcross") {
         const bool h = kind == "hcross";
         ImageData cross = ImageData::make(h ? 4 * kFace : 3 * kFace, h ? 3 * kFace : 4 * kFace, 4,
@@ -122,14 +122,14 @@ std::string writeSource(const std::string& kind, const std::filesystem::path& di
 }
 
 // Pixels that show the colour the model gives, among those whose neighbourhood (the rays a
-// pixel away, `edge` pixels away) has one colour; `ray` gives a pixel's direction into the environment, or nothing
-// for pixels not to check.
+// pixel away, `edge` pixels away) has one colour; `ray` gives a pixel's direction into the
+// environment, or nothing for pixels not to check.
 struct Count {
     uint32_t checked = 0, wrong = 0;
     ImageData wrongPixels; // white where wrong, grey where checked (saved when a view fails)
 };
-Count compare(const ImageData& hdr, const std::function<std::optional<glm::vec3>(float, float)>& ray,
-              float edge = 1.5f) {
+Count compare(const ImageData& hdr,
+              const std::function<std::optional<glm::vec3>(float, float)>& ray, float edge = 1.5f) {
     Count n;
     n.wrongPixels = ImageData::make(hdr.width, hdr.height, 4, PixelType::U8, ColorSpace::SRGB);
     for (uint32_t y = 1; y + 1 < hdr.height; ++y)
@@ -146,8 +146,8 @@ Count compare(const ImageData& hdr, const std::function<std::optional<glm::vec3>
             if (nearEdge) continue;
             ++n.checked;
             const glm::dvec4 got = hdrTexel(hdr, x, y);
-            const double diff = std::max({std::abs(got.r - want.r), std::abs(got.g - want.g),
-                                          std::abs(got.b - want.b)});
+            const double diff = std::max(
+                {std::abs(got.r - want.r), std::abs(got.g - want.g), std::abs(got.b - want.b)});
             if (diff > 0.1 && n.wrong < 3)
                 std::printf("  wrong at (%u, %u): direction (%.3f, %.3f, %.3f) wants (%g, %g, %g), "
                             "got (%.3f, %.3f, %.3f)\n",
@@ -179,12 +179,12 @@ TEST_P(EnvmapOrientation, BackgroundAndMirrorSphereShowEachFaceAndMark) {
 
     // The background along each axis (fov 90: one face fills the view) and one oblique view.
     {
-        Scene scene = loadSceneText("[environment]\n" + source +
-                                        "\n[output]\nwidth = 64\nheight = 64\n",
-                                    "envmap_orientation", dir);
+        Scene scene =
+            loadSceneText("[environment]\n" + source + "\n[output]\nwidth = 64\nheight = 64\n",
+                          "envmap_orientation", dir);
         FrameRenderer renderer(ctx(), allocator(), scene);
-        const glm::vec3 targets[7] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},    {0, -1, 0},
-                                      {0, 0, 1},  {0, 0, -1}, {0.7f, 0.6f, -0.4f}};
+        const glm::vec3 targets[7] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},          {0, -1, 0},
+                                      {0, 0, 1}, {0, 0, -1}, {0.7f, 0.6f, -0.4f}};
         for (const glm::vec3& t : targets) {
             Camera c;
             c.position = glm::vec3(0);
@@ -201,8 +201,8 @@ TEST_P(EnvmapOrientation, BackgroundAndMirrorSphereShowEachFaceAndMark) {
             std::printf("[ measured ] %s background towards (%g, %g, %g): %u of %u pixels wrong\n",
                         kind.c_str(), t.x, t.y, t.z, n.wrong, n.checked);
             EXPECT_GT(n.checked, 2500u);
-            EXPECT_EQ(n.wrong, 0u) << kind << " background towards " << t.x << " " << t.y << " "
-                                   << t.z;
+            EXPECT_EQ(n.wrong, 0u)
+                << kind << " background towards " << t.x << " " << t.y << " " << t.z;
         }
     }
     // A mirror sphere (radius 1 at the origin) by each lookup, seen from two sides.
@@ -229,14 +229,17 @@ TEST_P(EnvmapOrientation, BackgroundAndMirrorSphereShowEachFaceAndMark) {
             RenderRequest request;
             request.readHdr = true;
             const ImageData hdr = renderer.render(request).hdr;
-            const Count n = compare(hdr, [&](float px, float py) -> std::optional<glm::vec3> {
-                const auto hit = reflectOffUnitSphere(c.position, rayAt(c, 96, 96, px, py));
-                // Away from the silhouette (the mesh's normals are interpolated there); the
-                // sphere map's rim (-z) holds the whole neighbourhood of -z in a thin ring.
-                if (!hit || hit->cosView < 0.35f) return std::nullopt;
-                if (sphereMap && hit->reflected.z < -0.6f) return std::nullopt;
-                return hit->reflected;
-            }, lookupEdge);
+            const Count n = compare(
+                hdr,
+                [&](float px, float py) -> std::optional<glm::vec3> {
+                    const auto hit = reflectOffUnitSphere(c.position, rayAt(c, 96, 96, px, py));
+                    // Away from the silhouette (the mesh's normals are interpolated there); the
+                    // sphere map's rim (-z) holds the whole neighbourhood of -z in a thin ring.
+                    if (!hit || hit->cosView < 0.35f) return std::nullopt;
+                    if (sphereMap && hit->reflected.z < -0.6f) return std::nullopt;
+                    return hit->reflected;
+                },
+                lookupEdge);
             std::printf("[ measured ] %s mirror sphere, %s lookup, eye (%g, %g, %g): %u of %u "
                         "pixels wrong\n",
                         kind.c_str(), lookup, eye.x, eye.y, eye.z, n.wrong, n.checked);
@@ -245,7 +248,8 @@ TEST_P(EnvmapOrientation, BackgroundAndMirrorSphereShowEachFaceAndMark) {
             // so near colour edges; a flipped or turned face is hundreds of pixels.
             EXPECT_LE(n.wrong, n.checked / 100) << kind << " " << lookup;
             if (n.wrong > n.checked / 100) {
-                saveImage(dir / (std::string(lookup) + std::to_string(int(eye.x)) + "_wrong.png"), n.wrongPixels);
+                saveImage(dir / (std::string(lookup) + std::to_string(int(eye.x)) + "_wrong.png"),
+                          n.wrongPixels);
                 saveImage(dir / (std::string(lookup) + "_render.exr"), hdr);
             }
         }

@@ -39,12 +39,18 @@ inline FacePoint facePoint(glm::vec3 d) {
 // The direction through a face picture's point (the inverse of facePoint).
 inline glm::vec3 faceDirection(CubeFace f, float a, float b) {
     switch (f) {
-    case CubeFace::PosX: return glm::normalize(glm::vec3(1, -b, a));
-    case CubeFace::NegX: return glm::normalize(glm::vec3(-1, -b, -a));
-    case CubeFace::PosY: return glm::normalize(glm::vec3(a, 1, -b));
-    case CubeFace::NegY: return glm::normalize(glm::vec3(a, -1, b));
-    case CubeFace::NegZ: return glm::normalize(glm::vec3(a, -b, -1));
-    case CubeFace::PosZ: return glm::normalize(glm::vec3(-a, -b, 1));
+    case CubeFace::PosX:
+        return glm::normalize(glm::vec3(1, -b, a));
+    case CubeFace::NegX:
+        return glm::normalize(glm::vec3(-1, -b, -a));
+    case CubeFace::PosY:
+        return glm::normalize(glm::vec3(a, 1, -b));
+    case CubeFace::NegY:
+        return glm::normalize(glm::vec3(a, -1, b));
+    case CubeFace::NegZ:
+        return glm::normalize(glm::vec3(a, -b, -1));
+    case CubeFace::PosZ:
+        return glm::normalize(glm::vec3(-a, -b, 1));
     }
     return {};
 }
@@ -52,7 +58,8 @@ inline glm::vec3 faceDirection(CubeFace f, float a, float b) {
 // Lat-long: the centre column looks down -z, u grows towards +x, the top row is +y.
 inline glm::vec2 latLongUV(glm::vec3 d) {
     d = glm::normalize(d);
-    return {0.5f + std::atan2(d.x, -d.z) / (2 * kPi), std::acos(std::clamp(d.y, -1.0f, 1.0f)) / kPi};
+    return {0.5f + std::atan2(d.x, -d.z) / (2 * kPi),
+            std::acos(std::clamp(d.y, -1.0f, 1.0f)) / kPi};
 }
 inline glm::vec3 latLongDirection(float u, float v) {
     const float phi = 2 * kPi * (u - 0.5f), theta = kPi * v;

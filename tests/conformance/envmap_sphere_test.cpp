@@ -23,7 +23,8 @@ constexpr uint32_t kSize = 128;
 constexpr float kRotation = 30, kIntensity = 1.5f;
 
 double sphereMapRadius(glm::vec3 r) {
-    // Miller and Hoffman's ball seen from +z: radius |r.xy| / sqrt(2 (1 + r.z)) (docs/environment.md)
+    // Miller and Hoffman's ball seen from +z: radius |r.xy| / sqrt(2 (1 + r.z))
+    // (docs/environment.md)
     return std::sqrt(double(r.x * r.x + r.y * r.y) / std::max(2.0 * (1.0 + r.z), 1e-12));
 }
 
@@ -34,7 +35,8 @@ TEST_F(EnvmapSphere, MirrorSphereMatchesReflectedLatLongLookup) {
     std::filesystem::create_directories(dir);
     const ImageData latLong = syntheticLatLong(512, 256);
     saveImage(dir / "synthetic.exr", latLong);
-    const glm::mat3 turn = glm::mat3(glm::rotate(glm::mat4(1), glm::radians(-kRotation), {0, 1, 0}));
+    const glm::mat3 turn =
+        glm::mat3(glm::rotate(glm::mat4(1), glm::radians(-kRotation), {0, 1, 0}));
 
     for (const char* lookup : {"cube", "latlong", "spheremap"}) {
         char text[1024];
@@ -74,7 +76,8 @@ background = [0, 0, 0]
                     kIntensity * sampleLatLong(latLong, latLongUV(turn * hit->reflected));
                 const glm::dvec4 got = hdrTexel(hdr, x, y);
                 const double e2 = (std::pow(got.r - want.r, 2) + std::pow(got.g - want.g, 2) +
-                                   std::pow(got.b - want.b, 2)) / 3;
+                                   std::pow(got.b - want.b, 2)) /
+                                  3;
                 sum += e2;
                 worst = std::max(worst, std::sqrt(e2));
                 ++n;
@@ -152,7 +155,8 @@ background = [0, 0, 0]
                 glm::mix(base, sampleLatLong(latLong, latLongUV(hit->reflected)), kMix * f);
             const glm::dvec4 got = hdrTexel(hdr, x, y);
             const double e2 = (std::pow(got.r - want.r, 2) + std::pow(got.g - want.g, 2) +
-                               std::pow(got.b - want.b, 2)) / 3;
+                               std::pow(got.b - want.b, 2)) /
+                              3;
             sum += e2;
             ++n;
             if (hit->cosView < 0.5f) rim += e2, ++rimCount;
@@ -230,7 +234,8 @@ background = [0, 0, 0]
                 const glm::vec3 want = lobeIntegral(latLong, hit->reflected, roughness, rng, 4096);
                 const glm::dvec4 got = hdrTexel(hdr, x, y);
                 const double e2 = (std::pow(got.r - want.r, 2) + std::pow(got.g - want.g, 2) +
-                                   std::pow(got.b - want.b, 2)) / 3;
+                                   std::pow(got.b - want.b, 2)) /
+                                  3;
                 sum += e2;
                 worst = std::max(worst, std::sqrt(e2));
                 ++n;

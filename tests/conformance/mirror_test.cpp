@@ -30,7 +30,8 @@ position = [0, 1.2, 3.5]
 target = [0, 0.2, 0]
 fov = 45
 [environment]
-file = ")" + env.string() + R"("
+file = ")" + env.string() +
+                       R"("
 [[mesh]]
 shape = "plane"
 scale = [3, 1, 3]
@@ -118,14 +119,15 @@ TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
             bool edge = false;
             for (float dy : {-1.5f, 0.0f, 1.5f})
                 for (float dx : {-1.5f, 0.0f, 1.5f})
-                    edge = edge || trace(env, scene.camera.position,
-                                         rayAt(scene.camera, float(x) + 0.5f + dx,
-                                               float(y) + 0.5f + dy))
-                                           .what != t.what;
+                    edge = edge ||
+                           trace(env, scene.camera.position,
+                                 rayAt(scene.camera, float(x) + 0.5f + dx, float(y) + 0.5f + dy))
+                                   .what != t.what;
             if (edge) continue;
             const glm::dvec4 got = hdrTexel(hdr, x, y);
             const double e2 = (std::pow(got.r - t.color.r, 2) + std::pow(got.g - t.color.g, 2) +
-                               std::pow(got.b - t.color.b, 2)) / 3;
+                               std::pow(got.b - t.color.b, 2)) /
+                              3;
             sum[t.what] += e2;
             ++count[t.what];
             ++checked;

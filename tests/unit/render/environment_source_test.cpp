@@ -37,8 +37,8 @@ class EnvironmentSourceTest : public ::testing::Test {
         Environment env;
         env.source = Environment::Source::Faces;
         for (size_t f = 0; f < 6; ++f)
-            env.faces[f] = write("f" + std::to_string(f) + ".png", sizes[f].first,
-                                 sizes[f].second, uint8_t(f * 40));
+            env.faces[f] = write("f" + std::to_string(f) + ".png", sizes[f].first, sizes[f].second,
+                                 uint8_t(f * 40));
         return env;
     }
     std::string errorOf(const Environment& env) {

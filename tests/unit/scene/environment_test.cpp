@@ -26,8 +26,8 @@ TEST(Environment, DocListsEveryKeyAsDeclared) {
     text << in.rdbuf();
     ASSERT_FALSE(text.str().empty()) << "docs/scene.md not found (TEXEL_SOURCE_DIR)";
     for (const EnvironmentKey& k : environmentKeys()) {
-        const std::string row = "| `" + k.key + "` | " + k.type + " | " + k.defaultValue + " | " +
-                                k.doc + " |";
+        const std::string row =
+            "| `" + k.key + "` | " + k.type + " | " + k.defaultValue + " | " + k.doc + " |";
         EXPECT_NE(text.str().find(row), std::string::npos) << "docs/scene.md should have\n" << row;
     }
 }
