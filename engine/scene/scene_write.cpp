@@ -118,6 +118,23 @@ toml::table decalTable(const Decal& d) {
     return t;
 }
 
+// faces_from as its prefix (which finds the same files, with their naming's turns), else faces.
+toml::table environmentTable(const Environment& e) {
+    toml::table t{{"rotation", num(e.rotation)},
+                  {"intensity", num(e.intensity)},
+                  {"background", e.background}};
+    if (e.source == Environment::Source::File) t.insert("file", e.file.string());
+    if (!e.facesFrom.empty()) {
+        t.insert("faces_from", e.facesFrom.string());
+    } else if (e.source == Environment::Source::Faces) {
+        toml::array faces;
+        for (const std::filesystem::path& f : e.faces)
+            faces.push_back(f.string());
+        t.insert("faces", std::move(faces));
+    }
+    return t;
+}
+
 } // namespace
 
 toml::table materialToToml(const Material& material, bool complete) {
@@ -147,6 +164,8 @@ toml::table sceneToToml(const Scene& scene) {
     if (!lights.empty()) root.insert("light", std::move(lights));
     if (!meshes.empty()) root.insert("mesh", std::move(meshes));
     if (!decals.empty()) root.insert("decal", std::move(decals));
+    if (scene.environment.present())
+        root.insert("environment", environmentTable(scene.environment));
     root.insert("output", toml::table{{"width", integer(scene.output.width)},
                                       {"height", integer(scene.output.height)},
                                       {"background", vec(scene.output.background)},
