@@ -6,6 +6,7 @@
 #include "passes/displacement/displacement_technique.h"
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
+#include "passes/fur/fur_technique.h"
 #include "passes/normal/normal_technique.h"
 #include "passes/parallax/parallax_technique.h"
 #include "passes/pattern/pattern_technique.h"
@@ -114,6 +115,12 @@ std::vector<TechniqueInfo>& registry() {
                      "relief mapping (Policarpo 2005): a linear search then a binary search of "
                      "the view ray against the height field",
                      ParallaxMethod::Relief),
+        {"fur",
+         "fur by shells (Lengyel et al. 2001): the base surface and `shells` instanced shells "
+         "offset along the normal and bent by gravity, each showing a hashed strand density "
+         "over (u, v, height), alpha-blended inside out, Kajiya-Kay lit with root occlusion and "
+         "self-shadowing; casts its alpha-tested shells into the shadow maps",
+         furParams(), make<FurTechnique>, checkFurMesh},
     };
     return list;
 }

@@ -1,0 +1,248 @@
+#include "passes/fur/fur_technique.h"
+
+#include "engine/core/error.h"
+#include "engine/render/mesh_vertex_layout.h"
+#include "passes/frame/mesh_draw.h"
+#include "passes/frame/surface_draws.h"
+#include "passes/frame/surface_pass.h"
+#include "shaders/fur/fur_caster.frag.h"
+#include "shaders/fur/fur_caster.vert.h"
+#include "shaders/fur/fur_plain.frag.h"
+#include "shaders/fur/fur_plain.vert.h"
+
+#include <string>
+
+namespace texel {
+namespace {
+
+// fur.vert.glsl's and fur.frag.glsl's constant ids.
+enum : uint32_t {
+    kBase = 0,
+    kDensity = 1,
+    kThickness = 2,
+    kTaper = 3,
+    kLengthVariation = 4,
+    kAo = 5,
+    kGravityExponent = 6,
+    kSelfShadow = 7,
+};
+
+} // namespace
+
+std::vector<ParamDecl> furParams() {
+    return {
+        integerParam("shells", 1, 256, 32,
+                     "shells over the base surface, drawn in one instanced draw; shell i is at "
+                     "height i / shells of the fur"),
+        numberParam("fur_length", 0.0, 10.0, 0.1,
+                    "the fur's height above the surface, object units along the normal"),
+        specialized(integerParam("fur_density", 1, 4096, 64,
+                                 "strands per side of the uv square: one strand in each of "
+                                 "fur_density x fur_density cells, at a hashed place in it")),
+        specialized(numberParam("fur_thickness", 0.01, 1.0, 0.7,
+                                "a strand's diameter at the root, in cell widths")),
+        specialized(numberParam("fur_taper", 0.0, 1.0, 0.8,
+                                "how much thinner a strand is at its tip: radius r0 (1 - "
+                                "fur_taper t) at t from root 0 to tip 1")),
+        specialized(numberParam("fur_length_variation", 0.0, 1.0, 0.3,
+                                "each strand's length is fur_length (1 - fur_length_variation "
+                                "xi), xi hashed uniform in [0, 1)")),
+        numberParam("fur_gravity", -4.0, 4.0, 0.0,
+                    "gravity (negative: lift): shell h moves fur_length fur_gravity "
+                    "h^fur_gravity_exponent along world -y (in object units)"),
+        specialized(numberParam("fur_gravity_exponent", 1.0, 8.0, 2.0,
+                                "k of gravity's h^k: 1 a straight slanted strand, higher bends "
+                                "it more toward the tip")),
+        specialized(numberParam("fur_ao", 0.0, 1.0, 0.6,
+                                "ambient occlusion toward the root: light and ambient times "
+                                "mix(1 - fur_ao, 1, h) at height h")),
+        specialized(numberParam("fur_self_shadow", 0.0, 10.0, 1.0,
+                                "light through the fur above height h: exp(-fur_self_shadow "
+                                "(1 - h) / N.L); 0 none")),
+        integerParam("fur_single_shell", 0, 256, 0,
+                     "0: the base surface and every shell; k: shell k alone, without the base "
+                     "surface (its coverage, for tests and figures)"),
+    };
+}
+
+void checkFurMesh(const MeshInstance& mesh) {
+    const TechniqueParams& p = mesh.material.params;
+    if (p.integer("fur_single_shell") > p.integer("shells"))
+        throw InputError("material.fur_single_shell " +
+                         std::to_string(p.integer("fur_single_shell")) +
+                         " names no shell: there are " + std::to_string(p.integer("shells")));
+}
+
+FurStrands FurStrands::of(const TechniqueParams& p) {
+    return {p.integer("fur_density"), float(p.number("fur_thickness")),
+            float(p.number("fur_taper")), float(p.number("fur_length_variation"))};
+}
+
+FurTechnique::FurTechnique(Context& ctx, SamplerCache& samplers)
+    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), materialSamplers_(ctx, samplers) {}
+
+Pipeline FurTechnique::createPipeline(const Key& key) const {
+    GraphicsPipelineDesc desc;
+    const char* kinds[] = {"base", "shells", "shadow caster"};
+    const std::string name = std::string("fur ") + kinds[int(key.kind)];
+    if (key.kind == Kind::Caster) {
+        desc.name = name;
+        desc.shaders = {{spirvOf(spv_fur_fur_caster_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                        {spirvOf(spv_fur_fur_caster_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+        desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}};
+        desc.pushConstantBytes = sizeof(FurConstants);
+        desc.vertices = meshVertexLayout();
+        desc.depthFormat = kDepthFormat;
+        desc.cullMode = VK_CULL_MODE_NONE;
+        desc.depthBias.enable = true;
+        desc.depthBias.slope = key.slopeBias;
+        desc.depthBias.constant = key.constantBias;
+    } else {
+        desc = surfacePipelineDesc(
+            name + " " + key.material.name(),
+            {{spirvOf(spv_fur_fur_plain_vert), VK_SHADER_STAGE_VERTEX_BIT},
+             {spirvOf(spv_fur_fur_plain_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
+            materialDescriptorBindings(), sizeof(FurConstants), FrameVariant{key.shadows});
+        key.material.specialize(desc.specialization);
+        if (key.kind == Kind::Shells) {
+            // Inside out, over what is below, never hiding a later shell (fur_technique.h).
+            desc.alphaBlend = true;
+            desc.depthWrite = false;
+            desc.cullMode = VK_CULL_MODE_BACK_BIT;
+        }
+    }
+    desc.specialization.set(kBase, key.kind == Kind::Base);
+    desc.specialization.set(kDensity, int32_t(key.strands.density));
+    desc.specialization.set(kThickness, key.strands.thickness);
+    desc.specialization.set(kTaper, key.strands.taper);
+    desc.specialization.set(kLengthVariation, key.strands.lengthVariation);
+    desc.specialization.set(kAo, key.ao);
+    desc.specialization.set(kGravityExponent, key.gravityExponent);
+    desc.specialization.set(kSelfShadow, key.selfShadow);
+    return createGraphicsPipeline(ctx_, desc);
+}
+
+void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
+                           const FrameVariant& variant) const {
+    std::vector<std::pair<float, float>> biases;
+    for (const Light& l : scene.scene().lights)
+        if (l.shadow) biases.push_back({l.shadowSlopeBias, l.shadowConstantBias});
+    for (uint32_t i : draws) {
+        try {
+            if (!scene.draws()[i].mesh->hasUVs)
+                throw InputError("technique 'fur' places its strands by the mesh's uv: this "
+                                 "OBJ has no texture coordinates");
+            const Material& m = scene.draws()[i].instance->material;
+            const TechniqueParams& p = m.params;
+            Key key{Kind::Shells,
+                    FurStrands::of(p),
+                    float(p.number("fur_ao")),
+                    float(p.number("fur_self_shadow")),
+                    float(p.number("fur_gravity_exponent")),
+                    MaterialKey::of(m),
+                    variant.shadows};
+            const auto make = [&](const Key& k) -> const Pipeline* {
+                return &pipelines_.prepare(k, [&] { return createPipeline(k); });
+            };
+            Resolved r;
+            const int single = p.integer("fur_single_shell");
+            r.shells = make(key);
+            if (single == 0) {
+                key.kind = Kind::Base;
+                r.base = make(key);
+            }
+            // The caster's code depends on the strands and gravity alone.
+            Key caster{Kind::Caster, key.strands, 0, 0, key.gravityExponent};
+            for (const auto& [slope, constant] : biases) {
+                caster.slopeBias = slope, caster.constantBias = constant;
+                r.casters[{slope, constant}] = make(caster);
+            }
+            const int shells = p.integer("shells");
+            r.fur = glm::vec4(float(p.number("fur_length")), float(shells),
+                              float(p.number("fur_gravity")), float(single == 0 ? 1 : single));
+            r.shellDraws = single == 0 ? uint32_t(shells) : 1u;
+            r.baseSampler = materialSamplers_.of(m);
+            resolved_.set(i, std::move(r));
+        } catch (const InputError& e) {
+            throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
+        }
+    }
+}
+
+void FurTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuScene& scene,
+                          std::span<const uint32_t> draws) const {
+    // Every base surface before any shell: a base drawn after another mesh's shells would
+    // cover them where it is behind them (shells write no depth).
+    std::vector<SurfaceDraw> bases, shells;
+    for (uint32_t i : draws) {
+        const Resolved& r = resolved_.at(i, "fur");
+        SurfaceDraw d;
+        d.index = i;
+        d.bindings = materialBindings(frame.scene.draws[i], r.baseSampler, sampler_);
+        FurConstants c{scene.draws()[i].constants, r.fur};
+        if (r.base) {
+            d.pipeline = r.base;
+            c.fur.w = 0.0f;
+            d.setConstants(c);
+            bases.push_back(d);
+            c.fur.w = r.fur.w;
+        }
+        d.pipeline = r.shells;
+        d.setConstants(c);
+        d.instances = r.shellDraws;
+        shells.push_back(std::move(d));
+    }
+    bases.insert(bases.end(), shells.begin(), shells.end());
+    addSurfacePass(graph, frame, scene, "fur", std::move(bases));
+}
+
+void FurTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
+                                const FrameResources& frame, const GpuScene& scene,
+                                std::span<const uint32_t> draws) const {
+    struct Item {
+        const Pipeline* pipeline;
+        FurConstants constants;
+        uint32_t instances;
+        DrawResources resources;
+        uint32_t index;
+    };
+    struct Data {
+        ImageHandle map;
+        BufferHandle uniforms;
+    };
+    std::vector<Item> items;
+    for (uint32_t i : draws) {
+        const Resolved& r = resolved_.at(i, "fur");
+        auto caster = r.casters.find({target.slopeBias, target.constantBias});
+        if (caster == r.casters.end())
+            throw Error("fur: recordShadow() needs a caster prepare() did not make");
+        FurConstants c{scene.draws()[i].constants, r.fur};
+        c.draw.shading.w = float(target.layer);
+        // The base surface (shell 0) and every shell in one draw; a single shell alone.
+        uint32_t instances = r.shellDraws;
+        if (r.base) c.fur.w = 0.0f, instances += 1;
+        items.push_back({caster->second, c, instances, frame.scene.draws[i], i});
+    }
+    const uint32_t layer = target.layer;
+    const Data& data = graph.addPass<Data>(
+        "fur shadow layer " + std::to_string(layer), PassKind::Graphics,
+        [&](PassBuilder& b, Data& d) {
+            d.map = b.depthAttachment(*target.map, AttachmentLoad::load(), layer);
+            d.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
+            for (const Item& item : items)
+                readMesh(b, item.resources);
+        },
+        [&scene, items](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            VkDescriptorBufferInfo uniforms{res.buffer(d.uniforms), 0, sizeof(FrameUniforms)};
+            VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms)};
+            for (const Item& item : items) {
+                item.pipeline->bind(cmd);
+                item.pipeline->push(cmd, writes);
+                item.pipeline->pushConstants(cmd, item.constants);
+                drawMesh(cmd, res, item.resources, scene.draws()[item.index], item.instances);
+            }
+        });
+    *target.map = data.map;
+}
+
+} // namespace texel

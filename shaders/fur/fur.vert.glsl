@@ -1,0 +1,52 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Fur shells (Lengyel et al. 2001): instance i of the draw is shell s = i + first shell
+// (draw.technique.w; 0 is the base surface), the mesh moved along its normal to height
+// h = s / N of the fur (N = draw.technique.y shells, fur_length = draw.technique.x object
+// units) and pulled along world down by gravity, growing as h^k:
+//   P(h) = P + fur_length (h n + g h^k d),  d = world down in object space, g = draw.technique.z
+// The strand's tangent is dP/dh (Kajiya-Kay's T). Every shell keeps the base vertex's uv, so a
+// strand bends with its shells.
+// Variants: plain (the view's camera); CASTER=1 (the shadow map's layer draw.shading.w).
+#define TEXEL_DRAW_TECHNIQUE_VEC4
+#include "frame.glsl"
+
+layout(constant_id = 6) const float GRAVITY_EXPONENT = 2.0; // k >= 1
+
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec4 inTangent;
+layout(location = 3) in vec2 inUV;
+
+layout(location = 0) out vec3 worldPosition;
+layout(location = 1) out vec2 uv;
+layout(location = 2) out vec3 objectPosition; // the base surface's, for the material's mapping
+layout(location = 3) out vec3 objectNormal;
+layout(location = 4) out vec3 worldNormal;    // the base surface's
+layout(location = 5) out vec3 strandTangent;  // world, unit
+layout(location = 6) flat out float height;   // h in [0, 1]
+
+void main() {
+    int shell = gl_InstanceIndex + int(draw.technique.w);
+    float h = float(shell) / draw.technique.y;
+    mat3 m = mat3(draw.model);
+    vec3 n = normalize(inNormal);
+    vec3 down = normalize(inverse(m) * vec3(0.0, -1.0, 0.0));
+    float g = draw.technique.z, k = GRAVITY_EXPONENT;
+    vec3 p = inPosition + draw.technique.x * (h * n + g * pow(h, k) * down);
+    // dP/dh / fur_length; h^(k-1) written out for k = 1 (pow(0, 0) is undefined in GLSL).
+    vec3 t = n + g * k * (k == 1.0 ? 1.0 : pow(h, k - 1.0)) * down;
+    vec4 world = draw.model * vec4(p, 1.0);
+    worldPosition = world.xyz;
+    uv = inUV;
+    objectPosition = inPosition;
+    objectNormal = inNormal;
+    worldNormal = transpose(inverse(m)) * inNormal;
+    strandTangent = normalize(m * t);
+    height = h;
+#ifdef CASTER
+    gl_Position = frame.shadowLayerViewProj[int(draw.shading.w)] * world;
+#else
+    gl_Position = frame.viewProj * world;
+#endif
+}
