@@ -1,0 +1,312 @@
+// The fur technique (passes/fur) on lavapipe against CPU references written from its model
+// (tests/conformance/fur_reference.h), not from its shaders:
+//  - coverage: one shell at a time over a flat patch seen from above covers the fraction of
+//    the picture that the strand statistics predict at that height, thinning toward the tips;
+//  - Kajiya-Kay: a lit shell over the same shell unlit gives, pixel by pixel, sin(T, L) plus
+//    the specular cone term for the strand tangent bent by gravity;
+//  - shadow: the fur's ground shadow holds the base sphere's CPU-projected shadow and extends
+//    beyond it by the fur, and no further;
+//  - a render is deterministic, and per-draw strand choices are pipeline variants while
+//    lengths and shell counts are values.
+#include "engine/core/error.h"
+#include "engine/render/pipeline_count.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "passes/technique.h"
+#include "tests/conformance/camera_rays.h"
+#include "tests/conformance/frame_readback.h"
+#include "tests/conformance/fur_reference.h"
+#include "tests/harness/gpu_test.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace texel::test {
+namespace {
+
+class Fur : public GpuTest {};
+
+Scene furScene(const std::string& text, const std::string& label,
+               const std::vector<std::string>& overrides = {}) {
+    return loadSceneText(text, label, testOutputDir(), overrides);
+}
+
+// A 6 x 6 patch of fur seen straight down from 2 units, unlit (ambient 1, white, no occlusion):
+// a pixel's red is the shells' coverage there.
+const char* kPatchFromAbove = R"(
+[camera]
+position = [0.0, 2.0, 0.0]
+target = [0.0, 0.0, 0.0]
+up = [0.0, 0.0, -1.0]
+fov = 45
+[[mesh]]
+shape = "plane"
+scale = [3.0, 1.0, 3.0]
+[mesh.material]
+technique = "fur"
+texture = "white"
+ambient = 1.0
+specular = 0.0
+shells = 8
+fur_length = 0.1
+fur_density = 128
+fur_ao = 0.0
+fur_self_shadow = 0.0
+[output]
+width = 256
+height = 256
+background = [0.0, 0.0, 0.0]
+)";
+
+double meanRed(const ImageData& hdr) {
+    double sum = 0;
+    for (uint32_t y = 0; y < hdr.height; ++y)
+        for (uint32_t x = 0; x < hdr.width; ++x)
+            sum += hdrTexel(hdr, x, y).r;
+    return sum / (double(hdr.width) * hdr.height);
+}
+
+TEST_F(Fur, EachShellCoversWhatTheStrandStatisticsPredict) {
+    const FurStrandModel model; // the declared defaults: thickness 0.7, taper 0.8, variation 0.3
+    const int shells = 8;
+    double previous = 1.0;
+    for (int k = 1; k <= shells; ++k) {
+        const Scene scene = furScene(kPatchFromAbove, "fur_coverage",
+                                     {"mesh.0.material.fur_single_shell=" + std::to_string(k)});
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        const double measured = meanRed(hdr);
+        const double h = double(k) / shells;
+        const CoverageStats expected = expectedShellCoverage(model, h);
+        // The strands in view: the view's width at the shell's distance, in cells (128 over 6).
+        const double width = 2.0 * (2.0 - 0.1 * h) * std::tan(glm::radians(22.5));
+        const double cells = std::pow(width * 128.0 / 6.0, 2.0);
+        // Three standard errors of the mean over that many hashed strands, plus 0.01 for the
+        // one-pixel edge ramp's discretization of ~2-pixel discs.
+        const double tolerance = 3.0 * std::sqrt(expected.variance / cells) + 0.01;
+        std::printf("[ measured ] shell %d (h %.3f): coverage %.4f, expected %.4f, error %+.4f "
+                    "(tolerance %.4f, %.0f strands)\n",
+                    k, h, measured, expected.mean, measured - expected.mean, tolerance, cells);
+        EXPECT_NEAR(measured, expected.mean, tolerance) << "shell " << k;
+        EXPECT_LT(measured, previous) << "shell " << k << " should be thinner than the one below";
+        previous = measured;
+    }
+}
+
+// A wall (the plane turned to face +Z) of gravity-bent fur, one shell drawn, lit by a
+// directional light from above and in front; the same shell unlit gives alpha * albedo.
+std::string wallScene(bool lit) {
+    std::string s = R"(
+[camera]
+position = [0.3, 0.2, 2.0]
+target = [0.0, 0.0, 0.0]
+fov = 40
+)";
+    if (lit)
+        s += R"(
+[[light]]
+type = "directional"
+direction = [-0.2, -0.8, -0.6]
+)";
+    s += R"(
+[[mesh]]
+shape = "plane"
+rotate = [90.0, 0.0, 0.0]
+scale = [3.0, 1.0, 3.0]
+[mesh.material]
+technique = "fur"
+texture = "white"
+color = [0.5, 0.5, 0.5]
+ambient = )" + std::string(lit ? "0.0" : "1.0") +
+         R"(
+specular = 0.4
+shininess = 6
+shells = 8
+fur_single_shell = 4
+fur_length = 0.1
+fur_density = 48
+fur_gravity = 0.3
+fur_ao = 0.0
+fur_self_shadow = 0.0
+[output]
+width = 128
+height = 128
+background = [0.0, 0.0, 0.0]
+)";
+    return s;
+}
+
+TEST_F(Fur, KajiyaKayShadingAlongTheGravityBentStrand) {
+    const Scene litScene = furScene(wallScene(true), "fur_kk_lit");
+    const ImageData lit = renderHdr(ctx(), allocator(), litScene);
+    const ImageData unlit = renderHdr(ctx(), allocator(), furScene(wallScene(false), "fur_kk"));
+    // The strand's world direction, dP/dh of fur.vert.glsl's model, from the scene's numbers:
+    // object n = +Y and d = world down in object space, under M = Rx(90) S(3, 1, 3).
+    const glm::dmat3 m = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(90.0),
+                                                glm::dvec3(1, 0, 0))) *
+                         glm::dmat3(glm::scale(glm::dmat4(1.0), glm::dvec3(3, 1, 3)));
+    const glm::dvec3 down = glm::normalize(glm::inverse(m) * glm::dvec3(0, -1, 0));
+    const double g = 0.3, k = 2.0, h = 0.5;
+    const glm::dvec3 t = glm::normalize(m * (glm::dvec3(0, 1, 0) + g * k * h * down));
+    const glm::dvec3 l = glm::normalize(glm::dvec3(0.2, 0.8, 0.6));
+    const double shellZ = 0.1 * h; // the shell's plane: object height 0.05 along world +Z
+    double worst = 0;
+    uint32_t compared = 0;
+    for (uint32_t y = 0; y < lit.height; ++y)
+        for (uint32_t x = 0; x < lit.width; ++x) {
+            const double base = hdrTexel(unlit, x, y).r;
+            if (base < 0.5 * 0.5) continue; // alpha >= 0.5: well inside a strand
+            const Ray ray = pixelRay(litScene.camera, lit.width, lit.height, x, y);
+            const double s = (shellZ - ray.origin.z) / ray.direction.z;
+            const glm::dvec3 p = glm::dvec3(ray.origin) + s * glm::dvec3(ray.direction);
+            const glm::dvec3 e = glm::normalize(glm::dvec3(litScene.camera.position) - p);
+            // lit = alpha (albedo sinL + ks spec), unlit = alpha albedo.
+            const double expected =
+                kajiyaKayDiffuse(t, l) + 0.4 * kajiyaKaySpecular(t, l, e, 6.0) / 0.5;
+            const double ratio = hdrTexel(lit, x, y).r / base;
+            worst = std::max(worst, std::abs(ratio - expected) / expected);
+            ++compared;
+        }
+    std::printf("[ measured ] Kajiya-Kay over %u strand pixels: worst relative error %.5f "
+                "(tolerance 0.01)\n",
+                compared, worst);
+    EXPECT_GT(compared, 500u);
+    EXPECT_LT(worst, 0.01);
+}
+
+// A furry sphere at height 2 over a floor, a 45-degree sun, seen from straight above: the
+// shadow falls 2 units away from the sphere's image.
+const char* kShadowScene = R"(
+[camera]
+position = [0.0, 6.0, -1.0]
+target = [0.0, 0.0, -1.0]
+up = [0.0, 0.0, -1.0]
+fov = 50
+[[light]]
+type = "directional"
+direction = [0.0, -1.0, -1.0]
+shadow = true
+shadow_map_size = 1024
+[[mesh]]
+shape = "plane"
+scale = [4.0, 1.0, 4.0]
+[mesh.material]
+texture = "white"
+ambient = 0.0
+specular = 0.0
+[[mesh]]
+shape = "sphere"
+translate = [0.0, 2.0, 0.0]
+scale = [0.5, 0.5, 0.5]
+[mesh.material]
+technique = "fur"
+texture = "white"
+fur_length = 0.3
+fur_density = 48
+[output]
+width = 192
+height = 192
+background = [0.0, 0.0, 0.0]
+)";
+
+// Whether the ray from p toward the light (l, unit) passes within `radius` of `centre`.
+bool shadowedBySphere(glm::dvec3 p, glm::dvec3 l, glm::dvec3 centre, double radius) {
+    const glm::dvec3 c = centre - p;
+    const double along = glm::dot(c, l);
+    return along > 0 && glm::dot(c, c) - along * along < radius * radius;
+}
+
+TEST_F(Fur, GroundShadowHoldsTheBaseSphereAndTheFur) {
+    const Scene scene = furScene(kShadowScene, "fur_shadow");
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    const glm::dvec3 l = glm::normalize(glm::dvec3(0, 1, 1)), centre(0, 2, 0);
+    const double radius = 0.5, fur = 0.5 * 0.3, margin = 0.03; // world units
+    const double litFloor = std::sqrt(0.5);                     // N.L of the white floor
+    uint32_t baseInside = 0, baseDark = 0, ring = 0, ringDark = 0, beyondDark = 0;
+    for (uint32_t y = 0; y < hdr.height; ++y)
+        for (uint32_t x = 0; x < hdr.width; ++x) {
+            const Ray ray = pixelRay(scene.camera, hdr.width, hdr.height, x, y);
+            const glm::dvec3 o(ray.origin), d(ray.direction);
+            // Pixels that see the sphere and its fur are not floor.
+            const glm::dvec3 oc = centre - o;
+            const double along = glm::dot(oc, d);
+            if (glm::dot(oc, oc) - along * along < std::pow(radius + fur + margin, 2)) continue;
+            const glm::dvec3 p = o + (-o.y / d.y) * d;
+            if (std::abs(p.x) > 3.9 || std::abs(p.z) > 3.9) continue;
+            const bool dark = hdrTexel(hdr, x, y).g < 0.5 * litFloor;
+            if (shadowedBySphere(p, l, centre, radius - margin)) {
+                ++baseInside, baseDark += dark;
+            } else if (shadowedBySphere(p, l, centre, radius + fur - margin) &&
+                       !shadowedBySphere(p, l, centre, radius + margin)) {
+                ++ring, ringDark += dark;
+            } else if (!shadowedBySphere(p, l, centre, radius + fur + margin)) {
+                beyondDark += dark;
+            }
+        }
+    std::printf("[ measured ] base sphere's shadow: %u of %u pixels dark; the fur's ring: %u of "
+                "%u dark (%.2f); dark beyond the fur: %u\n",
+                baseDark, baseInside, ringDark, ring, double(ringDark) / std::max(ring, 1u),
+                beyondDark);
+    EXPECT_GT(baseInside, 200u);
+    EXPECT_EQ(baseDark, baseInside);
+    EXPECT_GT(ringDark, ring / 5) << "the fur should darken a fifth of its ring at least";
+    EXPECT_EQ(beyondDark, 0u);
+}
+
+TEST_F(Fur, RendersAreDeterministic) {
+    const Scene scene = furScene(kShadowScene, "fur_determinism");
+    const ImageData a = renderHdr(ctx(), allocator(), scene);
+    const ImageData b = renderHdr(ctx(), allocator(), scene);
+    EXPECT_EQ(a.bytes, b.bytes);
+}
+
+// The strand function's numbers are specialization constants (a pipeline per combination, no
+// run-time branch on them); fur_length, fur_gravity and shells are push constants and the
+// instance count. Each change's frame equals a fresh renderer's.
+TEST_F(Fur, StrandChoicesArePipelineVariantsAndLengthsAreValues) {
+    const auto changed = [&](const std::string& change, uint64_t& created) {
+        FrameRenderer live(ctx(), allocator(), furScene(kShadowScene, "fur_live"));
+        live.render();
+        created = live.apply({change}).pipelinesCreated;
+        RenderRequest request;
+        request.readHdr = true;
+        const ImageData after = live.render(request).hdr;
+        const ImageData fresh =
+            renderHdr(ctx(), allocator(), furScene(kShadowScene, "fur_live", {change}));
+        EXPECT_EQ(after.bytes, fresh.bytes) << change;
+        std::printf("[ measured ] %s: %llu pipelines created\n", change.c_str(),
+                    (unsigned long long)created);
+    };
+    uint64_t created = 0;
+    for (const char* c : {"mesh.1.material.fur_taper=0.3", "mesh.1.material.fur_density=20",
+                          "mesh.1.material.fur_ao=0.1"}) {
+        changed(c, created);
+        EXPECT_GE(created, 1u) << c;
+    }
+    for (const char* c : {"mesh.1.material.fur_length=0.2", "mesh.1.material.shells=12",
+                          "mesh.1.material.fur_gravity=1"}) {
+        changed(c, created);
+        EXPECT_EQ(created, 0u) << c;
+    }
+}
+
+TEST_F(Fur, BadParametersAreOneLineInputErrors) {
+    for (const char* bad : {"mesh.1.material.shells=0", "mesh.1.material.shells=257",
+                            "mesh.1.material.fur_length=-0.1",
+                            "mesh.1.material.fur_single_shell=40"}) {
+        try {
+            Scene scene = furScene(kShadowScene, "fur_bad", {bad});
+            checkTechniques(scene);
+            ADD_FAILURE() << bad << " was accepted";
+        } catch (const InputError& e) {
+            std::printf("[ message ] %s -> %s\n", bad, e.what());
+            EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+        }
+    }
+}
+
+} // namespace
+} // namespace texel::test
