@@ -25,7 +25,23 @@ enum : uint32_t {
     kAo = 5,
     kGravityExponent = 6,
     kSelfShadow = 7,
+    kLengthMap = 8,
+    kCoordinatesId = 9,
 };
+
+const std::vector<std::string> kCoordinates = {"uv", "object"};
+
+// strands.inc's LENGTH_MAP: 0 none, 1 an image file, 2 the built-in patches.
+int lengthMapOf(const TechniqueParams& p) {
+    if (p.isImage("fur_length_map")) return 1;
+    return p.choice("fur_length_map") == "patches" ? 2 : 0;
+}
+
+// The length map (the base texture stands in when it is a built-in: the shader reads none).
+SurfaceBinding lengthMapBinding(const DrawResources& r, VkSampler sampler) {
+    return SurfaceBinding::sampled(kFurLengthMapBinding, imageOrTexture(r, "fur_length_map"),
+                                   sampler);
+}
 
 } // namespace
 
@@ -59,6 +75,14 @@ std::vector<ParamDecl> furParams() {
         specialized(numberParam("fur_self_shadow", 0.0, 10.0, 1.0,
                                 "light through the fur above height h: exp(-fur_self_shadow "
                                 "(1 - h) / N.L); 0 none")),
+        imageParam("fur_length_map", MapKind::Height, {"none", "patches"},
+                   "each strand's length times this at its root: none (1); patches (built-in "
+                   "bald patches, periodic value noise over the fur coordinates); or a gray "
+                   "image (black bald, white full length) read at the fur coordinates"),
+        choiceParam("fur_coordinates", kCoordinates,
+                    "where strands are placed: uv, the mesh's uv; object, the object position "
+                    "projected along its normal's major axis (a box projection, for meshes "
+                    "without uv; fur_density strands per object unit)"),
         integerParam("fur_single_shell", 0, 256, 0,
                      "0: the base surface and every shell; k: shell k alone, without the base "
                      "surface (its coverage, for tests and figures)"),
@@ -74,8 +98,12 @@ void checkFurMesh(const MeshInstance& mesh) {
 }
 
 FurStrands FurStrands::of(const TechniqueParams& p) {
-    return {p.integer("fur_density"), float(p.number("fur_thickness")),
-            float(p.number("fur_taper")), float(p.number("fur_length_variation"))};
+    return {p.integer("fur_density"),
+            float(p.number("fur_thickness")),
+            float(p.number("fur_taper")),
+            float(p.number("fur_length_variation")),
+            lengthMapOf(p),
+            p.choiceIndex("fur_coordinates", kCoordinates)};
 }
 
 FurTechnique::FurTechnique(Context& ctx, SamplerCache& samplers)
@@ -89,7 +117,9 @@ Pipeline FurTechnique::createPipeline(const Key& key) const {
         desc.name = name;
         desc.shaders = {{spirvOf(spv_fur_fur_caster_vert), VK_SHADER_STAGE_VERTEX_BIT},
                         {spirvOf(spv_fur_fur_caster_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
-        desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}};
+        desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+                         {kFurLengthMapBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                          VK_SHADER_STAGE_FRAGMENT_BIT}};
         desc.pushConstantBytes = sizeof(FurConstants);
         desc.vertices = meshVertexLayout();
         desc.depthFormat = kDepthFormat;
@@ -98,11 +128,14 @@ Pipeline FurTechnique::createPipeline(const Key& key) const {
         desc.depthBias.slope = key.slopeBias;
         desc.depthBias.constant = key.constantBias;
     } else {
+        std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
+        bindings.push_back({kFurLengthMapBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                            VK_SHADER_STAGE_FRAGMENT_BIT});
         desc = surfacePipelineDesc(
             name + " " + key.material.name(),
             {{spirvOf(spv_fur_fur_plain_vert), VK_SHADER_STAGE_VERTEX_BIT},
              {spirvOf(spv_fur_fur_plain_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-            materialDescriptorBindings(), sizeof(FurConstants), FrameVariant{key.shadows});
+            bindings, sizeof(FurConstants), FrameVariant{key.shadows});
         key.material.specialize(desc.specialization);
         if (key.kind == Kind::Shells) {
             // Inside out, over what is below, never hiding a later shell (fur_technique.h).
@@ -119,6 +152,8 @@ Pipeline FurTechnique::createPipeline(const Key& key) const {
     desc.specialization.set(kAo, key.ao);
     desc.specialization.set(kGravityExponent, key.gravityExponent);
     desc.specialization.set(kSelfShadow, key.selfShadow);
+    desc.specialization.set(kLengthMap, int32_t(key.strands.lengthMap));
+    desc.specialization.set(kCoordinatesId, int32_t(key.strands.coordinates));
     return createGraphicsPipeline(ctx_, desc);
 }
 
@@ -129,11 +164,12 @@ void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draw
         if (l.shadow) biases.push_back({l.shadowSlopeBias, l.shadowConstantBias});
     for (uint32_t i : draws) {
         try {
-            if (!scene.draws()[i].mesh->hasUVs)
-                throw InputError("technique 'fur' places its strands by the mesh's uv: this "
-                                 "OBJ has no texture coordinates");
             const Material& m = scene.draws()[i].instance->material;
             const TechniqueParams& p = m.params;
+            if (!scene.draws()[i].mesh->hasUVs && p.choice("fur_coordinates") == "uv")
+                throw InputError("technique 'fur' places its strands by the mesh's uv, and this "
+                                 "OBJ has no texture coordinates: set fur_coordinates = "
+                                 "\"object\"");
             Key key{Kind::Shells,
                     FurStrands::of(p),
                     float(p.number("fur_ao")),
@@ -179,6 +215,7 @@ void FurTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuSc
         SurfaceDraw d;
         d.index = i;
         d.bindings = materialBindings(frame.scene.draws[i], r.baseSampler, sampler_);
+        d.bindings.push_back(lengthMapBinding(frame.scene.draws[i], sampler_));
         FurConstants c{scene.draws()[i].constants, r.fur};
         if (r.base) {
             d.pipeline = r.base;
@@ -205,6 +242,7 @@ void FurTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
         uint32_t instances;
         DrawResources resources;
         uint32_t index;
+        std::vector<SurfaceBinding> bindings;
     };
     struct Data {
         ImageHandle map;
@@ -221,7 +259,9 @@ void FurTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
         // The base surface (shell 0) and every shell in one draw; a single shell alone.
         uint32_t instances = r.shellDraws;
         if (r.base) c.fur.w = 0.0f, instances += 1;
-        items.push_back({caster->second, c, instances, frame.scene.draws[i], i});
+        const DrawResources& resources = frame.scene.draws[i];
+        items.push_back({caster->second, c, instances, resources, i,
+                         {lengthMapBinding(resources, sampler_)}});
     }
     const uint32_t layer = target.layer;
     const Data& data = graph.addPass<Data>(
@@ -229,15 +269,18 @@ void FurTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
         [&](PassBuilder& b, Data& d) {
             d.map = b.depthAttachment(*target.map, AttachmentLoad::load(), layer);
             d.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
-            for (const Item& item : items)
+            for (const Item& item : items) {
                 readMesh(b, item.resources);
+                readBindings(b, item.bindings);
+            }
         },
         [&scene, items](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             VkDescriptorBufferInfo uniforms{res.buffer(d.uniforms), 0, sizeof(FrameUniforms)};
-            VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms)};
             for (const Item& item : items) {
+                BindingWrites writes(res, item.bindings);
+                writes.add(bufferWrite(0, &uniforms));
                 item.pipeline->bind(cmd);
-                item.pipeline->push(cmd, writes);
+                item.pipeline->push(cmd, writes.writes());
                 item.pipeline->pushConstants(cmd, item.constants);
                 drawMesh(cmd, res, item.resources, scene.draws()[item.index], item.instances);
             }

@@ -25,10 +25,14 @@
 namespace texel {
 
 // shells, fur_length, fur_density, fur_thickness, fur_taper, fur_length_variation,
-// fur_gravity, fur_gravity_exponent, fur_ao, fur_self_shadow, fur_single_shell.
+// fur_gravity, fur_gravity_exponent, fur_ao, fur_self_shadow, fur_length_map,
+// fur_coordinates, fur_single_shell.
 std::vector<ParamDecl> furParams();
 // fur_single_shell must name one of the mesh's shells.
 void checkFurMesh(const MeshInstance& mesh);
+
+// Its own binding (after the material module's 1-5): the length map, read by the fragments.
+constexpr uint32_t kFurLengthMapBinding = 6;
 
 // DrawConstants and fur.vert.glsl's technique vec4: x fur_length, y shells, z fur_gravity,
 // w the draw's first shell (0 = the base surface). A shadow pass puts its layer in shading.w.
@@ -42,6 +46,8 @@ static_assert(sizeof(FurConstants) <= 128, "push constants must fit the guarante
 struct FurStrands {
     int density = 64;
     float thickness = 0.7f, taper = 0.8f, lengthVariation = 0.3f;
+    int lengthMap = 0;   // LENGTH_MAP: 0 none, 1 image, 2 patches
+    int coordinates = 0; // COORDINATES: 0 uv, 1 object (box projection)
     auto operator<=>(const FurStrands&) const = default;
     static FurStrands of(const TechniqueParams& p);
 };

@@ -13,7 +13,8 @@
 // exp(-SELF_SHADOW (1 - h) / max(N.L, 0.05)) (Beer-Lambert through the layer left above, whose
 // path grows as 1 / N.L); no light where N.L <= 0 (the body is in the way); and the frame's
 // shadow maps (which hold the fur's shells, alpha-tested).
-// Constants: BASE (the base surface: opaque, h = 0), the strand function's, AO, SELF_SHADOW.
+// Constants: BASE (the base surface: opaque, h = 0), the strand function's, AO, SELF_SHADOW,
+// COORDINATES.
 // Variants: plain; CASTER=1 (shadow maps: the alpha test only, no colour).
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "frame.glsl"
@@ -35,11 +36,24 @@ layout(location = 4) in vec3 worldNormal;
 layout(location = 5) in vec3 strandTangent;
 layout(location = 6) flat in float height;
 
+// COORDINATES 0: the mesh's uv; 1: the base point's object position projected along the major
+// axis of its object normal (a box projection, for meshes without uv; fur_density cells per
+// object unit). Both are the base surface's, the same on every shell, so strands stand
+// straight through the shells.
+layout(constant_id = 9) const int COORDINATES = 0;
+vec2 furCoordinates() {
+    if (COORDINATES == 0) return uv;
+    vec3 a = abs(objectNormal);
+    if (a.x >= a.y && a.x >= a.z) return objectPosition.yz;
+    if (a.y >= a.z) return objectPosition.xz;
+    return objectPosition.xy;
+}
+
 #ifdef CASTER
 
 void main() {
     // Shell 0 is the base surface, opaque.
-    if (height > 0.0 && strandCoverage(uv * float(DENSITY), height, 1.0, 0.0, true) == 0.0)
+    if (height > 0.0 && strandCoverage(furCoordinates() * float(DENSITY), height, 0.0, true) == 0.0)
         discard;
 }
 
@@ -76,11 +90,11 @@ vec3 kajiyaKay(vec3 albedo, vec3 position, vec3 t, vec3 n, float h) {
 }
 
 void main() {
-    vec2 c = uv * float(DENSITY);
+    vec2 c = furCoordinates() * float(DENSITY);
     // The pixel's size in cell widths, from the continuous cell coordinate (its derivatives
     // jump nowhere, unlike the distance to the strand's centre's at cell edges).
     float footprint = max(length(dFdx(c)), length(dFdy(c)));
-    float alpha = BASE ? 1.0 : strandCoverage(c, height, 1.0, footprint, false);
+    float alpha = BASE ? 1.0 : strandCoverage(c, height, footprint, false);
     vec3 n = normalize(worldNormal);
     if (BASE && !gl_FrontFacing) n = -n;
     // The base surface has no strand direction: its normal stands in for the roots.

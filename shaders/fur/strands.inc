@@ -4,8 +4,9 @@
 // holds one strand, a disc in (u, v) whose centre is hashed inside the cell and whose radius
 // tapers from the root r0 = THICKNESS / 2 (in cell widths) to r0 (1 - TAPER) at its tip. Its
 // length, a fraction of fur_length, is 1 - LENGTH_VARIATION * xi (xi hashed, uniform in [0, 1)),
-// times the length map. The disc never leaves its cell (its centre stays r0 from the edges), so
-// a point needs only its own cell's strand.
+// times the length map at its root (LENGTH_MAP: 0 none, 1 the image furLengthMap (red: 0 bald,
+// 1 full length), 2 the built-in bald patches). The disc never leaves its cell (its centre stays
+// r0 from the edges), so a point needs only its own cell's strand.
 // The includer declares DENSITY (int), THICKNESS, TAPER, LENGTH_VARIATION (float).
 #ifndef TEXEL_FUR_STRANDS_INC
 #define TEXEL_FUR_STRANDS_INC
@@ -21,6 +22,33 @@ uint furHash(uint x) {
 }
 
 float furUniform(uint h) { return float(h >> 8) * (1.0 / 16777216.0); } // [0, 1)
+
+layout(constant_id = 8) const int LENGTH_MAP = 0;
+layout(set = 0, binding = 6) uniform sampler2D furLengthMap; // R32F, repeating
+
+// Built-in bald patches: value noise on a periodic 5 x 5 lattice over the fur coordinates
+// (periodic, so the sphere's seam does not show), smoothstepped to 0 (bald) or 1.
+float furPatches(vec2 p) {
+    const int n = 5;
+    vec2 q = p * float(n);
+    ivec2 i = ivec2(floor(q));
+    vec2 f = q - vec2(i);
+    f = f * f * (3.0 - 2.0 * f);
+    float v[4];
+    for (int k = 0; k < 4; ++k) {
+        ivec2 c = (((i + ivec2(k & 1, k >> 1)) % n) + n) % n;
+        v[k] = furUniform(furHash(uint(c.x) * 7919u + uint(c.y) * 104729u + 17u));
+    }
+    float noise = mix(mix(v[0], v[1], f.x), mix(v[2], v[3], f.x), f.y);
+    return smoothstep(0.3, 0.6, noise);
+}
+
+// The length map's factor for the strand rooted at `root` (fur coordinates / DENSITY).
+float strandLengthScale(vec2 root) {
+    if (LENGTH_MAP == 1) return textureLod(furLengthMap, root, 0.0).r;
+    if (LENGTH_MAP == 2) return furPatches(root);
+    return 1.0;
+}
 
 struct Strand {
     vec2 centre;  // in the cell, [0, 1)^2
@@ -48,14 +76,14 @@ float strandRadius(Strand s, float h, float lengthScale) {
     return 0.5 * THICKNESS * (1.0 - TAPER * h / len);
 }
 
-// Coverage in [0, 1] of the pixel at cell coordinates c = uv * DENSITY at height h: 1 inside
+// Coverage in [0, 1] of the pixel at cell coordinates c (fur coordinates * DENSITY) at height h: 1 inside
 // the strand, 0 outside, a linear ramp one pixel wide across its edge (`footprint`: the
 // pixel's size in cell widths), so the covered area is right on average. `hard`: no ramp
 // (the shadow caster's alpha test).
-float strandCoverage(vec2 c, float h, float lengthScale, float footprint, bool hard) {
+float strandCoverage(vec2 c, float h, float footprint, bool hard) {
     ivec2 cell = ivec2(floor(c));
     Strand s = strandOf(cell);
-    float r = strandRadius(s, h, lengthScale);
+    float r = strandRadius(s, h, strandLengthScale((vec2(cell) + s.centre) / float(DENSITY)));
     if (r < 0.0) return 0.0;
     float d = length(c - vec2(cell) - s.centre);
     if (hard) return d <= r ? 1.0 : 0.0;

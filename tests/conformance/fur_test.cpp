@@ -6,9 +6,13 @@
 //    the specular cone term for the strand tangent bent by gravity;
 //  - shadow: the fur's ground shadow holds the base sphere's CPU-projected shadow and extends
 //    beyond it by the fur, and no further;
+//  - variable length: with a length map 0 on the upper half, the upper silhouette is the bare
+//    sphere's (CPU analytic) and the lower one extends by the fur's length;
+//  - shell count: N and 2N shells converge (the difference falls as N grows);
 //  - a render is deterministic, and per-draw strand choices are pipeline variants while
 //    lengths and shell counts are values.
 #include "engine/core/error.h"
+#include "engine/io/save_image.h"
 #include "engine/render/pipeline_count.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
@@ -254,6 +258,107 @@ TEST_F(Fur, GroundShadowHoldsTheBaseSphereAndTheFur) {
     EXPECT_EQ(baseDark, baseInside);
     EXPECT_GT(ringDark, ring / 5) << "the fur should darken a fifth of its ring at least";
     EXPECT_EQ(beyondDark, 0u);
+}
+
+// A sphere of radius 0.5 with fur 0.15 long (object 0.3), seen from 6 units with a narrow
+// field of view, unlit: its pixels are the fur's coverage over black. No gravity, every strand
+// full length (variation 0), so the outermost shell is the sphere of radius 0.65.
+std::string lengthMapScene(const std::string& map) {
+    return R"(
+[camera]
+position = [0.0, 0.0, 6.0]
+target = [0.0, 0.0, 0.0]
+fov = 15
+[[mesh]]
+shape = "sphere"
+scale = [0.5, 0.5, 0.5]
+[mesh.material]
+technique = "fur"
+texture = "white"
+ambient = 1.0
+specular = 0.0
+shells = 32
+fur_length = 0.3
+fur_density = 64
+fur_thickness = 0.8
+fur_taper = 0.5
+fur_length_variation = 0.0
+fur_ao = 0.0
+fur_self_shadow = 0.0
+fur_length_map = ")" + map + R"("
+[output]
+width = 160
+height = 160
+background = [0.0, 0.0, 0.0]
+)";
+}
+
+TEST_F(Fur, ALengthMapOfZeroLeavesTheBareSilhouette) {
+    // v < 0.5 (the image's top half, the sphere's northern half: v = 0 is its +Y pole) bald.
+    ImageData map = ImageData::make(64, 64, 1, PixelType::U8, ColorSpace::Linear);
+    for (uint32_t y = 0; y < 64; ++y)
+        for (uint32_t x = 0; x < 64; ++x)
+            map.data<uint8_t>()[y * 64 + x] = y < 32 ? 0 : 255;
+    const std::filesystem::path file = testOutputDir() / "fur_half_length.png";
+    saveImage(file, map);
+    const Scene scene = furScene(lengthMapScene(file.string()), "fur_length_map");
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    const double radius = 0.5, outer = 0.65;
+    // World size of a pixel at the sphere's distance.
+    const double pixel = 2.0 * 6.0 * std::tan(glm::radians(7.5)) / hdr.height;
+    double baldMax = 0, furMax = 0;
+    uint32_t baseMissing = 0, baseSeen = 0;
+    for (uint32_t y = 0; y < hdr.height; ++y)
+        for (uint32_t x = 0; x < hdr.width; ++x) {
+            const Ray ray = pixelRay(scene.camera, hdr.width, hdr.height, x, y);
+            const glm::dvec3 o(ray.origin), d(ray.direction);
+            const double along = glm::dot(-o, d);
+            const glm::dvec3 closest = o + along * d;
+            const double distance = glm::length(closest); // from the sphere's centre
+            // Leave out the band around the equator, where the map's edge is.
+            if (std::abs(closest.y) < 0.2) continue;
+            const bool covered = hdrTexel(hdr, x, y).r > 0.05;
+            if (closest.y > 0) {
+                if (distance < radius - pixel) ++baseSeen, baseMissing += !covered;
+                if (covered) baldMax = std::max(baldMax, distance);
+            } else if (covered) {
+                furMax = std::max(furMax, distance);
+            }
+        }
+    const double baldPx = (baldMax - radius) / pixel, furPx = (furMax - outer) / pixel;
+    std::printf("[ measured ] bald half: silhouette %+.2f px from the bare sphere's (%u of %u "
+                "inner pixels covered); furry half: %+.2f px from the fur's outer shell, which "
+                "is %.1f px beyond the bare sphere (tolerance 1.5 px each)\n",
+                baldPx, baseSeen - baseMissing, baseSeen, furPx, (outer - radius) / pixel);
+    EXPECT_GT(baseSeen, 1000u);
+    EXPECT_EQ(baseMissing, 0u);
+    EXPECT_NEAR(baldPx, 0.0, 1.5);
+    EXPECT_NEAR(furPx, 0.0, 1.5);
+}
+
+TEST_F(Fur, MoreShellsConverge) {
+    std::vector<ImageData> frames;
+    const std::vector<int> counts = {8, 16, 32, 64};
+    for (int n : counts)
+        frames.push_back(renderHdr(
+            ctx(), allocator(),
+            furScene(lengthMapScene("none"), "fur_shells",
+                     {"mesh.0.material.shells=" + std::to_string(n),
+                      "mesh.0.material.fur_length_variation=0.3", "output.width=128",
+                      "output.height=128"})));
+    double previous = 1e30;
+    for (size_t k = 0; k + 1 < frames.size(); ++k) {
+        double sum = 0;
+        const ImageData &a = frames[k], &b = frames[k + 1];
+        for (uint32_t y = 0; y < a.height; ++y)
+            for (uint32_t x = 0; x < a.width; ++x)
+                sum += std::abs(hdrTexel(a, x, y).r - hdrTexel(b, x, y).r);
+        const double mean = sum / (double(a.width) * a.height);
+        std::printf("[ measured ] shells %d vs %d: mean |difference| %.5f\n", counts[k],
+                    counts[k + 1], mean);
+        EXPECT_LT(mean, previous) << counts[k] << " vs " << counts[k + 1];
+        previous = mean;
+    }
 }
 
 TEST_F(Fur, RendersAreDeterministic) {
