@@ -51,3 +51,8 @@ set_target_properties(texel-bench-parallax PROPERTIES RUNTIME_OUTPUT_DIRECTORY "
 add_executable(texel-bench-live bench/live_bench.cpp)
 target_link_libraries(texel-bench-live PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-live PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
+# Fur (issue 21): shell counts, instancing, the shadow caster, against the bare sphere.
+add_executable(texel-bench-fur bench/fur_bench.cpp)
+target_link_libraries(texel-bench-fur PRIVATE texel_passes benchmark::benchmark)
+set_target_properties(texel-bench-fur PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

@@ -10,6 +10,7 @@
 #include "shaders/fur/fur_plain.frag.h"
 #include "shaders/fur/fur_plain.vert.h"
 
+#include <algorithm>
 #include <string>
 
 namespace texel {
@@ -27,7 +28,13 @@ enum : uint32_t {
     kSelfShadow = 7,
     kLengthMap = 8,
     kCoordinatesId = 9,
+    kShading = 10,
+    kShadowFilter = 11,
 };
+
+const std::vector<std::string> kShadowFilters = {"single", "pcf"};
+
+const std::vector<std::string> kShadings = {"vertex", "pixel"};
 
 const std::vector<std::string> kCoordinates = {"uv", "object"};
 
@@ -83,6 +90,17 @@ std::vector<ParamDecl> furParams() {
                     "where strands are placed: uv, the mesh's uv; object, the object position "
                     "projected along its normal's major axis (a box projection, for meshes "
                     "without uv; fur_density strands per object unit)"),
+        choiceParam("fur_shading", kShadings,
+                    "where Kajiya-Kay is evaluated: vertex, at each shell's vertices and "
+                    "interpolated (T, L, E vary smoothly over a shell; the shadow map is still "
+                    "read per pixel); pixel, at every pixel"),
+        choiceParam("fur_shadow_filter", kShadowFilters,
+                    "how the shells read a light's shadow map: single, one bilinear comparison "
+                    "per pixel; pcf, the light's shadow_pcf grid (as opaque techniques read it, "
+                    "at that many taps on every shell)"),
+        integerParam("fur_shadow_shells", 1, 256, 8,
+                     "shells drawn into the shadow maps (with the base surface): every "
+                     "(shells / this)-th, alpha-tested; all of them when it is shells or more"),
         integerParam("fur_single_shell", 0, 256, 0,
                      "0: the base surface and every shell; k: shell k alone, without the base "
                      "surface (its coverage, for tests and figures)"),
@@ -154,6 +172,8 @@ Pipeline FurTechnique::createPipeline(const Key& key) const {
     desc.specialization.set(kSelfShadow, key.selfShadow);
     desc.specialization.set(kLengthMap, int32_t(key.strands.lengthMap));
     desc.specialization.set(kCoordinatesId, int32_t(key.strands.coordinates));
+    desc.specialization.set(kShading, int32_t(key.shading));
+    desc.specialization.set(kShadowFilter, int32_t(key.shadowFilter));
     return createGraphicsPipeline(ctx_, desc);
 }
 
@@ -175,6 +195,8 @@ void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draw
                     float(p.number("fur_ao")),
                     float(p.number("fur_self_shadow")),
                     float(p.number("fur_gravity_exponent")),
+                    p.choiceIndex("fur_shading", kShadings),
+                    p.choiceIndex("fur_shadow_filter", kShadowFilters),
                     MaterialKey::of(m),
                     variant.shadows};
             const auto make = [&](const Key& k) -> const Pipeline* {
@@ -188,7 +210,7 @@ void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draw
                 r.base = make(key);
             }
             // The caster's code depends on the strands and gravity alone.
-            Key caster{Kind::Caster, key.strands, 0, 0, key.gravityExponent};
+            Key caster{Kind::Caster, key.strands, 0, 0, key.gravityExponent, 0, 0};
             for (const auto& [slope, constant] : biases) {
                 caster.slopeBias = slope, caster.constantBias = constant;
                 r.casters[{slope, constant}] = make(caster);
@@ -197,6 +219,7 @@ void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draw
             r.fur = glm::vec4(float(p.number("fur_length")), float(shells),
                               float(p.number("fur_gravity")), float(single == 0 ? 1 : single));
             r.shellDraws = single == 0 ? uint32_t(shells) : 1u;
+            r.casterStride = std::max(1, shells / std::min(shells, p.integer("fur_shadow_shells")));
             r.baseSampler = materialSamplers_.of(m);
             resolved_.set(i, std::move(r));
         } catch (const InputError& e) {
@@ -256,9 +279,11 @@ void FurTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
             throw Error("fur: recordShadow() needs a caster prepare() did not make");
         FurConstants c{scene.draws()[i].constants, r.fur};
         c.draw.shading.w = float(target.layer);
-        // The base surface (shell 0) and every shell in one draw; a single shell alone.
-        uint32_t instances = r.shellDraws;
-        if (r.base) c.fur.w = 0.0f, instances += 1;
+        c.draw.color.w = float(r.casterStride);
+        // The base surface (shell 0) and every casterStride-th shell in one draw; a single
+        // shell alone.
+        uint32_t instances = 1;
+        if (r.base) c.fur.w = 0.0f, instances = r.shellDraws / r.casterStride + 1;
         const DrawResources& resources = frame.scene.draws[i];
         items.push_back({caster->second, c, instances, resources, i,
                          {lengthMapBinding(resources, sampler_)}});

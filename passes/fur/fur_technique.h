@@ -26,7 +26,7 @@ namespace texel {
 
 // shells, fur_length, fur_density, fur_thickness, fur_taper, fur_length_variation,
 // fur_gravity, fur_gravity_exponent, fur_ao, fur_self_shadow, fur_length_map,
-// fur_coordinates, fur_single_shell.
+// fur_coordinates, fur_shading, fur_shadow_filter, fur_shadow_shells, fur_single_shell.
 std::vector<ParamDecl> furParams();
 // fur_single_shell must name one of the mesh's shells.
 void checkFurMesh(const MeshInstance& mesh);
@@ -35,7 +35,8 @@ void checkFurMesh(const MeshInstance& mesh);
 constexpr uint32_t kFurLengthMapBinding = 6;
 
 // DrawConstants and fur.vert.glsl's technique vec4: x fur_length, y shells, z fur_gravity,
-// w the draw's first shell (0 = the base surface). A shadow pass puts its layer in shading.w.
+// w the draw's first shell (0 = the base surface). A shadow pass puts its layer in shading.w and
+// its shell stride in color.w (neither is read there otherwise).
 struct FurConstants {
     DrawConstants draw;
     glm::vec4 fur;
@@ -74,6 +75,8 @@ class FurTechnique : public Technique {
         Kind kind;
         FurStrands strands;
         float ao = 0, selfShadow = 0, gravityExponent = 2;
+        int shading = 0;      // kajiya_kay.inc's SHADING: 0 vertex, 1 pixel
+        int shadowFilter = 0; // fur.frag.glsl's SHADOW_FILTER: 0 single, 1 pcf
         MaterialKey material; // Base, Shells
         bool shadows = false; // Base, Shells
         float slopeBias = 0, constantBias = 0; // Caster
@@ -86,6 +89,7 @@ class FurTechnique : public Technique {
         std::map<std::pair<float, float>, const Pipeline*> casters; // by (slope, constant) bias
         glm::vec4 fur{0.0f};              // FurConstants::fur
         uint32_t shellDraws = 1;          // instances of the shell draw
+        int casterStride = 1;             // the shadow maps take every casterStride-th shell
         VkSampler baseSampler = VK_NULL_HANDLE;
     };
     Context& ctx_;

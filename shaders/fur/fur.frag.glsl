@@ -2,19 +2,10 @@
 #extension GL_GOOGLE_include_directive : require
 // Fur shells' fragments: the strand function (strands.inc) at the shell's height gives the
 // coverage (alpha, blended over the shells below), the material module the strand's colour,
-// and Kajiya & Kay (1989) its lighting along the strand tangent T (fur.vert.glsl's dP/dh):
-//   diffuse   albedo sin(T, L)
-//   specular  specular (sin(T, L) sin(T, E) - (T.L)(T.E))^shininess, the cosine of the angle
-//             between E and the cone of directions a thin cylinder reflects L into (a mirror
-//             cylinder keeps the tangential component: reflected R has R.T = -L.T); E, L point
-//             to the eye and the light.
-// Self-shadowing, as in the lecture's "加入阴影": ambient occlusion darkening toward the root,
-// ao = mix(1 - AO, 1, h); the light reaching height h attenuated by the fur above it along L,
-// exp(-SELF_SHADOW (1 - h) / max(N.L, 0.05)) (Beer-Lambert through the layer left above, whose
-// path grows as 1 / N.L); no light where N.L <= 0 (the body is in the way); and the frame's
-// shadow maps (which hold the fur's shells, alpha-tested).
-// Constants: BASE (the base surface: opaque, h = 0), the strand function's, AO, SELF_SHADOW,
-// COORDINATES.
+// and Kajiya-Kay (kajiya_kay.inc, per vertex or per pixel) its lighting along the strand, each
+// light times the frame's shadow map.
+// Constants: BASE (the base surface: opaque, h = 0), the strand function's, COORDINATES and
+// kajiya_kay.inc's.
 // Variants: plain; CASTER=1 (shadow maps: the alpha test only, no colour).
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "frame.glsl"
@@ -24,8 +15,6 @@ layout(constant_id = 1) const int DENSITY = 64;
 layout(constant_id = 2) const float THICKNESS = 0.7;
 layout(constant_id = 3) const float TAPER = 0.8;
 layout(constant_id = 4) const float LENGTH_VARIATION = 0.3;
-layout(constant_id = 5) const float AO = 0.6;
-layout(constant_id = 7) const float SELF_SHADOW = 0.0;
 #include "strands.inc"
 
 layout(location = 0) in vec3 worldPosition;
@@ -35,6 +24,7 @@ layout(location = 3) in vec3 objectNormal;
 layout(location = 4) in vec3 worldNormal;
 layout(location = 5) in vec3 strandTangent;
 layout(location = 6) flat in float height;
+layout(location = 7) in vec4 lightTerms[2];
 
 // COORDINATES 0: the mesh's uv; 1: the base point's object position projected along the major
 // axis of its object normal (a box projection, for meshes without uv; fur_density cells per
@@ -63,28 +53,43 @@ void main() {
 
 layout(location = 0) out vec4 outColor; // linear HDR radiance, straight alpha
 
-vec3 kajiyaKay(vec3 albedo, vec3 position, vec3 t, vec3 n, float h) {
-    vec3 e = normalize(frame.cameraPosition.xyz - position);
-    float ao = mix(1.0 - AO, 1.0, h);
-    vec3 result = draw.shading.x * albedo * ao;
+#include "kajiya_kay.inc"
+
+// SHADOW_FILTER 0: one bilinear comparison of the shadow map per pixel (the shells are many
+// layers; lighting.glsl's PCF grid on each costs more than the rest of the fur, BENCHMARKS.md
+// "Fur"); 1: the light's PCF, as every opaque technique reads it.
+layout(constant_id = 11) const int SHADOW_FILTER = 0;
+
+// lighting.glsl's shadowVisibility with one tap: the same layer choice (a point light's cube
+// face by the major axis), no PCF grid and no receiver-plane bias (one tap needs none).
+float furShadowSingle(int i, vec3 position) {
+    if (!TEXEL_SHADOWS) return 1.0;
+    vec4 s = frame.shadow[i];
+    if (s.x < 0.0) return 1.0;
+    int layer = int(s.x);
+    if (s.w == 1.0) {
+        vec3 d = position - frame.lightVector[i].xyz, a = abs(d);
+        int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+        layer += 2 * axis + (d[axis] < 0.0 ? 1 : 0);
+    }
+    vec4 clip = frame.shadowLayerViewProj[layer] * vec4(position, 1.0);
+    vec3 map = vec3(clip.xy / clip.w * 0.5 + 0.5, clip.z / clip.w);
+    return texture(shadowMaps, vec4(map.xy, float(layer), map.z));
+}
+
+vec3 furLighting(vec3 albedo, vec3 position, vec3 t, vec3 n, float h) {
+    vec3 result = draw.shading.x * albedo * furOcclusion(h);
     for (int i = 0; i < frame.lightCount.x; ++i) {
-        float visibility = shadowVisibility(i, position); // uniform control flow: derivatives
-        vec3 l;
-        vec3 radiance = frame.lightColor[i].rgb;
-        if (frame.lightVector[i].w == 0.0) {
-            l = normalize(-frame.lightVector[i].xyz);
-        } else {
-            vec3 d = frame.lightVector[i].xyz - position;
-            l = normalize(d);
-            radiance /= max(dot(d, d), 1e-4);
-        }
-        float nl = dot(n, l);
-        if (nl <= 0.0) continue;
-        float transmittance = exp(-SELF_SHADOW * (1.0 - h) / max(nl, 0.05));
-        float tl = dot(t, l), te = dot(t, e);
-        float sinL = sqrt(max(1.0 - tl * tl, 0.0)), sinE = sqrt(max(1.0 - te * te, 0.0));
-        float spec = draw.shading.y * pow(max(sinL * sinE - tl * te, 0.0), draw.shading.z);
-        result += radiance * visibility * transmittance * (albedo * ao * sinL + vec3(spec));
+        float visibility = SHADOW_FILTER == 0 ? furShadowSingle(i, position)
+                                              : shadowVisibility(i, position);
+        // if/else, not a ternary: Mesa 22.3 miscompiles a specialization-constant ternary over
+        // vectors (LAVAPIPE.md).
+        vec2 terms;
+        if (SHADING == 0)
+            terms = (i & 1) == 0 ? lightTerms[i >> 1].xy : lightTerms[i >> 1].zw;
+        else
+            terms = kajiyaKayTerms(i, position, t, n, h);
+        result += frame.lightColor[i].rgb * visibility * (albedo * terms.x + vec3(terms.y));
     }
     return result;
 }
@@ -94,16 +99,20 @@ void main() {
     // The pixel's size in cell widths, from the continuous cell coordinate (its derivatives
     // jump nowhere, unlike the distance to the strand's centre's at cell edges).
     float footprint = max(length(dFdx(c)), length(dFdy(c)));
+    SurfacePoint p = SurfacePoint(uv, dFdx(uv), dFdy(uv), objectPosition, objectNormal,
+                                  worldPosition, gl_FrontFacing);
     float alpha = BASE ? 1.0 : strandCoverage(c, height, footprint, false);
+    // Most of a shell is empty: llvmpipe skips the rest of a block whose pixels are all
+    // discarded. The lighting's shadow lookup still differentiates its map coordinates; a
+    // discarded pixel's lane runs on in llvmpipe's SIMD code, so its neighbours' derivatives stay
+    // defined there (on hardware, a helper-lane demote would be the portable form).
+    if (alpha <= 0.0) discard;
     vec3 n = normalize(worldNormal);
     if (BASE && !gl_FrontFacing) n = -n;
     // The base surface has no strand direction: its normal stands in for the roots.
     vec3 t = BASE ? n : normalize(strandTangent);
-    SurfacePoint p = SurfacePoint(uv, dFdx(uv), dFdy(uv), objectPosition, objectNormal,
-                                  worldPosition, gl_FrontFacing);
     vec3 albedo = materialAlbedo(p) * draw.color.rgb;
-    vec3 color = kajiyaKay(albedo, worldPosition, t, n, BASE ? 0.0 : height);
-    if (alpha <= 0.0) discard; // after every derivative
+    vec3 color = furLighting(albedo, worldPosition, t, n, BASE ? 0.0 : height);
     outColor = vec4(color, alpha);
 }
 

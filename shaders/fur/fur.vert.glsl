@@ -7,9 +7,11 @@
 //   P(h) = P + fur_length (h n + g h^k d),  d = world down in object space, g = draw.technique.z
 // The strand's tangent is dP/dh (Kajiya-Kay's T). Every shell keeps the base vertex's uv, so a
 // strand bends with its shells.
-// Variants: plain (the view's camera); CASTER=1 (the shadow map's layer draw.shading.w).
+// Variants: plain (the view's camera; with SHADING 0 the lighting terms too); CASTER=1 (the
+// shadow map's layer draw.shading.w, every draw.color.w-th shell).
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "frame.glsl"
+#include "kajiya_kay.inc"
 
 layout(constant_id = 6) const float GRAVITY_EXPONENT = 2.0; // k >= 1
 
@@ -25,9 +27,16 @@ layout(location = 3) out vec3 objectNormal;
 layout(location = 4) out vec3 worldNormal;    // the base surface's
 layout(location = 5) out vec3 strandTangent;  // world, unit
 layout(location = 6) flat out float height;   // h in [0, 1]
+// SHADING 0: every light's Kajiya-Kay terms (kajiya_kay.inc), interpolated.
+layout(location = 7) out vec4 lightTerms[2];
 
 void main() {
+#ifdef CASTER
+    // The shadow map takes every draw.color.w-th shell (fur_shadow_shells of them).
+    int shell = int(draw.technique.w) + gl_InstanceIndex * int(draw.color.w);
+#else
     int shell = gl_InstanceIndex + int(draw.technique.w);
+#endif
     float h = float(shell) / draw.technique.y;
     mat3 m = mat3(draw.model);
     vec3 n = normalize(inNormal);
@@ -48,5 +57,10 @@ void main() {
     gl_Position = frame.shadowLayerViewProj[int(draw.shading.w)] * world;
 #else
     gl_Position = frame.viewProj * world;
+    lightTerms[0] = lightTerms[1] = vec4(0.0);
+    // The base surface (shell 0) has no strand direction: its normal stands in for the roots.
+    if (SHADING == 0)
+        kajiyaKayAll(world.xyz, shell == 0 ? normalize(worldNormal) : strandTangent,
+                     normalize(worldNormal), h, lightTerms);
 #endif
 }

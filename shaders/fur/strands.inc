@@ -3,7 +3,7 @@
 // taps are what llvmpipe pays for). The uv square is cut into DENSITY x DENSITY cells; each cell
 // holds one strand, a disc in (u, v) whose centre is hashed inside the cell and whose radius
 // tapers from the root r0 = THICKNESS / 2 (in cell widths) to r0 (1 - TAPER) at its tip. Its
-// length, a fraction of fur_length, is 1 - LENGTH_VARIATION * xi (xi hashed, uniform in [0, 1)),
+// length, a fraction of fur_length, is 1 - LENGTH_VARIATION * xi (xi hashed, uniform in (0, 1)),
 // times the length map at its root (LENGTH_MAP: 0 none, 1 the image furLengthMap (red: 0 bald,
 // 1 full length), 2 the built-in bald patches). The disc never leaves its cell (its centre stays
 // r0 from the edges), so a point needs only its own cell's strand.
@@ -58,13 +58,15 @@ struct Strand {
 // The strand of `cell`; cells wrap at u, v = 1 (the sphere's and torus's seams), so a strand
 // is the same on both sides of a seam.
 Strand strandOf(ivec2 cell) {
+    // One hash per strand, its bits split: 11 and 11 for the centre, 10 for the length (one
+    // hash costs a fraction of three on llvmpipe, and 1/2048 of a cell is finer than a pixel).
     ivec2 c = ((cell % DENSITY) + DENSITY) % DENSITY;
-    uint h0 = furHash(uint(c.x) + furHash(uint(c.y) ^ 0x9e3779b9u));
-    uint h1 = furHash(h0 ^ 0x85ebca6bu), h2 = furHash(h1 ^ 0xc2b2ae35u);
+    uint h = furHash(uint(c.x + c.y * DENSITY) ^ 0x9e3779b9u);
+    vec2 xi = vec2(float(h & 2047u), float((h >> 11) & 2047u)) * (1.0 / 2048.0);
     float r0 = 0.5 * THICKNESS;
     Strand s;
-    s.centre = vec2(r0) + (1.0 - 2.0 * r0) * vec2(furUniform(h0), furUniform(h1));
-    s.size = 1.0 - LENGTH_VARIATION * furUniform(h2);
+    s.centre = vec2(r0) + (1.0 - 2.0 * r0) * (xi + 0.5 / 2048.0);
+    s.size = 1.0 - LENGTH_VARIATION * (float(h >> 22) + 0.5) * (1.0 / 1024.0);
     return s;
 }
 

@@ -22,6 +22,7 @@
 #include "tests/conformance/fur_reference.h"
 #include "tests/harness/gpu_test.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -143,10 +144,14 @@ background = [0.0, 0.0, 0.0]
     return s;
 }
 
-TEST_F(Fur, KajiyaKayShadingAlongTheGravityBentStrand) {
-    const Scene litScene = furScene(wallScene(true), "fur_kk_lit");
-    const ImageData lit = renderHdr(ctx(), allocator(), litScene);
-    const ImageData unlit = renderHdr(ctx(), allocator(), furScene(wallScene(false), "fur_kk"));
+// fur_shading = "pixel" evaluates the model at every pixel (within 1 %); "vertex" at the
+// plane's vertices, interpolated (within the tolerance printed).
+void checkKajiyaKay(Context& ctx, Allocator& allocator, const std::string& shading,
+                    double tolerance) {
+    const std::vector<std::string> sets = {"mesh.0.material.fur_shading=" + shading};
+    const Scene litScene = furScene(wallScene(true), "fur_kk_lit", sets);
+    const ImageData lit = renderHdr(ctx, allocator, litScene);
+    const ImageData unlit = renderHdr(ctx, allocator, furScene(wallScene(false), "fur_kk", sets));
     // The strand's world direction, dP/dh of fur.vert.glsl's model, from the scene's numbers:
     // object n = +Y and d = world down in object space, under M = Rx(90) S(3, 1, 3).
     const glm::dmat3 m = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(90.0),
@@ -174,11 +179,15 @@ TEST_F(Fur, KajiyaKayShadingAlongTheGravityBentStrand) {
             worst = std::max(worst, std::abs(ratio - expected) / expected);
             ++compared;
         }
-    std::printf("[ measured ] Kajiya-Kay over %u strand pixels: worst relative error %.5f "
-                "(tolerance 0.01)\n",
-                compared, worst);
+    std::printf("[ measured ] Kajiya-Kay per %s over %u strand pixels: worst relative error "
+                "%.5f (tolerance %.3f)\n",
+                shading.c_str(), compared, worst, tolerance);
     EXPECT_GT(compared, 500u);
-    EXPECT_LT(worst, 0.01);
+    EXPECT_LT(worst, tolerance) << shading;
+}
+
+TEST_F(Fur, KajiyaKayShadingAlongTheGravityBentStrand) {
+    checkKajiyaKay(ctx(), allocator(), "pixel", 0.01);
 }
 
 // A furry sphere at height 2 over a floor, a 45-degree sun, seen from straight above: the
@@ -223,9 +232,13 @@ bool shadowedBySphere(glm::dvec3 p, glm::dvec3 l, glm::dvec3 centre, double radi
     return along > 0 && glm::dot(c, c) - along * along < radius * radius;
 }
 
-TEST_F(Fur, GroundShadowHoldsTheBaseSphereAndTheFur) {
-    const Scene scene = furScene(kShadowScene, "fur_shadow");
-    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+// The fraction of the fur's ring that is dark; fails the test if the base sphere's shadow is
+// not wholly dark or anything beyond the fur is.
+double shadowRing(Context& ctx, Allocator& allocator, int shadowShells) {
+    const Scene scene =
+        furScene(kShadowScene, "fur_shadow",
+                 {"mesh.1.material.fur_shadow_shells=" + std::to_string(shadowShells)});
+    const ImageData hdr = renderHdr(ctx, allocator, scene);
     const glm::dvec3 l = glm::normalize(glm::dvec3(0, 1, 1)), centre(0, 2, 0);
     const double radius = 0.5, fur = 0.5 * 0.3, margin = 0.03; // world units
     const double litFloor = std::sqrt(0.5);                     // N.L of the white floor
@@ -250,14 +263,58 @@ TEST_F(Fur, GroundShadowHoldsTheBaseSphereAndTheFur) {
                 beyondDark += dark;
             }
         }
-    std::printf("[ measured ] base sphere's shadow: %u of %u pixels dark; the fur's ring: %u of "
-                "%u dark (%.2f); dark beyond the fur: %u\n",
-                baseDark, baseInside, ringDark, ring, double(ringDark) / std::max(ring, 1u),
-                beyondDark);
+    const double dark = double(ringDark) / std::max(ring, 1u);
+    std::printf("[ measured ] %d shells cast: base sphere's shadow %u of %u pixels dark; the "
+                "fur's ring %u of %u dark (%.2f); dark beyond the fur: %u\n",
+                shadowShells, baseDark, baseInside, ringDark, ring, dark, beyondDark);
     EXPECT_GT(baseInside, 200u);
     EXPECT_EQ(baseDark, baseInside);
-    EXPECT_GT(ringDark, ring / 5) << "the fur should darken a fifth of its ring at least";
     EXPECT_EQ(beyondDark, 0u);
+    return dark;
+}
+
+TEST_F(Fur, GroundShadowHoldsTheBaseSphereAndTheFur) {
+    // The default 8 of 32 shells in the shadow map, and all 32: denser, a darker ring.
+    const double some = shadowRing(ctx(), allocator(), 8);
+    const double all = shadowRing(ctx(), allocator(), 32);
+    EXPECT_GT(some, 0.2) << "the fur should darken a fifth of its ring at least";
+    EXPECT_GT(all, some);
+}
+
+// fur_shading = "vertex" is the per-pixel model (checked above) at the vertices, interpolated:
+// on the 64 x 32 sphere it stays close to the per-pixel picture (shell 16 of 32 alone, lit by
+// a light from the front and above: diffuse and specular both vary over it).
+TEST_F(Fur, VertexShadingIsThePixelModelInterpolated) {
+    const std::string text = std::string(kShadowScene);
+    const auto render = [&](const std::string& shading) {
+        return renderHdr(ctx(), allocator(),
+                         furScene(text, "fur_vertex_shading",
+                                  {"mesh.1.material.fur_shading=" + shading,
+                                   "mesh.1.material.fur_single_shell=16",
+                                   "mesh.1.material.specular=0.4", "mesh.1.material.shininess=6",
+                                   "light.0.shadow=false", "light.0.direction=[0.3, -0.6, 0.8]",
+                                   "camera.position=[0.0, 2.5, -3.0]",
+                                   "camera.target=[0.0, 2.0, 0.0]", "camera.up=[0.0, 1.0, 0.0]",
+                                   "camera.fov=30"}));
+    };
+    const ImageData pixel = render("pixel"), vertex = render("vertex");
+    std::vector<double> errors;
+    for (uint32_t y = 0; y < pixel.height; ++y)
+        for (uint32_t x = 0; x < pixel.width; ++x) {
+            const double p = hdrTexel(pixel, x, y).g, v = hdrTexel(vertex, x, y).g;
+            if (p > 0.05) errors.push_back(std::abs(v - p) / p);
+        }
+    ASSERT_GT(errors.size(), 1000u);
+    std::sort(errors.begin(), errors.end());
+    double mean = 0;
+    for (double e : errors)
+        mean += e / double(errors.size());
+    const double p99 = errors[errors.size() * 99 / 100];
+    std::printf("[ measured ] vertex against pixel shading over %zu pixels: mean relative "
+                "difference %.4f, 99th percentile %.4f, worst %.4f (tolerances 0.02, 0.10)\n",
+                errors.size(), mean, p99, errors.back());
+    EXPECT_LT(mean, 0.02);
+    EXPECT_LT(p99, 0.10);
 }
 
 // A sphere of radius 0.5 with fur 0.15 long (object 0.3), seen from 6 units with a narrow
