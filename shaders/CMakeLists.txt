@@ -62,8 +62,9 @@ texel_shader_variants(parallax/parallax.vert.glsl  plain ""  caster "SHADOW_CAST
 # built-in function.
 texel_shader_variants(parallax/height_max.comp.glsl  image "IMAGE=1"  function "IMAGE=0")
 
-# Fur shells (passes/fur): drawn in the view, or alpha-tested into the shadow maps (CASTER).
-texel_shader_variants(fur/fur.vert.glsl  plain ""  caster "CASTER=1")
+# Fur shells (passes/fur): drawn in the view, or alpha-tested into the shadow maps (CASTER); the
+# base surface with vertex indices for the fins' geometry shader (FIN).
+texel_shader_variants(fur/fur.vert.glsl  plain ""  caster "CASTER=1"  fin "FIN=1")
 texel_shader_variants(fur/fur.frag.glsl  plain ""  caster "CASTER=1")
 
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -8,7 +8,10 @@
 #include "shaders/fur/fur_caster.frag.h"
 #include "shaders/fur/fur_caster.vert.h"
 #include "shaders/fur/fur_plain.frag.h"
+#include "shaders/fur/fur_fin.vert.h"
 #include "shaders/fur/fur_plain.vert.h"
+#include "shaders/fur/fin.frag.h"
+#include "shaders/fur/fin.geom.h"
 
 #include <algorithm>
 #include <string>
@@ -30,6 +33,7 @@ enum : uint32_t {
     kCoordinatesId = 9,
     kShading = 10,
     kShadowFilter = 11,
+    kFinOpacity = 12,
 };
 
 const std::vector<std::string> kShadowFilters = {"single", "pcf"};
@@ -101,6 +105,15 @@ std::vector<ParamDecl> furParams() {
         integerParam("fur_shadow_shells", 1, 256, 8,
                      "shells drawn into the shadow maps (with the base surface): every "
                      "(shells / this)-th, alpha-tested; all of them when it is shells or more"),
+        boolParam("fur_fins", true,
+                  "fins (Lengyel et al. 2001): a quad of side-on strands standing on each edge "
+                  "near the silhouette (a geometry shader), faded in as it turns to the eye, so "
+                  "the outline stays furry where shells are seen edge-on"),
+        specialized(numberParam("fur_fin_opacity", 0.0, 1.0, 0.5,
+                                "a fin's opacity where it faces the eye (its strands, one per "
+                                "cell along the edge, stand for the several a side view "
+                                "crosses)"))
+            .readWhen("fur_fins", {"true"}),
         integerParam("fur_single_shell", 0, 256, 0,
                      "0: the base surface and every shell; k: shell k alone, without the base "
                      "surface (its coverage, for tests and figures)"),
@@ -129,7 +142,7 @@ FurTechnique::FurTechnique(Context& ctx, SamplerCache& samplers)
 
 Pipeline FurTechnique::createPipeline(const Key& key) const {
     GraphicsPipelineDesc desc;
-    const char* kinds[] = {"base", "shells", "shadow caster"};
+    const char* kinds[] = {"base", "shells", "shadow caster", "fins"};
     const std::string name = std::string("fur ") + kinds[int(key.kind)];
     if (key.kind == Kind::Caster) {
         desc.name = name;
@@ -146,15 +159,26 @@ Pipeline FurTechnique::createPipeline(const Key& key) const {
         desc.depthBias.slope = key.slopeBias;
         desc.depthBias.constant = key.constantBias;
     } else {
+        std::vector<ShaderCode> shaders = {
+            {spirvOf(spv_fur_fur_plain_vert), VK_SHADER_STAGE_VERTEX_BIT},
+            {spirvOf(spv_fur_fur_plain_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+        if (key.kind == Kind::Fins)
+            shaders = {{spirvOf(spv_fur_fur_fin_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                       {spirvOf(spv_fur_fin_geom), VK_SHADER_STAGE_GEOMETRY_BIT},
+                       {spirvOf(spv_fur_fin_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
         std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
         bindings.push_back({kFurLengthMapBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                             VK_SHADER_STAGE_FRAGMENT_BIT});
-        desc = surfacePipelineDesc(
-            name + " " + key.material.name(),
-            {{spirvOf(spv_fur_fur_plain_vert), VK_SHADER_STAGE_VERTEX_BIT},
-             {spirvOf(spv_fur_fur_plain_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
-            bindings, sizeof(FurConstants), FrameVariant{key.shadows});
+        desc = surfacePipelineDesc(name + " " + key.material.name(), shaders, bindings,
+                                   sizeof(FurConstants), FrameVariant{key.shadows});
         key.material.specialize(desc.specialization);
+        if (key.kind == Kind::Fins) {
+            // Fins stand on the silhouette, over the shells, seen from either side.
+            desc.bindings[0].stages = VK_SHADER_STAGE_ALL_GRAPHICS; // the geometry stage too
+            desc.alphaBlend = true;
+            desc.depthWrite = false;
+            desc.cullMode = VK_CULL_MODE_NONE;
+        }
         if (key.kind == Kind::Shells) {
             // Inside out, over what is below, never hiding a later shell (fur_technique.h).
             desc.alphaBlend = true;
@@ -174,6 +198,7 @@ Pipeline FurTechnique::createPipeline(const Key& key) const {
     desc.specialization.set(kCoordinatesId, int32_t(key.strands.coordinates));
     desc.specialization.set(kShading, int32_t(key.shading));
     desc.specialization.set(kShadowFilter, int32_t(key.shadowFilter));
+    desc.specialization.set(kFinOpacity, key.finOpacity);
     return createGraphicsPipeline(ctx_, desc);
 }
 
@@ -197,6 +222,7 @@ void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draw
                     float(p.number("fur_gravity_exponent")),
                     p.choiceIndex("fur_shading", kShadings),
                     p.choiceIndex("fur_shadow_filter", kShadowFilters),
+                    0.0f,
                     MaterialKey::of(m),
                     variant.shadows};
             const auto make = [&](const Key& k) -> const Pipeline* {
@@ -208,9 +234,16 @@ void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draw
             if (single == 0) {
                 key.kind = Kind::Base;
                 r.base = make(key);
+                if (p.flag("fur_fins")) {
+                    Key fins = key;
+                    fins.kind = Kind::Fins;
+                    fins.shading = 1; // fin.frag.glsl lights per pixel
+                    fins.finOpacity = float(p.number("fur_fin_opacity"));
+                    r.fins = make(fins);
+                }
             }
             // The caster's code depends on the strands and gravity alone.
-            Key caster{Kind::Caster, key.strands, 0, 0, key.gravityExponent, 0, 0};
+            Key caster{Kind::Caster, key.strands, 0, 0, key.gravityExponent, 0, 0, 0};
             for (const auto& [slope, constant] : biases) {
                 caster.slopeBias = slope, caster.constantBias = constant;
                 r.casters[{slope, constant}] = make(caster);
@@ -232,7 +265,7 @@ void FurTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuSc
                           std::span<const uint32_t> draws) const {
     // Every base surface before any shell: a base drawn after another mesh's shells would
     // cover them where it is behind them (shells write no depth).
-    std::vector<SurfaceDraw> bases, shells;
+    std::vector<SurfaceDraw> bases, shells, fins;
     for (uint32_t i : draws) {
         const Resolved& r = resolved_.at(i, "fur");
         SurfaceDraw d;
@@ -245,6 +278,10 @@ void FurTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuSc
             c.fur.w = 0.0f;
             d.setConstants(c);
             bases.push_back(d);
+            if (r.fins) {
+                d.pipeline = r.fins;
+                fins.push_back(d);
+            }
             c.fur.w = r.fur.w;
         }
         d.pipeline = r.shells;
@@ -252,7 +289,9 @@ void FurTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuSc
         d.instances = r.shellDraws;
         shells.push_back(std::move(d));
     }
+    // Fins last: they stand over the outermost shells at the silhouette.
     bases.insert(bases.end(), shells.begin(), shells.end());
+    bases.insert(bases.end(), fins.begin(), fins.end());
     addSurfacePass(graph, frame, scene, "fur", std::move(bases));
 }
 

@@ -10,6 +10,8 @@
 // hidden by the shells below it, and blending in that order (instances rasterize in order)
 // composites each pixel's shells back to front when seen from outside the fur. Shells are
 // back-face culled, so a pixel gets the near side of the fur only.
+// Fins (fur_fins) follow the shells: a quad of side-on strands on each edge near the silhouette,
+// made by a geometry shader (fin.geom.glsl), so the outline stays furry where shells thin out.
 // It draws in the Blended stage and casts its own shadow: the base and the shells,
 // alpha-tested, in one instanced depth-only draw, so the fur's outline shows in the shadow.
 #include "engine/render/frame_data.h"
@@ -26,7 +28,8 @@ namespace texel {
 
 // shells, fur_length, fur_density, fur_thickness, fur_taper, fur_length_variation,
 // fur_gravity, fur_gravity_exponent, fur_ao, fur_self_shadow, fur_length_map,
-// fur_coordinates, fur_shading, fur_shadow_filter, fur_shadow_shells, fur_single_shell.
+// fur_coordinates, fur_shading, fur_shadow_filter, fur_shadow_shells, fur_fins,
+// fur_fin_opacity, fur_single_shell.
 std::vector<ParamDecl> furParams();
 // fur_single_shell must name one of the mesh's shells.
 void checkFurMesh(const MeshInstance& mesh);
@@ -69,7 +72,7 @@ class FurTechnique : public Technique {
     size_t pipelineCount() const { return pipelines_.size(); }
 
   private:
-    enum class Kind { Base, Shells, Caster };
+    enum class Kind { Base, Shells, Caster, Fins };
     // Every specialization constant of a fur pipeline, and what its state depends on.
     struct Key {
         Kind kind;
@@ -77,6 +80,7 @@ class FurTechnique : public Technique {
         float ao = 0, selfShadow = 0, gravityExponent = 2;
         int shading = 0;      // kajiya_kay.inc's SHADING: 0 vertex, 1 pixel
         int shadowFilter = 0; // fur.frag.glsl's SHADOW_FILTER: 0 single, 1 pcf
+        float finOpacity = 0; // Fins: fin.geom.glsl's FIN_OPACITY
         MaterialKey material; // Base, Shells
         bool shadows = false; // Base, Shells
         float slopeBias = 0, constantBias = 0; // Caster
@@ -86,6 +90,7 @@ class FurTechnique : public Technique {
     struct Resolved {
         const Pipeline* base = nullptr;   // null when one shell is drawn alone
         const Pipeline* shells = nullptr;
+        const Pipeline* fins = nullptr;   // null without fins (or with one shell alone)
         std::map<std::pair<float, float>, const Pipeline*> casters; // by (slope, constant) bias
         glm::vec4 fur{0.0f};              // FurConstants::fur
         uint32_t shellDraws = 1;          // instances of the shell draw

@@ -53,46 +53,7 @@ void main() {
 
 layout(location = 0) out vec4 outColor; // linear HDR radiance, straight alpha
 
-#include "kajiya_kay.inc"
-
-// SHADOW_FILTER 0: one bilinear comparison of the shadow map per pixel (the shells are many
-// layers; lighting.glsl's PCF grid on each costs more than the rest of the fur, BENCHMARKS.md
-// "Fur"); 1: the light's PCF, as every opaque technique reads it.
-layout(constant_id = 11) const int SHADOW_FILTER = 0;
-
-// lighting.glsl's shadowVisibility with one tap: the same layer choice (a point light's cube
-// face by the major axis), no PCF grid and no receiver-plane bias (one tap needs none).
-float furShadowSingle(int i, vec3 position) {
-    if (!TEXEL_SHADOWS) return 1.0;
-    vec4 s = frame.shadow[i];
-    if (s.x < 0.0) return 1.0;
-    int layer = int(s.x);
-    if (s.w == 1.0) {
-        vec3 d = position - frame.lightVector[i].xyz, a = abs(d);
-        int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
-        layer += 2 * axis + (d[axis] < 0.0 ? 1 : 0);
-    }
-    vec4 clip = frame.shadowLayerViewProj[layer] * vec4(position, 1.0);
-    vec3 map = vec3(clip.xy / clip.w * 0.5 + 0.5, clip.z / clip.w);
-    return texture(shadowMaps, vec4(map.xy, float(layer), map.z));
-}
-
-vec3 furLighting(vec3 albedo, vec3 position, vec3 t, vec3 n, float h) {
-    vec3 result = draw.shading.x * albedo * furOcclusion(h);
-    for (int i = 0; i < frame.lightCount.x; ++i) {
-        float visibility = SHADOW_FILTER == 0 ? furShadowSingle(i, position)
-                                              : shadowVisibility(i, position);
-        // if/else, not a ternary: Mesa 22.3 miscompiles a specialization-constant ternary over
-        // vectors (LAVAPIPE.md).
-        vec2 terms;
-        if (SHADING == 0)
-            terms = (i & 1) == 0 ? lightTerms[i >> 1].xy : lightTerms[i >> 1].zw;
-        else
-            terms = kajiyaKayTerms(i, position, t, n, h);
-        result += frame.lightColor[i].rgb * visibility * (albedo * terms.x + vec3(terms.y));
-    }
-    return result;
-}
+#include "fur_lighting.inc"
 
 void main() {
     vec2 c = furCoordinates() * float(DENSITY);
@@ -112,7 +73,7 @@ void main() {
     // The base surface has no strand direction: its normal stands in for the roots.
     vec3 t = BASE ? n : normalize(strandTangent);
     vec3 albedo = materialAlbedo(p) * draw.color.rgb;
-    vec3 color = furLighting(albedo, worldPosition, t, n, BASE ? 0.0 : height);
+    vec3 color = furLighting(albedo, worldPosition, t, n, BASE ? 0.0 : height, lightTerms);
     outColor = vec4(color, alpha);
 }
 

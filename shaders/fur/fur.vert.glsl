@@ -8,7 +8,8 @@
 // The strand's tangent is dP/dh (Kajiya-Kay's T). Every shell keeps the base vertex's uv, so a
 // strand bends with its shells.
 // Variants: plain (the view's camera; with SHADING 0 the lighting terms too); CASTER=1 (the
-// shadow map's layer draw.shading.w, every draw.color.w-th shell).
+// shadow map's layer draw.shading.w, every draw.color.w-th shell); FIN=1 (the base surface for
+// fin.geom.glsl, with each vertex's index).
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "frame.glsl"
 #include "kajiya_kay.inc"
@@ -29,6 +30,9 @@ layout(location = 5) out vec3 strandTangent;  // world, unit
 layout(location = 6) flat out float height;   // h in [0, 1]
 // SHADING 0: every light's Kajiya-Kay terms (kajiya_kay.inc), interpolated.
 layout(location = 7) out vec4 lightTerms[2];
+#ifdef FIN
+layout(location = 9) flat out int vertexId; // fin.geom.glsl draws each edge once by it
+#endif
 
 void main() {
 #ifdef CASTER
@@ -53,6 +57,9 @@ void main() {
     worldNormal = transpose(inverse(m)) * inNormal;
     strandTangent = normalize(m * t);
     height = h;
+#ifdef FIN
+    vertexId = gl_VertexIndex;
+#endif
 #ifdef CASTER
     gl_Position = frame.shadowLayerViewProj[int(draw.shading.w)] * world;
 #else

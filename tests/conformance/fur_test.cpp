@@ -8,6 +8,7 @@
 //    beyond it by the fur, and no further;
 //  - variable length: with a length map 0 on the upper half, the upper silhouette is the bare
 //    sphere's (CPU analytic) and the lower one extends by the fur's length;
+//  - fins: they thicken the outline and leave the inside of it untouched;
 //  - shell count: N and 2N shells converge (the difference falls as N grows);
 //  - a render is deterministic, and per-draw strand choices are pipeline variants while
 //    lengths and shell counts are values.
@@ -24,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -352,10 +354,13 @@ background = [0.0, 0.0, 0.0]
 
 TEST_F(Fur, ALengthMapOfZeroLeavesTheBareSilhouette) {
     // v < 0.5 (the image's top half, the sphere's northern half: v = 0 is its +Y pole) bald.
+    // The map repeats like every texture, so at v = 0 (the fins' roots at the pole) it blends
+    // row 0 with the last row: that row is bald too (a bald spot at the south pole, which the
+    // furry half's outline does not reach).
     ImageData map = ImageData::make(64, 64, 1, PixelType::U8, ColorSpace::Linear);
     for (uint32_t y = 0; y < 64; ++y)
         for (uint32_t x = 0; x < 64; ++x)
-            map.data<uint8_t>()[y * 64 + x] = y < 32 ? 0 : 255;
+            map.data<uint8_t>()[y * 64 + x] = y < 32 || y == 63 ? 0 : 255;
     const std::filesystem::path file = testOutputDir() / "fur_half_length.png";
     saveImage(file, map);
     const Scene scene = furScene(lengthMapScene(file.string()), "fur_length_map");
@@ -391,6 +396,41 @@ TEST_F(Fur, ALengthMapOfZeroLeavesTheBareSilhouette) {
     EXPECT_EQ(baseMissing, 0u);
     EXPECT_NEAR(baldPx, 0.0, 1.5);
     EXPECT_NEAR(furPx, 0.0, 1.5);
+}
+
+// Fins stand only near the silhouette: with few shells, turning them on covers more of the ring between the bare sphere and the fur's outer shell, and leaves every pixel well
+// inside the outline (the surface turned more than ~35 degrees to the eye) as it was.
+TEST_F(Fur, FinsThickenTheOutlineOnly) {
+    const auto render = [&](bool fins) {
+        return renderHdr(ctx(), allocator(),
+                         furScene(lengthMapScene("none"), "fur_fins",
+                                  {"mesh.0.material.shells=4", std::string("mesh.0.material.fur_fins=") +
+                                                                   (fins ? "true" : "false")}));
+    };
+    const ImageData with = render(true), without = render(false);
+    const Scene scene = furScene(lengthMapScene("none"), "fur_fins");
+    double ringWith = 0, ringWithout = 0;
+    uint32_t ring = 0, inside = 0, insideChanged = 0;
+    for (uint32_t y = 0; y < with.height; ++y)
+        for (uint32_t x = 0; x < with.width; ++x) {
+            const Ray ray = pixelRay(scene.camera, with.width, with.height, x, y);
+            const glm::dvec3 o(ray.origin), d(ray.direction);
+            const double distance = glm::length(o + glm::dot(-o, d) * d);
+            const size_t at = (size_t(y) * with.width + x) * with.pixelSize();
+            if (distance < 0.5 * 0.8) {
+                ++inside;
+                insideChanged += std::memcmp(&with.bytes[at], &without.bytes[at],
+                                             with.pixelSize()) != 0;
+            } else if (distance > 0.5 && distance < 0.65) {
+                ++ring;
+                ringWith += hdrTexel(with, x, y).r, ringWithout += hdrTexel(without, x, y).r;
+            }
+        }
+    std::printf("[ measured ] 4 shells: the outline's ring covered %.3f with fins, %.3f without; "
+                "%u of %u pixels inside changed\n",
+                ringWith / ring, ringWithout / ring, insideChanged, inside);
+    EXPECT_EQ(insideChanged, 0u);
+    EXPECT_GT(ringWith, ringWithout * 1.1);
 }
 
 TEST_F(Fur, MoreShellsConverge) {
