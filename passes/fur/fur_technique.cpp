@@ -5,13 +5,13 @@
 #include "passes/frame/mesh_draw.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
-#include "shaders/fur/fur_caster.frag.h"
-#include "shaders/fur/fur_caster.vert.h"
-#include "shaders/fur/fur_plain.frag.h"
-#include "shaders/fur/fur_fin.vert.h"
-#include "shaders/fur/fur_plain.vert.h"
 #include "shaders/fur/fin.frag.h"
 #include "shaders/fur/fin.geom.h"
+#include "shaders/fur/fur_caster.frag.h"
+#include "shaders/fur/fur_caster.vert.h"
+#include "shaders/fur/fur_fin.vert.h"
+#include "shaders/fur/fur_plain.frag.h"
+#include "shaders/fur/fur_plain.vert.h"
 
 #include <algorithm>
 #include <string>
@@ -112,8 +112,7 @@ std::vector<ParamDecl> furParams() {
         specialized(numberParam("fur_fin_opacity", 0.0, 1.0, 0.5,
                                 "a fin's opacity where it faces the eye (its strands, one per "
                                 "cell along the edge, stand for the several a side view "
-                                "crosses)"))
-            .readWhen("fur_fins", {"true"}),
+                                "crosses)")),
         integerParam("fur_single_shell", 0, 256, 0,
                      "0: the base surface and every shell; k: shell k alone, without the base "
                      "surface (its coverage, for tests and figures)"),
@@ -324,8 +323,8 @@ void FurTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
         uint32_t instances = 1;
         if (r.base) c.fur.w = 0.0f, instances = r.shellDraws / r.casterStride + 1;
         const DrawResources& resources = frame.scene.draws[i];
-        items.push_back({caster->second, c, instances, resources, i,
-                         {lengthMapBinding(resources, sampler_)}});
+        items.push_back(
+            {caster->second, c, instances, resources, i, {lengthMapBinding(resources, sampler_)}});
     }
     const uint32_t layer = target.layer;
     const Data& data = graph.addPass<Data>(

@@ -78,23 +78,23 @@ class FurTechnique : public Technique {
         Kind kind;
         FurStrands strands;
         float ao = 0, selfShadow = 0, gravityExponent = 2;
-        int shading = 0;      // kajiya_kay.inc's SHADING: 0 vertex, 1 pixel
-        int shadowFilter = 0; // fur.frag.glsl's SHADOW_FILTER: 0 single, 1 pcf
-        float finOpacity = 0; // Fins: fin.geom.glsl's FIN_OPACITY
-        MaterialKey material; // Base, Shells
-        bool shadows = false; // Base, Shells
+        int shading = 0;                       // kajiya_kay.inc's SHADING: 0 vertex, 1 pixel
+        int shadowFilter = 0;                  // fur.frag.glsl's SHADOW_FILTER: 0 single, 1 pcf
+        float finOpacity = 0;                  // Fins: fin.geom.glsl's FIN_OPACITY
+        MaterialKey material;                  // Base, Shells
+        bool shadows = false;                  // Base, Shells
         float slopeBias = 0, constantBias = 0; // Caster
         auto operator<=>(const Key&) const = default;
     };
     Pipeline createPipeline(const Key& key) const;
     struct Resolved {
-        const Pipeline* base = nullptr;   // null when one shell is drawn alone
+        const Pipeline* base = nullptr; // null when one shell is drawn alone
         const Pipeline* shells = nullptr;
-        const Pipeline* fins = nullptr;   // null without fins (or with one shell alone)
+        const Pipeline* fins = nullptr; // null without fins (or with one shell alone)
         std::map<std::pair<float, float>, const Pipeline*> casters; // by (slope, constant) bias
-        glm::vec4 fur{0.0f};              // FurConstants::fur
-        uint32_t shellDraws = 1;          // instances of the shell draw
-        int casterStride = 1;             // the shadow maps take every casterStride-th shell
+        glm::vec4 fur{0.0f};                                        // FurConstants::fur
+        uint32_t shellDraws = 1;                                    // instances of the shell draw
+        int casterStride = 1; // the shadow maps take every casterStride-th shell
         VkSampler baseSampler = VK_NULL_HANDLE;
     };
     Context& ctx_;

@@ -5,9 +5,9 @@
 // (fur.vert.glsl's tip at h = 1, straight), faded in as the fin turns to face the eye: a fin's
 // normal (across the edge and the surface normal) meets the view direction where the edge is
 // on the silhouette, so opacity = FIN_OPACITY smoothstep(FIN_FADE_FROM, 1, |fin normal . E|) keeps
-// fins there only. Each edge is drawn once: an edge of a closed, consistently wound mesh runs a -> b in
-// one triangle and b -> a in the other, and only the triangle with index(a) < index(b) draws it
-// (where uv seams duplicate vertices the two sides decide apart).
+// fins there only. Each edge is drawn once: an edge of a closed, consistently wound mesh runs
+// a -> b in one triangle and b -> a in the other, and only the triangle with index(a) < index(b)
+// draws it (where uv seams duplicate vertices the two sides decide apart).
 // Needs the FIN variant of fur.vert.glsl (base surface, vertex indices).
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "frame.glsl"
@@ -70,9 +70,9 @@ void main() {
         float f = FIN_OPACITY * smoothstep(FIN_FADE_FROM, 1.0, abs(dot(normalize(across), eye)));
         if (f <= 0.0) continue;
         // Strand cells along the edge, as the shells count them.
-        float cells = COORDINATES == 0 ? length(inUV[b] - inUV[a]) * float(DENSITY)
-                                       : length(inObjectPosition[b] - inObjectPosition[a]) *
-                                             float(DENSITY);
+        float cells = COORDINATES == 0
+                          ? length(inUV[b] - inUV[a]) * float(DENSITY)
+                          : length(inObjectPosition[b] - inObjectPosition[a]) * float(DENSITY);
         vec3 ta = tipOf(a), tb = tipOf(b);
         emit(a, pa, 0.0, 0.0, n, normalize(ta - pa), f);
         emit(a, ta, 0.0, 1.0, n, normalize(ta - pa), f);

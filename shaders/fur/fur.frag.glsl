@@ -25,6 +25,7 @@ layout(location = 4) in vec3 worldNormal;
 layout(location = 5) in vec3 strandTangent;
 layout(location = 6) flat in float height;
 layout(location = 7) in vec4 lightTerms[2];
+layout(location = 10) in vec4 lightClip[TEXEL_MAX_LIGHTS]; // fur.vert.glsl
 
 // COORDINATES 0: the mesh's uv; 1: the base point's object position projected along the major
 // axis of its object normal (a box projection, for meshes without uv; fur_density cells per
@@ -53,6 +54,7 @@ void main() {
 
 layout(location = 0) out vec4 outColor; // linear HDR radiance, straight alpha
 
+#define FUR_VERTEX_LIGHT_CLIP
 #include "fur_lighting.inc"
 
 void main() {

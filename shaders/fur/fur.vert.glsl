@@ -25,14 +25,20 @@ layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec2 uv;
 layout(location = 2) out vec3 objectPosition; // the base surface's, for the material's mapping
 layout(location = 3) out vec3 objectNormal;
-layout(location = 4) out vec3 worldNormal;    // the base surface's
-layout(location = 5) out vec3 strandTangent;  // world, unit
-layout(location = 6) flat out float height;   // h in [0, 1]
+layout(location = 4) out vec3 worldNormal;   // the base surface's
+layout(location = 5) out vec3 strandTangent; // world, unit
+layout(location = 6) flat out float height;  // h in [0, 1]
 // SHADING 0: every light's Kajiya-Kay terms (kajiya_kay.inc), interpolated.
 layout(location = 7) out vec4 lightTerms[2];
 #ifdef FIN
 layout(location = 9) flat out int vertexId; // fin.geom.glsl draws each edge once by it
 #endif
+// Each directional light's shadow-map clip position (fur_lighting.inc): per vertex, as the
+// light's projection is affine, so the fragments interpolate it exactly instead of each
+// multiplying by a matrix picked from a uniform array by a run-time index (llvmpipe gathers
+// such an index lane by lane: it was most of a shadowed fur frame).
+layout(location = 10) out vec4 lightClip[TEXEL_MAX_LIGHTS];
+layout(constant_id = 64) const bool FUR_SHADOWS = true; // lighting.glsl's TEXEL_SHADOWS
 
 void main() {
 #ifdef CASTER
@@ -64,6 +70,14 @@ void main() {
     gl_Position = frame.shadowLayerViewProj[int(draw.shading.w)] * world;
 #else
     gl_Position = frame.viewProj * world;
+    for (int i = 0; i < TEXEL_MAX_LIGHTS; ++i)
+        lightClip[i] = vec4(0.0);
+    if (FUR_SHADOWS)
+        for (int i = 0; i < frame.lightCount.x; ++i) {
+            vec4 s = frame.shadow[i];
+            if (s.x >= 0.0 && s.w == 0.0)
+                lightClip[i] = frame.shadowLayerViewProj[int(s.x)] * world;
+        }
     lightTerms[0] = lightTerms[1] = vec4(0.0);
     // The base surface (shell 0) has no strand direction: its normal stands in for the roots.
     if (SHADING == 0)

@@ -19,7 +19,9 @@ layout(constant_id = 5) const float AO = 0.6;
 layout(constant_id = 7) const float SELF_SHADOW = 0.0;
 layout(constant_id = 10) const int SHADING = 0;
 
-float furOcclusion(float h) { return mix(1.0 - AO, 1.0, h); }
+float furOcclusion(float h) {
+    return mix(1.0 - AO, 1.0, h);
+}
 
 // Light i's terms at `position`: x the diffuse factor (ao sin(T, L)), y the specular, both
 // times the transmittance and a point light's inverse-square falloff; radiance and shadow-map

@@ -21,7 +21,10 @@ uint furHash(uint x) {
     return x;
 }
 
-float furUniform(uint h) { return float(h >> 8) * (1.0 / 16777216.0); } // [0, 1)
+// [0, 1) from a hash's top 24 bits.
+float furUniform(uint h) {
+    return float(h >> 8) * (1.0 / 16777216.0);
+}
 
 layout(constant_id = 8) const int LENGTH_MAP = 0;
 layout(set = 0, binding = 6) uniform sampler2D furLengthMap; // R32F, repeating
@@ -51,8 +54,8 @@ float strandLengthScale(vec2 root) {
 }
 
 struct Strand {
-    vec2 centre;  // in the cell, [0, 1)^2
-    float size;   // its length, a fraction of fur_length
+    vec2 centre; // in the cell, [0, 1)^2
+    float size;  // its length, a fraction of fur_length
 };
 
 // The strand of `cell`; cells wrap at u, v = 1 (the sphere's and torus's seams), so a strand
@@ -78,8 +81,8 @@ float strandRadius(Strand s, float h, float lengthScale) {
     return 0.5 * THICKNESS * (1.0 - TAPER * h / len);
 }
 
-// Coverage in [0, 1] of the pixel at cell coordinates c (fur coordinates * DENSITY) at height h: 1 inside
-// the strand, 0 outside, a linear ramp one pixel wide across its edge (`footprint`: the
+// Coverage in [0, 1] of the pixel at cell coordinates c (fur coordinates * DENSITY) at height h:
+// 1 inside the strand, 0 outside, a linear ramp one pixel wide across its edge (`footprint`: the
 // pixel's size in cell widths), so the covered area is right on average. `hard`: no ramp
 // (the shadow caster's alpha test).
 float strandCoverage(vec2 c, float h, float footprint, bool hard) {

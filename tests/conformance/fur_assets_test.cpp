@@ -22,14 +22,16 @@ position = [-1.6, 1.0, 2.2]
 target = [0.0, 0.5, 0.0]
 fov = 38
 [[mesh]]
-file = ")" + (assetsDir() / "meshes" / "bunny.obj").string() +
+file = ")" +
+           (assetsDir() / "meshes" / "bunny.obj").string() +
            R"("
 scale = [0.11, 0.11, 0.11]
 [mesh.material]
 texture = "white"
 ambient = 1.0
 specular = 0.0
-)" + material + R"(
+)" + material +
+           R"(
 [output]
 width = 128
 height = 128
@@ -63,9 +65,9 @@ TEST_F(FurAssets, BunnyWithoutUvGrowsFurByObjectCoordinates) {
 TEST_F(FurAssets, UvPlacementOnAMeshWithoutUvIsAnInputError) {
     TEXEL_REQUIRE_ASSETS();
     try {
-        renderHdr(ctx(), allocator(),
-                  loadSceneText(bunnyScene("technique = \"fur\""), "fur_bunny_uv",
-                                testOutputDir()));
+        renderHdr(
+            ctx(), allocator(),
+            loadSceneText(bunnyScene("technique = \"fur\""), "fur_bunny_uv", testOutputDir()));
         ADD_FAILURE() << "the bunny's missing uv was accepted";
     } catch (const InputError& e) {
         std::printf("[ message ] %s\n", e.what());

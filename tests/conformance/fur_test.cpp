@@ -25,8 +25,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -127,7 +127,8 @@ scale = [3.0, 1.0, 3.0]
 technique = "fur"
 texture = "white"
 color = [0.5, 0.5, 0.5]
-ambient = )" + std::string(lit ? "0.0" : "1.0") +
+ambient = )" +
+         std::string(lit ? "0.0" : "1.0") +
          R"(
 specular = 0.4
 shininess = 6
@@ -156,9 +157,9 @@ void checkKajiyaKay(Context& ctx, Allocator& allocator, const std::string& shadi
     const ImageData unlit = renderHdr(ctx, allocator, furScene(wallScene(false), "fur_kk", sets));
     // The strand's world direction, dP/dh of fur.vert.glsl's model, from the scene's numbers:
     // object n = +Y and d = world down in object space, under M = Rx(90) S(3, 1, 3).
-    const glm::dmat3 m = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(90.0),
-                                                glm::dvec3(1, 0, 0))) *
-                         glm::dmat3(glm::scale(glm::dmat4(1.0), glm::dvec3(3, 1, 3)));
+    const glm::dmat3 m =
+        glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(1, 0, 0))) *
+        glm::dmat3(glm::scale(glm::dmat4(1.0), glm::dvec3(3, 1, 3)));
     const glm::dvec3 down = glm::normalize(glm::inverse(m) * glm::dvec3(0, -1, 0));
     const double g = 0.3, k = 2.0, h = 0.5;
     const glm::dvec3 t = glm::normalize(m * (glm::dvec3(0, 1, 0) + g * k * h * down));
@@ -243,7 +244,7 @@ double shadowRing(Context& ctx, Allocator& allocator, int shadowShells) {
     const ImageData hdr = renderHdr(ctx, allocator, scene);
     const glm::dvec3 l = glm::normalize(glm::dvec3(0, 1, 1)), centre(0, 2, 0);
     const double radius = 0.5, fur = 0.5 * 0.3, margin = 0.03; // world units
-    const double litFloor = std::sqrt(0.5);                     // N.L of the white floor
+    const double litFloor = std::sqrt(0.5);                    // N.L of the white floor
     uint32_t baseInside = 0, baseDark = 0, ring = 0, ringDark = 0, beyondDark = 0;
     for (uint32_t y = 0; y < hdr.height; ++y)
         for (uint32_t x = 0; x < hdr.width; ++x) {
@@ -289,15 +290,15 @@ TEST_F(Fur, GroundShadowHoldsTheBaseSphereAndTheFur) {
 TEST_F(Fur, VertexShadingIsThePixelModelInterpolated) {
     const std::string text = std::string(kShadowScene);
     const auto render = [&](const std::string& shading) {
-        return renderHdr(ctx(), allocator(),
-                         furScene(text, "fur_vertex_shading",
-                                  {"mesh.1.material.fur_shading=" + shading,
-                                   "mesh.1.material.fur_single_shell=16",
-                                   "mesh.1.material.specular=0.4", "mesh.1.material.shininess=6",
-                                   "light.0.shadow=false", "light.0.direction=[0.3, -0.6, 0.8]",
-                                   "camera.position=[0.0, 2.5, -3.0]",
-                                   "camera.target=[0.0, 2.0, 0.0]", "camera.up=[0.0, 1.0, 0.0]",
-                                   "camera.fov=30"}));
+        return renderHdr(
+            ctx(), allocator(),
+            furScene(text, "fur_vertex_shading",
+                     {"mesh.1.material.fur_shading=" + shading,
+                      "mesh.1.material.fur_single_shell=16", "mesh.1.material.specular=0.4",
+                      "mesh.1.material.shininess=6", "light.0.shadow=false",
+                      "light.0.direction=[0.3, -0.6, 0.8]", "camera.position=[0.0, 2.5, -3.0]",
+                      "camera.target=[0.0, 2.0, 0.0]", "camera.up=[0.0, 1.0, 0.0]",
+                      "camera.fov=30"}));
     };
     const ImageData pixel = render("pixel"), vertex = render("vertex");
     std::vector<double> errors;
@@ -344,7 +345,8 @@ fur_taper = 0.5
 fur_length_variation = 0.0
 fur_ao = 0.0
 fur_self_shadow = 0.0
-fur_length_map = ")" + map + R"("
+fur_length_map = ")" +
+           map + R"("
 [output]
 width = 160
 height = 160
@@ -398,14 +400,16 @@ TEST_F(Fur, ALengthMapOfZeroLeavesTheBareSilhouette) {
     EXPECT_NEAR(furPx, 0.0, 1.5);
 }
 
-// Fins stand only near the silhouette: with few shells, turning them on covers more of the ring between the bare sphere and the fur's outer shell, and leaves every pixel well
-// inside the outline (the surface turned more than ~35 degrees to the eye) as it was.
+// Fins stand only near the silhouette: with few shells, turning them on covers more of the ring
+// between the bare sphere and the fur's outer shell, and leaves every pixel well inside the outline
+// (the surface turned more than ~35 degrees to the eye) as it was.
 TEST_F(Fur, FinsThickenTheOutlineOnly) {
     const auto render = [&](bool fins) {
-        return renderHdr(ctx(), allocator(),
-                         furScene(lengthMapScene("none"), "fur_fins",
-                                  {"mesh.0.material.shells=4", std::string("mesh.0.material.fur_fins=") +
-                                                                   (fins ? "true" : "false")}));
+        return renderHdr(
+            ctx(), allocator(),
+            furScene(lengthMapScene("none"), "fur_fins",
+                     {"mesh.0.material.shells=4",
+                      std::string("mesh.0.material.fur_fins=") + (fins ? "true" : "false")}));
     };
     const ImageData with = render(true), without = render(false);
     const Scene scene = furScene(lengthMapScene("none"), "fur_fins");
@@ -419,8 +423,8 @@ TEST_F(Fur, FinsThickenTheOutlineOnly) {
             const size_t at = (size_t(y) * with.width + x) * with.pixelSize();
             if (distance < 0.5 * 0.8) {
                 ++inside;
-                insideChanged += std::memcmp(&with.bytes[at], &without.bytes[at],
-                                             with.pixelSize()) != 0;
+                insideChanged +=
+                    std::memcmp(&with.bytes[at], &without.bytes[at], with.pixelSize()) != 0;
             } else if (distance > 0.5 && distance < 0.65) {
                 ++ring;
                 ringWith += hdrTexel(with, x, y).r, ringWithout += hdrTexel(without, x, y).r;
@@ -437,12 +441,11 @@ TEST_F(Fur, MoreShellsConverge) {
     std::vector<ImageData> frames;
     const std::vector<int> counts = {8, 16, 32, 64};
     for (int n : counts)
-        frames.push_back(renderHdr(
-            ctx(), allocator(),
-            furScene(lengthMapScene("none"), "fur_shells",
-                     {"mesh.0.material.shells=" + std::to_string(n),
-                      "mesh.0.material.fur_length_variation=0.3", "output.width=128",
-                      "output.height=128"})));
+        frames.push_back(renderHdr(ctx(), allocator(),
+                                   furScene(lengthMapScene("none"), "fur_shells",
+                                            {"mesh.0.material.shells=" + std::to_string(n),
+                                             "mesh.0.material.fur_length_variation=0.3",
+                                             "output.width=128", "output.height=128"})));
     double previous = 1e30;
     for (size_t k = 0; k + 1 < frames.size(); ++k) {
         double sum = 0;
@@ -496,9 +499,9 @@ TEST_F(Fur, StrandChoicesArePipelineVariantsAndLengthsAreValues) {
 }
 
 TEST_F(Fur, BadParametersAreOneLineInputErrors) {
-    for (const char* bad : {"mesh.1.material.shells=0", "mesh.1.material.shells=257",
-                            "mesh.1.material.fur_length=-0.1",
-                            "mesh.1.material.fur_single_shell=40"}) {
+    for (const char* bad :
+         {"mesh.1.material.shells=0", "mesh.1.material.shells=257",
+          "mesh.1.material.fur_length=-0.1", "mesh.1.material.fur_single_shell=40"}) {
         try {
             Scene scene = furScene(kShadowScene, "fur_bad", {bad});
             checkTechniques(scene);

@@ -1,8 +1,8 @@
 // texel-bench-fur: the fur technique's frame time at 1280x720 against the bare sphere in the
-// same run (BENCHMARKS.md, "Fur"): shell counts 8..64, the instanced shell draw against one draw
-// per shell (the same shells as 32 single-shell meshes over a bare base), and the fur's shadow
-// caster (a shadowed pair). Cases run in turn, one frame each per iteration (frame_cases.h), so
-// load from other processes hits them alike; medians of 5.
+// same run (BENCHMARKS.md, "Fur"): shell counts 8..64 (with fins), the fins' cost, the instanced
+// shell draw against one draw per shell (the same shells as 32 single-shell meshes over a bare
+// base), and the fur's shadow caster (a shadowed pair). Cases run in turn, one frame each per
+// iteration (frame_cases.h), so load from other processes hits them alike; medians of 5.
 #include "engine/scene/scene_loader.h"
 #include "frame_cases.h"
 
@@ -51,11 +51,14 @@ height = 720
 
 const std::string kFur = "fur_length = 0.25\nfur_density = 200\nfur_gravity = 0.3\n";
 
-std::string furSphere(int shells) {
-    return scene("technique = \"fur\"\n" + kFur + "shells = " + std::to_string(shells) + "\n", "");
+std::string furSphere(int shells, bool fins = true) {
+    return scene("technique = \"fur\"\n" + kFur + "shells = " + std::to_string(shells) +
+                     "\nfur_fins = " + (fins ? "true" : "false") + "\n",
+                 "");
 }
 
-// The same 32 shells as 32 meshes of one shell each over the bare (forward) sphere: 33 draws.
+// The same 32 shells as 32 meshes of one shell each over the bare (forward) sphere: 33 draws
+// (a single shell draws no fins: compare with "fur 32, no fins").
 std::string perShellDraws() {
     std::string meshes;
     for (int k = 1; k <= 32; ++k)
@@ -71,8 +74,8 @@ color = [0.8, 0.52, 0.3]
 specular = 0.25
 shininess = 30
 shells = 32
-)" + kFur + "fur_single_shell = " +
-                  std::to_string(k) + "\n";
+)" + kFur +
+                  "fur_single_shell = " + std::to_string(k) + "\n";
     return scene("", meshes);
 }
 
@@ -91,6 +94,7 @@ void BM_Fur(benchmark::State& state) {
     add("bare", scene("", ""), false);
     for (int n : kShellCounts)
         add("fur " + std::to_string(n), furSphere(n), false);
+    add("fur 32, no fins", furSphere(32, false), false);
     add("fur 32, a draw per shell", perShellDraws(), false);
     add("bare shadows", scene("", ""), true);
     add("fur 32 shadows", furSphere(32), true);
@@ -114,16 +118,21 @@ void printTable() {
     std::printf("| bare sphere (forward) | %.2f | 1 | |\n", bare);
     for (int n : kShellCounts) {
         const std::string key = "fur " + std::to_string(n);
-        std::printf("| %d shells | %.2f | %.2fx | %.1f ms |\n", n, median(key),
-                    median(key) / bare, n * share * 5.0);
+        std::printf("| %d shells | %.2f | %.2fx | %.1f ms |\n", n, median(key), median(key) / bare,
+                    n * share * 5.0);
     }
+    const double noFins = median("fur 32, no fins");
+    std::printf("| 32 shells, no fins | %.2f | %.2fx | fins cost %+.2f ms |\n", noFins,
+                noFins / bare, median("fur 32") - noFins);
     const double perShell = median("fur 32, a draw per shell");
-    std::printf("| 32 shells, a draw per shell (33 draws) | %.2f | %.2fx | instanced / per-draw "
-                "%.2f |\n",
-                perShell, perShell / bare, median("fur 32") / perShell);
+    std::printf(
+        "| 32 shells without fins, a draw per shell (33 draws) | %.2f | %.2fx | instanced / "
+        "per-draw %.2f |\n",
+        perShell, perShell / bare, noFins / perShell);
     const double bareShadows = median("bare shadows");
     std::printf("| bare, shadow map 2048 | %.2f | 1 (shadowed) | |\n", bareShadows);
-    std::printf("| 32 shells, shadow map 2048 | %.2f | %.2fx (shadowed) | caster + PCF on shells "
+    std::printf("| 32 shells, shadow map 2048 | %.2f | %.2fx (shadowed) | shadow caster + one tap "
+                "a shell pixel "
                 "%+.2f ms over unshadowed |\n",
                 median("fur 32 shadows"), median("fur 32 shadows") / bareShadows,
                 median("fur 32 shadows") - median("fur 32") - (bareShadows - bare));
