@@ -14,6 +14,7 @@
 #include "shaders/fur/fur_plain.vert.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace texel {
@@ -113,6 +114,13 @@ std::vector<ParamDecl> furParams() {
                                 "a fin's opacity where it faces the eye (its strands, one per "
                                 "cell along the edge, stand for the several a side view "
                                 "crosses)")),
+        numberParam("fur_lod_distance", 0.0, 1e6, 0.0,
+                    "0: always shells; else beyond this distance from the eye to the mesh's "
+                    "origin (world units) the shells thin out as shells d0 / d (at least "
+                    "fur_lod_min_shells), fractional, each more opaque so the stack lets through "
+                    "as much: no popping"),
+        integerParam("fur_lod_min_shells", 1, 256, 4,
+                     "the fewest shells level of detail draws (with fur_lod_distance > 0)"),
         integerParam("fur_single_shell", 0, 256, 0,
                      "0: the base surface and every shell; k: shell k alone, without the base "
                      "surface (its coverage, for tests and figures)"),
@@ -251,6 +259,8 @@ void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draw
             r.fur = glm::vec4(float(p.number("fur_length")), float(shells),
                               float(p.number("fur_gravity")), float(single == 0 ? 1 : single));
             r.shellDraws = single == 0 ? uint32_t(shells) : 1u;
+            r.lodDistance = single == 0 ? float(p.number("fur_lod_distance")) : 0.0f;
+            r.lodMinShells = float(std::min(shells, p.integer("fur_lod_min_shells")));
             r.casterStride = std::max(1, shells / std::min(shells, p.integer("fur_shadow_shells")));
             r.baseSampler = materialSamplers_.of(m);
             resolved_.set(i, std::move(r));
@@ -284,8 +294,19 @@ void FurTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuSc
             c.fur.w = r.fur.w;
         }
         d.pipeline = r.shells;
-        d.setConstants(c);
         d.instances = r.shellDraws;
+        if (r.lodDistance > 0.0f) {
+            // Level of detail in this view: N' = N d0 / d shells (fractional, at least the
+            // minimum), the top one at h = ceil(N') / N' >= 1 fading in from above the tips.
+            const float distance = glm::length(frame.camera.position - glm::vec3(c.draw.model[3]));
+            const float n = r.fur.y;
+            const float lod =
+                std::clamp(n * r.lodDistance / std::max(distance, 1e-6f), r.lodMinShells, n);
+            c.fur.y = lod;
+            c.draw.shading.w = n / lod; // fur.frag.glsl's opacity exponent
+            d.instances = uint32_t(std::ceil(lod));
+        }
+        d.setConstants(c);
         shells.push_back(std::move(d));
     }
     // Fins last: they stand over the outermost shells at the silhouette.

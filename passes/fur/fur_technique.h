@@ -29,7 +29,7 @@ namespace texel {
 // shells, fur_length, fur_density, fur_thickness, fur_taper, fur_length_variation,
 // fur_gravity, fur_gravity_exponent, fur_ao, fur_self_shadow, fur_length_map,
 // fur_coordinates, fur_shading, fur_shadow_filter, fur_shadow_shells, fur_fins,
-// fur_fin_opacity, fur_single_shell.
+// fur_fin_opacity, fur_lod_distance, fur_lod_min_shells, fur_single_shell.
 std::vector<ParamDecl> furParams();
 // fur_single_shell must name one of the mesh's shells.
 void checkFurMesh(const MeshInstance& mesh);
@@ -38,8 +38,9 @@ void checkFurMesh(const MeshInstance& mesh);
 constexpr uint32_t kFurLengthMapBinding = 6;
 
 // DrawConstants and fur.vert.glsl's technique vec4: x fur_length, y shells, z fur_gravity,
-// w the draw's first shell (0 = the base surface). A shadow pass puts its layer in shading.w and
-// its shell stride in color.w (neither is read there otherwise).
+// w the draw's first shell (0 = the base surface). Level of detail puts N / N' in shading.w (the
+// shells' opacity exponent); a shadow pass puts its layer in shading.w and its shell stride in
+// color.w (neither is read there otherwise).
 struct FurConstants {
     DrawConstants draw;
     glm::vec4 fur;
@@ -94,7 +95,8 @@ class FurTechnique : public Technique {
         std::map<std::pair<float, float>, const Pipeline*> casters; // by (slope, constant) bias
         glm::vec4 fur{0.0f};                                        // FurConstants::fur
         uint32_t shellDraws = 1;                                    // instances of the shell draw
-        int casterStride = 1; // the shadow maps take every casterStride-th shell
+        int casterStride = 1;                    // the shadow maps take every casterStride-th shell
+        float lodDistance = 0, lodMinShells = 1; // fur_lod_distance (0: off), fur_lod_min_shells
         VkSampler baseSampler = VK_NULL_HANDLE;
     };
     Context& ctx_;

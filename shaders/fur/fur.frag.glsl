@@ -65,6 +65,10 @@ void main() {
     SurfacePoint p = SurfacePoint(uv, dFdx(uv), dFdy(uv), objectPosition, objectNormal,
                                   worldPosition, gl_FrontFacing);
     float alpha = BASE ? 1.0 : strandCoverage(c, height, footprint, false);
+    // Level of detail (fur_lod_distance): N' < N shells stand for N, each letting through what
+    // N / N' of them would, 1 - alpha' = (1 - alpha)^(N / N'), so the stack's transmittance is
+    // kept as shells thin out; draw.shading.w = N / N' (1 without LOD).
+    if (!BASE && draw.shading.w > 1.0) alpha = 1.0 - pow(1.0 - min(alpha, 0.999), draw.shading.w);
     // Most of a shell is empty: llvmpipe skips the rest of a block whose pixels are all
     // discarded. The lighting's shadow lookup still differentiates its map coordinates; a
     // discarded pixel's lane runs on in llvmpipe's SIMD code, so its neighbours' derivatives stay
