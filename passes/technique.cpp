@@ -119,7 +119,8 @@ std::vector<TechniqueInfo>& registry() {
          "fur by shells (Lengyel et al. 2001): the base surface and `shells` instanced shells "
          "offset along the normal and bent by gravity, each showing a hashed strand density "
          "over (u, v, height), alpha-blended inside out, Kajiya-Kay lit with root occlusion and "
-         "self-shadowing; casts its alpha-tested shells into the shadow maps",
+         "self-shadowing, fins at the silhouette, fewer shells with distance; casts its "
+         "alpha-tested shells into the shadow maps",
          furParams(), make<FurTechnique>, checkFurMesh},
     };
     return list;
