@@ -7,6 +7,7 @@
 #include "passes/envmap/envmap_technique.h"
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
+#include "passes/fur/fur_technique.h"
 #include "passes/mirror/mirror_technique.h"
 #include "passes/normal/normal_technique.h"
 #include "passes/parallax/parallax_technique.h"
@@ -126,6 +127,13 @@ std::vector<TechniqueInfo>& registry() {
          "reflected about the mirror's plane (oblique near plane at the mirror), read at the "
          "mirror's own pixels; on the built-in plane",
          mirrorParams(), make<MirrorTechnique>, checkMirrorMesh},
+        {"fur",
+         "fur by shells (Lengyel et al. 2001): the base surface and `shells` instanced shells "
+         "offset along the normal and bent by gravity, each showing a hashed strand density "
+         "over (u, v, height), alpha-blended inside out, Kajiya-Kay lit with root occlusion and "
+         "self-shadowing, fins at the silhouette, fewer shells with distance; casts its "
+         "alpha-tested shells into the shadow maps",
+         furParams(), make<FurTechnique>, checkFurMesh},
     };
     return list;
 }
