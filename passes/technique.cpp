@@ -1,6 +1,7 @@
 #include "passes/technique.h"
 
 #include "engine/core/error.h"
+#include "engine/scene/solid_texture.h"
 #include "engine/scene/toml_reader.h"
 #include "passes/bump/bump_technique.h"
 #include "passes/displacement/displacement_technique.h"
@@ -162,7 +163,11 @@ void checkTechniques(Scene& scene) {
             throw InputError("'" + (own ? prefix + ".technique" : std::string("technique")) +
                              "': " + e.what());
         }
-        m.params.check(info->params, info->name, prefix, scene.baseDir);
+        // A solid texture's parameters are every technique's (engine/scene/solid_texture.h).
+        std::vector<ParamDecl> decls = info->params;
+        for (ParamDecl& d : solidParamsFor(m, prefix))
+            decls.push_back(std::move(d));
+        m.params.check(decls, info->name, prefix, scene.baseDir);
         if (info->name == "displacement") checkTessellationBudget(scene, i);
         if (info->checkMesh) {
             try {

@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
+#include "engine/scene/solid_texture.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -81,6 +82,19 @@ MappingUniforms makeMappingUniforms(const Material& m) {
         glm::ivec4(int(m.mapping), int(m.inverse), int(m.seam), int(functionTextureOf(m.texture)));
     u.params = glm::vec4(m.triplanarSharpness, 0, 0, 0);
     u.filter = glm::ivec4(int(textureFilterOf(m.filter)), 0, 0, 0);
+    if (isSolidTexture(m.texture)) {
+        const glm::mat4 toFrame = glm::inverse(solidFrameToObject(m));
+        for (int i = 0; i < 3; ++i)
+            u.solidFrame[i] = glm::vec4(toFrame[0][i], toFrame[1][i], toFrame[2][i], toFrame[3][i]);
+        const TechniqueParams& p = m.params;
+        u.solidInts = glm::ivec4(p.integer("solid_octaves"), p.integer("solid_seed"), 0, 0);
+        u.solidNoise = glm::vec4(p.number("solid_frequency"), p.number("solid_lacunarity"),
+                                 p.number("solid_gain"), p.number("solid_bake_extent"));
+        u.solidWood = glm::vec4(p.number("wood_rings"), p.number("wood_turbulence"),
+                                p.number("wood_sharpness"), p.number("wood_grain"));
+        u.solidMarble =
+            glm::vec4(p.number("marble_frequency"), p.number("marble_turbulence"), 0, 0);
+    }
     return u;
 }
 

@@ -46,6 +46,13 @@ struct MappingUniforms {
     glm::ivec4 mode;   // x Mapping, y MappingInverse, z SeamHandling, w FunctionTexture
     glm::vec4 params;  // x triplanar sharpness
     glm::ivec4 filter; // x TextureFilter (shaders/common/filters.glsl)
+    // Solid textures (engine/scene/solid_texture.h; zero for other textures): rows of the
+    // affine object -> solid-frame transform, then the parameters solid_textures.glsl reads.
+    glm::vec4 solidFrame[3];
+    glm::ivec4 solidInts;    // x solid_octaves, y solid_seed
+    glm::vec4 solidNoise;    // x solid_frequency, y solid_lacunarity, z solid_gain, w bake extent
+    glm::vec4 solidWood;     // x wood_rings, y wood_turbulence, z wood_sharpness, w wood_grain
+    glm::vec4 solidMarble;   // x marble_frequency, y marble_turbulence
 };
 
 // Material::filter as the shader's TEXEL_FILTER_* value (the index in textureFilterNames()).

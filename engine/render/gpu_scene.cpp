@@ -11,6 +11,7 @@
 #include "engine/render/sampled_image.h"
 #include "engine/render/upload.h"
 #include "engine/scene/model_images.h"
+#include "engine/scene/solid_texture.h"
 
 #include <glm/geometric.hpp>
 
@@ -166,7 +167,9 @@ std::string paramImageKey(const ParamImage& p) {
 }
 
 const std::string& textureNameOf(const Material& material) {
-    return isFunctionTexture(material.texture) ? kFunctionTexture : material.texture;
+    return isFunctionTexture(material.texture) || isSolidTexture(material.texture)
+               ? kFunctionTexture
+               : material.texture;
 }
 
 // A parameter image's load error as one line naming the key as well as the file.
@@ -410,6 +413,8 @@ SceneResources GpuScene::import(RenderGraph& graph) const {
             r.patches = buffer(d.mesh->patches, Access::StorageBufferReadGraphics);
         for (const auto& [param, img] : d.images)
             r.images[param] = image(*img);
+        // A baked solid texture (passes/procedural/solid_volume.h) is the module's sampler3D.
+        if (auto it = r.images.find(kSolidVolumeImage); it != r.images.end()) r.solid = it->second;
         out.draws.push_back(r);
     }
     return out;

@@ -34,8 +34,19 @@ bool isBakedTexture(const std::string& name) {
            isFunctionTexture(name.substr(kBakedTexturePrefix.size()));
 }
 
+const std::vector<std::string>& solidTextureNames() {
+    // shaders/common/solid_textures.glsl's TEXEL_SOLID_* order, from 1.
+    static const std::vector<std::string> names{"noise", "fbm", "turbulence", "wood", "marble"};
+    return names;
+}
+
+bool isSolidTexture(const std::string& name) {
+    const auto& names = solidTextureNames();
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 bool isBuiltinTexture(const std::string& name) {
-    return isFunctionTexture(name) || isBakedTexture(name);
+    return isFunctionTexture(name) || isBakedTexture(name) || isSolidTexture(name);
 }
 
 const std::vector<std::string>& shapeNames() {

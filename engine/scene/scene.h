@@ -90,6 +90,10 @@ struct Material {
     glm::vec3 projectionCenter{0, 0, 0};
     float projectionScale = 1;    // > 0
     float triplanarSharpness = 4; // blend weights |n_i|^k, k > 0
+    // A solid texture's frame in object space (engine/scene/solid_texture.h), placed like a
+    // mesh: texture -> object = translate * rotateZ * rotateY * rotateX * scale (Euler degrees,
+    // X first); the texture is evaluated at q = that inverse applied to the object point.
+    glm::vec3 solidTranslate{0, 0, 0}, solidRotate{0, 0, 0}, solidScale{1, 1, 1};
 };
 
 // One object in the scene: a procedural shape, an OBJ file or one primitive of a glTF file,
@@ -175,7 +179,12 @@ bool isFunctionTexture(const std::string& name);
 // sampled like an image file (mipmaps, samplers, SAT) -- an image texture that needs no file.
 inline constexpr std::string_view kBakedTexturePrefix = "baked:";
 bool isBakedTexture(const std::string& name);
-// A function texture or a baked one; any other Material::texture value is an image path.
+// Solid (3D) textures, evaluated per fragment at the object-space point (noise, fbm,
+// turbulence, wood, marble; engine/scene/solid_texture.h): no uv, no seams.
+const std::vector<std::string>& solidTextureNames();
+bool isSolidTexture(const std::string& name);
+// A function texture, a baked one or a solid one; any other Material::texture value is an image
+// path.
 bool isBuiltinTexture(const std::string& name);
 
 // Names of the enums above as scene files spell them ("uv", "planar", ...), in enum order.

@@ -222,6 +222,12 @@ Material readMaterial(const TableReader& r, const std::filesystem::path& baseDir
     if (r.number("triplanar_sharpness", m.triplanarSharpness) && !(m.triplanarSharpness > 0))
         r.fail("triplanar_sharpness",
                "must be greater than 0, got " + formatNumber(m.triplanarSharpness));
+    // The solid texture's frame: a zero or negative scale has no inverse that keeps it a frame.
+    r.vec3("solid_translate", m.solidTranslate);
+    r.vec3("solid_rotate", m.solidRotate);
+    if (r.vec3("solid_scale", m.solidScale) &&
+        !(m.solidScale.x > 0 && m.solidScale.y > 0 && m.solidScale.z > 0))
+        r.fail("solid_scale", "components must be greater than 0");
     return m;
 }
 
@@ -235,7 +241,8 @@ Material readMeshMaterial(const TableReader& r, const std::filesystem::path& bas
         *t, r.dotted("material"),
         {"technique", "texture", "color", "ambient", "specular", "shininess", "uv_scale",
          "uv_rotate", "filter", "mapping", "inverse", "seam", "projection_axis",
-         "projection_center", "projection_scale", "triplanar_sharpness"},
+         "projection_center", "projection_scale", "triplanar_sharpness", "solid_translate",
+         "solid_rotate", "solid_scale"},
         r.fallback());
     return readMaterial(mr, baseDir, std::move(start));
 }

@@ -64,6 +64,9 @@ toml::table materialTable(const Material& m, bool complete) {
         {"projection_center", vec(m.projectionCenter)},
         {"projection_scale", num(m.projectionScale)},
         {"triplanar_sharpness", num(m.triplanarSharpness)},
+        {"solid_translate", vec(m.solidTranslate)},
+        {"solid_rotate", vec(m.solidRotate)},
+        {"solid_scale", vec(m.solidScale)},
     };
     if (!m.technique.empty() && (complete || !m.techniqueFromScene))
         t.insert("technique", m.technique);

@@ -6,6 +6,7 @@
 #include "engine/scene/scene_write.h"
 #include "passes/mipgen/mip_generator.h"
 #include "passes/normal/normal_map_generator.h"
+#include "passes/procedural/solid_volume.h"
 #include "passes/parallax/height_max.h"
 #include "passes/sat/texture_sat.h"
 
@@ -41,7 +42,8 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
                   BufferHandle mean) { textureSat_->record(g, texture, image, table, mean); };
     normalMaps_ = std::make_unique<NormalMapGenerator>(ctx, samplers_, *mipGenerator_);
     heightMax_ = std::make_unique<HeightMaxChain>(ctx, samplers_, *mipGenerator_);
-    derived_ = {normalMaps_->recorder(), heightMax_->recorder()};
+    solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx);
+    derived_ = {normalMaps_->recorder(), heightMax_->recorder(), solidVolumes_->recorder()};
     duringStage("uploading the scene's meshes and textures", [&] {
         gpuScene_ =
             std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_);

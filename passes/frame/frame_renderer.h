@@ -56,6 +56,7 @@ class MipGenerator;
 class TextureSat;
 class NormalMapGenerator;
 class HeightMaxChain;
+class SolidVolumeBaker;
 
 class FrameRenderer {
   public:
@@ -145,6 +146,7 @@ class FrameRenderer {
     std::unique_ptr<TextureSat> textureSat_;
     std::unique_ptr<NormalMapGenerator> normalMaps_;
     std::unique_ptr<HeightMaxChain> heightMax_;
+    std::unique_ptr<SolidVolumeBaker> solidVolumes_; // solid_eval = "baked"
     MipChainRecorder mips_;
     SatRecorder sat_;
     std::vector<DerivedImageRecorder> derived_;

@@ -1,6 +1,7 @@
 #include "passes/frame/scene_change.h"
 
 #include "engine/core/error.h"
+#include "engine/scene/solid_texture.h"
 #include "engine/scene/scene_write.h"
 #include "passes/technique.h"
 
@@ -22,7 +23,10 @@ ChangeKind sharedMaterialKey(const std::string& key) {
                                                     "projection_axis",
                                                     "projection_center",
                                                     "projection_scale",
-                                                    "triplanar_sharpness"};
+                                                    "triplanar_sharpness",
+                                                    "solid_translate",
+                                                    "solid_rotate",
+                                                    "solid_scale"};
     if (std::find(values.begin(), values.end(), key) != values.end()) return ChangeKind::Value;
     if (key == "texture") return ChangeKind::Image;
     if (key == "technique") return ChangeKind::Technique;
@@ -30,7 +34,9 @@ ChangeKind sharedMaterialKey(const std::string& key) {
 }
 
 ChangeKind paramKind(const std::string& technique, const std::string& key) {
-    for (const ParamDecl& d : findTechnique(technique).params)
+    std::vector<ParamDecl> decls = findTechnique(technique).params;
+    decls.insert(decls.end(), solidTextureParams().begin(), solidTextureParams().end());
+    for (const ParamDecl& d : decls)
         if (d.name == key)
             return d.change == ParamChange::Value      ? ChangeKind::Value
                    : d.change == ParamChange::Pipeline ? ChangeKind::Pipeline

@@ -3,6 +3,7 @@
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
 #include "engine/render/frame_data.h"
+#include "engine/scene/solid_texture.h"
 
 namespace texel {
 namespace {
@@ -15,12 +16,21 @@ enum : uint32_t {
     kSeamId,
     kFunctionId,
     kFilterId,
+    kSolidId,
 };
-static_assert(kFilterId <= kLastMaterialConstantId);
+static_assert(kSolidId <= kLastMaterialConstantId);
+constexpr int kSolidBaked = 16; // solid_textures.glsl's TEXEL_SOLID_BAKED
 
 } // namespace
 
 MaterialKey MaterialKey::of(const Material& m, bool uber) {
+    if (const SolidTexture solid = solidTextureOf(m.texture); solid != SolidTexture::None) {
+        MaterialKey k;
+        k.uber = uber;
+        // Baked: the shader samples the 3D image, whatever the function was (TEXEL_SOLID_BAKED).
+        k.solid = isBakedSolid(m) ? kSolidBaked : int(solid);
+        return k;
+    }
     const TextureFilter filter = textureFilterOf(m.filter);
     const FunctionTexture fn = functionTextureOf(m.texture);
     MaterialKey k;
@@ -59,12 +69,14 @@ void MaterialKey::specialize(SpecializationConstants& c) const {
     c.set(kSeamId, int32_t(seam));
     c.set(kFunctionId, int32_t(function));
     c.set(kFilterId, int32_t(filter));
+    c.set(kSolidId, int32_t(solid));
 }
 
 std::string MaterialKey::name() const {
     return std::string(uber ? "uber " : "") + "map" + std::to_string(mapping) + " inv" +
            std::to_string(inverse) + " seam" + std::to_string(seam) + " fn" +
-           std::to_string(function) + " filter" + std::to_string(filter);
+           std::to_string(function) + " filter" + std::to_string(filter) +
+           (solid ? " solid" + std::to_string(solid) : "");
 }
 
 std::vector<DescriptorBinding> materialDescriptorBindings() {

@@ -28,12 +28,15 @@ constexpr uint32_t kSolidTextureBinding = 5; // sampler3D (a placeholder until s
 constexpr uint32_t kFirstTechniqueBinding = 6, kLastTechniqueBinding = 14;
 
 // The module's specialization constants: ids 40..47 (40 UBER, 41 MAPPING, 42 INVERSE, 43 SEAM,
-// 44 FUNCTION, 45 FILTER; 46, 47 reserved). A technique's own ids are below 40.
+// 44 FUNCTION, 45 FILTER, 46 SOLID; 47 reserved). A technique's own ids are below 40.
 constexpr uint32_t kFirstMaterialConstantId = 40, kLastMaterialConstantId = 47;
 
 struct MaterialKey {
     // The shader's TEXEL_MAP_*, TEXEL_INVERSE_*, TEXEL_SEAM_*, TEXEL_FN_*, TEXEL_FILTER_* values.
     int mapping = 0, inverse = 0, seam = 0, function = 0, filter = 2;
+    // TEXEL_SOLID_* (engine/scene/solid_texture.h's SolidTexture): a solid texture replaces the
+    // mapped one, so the fields above keep their defaults then.
+    int solid = 0;
     // Measurement only (FrameVariant::uber, forward): choices read from MappingUniforms at run
     // time; the key then keeps only the filter family.
     bool uber = false;
@@ -42,7 +45,7 @@ struct MaterialKey {
     // Draws that run the same code share a key (e.g. the seam is ignored for uv mapping, the
     // four sampler filters of an image are one key: the sampler filters).
     static MaterialKey of(const Material& material, bool uber = false);
-    // Sets constant ids 40..45.
+    // Sets constant ids 40..46.
     void specialize(SpecializationConstants& constants) const;
     // For pipeline names: "map0 inv0 seam0 fn1 filter2".
     std::string name() const;

@@ -173,6 +173,11 @@ void checkParallaxMesh(const MeshInstance& mesh) {
     if (m.mapping != Mapping::UV)
         throw InputError("technique '" + m.technique +
                          "' follows the view ray in the mesh's uv: material.mapping must be 'uv'");
+    // Its hit is a uv, not an object point: a solid texture would need the hit's position.
+    if (isSolidTexture(m.texture))
+        throw InputError("technique '" + m.technique + "' reads the base texture at a uv: " +
+                         "material.texture '" + m.texture +
+                         "' is a solid texture (not supported by the parallax family yet)");
     silhouetteOf(mesh); // refuses a shape without a shell to march
     // A rotated normal map would need its tangent-space xy rotated into the mesh's T, B.
     if (m.params.isImage("normal_map") && m.uvRotate != 0.0f)

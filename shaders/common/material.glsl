@@ -10,6 +10,13 @@ layout(set = 0, binding = 2, std140) uniform Mapping {
     ivec4 mode;      // x mapping, y inverse, z seam, w function texture (TEXEL_FN_*)
     vec4 params;     // x triplanar sharpness
     ivec4 filtering; // x TEXEL_FILTER_* (filters.glsl)
+    // Solid textures (solid_textures.glsl): rows of the affine object -> solid-frame transform
+    // and their parameters.
+    vec4 solidFrame[3];
+    ivec4 solidInts;  // x octaves, y seed
+    vec4 solidNoise;  // x frequency, y lacunarity, z gain, w bake extent
+    vec4 solidWood;   // x rings, y turbulence, z sharpness, w grain
+    vec4 solidMarble; // x frequency, y turbulence
 } mapping;
 
 vec3 toProjectionFrame(vec3 p) {

@@ -11,8 +11,8 @@
 //   binding 2  Mapping       MappingUniforms (material.glsl)
 //   binding 3  SatTable      the texture's summed-area table (filters.glsl)
 //   binding 4  SatMean
-//   binding 5  solidTexture  sampler3D, for solid textures to come (a 1x1x1 placeholder; not
-//                            sampled yet)
+//   binding 5  solidTexture  sampler3D: a baked solid texture (solid_eval = "baked"), else a
+//                            1x1x1 placeholder
 //
 // UBER (measurement only, texel-bench-frame, forward only): the mapping, inverse, seam, function
 // texture and the sampler-family filter are read from the Mapping uniform and branched on at
@@ -24,6 +24,7 @@
 #include "function_textures.glsl"
 #include "mapping.glsl"
 #include "material.glsl"
+#include "solid_textures.glsl"
 
 layout(constant_id = 40) const bool MATERIAL_UBER = false;
 layout(constant_id = 41) const int MATERIAL_MAPPING = TEXEL_MAP_UV;          // TEXEL_MAP_*
@@ -31,6 +32,8 @@ layout(constant_id = 42) const int MATERIAL_INVERSE = TEXEL_INVERSE_EXACT;   // 
 layout(constant_id = 43) const int MATERIAL_SEAM = TEXEL_SEAM_FIXED;         // TEXEL_SEAM_*
 layout(constant_id = 44) const int MATERIAL_FUNCTION = TEXEL_FN_IMAGE;       // TEXEL_FN_*
 layout(constant_id = 45) const int MATERIAL_FILTER = TEXEL_FILTER_TRILINEAR; // TEXEL_FILTER_*
+// A solid texture (solid_textures.glsl) replaces the mapped one: TEXEL_SOLID_* (NONE: mapped).
+layout(constant_id = 46) const int MATERIAL_SOLID = TEXEL_SOLID_NONE;
 
 layout(set = 0, binding = 1) uniform sampler2D baseTexture;
 layout(set = 0, binding = 5) uniform sampler3D solidTexture;
@@ -121,9 +124,22 @@ vec3 materialMappedAt(MappedUV m, bool implicitLod, vec3 worldPosition) {
     return materialTextureAt(t * m.uv, t * m.dx, t * m.dy, implicitLod, worldPosition);
 }
 
+// solid_eval = "baked": the solid texture's 3D image over the object-space box [-e, e]^3 (e =
+// solid_bake_extent), sampled trilinearly; outside the box it holds its faces' texels (the
+// coordinate is clamped to the outer texel centres, as the sampler may repeat).
+vec3 materialBakedSolid(vec3 p) {
+    vec3 size = vec3(textureSize(solidTexture, 0));
+    vec3 s = clamp(p / mapping.solidNoise.w * 0.5 + 0.5, 0.5 / size, 1.0 - 0.5 / size);
+    return textureLod(solidTexture, s, 0.0).rgb;
+}
+
 // The material's base colour at a surface point (before draw.color): the mapping picks the
 // texture coordinate, then materialTextureAt.
 vec3 materialAlbedo(SurfacePoint p) {
+    // A solid texture needs no texture coordinate: the object point is its coordinate.
+    if (MATERIAL_SOLID == TEXEL_SOLID_BAKED) return materialBakedSolid(p.objectPosition);
+    if (MATERIAL_SOLID != TEXEL_SOLID_NONE)
+        return solidTextureColor(MATERIAL_SOLID, p.objectPosition);
     int mode = materialMapping();
     bool lecture = materialInverse() == TEXEL_INVERSE_LECTURE;
     int seam = materialSeam();

@@ -179,5 +179,35 @@ TEST_F(MaterialModule, BumpAndNormalTakeAnyMappingAndFilter) {
     expectSameAlbedo(ctx(), allocator(), "plane", lifted, "checker", "uv", "reference", 0.0);
 }
 
+// A solid texture (engine/scene/solid_texture.h) is a source of the module too: every technique
+// that calls materialAlbedo colours the same object point alike. Bump and normal draw the
+// mesh's own triangles (bit for bit); displacement its own grid, so its interpolated object
+// point rounds differently (one 8-bit step allowed, as for its image textures).
+TEST_F(MaterialModule, SolidTextureIsTheSameInEveryTechnique) {
+    expectSameAlbedo(ctx(), allocator(), "sphere", {"bump", "normal"}, "wood", "uv", "trilinear",
+                     0.0);
+    expectSameAlbedo(ctx(), allocator(), "plane", {"bump", "normal"}, "marble", "uv", "trilinear",
+                     0.0);
+    expectSameAlbedo(ctx(), allocator(), "plane", {"displacement"}, "wood", "uv", "trilinear",
+                     1.0 / 255.0);
+}
+
+// A baked solid texture (solid_eval = "baked") is the module's sampler3D in every technique.
+TEST_F(MaterialModule, BakedSolidTextureIsTheSameInEveryTechnique) {
+    Scene forward = flatScene("sphere", "forward", "marble", "uv", "trilinear");
+    Scene bump = flatScene("sphere", "bump", "marble", "uv", "trilinear");
+    for (Scene* s : {&forward, &bump}) {
+        s->meshes[0].material.params.setRaw("solid_eval", std::string("baked"), "test");
+        s->meshes[0].material.params.setRaw("solid_resolution", 32.0, "test");
+    }
+    const Difference d =
+        compare(renderHdr(ctx(), allocator(), forward), renderHdr(ctx(), allocator(), bump));
+    std::printf("[ measured ] sphere, baked marble 32^3: bump vs forward: max |diff| %.3g, %zu "
+                "of %zu pixels differ\n",
+                d.max, d.differing, d.covered);
+    EXPECT_GT(d.covered, size_t(kWidth) * kHeight / 4);
+    EXPECT_EQ(d.max, 0.0);
+}
+
 } // namespace
 } // namespace texel::test

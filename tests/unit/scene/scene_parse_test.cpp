@@ -155,13 +155,13 @@ TEST(SceneBuiltin, AllLoadNeedingNoFilesButShared) {
         Scene s = loadScene(name, {});
         EXPECT_EQ(s.name, name);
         EXPECT_FALSE(s.meshes.empty()) << name;
+        const std::string shared = std::filesystem::absolute(assets).lexically_normal().string();
         for (const MeshInstance& m : s.meshes) {
-            EXPECT_TRUE(m.file.empty()) << name;
+            // A mesh file only from the shared assets (marble-bunny's UV-less bunny).
+            EXPECT_TRUE(m.file.empty() || m.file.string().rfind(shared, 0) == 0)
+                << name << ": " << m.file;
             const std::string& t = m.material.texture;
-            EXPECT_TRUE(isBuiltinTexture(t) ||
-                        t.rfind(std::filesystem::absolute(assets).lexically_normal().string(),
-                                0) == 0)
-                << name << ": " << t;
+            EXPECT_TRUE(isBuiltinTexture(t) || t.rfind(shared, 0) == 0) << name << ": " << t;
         }
     }
 }

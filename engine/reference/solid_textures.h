@@ -1,0 +1,23 @@
+#pragma once
+// CPU reference of the solid textures (GPU: shaders/common/solid_textures.glsl; formulas in
+// engine/scene/solid_texture.h), in double, from the CPU noise (noise.h). Results are linear RGB
+// at a point q already in the solid frame.
+#include "engine/reference/noise.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+
+namespace texel::ref {
+
+struct SolidParams {
+    FbmParams noise;        // octaves, lacunarity, gain, seed
+    double frequency = 2.0; // solid_frequency
+    double woodRings = 8.0, woodTurbulence = 0.5, woodSharpness = 2.0, woodGrain = 0.15;
+    double marbleFrequency = 2.0, marbleTurbulence = 2.0;
+};
+
+// `name` is one of noise, fbm, turbulence, wood, marble.
+glm::dvec3 solidTexture(const std::string& name, glm::dvec3 q, const SolidParams& params);
+
+} // namespace texel::ref

@@ -1,0 +1,72 @@
+// Solid (3D) textures: a colour for every object-space point, with no uv and no seams (the
+// lecture's "三维纹理域的映射"; formulas in engine/scene/solid_texture.h, CPU twin
+// engine/reference/solid_textures.h). The point is first moved into the texture's own frame
+// (mapping.solidFrame: the inverse of solid_translate/rotate/scale). Which texture is a
+// specialization constant of surface_material.glsl (MATERIAL_SOLID); its numbers are in the
+// Mapping uniform. Point-sampled: no filtering over the pixel footprint yet. solid_eval =
+// "baked" evaluates it once per texel of a 3D image instead (bake_solid.comp.glsl).
+#ifndef TEXEL_SOLID_TEXTURES_GLSL
+#define TEXEL_SOLID_TEXTURES_GLSL
+#include "function_textures.glsl"
+#include "noise.glsl"
+// The bake (shaders/procedural/bake_solid.comp.glsl) declares `mapping` as push constants.
+#ifndef TEXEL_SOLID_PARAMS_DECLARED
+#include "material.glsl"
+#endif
+
+#define TEXEL_SOLID_NONE 0
+#define TEXEL_SOLID_NOISE 1
+#define TEXEL_SOLID_FBM 2
+#define TEXEL_SOLID_TURBULENCE 3
+#define TEXEL_SOLID_WOOD 4
+#define TEXEL_SOLID_MARBLE 5
+// solid_eval = "baked": the material module samples its 3D image instead (surface_material.glsl).
+#define TEXEL_SOLID_BAKED 16
+
+vec3 toSolidFrame(vec3 p) {
+    return vec3(dot(mapping.solidFrame[0].xyz, p) + mapping.solidFrame[0].w,
+                dot(mapping.solidFrame[1].xyz, p) + mapping.solidFrame[1].w,
+                dot(mapping.solidFrame[2].xyz, p) + mapping.solidFrame[2].w);
+}
+
+uint solidSeed() { return uint(mapping.solidInts.y); }
+float solidAmplitude() { return fbmAmplitude(mapping.solidInts.x, mapping.solidNoise.z); }
+vec4 solidFbm(vec3 q) {
+    return fbmNoise(q * mapping.solidNoise.x, mapping.solidInts.x, mapping.solidNoise.y,
+                    mapping.solidNoise.z, solidSeed());
+}
+vec4 solidTurbulence(vec3 q) {
+    return turbulenceNoise(q * mapping.solidNoise.x, mapping.solidInts.x, mapping.solidNoise.y,
+                           mapping.solidNoise.z, solidSeed());
+}
+
+// Rings about the frame's y axis, perturbed by fBm, with a grain stretched along the axis.
+vec3 woodTexture(vec3 q) {
+    vec4 w = mapping.solidWood; // rings, turbulence, sharpness, grain
+    float r = w.x * length(q.xz) + w.y * solidFbm(q).x;
+    float ring = pow(0.5 - 0.5 * cos(6.28318530718 * r), w.z);
+    float grain = gradientNoise(q * vec3(48.0, 3.0, 48.0), solidSeed() + 101u).x;
+    float dark = clamp(ring + w.w * grain, 0.0, 1.0);
+    return mix(srgbBytes(224.0, 176.0, 118.0), srgbBytes(128.0, 72.0, 34.0), dark);
+}
+
+// Perlin's marble: a sine of x whose phase turbulence shifts, through a white-to-vein ramp.
+vec3 marbleTexture(vec3 q) {
+    vec4 m = mapping.solidMarble; // frequency, turbulence
+    float phase = m.x * q.x + m.y * solidTurbulence(q).x / solidAmplitude();
+    float t = 0.5 + 0.5 * sin(6.28318530718 * phase);
+    return mix(srgbBytes(58.0, 62.0, 78.0), srgbBytes(236.0, 234.0, 228.0), pow(t, 0.3));
+}
+
+// The linear colour of solid texture `kind` at object-space point p.
+vec3 solidTextureColor(int kind, vec3 p) {
+    vec3 q = toSolidFrame(p);
+    if (kind == TEXEL_SOLID_NOISE)
+        return vec3(0.5 + 0.5 * gradientNoise(q * mapping.solidNoise.x, solidSeed()).x);
+    if (kind == TEXEL_SOLID_FBM) return vec3(0.5 + 0.5 * solidFbm(q).x / solidAmplitude());
+    if (kind == TEXEL_SOLID_TURBULENCE) return vec3(solidTurbulence(q).x / solidAmplitude());
+    if (kind == TEXEL_SOLID_WOOD) return woodTexture(q);
+    return marbleTexture(q);
+}
+
+#endif

@@ -1,0 +1,31 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// solid_eval = "baked": the solid texture evaluated once at the centre of every texel of a 3D
+// image covering the object-space box [-solid_bake_extent, +solid_bake_extent]^3, with the very
+// code the fragment shaders run per fragment (solid_textures.glsl); the material module then
+// samples it trilinearly (surface_material.glsl, TEXEL_SOLID_BAKED). passes/procedural/
+// solid_volume.h records it in GpuScene's upload.
+layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
+
+layout(constant_id = 0) const int SOLID_KIND = 1; // TEXEL_SOLID_*
+
+// The solid part of MappingUniforms (material.glsl), as push constants under the same names.
+layout(push_constant) uniform SolidParams {
+    vec4 solidFrame[3];
+    ivec4 solidInts;
+    vec4 solidNoise; // w: the bake extent
+    vec4 solidWood;
+    vec4 solidMarble;
+} mapping;
+#define TEXEL_SOLID_PARAMS_DECLARED
+#include "../common/solid_textures.glsl"
+
+layout(set = 0, binding = 0, rgba16f) uniform writeonly image3D volume;
+
+void main() {
+    ivec3 size = imageSize(volume);
+    ivec3 i = ivec3(gl_GlobalInvocationID);
+    if (any(greaterThanEqual(i, size))) return;
+    vec3 p = ((vec3(i) + 0.5) / vec3(size) * 2.0 - 1.0) * mapping.solidNoise.w;
+    imageStore(volume, i, vec4(solidTextureColor(SOLID_KIND, p), 1.0));
+}

@@ -1,0 +1,68 @@
+// The solid textures' parameters (engine/scene/solid_texture.h) are checked for every technique
+// like its own: out of range is one InputError naming the key, a key the texture does not read
+// is one too, and the parallax family (whose hit is a uv) refuses a solid texture.
+#include "engine/core/error.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/technique.h"
+
+#include <gtest/gtest.h>
+
+namespace texel {
+namespace {
+
+std::string errorOf(const std::string& material) {
+    const std::string toml = "[[mesh]]\nshape = \"sphere\"\n[mesh.material]\n" + material;
+    try {
+        Scene s = loadSceneText(toml, "test.toml", ".");
+        checkTechniques(s);
+        checkTechniques(s); // again, as FrameRenderer does: the same verdict
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return {};
+}
+
+void expectError(const std::string& material, const std::string& part) {
+    const std::string e = errorOf(material);
+    EXPECT_NE(e.find(part), std::string::npos) << "error: '" << e << "' should contain " << part;
+}
+
+TEST(SolidParams, EveryTechniqueTakesThem) {
+    for (const char* technique : {"forward", "bump", "normal", "displacement"})
+        EXPECT_EQ(errorOf(std::string("technique = \"") + technique +
+                          "\"\ntexture = \"wood\"\nwood_rings = 3.0\nsolid_octaves = 6\n"
+                          "solid_scale = [1.0, 2.0, 1.0]\n"),
+                  "")
+            << technique;
+}
+
+TEST(SolidParams, OutOfRangeNamesTheKey) {
+    expectError("texture = \"fbm\"\nsolid_octaves = 0\n", "'mesh.0.material.solid_octaves'");
+    expectError("texture = \"fbm\"\nsolid_octaves = 17\n", "'mesh.0.material.solid_octaves'");
+    expectError("texture = \"fbm\"\nsolid_octaves = 2.5\n", "'mesh.0.material.solid_octaves'");
+    expectError("texture = \"wood\"\nsolid_gain = 1.5\n", "'mesh.0.material.solid_gain'");
+    expectError("texture = \"wood\"\nsolid_seed = -1\n", "'mesh.0.material.solid_seed'");
+    expectError("texture = \"wood\"\nsolid_scale = [1.0, 0.0, 1.0]\n", "solid_scale");
+    expectError("texture = \"wood\"\nsolid_eval = \"baked\"\nsolid_resolution = 512\n",
+                "'mesh.0.material.solid_resolution'");
+    expectError("texture = \"wood\"\nsolid_eval = \"cached\"\n", "'mesh.0.material.solid_eval'");
+}
+
+TEST(SolidParams, KeysTheTextureDoesNotReadAreErrors) {
+    expectError("texture = \"marble\"\nwood_rings = 3.0\n",
+                "'mesh.0.material.wood_rings' does nothing here");
+    expectError("texture = \"wood\"\nmarble_frequency = 3.0\n",
+                "'mesh.0.material.marble_frequency' does nothing here");
+    expectError("texture = \"checker\"\nsolid_octaves = 3\n",
+                "'mesh.0.material.solid_octaves' does nothing here");
+    expectError("texture = \"fbm\"\nwood_grain = 0.5\n", "read only when texture is 'wood'");
+    expectError("texture = \"fbm\"\nsolid_resolution = 32\n",
+                "'mesh.0.material.solid_resolution' does nothing here");
+}
+
+TEST(SolidParams, ParallaxFamilyRefusesSolidTextures) {
+    expectError("technique = \"pom\"\ntexture = \"marble\"\n", "is a solid texture");
+}
+
+} // namespace
+} // namespace texel
