@@ -15,6 +15,10 @@ SolidTexture solidTextureOf(const std::string& texture) {
     return it == names.end() ? SolidTexture::None : SolidTexture(int(it - names.begin()) + 1);
 }
 
+bool isSolidAtUv(const Material& m) {
+    return isSolidTexture(m.texture) && m.params.choice("solid_space") == "uv";
+}
+
 bool isBakedSolid(const Material& m) {
     return isSolidTexture(m.texture) && m.params.choice("solid_eval") == "baked";
 }
@@ -52,6 +56,10 @@ const std::vector<ParamDecl>& solidTextureParams() {
                     "marble: veins per unit along the frame's x axis"),
         numberParam("marble_turbulence", 0, 100, 2,
                     "marble: turbulence added to the vein phase, in periods"),
+        choiceParam("solid_space", {"object", "uv"},
+                    "object: the texture at the object-space point (no seams); uv: at (u, v, 0) "
+                    "of the mesh's uv instead, a 2D slice that shows the uv's seams (the "
+                    "comparison of solid-vs-uv)"),
         choiceParam("solid_eval", {"analytic", "baked"},
                     "analytic: evaluated per fragment; baked: evaluated once per texel of a 3D "
                     "image over the object-space box [-solid_bake_extent, +solid_bake_extent]^3 "

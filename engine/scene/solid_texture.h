@@ -34,6 +34,8 @@ glm::mat4 solidFrameToObject(const Material& material);
 
 // The draw image (GpuDraw::images) holding a baked solid texture.
 inline constexpr const char* kSolidVolumeImage = "solid_volume";
+// Whether the material is a solid texture with solid_space = "uv" (after checkTechniques).
+bool isSolidAtUv(const Material& material);
 // Whether the material is a solid texture with solid_eval = "baked" (after checkTechniques).
 bool isBakedSolid(const Material& material);
 

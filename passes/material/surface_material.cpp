@@ -20,6 +20,7 @@ enum : uint32_t {
 };
 static_assert(kSolidId <= kLastMaterialConstantId);
 constexpr int kSolidBaked = 16; // solid_textures.glsl's TEXEL_SOLID_BAKED
+constexpr int kSolidAtUv = 32;  // TEXEL_SOLID_AT_UV, a flag over the kind
 
 } // namespace
 
@@ -29,6 +30,7 @@ MaterialKey MaterialKey::of(const Material& m, bool uber) {
         k.uber = uber;
         // Baked: the shader samples the 3D image, whatever the function was (TEXEL_SOLID_BAKED).
         k.solid = isBakedSolid(m) ? kSolidBaked : int(solid);
+        if (isSolidAtUv(m)) k.solid |= kSolidAtUv;
         return k;
     }
     const TextureFilter filter = textureFilterOf(m.filter);

@@ -35,7 +35,7 @@ struct MaterialKey {
     // The shader's TEXEL_MAP_*, TEXEL_INVERSE_*, TEXEL_SEAM_*, TEXEL_FN_*, TEXEL_FILTER_* values.
     int mapping = 0, inverse = 0, seam = 0, function = 0, filter = 2;
     // TEXEL_SOLID_* (engine/scene/solid_texture.h's SolidTexture): a solid texture replaces the
-    // mapped one, so the fields above keep their defaults then.
+    // mapped one, so the fields above keep their defaults then. 16 = baked, flag 32 = at uv.
     int solid = 0;
     // Measurement only (FrameVariant::uber, forward): choices read from MappingUniforms at run
     // time; the key then keeps only the filter family.

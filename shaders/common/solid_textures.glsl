@@ -22,6 +22,9 @@
 #define TEXEL_SOLID_MARBLE 5
 // solid_eval = "baked": the material module samples its 3D image instead (surface_material.glsl).
 #define TEXEL_SOLID_BAKED 16
+// solid_space = "uv": a flag over the kind; the texture is read at (u, v, 0) instead of at the
+// object-space point.
+#define TEXEL_SOLID_AT_UV 32
 
 vec3 toSolidFrame(vec3 p) {
     return vec3(dot(mapping.solidFrame[0].xyz, p) + mapping.solidFrame[0].w,

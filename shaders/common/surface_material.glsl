@@ -137,9 +137,14 @@ vec3 materialBakedSolid(vec3 p) {
 // texture coordinate, then materialTextureAt.
 vec3 materialAlbedo(SurfacePoint p) {
     // A solid texture needs no texture coordinate: the object point is its coordinate.
-    if (MATERIAL_SOLID == TEXEL_SOLID_BAKED) return materialBakedSolid(p.objectPosition);
-    if (MATERIAL_SOLID != TEXEL_SOLID_NONE)
-        return solidTextureColor(MATERIAL_SOLID, p.objectPosition);
+    if (MATERIAL_SOLID != TEXEL_SOLID_NONE) {
+        int kind = MATERIAL_SOLID & (TEXEL_SOLID_AT_UV - 1);
+        // if/else, not a ternary over vectors of a constant (miscompiled: LAVAPIPE.md).
+        vec3 x = p.objectPosition;
+        if ((MATERIAL_SOLID & TEXEL_SOLID_AT_UV) != 0) x = vec3(p.uv, 0.0);
+        if (kind == TEXEL_SOLID_BAKED) return materialBakedSolid(x);
+        return solidTextureColor(kind, x);
+    }
     int mode = materialMapping();
     bool lecture = materialInverse() == TEXEL_INVERSE_LECTURE;
     int seam = materialSeam();

@@ -4,6 +4,7 @@
 // module's promise: bump, normal and displacement show the same solid albedo as forward, and the
 // texture is seamless where the uv is not.
 #include "engine/mesh/shapes.h"
+#include "engine/mesh/teapot.h"
 #include "engine/reference/solid_textures.h"
 #include "engine/scene/scene_loader.h"
 #include "engine/scene/solid_texture.h"
@@ -80,9 +81,14 @@ struct Reference {
     uint64_t compared = 0;
 };
 
+// The triangles GpuScene draws: the teapot's patches with their own uv, or a shape.
+Mesh meshOf(const std::string& shape) {
+    return shape == "teapot" ? makeTeapot(kTeapotSegments, true) : makeShape(shape);
+}
+
 Reference solidReference(const Scene& scene) {
     const MeshInstance& instance = scene.meshes.at(0);
-    const Mesh mesh = makeShape(instance.shape);
+    const Mesh mesh = meshOf(instance.shape);
     const std::vector<Hit> hits =
         MeshRaycaster(mesh, instance.transform()).castImage(scene.camera, kSize, kSize);
     const glm::dmat4 toFrame = glm::inverse(glm::dmat4(solidFrameToObject(instance.material)));
@@ -187,6 +193,76 @@ TEST_F(SolidTextures, BakedErrorFallsWithResolution) {
         previous = rmse;
     }
     EXPECT_LT(previous, 6.0); // 128^3; measured 4.0 (16^3: 34, 32^3: 24, 64^3: 11)
+}
+
+// Seams: on the cube (each face its own uv square) and the teapot (each Bezier patch its own),
+// adjacent pixels whose hits' uv jump (> 0.25 apart: a uv seam between them) are compared with
+// adjacent pixels inside one uv chart (< 0.05 apart). In object space the texture is one field,
+// so a seam pair differs as little as any neighbours; through the uv (solid_space = "uv") the
+// two sides read unrelated parts of the field and differ by its spread. Both asserted; the
+// object-space image also matches the CPU reference at the seam pixels (max one 8-bit step).
+struct SeamContrast {
+    double seam = 0, within = 0; // mean |colour difference| of neighbour pairs, 8-bit units
+    size_t seamPairs = 0;
+};
+
+SeamContrast seamContrast(const ImageData& image, const std::vector<Hit>& hits) {
+    SeamContrast c;
+    size_t within = 0;
+    auto pixel = [&](uint32_t x, uint32_t y) {
+        const std::byte* p = &image.bytes[(size_t(y) * kSize + x) * 4];
+        return glm::dvec3(double(int(p[0])), double(int(p[1])), double(int(p[2])));
+    };
+    for (uint32_t y = 0; y + 1 < kSize; ++y)
+        for (uint32_t x = 0; x + 1 < kSize; ++x) {
+            if (!interiorPixel(hits, kSize, kSize, x, y)) continue;
+            for (auto [dx, dy] : {std::pair{1u, 0u}, std::pair{0u, 1u}}) {
+                if (!interiorPixel(hits, kSize, kSize, x + dx, y + dy)) continue;
+                const double jump =
+                    glm::length(hits[y * kSize + x].uv - hits[(y + dy) * kSize + x + dx].uv);
+                const glm::dvec3 d = glm::abs(pixel(x, y) - pixel(x + dx, y + dy));
+                const double diff = (d.x + d.y + d.z) / 3.0;
+                if (jump > 0.25) {
+                    c.seam += diff;
+                    ++c.seamPairs;
+                } else if (jump < 0.05) {
+                    c.within += diff;
+                    ++within;
+                }
+            }
+        }
+    c.seam /= double(std::max<size_t>(c.seamPairs, 1));
+    c.within /= double(std::max<size_t>(within, 1));
+    return c;
+}
+
+TEST_F(SolidTextures, SeamlessInObjectSpaceSeamsThroughUv) {
+    for (const char* shape : {"cube", "teapot"}) {
+        const std::string extra = "solid_frequency = 4.0\n";
+        const Scene object = solidScene(shape, "fbm", "forward", extra);
+        const Scene uv = solidScene(shape, "fbm", "forward", extra + "solid_space = \"uv\"\n");
+        const MeshInstance& instance = object.meshes[0];
+        const Mesh mesh = meshOf(instance.shape);
+        const std::vector<Hit> hits =
+            MeshRaycaster(mesh, instance.transform()).castImage(object.camera, kSize, kSize);
+        FrameRenderer objectRenderer(ctx(), allocator(), object);
+        const ImageData objectImage = objectRenderer.render().display;
+        FrameRenderer uvRenderer(ctx(), allocator(), uv);
+        const ImageData uvImage = uvRenderer.render().display;
+        const SeamContrast a = seamContrast(objectImage, hits), b = seamContrast(uvImage, hits);
+        std::printf("[ measured ] %s, fbm: neighbour |difference| across a uv seam / inside a "
+                    "chart (8-bit units, %zu seam pairs): object space %.2f / %.2f, through uv "
+                    "%.2f / %.2f\n",
+                    shape, a.seamPairs, a.seam, a.within, b.seam, b.within);
+        EXPECT_GT(a.seamPairs, 40u) << shape;
+        // Measured: cube 2.7 / 3.7 vs 22.9 / 2.1; teapot 4.3 / 3.3 vs 17.9 / 6.0 (its small
+        // patches each span the whole uv square, so the field changes fast inside them too).
+        EXPECT_LT(a.seam, 1.5 * a.within + 1.0) << shape;
+        EXPECT_GT(b.seam, 2.5 * b.within) << shape;
+        const Reference ref = solidReference(object);
+        checkImage(std::string("solid_seam_") + shape, objectImage, ref.image,
+                   Tolerance{1.5 / 255.0, 0.0, 1.0 / 255.0}, &ref.mask);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, SolidTextureCases,
