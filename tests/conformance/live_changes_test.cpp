@@ -255,3 +255,44 @@ TEST_F(LiveChanges, NoPipelineIsCreatedWhileAFrameIsBuiltOrRecorded) {
 
 } // namespace
 } // namespace texel::test
+
+namespace texel::test {
+namespace {
+
+// Solid textures (engine/scene/solid_texture.h) change live like the rest: switching the floor
+// to one creates its pipeline; a parameter of it is a value (MappingUniforms, rewritten in
+// place); solid_eval = "baked" bakes its volume in an upload graph. Each frame equals a fresh
+// renderer's of the same --set options.
+TEST_F(LiveChanges, SolidTexturesChangeLive) {
+    const ChangeResult wood =
+        expectSameAsFresh(ctx(), allocator(), {"mesh.0.material.texture=wood"});
+    EXPECT_GE(wood.pipelinesCreated, 1u);
+
+    const std::vector<std::string> start = {"mesh.0.material.texture=wood"};
+    auto changed = [&](const std::vector<std::string>& changes) {
+        FrameRenderer live(ctx(), allocator(), baseScene(start));
+        const ImageData before = live.render().display;
+        const ChangeResult r = live.apply(changes);
+        const ImageData after = live.render().display;
+        std::vector<std::string> all = start;
+        all.insert(all.end(), changes.begin(), changes.end());
+        EXPECT_EQ(after.bytes, freshRender(ctx(), allocator(), all).bytes) << changes[0];
+        EXPECT_NE(after.bytes, before.bytes) << changes[0];
+        std::printf("[ measured ] %s: %s, %llu pipelines, %u upload graphs, %.1f ms\n",
+                    changes[0].c_str(), changeKindName(r.plan.kind),
+                    (unsigned long long)r.pipelinesCreated, r.uploadGraphs, r.milliseconds);
+        return r;
+    };
+    const ChangeResult rings = changed({"mesh.0.material.wood_rings=3.0",
+                                        "mesh.0.material.solid_rotate=[0.0, 0.0, 90.0]"});
+    EXPECT_EQ(rings.plan.kind, ChangeKind::Value);
+    EXPECT_EQ(rings.pipelinesCreated, 0u);
+    EXPECT_EQ(rings.uploadGraphs, 0u);
+    const ChangeResult baked =
+        changed({"mesh.0.material.solid_eval=baked", "mesh.0.material.solid_resolution=16"});
+    EXPECT_GE(baked.pipelinesCreated, 1u);
+    EXPECT_EQ(baked.uploadGraphs, 1u);
+}
+
+} // namespace
+} // namespace texel::test
