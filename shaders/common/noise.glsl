@@ -15,23 +15,30 @@ uint noiseFmix32(uint h) {
     return h;
 }
 
+// latticeHash(c) = fmix32(x ^ fmix32(y ^ fmix32(z ^ fmix32(seed)))): the CPU's bits. The corners
+// of a cell share their (y, z) and z prefixes, so a cell takes 1 + 2 + 4 + 8 rounds, not 32.
 uint latticeHash(ivec3 c, uint seed) {
     uint h = noiseFmix32(uint(c.z) ^ noiseFmix32(seed));
     h = noiseFmix32(uint(c.y) ^ h);
     return noiseFmix32(uint(c.x) ^ h);
 }
 
-// Perlin's 16 gradients: the 12 cube edges, (1,1,0), (-1,1,0), (0,-1,1), (0,-1,-1) twice.
-const vec3 kNoiseGradients[16] = vec3[16](
-    vec3(1, 1, 0), vec3(-1, 1, 0), vec3(1, -1, 0), vec3(-1, -1, 0),
-    vec3(1, 0, 1), vec3(-1, 0, 1), vec3(1, 0, -1), vec3(-1, 0, -1),
-    vec3(0, 1, 1), vec3(0, -1, 1), vec3(0, 1, -1), vec3(0, -1, -1),
-    vec3(1, 1, 0), vec3(0, -1, 1), vec3(-1, 1, 0), vec3(0, -1, -1));
+// Perlin's grad(): the low four hash bits pick one of his 16 gradients (the 12 cube edges,
+// (1,1,0), (-1,1,0), (0,-1,1), (0,-1,-1) twice) as u + v, u = x for h < 8 else y, v = y for
+// h < 4, x for h = 12 or 14, else z, each negated by bits 0 and 1. Arithmetic, not a table
+// indexed per lane: with a const table and 4 hash rounds per corner, a frame of 4-octave wood at
+// 1280x720 took 2.1 s on lavapipe; with this and the shared hash prefixes, 0.16 s (BENCHMARKS.md).
+vec3 noiseGradient(uint hash) {
+    uint h = hash & 15u;
+    float a = float(h < 8u), b = float(h < 4u), c = float(h == 12u || h == 14u);
+    float su = 1.0 - 2.0 * float(h & 1u), sv = 1.0 - 2.0 * float((h >> 1) & 1u);
+    return su * vec3(a, 1.0 - a, 0.0) + sv * vec3((1.0 - b) * c, b, (1.0 - b) * (1.0 - c));
+}
 
-// A corner's gradient and its linear term dot(g, f - c).
-vec4 noiseCorner(ivec3 cell, ivec3 c, vec3 f, uint seed) {
-    vec3 g = kNoiseGradients[latticeHash(cell + c, seed) & 15u];
-    return vec4(dot(g, f - vec3(c)), g);
+// A corner's linear term dot(g, f - c) and its gradient g, from the corner's hash.
+vec4 noiseCorner(uint hash, vec3 f, vec3 c) {
+    vec3 g = noiseGradient(hash);
+    return vec4(dot(g, f - c), g);
 }
 
 // Interpolates two (value, gradient) corners along `axis` by the fade s with derivative ds.
@@ -48,14 +55,20 @@ vec4 gradientNoise(vec3 p, uint seed) {
     vec3 f = p - cellF;
     vec3 s = f * f * f * (f * (f * 6.0 - 15.0) + 10.0);
     vec3 ds = 30.0 * f * f * (f * (f - 2.0) + 1.0);
-    vec4 x00 = noiseLerp(noiseCorner(cell, ivec3(0, 0, 0), f, seed),
-                         noiseCorner(cell, ivec3(1, 0, 0), f, seed), s.x, ds.x, 0);
-    vec4 x10 = noiseLerp(noiseCorner(cell, ivec3(0, 1, 0), f, seed),
-                         noiseCorner(cell, ivec3(1, 1, 0), f, seed), s.x, ds.x, 0);
-    vec4 x01 = noiseLerp(noiseCorner(cell, ivec3(0, 0, 1), f, seed),
-                         noiseCorner(cell, ivec3(1, 0, 1), f, seed), s.x, ds.x, 0);
-    vec4 x11 = noiseLerp(noiseCorner(cell, ivec3(0, 1, 1), f, seed),
-                         noiseCorner(cell, ivec3(1, 1, 1), f, seed), s.x, ds.x, 0);
+    uint hs = noiseFmix32(seed);
+    uint hz0 = noiseFmix32(uint(cell.z) ^ hs), hz1 = noiseFmix32(uint(cell.z + 1) ^ hs);
+    uint h00 = noiseFmix32(uint(cell.y) ^ hz0), h10 = noiseFmix32(uint(cell.y + 1) ^ hz0);
+    uint h01 = noiseFmix32(uint(cell.y) ^ hz1), h11 = noiseFmix32(uint(cell.y + 1) ^ hz1);
+    uint x0 = uint(cell.x), x1 = uint(cell.x + 1);
+    // Corner (i, j, k)'s hash is noiseFmix32(x_i ^ h_jk).
+    vec4 x00 = noiseLerp(noiseCorner(noiseFmix32(x0 ^ h00), f, vec3(0, 0, 0)),
+                         noiseCorner(noiseFmix32(x1 ^ h00), f, vec3(1, 0, 0)), s.x, ds.x, 0);
+    vec4 x10 = noiseLerp(noiseCorner(noiseFmix32(x0 ^ h10), f, vec3(0, 1, 0)),
+                         noiseCorner(noiseFmix32(x1 ^ h10), f, vec3(1, 1, 0)), s.x, ds.x, 0);
+    vec4 x01 = noiseLerp(noiseCorner(noiseFmix32(x0 ^ h01), f, vec3(0, 0, 1)),
+                         noiseCorner(noiseFmix32(x1 ^ h01), f, vec3(1, 0, 1)), s.x, ds.x, 0);
+    vec4 x11 = noiseLerp(noiseCorner(noiseFmix32(x0 ^ h11), f, vec3(0, 1, 1)),
+                         noiseCorner(noiseFmix32(x1 ^ h11), f, vec3(1, 1, 1)), s.x, ds.x, 0);
     vec4 y0 = noiseLerp(x00, x10, s.y, ds.y, 1);
     vec4 y1 = noiseLerp(x01, x11, s.y, ds.y, 1);
     return noiseLerp(y0, y1, s.z, ds.z, 2);

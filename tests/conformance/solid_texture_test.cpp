@@ -156,7 +156,7 @@ TEST_F(SolidTextures, SeedIsDeterministic) {
 // (the cube [-1, 1]^3 around the unit sphere). Trilinear interpolation of texel-centre samples
 // errs by ~h^2 |f''| / 8 (h = 2 / resolution) where the texture is smooth; wood's rings and the
 // grain's noise at 48x are finer than the coarse grids, so the error falls by less than 4x a
-// doubling there. 256^3 is left out: its bake takes ~40 s on lavapipe.
+// doubling there.
 TEST_F(SolidTextures, BakedErrorFallsWithResolution) {
     auto render = [&](const std::string& eval, int resolution) {
         Scene scene = solidScene(
@@ -169,7 +169,7 @@ TEST_F(SolidTextures, BakedErrorFallsWithResolution) {
     const ImageData analytic = render("analytic", 0);
     double previous = 1e9;
     std::printf("[ measured ] wood on the sphere, baked vs analytic (8-bit sRGB units):\n");
-    for (int resolution : {16, 32, 64, 128}) {
+    for (int resolution : {16, 32, 64, 128, 256}) {
         const ImageData baked = render("baked", resolution);
         double sum = 0, worst = 0;
         size_t n = 0;
@@ -192,7 +192,7 @@ TEST_F(SolidTextures, BakedErrorFallsWithResolution) {
         EXPECT_LT(rmse, previous) << resolution;
         previous = rmse;
     }
-    EXPECT_LT(previous, 6.0); // 128^3; measured 4.0 (16^3: 34, 32^3: 24, 64^3: 11)
+    EXPECT_LT(previous, 3.0); // 256^3; measured 16^3: 34, 32^3: 24, 64^3: 11, 128^3: 4.0
 }
 
 // Seams: on the cube (each face its own uv square) and the teapot (each Bezier patch its own),

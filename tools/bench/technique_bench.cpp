@@ -79,6 +79,14 @@ std::vector<Technique> techniqueCases() {
         {"normal, castell_wall normal map",
          {"technique=normal", "material.normal_map=" + castell, "material.normal_green=directx"},
          true},
+        // Solid textures (issue 20): per fragment (4-octave fBm / turbulence) and baked once
+        // into a 128^3 volume shared by the three meshes (the same material).
+        {"forward, solid wood (4-octave fBm)", {"technique=forward", "material.texture=wood"}},
+        {"forward, solid marble (4-octave turbulence)",
+         {"technique=forward", "material.texture=marble"}},
+        {"forward, solid wood baked 128^3",
+         {"technique=forward", "material.texture=wood", "material.solid_eval=baked",
+          "material.solid_resolution=128"}},
     };
 }
 
