@@ -78,7 +78,7 @@ std::vector<TechniqueInfo>& registry() {
          "Blinn bump mapping: the base texture at the mesh uv, lit (with shadows) by the "
          "lecture's perturbed normal N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N) of a built-in "
          "height field",
-         bumpParams(), make<BumpTechnique>},
+         bumpParams(), make<BumpTechnique>, checkBumpMesh},
         {"pattern",
          "texture mapping of a decal pattern (solid, dome, box or an image) tiled over the mesh "
          "uv, "

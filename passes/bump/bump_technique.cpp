@@ -3,6 +3,7 @@
 #include "engine/core/error.h"
 #include "engine/mesh/teapot.h"
 #include "engine/render/builtin_textures.h"
+#include "engine/scene/solid_texture.h"
 #include "passes/frame/parametric_surface.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
@@ -19,10 +20,28 @@ const std::vector<std::string> kViews = {"lit", "normals"};
 
 std::vector<ParamDecl> bumpParams() {
     std::vector<ParamDecl> params = heightFieldParams();
+    // Procedural bump: the material's solid texture as the height (height_field.h).
+    params[0].choices.push_back(kSolidHeight);
+    params[0].doc += "; or solid: the material's solid texture (noise, fbm, turbulence) at the "
+                     "object point, with the noise's analytic gradient (procedural bump)";
     params.push_back(choiceParam("bump_view", kViews,
                                  "lit: the base texture lit with the perturbed normal; normals: "
                                  "that world-space normal as a colour (n * 0.5 + 0.5)"));
     return params;
+}
+
+void checkBumpMesh(const MeshInstance& mesh) {
+    const Material& m = mesh.material;
+    if (m.params.isImage("height") || m.params.choice("height") != kSolidHeight) return;
+    const SolidTexture kind = solidTextureOf(m.texture);
+    if (kind != SolidTexture::Noise && kind != SolidTexture::Fbm &&
+        kind != SolidTexture::Turbulence)
+        throw InputError("material.height 'solid' is the material's solid texture: "
+                         "material.texture must be noise, fbm or turbulence, got '" +
+                         m.texture + "'");
+    if (isSolidAtUv(m) || isBakedSolid(m))
+        throw InputError("material.height 'solid' needs solid_space 'object' and solid_eval "
+                         "'analytic' (its gradient is the noise's own)");
 }
 
 BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)

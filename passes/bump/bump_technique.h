@@ -20,6 +20,9 @@ namespace texel {
 
 // Its material parameters (TechniqueParams): height, height_scale, height_bias, bump_view.
 std::vector<ParamDecl> bumpParams();
+// Refuses height = "solid" unless the texture is a grey solid texture evaluated analytically at
+// the object point (TechniqueInfo::checkMesh).
+void checkBumpMesh(const MeshInstance& mesh);
 
 // DrawConstants followed by the technique's vec4 (frame.glsl, TEXEL_DRAW_TECHNIQUE_VEC4).
 struct BumpConstants {

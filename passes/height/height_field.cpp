@@ -27,6 +27,7 @@ std::vector<ParamDecl> heightFieldParams() {
 int heightFieldKind(const Material& material) {
     if (material.params.isImage("height")) return 0;
     const std::string& name = material.params.choice("height");
+    if (name == kSolidHeight) return kSolidHeightKind;
     for (size_t i = 0; i < kHeightFunctions.size(); ++i)
         if (kHeightFunctions[i] == name) return int(i) + 1;
     throw Error("height '" + name + "' was not checked against its declaration");

@@ -15,6 +15,12 @@
 
 namespace texel {
 
+// height = "solid" (bump only, bumpParams): the material's solid texture (noise, fbm,
+// turbulence; engine/scene/solid_texture.h) is h, in object space, with its analytic gradient:
+// procedural bump. TEXEL_HEIGHT_SOLID in height_fields.glsl.
+inline constexpr const char* kSolidHeight = "solid";
+inline constexpr int kSolidHeightKind = 4;
+
 // height, height_scale, height_bias, in that order.
 std::vector<ParamDecl> heightFieldParams();
 

@@ -15,7 +15,8 @@
 //           1 plane, 2 sphere, 3 torus, 5 cylinder: exact Pu, Pv of the built-in shape's
 //           parametrization; 4 teapot: Pu, Pv of its Bezier patch, evaluated from the control
 //           points at the fragment's (u, v).
-//   HEIGHT  TEXEL_HEIGHT_* (height_fields.glsl): a function, or the height image at binding 6.
+//   HEIGHT  TEXEL_HEIGHT_* (height_fields.glsl): a function, or the height image at binding 6,
+//           or (SOLID) the material's solid texture at the object point: procedural bump.
 //   VIEW    0 lit (Blinn-Phong with shadows), 1 the world normal as a colour, n * 0.5 + 0.5.
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "height_fields.glsl"
@@ -113,7 +114,17 @@ void main() {
     } else {
         f = shapeFrame(uv);
     }
-    vec3 n = worldNormal(draw.model, perturbedNormal(f, heightGradient(uv)));
+    vec2 fuv;
+    if (HEIGHT == TEXEL_HEIGHT_SOLID) {
+        // Procedural bump: F = height_scale (h(P) + bias) of the material's solid texture, so
+        // Fu = grad F . Pu, Fv = grad F . Pv with the noise's analytic gradient.
+        vec3 g = draw.technique.x * solidHeight(MATERIAL_SOLID & (TEXEL_SOLID_AT_UV - 1),
+                                                objectPosition).yzw;
+        fuv = vec2(dot(g, f.pu), dot(g, f.pv));
+    } else {
+        fuv = heightGradient(uv);
+    }
+    vec3 n = worldNormal(draw.model, perturbedNormal(f, fuv));
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
         outColor = vec4(n * 0.5 + 0.5, 1.0);

@@ -15,6 +15,8 @@
 #define TEXEL_HEIGHT_SINE 1
 #define TEXEL_HEIGHT_DOME 2
 #define TEXEL_HEIGHT_BOX 3
+// The material's solid texture as h (bump's procedural bump: solid_textures.glsl, solidHeight).
+#define TEXEL_HEIGHT_SOLID 4
 
 const float kHeightPi = 3.14159265358979;
 

@@ -61,6 +61,28 @@ vec3 marbleTexture(vec3 q) {
     return mix(srgbBytes(58.0, 62.0, 78.0), srgbBytes(236.0, 234.0, 228.0), pow(t, 0.3));
 }
 
+// A grey solid texture (noise, fbm, turbulence) as a height h at object-space point p, with its
+// analytic object-space gradient: vec4(h, dh/dp). h is the texture's grey value; the frame is
+// affine, q = A p + t, so dh/dp = A^T dh/dq (A's rows are solidFrame's xyz).
+vec4 solidHeight(int kind, vec3 p) {
+    vec3 q = toSolidFrame(p);
+    float f = mapping.solidNoise.x;
+    vec4 h;
+    if (kind == TEXEL_SOLID_NOISE) {
+        vec4 n = gradientNoise(q * f, solidSeed());
+        h = vec4(0.5 + 0.5 * n.x, 0.5 * f * n.yzw);
+    } else if (kind == TEXEL_SOLID_FBM) {
+        vec4 n = solidFbm(q) / solidAmplitude();
+        h = vec4(0.5 + 0.5 * n.x, 0.5 * f * n.yzw);
+    } else {
+        vec4 n = solidTurbulence(q) / solidAmplitude();
+        h = vec4(n.x, f * n.yzw);
+    }
+    vec3 g = h.y * mapping.solidFrame[0].xyz + h.z * mapping.solidFrame[1].xyz +
+             h.w * mapping.solidFrame[2].xyz;
+    return vec4(h.x, g);
+}
+
 // The linear colour of solid texture `kind` at object-space point p.
 vec3 solidTextureColor(int kind, vec3 p) {
     vec3 q = toSolidFrame(p);

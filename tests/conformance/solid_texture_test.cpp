@@ -10,14 +10,17 @@
 #include "engine/scene/solid_texture.h"
 #include "passes/frame/frame_renderer.h"
 #include "passes/technique.h"
+#include "tests/conformance/bump_reference.h"
 #include "tests/conformance/frame_readback.h"
 #include "tests/conformance/mapping_raycast.h"
+#include "tests/conformance/plane_normals.h"
 #include "tests/harness/gpu_test.h"
 #include "tests/harness/image_check.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 namespace texel::test {
@@ -263,6 +266,81 @@ TEST_F(SolidTextures, SeamlessInObjectSpaceSeamsThroughUv) {
         checkImage(std::string("solid_seam_") + shape, objectImage, ref.image,
                    Tolerance{1.5 / 255.0, 0.0, 1.0 / 255.0}, &ref.mask);
     }
+}
+
+// Procedural bump (bump's height = "solid"): the fbm texture as the height F = height_scale h(P)
+// on the sphere, through a turned and scaled solid frame and a non-uniform model scale. The GPU
+// uses the noise's analytic gradient (Fu = grad F . Pu); the CPU reference (bump_reference.h)
+// takes every derivative by central differences of h(P(u, v)) in double and applies the
+// lecture's N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N). The GPU evaluates h at the rasterized
+// (chordal) point with the sphere's exact Pu, Pv; the reference does the same (without that
+// offset the two differ by the tessellation's sag: 0.15 degrees mean).
+TEST_F(SolidTextures, ProceduralBumpNormalsMatchLectureFormula) {
+    const glm::dvec3 scale(1.2, 0.9, 1.0);
+    const std::string text = R"(
+[camera]
+position = [0.6, 1.2, 3.6]
+target = [0.0, 0.0, 0.0]
+fov = 40
+[[mesh]]
+shape = "sphere"
+scale = [1.2, 0.9, 1.0]
+[mesh.material]
+technique = "bump"
+texture = "fbm"
+height = "solid"
+height_scale = 0.04
+bump_view = "normals"
+solid_frequency = 3.0
+solid_rotate = [30.0, 10.0, 0.0]
+solid_scale = [1.0, 1.5, 1.0]
+solid_seed = 9
+[output]
+width = 128
+height = 128
+background = [0.0, 0.0, 0.0]
+)";
+    Scene scene = loadSceneText(text, "procedural-bump", testOutputDir());
+    checkTechniques(scene);
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    const Material& m = scene.meshes[0].material;
+    const glm::dmat4 toFrame = glm::inverse(glm::dmat4(solidFrameToObject(m)));
+    const ref::SolidParams params = solidParams(m);
+    const bump::Surface sphere = bump::sphere();
+    const std::vector<Hit> hits = MeshRaycaster(makeSphere(), scene.meshes[0].transform())
+                                      .castImage(scene.camera, kSize, kSize);
+    ErrorStats lecture, flipped, tilt;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const Hit& hit = hits[y * kSize + x];
+            if (!interiorPixel(hits, kSize, kSize, x, y)) continue;
+            if (std::abs(std::cos(bump::kPi * hit.uv.y)) > 0.95) continue; // the poles
+            const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
+            if (!got) continue;
+            // h near the hit as a function of uv, moved from the sphere to the rasterized
+            // (chordal) point the GPU evaluates: its uv derivatives are grad h there . Pu, Pv.
+            const glm::dvec3 offset = hit.position - sphere.point(hit.uv);
+            bump::HeightField field{"solid", {1.0, 1.0}, m.params.number("height_scale"), 0.0};
+            field.h = [&](glm::dvec2 uv) {
+                const glm::dvec3 p = sphere.point(uv) + offset;
+                return ref::solidTexture("fbm", glm::dvec3(toFrame * glm::dvec4(p, 1.0)), params).x;
+            };
+            const bump::Normals want = bump::normalsAt(sphere, field, hit.uv);
+            lecture.add(degreesBetween(*got, toWorld(want.lecture, scale)));
+            flipped.add(degreesBetween(*got, toWorld(want.flipped, scale)));
+            tilt.add(degreesBetween(toWorld(want.lecture, scale),
+                                    toWorld(sphere.normal(hit.uv), scale)));
+        }
+    std::printf("[ measured ] procedural bump (fbm height on the sphere): GPU normal vs the "
+                "lecture's N~ from central differences, %llu pixels: max %.3f deg, mean %.4f deg; "
+                "vs the flipped perturbation mean %.2f deg; mean bump tilt %.2f deg\n",
+                (unsigned long long)lecture.pixels, lecture.max, lecture.mean(), flipped.mean(),
+                tilt.mean());
+    EXPECT_GT(lecture.pixels, 4000u);
+    EXPECT_LT(lecture.max, 0.25); // measured 0.075 (the RGBA16F target's rounding)
+    EXPECT_LT(lecture.mean(), 0.1);
+    EXPECT_GT(tilt.mean(), 2.0);                  // the bumps tilt the normal visibly
+    EXPECT_GT(flipped.mean(), 1.5 * tilt.mean()); // and the sign is the lecture's
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, SolidTextureCases,

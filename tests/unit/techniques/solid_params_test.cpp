@@ -60,6 +60,18 @@ TEST(SolidParams, KeysTheTextureDoesNotReadAreErrors) {
                 "'mesh.0.material.solid_resolution' does nothing here");
 }
 
+TEST(SolidParams, ProceduralBumpNeedsAGreySolidTexture) {
+    EXPECT_EQ(errorOf("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"), "");
+    expectError("technique = \"bump\"\ntexture = \"checker\"\nheight = \"solid\"\n",
+                "must be noise, fbm or turbulence");
+    expectError("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
+                "solid_eval = \"baked\"\n",
+                "solid_eval 'analytic'");
+    // Only bump reads a solid height so far.
+    expectError("technique = \"normal\"\ntexture = \"fbm\"\nheight = \"solid\"\n",
+                "'mesh.0.material.height'");
+}
+
 TEST(SolidParams, ParallaxFamilyRefusesSolidTextures) {
     expectError("technique = \"pom\"\ntexture = \"marble\"\n", "is a solid texture");
 }
