@@ -1,6 +1,7 @@
 // texel-render: renders a scene offscreen to PNG (display, sRGB) or EXR (linear HDR).
 #include "engine/core/error.h"
 #include "engine/scene/builtin_scenes.h"
+#include "engine/scene/solid_texture.h"
 #include "passes/technique.h"
 #include "tools/common/run_tool.h"
 #include "tools/common/scene_options.h"
@@ -20,6 +21,12 @@ void printList() {
             std::printf("    material.%s: %s. %s\n", p.name.c_str(), texel::describeParam(p).c_str(),
                         p.doc.c_str());
     }
+    // Every technique's, for a solid texture (engine/scene/solid_texture.h).
+    std::printf("solid textures (material.texture = noise, fbm, turbulence, wood, marble), "
+                "for every technique:\n");
+    for (const texel::ParamDecl& p : texel::solidTextureParams())
+        std::printf("    material.%s: %s. %s\n", p.name.c_str(), texel::describeParam(p).c_str(),
+                    p.doc.c_str());
     std::printf("built-in scenes (use the name where a scene file would go):\n");
     for (const std::string& s : texel::builtinSceneNames())
         std::printf("  %s\n", s.c_str());
