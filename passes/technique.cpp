@@ -1,6 +1,7 @@
 #include "passes/technique.h"
 
 #include "engine/core/error.h"
+#include "engine/scene/solid_texture.h"
 #include "engine/scene/toml_reader.h"
 #include "passes/bump/bump_technique.h"
 #include "passes/displacement/displacement_technique.h"
@@ -80,7 +81,7 @@ std::vector<TechniqueInfo>& registry() {
          "Blinn bump mapping: the base texture at the mesh uv, lit (with shadows) by the "
          "lecture's perturbed normal N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N) of a built-in "
          "height field",
-         bumpParams(), make<BumpTechnique>},
+         bumpParams(), make<BumpTechnique>, checkBumpMesh},
         {"pattern",
          "texture mapping of a decal pattern (solid, dome, box or an image) tiled over the mesh "
          "uv, "
@@ -182,7 +183,11 @@ void checkTechniques(Scene& scene) {
             throw InputError("'" + (own ? prefix + ".technique" : std::string("technique")) +
                              "': " + e.what());
         }
-        m.params.check(info->params, info->name, prefix, scene.baseDir);
+        // A solid texture's parameters are every technique's (engine/scene/solid_texture.h).
+        std::vector<ParamDecl> decls = info->params;
+        for (ParamDecl& d : solidParamsFor(m, prefix))
+            decls.push_back(std::move(d));
+        m.params.check(decls, info->name, prefix, scene.baseDir);
         if (info->name == "displacement") checkTessellationBudget(scene, i);
         if (info->checkMesh) {
             try {

@@ -66,6 +66,7 @@ class BackgroundPass;
 class TextureSat;
 class NormalMapGenerator;
 class HeightMaxChain;
+class SolidVolumeBaker;
 
 class FrameRenderer {
   public:
@@ -166,6 +167,7 @@ class FrameRenderer {
     std::unique_ptr<TextureSat> textureSat_;
     std::unique_ptr<NormalMapGenerator> normalMaps_;
     std::unique_ptr<HeightMaxChain> heightMax_;
+    std::unique_ptr<SolidVolumeBaker> solidVolumes_; // solid_eval = "baked"
     MipChainRecorder mips_;
     SatRecorder sat_;
     std::vector<DerivedImageRecorder> derived_;
