@@ -17,9 +17,27 @@ target_link_libraries(texel-bench-gltf PRIVATE texel_mesh benchmark::benchmark)
 set_target_properties(texel-bench-gltf PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
 # texel-view: the same frames in a GLFW window.
+# Its panel is Dear ImGui (Debian's libimgui-dev: the core library; the GLFW backend is shipped
+# as a source file under the package's examples, compiled in here; the drawing is texel's own
+# graph pass, tools/texel-view/overlay_pass.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(TEXEL_IMGUI_BACKENDS "/usr/share/doc/libimgui-dev/examples/backends" CACHE PATH
+    "folder holding Dear ImGui's imgui_impl_glfw.cpp (Debian libimgui-dev)")
+if(NOT EXISTS "${TEXEL_IMGUI_BACKENDS}/imgui_impl_glfw.cpp")
+    message(FATAL_ERROR "texel-view needs ${TEXEL_IMGUI_BACKENDS}/imgui_impl_glfw.cpp (Debian "
+                        "libimgui-dev; an image that drops /usr/share/doc removes it: reinstall "
+                        "the package, or set TEXEL_IMGUI_BACKENDS)")
+endif()
+add_library(texel_imgui_glfw STATIC "${TEXEL_IMGUI_BACKENDS}/imgui_impl_glfw.cpp")
+target_link_libraries(texel_imgui_glfw PUBLIC PkgConfig::IMGUI glfw)
+target_include_directories(texel_imgui_glfw PUBLIC "${IMGUI_INCLUDEDIR}/backends")
+target_compile_options(texel_imgui_glfw PRIVATE -w) # not texel's code: its warnings are not ours
 add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp texel-view/swapchain.cpp
-               texel-view/orbit_camera.cpp texel-view/live_script.cpp)
-target_link_libraries(texel-view PRIVATE texel_passes CLI11::CLI11 glfw)
+               texel-view/orbit_camera.cpp texel-view/live_script.cpp
+               texel-view/overlay_pass.cpp texel-view/param_widgets.cpp
+               texel-view/viewer_panel.cpp)
+target_link_libraries(texel-view PRIVATE texel_passes CLI11::CLI11 glfw texel_imgui_glfw)
 set_target_properties(texel-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
 # Antialiasing benchmarks (issue 4): mip chain and summed-area table vs blit / CPU / bandwidth.

@@ -23,6 +23,7 @@ packages=(
     libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
     assimp-testmodels  # broken and real glTF files the glTF tests read (they skip without it)
     xvfb xauth  # texel-view's window test runs under a virtual X display
+    libimgui-dev  # texel-view's panel (its GLFW backend source: checked below)
 )
 # The sanitizer and fuzzing build (build-sanitize): clang with libFuzzer's runtime, and llvm-14
 # for llvm-symbolizer (without it ASan prints "invalid path to external symbolizer" and stack
@@ -34,7 +35,7 @@ install_missing() {
     for p in "${packages[@]}" "$@"; do
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
     done
-    [ ${#missing[@]} -eq 0 ] && return 0
+    [ ${#missing[@]} -eq 0 ] && { check_imgui_backend; return 0; }
     if [ "$(id -u)" -ne 0 ]; then
         echo "texel: missing Debian packages; run: sudo apt-get install -y ${missing[*]}" >&2
         exit 1
@@ -43,6 +44,18 @@ install_missing() {
     export DEBIAN_FRONTEND=noninteractive
     apt-get update -qq
     apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+    check_imgui_backend
+}
+
+# texel-view compiles Dear ImGui's GLFW backend from the source libimgui-dev installs under
+# /usr/share/doc, which minimal images exclude from every package (dpkg path-exclude).
+check_imgui_backend() {
+    local backend=/usr/share/doc/libimgui-dev/examples/backends/imgui_impl_glfw.cpp
+    [ -f "$backend" ] && return 0
+    echo "texel: $backend is missing (libimgui-dev is installed, but this image drops" \
+         "/usr/share/doc: remove its path-exclude in /etc/dpkg/dpkg.cfg.d/, then" \
+         "apt-get install --reinstall libimgui-dev)" >&2
+    exit 1
 }
 
 configure_and_build() {

@@ -2,12 +2,49 @@
 
 #include "engine/core/error.h"
 #include "engine/core/input_file.h"
+#include "engine/io/save_image.h"
+
+#include <GLFW/glfw3.h>
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <sstream>
 
 namespace texel {
+namespace {
+
+double number(std::istringstream& words, const std::string& where, const char* what) {
+    std::string text;
+    if (!(words >> text)) throw InputError(where + ": expected " + what);
+    double v = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
+        throw InputError(where + ": expected " + what + ", got '" + text + "'");
+    return v;
+}
+
+void noMore(std::istringstream& words, const std::string& where, const std::string& command) {
+    std::string extra;
+    if (words >> extra)
+        throw InputError(where + ": '" + extra + "' after " + command + "'s arguments");
+}
+
+} // namespace
+
+int scriptKey(const std::string& name) {
+    if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return GLFW_KEY_A + (name[0] - 'a');
+    if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
+    if (name == "tab") return GLFW_KEY_TAB;
+    if (name == "escape") return GLFW_KEY_ESCAPE;
+    if (name.size() >= 2 && name[0] == 'f') {
+        int n = 0;
+        auto [end, ec] = std::from_chars(name.data() + 1, name.data() + name.size(), n);
+        if (ec == std::errc() && end == name.data() + name.size() && n >= 1 && n <= 12)
+            return GLFW_KEY_F1 + (n - 1);
+    }
+    return -1;
+}
 
 std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32_t frames) {
     const std::string text = readInputFile(file, "a --script file", 1u << 20);
@@ -32,13 +69,50 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
             throw InputError(where + ": frame " + first + " is never shown (--frames " +
                              std::to_string(frames) + " shows frames 0 to " +
                              std::to_string(frames - 1) + ")");
-        for (std::string change; words >> change;) {
-            if (change.find('=') == std::string::npos || change.front() == '=')
-                throw InputError(where + ": expected KEY=VALUE, got '" + change + "'");
-            step.changes.push_back(change);
+        std::string command;
+        words >> command;
+        if (command == "key") {
+            step.action = ScriptAction::Key;
+            std::string name;
+            words >> name;
+            step.key = scriptKey(name);
+            if (step.key < 0)
+                throw InputError(where + ": key '" + name +
+                                 "' is unknown (a-z, 0-9, tab, f1-f12, escape)");
+            noMore(words, where, "key");
+        } else if (command == "click" || command == "drag") {
+            step.action = command == "click" ? ScriptAction::Click : ScriptAction::Drag;
+            step.x = texel::number(words, where, command == "click" ? "click X Y" : "drag DX DY");
+            step.y = texel::number(words, where, command == "click" ? "click X Y" : "drag DX DY");
+            if (step.action == ScriptAction::Click && frames && step.frame + 1 >= frames)
+                throw InputError(where + ": a click at frame " + first +
+                                 " is released at the next frame, which is never shown");
+            noMore(words, where, command);
+        } else if (command == "screenshot") {
+            step.action = ScriptAction::Screenshot;
+            std::string path;
+            if (!(words >> path)) throw InputError(where + ": expected screenshot FILE.png");
+            step.file = path;
+            try {
+                checkImageOutputPath(step.file);
+            } catch (const InputError& e) {
+                throw InputError(where + ": " + e.what());
+            }
+            if (step.file.extension() != ".png")
+                throw InputError(where + ": a screenshot is a PNG (8-bit, as shown): '" + path +
+                                 "'");
+            noMore(words, where, "screenshot");
+        } else {
+            for (std::string change = command; !change.empty(); change.clear(), words >> change) {
+                if (change.find('=') == std::string::npos || change.front() == '=')
+                    throw InputError(where + ": expected KEY=VALUE, key, click, drag or "
+                                             "screenshot, got '" +
+                                     change + "'");
+                step.changes.push_back(change);
+            }
+            if (step.changes.empty())
+                throw InputError(where + ": frame " + first + " has no KEY=VALUE change");
         }
-        if (step.changes.empty())
-            throw InputError(where + ": frame " + first + " has no KEY=VALUE change");
         steps.push_back(std::move(step));
     }
     std::stable_sort(steps.begin(), steps.end(),

@@ -1,14 +1,18 @@
 #pragma once
-// texel-view --script FILE: live changes at given frames, so a change can be shown and tested
-// without a panel. One batch a line:
+// texel-view --script FILE: timed input, so a change can be shown, tested and turned into a
+// documentation picture reproducibly. One step a line:
 //
 //   # comment
-//   FRAME KEY=VALUE [KEY=VALUE ...]
+//   FRAME KEY=VALUE [KEY=VALUE ...]   a batch of live changes (FrameRenderer::apply)
+//   FRAME key NAME                    a key press, as from the keyboard (h, f1, tab, 1, r, ...)
+//   FRAME click X Y                   the left button pressed at window pixel (X, Y) at FRAME and
+//                                     released at FRAME + 1: the panel gets it as a real click
+//   FRAME drag DX DY                  a left-drag of (DX, DY) pixels: the camera orbits
+//   FRAME screenshot FILE.png         the frame as shown (panel included), written atomically
 //
-// FRAME counts shown frames from 0: the batch is applied (FrameRenderer::apply, one batch) just
-// before that frame. KEY=VALUE is --set's syntax; items are separated by blanks, so a value
-// holds none ([1,0.5,0], not [1, 0.5, 0]). Lines may come in any order; batches of one frame
-// keep the file's order.
+// FRAME counts shown frames from 0: the step happens just before that frame. KEY=VALUE is
+// --set's syntax; items are separated by blanks, so a value holds none ([1,0.5,0], not
+// [1, 0.5, 0]). Lines may come in any order; steps of one frame keep the file's order.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -16,14 +20,24 @@
 
 namespace texel {
 
+enum class ScriptAction { Changes, Key, Click, Drag, Screenshot };
+
 struct ScriptStep {
     uint32_t frame = 0;
-    std::vector<std::string> changes; // KEY=VALUE
+    ScriptAction action = ScriptAction::Changes;
+    std::vector<std::string> changes; // Changes: KEY=VALUE
+    int key = 0;                      // Key: a GLFW key code
+    double x = 0, y = 0;              // Click: the position; Drag: the motion
+    std::filesystem::path file;       // Screenshot
     std::string where;                // "FILE:LINE", for messages
 };
 
 // InputError ("FILE:LINE: ...") for a malformed line, or a frame at or past `frames` when the
-// window closes after that many (0: runs until closed).
+// window closes after that many (0: runs until closed). Screenshot paths are checked as outputs.
 std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32_t frames);
+
+// The GLFW key code of a key's script name ("a".."z", "0".."9", "tab", "f1".."f12", "escape"),
+// or -1.
+int scriptKey(const std::string& name);
 
 } // namespace texel

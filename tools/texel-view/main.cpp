@@ -1,5 +1,5 @@
-// texel-view: a window onto a texel scene (GLFW; lavapipe or a GPU). Drag with the left mouse
-// button to orbit, scroll to zoom, Esc to quit; T and A and --script change it live.
+// texel-view: a window onto a texel scene (GLFW; lavapipe or a GPU) with an ImGui panel over
+// every technique parameter; drag to orbit, scroll to zoom, H for the keys, Esc to quit.
 #include "engine/core/error.h"
 #include "engine/core/out_of_memory.h"
 #include "engine/io/save_image.h"
@@ -8,36 +8,53 @@
 #include "tools/common/run_tool.h"
 #include "tools/common/scene_options.h"
 #include "tools/texel-view/viewer.h"
+#include "tools/texel-view/viewer_panel.h"
 
 #include <cstdio>
+#include <filesystem>
 
 int main(int argc, char** argv) {
     texel::SceneOptions scene;
     texel::ViewerOptions options;
 
     std::string script;
-    CLI::App app{
-        "texel-view: show a texel scene in a window; drag to orbit, scroll to zoom, Esc to quit.\n"
-        "Live changes (no restart): T gives every mesh the next technique that takes it, A raises "
-        "every material's ambient by 0.1; --script applies --set changes at given frames. Each "
-        "change prints its kind (value, pipeline, image, technique) and its cost."};
+    std::string about =
+        "texel-view: show a texel scene in a window, with a panel of the selected mesh's "
+        "technique and every parameter it declares, the lights, exposure and the GPU time of each "
+        "pass. Every change is live (no restart) and prints its kind (value, pipeline, image, "
+        "technique) and its cost.\nKeys:\n";
+    for (const auto& [key, what] : texel::viewerKeys())
+        about += "  " + key + std::string(key.size() < 10 ? 10 - key.size() : 1, ' ') + what + "\n";
+    CLI::App app{about};
     texel::addSceneOptions(app, scene);
     app.add_option("--frames", options.frames,
                    "close after this many frames (0 = run until closed)");
     app.add_option("--screenshot", options.screenshot,
                    "write the last frame shown to this PNG (needs --frames)");
     app.add_option("--script", script,
-                   "live changes: a file of lines 'FRAME KEY=VALUE [KEY=VALUE ...]' (--set's "
-                   "syntax, no blanks inside a value; '#' comments), each line one batch applied "
-                   "just before frame FRAME (counted from 0); a refused change is an input error")
+                   "timed input: a file of lines 'FRAME KEY=VALUE [KEY=VALUE ...]' (--set's "
+                   "syntax, no blanks inside a value: one batch of live changes), 'FRAME key "
+                   "NAME', 'FRAME click X Y' (window pixels; the panel gets it), 'FRAME drag DX "
+                   "DY' or 'FRAME screenshot FILE.png' ('#' comments), each just before frame "
+                   "FRAME (counted from 0); a refused change is an input error")
         ->check(texel::utf8Text());
+    app.add_flag("--no-panel", options.noPanel, "start with the panel hidden (F2 shows it)");
+    app.add_flag("--print-widgets", options.printWidgets,
+                 "print each parameter widget's rectangle on the first frame ('texel-view: "
+                 "widget KEY X Y W H'), for scripted clicks");
     if (int code = texel::parseCommandLine(app, argc, argv, "texel-view"); code >= 0) return code;
     options.device = scene.device;
     options.validate = scene.validate;
     return texel::runTool("texel-view", [&] {
         if (!options.screenshot.empty() && options.frames == 0)
             throw texel::InputError("--screenshot needs --frames N (the frame to capture)");
-        if (!options.screenshot.empty()) texel::checkImageOutputPath(options.screenshot);
+        if (!options.screenshot.empty()) {
+            texel::checkImageOutputPath(options.screenshot);
+            // The window's pixels are 8-bit and display-encoded: an EXR would only clip them.
+            if (std::filesystem::path(options.screenshot).extension() != ".png")
+                throw texel::InputError("--screenshot " + options.screenshot +
+                                        ": a screenshot is a PNG (the window's 8-bit pixels)");
+        }
         options.scene = texel::duringStage("loading the scene " + scene.scene, [&] {
             return texel::loadScene(scene.scene, scene.overrides());
         });

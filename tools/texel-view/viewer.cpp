@@ -9,12 +9,18 @@
 #include "passes/frame/frame_renderer.h"
 #include "passes/technique.h"
 #include "tools/texel-view/orbit_camera.h"
+#include "tools/texel-view/overlay_pass.h"
 #include "tools/texel-view/swapchain.h"
+#include "tools/texel-view/viewer_panel.h"
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
 
 #include <chrono>
+#include <filesystem>
+#include <optional>
 #include <cstdio>
 #include <memory>
 #include <utility>
@@ -22,19 +28,36 @@
 namespace texel {
 namespace {
 
+// GLFW's own words for its last error (set by the error callback), for our messages.
+std::string& lastGlfwError() {
+    static std::string text;
+    return text;
+}
+std::string glfwError() {
+    const std::string& t = lastGlfwError();
+    return t.empty() ? "no reason given (is DISPLAY set? try xvfb-run)"
+                     : t + " (is DISPLAY set? try xvfb-run)";
+}
+
 struct Input {
     OrbitCamera orbit;
     bool dragging = false;
-    double lastX = 0, lastY = 0;
-    std::vector<int> keys; // live-change keys pressed since the last frame (T, A)
+    double lastX = 0, lastY = 0; // the cursor, as its callback last saw it
+    std::vector<int> keys;       // keys pressed since the last frame
 };
 
+// Our callbacks are installed before ImGui's GLFW backend, which chains to them; what the panel
+// takes (a click on it, typing into it) does not also orbit or trigger a key.
 void installCallbacks(GLFWwindow* window, Input* input) {
     glfwSetWindowUserPointer(window, input);
+    glfwGetCursorPos(window, &input->lastX, &input->lastY);
     glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
         auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
-        if (button == GLFW_MOUSE_BUTTON_LEFT) in->dragging = action == GLFW_PRESS;
-        glfwGetCursorPos(w, &in->lastX, &in->lastY);
+        // The drag starts where the cursor callback last put the cursor: reading
+        // glfwGetCursorPos here would give the position after motion that arrived in the same
+        // poll, and a fast drag would be lost.
+        if (button == GLFW_MOUSE_BUTTON_LEFT)
+            in->dragging = action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
     });
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
         auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
@@ -42,15 +65,30 @@ void installCallbacks(GLFWwindow* window, Input* input) {
         in->lastX = x, in->lastY = y;
     });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
-        static_cast<Input*>(glfwGetWindowUserPointer(w))->orbit.zoom(dy);
+        if (!ImGui::GetIO().WantCaptureMouse)
+            static_cast<Input*>(glfwGetWindowUserPointer(w))->orbit.zoom(dy);
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
-        if (action != GLFW_PRESS) return;
-        if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
-        if (key == GLFW_KEY_T || key == GLFW_KEY_A)
-            static_cast<Input*>(glfwGetWindowUserPointer(w))->keys.push_back(key);
+        if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+        static_cast<Input*>(glfwGetWindowUserPointer(w))->keys.push_back(key);
     });
 }
+
+// ImGui's context and its GLFW backend (input, display size, time), for one window.
+struct ImGuiSession {
+    explicit ImGuiSession(GLFWwindow* window) {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr; // no imgui.ini: every run starts with one layout
+        ImGui::StyleColorsDark();
+        if (!ImGui_ImplGlfw_InitForVulkan(window, true))
+            throw Error("ImGui's GLFW backend could not start");
+    }
+    ~ImGuiSession() {
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+};
 
 // GLFW's lifetime, window and surface, released in the right order.
 struct Window {
@@ -58,7 +96,7 @@ struct Window {
     Window(uint32_t w, uint32_t h, const std::string& title) {
         glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
         window = glfwCreateWindow(int(w), int(h), title.c_str(), nullptr, nullptr);
-        if (!window) throw Error("could not open a window (is DISPLAY set? try xvfb-run)");
+        if (!window) throw Error("could not open a window: " + glfwError());
     }
     ~Window() { glfwDestroyWindow(window); }
 };
@@ -120,35 +158,58 @@ void printChange(const std::string& what, const ChangeResult& r) {
     std::fflush(stdout);
 }
 
-// The live-change keys: T gives every mesh the next technique (in texel-render --list's order)
-// that accepts all of them; A raises every material's ambient by 0.1 (back to 0 past 1).
-// A refused change prints its one line and changes nothing.
-void applyKey(FrameRenderer& renderer, int key) {
-    const Scene& scene = renderer.gpuScene().scene();
-    if (scene.meshes.empty()) return;
-    const Material& first = scene.meshes[0].material;
-    if (key == GLFW_KEY_A) {
-        const float ambient = first.ambient + 0.1f > 1.0001f ? 0.0f : first.ambient + 0.1f;
-        const std::string change = "material.ambient=" + std::to_string(ambient);
-        try {
-            printChange("A: " + change, renderer.apply({change}));
-        } catch (const InputError& e) {
-            std::fprintf(stderr, "texel-view: A: %s\n", printable(e.what()).c_str());
-        }
-        return;
+std::string joined(const std::vector<std::string>& changes) {
+    std::string text;
+    for (const std::string& c : changes)
+        text += (text.empty() ? "" : " ") + c;
+    return text;
+}
+
+// A change from a key or the panel: applied, or its one line printed (and returned) and nothing
+// changed. Only a --script change ends the program when refused.
+std::string tryApply(FrameRenderer& renderer, const std::string& who,
+                     const std::vector<std::string>& changes) {
+    try {
+        printChange(who + ": " + joined(changes), renderer.apply(changes));
+        return {};
+    } catch (const InputError& e) {
+        const std::string line = printable(e.what());
+        std::fprintf(stderr, "texel-view: %s: %s\n", who.c_str(), line.c_str());
+        return line;
     }
+}
+
+// The next technique (texel-render --list's order, from `from`) that `apply` accepts for the
+// meshes `key` prefixes ("material." = all, "mesh.2.material." = one).
+void nextTechnique(FrameRenderer& renderer, const std::string& who, const std::string& key,
+                   const std::string& current) {
     const std::vector<TechniqueInfo>& list = techniques();
     size_t at = 0;
-    while (at < list.size() && list[at].name != first.technique)
+    while (at < list.size() && list[at].name != current)
         ++at;
-    for (size_t step = 1; step < list.size(); ++step) {
-        const std::string change = "material.technique=" + list[(at + step) % list.size()].name;
-        try {
-            printChange("T: " + change, renderer.apply({change}));
+    for (size_t step = 1; step < list.size(); ++step)
+        if (tryApply(renderer, who, {key + "technique=" + list[(at + step) % list.size()].name})
+                .empty())
             return;
-        } catch (const InputError& e) {
-            std::fprintf(stderr, "texel-view: T: %s\n", printable(e.what()).c_str());
-        }
+}
+
+// "[camera] ..." as a scene file writes it, for pasting a view into one.
+void printCamera(const Camera& c) {
+    std::printf("[camera]\nposition = [%.6g, %.6g, %.6g]\ntarget = [%.6g, %.6g, %.6g]\n"
+                "up = [%.6g, %.6g, %.6g]\nfov = %.6g\n",
+                c.position.x, c.position.y, c.position.z, c.target.x, c.target.y, c.target.z,
+                c.up.x, c.up.y, c.up.z, c.fov);
+    std::fflush(stdout);
+}
+
+// PATH/NAME-shot-N.png beside the scene file (the working folder for a built-in scene), the
+// first N not taken.
+std::filesystem::path nextScreenshotPath(const Scene& scene) {
+    const std::filesystem::path dir =
+        scene.file.empty() ? std::filesystem::current_path() : scene.file.parent_path();
+    for (int n = 1;; ++n) {
+        std::filesystem::path p = dir / (scene.name + "-shot-" + std::to_string(n) + ".png");
+        if (!std::filesystem::exists(p)) return p;
     }
 }
 
@@ -157,6 +218,51 @@ ImageData swapRedBlue(ImageData img) {
     for (size_t i = 0; i < size_t(img.width) * img.height; ++i)
         std::swap(p[i * 4], p[i * 4 + 2]);
     return img;
+}
+
+// What the keys do (viewerKeys() lists them). Returns a screenshot path when one was asked for.
+struct KeyEffects {
+    bool screenshot = false;
+    bool resetCamera = false;
+};
+KeyEffects handleKey(FrameRenderer& renderer, ViewerPanel& panel, GLFWwindow* window, int key,
+                     const Camera& shown) {
+    KeyEffects effects;
+    const Scene& scene = renderer.gpuScene().scene();
+    const std::string selected = "mesh." + std::to_string(panel.selectedMesh) + ".material.";
+    switch (key) {
+    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+    case GLFW_KEY_H:
+    case GLFW_KEY_F1: panel.help = !panel.help; break;
+    case GLFW_KEY_F2: panel.visible = !panel.visible; break;
+    case GLFW_KEY_R: effects.resetCamera = true; break;
+    case GLFW_KEY_C: printCamera(shown); break;
+    case GLFW_KEY_P:
+    case GLFW_KEY_F12: effects.screenshot = true; break;
+    case GLFW_KEY_A: {
+        // Every material's ambient + 0.1, back to 0 past 1.
+        if (scene.meshes.empty()) break;
+        const float a = scene.meshes[0].material.ambient;
+        const float ambient = a + 0.1f > 1.0001f ? 0.0f : a + 0.1f;
+        tryApply(renderer, "A", {"material.ambient=" + std::to_string(ambient)});
+        break;
+    }
+    case GLFW_KEY_T:
+        if (!scene.meshes.empty())
+            nextTechnique(renderer, "T", "material.", scene.meshes[0].material.technique);
+        break;
+    case GLFW_KEY_TAB:
+        if (panel.selectedMesh < scene.meshes.size())
+            nextTechnique(renderer, "Tab", selected,
+                          scene.meshes[panel.selectedMesh].material.technique);
+        break;
+    default:
+        if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9 && size_t(key - GLFW_KEY_1) < techniques().size())
+            panel.setResult(tryApply(renderer, std::to_string(key - GLFW_KEY_0),
+                                     {selected + "technique=" +
+                                      techniques()[size_t(key - GLFW_KEY_1)].name}));
+    }
+    return effects;
 }
 
 // Shows the scene's frames in `window` until it is closed (or options.frames are shown).
@@ -175,15 +281,28 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
     {
         Allocator allocator(ctx);
         Swapchain swapchain(ctx, surface, VkExtent2D{uint32_t(fbw), uint32_t(fbh)});
+        std::printf("texel-view: preparing %s (uploads and pipelines) ...\n", scene.name.c_str());
+        std::fflush(stdout);
         FrameRenderer renderer(ctx, allocator, scene, swapchain.format());
         FrameSync sync(ctx, swapchain.imageCount());
         Input input{OrbitCamera(scene.camera)};
         installCallbacks(window.window, &input);
+        ImGuiSession imgui(window.window);
+        SamplerCache samplers(ctx);
+        OverlayPass overlay(ctx, allocator, samplers, swapchain.format());
+        GpuTimer timer(ctx);
+        ViewerPanel panel;
+        panel.visible = !options.noPanel;
+        panel.printWidgets = options.printWidgets;
 
         auto start = std::chrono::steady_clock::now();
+        auto last = start;
         uint32_t frame = 0, framesThisSecond = 0;
-        size_t nextStep = 0; // options.script[nextStep] is the next batch to apply
-        bool resized = false;
+        size_t nextStep = 0; // options.script[nextStep] is the next step to take
+        bool resized = false, timed = false;
+        // A scripted click: pressed at clickFrame, released at the next frame.
+        std::optional<ImVec2> click;
+        uint32_t clickFrame = 0;
         while (!glfwWindowShouldClose(window.window) &&
                (options.frames == 0 || frame < options.frames)) {
             glfwPollEvents();
@@ -200,38 +319,82 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 resized = false;
             }
             TEXEL_VK(vkWaitForFences(ctx.device(), 1, &sync.fence, VK_TRUE, UINT64_MAX));
+            const auto now = std::chrono::steady_clock::now();
+            if (frame > 0)
+                panel.addFrame(std::chrono::duration<double, std::milli>(now - last).count(),
+                               timed ? timer.results() : std::vector<PassTiming>{});
+            last = now;
             uint32_t index = 0;
             VkResult acquire = vkAcquireNextImageKHR(ctx.device(), swapchain.handle(), UINT64_MAX,
                                                      sync.acquired, VK_NULL_HANDLE, &index);
             if (acquire == VK_ERROR_OUT_OF_DATE_KHR) {
                 resized = true;
+                timed = false;
                 continue;
             }
             TEXEL_VK(acquire);
             TEXEL_VK(vkResetFences(ctx.device(), 1, &sync.fence));
 
-            // Live changes, with no frame in flight: the script's for this frame, then keys.
-            bool cameraChanged = false;
+            // Input and live changes, with no frame in flight: the script's steps for this
+            // frame, then keys, then the panel.
+            bool cameraChanged = false, resetCamera = false;
+            std::vector<std::filesystem::path> shots;
+            std::vector<int> keys = std::exchange(input.keys, {});
             for (; nextStep < options.script.size() && options.script[nextStep].frame <= frame;
                  ++nextStep) {
                 const ScriptStep& step = options.script[nextStep];
-                ChangeResult r;
-                try {
-                    r = renderer.apply(step.changes);
-                } catch (const InputError& e) {
-                    throw InputError(step.where + ": " + e.what());
+                switch (step.action) {
+                case ScriptAction::Changes: {
+                    ChangeResult r;
+                    try {
+                        r = renderer.apply(step.changes);
+                    } catch (const InputError& e) {
+                        throw InputError(step.where + ": " + e.what());
+                    }
+                    printChange("frame " + std::to_string(frame) + " " + joined(step.changes), r);
+                    cameraChanged = cameraChanged || r.plan.camera;
+                    break;
                 }
-                std::string what = "frame " + std::to_string(frame);
-                for (const std::string& c : step.changes)
-                    what += " " + c;
-                printChange(what, r);
-                cameraChanged = cameraChanged || r.plan.camera;
+                case ScriptAction::Key: keys.push_back(step.key); break;
+                case ScriptAction::Click:
+                    click = ImVec2(float(step.x), float(step.y));
+                    clickFrame = frame;
+                    break;
+                case ScriptAction::Drag: input.orbit.drag(step.x, step.y); break;
+                case ScriptAction::Screenshot: shots.push_back(step.file); break;
+                }
             }
-            for (int key : std::exchange(input.keys, {}))
-                applyKey(renderer, key);
-            if (cameraChanged) input.orbit = OrbitCamera(renderer.camera());
+            for (int key : keys) {
+                const KeyEffects e =
+                    handleKey(renderer, panel, window.window, key, input.orbit.camera());
+                if (e.screenshot) shots.push_back(nextScreenshotPath(renderer.gpuScene().scene()));
+                resetCamera = resetCamera || e.resetCamera;
+            }
 
-            const bool last = options.frames && frame + 1 == options.frames;
+            ImGui_ImplGlfw_NewFrame();
+            if (click) { // after the backend, which reads the real cursor and buttons
+                ImGuiIO& io = ImGui::GetIO();
+                io.MousePos = *click;
+                io.MouseDown[0] = frame == clickFrame;
+                if (frame != clickFrame) click.reset();
+            }
+            ImGui::NewFrame();
+            const std::vector<std::string> edits = panel.draw(renderer.gpuScene().scene());
+            ImGui::Render();
+            if (!edits.empty()) {
+                const std::string error = tryApply(renderer, "panel", edits);
+                panel.setResult(error);
+                for (const std::string& e : edits)
+                    cameraChanged = cameraChanged || (error.empty() && e.rfind("camera.", 0) == 0);
+            }
+            if (panel.takeCameraReset() || resetCamera) {
+                input.orbit = OrbitCamera(renderer.gpuScene().scene().camera);
+            } else if (cameraChanged) {
+                input.orbit = OrbitCamera(renderer.camera());
+            }
+
+            const bool lastFrame = options.frames && frame + 1 == options.frames;
+            if (lastFrame && !options.screenshot.empty()) shots.push_back(options.screenshot);
             renderer.setCamera(input.orbit.camera());
             RenderGraph graph;
             // The acquire semaphore is waited at colour output, so the layout change from
@@ -240,8 +403,9 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                                 VK_IMAGE_LAYOUT_UNDEFINED};
             ImageHandle target = graph.importImage("swapchain", swapchain.image(index), acquired);
             ImageHandle display = renderer.addFrame(graph, swapchain.extent(), target);
+            display = overlay.record(graph, display, *ImGui::GetDrawData());
             std::unique_ptr<Readback> shot;
-            if (last && !options.screenshot.empty())
+            if (!shots.empty())
                 shot = std::make_unique<Readback>(allocator, graph, display,
                                                   swapchain.image(index).desc, "screenshot");
             graph.exportImage(display, Access::Present);
@@ -252,7 +416,8 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             TEXEL_VK(vkBeginCommandBuffer(sync.cmd, &begin));
             {
                 NoPipelineCreation noCompiles("texel-view's frame recording");
-                graph.execute(ctx, allocator, sync.cmd);
+                graph.execute(ctx, allocator, sync.cmd, timer.available() ? &timer : nullptr);
+                timed = timer.available();
             }
             TEXEL_VK(vkEndCommandBuffer(sync.cmd));
 
@@ -289,9 +454,15 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             if (shot) {
                 TEXEL_VK(vkWaitForFences(ctx.device(), 1, &sync.fence, VK_TRUE, UINT64_MAX));
                 ImageData image = shot->result();
-                if (swapchain.format() == VK_FORMAT_B8G8R8A8_SRGB)
+                if (swapchain.format() == VK_FORMAT_B8G8R8A8_SRGB ||
+                    swapchain.format() == VK_FORMAT_B8G8R8A8_UNORM)
                     image = swapRedBlue(std::move(image));
-                saveImage(options.screenshot, image);
+                for (const std::filesystem::path& path : shots) {
+                    saveImage(path, image); // atomic: a temporary renamed over the target
+                    std::printf("texel-view: screenshot %s (frame %u)\n", path.string().c_str(),
+                                frame);
+                }
+                std::fflush(stdout);
             }
             ++frame;
             ++framesThisSecond;
@@ -313,7 +484,8 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
 } // namespace
 
 int runViewer(const ViewerOptions& options) {
-    if (!glfwInit()) throw Error("GLFW could not initialize (no display? try xvfb-run)");
+    glfwSetErrorCallback([](int, const char* text) { lastGlfwError() = text ? text : ""; });
+    if (!glfwInit()) throw Error("GLFW could not initialize: " + glfwError());
     struct GlfwTerminate {
         ~GlfwTerminate() { glfwTerminate(); }
     } terminate;

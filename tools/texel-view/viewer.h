@@ -1,6 +1,7 @@
 #pragma once
-// texel-view's window loop: each frame is one render graph (technique, tonemap into the
-// acquired swapchain image, exported for presentation), one submit, one present.
+// texel-view's window loop: each frame is one render graph (techniques, tonemap into the
+// acquired swapchain image, the ImGui panel over it, exported for presentation), one submit,
+// one present.
 #include "engine/scene/scene.h"
 #include "tools/texel-view/live_script.h"
 
@@ -14,7 +15,9 @@ struct ViewerOptions {
     std::string device;
     uint32_t frames = 0;    // stop after this many frames (0 = until closed)
     std::string screenshot; // write the last frame here (PNG) before exiting
-    std::vector<ScriptStep> script; // --script: live changes before given frames
+    std::vector<ScriptStep> script; // --script: timed input (live_script.h)
+    bool noPanel = false;           // start with the panel hidden (F2 shows it)
+    bool printWidgets = false;      // print the parameter widgets' rectangles once
 };
 
 // Returns the exit code (1 when --validate saw validation messages).

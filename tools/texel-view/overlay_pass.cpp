@@ -1,0 +1,158 @@
+#include "tools/texel-view/overlay_pass.h"
+
+#include "engine/core/error.h"
+#include "engine/render/upload.h"
+#include "shaders/overlay/imgui.frag.h"
+#include "shaders/overlay/imgui.vert.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace texel {
+
+OverlayPass::OverlayPass(Context& ctx, Allocator& allocator, SamplerCache& samplers,
+                         VkFormat format)
+    : allocator_(allocator) {
+    GraphicsPipelineDesc desc;
+    desc.name = "overlay";
+    desc.shaders = {{spirvOf(spv_overlay_imgui_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                    {spirvOf(spv_overlay_imgui_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    desc.pushConstantBytes = 16;
+    desc.specialization.set(0, isSrgbFormat(format));
+    desc.vertices.stride = sizeof(ImDrawVert);
+    desc.vertices.attributes = {
+        {0, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(ImDrawVert, pos))},
+        {1, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(ImDrawVert, uv))},
+        {2, 0, VK_FORMAT_R8G8B8A8_UNORM, uint32_t(offsetof(ImDrawVert, col))}};
+    desc.colorFormats = {format};
+    desc.depthTest = desc.depthWrite = false;
+    desc.cullMode = VK_CULL_MODE_NONE;
+    // ImGui's blending: straight alpha over, and coverage accumulated in alpha.
+    desc.alphaBlend = true;
+    pipeline_ = createGraphicsPipeline(ctx, desc);
+
+    SamplerDesc s;
+    s.magFilter = s.minFilter = VK_FILTER_LINEAR;
+    s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    s.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    sampler_ = samplers.get(s);
+
+    // The font atlas: white RGBA with coverage in alpha, uploaded by one graph now.
+    unsigned char* pixels = nullptr;
+    int width = 0, height = 0;
+    ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+    ImageData atlas =
+        ImageData::make(uint32_t(width), uint32_t(height), 4, PixelType::U8, ColorSpace::Linear);
+    std::memcpy(atlas.bytes.data(), pixels, atlas.bytes.size());
+    ImageDesc atlasDesc{};
+    atlasDesc.format = VK_FORMAT_R8G8B8A8_UNORM;
+    atlasDesc.width = uint32_t(width), atlasDesc.height = uint32_t(height);
+    atlasDesc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    atlas_ = Image(allocator, atlasDesc, "overlay font atlas");
+    RenderGraph upload;
+    Uploader uploader(allocator);
+    upload.exportImage(uploader.uploadImage(upload, atlas_, atlas), Access::SampledFragment);
+    upload.run(ctx, allocator);
+}
+
+void OverlayPass::reserve(Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage,
+                          const char* name) {
+    if (buffer && buffer.size() >= bytes) return;
+    VkDeviceSize size = 4096;
+    while (size < bytes)
+        size *= 2;
+    buffer = Buffer(allocator_, size, usage, MemoryUsage::Upload, name);
+}
+
+ImageHandle OverlayPass::record(RenderGraph& graph, ImageHandle display,
+                                const ImDrawData& drawData) {
+    if (drawData.TotalVtxCount == 0) return display;
+    reserve(vertices_, drawData.TotalVtxCount * sizeof(ImDrawVert),
+            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "overlay vertices");
+    reserve(indices_, drawData.TotalIdxCount * sizeof(ImDrawIdx), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+            "overlay indices");
+
+    // One draw per ImGui command, its clip rectangle as the scissor (in pixels of the display).
+    struct Draw {
+        VkRect2D scissor;
+        uint32_t indexCount, firstIndex;
+        int32_t vertexOffset;
+    };
+    std::vector<Draw> draws;
+    VkDeviceSize vertexBytes = 0, indexBytes = 0;
+    int32_t vertexBase = 0;
+    uint32_t indexBase = 0;
+    const ImVec2 origin = drawData.DisplayPos, size = drawData.DisplaySize;
+    for (int l = 0; l < drawData.CmdListsCount; ++l) {
+        const ImDrawList& list = *drawData.CmdLists[l];
+        const VkDeviceSize vb = list.VtxBuffer.Size * sizeof(ImDrawVert),
+                           ib = list.IdxBuffer.Size * sizeof(ImDrawIdx);
+        std::memcpy(vertices_.mapped() + vertexBytes, list.VtxBuffer.Data, vb);
+        std::memcpy(indices_.mapped() + indexBytes, list.IdxBuffer.Data, ib);
+        vertexBytes += vb, indexBytes += ib;
+        for (const ImDrawCmd& c : list.CmdBuffer) {
+            if (c.UserCallback) continue; // texel's panel sets none
+            const float x0 = std::max(c.ClipRect.x - origin.x, 0.0f),
+                        y0 = std::max(c.ClipRect.y - origin.y, 0.0f),
+                        x1 = std::min(c.ClipRect.z - origin.x, size.x),
+                        y1 = std::min(c.ClipRect.w - origin.y, size.y);
+            if (x1 <= x0 || y1 <= y0) continue;
+            draws.push_back({{{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}},
+                             c.ElemCount, indexBase + c.IdxOffset,
+                             vertexBase + int32_t(c.VtxOffset)});
+        }
+        vertexBase += list.VtxBuffer.Size;
+        indexBase += uint32_t(list.IdxBuffer.Size);
+    }
+    vertices_.flush();
+    indices_.flush();
+
+    struct Data {
+        ImageHandle out, atlas;
+        BufferHandle vertices, indices;
+    };
+    // Written by the host before the submit, which makes them visible: no earlier GPU access.
+    const BufferHandle vb = graph.importBuffer("overlay vertices", vertices_.handle(),
+                                               vertices_.size());
+    const BufferHandle ib = graph.importBuffer("overlay indices", indices_.handle(),
+                                               indices_.size());
+    const ImageHandle atlas = graph.importImage("overlay font atlas", external(atlas_),
+                                                ImageState::after(Access::SampledFragment));
+    struct Push {
+        float scale[2], translate[2];
+    } push{{2.0f / size.x, 2.0f / size.y},
+           {-1.0f - origin.x * 2.0f / size.x, -1.0f - origin.y * 2.0f / size.y}};
+    const Data& data = graph.addPass<Data>(
+        "overlay", PassKind::Graphics,
+        [&](PassBuilder& b, Data& d) {
+            d.vertices = b.read(vb, Access::VertexBuffer);
+            d.indices = b.read(ib, Access::IndexBuffer);
+            d.atlas = b.sample(atlas);
+            d.out = b.colorAttachment(display, AttachmentLoad::load());
+        },
+        [this, push, draws = std::move(draws)](const PassResources& res, const Data& d,
+                                               VkCommandBuffer cmd) {
+            pipeline_.bind(cmd);
+            VkDescriptorImageInfo info{sampler_, res.view(d.atlas),
+                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            VkWriteDescriptorSet writes[] = {imageWrite(0, &info)};
+            pipeline_.push(cmd, writes);
+            pipeline_.pushConstants(cmd, push);
+            const VkBuffer vertexBuffer = res.buffer(d.vertices);
+            const VkDeviceSize zero = 0;
+            vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &zero);
+            vkCmdBindIndexBuffer(cmd, res.buffer(d.indices), 0,
+                                 sizeof(ImDrawIdx) == 2 ? VK_INDEX_TYPE_UINT16
+                                                        : VK_INDEX_TYPE_UINT32);
+            for (const Draw& draw : draws) {
+                vkCmdSetScissor(cmd, 0, 1, &draw.scissor);
+                vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, draw.vertexOffset, 0);
+            }
+        });
+    return data.out;
+}
+
+} // namespace texel

@@ -1,0 +1,37 @@
+#pragma once
+// Draws Dear ImGui's frame (ImDrawData) over the display image as one graph pass after
+// tonemapping: the attachment is loaded and blended over, the graph derives its barriers and
+// begins dynamic rendering. The font atlas is uploaded once, at construction; each frame's
+// vertices and indices go to host-visible buffers the pass owns (texel-view has one frame in
+// flight: record() is called after the previous frame's fence, so the buffers are free).
+#include "engine/graph/render_graph.h"
+#include "engine/render/pipeline.h"
+#include "engine/resources/buffer.h"
+#include "engine/resources/image.h"
+#include "engine/resources/sampler_cache.h"
+
+struct ImDrawData;
+
+namespace texel {
+
+class OverlayPass {
+  public:
+    // Needs ImGui's context with its fonts added (the atlas is built here).
+    OverlayPass(Context& ctx, Allocator& allocator, SamplerCache& samplers, VkFormat format);
+
+    // Blends `drawData` over `display` (ImGui's display size must be the image's); returns the
+    // new version. Nothing is added when there is nothing to draw.
+    ImageHandle record(RenderGraph& graph, ImageHandle display, const ImDrawData& drawData);
+
+  private:
+    // Grows `buffer` to at least `bytes` (powers of two, so a growing panel reallocates rarely).
+    void reserve(Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage, const char* name);
+
+    Allocator& allocator_;
+    Pipeline pipeline_;
+    VkSampler sampler_;
+    Image atlas_;
+    Buffer vertices_, indices_;
+};
+
+} // namespace texel

@@ -1,0 +1,194 @@
+#include "tools/texel-view/viewer_panel.h"
+
+#include "passes/technique.h"
+#include "tools/texel-view/param_widgets.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cstdio>
+
+namespace texel {
+namespace {
+
+constexpr size_t kHistory = 120; // frames in the frame-time graph
+
+std::string vec3Text(const float* v) {
+    return "[" + numberText(v[0]) + "," + numberText(v[1]) + "," + numberText(v[2]) + "]";
+}
+
+std::string meshLabel(const Scene& scene, size_t i) {
+    const MeshInstance& m = scene.meshes[i];
+    return std::to_string(i) + ": " + (m.shape.empty() ? m.file.filename().string() : m.shape);
+}
+
+// A slider over a value the scene loader bounds more loosely; the loader still judges it.
+void numberSlider(const char* label, float value, float min, float max, const std::string& key,
+                  std::vector<std::string>& changes, ImGuiSliderFlags flags = 0) {
+    if (ImGui::SliderFloat(label, &value, min, max, "%.3g", flags))
+        changes.push_back(key + "=" + numberText(value));
+}
+
+} // namespace
+
+const std::vector<std::pair<std::string, std::string>>& viewerKeys() {
+    static const std::vector<std::pair<std::string, std::string>> keys = {
+        {"left drag", "orbit the camera around its target"},
+        {"wheel", "move closer / away"},
+        {"R", "reset the camera to the scene's"},
+        {"Tab", "the selected mesh's next technique that takes it"},
+        {"1 .. 9", "the selected mesh's technique by number (texel-render --list's order)"},
+        {"T", "every mesh's next technique"},
+        {"A", "raise every material's ambient by 0.1"},
+        {"P / F12", "screenshot PNG next to the scene (name printed)"},
+        {"C", "print the camera as TOML"},
+        {"F2", "show / hide the panel"},
+        {"H / F1", "show / hide this list"},
+        {"Esc", "quit"},
+    };
+    return keys;
+}
+
+void ViewerPanel::addFrame(double frameMs, std::vector<PassTiming> passes) {
+    frameMs_.push_back(float(frameMs));
+    if (frameMs_.size() > kHistory) frameMs_.pop_front();
+    if (!passes.empty()) passes_ = std::move(passes);
+}
+
+std::vector<std::string> ViewerPanel::draw(const Scene& scene) {
+    std::vector<std::string> changes;
+    if (help) helpWindow();
+    if (!visible) return changes;
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, ImGui::GetIO().DisplaySize.y - 16),
+                             ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    if (ImGui::Begin("texel")) {
+        ImGui::PushItemWidth(170);
+        if (!error_.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 90, 255));
+            ImGui::TextWrapped("%s", error_.c_str());
+            ImGui::PopStyleColor();
+        }
+        if (ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen))
+            meshSection(scene, changes);
+        if (ImGui::CollapsingHeader("Scene"))
+            sceneSection(scene, changes);
+        if (ImGui::CollapsingHeader("Timings", ImGuiTreeNodeFlags_DefaultOpen))
+            timingSection(scene);
+        ImGui::PopItemWidth();
+    }
+    ImGui::End();
+    printWidgets = false; // once: the layout of the first frame
+    return changes;
+}
+
+void ViewerPanel::meshSection(const Scene& scene, std::vector<std::string>& changes) {
+    if (scene.meshes.empty()) return;
+    selectedMesh = std::min<uint32_t>(selectedMesh, uint32_t(scene.meshes.size() - 1));
+    if (ImGui::BeginCombo("mesh", meshLabel(scene, selectedMesh).c_str())) {
+        for (size_t i = 0; i < scene.meshes.size(); ++i)
+            if (ImGui::Selectable(meshLabel(scene, i).c_str(), i == selectedMesh))
+                selectedMesh = uint32_t(i);
+        ImGui::EndCombo();
+    }
+    const Material& material = scene.meshes[selectedMesh].material;
+    const std::string prefix = "mesh." + std::to_string(selectedMesh) + ".material.";
+    if (ImGui::BeginCombo("technique", material.technique.c_str())) {
+        for (const TechniqueInfo& t : techniques()) {
+            const bool current = t.name == material.technique;
+            if (ImGui::Selectable(t.name.c_str(), current) && !current)
+                changes.push_back(prefix + "technique=\"" + t.name + "\"");
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.description.c_str());
+        }
+        ImGui::EndCombo();
+    }
+    // The technique's own parameters, from its declaration.
+    const TechniqueInfo& technique = findTechnique(material.technique);
+    for (const ParamDecl& decl : technique.params) {
+        const std::string key = prefix + decl.name;
+        const std::string value =
+            paramWidget(decl, technique.params, material.params, printWidgets ? key : "");
+        if (!value.empty()) changes.push_back(key + "=" + value);
+    }
+    // Keys every surface technique shares (engine/scene's, not a technique's declaration).
+    ImGui::Separator();
+    if (ImGui::BeginCombo("filter", material.filter.c_str())) {
+        for (const std::string& f : textureFilterNames())
+            if (ImGui::Selectable(f.c_str(), f == material.filter) && f != material.filter)
+                changes.push_back(prefix + "filter=\"" + f + "\"");
+        ImGui::EndCombo();
+    }
+    float color[3] = {material.color.r, material.color.g, material.color.b};
+    if (ImGui::ColorEdit3("color", color)) changes.push_back(prefix + "color=" + vec3Text(color));
+    numberSlider("ambient", material.ambient, 0, 1, prefix + "ambient", changes);
+    numberSlider("specular", material.specular, 0, 1, prefix + "specular", changes);
+    ImGui::TextDisabled("texture: %s", material.texture.substr(material.texture.rfind('/') + 1).c_str());
+}
+
+void ViewerPanel::sceneSection(const Scene& scene, std::vector<std::string>& changes) {
+    numberSlider("exposure", scene.output.exposure, 0.05f, 8.0f, "output.exposure", changes,
+                 ImGuiSliderFlags_Logarithmic);
+    numberSlider("camera fov", scene.camera.fov, 10, 120, "camera.fov", changes);
+    if (ImGui::Button("reset camera (R)")) resetCamera_ = true;
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        const std::string key = "light." + std::to_string(i) + ".";
+        ImGui::PushID(int(i));
+        ImGui::Text("light %zu (%s)", i,
+                    light.type == Light::Type::Directional ? "directional" : "point");
+        numberSlider("intensity", light.intensity, 0, 10, key + "intensity", changes);
+        float color[3] = {light.color.r, light.color.g, light.color.b};
+        if (ImGui::ColorEdit3("colour", color)) changes.push_back(key + "color=" + vec3Text(color));
+        bool shadow = light.shadow;
+        if (ImGui::Checkbox("shadow", &shadow))
+            changes.push_back(key + "shadow=" + (shadow ? "true" : "false"));
+        ImGui::PopID();
+    }
+}
+
+void ViewerPanel::timingSection(const Scene& scene) {
+    if (!frameMs_.empty()) {
+        const float last = frameMs_.back();
+        float mean = 0;
+        for (float ms : frameMs_)
+            mean += ms;
+        mean /= float(frameMs_.size());
+        ImGui::Text("frame %.1f ms (%.0f fps), mean of %zu: %.1f ms", last,
+                    last > 0 ? 1000.0f / last : 0.0f, frameMs_.size(), mean);
+        std::vector<float> history(frameMs_.begin(), frameMs_.end());
+        ImGui::PlotLines("##frames", history.data(), int(history.size()), 0, nullptr, 0.0f,
+                         FLT_MAX, ImVec2(300, 40));
+    }
+    ImGui::Text("%zu meshes, %zu lights", scene.meshes.size(), scene.lights.size());
+    double total = 0;
+    bool approximate = false;
+    for (const PassTiming& t : passes_) {
+        ImGui::Text("%s%7.2f ms  %s", t.approximate ? "~" : " ", t.ms, t.name.c_str());
+        total += t.ms;
+        approximate = approximate || t.approximate;
+    }
+    if (!passes_.empty()) {
+        ImGui::Text(" %7.2f ms  GPU total", total);
+        if (approximate)
+            ImGui::TextWrapped("~ approximate: lavapipe bins draws and rasterizes later, so a "
+                               "graphics pass's timestamps misattribute time between passes");
+    }
+}
+
+void ViewerPanel::helpWindow() {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(size.x - 8, 8), ImGuiCond_Always, ImVec2(1, 0));
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    if (ImGui::Begin("keys", &help, ImGuiWindowFlags_AlwaysAutoResize)) {
+        for (const auto& [key, what] : viewerKeys()) {
+            ImGui::Text("%-10s", key.c_str());
+            ImGui::SameLine();
+            ImGui::TextUnformatted(what.c_str());
+        }
+    }
+    ImGui::End();
+}
+
+} // namespace texel

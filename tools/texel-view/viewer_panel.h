@@ -1,0 +1,49 @@
+#pragma once
+// texel-view's ImGui panel: the selected mesh's technique and every parameter that technique
+// declares (param_widgets.h), a few shared material keys, exposure, camera and lights, and the
+// frame's GPU timings; plus the key list (H / F1). Every edit becomes a KEY=VALUE change in
+// --set's syntax that the viewer applies with FrameRenderer::apply before the next frame, so
+// the panel can set exactly what a scene file or --set can, checked the same way.
+#include "engine/graph/gpu_timer.h"
+#include "engine/scene/scene.h"
+
+#include <deque>
+#include <utility>
+#include <string>
+#include <vector>
+
+namespace texel {
+
+class ViewerPanel {
+  public:
+    bool visible = true;       // F2
+    bool help = false;         // H / F1
+    bool printWidgets = false; // --print-widgets: print each parameter widget's rectangle once
+    uint32_t selectedMesh = 0;
+
+    // Draws the panel and help windows (between ImGui::NewFrame and ImGui::Render) for `scene`,
+    // the renderer's current one; returns this frame's edits as one batch of changes.
+    std::vector<std::string> draw(const Scene& scene);
+
+    // What the last batch did: a refused change's one line (shown in red until the next change),
+    // or empty.
+    void setResult(const std::string& error) { error_ = error; }
+    void addFrame(double frameMs, std::vector<PassTiming> passes);
+    bool takeCameraReset() { return std::exchange(resetCamera_, false); }
+
+  private:
+    void meshSection(const Scene& scene, std::vector<std::string>& changes);
+    void sceneSection(const Scene& scene, std::vector<std::string>& changes);
+    void timingSection(const Scene& scene);
+    void helpWindow();
+
+    std::string error_;
+    std::deque<float> frameMs_; // the last frames' wall times, oldest first
+    std::vector<PassTiming> passes_;
+    bool resetCamera_ = false;
+};
+
+// The keys texel-view answers to, one "KEY  what" line each (the help window and --help).
+const std::vector<std::pair<std::string, std::string>>& viewerKeys();
+
+} // namespace texel
