@@ -3,6 +3,7 @@
 // (same passes; only the target differs: a swapchain image instead of a transient).
 #include "engine/io/load_image.h"
 #include "engine/reference/compare.h"
+#include "tests/viewer/window_run.h"
 
 #include <gtest/gtest.h>
 
@@ -14,25 +15,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-int runCommand(const std::string& command) {
-    const int status = std::system((command + " > /dev/null 2>&1").c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// texel-view with `args` in a window of a new Xvfb server; its own exit code, which the
-// command writes to a file: xvfb-run's status would hide it behind xvfb-run's own set-up and
-// clean-up (it exits 5 when removing its temporary folder fails, seen once under ctest -j2).
-int runInWindow(const fs::path& dir, const std::string& args) {
-    const fs::path code = dir / "texel-view.exit";
-    fs::remove(code);
-    runCommand("xvfb-run -a -s '-screen 0 640x480x24' sh -c \"" TEXEL_VIEW_EXE + args +
-               "; echo \\$? > " + code.string() + "\"");
-    std::ifstream in(code);
-    int result = -1;
-    in >> result;
-    return result;
-}
+using namespace texel::test;
 
 TEST(Viewer, PresentsTheSameFrameAsTheOffscreenRenderer) {
     if (runCommand("command -v xvfb-run") != 0)
@@ -43,7 +26,7 @@ TEST(Viewer, PresentsTheSameFrameAsTheOffscreenRenderer) {
     const std::string window = (dir / "window.png").string(),
                       offscreen = (dir / "offscreen.png").string();
 
-    ASSERT_EQ(runInWindow(dir, size + "--validate --frames 3 --screenshot " + window), 0)
+    ASSERT_EQ(runInWindow(dir, size + "--no-panel --validate --frames 3 --screenshot " + window), 0)
         << "texel-view failed or the validation layer reported something";
     ASSERT_EQ(runCommand(TEXEL_RENDER_EXE + size + "--validate -o " + offscreen), 0);
 
@@ -71,8 +54,8 @@ TEST(Viewer, AScriptChangesAMaterialValueAndATechniqueLive) {
     const std::string window = (dir / "window.png").string(),
                       offscreen = (dir / "offscreen.png").string();
     ASSERT_EQ(
-        runInWindow(dir, size + "--validate --frames 4 --script " + script + " --screenshot " +
-                             window),
+        runInWindow(dir, size + "--no-panel --validate --frames 4 --script " + script +
+                             " --screenshot " + window),
         0)
         << "texel-view failed or the validation layer reported something";
     ASSERT_EQ(runCommand(TEXEL_RENDER_EXE + size +

@@ -36,6 +36,7 @@ int scriptKey(const std::string& name) {
     if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return GLFW_KEY_A + (name[0] - 'a');
     if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
     if (name == "tab") return GLFW_KEY_TAB;
+    if (name == "space") return GLFW_KEY_SPACE;
     if (name == "escape") return GLFW_KEY_ESCAPE;
     if (name.size() >= 2 && name[0] == 'f') {
         int n = 0;
@@ -78,7 +79,7 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
             step.key = scriptKey(name);
             if (step.key < 0)
                 throw InputError(where + ": key '" + name +
-                                 "' is unknown (a-z, 0-9, tab, f1-f12, escape)");
+                                 "' is unknown (a-z, 0-9, tab, space, f1-f12, escape)");
             noMore(words, where, "key");
         } else if (command == "click" || command == "drag") {
             step.action = command == "click" ? ScriptAction::Click : ScriptAction::Drag;

@@ -36,7 +36,8 @@ struct ScriptStep {
 // window closes after that many (0: runs until closed). Screenshot paths are checked as outputs.
 std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32_t frames);
 
-// The GLFW key code of a key's script name ("a".."z", "0".."9", "tab", "f1".."f12", "escape"),
+// The GLFW key code of a key's script name ("a".."z", "0".."9", "tab", "space", "f1".."f12",
+// "escape"),
 // or -1.
 int scriptKey(const std::string& name);
 

@@ -224,6 +224,8 @@ ImageData swapRedBlue(ImageData img) {
 struct KeyEffects {
     bool screenshot = false;
     bool resetCamera = false;
+    bool togglePause = false;
+    bool step = false; // render one frame while paused
 };
 KeyEffects handleKey(FrameRenderer& renderer, ViewerPanel& panel, GLFWwindow* window, int key,
                      const Camera& shown) {
@@ -236,6 +238,8 @@ KeyEffects handleKey(FrameRenderer& renderer, ViewerPanel& panel, GLFWwindow* wi
     case GLFW_KEY_F1: panel.help = !panel.help; break;
     case GLFW_KEY_F2: panel.visible = !panel.visible; break;
     case GLFW_KEY_R: effects.resetCamera = true; break;
+    case GLFW_KEY_SPACE: effects.togglePause = true; break;
+    case GLFW_KEY_N: effects.step = true; break;
     case GLFW_KEY_C: printCamera(shown); break;
     case GLFW_KEY_P:
     case GLFW_KEY_F12: effects.screenshot = true; break;
@@ -299,10 +303,12 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         auto last = start;
         uint32_t frame = 0, framesThisSecond = 0;
         size_t nextStep = 0; // options.script[nextStep] is the next step to take
-        bool resized = false, timed = false;
+        bool resized = false, submitted = false;
         // A scripted click: pressed at clickFrame, released at the next frame.
         std::optional<ImVec2> click;
         uint32_t clickFrame = 0;
+        std::vector<std::filesystem::path> shots; // of the next frame rendered
+        bool paused = false;                       // Space; N renders one frame
         while (!glfwWindowShouldClose(window.window) &&
                (options.frames == 0 || frame < options.frames)) {
             glfwPollEvents();
@@ -320,26 +326,17 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             }
             TEXEL_VK(vkWaitForFences(ctx.device(), 1, &sync.fence, VK_TRUE, UINT64_MAX));
             const auto now = std::chrono::steady_clock::now();
-            if (frame > 0)
+            if (submitted) // the frame before: its wall time and its passes' GPU times
                 panel.addFrame(std::chrono::duration<double, std::milli>(now - last).count(),
-                               timed ? timer.results() : std::vector<PassTiming>{});
+                               timer.results());
+            submitted = false;
             last = now;
-            uint32_t index = 0;
-            VkResult acquire = vkAcquireNextImageKHR(ctx.device(), swapchain.handle(), UINT64_MAX,
-                                                     sync.acquired, VK_NULL_HANDLE, &index);
-            if (acquire == VK_ERROR_OUT_OF_DATE_KHR) {
-                resized = true;
-                timed = false;
-                continue;
-            }
-            TEXEL_VK(acquire);
-            TEXEL_VK(vkResetFences(ctx.device(), 1, &sync.fence));
 
             // Input and live changes, with no frame in flight: the script's steps for this
             // frame, then keys, then the panel.
             bool cameraChanged = false, resetCamera = false;
-            std::vector<std::filesystem::path> shots;
             std::vector<int> keys = std::exchange(input.keys, {});
+            bool stepOnce = false;
             for (; nextStep < options.script.size() && options.script[nextStep].frame <= frame;
                  ++nextStep) {
                 const ScriptStep& step = options.script[nextStep];
@@ -369,6 +366,14 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                     handleKey(renderer, panel, window.window, key, input.orbit.camera());
                 if (e.screenshot) shots.push_back(nextScreenshotPath(renderer.gpuScene().scene()));
                 resetCamera = resetCamera || e.resetCamera;
+                paused = paused != e.togglePause;
+                stepOnce = stepOnce || e.step;
+            }
+            // Paused: nothing is rendered, the last frame stays on screen (and in its
+            // screenshot's file), and the script waits.
+            if (paused && !stepOnce) {
+                glfwWaitEventsTimeout(0.05);
+                continue;
             }
 
             ImGui_ImplGlfw_NewFrame();
@@ -392,6 +397,16 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             } else if (cameraChanged) {
                 input.orbit = OrbitCamera(renderer.camera());
             }
+
+            uint32_t index = 0;
+            VkResult acquire = vkAcquireNextImageKHR(ctx.device(), swapchain.handle(), UINT64_MAX,
+                                                     sync.acquired, VK_NULL_HANDLE, &index);
+            if (acquire == VK_ERROR_OUT_OF_DATE_KHR) {
+                resized = true;
+                continue; // the steps taken stay taken; the shots wait for the next frame
+            }
+            TEXEL_VK(acquire);
+            TEXEL_VK(vkResetFences(ctx.device(), 1, &sync.fence));
 
             const bool lastFrame = options.frames && frame + 1 == options.frames;
             if (lastFrame && !options.screenshot.empty()) shots.push_back(options.screenshot);
@@ -417,7 +432,6 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             {
                 NoPipelineCreation noCompiles("texel-view's frame recording");
                 graph.execute(ctx, allocator, sync.cmd, timer.available() ? &timer : nullptr);
-                timed = timer.available();
             }
             TEXEL_VK(vkEndCommandBuffer(sync.cmd));
 
@@ -437,6 +451,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             submit.signalSemaphoreInfoCount = 1;
             submit.pSignalSemaphoreInfos = &signal;
             TEXEL_VK(vkQueueSubmit2(ctx.queue(), 1, &submit, sync.fence));
+            submitted = true;
 
             VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
             present.waitSemaphoreCount = 1;
@@ -463,6 +478,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                                 frame);
                 }
                 std::fflush(stdout);
+                shots.clear();
             }
             ++frame;
             ++framesThisSecond;

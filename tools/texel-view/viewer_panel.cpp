@@ -43,6 +43,8 @@ const std::vector<std::pair<std::string, std::string>>& viewerKeys() {
         {"A", "raise every material's ambient by 0.1"},
         {"P / F12", "screenshot PNG next to the scene (name printed)"},
         {"C", "print the camera as TOML"},
+        {"Space", "pause / resume (the last frame stays on screen)"},
+        {"N", "render one frame while paused"},
         {"F2", "show / hide the panel"},
         {"H / F1", "show / hide this list"},
         {"Esc", "quit"},
