@@ -241,14 +241,23 @@ void FrameRenderer::planShadowMaps() {
 
 ChangeResult FrameRenderer::apply(const std::vector<std::string>& changes) {
     const auto start = std::chrono::steady_clock::now();
-    const uint64_t pipelinesBefore = pipelinesCreated();
-    const uint32_t uploadsBefore = gpuScene_->uploadGraphsRun();
-    ChangeResult result;
-
     // Checks, on the CPU only: the loader's (changedScene), the techniques', what may change.
     Scene before = gpuScene_->scene();
     before.camera = camera_;
-    Scene after = changedScene(before, changes);
+    return applyChecked(changedScene(before, changes), start);
+}
+
+ChangeResult FrameRenderer::applyScene(Scene target) {
+    return applyChecked(std::move(target), std::chrono::steady_clock::now());
+}
+
+ChangeResult FrameRenderer::applyChecked(Scene after,
+                                         std::chrono::steady_clock::time_point start) {
+    const uint64_t pipelinesBefore = pipelinesCreated();
+    const uint32_t uploadsBefore = gpuScene_->uploadGraphsRun();
+    ChangeResult result;
+    Scene before = gpuScene_->scene();
+    before.camera = camera_;
     checkTechniques(after);
     result.plan = planSceneChange(before, after);
     const SceneChangePlan plan = result.plan;

@@ -15,6 +15,7 @@
 #include "passes/technique.h"
 #include "passes/tonemap/tonemap_pass.h"
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,6 +86,10 @@ class FrameRenderer {
     ChangeResult set(const std::string& key, const std::string& value) {
         return apply({key + "=" + value});
     }
+    // The same for a whole scene (a reloaded scene file, a technique switch that drops the
+    // parameters the new technique does not take): checked with checkTechniques, then the least
+    // work each part needs, as above. Its camera replaces camera().
+    ChangeResult applyScene(Scene target);
 
     // Offscreen: renders, reads the display image (and optionally HDR) back.
     RenderResult render(const RenderRequest& request = {});
@@ -136,6 +141,7 @@ class FrameRenderer {
     void planShadowMaps(); // shadowPlan_ and its pipelines, variant_.shadows
     // apply()'s device part: `target` (checked) replaces the scene, doing what `plan` says.
     void takeScene(const Scene& target, const SceneChangePlan& plan);
+    ChangeResult applyChecked(Scene after, std::chrono::steady_clock::time_point start);
     Context& ctx_;
     Allocator& allocator_;
     SamplerCache samplers_;

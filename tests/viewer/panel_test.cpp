@@ -182,6 +182,83 @@ TEST(ViewerPanel, DISABLED_AScriptScreenshotIsTheFrameOnTheScreen) {
     fs::remove_all(dir);
 }
 
+// A small scene file: a bump-mapped sphere (domes) over a plane, lit by one light.
+std::string bumpScene(const std::string& sphereMaterial) {
+    return "name = \"switch\"\n[camera]\nposition = [0.0, 1.2, 3.0]\ntarget = [0.0, 0.0, 0.0]\n"
+           "[[light]]\ndirection = [-1.0, -1.0, -0.5]\n"
+           "[[mesh]]\nshape = \"sphere\"\n[mesh.material]\n" +
+           sphereMaterial +
+           "[[mesh]]\nshape = \"plane\"\nscale = [3.0, 3.0, 3.0]\ntranslate = [0.0, -1.0, 0.0]\n";
+}
+
+// Key 2 (facets) on a mesh whose file gives bump's own height keys: a --set of the technique
+// alone is refused ('height' is not a facets key), the viewer's switch drops them, and the
+// picture is the scene file with facets and without those keys.
+TEST(ViewerPanel, SwitchingTechniqueDropsTheParametersTheNewOneDoesNotTake) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const fs::path dir = testDir("switch");
+    const fs::path bump = dir / "bump.toml", facets = dir / "facets.toml";
+    std::ofstream(bump) << bumpScene(
+        "technique = \"bump\"\nheight = \"dome\"\nheight_scale = 0.05\n");
+    std::ofstream(facets) << bumpScene("technique = \"facets\"\n");
+    const std::string size = " --width 96 --height 64 ";
+    const std::string script = (dir / "keys.txt").string(), window = (dir / "window.png").string(),
+                      offscreen = (dir / "offscreen.png").string();
+    std::ofstream(script) << "1 key 2\n";
+    ASSERT_EQ(runInWindow(dir, " " + bump.string() + size + "--no-panel --validate --frames 3 "
+                                   "--script " + script + " --screenshot " + window),
+              0)
+        << readText(dir / "texel-view.err");
+    EXPECT_NE(readText(dir / "texel-view.out").find("technique change"), std::string::npos)
+        << readText(dir / "texel-view.out") << readText(dir / "texel-view.err");
+    ASSERT_EQ(runCommand(TEXEL_RENDER_EXE " " + facets.string() + size + "-o " + offscreen), 0);
+    const texel::ImageDiff diff = diffOf(window, offscreen);
+    std::printf("[ measured ] bump switched to facets vs the facets scene file: %s\n",
+                texel::describe(diff).c_str());
+    EXPECT_EQ(diff.maxAbs, 0.0);
+    fs::remove_all(dir);
+}
+
+// The scene file edited while the viewer runs (the script waits at frame 3 for the edit): the
+// next frame is texel-render's picture of the edited file.
+TEST(ViewerPanel, AnEditedSceneFileIsReloaded) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const fs::path dir = testDir("reload");
+    const fs::path scene = dir / "scene.toml", edited = dir / "edited.toml";
+    const std::string before = bumpScene("technique = \"bump\"\ncolor = [1.0, 1.0, 1.0]\n"),
+                      after = bumpScene("technique = \"normal\"\ncolor = [1.0, 0.4, 0.2]\n");
+    std::ofstream(scene) << before;
+    std::ofstream(edited) << after;
+    const std::string first = (dir / "first.png").string(), last = (dir / "last.png").string(),
+                      script = (dir / "reload.txt").string();
+    std::ofstream(script) << "2 screenshot " << first << "\n3 wait 4000\n4 screenshot " << last
+                          << "\n";
+    // The edit, from another thread, as soon as the first screenshot is there.
+    std::thread editor([&] {
+        for (int i = 0; i < 600 && !fs::exists(first); ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        std::ofstream(scene) << after;
+    });
+    const int code = runInWindow(dir, " " + scene.string() + " --width 96 --height 64 --no-panel "
+                                                             "--validate --frames 5 --script " +
+                                          script);
+    editor.join();
+    ASSERT_EQ(code, 0) << readText(dir / "texel-view.err");
+    const std::string out = readText(dir / "texel-view.out");
+    ASSERT_NE(out.find("texel-view: reload"), std::string::npos) << "no reload:\n" << out;
+    std::printf("[ measured ] %s", out.substr(out.find("texel-view: reload")).c_str());
+    const std::string offscreen = (dir / "offscreen.png").string();
+    ASSERT_EQ(runCommand(TEXEL_RENDER_EXE " " + edited.string() +
+                         " --width 96 --height 64 -o " + offscreen),
+              0);
+    const texel::ImageDiff diff = diffOf(last, offscreen), changed = diffOf(first, offscreen);
+    std::printf("[ measured ] after the reload vs texel-render of the edited file: %s; before: %s\n",
+                texel::describe(diff).c_str(), texel::describe(changed).c_str());
+    EXPECT_EQ(diff.maxAbs, 0.0);
+    EXPECT_GT(changed.maxAbs, 0.0);
+    fs::remove_all(dir);
+}
+
 TEST(ViewerPanel, ABadScriptLineIsOneErrorLineAndExit2) {
     if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
     const fs::path dir = testDir("bad");

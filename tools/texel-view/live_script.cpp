@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace texel {
@@ -28,6 +29,12 @@ void noMore(std::istringstream& words, const std::string& where, const std::stri
     std::string extra;
     if (words >> extra)
         throw InputError(where + ": '" + extra + "' after " + command + "'s arguments");
+}
+
+std::string numberText(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
 }
 
 } // namespace
@@ -89,6 +96,13 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
                 throw InputError(where + ": a click at frame " + first +
                                  " is released at the next frame, which is never shown");
             noMore(words, where, command);
+        } else if (command == "wait") {
+            step.action = ScriptAction::Wait;
+            step.x = texel::number(words, where, "wait MS");
+            if (step.x < 0 || step.x > 60000)
+                throw InputError(where + ": wait " + numberText(step.x) +
+                                 " ms is outside 0 to 60000");
+            noMore(words, where, "wait");
         } else if (command == "screenshot") {
             step.action = ScriptAction::Screenshot;
             std::string path;
@@ -106,7 +120,7 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
         } else {
             for (std::string change = command; !change.empty(); change.clear(), words >> change) {
                 if (change.find('=') == std::string::npos || change.front() == '=')
-                    throw InputError(where + ": expected KEY=VALUE, key, click, drag or "
+                    throw InputError(where + ": expected KEY=VALUE, key, click, drag, wait or "
                                              "screenshot, got '" +
                                      change + "'");
                 step.changes.push_back(change);

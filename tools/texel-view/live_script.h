@@ -9,6 +9,8 @@
 //                                     released at FRAME + 1: the panel gets it as a real click
 //   FRAME drag DX DY                  a left-drag of (DX, DY) pixels: the camera orbits
 //   FRAME screenshot FILE.png         the frame as shown (panel included), written atomically
+//   FRAME wait MS                     wait MS milliseconds (0 to 60000) before that frame: time
+//                                     for something outside to happen (a scene file edited)
 //
 // FRAME counts shown frames from 0: the step happens just before that frame. KEY=VALUE is
 // --set's syntax; items are separated by blanks, so a value holds none ([1,0.5,0], not
@@ -20,14 +22,14 @@
 
 namespace texel {
 
-enum class ScriptAction { Changes, Key, Click, Drag, Screenshot };
+enum class ScriptAction { Changes, Key, Click, Drag, Screenshot, Wait };
 
 struct ScriptStep {
     uint32_t frame = 0;
     ScriptAction action = ScriptAction::Changes;
     std::vector<std::string> changes; // Changes: KEY=VALUE
     int key = 0;                      // Key: a GLFW key code
-    double x = 0, y = 0;              // Click: the position; Drag: the motion
+    double x = 0, y = 0;              // Click: the position; Drag: the motion; Wait: x ms
     std::filesystem::path file;       // Screenshot
     std::string where;                // "FILE:LINE", for messages
 };

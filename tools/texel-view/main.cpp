@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
                 throw texel::InputError("--screenshot " + options.screenshot +
                                         ": a screenshot is a PNG (the window's 8-bit pixels)");
         }
+        options.overrides = scene.overrides();
         options.scene = texel::duringStage("loading the scene " + scene.scene, [&] {
             return texel::loadScene(scene.scene, scene.overrides());
         });

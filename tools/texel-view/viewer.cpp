@@ -10,7 +10,9 @@
 #include "passes/technique.h"
 #include "tools/texel-view/orbit_camera.h"
 #include "tools/texel-view/overlay_pass.h"
+#include "tools/texel-view/scene_file_watch.h"
 #include "tools/texel-view/swapchain.h"
+#include "tools/texel-view/technique_switch.h"
 #include "tools/texel-view/viewer_panel.h"
 
 #define GLFW_INCLUDE_VULKAN
@@ -21,6 +23,7 @@
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <thread>
 #include <cstdio>
 #include <memory>
 #include <utility>
@@ -179,18 +182,32 @@ std::string tryApply(FrameRenderer& renderer, const std::string& who,
     }
 }
 
-// The next technique (texel-render --list's order, from `from`) that `apply` accepts for the
-// meshes `key` prefixes ("material." = all, "mesh.2.material." = one).
-void nextTechnique(FrameRenderer& renderer, const std::string& who, const std::string& key,
-                   const std::string& current) {
+// A technique switch from a key or the panel (technique_switch.h): applied, or its one line
+// printed (and returned) and nothing changed.
+std::string trySwitch(FrameRenderer& renderer, const std::string& who,
+                      std::optional<uint32_t> mesh, const std::string& technique) {
+    const std::string what =
+        (mesh ? "mesh." + std::to_string(*mesh) + ".material." : std::string("material.")) +
+        "technique=" + technique;
+    try {
+        printChange(who + ": " + what, switchTechnique(renderer, mesh, technique));
+        return {};
+    } catch (const InputError& e) {
+        const std::string line = printable(e.what());
+        std::fprintf(stderr, "texel-view: %s: %s: %s\n", who.c_str(), what.c_str(), line.c_str());
+        return what + ": " + line;
+    }
+}
+
+// The next technique after `current` (texel-render --list's order) that takes the meshes.
+void nextTechnique(FrameRenderer& renderer, const std::string& who, std::optional<uint32_t> mesh,
+                   std::string current) {
     const std::vector<TechniqueInfo>& list = techniques();
     size_t at = 0;
     while (at < list.size() && list[at].name != current)
         ++at;
     for (size_t step = 1; step < list.size(); ++step)
-        if (tryApply(renderer, who, {key + "technique=" + list[(at + step) % list.size()].name})
-                .empty())
-            return;
+        if (trySwitch(renderer, who, mesh, list[(at + step) % list.size()].name).empty()) return;
 }
 
 // "[camera] ..." as a scene file writes it, for pasting a view into one.
@@ -231,7 +248,6 @@ KeyEffects handleKey(FrameRenderer& renderer, ViewerPanel& panel, GLFWwindow* wi
                      const Camera& shown) {
     KeyEffects effects;
     const Scene& scene = renderer.gpuScene().scene();
-    const std::string selected = "mesh." + std::to_string(panel.selectedMesh) + ".material.";
     switch (key) {
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
     case GLFW_KEY_H:
@@ -253,18 +269,18 @@ KeyEffects handleKey(FrameRenderer& renderer, ViewerPanel& panel, GLFWwindow* wi
     }
     case GLFW_KEY_T:
         if (!scene.meshes.empty())
-            nextTechnique(renderer, "T", "material.", scene.meshes[0].material.technique);
+            nextTechnique(renderer, "T", std::nullopt, scene.meshes[0].material.technique);
         break;
     case GLFW_KEY_TAB:
         if (panel.selectedMesh < scene.meshes.size())
-            nextTechnique(renderer, "Tab", selected,
+            nextTechnique(renderer, "Tab", panel.selectedMesh,
                           scene.meshes[panel.selectedMesh].material.technique);
         break;
     default:
         if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9 && size_t(key - GLFW_KEY_1) < techniques().size())
-            panel.setResult(tryApply(renderer, std::to_string(key - GLFW_KEY_0),
-                                     {selected + "technique=" +
-                                      techniques()[size_t(key - GLFW_KEY_1)].name}));
+            panel.setResult(trySwitch(renderer, std::to_string(key - GLFW_KEY_0),
+                                      panel.selectedMesh,
+                                      techniques()[size_t(key - GLFW_KEY_1)].name));
     }
     return effects;
 }
@@ -287,7 +303,8 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         Swapchain swapchain(ctx, surface, VkExtent2D{uint32_t(fbw), uint32_t(fbh)});
         std::printf("texel-view: preparing %s (uploads and pipelines) ...\n", scene.name.c_str());
         std::fflush(stdout);
-        FrameRenderer renderer(ctx, allocator, scene, swapchain.format());
+        auto renderer = std::make_unique<FrameRenderer>(ctx, allocator, scene, swapchain.format());
+        SceneFileWatch watch(scene, options.overrides);
         FrameSync sync(ctx, swapchain.imageCount());
         Input input{OrbitCamera(scene.camera)};
         installCallbacks(window.window, &input);
@@ -344,7 +361,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 case ScriptAction::Changes: {
                     ChangeResult r;
                     try {
-                        r = renderer.apply(step.changes);
+                        r = renderer->apply(step.changes);
                     } catch (const InputError& e) {
                         throw InputError(step.where + ": " + e.what());
                     }
@@ -359,15 +376,36 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                     break;
                 case ScriptAction::Drag: input.orbit.drag(step.x, step.y); break;
                 case ScriptAction::Screenshot: shots.push_back(step.file); break;
+                case ScriptAction::Wait:
+                    std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(step.x));
+                    break;
                 }
             }
             for (int key : keys) {
                 const KeyEffects e =
-                    handleKey(renderer, panel, window.window, key, input.orbit.camera());
-                if (e.screenshot) shots.push_back(nextScreenshotPath(renderer.gpuScene().scene()));
+                    handleKey(*renderer, panel, window.window, key, input.orbit.camera());
+                if (e.screenshot) shots.push_back(nextScreenshotPath(renderer->gpuScene().scene()));
                 resetCamera = resetCamera || e.resetCamera;
                 paused = paused != e.togglePause;
                 stepOnce = stepOnce || e.step;
+            }
+            // The scene file changed on disk: live when it can be (the same meshes), else a new
+            // renderer; a file that does not load keeps the scene shown, with its error.
+            if (std::optional<Scene> next = watch.changed(panel, renderer->camera())) {
+                try {
+                    printChange("reload " + next->file.string(), renderer->applyScene(*next));
+                    panel.setStatus("reloaded " + next->file.filename().string());
+                } catch (const InputError&) {
+                    vkDeviceWaitIdle(ctx.device());
+                    renderer.reset();
+                    renderer = std::make_unique<FrameRenderer>(ctx, allocator, *next,
+                                                               swapchain.format());
+                    std::printf("texel-view: reload %s: a new renderer (the meshes changed)\n",
+                                next->file.string().c_str());
+                    panel.setStatus("reloaded " + next->file.filename().string() +
+                                    " (new renderer)");
+                }
+                cameraChanged = true;
             }
             // Paused: nothing is rendered, the last frame stays on screen (and in its
             // screenshot's file), and the script waits.
@@ -384,18 +422,21 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 if (frame != clickFrame) click.reset();
             }
             ImGui::NewFrame();
-            const std::vector<std::string> edits = panel.draw(renderer.gpuScene().scene());
+            const PanelEdits edits = panel.draw(renderer->gpuScene().scene());
             ImGui::Render();
-            if (!edits.empty()) {
-                const std::string error = tryApply(renderer, "panel", edits);
+            if (!edits.changes.empty()) {
+                const std::string error = tryApply(*renderer, "panel", edits.changes);
                 panel.setResult(error);
-                for (const std::string& e : edits)
+                for (const std::string& e : edits.changes)
                     cameraChanged = cameraChanged || (error.empty() && e.rfind("camera.", 0) == 0);
             }
+            if (!edits.technique.empty())
+                panel.setResult(
+                    trySwitch(*renderer, "panel", panel.selectedMesh, edits.technique));
             if (panel.takeCameraReset() || resetCamera) {
-                input.orbit = OrbitCamera(renderer.gpuScene().scene().camera);
+                input.orbit = OrbitCamera(renderer->gpuScene().scene().camera);
             } else if (cameraChanged) {
-                input.orbit = OrbitCamera(renderer.camera());
+                input.orbit = OrbitCamera(renderer->camera());
             }
 
             uint32_t index = 0;
@@ -410,14 +451,14 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
 
             const bool lastFrame = options.frames && frame + 1 == options.frames;
             if (lastFrame && !options.screenshot.empty()) shots.push_back(options.screenshot);
-            renderer.setCamera(input.orbit.camera());
+            renderer->setCamera(input.orbit.camera());
             RenderGraph graph;
             // The acquire semaphore is waited at colour output, so the layout change from
             // UNDEFINED must come after that stage.
             ImageState acquired{VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE,
                                 VK_IMAGE_LAYOUT_UNDEFINED};
             ImageHandle target = graph.importImage("swapchain", swapchain.image(index), acquired);
-            ImageHandle display = renderer.addFrame(graph, swapchain.extent(), target);
+            ImageHandle display = renderer->addFrame(graph, swapchain.extent(), target);
             display = overlay.record(graph, display, *ImGui::GetDrawData());
             std::unique_ptr<Readback> shot;
             if (!shots.empty())

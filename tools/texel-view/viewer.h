@@ -16,6 +16,7 @@ struct ViewerOptions {
     uint32_t frames = 0;    // stop after this many frames (0 = until closed)
     std::string screenshot; // write the last frame here (PNG) before exiting
     std::vector<ScriptStep> script; // --script: timed input (live_script.h)
+    std::vector<std::string> overrides; // the command line's, for reloading the scene file
     bool noPanel = false;           // start with the panel hidden (F2 shows it)
     bool printWidgets = false;      // print the parameter widgets' rectangles once
 };

@@ -58,10 +58,11 @@ void ViewerPanel::addFrame(double frameMs, std::vector<PassTiming> passes) {
     if (!passes.empty()) passes_ = std::move(passes);
 }
 
-std::vector<std::string> ViewerPanel::draw(const Scene& scene) {
-    std::vector<std::string> changes;
+PanelEdits ViewerPanel::draw(const Scene& scene) {
+    PanelEdits edits;
+    std::vector<std::string>& changes = edits.changes;
     if (help) helpWindow();
-    if (!visible) return changes;
+    if (!visible) return edits;
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(360, ImGui::GetIO().DisplaySize.y - 16),
                              ImGuiCond_FirstUseEver);
@@ -74,7 +75,7 @@ std::vector<std::string> ViewerPanel::draw(const Scene& scene) {
             ImGui::PopStyleColor();
         }
         if (ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen))
-            meshSection(scene, changes);
+            meshSection(scene, edits);
         if (ImGui::CollapsingHeader("Scene"))
             sceneSection(scene, changes);
         if (ImGui::CollapsingHeader("Timings", ImGuiTreeNodeFlags_DefaultOpen))
@@ -83,10 +84,11 @@ std::vector<std::string> ViewerPanel::draw(const Scene& scene) {
     }
     ImGui::End();
     printWidgets = false; // once: the layout of the first frame
-    return changes;
+    return edits;
 }
 
-void ViewerPanel::meshSection(const Scene& scene, std::vector<std::string>& changes) {
+void ViewerPanel::meshSection(const Scene& scene, PanelEdits& edits) {
+    std::vector<std::string>& changes = edits.changes;
     if (scene.meshes.empty()) return;
     selectedMesh = std::min<uint32_t>(selectedMesh, uint32_t(scene.meshes.size() - 1));
     if (ImGui::BeginCombo("mesh", meshLabel(scene, selectedMesh).c_str())) {
@@ -100,8 +102,7 @@ void ViewerPanel::meshSection(const Scene& scene, std::vector<std::string>& chan
     if (ImGui::BeginCombo("technique", material.technique.c_str())) {
         for (const TechniqueInfo& t : techniques()) {
             const bool current = t.name == material.technique;
-            if (ImGui::Selectable(t.name.c_str(), current) && !current)
-                changes.push_back(prefix + "technique=\"" + t.name + "\"");
+            if (ImGui::Selectable(t.name.c_str(), current) && !current) edits.technique = t.name;
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.description.c_str());
         }
         ImGui::EndCombo();
@@ -164,6 +165,7 @@ void ViewerPanel::timingSection(const Scene& scene) {
                          FLT_MAX, ImVec2(300, 40));
     }
     ImGui::Text("%zu meshes, %zu lights", scene.meshes.size(), scene.lights.size());
+    if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
     double total = 0;
     bool approximate = false;
     for (const PassTiming& t : passes_) {

@@ -8,11 +8,20 @@
 #include "engine/scene/scene.h"
 
 #include <deque>
+#include <optional>
 #include <utility>
 #include <string>
 #include <vector>
 
 namespace texel {
+
+// One frame's edits: `changes` as one batch for FrameRenderer::apply, and a technique picked for
+// the selected mesh (switched with technique_switch.h, which keeps the shared parameters).
+struct PanelEdits {
+    std::vector<std::string> changes;
+    std::string technique;
+    bool empty() const { return changes.empty() && technique.empty(); }
+};
 
 class ViewerPanel {
   public:
@@ -22,22 +31,24 @@ class ViewerPanel {
     uint32_t selectedMesh = 0;
 
     // Draws the panel and help windows (between ImGui::NewFrame and ImGui::Render) for `scene`,
-    // the renderer's current one; returns this frame's edits as one batch of changes.
-    std::vector<std::string> draw(const Scene& scene);
+    // the renderer's current one; returns this frame's edits.
+    PanelEdits draw(const Scene& scene);
 
     // What the last batch did: a refused change's one line (shown in red until the next change),
     // or empty.
     void setResult(const std::string& error) { error_ = error; }
     void addFrame(double frameMs, std::vector<PassTiming> passes);
     bool takeCameraReset() { return std::exchange(resetCamera_, false); }
+    // A line under the timings (the scene file's reload), until replaced.
+    void setStatus(const std::string& status) { status_ = status; }
 
   private:
-    void meshSection(const Scene& scene, std::vector<std::string>& changes);
+    void meshSection(const Scene& scene, PanelEdits& edits);
     void sceneSection(const Scene& scene, std::vector<std::string>& changes);
     void timingSection(const Scene& scene);
     void helpWindow();
 
-    std::string error_;
+    std::string error_, status_;
     std::deque<float> frameMs_; // the last frames' wall times, oldest first
     std::vector<PassTiming> passes_;
     bool resetCamera_ = false;
