@@ -259,12 +259,55 @@ TEST(ViewerPanel, AnEditedSceneFileIsReloaded) {
     fs::remove_all(dir);
 }
 
+// A resize (the script's, as a window manager's would be) recreates the swapchain with no
+// validation message, and the next screenshot has the new size and texel-render's picture at it.
+TEST(ViewerPanel, AResizedWindowShowsTheSceneAtItsNewSize) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const fs::path dir = testDir("resize");
+    const std::string script = (dir / "resize.txt").string(), window = (dir / "window.png").string(),
+                      offscreen = (dir / "offscreen.png").string();
+    std::ofstream(script) << "1 resize 120 80\n4 screenshot " << window << "\n";
+    ASSERT_EQ(runInWindow(dir, " quad --width 96 --height 64 --no-panel --validate --frames 5 "
+                               "--script " + script),
+              0)
+        << readText(dir / "texel-view.err");
+    ASSERT_EQ(runCommand(TEXEL_RENDER_EXE " quad --width 120 --height 80 -o " + offscreen), 0);
+    const texel::ImageData shot = texel::loadImage(window);
+    EXPECT_EQ(shot.width, 120u);
+    EXPECT_EQ(shot.height, 80u);
+    const texel::ImageDiff diff = diffOf(window, offscreen);
+    std::printf("[ measured ] after the resize to 120x80 vs texel-render at 120x80: %s\n",
+                texel::describe(diff).c_str());
+    EXPECT_EQ(diff.maxAbs, 0.0);
+    fs::remove_all(dir);
+}
+
+// 1,000 frames with the panel open: the resident memory at the end within 5 % of frame 100's.
+TEST(ViewerPanel, ResidentMemoryStaysFlatWithThePanelOpen) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const fs::path dir = testDir("memory");
+    const std::string script = (dir / "memory.txt").string();
+    std::ofstream(script) << "0 key h\n100 memory\n999 memory\n";
+    ASSERT_EQ(runInWindow(dir, " quad --width 160 --height 120 --frames 1000 --script " + script),
+              0)
+        << readText(dir / "texel-view.err");
+    const std::string out = readText(dir / "texel-view.out");
+    const std::string at100 = after(out, "frame 100: resident ", " "),
+                      at999 = after(out, "frame 999: resident ", " ");
+    ASSERT_FALSE(at100.empty() || at999.empty()) << out;
+    const double a = std::stod(at100), b = std::stod(at999);
+    std::printf("[ measured ] resident memory: frame 100 %.0f kB, frame 999 %.0f kB (%+.2f %%)\n",
+                a, b, 100.0 * (b - a) / a);
+    EXPECT_LE(b, a * 1.05);
+    fs::remove_all(dir);
+}
+
 TEST(ViewerPanel, ABadScriptLineIsOneErrorLineAndExit2) {
     if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
     const fs::path dir = testDir("bad");
     const std::string script = (dir / "bad.txt").string(), shot = (dir / "never.png").string();
     for (const char* line : {"1 jump 3", "1 key hyper", "1 click 10", "1 screenshot x.exr",
-                                    "9 key h"}) {
+                             "9 key h", "1 resize 0 10", "1 wait -1", "1 memory now"}) {
         std::ofstream(script) << "# line 2 is wrong\n" << line << "\n";
         EXPECT_EQ(runInWindow(dir, " quad --frames 3 --script " + script + " --screenshot " + shot),
                   2)

@@ -96,6 +96,18 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
                 throw InputError(where + ": a click at frame " + first +
                                  " is released at the next frame, which is never shown");
             noMore(words, where, command);
+        } else if (command == "resize") {
+            step.action = ScriptAction::Resize;
+            step.x = texel::number(words, where, "resize W H");
+            step.y = texel::number(words, where, "resize W H");
+            if (step.x < 1 || step.y < 1 || step.x > 8192 || step.y > 8192 ||
+                step.x != std::floor(step.x) || step.y != std::floor(step.y))
+                throw InputError(where + ": resize " + numberText(step.x) + " " +
+                                 numberText(step.y) + ": a size is whole pixels, 1 to 8192");
+            noMore(words, where, "resize");
+        } else if (command == "memory") {
+            step.action = ScriptAction::Memory;
+            noMore(words, where, "memory");
         } else if (command == "wait") {
             step.action = ScriptAction::Wait;
             step.x = texel::number(words, where, "wait MS");
@@ -120,8 +132,8 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
         } else {
             for (std::string change = command; !change.empty(); change.clear(), words >> change) {
                 if (change.find('=') == std::string::npos || change.front() == '=')
-                    throw InputError(where + ": expected KEY=VALUE, key, click, drag, wait or "
-                                             "screenshot, got '" +
+                    throw InputError(where + ": expected KEY=VALUE, key, click, drag, resize, "
+                                             "memory, wait or screenshot, got '" +
                                      change + "'");
                 step.changes.push_back(change);
             }

@@ -9,6 +9,9 @@
 //                                     released at FRAME + 1: the panel gets it as a real click
 //   FRAME drag DX DY                  a left-drag of (DX, DY) pixels: the camera orbits
 //   FRAME screenshot FILE.png         the frame as shown (panel included), written atomically
+//   FRAME resize W H                  the window resized to W x H pixels (the swapchain follows)
+//   FRAME memory                      print the resident memory ("texel-view: frame N: resident
+//                                     K kB"), for leak tests
 //   FRAME wait MS                     wait MS milliseconds (0 to 60000) before that frame: time
 //                                     for something outside to happen (a scene file edited)
 //
@@ -22,14 +25,14 @@
 
 namespace texel {
 
-enum class ScriptAction { Changes, Key, Click, Drag, Screenshot, Wait };
+enum class ScriptAction { Changes, Key, Click, Drag, Screenshot, Wait, Resize, Memory };
 
 struct ScriptStep {
     uint32_t frame = 0;
     ScriptAction action = ScriptAction::Changes;
     std::vector<std::string> changes; // Changes: KEY=VALUE
     int key = 0;                      // Key: a GLFW key code
-    double x = 0, y = 0;              // Click: the position; Drag: the motion; Wait: x ms
+    double x = 0, y = 0; // Click: the position; Drag: the motion; Wait: x ms; Resize: the size
     std::filesystem::path file;       // Screenshot
     std::string where;                // "FILE:LINE", for messages
 };
