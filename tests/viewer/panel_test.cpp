@@ -27,30 +27,6 @@ namespace {
 
 using namespace texel::test;
 
-// Starts `args` (stdout and stderr to /dev/null; fd 3 to `fd3` when given) with `env`
-// ("NAME=VALUE") added to the environment; its PID, or -1.
-pid_t spawn(const std::vector<std::string>& args, const std::string& env, const fs::path& fd3) {
-    const pid_t pid = ::fork();
-    if (pid != 0) return pid;
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1), ::dup2(null, 2);
-    if (!fd3.empty()) ::dup2(::open(fd3.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 3);
-    if (!env.empty()) ::putenv(const_cast<char*>(env.c_str()));
-    std::vector<char*> argv;
-    for (const std::string& a : args)
-        argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execvp(argv[0], argv.data());
-    ::_exit(127);
-}
-
-// Ends a process this test started, by its PID, and reaps it.
-void stop(pid_t pid) {
-    if (pid <= 0) return;
-    ::kill(pid, SIGTERM);
-    ::waitpid(pid, nullptr, 0);
-}
-
 texel::ImageDiff diffOf(const std::string& a, const std::string& b) {
     return texel::compareImages(texel::loadImage(a), texel::loadImage(b), 0.5 / 255.0);
 }
@@ -115,70 +91,22 @@ TEST(ViewerPanel, ANumberKeySwitchesTheSelectedMeshsTechnique) {
     fs::remove_all(dir);
 }
 
-// The test starts its own Xvfb (and stops it by its PID) so that it can read the screen with
-// xwd while texel-view runs: the script takes a screenshot at frame 3 and pauses at frame 4
-// (Space), so frame 3 (the panel and its key list included) stays on screen.
-// DISABLED: it fails, and the cause is not found yet. On Xvfb 21.1.7 at depth 24 (xwd reports
-// DirectColor, bits_per_pixel 24, bytes_per_line = 4 x width), the window's bytes in the dump
-// repeat with a 3-byte period where the swapchain image has 4-byte BGRA pixels (the flat
-// background (63, 63, 80) reads 63 63 80 63 | 63 80 63 63 | ...): 56,726 of 64,000 pixels differ
-// from the screenshot at 320x200. Either the server holds a garbled picture (lavapipe's software
-// X11 present writing 4-byte pixels into a 24-bit packed format) or this reader misreads such a
-// dump; xwd -id on the window itself would tell them apart.
-TEST(ViewerPanel, DISABLED_AScriptScreenshotIsTheFrameOnTheScreen) {
-    if (runCommand("command -v Xvfb") != 0 || runCommand("command -v xwd") != 0)
-        GTEST_SKIP() << "Xvfb or xwd not installed (Debian xvfb, x11-apps)";
+// The script takes a screenshot at frame 3 and pauses at frame 4 (Space), so frame 3 (the
+// panel and its key list included) stays on the screen of the test's own Xvfb, read by xwd.
+TEST(ViewerPanel, AScriptScreenshotIsTheFrameOnTheScreen) {
+    if (!haveScreenTools()) GTEST_SKIP() << "Xvfb or xwd not installed (Debian xvfb, x11-apps)";
     const fs::path dir = testDir("screen");
-    const std::string shot = (dir / "shot.png").string(), script = (dir / "shot.txt").string();
-    std::ofstream(script) << "0 key h\n3 screenshot " << shot << "\n4 key space\n";
-    const fs::path display = dir / "display";
-    const auto waitFor = [](const fs::path& file) {
-        for (int i = 0; i < 240 && (!fs::exists(file) || fs::file_size(file) == 0); ++i)
-            std::this_thread::sleep_for(std::chrono::milliseconds(250));
-        return fs::exists(file) && fs::file_size(file) > 0;
-    };
-    // Xvfb picks a free display and writes its number to fd 3.
-    const pid_t xvfb = spawn({"Xvfb", "-displayfd", "3", "-screen", "0", "640x480x24", "-nolisten",
-                              "tcp"},
-                             {}, display);
-    ASSERT_GT(xvfb, 0);
-    const bool started = waitFor(display);
-    const std::string env = started ? "DISPLAY=:" + std::to_string(std::stoi(readText(display)))
-                                    : std::string();
-    pid_t view = -1;
-    if (started)
-        view = spawn({TEXEL_VIEW_EXE, "default", "--width", "320", "--height", "200", "--script",
-                      script},
-                     env, {});
-    const bool shown = view > 0 && waitFor(shot);
-    // The present of frame 3 reaches the server after its screenshot is written: give it time.
-    std::this_thread::sleep_for(std::chrono::seconds(1));
-    const fs::path root = dir / "root.xwd";
-    const int xwd = started ? runCommand(env + " xwd -root -silent -out " + root.string()) : -1;
-    stop(view);
-    stop(xvfb);
-    ASSERT_TRUE(started) << "Xvfb did not start";
-    ASSERT_TRUE(shown) << "texel-view wrote no screenshot";
-    ASSERT_EQ(xwd, 0);
-
-    const texel::ImageData screen = readXwd(root), frame = texel::loadImage(shot);
-    ASSERT_EQ(frame.width, 320u);
-    // GLFW's window is at the screen's top left (no window manager under Xvfb).
-    texel::ImageData window = texel::ImageData::make(frame.width, frame.height, 4,
-                                                     texel::PixelType::U8, texel::ColorSpace::SRGB);
-    for (uint32_t y = 0; y < frame.height; ++y)
-        std::memcpy(window.data<uint8_t>() + size_t(y) * frame.width * 4,
-                    screen.data<uint8_t>() + size_t(y) * screen.width * 4, size_t(frame.width) * 4);
-    const texel::ImageDiff diff = texel::compareImages(window, frame, 0.5 / 255.0);
+    XvfbServer x(dir);
+    ASSERT_TRUE(x.started()) << "Xvfb did not start";
+    const fs::path shot = dir / "shot.png";
+    const texel::ImageData screen =
+        x.screenWhilePaused({"default", "--width", "320", "--height", "200"}, "0 key h\n", 3, shot);
+    ASSERT_GT(screen.width, 0u) << "texel-view wrote no screenshot, or xwd failed";
+    const texel::ImageData frame = texel::loadImage(shot);
+    const texel::ImageDiff diff = texel::compareImages(windowOf(screen, frame), frame, 0.5 / 255.0);
     std::printf("[ measured ] X screen (xwd -root) vs the script's screenshot: %s\n",
                 texel::describe(diff).c_str());
     EXPECT_EQ(diff.maxAbs, 0.0);
-    if (diff.maxAbs != 0.0) {
-        texel::saveImage(dir / "screen.png", window);
-        std::printf("[ saved    ] %s (the screen) beside %s\n", (dir / "screen.png").c_str(),
-                    shot.c_str());
-        return;
-    }
     fs::remove_all(dir);
 }
 

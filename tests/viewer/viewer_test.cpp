@@ -77,4 +77,39 @@ TEST(Viewer, AScriptChangesAMaterialValueAndATechniqueLive) {
     fs::remove_all(dir);
 }
 
+// Pixels reached the screen, for every built-in scene at 160x90: the X screen read from outside
+// (xwd -root, while the viewer is paused on frame 2), the viewer's own screenshot of that frame
+// and texel-render's image are one picture. (Until the viewer showed the scene's camera as it is
+// instead of rebuilding it from an orbit, 7 of these scenes differed in up to 136 pixels.)
+TEST(Viewer, EveryBuiltInSceneReachesTheScreenAsTheOffscreenImage) {
+    if (!haveScreenTools()) GTEST_SKIP() << "Xvfb or xwd not installed (Debian xvfb, x11-apps)";
+    const fs::path dir = testDir("scenes");
+    XvfbServer x(dir);
+    ASSERT_TRUE(x.started()) << "Xvfb did not start";
+    for (const char* scene :
+         {"bump", "bump-sphere", "bump-teapot", "bump-vs-displacement", "compose", "default",
+          "detail-methods", "displacement-plane", "filter-plane", "mapping-cylinder",
+          "mapping-sphere", "mapping-teapot", "normal", "parallax-compare", "parallax-silhouette",
+          "parallax-wall", "quad", "relief-rockwall", "sphere"}) {
+        const fs::path shot = dir / "shot.png", offscreen = dir / "offscreen.png";
+        const texel::ImageData screen = x.screenWhilePaused(
+            {scene, "--width", "160", "--height", "90", "--no-panel"}, "", 2, shot);
+        ASSERT_GT(screen.width, 0u) << scene << ": no screenshot, or xwd failed";
+        ASSERT_EQ(runCommand(std::string(TEXEL_RENDER_EXE " ") + scene +
+                             " --width 160 --height 90 -o " + offscreen.string()),
+                  0)
+            << scene;
+        const texel::ImageData frame = texel::loadImage(shot.string()),
+                               render = texel::loadImage(offscreen.string());
+        const texel::ImageDiff onScreen =
+            texel::compareImages(windowOf(screen, frame), frame, 0.5 / 255.0);
+        const texel::ImageDiff vsRender = texel::compareImages(frame, render, 0.5 / 255.0);
+        std::printf("[ measured ] %-20s screen vs screenshot: %s; screenshot vs texel-render: %s\n",
+                    scene, texel::describe(onScreen).c_str(), texel::describe(vsRender).c_str());
+        EXPECT_EQ(onScreen.maxAbs, 0.0) << scene;
+        EXPECT_EQ(vsRender.maxAbs, 0.0) << scene;
+    }
+    fs::remove_all(dir);
+}
+
 } // namespace

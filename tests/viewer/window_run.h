@@ -1,10 +1,20 @@
 #pragma once
 // Running texel-view in a real X window (a new Xvfb server) from a test, and what it printed.
+#include "tests/viewer/xwd_image.h"
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -56,6 +66,94 @@ inline fs::path testDir(const std::string& name) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
+}
+
+
+// Starts `args` (stdout and stderr to /dev/null; fd 3 to `fd3` when given) with `env`
+// ("NAME=VALUE", or empty) added to the environment; its PID, or -1.
+inline pid_t spawn(const std::vector<std::string>& args, const std::string& env,
+                   const fs::path& fd3) {
+    const pid_t pid = ::fork();
+    if (pid != 0) return pid;
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1), ::dup2(null, 2);
+    if (!fd3.empty()) ::dup2(::open(fd3.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 3);
+    if (!env.empty()) ::putenv(const_cast<char*>(env.c_str()));
+    std::vector<char*> argv;
+    for (const std::string& a : args)
+        argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execvp(argv[0], argv.data());
+    ::_exit(127);
+}
+
+// Ends a process this test started, by its PID, and reaps it.
+inline void stop(pid_t pid) {
+    if (pid <= 0) return;
+    ::kill(pid, SIGTERM);
+    ::waitpid(pid, nullptr, 0);
+}
+
+inline bool haveScreenTools() {
+    return runCommand("command -v Xvfb") == 0 && runCommand("command -v xwd") == 0;
+}
+
+// Waits up to a minute for `file` to exist and be non-empty.
+inline bool waitForFile(const fs::path& file) {
+    for (int i = 0; i < 240 && (!fs::exists(file) || fs::file_size(file) == 0); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    return fs::exists(file) && fs::file_size(file) > 0;
+}
+
+// An Xvfb server of the test's own (a free display it picks, 640x480x24), stopped by its PID.
+class XvfbServer {
+  public:
+    explicit XvfbServer(const fs::path& dir) : dir_(dir) {
+        const fs::path display = dir / "display";
+        pid_ = spawn({"Xvfb", "-displayfd", "3", "-screen", "0", "640x480x24", "-nolisten", "tcp"},
+                     {}, display);
+        if (pid_ > 0 && waitForFile(display))
+            env_ = "DISPLAY=:" + std::to_string(std::stoi(readText(display)));
+    }
+    ~XvfbServer() { stop(pid_); }
+    bool started() const { return !env_.empty(); }
+
+    // texel-view `args` with a script of `steps` plus a screenshot to `shot` at frame
+    // `frame` and Space (pause) at the next: the screen (xwd -root) while paused on that frame,
+    // or an empty image when the screenshot or xwd failed. The viewer is stopped by its PID.
+    ImageData screenWhilePaused(std::vector<std::string> args, const std::string& steps,
+                                uint32_t frame, const fs::path& shot) {
+        const fs::path script = dir_ / "screen-script.txt", root = dir_ / "root.xwd";
+        fs::remove(shot);
+        std::ofstream(script) << steps << frame << " screenshot " << shot.string() << "\n"
+                              << frame + 1 << " key space\n";
+        args.insert(args.begin(), TEXEL_VIEW_EXE);
+        args.insert(args.end(), {"--script", script.string()});
+        const pid_t view = spawn(args, env_, {});
+        const bool shown = view > 0 && waitForFile(shot);
+        // The present of the frame reaches the server after its screenshot is written.
+        std::this_thread::sleep_for(std::chrono::milliseconds(700));
+        const int xwd = shown ? runCommand(env_ + " xwd -root -silent -out " + root.string()) : -1;
+        stop(view);
+        return xwd == 0 ? readXwd(root) : ImageData{};
+    }
+
+  private:
+    fs::path dir_;
+    pid_t pid_ = -1;
+    std::string env_;
+};
+
+// The window's pixels in a screen dump: GLFW's window is at the screen's top left (no window
+// manager under Xvfb), `like`'s size.
+inline ImageData windowOf(const ImageData& screen, const ImageData& like) {
+    ImageData window =
+        ImageData::make(like.width, like.height, 4, PixelType::U8, ColorSpace::SRGB);
+    for (uint32_t y = 0; y < like.height && y < screen.height; ++y)
+        std::memcpy(window.data<uint8_t>() + size_t(y) * like.width * 4,
+                    screen.data<uint8_t>() + size_t(y) * screen.width * 4,
+                    size_t(std::min(like.width, screen.width)) * 4);
+    return window;
 }
 
 } // namespace texel::test

@@ -33,8 +33,9 @@ inline ImageData readXwd(const std::filesystem::path& file) {
                                                                                     card32(64)},
                    ncolors = card32(76);
     const bool direct = visualClass == 5;
-    if (version != 7 || (bitsPerPixel != 24 && bitsPerPixel != 32) || bytesPerLine < width * 4 ||
-        (visualClass != 4 && !direct))
+    const uint32_t bytesPerPixel = bitsPerPixel / 8;
+    if (version != 7 || (bitsPerPixel != 24 && bitsPerPixel != 32) ||
+        bytesPerLine < width * bytesPerPixel || (visualClass != 4 && !direct))
         throw Error(file.string() + ": not a 24-bit TrueColor or DirectColor XWD (version 7)");
     const size_t pixels = size_t(headerSize) + size_t(ncolors) * 12;
     auto card16 = [&](size_t at) { return uint32_t(b[at]) << 8 | uint32_t(b[at + 1]); };
@@ -45,12 +46,11 @@ inline ImageData readXwd(const std::filesystem::path& file) {
     uint8_t* o = out.data<uint8_t>();
     for (uint32_t y = 0; y < height; ++y)
         for (uint32_t x = 0; x < width; ++x) {
-            const unsigned char* p = &b[pixels + size_t(y) * bytesPerLine + size_t(x) * 4];
-            const uint32_t v = byteOrder == 0 // LSBFirst
-                                   ? uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 |
-                                         uint32_t(p[3]) << 24
-                                   : uint32_t(p[3]) | uint32_t(p[2]) << 8 | uint32_t(p[1]) << 16 |
-                                         uint32_t(p[0]) << 24;
+            const unsigned char* p =
+                &b[pixels + size_t(y) * bytesPerLine + size_t(x) * bytesPerPixel];
+            uint32_t v = 0;
+            for (uint32_t i = 0; i < bytesPerPixel; ++i) // LSBFirst (0) or MSBFirst
+                v |= uint32_t(p[byteOrder == 0 ? i : bytesPerPixel - 1 - i]) << (8 * i);
             for (int c = 0; c < 3; ++c) {
                 uint32_t m = masks[c], shift = 0;
                 while (m && !(m & 1))

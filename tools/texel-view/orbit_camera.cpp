@@ -13,17 +13,23 @@ OrbitCamera::OrbitCamera(const Camera& start) : base_(start) {
 }
 
 void OrbitCamera::drag(double dx, double dy) {
+    moved_ = moved_ || dx != 0 || dy != 0;
     yaw_ -= float(dx) * 0.01f;
     // Stop short of the poles so the up vector never lines up with the view direction.
     pitch_ = std::clamp(pitch_ + float(dy) * 0.01f, -1.5f, 1.5f);
 }
 
 void OrbitCamera::zoom(double steps) {
+    moved_ = moved_ || steps != 0;
     distance_ =
         std::clamp(distance_ * std::pow(0.9f, float(steps)), base_.near * 2.0f, base_.far * 0.5f);
 }
 
 Camera OrbitCamera::camera() const {
+    // Unmoved, the scene's camera exactly: rebuilt from yaw, pitch and distance its position
+    // differs in the last bits (and `up` would be forced to +y), enough to move a few texels
+    // of an image texture by one level against texel-render's frame.
+    if (!moved_) return base_;
     Camera c = base_;
     c.position =
         c.target + distance_ * glm::vec3(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_),

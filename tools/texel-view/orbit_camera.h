@@ -14,6 +14,7 @@ class OrbitCamera {
   private:
     Camera base_;
     float yaw_ = 0, pitch_ = 0, distance_ = 1; // radians, radians, world units
+    bool moved_ = false;                       // dragged or zoomed since made
 };
 
 } // namespace texel
