@@ -2,6 +2,7 @@
 #include "engine/core/error.h"
 #include "engine/scene/builtin_scenes.h"
 #include "passes/technique.h"
+#include "tools/common/print_list.h"
 #include "tools/common/run_tool.h"
 #include "tools/common/scene_options.h"
 #include "tools/texel-render/mip_layout_command.h"
@@ -9,23 +10,6 @@
 
 #include <cstdio>
 #include <cstring>
-
-namespace {
-
-void printList() {
-    std::printf("techniques:\n");
-    for (const texel::TechniqueInfo& t : texel::techniques()) {
-        std::printf("  %-16s %s\n", t.name.c_str(), t.description.c_str());
-        for (const texel::ParamDecl& p : t.params)
-            std::printf("    material.%s: %s. %s\n", p.name.c_str(), texel::describeParam(p).c_str(),
-                        p.doc.c_str());
-    }
-    std::printf("built-in scenes (use the name where a scene file would go):\n");
-    for (const std::string& s : texel::builtinSceneNames())
-        std::printf("  %s\n", s.c_str());
-}
-
-} // namespace
 
 int main(int argc, char** argv) {
     if (argc > 1 && std::strcmp(argv[1], "mip-layout") == 0)
@@ -49,7 +33,7 @@ int main(int argc, char** argv) {
     app.add_flag("--list", list, "list techniques and built-in scenes");
     if (int code = texel::parseCommandLine(app, argc, argv, "texel-render"); code >= 0) return code;
     if (list) {
-        printList();
+        texel::printList();
         return 0;
     }
     cmd.scene = scene.scene;

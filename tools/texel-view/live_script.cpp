@@ -105,9 +105,9 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
                 throw InputError(where + ": resize " + numberText(step.x) + " " +
                                  numberText(step.y) + ": a size is whole pixels, 1 to 8192");
             noMore(words, where, "resize");
-        } else if (command == "memory") {
-            step.action = ScriptAction::Memory;
-            noMore(words, where, "memory");
+        } else if (command == "memory" || command == "frametime") {
+            step.action = command == "memory" ? ScriptAction::Memory : ScriptAction::FrameTime;
+            noMore(words, where, command);
         } else if (command == "wait") {
             step.action = ScriptAction::Wait;
             step.x = texel::number(words, where, "wait MS");

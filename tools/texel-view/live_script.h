@@ -12,6 +12,7 @@
 //   FRAME resize W H                  the window resized to W x H pixels (the swapchain follows)
 //   FRAME memory                      print the resident memory ("texel-view: frame N: resident
 //                                     K kB"), for leak tests
+//   FRAME frametime                   print the mean wall time of the last 60 frames (or fewer)
 //   FRAME wait MS                     wait MS milliseconds (0 to 60000) before that frame: time
 //                                     for something outside to happen (a scene file edited)
 //
@@ -25,7 +26,7 @@
 
 namespace texel {
 
-enum class ScriptAction { Changes, Key, Click, Drag, Screenshot, Wait, Resize, Memory };
+enum class ScriptAction { Changes, Key, Click, Drag, Screenshot, Wait, Resize, Memory, FrameTime };
 
 struct ScriptStep {
     uint32_t frame = 0;

@@ -5,6 +5,7 @@
 #include "engine/io/save_image.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/technique.h"
+#include "tools/common/print_list.h"
 #include "tools/common/run_tool.h"
 #include "tools/common/scene_options.h"
 #include "tools/texel-view/viewer.h"
@@ -38,11 +39,19 @@ int main(int argc, char** argv) {
                    "DY' or 'FRAME screenshot FILE.png' ('#' comments), each just before frame "
                    "FRAME (counted from 0); a refused change is an input error")
         ->check(texel::utf8Text());
+    bool list = false;
+    app.add_flag("--list", list, "list techniques and built-in scenes");
+    app.add_flag("--timings", options.timings,
+                 "print each pass's GPU time of the last frame shown (as the panel shows them)");
     app.add_flag("--no-panel", options.noPanel, "start with the panel hidden (F2 shows it)");
     app.add_flag("--print-widgets", options.printWidgets,
                  "print each parameter widget's rectangle on the first frame ('texel-view: "
                  "widget KEY X Y W H'), for scripted clicks");
     if (int code = texel::parseCommandLine(app, argc, argv, "texel-view"); code >= 0) return code;
+    if (list) {
+        texel::printList();
+        return 0;
+    }
     options.device = scene.device;
     options.validate = scene.validate;
     return texel::runTool("texel-view", [&] {

@@ -162,6 +162,26 @@ ImageData swapRedBlue(ImageData img) {
 }
 
 
+// --timings: the last frame's GPU time per pass, as texel-render prints them.
+void printTimings(const std::vector<PassTiming>& timings) {
+    if (timings.empty()) {
+        std::printf("GPU timings: not available (no timestamp support, or no frame shown)\n");
+        return;
+    }
+    double total = 0;
+    bool approximate = false;
+    std::printf("GPU time per pass of the last frame shown:\n");
+    for (const PassTiming& t : timings) {
+        std::printf("  %-32s %9.3f ms%s\n", t.name.c_str(), t.ms, t.approximate ? "  ~" : "");
+        total += t.ms;
+        approximate = approximate || t.approximate;
+    }
+    std::printf("  %-32s %9.3f ms\n", "total", total);
+    if (approximate)
+        std::printf("  ~ approximate: lavapipe bins draws and rasterizes later, so graphics passes'\n"
+                    "    timestamps within one submit misattribute time\n");
+}
+
 // Shows the scene's frames in `window` until it is closed (or options.frames are shown).
 void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
     const Scene& scene = options.scene;
@@ -259,6 +279,11 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 case ScriptAction::Memory:
                     std::printf("texel-view: frame %u: resident %llu kB\n", frame,
                                 (unsigned long long)residentKilobytes());
+                    std::fflush(stdout);
+                    break;
+                case ScriptAction::FrameTime:
+                    std::printf("texel-view: frame %u: mean frame time of the last 60: %.3f ms\n",
+                                frame, panel.meanFrameMs(60));
                     std::fflush(stdout);
                     break;
                 case ScriptAction::Wait:
@@ -420,6 +445,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             }
         }
         vkDeviceWaitIdle(ctx.device());
+        if (options.timings) printTimings(submitted ? timer.results() : std::vector<PassTiming>{});
     }
 }
 

@@ -58,6 +58,14 @@ void ViewerPanel::addFrame(double frameMs, std::vector<PassTiming> passes) {
     if (!passes.empty()) passes_ = std::move(passes);
 }
 
+double ViewerPanel::meanFrameMs(size_t frames) const {
+    const size_t n = std::min(frames, frameMs_.size());
+    double sum = 0;
+    for (size_t i = frameMs_.size() - n; i < frameMs_.size(); ++i)
+        sum += frameMs_[i];
+    return n ? sum / double(n) : 0.0;
+}
+
 PanelEdits ViewerPanel::draw(const Scene& scene) {
     PanelEdits edits;
     std::vector<std::string>& changes = edits.changes;

@@ -38,6 +38,8 @@ class ViewerPanel {
     // or empty.
     void setResult(const std::string& error) { error_ = error; }
     void addFrame(double frameMs, std::vector<PassTiming> passes);
+    // The mean wall time of the last `frames` frames (fewer when fewer were shown), ms.
+    double meanFrameMs(size_t frames) const;
     bool takeCameraReset() { return std::exchange(resetCamera_, false); }
     // A line under the timings (the scene file's reload), until replaced.
     void setStatus(const std::string& status) { status_ = status; }
