@@ -24,7 +24,7 @@ packages=(
     assimp-testmodels  # broken and real glTF files the glTF tests read (they skip without it)
     xvfb xauth  # texel-view's window test runs under a virtual X display
     libimgui-dev  # texel-view's panel (its GLFW backend source: checked below)
-    x11-apps  # xwd: the viewer test reads the X screen from outside the program
+    x11-apps xdotool  # the viewer tests read the X screen (xwd) and send real X input
 )
 # The sanitizer and fuzzing build (build-sanitize): clang with libFuzzer's runtime, and llvm-14
 # for llvm-symbolizer (without it ASan prints "invalid path to external symbolizer" and stack

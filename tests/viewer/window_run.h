@@ -69,14 +69,15 @@ inline fs::path testDir(const std::string& name) {
 }
 
 
-// Starts `args` (stdout and stderr to /dev/null; fd 3 to `fd3` when given) with `env`
-// ("NAME=VALUE", or empty) added to the environment; its PID, or -1.
+// Starts `args` (stdout to `out` or /dev/null, stderr to /dev/null; fd 3 to `fd3` when given)
+// with `env` ("NAME=VALUE", or empty) added to the environment; its PID, or -1.
 inline pid_t spawn(const std::vector<std::string>& args, const std::string& env,
-                   const fs::path& fd3) {
+                   const fs::path& fd3, const fs::path& out = {}) {
     const pid_t pid = ::fork();
     if (pid != 0) return pid;
     const int null = ::open("/dev/null", O_WRONLY);
     ::dup2(null, 1), ::dup2(null, 2);
+    if (!out.empty()) ::dup2(::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
     if (!fd3.empty()) ::dup2(::open(fd3.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 3);
     if (!env.empty()) ::putenv(const_cast<char*>(env.c_str()));
     std::vector<char*> argv;
@@ -92,6 +93,13 @@ inline void stop(pid_t pid) {
     if (pid <= 0) return;
     ::kill(pid, SIGTERM);
     ::waitpid(pid, nullptr, 0);
+}
+
+// Waits for a process this test started to end by itself; its exit code (-1 if signalled).
+inline int exitCode(pid_t pid) {
+    int status = 0;
+    if (pid <= 0 || ::waitpid(pid, &status, 0) != pid) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 inline bool haveScreenTools() {
@@ -117,6 +125,7 @@ class XvfbServer {
     }
     ~XvfbServer() { stop(pid_); }
     bool started() const { return !env_.empty(); }
+    const std::string& env() const { return env_; } // "DISPLAY=:N"
 
     // texel-view `args` with a script of `steps` plus a screenshot to `shot` at frame
     // `frame` and Space (pause) at the next: the screen (xwd -root) while paused on that frame,

@@ -143,8 +143,9 @@ void nextTechnique(FrameRenderer& renderer, const std::string& who, std::optiona
 }
 
 void printCamera(const Camera& c) {
-    std::printf("[camera]\nposition = [%.6g, %.6g, %.6g]\ntarget = [%.6g, %.6g, %.6g]\n"
-                "up = [%.6g, %.6g, %.6g]\nfov = %.6g\n",
+    // %.9g: a float read back from the text is the same float, so a pasted view is this one.
+    std::printf("[camera]\nposition = [%.9g, %.9g, %.9g]\ntarget = [%.9g, %.9g, %.9g]\n"
+                "up = [%.9g, %.9g, %.9g]\nfov = %.9g\n",
                 c.position.x, c.position.y, c.position.z, c.target.x, c.target.y, c.target.z,
                 c.up.x, c.up.y, c.up.z, c.fov);
     std::fflush(stdout);
