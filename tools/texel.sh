@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # texel's one entry point for set-up:
-#   tools/texel.sh render [texel-render options]   install, build, render (default: texel.png)
+#   tools/texel.sh render [texel-render options]   install, build texel-render only, render
+#                                                  (default: texel.png)
 #   tools/texel.sh test [ctest options]            install, build, run the whole test suite
 #   tools/texel.sh test --sanitize [ctest options] the same with clang, ASan + UBSan, in
 #                                                  build-sanitize: unit and conformance suites
@@ -64,6 +65,15 @@ configure_and_build() {
         cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
     fi
     cmake --build "$build" -j2
+}
+
+# Configures when needed and builds only the targets named: a newcomer's first picture needs
+# texel-render and its shaders, not every test suite (minutes less on a fresh 2-core machine).
+configure_and_build_only() {
+    if [ ! -f "$build/build.ninja" ]; then
+        cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    fi
+    cmake --build "$build" -j2 --target "$@"
 }
 
 fuzz_targets=(scene_fuzzer obj_fuzzer image_fuzzer mip_layout_fuzzer gltf_fuzzer)
@@ -136,7 +146,7 @@ command="${1:-}"
 case "$command" in
 render)
     install_missing
-    configure_and_build
+    configure_and_build_only texel-render
     exec "$build/tools/texel-render" "$@"
     ;;
 test)
