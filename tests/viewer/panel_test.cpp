@@ -230,6 +230,55 @@ TEST(ViewerPanel, ResidentMemoryStaysFlatWithThePanelOpen) {
     fs::remove_all(dir);
 }
 
+// The rectangle --print-widgets printed for `key`, or all zeros.
+struct Rect {
+    int x = 0, y = 0, w = 0, h = 0;
+};
+Rect widget(const fs::path& out, const std::string& key) {
+    std::istringstream in(after(readText(out), "widget " + key + " ", "\n"));
+    Rect r;
+    in >> r.x >> r.y >> r.w >> r.h;
+    return r;
+}
+
+// The panel's scene picker, driven by clicks: open the Scene header, open the picker, pick
+// `compose` (the fifth built-in scene); the frame is texel-render's compose. The header and the
+// picker are found by --print-widgets; the list's rows by ImGui's combo layout (the popup below
+// the picker, 8 px padding, a row of 13 px text + 4 px spacing), in a window tall enough for it.
+TEST(ViewerPanel, TheScenePickerShowsABuiltInScene) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const fs::path dir = testDir("picker");
+    const std::string size = " --width 400 --height 600 ";
+    const std::string script = (dir / "pick.txt").string(), window = (dir / "window.png").string();
+    std::ofstream(script) << "0 key f2\n";
+    ASSERT_EQ(runInWindow(dir, " quad" + size + "--frames 1 --print-widgets"), 0);
+    const Rect header = widget(dir / "texel-view.out", "Scene header");
+    ASSERT_GT(header.w, 0) << readText(dir / "texel-view.out");
+    std::ofstream(script) << "1 click " << header.x + header.w / 2 << " " << header.y + header.h / 2
+                          << "\n";
+    ASSERT_EQ(runInWindow(dir, " quad" + size + "--frames 3 --print-widgets --script " + script),
+              0);
+    const Rect picker = widget(dir / "texel-view.out", "scene");
+    ASSERT_GT(picker.w, 0) << readText(dir / "texel-view.out");
+    const int composeRow = 4; // bump, bump-sphere, bump-teapot, bump-vs-displacement, compose
+    std::ofstream(script) << "1 click " << header.x + header.w / 2 << " " << header.y + header.h / 2
+                          << "\n3 click " << picker.x + picker.w / 2 << " "
+                          << picker.y + picker.h / 2 << "\n7 click " << picker.x + 40 << " "
+                          << picker.y + picker.h + 8 + 17 * composeRow + 8
+                          << "\n9 key f2\n10 screenshot " << window << "\n";
+    ASSERT_EQ(runInWindow(dir, " quad" + size + "--validate --frames 11 --script " + script), 0)
+        << readText(dir / "texel-view.err");
+    EXPECT_NE(readText(dir / "texel-view.out").find("panel: scene compose"), std::string::npos)
+        << readText(dir / "texel-view.out");
+    const std::string offscreen = (dir / "offscreen.png").string();
+    ASSERT_EQ(runCommand(TEXEL_RENDER_EXE " compose" + size + "-o " + offscreen), 0);
+    const texel::ImageDiff diff = diffOf(window, offscreen);
+    std::printf("[ measured ] quad, then compose picked in the panel, vs texel-render compose: %s\n",
+                texel::describe(diff).c_str());
+    EXPECT_EQ(diff.maxAbs, 0.0);
+    fs::remove_all(dir);
+}
+
 TEST(ViewerPanel, ABadScriptLineIsOneErrorLineAndExit2) {
     if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
     const fs::path dir = testDir("bad");

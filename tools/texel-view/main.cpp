@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
                  "print each pass's GPU time of the last frame shown (as the panel shows them)");
     app.add_flag("--no-panel", options.noPanel, "start with the panel hidden (F2 shows it)");
     app.add_flag("--print-widgets", options.printWidgets,
-                 "print each parameter widget's rectangle on the first frame ('texel-view: "
+                 "print each panel widget's rectangle the first time it is drawn ('texel-view: "
                  "widget KEY X Y W H'), for scripted clicks");
     if (int code = texel::parseCommandLine(app, argc, argv, "texel-view"); code >= 0) return code;
     if (list) {

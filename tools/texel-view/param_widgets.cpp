@@ -1,5 +1,7 @@
 #include "tools/texel-view/param_widgets.h"
 
+#include "tools/texel-view/viewer_panel.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -113,11 +115,7 @@ std::string paramWidget(const ParamDecl& decl, const std::vector<ParamDecl>& dec
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
         ImGui::SetTooltip("%s\n%s", decl.doc.c_str(), describeParam(decl).c_str());
-    if (!layoutKey.empty()) {
-        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-        std::printf("texel-view: widget %s %d %d %d %d\n", layoutKey.c_str(), int(a.x), int(a.y),
-                    int(b.x - a.x), int(b.y - a.y));
-    }
+    printRect(layoutKey);
     return changed;
 }
 

@@ -38,7 +38,7 @@ std::optional<Scene> SceneFileWatch::changed(ViewerPanel& panel, const Camera& s
     if (now < nextPoll_) return std::nullopt;
     nextPoll_ = now + std::chrono::milliseconds(500);
     const std::optional<Stamp> s = stamp();
-    if (!s || s == last_) return std::nullopt; // unchanged, or gone while an editor saves
+    if (!s || (last_ && *s == *last_)) return std::nullopt; // unchanged, or gone while saved
     last_ = s;
     try {
         Scene scene = loadScene(file_.string(), overrides_);

@@ -23,6 +23,8 @@ class SceneFileWatch {
     // The reloaded scene when the file changed since the last call, else empty. Its camera is
     // `shown` (the user's orbit) unless the file's camera itself changed.
     std::optional<Scene> changed(ViewerPanel& panel, const Camera& shown);
+    // The next changed() reads the file whether or not it changed (the panel's reload).
+    void force() { last_.reset(), nextPoll_ = {}; }
 
   private:
     struct Stamp {

@@ -5,6 +5,7 @@
 #include "engine/render/pipeline_count.h"
 #include "engine/render/device_budget.h"
 #include "engine/render/upload.h"
+#include "engine/scene/scene_loader.h"
 #include "engine/vk/check.h"
 #include "passes/frame/frame_renderer.h"
 #include "passes/technique.h"
@@ -213,6 +214,23 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         panel.visible = !options.noPanel;
         panel.printWidgets = options.printWidgets;
 
+        // A scene the live path cannot reach (other meshes, another scene): a new renderer,
+        // made before the old one goes, so a scene that fails to prepare leaves the old one
+        // showing. Returns the failure's one line, or empty.
+        const auto replaceRenderer = [&](const Scene& next) -> std::string {
+            try {
+                checkSceneFitsDevice(next, deviceLimits(ctx));
+                vkDeviceWaitIdle(ctx.device());
+                std::unique_ptr<FrameRenderer> fresh =
+                    std::make_unique<FrameRenderer>(ctx, allocator, next, swapchain.format());
+                renderer = std::move(fresh);
+                return {};
+            } catch (const InputError& e) {
+                std::fprintf(stderr, "texel-view: %s\n", printable(e.what()).c_str());
+                return printable(e.what());
+            }
+        };
+
         auto start = std::chrono::steady_clock::now();
         auto last = start;
         uint32_t frame = 0, framesThisSecond = 0;
@@ -306,14 +324,14 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                     printChange("reload " + next->file.string(), renderer->applyScene(*next));
                     panel.setStatus("reloaded " + next->file.filename().string());
                 } catch (const InputError&) {
-                    vkDeviceWaitIdle(ctx.device());
-                    renderer.reset();
-                    renderer = std::make_unique<FrameRenderer>(ctx, allocator, *next,
-                                                               swapchain.format());
-                    std::printf("texel-view: reload %s: a new renderer (the meshes changed)\n",
-                                next->file.string().c_str());
-                    panel.setStatus("reloaded " + next->file.filename().string() +
-                                    " (new renderer)");
+                    const std::string error = replaceRenderer(*next);
+                    std::printf("texel-view: reload %s: %s\n", next->file.string().c_str(),
+                                error.empty() ? "a new renderer (the meshes changed)"
+                                              : error.c_str());
+                    panel.setStatus(error.empty() ? "reloaded " + next->file.filename().string() +
+                                                        " (new renderer)"
+                                                  : "");
+                    panel.setResult(error);
                 }
                 cameraChanged = true;
             }
@@ -343,6 +361,25 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             if (!edits.technique.empty())
                 panel.setResult(
                     trySwitch(*renderer, "panel", panel.selectedMesh, edits.technique));
+            if (edits.reload) watch.force(); // read at the next frame
+            if (!edits.scene.empty()) {
+                // A built-in scene, with the command line's --set options where they apply.
+                try {
+                    Scene next = loadScene(edits.scene, options.overrides);
+                    checkTechniques(next);
+                    const std::string error = replaceRenderer(next);
+                    panel.setResult(error);
+                    if (error.empty()) {
+                        watch = SceneFileWatch(next, options.overrides);
+                        panel.selectedMesh = 0;
+                        resetCamera = true;
+                        std::printf("texel-view: panel: scene %s\n", edits.scene.c_str());
+                        glfwSetWindowTitle(window.window, ("texel-view — " + next.name).c_str());
+                    }
+                } catch (const InputError& e) {
+                    panel.setResult(printable(e.what()));
+                }
+            }
             if (panel.takeCameraReset() || resetCamera) {
                 input.orbit = OrbitCamera(renderer->gpuScene().scene().camera);
             } else if (cameraChanged) {
@@ -436,7 +473,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             const double seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             if (seconds >= 1.0) {
-                const std::string title = "texel-view — " + scene.name + " — " +
+                const std::string title = "texel-view — " + renderer->gpuScene().scene().name + " — " +
                                           std::to_string(int(framesThisSecond / seconds + 0.5)) +
                                           " fps";
                 glfwSetWindowTitle(window.window, title.c_str());

@@ -1,5 +1,6 @@
 #include "tools/texel-view/viewer_panel.h"
 
+#include "engine/scene/builtin_scenes.h"
 #include "passes/technique.h"
 #include "tools/texel-view/param_widgets.h"
 
@@ -58,6 +59,19 @@ void ViewerPanel::addFrame(double frameMs, std::vector<PassTiming> passes) {
     if (!passes.empty()) passes_ = std::move(passes);
 }
 
+std::string ViewerPanel::layoutKey(const std::string& key) {
+    if (!printWidgets || !printed_.insert(key).second) return {};
+    return key;
+}
+
+void printRect(const std::string& key) {
+    if (key.empty()) return;
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    std::printf("texel-view: widget %s %d %d %d %d\n", key.c_str(), int(a.x), int(a.y),
+                int(b.x - a.x), int(b.y - a.y));
+    std::fflush(stdout);
+}
+
 double ViewerPanel::meanFrameMs(size_t frames) const {
     const size_t n = std::min(frames, frameMs_.size());
     double sum = 0;
@@ -68,7 +82,6 @@ double ViewerPanel::meanFrameMs(size_t frames) const {
 
 PanelEdits ViewerPanel::draw(const Scene& scene) {
     PanelEdits edits;
-    std::vector<std::string>& changes = edits.changes;
     if (help) helpWindow();
     if (!visible) return edits;
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
@@ -84,14 +97,14 @@ PanelEdits ViewerPanel::draw(const Scene& scene) {
         }
         if (ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen))
             meshSection(scene, edits);
-        if (ImGui::CollapsingHeader("Scene"))
-            sceneSection(scene, changes);
+        const bool sceneOpen = ImGui::CollapsingHeader("Scene");
+        printRect(layoutKey("Scene header"));
+        if (sceneOpen) sceneSection(scene, edits);
         if (ImGui::CollapsingHeader("Timings", ImGuiTreeNodeFlags_DefaultOpen))
             timingSection(scene);
         ImGui::PopItemWidth();
     }
     ImGui::End();
-    printWidgets = false; // once: the layout of the first frame
     return edits;
 }
 
@@ -120,7 +133,7 @@ void ViewerPanel::meshSection(const Scene& scene, PanelEdits& edits) {
     for (const ParamDecl& decl : technique.params) {
         const std::string key = prefix + decl.name;
         const std::string value =
-            paramWidget(decl, technique.params, material.params, printWidgets ? key : "");
+            paramWidget(decl, technique.params, material.params, layoutKey(key));
         if (!value.empty()) changes.push_back(key + "=" + value);
     }
     // Keys every surface technique shares (engine/scene's, not a technique's declaration).
@@ -138,7 +151,20 @@ void ViewerPanel::meshSection(const Scene& scene, PanelEdits& edits) {
     ImGui::TextDisabled("texture: %s", material.texture.substr(material.texture.rfind('/') + 1).c_str());
 }
 
-void ViewerPanel::sceneSection(const Scene& scene, std::vector<std::string>& changes) {
+void ViewerPanel::sceneSection(const Scene& scene, PanelEdits& edits) {
+    std::vector<std::string>& changes = edits.changes;
+    const std::string shown = scene.file.empty() ? scene.name : scene.file.filename().string();
+    if (ImGui::BeginCombo("scene", shown.c_str())) {
+        for (const std::string& name : builtinSceneNames())
+            if (ImGui::Selectable(name.c_str(), scene.file.empty() && name == scene.name))
+                edits.scene = name;
+        ImGui::EndCombo();
+    }
+    printRect(layoutKey("scene"));
+    if (!scene.file.empty()) {
+        ImGui::SameLine();
+        if (ImGui::Button("reload")) edits.reload = true;
+    }
     numberSlider("exposure", scene.output.exposure, 0.05f, 8.0f, "output.exposure", changes,
                  ImGuiSliderFlags_Logarithmic);
     numberSlider("camera fov", scene.camera.fov, 10, 120, "camera.fov", changes);

@@ -9,6 +9,7 @@
 
 #include <deque>
 #include <optional>
+#include <set>
 #include <utility>
 #include <string>
 #include <vector>
@@ -20,14 +21,18 @@ namespace texel {
 struct PanelEdits {
     std::vector<std::string> changes;
     std::string technique;
-    bool empty() const { return changes.empty() && technique.empty(); }
+    std::string scene;   // a built-in scene picked: shown with a new renderer
+    bool reload = false; // "reload" pressed: the scene file read again now
+    bool empty() const { return changes.empty() && technique.empty() && scene.empty() && !reload; }
 };
 
 class ViewerPanel {
   public:
     bool visible = true;       // F2
     bool help = false;         // H / F1
-    bool printWidgets = false; // --print-widgets: print each parameter widget's rectangle once
+    // --print-widgets: print each widget's rectangle ("texel-view: widget KEY X Y W H") the first
+    // time it is drawn: the parameters by their keys, "Scene header", "scene" (the picker).
+    bool printWidgets = false;
     uint32_t selectedMesh = 0;
 
     // Draws the panel and help windows (between ImGui::NewFrame and ImGui::Render) for `scene`,
@@ -46,15 +51,22 @@ class ViewerPanel {
 
   private:
     void meshSection(const Scene& scene, PanelEdits& edits);
-    void sceneSection(const Scene& scene, std::vector<std::string>& changes);
+    void sceneSection(const Scene& scene, PanelEdits& edits);
     void timingSection(const Scene& scene);
     void helpWindow();
 
+    // KEY when printWidgets and KEY was not printed yet, else empty.
+    std::string layoutKey(const std::string& key);
+
     std::string error_, status_;
+    std::set<std::string> printed_;
     std::deque<float> frameMs_; // the last frames' wall times, oldest first
     std::vector<PassTiming> passes_;
     bool resetCamera_ = false;
 };
+
+// Prints the last ImGui item's rectangle under `key` (nothing for an empty key).
+void printRect(const std::string& key);
 
 // The keys texel-view answers to, one "KEY  what" line each (the help window and --help).
 const std::vector<std::pair<std::string, std::string>>& viewerKeys();
