@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
     app.add_flag("--list", list, "list techniques and built-in scenes");
     app.add_flag("--timings", options.timings,
                  "print each pass's GPU time of the last frame shown (as the panel shows them)");
+    bool noVsync = false;
+    app.add_flag("--no-vsync", noVsync,
+                 "present without waiting for vertical sync (mailbox or immediate where the "
+                 "surface offers them; V switches)");
     app.add_flag("--no-panel", options.noPanel, "start with the panel hidden (F2 shows it)");
     app.add_flag("--print-widgets", options.printWidgets,
                  "print each panel widget's rectangle the first time it is drawn ('texel-view: "
@@ -52,6 +56,7 @@ int main(int argc, char** argv) {
         texel::printList();
         return 0;
     }
+    options.vsync = !noVsync;
     options.device = scene.device;
     options.validate = scene.validate;
     return texel::runTool("texel-view", [&] {

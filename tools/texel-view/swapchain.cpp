@@ -49,6 +49,34 @@ void Swapchain::recreate(VkExtent2D wanted) {
     vkDestroySwapchainKHR(ctx_.device(), old, nullptr);
 }
 
+// vsync on: FIFO (always offered). Off: MAILBOX (no tearing) if offered, else IMMEDIATE, else
+// FIFO after all.
+VkPresentModeKHR Swapchain::pickPresentMode(bool vsync) const {
+    if (vsync) return VK_PRESENT_MODE_FIFO_KHR;
+    uint32_t count = 0;
+    TEXEL_VK(vkGetPhysicalDeviceSurfacePresentModesKHR(ctx_.physicalDevice(), surface_, &count,
+                                                       nullptr));
+    std::vector<VkPresentModeKHR> modes(count);
+    TEXEL_VK(vkGetPhysicalDeviceSurfacePresentModesKHR(ctx_.physicalDevice(), surface_, &count,
+                                                       modes.data()));
+    for (VkPresentModeKHR wanted : {VK_PRESENT_MODE_MAILBOX_KHR, VK_PRESENT_MODE_IMMEDIATE_KHR})
+        if (std::find(modes.begin(), modes.end(), wanted) != modes.end()) return wanted;
+    return VK_PRESENT_MODE_FIFO_KHR;
+}
+
+void Swapchain::setVsync(bool vsync) {
+    presentMode_ = pickPresentMode(vsync);
+    recreate(extent_);
+}
+
+const char* Swapchain::presentModeName() const {
+    switch (presentMode_) {
+    case VK_PRESENT_MODE_MAILBOX_KHR: return "mailbox";
+    case VK_PRESENT_MODE_IMMEDIATE_KHR: return "immediate";
+    default: return "fifo";
+    }
+}
+
 void Swapchain::create(VkExtent2D wanted, VkSwapchainKHR old) {
     VkSurfaceCapabilitiesKHR caps;
     TEXEL_VK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx_.physicalDevice(), surface_, &caps));
@@ -75,7 +103,7 @@ void Swapchain::create(VkExtent2D wanted, VkSwapchainKHR old) {
     info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.preTransform = caps.currentTransform;
     info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
-    info.presentMode = VK_PRESENT_MODE_FIFO_KHR; // always available
+    info.presentMode = presentMode_;
     info.clipped = VK_TRUE;
     info.oldSwapchain = old;
     TEXEL_VK(vkCreateSwapchainKHR(ctx_.device(), &info, nullptr, &swapchain_));

@@ -16,6 +16,10 @@ class Swapchain {
     Swapchain& operator=(const Swapchain&) = delete;
 
     void recreate(VkExtent2D wanted);
+    // vsync on (FIFO, the default) or off (MAILBOX, else IMMEDIATE, where the surface offers
+    // them); recreates the swapchain. No frame may be in flight.
+    void setVsync(bool vsync);
+    const char* presentModeName() const; // "fifo", "mailbox", "immediate"
     VkSwapchainKHR handle() const { return swapchain_; }
     VkFormat format() const { return format_; }
     VkExtent2D extent() const { return extent_; }
@@ -25,6 +29,7 @@ class Swapchain {
   private:
     void create(VkExtent2D wanted, VkSwapchainKHR old);
     void destroyViews();
+    VkPresentModeKHR pickPresentMode(bool vsync) const;
 
     Context& ctx_;
     VkSurfaceKHR surface_;
@@ -32,6 +37,7 @@ class Swapchain {
     VkFormat format_ = VK_FORMAT_UNDEFINED;
     VkColorSpaceKHR colorSpace_ = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
     VkExtent2D extent_{};
+    VkPresentModeKHR presentMode_ = VK_PRESENT_MODE_FIFO_KHR;
     std::vector<ExternalImage> images_;
 };
 

@@ -231,6 +231,18 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             }
         };
 
+        bool vsync = true;
+        const auto setVsync = [&](bool on) {
+            vsync = on;
+            swapchain.setVsync(on);
+            sync.resize(swapchain.imageCount());
+            panel.presentMode = swapchain.presentModeName();
+            std::printf("texel-view: vsync %s (present mode %s)\n", on ? "on" : "off",
+                        swapchain.presentModeName());
+            std::fflush(stdout);
+        };
+        if (!options.vsync) setVsync(false);
+
         auto start = std::chrono::steady_clock::now();
         auto last = start;
         uint32_t frame = 0, framesThisSecond = 0;
@@ -316,6 +328,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 resetCamera = resetCamera || e.resetCamera;
                 paused = paused != e.togglePause;
                 stepOnce = stepOnce || e.step;
+                if (e.toggleVsync) setVsync(!vsync);
             }
             // The scene file changed on disk: live when it can be (the same meshes), else a new
             // renderer; a file that does not load keeps the scene shown, with its error.

@@ -19,6 +19,7 @@ struct ViewerOptions {
     std::vector<std::string> overrides; // the command line's, for reloading the scene file
     bool noPanel = false;           // start with the panel hidden (F2 shows it)
     bool printWidgets = false;      // print the parameter widgets' rectangles once
+    bool vsync = true;              // FIFO; off: mailbox or immediate (V switches)
     bool timings = false;           // print the last frame's GPU time per pass at the end
 };
 

@@ -101,6 +101,7 @@ KeyEffects handleKey(FrameRenderer& renderer, ViewerPanel& panel, GLFWwindow* wi
     case GLFW_KEY_R: effects.resetCamera = true; break;
     case GLFW_KEY_SPACE: effects.togglePause = true; break;
     case GLFW_KEY_N: effects.step = true; break;
+    case GLFW_KEY_V: effects.toggleVsync = true; break;
     case GLFW_KEY_C: printCamera(shown); break;
     case GLFW_KEY_P:
     case GLFW_KEY_F12: effects.screenshot = true; break;

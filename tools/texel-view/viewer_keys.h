@@ -39,6 +39,7 @@ struct KeyEffects {
     bool resetCamera = false;
     bool togglePause = false;
     bool step = false; // render one frame while paused
+    bool toggleVsync = false;
 };
 // One key press (viewerKeys() lists them); `shown` is the camera on screen (C prints it).
 KeyEffects handleKey(FrameRenderer& renderer, ViewerPanel& panel, GLFWwindow* window, int key,

@@ -46,6 +46,7 @@ const std::vector<std::pair<std::string, std::string>>& viewerKeys() {
         {"C", "print the camera as TOML"},
         {"Space", "pause / resume (the last frame stays on screen)"},
         {"N", "render one frame while paused"},
+        {"V", "vsync on / off (FIFO / mailbox or immediate, as the surface offers)"},
         {"F2", "show / hide the panel"},
         {"H / F1", "show / hide this list"},
         {"Esc", "quit"},
@@ -198,7 +199,8 @@ void ViewerPanel::timingSection(const Scene& scene) {
         ImGui::PlotLines("##frames", history.data(), int(history.size()), 0, nullptr, 0.0f,
                          FLT_MAX, ImVec2(300, 40));
     }
-    ImGui::Text("%zu meshes, %zu lights", scene.meshes.size(), scene.lights.size());
+    ImGui::Text("%zu meshes, %zu lights, present mode %s (V)", scene.meshes.size(),
+                scene.lights.size(), presentMode.c_str());
     if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
     double total = 0;
     bool approximate = false;

@@ -34,6 +34,7 @@ class ViewerPanel {
     // time it is drawn: the parameters by their keys, "Scene header", "scene" (the picker).
     bool printWidgets = false;
     uint32_t selectedMesh = 0;
+    std::string presentMode = "fifo"; // shown under the timings
 
     // Draws the panel and help windows (between ImGui::NewFrame and ImGui::Render) for `scene`,
     // the renderer's current one; returns this frame's edits.
