@@ -37,7 +37,8 @@ add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp texel-view/s
                texel-view/orbit_camera.cpp texel-view/live_script.cpp
                texel-view/overlay_pass.cpp texel-view/param_widgets.cpp
                texel-view/viewer_panel.cpp texel-view/technique_switch.cpp
-               texel-view/scene_file_watch.cpp texel-view/viewer_keys.cpp)
+               texel-view/scene_file_watch.cpp texel-view/viewer_keys.cpp
+               texel-view/debug_view_pass.cpp)
 target_link_libraries(texel-view PRIVATE texel_passes CLI11::CLI11 glfw texel_imgui_glfw)
 set_target_properties(texel-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 

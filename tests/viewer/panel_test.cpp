@@ -18,6 +18,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -276,6 +277,41 @@ TEST(ViewerPanel, TheScenePickerShowsABuiltInScene) {
     std::printf("[ measured ] quad, then compose picked in the panel, vs texel-render compose: %s\n",
                 texel::describe(diff).c_str());
     EXPECT_EQ(diff.maxAbs, 0.0);
+    fs::remove_all(dir);
+}
+
+// The debug view's depth (key G twice) of the quad scene: the plane faces the camera 3 units
+// away, so every pixel of it has view depth 3 and shows 1 - ln(3 / near) / ln(far / near) (near
+// and far as C printed them), sRGB-encoded; the background (depth 1, far) is black. Expected
+// values computed here in double precision, within 1/255.
+TEST(ViewerPanel, TheDepthViewShowsTheLinearizedDepth) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const fs::path dir = testDir("depth");
+    const std::string script = (dir / "view.txt").string(), shot = (dir / "depth.png").string();
+    std::ofstream(script) << "1 key g\n2 key g\n3 key c\n3 screenshot " << shot << "\n";
+    ASSERT_EQ(runInWindow(dir, " quad --width 100 --height 100 --no-panel --validate --frames 4 "
+                               "--script " + script),
+              0)
+        << readText(dir / "texel-view.err");
+    const std::string out = readText(dir / "texel-view.out");
+    ASSERT_NE(out.find("texel-view: view depth"), std::string::npos) << out;
+    const double near = std::stod(after(out, "near = ", "\n")),
+                 far = std::stod(after(out, "far = ", "\n"));
+    const double g = 1.0 - std::log(3.0 / near) / std::log(far / near);
+    const double encoded = g <= 0.0031308 ? 12.92 * g : 1.055 * std::pow(g, 1 / 2.4) - 0.055;
+    const texel::ImageData image = texel::loadImage(shot);
+    const auto at = [&](uint32_t x, uint32_t y) {
+        return image.data<uint8_t>()[(size_t(y) * image.width + x) * 4];
+    };
+    int worst = 0;
+    for (uint32_t y = 30; y < 70; ++y) // inside the quad (the middle 80 % of the view)
+        for (uint32_t x = 30; x < 70; ++x)
+            worst = std::max(worst, std::abs(int(at(x, y)) - int(std::lround(encoded * 255))));
+    std::printf("[ measured ] depth view of the quad: expected %.2f/255 (g = %.5f at depth 3, "
+                "near %g, far %g), largest error %d/255; corner %d\n",
+                encoded * 255, g, near, far, worst, int(at(1, 1)));
+    EXPECT_LE(worst, 1);
+    EXPECT_EQ(at(1, 1), 0);
     fs::remove_all(dir);
 }
 

@@ -9,6 +9,7 @@
 #include "engine/vk/check.h"
 #include "passes/frame/frame_renderer.h"
 #include "passes/technique.h"
+#include "tools/texel-view/debug_view_pass.h"
 #include "tools/texel-view/orbit_camera.h"
 #include "tools/texel-view/overlay_pass.h"
 #include "tools/texel-view/scene_file_watch.h"
@@ -209,6 +210,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         ImGuiSession imgui(window.window);
         SamplerCache samplers(ctx);
         OverlayPass overlay(ctx, allocator, samplers, swapchain.format());
+        DebugViewPass debugView(ctx, samplers, swapchain.format());
         GpuTimer timer(ctx);
         ViewerPanel panel;
         panel.visible = !options.noPanel;
@@ -418,7 +420,11 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             ImageState acquired{VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE,
                                 VK_IMAGE_LAYOUT_UNDEFINED};
             ImageHandle target = graph.importImage("swapchain", swapchain.image(index), acquired);
-            ImageHandle display = renderer->addFrame(graph, swapchain.extent(), target);
+            ImageHandle hdr, depth;
+            ImageHandle display =
+                renderer->addFrame(graph, swapchain.extent(), target, &hdr, &depth);
+            display = debugView.record(graph, panel.debugView, display, hdr, depth,
+                                       renderer->camera());
             display = overlay.record(graph, display, *ImGui::GetDrawData());
             std::unique_ptr<Readback> shot;
             if (!shots.empty())

@@ -102,6 +102,11 @@ KeyEffects handleKey(FrameRenderer& renderer, ViewerPanel& panel, GLFWwindow* wi
     case GLFW_KEY_SPACE: effects.togglePause = true; break;
     case GLFW_KEY_N: effects.step = true; break;
     case GLFW_KEY_V: effects.toggleVsync = true; break;
+    case GLFW_KEY_G:
+        panel.debugView = DebugView((int(panel.debugView) + 1) % int(debugViewNames().size()));
+        std::printf("texel-view: view %s\n", debugViewNames()[size_t(panel.debugView)].c_str());
+        std::fflush(stdout);
+        break;
     case GLFW_KEY_C: printCamera(shown); break;
     case GLFW_KEY_P:
     case GLFW_KEY_F12: effects.screenshot = true; break;
@@ -146,9 +151,9 @@ void nextTechnique(FrameRenderer& renderer, const std::string& who, std::optiona
 void printCamera(const Camera& c) {
     // %.9g: a float read back from the text is the same float, so a pasted view is this one.
     std::printf("[camera]\nposition = [%.9g, %.9g, %.9g]\ntarget = [%.9g, %.9g, %.9g]\n"
-                "up = [%.9g, %.9g, %.9g]\nfov = %.9g\n",
+                "up = [%.9g, %.9g, %.9g]\nfov = %.9g\nnear = %.9g\nfar = %.9g\n",
                 c.position.x, c.position.y, c.position.z, c.target.x, c.target.y, c.target.z,
-                c.up.x, c.up.y, c.up.z, c.fov);
+                c.up.x, c.up.y, c.up.z, c.fov, c.near, c.far);
     std::fflush(stdout);
 }
 

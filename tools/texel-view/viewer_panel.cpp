@@ -47,6 +47,7 @@ const std::vector<std::pair<std::string, std::string>>& viewerKeys() {
         {"Space", "pause / resume (the last frame stays on screen)"},
         {"N", "render one frame while paused"},
         {"V", "vsync on / off (FIFO / mailbox or immediate, as the surface offers)"},
+        {"G", "debug view: final picture, HDR target, depth"},
         {"F2", "show / hide the panel"},
         {"H / F1", "show / hide this list"},
         {"Esc", "quit"},
@@ -101,6 +102,18 @@ PanelEdits ViewerPanel::draw(const Scene& scene) {
         const bool sceneOpen = ImGui::CollapsingHeader("Scene");
         printRect(layoutKey("Scene header"));
         if (sceneOpen) sceneSection(scene, edits);
+        int view = int(debugView);
+        const std::string current = debugViewNames()[size_t(view)];
+        if (ImGui::BeginCombo("view (G)", current.c_str())) {
+            for (size_t i = 0; i < debugViewNames().size(); ++i)
+                if (ImGui::Selectable(debugViewNames()[i].c_str(), int(i) == view))
+                    debugView = DebugView(i);
+            ImGui::EndCombo();
+        }
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("a graph image in place of the final picture: hdr, the linear "
+                              "radiance clamped (no exposure); depth, linearized, log scale "
+                              "from near (white) to far (black)");
         if (ImGui::CollapsingHeader("Timings", ImGuiTreeNodeFlags_DefaultOpen))
             timingSection(scene);
         ImGui::PopItemWidth();

@@ -6,6 +6,7 @@
 // the panel can set exactly what a scene file or --set can, checked the same way.
 #include "engine/graph/gpu_timer.h"
 #include "engine/scene/scene.h"
+#include "tools/texel-view/debug_view_pass.h"
 
 #include <deque>
 #include <optional>
@@ -35,6 +36,7 @@ class ViewerPanel {
     bool printWidgets = false;
     uint32_t selectedMesh = 0;
     std::string presentMode = "fifo"; // shown under the timings
+    DebugView debugView = DebugView::Final; // G, or the panel's "view"
 
     // Draws the panel and help windows (between ImGui::NewFrame and ImGui::Render) for `scene`,
     // the renderer's current one; returns this frame's edits.
