@@ -34,7 +34,9 @@ DebugViewPass::DebugViewPass(Context& ctx, SamplerCache& samplers, VkFormat disp
 
 ImageHandle DebugViewPass::record(RenderGraph& graph, DebugView view, ImageHandle display,
                                   ImageHandle hdr, ImageHandle depth, const Camera& camera) const {
-    if (view == DebugView::Final) return display;
+    // A frame drawn straight into the display (FrameRendererOptions::directDisplay) has no HDR
+    // image: its "hdr" is the final picture.
+    if (view == DebugView::Final || (view == DebugView::Hdr && !hdr.valid())) return display;
     struct Data {
         ImageHandle source, out;
     };

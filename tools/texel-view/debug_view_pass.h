@@ -23,7 +23,8 @@ class DebugViewPass {
     DebugViewPass(Context& ctx, SamplerCache& samplers, VkFormat displayFormat);
 
     // Writes `view` of the frame (its `hdr` or `depth` image) into `display`; returns its new
-    // version (`display` itself for DebugView::Final). `camera` gives depth's near and far.
+    // version (`display` itself for DebugView::Final, and for Hdr when `hdr` is not valid: a
+    // frame drawn directly into the display has none). `camera` gives depth's near and far.
     ImageHandle record(RenderGraph& graph, DebugView view, ImageHandle display, ImageHandle hdr,
                        ImageHandle depth, const Camera& camera) const;
 

@@ -202,7 +202,12 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         Swapchain swapchain(ctx, surface, VkExtent2D{uint32_t(fbw), uint32_t(fbh)});
         std::printf("texel-view: preparing %s (uploads and pipelines) ...\n", scene.name.c_str());
         std::fflush(stdout);
-        auto renderer = std::make_unique<FrameRenderer>(ctx, allocator, scene, swapchain.format());
+        // Direct display where the scene allows, as texel-render does for PNG: the window then
+        // shows texel-render's frame byte for byte (the HDR path differs by up to 1/255).
+        FrameRendererOptions rendererOptions;
+        rendererOptions.directDisplay = true;
+        auto renderer = std::make_unique<FrameRenderer>(ctx, allocator, scene, swapchain.format(),
+                                                        rendererOptions);
         SceneFileWatch watch(scene, options.overrides);
         FrameSync sync(ctx, swapchain.imageCount());
         Input input{OrbitCamera(scene.camera)};
@@ -223,8 +228,8 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             try {
                 checkSceneFitsDevice(next, deviceLimits(ctx));
                 vkDeviceWaitIdle(ctx.device());
-                std::unique_ptr<FrameRenderer> fresh =
-                    std::make_unique<FrameRenderer>(ctx, allocator, next, swapchain.format());
+                std::unique_ptr<FrameRenderer> fresh = std::make_unique<FrameRenderer>(
+                    ctx, allocator, next, swapchain.format(), rendererOptions);
                 renderer = std::move(fresh);
                 return {};
             } catch (const InputError& e) {

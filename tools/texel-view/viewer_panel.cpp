@@ -112,8 +112,9 @@ PanelEdits ViewerPanel::draw(const Scene& scene) {
         }
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("a graph image in place of the final picture: hdr, the linear "
-                              "radiance clamped (no exposure); depth, linearized, log scale "
-                              "from near (white) to far (black)");
+                              "radiance clamped (no exposure; a scene drawn directly into the "
+                              "display has none and shows its final picture); depth, linearized, "
+                              "log scale from near (white) to far (black)");
         if (ImGui::CollapsingHeader("Timings", ImGuiTreeNodeFlags_DefaultOpen))
             timingSection(scene);
         ImGui::PopItemWidth();
