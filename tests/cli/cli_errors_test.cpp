@@ -327,20 +327,32 @@ TEST_F(CliErrors, GoodRenderWritesFileWithNoValidationMessages) {
     EXPECT_TRUE(fs::exists(out));
 }
 
+// A PNG of quad is drawn straight into the display format (no tonemap pass); an EXR keeps the
+// HDR target, its tonemap pass and the HDR read-back.
 TEST_F(CliErrors, TimingsListEveryPass) {
-    const std::string command = std::string(TEXEL_RENDER_EXE) +
-                                " quad --timings --width 64 --height 64 -o " + out.string() +
-                                " 2>/dev/null";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string text;
-    std::array<char, 512> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
-        text.append(buf.data(), n);
-    EXPECT_EQ(pclose(pipe), 0);
-    std::printf("%s", text.c_str());
-    for (const char* pass : {"forward", "tonemap", "readback display", "total"})
-        EXPECT_NE(text.find(pass), std::string::npos) << "no timing line for " << pass;
-    EXPECT_NE(text.find(" ms"), std::string::npos);
+    const auto timings = [&](const fs::path& output) {
+        const std::string command = std::string(TEXEL_RENDER_EXE) +
+                                    " quad --timings --width 64 --height 64 -o " +
+                                    output.string() + " 2>/dev/null";
+        FILE* pipe = popen(command.c_str(), "r");
+        std::string text;
+        std::array<char, 512> buf;
+        while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
+            text.append(buf.data(), n);
+        EXPECT_EQ(pclose(pipe), 0);
+        std::printf("%s", text.c_str());
+        EXPECT_NE(text.find(" ms"), std::string::npos);
+        return text;
+    };
+    const std::string png = timings(out);
+    for (const char* pass : {"forward", "readback display", "total"})
+        EXPECT_NE(png.find(pass), std::string::npos) << "no timing line for " << pass;
+    EXPECT_EQ(png.find("tonemap"), std::string::npos) << "direct display has no tonemap pass";
+    fs::path exr = out;
+    exr.replace_extension(".exr");
+    const std::string hdr = timings(exr);
+    for (const char* pass : {"forward", "tonemap", "readback hdr", "total"})
+        EXPECT_NE(hdr.find(pass), std::string::npos) << "no timing line for " << pass;
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 // (same passes; only the target differs: a swapchain image instead of a transient).
 #include "engine/io/load_image.h"
 #include "engine/reference/compare.h"
+#include "tests/viewer/window_run.h"
 
 #include <gtest/gtest.h>
 
@@ -14,25 +15,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-int runCommand(const std::string& command) {
-    const int status = std::system((command + " > /dev/null 2>&1").c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// texel-view with `args` in a window of a new Xvfb server; its own exit code, which the
-// command writes to a file: xvfb-run's status would hide it behind xvfb-run's own set-up and
-// clean-up (it exits 5 when removing its temporary folder fails, seen once under ctest -j2).
-int runInWindow(const fs::path& dir, const std::string& args) {
-    const fs::path code = dir / "texel-view.exit";
-    fs::remove(code);
-    runCommand("xvfb-run -a -s '-screen 0 640x480x24' sh -c \"" TEXEL_VIEW_EXE + args +
-               "; echo \\$? > " + code.string() + "\"");
-    std::ifstream in(code);
-    int result = -1;
-    in >> result;
-    return result;
-}
+using namespace texel::test;
 
 TEST(Viewer, PresentsTheSameFrameAsTheOffscreenRenderer) {
     if (runCommand("command -v xvfb-run") != 0)
@@ -43,7 +26,7 @@ TEST(Viewer, PresentsTheSameFrameAsTheOffscreenRenderer) {
     const std::string window = (dir / "window.png").string(),
                       offscreen = (dir / "offscreen.png").string();
 
-    ASSERT_EQ(runInWindow(dir, size + "--validate --frames 3 --screenshot " + window), 0)
+    ASSERT_EQ(runInWindow(dir, size + "--no-panel --validate --frames 3 --screenshot " + window), 0)
         << "texel-view failed or the validation layer reported something";
     ASSERT_EQ(runCommand(TEXEL_RENDER_EXE + size + "--validate -o " + offscreen), 0);
 
@@ -71,8 +54,8 @@ TEST(Viewer, AScriptChangesAMaterialValueAndATechniqueLive) {
     const std::string window = (dir / "window.png").string(),
                       offscreen = (dir / "offscreen.png").string();
     ASSERT_EQ(
-        runInWindow(dir, size + "--validate --frames 4 --script " + script + " --screenshot " +
-                             window),
+        runInWindow(dir, size + "--no-panel --validate --frames 4 --script " + script +
+                             " --screenshot " + window),
         0)
         << "texel-view failed or the validation layer reported something";
     ASSERT_EQ(runCommand(TEXEL_RENDER_EXE + size +
@@ -91,6 +74,41 @@ TEST(Viewer, AScriptChangesAMaterialValueAndATechniqueLive) {
     EXPECT_EQ(runInWindow(dir, size + "--frames 3 --script " + script + " --screenshot " + refused),
               2);
     EXPECT_FALSE(fs::exists(refused));
+    fs::remove_all(dir);
+}
+
+// Pixels reached the screen, for every built-in scene at 160x90: the X screen read from outside
+// (xwd -root, while the viewer is paused on frame 2), the viewer's own screenshot of that frame
+// and texel-render's image are one picture. (Until the viewer showed the scene's camera as it is
+// instead of rebuilding it from an orbit, 7 of these scenes differed in up to 136 pixels.)
+TEST(Viewer, EveryBuiltInSceneReachesTheScreenAsTheOffscreenImage) {
+    if (!haveScreenTools()) GTEST_SKIP() << "Xvfb or xwd not installed (Debian xvfb, x11-apps)";
+    const fs::path dir = testDir("scenes");
+    XvfbServer x(dir);
+    ASSERT_TRUE(x.started()) << "Xvfb did not start";
+    for (const char* scene :
+         {"bump", "bump-sphere", "bump-teapot", "bump-vs-displacement", "compose", "default",
+          "detail-methods", "displacement-plane", "filter-plane", "mapping-cylinder",
+          "mapping-sphere", "mapping-teapot", "normal", "parallax-compare", "parallax-silhouette",
+          "parallax-wall", "quad", "relief-rockwall", "sphere"}) {
+        const fs::path shot = dir / "shot.png", offscreen = dir / "offscreen.png";
+        const texel::ImageData screen = x.screenWhilePaused(
+            {scene, "--width", "160", "--height", "90", "--no-panel"}, "", 2, shot);
+        ASSERT_GT(screen.width, 0u) << scene << ": no screenshot, or xwd failed";
+        ASSERT_EQ(runCommand(std::string(TEXEL_RENDER_EXE " ") + scene +
+                             " --width 160 --height 90 -o " + offscreen.string()),
+                  0)
+            << scene;
+        const texel::ImageData frame = texel::loadImage(shot.string()),
+                               render = texel::loadImage(offscreen.string());
+        const texel::ImageDiff onScreen =
+            texel::compareImages(windowOf(screen, frame), frame, 0.5 / 255.0);
+        const texel::ImageDiff vsRender = texel::compareImages(frame, render, 0.5 / 255.0);
+        std::printf("[ measured ] %-20s screen vs screenshot: %s; screenshot vs texel-render: %s\n",
+                    scene, texel::describe(onScreen).c_str(), texel::describe(vsRender).c_str());
+        EXPECT_EQ(onScreen.maxAbs, 0.0) << scene;
+        EXPECT_EQ(vsRender.maxAbs, 0.0) << scene;
+    }
     fs::remove_all(dir);
 }
 

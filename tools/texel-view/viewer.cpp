@@ -5,16 +5,27 @@
 #include "engine/render/pipeline_count.h"
 #include "engine/render/device_budget.h"
 #include "engine/render/upload.h"
+#include "engine/scene/scene_loader.h"
 #include "engine/vk/check.h"
 #include "passes/frame/frame_renderer.h"
 #include "passes/technique.h"
+#include "tools/texel-view/debug_view_pass.h"
 #include "tools/texel-view/orbit_camera.h"
+#include "tools/texel-view/overlay_pass.h"
+#include "tools/texel-view/scene_file_watch.h"
 #include "tools/texel-view/swapchain.h"
+#include "tools/texel-view/viewer_keys.h"
+#include "tools/texel-view/viewer_panel.h"
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
 
 #include <chrono>
+#include <filesystem>
+#include <optional>
+#include <thread>
 #include <cstdio>
 #include <memory>
 #include <utility>
@@ -22,19 +33,36 @@
 namespace texel {
 namespace {
 
+// GLFW's own words for its last error (set by the error callback), for our messages.
+std::string& lastGlfwError() {
+    static std::string text;
+    return text;
+}
+std::string glfwError() {
+    const std::string& t = lastGlfwError();
+    return t.empty() ? "no reason given (is DISPLAY set? try xvfb-run)"
+                     : t + " (is DISPLAY set? try xvfb-run)";
+}
+
 struct Input {
     OrbitCamera orbit;
     bool dragging = false;
-    double lastX = 0, lastY = 0;
-    std::vector<int> keys; // live-change keys pressed since the last frame (T, A)
+    double lastX = 0, lastY = 0; // the cursor, as its callback last saw it
+    std::vector<int> keys;       // keys pressed since the last frame
 };
 
+// Our callbacks are installed before ImGui's GLFW backend, which chains to them; what the panel
+// takes (a click on it, typing into it) does not also orbit or trigger a key.
 void installCallbacks(GLFWwindow* window, Input* input) {
     glfwSetWindowUserPointer(window, input);
+    glfwGetCursorPos(window, &input->lastX, &input->lastY);
     glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
         auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
-        if (button == GLFW_MOUSE_BUTTON_LEFT) in->dragging = action == GLFW_PRESS;
-        glfwGetCursorPos(w, &in->lastX, &in->lastY);
+        // The drag starts where the cursor callback last put the cursor: reading
+        // glfwGetCursorPos here would give the position after motion that arrived in the same
+        // poll, and a fast drag would be lost.
+        if (button == GLFW_MOUSE_BUTTON_LEFT)
+            in->dragging = action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
     });
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
         auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
@@ -42,15 +70,30 @@ void installCallbacks(GLFWwindow* window, Input* input) {
         in->lastX = x, in->lastY = y;
     });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
-        static_cast<Input*>(glfwGetWindowUserPointer(w))->orbit.zoom(dy);
+        if (!ImGui::GetIO().WantCaptureMouse)
+            static_cast<Input*>(glfwGetWindowUserPointer(w))->orbit.zoom(dy);
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
-        if (action != GLFW_PRESS) return;
-        if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
-        if (key == GLFW_KEY_T || key == GLFW_KEY_A)
-            static_cast<Input*>(glfwGetWindowUserPointer(w))->keys.push_back(key);
+        if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+        static_cast<Input*>(glfwGetWindowUserPointer(w))->keys.push_back(key);
     });
 }
+
+// ImGui's context and its GLFW backend (input, display size, time), for one window.
+struct ImGuiSession {
+    explicit ImGuiSession(GLFWwindow* window) {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr; // no imgui.ini: every run starts with one layout
+        ImGui::StyleColorsDark();
+        if (!ImGui_ImplGlfw_InitForVulkan(window, true))
+            throw Error("ImGui's GLFW backend could not start");
+    }
+    ~ImGuiSession() {
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+};
 
 // GLFW's lifetime, window and surface, released in the right order.
 struct Window {
@@ -58,7 +101,7 @@ struct Window {
     Window(uint32_t w, uint32_t h, const std::string& title) {
         glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
         window = glfwCreateWindow(int(w), int(h), title.c_str(), nullptr, nullptr);
-        if (!window) throw Error("could not open a window (is DISPLAY set? try xvfb-run)");
+        if (!window) throw Error("could not open a window: " + glfwError());
     }
     ~Window() { glfwDestroyWindow(window); }
 };
@@ -113,50 +156,32 @@ struct FrameSync {
     }
 };
 
-void printChange(const std::string& what, const ChangeResult& r) {
-    std::printf("texel-view: %s: %s change, %llu pipelines created, %u upload graphs, %.2f ms\n",
-                what.c_str(), changeKindName(r.plan.kind),
-                (unsigned long long)r.pipelinesCreated, r.uploadGraphs, r.milliseconds);
-    std::fflush(stdout);
-}
-
-// The live-change keys: T gives every mesh the next technique (in texel-render --list's order)
-// that accepts all of them; A raises every material's ambient by 0.1 (back to 0 past 1).
-// A refused change prints its one line and changes nothing.
-void applyKey(FrameRenderer& renderer, int key) {
-    const Scene& scene = renderer.gpuScene().scene();
-    if (scene.meshes.empty()) return;
-    const Material& first = scene.meshes[0].material;
-    if (key == GLFW_KEY_A) {
-        const float ambient = first.ambient + 0.1f > 1.0001f ? 0.0f : first.ambient + 0.1f;
-        const std::string change = "material.ambient=" + std::to_string(ambient);
-        try {
-            printChange("A: " + change, renderer.apply({change}));
-        } catch (const InputError& e) {
-            std::fprintf(stderr, "texel-view: A: %s\n", printable(e.what()).c_str());
-        }
-        return;
-    }
-    const std::vector<TechniqueInfo>& list = techniques();
-    size_t at = 0;
-    while (at < list.size() && list[at].name != first.technique)
-        ++at;
-    for (size_t step = 1; step < list.size(); ++step) {
-        const std::string change = "material.technique=" + list[(at + step) % list.size()].name;
-        try {
-            printChange("T: " + change, renderer.apply({change}));
-            return;
-        } catch (const InputError& e) {
-            std::fprintf(stderr, "texel-view: T: %s\n", printable(e.what()).c_str());
-        }
-    }
-}
-
 ImageData swapRedBlue(ImageData img) {
     uint8_t* p = img.data<uint8_t>();
     for (size_t i = 0; i < size_t(img.width) * img.height; ++i)
         std::swap(p[i * 4], p[i * 4 + 2]);
     return img;
+}
+
+
+// --timings: the last frame's GPU time per pass, as texel-render prints them.
+void printTimings(const std::vector<PassTiming>& timings) {
+    if (timings.empty()) {
+        std::printf("GPU timings: not available (no timestamp support, or no frame shown)\n");
+        return;
+    }
+    double total = 0;
+    bool approximate = false;
+    std::printf("GPU time per pass of the last frame shown:\n");
+    for (const PassTiming& t : timings) {
+        std::printf("  %-32s %9.3f ms%s\n", t.name.c_str(), t.ms, t.approximate ? "  ~" : "");
+        total += t.ms;
+        approximate = approximate || t.approximate;
+    }
+    std::printf("  %-32s %9.3f ms\n", "total", total);
+    if (approximate)
+        std::printf("  ~ approximate: lavapipe bins draws and rasterizes later, so graphics passes'\n"
+                    "    timestamps within one submit misattribute time\n");
 }
 
 // Shows the scene's frames in `window` until it is closed (or options.frames are shown).
@@ -175,15 +200,66 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
     {
         Allocator allocator(ctx);
         Swapchain swapchain(ctx, surface, VkExtent2D{uint32_t(fbw), uint32_t(fbh)});
-        FrameRenderer renderer(ctx, allocator, scene, swapchain.format());
+        std::printf("texel-view: preparing %s (uploads and pipelines) ...\n", scene.name.c_str());
+        std::fflush(stdout);
+        // Direct display where the scene allows, as texel-render does for PNG: the window then
+        // shows texel-render's frame byte for byte (the HDR path differs by up to 1/255).
+        FrameRendererOptions rendererOptions;
+        rendererOptions.directDisplay = true;
+        auto renderer = std::make_unique<FrameRenderer>(ctx, allocator, scene, swapchain.format(),
+                                                        rendererOptions);
+        SceneFileWatch watch(scene, options.overrides);
         FrameSync sync(ctx, swapchain.imageCount());
         Input input{OrbitCamera(scene.camera)};
         installCallbacks(window.window, &input);
+        ImGuiSession imgui(window.window);
+        SamplerCache samplers(ctx);
+        OverlayPass overlay(ctx, allocator, samplers, swapchain.format());
+        DebugViewPass debugView(ctx, samplers, swapchain.format());
+        GpuTimer timer(ctx);
+        ViewerPanel panel;
+        panel.visible = !options.noPanel;
+        panel.printWidgets = options.printWidgets;
+
+        // A scene the live path cannot reach (other meshes, another scene): a new renderer,
+        // made before the old one goes, so a scene that fails to prepare leaves the old one
+        // showing. Returns the failure's one line, or empty.
+        const auto replaceRenderer = [&](const Scene& next) -> std::string {
+            try {
+                checkSceneFitsDevice(next, deviceLimits(ctx));
+                vkDeviceWaitIdle(ctx.device());
+                std::unique_ptr<FrameRenderer> fresh = std::make_unique<FrameRenderer>(
+                    ctx, allocator, next, swapchain.format(), rendererOptions);
+                renderer = std::move(fresh);
+                return {};
+            } catch (const InputError& e) {
+                std::fprintf(stderr, "texel-view: %s\n", printable(e.what()).c_str());
+                return printable(e.what());
+            }
+        };
+
+        bool vsync = true;
+        const auto setVsync = [&](bool on) {
+            vsync = on;
+            swapchain.setVsync(on);
+            sync.resize(swapchain.imageCount());
+            panel.presentMode = swapchain.presentModeName();
+            std::printf("texel-view: vsync %s (present mode %s)\n", on ? "on" : "off",
+                        swapchain.presentModeName());
+            std::fflush(stdout);
+        };
+        if (!options.vsync) setVsync(false);
 
         auto start = std::chrono::steady_clock::now();
+        auto last = start;
         uint32_t frame = 0, framesThisSecond = 0;
-        size_t nextStep = 0; // options.script[nextStep] is the next batch to apply
-        bool resized = false;
+        size_t nextStep = 0; // options.script[nextStep] is the next step to take
+        bool resized = false, submitted = false;
+        // A scripted click: pressed at clickFrame, released at the next frame.
+        std::optional<ImVec2> click;
+        uint32_t clickFrame = 0;
+        std::vector<std::filesystem::path> shots; // of the next frame rendered
+        bool paused = false;                       // Space; N renders one frame
         while (!glfwWindowShouldClose(window.window) &&
                (options.frames == 0 || frame < options.frames)) {
             glfwPollEvents();
@@ -200,48 +276,163 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 resized = false;
             }
             TEXEL_VK(vkWaitForFences(ctx.device(), 1, &sync.fence, VK_TRUE, UINT64_MAX));
+            const auto now = std::chrono::steady_clock::now();
+            if (submitted) // the frame before: its wall time and its passes' GPU times
+                panel.addFrame(std::chrono::duration<double, std::milli>(now - last).count(),
+                               timer.results());
+            submitted = false;
+            last = now;
+
+            // Input and live changes, with no frame in flight: the script's steps for this
+            // frame, then keys, then the panel.
+            bool cameraChanged = false, resetCamera = false;
+            std::vector<int> keys = std::exchange(input.keys, {});
+            bool stepOnce = false;
+            for (; nextStep < options.script.size() && options.script[nextStep].frame <= frame;
+                 ++nextStep) {
+                const ScriptStep& step = options.script[nextStep];
+                switch (step.action) {
+                case ScriptAction::Changes: {
+                    ChangeResult r;
+                    try {
+                        r = renderer->apply(step.changes);
+                    } catch (const InputError& e) {
+                        throw InputError(step.where + ": " + e.what());
+                    }
+                    printChange("frame " + std::to_string(frame) + " " + joined(step.changes), r);
+                    cameraChanged = cameraChanged || r.plan.camera;
+                    break;
+                }
+                case ScriptAction::Key: keys.push_back(step.key); break;
+                case ScriptAction::Click:
+                    click = ImVec2(float(step.x), float(step.y));
+                    clickFrame = frame;
+                    break;
+                case ScriptAction::Drag: input.orbit.drag(step.x, step.y); break;
+                case ScriptAction::Screenshot: shots.push_back(step.file); break;
+                case ScriptAction::Resize:
+                    glfwSetWindowSize(window.window, int(step.x), int(step.y));
+                    break;
+                case ScriptAction::Memory:
+                    std::printf("texel-view: frame %u: resident %llu kB\n", frame,
+                                (unsigned long long)residentKilobytes());
+                    std::fflush(stdout);
+                    break;
+                case ScriptAction::FrameTime:
+                    std::printf("texel-view: frame %u: mean frame time of the last 60: %.3f ms\n",
+                                frame, panel.meanFrameMs(60));
+                    std::fflush(stdout);
+                    break;
+                case ScriptAction::Wait:
+                    std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(step.x));
+                    break;
+                }
+            }
+            for (int key : keys) {
+                const KeyEffects e =
+                    handleKey(*renderer, panel, window.window, key, input.orbit.camera());
+                if (e.screenshot) shots.push_back(nextScreenshotPath(renderer->gpuScene().scene()));
+                resetCamera = resetCamera || e.resetCamera;
+                paused = paused != e.togglePause;
+                stepOnce = stepOnce || e.step;
+                if (e.toggleVsync) setVsync(!vsync);
+            }
+            // The scene file changed on disk: live when it can be (the same meshes), else a new
+            // renderer; a file that does not load keeps the scene shown, with its error.
+            if (std::optional<Scene> next = watch.changed(panel, renderer->camera())) {
+                try {
+                    printChange("reload " + next->file.string(), renderer->applyScene(*next));
+                    panel.setStatus("reloaded " + next->file.filename().string());
+                } catch (const InputError&) {
+                    const std::string error = replaceRenderer(*next);
+                    std::printf("texel-view: reload %s: %s\n", next->file.string().c_str(),
+                                error.empty() ? "a new renderer (the meshes changed)"
+                                              : error.c_str());
+                    panel.setStatus(error.empty() ? "reloaded " + next->file.filename().string() +
+                                                        " (new renderer)"
+                                                  : "");
+                    panel.setResult(error);
+                }
+                cameraChanged = true;
+            }
+            // Paused: nothing is rendered, the last frame stays on screen (and in its
+            // screenshot's file), and the script waits.
+            if (paused && !stepOnce) {
+                glfwWaitEventsTimeout(0.05);
+                continue;
+            }
+
+            ImGui_ImplGlfw_NewFrame();
+            if (click) { // after the backend, which reads the real cursor and buttons
+                ImGuiIO& io = ImGui::GetIO();
+                io.MousePos = *click;
+                io.MouseDown[0] = frame == clickFrame;
+                if (frame != clickFrame) click.reset();
+            }
+            ImGui::NewFrame();
+            const PanelEdits edits = panel.draw(renderer->gpuScene().scene());
+            ImGui::Render();
+            if (!edits.changes.empty()) {
+                const std::string error = tryApply(*renderer, "panel", edits.changes);
+                panel.setResult(error);
+                for (const std::string& e : edits.changes)
+                    cameraChanged = cameraChanged || (error.empty() && e.rfind("camera.", 0) == 0);
+            }
+            if (!edits.technique.empty())
+                panel.setResult(
+                    trySwitch(*renderer, "panel", panel.selectedMesh, edits.technique));
+            if (edits.reload) watch.force(); // read at the next frame
+            if (!edits.scene.empty()) {
+                // A built-in scene, with the command line's --set options where they apply.
+                try {
+                    Scene next = loadScene(edits.scene, options.overrides);
+                    checkTechniques(next);
+                    const std::string error = replaceRenderer(next);
+                    panel.setResult(error);
+                    if (error.empty()) {
+                        watch = SceneFileWatch(next, options.overrides);
+                        panel.selectedMesh = 0;
+                        resetCamera = true;
+                        std::printf("texel-view: panel: scene %s\n", edits.scene.c_str());
+                        glfwSetWindowTitle(window.window, ("texel-view — " + next.name).c_str());
+                    }
+                } catch (const InputError& e) {
+                    panel.setResult(printable(e.what()));
+                }
+            }
+            if (panel.takeCameraReset() || resetCamera) {
+                input.orbit = OrbitCamera(renderer->gpuScene().scene().camera);
+            } else if (cameraChanged) {
+                input.orbit = OrbitCamera(renderer->camera());
+            }
+
             uint32_t index = 0;
             VkResult acquire = vkAcquireNextImageKHR(ctx.device(), swapchain.handle(), UINT64_MAX,
                                                      sync.acquired, VK_NULL_HANDLE, &index);
             if (acquire == VK_ERROR_OUT_OF_DATE_KHR) {
                 resized = true;
-                continue;
+                continue; // the steps taken stay taken; the shots wait for the next frame
             }
             TEXEL_VK(acquire);
             TEXEL_VK(vkResetFences(ctx.device(), 1, &sync.fence));
 
-            // Live changes, with no frame in flight: the script's for this frame, then keys.
-            bool cameraChanged = false;
-            for (; nextStep < options.script.size() && options.script[nextStep].frame <= frame;
-                 ++nextStep) {
-                const ScriptStep& step = options.script[nextStep];
-                ChangeResult r;
-                try {
-                    r = renderer.apply(step.changes);
-                } catch (const InputError& e) {
-                    throw InputError(step.where + ": " + e.what());
-                }
-                std::string what = "frame " + std::to_string(frame);
-                for (const std::string& c : step.changes)
-                    what += " " + c;
-                printChange(what, r);
-                cameraChanged = cameraChanged || r.plan.camera;
-            }
-            for (int key : std::exchange(input.keys, {}))
-                applyKey(renderer, key);
-            if (cameraChanged) input.orbit = OrbitCamera(renderer.camera());
-
-            const bool last = options.frames && frame + 1 == options.frames;
-            renderer.setCamera(input.orbit.camera());
+            const bool lastFrame = options.frames && frame + 1 == options.frames;
+            if (lastFrame && !options.screenshot.empty()) shots.push_back(options.screenshot);
+            renderer->setCamera(input.orbit.camera());
             RenderGraph graph;
             // The acquire semaphore is waited at colour output, so the layout change from
             // UNDEFINED must come after that stage.
             ImageState acquired{VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE,
                                 VK_IMAGE_LAYOUT_UNDEFINED};
             ImageHandle target = graph.importImage("swapchain", swapchain.image(index), acquired);
-            ImageHandle display = renderer.addFrame(graph, swapchain.extent(), target);
+            ImageHandle hdr, depth;
+            ImageHandle display =
+                renderer->addFrame(graph, swapchain.extent(), target, &hdr, &depth);
+            display = debugView.record(graph, panel.debugView, display, hdr, depth,
+                                       renderer->camera());
+            display = overlay.record(graph, display, *ImGui::GetDrawData());
             std::unique_ptr<Readback> shot;
-            if (last && !options.screenshot.empty())
+            if (!shots.empty())
                 shot = std::make_unique<Readback>(allocator, graph, display,
                                                   swapchain.image(index).desc, "screenshot");
             graph.exportImage(display, Access::Present);
@@ -252,7 +443,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             TEXEL_VK(vkBeginCommandBuffer(sync.cmd, &begin));
             {
                 NoPipelineCreation noCompiles("texel-view's frame recording");
-                graph.execute(ctx, allocator, sync.cmd);
+                graph.execute(ctx, allocator, sync.cmd, timer.available() ? &timer : nullptr);
             }
             TEXEL_VK(vkEndCommandBuffer(sync.cmd));
 
@@ -272,6 +463,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             submit.signalSemaphoreInfoCount = 1;
             submit.pSignalSemaphoreInfos = &signal;
             TEXEL_VK(vkQueueSubmit2(ctx.queue(), 1, &submit, sync.fence));
+            submitted = true;
 
             VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
             present.waitSemaphoreCount = 1;
@@ -289,16 +481,23 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             if (shot) {
                 TEXEL_VK(vkWaitForFences(ctx.device(), 1, &sync.fence, VK_TRUE, UINT64_MAX));
                 ImageData image = shot->result();
-                if (swapchain.format() == VK_FORMAT_B8G8R8A8_SRGB)
+                if (swapchain.format() == VK_FORMAT_B8G8R8A8_SRGB ||
+                    swapchain.format() == VK_FORMAT_B8G8R8A8_UNORM)
                     image = swapRedBlue(std::move(image));
-                saveImage(options.screenshot, image);
+                for (const std::filesystem::path& path : shots) {
+                    saveImage(path, image); // atomic: a temporary renamed over the target
+                    std::printf("texel-view: screenshot %s (frame %u)\n", path.string().c_str(),
+                                frame);
+                }
+                std::fflush(stdout);
+                shots.clear();
             }
             ++frame;
             ++framesThisSecond;
             const double seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             if (seconds >= 1.0) {
-                const std::string title = "texel-view — " + scene.name + " — " +
+                const std::string title = "texel-view — " + renderer->gpuScene().scene().name + " — " +
                                           std::to_string(int(framesThisSecond / seconds + 0.5)) +
                                           " fps";
                 glfwSetWindowTitle(window.window, title.c_str());
@@ -307,13 +506,15 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             }
         }
         vkDeviceWaitIdle(ctx.device());
+        if (options.timings) printTimings(submitted ? timer.results() : std::vector<PassTiming>{});
     }
 }
 
 } // namespace
 
 int runViewer(const ViewerOptions& options) {
-    if (!glfwInit()) throw Error("GLFW could not initialize (no display? try xvfb-run)");
+    glfwSetErrorCallback([](int, const char* text) { lastGlfwError() = text ? text : ""; });
+    if (!glfwInit()) throw Error("GLFW could not initialize: " + glfwError());
     struct GlfwTerminate {
         ~GlfwTerminate() { glfwTerminate(); }
     } terminate;

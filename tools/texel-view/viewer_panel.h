@@ -1,0 +1,77 @@
+#pragma once
+// texel-view's ImGui panel: the selected mesh's technique and every parameter that technique
+// declares (param_widgets.h), a few shared material keys, exposure, camera and lights, and the
+// frame's GPU timings; plus the key list (H / F1). Every edit becomes a KEY=VALUE change in
+// --set's syntax that the viewer applies with FrameRenderer::apply before the next frame, so
+// the panel can set exactly what a scene file or --set can, checked the same way.
+#include "engine/graph/gpu_timer.h"
+#include "engine/scene/scene.h"
+#include "tools/texel-view/debug_view_pass.h"
+
+#include <deque>
+#include <optional>
+#include <set>
+#include <utility>
+#include <string>
+#include <vector>
+
+namespace texel {
+
+// One frame's edits: `changes` as one batch for FrameRenderer::apply, and a technique picked for
+// the selected mesh (switched with technique_switch.h, which keeps the shared parameters).
+struct PanelEdits {
+    std::vector<std::string> changes;
+    std::string technique;
+    std::string scene;   // a built-in scene picked: shown with a new renderer
+    bool reload = false; // "reload" pressed: the scene file read again now
+    bool empty() const { return changes.empty() && technique.empty() && scene.empty() && !reload; }
+};
+
+class ViewerPanel {
+  public:
+    bool visible = true;       // F2
+    bool help = false;         // H / F1
+    // --print-widgets: print each widget's rectangle ("texel-view: widget KEY X Y W H") the first
+    // time it is drawn: the parameters by their keys, "Scene header", "scene" (the picker).
+    bool printWidgets = false;
+    uint32_t selectedMesh = 0;
+    std::string presentMode = "fifo"; // shown under the timings
+    DebugView debugView = DebugView::Final; // G, or the panel's "view"
+
+    // Draws the panel and help windows (between ImGui::NewFrame and ImGui::Render) for `scene`,
+    // the renderer's current one; returns this frame's edits.
+    PanelEdits draw(const Scene& scene);
+
+    // What the last batch did: a refused change's one line (shown in red until the next change),
+    // or empty.
+    void setResult(const std::string& error) { error_ = error; }
+    void addFrame(double frameMs, std::vector<PassTiming> passes);
+    // The mean wall time of the last `frames` frames (fewer when fewer were shown), ms.
+    double meanFrameMs(size_t frames) const;
+    bool takeCameraReset() { return std::exchange(resetCamera_, false); }
+    // A line under the timings (the scene file's reload), until replaced.
+    void setStatus(const std::string& status) { status_ = status; }
+
+  private:
+    void meshSection(const Scene& scene, PanelEdits& edits);
+    void sceneSection(const Scene& scene, PanelEdits& edits);
+    void timingSection(const Scene& scene);
+    void helpWindow();
+
+    // KEY when printWidgets and KEY was not printed yet, else empty.
+    std::string layoutKey(const std::string& key);
+
+    std::string error_, status_;
+    std::set<std::string> printed_;
+    std::deque<float> frameMs_; // the last frames' wall times, oldest first
+    std::vector<PassTiming> passes_;
+    bool resetCamera_ = false;
+};
+
+// Prints the last ImGui item's rectangle under `key` (nothing for an empty key).
+void printRect(const std::string& key);
+
+// The keys texel-view answers to, one "KEY  what" line each (the help window and --help).
+const std::vector<std::pair<std::string, std::string>>& viewerKeys();
+
+} // namespace texel
