@@ -108,12 +108,18 @@ TEST_F(LiveChanges, ValuesAreFreeAndMatchAFreshRenderer) {
 }
 
 TEST_F(LiveChanges, LightsRePlanTheShadowMaps) {
-    // The fit and the map's size follow the light; a second light is appended.
+    // The fit and the map's size follow the light: values.
     const ChangeResult moved = expectSameAsFresh(
-        ctx(), allocator(),
-        {"light.0.direction=[-0.2,-1.0,-0.5]", "light.0.shadow_map_size=128", "light.1.type=point",
-         "light.1.position=[1.0,2.0,1.0]", "light.1.intensity=0.5"});
+        ctx(), allocator(), {"light.0.direction=[-0.2,-1.0,-0.5]", "light.0.shadow_map_size=128"});
     EXPECT_EQ(moved.plan.kind, ChangeKind::Value);
+    EXPECT_EQ(moved.pipelinesCreated, 0u);
+    // A second light appended: the light count is a constant of lighting.glsl's loop
+    // (FrameVariant::lights), so every lit pipeline is made again.
+    const ChangeResult appended = expectSameAsFresh(
+        ctx(), allocator(),
+        {"light.1.type=point", "light.1.position=[1.0,2.0,1.0]", "light.1.intensity=0.5"});
+    EXPECT_GE(appended.pipelinesCreated, 1u);
+    EXPECT_EQ(appended.plan.kind, ChangeKind::Pipeline);
     // Shadows off: every lit pipeline loses lighting.glsl's PCF loop (FrameVariant::shadows).
     const ChangeResult off = expectSameAsFresh(ctx(), allocator(), {"light.0.shadow=false"});
     EXPECT_GE(off.pipelinesCreated, 1u);
