@@ -9,6 +9,7 @@
 // rockwall's colour and 256^2 height map (a built-in sine field without ../shared/assets;
 // TEXEL_ASSETS overrides its path), one directional light, no shadows. Cases run in turn, one
 // frame each per iteration, so load from other processes hits them alike.
+#include "engine/core/assets_folder.h"
 #include "engine/scene/scene_loader.h"
 #include "frame_cases.h"
 
@@ -21,18 +22,13 @@ namespace {
 using bench::Case;
 using bench::median;
 
-std::filesystem::path assets() {
-    const char* env = std::getenv("TEXEL_ASSETS");
-    return env ? std::filesystem::path(env) : std::filesystem::path("../shared/assets");
-}
-
 std::string sceneText(double degrees) {
     const double a = degrees * 3.14159265358979323846 / 180.0;
-    const bool rock = std::filesystem::exists(assets() / "rockwall");
+    const bool rock = std::filesystem::exists(assetsFolder() / "rockwall");
     const std::string texture =
-        rock ? (assets() / "rockwall" / "rockwall.jpg").string() : std::string("baked:uv-grid");
+        rock ? (assetsFolder() / "rockwall" / "rockwall.jpg").string() : std::string("baked:uv-grid");
     const std::string height =
-        rock ? (assets() / "rockwall" / "rockwall_height.bmp").string() : std::string("sine");
+        rock ? (assetsFolder() / "rockwall" / "rockwall_height.bmp").string() : std::string("sine");
     char camera[160];
     std::snprintf(camera, sizeof camera, "position = [0.0, %.6f, %.6f]\n", 1.5 * std::cos(a),
                   1.5 * std::sin(a));
@@ -102,7 +98,7 @@ BENCHMARK(BM_Parallax)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillise
 void printTable() {
     std::printf("\n| method, 1280x720 (%s) | 20 deg ms | / normal | 70 deg ms | / normal |\n"
                 "|---|---|---|---|---|\n",
-                std::filesystem::exists(assets() / "rockwall") ? "rockwall height" : "sine");
+                std::filesystem::exists(assetsFolder() / "rockwall") ? "rockwall height" : "sine");
     const double base20 = median(key(methods()[0], 20)), base70 = median(key(methods()[0], 70));
     for (const Method& m : methods()) {
         const double a = median(key(m, 20)), b = median(key(m, 70));

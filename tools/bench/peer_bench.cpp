@@ -14,6 +14,7 @@
 // texel doing the same work in at most the peer's time less its present. By default the peer's
 // figures are those of ../shared/LAVAPIPE.md; TEXEL_PEER_RESULTS=WORK/results_standin.tsv (the
 // script's output, run right before this bench) takes them from the same window instead.
+#include "engine/core/assets_folder.h"
 #include "engine/scene/scene_loader.h"
 #include "frame_cases.h"
 
@@ -27,14 +28,9 @@ namespace {
 using bench::Case;
 using bench::median;
 
-std::filesystem::path assets() {
-    const char* env = std::getenv("TEXEL_ASSETS");
-    return env ? std::filesystem::path(env) : std::filesystem::path("../shared/assets");
-}
-
 // An asset's path, or the built-in stand-in when ../shared/assets is absent.
 std::string asset(const std::string& rel, const std::string& standIn) {
-    const std::filesystem::path p = assets() / rel;
+    const std::filesystem::path p = assetsFolder() / rel;
     return std::filesystem::exists(p) ? p.string() : standIn;
 }
 

@@ -7,6 +7,7 @@
 // load from other processes hits them alike. Shadows are off in the per-technique table (the
 // technique's own cost) and on in a second pair. Cases that read ../shared/assets are skipped
 // when it is not there (TEXEL_ASSETS overrides its path).
+#include "engine/core/assets_folder.h"
 #include "engine/scene/scene_loader.h"
 #include "frame_cases.h"
 
@@ -56,11 +57,6 @@ width = 1280
 height = 720
 )";
 
-std::filesystem::path assets() {
-    const char* env = std::getenv("TEXEL_ASSETS");
-    return env ? std::filesystem::path(env) : std::filesystem::path("../shared/assets");
-}
-
 struct Technique {
     std::string label;
     std::vector<std::string> sets; // besides technique=...
@@ -69,8 +65,8 @@ struct Technique {
 
 // The techniques compared; `forward` first (the baseline).
 std::vector<Technique> techniqueCases() {
-    const std::string rock = (assets() / "rockwall" / "rockwall_height.bmp").string();
-    const std::string castell = (assets() / "castell_wall" / "castell_wall_gk_v01_nm.jpg").string();
+    const std::string rock = (assetsFolder() / "rockwall" / "rockwall_height.bmp").string();
+    const std::string castell = (assetsFolder() / "castell_wall" / "castell_wall_gk_v01_nm.jpg").string();
     return {
         {"forward", {"technique=forward"}},
         {"bump sine (function)", {"technique=bump", "material.height=sine"}},
@@ -91,7 +87,7 @@ std::vector<Technique> techniqueCases() {
 }
 
 bool available(const Technique& t) {
-    return !t.needsAssets || std::filesystem::exists(assets());
+    return !t.needsAssets || std::filesystem::exists(assetsFolder());
 }
 
 void BM_Techniques(benchmark::State& state) {
