@@ -112,7 +112,7 @@ TEST_F(CliErrors, BumpOnObjWithoutUv) {
 // one when it is decoded, each one line naming the key or the file.
 TEST_F(CliErrors, BumpHeightImageMissingOrCorrupt) {
     expectInputError("bump --set mesh.0.material.height=" + (dir / "none.png").string(),
-                     "'mesh.0.material.height' must be one of sine, dome, box or an image file");
+                     "'mesh.0.material.height' must be one of sine, dome, box, solid or an image file");
     const fs::path corrupt = write("corrupt.png", "not a png at all");
     expectInputError("bump --set mesh.0.material.height=" + corrupt.string(), "corrupt.png");
 }
