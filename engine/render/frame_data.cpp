@@ -50,6 +50,7 @@ FrameUniforms makeLightUniforms(const Scene& scene) {
         ++n;
     }
     u.lightCount = glm::ivec4(n, 0, 0, 0);
+    u.display = glm::vec4(scene.output.exposure, 0.0f, 0.0f, 0.0f);
     return u;
 }
 

@@ -26,6 +26,9 @@ struct FrameUniforms {
     glm::mat4 shadowLayerViewProj[kMaxShadowLayers];
     // The inverse of viewProj: clip space -> world (a background's ray through a pixel).
     glm::mat4 invViewProj;
+    // x: the exposure a surface shader applies itself with direct display output (frame.glsl's
+    // frameOutput); a value, so a live exposure change creates no pipeline.
+    glm::vec4 display;
 };
 
 struct DrawConstants {

@@ -177,7 +177,8 @@ ViewOutput FrameRenderer::recordView(RenderGraph& graph, const FrameShared& shar
     frame.background = gpuScene_->scene().output.background;
     // The clear colour of a display target is what the tonemap pass would make of it.
     if (drawsDisplayDirectly())
-        frame.background = glm::clamp(frame.background * variant_.exposure, 0.0f, 1.0f);
+        frame.background =
+            glm::clamp(frame.background * gpuScene_->scene().output.exposure, 0.0f, 1.0f);
     frame.camera = desc.camera;
     frame.frontFace =
         desc.camera.mirrored() ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
@@ -267,7 +268,6 @@ void FrameRenderer::fitVariant() {
     for (const TechniqueDraws& t : techniques_)
         direct = direct && t.technique->writesDisplay() && !t.technique->blended();
     variant_.display = direct ? displayFormat_ : VK_FORMAT_UNDEFINED;
-    variant_.exposure = direct ? scene.output.exposure : 1.0f;
 }
 
 void FrameRenderer::prepareAll() {
@@ -342,7 +342,7 @@ void FrameRenderer::takeScene(const Scene& target, const SceneChangePlan& plan) 
     if (plan.shadows || plan.transforms) planShadowMaps();
     fitVariant();
     if (variant_ != variant) {
-        // Shadows on or off, the light count, direct display or its exposure: lighting.glsl's
+        // Shadows on or off, the light count or direct display: lighting.glsl's
         // and frame.glsl's constants in every lit pipeline.
         for (const TechniqueDraws& t : techniques_)
             t.technique->prepare(*gpuScene_, t.draws, variant_);

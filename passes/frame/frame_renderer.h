@@ -157,7 +157,7 @@ class FrameRenderer {
     // and creating the missing ones; returns the created ones' names. Then the shadow casters.
     std::vector<std::string> assignTechniques();
     void planShadowMaps(); // shadowPlan_ and its pipelines, variant_.shadows
-    // variant_'s light count, direct display and exposure, from the scene and the techniques.
+    // variant_'s light count and direct display, from the scene and the techniques.
     void fitVariant();
     // Every technique's pipelines (and the decals') for variant_, after it changed.
     void prepareAll();

@@ -47,27 +47,25 @@ struct FrameVariant {
     int32_t lights = -1;
     // Direct display output (FrameRendererOptions::directDisplay): when not UNDEFINED, the
     // view's colour target is this 8-bit sRGB format and every surface shader writes
-    // clamp(radiance * exposure) itself (frame.glsl's frameOutput), which is what the separate
-    // tonemap pass would have made of the HDR image; no HDR image and no tonemap pass then.
+    // clamp(radiance * exposure) itself (frame.glsl's frameOutput, the exposure from
+    // FrameUniforms::display), which is what the separate tonemap pass would have made of the
+    // HDR image; no HDR image and no tonemap pass then.
     VkFormat display = VK_FORMAT_UNDEFINED;
-    float exposure = 1.0f;
 
     // The colour format of the view's target and of every surface pipeline.
     VkFormat colorFormat() const { return display == VK_FORMAT_UNDEFINED ? kHdrFormat : display; }
     auto operator<=>(const FrameVariant&) const = default;
 };
 
-// lighting.glsl's TEXEL_SHADOWS and TEXEL_LIGHTS, frame.glsl's TEXEL_DISPLAY and
-// TEXEL_EXPOSURE; ids below 64 are the techniques' own.
+// lighting.glsl's TEXEL_SHADOWS and TEXEL_LIGHTS, frame.glsl's TEXEL_DISPLAY; ids below 64
+// are the techniques' own.
 constexpr uint32_t kShadowsConstantId = 64;
 constexpr uint32_t kLightsConstantId = 65;
 constexpr uint32_t kDisplayConstantId = 66;
-constexpr uint32_t kExposureConstantId = 67;
 inline void specializeLighting(SpecializationConstants& constants, const FrameVariant& variant) {
     constants.set(kShadowsConstantId, variant.shadows);
     constants.set(kLightsConstantId, variant.lights);
     constants.set(kDisplayConstantId, variant.display != VK_FORMAT_UNDEFINED);
-    constants.set(kExposureConstantId, variant.exposure);
 }
 
 // The scene's environment as one frame's graph sees it (passes/envmap/environment_map.h,

@@ -17,6 +17,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 shadow[TEXEL_MAX_LIGHTS];
     mat4 shadowLayerViewProj[TEXEL_MAX_SHADOW_LAYERS]; // world -> each layer's clip space
     mat4 invViewProj;                // clip space -> world
+    vec4 display;                    // x: the exposure direct display output applies
 } frame;
 
 layout(push_constant, std430) uniform Draw {
@@ -35,11 +36,10 @@ layout(push_constant, std430) uniform Draw {
 // 8-bit sRGB and the shader does the tonemap pass's work, clamp(radiance * exposure) (the
 // attachment's sRGB encoding follows on store). Else the target is linear HDR radiance.
 layout(constant_id = 66) const bool TEXEL_DISPLAY = false;
-layout(constant_id = 67) const float TEXEL_EXPOSURE = 1.0;
 
 // What a surface shader writes for `radiance` (every opaque technique's last line).
 vec4 frameOutput(vec3 radiance) {
-    if (TEXEL_DISPLAY) return vec4(clamp(radiance * TEXEL_EXPOSURE, 0.0, 1.0), 1.0);
+    if (TEXEL_DISPLAY) return vec4(clamp(radiance * frame.display.x, 0.0, 1.0), 1.0);
     return vec4(radiance, 1.0);
 }
 

@@ -126,14 +126,16 @@ TEST_F(DirectDisplay, AStageAddedLaterTakesTheFrameBackToHdr) {
     EXPECT_LE(compare(before, after.display).maxChannel, 1);
 }
 
-TEST_F(DirectDisplay, LiveExposureChangeRecreatesTheDisplayPipelines) {
+TEST_F(DirectDisplay, LiveExposureChangeIsAValue) {
     FrameRendererOptions options;
     options.directDisplay = true;
     FrameRenderer renderer(ctx(), allocator(), loadScene("sphere", kSmall), kDisplayFormat,
                            options);
     ASSERT_TRUE(renderer.drawsDisplayDirectly());
+    // The exposure is in the frame's uniforms (FrameUniforms::display): no pipeline changes.
     const ChangeResult change = renderer.set("output.exposure", "0.5");
-    EXPECT_GT(change.pipelinesCreated, 0u); // TEXEL_EXPOSURE is a constant of every pipeline
+    EXPECT_EQ(change.pipelinesCreated, 0u);
+    EXPECT_EQ(change.plan.kind, ChangeKind::Value);
     const ImageData live = renderer.render().display;
     const Frame reference = render(
         ctx(), allocator(),
