@@ -77,6 +77,13 @@ std::vector<PeerCase> cases() {
          floorScene("pom", height + normalMap +
                                "height_scale = 0.05\nparallax_steps = 48\n"
                                "parallax_min_steps = 48\n")},
+        // Beyond the peer: relief's quadtree search on the same floor, which meets the level-0
+        // field exactly (ParallaxAssets: within 0.001 texel of the exact trace), against the
+        // peer's POM.
+        {"relief + quadtree, full screen (beyond the peer's POM)",
+         "parallaxmapping/4-POM(default)", 29.97,
+         floorScene("relief", height + normalMap +
+                                  "height_scale = 0.05\nrelief_accel = \"quadtree\"\n")},
     };
 }
 
