@@ -16,7 +16,7 @@ const std::vector<std::string> kFresnel = {"none", "schlick"};
 } // namespace
 
 std::vector<ParamDecl> envmapParams() {
-    return {
+    std::vector<ParamDecl> params = {
         choiceParam("env_lookup", kLookups,
                     "where the reflected direction R = reflect(-V, N) is looked up: the cube map, "
                     "the latitude-longitude map, or the sphere map (a mirror ball made from the "
@@ -38,10 +38,14 @@ std::vector<ParamDecl> envmapParams() {
                                 "env_mix * fresnel); 1 with fresnel none shows the environment "
                                 "alone")),
     };
+    for (ParamDecl& d : envmapProbeParams())
+        params.push_back(std::move(d));
+    return params;
 }
 
 EnvmapTechnique::EnvmapTechnique(Context& ctx, SamplerCache& samplers)
-    : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), materialSamplers_(ctx, samplers) {}
+    : ctx_(ctx), probes_(ctx, samplers), sampler_(samplers.get(SamplerDesc{})),
+      materialSamplers_(ctx, samplers) {}
 
 Pipeline EnvmapTechnique::createPipeline(const Key& key) const {
     std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
@@ -69,6 +73,11 @@ void EnvmapTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
                              "': technique 'envmap' reflects the scene's environment, and the "
                              "scene has no [environment]");
         const Material& m = scene.draws()[i].instance->material;
+        if (isEnvmapProbe(m)) {
+            probes_.prepare(scene, i, variant);
+            continue;
+        }
+        probes_.forget(i);
         const float roughness = float(m.params.number("roughness"));
         const int fresnel = m.params.choiceIndex("fresnel", kFresnel);
         const bool pure = fresnel == 0 && m.params.number("env_mix") == 1.0;
@@ -92,7 +101,12 @@ void EnvmapTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
                              std::span<const uint32_t> draws) const {
     const EnvironmentResources& env = frame.environment;
     std::vector<SurfaceDraw> list;
+    std::vector<uint32_t> probes;
     for (uint32_t i : draws) {
+        if (probes_.owns(i)) {
+            probes.push_back(i);
+            continue;
+        }
         const Resolved& s = resolved_.at(i, "envmap");
         const DrawResources& r = frame.scene.draws[i];
         SurfaceDraw& d = list.emplace_back();
@@ -111,7 +125,8 @@ void EnvmapTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
         d.bindings.push_back(
             SurfaceBinding::sampled(kEnvironmentBinding + 4, env.prefiltered, env.cubeSampler));
     }
-    addSurfacePass(graph, frame, scene, "envmap", std::move(list));
+    if (!probes.empty()) probes_.record(graph, frame, scene, probes);
+    if (!list.empty()) addSurfacePass(graph, frame, scene, "envmap", std::move(list));
 }
 
 } // namespace texel

@@ -4,6 +4,7 @@
 // sphere map (env_lookup), weighted by Fresnel (none or Schlick) and env_mix over the lit base
 // colour of the material module. Needs the scene's [environment].
 #include "engine/render/pipeline.h"
+#include "passes/envmap/envmap_probe.h"
 #include "passes/frame/pipeline_variants.h"
 #include "passes/frame/resolved_draws.h"
 #include "passes/material/surface_material.h"
@@ -13,7 +14,8 @@
 
 namespace texel {
 
-// Its material parameters: env_lookup, fresnel, f0, roughness, env_mix.
+// Its material parameters: env_lookup, fresnel, f0, roughness, env_mix, and the probes'
+// (envmapProbeParams: dynamic cube maps, parallax correction).
 std::vector<ParamDecl> envmapParams();
 
 struct EnvmapConstants {
@@ -46,6 +48,7 @@ class EnvmapTechnique : public Technique {
     };
     Pipeline createPipeline(const Key& key) const;
     Context& ctx_;
+    EnvmapProbes probes_; // the draws with dynamic or env_box (envmap_probe.h)
     VkSampler sampler_;
     MaterialSamplers materialSamplers_;
     mutable PipelineVariants<Key> pipelines_;

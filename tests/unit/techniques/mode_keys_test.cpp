@@ -41,6 +41,11 @@ std::string failingValue(const ParamDecl& mode, const ParamCondition& c) {
                 return "\"" + choice + "\"";
         return {};
     }
+    if (mode.type == ParamType::Bool) { // a flag's condition ("true"): the other value
+        for (const char* v : {"false", "true"})
+            if (std::find(c.values.begin(), c.values.end(), v) == c.values.end()) return v;
+        return {};
+    }
     // A number condition ("0"): the largest value is not it.
     return std::to_string(int(mode.max));
 }

@@ -1,0 +1,80 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Technique "envmap" reflecting a cube probe (passes/envmap/envmap_probe.h): the dynamic cube
+// map rendered this frame from the mesh's centre (DYNAMIC), and/or the cube looked up by box
+// projection (BOX, parallax correction). Otherwise as envmap.frag.glsl's cube lookup:
+// R = reflect(-V, N); Out = mix(lit base colour, radiance, env_mix * F).
+// Specialization constants:
+//   FRESNEL 0 none, 1 Schlick's F = f0 + (1 - f0) (1 - N.V)^5.
+//   ROUGH   roughness > 0: the cube's GGX-prefiltered levels (prefilter_ggx.comp.glsl).
+//   PURE    fresnel none and env_mix 1: the radiance alone (no base colour, no lights).
+//   DYNAMIC the cube at binding 7 (and 10) is the dynamic one: world directions as they are
+//           (no environment rotation), radiance as the views drew it (no intensity).
+//   BOX     follow R from the point to where it leaves the box and look up the direction from
+//           the cube's capture centre to that exit point (Bjorke 2004; Lagarde 2012).
+#define TEXEL_DRAW_TECHNIQUE_VEC4
+#define TEXEL_ENVIRONMENT_BINDINGS
+#include "environment.glsl"
+#include "lighting.glsl"
+#include "surface_material.glsl"
+
+layout(constant_id = 1) const int FRESNEL = 0;
+layout(constant_id = 2) const bool ROUGH = false;
+layout(constant_id = 3) const bool PURE = false;
+layout(constant_id = 4) const bool DYNAMIC = false;
+layout(constant_id = 5) const bool BOX = false;
+
+layout(set = 0, binding = 11, std140) uniform Probe {
+    vec4 boxMin, boxMax; // world space
+    vec4 centre;         // xyz the capture centre; w the dynamic prefiltered cube's last level
+} probe;
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec3 objectPosition;
+layout(location = 4) in vec3 objectNormal;
+
+layout(location = 0) out vec4 outColor;
+
+// The lookup direction of the ray p + t r: r itself, or (BOX) from the capture centre to the
+// ray's exit from the box (p inside it: the farther slab of each axis, the nearest of those).
+vec3 lookupDirection(vec3 p, vec3 r) {
+    if (!BOX) return r;
+    vec3 far = mix(probe.boxMin.xyz, probe.boxMax.xyz, step(0.0, r));
+    vec3 t = (far - p) / r; // +inf on an axis r does not move along
+    float exit = max(min(min(t.x, t.y), t.z), 0.0);
+    return p + exit * r - probe.centre.xyz;
+}
+
+vec3 probeRadiance(vec3 d, float roughness) {
+    if (!DYNAMIC) {
+        return ROUGH ? envPrefilteredRadiance(d, roughness) : envCubeRadiance(d);
+    }
+    vec3 c = envCubeVector(d);
+    vec3 radiance = ROUGH ? textureLod(envPrefiltered, c, roughness * probe.centre.w).rgb
+                          : texture(envCube, c).rgb;
+    // A display-format cube holds clamp(radiance * exposure) (frame.glsl's frameOutput).
+    if (TEXEL_DISPLAY) radiance /= frame.display.x;
+    return radiance;
+}
+
+void main() {
+    SurfacePoint p = SurfacePoint(uv, dFdx(uv), dFdy(uv), objectPosition, objectNormal,
+                                  worldPosition, gl_FrontFacing);
+    vec3 n = normalize(gl_FrontFacing ? worldNormal : -worldNormal);
+    vec3 v = normalize(frame.cameraPosition.xyz - worldPosition);
+    vec3 r = reflect(-v, n);
+    vec3 radiance = probeRadiance(lookupDirection(worldPosition, r), draw.technique.z);
+    if (PURE) {
+        outColor = frameOutput(radiance);
+        return;
+    }
+    vec3 lit = blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n);
+    float f = 1.0;
+    if (FRESNEL == 1) {
+        float f0 = draw.technique.x;
+        f = f0 + (1.0 - f0) * pow(1.0 - clamp(dot(n, v), 0.0, 1.0), 5.0);
+    }
+    outColor = frameOutput(mix(lit, radiance, draw.technique.y * f));
+}

@@ -1,0 +1,172 @@
+// Dynamic cube maps (technique "envmap", dynamic = true; passes/envmap/envmap_probe.h): the
+// scene without the mesh rendered each frame from its centre into the six faces of a cube map.
+//  - With nothing but the environment around it, the dynamic cube holds the background pass's
+//    picture of the environment in every direction, so the mirror sphere must match the CPU
+//    reference of envmap_sphere_test (the view ray reflected off the analytic sphere, the
+//    lat-long image sampled bilinearly at the exact direction, turned by the environment's
+//    rotation, times its intensity). A face in the wrong layer, flipped or turned, or the
+//    rotation or intensity applied twice, fails it: the synthetic environment differs
+//    everywhere.
+//  - Rough: the dynamic cube's own GGX levels (32 samples a texel) against the static cube's
+//    (128), both prefiltering the same environment.
+//  - One level deep: a dynamic sphere seen in a planar mirror (a view recorded by another
+//    technique) reflects the environment there; the frame records under validation.
+#include "engine/io/save_image.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "tests/conformance/camera_rays.h"
+#include "tests/conformance/envmap_reference.h"
+#include "tests/conformance/frame_readback.h"
+#include "tests/harness/gpu_test.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdio>
+#include <string>
+
+namespace texel::test {
+namespace {
+
+constexpr uint32_t kSize = 128;
+constexpr float kRotation = 30, kIntensity = 1.5f;
+
+class EnvmapDynamic : public GpuTest {};
+
+std::string sphereScene(const std::filesystem::path& env, const std::string& material) {
+    char text[1024];
+    std::snprintf(text, sizeof text, R"([camera]
+position = [0, 0, 3.5]
+target = [0, 0, 0]
+fov = 40
+[environment]
+file = "%s"
+rotation = %g
+intensity = %g
+[[mesh]]
+shape = "sphere"
+[mesh.material]
+technique = "envmap"
+%s
+[output]
+width = %u
+height = %u
+background = [0, 0, 0]
+)",
+                  env.string().c_str(), kRotation, kIntensity, material.c_str(), kSize, kSize);
+    return text;
+}
+
+struct Rmse {
+    double rmse = 0;
+    uint64_t pixels = 0;
+};
+
+// Over the sphere's pixels away from its silhouette (as envmap_sphere_test).
+template <class Want> Rmse sphereRmse(const Scene& scene, const ImageData& hdr, Want want) {
+    double sum = 0;
+    uint64_t n = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const Ray ray = pixelRay(scene.camera, kSize, kSize, x, y);
+            const auto hit = reflectOffUnitSphere(ray.origin, ray.direction);
+            if (!hit || hit->cosView < 0.3f) continue;
+            const glm::dvec3 d = glm::dvec3(hdrTexel(hdr, x, y)) - glm::dvec3(want(*hit, x, y));
+            sum += glm::dot(d, d) / 3;
+            ++n;
+        }
+    return {std::sqrt(sum / double(std::max<uint64_t>(n, 1))), n};
+}
+
+TEST_F(EnvmapDynamic, CubeOfTheEnvironmentAloneMatchesTheReflectedLookup) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
+    std::filesystem::create_directories(dir);
+    const ImageData latLong = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", latLong);
+    const glm::mat3 turn =
+        glm::mat3(glm::rotate(glm::mat4(1), glm::radians(-kRotation), {0, 1, 0}));
+    for (const uint32_t resolution : {64u, 128u}) {
+        const Scene scene = loadSceneText(
+            sphereScene(dir / "synthetic.exr",
+                        "dynamic = true\ndynamic_resolution = " + std::to_string(resolution)),
+            "envmap_dynamic", dir);
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        const Rmse e = sphereRmse(scene, hdr, [&](const SphereReflection& h, uint32_t, uint32_t) {
+            return kIntensity * sampleLatLong(latLong, latLongUV(turn * h.reflected));
+        });
+        std::printf(
+            "[ measured ] dynamic cube %u^2 of the environment alone vs the CPU "
+            "reflection: RMSE %.5f over %llu pixels (envmap_sphere_test, static cube: 0.0045)\n",
+            resolution, e.rmse, (unsigned long long)e.pixels);
+        EXPECT_GT(e.pixels, 4000u);
+        // The dynamic cube resamples twice (environment cube -> background pass into the faces
+        // -> the sphere), each bilinear, with mips over the footprint; a wrong face is > 0.1.
+        EXPECT_LT(e.rmse, resolution == 64 ? 0.02 : 0.012) << resolution;
+        if (e.rmse >= 0.012)
+            saveImage(dir / ("dynamic_" + std::to_string(resolution) + ".exr"), hdr);
+    }
+}
+
+TEST_F(EnvmapDynamic, RoughDynamicCubeMatchesTheStaticPrefilter) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
+    std::filesystem::create_directories(dir);
+    saveImage(dir / "synthetic.exr", syntheticLatLong(512, 256));
+    for (const double roughness : {0.3, 0.6}) {
+        const std::string rough = "roughness = " + std::to_string(roughness) + "\n";
+        const Scene dynamicScene = loadSceneText(
+            sphereScene(dir / "synthetic.exr", rough + "dynamic = true\ndynamic_resolution = 128"),
+            "envmap_dynamic_rough", dir);
+        const Scene staticScene =
+            loadSceneText(sphereScene(dir / "synthetic.exr", rough), "envmap_static_rough", dir);
+        const ImageData dyn = renderHdr(ctx(), allocator(), dynamicScene);
+        const ImageData stat = renderHdr(ctx(), allocator(), staticScene);
+        const Rmse e =
+            sphereRmse(dynamicScene, dyn, [&](const SphereReflection&, uint32_t x, uint32_t y) {
+                return glm::vec3(hdrTexel(stat, x, y));
+            });
+        std::printf("[ measured ] roughness %.1f: dynamic cube's GGX levels (32 samples) vs the "
+                    "static cube's (128): RMSE %.5f over %llu pixels\n",
+                    roughness, e.rmse, (unsigned long long)e.pixels);
+        EXPECT_LT(e.rmse, 0.015) << roughness;
+    }
+}
+
+TEST_F(EnvmapDynamic, InsideAMirrorsViewTheSphereReflectsTheEnvironment) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
+    std::filesystem::create_directories(dir);
+    saveImage(dir / "synthetic.exr", syntheticLatLong(512, 256));
+    std::string text =
+        sphereScene(dir / "synthetic.exr", "dynamic = true\ndynamic_resolution = 32");
+    text += R"(
+[[mesh]]
+shape = "plane"
+translate = [0, -1.2, 0]
+scale = [4, 1, 4]
+[mesh.material]
+technique = "mirror"
+[[mesh]]
+shape = "cube"
+translate = [1.8, 0, 0]
+scale = [0.4, 0.4, 0.4]
+)";
+    const Scene scene = loadSceneText(text, "envmap_dynamic_mirror", dir);
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    RenderRequest request;
+    request.readHdr = true;
+    request.timings = true;
+    const RenderResult result = renderer.render(request);
+    // Six cube views in the main view, each drawing the cube (a mirror inside another view is
+    // not drawn), and the mirror's view, in which the sphere reads the environment.
+    uint32_t faces = 0;
+    bool mirrorSphere = false;
+    for (const PassTiming& t : result.timings) {
+        faces += t.name.find("envmap 0 cube") == 0 && t.name.find(": forward") != std::string::npos;
+        mirrorSphere = mirrorSphere || t.name.rfind("mirror 1: envmap probe", 0) == 0;
+    }
+    std::printf("  cube face views drawing the cube: %u; the mirror's view draws the sphere: %s\n",
+                faces, mirrorSphere ? "yes" : "no");
+    EXPECT_EQ(faces, 6u);
+    EXPECT_TRUE(mirrorSphere);
+}
+
+} // namespace
+} // namespace texel::test
