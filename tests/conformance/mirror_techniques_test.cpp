@@ -1,0 +1,156 @@
+// The planar mirror shows every technique as that technique renders itself (issue 19: "the
+// reflected image of a bump- or relief-mapped mesh equals that technique's own render from the
+// virtual camera"): a mirror floor under a bump-mapped sphere and a relief-mapped torus (exact
+// silhouette). On the mirror's pixels the frame must equal the render of the scene without the
+// floor by the reflected camera (eye, target and up reflected about the floor: a proper
+// camera), flipped left to right — the reflection's handedness. The mirror's pixels are those a
+// second frame with mirror_tint 0.5 changes.
+#include "engine/io/save_image.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "tests/conformance/envmap_reference.h"
+#include "tests/conformance/frame_readback.h"
+#include "tests/harness/gpu_test.h"
+
+#include <cstdio>
+#include <cstring>
+
+namespace texel::test {
+namespace {
+
+constexpr uint32_t kW = 160, kH = 96;
+
+std::string sceneText(const std::filesystem::path& env, const std::string& floor) {
+    return R"([camera]
+position = [0, 1.5, 5.2]
+target = [0, 0.5, 0]
+fov = 40
+[environment]
+file = ")" +
+           env.string() +
+           R"("
+[[light]]
+type = "directional"
+direction = [-0.45, -0.8, -0.5]
+intensity = 1.2
+)" + floor +
+           R"([[mesh]]
+shape = "sphere"
+translate = [-1.1, 0.75, 0]
+scale = [0.6, 0.6, 0.6]
+[mesh.material]
+technique = "bump"
+texture = "white"
+color = [0.85, 0.4, 0.25]
+uv_scale = [12, 6]
+height = "sine"
+height_scale = 0.12
+height_bias = -0.5
+specular = 0.3
+[[mesh]]
+shape = "torus"
+translate = [1.0, 0.8, 0]
+rotate = [60, 0, 0]
+scale = [0.8, 0.8, 0.8]
+[mesh.material]
+technique = "relief"
+texture = "checker"
+uv_scale = [8, 2]
+height = "box"
+height_scale = 0.1
+height_bias = -1
+parallax_silhouette = "exact"
+[output]
+width = 160
+height = 96
+)";
+}
+
+std::string mirrorFloor(double tint) {
+    return "[[mesh]]\nshape = \"plane\"\nscale = [3, 1, 3]\n[mesh.material]\ntechnique = "
+           "\"mirror\"\nmirror_tint = " +
+           std::to_string(tint) + "\n";
+}
+
+ImageData flippedX(const ImageData& in) {
+    ImageData out = in;
+    const size_t px = in.pixelSize();
+    for (uint32_t y = 0; y < in.height; ++y)
+        for (uint32_t x = 0; x < in.width; ++x)
+            std::memcpy(out.bytes.data() + (size_t(y) * in.width + x) * px,
+                        in.bytes.data() + (size_t(y) * in.width + (in.width - 1 - x)) * px, px);
+    return out;
+}
+
+double maxDiff(glm::dvec4 a, glm::dvec4 b) {
+    const glm::dvec3 d = glm::abs(glm::dvec3(a) - glm::dvec3(b));
+    return std::max(std::max(d.x, d.y), d.z);
+}
+
+class MirrorTechniques : public GpuTest {};
+
+TEST_F(MirrorTechniques, ReflectionEqualsEachTechniquesRenderFromTheVirtualCamera) {
+    const std::filesystem::path dir = testOutputDir() / "mirror_techniques";
+    std::filesystem::create_directories(dir);
+    saveImage(dir / "synthetic.exr", syntheticLatLong(256, 128));
+    const std::filesystem::path env = dir / "synthetic.exr";
+    const ImageData full =
+        renderHdr(ctx(), allocator(), loadSceneText(sceneText(env, mirrorFloor(1)), "m", dir));
+    const ImageData dim =
+        renderHdr(ctx(), allocator(), loadSceneText(sceneText(env, mirrorFloor(0.5)), "m", dir));
+
+    Scene virtualScene = loadSceneText(sceneText(env, ""), "m_virtual", dir);
+    Camera& c = virtualScene.camera;
+    c.position.y = -c.position.y;
+    c.target.y = -c.target.y;
+    c.up.y = -c.up.y;
+    const ImageData reference = flippedX(renderHdr(ctx(), allocator(), virtualScene));
+
+    uint32_t mirrorPixels = 0, off = 0;
+    double worst = 0, sum = 0;
+    for (uint32_t y = 0; y < kH; ++y)
+        for (uint32_t x = 0; x < kW; ++x) {
+            const glm::dvec4 a = hdrTexel(full, x, y);
+            if (maxDiff(a, hdrTexel(dim, x, y)) < 1e-3) continue; // not the mirror
+            ++mirrorPixels;
+            const glm::dvec4 want = hdrTexel(reference, x, y);
+            const double d = maxDiff(a, want);
+            worst = std::max(worst, d);
+            sum += d;
+            off += d > 0.02;
+        }
+    // The objects' share of the mirror (not vacuous): where a floor alone shows otherwise.
+    uint32_t reflectedObjects = 0;
+    {
+        const ImageData noObjects = renderHdr(ctx(), allocator(),
+                                              loadSceneText(R"([camera]
+position = [0, 1.5, 5.2]
+target = [0, 0.5, 0]
+fov = 40
+[environment]
+file = ")" + env.string() + R"("
+)" + mirrorFloor(1) + "[output]\nwidth = 160\nheight = 96\n",
+                                                            "m_empty", dir));
+        for (uint32_t y = 0; y < kH; ++y)
+            for (uint32_t x = 0; x < kW; ++x)
+                if (maxDiff(hdrTexel(full, x, y), hdrTexel(dim, x, y)) >= 1e-3 &&
+                    maxDiff(hdrTexel(full, x, y), hdrTexel(noObjects, x, y)) > 0.02)
+                    ++reflectedObjects;
+    }
+    std::printf("[ measured ] mirror floor vs the flipped render from the virtual camera: %u "
+                "mirror pixels (%u showing the bump sphere or the relief torus), max difference "
+                "%.4f, mean %.5f, %u above 0.02\n",
+                mirrorPixels, reflectedObjects, worst, sum / std::max(1u, mirrorPixels), off);
+    EXPECT_GT(mirrorPixels, 3000u);
+    EXPECT_GT(reflectedObjects, 400u);
+    // Rasterization's tie rule is not symmetric under the flip, so an outline pixel may change
+    // owner; everything else is the same shading of the same points along the same rays.
+    EXPECT_LE(off, mirrorPixels / 100);
+    if (off > mirrorPixels / 100) {
+        saveImage(dir / "full.exr", full);
+        saveImage(dir / "reference.exr", reference);
+    }
+}
+
+} // namespace
+} // namespace texel::test
