@@ -81,3 +81,9 @@ set_target_properties(texel-bench-peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CM
 add_executable(texel-bench-fur bench/fur_bench.cpp)
 target_link_libraries(texel-bench-fur PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-fur PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
+# Reflections that render the scene again (issue 19): planar mirror, dynamic cube map per face,
+# a case shaped like the peer's offscreen-mirror sample.
+add_executable(texel-bench-reflections bench/reflection_bench.cpp)
+target_link_libraries(texel-bench-reflections PRIVATE texel_passes benchmark::benchmark)
+set_target_properties(texel-bench-reflections PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
