@@ -9,9 +9,13 @@
 //    everywhere.
 //  - Rough: the dynamic cube's own GGX levels (32 samples a texel) against the static cube's
 //    (128), both prefiltering the same environment.
+//  - Live changes: switching a sphere to dynamic, its resolution, and the box of its parallax
+//    correction between frames give a fresh renderer's frame, byte for byte, and no pipeline
+//    is made on a frame's path (the cube's mip pipelines are made by prepare()).
 //  - One level deep: a dynamic sphere seen in a planar mirror (a view recorded by another
 //    technique) reflects the environment there; the frame records under validation.
 #include "engine/io/save_image.h"
+#include "engine/render/pipeline_count.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/camera_rays.h"
@@ -127,6 +131,39 @@ TEST_F(EnvmapDynamic, RoughDynamicCubeMatchesTheStaticPrefilter) {
                     "static cube's (128): RMSE %.5f over %llu pixels\n",
                     roughness, e.rmse, (unsigned long long)e.pixels);
         EXPECT_LT(e.rmse, 0.015) << roughness;
+    }
+}
+
+TEST_F(EnvmapDynamic, LiveChangesMatchAFreshRenderer) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
+    std::filesystem::create_directories(dir);
+    saveImage(dir / "synthetic.exr", syntheticLatLong(512, 256));
+    std::string text = sphereScene(dir / "synthetic.exr", "");
+    text += "[[mesh]]\nshape = \"cube\"\ntranslate = [1.6, 0, 0.8]\nscale = [0.4, 0.4, 0.4]\n";
+    const std::vector<std::vector<std::string>> steps = {
+        {"mesh.0.material.dynamic=true", "mesh.0.material.dynamic_resolution=32"},
+        {"mesh.0.material.dynamic_resolution=64"},
+        {"mesh.0.material.env_box=true", "mesh.0.material.env_box_max_x=1.2"},
+        {"mesh.0.material.env_box_max_x=1.5"},
+    };
+    FrameRenderer live(ctx(), allocator(), loadSceneText(text, "envmap_dynamic_live", dir));
+    live.render();
+    std::vector<std::string> all;
+    for (const std::vector<std::string>& step : steps) {
+        const ChangeResult change = live.apply(step);
+        const uint64_t pipelines = pipelinesCreated();
+        const ImageData after = live.render().display;
+        EXPECT_EQ(pipelinesCreated(), pipelines) << "a frame after the change made a pipeline";
+        all.insert(all.end(), step.begin(), step.end());
+        FrameRenderer fresh(ctx(), allocator(),
+                            loadSceneText(text, "envmap_dynamic_live", dir, all));
+        const ImageData want = fresh.render().display;
+        std::printf("[ measured ] %s: kind %s, %llu pipelines, %.1f ms; identical to a fresh "
+                    "renderer: %s\n",
+                    step.front().c_str(), changeKindName(change.plan.kind),
+                    (unsigned long long)change.pipelinesCreated, change.milliseconds,
+                    after.bytes == want.bytes ? "yes" : "no");
+        EXPECT_EQ(after.bytes, want.bytes) << step.front();
     }
 }
 
