@@ -9,6 +9,9 @@
 //    everywhere.
 //  - Rough: the dynamic cube's own GGX levels (32 samples a texel) against the static cube's
 //    (128), both prefiltering the same environment.
+//  - Box projection of the scene's environment (env_box, capture centre the origin): against a
+//    CPU reference that follows the reflected ray to the box's wall and looks the lat-long up
+//    from the origin towards that point; and not the plain reflection (the box matters).
 //  - Live changes: switching a sphere to dynamic, its resolution, and the box of its parallax
 //    correction between frames give a fresh renderer's frame, byte for byte, and no pipeline
 //    is made on a frame's path (the cube's mip pipelines are made by prepare()).
@@ -132,6 +135,44 @@ TEST_F(EnvmapDynamic, RoughDynamicCubeMatchesTheStaticPrefilter) {
                     roughness, e.rmse, (unsigned long long)e.pixels);
         EXPECT_LT(e.rmse, 0.015) << roughness;
     }
+}
+
+// The exit t > 0 of the ray p + t r from the box [lo, hi] that contains p.
+float boxExit(glm::vec3 p, glm::vec3 r, glm::vec3 lo, glm::vec3 hi) {
+    float t = 1e30f;
+    for (int a = 0; a < 3; ++a)
+        if (r[a] != 0.0f) t = std::min(t, ((r[a] > 0 ? hi[a] : lo[a]) - p[a]) / r[a]);
+    return t;
+}
+
+TEST_F(EnvmapDynamic, BoxProjectionOfTheEnvironmentFollowsTheBox) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
+    std::filesystem::create_directories(dir);
+    const ImageData latLong = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", latLong);
+    const glm::mat3 turn =
+        glm::mat3(glm::rotate(glm::mat4(1), glm::radians(-kRotation), {0, 1, 0}));
+    // An off-centre box around the unit sphere: its walls 1.3 to 3 away.
+    const glm::vec3 lo(-1.3f, -1.5f, -3.0f), hi(2.0f, 1.4f, 2.5f);
+    char box[512];
+    std::snprintf(box, sizeof box,
+                  "env_box = true\nenv_box_min_x = %g\nenv_box_min_y = %g\nenv_box_min_z = %g\n"
+                  "env_box_max_x = %g\nenv_box_max_y = %g\nenv_box_max_z = %g\n",
+                  lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+    const Scene scene = loadSceneText(sphereScene(dir / "synthetic.exr", box), "envmap_box", dir);
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    const Rmse e = sphereRmse(scene, hdr, [&](const SphereReflection& h, uint32_t, uint32_t) {
+        const glm::vec3 exit = h.point + boxExit(h.point, h.reflected, lo, hi) * h.reflected;
+        return kIntensity * sampleLatLong(latLong, latLongUV(turn * exit));
+    });
+    const Rmse plain = sphereRmse(scene, hdr, [&](const SphereReflection& h, uint32_t, uint32_t) {
+        return kIntensity * sampleLatLong(latLong, latLongUV(turn * h.reflected));
+    });
+    std::printf("[ measured ] box projection of the environment vs the CPU box projection: RMSE "
+                "%.5f over %llu pixels (against the plain reflection: %.4f)\n",
+                e.rmse, (unsigned long long)e.pixels, plain.rmse);
+    EXPECT_LT(e.rmse, 0.01);
+    EXPECT_GT(plain.rmse, 5 * e.rmse);
 }
 
 TEST_F(EnvmapDynamic, LiveChangesMatchAFreshRenderer) {
