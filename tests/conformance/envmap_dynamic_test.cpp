@@ -1,0 +1,250 @@
+// Dynamic cube maps (technique "envmap", dynamic = true; passes/envmap/envmap_probe.h): the
+// scene without the mesh rendered each frame from its centre into the six faces of a cube map.
+//  - With nothing but the environment around it, the dynamic cube holds the background pass's
+//    picture of the environment in every direction, so the mirror sphere must match the CPU
+//    reference of envmap_sphere_test (the view ray reflected off the analytic sphere, the
+//    lat-long image sampled bilinearly at the exact direction, turned by the environment's
+//    rotation, times its intensity). A face in the wrong layer, flipped or turned, or the
+//    rotation or intensity applied twice, fails it: the synthetic environment differs
+//    everywhere.
+//  - Rough: the dynamic cube's own GGX levels (32 samples a texel) against the static cube's
+//    (128), both prefiltering the same environment.
+//  - Box projection of the scene's environment (env_box, capture centre the origin): against a
+//    CPU reference that follows the reflected ray to the box's wall and looks the lat-long up
+//    from the origin towards that point; and not the plain reflection (the box matters).
+//  - Live changes: switching a sphere to dynamic, its resolution, and the box of its parallax
+//    correction between frames give a fresh renderer's frame, byte for byte, and no pipeline
+//    is made on a frame's path (the cube's mip pipelines are made by prepare()).
+//  - One level deep: a dynamic sphere seen in a planar mirror (a view recorded by another
+//    technique) reflects the environment there; the frame records under validation.
+#include "engine/io/save_image.h"
+#include "engine/render/pipeline_count.h"
+#include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
+#include "tests/conformance/camera_rays.h"
+#include "tests/conformance/envmap_reference.h"
+#include "tests/conformance/frame_readback.h"
+#include "tests/harness/gpu_test.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdio>
+#include <string>
+
+namespace texel::test {
+namespace {
+
+constexpr uint32_t kSize = 128;
+constexpr float kRotation = 30, kIntensity = 1.5f;
+
+class EnvmapDynamic : public GpuTest {};
+
+std::string sphereScene(const std::filesystem::path& env, const std::string& material) {
+    char text[1024];
+    std::snprintf(text, sizeof text, R"([camera]
+position = [0, 0, 3.5]
+target = [0, 0, 0]
+fov = 40
+[environment]
+file = "%s"
+rotation = %g
+intensity = %g
+[[mesh]]
+shape = "sphere"
+[mesh.material]
+technique = "envmap"
+%s
+[output]
+width = %u
+height = %u
+background = [0, 0, 0]
+)",
+                  env.string().c_str(), kRotation, kIntensity, material.c_str(), kSize, kSize);
+    return text;
+}
+
+struct Rmse {
+    double rmse = 0;
+    uint64_t pixels = 0;
+};
+
+// Over the sphere's pixels away from its silhouette (as envmap_sphere_test).
+template <class Want> Rmse sphereRmse(const Scene& scene, const ImageData& hdr, Want want) {
+    double sum = 0;
+    uint64_t n = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const Ray ray = pixelRay(scene.camera, kSize, kSize, x, y);
+            const auto hit = reflectOffUnitSphere(ray.origin, ray.direction);
+            if (!hit || hit->cosView < 0.3f) continue;
+            const glm::dvec3 d = glm::dvec3(hdrTexel(hdr, x, y)) - glm::dvec3(want(*hit, x, y));
+            sum += glm::dot(d, d) / 3;
+            ++n;
+        }
+    return {std::sqrt(sum / double(std::max<uint64_t>(n, 1))), n};
+}
+
+TEST_F(EnvmapDynamic, CubeOfTheEnvironmentAloneMatchesTheReflectedLookup) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
+    std::filesystem::create_directories(dir);
+    const ImageData latLong = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", latLong);
+    const glm::mat3 turn =
+        glm::mat3(glm::rotate(glm::mat4(1), glm::radians(-kRotation), {0, 1, 0}));
+    for (const uint32_t resolution : {64u, 128u}) {
+        const Scene scene = loadSceneText(
+            sphereScene(dir / "synthetic.exr",
+                        "dynamic = true\ndynamic_resolution = " + std::to_string(resolution)),
+            "envmap_dynamic", dir);
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        const Rmse e = sphereRmse(scene, hdr, [&](const SphereReflection& h, uint32_t, uint32_t) {
+            return kIntensity * sampleLatLong(latLong, latLongUV(turn * h.reflected));
+        });
+        std::printf(
+            "[ measured ] dynamic cube %u^2 of the environment alone vs the CPU "
+            "reflection: RMSE %.5f over %llu pixels (envmap_sphere_test, static cube: 0.0045)\n",
+            resolution, e.rmse, (unsigned long long)e.pixels);
+        EXPECT_GT(e.pixels, 4000u);
+        // The dynamic cube resamples twice (environment cube -> background pass into the faces
+        // -> the sphere), each bilinear, with mips over the footprint; a wrong face is > 0.1.
+        EXPECT_LT(e.rmse, resolution == 64 ? 0.02 : 0.012) << resolution;
+        if (e.rmse >= 0.012)
+            saveImage(dir / ("dynamic_" + std::to_string(resolution) + ".exr"), hdr);
+    }
+}
+
+TEST_F(EnvmapDynamic, RoughDynamicCubeMatchesTheStaticPrefilter) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
+    std::filesystem::create_directories(dir);
+    saveImage(dir / "synthetic.exr", syntheticLatLong(512, 256));
+    for (const double roughness : {0.3, 0.6}) {
+        const std::string rough = "roughness = " + std::to_string(roughness) + "\n";
+        const Scene dynamicScene = loadSceneText(
+            sphereScene(dir / "synthetic.exr", rough + "dynamic = true\ndynamic_resolution = 128"),
+            "envmap_dynamic_rough", dir);
+        const Scene staticScene =
+            loadSceneText(sphereScene(dir / "synthetic.exr", rough), "envmap_static_rough", dir);
+        const ImageData dyn = renderHdr(ctx(), allocator(), dynamicScene);
+        const ImageData stat = renderHdr(ctx(), allocator(), staticScene);
+        const Rmse e =
+            sphereRmse(dynamicScene, dyn, [&](const SphereReflection&, uint32_t x, uint32_t y) {
+                return glm::vec3(hdrTexel(stat, x, y));
+            });
+        std::printf("[ measured ] roughness %.1f: dynamic cube's GGX levels (32 samples) vs the "
+                    "static cube's (128): RMSE %.5f over %llu pixels\n",
+                    roughness, e.rmse, (unsigned long long)e.pixels);
+        EXPECT_LT(e.rmse, 0.015) << roughness;
+    }
+}
+
+// The exit t > 0 of the ray p + t r from the box [lo, hi] that contains p.
+float boxExit(glm::vec3 p, glm::vec3 r, glm::vec3 lo, glm::vec3 hi) {
+    float t = 1e30f;
+    for (int a = 0; a < 3; ++a)
+        if (r[a] != 0.0f) t = std::min(t, ((r[a] > 0 ? hi[a] : lo[a]) - p[a]) / r[a]);
+    return t;
+}
+
+TEST_F(EnvmapDynamic, BoxProjectionOfTheEnvironmentFollowsTheBox) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
+    std::filesystem::create_directories(dir);
+    const ImageData latLong = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", latLong);
+    const glm::mat3 turn =
+        glm::mat3(glm::rotate(glm::mat4(1), glm::radians(-kRotation), {0, 1, 0}));
+    // An off-centre box around the unit sphere: its walls 1.3 to 3 away.
+    const glm::vec3 lo(-1.3f, -1.5f, -3.0f), hi(2.0f, 1.4f, 2.5f);
+    char box[512];
+    std::snprintf(box, sizeof box,
+                  "env_box = true\nenv_box_min_x = %g\nenv_box_min_y = %g\nenv_box_min_z = %g\n"
+                  "env_box_max_x = %g\nenv_box_max_y = %g\nenv_box_max_z = %g\n",
+                  lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+    const Scene scene = loadSceneText(sphereScene(dir / "synthetic.exr", box), "envmap_box", dir);
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    const Rmse e = sphereRmse(scene, hdr, [&](const SphereReflection& h, uint32_t, uint32_t) {
+        const glm::vec3 exit = h.point + boxExit(h.point, h.reflected, lo, hi) * h.reflected;
+        return kIntensity * sampleLatLong(latLong, latLongUV(turn * exit));
+    });
+    const Rmse plain = sphereRmse(scene, hdr, [&](const SphereReflection& h, uint32_t, uint32_t) {
+        return kIntensity * sampleLatLong(latLong, latLongUV(turn * h.reflected));
+    });
+    std::printf("[ measured ] box projection of the environment vs the CPU box projection: RMSE "
+                "%.5f over %llu pixels (against the plain reflection: %.4f)\n",
+                e.rmse, (unsigned long long)e.pixels, plain.rmse);
+    EXPECT_LT(e.rmse, 0.01);
+    EXPECT_GT(plain.rmse, 5 * e.rmse);
+}
+
+TEST_F(EnvmapDynamic, LiveChangesMatchAFreshRenderer) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
+    std::filesystem::create_directories(dir);
+    saveImage(dir / "synthetic.exr", syntheticLatLong(512, 256));
+    std::string text = sphereScene(dir / "synthetic.exr", "");
+    text += "[[mesh]]\nshape = \"cube\"\ntranslate = [1.6, 0, 0.8]\nscale = [0.4, 0.4, 0.4]\n";
+    const std::vector<std::vector<std::string>> steps = {
+        {"mesh.0.material.dynamic=true", "mesh.0.material.dynamic_resolution=32"},
+        {"mesh.0.material.dynamic_resolution=64"},
+        {"mesh.0.material.env_box=true", "mesh.0.material.env_box_max_x=1.2"},
+        {"mesh.0.material.env_box_max_x=1.5"},
+    };
+    FrameRenderer live(ctx(), allocator(), loadSceneText(text, "envmap_dynamic_live", dir));
+    live.render();
+    std::vector<std::string> all;
+    for (const std::vector<std::string>& step : steps) {
+        const ChangeResult change = live.apply(step);
+        const uint64_t pipelines = pipelinesCreated();
+        const ImageData after = live.render().display;
+        EXPECT_EQ(pipelinesCreated(), pipelines) << "a frame after the change made a pipeline";
+        all.insert(all.end(), step.begin(), step.end());
+        FrameRenderer fresh(ctx(), allocator(),
+                            loadSceneText(text, "envmap_dynamic_live", dir, all));
+        const ImageData want = fresh.render().display;
+        std::printf("[ measured ] %s: kind %s, %llu pipelines, %.1f ms; identical to a fresh "
+                    "renderer: %s\n",
+                    step.front().c_str(), changeKindName(change.plan.kind),
+                    (unsigned long long)change.pipelinesCreated, change.milliseconds,
+                    after.bytes == want.bytes ? "yes" : "no");
+        EXPECT_EQ(after.bytes, want.bytes) << step.front();
+    }
+}
+
+TEST_F(EnvmapDynamic, InsideAMirrorsViewTheSphereReflectsTheEnvironment) {
+    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
+    std::filesystem::create_directories(dir);
+    saveImage(dir / "synthetic.exr", syntheticLatLong(512, 256));
+    std::string text =
+        sphereScene(dir / "synthetic.exr", "dynamic = true\ndynamic_resolution = 32");
+    text += R"(
+[[mesh]]
+shape = "plane"
+translate = [0, -1.2, 0]
+scale = [4, 1, 4]
+[mesh.material]
+technique = "mirror"
+[[mesh]]
+shape = "cube"
+translate = [1.8, 0, 0]
+scale = [0.4, 0.4, 0.4]
+)";
+    const Scene scene = loadSceneText(text, "envmap_dynamic_mirror", dir);
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    RenderRequest request;
+    request.readHdr = true;
+    request.timings = true;
+    const RenderResult result = renderer.render(request);
+    // Six cube views in the main view, each drawing the cube (a mirror inside another view is
+    // not drawn), and the mirror's view, in which the sphere reads the environment.
+    uint32_t faces = 0;
+    bool mirrorSphere = false;
+    for (const PassTiming& t : result.timings) {
+        faces += t.name.find("envmap 0 cube") == 0 && t.name.find(": forward") != std::string::npos;
+        mirrorSphere = mirrorSphere || t.name.rfind("mirror 1: envmap probe", 0) == 0;
+    }
+    std::printf("  cube face views drawing the cube: %u; the mirror's view draws the sphere: %s\n",
+                faces, mirrorSphere ? "yes" : "no");
+    EXPECT_EQ(faces, 6u);
+    EXPECT_TRUE(mirrorSphere);
+}
+
+} // namespace
+} // namespace texel::test
