@@ -298,7 +298,7 @@ class Loader {
                 (generatedTangents_.size() > 1
                      ? " and " + std::to_string(generatedTangents_.size() - 1) + " more"
                      : "") +
-                ": tangents from texel's UV gradients (not MikkTSpace)");
+                ": MikkTSpace tangents generated");
         if (!ignored_.empty()) {
             std::string list;
             for (const std::string& s : ignored_)

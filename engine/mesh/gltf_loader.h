@@ -6,9 +6,12 @@
 //    scene with nothing to draw and a node cycle are InputErrors.
 //  - Primitives: triangles, strips and fans (converted to triangle lists, glTF 2.0 spec 3.7.2.1);
 //    points and lines are refused. Indexed (u8/u16/u32) and non-indexed.
-//  - Attributes: POSITION; NORMAL (absent: flat normals, as the spec asks); TEXCOORD_0 (float or
-//    normalized u8/u16); TANGENT (absent: texel's UV-gradient tangents, computeTangents -- not
-//    MikkTSpace yet). glTF's uv already has v = 0 at the image's top row, as texel's.
+//  - Attributes: POSITION; NORMAL (absent: flat normals, as the spec asks); TEXCOORD_n (float or
+//    normalized u8/u16), n the texCoord of the material's base colour texture (else of its
+//    normal texture, else 0), mapped through that texture's KHR_texture_transform at load
+//    (Mesh::uv is the transformed uv: an affine map commutes with interpolation); TANGENT
+//    (absent: MikkTSpace tangents, computeMikkTSpaceTangents in tangents.h, which may split
+//    vertices). glTF's uv already has v = 0 at the image's top row, as texel's.
 //  - Tangent sign: glTF's bitangent w * cross(N, T) points up the image (the normal map's +Y,
 //    towards -v); texel's points along +v (engine/mesh/mesh.h), so w is negated.
 //  - Images: decoded through OpenImageIO (gltf_images.h), never by tinygltf's own decoder;

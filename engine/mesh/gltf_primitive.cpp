@@ -140,7 +140,7 @@ Mesh buildPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pri
     if (!tangents.empty() && !normals.empty()) {
         mesh.hasTangents = true;
     } else if (mesh.hasUVs) {
-        computeTangents(mesh);
+        computeMikkTSpaceTangents(mesh); // glTF 2.0 spec 3.7.2.1 asks for MikkTSpace
         notes.generatedTangents = true;
     } else {
         for (Vertex& v : mesh.vertices)

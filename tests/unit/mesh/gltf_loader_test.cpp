@@ -134,12 +134,12 @@ TEST(GltfLoader, QuadInEveryTriangleModeGivesTheSameTwoTriangles) {
 TEST(GltfLoader, FileTangentsTakeTexelsBitangentSign) {
     // The quad's u runs along +x and v down the image along -y. glTF: the bitangent
     // w * cross(N, T) points up the image (+y), so w = +1 here; texel's points along dP/dv
-    // (-y), as computeTangents makes it from the uvs: the loaded w must be that one, -1.
+    // (-y), as MikkTSpace makes it from the uvs: the loaded w must be that one, -1.
     GltfModel model = loadGltfBytes("/tmp/quad.gltf", quadGltf(4, {0, 1, 2, 0, 2, 3}, "", 1.0f));
     Mesh& mesh = model.meshes[0];
     ASSERT_TRUE(mesh.hasTangents);
     Mesh generated = mesh;
-    computeTangents(generated);
+    computeMikkTSpaceTangents(generated);
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
         EXPECT_EQ(glm::vec3(mesh.vertices[i].tangent), glm::vec3(1, 0, 0));
         EXPECT_EQ(mesh.vertices[i].tangent.w, -1.0f);
