@@ -23,6 +23,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The glTF extensions texel draws (the others are ignored with a note, or refused when
+// required).
+bool isSupportedExtension(const std::string& name) {
+    return name == "KHR_texture_transform";
+}
+
 // Beyond this many drawn primitives a scene is refused: every draw costs a GPU draw call.
 constexpr size_t kMaxGltfDraws = 1u << 16;
 
@@ -203,16 +209,17 @@ class Loader {
             auto it = meshIndex_.find(key);
             if (it == meshIndex_.end()) {
                 gltf::PrimitiveNotes notes;
-                Mesh built = gltf::buildPrimitive(m_, prim, file_, what, notes);
+                Mesh built =
+                    gltf::buildPrimitive(m_, prim, file_, what, notes, uvOfMaterial(prim.material));
                 built.name = (mesh.name.empty() ? path_.stem().string() : mesh.name) +
                              (mesh.primitives.size() > 1 ? " " + std::to_string(p) : "");
                 if (notes.flatNormals) flatNormals_.push_back(what);
+            if (prim.material >= 0 && size_t(prim.material) >= m_.materials.size())
+                fail(what + ": material " + std::to_string(prim.material) + " does not exist");
                 if (notes.generatedTangents) generatedTangents_.push_back(what);
                 it = meshIndex_.emplace(key, uint32_t(out_.meshes.size())).first;
                 out_.meshes.push_back(std::move(built));
             }
-            if (prim.material >= 0 && size_t(prim.material) >= m_.materials.size())
-                fail(what + ": material " + std::to_string(prim.material) + " does not exist");
             if (out_.draws.size() >= kMaxGltfDraws)
                 fail("the scene draws more than " + std::to_string(kMaxGltfDraws) + " primitives");
             const tinygltf::Node& n = m_.nodes[size_t(nodeIndex)];
@@ -229,6 +236,20 @@ class Loader {
             fail(what + ": texture " + std::to_string(textureIndex) + " does not exist");
         const int source = m_.textures[size_t(textureIndex)].source;
         if (source < 0 || size_t(source) >= m_.images.size())
+    // The uv set and KHR_texture_transform a material's primitives are read with (their
+    // Mesh::uv): the base colour texture's, else the normal texture's, else TEXCOORD_0 as is.
+    gltf::UvChoice uvOfMaterial(int material) const {
+        if (material < 0) return {};
+        const tinygltf::Material& g = m_.materials[size_t(material)];
+        const std::string what = "material " + std::to_string(material);
+        if (g.pbrMetallicRoughness.baseColorTexture.index >= 0)
+            return gltf::uvChoiceOf(g.pbrMetallicRoughness.baseColorTexture, file_,
+                                    what + " baseColorTexture");
+        if (g.normalTexture.index >= 0)
+            return gltf::uvChoiceOf(g.normalTexture, file_, what + " normalTexture");
+        return {};
+    }
+
             fail(what + ": texture " + std::to_string(textureIndex) + " has no image (source " +
                  std::to_string(source) + ")");
         ImageData& slot = out_.images[size_t(source)];
@@ -276,16 +297,22 @@ class Loader {
                 ignored_.insert("metallic-roughness textures");
             if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty())
                 ignored_.insert("alpha mode " + g.alphaMode + " (drawn opaque)");
-            if (m.baseColorTexCoord != 0 || (m.normalImage >= 0 && m.normalTexCoord != 0))
-                ignored_.insert("TEXCOORD_1 (textures read with TEXCOORD_0)");
+            // One uv per primitive (uvOfMaterial): a normal map on another set or transform
+            // than the base colour's is not drawn.
+            m.normalOnMeshUv = m.normalImage < 0 ||
+                               gltf::uvChoiceOf(g.normalTexture, file_, what + " normalTexture") ==
+                                   uvOfMaterial(i);
+            if (!m.normalOnMeshUv)
+                ignored_.insert("normal textures on another uv set or KHR_texture_transform than "
+                                "the base colour's");
         }
     }
 
     void noteIgnored() {
         if (!m_.animations.empty()) ignored_.insert("animations");
-        // texel implements no extension yet (a required one is refused before this).
+        // A required extension texel lacks is refused before this.
         for (const std::string& e : m_.extensionsUsed)
-            ignored_.insert("extension " + e);
+            if (!isSupportedExtension(e)) ignored_.insert("extension " + e);
         if (!flatNormals_.empty())
             out_.notes.push_back("NORMAL absent in " + flatNormals_.front() +
                                  (flatNormals_.size() > 1
@@ -346,10 +373,11 @@ GltfModel loadGltfBytes(const fs::path& path, const std::string& bytes, int scen
                : parser.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
                                             unsigned(bytes.size()), base);
     if (!ok) throw InputError(path.string() + ": not a valid glTF 2.0 file: " + firstLine(err));
-    if (!model.extensionsRequired.empty()) {
-        std::string list;
-        for (const std::string& e : model.extensionsRequired)
-            list += (list.empty() ? "" : ", ") + e;
+    std::string unsupported;
+    for (const std::string& e : model.extensionsRequired)
+        if (!isSupportedExtension(e)) unsupported += (unsupported.empty() ? "" : ", ") + e;
+    if (!unsupported.empty()) {
+        const std::string& list = unsupported;
         throw InputError(path.string() + ": requires extensions texel does not support: " + list);
     }
     return Loader(path, model).load(scene);

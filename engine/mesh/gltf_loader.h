@@ -49,6 +49,9 @@ struct GltfMaterial {
     int normalImage = -1;
     int normalTexCoord = 0;
     float normalScale = 1;
+    // The normal texture reads the primitives' Mesh::uv (the base colour's set and transform,
+    // or its own when there is no base colour texture); false: it is not drawn (a note).
+    bool normalOnMeshUv = true;
     bool doubleSided = false;
 };
 

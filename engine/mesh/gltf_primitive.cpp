@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <cmath>
 #include <numeric>
 
 namespace texel::gltf {
@@ -51,7 +52,55 @@ void makeFlat(Mesh& mesh) {
     std::iota(mesh.indices.begin(), mesh.indices.end(), 0u);
 }
 
+template <class Info>
+UvChoice uvChoiceFrom(const Info& info, const std::string& file, const std::string& what) {
+    UvChoice c;
+    c.set = info.texCoord;
+    auto it = info.extensions.find("KHR_texture_transform");
+    if (it == info.extensions.end()) return c;
+    const tinygltf::Value& e = it->second;
+    auto fail = [&](const std::string& why) {
+        throw InputError(file + ": " + what + ": KHR_texture_transform " + why);
+    };
+    auto number = [&](const tinygltf::Value& v, const char* key) {
+        if (!v.IsNumber() || !std::isfinite(v.GetNumberAsDouble()))
+            fail(std::string(key) + " must be finite numbers");
+        return float(v.GetNumberAsDouble());
+    };
+    auto vec2 = [&](const char* key, glm::vec2 fallback) {
+        if (!e.Has(key)) return fallback;
+        const tinygltf::Value& v = e.Get(key);
+        if (!v.IsArray() || v.ArrayLen() != 2) fail(std::string(key) + " must be 2 numbers");
+        return glm::vec2(number(v.Get(0), key), number(v.Get(1), key));
+    };
+    const glm::vec2 offset = vec2("offset", glm::vec2(0.0f)), scale = vec2("scale", glm::vec2(1));
+    const float rotation = e.Has("rotation") ? number(e.Get("rotation"), "rotation") : 0.0f;
+    if (e.Has("texCoord")) {
+        const tinygltf::Value& t = e.Get("texCoord");
+        if (!t.IsInt() || t.GetNumberAsInt() < 0) fail("texCoord must be an integer >= 0");
+        c.set = t.GetNumberAsInt();
+    }
+    c.transform = textureTransformMatrix(offset, rotation, scale);
+    return c;
+}
+
 } // namespace
+
+glm::mat3 textureTransformMatrix(glm::vec2 offset, float rotation, glm::vec2 scale) {
+    const float c = std::cos(rotation), s = std::sin(rotation);
+    // Columns (glm is column-major): R = [c s; -s c] as rows, times diag(scale), then offset.
+    return glm::mat3(glm::vec3(c * scale.x, -s * scale.x, 0),
+                     glm::vec3(s * scale.y, c * scale.y, 0), glm::vec3(offset, 1));
+}
+
+UvChoice uvChoiceOf(const tinygltf::TextureInfo& info, const std::string& file,
+                    const std::string& what) {
+    return uvChoiceFrom(info, file, what);
+}
+UvChoice uvChoiceOf(const tinygltf::NormalTextureInfo& info, const std::string& file,
+                    const std::string& what) {
+    return uvChoiceFrom(info, file, what);
+}
 
 std::vector<uint32_t> triangleList(int mode, const std::vector<uint32_t>& order) {
     std::vector<uint32_t> out;
@@ -75,7 +124,8 @@ std::vector<uint32_t> triangleList(int mode, const std::vector<uint32_t>& order)
 }
 
 Mesh buildPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim,
-                    const std::string& file, const std::string& what, PrimitiveNotes& notes) {
+                    const std::string& file, const std::string& what, PrimitiveNotes& notes,
+                    const UvChoice& uvChoice) {
     auto fail = [&](const std::string& why) { throw InputError(file + ": " + what + ": " + why); };
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
@@ -97,7 +147,10 @@ Mesh buildPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pri
         return v;
     };
     const std::vector<float> normals = perVertex("NORMAL", 3);
-    const std::vector<float> uvs = perVertex("TEXCOORD_0", 2);
+    const std::string uvName = "TEXCOORD_" + std::to_string(uvChoice.set);
+    if (uvChoice.set != 0 && attribute(prim, uvName.c_str()) < 0)
+        fail("its material's texture reads " + uvName + ", which the primitive does not have");
+    const std::vector<float> uvs = perVertex(uvName.c_str(), 2);
     const std::vector<float> tangents = perVertex("TANGENT", 4);
 
     Mesh mesh;
@@ -109,7 +162,12 @@ Mesh buildPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pri
             const glm::vec3 n(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
             v.normal = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 1, 0);
         }
-        if (!uvs.empty()) v.uv = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
+        if (!uvs.empty()) {
+            v.uv = glm::vec2(uvChoice.transform * glm::vec3(uvs[2 * i], uvs[2 * i + 1], 1.0f));
+            if (!std::isfinite(v.uv.x) || !std::isfinite(v.uv.y))
+                fail(uvName + " " + std::to_string(i) +
+                     " is not finite after its KHR_texture_transform");
+        }
         if (!tangents.empty() && !normals.empty()) {
             // glTF's bitangent (w * N x T) points up the image, texel's along +v: negate w.
             // T made orthogonal to N (Gram-Schmidt), as texel's Vertex promises.

@@ -22,7 +22,7 @@ Material gltfMaterial(const GltfModel& model, int index, const std::string& tech
     if (technique == "forward") m.filter = g.baseColorSampler.filter;
     // The normal technique's map (passes/normal): glTF's maps are OpenGL-convention, its
     // default normal_green; the scale is baked into the uploaded map.
-    if (technique == "normal" && g.normalImage >= 0 && g.normalTexCoord == 0)
+    if (technique == "normal" && g.normalImage >= 0 && g.normalOnMeshUv)
         m.params.setRaw("normal_map", modelImageName({model.path, g.normalImage, g.normalScale}),
                         model.path.string() + " material " + std::to_string(index) +
                             " normalTexture");

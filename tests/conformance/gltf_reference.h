@@ -1,10 +1,10 @@
 #pragma once
 // CPU reference geometry of a glTF file for the glTF conformance tests, built without texel's
 // loader: tinygltf only parses the JSON and buffers; the node walk, the TRS/matrix composition,
-// the accessor reads (float positions and uvs, u8/u16/u32 indices, triangle lists only) and the
-// world-space placement are written here again, simply and separately, so a mistake in
-// engine/mesh/gltf_* is not mirrored by the reference. The result is one world-space Mesh for
-// MeshRaycaster (mapping_raycast.h).
+// the accessor reads (float positions and uvs, u8/u16/u32 indices, triangle lists only), the
+// base colour texture's uv set and KHR_texture_transform, and the world-space placement are written
+// here again, simply and separately, so a mistake in engine/mesh/gltf_* is not mirrored by the
+// reference. The result is one world-space Mesh for MeshRaycaster (mapping_raycast.h).
 #include "engine/mesh/mesh.h"
 
 #include <tiny_gltf.h>
@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -93,6 +94,37 @@ class GltfReference {
         }
     }
 
+    // The uv the base colour texture reads: its texCoord (or KHR_texture_transform's), mapped
+    // by the extension as its prose and the TextureTransformTest sample define it: scale, then
+    // a rotation counter-clockwise in v-down uv space, then the offset.
+    struct UvMap {
+        int set = 0;
+        double ox = 0, oy = 0, rotation = 0, sx = 1, sy = 1;
+        glm::vec2 apply(double u, double v) const {
+            const double su = sx * u, sv = sy * v, c = std::cos(rotation), s = std::sin(rotation);
+            return glm::vec2(ox + c * su + s * sv, oy - s * su + c * sv);
+        }
+    };
+    UvMap uvMapOf(int material) const {
+        UvMap m;
+        if (material < 0) return m;
+        const tinygltf::TextureInfo& info =
+            model_.materials.at(size_t(material)).pbrMetallicRoughness.baseColorTexture;
+        m.set = info.texCoord;
+        const auto it = info.extensions.find("KHR_texture_transform");
+        if (it == info.extensions.end()) return m;
+        const tinygltf::Value& e = it->second;
+        if (e.Has("offset"))
+            m.ox = e.Get("offset").Get(0).GetNumberAsDouble(),
+            m.oy = e.Get("offset").Get(1).GetNumberAsDouble();
+        if (e.Has("scale"))
+            m.sx = e.Get("scale").Get(0).GetNumberAsDouble(),
+            m.sy = e.Get("scale").Get(1).GetNumberAsDouble();
+        if (e.Has("rotation")) m.rotation = e.Get("rotation").GetNumberAsDouble();
+        if (e.Has("texCoord")) m.set = e.Get("texCoord").GetNumberAsInt();
+        return m;
+    }
+
     void walk(int nodeIndex, const glm::dmat4& parent) {
         const tinygltf::Node& node = model_.nodes.at(size_t(nodeIndex));
         const glm::dmat4 m = parent * local(node);
@@ -102,7 +134,8 @@ class GltfReference {
                     throw std::runtime_error("reference: only triangle lists");
                 const tinygltf::Accessor& pos =
                     model_.accessors.at(size_t(p.attributes.at("POSITION")));
-                const auto uvIt = p.attributes.find("TEXCOORD_0");
+                const UvMap uvMap = uvMapOf(p.material);
+                const auto uvIt = p.attributes.find("TEXCOORD_" + std::to_string(uvMap.set));
                 const uint32_t base = uint32_t(world.vertices.size());
                 for (size_t i = 0; i < pos.count; ++i) {
                     Vertex v;
@@ -113,7 +146,7 @@ class GltfReference {
                         const tinygltf::Accessor& uv = model_.accessors.at(size_t(uvIt->second));
                         if (uv.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
                             throw std::runtime_error("reference: float uvs only");
-                        v.uv = glm::vec2(read<float>(uv, i, 0), read<float>(uv, i, 1));
+                        v.uv = uvMap.apply(read<float>(uv, i, 0), read<float>(uv, i, 1));
                     }
                     world.vertices.push_back(v);
                 }
