@@ -92,11 +92,18 @@ glm::mat4 localTransform(const tinygltf::Node& node) {
     return m;
 }
 
-GltfSampler samplerOf(const tinygltf::Model& model, int textureIndex) {
+GltfSampler samplerOf(const tinygltf::Model& model, int textureIndex, const std::string& file) {
     GltfSampler s;
     const int index = model.textures[size_t(textureIndex)].sampler;
     if (index < 0 || size_t(index) >= model.samplers.size()) return s;
     const tinygltf::Sampler& g = model.samplers[size_t(index)];
+    for (int wrap : {g.wrapS, g.wrapT})
+        if (wrap != TINYGLTF_TEXTURE_WRAP_REPEAT && wrap != TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT &&
+            wrap != TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE)
+            throw InputError(file + ": sampler " + std::to_string(index) + ": wrap mode " +
+                             std::to_string(wrap) +
+                             " is not one of glTF's (10497 REPEAT, 33648 MIRRORED_REPEAT, "
+                             "33071 CLAMP_TO_EDGE)");
     s.wrapS = g.wrapS;
     s.wrapT = g.wrapT;
     // texel's names: nearest = no interpolation, no mips; bilinear = linear, no mips; trilinear =
@@ -206,6 +213,8 @@ class Loader {
                                      (mesh.name.empty() ? "" : " '" + mesh.name + "'") +
                                      " primitive " + std::to_string(p);
             const auto key = std::pair(node.mesh, p);
+            if (prim.material >= 0 && size_t(prim.material) >= m_.materials.size())
+                fail(what + ": material " + std::to_string(prim.material) + " does not exist");
             auto it = meshIndex_.find(key);
             if (it == meshIndex_.end()) {
                 gltf::PrimitiveNotes notes;
@@ -214,8 +223,6 @@ class Loader {
                 built.name = (mesh.name.empty() ? path_.stem().string() : mesh.name) +
                              (mesh.primitives.size() > 1 ? " " + std::to_string(p) : "");
                 if (notes.flatNormals) flatNormals_.push_back(what);
-            if (prim.material >= 0 && size_t(prim.material) >= m_.materials.size())
-                fail(what + ": material " + std::to_string(prim.material) + " does not exist");
                 if (notes.generatedTangents) generatedTangents_.push_back(what);
                 it = meshIndex_.emplace(key, uint32_t(out_.meshes.size())).first;
                 out_.meshes.push_back(std::move(built));
@@ -229,13 +236,6 @@ class Loader {
         }
     }
 
-    // The image a texture index names, decoded once; -1 for none.
-    int image(int textureIndex, const std::string& what) {
-        if (textureIndex < 0) return -1;
-        if (size_t(textureIndex) >= m_.textures.size())
-            fail(what + ": texture " + std::to_string(textureIndex) + " does not exist");
-        const int source = m_.textures[size_t(textureIndex)].source;
-        if (source < 0 || size_t(source) >= m_.images.size())
     // The uv set and KHR_texture_transform a material's primitives are read with (their
     // Mesh::uv): the base colour texture's, else the normal texture's, else TEXCOORD_0 as is.
     gltf::UvChoice uvOfMaterial(int material) const {
@@ -250,6 +250,13 @@ class Loader {
         return {};
     }
 
+    // The image a texture index names, decoded once; -1 for none.
+    int image(int textureIndex, const std::string& what) {
+        if (textureIndex < 0) return -1;
+        if (size_t(textureIndex) >= m_.textures.size())
+            fail(what + ": texture " + std::to_string(textureIndex) + " does not exist");
+        const int source = m_.textures[size_t(textureIndex)].source;
+        if (source < 0 || size_t(source) >= m_.images.size())
             fail(what + ": texture " + std::to_string(textureIndex) + " has no image (source " +
                  std::to_string(source) + ")");
         ImageData& slot = out_.images[size_t(source)];
@@ -283,7 +290,7 @@ class Loader {
             m.baseColorImage = image(pbr.baseColorTexture.index, what + " baseColorTexture");
             m.baseColorTexCoord = pbr.baseColorTexture.texCoord;
             if (pbr.baseColorTexture.index >= 0)
-                m.baseColorSampler = samplerOf(m_, pbr.baseColorTexture.index);
+                m.baseColorSampler = samplerOf(m_, pbr.baseColorTexture.index, file_);
             m.normalImage = image(g.normalTexture.index, what + " normalTexture");
             m.normalTexCoord = g.normalTexture.texCoord;
             m.normalScale = float(g.normalTexture.scale);

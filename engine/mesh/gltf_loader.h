@@ -33,8 +33,9 @@ namespace texel {
 // image it names.
 inline constexpr uintmax_t kMaxGltfFileBytes = 1u << 30;
 
-// A glTF sampler's filters as texel's filter names (nearest / bilinear / trilinear); wrap modes
-// are kept for the record: texel samples with REPEAT.
+// A glTF sampler's filters as texel's filter names (nearest / bilinear / trilinear) and its wrap
+// modes (GL enums: REPEAT, MIRRORED_REPEAT, CLAMP_TO_EDGE; another value is an InputError),
+// which the base colour texture's sampler takes (engine/scene/model_images.h).
 struct GltfSampler {
     std::string filter = "trilinear";
     int wrapS = 10497, wrapT = 10497; // GL enums; 10497 = REPEAT
@@ -48,10 +49,10 @@ struct GltfMaterial {
     GltfSampler baseColorSampler;
     int normalImage = -1;
     int normalTexCoord = 0;
-    float normalScale = 1;
     // The normal texture reads the primitives' Mesh::uv (the base colour's set and transform,
     // or its own when there is no base colour texture); false: it is not drawn (a note).
     bool normalOnMeshUv = true;
+    float normalScale = 1;
     bool doubleSided = false;
 };
 

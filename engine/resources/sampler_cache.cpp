@@ -18,6 +18,8 @@ VkSampler SamplerCache::get(const SamplerDesc& desc) {
     info.minFilter = desc.minFilter;
     info.mipmapMode = desc.mipmapMode;
     info.addressModeU = info.addressModeV = info.addressModeW = desc.addressMode;
+    if (desc.addressModeV != VK_SAMPLER_ADDRESS_MODE_MAX_ENUM)
+        info.addressModeV = info.addressModeW = desc.addressModeV;
     const bool aniso = desc.maxAnisotropy > 1.0f && context_.features().samplerAnisotropy;
     info.anisotropyEnable = aniso;
     info.maxAnisotropy =

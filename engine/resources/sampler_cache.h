@@ -13,6 +13,9 @@ struct SamplerDesc {
     VkFilter minFilter = VK_FILTER_LINEAR;
     VkSamplerMipmapMode mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
     VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    // The v (and w) axis's mode when it differs from u's (a glTF sampler's wrapT); MAX_ENUM:
+    // addressMode on every axis.
+    VkSamplerAddressMode addressModeV = VK_SAMPLER_ADDRESS_MODE_MAX_ENUM;
     float maxAnisotropy = 1.0f; // > 1 enables anisotropic filtering when the device has it
     float maxLod = VK_LOD_CLAMP_NONE;
     // Depth comparison (sampler2DShadow): texture() returns compareOp(reference, depth) as 0/1,
@@ -24,8 +27,8 @@ struct SamplerDesc {
     VkBorderColor borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK;
 
     auto key() const {
-        return std::tie(magFilter, minFilter, mipmapMode, addressMode, maxAnisotropy, maxLod,
-                        compareEnable, compareOp, borderColor);
+        return std::tie(magFilter, minFilter, mipmapMode, addressMode, addressModeV, maxAnisotropy,
+                        maxLod, compareEnable, compareOp, borderColor);
     }
     bool operator<(const SamplerDesc& o) const { return key() < o.key(); }
 };

@@ -15,8 +15,10 @@ Material gltfMaterial(const GltfModel& model, int index, const std::string& tech
     if (index < 0) return m;
     const GltfMaterial& g = model.materials.at(size_t(index));
     m.color = glm::vec3(g.baseColorFactor); // alpha: alpha modes are not drawn yet
-    if (g.baseColorImage >= 0 && g.baseColorTexCoord == 0)
-        m.texture = modelImageName({model.path, g.baseColorImage});
+    // The mesh's uv is the base colour texture's set and transform (gltf_loader.h).
+    if (g.baseColorImage >= 0)
+        m.texture = modelImageName(
+            {model.path, g.baseColorImage, 1, g.baseColorSampler.wrapS, g.baseColorSampler.wrapT});
     // Only the forward technique takes every filter name; the others sample trilinearly and
     // refuse anything else, so they keep the default.
     if (technique == "forward") m.filter = g.baseColorSampler.filter;

@@ -10,6 +10,8 @@ std::string modelImageName(const ModelImageName& name) {
     std::string s =
         kModelImagePrefix + name.model.string() + "#image=" + std::to_string(name.image);
     if (name.normalScale != 1) s += "&normal_scale=" + formatNumber(name.normalScale);
+    if (name.wrapS != kGlRepeat || name.wrapT != kGlRepeat)
+        s += "&wrap=" + std::to_string(name.wrapS) + "," + std::to_string(name.wrapT);
     return s;
 }
 
@@ -26,14 +28,38 @@ std::optional<ModelImageName> parseModelImageName(const std::string& text) {
     const long image = std::strtol(p, &end, 10);
     if (end == p || image < 0 || image > 1 << 20) return std::nullopt;
     name.image = int(image);
-    const std::string rest = end;
-    if (rest.empty()) return name;
-    const std::string scaleKey = "&normal_scale=";
-    if (rest.compare(0, scaleKey.size(), scaleKey) != 0) return std::nullopt;
-    const char* q = end + scaleKey.size();
-    char* qend = nullptr;
-    name.normalScale = std::strtof(q, &qend);
-    if (qend == q || *qend != '\0') return std::nullopt;
+    // Options, each once at most: &normal_scale=S, &wrap=S,T.
+    bool scaled = false, wrapped = false;
+    while (*end != '\0') {
+        const std::string rest = end;
+        const std::string scaleKey = "&normal_scale=", wrapKey = "&wrap=";
+        if (!scaled && rest.compare(0, scaleKey.size(), scaleKey) == 0) {
+            const char* q = end + scaleKey.size();
+            char* qend = nullptr;
+            name.normalScale = std::strtof(q, &qend);
+            if (qend == q) return std::nullopt;
+            end = qend;
+            scaled = true;
+        } else if (!wrapped && rest.compare(0, wrapKey.size(), wrapKey) == 0) {
+            auto mode = [](const char* q, char** qend) {
+                const long m = std::strtol(q, qend, 10);
+                return *qend != q &&
+                               (m == kGlRepeat || m == kGlMirroredRepeat || m == kGlClampToEdge)
+                           ? int(m)
+                           : -1;
+            };
+            char* qend = nullptr;
+            name.wrapS = mode(end + wrapKey.size(), &qend);
+            if (name.wrapS < 0 || *qend != ',') return std::nullopt;
+            const char* t = qend + 1;
+            name.wrapT = mode(t, &qend);
+            if (name.wrapT < 0) return std::nullopt;
+            end = qend;
+            wrapped = true;
+        } else {
+            return std::nullopt;
+        }
+    }
     return name;
 }
 

@@ -4,7 +4,9 @@
 // "gltf:/abs/model.glb#image=N" -- as a Material::texture or an Image technique parameter's
 // value. GpuScene finds the pixels in the MeshInstance's model; an optional
 // "&normal_scale=S" asks for glTF's normalTexture.scale applied to a normal map
-// (n' = normalize(n.x * S, n.y * S, n.z), glTF 2.0 spec 3.9.3), baked into the uploaded map.
+// (n' = normalize(n.x * S, n.y * S, n.z), glTF 2.0 spec 3.9.3), baked into the uploaded map;
+// an optional "&wrap=S,T" the glTF sampler's wrapS/wrapT (GL enums) for a base colour texture
+// (passes/material's sampler takes them; absent: REPEAT, REPEAT).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -13,10 +15,14 @@ namespace texel {
 
 inline constexpr const char* kModelImagePrefix = "gltf:";
 
+// glTF's sampler wrap modes (its GL enums).
+inline constexpr int kGlRepeat = 10497, kGlMirroredRepeat = 33648, kGlClampToEdge = 33071;
+
 struct ModelImageName {
     std::filesystem::path model; // absolute
     int image = 0;               // GltfModel::images index
     float normalScale = 1;
+    int wrapS = kGlRepeat, wrapT = kGlRepeat;
 };
 
 std::string modelImageName(const ModelImageName& name);

@@ -3,6 +3,7 @@
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
 #include "engine/render/frame_data.h"
+#include "engine/scene/model_images.h"
 #include "engine/scene/solid_texture.h"
 
 namespace texel {
@@ -113,6 +114,16 @@ VkSampler MaterialSamplers::of(const Material& m) const {
         throw InputError("material.filter '" + m.filter +
                          "' is not supported (nearest, bilinear, trilinear, anisotropic, sat, "
                          "reference)");
+    }
+    // A glTF image's sampler wrap modes (engine/scene/model_images.h); REPEAT otherwise.
+    if (const std::optional<ModelImageName> image = parseModelImageName(m.texture)) {
+        auto mode = [](int gl) {
+            return gl == kGlMirroredRepeat ? VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT
+                   : gl == kGlClampToEdge  ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE
+                                           : VK_SAMPLER_ADDRESS_MODE_REPEAT;
+        };
+        s.addressMode = mode(image->wrapS);
+        if (image->wrapT != image->wrapS) s.addressModeV = mode(image->wrapT);
     }
     return samplers_.get(s);
 }

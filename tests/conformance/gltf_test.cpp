@@ -1,10 +1,13 @@
 // glTF models on lavapipe (validation on), from Debian's assimp-testmodels (real files no one
 // here wrote; the tests skip where the package is absent):
 //  - BoxTextured as .gltf + files, as .gltf with data: URIs, as .glb and with a
-//    pbrSpecularGlossiness material (ignored, with a note) renders the same image;
-//  - BoxTexcoords: the texture coordinate the GPU interpolates (shown by the uv-grid function
-//    texture put on it by the scene) equals a CPU ray cast through the file's own triangles and
-//    node transforms (gltf_reference.h, which does not use texel's loader);
+//    pbrSpecularGlossiness material (ignored, with a note) renders the same image (Debian's
+//    .gltf + files has another sampler: compared as a copy with the others' sampler, and as
+//    shipped must differ);
+//  - BoxTexcoords and TextureTransformTest (KHR_texture_transform): the texture coordinate the
+//    GPU interpolates (shown by the uv-grid function texture put on it by the scene) equals a
+//    CPU ray cast through the file's own triangles, node transforms and uv transforms
+//    (gltf_reference.h, which does not use texel's loader);
 //  - 2CylinderEngine (many nodes, nested matrices), rendered through the model-file scene
 //    (`texel-render model.glb`'s camera): its silhouette matches the ray cast;
 //  - the glTF Asset Generator's primitive modes (strips, fans, u8/u16/u32 indices) draw the
@@ -17,6 +20,7 @@
 #include "tests/harness/gpu_test.h"
 
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 namespace texel::test {
@@ -52,18 +56,42 @@ width = )" +
            "\nbackground = [0.0, 0.0, 0.0]\n";
 }
 
+// Debian's plain BoxTextured-glTF differs from the Khronos original in one thing: its sampler is
+// wrapS MIRRORED_REPEAT, wrapT CLAMP_TO_EDGE (the others REPEAT). A copy of it written here with
+// REPEAT must render the others' image byte for byte; the file as shipped must not (its sampler
+// is applied: the box's border texels filter against mirrored / clamped neighbours).
+std::filesystem::path boxTexturedWithRepeat() {
+    const std::filesystem::path from = kModels / "BoxTextured-glTF";
+    const std::filesystem::path dir = testOutputDir() / "BoxTextured-repeat";
+    std::filesystem::create_directories(dir);
+    for (const char* f : {"BoxTextured0.bin", "CesiumLogoFlat.png"})
+        std::filesystem::copy_file(from / f, dir / f,
+                                   std::filesystem::copy_options::overwrite_existing);
+    std::ifstream in(from / "BoxTextured.gltf");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* mode : {"33648", "33071"}) {
+        const size_t at = text.find(mode);
+        EXPECT_NE(at, std::string::npos) << "the shipped sampler changed";
+        if (at != std::string::npos) text.replace(at, 5, "10497");
+    }
+    std::ofstream(dir / "BoxTextured.gltf") << text;
+    return dir / "BoxTextured.gltf";
+}
+
 TEST_F(Gltf, BoxTexturedPackagingsRenderTheSameImage) {
     SKIP_WITHOUT_MODELS();
     constexpr uint32_t kSize = 96;
     std::vector<ImageData> images;
-    for (const char* file :
-         {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Embedded/BoxTextured.gltf",
-          "BoxTextured-glTF-Binary/BoxTextured.glb",
+    for (const std::filesystem::path& file :
+         {kModels / "BoxTextured-glTF-Embedded/BoxTextured.gltf",
+          kModels / "BoxTextured-glTF-Binary/BoxTextured.glb",
           // Its KHR_materials_pbrSpecularGlossiness is ignored (a note says so);
           // the core material it also has is the same as the others'.
-          "BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf"}) {
-        const Scene scene = loadSceneText(modelScene(kModels / file, "", kSize), file, kModels);
-        if (std::string(file).find("Glossiness") != std::string::npos) {
+          kModels / "BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf",
+          boxTexturedWithRepeat(), kModels / "BoxTextured-glTF/BoxTextured.gltf"}) {
+        const Scene scene =
+            loadSceneText(modelScene(file, "", kSize), file.filename().string(), kModels);
+        if (file.string().find("Glossiness") != std::string::npos) {
             EXPECT_EQ(scene.notes.size(), 2u); // TANGENT generated; the extension ignored
             EXPECT_NE(scene.notes.back().find("KHR_materials_pbrSpecularGlossiness"),
                       std::string::npos);
@@ -83,30 +111,42 @@ TEST_F(Gltf, BoxTexturedPackagingsRenderTheSameImage) {
                 kSize * kSize, colours.size());
     EXPECT_GT(covered, size_t(kSize) * kSize / 5);
     EXPECT_GT(colours.size(), 50u);
+    const char* names[] = {"", ".glb", "pbrSpecularGlossiness", ".gltf + files, REPEAT",
+                           ".gltf + files as shipped (MIRRORED_REPEAT, CLAMP_TO_EDGE)"};
     for (size_t i = 1; i < images.size(); ++i) {
         size_t differ = 0;
         for (size_t b = 0; b < images[0].bytes.size(); ++b)
             differ += images[i].bytes[b] != images[0].bytes[b];
-        std::printf("[ measured ] packaging %zu vs .gltf + files: %zu bytes differ\n", i, differ);
-        EXPECT_EQ(differ, 0u) << "packaging " << i;
+        std::printf("[ measured ] %s vs embedded: %zu bytes differ\n", names[i], differ);
+        if (i + 1 < images.size())
+            EXPECT_EQ(differ, 0u) << names[i];
+        else
+            EXPECT_GT(differ, 0u) << "the shipped file's sampler was not applied";
     }
 }
 
-TEST_F(Gltf, BoxTexcoordsUvMatchesTheRayCastThroughTheFilesTriangles) {
-    SKIP_WITHOUT_MODELS();
-    constexpr uint32_t kSize = 128;
-    const std::filesystem::path file = kModels / "BoxTexcoords-glTF/boxTexcoords.gltf";
-    // uv-grid: sRGB bytes red = 40 + 200 u, green = 40 + 200 v, white lines at multiples of 1/8.
-    const Scene scene = loadSceneText(
-        modelScene(file, "texture = \"uv-grid\"\nambient = 1.0\nspecular = 0.0", kSize, false),
-        "boxTexcoords", kModels);
-    FrameRenderer renderer(ctx(), allocator(), scene);
+// The uv-grid function texture on `file` (sRGB bytes red = 40 + 200 u, green = 40 + 200 v of
+// the uv's fraction, white lines at multiples of 1/8, a black diagonal in the first cell), unlit:
+// the decoded uv at pixels away from grid lines, face edges and the silhouette must equal the ray
+// cast's through the file's own triangles, node transforms, uv set and KHR_texture_transform
+// (gltf_reference.h). `radius`: the neighbourhood (2 radius + 1 pixels a side) whose ray-cast uvs
+// must all be within 0.04 of the pixel's (one face, no edge nearby).
+void expectUvMatchesTheRayCast(Context& ctx, Allocator& allocator,
+                               const std::filesystem::path& file, const std::string& camera,
+                               uint32_t kSize, int radius, int minChecked) {
+    std::string text =
+        modelScene(file, "texture = \"uv-grid\"\nambient = 1.0\nspecular = 0.0", kSize, false);
+    if (!camera.empty()) text = camera + text.substr(text.find("\n[[mesh]]"));
+    const Scene scene = loadSceneText(text, file.stem().string(), kModels);
+    FrameRenderer renderer(ctx, allocator, scene);
     const ImageData gpu = renderer.render().display;
     const GltfReference reference(file);
     // The reference is in the file's world space; the [[mesh]] adds no transform of its own.
     const MeshRaycaster caster(reference.world, glm::mat4(1.0f));
 
     double worst = 0;
+    glm::uvec2 worstAt(0);
+    glm::dvec2 worstUv(0), worstDecoded(0);
     int checked = 0, silhouette = 0;
     for (uint32_t y = 2; y + 2 < kSize; y += 3)
         for (uint32_t x = 2; x + 2 < kSize; x += 3) {
@@ -117,29 +157,59 @@ TEST_F(Gltf, BoxTexcoordsUvMatchesTheRayCastThroughTheFilesTriangles) {
                 silhouette += lit;
                 continue;
             }
-            // Away from grid lines, face edges and the silhouette: the 5x5 block around the
+            // Away from grid lines, face edges and the silhouette: the block around the
             // pixel hits, with reference uvs all within one grid cell.
             bool clean = true;
-            for (int k = 0; k < 25 && clean; ++k) {
-                const Hit n =
-                    caster.cast(pixelRay(scene.camera, kSize, kSize, x - 2 + k % 5, y - 2 + k / 5));
+            const int side = 2 * radius + 1;
+            for (int k = 0; k < side * side && clean; ++k) {
+                const Hit n = caster.cast(pixelRay(scene.camera, kSize, kSize,
+                                                   x - radius + k % side, y - radius + k / side));
                 clean = n.hit && glm::length(n.uv - h.uv) < 0.04;
             }
             const glm::dvec2 uv = h.uv - glm::floor(h.uv);
             const glm::dvec2 cell = uv * 8.0 - glm::floor(uv * 8.0);
             if (!clean || cell.x < 0.15 || cell.x > 0.9 || cell.y < 0.15 || cell.y > 0.9) continue;
+            // The black diagonal of the first cell (|u - v| < 1/128 there).
+            if (uv.x < 0.125 && uv.y < 0.125 && std::abs(uv.x - uv.y) < 0.03) continue;
             const glm::dvec2 decoded((p[0] - 40.0) / 200.0, (p[1] - 40.0) / 200.0);
-            worst = std::max(worst, glm::length(decoded - uv));
+            if (glm::length(decoded - uv) > worst) {
+                worst = glm::length(decoded - uv);
+                worstAt = glm::uvec2(x, y);
+                worstUv = uv;
+                worstDecoded = decoded;
+            }
             ++checked;
         }
-    std::printf("[ measured ] boxTexcoords: |decoded uv - ray-cast uv| <= %.4f over %d pixels; "
+    std::printf("[ measured ] %s: |decoded uv - ray-cast uv| <= %.4f over %d pixels; "
                 "%d lit pixels where the ray cast misses\n",
-                worst, checked, silhouette);
-    EXPECT_GT(checked, 150);
+                file.filename().c_str(), worst, checked, silhouette);
+    std::printf("[ measured ] worst at pixel (%u, %u): ray cast uv (%.3f, %.3f), decoded (%.3f, "
+                "%.3f)\n",
+                worstAt.x, worstAt.y, worstUv.x, worstUv.y, worstDecoded.x, worstDecoded.y);
+    EXPECT_GT(checked, minChecked);
     // One sRGB byte is 1/200 of u; the 8-bit round trip stays within a few (as the mapping
     // orientation tests): 0.02. A flipped v or a wrong transform is off by ~0.1 to 1.
     EXPECT_LT(worst, 0.02);
     EXPECT_EQ(silhouette, 0);
+}
+
+TEST_F(Gltf, BoxTexcoordsUvMatchesTheRayCastThroughTheFilesTriangles) {
+    SKIP_WITHOUT_MODELS();
+    expectUvMatchesTheRayCast(ctx(), allocator(), kModels / "BoxTexcoords-glTF/boxTexcoords.gltf",
+                              "", 128, 2, 150);
+}
+
+// Six quads with KHR_texture_transform offsets (u, v, both), a rotation of 22.5 degrees, a scale
+// of 1.5 and all three, and small untransformed marker quads in front: seen from +z, each
+// pixel's uv is the transformed one. The reference's rotation sense is the one the sample's own
+// markers show (unit test TextureTransform.MatchesTheSampleModelsCorrectMarkers).
+TEST_F(Gltf, TextureTransformTestUvMatchesTheRayCast) {
+    SKIP_WITHOUT_MODELS();
+    expectUvMatchesTheRayCast(ctx(), allocator(),
+                              kModels / "textureTransform/TextureTransformTest.gltf",
+                              "[camera]\nposition = [0.0, 0.0, 4.6]\ntarget = [0.0, 0.0, 0.0]\n"
+                              "fov = 45\n",
+                              256, 1, 300);
 }
 
 TEST_F(Gltf, TwoCylinderEngineSilhouetteMatchesTheRayCast) {
