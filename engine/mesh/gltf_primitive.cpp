@@ -164,9 +164,10 @@ Mesh buildPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pri
         }
         if (!uvs.empty()) {
             v.uv = glm::vec2(uvChoice.transform * glm::vec3(uvs[2 * i], uvs[2 * i + 1], 1.0f));
-            if (!std::isfinite(v.uv.x) || !std::isfinite(v.uv.y))
+            // The same limit as every attribute's (gltf_accessors.cpp).
+            if (!(std::abs(v.uv.x) <= 1e9f) || !(std::abs(v.uv.y) <= 1e9f))
                 fail(uvName + " " + std::to_string(i) +
-                     " is not finite after its KHR_texture_transform");
+                     " is beyond texel's limit of 1e9 after its KHR_texture_transform");
         }
         if (!tangents.empty() && !normals.empty()) {
             // glTF's bitangent (w * N x T) points up the image, texel's along +v: negate w.

@@ -181,9 +181,14 @@ void computeMikkTSpaceTangents(Mesh& mesh) {
         auto [it, added] = copies.emplace(key, uint32_t(vertices.size()));
         if (added) {
             Vertex v = mesh.vertices[original];
-            const float len = g == kNone ? 0.0f : glm::length(sum[g]);
-            v.tangent = len > 0 ? glm::vec4(sum[g] / len, groupOrientation[g] ? 1.0f : -1.0f)
-                                : glm::vec4(anyOrthogonal(v.normal), 1.0f);
+            // The sum is in the normal's plane already; projecting once more keeps T exactly
+            // orthogonal where the faces' tangents nearly cancel (a short sum whose rounding
+            // would tilt it), and a sum too short to have a direction gets any orthogonal one.
+            const glm::vec3 t =
+                g == kNone ? glm::vec3(0.0f) : sum[g] - v.normal * glm::dot(v.normal, sum[g]);
+            const float len = glm::length(t);
+            v.tangent = len > 1e-6f ? glm::vec4(t / len, groupOrientation[g] ? 1.0f : -1.0f)
+                                    : glm::vec4(anyOrthogonal(v.normal), 1.0f);
             vertices.push_back(v);
         }
         mesh.indices[c] = it->second;
