@@ -108,5 +108,29 @@ TEST(GltfScene, LiveChangeRoundTripKeepsEveryPrimitiveOnce) {
         << again.meshes[0].material.texture;
 }
 
+// A model image's name carries the glTF sampler's wrap modes and the normal scale, in either
+// order; anything else after the image number is not a model image name.
+TEST(ModelImageNames, WrapAndNormalScaleRoundTrip) {
+    const ModelImageName name{"/models/m.glb", 3, 0.5f, kGlMirroredRepeat, kGlClampToEdge};
+    const std::string text = modelImageName(name);
+    EXPECT_EQ(text, "gltf:/models/m.glb#image=3&normal_scale=0.5&wrap=33648,33071");
+    const std::optional<ModelImageName> back = parseModelImageName(text);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->image, 3);
+    EXPECT_EQ(back->normalScale, 0.5f);
+    EXPECT_EQ(back->wrapS, kGlMirroredRepeat);
+    EXPECT_EQ(back->wrapT, kGlClampToEdge);
+    EXPECT_EQ(modelImageName({"/models/m.glb", 3}), "gltf:/models/m.glb#image=3");
+    const std::optional<ModelImageName> swapped =
+        parseModelImageName("gltf:/models/m.glb#image=3&wrap=10497,33648&normal_scale=2");
+    ASSERT_TRUE(swapped);
+    EXPECT_EQ(swapped->wrapT, kGlMirroredRepeat);
+    EXPECT_EQ(swapped->normalScale, 2.0f);
+    for (const char* bad :
+         {"gltf:/m.glb#image=3&wrap=1,2", "gltf:/m.glb#image=3&wrap=10497",
+          "gltf:/m.glb#image=3&wrap=10497,10497&wrap=10497,10497", "gltf:/m.glb#image=3&other=1"})
+        EXPECT_FALSE(parseModelImageName(bad)) << bad;
+}
+
 } // namespace
 } // namespace texel
