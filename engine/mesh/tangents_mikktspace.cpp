@@ -97,19 +97,32 @@ void computeMikkTSpaceTangents(Mesh& mesh) {
         if (!f.groupWithAny) f.faceTangent = os * ((area2 > 0 ? 1.0f : -1.0f) / los);
     }
 
-    // Step 3's adjacency: edge a->b of one triangle meets b->a of another (welded ids).
-    std::unordered_map<uint64_t, uint32_t, PairHash> edges;
-    edges.reserve(triangles * 3);
-    auto edgeKey = [](uint32_t a, uint32_t b) { return uint64_t(a) << 32 | b; };
-    for (size_t t = 0; t < triangles; ++t)
-        if (!tri[t].degenerate)
-            for (int k = 0; k < 3; ++k)
-                edges.emplace(edgeKey(id(3 * t + k), id(3 * t + (k + 1) % 3)), uint32_t(t));
+    // Step 3's adjacency: edge a->b of one triangle meets b->a of another (welded ids): the
+    // first triangle, in index order, with a corner at b whose next corner is a. Corners by
+    // welded vertex (counting sort, no hashing: this runs on million-triangle models).
+    const size_t vertexCount = mesh.vertices.size();
+    std::vector<uint32_t> firstCorner(vertexCount + 1, 0), cornersAt(triangles * 3);
+    for (size_t c = 0; c < triangles * 3; ++c)
+        if (!tri[c / 3].degenerate) ++firstCorner[id(c) + 1];
+    for (size_t v = 0; v < vertexCount; ++v)
+        firstCorner[v + 1] += firstCorner[v];
+    {
+        std::vector<uint32_t> fill(firstCorner.begin(), firstCorner.end() - 1);
+        for (size_t c = 0; c < triangles * 3; ++c)
+            if (!tri[c / 3].degenerate) cornersAt[fill[id(c)]++] = uint32_t(c);
+    }
+    auto next = [](size_t c) { return c - c % 3 + (c + 1) % 3; };
     for (size_t t = 0; t < triangles; ++t)
         if (!tri[t].degenerate)
             for (int k = 0; k < 3; ++k) {
-                auto it = edges.find(edgeKey(id(3 * t + (k + 1) % 3), id(3 * t + k)));
-                if (it != edges.end() && it->second != t) tri[t].neighbour[k] = it->second;
+                const uint32_t a = id(3 * t + k), b = id(3 * t + (k + 1) % 3);
+                for (uint32_t i = firstCorner[b]; i < firstCorner[b + 1]; ++i) {
+                    const uint32_t c = cornersAt[i];
+                    if (c / 3 != t && id(next(c)) == a) {
+                        tri[t].neighbour[k] = c / 3;
+                        break;
+                    }
+                }
             }
 
     // Step 3: groups, flooding around each vertex across shared edges.
@@ -164,22 +177,28 @@ void computeMikkTSpaceTangents(Mesh& mesh) {
 
     // Step 5 and the output: one vertex per (original vertex, group); a corner in no group
     // borrows the group of another corner of its welded vertex.
-    std::unordered_map<uint32_t, uint32_t> groupOfVertex; // welded id -> a group there
+    std::vector<uint32_t> groupOfVertex(vertexCount, kNone); // welded id -> a group there
     for (size_t c = 0; c < group.size(); ++c)
-        if (group[c] != kNone) groupOfVertex.emplace(id(c), group[c]);
-    std::unordered_map<uint64_t, uint32_t, PairHash> copies; // (vertex, group + 1) -> new index
+        if (group[c] != kNone && groupOfVertex[id(c)] == kNone) groupOfVertex[id(c)] = group[c];
+    // Most vertices have one group: its copy is kept per vertex; further groups in a map.
+    std::vector<std::pair<uint32_t, uint32_t>> firstCopy(vertexCount, {kNone, kNone});
+    std::unordered_map<uint64_t, uint32_t, PairHash> moreCopies; // (vertex, group) -> index
     std::vector<Vertex> vertices;
     vertices.reserve(mesh.vertices.size());
     for (size_t c = 0; c < triangles * 3; ++c) {
         uint32_t g = group[c];
-        if (g == kNone) {
-            auto it = groupOfVertex.find(id(c));
-            if (it != groupOfVertex.end()) g = it->second;
-        }
+        if (g == kNone) g = groupOfVertex[id(c)];
         const uint32_t original = corner(c);
-        const uint64_t key = uint64_t(original) << 32 | (g == kNone ? 0u : g + 1);
-        auto [it, added] = copies.emplace(key, uint32_t(vertices.size()));
-        if (added) {
+        uint32_t* slot = nullptr;
+        auto& first = firstCopy[original];
+        if (first.second == kNone || first.first == g) {
+            first.first = g;
+            slot = &first.second;
+        } else {
+            slot = &moreCopies.emplace(uint64_t(original) << 32 | g, kNone).first->second;
+        }
+        if (*slot == kNone) {
+            *slot = uint32_t(vertices.size());
             Vertex v = mesh.vertices[original];
             // The sum is in the normal's plane already; projecting once more keeps T exactly
             // orthogonal where the faces' tangents nearly cancel (a short sum whose rounding
@@ -191,7 +210,7 @@ void computeMikkTSpaceTangents(Mesh& mesh) {
                                     : glm::vec4(anyOrthogonal(v.normal), 1.0f);
             vertices.push_back(v);
         }
-        mesh.indices[c] = it->second;
+        mesh.indices[c] = *slot;
     }
     mesh.vertices = std::move(vertices);
     mesh.hasTangents = true;
