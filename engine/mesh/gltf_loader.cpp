@@ -23,6 +23,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The glTF extensions texel draws (the others are ignored with a note, or refused when
+// required).
+bool isSupportedExtension(const std::string& name) {
+    return name == "KHR_texture_transform";
+}
+
 // Beyond this many drawn primitives a scene is refused: every draw costs a GPU draw call.
 constexpr size_t kMaxGltfDraws = 1u << 16;
 
@@ -86,11 +92,18 @@ glm::mat4 localTransform(const tinygltf::Node& node) {
     return m;
 }
 
-GltfSampler samplerOf(const tinygltf::Model& model, int textureIndex) {
+GltfSampler samplerOf(const tinygltf::Model& model, int textureIndex, const std::string& file) {
     GltfSampler s;
     const int index = model.textures[size_t(textureIndex)].sampler;
     if (index < 0 || size_t(index) >= model.samplers.size()) return s;
     const tinygltf::Sampler& g = model.samplers[size_t(index)];
+    for (int wrap : {g.wrapS, g.wrapT})
+        if (wrap != TINYGLTF_TEXTURE_WRAP_REPEAT && wrap != TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT &&
+            wrap != TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE)
+            throw InputError(file + ": sampler " + std::to_string(index) + ": wrap mode " +
+                             std::to_string(wrap) +
+                             " is not one of glTF's (10497 REPEAT, 33648 MIRRORED_REPEAT, "
+                             "33071 CLAMP_TO_EDGE)");
     s.wrapS = g.wrapS;
     s.wrapT = g.wrapT;
     // texel's names: nearest = no interpolation, no mips; bilinear = linear, no mips; trilinear =
@@ -200,10 +213,13 @@ class Loader {
                                      (mesh.name.empty() ? "" : " '" + mesh.name + "'") +
                                      " primitive " + std::to_string(p);
             const auto key = std::pair(node.mesh, p);
+            if (prim.material >= 0 && size_t(prim.material) >= m_.materials.size())
+                fail(what + ": material " + std::to_string(prim.material) + " does not exist");
             auto it = meshIndex_.find(key);
             if (it == meshIndex_.end()) {
                 gltf::PrimitiveNotes notes;
-                Mesh built = gltf::buildPrimitive(m_, prim, file_, what, notes);
+                Mesh built =
+                    gltf::buildPrimitive(m_, prim, file_, what, notes, uvOfMaterial(prim.material));
                 built.name = (mesh.name.empty() ? path_.stem().string() : mesh.name) +
                              (mesh.primitives.size() > 1 ? " " + std::to_string(p) : "");
                 if (notes.flatNormals) flatNormals_.push_back(what);
@@ -211,8 +227,6 @@ class Loader {
                 it = meshIndex_.emplace(key, uint32_t(out_.meshes.size())).first;
                 out_.meshes.push_back(std::move(built));
             }
-            if (prim.material >= 0 && size_t(prim.material) >= m_.materials.size())
-                fail(what + ": material " + std::to_string(prim.material) + " does not exist");
             if (out_.draws.size() >= kMaxGltfDraws)
                 fail("the scene draws more than " + std::to_string(kMaxGltfDraws) + " primitives");
             const tinygltf::Node& n = m_.nodes[size_t(nodeIndex)];
@@ -220,6 +234,20 @@ class Loader {
                                   "node " + std::to_string(nodeIndex) +
                                       (n.name.empty() ? "" : " '" + n.name + "'") + ", " + what});
         }
+    }
+
+    // The uv set and KHR_texture_transform a material's primitives are read with (their
+    // Mesh::uv): the base colour texture's, else the normal texture's, else TEXCOORD_0 as is.
+    gltf::UvChoice uvOfMaterial(int material) const {
+        if (material < 0) return {};
+        const tinygltf::Material& g = m_.materials[size_t(material)];
+        const std::string what = "material " + std::to_string(material);
+        if (g.pbrMetallicRoughness.baseColorTexture.index >= 0)
+            return gltf::uvChoiceOf(g.pbrMetallicRoughness.baseColorTexture, file_,
+                                    what + " baseColorTexture");
+        if (g.normalTexture.index >= 0)
+            return gltf::uvChoiceOf(g.normalTexture, file_, what + " normalTexture");
+        return {};
     }
 
     // The image a texture index names, decoded once; -1 for none.
@@ -262,7 +290,7 @@ class Loader {
             m.baseColorImage = image(pbr.baseColorTexture.index, what + " baseColorTexture");
             m.baseColorTexCoord = pbr.baseColorTexture.texCoord;
             if (pbr.baseColorTexture.index >= 0)
-                m.baseColorSampler = samplerOf(m_, pbr.baseColorTexture.index);
+                m.baseColorSampler = samplerOf(m_, pbr.baseColorTexture.index, file_);
             m.normalImage = image(g.normalTexture.index, what + " normalTexture");
             m.normalTexCoord = g.normalTexture.texCoord;
             m.normalScale = float(g.normalTexture.scale);
@@ -276,16 +304,22 @@ class Loader {
                 ignored_.insert("metallic-roughness textures");
             if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty())
                 ignored_.insert("alpha mode " + g.alphaMode + " (drawn opaque)");
-            if (m.baseColorTexCoord != 0 || (m.normalImage >= 0 && m.normalTexCoord != 0))
-                ignored_.insert("TEXCOORD_1 (textures read with TEXCOORD_0)");
+            // One uv per primitive (uvOfMaterial): a normal map on another set or transform
+            // than the base colour's is not drawn.
+            m.normalOnMeshUv = m.normalImage < 0 ||
+                               gltf::uvChoiceOf(g.normalTexture, file_, what + " normalTexture") ==
+                                   uvOfMaterial(i);
+            if (!m.normalOnMeshUv)
+                ignored_.insert("normal textures on another uv set or KHR_texture_transform than "
+                                "the base colour's");
         }
     }
 
     void noteIgnored() {
         if (!m_.animations.empty()) ignored_.insert("animations");
-        // texel implements no extension yet (a required one is refused before this).
+        // A required extension texel lacks is refused before this.
         for (const std::string& e : m_.extensionsUsed)
-            ignored_.insert("extension " + e);
+            if (!isSupportedExtension(e)) ignored_.insert("extension " + e);
         if (!flatNormals_.empty())
             out_.notes.push_back("NORMAL absent in " + flatNormals_.front() +
                                  (flatNormals_.size() > 1
@@ -298,7 +332,7 @@ class Loader {
                 (generatedTangents_.size() > 1
                      ? " and " + std::to_string(generatedTangents_.size() - 1) + " more"
                      : "") +
-                ": tangents from texel's UV gradients (not MikkTSpace)");
+                ": MikkTSpace tangents generated");
         if (!ignored_.empty()) {
             std::string list;
             for (const std::string& s : ignored_)
@@ -346,10 +380,11 @@ GltfModel loadGltfBytes(const fs::path& path, const std::string& bytes, int scen
                : parser.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
                                             unsigned(bytes.size()), base);
     if (!ok) throw InputError(path.string() + ": not a valid glTF 2.0 file: " + firstLine(err));
-    if (!model.extensionsRequired.empty()) {
-        std::string list;
-        for (const std::string& e : model.extensionsRequired)
-            list += (list.empty() ? "" : ", ") + e;
+    std::string unsupported;
+    for (const std::string& e : model.extensionsRequired)
+        if (!isSupportedExtension(e)) unsupported += (unsupported.empty() ? "" : ", ") + e;
+    if (!unsupported.empty()) {
+        const std::string& list = unsupported;
         throw InputError(path.string() + ": requires extensions texel does not support: " + list);
     }
     return Loader(path, model).load(scene);

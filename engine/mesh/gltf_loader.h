@@ -6,9 +6,12 @@
 //    scene with nothing to draw and a node cycle are InputErrors.
 //  - Primitives: triangles, strips and fans (converted to triangle lists, glTF 2.0 spec 3.7.2.1);
 //    points and lines are refused. Indexed (u8/u16/u32) and non-indexed.
-//  - Attributes: POSITION; NORMAL (absent: flat normals, as the spec asks); TEXCOORD_0 (float or
-//    normalized u8/u16); TANGENT (absent: texel's UV-gradient tangents, computeTangents -- not
-//    MikkTSpace yet). glTF's uv already has v = 0 at the image's top row, as texel's.
+//  - Attributes: POSITION; NORMAL (absent: flat normals, as the spec asks); TEXCOORD_n (float or
+//    normalized u8/u16), n the texCoord of the material's base colour texture (else of its
+//    normal texture, else 0), mapped through that texture's KHR_texture_transform at load
+//    (Mesh::uv is the transformed uv: an affine map commutes with interpolation); TANGENT
+//    (absent: MikkTSpace tangents, computeMikkTSpaceTangents in tangents.h, which may split
+//    vertices). glTF's uv already has v = 0 at the image's top row, as texel's.
 //  - Tangent sign: glTF's bitangent w * cross(N, T) points up the image (the normal map's +Y,
 //    towards -v); texel's points along +v (engine/mesh/mesh.h), so w is negated.
 //  - Images: decoded through OpenImageIO (gltf_images.h), never by tinygltf's own decoder;
@@ -30,8 +33,9 @@ namespace texel {
 // image it names.
 inline constexpr uintmax_t kMaxGltfFileBytes = 1u << 30;
 
-// A glTF sampler's filters as texel's filter names (nearest / bilinear / trilinear); wrap modes
-// are kept for the record: texel samples with REPEAT.
+// A glTF sampler's filters as texel's filter names (nearest / bilinear / trilinear) and its wrap
+// modes (GL enums: REPEAT, MIRRORED_REPEAT, CLAMP_TO_EDGE; another value is an InputError),
+// which the base colour texture's sampler takes (engine/scene/model_images.h).
 struct GltfSampler {
     std::string filter = "trilinear";
     int wrapS = 10497, wrapT = 10497; // GL enums; 10497 = REPEAT
@@ -45,6 +49,9 @@ struct GltfMaterial {
     GltfSampler baseColorSampler;
     int normalImage = -1;
     int normalTexCoord = 0;
+    // The normal texture reads the primitives' Mesh::uv (the base colour's set and transform,
+    // or its own when there is no base colour texture); false: it is not drawn (a note).
+    bool normalOnMeshUv = true;
     float normalScale = 1;
     bool doubleSided = false;
 };
