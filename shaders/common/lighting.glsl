@@ -26,17 +26,24 @@ layout(constant_id = 65) const int TEXEL_LIGHTS = -1;
 // the grid's outer taps are further away, so each tap's reference depth follows the receiver's
 // plane to that tap (receiver-plane depth bias, Isidoro 2006): dz/d(uv) from the screen-space
 // derivatives of the map coordinates. Call it in uniform control flow (it differentiates).
-float shadowVisibility(int i, vec3 position) {
-    if (!TEXEL_SHADOWS) return 1.0;
-    vec4 s = frame.shadow[i];
-    if (s.x < 0.0) return 1.0;
+// The shadow-map layer light i's map holds `position` in (its slot frame.shadow[i] = s has a
+// map, s.x >= 0): a directional light's one layer s.x; a point light's (s.w = 1) cube face,
+// s.x + 2 axis + (negative side), by the major axis of the direction from the light.
+int shadowLayerOf(vec4 s, int i, vec3 position) {
     int layer = int(s.x);
     if (s.w == 1.0) {
-        // A point light's cube face: the major axis of the direction from the light.
         vec3 d = position - frame.lightVector[i].xyz, a = abs(d);
         int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
         layer += 2 * axis + (d[axis] < 0.0 ? 1 : 0);
     }
+    return layer;
+}
+
+float shadowVisibility(int i, vec3 position) {
+    if (!TEXEL_SHADOWS) return 1.0;
+    vec4 s = frame.shadow[i];
+    if (s.x < 0.0) return 1.0;
+    int layer = shadowLayerOf(s, i, position);
     vec4 clip = frame.shadowLayerViewProj[layer] * vec4(position, 1.0);
     vec3 map = vec3(clip.xy / clip.w * 0.5 + 0.5, clip.z / clip.w);
     vec3 dx = dFdx(map), dy = dFdy(map);

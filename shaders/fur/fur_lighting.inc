@@ -10,15 +10,15 @@
 // "Fur"); 1: the light's PCF, as every opaque technique reads it.
 layout(constant_id = 11) const int SHADOW_FILTER = 0;
 
-// lighting.glsl's shadowVisibility with one tap: the same layer choice (a point light's cube
-// face by the major axis), no PCF grid and no receiver-plane bias (one tap needs none). With
-// FUR_VERTEX_LIGHT_CLIP the includer has `lightClip`, each directional light's clip position
-// from the vertices (fur.vert.glsl); else (fins, point lights) it is computed here.
+// lighting.glsl's shadowVisibility with one tap: its layer choice (shadowLayerOf: a point
+// light's cube face per pixel), no PCF grid and no receiver-plane bias (one tap needs none).
+// With FUR_VERTEX_LIGHT_CLIP the includer has `lightClip`, each directional light's clip
+// position from the vertices (fur.vert.glsl); else (fins, point lights) it is computed here.
 float furShadowSingle(int i, vec3 position) {
     if (!TEXEL_SHADOWS) return 1.0;
     vec4 s = frame.shadow[i];
     if (s.x < 0.0) return 1.0;
-    int layer = int(s.x);
+    int layer = shadowLayerOf(s, i, position);
     vec4 clip;
 #ifdef FUR_VERTEX_LIGHT_CLIP
     if (s.w == 0.0) {
@@ -26,11 +26,6 @@ float furShadowSingle(int i, vec3 position) {
     } else
 #endif
     {
-        if (s.w == 1.0) {
-            vec3 d = position - frame.lightVector[i].xyz, a = abs(d);
-            int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
-            layer += 2 * axis + (d[axis] < 0.0 ? 1 : 0);
-        }
         clip = frame.shadowLayerViewProj[layer] * vec4(position, 1.0);
     }
     vec3 map = vec3(clip.xy / clip.w * 0.5 + 0.5, clip.z / clip.w);
@@ -40,7 +35,7 @@ float furShadowSingle(int i, vec3 position) {
 // `vertexTerms`: kajiya_kay.inc's terms from the vertices (SHADING 0).
 vec3 furLighting(vec3 albedo, vec3 position, vec3 t, vec3 n, float h, vec4 vertexTerms[2]) {
     vec3 result = draw.shading.x * albedo * furOcclusion(h);
-    for (int i = 0; i < frame.lightCount.x; ++i) {
+    for (int i = 0; i < furLightCount(); ++i) {
         float visibility =
             SHADOW_FILTER == 0 ? furShadowSingle(i, position) : shadowVisibility(i, position);
         // if/else, not a ternary: Mesa 22.3 miscompiles a specialization-constant ternary over
