@@ -35,6 +35,7 @@ enum : uint32_t {
     kShading = 10,
     kShadowFilter = 11,
     kFinOpacity = 12,
+    kLod = 13,
 };
 
 const std::vector<std::string> kShadowFilters = {"single", "pcf"};
@@ -114,11 +115,12 @@ std::vector<ParamDecl> furParams() {
                                 "a fin's opacity where it faces the eye (its strands, one per "
                                 "cell along the edge, stand for the several a side view "
                                 "crosses)")),
-        numberParam("fur_lod_distance", 0.0, 1e6, 0.0,
-                    "0: always shells; else beyond this distance from the eye to the mesh's "
-                    "origin (world units) the shells thin out as shells d0 / d (at least "
-                    "fur_lod_min_shells), fractional, each more opaque so the stack lets through "
-                    "as much: no popping"),
+        specialized(numberParam(
+            "fur_lod_distance", 0.0, 1e6, 0.0,
+            "0: always shells; else beyond this distance from the eye to the mesh's origin "
+            "(world units) the shells thin out as shells d0 / d (at least fur_lod_min_shells), "
+            "fractional, each more opaque so the stack lets through as much: no popping (0 or "
+            "not is a pipeline variant)")),
         integerParam("fur_lod_min_shells", 1, 256, 4,
                      "the fewest shells level of detail draws (with fur_lod_distance > 0)"),
         integerParam("fur_single_shell", 0, 256, 0,
@@ -176,8 +178,9 @@ Pipeline FurTechnique::createPipeline(const Key& key) const {
         std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
         bindings.push_back({kFurLengthMapBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                             VK_SHADER_STAGE_FRAGMENT_BIT});
-        desc = surfacePipelineDesc(name + " " + key.material.name(), shaders, bindings,
-                                   sizeof(FurConstants), FrameVariant{key.shadows});
+        desc =
+            surfacePipelineDesc(name + " " + key.material.name(), shaders, bindings,
+                                sizeof(FurConstants), FrameVariant{key.shadows, false, key.lights});
         key.material.specialize(desc.specialization);
         if (key.kind == Kind::Fins) {
             // Fins stand on the silhouette, over the shells, seen from either side.
@@ -206,6 +209,7 @@ Pipeline FurTechnique::createPipeline(const Key& key) const {
     desc.specialization.set(kShading, int32_t(key.shading));
     desc.specialization.set(kShadowFilter, int32_t(key.shadowFilter));
     desc.specialization.set(kFinOpacity, key.finOpacity);
+    desc.specialization.set(kLod, key.lod);
     return createGraphicsPipeline(ctx_, desc);
 }
 
@@ -231,7 +235,16 @@ void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draw
                     p.choiceIndex("fur_shadow_filter", kShadowFilters),
                     0.0f,
                     MaterialKey::of(m),
-                    variant.shadows};
+                    variant.shadows,
+                    variant.lights,
+                    p.number("fur_lod_distance") > 0.0 && p.integer("fur_single_shell") == 0};
+            if (variant.uber) {
+                // Measurement only (texel-bench-fur's "before"): the light count and level of
+                // detail's opacity read at run time, as the shaders did before they were
+                // constants.
+                key.lights = -1;
+                key.lod = true;
+            }
             const auto make = [&](const Key& k) -> const Pipeline* {
                 return &pipelines_.prepare(k, [&] { return createPipeline(k); });
             };
@@ -240,6 +253,7 @@ void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draw
             r.shells = make(key);
             if (single == 0) {
                 key.kind = Kind::Base;
+                key.lod = false;
                 r.base = make(key);
                 if (p.flag("fur_fins")) {
                     Key fins = key;
@@ -295,6 +309,7 @@ void FurTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuSc
         }
         d.pipeline = r.shells;
         d.instances = r.shellDraws;
+        c.draw.shading.w = 1.0f; // fur.frag.glsl's opacity exponent N / N' (LOD below)
         if (r.lodDistance > 0.0f) {
             // Level of detail in this view: N' = N d0 / d shells (fractional, at least the
             // minimum), the top one at h = ceil(N') / N' >= 1 fading in from above the tips.

@@ -83,7 +83,9 @@ class FurTechnique : public Technique {
         int shadowFilter = 0;                  // fur.frag.glsl's SHADOW_FILTER: 0 single, 1 pcf
         float finOpacity = 0;                  // Fins: fin.geom.glsl's FIN_OPACITY
         MaterialKey material;                  // Base, Shells
-        bool shadows = false;                  // Base, Shells
+        bool shadows = false;                  // Base, Shells: FrameVariant::shadows
+        int lights = -1;                       // Base, Shells, Fins: FrameVariant::lights
+        bool lod = false;                      // Shells: fur.frag.glsl's LOD
         float slopeBias = 0, constantBias = 0; // Caster
         auto operator<=>(const Key&) const = default;
     };

@@ -6,10 +6,6 @@
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "frame.glsl"
 
-layout(constant_id = 2) const float THICKNESS = 0.7;
-layout(constant_id = 3) const float TAPER = 0.8;
-layout(constant_id = 4) const float LENGTH_VARIATION = 0.3;
-layout(constant_id = 1) const int DENSITY = 64;
 #include "strands.inc"
 #include "lighting.glsl"
 #include "surface_material.glsl"
@@ -32,7 +28,10 @@ void main() {
     SurfacePoint p = SurfacePoint(uv, dFdx(uv), dFdy(uv), objectPosition, objectNormal,
                                   worldPosition, gl_FrontFacing);
     Strand s = strandOf(ivec2(int(floor(x)), DENSITY / 2));
-    float r = strandRadius(s, h, strandLengthScale(uv));
+    // The length map at the strand's root: uv and the object position run along the edge at
+    // the fin's foot (fin.geom.glsl), so this pixel's are its root's fur coordinates.
+    float r = strandRadius(
+        s, h, strandLengthScale(furCoordinates(uv, objectPosition, objectNormal)));
     float d = abs(fract(x) - s.centre.x);
     float alpha = r < 0.0 ? 0.0 : clamp(0.5 + (r - d) / footprint, 0.0, 1.0) * fade;
     if (alpha <= 0.0) discard;

@@ -1,19 +1,26 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Fins (Lengyel et al. 2001): where shells become see-through, at the silhouette, a quad
-// standing on each edge of the base surface from the root to the tip, P + fur_length (n + g d)
-// (fur.vert.glsl's tip at h = 1, straight), faded in as the fin turns to face the eye: a fin's
-// normal (across the edge and the surface normal) meets the view direction where the edge is
-// on the silhouette, so opacity = FIN_OPACITY smoothstep(FIN_FADE_FROM, 1, |fin normal . E|) keeps
-// fins there only. Each edge is drawn once: an edge of a closed, consistently wound mesh runs
-// a -> b in one triangle and b -> a in the other, and only the triangle with index(a) < index(b)
-// draws it (where uv seams duplicate vertices the two sides decide apart).
+// Fins (Lengyel et al. 2001): where shells become see-through, at the silhouette, a ribbon
+// standing on each edge of the base surface from the root to the tip along the strands' curve
+// (strand_curve.inc, the shells' P(h), bent by gravity) in FIN_SEGMENTS straight pieces, faded
+// in as the fin turns to face the eye: a fin's normal (across the edge and the surface normal)
+// meets the view direction where the edge is on the silhouette, so opacity = FIN_OPACITY
+// smoothstep(FIN_FADE_FROM, 1, |fin normal . E|) keeps fins there only. Each edge is drawn once:
+// an edge of a closed, consistently wound mesh runs a -> b in one triangle and b -> a in the
+// other, and only the triangle with index(a) < index(b) draws it (where uv seams duplicate
+// vertices the two sides decide apart).
 // Needs the FIN variant of fur.vert.glsl (base surface, vertex indices).
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "frame.glsl"
+#include "strand_curve.inc"
+
+// Straight pieces a fin's ribbon follows the curve in: with the default exponent 2 the chord of
+// a piece of h^2 over 1/4 of the height strays 1/64 of the gravity offset (h^2's second
+// difference / 8), under a pixel for fur a few dozen pixels long.
+const int FIN_SEGMENTS = 4;
 
 layout(triangles) in;
-layout(triangle_strip, max_vertices = 12) out;
+layout(triangle_strip, max_vertices = 6 * (FIN_SEGMENTS + 1)) out;
 
 layout(constant_id = 1) const int DENSITY = 64;
 layout(constant_id = 9) const int COORDINATES = 0;
@@ -37,12 +44,11 @@ layout(location = 5) out vec3 strandTangent; // root to tip, world, unit
 layout(location = 6) out vec2 finCoord;      // x cells along the edge, y height h in [0, 1]
 layout(location = 7) flat out float fade;
 
-vec3 tipOf(int k) {
-    mat3 m = mat3(draw.model);
-    vec3 down = normalize(inverse(m) * vec3(0.0, -1.0, 0.0));
-    vec3 p = inObjectPosition[k] +
-             draw.technique.x * (normalize(inObjectNormal[k]) + draw.technique.z * down);
-    return (draw.model * vec4(p, 1.0)).xyz;
+// Vertex k's strand at height h: its world position and unit world tangent.
+void strandAt(int k, float h, vec3 down, out vec3 position, out vec3 tangent) {
+    vec3 n = normalize(inObjectNormal[k]);
+    position = (draw.model * vec4(inObjectPosition[k] + furOffset(n, down, h), 1.0)).xyz;
+    tangent = normalize(mat3(draw.model) * furTangent(n, down, h));
 }
 
 void emit(int k, vec3 position, float along, float h, vec3 n, vec3 t, float f) {
@@ -59,6 +65,7 @@ void emit(int k, vec3 position, float along, float h, vec3 n, vec3 t, float f) {
 }
 
 void main() {
+    vec3 down = furDown(mat3(draw.model));
     for (int e = 0; e < 3; ++e) {
         int a = e, b = (e + 1) % 3;
         if (inVertexId[a] > inVertexId[b]) continue;
@@ -73,11 +80,15 @@ void main() {
         float cells = COORDINATES == 0
                           ? length(inUV[b] - inUV[a]) * float(DENSITY)
                           : length(inObjectPosition[b] - inObjectPosition[a]) * float(DENSITY);
-        vec3 ta = tipOf(a), tb = tipOf(b);
-        emit(a, pa, 0.0, 0.0, n, normalize(ta - pa), f);
-        emit(a, ta, 0.0, 1.0, n, normalize(ta - pa), f);
-        emit(b, pb, cells, 0.0, n, normalize(tb - pb), f);
-        emit(b, tb, cells, 1.0, n, normalize(tb - pb), f);
+        // A strip up the ribbon: a's and b's strand at each of the pieces' ends.
+        for (int j = 0; j <= FIN_SEGMENTS; ++j) {
+            float h = float(j) / float(FIN_SEGMENTS);
+            vec3 p, t;
+            strandAt(a, h, down, p, t);
+            emit(a, p, 0.0, h, n, t, f);
+            strandAt(b, h, down, p, t);
+            emit(b, p, cells, h, n, t, f);
+        }
         EndPrimitive();
     }
 }

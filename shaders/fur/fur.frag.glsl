@@ -11,10 +11,7 @@
 #include "frame.glsl"
 
 layout(constant_id = 0) const bool BASE = false;
-layout(constant_id = 1) const int DENSITY = 64;
-layout(constant_id = 2) const float THICKNESS = 0.7;
-layout(constant_id = 3) const float TAPER = 0.8;
-layout(constant_id = 4) const float LENGTH_VARIATION = 0.3;
+layout(constant_id = 13) const bool LOD = false; // fur_lod_distance > 0 (shells only)
 #include "strands.inc"
 
 layout(location = 0) in vec3 worldPosition;
@@ -27,17 +24,8 @@ layout(location = 6) flat in float height;
 layout(location = 7) in vec4 lightTerms[2];
 layout(location = 10) in vec4 lightClip[TEXEL_MAX_LIGHTS]; // fur.vert.glsl
 
-// COORDINATES 0: the mesh's uv; 1: the base point's object position projected along the major
-// axis of its object normal (a box projection, for meshes without uv; fur_density cells per
-// object unit). Both are the base surface's, the same on every shell, so strands stand
-// straight through the shells.
-layout(constant_id = 9) const int COORDINATES = 0;
 vec2 furCoordinates() {
-    if (COORDINATES == 0) return uv;
-    vec3 a = abs(objectNormal);
-    if (a.x >= a.y && a.x >= a.z) return objectPosition.yz;
-    if (a.y >= a.z) return objectPosition.xz;
-    return objectPosition.xy;
+    return furCoordinates(uv, objectPosition, objectNormal);
 }
 
 #ifdef CASTER
@@ -67,8 +55,9 @@ void main() {
     float alpha = BASE ? 1.0 : strandCoverage(c, height, footprint, false);
     // Level of detail (fur_lod_distance): N' < N shells stand for N, each letting through what
     // N / N' of them would, 1 - alpha' = (1 - alpha)^(N / N'), so the stack's transmittance is
-    // kept as shells thin out; draw.shading.w = N / N' (1 without LOD).
-    if (!BASE && draw.shading.w > 1.0) alpha = 1.0 - pow(1.0 - min(alpha, 0.999), draw.shading.w);
+    // kept as shells thin out; draw.shading.w = N / N' (1 near). A variant (LOD): llvmpipe
+    // pays for a branch's pow on every pixel whether it is taken or not.
+    if (LOD) alpha = 1.0 - pow(1.0 - min(alpha, 0.999), draw.shading.w);
     // Most of a shell is empty: llvmpipe skips the rest of a block whose pixels are all
     // discarded. The lighting's shadow lookup still differentiates its map coordinates; a
     // discarded pixel's lane runs on in llvmpipe's SIMD code, so its neighbours' derivatives stay

@@ -1,20 +1,18 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Fur shells (Lengyel et al. 2001): instance i of the draw is shell s = i + first shell
-// (draw.technique.w; 0 is the base surface), the mesh moved along its normal to height
-// h = s / N of the fur (N = draw.technique.y shells, fur_length = draw.technique.x object
-// units) and pulled along world down by gravity, growing as h^k:
-//   P(h) = P + fur_length (h n + g h^k d),  d = world down in object space, g = draw.technique.z
-// The strand's tangent is dP/dh (Kajiya-Kay's T). Every shell keeps the base vertex's uv, so a
-// strand bends with its shells.
+// (draw.technique.w; 0 is the base surface), the mesh moved to height h = s / N of the fur
+// (N = draw.technique.y shells) along the strands' curve, strand_curve.inc's
+//   P(h) = P + fur_length (h n + g h^k d),  d = world down in object space,
+// out along the normal and pulled down by gravity. The strand's tangent is dP/dh (Kajiya-Kay's
+// T). Every shell keeps the base vertex's uv, so a strand bends with its shells.
 // Variants: plain (the view's camera; with SHADING 0 the lighting terms too); CASTER=1 (the
 // shadow map's layer draw.shading.w, every draw.color.w-th shell); FIN=1 (the base surface for
 // fin.geom.glsl, with each vertex's index).
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #include "frame.glsl"
 #include "kajiya_kay.inc"
-
-layout(constant_id = 6) const float GRAVITY_EXPONENT = 2.0; // k >= 1
+#include "strand_curve.inc"
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -50,11 +48,9 @@ void main() {
     float h = float(shell) / draw.technique.y;
     mat3 m = mat3(draw.model);
     vec3 n = normalize(inNormal);
-    vec3 down = normalize(inverse(m) * vec3(0.0, -1.0, 0.0));
-    float g = draw.technique.z, k = GRAVITY_EXPONENT;
-    vec3 p = inPosition + draw.technique.x * (h * n + g * pow(h, k) * down);
-    // dP/dh / fur_length; h^(k-1) written out for k = 1 (pow(0, 0) is undefined in GLSL).
-    vec3 t = n + g * k * (k == 1.0 ? 1.0 : pow(h, k - 1.0)) * down;
+    vec3 down = furDown(m);
+    vec3 p = inPosition + furOffset(n, down, h);
+    vec3 t = furTangent(n, down, h);
     vec4 world = draw.model * vec4(p, 1.0);
     worldPosition = world.xyz;
     uv = inUV;
@@ -73,7 +69,7 @@ void main() {
     for (int i = 0; i < TEXEL_MAX_LIGHTS; ++i)
         lightClip[i] = vec4(0.0);
     if (FUR_SHADOWS)
-        for (int i = 0; i < frame.lightCount.x; ++i) {
+        for (int i = 0; i < furLightCount(); ++i) {
             vec4 s = frame.shadow[i];
             if (s.x >= 0.0 && s.w == 0.0)
                 lightClip[i] = frame.shadowLayerViewProj[int(s.x)] * world;

@@ -18,6 +18,16 @@
 layout(constant_id = 5) const float AO = 0.6;
 layout(constant_id = 7) const float SELF_SHADOW = 0.0;
 layout(constant_id = 10) const int SHADING = 0;
+#ifndef TEXEL_LIGHTING_GLSL
+// lighting.glsl's (the scene's light count, FrameVariant::lights), for the vertex shader.
+layout(constant_id = 65) const int TEXEL_LIGHTS = -1;
+#endif
+
+// The light loops' bound: a constant, so llvmpipe unrolls them, each light's slot a constant
+// index (no run-time indexing of the light terms or the shadow clip positions).
+int furLightCount() {
+    return TEXEL_LIGHTS >= 0 ? TEXEL_LIGHTS : frame.lightCount.x;
+}
 
 float furOcclusion(float h) {
     return mix(1.0 - AO, 1.0, h);
@@ -49,7 +59,7 @@ vec2 kajiyaKayTerms(int i, vec3 position, vec3 t, vec3 n, float h) {
 // Every light's terms, two lights a vec4 (TEXEL_MAX_LIGHTS = 4).
 void kajiyaKayAll(vec3 position, vec3 t, vec3 n, float h, out vec4 terms[2]) {
     terms[0] = terms[1] = vec4(0.0);
-    for (int i = 0; i < frame.lightCount.x; ++i) {
+    for (int i = 0; i < furLightCount(); ++i) {
         vec2 v = kajiyaKayTerms(i, position, t, n, h);
         if ((i & 1) == 0)
             terms[i >> 1].xy = v;

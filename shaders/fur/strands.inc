@@ -7,9 +7,28 @@
 // times the length map at its root (LENGTH_MAP: 0 none, 1 the image furLengthMap (red: 0 bald,
 // 1 full length), 2 the built-in bald patches). The disc never leaves its cell (its centre stays
 // r0 from the edges), so a point needs only its own cell's strand.
-// The includer declares DENSITY (int), THICKNESS, TAPER, LENGTH_VARIATION (float).
+// The one strand header of the fur's fragment shaders (shells, caster, fins): its constants are
+// fur_technique.cpp's ids.
 #ifndef TEXEL_FUR_STRANDS_INC
 #define TEXEL_FUR_STRANDS_INC
+
+layout(constant_id = 1) const int DENSITY = 64;
+layout(constant_id = 2) const float THICKNESS = 0.7;
+layout(constant_id = 3) const float TAPER = 0.8;
+layout(constant_id = 4) const float LENGTH_VARIATION = 0.3;
+
+// COORDINATES 0: the mesh's uv; 1: the base point's object position projected along the major
+// axis of its object normal (a box projection, for meshes without uv; fur_density cells per
+// object unit). Both are the base surface's, the same on every shell, so strands stand
+// straight through the shells.
+layout(constant_id = 9) const int COORDINATES = 0;
+vec2 furCoordinates(vec2 uv, vec3 objectPosition, vec3 objectNormal) {
+    if (COORDINATES == 0) return uv;
+    vec3 a = abs(objectNormal);
+    if (a.x >= a.y && a.x >= a.z) return objectPosition.yz;
+    if (a.y >= a.z) return objectPosition.xz;
+    return objectPosition.xy;
+}
 
 // An integer hash with good avalanche (the "lowbias32" constants published by C. Wellons).
 uint furHash(uint x) {

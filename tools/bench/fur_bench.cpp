@@ -103,7 +103,83 @@ void BM_Fur(benchmark::State& state) {
 
 BENCHMARK(BM_Fur)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 
+// The fur pass alone (submitted and waited for by itself: lavapipe's exact per-pass time), to
+// split its cost: the same 32 shells near (the fur on 27 % of the frame) and far (on ~1.5 %:
+// the same vertices and triangles, a 20th of the fragments), fins, shading, one shell, and
+// shadows (the fur's caster timed apart). "fur pass near/far": no fins, Kajiya-Kay per vertex,
+// unshadowed. "before": the fur's shaders as they were (FrameVariant::uber: the light loop's
+// bound and level of detail's opacity read at run time instead of specialization constants).
+// Returns the fur pass's ms; the caster's ms (the "fur shadow layer" passes) into `caster`.
+double furPassMs(FrameRenderer& r, double* caster) {
+    RenderRequest request;
+    request.timings = true;
+    request.submitPerPass = true;
+    double ms = 0, shadow = 0;
+    for (const PassTiming& t : r.render(request).timings) {
+        if (t.name.rfind("fur shadow", 0) == 0)
+            shadow += t.ms;
+        else if (t.name.rfind("fur", 0) == 0)
+            ms += t.ms;
+    }
+    if (caster) *caster = shadow;
+    return ms;
+}
+
+const std::string kFar = "camera.position=[0.0, 3.4, 16.5]";
+
+void BM_FurPass(benchmark::State& state) {
+    std::vector<std::unique_ptr<FrameRenderer>> renderers;
+    std::vector<Case> cases;
+    const auto add = [&](const std::string& key, const std::string& text,
+                         std::vector<std::string> sets, bool before = false) {
+        renderers.push_back(bench::renderer(loadSceneText(text, "fur_bench", ".", sets), before));
+        FrameRenderer& r = *renderers.back();
+        const bool shadowed = !sets.empty() && sets.back() == "light.0.shadow=true";
+        cases.push_back({key, [&r, key, shadowed] {
+                             double caster = 0;
+                             const double ms = furPassMs(r, &caster);
+                             if (shadowed) bench::samples()[key + " caster"].push_back(caster);
+                             return ms;
+                         }});
+    };
+    for (bool before : {false, true}) {
+        const std::string b = before ? "before " : "";
+        add(b + "pass near", furSphere(32, false), {}, before);
+        add(b + "pass far", furSphere(32, false), {kFar}, before);
+        add(b + "pass near, pixel shading", furSphere(32, false),
+            {"mesh.1.material.fur_shading=pixel"}, before);
+        add(b + "pass near, shadows", furSphere(32, false), {"light.0.shadow=true"}, before);
+    }
+    add("pass near, fins", furSphere(32, true), {});
+    add("pass far, fins", furSphere(32, true), {kFar});
+    add("pass near, 1 shell", furSphere(1, false), {});
+    add("pass far, 1 shell", furSphere(1, false), {kFar});
+    bench::runCases(state, cases);
+}
+
+BENCHMARK(BM_FurPass)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+void printPassTable() {
+    if (median("pass near") == 0) return;
+    std::printf("\n| fur pass alone (exact), 1280x720 | near ms | far ms | near, before | far, "
+                "before |\n|---|---|---|---|---|\n");
+    std::printf("| 32 shells | %.2f | %.2f | %.2f | %.2f |\n", median("pass near"),
+                median("pass far"), median("before pass near"), median("before pass far"));
+    std::printf("| 32 shells + fins | %.2f | %.2f | | |\n", median("pass near, fins"),
+                median("pass far, fins"));
+    std::printf("| 1 shell | %.2f | %.2f | | |\n", median("pass near, 1 shell"),
+                median("pass far, 1 shell"));
+    std::printf("| 32 shells, Kajiya-Kay per pixel | %.2f | | %.2f | |\n",
+                median("pass near, pixel shading"), median("before pass near, pixel shading"));
+    std::printf("| 32 shells, shadowed (one tap a pixel) | %.2f | | %.2f | |\n",
+                median("pass near, shadows"), median("before pass near, shadows"));
+    std::printf("| its caster (9 of 33 layers into the 2048^2 map) | %.2f | | %.2f | |\n",
+                median("pass near, shadows caster"), median("before pass near, shadows caster"));
+}
+
 void printTable() {
+    printPassTable();
+    if (median("bare") == 0) return;
     // The fur's screen share: the projected disc of the outer shell (radius 1.0 at distance
     // |camera - centre|), fov 40, 16:9; lavapipe blends a full-screen 1280x720 layer in ~5 ms
     // (LAVAPIPE.md, trilinear), so N shells over that share cost ~ N * share * 5 ms at least.
