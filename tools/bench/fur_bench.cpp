@@ -81,11 +81,14 @@ shells = 32
 
 const int kShellCounts[] = {8, 16, 32, 64};
 
+// The same view from 4.5 times as far: the fur on ~1.5 % of the frame instead of 27 %.
+const std::string kFar = "camera.position=[0.0, 3.4, 16.5]";
+
 void BM_Fur(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<Case> cases;
-    const auto add = [&](const std::string& key, const std::string& text, bool shadows) {
-        std::vector<std::string> sets;
+    const auto add = [&](const std::string& key, const std::string& text, bool shadows,
+                         std::vector<std::string> sets = {}) {
         if (shadows) sets.push_back("light.0.shadow=true");
         renderers.push_back(bench::renderer(loadSceneText(text, "fur_bench", ".", sets)));
         FrameRenderer& r = *renderers.back();
@@ -98,6 +101,10 @@ void BM_Fur(benchmark::State& state) {
     add("fur 32, a draw per shell", perShellDraws(), false);
     add("bare shadows", scene("", ""), true);
     add("fur 32 shadows", furSphere(32), true);
+    // Level of detail at 4.5x the distance (fur_lod_distance = the near view's 3.6: 7.1 shells).
+    add("bare far", scene("", ""), false, {kFar});
+    add("fur 32 far", furSphere(32), false, {kFar});
+    add("fur 32 far, LOD", furSphere(32), false, {kFar, "mesh.1.material.fur_lod_distance=3.6"});
     bench::runCases(state, cases);
 }
 
@@ -124,8 +131,6 @@ double furPassMs(FrameRenderer& r, double* caster) {
     if (caster) *caster = shadow;
     return ms;
 }
-
-const std::string kFar = "camera.position=[0.0, 3.4, 16.5]";
 
 void BM_FurPass(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
@@ -205,6 +210,14 @@ void printTable() {
         "| 32 shells without fins, a draw per shell (33 draws) | %.2f | %.2fx | instanced / "
         "per-draw %.2f |\n",
         perShell, perShell / bare, noFins / perShell);
+    const double bareFar = median("bare far");
+    std::printf("| bare sphere, 4.5x as far | %.2f | 1 (far) | |\n", bareFar);
+    std::printf("| 32 shells + fins, 4.5x as far | %.2f | %.2fx (far) | |\n", median("fur 32 far"),
+                median("fur 32 far") / bareFar);
+    std::printf("| the same, level of detail (7.1 shells) | %.2f | %.2fx (far) | LOD saves %.2f "
+                "ms |\n",
+                median("fur 32 far, LOD"), median("fur 32 far, LOD") / bareFar,
+                median("fur 32 far") - median("fur 32 far, LOD"));
     const double bareShadows = median("bare shadows");
     std::printf("| bare, shadow map 2048 | %.2f | 1 (shadowed) | |\n", bareShadows);
     std::printf("| 32 shells, shadow map 2048 | %.2f | %.2fx (shadowed) | shadow caster + one tap "
