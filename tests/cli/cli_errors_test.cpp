@@ -185,6 +185,19 @@ TEST_F(CliErrors, DisplacementBadInput) {
                      "'mesh.0': technique 'displacement' displaces the exact built-in plane");
 }
 
+// Fur (issue 21): a shell count outside 1..256, a negative length, a shell named alone that
+// is not there.
+TEST_F(CliErrors, FurBadInput) {
+    expectInputError("fur-sphere --set mesh.1.material.shells=0",
+                     "'mesh.1.material.shells' must be between 1 and 256");
+    expectInputError("fur-sphere --set mesh.1.material.shells=257",
+                     "'mesh.1.material.shells' must be between 1 and 256");
+    expectInputError("fur-sphere --set mesh.1.material.fur_length=-0.1",
+                     "'mesh.1.material.fur_length' must be between 0 and 10");
+    expectInputError("fur-sphere --set mesh.1.material.fur_single_shell=40",
+                     "material.fur_single_shell 40 names no shell");
+}
+
 // parallax_silhouette marches the shell of the built-in sphere, cylinder or torus only, and only
 // the marching methods take it.
 TEST_F(CliErrors, ParallaxSilhouetteBadInput) {

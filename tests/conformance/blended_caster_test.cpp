@@ -8,6 +8,7 @@
 #include "passes/displacement/displacement_technique.h"
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/shadowed_floor_scene.h"
 #include "tests/harness/gpu_test.h"
 
 #include <cstdio>
@@ -32,7 +33,8 @@ void registerTestTechniques() {
         for (bool casts : {true, false})
             registerTechnique(
                 {casts ? "test-blended-caster" : "test-blended-no-caster",
-                 "tests only: the displacement technique in the blended stage", displacementParams(),
+                 "tests only: the displacement technique in the blended stage",
+                 displacementParams(),
                  [casts](Context& ctx, SamplerCache& samplers) -> std::unique_ptr<Technique> {
                      return std::make_unique<BlendedDisplacement>(ctx, samplers, casts);
                  },
@@ -45,35 +47,13 @@ void registerTestTechniques() {
 class BlendedCasters : public GpuTest {};
 
 std::string sceneWith(const std::string& technique) {
-    return R"(
-[camera]
-position = [0.0, 4.0, 4.0]
-target = [0.0, 0.0, 0.0]
-fov = 45
-[[light]]
-type = "directional"
-direction = [-0.3, -1.0, -0.2]
-shadow = true
-shadow_map_size = 512
-[[mesh]]
-shape = "plane"
-scale = [3.0, 1.0, 3.0]
-[mesh.material]
-texture = "white"
-ambient = 0.0
-specular = 0.0
-[[mesh]]
-shape = "sphere"
-translate = [0.0, 1.2, 0.0]
-scale = [0.7, 0.7, 0.7]
-[mesh.material]
-technique = ")" + technique + R"("
-height_scale = 0.15
-[output]
-width = 128
-height = 128
-background = [0.0, 0.0, 0.0]
-)";
+    ShadowedFloorScene scene;
+    scene.camera = "position = [0.0, 4.0, 4.0]\ntarget = [0.0, 0.0, 0.0]\nfov = 45";
+    scene.light = "type = \"directional\"\ndirection = [-0.3, -1.0, -0.2]\nshadow = true\n"
+                  "shadow_map_size = 512";
+    scene.sphereHeight = 1.2, scene.sphereRadius = 0.7;
+    scene.material = "technique = \"" + technique + "\"\nheight_scale = 0.15";
+    return shadowedFloorScene(scene);
 }
 
 // Pixels darker than half the brightest (background, unlit sides and the floor's shadow).
@@ -92,9 +72,9 @@ uint32_t darkPixels(const ImageData& hdr) {
 TEST_F(BlendedCasters, ABlendedTechniquesOwnCasterIsInTheShadowMap) {
     registerTestTechniques();
     const auto render = [&](const std::string& technique) {
-        return renderHdr(ctx(), allocator(),
-                         loadSceneText(sceneWith(technique), "blended_" + technique,
-                                       testOutputDir()));
+        return renderHdr(
+            ctx(), allocator(),
+            loadSceneText(sceneWith(technique), "blended_" + technique, testOutputDir()));
     };
     const ImageData opaque = render("displacement");
     const ImageData blended = render("test-blended-caster");

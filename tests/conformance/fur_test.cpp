@@ -22,6 +22,7 @@
 #include "tests/conformance/camera_rays.h"
 #include "tests/conformance/frame_readback.h"
 #include "tests/conformance/fur_reference.h"
+#include "tests/conformance/shadowed_floor_scene.h"
 #include "tests/harness/gpu_test.h"
 
 #include <algorithm>
@@ -194,40 +195,22 @@ TEST_F(Fur, KajiyaKayShadingAlongTheGravityBentStrand) {
     checkKajiyaKay(ctx(), allocator(), "pixel", 0.01);
 }
 
-// A furry sphere at height 2 over a floor, a 45-degree sun, seen from straight above: the
-// shadow falls 2 units away from the sphere's image.
-const char* kShadowScene = R"(
-[camera]
-position = [0.0, 6.0, -1.0]
-target = [0.0, 0.0, -1.0]
-up = [0.0, 0.0, -1.0]
-fov = 50
-[[light]]
-type = "directional"
-direction = [0.0, -1.0, -1.0]
-shadow = true
-shadow_map_size = 1024
-[[mesh]]
-shape = "plane"
-scale = [4.0, 1.0, 4.0]
-[mesh.material]
-texture = "white"
-ambient = 0.0
-specular = 0.0
-[[mesh]]
-shape = "sphere"
-translate = [0.0, 2.0, 0.0]
-scale = [0.5, 0.5, 0.5]
-[mesh.material]
-technique = "fur"
-texture = "white"
-fur_length = 0.3
-fur_density = 48
-[output]
-width = 192
-height = 192
-background = [0.0, 0.0, 0.0]
-)";
+// A furry sphere at height 2 over a floor, seen from straight above, under `light`: the
+// 45-degree sun by default, whose shadow falls 2 units away from the sphere's image.
+const char* kSun = "type = \"directional\"\ndirection = [0.0, -1.0, -1.0]\nshadow = true\n"
+                   "shadow_map_size = 1024";
+
+std::string shadowScene(const std::string& light = kSun) {
+    ShadowedFloorScene scene;
+    scene.camera = "position = [0.0, 6.0, -1.0]\ntarget = [0.0, 0.0, -1.0]\nup = [0.0, 0.0, "
+                   "-1.0]\nfov = 50";
+    scene.light = light;
+    scene.floorScale = 4.0, scene.sphereHeight = 2.0, scene.sphereRadius = 0.5;
+    scene.material = "technique = \"fur\"\ntexture = \"white\"\nfur_length = 0.3\n"
+                     "fur_density = 48";
+    scene.size = 192;
+    return shadowedFloorScene(scene);
+}
 
 // Whether the ray from p toward the light (l, unit) passes within `radius` of `centre`.
 bool shadowedBySphere(glm::dvec3 p, glm::dvec3 l, glm::dvec3 centre, double radius) {
@@ -236,16 +219,45 @@ bool shadowedBySphere(glm::dvec3 p, glm::dvec3 l, glm::dvec3 centre, double radi
     return along > 0 && glm::dot(c, c) - along * along < radius * radius;
 }
 
+// The light of a shadow test: the sun (direction toward it) or a point light (its position and
+// intensity), as the scene's [[light]] table.
+struct TestLight {
+    std::string toml;
+    bool point = false;
+    glm::dvec3 v; // toward the sun, unit; or the point light's position
+    double intensity = 1.0;
+    // Toward the light from p, unit, and the light a white floor at p gets without shadow.
+    glm::dvec3 toLight(glm::dvec3 p) const { return point ? glm::normalize(v - p) : v; }
+    double litFloor(glm::dvec3 p) const {
+        const glm::dvec3 l = toLight(p);
+        const double d2 = point ? glm::dot(v - p, v - p) : 1.0;
+        return intensity * l.y / d2;
+    }
+};
+
+const TestLight& sun() {
+    static const TestLight l{kSun, false, glm::normalize(glm::dvec3(0, 1, 1))};
+    return l;
+}
+
+// A point light above and behind the sphere: the same shadow's place as the sun's (the line
+// from the light through the centre meets the floor at z = -2), twice its size.
+const TestLight& pointLight() {
+    static const TestLight l{"type = \"point\"\nposition = [0.0, 4.0, 2.0]\nintensity = 20.0\n"
+                             "shadow = true\nshadow_map_size = 512",
+                             true, glm::dvec3(0, 4, 2), 20.0};
+    return l;
+}
+
 // The fraction of the fur's ring that is dark; fails the test if the base sphere's shadow is
 // not wholly dark or anything beyond the fur is.
-double shadowRing(Context& ctx, Allocator& allocator, int shadowShells) {
+double shadowRing(Context& ctx, Allocator& allocator, int shadowShells, const TestLight& light) {
     const Scene scene =
-        furScene(kShadowScene, "fur_shadow",
+        furScene(shadowScene(light.toml), "fur_shadow",
                  {"mesh.1.material.fur_shadow_shells=" + std::to_string(shadowShells)});
     const ImageData hdr = renderHdr(ctx, allocator, scene);
-    const glm::dvec3 l = glm::normalize(glm::dvec3(0, 1, 1)), centre(0, 2, 0);
+    const glm::dvec3 centre(0, 2, 0);
     const double radius = 0.5, fur = 0.5 * 0.3, margin = 0.03; // world units
-    const double litFloor = std::sqrt(0.5);                    // N.L of the white floor
     uint32_t baseInside = 0, baseDark = 0, ring = 0, ringDark = 0, beyondDark = 0;
     for (uint32_t y = 0; y < hdr.height; ++y)
         for (uint32_t x = 0; x < hdr.width; ++x) {
@@ -257,7 +269,8 @@ double shadowRing(Context& ctx, Allocator& allocator, int shadowShells) {
             if (glm::dot(oc, oc) - along * along < std::pow(radius + fur + margin, 2)) continue;
             const glm::dvec3 p = o + (-o.y / d.y) * d;
             if (std::abs(p.x) > 3.9 || std::abs(p.z) > 3.9) continue;
-            const bool dark = hdrTexel(hdr, x, y).g < 0.5 * litFloor;
+            const glm::dvec3 l = light.toLight(p);
+            const bool dark = hdrTexel(hdr, x, y).g < 0.5 * light.litFloor(p);
             if (shadowedBySphere(p, l, centre, radius - margin)) {
                 ++baseInside, baseDark += dark;
             } else if (shadowedBySphere(p, l, centre, radius + fur - margin) &&
@@ -268,9 +281,10 @@ double shadowRing(Context& ctx, Allocator& allocator, int shadowShells) {
             }
         }
     const double dark = double(ringDark) / std::max(ring, 1u);
-    std::printf("[ measured ] %d shells cast: base sphere's shadow %u of %u pixels dark; the "
-                "fur's ring %u of %u dark (%.2f); dark beyond the fur: %u\n",
-                shadowShells, baseDark, baseInside, ringDark, ring, dark, beyondDark);
+    std::printf("[ measured ] %s light, %d shells cast: base sphere's shadow %u of %u pixels "
+                "dark; the fur's ring %u of %u dark (%.2f); dark beyond the fur: %u\n",
+                light.point ? "point" : "directional", shadowShells, baseDark, baseInside, ringDark,
+                ring, dark, beyondDark);
     EXPECT_GT(baseInside, 200u);
     EXPECT_EQ(baseDark, baseInside);
     EXPECT_EQ(beyondDark, 0u);
@@ -279,17 +293,24 @@ double shadowRing(Context& ctx, Allocator& allocator, int shadowShells) {
 
 TEST_F(Fur, GroundShadowHoldsTheBaseSphereAndTheFur) {
     // The default 8 of 32 shells in the shadow map, and all 32: denser, a darker ring.
-    const double some = shadowRing(ctx(), allocator(), 8);
-    const double all = shadowRing(ctx(), allocator(), 32);
+    const double some = shadowRing(ctx(), allocator(), 8, sun());
+    const double all = shadowRing(ctx(), allocator(), 32, sun());
     EXPECT_GT(some, 0.2) << "the fur should darken a fifth of its ring at least";
     EXPECT_GT(all, some);
+}
+
+// A point light's six-face map: the fur casts into the faces it covers and the floor reads the
+// face of each point's direction (the shells choose theirs per pixel, fur_lighting.inc).
+TEST_F(Fur, PointLightGroundShadowHoldsTheBaseSphereAndTheFur) {
+    const double dark = shadowRing(ctx(), allocator(), 8, pointLight());
+    EXPECT_GT(dark, 0.2) << "the fur should darken a fifth of its ring at least";
 }
 
 // fur_shading = "vertex" is the per-pixel model (checked above) at the vertices, interpolated:
 // on the 64 x 32 sphere it stays close to the per-pixel picture (shell 16 of 32 alone, lit by
 // a light from the front and above: diffuse and specular both vary over it).
 TEST_F(Fur, VertexShadingIsThePixelModelInterpolated) {
-    const std::string text = std::string(kShadowScene);
+    const std::string text = std::string(shadowScene());
     const auto render = [&](const std::string& shading) {
         return renderHdr(
             ctx(), allocator(),
@@ -438,6 +459,81 @@ TEST_F(Fur, FinsThickenTheOutlineOnly) {
     EXPECT_GT(ringWith, ringWithout * 1.1);
 }
 
+// Fins follow the strands' gravity curve: a thin wall facing +Z (2 units tall, fur 0.3 long,
+// gravity 1, exponent 2) seen exactly from the side (+X), far away and with a narrow view, so
+// its fins (their edges run up the wall, facing the eye) are seen face-on and the shells
+// edge-on. Strands as thick as their cells and all full length: a fin is an opaque ribbon, its
+// top edge the curve of the root at the wall's top, y = 1 - L g (z / L)^2 at depth z = L h
+// (strand_curve.inc's P(h)), in fin.geom.glsl's 4 straight pieces. A straight fin's top (root
+// to tip) would be 1 - L g (z / L).
+TEST_F(Fur, FinsFollowTheGravityCurve) {
+    const char* wall = R"(
+[camera]
+position = [20.0, 0.85, 0.15]
+target = [0.0, 0.85, 0.15]
+fov = 1.3
+[[mesh]]
+shape = "plane"
+rotate = [90.0, 0.0, 0.0]
+scale = [0.02, 1.0, 1.0]
+[mesh.material]
+technique = "fur"
+texture = "white"
+ambient = 1.0
+specular = 0.0
+shells = 2
+fur_length = 0.3
+fur_density = 64
+fur_thickness = 1.0
+fur_taper = 0.0
+fur_length_variation = 0.0
+fur_gravity = 1.0
+fur_gravity_exponent = 2.0
+fur_fin_opacity = 1.0
+fur_ao = 0.0
+fur_self_shadow = 0.0
+[output]
+width = 128
+height = 128
+background = [0.0, 0.0, 0.0]
+)";
+    const Scene scene = furScene(wall, "fur_fin_curve");
+    const ImageData with = renderHdr(ctx(), allocator(), scene);
+    const ImageData without = renderHdr(
+        ctx(), allocator(), furScene(wall, "fur_fin_curve", {"mesh.0.material.fur_fins=false"}));
+    const double length = 0.3, gravity = 1.0;
+    const double pixel = 2.0 * 20.0 * std::tan(glm::radians(0.65)) / with.height; // world units
+    double worst = 0, curve = 0, chord = 0;
+    uint32_t columns = 0;
+    for (uint32_t x = 0; x < with.width; ++x) {
+        // The top of the fins in this column: the first pixel from the top they cover.
+        for (uint32_t y = 0; y < with.height; ++y) {
+            if (hdrTexel(with, x, y).r - hdrTexel(without, x, y).r < 0.25) continue;
+            const Ray ray = pixelRay(scene.camera, with.width, with.height, x, y);
+            const glm::dvec3 o(ray.origin), d(ray.direction);
+            const glm::dvec3 p = o + (-o.x / d.x) * d; // on the wall's plane x = 0
+            const double h = p.z / length;
+            if (h > 0.1 && h < 0.9) {
+                // fin.geom.glsl's 4 straight pieces of the curve: h^2 between the pieces' ends.
+                const double j = std::floor(h * 4.0), h0 = j / 4.0, h1 = (j + 1.0) / 4.0;
+                const double pieces = h0 * h0 + (h - h0) / (h1 - h0) * (h1 * h1 - h0 * h0);
+                worst = std::max(worst, std::abs(p.y - (1.0 - length * gravity * pieces)) / pixel);
+                curve = std::max(curve, std::abs(p.y - (1.0 - length * gravity * h * h)) / pixel);
+                chord = std::max(chord, length * gravity * (h - h * h) / pixel);
+                ++columns;
+            }
+            break;
+        }
+    }
+    std::printf("[ measured ] fins' top edge over %u columns: worst %.2f px from the curve's 4 "
+                "straight pieces (tolerance 1.5 px), %.2f px from the smooth curve (the pieces "
+                "stray 1/64 L g = %.2f px); a straight fin's would be up to %.1f px off\n",
+                columns, worst, curve, length * gravity / 64.0 / pixel, chord);
+    EXPECT_GT(columns, 60u);
+    EXPECT_LT(worst, 1.5);
+    EXPECT_GT(chord, 10.0);
+}
+
 double meanAbsDifference(const ImageData& a, const ImageData& b) {
     double sum = 0;
     for (uint32_t y = 0; y < a.height; ++y)
@@ -498,7 +594,7 @@ TEST_F(Fur, MoreShellsConverge) {
 }
 
 TEST_F(Fur, RendersAreDeterministic) {
-    const Scene scene = furScene(kShadowScene, "fur_determinism");
+    const Scene scene = furScene(shadowScene(), "fur_determinism");
     const ImageData a = renderHdr(ctx(), allocator(), scene);
     const ImageData b = renderHdr(ctx(), allocator(), scene);
     EXPECT_EQ(a.bytes, b.bytes);
@@ -509,14 +605,14 @@ TEST_F(Fur, RendersAreDeterministic) {
 // instance count. Each change's frame equals a fresh renderer's.
 TEST_F(Fur, StrandChoicesArePipelineVariantsAndLengthsAreValues) {
     const auto changed = [&](const std::string& change, uint64_t& created) {
-        FrameRenderer live(ctx(), allocator(), furScene(kShadowScene, "fur_live"));
+        FrameRenderer live(ctx(), allocator(), furScene(shadowScene(), "fur_live"));
         live.render();
         created = live.apply({change}).pipelinesCreated;
         RenderRequest request;
         request.readHdr = true;
         const ImageData after = live.render(request).hdr;
         const ImageData fresh =
-            renderHdr(ctx(), allocator(), furScene(kShadowScene, "fur_live", {change}));
+            renderHdr(ctx(), allocator(), furScene(shadowScene(), "fur_live", {change}));
         EXPECT_EQ(after.bytes, fresh.bytes) << change;
         std::printf("[ measured ] %s: %llu pipelines created\n", change.c_str(),
                     (unsigned long long)created);
@@ -539,7 +635,7 @@ TEST_F(Fur, BadParametersAreOneLineInputErrors) {
          {"mesh.1.material.shells=0", "mesh.1.material.shells=257",
           "mesh.1.material.fur_length=-0.1", "mesh.1.material.fur_single_shell=40"}) {
         try {
-            Scene scene = furScene(kShadowScene, "fur_bad", {bad});
+            Scene scene = furScene(shadowScene(), "fur_bad", {bad});
             checkTechniques(scene);
             ADD_FAILURE() << bad << " was accepted";
         } catch (const InputError& e) {
