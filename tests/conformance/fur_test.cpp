@@ -306,6 +306,87 @@ TEST_F(Fur, PointLightGroundShadowHoldsTheBaseSphereAndTheFur) {
     EXPECT_GT(dark, 0.2) << "the fur should darken a fifth of its ring at least";
 }
 
+// The shells read a point light's map per pixel (its cube face by the direction from the light,
+// fur_lighting.inc): a small opaque sphere between a point light and the fur darkens the fur in
+// its CPU-projected shadow and leaves the rest lit. Pixels are classed by where their ray meets
+// the base sphere and the fur's outer shell, both in the occluder's shadow or both out of it.
+TEST_F(Fur, PointLightShadowsTheShellsPerPixel) {
+    const glm::dvec3 light(1.5, 0.5, 3.0), occluder(0.75, 0.25, 1.775);
+    const double occluderRadius = 0.2, radius = 0.5, outer = 0.65;
+    const char* text = R"(
+[camera]
+position = [0.0, 0.0, 6.0]
+target = [0.0, 0.0, 0.0]
+fov = 20
+[[light]]
+type = "point"
+position = [1.5, 0.5, 3.0]
+intensity = 10.0
+shadow = true
+shadow_map_size = 512
+[[mesh]]
+shape = "sphere"
+scale = [0.5, 0.5, 0.5]
+[mesh.material]
+technique = "fur"
+texture = "white"
+ambient = 0.0
+specular = 0.0
+fur_length = 0.3
+fur_density = 64
+fur_ao = 0.0
+fur_self_shadow = 0.0
+[[mesh]]
+shape = "sphere"
+translate = [0.75, 0.25, 1.775]
+scale = [0.2, 0.2, 0.2]
+[mesh.material]
+texture = "white"
+[output]
+width = 128
+height = 128
+background = [0.0, 0.0, 0.0]
+)";
+    const Scene scene = furScene(text, "fur_point_shadow");
+    const ImageData shadowed = renderHdr(ctx(), allocator(), scene);
+    const ImageData lit =
+        renderHdr(ctx(), allocator(), furScene(text, "fur_point_shadow", {"light.0.shadow=false"}));
+    // Where the ray first meets the sphere of radius r about the origin (or no hit).
+    const auto hit = [](glm::dvec3 o, glm::dvec3 d, double r, glm::dvec3& p) {
+        const double b = glm::dot(o, d), c = glm::dot(o, o) - r * r, disc = b * b - c;
+        if (disc < 0) return false;
+        p = o + (-b - std::sqrt(disc)) * d;
+        return true;
+    };
+    const auto inShadow = [&](glm::dvec3 p) {
+        return shadowedBySphere(p, glm::normalize(light - p), occluder, occluderRadius);
+    };
+    double inside = 0, outside = 0;
+    uint32_t nInside = 0, nOutside = 0;
+    for (uint32_t y = 0; y < lit.height; ++y)
+        for (uint32_t x = 0; x < lit.width; ++x) {
+            const Ray ray = pixelRay(scene.camera, lit.width, lit.height, x, y);
+            const glm::dvec3 o(ray.origin), d(ray.direction);
+            glm::dvec3 base, top, q;
+            if (!hit(o, d, radius, base) || !hit(o, d, outer, top)) continue;
+            if (hit(o - occluder, d, occluderRadius + 0.02, q)) continue; // sees the occluder
+            const double l = hdrTexel(lit, x, y).g;
+            if (l < 0.05) continue; // unlit side or a gap between strands
+            const double ratio = hdrTexel(shadowed, x, y).g / l;
+            const bool a = inShadow(base), b = inShadow(top);
+            if (a && b) inside += ratio, ++nInside;
+            if (!a && !b) outside += ratio, ++nOutside;
+        }
+    inside /= std::max(nInside, 1u), outside /= std::max(nOutside, 1u);
+    std::printf("[ measured ] point light through the fur: shadowed / unshadowed %.3f over %u "
+                "pixels in the occluder's shadow, %.3f over %u outside it\n",
+                inside, nInside, outside, nOutside);
+    EXPECT_GT(nInside, 100u);
+    EXPECT_GT(nOutside, 100u);
+    EXPECT_LT(inside, 0.2);
+    EXPECT_GT(outside, 0.7);
+}
+
 // fur_shading = "vertex" is the per-pixel model (checked above) at the vertices, interpolated:
 // on the 64 x 32 sphere it stays close to the per-pixel picture (shell 16 of 32 alone, lit by
 // a light from the front and above: diffuse and specular both vary over it).
