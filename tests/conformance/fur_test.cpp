@@ -5,10 +5,12 @@
 //  - Kajiya-Kay: a lit shell over the same shell unlit gives, pixel by pixel, sin(T, L) plus
 //    the specular cone term for the strand tangent bent by gravity;
 //  - shadow: the fur's ground shadow holds the base sphere's CPU-projected shadow and extends
-//    beyond it by the fur, and no further;
+//    beyond it by the fur, and no further, under a directional and a point light; the shells
+//    read a point light's map per pixel (an occluder's projected shadow on the fur);
 //  - variable length: with a length map 0 on the upper half, the upper silhouette is the bare
 //    sphere's (CPU analytic) and the lower one extends by the fur's length;
-//  - fins: they thicken the outline and leave the inside of it untouched;
+//  - fins: they thicken the outline and leave the inside of it untouched, and follow the
+//    strands' gravity curve;
 //  - shell count: N and 2N shells converge (the difference falls as N grows); level of detail
 //    keeps the picture with fewer shells and does not pop;
 //  - a render is deterministic, and per-draw strand choices are pipeline variants while
