@@ -65,6 +65,57 @@ void checkTessellationBudget(const Scene& scene, size_t i) {
                          " for one mesh (README, \"Input limits\")");
 }
 
+// The parallax family's work budget (README, "Input limits"): the height-field samples its
+// fragments may take per frame for one mesh, from the scene alone. Each pixel of the frame the
+// mesh may cover marches at most the method's search (1 lookup for parallax, parallax_steps,
+// relief's steps + relief_refine halvings, or relief_quadtree_steps nodes) plus
+// parallax_shadow_steps toward each light; a mesh that casts its relief (parallax_depth or a
+// silhouette) searches again in every shadowed light's layers, at shadow_map_size^2 each.
+bool isParallaxFamily(const std::string& name) {
+    return name == "parallax" || name == "parallax-limited" || name == "steep" || name == "pom" ||
+           name == "relief";
+}
+
+void checkParallaxBudget(const Scene& scene, size_t i) {
+    const TechniqueParams& p = scene.meshes[i].material.params;
+    auto has = [&](const char* name) { return p.values().count(name) != 0; };
+    const std::string prefix = "'mesh." + std::to_string(i) + ".material.";
+    double search = 1;
+    std::string key = prefix + "technique' " + scene.meshes[i].material.technique;
+    if (has("relief_accel") && p.choice("relief_accel") == "quadtree") {
+        search = p.integer("relief_quadtree_steps");
+        key = prefix + "relief_quadtree_steps' " + formatNumber(search);
+    } else if (has("parallax_steps")) {
+        search =
+            p.integer("parallax_steps") + (has("relief_refine") ? p.integer("relief_refine") : 0);
+        key = prefix + "parallax_steps' " + std::to_string(p.integer("parallax_steps"));
+        if (has("relief_refine"))
+            key += " with relief_refine " + std::to_string(p.integer("relief_refine"));
+    }
+    double shadow = 0;
+    if (has("parallax_shadow") && p.choice("parallax_shadow") != "none") {
+        shadow = double(p.integer("parallax_shadow_steps")) * double(scene.lights.size());
+        key += ", parallax_shadow_steps " + std::to_string(p.integer("parallax_shadow_steps")) +
+               " x " + std::to_string(scene.lights.size()) + " lights";
+    }
+    const double pixels = double(scene.output.width) * scene.output.height;
+    double work = pixels * (search + shadow);
+    const bool casts = (has("parallax_depth") && p.flag("parallax_depth")) ||
+                       (has("parallax_silhouette") && p.choice("parallax_silhouette") != "none");
+    if (casts)
+        for (const Light& l : scene.lights)
+            if (l.shadow)
+                work += search * (l.type == Light::Type::Point ? 6.0 : 1.0) *
+                        double(l.shadowMapSize) * l.shadowMapSize;
+    if (work > double(kMaxParallaxSamples))
+        throw InputError(
+            key + " at " + std::to_string(scene.output.width) + "x" +
+            std::to_string(scene.output.height) + (casts ? " and in the shadow maps" : "") +
+            " can take " + std::to_string(uint64_t(work)) +
+            " height-field samples per frame, over texel's budget of " +
+            std::to_string(kMaxParallaxSamples) + " for one mesh (README, \"Input limits\")");
+}
+
 std::vector<TechniqueInfo>& registry() {
     static std::vector<TechniqueInfo> list = {
         {"forward",
@@ -189,6 +240,7 @@ void checkTechniques(Scene& scene) {
             decls.push_back(std::move(d));
         m.params.check(decls, info->name, prefix, scene.baseDir);
         if (info->name == "displacement") checkTessellationBudget(scene, i);
+        if (isParallaxFamily(info->name)) checkParallaxBudget(scene, i);
         if (info->checkMesh) {
             try {
                 info->checkMesh(scene.meshes[i]);

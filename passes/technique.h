@@ -77,12 +77,19 @@ const TechniqueInfo& findTechnique(const std::string& name);
 // Resolves each mesh's technique (its material's, else the scene's), checks that it exists and
 // that the material's technique parameters are the ones it declares, and fills in their
 // defaults, then runs the technique's checkMesh and the work budgets computed from the scene
-// (a displaced mesh's tessellated triangles per frame, kMaxTessellatedTriangles). One
+// (a displaced mesh's tessellated triangles per frame, kMaxTessellatedTriangles; a parallax-family
+// mesh's height-field samples per frame, kMaxParallaxSamples). One
 // InputError line naming the mesh and key otherwise.
 void checkTechniques(Scene& scene);
 
 // The most triangles the displacement technique's tessellation may generate for one mesh per
 // frame (README, "Input limits"): 256 x 256 patches at uniform level 64, 537 M, took 80 s.
 inline constexpr uint64_t kMaxTessellatedTriangles = uint64_t(1) << 24;
+
+// The most height-field samples a parallax-family mesh's fragments may take per frame
+// (README, "Input limits"): every pixel of the frame times the method's steps and each light's
+// shadow steps, plus its shadow casters'. 2560x1440 with every step count at its largest and
+// one light (1.95 G) took 1.4 s; 2^34 is about 12 s of lavapipe at that rate.
+inline constexpr uint64_t kMaxParallaxSamples = uint64_t(1) << 34;
 
 } // namespace texel

@@ -319,6 +319,17 @@ TEST_F(CliErrors, TenThousandDecalsAreRefusedNotACrash) {
     expectInputError(write("decals.toml", text).string(), "budget of 1024 MiB of detail polygons");
 }
 
+// The parallax family's work is planned from the scene: relief with every step count at its
+// largest on a 16384^2 frame would take 141 G height-field samples (minutes of lavapipe).
+// Refused before the device is made, naming the keys and the budget.
+TEST_F(CliErrors, ParallaxStepsOverTheBudgetAreRefusedBeforeTheDevice) {
+    expectInputError("quad --technique relief --width 16384 --height 16384 --set "
+                     "material.parallax_steps=256 --set material.relief_refine=16",
+                     "'mesh.0.material.parallax_steps' 256 with relief_refine 16 at 16384x16384 "
+                     "can take 73014444032 height-field samples per frame, over texel's budget "
+                     "of 17179869184");
+}
+
 TEST_F(CliErrors, GoodRenderWritesFileWithNoValidationMessages) {
     // --validate exits 1 if the layer (with synchronization validation) said anything.
     const CliRun r = runTexelRender("default --validate --width 96 --height 64 -o " + out.string());

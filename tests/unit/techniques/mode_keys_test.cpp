@@ -142,6 +142,43 @@ TEST(ModeKeys, TessellationOverItsBudget) {
               "");
 }
 
+// The parallax family's budget, from the scene before any device: the frame's pixels times the
+// method's steps and each light's shadow steps, plus the shadow casters' layers when the mesh
+// casts its relief. Issue 25's worst case is every step count at its largest on a 16384^2 frame.
+TEST(ModeKeys, ParallaxOverItsBudget) {
+    const std::string plane = "[[mesh]]\nshape = \"plane\"\n[[light]]\ntype = \"directional\"\n";
+    const std::string big = "[output]\nwidth = 16384\nheight = 16384\n";
+    const std::vector<std::string> largest = {
+        "technique=\"relief\"", "material.parallax_steps=256", "material.relief_refine=16",
+        "material.parallax_shadow=\"hard\"", "material.parallax_shadow_steps=256"};
+    std::string msg = inputErrorOf(plane + big, largest);
+    std::printf("[ message  ] %s\n", msg.c_str());
+    // 16384^2 x (256 + 16 + 256 x 1 light) = 141,733,920,768.
+    EXPECT_NE(msg.find("'mesh.0.material.parallax_steps' 256 with relief_refine 16, "
+                       "parallax_shadow_steps 256 x 1 lights at 16384x16384 can take "
+                       "141733920768 height-field samples per frame, over texel's budget of "
+                       "17179869184"),
+              std::string::npos)
+        << msg;
+    // The same steps at 2560 x 1440 (1.95 G samples, 1.4 s measured) are within it, as are the
+    // default steps at 16384^2 (pom: 32 layers, 8.6 G).
+    EXPECT_EQ(inputErrorOf(plane + "[output]\nwidth = 2560\nheight = 1440\n", largest), "");
+    EXPECT_EQ(inputErrorOf(plane + big, {"technique=\"pom\""}), "");
+    msg = inputErrorOf(plane + big, {"technique=\"relief\"", "material.relief_accel=\"quadtree\"",
+                                     "material.relief_quadtree_steps=1024"});
+    EXPECT_NE(msg.find("'mesh.0.material.relief_quadtree_steps' 1024 at 16384x16384"),
+              std::string::npos)
+        << msg;
+    // A relief that casts (depth-corrected) marches again in every shadow-map layer: a shadowed
+    // point light at 8192 is 6 x 8192^2 texels, over the budget at 64 x 64 too.
+    msg = inputErrorOf(
+        "[[mesh]]\nshape = \"plane\"\n[[light]]\ntype = \"point\"\n"
+        "position = [0, 2, 0]\nshadow = true\nshadow_map_size = 8192\n"
+        "[output]\nwidth = 64\nheight = 64\n",
+        {"technique=\"relief\"", "material.parallax_steps=256", "material.parallax_depth=true"});
+    EXPECT_NE(msg.find("at 64x64 and in the shadow maps can take"), std::string::npos) << msg;
+}
+
 // A scene-level technique is checked even when no mesh uses it.
 TEST(ModeKeys, SceneTechniqueWithoutMeshes) {
     const std::string msg = inputErrorOf("technique = \"nonesuch\"\n");
