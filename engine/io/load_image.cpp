@@ -98,7 +98,10 @@ const char* imageReaderName(const fs::path& path) {
     return f ? f->reader : nullptr;
 }
 
-std::optional<std::pair<uint32_t, uint32_t>> imageSize(const fs::path& path) {
+namespace {
+
+// The header by the extension's reader only, without the texels; nothing when unreadable.
+std::optional<OIIO::ImageSpec> imageHeader(const fs::path& path) {
     const FileFormat* format = formatOfExtension(path);
     std::error_code ec;
     if (!format || !fs::is_regular_file(path, ec)) return std::nullopt;
@@ -106,8 +109,22 @@ std::optional<std::pair<uint32_t, uint32_t>> imageSize(const fs::path& path) {
     auto in = OIIO::ImageInput::create(format->reader);
     OIIO::ImageSpec spec;
     if (!in || !in->open(path.string(), spec)) return std::nullopt;
-    if (spec.width <= 0 || spec.height <= 0) return std::nullopt;
-    return std::pair{uint32_t(spec.width), uint32_t(spec.height)};
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return std::nullopt;
+    return spec;
+}
+
+} // namespace
+
+std::optional<std::pair<uint32_t, uint32_t>> imageSize(const fs::path& path) {
+    const auto spec = imageHeader(path);
+    if (!spec) return std::nullopt;
+    return std::pair{uint32_t(spec->width), uint32_t(spec->height)};
+}
+
+std::optional<uint32_t> imageChannels(const fs::path& path) {
+    const auto spec = imageHeader(path);
+    if (!spec) return std::nullopt;
+    return uint32_t(std::min(spec->nchannels, 4));
 }
 
 ImageData loadImage(const fs::path& path, const LoadOptions& options) {

@@ -41,6 +41,9 @@ struct LoadOptions {
 // of its extension only); nothing when the file is missing or the header unreadable -- loadImage
 // says why when the file is loaded. For planning what its upload will need.
 std::optional<std::pair<uint32_t, uint32_t>> imageSize(const std::filesystem::path& path);
+// The channel count the header states (what loadImage with channels 0 returns, at most 4), as
+// imageSize; for choosing how to read a file before its texels are decoded.
+std::optional<uint32_t> imageChannels(const std::filesystem::path& path);
 
 // Throws InputError (one line naming the file) for a missing, unreadable, corrupt, empty,
 // unsupported or too large file, or one whose contents are not of its extension's format.

@@ -7,9 +7,11 @@
 //  - a file without one (gray, RGB): alpha is its first channel read as data, value / max
 //    (black 0, white 1; not sRGB-decoded, the same reading as a height map, so one gray image is
 //    the same field for a pattern and for bump's height); RGB is white.
-// The result is linear RGBA float32 (alpha straight, not premultiplied): the CPU traces the
-// outline from it, and the GPU stores it as R8G8B8A8_SRGB, whose sampling decodes RGB and
-// leaves alpha linear -- exactly the two readings above.
+// The result is RGBA8 as the GPU stores it, R8G8B8A8_SRGB (alpha straight, not premultiplied),
+// whose sampling decodes RGB and leaves alpha linear -- exactly the two readings above; the CPU
+// traces a decal's outline from the same alpha bytes (byte / 255), so it outlines what is drawn.
+// The file is decoded once, straight to 8 bits (an 8-bit file's bytes as stored), so a 16384^2
+// pattern costs what a texture of that size does: 1 GiB, not the 5 GiB of a float copy.
 #include "engine/core/image_data.h"
 
 #include <filesystem>
@@ -18,8 +20,5 @@ namespace texel {
 
 // InputError (one line naming the file) as loadImage; maxDimension as LoadOptions'.
 ImageData loadPatternImage(const std::filesystem::path& path, uint32_t maxDimension = 0);
-
-// The pattern image as stored on the GPU: RGBA8, sRGB-encoded RGB, linear alpha.
-ImageData patternTexture(const ImageData& pattern);
 
 } // namespace texel

@@ -88,8 +88,7 @@ ImageData loadParamImage(const Context& ctx, const MeshInstance& instance,
     options.colorSpace = ColorSpace::Linear;
     options.fileIsSRGB = false;
     options.maxDimension = ctx.features().maxImageDimension2D;
-    if (image.kind == MapKind::Pattern)
-        return patternTexture(loadPatternImage(image.path, options.maxDimension));
+    if (image.kind == MapKind::Pattern) return loadPatternImage(image.path, options.maxDimension);
     if (image.kind == MapKind::Height) {
         options.type = PixelType::F32; // 16-bit height maps keep their precision
         options.channels = 1;          // a colour file's red channel

@@ -222,9 +222,12 @@ AlphaGrid patternAlpha(const Decal& decal, const ImageData* image) {
     if (image) {
         g.width = image->width, g.height = image->height;
         g.values.resize(size_t(g.width) * g.height);
-        const float* v = image->data<float>();
+        // The RGBA8 bytes the GPU samples (loadPatternImage): alpha = byte / 255.
+        if (image->type != PixelType::U8 || image->channels != 4)
+            throw Error("patternAlpha: the pattern image is not RGBA8");
+        const uint8_t* v = image->data<uint8_t>();
         for (size_t p = 0; p < g.values.size(); ++p)
-            g.values[p] = v[4 * p + 3];
+            g.values[p] = float(v[4 * p + 3]) / 255.0f;
         return g;
     }
     g.width = g.height = kFunctionPatternTexels;
@@ -238,7 +241,16 @@ AlphaGrid patternAlpha(const Decal& decal, const ImageData* image) {
 
 std::vector<ConvexPiece> decalOutline(const Decal& decal, const AlphaGrid& alpha) {
     if (decal.outline == Decal::Outline::Traced) {
-        const std::vector<Loop> traced = traceOutline(alpha, decal.outlineThreshold);
+        const char* advice = " (a smoother or smaller pattern, a higher outline_threshold, or "
+                             "outline = 'hull' stays within it)";
+        std::vector<Loop> traced;
+        try {
+            traced = traceOutline(alpha, decal.outlineThreshold, kMaxTracedOutlineVertices);
+        } catch (const InputError& e) {
+            throw InputError(std::string(e.what()) + ", over texel's budget of " +
+                             std::to_string(kMaxTracedOutlineVertices) +
+                             " vertices for a traced outline" + advice);
+        }
         // Tracing is linear in the texels; simplifying and triangulating grow much faster: with
         // the vertices, and, as every hole is joined to its outer loop, with vertices x loops.
         // Those are the budget (README, "Input limits").
@@ -249,8 +261,6 @@ std::vector<ConvexPiece> decalOutline(const Decal& decal, const AlphaGrid& alpha
                                     formatNumber(decal.outlineThreshold) + " has " +
                                     std::to_string(vertices) + " vertices in " +
                                     std::to_string(traced.size()) + " loops";
-        const char* advice = " (a smoother or smaller pattern, a higher outline_threshold, or "
-                             "outline = 'hull' stays within it)";
         if (vertices > kMaxTracedOutlineVertices)
             throw InputError(traced_ + ", over texel's budget of " +
                              std::to_string(kMaxTracedOutlineVertices) +
@@ -323,9 +333,15 @@ std::vector<Vertex> detailPolygons(const DecalFrame& frame, const std::vector<Co
             w[k] = worldPoint(model, v[k]->position);
         // Only the side of the surface the decal faces (not the far side of a thin object).
         if (!(glm::dot(glm::cross(w[1] - w[0], w[2] - w[0]), frame.n) > 0)) continue;
-        std::vector<ClipVertex> poly = {{frame.local(w[0]), {1, 0, 0}},
-                                        {frame.local(w[1]), {0, 1, 0}},
-                                        {frame.local(w[2]), {0, 0, 1}}};
+        const std::array<glm::vec3, 3> l = {frame.local(w[0]), frame.local(w[1]),
+                                            frame.local(w[2])};
+        // A triangle wholly outside the decal's box clips to nothing: skipped before any of the
+        // clipping's work (most of a large mesh's triangles, for each decal on it).
+        const glm::vec3 lo3 = glm::min(l[0], glm::min(l[1], l[2]));
+        const glm::vec3 hi3 = glm::max(l[0], glm::max(l[1], l[2]));
+        if (hi3.z < -half || lo3.z > half || hi3.x < 0 || lo3.x > 1 || hi3.y < 0 || lo3.y > 1)
+            continue;
+        std::vector<ClipVertex> poly = {{l[0], {1, 0, 0}}, {l[1], {0, 1, 0}}, {l[2], {0, 0, 1}}};
         poly = clip(poly, [&](glm::vec3 l) { return l.z + half; });
         poly = clip(poly, [&](glm::vec3 l) { return half - l.z; });
         // The pattern's square: traced pieces may reach past it by rounding.

@@ -52,8 +52,8 @@ DecalFrame placeDecal(const Decal& decal, const Mesh& mesh, const glm::mat4& mod
 // outline_tolerance is in these texels).
 inline constexpr uint32_t kFunctionPatternTexels = 256;
 
-// The alpha a traced outline follows: an image pattern's alpha channel (`image`, linear RGBA
-// from loadPatternImage), or a built-in pattern at the texel centres of a
+// The alpha a traced outline follows: an image pattern's alpha channel (`image`, the RGBA8
+// of loadPatternImage, byte / 255), or a built-in pattern at the texel centres of a
 // kFunctionPatternTexels grid.
 AlphaGrid patternAlpha(const Decal& decal, const ImageData* image);
 

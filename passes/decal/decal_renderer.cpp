@@ -130,7 +130,10 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
         const glm::mat4 model = target.transform();
         const std::string source = target.file.empty() ? target.shape : target.file.string();
         auto built = meshes.find(source);
-        if (built == meshes.end()) built = meshes.emplace(source, meshOf(target)).first;
+        if (built == meshes.end()) {
+            built = meshes.emplace(source, meshOf(target)).first;
+            ++meshesBuilt_;
+        }
         const Mesh& mesh = built->second;
         const DecalFrame frame = placeDecal(d, mesh, model, key);
         DrawConstants constants = scene.draws().at(d.mesh).constants;
@@ -151,6 +154,7 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
                     throw InputError("'" + key + ".pattern': " + e.what());
                 }
                 outline = outlines.emplace(outlineKey, std::move(pieces)).first;
+                ++outlinesMade_;
             }
             const std::vector<Vertex> polygons =
                 detailPolygons(frame, outline->second, mesh, model);
@@ -172,6 +176,9 @@ DecalRenderer::DecalRenderer(Context& ctx, Allocator& allocator, SamplerCache& s
             projected_.push_back({pipelineFor(d), constants, image ? image->gpu.get() : nullptr});
         }
     }
+    // The host copies served the outlines: a 16384^2 pattern's is 1 GiB.
+    for (auto& [path, image] : patternImages_)
+        image.pattern = ImageData{};
     if (!vertices.empty()) {
         const VkDeviceSize bytes = vertices.size() * sizeof(Vertex);
         vertices_ = Buffer(allocator, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUsage::Upload,
@@ -194,8 +201,7 @@ void DecalRenderer::loadPatternImages(Context& ctx, Allocator& allocator, const 
             throw InputError("'decal." + std::to_string(i) + ".pattern': " + e.what());
         }
         // The chain by blits (sRGB blits filter in linear light; alpha stays linear).
-        uploadSampledImage(allocator, uploader, graph, MipChainRecorder{},
-                           patternTexture(image.pattern),
+        uploadSampledImage(allocator, uploader, graph, MipChainRecorder{}, image.pattern,
                            "decal pattern " + d.patternImage.filename().string(), image.gpu);
         patternImages_.emplace(d.patternImage.string(), std::move(image));
     }

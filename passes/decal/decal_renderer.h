@@ -59,7 +59,10 @@ class DecalRenderer {
     // new versions back. Nothing when the scene has no decals.
     void record(RenderGraph& graph, FrameResources& frame) const;
 
-    // How many detail-polygon triangles the decals became (for tests and the log).
+    // The work shared by decals, done once (tests): target meshes built (an OBJ read) and
+    // outlines traced, one per distinct file or shape and per distinct outline.
+    size_t meshesBuilt() const { return meshesBuilt_; }
+    size_t outlinesMade() const { return outlinesMade_; }
 
   private:
     struct PolygonDraw {
@@ -73,8 +76,8 @@ class DecalRenderer {
         DrawConstants constants; // model = box -> world
         const Image* pattern;
     };
-    // An image pattern: as loaded (linear RGBA, which the outline is traced from) and on the
-    // GPU (R8G8B8A8_SRGB with a full mip chain).
+    // An image pattern: as loaded (RGBA8, which the outline is traced from; released once the
+    // detail polygons are built) and on the GPU (R8G8B8A8_SRGB with a full mip chain).
     struct PatternImage {
         ImageData pattern;
         std::unique_ptr<Image> gpu;
@@ -96,6 +99,7 @@ class DecalRenderer {
     VkSampler depthSampler_ = VK_NULL_HANDLE;
     VkSampler patternSampler_ = VK_NULL_HANDLE;
     std::map<std::string, PatternImage> patternImages_; // by path
+    size_t meshesBuilt_ = 0, outlinesMade_ = 0;
 };
 
 } // namespace texel

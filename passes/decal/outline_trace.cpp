@@ -1,9 +1,14 @@
 #include "passes/decal/outline_trace.h"
 
+#include "engine/core/error.h"
+#include "engine/scene/toml_reader.h"
+
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <set>
+#include <string>
 
 namespace texel {
 namespace {
@@ -167,23 +172,31 @@ double signedArea(const Loop& loop) {
     return 0.5 * a;
 }
 
-std::vector<Loop> traceOutline(const AlphaGrid& alpha, float threshold) {
+std::vector<Loop> traceOutline(const AlphaGrid& alpha, float threshold, size_t maxVertices) {
     std::vector<Loop> loops;
     if (alpha.width == 0 || alpha.height == 0) return loops;
     const Grid g(alpha);
     const double thr = threshold;
-    // next[edge]: the crossing the boundary goes to from the crossing on `edge` (-1: none).
-    std::vector<int64_t> next(size_t(2) * g.nx * g.ny, -1);
+    // (edge, next): the crossing the boundary goes to from the crossing on `edge`. An edge is
+    // an exit of one of its two cells at most, so each edge appears once.
+    std::vector<std::pair<int64_t, int64_t>> next;
+    auto link = [&](int64_t from, int64_t to) {
+        if (next.size() >= maxVertices)
+            throw InputError("the outline traced at outline_threshold " + formatNumber(threshold) +
+                             " has more than " + std::to_string(maxVertices) + " vertices");
+        next.push_back({from, to});
+    };
     for (int j = 0; j + 1 < g.ny; ++j)
         for (int i = 0; i + 1 < g.nx; ++i) {
             // Corners and edges counter-clockwise in (s, t): edge k runs corner k -> k + 1.
             const double v[4] = {g.value(i, j), g.value(i + 1, j), g.value(i + 1, j + 1),
                                  g.value(i, j + 1)};
-            const int64_t edge[4] = {g.horizontal(i, j), g.vertical(i + 1, j),
-                                     g.horizontal(i, j + 1), g.vertical(i, j)};
             bool in[4];
             for (int k = 0; k < 4; ++k)
                 in[k] = v[k] > thr;
+            if (in[0] == in[1] && in[1] == in[2] && in[2] == in[3]) continue; // no boundary
+            const int64_t edge[4] = {g.horizontal(i, j), g.vertical(i + 1, j),
+                                     g.horizontal(i, j + 1), g.vertical(i, j)};
             int exits[2], entries[2], ne = 0, nn = 0;
             for (int k = 0; k < 4; ++k) {
                 if (in[k] && !in[(k + 1) % 4]) exits[ne++] = k;
@@ -191,24 +204,29 @@ std::vector<Loop> traceOutline(const AlphaGrid& alpha, float threshold) {
             }
             if (ne == 1) {
                 // Leaving the region on one edge, entering on the other: region on the left.
-                next[size_t(edge[exits[0]])] = edge[entries[0]];
+                link(edge[exits[0]], edge[entries[0]]);
             } else if (ne == 2) {
                 // A saddle: the centre (the corners' mean) decides whether the inside corners
                 // join through it (each exit turns to the next edge) or are cut off apart.
                 const bool centreIn = (v[0] + v[1] + v[2] + v[3]) / 4 > thr;
                 for (int e : exits)
-                    next[size_t(edge[e])] = edge[centreIn ? (e + 1) % 4 : (e + 3) % 4];
+                    link(edge[e], edge[centreIn ? (e + 1) % 4 : (e + 3) % 4]);
             }
         }
+    // Followed from the lowest edge id up, as a table indexed by edge would be.
+    std::sort(next.begin(), next.end());
+    std::vector<bool> used(next.size(), false);
+    auto find = [&](int64_t e) -> size_t {
+        const auto it = std::lower_bound(next.begin(), next.end(), std::pair{e, INT64_MIN});
+        return it != next.end() && it->first == e ? size_t(it - next.begin()) : SIZE_MAX;
+    };
     for (size_t start = 0; start < next.size(); ++start) {
-        if (next[start] < 0) continue;
+        if (used[start]) continue;
         Loop loop;
-        for (int64_t e = int64_t(start); next[size_t(e)] >= 0;) {
-            const glm::vec2 p = g.crossing(e, thr);
+        for (size_t k = start; k != SIZE_MAX && !used[k]; k = find(next[k].second)) {
+            const glm::vec2 p = g.crossing(next[k].first, thr);
             if (loop.empty() || p != loop.back()) loop.push_back(p);
-            const int64_t to = next[size_t(e)];
-            next[size_t(e)] = -1;
-            e = to;
+            used[k] = true;
         }
         while (loop.size() > 1 && loop.back() == loop.front())
             loop.pop_back();

@@ -29,8 +29,13 @@ struct AlphaGrid {
 // left: outer boundaries counter-clockwise in (s, t), holes clockwise.
 using Loop = std::vector<glm::vec2>;
 
-// The loops where alpha > threshold; every loop simple, no two crossing.
-std::vector<Loop> traceOutline(const AlphaGrid& alpha, float threshold);
+// The loops where alpha > threshold; every loop simple, no two crossing. The boundary's
+// crossings of the grid's edges (the traced vertices) are held sparsely, in O(crossings) memory
+// (a dense table of the grid's edges was 4 GiB at 16384^2); more than maxVertices of them is
+// an InputError ("... has more than N vertices"), found while the grid is scanned, before any
+// loop is followed.
+std::vector<Loop> traceOutline(const AlphaGrid& alpha, float threshold,
+                               size_t maxVertices = SIZE_MAX);
 
 // Each loop simplified (Douglas-Peucker) so that no dropped vertex is farther than `tolerance`
 // texels (of a width x height grid over the square) from the simplified loop; a loop that would

@@ -1,7 +1,7 @@
 // engine/io/load_pattern.h's rule, file by file: with an alpha channel, alpha as stored and RGB
-// sRGB-decoded; without one, alpha = the first channel / 255 (data, not decoded), RGB white;
-// and the GPU form keeps both readings (RGB re-encoded to the same bytes, alpha unchanged).
-#include "engine/io/color.h"
+// the file's sRGB colour; without one, alpha = the first channel / 255 (data, not decoded), RGB
+// white. The result is the GPU's RGBA8 (R8G8B8A8_SRGB: sampling decodes RGB, keeps alpha), so
+// an 8-bit file's bytes come through unchanged, and a 16-bit one's are rounded to 8 bits.
 #include "engine/io/load_pattern.h"
 #include "engine/io/save_image.h"
 #include "tests/unit/io/assets.h"
@@ -19,39 +19,52 @@ ImageData pixel(uint32_t channels, std::initializer_list<uint8_t> bytes) {
     return img;
 }
 
-std::array<float, 4> at(const ImageData& p) {
-    const float* v = p.data<float>();
+std::array<int, 4> at(const ImageData& p) {
+    const uint8_t* v = p.data<uint8_t>();
     return {v[0], v[1], v[2], v[3]};
 }
 
 TEST(LoadPattern, AlphaFromTheAlphaChannelOrFromGray) {
     test::ScratchDir dir;
-    const float decoded = srgbToLinear(128.0f / 255);
     struct Case {
         const char* name;
         ImageData file;
-        std::array<float, 4> expected;
+        std::array<int, 4> expected;
     };
     const Case cases[] = {
-        {"rgba", pixel(4, {128, 128, 128, 64}), {decoded, decoded, decoded, 64.0f / 255}},
-        {"gray_alpha", pixel(2, {128, 64}), {decoded, decoded, decoded, 64.0f / 255}},
-        {"gray", pixel(1, {128}), {1, 1, 1, 128.0f / 255}},
-        {"rgb", pixel(3, {128, 10, 20}), {1, 1, 1, 128.0f / 255}},
+        {"rgba", pixel(4, {128, 100, 30, 64}), {128, 100, 30, 64}},
+        {"gray_alpha", pixel(2, {128, 64}), {128, 128, 128, 64}},
+        {"gray", pixel(1, {128}), {255, 255, 255, 128}},
+        {"rgb", pixel(3, {128, 10, 20}), {255, 255, 255, 128}},
     };
     for (const Case& c : cases) {
         const auto path = dir.path / (std::string(c.name) + ".png");
         saveImage(path, c.file);
         const ImageData p = loadPatternImage(path);
         ASSERT_EQ(p.channels, 4u) << c.name;
-        const std::array<float, 4> v = at(p);
-        for (int k = 0; k < 4; ++k)
-            EXPECT_NEAR(v[k], c.expected[k], 1e-6) << c.name << " channel " << k;
-        const ImageData gpu = patternTexture(p);
-        EXPECT_EQ(gpu.colorSpace, ColorSpace::SRGB) << c.name;
-        const uint8_t* b = gpu.data<uint8_t>();
-        EXPECT_EQ(b[3], c.expected[3] == 64.0f / 255 ? 64 : 128) << c.name;
-        EXPECT_EQ(b[0], c.expected[0] == 1 ? 255 : 128) << c.name;
+        EXPECT_EQ(p.type, PixelType::U8) << c.name;
+        EXPECT_EQ(p.colorSpace, ColorSpace::SRGB) << c.name;
+        EXPECT_EQ(at(p), c.expected) << c.name;
     }
+}
+
+// A float gray file (EXR, linear): alpha is its value clamped to [0, 1] and rounded to the
+// nearest byte, as the GPU stores it.
+TEST(LoadPattern, FloatGrayRoundsToTheNearestByte) {
+    test::ScratchDir dir;
+    ImageData img = ImageData::make(3, 1, 1, PixelType::F32, ColorSpace::Linear);
+    img.data<float>()[0] = 0.25f; // 63.75 -> 64
+    img.data<float>()[1] = 1.5f;  // clamped: 255
+    img.data<float>()[2] = -1.0f; // clamped: 0
+    const auto path = dir.path / "gray.exr";
+    saveImage(path, img);
+    const ImageData p = loadPatternImage(path);
+    ASSERT_EQ(p.width, 3u);
+    const uint8_t* v = p.data<uint8_t>();
+    EXPECT_EQ(int(v[3]), 64);
+    EXPECT_EQ(int(v[7]), 255);
+    EXPECT_EQ(int(v[11]), 0);
+    EXPECT_EQ(int(v[0]), 255) << "white";
 }
 
 } // namespace

@@ -141,3 +141,54 @@ TEST(DecalGeometry, CancellingVertexNormalsUseTheTriangleNormal) {
 
 } // namespace
 } // namespace texel
+
+namespace texel {
+namespace {
+
+// Random 0/1 texels (a hash of the texel): the worst case for tracing, a loop around nearly
+// every cluster.
+AlphaGrid noiseGrid(uint32_t size) {
+    AlphaGrid g;
+    g.width = g.height = size;
+    g.values.resize(size_t(size) * size);
+    for (uint32_t y = 0; y < size; ++y)
+        for (uint32_t x = 0; x < size; ++x) {
+            uint32_t h = x * 73856093u ^ y * 19349663u;
+            h ^= h >> 13, h *= 0x5bd1e995u, h ^= h >> 15;
+            g.values[size_t(y) * size + x] = (h & 1) ? 1.0f : 0.0f;
+        }
+    return g;
+}
+
+// Issue 25: a traced outline of random noise at outline_tolerance 0 took 61 s at 512^2 and did
+// not finish at 4096^2 (simplifying and triangulating grow with vertices x loops). The budget is
+// checked on the traced loops, before either runs: exit 2 naming the counts and the budget.
+TEST(DecalGeometry, TracedOutlineOverItsBudgetIsRefusedBeforeSimplifying) {
+    Decal d;
+    d.outline = Decal::Outline::Traced;
+    d.outlineTolerance = 0;
+    auto messageOf = [&](uint32_t size) -> std::string {
+        try {
+            decalOutline(d, noiseGrid(size));
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return {};
+    };
+    // 512^2: more vertices than the budget allows.
+    std::string msg = messageOf(512);
+    std::printf("[ 512^2    ] %s\n", msg.c_str());
+    EXPECT_NE(msg.find("over texel's budget of 131072 vertices for a traced outline"),
+              std::string::npos)
+        << msg;
+    // 256^2: fewer vertices, but vertices x loops over 2^25.
+    msg = messageOf(256);
+    std::printf("[ 256^2    ] %s\n", msg.c_str());
+    EXPECT_NE(msg.find("over texel's budget of 33554432 for a traced outline"), std::string::npos)
+        << msg;
+    // 32^2 noise is within both and is triangulated.
+    EXPECT_EQ(messageOf(32), "");
+}
+
+} // namespace
+} // namespace texel
