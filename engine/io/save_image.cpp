@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstddef>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace texel {
 namespace {
@@ -53,9 +55,17 @@ void write(const fs::path& tmp, const fs::path& target, const char* format, cons
     // The temporary's name ends in a random suffix, not the format's extension: name the reader
     // (found by content, a stray plugin could claim the file and fail now and then).
     auto in = OIIO::ImageInput::create(format);
+    // Decoded in bands of rows of the file's own type into one buffer: every row is read, and
+    // the check costs a band, not a float copy of the image (4 GiB for a 16384^2 RGBA layout).
     OIIO::ImageSpec readSpec;
-    std::vector<float> check(size_t(img.width) * img.height * img.channels);
-    if (!in || !in->open(tmp.string(), readSpec) || !in->read_image(0, 0, 0, int(img.channels), OIIO::TypeDesc::FLOAT, check.data()))
+    bool whole = in && in->open(tmp.string(), readSpec) && readSpec.width == spec.width &&
+                 readSpec.height == spec.height;
+    constexpr int kBandRows = 64;
+    std::vector<std::byte> band(whole ? size_t(kBandRows) * readSpec.scanline_bytes() : 0);
+    for (int y = 0; whole && y < readSpec.height; y += kBandRows)
+        whole = in->read_scanlines(0, 0, y, std::min(y + kBandRows, readSpec.height), 0, 0,
+                                   readSpec.nchannels, readSpec.format, band.data());
+    if (!whole)
         throw Error(target.string() + ": cannot write image: the written file does not read "
                                       "back whole (disk full or file-size limit?)");
 }

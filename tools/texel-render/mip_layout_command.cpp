@@ -64,6 +64,7 @@ std::vector<ImageData> generateOnDevice(Context& ctx, const MipLayoutCommand& cm
     for (auto& r : reads) {
         levels.push_back(r->result());
         levels.back().colorSpace = level0.colorSpace;
+        r.reset(); // its host buffer, once copied: the chain is not held twice
     }
     return levels;
 }
@@ -86,15 +87,17 @@ std::vector<ImageData> generateLevels(const MipLayoutCommand& cmd, const ImageDa
 
 int run(const MipLayoutCommand& cmd) {
     // Every input and destination is checked before the device is made.
-    const MipLayoutPlan plan = planMipLayout(cmd);
-    const ImageData& level0 = plan.level0;
+    MipLayoutPlan plan = planMipLayout(cmd);
     const bool floatInput = plan.floatInput;
     const std::string outExt = lowerExtension(cmd.output);
+    const uint32_t width = plan.level0.width, height = plan.level0.height;
 
     // Running out of memory names the stage (the input's loading names the file itself).
     const std::vector<ImageData> levels =
         duringStage("generating the mip chain of " + cmd.input + " on the device",
-                    [&] { return generateLevels(cmd, level0, floatInput); });
+                    [&] { return generateLevels(cmd, plan.level0, floatInput); });
+    plan.level0 = ImageData{}; // levels[0] is its copy: the host holds the chain and the layout
+
     ImageData layout = duringStage("assembling the layout", [&] {
         return cmd.style == "pyramid" ? pyramidLayout(levels) : williamsLayout(levels);
     });
@@ -109,9 +112,8 @@ int run(const MipLayoutCommand& cmd) {
         saveImage(outputs, cmd.output, layout);
         outputs.commit();
     });
-    std::printf("mip-layout: %u levels of %ux%u (%s, %s) -> %s\n", unsigned(levels.size()),
-                level0.width, level0.height, cmd.filter.c_str(), cmd.style.c_str(),
-                cmd.output.c_str());
+    std::printf("mip-layout: %u levels of %ux%u (%s, %s) -> %s\n", unsigned(levels.size()), width,
+                height, cmd.filter.c_str(), cmd.style.c_str(), cmd.output.c_str());
     return 0;
 }
 

@@ -29,23 +29,29 @@ bool isFloatFile(const fs::path& p) {
     return ext == ".exr" || ext == ".hdr";
 }
 
-// Component k of texel (x, y) copied from `src` to `dst` (same PixelType).
-void copyComponent(const ImageData& src, uint32_t sx, uint32_t sy, uint32_t sk, ImageData& dst,
-                   uint32_t dx, uint32_t dy, uint32_t dk) {
-    const size_t bytes = ImageData::typeSize(src.type);
-    std::memcpy(dst.bytes.data() + (size_t(dy) * dst.width + dx) * dst.pixelSize() + dk * bytes,
-                src.bytes.data() + (size_t(sy) * src.width + sx) * src.pixelSize() + sk * bytes,
-                bytes);
-}
-
-void setComponent(ImageData& img, uint32_t x, uint32_t y, uint32_t k, float value) {
-    const size_t i = (size_t(y) * img.width + x) * img.channels + k;
-    if (img.type == PixelType::U8)
-        img.data<uint8_t>()[i] = uint8_t(std::clamp(value, 0.0f, 1.0f) * 255.0f + 0.5f);
-    else if (img.type == PixelType::F32)
-        img.data<float>()[i] = value;
-    else
-        throw Error("mip-layout: half-float levels are not supported");
+// Williams' layout in texels of type T (uint8_t or float): opaque black, then each level's R,
+// G and B in their quadrants. Typed loops over rows: a 16384^2 layout is 268 M texels.
+template <class T>
+void assembleWilliams(const std::vector<ImageData>& levels, ImageData& out, T opaque) {
+    T* o = out.data<T>();
+    const size_t texels = size_t(out.width) * out.height;
+    for (size_t p = 0; p < texels; ++p)
+        o[4 * p + 0] = o[4 * p + 1] = o[4 * p + 2] = T(0), o[4 * p + 3] = opaque;
+    uint32_t ox = 0, oy = 0;
+    for (const ImageData& level : levels) {
+        const uint32_t w = level.width, h = level.height;
+        const uint32_t at[3][2] = {{ox, oy}, {ox + w, oy}, {ox, oy + h}}; // R, G, B
+        const T* src = level.data<T>();
+        for (uint32_t c = 0; c < 3; ++c)
+            for (uint32_t y = 0; y < h; ++y) {
+                const T* row = src + size_t(y) * w * 4 + c;
+                T* dst = o + (size_t(at[c][1] + y) * out.width + at[c][0]) * 4 + c;
+                for (uint32_t x = 0; x < w; ++x)
+                    dst[4 * x] = row[4 * x];
+            }
+        ox += w;
+        oy += h;
+    }
 }
 
 } // namespace
@@ -130,21 +136,16 @@ ImageData williamsLayout(const std::vector<ImageData>& levels) {
         oy += levels[m].height;
     }
     const ImageData& l0 = levels[0];
+    for (const ImageData& level : levels)
+        if (level.type != l0.type || level.channels != 4)
+            throw Error("williamsLayout: levels of one type with 4 channels expected");
     ImageData out = ImageData::make(width, height, 4, l0.type, l0.colorSpace);
-    for (uint32_t y = 0; y < out.height; ++y)
-        for (uint32_t x = 0; x < out.width; ++x)
-            setComponent(out, x, y, 3, 1.0f); // opaque black
-    uint32_t ox = 0, oy = 0;
-    for (const ImageData& level : levels) {
-        const uint32_t w = level.width, h = level.height;
-        const uint32_t at[3][2] = {{ox, oy}, {ox + w, oy}, {ox, oy + h}}; // R, G, B
-        for (uint32_t c = 0; c < 3; ++c)
-            for (uint32_t y = 0; y < h; ++y)
-                for (uint32_t x = 0; x < w; ++x)
-                    copyComponent(level, x, y, c, out, at[c][0] + x, at[c][1] + y, c);
-        ox += w;
-        oy += h;
-    }
+    if (l0.type == PixelType::U8)
+        assembleWilliams<uint8_t>(levels, out, 255);
+    else if (l0.type == PixelType::F32)
+        assembleWilliams<float>(levels, out, 1.0f);
+    else
+        throw Error("mip-layout: half-float levels are not supported");
     return out;
 }
 
