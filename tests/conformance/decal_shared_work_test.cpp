@@ -33,7 +33,7 @@ TEST_F(DecalSharedWork, EachMeshFileBuiltAndEachOutlineMadeOnce) {
                                          "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
                                          "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
     std::string text = "[[mesh]]\nfile = \"square.obj\"\n[[mesh]]\nfile = \"square.obj\"\n"
-                       "position = [2, 0, 0]\n[[mesh]]\nshape = \"plane\"\n";
+                       "translate = [2, 0, 0]\n[[mesh]]\nshape = \"plane\"\n";
     // 12 traced dome decals over the three meshes, 6 hull ones, 2 traced at another threshold.
     for (int i = 0; i < 20; ++i) {
         const std::string outline = i < 12   ? "outline = \"traced\"\n"
