@@ -61,6 +61,7 @@ texel_shader_variants(parallax/parallax.vert.glsl  plain ""  caster "SHADOW_CAST
 # Level 0 of relief's max-mip quadtree (relief_accel = "quadtree"): from a height image or a
 # built-in function.
 texel_shader_variants(parallax/height_max.comp.glsl  image "IMAGE=1"  function "IMAGE=0")
+texel_shader_variants(displacement/height_range.comp.glsl  image "IMAGE=1"  function "IMAGE=0")
 
 # Fur shells (passes/fur): drawn in the view, or alpha-tested into the shadow maps (CASTER); the
 # base surface with vertex indices for the fins' geometry shader (FIN).

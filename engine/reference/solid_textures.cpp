@@ -42,4 +42,47 @@ glm::dvec3 solidTexture(const std::string& name, glm::dvec3 q, const SolidParams
     throw std::invalid_argument("not a solid texture: " + name);
 }
 
+NoiseSample solidHeight(const std::string& name, glm::dvec3 q, const SolidParams& p) {
+    constexpr double pi = std::numbers::pi;
+    const double amplitude = fbmAmplitude(p.noise);
+    const double f = p.frequency;
+    const glm::dvec3 n = q * f;
+    auto scaled = [&](NoiseSample s, double a, double b, double d) { // a + b s.value, d s.grad
+        return NoiseSample{a + b * s.value, d * s.gradient};
+    };
+    if (name == "noise") return scaled(gradientNoise(n, p.noise.seed), 0.5, 0.5, 0.5 * f);
+    if (name == "fbm") {
+        const NoiseSample s = fbm(n, p.noise);
+        return scaled(s, 0.5, 0.5 / amplitude, 0.5 * f / amplitude);
+    }
+    if (name == "turbulence") {
+        const NoiseSample s = turbulence(n, p.noise);
+        return scaled(s, 0.0, 1.0 / amplitude, f / amplitude);
+    }
+    if (name == "wood") {
+        const NoiseSample s = fbm(n, p.noise);
+        const double axis = std::hypot(q.x, q.z);
+        const double r = p.woodRings * axis + p.woodTurbulence * s.value;
+        const glm::dvec3 dr = p.woodRings * glm::dvec3(q.x, 0, q.z) / std::max(axis, 1e-12) +
+                              p.woodTurbulence * f * s.gradient;
+        const double c = 0.5 - 0.5 * std::cos(2 * pi * r);
+        const double ring = std::pow(c, p.woodSharpness);
+        const double dring = p.woodSharpness * std::pow(c, p.woodSharpness - 1) * pi *
+                             std::sin(2 * pi * r);
+        const glm::dvec3 stretch(48.0, 3.0, 48.0);
+        const NoiseSample g = gradientNoise(q * stretch, p.noise.seed + 101u);
+        const double dark = ring + p.woodGrain * g.value;
+        if (dark <= 0.0 || dark >= 1.0) return {std::clamp(dark, 0.0, 1.0), glm::dvec3(0.0)};
+        return {dark, dring * dr + p.woodGrain * stretch * g.gradient};
+    }
+    if (name == "marble") {
+        const NoiseSample s = turbulence(n, p.noise);
+        const double phase = p.marbleFrequency * q.x + p.marbleTurbulence * s.value / amplitude;
+        const glm::dvec3 dphase = glm::dvec3(p.marbleFrequency, 0, 0) +
+                                  p.marbleTurbulence * f / amplitude * s.gradient;
+        return {0.5 + 0.5 * std::sin(2 * pi * phase), pi * std::cos(2 * pi * phase) * dphase};
+    }
+    throw std::invalid_argument("not a solid texture: " + name);
+}
+
 } // namespace texel::ref

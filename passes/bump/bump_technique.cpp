@@ -19,30 +19,15 @@ const std::vector<std::string> kViews = {"lit", "normals"};
 } // namespace
 
 std::vector<ParamDecl> bumpParams() {
-    std::vector<ParamDecl> params = heightFieldParams();
     // Procedural bump: the material's solid texture as the height (height_field.h).
-    params[0].choices.push_back(kSolidHeight);
-    params[0].doc += "; or solid: the material's solid texture (noise, fbm, turbulence) at the "
-                     "object point, with the noise's analytic gradient (procedural bump)";
+    std::vector<ParamDecl> params = heightFieldParamsWithSolid();
     params.push_back(choiceParam("bump_view", kViews,
                                  "lit: the base texture lit with the perturbed normal; normals: "
                                  "that world-space normal as a colour (n * 0.5 + 0.5)"));
     return params;
 }
 
-void checkBumpMesh(const MeshInstance& mesh) {
-    const Material& m = mesh.material;
-    if (m.params.isImage("height") || m.params.choice("height") != kSolidHeight) return;
-    const SolidTexture kind = solidTextureOf(m.texture);
-    if (kind != SolidTexture::Noise && kind != SolidTexture::Fbm &&
-        kind != SolidTexture::Turbulence)
-        throw InputError("material.height 'solid' is the material's solid texture: "
-                         "material.texture must be noise, fbm or turbulence, got '" +
-                         m.texture + "'");
-    if (isSolidAtUv(m) || isBakedSolid(m))
-        throw InputError("material.height 'solid' needs solid_space 'object' and solid_eval "
-                         "'analytic' (its gradient is the noise's own)");
-}
+void checkBumpMesh(const MeshInstance& mesh) { checkSolidHeight(mesh.material); }
 
 BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)
     : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), materialSamplers_(ctx, samplers) {}

@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
+#include "passes/displacement/height_range.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
 #include "shaders/displacement/displace.frag.h"
@@ -19,6 +20,7 @@ namespace {
 
 const std::vector<std::string> kPaths = {"tessellation", "vertex"};
 const std::vector<std::string> kViews = {"lit", "normals", "facing"};
+const std::vector<std::string> kErrorBounds = {"range", "samples"};
 
 // Spec constant ids shared by the displacement shaders (their layout(constant_id) lines).
 enum : uint32_t {
@@ -33,6 +35,8 @@ enum : uint32_t {
     kCullBack = 9,
     kShadow = 10,
     kErrorLevels = 11,
+    kSolidKind = 12,
+    kRangeLevels = 13,
 };
 
 constexpr int kViewWire = 3; // displace.frag.glsl's VIEW for the wireframe's lines
@@ -59,10 +63,20 @@ ImageHandle readHeight(PassBuilder& b, const DrawResources& r, bool tessellated)
     return b.read(image, Access::SampledFragment);
 }
 
+// Declares the control shader's min-max chain (binding 8); the height image (or the base
+// texture) stands in where the levels do not read one.
+ImageHandle readRange(PassBuilder& b, const DrawResources& r, bool tessellated) {
+    auto it = r.images.find("height_range");
+    if (it != r.images.end()) return b.read(it->second, Access::SampledTessellationControl);
+    auto height = r.images.find("height");
+    const ImageHandle image = height != r.images.end() ? height->second : r.texture;
+    return b.read(image, tessellated ? Access::SampledTessellationControl : Access::SampledVertex);
+}
+
 } // namespace
 
 std::vector<ParamDecl> displacementParams() {
-    std::vector<ParamDecl> out = heightFieldParams();
+    std::vector<ParamDecl> out = heightFieldParamsWithSolid();
     out.push_back(
         choiceParam("displacement_path", kPaths,
                     "tessellation: quad patches subdivided by the control shader; vertex: "
@@ -80,6 +94,15 @@ std::vector<ParamDecl> displacementParams() {
                     "surface on screen, pixels (tess_edge_pixels is then unused)")
             .readWhen("displacement_path", {"tessellation"})
             .readWhen("tess_uniform_level", {"0"}));
+    out.push_back(
+        choiceParam("tess_error_bound", kErrorBounds,
+                    "tess_error_pixels on a height image: range bounds each patch edge's and "
+                    "patch's relief by the height's own max - min over it (a min-max mip chain "
+                    "of the image; no bump is missed); samples judges it from 3 quarter points "
+                    "an edge (9 inside) only, as for built-in functions")
+            .readWhen("displacement_path", {"tessellation"})
+            .readWhen("tess_uniform_level", {"0"})
+            .readWhenImageFile("height"));
     out.push_back(integerParam("tess_max_level", 1, 64, 64,
                                "largest tessellation level (also limited by the device's "
                                "maxTessellationGenerationLevel)")
@@ -115,6 +138,7 @@ void checkDisplacementMesh(const MeshInstance& mesh) {
         throw InputError("technique 'displacement' displaces the exact built-in plane, sphere "
                          "or torus: shape must be one of these, got '" +
                          (mesh.shape.empty() ? mesh.file.string() : mesh.shape) + "'");
+    checkSolidHeight(mesh.material);
 }
 
 DisplacementTechnique::DisplacementTechnique(Context& ctx, SamplerCache& samplers)
@@ -134,18 +158,21 @@ DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& 
         p.choice("displacement_path") == "tessellation" && ctx_.features().tessellationShader;
     s.height = heightFieldKind(m);
     s.material = MaterialKey::of(m);
+    // A solid height is the material's own solid texture (checkSolidHeight: analytic, object).
+    if (s.height == kSolidHeightKind) s.solidKind = s.material.solid;
     s.view = p.choiceIndex("displacement_view", kViews);
     s.grid = s.tessellated ? p.integer("tess_patches") : p.integer("vertex_grid");
     s.maxLevel = float(std::min<uint32_t>(uint32_t(p.integer("tess_max_level")), deviceMaxLevel_));
     s.uniformLevel = std::min(float(p.number("tess_uniform_level")), s.maxLevel);
     s.errorLevels = p.number("tess_error_pixels") > 0.0;
     s.cull = p.flag("displacement_cull");
-    // Sphere and torus are closed; a height image's slopes are not bounded (the shader skips
-    // back-patch culling for images as well).
-    s.cullBack = s.cull && s.surface != 1 && s.height != 0;
+    // Sphere and torus are closed; a height image's or solid height's slopes are not bounded
+    // (the shader skips back-patch culling for them as well).
+    s.cullBack = s.cull && s.surface != 1 && s.height != 0 && s.height != kSolidHeightKind;
     s.wireframe = p.flag("displacement_wireframe");
     if (!s.tessellated)
         s.maxLevel = s.uniformLevel = 0, s.cull = s.cullBack = s.errorLevels = false;
+    s.rangeLevels = s.tessellated && wantsHeightRange(m);
     return s;
 }
 
@@ -172,6 +199,8 @@ void DisplacementTechnique::specialize(SpecializationConstants& c, const Shape& 
     c.set(kCullBack, s.cullBack);
     c.set(kShadow, shadow);
     c.set(kErrorLevels, s.errorLevels);
+    c.set(kSolidKind, int32_t(s.solidKind));
+    c.set(kRangeLevels, s.rangeLevels);
     s.material.specialize(c);
 }
 
@@ -200,7 +229,11 @@ Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
         desc.name = name;
         desc.shaders = shaders;
         desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
+                         {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                          VK_SHADER_STAGE_ALL_GRAPHICS},
                          {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                          VK_SHADER_STAGE_ALL_GRAPHICS},
+                         {kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                           VK_SHADER_STAGE_ALL_GRAPHICS}};
         desc.pushConstantBytes = sizeof(DisplacementConstants);
         desc.depthFormat = kDepthFormat;
@@ -211,7 +244,12 @@ Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
     } else {
         shaders.push_back({spirvOf(spv_displacement_displace_frag), VK_SHADER_STAGE_FRAGMENT_BIT});
         std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
+        // A solid height reads the material's Mapping uniform where the vertices are made.
+        for (DescriptorBinding& d : bindings)
+            if (d.binding == kMappingBinding) d.stages = VK_SHADER_STAGE_ALL_GRAPHICS;
         bindings.push_back({kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                            VK_SHADER_STAGE_ALL_GRAPHICS});
+        bindings.push_back({kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                             VK_SHADER_STAGE_ALL_GRAPHICS});
         desc = surfacePipelineDesc(name, shaders, bindings, sizeof(DisplacementConstants),
                                    key.frame);
@@ -300,7 +338,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
     };
     struct Data {
         SurfaceTargets targets;
-        std::vector<ImageHandle> heights;
+        std::vector<ImageHandle> heights, ranges;
     };
     std::vector<Item> items;
     for (uint32_t i : draws) {
@@ -318,6 +356,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
             for (const Item& item : items) {
                 readBindings(b, item.material);
                 out.heights.push_back(readHeight(b, item.resources, item.tessellated));
+                out.ranges.push_back(readRange(b, item.resources, item.tessellated));
             }
         },
         [items, sampler = sampler_](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
@@ -329,6 +368,9 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
                 VkDescriptorImageInfo height{sampler, res.view(d.heights[k]),
                                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 writes.add(imageWrite(kDisplacementHeightBinding, &height));
+                VkDescriptorImageInfo range{sampler, res.view(d.ranges[k]),
+                                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                writes.add(imageWrite(kDisplacementRangeBinding, &range));
                 for (const Pipeline* p : {items[k].surface, items[k].wireframe}) {
                     if (!p) continue;
                     p->bind(cmd);
@@ -354,7 +396,8 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
     struct Data {
         ImageHandle map;
         BufferHandle uniforms;
-        std::vector<ImageHandle> heights;
+        std::vector<ImageHandle> heights, ranges;
+        std::vector<BufferHandle> mappings; // a solid height's numbers (binding 2)
     };
     std::vector<Item> items;
     for (uint32_t i : draws) {
@@ -373,8 +416,11 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         [&](PassBuilder& b, Data& d) {
             d.map = b.depthAttachment(*target.map, AttachmentLoad::load(), layer);
             d.uniforms = b.read(frame.uniforms, Access::UniformGraphics);
-            for (const Item& item : items)
+            for (const Item& item : items) {
                 d.heights.push_back(readHeight(b, item.resources, item.tessellated));
+                d.ranges.push_back(readRange(b, item.resources, item.tessellated));
+                d.mappings.push_back(b.read(item.resources.mapping, Access::UniformGraphics));
+            }
         },
         [items, sampler = sampler_](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             VkDescriptorBufferInfo uniforms{res.buffer(d.uniforms), 0, sizeof(FrameUniforms)};
@@ -382,8 +428,14 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
                 const Item& item = items[k];
                 VkDescriptorImageInfo height{sampler, res.view(d.heights[k]),
                                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkDescriptorBufferInfo mapping{res.buffer(d.mappings[k]), 0,
+                                               sizeof(MappingUniforms)};
+                VkDescriptorImageInfo range{sampler, res.view(d.ranges[k]),
+                                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms),
-                                                 imageWrite(kDisplacementHeightBinding, &height)};
+                                                 bufferWrite(kMappingBinding, &mapping),
+                                                 imageWrite(kDisplacementHeightBinding, &height),
+                                                 imageWrite(kDisplacementRangeBinding, &range)};
                 item.pipeline->bind(cmd);
                 item.pipeline->push(cmd, writes);
                 item.pipeline->pushConstants(cmd, item.constants);

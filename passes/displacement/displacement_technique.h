@@ -40,6 +40,8 @@ void checkDisplacementMesh(const MeshInstance& mesh);
 // Its own bindings (after the material module's 1-5): the height image, read where vertices
 // are made and by the fragment shader; CAPTURE's storage buffer (tests).
 constexpr uint32_t kDisplacementHeightBinding = 6, kDisplacementCaptureBinding = 7;
+// The control shader's min-max chain of the height image (range levels, height_range.h).
+constexpr uint32_t kDisplacementRangeBinding = 8;
 
 // DrawConstants and the technique's vec4: x height_scale, y height_bias, z the focal length
 // in pixels over the target, tess_edge_pixels (edge level = world length * z / distance) or
@@ -68,6 +70,8 @@ class DisplacementTechnique : public Technique {
         float maxLevel = 64, uniformLevel = 0;
         bool cull = true, cullBack = false, wireframe = false;
         bool errorLevels = false; // levels from screen-space error (tess_error_pixels)
+        int solidKind = 0;        // height = "solid": TEXEL_SOLID_* of the material's texture
+        bool rangeLevels = false; // error levels bounded by the height image's min-max chain
         auto operator<=>(const Shape&) const = default;
     };
     Shape shapeOf(const MeshInstance& mesh) const;

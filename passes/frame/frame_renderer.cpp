@@ -4,6 +4,7 @@
 #include "engine/render/pipeline_count.h"
 #include "engine/render/upload.h"
 #include "engine/scene/scene_write.h"
+#include "passes/displacement/height_range.h"
 #include "passes/envmap/background_pass.h"
 #include "passes/envmap/environment_map.h"
 #include "passes/mipgen/mip_generator.h"
@@ -46,7 +47,8 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     normalMaps_ = std::make_unique<NormalMapGenerator>(ctx, samplers_, *mipGenerator_);
     heightMax_ = std::make_unique<HeightMaxChain>(ctx, samplers_, *mipGenerator_);
     solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx);
-    derived_ = {normalMaps_->recorder(), heightMax_->recorder(), solidVolumes_->recorder()};
+    derived_ = {normalMaps_->recorder(), heightMax_->recorder(),
+                heightRangeRecorder(ctx, samplers_, *mipGenerator_), solidVolumes_->recorder()};
     duringStage("uploading the scene's meshes and textures", [&] {
         gpuScene_ =
             std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_);

@@ -1,6 +1,7 @@
 #include "passes/height/height_field.h"
 
 #include "engine/core/error.h"
+#include "engine/scene/solid_texture.h"
 
 namespace texel {
 namespace {
@@ -22,6 +23,26 @@ std::vector<ParamDecl> heightFieldParams() {
         numberParam("height_bias", -1.0, 1.0, 0.0,
                     "added to h before scaling, F = height_scale * (h + height_bias); moves the "
                     "surface, not its slope, so a bump-mapped image does not change")};
+}
+
+std::vector<ParamDecl> heightFieldParamsWithSolid() {
+    std::vector<ParamDecl> params = heightFieldParams();
+    params[0].choices.push_back(kSolidHeight);
+    params[0].doc += "; or solid: the material's solid texture at the object point (noise, fbm, "
+                     "turbulence: its grey value; wood: the ring darkness; marble: the vein "
+                     "ramp's input) with its analytic gradient";
+    return params;
+}
+
+void checkSolidHeight(const Material& m) {
+    if (m.params.isImage("height") || m.params.choice("height") != kSolidHeight) return;
+    if (solidTextureOf(m.texture) == SolidTexture::None)
+        throw InputError("material.height 'solid' is the material's solid texture: "
+                         "material.texture must be noise, fbm, turbulence, wood or marble, got '" +
+                         m.texture + "'");
+    if (isSolidAtUv(m) || isBakedSolid(m))
+        throw InputError("material.height 'solid' needs solid_space 'object' and solid_eval "
+                         "'analytic' (its gradient is the noise's own)");
 }
 
 int heightFieldKind(const Material& material) {

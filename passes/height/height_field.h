@@ -15,14 +15,20 @@
 
 namespace texel {
 
-// height = "solid" (bump only, bumpParams): the material's solid texture (noise, fbm,
-// turbulence; engine/scene/solid_texture.h) is h, in object space, with its analytic gradient:
-// procedural bump. TEXEL_HEIGHT_SOLID in height_fields.glsl.
+// height = "solid" (bump and displacement: heightFieldParamsWithSolid): the material's solid
+// texture (noise, fbm, turbulence as their grey value, wood's ring darkness, marble's vein ramp
+// input; engine/scene/solid_texture.h) is h at the undisplaced object point, with its analytic
+// gradient: procedural bump, procedural displacement. TEXEL_HEIGHT_SOLID in height_fields.glsl.
 inline constexpr const char* kSolidHeight = "solid";
 inline constexpr int kSolidHeightKind = 4;
 
 // height, height_scale, height_bias, in that order.
 std::vector<ParamDecl> heightFieldParams();
+// The same with "solid" among height's choices, for the techniques that evaluate it per point.
+std::vector<ParamDecl> heightFieldParamsWithSolid();
+// Refuses height = "solid" unless the material's texture is a solid texture evaluated
+// analytically at the object point (InputError naming the key); nothing for other heights.
+void checkSolidHeight(const Material& material);
 
 // The shader's TEXEL_HEIGHT_* constant for the material's `height` (TEXEL_HEIGHT_IMAGE for a
 // file).

@@ -9,6 +9,12 @@
 #include "frame.glsl"
 #include "height_fields.glsl"
 #include "parametric_surfaces.glsl"
+#include "solid_textures.glsl"
+
+// HEIGHT == TEXEL_HEIGHT_SOLID (procedural height): which solid texture (TEXEL_SOLID_NOISE ..
+// MARBLE) is h, evaluated at the undisplaced object point P with the material's solid frame
+// and numbers (the Mapping uniform, binding 2, read by every stage that displaces).
+layout(constant_id = 12) const int SOLID_KIND = TEXEL_SOLID_NOISE;
 
 // HEIGHT == TEXEL_HEIGHT_IMAGE: the height image (R32_SFLOAT with its mip chain), repeating
 // over each tile of s.
@@ -45,11 +51,17 @@ float maxHeightOffset() {
     return abs(draw.technique.x) * max(abs(draw.technique.y), abs(1.0 + draw.technique.y));
 }
 
+// F of a solid height at the undisplaced object point P (the bump technique's h(P)).
+float solidHeightOffset(vec3 p) {
+    return draw.technique.x * (solidHeight(SOLID_KIND, p).x + draw.technique.y);
+}
+
 // P~(u, v) = P + F N in object space, evaluated with the seams closed.
 vec3 displacedPoint(int surface, int kind, vec2 uv, float lod) {
     vec2 w = closeSeams(surface, uv);
     SurfaceFrame f = analyticFrame(surface, w);
-    return f.p + heightOffset(kind, w, lod) * f.n;
+    float offset = kind == TEXEL_HEIGHT_SOLID ? solidHeightOffset(f.p) : heightOffset(kind, w, lod);
+    return f.p + offset * f.n;
 }
 
 // Point (a, b) of a grid of cells x cells over [0, 1]^2: the same floats wherever the point is

@@ -61,9 +61,43 @@ vec3 marbleTexture(vec3 q) {
     return mix(srgbBytes(58.0, 62.0, 78.0), srgbBytes(236.0, 234.0, 228.0), pow(t, 0.3));
 }
 
-// A grey solid texture (noise, fbm, turbulence) as a height h at object-space point p, with its
-// analytic object-space gradient: vec4(h, dh/dp). h is the texture's grey value; the frame is
-// affine, q = A p + t, so dh/dp = A^T dh/dq (A's rows are solidFrame's xyz).
+// Wood's ring darkness (woodTexture's mix factor) and its gradient d/dq in the solid frame:
+// the chain rule through r, the ring profile, the grain and the clamp (0 outside (0, 1)).
+vec4 woodHeight(vec3 q) {
+    vec4 w = mapping.solidWood; // rings, turbulence, sharpness, grain
+    float f = mapping.solidNoise.x;
+    vec4 n = solidFbm(q);
+    float axis = max(length(q.xz), 1e-7);
+    float r = w.x * length(q.xz) + w.y * n.x;
+    vec3 dr = w.x * vec3(q.x, 0.0, q.z) / axis + w.y * f * n.yzw;
+    float c = 0.5 - 0.5 * cos(6.28318530718 * r);
+    float ring = pow(c, w.z);
+    // d ring / dr = s c^(s-1) pi sin(2 pi r); c^(s-1) is kept finite where c = 0.
+    float dring = w.z * pow(max(c, 1e-6), w.z - 1.0) * 3.14159265359 * sin(6.28318530718 * r);
+    vec3 scale = vec3(48.0, 3.0, 48.0);
+    vec4 g = gradientNoise(q * scale, solidSeed() + 101u);
+    float dark = ring + w.w * g.x;
+    vec3 grad = dring * dr + w.w * scale * g.yzw;
+    if (dark <= 0.0 || dark >= 1.0) grad = vec3(0.0);
+    return vec4(clamp(dark, 0.0, 1.0), grad);
+}
+
+// Marble's ramp input t = 1/2 + 1/2 sin(2 pi phase) (marbleTexture's, before its pow) and its
+// gradient d/dq.
+vec4 marbleHeight(vec3 q) {
+    vec4 m = mapping.solidMarble; // frequency, turbulence
+    float f = mapping.solidNoise.x;
+    vec4 n = solidTurbulence(q) / solidAmplitude();
+    float phase = m.x * q.x + m.y * n.x;
+    vec3 dphase = vec3(m.x, 0.0, 0.0) + m.y * f * n.yzw;
+    float a = 6.28318530718 * phase;
+    return vec4(0.5 + 0.5 * sin(a), 3.14159265359 * cos(a) * dphase);
+}
+
+// A solid texture as a height h at object-space point p, with its analytic object-space
+// gradient: vec4(h, dh/dp). noise, fbm, turbulence: the grey value; wood: the ring darkness;
+// marble: the vein ramp's input (woodHeight, marbleHeight). The frame is affine, q = A p + t, so
+// dh/dp = A^T dh/dq (A's rows are solidFrame's xyz).
 vec4 solidHeight(int kind, vec3 p) {
     vec3 q = toSolidFrame(p);
     float f = mapping.solidNoise.x;
@@ -74,9 +108,13 @@ vec4 solidHeight(int kind, vec3 p) {
     } else if (kind == TEXEL_SOLID_FBM) {
         vec4 n = solidFbm(q) / solidAmplitude();
         h = vec4(0.5 + 0.5 * n.x, 0.5 * f * n.yzw);
-    } else {
+    } else if (kind == TEXEL_SOLID_TURBULENCE) {
         vec4 n = solidTurbulence(q) / solidAmplitude();
         h = vec4(n.x, f * n.yzw);
+    } else if (kind == TEXEL_SOLID_WOOD) {
+        h = woodHeight(q);
+    } else {
+        h = marbleHeight(q);
     }
     vec3 g = h.y * mapping.solidFrame[0].xyz + h.z * mapping.solidFrame[1].xyz +
              h.w * mapping.solidFrame[2].xyz;

@@ -41,6 +41,11 @@ void main() {
         vec2 s = t * uv;
         g = draw.technique.x *
             (transpose(t) * imageHeightGradient(heightMap, s, textureQueryLod(heightMap, s).x));
+    } else if (HEIGHT == TEXEL_HEIGHT_SOLID) {
+        // Procedural height: Fu = grad F . Pu, Fv = grad F . Pv with the noise's analytic
+        // gradient at the undisplaced point (as bump.frag.glsl).
+        vec3 gp = draw.technique.x * solidHeight(SOLID_KIND, f.p).yzw;
+        g = vec2(dot(gp, f.pu), dot(gp, f.pv));
     } else {
         g = heightOffsetGradient(HEIGHT, uv);
     }

@@ -31,6 +31,11 @@ layout(constant_id = 8) const bool CULL = true;
 layout(constant_id = 9) const bool CULL_BACK = false;
 layout(constant_id = 10) const bool SHADOW = false;
 layout(constant_id = 11) const bool ERROR_LEVELS = false;
+layout(constant_id = 13) const bool RANGE_LEVELS = false;
+
+// RANGE_LEVELS (ERROR_LEVELS on a height image): the min-max chain of the height image
+// (passes/displacement/height_range.h), level L texel = (-min, max) of h over its node.
+layout(set = 0, binding = 8) uniform sampler2D heightRange;
 
 vec3 toWorld(vec3 p) { return (draw.model * vec4(p, 1.0)).xyz; }
 
@@ -83,6 +88,87 @@ float innerErrorLevel(vec2 c00, vec2 c11, vec3 p00, vec3 p10, vec3 p01, vec3 p11
             e = max(e, distance(surfaceAt(mix(c00, c11, t), lod), bilinear));
         }
     return errorLevel(e, 0.25 * (p00 + p10 + p01 + p11), scale);
+}
+
+// Range levels (RANGE_LEVELS): a detailed height map has bumps narrower than the quarter points
+// above, so the sampled error misses them (on a 1024^2 stone map the levels stay coarse at any
+// tess_error_pixels). Instead the relief is bounded by the height's own max and min over the
+// edge or patch: the flat triangles between displaced vertices whose h all lie in [min, max]
+// stray from the displaced surface by at most height_scale (max - min) along N (world scale
+// applied). That bound e0 is read from the min-max chain in at most 9 fetches (the level whose
+// texels cover the span, wrapped like the image). How it falls with subdivision is measured
+// too: e1, the largest bound over the halves (quadrants inside), gives e(n) ~ e0 n^-a with
+// a = log2(e0 / e1), clamped to [0.5, 1] (1 for a smooth slope, 0.5 for rough noise); the level
+// is the n at which e(n) projects to tess_error_pixels. Both patches sharing an edge read the
+// same texels from the same floats, so edges stay crack-free.
+float heightRangeOver(vec2 lo, vec2 hi) {
+    ivec2 size = textureSize(heightRange, 0);
+    int levels = textureQueryLevels(heightRange);
+    // Level-0 cell i lies between texel centres i and i + 1: s in [(i + 1/2), (i + 3/2)] / size.
+    const float pad = 1e-4; // float rounding of the box: reach one cell further
+    ivec2 c0 = ivec2(floor((lo - pad) * vec2(size) - 0.5));
+    ivec2 c1 = ivec2(floor((hi + pad) * vec2(size) - 0.5));
+    ivec2 span = c1 - c0 + 1;
+    int level = clamp(int(ceil(log2(float(max(span.x, span.y))))), 0, levels - 1);
+    ivec2 x0, x1, sl;
+    for (;; ++level) {
+        sl = textureSize(heightRange, level);
+        // A level of an odd size (mipgen's 3-tap box) reaches one texel further each side.
+        ivec2 margin = ivec2(notEqual(sl << level, size));
+        x0 = ivec2(floor(vec2(c0) * vec2(sl) / vec2(size))) - margin;
+        x1 = ivec2(floor(vec2(c1) * vec2(sl) / vec2(size))) + margin;
+        if (level >= levels - 1 || all(lessThanEqual(x1 - x0, ivec2(2)))) break;
+    }
+    x1 = min(x1, x0 + sl - 1); // a box wider than the tile: every texel once
+    vec2 r = vec2(-1e30);
+    for (int y = x0.y; y <= min(x1.y, x0.y + 2); ++y)
+        for (int x = x0.x; x <= min(x1.x, x0.x + 2); ++x) {
+            // Repeat (GLSL's % is undefined for negative operands).
+            ivec2 p = ivec2(x, y) - sl * ivec2(floor(vec2(x, y) / vec2(sl)));
+            r = max(r, texelFetch(heightRange, p, level).rg);
+        }
+    return max(r.x + r.y, 0.0); // max - min
+}
+
+// World units per unit of h along N: |height_scale| times the model's largest scale.
+float rangeScale() {
+    mat3 m = mat3(draw.model);
+    return abs(draw.technique.x) * max(length(m[0]), max(length(m[1]), length(m[2])));
+}
+
+float rangeOverUv(vec2 a, vec2 b, vec2 c, vec2 d) {
+    mat2 t = heightTransform();
+    vec2 sa = t * a, sb = t * b, sc = t * c, sd = t * d;
+    return heightRangeOver(min(min(sa, sb), min(sc, sd)), max(max(sa, sb), max(sc, sd)));
+}
+
+float rangeLevel(float e0, float e1, vec3 at, float scale) {
+    float d = max(distance(frame.cameraPosition.xyz, at), 1e-6);
+    float over = e0 * scale / d; // the flat bound on screen over tess_error_pixels
+    if (over <= 1.0) return 1.0;
+    float a = clamp(log2(e0 / max(e1, 1e-20)), 0.5, 1.0);
+    return clamp(pow(over, 1.0 / a), 1.0, MAX_LEVEL);
+}
+
+float edgeRangeLevel(vec2 a, vec2 b, vec3 pa, vec3 pb, float scale) {
+    vec2 m = mix(a, b, 0.5);
+    float k = rangeScale();
+    float e0 = k * rangeOverUv(a, b, a, b);
+    float e1 = k * max(rangeOverUv(a, m, a, m), rangeOverUv(m, b, m, b));
+    return rangeLevel(e0, e1, 0.5 * (pa + pb), scale);
+}
+
+float innerRangeLevel(vec2 c00, vec2 c11, vec3 centre, float scale) {
+    vec2 c10 = vec2(c11.x, c00.y), c01 = vec2(c00.x, c11.y), m = 0.5 * (c00 + c11);
+    float k = rangeScale();
+    float e0 = k * rangeOverUv(c00, c10, c01, c11);
+    float e1 = 0.0;
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+            vec2 lo = mix(c00, m, vec2(i, j)), hi = mix(m, c11, vec2(i, j));
+            e1 = max(e1, rangeOverUv(lo, hi, lo, hi));
+        }
+    return rangeLevel(e0, k * e1, centre, scale);
 }
 
 bool outsideFrustum(vec3 centre, float radius) {
@@ -158,8 +244,10 @@ void main() {
         mat3 m = mat3(draw.model);
         float scale = max(length(m[0]), max(length(m[1]), length(m[2])));
         bool cull = outsideFrustum(toWorld(centre), scale * (radius + maxHeightOffset()));
-        // A height image's slopes are not bounded here: no back-patch culling then.
-        if (CULL_BACK && !SHADOW && HEIGHT != TEXEL_HEIGHT_IMAGE && !cull)
+        // A height image's or solid height's slopes are not bounded here: no back-patch
+        // culling then.
+        if (CULL_BACK && !SHADOW && HEIGHT != TEXEL_HEIGHT_IMAGE && HEIGHT != TEXEL_HEIGHT_SOLID &&
+            !cull)
             cull = backFacing(uvs, radius);
         if (cull) {
             gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = 0.0;
@@ -184,6 +272,13 @@ void main() {
                      edgeErrorLevel(c10, c11, p10, p11, k, lod),
                      edgeErrorLevel(c01, c11, p01, p11, k, lod));
         inside = innerErrorLevel(c00, c11, p00, p10, p01, p11, k, lod);
+        if (RANGE_LEVELS) { // the bound, or the shape's own curvature where that needs more
+            outer = max(outer, vec4(edgeRangeLevel(c00, c01, p00, p01, k),
+                                    edgeRangeLevel(c00, c10, p00, p10, k),
+                                    edgeRangeLevel(c10, c11, p10, p11, k),
+                                    edgeRangeLevel(c01, c11, p01, p11, k)));
+            inside = max(inside, innerRangeLevel(c00, c11, 0.25 * (p00 + p10 + p01 + p11), k));
+        }
     } else {
         float k = levelScale();
         outer = vec4(edgeLevel(p00, p01, k), edgeLevel(p00, p10, k), edgeLevel(p10, p11, k),

@@ -12,9 +12,11 @@
 #include "engine/io/color.h"
 #include "engine/io/save_image.h"
 #include "engine/render/gpu_scene.h"
+#include "engine/reference/solid_textures.h"
 #include "engine/render/upload.h"
 #include "engine/resources/sampler_cache.h"
 #include "engine/scene/scene_loader.h"
+#include "engine/scene/solid_texture.h"
 #include "passes/displacement/displacement_technique.h"
 #include "passes/displacement/patch_batches.h"
 #include "passes/frame/frame_renderer.h"
@@ -132,9 +134,13 @@ class Displacement : public GpuTest {
                 {spirvOf(spv_displacement_displace_capture_vert), VK_SHADER_STAGE_VERTEX_BIT}};
         }
         desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
+                         {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                          VK_SHADER_STAGE_ALL_GRAPHICS},
                          {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                           VK_SHADER_STAGE_ALL_GRAPHICS},
                          {kDisplacementCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                          VK_SHADER_STAGE_ALL_GRAPHICS},
+                         {kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                           VK_SHADER_STAGE_ALL_GRAPHICS}};
         desc.pushConstantBytes = sizeof(DisplacementConstants);
         desc.depthFormat = kDepthFormat;
@@ -165,10 +171,13 @@ class Displacement : public GpuTest {
         const DrawResources scene0 = gpu.import(g).draws[0];
         const ImageHandle heightImage =
             scene0.images.count("height") ? scene0.images.at("height") : scene0.texture;
+        // The min-max chain of range levels, or the height image standing in.
+        const ImageHandle rangeImage =
+            scene0.images.count("height_range") ? scene0.images.at("height_range") : heightImage;
         const VkSampler sampler = samplers.get(SamplerDesc{});
         struct Data {
-            ImageHandle depth, height;
-            BufferHandle ubo, points;
+            ImageHandle depth, height, range;
+            BufferHandle ubo, points, mapping;
         };
         const DisplacementConstants constants =
             DisplacementTechnique::constantsOf(draw, extent, 0.0f);
@@ -178,18 +187,25 @@ class Displacement : public GpuTest {
             [&](PassBuilder& b, Data& d) {
                 d.depth = b.depthAttachment(depth, AttachmentLoad::clearDepth(1.0f));
                 d.ubo = b.read(uboHandle, Access::UniformGraphics);
+                d.mapping = b.read(scene0.mapping, Access::UniformGraphics);
                 d.points = b.write(pointsHandle, Access::StorageBufferReadWriteGraphics);
                 d.height =
                     b.read(heightImage, shape.tessellated ? Access::SampledTessellationEvaluation
                                                           : Access::SampledVertex);
                 if (shape.tessellated) b.read(heightImage, Access::SampledTessellationControl);
+                d.range = b.read(rangeImage, shape.tessellated ? Access::SampledTessellationControl
+                                                               : Access::SampledVertex);
             },
             [&](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
                 VkDescriptorBufferInfo u{res.buffer(d.ubo), 0, sizeof(FrameUniforms)};
                 VkDescriptorBufferInfo p{res.buffer(d.points), 0, VK_WHOLE_SIZE};
+                VkDescriptorBufferInfo m{res.buffer(d.mapping), 0, sizeof(MappingUniforms)};
                 VkDescriptorImageInfo h{sampler, res.view(d.height),
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {bufferWrite(0, &u),
+                VkDescriptorImageInfo r{sampler, res.view(d.range),
+                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkWriteDescriptorSet writes[] = {bufferWrite(0, &u), bufferWrite(kMappingBinding, &m),
+                                                 imageWrite(kDisplacementRangeBinding, &r),
                                                  imageWrite(kDisplacementHeightBinding, &h),
                                                  bufferWrite(kDisplacementCaptureBinding, &p,
                                                              VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)};
@@ -262,6 +278,64 @@ TEST_F(Displacement, GeneratedVerticesAreThePointPlusFAlongTheNormal) {
                         c.shape, path, got.generated, maxError, maxOffset);
             EXPECT_LT(maxError, 2e-6) << c.shape << " " << path;
             EXPECT_GT(maxOffset, 0.4 * c.field.scale) << "the surface should really move";
+        }
+}
+
+// height = "solid": the material's solid texture is h at the undisplaced object point P, so
+// every generated vertex is P + height_scale (h(q) + bias) N with q = P in the solid frame, h
+// from the CPU reference (engine/reference/solid_textures.h: noise in double). Each solid
+// texture on the sphere or the plane, both paths, the solid frame moved and scaled.
+TEST_F(Displacement, SolidHeightVerticesArePPlusHOfTheObjectPoint) {
+    if (!ctx().features().vertexPipelineStoresAndAtomics)
+        GTEST_SKIP() << "no vertexPipelineStoresAndAtomics: cannot capture vertices";
+    const char* textures[] = {"noise", "fbm", "turbulence", "wood", "marble"};
+    const glm::dvec3 offset(0.25, -0.5, 0.125); // the meshes' translate
+    for (const char* texture : textures)
+        for (const char* path : {"tessellation", "vertex"}) {
+            const bool tess = std::string(path) == "tessellation";
+            const bool onSphere = std::string(texture) != "wood";
+            const std::string material =
+                std::string("height = \"solid\"\nheight_scale = 0.1\nheight_bias = -0.25\n") +
+                "displacement_path = \"" + path + "\"\n" +
+                (tess ? "tess_patches = 8\ntess_edge_pixels = 6.0\ndisplacement_cull = false\n"
+                      : "vertex_grid = 96\n") +
+                "solid_frequency = 3.0\nsolid_translate = [0.1, 0.0, -0.2]\n"
+                "solid_scale = [1.0, 0.8, 1.25]\nsolid_seed = 11\n";
+            std::string text =
+                sceneText(cameraText({0.4f, 1.6f, 2.6f}, {0, -0.3f, 0}, 45),
+                          meshText(onSphere ? "sphere" : "plane", material,
+                                   "translate = [0.25, -0.5, 0.125]\n"),
+                          128);
+            text.replace(text.find("texture = \"white\""), 17,
+                         std::string("texture = \"") + texture + "\"");
+            Scene scene = loadSceneText(text, "displacement_solid", testOutputDir());
+            checkTechniques(scene);
+            const Material& m = scene.meshes[0].material;
+            const glm::dmat4 toFrame = glm::inverse(glm::dmat4(solidFrameToObject(m)));
+            ref::SolidParams params;
+            params.noise = {m.params.integer("solid_octaves"), m.params.number("solid_lacunarity"),
+                            m.params.number("solid_gain"), uint32_t(m.params.integer("solid_seed"))};
+            params.frequency = m.params.number("solid_frequency");
+            const bump::Surface surface = onSphere ? bump::sphere() : bump::plane();
+            const Captured got = capture(scene);
+            ASSERT_GT(got.generated, 0u);
+            ASSERT_EQ(got.uv.size(), got.generated) << "capture buffer too small";
+            double maxError = 0, lo = 1e9, hi = -1e9;
+            for (size_t i = 0; i < got.uv.size(); ++i) {
+                const dvec3 p = surface.point(got.uv[i]);
+                const double h =
+                    ref::solidHeight(texture, dvec3(toFrame * glm::dvec4(p, 1.0)), params).value;
+                const dvec3 want = p + 0.1 * (h - 0.25) * surface.normal(got.uv[i]) + offset;
+                maxError = std::max(maxError, glm::length(got.world[i] - want));
+                lo = std::min(lo, h), hi = std::max(hi, h);
+            }
+            std::printf("[ measured ] solid height %s on the %s, %s: %u vertices, max |P~ - (P + "
+                        "F(h(q)) N)| = %.2e (h in [%.3f, %.3f])\n",
+                        texture, onSphere ? "sphere" : "plane", path, got.generated, maxError, lo,
+                        hi);
+            // Measured 2.6e-7 (noise) to 1.1e-6 (marble: its sine of turbulence is the steepest).
+            EXPECT_LT(maxError, 5e-6) << texture << " " << path;
+            EXPECT_GT(hi - lo, 0.2) << "the surface should really move";
         }
 }
 

@@ -60,14 +60,21 @@ TEST(SolidParams, KeysTheTextureDoesNotReadAreErrors) {
                 "'mesh.0.material.solid_resolution' does nothing here");
 }
 
-TEST(SolidParams, ProceduralBumpNeedsAGreySolidTexture) {
+TEST(SolidParams, SolidHeightNeedsAnAnalyticSolidTexture) {
     EXPECT_EQ(errorOf("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"), "");
     expectError("technique = \"bump\"\ntexture = \"checker\"\nheight = \"solid\"\n",
-                "must be noise, fbm or turbulence");
+                "must be noise, fbm, turbulence, wood or marble");
     expectError("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
                 "solid_eval = \"baked\"\n",
                 "solid_eval 'analytic'");
-    // Only bump reads a solid height so far.
+    // Wood and marble are heights too, and displacement displaces by them.
+    EXPECT_EQ(errorOf("technique = \"bump\"\ntexture = \"wood\"\nheight = \"solid\"\n"), "");
+    EXPECT_EQ(errorOf("technique = \"displacement\"\ntexture = \"marble\"\nheight = \"solid\"\n"),
+              "");
+    expectError("technique = \"displacement\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
+                "solid_space = \"uv\"\n",
+                "solid_space 'object'");
+    // The normal technique and the parallax family read a height image: no solid height.
     expectError("technique = \"normal\"\ntexture = \"fbm\"\nheight = \"solid\"\n",
                 "'mesh.0.material.height'");
 }
