@@ -5,7 +5,9 @@
 #include "engine/scene/solid_texture.h"
 #include "passes/height/height_image_pass.h"
 #include "shaders/procedural/bake_solid.comp.h"
+#include "shaders/procedural/downsample_volume.comp.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -49,6 +51,25 @@ const Pipeline& SolidVolumeBaker::pipeline(int kind) {
     return pipelines_.emplace(kind, createComputePipeline(ctx_, d)).first->second;
 }
 
+const Pipeline& SolidVolumeBaker::downsamplePipeline() {
+    if (!downsample_) {
+        ComputePipelineDesc d;
+        d.name = "solid volume mip";
+        d.shader = {spirvOf(spv_procedural_downsample_volume_comp), VK_SHADER_STAGE_COMPUTE_BIT};
+        d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                      {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
+        downsample_ = createComputePipeline(ctx_, d);
+    }
+    return *downsample_;
+}
+
+uint32_t solidVolumeLevels(uint32_t n) {
+    uint32_t levels = 1;
+    while (n > 1)
+        n /= 2, ++levels;
+    return levels;
+}
+
 std::optional<DerivedImage> SolidVolumeBaker::plan(const Material& m, const Image*) const {
     if (!isBakedSolid(m)) return std::nullopt;
     const uint32_t n = uint32_t(m.params.integer("solid_resolution"));
@@ -73,6 +94,7 @@ std::optional<DerivedImage> SolidVolumeBaker::plan(const Material& m, const Imag
     d.desc.kind = ImageKind::Image3D;
     d.desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
     d.desc.width = d.desc.height = d.desc.depth = n;
+    d.desc.mipLevels = solidVolumeLevels(n);
     d.desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
     return d;
 }
@@ -85,22 +107,58 @@ ImageHandle SolidVolumeBaker::record(RenderGraph& graph, const Material& m, Imag
     struct Data {
         ImageHandle target;
     };
-    return graph
-        .addPass<Data>(
-            "bake " + graph.name(target), PassKind::Compute,
-            [&](PassBuilder& b, Data& d) { d.target = b.storageWrite(target); },
-            [p, params, n](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
-                const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.view(d.target),
-                                                VK_IMAGE_LAYOUT_GENERAL};
-                const VkWriteDescriptorSet write =
-                    imageWrite(0, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
-                p->bind(cmd);
-                p->push(cmd, {&write, 1});
-                p->pushConstants(cmd, params);
-                const uint32_t groups = (n + 3) / 4;
-                vkCmdDispatch(cmd, groups, groups, groups);
-            })
-        .target;
+    ImageHandle volume =
+        graph
+            .addPass<Data>(
+                "bake " + graph.name(target), PassKind::Compute,
+                [&](PassBuilder& b, Data& d) {
+                    d.target = b.storageWrite(target, Subresource::mip(0));
+                },
+                [p, params, n](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
+                    const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.mipView(d.target, 0),
+                                                    VK_IMAGE_LAYOUT_GENERAL};
+                    const VkWriteDescriptorSet write =
+                        imageWrite(0, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+                    p->bind(cmd);
+                    p->push(cmd, {&write, 1});
+                    p->pushConstants(cmd, params);
+                    const uint32_t groups = (n + 3) / 4;
+                    vkCmdDispatch(cmd, groups, groups, groups);
+                })
+            .target;
+    // The 3D mip chain: one box-filter dispatch per level, level l - 1 read, level l written.
+    const Pipeline* down = &downsamplePipeline();
+    for (uint32_t level = 1; level < desc.mipLevels; ++level) {
+        struct Level {
+            ImageHandle source, target;
+        };
+        const uint32_t side = std::max(1u, n >> level);
+        volume =
+            graph
+                .addPass<Level>(
+                    "mip " + std::to_string(level) + " of " + graph.name(target), PassKind::Compute,
+                    [&](PassBuilder& b, Level& d) {
+                        d.source = b.storageRead(volume, Subresource::mip(level - 1));
+                        d.target = b.storageWrite(volume, Subresource::mip(level));
+                    },
+                    [down, side, level](const PassResources& r, const Level& d,
+                                        VkCommandBuffer cmd) {
+                        const VkDescriptorImageInfo in{VK_NULL_HANDLE,
+                                                       r.mipView(d.source, level - 1),
+                                                       VK_IMAGE_LAYOUT_GENERAL};
+                        const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.mipView(d.target, level),
+                                                        VK_IMAGE_LAYOUT_GENERAL};
+                        const VkWriteDescriptorSet writes[] = {
+                            imageWrite(0, &in, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
+                            imageWrite(1, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)};
+                        down->bind(cmd);
+                        down->push(cmd, writes);
+                        const uint32_t groups = (side + 3) / 4;
+                        vkCmdDispatch(cmd, groups, groups, groups);
+                    })
+                .target;
+    }
+    return volume;
 }
 
 DerivedImageRecorder SolidVolumeBaker::recorder() {

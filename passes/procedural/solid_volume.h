@@ -4,7 +4,10 @@
 // [-solid_bake_extent, +solid_bake_extent]^3, by one compute dispatch
 // (shaders/procedural/bake_solid.comp.glsl, the fragment shaders' own function) in GpuScene's
 // upload (a DerivedImageRecorder FrameRenderer supplies). The material module samples it as
-// its sampler3D (kSolidVolumeImage). One level: the analytic path has no footprint filter either.
+// its sampler3D (kSolidVolumeImage), with the implicit level of detail: the volume has its
+// full 3D mip chain (solidVolumeLevels), each level a 2x2x2 box of the one below
+// (shaders/procedural/downsample_volume.comp.glsl, 3 taps along an odd side), so a minified
+// solid texture is filtered (the analytic path still point-samples).
 #include "engine/render/gpu_scene.h"
 #include "engine/render/pipeline.h"
 
@@ -13,13 +16,17 @@
 
 namespace texel {
 
+// Levels of a full chain of an n^3 volume (sides halve, rounding down, to 1).
+uint32_t solidVolumeLevels(uint32_t n);
+
 class SolidVolumeBaker {
   public:
     explicit SolidVolumeBaker(Context& ctx);
     // The volume a baked solid material needs (nullopt otherwise); InputError naming
     // solid_resolution when the device cannot make a 3D image that large.
     std::optional<DerivedImage> plan(const Material& material, const Image* height) const;
-    // The dispatch filling `target`; returns its final handle.
+    // The dispatch filling level 0 of `target`, then one per level of its mip chain; returns
+    // the final handle.
     ImageHandle record(RenderGraph& graph, const Material& material, ImageHandle height,
                        ImageHandle target, const ImageDesc& desc);
     // The DerivedImageRecorder GpuScene takes; `this` must outlive the upload.
@@ -27,7 +34,9 @@ class SolidVolumeBaker {
 
   private:
     const Pipeline& pipeline(int kind);
+    const Pipeline& downsamplePipeline();
     Context& ctx_;
+    std::optional<Pipeline> downsample_;
     std::map<int, Pipeline> pipelines_; // by TEXEL_SOLID_*
 };
 

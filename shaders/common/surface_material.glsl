@@ -125,12 +125,13 @@ vec3 materialMappedAt(MappedUV m, bool implicitLod, vec3 worldPosition) {
 }
 
 // solid_eval = "baked": the solid texture's 3D image over the object-space box [-e, e]^3 (e =
-// solid_bake_extent), sampled trilinearly; outside the box it holds its faces' texels (the
+// solid_bake_extent), sampled trilinearly through its 3D mip chain at the implicit level of
+// detail (a minified texture is filtered); outside the box it holds its faces' texels (the
 // coordinate is clamped to the outer texel centres, as the sampler may repeat).
 vec3 materialBakedSolid(vec3 p) {
     vec3 size = vec3(textureSize(solidTexture, 0));
     vec3 s = clamp(p / mapping.solidNoise.w * 0.5 + 0.5, 0.5 / size, 1.0 - 0.5 / size);
-    return textureLod(solidTexture, s, 0.0).rgb;
+    return texture(solidTexture, s).rgb;
 }
 
 // The material's base colour at a surface point (before draw.color): the mapping picks the
