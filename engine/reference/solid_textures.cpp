@@ -67,8 +67,8 @@ NoiseSample solidHeight(const std::string& name, glm::dvec3 q, const SolidParams
                               p.woodTurbulence * f * s.gradient;
         const double c = 0.5 - 0.5 * std::cos(2 * pi * r);
         const double ring = std::pow(c, p.woodSharpness);
-        const double dring = p.woodSharpness * std::pow(c, p.woodSharpness - 1) * pi *
-                             std::sin(2 * pi * r);
+        const double dring =
+            p.woodSharpness * std::pow(c, p.woodSharpness - 1) * pi * std::sin(2 * pi * r);
         const glm::dvec3 stretch(48.0, 3.0, 48.0);
         const NoiseSample g = gradientNoise(q * stretch, p.noise.seed + 101u);
         const double dark = ring + p.woodGrain * g.value;
@@ -78,8 +78,8 @@ NoiseSample solidHeight(const std::string& name, glm::dvec3 q, const SolidParams
     if (name == "marble") {
         const NoiseSample s = turbulence(n, p.noise);
         const double phase = p.marbleFrequency * q.x + p.marbleTurbulence * s.value / amplitude;
-        const glm::dvec3 dphase = glm::dvec3(p.marbleFrequency, 0, 0) +
-                                  p.marbleTurbulence * f / amplitude * s.gradient;
+        const glm::dvec3 dphase =
+            glm::dvec3(p.marbleFrequency, 0, 0) + p.marbleTurbulence * f / amplitude * s.gradient;
         return {0.5 + 0.5 * std::sin(2 * pi * phase), pi * std::cos(2 * pi * phase) * dphase};
     }
     throw std::invalid_argument("not a solid texture: " + name);

@@ -27,7 +27,9 @@ std::vector<ParamDecl> bumpParams() {
     return params;
 }
 
-void checkBumpMesh(const MeshInstance& mesh) { checkSolidHeight(mesh.material); }
+void checkBumpMesh(const MeshInstance& mesh) {
+    checkSolidHeight(mesh.material);
+}
 
 BumpTechnique::BumpTechnique(Context& ctx, SamplerCache& samplers)
     : ctx_(ctx), sampler_(samplers.get(SamplerDesc{})), materialSamplers_(ctx, samplers) {}

@@ -11,8 +11,8 @@
 //    and differ from the undisplaced sphere's.
 #include "engine/io/color.h"
 #include "engine/io/save_image.h"
-#include "engine/render/gpu_scene.h"
 #include "engine/reference/solid_textures.h"
+#include "engine/render/gpu_scene.h"
 #include "engine/render/upload.h"
 #include "engine/resources/sampler_cache.h"
 #include "engine/scene/scene_loader.h"
@@ -133,15 +133,15 @@ class Displacement : public GpuTest {
             desc.shaders = {
                 {spirvOf(spv_displacement_displace_capture_vert), VK_SHADER_STAGE_VERTEX_BIT}};
         }
-        desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
-                         {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                          VK_SHADER_STAGE_ALL_GRAPHICS},
-                         {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                          VK_SHADER_STAGE_ALL_GRAPHICS},
-                         {kDisplacementCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                          VK_SHADER_STAGE_ALL_GRAPHICS},
-                         {kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                          VK_SHADER_STAGE_ALL_GRAPHICS}};
+        desc.bindings = {
+            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
+            {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
+            {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+             VK_SHADER_STAGE_ALL_GRAPHICS},
+            {kDisplacementCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+             VK_SHADER_STAGE_ALL_GRAPHICS},
+            {kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+             VK_SHADER_STAGE_ALL_GRAPHICS}};
         desc.pushConstantBytes = sizeof(DisplacementConstants);
         desc.depthFormat = kDepthFormat;
         desc.cullMode = VK_CULL_MODE_NONE;
@@ -204,7 +204,8 @@ class Displacement : public GpuTest {
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkDescriptorImageInfo r{sampler, res.view(d.range),
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {bufferWrite(0, &u), bufferWrite(kMappingBinding, &m),
+                VkWriteDescriptorSet writes[] = {bufferWrite(0, &u),
+                                                 bufferWrite(kMappingBinding, &m),
                                                  imageWrite(kDisplacementRangeBinding, &r),
                                                  imageWrite(kDisplacementHeightBinding, &h),
                                                  bufferWrite(kDisplacementCaptureBinding, &p,
@@ -301,11 +302,10 @@ TEST_F(Displacement, SolidHeightVerticesArePPlusHOfTheObjectPoint) {
                       : "vertex_grid = 96\n") +
                 "solid_frequency = 3.0\nsolid_translate = [0.1, 0.0, -0.2]\n"
                 "solid_scale = [1.0, 0.8, 1.25]\nsolid_seed = 11\n";
-            std::string text =
-                sceneText(cameraText({0.4f, 1.6f, 2.6f}, {0, -0.3f, 0}, 45),
-                          meshText(onSphere ? "sphere" : "plane", material,
-                                   "translate = [0.25, -0.5, 0.125]\n"),
-                          128);
+            std::string text = sceneText(cameraText({0.4f, 1.6f, 2.6f}, {0, -0.3f, 0}, 45),
+                                         meshText(onSphere ? "sphere" : "plane", material,
+                                                  "translate = [0.25, -0.5, 0.125]\n"),
+                                         128);
             text.replace(text.find("texture = \"white\""), 17,
                          std::string("texture = \"") + texture + "\"");
             Scene scene = loadSceneText(text, "displacement_solid", testOutputDir());
@@ -314,7 +314,8 @@ TEST_F(Displacement, SolidHeightVerticesArePPlusHOfTheObjectPoint) {
             const glm::dmat4 toFrame = glm::inverse(glm::dmat4(solidFrameToObject(m)));
             ref::SolidParams params;
             params.noise = {m.params.integer("solid_octaves"), m.params.number("solid_lacunarity"),
-                            m.params.number("solid_gain"), uint32_t(m.params.integer("solid_seed"))};
+                            m.params.number("solid_gain"),
+                            uint32_t(m.params.integer("solid_seed"))};
             params.frequency = m.params.number("solid_frequency");
             const bump::Surface surface = onSphere ? bump::sphere() : bump::plane();
             const Captured got = capture(scene);
@@ -731,8 +732,9 @@ TEST_F(Displacement, HeightImageKeepsTheSurfaceClosed) {
     const std::filesystem::path file = testOutputDir() / "displacement_height.png";
     std::filesystem::create_directories(file.parent_path());
     saveImage(file, gray);
+    // The last: range levels (tess_error_bound = "range", the min-max chain's bound per edge).
     const char* levels[] = {"tess_uniform_level = 3.0\n", "tess_edge_pixels = 2.0\n",
-                            "tess_edge_pixels = 10.0\n"};
+                            "tess_edge_pixels = 10.0\n", "tess_error_pixels = 1.0\n"};
     const std::string camera = cameraText({0.35f, 1.05f, 0.9f}, {-0.6f, -0.2f, -0.9f}, 70);
     for (const char* path : {"tessellation", "vertex"})
         for (const char* level : levels) {

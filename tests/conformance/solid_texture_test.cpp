@@ -160,12 +160,18 @@ TEST_F(SolidTextures, SeedIsDeterministic) {
 // errs by ~h^2 |f''| / 8 (h = 2 / resolution) where the texture is smooth; wood's rings and the
 // grain's noise at 48x are finer than the coarse grids, so the error falls by less than 4x a
 // doubling there.
+// The baked volume has a 3D mip chain sampled at the fragment's level of detail: where a
+// pixel covers more than a texel the bake is filtered and the point-sampled analytic texture
+// aliases, so neither is the other's truth there. 384^2 pixels keep the 256^3 volume magnified
+// over most of the sphere (a pixel ~0.0066 object units, a texel 0.0078), so the comparison
+// measures the bake's resolution. (At 128^2 the error stops falling after 128^3: 11.0, 11.5.)
 TEST_F(SolidTextures, BakedErrorFallsWithResolution) {
     auto render = [&](const std::string& eval, int resolution) {
         Scene scene = solidScene(
             "sphere", "wood", "forward",
             "solid_eval = \"" + eval + "\"\n" +
                 (eval == "baked" ? "solid_resolution = " + std::to_string(resolution) + "\n" : ""));
+        scene.output.width = scene.output.height = 384;
         FrameRenderer renderer(ctx(), allocator(), scene);
         return renderer.render().display;
     };
@@ -191,11 +197,14 @@ TEST_F(SolidTextures, BakedErrorFallsWithResolution) {
         const double rmse = std::sqrt(sum / double(3 * std::max<size_t>(n, 1)));
         std::printf("[ measured ]   %3d^3: RMSE %.2f, max %.0f over %zu pixels\n", resolution, rmse,
                     worst, n);
-        EXPECT_GT(n, 5000u);
+        EXPECT_GT(n, 45000u);
         EXPECT_LT(rmse, previous) << resolution;
         previous = rmse;
     }
-    EXPECT_LT(previous, 3.0); // 256^3; measured 16^3: 34, 32^3: 24, 64^3: 11, 128^3: 4.0
+    // 256^3; measured 16^3: 34, 32^3: 24, 64^3: 11.2, 128^3: 5.4, 256^3: 4.4 (before the mip
+    // chain, point-sampled level 0 at 128^2: 128^3 4.0, 256^3 1.3; the rest is now the grazing
+    // parts, where the chain filters what the analytic texture aliases).
+    EXPECT_LT(previous, 5.0);
 }
 
 // Seams: on the cube (each face its own uv square) and the teapot (each Bezier patch its own),
@@ -276,8 +285,10 @@ TEST_F(SolidTextures, SeamlessInObjectSpaceSeamsThroughUv) {
 // (chordal) point with the sphere's exact Pu, Pv; the reference does the same (without that
 // offset the two differ by the tessellation's sag: 0.15 degrees mean).
 TEST_F(SolidTextures, ProceduralBumpNormalsMatchLectureFormula) {
-    const glm::dvec3 scale(1.2, 0.9, 1.0);
-    const std::string text = R"(
+    // fbm's grey value, and marble's vein ramp input (a height that is not the colour).
+    for (const std::string texture : {"fbm", "marble"}) {
+        const glm::dvec3 scale(1.2, 0.9, 1.0);
+        const std::string text = R"(
 [camera]
 position = [0.6, 1.2, 3.6]
 target = [0.0, 0.0, 0.0]
@@ -287,7 +298,7 @@ shape = "sphere"
 scale = [1.2, 0.9, 1.0]
 [mesh.material]
 technique = "bump"
-texture = "fbm"
+texture = ")" + texture + R"("
 height = "solid"
 height_scale = 0.04
 bump_view = "normals"
@@ -300,47 +311,60 @@ width = 128
 height = 128
 background = [0.0, 0.0, 0.0]
 )";
-    Scene scene = loadSceneText(text, "procedural-bump", testOutputDir());
-    checkTechniques(scene);
-    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
-    const Material& m = scene.meshes[0].material;
-    const glm::dmat4 toFrame = glm::inverse(glm::dmat4(solidFrameToObject(m)));
-    const ref::SolidParams params = solidParams(m);
-    const bump::Surface sphere = bump::sphere();
-    const std::vector<Hit> hits = MeshRaycaster(makeSphere(), scene.meshes[0].transform())
-                                      .castImage(scene.camera, kSize, kSize);
-    ErrorStats lecture, flipped, tilt;
-    for (uint32_t y = 0; y < kSize; ++y)
-        for (uint32_t x = 0; x < kSize; ++x) {
-            const Hit& hit = hits[y * kSize + x];
-            if (!interiorPixel(hits, kSize, kSize, x, y)) continue;
-            if (std::abs(std::cos(bump::kPi * hit.uv.y)) > 0.95) continue; // the poles
-            const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
-            if (!got) continue;
-            // h near the hit as a function of uv, moved from the sphere to the rasterized
-            // (chordal) point the GPU evaluates: its uv derivatives are grad h there . Pu, Pv.
-            const glm::dvec3 offset = hit.position - sphere.point(hit.uv);
-            bump::HeightField field{"solid", {1.0, 1.0}, m.params.number("height_scale"), 0.0};
-            field.h = [&](glm::dvec2 uv) {
-                const glm::dvec3 p = sphere.point(uv) + offset;
-                return ref::solidTexture("fbm", glm::dvec3(toFrame * glm::dvec4(p, 1.0)), params).x;
-            };
-            const bump::Normals want = bump::normalsAt(sphere, field, hit.uv);
-            lecture.add(degreesBetween(*got, toWorld(want.lecture, scale)));
-            flipped.add(degreesBetween(*got, toWorld(want.flipped, scale)));
-            tilt.add(degreesBetween(toWorld(want.lecture, scale),
-                                    toWorld(sphere.normal(hit.uv), scale)));
-        }
-    std::printf("[ measured ] procedural bump (fbm height on the sphere): GPU normal vs the "
-                "lecture's N~ from central differences, %llu pixels: max %.3f deg, mean %.4f deg; "
-                "vs the flipped perturbation mean %.2f deg; mean bump tilt %.2f deg\n",
-                (unsigned long long)lecture.pixels, lecture.max, lecture.mean(), flipped.mean(),
-                tilt.mean());
-    EXPECT_GT(lecture.pixels, 4000u);
-    EXPECT_LT(lecture.max, 0.25); // measured 0.075 (the RGBA16F target's rounding)
-    EXPECT_LT(lecture.mean(), 0.1);
-    EXPECT_GT(tilt.mean(), 2.0);                  // the bumps tilt the normal visibly
-    EXPECT_GT(flipped.mean(), 1.5 * tilt.mean()); // and the sign is the lecture's
+        Scene scene = loadSceneText(text, "procedural-bump", testOutputDir());
+        checkTechniques(scene);
+        const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+        const Material& m = scene.meshes[0].material;
+        const glm::dmat4 toFrame = glm::inverse(glm::dmat4(solidFrameToObject(m)));
+        const ref::SolidParams params = solidParams(m);
+        const bump::Surface sphere = bump::sphere();
+        const std::vector<Hit> hits = MeshRaycaster(makeSphere(), scene.meshes[0].transform())
+                                          .castImage(scene.camera, kSize, kSize);
+        ErrorStats lecture, flipped, tilt;
+        uint64_t over = 0; // pixels off by more than 0.25 degrees
+        for (uint32_t y = 0; y < kSize; ++y)
+            for (uint32_t x = 0; x < kSize; ++x) {
+                const Hit& hit = hits[y * kSize + x];
+                if (!interiorPixel(hits, kSize, kSize, x, y)) continue;
+                if (std::abs(std::cos(bump::kPi * hit.uv.y)) > 0.95) continue; // the poles
+                const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
+                if (!got) continue;
+                // h near the hit as a function of uv, moved from the sphere to the rasterized
+                // (chordal) point the GPU evaluates: its uv derivatives are grad h there . Pu, Pv.
+                const glm::dvec3 offset = hit.position - sphere.point(hit.uv);
+                bump::HeightField field{"solid", {1.0, 1.0}, m.params.number("height_scale"), 0.0};
+                field.h = [&](glm::dvec2 uv) {
+                    const glm::dvec3 p = sphere.point(uv) + offset;
+                    return ref::solidHeight(texture, glm::dvec3(toFrame * glm::dvec4(p, 1.0)),
+                                            params)
+                        .value;
+                };
+                const bump::Normals want = bump::normalsAt(sphere, field, hit.uv);
+                const double off = degreesBetween(*got, toWorld(want.lecture, scale));
+                lecture.add(off);
+                over += off > 0.25;
+                flipped.add(degreesBetween(*got, toWorld(want.flipped, scale)));
+                tilt.add(degreesBetween(toWorld(want.lecture, scale),
+                                        toWorld(sphere.normal(hit.uv), scale)));
+            }
+        std::printf(
+            "[ measured ] procedural bump (%s height on the sphere): GPU normal vs the "
+            "lecture's N~ from central differences, %llu pixels: max %.3f deg, mean %.4f deg; "
+            "vs the flipped perturbation mean %.2f deg; mean bump tilt %.2f deg\n",
+            texture.c_str(), (unsigned long long)lecture.pixels, lecture.max, lecture.mean(),
+            flipped.mean(), tilt.mean());
+        EXPECT_GT(lecture.pixels, 4000u);
+        std::printf("[ measured ]   %s: %llu pixels off by > 0.25 deg\n", texture.c_str(),
+                    (unsigned long long)over);
+        // fbm: measured max 0.075 deg (the RGBA16F target's rounding). Marble's phase holds
+        // turbulence, sum |n|, whose gradient jumps where a noise crosses 0: there the central
+        // differences straddle the crease (measured: max 17 deg, at a few pixels of 7041).
+        if (texture == "fbm") EXPECT_LT(lecture.max, 0.25);
+        EXPECT_LT(double(over), 0.01 * double(lecture.pixels)) << texture;
+        EXPECT_LT(lecture.mean(), 0.1);
+        EXPECT_GT(tilt.mean(), 2.0);                  // the bumps tilt the normal visibly
+        EXPECT_GT(flipped.mean(), 1.5 * tilt.mean()); // and the sign is the lecture's
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, SolidTextureCases,
