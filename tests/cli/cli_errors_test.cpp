@@ -117,6 +117,22 @@ TEST_F(CliErrors, BumpHeightImageMissingOrCorrupt) {
     expectInputError("bump --set mesh.0.material.height=" + corrupt.string(), "corrupt.png");
 }
 
+// Solid textures (issue 20): a bad octave count or a volume over the limit is one line naming
+// the key, exit 2, before any device work (ParamDecl's range: 1..16 octaves, 2..256 texels a
+// side of a baked volume, well within lavapipe's 3D image limit; SolidVolumeBaker::plan checks
+// the device's maxImageDimension3D as well, before the upload records anything).
+TEST_F(CliErrors, SolidTextureParametersNameTheKey) {
+    expectInputError("wood-teapot --set mesh.0.material.solid_octaves=0",
+                     "'mesh.0.material.solid_octaves'");
+    expectInputError("wood-teapot --set mesh.0.material.solid_octaves=17",
+                     "'mesh.0.material.solid_octaves'");
+    expectInputError("wood-teapot --set mesh.0.material.solid_eval=baked "
+                     "--set mesh.0.material.solid_resolution=4096",
+                     "'mesh.0.material.solid_resolution'");
+    expectInputError("wood-teapot --set mesh.1.material.height=solid",
+                     "'mesh.1.material.height'");
+}
+
 // Decals (docs/scene.md "[[decal]]"): the key at fault is named, for the loader's checks and for
 // placing the decal on its mesh (which needs the mesh).
 TEST_F(CliErrors, DecalUnknownMesh) {
