@@ -18,11 +18,10 @@ bool wantsHeightRange(const Material& m) {
 }
 
 HeightRangeChain::HeightRangeChain(Context& ctx, SamplerCache& samplers, MipGenerator& mips)
-    : mips_(mips),
-      pass_(ctx, samplers, mips,
-            {"height range", spirvOf(spv_displacement_height_range_image_comp),
-             spirvOf(spv_displacement_height_range_function_comp), sizeof(glm::ivec2),
-             MipFilter::Max}) {}
+    : mips_(mips), pass_(ctx, samplers, mips,
+                         {"height range", spirvOf(spv_displacement_height_range_image_comp),
+                          spirvOf(spv_displacement_height_range_function_comp), sizeof(glm::ivec2),
+                          MipFilter::Max}) {}
 
 std::optional<DerivedImage> HeightRangeChain::plan(const Material& material,
                                                    const Image* height) const {

@@ -32,7 +32,8 @@ constexpr uint32_t kHeightSize = 1024, kSize = 192;
 std::filesystem::path writeDetailedHeight() {
     const std::filesystem::path file = testOutputDir() / "displacement_levels_height.png";
     std::filesystem::create_directories(file.parent_path());
-    ImageData gray = ImageData::make(kHeightSize, kHeightSize, 1, PixelType::U8, ColorSpace::Linear);
+    ImageData gray =
+        ImageData::make(kHeightSize, kHeightSize, 1, PixelType::U8, ColorSpace::Linear);
     const ref::FbmParams params{8, 2.0, 0.6, 3};
     const double amplitude = ref::fbmAmplitude(params);
     for (uint32_t y = 0; y < kHeightSize; ++y)
@@ -58,7 +59,8 @@ shape = "sphere"
 [mesh.material]
 technique = "displacement"
 texture = "white"
-height = ")" + height.string() + R"("
+height = ")" + height.string() +
+                             R"("
 height_scale = 0.15
 displacement_view = "normals"
 )" + levels + R"(
@@ -78,8 +80,8 @@ double rmse(const ImageData& a, const ImageData& b) {
     const size_t n = size_t(a.width) * a.height;
     for (size_t i = 0; i < n; ++i)
         for (int c = 0; c < 3; ++c) {
-            const double d = double(halfToFloat(pa[4 * i + c])) -
-                             double(halfToFloat(pb[4 * i + c]));
+            const double d =
+                double(halfToFloat(pa[4 * i + c])) - double(halfToFloat(pb[4 * i + c]));
             sum += d * d;
         }
     return std::sqrt(sum / double(3 * n));
@@ -103,15 +105,16 @@ TEST_F(DisplacementLevels, RangeBoundErrorFallsWithTessErrorPixels) {
         std::snprintf(levels, sizeof levels, "tess_error_pixels = %g\n", target);
         const double s =
             rmse(draw(std::string(levels) + "tess_error_bound = \"samples\"\n"), reference);
-        const double r = rmse(draw(std::string(levels) + "tess_error_bound = \"range\"\n"), reference);
+        const double r =
+            rmse(draw(std::string(levels) + "tess_error_bound = \"range\"\n"), reference);
         std::printf("[ measured ]   %17.2f   %7.4f   %.4f\n", target, s, r);
         EXPECT_LE(r, previous * 1.02) << target; // falls (allow 2 % of rasterization noise)
         previous = r;
         if (target == 8.0) range8 = r;
         if (target == 0.25) samples025 = s, range025 = r;
     }
-    EXPECT_LT(range025, 0.6 * range8);           // the target matters
-    EXPECT_LT(range025, 0.75 * samples025);      // and the bound sees what 3 samples miss
+    EXPECT_LT(range025, 0.6 * range8);            // the target matters
+    EXPECT_LT(range025, 0.75 * samples025);       // and the bound sees what 3 samples miss
     EXPECT_LT(range025, 2.0 * uniform64 + 0.005); // near level 64 everywhere
 }
 
