@@ -59,6 +59,12 @@ add_executable(texel-bench-techniques bench/technique_bench.cpp)
 target_link_libraries(texel-bench-techniques PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-techniques PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
+# Solid textures (issue 20): bake time against its bandwidth bound, CPU generation, the peer's
+# texture3d shape (a lit quad with a 3D noise volume).
+add_executable(texel-bench-solid bench/solid_bench.cpp)
+target_link_libraries(texel-bench-solid PRIVATE texel_passes texel_reference texel_io benchmark::benchmark)
+set_target_properties(texel-bench-solid PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
 # Displacement (issue 9): adaptive vs uniform tessellation, cost per edge target, the frame.
 add_executable(texel-bench-displacement bench/displacement_bench.cpp)
 target_link_libraries(texel-bench-displacement PRIVATE texel_passes)
