@@ -286,6 +286,10 @@ void DisplacementTechnique::prepare(const GpuScene& scene, std::span<const uint3
                                      "shaders; drawing displacement_path = \"vertex\"\n");
                 noticed_ = true;
             }
+            // Range levels read the min-max chain FrameRenderer's recorders derive in the upload.
+            if (s.rangeLevels && !scene.draws()[i].images.count("height_range"))
+                throw Error("displacement: tess_error_bound 'range' needs the height_range image "
+                            "(passes/displacement/height_range.h) among the scene's derived images");
             r.surface = &preparePipeline({s, Kind::Surface, variant, 0, 0});
             if (s.wireframe)
                 r.wireframe = &preparePipeline({s, Kind::Wireframe, variant, 0, 0});
