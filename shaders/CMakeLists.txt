@@ -67,4 +67,7 @@ texel_shader_variants(parallax/height_max.comp.glsl  image "IMAGE=1"  function "
 texel_shader_variants(fur/fur.vert.glsl  plain ""  caster "CASTER=1"  fin "FIN=1")
 texel_shader_variants(fur/fur.frag.glsl  plain ""  caster "CASTER=1")
 
+# texel-view's debug view of a graph image: a 2D image's mip level, an array layer, a SAT buffer.
+texel_shader_variants(overlay/debug_image.frag.glsl  image "SOURCE=0"  array "SOURCE=1"  sat "SOURCE=2")
+
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

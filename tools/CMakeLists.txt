@@ -38,8 +38,16 @@ add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp texel-view/s
                texel-view/overlay_pass.cpp texel-view/param_widgets.cpp
                texel-view/viewer_panel.cpp texel-view/technique_switch.cpp
                texel-view/scene_file_watch.cpp texel-view/viewer_keys.cpp
-               texel-view/debug_view_pass.cpp)
-target_link_libraries(texel-view PRIVATE texel_passes CLI11::CLI11 glfw texel_imgui_glfw)
+               texel-view/debug_view_pass.cpp texel-view/shader_reload.cpp)
+# Shader hot reload compiles GLSL at run time with the glslang library (Debian glslang-dev);
+# its CMake package needs Threads found first.
+find_package(Threads REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+target_link_libraries(texel-view PRIVATE texel_passes CLI11::CLI11 glfw texel_imgui_glfw
+                      glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+# The folder texel-view watches for shader edits by default: this source tree's shaders/.
+target_compile_definitions(texel-view PRIVATE
+                           TEXEL_SHADER_SOURCE_DIR="${CMAKE_SOURCE_DIR}/shaders")
 set_target_properties(texel-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
 # Antialiasing benchmarks (issue 4): mip chain and summed-area table vs blit / CPU / bandwidth.

@@ -25,6 +25,7 @@ packages=(
     assimp-testmodels  # broken and real glTF files the glTF tests read (they skip without it)
     xvfb xauth  # texel-view's window test runs under a virtual X display
     libimgui-dev  # texel-view's panel (its GLFW backend source: checked below)
+    glslang-dev   # texel-view's shader hot reload (GLSL compiled at run time)
     x11-apps xdotool  # the viewer tests read the X screen (xwd) and send real X input
 )
 # The sanitizer and fuzzing build (build-sanitize): clang with libFuzzer's runtime, and llvm-14

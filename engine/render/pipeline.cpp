@@ -1,4 +1,5 @@
 #include "engine/render/pipeline.h"
+#include "engine/render/shader_substitute.h"
 
 #include "engine/core/error.h"
 #include "engine/render/pipeline_count.h"
@@ -12,6 +13,11 @@ namespace texel {
 namespace {
 
 VkShaderModule createModule(Context& ctx, std::span<const uint32_t> spirv) {
+    std::vector<uint32_t> substituted; // a hot-reloaded shader (shader_substitute.h)
+    if (const ShaderSubstitute& substitute = shaderSubstitute()) {
+        substituted = substitute(spirv);
+        if (!substituted.empty()) spirv = substituted;
+    }
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = spirv.size_bytes();
     info.pCode = spirv.data();
@@ -383,5 +389,13 @@ VkWriteDescriptorSet bufferWrite(uint32_t binding, const VkDescriptorBufferInfo*
     w.pBufferInfo = info;
     return w;
 }
+
+static ShaderSubstitute& substituteSlot() {
+    static ShaderSubstitute substitute;
+    return substitute;
+}
+
+void setShaderSubstitute(ShaderSubstitute substitute) { substituteSlot() = std::move(substitute); }
+const ShaderSubstitute& shaderSubstitute() { return substituteSlot(); }
 
 } // namespace texel

@@ -369,9 +369,11 @@ void FrameRenderer::takeScene(const Scene& target, const SceneChangePlan& plan) 
 }
 
 ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display,
-                                    ImageHandle* hdrOut, ImageHandle* depthOut) {
+                                    ImageHandle* hdrOut, ImageHandle* depthOut,
+                                    FrameShared* sharedOut) {
     NoPipelineCreation noCompiles("FrameRenderer::addFrame"); // prepare() made them all
     const FrameShared shared = beginFrame(graph, extent);
+    if (sharedOut) *sharedOut = shared;
     if (drawsDisplayDirectly()) {
         ViewDesc view = mainView(extent);
         view.color = display;

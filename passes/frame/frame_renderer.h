@@ -111,8 +111,12 @@ class FrameRenderer {
     // so frames may be in flight together.
     // Returns the display image handle and, through `hdr`, the radiance image (invalid with
     // direct display: there is none).
+    // `shared` (when given) receives what beginFrame made (texel-view's debug view reads the
+    // shadow maps and the scene's images from it).
+    struct FrameShared;
     ImageHandle addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display = {},
-                         ImageHandle* hdr = nullptr, ImageHandle* depth = nullptr);
+                         ImageHandle* hdr = nullptr, ImageHandle* depth = nullptr,
+                         FrameShared* shared = nullptr);
 
     // What every view of one frame shares: the scene's resources, the shadow maps (recorded
     // by beginFrame) and the lights' uniforms.

@@ -115,6 +115,33 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
                 throw InputError(where + ": wait " + numberText(step.x) +
                                  " ms is outside 0 to 60000");
             noMore(words, where, "wait");
+        } else if (command == "view") {
+            step.action = ScriptAction::View;
+            std::string name;
+            words >> name;
+            const std::vector<std::string>& names = debugViewNames();
+            const auto it = std::find(names.begin(), names.end(), name);
+            if (it == names.end())
+                throw InputError(where + ": view '" + name +
+                                 "' is unknown (final, hdr, depth, shadow LAYER, image DRAW NAME "
+                                 "LEVEL, sat DRAW)");
+            step.view.view = DebugView(it - names.begin());
+            const auto whole = [&](const char* what) {
+                const double v = texel::number(words, where, what);
+                if (v < 0 || v != std::floor(v) || v > 1e6)
+                    throw InputError(where + ": " + what + " is a whole number from 0, got " +
+                                     numberText(v));
+                return uint32_t(v);
+            };
+            if (step.view.view == DebugView::Shadow) step.view.layer = whole("view shadow LAYER");
+            if (step.view.view == DebugView::Sat) step.view.draw = whole("view sat DRAW");
+            if (step.view.view == DebugView::Image) {
+                step.view.draw = whole("view image DRAW NAME LEVEL");
+                if (!(words >> step.view.image))
+                    throw InputError(where + ": expected view image DRAW NAME LEVEL");
+                step.view.level = whole("view image DRAW NAME LEVEL");
+            }
+            noMore(words, where, "view");
         } else if (command == "screenshot") {
             step.action = ScriptAction::Screenshot;
             std::string path;
@@ -133,7 +160,7 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
             for (std::string change = command; !change.empty(); change.clear(), words >> change) {
                 if (change.find('=') == std::string::npos || change.front() == '=')
                     throw InputError(where + ": expected KEY=VALUE, key, click, drag, resize, "
-                                             "memory, wait or screenshot, got '" +
+                                             "memory, wait, view or screenshot, got '" +
                                      change + "'");
                 step.changes.push_back(change);
             }

@@ -15,10 +15,16 @@
 //   FRAME frametime                   print the mean wall time of the last 60 frames (or fewer)
 //   FRAME wait MS                     wait MS milliseconds (0 to 60000) before that frame: time
 //                                     for something outside to happen (a scene file edited)
+//   FRAME view final|hdr|depth        the debug view (debug_view_pass.h): the final picture, the
+//   FRAME view shadow LAYER           HDR target, depth; a shadow-map layer; a draw's image
+//   FRAME view image DRAW NAME LEVEL  ("texture" or an image parameter) at a mip level; a
+//   FRAME view sat DRAW               draw's SAT, normalized
 //
 // FRAME counts shown frames from 0: the step happens just before that frame. KEY=VALUE is
 // --set's syntax; items are separated by blanks, so a value holds none ([1,0.5,0], not
 // [1, 0.5, 0]). Lines may come in any order; steps of one frame keep the file's order.
+#include "tools/texel-view/debug_view_pass.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -26,7 +32,9 @@
 
 namespace texel {
 
-enum class ScriptAction { Changes, Key, Click, Drag, Screenshot, Wait, Resize, Memory, FrameTime };
+enum class ScriptAction {
+    Changes, Key, Click, Drag, Screenshot, Wait, Resize, Memory, FrameTime, View
+};
 
 struct ScriptStep {
     uint32_t frame = 0;
@@ -35,6 +43,7 @@ struct ScriptStep {
     int key = 0;                      // Key: a GLFW key code
     double x = 0, y = 0; // Click: the position; Drag: the motion; Wait: x ms; Resize: the size
     std::filesystem::path file;       // Screenshot
+    DebugSource view;                 // View
     std::string where;                // "FILE:LINE", for messages
 };
 

@@ -39,6 +39,15 @@ int main(int argc, char** argv) {
                    "DY' or 'FRAME screenshot FILE.png' ('#' comments), each just before frame "
                    "FRAME (counted from 0); a refused change is an input error")
         ->check(texel::utf8Text());
+    std::string shaders = TEXEL_SHADER_SOURCE_DIR;
+    app.add_option("--shaders", shaders,
+                   "shader source folder watched for edits: a changed shader is compiled again "
+                   "(glslang) and replaces the built-in SPIR-V; a compile error is shown and the "
+                   "previous pipelines keep rendering (default: this build's source shaders/, "
+                   "when it exists)")
+        ->capture_default_str();
+    bool noShaderReload = false;
+    app.add_flag("--no-shader-reload", noShaderReload, "do not watch the shader sources");
     bool list = false;
     app.add_flag("--list", list, "list techniques and built-in scenes");
     app.add_flag("--timings", options.timings,
@@ -57,6 +66,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     options.vsync = !noVsync;
+    if (!noShaderReload) options.shaders = shaders;
     options.device = scene.device;
     options.validate = scene.validate;
     return texel::runTool("texel-view", [&] {
@@ -68,6 +78,12 @@ int main(int argc, char** argv) {
             if (std::filesystem::path(options.screenshot).extension() != ".png")
                 throw texel::InputError("--screenshot " + options.screenshot +
                                         ": a screenshot is a PNG (the window's 8-bit pixels)");
+        }
+        // The default folder may be gone (an installed binary); a folder asked for must exist.
+        if (!options.shaders.empty() && !std::filesystem::is_directory(options.shaders)) {
+            if (shaders != TEXEL_SHADER_SOURCE_DIR)
+                throw texel::InputError("--shaders " + shaders + ": not a folder");
+            options.shaders.clear();
         }
         options.overrides = scene.overrides();
         options.scene = texel::duringStage("loading the scene " + scene.scene, [&] {

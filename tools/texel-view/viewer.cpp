@@ -8,11 +8,13 @@
 #include "engine/scene/scene_loader.h"
 #include "engine/vk/check.h"
 #include "passes/frame/frame_renderer.h"
+#include "passes/shadow/shadow_pass.h"
 #include "passes/technique.h"
 #include "tools/texel-view/debug_view_pass.h"
 #include "tools/texel-view/orbit_camera.h"
 #include "tools/texel-view/overlay_pass.h"
 #include "tools/texel-view/scene_file_watch.h"
+#include "tools/texel-view/shader_reload.h"
 #include "tools/texel-view/swapchain.h"
 #include "tools/texel-view/viewer_keys.h"
 #include "tools/texel-view/viewer_panel.h"
@@ -22,6 +24,7 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -164,6 +167,36 @@ ImageData swapRedBlue(ImageData img) {
 }
 
 
+// The shadow-map layers the scene's lights make (passes/shadow: one per shadowed directional
+// light, six per point light).
+uint32_t shadowLayerCount(const Scene& scene) {
+    uint32_t layers = 0;
+    for (const Light& light : scene.lights)
+        if (light.shadow) layers += light.type == Light::Type::Point ? 6 : 1;
+    return layers;
+}
+
+// ": light L, world to clip [m00 m01 ...]" (column-major, as glm stores it) for a shadow-map
+// layer: the projection its texels were rendered with (passes/shadow's plan), so a script's
+// reader can find where a point of the scene lands in it.
+std::string shadowLayerText(const GpuScene& scene, uint32_t layer) {
+    const ShadowPlan plan = planShadows(scene.scene(), scene.worldBounds());
+    for (const ShadowPlan::Caster& c : plan.casters)
+        if (layer >= c.firstLayer && layer < c.firstLayer + c.faces.size()) {
+            const glm::mat4& m = c.faces[layer - c.firstLayer];
+            std::string text = ": light " + std::to_string(c.light) + ", world to clip [";
+            for (int col = 0; col < 4; ++col)
+                for (int row = 0; row < 4; ++row) {
+                    char number[32];
+                    std::snprintf(number, sizeof number, "%s%.9g", col + row ? " " : "",
+                                  m[col][row]);
+                    text += number;
+                }
+            return text + "]";
+        }
+    return {};
+}
+
 // --timings: the last frame's GPU time per pass, as texel-render prints them.
 void printTimings(const std::vector<PassTiming>& timings) {
     if (timings.empty()) {
@@ -200,6 +233,10 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
     {
         Allocator allocator(ctx);
         Swapchain swapchain(ctx, surface, VkExtent2D{uint32_t(fbw), uint32_t(fbh)});
+        // Before the first pipeline: every shader module created from now on is known to it.
+        std::unique_ptr<ShaderReload> shaderReload;
+        if (!options.shaders.empty())
+            shaderReload = std::make_unique<ShaderReload>(options.shaders);
         std::printf("texel-view: preparing %s (uploads and pipelines) ...\n", scene.name.c_str());
         std::fflush(stdout);
         // Direct display where the scene allows, as texel-render does for PNG: the window then
@@ -323,6 +360,21 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                                 frame, panel.meanFrameMs(60));
                     std::fflush(stdout);
                     break;
+                case ScriptAction::View:
+                    try {
+                        DebugViewPass::checkSource(step.view, renderer->gpuScene(),
+                                                   shadowLayerCount(renderer->gpuScene().scene()));
+                    } catch (const InputError& e) {
+                        throw InputError(step.where + ": " + e.what());
+                    }
+                    panel.debug = step.view;
+                    std::printf("texel-view: frame %u: view %s%s\n", frame,
+                                describe(step.view).c_str(),
+                                step.view.view == DebugView::Shadow
+                                    ? shadowLayerText(renderer->gpuScene(), step.view.layer).c_str()
+                                    : "");
+                    std::fflush(stdout);
+                    break;
                 case ScriptAction::Wait:
                     std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(step.x));
                     break;
@@ -355,6 +407,54 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 }
                 cameraChanged = true;
             }
+            // Shader sources edited: all that read the file compiled again, then the renderer
+            // made again over them; a compile error keeps the renderer (and its pipelines).
+            if (shaderReload) {
+                const bool waited = std::any_of(
+                    options.script.begin(), options.script.end(), [&](const ScriptStep& s) {
+                        return s.action == ScriptAction::Wait && s.frame == frame;
+                    });
+                switch (shaderReload->poll(waited)) {
+                case ShaderReload::Outcome::None: break;
+                case ShaderReload::Outcome::Failed:
+                    if (shaderReload->error() != panel.shaderError()) {
+                        std::fprintf(stderr, "texel-view: %s (the previous pipelines keep "
+                                             "rendering)\n",
+                                     printable(shaderReload->error()).c_str());
+                        std::fflush(stderr);
+                    }
+                    panel.setShaderError(shaderReload->error());
+                    break;
+                case ShaderReload::Outcome::Reloaded: {
+                    const auto t0 = std::chrono::steady_clock::now();
+                    std::string error;
+                    try {
+                        error = replaceRenderer(renderer->gpuScene().scene());
+                    } catch (const Error& e) { // a pipeline the device refused
+                        error = printable(e.what());
+                    }
+                    if (!error.empty()) {
+                        shaderReload->revert(error);
+                        std::fprintf(stderr, "texel-view: shader reload: %s (the previous "
+                                             "pipelines keep rendering)\n", error.c_str());
+                    }
+                    const Camera shown = input.orbit.camera();
+                    panel.setShaderError(error);
+                    std::string names;
+                    for (const std::string& n : shaderReload->reloaded())
+                        names += (names.empty() ? "" : ", ") + n;
+                    std::printf("texel-view: frame %u: shaders reloaded (%s): %s, %.0f ms\n",
+                                frame, names.c_str(),
+                                error.empty() ? "pipelines made again" : error.c_str(),
+                                std::chrono::duration<double, std::milli>(
+                                    std::chrono::steady_clock::now() - t0)
+                                    .count());
+                    std::fflush(stdout);
+                    renderer->setCamera(shown);
+                    break;
+                }
+                }
+            }
             // Paused: nothing is rendered, the last frame stays on screen (and in its
             // screenshot's file), and the script waits.
             if (paused && !stepOnce) {
@@ -370,6 +470,8 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 if (frame != clickFrame) click.reset();
             }
             ImGui::NewFrame();
+            panel.catalog = debugCatalog(renderer->gpuScene(),
+                                         shadowLayerCount(renderer->gpuScene().scene()));
             const PanelEdits edits = panel.draw(renderer->gpuScene().scene());
             ImGui::Render();
             if (!edits.changes.empty()) {
@@ -426,10 +528,19 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                                 VK_IMAGE_LAYOUT_UNDEFINED};
             ImageHandle target = graph.importImage("swapchain", swapchain.image(index), acquired);
             ImageHandle hdr, depth;
+            FrameRenderer::FrameShared shared;
             ImageHandle display =
-                renderer->addFrame(graph, swapchain.extent(), target, &hdr, &depth);
-            display = debugView.record(graph, panel.debugView, display, hdr, depth,
-                                       renderer->camera());
+                renderer->addFrame(graph, swapchain.extent(), target, &hdr, &depth, &shared);
+            // A scene replaced since the source was picked may lack it: the final picture then.
+            try {
+                DebugViewPass::checkSource(panel.debug, renderer->gpuScene(),
+                                           shadowLayerCount(renderer->gpuScene().scene()));
+            } catch (const InputError&) {
+                panel.debug = DebugSource{};
+            }
+            display = debugView.record(graph, panel.debug, display,
+                                       DebugInputs{hdr, depth, shared.shadowMaps, &shared.scene},
+                                       renderer->gpuScene(), renderer->camera());
             display = overlay.record(graph, display, *ImGui::GetDrawData());
             std::unique_ptr<Readback> shot;
             if (!shots.empty())

@@ -21,6 +21,8 @@ struct ViewerOptions {
     bool printWidgets = false;      // print the parameter widgets' rectangles once
     bool vsync = true;              // FIFO; off: mailbox or immediate (V switches)
     bool timings = false;           // print the last frame's GPU time per pass at the end
+    // Shader hot reload (shader_reload.h): the folder watched, or empty for none.
+    std::string shaders;
 };
 
 // Returns the exit code (1 when --validate saw validation messages).

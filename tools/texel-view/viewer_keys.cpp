@@ -103,8 +103,11 @@ KeyEffects handleKey(FrameRenderer& renderer, ViewerPanel& panel, GLFWwindow* wi
     case GLFW_KEY_N: effects.step = true; break;
     case GLFW_KEY_V: effects.toggleVsync = true; break;
     case GLFW_KEY_G:
-        panel.debugView = DebugView((int(panel.debugView) + 1) % int(debugViewNames().size()));
-        std::printf("texel-view: view %s\n", debugViewNames()[size_t(panel.debugView)].c_str());
+        // final -> hdr -> depth -> final; the panel's list has the other images.
+        panel.debug = DebugSource{panel.debug.view == DebugView::Final  ? DebugView::Hdr
+                                  : panel.debug.view == DebugView::Hdr ? DebugView::Depth
+                                                                       : DebugView::Final};
+        std::printf("texel-view: view %s\n", describe(panel.debug).c_str());
         std::fflush(stdout);
         break;
     case GLFW_KEY_C: printCamera(shown); break;

@@ -92,6 +92,12 @@ PanelEdits ViewerPanel::draw(const Scene& scene) {
     ImGui::SetNextWindowBgAlpha(0.85f);
     if (ImGui::Begin("texel")) {
         ImGui::PushItemWidth(170);
+        if (!shaderError_.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 90, 255));
+            ImGui::TextWrapped("%s (the previous pipelines keep rendering)",
+                               shaderError_.c_str());
+            ImGui::PopStyleColor();
+        }
         if (!error_.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 90, 255));
             ImGui::TextWrapped("%s", error_.c_str());
@@ -102,19 +108,7 @@ PanelEdits ViewerPanel::draw(const Scene& scene) {
         const bool sceneOpen = ImGui::CollapsingHeader("Scene");
         printRect(layoutKey("Scene header"));
         if (sceneOpen) sceneSection(scene, edits);
-        int view = int(debugView);
-        const std::string current = debugViewNames()[size_t(view)];
-        if (ImGui::BeginCombo("view (G)", current.c_str())) {
-            for (size_t i = 0; i < debugViewNames().size(); ++i)
-                if (ImGui::Selectable(debugViewNames()[i].c_str(), int(i) == view))
-                    debugView = DebugView(i);
-            ImGui::EndCombo();
-        }
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("a graph image in place of the final picture: hdr, the linear "
-                              "radiance clamped (no exposure; a scene drawn directly into the "
-                              "display has none and shows its final picture); depth, linearized, "
-                              "log scale from near (white) to far (black)");
+        debugViewSection();
         if (ImGui::CollapsingHeader("Timings", ImGuiTreeNodeFlags_DefaultOpen))
             timingSection(scene);
         ImGui::PopItemWidth();
@@ -229,6 +223,64 @@ void ViewerPanel::timingSection(const Scene& scene) {
             ImGui::TextWrapped("~ approximate: lavapipe bins draws and rasterizes later, so a "
                                "graphics pass's timestamps misattribute time between passes");
     }
+}
+
+// The debug view's picker: the frame's window-sized images, every shadow-map layer, every draw's
+// images (a mip level chosen below) and SATs.
+void ViewerPanel::debugViewSection() {
+    std::vector<std::pair<std::string, DebugSource>> items;
+    for (DebugView v : {DebugView::Final, DebugView::Hdr, DebugView::Depth})
+        items.push_back({debugViewNames()[size_t(v)], DebugSource{v}});
+    for (uint32_t l = 0; l < catalog.shadowLayers; ++l) {
+        DebugSource s{DebugView::Shadow};
+        s.layer = l;
+        items.push_back({"shadow map layer " + std::to_string(l), s});
+    }
+    for (const DebugImageEntry& e : catalog.images) {
+        DebugSource s{DebugView::Image};
+        s.draw = e.draw, s.image = e.image;
+        s.level = debug.view == DebugView::Image && debug.draw == e.draw && debug.image == e.image
+                      ? debug.level
+                      : 0;
+        items.push_back({"draw " + std::to_string(e.draw) + " " + e.image + " (" +
+                             std::to_string(e.width) + "x" + std::to_string(e.height) + ", " +
+                             std::to_string(e.levels) + " mips)",
+                         s});
+    }
+    for (uint32_t d : catalog.satDraws) {
+        DebugSource s{DebugView::Sat};
+        s.draw = d;
+        items.push_back({"draw " + std::to_string(d) + " SAT (normalized)", s});
+    }
+    std::string current = describe(debug);
+    for (const auto& [label, s] : items)
+        if (s == debug) current = label;
+    if (ImGui::BeginCombo("view (G)", current.c_str())) {
+        for (const auto& [label, s] : items)
+            if (ImGui::Selectable(label.c_str(), s == debug)) {
+                debug = s;
+                std::printf("texel-view: view %s\n", describe(debug).c_str());
+                std::fflush(stdout);
+            }
+        ImGui::EndCombo();
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("a graph image in place of the final picture: hdr, the linear "
+                          "radiance clamped (no exposure; a scene drawn directly into the "
+                          "display has none and shows its final picture); depth, linearized, "
+                          "log scale from near (white) to far (black); a shadow-map layer, a "
+                          "texture's mip level or a SAT, fitted to the window from the top left, "
+                          "as stored (a pixel's byte is 255 x the value)");
+    if (debug.view == DebugView::Image)
+        for (const DebugImageEntry& e : catalog.images)
+            if (e.draw == debug.draw && e.image == debug.image && e.levels > 1) {
+                int level = int(debug.level);
+                if (ImGui::SliderInt("mip level", &level, 0, int(e.levels) - 1)) {
+                    debug.level = uint32_t(level);
+                    std::printf("texel-view: view %s\n", describe(debug).c_str());
+                    std::fflush(stdout);
+                }
+            }
 }
 
 void ViewerPanel::helpWindow() {

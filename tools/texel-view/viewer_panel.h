@@ -36,7 +36,8 @@ class ViewerPanel {
     bool printWidgets = false;
     uint32_t selectedMesh = 0;
     std::string presentMode = "fifo"; // shown under the timings
-    DebugView debugView = DebugView::Final; // G, or the panel's "view"
+    DebugSource debug;     // G, the panel's "view", the script's "view"
+    DebugCatalog catalog;  // what the debug view can show (the viewer sets it each frame)
 
     // Draws the panel and help windows (between ImGui::NewFrame and ImGui::Render) for `scene`,
     // the renderer's current one; returns this frame's edits.
@@ -51,17 +52,21 @@ class ViewerPanel {
     bool takeCameraReset() { return std::exchange(resetCamera_, false); }
     // A line under the timings (the scene file's reload), until replaced.
     void setStatus(const std::string& status) { status_ = status; }
+    // A shader that does not compile (hot reload), shown until one compiles; empty for none.
+    void setShaderError(const std::string& error) { shaderError_ = error; }
+    const std::string& shaderError() const { return shaderError_; }
 
   private:
     void meshSection(const Scene& scene, PanelEdits& edits);
     void sceneSection(const Scene& scene, PanelEdits& edits);
     void timingSection(const Scene& scene);
+    void debugViewSection();
     void helpWindow();
 
     // KEY when printWidgets and KEY was not printed yet, else empty.
     std::string layoutKey(const std::string& key);
 
-    std::string error_, status_;
+    std::string error_, status_, shaderError_;
     std::set<std::string> printed_;
     std::deque<float> frameMs_; // the last frames' wall times, oldest first
     std::vector<PassTiming> passes_;
