@@ -2,7 +2,7 @@
 add_library(texel_mip_layout_plan STATIC texel-render/mip_layout_plan.cpp)
 target_link_libraries(texel_mip_layout_plan PUBLIC texel_io)
 add_executable(texel-render texel-render/main.cpp texel-render/render_command.cpp
-               texel-render/mip_layout_command.cpp)
+               texel-render/mip_layout_command.cpp texel-render/sequence.cpp)
 target_link_libraries(texel-render PRIVATE texel_passes texel_mip_layout_plan CLI11::CLI11)
 # build/tools/texel-render, where tools/texel.sh looks for it.
 set_target_properties(texel-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")

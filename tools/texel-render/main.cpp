@@ -30,6 +30,16 @@ int main(int argc, char** argv) {
     app.add_flag("--dump-graph", cmd.dumpGraph, "print the compiled render graph");
     app.add_option("--graphviz", cmd.graphvizFile,
                    "write the compiled render graph as graphviz dot to FILE");
+    app.add_option("--turntable", cmd.sequence.turntable,
+                   "write N frames (OUT_0000.png ...) with the camera orbiting its target in N "
+                   "equal steps about its up axis")
+        ->check(CLI::Range(1u, 100000u));
+    app.add_option("--sweep", cmd.sequence.sweep,
+                   "KEY=A:B:N: write N frames with the --set key KEY from A to B (both included), "
+                   "e.g. material.height_scale=0:0.1:24");
+    app.add_option("--frames", cmd.sequence.frames,
+                   "I:J: of a --turntable or --sweep sequence, only frames I to J (both included, "
+                   "from 0); a frame is the same file whichever run renders it");
     app.add_flag("--list", list, "list techniques and built-in scenes");
     if (int code = texel::parseCommandLine(app, argc, argv, "texel-render"); code >= 0) return code;
     if (list) {

@@ -7,6 +7,9 @@
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -42,12 +45,102 @@ void printTimings(const std::vector<PassTiming>& timings, const std::string& dev
             "alone\n");
 }
 
+// --turntable / --sweep: every frame of the plan to its numbered file, each written whole as it
+// is done (saveImage: a temporary renamed over the target). Everything the frames ask is
+// checked before the device exists: the first and the last frame's scene (a sweep's ends; the
+// loader's ranges are intervals), every output path.
+int runSequence(const RenderCommand& cmd, bool exr) {
+    if (!cmd.graphvizFile.empty())
+        throw InputError("--graphviz: one graph, one file; not with a sequence");
+    Scene base = duringStage("loading the scene " + cmd.scene,
+                             [&] { return loadScene(cmd.scene, cmd.overrides); });
+    const std::vector<SequenceFrame> frames = planSequence(cmd.sequence, base);
+    const auto sceneOf = [&](const SequenceFrame& frame) {
+        std::vector<std::string> overrides = cmd.overrides;
+        overrides.insert(overrides.end(), frame.changes.begin(), frame.changes.end());
+        try {
+            Scene scene = loadScene(cmd.scene, overrides);
+            checkTechniques(scene);
+            return scene;
+        } catch (const InputError& e) { // name the sequence's frame, not only the --set
+            throw InputError("frame " + std::to_string(frame.index) + " of the sequence: " +
+                             e.what());
+        }
+    };
+    Scene scene = sceneOf(frames.front());
+    if (frames.size() > 1) sceneOf(frames.back());
+    std::vector<RunOutput> outputs;
+    for (const SequenceFrame& f : frames) {
+        const std::filesystem::path path = sequenceFramePath(cmd.output, f.index);
+        checkImageOutputPath(path);
+        outputs.push_back({"-o", path.string()});
+    }
+    checkOutputsAreNotInputs(outputs, sceneInputFiles(scene));
+
+    ContextOptions options;
+    options.validation = cmd.validate;
+    options.deviceName = cmd.device;
+    std::shared_ptr<ValidationLog> validation;
+    std::vector<PassTiming> timings;
+    std::string deviceName, graphDump;
+    // Progress only for a person watching (stderr a terminal); a log or a pipe stays quiet.
+    const bool progress = ::isatty(STDERR_FILENO) == 1;
+    {
+        const std::unique_ptr<Context> context = duringStage(
+            "creating the Vulkan device", [&] { return std::make_unique<Context>(options); });
+        validation = context->sharedValidationLog();
+        deviceName = context->deviceName();
+        checkSceneFitsDevice(scene, deviceLimits(*context));
+        Allocator allocator(*context);
+        FrameRendererOptions frameOptions;
+        frameOptions.directDisplay = !exr;
+        FrameRenderer renderer(*context, allocator, scene, kDisplayFormat, frameOptions);
+        const auto start = std::chrono::steady_clock::now();
+        for (size_t n = 0; n < frames.size(); ++n) {
+            const SequenceFrame& f = frames[n];
+            const std::filesystem::path path = sequenceFramePath(cmd.output, f.index);
+            duringStage("rendering frame " + std::to_string(f.index), [&] {
+                // The frame's values, absolute (not a step from the frame before): the same
+                // frame whatever ran before it.
+                renderer.apply(f.changes);
+                RenderRequest request;
+                request.readHdr = exr;
+                request.timings = (cmd.timings || cmd.exactTimings) && n + 1 == frames.size();
+                request.submitPerPass = cmd.exactTimings;
+                RenderResult result = renderer.render(request);
+                saveImage(path, exr ? result.hdr : result.display);
+                timings = std::move(result.timings);
+                graphDump = std::move(result.graphDump);
+            });
+            if (progress) {
+                const double spent =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                const double left = spent / double(n + 1) * double(frames.size() - n - 1);
+                std::fprintf(stderr, "\rtexel-render: frame %u done (%zu of %zu), %.0f s left   ",
+                             f.index, n + 1, frames.size(), left);
+                if (n + 1 == frames.size()) std::fprintf(stderr, "\n");
+                std::fflush(stderr);
+            }
+        }
+    }
+    for (const std::string& note : scene.notes)
+        std::fprintf(stderr, "texel-render: note: %s\n", printable(note).c_str());
+    if (cmd.dumpGraph) std::printf("%s\n", graphDump.c_str());
+    if (cmd.timings || cmd.exactTimings) printTimings(timings, deviceName);
+    if (cmd.validate && validation->anyProblems()) {
+        std::fprintf(stderr, "texel-render: %s\n", validation->summary().c_str());
+        return 1;
+    }
+    return 0;
+}
+
 } // namespace
 
 int runRender(const RenderCommand& cmd) {
     const bool exr = hasExtension(cmd.output, ".exr");
     if (!exr && !hasExtension(cmd.output, ".png"))
         throw InputError("-o " + cmd.output + ": output must end in .png or .exr");
+    if (cmd.sequence.any()) return runSequence(cmd, exr);
     // Every destination is checked before any work, and the files are written all or none.
     checkImageOutputPath(cmd.output);
     if (!cmd.graphvizFile.empty()) {

@@ -1,5 +1,7 @@
 #pragma once
 // What texel-render was asked to do, parsed from its command line.
+#include "tools/texel-render/sequence.h"
+
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@ struct RenderCommand {
     bool exactTimings = false;
     bool dumpGraph = false;
     std::string graphvizFile; // write the compiled graph as graphviz dot here
+    SequenceSpec sequence;    // numbered frames instead of one image (sequence.h)
 };
 
 // Renders as asked and writes the output file. Returns the process exit code; throws
