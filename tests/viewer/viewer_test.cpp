@@ -11,6 +11,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -77,28 +80,51 @@ TEST(Viewer, AScriptChangesAMaterialValueAndATechniqueLive) {
     fs::remove_all(dir);
 }
 
-// Pixels reached the screen, for every built-in scene at 160x90: the X screen read from outside
+// The built-in scenes, as texel-render --list names them (every one, also those added later).
+std::vector<std::string> builtInScenes(const fs::path& dir) {
+    const fs::path list = dir / "list.txt";
+    std::system((TEXEL_RENDER_EXE " --list > " + list.string() + " 2>/dev/null").c_str());
+    std::istringstream lines(readText(list));
+    std::vector<std::string> names;
+    bool inScenes = false;
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("built-in scenes", 0) == 0) inScenes = true;
+        else if (inScenes && line.rfind("  ", 0) == 0 && line.find(' ', 2) == std::string::npos)
+            names.push_back(line.substr(2));
+        else if (inScenes && !line.empty() && line[0] != ' ')
+            inScenes = false;
+    }
+    return names;
+}
+
+// Pixels reached the screen, for every built-in scene at 160x90 (28 of them: ~2 minutes, the
+// issue asks for every one): the X screen read from outside
 // (xwd -root, while the viewer is paused on frame 2), the viewer's own screenshot of that frame
 // and texel-render's image are one picture. (Until the viewer showed the scene's camera as it is
 // instead of rebuilding it from an orbit, 7 of these scenes differed in up to 136 pixels.)
+// A scene of the shared assets is skipped where they are missing (texel-render exits 2).
 TEST(Viewer, EveryBuiltInSceneReachesTheScreenAsTheOffscreenImage) {
     if (!haveScreenTools()) GTEST_SKIP() << "Xvfb or xwd not installed (Debian xvfb, x11-apps)";
     const fs::path dir = testDir("scenes");
     XvfbServer x(dir);
     ASSERT_TRUE(x.started()) << "Xvfb did not start";
-    for (const char* scene :
-         {"bump", "bump-sphere", "bump-teapot", "bump-vs-displacement", "compose", "default",
-          "detail-methods", "displacement-plane", "filter-plane", "mapping-cylinder",
-          "mapping-sphere", "mapping-teapot", "normal", "parallax-compare", "parallax-silhouette",
-          "parallax-wall", "quad", "relief-rockwall", "sphere"}) {
+    const std::vector<std::string> scenes = builtInScenes(dir);
+    ASSERT_GE(scenes.size(), 20u) << "texel-render --list named too few scenes";
+    for (const std::string& name : scenes) {
+        const char* scene = name.c_str();
         const fs::path shot = dir / "shot.png", offscreen = dir / "offscreen.png";
+        const int rendered = runCommand(std::string(TEXEL_RENDER_EXE " ") + scene +
+                                        " --width 160 --height 90 -o " + offscreen.string());
+        const char* source = std::getenv("TEXEL_SOURCE_DIR"); // set by ctest
+        if (rendered == 2 &&
+            !fs::is_directory(fs::path(source ? source : ".") / ".." / "shared" / "assets")) {
+            std::printf("[ skipped  ] %s: texel-render exit 2, no ../shared/assets\n", scene);
+            continue;
+        }
+        ASSERT_EQ(rendered, 0) << scene;
         const texel::ImageData screen = x.screenWhilePaused(
             {scene, "--width", "160", "--height", "90", "--no-panel"}, "", 2, shot);
         ASSERT_GT(screen.width, 0u) << scene << ": no screenshot, or xwd failed";
-        ASSERT_EQ(runCommand(std::string(TEXEL_RENDER_EXE " ") + scene +
-                             " --width 160 --height 90 -o " + offscreen.string()),
-                  0)
-            << scene;
         const texel::ImageData frame = texel::loadImage(shot.string()),
                                render = texel::loadImage(offscreen.string());
         const texel::ImageDiff onScreen =
