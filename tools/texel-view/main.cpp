@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     bool noShaderReload = false;
     app.add_flag("--no-shader-reload", noShaderReload, "do not watch the shader sources");
+    app.add_flag("--latency", options.latency,
+                 "print each input's latency: when its callback ran and when the frame showing "
+                 "it was done ('texel-view: latency: input at T, frame N done at T2: MS ms'), "
+                 "system-clock seconds");
     bool list = false;
     app.add_flag("--list", list, "list techniques and built-in scenes");
     app.add_flag("--timings", options.timings,

@@ -47,11 +47,22 @@ std::string glfwError() {
                      : t + " (is DISPLAY set? try xvfb-run)";
 }
 
+// Now on the system clock, in seconds: comparable with another process's (a latency bench that
+// stamps the X events it sends).
+double wallSeconds() {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
 struct Input {
     OrbitCamera orbit;
     bool dragging = false;
     double lastX = 0, lastY = 0; // the cursor, as its callback last saw it
     std::vector<int> keys;       // keys pressed since the last frame
+    double firstEvent = 0;       // wallSeconds() of the first input since the last frame, or 0
+    void stamp() {
+        if (firstEvent == 0) firstEvent = wallSeconds();
+    }
 };
 
 // Our callbacks are installed before ImGui's GLFW backend, which chains to them; what the panel
@@ -69,16 +80,23 @@ void installCallbacks(GLFWwindow* window, Input* input) {
     });
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
         auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
-        if (in->dragging) in->orbit.drag(x - in->lastX, y - in->lastY);
+        if (in->dragging) {
+            in->orbit.drag(x - in->lastX, y - in->lastY);
+            in->stamp();
+        }
         in->lastX = x, in->lastY = y;
     });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
-        if (!ImGui::GetIO().WantCaptureMouse)
-            static_cast<Input*>(glfwGetWindowUserPointer(w))->orbit.zoom(dy);
+        if (ImGui::GetIO().WantCaptureMouse) return;
+        auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
+        in->orbit.zoom(dy);
+        in->stamp();
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
         if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
-        static_cast<Input*>(glfwGetWindowUserPointer(w))->keys.push_back(key);
+        auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
+        in->keys.push_back(key);
+        in->stamp();
     });
 }
 
@@ -297,6 +315,8 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         uint32_t clickFrame = 0;
         std::vector<std::filesystem::path> shots; // of the next frame rendered
         bool paused = false;                       // Space; N renders one frame
+        std::optional<uint32_t> latencyFrame;      // --latency: the frame that took input
+        double latencyInput = 0;                   // ... and when the input came
         while (!glfwWindowShouldClose(window.window) &&
                (options.frames == 0 || frame < options.frames)) {
             glfwPollEvents();
@@ -313,6 +333,15 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 resized = false;
             }
             TEXEL_VK(vkWaitForFences(ctx.device(), 1, &sync.fence, VK_TRUE, UINT64_MAX));
+            // --latency: the frame that took the input is rendered and presented now.
+            if (latencyFrame) {
+                const double done = wallSeconds();
+                std::printf("texel-view: latency: input at %.6f, frame %u done at %.6f: %.1f ms "
+                            "after the input callback\n",
+                            latencyInput, *latencyFrame, done, (done - latencyInput) * 1000.0);
+                std::fflush(stdout);
+                latencyFrame.reset();
+            }
             const auto now = std::chrono::steady_clock::now();
             if (submitted) // the frame before: its wall time and its passes' GPU times
                 panel.addFrame(std::chrono::duration<double, std::milli>(now - last).count(),
@@ -324,6 +353,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             // frame, then keys, then the panel.
             bool cameraChanged = false, resetCamera = false;
             std::vector<int> keys = std::exchange(input.keys, {});
+            const double inputAt = std::exchange(input.firstEvent, 0.0);
             bool stepOnce = false;
             for (; nextStep < options.script.size() && options.script[nextStep].frame <= frame;
                  ++nextStep) {
@@ -575,6 +605,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             submit.pSignalSemaphoreInfos = &signal;
             TEXEL_VK(vkQueueSubmit2(ctx.queue(), 1, &submit, sync.fence));
             submitted = true;
+            if (options.latency && inputAt > 0) latencyFrame = frame, latencyInput = inputAt;
 
             VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
             present.waitSemaphoreCount = 1;

@@ -21,6 +21,10 @@ struct ViewerOptions {
     bool printWidgets = false;      // print the parameter widgets' rectangles once
     bool vsync = true;              // FIFO; off: mailbox or immediate (V switches)
     bool timings = false;           // print the last frame's GPU time per pass at the end
+    // Print, for each frame that took real input (keys, a drag, the wheel), when the input's
+    // callback ran and when that frame was done (its fence, after its present), on the system
+    // clock: interaction latency (BENCHMARKS.md).
+    bool latency = false;
     // Shader hot reload (shader_reload.h): the folder watched, or empty for none.
     std::string shaders;
 };
