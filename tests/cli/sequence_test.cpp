@@ -34,12 +34,13 @@ class CliSequences : public ::testing::Test {
         fs::create_directories(dir);
         // A cube on a plane, seen from (0, 1, 4): a turn of the camera shows.
         scene = dir / "scene.toml";
-        std::ofstream(scene) << "name = \"seq\"\n[camera]\nposition = [0.0, 1.0, 4.0]\n"
-                                "target = [0.0, 0.0, 0.0]\n[[light]]\ndirection = [-1.0, -1.0, -0.5]\n"
-                                "[[mesh]]\nshape = \"cube\"\nrotate = [0.0, 20.0, 0.0]\n"
-                                "[mesh.material]\ncolor = [0.9, 0.5, 0.2]\n"
-                                "[[mesh]]\nshape = \"plane\"\nscale = [3.0, 3.0, 3.0]\n"
-                                "translate = [0.0, -1.0, 0.0]\n";
+        std::ofstream(scene)
+            << "name = \"seq\"\n[camera]\nposition = [0.0, 1.0, 4.0]\n"
+               "target = [0.0, 0.0, 0.0]\n[[light]]\ndirection = [-1.0, -1.0, -0.5]\n"
+               "[[mesh]]\nshape = \"cube\"\nrotate = [0.0, 20.0, 0.0]\n"
+               "[mesh.material]\ncolor = [0.9, 0.5, 0.2]\n"
+               "[[mesh]]\nshape = \"plane\"\nscale = [3.0, 3.0, 3.0]\n"
+               "translate = [0.0, -1.0, 0.0]\n";
     }
     void TearDown() override { fs::remove_all(dir); }
     static std::string bytes(const fs::path& p) {
@@ -77,9 +78,10 @@ TEST_F(CliSequences, ATurntableTurnsTheCameraAndARangeReRendersTheSameFiles) {
                                     glm::dvec4(0.0, 1.0, 4.0, 0.0));
     EXPECT_NEAR(p.x, 4.0, 1e-12);
     EXPECT_NEAR(p.z, 0.0, 1e-12);
-    const std::string set = "camera.position=[" + exact(p.x) + "," + exact(p.y) + "," +
-                            exact(p.z) + "]";
-    ASSERT_EQ(runTexelRender(render("--set " + set + " -o " + (dir / "one.png").string())).exitCode, 0);
+    const std::string set =
+        "camera.position=[" + exact(p.x) + "," + exact(p.y) + "," + exact(p.z) + "]";
+    ASSERT_EQ(runTexelRender(render("--set " + set + " -o " + (dir / "one.png").string())).exitCode,
+              0);
     EXPECT_TRUE(samePixels(dir / "t_0001.png", dir / "one.png")) << "frame 1 is not --set " << set;
     EXPECT_FALSE(samePixels(dir / "t_0000.png", dir / "t_0001.png"));
 
@@ -96,8 +98,8 @@ TEST_F(CliSequences, ATurntableTurnsTheCameraAndARangeReRendersTheSameFiles) {
 }
 
 TEST_F(CliSequences, ASweepFrameIsTheSetOfItsValue) {
-    const ToolRun run = runTexelRender(
-        render("--sweep material.ambient=0:0.5:3 -o " + (dir / "s.png").string()));
+    const ToolRun run =
+        runTexelRender(render("--sweep material.ambient=0:0.5:3 -o " + (dir / "s.png").string()));
     ASSERT_EQ(run.exitCode, 0) << run.stderrText;
     // Frame k of N has A + (B - A) k / (N - 1): 0, 0.25, 0.5.
     ASSERT_EQ(runTexelRender(render("--set material.ambient=0.25 -o " + (dir / "q.png").string()))
@@ -117,11 +119,13 @@ TEST_F(CliSequences, BadSpecsAreOneLineAndExit2WithNoFile) {
     const std::string out = " -o " + (dir / "bad.png").string();
     for (const std::string& args :
          {std::string("--sweep foo"), std::string("--sweep =0:1:2"),
-          std::string("--sweep material.ambient=0:1"), std::string("--sweep material.ambient=0:x:3"),
-          std::string("--sweep material.ambient=0:1:0"), std::string("--sweep material.ambient=0:1:2:3"),
-          std::string("--sweep material.ambient=0:5:3"), std::string("--sweep material.nokey=0:1:3"),
-          std::string("--turntable 0"), std::string("--turntable x"),
-          std::string("--turntable 4 --sweep material.ambient=0:1:2"),
+          std::string("--sweep material.ambient=0:1"),
+          std::string("--sweep material.ambient=0:x:3"),
+          std::string("--sweep material.ambient=0:1:0"),
+          std::string("--sweep material.ambient=0:1:2:3"),
+          std::string("--sweep material.ambient=0:5:3"),
+          std::string("--sweep material.nokey=0:1:3"), std::string("--turntable 0"),
+          std::string("--turntable x"), std::string("--turntable 4 --sweep material.ambient=0:1:2"),
           std::string("--frames 1:2"), std::string("--turntable 4 --frames 3:1"),
           std::string("--turntable 4 --frames 0:4"), std::string("--turntable 4 --frames 2"),
           std::string("--turntable 4 --frames a:b")}) {
@@ -138,9 +142,9 @@ TEST_F(CliSequences, BadSpecsAreOneLineAndExit2WithNoFile) {
 TEST_F(CliSequences, ProgressIsShownOnATerminal) {
     if (runShell("command -v script").exitCode != 0) GTEST_SKIP() << "no script(1) (bsdutils)";
     const fs::path log = dir / "terminal.txt";
-    const ToolRun r = runShell("script -qec '" + std::string(TEXEL_RENDER_EXE) + " " +
-                               render("--turntable 2 -o " + (dir / "p.png").string()) + "' " +
-                               log.string());
+    const ToolRun r =
+        runShell("script -qec '" + std::string(TEXEL_RENDER_EXE) + " " +
+                 render("--turntable 2 -o " + (dir / "p.png").string()) + "' " + log.string());
     ASSERT_EQ(r.exitCode, 0);
     const std::string text = bytes(log);
     std::printf("[ measured ] terminal: %s\n", text.c_str());

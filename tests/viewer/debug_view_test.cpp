@@ -14,8 +14,8 @@
 #include "engine/reference/sat.h"
 #include "tests/viewer/window_run.h"
 
-#include <gtest/gtest.h>
 #include <glm/glm.hpp>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -38,7 +38,8 @@ texel::ImageData testTexture() {
         for (uint32_t x = 0; x < img.width; ++x) {
             uint8_t* p = img.data<uint8_t>() + (size_t(y) * img.width + x) * 4;
             seed = seed * 1664525u + 1013904223u;
-            p[0] = uint8_t((x * 4 + y * 2) % 256), p[1] = uint8_t(y * 5), p[2] = uint8_t(seed >> 24);
+            p[0] = uint8_t((x * 4 + y * 2) % 256), p[1] = uint8_t(y * 5),
+            p[2] = uint8_t(seed >> 24);
             p[3] = 255;
         }
     return img;
@@ -46,7 +47,8 @@ texel::ImageData testTexture() {
 
 // The shown pixel of texel (i, j) of a w x h image: the centre of its square (scale as the
 // shader computes it: a whole factor when the image is smaller than the window).
-const uint8_t* shownTexel(const texel::ImageData& shot, uint32_t w, uint32_t h, double i, double j) {
+const uint8_t* shownTexel(const texel::ImageData& shot, uint32_t w, uint32_t h, double i,
+                          double j) {
     double s = std::min(double(kWidth) / w, double(kHeight) / h);
     if (s >= 1) s = std::floor(s);
     const uint32_t x = uint32_t((i + 0.5) * s), y = uint32_t((j + 0.5) * s);
@@ -66,13 +68,14 @@ TEST(ViewerDebugView, AMipLevelASatAndAShadowMapShowTheirCpuExpectations) {
            "texture = \"tex.png\"\nfilter = \"sat\"\n"
            "[[mesh]]\nshape = \"sphere\"\ntranslate = [0.0, 1.0, 0.0]\nscale = [0.5, 0.5, 0.5]\n";
     const fs::path mip = dir / "mip1.png", sat = dir / "sat.png", shadow = dir / "shadow.png";
-    std::ofstream(dir / "script.txt") << "1 view image 0 texture 1\n2 screenshot " << mip.string()
-                                      << "\n3 view sat 0\n4 screenshot " << sat.string()
-                                      << "\n5 view shadow 0\n6 screenshot " << shadow.string()
-                                      << "\n";
+    std::ofstream(dir / "script.txt")
+        << "1 view image 0 texture 1\n2 screenshot " << mip.string()
+        << "\n3 view sat 0\n4 screenshot " << sat.string() << "\n5 view shadow 0\n6 screenshot "
+        << shadow.string() << "\n";
     ASSERT_EQ(runInWindow(dir, " " + (dir / "scene.toml").string() +
                                    " --width 160 --height 120 --no-panel --validate --frames 8 "
-                                   "--script " + (dir / "script.txt").string()),
+                                   "--script " +
+                                   (dir / "script.txt").string()),
               0)
         << readText(dir / "texel-view.err");
     const std::string out = readText(dir / "texel-view.out");
@@ -85,17 +88,16 @@ TEST(ViewerDebugView, AMipLevelASatAndAShadowMapShowTheirCpuExpectations) {
     for (uint32_t j = 0; j < level.height; ++j)
         for (uint32_t i = 0; i < level.width; ++i)
             for (int c = 0; c < 3; ++c)
-                mipMax = std::max(mipMax,
-                                  std::abs(int(shownTexel(shotMip, level.width, level.height, i, j)[c]) -
-                                           int(level.data<uint8_t>()[(j * level.width + i) * 4 + c])));
+                mipMax = std::max(
+                    mipMax, std::abs(int(shownTexel(shotMip, level.width, level.height, i, j)[c]) -
+                                     int(level.data<uint8_t>()[(j * level.width + i) * 4 + c])));
     std::printf("[ measured ] mip level 1 (%ux%u) vs the reference chain: max %d/255\n",
                 level.width, level.height, mipMax);
     EXPECT_LE(mipMax, 1);
 
     // The SAT over the decoded (linear) texels, normalized by the whole sum.
-    texel::ImageData linear = texel::ImageData::make(texture.width, texture.height, 4,
-                                                     texel::PixelType::F32,
-                                                     texel::ColorSpace::Linear);
+    texel::ImageData linear = texel::ImageData::make(
+        texture.width, texture.height, 4, texel::PixelType::F32, texel::ColorSpace::Linear);
     for (size_t k = 0; k < size_t(texture.width) * texture.height * 4; ++k)
         linear.data<float>()[k] =
             k % 4 == 3 ? texture.data<uint8_t>()[k] / 255.0f
@@ -107,8 +109,10 @@ TEST(ViewerDebugView, AMipLevelASatAndAShadowMapShowTheirCpuExpectations) {
     for (uint32_t j = 0; j < texture.height; ++j)
         for (uint32_t i = 0; i < texture.width; ++i)
             for (int c = 0; c < 3; ++c) {
-                const double expected = table[(size_t(j) * texture.width + i) * 4 + c] / table[last + c];
-                const double shown = shownTexel(shotSat, texture.width, texture.height, i, j)[c] / 255.0;
+                const double expected =
+                    table[(size_t(j) * texture.width + i) * 4 + c] / table[last + c];
+                const double shown =
+                    shownTexel(shotSat, texture.width, texture.height, i, j)[c] / 255.0;
                 satMax = std::max(satMax, std::abs(shown - expected));
             }
     std::printf("[ measured ] SAT normalized (64x48) vs the CPU table: max %.4f (%.2f/255)\n",
@@ -130,10 +134,12 @@ TEST(ViewerDebugView, AMipLevelASatAndAShadowMapShowTheirCpuExpectations) {
         const glm::vec4 clip = m * glm::vec4(p, 1.0f);
         const glm::vec3 ndc = glm::vec3(clip) / clip.w;
         const double u = (ndc.x + 1) / 2 * 64, v = (ndc.y + 1) / 2 * 64;
-        const double shown = shownTexel(shotShadow, 64, 64, std::floor(u), std::floor(v))[0] / 255.0;
-        std::printf("[ measured ] shadow map at (%.1f, %.1f, %.1f): texel (%.1f, %.1f), depth %.4f, "
-                    "shown %.4f\n",
-                    p.x, p.y, p.z, u, v, ndc.z, shown);
+        const double shown =
+            shownTexel(shotShadow, 64, 64, std::floor(u), std::floor(v))[0] / 255.0;
+        std::printf(
+            "[ measured ] shadow map at (%.1f, %.1f, %.1f): texel (%.1f, %.1f), depth %.4f, "
+            "shown %.4f\n",
+            p.x, p.y, p.z, u, v, ndc.z, shown);
         shadowMax = std::max(shadowMax, std::abs(shown - ndc.z));
     }
     EXPECT_LE(shadowMax, 1.5 / 255);

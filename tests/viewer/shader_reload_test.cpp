@@ -69,15 +69,17 @@ TEST(ViewerShaderReload, AnEditChangesTheFramesAndABrokenEditKeepsThePicture) {
         saveAtomically(frameGlsl, broken);
     });
     const int code = runInWindow(dir, " quad --width 96 --height 64 --no-panel --validate "
-                                      "--frames 9 --shaders " + shaders.string() +
-                                          " --script " + script.string());
+                                      "--frames 9 --shaders " +
+                                          shaders.string() + " --script " + script.string());
     editor.join();
-    const std::string out = readText(dir / "texel-view.out"), err = readText(dir / "texel-view.err");
+    const std::string out = readText(dir / "texel-view.out"),
+                      err = readText(dir / "texel-view.err");
     ASSERT_EQ(code, 0) << err;
     ASSERT_NE(out.find("shaders reloaded"), std::string::npos) << out;
     std::printf("[ measured ] %s", out.substr(out.find("texel-view: frame"),
                                               out.find('\n', out.find("shaders reloaded")) + 1 -
-                                                  out.find("texel-view: frame")).c_str());
+                                                  out.find("texel-view: frame"))
+                                       .c_str());
     std::printf("[ measured ] stderr: %s", err.c_str());
 
     const texel::ImageData a = texel::loadImage(before), b = texel::loadImage(edited),
@@ -92,8 +94,9 @@ TEST(ViewerShaderReload, AnEditChangesTheFramesAndABrokenEditKeepsThePicture) {
     EXPECT_NE(err.find("previous pipelines keep rendering"), std::string::npos) << err;
     const texel::ImageDiff keptDiff = texel::compareImages(c, b, 0.5 / 255.0),
                            editDiff = texel::compareImages(b, a, 0.5 / 255.0);
-    std::printf("[ measured ] after the edit vs before: %s; after the broken edit vs the edit: %s\n",
-                texel::describe(editDiff).c_str(), texel::describe(keptDiff).c_str());
+    std::printf(
+        "[ measured ] after the edit vs before: %s; after the broken edit vs the edit: %s\n",
+        texel::describe(editDiff).c_str(), texel::describe(keptDiff).c_str());
     EXPECT_GT(editDiff.maxAbs, 0.0);
     EXPECT_EQ(keptDiff.maxAbs, 0.0);
     fs::remove_all(dir);

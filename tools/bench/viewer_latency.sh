@@ -12,13 +12,16 @@ dir=$(mktemp -d)
 Xvfb -displayfd 3 -screen 0 "$((w + 64))x$((h + 64))x24" -nolisten tcp 3>"$dir/display" \
     2>/dev/null &
 xvfb=$!
-trap 'kill $xvfb 2>/dev/null; rm -rf "$dir"' EXIT
+trap 'kill $xvfb 2>/dev/null; [ -n "${KEEP:-}" ] || rm -rf "$dir"' EXIT
 for _ in $(seq 100); do [ -s "$dir/display" ] && break; sleep 0.1; done
 export DISPLAY=":$(cat "$dir/display")"
-"$view" "$scene" --width "$w" --height "$h" --no-panel --latency > "$dir/out.txt" 2>&1 &
+echo "1 memory" > "$dir/ready.txt" # prints a line once frame 1 is being made
+"$view" "$scene" --width "$w" --height "$h" --no-panel --latency --script "$dir/ready.txt" \
+    > "$dir/out.txt" 2>&1 &
 viewer=$!
-xdotool search --sync --name texel-view > /dev/null
-sleep 4 # the first frames (llvmpipe compiles on first use)
+# The window opens before the pipelines are made: wait for the frames, then a little more.
+until grep -q "frame 1: resident" "$dir/out.txt"; do sleep 0.2; done
+sleep 3
 xdotool mousemove 100 100
 for i in $(seq "$count"); do
     before=$(date +%s.%N)

@@ -21,9 +21,9 @@
 namespace texel {
 
 struct SequenceSpec {
-    uint32_t turntable = 0;   // steps; 0 = no turntable
-    std::string sweep;        // KEY=A:B:N as given, or empty
-    std::string frames;       // I:J as given, or empty
+    uint32_t turntable = 0; // steps; 0 = no turntable
+    std::string sweep;      // KEY=A:B:N as given, or empty
+    std::string frames;     // I:J as given, or empty
     bool any() const { return turntable || !sweep.empty() || !frames.empty(); }
 };
 

@@ -29,16 +29,18 @@ uint32_t channelsOf(VkFormat format) {
     case VK_FORMAT_D32_SFLOAT:
     case VK_FORMAT_X8_D24_UNORM_PACK32:
     case VK_FORMAT_D24_UNORM_S8_UINT:
-    case VK_FORMAT_D32_SFLOAT_S8_UINT: return 1;
-    default: return 4;
+    case VK_FORMAT_D32_SFLOAT_S8_UINT:
+        return 1;
+    default:
+        return 4;
     }
 }
 
 // Window pixels per texel: the largest whole factor that fits when the image is smaller than the
 // window (so a texel is a square of pixels), the fraction that fits when it is larger.
 float fitScale(VkExtent2D window, uint32_t width, uint32_t height) {
-    const float s = std::min(float(window.width) / float(width),
-                             float(window.height) / float(height));
+    const float s =
+        std::min(float(window.width) / float(width), float(window.height) / float(height));
     return s >= 1.0f ? std::floor(s) : s;
 }
 
@@ -51,7 +53,7 @@ const Image* drawImage(const GpuDraw& draw, const std::string& name) {
 } // namespace
 
 const std::vector<std::string>& debugViewNames() {
-    static const std::vector<std::string> names = {"final", "hdr",   "depth",
+    static const std::vector<std::string> names = {"final",  "hdr",   "depth",
                                                    "shadow", "image", "sat"};
     return names;
 }
@@ -59,12 +61,14 @@ const std::vector<std::string>& debugViewNames() {
 std::string describe(const DebugSource& s) {
     const std::string name = debugViewNames()[size_t(s.view)];
     switch (s.view) {
-    case DebugView::Shadow: return name + " " + std::to_string(s.layer);
+    case DebugView::Shadow:
+        return name + " " + std::to_string(s.layer);
     case DebugView::Image:
-        return name + " " + std::to_string(s.draw) + " " + s.image + " " +
-               std::to_string(s.level);
-    case DebugView::Sat: return name + " " + std::to_string(s.draw);
-    default: return name;
+        return name + " " + std::to_string(s.draw) + " " + s.image + " " + std::to_string(s.level);
+    case DebugView::Sat:
+        return name + " " + std::to_string(s.draw);
+    default:
+        return name;
     }
 }
 
@@ -140,14 +144,13 @@ DebugViewPass::DebugViewPass(Context& ctx, SamplerCache& samplers, VkFormat disp
     };
     const DescriptorBinding sampled{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                     VK_SHADER_STAGE_FRAGMENT_BIT};
-    image_ = imagePipeline("debug view image", spirvOf(spv_overlay_debug_image_image_frag),
-                           {sampled});
+    image_ =
+        imagePipeline("debug view image", spirvOf(spv_overlay_debug_image_image_frag), {sampled});
     array_ = imagePipeline("debug view array layer", spirvOf(spv_overlay_debug_image_array_frag),
                            {sampled});
-    sat_ = imagePipeline(
-        "debug view sat", spirvOf(spv_overlay_debug_image_sat_frag),
-        {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
-         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}});
+    sat_ = imagePipeline("debug view sat", spirvOf(spv_overlay_debug_image_sat_frag),
+                         {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                          {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}});
     SamplerDesc s;
     s.magFilter = s.minFilter = VK_FILTER_NEAREST;
     s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
@@ -162,9 +165,7 @@ ImageHandle DebugViewPass::recordWindowSized(RenderGraph& graph, DebugView view,
         ImageHandle source, out;
     };
     const Pipeline& pipeline = pipelines_[view == DebugView::Hdr ? 0 : 1];
-    const struct Params {
-        float near, far;
-    } params{camera.near, camera.far};
+    const struct Params { float near, far; } params{camera.near, camera.far};
     const Data& data = graph.addPass<Data>(
         view == DebugView::Hdr ? "debug view: hdr" : "debug view: depth", PassKind::Graphics,
         [&](PassBuilder& b, Data& d) {
@@ -188,13 +189,15 @@ ImageHandle DebugViewPass::record(RenderGraph& graph, const DebugSource& source,
                                   ImageHandle display, const DebugInputs& inputs,
                                   const GpuScene& scene, const Camera& camera) const {
     switch (source.view) {
-    case DebugView::Final: return display;
+    case DebugView::Final:
+        return display;
     case DebugView::Hdr:
         if (!inputs.hdr.valid()) return display;
         [[fallthrough]];
     case DebugView::Depth:
         return recordWindowSized(graph, source.view, display, inputs, camera);
-    default: break;
+    default:
+        break;
     }
     const VkExtent2D window = mipExtent2D(graph.imageDesc(display), 0);
     ImageParams params{};
@@ -225,9 +228,12 @@ ImageHandle DebugViewPass::record(RenderGraph& graph, const DebugSource& source,
                 return display;
             image = source.image == "texture" ? draw.texture : draw.images.at(source.image);
             const VkExtent2D size = mipExtent2D(img->desc(), source.level);
-            params = {int32_t(size.width),          int32_t(size.height),
-                      int32_t(source.level),        0,
-                      0,                            int32_t(channelsOf(img->desc().format)),
+            params = {int32_t(size.width),
+                      int32_t(size.height),
+                      int32_t(source.level),
+                      0,
+                      0,
+                      int32_t(channelsOf(img->desc().format)),
                       isSrgbFormat(img->desc().format) ? 1 : 0};
             pipeline = &image_;
         }

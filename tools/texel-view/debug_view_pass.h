@@ -31,10 +31,10 @@ const std::vector<std::string>& debugViewNames();
 // What the debug view shows.
 struct DebugSource {
     DebugView view = DebugView::Final;
-    uint32_t layer = 0;          // Shadow
-    uint32_t draw = 0;           // Image, Sat: GpuScene::draws()'s index
+    uint32_t layer = 0;            // Shadow
+    uint32_t draw = 0;             // Image, Sat: GpuScene::draws()'s index
     std::string image = "texture"; // Image: "texture" or a GpuDraw::images name
-    uint32_t level = 0;          // Image: mip level
+    uint32_t level = 0;            // Image: mip level
     bool operator==(const DebugSource&) const = default;
 };
 // "final", "shadow 0", "image 0 texture 2", "sat 0": the script's syntax, printed on a change.
@@ -81,7 +81,7 @@ class DebugViewPass {
     ImageHandle recordWindowSized(RenderGraph& graph, DebugView view, ImageHandle display,
                                   const DebugInputs& inputs, const Camera& camera) const;
     std::array<Pipeline, 2> pipelines_; // Hdr, Depth
-    Pipeline image_, array_, sat_;       // debug_image.frag's variants
+    Pipeline image_, array_, sat_;      // debug_image.frag's variants
     VkSampler sampler_;
 };
 

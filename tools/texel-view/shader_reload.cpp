@@ -32,12 +32,18 @@ std::string literalString(std::span<const uint32_t> words) {
 
 EShLanguage languageOf(int model) {
     switch (model) {
-    case 0: return EShLangVertex;
-    case 1: return EShLangTessControl;
-    case 2: return EShLangTessEvaluation;
-    case 3: return EShLangGeometry;
-    case 4: return EShLangFragment;
-    default: return EShLangCompute;
+    case 0:
+        return EShLangVertex;
+    case 1:
+        return EShLangTessControl;
+    case 2:
+        return EShLangTessEvaluation;
+    case 3:
+        return EShLangGeometry;
+    case 4:
+        return EShLangFragment;
+    default:
+        return EShLangCompute;
     }
 }
 
@@ -50,13 +56,14 @@ std::string readText(const fs::path& file) {
 // #include "name": next to the including file, then in common/ (the build's -I).
 class Includer : public glslang::TShader::Includer {
   public:
-    Includer(fs::path common, std::set<fs::path>* files) : common_(std::move(common)), files_(files) {}
+    Includer(fs::path common, std::set<fs::path>* files)
+        : common_(std::move(common)), files_(files) {}
     IncludeResult* includeLocal(const char* header, const char* includer, size_t) override {
         for (const fs::path& dir : {fs::path(includer).parent_path(), common_}) {
             const fs::path file = dir / header;
             if (!fs::is_regular_file(file)) continue;
             auto text = std::make_unique<std::string>(readText(file));
-            if (files_) files_->insert(fs::weakly_canonical(file));
+            if (files_) files_->insert(file.lexically_normal());
             auto* result = new IncludeResult(file.string(), text->data(), text->size(), text.get());
             text.release();
             return result;
@@ -130,7 +137,7 @@ std::vector<uint32_t> compileShader(const fs::path& folder, const ShaderKey& key
     (void)initialized;
     const fs::path source = folder / key.file;
     const std::string text = readText(source);
-    if (files) files->insert(fs::weakly_canonical(source));
+    if (files) files->insert(source.lexically_normal());
     // -DA=1 as glslangValidator makes it: "#define A 1"; -DB: "#define B".
     std::string preamble;
     std::vector<std::string> processes;
@@ -165,7 +172,9 @@ std::vector<uint32_t> compileShader(const fs::path& folder, const ShaderKey& key
     return spirv;
 }
 
-ShaderReload::ShaderReload(fs::path folder) : folder_(std::move(folder)) {
+// The folder made absolute and free of links once, so the paths under it need no resolving at
+// each scan (a scan is one stat per file, every 250 ms: ~90 files here).
+ShaderReload::ShaderReload(fs::path folder) : folder_(fs::weakly_canonical(folder)) {
     times_ = scan();
     setShaderSubstitute([this](std::span<const uint32_t> builtIn) -> std::vector<uint32_t> {
         const std::optional<ShaderKey> key = shaderKeyOf(builtIn);
@@ -176,7 +185,9 @@ ShaderReload::ShaderReload(fs::path folder) : folder_(std::move(folder)) {
     });
 }
 
-ShaderReload::~ShaderReload() { setShaderSubstitute({}); }
+ShaderReload::~ShaderReload() {
+    setShaderSubstitute({});
+}
 
 void ShaderReload::revert(const std::string& error) {
     replaced_ = previous_;
@@ -188,13 +199,13 @@ std::map<fs::path, fs::file_time_type> ShaderReload::scan() const {
     std::error_code ec;
     for (fs::recursive_directory_iterator it(folder_, ec), end; !ec && it != end; it.increment(ec))
         if (it->is_regular_file(ec) && it->path().extension() == ".glsl")
-            times[fs::weakly_canonical(it->path())] = it->last_write_time(ec);
+            times[it->path().lexically_normal()] = it->last_write_time(ec);
     return times;
 }
 
 ShaderReload::Outcome ShaderReload::poll(bool now) {
     const auto clock = std::chrono::steady_clock::now();
-    if (!now && clock - lastScan_ < std::chrono::milliseconds(100)) return Outcome::None;
+    if (!now && clock - lastScan_ < std::chrono::milliseconds(250)) return Outcome::None;
     lastScan_ = clock;
     std::map<fs::path, fs::file_time_type> times = scan();
     std::set<fs::path> changed;
@@ -226,8 +237,7 @@ ShaderReload::Outcome ShaderReload::poll(bool now) {
             // business (an unrelated shader's error never blocks this one).
             bool reads = false;
             for (const fs::path& f : changed)
-                reads = reads || files.count(f) || (folder_ / key.file) == f ||
-                        fs::weakly_canonical(folder_ / key.file) == f;
+                reads = reads || files.count(f) || (folder_ / key.file).lexically_normal() == f;
             if (!reads && !files.empty()) continue;
             error_ = e.what();
             return Outcome::Failed;

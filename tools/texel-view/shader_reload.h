@@ -47,7 +47,7 @@ class ShaderReload {
     ShaderReload& operator=(const ShaderReload&) = delete;
 
     enum class Outcome { None, Reloaded, Failed };
-    // Looks at the files' times (at most every 100 ms unless `now`): a change compiles the
+    // Looks at the files' times (at most every 250 ms unless `now`): a change compiles the
     // shaders in use that read the file. Reloaded: make the pipelines again (their shader
     // modules then take the new SPIR-V). Failed: error() has the message.
     Outcome poll(bool now = false);
