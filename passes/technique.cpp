@@ -5,6 +5,7 @@
 #include "engine/scene/toml_reader.h"
 #include "passes/bump/bump_technique.h"
 #include "passes/displacement/displacement_technique.h"
+#include "passes/envmap/embm_technique.h"
 #include "passes/envmap/envmap_technique.h"
 #include "passes/facets/facets_technique.h"
 #include "passes/forward/forward_pass.h"
@@ -123,6 +124,11 @@ std::vector<TechniqueInfo>& registry() {
          "the scene's [environment] (cube, lat-long or sphere map), Fresnel-weighted over the "
          "lit base colour",
          envmapParams(), make<EnvmapTechnique>},
+        {"embm",
+         "environment map + bump map: the view ray reflected off bump's perturbed normal N~ "
+         "(the lecture's formula, bump's height keys) looks up the scene's [environment] as "
+         "envmap does (cube, lat-long or sphere map, Fresnel, roughness, env_mix)",
+         embmParams(), make<EmbmTechnique>, checkBumpMesh},
         {"mirror",
          "a planar mirror by the virtual viewpoint: the whole frame recorded again for the camera "
          "reflected about the mirror's plane (oblique near plane at the mirror), read at the "

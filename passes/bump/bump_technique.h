@@ -8,6 +8,7 @@
 // colour is the material module's (passes/material): any mapping and filter, since only the
 // tangent frame needs the mesh's uv.
 #include "engine/render/pipeline.h"
+#include "passes/bump/bump_surface.h"
 #include "passes/frame/pipeline_variants.h"
 #include "passes/frame/resolved_draws.h"
 #include "passes/material/surface_material.h"
@@ -20,9 +21,6 @@ namespace texel {
 
 // Its material parameters (TechniqueParams): height, height_scale, height_bias, bump_view.
 std::vector<ParamDecl> bumpParams();
-// Refuses height = "solid" unless the texture is a grey solid texture evaluated analytically at
-// the object point (TechniqueInfo::checkMesh).
-void checkBumpMesh(const MeshInstance& mesh);
 
 // DrawConstants followed by the technique's vec4 (frame.glsl, TEXEL_DRAW_TECHNIQUE_VEC4).
 struct BumpConstants {
@@ -43,7 +41,8 @@ class BumpTechnique : public Technique {
   private:
     // A variant per (surface, height function, view, material) in use.
     struct Key {
-        int surface = 0, height = 0, view = 0;
+        BumpSurfaceKey surface;
+        int view = 0;
         MaterialKey material;
         FrameVariant frame;
         auto operator<=>(const Key&) const = default;

@@ -107,12 +107,13 @@ ImageHandle importSampled(RenderGraph& graph, const Image& image) {
 
 } // namespace
 
-std::vector<DescriptorBinding> environmentDescriptorBindings(VkShaderStageFlags stages) {
-    return {{kEnvironmentBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, stages},
-            {kEnvironmentBinding + 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
-            {kEnvironmentBinding + 2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
-            {kEnvironmentBinding + 3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
-            {kEnvironmentBinding + 4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages}};
+std::vector<DescriptorBinding> environmentDescriptorBindings(VkShaderStageFlags stages,
+                                                             uint32_t base) {
+    return {{base, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, stages},
+            {base + 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
+            {base + 2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
+            {base + 3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
+            {base + 4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages}};
 }
 
 void readEnvironment(PassBuilder& b, const EnvironmentResources& env) {
@@ -223,7 +224,10 @@ EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache&
     graph.exportImage(cube, Access::SampledFragment);
     graph.exportImage(latLong, Access::SampledFragment);
     graph.exportImage(sphere, Access::SampledFragment);
-    graph.run(ctx, allocator, {});
+    // Timed (a timestamp pair per pass: nothing next to the work) for texel-bench-envmap.
+    RunOptions timed;
+    timed.timings = true;
+    makeTimings_ = graph.run(ctx, allocator, timed);
 
     EnvironmentUniforms u;
     const float radians = env.rotation * 3.14159265358979f / 180.0f;

@@ -19,7 +19,8 @@ namespace texel {
 // Where a pass binds the environment (shaders/common/environment.glsl with
 // TEXEL_ENVIRONMENT_BINDINGS): uniforms, cube, lat-long map, sphere map, in the technique's own
 // range 6-14 (docs/architecture.md, the material module's table), and the roughness-
-// prefiltered cube.
+// prefiltered cube. A technique with bindings of its own moves them (embm: 8-12, after bump's 6
+// and 7).
 constexpr uint32_t kEnvironmentBinding = 6;
 constexpr uint32_t kEnvironmentBindingCount = 5;
 // Levels of the prefiltered cube at most (fewer for faces under 256^2: none smaller than 8^2):
@@ -27,9 +28,10 @@ constexpr uint32_t kEnvironmentBindingCount = 5;
 constexpr uint32_t kPrefilteredLevels = 6;
 // GGX samples per texel of each prefiltered level.
 constexpr uint32_t kPrefilterSamples = 128;
-// The five bindings, read by `stages`.
+// The five bindings from `base` (the shader's TEXEL_ENVIRONMENT_BINDING), read by `stages`.
 std::vector<DescriptorBinding>
-environmentDescriptorBindings(VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT);
+environmentDescriptorBindings(VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT,
+                              uint32_t base = kEnvironmentBinding);
 // In a pass's setup: reads the environment's uniforms and images (in the fragment stage).
 void readEnvironment(PassBuilder& b, const EnvironmentResources& env);
 // In a pass's execute: the five descriptor writes; the infos live in this object.
@@ -63,12 +65,16 @@ class EnvironmentMap {
     const Image& sphereMap() const { return sphereMap_; }
     const Image& prefiltered() const { return prefiltered_; }
     const Environment& environment() const { return env_; }
+    // The GPU time of each pass that made the cube, maps, mips and prefiltered levels from the
+    // uploaded texels (lat-long -> cube, its mips, ..., GGX level k), for the benchmarks.
+    const std::vector<PassTiming>& makeTimings() const { return makeTimings_; }
 
   private:
     Environment env_;
     Image cube_, latLong_, sphereMap_, prefiltered_;
     Buffer uniforms_;
     VkSampler cubeSampler_ = VK_NULL_HANDLE, mapSampler_ = VK_NULL_HANDLE;
+    std::vector<PassTiming> makeTimings_;
 };
 
 } // namespace texel

@@ -2,8 +2,10 @@
 // technique = "envmap": a mirror-like surface reflecting the scene's environment (Blinn and
 // Newell; shaders/envmap/envmap.frag.glsl), looked up in the cube, the lat-long map or the
 // sphere map (env_lookup), weighted by Fresnel (none or Schlick) and env_mix over the lit base
-// colour of the material module. Needs the scene's [environment].
+// colour of the material module (passes/envmap/env_reflection.h, shared with "embm"). Needs
+// the scene's [environment].
 #include "engine/render/pipeline.h"
+#include "passes/envmap/env_reflection.h"
 #include "passes/frame/pipeline_variants.h"
 #include "passes/frame/resolved_draws.h"
 #include "passes/material/surface_material.h"
@@ -32,11 +34,9 @@ class EnvmapTechnique : public Technique {
 
   private:
     struct Key {
-        int lookup = 0, fresnel = 0;
-        bool rough = false; // roughness > 0: the prefiltered cube (ROUGH)
-        bool pure = false;  // fresnel none, env_mix 1: the environment alone (PURE)
+        EnvReflectionKey env;
         MaterialKey material;
-        bool shadows = true;
+        FrameVariant frame;
         auto operator<=>(const Key&) const = default;
     };
     struct Resolved {
@@ -51,5 +51,9 @@ class EnvmapTechnique : public Technique {
     mutable PipelineVariants<Key> pipelines_;
     mutable ResolvedDraws<Resolved> resolved_;
 };
+
+// The environment alone (EnvReflectionKey::pure) reads no base colour nor lights: one material
+// key and lighting variant for every such draw; the output format (direct display) stays.
+FrameVariant pureReflectionVariant(FrameVariant variant);
 
 } // namespace texel

@@ -60,17 +60,22 @@ vec3 envRotate(vec3 d, vec2 cs) {
 }
 
 // The environment's bindings in a pass that reads it (C++: passes/envmap/environment_map.h,
-// kEnvironmentBinding): define TEXEL_ENVIRONMENT_BINDINGS before including this file.
+// kEnvironmentBinding): define TEXEL_ENVIRONMENT_BINDINGS before including this file, and
+// TEXEL_ENVIRONMENT_BINDING to move the five bindings' first from 6 (embm: 8, after bump's
+// height image and patches).
 #ifdef TEXEL_ENVIRONMENT_BINDINGS
-layout(set = 0, binding = 6, std140) uniform EnvironmentUniforms {
+#ifndef TEXEL_ENVIRONMENT_BINDING
+#define TEXEL_ENVIRONMENT_BINDING 6
+#endif
+layout(set = 0, binding = TEXEL_ENVIRONMENT_BINDING, std140) uniform EnvironmentUniforms {
     vec4 rotation; // cos, sin of the rotation about +y
     vec4 params;   // x intensity, y the cube's mip count, z the prefiltered cube's last level
 } env;
-layout(set = 0, binding = 7) uniform samplerCube envCube;
-layout(set = 0, binding = 8) uniform sampler2D envLatLong;
-layout(set = 0, binding = 9) uniform sampler2D envSphereMap;
+layout(set = 0, binding = TEXEL_ENVIRONMENT_BINDING + 1) uniform samplerCube envCube;
+layout(set = 0, binding = TEXEL_ENVIRONMENT_BINDING + 2) uniform sampler2D envLatLong;
+layout(set = 0, binding = TEXEL_ENVIRONMENT_BINDING + 3) uniform sampler2D envSphereMap;
 // Level k holds the GGX lobe of roughness k / last level (prefilter_ggx.comp.glsl).
-layout(set = 0, binding = 10) uniform samplerCube envPrefiltered;
+layout(set = 0, binding = TEXEL_ENVIRONMENT_BINDING + 4) uniform samplerCube envPrefiltered;
 
 // Radiance arriving from world direction d, by the cube (trilinear, the hardware's seamless
 // cube filtering), times the intensity.

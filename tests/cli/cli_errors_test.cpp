@@ -108,6 +108,25 @@ TEST_F(CliErrors, BumpOnObjWithoutUv) {
     expectInputError(scene.string(), "'mesh.0': technique 'bump' needs the mesh's uv");
 }
 
+// Environment map + bump map: the environment it reflects must be there, and (as for bump) the
+// mesh's uv.
+TEST_F(CliErrors, EmbmNeedsEnvironmentAndUv) {
+    expectInputError("quad --technique embm",
+                     "'mesh.0': technique 'embm' reflects the scene's environment, and the scene "
+                     "has no [environment]");
+    write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    // An 8 x 4 lat-long, blue: a flat (not run-length) Radiance HDR file.
+    std::string sky = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4 +X 8\n";
+    for (int i = 0; i < 32; ++i)
+        sky += std::string("\x00\x00\x80\x81", 4);
+    write("sky.hdr", sky);
+    const fs::path scene = write("embm.toml", "[environment]\nfile = \"sky.hdr\"\n[[mesh]]\n"
+                                              "file = \"tri.obj\"\n[mesh.material]\n"
+                                              "technique = \"embm\"\n[output]\nwidth = 32\n"
+                                              "height = 32\n");
+    expectInputError(scene.string(), "'mesh.0': technique 'embm' needs the mesh's uv");
+}
+
 // A height image is checked like a texture: a missing file before any device exists, a corrupt
 // one when it is decoded, each one line naming the key or the file.
 TEST_F(CliErrors, BumpHeightImageMissingOrCorrupt) {
