@@ -59,6 +59,12 @@ add_executable(texel-bench-techniques bench/technique_bench.cpp)
 target_link_libraries(texel-bench-techniques PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-techniques PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
+# Environment mapping (issue 19): envmap and embm against forward, the background against the
+# trivial pass, making the cube and its prefiltered levels against the bandwidth bound.
+add_executable(texel-bench-envmap bench/envmap_bench.cpp)
+target_link_libraries(texel-bench-envmap PRIVATE texel_passes benchmark::benchmark)
+set_target_properties(texel-bench-envmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
 # Displacement (issue 9): adaptive vs uniform tessellation, cost per edge target, the frame.
 add_executable(texel-bench-displacement bench/displacement_bench.cpp)
 target_link_libraries(texel-bench-displacement PRIVATE texel_passes)

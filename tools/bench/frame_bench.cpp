@@ -18,13 +18,10 @@
 //                      one frame alone (the second view's cost / a separate frame's)
 //   many_meshes        100 meshes: wall time of the CPU side of a frame (graph build, compile)
 #include "frame_cases.h"
-#include "engine/graph/transient_cache.h"
-#include "engine/render/pipeline.h"
+#include "trivial_pass.h"
 #include "engine/render/upload.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
-#include "shaders/bench/constant.frag.h"
-#include "shaders/tonemap/fullscreen.vert.h"
 
 #include <functional>
 #include <memory>
@@ -39,6 +36,7 @@ using bench::gpuMs;
 using bench::renderer;
 using bench::runCases;
 using bench::timedFrame;
+using bench::TrivialPass;
 using bench::median;
 using bench::samples;
 using Clock = std::chrono::steady_clock;
@@ -56,49 +54,6 @@ std::vector<std::string> sizeSets(int w, int h, std::vector<std::string> more = 
     more.push_back("output.height=" + std::to_string(h));
     return more;
 }
-
-// Baseline: one full-screen triangle writing a constant colour, blended so llvmpipe cannot
-// skip the shading (LAVAPIPE.md: opaque overdraw is dropped per tile).
-class TrivialPass {
-  public:
-    TrivialPass(uint32_t w, uint32_t h)
-        : target_{ImageKind::Image2D, VK_FORMAT_R8G8B8A8_SRGB, w, h} {
-        GraphicsPipelineDesc desc;
-        desc.name = "constant";
-        desc.shaders = {{spirvOf(spv_tonemap_fullscreen_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                        {spirvOf(spv_bench_constant_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
-        desc.colorFormats = {VK_FORMAT_R8G8B8A8_SRGB};
-        desc.cullMode = VK_CULL_MODE_NONE;
-        desc.alphaBlend = true;
-        pipeline_ = createGraphicsPipeline(device().ctx, desc);
-    }
-    double frame() {
-        RenderGraph graph;
-        graph.useTransientCache(cache_);
-        ImageHandle image = graph.createImage("constant target", target_);
-        struct Data {
-            ImageHandle out;
-        };
-        const Data& data = graph.addPass<Data>(
-            "constant", PassKind::Graphics,
-            [&](PassBuilder& b, Data& out) {
-                out.out = b.colorAttachment(image, AttachmentLoad::clearColor(0, 0, 0, 1));
-            },
-            [&](const PassResources&, const Data&, VkCommandBuffer cmd) {
-                pipeline_.bind(cmd);
-                vkCmdDraw(cmd, 3, 1, 0, 0);
-            });
-        graph.exportImage(data.out, Access::SampledFragment);
-        RunOptions options;
-        options.timings = true;
-        return gpuMs(graph.run(device().ctx, device().allocator, options));
-    }
-
-  private:
-    ImageDesc target_;
-    Pipeline pipeline_;
-    std::shared_ptr<TransientCache> cache_ = std::make_shared<TransientCache>();
-};
 
 // What FrameRenderer::render does, step by step, with a wall-clock timer around each step
 // (recorded under "<prefix> <phase>"). Returns the GPU ms.

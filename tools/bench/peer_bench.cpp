@@ -1,7 +1,7 @@
 // texel-bench-peer: texel's frames of the work the peer (Sascha Willems' Vulkan samples, timed
 // by ../shared/peer/build_and_time.sh on this same lavapipe) renders in its `texture` and
-// `parallaxmapping` modes 1 and 4, at 1280x720, printed beside the peer's figures as ratios
-// (issue 24; BENCHMARKS.md, "Against the peer").
+// `parallaxmapping` modes 1 and 4 and `texturecubemap` (sphere), at 1280x720, printed beside the
+// peer's figures as ratios (issues 24 and 19; BENCHMARKS.md, "Against the peer").
 //
 // The scenes copy the peer's: the 2x2 quad 2.5 in front of a fov-60 camera (27 % of the
 // screen), lit by one light, a 512^2-class texture with mips; the 10x10 floor seen from 1.25 up
@@ -55,6 +55,17 @@ std::string floorScene(const std::string& technique, const std::string& extra) {
            asset(wall + "cc.jpg", "baked:uv-grid") + "\"\n" + extra + kOutput;
 }
 
+// The peer's texturecubemap (default object): a skybox of a 6-face cube map and a mirror sphere
+// of radius 1, 4 in front of a fov-60 camera, reflecting it (texel: the environment's background
+// pass and technique envmap, cube lookup). The peer's cube is 1024^2 a face, irrlicht's 512^2.
+std::string cubemapScene() {
+    return std::string("[camera]\nposition = [0.0, 0.0, 4.0]\ntarget = [0.0, 0.0, 0.0]\n"
+                       "fov = 60\n[environment]\nfaces_from = \"") +
+           (assetsFolder() / "cubemap_irrlicht" / "irrlicht2_").string() +
+           "\"\n[[mesh]]\nshape = \"sphere\"\n[mesh.material]\ntechnique = \"envmap\"\n" +
+           kOutput;
+}
+
 struct PeerCase {
     std::string label;
     std::string peerConfig; // the row of build_and_time.sh's results
@@ -69,7 +80,7 @@ std::vector<PeerCase> cases() {
     const std::string normalMap = "normal_map = \"" + nm + "\"\n" +
                                   (nm == "derived" ? "" : "normal_green = \"directx\"\n");
     const std::string height = "height = \"" + asset(wall + "hm.jpg", "sine") + "\"\n";
-    return {
+    std::vector<PeerCase> list = {
         {"textured lit quad (texture)", "texture", 5.67, quadScene()},
         {"normal mapping, full screen (parallaxmapping 1)", "parallaxmapping/1-normal-mapping",
          10.83, floorScene("normal", normalMap)},
@@ -78,6 +89,11 @@ std::vector<PeerCase> cases() {
                                "height_scale = 0.05\nparallax_steps = 48\n"
                                "parallax_min_steps = 48\n")},
     };
+    // The cube map's faces have no built-in stand-in: the case needs ../shared/assets.
+    if (std::filesystem::exists(assetsFolder() / "cubemap_irrlicht"))
+        list.push_back({"skybox + mirror sphere (texturecubemap)",
+                        "texturecubemap/sphere(default)", 27.4, cubemapScene()});
+    return list;
 }
 
 // The peer's median ms for `config` from TEXEL_PEER_RESULTS, or `fallback`.
