@@ -5,7 +5,8 @@
 // shader's analytic derivatives), the ray is reflected about it, and the lat-long image is
 // sampled bilinearly at the exact reflected direction (envmap_reference.h; turned by the
 // environment's rotation, times its intensity). GPU vs CPU RMSE is printed and bounded for the
-// cube and lat-long lookups; the same render against the reflection off the unperturbed normal
+// cube and lat-long lookups, on the plane, the sphere and (through the mesh tangent frame) the
+// cube's top face; the same render against the reflection off the unperturbed normal
 // and off the wrong-sign perturbation must NOT match, so the bound can only pass with the bump.
 #include "engine/io/save_image.h"
 #include "engine/scene/scene_loader.h"
@@ -175,6 +176,44 @@ TEST_F(Embm, PlaneReflectsOffTheLecturesPerturbedNormal) {
             if (e.rmse() >= 0.005)
                 saveImage(dir / (std::string(height) + "_" + lookup + "_render.exr"), hdr);
         }
+}
+
+// A mesh without an analytic parametrization: the cube's top face (u along +X, v along +Z, side
+// 2, like the plane) goes through bump's tangent-frame path (Pu, Pv lengths from the
+// screen-space Jacobian), so it must reflect like the analytic plane.
+TEST_F(Embm, CubeTopFaceFromTangentFrameReflectsLikeThePlane) {
+    const std::filesystem::path dir = testOutputDir() / "embm";
+    std::filesystem::create_directories(dir);
+    const ImageData latLong = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", latLong);
+    const EmbmRender render(dir, latLong);
+    const double half = 1.5, top = 0.5;
+    const Scene scene =
+        loadSceneText(sceneText(dir / "synthetic.exr",
+                                "position = [0.0, 3.2, 2.4]\ntarget = [0.0, 0.0, 0.0]\nfov = 45",
+                                "shape = \"cube\"\nscale = [1.5, 0.5, 1.5]",
+                                "height = \"dome\"\nheight_scale = 0.06\nuv_scale = [2.0, 2.0]"),
+                      "embm_cube", dir);
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    const bump::HeightField field{"dome", {2.0, 2.0}, 0.06, 0.0};
+    const ReflectionErrors e =
+        render.compare(scene, hdr, [&](const Ray& ray) -> std::optional<SurfaceHit> {
+            const double t = (top - double(ray.origin.y)) / double(ray.direction.y);
+            const glm::dvec3 p = glm::dvec3(ray.origin) + t * glm::dvec3(ray.direction);
+            if (t <= 0 || std::abs(p.x) > 0.98 * half || std::abs(p.z) > 0.98 * half)
+                return std::nullopt;
+            const glm::dvec2 uv(p.x / half * 0.5 + 0.5, p.z / half * 0.5 + 0.5);
+            const bump::Normals n = bump::normalsAt(bump::plane(), field, uv);
+            const glm::dvec3 scale(half, top, half);
+            return SurfaceHit{glm::dvec3(ray.direction), toWorld(n.lecture, scale),
+                              glm::dvec3(0, 1, 0), toWorld(n.flipped, scale)};
+        });
+    report("cube top face (tangent frame), height dome, cube", e);
+    EXPECT_GT(e.n, 6000u);
+    EXPECT_LT(e.rmse(), 0.005);
+    EXPECT_GT(e.rmseFlat(), 10 * e.rmse());
+    EXPECT_GT(e.rmseFlipped(), 10 * e.rmse());
+    if (e.rmse() >= 0.005) saveImage(dir / "cube_render.exr", hdr);
 }
 
 // The built-in unit sphere with egg-crate bumps (exact Pu, Pv of its parametrization, their
