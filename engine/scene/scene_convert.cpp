@@ -156,6 +156,35 @@ Light readLight(const TableReader& r) {
     return l;
 }
 
+// An array parameter (ParamType::NumberList): numbers, or arrays of numbers of one length
+// (vectors); its length and range are the declaration's to check.
+NumberList readNumberList(const TableReader& r, const std::string& key, const toml::array& a) {
+    NumberList list;
+    const auto number = [&](const toml::node& x) {
+        if (!x.is_number())
+            r.fail(key, "must be an array of numbers or of arrays of numbers, got an array "
+                        "holding " +
+                            std::string(tomlTypeName(x)));
+        list.values.push_back(tomlNumber(x));
+    };
+    for (size_t i = 0; i < a.size(); ++i) {
+        const toml::node& item = *a.get(i);
+        if (const toml::array* v = item.as_array()) {
+            if (i == 0) list.width = int(v->size());
+            if (v->empty() || int(v->size()) != list.width)
+                r.fail(key, "must hold arrays of one length (vectors), got lengths " +
+                                std::to_string(list.width) + " and " + std::to_string(v->size()));
+            for (const toml::node& x : *v)
+                number(x);
+        } else {
+            if (list.width != 1 || (i > 0 && a.get(0)->is_array()))
+                r.fail(key, "must hold numbers or arrays, not both");
+            number(item);
+        }
+    }
+    return list;
+}
+
 // A key the shared material does not know: kept raw for the mesh's technique to check.
 void readTechniqueParam(const TableReader& r, const std::string& key, Material& m) {
     const toml::node& n = r.at(key);
@@ -166,8 +195,10 @@ void readTechniqueParam(const TableReader& r, const std::string& key, Material& 
         value = tomlNumber(n);
     else if (n.is_string())
         value = n.value<std::string>().value();
+    else if (n.is_array())
+        value = readNumberList(r, key, *n.as_array());
     else
-        r.fail(key, "must be a boolean, number or string (a technique parameter), got " +
+        r.fail(key, "must be a boolean, number, string or array (a technique parameter), got " +
                         std::string(tomlTypeName(n)));
     m.params.setRaw(key, value, r.locate(key));
 }

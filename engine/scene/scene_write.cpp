@@ -3,6 +3,7 @@
 #include "engine/scene/scene_convert.h"
 #include "engine/scene/scene_overrides.h"
 
+#include <type_traits>
 #include <variant>
 
 namespace texel {
@@ -20,6 +21,22 @@ double num(float f) {
 }
 int64_t integer(uint32_t u) {
     return int64_t(u);
+}
+// A NumberList parameter as the scene wrote it: numbers, or arrays of `width` numbers.
+toml::array numberListArray(const NumberList& l) {
+    toml::array a;
+    if (l.width == 1) {
+        for (double x : l.values)
+            a.push_back(x);
+        return a;
+    }
+    for (size_t i = 0; i < l.items(); ++i) {
+        toml::array item;
+        for (int c = 0; c < l.width; ++c)
+            item.push_back(l.values[i * size_t(l.width) + size_t(c)]);
+        a.push_back(std::move(item));
+    }
+    return a;
 }
 
 toml::table cameraTable(const Camera& c) {
@@ -72,7 +89,16 @@ toml::table materialTable(const Material& m, bool complete) {
         t.insert("technique", m.technique);
     for (const auto& [name, value] : m.params.values()) {
         if (!complete && !m.params.given(name)) continue;
-        std::visit([&, &name = name](const auto& v) { t.insert(name, v); }, value);
+        if (const NumberList* l = std::get_if<NumberList>(&value)) {
+            t.insert(name, numberListArray(*l));
+            continue;
+        }
+        std::visit(
+            [&, &name = name](const auto& v) {
+                if constexpr (!std::is_same_v<std::decay_t<decltype(v)>, NumberList>)
+                    t.insert(name, v);
+            },
+            value);
     }
     return t;
 }

@@ -14,16 +14,45 @@ namespace texel {
 
 namespace {
 
+// "[1, 2]" or "[[4, 0, 0], [0, 6, 0]]", as the scene writes it.
+std::string listText(const NumberList& l) {
+    std::string text = "[";
+    for (size_t i = 0; i < l.values.size(); ++i) {
+        const bool first = i % size_t(l.width) == 0, last = (i + 1) % size_t(l.width) == 0;
+        if (i != 0) text += ", ";
+        if (l.width > 1 && first) text += "[";
+        text += formatNumber(l.values[i]);
+        if (l.width > 1 && last) text += "]";
+    }
+    return text + "]";
+}
+
 std::string valueText(const ParamValue& v) {
     if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
     if (const double* d = std::get_if<double>(&v)) return formatNumber(*d);
+    if (const NumberList* l = std::get_if<NumberList>(&v)) return listText(*l);
     return "'" + std::get<std::string>(v) + "'";
 }
 
 const char* typeName(const ParamValue& v) {
-    return std::holds_alternative<bool>(v)     ? "boolean"
-           : std::holds_alternative<double>(v) ? "number"
-                                               : "string";
+    return std::holds_alternative<bool>(v)         ? "boolean"
+           : std::holds_alternative<double>(v)     ? "number"
+           : std::holds_alternative<NumberList>(v) ? "array"
+                                                   : "string";
+}
+
+std::string listProblem(const ParamDecl& d, const NumberList& l) {
+    const std::string item =
+        d.width == 1 ? "numbers" : "arrays of " + std::to_string(d.width) + " numbers";
+    if (l.width != d.width || l.values.empty() || l.items() > size_t(d.maxItems))
+        return "must be an array of 1 to " + std::to_string(d.maxItems) + " " + item;
+    for (double x : l.values) {
+        if (!std::isfinite(x)) return "must hold finite numbers";
+        if (x < d.min || x > d.max)
+            return "must hold numbers between " + formatNumber(d.min) + " and " +
+                   formatNumber(d.max);
+    }
+    return {};
 }
 
 const ParamDecl* findDecl(const std::vector<ParamDecl>& decls, const std::string& name) {
@@ -38,6 +67,11 @@ std::string problem(const ParamDecl& d, const ParamValue& v) {
     case ParamType::Bool:
         if (!std::holds_alternative<bool>(v)) return "must be a boolean";
         return {};
+    case ParamType::NumberList: {
+        const NumberList* l = std::get_if<NumberList>(&v);
+        if (!l) return "must be an array";
+        return listProblem(d, *l);
+    }
     case ParamType::Int:
     case ParamType::Float: {
         const double* x = std::get_if<double>(&v);
@@ -133,6 +167,17 @@ ParamDecl imageParam(std::string name, MapKind kind, std::vector<std::string> bu
     return d;
 }
 
+ParamDecl numberListParam(std::string name, int width, int maxItems, double min, double max,
+                          NumberList value, std::string doc) {
+    ParamDecl d = numberParam(std::move(name), min, max, 0, std::move(doc));
+    d.type = ParamType::NumberList;
+    d.width = width;
+    d.maxItems = maxItems;
+    value.width = width;
+    d.defaultValue = std::move(value);
+    return d;
+}
+
 ParamDecl specialized(ParamDecl decl) {
     decl.change = ParamChange::Pipeline;
     return decl;
@@ -180,6 +225,11 @@ std::string describeType(const ParamDecl& d) {
         return "one of " + joinNames(d.choices) + "; default " + valueText(d.defaultValue);
     case ParamType::Image:
         return imageAlternatives(d) + "; default " + valueText(d.defaultValue);
+    case ParamType::NumberList:
+        return "array of 1 to " + std::to_string(d.maxItems) +
+               (d.width == 1 ? " numbers" : " " + std::to_string(d.width) + "-vectors") + " in [" +
+               formatNumber(d.min) + ", " + formatNumber(d.max) + "], default " +
+               valueText(d.defaultValue);
     }
     return {};
 }
@@ -283,6 +333,10 @@ double TechniqueParams::number(const std::string& name) const {
 
 bool TechniqueParams::flag(const std::string& name) const {
     return std::get<bool>(at(name));
+}
+
+const NumberList& TechniqueParams::numbers(const std::string& name) const {
+    return std::get<NumberList>(at(name));
 }
 
 const std::string& TechniqueParams::choice(const std::string& name) const {

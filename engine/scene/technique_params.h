@@ -18,7 +18,9 @@ namespace texel {
 
 // Image: a path to an image file (relative paths are resolved against the scene's folder), or
 // one of `choices`, the technique's built-in alternatives (e.g. a height function).
-enum class ParamType { Bool, Int, Float, Choice, Image };
+// NumberList: a TOML array of 1 to ParamDecl::maxItems numbers, or of that many 3-vectors
+// (ParamDecl::width 3: `[[4, 0, 0], [0, 6, 0]]`), each component in [min, max].
+enum class ParamType { Bool, Int, Float, Choice, Image, NumberList };
 
 // What an Image parameter's file holds, which decides how it is loaded and stored
 // (engine/render/gpu_scene.cpp): never sRGB-decoded, mip chains averaged as data.
@@ -30,7 +32,16 @@ enum class MapKind {
     Pattern,
 };
 
-using ParamValue = std::variant<bool, double, std::string>;
+// A NumberList's value: its items' components in order, `width` components an item (1 for a
+// list of numbers, 3 for a list of 3-vectors, as the scene wrote it).
+struct NumberList {
+    std::vector<double> values;
+    int width = 1;
+    size_t items() const { return width > 0 ? values.size() / size_t(width) : 0; }
+    bool operator==(const NumberList&) const = default;
+};
+
+using ParamValue = std::variant<bool, double, std::string, NumberList>;
 
 // What a live change of a parameter costs (FrameRenderer::apply, docs/architecture.md "Live
 // changes"): Value = read in record or a uniform/push constant, next frame; Pipeline = a
@@ -52,6 +63,7 @@ struct ParamDecl {
     ParamValue defaultValue = 0.0;
     double min = -1e30, max = 1e30;    // inclusive, for Int and Float
     std::vector<std::string> choices;  // for Choice; for Image, its built-in alternatives
+    int width = 1, maxItems = 1;       // for NumberList: components an item, most items
     std::string doc;                   // one line
     MapKind mapKind = MapKind::Height; // for Image
     // The builders set it from the type (numbers Value; bools and choices Pipeline; images
@@ -82,6 +94,10 @@ ParamDecl choiceParam(std::string name, std::vector<std::string> choices, std::s
 // A file of `kind`, or one of `builtins` (the default is the first).
 ParamDecl imageParam(std::string name, MapKind kind, std::vector<std::string> builtins,
                      std::string doc);
+
+// A list of 1..maxItems items of `width` (1 or 3) numbers, each in [min, max] (a Value change).
+ParamDecl numberListParam(std::string name, int width, int maxItems, double min, double max,
+                          NumberList value, std::string doc);
 
 // `decl` with change = Pipeline: a number the technique's shaders take as a specialization
 // constant (a loop bound, a step count), so changing it live creates a pipeline.
@@ -120,6 +136,7 @@ class TechniqueParams {
     double number(const std::string& name) const;
     int integer(const std::string& name) const { return int(number(name)); }
     bool flag(const std::string& name) const;
+    const NumberList& numbers(const std::string& name) const;
     const std::string& choice(const std::string& name) const;
     // The position of choice(name) in `choices` (a technique's list, in its shader's order);
     // texel::Error when it is not there (the declaration and the list disagree).

@@ -29,6 +29,7 @@ std::string quoted(const std::string& s) {
 std::string modeText(const ParamValue& v) {
     if (const auto* s = std::get_if<std::string>(&v)) return *s;
     if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+    if (std::holds_alternative<NumberList>(v)) return {}; // never a mode
     return numberText(std::get<double>(v));
 }
 
@@ -100,6 +101,14 @@ std::string paramWidget(const ParamDecl& decl, const std::vector<ParamDecl>& dec
                           : ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.01f, nullptr,
                                               nullptr, "%.4g");
         if (edited) changed = numberText(v);
+        break;
+    }
+    case ParamType::NumberList: {
+        // Shown, not edited here: a list is changed by --set or the scene file.
+        std::string text;
+        for (double x : std::get<NumberList>(value).values)
+            text += (text.empty() ? "" : " ") + numberText(x);
+        ImGui::LabelText(label, "%s", text.c_str());
         break;
     }
     case ParamType::Choice:
