@@ -188,6 +188,7 @@ void checkTechniques(Scene& scene) {
         for (ParamDecl& d : solidParamsFor(m, prefix))
             decls.push_back(std::move(d));
         m.params.check(decls, info->name, prefix, scene.baseDir);
+        checkSolidParams(m, prefix);
         if (info->name == "displacement") checkTessellationBudget(scene, i);
         if (info->checkMesh) {
             try {

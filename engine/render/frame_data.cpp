@@ -71,6 +71,8 @@ ProjectionBasis projectionBasis(glm::vec3 axis) {
     return {r, glm::cross(a, r), a};
 }
 
+static_assert(kMaxSines == kMaxSineTerms && kMaxSines % 4 == 0);
+
 MappingUniforms makeMappingUniforms(const Material& m) {
     MappingUniforms u{};
     const ProjectionBasis b = projectionBasis(m.projectionAxis);
@@ -93,8 +95,16 @@ MappingUniforms makeMappingUniforms(const Material& m) {
                                  p.number("solid_gain"), p.number("solid_bake_extent"));
         u.solidWood = glm::vec4(p.number("wood_rings"), p.number("wood_turbulence"),
                                 p.number("wood_sharpness"), p.number("wood_grain"));
-        u.solidMarble =
-            glm::vec4(p.number("marble_frequency"), p.number("marble_turbulence"), 0, 0);
+        u.solidMarble = glm::vec4(p.number("marble_frequency"), p.number("marble_turbulence"),
+                                  p.number("sines_offset"), 0);
+        if (solidTextureOf(m.texture) == SolidTexture::Sines) {
+            const SineTerms terms = sineTermsOf(m);
+            u.solidInts.z = int(terms.size());
+            for (size_t i = 0; i < terms.size(); ++i) {
+                u.sinesWave[i] = glm::vec4(terms[i].frequency, terms[i].phase);
+                u.sinesAmplitude[i / 4][int(i % 4)] = terms[i].amplitude;
+            }
+        }
     }
     return u;
 }

@@ -41,6 +41,9 @@ static_assert(sizeof(DrawConstants) <= 128, "push constants must fit the guarant
 
 // Per-draw texture-mapping parameters (std140 uniform, set 0 binding 2 of the forward pass):
 // they do not fit next to DrawConstants in 128 bytes of push constants.
+// The most terms a "sines" texture sums (solid_texture.h; material.glsl's TEXEL_MAX_SINES).
+inline constexpr int kMaxSines = 16;
+
 struct MappingUniforms {
     // Rows of the affine object -> projection-frame transform:
     //   q_i = dot(toFrame[i].xyz, p) + toFrame[i].w,  q = B^T (p - centre) / scale,
@@ -55,7 +58,12 @@ struct MappingUniforms {
     glm::ivec4 solidInts;    // x solid_octaves, y solid_seed
     glm::vec4 solidNoise;    // x solid_frequency, y solid_lacunarity, z solid_gain, w bake extent
     glm::vec4 solidWood;     // x wood_rings, y wood_turbulence, z wood_sharpness, w wood_grain
-    glm::vec4 solidMarble;   // x marble_frequency, y marble_turbulence
+    glm::vec4 solidMarble;   // x marble_frequency, y marble_turbulence, z sines_offset
+    // texture = "sines" (Gardner's sum of sinusoids, engine/scene/solid_texture.h): term i's
+    // frequency vector (xyz) and phase (w), its amplitude in component i % 4 of sinesAmplitude[i
+    // / 4]; solidInts.z terms.
+    glm::vec4 sinesWave[kMaxSines];
+    glm::vec4 sinesAmplitude[kMaxSines / 4];
 };
 
 // Material::filter as the shader's TEXEL_FILTER_* value (the index in textureFilterNames()).

@@ -415,6 +415,12 @@ SceneResources GpuScene::import(RenderGraph& graph) const {
             r.images[param] = image(*img);
         // A baked solid texture (passes/procedural/solid_volume.h) is the module's sampler3D.
         if (auto it = r.images.find(kSolidVolumeImage); it != r.images.end()) r.solid = it->second;
+        // texture = "spectral" (passes/procedural/spectral_field.h) is the base texture.
+        if (auto it = r.images.find(kSpectralFieldImage); it != r.images.end())
+            r.texture = it->second;
+        // So is a sweep's profile image (engine/scene/solid_texture.h).
+        if (auto it = r.images.find(kSweepProfileImage); it != r.images.end())
+            r.texture = it->second;
         out.draws.push_back(r);
     }
     return out;

@@ -56,6 +56,28 @@ const std::vector<ParamDecl>& solidTextureParams() {
                     "marble: veins per unit along the frame's x axis"),
         numberParam("marble_turbulence", 0, 100, 2,
                     "marble: turbulence added to the vein phase, in periods"),
+        numberListParam("sines_frequencies", 3, kMaxSineTerms, -1000, 1000,
+                        {{4, 0, 0, 0, 3, 0, 2, 2, 2}},
+                        "sines: each term's frequency vector f_i, in periods per unit of the "
+                        "solid frame (with solid_space = uv only x and y are read)"),
+        numberListParam("sines_amplitudes", 1, kMaxSineTerms, -100, 100, {{0.2, 0.15, 0.1}},
+                        "sines: each term's amplitude a_i, one per frequency"),
+        numberListParam("sines_phases", 1, kMaxSineTerms, -1000, 1000, {{0, 1, 2}},
+                        "sines: each term's phase phi_i in radians, one per frequency"),
+        numberParam("sines_offset", -100, 100, 0.5,
+                    "sines: the constant t_0 the sinusoids are added to (the grey level)"),
+        numberParam("spectral_beta", 0, 5, 2,
+                    "spectral: the exponent of the field's power spectrum 1/f^beta (0 white "
+                    "noise; 2 to 4 ever smoother, fractal-terrain-like fields)"),
+        integerParam("spectral_size", 16, 4096, 256,
+                     "spectral: texels per side of the synthesized image, a power of two (the "
+                     "inverse FFT's size)"),
+        imageParam("sweep_profile", MapKind::Pattern, {"checker", "stripes", "grid", "uv-grid"},
+                   "sweep: the 2D profile swept: a built-in function texture (point-sampled) or "
+                   "an image file (colour, repeated)"),
+        choiceParam("sweep_mode", {"extrude", "revolve"},
+                    "sweep: extrude, the profile at (q.x, q.z), constant along the frame's y "
+                    "axis; revolve, at (length(q.xz), q.y), turned about that axis"),
         choiceParam("solid_space", {"object", "uv"},
                     "object: the texture at the object-space point (no seams); uv: at (u, v, 0) "
                     "of the mesh's uv instead, a 2D slice that shows the uv's seams (the "
@@ -80,18 +102,84 @@ std::vector<ParamDecl> solidParamsFor(const Material& m, const std::string& pref
     for (const ParamDecl& d : solidTextureParams()) {
         if (!m.params.given(d.name)) continue;
         const bool wood = d.name.starts_with("wood_"), marble = d.name.starts_with("marble_");
+        const bool sines = d.name.starts_with("sines_");
+        const bool spectral = d.name.starts_with("spectral_");
+        const bool sweep = d.name.starts_with("sweep_");
+        // The spectral field is an image: of the solid frame's keys it reads the seed only.
+        const bool solidOnly = d.name.starts_with("solid_") && d.name != "solid_seed";
         const bool read = kind != SolidTexture::None && (!wood || kind == SolidTexture::Wood) &&
-                          (!marble || kind == SolidTexture::Marble);
+                          (!marble || kind == SolidTexture::Marble) &&
+                          (!sines || kind == SolidTexture::Sines) &&
+                          (!spectral || kind == SolidTexture::Spectral) &&
+                          (!sweep || kind == SolidTexture::Sweep) &&
+                          (!solidOnly || kind != SolidTexture::Spectral);
         if (!read)
             throw InputError(
                 "'" + prefix + "." + d.name + "' does nothing here: it is read only " +
-                (wood     ? std::string("when texture is 'wood'")
-                 : marble ? std::string("when texture is 'marble'")
-                          : "for a solid texture (" + joinNames(solidTextureNames()) + ")") +
+                (wood       ? std::string("when texture is 'wood'")
+                 : marble   ? std::string("when texture is 'marble'")
+                 : sines    ? std::string("when texture is 'sines'")
+                 : spectral ? std::string("when texture is 'spectral'")
+                 : sweep    ? std::string("when texture is 'sweep'")
+                 : kind == SolidTexture::Spectral
+                     ? std::string("by the solid textures that are functions of the point "
+                                   "(texture 'spectral' is an image made from solid_seed, "
+                                   "spectral_beta and spectral_size)")
+                     : "for a solid texture (" + joinNames(solidTextureNames()) + ")") +
                 ", and texture is '" + m.texture + "'");
     }
     if (kind == SolidTexture::None) return {};
     return solidTextureParams();
+}
+
+} // namespace texel
+
+namespace texel {
+
+SineTerms sineTermsOf(const Material& m) {
+    const NumberList& f = m.params.numbers("sines_frequencies");
+    const NumberList& a = m.params.numbers("sines_amplitudes");
+    const NumberList& phi = m.params.numbers("sines_phases");
+    SineTerms terms(f.items());
+    for (size_t i = 0; i < terms.size(); ++i) {
+        terms[i].frequency = glm::vec3(f.values[3 * i], f.values[3 * i + 1], f.values[3 * i + 2]);
+        terms[i].amplitude = float(a.values.at(i));
+        terms[i].phase = float(phi.values.at(i));
+    }
+    return terms;
+}
+
+void checkSolidParams(const Material& m, const std::string& prefix) {
+    if (solidTextureOf(m.texture) == SolidTexture::Spectral) {
+        const int n = m.params.integer("spectral_size");
+        if ((n & (n - 1)) != 0)
+            throw InputError("'" + prefix +
+                             ".spectral_size' must be a power of two (the FFT's "
+                             "size), got " +
+                             std::to_string(n));
+        if (m.filter == "sat")
+            throw InputError("'" + prefix +
+                             ".filter' 'sat' is not available for texture "
+                             "'spectral' (its image is made on the GPU, without a SAT)");
+        return;
+    }
+    if (solidTextureOf(m.texture) == SolidTexture::Sweep && isBakedSolid(m))
+        throw InputError("'" + prefix +
+                         ".solid_eval' 'baked' is not available for texture 'sweep' (its "
+                         "profile is sampled per fragment: use 'analytic')");
+    if (solidTextureOf(m.texture) != SolidTexture::Sines) return;
+    const size_t n = m.params.numbers("sines_frequencies").items();
+    for (const char* key : {"sines_amplitudes", "sines_phases"}) {
+        const size_t k = m.params.numbers(key).items();
+        if (k != n)
+            throw InputError("'" + prefix + "." + key + "' must have one item per frequency (" +
+                             std::to_string(n) + " in sines_frequencies), got " +
+                             std::to_string(k));
+    }
+    if (isBakedSolid(m))
+        throw InputError("'" + prefix +
+                         ".solid_eval' 'baked' is not available for texture 'sines' (a sum of "
+                         "sinusoids is evaluated per fragment: use 'analytic')");
 }
 
 } // namespace texel

@@ -12,6 +12,25 @@
 //                            stretched along the axis
 //   marble                   sin(2 pi (marble_frequency q.x + marble_turbulence
 //                            turbulence(solid_frequency q) / A)) through a white-to-vein ramp
+//   sines                    grey t(q) = sines_offset + sum_i a_i sin(2 pi f_i . q + phi_i):
+//                            Gardner's (1985) Fourier synthesis, a sum of up to kMaxSines
+//                            sinusoids with chosen frequency vectors f_i (sines_frequencies),
+//                            amplitudes a_i and phases phi_i in radians (sines_amplitudes,
+//                            sines_phases: one item per frequency). With solid_space = "uv" it is
+//                            the 2D texture t(u, v, 0). Analytic only (no solid_eval = "baked").
+//   spectral                 not a function of q but a 2D image: a 1/f^spectral_beta random
+//                            field of spectral_size^2 texels, grey, centred on 1/2, made once at
+//                            upload by an inverse FFT of random phases from solid_seed
+//                            (passes/procedural/spectral_field.h), then mapped and filtered as
+//                            an image texture (mapping, filter, uv_* apply; periodic, so it
+//                            tiles). Of the solid_* keys it reads solid_seed only.
+//   sweep                    a 2D profile P(s) swept into 3D through the solid frame
+//                            (the lecture's first way to make a solid texture): extruded along
+//                            the frame's y axis, t(q) = P(q.x, q.z), or revolved about it,
+//                            t(q) = P(|q.xz|, q.y) (sweep_mode). P is sweep_profile: a built-in
+//                            function texture point-sampled, or an image file (sRGB colour,
+//                            repeat, filtered by the sampler at its implicit level of detail).
+//                            Analytic only (no solid_eval = "baked").
 // solid_eval = "baked" evaluates the same function once per texel of a 3D image over an
 // object-space cube (passes/procedural/solid_volume.h), bound as the module's sampler3D.
 // Their parameters are declared once here (solidTextureParams) and checked for every technique
@@ -25,26 +44,60 @@
 namespace texel {
 
 // shaders/common/solid_textures.glsl's TEXEL_SOLID_* values (0: not a solid texture).
-enum class SolidTexture : int { None = 0, Noise, Fbm, Turbulence, Wood, Marble };
+// Spectral is not one: a 2D image made at upload, mapped like an image (see above).
+enum class SolidTexture : int {
+    None = 0,
+    Noise,
+    Fbm,
+    Turbulence,
+    Wood,
+    Marble,
+    Sines,
+    Spectral,
+    Sweep
+};
 SolidTexture solidTextureOf(const std::string& texture);
 
 // Solid frame -> object space: translate * rotateZ * rotateY * rotateX * scale of the
 // material's solid_translate, solid_rotate (degrees), solid_scale.
 glm::mat4 solidFrameToObject(const Material& material);
 
+// The most terms a "sines" texture sums (MappingUniforms' arrays).
+inline constexpr int kMaxSineTerms = 16;
+
 // The draw image (GpuDraw::images) holding a baked solid texture.
 inline constexpr const char* kSolidVolumeImage = "solid_volume";
+// The draw image holding texture = "spectral"'s field (passes/procedural/spectral_field.h),
+// bound as the base texture.
+inline constexpr const char* kSpectralFieldImage = "spectral_field";
+// The sweep's profile image parameter (an image file's upload, GpuDraw::images), bound as the
+// base texture.
+inline constexpr const char* kSweepProfileImage = "sweep_profile";
 // Whether the material is a solid texture with solid_space = "uv" (after checkTechniques).
 bool isSolidAtUv(const Material& material);
 // Whether the material is a solid texture with solid_eval = "baked" (after checkTechniques).
 bool isBakedSolid(const Material& material);
 
-// solid_* (every solid texture), wood_*, marble_*: docs/scene.md's "solid" rows.
+// One term of a "sines" texture: a sin(2 pi f . q + phase).
+struct SineTerm {
+    glm::vec3 frequency{0.0f};
+    float amplitude = 0.0f, phase = 0.0f;
+};
+using SineTerms = std::vector<SineTerm>;
+// The material's terms (after checkTechniques; texture = "sines").
+SineTerms sineTermsOf(const Material& material);
+
+// solid_* (every solid texture), wood_*, marble_*, sines_*: docs/scene.md's "solid" rows.
 const std::vector<ParamDecl>& solidTextureParams();
 
 // The declarations `material` is checked against besides its technique's: solidTextureParams()
 // for a solid texture, none otherwise. InputError naming the key when the scene gave a solid
 // parameter that this texture does not read (a wood_* key on marble, any on an image).
 std::vector<ParamDecl> solidParamsFor(const Material& material, const std::string& prefix);
+
+// What the declarations alone cannot say, after TechniqueParams::check: a "sines" texture's
+// sines_amplitudes and sines_phases have one item per frequency, and it is analytic only.
+// InputError naming the key.
+void checkSolidParams(const Material& material, const std::string& prefix);
 
 } // namespace texel

@@ -22,8 +22,8 @@ std::vector<ParamDecl> bumpParams() {
     std::vector<ParamDecl> params = heightFieldParams();
     // Procedural bump: the material's solid texture as the height (height_field.h).
     params[0].choices.push_back(kSolidHeight);
-    params[0].doc += "; or solid: the material's solid texture (noise, fbm, turbulence) at the "
-                     "object point, with the noise's analytic gradient (procedural bump)";
+    params[0].doc += "; or solid: the material's solid texture (noise, fbm, turbulence, sines) at "
+                     "the object point, with its analytic gradient (procedural bump)";
     params.push_back(choiceParam("bump_view", kViews,
                                  "lit: the base texture lit with the perturbed normal; normals: "
                                  "that world-space normal as a colour (n * 0.5 + 0.5)"));
@@ -35,9 +35,9 @@ void checkBumpMesh(const MeshInstance& mesh) {
     if (m.params.isImage("height") || m.params.choice("height") != kSolidHeight) return;
     const SolidTexture kind = solidTextureOf(m.texture);
     if (kind != SolidTexture::Noise && kind != SolidTexture::Fbm &&
-        kind != SolidTexture::Turbulence)
+        kind != SolidTexture::Turbulence && kind != SolidTexture::Sines)
         throw InputError("material.height 'solid' is the material's solid texture: "
-                         "material.texture must be noise, fbm or turbulence, got '" +
+                         "material.texture must be noise, fbm, turbulence or sines, got '" +
                          m.texture + "'");
     if (isSolidAtUv(m) || isBakedSolid(m))
         throw InputError("material.height 'solid' needs solid_space 'object' and solid_eval "

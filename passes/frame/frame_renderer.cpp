@@ -8,8 +8,9 @@
 #include "passes/envmap/environment_map.h"
 #include "passes/mipgen/mip_generator.h"
 #include "passes/normal/normal_map_generator.h"
-#include "passes/procedural/solid_volume.h"
 #include "passes/parallax/height_max.h"
+#include "passes/procedural/solid_volume.h"
+#include "passes/procedural/spectral_field.h"
 #include "passes/sat/texture_sat.h"
 
 #include <algorithm>
@@ -46,7 +47,9 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     normalMaps_ = std::make_unique<NormalMapGenerator>(ctx, samplers_, *mipGenerator_);
     heightMax_ = std::make_unique<HeightMaxChain>(ctx, samplers_, *mipGenerator_);
     solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx);
-    derived_ = {normalMaps_->recorder(), heightMax_->recorder(), solidVolumes_->recorder()};
+    spectralFields_ = std::make_unique<SpectralFieldSynth>(ctx);
+    derived_ = {normalMaps_->recorder(), heightMax_->recorder(), solidVolumes_->recorder(),
+                spectralFields_->recorder()};
     duringStage("uploading the scene's meshes and textures", [&] {
         gpuScene_ =
             std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_);

@@ -68,6 +68,7 @@ class TextureSat;
 class NormalMapGenerator;
 class HeightMaxChain;
 class SolidVolumeBaker;
+class SpectralFieldSynth;
 
 class FrameRenderer {
   public:
@@ -174,6 +175,7 @@ class FrameRenderer {
     std::unique_ptr<NormalMapGenerator> normalMaps_;
     std::unique_ptr<HeightMaxChain> heightMax_;
     std::unique_ptr<SolidVolumeBaker> solidVolumes_; // solid_eval = "baked"
+    std::unique_ptr<SpectralFieldSynth> spectralFields_; // texture = "spectral"
     MipChainRecorder mips_;
     SatRecorder sat_;
     std::vector<DerivedImageRecorder> derived_;

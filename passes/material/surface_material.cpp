@@ -21,16 +21,27 @@ enum : uint32_t {
 static_assert(kSolidId <= kLastMaterialConstantId);
 constexpr int kSolidBaked = 16; // solid_textures.glsl's TEXEL_SOLID_BAKED
 constexpr int kSolidAtUv = 32;  // TEXEL_SOLID_AT_UV, a flag over the kind
+constexpr int kSolidRevolve = 64; // TEXEL_SOLID_REVOLVE: a sweep revolved, not extruded
 
 } // namespace
 
 MaterialKey MaterialKey::of(const Material& m, bool uber) {
-    if (const SolidTexture solid = solidTextureOf(m.texture); solid != SolidTexture::None) {
+    // The spectral field is an image made at upload (GpuScene binds it as the base texture), so
+    // it is mapped and filtered as one: the path below.
+    if (const SolidTexture solid = solidTextureOf(m.texture);
+        solid != SolidTexture::None && solid != SolidTexture::Spectral) {
         MaterialKey k;
         k.uber = uber;
         // Baked: the shader samples the 3D image, whatever the function was (TEXEL_SOLID_BAKED).
         k.solid = isBakedSolid(m) ? kSolidBaked : int(solid);
         if (isSolidAtUv(m)) k.solid |= kSolidAtUv;
+        if (solid == SolidTexture::Sweep) {
+            // The profile: an image (bound as the base texture) or a function texture.
+            if (m.params.choice("sweep_mode") == "revolve") k.solid |= kSolidRevolve;
+            k.function = m.params.isImage(kSweepProfileImage)
+                             ? int(FunctionTexture::Image)
+                             : int(functionTextureOf(m.params.choice(kSweepProfileImage)));
+        }
         return k;
     }
     const TextureFilter filter = textureFilterOf(m.filter);

@@ -3,6 +3,9 @@
 #ifndef TEXEL_MATERIAL_GLSL
 #define TEXEL_MATERIAL_GLSL
 
+// MappingUniforms' kMaxSines (engine/render/frame_data.h).
+#define TEXEL_MAX_SINES 16
+
 layout(set = 0, binding = 2, std140) uniform Mapping {
     vec4 toFrame[3]; // rows of the affine object -> projection-frame transform
     // The choices below are specialization constants of the forward shader; it reads them
@@ -16,7 +19,11 @@ layout(set = 0, binding = 2, std140) uniform Mapping {
     ivec4 solidInts;  // x octaves, y seed
     vec4 solidNoise;  // x frequency, y lacunarity, z gain, w bake extent
     vec4 solidWood;   // x rings, y turbulence, z sharpness, w grain
-    vec4 solidMarble; // x frequency, y turbulence
+    vec4 solidMarble; // x frequency, y turbulence, z sines offset
+    // texture = "sines" (fourier_sines.glsl): term i's frequency (xyz) and phase (w), its
+    // amplitude in sinesAmplitude[i / 4][i % 4]; solidInts.z terms.
+    vec4 sinesWave[TEXEL_MAX_SINES];
+    vec4 sinesAmplitude[TEXEL_MAX_SINES / 4];
 } mapping;
 
 vec3 toProjectionFrame(vec3 p) {

@@ -12,6 +12,11 @@
 // The bake (shaders/procedural/bake_solid.comp.glsl) declares `mapping` as push constants.
 #ifndef TEXEL_SOLID_PARAMS_DECLARED
 #include "material.glsl"
+#include "fourier_sines.glsl"
+#else
+// The bake's push constants hold no sines terms: a "sines" texture is never baked
+// (checkSolidParams refuses solid_eval = "baked" for it).
+vec4 sinesTexture(vec3 q) { return vec4(0.0); }
 #endif
 
 #define TEXEL_SOLID_NONE 0
@@ -20,11 +25,17 @@
 #define TEXEL_SOLID_TURBULENCE 3
 #define TEXEL_SOLID_WOOD 4
 #define TEXEL_SOLID_MARBLE 5
+#define TEXEL_SOLID_SINES 6
+// 7: spectral, an image texture (the mapped path), not a solid kind in the shader.
+// A sweep of a 2D profile (surface_material.glsl, materialSweep); revolved with the flag below.
+#define TEXEL_SOLID_SWEEP 8
 // solid_eval = "baked": the material module samples its 3D image instead (surface_material.glsl).
 #define TEXEL_SOLID_BAKED 16
 // solid_space = "uv": a flag over the kind; the texture is read at (u, v, 0) instead of at the
 // object-space point.
 #define TEXEL_SOLID_AT_UV 32
+// sweep_mode = "revolve": a flag over TEXEL_SOLID_SWEEP (cleared with AT_UV by & (AT_UV - 1)).
+#define TEXEL_SOLID_REVOLVE 64
 
 vec3 toSolidFrame(vec3 p) {
     return vec3(dot(mapping.solidFrame[0].xyz, p) + mapping.solidFrame[0].w,
@@ -61,7 +72,7 @@ vec3 marbleTexture(vec3 q) {
     return mix(srgbBytes(58.0, 62.0, 78.0), srgbBytes(236.0, 234.0, 228.0), pow(t, 0.3));
 }
 
-// A grey solid texture (noise, fbm, turbulence) as a height h at object-space point p, with its
+// A grey solid texture (noise, fbm, turbulence, sines) as a height h at object-space point p, with its
 // analytic object-space gradient: vec4(h, dh/dp). h is the texture's grey value; the frame is
 // affine, q = A p + t, so dh/dp = A^T dh/dq (A's rows are solidFrame's xyz).
 vec4 solidHeight(int kind, vec3 p) {
@@ -74,6 +85,8 @@ vec4 solidHeight(int kind, vec3 p) {
     } else if (kind == TEXEL_SOLID_FBM) {
         vec4 n = solidFbm(q) / solidAmplitude();
         h = vec4(0.5 + 0.5 * n.x, 0.5 * f * n.yzw);
+    } else if (kind == TEXEL_SOLID_SINES) {
+        h = sinesTexture(q);
     } else {
         vec4 n = solidTurbulence(q) / solidAmplitude();
         h = vec4(n.x, f * n.yzw);
@@ -91,6 +104,7 @@ vec3 solidTextureColor(int kind, vec3 p) {
     if (kind == TEXEL_SOLID_FBM) return vec3(0.5 + 0.5 * solidFbm(q).x / solidAmplitude());
     if (kind == TEXEL_SOLID_TURBULENCE) return vec3(solidTurbulence(q).x / solidAmplitude());
     if (kind == TEXEL_SOLID_WOOD) return woodTexture(q);
+    if (kind == TEXEL_SOLID_SINES) return vec3(sinesTexture(q).x);
     return marbleTexture(q);
 }
 

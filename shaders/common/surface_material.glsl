@@ -133,6 +133,19 @@ vec3 materialBakedSolid(vec3 p) {
     return textureLod(solidTexture, s, 0.0).rgb;
 }
 
+// texture = "sweep" (engine/scene/solid_texture.h): the 2D profile swept through the solid
+// frame, extruded along its y axis (s = q.xz) or revolved about it (s = (|q.xz|, q.y)); the
+// profile is a function texture (MATERIAL_FUNCTION, point-sampled) or the image at binding 1
+// (implicit derivatives: the choice is uniform per draw, so this is uniform control flow).
+vec3 materialSweep(vec3 p, bool revolve) {
+    vec3 q = toSolidFrame(p);
+    vec2 s = q.xz;
+    if (revolve) s = vec2(length(q.xz), q.y);
+    if (MATERIAL_FUNCTION != TEXEL_FN_IMAGE)
+        return functionTexture(MATERIAL_FUNCTION, s, vec2(0.0), vec2(0.0));
+    return texture(baseTexture, s).rgb;
+}
+
 // The material's base colour at a surface point (before draw.color): the mapping picks the
 // texture coordinate, then materialTextureAt.
 vec3 materialAlbedo(SurfacePoint p) {
@@ -143,6 +156,8 @@ vec3 materialAlbedo(SurfacePoint p) {
         vec3 x = p.objectPosition;
         if ((MATERIAL_SOLID & TEXEL_SOLID_AT_UV) != 0) x = vec3(p.uv, 0.0);
         if (kind == TEXEL_SOLID_BAKED) return materialBakedSolid(x);
+        if (kind == TEXEL_SOLID_SWEEP)
+            return materialSweep(x, (MATERIAL_SOLID & TEXEL_SOLID_REVOLVE) != 0);
         return solidTextureColor(kind, x);
     }
     int mode = materialMapping();

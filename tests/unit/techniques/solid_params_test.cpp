@@ -63,7 +63,7 @@ TEST(SolidParams, KeysTheTextureDoesNotReadAreErrors) {
 TEST(SolidParams, ProceduralBumpNeedsAGreySolidTexture) {
     EXPECT_EQ(errorOf("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"), "");
     expectError("technique = \"bump\"\ntexture = \"checker\"\nheight = \"solid\"\n",
-                "must be noise, fbm or turbulence");
+                "must be noise, fbm, turbulence or sines");
     expectError("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
                 "solid_eval = \"baked\"\n",
                 "solid_eval 'analytic'");
