@@ -63,7 +63,6 @@ struct ParamDecl {
     ParamValue defaultValue = 0.0;
     double min = -1e30, max = 1e30;    // inclusive, for Int and Float
     std::vector<std::string> choices;  // for Choice; for Image, its built-in alternatives
-    int width = 1, maxItems = 1;       // for NumberList: components an item, most items
     std::string doc;                   // one line
     MapKind mapKind = MapKind::Height; // for Image
     // The builders set it from the type (numbers Value; bools and choices Pipeline; images
@@ -73,6 +72,9 @@ struct ParamDecl {
     // it in another mode is an input error naming the key and the mode that would read it
     // (it would do nothing). Empty: always read.
     std::vector<ParamCondition> readOnlyWhen;
+    // For NumberList: components an item (1 or 3) and the most items. Last, so the aggregate
+    // initializers of the fields above keep their order.
+    int width = 1, maxItems = 1;
 
     // Declaration helpers: `decl.readWhen("displacement_path", {"tessellation"})`.
     ParamDecl& readWhen(std::string param, std::vector<std::string> values) {
