@@ -49,6 +49,11 @@ add_executable(texel-bench-sat bench/sat_bench.cpp)
 target_link_libraries(texel-bench-sat PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-mip texel-bench-sat PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
+# Spectral synthesis (issue 20): a 1024^2 1/f^beta field by the compute FFT vs its bandwidth bound.
+add_executable(texel-bench-fourier bench/fourier_bench.cpp)
+target_link_libraries(texel-bench-fourier PRIVATE texel_passes texel_reference benchmark::benchmark)
+set_target_properties(texel-bench-fourier PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
 # Filter cost (issue 4): each material.filter on filter-plane at 1280x720, as a ratio to trilinear.
 add_executable(texel-bench-filter bench/filter_bench.cpp)
 target_link_libraries(texel-bench-filter PRIVATE texel_passes benchmark::benchmark)

@@ -63,9 +63,36 @@ TEST(TechniqueParams, ValuesAreHeldToTheirDeclaration) {
               std::string::npos);
 }
 
-TEST(TechniqueParams, ArraysAreNotParameters) {
-    const std::string msg = test::inputErrorOf([] { withMaterial("offsets = [1, 2]\n"); });
-    EXPECT_NE(msg.find("'mesh.0.material.offsets' must be a boolean, number or string"),
+// Arrays are NumberList parameters (sines' frequencies, amplitudes, phases): held to their
+// width, length and range; a table is still no parameter value.
+TEST(TechniqueParams, ArraysAreHeldToTheirListDeclaration) {
+    const std::vector<ParamDecl> lists = {
+        numberListParam("weights", 1, 3, 0, 1, {{0.5}}, "weights"),
+        numberListParam("dirs", 3, 2, -1, 1, {{1, 0, 0}}, "directions")};
+    auto error = [&](const std::string& line) {
+        return test::inputErrorOf([&] {
+            Scene s = withMaterial(line + "\n");
+            s.meshes[0].material.params.check(lists, "listy", "mesh.0.material");
+        });
+    };
+    Scene s = withMaterial("weights = [0.25, 1]\ndirs = [[0, 1, 0], [0, 0, -1]]\n");
+    s.meshes[0].material.params.check(lists, "listy", "mesh.0.material");
+    EXPECT_EQ(s.meshes[0].material.params.numbers("weights").values,
+              (std::vector<double>{0.25, 1.0}));
+    EXPECT_EQ(s.meshes[0].material.params.numbers("dirs").items(), 2u);
+    EXPECT_NE(error("weights = [0.1, 0.2, 0.3, 0.4]").find("must be an array of 1 to 3 numbers"),
+              std::string::npos);
+    EXPECT_NE(error("weights = [[0.1, 0.2, 0.3]]").find("must be an array of 1 to 3 numbers"),
+              std::string::npos);
+    EXPECT_NE(error("weights = [2]").find("must hold numbers between 0 and 1"),
+              std::string::npos);
+    EXPECT_NE(error("dirs = [1, 0, 0]").find("must be an array of 1 to 2 arrays of 3 numbers"),
+              std::string::npos);
+    EXPECT_NE(error("dirs = [[1, 0], [0, 1, 0]]").find("must hold arrays of one length"),
+              std::string::npos);
+    EXPECT_NE(error("weights = 0.5").find("must be an array"), std::string::npos);
+    EXPECT_NE(test::inputErrorOf([] { withMaterial("offsets = {a = 1}\n"); })
+                  .find("'mesh.0.material.offsets' must be a boolean, number, string or array"),
               std::string::npos);
 }
 
