@@ -29,16 +29,18 @@ std::vector<ParamDecl> heightFieldParamsWithSolid() {
     std::vector<ParamDecl> params = heightFieldParams();
     params[0].choices.push_back(kSolidHeight);
     params[0].doc += "; or solid: the material's solid texture at the object point (noise, fbm, "
-                     "turbulence: its grey value; wood: the ring darkness; marble: the vein "
+                     "turbulence, sines: its grey value; wood: the ring darkness; marble: the vein "
                      "ramp's input) with its analytic gradient";
     return params;
 }
 
 void checkSolidHeight(const Material& m) {
     if (m.params.isImage("height") || m.params.choice("height") != kSolidHeight) return;
-    if (solidTextureOf(m.texture) == SolidTexture::None)
+    // Spectral and sweep have no analytic height (solid_textures.glsl's solidHeight).
+    const SolidTexture kind = solidTextureOf(m.texture);
+    if (kind == SolidTexture::None || kind == SolidTexture::Spectral || kind == SolidTexture::Sweep)
         throw InputError("material.height 'solid' is the material's solid texture: "
-                         "material.texture must be noise, fbm, turbulence, wood or marble, got '" +
+                         "material.texture must be noise, fbm, turbulence, wood, marble or sines, got '" +
                          m.texture + "'");
     if (isSolidAtUv(m) || isBakedSolid(m))
         throw InputError("material.height 'solid' needs solid_space 'object' and solid_eval "
