@@ -68,8 +68,8 @@ void checkTessellationBudget(const Scene& scene, size_t i) {
 
 // The parallax family's work budget (README, "Input limits"): the height-field samples its
 // fragments may take per frame for one mesh, from the scene alone. Each pixel of the frame the
-// mesh may cover marches at most the method's search (1 lookup for parallax, parallax_steps,
-// relief's steps + relief_refine halvings, or relief_quadtree_steps nodes) plus
+// mesh may cover marches at most the method's search (1 lookup for parallax, parallax_steps
+// (+ pom_refine), relief's steps + relief_refine halvings, or relief_quadtree_steps nodes) plus
 // parallax_shadow_steps toward each light; a mesh that casts its relief (parallax_depth or a
 // silhouette) searches again in every shadowed light's layers, at shadow_map_size^2 each.
 bool isParallaxFamily(const std::string& name) {
@@ -87,11 +87,14 @@ void checkParallaxBudget(const Scene& scene, size_t i) {
         search = p.integer("relief_quadtree_steps");
         key = prefix + "relief_quadtree_steps' " + formatNumber(search);
     } else if (has("parallax_steps")) {
-        search =
-            p.integer("parallax_steps") + (has("relief_refine") ? p.integer("relief_refine") : 0);
+        search = p.integer("parallax_steps") +
+                 (has("relief_refine") ? p.integer("relief_refine") : 0) +
+                 (has("pom_refine") ? p.integer("pom_refine") : 0);
         key = prefix + "parallax_steps' " + std::to_string(p.integer("parallax_steps"));
         if (has("relief_refine"))
             key += " with relief_refine " + std::to_string(p.integer("relief_refine"));
+        if (has("pom_refine") && p.integer("pom_refine") > 0)
+            key += " with pom_refine " + std::to_string(p.integer("pom_refine"));
     }
     double shadow = 0;
     if (has("parallax_shadow") && p.choice("parallax_shadow") != "none") {

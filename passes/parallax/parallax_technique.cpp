@@ -105,6 +105,11 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
         params.push_back(integerParam("parallax_min_steps", 1, 256, 8,
                                       "layers when seen along the normal; in between mix(steps, "
                                       "min_steps, cos view)"));
+        params.push_back(integerParam("pom_refine", 0, 8, 0,
+                                      "false-position steps after the secant: each reads the "
+                                      "field at the secant's point and keeps the part of the "
+                                      "interval that brackets the crossing")
+                             .readWhen("parallax_silhouette", {"none"}));
         params.push_back(numberParam("parallax_lod_fade", 0.0, 16.0, 6.0,
                                      "the height map's mip level (built-in fields count as "
                                      "256^2) beyond which the offset fades to plain normal "
@@ -212,7 +217,8 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
     key.c = {int32_t(int(parametricSurfaceOf(mesh, false))),
              int32_t(heightFieldKind(mesh.material)), 0,
              int32_t(p.choiceIndex("parallax_view", kViews)), int32_t(method_),
-             value("parallax_steps"), value("parallax_min_steps"), value("relief_refine"),
+             value("parallax_steps"), value("parallax_min_steps"),
+             value("relief_refine") + value("pom_refine"), // REFINE: one of them is declared
              int32_t(p.choiceIndex("parallax_map", kStored)), lodBits, int32_t(variant.shadows),
              // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
              p.isImage("normal_map") ? 1 + p.choiceIndex("normal_green", kGreen) : 0,

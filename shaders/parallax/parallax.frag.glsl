@@ -20,7 +20,8 @@
 //                       |cos view|) layers (more at grazing angles), then the intersection of
 //                       the segment between the last two samples with the linear interpolation
 //                       of the field between them (secant); beyond the mip level LOD_FADE it
-//                       fades to plain normal mapping (no offset) over one level.
+//                       fades to plain normal mapping (no offset) over one level; REFINE
+//                       (pom_refine) false-position steps after the secant.
 //   4 relief            Policarpo, Oliveira & Comba 2005: linear search of STEPS layers, then
 //                       REFINE halvings of the last step (binary search). ACCEL 1: the search
 //                       skips empty space down a max-mip quadtree instead (relief_quadtree.inc).
@@ -192,7 +193,22 @@ Hit march(vec2 s0, vec2 k, float cosView, vec2 dsdx, vec2 dsdy) {
         // Where the ray's height minus the field, linear between the two samples, is 0.
         float a = above.z - fAbove, b = hit.z - fHit; // a > 0 >= b (or the same sample)
         float w = a - b > 0.0 ? a / (a - b) : 1.0;
-        return Hit(mix(above.s, hit.s, w), mix(above.z, hit.z, w));
+        Hit x = Hit(mix(above.s, hit.s, w), mix(above.z, hit.z, w));
+        // pom_refine (REFINE): false position, the secant's point read and the end on its side
+        // of the crossing replaced, so the interval keeps bracketing it.
+        for (int i = 0; i < REFINE; ++i) {
+            float c = x.z - fieldF(x.s, dsdx, dsdy);
+            if (c > 0.0) {
+                above = x;
+                a = c;
+            } else {
+                hit = x;
+                b = c;
+            }
+            w = a - b > 0.0 ? a / (a - b) : 1.0;
+            x = Hit(mix(above.s, hit.s, w), mix(above.z, hit.z, w));
+        }
+        return x;
     }
     // Relief: halve [above, hit] REFINE times, keeping the ray above at one end, under at the
     // other; the answer is the middle of the last interval.
