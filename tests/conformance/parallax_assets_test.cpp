@@ -22,7 +22,9 @@ class ParallaxAssets : public GpuTest {};
 
 // Each method: its label, technique and extra material keys. "relief quadtree" is relief's
 // accelerated search; "pom 48 (peer)" the peer's method (issue 24: the parallaxmapping sample's
-// POM, 48 fixed layers and one linear interpolation, which texel-bench-peer times).
+// POM, 48 fixed layers and one linear interpolation, which texel-bench-peer times); "pom 16+2"
+// a third of its layers and two false-position steps after the secant (pom_refine: issue 24's
+// stretch, fewer steps at the same error), also timed there.
 struct Method {
     const char* label;
     const char* technique;
@@ -34,6 +36,7 @@ const Method kMethods[] = {
     {"steep", "steep", ""},
     {"pom", "pom", ""},
     {"pom 48 (peer)", "pom", "parallax_steps = 48\nparallax_min_steps = 48\n"},
+    {"pom 16+2", "pom", "parallax_steps = 16\nparallax_min_steps = 16\npom_refine = 2\n"},
     {"relief", "relief", ""},
     {"relief quadtree", "relief", "relief_accel = \"quadtree\"\n"},
 };
@@ -103,6 +106,15 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
             EXPECT_GT(q.pixels, pixels.size() * 99 / 100);
             EXPECT_LE(q.meanTexels, errors["relief"].meanTexels + kQuadtreeSlack);
             EXPECT_LE(q.p95Texels, kQuadtreeP95);
+        }
+        {
+            // Issue 24: a third of the peer's layers with two false-position steps, at least as
+            // accurate as its 48 layers, to a thousandth of a texel (below the read-back's
+            // resolution of these offsets).
+            SCOPED_TRACE(std::string(label) + " " + std::to_string(int(degrees)) + " pom 16+2");
+            const Errors &fewer = errors["pom 16+2"], &peer = errors["pom 48 (peer)"];
+            EXPECT_LE(fewer.meanTexels, peer.meanTexels + 1e-3);
+            EXPECT_LE(fewer.p95Texels, peer.p95Texels + 1e-3);
         }
         if (degrees < 45.0) continue;
         SCOPED_TRACE(std::string(label) + " at grazing");
