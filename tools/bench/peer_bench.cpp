@@ -7,7 +7,8 @@
 // screen), lit by one light, a 512^2-class texture with mips; the 10x10 floor seen from 1.25 up
 // at 45 degrees (the whole screen), castell_wall's colour and normal map; the same with
 // parallax occlusion mapping at a fixed 48 layers through castell_wall's height map, shaded by
-// its normal map as the peer's is. No shadows (the peer has none).
+// its normal map as the peer's is; beside it pom at 16 layers and two false-position steps
+// (pom_refine), as accurate as the 48 layers (ParallaxAssets). No shadows (the peer has none).
 //
 // The peer's figures are its median ms per frame *including* acquire and present; texel's are
 // GPU ms per frame without present (the sum of the frame's timestamps), so a ratio <= 1 here is
@@ -88,6 +89,12 @@ std::vector<PeerCase> cases() {
          floorScene("pom", height + normalMap +
                                "height_scale = 0.05\nparallax_steps = 48\n"
                                "parallax_min_steps = 48\n")},
+        // Fewer steps at the same error (ParallaxAssets: "pom 16+2"): a third of the
+        // layers, then two false-position steps on the float field.
+        {"POM 16 layers + 2 false-position steps", "parallaxmapping/4-POM(default)", 29.97,
+         floorScene("pom", height + normalMap +
+                               "height_scale = 0.05\nparallax_steps = 16\n"
+                               "parallax_min_steps = 16\npom_refine = 2\n")},
         // Beyond the peer: relief's quadtree search on the same floor, which meets the level-0
         // field exactly (ParallaxAssets: within 0.001 texel of the exact trace), against the
         // peer's POM.
