@@ -11,6 +11,7 @@
 // The environment is a synthetic 2048x1024 RGBA32F lat-long written to the temp folder (no
 // assets needed). Cases run in turn, one frame each per iteration, so load from other
 // processes hits them alike.
+#include "bench_scenes.h"
 #include "engine/core/image_data.h"
 #include "engine/io/save_image.h"
 #include "engine/scene/scene_loader.h"
@@ -58,43 +59,7 @@ std::string environmentTable(bool background) {
 
 // texel-bench-techniques' scene, with the environment (not drawn behind: the meshes' own cost).
 std::string meshScene() {
-    return environmentTable(false) + R"(
-[camera]
-position = [0.0, 2.4, 4.6]
-target = [0.0, 0.4, 0.0]
-fov = 42
-[[light]]
-type = "directional"
-direction = [-0.7, -0.6, -0.4]
-[[light]]
-type = "point"
-position = [2.0, 2.5, 2.5]
-intensity = 1.5
-[[mesh]]
-shape = "plane"
-scale = [3.0, 1.0, 2.2]
-[mesh.material]
-texture = "baked:uv-grid"
-uv_scale = [6.0, 4.0]
-[[mesh]]
-shape = "sphere"
-translate = [-1.0, 0.8, 0.0]
-scale = [0.8, 0.8, 0.8]
-[mesh.material]
-texture = "baked:uv-grid"
-uv_scale = [8.0, 4.0]
-[[mesh]]
-shape = "torus"
-translate = [1.2, 0.6, 0.2]
-rotate = [60.0, 0.0, 0.0]
-scale = [0.8, 0.8, 0.8]
-[mesh.material]
-texture = "baked:uv-grid"
-uv_scale = [8.0, 3.0]
-[output]
-width = 1280
-height = 720
-)";
+    return environmentTable(false) + std::string(bench::kFloorSphereTorusScene);
 }
 
 struct TechniqueCase {

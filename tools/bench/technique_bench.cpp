@@ -1,12 +1,13 @@
 // texel-bench-techniques: the frame time of each surface technique on the same scene, as a
 // ratio to the forward technique measured in the same run (BENCHMARKS.md, "Techniques").
 //
-// The scene (below) is a floor, a sphere and a torus under one light at 1280x720, textured
+// The scene (bench_scenes.h) is a floor, a sphere and a torus under one light at 1280x720, textured
 // with a uv-grid image; each case draws every mesh with one technique, its parameters set on
 // every material (--set material.KEY=V). Cases run in turn, one frame each per iteration, so
 // load from other processes hits them alike. Shadows are off in the per-technique table (the
 // technique's own cost) and on in a second pair. Cases that read ../shared/assets are skipped
 // when it is not there (TEXEL_ASSETS overrides its path).
+#include "bench_scenes.h"
 #include "engine/core/assets_folder.h"
 #include "engine/scene/scene_loader.h"
 #include "frame_cases.h"
@@ -18,44 +19,6 @@ namespace {
 
 using bench::Case;
 using bench::median;
-
-constexpr std::string_view kScene = R"(
-[camera]
-position = [0.0, 2.4, 4.6]
-target = [0.0, 0.4, 0.0]
-fov = 42
-[[light]]
-type = "directional"
-direction = [-0.7, -0.6, -0.4]
-[[light]]
-type = "point"
-position = [2.0, 2.5, 2.5]
-intensity = 1.5
-[[mesh]]
-shape = "plane"
-scale = [3.0, 1.0, 2.2]
-[mesh.material]
-texture = "baked:uv-grid"
-uv_scale = [6.0, 4.0]
-[[mesh]]
-shape = "sphere"
-translate = [-1.0, 0.8, 0.0]
-scale = [0.8, 0.8, 0.8]
-[mesh.material]
-texture = "baked:uv-grid"
-uv_scale = [8.0, 4.0]
-[[mesh]]
-shape = "torus"
-translate = [1.2, 0.6, 0.2]
-rotate = [60.0, 0.0, 0.0]
-scale = [0.8, 0.8, 0.8]
-[mesh.material]
-texture = "baked:uv-grid"
-uv_scale = [8.0, 3.0]
-[output]
-width = 1280
-height = 720
-)";
 
 struct Technique {
     std::string label;
@@ -101,7 +64,8 @@ void BM_Techniques(benchmark::State& state) {
             if (shadows && i > 1) continue; // the shadowed pair: forward and the next one
             std::vector<std::string> sets = t.sets;
             if (shadows) sets.push_back("light.0.shadow=true");
-            const Scene scene = loadSceneText(kScene, "technique_bench", ".", sets);
+            const Scene scene =
+                loadSceneText(bench::kFloorSphereTorusScene, "technique_bench", ".", sets);
             renderers.push_back(bench::renderer(scene));
             FrameRenderer& r = *renderers.back();
             cases.push_back({t.label + (shadows ? " shadows" : ""),
