@@ -1,6 +1,6 @@
 #pragma once
 // The scene the shadow-casting tests of blended techniques share (blended_caster_test, and the
-// fur's ground shadows in fur_test): one light, a white unlit-by-ambient floor and a sphere
+// fur's ground shadows in fur_shadow_test): one light, a white unlit-by-ambient floor and a sphere
 // over it drawn by the technique under test, as scene TOML.
 #include <cstdio>
 #include <string>
