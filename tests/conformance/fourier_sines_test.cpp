@@ -12,6 +12,8 @@
 #include "tests/conformance/frame_readback.h"
 #include "tests/conformance/mapping_raycast.h"
 #include "tests/conformance/plane_normals.h"
+#include "tests/conformance/solid_bump_normals.h"
+#include "tests/conformance/solid_frame_scene.h"
 #include "tests/harness/gpu_test.h"
 
 #include <algorithm>
@@ -31,37 +33,14 @@ constexpr uint32_t kSize = 128;
 // albedo) unless `extra` says otherwise.
 Scene sinesScene(const std::string& shape, const std::string& technique,
                  const std::string& extra = "") {
-    const std::string text = R"(
-[camera]
-position = [1.2, 1.4, 2.8]
-target = [0.0, 0.0, 0.0]
-fov = 42
-[[mesh]]
-shape = ")" + shape + R"("
-rotate = [10.0, 25.0, 0.0]
-[mesh.material]
-technique = ")" + technique + R"("
+    return solidFrameScene(shape, "technique = \"" + technique + R"("
 texture = "sines"
-ambient = 1.0
-specular = 0.0
-solid_translate = [0.1, -0.2, 0.05]
-solid_rotate = [20.0, 0.0, 35.0]
-solid_scale = [1.2, 0.9, 1.0]
 sines_frequencies = [[3.0, 0.0, 0.0], [0.0, 2.5, 1.0], [1.5, -2.0, 0.5], [5.0, 4.0, -3.0], [0.5, 0.0, 7.0]]
 sines_amplitudes = [0.15, 0.12, 0.08, 0.05, -0.05]
 sines_phases = [0.0, 1.3, -2.1, 0.7, 4.0]
 sines_offset = 0.5
-)" + extra + R"(
-[output]
-width = )" + std::to_string(kSize) +
-                             R"(
-height = )" + std::to_string(kSize) +
-                             R"(
-background = [0.0, 0.0, 0.0]
-)";
-    Scene scene = loadSceneText(text, "fourier-sines", testOutputDir());
-    checkTechniques(scene); // fills in the defaults the CPU reference reads
-    return scene;
+)" + extra,
+                           "fourier-sines", kSize);
 }
 
 // The material's terms as the CPU reference takes them, read from the checked parameters (not
@@ -136,31 +115,10 @@ TEST_F(FourierSines, BumpHeightNormalsMatchLectureFormula) {
                              "height = \"solid\"\nheight_scale = 0.02\nbump_view = \"normals\"\n");
     scene.meshes[0].rotate = glm::vec3(0.0f);
     const ImageData hdr = renderHdr(ctx(), allocator(), scene);
-    const Material& m = scene.meshes[0].material;
-    const glm::dmat4 toFrame = glm::inverse(glm::dmat4(solidFrameToObject(m)));
-    const ref::SumOfSines sines = cpuSines(m);
-    const bump::Surface sphere = bump::sphere();
-    const std::vector<Hit> hits = MeshRaycaster(makeSphere(), scene.meshes[0].transform())
-                                      .castImage(scene.camera, kSize, kSize);
-    ErrorStats lecture, tilt;
-    for (uint32_t y = 0; y < kSize; ++y)
-        for (uint32_t x = 0; x < kSize; ++x) {
-            const Hit& hit = hits[y * kSize + x];
-            if (!interiorPixel(hits, kSize, kSize, x, y)) continue;
-            if (std::abs(std::cos(bump::kPi * hit.uv.y)) > 0.95) continue; // the poles
-            const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
-            if (!got) continue;
-            const glm::dvec3 offset = hit.position - sphere.point(hit.uv);
-            bump::HeightField field{"solid", {1.0, 1.0}, m.params.number("height_scale"), 0.0};
-            field.h = [&](glm::dvec2 uv) {
-                const glm::dvec3 p = sphere.point(uv) + offset;
-                return ref::sumOfSines(sines, glm::dvec3(toFrame * glm::dvec4(p, 1.0)));
-            };
-            const bump::Normals want = bump::normalsAt(sphere, field, hit.uv);
-            lecture.add(degreesBetween(*got, toWorld(want.lecture, scale)));
-            tilt.add(degreesBetween(toWorld(want.lecture, scale),
-                                    toWorld(sphere.normal(hit.uv), scale)));
-        }
+    const ref::SumOfSines sines = cpuSines(scene.meshes[0].material);
+    const SolidBumpErrors e = solidBumpErrors(
+        scene, hdr, kSize, scale, [&](glm::dvec3 q) { return ref::sumOfSines(sines, q); });
+    const ErrorStats &lecture = e.lecture, &tilt = e.tilt;
     std::printf("[ measured ] sines as a bump height (sphere): GPU normal vs the lecture's N~ "
                 "from central differences of the CPU sum, %llu pixels: max %.3f deg, mean %.4f "
                 "deg; mean bump tilt %.2f deg\n",

@@ -10,6 +10,7 @@
 #include "tests/conformance/frame_readback.h"
 #include "tests/conformance/mapping_raycast.h"
 #include "tests/conformance/plane_normals.h"
+#include "tests/conformance/solid_frame_scene.h"
 #include "tests/harness/gpu_test.h"
 
 #include <cmath>
@@ -24,32 +25,10 @@ class Sweeps : public GpuTest {};
 constexpr uint32_t kSize = 128;
 
 Scene sweepScene(const std::string& shape, const std::string& mode, const std::string& profile) {
-    const std::string text = R"(
-[camera]
-position = [1.2, 1.4, 2.8]
-target = [0.0, 0.0, 0.0]
-fov = 42
-[[mesh]]
-shape = ")" + shape + R"("
-rotate = [10.0, 25.0, 0.0]
-[mesh.material]
-texture = "sweep"
-sweep_mode = ")" + mode + R"("
-sweep_profile = ")" + profile +
-                             R"("
-ambient = 1.0
-specular = 0.0
-solid_translate = [0.1, -0.2, 0.05]
-solid_rotate = [20.0, 0.0, 35.0]
-solid_scale = [1.2, 0.9, 1.0]
-[output]
-width = 128
-height = 128
-background = [0.0, 0.0, 0.0]
-)";
-    Scene scene = loadSceneText(text, "sweep", testOutputDir());
-    checkTechniques(scene);
-    return scene;
+    return solidFrameScene(shape,
+                           "texture = \"sweep\"\nsweep_mode = \"" + mode +
+                               "\"\nsweep_profile = \"" + profile + "\"\n",
+                           "sweep", kSize);
 }
 
 // The profile coordinate of object point p: the sweep's formula, written here from its doc.

@@ -14,6 +14,8 @@
 #include "tests/conformance/frame_readback.h"
 #include "tests/conformance/mapping_raycast.h"
 #include "tests/conformance/plane_normals.h"
+#include "tests/conformance/solid_bump_normals.h"
+#include "tests/conformance/solid_frame_scene.h"
 #include "tests/harness/gpu_test.h"
 #include "tests/harness/image_check.h"
 
@@ -34,34 +36,10 @@ constexpr uint32_t kSize = 128;
 // the frame moved, turned and scaled, plus `extra` material lines.
 Scene solidScene(const std::string& shape, const std::string& texture, const std::string& technique,
                  const std::string& extra = "") {
-    const std::string text = R"(
-[camera]
-position = [1.2, 1.4, 2.8]
-target = [0.0, 0.0, 0.0]
-fov = 42
-[[mesh]]
-shape = ")" + shape + R"("
-rotate = [10.0, 25.0, 0.0]
-[mesh.material]
-technique = ")" + technique + R"("
-texture = ")" + texture + R"("
-ambient = 1.0
-specular = 0.0
-solid_translate = [0.1, -0.2, 0.05]
-solid_rotate = [20.0, 0.0, 35.0]
-solid_scale = [1.2, 0.9, 1.0]
-solid_seed = 17
-)" + extra + R"(
-[output]
-width = )" + std::to_string(kSize) +
-                             R"(
-height = )" + std::to_string(kSize) +
-                             R"(
-background = [0.0, 0.0, 0.0]
-)";
-    Scene scene = loadSceneText(text, "solid-textures", testOutputDir());
-    checkTechniques(scene); // fills in the defaults the CPU reference reads
-    return scene;
+    return solidFrameScene(shape,
+                           "technique = \"" + technique + "\"\ntexture = \"" + texture +
+                               "\"\nsolid_seed = 17\n" + extra,
+                           "solid-textures", kSize);
 }
 
 ref::SolidParams solidParams(const Material& m) {
@@ -311,42 +289,14 @@ width = 128
 height = 128
 background = [0.0, 0.0, 0.0]
 )";
-        Scene scene = loadSceneText(text, "procedural-bump", testOutputDir());
-        checkTechniques(scene);
+        const Scene scene = checkedSceneFromText(text, "procedural-bump");
         const ImageData hdr = renderHdr(ctx(), allocator(), scene);
-        const Material& m = scene.meshes[0].material;
-        const glm::dmat4 toFrame = glm::inverse(glm::dmat4(solidFrameToObject(m)));
-        const ref::SolidParams params = solidParams(m);
-        const bump::Surface sphere = bump::sphere();
-        const std::vector<Hit> hits = MeshRaycaster(makeSphere(), scene.meshes[0].transform())
-                                          .castImage(scene.camera, kSize, kSize);
-        ErrorStats lecture, flipped, tilt;
-        uint64_t over = 0; // pixels off by more than 0.25 degrees
-        for (uint32_t y = 0; y < kSize; ++y)
-            for (uint32_t x = 0; x < kSize; ++x) {
-                const Hit& hit = hits[y * kSize + x];
-                if (!interiorPixel(hits, kSize, kSize, x, y)) continue;
-                if (std::abs(std::cos(bump::kPi * hit.uv.y)) > 0.95) continue; // the poles
-                const std::optional<glm::dvec3> got = gpuNormal(hdr, x, y);
-                if (!got) continue;
-                // h near the hit as a function of uv, moved from the sphere to the rasterized
-                // (chordal) point the GPU evaluates: its uv derivatives are grad h there . Pu, Pv.
-                const glm::dvec3 offset = hit.position - sphere.point(hit.uv);
-                bump::HeightField field{"solid", {1.0, 1.0}, m.params.number("height_scale"), 0.0};
-                field.h = [&](glm::dvec2 uv) {
-                    const glm::dvec3 p = sphere.point(uv) + offset;
-                    return ref::solidHeight(texture, glm::dvec3(toFrame * glm::dvec4(p, 1.0)),
-                                            params)
-                        .value;
-                };
-                const bump::Normals want = bump::normalsAt(sphere, field, hit.uv);
-                const double off = degreesBetween(*got, toWorld(want.lecture, scale));
-                lecture.add(off);
-                over += off > 0.25;
-                flipped.add(degreesBetween(*got, toWorld(want.flipped, scale)));
-                tilt.add(degreesBetween(toWorld(want.lecture, scale),
-                                        toWorld(sphere.normal(hit.uv), scale)));
-            }
+        const ref::SolidParams params = solidParams(scene.meshes[0].material);
+        const SolidBumpErrors e = solidBumpErrors(scene, hdr, kSize, scale, [&](glm::dvec3 q) {
+            return ref::solidHeight(texture, q, params).value;
+        });
+        const ErrorStats &lecture = e.lecture, &flipped = e.flipped, &tilt = e.tilt;
+        const uint64_t over = e.over;
         std::printf(
             "[ measured ] procedural bump (%s height on the sphere): GPU normal vs the "
             "lecture's N~ from central differences, %llu pixels: max %.3f deg, mean %.4f deg; "
