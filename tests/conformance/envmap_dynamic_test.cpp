@@ -23,6 +23,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/camera_rays.h"
 #include "tests/conformance/envmap_reference.h"
+#include "tests/conformance/envmap_sphere_scene.h"
 #include "tests/conformance/frame_readback.h"
 #include "tests/harness/gpu_test.h"
 
@@ -39,28 +40,9 @@ constexpr float kRotation = 30, kIntensity = 1.5f;
 
 class EnvmapDynamic : public GpuTest {};
 
+// The environment behind the sphere too: the dynamic cube captures it.
 std::string sphereScene(const std::filesystem::path& env, const std::string& material) {
-    char text[1024];
-    std::snprintf(text, sizeof text, R"([camera]
-position = [0, 0, 3.5]
-target = [0, 0, 0]
-fov = 40
-[environment]
-file = "%s"
-rotation = %g
-intensity = %g
-[[mesh]]
-shape = "sphere"
-[mesh.material]
-technique = "envmap"
-%s
-[output]
-width = %u
-height = %u
-background = [0, 0, 0]
-)",
-                  env.string().c_str(), kRotation, kIntensity, material.c_str(), kSize, kSize);
-    return text;
+    return envSphereScene({env, kRotation, kIntensity, true, material, kSize});
 }
 
 struct Rmse {

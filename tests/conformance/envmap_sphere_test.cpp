@@ -8,6 +8,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/camera_rays.h"
 #include "tests/conformance/envmap_reference.h"
+#include "tests/conformance/envmap_sphere_scene.h"
 #include "tests/conformance/frame_readback.h"
 #include "tests/harness/gpu_test.h"
 
@@ -39,28 +40,9 @@ TEST_F(EnvmapSphere, MirrorSphereMatchesReflectedLatLongLookup) {
         glm::mat3(glm::rotate(glm::mat4(1), glm::radians(-kRotation), {0, 1, 0}));
 
     for (const char* lookup : {"cube", "latlong", "spheremap"}) {
-        char text[1024];
-        std::snprintf(text, sizeof text, R"([camera]
-position = [0, 0, 3.5]
-target = [0, 0, 0]
-fov = 40
-[environment]
-file = "%s"
-rotation = %g
-intensity = %g
-background = false
-[[mesh]]
-shape = "sphere"
-[mesh.material]
-technique = "envmap"
-env_lookup = "%s"
-[output]
-width = %u
-height = %u
-background = [0, 0, 0]
-)",
-                      (dir / "synthetic.exr").string().c_str(), kRotation, kIntensity, lookup,
-                      kSize, kSize);
+        const std::string text =
+            envSphereScene({dir / "synthetic.exr", kRotation, kIntensity, false,
+                            "env_lookup = \"" + std::string(lookup) + "\""});
         const Scene scene = loadSceneText(text, "envmap_sphere", dir);
         const ImageData hdr = renderHdr(ctx(), allocator(), scene);
         double sum = 0, bins[4] = {}, worst = 0;
@@ -115,32 +97,12 @@ TEST_F(EnvmapSphere, SchlickFresnelOverTheLitBase) {
     saveImage(dir / "synthetic.exr", latLong);
     const glm::vec3 base(0.2f, 0.3f, 0.8f);
     constexpr float kF0 = 0.1f, kMix = 0.8f;
-    char text[1024];
-    std::snprintf(text, sizeof text, R"([camera]
-position = [0, 0, 3.5]
-target = [0, 0, 0]
-fov = 40
-[environment]
-file = "%s"
-background = false
-[[mesh]]
-shape = "sphere"
-[mesh.material]
-technique = "envmap"
-texture = "white"
-color = [%g, %g, %g]
-ambient = 1
-specular = 0
-fresnel = "schlick"
-f0 = %g
-env_mix = %g
-[output]
-width = %u
-height = %u
-background = [0, 0, 0]
-)",
-                  (dir / "synthetic.exr").string().c_str(), base.r, base.g, base.b, kF0, kMix,
-                  kSize, kSize);
+    char material[256];
+    std::snprintf(material, sizeof material,
+                  "texture = \"white\"\ncolor = [%g, %g, %g]\nambient = 1\nspecular = 0\n"
+                  "fresnel = \"schlick\"\nf0 = %g\nenv_mix = %g",
+                  base.r, base.g, base.b, kF0, kMix);
+    const std::string text = envSphereScene({dir / "synthetic.exr", 0, 1, false, material});
     const Scene scene = loadSceneText(text, "envmap_fresnel", dir);
     const ImageData hdr = renderHdr(ctx(), allocator(), scene);
     double sum = 0, rim = 0;
@@ -203,25 +165,8 @@ TEST_F(EnvmapSphere, RoughSphereMatchesMonteCarloLobe) {
     saveImage(dir / "synthetic.exr", latLong);
     std::mt19937 rng(19);
     for (const float roughness : {0.4f, 0.5f, 1.0f}) {
-        char text[1024];
-        std::snprintf(text, sizeof text, R"([camera]
-position = [0, 0, 3.5]
-target = [0, 0, 0]
-fov = 40
-[environment]
-file = "%s"
-background = false
-[[mesh]]
-shape = "sphere"
-[mesh.material]
-technique = "envmap"
-roughness = %g
-[output]
-width = %u
-height = %u
-background = [0, 0, 0]
-)",
-                      (dir / "synthetic.exr").string().c_str(), roughness, kSize, kSize);
+        const std::string text = envSphereScene(
+            {dir / "synthetic.exr", 0, 1, false, "roughness = " + std::to_string(roughness)});
         const Scene scene = loadSceneText(text, "envmap_rough", dir);
         const ImageData hdr = renderHdr(ctx(), allocator(), scene);
         double sum = 0, worst = 0;
