@@ -12,7 +12,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -39,43 +42,80 @@ Vec3 printed(const std::string& out, const std::string& key, int n) {
     return v;
 }
 
+// The first two cameras the viewer printed (C before and after a drag) and the orbit's turn
+// between them about the second's target.
+struct Orbit {
+    Vec3 p0, p1, target;
+    double yaw(Vec3 p) const { return std::atan2(p.x - target.x, p.z - target.z); }
+    double pitch(Vec3 p) const {
+        const double dx = p.x - target.x, dy = p.y - target.y, dz = p.z - target.z;
+        return std::asin(dy / std::sqrt(dx * dx + dy * dy + dz * dz));
+    }
+    double turned() const { return yaw(p1) - yaw(p0); }
+};
+
+Orbit orbitOf(const std::string& text) {
+    return {printed(text, "position", 0), printed(text, "position", 1), printed(text, "target", 1)};
+}
+
+// A drag's run: whether texel-view showed frame 1 (its screenshot ready.png), xdotool's and the
+// viewer's exit codes, and what the viewer printed.
+struct DragRun {
+    bool started = false;
+    int sent = -1, code = -1;
+    std::string text;
+};
+
+// texel-view on the quad at 160x120, validation on, in x's screen with `options` and `script`
+// (which must write dir/ready.png at frame 1); once that frame is shown, `xdotool` drives it,
+// then the viewer is waited for.
+DragRun runDrag(XvfbServer& x, const fs::path& dir, const std::vector<std::string>& options,
+                const std::string& script, const std::string& xdotool) {
+    const fs::path ready = dir / "ready.png", out = dir / "out.txt", file = dir / "drag.txt";
+    std::ofstream(file) << script;
+    std::vector<std::string> args = {TEXEL_VIEW_EXE, "quad", "--width",    "160",
+                                     "--height",     "120",  "--no-panel", "--validate"};
+    args.insert(args.end(), options.begin(), options.end());
+    args.insert(args.end(), {"--script", file.string()});
+    const pid_t view = spawn(args, x.env(), {}, out);
+    DragRun run;
+    run.started = waitForFile(ready);
+    if (!run.started) {
+        stop(view);
+        return run;
+    }
+    run.sent = runCommand(x.env() + " xdotool " + xdotool);
+    run.code = exitCode(view);
+    run.text = readText(out);
+    return run;
+}
+
 TEST(ViewerInput, AFastDragTurnsTheCameraByTheDocumentedAngle) {
     if (!haveScreenTools() || runCommand("command -v xdotool") != 0)
         GTEST_SKIP() << "Xvfb, xwd or xdotool not installed (Debian xvfb, x11-apps, xdotool)";
     const fs::path dir = testDir("drag");
     XvfbServer x(dir);
     ASSERT_TRUE(x.started()) << "Xvfb did not start";
-    const fs::path ready = dir / "ready.png", shot = dir / "after.png", out = dir / "out.txt",
-                   script = dir / "drag.txt";
-    std::ofstream(script) << "0 key c\n1 screenshot " << ready.string() << "\n2 wait 3000\n"
-                          << "4 key c\n5 screenshot " << shot.string() << "\n";
-    const pid_t view = spawn({TEXEL_VIEW_EXE, "quad", "--width", "160", "--height", "120",
-                              "--no-panel", "--validate", "--frames", "6", "--script",
-                              script.string()},
-                             x.env(), {}, out);
-    ASSERT_TRUE(waitForFile(ready)) << "texel-view did not start";
+    const fs::path ready = dir / "ready.png", shot = dir / "after.png";
     // Press, 60 pixels right, release: all while the viewer waits, so one poll gets them all.
-    const int sent = runCommand(x.env() + " xdotool mousemove 40 60 mousedown 1 mousemove 100 60 "
-                                          "mouseup 1");
-    const int code = exitCode(view);
-    ASSERT_EQ(sent, 0);
-    ASSERT_EQ(code, 0) << "texel-view failed or the validation layer reported something";
+    const DragRun run = runDrag(x, dir, {"--frames", "6"},
+                                "0 key c\n1 screenshot " + ready.string() + "\n2 wait 3000\n" +
+                                    "4 key c\n5 screenshot " + shot.string() + "\n",
+                                "mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1");
+    ASSERT_TRUE(run.started) << "texel-view did not start";
+    ASSERT_EQ(run.sent, 0);
+    ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
 
-    const std::string text = readText(out);
-    const Vec3 p0 = printed(text, "position", 0), p1 = printed(text, "position", 1),
-               t = printed(text, "target", 1);
-    const auto yaw = [&](Vec3 p) { return std::atan2(p.x - t.x, p.z - t.z); };
-    const auto pitch = [&](Vec3 p) {
-        const double dx = p.x - t.x, dy = p.y - t.y, dz = p.z - t.z;
-        return std::asin(dy / std::sqrt(dx * dx + dy * dy + dz * dz));
-    };
-    const double turned = yaw(p1) - yaw(p0);
+    const std::string& text = run.text;
+    const Orbit orbit = orbitOf(text);
+    const Vec3 p1 = orbit.p1;
+    const double turned = orbit.turned();
     std::printf("[ measured ] a 60-pixel fast drag turned the camera by %.6f rad (documented "
                 "-0.6: 0.01 rad a pixel, dragging right turns the camera left), pitch %.6f -> "
                 "%.6f\n",
-                turned, pitch(p0), pitch(p1));
+                turned, orbit.pitch(orbit.p0), orbit.pitch(p1));
     EXPECT_NEAR(turned, -0.6, 1e-4) << text;
-    EXPECT_NEAR(pitch(p1), pitch(p0), 1e-4);
+    EXPECT_NEAR(orbit.pitch(p1), orbit.pitch(orbit.p0), 1e-4);
 
     const Vec3 up = printed(text, "up", 1);
     char set[256];
@@ -103,25 +143,17 @@ TEST(ViewerInput, ASlowDragTurnsTheCameraByTheSameAngle) {
     const fs::path dir = testDir("slowdrag");
     XvfbServer x(dir);
     ASSERT_TRUE(x.started()) << "Xvfb did not start";
-    const fs::path ready = dir / "ready.png", out = dir / "out.txt", script = dir / "drag.txt";
-    std::ofstream(script) << "0 key c\n1 screenshot " << ready.string() << "\n";
-    const pid_t view = spawn({TEXEL_VIEW_EXE, "quad", "--width", "160", "--height", "120",
-                              "--no-panel", "--validate", "--script", script.string()},
-                             x.env(), {}, out);
-    ASSERT_TRUE(waitForFile(ready)) << "texel-view did not start";
-    const int sent = runCommand(x.env() + " xdotool mousemove 40 60 mousedown 1 sleep 0.1 "
-                                          "mousemove 50 60 sleep 0.1 mousemove 60 60 sleep 0.1 "
-                                          "mousemove 70 60 sleep 0.1 mousemove 80 60 sleep 0.1 "
-                                          "mousemove 90 60 sleep 0.1 mousemove 100 60 sleep 0.1 "
-                                          "mouseup 1 sleep 0.5 key c sleep 0.5 key Escape");
-    const int code = exitCode(view);
-    ASSERT_EQ(sent, 0);
-    ASSERT_EQ(code, 0) << "texel-view failed or the validation layer reported something";
-    const std::string text = readText(out);
-    const Vec3 p0 = printed(text, "position", 0), p1 = printed(text, "position", 1),
-               t = printed(text, "target", 1);
-    const auto yaw = [&](Vec3 p) { return std::atan2(p.x - t.x, p.z - t.z); };
-    const double turned = yaw(p1) - yaw(p0);
+    const DragRun run =
+        runDrag(x, dir, {}, "0 key c\n1 screenshot " + (dir / "ready.png").string() + "\n",
+                "mousemove 40 60 mousedown 1 sleep 0.1 mousemove 50 60 sleep 0.1 mousemove 60 60 "
+                "sleep 0.1 mousemove 70 60 sleep 0.1 mousemove 80 60 sleep 0.1 mousemove 90 60 "
+                "sleep 0.1 mousemove 100 60 sleep 0.1 mouseup 1 sleep 0.5 key c sleep 0.5 key "
+                "Escape");
+    ASSERT_TRUE(run.started) << "texel-view did not start";
+    ASSERT_EQ(run.sent, 0);
+    ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
+    const std::string& text = run.text;
+    const double turned = orbitOf(text).turned();
     std::printf("[ measured ] a 60-pixel slow drag (6 moves, 0.1 s apart) turned the camera by "
                 "%.6f rad (documented -0.6)\n",
                 turned);
