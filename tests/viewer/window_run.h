@@ -1,5 +1,7 @@
 #pragma once
 // Running texel-view in a real X window (a new Xvfb server) from a test, and what it printed.
+#include "engine/io/load_image.h"
+#include "engine/reference/compare.h"
 #include "tests/viewer/xwd_image.h"
 
 #include <algorithm>
@@ -68,7 +70,6 @@ inline fs::path testDir(const std::string& name) {
     return dir;
 }
 
-
 // Starts `args` (stdout to `out` or /dev/null, stderr to /dev/null; fd 3 to `fd3` when given)
 // with `env` ("NAME=VALUE", or empty) added to the environment; its PID, or -1.
 inline pid_t spawn(const std::vector<std::string>& args, const std::string& env,
@@ -113,6 +114,17 @@ inline bool waitForFile(const fs::path& file) {
     return fs::exists(file) && fs::file_size(file) > 0;
 }
 
+// The window's pixels in a screen dump: GLFW's window is at the screen's top left (no window
+// manager under Xvfb), `like`'s size.
+inline ImageData windowOf(const ImageData& screen, const ImageData& like) {
+    ImageData window = ImageData::make(like.width, like.height, 4, PixelType::U8, ColorSpace::SRGB);
+    for (uint32_t y = 0; y < like.height && y < screen.height; ++y)
+        std::memcpy(window.data<uint8_t>() + size_t(y) * like.width * 4,
+                    screen.data<uint8_t>() + size_t(y) * screen.width * 4,
+                    size_t(std::min(like.width, screen.width)) * 4);
+    return window;
+}
+
 // An Xvfb server of the test's own (a free display it picks, 640x480x24), stopped by its PID.
 class XvfbServer {
   public:
@@ -129,7 +141,10 @@ class XvfbServer {
 
     // texel-view `args` with a script of `steps` plus a screenshot to `shot` at frame
     // `frame` and Space (pause) at the next: the screen (xwd -root) while paused on that frame,
-    // or an empty image when the screenshot or xwd failed. The viewer is stopped by its PID.
+    // or an empty image when the screenshot or xwd failed. The present of the frame reaches the
+    // server after its screenshot is written: the screen is read again every 100 ms until its
+    // window shows the screenshot, for 5 s at most (then the last read is returned, for the
+    // test to report). The viewer is stopped by its PID.
     ImageData screenWhilePaused(std::vector<std::string> args, const std::string& steps,
                                 uint32_t frame, const fs::path& shot) {
         const fs::path script = dir_ / "screen-script.txt", root = dir_ / "root.xwd";
@@ -139,12 +154,21 @@ class XvfbServer {
         args.insert(args.begin(), TEXEL_VIEW_EXE);
         args.insert(args.end(), {"--script", script.string()});
         const pid_t view = spawn(args, env_, {});
-        const bool shown = view > 0 && waitForFile(shot);
-        // The present of the frame reaches the server after its screenshot is written.
-        std::this_thread::sleep_for(std::chrono::milliseconds(700));
-        const int xwd = shown ? runCommand(env_ + " xwd -root -silent -out " + root.string()) : -1;
+        ImageData screen;
+        if (view > 0 && waitForFile(shot)) {
+            const ImageData frame = loadImage(shot);
+            for (int i = 0; i < 50; ++i) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                if (runCommand(env_ + " xwd -root -silent -out " + root.string()) != 0) {
+                    screen = {};
+                    break;
+                }
+                screen = readXwd(root);
+                if (compareImages(windowOf(screen, frame), frame, 0.5 / 255.0).maxAbs == 0.0) break;
+            }
+        }
         stop(view);
-        return xwd == 0 ? readXwd(root) : ImageData{};
+        return screen;
     }
 
   private:
@@ -152,17 +176,5 @@ class XvfbServer {
     pid_t pid_ = -1;
     std::string env_;
 };
-
-// The window's pixels in a screen dump: GLFW's window is at the screen's top left (no window
-// manager under Xvfb), `like`'s size.
-inline ImageData windowOf(const ImageData& screen, const ImageData& like) {
-    ImageData window =
-        ImageData::make(like.width, like.height, 4, PixelType::U8, ColorSpace::SRGB);
-    for (uint32_t y = 0; y < like.height && y < screen.height; ++y)
-        std::memcpy(window.data<uint8_t>() + size_t(y) * like.width * 4,
-                    screen.data<uint8_t>() + size_t(y) * screen.width * 4,
-                    size_t(std::min(like.width, screen.width)) * 4);
-    return window;
-}
 
 } // namespace texel::test
