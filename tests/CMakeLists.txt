@@ -35,3 +35,6 @@ endif()
 texel_test(unit_mapping unit unit/mapping texel_reference texel_mesh texel_scene)
 texel_test(unit_render unit unit/render texel_render)
 texel_test(unit_techniques unit unit/techniques texel_passes)
+# After every gtest_discover_tests above, so that ctest includes it after the tests it names:
+# the longest tests start first (test_costs.cmake says why).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/test_costs.cmake")
