@@ -4,6 +4,7 @@
 #include "engine/render/pipeline_count.h"
 #include "engine/render/upload.h"
 #include "engine/scene/scene_write.h"
+#include "engine/scene/solid_texture.h"
 #include "passes/displacement/height_range.h"
 #include "passes/envmap/background_pass.h"
 #include "passes/envmap/environment_map.h"
@@ -48,10 +49,25 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     normalMaps_ = std::make_unique<NormalMapGenerator>(ctx, samplers_, *mipGenerator_);
     heightMax_ = std::make_unique<HeightMaxChain>(ctx, samplers_, *mipGenerator_);
     solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx);
-    spectralFields_ = std::make_unique<SpectralFieldSynth>(ctx);
+    // The spectral synthesis's pipelines are made with it, so it is made when a material first
+    // asks for a field (texture = "spectral", at the upload or in a live change): most scenes
+    // have none. Its plan() says nothing for any other texture.
+    const auto synth = [this]() -> SpectralFieldSynth& {
+        if (!spectralFields_) spectralFields_ = std::make_unique<SpectralFieldSynth>(ctx_);
+        return *spectralFields_;
+    };
+    DerivedImageRecorder spectral;
+    spectral.plan = [synth](const Material& m, const Image* height) -> std::optional<DerivedImage> {
+        if (solidTextureOf(m.texture) != SolidTexture::Spectral) return std::nullopt;
+        return synth().plan(m, height);
+    };
+    spectral.record = [synth](RenderGraph& g, const Material& m, ImageHandle height,
+                              ImageHandle target, const ImageDesc& desc) {
+        return synth().record(g, m, height, target, desc);
+    };
     derived_ = {normalMaps_->recorder(), heightMax_->recorder(),
                 heightRangeRecorder(ctx, samplers_, *mipGenerator_), solidVolumes_->recorder(),
-                spectralFields_->recorder()};
+                spectral};
     duringStage("uploading the scene's meshes and textures", [&] {
         gpuScene_ =
             std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_);

@@ -193,15 +193,6 @@ SatLayout satLayout(const ImageDesc& d, const std::string& name) {
 }
 
 SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
-    rows_ = computePipeline(ctx, "sat rows", spirvOf(spv_sat_rows_comp),
-                            {SAMPLER, SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(RowParams));
-    columns_ =
-        computePipeline(ctx, "sat columns", spirvOf(spv_sat_columns_comp),
-                        {SSBO, SSBO, SSBO, SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(ColumnParams));
-    meanRows_ = computePipeline(ctx, "sat mean rows", spirvOf(spv_sat_mean_rows_comp),
-                                {SAMPLER, SSBO}, sizeof(MeanParams));
-    meanTotal_ = computePipeline(ctx, "sat mean total", spirvOf(spv_sat_mean_total_comp),
-                                 {SSBO, SSBO}, sizeof(MeanParams));
     // The strip pass scans a workgroup of 8 with one subgroup operation: it needs subgroup
     // arithmetic in compute and subgroups of at least 8 (lavapipe: exactly 8).
     VkPhysicalDeviceSubgroupProperties sub{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
@@ -214,6 +205,27 @@ SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
     stripsSupported_ = sub.subgroupSize >= 8 &&
                        (sub.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
                        (sub.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT);
+    VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO}; // texelFetch ignores its state
+    s.magFilter = s.minFilter = VK_FILTER_NEAREST;
+    s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    TEXEL_VK(vkCreateSampler(ctx.device(), &s, nullptr, &sampler_));
+}
+
+// The pipelines are made with the first table, not with the generator: every FrameRenderer has
+// one, and most scenes (and most tests) never make a summed-area table.
+void SatGenerator::createPipelines() {
+    if (pipelinesMade_) return;
+    pipelinesMade_ = true;
+    Context& ctx = ctx_;
+    rows_ = computePipeline(ctx, "sat rows", spirvOf(spv_sat_rows_comp),
+                            {SAMPLER, SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(RowParams));
+    columns_ =
+        computePipeline(ctx, "sat columns", spirvOf(spv_sat_columns_comp),
+                        {SSBO, SSBO, SSBO, SSBO, SSBO, SSBO, SSBO, SSBO}, sizeof(ColumnParams));
+    meanRows_ = computePipeline(ctx, "sat mean rows", spirvOf(spv_sat_mean_rows_comp),
+                                {SAMPLER, SSBO}, sizeof(MeanParams));
+    meanTotal_ = computePipeline(ctx, "sat mean total", spirvOf(spv_sat_mean_total_comp),
+                                 {SSBO, SSBO}, sizeof(MeanParams));
     if (stripsSupported_) {
         stripOffsets_ =
             computePipeline(ctx, "sat strip offsets", spirvOf(spv_sat_strip_offsets_comp),
@@ -242,10 +254,6 @@ SatGenerator::SatGenerator(Context& ctx) : ctx_(ctx) {
                                               {SSBO, SSBO, SSBO, SSBO}, sizeof(StripParams));
         }
     }
-    VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO}; // texelFetch ignores its state
-    s.magFilter = s.minFilter = VK_FILTER_NEAREST;
-    s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    TEXEL_VK(vkCreateSampler(ctx.device(), &s, nullptr, &sampler_));
 }
 
 SatGenerator::~SatGenerator() {
@@ -255,6 +263,7 @@ SatGenerator::~SatGenerator() {
 SatGenerator::Result SatGenerator::record(RenderGraph& graph, ImageHandle source,
                                           const ImageDesc& desc, BufferHandle table,
                                           BufferHandle mean, const std::string& name) {
+    createPipelines();
     const SatLayout layout = satLayout(desc, name);
     if (!layout.integer && !mean.valid())
         throw Error("summed-area table of '" + name + "': a float source needs a mean buffer");

@@ -67,6 +67,7 @@ class SatGenerator {
     void set32BitAccessOnly(bool only) { access32Only_ = only; }
 
   private:
+    void createPipelines(); // once, on the first record()
     bool useStrips(const ImageDesc& desc, const SatLayout& layout) const;
     SatSplit splitFor(const SatLayout& layout, const std::string& name) const;
     BufferHandle copySourceBytes(RenderGraph& graph, const SatSource& src, const SatLayout& layout,
@@ -80,7 +81,7 @@ class SatGenerator {
         stripsLane4_; // strip path
     Pipeline stripOffsetsWide64_, stripsWide64_,
         stripsLane4_64_; // the same with 64-bit accesses (shaderInt64)
-    bool stripsSupported_ = false, access32Only_ = false;
+    bool pipelinesMade_ = false, stripsSupported_ = false, access32Only_ = false;
     VkDeviceSize maxStorageRange_ = 0, storageAlignment_ = 1; // limits of one storage binding
     VkSampler sampler_ = VK_NULL_HANDLE;
 };
