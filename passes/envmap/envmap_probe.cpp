@@ -13,8 +13,6 @@
 namespace texel {
 namespace {
 
-const std::vector<std::string> kFresnel = {"none", "schlick"}; // envmap's, in its order
-
 // As EnvmapConstants (envmap_technique.h): the draw, then x f0, y env_mix, z roughness.
 struct ProbeConstants {
     DrawConstants draw;
@@ -119,17 +117,14 @@ Pipeline EnvmapProbes::createPipeline(const Key& key) const {
     bindings.push_back(
         {kProbeBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
     GraphicsPipelineDesc desc = surfacePipelineDesc(
-        std::string("envmap probe") + (key.dynamic ? " dynamic" : "") + (key.box ? " box" : "") +
-            (key.rough ? " rough " : " ") + (key.pure ? "pure " : "") + kFresnel[key.fresnel] +
-            " " + key.material.name(),
+        std::string("envmap probe") + (key.dynamic ? " dynamic" : "") + (key.box ? " box " : " ") +
+            envReflectionName(key.env) + " " + key.material.name(),
         {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_envmap_envmap_probe_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
         bindings, sizeof(ProbeConstants), key.variant);
-    desc.specialization.set(1, int32_t(key.fresnel));
-    desc.specialization.set(2, key.rough);
-    desc.specialization.set(3, key.pure);
-    desc.specialization.set(4, key.dynamic);
-    desc.specialization.set(5, key.box);
+    specializeEnvReflection(desc.specialization, key.env);
+    desc.specialization.set(1, key.dynamic);
+    desc.specialization.set(2, key.box);
     key.material.specialize(desc.specialization);
     return createGraphicsPipeline(ctx_, desc);
 }
@@ -137,19 +132,14 @@ Pipeline EnvmapProbes::createPipeline(const Key& key) const {
 void EnvmapProbes::prepare(const GpuScene& scene, uint32_t i, const FrameVariant& variant) const {
     const Material& m = scene.draws()[i].instance->material;
     const TechniqueParams& p = m.params;
-    const float roughness = float(p.number("roughness"));
-    const int fresnel = p.choiceIndex("fresnel", kFresnel);
-    const bool pure = fresnel == 0 && p.number("env_mix") == 1.0;
+    EnvReflectionKey env = envReflectionKeyOf(m);
+    env.lookup = 0; // dynamic and env_box are read for the cube lookup only
+    const bool pure = env.pure;
     // Lit pipelines follow the frame's shadows; the colour format is the views'.
     FrameVariant v;
     v.shadows = pure ? false : variant.shadows;
     v.display = variant.display;
-    Key key{fresnel,
-            roughness > 0,
-            pure,
-            p.flag("dynamic"),
-            p.flag("env_box"),
-            pure ? MaterialKey{} : MaterialKey::of(m),
+    Key key{env, p.flag("dynamic"), p.flag("env_box"), pure ? MaterialKey{} : MaterialKey::of(m),
             v};
     Resolved r;
     r.pipeline = &pipelines_.prepare(key, [&] { return createPipeline(key); });
@@ -166,7 +156,8 @@ void EnvmapProbes::prepare(const GpuScene& scene, uint32_t i, const FrameVariant
         mips_->record(warm, warm.createImage("warm-up", desc), desc, MipFilter::Box, "warm-up");
     }
     r.baseSampler = materialSamplers_.of(m);
-    r.params = glm::vec4(float(p.number("f0")), float(p.number("env_mix")), roughness, 0);
+    const EnvReflectionValues values = envReflectionValuesOf(m);
+    r.params = glm::vec4(values.f0, values.envMix, values.roughness, 0);
     r.box = key.box;
     if (r.box) {
         r.boxMin = boxCorner(p, "env_box_min");
@@ -270,16 +261,11 @@ void EnvmapProbes::record(RenderGraph& graph, FrameResources& frame, const GpuSc
         d.pipeline = s.size > 0 && !dynamic ? s.nested : s.pipeline;
         d.setConstants(ProbeConstants{scene.draws()[i].constants, s.params});
         d.bindings = materialBindings(r, s.baseSampler, sampler_);
-        d.bindings.push_back(SurfaceBinding::uniform(kEnvironmentBinding, env.uniforms,
-                                                     sizeof(EnvironmentUniforms)));
-        d.bindings.push_back(
-            SurfaceBinding::sampled(kEnvironmentBinding + 1, cube, env.cubeSampler));
-        d.bindings.push_back(
-            SurfaceBinding::sampled(kEnvironmentBinding + 2, env.latLong, env.mapSampler));
-        d.bindings.push_back(
-            SurfaceBinding::sampled(kEnvironmentBinding + 3, env.sphereMap, env.mapSampler));
-        d.bindings.push_back(
-            SurfaceBinding::sampled(kEnvironmentBinding + 4, prefiltered, env.cubeSampler));
+        // The environment's bindings, the cube (and its prefiltered levels) the probe's.
+        EnvironmentResources probeEnv = env;
+        probeEnv.cube = cube;
+        probeEnv.prefiltered = prefiltered;
+        appendEnvironmentBindings(d.bindings, probeEnv, kEnvironmentBinding);
         d.bindings.push_back(SurfaceBinding::uniform(kProbeBinding, probe, sizeof(ProbeUniforms)));
     }
     addSurfacePass(graph, frame, scene, "envmap probe", std::move(list));

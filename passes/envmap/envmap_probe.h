@@ -15,6 +15,7 @@
 //    lands where the ray meets it, not where it would be if infinitely far.
 #include "engine/render/pipeline.h"
 #include "engine/resources/sampler_cache.h"
+#include "passes/envmap/env_reflection.h"
 #include "passes/frame/frame_resources.h"
 #include "passes/frame/pipeline_variants.h"
 #include "passes/frame/resolved_draws.h"
@@ -69,8 +70,8 @@ class EnvmapProbes {
 
   private:
     struct Key {
-        int fresnel = 0;
-        bool rough = false, pure = false, dynamic = false, box = false;
+        EnvReflectionKey env; // env_reflection.inc's choices; the lookup is the cube
+        bool dynamic = false, box = false;
         MaterialKey material;
         FrameVariant variant;
         auto operator<=>(const Key&) const = default;

@@ -1,6 +1,7 @@
 // The reflection of the scene's environment at a surface point, shared by technique "envmap"
-// (shaders/envmap/envmap.frag.glsl: the interpolated normal) and "embm"
-// (shaders/envmap/embm.frag.glsl: bump's perturbed normal N~). The view ray reflected at the
+// (shaders/envmap/envmap.frag.glsl: the interpolated normal; envmap_probe.frag.glsl: a dynamic
+// or box-projected cube, through mixEnvironment) and "embm" (shaders/envmap/embm.frag.glsl:
+// bump's perturbed normal N~). The view ray reflected at the
 // point, R = reflect(-V, N), looks the distant environment up in the direction R (the
 // environment is infinitely far: the point's position does not matter, only R).
 // Specialization constants (one pipeline per combination used; C++: passes/envmap/
@@ -55,15 +56,21 @@ vec3 environmentAlong(vec3 r, float roughness) {
     return env.params.x * texture(envSphereMap, envSphereMapUV(e)).rgb;
 }
 
-// The surface's radiance: unit normal n (towards the viewer's side) and unit direction to the
-// viewer v at point p, reflecting the environment by `m` over the lit base colour.
-vec3 reflectEnvironment(SurfacePoint p, vec3 n, vec3 v, EnvReflection m) {
-    vec3 radiance = environmentAlong(reflect(-v, n), m.roughness);
+// The surface's radiance given the reflected `radiance` it sees: unit normal n (towards the
+// viewer's side) and unit direction to the viewer v at point p, the reflection weighted by
+// `m`'s Fresnel and env_mix over the lit base colour. Shared with the cube probes
+// (envmap_probe.frag.glsl), which find the radiance their own way.
+vec3 mixEnvironment(SurfacePoint p, vec3 n, vec3 v, EnvReflection m, vec3 radiance) {
     if (ENV_PURE) return radiance;
     vec3 lit = blinnPhong(materialAlbedo(p) * draw.color.rgb, p.worldPosition, n);
     float f = 1.0;
     if (ENV_FRESNEL == 1) f = m.f0 + (1.0 - m.f0) * pow(1.0 - clamp(dot(n, v), 0.0, 1.0), 5.0);
     return mix(lit, radiance, m.envMix * f);
+}
+
+// The surface reflecting the distant environment along R = reflect(-V, N).
+vec3 reflectEnvironment(SurfacePoint p, vec3 n, vec3 v, EnvReflection m) {
+    return mixEnvironment(p, n, v, m, environmentAlong(reflect(-v, n), m.roughness));
 }
 
 #endif

@@ -2,27 +2,23 @@
 #extension GL_GOOGLE_include_directive : require
 // Technique "envmap" reflecting a cube probe (passes/envmap/envmap_probe.h): the dynamic cube
 // map rendered this frame from the mesh's centre (DYNAMIC), and/or the cube looked up by box
-// projection (BOX, parallax correction). Otherwise as envmap.frag.glsl's cube lookup:
+// projection (BOX, parallax correction). The Fresnel weight and the mix over the lit base are
+// env_reflection.inc's (its constants 10-13, the lookup always the cube), as in envmap.frag.glsl:
 // R = reflect(-V, N); Out = mix(lit base colour, radiance, env_mix * F).
-// Specialization constants:
-//   FRESNEL 0 none, 1 Schlick's F = f0 + (1 - f0) (1 - N.V)^5.
-//   ROUGH   roughness > 0: the cube's GGX-prefiltered levels (prefilter_ggx.comp.glsl).
-//   PURE    fresnel none and env_mix 1: the radiance alone (no base colour, no lights).
-//   DYNAMIC the cube at binding 7 (and 10) is the dynamic one: world directions as they are
+// Specialization constants of its own:
+//   DYNAMIC (1) the cube at binding 7 (and 10) is the dynamic one: world directions as they are
 //           (no environment rotation), radiance as the views drew it (no intensity).
-//   BOX     follow R from the point to where it leaves the box and look up the direction from
-//           the cube's capture centre to that exit point (Bjorke 2004; Lagarde 2012).
+//   BOX     (2) follow R from the point to where it leaves the box and look up the direction
+//           from the cube's capture centre to that exit point (Bjorke 2004; Lagarde 2012).
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #define TEXEL_ENVIRONMENT_BINDINGS
 #include "environment.glsl"
 #include "lighting.glsl"
 #include "surface_material.glsl"
+#include "env_reflection.inc"
 
-layout(constant_id = 1) const int FRESNEL = 0;
-layout(constant_id = 2) const bool ROUGH = false;
-layout(constant_id = 3) const bool PURE = false;
-layout(constant_id = 4) const bool DYNAMIC = false;
-layout(constant_id = 5) const bool BOX = false;
+layout(constant_id = 1) const bool DYNAMIC = false;
+layout(constant_id = 2) const bool BOX = false;
 
 layout(set = 0, binding = 11, std140) uniform Probe {
     vec4 boxMin, boxMax; // world space
@@ -48,12 +44,10 @@ vec3 lookupDirection(vec3 p, vec3 r) {
 }
 
 vec3 probeRadiance(vec3 d, float roughness) {
-    if (!DYNAMIC) {
-        return ROUGH ? envPrefilteredRadiance(d, roughness) : envCubeRadiance(d);
-    }
+    if (!DYNAMIC) return environmentAlong(d, roughness);
     vec3 c = envCubeVector(d);
-    vec3 radiance = ROUGH ? textureLod(envPrefiltered, c, roughness * probe.centre.w).rgb
-                          : texture(envCube, c).rgb;
+    vec3 radiance = ENV_ROUGH ? textureLod(envPrefiltered, c, roughness * probe.centre.w).rgb
+                              : texture(envCube, c).rgb;
     // A display-format cube holds clamp(radiance * exposure) (frame.glsl's frameOutput).
     if (TEXEL_DISPLAY) radiance /= frame.display.x;
     return radiance;
@@ -64,17 +58,8 @@ void main() {
                                   worldPosition, gl_FrontFacing);
     vec3 n = normalize(gl_FrontFacing ? worldNormal : -worldNormal);
     vec3 v = normalize(frame.cameraPosition.xyz - worldPosition);
-    vec3 r = reflect(-v, n);
-    vec3 radiance = probeRadiance(lookupDirection(worldPosition, r), draw.technique.z);
-    if (PURE) {
-        outColor = frameOutput(radiance);
-        return;
-    }
-    vec3 lit = blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n);
-    float f = 1.0;
-    if (FRESNEL == 1) {
-        float f0 = draw.technique.x;
-        f = f0 + (1.0 - f0) * pow(1.0 - clamp(dot(n, v), 0.0, 1.0), 5.0);
-    }
-    outColor = frameOutput(mix(lit, radiance, draw.technique.y * f));
+    // draw.technique: x f0, y env_mix, z roughness (passes/envmap/envmap_probe.cpp)
+    EnvReflection m = EnvReflection(draw.technique.x, draw.technique.y, draw.technique.z);
+    vec3 radiance = probeRadiance(lookupDirection(worldPosition, reflect(-v, n)), m.roughness);
+    outColor = frameOutput(mixEnvironment(p, n, v, m, radiance));
 }
