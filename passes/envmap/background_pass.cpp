@@ -6,20 +6,32 @@
 
 namespace texel {
 
-BackgroundPass::BackgroundPass(Context& ctx) {
+BackgroundPass::BackgroundPass(Context& ctx) : ctx_(ctx) {}
+
+Pipeline BackgroundPass::createPipeline(const FrameVariant& variant) const {
     GraphicsPipelineDesc desc;
-    desc.name = "environment background";
+    const bool display = variant.display != VK_FORMAT_UNDEFINED;
+    desc.name = display ? "environment background (display)" : "environment background";
     desc.shaders = {{spirvOf(spv_envmap_background_vert), VK_SHADER_STAGE_VERTEX_BIT},
                     {spirvOf(spv_envmap_background_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
-    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT}};
     for (const DescriptorBinding& b : environmentDescriptorBindings())
         desc.bindings.push_back(b);
-    desc.colorFormats = {kHdrFormat};
+    desc.colorFormats = {variant.colorFormat()};
     desc.depthFormat = kDepthFormat;
-    desc.depthTest = true; // at the far plane: only where nothing nearer was drawn
+    // The Background stage is a view's first: its depth is the cleared far plane everywhere, so
+    // a test of the triangle's depth 1 against it (LESS_OR_EQUAL) would pass at every pixel.
+    // The pass still clears the view's depth for the stages after it.
+    desc.depthTest = false;
     desc.depthWrite = false;
     desc.cullMode = VK_CULL_MODE_NONE;
-    pipeline_ = createGraphicsPipeline(ctx, desc);
+    desc.specialization.set(kDisplayConstantId, display);
+    return createGraphicsPipeline(ctx_, desc);
+}
+
+void BackgroundPass::prepare(const FrameVariant& variant) {
+    pipelines_.prepare(variant.colorFormat(), [&] { return createPipeline(variant); });
 }
 
 void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
@@ -29,6 +41,7 @@ void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
         BufferHandle uniforms;
     };
     const EnvironmentResources env = view.environment;
+    const Pipeline* pipeline = &pipelines_.at(view.variant.colorFormat(), "environment background");
     const Data& data = graph.addPass<Data>(
         view.passName("environment background"), PassKind::Graphics,
         [&](PassBuilder& b, Data& d) {
@@ -37,13 +50,13 @@ void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
             d.uniforms = b.read(view.uniforms, Access::UniformGraphics);
             readEnvironment(b, env);
         },
-        [this, env](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
-            pipeline_.bind(cmd);
+        [pipeline, env](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+            pipeline->bind(cmd);
             VkDescriptorBufferInfo frame{res.buffer(d.uniforms), 0, VK_WHOLE_SIZE};
             const EnvironmentWrites e(res, env);
             std::vector<VkWriteDescriptorSet> writes = {bufferWrite(0, &frame)};
             writes.insert(writes.end(), std::begin(e.writes), std::end(e.writes));
-            pipeline_.push(cmd, writes);
+            pipeline->push(cmd, writes);
             vkCmdDraw(cmd, 3, 1, 0, 0);
         });
     view.hdr = data.color;

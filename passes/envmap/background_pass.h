@@ -1,22 +1,29 @@
 #pragma once
 // The environment drawn behind everything (FrameStage::Background, its own graph pass): a
-// full-screen triangle at the far plane, depth-tested against the view's cleared depth, each
-// pixel the cube's radiance along its view ray. Where the scene has an environment with
-// background = true it replaces the clear colour.
+// full-screen triangle at the far plane, each pixel the cube's radiance along its view ray.
+// Where the scene has an environment with background = true it replaces the clear colour. It
+// writes the frame's output format (frame.glsl's frameOutput): HDR radiance, or with direct
+// display the tonemapped value itself, so a background does not take the frame off direct
+// display (tests/conformance/direct_display_test.cpp).
 #include "engine/render/pipeline.h"
 #include "passes/frame/frame_resources.h"
+#include "passes/frame/pipeline_variants.h"
 
 namespace texel {
 
 class BackgroundPass {
   public:
     explicit BackgroundPass(Context& ctx);
-    // Draws into view.hdr (depth-tested against view.depth, not written); nothing when the view
-    // has no environment.
+    // The pipeline of the variant's colour format (HDR or display), before the frames that use
+    // it.
+    void prepare(const FrameVariant& variant);
+    // Draws into view.hdr in its variant's format; nothing when the view has no environment.
     void record(RenderGraph& graph, FrameResources& view) const;
 
   private:
-    Pipeline pipeline_;
+    Pipeline createPipeline(const FrameVariant& variant) const;
+    Context& ctx_;
+    PipelineVariants<VkFormat> pipelines_; // by FrameVariant::colorFormat()
 };
 
 } // namespace texel

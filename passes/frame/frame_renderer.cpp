@@ -268,11 +268,13 @@ std::vector<std::string> FrameRenderer::assignTechniques() {
 void FrameRenderer::fitVariant() {
     const Scene& scene = gpuScene_->scene();
     variant_.lights = int32_t(std::min<size_t>(scene.lights.size(), kMaxLights));
-    // Decals blend and the environment's background pass draws HDR radiance.
-    bool direct = options_.directDisplay && !stagesAdded_ && scene.decals.empty() && !background_;
+    // Decals blend; the environment's background pass writes either format.
+    bool direct = options_.directDisplay && !stagesAdded_ && scene.decals.empty();
     for (const TechniqueDraws& t : techniques_)
         direct = direct && t.technique->writesDisplay() && !t.technique->blended();
     variant_.display = direct ? displayFormat_ : VK_FORMAT_UNDEFINED;
+    // Its pipeline for this variant, before a frame needs it (none is made on a frame's path).
+    if (background_) background_->prepare(variant_);
 }
 
 void FrameRenderer::prepareAll() {

@@ -6,6 +6,7 @@
 // only where the HDR path's half-float rounding of radiance (a relative 2^-11) moves a value
 // across an 8-bit rounding boundary.
 #include "engine/io/color.h"
+#include "engine/io/save_image.h"
 #include "engine/scene/builtin_scenes.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 namespace texel::test {
@@ -144,6 +146,85 @@ TEST_F(DirectDisplay, LiveExposureChangeIsAValue) {
     const Difference d = compare(reference.result.display, live);
     std::printf("  live exposure 0.5: max %d/255, %u pixels differ\n", d.maxChannel, d.pixels);
     EXPECT_LE(d.maxChannel, 1);
+}
+
+// An HDR lat-long with structure everywhere and radiance up to 2.2, so the clamp matters.
+std::filesystem::path hdrEnvironment() {
+    const std::filesystem::path file = testOutputDir() / "direct_display_environment.exr";
+    constexpr uint32_t w = 256, h = 128;
+    ImageData img = ImageData::make(w, h, 4, PixelType::F32, ColorSpace::Linear);
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            const float u = (float(x) + 0.5f) / float(w), v = (float(y) + 0.5f) / float(h);
+            float* p = img.data<float>() + (size_t(y) * w + x) * 4;
+            p[0] = 1.1f + 1.1f * std::sin(19.0f * u) * std::cos(7.0f * v);
+            p[1] = 0.6f + 0.5f * std::sin(11.0f * v + 5.0f * u);
+            p[2] = 1.6f * (1.0f - v) + 0.05f;
+            p[3] = 1.0f;
+        }
+    std::filesystem::create_directories(file.parent_path());
+    saveImage(file, img);
+    return file;
+}
+
+// The environment background (passes/envmap's BackgroundPass) writes the display format itself
+// (frameOutput), so a scene with one keeps direct display: behind nothing, behind forward and
+// bump meshes, turned and brightened (the environment's rotation and intensity), at two
+// exposures, each within 1/255 of HDR + tonemap.
+TEST_F(DirectDisplay, TheEnvironmentBackgroundIsDrawnDirectlyWithin1Of255) {
+    const std::string environment = "[environment]\nfile = \"" + hdrEnvironment().string() +
+                                    "\"\nbackground = true\nrotation = 30\nintensity = 1.3\n";
+    const std::string camera =
+        "[camera]\nposition = [0.0, 0.6, 3.0]\ntarget = [0.3, 0.2, 0.0]\nfov = 70\n";
+    const std::string meshes = R"(
+[[light]]
+type = "directional"
+direction = [-0.5, -1.0, -0.4]
+[[mesh]]
+shape = "sphere"
+translate = [-0.6, 0.2, 0.0]
+scale = [0.6, 0.6, 0.6]
+[mesh.material]
+texture = "baked:uv-grid"
+[[mesh]]
+shape = "torus"
+translate = [0.9, 0.2, -0.5]
+scale = [0.5, 0.5, 0.5]
+[mesh.material]
+technique = "bump"
+height = "sine"
+)";
+    struct Case {
+        const char* label;
+        std::string text;
+        const char* exposure;
+    };
+    const Case cases[] = {{"background alone", environment + camera, "1.0"},
+                          {"behind forward + bump", environment + camera + meshes, "1.0"},
+                          {"behind them, exposure 0.6", environment + camera + meshes, "0.6"}};
+    for (const Case& c : cases) {
+        const Scene scene =
+            loadSceneText(c.text, "direct_display_test", ".",
+                          {"output.width=96", "output.height=64",
+                           std::string("output.exposure=") + c.exposure});
+        const Frame hdr = render(ctx(), allocator(), scene, false);
+        const Frame display = render(ctx(), allocator(), scene, true);
+        ASSERT_FALSE(hdr.direct);
+        ASSERT_TRUE(hasTonemapPass(hdr.result)) << c.label;
+        EXPECT_TRUE(display.direct) << c.label;
+        EXPECT_FALSE(hasTonemapPass(display.result)) << c.label;
+        EXPECT_NE(display.result.graphDump.find("environment background"), std::string::npos)
+            << c.label;
+        const Difference d = compare(hdr.result.display, display.result.display);
+        // Clamped pixels (a channel at 255) show the exposure's clamp is the tonemap's.
+        uint32_t clamped = 0;
+        for (size_t i = 0; i < display.result.display.bytes.size(); i += 4)
+            clamped += display.result.display.bytes[i] == 255;
+        std::printf("  %-28s max %d/255, %u of %u pixels differ, %u with red clamped\n", c.label,
+                    d.maxChannel, d.pixels,
+                    hdr.result.display.width * hdr.result.display.height, clamped);
+        EXPECT_LE(d.maxChannel, 1) << c.label;
+    }
 }
 
 } // namespace

@@ -146,17 +146,22 @@ void BM_Frames(benchmark::State& state) {
 
 BENCHMARK(BM_Frames)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 
-// Direct display: the background pass writes the display format, as the trivial pass does.
+// The background pass alone is a frame with only the environment behind it less the same
+// empty frame (its clear, and with HDR its tonemap pass): with direct display (the pass writes
+// the display format, as the trivial pass does) and, as before direct display took
+// backgrounds, HDR + tonemap.
 void BM_Background(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<Case> cases;
-    // A frame with a background goes HDR + tonemap (FrameRenderer: direct display is off
-    // then), so the background pass alone is that frame less the empty scene's HDR frame (its
-    // clear and tonemap pass).
-    const std::pair<const char*, bool> frames[] = {
-        {"background", true}, {"clear only, HDR + tonemap", false}, {"clear only", false}};
-    for (const auto& [key, environment] : frames) {
-        const bool direct = std::string(key) == "clear only";
+    struct Frame {
+        const char* key;
+        bool environment, direct;
+    };
+    const Frame frames[] = {{"background, direct display", true, true},
+                            {"clear only", false, true},
+                            {"background", true, false},
+                            {"clear only, HDR + tonemap", false, false}};
+    for (const auto& [key, environment, direct] : frames) {
         renderers.push_back(bench::renderer(
             loadSceneText(backgroundScene(environment), "envmap_bench", "."), false, direct));
         FrameRenderer& r = *renderers.back();
@@ -204,16 +209,21 @@ void printTables() {
                         median(t.label) / forward);
 
     const double bg = median("background"), clearHdr = median("clear only, HDR + tonemap"),
-                 clear = median("clear only"), trivial = median("trivial");
+                 bgDirect = median("background, direct display"), clear = median("clear only"),
+                 trivial = median("trivial");
     if (trivial > 0)
         std::printf("\n| 1280x720 | GPU ms | / trivial |\n|---|---|---|\n"
                     "| trivial full-screen pass (display format) | %.2f | 1 |\n"
                     "| empty scene, direct display (a clear) | %.2f | %.2fx |\n"
+                    "| environment background frame, direct display | %.2f | %.2fx |\n"
+                    "| **background pass, direct** (the frame less the empty direct one) | %.2f | "
+                    "%.2fx |\n"
                     "| empty scene, HDR + tonemap | %.2f | %.2fx |\n"
                     "| environment background frame (HDR + tonemap) | %.2f | %.2fx |\n"
-                    "| **background pass** (the frame less the empty HDR one) | %.2f | %.2fx |\n",
-                    trivial, clear, clear / trivial, clearHdr, clearHdr / trivial, bg, bg / trivial,
-                    bg - clearHdr, (bg - clearHdr) / trivial);
+                    "| background pass, HDR (the frame less the empty HDR one) | %.2f | %.2fx |\n",
+                    trivial, clear, clear / trivial, bgDirect, bgDirect / trivial,
+                    bgDirect - clear, (bgDirect - clear) / trivial, clearHdr, clearHdr / trivial,
+                    bg, bg / trivial, bg - clearHdr, (bg - clearHdr) / trivial);
 
     // Bytes each stage must at least read and write (RGBA16F, 8 bytes a texel): the
     // conversion reads the lat-long level 0 once and writes the six faces; a mip chain reads
