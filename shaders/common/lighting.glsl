@@ -67,9 +67,9 @@ float shadowVisibility(int i, vec3 position) {
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 
-vec3 blinnPhong(vec3 albedo, vec3 position, vec3 normal) {
-    vec3 n = normalize(normal);
-    vec3 v = normalize(frame.cameraPosition.xyz - position);
+// With the unit normal n and unit direction to the viewer v already at hand (a reflecting
+// technique has both: shaders/envmap/env_reflection.inc), so they are not normalized twice.
+vec3 blinnPhongUnit(vec3 albedo, vec3 position, vec3 n, vec3 v) {
     vec3 result = draw.shading.x * albedo;
     int lights = TEXEL_LIGHTS >= 0 ? TEXEL_LIGHTS : frame.lightCount.x;
     for (int i = 0; i < lights; ++i) {
@@ -97,6 +97,11 @@ vec3 blinnPhong(vec3 albedo, vec3 position, vec3 normal) {
         result += radiance * (albedo * nl + vec3(spec));
     }
     return result;
+}
+
+vec3 blinnPhong(vec3 albedo, vec3 position, vec3 normal) {
+    return blinnPhongUnit(albedo, position, normalize(normal),
+                          normalize(frame.cameraPosition.xyz - position));
 }
 
 #endif

@@ -62,9 +62,14 @@ vec3 environmentAlong(vec3 r, float roughness) {
 // (envmap_probe.frag.glsl), which find the radiance their own way.
 vec3 mixEnvironment(SurfacePoint p, vec3 n, vec3 v, EnvReflection m, vec3 radiance) {
     if (ENV_PURE) return radiance;
-    vec3 lit = blinnPhong(materialAlbedo(p) * draw.color.rgb, p.worldPosition, n);
+    vec3 lit = blinnPhongUnit(materialAlbedo(p) * draw.color.rgb, p.worldPosition, n, v);
     float f = 1.0;
-    if (ENV_FRESNEL == 1) f = m.f0 + (1.0 - m.f0) * pow(1.0 - clamp(dot(n, v), 0.0, 1.0), 5.0);
+    if (ENV_FRESNEL == 1) {
+        // (1 - N.V)^5 by multiplications: llvmpipe makes pow() an exp2 of a log2, two
+        // polynomials a pixel.
+        float c = 1.0 - clamp(dot(n, v), 0.0, 1.0), c2 = c * c;
+        f = m.f0 + (1.0 - m.f0) * (c2 * c2 * c);
+    }
     return mix(lit, radiance, m.envMix * f);
 }
 
