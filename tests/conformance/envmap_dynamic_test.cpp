@@ -29,6 +29,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cstdio>
+#include <set>
 #include <string>
 
 namespace texel::test {
@@ -232,17 +233,27 @@ scale = [0.4, 0.4, 0.4]
     request.readHdr = true;
     request.timings = true;
     const RenderResult result = renderer.render(request);
-    // Six cube views in the main view, each drawing the cube (a mirror inside another view is
-    // not drawn), and the mirror's view, in which the sphere reads the environment.
-    uint32_t faces = 0;
+    // Six cube views in the main view (a mirror inside another view is not drawn), of which
+    // only the +X face draws the cube at +x (each face leaves out the draws outside its
+    // frustum), and the mirror's view, in which the sphere reads the environment.
+    std::set<std::string> faces, drawingTheCube;
     bool mirrorSphere = false;
     for (const PassTiming& t : result.timings) {
-        faces += t.name.find("envmap 0 cube") == 0 && t.name.find(": forward") != std::string::npos;
+        const size_t colon = t.name.find(": ");
+        if (t.name.rfind("envmap 0 cube ", 0) == 0 && colon != std::string::npos) {
+            faces.insert(t.name.substr(0, colon));
+            if (t.name.find(": forward") != std::string::npos)
+                drawingTheCube.insert(t.name.substr(0, colon));
+        }
         mirrorSphere = mirrorSphere || t.name.rfind("mirror 1: envmap probe", 0) == 0;
     }
-    std::printf("  cube face views drawing the cube: %u; the mirror's view draws the sphere: %s\n",
-                faces, mirrorSphere ? "yes" : "no");
-    EXPECT_EQ(faces, 6u);
+    std::printf("  cube face views: %zu, drawing the cube: %zu (%s); the mirror's view draws the "
+                "sphere: %s\n",
+                faces.size(), drawingTheCube.size(),
+                drawingTheCube.empty() ? "none" : drawingTheCube.begin()->c_str(),
+                mirrorSphere ? "yes" : "no");
+    EXPECT_EQ(faces.size(), 6u);
+    EXPECT_EQ(drawingTheCube, std::set<std::string>{"envmap 0 cube +X"});
     EXPECT_TRUE(mirrorSphere);
 }
 
