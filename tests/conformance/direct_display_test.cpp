@@ -219,7 +219,7 @@ height = "sine"
         // Clamped pixels (a channel at 255) show the exposure's clamp is the tonemap's.
         uint32_t clamped = 0;
         for (size_t i = 0; i < display.result.display.bytes.size(); i += 4)
-            clamped += display.result.display.bytes[i] == 255;
+            clamped += int(display.result.display.bytes[i]) == 255;
         std::printf("  %-28s max %d/255, %u of %u pixels differ, %u with red clamped\n", c.label,
                     d.maxChannel, d.pixels,
                     hdr.result.display.width * hdr.result.display.height, clamped);
