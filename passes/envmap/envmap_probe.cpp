@@ -9,11 +9,11 @@
 #include "shaders/forward/mesh.vert.h"
 
 #include <algorithm>
+#include <cmath>
+#include <iterator>
 
 namespace texel {
 namespace {
-
-const std::vector<std::string> kFresnel = {"none", "schlick"}; // envmap's, in its order
 
 // As EnvmapConstants (envmap_technique.h): the draw, then x f0, y env_mix, z roughness.
 struct ProbeConstants {
@@ -45,6 +45,42 @@ BufferHandle writeProbeUniforms(RenderGraph& graph, const std::string& name,
                 vkCmdUpdateBuffer(cmd, res.buffer(d.buffer), 0, sizeof(u), &u);
             })
         .buffer;
+}
+
+// How far draw d's technique may move its surface off the mesh, object units: displacement's
+// height_scale (h + bias, h in [0, 1]) and fur's shells (fur_length). Parallax-family
+// techniques draw inside the surface.
+float surfaceMargin(const GpuDraw& d) {
+    const TechniqueParams& p = d.instance->material.params;
+    float margin = 0.0f;
+    if (p.values().count("height_scale"))
+        margin += float(p.number("height_scale")) *
+                  (1.0f + (p.values().count("height_bias") ? std::abs(float(p.number("height_bias")))
+                                                           : 0.0f));
+    if (p.values().count("fur_length")) margin += float(p.number("fur_length"));
+    return margin;
+}
+
+// Whether draw d cannot be seen by `camera`: its mesh's object-space box, grown by
+// surfaceMargin, lies wholly beyond one plane of the view's clip volume (-w <= x, y <= w,
+// 0 <= z <= w: each a half-space of world space, so the test holds behind the eye too).
+bool outsideView(const GpuDraw& d, const ViewCamera& camera) {
+    const float m = surfaceMargin(d);
+    const glm::vec3 lo = d.mesh->bounds.min - m, hi = d.mesh->bounds.max + m;
+    const glm::mat4 toClip = camera.viewProj() * d.constants.model;
+    int outside[6] = {0, 0, 0, 0, 0, 0};
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec4 c = toClip * glm::vec4((corner & 1) ? hi.x : lo.x,
+                                               (corner & 2) ? hi.y : lo.y,
+                                               (corner & 4) ? hi.z : lo.z, 1.0f);
+        outside[0] += c.x < -c.w;
+        outside[1] += c.x > c.w;
+        outside[2] += c.y < -c.w;
+        outside[3] += c.y > c.w;
+        outside[4] += c.z < 0.0f;
+        outside[5] += c.z > c.w;
+    }
+    return std::find(std::begin(outside), std::end(outside), 8) != std::end(outside);
 }
 
 glm::vec3 boxCorner(const TechniqueParams& p, const std::string& which) {
@@ -119,17 +155,14 @@ Pipeline EnvmapProbes::createPipeline(const Key& key) const {
     bindings.push_back(
         {kProbeBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
     GraphicsPipelineDesc desc = surfacePipelineDesc(
-        std::string("envmap probe") + (key.dynamic ? " dynamic" : "") + (key.box ? " box" : "") +
-            (key.rough ? " rough " : " ") + (key.pure ? "pure " : "") + kFresnel[key.fresnel] +
-            " " + key.material.name(),
+        std::string("envmap probe") + (key.dynamic ? " dynamic" : "") + (key.box ? " box " : " ") +
+            envReflectionName(key.env) + " " + key.material.name(),
         {{spirvOf(spv_forward_mesh_vert), VK_SHADER_STAGE_VERTEX_BIT},
          {spirvOf(spv_envmap_envmap_probe_frag), VK_SHADER_STAGE_FRAGMENT_BIT}},
         bindings, sizeof(ProbeConstants), key.variant);
-    desc.specialization.set(1, int32_t(key.fresnel));
-    desc.specialization.set(2, key.rough);
-    desc.specialization.set(3, key.pure);
-    desc.specialization.set(4, key.dynamic);
-    desc.specialization.set(5, key.box);
+    specializeEnvReflection(desc.specialization, key.env);
+    desc.specialization.set(1, key.dynamic);
+    desc.specialization.set(2, key.box);
     key.material.specialize(desc.specialization);
     return createGraphicsPipeline(ctx_, desc);
 }
@@ -137,19 +170,14 @@ Pipeline EnvmapProbes::createPipeline(const Key& key) const {
 void EnvmapProbes::prepare(const GpuScene& scene, uint32_t i, const FrameVariant& variant) const {
     const Material& m = scene.draws()[i].instance->material;
     const TechniqueParams& p = m.params;
-    const float roughness = float(p.number("roughness"));
-    const int fresnel = p.choiceIndex("fresnel", kFresnel);
-    const bool pure = fresnel == 0 && p.number("env_mix") == 1.0;
+    EnvReflectionKey env = envReflectionKeyOf(m);
+    env.lookup = 0; // dynamic and env_box are read for the cube lookup only
+    const bool pure = env.pure;
     // Lit pipelines follow the frame's shadows; the colour format is the views'.
     FrameVariant v;
     v.shadows = pure ? false : variant.shadows;
     v.display = variant.display;
-    Key key{fresnel,
-            roughness > 0,
-            pure,
-            p.flag("dynamic"),
-            p.flag("env_box"),
-            pure ? MaterialKey{} : MaterialKey::of(m),
+    Key key{env, p.flag("dynamic"), p.flag("env_box"), pure ? MaterialKey{} : MaterialKey::of(m),
             v};
     Resolved r;
     r.pipeline = &pipelines_.prepare(key, [&] { return createPipeline(key); });
@@ -166,7 +194,8 @@ void EnvmapProbes::prepare(const GpuScene& scene, uint32_t i, const FrameVariant
         mips_->record(warm, warm.createImage("warm-up", desc), desc, MipFilter::Box, "warm-up");
     }
     r.baseSampler = materialSamplers_.of(m);
-    r.params = glm::vec4(float(p.number("f0")), float(p.number("env_mix")), roughness, 0);
+    const EnvReflectionValues values = envReflectionValuesOf(m);
+    r.params = glm::vec4(values.f0, values.envMix, values.roughness, 0);
     r.box = key.box;
     if (r.box) {
         r.boxMin = boxCorner(p, "env_box_min");
@@ -193,7 +222,11 @@ ImageHandle EnvmapProbes::recordCube(RenderGraph& graph, FrameResources& frame,
         view.extent = {r.size, r.size};
         view.color = cube;
         view.layer = uint32_t(layer);
+        // Per-face culling: the draws wholly outside this face's frustum are left out, so
+        // their techniques record nothing for it (a face with none is just cleared).
         view.hidden = {i};
+        for (uint32_t j = 0; j < scene.draws().size(); ++j)
+            if (j != i && outsideView(scene.draws()[j], view.camera)) view.hidden.push_back(j);
         cube = frame.recordView(graph, view).color;
     }
     cube = mips_->record(graph, cube, desc, MipFilter::Box, name);
@@ -270,16 +303,11 @@ void EnvmapProbes::record(RenderGraph& graph, FrameResources& frame, const GpuSc
         d.pipeline = s.size > 0 && !dynamic ? s.nested : s.pipeline;
         d.setConstants(ProbeConstants{scene.draws()[i].constants, s.params});
         d.bindings = materialBindings(r, s.baseSampler, sampler_);
-        d.bindings.push_back(SurfaceBinding::uniform(kEnvironmentBinding, env.uniforms,
-                                                     sizeof(EnvironmentUniforms)));
-        d.bindings.push_back(
-            SurfaceBinding::sampled(kEnvironmentBinding + 1, cube, env.cubeSampler));
-        d.bindings.push_back(
-            SurfaceBinding::sampled(kEnvironmentBinding + 2, env.latLong, env.mapSampler));
-        d.bindings.push_back(
-            SurfaceBinding::sampled(kEnvironmentBinding + 3, env.sphereMap, env.mapSampler));
-        d.bindings.push_back(
-            SurfaceBinding::sampled(kEnvironmentBinding + 4, prefiltered, env.cubeSampler));
+        // The environment's bindings, the cube (and its prefiltered levels) the probe's.
+        EnvironmentResources probeEnv = env;
+        probeEnv.cube = cube;
+        probeEnv.prefiltered = prefiltered;
+        appendEnvironmentBindings(d.bindings, probeEnv, kEnvironmentBinding);
         d.bindings.push_back(SurfaceBinding::uniform(kProbeBinding, probe, sizeof(ProbeUniforms)));
     }
     addSurfacePass(graph, frame, scene, "envmap probe", std::move(list));
