@@ -57,6 +57,39 @@ std::vector<double> radialPowerSpectrum(const std::vector<double>& field, size_t
     return sum;
 }
 
+void fft3d(std::vector<std::complex<double>>& data, size_t n) {
+    const size_t n2 = n * n;
+    for (size_t z = 0; z < n; ++z)
+        for (size_t y = 0; y < n; ++y)
+            fft1d(data, n, z * n2 + y * n, 1);
+    for (size_t z = 0; z < n; ++z)
+        for (size_t x = 0; x < n; ++x)
+            fft1d(data, n, z * n2 + x, n);
+    for (size_t i = 0; i < n2; ++i)
+        fft1d(data, n, i, n2);
+}
+
+std::vector<double> radialPowerSpectrum3d(const std::vector<double>& field, size_t n) {
+    std::vector<std::complex<double>> f(field.begin(), field.end());
+    fft3d(f, n);
+    std::vector<double> sum(n / 2 + 1, 0.0), count(n / 2 + 1, 0.0);
+    const long half = long(n / 2);
+    auto wrap = [&](size_t i) { return long(i) >= half ? long(i) - long(n) : long(i); };
+    for (size_t z = 0; z < n; ++z)
+        for (size_t y = 0; y < n; ++y)
+            for (size_t x = 0; x < n; ++x) {
+                const long kx = wrap(x), ky = wrap(y), kz = wrap(z);
+                const size_t r =
+                    size_t(std::lround(std::sqrt(double(kx * kx + ky * ky + kz * kz))));
+                if (r > n / 2) continue; // beyond the inscribed sphere
+                sum[r] += std::norm(f[(z * n + y) * n + x]);
+                count[r] += 1.0;
+            }
+    for (size_t r = 0; r < sum.size(); ++r)
+        sum[r] = count[r] > 0 ? sum[r] / count[r] : 0.0;
+    return sum;
+}
+
 double logLogSlope(const std::vector<double>& power, size_t first, size_t last) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0, m = 0;
     for (size_t r = first; r <= last && r < power.size(); ++r) {

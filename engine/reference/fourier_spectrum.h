@@ -15,6 +15,11 @@ void fft2d(std::vector<std::complex<double>>& data, size_t n);
 // round(|k|) = r, r = 0 .. n/2; the field's mean is not removed.
 std::vector<double> radialPowerSpectrum(const std::vector<double>& field, size_t n);
 
+// The same in 3D (texture = "spectral3d"): an n^3 field, x fastest then y then z; power[r] over
+// the spherical shells round(|k|) = r, r = 0 .. n/2.
+void fft3d(std::vector<std::complex<double>>& data, size_t n);
+std::vector<double> radialPowerSpectrum3d(const std::vector<double>& field, size_t n);
+
 // The slope of the least-squares line through (log r, log power[r]) for r in [first, last].
 double logLogSlope(const std::vector<double>& power, size_t first, size_t last);
 

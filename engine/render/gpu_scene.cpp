@@ -292,6 +292,9 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
     // Derived images: precomputed once here, in the upload, from the images above.
     const auto height = images.find("height");
     const Image* heightImage = height != images.end() ? height->second : nullptr;
+    // A DerivedImage whose param is "height" (a procedural height baked at upload by the first
+    // recorder, passes/procedural/procedural_height.h) is the height image of the recorders
+    // after it: they derive from it.
     for (const DerivedImageRecorder& derived : derivedRecorders)
         if (std::optional<DerivedImage> d = derived.plan(instance.material, heightImage)) {
             if (!derivedImages_.count(d->key)) {
@@ -310,10 +313,12 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
                     derived.record(graph, instance.material, heightHandle,
                                    graph.importImage(image->name(), external(*image)), d->desc);
                 graph.exportImage(h, Access::SampledFragment);
+                if (d->param == "height") up.params[image.get()] = h;
                 derivedImages_[d->key] = std::move(image);
                 up.recorded = true;
             }
             images[d->param] = derivedImages_.at(d->key).get();
+            if (d->param == "height") heightImage = images[d->param];
         }
     const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;
     if (wantsSat && !sats_.count(texName)) {

@@ -168,7 +168,10 @@ ImageHandle Uploader::uploadImage(RenderGraph& graph, Image& target, const Image
 Readback::Readback(Allocator& allocator, RenderGraph& graph, ImageHandle image,
                    const ImageDesc& desc, const std::string& name, uint32_t level, uint32_t layer) {
     const uint32_t w = mipSize(desc.width, level), h = mipSize(desc.height, level);
-    layout_ = shapeOf(desc.format, w, h);
+    // A 3D image reads back whole at `level`, its slices stacked: row y of slice z is row
+    // z * h + y of the result.
+    const uint32_t slices = desc.kind == ImageKind::Image3D ? mipSize(desc.depth, level) : 1;
+    layout_ = shapeOf(desc.format, w, h * slices);
     const VkDeviceSize bytes = layout_.byteSize();
     buffer_ = Buffer(allocator, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback,
                      name + " (readback)");
@@ -186,7 +189,7 @@ Readback::Readback(Allocator& allocator, RenderGraph& graph, ImageHandle image,
         [=](const PassResources& res, const Data& data, VkCommandBuffer cmd) {
             VkBufferImageCopy region{};
             region.imageSubresource = {aspectOf(desc.format), level, layer, 1};
-            region.imageExtent = {w, h, 1};
+            region.imageExtent = {w, h, slices};
             vkCmdCopyImageToBuffer(cmd, res.image(data.src), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                    res.buffer(data.dst), 1, &region);
         });

@@ -67,7 +67,7 @@ const std::vector<ParamDecl>& solidTextureParams() {
         numberParam("sines_offset", -100, 100, 0.5,
                     "sines: the constant t_0 the sinusoids are added to (the grey level)"),
         numberParam("spectral_beta", 0, 5, 2,
-                    "spectral: the exponent of the field's power spectrum 1/f^beta (0 white "
+                    "spectral, spectral3d: the exponent of the field's power spectrum 1/f^beta (0 white "
                     "noise; 2 to 4 ever smoother, fractal-terrain-like fields)"),
         integerParam("spectral_size", 16, 4096, 256,
                      "spectral: texels per side of the synthesized image, a power of two (the "
@@ -107,19 +107,31 @@ std::vector<ParamDecl> solidParamsFor(const Material& m, const std::string& pref
         const bool sweep = d.name.starts_with("sweep_");
         // The spectral field is an image: of the solid frame's keys it reads the seed only.
         const bool solidOnly = d.name.starts_with("solid_") && d.name != "solid_seed";
+        // The 3D field reads the seed, beta and the bake's keys, not the noise's.
+        const bool noiseKey = d.name == "solid_frequency" || d.name == "solid_octaves" ||
+                              d.name == "solid_lacunarity" || d.name == "solid_gain";
+        const bool spectral3d = kind == SolidTexture::Spectral3d;
         const bool read = kind != SolidTexture::None && (!wood || kind == SolidTexture::Wood) &&
                           (!marble || kind == SolidTexture::Marble) &&
                           (!sines || kind == SolidTexture::Sines) &&
-                          (!spectral || kind == SolidTexture::Spectral) &&
+                          (!spectral || kind == SolidTexture::Spectral ||
+                           (spectral3d && d.name == "spectral_beta")) &&
                           (!sweep || kind == SolidTexture::Sweep) &&
-                          (!solidOnly || kind != SolidTexture::Spectral);
+                          (!solidOnly || kind != SolidTexture::Spectral) &&
+                          (!noiseKey || !spectral3d);
         if (!read)
             throw InputError(
                 "'" + prefix + "." + d.name + "' does nothing here: it is read only " +
                 (wood       ? std::string("when texture is 'wood'")
                  : marble   ? std::string("when texture is 'marble'")
                  : sines    ? std::string("when texture is 'sines'")
-                 : spectral ? std::string("when texture is 'spectral'")
+                 : spectral ? std::string(d.name == "spectral_beta"
+                                                  ? "when texture is 'spectral' or 'spectral3d'"
+                                                  : "when texture is 'spectral' (spectral3d's "
+                                                    "side is solid_resolution)")
+                 : noiseKey && spectral3d ? std::string("by the noise textures (texture 'spectral3d' is a "
+                                            "volume made from solid_seed, spectral_beta and "
+                                            "solid_resolution)")
                  : sweep    ? std::string("when texture is 'sweep'")
                  : kind == SolidTexture::Spectral
                      ? std::string("by the solid textures that are functions of the point "
@@ -161,6 +173,20 @@ void checkSolidParams(const Material& m, const std::string& prefix) {
             throw InputError("'" + prefix +
                              ".filter' 'sat' is not available for texture "
                              "'spectral' (its image is made on the GPU, without a SAT)");
+        return;
+    }
+    if (solidTextureOf(m.texture) == SolidTexture::Spectral3d) {
+        if (!isBakedSolid(m))
+            throw InputError("'" + prefix +
+                             ".solid_eval' must be 'baked' for texture 'spectral3d' (a volume "
+                             "made by a 3D FFT at upload), got '" +
+                             m.params.choice("solid_eval") + "'");
+        const int n = m.params.integer("solid_resolution");
+        if ((n & (n - 1)) != 0)
+            throw InputError("'" + prefix +
+                             ".solid_resolution' must be a power of two for texture "
+                             "'spectral3d' (the FFT's size), got " +
+                             std::to_string(n));
         return;
     }
     if (solidTextureOf(m.texture) == SolidTexture::Sweep && isBakedSolid(m))

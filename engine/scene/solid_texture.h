@@ -31,6 +31,12 @@
 //                            function texture point-sampled, or an image file (sRGB colour,
 //                            repeat, filtered by the sampler at its implicit level of detail).
 //                            Analytic only (no solid_eval = "baked").
+//   spectral3d               a 1/f^spectral_beta random field in 3D: a solid_resolution^3
+//                            volume made once at upload by an inverse 3D FFT of random phases
+//                            from solid_seed (passes/procedural/spectral_field.h), over the
+//                            object-space cube of solid_bake_extent, sampled as a baked solid
+//                            texture (solid_eval must be "baked"; solid_resolution a power of
+//                            two). Of the noise keys it reads none.
 // solid_eval = "baked" evaluates the same function once per texel of a 3D image over an
 // object-space cube (passes/procedural/solid_volume.h), bound as the module's sampler3D.
 // Their parameters are declared once here (solidTextureParams) and checked for every technique
@@ -54,7 +60,8 @@ enum class SolidTexture : int {
     Marble,
     Sines,
     Spectral,
-    Sweep
+    Sweep,
+    Spectral3d
 };
 SolidTexture solidTextureOf(const std::string& texture);
 

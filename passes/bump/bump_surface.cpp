@@ -10,7 +10,7 @@ namespace texel {
 
 std::vector<ParamDecl> bumpHeightParams() {
     // Procedural bump: the material's solid texture as the height (height_field.h).
-    return heightFieldParamsWithSolid();
+    return heightFieldParams();
 }
 
 void checkBumpMesh(const MeshInstance& mesh) { checkSolidHeight(mesh.material); }

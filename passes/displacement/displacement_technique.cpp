@@ -76,7 +76,7 @@ ImageHandle readRange(PassBuilder& b, const DrawResources& r, bool tessellated) 
 } // namespace
 
 std::vector<ParamDecl> displacementParams() {
-    std::vector<ParamDecl> out = heightFieldParamsWithSolid();
+    std::vector<ParamDecl> out = heightFieldParams();
     out.push_back(
         choiceParam("displacement_path", kPaths,
                     "tessellation: quad patches subdivided by the control shader; vertex: "

@@ -10,6 +10,7 @@
 #include "passes/mipgen/mip_generator.h"
 #include "passes/normal/normal_map_generator.h"
 #include "passes/parallax/height_max.h"
+#include "passes/procedural/procedural_height.h"
 #include "passes/procedural/solid_volume.h"
 #include "passes/procedural/spectral_field.h"
 #include "passes/sat/texture_sat.h"
@@ -47,9 +48,11 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
                   BufferHandle mean) { textureSat_->record(g, texture, image, table, mean); };
     normalMaps_ = std::make_unique<NormalMapGenerator>(ctx, samplers_, *mipGenerator_);
     heightMax_ = std::make_unique<HeightMaxChain>(ctx, samplers_, *mipGenerator_);
-    solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx);
     spectralFields_ = std::make_unique<SpectralFieldSynth>(ctx);
-    derived_ = {normalMaps_->recorder(), heightMax_->recorder(),
+    solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx, spectralFields_.get());
+    // A baked procedural height first: the normal map and the quadtree derive from it.
+    derived_ = {proceduralHeightRecorder(ctx, allocator, *mipGenerator_, *spectralFields_),
+                normalMaps_->recorder(), heightMax_->recorder(),
                 heightRangeRecorder(ctx, samplers_, *mipGenerator_), solidVolumes_->recorder(),
                 spectralFields_->recorder()};
     duringStage("uploading the scene's meshes and textures", [&] {

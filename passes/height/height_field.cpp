@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/scene/solid_texture.h"
+#include "passes/procedural/procedural_height.h"
 
 namespace texel {
 namespace {
@@ -12,7 +13,7 @@ const std::vector<std::string> kHeightFunctions = {"sine", "dome", "box"};
 } // namespace
 
 std::vector<ParamDecl> heightFieldParams() {
-    return {
+    std::vector<ParamDecl> params = {
         imageParam("height", MapKind::Height, kHeightFunctions,
                    "the height field h in [0, 1] over each tile of uv_scale * uv: sine "
                    "(egg-crate bumps and dips), dome (a round bump per tile), box (a raised "
@@ -23,32 +24,70 @@ std::vector<ParamDecl> heightFieldParams() {
         numberParam("height_bias", -1.0, 1.0, 0.0,
                     "added to h before scaling, F = height_scale * (h + height_bias); moves the "
                     "surface, not its slope, so a bump-mapped image does not change")};
+    params[0].choices.push_back(kSolidHeight);
+    params[0].doc +=
+        "; or solid: the material's solid texture (noise, fbm, turbulence, sines: its grey "
+        "value; wood: the ring darkness; marble: the vein ramp's input), which bump, embm and "
+        "displacement evaluate at the object point with its analytic gradient, and normal and "
+        "the parallax family read baked once at upload into a 512^2 image over one tile of s "
+        "(its slice at (s, 0): solid_space uv); or texture spectral's 1/f^beta field image, "
+        "for every technique";
+    return params;
 }
 
-std::vector<ParamDecl> heightFieldParamsWithSolid() {
-    std::vector<ParamDecl> params = heightFieldParams();
-    params[0].choices.push_back(kSolidHeight);
-    params[0].doc += "; or solid: the material's solid texture at the object point (noise, fbm, "
-                     "turbulence, sines: its grey value; wood: the ring darkness; marble: the vein "
-                     "ramp's input) with its analytic gradient";
-    return params;
+bool readsHeightOverUv(const std::string& t) {
+    return t == "normal" || t == "parallax" || t == "parallax-limited" || t == "steep" ||
+           t == "pom" || t == "relief";
+}
+
+bool isBakedHeight(const Material& m) {
+    // GpuScene's recorders ask about every material: only the height techniques declare it.
+    if (!m.params.values().count("height")) return false;
+    if (m.params.isImage("height") || m.params.choice("height") != kSolidHeight) return false;
+    return solidTextureOf(m.texture) == SolidTexture::Spectral || readsHeightOverUv(m.technique);
+}
+
+bool heightIsImage(const Material& m) {
+    return m.params.isImage("height") || isBakedHeight(m);
+}
+
+std::string heightImageKey(const Material& m) {
+    if (m.params.isImage("height")) return m.params.choice("height");
+    return isBakedHeight(m) ? bakedHeightKey(m) : std::string();
 }
 
 void checkSolidHeight(const Material& m) {
     if (m.params.isImage("height") || m.params.choice("height") != kSolidHeight) return;
-    // Spectral and sweep have no analytic height (solid_textures.glsl's solidHeight).
     const SolidTexture kind = solidTextureOf(m.texture);
-    if (kind == SolidTexture::None || kind == SolidTexture::Spectral || kind == SolidTexture::Sweep)
+    // The spectral field is an image over s: a height image for every technique.
+    if (kind == SolidTexture::Spectral) return;
+    // A sweep's profile is sampled per fragment: it has no height (solidHeight).
+    if (kind == SolidTexture::None || kind == SolidTexture::Sweep ||
+        kind == SolidTexture::Spectral3d)
         throw InputError("material.height 'solid' is the material's solid texture: "
-                         "material.texture must be noise, fbm, turbulence, wood, marble or sines, got '" +
+                         "material.texture must be noise, fbm, turbulence, wood, marble, sines "
+                         "or spectral, got '" +
                          m.texture + "'");
+    if (readsHeightOverUv(m.technique)) {
+        // Baked over one tile of s: the texture's 2D slice, which is its colour at solid_space uv.
+        if (!isSolidAtUv(m))
+            throw InputError("material.solid_space must be 'uv' for height 'solid' in technique '" +
+                             m.technique +
+                             "' (it reads the height over uv: the texture's slice at (s, 0) is "
+                             "baked into an image)");
+        if (isBakedSolid(m))
+            throw InputError("material.solid_eval must be 'analytic' for height 'solid' in "
+                             "technique '" +
+                             m.technique + "' (the height is baked over uv, not in 3D)");
+        return;
+    }
     if (isSolidAtUv(m) || isBakedSolid(m))
         throw InputError("material.height 'solid' needs solid_space 'object' and solid_eval "
                          "'analytic' (its gradient is the noise's own)");
 }
 
 int heightFieldKind(const Material& material) {
-    if (material.params.isImage("height")) return 0;
+    if (heightIsImage(material)) return 0;
     const std::string& name = material.params.choice("height");
     if (name == kSolidHeight) return kSolidHeightKind;
     for (size_t i = 0; i < kHeightFunctions.size(); ++i)
@@ -57,6 +96,7 @@ int heightFieldKind(const Material& material) {
 }
 
 std::string heightFieldName(const Material& material) {
+    if (isBakedHeight(material)) return "solid " + material.texture;
     if (material.params.isImage("height"))
         return std::filesystem::path(material.params.choice("height")).filename().string();
     return material.params.choice("height");

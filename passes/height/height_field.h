@@ -15,23 +15,40 @@
 
 namespace texel {
 
-// height = "solid" (bump and displacement: heightFieldParamsWithSolid): the material's solid
-// texture (noise, fbm, turbulence as their grey value, wood's ring darkness, marble's vein ramp
-// input; engine/scene/solid_texture.h) is h at the undisplaced object point, with its analytic
-// gradient: procedural bump, procedural displacement. TEXEL_HEIGHT_SOLID in height_fields.glsl.
+// height = "solid": the material's solid texture (noise, fbm, turbulence, sines as their grey
+// value, wood's ring darkness, marble's vein ramp input; engine/scene/solid_texture.h) as h.
+//  - bump, embm, displacement evaluate it at the undisplaced object point with its analytic
+//    gradient (procedural bump, procedural displacement): TEXEL_HEIGHT_SOLID in
+//    height_fields.glsl.
+//  - normal and the parallax family read a height over uv (parallax marches in texture space,
+//    relief's quadtree needs a max-mip): the texture's 2D slice at (s, 0) (solid_space = "uv")
+//    is baked once at upload into a kProceduralHeightSize^2 image over one tile of s
+//    (passes/procedural/procedural_height.h) and read as a height image.
+//  - texture = "spectral" is an image already: its 1/f^beta field (with a mip chain) is the
+//    height image of every technique.
 inline constexpr const char* kSolidHeight = "solid";
 inline constexpr int kSolidHeightKind = 4;
 
-// height, height_scale, height_bias, in that order.
+// height, height_scale, height_bias, in that order; height's choices include "solid".
 std::vector<ParamDecl> heightFieldParams();
-// The same with "solid" among height's choices, for the techniques that evaluate it per point.
-std::vector<ParamDecl> heightFieldParamsWithSolid();
-// Refuses height = "solid" unless the material's texture is a solid texture evaluated
-// analytically at the object point (InputError naming the key); nothing for other heights.
+// Refuses height = "solid" unless the material's texture can be this technique's height (see
+// above; InputError naming the key); nothing for other heights.
 void checkSolidHeight(const Material& material);
 
+// Whether the technique reads its height over uv only (normal, the parallax family), so a
+// solid height must be baked into an image for it.
+bool readsHeightOverUv(const std::string& technique);
+// Whether `material`'s height is a procedural one baked into a 2D image at upload
+// (height = "solid" and either a technique that reads height over uv or texture = "spectral").
+bool isBakedHeight(const Material& material);
+// Whether the technique reads `material`'s height from an image: a file or a baked height.
+bool heightIsImage(const Material& material);
+// What names the material's height image among the scene's (the derived images' keys): a
+// file's full path, or the baked height's key (bakedHeightKey); "" for a function.
+std::string heightImageKey(const Material& material);
+
 // The shader's TEXEL_HEIGHT_* constant for the material's `height` (TEXEL_HEIGHT_IMAGE for a
-// file).
+// file or a baked height).
 int heightFieldKind(const Material& material);
 
 // "sine", ... or the image's file name, for pipeline and pass names.

@@ -44,7 +44,7 @@ std::optional<DerivedImage> NormalMapGenerator::plan(const Material& material,
     // The full path of an image (its file name alone could repeat), the name of a function.
     return heightDerivedImage(
         "normal_map",
-        "normal from " + (height ? material.params.choice("height") : heightFieldName(material)) +
+        "normal from " + (height ? heightImageKey(material) : heightFieldName(material)) +
             " strength " + strength,
         "normal from " + heightFieldName(material), VK_FORMAT_R8G8B8A8_UNORM,
         height ? height->desc().width : kFunctionNormalMapSize,

@@ -45,6 +45,7 @@ std::vector<ParamDecl> normalParams() {
 }
 
 void checkNormalMesh(const MeshInstance& mesh) {
+    checkSolidHeight(mesh.material); // a solid height is baked over uv (height_field.h)
     // A rotated normal map would need its tangent-space xy rotated into the mesh's T, B.
     if (mesh.material.uvRotate != 0.0f)
         throw InputError("technique 'normal' reads the normal map along the mesh's u and v: "

@@ -34,7 +34,7 @@ std::optional<DerivedImage> HeightMaxChain::plan(const Material& material,
     // the full chain, down to the tile's 1x1.
     return heightDerivedImage(
         "height_max",
-        "height max of " + (height ? material.params.choice("height") : heightFieldName(material)) +
+        "height max of " + (height ? heightImageKey(material) : heightFieldName(material)) +
             (depth ? " (depth map)" : ""),
         "height max of " + heightFieldName(material), VK_FORMAT_R32G32B32A32_SFLOAT,
         height ? height->desc().width : kFunctionMaxSize,

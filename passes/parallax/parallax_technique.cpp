@@ -6,6 +6,7 @@
 #include "passes/frame/parametric_surface.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
+#include "engine/scene/solid_texture.h"
 #include "passes/height/height_field.h"
 #include "shaders/parallax/parallax_caster.frag.h"
 #include "shaders/parallax/parallax_caster.vert.h"
@@ -173,11 +174,16 @@ void checkParallaxMesh(const MeshInstance& mesh) {
     if (m.mapping != Mapping::UV)
         throw InputError("technique '" + m.technique +
                          "' follows the view ray in the mesh's uv: material.mapping must be 'uv'");
-    // Its hit is a uv, not an object point: a solid texture would need the hit's position.
-    if (isSolidTexture(m.texture))
+    // Its hit is a uv, not an object point: a solid texture is read at the hit's s, as its 2D
+    // slice (solid_space = "uv", analytic; albedo() in parallax.frag.glsl). Spectral is an image.
+    const SolidTexture solid = solidTextureOf(m.texture);
+    if (solid != SolidTexture::None && solid != SolidTexture::Spectral &&
+        (!isSolidAtUv(m) || isBakedSolid(m) || solid == SolidTexture::Sweep))
         throw InputError("technique '" + m.technique + "' reads the base texture at a uv: " +
                          "material.texture '" + m.texture +
-                         "' is a solid texture (not supported by the parallax family yet)");
+                         "' must be a solid texture with solid_space 'uv' and solid_eval "
+                         "'analytic' (not sweep)");
+    checkSolidHeight(m);
     silhouetteOf(mesh); // refuses a shape without a shell to march
     // A rotated normal map would need its tangent-space xy rotated into the mesh's T, B.
     if (m.params.isImage("normal_map") && m.uvRotate != 0.0f)

@@ -4,6 +4,7 @@
 #include "engine/render/frame_data.h"
 #include "engine/scene/solid_texture.h"
 #include "passes/height/height_image_pass.h"
+#include "passes/procedural/spectral_field.h"
 #include "shaders/procedural/bake_solid.comp.h"
 #include "shaders/procedural/downsample_volume.comp.h"
 
@@ -37,7 +38,8 @@ BakeParams bakeParams(const Material& m) {
 
 } // namespace
 
-SolidVolumeBaker::SolidVolumeBaker(Context& ctx) : ctx_(ctx) {}
+SolidVolumeBaker::SolidVolumeBaker(Context& ctx, SpectralFieldSynth* spectral)
+    : ctx_(ctx), spectral_(spectral) {}
 
 const Pipeline& SolidVolumeBaker::pipeline(int kind) {
     auto it = pipelines_.find(kind);
@@ -81,11 +83,21 @@ std::optional<DerivedImage> SolidVolumeBaker::plan(const Material& m, const Imag
     // number the bake reads.
     const BakeParams p = bakeParams(m);
     std::string key = "solid " + m.texture + " " + std::to_string(n);
-    const float* f = &p.solidFrame[0].x;
-    for (size_t i = 0; i < sizeof p / sizeof(float); ++i) {
-        char number[32];
-        std::snprintf(number, sizeof number, " %.9g", f[i]);
-        key += number;
+    if (solidTextureOf(m.texture) == SolidTexture::Spectral3d) {
+        // The FFT reads its size, beta and seed only (the frame does not move it: the volume
+        // spans the bake's cube).
+        const SpectralField f = spectralFieldOf(m);
+        char numbers[64];
+        std::snprintf(numbers, sizeof numbers, " %.9g %u %.9g", f.beta, f.seed,
+                      m.params.number("solid_bake_extent"));
+        key += numbers;
+    } else {
+        const float* f = &p.solidFrame[0].x;
+        for (size_t i = 0; i < sizeof p / sizeof(float); ++i) {
+            char number[32];
+            std::snprintf(number, sizeof number, " %.9g", f[i]);
+            key += number;
+        }
     }
     DerivedImage d;
     d.param = kSolidVolumeImage;
@@ -101,31 +113,37 @@ std::optional<DerivedImage> SolidVolumeBaker::plan(const Material& m, const Imag
 
 ImageHandle SolidVolumeBaker::record(RenderGraph& graph, const Material& m, ImageHandle,
                                      ImageHandle target, const ImageDesc& desc) {
-    const Pipeline* p = &pipeline(int(solidTextureOf(m.texture)));
-    const BakeParams params = bakeParams(m);
     const uint32_t n = desc.width;
-    struct Data {
-        ImageHandle target;
-    };
-    ImageHandle volume =
-        graph
-            .addPass<Data>(
-                "bake " + graph.name(target), PassKind::Compute,
-                [&](PassBuilder& b, Data& d) {
-                    d.target = b.storageWrite(target, Subresource::mip(0));
-                },
-                [p, params, n](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
-                    const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.mipView(d.target, 0),
-                                                    VK_IMAGE_LAYOUT_GENERAL};
-                    const VkWriteDescriptorSet write =
-                        imageWrite(0, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
-                    p->bind(cmd);
-                    p->push(cmd, {&write, 1});
-                    p->pushConstants(cmd, params);
-                    const uint32_t groups = (n + 3) / 4;
-                    vkCmdDispatch(cmd, groups, groups, groups);
-                })
-            .target;
+    ImageHandle volume;
+    if (solidTextureOf(m.texture) == SolidTexture::Spectral3d) {
+        if (!spectral_) throw Error("SolidVolumeBaker: texture 'spectral3d' needs the FFT");
+        volume = spectral_->record(graph, spectralFieldOf(m), target);
+    } else {
+        const Pipeline* p = &pipeline(int(solidTextureOf(m.texture)));
+        const BakeParams params = bakeParams(m);
+        struct Data {
+            ImageHandle target;
+        };
+        volume =
+            graph
+                .addPass<Data>(
+                    "bake " + graph.name(target), PassKind::Compute,
+                    [&](PassBuilder& b, Data& d) {
+                        d.target = b.storageWrite(target, Subresource::mip(0));
+                    },
+                    [p, params, n](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
+                        const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.mipView(d.target, 0),
+                                                        VK_IMAGE_LAYOUT_GENERAL};
+                        const VkWriteDescriptorSet write =
+                            imageWrite(0, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+                        p->bind(cmd);
+                        p->push(cmd, {&write, 1});
+                        p->pushConstants(cmd, params);
+                        const uint32_t groups = (n + 3) / 4;
+                        vkCmdDispatch(cmd, groups, groups, groups);
+                    })
+                .target;
+    }
     // The 3D mip chain: one box-filter dispatch per level, level l - 1 read, level l written.
     const Pipeline* down = &downsamplePipeline();
     for (uint32_t level = 1; level < desc.mipLevels; ++level) {

@@ -19,9 +19,14 @@ namespace texel {
 // Levels of a full chain of an n^3 volume (sides halve, rounding down, to 1).
 uint32_t solidVolumeLevels(uint32_t n);
 
+class SpectralFieldSynth;
+
+// texture = "spectral3d" (always baked) is the same volume made by `spectral`'s inverse 3D FFT
+// instead of the bake's dispatch (passes/procedural/spectral_field.h), with the same 3D mip
+// chain.
 class SolidVolumeBaker {
   public:
-    explicit SolidVolumeBaker(Context& ctx);
+    explicit SolidVolumeBaker(Context& ctx, SpectralFieldSynth* spectral = nullptr);
     // The volume a baked solid material needs (nullopt otherwise); InputError naming
     // solid_resolution when the device cannot make a 3D image that large.
     std::optional<DerivedImage> plan(const Material& material, const Image* height) const;
@@ -36,6 +41,7 @@ class SolidVolumeBaker {
     const Pipeline& pipeline(int kind);
     const Pipeline& downsamplePipeline();
     Context& ctx_;
+    SpectralFieldSynth* spectral_;
     std::optional<Pipeline> downsample_;
     std::map<int, Pipeline> pipelines_; // by TEXEL_SOLID_*
 };

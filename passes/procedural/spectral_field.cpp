@@ -6,6 +6,7 @@
 #include "shaders/procedural/fft_stage.comp.h"
 #include "shaders/procedural/spectral_field.comp.h"
 #include "shaders/procedural/spectral_spectrum.comp.h"
+#include "shaders/procedural/spectral_volume.comp.h"
 
 #include <cmath>
 #include <cstdio>
@@ -18,7 +19,7 @@ struct SpectrumParams {
     float beta;
 };
 struct StageParams {
-    uint32_t n, p, elementStride, lineStride;
+    uint32_t n, p, elementStride, lineStride, sliceStride;
 };
 struct FieldParams {
     uint32_t n;
@@ -46,19 +47,24 @@ uint32_t groups(uint32_t n) {
 } // namespace
 
 SpectralField spectralFieldOf(const Material& m) {
+    if (solidTextureOf(m.texture) == SolidTexture::Spectral3d)
+        return {uint32_t(m.params.integer("solid_resolution")), m.params.number("spectral_beta"),
+                uint32_t(m.params.integer("solid_seed")), 3};
     return {uint32_t(m.params.integer("spectral_size")), m.params.number("spectral_beta"),
             uint32_t(m.params.integer("solid_seed"))};
 }
 
 double spectralFieldSigma(const SpectralField& f) {
-    const int n = int(f.size);
+    const int n = int(f.size), depth = f.dimensions == 3 ? n : 1;
     double sum = 0.0;
-    for (int y = 0; y < n; ++y)
-        for (int x = 0; x < n; ++x) {
-            const double fx = x >= n / 2 ? x - n : x, fy = y >= n / 2 ? y - n : y;
-            const double f2 = fx * fx + fy * fy;
-            if (f2 > 0.0) sum += std::pow(f2, -0.5 * f.beta); // |F|^2 = (f^2)^(-beta/2)
-        }
+    for (int z = 0; z < depth; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const double fx = x >= n / 2 ? x - n : x, fy = y >= n / 2 ? y - n : y;
+                const double fz = z >= n / 2 ? z - n : z;
+                const double f2 = fx * fx + fy * fy + fz * fz;
+                if (f2 > 0.0) sum += std::pow(f2, -0.5 * f.beta); // |F|^2 = (f^2)^(-beta/2)
+            }
     return std::sqrt(sum / 2.0);
 }
 
@@ -71,6 +77,10 @@ SpectralFieldSynth::SpectralFieldSynth(Context& ctx)
       field_(computePipeline(
           ctx, "spectral field", spirvOf(spv_procedural_spectral_field_comp),
           {storageBuffer(0), {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}},
+          sizeof(FieldParams))),
+      volume_(computePipeline(
+          ctx, "spectral volume", spirvOf(spv_procedural_spectral_volume_comp),
+          {storageBuffer(0), {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}},
           sizeof(FieldParams))) {}
 
 ImageHandle SpectralFieldSynth::record(RenderGraph& graph, const SpectralField& f,
@@ -78,9 +88,13 @@ ImageHandle SpectralFieldSynth::record(RenderGraph& graph, const SpectralField& 
     const uint32_t n = f.size;
     if (n < 2 || (n & (n - 1)) != 0)
         throw Error("spectral field: size " + std::to_string(n) + " is not a power of two");
+    if (f.dimensions != 2 && f.dimensions != 3)
+        throw Error("spectral field: " + std::to_string(f.dimensions) + " dimensions");
+    const bool volume = f.dimensions == 3;
+    const uint32_t depth = volume ? n : 1; // slices
     const std::string name = "spectral " + graph.name(target);
     BufferDesc desc;
-    desc.size = VkDeviceSize(n) * n * 2 * sizeof(float);
+    desc.size = VkDeviceSize(n) * n * depth * 2 * sizeof(float);
     desc.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     BufferHandle buffers[2] = {graph.createBuffer(name + " A", desc),
                                graph.createBuffer(name + " B", desc)};
@@ -89,44 +103,50 @@ ImageHandle SpectralFieldSynth::record(RenderGraph& graph, const SpectralField& 
     };
     const Pipeline* spectrum = &spectrum_;
     const SpectrumParams sp{n, f.seed, float(f.beta)};
-    buffers[0] =
-        graph
-            .addPass<Write>(
-                name + ": spectrum", PassKind::Compute,
-                [&](PassBuilder& b, Write& d) {
-                    d.out = b.write(buffers[0], Access::StorageBufferWriteCompute);
-                },
-                [spectrum, sp, n](const PassResources& r, const Write& d, VkCommandBuffer cmd) {
-                    const VkDescriptorBufferInfo out{r.buffer(d.out), 0, VK_WHOLE_SIZE};
-                    const VkWriteDescriptorSet w =
-                        bufferWrite(0, &out, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-                    spectrum->bind(cmd);
-                    spectrum->push(cmd, {&w, 1});
-                    spectrum->pushConstants(cmd, sp);
-                    vkCmdDispatch(cmd, groups(n), groups(n), 1);
-                })
-            .out;
-    // Rows, then columns: log2 n stages each, from buffer `from` into the other.
+    buffers[0] = graph
+                     .addPass<Write>(
+                         name + ": spectrum", PassKind::Compute,
+                         [&](PassBuilder& b, Write& d) {
+                             d.out = b.write(buffers[0], Access::StorageBufferWriteCompute);
+                         },
+                         [spectrum, sp, n, depth](const PassResources& r, const Write& d,
+                                                  VkCommandBuffer cmd) {
+                             const VkDescriptorBufferInfo out{r.buffer(d.out), 0, VK_WHOLE_SIZE};
+                             const VkWriteDescriptorSet w =
+                                 bufferWrite(0, &out, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+                             spectrum->bind(cmd);
+                             spectrum->push(cmd, {&w, 1});
+                             spectrum->pushConstants(cmd, sp);
+                             vkCmdDispatch(cmd, groups(n), groups(n), depth);
+                         })
+                     .out;
+    // Rows, then columns (then depth): log2 n stages each, from buffer `from` into the other.
+    // Strides (element, line, slice) per axis: fft_stage.comp.glsl.
+    const uint32_t n2 = n * n;
+    const std::vector<StageParams> axes =
+        volume ? std::vector<StageParams>{{n, 0, 1, n, n2}, {n, 0, n, 1, n2}, {n, 0, n2, 1, n}}
+               : std::vector<StageParams>{{n, 0, 1, n, 0}, {n, 0, n, 1, 0}};
+    const char* axisNames[] = {": rows p=", ": columns p=", ": depth p="};
     struct Stage {
         BufferHandle in, out;
     };
     const Pipeline* stage = &stage_;
     int from = 0;
-    for (int axis = 0; axis < 2; ++axis)
+    for (size_t axis = 0; axis < axes.size(); ++axis)
         for (uint32_t p = 1; p < n; p *= 2) {
-            const StageParams params{n, p, axis == 0 ? 1u : n, axis == 0 ? n : 1u};
+            StageParams params = axes[axis];
+            params.p = p;
             const int to = 1 - from;
             buffers[to] =
                 graph
                     .addPass<Stage>(
-                        name + (axis == 0 ? ": rows p=" : ": columns p=") + std::to_string(p),
-                        PassKind::Compute,
+                        name + axisNames[axis] + std::to_string(p), PassKind::Compute,
                         [&](PassBuilder& b, Stage& d) {
                             d.in = b.read(buffers[from], Access::StorageBufferReadCompute);
                             d.out = b.write(buffers[to], Access::StorageBufferWriteCompute);
                         },
-                        [stage, params](const PassResources& r, const Stage& d,
-                                        VkCommandBuffer cmd) {
+                        [stage, params, depth](const PassResources& r, const Stage& d,
+                                               VkCommandBuffer cmd) {
                             const VkDescriptorBufferInfo in{r.buffer(d.in), 0, VK_WHOLE_SIZE};
                             const VkDescriptorBufferInfo out{r.buffer(d.out), 0, VK_WHOLE_SIZE};
                             const VkWriteDescriptorSet w[2] = {
@@ -135,7 +155,7 @@ ImageHandle SpectralFieldSynth::record(RenderGraph& graph, const SpectralField& 
                             stage->bind(cmd);
                             stage->push(cmd, {w, 2});
                             stage->pushConstants(cmd, params);
-                            vkCmdDispatch(cmd, groups(params.n / 2), groups(params.n), 1);
+                            vkCmdDispatch(cmd, groups(params.n / 2), groups(params.n), depth);
                         })
                     .out;
             from = to;
@@ -144,18 +164,18 @@ ImageHandle SpectralFieldSynth::record(RenderGraph& graph, const SpectralField& 
         BufferHandle in;
         ImageHandle out;
     };
-    const Pipeline* field = &field_;
+    const Pipeline* field = volume ? &volume_ : &field_;
     const FieldParams fp{n, float(1.0 / (6.0 * spectralFieldSigma(f)))};
     return graph
         .addPass<Field>(
             name + ": height", PassKind::Compute,
             [&](PassBuilder& b, Field& d) {
                 d.in = b.read(buffers[from], Access::StorageBufferReadCompute);
-                d.out = b.storageWrite(target);
+                d.out = b.storageWrite(target, Subresource::mip(0)); // a height's chain follows
             },
-            [field, fp](const PassResources& r, const Field& d, VkCommandBuffer cmd) {
+            [field, fp, volume](const PassResources& r, const Field& d, VkCommandBuffer cmd) {
                 const VkDescriptorBufferInfo in{r.buffer(d.in), 0, VK_WHOLE_SIZE};
-                const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.view(d.out),
+                const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.mipView(d.out, 0),
                                                 VK_IMAGE_LAYOUT_GENERAL};
                 const VkWriteDescriptorSet w[2] = {
                     bufferWrite(0, &in, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
@@ -163,7 +183,12 @@ ImageHandle SpectralFieldSynth::record(RenderGraph& graph, const SpectralField& 
                 field->bind(cmd);
                 field->push(cmd, {w, 2});
                 field->pushConstants(cmd, fp);
-                vkCmdDispatch(cmd, groups(fp.n), groups(fp.n), 1);
+                if (volume) {
+                    const uint32_t g = (fp.n + 3) / 4;
+                    vkCmdDispatch(cmd, g, g, g);
+                } else {
+                    vkCmdDispatch(cmd, groups(fp.n), groups(fp.n), 1);
+                }
             })
         .out;
 }

@@ -25,8 +25,17 @@ struct SpectralField {
     uint32_t size = 256; // n, a power of two
     double beta = 2.0;   // power spectrum 1/f^beta
     uint32_t seed = 0;
+    // 2: an n^2 image; 3: an n^3 volume (texture = "spectral3d"), the same synthesis with a
+    // third axis: the 3D spectrum, then the inverse FFT's stages along x, y and z (three passes
+    // of 1D FFTs of every line, the stage shader's slice index the third coordinate), then the
+    // real part into an RGBA16F 3D image. Separable passes rather than a 2D FFT per slice plus
+    // a 1D pass because that is what the 2D one already is: one stage shader, lines along any
+    // axis by strides, each stage one dispatch over the whole volume (no per-slice dispatches).
+    uint32_t dimensions = 2;
 };
-SpectralField spectralFieldOf(const Material& material); // after checkTechniques
+// After checkTechniques: texture "spectral" (spectral_size^2) or "spectral3d"
+// (solid_resolution^3).
+SpectralField spectralFieldOf(const Material& material);
 
 // The real part's standard deviation before scaling, sqrt(sum |F(k)|^2 / 2) over the
 // spectrum spectral_spectrum.comp.glsl writes (its amplitudes, without the phases).
@@ -35,8 +44,9 @@ double spectralFieldSigma(const SpectralField& field);
 class SpectralFieldSynth {
   public:
     explicit SpectralFieldSynth(Context& ctx);
-    // Records the synthesis into `target` (RGBA16F, field.size^2, storage usage); returns its
-    // final handle. Passes are named "spectral NAME: ...".
+    // Records the synthesis into level 0 of `target` (RGBA16F, field.size^2, or a 3D image of
+    // field.size^3 for a volume; storage usage); returns its final handle (a height's or a
+    // volume's mip chain follows: procedural_height.h, solid_volume.h). Passes are named "spectral NAME: ...".
     ImageHandle record(RenderGraph& graph, const SpectralField& field, ImageHandle target);
 
     // The DerivedImageRecorder interface (texture = "spectral").
@@ -47,7 +57,7 @@ class SpectralFieldSynth {
 
   private:
     Context& ctx_;
-    Pipeline spectrum_, stage_, field_;
+    Pipeline spectrum_, stage_, field_, volume_;
 };
 
 } // namespace texel

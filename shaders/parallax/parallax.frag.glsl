@@ -242,7 +242,11 @@ float selfShadow(int light, vec3 l) {
 
 // The base colour at the hit: the material module's texture at s (uv mapping; s already
 // tiled and offset), with s0's derivatives (implicit ones after the march are undefined).
+// A solid texture (solid_space = "uv", analytic: checkParallaxMesh) is its slice at (s, 0),
+// the very function its baked height holds (passes/procedural/procedural_height.h).
 vec3 albedo(vec2 s, vec2 dsdx, vec2 dsdy) {
+    if (MATERIAL_SOLID != TEXEL_SOLID_NONE)
+        return solidTextureColor(MATERIAL_SOLID & (TEXEL_SOLID_AT_UV - 1), vec3(s, 0.0));
     return materialTextureAt(s, dsdx, dsdy, false, worldPosition);
 }
 

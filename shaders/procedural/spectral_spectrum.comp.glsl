@@ -25,16 +25,22 @@ uint hash(uint x) {
     return x;
 }
 
+// A volume (spectral3d) is dispatched n deep, invocation z its k.z; a 2D field one deep (k.z = 0:
+// the same index, frequency and phase as before volumes existed).
 void main() {
-    uvec2 k = gl_GlobalInvocationID.xy;
+    uvec3 k = gl_GlobalInvocationID.xyz;
     uint n = params.n;
     if (k.x >= n || k.y >= n) return;
-    vec2 f = vec2(k);
+    vec3 f = vec3(k);
     if (k.x >= n / 2) f.x -= float(n);
     if (k.y >= n / 2) f.y -= float(n);
+    if (k.z >= n / 2) f.z -= float(n);
     float f2 = dot(f, f);
+    // |F|^2 = |f|^-beta in any dimension: a 2D slice's or a 3D volume's radial power falls as
+    // 1/f^beta.
     float amplitude = f2 > 0.0 ? pow(f2, -0.25 * params.beta) : 0.0;
-    uint h = hash(k.y * n + k.x + hash(params.seed * 0x9e3779b9u + 1u));
+    uint index = (k.z * n + k.y) * n + k.x;
+    uint h = hash(index + hash(params.seed * 0x9e3779b9u + 1u));
     float phase = 6.28318530718 * float(h) * (1.0 / 4294967296.0);
-    spectrum[k.y * n + k.x] = amplitude * vec2(cos(phase), sin(phase));
+    spectrum[index] = amplitude * vec2(cos(phase), sin(phase));
 }

@@ -3,7 +3,9 @@
 // GPU timestamps (right for compute work, LAVAPIPE.md), against the bandwidth bound of the
 // buffers its passes must read and write (memcpy's read+write bandwidth measured in the same
 // run) and the CPU reference's double-precision FFT of the same size (engine/reference/
-// fourier_spectrum.h, single-threaded). TEXEL_BENCH_PASSES=1 prints every pass's time.
+// fourier_spectrum.h, single-threaded); and the 3D synthesis of a 128^3 volume (texture =
+// "spectral3d": 7 + 7 + 7 stages) against its own bound. TEXEL_BENCH_PASSES=1 prints every
+// pass's time.
 #include "bench_util.h"
 #include "engine/graph/transient_cache.h"
 #include "engine/reference/fourier_spectrum.h"
@@ -23,6 +25,38 @@ double synthesisBytes() {
     const double buffer = double(kSize) * kSize * 8.0;
     const double stages = 2.0 * 10.0;
     return buffer + stages * 2.0 * buffer + buffer + double(kSize) * kSize * 8.0;
+}
+
+constexpr uint32_t kVolume = 128;
+
+// The same for the volume: 3 x 7 stages over n^3 complex texels, an RGBA16F volume written.
+double volumeBytes() {
+    const double buffer = double(kVolume) * kVolume * kVolume * 8.0;
+    return buffer + 21.0 * 2.0 * buffer + buffer + buffer;
+}
+
+void BM_SpectralVolume128(benchmark::State& state) {
+    Device& d = device();
+    SpectralFieldSynth synth(d.ctx);
+    auto cache = std::make_shared<TransientCache>();
+    ImageDesc desc;
+    desc.kind = ImageKind::Image3D;
+    desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+    desc.width = desc.height = desc.depth = kVolume;
+    desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    auto run = [&] {
+        RenderGraph g;
+        g.useTransientCache(cache);
+        const ImageHandle out = synth.record(g, SpectralField{kVolume, 2.5, 1, 3},
+                                             g.createImage("bench volume", desc));
+        g.exportImage(out, Access::SampledFragment);
+        RunOptions options;
+        options.timings = true;
+        return totalMs(g.run(d.ctx, d.allocator, options));
+    };
+    run(); // transients and pipelines warm
+    for (auto _ : state)
+        record(state, "gpu3d", run());
 }
 
 void BM_SpectralField1024(benchmark::State& state) {
@@ -64,6 +98,7 @@ void BM_Memcpy64MiB(benchmark::State& state) {
 BENCHMARK(BM_Memcpy64MiB)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_SpectralField1024)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_CpuFft1024)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SpectralVolume128)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
 } // namespace
 } // namespace texel::bench
@@ -83,5 +118,10 @@ int main(int argc, char** argv) {
                 median("gpu") / bound);
     std::printf("  CPU 2D FFT (double, one thread, FFT only) %8.2f ms = %5.2fx the GPU synthesis\n",
                 median("cpu"), median("cpu") / median("gpu"));
+    const double volumeBound = volumeBytes() / readWriteBytesPerMs();
+    std::printf("128^3 spectral volume (spectrum, 21 FFT stages, volume): bound %.2f ms (%.0f MB "
+                "moved); GPU %8.2f ms = %5.2fx bound, %.2fx the 1024^2 field's time\n",
+                volumeBound, volumeBytes() / 1e6, median("gpu3d"), median("gpu3d") / volumeBound,
+                median("gpu3d") / median("gpu"));
     return 0;
 }

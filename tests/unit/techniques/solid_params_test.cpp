@@ -63,7 +63,7 @@ TEST(SolidParams, KeysTheTextureDoesNotReadAreErrors) {
 TEST(SolidParams, SolidHeightNeedsAnAnalyticSolidTexture) {
     EXPECT_EQ(errorOf("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"), "");
     expectError("technique = \"bump\"\ntexture = \"checker\"\nheight = \"solid\"\n",
-                "must be noise, fbm, turbulence, wood, marble or sines");
+                "must be noise, fbm, turbulence, wood, marble, sines or spectral");
     expectError("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
                 "solid_eval = \"baked\"\n",
                 "solid_eval 'analytic'");
@@ -74,13 +74,23 @@ TEST(SolidParams, SolidHeightNeedsAnAnalyticSolidTexture) {
     expectError("technique = \"displacement\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
                 "solid_space = \"uv\"\n",
                 "solid_space 'object'");
-    // The normal technique and the parallax family read a height image: no solid height.
+    // The normal technique and the parallax family read their height over uv: a solid height
+    // is baked there from the texture's slice at (s, 0) (passes/procedural/procedural_height.h).
     expectError("technique = \"normal\"\ntexture = \"fbm\"\nheight = \"solid\"\n",
-                "'mesh.0.material.height'");
+                "material.solid_space must be 'uv'");
+    EXPECT_EQ(errorOf("technique = \"normal\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
+                      "solid_space = \"uv\"\n"),
+              "");
+    // The spectral field is an image: every technique's height.
+    EXPECT_EQ(errorOf("technique = \"relief\"\ntexture = \"spectral\"\nheight = \"solid\"\n"), "");
 }
 
-TEST(SolidParams, ParallaxFamilyRefusesSolidTextures) {
-    expectError("technique = \"pom\"\ntexture = \"marble\"\n", "is a solid texture");
+// The parallax family reads the base texture at the hit's uv: a solid texture only as its 2D
+// slice there (solid_space = "uv", analytic).
+TEST(SolidParams, ParallaxFamilyTakesSolidTexturesAtUvOnly) {
+    expectError("technique = \"pom\"\ntexture = \"marble\"\n",
+                "must be a solid texture with solid_space 'uv'");
+    EXPECT_EQ(errorOf("technique = \"pom\"\ntexture = \"marble\"\nsolid_space = \"uv\"\n"), "");
 }
 
 } // namespace
