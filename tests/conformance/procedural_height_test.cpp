@@ -218,7 +218,7 @@ TEST_F(ProceduralHeight, TechniquesReadTheBakeAsTheSameFieldFromAFile) {
                 for (int k = 0; k < 3; ++k)
                     d = std::max(d, std::abs(pa[k] - pb[k]));
                 diffs.push_back(d);
-                covered += pa.r + pa.g + pa.b > 0.0;
+                covered += std::abs(pa.r) + std::abs(pa.g) + std::abs(pa.b) > 0.0;
             }
         std::sort(diffs.begin(), diffs.end());
         double mean = 0;
@@ -261,11 +261,12 @@ TEST_F(ProceduralHeight, SpectralFieldIsEveryTechniquesHeight) {
     }
     for (const char* technique : {"bump", "displacement", "normal", "pom", "relief"}) {
         const ImageData hdr = renderHdr(ctx(), allocator(), planeScene(technique, spectral));
-        // The relief shades: lit pixels vary (a constant would mean no height was read).
+        // The relief shades: the plane's pixels vary (a constant would mean no height was read).
         double lo = 1e9, hi = -1e9;
         for (uint32_t y = 32; y < 96; ++y)
             for (uint32_t x = 32; x < 96; ++x) {
                 const double v = hdrTexel(hdr, x, y).g;
+                if (v <= 0.0) continue; // the background above the plane
                 lo = std::min(lo, v), hi = std::max(hi, v);
             }
         std::printf(
