@@ -11,6 +11,7 @@
 #include "passes/mipgen/mip_generator.h"
 #include "passes/normal/normal_map_generator.h"
 #include "passes/parallax/height_max.h"
+#include "passes/procedural/procedural_height.h"
 #include "passes/procedural/solid_volume.h"
 #include "passes/procedural/spectral_field.h"
 #include "passes/sat/texture_sat.h"
@@ -48,26 +49,14 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
                   BufferHandle mean) { textureSat_->record(g, texture, image, table, mean); };
     normalMaps_ = std::make_unique<NormalMapGenerator>(ctx, samplers_, *mipGenerator_);
     heightMax_ = std::make_unique<HeightMaxChain>(ctx, samplers_, *mipGenerator_);
-    solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx);
-    // The spectral synthesis's pipelines are made with it, so it is made when a material first
-    // asks for a field (texture = "spectral", at the upload or in a live change): most scenes
-    // have none. Its plan() says nothing for any other texture.
-    const auto synth = [this]() -> SpectralFieldSynth& {
-        if (!spectralFields_) spectralFields_ = std::make_unique<SpectralFieldSynth>(ctx_);
-        return *spectralFields_;
-    };
-    DerivedImageRecorder spectral;
-    spectral.plan = [synth](const Material& m, const Image* height) -> std::optional<DerivedImage> {
-        if (solidTextureOf(m.texture) != SolidTexture::Spectral) return std::nullopt;
-        return synth().plan(m, height);
-    };
-    spectral.record = [synth](RenderGraph& g, const Material& m, ImageHandle height,
-                              ImageHandle target, const ImageDesc& desc) {
-        return synth().record(g, m, height, target, desc);
-    };
-    derived_ = {normalMaps_->recorder(), heightMax_->recorder(),
+    // Its pipelines are made on the first synthesis (most scenes have no spectral texture).
+    spectralFields_ = std::make_unique<SpectralFieldSynth>(ctx);
+    solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx, spectralFields_.get());
+    // A baked procedural height first: the normal map and the quadtree derive from it.
+    derived_ = {proceduralHeightRecorder(ctx, allocator, *mipGenerator_, *spectralFields_),
+                normalMaps_->recorder(), heightMax_->recorder(),
                 heightRangeRecorder(ctx, samplers_, *mipGenerator_), solidVolumes_->recorder(),
-                spectral};
+                spectralFields_->recorder()};
     duringStage("uploading the scene's meshes and textures", [&] {
         gpuScene_ =
             std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_);
