@@ -4,7 +4,7 @@
 // Contract: InputError, or a model with at least one draw, each naming a mesh and a material
 // that exist, finite node transforms, meshes of whole triangles whose indices name their
 // vertices, finite attributes, unit normals, unit tangents orthogonal to them with w = +-1,
-// and a decoded RGBA image for every texture a material uses.
+// a decoded RGBA image for every texture a material uses, and material factors in [0, 1].
 #include "engine/mesh/gltf_loader.h"
 #include "fuzz/fuzz_contract.h"
 #include "fuzz/mesh_contract.h"
@@ -34,6 +34,15 @@ void checkModel(const GltfModel& model) {
             const GltfMaterial& m = model.materials[size_t(d.material)];
             checkImage(model, m.baseColorImage, "baseColorTexture");
             checkImage(model, m.normalImage, "normalTexture");
+            checkImage(model, m.occlusionImage, "occlusionTexture");
+            checkImage(model, m.emissiveImage, "emissiveTexture");
+            // The ranges gltfMaterial hands to forward's parameters unchecked.
+            auto unit = [](float f) { return f >= 0 && f <= 1; };
+            require(unit(m.alphaCutoff) && unit(m.occlusionStrength) && unit(m.metallic) &&
+                        unit(m.roughness) && unit(m.baseColorFactor.a) &&
+                        unit(m.emissiveFactor.r) && unit(m.emissiveFactor.g) &&
+                        unit(m.emissiveFactor.b),
+                    "a material factor outside [0, 1]");
         }
     }
 }

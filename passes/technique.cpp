@@ -122,9 +122,9 @@ std::vector<TechniqueInfo>& registry() {
         {"forward",
          "base texture (image or function; uv, planar, cylindrical, spherical, cube or triplanar "
          "mapping; nearest, bilinear, trilinear, anisotropic, sat or reference filter), "
-         "Blinn-Phong lighting with shadows",
-         {},
-         make<ForwardPass>},
+         "Blinn-Phong lighting with shadows; alpha (opaque, mask, blend), one- or two-sided, "
+         "an occlusion map on the ambient term and emission (glTF's material data)",
+         forwardParams(), make<ForwardPass>, checkForwardMesh},
         {"facets",
          "the material colour, flat-shaded by each triangle's own normal (Blinn-Phong with "
          "shadows), or that normal as a colour; no texture",

@@ -36,6 +36,10 @@ class Technique {
     // Whether its draws cast shadows (as meshes, or by recordShadow when recordsOwnShadow):
     // opaque techniques do; a blended one (fur's shells) says so itself.
     virtual bool castsShadows() const { return !blended(); }
+    // Whether a draw of this material is recorded in the Blended stage (sorted back to front
+    // with the other blended draws of its technique) rather than the Opaque one: by default the
+    // technique's blended(); forward decides per material (alpha_mode = blend).
+    virtual bool drawsBlended(const Material& /*material*/) const { return blended(); }
     // Its colour pipelines come from surfacePipelineDesc and its fragment shaders end in
     // frame.glsl's frameOutput, so it can draw straight into an 8-bit display target
     // (FrameVariant::display) when the frame has no use for HDR. Opaque techniques only.

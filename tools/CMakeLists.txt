@@ -12,8 +12,8 @@ add_executable(texel-bench-frame bench/frame_bench.cpp)
 target_link_libraries(texel-bench-frame PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-frame PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 # glTF load time against the OBJ path on the same geometry (issue 23).
-add_executable(texel-bench-gltf bench/gltf_load_bench.cpp)
-target_link_libraries(texel-bench-gltf PRIVATE texel_mesh benchmark::benchmark)
+add_executable(texel-bench-gltf bench/gltf_load_bench.cpp bench/gltf_draw_bench.cpp)
+target_link_libraries(texel-bench-gltf PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-gltf PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
 # texel-view: the same frames in a GLFW window.

@@ -294,25 +294,74 @@ class Loader {
             m.normalImage = image(g.normalTexture.index, what + " normalTexture");
             m.normalTexCoord = g.normalTexture.texCoord;
             m.normalScale = float(g.normalTexture.scale);
+            if (g.normalTexture.index >= 0)
+                m.normalSampler = samplerOf(m_, g.normalTexture.index, file_);
             m.doubleSided = g.doubleSided;
-            if (g.occlusionTexture.index >= 0) ignored_.insert("occlusion textures");
-            if (g.emissiveTexture.index >= 0 ||
-                (g.emissiveFactor.size() == 3 &&
-                 (g.emissiveFactor[0] > 0 || g.emissiveFactor[1] > 0 || g.emissiveFactor[2] > 0)))
-                ignored_.insert("emission");
-            if (pbr.metallicRoughnessTexture.index >= 0)
-                ignored_.insert("metallic-roughness textures");
-            if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty())
-                ignored_.insert("alpha mode " + g.alphaMode + " (drawn opaque)");
-            // One uv per primitive (uvOfMaterial): a normal map on another set or transform
-            // than the base colour's is not drawn.
+            // One uv per primitive (uvOfMaterial): a map on another set or transform than the
+            // base colour's is not drawn.
+            const gltf::UvChoice meshUv = uvOfMaterial(i);
             m.normalOnMeshUv = m.normalImage < 0 ||
                                gltf::uvChoiceOf(g.normalTexture, file_, what + " normalTexture") ==
-                                   uvOfMaterial(i);
+                                   meshUv;
             if (!m.normalOnMeshUv)
                 ignored_.insert("normal textures on another uv set or KHR_texture_transform than "
                                 "the base colour's");
+            readOcclusionAndEmission(g, m, what, meshUv);
+            m.metallic = float(pbr.metallicFactor);
+            m.roughness = float(pbr.roughnessFactor);
+            if (pbr.metallicRoughnessTexture.index >= 0)
+                ignored_.insert("metallic-roughness textures (their factors are used)");
+            readAlpha(g, m, what);
         }
+    }
+
+    // occlusionTexture and emissiveTexture: decoded when they are on the mesh's uv (the set
+    // and transform uvOfMaterial chose), else ignored with a note.
+    void readOcclusionAndEmission(const tinygltf::Material& g, GltfMaterial& m,
+                                  const std::string& what, const gltf::UvChoice& meshUv) {
+        auto onMeshUv = [&](const auto& info, const char* name) {
+            if (info.index < 0) return false;
+            if (gltf::uvChoiceOf(info, file_, what + " " + name) == meshUv) return true;
+            ignored_.insert(std::string(name) +
+                            "s on another uv set or KHR_texture_transform than the base colour's");
+            return false;
+        };
+        if (onMeshUv(g.occlusionTexture, "occlusionTexture")) {
+            m.occlusionImage = image(g.occlusionTexture.index, what + " occlusionTexture");
+            m.occlusionSampler = samplerOf(m_, g.occlusionTexture.index, file_);
+        }
+        m.occlusionStrength = float(g.occlusionTexture.strength);
+        if (!(m.occlusionStrength >= 0 && m.occlusionStrength <= 1))
+            fail(what + ": occlusionTexture.strength must be in [0, 1]");
+        if (onMeshUv(g.emissiveTexture, "emissiveTexture")) {
+            m.emissiveImage = image(g.emissiveTexture.index, what + " emissiveTexture");
+            m.emissiveSampler = samplerOf(m_, g.emissiveTexture.index, file_);
+        }
+        if (g.emissiveFactor.size() == 3)
+            m.emissiveFactor =
+                glm::vec3(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]);
+        // glTF 2.0 5.19: each component in [0, 1] (KHR_materials_emissive_strength goes
+        // further; it is ignored with a note like any other extension).
+        for (int c = 0; c < 3; ++c)
+            if (!(m.emissiveFactor[c] >= 0 && m.emissiveFactor[c] <= 1))
+                fail(what + ": emissiveFactor components must be in [0, 1]");
+    }
+
+    void readAlpha(const tinygltf::Material& g, GltfMaterial& m, const std::string& what) {
+        if (g.alphaMode == "MASK")
+            m.alphaMode = GltfMaterial::Alpha::Mask;
+        else if (g.alphaMode == "BLEND")
+            m.alphaMode = GltfMaterial::Alpha::Blend;
+        else if (!g.alphaMode.empty() && g.alphaMode != "OPAQUE")
+            fail(what + ": alphaMode '" + g.alphaMode + "' is not OPAQUE, MASK or BLEND");
+        m.alphaCutoff = float(g.alphaCutoff);
+        if (!(m.alphaCutoff >= 0 && m.alphaCutoff <= 1))
+            fail(what + ": alphaCutoff must be in [0, 1] (texel's alpha_cutoff range)");
+        for (float f : {m.baseColorFactor.r, m.baseColorFactor.g, m.baseColorFactor.b,
+                        m.baseColorFactor.a, m.metallic, m.roughness})
+            if (!(f >= 0 && f <= 1))
+                fail(what + ": baseColorFactor, metallicFactor and roughnessFactor must be in "
+                            "[0, 1]");
     }
 
     void noteIgnored() {

@@ -15,7 +15,8 @@
 //  - Tangent sign: glTF's bitangent w * cross(N, T) points up the image (the normal map's +Y,
 //    towards -v); texel's points along +v (engine/mesh/mesh.h), so w is negated.
 //  - Images: decoded through OpenImageIO (gltf_images.h), never by tinygltf's own decoder;
-//    only those a material's base colour or normal texture uses are decoded.
+//    only those a material's base colour, normal, occlusion or emissive texture uses are
+//    decoded.
 // Every problem is one InputError line "FILE: what is wrong" (naming the accessor, primitive,
 // node or image).
 #include "engine/core/image_data.h"
@@ -53,6 +54,19 @@ struct GltfMaterial {
     // or its own when there is no base colour texture); false: it is not drawn (a note).
     bool normalOnMeshUv = true;
     float normalScale = 1;
+    GltfSampler normalSampler;
+    // occlusionTexture (its red channel, linear) with its strength, and emissiveTexture (sRGB)
+    // times emissiveFactor; like the normal texture, drawn only on the primitives' Mesh::uv.
+    int occlusionImage = -1;
+    float occlusionStrength = 1;
+    GltfSampler occlusionSampler;
+    glm::vec3 emissiveFactor{0.0f};
+    int emissiveImage = -1;
+    GltfSampler emissiveSampler;
+    // pbrMetallicRoughness's factors (glTF's defaults 1, 1); the texture is not read.
+    float metallic = 1, roughness = 1;
+    enum class Alpha { Opaque, Mask, Blend } alphaMode = Alpha::Opaque;
+    float alphaCutoff = 0.5f;
     bool doubleSided = false;
 };
 

@@ -101,6 +101,10 @@ UvChoice uvChoiceOf(const tinygltf::NormalTextureInfo& info, const std::string& 
                     const std::string& what) {
     return uvChoiceFrom(info, file, what);
 }
+UvChoice uvChoiceOf(const tinygltf::OcclusionTextureInfo& info, const std::string& file,
+                    const std::string& what) {
+    return uvChoiceFrom(info, file, what);
+}
 
 std::vector<uint32_t> triangleList(int mode, const std::vector<uint32_t>& order) {
     std::vector<uint32_t> out;

@@ -27,6 +27,8 @@ UvChoice uvChoiceOf(const tinygltf::TextureInfo& info, const std::string& file,
                     const std::string& what);
 UvChoice uvChoiceOf(const tinygltf::NormalTextureInfo& info, const std::string& file,
                     const std::string& what);
+UvChoice uvChoiceOf(const tinygltf::OcclusionTextureInfo& info, const std::string& file,
+                    const std::string& what);
 
 // KHR_texture_transform's matrix T(offset) * R(rotation) * S(scale) with the rotation as the
 // extension's prose and sample model have it (counter-clockwise in glTF's v-down uv space:

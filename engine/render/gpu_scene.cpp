@@ -80,9 +80,13 @@ ImageData loadMaterialTexture(const Context& ctx, const MeshInstance& instance,
 ImageData loadParamImage(const Context& ctx, const MeshInstance& instance,
                          const ParamImage& image) {
     if (isModelImageName(image.path.string())) {
-        if (image.kind != MapKind::Normal)
-            throw InputError(image.path.string() + ": a model's image serves only as a normal map");
-        return modelImage(ctx, instance, image.path.string(), ColorSpace::Linear);
+        // RGBA8 either way: a normal or occlusion map as data, an emissive map as sRGB colour.
+        if (image.kind == MapKind::Height)
+            throw InputError(image.path.string() +
+                             ": a model's image serves as a normal, occlusion or colour map, "
+                             "not a height field");
+        return modelImage(ctx, instance, image.path.string(),
+                          image.kind == MapKind::Pattern ? ColorSpace::SRGB : ColorSpace::Linear);
     }
     LoadOptions options;
     options.colorSpace = ColorSpace::Linear;
@@ -281,7 +285,7 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
             const ImageHandle h =
                 uploadSampledImage(allocator_, up.uploader, graph, mips, data,
                                    isModelImageName(p.path.string())
-                                       ? instance.file.filename().string() + " normal map"
+                                       ? instance.file.filename().string() + " " + p.param
                                        : p.path.filename().string(),
                                    paramImages_[key]);
             up.params[paramImages_.at(key).get()] = h;

@@ -9,10 +9,14 @@
 // extend or replace.
 //
 // One fragment shader (shaders/forward/mesh.frag.glsl) whose per-draw choices are the module's
-// specialization constants: a pipeline per MaterialKey the scene's draws use, all created, and
-// every draw's choices resolved, by prepare().
+// specialization constants and forward's own (forward_material.h: alpha mode and cutoff,
+// occlusion and emissive maps; the cull mode and blend state are pipeline state): a pipeline
+// per Variant the scene's draws use, all created, and every draw's choices resolved, by
+// prepare(). Draws with alpha_mode = blend are recorded in the frame's blended stage
+// (drawsBlended), the others in the opaque one.
 #include "engine/render/pipeline.h"
 #include "passes/frame/pipeline_variants.h"
+#include "passes/forward/forward_material.h"
 #include "passes/frame/resolved_draws.h"
 #include "passes/material/surface_material.h"
 #include "passes/technique.h"
@@ -28,6 +32,9 @@ class ForwardPass : public Technique {
     ForwardPass(Context& ctx, SamplerCache& samplers);
 
     bool writesDisplay() const override { return true; }
+    bool drawsBlended(const Material& material) const override {
+        return forwardBlended(material);
+    }
 
     void prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                  const FrameVariant& variant) const override;
@@ -40,9 +47,14 @@ class ForwardPass : public Technique {
     struct Variant {
         MaterialKey material;
         FrameVariant frame;
+        ForwardMaterial::Key forward;
+        // The draw's transform mirrors (det < 0): its triangles wind the other way (glTF 2.0
+        // 3.7.4), so the culled face and gl_FrontFacing's meaning swap.
+        bool mirrored = false;
         auto operator<=>(const Variant&) const = default;
     };
-    static Variant variantOf(const Material& material, const FrameVariant& frame);
+    static Variant variantOf(const Material& material, const FrameVariant& frame,
+                             bool mirrored = false);
     size_t pipelineCount() const { return pipelines_.size(); }
 
   private:
@@ -50,8 +62,11 @@ class ForwardPass : public Technique {
     struct Resolved {
         const Pipeline* pipeline = nullptr;
         VkSampler sampler = VK_NULL_HANDLE;
+        VkSampler occlusionSampler = VK_NULL_HANDLE, emissiveSampler = VK_NULL_HANDLE;
+        ForwardMaterial forward;
     };
     Pipeline createPipeline(const Variant& variant) const;
+    static std::vector<DescriptorBinding> forwardBindings();
     Context& ctx_;
     mutable PipelineVariants<Variant> pipelines_;
     MaterialSamplers materialSamplers_;

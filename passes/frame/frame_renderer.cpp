@@ -25,6 +25,19 @@ Scene checked(Scene scene) {
     return scene;
 }
 
+// Blended draws over each other: the farthest first, by the distance from the eye to the
+// centre of each draw's world-space bounds (the mesh's box under its transform), so a nearer
+// surface blends over a farther one; ties keep the scene's order.
+void sortBackToFront(std::vector<uint32_t>& draws, const GpuScene& scene, glm::vec3 eye) {
+    auto distance = [&](uint32_t i) {
+        const GpuDraw& d = scene.draws()[i];
+        const glm::vec3 c(d.constants.model * glm::vec4(d.mesh->bounds.center(), 1.0f));
+        return glm::dot(c - eye, c - eye);
+    };
+    std::stable_sort(draws.begin(), draws.end(),
+                     [&](uint32_t a, uint32_t b) { return distance(a) > distance(b); });
+}
+
 } // namespace
 
 FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
@@ -91,8 +104,12 @@ void FrameRenderer::enterTechniqueStages() {
                  blended ? "blended techniques" : "opaque techniques",
                  [this, blended](RenderGraph& g, FrameResources& v) {
                      for (const TechniqueDraws& t : techniques_) {
-                         if (t.technique->blended() != blended) continue;
-                         const std::vector<uint32_t> shown = v.shown(t.draws);
+                         std::vector<uint32_t> shown;
+                         for (uint32_t i : v.shown(t.draws))
+                             if (t.technique->drawsBlended(
+                                     gpuScene_->draws()[i].instance->material) == blended)
+                                 shown.push_back(i);
+                         if (blended) sortBackToFront(shown, *gpuScene_, v.camera.position);
                          if (!shown.empty()) t.technique->record(g, v, *gpuScene_, shown);
                      }
                  });
@@ -270,8 +287,12 @@ void FrameRenderer::fitVariant() {
     variant_.lights = int32_t(std::min<size_t>(scene.lights.size(), kMaxLights));
     // Decals blend and the environment's background pass draws HDR radiance.
     bool direct = options_.directDisplay && !stagesAdded_ && scene.decals.empty() && !background_;
-    for (const TechniqueDraws& t : techniques_)
+    // Blending over a clamped display target is not blending HDR radiance then clamping.
+    for (const TechniqueDraws& t : techniques_) {
         direct = direct && t.technique->writesDisplay() && !t.technique->blended();
+        for (uint32_t i : t.draws)
+            direct = direct && !t.technique->drawsBlended(gpuScene_->draws()[i].instance->material);
+    }
     variant_.display = direct ? displayFormat_ : VK_FORMAT_UNDEFINED;
 }
 

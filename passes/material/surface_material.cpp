@@ -126,17 +126,25 @@ VkSampler MaterialSamplers::of(const Material& m) const {
                          "' is not supported (nearest, bilinear, trilinear, anisotropic, sat, "
                          "reference)");
     }
+    return samplers_.get(withModelImageWrap(s, m.texture));
+}
+
+VkSampler MaterialSamplers::forImage(const std::string& image) const {
+    return samplers_.get(withModelImageWrap(SamplerDesc{}, image));
+}
+
+SamplerDesc withModelImageWrap(SamplerDesc s, const std::string& image) {
     // A glTF image's sampler wrap modes (engine/scene/model_images.h); REPEAT otherwise.
-    if (const std::optional<ModelImageName> image = parseModelImageName(m.texture)) {
+    if (const std::optional<ModelImageName> name = parseModelImageName(image)) {
         auto mode = [](int gl) {
             return gl == kGlMirroredRepeat ? VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT
                    : gl == kGlClampToEdge  ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE
                                            : VK_SAMPLER_ADDRESS_MODE_REPEAT;
         };
-        s.addressMode = mode(image->wrapS);
-        if (image->wrapT != image->wrapS) s.addressModeV = mode(image->wrapT);
+        s.addressMode = mode(name->wrapS);
+        if (name->wrapT != name->wrapS) s.addressModeV = mode(name->wrapT);
     }
-    return samplers_.get(s);
+    return s;
 }
 
 std::vector<SurfaceBinding> materialBindings(const DrawResources& r, VkSampler baseSampler,

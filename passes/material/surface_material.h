@@ -60,11 +60,19 @@ class MaterialSamplers {
     MaterialSamplers(Context& ctx, SamplerCache& samplers);
     // InputError naming the filter when no technique knows it (checked by the scene before).
     VkSampler of(const Material& material) const;
+    // A technique's other image of the material (a normal, occlusion or emissive map; its
+    // parameter's value `image`): trilinear, with the wrap modes of a glTF image's sampler
+    // (withModelImageWrap), REPEAT for an image file.
+    VkSampler forImage(const std::string& image) const;
 
   private:
     SamplerCache& samplers_;
     float maxAnisotropy_;
 };
+
+// `s` with the wrap modes a model image name carries (engine/scene/model_images.h, "&wrap=S,T":
+// glTF's REPEAT, MIRRORED_REPEAT, CLAMP_TO_EDGE on u and v); unchanged for any other name.
+SamplerDesc withModelImageWrap(SamplerDesc s, const std::string& image);
 
 // One draw's descriptors for the module's bindings, in binding order.
 std::vector<SurfaceBinding> materialBindings(const DrawResources& r, VkSampler baseSampler,

@@ -88,8 +88,11 @@ void NormalTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
                           m.params.choiceIndex("normal_view", kViews),
                           file ? m.params.choiceIndex("normal_green", kGreen) : 0,
                           MaterialKey::of(m), variant};
+            // A glTF normal texture's sampler wraps as the file says; a derived map repeats.
             resolved_.set(i, {&pipelines_.prepare(key, [&] { return createPipeline(key); }),
-                              materialSamplers_.of(m)});
+                              materialSamplers_.of(m),
+                              file ? materialSamplers_.forImage(m.params.choice("normal_map"))
+                                   : sampler_});
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
         }
@@ -107,7 +110,8 @@ void NormalTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
         d.pipeline = s.pipeline;
         d.setConstants(NormalConstants{scene.draws()[i].constants, glm::vec4(0)});
         d.bindings = materialBindings(r, s.baseSampler, sampler_);
-        d.bindings.push_back(SurfaceBinding::sampled(6, r.images.at("normal_map"), sampler_));
+        d.bindings.push_back(
+            SurfaceBinding::sampled(6, r.images.at("normal_map"), s.normalSampler));
     }
     addSurfacePass(graph, frame, scene, "normal", std::move(list));
 }

@@ -45,10 +45,11 @@ class NormalTechnique : public Technique {
     struct Resolved {
         const Pipeline* pipeline = nullptr;
         VkSampler baseSampler = VK_NULL_HANDLE;
+        VkSampler normalSampler = VK_NULL_HANDLE; // trilinear; a glTF map's wrap modes
     };
     Pipeline createPipeline(const Key& key) const;
     Context& ctx_;
-    VkSampler sampler_; // the normal map's (trilinear)
+    VkSampler sampler_; // a derived normal map's and the solid texture's (trilinear, repeat)
     MaterialSamplers materialSamplers_;
     mutable PipelineVariants<Key> pipelines_;
     mutable ResolvedDraws<Resolved> resolved_;

@@ -1,8 +1,8 @@
 // glTF load time against the OBJ path on the same geometry (issue 23's performance part, CPU
 // side only): 2CylinderEngine.glb (Debian's assimp-testmodels) and a 1M-triangle grid .glb made
 // here, each also written as an OBJ of the same world-space triangles, positions, normals and
-// uvs (both loaders then make tangents from the uvs). The upload and the per-draw frame cost
-// are not measured here yet.
+// uvs (both loaders then make tangents from the uvs). The GPU half (frame time against
+// primitive count) is gltf_draw_bench.cpp.
 #include "engine/mesh/gltf_loader.h"
 #include "engine/mesh/obj_loader.h"
 
@@ -16,6 +16,11 @@
 #include <string>
 
 namespace texel {
+
+// gltf_draw_bench.cpp: the GPU half.
+void registerGltfDrawBenchmarks();
+void printGltfDrawRatios();
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -171,7 +176,9 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond)
             ->MinTime(1.0);
     }
+    registerGltfDrawBenchmarks();
     benchmark::RunSpecifiedBenchmarks();
+    printGltfDrawRatios();
     benchmark::Shutdown();
     return 0;
 }
