@@ -51,7 +51,7 @@ void forwardMaterial(const GltfModel& model, int index, Material& m) {
     }
     if (g.occlusionImage >= 0) {
         const GltfSampler& s = g.occlusionSampler;
-        set("occlusion_map", modelImageName({model.path, g.occlusionImage, 1, s.wrapS, s.wrapT}),
+        set("occlusion_map", modelImageName({model.path, g.occlusionImage, 1, s.wrapS, s.wrapT, s.filter}),
             "occlusionTexture");
         if (g.occlusionStrength != 1.0f)
             set("occlusion_strength", double(g.occlusionStrength), "occlusionTexture.strength");
@@ -62,7 +62,7 @@ void forwardMaterial(const GltfModel& model, int index, Material& m) {
             "emissiveFactor");
     if (g.emissiveImage >= 0 && g.emissiveFactor != glm::vec3(0.0f)) {
         const GltfSampler& s = g.emissiveSampler;
-        set("emissive_map", modelImageName({model.path, g.emissiveImage, 1, s.wrapS, s.wrapT}),
+        set("emissive_map", modelImageName({model.path, g.emissiveImage, 1, s.wrapS, s.wrapT, s.filter}),
             "emissiveTexture");
     }
 }
@@ -92,7 +92,8 @@ Material gltfMaterial(const GltfModel& model, int index, const std::string& tech
     if (technique == "normal" && g.normalImage >= 0 && g.normalOnMeshUv)
         m.params.setRaw("normal_map",
                         modelImageName({model.path, g.normalImage, g.normalScale,
-                                        g.normalSampler.wrapS, g.normalSampler.wrapT}),
+                                        g.normalSampler.wrapS, g.normalSampler.wrapT,
+                                        g.normalSampler.filter}),
                         where(model, index, "normalTexture"));
     return m;
 }

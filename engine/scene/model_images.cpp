@@ -12,6 +12,7 @@ std::string modelImageName(const ModelImageName& name) {
     if (name.normalScale != 1) s += "&normal_scale=" + formatNumber(name.normalScale);
     if (name.wrapS != kGlRepeat || name.wrapT != kGlRepeat)
         s += "&wrap=" + std::to_string(name.wrapS) + "," + std::to_string(name.wrapT);
+    if (name.filter == "nearest" || name.filter == "bilinear") s += "&filter=" + name.filter;
     return s;
 }
 
@@ -28,8 +29,8 @@ std::optional<ModelImageName> parseModelImageName(const std::string& text) {
     const long image = std::strtol(p, &end, 10);
     if (end == p || image < 0 || image > 1 << 20) return std::nullopt;
     name.image = int(image);
-    // Options, each once at most: &normal_scale=S, &wrap=S,T.
-    bool scaled = false, wrapped = false;
+    // Options, each once at most: &normal_scale=S, &wrap=S,T, &filter=F.
+    bool scaled = false, wrapped = false, filtered = false;
     while (*end != '\0') {
         const std::string rest = end;
         const std::string scaleKey = "&normal_scale=", wrapKey = "&wrap=";
@@ -56,6 +57,12 @@ std::optional<ModelImageName> parseModelImageName(const std::string& text) {
             if (name.wrapT < 0) return std::nullopt;
             end = qend;
             wrapped = true;
+        } else if (!filtered && rest.compare(0, 8, "&filter=") == 0) {
+            const std::string value = rest.substr(8, rest.find('&', 8) - 8);
+            if (value != "nearest" && value != "bilinear") return std::nullopt;
+            name.filter = value;
+            end += 8 + value.size();
+            filtered = true;
         } else {
             return std::nullopt;
         }

@@ -6,7 +6,8 @@
 // "&normal_scale=S" asks for glTF's normalTexture.scale applied to a normal map
 // (n' = normalize(n.x * S, n.y * S, n.z), glTF 2.0 spec 3.9.3), baked into the uploaded map;
 // an optional "&wrap=S,T" the glTF sampler's wrapS/wrapT (GL enums) for a base colour texture
-// (passes/material's sampler takes them; absent: REPEAT, REPEAT).
+// (passes/material's sampler takes them; absent: REPEAT, REPEAT), and an optional
+// "&filter=nearest" or "&filter=bilinear" its filters for a normal, occlusion or emissive map.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -23,6 +24,9 @@ struct ModelImageName {
     int image = 0;               // GltfModel::images index
     float normalScale = 1;
     int wrapS = kGlRepeat, wrapT = kGlRepeat;
+    // "&filter=nearest|bilinear": the glTF sampler's filters as texel's names, for a map other
+    // than the base colour (whose filter is Material::filter); absent: trilinear.
+    std::string filter = "trilinear";
 };
 
 std::string modelImageName(const ModelImageName& name);

@@ -130,7 +130,17 @@ VkSampler MaterialSamplers::of(const Material& m) const {
 }
 
 VkSampler MaterialSamplers::forImage(const std::string& image) const {
-    return samplers_.get(withModelImageWrap(SamplerDesc{}, image));
+    SamplerDesc s; // trilinear
+    const std::optional<ModelImageName> name = parseModelImageName(image);
+    if (name && name->filter == "nearest") {
+        s.magFilter = s.minFilter = VK_FILTER_NEAREST;
+        s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+        s.maxLod = 0.0f;
+    } else if (name && name->filter == "bilinear") {
+        s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+        s.maxLod = 0.0f;
+    }
+    return samplers_.get(withModelImageWrap(s, image));
 }
 
 SamplerDesc withModelImageWrap(SamplerDesc s, const std::string& image) {

@@ -61,8 +61,8 @@ class MaterialSamplers {
     // InputError naming the filter when no technique knows it (checked by the scene before).
     VkSampler of(const Material& material) const;
     // A technique's other image of the material (a normal, occlusion or emissive map; its
-    // parameter's value `image`): trilinear, with the wrap modes of a glTF image's sampler
-    // (withModelImageWrap), REPEAT for an image file.
+    // parameter's value `image`): a glTF image's sampler filters (nearest, bilinear, else
+    // trilinear) and wrap modes (withModelImageWrap); trilinear and REPEAT for an image file.
     VkSampler forImage(const std::string& image) const;
 
   private:

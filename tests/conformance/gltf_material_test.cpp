@@ -78,6 +78,9 @@ Compared compare(const Scene& scene, const ImageData& gpu, double tolerance,
             for (int k = 0; k < 3; ++k)
                 e = std::max(e, std::abs(got[k] - (*want)[k]));
             ++c.checked;
+            if (e > tolerance && c.wrong < 6)
+                std::printf("    pixel (%u, %u): GPU (%.0f, %.0f, %.0f), expected (%.0f, %.0f, %.0f)\n", x,
+                            y, got.x, got.y, got.z, want->x, want->y, want->z);
             c.wrong += e > tolerance;
             c.maxError = std::max(c.maxError, e);
         }
