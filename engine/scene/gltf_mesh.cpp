@@ -51,18 +51,19 @@ void forwardMaterial(const GltfModel& model, int index, Material& m) {
     }
     if (g.occlusionImage >= 0) {
         const GltfSampler& s = g.occlusionSampler;
-        set("occlusion_map", modelImageName({model.path, g.occlusionImage, 1, s.wrapS, s.wrapT, s.filter}),
+        set("occlusion_map",
+            modelImageName({model.path, g.occlusionImage, 1, s.wrapS, s.wrapT, s.filter}),
             "occlusionTexture");
         if (g.occlusionStrength != 1.0f)
             set("occlusion_strength", double(g.occlusionStrength), "occlusionTexture.strength");
     }
     if (g.emissiveFactor != glm::vec3(0.0f))
-        set("emissive",
-            NumberList{{g.emissiveFactor.r, g.emissiveFactor.g, g.emissiveFactor.b}, 1},
+        set("emissive", NumberList{{g.emissiveFactor.r, g.emissiveFactor.g, g.emissiveFactor.b}, 1},
             "emissiveFactor");
     if (g.emissiveImage >= 0 && g.emissiveFactor != glm::vec3(0.0f)) {
         const GltfSampler& s = g.emissiveSampler;
-        set("emissive_map", modelImageName({model.path, g.emissiveImage, 1, s.wrapS, s.wrapT, s.filter}),
+        set("emissive_map",
+            modelImageName({model.path, g.emissiveImage, 1, s.wrapS, s.wrapT, s.filter}),
             "emissiveTexture");
     }
 }
@@ -90,11 +91,11 @@ Material gltfMaterial(const GltfModel& model, int index, const std::string& tech
     // default normal_green; the scale is baked into the uploaded map, the sampler's wrap modes
     // ride in the name as the base colour's do.
     if (technique == "normal" && g.normalImage >= 0 && g.normalOnMeshUv)
-        m.params.setRaw("normal_map",
-                        modelImageName({model.path, g.normalImage, g.normalScale,
-                                        g.normalSampler.wrapS, g.normalSampler.wrapT,
-                                        g.normalSampler.filter}),
-                        where(model, index, "normalTexture"));
+        m.params.setRaw(
+            "normal_map",
+            modelImageName({model.path, g.normalImage, g.normalScale, g.normalSampler.wrapS,
+                            g.normalSampler.wrapT, g.normalSampler.filter}),
+            where(model, index, "normalTexture"));
     return m;
 }
 

@@ -27,8 +27,8 @@ std::string nameOf(const ForwardPass::Variant& v) {
 }
 
 // mesh.frag.glsl's own constants (below the material module's 40).
-constexpr uint32_t kAlphaModeId = 0, kAlphaCutoffId = 1, kOcclusionMapId = 2,
-                   kEmissiveMapId = 3, kMirroredId = 4;
+constexpr uint32_t kAlphaModeId = 0, kAlphaCutoffId = 1, kOcclusionMapId = 2, kEmissiveMapId = 3,
+                   kMirroredId = 4;
 constexpr uint32_t kOcclusionBinding = 6, kEmissiveBinding = 7;
 
 // DrawConstants, then mesh.frag's TEXEL_DRAW_TECHNIQUE_VEC4: emissive rgb, occlusion strength.

@@ -89,10 +89,10 @@ void NormalTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
                           file ? m.params.choiceIndex("normal_green", kGreen) : 0,
                           MaterialKey::of(m), variant};
             // A glTF normal texture's sampler wraps as the file says; a derived map repeats.
-            resolved_.set(i, {&pipelines_.prepare(key, [&] { return createPipeline(key); }),
-                              materialSamplers_.of(m),
-                              file ? materialSamplers_.forImage(m.params.choice("normal_map"))
-                                   : sampler_});
+            resolved_.set(
+                i, {&pipelines_.prepare(key, [&] { return createPipeline(key); }),
+                    materialSamplers_.of(m),
+                    file ? materialSamplers_.forImage(m.params.choice("normal_map")) : sampler_});
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
         }

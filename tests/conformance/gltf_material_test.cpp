@@ -71,7 +71,8 @@ Compared compare(const Scene& scene, const ImageData& gpu, double tolerance,
     Compared c;
     for (uint32_t y = 0; y < kSize; ++y)
         for (uint32_t x = 0; x < kSize; ++x) {
-            const std::optional<glm::dvec3> want = expect(pixelRay(scene.camera, kSize, kSize, x, y));
+            const std::optional<glm::dvec3> want =
+                expect(pixelRay(scene.camera, kSize, kSize, x, y));
             if (!want) continue;
             const glm::dvec3 got = displayOf(gpu, x, y);
             double e = 0;
@@ -79,8 +80,9 @@ Compared compare(const Scene& scene, const ImageData& gpu, double tolerance,
                 e = std::max(e, std::abs(got[k] - (*want)[k]));
             ++c.checked;
             if (e > tolerance && c.wrong < 6)
-                std::printf("    pixel (%u, %u): GPU (%.0f, %.0f, %.0f), expected (%.0f, %.0f, %.0f)\n", x,
-                            y, got.x, got.y, got.z, want->x, want->y, want->z);
+                std::printf(
+                    "    pixel (%u, %u): GPU (%.0f, %.0f, %.0f), expected (%.0f, %.0f, %.0f)\n", x,
+                    y, got.x, got.y, got.z, want->x, want->y, want->z);
             c.wrong += e > tolerance;
             c.maxError = std::max(c.maxError, e);
         }
@@ -110,16 +112,15 @@ TEST_F(GltfMaterial, MaskDiscardsTheTexelsBelowTheCutoff) {
         const std::string material =
             R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":0},"baseColorFactor":[1,0.5,0.25,1]},"alphaMode":"MASK")" +
             (cutoff != 0.5 ? R"(,"alphaCutoff":)" + std::to_string(cutoff) : std::string()) + "}";
-        const Scene scene = quadScene(writeQuads(name, {{1, 0, glm::vec3(1), material}}, {image}),
-                                      name, {0, 0, 3});
+        const Scene scene =
+            quadScene(writeQuads(name, {{1, 0, glm::vec3(1), material}}, {image}), name, {0, 0, 3});
         ASSERT_EQ(scene.meshes.at(0).material.params.choice("alpha_mode"), "mask");
         FrameRenderer renderer(ctx(), allocator(), scene);
         const ImageData gpu = renderer.render().display;
         int shown = 0;
         const Compared c = compare(scene, gpu, 1.0, [&](const Ray& r) -> std::optional<glm::dvec3> {
             const auto p = hitPlane(r, 0.0);
-            if (!p || std::abs(p->y) > 0.95 || nearEdge(p->x + 1.0, 0.5) ||
-                std::abs(p->x) > 0.95)
+            if (!p || std::abs(p->y) > 0.95 || nearEdge(p->x + 1.0, 0.5) || std::abs(p->x) > 0.95)
                 return std::nullopt;
             const int texel = std::clamp(int((p->x + 1.0) / 2.0 * 4.0), 0, 3);
             if (alphas[texel] < cutoff) return glm::dvec3(0.0);
@@ -143,9 +144,9 @@ TEST_F(GltfMaterial, BlendComposesBackToFront) {
         R"({"pbrMetallicRoughness":{"baseColorFactor":[0,1,0,0.5]},"alphaMode":"BLEND"})";
     const std::string red =
         R"({"pbrMetallicRoughness":{"baseColorFactor":[1,0,0,0.5]},"alphaMode":"BLEND"})";
-    const std::filesystem::path file = writeQuads(
-        "gltf_blend", {{0.4f, 0, glm::vec3(1), red}, {0.8f, -0.5f, glm::vec3(1), green},
-                       {1.2f, -1, glm::vec3(1), blue}});
+    const std::filesystem::path file = writeQuads("gltf_blend", {{0.4f, 0, glm::vec3(1), red},
+                                                                 {0.8f, -0.5f, glm::vec3(1), green},
+                                                                 {1.2f, -1, glm::vec3(1), blue}});
     const Scene scene = quadScene(file, "gltf_blend", {0, 0, 3});
     FrameRenderer renderer(ctx(), allocator(), scene);
     const ImageData gpu = renderer.render().display;
@@ -226,15 +227,15 @@ TEST_F(GltfMaterial, DoubleSidedLightsTheBackFaceAndSingleSidedCullsIt) {
 // strength s = 0.5, and a 2 x 2 emissive texture (sRGB, decoded by the reference's own EOTF).
 TEST_F(GltfMaterial, OcclusionDarkensTheAmbientAndEmissionAdds) {
     const QuadImage occlusion{2, 1, {{64, 200, 10, 255}, {255, 0, 90, 255}}, 0};
-    const QuadImage emissive{2, 2,
-                             {{255, 0, 0, 255}, {0, 128, 0, 255}, {0, 0, 255, 255}, {64, 64, 64, 255}},
-                             0};
+    const QuadImage emissive{
+        2, 2, {{255, 0, 0, 255}, {0, 128, 0, 255}, {0, 0, 255, 255}, {64, 64, 64, 255}}, 0};
     const glm::dvec3 albedo(0.4, 0.3, 0.2), factor(0.5, 0.6, 0.7);
     const std::string material =
         R"({"pbrMetallicRoughness":{"baseColorFactor":[0.4,0.3,0.2,1]},"occlusionTexture":{"index":0,"strength":0.5},"emissiveTexture":{"index":1},"emissiveFactor":[0.5,0.6,0.7]})";
-    const Scene scene = quadScene(
-        writeQuads("gltf_occlusion_emission", {{1, 0, glm::vec3(1), material}}, {occlusion, emissive}),
-        "gltf_occlusion_emission", {0, 0, 3});
+    const Scene scene =
+        quadScene(writeQuads("gltf_occlusion_emission", {{1, 0, glm::vec3(1), material}},
+                             {occlusion, emissive}),
+                  "gltf_occlusion_emission", {0, 0, 3});
     FrameRenderer renderer(ctx(), allocator(), scene);
     const ImageData gpu = renderer.render().display;
     const Compared c = compare(scene, gpu, 1.0, [&](const Ray& r) -> std::optional<glm::dvec3> {

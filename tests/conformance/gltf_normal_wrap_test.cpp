@@ -54,7 +54,8 @@ position = [0.0, 0.0, 3.0]
 target = [0.0, 0.0, 0.0]
 fov = 45
 [[mesh]]
-file = ")" + writeQuads(k.name, {quad}, {map}).string() + R"("
+file = ")" + writeQuads(k.name, {quad}, {map}).string() +
+                                              R"("
 [mesh.material]
 technique = "normal"
 normal_view = "normals"
@@ -88,8 +89,8 @@ background = [0.0, 0.0, 0.0]
                 ++checked;
                 wrong += xPositive != (ix == 0) || yPositive != (iy == 0);
             }
-        std::printf("[ measured ] %s: %d of %d pixels off the texel the wrap modes give\n",
-                    k.name, wrong, checked);
+        std::printf("[ measured ] %s: %d of %d pixels off the texel the wrap modes give\n", k.name,
+                    wrong, checked);
         EXPECT_GT(checked, 1500);
         EXPECT_EQ(wrong, 0);
     }

@@ -1,8 +1,9 @@
 #pragma once
 // Small glTF files the glTF material tests write themselves: axis-aligned squares facing +Z
 // (counter-clockwise seen from +Z), each a node with its own mesh and material, uv (0, 0) at the
-// top-left corner and (1, 1) at the bottom-right (or the QuadSpec's uv0, uv1), and images saved as PNG next to the file.
-// The CPU references read the same numbers from the QuadSpec, not from the loader.
+// top-left corner and (1, 1) at the bottom-right (or the QuadSpec's uv0, uv1), and images saved as
+// PNG next to the file. The CPU references read the same numbers from the QuadSpec, not from the
+// loader.
 #include "engine/core/image_data.h"
 #include "engine/io/save_image.h"
 #include "tests/harness/gpu_test.h"
@@ -17,10 +18,10 @@
 namespace texel::test {
 
 struct QuadSpec {
-    float half = 1;      // half the side
-    float z = 0;         // the plane z = this (before the node's scale)
-    glm::vec3 scale{1};  // the node's scale
-    std::string material; // the material's JSON object, textures named by index
+    float half = 1;                 // half the side
+    float z = 0;                    // the plane z = this (before the node's scale)
+    glm::vec3 scale{1};             // the node's scale
+    std::string material;           // the material's JSON object, textures named by index
     glm::vec2 uv0{0, 0}, uv1{1, 1}; // the uv at the top-left and bottom-right corners
 };
 
@@ -51,8 +52,8 @@ inline std::filesystem::path writeQuads(const std::string& name, const std::vect
         const size_t base = bin.size();
         appendBytes<float>(bin, {-h, h, z, h, h, z, h, -h, z, -h, -h, z});
         appendBytes<float>(bin, {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1});
-        appendBytes<float>(bin, {s.uv0.x, s.uv0.y, s.uv1.x, s.uv0.y, s.uv1.x, s.uv1.y, s.uv0.x,
-                                 s.uv1.y});
+        appendBytes<float>(
+            bin, {s.uv0.x, s.uv0.y, s.uv1.x, s.uv0.y, s.uv1.x, s.uv1.y, s.uv0.x, s.uv1.y});
         appendBytes<uint16_t>(bin, {0, 3, 2, 0, 2, 1});
         bin.append(4, '\0'); // 4-byte alignment of the next quad
         view(base, 48);
@@ -61,14 +62,14 @@ inline std::filesystem::path writeQuads(const std::string& name, const std::vect
         view(base + 128, 12);
         const std::string a = std::to_string(4 * q);
         const std::string hs = std::to_string(h), zs = std::to_string(z);
-        accessors += std::string(accessors.empty() ? "" : ",") +
-                     R"({"bufferView":)" + a + R"(,"componentType":5126,"count":4,"type":"VEC3","min":[-)" +
-                     hs + ",-" + hs + "," + zs + "],\"max\":[" + hs + "," + hs + "," + zs + "]}," +
-                     R"({"bufferView":)" + std::to_string(4 * q + 1) +
-                     R"(,"componentType":5126,"count":4,"type":"VEC3"},)" + R"({"bufferView":)" +
-                     std::to_string(4 * q + 2) + R"(,"componentType":5126,"count":4,"type":"VEC2"},)" +
-                     R"({"bufferView":)" + std::to_string(4 * q + 3) +
-                     R"(,"componentType":5123,"count":6,"type":"SCALAR"})";
+        accessors +=
+            std::string(accessors.empty() ? "" : ",") + R"({"bufferView":)" + a +
+            R"(,"componentType":5126,"count":4,"type":"VEC3","min":[-)" + hs + ",-" + hs + "," +
+            zs + "],\"max\":[" + hs + "," + hs + "," + zs + "]}," + R"({"bufferView":)" +
+            std::to_string(4 * q + 1) + R"(,"componentType":5126,"count":4,"type":"VEC3"},)" +
+            R"({"bufferView":)" + std::to_string(4 * q + 2) +
+            R"(,"componentType":5126,"count":4,"type":"VEC2"},)" + R"({"bufferView":)" +
+            std::to_string(4 * q + 3) + R"(,"componentType":5123,"count":6,"type":"SCALAR"})";
         meshes += std::string(meshes.empty() ? "" : ",") +
                   R"({"primitives":[{"attributes":{"POSITION":)" + a + R"(,"NORMAL":)" +
                   std::to_string(4 * q + 1) + R"(,"TEXCOORD_0":)" + std::to_string(4 * q + 2) +
@@ -87,8 +88,8 @@ inline std::filesystem::path writeQuads(const std::string& name, const std::vect
                 data.data<uint8_t>()[t * 4 + size_t(c)] = im.texels[t][c];
         const std::string file = "image" + std::to_string(i) + ".png";
         saveImage(dir / file, data);
-        textures += std::string(textures.empty() ? "" : ",") + R"({"source":)" +
-                    std::to_string(i) + R"(,"sampler":)" + std::to_string(im.sampler) + "}";
+        textures += std::string(textures.empty() ? "" : ",") + R"({"source":)" + std::to_string(i) +
+                    R"(,"sampler":)" + std::to_string(im.sampler) + "}";
         imageList += std::string(imageList.empty() ? "" : ",") + R"({"uri":")" + file + "\"}";
     }
     std::string sceneNodes;

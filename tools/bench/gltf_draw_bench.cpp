@@ -90,11 +90,11 @@ void writeSplitGrid(uint32_t split, const fs::path& path) {
                           std::to_string(accessor + 3) + "}";
             accessor += 4;
         }
-    std::string json = R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
-                       R"("meshes":[{"primitives":[)" +
-                       primitives + R"(]}],"buffers":[{"byteLength":)" +
-                       std::to_string(bin.size()) + R"(}],"bufferViews":[)" + views +
-                       R"(],"accessors":[)" + accessors + "]}";
+    std::string json =
+        R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+        R"("meshes":[{"primitives":[)" +
+        primitives + R"(]}],"buffers":[{"byteLength":)" + std::to_string(bin.size()) +
+        R"(}],"bufferViews":[)" + views + R"(],"accessors":[)" + accessors + "]}";
     while (json.size() % 4)
         json += ' ';
     std::string glb = "glTF";
@@ -154,7 +154,8 @@ void drawCase(benchmark::State& state, uint32_t split, bool culled) {
     renderer.render(request); // warm: transients created, pipelines' first use
     for (auto _ : state) {
         double gpu = 0;
-        const double wall = bench::cpuMs([&] { gpu = bench::totalMs(renderer.render(request).timings); });
+        const double wall =
+            bench::cpuMs([&] { gpu = bench::totalMs(renderer.render(request).timings); });
         bench::record(state, key(split, culled, "gpu"), gpu);
         bench::samples()[key(split, culled, "wall")].push_back(wall);
     }
@@ -166,11 +167,10 @@ void drawCase(benchmark::State& state, uint32_t split, bool culled) {
 void registerGltfDrawBenchmarks() {
     for (bool culled : {false, true})
         for (uint32_t split : kSplits)
-            benchmark::RegisterBenchmark(
-                ("draws/" + std::string(culled ? "culled/" : "visible/") +
-                 std::to_string(split * split))
-                    .c_str(),
-                drawCase, split, culled)
+            benchmark::RegisterBenchmark(("draws/" + std::string(culled ? "culled/" : "visible/") +
+                                          std::to_string(split * split))
+                                             .c_str(),
+                                         drawCase, split, culled)
                 ->UseManualTime()
                 ->Unit(benchmark::kMillisecond)
                 ->MinTime(1.0);
@@ -201,7 +201,8 @@ void printGltfDrawRatios() {
     }
     std::printf("4096 draws / 1 draw of the same triangles: %.2fx GPU time (visible), %.2fx "
                 "(culled)\n",
-                bench::median(key(64, false, "gpu")) / v1, bench::median(key(64, true, "gpu")) / c1);
+                bench::median(key(64, false, "gpu")) / v1,
+                bench::median(key(64, true, "gpu")) / c1);
 }
 
 } // namespace texel
