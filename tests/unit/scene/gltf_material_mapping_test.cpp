@@ -5,6 +5,7 @@
 // default.
 #include "engine/mesh/gltf_loader.h"
 #include "engine/scene/gltf_mesh.h"
+#include "engine/scene/model_images.h"
 
 #include <gtest/gtest.h>
 
@@ -75,6 +76,28 @@ TEST(GltfMaterialMapping, AlphaSidesOcclusionAndEmissionAreForwardsParameters) {
 
     // Another technique declares none of these.
     EXPECT_TRUE(gltfMaterial(model, 0, "bump").params.empty());
+}
+
+} // namespace
+} // namespace texel
+
+namespace texel {
+namespace {
+
+// A map's glTF filters ride in its model image name beside the wrap modes.
+TEST(GltfMaterialMapping, MapFiltersRoundTripInTheImageName) {
+    ModelImageName name{"/models/m.glb", 2, 1, kGlClampToEdge, kGlRepeat, "nearest"};
+    const std::string text = modelImageName(name);
+    EXPECT_EQ(text, "gltf:/models/m.glb#image=2&wrap=33071,10497&filter=nearest");
+    const std::optional<ModelImageName> back = parseModelImageName(text);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->filter, "nearest");
+    EXPECT_EQ(back->wrapS, kGlClampToEdge);
+    EXPECT_EQ(parseModelImageName("gltf:/m.glb#image=2&filter=bilinear")->filter, "bilinear");
+    EXPECT_FALSE(parseModelImageName("gltf:/m.glb#image=2&filter=trilinear"));
+    EXPECT_FALSE(parseModelImageName("gltf:/m.glb#image=2&filter=nearest&filter=nearest"));
+    name.filter = "trilinear"; // the default is not written
+    EXPECT_EQ(modelImageName(name), "gltf:/models/m.glb#image=2&wrap=33071,10497");
 }
 
 } // namespace
