@@ -1,5 +1,6 @@
 // Human-readable views of a compiled graph: dump() (text) and graphviz() (dot).
 #include "engine/graph/render_graph.h"
+#include "engine/graph/rendering_merge.h"
 
 #include <sstream>
 
@@ -56,6 +57,10 @@ std::string RenderGraph::dump() const {
             if (image) os << " " << rangeText(u.range);
             if (u.attachment) os << loadText(*u.attachment);
             os << "\n";
+        }
+        if (p > 0 && drawsInRenderingOf(passes_[p - 1], pass)) {
+            os << "  draws in the rendering of pass " << p - 1 << " (its barriers are not "
+                  "recorded)\n";
         }
         for (const BarrierRecord& b : pass.barriers)
             os << "  barrier " << b.describe() << "\n";

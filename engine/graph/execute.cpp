@@ -1,10 +1,12 @@
 // execute() / run(): physical transients, then per kept pass: label, timestamps, one
 // vkCmdPipelineBarrier2, dynamic rendering for graphics passes, the pass's own commands.
 #include "engine/graph/render_graph.h"
+#include "engine/graph/rendering_merge.h"
 
 #include "engine/core/error.h"
 #include "engine/graph/transient_cache.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -43,7 +45,37 @@ bool allLayers(const Subresource& r, const ImageDesc& d) {
     return r.layerCount == Subresource::ALL || (r.baseLayer == 0 && r.layerCount == d.layers);
 }
 
+bool sameSubresource(const ResourceUse& a, const ResourceUse& b) {
+    return a.kind == b.kind && a.index == b.index && a.access == b.access &&
+           a.range.baseMip == b.range.baseMip && a.range.mipCount == b.range.mipCount &&
+           a.range.baseLayer == b.range.baseLayer && a.range.layerCount == b.range.layerCount;
+}
+
 } // namespace
+
+bool drawsInRenderingOf(const CompiledPass& pass, const CompiledPass& next) {
+    if (pass.kind != PassKind::Graphics || next.kind != PassKind::Graphics) return false;
+    std::vector<const ResourceUse*> a, b;
+    for (const ResourceUse& u : pass.uses)
+        if (u.attachment) a.push_back(&u);
+    for (const ResourceUse& u : next.uses)
+        if (u.attachment) b.push_back(&u);
+    if (a.empty() || a.size() != b.size()) return false;
+    for (const ResourceUse* u : b) {
+        if (u->attachment->op != AttachmentLoad::Op::Load) return false;
+        if (std::none_of(a.begin(), a.end(),
+                         [&](const ResourceUse* v) { return sameSubresource(*u, *v); }))
+            return false;
+    }
+    for (const BarrierRecord& r : next.barriers) {
+        const bool onAttachment =
+            r.kind == ResourceKind::Image && std::any_of(b.begin(), b.end(), [&](auto* u) {
+                return u->index == r.index;
+            });
+        if (!onAttachment || r.oldLayout != r.newLayout) return false;
+    }
+    return true;
+}
 
 void RenderGraph::createTransients(Allocator& allocator) {
     if (!cache_) cache_ = std::make_shared<TransientCache>();
@@ -231,10 +263,50 @@ void RenderGraph::execute(Context& context, Allocator& allocator, VkCommandBuffe
     if (!compiled_) compile();
     createTransients(allocator);
     if (timer) timer->reset(cmd);
+    // Each pass's own viewport, scissor and winding, in a rendering another pass began (that
+    // pass may have changed them: an overlay sets a scissor per draw).
+    const auto restoreRenderingState = [&](const CompiledPass& pass) {
+        VkExtent2D extent{UINT32_MAX, UINT32_MAX};
+        for (const ResourceUse& u : pass.uses) {
+            if (!u.attachment) continue;
+            const VkExtent2D e = mipExtent2D(images_[u.index].desc, u.range.baseMip);
+            extent = {std::min(extent.width, e.width), std::min(extent.height, e.height)};
+        }
+        const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
+                                  0.0f, 1.0f};
+        const VkRect2D scissor{{0, 0}, extent};
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdSetFrontFace(cmd, pass.frontFace);
+    };
     for (uint32_t p = 0; p < passes_.size(); ++p) {
         // llvmpipe bins draws and rasterizes later, so timestamps between graphics passes in one
         // command buffer misattribute time (LAVAPIPE.md): flag them.
-        recordPass(context, p, cmd, timer, passes_[p].kind == PassKind::Graphics);
+        const bool approximate = passes_[p].kind == PassKind::Graphics;
+        const bool continues = p > 0 && drawsInRenderingOf(passes_[p - 1], passes_[p]);
+        const bool staysOpen =
+            p + 1 < passes_.size() && drawsInRenderingOf(passes_[p], passes_[p + 1]);
+        if (!continues && !staysOpen) {
+            recordPass(context, p, cmd, timer, approximate);
+            continue;
+        }
+        // recordPass, except that the rendering is begun by the first pass of the run (its
+        // barriers recorded before it; the others' are attachment barriers the run needs none
+        // of) and ended by the last.
+        const CompiledPass& pass = passes_[p];
+        context.beginLabel(cmd, pass.name);
+        const bool timed = timer && timer->available();
+        const uint32_t slot = timed ? timer->begin(cmd, pass.name, approximate) : 0;
+        if (continues) {
+            restoreRenderingState(pass);
+        } else {
+            recordBarriers(pass.barriers, cmd);
+            beginRendering(pass, cmd);
+        }
+        nodes_[pass.declIndex].execute(PassResources(*this, context, pass.declIndex), cmd);
+        if (!staysOpen) vkCmdEndRendering(cmd);
+        if (timed) timer->end(cmd, slot);
+        context.endLabel(cmd);
     }
     if (!finalBarriers_.empty()) {
         context.beginLabel(cmd, "render graph exports");
