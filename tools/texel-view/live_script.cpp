@@ -105,8 +105,10 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
                 throw InputError(where + ": resize " + numberText(step.x) + " " +
                                  numberText(step.y) + ": a size is whole pixels, 1 to 8192");
             noMore(words, where, "resize");
-        } else if (command == "memory" || command == "frametime") {
-            step.action = command == "memory" ? ScriptAction::Memory : ScriptAction::FrameTime;
+        } else if (command == "memory" || command == "frametime" || command == "minimize") {
+            step.action = command == "memory"      ? ScriptAction::Memory
+                          : command == "frametime" ? ScriptAction::FrameTime
+                                                   : ScriptAction::Minimize;
             noMore(words, where, command);
         } else if (command == "wait") {
             step.action = ScriptAction::Wait;
@@ -160,7 +162,8 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
             for (std::string change = command; !change.empty(); change.clear(), words >> change) {
                 if (change.find('=') == std::string::npos || change.front() == '=')
                     throw InputError(where + ": expected KEY=VALUE, key, click, drag, resize, "
-                                             "memory, wait, view or screenshot, got '" +
+                                             "minimize, memory, frametime, wait, view or "
+                                             "screenshot, got '" +
                                      change + "'");
                 step.changes.push_back(change);
             }

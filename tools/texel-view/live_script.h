@@ -10,6 +10,11 @@
 //   FRAME drag DX DY                  a left-drag of (DX, DY) pixels: the camera orbits
 //   FRAME screenshot FILE.png         the frame as shown (panel included), written atomically
 //   FRAME resize W H                  the window resized to W x H pixels (the swapchain follows)
+//   FRAME minimize                    the window iconified (glfwIconifyWindow: the window
+//                                     manager does it; the step waits up to 2 s for it). From
+//                                     the next frame on the viewer waits, rendering nothing,
+//                                     until the window is restored from outside; the swapchain
+//                                     is then made again. Without a window manager: nothing
 //   FRAME memory                      print the resident memory ("texel-view: frame N: resident
 //                                     K kB"), for leak tests
 //   FRAME frametime                   print the mean wall time of the last 60 frames (or fewer)
@@ -33,7 +38,7 @@
 namespace texel {
 
 enum class ScriptAction {
-    Changes, Key, Click, Drag, Screenshot, Wait, Resize, Memory, FrameTime, View
+    Changes, Key, Click, Drag, Screenshot, Wait, Resize, Minimize, Memory, FrameTime, View
 };
 
 struct ScriptStep {

@@ -36,8 +36,9 @@ int main(int argc, char** argv) {
                    "timed input: a file of lines 'FRAME KEY=VALUE [KEY=VALUE ...]' (--set's "
                    "syntax, no blanks inside a value: one batch of live changes), 'FRAME key "
                    "NAME', 'FRAME click X Y' (window pixels; the panel gets it), 'FRAME drag DX "
-                   "DY' or 'FRAME screenshot FILE.png' ('#' comments), each just before frame "
-                   "FRAME (counted from 0); a refused change is an input error")
+                   "DY', 'FRAME screenshot FILE.png', or resize, minimize, wait, memory, frametime, "
+                   "view (README) ('#' comments), each just before frame FRAME (counted from "
+                   "0); a refused change is an input error")
         ->check(texel::utf8Text());
     std::string shaders = TEXEL_SHADER_SOURCE_DIR;
     app.add_option("--shaders", shaders,

@@ -60,6 +60,7 @@ struct Input {
     double lastX = 0, lastY = 0; // the cursor, as its callback last saw it
     std::vector<int> keys;       // keys pressed since the last frame
     double firstEvent = 0;       // wallSeconds() of the first input since the last frame, or 0
+    bool iconified = false;      // minimized by the window manager (GLFW's iconify callback)
     void stamp() {
         if (firstEvent == 0) firstEvent = wallSeconds();
     }
@@ -91,6 +92,9 @@ void installCallbacks(GLFWwindow* window, Input* input) {
         auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
         in->orbit.zoom(dy);
         in->stamp();
+    });
+    glfwSetWindowIconifyCallback(window, [](GLFWwindow* w, int iconified) {
+        static_cast<Input*>(glfwGetWindowUserPointer(w))->iconified = iconified == GLFW_TRUE;
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
         if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
@@ -310,6 +314,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         uint32_t frame = 0, framesThisSecond = 0;
         size_t nextStep = 0; // options.script[nextStep] is the next step to take
         bool resized = false, submitted = false;
+        bool minimized = false; // iconified: waiting for a restore
         // A scripted click: pressed at clickFrame, released at the next frame.
         std::optional<ImVec2> click;
         uint32_t clickFrame = 0;
@@ -322,9 +327,24 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             glfwPollEvents();
             int w = 0, h = 0;
             glfwGetFramebufferSize(window.window, &w, &h);
-            if (w == 0 || h == 0) { // minimized
+            // Minimized: a 0x0 framebuffer (Windows), or iconified by the window manager (X11
+            // keeps the size; GLFW follows the ICCCM WM_STATE and calls back). Nothing is
+            // rendered or presented until an event restores it; the swapchain is then made
+            // again, since the surface may have changed meanwhile.
+            if (w == 0 || h == 0 || input.iconified) {
+                if (!minimized) {
+                    std::printf("texel-view: frame %u: minimized, waiting\n", frame);
+                    std::fflush(stdout);
+                    minimized = true;
+                }
                 glfwWaitEvents();
                 continue;
+            }
+            if (minimized) {
+                std::printf("texel-view: frame %u: restored (%dx%d)\n", frame, w, h);
+                std::fflush(stdout);
+                minimized = false;
+                resized = true;
             }
             if (resized || uint32_t(w) != swapchain.extent().width ||
                 uint32_t(h) != swapchain.extent().height) {
@@ -379,6 +399,14 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 case ScriptAction::Screenshot: shots.push_back(step.file); break;
                 case ScriptAction::Resize:
                     glfwSetWindowSize(window.window, int(step.x), int(step.y));
+                    break;
+                case ScriptAction::Minimize:
+                    // A request to the window manager: its answer (WM_STATE) is awaited here for
+                    // up to 2 s, so the loop waits from the next frame on. Without a window
+                    // manager nothing happens.
+                    glfwIconifyWindow(window.window);
+                    for (int i = 0; i < 40 && !input.iconified; ++i)
+                        glfwWaitEventsTimeout(0.05);
                     break;
                 case ScriptAction::Memory:
                     std::printf("texel-view: frame %u: resident %llu kB\n", frame,
