@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <thread>
@@ -99,6 +100,69 @@ TEST(ViewerShaderReload, AnEditChangesTheFramesAndABrokenEditKeepsThePicture) {
         texel::describe(editDiff).c_str(), texel::describe(keptDiff).c_str());
     EXPECT_GT(editDiff.maxAbs, 0.0);
     EXPECT_EQ(keptDiff.maxAbs, 0.0);
+    fs::remove_all(dir);
+}
+
+// The viewer's own pipelines follow a reload too: an edit of the panel's fragment shader
+// (overlay/imgui.frag.glsl: every ImGui triangle opaque green) and of the debug view's
+// (overlay/debug_view.frag.glsl: blue) changes the panel and the depth view at the next frame,
+// in the same reload as the renderer's. The window is 480x120: the panel covers x 8-368, the
+// depth view shows to its right.
+TEST(ViewerShaderReload, TheViewersOwnPipelinesFollowAnEdit) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const char* source = std::getenv("TEXEL_SOURCE_DIR");
+    ASSERT_NE(source, nullptr) << "TEXEL_SOURCE_DIR not set (ctest sets it)";
+    const fs::path dir = testDir("viewerreload"), shaders = dir / "shaders";
+    fs::copy(fs::path(source) / "shaders", shaders, fs::copy_options::recursive);
+    const fs::path imgui = shaders / "overlay" / "imgui.frag.glsl",
+                   debugView = shaders / "overlay" / "debug_view.frag.glsl";
+    std::string green = readText(imgui), blue = readText(debugView);
+    const std::string body = "outColor = color * texture(atlas, uv);", main = "void main() {";
+    ASSERT_NE(green.find(body), std::string::npos) << "imgui.frag.glsl changed: fix this test";
+    ASSERT_NE(blue.find(main), std::string::npos) << "debug_view.frag.glsl changed: fix this test";
+    green.replace(green.find(body), body.size(), "outColor = vec4(0.0, 1.0, 0.0, 1.0);");
+    blue.replace(blue.find(main), main.size(),
+                 main + "\n    outColor = vec4(0.0, 0.0, 1.0, 1.0);\n    return;");
+
+    const fs::path before = dir / "before.png", edited = dir / "edited.png",
+                   script = dir / "script.txt";
+    std::ofstream(script) << "1 view depth\n2 screenshot " << before.string()
+                          << "\n3 wait 4000\n5 screenshot " << edited.string() << "\n";
+    std::thread editor([&] {
+        waitFor(before);
+        saveAtomically(imgui, green);
+        saveAtomically(debugView, blue);
+    });
+    const int code = runInWindow(dir, " quad --width 480 --height 120 --validate --frames 6 "
+                                      "--shaders " +
+                                          shaders.string() + " --script " + script.string());
+    editor.join();
+    const std::string out = readText(dir / "texel-view.out"),
+                      err = readText(dir / "texel-view.err");
+    ASSERT_EQ(code, 0) << err;
+    const size_t reload = out.find("shaders reloaded");
+    ASSERT_NE(reload, std::string::npos) << out;
+    const std::string line = out.substr(reload, out.find('\n', reload) - reload);
+    std::printf("[ measured ] %s\n", line.c_str());
+    EXPECT_NE(line.find("overlay/imgui.frag.glsl"), std::string::npos) << line;
+    EXPECT_NE(line.find("overlay/debug_view.frag.glsl"), std::string::npos) << line;
+
+    const texel::ImageData a = texel::loadImage(before), b = texel::loadImage(edited);
+    const auto pixel = [](const texel::ImageData& img, uint32_t x, uint32_t y) {
+        const uint8_t* p = img.data<uint8_t>() + (size_t(y) * img.width + x) * 4;
+        return std::array<int, 3>{p[0], p[1], p[2]};
+    };
+    const std::array<int, 3> greenPixel{0, 255, 0}, bluePixel{0, 0, 255};
+    std::printf("[ measured ] panel pixel (100, 60) before %d %d %d, after %d %d %d; depth view "
+                "pixel (440, 60) before %d %d %d, after %d %d %d\n",
+                pixel(a, 100, 60)[0], pixel(a, 100, 60)[1], pixel(a, 100, 60)[2],
+                pixel(b, 100, 60)[0], pixel(b, 100, 60)[1], pixel(b, 100, 60)[2],
+                pixel(a, 440, 60)[0], pixel(a, 440, 60)[1], pixel(a, 440, 60)[2],
+                pixel(b, 440, 60)[0], pixel(b, 440, 60)[1], pixel(b, 440, 60)[2]);
+    EXPECT_NE(pixel(a, 100, 60), greenPixel);
+    EXPECT_EQ(pixel(b, 100, 60), greenPixel);
+    EXPECT_NE(pixel(a, 440, 60), bluePixel);
+    EXPECT_EQ(pixel(b, 440, 60), bluePixel);
     fs::remove_all(dir);
 }
 

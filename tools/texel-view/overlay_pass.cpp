@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/render/upload.h"
+#include "passes/frame/frame_resources.h"
 #include "shaders/overlay/imgui.frag.h"
 #include "shaders/overlay/imgui.vert.h"
 
@@ -33,6 +34,9 @@ OverlayPass::OverlayPass(Context& ctx, Allocator& allocator, SamplerCache& sampl
     // ImGui's blending: straight alpha over, and coverage accumulated in alpha.
     desc.alphaBlend = true;
     pipeline_ = createGraphicsPipeline(ctx, desc);
+    desc.name = "overlay (with depth)";
+    desc.depthFormat = kDepthFormat;
+    withDepth_ = createGraphicsPipeline(ctx, desc);
 
     SamplerDesc s;
     s.magFilter = s.minFilter = VK_FILTER_LINEAR;
@@ -68,7 +72,7 @@ void OverlayPass::reserve(Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags
 }
 
 ImageHandle OverlayPass::record(RenderGraph& graph, ImageHandle display,
-                                const ImDrawData& drawData) {
+                                const ImDrawData& drawData, ImageHandle depth) {
     if (drawData.TotalVtxCount == 0) return display;
     reserve(vertices_, drawData.TotalVtxCount * sizeof(ImDrawVert),
             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "overlay vertices");
@@ -111,7 +115,7 @@ ImageHandle OverlayPass::record(RenderGraph& graph, ImageHandle display,
     indices_.flush();
 
     struct Data {
-        ImageHandle out, atlas;
+        ImageHandle out, atlas, depth;
         BufferHandle vertices, indices;
     };
     // Written by the host before the submit, which makes them visible: no earlier GPU access.
@@ -132,15 +136,17 @@ ImageHandle OverlayPass::record(RenderGraph& graph, ImageHandle display,
             d.indices = b.read(ib, Access::IndexBuffer);
             d.atlas = b.sample(atlas);
             d.out = b.colorAttachment(display, AttachmentLoad::load());
+            if (depth.valid()) d.depth = b.depthAttachment(depth, AttachmentLoad::load());
         },
         [this, push, draws = std::move(draws)](const PassResources& res, const Data& d,
                                                VkCommandBuffer cmd) {
-            pipeline_.bind(cmd);
+            const Pipeline& pipeline = d.depth.valid() ? withDepth_ : pipeline_;
+            pipeline.bind(cmd);
             VkDescriptorImageInfo info{sampler_, res.view(d.atlas),
                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             VkWriteDescriptorSet writes[] = {imageWrite(0, &info)};
-            pipeline_.push(cmd, writes);
-            pipeline_.pushConstants(cmd, push);
+            pipeline.push(cmd, writes);
+            pipeline.pushConstants(cmd, push);
             const VkBuffer vertexBuffer = res.buffer(d.vertices);
             const VkDeviceSize zero = 0;
             vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &zero);

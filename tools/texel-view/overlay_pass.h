@@ -1,7 +1,8 @@
 #pragma once
 // Draws Dear ImGui's frame (ImDrawData) over the display image as one graph pass after
-// tonemapping: the attachment is loaded and blended over, the graph derives its barriers and
-// begins dynamic rendering. The font atlas is uploaded once, at construction; each frame's
+// tonemapping: the attachment is loaded and blended over; the graph draws it inside the
+// rendering of the pass before (which wrote the display with the same attachments), so it costs
+// no barrier and no render pass of its own. The font atlas is uploaded once, at construction; each frame's
 // vertices and indices go to host-visible buffers the pass owns (texel-view has one frame in
 // flight: record() is called after the previous frame's fence, so the buffers are free).
 #include "engine/graph/render_graph.h"
@@ -20,15 +21,19 @@ class OverlayPass {
     OverlayPass(Context& ctx, Allocator& allocator, SamplerCache& samplers, VkFormat format);
 
     // Blends `drawData` over `display` (ImGui's display size must be the image's); returns the
-    // new version. Nothing is added when there is nothing to draw.
-    ImageHandle record(RenderGraph& graph, ImageHandle display, const ImDrawData& drawData);
+    // new version. Nothing is added when there is nothing to draw. `depth` (kDepthFormat, or
+    // invalid): the depth attachment the pass that last wrote `display` rendered with; the
+    // overlay then declares it too (neither tested nor written), so the graph draws it inside
+    // that pass's rendering (no barrier, no pass of its own: render_graph.h, execute).
+    ImageHandle record(RenderGraph& graph, ImageHandle display, const ImDrawData& drawData,
+                       ImageHandle depth = {});
 
   private:
     // Grows `buffer` to at least `bytes` (powers of two, so a growing panel reallocates rarely).
     void reserve(Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage, const char* name);
 
     Allocator& allocator_;
-    Pipeline pipeline_;
+    Pipeline pipeline_, withDepth_; // colour only; colour and a kDepthFormat attachment
     VkSampler sampler_;
     Image atlas_;
     Buffer vertices_, indices_;

@@ -273,8 +273,9 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         installCallbacks(window.window, &input);
         ImGuiSession imgui(window.window);
         SamplerCache samplers(ctx);
-        OverlayPass overlay(ctx, allocator, samplers, swapchain.format());
-        DebugViewPass debugView(ctx, samplers, swapchain.format());
+        // The viewer's own passes, made again with the renderer when shaders are reloaded.
+        auto overlay = std::make_unique<OverlayPass>(ctx, allocator, samplers, swapchain.format());
+        auto debugView = std::make_unique<DebugViewPass>(ctx, samplers, swapchain.format());
         GpuTimer timer(ctx);
         ViewerPanel panel;
         panel.visible = !options.noPanel;
@@ -466,7 +467,8 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 cameraChanged = true;
             }
             // Shader sources edited: all that read the file compiled again, then the renderer
-            // made again over them; a compile error keeps the renderer (and its pipelines).
+            // and the viewer's own passes made again over them; a compile error keeps them all
+            // (and their pipelines).
             if (shaderReload) {
                 const bool waited = std::any_of(
                     options.script.begin(), options.script.end(), [&](const ScriptStep& s) {
@@ -487,7 +489,18 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                     const auto t0 = std::chrono::steady_clock::now();
                     std::string error;
                     try {
+                        // Every pipeline of the frame: the viewer's own (panel, debug view) made
+                        // first and kept only if the renderer's are made too (all or none).
+                        vkDeviceWaitIdle(ctx.device());
+                        auto nextOverlay = std::make_unique<OverlayPass>(ctx, allocator, samplers,
+                                                                         swapchain.format());
+                        auto nextDebugView =
+                            std::make_unique<DebugViewPass>(ctx, samplers, swapchain.format());
                         error = replaceRenderer(renderer->gpuScene().scene());
+                        if (error.empty()) {
+                            overlay = std::move(nextOverlay);
+                            debugView = std::move(nextDebugView);
+                        }
                     } catch (const Error& e) { // a pipeline the device refused
                         error = printable(e.what());
                     }
@@ -596,10 +609,15 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             } catch (const InputError&) {
                 panel.debug = DebugSource{};
             }
-            display = debugView.record(graph, panel.debug, display,
-                                       DebugInputs{hdr, depth, shared.shadowMaps, &shared.scene},
-                                       renderer->gpuScene(), renderer->camera());
-            display = overlay.record(graph, display, *ImGui::GetDrawData());
+            const ImageHandle frameDisplay = display;
+            display = debugView->record(graph, panel.debug, display,
+                                        DebugInputs{hdr, depth, shared.shadowMaps, &shared.scene},
+                                        renderer->gpuScene(), renderer->camera());
+            // The panel draws in the rendering of the pass before it: with direct display that
+            // pass rendered the display with the main view's depth, so the panel declares it too.
+            const bool withDepth = display == frameDisplay && renderer->drawsDisplayDirectly();
+            display = overlay->record(graph, display, *ImGui::GetDrawData(),
+                                      withDepth ? depth : ImageHandle{});
             std::unique_ptr<Readback> shot;
             if (!shots.empty())
                 shot = std::make_unique<Readback>(allocator, graph, display,
