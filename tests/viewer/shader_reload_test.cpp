@@ -117,10 +117,11 @@ TEST(ViewerShaderReload, TheViewersOwnPipelinesFollowAnEdit) {
     const fs::path imgui = shaders / "overlay" / "imgui.frag.glsl",
                    debugView = shaders / "overlay" / "debug_view.frag.glsl";
     std::string green = readText(imgui), blue = readText(debugView);
-    const std::string body = "outColor = color * texture(atlas, uv);", main = "void main() {";
-    ASSERT_NE(green.find(body), std::string::npos) << "imgui.frag.glsl changed: fix this test";
+    const std::string main = "void main() {";
+    ASSERT_NE(green.find(main), std::string::npos) << "imgui.frag.glsl changed: fix this test";
     ASSERT_NE(blue.find(main), std::string::npos) << "debug_view.frag.glsl changed: fix this test";
-    green.replace(green.find(body), body.size(), "outColor = vec4(0.0, 1.0, 0.0, 1.0);");
+    green.replace(green.find(main), main.size(),
+                  main + "\n    outColor = vec4(0.0, 1.0, 0.0, 1.0);\n    return;");
     blue.replace(blue.find(main), main.size(),
                  main + "\n    outColor = vec4(0.0, 0.0, 1.0, 1.0);\n    return;");
 

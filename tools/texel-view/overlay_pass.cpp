@@ -9,6 +9,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 #include <cstring>
 
 namespace texel {
@@ -33,10 +35,14 @@ OverlayPass::OverlayPass(Context& ctx, Allocator& allocator, SamplerCache& sampl
     desc.cullMode = VK_CULL_MODE_NONE;
     // ImGui's blending: straight alpha over, and coverage accumulated in alpha.
     desc.alphaBlend = true;
-    pipeline_ = createGraphicsPipeline(ctx, desc);
-    desc.name = "overlay (with depth)";
-    desc.depthFormat = kDepthFormat;
-    withDepth_ = createGraphicsPipeline(ctx, desc);
+    for (int v = 0; v < 4; ++v) {
+        const bool solid = v & 1, withDepth = v & 2;
+        desc.name = std::string("overlay") + (solid ? " (solid)" : "") +
+                    (withDepth ? " (with depth)" : "");
+        desc.specialization.set(1, !solid); // imgui.frag's SAMPLE_ATLAS
+        desc.depthFormat = withDepth ? kDepthFormat : VK_FORMAT_UNDEFINED;
+        pipelines_[size_t(v)] = createGraphicsPipeline(ctx, desc);
+    }
 
     SamplerDesc s;
     s.magFilter = s.minFilter = VK_FILTER_LINEAR;
@@ -62,6 +68,46 @@ OverlayPass::OverlayPass(Context& ctx, Allocator& allocator, SamplerCache& sampl
     upload.run(ctx, allocator);
 }
 
+// The triangles of `c` in runs drawn alike: solid (every vertex on the atlas's white texel,
+// where the atlas multiplies by exactly 1: the product needs no fetch) or textured. A solid run
+// smaller than kMinSolidPixels stays in the textured draw around it: a draw and two pipeline
+// binds cost more on lavapipe than the fetches they save on a few pixels.
+std::vector<OverlayPass::Run> OverlayPass::solidRuns(const ImDrawList& list, const ImDrawCmd& c,
+                                                     ImVec2 white) {
+    constexpr float kMinSolidPixels = 2000.0f;
+    const ImDrawIdx* index = list.IdxBuffer.Data + c.IdxOffset;
+    const ImDrawVert* vertex = list.VtxBuffer.Data + c.VtxOffset;
+    const auto onWhite = [&](const ImDrawVert& v) {
+        return v.uv.x == white.x && v.uv.y == white.y;
+    };
+    // Consecutive triangles of one kind, with the pixels a solid run covers.
+    std::vector<Run> raw;
+    std::vector<float> area;
+    for (uint32_t i = 0; i + 2 < c.ElemCount; i += 3) {
+        const ImDrawVert &a = vertex[index[i]], &b = vertex[index[i + 1]],
+                         &d = vertex[index[i + 2]];
+        const bool solid = onWhite(a) && onWhite(b) && onWhite(d);
+        if (raw.empty() || raw.back().solid != solid) {
+            raw.push_back({i, 0, solid});
+            area.push_back(0);
+        }
+        raw.back().indexCount += 3;
+        area.back() += 0.5f * std::abs((b.pos.x - a.pos.x) * (d.pos.y - a.pos.y) -
+                                       (d.pos.x - a.pos.x) * (b.pos.y - a.pos.y));
+    }
+    // Small solid runs drawn textured, and neighbours of one kind joined.
+    std::vector<Run> runs;
+    for (size_t r = 0; r < raw.size(); ++r) {
+        Run run = raw[r];
+        run.solid = run.solid && area[r] >= kMinSolidPixels;
+        if (!runs.empty() && runs.back().solid == run.solid)
+            runs.back().indexCount += run.indexCount;
+        else
+            runs.push_back(run);
+    }
+    return runs;
+}
+
 void OverlayPass::reserve(Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage,
                           const char* name) {
     if (buffer && buffer.size() >= bytes) return;
@@ -79,13 +125,10 @@ ImageHandle OverlayPass::record(RenderGraph& graph, ImageHandle display,
     reserve(indices_, drawData.TotalIdxCount * sizeof(ImDrawIdx), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
             "overlay indices");
 
-    // One draw per ImGui command, its clip rectangle as the scissor (in pixels of the display).
-    struct Draw {
-        VkRect2D scissor;
-        uint32_t indexCount, firstIndex;
-        int32_t vertexOffset;
-    };
+    // Per ImGui command, its clip rectangle as the scissor (in pixels of the display), one draw
+    // per run of solid or textured triangles (solidRuns).
     std::vector<Draw> draws;
+    const ImVec2 white = ImGui::GetIO().Fonts->TexUvWhitePixel;
     VkDeviceSize vertexBytes = 0, indexBytes = 0;
     int32_t vertexBase = 0;
     uint32_t indexBase = 0;
@@ -104,9 +147,11 @@ ImageHandle OverlayPass::record(RenderGraph& graph, ImageHandle display,
                         x1 = std::min(c.ClipRect.z - origin.x, size.x),
                         y1 = std::min(c.ClipRect.w - origin.y, size.y);
             if (x1 <= x0 || y1 <= y0) continue;
-            draws.push_back({{{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}},
-                             c.ElemCount, indexBase + c.IdxOffset,
-                             vertexBase + int32_t(c.VtxOffset)});
+            const VkRect2D scissor{{int32_t(x0), int32_t(y0)},
+                                   {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+            for (const Run& run : solidRuns(list, c, white))
+                draws.push_back({scissor, run.indexCount, indexBase + c.IdxOffset + run.firstIndex,
+                                 vertexBase + int32_t(c.VtxOffset), run.solid});
         }
         vertexBase += list.VtxBuffer.Size;
         indexBase += uint32_t(list.IdxBuffer.Size);
@@ -140,20 +185,25 @@ ImageHandle OverlayPass::record(RenderGraph& graph, ImageHandle display,
         },
         [this, push, draws = std::move(draws)](const PassResources& res, const Data& d,
                                                VkCommandBuffer cmd) {
-            const Pipeline& pipeline = d.depth.valid() ? withDepth_ : pipeline_;
-            pipeline.bind(cmd);
             VkDescriptorImageInfo info{sampler_, res.view(d.atlas),
                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             VkWriteDescriptorSet writes[] = {imageWrite(0, &info)};
-            pipeline.push(cmd, writes);
-            pipeline.pushConstants(cmd, push);
             const VkBuffer vertexBuffer = res.buffer(d.vertices);
             const VkDeviceSize zero = 0;
             vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &zero);
             vkCmdBindIndexBuffer(cmd, res.buffer(d.indices), 0,
                                  sizeof(ImDrawIdx) == 2 ? VK_INDEX_TYPE_UINT16
                                                         : VK_INDEX_TYPE_UINT32);
+            const Pipeline* bound = nullptr;
             for (const Draw& draw : draws) {
+                const Pipeline& pipeline =
+                    pipelines_[size_t(draw.solid) + (d.depth.valid() ? 2 : 0)];
+                if (&pipeline != bound) {
+                    pipeline.bind(cmd);
+                    pipeline.push(cmd, writes);
+                    pipeline.pushConstants(cmd, push);
+                    bound = &pipeline;
+                }
                 vkCmdSetScissor(cmd, 0, 1, &draw.scissor);
                 vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, draw.vertexOffset, 0);
             }

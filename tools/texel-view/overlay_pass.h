@@ -11,7 +11,13 @@
 #include "engine/resources/image.h"
 #include "engine/resources/sampler_cache.h"
 
+#include <array>
+#include <vector>
+
 struct ImDrawData;
+struct ImDrawList;
+struct ImDrawCmd;
+struct ImVec2;
 
 namespace texel {
 
@@ -33,7 +39,21 @@ class OverlayPass {
     void reserve(Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage, const char* name);
 
     Allocator& allocator_;
-    Pipeline pipeline_, withDepth_; // colour only; colour and a kDepthFormat attachment
+    // One draw's triangles: solid ones skip the atlas fetch (imgui.frag's SAMPLE_ATLAS).
+    struct Run {
+        uint32_t firstIndex, indexCount; // within the command
+        bool solid;
+    };
+    struct Draw {
+        VkRect2D scissor;
+        uint32_t indexCount, firstIndex;
+        int32_t vertexOffset;
+        bool solid;
+    };
+    static std::vector<Run> solidRuns(const ImDrawList& list, const ImDrawCmd& cmd, ImVec2 white);
+
+    // [solid + 2 * with depth]: textured or solid; colour only or with a kDepthFormat attachment.
+    std::array<Pipeline, 4> pipelines_;
     VkSampler sampler_;
     Image atlas_;
     Buffer vertices_, indices_;
