@@ -18,6 +18,7 @@
 //   FRAME memory                      print the resident memory ("texel-view: frame N: resident
 //                                     K kB"), for leak tests
 //   FRAME frametime                   print the mean wall time of the last 60 frames (or fewer)
+//                                     and the process's CPU time per frame since the last one
 //   FRAME wait MS                     wait MS milliseconds (0 to 60000) before that frame: time
 //                                     for something outside to happen (a scene file edited)
 //   FRAME view final|hdr|depth        the debug view (debug_view_pass.h): the final picture, the

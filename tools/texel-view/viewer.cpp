@@ -33,6 +33,8 @@
 #include <memory>
 #include <utility>
 
+#include <sys/resource.h>
+
 namespace texel {
 namespace {
 
@@ -219,6 +221,14 @@ std::string shadowLayerText(const GpuScene& scene, uint32_t layer) {
     return {};
 }
 
+// User and system CPU time of the whole process (all threads), seconds.
+double processCpuSeconds() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const auto seconds = [](const timeval& t) { return double(t.tv_sec) + t.tv_usec * 1e-6; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 // --timings: the last frame's GPU time per pass, as texel-render prints them.
 void printTimings(const std::vector<PassTiming>& timings) {
     if (timings.empty()) {
@@ -316,6 +326,8 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         size_t nextStep = 0; // options.script[nextStep] is the next step to take
         bool resized = false, submitted = false;
         bool minimized = false; // iconified: waiting for a restore
+        double cpuAt = processCpuSeconds(); // at frame cpuFrame (the script's frametime steps)
+        uint32_t cpuFrame = 0;
         // A scripted click: pressed at clickFrame, released at the next frame.
         std::optional<ImVec2> click;
         uint32_t clickFrame = 0;
@@ -414,11 +426,20 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                                 (unsigned long long)residentKilobytes());
                     std::fflush(stdout);
                     break;
-                case ScriptAction::FrameTime:
-                    std::printf("texel-view: frame %u: mean frame time of the last 60: %.3f ms\n",
-                                frame, panel.meanFrameMs(60));
+                case ScriptAction::FrameTime: {
+                    // And the process's CPU time (every thread: llvmpipe's rasterizers too) per
+                    // frame since the last such step: the work a frame takes, which a loaded
+                    // machine stretches much less than the wall time.
+                    const double cpu = processCpuSeconds();
+                    std::printf("texel-view: frame %u: mean frame time of the last 60: %.3f ms "
+                                "(CPU %.3f ms a frame over frames %u-%u)\n",
+                                frame, panel.meanFrameMs(60),
+                                frame > cpuFrame ? (cpu - cpuAt) * 1000.0 / (frame - cpuFrame) : 0.0,
+                                cpuFrame, frame ? frame - 1 : 0);
                     std::fflush(stdout);
+                    cpuAt = cpu, cpuFrame = frame;
                     break;
+                }
                 case ScriptAction::View:
                     try {
                         DebugViewPass::checkSource(step.view, renderer->gpuScene(),
