@@ -71,10 +71,11 @@ OverlayPass::OverlayPass(Context& ctx, Allocator& allocator, SamplerCache& sampl
 // The triangles of `c` in runs drawn alike: solid (every vertex on the atlas's white texel,
 // where the atlas multiplies by exactly 1: the product needs no fetch) or textured. A solid run
 // smaller than kMinSolidPixels stays in the textured draw around it: a draw and two pipeline
-// binds cost more on lavapipe than the fetches they save on a few pixels.
+// binds cost more on lavapipe than the fetches they save on a few pixels, and the windows'
+// backgrounds are most of the panel's pixels (a widget's frame, ~170x19, is not worth it).
 std::vector<OverlayPass::Run> OverlayPass::solidRuns(const ImDrawList& list, const ImDrawCmd& c,
                                                      ImVec2 white) {
-    constexpr float kMinSolidPixels = 2000.0f;
+    constexpr float kMinSolidPixels = 16384.0f;
     const ImDrawIdx* index = list.IdxBuffer.Data + c.IdxOffset;
     const ImDrawVert* vertex = list.VtxBuffer.Data + c.VtxOffset;
     const auto onWhite = [&](const ImDrawVert& v) {
