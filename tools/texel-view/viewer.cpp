@@ -33,6 +33,8 @@
 #include <memory>
 #include <utility>
 
+#include <sys/resource.h>
+
 namespace texel {
 namespace {
 
@@ -60,6 +62,7 @@ struct Input {
     double lastX = 0, lastY = 0; // the cursor, as its callback last saw it
     std::vector<int> keys;       // keys pressed since the last frame
     double firstEvent = 0;       // wallSeconds() of the first input since the last frame, or 0
+    bool iconified = false;      // minimized by the window manager (GLFW's iconify callback)
     void stamp() {
         if (firstEvent == 0) firstEvent = wallSeconds();
     }
@@ -91,6 +94,9 @@ void installCallbacks(GLFWwindow* window, Input* input) {
         auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
         in->orbit.zoom(dy);
         in->stamp();
+    });
+    glfwSetWindowIconifyCallback(window, [](GLFWwindow* w, int iconified) {
+        static_cast<Input*>(glfwGetWindowUserPointer(w))->iconified = iconified == GLFW_TRUE;
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
         if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
@@ -215,6 +221,14 @@ std::string shadowLayerText(const GpuScene& scene, uint32_t layer) {
     return {};
 }
 
+// User and system CPU time of the whole process (all threads), seconds.
+double processCpuSeconds() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const auto seconds = [](const timeval& t) { return double(t.tv_sec) + t.tv_usec * 1e-6; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 // --timings: the last frame's GPU time per pass, as texel-render prints them.
 void printTimings(const std::vector<PassTiming>& timings) {
     if (timings.empty()) {
@@ -269,8 +283,9 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         installCallbacks(window.window, &input);
         ImGuiSession imgui(window.window);
         SamplerCache samplers(ctx);
-        OverlayPass overlay(ctx, allocator, samplers, swapchain.format());
-        DebugViewPass debugView(ctx, samplers, swapchain.format());
+        // The viewer's own passes, made again with the renderer when shaders are reloaded.
+        auto overlay = std::make_unique<OverlayPass>(ctx, allocator, samplers, swapchain.format());
+        auto debugView = std::make_unique<DebugViewPass>(ctx, samplers, swapchain.format());
         GpuTimer timer(ctx);
         ViewerPanel panel;
         panel.visible = !options.noPanel;
@@ -310,6 +325,9 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         uint32_t frame = 0, framesThisSecond = 0;
         size_t nextStep = 0; // options.script[nextStep] is the next step to take
         bool resized = false, submitted = false;
+        bool minimized = false; // iconified: waiting for a restore
+        double cpuAt = processCpuSeconds(); // at frame cpuFrame (the script's frametime steps)
+        uint32_t cpuFrame = 0;
         // A scripted click: pressed at clickFrame, released at the next frame.
         std::optional<ImVec2> click;
         uint32_t clickFrame = 0;
@@ -322,9 +340,24 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             glfwPollEvents();
             int w = 0, h = 0;
             glfwGetFramebufferSize(window.window, &w, &h);
-            if (w == 0 || h == 0) { // minimized
+            // Minimized: a 0x0 framebuffer (Windows), or iconified by the window manager (X11
+            // keeps the size; GLFW follows the ICCCM WM_STATE and calls back). Nothing is
+            // rendered or presented until an event restores it; the swapchain is then made
+            // again, since the surface may have changed meanwhile.
+            if (w == 0 || h == 0 || input.iconified) {
+                if (!minimized) {
+                    std::printf("texel-view: frame %u: minimized, waiting\n", frame);
+                    std::fflush(stdout);
+                    minimized = true;
+                }
                 glfwWaitEvents();
                 continue;
+            }
+            if (minimized) {
+                std::printf("texel-view: frame %u: restored (%dx%d)\n", frame, w, h);
+                std::fflush(stdout);
+                minimized = false;
+                resized = true;
             }
             if (resized || uint32_t(w) != swapchain.extent().width ||
                 uint32_t(h) != swapchain.extent().height) {
@@ -380,16 +413,33 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 case ScriptAction::Resize:
                     glfwSetWindowSize(window.window, int(step.x), int(step.y));
                     break;
+                case ScriptAction::Minimize:
+                    // A request to the window manager: its answer (WM_STATE) is awaited here for
+                    // up to 2 s, so the loop waits from the next frame on. Without a window
+                    // manager nothing happens.
+                    glfwIconifyWindow(window.window);
+                    for (int i = 0; i < 40 && !input.iconified; ++i)
+                        glfwWaitEventsTimeout(0.05);
+                    break;
                 case ScriptAction::Memory:
                     std::printf("texel-view: frame %u: resident %llu kB\n", frame,
                                 (unsigned long long)residentKilobytes());
                     std::fflush(stdout);
                     break;
-                case ScriptAction::FrameTime:
-                    std::printf("texel-view: frame %u: mean frame time of the last 60: %.3f ms\n",
-                                frame, panel.meanFrameMs(60));
+                case ScriptAction::FrameTime: {
+                    // And the process's CPU time (every thread: llvmpipe's rasterizers too) per
+                    // frame since the last such step: the work a frame takes, which a loaded
+                    // machine stretches much less than the wall time.
+                    const double cpu = processCpuSeconds();
+                    std::printf("texel-view: frame %u: mean frame time of the last 60: %.3f ms "
+                                "(CPU %.3f ms a frame over frames %u-%u)\n",
+                                frame, panel.meanFrameMs(60),
+                                frame > cpuFrame ? (cpu - cpuAt) * 1000.0 / (frame - cpuFrame) : 0.0,
+                                cpuFrame, frame ? frame - 1 : 0);
                     std::fflush(stdout);
+                    cpuAt = cpu, cpuFrame = frame;
                     break;
+                }
                 case ScriptAction::View:
                     try {
                         DebugViewPass::checkSource(step.view, renderer->gpuScene(),
@@ -438,7 +488,8 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 cameraChanged = true;
             }
             // Shader sources edited: all that read the file compiled again, then the renderer
-            // made again over them; a compile error keeps the renderer (and its pipelines).
+            // and the viewer's own passes made again over them; a compile error keeps them all
+            // (and their pipelines).
             if (shaderReload) {
                 const bool waited = std::any_of(
                     options.script.begin(), options.script.end(), [&](const ScriptStep& s) {
@@ -459,7 +510,18 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                     const auto t0 = std::chrono::steady_clock::now();
                     std::string error;
                     try {
+                        // Every pipeline of the frame: the viewer's own (panel, debug view) made
+                        // first and kept only if the renderer's are made too (all or none).
+                        vkDeviceWaitIdle(ctx.device());
+                        auto nextOverlay = std::make_unique<OverlayPass>(ctx, allocator, samplers,
+                                                                         swapchain.format());
+                        auto nextDebugView =
+                            std::make_unique<DebugViewPass>(ctx, samplers, swapchain.format());
                         error = replaceRenderer(renderer->gpuScene().scene());
+                        if (error.empty()) {
+                            overlay = std::move(nextOverlay);
+                            debugView = std::move(nextDebugView);
+                        }
                     } catch (const Error& e) { // a pipeline the device refused
                         error = printable(e.what());
                     }
@@ -568,10 +630,15 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             } catch (const InputError&) {
                 panel.debug = DebugSource{};
             }
-            display = debugView.record(graph, panel.debug, display,
-                                       DebugInputs{hdr, depth, shared.shadowMaps, &shared.scene},
-                                       renderer->gpuScene(), renderer->camera());
-            display = overlay.record(graph, display, *ImGui::GetDrawData());
+            const ImageHandle frameDisplay = display;
+            display = debugView->record(graph, panel.debug, display,
+                                        DebugInputs{hdr, depth, shared.shadowMaps, &shared.scene},
+                                        renderer->gpuScene(), renderer->camera());
+            // The panel draws in the rendering of the pass before it: with direct display that
+            // pass rendered the display with the main view's depth, so the panel declares it too.
+            const bool withDepth = display == frameDisplay && renderer->drawsDisplayDirectly();
+            display = overlay->record(graph, display, *ImGui::GetDrawData(),
+                                      withDepth ? depth : ImageHandle{});
             std::unique_ptr<Readback> shot;
             if (!shots.empty())
                 shot = std::make_unique<Readback>(allocator, graph, display,
