@@ -58,6 +58,20 @@ texel_shader_variants(pattern/pattern.frag.glsl  function "IMAGE=0"  image "IMAG
 # The shadow caster draws the relief into the shadow maps (its vertex stage projects for the light).
 texel_shader_variants(parallax/parallax.frag.glsl  plain ""  depth "DEPTH_WRITE=1"  caster "SHADOW_CASTER=1")
 texel_shader_variants(parallax/parallax.vert.glsl  plain ""  caster "SHADOW_CASTER=1")
+# Measurement only: the normal technique's fragment shader with one part replaced at a time
+# (texel-bench-peer's normal-mapping ablation; the macros are listed in the source).
+texel_shader_variants(bench/normal_ablation.frag.glsl
+    baseline       ""
+    constant       "CONSTANT"
+    base_only      "BASE_ONLY"
+    normal_only    "NORMAL_ONLY"
+    base_unorm     "BASE_UNORM"
+    normal_lod0    "NORMAL_LOD0"
+    no_lighting    "NO_LIGHTING"
+    peer_lighting  "PEER_LIGHTING"
+    no_frame       "NO_FRAME"
+    peer           "PEER"
+    peer_unorm     "PEER;BASE_UNORM")
 # Level 0 of relief's max-mip quadtree (relief_accel = "quadtree"): from a height image or a
 # built-in function.
 texel_shader_variants(parallax/height_max.comp.glsl  image "IMAGE=1"  function "IMAGE=0")

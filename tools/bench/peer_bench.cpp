@@ -17,6 +17,7 @@
 #include "engine/core/assets_folder.h"
 #include "engine/scene/scene_loader.h"
 #include "frame_cases.h"
+#include "peer_scenes.h"
 
 #include <filesystem>
 #include <fstream>
@@ -73,12 +74,17 @@ struct PeerCase {
     std::string scene;
 };
 
+// castell_wall's normal map, or the derived one without ../shared/assets.
+std::string normalMapLines() {
+    const std::string nm = asset("castell_wall/castell_wall_gk_v01_nm.jpg", "derived");
+    // castell_wall's map has green down the image (tests/conformance/normal_assets_test.cpp).
+    return "normal_map = \"" + nm + "\"\n" +
+           (nm == "derived" ? "" : "normal_green = \"directx\"\n");
+}
+
 std::vector<PeerCase> cases() {
     const std::string wall = "castell_wall/castell_wall_gk_v01_";
-    const std::string nm = asset(wall + "nm.jpg", "derived");
-    // castell_wall's map has green down the image (tests/conformance/normal_assets_test.cpp).
-    const std::string normalMap = "normal_map = \"" + nm + "\"\n" +
-                                  (nm == "derived" ? "" : "normal_green = \"directx\"\n");
+    const std::string normalMap = normalMapLines();
     const std::string height = "height = \"" + asset(wall + "hm.jpg", "sine") + "\"\n";
     std::vector<PeerCase> list = {
         {"textured lit quad (texture)", "texture", 5.67, quadScene()},
@@ -156,11 +162,18 @@ void printTable() {
 }
 
 } // namespace
+
+std::string bench::peerFloorScene(const std::string& technique, const std::string& extra) {
+    return floorScene(technique, extra);
+}
+std::string bench::peerNormalFloorScene() { return floorScene("normal", normalMapLines()); }
+
 } // namespace texel
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     texel::printTable();
+    texel::bench::printNormalAblation();
     return 0;
 }
