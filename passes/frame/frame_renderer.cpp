@@ -268,6 +268,9 @@ std::vector<std::string> FrameRenderer::assignTechniques() {
 void FrameRenderer::fitVariant() {
     const Scene& scene = gpuScene_->scene();
     variant_.lights = int32_t(std::min<size_t>(scene.lights.size(), kMaxLights));
+    variant_.pointLights = 0;
+    for (int32_t i = 0; i < variant_.lights; ++i)
+        if (scene.lights[size_t(i)].type == Light::Type::Point) variant_.pointLights |= 1 << i;
     // Decals blend and the environment's background pass draws HDR radiance.
     bool direct = options_.directDisplay && !stagesAdded_ && scene.decals.empty() && !background_;
     for (const TechniqueDraws& t : techniques_)

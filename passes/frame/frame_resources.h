@@ -45,6 +45,9 @@ struct FrameVariant {
     // The scene's light count, so lighting.glsl's loop over the lights has a constant bound
     // (llvmpipe unrolls it and drops the empty slots); -1: the loop reads FrameUniforms' count.
     int32_t lights = -1;
+    // Which of those lights are point lights (bit i: scene light i), so lighting.glsl's
+    // unrolled loop runs only each light's own kind of code; -1: read from the uniforms.
+    int32_t pointLights = -1;
     // Direct display output (FrameRendererOptions::directDisplay): when not UNDEFINED, the
     // view's colour target is this 8-bit sRGB format and every surface shader writes
     // clamp(radiance * exposure) itself (frame.glsl's frameOutput, the exposure from
@@ -57,15 +60,17 @@ struct FrameVariant {
     auto operator<=>(const FrameVariant&) const = default;
 };
 
-// lighting.glsl's TEXEL_SHADOWS and TEXEL_LIGHTS, frame.glsl's TEXEL_DISPLAY; ids below 64
+// lighting.glsl's TEXEL_SHADOWS, TEXEL_LIGHTS and TEXEL_POINT_LIGHTS, frame.glsl's TEXEL_DISPLAY; ids below 64
 // are the techniques' own.
 constexpr uint32_t kShadowsConstantId = 64;
 constexpr uint32_t kLightsConstantId = 65;
 constexpr uint32_t kDisplayConstantId = 66;
+constexpr uint32_t kPointLightsConstantId = 67;
 inline void specializeLighting(SpecializationConstants& constants, const FrameVariant& variant) {
     constants.set(kShadowsConstantId, variant.shadows);
     constants.set(kLightsConstantId, variant.lights);
     constants.set(kDisplayConstantId, variant.display != VK_FORMAT_UNDEFINED);
+    constants.set(kPointLightsConstantId, variant.pointLights);
 }
 
 // The scene's environment as one frame's graph sees it (passes/envmap/environment_map.h,

@@ -17,6 +17,15 @@ layout(constant_id = 64) const bool TEXEL_SHADOWS = true;
 // The scene's light count (FrameVariant::lights), so the light loop has a constant bound
 // (llvmpipe unrolls it and pays for no empty slot); -1: the loop reads frame.lightCount.
 layout(constant_id = 65) const int TEXEL_LIGHTS = -1;
+// Which of those lights are point lights (FrameVariant::pointLights, bit i = light i), so each
+// unrolled slot compiles only its own kind's code (llvmpipe runs both sides of a branch on a
+// uniform); -1 (or no constant count): the kind is read from lightVector[i].w.
+layout(constant_id = 67) const int TEXEL_POINT_LIGHTS = -1;
+
+bool isPointLight(int i) {
+    if (TEXEL_LIGHTS >= 0 && TEXEL_POINT_LIGHTS >= 0) return ((TEXEL_POINT_LIGHTS >> i) & 1) != 0;
+    return frame.lightVector[i].w != 0.0;
+}
 
 // Fraction of light i reaching `position`: the mean of a (2r+1)^2 grid of comparisons around
 // the point's texel in the light's map (a point light's: the cube face the point is seen in;
@@ -77,7 +86,7 @@ vec3 blinnPhong(vec3 albedo, vec3 position, vec3 normal) {
         float visibility = shadowVisibility(i, position);
         vec3 l;
         vec3 radiance = frame.lightColor[i].rgb;
-        if (frame.lightVector[i].w == 0.0) {
+        if (!isPointLight(i)) {
             l = normalize(-frame.lightVector[i].xyz);
         } else {
             vec3 d = frame.lightVector[i].xyz - position;

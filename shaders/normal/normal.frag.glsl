@@ -50,14 +50,23 @@ void main() {
     float alongV = GREEN == 0 ? -m.g : m.g;
     // sign(uv_scale): a mirrored axis runs the image backwards along T or B.
     vec2 mirror = vec2(t[0][0] < 0.0 ? -1.0 : 1.0, t[1][1] < 0.0 ? -1.0 : 1.0);
-    // Pu, Pv may be 0 at a degenerate point (a pole): fall back to the unperturbed normal.
-    vec3 tu = dot(f.pu, f.pu) > 0.0 ? normalize(f.pu) : vec3(0.0);
-    vec3 tv = dot(f.pv, f.pv) > 0.0 ? normalize(f.pv) : vec3(0.0);
-    vec3 objectN = mirror.x * m.r * tu + mirror.y * alongV * tv + m.b * f.n;
-    vec3 n = worldNormal(draw.model, objectN);
+    vec3 n; // world space, not normalized: blinnPhong normalizes
+    if (SURFACE == TEXEL_SURFACE_PLANE) {
+        // The plane's T, B, N are +X, +Z, +Y for every pixel, so the cofactor C of the model
+        // matrix carries them to its columns: C (a X + b Z + c Y) = a C[0] + b C[2] + c C[1]
+        // (worldNormal's product, without the object-space sum).
+        mat3 m3 = mat3(draw.model);
+        n = mirror.x * m.r * cross(m3[1], m3[2]) + mirror.y * alongV * cross(m3[0], m3[1]) +
+            m.b * cross(m3[2], m3[0]);
+    } else {
+        // Pu, Pv may be 0 at a degenerate point (a pole): fall back to the unperturbed normal.
+        vec3 tu = dot(f.pu, f.pu) > 0.0 ? normalize(f.pu) : vec3(0.0);
+        vec3 tv = dot(f.pv, f.pv) > 0.0 ? normalize(f.pv) : vec3(0.0);
+        n = worldNormal(draw.model, mirror.x * m.r * tu + mirror.y * alongV * tv + m.b * f.n);
+    }
     if (!gl_FrontFacing) n = -n;
     if (VIEW == 1) {
-        outColor = frameOutput(n * 0.5 + 0.5);
+        outColor = frameOutput(normalize(n) * 0.5 + 0.5);
     } else {
         SurfacePoint p = SurfacePoint(uv, duvdx, duvdy, objectPosition, objectNormal, worldPosition,
                                       gl_FrontFacing);
