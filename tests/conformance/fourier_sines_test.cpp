@@ -10,6 +10,7 @@
 #include "passes/technique.h"
 #include "tests/conformance/bump_reference.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/solid_reference_params.h"
 #include "tests/conformance/mapping_raycast.h"
 #include "tests/conformance/plane_normals.h"
 #include "tests/conformance/solid_bump_normals.h"
@@ -41,21 +42,6 @@ sines_phases = [0.0, 1.3, -2.1, 0.7, 4.0]
 sines_offset = 0.5
 )" + extra,
                            "fourier-sines", kSize);
-}
-
-// The material's terms as the CPU reference takes them, read from the checked parameters (not
-// from sineTermsOf, the GPU upload's reader).
-ref::SumOfSines cpuSines(const Material& m) {
-    const NumberList& f = m.params.numbers("sines_frequencies");
-    const NumberList& a = m.params.numbers("sines_amplitudes");
-    const NumberList& phi = m.params.numbers("sines_phases");
-    ref::SumOfSines s;
-    s.offset = m.params.number("sines_offset");
-    for (size_t i = 0; i < f.items(); ++i)
-        s.waves.push_back({{f.values[3 * i], f.values[3 * i + 1], f.values[3 * i + 2]},
-                           a.values[i],
-                           phi.values[i]});
-    return s;
 }
 
 // Every interior pixel's HDR radiance (grey t) against t at the ray-cast hit: the object point

@@ -18,6 +18,7 @@
 #include "passes/procedural/procedural_height.h"
 #include "passes/technique.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/solid_reference_params.h"
 #include "tests/harness/gpu_test.h"
 
 #include <algorithm>
@@ -97,34 +98,6 @@ sines_phases = [0.0, 1.3, -2.1, 0.7]
 sines_offset = 0.5
 height = "solid"
 )";
-
-ref::SolidParams solidParams(const Material& m) {
-    const TechniqueParams& p = m.params;
-    ref::SolidParams s;
-    s.noise = {p.integer("solid_octaves"), p.number("solid_lacunarity"), p.number("solid_gain"),
-               uint32_t(p.integer("solid_seed"))};
-    s.frequency = p.number("solid_frequency");
-    s.woodRings = p.number("wood_rings");
-    s.woodTurbulence = p.number("wood_turbulence");
-    s.woodSharpness = p.number("wood_sharpness");
-    s.woodGrain = p.number("wood_grain");
-    s.marbleFrequency = p.number("marble_frequency");
-    s.marbleTurbulence = p.number("marble_turbulence");
-    return s;
-}
-
-ref::SumOfSines cpuSines(const Material& m) {
-    const NumberList& f = m.params.numbers("sines_frequencies");
-    const NumberList& a = m.params.numbers("sines_amplitudes");
-    const NumberList& phi = m.params.numbers("sines_phases");
-    ref::SumOfSines s;
-    s.offset = m.params.number("sines_offset");
-    for (size_t i = 0; i < f.items(); ++i)
-        s.waves.push_back({{f.values[3 * i], f.values[3 * i + 1], f.values[3 * i + 2]},
-                           a.values[i],
-                           phi.values[i]});
-    return s;
-}
 
 // The documented bake: h at texel (i, j)'s centre s = ((i, j) + 1/2) / n, the solid texture's
 // height at (s, 0) moved into the solid frame.

@@ -12,6 +12,7 @@
 #include "passes/technique.h"
 #include "tests/conformance/bump_reference.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/solid_reference_params.h"
 #include "tests/conformance/mapping_raycast.h"
 #include "tests/conformance/plane_normals.h"
 #include "tests/conformance/solid_bump_normals.h"
@@ -40,21 +41,6 @@ Scene solidScene(const std::string& shape, const std::string& texture, const std
                            "technique = \"" + technique + "\"\ntexture = \"" + texture +
                                "\"\nsolid_seed = 17\n" + extra,
                            "solid-textures", kSize);
-}
-
-ref::SolidParams solidParams(const Material& m) {
-    const TechniqueParams& p = m.params;
-    ref::SolidParams s;
-    s.noise = {p.integer("solid_octaves"), p.number("solid_lacunarity"), p.number("solid_gain"),
-               uint32_t(p.integer("solid_seed"))};
-    s.frequency = p.number("solid_frequency");
-    s.woodRings = p.number("wood_rings");
-    s.woodTurbulence = p.number("wood_turbulence");
-    s.woodSharpness = p.number("wood_sharpness");
-    s.woodGrain = p.number("wood_grain");
-    s.marbleFrequency = p.number("marble_frequency");
-    s.marbleTurbulence = p.number("marble_turbulence");
-    return s;
 }
 
 struct Reference {
