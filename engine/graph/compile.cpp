@@ -41,30 +41,7 @@ void RenderGraph::validate() const {
             validateUse(pass, use, imageVersion, bufferVersion);
 
         // Within one pass a subresource may be used several ways only in one layout.
-        for (size_t a = 0; a < pass.uses.size(); ++a) {
-            for (size_t b = a + 1; b < pass.uses.size(); ++b) {
-                const ResourceUse &x = pass.uses[a], &y = pass.uses[b];
-                if (x.kind != ResourceKind::Image || y.kind != ResourceKind::Image ||
-                    x.index != y.index)
-                    continue;
-                const ImageDesc& d = images_[x.index].desc;
-                auto end = [](uint32_t base, uint32_t count, uint32_t total) {
-                    return count == Subresource::ALL ? total : base + count;
-                };
-                const bool mipsOverlap =
-                    x.range.baseMip < end(y.range.baseMip, y.range.mipCount, d.mipLevels) &&
-                    y.range.baseMip < end(x.range.baseMip, x.range.mipCount, d.mipLevels);
-                const bool layersOverlap =
-                    x.range.baseLayer < end(y.range.baseLayer, y.range.layerCount, d.layers) &&
-                    y.range.baseLayer < end(x.range.baseLayer, x.range.layerCount, d.layers);
-                const AccessInfo &ix = accessInfo(x.access), &iy = accessInfo(y.access);
-                if (mipsOverlap && layersOverlap && ix.layout != iy.layout)
-                    throw Error("render graph: pass '" + pass.name + "' uses image '" +
-                                images_[x.index].name + "' as both " + ix.name + " (" +
-                                layoutName(ix.layout) + ") and " + iy.name + " (" +
-                                layoutName(iy.layout) + ") on overlapping mips/layers");
-            }
-        }
+        requireOneLayoutPerSubresource(pass);
         // This pass's writes make the next versions current.
         for (const ResourceUse& use : pass.uses) {
             if (!use.write) continue;
@@ -83,6 +60,54 @@ void RenderGraph::validate() const {
         if (buffer.versions.exported && !buffer.imported && buffer.versions.current == 0)
             throw Error("render graph: transient buffer '" + buffer.name +
                         "' is exported but no pass writes it");
+    }
+}
+
+// Pairs of uses of one image only, each (layout, range) once: a pass that draws thousands of
+// meshes declares thousands of reads, mostly of the same few images the same way, and comparing
+// every pair of them made compile() quadratic in the draw count.
+void RenderGraph::requireOneLayoutPerSubresource(const PassNode& pass) const {
+    std::vector<const ResourceUse*> uses;
+    for (const ResourceUse& u : pass.uses)
+        if (u.kind == ResourceKind::Image) uses.push_back(&u);
+    std::stable_sort(uses.begin(), uses.end(), [](const ResourceUse* a, const ResourceUse* b) {
+        return a->index < b->index;
+    });
+    auto same = [](const ResourceUse* a, const ResourceUse* b) {
+        return a->index == b->index && accessInfo(a->access).layout == accessInfo(b->access).layout &&
+               a->range.baseMip == b->range.baseMip && a->range.mipCount == b->range.mipCount &&
+               a->range.baseLayer == b->range.baseLayer && a->range.layerCount == b->range.layerCount;
+    };
+    std::vector<const ResourceUse*> distinct; // one image's distinct uses, in declaration order
+    for (size_t first = 0; first < uses.size();) {
+        size_t last = first;
+        while (last < uses.size() && uses[last]->index == uses[first]->index) ++last;
+        distinct.clear();
+        for (size_t i = first; i < last; ++i)
+            if (std::none_of(distinct.begin(), distinct.end(),
+                             [&](const ResourceUse* d) { return same(d, uses[i]); }))
+                distinct.push_back(uses[i]);
+        for (size_t a = 0; a < distinct.size(); ++a)
+            for (size_t b = a + 1; b < distinct.size(); ++b) {
+                const ResourceUse &x = *distinct[a], &y = *distinct[b];
+                const ImageDesc& d = images_[x.index].desc;
+                auto end = [](uint32_t base, uint32_t count, uint32_t total) {
+                    return count == Subresource::ALL ? total : base + count;
+                };
+                const bool mipsOverlap =
+                    x.range.baseMip < end(y.range.baseMip, y.range.mipCount, d.mipLevels) &&
+                    y.range.baseMip < end(x.range.baseMip, x.range.mipCount, d.mipLevels);
+                const bool layersOverlap =
+                    x.range.baseLayer < end(y.range.baseLayer, y.range.layerCount, d.layers) &&
+                    y.range.baseLayer < end(x.range.baseLayer, x.range.layerCount, d.layers);
+                const AccessInfo &ix = accessInfo(x.access), &iy = accessInfo(y.access);
+                if (mipsOverlap && layersOverlap && ix.layout != iy.layout)
+                    throw Error("render graph: pass '" + pass.name + "' uses image '" +
+                                images_[x.index].name + "' as both " + ix.name + " (" +
+                                layoutName(ix.layout) + ") and " + iy.name + " (" +
+                                layoutName(iy.layout) + ") on overlapping mips/layers");
+            }
+        first = last;
     }
 }
 

@@ -8,13 +8,14 @@
 namespace texel {
 namespace {
 
+uint64_t declaredKey(ResourceKind kind, uint32_t index) {
+    return uint64_t(kind == ResourceKind::Image ? 0 : 1) << 32 | index;
+}
+
 template <class Node>
-void requireDeclared(const std::vector<ResourceUse>& uses, ResourceKind kind, uint32_t index,
-                     const std::string& pass, const Node& node, const char* call) {
-    const bool declared = std::any_of(uses.begin(), uses.end(), [&](const ResourceUse& u) {
-        return u.kind == kind && u.index == index;
-    });
-    if (!declared)
+void requireDeclared(const std::vector<uint64_t>& declared, uint64_t key, const std::string& pass,
+                     const Node& node, const char* call) {
+    if (!std::binary_search(declared.begin(), declared.end(), key))
         throw Error("render graph: pass '" + pass + "' calls " + call + "('" + node.name +
                     "') but did not declare it in its setup");
 }
@@ -27,15 +28,23 @@ const std::string& PassResources::passName() const {
 
 // Every accessor checks the handle and that the pass declared it: an undeclared resource has no
 // barrier protecting it, which is the kind of bug that otherwise only shows as wrong pixels.
+const std::vector<uint64_t>& PassResources::declared() const {
+    if (declared_.empty()) {
+        for (const ResourceUse& u : graph_.nodes_[pass_].uses)
+            declared_.push_back(declaredKey(u.kind, u.index));
+        std::sort(declared_.begin(), declared_.end());
+    }
+    return declared_;
+}
+
 void PassResources::check(ImageHandle h, const char* call) const {
     const auto& node = graph_.imageNode(h, call);
-    requireDeclared(graph_.nodes_[pass_].uses, ResourceKind::Image, h.index, passName(), node,
-                    call);
+    requireDeclared(declared(), declaredKey(ResourceKind::Image, h.index), passName(), node, call);
 }
 
 void PassResources::check(BufferHandle h, const char* call) const {
     const auto& node = graph_.bufferNode(h, call);
-    requireDeclared(graph_.nodes_[pass_].uses, ResourceKind::Buffer, h.index, passName(), node,
+    requireDeclared(declared(), declaredKey(ResourceKind::Buffer, h.index), passName(), node,
                     call);
 }
 

@@ -5,6 +5,7 @@
 #include "engine/graph/handles.h"
 #include "engine/resources/image.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,10 +37,15 @@ class PassResources {
 
     void check(ImageHandle h, const char* call) const;
     void check(BufferHandle h, const char* call) const;
+    const std::vector<uint64_t>& declared() const;
 
     const RenderGraph& graph_;
     Context& context_;
     uint32_t pass_; // declaration index
+    // The pass's declared (kind, index) keys, sorted, made on the first check: a pass drawing
+    // thousands of meshes asks for thousands of handles, and a scan of its uses for each one
+    // made recording quadratic in the draw count.
+    mutable std::vector<uint64_t> declared_;
 };
 
 } // namespace texel

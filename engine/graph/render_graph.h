@@ -181,6 +181,7 @@ class RenderGraph {
 
     // compile stages (compile.cpp, barriers.cpp)
     void validate() const;
+    void requireOneLayoutPerSubresource(const PassNode& pass) const;
     void validateUse(const PassNode& pass, const ResourceUse& use,
                      const std::vector<uint32_t>& imageVersion,
                      const std::vector<uint32_t>& bufferVersion) const;

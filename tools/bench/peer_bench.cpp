@@ -20,6 +20,8 @@
 #include "frame_cases.h"
 #include "peer_scenes.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -168,6 +170,20 @@ void printTable() {
     std::printf("\npeer figures from %s\n", source.c_str());
 }
 
+// TEXEL_PEER_SCENES=DIR: each case's scene as DIR/NN.toml (its label on the first line), so
+// texel-view can time the same frame in a window, present included, as the peer is timed.
+void writeSceneFiles(const std::filesystem::path& dir) {
+    std::filesystem::create_directories(dir);
+    int n = 0;
+    for (const PeerCase& c : cases()) {
+        char name[16];
+        std::snprintf(name, sizeof name, "%02d.toml", n++);
+        std::ofstream(dir / name) << "# " << c.label << " (peer: " << c.peerConfig << ")\n"
+                                  << c.scene;
+        std::printf("%s: %s\n", (dir / name).c_str(), c.label.c_str());
+    }
+}
+
 } // namespace
 
 std::string bench::peerFloorScene(const std::string& technique, const std::string& extra) {
@@ -178,6 +194,10 @@ std::string bench::peerNormalFloorScene() { return floorScene("normal", normalMa
 } // namespace texel
 
 int main(int argc, char** argv) {
+    if (const char* dir = std::getenv("TEXEL_PEER_SCENES")) {
+        texel::writeSceneFiles(dir);
+        return 0;
+    }
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     texel::printTable();
