@@ -52,8 +52,8 @@ TEST(GltfMaterialMapping, AlphaSidesOcclusionAndEmissionAreForwardsParameters) {
     g.emissiveImage = 1;
     g.emissiveFactor = {0.5f, 0.25f, 1.0f};
     const GltfModel model = oneMaterial(g);
-    const TechniqueParams& p = gltfMaterial(model, 0, "forward").params;
-    const auto& v = p.values();
+    const Material blend = gltfMaterial(model, 0, "forward");
+    const auto& v = blend.params.values();
     EXPECT_EQ(std::get<std::string>(v.at("alpha_mode")), "blend");
     EXPECT_EQ(std::get<double>(v.at("opacity")), 0.25);
     EXPECT_EQ(v.count("alpha_cutoff"), 0u); // mask only
@@ -67,7 +67,8 @@ TEST(GltfMaterialMapping, AlphaSidesOcclusionAndEmissionAreForwardsParameters) {
     g.alphaCutoff = 0.75f;
     g.doubleSided = true;
     g.emissiveFactor = glm::vec3(0.0f); // factor 0: no emission, so no map either
-    const auto& w = gltfMaterial(oneMaterial(g), 0, "forward").params.values();
+    const Material mask = gltfMaterial(oneMaterial(g), 0, "forward");
+    const auto& w = mask.params.values(); // of a named Material: into a temporary it would dangle
     EXPECT_EQ(std::get<std::string>(w.at("alpha_mode")), "mask");
     EXPECT_EQ(std::get<double>(w.at("alpha_cutoff")), 0.75);
     EXPECT_EQ(w.count("double_sided"), 0u);
