@@ -6,6 +6,7 @@
 #include "engine/scene/scene_loader.h"
 #include "passes/forward/forward_pass.h"
 #include "passes/frame/frame_renderer.h"
+#include "passes/technique.h"
 #include "tests/harness/gpu_test.h"
 
 #include <cstdio>
@@ -60,7 +61,8 @@ TEST_F(ForwardVariants, SameAsUberShaderForEveryFilter) {
 
 TEST_F(ForwardVariants, OnePipelinePerDistinctChoice) {
     // default: four meshes, all uv-mapped and trilinear; the cube and the torus share `stripes`.
-    const Scene scene = loadScene("default", {"output.width=32", "output.height=18"});
+    Scene scene = loadScene("default", {"output.width=32", "output.height=18"});
+    checkTechniques(scene); // the parameters' defaults, as FrameRenderer's upload has them
     SamplerCache samplers(ctx());
     GpuScene gpuScene(ctx(), allocator(), scene);
     ForwardPass pass(ctx(), samplers);
