@@ -9,12 +9,12 @@
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "tools/bench/bench_util.h"
+#include "tools/bench/gltf_grid.h"
 
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
@@ -27,91 +27,11 @@ namespace fs = std::filesystem;
 constexpr uint32_t kGrid = 128; // quads a side
 const uint32_t kSplits[] = {1, 4, 16, 64};
 
-template <class T> void put(std::string& b, const T& v) {
-    b.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-
-// The grid over [0, 1]^2 in the x-z plane as `split` x `split` primitives of one mesh, each a
-// patch with its own positions, normals, uvs and u32 indices.
-void writeSplitGrid(uint32_t split, const fs::path& path) {
-    const uint32_t side = kGrid / split, verts = (side + 1) * (side + 1);
-    std::string bin, views, accessors, primitives;
-    auto view = [&](size_t offset, size_t length) {
-        views += std::string(views.empty() ? "" : ",") + R"({"buffer":0,"byteOffset":)" +
-                 std::to_string(offset) + R"(,"byteLength":)" + std::to_string(length) + "}";
-    };
-    uint32_t accessor = 0;
-    for (uint32_t pj = 0; pj < split; ++pj)
-        for (uint32_t pi = 0; pi < split; ++pi) {
-            const size_t p = bin.size();
-            for (uint32_t j = 0; j <= side; ++j)
-                for (uint32_t i = 0; i <= side; ++i) {
-                    put(bin, float(pi * side + i) / kGrid);
-                    put(bin, 0.0f);
-                    put(bin, float(pj * side + j) / kGrid);
-                }
-            const size_t n = bin.size();
-            for (uint32_t k = 0; k < verts; ++k) {
-                put(bin, 0.0f);
-                put(bin, 1.0f);
-                put(bin, 0.0f);
-            }
-            const size_t t = bin.size();
-            for (uint32_t j = 0; j <= side; ++j)
-                for (uint32_t i = 0; i <= side; ++i) {
-                    put(bin, float(pi * side + i) / kGrid);
-                    put(bin, float(pj * side + j) / kGrid);
-                }
-            const size_t x = bin.size();
-            for (uint32_t j = 0; j < side; ++j)
-                for (uint32_t i = 0; i < side; ++i) {
-                    const uint32_t a = j * (side + 1) + i, b = a + 1, c = a + side + 1, d = c + 1;
-                    for (uint32_t v : {a, c, b, b, c, d})
-                        put(bin, v);
-                }
-            view(p, n - p);
-            view(n, t - n);
-            view(t, x - t);
-            view(x, bin.size() - x);
-            const std::string count = std::to_string(verts);
-            accessors += std::string(accessors.empty() ? "" : ",") + R"({"bufferView":)" +
-                         std::to_string(accessor) + R"(,"componentType":5126,"count":)" + count +
-                         R"(,"type":"VEC3"},{"bufferView":)" + std::to_string(accessor + 1) +
-                         R"(,"componentType":5126,"count":)" + count +
-                         R"(,"type":"VEC3"},{"bufferView":)" + std::to_string(accessor + 2) +
-                         R"(,"componentType":5126,"count":)" + count +
-                         R"(,"type":"VEC2"},{"bufferView":)" + std::to_string(accessor + 3) +
-                         R"(,"componentType":5125,"count":)" +
-                         std::to_string(size_t(side) * side * 6) + R"(,"type":"SCALAR"})";
-            primitives += std::string(primitives.empty() ? "" : ",") +
-                          R"({"attributes":{"POSITION":)" + std::to_string(accessor) +
-                          R"(,"NORMAL":)" + std::to_string(accessor + 1) + R"(,"TEXCOORD_0":)" +
-                          std::to_string(accessor + 2) + R"(},"indices":)" +
-                          std::to_string(accessor + 3) + "}";
-            accessor += 4;
-        }
-    std::string json =
-        R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
-        R"("meshes":[{"primitives":[)" +
-        primitives + R"(]}],"buffers":[{"byteLength":)" + std::to_string(bin.size()) +
-        R"(}],"bufferViews":[)" + views + R"(],"accessors":[)" + accessors + "]}";
-    while (json.size() % 4)
-        json += ' ';
-    std::string glb = "glTF";
-    put(glb, uint32_t(2));
-    put(glb, uint32_t(12 + 8 + json.size() + 8 + bin.size()));
-    put(glb, uint32_t(json.size()));
-    glb += "JSON" + json;
-    put(glb, uint32_t(bin.size()));
-    glb += std::string("BIN\0", 4) + bin;
-    std::ofstream(path, std::ios::binary) << glb;
-}
-
 fs::path gridFile(uint32_t split) {
     const fs::path dir = fs::temp_directory_path() / "texel_gltf_bench";
     fs::create_directories(dir);
     const fs::path path = dir / ("grid_split_" + std::to_string(split) + ".glb");
-    if (!fs::exists(path)) writeSplitGrid(split, path);
+    if (!fs::exists(path)) bench::writeGridGlb(kGrid, split, path);
     return path;
 }
 
