@@ -29,6 +29,9 @@ struct QuadImage {
     uint32_t width = 1, height = 1;
     std::vector<glm::u8vec4> texels; // row-major, top row first
     int sampler = 0;                 // the texture's sampler (0: NEAREST, REPEAT)
+    // Non-zero: the texture gets a NEAREST sampler of its own with these glTF wrap modes
+    // (10497 REPEAT, 33648 MIRRORED_REPEAT, 33071 CLAMP_TO_EDGE) instead of `sampler`.
+    int wrapS = 0, wrapT = 0;
 };
 
 template <class T> void appendBytes(std::string& buf, std::initializer_list<T> values) {
@@ -42,6 +45,10 @@ inline std::filesystem::path writeQuads(const std::string& name, const std::vect
     const std::filesystem::path dir = testOutputDir() / name;
     std::filesystem::create_directories(dir);
     std::string bin, views, accessors, meshes, nodes, materials, textures, imageList;
+    // Samplers 0 and 1 are always there; an image with wrap modes of its own adds one.
+    std::string samplers = R"({"magFilter":9728,"minFilter":9728},)"
+                           R"({"magFilter":9728,"minFilter":9728,"wrapS":33071,"wrapT":33648})";
+    int samplerCount = 2;
     auto view = [&](size_t offset, size_t length) {
         views += std::string(views.empty() ? "" : ",") + R"({"buffer":0,"byteOffset":)" +
                  std::to_string(offset) + R"(,"byteLength":)" + std::to_string(length) + "}";
@@ -88,8 +95,14 @@ inline std::filesystem::path writeQuads(const std::string& name, const std::vect
                 data.data<uint8_t>()[t * 4 + size_t(c)] = im.texels[t][c];
         const std::string file = "image" + std::to_string(i) + ".png";
         saveImage(dir / file, data);
+        int sampler = im.sampler;
+        if (im.wrapS != 0) {
+            samplers += R"(,{"magFilter":9728,"minFilter":9728,"wrapS":)" +
+                        std::to_string(im.wrapS) + R"(,"wrapT":)" + std::to_string(im.wrapT) + "}";
+            sampler = samplerCount++;
+        }
         textures += std::string(textures.empty() ? "" : ",") + R"({"source":)" + std::to_string(i) +
-                    R"(,"sampler":)" + std::to_string(im.sampler) + "}";
+                    R"(,"sampler":)" + std::to_string(sampler) + "}";
         imageList += std::string(imageList.empty() ? "" : ",") + R"({"uri":")" + file + "\"}";
     }
     std::string sceneNodes;
@@ -102,8 +115,7 @@ inline std::filesystem::path writeQuads(const std::string& name, const std::vect
         << materials << "]";
     if (!images.empty())
         out << R"(,"textures":[)" << textures << R"(],"images":[)" << imageList
-            << R"(],"samplers":[{"magFilter":9728,"minFilter":9728},)"
-            << R"({"magFilter":9728,"minFilter":9728,"wrapS":33071,"wrapT":33648}])";
+            << R"(],"samplers":[)" << samplers << "]";
     out << R"(,"buffers":[{"uri":")" << name << R"(.bin","byteLength":)" << bin.size()
         << R"(}],"bufferViews":[)" << views << R"(],"accessors":[)" << accessors << "]}";
     return dir / (name + ".gltf");
