@@ -29,6 +29,28 @@ void fft1d(std::vector<std::complex<double>>& data, size_t n, size_t start, size
     }
 }
 
+// The mean |f|^2 over each integer radius |k| of an n x n x `depth` spectrum (depth 1: a 2D one),
+// k's components taken as signed frequencies (index >= n/2 wraps to index - n); radii beyond
+// n/2 (the corners outside the inscribed circle or sphere) are left out.
+std::vector<double> radialMean(const std::vector<std::complex<double>>& f, size_t n, size_t depth) {
+    std::vector<double> sum(n / 2 + 1, 0.0), count(n / 2 + 1, 0.0);
+    const long half = long(n / 2);
+    auto wrap = [&](size_t i) { return long(i) >= half ? long(i) - long(n) : long(i); };
+    for (size_t z = 0; z < depth; ++z)
+        for (size_t y = 0; y < n; ++y)
+            for (size_t x = 0; x < n; ++x) {
+                const long kx = wrap(x), ky = wrap(y), kz = wrap(z);
+                const size_t r =
+                    size_t(std::lround(std::sqrt(double(kx * kx + ky * ky + kz * kz))));
+                if (r > n / 2) continue;
+                sum[r] += std::norm(f[(z * n + y) * n + x]);
+                count[r] += 1.0;
+            }
+    for (size_t r = 0; r < sum.size(); ++r)
+        sum[r] = count[r] > 0 ? sum[r] / count[r] : 0.0;
+    return sum;
+}
+
 } // namespace
 
 void fft2d(std::vector<std::complex<double>>& data, size_t n) {
@@ -41,20 +63,7 @@ void fft2d(std::vector<std::complex<double>>& data, size_t n) {
 std::vector<double> radialPowerSpectrum(const std::vector<double>& field, size_t n) {
     std::vector<std::complex<double>> f(field.begin(), field.end());
     fft2d(f, n);
-    std::vector<double> sum(n / 2 + 1, 0.0), count(n / 2 + 1, 0.0);
-    const long half = long(n / 2);
-    for (size_t y = 0; y < n; ++y)
-        for (size_t x = 0; x < n; ++x) {
-            const long kx = long(x) >= half ? long(x) - long(n) : long(x);
-            const long ky = long(y) >= half ? long(y) - long(n) : long(y);
-            const size_t r = size_t(std::lround(std::sqrt(double(kx * kx + ky * ky))));
-            if (r > n / 2) continue; // the corners beyond the inscribed circle
-            sum[r] += std::norm(f[y * n + x]);
-            count[r] += 1.0;
-        }
-    for (size_t r = 0; r < sum.size(); ++r)
-        sum[r] = count[r] > 0 ? sum[r] / count[r] : 0.0;
-    return sum;
+    return radialMean(f, n, 1);
 }
 
 void fft3d(std::vector<std::complex<double>>& data, size_t n) {
@@ -72,22 +81,7 @@ void fft3d(std::vector<std::complex<double>>& data, size_t n) {
 std::vector<double> radialPowerSpectrum3d(const std::vector<double>& field, size_t n) {
     std::vector<std::complex<double>> f(field.begin(), field.end());
     fft3d(f, n);
-    std::vector<double> sum(n / 2 + 1, 0.0), count(n / 2 + 1, 0.0);
-    const long half = long(n / 2);
-    auto wrap = [&](size_t i) { return long(i) >= half ? long(i) - long(n) : long(i); };
-    for (size_t z = 0; z < n; ++z)
-        for (size_t y = 0; y < n; ++y)
-            for (size_t x = 0; x < n; ++x) {
-                const long kx = wrap(x), ky = wrap(y), kz = wrap(z);
-                const size_t r =
-                    size_t(std::lround(std::sqrt(double(kx * kx + ky * ky + kz * kz))));
-                if (r > n / 2) continue; // beyond the inscribed sphere
-                sum[r] += std::norm(f[(z * n + y) * n + x]);
-                count[r] += 1.0;
-            }
-    for (size_t r = 0; r < sum.size(); ++r)
-        sum[r] = count[r] > 0 ? sum[r] / count[r] : 0.0;
-    return sum;
+    return radialMean(f, n, n);
 }
 
 double logLogSlope(const std::vector<double>& power, size_t first, size_t last) {
