@@ -12,6 +12,7 @@
 #include "passes/procedural/spectral_field.h"
 #include "passes/technique.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/spectral_readback.h"
 #include "tests/harness/gpu_test.h"
 
 #include <algorithm>
@@ -22,29 +23,7 @@
 namespace texel::test {
 namespace {
 
-class FourierSpectral3d : public GpuTest {
-  protected:
-    // The volume's texels (R of RGBA16F), x fastest, then y, then z.
-    std::vector<double> synthesize(const SpectralField& f) {
-        RenderGraph graph;
-        ImageDesc desc;
-        desc.kind = ImageKind::Image3D;
-        desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
-        desc.width = desc.height = desc.depth = f.size;
-        desc.usage = VK_IMAGE_USAGE_STORAGE_BIT;
-        SpectralFieldSynth synth(ctx());
-        const ImageHandle image =
-            synth.record(graph, f, graph.createImage("spectral test volume", desc));
-        Readback back(allocator(), graph, image, desc, "spectral test volume");
-        graph.run(ctx(), allocator());
-        const ImageData data = back.result();
-        std::vector<double> field(size_t(f.size) * f.size * f.size);
-        const uint16_t* p = data.data<uint16_t>();
-        for (size_t i = 0; i < field.size(); ++i)
-            field[i] = halfToFloat(p[4 * i]);
-        return field;
-    }
-};
+class FourierSpectral3d : public GpuTest {};
 
 // A shell of radius r holds ~4 pi r^2 modes (a 2D ring ~2 pi r), each of power |F|^2 (1 + cos
 // theta) / 2 with a random theta: the shells' means scatter by ~1/(sqrt(2 pi) r), and the fit
@@ -52,7 +31,7 @@ class FourierSpectral3d : public GpuTest {
 TEST_F(FourierSpectral3d, PowerSpectrumFollowsOneOverFToTheBeta) {
     for (double beta : {2.0, 3.0}) {
         const SpectralField f{64, beta, 7, 3};
-        std::vector<double> field = synthesize(f);
+        std::vector<double> field = synthesizeField(ctx(), allocator(), f);
         double mean = 0, lo = 1, hi = 0;
         for (double v : field)
             mean += v / double(field.size()), lo = std::min(lo, v), hi = std::max(hi, v);

@@ -12,6 +12,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "passes/procedural/spectral_field.h"
 #include "passes/technique.h"
+#include "tests/conformance/spectral_readback.h"
 #include "tests/harness/gpu_test.h"
 
 #include <algorithm>
@@ -24,28 +25,7 @@
 namespace texel::test {
 namespace {
 
-class FourierSpectral : public GpuTest {
-  protected:
-    // The field's texels (the R channel of its RGBA16F image), row-major.
-    std::vector<double> synthesize(const SpectralField& f) {
-        RenderGraph graph;
-        ImageDesc desc;
-        desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
-        desc.width = desc.height = f.size;
-        desc.usage = VK_IMAGE_USAGE_STORAGE_BIT;
-        SpectralFieldSynth synth(ctx());
-        const ImageHandle image =
-            synth.record(graph, f, graph.createImage("spectral test field", desc));
-        Readback back(allocator(), graph, image, desc, "spectral test field");
-        graph.run(ctx(), allocator());
-        const ImageData data = back.result();
-        std::vector<double> field(size_t(f.size) * f.size);
-        const uint16_t* p = data.data<uint16_t>();
-        for (size_t i = 0; i < field.size(); ++i)
-            field[i] = halfToFloat(p[4 * i]);
-        return field;
-    }
-};
+class FourierSpectral : public GpuTest {};
 
 // spectral_spectrum.comp.glsl's hash and phases, from its comment: phi(k) = 2 pi h / 2^32 with
 // h = hash(k.y n + k.x + hash(seed * 0x9e3779b9 + 1)), Wellons' lowbias32.
@@ -92,7 +72,7 @@ std::vector<double> cpuField(const SpectralField& f) {
 TEST_F(FourierSpectral, PowerSpectrumFollowsOneOverFToTheBeta) {
     for (double beta : {2.0, 3.0}) {
         const SpectralField f{256, beta, 7};
-        std::vector<double> field = synthesize(f);
+        std::vector<double> field = synthesizeField(ctx(), allocator(), f);
         double mean = 0;
         for (double v : field)
             mean += v / double(field.size());
@@ -111,7 +91,7 @@ TEST_F(FourierSpectral, PowerSpectrumFollowsOneOverFToTheBeta) {
 // float32 FFT of 2 log2 n stages errs by ~1e-6 relative to the field's spread. Tolerance 1e-3.
 TEST_F(FourierSpectral, FieldEqualsCpuSynthesisOfTheSameSpectrum) {
     const SpectralField f{128, 2.5, 3};
-    const std::vector<double> gpu = synthesize(f), cpu = cpuField(f);
+    const std::vector<double> gpu = synthesizeField(ctx(), allocator(), f), cpu = cpuField(f);
     double worst = 0, sum = 0, lo = 1, hi = 0;
     size_t clamped = 0;
     for (size_t i = 0; i < gpu.size(); ++i) {
