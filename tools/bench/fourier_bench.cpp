@@ -35,20 +35,19 @@ double volumeBytes() {
     return buffer + 21.0 * 2.0 * buffer + buffer + buffer;
 }
 
-void BM_SpectralVolume128(benchmark::State& state) {
+// Each iteration's GPU time of synthesising `field` into a new RGBA16F image of `desc`'s kind and
+// size (STORAGE and SAMPLED), recorded as `key`; one transient cache for every run.
+void benchSynthesis(benchmark::State& state, const SpectralField& field, ImageDesc desc,
+                    const char* image, const char* key) {
     Device& d = device();
     SpectralFieldSynth synth(d.ctx);
     auto cache = std::make_shared<TransientCache>();
-    ImageDesc desc;
-    desc.kind = ImageKind::Image3D;
     desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
-    desc.width = desc.height = desc.depth = kVolume;
     desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     auto run = [&] {
         RenderGraph g;
         g.useTransientCache(cache);
-        const ImageHandle out = synth.record(g, SpectralField{kVolume, 2.5, 1, 3},
-                                             g.createImage("bench volume", desc));
+        const ImageHandle out = synth.record(g, field, g.createImage(image, desc));
         g.exportImage(out, Access::SampledFragment);
         RunOptions options;
         options.timings = true;
@@ -56,30 +55,20 @@ void BM_SpectralVolume128(benchmark::State& state) {
     };
     run(); // transients and pipelines warm
     for (auto _ : state)
-        record(state, "gpu3d", run());
+        record(state, key, run());
+}
+
+void BM_SpectralVolume128(benchmark::State& state) {
+    ImageDesc desc;
+    desc.kind = ImageKind::Image3D;
+    desc.width = desc.height = desc.depth = kVolume;
+    benchSynthesis(state, SpectralField{kVolume, 2.5, 1, 3}, desc, "bench volume", "gpu3d");
 }
 
 void BM_SpectralField1024(benchmark::State& state) {
-    Device& d = device();
-    SpectralFieldSynth synth(d.ctx);
-    auto cache = std::make_shared<TransientCache>();
     ImageDesc desc;
-    desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
     desc.width = desc.height = kSize;
-    desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
-    auto run = [&] {
-        RenderGraph g;
-        g.useTransientCache(cache);
-        const ImageHandle out =
-            synth.record(g, SpectralField{kSize, 2.5, 1}, g.createImage("bench field", desc));
-        g.exportImage(out, Access::SampledFragment);
-        RunOptions options;
-        options.timings = true;
-        return totalMs(g.run(d.ctx, d.allocator, options));
-    };
-    run(); // transients and pipelines warm
-    for (auto _ : state)
-        record(state, "gpu", run());
+    benchSynthesis(state, SpectralField{kSize, 2.5, 1}, desc, "bench field", "gpu");
 }
 
 void BM_CpuFft1024(benchmark::State& state) {
