@@ -24,24 +24,7 @@
 //   NO_FRAME       the object-space normal as the shading normal: no tangent normalization,
 //                  mirror signs or cofactor (the tangent frame's per-pixel cost)
 //   PEER           all of the peer's choices at once: level-0 normal read, its lighting, no frame
-#define TEXEL_DRAW_TECHNIQUE_VEC4
-#include "lighting.glsl"
-#include "mesh_frame.glsl"
-#include "surface_material.glsl"
-
-layout(constant_id = 0) const int SURFACE = 0;
-layout(constant_id = 3) const int VIEW = 0;
-layout(constant_id = 4) const int GREEN = 0;
-
-layout(set = 0, binding = 6) uniform sampler2D normalMap;
-
-layout(location = 0) in vec3 worldPosition;
-layout(location = 1) in vec2 uv;
-layout(location = 2) in vec3 objectPosition;
-layout(location = 3) in vec3 objectNormal;
-layout(location = 4) in vec4 objectTangent;
-
-layout(location = 0) out vec4 outColor;
+#include "../normal/normal_interface.inc"
 
 #ifdef PEER
 #define NORMAL_LOD0

@@ -17,24 +17,7 @@
 // The base colour is the material module's (surface_material.glsl: any mapping and filter).
 //   VIEW    0 lit (Blinn-Phong with shadows), 1 the world normal as a colour, n * 0.5 + 0.5.
 //   GREEN   0 OpenGL (+Y up the image), 1 DirectX (+Y down the image).
-#define TEXEL_DRAW_TECHNIQUE_VEC4
-#include "lighting.glsl"
-#include "mesh_frame.glsl"
-#include "surface_material.glsl"
-
-layout(constant_id = 0) const int SURFACE = 0;
-layout(constant_id = 3) const int VIEW = 0;
-layout(constant_id = 4) const int GREEN = 0;
-
-layout(set = 0, binding = 6) uniform sampler2D normalMap; // R8G8B8A8_UNORM, n_t * 0.5 + 0.5
-
-layout(location = 0) in vec3 worldPosition;
-layout(location = 1) in vec2 uv;
-layout(location = 2) in vec3 objectPosition;
-layout(location = 3) in vec3 objectNormal;
-layout(location = 4) in vec4 objectTangent;
-
-layout(location = 0) out vec4 outColor; // frameOutput: linear HDR radiance, or display
+#include "normal_interface.inc"
 
 void main() {
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
