@@ -4,6 +4,7 @@
 #include "tests/conformance/camera_rays.h"
 #include "tests/conformance/displacement_reference.h"
 #include "tests/conformance/displacement_scenes.h"
+#include "tests/conformance/silhouette_shadow_scene.h"
 
 #include <glm/glm.hpp>
 
@@ -112,10 +113,7 @@ TEST_F(Displacement, SilhouetteMatchesRayMarchOfTheDisplacedSphere) {
 // shadow of the undisplaced sphere.
 TEST_F(Displacement, ShadowMatchesRayMarchOfTheDisplacedSphere) {
     constexpr uint32_t kSize = 192;
-    const glm::dvec3 centre(0.0, 1.4, 0.0);
-    const glm::dvec3 toLight = -glm::normalize(glm::dvec3(-0.3, -1.0, -0.2));
-    // Looking down at the shadow (around (-0.42, 0, -0.28)) past the sphere.
-    const Camera camera{{-0.3f, 4.6f, 2.4f}, {-0.42f, 0.0f, -0.28f}, {0, 1, 0}, 36.0f};
+    const glm::dvec3 centre = kShadowSphereCentre, toLight = kShadowToLight;
     displace::DisplacedSphere sphere;
     sphere.centre = centre;
     sphere.field = {"sine", {4, 2}, 0.4, -0.5};
@@ -123,7 +121,7 @@ TEST_F(Displacement, ShadowMatchesRayMarchOfTheDisplacedSphere) {
         roundShadow(kSize * kSize, false);
     for (uint32_t y = 0; y < kSize; ++y)
         for (uint32_t x = 0; x < kSize; ++x) {
-            const Ray r = pixelRay(camera, kSize, kSize, x, y);
+            const Ray r = pixelRay(kShadowCamera, kSize, kSize, x, y);
             const glm::dvec3 o(r.origin), d(r.direction);
             const double tPlane = -o.y / d.y;
             if (tPlane <= 0) continue;
@@ -139,20 +137,7 @@ TEST_F(Displacement, ShadowMatchesRayMarchOfTheDisplacedSphere) {
             roundShadow[i] = b * b - c >= 0 && -b > 0;
         }
     const std::string text =
-        cameraText(camera.position, camera.target, camera.fov) + R"(
-[[light]]
-type = "directional"
-direction = [-0.3, -1.0, -0.2]
-shadow = true
-shadow_map_size = 2048
-[[mesh]]
-shape = "plane"
-scale = [3.0, 1.0, 3.0]
-[mesh.material]
-texture = "white"
-ambient = 0.0
-specular = 0.0
-)" +
+        kShadowCameraSunAndFloor +
         meshText("sphere",
                  "height = \"sine\"\nuv_scale = [4.0, 2.0]\nheight_scale = 0.4\n"
                  "height_bias = -0.5\nambient = 0.0\nspecular = 0.0\n",

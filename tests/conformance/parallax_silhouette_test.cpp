@@ -12,6 +12,7 @@
 //    error (object units), its uv error in texels of a 256-texel tile and its view distance.
 #include "tests/conformance/displacement_reference.h"
 #include "tests/conformance/parallax_reference.h"
+#include "tests/conformance/silhouette_shadow_scene.h"
 
 namespace texel::test {
 namespace {
@@ -248,30 +249,12 @@ TEST_F(ParallaxSilhouette, CarvedCylinderOutlineMatchesDisplacedCylinder) {
 // the comparison leaves out pixels within 2 px of the reference's edge.
 TEST_F(ParallaxSilhouette, CasterShadowHasTheReliefsOutline) {
     constexpr uint32_t kShadowSize = 160;
-    const glm::dvec3 centre(0.0, 1.4, 0.0);
-    const glm::dvec3 toLight = -glm::normalize(glm::dvec3(-0.3, -1.0, -0.2));
+    const glm::dvec3 centre = kShadowSphereCentre, toLight = kShadowToLight;
     displace::DisplacedSphere sphere;
     sphere.centre = centre;
     sphere.field = {"box", {8, 4}, 0.15, -1.0};
-    const std::string base = R"(technique = "relief"
-[camera]
-position = [-0.3, 4.6, 2.4]
-target = [-0.42, 0.0, -0.28]
-fov = 36
-[[light]]
-type = "directional"
-direction = [-0.3, -1.0, -0.2]
-shadow = true
-shadow_map_size = 2048
-[[mesh]]
-shape = "plane"
-scale = [3.0, 1.0, 3.0]
-[mesh.material]
-technique = "forward"
-texture = "white"
-ambient = 0.0
-specular = 0.0
-[[mesh]]
+    const std::string base = "technique = \"relief\"\n" + std::string(kShadowCameraSunAndFloor) +
+                             R"([[mesh]]
 shape = "sphere"
 translate = [0.0, 1.4, 0.0]
 [mesh.material]
