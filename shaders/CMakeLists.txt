@@ -72,6 +72,18 @@ texel_shader_variants(bench/normal_ablation.frag.glsl
     no_frame       "NO_FRAME"
     peer           "PEER"
     peer_unorm     "PEER;BASE_UNORM")
+# Measurement only: the parallax technique's pom on the peer's floor with one part of the march
+# or the shading replaced at a time (texel-bench-peer's POM ablation; macros in the source).
+texel_shader_variants(bench/pom_ablation.frag.glsl
+    baseline       ""
+    no_march       "NO_MARCH"
+    lod0           "LOD0"
+    round_lod      "ROUND_LOD"
+    unroll2        "UNROLL2"
+    peer_loop      "PEER_LOOP"
+    peer_march     "PEER_MARCH"
+    peer_shading   "PEER_SHADING"
+    peer           "PEER")
 # Level 0 of relief's max-mip quadtree (relief_accel = "quadtree"): from a height image or a
 # built-in function.
 texel_shader_variants(parallax/height_max.comp.glsl  image "IMAGE=1"  function "IMAGE=0")

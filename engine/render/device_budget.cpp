@@ -92,13 +92,17 @@ void checkSceneImages(const Scene& scene, const DeviceLimits& limits) {
         for (const ParamImage& image : m.params.images()) {
             // Height maps are R32F, normal maps and patterns RGBA8: 4 bytes a texel each.
             check(image.path, 4, prefix + image.param + "'", "the image with its mip chain");
-            // The relief quadtree (passes/parallax/height_max.cpp): an RGBA32F max-mip chain
-            // at the height image's size.
+            // The relief quadtree and pom's max-mip start (passes/parallax/height_max.cpp): an
+            // RGBA32F max-mip chain at the height image's size.
             if (image.param == "height" && m.technique == "relief" &&
                 m.params.values().count("relief_accel") &&
                 m.params.choice("relief_accel") == "quadtree")
                 check(image.path, 16, prefix + "relief_accel' = quadtree",
                       "its RGBA32F max-mip quadtree of the height");
+            if (image.param == "height" && m.technique == "pom" &&
+                m.params.values().count("pom_accel") && m.params.choice("pom_accel") == "max")
+                check(image.path, 16, prefix + "pom_accel' = max",
+                      "its RGBA32F max-mip chain of the height");
         }
     }
     for (size_t i = 0; i < scene.decals.size(); ++i)

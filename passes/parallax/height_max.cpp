@@ -17,7 +17,9 @@ struct MaxParams {
 } // namespace
 
 bool wantsHeightMax(const Material& m) {
-    return m.technique == "relief" && m.params.choice("relief_accel") == "quadtree";
+    return (m.technique == "relief" && m.params.choice("relief_accel") == "quadtree") ||
+           (m.technique == "pom" && m.params.values().count("pom_accel") &&
+            m.params.choice("pom_accel") == "max");
 }
 
 HeightMaxChain::HeightMaxChain(Context& ctx, SamplerCache& samplers, MipGenerator& mips)

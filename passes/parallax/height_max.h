@@ -20,7 +20,8 @@ namespace texel {
 
 constexpr uint32_t kFunctionMaxSize = 256;
 
-// Whether a material traces its relief through the quadtree (relief, relief_accel = quadtree).
+// Whether a material reads the chain: relief's quadtree (relief_accel = quadtree) or pom's
+// max-mip start (pom_accel = max).
 bool wantsHeightMax(const Material& material);
 
 class HeightMaxChain {

@@ -2,11 +2,11 @@
 
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
+#include "engine/scene/solid_texture.h"
 #include "passes/frame/mesh_draw.h"
 #include "passes/frame/parametric_surface.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
-#include "engine/scene/solid_texture.h"
 #include "passes/height/height_field.h"
 #include "shaders/parallax/parallax_caster.frag.h"
 #include "shaders/parallax/parallax_caster.vert.h"
@@ -25,6 +25,7 @@ const std::vector<std::string> kStored = {"height", "depth"};
 const std::vector<std::string> kGreen = {"opengl", "directx"};
 const std::vector<std::string> kSilhouettes = {"none", "exact"};
 const std::vector<std::string> kAccel = {"none", "quadtree"};
+const std::vector<std::string> kPomAccel = {"none", "max"};
 const char* const kMethodNames[] = {"parallax", "parallax-limited", "steep", "pom", "relief"};
 
 struct ParallaxConstants {
@@ -111,6 +112,14 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
                                       "field at the secant's point and keeps the part of the "
                                       "interval that brackets the crossing")
                              .readWhen("parallax_silhouette", {"none"}));
+        params.push_back(
+            choiceParam(
+                "pom_accel", kPomAccel,
+                "none: the linear search from the slab's top; max (Tevs et al. 2008's maximum "
+                "mipmaps): from the last layer above the field's largest height along the ray's "
+                "path, read in a max-mip chain built once in the upload: the same hit in fewer "
+                "taps")
+                .readWhen("parallax_silhouette", {"none"}));
         params.push_back(numberParam("parallax_lod_fade", 0.0, 16.0, 6.0,
                                      "the height map's mip level (built-in fields count as "
                                      "256^2) beyond which the offset fades to plain normal "
@@ -184,8 +193,8 @@ void checkParallaxMesh(const MeshInstance& mesh) {
     const SolidTexture solid = solidTextureOf(m.texture);
     if (solid != SolidTexture::None && solid != SolidTexture::Spectral &&
         (!isSolidAtUv(m) || isBakedSolid(m) || solid == SolidTexture::Sweep))
-        throw InputError("technique '" + m.technique + "' reads the base texture at a uv: " +
-                         "material.texture '" + m.texture +
+        throw InputError("technique '" + m.technique +
+                         "' reads the base texture at a uv: " + "material.texture '" + m.texture +
                          "' must be a solid texture with solid_space 'uv' and solid_eval "
                          "'analytic' (not sweep)");
     checkSolidHeight(m);
@@ -231,7 +240,10 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
              p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows) : 0,
              value("parallax_shadow_steps"), softBits, int32_t(p.flag("parallax_depth")),
              int32_t(int(silhouetteOf(mesh))),
-             p.values().count("relief_accel") ? p.choiceIndex("relief_accel", kAccel) : 0,
+             // ACCEL: relief's quadtree or pom's max-mip start (one of them is declared).
+             p.values().count("relief_accel") ? p.choiceIndex("relief_accel", kAccel)
+             : p.values().count("pom_accel")  ? p.choiceIndex("pom_accel", kPomAccel)
+                                              : 0,
              value("relief_quadtree_steps")};
     return key;
 }
@@ -312,8 +324,7 @@ void ParallaxTechnique::prepare(const GpuScene& scene, std::span<const uint32_t>
             const std::string heightName = heightFieldName(mesh.material);
             const Key key = keyOf(mesh, variant);
             Resolved r;
-            r.pipeline =
-                &pipelines_.prepare(key, [&] { return createPipeline(heightName, key); });
+            r.pipeline = &pipelines_.prepare(key, [&] { return createPipeline(heightName, key); });
             for (const Light& l : scene.scene().lights)
                 if (l.shadow) {
                     const CasterKey c = casterKeyOf(key, l.shadowSlopeBias, l.shadowConstantBias);

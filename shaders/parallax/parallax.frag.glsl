@@ -58,7 +58,9 @@
 //            discarded where it leaves the shell without meeting the field, so the relief has
 //            its own outline (and, in the caster, shadow)
 //   ACCEL    relief's search: 0 linear + binary; 1 the max-mip quadtree (relief_quadtree.inc,
-//            binding 8), at most QUADTREE_STEPS nodes per ray
+//            binding 8), at most QUADTREE_STEPS nodes per ray. pom's: 0 from the slab's top;
+//            1 (pom_accel = "max") from the last layer above the max-mip bound of the ray's
+//            path (pomFirstLayer), the same hit in fewer taps
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #define TEXEL_LIGHT_VISIBILITY selfShadow
 float selfShadow(int light, vec3 l);
@@ -117,16 +119,19 @@ float footprintLod(vec2 dsdx, vec2 dsdy) {
 // lambda = log2(rho_max)), serves them all: textureLod at footprintLod, which the compiler
 // hoists out of the march, instead of textureGrad's per-sample level (issue 24: cheaper on
 // llvmpipe, the same level).
-float fieldH(vec2 s, vec2 dsdx, vec2 dsdy) {
-    float h = HEIGHT == TEXEL_HEIGHT_IMAGE ? textureLod(heightMap, s, footprintLod(dsdx, dsdy)).r
+float fieldHAt(vec2 s, float lod) {
+    float h = HEIGHT == TEXEL_HEIGHT_IMAGE ? textureLod(heightMap, s, lod).r
                                            : heightFieldValue(HEIGHT, s);
     return DEPTH_MAP && HEIGHT == TEXEL_HEIGHT_IMAGE ? 1.0 - h : h;
 }
 
-// F(s) in object units.
-float fieldF(vec2 s, vec2 dsdx, vec2 dsdy) {
-    return draw.technique.x * (fieldH(s, dsdx, dsdy) + draw.technique.y);
+// F(s) in object units, at mip level `lod` (images).
+float fieldFAt(vec2 s, float lod) {
+    return draw.technique.x * (fieldHAt(s, lod) + draw.technique.y);
 }
+
+// F(s) at the footprint's level.
+float fieldF(vec2 s, vec2 dsdx, vec2 dsdy) { return fieldFAt(s, footprintLod(dsdx, dsdy)); }
 
 // dh/ds at the hit (images: central differences at the level the footprint reads).
 vec2 fieldGradient(vec2 s, float lod) {
@@ -152,29 +157,75 @@ bool gTraced = false;
 #include "curved_shell.inc"
 
 // The linear search shared by steep, pom and relief: `layers` steps from the slab's top to its
-// bottom. Returns the first sample at or under the surface in `hit` and the one before it
-// (above) in `above` (equal to `hit` when the ray meets the field at the top).
-void linearSearch(vec2 s0, vec2 k, int layers, vec2 dsdx, vec2 dsdy, out Hit hit, out Hit above,
+// bottom, the first `first` of them skipped (they are known to be above the field). Returns the
+// first sample at or under the surface in `hit` and the one before it (above) in `above` (equal
+// to `hit` when the ray meets the field at its first sample).
+void linearSearch(vec2 s0, vec2 k, int layers, int first, float lod, out Hit hit, out Hit above,
                   out float fHit, out float fAbove) {
     float top = draw.technique.x * (1.0 + draw.technique.y);
     float dz = draw.technique.x / float(layers);
-    Hit h = Hit(s0 + k * top, top);
-    float f = fieldF(h.s, dsdx, dsdy);
+    float z0 = top - dz * float(first);
+    Hit h = Hit(s0 + k * z0, z0);
+    float f = fieldFAt(h.s, lod);
     above = h;
     fAbove = f;
     // The bottom layer is always at or under the field: at most layers + 1 samples.
-    for (int i = 0; i < layers && h.z > f; ++i) {
+    for (int i = first; i < layers && h.z > f; ++i) {
         above = h;
         fAbove = f;
         h.z -= dz;
         h.s -= k * dz;
-        f = fieldF(h.s, dsdx, dsdy);
+        f = fieldFAt(h.s, lod);
     }
     hit = h;
     fHit = f;
 }
 
 #include "relief_quadtree.inc"
+
+// pom_accel = "max" (ACCEL 1 with pom; Tevs et al. 2008's maximum mipmaps, used here only to
+// start the search): the layers of pom's linear search that lie above a bound on every height
+// its samples can read are misses, so the search starts at the last of them and finds exactly
+// the hit (and the sample before it) of the full search, in fewer taps. The bound: the
+// max-mip chain (relief_quadtree.inc's heightMax; level 0 holds each cell's corner texels) over
+// the cells the ray's path through the slab passes, widened by the footprint of a trilinear
+// read at `lod` (a bilinear tap at level l reads level-0 texels up to 2^(l+1) away; the march
+// reads levels floor(lod) and the one above), at the level where that box spans at most 2 x 2
+// nodes: four texelFetches. Returns the first layer to read.
+int pomFirstLayer(vec2 s0, vec2 k, int layers, float lod) {
+    float scale = draw.technique.x, bias = draw.technique.y;
+    float top = scale * (1.0 + bias), bottom = scale * bias;
+    ivec2 size0 = textureSize(heightMax, 0);
+    vec2 n0 = vec2(size0);
+    int maxLevel = textureQueryLevels(heightMax) - 1;
+    float offset = HEIGHT == TEXEL_HEIGHT_IMAGE ? 0.5 : 0.0;
+    vec2 base = s0 - floor(s0);
+    vec2 pTop = (base + k * top) * n0 - offset, pBottom = (base + k * bottom) * n0 - offset;
+    // Two texels more for the box chain's odd sizes (its texels then average 3 a side).
+    float r = exp2(floor(max(lod, 0.0)) + 2.0) + 2.0;
+    vec2 lo = min(pTop, pBottom) - r, hi = max(pTop, pBottom) + r;
+    float width = max(hi.x - lo.x, hi.y - lo.y);
+    int level = clamp(int(ceil(log2(width))), 0, maxLevel);
+    ivec2 sizeL = max(size0 >> level, ivec2(1));
+    vec2 perCell = vec2(sizeL) / n0;
+    vec2 node = floor(lo * perCell);
+    float hMax = 0.0;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x) {
+            vec2 n = node + vec2(x, y);
+            ivec2 texel = ivec2(n - vec2(sizeL) * floor(n / vec2(sizeL))); // repeat
+            vec4 h = texelFetch(heightMax, texel, level);
+            hMax = max(hMax, max(max(h.r, h.g), max(h.b, h.a)));
+        }
+    // A built-in function is marched itself, not its corners' interpolation: within a cell it
+    // exceeds its nearest corner by at most its slope bound times the distance (half a diagonal).
+    if (HEIGHT != TEXEL_HEIGHT_IMAGE) hMax += heightFieldSlopeBound(HEIGHT) * 0.71 / n0.x;
+    // Layer i is at top - i dz; the last one strictly above the bound is a miss read as the
+    // sample before the hit.
+    float dz = scale / float(layers);
+    float above = (top - scale * (hMax + bias)) / dz;
+    return clamp(int(ceil(above)) - 1, 0, layers);
+}
 
 Hit march(vec2 s0, vec2 k, float cosView, vec2 dsdx, vec2 dsdy) {
     if (METHOD == METHOD_RELIEF && ACCEL == 1) return quadtreeSearch(s0, k);
@@ -185,9 +236,13 @@ Hit march(vec2 s0, vec2 k, float cosView, vec2 dsdx, vec2 dsdy) {
     }
     int layers = STEPS;
     if (METHOD == METHOD_POM) layers = int(mix(float(STEPS), float(MIN_STEPS), cosView) + 0.5);
+    layers = max(layers, 1);
+    float lod = footprintLod(dsdx, dsdy);
+    int first = METHOD == METHOD_POM && ACCEL == 1 ? pomFirstLayer(s0, k, layers, lod) : 0;
+    float searchLod = lod;
     Hit hit, above;
     float fHit, fAbove;
-    linearSearch(s0, k, max(layers, 1), dsdx, dsdy, hit, above, fHit, fAbove);
+    linearSearch(s0, k, layers, first, searchLod, hit, above, fHit, fAbove);
     if (METHOD == METHOD_STEEP) return hit;
     if (METHOD == METHOD_POM) {
         // Where the ray's height minus the field, linear between the two samples, is 0.

@@ -37,6 +37,11 @@ const Method kMethods[] = {
     {"pom", "pom", ""},
     {"pom 48 (peer)", "pom", "parallax_steps = 48\nparallax_min_steps = 48\n"},
     {"pom 16+2", "pom", "parallax_steps = 16\nparallax_min_steps = 16\npom_refine = 2\n"},
+    // The same from the last layer above the max-mip bound of the ray's path (pom_accel).
+    {"pom 16+2 max", "pom",
+     "parallax_steps = 16\nparallax_min_steps = 16\npom_refine = 2\npom_accel = \"max\"\n"},
+    // Fewer layers where the view is steep: mix(16, 8, cos view), then two steps.
+    {"pom 16..8+2", "pom", "parallax_steps = 16\nparallax_min_steps = 8\npom_refine = 2\n"},
     {"relief", "relief", ""},
     {"relief quadtree", "relief", "relief_accel = \"quadtree\"\n"},
 };
@@ -112,9 +117,11 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
             // accurate as its 48 layers, to a thousandth of a texel (below the read-back's
             // resolution of these offsets).
             SCOPED_TRACE(std::string(label) + " " + std::to_string(int(degrees)) + " pom 16+2");
-            const Errors &fewer = errors["pom 16+2"], &peer = errors["pom 48 (peer)"];
-            EXPECT_LE(fewer.meanTexels, peer.meanTexels + 1e-3);
-            EXPECT_LE(fewer.p95Texels, peer.p95Texels + 1e-3);
+            const Errors& peer = errors["pom 48 (peer)"];
+            for (const char* fewer : {"pom 16+2", "pom 16+2 max"}) {
+                EXPECT_LE(errors[fewer].meanTexels, peer.meanTexels + 1e-3) << fewer;
+                EXPECT_LE(errors[fewer].p95Texels, peer.p95Texels + 1e-3) << fewer;
+            }
         }
         if (degrees < 45.0) continue;
         SCOPED_TRACE(std::string(label) + " at grazing");

@@ -17,6 +17,9 @@
 #include "engine/reference/mip_chain.h"
 #include "tests/conformance/parallax_reference.h"
 
+#include <cmath>
+#include <map>
+
 namespace texel::test {
 namespace {
 
@@ -186,18 +189,29 @@ TEST_F(ParallaxMinified, CastellWallAgainstTheFilteredField) {
             {"pom 16+2 (texel)", "pom",
              "parallax_steps = 16\nparallax_min_steps = 16\npom_refine = 2\n"},
             {"relief", "relief", ""},
+            // pom_accel = "max": the same searches from the last layer above the max-mip bound
+            // (the bound must hold for the trilinear reads of a minified field).
+            {"pom 48 max (texel)", "pom",
+             "parallax_steps = 48\nparallax_min_steps = 48\npom_accel = \"max\"\n"},
+            {"pom 16+2 max (texel)", "pom",
+             "parallax_steps = 16\nparallax_min_steps = 16\npom_refine = 2\n"
+             "pom_accel = \"max\"\n"},
         };
         Row texelF;
+        std::map<std::string, std::vector<glm::dvec2>> hits; // per method, per pixel (or NaN)
         for (const Gpu& m : methods) {
             const Scene hit = loadSceneText(
                 planeScene(view, m.technique, std::string(m.keys) + "parallax_view = \"hit\""),
                 "parallax_minified_hit", testOutputDir());
             const ImageData hdr = renderHdr(ctx(), allocator(), hit);
             std::vector<double> vsF, vs0;
+            std::vector<glm::dvec2>& mine = hits[m.label];
             for (const Pixel& p : pixels) {
                 const glm::dvec4 h = texelOf(hdr, p.x, p.y);
+                mine.push_back(glm::dvec2(std::nan("")));
                 if (h.a != 1.0) continue;
                 const glm::dvec2 s = p.s0 + glm::dvec2(h.x, h.y);
+                mine.back() = s;
                 vsF.push_back(glm::length(s - p.filtered) * texelsPerTile);
                 vs0.push_back(glm::length(s - p.level0) * texelsPerTile);
             }
@@ -211,6 +225,26 @@ TEST_F(ParallaxMinified, CastellWallAgainstTheFilteredField) {
         // Against the surface a pixel can resolve, texel's pom is at least as close as the
         // peer's level-0 march.
         EXPECT_LE(texelF.mean, pf.mean) << degrees << " deg";
+        // The max-mip start skips only layers above the field: every pixel's hit is the full
+        // search's, up to float rounding of the layers' positions and the read-back's half
+        // floats (an offset of ~0.5 tile has a step of 2^-12 tile, 0.004 texel here).
+        for (const auto& [full, skipped] :
+             {std::pair{"pom 48 (texel)", "pom 48 max (texel)"},
+              std::pair{"pom 16+2 (texel)", "pom 16+2 max (texel)"}}) {
+            const std::vector<glm::dvec2>&a = hits[full], &b = hits[skipped];
+            double worst = 0;
+            size_t compared = 0;
+            for (size_t i = 0; i < a.size() && i < b.size(); ++i)
+                if (!std::isnan(a[i].x) && !std::isnan(b[i].x)) {
+                    worst = std::max(worst, glm::length(a[i] - b[i]) * texelsPerTile);
+                    ++compared;
+                }
+            std::printf("[ measured ] minified %2.0f deg %s against %s: largest difference "
+                        "%.5f texels (%zu px)\n",
+                        degrees, skipped, full, worst, compared);
+            EXPECT_GT(compared, pixels.size() * 99 / 100) << skipped;
+            EXPECT_LE(worst, 0.01) << skipped << " at " << degrees << " deg";
+        }
     }
 }
 

@@ -85,6 +85,18 @@ std::string normalMapLines() {
            (nm == "derived" ? "" : "normal_green = \"directx\"\n");
 }
 
+// pom's material lines on the peer's floor: castell_wall's height and normal map, `steps` and
+// `minSteps` layers, `refine` false-position steps, `maxStart`: pom_accel = "max".
+std::string pomLines(int steps, int minSteps, int refine, bool maxStart = false) {
+    const std::string height =
+        "height = \"" + asset("castell_wall/castell_wall_gk_v01_hm.jpg", "sine") + "\"\n";
+    return height + normalMapLines() +
+           "height_scale = 0.05\nparallax_steps = " + std::to_string(steps) +
+           "\nparallax_min_steps = " + std::to_string(minSteps) +
+           "\npom_refine = " + std::to_string(refine) + "\n" +
+           (maxStart ? "pom_accel = \"max\"\n" : "");
+}
+
 std::vector<PeerCase> cases() {
     const std::string wall = "castell_wall/castell_wall_gk_v01_";
     const std::string normalMap = normalMapLines();
@@ -94,27 +106,29 @@ std::vector<PeerCase> cases() {
         {"normal mapping, full screen (parallaxmapping 1)", "parallaxmapping/1-normal-mapping",
          10.83, floorScene("normal", normalMap)},
         {"POM 48 layers, full screen (parallaxmapping 4)", "parallaxmapping/4-POM(default)", 29.97,
-         floorScene("pom", height + normalMap +
-                               "height_scale = 0.05\nparallax_steps = 48\n"
-                               "parallax_min_steps = 48\n")},
+         floorScene("pom", pomLines(48, 48, 0))},
         // Fewer steps at the same error (ParallaxAssets: "pom 16+2"): a third of the
         // layers, then two false-position steps on the float field.
         {"POM 16 layers + 2 false-position steps", "parallaxmapping/4-POM(default)", 29.97,
-         floorScene("pom", height + normalMap +
-                               "height_scale = 0.05\nparallax_steps = 16\n"
-                               "parallax_min_steps = 16\npom_refine = 2\n")},
+         floorScene("pom", pomLines(16, 16, 2))},
+        // The same searches from the last layer above the field's max-mip bound along the ray
+        // (pom_accel = "max"): the same hits (ParallaxMinified, ParallaxAssets), fewer taps.
+        {"POM 48 layers, max-mip start", "parallaxmapping/4-POM(default)", 29.97,
+         floorScene("pom", pomLines(48, 48, 0, true))},
+        {"POM 16 + 2 false position, max-mip start (texel's answer)",
+         "parallaxmapping/4-POM(default)", 29.97, floorScene("pom", pomLines(16, 16, 2, true))},
         // Beyond the peer: relief's quadtree search on the same floor, which meets the level-0
         // field exactly (ParallaxAssets: within 0.001 texel of the exact trace), against the
         // peer's POM.
-        {"relief + quadtree, full screen (beyond the peer's POM)",
-         "parallaxmapping/4-POM(default)", 29.97,
-         floorScene("relief", height + normalMap +
-                                  "height_scale = 0.05\nrelief_accel = \"quadtree\"\n")},
+        {"relief + quadtree, full screen (beyond the peer's POM)", "parallaxmapping/4-POM(default)",
+         29.97,
+         floorScene("relief",
+                    height + normalMap + "height_scale = 0.05\nrelief_accel = \"quadtree\"\n")},
     };
     // The cube map's faces have no built-in stand-in: the case needs ../shared/assets.
     if (std::filesystem::exists(assetsFolder() / "cubemap_irrlicht"))
-        list.push_back({"skybox + mirror sphere (texturecubemap)",
-                        "texturecubemap/sphere(default)", 27.4, cubemapScene()});
+        list.push_back({"skybox + mirror sphere (texturecubemap)", "texturecubemap/sphere(default)",
+                        27.4, cubemapScene()});
     return list;
 }
 
@@ -158,8 +172,9 @@ void BM_Peer(benchmark::State& state) {
 BENCHMARK(BM_Peer)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 void printTable() {
-    std::printf("\n| the same work, 1280x720 | peer ms (with present) | texel GPU ms | texel / peer "
-                "| texel HDR + tonemap ms | / peer |\n|---|---|---|---|---|---|\n");
+    std::printf(
+        "\n| the same work, 1280x720 | peer ms (with present) | texel GPU ms | texel / peer "
+        "| texel HDR + tonemap ms | / peer |\n|---|---|---|---|---|---|\n");
     std::string source;
     for (const PeerCase& c : cases()) {
         const double peer = peerMs(c.peerConfig, c.peerMs, source);
@@ -189,7 +204,12 @@ void writeSceneFiles(const std::filesystem::path& dir) {
 std::string bench::peerFloorScene(const std::string& technique, const std::string& extra) {
     return floorScene(technique, extra);
 }
-std::string bench::peerNormalFloorScene() { return floorScene("normal", normalMapLines()); }
+std::string bench::peerNormalFloorScene() {
+    return floorScene("normal", normalMapLines());
+}
+std::string bench::peerPomFloorScene(int steps, int minSteps, int refine, bool maxStart) {
+    return floorScene("pom", pomLines(steps, minSteps, refine, maxStart));
+}
 
 } // namespace texel
 
@@ -202,5 +222,6 @@ int main(int argc, char** argv) {
     benchmark::RunSpecifiedBenchmarks();
     texel::printTable();
     texel::bench::printNormalAblation();
+    texel::bench::printPomAblation();
     return 0;
 }

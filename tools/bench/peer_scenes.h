@@ -9,7 +9,13 @@ namespace texel::bench {
 std::string peerFloorScene(const std::string& technique, const std::string& extra);
 // The floor of parallaxmapping mode 1: technique normal with castell_wall's normal map.
 std::string peerNormalFloorScene();
+// The floor of parallaxmapping mode 4: pom through castell_wall's height map (height_scale
+// 0.05) with `steps`, `minSteps` layers and `refine` false-position steps, shaded by its normal
+// map; `maxStart`: pom_accel = "max".
+std::string peerPomFloorScene(int steps, int minSteps, int refine, bool maxStart = false);
 // BM_PeerNormalAblation's table (peer_normal_ablation.cpp), when it ran.
 void printNormalAblation();
+// BM_PeerPomAblation's table (peer_pom_ablation.cpp), when it ran.
+void printPomAblation();
 
 } // namespace texel::bench
