@@ -79,6 +79,7 @@ texel_shader_variants(bench/pom_ablation.frag.glsl
     no_march       "NO_MARCH"
     lod0           "LOD0"
     round_lod      "ROUND_LOD"
+    round_search   "ROUND_SEARCH"
     unroll2        "UNROLL2"
     peer_loop      "PEER_LOOP"
     peer_march     "PEER_MARCH"

@@ -13,6 +13,8 @@
 //   LOD0          the march reads level 0 (the peer's textureLod 0; aliases when minified)
 //   ROUND_LOD     the march reads the footprint's level rounded to a whole mip (one bilinear
 //                 level instead of two)
+//   ROUND_SEARCH  the linear search at the rounded level, the false-position steps at the
+//                 footprint's own (trilinear) level
 //   UNROLL2       two layers per exit test (llvmpipe tests all 8 lanes once per iteration)
 //   PEER_MARCH    the peer's loop (parallax.frag's parallaxOcclusionMapping): a step, a read at
 //                 level 0, `break` under the field, then one more read of the layer before
@@ -58,9 +60,12 @@ float footprintLod(vec2 dsdx, vec2 dsdy) {
     return log2(max(max(length(dsdx * size), length(dsdy * size)), 1e-8));
 }
 
-float gLevel; // the march's level, set once in main()
+float gLevel, gRefineLevel; // the linear search's and the refinement's level, set in main()
 
-float fieldF(vec2 s) { return draw.technique.x * (textureLod(heightMap, s, gLevel).r + draw.technique.y); }
+float fieldFAt(vec2 s, float lod) {
+    return draw.technique.x * (textureLod(heightMap, s, lod).r + draw.technique.y);
+}
+float fieldF(vec2 s) { return fieldFAt(s, gLevel); }
 
 struct Hit {
     vec2 s;
@@ -120,7 +125,7 @@ Hit march(vec2 s0, vec2 k, float cosView) {
     float w = a - b > 0.0 ? a / (a - b) : 1.0;
     Hit x = Hit(mix(above.s, h.s, w), mix(above.z, h.z, w));
     for (int i = 0; i < REFINE; ++i) {
-        float c = x.z - fieldF(x.s);
+        float c = x.z - fieldFAt(x.s, gRefineLevel);
         if (c > 0.0) {
             above = x;
             a = c;
@@ -154,10 +159,15 @@ void main() {
     float lod = footprintLod(dsdx, dsdy);
 #if defined(LOD0)
     gLevel = 0.0;
-#elif defined(ROUND_LOD)
+#elif defined(ROUND_LOD) || defined(ROUND_SEARCH)
     gLevel = floor(lod + 0.5);
 #else
     gLevel = lod;
+#endif
+#ifdef ROUND_SEARCH
+    gRefineLevel = lod;
+#else
+    gRefineLevel = gLevel;
 #endif
     Hit hit = Hit(s0, 0.0);
 #ifndef NO_MARCH

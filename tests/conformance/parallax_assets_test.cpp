@@ -42,6 +42,7 @@ const Method kMethods[] = {
      "parallax_steps = 16\nparallax_min_steps = 16\npom_refine = 2\npom_accel = \"max\"\n"},
     // Fewer layers where the view is steep: mix(16, 8, cos view), then two steps.
     {"pom 16..8+2", "pom", "parallax_steps = 16\nparallax_min_steps = 8\npom_refine = 2\n"},
+    {"pom 12..6+2", "pom", "parallax_steps = 12\nparallax_min_steps = 6\npom_refine = 2\n"},
     {"relief", "relief", ""},
     {"relief quadtree", "relief", "relief_accel = \"quadtree\"\n"},
 };
@@ -118,7 +119,7 @@ void checkImage(Context& ctx, Allocator& allocator, const char* label,
             // resolution of these offsets).
             SCOPED_TRACE(std::string(label) + " " + std::to_string(int(degrees)) + " pom 16+2");
             const Errors& peer = errors["pom 48 (peer)"];
-            for (const char* fewer : {"pom 16+2", "pom 16+2 max"}) {
+            for (const char* fewer : {"pom 16+2", "pom 16+2 max", "pom 16..8+2"}) {
                 EXPECT_LE(errors[fewer].meanTexels, peer.meanTexels + 1e-3) << fewer;
                 EXPECT_LE(errors[fewer].p95Texels, peer.p95Texels + 1e-3) << fewer;
             }

@@ -107,6 +107,17 @@ TEST_F(ParallaxMinified, CastellWallAgainstTheFilteredField) {
     options.channels = 1;
     const ImageData image =
         loadImage(assetsDir() / "castell_wall" / "castell_wall_gk_v01_hm.jpg", options);
+    {
+        // How deep the whole map's rays go (texel-bench-peer's POM floor marches it): a
+        // layered search from the top takes about (1 - h) layers at a hit of height h.
+        double sum = 0;
+        const size_t n = size_t(image.width) * image.height;
+        for (size_t i = 0; i < n; ++i)
+            sum += image.data<float>()[i];
+        std::printf("[ measured ] castell_wall height map: mean height %.3f (the peer's "
+                    "stand-in rocks: 0.58, ../shared/peer/README.md)\n",
+                    sum / double(n));
+    }
     ImageData crop = ImageData::make(kCrop, kCrop, 1, PixelType::F32, ColorSpace::Linear);
     const uint32_t x0 = image.width / 2 - kCrop / 2, y0 = image.height / 2 - kCrop / 2;
     for (uint32_t y = 0; y < uint32_t(kCrop); ++y)
@@ -189,6 +200,9 @@ TEST_F(ParallaxMinified, CastellWallAgainstTheFilteredField) {
             {"pom 16+2 (texel)", "pom",
              "parallax_steps = 16\nparallax_min_steps = 16\npom_refine = 2\n"},
             {"relief", "relief", ""},
+            // Fewer layers where the view is steep (texel-bench-peer's answer to the 48).
+            {"pom 16..8+2 (texel)", "pom",
+             "parallax_steps = 16\nparallax_min_steps = 8\npom_refine = 2\n"},
             // pom_accel = "max": the same searches from the last layer above the max-mip bound
             // (the bound must hold for the trilinear reads of a minified field).
             {"pom 48 max (texel)", "pom",

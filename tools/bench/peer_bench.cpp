@@ -8,7 +8,8 @@
 // at 45 degrees (the whole screen), castell_wall's colour and normal map; the same with
 // parallax occlusion mapping at a fixed 48 layers through castell_wall's height map, shaded by
 // its normal map as the peer's is; beside it pom at 16 layers and two false-position steps
-// (pom_refine), as accurate as the 48 layers (ParallaxAssets). No shadows (the peer has none).
+// (pom_refine), as accurate as the 48 layers (ParallaxAssets), and texel's answer: 16..8 layers
+// by the view angle and the same two steps. No shadows (the peer has none).
 //
 // The peer's figures are its median ms per frame *including* acquire and present; texel's are
 // GPU ms per frame without present (the sum of the frame's timestamps), so a ratio <= 1 here is
@@ -115,8 +116,12 @@ std::vector<PeerCase> cases() {
         // (pom_accel = "max"): the same hits (ParallaxMinified, ParallaxAssets), fewer taps.
         {"POM 48 layers, max-mip start", "parallaxmapping/4-POM(default)", 29.97,
          floorScene("pom", pomLines(48, 48, 0, true))},
-        {"POM 16 + 2 false position, max-mip start (texel's answer)",
-         "parallaxmapping/4-POM(default)", 29.97, floorScene("pom", pomLines(16, 16, 2, true))},
+        // texel's answer to the peer's 48 layers: 16 at grazing down to 8 seen along the normal
+        // (mix by |cos view|), then two false-position steps; as accurate as the 48 layers
+        // (ParallaxAssets "pom 16..8+2", asserted; ParallaxMinified prints it) at about half
+        // their time (BM_PeerPomAblation; the max-mip start does not pay at this few layers).
+        {"POM 16..8 layers + 2 false-position steps (texel's answer)",
+         "parallaxmapping/4-POM(default)", 29.97, floorScene("pom", pomLines(16, 8, 2))},
         // Beyond the peer: relief's quadtree search on the same floor, which meets the level-0
         // field exactly (ParallaxAssets: within 0.001 texel of the exact trace), against the
         // peer's POM.

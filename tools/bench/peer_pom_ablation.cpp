@@ -20,6 +20,7 @@
 #include "shaders/bench/pom_ablation_peer_march.frag.h"
 #include "shaders/bench/pom_ablation_peer_shading.frag.h"
 #include "shaders/bench/pom_ablation_round_lod.frag.h"
+#include "shaders/bench/pom_ablation_round_search.frag.h"
 #include "shaders/bench/pom_ablation_unroll2.frag.h"
 #include "shaders/parallax/parallax_plain.frag.h"
 
@@ -43,6 +44,9 @@ std::vector<PomAblation> pomAblations() {
         {"production pom 16 + 2 false position", {}, "pom", 16, 16, 2},
         {"production pom 48, max-mip start", {}, "pom", 48, 48, 0, true},
         {"production pom 16 + 2, max-mip start", {}, "pom", 16, 16, 2, true},
+        {"production pom 16..8 + 2 (fewer layers where steep)", {}, "pom", 16, 8, 2},
+        {"production pom 16..8 + 2, max-mip start", {}, "pom", 16, 8, 2, true},
+        {"production pom 12..6 + 2", {}, "pom", 12, 6, 2},
         {"normal mapping (no march)", {}, "normal"},
         {"ablation source, nothing replaced", spirvOf(spv_bench_pom_ablation_baseline_frag)},
         {"no march (shaded at s0)", spirvOf(spv_bench_pom_ablation_no_march_frag)},
@@ -57,6 +61,8 @@ std::vector<PomAblation> pomAblations() {
          2},
         {"rounded level at 16 + 2", spirvOf(spv_bench_pom_ablation_round_lod_frag), "pom", 16, 16,
          2},
+        {"rounded search, trilinear refinement at 16 + 2",
+         spirvOf(spv_bench_pom_ablation_round_search_frag), "pom", 16, 16, 2},
     };
 }
 
