@@ -4,10 +4,11 @@
 // peer's figures as ratios (issues 24 and 19; BENCHMARKS.md, "Against the peer").
 //
 // The scenes copy the peer's: the 2x2 quad 2.5 in front of a fov-60 camera (27 % of the
-// screen), lit by one light, a 512^2-class texture with mips; the 10x10 floor seen from 1.25 up
-// at 45 degrees (the whole screen), castell_wall's colour and normal map; the same with
-// parallax occlusion mapping at a fixed 48 layers through castell_wall's height map, shaded by
-// its normal map as the peer's is; beside it pom at 16 layers and two false-position steps
+// screen), lit by one light, a 512^2-class texture with mips; the peer's 2x2 floor seen from
+// 1.25 up and 1.5 back at 45 degrees (38 % of the screen, floorScene), castell_wall's colour and
+// normal map; the same with parallax occlusion mapping at a fixed 48 layers through
+// castell_wall's height map, as deep as the peer's (0.1 of the uv range), shaded by its normal
+// map as the peer's is; beside it pom at 16 layers and two false-position steps
 // (pom_refine), as accurate as the 48 layers (ParallaxAssets). No shadows (the peer has none).
 //
 // The peer's figures are its median ms per frame *including* acquire and present; texel's are
@@ -49,14 +50,26 @@ std::string quadScene() {
            asset("rockwall/rockwall.jpg", "baked:uv-grid") + "\"\n" + kOutput;
 }
 
-// `technique` and its extra material lines on the peer's floor.
-std::string floorScene(const std::string& technique, const std::string& extra) {
+// `technique` and its extra material lines on the peer's floor, framed as the peer frames it
+// (parallaxmapping.cpp at 9c8e787): its plane.gltf is a 10x10 quad with uv 0..1, drawn with
+// model = scale(0.2), so 2x2 in the world, and its first-person camera at (0, 1.25, -1.5) turned
+// -45 degrees about x (no flipY: through Vulkan's y-down clip space the picture of an eye 1.25
+// above the plane and 1.5 back from its centre, looking 45 degrees down), fov 60. The quad
+// covers 38 % of a 1280x720 screen (BM_PeerFrameAblation prints the share it measures), with
+// the background above and beside it. The 10x10 floor seen from above its centre
+// (FloorFraming::FullScreen), what texel-bench-peer rendered before, covers all of it: 2.6x
+// the peer's shaded pixels.
+std::string floorScene(const std::string& technique, const std::string& extra,
+                       bench::FloorFraming framing = bench::FloorFraming::Peer) {
     const std::string wall = "castell_wall/castell_wall_gk_v01_";
-    return std::string("[camera]\nposition = [0.0, 1.25, 0.0]\ntarget = [0.0, 0.0, -1.25]\n"
-                       "fov = 60\n") +
-           kLight + "[[mesh]]\nshape = \"plane\"\nscale = [5.0, 1.0, 5.0]\n[mesh.material]\n" +
-           "technique = \"" + technique + "\"\ntexture = \"" +
-           asset(wall + "cc.jpg", "baked:uv-grid") + "\"\n" + extra + kOutput;
+    const bool peer = framing == bench::FloorFraming::Peer;
+    return std::string(
+               peer ? "[camera]\nposition = [0.0, 1.25, 1.5]\ntarget = [0.0, 0.0, 0.25]\n"
+                    : "[camera]\nposition = [0.0, 1.25, 0.0]\ntarget = [0.0, 0.0, -1.25]\n") +
+           "fov = 60\n" + kLight + "[[mesh]]\nshape = \"plane\"\n" +
+           (peer ? "" : "scale = [5.0, 1.0, 5.0]\n") + "[mesh.material]\n" + "technique = \"" +
+           technique + "\"\ntexture = \"" + asset(wall + "cc.jpg", "baked:uv-grid") + "\"\n" +
+           extra + kOutput;
 }
 
 // The peer's texturecubemap (default object): a skybox of a 6-face cube map and a mirror sphere
@@ -88,28 +101,30 @@ std::string normalMapLines() {
 std::vector<PeerCase> cases() {
     const std::string wall = "castell_wall/castell_wall_gk_v01_";
     const std::string normalMap = normalMapLines();
-    const std::string height = "height = \"" + asset(wall + "hm.jpg", "sine") + "\"\n";
+    // The peer's relief is heightScale = 0.1 of the uv range deep (parallax.frag: the uv offset
+    // is V.xy / V.z * heightScale * depth): on the built-in 2x2 plane (uv 0..1 over 2 object
+    // units) 0.2 object units.
+    const std::string height =
+        "height = \"" + asset(wall + "hm.jpg", "sine") + "\"\nheight_scale = 0.2\n";
     std::vector<PeerCase> list = {
         {"textured lit quad (texture)", "texture", 5.67, quadScene()},
-        {"normal mapping, full screen (parallaxmapping 1)", "parallaxmapping/1-normal-mapping",
-         10.83, floorScene("normal", normalMap)},
-        {"POM 48 layers, full screen (parallaxmapping 4)", "parallaxmapping/4-POM(default)", 29.97,
+        {"normal mapping (parallaxmapping 1)", "parallaxmapping/1-normal-mapping", 10.83,
+         floorScene("normal", normalMap)},
+        {"POM 48 layers (parallaxmapping 4)", "parallaxmapping/4-POM(default)", 29.97,
          floorScene("pom", height + normalMap +
-                               "height_scale = 0.05\nparallax_steps = 48\n"
+                               "parallax_steps = 48\n"
                                "parallax_min_steps = 48\n")},
         // Fewer steps at the same error (ParallaxAssets: "pom 16+2"): a third of the
         // layers, then two false-position steps on the float field.
         {"POM 16 layers + 2 false-position steps", "parallaxmapping/4-POM(default)", 29.97,
          floorScene("pom", height + normalMap +
-                               "height_scale = 0.05\nparallax_steps = 16\n"
+                               "parallax_steps = 16\n"
                                "parallax_min_steps = 16\npom_refine = 2\n")},
         // Beyond the peer: relief's quadtree search on the same floor, which meets the level-0
         // field exactly (ParallaxAssets: within 0.001 texel of the exact trace), against the
         // peer's POM.
-        {"relief + quadtree, full screen (beyond the peer's POM)",
-         "parallaxmapping/4-POM(default)", 29.97,
-         floorScene("relief", height + normalMap +
-                                  "height_scale = 0.05\nrelief_accel = \"quadtree\"\n")},
+        {"relief + quadtree (beyond the peer's POM)", "parallaxmapping/4-POM(default)", 29.97,
+         floorScene("relief", height + normalMap + "relief_accel = \"quadtree\"\n")},
     };
     // The cube map's faces have no built-in stand-in: the case needs ../shared/assets.
     if (std::filesystem::exists(assetsFolder() / "cubemap_irrlicht"))
@@ -158,6 +173,7 @@ void BM_Peer(benchmark::State& state) {
 BENCHMARK(BM_Peer)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 void printTable() {
+    if (median(cases().front().label) <= 0) return; // not run (--benchmark_filter)
     std::printf("\n| the same work, 1280x720 | peer ms (with present) | texel GPU ms | texel / peer "
                 "| texel HDR + tonemap ms | / peer |\n|---|---|---|---|---|---|\n");
     std::string source;
@@ -186,10 +202,13 @@ void writeSceneFiles(const std::filesystem::path& dir) {
 
 } // namespace
 
-std::string bench::peerFloorScene(const std::string& technique, const std::string& extra) {
-    return floorScene(technique, extra);
+std::string bench::peerFloorScene(const std::string& technique, const std::string& extra,
+                                  FloorFraming framing) {
+    return floorScene(technique, extra, framing);
 }
-std::string bench::peerNormalFloorScene() { return floorScene("normal", normalMapLines()); }
+std::string bench::peerNormalFloorScene(FloorFraming framing) {
+    return floorScene("normal", normalMapLines(), framing);
+}
 
 } // namespace texel
 
@@ -202,5 +221,6 @@ int main(int argc, char** argv) {
     benchmark::RunSpecifiedBenchmarks();
     texel::printTable();
     texel::bench::printNormalAblation();
+    texel::bench::printFrameAblation();
     return 0;
 }

@@ -4,12 +4,21 @@
 
 namespace texel::bench {
 
-// The peer's floor (parallaxmapping's 10x10 plane from 1.25 up at 45 degrees, fov 60) drawn by
-// `technique` with castell_wall's colour and the material lines `extra`.
-std::string peerFloorScene(const std::string& technique, const std::string& extra);
+// How the floor of parallaxmapping is seen. Peer: as the peer frames it, its 2x2 plane from 1.25
+// up and 1.5 back at 45 degrees, fov 60 (38 % of the screen); FullScreen: the 10x10 floor seen
+// from above its centre that texel-bench-peer rendered before (the whole screen), kept for
+// BM_PeerFrameAblation's comparison.
+enum class FloorFraming { Peer, FullScreen };
+
+// The peer's floor (parallaxmapping's plane) drawn by `technique` with castell_wall's colour and
+// the material lines `extra`.
+std::string peerFloorScene(const std::string& technique, const std::string& extra,
+                           FloorFraming framing = FloorFraming::Peer);
 // The floor of parallaxmapping mode 1: technique normal with castell_wall's normal map.
-std::string peerNormalFloorScene();
+std::string peerNormalFloorScene(FloorFraming framing = FloorFraming::Peer);
 // BM_PeerNormalAblation's table (peer_normal_ablation.cpp), when it ran.
 void printNormalAblation();
+// BM_PeerFrameAblation's table (peer_frame_ablation.cpp), when it ran.
+void printFrameAblation();
 
 } // namespace texel::bench
