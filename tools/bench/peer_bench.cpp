@@ -222,5 +222,6 @@ int main(int argc, char** argv) {
     texel::printTable();
     texel::bench::printNormalAblation();
     texel::bench::printFrameAblation();
+    texel::bench::printPomFraming();
     return 0;
 }

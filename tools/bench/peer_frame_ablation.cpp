@@ -8,7 +8,9 @@
 // clear and readback), HDR + tonemap. Two more rows time render() on the wall clock (graph, record,
 // submit, wait, readback; with and without timestamps) beside the GPU timestamps' total, to see
 // whether that total, which the peer bench compares with the peer's wall frame time, counts
-// more than the frame's work.
+// more than the frame's work. BM_PeerPomFraming does the same for POM's 48 layers: the old
+// framing and depth, the peer's framing, the peer's framing and depth.
+#include "engine/core/assets_folder.h"
 #include "engine/render/pipeline.h"
 #include "engine/render/shader_substitute.h"
 #include "engine/scene/scene_loader.h"
@@ -168,6 +170,51 @@ void BM_PeerFrameAblation(benchmark::State& state) {
 
 BENCHMARK(BM_PeerFrameAblation)->Iterations(9)->UseManualTime()->Unit(benchmark::kMillisecond);
 
+// POM's share of the same correction: 48 fixed layers (the peer's mode 4) at the old framing
+// and depth, at the peer's framing with the old depth, and at the peer's framing and depth.
+struct PomRow {
+    std::string label;
+    FloorFraming framing;
+    const char* heightScale;
+};
+
+std::vector<PomRow> pomRows() {
+    return {{"POM 48: before's framing, before's depth (0.05: 0.025 of uv)",
+             FloorFraming::FullScreen, "0.05"},
+            {"POM 48: the peer's framing, before's depth (0.05: 0.025 of uv)", FloorFraming::Peer,
+             "0.05"},
+            {"POM 48: the peer's framing and depth (0.2: 0.1 of uv)", FloorFraming::Peer, "0.2"}};
+}
+
+void BM_PeerPomFraming(benchmark::State& state) {
+    std::vector<std::unique_ptr<FrameRenderer>> renderers;
+    std::vector<bench::Case> frames;
+    const std::string height =
+        "height = \"" + (assetsFolder() / "castell_wall/castell_wall_gk_v01_hm.jpg").string() +
+        "\"\n";
+    const std::string normalMap =
+        "normal_map = \"" + (assetsFolder() / "castell_wall/castell_wall_gk_v01_nm.jpg").string() +
+        "\"\nnormal_green = \"directx\"\n";
+    for (const PomRow& row : pomRows()) {
+        const std::string scene =
+            bench::peerFloorScene("pom",
+                                  height + normalMap + "height_scale = " + row.heightScale +
+                                      "\nparallax_steps = 48\nparallax_min_steps = 48\n",
+                                  row.framing);
+        FrameAblation a;
+        renderers.push_back(makeRenderer(a, scene));
+        FrameRenderer& r = *renderers.back();
+        frames.push_back({row.label, [&r] {
+                              RenderRequest request;
+                              request.timings = true;
+                              return bench::totalMs(r.render(request).timings);
+                          }});
+    }
+    bench::runCases(state, frames);
+}
+
+BENCHMARK(BM_PeerPomFraming)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
+
 } // namespace
 
 namespace bench {
@@ -183,6 +230,17 @@ void printFrameAblation() {
     }
     std::printf("\nscreen covered by the floor: before %.1f %%, the peer's framing %.1f %%\n",
                 100.0 * coverage(FloorFraming::FullScreen), 100.0 * coverage(FloorFraming::Peer));
+}
+
+void printPomFraming() {
+    const double first = median(pomRows().front().label);
+    if (first <= 0) return; // not run
+    std::printf(
+        "\n| POM 48 layers, 1280x720, direct display | GPU ms | / before |\n|---|---|---|\n");
+    for (const PomRow& row : pomRows()) {
+        const double ms = median(row.label);
+        std::printf("| %s | %.2f | %.2fx |\n", row.label.c_str(), ms, ms / first);
+    }
 }
 
 } // namespace bench

@@ -20,5 +20,7 @@ std::string peerNormalFloorScene(FloorFraming framing = FloorFraming::Peer);
 void printNormalAblation();
 // BM_PeerFrameAblation's table (peer_frame_ablation.cpp), when it ran.
 void printFrameAblation();
+// BM_PeerPomFraming's table (peer_frame_ablation.cpp), when it ran.
+void printPomFraming();
 
 } // namespace texel::bench
