@@ -133,6 +133,29 @@ struct Window {
     ~Window() { glfwDestroyWindow(window); }
 };
 
+// Where a frame's wall time goes, summed over the frames since the script's last `frametime`
+// step, which prints the means (issue 24: a window frame against the GPU's timestamps). On
+// lavapipe the present waits for the frame's rendering before copying the image to the X server
+// (its software WSI), so "present" holds the GPU's work too.
+struct FrameSplit {
+    using Clock = std::chrono::steady_clock;
+    uint32_t frames = 0;
+    Clock::time_point mark;
+    double fence = 0, prepare = 0, acquire = 0, record = 0, submit = 0, present = 0;
+    // Adds the time since the last mark to `part` and marks now.
+    void lap(double& part) {
+        const Clock::time_point now = Clock::now();
+        part += std::chrono::duration<double, std::milli>(now - mark).count();
+        mark = now;
+    }
+    void print() const {
+        const double n = frames ? double(frames) : 1.0;
+        std::printf("texel-view:   a frame: fence wait %.3f, input and panel %.3f, acquire %.3f, "
+                    "graph and recording %.3f, submit %.3f, present %.3f ms\n",
+                    fence / n, prepare / n, acquire / n, record / n, submit / n, present / n);
+    }
+};
+
 struct FrameSync {
     Context& ctx;
     VkCommandPool pool = VK_NULL_HANDLE;
@@ -327,6 +350,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         bool resized = false, submitted = false;
         bool minimized = false; // iconified: waiting for a restore
         double cpuAt = processCpuSeconds(); // at frame cpuFrame (the script's frametime steps)
+        FrameSplit split;                   // since the last frametime step
         uint32_t cpuFrame = 0;
         // A scripted click: pressed at clickFrame, released at the next frame.
         std::optional<ImVec2> click;
@@ -365,7 +389,10 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 sync.resize(swapchain.imageCount());
                 resized = false;
             }
+            split.mark = FrameSplit::Clock::now();
             TEXEL_VK(vkWaitForFences(ctx.device(), 1, &sync.fence, VK_TRUE, UINT64_MAX));
+            split.lap(split.fence);
+            ++split.frames;
             // --latency: the frame that took the input is rendered and presented now.
             if (latencyFrame) {
                 const double done = wallSeconds();
@@ -436,6 +463,8 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                                 frame, panel.meanFrameMs(60),
                                 frame > cpuFrame ? (cpu - cpuAt) * 1000.0 / (frame - cpuFrame) : 0.0,
                                 cpuFrame, frame ? frame - 1 : 0);
+                    split.print();
+                    split = FrameSplit{1, split.mark}; // this frame from here on
                     std::fflush(stdout);
                     cpuAt = cpu, cpuFrame = frame;
                     break;
@@ -600,6 +629,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 input.orbit = OrbitCamera(renderer->camera());
             }
 
+            split.lap(split.prepare);
             uint32_t index = 0;
             VkResult acquire = vkAcquireNextImageKHR(ctx.device(), swapchain.handle(), UINT64_MAX,
                                                      sync.acquired, VK_NULL_HANDLE, &index);
@@ -608,6 +638,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
                 continue; // the steps taken stay taken; the shots wait for the next frame
             }
             TEXEL_VK(acquire);
+            split.lap(split.acquire);
             TEXEL_VK(vkResetFences(ctx.device(), 1, &sync.fence));
 
             const bool lastFrame = options.frames && frame + 1 == options.frames;
@@ -670,7 +701,9 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             submit.pCommandBufferInfos = &cmdInfo;
             submit.signalSemaphoreInfoCount = 1;
             submit.pSignalSemaphoreInfos = &signal;
+            split.lap(split.record);
             TEXEL_VK(vkQueueSubmit2(ctx.queue(), 1, &submit, sync.fence));
+            split.lap(split.submit);
             submitted = true;
             if (options.latency && inputAt > 0) latencyFrame = frame, latencyInput = inputAt;
 
@@ -682,6 +715,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             present.pSwapchains = &sc;
             present.pImageIndices = &index;
             VkResult presented = vkQueuePresentKHR(ctx.queue(), &present);
+            split.lap(split.present);
             if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR)
                 resized = true;
             else
