@@ -4,6 +4,7 @@
 #include "passes/envmap/environment_map.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
+#include "passes/frame/view_culling.h"
 #include "shaders/envmap/envmap_probe.frag.h"
 #include "shaders/envmap/prefilter_ggx.comp.h"
 #include "shaders/forward/mesh.vert.h"
@@ -45,42 +46,6 @@ BufferHandle writeProbeUniforms(RenderGraph& graph, const std::string& name,
                 vkCmdUpdateBuffer(cmd, res.buffer(d.buffer), 0, sizeof(u), &u);
             })
         .buffer;
-}
-
-// How far draw d's technique may move its surface off the mesh, object units: displacement's
-// height_scale (h + bias, h in [0, 1]) and fur's shells (fur_length). Parallax-family
-// techniques draw inside the surface.
-float surfaceMargin(const GpuDraw& d) {
-    const TechniqueParams& p = d.instance->material.params;
-    float margin = 0.0f;
-    if (p.values().count("height_scale"))
-        margin += float(p.number("height_scale")) *
-                  (1.0f + (p.values().count("height_bias") ? std::abs(float(p.number("height_bias")))
-                                                           : 0.0f));
-    if (p.values().count("fur_length")) margin += float(p.number("fur_length"));
-    return margin;
-}
-
-// Whether draw d cannot be seen by `camera`: its mesh's object-space box, grown by
-// surfaceMargin, lies wholly beyond one plane of the view's clip volume (-w <= x, y <= w,
-// 0 <= z <= w: each a half-space of world space, so the test holds behind the eye too).
-bool outsideView(const GpuDraw& d, const ViewCamera& camera) {
-    const float m = surfaceMargin(d);
-    const glm::vec3 lo = d.mesh->bounds.min - m, hi = d.mesh->bounds.max + m;
-    const glm::mat4 toClip = camera.viewProj() * d.constants.model;
-    int outside[6] = {0, 0, 0, 0, 0, 0};
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::vec4 c = toClip * glm::vec4((corner & 1) ? hi.x : lo.x,
-                                               (corner & 2) ? hi.y : lo.y,
-                                               (corner & 4) ? hi.z : lo.z, 1.0f);
-        outside[0] += c.x < -c.w;
-        outside[1] += c.x > c.w;
-        outside[2] += c.y < -c.w;
-        outside[3] += c.y > c.w;
-        outside[4] += c.z < 0.0f;
-        outside[5] += c.z > c.w;
-    }
-    return std::find(std::begin(outside), std::end(outside), 8) != std::end(outside);
 }
 
 glm::vec3 boxCorner(const TechniqueParams& p, const std::string& which) {
@@ -225,8 +190,7 @@ ImageHandle EnvmapProbes::recordCube(RenderGraph& graph, FrameResources& frame,
         // Per-face culling: the draws wholly outside this face's frustum are left out, so
         // their techniques record nothing for it (a face with none is just cleared).
         view.hidden = {i};
-        for (uint32_t j = 0; j < scene.draws().size(); ++j)
-            if (j != i && outsideView(scene.draws()[j], view.camera)) view.hidden.push_back(j);
+        hideDrawsOutsideView(view, scene);
         cube = frame.recordView(graph, view).color;
     }
     cube = mips_->record(graph, cube, desc, MipFilter::Box, name);

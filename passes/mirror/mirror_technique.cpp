@@ -3,6 +3,7 @@
 #include "engine/core/error.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
+#include "passes/frame/view_culling.h"
 #include "shaders/forward/mesh.vert.h"
 #include "shaders/mirror/mirror.frag.h"
 
@@ -79,7 +80,10 @@ void MirrorTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
         view.camera = withObliqueNearPlane(reflectedView(frame.camera, *plane), *plane);
         view.extent = {std::max(1u, uint32_t(std::lround(frame.extent.width * s.resolution))),
                        std::max(1u, uint32_t(std::lround(frame.extent.height * s.resolution)))};
+        // The reflected view leaves out what its frustum cannot show (the oblique near plane
+        // culls everything behind the mirror), as a dynamic cube's faces do.
         view.hidden = {i};
+        hideDrawsOutsideView(view, scene);
         const ViewOutput reflected = frame.recordView(graph, view);
         SurfaceDraw& d = list.emplace_back();
         d.index = i;

@@ -5,6 +5,11 @@
 // floor by the reflected camera (eye, target and up reflected about the floor: a proper
 // camera), flipped left to right — the reflection's handedness. The mirror's pixels are those a
 // second frame with mirror_tint 0.5 changes.
+// And the mirror's view leaves out the draws it cannot show (passes/frame/view_culling.h): of a
+// sphere reflected in the mirror, one whose reflection straddles the view's edge, one outside
+// its frustum and one behind the mirror, each of its own technique so that the view's passes
+// name the draws it records, only the first two are recorded, and the reflection still equals
+// the virtual camera's render.
 #include "engine/io/save_image.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
@@ -14,6 +19,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <set>
 
 namespace texel::test {
 namespace {
@@ -145,6 +151,125 @@ file = ")" + env.string() + R"("
     EXPECT_GT(reflectedObjects, 400u);
     // Rasterization's tie rule is not symmetric under the flip, so an outline pixel may change
     // owner; everything else is the same shading of the same points along the same rays.
+    EXPECT_LE(off, mirrorPixels / 100);
+    if (off > mirrorPixels / 100) {
+        saveImage(dir / "full.exr", full);
+        saveImage(dir / "reference.exr", reference);
+    }
+}
+
+// Camera at (0, 1, 4) looking along -z with fov 45 (rows +-22.5 degrees): the floor fills the
+// rows from -8.1 degrees down, and the mirror's view is the main frustum reflected about it,
+// so a point is in that view when its image below the floor is in the main frustum.
+//   mesh 1, forward: image (0, -0.5, -1) at -16.7 degrees: reflected.
+//   mesh 2, bump: image (-1.2, -0.25, 1) at -22.6 degrees, radius 0.3: across the bottom edge.
+//   mesh 3, facets: above the camera's view of the floor, image (1.2, -2.2, 0) at -38.7
+//           degrees: wholly outside the mirror's view (its box too), but in the main view.
+//   mesh 4, pattern: under the floor, behind the mirror's oblique near plane.
+std::string cullingScene(const std::filesystem::path& env, double tint, bool floor,
+                         bool underFloor) {
+    std::string text = R"([camera]
+position = [0, 1, 4]
+target = [0, 1, 0]
+fov = 45
+[environment]
+file = ")" + env.string() + R"("
+[[light]]
+type = "directional"
+direction = [-0.45, -0.8, -0.5]
+)";
+    if (floor)
+        text += "[[mesh]]\nshape = \"plane\"\nscale = [3, 1, 3]\n[mesh.material]\ntechnique = "
+                "\"mirror\"\nmirror_tint = " + std::to_string(tint) + "\n";
+    text += R"([[mesh]]
+shape = "sphere"
+translate = [0, 0.5, -1]
+scale = [0.4, 0.4, 0.4]
+[mesh.material]
+texture = "checker"
+[[mesh]]
+shape = "sphere"
+translate = [-1.2, 0.25, 1]
+scale = [0.3, 0.3, 0.3]
+[mesh.material]
+technique = "bump"
+texture = "white"
+uv_scale = [8, 4]
+height_scale = 0.05
+[[mesh]]
+shape = "sphere"
+translate = [1.2, 2.2, 0]
+scale = [0.3, 0.3, 0.3]
+[mesh.material]
+technique = "facets"
+)";
+    if (underFloor)
+        text += R"([[mesh]]
+shape = "sphere"
+translate = [-0.5, -1.0, -1]
+scale = [0.3, 0.3, 0.3]
+[mesh.material]
+technique = "pattern"
+)";
+    return text + "[output]\nwidth = 160\nheight = 96\n";
+}
+
+TEST_F(MirrorTechniques, MirrorViewRecordsOnlyTheDrawsItsFrustumCanShow) {
+    const std::filesystem::path dir = testOutputDir() / "mirror_culling";
+    std::filesystem::create_directories(dir);
+    saveImage(dir / "synthetic.exr", syntheticLatLong(256, 128));
+    const std::filesystem::path env = dir / "synthetic.exr";
+    const Scene scene = loadSceneText(cullingScene(env, 1, true, true), "m_cull", dir);
+    FrameRenderer renderer(ctx(), allocator(), scene);
+    RenderRequest request;
+    request.readHdr = true;
+    request.timings = true;
+    const RenderResult result = renderer.render(request);
+    std::set<std::string> mainPasses, mirrorPasses;
+    for (const PassTiming& t : result.timings) {
+        if (t.name.rfind("mirror 0: ", 0) == 0)
+            mirrorPasses.insert(t.name.substr(10));
+        else
+            mainPasses.insert(t.name);
+    }
+    std::string recorded;
+    for (const std::string& name : mirrorPasses)
+        recorded += (recorded.empty() ? "" : ", ") + name;
+    std::printf("[ measured ] the mirror's view records: %s\n", recorded.c_str());
+    for (const char* technique : {"forward", "bump", "facets", "pattern"})
+        EXPECT_TRUE(mainPasses.count(technique)) << "the main view draws every mesh: " << technique;
+    EXPECT_TRUE(mirrorPasses.count("forward")) << "the reflected sphere";
+    EXPECT_TRUE(mirrorPasses.count("bump")) << "the sphere across the view's edge";
+    EXPECT_FALSE(mirrorPasses.count("facets")) << "outside the mirror's frustum";
+    EXPECT_FALSE(mirrorPasses.count("pattern")) << "behind the mirror";
+
+    // The picture: on the mirror's pixels (those a tint of 0.5 changes), the reflection equals
+    // the flipped render of the scene above the floor from the virtual camera, which draws every
+    // mesh it can (the facets sphere included; the one under the floor is behind the mirror).
+    const ImageData& full = result.hdr;
+    const ImageData dim = renderHdr(ctx(), allocator(),
+                                    loadSceneText(cullingScene(env, 0.5, true, true), "m_cull", dir));
+    Scene virtualScene = loadSceneText(cullingScene(env, 1, false, false), "m_cull_virtual", dir);
+    Camera& c = virtualScene.camera;
+    c.position.y = -c.position.y;
+    c.target.y = -c.target.y;
+    c.up.y = -c.up.y;
+    const ImageData reference = flippedX(renderHdr(ctx(), allocator(), virtualScene));
+    uint32_t mirrorPixels = 0, off = 0;
+    double worst = 0;
+    for (uint32_t y = 0; y < kH; ++y)
+        for (uint32_t x = 0; x < kW; ++x) {
+            const glm::dvec4 a = hdrTexel(full, x, y);
+            if (maxDiff(a, hdrTexel(dim, x, y)) < 1e-3) continue; // not the mirror
+            ++mirrorPixels;
+            const double d = maxDiff(a, hdrTexel(reference, x, y));
+            worst = std::max(worst, d);
+            off += d > 0.02;
+        }
+    std::printf("[ measured ] culled mirror view vs the flipped virtual-camera render: %u mirror "
+                "pixels, max difference %.4f, %u above 0.02\n",
+                mirrorPixels, worst, off);
+    EXPECT_GT(mirrorPixels, 3000u);
     EXPECT_LE(off, mirrorPixels / 100);
     if (off > mirrorPixels / 100) {
         saveImage(dir / "full.exr", full);
