@@ -173,14 +173,16 @@ position = [0, 1, 4]
 target = [0, 1, 0]
 fov = 45
 [environment]
-file = ")" + env.string() + R"("
+file = ")" + env.string() +
+                       R"("
 [[light]]
 type = "directional"
 direction = [-0.45, -0.8, -0.5]
 )";
     if (floor)
         text += "[[mesh]]\nshape = \"plane\"\nscale = [3, 1, 3]\n[mesh.material]\ntechnique = "
-                "\"mirror\"\nmirror_tint = " + std::to_string(tint) + "\n";
+                "\"mirror\"\nmirror_tint = " +
+                std::to_string(tint) + "\n";
     text += R"([[mesh]]
 shape = "sphere"
 translate = [0, 0.5, -1]
@@ -247,8 +249,8 @@ TEST_F(MirrorTechniques, MirrorViewRecordsOnlyTheDrawsItsFrustumCanShow) {
     // the flipped render of the scene above the floor from the virtual camera, which draws every
     // mesh it can (the facets sphere included; the one under the floor is behind the mirror).
     const ImageData& full = result.hdr;
-    const ImageData dim = renderHdr(ctx(), allocator(),
-                                    loadSceneText(cullingScene(env, 0.5, true, true), "m_cull", dir));
+    const ImageData dim = renderHdr(
+        ctx(), allocator(), loadSceneText(cullingScene(env, 0.5, true, true), "m_cull", dir));
     Scene virtualScene = loadSceneText(cullingScene(env, 1, false, false), "m_cull_virtual", dir);
     Camera& c = virtualScene.camera;
     c.position.y = -c.position.y;
