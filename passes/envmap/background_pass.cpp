@@ -5,6 +5,12 @@
 #include "shaders/envmap/background.vert.h"
 
 namespace texel {
+namespace {
+
+// background.frag.glsl's envCubeLayers, after the environment's bindings 6-10.
+constexpr uint32_t kCubeLayersBinding = 11;
+
+} // namespace
 
 BackgroundPass::BackgroundPass(Context& ctx) : ctx_(ctx) {}
 
@@ -16,12 +22,16 @@ Pipeline BackgroundPass::createPipeline(const FrameVariant& variant) const {
                     {spirvOf(spv_envmap_background_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
     desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT}};
-    for (const DescriptorBinding& b : environmentDescriptorBindings())
+    // The environment's uniforms (the rotation) are read by the vertex stage too.
+    for (const DescriptorBinding& b :
+         environmentDescriptorBindings(VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT))
         desc.bindings.push_back(b);
+    desc.bindings.push_back({kCubeLayersBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                             VK_SHADER_STAGE_FRAGMENT_BIT});
     desc.colorFormats = {variant.colorFormat()};
     desc.depthFormat = kDepthFormat;
     // The Background stage is a view's first: its depth is the cleared far plane everywhere, so
-    // a test of the triangle's depth 1 against it (LESS_OR_EQUAL) would pass at every pixel.
+    // a test of the faces' depth 1 against it (LESS_OR_EQUAL) would pass at every pixel.
     // The pass still clears the view's depth for the stages after it.
     desc.depthTest = false;
     desc.depthWrite = false;
@@ -56,8 +66,13 @@ void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
             const EnvironmentWrites e(res, env);
             std::vector<VkWriteDescriptorSet> writes = {bufferWrite(0, &frame)};
             writes.insert(writes.end(), std::begin(e.writes), std::end(e.writes));
+            // The cube's faces as a 2D array: the image the graph tracks as env.cube (sampled
+            // in the fragment stage, readEnvironment), through EnvironmentMap's own view.
+            const VkDescriptorImageInfo faces{env.cubeSampler, env.cubeLayers,
+                                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            writes.push_back(imageWrite(kCubeLayersBinding, &faces));
             pipeline->push(cmd, writes);
-            vkCmdDraw(cmd, 3, 1, 0, 0);
+            vkCmdDraw(cmd, 36, 1, 0, 0); // six faces, two triangles each
         });
     view.hdr = data.color;
     view.depth = data.depth;

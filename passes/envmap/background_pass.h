@@ -1,6 +1,8 @@
 #pragma once
-// The environment drawn behind everything (FrameStage::Background, its own graph pass): a
-// full-screen triangle at the far plane, each pixel the cube's radiance along its view ray.
+// The environment drawn behind everything (FrameStage::Background, its own graph pass): the
+// cube's six faces as squares around the eye at infinity (depth 1), each pixel its face's
+// texel at the view ray's face coordinate, read from the cube as a 2D array of faces
+// (shaders/envmap/background.vert.glsl says why that is exact and cheaper than a cube lookup).
 // Where the scene has an environment with background = true it replaces the clear colour. It
 // writes the frame's output format (frame.glsl's frameOutput): HDR radiance, or with direct
 // display the tonemapped value itself, so a background does not take the frame off direct

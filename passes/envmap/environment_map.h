@@ -56,6 +56,9 @@ class EnvironmentMap {
     // Decodes the environment's files (InputError naming a bad one), runs the upload graphs.
     EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache& samplers,
                    const Environment& env, const MipChainRecorder& mips);
+    ~EnvironmentMap();
+    EnvironmentMap(const EnvironmentMap&) = delete;
+    EnvironmentMap& operator=(const EnvironmentMap&) = delete;
 
     // Imports the images and the uniforms into a frame's graph, in their sampled state.
     EnvironmentResources import(RenderGraph& graph) const;
@@ -64,6 +67,9 @@ class EnvironmentMap {
     const Image& latLong() const { return latLong_; }
     const Image& sphereMap() const { return sphereMap_; }
     const Image& prefiltered() const { return prefiltered_; }
+    // The cube as a 2D array of its six faces, every mip (the background's faces:
+    // background_pass.h), made once with the cube.
+    VkImageView cubeLayersView() const { return cubeLayers_; }
     const Environment& environment() const { return env_; }
     // The GPU time of each pass that made the cube, maps, mips and prefiltered levels from the
     // uploaded texels (lat-long -> cube, its mips, ..., GGX level k), for the benchmarks.
@@ -71,7 +77,9 @@ class EnvironmentMap {
 
   private:
     Environment env_;
+    VkDevice device_ = VK_NULL_HANDLE;
     Image cube_, latLong_, sphereMap_, prefiltered_;
+    VkImageView cubeLayers_ = VK_NULL_HANDLE;
     Buffer uniforms_;
     VkSampler cubeSampler_ = VK_NULL_HANDLE, mapSampler_ = VK_NULL_HANDLE;
     std::vector<PassTiming> makeTimings_;
