@@ -33,7 +33,13 @@ add_library(texel_imgui_glfw STATIC "${TEXEL_IMGUI_BACKENDS}/imgui_impl_glfw.cpp
 target_link_libraries(texel_imgui_glfw PUBLIC PkgConfig::IMGUI glfw)
 target_include_directories(texel_imgui_glfw PUBLIC "${IMGUI_INCLUDEDIR}/backends")
 target_compile_options(texel_imgui_glfw PRIVATE -w) # not texel's code: its warnings are not ours
-add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp texel-view/swapchain.cpp
+add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp
+               texel-view/viewer_window.cpp texel-view/viewer_input.cpp
+               texel-view/viewer_session.cpp texel-view/window_presenter.cpp
+               texel-view/frame_sync.cpp texel-view/swapchain.cpp texel-view/frame_record.cpp
+               texel-view/script_runner.cpp texel-view/panel_frame.cpp
+               texel-view/hot_reload.cpp texel-view/viewer_screenshots.cpp
+               texel-view/print_timings.cpp texel-view/shadow_layers.cpp
                texel-view/orbit_camera.cpp texel-view/live_script.cpp
                texel-view/overlay_pass.cpp texel-view/param_widgets.cpp
                texel-view/viewer_panel.cpp texel-view/technique_switch.cpp
