@@ -105,10 +105,20 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
                 throw InputError(where + ": resize " + numberText(step.x) + " " +
                                  numberText(step.y) + ": a size is whole pixels, 1 to 8192");
             noMore(words, where, "resize");
-        } else if (command == "memory" || command == "frametime" || command == "minimize") {
-            step.action = command == "memory"      ? ScriptAction::Memory
-                          : command == "frametime" ? ScriptAction::FrameTime
-                                                   : ScriptAction::Minimize;
+        } else if (command == "frametime") {
+            step.action = ScriptAction::FrameTime;
+            // The frames averaged: the panel keeps the last 120 frames' times.
+            step.x = 60;
+            if (std::string count; words >> count) {
+                std::istringstream one(count);
+                step.x = texel::number(one, where, "frametime [FRAMES]");
+                if (step.x < 1 || step.x > 120 || step.x != std::floor(step.x))
+                    throw InputError(where + ": frametime " + numberText(step.x) +
+                                     ": the frames averaged are 1 to 120");
+            }
+            noMore(words, where, command);
+        } else if (command == "memory" || command == "minimize") {
+            step.action = command == "memory" ? ScriptAction::Memory : ScriptAction::Minimize;
             noMore(words, where, command);
         } else if (command == "wait") {
             step.action = ScriptAction::Wait;

@@ -17,8 +17,9 @@
 //                                     is then made again. Without a window manager: nothing
 //   FRAME memory                      print the resident memory ("texel-view: frame N: resident
 //                                     K kB"), for leak tests
-//   FRAME frametime                   print the mean wall time of the last 60 frames (or fewer)
-//                                     and the process's CPU time per frame since the last one
+//   FRAME frametime [FRAMES]          print the mean wall time of the last FRAMES frames (1 to
+//                                     120, default 60; fewer when fewer were shown) and the
+//                                     process's CPU time per frame since the last frametime
 //   FRAME wait MS                     wait MS milliseconds (0 to 60000) before that frame: time
 //                                     for something outside to happen (a scene file edited)
 //   FRAME view final|hdr|depth        the debug view (debug_view_pass.h): the final picture, the
@@ -47,7 +48,8 @@ struct ScriptStep {
     ScriptAction action = ScriptAction::Changes;
     std::vector<std::string> changes; // Changes: KEY=VALUE
     int key = 0;                      // Key: a GLFW key code
-    double x = 0, y = 0; // Click: the position; Drag: the motion; Wait: x ms; Resize: the size
+    // Click: the position; Drag: the motion; Wait: x ms; Resize: the size; FrameTime: x frames.
+    double x = 0, y = 0;
     std::filesystem::path file;       // Screenshot
     DebugSource view;                 // View
     std::string where;                // "FILE:LINE", for messages

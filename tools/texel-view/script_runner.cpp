@@ -87,9 +87,9 @@ void ScriptRunner::takeSteps(ViewerSession& s, uint32_t frame, FrameRequests& re
             // since the last such step: the work a frame takes, which a loaded machine stretches
             // much less than the wall time.
             const double cpu = processCpuSeconds();
-            std::printf("texel-view: frame %u: mean frame time of the last 60: %.3f ms "
+            std::printf("texel-view: frame %u: mean frame time of the last %u: %.3f ms "
                         "(CPU %.3f ms a frame over frames %u-%u)\n",
-                        frame, s.panel.meanFrameMs(60),
+                        frame, uint32_t(step.x), s.panel.meanFrameMs(size_t(step.x)),
                         frame > cpuFrame_ ? (cpu - cpuAt_) * 1000.0 / (frame - cpuFrame_) : 0.0,
                         cpuFrame_, frame ? frame - 1 : 0);
             std::fflush(stdout);
