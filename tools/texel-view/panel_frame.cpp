@@ -42,6 +42,7 @@ void drawPanel(ViewerSession& s, ScriptRunner& script, uint32_t frame, FrameRequ
     ImGui::NewFrame();
     ViewerPanel& panel = s.panel;
     panel.catalog = debugCatalog(s.renderer->gpuScene(), shadowLayerCount(s.scene()));
+    panel.counts = drawCounts(s.renderer->gpuScene());
     const PanelEdits edits = panel.draw(s.scene());
     ImGui::Render();
 

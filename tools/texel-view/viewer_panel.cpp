@@ -55,6 +55,15 @@ const std::vector<std::pair<std::string, std::string>>& viewerKeys() {
     return keys;
 }
 
+DrawCounts drawCounts(const GpuScene& scene) {
+    DrawCounts counts;
+    for (const GpuDraw& draw : scene.draws()) {
+        ++counts.draws;
+        if (draw.mesh) counts.triangles += draw.mesh->indexCount / 3;
+    }
+    return counts;
+}
+
 void ViewerPanel::addFrame(double frameMs, std::vector<PassTiming> passes) {
     frameMs_.push_back(float(frameMs));
     if (frameMs_.size() > kHistory) frameMs_.pop_front();
@@ -153,11 +162,25 @@ void ViewerPanel::meshSection(const Scene& scene, PanelEdits& edits) {
                 changes.push_back(prefix + "filter=\"" + f + "\"");
         ImGui::EndCombo();
     }
+    if (ImGui::BeginCombo("mapping", nameOf(material.mapping).c_str())) {
+        for (const std::string& m : mappingNames())
+            if (ImGui::Selectable(m.c_str(), m == nameOf(material.mapping)) &&
+                m != nameOf(material.mapping))
+                changes.push_back(prefix + "mapping=\"" + m + "\"");
+        ImGui::EndCombo();
+    }
+    // The built-in function textures; an image file or a baked texture is shown, not offered.
+    const std::string texture = material.texture.substr(material.texture.rfind('/') + 1);
+    if (ImGui::BeginCombo("texture", texture.c_str())) {
+        for (const std::string& t : builtinTextureNames())
+            if (ImGui::Selectable(t.c_str(), t == material.texture) && t != material.texture)
+                changes.push_back(prefix + "texture=\"" + t + "\"");
+        ImGui::EndCombo();
+    }
     float color[3] = {material.color.r, material.color.g, material.color.b};
     if (ImGui::ColorEdit3("color", color)) changes.push_back(prefix + "color=" + vec3Text(color));
     numberSlider("ambient", material.ambient, 0, 1, prefix + "ambient", changes);
     numberSlider("specular", material.specular, 0, 1, prefix + "specular", changes);
-    ImGui::TextDisabled("texture: %s", material.texture.substr(material.texture.rfind('/') + 1).c_str());
 }
 
 void ViewerPanel::sceneSection(const Scene& scene, PanelEdits& edits) {
@@ -184,6 +207,14 @@ void ViewerPanel::sceneSection(const Scene& scene, PanelEdits& edits) {
         ImGui::PushID(int(i));
         ImGui::Text("light %zu (%s)", i,
                     light.type == Light::Type::Directional ? "directional" : "point");
+        // Where it comes from: a directional light's travel direction (not zero: the loader
+        // refuses it), a point light's position.
+        const bool point = light.type == Light::Type::Point;
+        const glm::vec3& where = point ? light.position : light.direction;
+        float xyz[3] = {where.x, where.y, where.z};
+        if (ImGui::DragFloat3(point ? "position" : "direction", xyz, 0.01f))
+            changes.push_back(key + (point ? "position=" : "direction=") + vec3Text(xyz));
+        printRect(layoutKey(key + (point ? "position" : "direction")));
         numberSlider("intensity", light.intensity, 0, 10, key + "intensity", changes);
         float color[3] = {light.color.r, light.color.g, light.color.b};
         if (ImGui::ColorEdit3("colour", color)) changes.push_back(key + "color=" + vec3Text(color));
@@ -209,6 +240,11 @@ void ViewerPanel::timingSection(const Scene& scene) {
     }
     ImGui::Text("%zu meshes, %zu lights, present mode %s (V)", scene.meshes.size(),
                 scene.lights.size(), presentMode.c_str());
+    ImGui::Text("%u draws, %llu triangles in the main view", counts.draws,
+                (unsigned long long)counts.triangles);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the draws' index counts / 3, as recorded; shadow maps draw the casters "
+                          "again, and tessellation and shells make triangles of their own");
     if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
     double total = 0;
     bool approximate = false;

@@ -27,6 +27,13 @@ struct PanelEdits {
     bool empty() const { return changes.empty() && technique.empty() && scene.empty() && !reload; }
 };
 
+// The main view's draws and their triangles (index counts / 3), shown under the timings.
+struct DrawCounts {
+    uint32_t draws = 0;
+    uint64_t triangles = 0;
+};
+DrawCounts drawCounts(const GpuScene& scene);
+
 class ViewerPanel {
   public:
     bool visible = true;       // F2
@@ -38,6 +45,7 @@ class ViewerPanel {
     std::string presentMode = "fifo"; // shown under the timings
     DebugSource debug;     // G, the panel's "view", the script's "view"
     DebugCatalog catalog;  // what the debug view can show (the viewer sets it each frame)
+    DrawCounts counts;     // the frame's draws and triangles (the viewer sets it each frame)
 
     // Draws the panel and help windows (between ImGui::NewFrame and ImGui::Render) for `scene`,
     // the renderer's current one; returns this frame's edits.
