@@ -245,11 +245,12 @@ Rect widget(const fs::path& out, const std::string& key) {
 // The panel's scene picker, driven by clicks: open the Scene header, open the picker, pick
 // `compose` (the fifth built-in scene); the frame is texel-render's compose. The header and the
 // picker are found by --print-widgets; the list's rows by ImGui's combo layout (the popup below
-// the picker, 8 px padding, a row of 13 px text + 4 px spacing), in a window tall enough for it.
+// the picker, 8 px padding, a row of 13 px text + 4 px spacing), in a window tall enough for it
+// (ImGui opens the list above the picker when it does not fit below).
 TEST(ViewerPanel, TheScenePickerShowsABuiltInScene) {
     if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
     const fs::path dir = testDir("picker");
-    const std::string size = " --width 400 --height 600 ";
+    const std::string size = " --width 400 --height 720 ";
     const std::string script = (dir / "pick.txt").string(), window = (dir / "window.png").string();
     std::ofstream(script) << "0 key f2\n";
     ASSERT_EQ(runInWindow(dir, " quad" + size + "--frames 1 --print-widgets"), 0);
