@@ -3,7 +3,8 @@
 // the press, the motion and the release arrive in one event poll (the viewer waits while they are
 // sent: a "fast drag", which was lost when the drag began at the position read after the poll),
 // and the picture is texel-render's with the camera the viewer printed (C); and a slow drag, its
-// motion spread over frames while the viewer runs, turns it by the same angle.
+// motion spread over frames while the viewer runs, turns it by the same angle; a right-drag pans
+// and the wheel zooms by their documented amounts.
 #include "engine/io/load_image.h"
 #include "engine/reference/compare.h"
 #include "tests/viewer/window_run.h"
@@ -158,6 +159,68 @@ TEST(ViewerInput, ASlowDragTurnsTheCameraByTheSameAngle) {
                 "%.6f rad (documented -0.6)\n",
                 turned);
     EXPECT_NEAR(turned, -0.6, 1e-4) << text;
+    fs::remove_all(dir);
+}
+
+// A right-drag of 60 pixels and one wheel step up, sent as real X input while the viewer waits
+// (one event poll): the target moves left by 60 pixels' worth at its depth (2 d tan(fov / 2) /
+// height world units a pixel, the point under the cursor following it: orbit_camera.h), the
+// camera with it, and the wheel brings the camera 0.9 times as far from the target; the frame is
+// texel-render's with the camera C printed.
+TEST(ViewerInput, ARightDragPansAndTheWheelZooms) {
+    if (!haveScreenTools() || runCommand("command -v xdotool") != 0)
+        GTEST_SKIP() << "Xvfb, xwd or xdotool not installed (Debian xvfb, x11-apps, xdotool)";
+    const fs::path dir = testDir("pan");
+    XvfbServer x(dir);
+    ASSERT_TRUE(x.started()) << "Xvfb did not start";
+    const fs::path ready = dir / "ready.png", shot = dir / "after.png";
+    const DragRun run = runDrag(x, dir, {"--frames", "6"},
+                                "0 key c\n1 screenshot " + ready.string() + "\n2 wait 3000\n" +
+                                    "4 key c\n5 screenshot " + shot.string() + "\n",
+                                "mousemove 40 60 mousedown 3 mousemove 100 60 mouseup 3 click 4");
+    ASSERT_TRUE(run.started) << "texel-view did not start";
+    ASSERT_EQ(run.sent, 0);
+    ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
+
+    const std::string& text = run.text;
+    const Vec3 p0 = printed(text, "position", 0), t0 = printed(text, "target", 0),
+               p1 = printed(text, "position", 1), t1 = printed(text, "target", 1);
+    const double fov = std::stod(after(text, "fov = ", "\n")) * M_PI / 180.0;
+    const auto sub = [](Vec3 a, Vec3 b) { return Vec3{a.x - b.x, a.y - b.y, a.z - b.z}; };
+    const auto length = [](Vec3 v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); };
+    const Vec3 d0 = sub(p0, t0), d1 = sub(p1, t1), moved = sub(t1, t0);
+    // The view's right for the camera's yaw (it looks along -d0; up is +y).
+    const double yaw = std::atan2(d0.x, d0.z);
+    const Vec3 right{std::cos(yaw), 0, -std::sin(yaw)};
+    const double expected = 60 * 2 * length(d0) * std::tan(fov / 2) / 120;
+    const double along = -(moved.x * right.x + moved.y * right.y + moved.z * right.z);
+    std::printf("[ measured ] a 60-pixel right-drag moved the target %.6f to the left (expected "
+                "%.6f), %.6f off that line; one wheel step: distance %.6f -> %.6f (expected x0.9)\n",
+                along, expected, length(Vec3{moved.x + along * right.x, moved.y + along * right.y,
+                                             moved.z + along * right.z}),
+                length(d0), length(d1));
+    EXPECT_NEAR(along, expected, 1e-4 * expected) << text;
+    EXPECT_NEAR(length(Vec3{moved.x + along * right.x, moved.y + along * right.y,
+                            moved.z + along * right.z}),
+                0.0, 1e-4 * expected);
+    EXPECT_NEAR(length(d1), 0.9 * length(d0), 1e-4 * length(d0));
+
+    const Vec3 up = printed(text, "up", 1);
+    char set[384];
+    std::snprintf(set, sizeof set,
+                  " --set camera.position=[%.9g,%.9g,%.9g] --set camera.target=[%.9g,%.9g,%.9g]"
+                  " --set camera.up=[%.9g,%.9g,%.9g]",
+                  p1.x, p1.y, p1.z, t1.x, t1.y, t1.z, up.x, up.y, up.z);
+    const fs::path offscreen = dir / "offscreen.png";
+    ASSERT_EQ(runCommand(std::string(TEXEL_RENDER_EXE) + " quad --width 160 --height 120" + set +
+                         " -o " + offscreen.string()),
+              0);
+    const texel::ImageDiff diff = texel::compareImages(texel::loadImage(shot.string()),
+                                                       texel::loadImage(offscreen.string()),
+                                                       0.5 / 255.0);
+    std::printf("[ measured ] after the pan and zoom vs texel-render with the printed camera: %s\n",
+                texel::describe(diff).c_str());
+    EXPECT_EQ(diff.maxAbs, 0.0);
     fs::remove_all(dir);
 }
 

@@ -1,5 +1,6 @@
 // texel-view: a window onto a texel scene (GLFW; lavapipe or a GPU) with an ImGui panel over
-// every technique parameter; drag to orbit, scroll to zoom, H for the keys, Esc to quit.
+// every technique parameter; drag to orbit, right-drag to pan, scroll to zoom, H for the keys,
+// Esc to quit.
 #include "engine/core/error.h"
 #include "engine/core/out_of_memory.h"
 #include "engine/io/save_image.h"

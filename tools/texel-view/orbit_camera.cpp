@@ -25,12 +25,27 @@ void OrbitCamera::zoom(double steps) {
         std::clamp(distance_ * std::pow(0.9f, float(steps)), base_.near * 2.0f, base_.far * 0.5f);
 }
 
+void OrbitCamera::pan(double dx, double dy, double height) {
+    if (height <= 0 || (dx == 0 && dy == 0)) return;
+    moved_ = true;
+    // The view's right and up for this yaw and pitch (the camera looks along -toCamera).
+    const glm::vec3 toCamera(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_),
+                             std::cos(pitch_) * std::cos(yaw_));
+    const glm::vec3 right(std::cos(yaw_), 0, -std::sin(yaw_));
+    const glm::vec3 up = glm::cross(toCamera, right);
+    const float perPixel =
+        2.0f * distance_ * std::tan(glm::radians(base_.fov) * 0.5f) / float(height);
+    // The scene follows the cursor: the camera moves the other way (window y grows downwards).
+    offset_ += perPixel * (-float(dx) * right + float(dy) * up);
+}
+
 Camera OrbitCamera::camera() const {
     // Unmoved, the scene's camera exactly: rebuilt from yaw, pitch and distance its position
     // differs in the last bits (and `up` would be forced to +y), enough to move a few texels
     // of an image texture by one level against texel-render's frame.
     if (!moved_) return base_;
     Camera c = base_;
+    c.target = base_.target + offset_;
     c.position =
         c.target + distance_ * glm::vec3(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_),
                                          std::cos(pitch_) * std::cos(yaw_));

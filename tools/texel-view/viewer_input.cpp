@@ -17,18 +17,31 @@ double wallSeconds() {
 Input::Input(GLFWwindow* window, const Camera& start) : orbit(start) {
     glfwSetWindowUserPointer(window, this);
     glfwGetCursorPos(window, &lastX, &lastY);
-    glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
+    glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
         auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
         // The drag starts where the cursor callback last put the cursor: reading
         // glfwGetCursorPos here would give the position after motion that arrived in the same
         // poll, and a fast drag would be lost.
-        if (button == GLFW_MOUSE_BUTTON_LEFT)
-            in->dragging = action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
+        const bool press = action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
+        if (button == GLFW_MOUSE_BUTTON_LEFT) {
+            const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+            in->dragging = press && !shift;
+            in->shiftPanning = press && shift;
+        } else if (button == GLFW_MOUSE_BUTTON_RIGHT) {
+            in->rightPanning = press;
+        }
     });
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
         auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
         if (in->dragging) {
             in->orbit.drag(x - in->lastX, y - in->lastY);
+            in->stamp();
+        }
+        if (in->shiftPanning || in->rightPanning) {
+            // Cursor positions are in the window's coordinates, as its size is.
+            int width = 0, height = 0;
+            glfwGetWindowSize(w, &width, &height);
+            in->orbit.pan(x - in->lastX, y - in->lastY, height);
             in->stamp();
         }
         in->lastX = x, in->lastY = y;

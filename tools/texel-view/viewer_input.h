@@ -1,9 +1,9 @@
 #pragma once
 // The window's input as GLFW's callbacks deliver it while events are polled, kept for the frame
-// loop: the orbit camera turned by a left-drag and moved by the wheel, the keys pressed since the
-// last frame, whether the window manager has iconified the window, and when the first input
-// since the last frame came (--latency). Input the panel takes (a click on it, typing into it)
-// does not also orbit or trigger a key.
+// loop: the orbit camera turned by a left-drag, panned by a right- or shift-drag and moved by
+// the wheel, the keys pressed since the last frame, whether the window manager has iconified the
+// window, and when the first input since the last frame came (--latency). Input the panel takes
+// (a click on it, typing into it) does not also orbit or trigger a key.
 #include "tools/texel-view/orbit_camera.h"
 
 #include <vector>
@@ -24,7 +24,9 @@ struct Input {
     Input& operator=(const Input&) = delete;
 
     OrbitCamera orbit;
-    bool dragging = false;
+    bool dragging = false;       // left button held: orbit
+    bool shiftPanning = false;   // left button pressed with shift held: pan
+    bool rightPanning = false;   // right button held: pan
     double lastX = 0, lastY = 0; // the cursor, as its callback last saw it
     std::vector<int> keys;       // keys pressed since the last frame
     double firstEvent = 0;       // wallSeconds() of the first input since the last frame, or 0

@@ -36,6 +36,7 @@ void numberSlider(const char* label, float value, float min, float max, const st
 const std::vector<std::pair<std::string, std::string>>& viewerKeys() {
     static const std::vector<std::pair<std::string, std::string>> keys = {
         {"left drag", "orbit the camera around its target"},
+        {"right drag", "pan (also shift + left drag): the scene follows the cursor"},
         {"wheel", "move closer / away"},
         {"R", "reset the camera to the scene's"},
         {"Tab", "the selected mesh's next technique that takes it"},
