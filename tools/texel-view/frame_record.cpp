@@ -24,8 +24,7 @@ std::unique_ptr<Readback> recordFrame(ViewerSession& s, RenderGraph& graph, uint
         renderer.addFrame(graph, swapchain.extent(), target, &hdr, &depth, &shared);
     // A scene replaced since the source was picked may lack it: the final picture then.
     try {
-        DebugViewPass::checkSource(s.panel.debug, renderer.gpuScene(),
-                                   shadowLayerCount(s.scene()));
+        DebugViewPass::checkSource(s.panel.debug, renderer.gpuScene(), shadowLayerCount(s.scene()));
     } catch (const InputError&) {
         s.panel.debug = DebugSource{};
     }
@@ -36,8 +35,8 @@ std::unique_ptr<Readback> recordFrame(ViewerSession& s, RenderGraph& graph, uint
     // The panel draws in the rendering of the pass before it: with direct display that pass
     // rendered the display with the main view's depth, so the panel declares it too.
     const bool withDepth = display == frameDisplay && renderer.drawsDisplayDirectly();
-    display = s.overlay->record(graph, display, *ImGui::GetDrawData(),
-                                withDepth ? depth : ImageHandle{});
+    display =
+        s.overlay->record(graph, display, *ImGui::GetDrawData(), withDepth ? depth : ImageHandle{});
     std::unique_ptr<Readback> shot;
     if (screenshot)
         shot = std::make_unique<Readback>(s.allocator, graph, display, swapchain.image(image).desc,

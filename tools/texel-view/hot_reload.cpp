@@ -18,9 +18,8 @@ bool reloadSceneFile(ViewerSession& s) {
         const std::string error = s.replaceRenderer(*next);
         std::printf("texel-view: reload %s: %s\n", next->file.string().c_str(),
                     error.empty() ? "a new renderer (the meshes changed)" : error.c_str());
-        s.panel.setStatus(error.empty()
-                              ? "reloaded " + next->file.filename().string() + " (new renderer)"
-                              : "");
+        s.panel.setStatus(
+            error.empty() ? "reloaded " + next->file.filename().string() + " (new renderer)" : "");
         s.panel.setResult(error);
     }
     return true;
@@ -30,7 +29,8 @@ void reloadShaders(ViewerSession& s, uint32_t frame, bool now) {
     if (!s.shaderReload) return;
     ShaderReload& reload = *s.shaderReload;
     switch (reload.poll(now)) {
-    case ShaderReload::Outcome::None: break;
+    case ShaderReload::Outcome::None:
+        break;
     case ShaderReload::Outcome::Failed:
         if (reload.error() != s.panel.shaderError()) {
             std::fprintf(stderr, "texel-view: %s (the previous pipelines keep rendering)\n",
@@ -56,8 +56,7 @@ void reloadShaders(ViewerSession& s, uint32_t frame, bool now) {
             names += (names.empty() ? "" : ", ") + n;
         std::printf("texel-view: frame %u: shaders reloaded (%s): %s, %.0f ms\n", frame,
                     names.c_str(), error.empty() ? "pipelines made again" : error.c_str(),
-                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                              t0)
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                         .count());
         std::fflush(stdout);
         s.renderer->setCamera(shown);

@@ -19,8 +19,9 @@ void printTimings(const std::vector<PassTiming>& timings) {
     }
     std::printf("  %-32s %9.3f ms\n", "total", total);
     if (approximate)
-        std::printf("  ~ approximate: lavapipe bins draws and rasterizes later, so graphics passes'\n"
-                    "    timestamps within one submit misattribute time\n");
+        std::printf(
+            "  ~ approximate: lavapipe bins draws and rasterizes later, so graphics passes'\n"
+            "    timestamps within one submit misattribute time\n");
 }
 
 } // namespace texel

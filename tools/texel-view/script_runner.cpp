@@ -61,14 +61,22 @@ void ScriptRunner::takeSteps(ViewerSession& s, uint32_t frame, FrameRequests& re
             requests.cameraChanged = requests.cameraChanged || r.plan.camera;
             break;
         }
-        case ScriptAction::Key: requests.keys.push_back(step.key); break;
+        case ScriptAction::Key:
+            requests.keys.push_back(step.key);
+            break;
         case ScriptAction::Click:
             click_ = Click{float(step.x), float(step.y)};
             clickFrame_ = frame;
             break;
-        case ScriptAction::Drag: s.input.orbit.drag(step.x, step.y); break;
-        case ScriptAction::Screenshot: shots.push_back(step.file); break;
-        case ScriptAction::Resize: glfwSetWindowSize(s.window, int(step.x), int(step.y)); break;
+        case ScriptAction::Drag:
+            s.input.orbit.drag(step.x, step.y);
+            break;
+        case ScriptAction::Screenshot:
+            shots.push_back(step.file);
+            break;
+        case ScriptAction::Resize:
+            glfwSetWindowSize(s.window, int(step.x), int(step.y));
+            break;
         case ScriptAction::Minimize:
             // A request to the window manager: its answer (WM_STATE) is awaited here for up to
             // 2 s, so the loop waits from the next frame on. Without a window manager nothing

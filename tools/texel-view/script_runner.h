@@ -43,7 +43,7 @@ class ScriptRunner {
     };
     std::optional<Click> click_; // pressed at clickFrame_, released at the next frame
     uint32_t clickFrame_ = 0;
-    double cpuAt_;          // the process's CPU seconds at frame cpuFrame_ (frametime steps)
+    double cpuAt_; // the process's CPU seconds at frame cpuFrame_ (frametime steps)
     uint32_t cpuFrame_ = 0;
 };
 

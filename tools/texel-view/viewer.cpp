@@ -39,9 +39,9 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
     uint32_t frame = 0, framesThisSecond = 0;
     bool submitted = false;
     std::vector<std::filesystem::path> shots; // of the next frame rendered
-    bool paused = false;                       // Space; N renders one frame
-    uint32_t latencyFrame = 0;                 // --latency: the frame that took input
-    double latencyInput = 0;                   // ... and when the input came (0: no such frame)
+    bool paused = false;                      // Space; N renders one frame
+    uint32_t latencyFrame = 0;                // --latency: the frame that took input
+    double latencyInput = 0;                  // ... and when the input came (0: no such frame)
     while (!glfwWindowShouldClose(window.window) &&
            (options.frames == 0 || frame < options.frames)) {
         glfwPollEvents();

@@ -20,9 +20,8 @@ std::unique_ptr<ShaderReload> watchShaders(const std::string& folder) {
     return folder.empty() ? nullptr : std::make_unique<ShaderReload>(folder);
 }
 
-std::unique_ptr<FrameRenderer> firstRenderer(Context& ctx, Allocator& allocator,
-                                             const Scene& scene, VkFormat format,
-                                             const FrameRendererOptions& options) {
+std::unique_ptr<FrameRenderer> firstRenderer(Context& ctx, Allocator& allocator, const Scene& scene,
+                                             VkFormat format, const FrameRendererOptions& options) {
     std::printf("texel-view: preparing %s (uploads and pipelines) ...\n", scene.name.c_str());
     std::fflush(stdout);
     return std::make_unique<FrameRenderer>(ctx, allocator, scene, format, options);
@@ -32,23 +31,23 @@ std::unique_ptr<FrameRenderer> firstRenderer(Context& ctx, Allocator& allocator,
 
 ViewerSession::ViewerSession(const ViewerOptions& options, Context& ctx, GLFWwindow* window,
                              VkSurfaceKHR surface)
-    : options(options), ctx(ctx), window(window), allocator(ctx),
-      presenter(ctx, window, surface),
+    : options(options), ctx(ctx), window(window), allocator(ctx), presenter(ctx, window, surface),
       // Before the first pipeline: every shader module created from now on is known to it.
       shaderReload(watchShaders(options.shaders)), rendererOptions(directDisplay()),
       renderer(firstRenderer(ctx, allocator, options.scene, presenter.swapchain().format(),
                              rendererOptions)),
-      watch(options.scene, options.overrides), input(window, options.scene.camera),
-      imgui(window), samplers(ctx),
-      overlay(std::make_unique<OverlayPass>(ctx, allocator, samplers,
-                                            presenter.swapchain().format())),
+      watch(options.scene, options.overrides), input(window, options.scene.camera), imgui(window),
+      samplers(ctx), overlay(std::make_unique<OverlayPass>(ctx, allocator, samplers,
+                                                           presenter.swapchain().format())),
       debugView(std::make_unique<DebugViewPass>(ctx, samplers, presenter.swapchain().format())),
       timer(ctx) {
     panel.visible = !options.noPanel;
     panel.printWidgets = options.printWidgets;
 }
 
-ViewerSession::~ViewerSession() { vkDeviceWaitIdle(ctx.device()); }
+ViewerSession::~ViewerSession() {
+    vkDeviceWaitIdle(ctx.device());
+}
 
 std::string ViewerSession::replaceRenderer(const Scene& next) {
     try {

@@ -34,7 +34,9 @@ GlfwSession::GlfwSession() {
     }
 }
 
-GlfwSession::~GlfwSession() { glfwTerminate(); }
+GlfwSession::~GlfwSession() {
+    glfwTerminate();
+}
 
 std::vector<std::string> glfwInstanceExtensions() {
     uint32_t count = 0;
@@ -51,13 +53,17 @@ Window::Window(uint32_t w, uint32_t h, const std::string& title) {
     if (!window) throw Error("could not open a window: " + glfwError());
 }
 
-Window::~Window() { glfwDestroyWindow(window); }
+Window::~Window() {
+    glfwDestroyWindow(window);
+}
 
 WindowSurface::WindowSurface(Context& ctx, GLFWwindow* window) : instance(ctx.instance()) {
     TEXEL_VK(glfwCreateWindowSurface(instance, window, nullptr, &surface));
 }
 
-WindowSurface::~WindowSurface() { vkDestroySurfaceKHR(instance, surface, nullptr); }
+WindowSurface::~WindowSurface() {
+    vkDestroySurfaceKHR(instance, surface, nullptr);
+}
 
 ImGuiSession::ImGuiSession(GLFWwindow* window) {
     IMGUI_CHECKVERSION();
