@@ -111,3 +111,11 @@ set_target_properties(texel-bench-fur PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMA
 add_executable(texel-bench-reflections bench/reflection_bench.cpp)
 target_link_libraries(texel-bench-reflections PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-reflections PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
+
+# The viewer's panel on the GPU without a window (issue 22: the panel's cost in the frame).
+add_executable(texel-bench-panel bench/panel_bench.cpp texel-view/overlay_pass.cpp
+               texel-view/viewer_panel.cpp texel-view/param_widgets.cpp
+               texel-view/viewer_keys.cpp texel-view/debug_view_pass.cpp
+               texel-view/technique_switch.cpp)
+target_link_libraries(texel-bench-panel PRIVATE texel_passes benchmark::benchmark PkgConfig::IMGUI glfw)
+set_target_properties(texel-bench-panel PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
