@@ -114,14 +114,17 @@ std::unique_ptr<GpuSat> makeSatBuffers(Allocator& allocator, VkDeviceSize tableB
     return sat;
 }
 
+// `key` is set to the mesh's upload key; `handles` to the buffers' handles in `graph` when
+// this call uploads them (left as they are for a mesh uploaded before).
 const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshes,
                           Allocator& allocator, Uploader& uploader, RenderGraph& graph,
-                          const MeshInstance& instance) {
+                          const MeshInstance& instance, std::string& key,
+                          std::pair<BufferHandle, BufferHandle>& handles) {
     // A glTF primitive is keyed by its model's mesh (GltfModel::meshes): the nodes that draw the
     // same primitive share one upload.
     const GltfDraw* gltf =
         instance.model ? &instance.model->draws.at(size_t(instance.modelDraw)) : nullptr;
-    const std::string key = gltf ? "gltf:" + instance.file.string() +
+    key = gltf ? "gltf:" + instance.file.string() +
                                        "#scene=" + std::to_string(instance.gltfScene) +
                                        "#mesh=" + std::to_string(gltf->mesh)
                             : instance.file.empty() ? "shape:" + instance.shape
@@ -147,8 +150,10 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
     gpu->indexCount = uint32_t(mesh.indices.size());
     gpu->bounds = computeBounds(mesh);
     gpu->hasUVs = mesh.hasUVs;
-    uploader.uploadBuffer(graph, gpu->vertices, mesh.vertices.data(), vbytes, Access::VertexBuffer);
-    uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes, Access::IndexBuffer);
+    handles.first = uploader.uploadBuffer(graph, gpu->vertices, mesh.vertices.data(), vbytes,
+                                          Access::VertexBuffer);
+    handles.second = uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes,
+                                           Access::IndexBuffer);
     if (teapot) {
         const std::vector<glm::vec4> points = teapotControlPoints();
         const VkDeviceSize bytes = points.size() * sizeof(glm::vec4);
@@ -195,6 +200,8 @@ struct GpuScene::Upload {
     bool recorded = false;                          // anything to run
     std::map<std::string, ImageHandle> textures;    // this graph's handle of each texture
     std::map<const Image*, ImageHandle> params;     // ... and of each parameter image
+    // ... and of each mesh's vertex and index buffers (for images baked over a mesh's uv)
+    std::map<const GpuMesh*, std::pair<BufferHandle, BufferHandle>> meshes;
 };
 
 GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
@@ -261,7 +268,11 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
                          const std::vector<DerivedImageRecorder>& derivedRecorders) {
     const MeshInstance& instance = scene_.meshes[index];
     RenderGraph& graph = up.graph;
-    const GpuMesh& gpu = uploadMesh(meshes_, allocator_, up.uploader, graph, instance);
+    std::string meshKey;
+    std::pair<BufferHandle, BufferHandle> meshHandles;
+    const GpuMesh& gpu =
+        uploadMesh(meshes_, allocator_, up.uploader, graph, instance, meshKey, meshHandles);
+    if (meshHandles.first.valid()) up.meshes[&gpu] = meshHandles;
     const std::string name = gpu.vertices.name().substr(0, gpu.vertices.name().rfind(' '));
 
     const std::string& texName = textureNameOf(instance.material);
@@ -299,9 +310,26 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
     // A DerivedImage whose param is "height" (a procedural height baked at upload by the first
     // recorder, passes/procedural/procedural_height.h) is the height image of the recorders
     // after it: they derive from it.
+    DerivedMesh derivedMesh{meshKey, &gpu, {}, {}};
+    std::string heightKey; // a derived height's key: what the images derived from it depend on
     for (const DerivedImageRecorder& derived : derivedRecorders)
-        if (std::optional<DerivedImage> d = derived.plan(instance.material, heightImage)) {
+        if (std::optional<DerivedImage> d =
+                derived.plan(instance.material, heightImage, derivedMesh)) {
+            // An image derived from a derived height (the normal map or the quadtree of a
+            // height baked over the mesh's uv) depends on all that height depends on.
+            if (!heightKey.empty() && d->param != "height") d->key += " [" + heightKey + "]";
             if (!derivedImages_.count(d->key)) {
+                // The mesh's buffers, uploaded by an earlier graph, are imported as they were left.
+                if (!up.meshes.count(&gpu))
+                    up.meshes[&gpu] = {
+                        graph.importBuffer(gpu.vertices.name(), gpu.vertices.handle(),
+                                           gpu.vertices.size(),
+                                           BufferState::after(Access::VertexBuffer)),
+                        graph.importBuffer(gpu.indices.name(), gpu.indices.handle(),
+                                           gpu.indices.size(),
+                                           BufferState::after(Access::IndexBuffer))};
+                derivedMesh.vertices = up.meshes.at(&gpu).first;
+                derivedMesh.indices = up.meshes.at(&gpu).second;
                 // A height image uploaded by an earlier graph is imported in its final state.
                 ImageHandle heightHandle;
                 if (heightImage) {
@@ -313,16 +341,16 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
                                              ImageState::after(Access::SampledFragment));
                 }
                 auto image = std::make_unique<Image>(allocator_, d->desc, d->name);
-                ImageHandle h =
-                    derived.record(graph, instance.material, heightHandle,
-                                   graph.importImage(image->name(), external(*image)), d->desc);
+                ImageHandle h = derived.record(graph, instance.material, heightHandle,
+                                               graph.importImage(image->name(), external(*image)),
+                                               d->desc, derivedMesh);
                 graph.exportImage(h, Access::SampledFragment);
                 if (d->param == "height") up.params[image.get()] = h;
                 derivedImages_[d->key] = std::move(image);
                 up.recorded = true;
             }
             images[d->param] = derivedImages_.at(d->key).get();
-            if (d->param == "height") heightImage = images[d->param];
+            if (d->param == "height") heightImage = images[d->param], heightKey = d->key;
         }
     const bool wantsSat = instance.material.filter == "sat" && texName != kFunctionTexture;
     if (wantsSat && !sats_.count(texName)) {

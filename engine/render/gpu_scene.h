@@ -73,13 +73,23 @@ struct DerivedImage {
     std::string name;  // of the image, for debug labels
     ImageDesc desc;    // made by GpuScene with these usages, every level filled by record()
 };
+// The draw's mesh, for an image baked over its uv (passes/procedural/procedural_height.h: a
+// solid height at the object point): its upload's key (equal keys are one upload) and buffers,
+// and in record() their handles in the upload graph.
+struct DerivedMesh {
+    std::string key;
+    const GpuMesh* mesh = nullptr;
+    BufferHandle vertices, indices; // valid in record() only
+};
 struct DerivedImageRecorder {
     // The image `material` derives, or nullopt; `height` is its uploaded height image or null.
-    std::function<std::optional<DerivedImage>(const Material&, const Image* height)> plan;
+    std::function<std::optional<DerivedImage>(const Material&, const Image* height,
+                                              const DerivedMesh& mesh)>
+        plan;
     // Records the passes filling every level of `target` (`height`: the height image's handle,
     // invalid without one); returns the final handle.
     std::function<ImageHandle(RenderGraph&, const Material&, ImageHandle height, ImageHandle target,
-                              const ImageDesc&)>
+                              const ImageDesc&, const DerivedMesh& mesh)>
         record;
     explicit operator bool() const { return plan && record; }
 };

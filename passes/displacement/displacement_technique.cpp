@@ -96,7 +96,8 @@ std::vector<ParamDecl> displacementParams() {
             .readWhen("tess_uniform_level", {"0"}));
     out.push_back(
         choiceParam("tess_error_bound", kErrorBounds,
-                    "tess_error_pixels on a height image: range bounds each patch edge's and "
+                    "tess_error_pixels on a height image (a file; texture spectral's field "
+                    "takes range, the default): range bounds each patch edge's and "
                     "patch's relief by the height's own max - min over it (a min-max mip chain "
                     "of the image; no bump is missed); samples judges it from 3 quarter points "
                     "an edge (9 inside) only, as for built-in functions")

@@ -12,7 +12,8 @@ namespace texel {
 
 bool wantsHeightRange(const Material& m) {
     const TechniqueParams& p = m.params;
-    return m.technique == "displacement" && p.isImage("height") &&
+    // A height image: a file, or a procedural height baked at upload (texture = "spectral").
+    return m.technique == "displacement" && heightIsImage(m) &&
            p.choice("displacement_path") == "tessellation" && p.number("tess_error_pixels") > 0.0 &&
            p.number("tess_uniform_level") == 0.0 && p.choice("tess_error_bound") == "range";
 }
@@ -26,8 +27,9 @@ HeightRangeChain::HeightRangeChain(Context& ctx, SamplerCache& samplers, MipGene
 std::optional<DerivedImage> HeightRangeChain::plan(const Material& material,
                                                    const Image* height) const {
     if (!wantsHeightRange(material) || !height) return std::nullopt;
-    // Keyed by the image's full path: every material with that height shares the chain.
-    return heightDerivedImage("height_range", "height range of " + material.params.choice("height"),
+    // Keyed by the image's full path or the baked height's key: every material with that
+    // height shares the chain.
+    return heightDerivedImage("height_range", "height range of " + heightImageKey(material),
                               "height range of " + heightFieldName(material),
                               VK_FORMAT_R32G32B32A32_SFLOAT, height->desc().width,
                               height->desc().height, mips_);
@@ -47,9 +49,13 @@ DerivedImageRecorder HeightRangeChain::recorder() {
 DerivedImageRecorder heightRangeRecorder(Context& ctx, SamplerCache& samplers, MipGenerator& mips) {
     auto chain = std::make_shared<HeightRangeChain>(ctx, samplers, mips);
     DerivedImageRecorder r;
-    r.plan = [chain](const Material& m, const Image* height) { return chain->plan(m, height); };
+    r.plan = [chain](const Material& m, const Image* height, const DerivedMesh&) {
+        return chain->plan(m, height);
+    };
     r.record = [chain](RenderGraph& g, const Material& m, ImageHandle height, ImageHandle target,
-                       const ImageDesc& desc) { return chain->record(g, m, height, target, desc); };
+                       const ImageDesc& desc, const DerivedMesh&) {
+        return chain->record(g, m, height, target, desc);
+    };
     return r;
 }
 

@@ -12,7 +12,8 @@
 namespace texel {
 
 // Whether a material's tessellation levels come from the min-max chain: displacement on the
-// tessellation path with tess_error_pixels > 0 and a height image.
+// tessellation path with tess_error_pixels > 0 and a height image (a file, or a procedural
+// height baked at upload: texture spectral's field).
 bool wantsHeightRange(const Material& material);
 
 class HeightRangeChain {

@@ -29,10 +29,32 @@ std::vector<ParamDecl> heightFieldParams() {
         "; or solid: the material's solid texture (noise, fbm, turbulence, sines: its grey "
         "value; wood: the ring darkness; marble: the vein ramp's input), which bump, embm and "
         "displacement evaluate at the object point with its analytic gradient, and normal and "
-        "the parallax family read baked once at upload into a 512^2 image over one tile of s "
-        "(its slice at (s, 0): solid_space uv); or texture spectral's 1/f^beta field image, "
-        "for every technique";
+        "the parallax family read baked once at upload into a height_resolution^2 image "
+        "(height_space: its slice at (s, 0) over one tile of s, or its value at each texel's "
+        "object point over the mesh's uv); or texture spectral's 1/f^beta field image, for "
+        "every technique";
     return params;
+}
+
+std::vector<ParamDecl> bakedHeightParams() {
+    return {
+        choiceParam("height_space", {"uv", "object"},
+                    "height solid, baked: uv, the solid texture's 2D slice at (s, 0) over one "
+                    "tile of s (its colour with solid_space uv); object, its value t(x, y, z) at "
+                    "the object-space point of each texel, the mesh rasterized over its uv "
+                    "(needs a one-to-one uv in [0, 1]^2, uv_scale 1 and uv_rotate 0; seams are "
+                    "dilated 4 texels)")
+            .readWhen("height", {kSolidHeight}),
+        integerParam("height_resolution", kMinBakedHeightSize, kMaxBakedHeightSize, 512,
+                     "height solid, baked: texels per side of the height image (RGBA32F with "
+                     "its mip chain, 21 1/3 bytes a texel, plus the derived normal map or "
+                     "quadtree; texture spectral's side is spectral_size instead)")
+            .readWhen("height", {kSolidHeight})};
+}
+
+bool isObjectSpaceHeight(const Material& m) {
+    return isBakedHeight(m) && solidTextureOf(m.texture) != SolidTexture::Spectral &&
+           m.params.choice("height_space") == "object";
 }
 
 bool readsHeightOverUv(const std::string& t) {
@@ -60,7 +82,14 @@ void checkSolidHeight(const Material& m) {
     if (m.params.isImage("height") || m.params.choice("height") != kSolidHeight) return;
     const SolidTexture kind = solidTextureOf(m.texture);
     // The spectral field is an image over s: a height image for every technique.
-    if (kind == SolidTexture::Spectral) return;
+    if (kind == SolidTexture::Spectral) {
+        for (const char* key : {"height_space", "height_resolution"})
+            if (m.params.given(key))
+                throw InputError(std::string("material.") + key +
+                                 " does nothing for texture 'spectral': its field is an image "
+                                 "over s of spectral_size texels a side");
+        return;
+    }
     // A sweep's profile is sampled per fragment: it has no height (solidHeight).
     if (kind == SolidTexture::None || kind == SolidTexture::Sweep ||
         kind == SolidTexture::Spectral3d)
@@ -69,16 +98,25 @@ void checkSolidHeight(const Material& m) {
                          "or spectral, got '" +
                          m.texture + "'");
     if (readsHeightOverUv(m.technique)) {
-        // Baked over one tile of s: the texture's 2D slice, which is its colour at solid_space uv.
-        if (!isSolidAtUv(m))
-            throw InputError("material.solid_space must be 'uv' for height 'solid' in technique '" +
-                             m.technique +
-                             "' (it reads the height over uv: the texture's slice at (s, 0) is "
-                             "baked into an image)");
         if (isBakedSolid(m))
             throw InputError("material.solid_eval must be 'analytic' for height 'solid' in "
                              "technique '" +
                              m.technique + "' (the height is baked over uv, not in 3D)");
+        if (m.params.choice("height_space") == "object") {
+            // Baked over the mesh's uv square: read anywhere else, it would repeat.
+            if (m.uvScale != glm::vec2(1.0f) || m.uvRotate != 0.0f)
+                throw InputError("material.uv_scale must be [1, 1] and uv_rotate 0 for height "
+                                 "'solid' with height_space 'object' in technique '" +
+                                 m.technique + "' (the height is baked over the mesh's uv square)");
+            return;
+        }
+        // Baked over one tile of s: the texture's 2D slice, which is its colour at solid_space uv.
+        if (!isSolidAtUv(m))
+            throw InputError("material.solid_space must be 'uv' for height 'solid' in technique '" +
+                             m.technique +
+                             "' with height_space 'uv' (it reads the height over uv: the "
+                             "texture's slice at (s, 0) is baked into an image; height_space "
+                             "'object' bakes its value at the object point instead)");
         return;
     }
     if (isSolidAtUv(m) || isBakedSolid(m))

@@ -21,9 +21,11 @@ namespace texel {
 //    gradient (procedural bump, procedural displacement): TEXEL_HEIGHT_SOLID in
 //    height_fields.glsl.
 //  - normal and the parallax family read a height over uv (parallax marches in texture space,
-//    relief's quadtree needs a max-mip): the texture's 2D slice at (s, 0) (solid_space = "uv")
-//    is baked once at upload into a kProceduralHeightSize^2 image over one tile of s
-//    (passes/procedural/procedural_height.h) and read as a height image.
+//    relief's quadtree needs a max-mip): it is baked once at upload into a height_resolution^2
+//    image (passes/procedural/procedural_height.h) and read as a height image. height_space
+//    says what is baked: "uv", the texture's 2D slice at (s, 0) over one tile of s (its colour
+//    with solid_space = "uv"); "object", t(x, y, z) at the object-space point of each texel of
+//    the mesh's uv square (the mesh rasterized over its uv), the surface's own solid height.
 //  - texture = "spectral" is an image already: its 1/f^beta field (with a mip chain) is the
 //    height image of every technique.
 inline constexpr const char* kSolidHeight = "solid";
@@ -31,6 +33,15 @@ inline constexpr int kSolidHeightKind = 4;
 
 // height, height_scale, height_bias, in that order; height's choices include "solid".
 std::vector<ParamDecl> heightFieldParams();
+// height_space and height_resolution (see above), read when height = "solid": the techniques
+// that bake it (normal, the parallax family) add them to heightFieldParams().
+std::vector<ParamDecl> bakedHeightParams();
+// The most and fewest texels per side of a baked solid height (height_resolution's range; the
+// device's own limits are checked too: engine/render/device_budget.h).
+inline constexpr int kMinBakedHeightSize = 16, kMaxBakedHeightSize = 16384;
+// Whether `material`'s baked solid height is evaluated at the object point over the mesh's uv
+// (height_space = "object"; a function height with isBakedHeight only).
+bool isObjectSpaceHeight(const Material& material);
 // Refuses height = "solid" unless the material's texture can be this technique's height (see
 // above; InputError naming the key); nothing for other heights.
 void checkSolidHeight(const Material& material);

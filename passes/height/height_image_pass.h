@@ -34,9 +34,12 @@ DerivedImage heightDerivedImage(std::string param, std::string key, std::string 
 // `source` must outlive the upload.
 template <class Source> DerivedImageRecorder derivedImageRecorder(Source& source) {
     DerivedImageRecorder r;
-    r.plan = [&source](const Material& m, const Image* height) { return source.plan(m, height); };
+    // Images derived from the material and its height alone ignore the mesh.
+    r.plan = [&source](const Material& m, const Image* height, const DerivedMesh&) {
+        return source.plan(m, height);
+    };
     r.record = [&source](RenderGraph& g, const Material& m, ImageHandle height, ImageHandle target,
-                         const ImageDesc& desc) {
+                         const ImageDesc& desc, const DerivedMesh&) {
         return source.record(g, m, height, target, desc);
     };
     return r;

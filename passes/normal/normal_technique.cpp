@@ -27,6 +27,8 @@ static_assert(sizeof(NormalConstants) <= 128, "push constants must fit the guara
 
 std::vector<ParamDecl> normalParams() {
     std::vector<ParamDecl> params = heightFieldParams();
+    for (ParamDecl& d : bakedHeightParams())
+        params.push_back(std::move(d));
     params.push_back(imageParam(
         "normal_map", MapKind::Normal, {"derived"},
         "a tangent-space normal map image (rgb = n * 0.5 + 0.5, read as data, trilinear with a "

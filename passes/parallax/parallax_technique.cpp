@@ -79,6 +79,8 @@ ParametricSurface silhouetteOf(const MeshInstance& mesh) {
 
 std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
     std::vector<ParamDecl> params = heightFieldParams();
+    for (ParamDecl& d : bakedHeightParams())
+        params.push_back(std::move(d));
     params.push_back(choiceParam("parallax_map", kStored,
                                  "what a height image stores: height (white high, as bump and "
                                  "displacement read it) or depth (white deep, Policarpo's relief "

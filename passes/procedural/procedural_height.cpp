@@ -7,7 +7,11 @@
 #include "passes/height/height_image_pass.h"
 #include "passes/procedural/spectral_field.h"
 #include "shaders/procedural/bake_height.comp.h"
+#include "shaders/procedural/bake_height_object.frag.h"
+#include "shaders/procedural/bake_height_object.vert.h"
+#include "shaders/procedural/dilate_height.comp.h"
 
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -19,8 +23,18 @@ namespace {
 struct BakeSize {
     glm::ivec2 size;
 };
+// The dilation's: the image's texel count and the window's reach.
+struct DilateParams {
+    glm::ivec2 size;
+    int32_t radius;
+};
 
 } // namespace
+
+uint32_t bakedHeightSize(const Material& m) {
+    if (solidTextureOf(m.texture) == SolidTexture::Spectral) return spectralFieldOf(m).size;
+    return uint32_t(m.params.integer("height_resolution"));
+}
 
 std::string bakedHeightKey(const Material& m) {
     if (solidTextureOf(m.texture) == SolidTexture::Spectral) {
@@ -31,7 +45,8 @@ std::string bakedHeightKey(const Material& m) {
     }
     // Every number solid_textures.glsl reads: the solid part of MappingUniforms.
     const MappingUniforms u = makeMappingUniforms(m);
-    std::string key = "solid height " + m.texture;
+    std::string key = "solid height " + m.texture + " " + m.params.choice("height_space") + " " +
+                      std::to_string(bakedHeightSize(m));
     auto add = [&key](const float* f, size_t n) {
         for (size_t i = 0; i < n; ++i) {
             char number[32];
@@ -66,7 +81,40 @@ const Pipeline& ProceduralHeightBaker::pipeline(int kind) {
     return pipelines_.emplace(kind, createComputePipeline(ctx_, d)).first->second;
 }
 
-std::optional<DerivedImage> ProceduralHeightBaker::plan(const Material& m, const Image*) const {
+const Pipeline& ProceduralHeightBaker::objectPipeline(int kind) {
+    auto it = objectPipelines_.find(kind);
+    if (it != objectPipelines_.end()) return it->second;
+    GraphicsPipelineDesc d;
+    d.name = "bake procedural height at the object point " + std::to_string(kind);
+    d.shaders = {{spirvOf(spv_procedural_bake_height_object_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                 {spirvOf(spv_procedural_bake_height_object_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+    d.bindings = {{2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    d.specialization.set(0, int32_t(kind));
+    // Position and uv of the mesh's Vertex, the only two the bake reads.
+    d.vertices.stride = sizeof(Vertex);
+    d.vertices.attributes = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
+        {1, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))}};
+    d.cullMode = VK_CULL_MODE_NONE; // a chart may be mirrored in uv
+    d.colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT};
+    d.depthTest = d.depthWrite = false;
+    return objectPipelines_.emplace(kind, createGraphicsPipeline(ctx_, d)).first->second;
+}
+
+const Pipeline& ProceduralHeightBaker::dilatePipeline() {
+    if (dilate_.handle()) return dilate_;
+    ComputePipelineDesc d;
+    d.name = "dilate baked height";
+    d.shader = {spirvOf(spv_procedural_dilate_height_comp), VK_SHADER_STAGE_COMPUTE_BIT};
+    d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                  {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
+    d.pushConstantBytes = sizeof(DilateParams);
+    dilate_ = createComputePipeline(ctx_, d);
+    return dilate_;
+}
+
+std::optional<DerivedImage> ProceduralHeightBaker::plan(const Material& m, const Image*,
+                                                        const DerivedMesh& mesh) const {
     if (!isBakedHeight(m)) return std::nullopt;
     if (solidTextureOf(m.texture) == SolidTexture::Spectral) {
         const uint32_t n = spectralFieldOf(m).size;
@@ -79,13 +127,96 @@ std::optional<DerivedImage> ProceduralHeightBaker::plan(const Material& m, const
                                   "spectral height " + std::to_string(n) + "^2",
                                   VK_FORMAT_R16G16B16A16_SFLOAT, n, n, mips_);
     }
-    return heightDerivedImage("height", bakedHeightKey(m), "baked " + m.texture + " height",
-                              VK_FORMAT_R32G32B32A32_SFLOAT, kProceduralHeightSize,
-                              kProceduralHeightSize, mips_);
+    const uint32_t n = bakedHeightSize(m);
+    const uint32_t limit = ctx_.features().maxImageDimension2D;
+    if (n > limit)
+        throw InputError("'material.height_resolution' " + std::to_string(n) +
+                         " is over the device's largest 2D image side, " + std::to_string(limit));
+    if (!isObjectSpaceHeight(m))
+        return heightDerivedImage("height", bakedHeightKey(m), "baked " + m.texture + " height",
+                                  VK_FORMAT_R32G32B32A32_SFLOAT, n, n, mips_);
+    if (!mesh.mesh || !mesh.mesh->hasUVs)
+        throw InputError("material.height_space 'object' bakes the height over the mesh's uv: "
+                         "mesh '" +
+                         mesh.key + "' has no texture coordinates");
+    // One image per mesh: the texel's point depends on the mesh's uv.
+    return heightDerivedImage("height", bakedHeightKey(m) + " on " + mesh.key,
+                              "baked " + m.texture + " height at the object point",
+                              VK_FORMAT_R32G32B32A32_SFLOAT, n, n, mips_);
+}
+
+ImageHandle ProceduralHeightBaker::recordObjectSpace(RenderGraph& graph, BufferHandle mapping,
+                                                     int kind, ImageHandle target,
+                                                     const ImageDesc& desc,
+                                                     const DerivedMesh& mesh) {
+    const std::string name = graph.name(target);
+    ImageDesc rasterDesc;
+    rasterDesc.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+    rasterDesc.width = desc.width;
+    rasterDesc.height = desc.height;
+    const ImageHandle raster = graph.createImage(name + " over uv", rasterDesc);
+    const Pipeline* draw = &objectPipeline(kind);
+    const uint32_t indexCount = mesh.mesh->indexCount;
+    struct Raster {
+        BufferHandle mapping, vertices, indices;
+        ImageHandle raster;
+    };
+    const ImageHandle rasterized =
+        graph
+            .addPass<Raster>(
+                "rasterize " + name + " over uv", PassKind::Graphics,
+                [&](PassBuilder& b, Raster& d) {
+                    d.mapping = b.read(mapping, Access::UniformGraphics);
+                    d.vertices = b.read(mesh.vertices, Access::VertexBuffer);
+                    d.indices = b.read(mesh.indices, Access::IndexBuffer);
+                    // Alpha 0: no triangle covers the texel.
+                    d.raster = b.colorAttachment(raster, AttachmentLoad::clearColor(0, 0, 0, 0));
+                },
+                [draw, indexCount](const PassResources& r, const Raster& d, VkCommandBuffer cmd) {
+                    const VkDescriptorBufferInfo uniform{r.buffer(d.mapping), 0, VK_WHOLE_SIZE};
+                    const VkWriteDescriptorSet writes[] = {
+                        bufferWrite(2, &uniform, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)};
+                    draw->bind(cmd);
+                    draw->push(cmd, writes);
+                    const VkBuffer vb = r.buffer(d.vertices);
+                    const VkDeviceSize offset = 0;
+                    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+                    vkCmdBindIndexBuffer(cmd, r.buffer(d.indices), 0, VK_INDEX_TYPE_UINT32);
+                    vkCmdDrawIndexed(cmd, indexCount, 1, 0, 0, 0);
+                })
+            .raster;
+    const Pipeline* dilate = &dilatePipeline();
+    const DilateParams params{{int32_t(desc.width), int32_t(desc.height)}, kHeightDilation};
+    struct Dilate {
+        ImageHandle raster, target;
+    };
+    return graph
+        .addPass<Dilate>(
+            "dilate " + name, PassKind::Compute,
+            [&](PassBuilder& b, Dilate& d) {
+                d.raster = b.storageRead(rasterized);
+                d.target = b.storageWrite(target, Subresource::mip(0));
+            },
+            [dilate, params](const PassResources& r, const Dilate& d, VkCommandBuffer cmd) {
+                const VkDescriptorImageInfo in{VK_NULL_HANDLE, r.view(d.raster),
+                                               VK_IMAGE_LAYOUT_GENERAL};
+                const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.mipView(d.target, 0),
+                                                VK_IMAGE_LAYOUT_GENERAL};
+                const VkWriteDescriptorSet writes[] = {
+                    imageWrite(0, &in, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
+                    imageWrite(1, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)};
+                dilate->bind(cmd);
+                dilate->push(cmd, writes);
+                dilate->pushConstants(cmd, params);
+                vkCmdDispatch(cmd, (uint32_t(params.size.x) + 7) / 8,
+                              (uint32_t(params.size.y) + 7) / 8, 1);
+            })
+        .target;
 }
 
 ImageHandle ProceduralHeightBaker::record(RenderGraph& graph, const Material& m, ImageHandle,
-                                          ImageHandle target, const ImageDesc& desc) {
+                                          ImageHandle target, const ImageDesc& desc,
+                                          const DerivedMesh& mesh) {
     const std::string name = graph.name(target);
     if (solidTextureOf(m.texture) == SolidTexture::Spectral) {
         const ImageHandle level0 = spectral_.record(graph, spectralFieldOf(m), target);
@@ -99,6 +230,11 @@ ImageHandle ProceduralHeightBaker::record(RenderGraph& graph, const Material& m,
                                MemoryUsage::Upload, name + " mapping");
     uniform.write(&u, sizeof u);
     const BufferHandle mapping = graph.importBuffer(uniform.name(), uniform.handle(), sizeof u);
+    if (isObjectSpaceHeight(m)) {
+        const ImageHandle level0 = recordObjectSpace(graph, mapping, int(solidTextureOf(m.texture)),
+                                                     target, desc, mesh);
+        return mips_.record(graph, level0, desc, MipFilter::Box, name);
+    }
     const Pipeline* p = &pipeline(int(solidTextureOf(m.texture)));
     const BakeSize size{{int32_t(desc.width), int32_t(desc.height)}};
     struct Data {
@@ -131,16 +267,28 @@ ImageHandle ProceduralHeightBaker::record(RenderGraph& graph, const Material& m,
 }
 
 DerivedImageRecorder ProceduralHeightBaker::recorder() {
-    return derivedImageRecorder(*this);
+    DerivedImageRecorder r;
+    r.plan = [this](const Material& m, const Image* height, const DerivedMesh& mesh) {
+        return plan(m, height, mesh);
+    };
+    r.record = [this](RenderGraph& g, const Material& m, ImageHandle height, ImageHandle target,
+                      const ImageDesc& desc, const DerivedMesh& mesh) {
+        return record(g, m, height, target, desc, mesh);
+    };
+    return r;
 }
 
 DerivedImageRecorder proceduralHeightRecorder(Context& ctx, Allocator& allocator,
                                               MipGenerator& mips, SpectralFieldSynth& spectral) {
     auto baker = std::make_shared<ProceduralHeightBaker>(ctx, allocator, mips, spectral);
     DerivedImageRecorder r;
-    r.plan = [baker](const Material& m, const Image* height) { return baker->plan(m, height); };
+    r.plan = [baker](const Material& m, const Image* height, const DerivedMesh& mesh) {
+        return baker->plan(m, height, mesh);
+    };
     r.record = [baker](RenderGraph& g, const Material& m, ImageHandle height, ImageHandle target,
-                       const ImageDesc& desc) { return baker->record(g, m, height, target, desc); };
+                       const ImageDesc& desc, const DerivedMesh& mesh) {
+        return baker->record(g, m, height, target, desc, mesh);
+    };
     return r;
 }
 

@@ -7,12 +7,23 @@
 // images derived from a height, the normal map and relief's max-mip quadtree, derive from it).
 // It must come first among GpuScene's DerivedImageRecorders.
 //   - a solid texture that is a function of the point (noise, fbm, turbulence, wood, marble,
-//     sines; solid_space = "uv", analytic): h(s) = solidHeight(kind, (s, 0)) (the fragment
-//     shaders' own function, solid_textures.glsl) at the centre of each of kProceduralHeightSize^2
-//     texels of an RGBA32F image (shaders/procedural/bake_height.comp.glsl). Evaluated in uv
-//     directly (the 2D procedural), not at the object point of each texel: parallax marches in
-//     texture space, so its height must be a function of s. A function that is not periodic in
-//     s (noise, wood, marble, sines with non-integer frequencies) repeats that one tile.
+//     sines; analytic) into an RGBA32F image of height_resolution^2 texels, by height_space:
+//     "uv": h(s) = solidHeight(kind, (s, 0)) (the fragment shaders' own function,
+//       solid_textures.glsl) at the centre of each texel of one tile of s
+//       (shaders/procedural/bake_height.comp.glsl): the 2D procedural (parallax marches in
+//       texture space, so its height must be a function of s). A function that is not periodic
+//       in s (noise, wood, marble, sines with non-integer frequencies) repeats that one tile.
+//     "object": the lecture's t(x, y, z) on the surface: the mesh is drawn over its uv square
+//       (each triangle at its uv, interpolating the object-space point;
+//       bake_height_object.vert/.frag.glsl) and the same function is evaluated at that point for
+//       each texel centre the triangles cover, then uncovered texels within kHeightDilation of a
+//       covered one take its value (dilate_height.comp.glsl), so bilinear taps and mip boxes at
+//       a chart's border read the chart. Limits: the uv must be one-to-one into [0, 1]^2 (where
+//       triangles overlap in uv, e.g. the teapot's patches or a cylinder's caps over its side,
+//       the last drawn wins; uv outside the square is clipped); on both sides of a uv seam the
+//       height is the surface's, but the mip levels above kHeightDilation's reach blend across
+//       the chart's border; and the point is the triangle's, not a curved surface's (the
+//       vertex positions' barycentric blend).
 //   - texture = "spectral": its 1/f^beta field (passes/procedural/spectral_field.h, the same
 //     FFT, seed and size as the colour) as a spectral_size^2 RGBA16F image with its mip chain.
 #include "engine/render/gpu_scene.h"
@@ -28,31 +39,47 @@ namespace texel {
 
 class SpectralFieldSynth;
 
-// Texels per side of a baked function height (the derived normal map's and quadtree's size).
+// Texels per side of a baked function height by default (height_resolution; the derived
+// normal map's and quadtree's size).
 inline constexpr uint32_t kProceduralHeightSize = 512;
+// Texels an object-space bake's charts are dilated by.
+inline constexpr int kHeightDilation = 4;
 
 // The key naming the material's baked height among the scene's derived images (every number
-// the bake reads), for a material with isBakedHeight.
+// the bake reads; an object-space bake is keyed by its mesh as well, in plan()), for a material
+// with isBakedHeight.
 std::string bakedHeightKey(const Material& material);
+// Texels per side of the material's baked height: height_resolution, or spectral_size.
+uint32_t bakedHeightSize(const Material& material);
 
 class ProceduralHeightBaker {
   public:
     ProceduralHeightBaker(Context& ctx, Allocator& allocator, MipGenerator& mips,
                           SpectralFieldSynth& spectral);
-    // The height image a material with isBakedHeight needs (nullopt otherwise).
-    std::optional<DerivedImage> plan(const Material& material, const Image* height) const;
+    // The height image a material with isBakedHeight needs on `mesh` (nullopt otherwise);
+    // InputError naming the key when the device cannot hold it.
+    std::optional<DerivedImage> plan(const Material& material, const Image* height,
+                                     const DerivedMesh& mesh) const;
     // Level 0 of `target` from the material's procedural height, then its mip chain.
     ImageHandle record(RenderGraph& graph, const Material& material, ImageHandle height,
-                       ImageHandle target, const ImageDesc& desc);
+                       ImageHandle target, const ImageDesc& desc, const DerivedMesh& mesh);
     DerivedImageRecorder recorder(); // `this` must outlive the upload
 
   private:
     const Pipeline& pipeline(int kind);
+    const Pipeline& objectPipeline(int kind); // the mesh over its uv, by TEXEL_SOLID_*
+    const Pipeline& dilatePipeline();
+    // Level 0 of `target` at the object points of the mesh over its uv, dilated.
+    ImageHandle recordObjectSpace(RenderGraph& graph, BufferHandle mapping, int kind,
+                                  ImageHandle target, const ImageDesc& desc,
+                                  const DerivedMesh& mesh);
     Context& ctx_;
     Allocator& allocator_;
     MipGenerator& mips_;
     SpectralFieldSynth& spectral_;
-    std::map<int, Pipeline> pipelines_; // by TEXEL_SOLID_*
+    std::map<int, Pipeline> pipelines_;       // by TEXEL_SOLID_*
+    std::map<int, Pipeline> objectPipelines_; // by TEXEL_SOLID_*
+    Pipeline dilate_;
     std::deque<Buffer> uniforms_;       // each bake's MappingUniforms, alive past its upload
 };
 
