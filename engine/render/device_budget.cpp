@@ -89,6 +89,20 @@ void checkSceneImages(const Scene& scene, const DeviceLimits& limits) {
         const std::string prefix = "'mesh." + std::to_string(i) + ".material.";
         if (!isBuiltinTexture(m.texture))
             check(m.texture, 4, prefix + "texture'", "the RGBA8 texture with its mip chain");
+        // A solid height baked at upload (passes/procedural/procedural_height.h; height_resolution
+        // is declared by the techniques that bake it): an RGBA32F image with its mip chain,
+        // and relief's quadtree of it the same again.
+        if (m.params.values().count("height_resolution") && m.params.choice("height") == "solid" &&
+            m.texture != "spectral") {
+            const auto n = uint32_t(m.params.integer("height_resolution"));
+            const std::string key = prefix + "height_resolution'";
+            if (limits.maxImage2D && n > limits.maxImage2D)
+                throw InputError(key + ": " + std::to_string(n) + " is over the device's " +
+                                 std::to_string(limits.maxImage2D) + " texels per side");
+            checkAllocation(limits, VkDeviceSize(n) * n * 16 * 4 / 3, key,
+                            "the baked solid height of " + std::to_string(n) + "x" +
+                                std::to_string(n) + " (RGBA32F with its mip chain)");
+        }
         for (const ParamImage& image : m.params.images()) {
             // Height maps are R32F, normal maps and patterns RGBA8: 4 bytes a texel each.
             check(image.path, 4, prefix + image.param + "'", "the image with its mip chain");

@@ -27,7 +27,8 @@ void checkAllocation(const DeviceLimits& limits, VkDeviceSize bytes, const std::
 // shadowed light's layers -- 1 per directional, 6 per point light -- at the largest
 // shadow_map_size), and every image file the scene uploads, its size read from its header
 // (textures, image parameters with their mip chains, decal patterns, and the relief quadtree's
-// RGBA32F chain of its height). Decal geometry is checked as it is built (passes/decal).
+// RGBA32F chain of its height), and a solid height baked at upload (height_resolution^2
+// RGBA32F with its chain). Decal geometry is checked as it is built (passes/decal).
 void checkSceneFitsDevice(const Scene& scene, const DeviceLimits& limits);
 
 } // namespace texel

@@ -356,6 +356,20 @@ TEST_F(CliErrors, ReliefQuadtreeOverTheDeviceAllocationLimit) {
                      "the height of 16384x8192 (height.png) would be one allocation of 2731 MiB");
 }
 
+// A solid height baked at upload (height = "solid" in relief) is planned from its
+// height_resolution (ParamDecl: 16..16384, so 16384 passes it and the device's 16384-texel side):
+// 16384^2 RGBA32F with its mip chain is 5.3 GiB, over the 2 GiB allocation limit.
+TEST_F(CliErrors, BakedHeightOverTheDeviceAllocationLimit) {
+    const std::string relief = "quad --width 64 --height 64 --technique relief --set "
+                               "material.texture=fbm --set material.solid_space=uv --set "
+                               "material.height=solid --set material.height_resolution=";
+    expectInputError(relief + "16384",
+                     "'mesh.0.material.height_resolution': the baked solid height of "
+                     "16384x16384 (RGBA32F with its mip chain) would be one allocation of "
+                     "5462 MiB");
+    expectInputError(relief + "16385", "'mesh.0.material.height_resolution'");
+}
+
 // Issue 25's crash: 10,000 decals covering a sphere, whose detail polygons passed the device's
 // 2 GiB allocation limit and crashed in llvmpipe. Refused with the decal that passes the budget
 // (README, "Input limits"), before any of it reaches the device.
