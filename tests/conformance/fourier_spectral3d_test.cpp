@@ -115,6 +115,101 @@ TEST_F(FourierSpectral3d, SolidTextureRendersDeterministically) {
     EXPECT_NE(a.bytes, c.bytes);
 }
 
+// The render against a CPU reference: a cube turned to show three faces, flat-lit (ambient 1,
+// no lights, so a pixel's radiance is the texture's value), texture spectral3d baked 16^3 over
+// the object-space cube of solid_bake_extent 1.25. For each pixel the CPU casts the ray through
+// its centre, finds the cube's object-space point and samples the volume's CPU twin there (the
+// same synthesis read back: its level 0; trilinear at s = p / (2 e) + 1/2, texel centres at
+// (i + 1/2) / n). The faces are magnified (a texel spans > 2 pixels where the face's normal is
+// within 72 degrees of the view), so the sampler reads level 0. Pixels within 0.03 of a face's
+// edge are left out (the rasterizer's coverage there is the edge's). Tolerance: the HDR target
+// is RGBA16F (2^-11 relative) and the sampler's weights may be 8-bit fixed point (1/256 of a
+// texel step, ~1e-3 here): max 4e-3, mean 5e-4.
+TEST_F(FourierSpectral3d, RenderSamplesTheVolumeAtTheObjectPoint) {
+    const double extent = 1.25;
+    Scene scene = loadSceneText(R"([camera]
+position = [0.0, 0.0, 3.6]
+target = [0.0, 0.0, 0.0]
+fov = 45
+[[mesh]]
+shape = "cube"
+rotate = [30.0, 40.0, 0.0]
+[mesh.material]
+texture = "spectral3d"
+ambient = 1.0
+specular = 0.0
+solid_eval = "baked"
+solid_resolution = 16
+solid_bake_extent = 1.25
+spectral_beta = 2.0
+solid_seed = 9
+[output]
+width = 128
+height = 128
+background = [0.0, 0.0, 0.0]
+)",
+                                "spectral3d", testOutputDir());
+    checkTechniques(scene);
+    const SpectralField f = spectralFieldOf(scene.meshes[0].material);
+    const std::vector<double> volume = synthesize(f);
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    const int n = int(f.size);
+    auto texel = [&](int x, int y, int z) { return volume[(size_t(z) * n + y) * n + x]; };
+    auto trilinear = [&](glm::dvec3 s) {
+        const glm::dvec3 u = s * double(n) - 0.5, i0 = glm::floor(u), w = u - i0;
+        double sum = 0;
+        for (int k = 0; k < 8; ++k) {
+            const glm::ivec3 o(k & 1, (k >> 1) & 1, k >> 2);
+            const glm::ivec3 i = glm::clamp(glm::ivec3(i0) + o, 0, n - 1);
+            const glm::dvec3 t = glm::mix(1.0 - w, w, glm::dvec3(o));
+            sum += t.x * t.y * t.z * texel(i.x, i.y, i.z);
+        }
+        return sum;
+    };
+    // The camera's rays (fov vertical, image y down) into object space.
+    const glm::dvec3 eye(scene.camera.position), ahead = glm::normalize(-eye);
+    const glm::dvec3 right = glm::normalize(glm::cross(ahead, glm::dvec3(0, 1, 0)));
+    const glm::dvec3 up = glm::cross(right, ahead);
+    const double tanHalf = std::tan(glm::radians(double(scene.camera.fov)) / 2);
+    const glm::dmat4 toObject = glm::inverse(glm::dmat4(scene.meshes[0].transform()));
+    double worst = 0, sum = 0;
+    size_t count = 0;
+    for (uint32_t y = 0; y < hdr.height; ++y)
+        for (uint32_t x = 0; x < hdr.width; ++x) {
+            const double nx = (x + 0.5) / hdr.width * 2 - 1, ny = (y + 0.5) / hdr.height * 2 - 1;
+            const glm::dvec3 dir = ahead + nx * tanHalf * right - ny * tanHalf * up;
+            const glm::dvec3 o(toObject * glm::dvec4(eye, 1.0));
+            const glm::dvec3 d(toObject * glm::dvec4(dir, 0.0));
+            // The nearest face of [-1, 1]^3 the ray enters (slabs).
+            double tNear = -1e30, tFar = 1e30;
+            int axis = -1;
+            for (int a = 0; a < 3; ++a) {
+                const double t0 = (-1 - o[a]) / d[a], t1 = (1 - o[a]) / d[a];
+                const double lo = std::min(t0, t1), hi = std::max(t0, t1);
+                if (lo > tNear) tNear = lo, axis = a;
+                tFar = std::min(tFar, hi);
+            }
+            if (tNear > tFar || tNear <= 0) continue;
+            const glm::dvec3 p = o + tNear * d;
+            bool nearEdge = false;
+            for (int a = 0; a < 3; ++a)
+                nearEdge |= a != axis && std::abs(p[a]) > 0.97;
+            const double facing = std::abs(glm::normalize(d)[axis]);
+            if (nearEdge || facing < 0.3) continue;
+            const double want = trilinear(p / (2 * extent) + 0.5);
+            const glm::dvec4 got = hdrTexel(hdr, x, y);
+            const double e = std::abs(got.r - want);
+            worst = std::max(worst, e), sum += e, ++count;
+        }
+    std::printf("[ measured ] spectral3d 16^3 on a turned cube, 128^2: render vs the CPU's "
+                "trilinear sample of the volume at each pixel's object point: max |error| %.2e, "
+                "mean %.2e over %zu pixels\n",
+                worst, sum / double(std::max<size_t>(count, 1)), count);
+    EXPECT_GT(count, 4000u);
+    EXPECT_LT(worst, 4e-3);
+    EXPECT_LT(sum / double(std::max<size_t>(count, 1)), 5e-4);
+}
+
 TEST_F(FourierSpectral3d, BadParametersNameTheKey) {
     auto errorOf = [](const std::string& material) -> std::string {
         try {

@@ -17,6 +17,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "passes/procedural/procedural_height.h"
 #include "passes/technique.h"
+#include "tests/conformance/baked_height_scene.h"
 #include "tests/conformance/frame_readback.h"
 #include "tests/conformance/solid_reference_params.h"
 #include "tests/harness/gpu_test.h"
@@ -34,21 +35,9 @@ class ProceduralHeight : public GpuTest {
   protected:
     // Level 0 of the draw's height image, channel R, row-major (RGBA32F or RGBA16F).
     std::vector<double> heightImage(const FrameRenderer& renderer, uint32_t& size) {
-        const Image& image = *renderer.gpuScene().draws()[0].images.at("height");
-        size = image.desc().width;
-        EXPECT_EQ(image.desc().height, size);
-        EXPECT_GT(image.desc().mipLevels, 1u); // the chain parallax and relief read
-        RenderGraph graph;
-        const ImageHandle h = graph.importImage("baked height", external(image),
-                                                ImageState::after(Access::SampledFragment));
-        Readback back(allocator(), graph, h, image.desc(), "baked height");
-        graph.run(ctx(), allocator(), {});
-        const ImageData data = back.result();
-        std::vector<double> out(size_t(size) * size);
-        for (size_t i = 0; i < out.size(); ++i)
-            out[i] = image.desc().format == VK_FORMAT_R32G32B32A32_SFLOAT
-                         ? double(data.data<float>()[4 * i])
-                         : double(halfToFloat(data.data<uint16_t>()[4 * i]));
+        std::vector<double> out;
+        for (const glm::dvec4& t : readBakedHeight(ctx(), allocator(), renderer, size))
+            out.push_back(t.r);
         return out;
     }
 };
@@ -56,36 +45,11 @@ class ProceduralHeight : public GpuTest {
 // A plane at 55 degrees, one tile of s on it (uv_scale 1), lit by a directional light.
 // `material` holds texture, height and their keys.
 std::string planeText(const std::string& technique, const std::string& material) {
-    return "technique = \"" + technique + R"("
-[camera]
-position = [0.0, 1.72, 2.46]
-target = [0.0, 0.0, 0.0]
-fov = 40
-[[light]]
-type = "directional"
-direction = [-0.4, -1.0, -0.5]
-[[mesh]]
-shape = "plane"
-[mesh.material]
-ambient = 0.2
-specular = 0.0
-uv_scale = [1.0, 1.0]
-height_scale = 0.1
-height_bias = -0.5
-)" + material +
-           R"(
-[output]
-width = 128
-height = 128
-background = [0.0, 0.0, 0.0]
-)";
+    return heightSceneText(technique, material);
 }
 
 Scene planeScene(const std::string& technique, const std::string& material) {
-    Scene scene =
-        loadSceneText(planeText(technique, material), "procedural-height", testOutputDir());
-    checkTechniques(scene);
-    return scene;
+    return heightScene(technique, material);
 }
 
 // Integer frequencies in s (periodic over the tile), a turned solid frame: the bake must apply it.
@@ -262,6 +226,9 @@ TEST_F(ProceduralHeight, BadParametersNameTheKey) {
     };
     EXPECT_EQ(errorOf("relief", kSines), "");
     EXPECT_EQ(errorOf("bump", "texture = \"spectral\"\nheight = \"solid\"\n"), "");
+    EXPECT_EQ(errorOf("normal", "texture = \"fbm\"\nheight = \"solid\"\nheight_space = "
+                                "\"object\"\nheight_resolution = 64\n"),
+              "");
     const struct {
         std::string technique, material, want;
     } cases[] = {
@@ -283,6 +250,21 @@ TEST_F(ProceduralHeight, BadParametersNameTheKey) {
          "'mesh.0.material.spectral_beta'"},
         {"pom", "texture = \"spectral\"\nspectral_size = 8192\nheight = \"solid\"\n",
          "'mesh.0.material.spectral_size'"},
+        // The baked height's own keys (bakedHeightParams).
+        {"relief",
+         "texture = \"fbm\"\nsolid_space = \"uv\"\nheight = \"solid\"\nheight_resolution = 8\n",
+         "'mesh.0.material.height_resolution'"},
+        {"normal",
+         "texture = \"fbm\"\nheight = \"solid\"\nheight_resolution = 16385\n",
+         "'mesh.0.material.height_resolution'"},
+        {"bump", "texture = \"fbm\"\nheight = \"solid\"\nheight_resolution = 256\n",
+         "height_resolution"},
+        {"pom", "texture = \"spectral\"\nheight = \"solid\"\nheight_space = \"object\"\n",
+         "material.height_space does nothing for texture 'spectral'"},
+        // Baked over the mesh's uv square once: a turned or scaled s would read past it.
+        {"normal",
+         "texture = \"fbm\"\nheight = \"solid\"\nheight_space = \"object\"\nuv_rotate = 30.0\n",
+         "material.uv_scale must be [1, 1] and uv_rotate 0"},
     };
     for (const auto& c : cases) {
         const std::string e = errorOf(c.technique, c.material);

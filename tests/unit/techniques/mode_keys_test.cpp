@@ -35,7 +35,8 @@ const ParamDecl& declOf(const TechniqueInfo& t, const std::string& name) {
 // --set text; empty when there is none (the condition holds for every value).
 std::string failingValue(const ParamDecl& mode, const ParamCondition& c) {
     if (c.imageFile) return {}; // the default, a built-in alternative, is not an image file
-    if (mode.type == ParamType::Choice) {
+    // An image parameter's condition names its built-in alternatives (height = "solid").
+    if (mode.type == ParamType::Choice || mode.type == ParamType::Image) {
         for (const std::string& choice : mode.choices)
             if (std::find(c.values.begin(), c.values.end(), choice) == c.values.end())
                 return "\"" + choice + "\"";
