@@ -124,11 +124,10 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
     // same primitive share one upload.
     const GltfDraw* gltf =
         instance.model ? &instance.model->draws.at(size_t(instance.modelDraw)) : nullptr;
-    key = gltf ? "gltf:" + instance.file.string() +
-                                       "#scene=" + std::to_string(instance.gltfScene) +
-                                       "#mesh=" + std::to_string(gltf->mesh)
-                            : instance.file.empty() ? "shape:" + instance.shape
-                                                    : "file:" + instance.file.string();
+    key = gltf ? "gltf:" + instance.file.string() + "#scene=" + std::to_string(instance.gltfScene) +
+                     "#mesh=" + std::to_string(gltf->mesh)
+          : instance.file.empty() ? "shape:" + instance.shape
+                                  : "file:" + instance.file.string();
     if (meshes.count(key)) return *meshes.at(key);
     // The teapot is built here rather than in makeShape: it is Newell's patch data, each patch
     // with its own (u, v) as texture coordinates (engine/mesh/teapot.h).
@@ -321,13 +320,13 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
             if (!derivedImages_.count(d->key)) {
                 // The mesh's buffers, uploaded by an earlier graph, are imported as they were left.
                 if (!up.meshes.count(&gpu))
-                    up.meshes[&gpu] = {
-                        graph.importBuffer(gpu.vertices.name(), gpu.vertices.handle(),
-                                           gpu.vertices.size(),
-                                           BufferState::after(Access::VertexBuffer)),
-                        graph.importBuffer(gpu.indices.name(), gpu.indices.handle(),
-                                           gpu.indices.size(),
-                                           BufferState::after(Access::IndexBuffer))};
+                    up.meshes[&gpu] = {graph.importBuffer(gpu.vertices.name(),
+                                                          gpu.vertices.handle(),
+                                                          gpu.vertices.size(),
+                                                          BufferState::after(Access::VertexBuffer)),
+                                       graph.importBuffer(gpu.indices.name(), gpu.indices.handle(),
+                                                          gpu.indices.size(),
+                                                          BufferState::after(Access::IndexBuffer))};
                 derivedMesh.vertices = up.meshes.at(&gpu).first;
                 derivedMesh.indices = up.meshes.at(&gpu).second;
                 // A height image uploaded by an earlier graph is imported in its final state.

@@ -231,8 +231,8 @@ ImageHandle ProceduralHeightBaker::record(RenderGraph& graph, const Material& m,
     uniform.write(&u, sizeof u);
     const BufferHandle mapping = graph.importBuffer(uniform.name(), uniform.handle(), sizeof u);
     if (isObjectSpaceHeight(m)) {
-        const ImageHandle level0 = recordObjectSpace(graph, mapping, int(solidTextureOf(m.texture)),
-                                                     target, desc, mesh);
+        const ImageHandle level0 =
+            recordObjectSpace(graph, mapping, int(solidTextureOf(m.texture)), target, desc, mesh);
         return mips_.record(graph, level0, desc, MipFilter::Box, name);
     }
     const Pipeline* p = &pipeline(int(solidTextureOf(m.texture)));
@@ -272,9 +272,8 @@ DerivedImageRecorder ProceduralHeightBaker::recorder() {
         return plan(m, height, mesh);
     };
     r.record = [this](RenderGraph& g, const Material& m, ImageHandle height, ImageHandle target,
-                      const ImageDesc& desc, const DerivedMesh& mesh) {
-        return record(g, m, height, target, desc, mesh);
-    };
+                      const ImageDesc& desc,
+                      const DerivedMesh& mesh) { return record(g, m, height, target, desc, mesh); };
     return r;
 }
 

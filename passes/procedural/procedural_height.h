@@ -80,7 +80,7 @@ class ProceduralHeightBaker {
     std::map<int, Pipeline> pipelines_;       // by TEXEL_SOLID_*
     std::map<int, Pipeline> objectPipelines_; // by TEXEL_SOLID_*
     Pipeline dilate_;
-    std::deque<Buffer> uniforms_;       // each bake's MappingUniforms, alive past its upload
+    std::deque<Buffer> uniforms_; // each bake's MappingUniforms, alive past its upload
 };
 
 // The recorder FrameRenderer puts first among its derived images, owning its baker.

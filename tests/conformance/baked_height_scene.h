@@ -52,7 +52,8 @@ fov = 40
 type = "directional"
 direction = [-0.4, -1.0, -0.5]
 [[mesh]]
-shape = ")" + shape + R"("
+shape = ")" +
+           shape + R"("
 [mesh.material]
 ambient = 0.2
 specular = 0.0

@@ -112,10 +112,11 @@ TEST_F(ProceduralHeightObject, PlaneTexelsAreTheSolidAtTheirPoints) {
 // nearest covered texel's height (alpha 0.5); the u = 0 and u = 1 columns, neighbours on the
 // surface across the seam, agree as the surface's heights do, unlike the uv slice's.
 TEST_F(ProceduralHeightObject, SphereTexelsAreTheSolidAtItsTrianglesPoints) {
-    const Scene scene = heightScene("normal", "texture = \"marble\"\nsolid_frequency = 2.0\n"
-                                              "marble_frequency = 1.5\nsolid_seed = 3\n"
-                                              "height = \"solid\"\nheight_space = \"object\"\n"
-                                              "height_resolution = 128\n",
+    const Scene scene = heightScene("normal",
+                                    "texture = \"marble\"\nsolid_frequency = 2.0\n"
+                                    "marble_frequency = 1.5\nsolid_seed = 3\n"
+                                    "height = \"solid\"\nheight_space = \"object\"\n"
+                                    "height_resolution = 128\n",
                                     "sphere");
     const Material& m = scene.meshes[0].material;
     FrameRenderer renderer(ctx(), allocator(), scene);
