@@ -130,7 +130,7 @@ background = [0.0, 0.0, 0.0]
                                 "spectral3d", testOutputDir());
     checkTechniques(scene);
     const SpectralField f = spectralFieldOf(scene.meshes[0].material);
-    const std::vector<double> volume = synthesize(f);
+    const std::vector<double> volume = synthesizeField(ctx(), allocator(), f);
     const ImageData hdr = renderHdr(ctx(), allocator(), scene);
     const int n = int(f.size);
     auto texel = [&](int x, int y, int z) { return volume[(size_t(z) * n + y) * n + x]; };
