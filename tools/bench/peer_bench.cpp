@@ -43,11 +43,16 @@ std::string asset(const std::string& rel, const std::string& standIn) {
 const char* kOutput = "[output]\nwidth = 1280\nheight = 720\n";
 const char* kLight = "[[light]]\ntype = \"directional\"\ndirection = [-0.4, -0.6, -0.7]\n";
 
+// The peer's texture sample: its 2x2 quad 2.5 in front of a look-at camera turned 15 degrees
+// about y (texture.cpp at 9c8e787: setPosition(0, 0, -2.5), setRotation(0, 15, 0)), here the
+// camera moved 15 degrees round the quad at the same distance, which is the same picture up to
+// a mirror; its sampler is trilinear with the device's maximum anisotropy (16 on lavapipe), here
+// filter = "anisotropic" (16x).
 std::string quadScene() {
-    return std::string("[camera]\nposition = [0.0, 0.0, 2.5]\ntarget = [0.0, 0.0, 0.0]\n"
-                       "fov = 60\n") +
+    return std::string("[camera]\nposition = [0.6470476, 0.0, 2.4148146]\n"
+                       "target = [0.0, 0.0, 0.0]\nfov = 60\n") +
            kLight + "[[mesh]]\nshape = \"plane\"\nrotate = [90.0, 0.0, 0.0]\n"
-                    "[mesh.material]\ntexture = \"" +
+                    "[mesh.material]\nfilter = \"anisotropic\"\ntexture = \"" +
            asset("rockwall/rockwall.jpg", "baked:uv-grid") + "\"\n" + kOutput;
 }
 
