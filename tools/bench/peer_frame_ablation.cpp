@@ -12,10 +12,8 @@
 // framing and depth, the peer's framing, the peer's framing and depth.
 #include "engine/core/assets_folder.h"
 #include "engine/render/pipeline.h"
-#include "engine/render/shader_substitute.h"
-#include "engine/scene/scene_loader.h"
-#include "frame_cases.h"
 #include "peer_scenes.h"
+#include "shader_ablation.h"
 #include "shaders/bench/normal_ablation_constant.frag.h"
 #include "shaders/bench/normal_ablation_peer.frag.h"
 #include "shaders/normal/normal.frag.h"
@@ -109,26 +107,9 @@ std::string withMagentaBackground(std::string scene) {
     return scene;
 }
 
-bool sameWords(std::span<const uint32_t> a, std::span<const uint32_t> b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
-}
-
 std::unique_ptr<FrameRenderer> makeRenderer(const FrameAblation& a, const std::string& scene) {
-    if (!a.shader.empty()) {
-        const std::span<const uint32_t> replacement = a.shader;
-        setShaderSubstitute([replacement](std::span<const uint32_t> builtIn) {
-            if (!sameWords(builtIn, spirvOf(spv_normal_normal_frag)))
-                return std::vector<uint32_t>();
-            return std::vector<uint32_t>(replacement.begin(), replacement.end());
-        });
-    }
-    FrameRendererOptions options;
-    options.directDisplay = a.direct;
-    auto r = std::make_unique<FrameRenderer>(bench::device().ctx, bench::device().allocator,
-                                             loadSceneText(scene, "peer_frame_ablation", "."),
-                                             a.display, options);
-    setShaderSubstitute({});
-    return r;
+    return bench::rendererReplacing(scene, "peer_frame_ablation", spirvOf(spv_normal_normal_frag),
+                                    a.shader, a.display, a.direct);
 }
 
 // The share of the screen the floor covers in `framing`: pixels that are not the background.
@@ -201,14 +182,8 @@ void BM_PeerPomFraming(benchmark::State& state) {
                                   height + normalMap + "height_scale = " + row.heightScale +
                                       "\nparallax_steps = 48\nparallax_min_steps = 48\n",
                                   row.framing);
-        FrameAblation a;
-        renderers.push_back(makeRenderer(a, scene));
-        FrameRenderer& r = *renderers.back();
-        frames.push_back({row.label, [&r] {
-                              RenderRequest request;
-                              request.timings = true;
-                              return bench::totalMs(r.render(request).timings);
-                          }});
+        renderers.push_back(makeRenderer(FrameAblation{}, scene));
+        frames.push_back(bench::gpuFrameCase(row.label, *renderers.back()));
     }
     bench::runCases(state, frames);
 }

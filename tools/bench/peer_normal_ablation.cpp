@@ -5,10 +5,8 @@
 // same floor drawn by forward (the base colour alone) and the technique's HDR + tonemap frame.
 // Each case's median GPU ms and its ratio to the production frame say what that part costs.
 #include "engine/render/pipeline.h"
-#include "engine/render/shader_substitute.h"
-#include "engine/scene/scene_loader.h"
-#include "frame_cases.h"
 #include "peer_scenes.h"
+#include "shader_ablation.h"
 #include "shaders/bench/normal_ablation_base_only.frag.h"
 #include "shaders/bench/normal_ablation_base_unorm.frag.h"
 #include "shaders/bench/normal_ablation_baseline.frag.h"
@@ -22,7 +20,6 @@
 #include "shaders/bench/normal_ablation_peer_unorm.frag.h"
 #include "shaders/normal/normal.frag.h"
 
-#include <algorithm>
 #include <cstdio>
 
 namespace texel {
@@ -62,36 +59,16 @@ std::vector<Ablation> ablations() {
     };
 }
 
-bool sameWords(std::span<const uint32_t> a, std::span<const uint32_t> b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
-}
-
 void BM_PeerNormalAblation(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<bench::Case> frames;
     for (const Ablation& a : ablations()) {
-        if (!a.shader.empty()) {
-            const std::span<const uint32_t> replacement = a.shader;
-            setShaderSubstitute([replacement](std::span<const uint32_t> builtIn) {
-                if (!sameWords(builtIn, spirvOf(spv_normal_normal_frag)))
-                    return std::vector<uint32_t>();
-                return std::vector<uint32_t>(replacement.begin(), replacement.end());
-            });
-        }
         const std::string scene = a.technique == "normal" ? bench::peerNormalFloorScene()
                                                           : bench::peerFloorScene(a.technique, "");
-        FrameRendererOptions options;
-        options.directDisplay = a.direct;
-        renderers.push_back(std::make_unique<FrameRenderer>(
-            bench::device().ctx, bench::device().allocator,
-            loadSceneText(scene, "peer_normal_ablation", "."), a.display, options));
-        setShaderSubstitute({});
-        FrameRenderer& r = *renderers.back();
-        frames.push_back({a.label, [&r] {
-                              RenderRequest request;
-                              request.timings = true;
-                              return bench::totalMs(r.render(request).timings);
-                          }});
+        renderers.push_back(bench::rendererReplacing(scene, "peer_normal_ablation",
+                                                     spirvOf(spv_normal_normal_frag), a.shader,
+                                                     a.display, a.direct));
+        frames.push_back(bench::gpuFrameCase(a.label, *renderers.back()));
     }
     bench::runCases(state, frames);
 }

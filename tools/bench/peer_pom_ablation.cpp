@@ -8,10 +8,8 @@
 // say what each choice in the march costs; "the peer's shader" is the peer's march and shading
 // in texel's frame, on texel's height image.
 #include "engine/render/pipeline.h"
-#include "engine/render/shader_substitute.h"
-#include "engine/scene/scene_loader.h"
-#include "frame_cases.h"
 #include "peer_scenes.h"
+#include "shader_ablation.h"
 #include "shaders/bench/pom_ablation_baseline.frag.h"
 #include "shaders/bench/pom_ablation_lod0.frag.h"
 #include "shaders/bench/pom_ablation_no_march.frag.h"
@@ -24,7 +22,6 @@
 #include "shaders/bench/pom_ablation_unroll2.frag.h"
 #include "shaders/parallax/parallax_plain.frag.h"
 
-#include <algorithm>
 #include <cstdio>
 
 namespace texel {
@@ -66,38 +63,17 @@ std::vector<PomAblation> pomAblations() {
     };
 }
 
-bool sameWords(std::span<const uint32_t> a, std::span<const uint32_t> b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
-}
-
 void BM_PeerPomAblation(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<bench::Case> frames;
     for (const PomAblation& a : pomAblations()) {
-        if (!a.shader.empty()) {
-            const std::span<const uint32_t> replacement = a.shader;
-            setShaderSubstitute([replacement](std::span<const uint32_t> builtIn) {
-                if (!sameWords(builtIn, spirvOf(spv_parallax_parallax_plain_frag)))
-                    return std::vector<uint32_t>();
-                return std::vector<uint32_t>(replacement.begin(), replacement.end());
-            });
-        }
         const std::string scene =
             a.technique == "normal"
                 ? bench::peerNormalFloorScene()
                 : bench::peerPomFloorScene(a.steps, a.minSteps, a.refine, a.maxStart);
-        FrameRendererOptions options;
-        options.directDisplay = true;
-        renderers.push_back(std::make_unique<FrameRenderer>(
-            bench::device().ctx, bench::device().allocator,
-            loadSceneText(scene, "peer_pom_ablation", "."), kDisplayFormat, options));
-        setShaderSubstitute({});
-        FrameRenderer& r = *renderers.back();
-        frames.push_back({a.label, [&r] {
-                              RenderRequest request;
-                              request.timings = true;
-                              return bench::totalMs(r.render(request).timings);
-                          }});
+        renderers.push_back(bench::rendererReplacing(
+            scene, "peer_pom_ablation", spirvOf(spv_parallax_parallax_plain_frag), a.shader));
+        frames.push_back(bench::gpuFrameCase(a.label, *renderers.back()));
     }
     bench::runCases(state, frames);
 }

@@ -1,0 +1,49 @@
+#pragma once
+// Shared by texel-bench-peer's ablations (peer_normal_ablation, peer_pom_ablation,
+// peer_frame_ablation): a frame renderer whose pipelines use a bench shader in place of one
+// built-in fragment shader, and a renderer's frame timed as one case of a benchmark.
+#include "engine/render/shader_substitute.h"
+#include "engine/scene/scene_loader.h"
+#include "frame_cases.h"
+
+#include <algorithm>
+#include <memory>
+#include <span>
+#include <string>
+
+namespace texel::bench {
+
+// A renderer of `sceneText` (named `name` in its errors) whose pipelines use `replacement`
+// wherever the built-in fragment shader `builtIn` would be; an empty replacement changes
+// nothing. The substitute is in force only while the renderer makes its pipelines.
+inline std::unique_ptr<FrameRenderer> rendererReplacing(const std::string& sceneText,
+                                                        const char* name,
+                                                        std::span<const uint32_t> builtIn,
+                                                        std::span<const uint32_t> replacement,
+                                                        VkFormat display = kDisplayFormat,
+                                                        bool directDisplay = true) {
+    if (!replacement.empty())
+        setShaderSubstitute([builtIn, replacement](std::span<const uint32_t> shader) {
+            if (!std::equal(shader.begin(), shader.end(), builtIn.begin(), builtIn.end()))
+                return std::vector<uint32_t>();
+            return std::vector<uint32_t>(replacement.begin(), replacement.end());
+        });
+    FrameRendererOptions options;
+    options.directDisplay = directDisplay;
+    auto renderer =
+        std::make_unique<FrameRenderer>(device().ctx, device().allocator,
+                                        loadSceneText(sceneText, name, "."), display, options);
+    setShaderSubstitute({});
+    return renderer;
+}
+
+// `renderer`'s frame as a case: the sum of its GPU timestamps, ms.
+inline Case gpuFrameCase(const std::string& label, FrameRenderer& renderer) {
+    return {label, [&renderer] {
+                RenderRequest request;
+                request.timings = true;
+                return totalMs(renderer.render(request).timings);
+            }};
+}
+
+} // namespace texel::bench
