@@ -39,7 +39,7 @@ add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp
                texel-view/frame_sync.cpp texel-view/swapchain.cpp texel-view/frame_record.cpp
                texel-view/script_runner.cpp texel-view/panel_frame.cpp
                texel-view/hot_reload.cpp texel-view/viewer_screenshots.cpp
-               texel-view/print_timings.cpp texel-view/shadow_layers.cpp
+               texel-view/shadow_layers.cpp
                texel-view/orbit_camera.cpp texel-view/live_script.cpp
                texel-view/overlay_pass.cpp texel-view/param_widgets.cpp
                texel-view/viewer_panel.cpp texel-view/technique_switch.cpp

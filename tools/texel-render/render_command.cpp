@@ -6,6 +6,7 @@
 #include "engine/render/device_budget.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
+#include "tools/common/print_timings.h"
 
 #include <unistd.h>
 
@@ -24,25 +25,10 @@ bool hasExtension(const std::string& path, const char* ext) {
     return e == ext;
 }
 
-void printTimings(const std::vector<PassTiming>& timings, const std::string& device) {
-    if (timings.empty()) {
-        std::printf("GPU timings: not available on %s (no timestamp support)\n", device.c_str());
-        return;
-    }
-    double total = 0;
-    bool approximate = false;
-    std::printf("GPU time per pass on %s (steady state, after a warm-up frame):\n", device.c_str());
-    for (const PassTiming& t : timings) {
-        std::printf("  %-32s %9.3f ms%s\n", t.name.c_str(), t.ms, t.approximate ? "  ~" : "");
-        total += t.ms;
-        approximate = approximate || t.approximate;
-    }
-    std::printf("  %-32s %9.3f ms\n", "total", total);
-    if (approximate)
-        std::printf(
-            "  ~ approximate: lavapipe bins draws and rasterizes later, so graphics passes'\n"
-            "    timestamps within one submit misattribute time; --exact-timings submits each pass "
-            "alone\n");
+void printRenderTimings(const std::vector<PassTiming>& timings, const std::string& device) {
+    printTimings(timings, "on " + device + " (steady state, after a warm-up frame)",
+                 "on " + device + " (no timestamp support)",
+                 "; --exact-timings submits each pass alone");
 }
 
 // --turntable / --sweep: every frame of the plan to its numbered file, each written whole as it
@@ -126,7 +112,7 @@ int runSequence(const RenderCommand& cmd, bool exr) {
     for (const std::string& note : scene.notes)
         std::fprintf(stderr, "texel-render: note: %s\n", printable(note).c_str());
     if (cmd.dumpGraph) std::printf("%s\n", graphDump.c_str());
-    if (cmd.timings || cmd.exactTimings) printTimings(timings, deviceName);
+    if (cmd.timings || cmd.exactTimings) printRenderTimings(timings, deviceName);
     if (cmd.validate && validation->anyProblems()) {
         std::fprintf(stderr, "texel-render: %s\n", validation->summary().c_str());
         return 1;
@@ -201,7 +187,7 @@ int runRender(const RenderCommand& cmd) {
     for (const std::string& note : scene.notes)
         std::fprintf(stderr, "texel-render: note: %s\n", printable(note).c_str());
     if (cmd.dumpGraph) std::printf("%s\n", result.graphDump.c_str());
-    if (cmd.timings || cmd.exactTimings) printTimings(result.timings, deviceName);
+    if (cmd.timings || cmd.exactTimings) printRenderTimings(result.timings, deviceName);
     if (cmd.validate && validation->anyProblems()) {
         std::fprintf(stderr, "texel-render: %s\n", validation->summary().c_str());
         return 1;

@@ -2,10 +2,10 @@
 
 #include "engine/render/device_budget.h"
 #include "engine/vk/check.h"
+#include "tools/common/print_timings.h"
 #include "tools/texel-view/frame_record.h"
 #include "tools/texel-view/hot_reload.h"
 #include "tools/texel-view/panel_frame.h"
-#include "tools/texel-view/print_timings.h"
 #include "tools/texel-view/script_runner.h"
 #include "tools/texel-view/viewer_keys.h"
 #include "tools/texel-view/viewer_screenshots.h"
@@ -124,7 +124,9 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
         }
     }
     vkDeviceWaitIdle(ctx.device());
-    if (options.timings) printTimings(submitted ? s.timer.results() : std::vector<PassTiming>{});
+    if (options.timings)
+        printTimings(submitted ? s.timer.results() : std::vector<PassTiming>{},
+                     "of the last frame shown", "(no timestamp support, or no frame shown)", "");
 }
 
 } // namespace
