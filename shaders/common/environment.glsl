@@ -12,9 +12,10 @@ vec3 envCubeVector(vec3 d) {
     return vec3(d.x, d.y, -d.z);
 }
 
-// The world direction through texel (s, t) in [-1, 1]^2 (s right, t down, as stored) of cube
-// layer `layer`: the inverse of the Vulkan spec's "Cube Map Face Selection" table, z flipped.
-vec3 envCubeDirection(int layer, vec2 st) {
+// The point of cube layer `layer` at texel position (s, t) in [-1, 1]^2 (s right, t down, as
+// stored), on the face's plane |major axis| = 1, as an environment direction: the inverse of the
+// Vulkan spec's "Cube Map Face Selection" table, z flipped (envCubeVector is its own inverse).
+vec3 envCubeFacePoint(int layer, vec2 st) {
     float a = st.x, b = st.y;
     vec3 r;
     if (layer == 0) r = vec3(1.0, -b, -a);
@@ -23,7 +24,12 @@ vec3 envCubeDirection(int layer, vec2 st) {
     else if (layer == 3) r = vec3(a, -1.0, -b);
     else if (layer == 4) r = vec3(a, -b, 1.0);
     else r = vec3(-a, -b, -1.0);
-    return normalize(envCubeVector(r));
+    return envCubeVector(r);
+}
+
+// The direction through texel (s, t) of cube layer `layer` (envCubeFacePoint), unit length.
+vec3 envCubeDirection(int layer, vec2 st) {
+    return normalize(envCubeFacePoint(layer, st));
 }
 
 // Lat-long: the centre column looks down -Z, u grows towards +X, the top row is +Y.

@@ -2,8 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // The environment's cube drawn as what it is: six square faces around the eye at infinity,
 // two triangles each (36 vertices, no buffer). Corner (s, t) of layer L is the cube-texture
-// vector r of the Vulkan spec's face-selection table at that texel position (environment.glsl,
-// envCubeDirection, not normalized: the face is the plane |r_major| = 1), turned back by the
+// point of the Vulkan spec's face-selection table at that texel position (environment.glsl,
+// envCubeFacePoint: the face is the plane |r_major| = 1, not normalized), turned back by the
 // environment's rotation into world space, and projected as a direction (w = 0: the camera's
 // translation drops out) onto the far plane (z = w: depth 1). A face is a plane, so the
 // rasterizer's perspective-correct interpolation of its (s, t) gives each pixel the exact face
@@ -22,17 +22,10 @@ void main() {
     int layer = gl_VertexIndex / 6, k = gl_VertexIndex % 6;
     int corner = k < 3 ? k : 6 - k; // triangles (0, 1, 2), (3, 2, 1) of the face's corners
     vec2 st = vec2(corner & 1, corner >> 1);
-    float a = 2.0 * st.x - 1.0, b = 2.0 * st.y - 1.0;
-    vec3 r;
-    if (layer == 0) r = vec3(1.0, -b, -a);
-    else if (layer == 1) r = vec3(-1.0, -b, a);
-    else if (layer == 2) r = vec3(a, 1.0, b);
-    else if (layer == 3) r = vec3(a, -1.0, -b);
-    else if (layer == 4) r = vec3(a, -b, 1.0);
-    else r = vec3(-a, -b, -1.0);
-    // The environment's direction of r (envCubeVector is its own inverse), then the world
-    // direction that envRotate turns into it: the rotation by the opposite angle.
-    vec3 world = envRotate(envCubeVector(r), vec2(env.rotation.x, -env.rotation.y));
+    // The face's corner as an environment direction, then the world direction that envRotate
+    // turns into it: the rotation by the opposite angle.
+    vec3 world = envRotate(envCubeFacePoint(layer, 2.0 * st - 1.0),
+                           vec2(env.rotation.x, -env.rotation.y));
     vec4 clip = frame.viewProj * vec4(world, 0.0);
     gl_Position = vec4(clip.xy, clip.w, clip.w);
     faceST = st;
