@@ -140,13 +140,7 @@ Hit march(vec2 s0, vec2 k, float cosView) {
 #endif
 }
 
-// The peer's parallax.frag lighting with texel's world-space vectors.
-vec3 peerLighting(vec3 color, vec3 n) {
-    vec3 l = normalize(-frame.lightVector[0].xyz);
-    vec3 v = normalize(frame.cameraPosition.xyz - worldPosition);
-    vec3 h = normalize(l + v);
-    return 0.2 * color + max(dot(l, n), 0.0) * color + vec3(0.15) * pow(max(dot(n, h), 0.0), 32.0);
-}
+#include "peer_lighting.inc"
 
 void main() {
     mat2 t = mat2(draw.uvTransform.xy, draw.uvTransform.zw);

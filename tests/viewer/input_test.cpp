@@ -91,18 +91,26 @@ DragRun runDrag(XvfbServer& x, const fs::path& dir, const std::vector<std::strin
     return run;
 }
 
+// runDrag with the camera printed (C) before and after `xdotool`'s input: frame 0 prints it and
+// frame 1 shows dir/ready.png, the viewer waits 3 s at frame 2 for the input to arrive in one
+// event poll, and frame 4 prints the camera again and frame 5 is dir/after.png.
+DragRun runCameraDrag(XvfbServer& x, const fs::path& dir, const std::string& xdotool) {
+    return runDrag(x, dir, {"--frames", "6"},
+                   "0 key c\n1 screenshot " + (dir / "ready.png").string() + "\n2 wait 3000\n" +
+                       "4 key c\n5 screenshot " + (dir / "after.png").string() + "\n",
+                   xdotool);
+}
+
 TEST(ViewerInput, AFastDragTurnsTheCameraByTheDocumentedAngle) {
     if (!haveScreenTools() || runCommand("command -v xdotool") != 0)
         GTEST_SKIP() << "Xvfb, xwd or xdotool not installed (Debian xvfb, x11-apps, xdotool)";
     const fs::path dir = testDir("drag");
     XvfbServer x(dir);
     ASSERT_TRUE(x.started()) << "Xvfb did not start";
-    const fs::path ready = dir / "ready.png", shot = dir / "after.png";
+    const fs::path shot = dir / "after.png";
     // Press, 60 pixels right, release: all while the viewer waits, so one poll gets them all.
-    const DragRun run = runDrag(x, dir, {"--frames", "6"},
-                                "0 key c\n1 screenshot " + ready.string() + "\n2 wait 3000\n" +
-                                    "4 key c\n5 screenshot " + shot.string() + "\n",
-                                "mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1");
+    const DragRun run =
+        runCameraDrag(x, dir, "mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1");
     ASSERT_TRUE(run.started) << "texel-view did not start";
     ASSERT_EQ(run.sent, 0);
     ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
@@ -127,9 +135,8 @@ TEST(ViewerInput, AFastDragTurnsTheCameraByTheDocumentedAngle) {
     ASSERT_EQ(runCommand(std::string(TEXEL_RENDER_EXE) + " quad --width 160 --height 120" + set +
                          " -o " + offscreen.string()),
               0);
-    const texel::ImageDiff diff = texel::compareImages(texel::loadImage(shot.string()),
-                                                       texel::loadImage(offscreen.string()),
-                                                       0.5 / 255.0);
+    const texel::ImageDiff diff = texel::compareImages(
+        texel::loadImage(shot.string()), texel::loadImage(offscreen.string()), 0.5 / 255.0);
     std::printf("[ measured ] after the drag vs texel-render with the printed camera: %s\n",
                 texel::describe(diff).c_str());
     EXPECT_EQ(diff.maxAbs, 0.0);
@@ -173,11 +180,9 @@ TEST(ViewerInput, ARightDragPansAndTheWheelZooms) {
     const fs::path dir = testDir("pan");
     XvfbServer x(dir);
     ASSERT_TRUE(x.started()) << "Xvfb did not start";
-    const fs::path ready = dir / "ready.png", shot = dir / "after.png";
-    const DragRun run = runDrag(x, dir, {"--frames", "6"},
-                                "0 key c\n1 screenshot " + ready.string() + "\n2 wait 3000\n" +
-                                    "4 key c\n5 screenshot " + shot.string() + "\n",
-                                "mousemove 40 60 mousedown 3 mousemove 100 60 mouseup 3 click 4");
+    const fs::path shot = dir / "after.png";
+    const DragRun run =
+        runCameraDrag(x, dir, "mousemove 40 60 mousedown 3 mousemove 100 60 mouseup 3 click 4");
     ASSERT_TRUE(run.started) << "texel-view did not start";
     ASSERT_EQ(run.sent, 0);
     ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
@@ -194,11 +199,13 @@ TEST(ViewerInput, ARightDragPansAndTheWheelZooms) {
     const Vec3 right{std::cos(yaw), 0, -std::sin(yaw)};
     const double expected = 60 * 2 * length(d0) * std::tan(fov / 2) / 120;
     const double along = -(moved.x * right.x + moved.y * right.y + moved.z * right.z);
-    std::printf("[ measured ] a 60-pixel right-drag moved the target %.6f to the left (expected "
-                "%.6f), %.6f off that line; one wheel step: distance %.6f -> %.6f (expected x0.9)\n",
-                along, expected, length(Vec3{moved.x + along * right.x, moved.y + along * right.y,
-                                             moved.z + along * right.z}),
-                length(d0), length(d1));
+    std::printf(
+        "[ measured ] a 60-pixel right-drag moved the target %.6f to the left (expected "
+        "%.6f), %.6f off that line; one wheel step: distance %.6f -> %.6f (expected x0.9)\n",
+        along, expected,
+        length(
+            Vec3{moved.x + along * right.x, moved.y + along * right.y, moved.z + along * right.z}),
+        length(d0), length(d1));
     EXPECT_NEAR(along, expected, 1e-4 * expected) << text;
     EXPECT_NEAR(length(Vec3{moved.x + along * right.x, moved.y + along * right.y,
                             moved.z + along * right.z}),
@@ -215,9 +222,8 @@ TEST(ViewerInput, ARightDragPansAndTheWheelZooms) {
     ASSERT_EQ(runCommand(std::string(TEXEL_RENDER_EXE) + " quad --width 160 --height 120" + set +
                          " -o " + offscreen.string()),
               0);
-    const texel::ImageDiff diff = texel::compareImages(texel::loadImage(shot.string()),
-                                                       texel::loadImage(offscreen.string()),
-                                                       0.5 / 255.0);
+    const texel::ImageDiff diff = texel::compareImages(
+        texel::loadImage(shot.string()), texel::loadImage(offscreen.string()), 0.5 / 255.0);
     std::printf("[ measured ] after the pan and zoom vs texel-render with the printed camera: %s\n",
                 texel::describe(diff).c_str());
     EXPECT_EQ(diff.maxAbs, 0.0);
