@@ -107,11 +107,16 @@ TEST(ViewerMinimize, AMinimizedWindowWaitsAndItsRestoreRemakesTheSwapchain) {
     EXPECT_FALSE(fs::exists(shot)) << "a frame was rendered while minimized";
 
     // Restored from outside: the viewer goes on from the frame it stopped at and ends by itself.
-    const int mapped =
-        runCommand(x.env() + " xdotool search --name texel-view windowmap --sync");
+    // The map request is sent without xdotool's --sync: restored, the viewer renders its last
+    // frames and closes its window at once, so a --sync wait for the map could find the window
+    // gone and fail though the restore worked (CI saw exactly that). The viewer's own
+    // "restored" line is the evidence that the map arrived.
+    const int mapped = runCommand(x.env() + " xdotool search --name texel-view windowmap");
+    const bool restored = waitForText(out, ": restored");
     const int code = exitCode(view);
     viewer.pid = -1;
-    EXPECT_EQ(mapped, 0);
+    EXPECT_EQ(mapped, 0) << "xdotool could not send the map request";
+    EXPECT_TRUE(restored) << "the viewer did not report its restore:\n" << readText(out);
     const std::string text = readText(out);
     ASSERT_EQ(code, 0) << "texel-view failed or the validation layer reported something:\n"
                        << text;
