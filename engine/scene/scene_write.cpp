@@ -177,6 +177,9 @@ Scene changedScene(const Scene& scene, const std::vector<std::string>& overrides
     // carry their "--set KEY=VALUE" text.
     Scene next = convertScene(root, "the scene", scene.baseDir);
     if (next.name.empty()) next.name = scene.name;
+    // Still the same file's scene (the viewer's reload button, file watch and screenshots
+    // beside it follow it): a live change does not make it a scene of no file.
+    next.file = scene.file;
     return next;
 }
 

@@ -20,7 +20,8 @@ toml::table materialToToml(const Material& material, bool complete = false);
 
 // The scene `scene` becomes with `overrides` ("KEY=VALUE", --set's syntax, applied in order),
 // through the loader's own checks: InputError naming the override otherwise. The result is not
-// yet checkTechniques'd (passes/ does that). Relative paths resolve against scene.baseDir.
+// yet checkTechniques'd (passes/ does that). Relative paths resolve against scene.baseDir; the
+// result keeps scene.file (the file it came from).
 Scene changedScene(const Scene& scene, const std::vector<std::string>& overrides);
 
 } // namespace texel

@@ -1,6 +1,7 @@
 // --set overrides: they win over the file, parse as TOML with a string fallback, and the
 // material.KEY shorthand reaches every mesh.
 #include "engine/scene/scene_loader.h"
+#include "engine/scene/scene_write.h"
 #include "scene_test_util.h"
 
 #include <gtest/gtest.h>
@@ -21,6 +22,18 @@ texture = "stripes"
 [[mesh]]
 shape = "sphere"
 )";
+
+// A live change (changedScene) keeps the file the scene came from: the viewer's reload button
+// and its screenshots beside the file were lost after the first panel edit.
+TEST(SceneOverrides, ALiveChangeKeepsTheScenesFile) {
+    test::ScratchDir dir;
+    const std::string file = dir.write("s.toml", twoMeshes);
+    const Scene s = loadScene(file, {});
+    ASSERT_FALSE(s.file.empty());
+    const Scene changed = changedScene(s, {"material.ambient=0.5"});
+    EXPECT_EQ(changed.file, s.file);
+    EXPECT_FLOAT_EQ(changed.meshes[0].material.ambient, 0.5f);
+}
 
 TEST(SceneOverrides, WinOverFileValues) {
     test::ScratchDir dir;
