@@ -1,5 +1,6 @@
 // Real X input (xdotool, through the XTEST extension of the test's own Xvfb) reaches the
-// camera: a left-drag of 60 pixels turns the orbit by the documented 0.01 rad a pixel, also when
+// camera: a left-drag of 60 pixels turns the orbit by the documented angle (a drag across the
+// window's width turns it 360 degrees, at any window size), also when
 // the press, the motion and the release arrive in one event poll (the viewer waits while they are
 // sent: a "fast drag", which was lost when the drag began at the position read after the poll),
 // and the picture is texel-render's with the camera the viewer printed (C); and a slow drag, its
@@ -52,7 +53,8 @@ struct Orbit {
         const double dx = p.x - target.x, dy = p.y - target.y, dz = p.z - target.z;
         return std::asin(dy / std::sqrt(dx * dx + dy * dy + dz * dz));
     }
-    double turned() const { return yaw(p1) - yaw(p0); }
+    // In (-pi, pi]: a turn is read from two atan2s.
+    double turned() const { return std::remainder(yaw(p1) - yaw(p0), 2 * M_PI); }
 };
 
 Orbit orbitOf(const std::string& text) {
@@ -67,15 +69,24 @@ struct DragRun {
     std::string text;
 };
 
-// texel-view on the quad at 160x120, validation on, in x's screen with `options` and `script`
-// (which must write dir/ready.png at frame 1); once that frame is shown, `xdotool` drives it,
-// then the viewer is waited for.
+// The documented turn of a left-drag of `pixels` to the right in a window `width` wide: a drag
+// across the width turns the camera 360 degrees, to the left (README, "texel-view").
+double documentedTurn(double pixels, double width) {
+    return -2 * M_PI * pixels / width;
+}
+
+// texel-view on the quad at `width` x `height` (160x120 unless given), validation on, in x's
+// screen with `options` and `script` (which must write dir/ready.png at frame 1); once that
+// frame is shown, `xdotool` drives it, then the viewer is waited for.
 DragRun runDrag(XvfbServer& x, const fs::path& dir, const std::vector<std::string>& options,
-                const std::string& script, const std::string& xdotool) {
+                const std::string& script, const std::string& xdotool, int width = 160,
+                int height = 120) {
     const fs::path ready = dir / "ready.png", out = dir / "out.txt", file = dir / "drag.txt";
     std::ofstream(file) << script;
-    std::vector<std::string> args = {TEXEL_VIEW_EXE, "quad", "--width",    "160",
-                                     "--height",     "120",  "--no-panel", "--validate"};
+    fs::remove(ready);
+    std::vector<std::string> args = {TEXEL_VIEW_EXE, "quad", "--width", std::to_string(width),
+                                     "--height", std::to_string(height), "--no-panel",
+                                     "--validate"};
     args.insert(args.end(), options.begin(), options.end());
     args.insert(args.end(), {"--script", file.string()});
     const pid_t view = spawn(args, x.env(), {}, out);
@@ -94,11 +105,12 @@ DragRun runDrag(XvfbServer& x, const fs::path& dir, const std::vector<std::strin
 // runDrag with the camera printed (C) before and after `xdotool`'s input: frame 0 prints it and
 // frame 1 shows dir/ready.png, the viewer waits 3 s at frame 2 for the input to arrive in one
 // event poll, and frame 4 prints the camera again and frame 5 is dir/after.png.
-DragRun runCameraDrag(XvfbServer& x, const fs::path& dir, const std::string& xdotool) {
+DragRun runCameraDrag(XvfbServer& x, const fs::path& dir, const std::string& xdotool,
+                      int width = 160, int height = 120) {
     return runDrag(x, dir, {"--frames", "6"},
                    "0 key c\n1 screenshot " + (dir / "ready.png").string() + "\n2 wait 3000\n" +
                        "4 key c\n5 screenshot " + (dir / "after.png").string() + "\n",
-                   xdotool);
+                   xdotool, width, height);
 }
 
 TEST(ViewerInput, AFastDragTurnsTheCameraByTheDocumentedAngle) {
@@ -119,11 +131,11 @@ TEST(ViewerInput, AFastDragTurnsTheCameraByTheDocumentedAngle) {
     const Orbit orbit = orbitOf(text);
     const Vec3 p1 = orbit.p1;
     const double turned = orbit.turned();
-    std::printf("[ measured ] a 60-pixel fast drag turned the camera by %.6f rad (documented "
-                "-0.6: 0.01 rad a pixel, dragging right turns the camera left), pitch %.6f -> "
-                "%.6f\n",
-                turned, orbit.pitch(orbit.p0), orbit.pitch(p1));
-    EXPECT_NEAR(turned, -0.6, 1e-4) << text;
+    std::printf("[ measured ] a 60-pixel fast drag in a 160-pixel-wide window turned the camera "
+                "by %.6f rad (documented %.6f: 360 degrees across the width, dragging right "
+                "turns the camera left), pitch %.6f -> %.6f\n",
+                turned, documentedTurn(60, 160), orbit.pitch(orbit.p0), orbit.pitch(p1));
+    EXPECT_NEAR(turned, documentedTurn(60, 160), 1e-4) << text;
     EXPECT_NEAR(orbit.pitch(p1), orbit.pitch(orbit.p0), 1e-4);
 
     const Vec3 up = printed(text, "up", 1);
@@ -163,9 +175,46 @@ TEST(ViewerInput, ASlowDragTurnsTheCameraByTheSameAngle) {
     const std::string& text = run.text;
     const double turned = orbitOf(text).turned();
     std::printf("[ measured ] a 60-pixel slow drag (6 moves, 0.1 s apart) turned the camera by "
-                "%.6f rad (documented -0.6)\n",
-                turned);
-    EXPECT_NEAR(turned, -0.6, 1e-4) << text;
+                "%.6f rad (documented %.6f)\n",
+                turned, documentedTurn(60, 160));
+    EXPECT_NEAR(turned, documentedTurn(60, 160), 1e-4) << text;
+    fs::remove_all(dir);
+}
+
+// A quarter of the window's width dragged at two window sizes (40 of 160 pixels, 80 of 320),
+// and one wheel step at each: the same turn, the documented 90 degrees, and the same zoom (0.9x
+// the distance a step), whatever the size.
+TEST(ViewerInput, TheSameFractionOfTheWindowTurnsTheSameAngleAtAnySize) {
+    if (!haveScreenTools() || runCommand("command -v xdotool") != 0)
+        GTEST_SKIP() << "Xvfb, xwd or xdotool not installed (Debian xvfb, x11-apps, xdotool)";
+    const fs::path dir = testDir("dragsize");
+    XvfbServer x(dir);
+    ASSERT_TRUE(x.started()) << "Xvfb did not start";
+    for (const int width : {160, 320}) {
+        const int height = width * 3 / 4, from = width / 8, to = from + width / 4;
+        const DragRun run = runCameraDrag(
+            x, dir,
+            "mousemove " + std::to_string(from) + " " + std::to_string(height / 2) +
+                " mousedown 1 mousemove " + std::to_string(to) + " " + std::to_string(height / 2) +
+                " mouseup 1 click 4",
+            width, height);
+        ASSERT_TRUE(run.started) << "texel-view did not start at " << width;
+        ASSERT_EQ(run.sent, 0);
+        ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
+        const Orbit orbit = orbitOf(run.text);
+        const auto distance = [&](Vec3 p) {
+            const Vec3 t = orbit.target;
+            return std::sqrt((p.x - t.x) * (p.x - t.x) + (p.y - t.y) * (p.y - t.y) +
+                             (p.z - t.z) * (p.z - t.z));
+        };
+        const double zoom = distance(orbit.p1) / distance(orbit.p0);
+        std::printf("[ measured ] %dx%d: a drag of %d pixels (a quarter of the width) turned the "
+                    "camera by %.6f rad (documented %.6f, -90 degrees); one wheel step: distance "
+                    "x%.6f (documented 0.9)\n",
+                    width, height, to - from, orbit.turned(), -M_PI / 2, zoom);
+        EXPECT_NEAR(orbit.turned(), -M_PI / 2, 1e-4) << run.text;
+        EXPECT_NEAR(zoom, 0.9, 1e-4) << run.text;
+    }
     fs::remove_all(dir);
 }
 

@@ -90,11 +90,19 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
             noMore(words, where, "key");
         } else if (command == "click" || command == "drag") {
             step.action = command == "click" ? ScriptAction::Click : ScriptAction::Drag;
-            step.x = texel::number(words, where, command == "click" ? "click X Y" : "drag DX DY");
-            step.y = texel::number(words, where, command == "click" ? "click X Y" : "drag DX DY");
-            if (step.action == ScriptAction::Click && frames && step.frame + 1 >= frames)
-                throw InputError(where + ": a click at frame " + first +
-                                 " is released at the next frame, which is never shown");
+            const char* what = command == "click" ? "click X Y [DX DY]" : "drag DX DY";
+            step.x = texel::number(words, where, what);
+            step.y = texel::number(words, where, what);
+            // A click may move while held (a drag of a panel widget): DX DY, both or neither.
+            if (std::string dx; step.action == ScriptAction::Click && words >> dx) {
+                std::istringstream one(dx);
+                step.dx = texel::number(one, where, what);
+                step.dy = texel::number(words, where, what);
+            }
+            const uint32_t held = step.dx != 0 || step.dy != 0 ? 2 : 1;
+            if (step.action == ScriptAction::Click && frames && step.frame + held >= frames)
+                throw InputError(where + ": a click at frame " + first + " is released at frame " +
+                                 std::to_string(step.frame + held) + ", which is never shown");
             noMore(words, where, command);
         } else if (command == "resize") {
             step.action = ScriptAction::Resize;

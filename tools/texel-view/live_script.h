@@ -7,6 +7,9 @@
 //   FRAME key NAME                    a key press, as from the keyboard (h, f1, tab, 1, r, ...)
 //   FRAME click X Y                   the left button pressed at window pixel (X, Y) at FRAME and
 //                                     released at FRAME + 1: the panel gets it as a real click
+//   FRAME click X Y DX DY             pressed at (X, Y) at FRAME, held and moved to (X + DX,
+//                                     Y + DY) at FRAME + 1, released there at FRAME + 2: a drag
+//                                     of a panel widget (a colour's channel, a drag field)
 //   FRAME drag DX DY                  a left-drag of (DX, DY) pixels: the camera orbits
 //   FRAME screenshot FILE.png         the frame as shown (panel included), written atomically
 //   FRAME resize W H                  the window resized to W x H pixels (the swapchain follows)
@@ -50,6 +53,7 @@ struct ScriptStep {
     int key = 0;                      // Key: a GLFW key code
     // Click: the position; Drag: the motion; Wait: x ms; Resize: the size; FrameTime: x frames.
     double x = 0, y = 0;
+    double dx = 0, dy = 0;            // Click: the motion while held (0 0: a plain click)
     std::filesystem::path file;       // Screenshot
     DebugSource view;                 // View
     std::string where;                // "FILE:LINE", for messages

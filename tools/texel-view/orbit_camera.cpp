@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace texel {
 
@@ -12,11 +13,13 @@ OrbitCamera::OrbitCamera(const Camera& start) : base_(start) {
     pitch_ = std::asin(std::clamp(d.y / distance_, -1.0f, 1.0f));
 }
 
-void OrbitCamera::drag(double dx, double dy) {
-    moved_ = moved_ || dx != 0 || dy != 0;
-    yaw_ -= float(dx) * 0.01f;
+void OrbitCamera::drag(double dx, double dy, double width) {
+    if (width <= 0 || (dx == 0 && dy == 0)) return;
+    moved_ = true;
+    const double perPixel = 2.0 * std::numbers::pi / width; // radians
+    yaw_ -= float(dx * perPixel);
     // Stop short of the poles so the up vector never lines up with the view direction.
-    pitch_ = std::clamp(pitch_ + float(dy) * 0.01f, -1.5f, 1.5f);
+    pitch_ = std::clamp(pitch_ + float(dy * perPixel), -1.5f, 1.5f);
 }
 
 void OrbitCamera::zoom(double steps) {

@@ -8,7 +8,10 @@ namespace texel {
 class OrbitCamera {
   public:
     explicit OrbitCamera(const Camera& start);
-    void drag(double dxPixels, double dyPixels); // left button held
+    // Left button held, in a window `widthPixels` wide: a drag across the window's width turns
+    // the camera 360 degrees about the target (yaw), and a vertical drag tilts it (pitch) at the
+    // same angle a pixel, so the same fraction of the window turns the same angle at any size.
+    void drag(double dxPixels, double dyPixels, double widthPixels);
     void zoom(double scrollSteps);
     // Right- or shift-drag: the target and the camera move in the view plane so that a point at
     // the target's depth follows the cursor, in a window `heightPixels` tall: a pixel is

@@ -40,9 +40,14 @@ bool ScriptRunner::waitsAt(uint32_t frame) const {
 void ScriptRunner::pressClick(uint32_t frame) {
     if (!click_) return;
     ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = ImVec2(click_->x, click_->y);
-    io.MouseDown[0] = frame == clickFrame_;
-    if (frame != clickFrame_) click_.reset();
+    const bool moves = click_->dx != 0 || click_->dy != 0;
+    const uint32_t held = moves ? 2 : 1; // frames the button is down
+    // ImGui reads a held widget's motion as this frame's position less the last frame's.
+    const bool moved = moves && frame > clickFrame_;
+    io.MousePos = ImVec2(click_->x + (moved ? click_->dx : 0.0f),
+                         click_->y + (moved ? click_->dy : 0.0f));
+    io.MouseDown[0] = frame < clickFrame_ + held;
+    if (frame >= clickFrame_ + held) click_.reset();
 }
 
 void ScriptRunner::takeSteps(ViewerSession& s, uint32_t frame, FrameRequests& requests,
@@ -65,12 +70,15 @@ void ScriptRunner::takeSteps(ViewerSession& s, uint32_t frame, FrameRequests& re
             requests.keys.push_back(step.key);
             break;
         case ScriptAction::Click:
-            click_ = Click{float(step.x), float(step.y)};
+            click_ = Click{float(step.x), float(step.y), float(step.dx), float(step.dy)};
             clickFrame_ = frame;
             break;
-        case ScriptAction::Drag:
-            s.input.orbit.drag(step.x, step.y);
+        case ScriptAction::Drag: { // as the mouse's left-drag (viewer_input.cpp), in window pixels
+            int width = 0, height = 0;
+            glfwGetWindowSize(s.window, &width, &height);
+            s.input.orbit.drag(step.x, step.y, width);
             break;
+        }
         case ScriptAction::Screenshot:
             shots.push_back(step.file);
             break;

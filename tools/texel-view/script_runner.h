@@ -28,7 +28,8 @@ class ScriptRunner {
     // Takes every step due before `frame`; screenshots join `shots` (of the next frame rendered).
     void takeSteps(ViewerSession& s, uint32_t frame, FrameRequests& requests,
                    std::vector<std::filesystem::path>& shots);
-    // A scripted click into ImGui's frame: pressed at its frame, released at the next. Call
+    // A scripted click into ImGui's frame: pressed at its frame, released at the next (or, when
+    // it moves, moved while held at the next and released at the one after). Call
     // after ImGui's GLFW backend has begun the frame (it reads the real cursor and buttons) and
     // before ImGui::NewFrame.
     void pressClick(uint32_t frame);
@@ -39,9 +40,9 @@ class ScriptRunner {
     const std::vector<ScriptStep>& steps_;
     size_t next_ = 0; // steps_[next_] is the next step to take
     struct Click {
-        float x, y;
+        float x, y, dx, dy;
     };
-    std::optional<Click> click_; // pressed at clickFrame_, released at the next frame
+    std::optional<Click> click_; // pressed at clickFrame_, released one or two frames later
     uint32_t clickFrame_ = 0;
     double cpuAt_; // the process's CPU seconds at frame cpuFrame_ (frametime steps)
     uint32_t cpuFrame_ = 0;

@@ -33,14 +33,16 @@ Input::Input(GLFWwindow* window, const Camera& start) : orbit(start) {
     });
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
         auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
+        // Cursor positions are in the window's coordinates, as its size is: a drag's angle and a
+        // pan's distance are fractions of the window, the same at any size.
+        int width = 0, height = 0;
+        if (in->dragging || in->shiftPanning || in->rightPanning)
+            glfwGetWindowSize(w, &width, &height);
         if (in->dragging) {
-            in->orbit.drag(x - in->lastX, y - in->lastY);
+            in->orbit.drag(x - in->lastX, y - in->lastY, width);
             in->stamp();
         }
         if (in->shiftPanning || in->rightPanning) {
-            // Cursor positions are in the window's coordinates, as its size is.
-            int width = 0, height = 0;
-            glfwGetWindowSize(w, &width, &height);
             in->orbit.pan(x - in->lastX, y - in->lastY, height);
             in->stamp();
         }
