@@ -231,17 +231,6 @@ TEST(ViewerPanel, ResidentMemoryStaysFlatWithThePanelOpen) {
     fs::remove_all(dir);
 }
 
-// The rectangle --print-widgets printed for `key`, or all zeros.
-struct Rect {
-    int x = 0, y = 0, w = 0, h = 0;
-};
-Rect widget(const fs::path& out, const std::string& key) {
-    std::istringstream in(after(readText(out), "widget " + key + " ", "\n"));
-    Rect r;
-    in >> r.x >> r.y >> r.w >> r.h;
-    return r;
-}
-
 // The panel's scene picker, driven by clicks: open the Scene header, open the picker, pick
 // `compose` (the fifth built-in scene); the frame is texel-render's compose. The header and the
 // picker are found by --print-widgets; the list's rows by ImGui's combo layout (the popup below

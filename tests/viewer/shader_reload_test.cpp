@@ -168,3 +168,61 @@ TEST(ViewerShaderReload, TheViewersOwnPipelinesFollowAnEdit) {
 }
 
 } // namespace
+
+// The broken edit with the panel shown: its error is written at the top of the panel (in the
+// panel's error colour, 255 110 90, where --print-widgets puts the "shader error" text), and the
+// picture beside the panel (x 372 on, the panel covering x 8-368) stays the one before, exactly.
+TEST(ViewerShaderReload, ABrokenEditShowsItsErrorInThePanel) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const char* source = std::getenv("TEXEL_SOURCE_DIR");
+    ASSERT_NE(source, nullptr) << "TEXEL_SOURCE_DIR not set (ctest sets it)";
+    const fs::path dir = testDir("shadererror"), shaders = dir / "shaders";
+    fs::copy(fs::path(source) / "shaders", shaders, fs::copy_options::recursive);
+    const fs::path frameGlsl = shaders / "common" / "frame.glsl";
+    std::string broken = readText(frameGlsl);
+    const std::string signature = "vec4 frameOutput(vec3 radiance) {";
+    ASSERT_NE(broken.find(signature), std::string::npos) << "frame.glsl changed: fix this test";
+    broken.replace(broken.find(signature), signature.size(), signature + "\n    not glsl;");
+
+    const fs::path before = dir / "before.png", after = dir / "after.png",
+                   script = dir / "script.txt";
+    std::ofstream(script) << "2 screenshot " << before.string() << "\n3 wait 4000\n5 screenshot "
+                          << after.string() << "\n";
+    std::thread editor([&] {
+        waitFor(before);
+        saveAtomically(frameGlsl, broken);
+    });
+    const int code = runInWindow(dir, " quad --width 480 --height 160 --validate --frames 6 "
+                                      "--print-widgets --shaders " +
+                                          shaders.string() + " --script " + script.string());
+    editor.join();
+    const std::string out = readText(dir / "texel-view.out");
+    ASSERT_EQ(code, 0) << readText(dir / "texel-view.err");
+    const Rect text = widgetIn(out, "shader error");
+    ASSERT_GT(text.w, 0) << "no shader error shown in the panel:\n" << out;
+
+    const texel::ImageData a = texel::loadImage(before), b = texel::loadImage(after);
+    // Pixels of the error's colour (antialiased text: its strongest pixels) in its rectangle.
+    const auto errorPixels = [&](const texel::ImageData& img) {
+        int n = 0;
+        for (int y = text.y; y < text.y + text.h; ++y)
+            for (int x = text.x; x < text.x + text.w; ++x) {
+                const uint8_t* p = img.data<uint8_t>() + (size_t(y) * img.width + x) * 4;
+                n += p[0] > 200 && p[1] > 70 && p[1] < 150 && p[2] > 50 && p[2] < 130;
+            }
+        return n;
+    };
+    int beside = 0; // pixels right of the panel that changed
+    for (uint32_t y = 0; y < a.height; ++y)
+        for (uint32_t x = 372; x < a.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                beside += a.data<uint8_t>()[(size_t(y) * a.width + x) * 4 + c] !=
+                          b.data<uint8_t>()[(size_t(y) * b.width + x) * 4 + c];
+    std::printf("[ measured ] shader error text at %d,%d %dx%d: %d pixels of its colour before "
+                "the edit, %d after; channels changed beside the panel: %d\n",
+                text.x, text.y, text.w, text.h, errorPixels(a), errorPixels(b), beside);
+    EXPECT_EQ(errorPixels(a), 0);
+    EXPECT_GT(errorPixels(b), 20);
+    EXPECT_EQ(beside, 0);
+    fs::remove_all(dir);
+}

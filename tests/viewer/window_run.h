@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -56,6 +57,26 @@ inline std::string after(const std::string& text, const std::string& prefix, con
     if (at == std::string::npos) return {};
     const size_t from = at + prefix.size();
     return text.substr(from, text.find_first_of(stop, from) - from);
+}
+
+// A panel widget's rectangle in window pixels, as --print-widgets printed it.
+struct Rect {
+    int x = 0, y = 0, w = 0, h = 0;
+    int cx() const { return x + w / 2; }
+    int cy() const { return y + h / 2; }
+};
+
+// The rectangle printed for `key` ("texel-view: widget KEY X Y W H") in `text`, or all zeros.
+inline Rect widgetIn(const std::string& text, const std::string& key) {
+    std::istringstream in(after(text, "widget " + key + " ", "\n"));
+    Rect r;
+    in >> r.x >> r.y >> r.w >> r.h;
+    return r;
+}
+
+// The same from a file of texel-view's output.
+inline Rect widget(const fs::path& out, const std::string& key) {
+    return widgetIn(readText(out), key);
 }
 
 inline bool haveXvfb() {

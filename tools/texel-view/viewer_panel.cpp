@@ -35,9 +35,9 @@ void numberSlider(const char* label, float value, float min, float max, const st
 
 const std::vector<std::pair<std::string, std::string>>& viewerKeys() {
     static const std::vector<std::pair<std::string, std::string>> keys = {
-        {"left drag", "orbit the camera around its target"},
+        {"left drag", "orbit the camera around its target (360 degrees across the window)"},
         {"right drag", "pan (also shift + left drag): the scene follows the cursor"},
-        {"wheel", "move closer / away"},
+        {"wheel", "move closer / away (a step: 0.9x or 1/0.9x the distance)"},
         {"R", "reset the camera to the scene's"},
         {"Tab", "the selected mesh's next technique that takes it"},
         {"1 .. 9", "the selected mesh's technique by number (texel-render --list's order)"},
@@ -107,6 +107,7 @@ PanelEdits ViewerPanel::draw(const Scene& scene) {
             ImGui::TextWrapped("%s (the previous pipelines keep rendering)",
                                shaderError_.c_str());
             ImGui::PopStyleColor();
+            printRect(layoutKey("shader error"));
         }
         if (!error_.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 90, 255));
@@ -163,6 +164,7 @@ void ViewerPanel::meshSection(const Scene& scene, PanelEdits& edits) {
                 changes.push_back(prefix + "filter=\"" + f + "\"");
         ImGui::EndCombo();
     }
+    printRect(layoutKey(prefix + "filter"));
     if (ImGui::BeginCombo("mapping", nameOf(material.mapping).c_str())) {
         for (const std::string& m : mappingNames())
             if (ImGui::Selectable(m.c_str(), m == nameOf(material.mapping)) &&
@@ -180,6 +182,7 @@ void ViewerPanel::meshSection(const Scene& scene, PanelEdits& edits) {
     }
     float color[3] = {material.color.r, material.color.g, material.color.b};
     if (ImGui::ColorEdit3("color", color)) changes.push_back(prefix + "color=" + vec3Text(color));
+    printRect(layoutKey(prefix + "color"));
     numberSlider("ambient", material.ambient, 0, 1, prefix + "ambient", changes);
     numberSlider("specular", material.specular, 0, 1, prefix + "specular", changes);
 }
@@ -197,11 +200,15 @@ void ViewerPanel::sceneSection(const Scene& scene, PanelEdits& edits) {
     if (!scene.file.empty()) {
         ImGui::SameLine();
         if (ImGui::Button("reload")) edits.reload = true;
+        printRect(layoutKey("reload"));
     }
     numberSlider("exposure", scene.output.exposure, 0.05f, 8.0f, "output.exposure", changes,
                  ImGuiSliderFlags_Logarithmic);
+    printRect(layoutKey("output.exposure"));
     numberSlider("camera fov", scene.camera.fov, 10, 120, "camera.fov", changes);
+    printRect(layoutKey("camera.fov"));
     if (ImGui::Button("reset camera (R)")) resetCamera_ = true;
+    printRect(layoutKey("reset camera"));
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
         const std::string key = "light." + std::to_string(i) + ".";
@@ -222,6 +229,7 @@ void ViewerPanel::sceneSection(const Scene& scene, PanelEdits& edits) {
         bool shadow = light.shadow;
         if (ImGui::Checkbox("shadow", &shadow))
             changes.push_back(key + "shadow=" + (shadow ? "true" : "false"));
+        printRect(layoutKey(key + "shadow"));
         ImGui::PopID();
     }
 }
@@ -238,6 +246,7 @@ void ViewerPanel::timingSection(const Scene& scene) {
         std::vector<float> history(frameMs_.begin(), frameMs_.end());
         ImGui::PlotLines("##frames", history.data(), int(history.size()), 0, nullptr, 0.0f,
                          FLT_MAX, ImVec2(300, 40));
+        printRect(layoutKey("frame-time graph"));
     }
     ImGui::Text("%zu meshes, %zu lights, present mode %s (V)", scene.meshes.size(),
                 scene.lights.size(), presentMode.c_str());
