@@ -20,7 +20,7 @@ echo "1 memory" > "$dir/ready.txt" # prints a line once frame 1 is being made
     > "$dir/out.txt" 2>&1 &
 viewer=$!
 # The window opens before the pipelines are made: wait for the frames, then a little more.
-until grep -q "frame 1: resident" "$dir/out.txt"; do sleep 0.2; done
+until grep -qs "frame 1: resident" "$dir/out.txt"; do sleep 0.2; done
 sleep 3
 xdotool mousemove 100 100
 for i in $(seq "$count"); do
@@ -28,7 +28,7 @@ for i in $(seq "$count"); do
     if [ "$mode" = key ]; then
         xdotool key a # every material's ambient + 0.1: a live change
     else
-        xdotool mousedown 1 mousemove_relative 20 0 mouseup 1 # an orbit of 0.2 rad
+        xdotool mousedown 1 mousemove_relative 20 0 mouseup 1 # an orbit of 20/W of 360 degrees
     fi
     after=$(date +%s.%N)
     echo "$before $after" >> "$dir/sent.txt"
