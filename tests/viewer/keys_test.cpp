@@ -3,7 +3,8 @@
 // (H / F1, README) says, as the viewer prints it. R puts back the scene's camera after a drag;
 // Tab switches the selected mesh's technique and T every mesh's; V turns vsync off and on; G
 // shows the HDR target; Space pauses and N renders one frame while paused; F12 writes a
-// screenshot beside the scene file; --timings prints each pass's GPU time at the end.
+// screenshot beside the scene file; --timings prints each pass's GPU time at the end. The key
+// list (H) fits a small window.
 #include "tests/viewer/window_run.h"
 
 #include <gtest/gtest.h>
@@ -60,6 +61,28 @@ TEST(ViewerKeys, EveryListedKeyDoesWhatItSays) {
     EXPECT_TRUE(fs::exists(dir / "cube-shot-1.png"));
     EXPECT_NE(out.find("GPU time per pass of the last frame shown:"), std::string::npos);
     EXPECT_NE(out.find("  total "), std::string::npos);
+    fs::remove_all(dir);
+}
+
+// H at the start in a 320x240 window: the key list (auto-sized) lies inside the window, where it
+// used to be as wide as its longest line and ran off both sides.
+TEST(ViewerKeys, TheKeyListFitsASmallWindow) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const fs::path dir = testDir("keylist");
+    const fs::path script = dir / "keys.txt", shot = dir / "keys.png";
+    std::ofstream(script) << "0 key h\n4 screenshot " << shot.string() << "\n";
+    ASSERT_EQ(runInWindow(dir, " quad --width 320 --height 240 --validate --frames 5 "
+                               "--print-widgets --script " + script.string()),
+              0)
+        << readText(dir / "texel-view.err");
+    const Rect keys = widget(dir / "texel-view.out", "keys window");
+    std::printf("[ measured ] the key list at %d,%d, %dx%d in a 320x240 window\n", keys.x, keys.y,
+                keys.w, keys.h);
+    ASSERT_GT(keys.w, 0) << readText(dir / "texel-view.out");
+    EXPECT_GE(keys.x, 0);
+    EXPECT_GE(keys.y, 0);
+    EXPECT_LE(keys.x + keys.w, 320);
+    EXPECT_LE(keys.y + keys.h, 240);
     fs::remove_all(dir);
 }
 

@@ -35,7 +35,7 @@ void numberSlider(const char* label, float value, float min, float max, const st
 
 const std::vector<std::pair<std::string, std::string>>& viewerKeys() {
     static const std::vector<std::pair<std::string, std::string>> keys = {
-        {"left drag", "orbit the camera around its target (360 degrees across the window)"},
+        {"left drag", "orbit the camera around its target (360 degrees across the window's width)"},
         {"right drag", "pan (also shift + left drag): the scene follows the cursor"},
         {"wheel", "move closer / away (a step: 0.9x or 1/0.9x the distance)"},
         {"R", "reset the camera to the scene's"},
@@ -94,8 +94,12 @@ double ViewerPanel::meanFrameMs(size_t frames) const {
 
 PanelEdits ViewerPanel::draw(const Scene& scene) {
     PanelEdits edits;
-    if (help) helpWindow();
-    if (!visible) return edits;
+    // The key list is drawn after the panel: made later, it is in front of it (H pressed at
+    // the start had it behind the panel).
+    if (!visible) {
+        if (help) helpWindow();
+        return edits;
+    }
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(360, ImGui::GetIO().DisplaySize.y - 16),
                              ImGuiCond_FirstUseEver);
@@ -125,6 +129,7 @@ PanelEdits ViewerPanel::draw(const Scene& scene) {
         ImGui::PopItemWidth();
     }
     ImGui::End();
+    if (help) helpWindow();
     return edits;
 }
 
@@ -331,13 +336,37 @@ void ViewerPanel::debugViewSection() {
 
 void ViewerPanel::helpWindow() {
     const ImVec2 size = ImGui::GetIO().DisplaySize;
+    const ImGuiStyle& style = ImGui::GetStyle();
     ImGui::SetNextWindowPos(ImVec2(size.x - 8, 8), ImGuiCond_Always, ImVec2(1, 0));
+    // Never wider or taller than the window: in a small one the descriptions wrap (and the list
+    // scrolls), where they used to run off both sides of it.
+    ImGui::SetNextWindowSizeConstraints(
+        ImVec2(0, 0), ImVec2(std::max(size.x - 16, 1.0f), std::max(size.y - 16, 1.0f)));
     ImGui::SetNextWindowBgAlpha(0.85f);
     if (ImGui::Begin("keys", &help, ImGuiWindowFlags_AlwaysAutoResize)) {
+        float keyWidth = 0;
+        for (const auto& [key, what] : viewerKeys())
+            keyWidth = std::max(keyWidth, ImGui::CalcTextSize(key.c_str()).x);
+        const float column = style.WindowPadding.x + keyWidth + style.ItemSpacing.x;
+        // Wrapped at the widest the window may be (window-local x, a scrollbar's room kept for
+        // a list taller than the window), not before.
+        const float wrapAt =
+            std::max(size.x - 16 - style.WindowPadding.x - style.ScrollbarSize, column + 60);
         for (const auto& [key, what] : viewerKeys()) {
-            ImGui::Text("%-10s", key.c_str());
-            ImGui::SameLine();
-            ImGui::TextUnformatted(what.c_str());
+            ImGui::TextUnformatted(key.c_str());
+            ImGui::SameLine(column);
+            ImGui::PushTextWrapPos(wrapAt);
+            ImGui::TextWrapped("%s", what.c_str());
+            ImGui::PopTextWrapPos();
+        }
+        // Once it has its size (an auto-sized window is measured in its first frame).
+        if (!ImGui::IsWindowAppearing()) {
+            if (const std::string key = layoutKey("keys window"); !key.empty()) {
+                const ImVec2 at = ImGui::GetWindowPos(), extent = ImGui::GetWindowSize();
+                std::printf("texel-view: widget %s %d %d %d %d\n", key.c_str(), int(at.x),
+                            int(at.y), int(extent.x), int(extent.y));
+                std::fflush(stdout);
+            }
         }
     }
     ImGui::End();
