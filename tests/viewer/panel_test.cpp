@@ -188,6 +188,70 @@ TEST(ViewerPanel, AnEditedSceneFileIsReloaded) {
     fs::remove_all(dir);
 }
 
+// A broken edit of the scene file (a TOML syntax error) while the viewer runs, then a good one:
+// the error is one line on stderr and written in the panel (its error colour where
+// --print-widgets puts the "error" text) while the picture beside the panel (x 372 on) stays
+// the one before; the good edit clears the error and the picture beside the panel is
+// texel-render's of the edited file.
+TEST(ViewerPanel, ABrokenSceneEditIsShownUntilTheFileIsFixed) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const fs::path dir = testDir("brokenscene");
+    const fs::path scene = dir / "scene.toml", edited = dir / "edited.toml";
+    const std::string good = bumpScene("technique = \"bump\"\n"),
+                      fixed = bumpScene("technique = \"normal\"\ncolor = [1.0, 0.4, 0.2]\n") +
+                              "[output]\nbackground = [0.3, 0.5, 0.2]\n"; // seen beside the panel
+    std::ofstream(scene) << good;
+    std::ofstream(edited) << fixed;
+    const fs::path before = dir / "before.png", broken = dir / "broken.png",
+                   after = dir / "after.png", script = dir / "edit.txt";
+    std::ofstream(script) << "2 screenshot " << before.string() << "\n3 wait 4000\n5 screenshot "
+                          << broken.string() << "\n6 wait 4000\n8 screenshot " << after.string()
+                          << "\n";
+    std::thread editor([&] {
+        for (int i = 0; i < 600 && !fs::exists(before); ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        std::ofstream(scene) << good << "shadow = [\n";
+        for (int i = 0; i < 600 && !fs::exists(broken); ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        std::ofstream(scene) << fixed;
+    });
+    const int code = runInWindow(dir, " " + scene.string() + " --width 480 --height 160 "
+                                                             "--validate --frames 9 "
+                                                             "--print-widgets --script " +
+                                          script.string());
+    editor.join();
+    ASSERT_EQ(code, 0) << readText(dir / "texel-view.err");
+    const std::string out = readText(dir / "texel-view.out"),
+                      err = readText(dir / "texel-view.err");
+    std::printf("[ measured ] stderr: %s", err.c_str());
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_NE(err.find("texel-view: reload: " + scene.string() + ":"), std::string::npos) << err;
+    const Rect text = widgetIn(out, "error");
+    ASSERT_GT(text.w, 0) << "no error shown in the panel:\n" << out;
+
+    const fs::path offscreen = dir / "offscreen.png";
+    ASSERT_EQ(runCommand(TEXEL_RENDER_EXE " " + edited.string() + " --width 480 --height 160 -o " +
+                         offscreen.string()),
+              0);
+    const texel::ImageData a = texel::loadImage(before), b = texel::loadImage(broken),
+                           c = texel::loadImage(after), d = texel::loadImage(offscreen);
+    const int kept = changedBeside(a, b, 372), fixedVsRender = changedBeside(c, d, 372),
+              changed = changedBeside(a, c, 372);
+    std::printf("[ measured ] error text at %d,%d %dx%d: %d pixels of its colour before, %d with "
+                "the broken file, %d after the fix; channels changed beside the panel: broken vs "
+                "before %d, fixed vs texel-render of the fixed file %d, fixed vs before %d\n",
+                text.x, text.y, text.w, text.h, errorColourPixels(a, text),
+                errorColourPixels(b, text), errorColourPixels(c, text), kept, fixedVsRender,
+                changed);
+    EXPECT_EQ(errorColourPixels(a, text), 0);
+    EXPECT_GT(errorColourPixels(b, text), 20);
+    EXPECT_EQ(errorColourPixels(c, text), 0) << "the error stayed after the file was fixed";
+    EXPECT_EQ(kept, 0);
+    EXPECT_EQ(fixedVsRender, 0);
+    EXPECT_GT(changed, 0);
+    fs::remove_all(dir);
+}
+
 // A resize (the script's, as a window manager's would be) recreates the swapchain with no
 // validation message, and the next screenshot has the new size and texel-render's picture at it.
 TEST(ViewerPanel, AResizedWindowShowsTheSceneAtItsNewSize) {

@@ -202,22 +202,8 @@ TEST(ViewerShaderReload, ABrokenEditShowsItsErrorInThePanel) {
     ASSERT_GT(text.w, 0) << "no shader error shown in the panel:\n" << out;
 
     const texel::ImageData a = texel::loadImage(before), b = texel::loadImage(after);
-    // Pixels of the error's colour (antialiased text: its strongest pixels) in its rectangle.
-    const auto errorPixels = [&](const texel::ImageData& img) {
-        int n = 0;
-        for (int y = text.y; y < text.y + text.h; ++y)
-            for (int x = text.x; x < text.x + text.w; ++x) {
-                const uint8_t* p = img.data<uint8_t>() + (size_t(y) * img.width + x) * 4;
-                n += p[0] > 200 && p[1] > 70 && p[1] < 150 && p[2] > 50 && p[2] < 130;
-            }
-        return n;
-    };
-    int beside = 0; // pixels right of the panel that changed
-    for (uint32_t y = 0; y < a.height; ++y)
-        for (uint32_t x = 372; x < a.width; ++x)
-            for (int c = 0; c < 3; ++c)
-                beside += a.data<uint8_t>()[(size_t(y) * a.width + x) * 4 + c] !=
-                          b.data<uint8_t>()[(size_t(y) * b.width + x) * 4 + c];
+    const auto errorPixels = [&](const texel::ImageData& img) { return errorColourPixels(img, text); };
+    const int beside = changedBeside(a, b, 372);
     std::printf("[ measured ] shader error text at %d,%d %dx%d: %d pixels of its colour before "
                 "the edit, %d after; channels changed beside the panel: %d\n",
                 text.x, text.y, text.w, text.h, errorPixels(a), errorPixels(b), beside);

@@ -79,6 +79,30 @@ inline Rect widget(const fs::path& out, const std::string& key) {
     return widgetIn(readText(out), key);
 }
 
+// Pixels of `r` in `image` in the panel's error colour (255 110 90; antialiased text: its
+// strongest pixels).
+inline int errorColourPixels(const ImageData& image, const Rect& r) {
+    int n = 0;
+    for (int y = std::max(r.y, 0); y < r.y + r.h && y < int(image.height); ++y)
+        for (int x = std::max(r.x, 0); x < r.x + r.w && x < int(image.width); ++x) {
+            const uint8_t* p = image.data<uint8_t>() + (size_t(y) * image.width + x) * 4;
+            n += p[0] > 200 && p[1] > 70 && p[1] < 150 && p[2] > 50 && p[2] < 130;
+        }
+    return n;
+}
+
+// How many channels differ between `a` and `b` (the same size) right of column `x0`: the picture
+// beside the panel (which covers x 8-368).
+inline int changedBeside(const ImageData& a, const ImageData& b, uint32_t x0) {
+    int n = 0;
+    for (uint32_t y = 0; y < a.height && y < b.height; ++y)
+        for (uint32_t x = x0; x < a.width && x < b.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                n += a.data<uint8_t>()[(size_t(y) * a.width + x) * 4 + c] !=
+                     b.data<uint8_t>()[(size_t(y) * b.width + x) * 4 + c];
+    return n;
+}
+
 inline bool haveXvfb() {
     return runCommand("command -v xvfb-run") == 0;
 }

@@ -14,6 +14,7 @@ bool reloadSceneFile(ViewerSession& s) {
     try {
         printChange("reload " + next->file.string(), s.renderer->applyScene(*next));
         s.panel.setStatus("reloaded " + next->file.filename().string());
+        s.panel.setResult({}); // a broken edit's error before it (or a refused change's) is over
     } catch (const InputError&) {
         const std::string error = s.replaceRenderer(*next);
         std::printf("texel-view: reload %s: %s\n", next->file.string().c_str(),

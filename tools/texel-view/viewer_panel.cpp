@@ -117,6 +117,7 @@ PanelEdits ViewerPanel::draw(const Scene& scene) {
             ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 90, 255));
             ImGui::TextWrapped("%s", error_.c_str());
             ImGui::PopStyleColor();
+            printRect(layoutKey("error"));
         }
         if (ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen))
             meshSection(scene, edits);
