@@ -84,9 +84,9 @@ DragRun runDrag(XvfbServer& x, const fs::path& dir, const std::vector<std::strin
     const fs::path ready = dir / "ready.png", out = dir / "out.txt", file = dir / "drag.txt";
     std::ofstream(file) << script;
     fs::remove(ready);
-    std::vector<std::string> args = {TEXEL_VIEW_EXE, "quad", "--width", std::to_string(width),
-                                     "--height", std::to_string(height), "--no-panel",
-                                     "--validate"};
+    std::vector<std::string> args = {TEXEL_VIEW_EXE,        "quad",      "--width",
+                                     std::to_string(width), "--height",  std::to_string(height),
+                                     "--no-panel",          "--validate"};
     args.insert(args.end(), options.begin(), options.end());
     args.insert(args.end(), {"--script", file.string()});
     const pid_t view = spawn(args, x.env(), {}, out);
@@ -192,12 +192,12 @@ TEST(ViewerInput, TheSameFractionOfTheWindowTurnsTheSameAngleAtAnySize) {
     ASSERT_TRUE(x.started()) << "Xvfb did not start";
     for (const int width : {160, 320}) {
         const int height = width * 3 / 4, from = width / 8, to = from + width / 4;
-        const DragRun run = runCameraDrag(
-            x, dir,
-            "mousemove " + std::to_string(from) + " " + std::to_string(height / 2) +
-                " mousedown 1 mousemove " + std::to_string(to) + " " + std::to_string(height / 2) +
-                " mouseup 1 click 4",
-            width, height);
+        const DragRun run =
+            runCameraDrag(x, dir,
+                          "mousemove " + std::to_string(from) + " " + std::to_string(height / 2) +
+                              " mousedown 1 mousemove " + std::to_string(to) + " " +
+                              std::to_string(height / 2) + " mouseup 1 click 4",
+                          width, height);
         ASSERT_TRUE(run.started) << "texel-view did not start at " << width;
         ASSERT_EQ(run.sent, 0);
         ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";

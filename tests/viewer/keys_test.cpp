@@ -72,7 +72,8 @@ TEST(ViewerKeys, TheKeyListFitsASmallWindow) {
     const fs::path script = dir / "keys.txt", shot = dir / "keys.png";
     std::ofstream(script) << "0 key h\n4 screenshot " << shot.string() << "\n";
     ASSERT_EQ(runInWindow(dir, " quad --width 320 --height 240 --validate --frames 5 "
-                               "--print-widgets --script " + script.string()),
+                               "--print-widgets --script " +
+                                   script.string()),
               0)
         << readText(dir / "texel-view.err");
     const Rect keys = widget(dir / "texel-view.out", "keys window");

@@ -215,9 +215,9 @@ TEST(ViewerPanel, ABrokenSceneEditIsShownUntilTheFileIsFixed) {
             std::this_thread::sleep_for(std::chrono::milliseconds(100));
         std::ofstream(scene) << fixed;
     });
-    const int code = runInWindow(dir, " " + scene.string() + " --width 480 --height 160 "
-                                                             "--validate --frames 9 "
-                                                             "--print-widgets --script " +
+    const int code = runInWindow(dir, " " + scene.string() +
+                                          " --width 480 --height 160 --validate --frames 9 "
+                                          "--print-widgets --script " +
                                           script.string());
     editor.join();
     ASSERT_EQ(code, 0) << readText(dir / "texel-view.err");

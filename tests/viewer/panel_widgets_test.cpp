@@ -83,9 +83,9 @@ class ViewerPanelWidgets : public ::testing::Test {
     static std::string view(const std::string& script, int frames, const std::string& more = "") {
         const fs::path file = *dir_ / "script.txt";
         std::ofstream(file) << script;
-        const int code = runInWindow(*dir_, " " + scene_->string() + kSize + "--validate --frames " +
-                                                std::to_string(frames) + more + " --script " +
-                                                file.string());
+        const int code =
+            runInWindow(*dir_, " " + scene_->string() + kSize + "--validate --frames " +
+                                   std::to_string(frames) + more + " --script " + file.string());
         EXPECT_EQ(code, 0) << readText(*dir_ / "texel-view.err");
         return readText(*dir_ / "texel-view.out");
     }
@@ -144,10 +144,10 @@ TEST_F(ViewerPanelWidgets, TheFilterComboChangesTheFilterLikeSet) {
     const Rect combo = closedWidget("mesh.0.material.filter");
     ASSERT_GT(combo.w, 0) << *closed_;
     const fs::path shot = *dir_ / "window.png";
-    const std::string out = view(click(1, combo.cx(), combo.cy()) +
-                                     click(5, combo.x + 40, combo.y + combo.h + 8 + 8) +
-                                     "7 key f2\n8 screenshot " + shot.string() + "\n",
-                                 9);
+    const std::string out =
+        view(click(1, combo.cx(), combo.cy()) + click(5, combo.x + 40, combo.y + combo.h + 8 + 8) +
+                 "7 key f2\n8 screenshot " + shot.string() + "\n",
+             9);
     ASSERT_NE(out.find("panel: mesh.0.material.filter=\"nearest\""), std::string::npos) << out;
     expectLikeSet(shot, " --set 'mesh.0.material.filter=\"nearest\"'", "filter nearest picked");
 }
@@ -157,10 +157,10 @@ TEST_F(ViewerPanelWidgets, DraggingTheColoursRedChannelChangesItLikeSet) {
     const Rect color = closedWidget("mesh.0.material.color");
     ASSERT_GT(color.w, 0) << *closed_;
     const fs::path shot = *dir_ / "window.png";
-    const std::string out = view("1 click " + std::to_string(color.x + 10) + " " +
-                                     std::to_string(color.cy()) + " -60 0\n5 key f2\n6 screenshot " +
-                                     shot.string() + "\n",
-                                 7);
+    const std::string out =
+        view("1 click " + std::to_string(color.x + 10) + " " + std::to_string(color.cy()) +
+                 " -60 0\n5 key f2\n6 screenshot " + shot.string() + "\n",
+             7);
     const std::string value = after(out, "panel: mesh.0.material.color=", ":");
     ASSERT_FALSE(value.empty()) << "the drag changed nothing:\n" << out;
     std::printf("[ measured ] the drag set color = %s (red 195/255 = %.9g expected)\n",

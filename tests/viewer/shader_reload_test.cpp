@@ -202,7 +202,9 @@ TEST(ViewerShaderReload, ABrokenEditShowsItsErrorInThePanel) {
     ASSERT_GT(text.w, 0) << "no shader error shown in the panel:\n" << out;
 
     const texel::ImageData a = texel::loadImage(before), b = texel::loadImage(after);
-    const auto errorPixels = [&](const texel::ImageData& img) { return errorColourPixels(img, text); };
+    const auto errorPixels = [&](const texel::ImageData& img) {
+        return errorColourPixels(img, text);
+    };
     const int beside = changedBeside(a, b, 372);
     std::printf("[ measured ] shader error text at %d,%d %dx%d: %d pixels of its colour before "
                 "the edit, %d after; channels changed beside the panel: %d\n",

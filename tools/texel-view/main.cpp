@@ -36,10 +36,10 @@ int main(int argc, char** argv) {
     app.add_option("--script", script,
                    "timed input: a file of lines 'FRAME KEY=VALUE [KEY=VALUE ...]' (--set's "
                    "syntax, no blanks inside a value: one batch of live changes), 'FRAME key "
-                   "NAME', 'FRAME click X Y [DX DY]' (window pixels; the panel gets it; DX DY: moved while held), 'FRAME drag DX "
-                   "DY', 'FRAME screenshot FILE.png', or resize, minimize, wait, memory, frametime, "
-                   "view (README) ('#' comments), each just before frame FRAME (counted from "
-                   "0); a refused change is an input error")
+                   "NAME', 'FRAME click X Y [DX DY]' (window pixels; the panel gets it; DX DY: "
+                   "moved while held), 'FRAME drag DX DY', 'FRAME screenshot FILE.png', or "
+                   "resize, minimize, wait, memory, frametime, view (README) ('#' comments), each "
+                   "just before frame FRAME (counted from 0); a refused change is an input error")
         ->check(texel::utf8Text());
     std::string shaders = TEXEL_SHADER_SOURCE_DIR;
     app.add_option("--shaders", shaders,

@@ -44,8 +44,8 @@ void ScriptRunner::pressClick(uint32_t frame) {
     const uint32_t held = moves ? 2 : 1; // frames the button is down
     // ImGui reads a held widget's motion as this frame's position less the last frame's.
     const bool moved = moves && frame > clickFrame_;
-    io.MousePos = ImVec2(click_->x + (moved ? click_->dx : 0.0f),
-                         click_->y + (moved ? click_->dy : 0.0f));
+    io.MousePos =
+        ImVec2(click_->x + (moved ? click_->dx : 0.0f), click_->y + (moved ? click_->dy : 0.0f));
     io.MouseDown[0] = frame < clickFrame_ + held;
     if (frame >= clickFrame_ + held) click_.reset();
 }
