@@ -96,14 +96,13 @@ std::vector<ParamDecl> displacementParams() {
             .readWhen("tess_uniform_level", {"0"}));
     out.push_back(
         choiceParam("tess_error_bound", kErrorBounds,
-                    "tess_error_pixels on a height image (a file; texture spectral's field "
-                    "takes range, the default): range bounds each patch edge's and "
-                    "patch's relief by the height's own max - min over it (a min-max mip chain "
-                    "of the image; no bump is missed); samples judges it from 3 quarter points "
-                    "an edge (9 inside) only, as for built-in functions")
+                    "tess_error_pixels on a height image (a file, or texture spectral's field "
+                    "with height solid; any other height refuses it): range bounds each patch "
+                    "edge's and patch's relief by the height's own max - min over it (a min-max "
+                    "mip chain of the image; no bump is missed); samples judges it from 3 "
+                    "quarter points an edge (9 inside) only, as for built-in functions")
             .readWhen("displacement_path", {"tessellation"})
-            .readWhen("tess_uniform_level", {"0"})
-            .readWhenImageFile("height"));
+            .readWhen("tess_uniform_level", {"0"}));
     out.push_back(integerParam("tess_max_level", 1, 64, 64,
                                "largest tessellation level (also limited by the device's "
                                "maxTessellationGenerationLevel)")
@@ -140,6 +139,14 @@ void checkDisplacementMesh(const MeshInstance& mesh) {
                          "or torus: shape must be one of these, got '" +
                          (mesh.shape.empty() ? mesh.file.string() : mesh.shape) + "'");
     checkSolidHeight(mesh.material);
+    // Not a readWhenImageFile("height") condition of the declaration: texture spectral's field
+    // is a height image too (height "solid"), which the declaration's conditions cannot see.
+    const Material& m = mesh.material;
+    if (m.params.given("tess_error_bound") && !heightIsImage(m))
+        throw InputError("material.tess_error_bound does nothing here: technique 'displacement' "
+                         "reads it only for a height image (a file, or height 'solid' with "
+                         "texture 'spectral'), and height is '" +
+                         m.params.choice("height") + "' with texture '" + m.texture + "'");
 }
 
 DisplacementTechnique::DisplacementTechnique(Context& ctx, SamplerCache& samplers)

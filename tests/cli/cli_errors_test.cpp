@@ -130,16 +130,18 @@ TEST_F(CliErrors, EmbmNeedsEnvironmentAndUv) {
 // A height image is checked like a texture: a missing file before any device exists, a corrupt
 // one when it is decoded, each one line naming the key or the file.
 TEST_F(CliErrors, BumpHeightImageMissingOrCorrupt) {
-    expectInputError("bump --set mesh.0.material.height=" + (dir / "none.png").string(),
-                     "'mesh.0.material.height' must be one of sine, dome, box, solid or an image file");
+    expectInputError(
+        "bump --set mesh.0.material.height=" + (dir / "none.png").string(),
+        "'mesh.0.material.height' must be one of sine, dome, box, solid or an image file");
     const fs::path corrupt = write("corrupt.png", "not a png at all");
     expectInputError("bump --set mesh.0.material.height=" + corrupt.string(), "corrupt.png");
 }
 
-// Solid textures (issue 20): a bad octave count or a volume over the limit is one line naming
-// the key, exit 2, before any device work (ParamDecl's range: 1..16 octaves, 2..256 texels a
-// side of a baked volume, well within lavapipe's 3D image limit; SolidVolumeBaker::plan checks
-// the device's maxImageDimension3D as well, before the upload records anything).
+// Solid textures (issue 20): a bad octave count, a volume over the limit or a beta out of its
+// range is one line naming the key, exit 2, before any device work (ParamDecl's range: 1..16
+// octaves, 2..256 texels a side of a baked volume, well within lavapipe's 3D image limit;
+// SolidVolumeBaker::plan checks the device's maxImageDimension3D as well, before the upload
+// records anything; beta 0..5).
 TEST_F(CliErrors, SolidTextureParametersNameTheKey) {
     expectInputError("wood-teapot --set mesh.0.material.solid_octaves=0",
                      "'mesh.0.material.solid_octaves'");
@@ -148,8 +150,18 @@ TEST_F(CliErrors, SolidTextureParametersNameTheKey) {
     expectInputError("wood-teapot --set mesh.0.material.solid_eval=baked "
                      "--set mesh.0.material.solid_resolution=4096",
                      "'mesh.0.material.solid_resolution'");
-    expectInputError("wood-teapot --set mesh.1.material.height=solid",
-                     "'mesh.1.material.height'");
+    expectInputError("wood-teapot --set mesh.1.material.height=solid", "'mesh.1.material.height'");
+    // The 1/f^beta fields: beta in [0, 5], a 2D field's side in 16..4096 (the device's 2D limit,
+    // 16384 here, is checked at plan time too), a baked precision by name.
+    expectInputError("fourier --set mesh.2.material.spectral_beta=5.5",
+                     "'mesh.2.material.spectral_beta' must be between 0 and 5");
+    expectInputError("fourier --set mesh.3.material.spectral_beta=-0.5",
+                     "'mesh.3.material.spectral_beta' must be between 0 and 5");
+    expectInputError("fourier --set mesh.2.material.spectral_size=8192",
+                     "'mesh.2.material.spectral_size'");
+    expectInputError("wood-teapot --set mesh.0.material.solid_eval=baked "
+                     "--set mesh.0.material.solid_precision=float",
+                     "'mesh.0.material.solid_precision'");
 }
 
 // Decals (docs/scene.md "[[decal]]"): the key at fault is named, for the loader's checks and for
@@ -218,6 +230,11 @@ TEST_F(CliErrors, DisplacementBadInput) {
                      "'mesh.0.material.tess_error_pixels' must be finite");
     expectInputError("displacement-plane --set mesh.0.shape=cube",
                      "'mesh.0': technique 'displacement' displaces the exact built-in plane");
+    // tess_error_bound is read for a height image only (a file, or texture spectral's field):
+    // on a built-in function it would do nothing.
+    expectInputError("displacement-plane --set material.tess_error_pixels=1 "
+                     "--set material.tess_error_bound=samples",
+                     "'mesh.0': material.tess_error_bound does nothing here");
 }
 
 // Fur (issue 21): a shell count outside 1..256, a negative length, a shell named alone that
@@ -405,8 +422,8 @@ TEST_F(CliErrors, GoodRenderWritesFileWithNoValidationMessages) {
 TEST_F(CliErrors, TimingsListEveryPass) {
     const auto timings = [&](const fs::path& output) {
         const std::string command = std::string(TEXEL_RENDER_EXE) +
-                                    " quad --timings --width 64 --height 64 -o " +
-                                    output.string() + " 2>/dev/null";
+                                    " quad --timings --width 64 --height 64 -o " + output.string() +
+                                    " 2>/dev/null";
         FILE* pipe = popen(command.c_str(), "r");
         std::string text;
         std::array<char, 512> buf;

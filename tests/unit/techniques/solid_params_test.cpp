@@ -3,6 +3,7 @@
 // is one too, and the parallax family (whose hit is a uv) refuses a solid texture.
 #include "engine/core/error.h"
 #include "engine/scene/scene_loader.h"
+#include "passes/displacement/height_range.h"
 #include "passes/technique.h"
 
 #include <gtest/gtest.h>
@@ -83,6 +84,39 @@ TEST(SolidParams, SolidHeightNeedsAnAnalyticSolidTexture) {
               "");
     // The spectral field is an image: every technique's height.
     EXPECT_EQ(errorOf("technique = \"relief\"\ntexture = \"spectral\"\nheight = \"solid\"\n"), "");
+}
+
+// tess_error_bound on texture spectral's field: a height image like a file's, so both bounds
+// are taken (range builds the min-max chain, samples does not); on any other height the key
+// would do nothing and is an error naming it.
+TEST(SolidParams, SpectralHeightTakesTessErrorBound) {
+    const std::string spectral = "technique = \"displacement\"\ntexture = \"spectral\"\n"
+                                 "height = \"solid\"\ntess_error_pixels = 1.0\n";
+    for (const char* bound : {"samples", "range"}) {
+        const std::string material = spectral + "tess_error_bound = \"" + bound + "\"\n";
+        EXPECT_EQ(errorOf(material), "") << bound;
+        Scene s = loadSceneText("[[mesh]]\nshape = \"sphere\"\n[mesh.material]\n" + material,
+                                "test.toml", ".");
+        checkTechniques(s);
+        EXPECT_EQ(wantsHeightRange(s.meshes[0].material), std::string(bound) == "range") << bound;
+    }
+    expectError("technique = \"displacement\"\nheight = \"dome\"\ntess_error_pixels = 1.0\n"
+                "tess_error_bound = \"samples\"\n",
+                "'mesh.0': material.tess_error_bound does nothing here");
+    expectError("technique = \"displacement\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
+                "tess_error_pixels = 1.0\ntess_error_bound = \"range\"\n",
+                "material.tess_error_bound does nothing here");
+}
+
+// A baked volume's precision and mip chain are read only when it is baked, and checked.
+TEST(SolidParams, BakedVolumeKeys) {
+    EXPECT_EQ(errorOf("texture = \"fbm\"\nsolid_eval = \"baked\"\nsolid_precision = \"byte\"\n"
+                      "solid_mips = false\n"),
+              "");
+    expectError("texture = \"fbm\"\nsolid_mips = false\n",
+                "'mesh.0.material.solid_mips' does nothing here");
+    expectError("texture = \"fbm\"\nsolid_eval = \"baked\"\nsolid_precision = \"float\"\n",
+                "'mesh.0.material.solid_precision'");
 }
 
 // The parallax family reads the base texture at the hit's uv: a solid texture only as its 2D
