@@ -98,4 +98,15 @@ texel_shader_variants(fur/fur.frag.glsl  plain ""  caster "CASTER=1")
 # texel-view's debug view of a graph image: a 2D image's mip level, an array layer, a SAT buffer.
 texel_shader_variants(overlay/debug_image.frag.glsl  image "SOURCE=0"  array "SOURCE=1"  sat "SOURCE=2")
 
+# A baked solid texture's volume, by its format (passes/procedural/solid_volume.h): RGBA for wood
+# and marble, one grey channel for the grey kinds; 16-bit float or 8-bit UNORM (solid_precision).
+texel_shader_variants(procedural/bake_solid.comp.glsl
+    rgba16f "VOLUME_FORMAT=rgba16f"  r16f "VOLUME_FORMAT=r16f"
+    rgba8 "VOLUME_FORMAT=rgba8"  r8 "VOLUME_FORMAT=r8")
+texel_shader_variants(procedural/downsample_volume.comp.glsl
+    rgba16f "VOLUME_FORMAT=rgba16f"  r16f "VOLUME_FORMAT=r16f"
+    rgba8 "VOLUME_FORMAT=rgba8"  r8 "VOLUME_FORMAT=r8")
+texel_shader_variants(procedural/spectral_volume.comp.glsl
+    rgba16f "VOLUME_FORMAT=rgba16f"  r16f "VOLUME_FORMAT=r16f"  r8 "VOLUME_FORMAT=r8")
+
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -23,6 +23,12 @@ bool isBakedSolid(const Material& m) {
     return isSolidTexture(m.texture) && m.params.choice("solid_eval") == "baked";
 }
 
+bool isGreySolid(const Material& m) {
+    const SolidTexture kind = solidTextureOf(m.texture);
+    return kind == SolidTexture::Noise || kind == SolidTexture::Fbm ||
+           kind == SolidTexture::Turbulence || kind == SolidTexture::Spectral3d;
+}
+
 glm::mat4 solidFrameToObject(const Material& m) {
     glm::mat4 t = glm::translate(glm::mat4(1.0f), m.solidTranslate);
     t = glm::rotate(t, glm::radians(m.solidRotate.z), glm::vec3(0, 0, 1));
@@ -87,7 +93,17 @@ const std::vector<ParamDecl>& solidTextureParams() {
                     "image over the object-space box [-solid_bake_extent, +solid_bake_extent]^3 "
                     "by a compute pass, then sampled trilinearly"),
         integerParam("solid_resolution", 2, 256, 64,
-                     "baked: texels per side of the 3D image (RGBA16F, 8 bytes a texel)")
+                     "baked: texels per side of the 3D image (RGBA, 4 channels, for wood and "
+                     "marble; one grey channel for noise, fbm, turbulence and spectral3d)")
+            .readWhen("solid_eval", {"baked"}),
+        choiceParam("solid_precision", {"half", "byte"},
+                    "baked: half, 16-bit floats (2 bytes a channel; steps <= 2^-11 below 1); "
+                    "byte, 8-bit UNORM (1 byte a channel, steps of 1/255: the peer's "
+                    "texture3d R8 volume)")
+            .readWhen("solid_eval", {"baked"}),
+        boolParam("solid_mips", true,
+                  "baked: the volume's full 3D mip chain (2x2x2 box levels), so a minified "
+                  "texture is filtered; false, level 0 only (aliases when minified)")
             .readWhen("solid_eval", {"baked"}),
         numberParam("solid_bake_extent", 1e-3, 1e6, 1,
                     "baked: half the side of the object-space cube the image covers (the "

@@ -84,6 +84,9 @@ inline constexpr const char* kSweepProfileImage = "sweep_profile";
 bool isSolidAtUv(const Material& material);
 // Whether the material is a solid texture with solid_eval = "baked" (after checkTechniques).
 bool isBakedSolid(const Material& material);
+// Whether the solid texture is grey (noise, fbm, turbulence, spectral3d: r = g = b), so its
+// baked volume holds one channel (passes/procedural/solid_volume.h).
+bool isGreySolid(const Material& material);
 
 // One term of a "sines" texture: a sin(2 pi f . q + phase).
 struct SineTerm {

@@ -261,6 +261,10 @@ void Context::createDevice(bool swapchain) {
         have.features.shaderStorageImageWriteWithoutFormat;
     want.features.shaderStorageImageReadWithoutFormat =
         have.features.shaderStorageImageReadWithoutFormat;
+    // r16f / r8 storage images: a baked grey solid texture's one-channel volume
+    // (passes/procedural/solid_volume.h checks the device has them).
+    want.features.shaderStorageImageExtendedFormats =
+        have.features.shaderStorageImageExtendedFormats;
 
     float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -23,6 +23,7 @@ static_assert(kSolidId <= kLastMaterialConstantId);
 constexpr int kSolidBaked = 16; // solid_textures.glsl's TEXEL_SOLID_BAKED
 constexpr int kSolidAtUv = 32;  // TEXEL_SOLID_AT_UV, a flag over the kind
 constexpr int kSolidRevolve = 64; // TEXEL_SOLID_REVOLVE: a sweep revolved, not extruded
+constexpr int kSolidGrey = 128;   // TEXEL_SOLID_GREY: a baked volume of one grey channel
 
 } // namespace
 
@@ -34,7 +35,7 @@ MaterialKey MaterialKey::of(const Material& m, bool uber) {
         MaterialKey k;
         k.uber = uber;
         // Baked: the shader samples the 3D image, whatever the function was (TEXEL_SOLID_BAKED).
-        k.solid = isBakedSolid(m) ? kSolidBaked : int(solid);
+        k.solid = isBakedSolid(m) ? kSolidBaked | (isGreySolid(m) ? kSolidGrey : 0) : int(solid);
         if (isSolidAtUv(m)) k.solid |= kSolidAtUv;
         if (solid == SolidTexture::Sweep) {
             // The profile: an image (bound as the base texture) or a function texture.

@@ -5,8 +5,14 @@
 #include "engine/scene/solid_texture.h"
 #include "passes/height/height_image_pass.h"
 #include "passes/procedural/spectral_field.h"
-#include "shaders/procedural/bake_solid.comp.h"
-#include "shaders/procedural/downsample_volume.comp.h"
+#include "shaders/procedural/bake_solid_r16f.comp.h"
+#include "shaders/procedural/bake_solid_r8.comp.h"
+#include "shaders/procedural/bake_solid_rgba16f.comp.h"
+#include "shaders/procedural/bake_solid_rgba8.comp.h"
+#include "shaders/procedural/downsample_volume_r16f.comp.h"
+#include "shaders/procedural/downsample_volume_r8.comp.h"
+#include "shaders/procedural/downsample_volume_rgba16f.comp.h"
+#include "shaders/procedural/downsample_volume_rgba8.comp.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -36,33 +42,67 @@ BakeParams bakeParams(const Material& m) {
     return p;
 }
 
+// The bake's and the chain's shaders for a volume format (shaders/CMakeLists.txt: VOLUME_FORMAT).
+struct VolumeShaders {
+    std::span<const uint32_t> bake, downsample;
+};
+
+VolumeShaders volumeShaders(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_R16_SFLOAT:
+        return {spirvOf(spv_procedural_bake_solid_r16f_comp),
+                spirvOf(spv_procedural_downsample_volume_r16f_comp)};
+    case VK_FORMAT_R8_UNORM:
+        return {spirvOf(spv_procedural_bake_solid_r8_comp),
+                spirvOf(spv_procedural_downsample_volume_r8_comp)};
+    case VK_FORMAT_R8G8B8A8_UNORM:
+        return {spirvOf(spv_procedural_bake_solid_rgba8_comp),
+                spirvOf(spv_procedural_downsample_volume_rgba8_comp)};
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        return {spirvOf(spv_procedural_bake_solid_rgba16f_comp),
+                spirvOf(spv_procedural_downsample_volume_rgba16f_comp)};
+    default:
+        throw Error("SolidVolumeBaker: no shaders for volume format " + std::to_string(format));
+    }
+}
+
 } // namespace
 
-SolidVolumeBaker::SolidVolumeBaker(Context& ctx, SpectralFieldSynth* spectral)
-    : ctx_(ctx), spectral_(spectral) {}
+VkFormat solidVolumeFormat(const Material& m) {
+    const bool byte = m.params.choice("solid_precision") == "byte";
+    if (isGreySolid(m)) return byte ? VK_FORMAT_R8_UNORM : VK_FORMAT_R16_SFLOAT;
+    return byte ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R16G16B16A16_SFLOAT;
+}
 
-const Pipeline& SolidVolumeBaker::pipeline(int kind) {
-    auto it = pipelines_.find(kind);
+SolidVolumeBaker::SolidVolumeBaker(Context& ctx, SpectralFieldSynth* spectral)
+    : ctx_(ctx), spectral_(spectral) {
+    VkPhysicalDeviceFeatures features;
+    vkGetPhysicalDeviceFeatures(ctx.physicalDevice(), &features);
+    extendedFormats_ = features.shaderStorageImageExtendedFormats;
+}
+
+const Pipeline& SolidVolumeBaker::pipeline(int kind, VkFormat format) {
+    auto it = pipelines_.find({kind, format});
     if (it != pipelines_.end()) return it->second;
     ComputePipelineDesc d;
     d.name = "bake solid texture " + std::to_string(kind);
-    d.shader = {spirvOf(spv_procedural_bake_solid_comp), VK_SHADER_STAGE_COMPUTE_BIT};
+    d.shader = {volumeShaders(format).bake, VK_SHADER_STAGE_COMPUTE_BIT};
     d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
     d.pushConstantBytes = sizeof(BakeParams);
     d.specialization.set(0, int32_t(kind));
-    return pipelines_.emplace(kind, createComputePipeline(ctx_, d)).first->second;
+    return pipelines_.emplace(std::pair(kind, format), createComputePipeline(ctx_, d))
+        .first->second;
 }
 
-const Pipeline& SolidVolumeBaker::downsamplePipeline() {
-    if (!downsample_) {
-        ComputePipelineDesc d;
-        d.name = "solid volume mip";
-        d.shader = {spirvOf(spv_procedural_downsample_volume_comp), VK_SHADER_STAGE_COMPUTE_BIT};
-        d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                      {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
-        downsample_ = createComputePipeline(ctx_, d);
-    }
-    return *downsample_;
+const Pipeline& SolidVolumeBaker::downsamplePipeline(VkFormat format) {
+    auto it = downsample_.find(format);
+    if (it != downsample_.end()) return it->second;
+    ComputePipelineDesc d;
+    d.name = "solid volume mip";
+    d.shader = {volumeShaders(format).downsample, VK_SHADER_STAGE_COMPUTE_BIT};
+    d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                  {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
+    return downsample_.emplace(format, createComputePipeline(ctx_, d)).first->second;
 }
 
 uint32_t solidVolumeLevels(uint32_t n) {
@@ -81,8 +121,15 @@ std::optional<DerivedImage> SolidVolumeBaker::plan(const Material& m, const Imag
                          " is over the device's largest 3D image side, " + std::to_string(limit));
     // Materials baking the same function at the same size share one volume: the key is every
     // number the bake reads.
+    const VkFormat format = solidVolumeFormat(m);
+    if ((format == VK_FORMAT_R16_SFLOAT || format == VK_FORMAT_R8_UNORM) && !extendedFormats_)
+        throw Error("baking texture '" + m.texture +
+                    "' needs one-channel storage images "
+                    "(shaderStorageImageExtendedFormats), which this device does not have");
+    const bool mips = m.params.flag("solid_mips");
     const BakeParams p = bakeParams(m);
-    std::string key = "solid " + m.texture + " " + std::to_string(n);
+    std::string key = "solid " + m.texture + " " + std::to_string(n) + " format " +
+                      std::to_string(format) + (mips ? " mips" : " level 0");
     if (solidTextureOf(m.texture) == SolidTexture::Spectral3d) {
         // The FFT reads its size, beta and seed only (the frame does not move it: the volume
         // spans the bake's cube).
@@ -104,9 +151,9 @@ std::optional<DerivedImage> SolidVolumeBaker::plan(const Material& m, const Imag
     d.key = key;
     d.name = "baked " + m.texture + " " + std::to_string(n) + "^3";
     d.desc.kind = ImageKind::Image3D;
-    d.desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+    d.desc.format = format;
     d.desc.width = d.desc.height = d.desc.depth = n;
-    d.desc.mipLevels = solidVolumeLevels(n);
+    d.desc.mipLevels = mips ? solidVolumeLevels(n) : 1;
     d.desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
     return d;
 }
@@ -119,7 +166,7 @@ ImageHandle SolidVolumeBaker::record(RenderGraph& graph, const Material& m, Imag
         if (!spectral_) throw Error("SolidVolumeBaker: texture 'spectral3d' needs the FFT");
         volume = spectral_->record(graph, spectralFieldOf(m), target);
     } else {
-        const Pipeline* p = &pipeline(int(solidTextureOf(m.texture)));
+        const Pipeline* p = &pipeline(int(solidTextureOf(m.texture)), desc.format);
         const BakeParams params = bakeParams(m);
         struct Data {
             ImageHandle target;
@@ -145,7 +192,7 @@ ImageHandle SolidVolumeBaker::record(RenderGraph& graph, const Material& m, Imag
                 .target;
     }
     // The 3D mip chain: one box-filter dispatch per level, level l - 1 read, level l written.
-    const Pipeline* down = &downsamplePipeline();
+    const Pipeline* down = desc.mipLevels > 1 ? &downsamplePipeline(desc.format) : nullptr;
     for (uint32_t level = 1; level < desc.mipLevels; ++level) {
         struct Level {
             ImageHandle source, target;

@@ -6,7 +6,9 @@
 #include "shaders/procedural/fft_stage.comp.h"
 #include "shaders/procedural/spectral_field.comp.h"
 #include "shaders/procedural/spectral_spectrum.comp.h"
-#include "shaders/procedural/spectral_volume.comp.h"
+#include "shaders/procedural/spectral_volume_r16f.comp.h"
+#include "shaders/procedural/spectral_volume_r8.comp.h"
+#include "shaders/procedural/spectral_volume_rgba16f.comp.h"
 
 #include <cmath>
 #include <cstdio>
@@ -77,14 +79,23 @@ const SpectralFieldSynth::Pipelines& SpectralFieldSynth::pipelines() {
         const DescriptorBinding image{1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                                       VK_SHADER_STAGE_COMPUTE_BIT};
         pipelines_ = std::make_unique<Pipelines>(Pipelines{
-            computePipeline(ctx_, "spectral spectrum", spirvOf(spv_procedural_spectral_spectrum_comp),
-                            {storageBuffer(0)}, sizeof(SpectrumParams)),
+            computePipeline(ctx_, "spectral spectrum",
+                            spirvOf(spv_procedural_spectral_spectrum_comp), {storageBuffer(0)},
+                            sizeof(SpectrumParams)),
             computePipeline(ctx_, "fft stage", spirvOf(spv_procedural_fft_stage_comp),
                             {storageBuffer(0), storageBuffer(1)}, sizeof(StageParams)),
             computePipeline(ctx_, "spectral field", spirvOf(spv_procedural_spectral_field_comp),
                             {storageBuffer(0), image}, sizeof(FieldParams)),
+            // A volume's last step by its format: one grey channel (solid_volume.h's), 16-bit
+            // float or 8-bit UNORM, or RGBA16F (tests/conformance/spectral_readback.h).
             computePipeline(ctx_, "spectral volume",
-                            spirvOf(spv_procedural_spectral_volume_comp),
+                            spirvOf(spv_procedural_spectral_volume_rgba16f_comp),
+                            {storageBuffer(0), image}, sizeof(FieldParams)),
+            computePipeline(ctx_, "spectral volume r16f",
+                            spirvOf(spv_procedural_spectral_volume_r16f_comp),
+                            {storageBuffer(0), image}, sizeof(FieldParams)),
+            computePipeline(ctx_, "spectral volume r8",
+                            spirvOf(spv_procedural_spectral_volume_r8_comp),
                             {storageBuffer(0), image}, sizeof(FieldParams))});
     }
     return *pipelines_;
@@ -172,7 +183,11 @@ ImageHandle SpectralFieldSynth::record(RenderGraph& graph, const SpectralField& 
         BufferHandle in;
         ImageHandle out;
     };
-    const Pipeline* field = volume ? &made.volume : &made.field;
+    const VkFormat format = graph.imageDesc(target).format;
+    const Pipeline* field = !volume                          ? &made.field
+                            : format == VK_FORMAT_R16_SFLOAT ? &made.volumeR16f
+                            : format == VK_FORMAT_R8_UNORM   ? &made.volumeR8
+                                                             : &made.volume;
     const FieldParams fp{n, float(1.0 / (6.0 * spectralFieldSigma(f)))};
     return graph
         .addPass<Field>(

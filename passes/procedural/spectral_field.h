@@ -29,9 +29,10 @@ struct SpectralField {
     // 2: an n^2 image; 3: an n^3 volume (texture = "spectral3d"), the same synthesis with a
     // third axis: the 3D spectrum, then the inverse FFT's stages along x, y and z (three passes
     // of 1D FFTs of every line, the stage shader's slice index the third coordinate), then the
-    // real part into an RGBA16F 3D image. Separable passes rather than a 2D FFT per slice plus
-    // a 1D pass because that is what the 2D one already is: one stage shader, lines along any
-    // axis by strides, each stage one dispatch over the whole volume (no per-slice dispatches).
+    // real part into the 3D image (one grey channel for spectral3d). Separable passes rather than a
+    // 2D FFT per slice plus a 1D pass because that is what the 2D one already is: one stage shader,
+    // lines along any axis by strides, each stage one dispatch over the whole volume (no per-slice
+    // dispatches).
     uint32_t dimensions = 2;
 };
 // After checkTechniques: texture "spectral" (spectral_size^2) or "spectral3d"
@@ -46,8 +47,9 @@ class SpectralFieldSynth {
   public:
     explicit SpectralFieldSynth(Context& ctx);
     // Records the synthesis into level 0 of `target` (RGBA16F, field.size^2, or a 3D image of
-    // field.size^3 for a volume; storage usage); returns its final handle (a height's or a
-    // volume's mip chain follows: procedural_height.h, solid_volume.h). Passes are named "spectral NAME: ...".
+    // field.size^3 for a volume, RGBA16F, R16F or R8; storage usage); returns its final handle (a
+    // height's or a volume's mip chain follows: procedural_height.h, solid_volume.h). Passes are
+    // named "spectral NAME: ...".
     ImageHandle record(RenderGraph& graph, const SpectralField& field, ImageHandle target);
 
     // The DerivedImageRecorder interface (texture = "spectral").
@@ -58,7 +60,7 @@ class SpectralFieldSynth {
 
   private:
     struct Pipelines {
-        Pipeline spectrum, stage, field, volume;
+        Pipeline spectrum, stage, field, volume, volumeR16f, volumeR8;
     };
     const Pipelines& pipelines();
 

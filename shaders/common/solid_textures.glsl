@@ -36,6 +36,9 @@ vec4 sinesTexture(vec3 q) { return vec4(0.0); }
 #define TEXEL_SOLID_AT_UV 32
 // sweep_mode = "revolve": a flag over TEXEL_SOLID_SWEEP (cleared with AT_UV by & (AT_UV - 1)).
 #define TEXEL_SOLID_REVOLVE 64
+// A baked grey texture (noise, fbm, turbulence, spectral3d): a flag over TEXEL_SOLID_BAKED; its
+// volume holds one channel, read as r = g = b (cleared with AT_UV by & (AT_UV - 1)).
+#define TEXEL_SOLID_GREY 128
 
 vec3 toSolidFrame(vec3 p) {
     return vec3(dot(mapping.solidFrame[0].xyz, p) + mapping.solidFrame[0].w,

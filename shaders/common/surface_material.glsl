@@ -128,10 +128,14 @@ vec3 materialMappedAt(MappedUV m, bool implicitLod, vec3 worldPosition) {
 // solid_bake_extent), sampled trilinearly through its 3D mip chain at the implicit level of
 // detail (a minified texture is filtered); outside the box it holds its faces' texels (the
 // coordinate is clamped to the outer texel centres, as the sampler may repeat).
+// A grey texture's volume has one channel (TEXEL_SOLID_GREY): its red is the grey.
 vec3 materialBakedSolid(vec3 p) {
     vec3 size = vec3(textureSize(solidTexture, 0));
     vec3 s = clamp(p / mapping.solidNoise.w * 0.5 + 0.5, 0.5 / size, 1.0 - 0.5 / size);
-    return texture(solidTexture, s).rgb;
+    vec4 t = texture(solidTexture, s);
+    // if/else, not a ternary over vectors of a constant (miscompiled: LAVAPIPE.md).
+    if ((MATERIAL_SOLID & TEXEL_SOLID_GREY) != 0) return vec3(t.r);
+    return t.rgb;
 }
 
 // texture = "sweep" (engine/scene/solid_texture.h): the 2D profile swept through the solid

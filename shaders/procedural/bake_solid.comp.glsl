@@ -4,7 +4,9 @@
 // image covering the object-space box [-solid_bake_extent, +solid_bake_extent]^3, with the very
 // code the fragment shaders run per fragment (solid_textures.glsl); the material module then
 // samples it trilinearly (surface_material.glsl, TEXEL_SOLID_BAKED). passes/procedural/
-// solid_volume.h records it in GpuScene's upload.
+// solid_volume.h records it in GpuScene's upload. Built per volume format (VOLUME_FORMAT: rgba16f
+// for the coloured kinds, r16f for the grey ones, whose one channel holds the same halves: the
+// volume is a quarter of the bytes; rgba8 and r8 for solid_precision = "byte").
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 
 layout(constant_id = 0) const int SOLID_KIND = 1; // TEXEL_SOLID_*
@@ -20,7 +22,7 @@ layout(push_constant) uniform SolidParams {
 #define TEXEL_SOLID_PARAMS_DECLARED
 #include "../common/solid_textures.glsl"
 
-layout(set = 0, binding = 0, rgba16f) uniform writeonly image3D volume;
+layout(set = 0, binding = 0, VOLUME_FORMAT) uniform writeonly image3D volume;
 
 void main() {
     ivec3 size = imageSize(volume);

@@ -3,11 +3,12 @@
 // of level l + 1 is the mean of level l's texels 2x and 2x + 1 on each axis (a 2x2x2 box);
 // where a side of level l is odd, the last texel of the level above also takes 2x + 2 (a
 // 3-tap box on that axis), so every texel of level l counts (a 1-texel side stays 1). Reads
-// level l and stores level l + 1 through storage views of one level each.
+// level l and stores level l + 1 through storage views of one level each. Built per volume
+// format (VOLUME_FORMAT, as bake_solid.comp.glsl).
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 
-layout(set = 0, binding = 0, rgba16f) uniform readonly image3D source;
-layout(set = 0, binding = 1, rgba16f) uniform writeonly image3D target;
+layout(set = 0, binding = 0, VOLUME_FORMAT) uniform readonly image3D source;
+layout(set = 0, binding = 1, VOLUME_FORMAT) uniform writeonly image3D target;
 
 // The taps along one axis: first source texel, count (1, 2 or 3).
 ivec2 taps(int x, int sourceSize, int targetSize) {

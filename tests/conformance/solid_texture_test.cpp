@@ -171,6 +171,47 @@ TEST_F(SolidTextures, BakedErrorFallsWithResolution) {
     EXPECT_LT(previous, 5.0);
 }
 
+// A grey texture's baked volume holds one channel (R16F, or R8 with solid_precision = "byte":
+// passes/procedural/solid_volume.h), read as r = g = b by the material module's grey variant.
+// Against the CPU reference at the ray-cast point: the half-float volume errs by trilinear
+// interpolation alone (its halves are the RGBA16F volume's red, so the same as before the
+// one-channel format); the byte volume adds its 1/255 steps, at most 1/510 in linear, which
+// the sRGB encode turns into at most ~0.6 of an 8-bit step where fbm lives (linear 0.2..0.8).
+TEST_F(SolidTextures, GreyVolumesMatchTheCpuReference) {
+    auto errors = [&](const std::string& precision) {
+        const Scene scene = solidScene("sphere", "fbm", "forward",
+                                       "solid_eval = \"baked\"\nsolid_resolution = 128\n"
+                                       "solid_precision = \"" +
+                                           precision + "\"\n");
+        FrameRenderer renderer(ctx(), allocator(), scene);
+        const ImageData gpu = renderer.render().display;
+        const Reference ref = solidReference(scene);
+        double sum = 0, worst = 0, grey = 0;
+        for (uint32_t i = 0; i < kSize * kSize; ++i) {
+            if (ref.mask.data<uint8_t>()[i] == 0) continue;
+            for (int c = 0; c < 3; ++c) {
+                const double d =
+                    double(int(gpu.bytes[4 * i + c])) - double(int(ref.image.bytes[4 * i + c]));
+                sum += d * d, worst = std::max(worst, std::abs(d));
+            }
+            // r = g = b: the one channel is the grey.
+            grey = std::max(
+                {grey, std::abs(double(int(gpu.bytes[4 * i])) - double(int(gpu.bytes[4 * i + 1]))),
+                 std::abs(double(int(gpu.bytes[4 * i])) - double(int(gpu.bytes[4 * i + 2])))});
+        }
+        const double rmse = std::sqrt(sum / double(3 * std::max<uint64_t>(ref.compared, 1)));
+        std::printf("[ measured ] fbm baked 128^3, %s: RMSE %.3f, max %.0f (8-bit sRGB units) "
+                    "over %llu pixels; max |r - g|, |r - b| %.0f\n",
+                    precision.c_str(), rmse, worst, (unsigned long long)ref.compared, grey);
+        EXPECT_GT(ref.compared, 5000u);
+        EXPECT_EQ(grey, 0.0) << precision;
+        return rmse;
+    };
+    const double half = errors("half"), byte = errors("byte");
+    EXPECT_LT(half, 1.5);
+    EXPECT_LT(byte, half + 0.6);
+}
+
 // Seams: on the cube (each face its own uv square) and the teapot (each Bezier patch its own),
 // adjacent pixels whose hits' uv jump (> 0.25 apart: a uv seam between them) are compared with
 // adjacent pixels inside one uv chart (< 0.05 apart). In object space the texture is one field,

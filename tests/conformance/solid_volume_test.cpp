@@ -161,5 +161,38 @@ solid_frequency = 3.0
     EXPECT_GT(spread, 0.1);
 }
 
+// The volume's format and levels follow the texture and the keys: one grey channel for the
+// grey kinds, RGBA for wood and marble; 16-bit float or 8-bit UNORM (solid_precision); the full
+// chain or level 0 alone (solid_mips).
+TEST_F(SolidVolume, FormatFollowsTheTexturePrecisionAndMips) {
+    auto planOf = [&](const std::string& material) {
+        Scene scene = loadSceneText("[[mesh]]\nshape = \"sphere\"\n[mesh.material]\n"
+                                    "solid_eval = \"baked\"\nsolid_resolution = 32\n" +
+                                        material,
+                                    "solid_volume", testOutputDir());
+        checkTechniques(scene);
+        SolidVolumeBaker baker(ctx());
+        return baker.plan(scene.meshes[0].material, nullptr)->desc;
+    };
+    const struct {
+        const char* material;
+        VkFormat format;
+        uint32_t levels;
+    } cases[] = {
+        {"texture = \"fbm\"\n", VK_FORMAT_R16_SFLOAT, 6},
+        {"texture = \"turbulence\"\nsolid_precision = \"byte\"\n", VK_FORMAT_R8_UNORM, 6},
+        {"texture = \"noise\"\nsolid_mips = false\n", VK_FORMAT_R16_SFLOAT, 1},
+        {"texture = \"spectral3d\"\n", VK_FORMAT_R16_SFLOAT, 6},
+        {"texture = \"wood\"\n", VK_FORMAT_R16G16B16A16_SFLOAT, 6},
+        {"texture = \"marble\"\nsolid_precision = \"byte\"\nsolid_mips = false\n",
+         VK_FORMAT_R8G8B8A8_UNORM, 1},
+    };
+    for (const auto& c : cases) {
+        const ImageDesc desc = planOf(c.material);
+        EXPECT_EQ(desc.format, c.format) << c.material;
+        EXPECT_EQ(desc.mipLevels, c.levels) << c.material;
+    }
+}
+
 } // namespace
 } // namespace texel::test
