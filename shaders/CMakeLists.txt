@@ -98,6 +98,12 @@ texel_shader_variants(fur/fur.frag.glsl  plain ""  caster "CASTER=1")
 # texel-view's debug view of a graph image: a 2D image's mip level, an array layer, a SAT buffer.
 texel_shader_variants(overlay/debug_image.frag.glsl  image "SOURCE=0"  array "SOURCE=1"  sat "SOURCE=2")
 
+# Measurement only: the forward shader around a baked solid volume with its lighting replaced
+# (texel-bench-solid's texture3d-shaped quad; macros in the source).
+texel_shader_variants(bench/solid_ablation.frag.glsl
+    constant       "CONSTANT"
+    unlit          "UNLIT"
+    peer_lighting  "PEER_LIGHTING")
 # A baked solid texture's volume, by its format (passes/procedural/solid_volume.h): RGBA for wood
 # and marble, one grey channel for the grey kinds; 16-bit float or 8-bit UNORM (solid_precision).
 texel_shader_variants(procedural/bake_solid.comp.glsl

@@ -2,14 +2,18 @@
 // figure from this one process so the ratios share the machine's load:
 //  - the bake of a solid_resolution^3 volume (passes/procedural/solid_volume.h: level 0 by one
 //    compute dispatch, then its 3D mip chain), GPU timestamps per pass (right for compute on
-//    lavapipe), against the bandwidth bound of the bytes it writes (RGBA16F, 8 bytes a texel,
-//    the chain 1/7 more) at this run's measured memcpy rate;
+//    lavapipe), against the bandwidth bound of the bytes it writes (R16F for fbm, 2 bytes a
+//    texel, RGBA16F for wood and marble, 8; the chain 1/7 more) at this run's measured memcpy
+//    rate;
 //  - the same 128^3 volume generated on the CPU, single-threaded, with texel's CPU noise
 //    (engine/reference/noise.h, double), as the peer's `texture3d` sample generates its 128^3
 //    6-octave fractal noise on the CPU at start-up;
 //  - frames shaped like that sample: a 2x2 quad 2.5 in front of a fov-60 camera, lit, 1280x720,
 //    its colour a baked 128^3 6-octave fBm volume, the same fBm per fragment, or an image (the
-//    forward pass with a 2D texture: the peer samples one 3D texel per fragment);
+//    forward pass with a 2D texture: the peer samples one 3D texel per fragment), and an
+//    ablation of the baked frame against the peer's choices: R8 (solid_precision = "byte"),
+//    no mips (solid_mips = false), RGBA volumes (wood), the peer's 15-degree turn, its
+//    lighting, no lighting, no surface work (shaders/bench/solid_ablation.frag.glsl);
 //  - displacement's levels on a detailed height image, sampled vs range-bounded.
 // The per-fragment wood/marble ratios on the technique scene are texel-bench-techniques' "solid"
 // rows.
@@ -20,10 +24,17 @@
 #include "frame_cases.h"
 #include "passes/procedural/solid_volume.h"
 #include "passes/technique.h"
+#include "shader_ablation.h"
+#include "shaders/bench/solid_ablation_constant.frag.h"
+#include "shaders/bench/solid_ablation_peer_lighting.frag.h"
+#include "shaders/bench/solid_ablation_unlit.frag.h"
+#include "shaders/forward/mesh.frag.h"
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+
+#include <sys/resource.h>
 
 namespace texel {
 namespace {
@@ -77,6 +88,20 @@ Material bakeMaterial(const BakeCase& c) {
     Scene s = quadScene(text);
     checkTechniques(s);
     return s.meshes[0].material;
+}
+
+// Bytes a texel of a baked volume format (solidVolumeFormat).
+double texelBytes(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_R8_UNORM:
+        return 1;
+    case VK_FORMAT_R16_SFLOAT:
+        return 2;
+    case VK_FORMAT_R8G8B8A8_UNORM:
+        return 4;
+    default:
+        return 8; // R16G16B16A16_SFLOAT
+    }
 }
 
 // Level 0's dispatch and the chain's, GPU ms.
@@ -138,18 +163,77 @@ void BM_CpuGenerate(benchmark::State& state) {
     }
 }
 
+// The process's CPU time (user + system, every thread: llvmpipe's rasterizer threads too), ms.
+// On a loaded 2-core machine the frames' wall time swings by tens of per cent between runs; the
+// CPU time llvmpipe spends on a frame moves far less, so the quad's table gives both.
+double processCpuMs() {
+    rusage u;
+    getrusage(RUSAGE_SELF, &u);
+    return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
+           (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
+
+// One frame of the texture3d-shaped quad: its material, the forward shader or an ablation
+// variant of it (shaders/bench/solid_ablation.frag.glsl), facing the camera or turned 15 degrees
+// about y as the peer's camera is (camera.setRotation(0, 15, 0) at distance 2.5).
+struct QuadCase {
+    std::string key, material;
+    std::span<const uint32_t> shader; // empty: the built-in forward shader
+    bool turned = false;
+    // Measurement only: the peer's swapchain format, B8G8R8A8_UNORM, writes the clamped radiance
+    // without the sRGB encode (R8G8B8A8_UNORM here, which readback takes; not texel's picture).
+    VkFormat display = kDisplayFormat;
+};
+
+std::vector<QuadCase> quadCases() {
+    const std::string fbm = fbmMaterial(128);
+    const std::string wood = "texture = \"wood\"\nsolid_eval = \"baked\"\nsolid_resolution = 128\n";
+    const std::string byte = "solid_precision = \"byte\"\n", level0 = "solid_mips = false\n";
+    return {
+        {"quad image", "texture = \"baked:uv-grid\"\n"},
+        {"quad fbm6 baked 128", fbm},
+        {"quad fbm6 baked 128 level 0 only", fbm + level0},
+        {"quad fbm6 baked 128 R8", fbm + byte},
+        {"quad fbm6 baked 128 R8 level 0 only", fbm + byte + level0},
+        {"quad wood baked 128 RGBA16F", wood},
+        {"quad wood baked 128 RGBA8", wood + byte},
+        {"quad fbm6 baked 128 turned 15", fbm, {}, true},
+        {"quad fbm6 baked 128 R8 level 0 only turned 15", fbm + byte + level0, {}, true},
+        {"quad fbm6 baked 128 unlit", fbm, spirvOf(spv_bench_solid_ablation_unlit_frag)},
+        {"quad fbm6 baked 128 peer lighting", fbm,
+         spirvOf(spv_bench_solid_ablation_peer_lighting_frag)},
+        {"quad fbm6 baked 128 into an 8-bit UNORM target (no sRGB encode)",
+         fbm,
+         {},
+         false,
+         VK_FORMAT_R8G8B8A8_UNORM},
+        {"quad constant colour", fbm, spirvOf(spv_bench_solid_ablation_constant_frag)},
+        {"quad fbm6 per fragment", fbmMaterial(0)},
+    };
+}
+
 void BM_QuadFrames(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<Case> cases;
-    const std::pair<std::string, std::string> materials[] = {
-        {"quad image", "texture = \"baked:uv-grid\"\n"},
-        {"quad fbm6 baked 128", fbmMaterial(128)},
-        {"quad fbm6 per fragment", fbmMaterial(0)},
-    };
-    for (const auto& [key, material] : materials) {
-        renderers.push_back(bench::renderer(quadScene(material), false, true));
+    for (const QuadCase& c : quadCases()) {
+        std::string text = std::string(kQuad) + c.material + kOutput;
+        if (c.turned) {
+            const double a = 15.0 * 3.14159265358979 / 180.0;
+            const std::string from = "position = [0.0, 0.0, 2.5]";
+            text.replace(text.find(from), from.size(),
+                         "position = [" + std::to_string(2.5 * std::sin(a)) + ", 0.0, " +
+                             std::to_string(2.5 * std::cos(a)) + "]");
+        }
+        renderers.push_back(bench::rendererReplacing(
+            text, "solid_bench", spirvOf(spv_forward_mesh_frag), c.shader, c.display));
         FrameRenderer& r = *renderers.back();
-        cases.push_back({key, [&r] { return bench::timedFrame(r); }});
+        const std::string key = c.key;
+        cases.push_back({key, [&r, key] {
+                             const double cpu0 = processCpuMs();
+                             const double gpu = bench::timedFrame(r);
+                             bench::samples()[key + " cpu"].push_back(processCpuMs() - cpu0);
+                             return gpu;
+                         }});
     }
     bench::runCases(state, cases);
 }
@@ -212,7 +296,8 @@ void printTables() {
                 "written MiB | bandwidth bound ms | bake / bound |\n|---|---|---|---|---|---|\n",
                 bytesPerMs / 1e6);
     for (const BakeCase& c : bakeCases()) {
-        const double n = c.resolution, bytes = n * n * n * 8.0 * 8.0 / 7.0;
+        const double n = c.resolution,
+                     bytes = n * n * n * texelBytes(solidVolumeFormat(bakeMaterial(c))) * 8.0 / 7.0;
         const double l0 = median(c.key + " level 0"), chain = median(c.key + " chain");
         const double bound = bytes / bytesPerMs;
         std::printf("| %s %d^3 | %.2f | %.2f | %.1f | %.2f | %.0fx |\n", c.texture.c_str(),
@@ -223,10 +308,15 @@ void printTables() {
                 "thread, double) %.1f ms: bake / CPU = %.3f\n",
                 bake, cpu, bake / cpu);
     const double image = median("quad image");
-    std::printf("\n| the peer's texture3d shape, 1280x720 | frame GPU ms | / image quad |\n"
-                "|---|---|---|\n");
-    for (const char* key : {"quad image", "quad fbm6 baked 128", "quad fbm6 per fragment"})
-        std::printf("| %s | %.2f | %.2fx |\n", key, median(key), median(key) / image);
+    const double production = median("quad fbm6 baked 128");
+    const double productionCpu = median("quad fbm6 baked 128 cpu");
+    std::printf("\n| the peer's texture3d shape, 1280x720 | frame GPU ms | / image quad | / "
+                "production baked | process CPU ms a frame | / production's |\n"
+                "|---|---|---|---|---|---|\n");
+    for (const QuadCase& c : quadCases())
+        std::printf("| %s | %.2f | %.2fx | %.2fx | %.2f | %.2fx |\n", c.key.c_str(), median(c.key),
+                    median(c.key) / image, median(c.key) / production, median(c.key + " cpu"),
+                    median(c.key + " cpu") / productionCpu);
     const double uniform = median("levels uniform 64");
     std::printf(
         "\n| displacement levels, 1024^2 fBm height, 1280x720 | frame GPU ms | / uniform 64 "
