@@ -192,21 +192,24 @@ TEST_F(MaterialModule, SolidTextureIsTheSameInEveryTechnique) {
                      1.0 / 255.0);
 }
 
-// A baked solid texture (solid_eval = "baked") is the module's sampler3D in every technique.
+// A baked solid texture (solid_eval = "baked") is the module's sampler3D in every technique:
+// marble's RGBA volume and fbm's one grey channel (TEXEL_SOLID_GREY).
 TEST_F(MaterialModule, BakedSolidTextureIsTheSameInEveryTechnique) {
-    Scene forward = flatScene("sphere", "forward", "marble", "uv", "trilinear");
-    Scene bump = flatScene("sphere", "bump", "marble", "uv", "trilinear");
-    for (Scene* s : {&forward, &bump}) {
-        s->meshes[0].material.params.setRaw("solid_eval", std::string("baked"), "test");
-        s->meshes[0].material.params.setRaw("solid_resolution", 32.0, "test");
+    for (const char* texture : {"marble", "fbm"}) {
+        Scene forward = flatScene("sphere", "forward", texture, "uv", "trilinear");
+        Scene bump = flatScene("sphere", "bump", texture, "uv", "trilinear");
+        for (Scene* s : {&forward, &bump}) {
+            s->meshes[0].material.params.setRaw("solid_eval", std::string("baked"), "test");
+            s->meshes[0].material.params.setRaw("solid_resolution", 32.0, "test");
+        }
+        const Difference d =
+            compare(renderHdr(ctx(), allocator(), forward), renderHdr(ctx(), allocator(), bump));
+        std::printf("[ measured ] sphere, baked %s 32^3: bump vs forward: max |diff| %.3g, %zu "
+                    "of %zu pixels differ\n",
+                    texture, d.max, d.differing, d.covered);
+        EXPECT_GT(d.covered, size_t(kWidth) * kHeight / 4) << texture;
+        EXPECT_EQ(d.max, 0.0) << texture;
     }
-    const Difference d =
-        compare(renderHdr(ctx(), allocator(), forward), renderHdr(ctx(), allocator(), bump));
-    std::printf("[ measured ] sphere, baked marble 32^3: bump vs forward: max |diff| %.3g, %zu "
-                "of %zu pixels differ\n",
-                d.max, d.differing, d.covered);
-    EXPECT_GT(d.covered, size_t(kWidth) * kHeight / 4);
-    EXPECT_EQ(d.max, 0.0);
 }
 
 } // namespace
