@@ -1,6 +1,7 @@
 #include "engine/render/gpu_scene.h"
 
 #include "engine/core/error.h"
+#include "engine/io/convert.h"
 #include "engine/io/load_image.h"
 #include "engine/io/load_pattern.h"
 #include "engine/mesh/gltf_loader.h"
@@ -8,6 +9,7 @@
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
 #include "engine/render/builtin_textures.h"
+#include "engine/render/color_texture_storage.h"
 #include "engine/render/sampled_image.h"
 #include "engine/render/upload.h"
 #include "engine/scene/model_images.h"
@@ -19,6 +21,18 @@
 #include <cmath>
 
 namespace texel {
+
+namespace {
+ColorTextureStorage gColorTextureStorage = ColorTextureStorage::Auto;
+} // namespace
+
+void setColorTextureStorage(ColorTextureStorage storage) {
+    gColorTextureStorage = storage;
+}
+ColorTextureStorage colorTextureStorage() {
+    return gColorTextureStorage;
+}
+
 namespace {
 
 // Function textures are evaluated per fragment; they share one placeholder image so the
@@ -61,19 +75,58 @@ ImageData modelImage(const Context& ctx, const MeshInstance& instance, const std
     return image;
 }
 
+// How a material's colour texture is stored (engine/render/color_texture_storage.h): filter =
+// anisotropic reads it as linear RGBA16F, every other filter as 8-bit sRGB; the function
+// textures' placeholder is always the 8-bit one.
+ColorTextureStorage storageOf(const Material& material, const std::string& texName) {
+    if (texName == kFunctionTexture) return ColorTextureStorage::Srgb8;
+    if (gColorTextureStorage != ColorTextureStorage::Auto) return gColorTextureStorage;
+    return material.filter == "anisotropic" ? ColorTextureStorage::LinearF16
+                                            : ColorTextureStorage::Srgb8;
+}
+
+// The key of a material's colour texture among GpuScene's uploaded images: its name, and its
+// storage when that is not 8-bit sRGB (one file may be uploaded both ways).
+std::string textureKeyOf(const Material& material, const std::string& texName) {
+    switch (storageOf(material, texName)) {
+    case ColorTextureStorage::LinearF16:
+        return texName + " (linear RGBA16F)";
+    case ColorTextureStorage::Unorm8Raw:
+        return texName + " (raw UNORM8)";
+    default:
+        return texName;
+    }
+}
+
 ImageData loadMaterialTexture(const Context& ctx, const MeshInstance& instance,
                               const std::string& texture) {
     if (texture == kFunctionTexture) return makeBuiltinTexture("white", 1);
-    if (isModelImageName(texture)) return modelImage(ctx, instance, texture, ColorSpace::SRGB);
-    if (isBakedTexture(texture))
-        return makeBuiltinTexture(texture.substr(kBakedTexturePrefix.size()), kBakedTextureSize);
-    // Color maps are sRGB-encoded; the GPU decodes them when sampling an _SRGB format.
-    LoadOptions options;
-    options.type = PixelType::U8;
-    options.colorSpace = ColorSpace::SRGB;
-    options.channels = 4;
-    options.maxDimension = ctx.features().maxImageDimension2D;
-    return loadImage(texture, options);
+    ImageData image;
+    if (isModelImageName(texture)) {
+        image = modelImage(ctx, instance, texture, ColorSpace::SRGB);
+    } else if (isBakedTexture(texture)) {
+        image = makeBuiltinTexture(texture.substr(kBakedTexturePrefix.size()), kBakedTextureSize);
+    } else {
+        // Color maps are sRGB-encoded; the GPU decodes them when sampling an _SRGB format.
+        LoadOptions options;
+        options.type = PixelType::U8;
+        options.colorSpace = ColorSpace::SRGB;
+        options.channels = 4;
+        options.maxDimension = ctx.features().maxImageDimension2D;
+        image = loadImage(texture, options);
+    }
+    switch (storageOf(instance.material, texture)) {
+    case ColorTextureStorage::LinearF16:
+        // Decoded here with the exact sRGB curve; half floats keep every decoded 8-bit value
+        // within 2^-11 relative (the darkest, 1/255 / 12.92, is a normal half), and the mip
+        // chain is then averaged in linear light without re-quantizing each level to 8 bits.
+        return convert(image, PixelType::F16, ColorSpace::SRGB);
+    case ColorTextureStorage::Unorm8Raw:
+        image.colorSpace = ColorSpace::Linear; // the bytes read as values (measurement only)
+        return image;
+    default:
+        return image;
+    }
 }
 
 // A technique parameter's image file, stored as data (engine/scene/technique_params.h).
@@ -245,8 +298,9 @@ void GpuScene::checkSatSize(const std::string& texName, uint32_t width, uint32_t
 
 void GpuScene::preload(const MeshInstance& instance, size_t index, Preloaded& out) const {
     const std::string& texName = textureNameOf(instance.material);
-    if (!textures_.count(texName) && !out.textures.count(texName))
-        out.textures[texName] = loadMaterialTexture(ctx_, instance, texName);
+    const std::string texKey = textureKeyOf(instance.material, texName);
+    if (!textures_.count(texKey) && !out.textures.count(texKey))
+        out.textures[texKey] = loadMaterialTexture(ctx_, instance, texName);
     for (const ParamImage& p : instance.material.params.images()) {
         const std::string key = paramImageKey(p);
         if (!paramImages_.count(key) && !out.params.count(key))
@@ -275,13 +329,15 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
     const std::string name = gpu.vertices.name().substr(0, gpu.vertices.name().rfind(' '));
 
     const std::string& texName = textureNameOf(instance.material);
-    if (!textures_.count(texName)) {
-        auto it = preloaded.textures.find(texName);
+    // A sat material's texture is 8-bit sRGB (storageOf), so its key is texName below.
+    const std::string texKey = textureKeyOf(instance.material, texName);
+    if (!textures_.count(texKey)) {
+        auto it = preloaded.textures.find(texKey);
         const ImageData data = it != preloaded.textures.end()
                                    ? std::move(it->second)
                                    : loadMaterialTexture(ctx_, instance, texName);
-        up.textures[texName] = uploadSampledImage(allocator_, up.uploader, graph, mips, data,
-                                                  texName, textures_[texName]);
+        up.textures[texKey] = uploadSampledImage(allocator_, up.uploader, graph, mips, data, texKey,
+                                                 textures_[texKey]);
         up.recorded = true;
     }
     std::map<std::string, const Image*> images;
@@ -383,8 +439,8 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
     }
     mapping->write(&uniforms, sizeof(uniforms));
     const GpuSat* sat = wantsSat ? sats_.at(texName).get() : noSat_.get();
-    draw = {&gpu, textures_.at(texName).get(), mapping, sat, makeDrawConstants(instance),
-            &instance, std::move(images)};
+    const Image* texture = textures_.at(texKey).get();
+    draw = {&gpu, texture, mapping, sat, makeDrawConstants(instance), &instance, std::move(images)};
 }
 
 void GpuScene::setSceneValues(const Scene& next) {

@@ -130,8 +130,15 @@ SceneChangePlan planSceneChange(const Scene& before, const Scene& after) {
                 using View = toml::node_view<const toml::node>;
                 if (View(t0.get(key)) == View(&value)) continue;
                 changed = true;
-                note(paramKind(m1.material.technique, std::string(key.str())),
-                     mesh + ".material." + std::string(key.str()));
+                ChangeKind kind = paramKind(m1.material.technique, std::string(key.str()));
+                // Into or out of anisotropic, an image texture is stored anew (linear RGBA16F
+                // for anisotropic: engine/render/color_texture_storage.h).
+                if (key.str() == "filter" &&
+                    (m0.material.filter == "anisotropic") !=
+                        (m1.material.filter == "anisotropic") &&
+                    !isFunctionTexture(m1.material.texture) && !isSolidTexture(m1.material.texture))
+                    kind = ChangeKind::Image;
+                note(kind, mesh + ".material." + std::string(key.str()));
             }
         }
         if (changed) plan.meshes.push_back(uint32_t(i));

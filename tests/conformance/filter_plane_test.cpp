@@ -6,6 +6,7 @@
 // shimmer of each filter under a slowly moving camera.
 #include "engine/reference/compare.h"
 #include "engine/render/builtin_textures.h"
+#include "engine/render/color_texture_storage.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/filter_reference.h"
@@ -287,6 +288,42 @@ TEST_F(FilterPlane, TemporalShimmerPerFilter) {
             EXPECT_LT(result[f][p].change, result["nearest"][p].change) << f;
         }
     }
+}
+
+// How filter = anisotropic stores its image (engine/render/color_texture_storage.h): texel
+// decodes the sRGB file on the CPU into linear RGBA16F (llvmpipe's elliptical anisotropic
+// filter reads 16-25 texels a pixel, and an sRGB8 texel costs a decode each: BENCHMARKS.md,
+// "The quad's anisotropy"). The same filter from 8-bit sRGB is what texel did before. Both
+// against the CPU exact footprint on the image plane: RGBA16F must be at least as close
+// (its decode is exact and its mip levels are not re-quantized to 8 bits), and the two
+// pictures must agree within 2/255 everywhere (the 8-bit levels' rounding and the sampler's
+// sRGB decode are all that differ), RMSE within 0.5/255.
+TEST_F(FilterPlane, AnisotropicFromHalfFloatsIsAsCloseAsFromSrgb8) {
+    const Scene scene = filterPlane("anisotropic");
+    const FootprintReference reference =
+        exactFootprintImage(scene, scene.camera, planeTexels(), kMaxTexels);
+    ImageData halfFloat, srgb8;
+    {
+        FrameRenderer renderer(ctx(), allocator(), scene); // texel's choice: RGBA16F
+        halfFloat = renderer.render().display;
+    }
+    setColorTextureStorage(ColorTextureStorage::Srgb8);
+    {
+        FrameRenderer renderer(ctx(), allocator(), scene);
+        srgb8 = renderer.render().display;
+    }
+    setColorTextureStorage(ColorTextureStorage::Auto);
+    const ImageDiff f16 = compareImages(halfFloat, reference.display, 1.0, &reference.masks[1]);
+    const ImageDiff s8 = compareImages(srgb8, reference.display, 1.0, &reference.masks[1]);
+    const ImageDiff between = compareImages(halfFloat, srgb8, 1.0, &reference.masks[1]);
+    std::printf("[ measured ] anisotropic on the image plane vs the exact footprint: RGBA16F "
+                "RMSE %.5f (max %.4f), sRGB8 RMSE %.5f (max %.4f); RGBA16F vs sRGB8: max %.1f/255, "
+                "RMSE %.2f/255\n",
+                f16.rmse, f16.maxAbs, s8.rmse, s8.maxAbs, between.maxAbs * 255.0,
+                between.rmse * 255.0);
+    EXPECT_LE(f16.rmse, s8.rmse * 1.001);
+    EXPECT_LE(between.maxAbs, 2.0 / 255.0 + 1e-6);
+    EXPECT_LE(between.rmse, 0.5 / 255.0);
 }
 
 } // namespace

@@ -138,6 +138,16 @@ TEST_F(LiveChanges, ASpecializationConstantCreatesItsPipelineDuringTheChange) {
     EXPECT_GE(accel.pipelinesCreated, 1u);
 }
 
+// filter = anisotropic reads an image texture from linear RGBA16F, other filters from 8-bit sRGB
+// (engine/render/color_texture_storage.h): a filter change into anisotropic uploads that copy.
+TEST_F(LiveChanges, AnAnisotropicFilterUploadsItsHalfFloatTexture) {
+    const ChangeResult r = expectSameAsFresh(
+        ctx(), allocator(),
+        {"mesh.1.material.texture=baked:uv-grid", "mesh.1.material.filter=anisotropic"});
+    EXPECT_EQ(r.plan.kind, ChangeKind::Image);
+    EXPECT_EQ(r.uploadGraphs, 1u);
+}
+
 TEST_F(LiveChanges, AnImageIsUploadedAndDerivedImagesAreDerivedAgain) {
     // The sphere's derived normal map from another height field; relief's quadtree too.
     const ChangeResult derived = expectSameAsFresh(

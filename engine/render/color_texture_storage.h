@@ -1,0 +1,20 @@
+#pragma once
+// How GpuScene stores a material's colour texture (engine/render/gpu_scene.cpp, storageOf).
+// Auto, texel's choice: filter = anisotropic reads it as linear RGBA16F (decoded from sRGB on
+// the CPU), every other filter as R8G8B8A8_SRGB (the sampler decodes before filtering). Why:
+// llvmpipe's anisotropic sampler is an elliptical filter of 16-25 point reads a pixel even on a
+// round footprint, each decoding an sRGB texel; from half floats the same filter cost 0.85-0.88
+// of the sRGB frame of the peer's quad (BENCHMARKS.md, "The quad's anisotropy"), while for
+// trilinear the two storages cost the same and 8 bits take half the memory.
+// The others force one storage for every image colour texture, for measurement only
+// (texel-bench-peer's BM_PeerQuadAblation): Srgb8, LinearF16, or Unorm8Raw, the file's bytes
+// as R8G8B8A8_UNORM, read without the decode (not texel's picture: only to time the decode).
+// Set it before a renderer uploads its scene, from the thread that makes it.
+namespace texel {
+
+enum class ColorTextureStorage { Auto, Srgb8, Unorm8Raw, LinearF16 };
+
+void setColorTextureStorage(ColorTextureStorage storage);
+ColorTextureStorage colorTextureStorage();
+
+} // namespace texel
