@@ -85,6 +85,20 @@ texel_shader_variants(bench/pom_ablation.frag.glsl
     peer_march     "PEER_MARCH"
     peer_shading   "PEER_SHADING"
     peer           "PEER")
+# Measurement only: the forward pass's shader for the peer's textured quad with one part
+# replaced at a time (texel-bench-peer's quad ablation; macros in the source).
+texel_shader_variants(bench/quad_ablation.frag.glsl
+    baseline       ""
+    bias           "BIAS"
+    grad           "GRAD"
+    query_lod      "QUERY_LOD"
+    peer           "PEER"
+    peer_nobias    "PEER_NOBIAS"
+    shader_aniso   "SHADER_ANISO"
+    shader_aniso_spec "SHADER_ANISO;SLACK0"
+    shader_aniso_k1 "SHADER_ANISO;TEXEL_ANISO_K=1"
+    shader_aniso_ku "SHADER_ANISO;TEXEL_ANISO_K=(1+int(draw.shading.w))"
+    constant       "CONSTANT")
 # Level 0 of relief's max-mip quadtree (relief_accel = "quadtree"): from a height image or a
 # built-in function.
 texel_shader_variants(parallax/height_max.comp.glsl  image "IMAGE=1"  function "IMAGE=0")

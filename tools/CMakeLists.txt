@@ -104,7 +104,8 @@ set_target_properties(texel-bench-live PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CM
 
 # texel's frames of the peer's texture and parallax work, beside the peer's figures (issue 24).
 add_executable(texel-bench-peer bench/peer_bench.cpp bench/peer_normal_ablation.cpp
-    bench/peer_pom_ablation.cpp bench/peer_frame_ablation.cpp)
+    bench/peer_pom_ablation.cpp bench/peer_frame_ablation.cpp
+    bench/peer_quad_ablation.cpp)
 target_link_libraries(texel-bench-peer PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 

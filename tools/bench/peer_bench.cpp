@@ -22,6 +22,7 @@
 #include "frame_cases.h"
 #include "peer_scenes.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -48,12 +49,18 @@ const char* kLight = "[[light]]\ntype = \"directional\"\ndirection = [-0.4, -0.6
 // camera moved 15 degrees round the quad at the same distance, which is the same picture up to
 // a mirror; its sampler is trilinear with the device's maximum anisotropy (16 on lavapipe), here
 // filter = "anisotropic" (16x).
-std::string quadScene() {
-    return std::string("[camera]\nposition = [0.6470476, 0.0, 2.4148146]\n"
-                       "target = [0.0, 0.0, 0.0]\nfov = 60\n") +
-           kLight + "[[mesh]]\nshape = \"plane\"\nrotate = [90.0, 0.0, 0.0]\n"
-                    "[mesh.material]\nfilter = \"anisotropic\"\ntexture = \"" +
-           asset("rockwall/rockwall.jpg", "baked:uv-grid") + "\"\n" + kOutput;
+// `degrees`: the camera's turn about the quad (15 the peer's; 0 facing it, the framing before
+// 3bfdbd2).
+std::string quadScene(double degrees = 15.0, const std::string& filter = "anisotropic") {
+    const double a = degrees * 3.14159265358979323846 / 180.0;
+    char camera[160];
+    std::snprintf(camera, sizeof camera, "[camera]\nposition = [%.7f, 0.0, %.7f]\n",
+                  2.5 * std::sin(a), 2.5 * std::cos(a));
+    return std::string(camera) + "target = [0.0, 0.0, 0.0]\nfov = 60\n" + kLight +
+           "[[mesh]]\nshape = \"plane\"\nrotate = [90.0, 0.0, 0.0]\n"
+           "[mesh.material]\nfilter = \"" +
+           filter + "\"\ntexture = \"" + asset("rockwall/rockwall.jpg", "baked:uv-grid") + "\"\n" +
+           kOutput;
 }
 
 // `technique` and its extra material lines on the peer's floor, framed as the peer frames it
@@ -227,6 +234,9 @@ void writeSceneFiles(const std::filesystem::path& dir) {
 
 } // namespace
 
+std::string bench::peerQuadScene(double degrees, const std::string& filter) {
+    return quadScene(degrees, filter);
+}
 std::string bench::peerFloorScene(const std::string& technique, const std::string& extra,
                                   FloorFraming framing) {
     return floorScene(technique, extra, framing);
@@ -252,5 +262,6 @@ int main(int argc, char** argv) {
     texel::bench::printPomAblation();
     texel::bench::printFrameAblation();
     texel::bench::printPomFraming();
+    texel::bench::printQuadAblation();
     return 0;
 }

@@ -10,6 +10,9 @@ namespace texel::bench {
 // BM_PeerFrameAblation's comparison.
 enum class FloorFraming { Peer, FullScreen };
 
+// The peer's texture sample: its lit 2x2 quad 2.5 from the camera, seen turned by `degrees` (the
+// peer's 15; 0 facing the camera), rockwall's colour through the material filter `filter`.
+std::string peerQuadScene(double degrees = 15.0, const std::string& filter = "anisotropic");
 // The peer's floor (parallaxmapping's plane) drawn by `technique` with castell_wall's colour and
 // the material lines `extra`.
 std::string peerFloorScene(const std::string& technique, const std::string& extra,
@@ -26,6 +29,8 @@ void printNormalAblation();
 void printPomAblation();
 // BM_PeerFrameAblation's table (peer_frame_ablation.cpp), when it ran.
 void printFrameAblation();
+// BM_PeerQuadAblation's table (peer_quad_ablation.cpp), when it ran.
+void printQuadAblation();
 // BM_PeerPomFraming's table (peer_frame_ablation.cpp), when it ran.
 void printPomFraming();
 

@@ -1,0 +1,108 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Measurement only (texel-bench-peer's quad ablation, BM_PeerQuadAblation, issue 24): the
+// forward pass's fragment shader (shaders/forward/mesh.frag.glsl) for the peer's textured quad
+// (uv mapping, an image, opaque, no maps) with one part replaced at a time. The bench
+// substitutes a variant for the built-in shader while it creates a renderer's pipelines
+// (engine/render/shader_substitute.h); bindings, inputs and push constants are mesh.frag's, and
+// the sampler (trilinear or 16x anisotropic) is the material's. With no macro this is mesh.frag
+// as the quad compiles it (the copy's fidelity is one row of the table).
+// Macros (one variant each, shaders/CMakeLists.txt):
+//   BIAS        texture(s, uv, bias) with a bias from a push constant that is 0 at run time
+//               (the peer's texture.frag passes its UBO's lodBias so)
+//   GRAD        textureGrad with dFdx / dFdy of uv (explicit derivatives)
+//   QUERY_LOD   textureLod at textureQueryLod's level (an explicit level: no anisotropy)
+//   PEER        the peer's texture.frag: texture(s, uv, bias), Lambert + (R.V)^16 * alpha, with a
+//               light at the camera (the peer's lies at its eye), no ambient
+//   PEER_NOBIAS the same without the bias argument
+//   SHADER_ANISO  imageAnisotropic below (probes along the major axis, the
+//               sampler trilinear); with SLACK0 its k = ceil(ratio) exactly (the spec's count)
+//   CONSTANT    a constant colour: the frame without the surface shader's work
+#define TEXEL_DRAW_TECHNIQUE_VEC4
+#ifdef SLACK0
+#define TEXEL_ANISO_SLACK 0.0
+#endif
+#include "../common/lighting.glsl"
+#include "../common/surface_material.glsl"
+
+// filter = anisotropic on an image, in the shader: the footprint's longer derivative (in texels)
+// cut into k pieces along itself, each a trilinear probe of the piece's footprint (textureGrad
+// with major / k and the minor derivative, so the sampler takes the level of the larger of the
+// two), averaged -- the probes along the major axis that EXT_texture_filter_anisotropic and
+// the Vulkan specification describe, and functionTextureAnisotropic's analogue for images. k =
+// ceil(ratio - TEXEL_ANISO_SLACK) <= 16 for ratio = |major| / |minor|: a footprint less than 1.25
+// times longer than wide is one trilinear probe (the major axis' level, as trilinear takes).
+// The sampler is trilinear. Measured slower than llvmpipe's own anisotropic (EWA) sampler: a
+// texture read inside a loop costs far more than one outside (BENCHMARKS.md, "The quad's
+// anisotropy"), so this is not texel's filter.
+#ifndef TEXEL_ANISO_SLACK
+#define TEXEL_ANISO_SLACK 0.25
+#endif
+vec4 imageAnisotropic(vec2 uv, vec2 dx, vec2 dy) {
+    vec2 size = vec2(textureSize(baseTexture, 0));
+    bool xMajor = dot(dx * size, dx * size) >= dot(dy * size, dy * size);
+    vec2 major = xMajor ? dx : dy, minor = xMajor ? dy : dx;
+    float ratio = length(major * size) / max(length(minor * size), 1e-12);
+    int k = clamp(int(ceil(ratio - TEXEL_ANISO_SLACK)), 1, 16);
+#ifdef TEXEL_ANISO_K
+    k = TEXEL_ANISO_K;
+#endif
+    vec4 sum = vec4(0.0);
+    vec2 piece = major / float(k);
+    for (int i = 0; i < k; ++i)
+        sum += textureGrad(baseTexture, uv + (float(i) + 0.5 - 0.5 * float(k)) * piece, piece, minor);
+    return sum / float(k);
+}
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec3 objectPosition;
+layout(location = 4) in vec3 objectNormal;
+
+layout(location = 0) out vec4 outColor;
+
+#ifdef PEER_NOBIAS
+#define PEER
+#endif
+
+vec4 baseSample(vec2 s) {
+    float bias = draw.shading.w; // "unused": 0, but not known to the compiler
+#if defined(PEER_NOBIAS)
+    return texture(baseTexture, s);
+#elif defined(BIAS) || defined(PEER)
+    return texture(baseTexture, s, bias);
+#elif defined(GRAD)
+    return textureGrad(baseTexture, s, dFdx(s), dFdy(s));
+#elif defined(SHADER_ANISO)
+    return imageAnisotropic(s, dFdx(s), dFdy(s));
+#elif defined(QUERY_LOD)
+    return textureLod(baseTexture, s, textureQueryLod(baseTexture, s).x);
+#else
+    return texture(baseTexture, s);
+#endif
+}
+
+void main() {
+#ifdef CONSTANT
+    outColor = frameOutput(vec3(0.5, 0.4, 0.3));
+#elif defined(PEER)
+    vec2 s = mat2(draw.uvTransform.xy, draw.uvTransform.zw) * uv;
+    vec4 color = baseSample(s);
+    vec3 N = normalize(worldNormal);
+    vec3 L = normalize(frame.cameraPosition.xyz - worldPosition);
+    vec3 V = L;
+    vec3 R = reflect(-L, N);
+    vec3 diffuse = max(dot(N, L), 0.0) * vec3(1.0);
+    float specular = pow(max(dot(R, V), 0.0), 16.0) * color.a;
+    outColor = frameOutput(diffuse * color.rgb + specular);
+#else
+    bool front = gl_FrontFacing;
+    vec2 s = mat2(draw.uvTransform.xy, draw.uvTransform.zw) * uv;
+    vec3 albedo = baseSample(s).rgb * draw.color.rgb;
+    vec3 n = front ? worldNormal : -worldNormal;
+    vec3 radiance = blinnPhong(albedo, worldPosition, n);
+    radiance += draw.technique.rgb;
+    outColor = frameOutput(radiance);
+#endif
+}
