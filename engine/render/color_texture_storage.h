@@ -7,12 +7,12 @@
 // of the sRGB frame of the peer's quad (BENCHMARKS.md, "The quad's anisotropy"), while for
 // trilinear the two storages cost the same and 8 bits take half the memory.
 // The others force one storage for every image colour texture, for measurement only
-// (texel-bench-peer's BM_PeerQuadAblation): Srgb8, LinearF16, or Unorm8Raw, the file's bytes
+// (texel-bench-peer's BM_PeerQuadAblation): Srgb8, LinearF16, LinearF32 (RGBA32F), or Unorm8Raw, the file's bytes
 // as R8G8B8A8_UNORM, read without the decode (not texel's picture: only to time the decode).
 // Set it before a renderer uploads its scene, from the thread that makes it.
 namespace texel {
 
-enum class ColorTextureStorage { Auto, Srgb8, Unorm8Raw, LinearF16 };
+enum class ColorTextureStorage { Auto, Srgb8, Unorm8Raw, LinearF16, LinearF32 };
 
 void setColorTextureStorage(ColorTextureStorage storage);
 ColorTextureStorage colorTextureStorage();

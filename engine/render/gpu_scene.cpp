@@ -91,6 +91,8 @@ std::string textureKeyOf(const Material& material, const std::string& texName) {
     switch (storageOf(material, texName)) {
     case ColorTextureStorage::LinearF16:
         return texName + " (linear RGBA16F)";
+    case ColorTextureStorage::LinearF32:
+        return texName + " (linear RGBA32F)";
     case ColorTextureStorage::Unorm8Raw:
         return texName + " (raw UNORM8)";
     default:
@@ -121,6 +123,8 @@ ImageData loadMaterialTexture(const Context& ctx, const MeshInstance& instance,
         // within 2^-11 relative (the darkest, 1/255 / 12.92, is a normal half), and the mip
         // chain is then averaged in linear light without re-quantizing each level to 8 bits.
         return convert(image, PixelType::F16, ColorSpace::SRGB);
+    case ColorTextureStorage::LinearF32:
+        return convert(image, PixelType::F32, ColorSpace::SRGB);
     case ColorTextureStorage::Unorm8Raw:
         image.colorSpace = ColorSpace::Linear; // the bytes read as values (measurement only)
         return image;

@@ -208,14 +208,19 @@ void printTable() {
     if (median(cases().front().label) <= 0) return; // not run (--benchmark_filter)
     std::printf("\n| the same work, 1280x720 | peer ms (with present) | texel GPU ms | texel / peer "
                 "| texel HDR + tonemap ms | / peer |\n|---|---|---|---|---|---|\n");
-    std::string source;
+    std::string source, fromFile;
     for (const PeerCase& c : cases()) {
         const double peer = peerMs(c.peerConfig, c.peerMs, source);
+        if (source != "../shared/LAVAPIPE.md") fromFile = source;
         const double texel = median(c.label), hdr = median(c.label + " hdr");
         std::printf("| %s | %.2f | %.2f | %.2fx | %.2f | %.2fx |\n", c.label.c_str(), peer, texel,
                     texel / peer, hdr, hdr / peer);
     }
-    std::printf("\npeer figures from %s\n", source.c_str());
+    // Rows the results file has no figure for fall back to ../shared/LAVAPIPE.md's.
+    std::printf("\npeer figures from %s\n",
+                fromFile.empty()
+                    ? "../shared/LAVAPIPE.md"
+                    : (fromFile + " where it has the row, else ../shared/LAVAPIPE.md").c_str());
 }
 
 // TEXEL_PEER_SCENES=DIR: each case's scene as DIR/NN.toml (its label on the first line), so

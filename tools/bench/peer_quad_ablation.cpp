@@ -63,6 +63,8 @@ std::vector<QuadRow> rows() {
          S::Unorm8Raw},
         {"trilinear, UNORM8 (not texel's picture)", "trilinear", {}, S::Unorm8Raw},
         {"trilinear, linear RGBA16F", "trilinear", {}, S::LinearF16},
+        {"anisotropic, linear RGBA32F (no conversion at all)", "anisotropic", {}, S::LinearF32},
+        {"trilinear, linear RGBA32F", "trilinear", {}, S::LinearF32},
         {"ablation source, nothing replaced", "anisotropic", baseline},
         {"anisotropic, texture(s, uv, bias) (the peer's call)", "anisotropic", bias},
         {"trilinear, texture(s, uv, bias)", "trilinear", bias},
