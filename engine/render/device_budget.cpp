@@ -87,8 +87,14 @@ void checkSceneImages(const Scene& scene, const DeviceLimits& limits) {
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         const Material& m = scene.meshes[i].material;
         const std::string prefix = "'mesh." + std::to_string(i) + ".material.";
-        if (!isBuiltinTexture(m.texture))
-            check(m.texture, 4, prefix + "texture'", "the RGBA8 texture with its mip chain");
+        // filter = anisotropic keeps it as linear RGBA16F (engine/render/color_texture_storage.h).
+        if (!isBuiltinTexture(m.texture)) {
+            if (m.filter == "anisotropic")
+                check(m.texture, 8, prefix + "texture'",
+                      "the RGBA16F texture (filter anisotropic) with its mip chain");
+            else
+                check(m.texture, 4, prefix + "texture'", "the RGBA8 texture with its mip chain");
+        }
         // A solid height baked at upload (passes/procedural/procedural_height.h; height_resolution
         // is declared by the techniques that bake it): an RGBA32F image with its mip chain,
         // and relief's quadtree of it the same again.

@@ -79,7 +79,8 @@ ImageData modelImage(const Context& ctx, const MeshInstance& instance, const std
 // anisotropic reads it as linear RGBA16F, every other filter as 8-bit sRGB; the function
 // textures' placeholder is always the 8-bit one.
 ColorTextureStorage storageOf(const Material& material, const std::string& texName) {
-    if (texName == kFunctionTexture) return ColorTextureStorage::Srgb8;
+    // sat builds its table from the 8-bit sRGB image (GpuScene::buildDraw looks it up by name).
+    if (texName == kFunctionTexture || material.filter == "sat") return ColorTextureStorage::Srgb8;
     if (gColorTextureStorage != ColorTextureStorage::Auto) return gColorTextureStorage;
     return material.filter == "anisotropic" ? ColorTextureStorage::LinearF16
                                             : ColorTextureStorage::Srgb8;
