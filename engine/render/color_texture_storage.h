@@ -3,9 +3,9 @@
 // Auto, texel's choice: filter = anisotropic reads it as linear RGBA16F (decoded from sRGB on
 // the CPU), every other filter as R8G8B8A8_SRGB (the sampler decodes before filtering). Why:
 // llvmpipe's anisotropic sampler is an elliptical filter of 16-25 point reads a pixel even on a
-// round footprint, each decoding an sRGB texel; from half floats the same filter cost 0.85-0.88
-// of the sRGB frame of the peer's quad (BENCHMARKS.md, "The quad's anisotropy"), while for
-// trilinear the two storages cost the same and 8 bits take half the memory.
+// round footprint, each decoding an sRGB texel; from half floats the peer's quad frame took
+// 0.80-0.89 of the sRGB8 one (BENCHMARKS.md, "The quad's anisotropy"). Trilinear keeps 8 bits
+// (half the memory) until a quiet measurement says its similar gain is worth it.
 // The others force one storage for every image colour texture, for measurement only
 // (texel-bench-peer's BM_PeerQuadAblation): Srgb8, LinearF16, LinearF32 (RGBA32F), or Unorm8Raw, the file's bytes
 // as R8G8B8A8_UNORM, read without the decode (not texel's picture: only to time the decode).
