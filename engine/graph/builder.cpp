@@ -160,6 +160,10 @@ void PassBuilder::frontFace(VkFrontFace face) {
     graph_.nodes_[pass_].frontFace = face;
 }
 
+void PassBuilder::scissor(VkRect2D rect) {
+    graph_.nodes_[pass_].scissor = rect;
+}
+
 void PassBuilder::sideEffect() {
     graph_.nodes_[pass_].sideEffect = true;
 }

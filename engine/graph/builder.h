@@ -66,6 +66,13 @@ class PassBuilder {
     // pipeline takes the front face as dynamic state; the graph sets it when rendering begins.
     void frontFace(VkFrontFace face);
 
+    // The part of the attachments this graphics pass draws into: the graph sets it as the
+    // scissor when the pass's drawing begins (clipped to the attachments). The render area stays
+    // the attachments' whole extent, so a clear still clears all of it and the next pass may
+    // draw inside the same rendering. Unset: the whole extent. texel-view clips the main view to
+    // what its opaque panel leaves visible, so hidden pixels are not shaded.
+    void scissor(VkRect2D rect);
+
     // The pass has effects the graph cannot see (readback by the host, a query): never cull it.
     void sideEffect();
 

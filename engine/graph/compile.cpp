@@ -284,6 +284,7 @@ void RenderGraph::order() {
         cp.kind = node.kind;
         cp.sideEffect = node.sideEffect;
         cp.frontFace = node.frontFace;
+        cp.scissor = node.scissor;
         cp.uses = node.uses;
         passes_.push_back(std::move(cp));
     }

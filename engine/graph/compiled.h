@@ -78,6 +78,7 @@ struct CompiledPass {
     PassKind kind = PassKind::Graphics;
     bool sideEffect = false;
     VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE; // PassBuilder::frontFace
+    std::optional<VkRect2D> scissor;                         // PassBuilder::scissor
     std::vector<ResourceUse> uses;
     std::vector<BarrierRecord> barriers; // recorded before the pass, as one vkCmdPipelineBarrier2
 };

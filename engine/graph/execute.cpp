@@ -191,6 +191,26 @@ VkImageView RenderGraph::attachmentView(const CompiledPass& pass, const Resource
     return view;
 }
 
+// A graphics pass's viewport (the attachments' extent), scissor (PassBuilder::scissor clipped
+// to the extent, else the extent) and winding, when its drawing begins.
+static void setDrawState(const CompiledPass& pass, VkExtent2D extent, VkCommandBuffer cmd) {
+    // Positive height, origin top-left: texel's shaders are written for Vulkan's y-down clip space.
+    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, extent};
+    if (pass.scissor) {
+        const int64_t x0 = std::clamp<int64_t>(pass.scissor->offset.x, 0, extent.width),
+                      y0 = std::clamp<int64_t>(pass.scissor->offset.y, 0, extent.height),
+                      x1 = std::clamp<int64_t>(int64_t(pass.scissor->offset.x) +
+                                                   pass.scissor->extent.width, x0, extent.width),
+                      y1 = std::clamp<int64_t>(int64_t(pass.scissor->offset.y) +
+                                                   pass.scissor->extent.height, y0, extent.height);
+        scissor = {{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+    }
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdSetFrontFace(cmd, pass.frontFace);
+}
+
 void RenderGraph::beginRendering(const CompiledPass& pass, VkCommandBuffer cmd) const {
     std::vector<VkRenderingAttachmentInfo> colors;
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -231,12 +251,7 @@ void RenderGraph::beginRendering(const CompiledPass& pass, VkCommandBuffer cmd) 
     info.pColorAttachments = colors.data();
     info.pDepthAttachment = hasDepth ? &depth : nullptr;
     vkCmdBeginRendering(cmd, &info);
-    // Positive height, origin top-left: texel's shaders are written for Vulkan's y-down clip space.
-    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdSetFrontFace(cmd, pass.frontFace);
+    setDrawState(pass, extent, cmd);
 }
 
 void RenderGraph::recordPass(Context& context, uint32_t passIndex, VkCommandBuffer cmd,
@@ -272,12 +287,7 @@ void RenderGraph::execute(Context& context, Allocator& allocator, VkCommandBuffe
             const VkExtent2D e = mipExtent2D(images_[u.index].desc, u.range.baseMip);
             extent = {std::min(extent.width, e.width), std::min(extent.height, e.height)};
         }
-        const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
-                                  0.0f, 1.0f};
-        const VkRect2D scissor{{0, 0}, extent};
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
-        vkCmdSetFrontFace(cmd, pass.frontFace);
+        setDrawState(pass, extent, cmd);
     };
     for (uint32_t p = 0; p < passes_.size(); ++p) {
         // llvmpipe bins draws and rasterizes later, so timestamps between graphics passes in one

@@ -131,6 +131,7 @@ class RenderGraph {
         PassKind kind;
         bool sideEffect = false;
         VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+        std::optional<VkRect2D> scissor;
         std::vector<ResourceUse> uses;
         std::unique_ptr<PassDataBase> data;
         ExecuteFn execute;

@@ -210,6 +210,7 @@ ViewOutput FrameRenderer::recordView(RenderGraph& graph, const FrameShared& shar
     frame.frontFace =
         desc.camera.mirrored() ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
     frame.viewName = desc.name;
+    frame.scissor = desc.scissor;
     const bool main = desc.name.empty();
     frame.uniforms = main ? shared.mainUniforms
                           : writeUniforms(graph, desc.name + " uniforms",
@@ -406,23 +407,24 @@ void FrameRenderer::takeScene(const Scene& target, const SceneChangePlan& plan) 
 
 ImageHandle FrameRenderer::addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display,
                                     ImageHandle* hdrOut, ImageHandle* depthOut,
-                                    FrameShared* sharedOut) {
+                                    FrameShared* sharedOut, std::optional<VkRect2D> visible) {
     NoPipelineCreation noCompiles("FrameRenderer::addFrame"); // prepare() made them all
     const FrameShared shared = beginFrame(graph, extent);
     if (sharedOut) *sharedOut = shared;
+    ViewDesc view = mainView(extent);
+    view.scissor = visible;
     if (drawsDisplayDirectly()) {
-        ViewDesc view = mainView(extent);
         view.color = display;
         const ViewOutput main = recordView(graph, shared, view);
         if (hdrOut) *hdrOut = {};
         if (depthOut) *depthOut = main.depth;
         return main.color;
     }
-    const ViewOutput main = recordView(graph, shared, mainView(extent));
+    const ViewOutput main = recordView(graph, shared, view);
     if (hdrOut) *hdrOut = main.color;
     if (depthOut) *depthOut = main.depth;
     return tonemap_.record(graph, main.color, gpuScene_->scene().output.exposure, ToneMap::Clamp,
-                           display);
+                           display, visible);
 }
 
 void FrameRenderer::clearColor(RenderGraph& graph, FrameResources& frame) {
@@ -447,7 +449,8 @@ RenderResult FrameRenderer::render(const RenderRequest& request) {
     ImageHandle hdr, depth;
     std::unique_ptr<Readback> displayReadback, hdrReadback, depthReadback;
     duringStage("building the frame's render graph", [&] {
-        ImageHandle display = addFrame(graph, VkExtent2D{out.width, out.height}, {}, &hdr, &depth);
+        ImageHandle display = addFrame(graph, VkExtent2D{out.width, out.height}, {}, &hdr, &depth,
+                                       nullptr, request.visible);
         displayReadback = std::make_unique<Readback>(allocator_, graph, display,
                                                      graph.imageDesc(display), "display");
         if (request.readHdr)

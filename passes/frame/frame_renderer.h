@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct RenderRequest {
     bool timings = false;       // GPU timestamps per pass
     bool submitPerPass = false; // exact per-pass graphics times on lavapipe (see LAVAPIPE.md)
     bool readDepth = false;     // also read back the frame's depth (D32 as float, for tests)
+    // Draw only this part of the picture (addFrame's `visible`; tests of texel-view's clip).
+    std::optional<VkRect2D> visible;
 };
 
 struct RenderResult {
@@ -114,10 +117,16 @@ class FrameRenderer {
     // direct display: there is none).
     // `shared` (when given) receives what beginFrame made (texel-view's debug view reads the
     // shadow maps and the scene's images from it).
+    // `visible` (when given) is the part of the display that will be seen: something opaque
+    // drawn later covers the rest (texel-view's docked panel). The main view and the tonemap
+    // draw only there (ViewDesc::scissor), the camera unchanged, so those pixels equal the
+    // whole frame's; outside it the display holds the clear colour (or, tonemapped, nothing
+    // defined) for the cover to hide.
     struct FrameShared;
     ImageHandle addFrame(RenderGraph& graph, VkExtent2D extent, ImageHandle display = {},
                          ImageHandle* hdr = nullptr, ImageHandle* depth = nullptr,
-                         FrameShared* shared = nullptr);
+                         FrameShared* shared = nullptr,
+                         std::optional<VkRect2D> visible = std::nullopt);
 
     // What every view of one frame shares: the scene's resources, the shadow maps (recorded
     // by beginFrame) and the lights' uniforms.

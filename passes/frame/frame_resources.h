@@ -102,6 +102,9 @@ struct FrameResources {
     // faces, so gl_FrontFacing (by which shaders flip normals) means the same in every view.
     ViewCamera camera;
     VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    // The part of the target that is seen (ViewDesc::scissor): every pass drawing through
+    // colorAttachment/depthAttachment draws only there. Unset: all of it.
+    std::optional<VkRect2D> scissor;
     std::string viewName; // empty for the main view
     // Indexed by draw: true for the draws this view leaves out (ViewDesc::hidden).
     std::vector<bool> hidden;
@@ -133,11 +136,11 @@ struct FrameResources {
     // In a graphics pass's setup: the view's colour (its layer) and depth as attachments, with
     // the view's front face. Store the returned versions back into hdr / depth.
     [[nodiscard]] ImageHandle colorAttachment(PassBuilder& b) {
-        b.frontFace(frontFace);
+        drawState(b);
         return b.colorAttachment(hdr, colorLoad(), 0, hdrLayer);
     }
     [[nodiscard]] ImageHandle depthAttachment(PassBuilder& b) {
-        b.frontFace(frontFace);
+        drawState(b);
         return b.depthAttachment(depth, depthLoad());
     }
     // A pass name in this view: "forward" in the main view, "mirror: forward" in another.
@@ -153,6 +156,10 @@ struct FrameResources {
     }
 
   private:
+    void drawState(PassBuilder& b) const {
+        b.frontFace(frontFace);
+        if (scissor) b.scissor(*scissor);
+    }
     bool colorCleared_ = false, depthCleared_ = false;
 };
 

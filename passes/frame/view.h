@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ struct ViewDesc {
     uint32_t layer = PassBuilder::allLayers;
     // Draws (indices into GpuScene::draws()) the view leaves out: a mirror leaves out itself.
     std::vector<uint32_t> hidden;
+    // The part of the target that is seen, when something opaque covers the rest (texel-view's
+    // panel): the view's passes draw only there (PassBuilder::scissor). The camera and its
+    // projection are the whole target's, so what is drawn equals the unclipped view's pixels.
+    std::optional<VkRect2D> scissor;
 };
 
 struct ViewOutput {

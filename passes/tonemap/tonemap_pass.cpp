@@ -32,7 +32,7 @@ TonemapPass::TonemapPass(Context& ctx, SamplerCache& samplers, VkFormat outputFo
 }
 
 ImageHandle TonemapPass::record(RenderGraph& graph, ImageHandle hdr, float exposure, ToneMap mode,
-                                ImageHandle target) const {
+                                ImageHandle target, std::optional<VkRect2D> scissor) const {
     struct Data {
         ImageHandle hdr, out;
     };
@@ -50,6 +50,7 @@ ImageHandle TonemapPass::record(RenderGraph& graph, ImageHandle hdr, float expos
         [&](PassBuilder& b, Data& d) {
             d.hdr = b.read(hdr, Access::SampledFragment);
             d.out = b.colorAttachment(target, AttachmentLoad::dontCare());
+            if (scissor) b.scissor(*scissor);
         },
         [this, params](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             pipeline_.bind(cmd);

@@ -6,6 +6,7 @@
 #include "engine/render/pipeline.h"
 #include "engine/resources/sampler_cache.h"
 
+#include <optional>
 #include <string>
 
 namespace texel {
@@ -21,8 +22,10 @@ class TonemapPass {
     TonemapPass(Context& ctx, SamplerCache& samplers, VkFormat outputFormat = kDisplayFormat);
 
     // Reads `hdr`, returns a new display image of the same size (or writes into `target` if valid).
+    // With `scissor`, only that part of the target is written (the rest stays undefined).
     ImageHandle record(RenderGraph& graph, ImageHandle hdr, float exposure, ToneMap mode,
-                       ImageHandle target = {}) const;
+                       ImageHandle target = {},
+                       std::optional<VkRect2D> scissor = std::nullopt) const;
 
   private:
     Pipeline pipeline_;

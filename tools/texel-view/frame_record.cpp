@@ -20,8 +20,12 @@ std::unique_ptr<Readback> recordFrame(ViewerSession& s, RenderGraph& graph, uint
     ImageHandle target = graph.importImage("swapchain", swapchain.image(image), acquired);
     ImageHandle hdr, depth;
     FrameRenderer::FrameShared shared;
+    // The opaque docked panel hides part of the window: the frame draws only the rest.
+    const ImDrawData& panel = *ImGui::GetDrawData();
+    const std::optional<VkRect2D> visible = s.panel.visibleArea(
+        swapchain.extent(), panel.FramebufferScale.x, panel.FramebufferScale.y);
     ImageHandle display =
-        renderer.addFrame(graph, swapchain.extent(), target, &hdr, &depth, &shared);
+        renderer.addFrame(graph, swapchain.extent(), target, &hdr, &depth, &shared, visible);
     // A scene replaced since the source was picked may lack it: the final picture then.
     try {
         DebugViewPass::checkSource(s.panel.debug, renderer.gpuScene(), shadowLayerCount(s.scene()));
@@ -35,8 +39,7 @@ std::unique_ptr<Readback> recordFrame(ViewerSession& s, RenderGraph& graph, uint
     // The panel draws in the rendering of the pass before it: with direct display that pass
     // rendered the display with the main view's depth, so the panel declares it too.
     const bool withDepth = display == frameDisplay && renderer.drawsDisplayDirectly();
-    display =
-        s.overlay->record(graph, display, *ImGui::GetDrawData(), withDepth ? depth : ImageHandle{});
+    display = s.overlay->record(graph, display, panel, withDepth ? depth : ImageHandle{});
     std::unique_ptr<Readback> shot;
     if (screenshot)
         shot = std::make_unique<Readback>(s.allocator, graph, display, swapchain.image(image).desc,

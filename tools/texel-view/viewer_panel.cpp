@@ -14,6 +14,7 @@ namespace texel {
 namespace {
 
 constexpr size_t kHistory = 120; // frames in the frame-time graph
+constexpr float kPanelWidth = 360;
 
 std::string vec3Text(const float* v) {
     return "[" + numberText(v[0]) + "," + numberText(v[1]) + "," + numberText(v[2]) + "]";
@@ -77,10 +78,14 @@ std::string ViewerPanel::layoutKey(const std::string& key) {
 }
 
 void printRect(const std::string& key) {
-    if (key.empty()) return;
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-    std::printf("texel-view: widget %s %d %d %d %d\n", key.c_str(), int(a.x), int(a.y),
-                int(b.x - a.x), int(b.y - a.y));
+    printRect(key, a.x, a.y, b.x - a.x, b.y - a.y);
+}
+
+void printRect(const std::string& key, float x, float y, float w, float h) {
+    if (key.empty()) return;
+    std::printf("texel-view: widget %s %d %d %d %d\n", key.c_str(), int(x), int(y), int(w),
+                int(h));
     std::fflush(stdout);
 }
 
@@ -92,15 +97,39 @@ double ViewerPanel::meanFrameMs(size_t frames) const {
     return n ? sum / double(n) : 0.0;
 }
 
+std::optional<VkRect2D> ViewerPanel::visibleArea(VkExtent2D extent, float scaleX,
+                                                  float scaleY) const {
+    if (!cover_) return std::nullopt;
+    return uncoveredArea(CoverRect{cover_->x0 * scaleX, cover_->y0 * scaleY, cover_->x1 * scaleX,
+                                   cover_->y1 * scaleY},
+                         extent);
+}
+
 PanelEdits ViewerPanel::draw(const Scene& scene) {
     PanelEdits edits;
+    cover_.reset();
     if (help) helpWindow();
     if (!visible) return edits;
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, ImGui::GetIO().DisplaySize.y - 16),
-                             ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowBgAlpha(0.85f);
-    if (ImGui::Begin("texel")) {
+    // Docked to the window's left edge, its whole height, and opaque: the frame then draws only
+    // the part beside it (panel_cover.h). While it stays docked it follows the window's height.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, display.y), ImGuiCond_FirstUseEver);
+    if (docked_ && display.y != dockedHeight_) {
+        ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2(dockedWidth_, display.y), ImGuiCond_Always);
+    }
+    ImGui::SetNextWindowBgAlpha(1.0f);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+    const bool open = ImGui::Begin("texel");
+    ImGui::PopStyleVar();
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    docked_ = !ImGui::IsWindowCollapsed() && pos.x <= 0 && pos.y <= 0 && size.y >= display.y;
+    dockedWidth_ = size.x;
+    dockedHeight_ = display.y;
+    if (!ImGui::IsWindowCollapsed()) cover_ = CoverRect{pos.x, pos.y, pos.x + size.x, pos.y + size.y};
+    printRect(layoutKey("panel"), pos.x, pos.y, size.x, size.y);
+    if (open) {
         ImGui::PushItemWidth(170);
         if (!shaderError_.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 90, 255));

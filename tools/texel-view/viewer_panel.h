@@ -7,6 +7,7 @@
 #include "engine/graph/gpu_timer.h"
 #include "engine/scene/scene.h"
 #include "tools/texel-view/debug_view_pass.h"
+#include "tools/texel-view/panel_cover.h"
 
 #include <deque>
 #include <optional>
@@ -51,6 +52,12 @@ class ViewerPanel {
     // the renderer's current one; returns this frame's edits.
     PanelEdits draw(const Scene& scene);
 
+    // The part of the framebuffer (`extent`, ImGui's display scaled by `scale`) that the panel
+    // drawn last leaves visible, when it is opaque and docked to an edge (panel_cover.h);
+    // none when it is hidden, collapsed or floating.
+    std::optional<VkRect2D> visibleArea(VkExtent2D extent, float scaleX = 1,
+                                        float scaleY = 1) const;
+
     // What the last batch did: a refused change's one line (shown in red until the next change),
     // or empty.
     void setResult(const std::string& error) { error_ = error; }
@@ -79,10 +86,15 @@ class ViewerPanel {
     std::deque<float> frameMs_; // the last frames' wall times, oldest first
     std::vector<PassTiming> passes_;
     bool resetCamera_ = false;
+    std::optional<CoverRect> cover_; // the panel window's rectangle (ImGui units), when drawn open
+    bool docked_ = false;            // at the left edge, the display's whole height
+    float dockedWidth_ = 0, dockedHeight_ = 0;
 };
 
 // Prints the last ImGui item's rectangle under `key` (nothing for an empty key).
 void printRect(const std::string& key);
+// The same for a rectangle given (the panel window's: "panel").
+void printRect(const std::string& key, float x, float y, float w, float h);
 
 // The keys texel-view answers to, one "KEY  what" line each (the help window and --help).
 const std::vector<std::pair<std::string, std::string>>& viewerKeys();
