@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 namespace {
@@ -57,20 +58,29 @@ TEST(PanelCover, TheVisibleAreaIsThePartBesideADockedPanel) {
     EXPECT_EQ(all->extent.width * all->extent.height, 0u);
 }
 
-// With the panel open, the window beside it (2 columns after its right edge on, past its
-// border's anti-aliased fringe) equals texel-render's picture exactly: direct display (default)
-// and a tonemapped scene whose mirror records a second view (mirror-plane).
+// With the panel open, the frame draws only beside it (the viewer says where), and the window
+// there (2 columns after the panel's right edge on, past its border's anti-aliased fringe)
+// equals texel-render's picture exactly: direct display (default) and a tonemapped scene whose
+// mirror records a second view (mirror-plane). Hidden (F2), the frame is drawn whole again.
 TEST(PanelCover, BesideThePanelTheWindowIsTexelRendersPicture) {
     if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
     for (const std::string scene : {"default", "mirror-plane"}) {
         const fs::path dir = testDir("cover-" + scene);
         const std::string size = " " + scene + " --width 480 --height 160 ";
         const std::string window = (dir / "window.png").string(),
-                          offscreen = (dir / "offscreen.png").string();
-        ASSERT_EQ(runInWindow(dir, size + "--validate --frames 3 --print-widgets --screenshot " +
-                                       window),
+                          offscreen = (dir / "offscreen.png").string(),
+                          script = (dir / "script.txt").string();
+        std::ofstream(script) << "1 screenshot " << window << "\n2 key f2\n";
+        ASSERT_EQ(runInWindow(dir, size + "--validate --frames 4 --print-widgets --script " +
+                                       script),
                   0)
             << readText(dir / "texel-view.err");
+        const std::string out = readText(dir / "texel-view.out");
+        const size_t clipped = out.find("texel-view: frame drawn in 359 0 121 160\n"),
+                     whole = out.find("texel-view: frame drawn whole\n");
+        EXPECT_NE(clipped, std::string::npos) << out;
+        EXPECT_NE(whole, std::string::npos) << "not drawn whole with the panel hidden:\n" << out;
+        EXPECT_LT(clipped, whole);
         PrintedRect r;
         ASSERT_TRUE(panelRect(dir, r)) << "no panel rectangle printed";
         EXPECT_EQ(r.x, 0);

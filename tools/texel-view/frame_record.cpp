@@ -24,6 +24,7 @@ std::unique_ptr<Readback> recordFrame(ViewerSession& s, RenderGraph& graph, uint
     const ImDrawData& panel = *ImGui::GetDrawData();
     const std::optional<VkRect2D> visible = s.panel.visibleArea(
         swapchain.extent(), panel.FramebufferScale.x, panel.FramebufferScale.y);
+    s.panel.printVisible(visible);
     ImageHandle display =
         renderer.addFrame(graph, swapchain.extent(), target, &hdr, &depth, &shared, visible);
     // A scene replaced since the source was picked may lack it: the final picture then.

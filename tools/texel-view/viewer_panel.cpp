@@ -105,6 +105,20 @@ std::optional<VkRect2D> ViewerPanel::visibleArea(VkExtent2D extent, float scaleX
                          extent);
 }
 
+void ViewerPanel::printVisible(const std::optional<VkRect2D>& visible) {
+    if (!printWidgets) return;
+    const std::string line =
+        visible ? "drawn in " + std::to_string(visible->offset.x) + " " +
+                      std::to_string(visible->offset.y) + " " +
+                      std::to_string(visible->extent.width) + " " +
+                      std::to_string(visible->extent.height)
+                : std::string("drawn whole");
+    if (visiblePrinted_ == line) return;
+    visiblePrinted_ = line;
+    std::printf("texel-view: frame %s\n", line.c_str());
+    std::fflush(stdout);
+}
+
 PanelEdits ViewerPanel::draw(const Scene& scene) {
     PanelEdits edits;
     cover_.reset();

@@ -57,6 +57,9 @@ class ViewerPanel {
     // none when it is hidden, collapsed or floating.
     std::optional<VkRect2D> visibleArea(VkExtent2D extent, float scaleX = 1,
                                         float scaleY = 1) const;
+    // With printWidgets, prints the part of the window the frame draws when it changes
+    // ("texel-view: frame drawn in X Y W H", or "... drawn whole").
+    void printVisible(const std::optional<VkRect2D>& visible);
 
     // What the last batch did: a refused change's one line (shown in red until the next change),
     // or empty.
@@ -88,6 +91,7 @@ class ViewerPanel {
     bool resetCamera_ = false;
     std::optional<CoverRect> cover_; // the panel window's rectangle (ImGui units), when drawn open
     bool docked_ = false;            // at the left edge, the display's whole height
+    std::optional<std::string> visiblePrinted_; // printVisible's last line
     float dockedWidth_ = 0, dockedHeight_ = 0;
 };
 
