@@ -65,7 +65,9 @@ int main(int argc, char** argv) {
     app.add_flag("--no-panel", options.noPanel, "start with the panel hidden (F2 shows it)");
     app.add_flag("--print-widgets", options.printWidgets,
                  "print each panel widget's rectangle the first time it is drawn ('texel-view: "
-                 "widget KEY X Y W H'), for scripted clicks");
+                 "widget KEY X Y W H', the panel window's as 'panel'), for scripted clicks, and "
+                 "the part of the window the frame draws when it changes ('texel-view: frame "
+                 "drawn in X Y W H' beside the docked panel, or 'drawn whole')");
     if (int code = texel::parseCommandLine(app, argc, argv, "texel-view"); code >= 0) return code;
     if (list) {
         texel::printList();
