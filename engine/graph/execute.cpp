@@ -198,12 +198,12 @@ static void setDrawState(const CompiledPass& pass, VkExtent2D extent, VkCommandB
     const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, extent};
     if (pass.scissor) {
-        const int64_t x0 = std::clamp<int64_t>(pass.scissor->offset.x, 0, extent.width),
-                      y0 = std::clamp<int64_t>(pass.scissor->offset.y, 0, extent.height),
-                      x1 = std::clamp<int64_t>(int64_t(pass.scissor->offset.x) +
-                                                   pass.scissor->extent.width, x0, extent.width),
-                      y1 = std::clamp<int64_t>(int64_t(pass.scissor->offset.y) +
-                                                   pass.scissor->extent.height, y0, extent.height);
+        const VkRect2D& r = *pass.scissor;
+        const auto clamp = [](int64_t v, int64_t lo, int64_t hi) { return std::clamp(v, lo, hi); };
+        const int64_t x0 = clamp(r.offset.x, 0, extent.width),
+                      y0 = clamp(r.offset.y, 0, extent.height),
+                      x1 = clamp(int64_t(r.offset.x) + r.extent.width, x0, extent.width),
+                      y1 = clamp(int64_t(r.offset.y) + r.extent.height, y0, extent.height);
         scissor = {{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
     }
     vkCmdSetViewport(cmd, 0, 1, &viewport);

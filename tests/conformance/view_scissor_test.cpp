@@ -23,7 +23,9 @@ class ViewScissor : public GpuTest {};
 
 constexpr uint32_t kWidth = 96, kHeight = 64, kLeft = 37; // visible: x >= kLeft
 
-bool inside(uint32_t x) { return x >= kLeft; }
+bool inside(uint32_t x) {
+    return x >= kLeft;
+}
 
 // Pixels inside that differ between a and b; pixels outside that differ from the first one
 // outside (`outsideMixed`).

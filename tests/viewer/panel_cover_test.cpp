@@ -71,9 +71,8 @@ TEST(PanelCover, BesideThePanelTheWindowIsTexelRendersPicture) {
                           offscreen = (dir / "offscreen.png").string(),
                           script = (dir / "script.txt").string();
         std::ofstream(script) << "1 screenshot " << window << "\n2 key f2\n";
-        ASSERT_EQ(runInWindow(dir, size + "--validate --frames 4 --print-widgets --script " +
-                                       script),
-                  0)
+        ASSERT_EQ(
+            runInWindow(dir, size + "--validate --frames 4 --print-widgets --script " + script), 0)
             << readText(dir / "texel-view.err");
         const std::string out = readText(dir / "texel-view.out");
         const size_t clipped = out.find("texel-view: frame drawn in 359 0 121 160\n"),

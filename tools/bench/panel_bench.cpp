@@ -2,14 +2,14 @@
 // frame at 1280x720"): the default scene's frame as texel-view records it (direct display into
 // an 8-bit sRGB target, the panel drawn in the frame's rendering), with and without the panel,
 // the frame drawn only beside the opaque docked panel (what texel-view records: the user's
-// cost), and the panel alone over a cleared target. Each case is a whole command buffer timed by its
-// GPU timestamps (the one figure lavapipe gets right for graphics work), cases in turn so load
+// cost), and the panel alone over a cleared target. Each case is a whole command buffer timed by
+// its GPU timestamps (the one figure lavapipe gets right for graphics work), cases in turn so load
 // from other processes hits them alike; printed as medians and ratios of this run.
 //   build/tools/texel-bench-panel [--benchmark_filter=...]
 #include "bench_util.h"
 #include "engine/graph/transient_cache.h"
-#include "engine/scene/scene_loader.h"
 #include "engine/resources/sampler_cache.h"
+#include "engine/scene/scene_loader.h"
 #include "frame_cases.h"
 #include "passes/frame/frame_renderer.h"
 #include "passes/technique.h"
@@ -113,9 +113,9 @@ struct PanelCases {
         const size_t l = size_t(layout);
         RenderGraph graph;
         graph.useTransientCache(cache);
-        ImageHandle display = graph.createImage(
-            "display", ImageDesc{ImageKind::Image2D, format, kWidth, kHeight, 1, 1, 1,
-                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT});
+        ImageHandle display =
+            graph.createImage("display", ImageDesc{ImageKind::Image2D, format, kWidth, kHeight, 1,
+                                                   1, 1, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT});
         ImageHandle depth;
         if (withFrame) {
             const std::optional<VkRect2D> visible =
@@ -126,13 +126,14 @@ struct PanelCases {
             struct Data {
                 ImageHandle out;
             };
-            display = graph.addPass<Data>(
-                               "clear", PassKind::Graphics,
-                               [&](PassBuilder& b, Data& d) {
-                                   d.out = b.colorAttachment(
-                                       display, AttachmentLoad::clearColor(0.2f, 0.2f, 0.3f, 1));
-                               },
-                               [](const PassResources&, const Data&, VkCommandBuffer) {})
+            display = graph
+                          .addPass<Data>(
+                              "clear", PassKind::Graphics,
+                              [&](PassBuilder& b, Data& d) {
+                                  d.out = b.colorAttachment(
+                                      display, AttachmentLoad::clearColor(0.2f, 0.2f, 0.3f, 1));
+                              },
+                              [](const PassResources&, const Data&, VkCommandBuffer) {})
                           .out;
         }
         if (withPanel)
@@ -171,7 +172,8 @@ void BM_Panel(benchmark::State& state) {
          [&p] { return p.frame(true, true, kDisplay, true, Layout::Narrow); }},
         {"clear", [&p] { return p.frame(false, false); }},
         {"clear + panel", [&p] { return p.frame(false, true); }},
-        {"clear + compact", [&p] { return p.frame(false, true, kDisplay, false, Layout::Compact); }},
+        {"clear + compact",
+         [&p] { return p.frame(false, true, kDisplay, false, Layout::Compact); }},
         {"clear + narrow", [&p] { return p.frame(false, true, kDisplay, false, Layout::Narrow); }},
         {"clear + panel unorm", [&p] { return p.frame(false, true, VK_FORMAT_B8G8R8A8_UNORM); }},
     };
@@ -193,10 +195,10 @@ void printTable() {
     std::printf("\nMedians of this run (GPU ms), default scene %ux%u, direct display\n\n"
                 "| case | GPU ms | / frame |\n|---|---|---|\n",
                 kWidth, kHeight);
-    for (const char* c : {"frame", "frame + panel", "frame beside panel",
-                          "frame beside panel + panel", "frame beside compact + compact",
-                          "frame beside narrow + narrow", "clear", "clear + panel",
-                          "clear + compact", "clear + narrow", "clear + panel unorm"})
+    for (const char* c :
+         {"frame", "frame + panel", "frame beside panel", "frame beside panel + panel",
+          "frame beside compact + compact", "frame beside narrow + narrow", "clear",
+          "clear + panel", "clear + compact", "clear + narrow", "clear + panel unorm"})
         std::printf("| %s | %.2f | %.3fx |\n", c, bench::median(c), bench::median(c) / frame);
     std::printf("\n| layout | vertices | indices | pixels rasterized (overlaps again) | "
                 "screen left visible | alone over a clear (ms) | the frame beside it + it |\n"

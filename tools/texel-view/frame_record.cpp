@@ -22,8 +22,8 @@ std::unique_ptr<Readback> recordFrame(ViewerSession& s, RenderGraph& graph, uint
     FrameRenderer::FrameShared shared;
     // The opaque docked panel hides part of the window: the frame draws only the rest.
     const ImDrawData& panel = *ImGui::GetDrawData();
-    const std::optional<VkRect2D> visible = s.panel.visibleArea(
-        swapchain.extent(), panel.FramebufferScale.x, panel.FramebufferScale.y);
+    const std::optional<VkRect2D> visible =
+        s.panel.visibleArea(swapchain.extent(), panel.FramebufferScale.x, panel.FramebufferScale.y);
     s.panel.printVisible(visible);
     ImageHandle display =
         renderer.addFrame(graph, swapchain.extent(), target, &hdr, &depth, &shared, visible);

@@ -84,8 +84,7 @@ void printRect(const std::string& key) {
 
 void printRect(const std::string& key, float x, float y, float w, float h) {
     if (key.empty()) return;
-    std::printf("texel-view: widget %s %d %d %d %d\n", key.c_str(), int(x), int(y), int(w),
-                int(h));
+    std::printf("texel-view: widget %s %d %d %d %d\n", key.c_str(), int(x), int(y), int(w), int(h));
     std::fflush(stdout);
 }
 
@@ -98,7 +97,7 @@ double ViewerPanel::meanFrameMs(size_t frames) const {
 }
 
 std::optional<VkRect2D> ViewerPanel::visibleArea(VkExtent2D extent, float scaleX,
-                                                  float scaleY) const {
+                                                 float scaleY) const {
     if (!cover_) return std::nullopt;
     return uncoveredArea(CoverRect{cover_->x0 * scaleX, cover_->y0 * scaleY, cover_->x1 * scaleX,
                                    cover_->y1 * scaleY},
@@ -107,12 +106,11 @@ std::optional<VkRect2D> ViewerPanel::visibleArea(VkExtent2D extent, float scaleX
 
 void ViewerPanel::printVisible(const std::optional<VkRect2D>& visible) {
     if (!printWidgets) return;
-    const std::string line =
-        visible ? "drawn in " + std::to_string(visible->offset.x) + " " +
-                      std::to_string(visible->offset.y) + " " +
-                      std::to_string(visible->extent.width) + " " +
-                      std::to_string(visible->extent.height)
-                : std::string("drawn whole");
+    const std::string line = visible ? "drawn in " + std::to_string(visible->offset.x) + " " +
+                                           std::to_string(visible->offset.y) + " " +
+                                           std::to_string(visible->extent.width) + " " +
+                                           std::to_string(visible->extent.height)
+                                     : std::string("drawn whole");
     if (visiblePrinted_ == line) return;
     visiblePrinted_ = line;
     std::printf("texel-view: frame %s\n", line.c_str());
@@ -141,14 +139,14 @@ PanelEdits ViewerPanel::draw(const Scene& scene) {
     docked_ = !ImGui::IsWindowCollapsed() && pos.x <= 0 && pos.y <= 0 && size.y >= display.y;
     dockedWidth_ = size.x;
     dockedHeight_ = display.y;
-    if (!ImGui::IsWindowCollapsed()) cover_ = CoverRect{pos.x, pos.y, pos.x + size.x, pos.y + size.y};
+    if (!ImGui::IsWindowCollapsed())
+        cover_ = CoverRect{pos.x, pos.y, pos.x + size.x, pos.y + size.y};
     printRect(layoutKey("panel"), pos.x, pos.y, size.x, size.y);
     if (open) {
         ImGui::PushItemWidth(170);
         if (!shaderError_.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 90, 255));
-            ImGui::TextWrapped("%s (the previous pipelines keep rendering)",
-                               shaderError_.c_str());
+            ImGui::TextWrapped("%s (the previous pipelines keep rendering)", shaderError_.c_str());
             ImGui::PopStyleColor();
         }
         if (!error_.empty()) {
@@ -279,8 +277,8 @@ void ViewerPanel::timingSection(const Scene& scene) {
         ImGui::Text("frame %.1f ms (%.0f fps), mean of %zu: %.1f ms", last,
                     last > 0 ? 1000.0f / last : 0.0f, frameMs_.size(), mean);
         std::vector<float> history(frameMs_.begin(), frameMs_.end());
-        ImGui::PlotLines("##frames", history.data(), int(history.size()), 0, nullptr, 0.0f,
-                         FLT_MAX, ImVec2(300, 40));
+        ImGui::PlotLines("##frames", history.data(), int(history.size()), 0, nullptr, 0.0f, FLT_MAX,
+                         ImVec2(300, 40));
     }
     ImGui::Text("%zu meshes, %zu lights, present mode %s (V)", scene.meshes.size(),
                 scene.lights.size(), presentMode.c_str());

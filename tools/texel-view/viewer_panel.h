@@ -12,8 +12,8 @@
 #include <deque>
 #include <optional>
 #include <set>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace texel {
@@ -37,16 +37,16 @@ DrawCounts drawCounts(const GpuScene& scene);
 
 class ViewerPanel {
   public:
-    bool visible = true;       // F2
-    bool help = false;         // H / F1
+    bool visible = true; // F2
+    bool help = false;   // H / F1
     // --print-widgets: print each widget's rectangle ("texel-view: widget KEY X Y W H") the first
     // time it is drawn: the parameters by their keys, "Scene header", "scene" (the picker).
     bool printWidgets = false;
     uint32_t selectedMesh = 0;
     std::string presentMode = "fifo"; // shown under the timings
-    DebugSource debug;     // G, the panel's "view", the script's "view"
-    DebugCatalog catalog;  // what the debug view can show (the viewer sets it each frame)
-    DrawCounts counts;     // the frame's draws and triangles (the viewer sets it each frame)
+    DebugSource debug;                // G, the panel's "view", the script's "view"
+    DebugCatalog catalog; // what the debug view can show (the viewer sets it each frame)
+    DrawCounts counts;    // the frame's draws and triangles (the viewer sets it each frame)
 
     // Draws the panel and help windows (between ImGui::NewFrame and ImGui::Render) for `scene`,
     // the renderer's current one; returns this frame's edits.
