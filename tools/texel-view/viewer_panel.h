@@ -7,12 +7,13 @@
 #include "engine/graph/gpu_timer.h"
 #include "engine/scene/scene.h"
 #include "tools/texel-view/debug_view_pass.h"
+#include "tools/texel-view/panel_cover.h"
 
 #include <deque>
 #include <optional>
 #include <set>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace texel {
@@ -36,20 +37,29 @@ DrawCounts drawCounts(const GpuScene& scene);
 
 class ViewerPanel {
   public:
-    bool visible = true;       // F2
-    bool help = false;         // H / F1
+    bool visible = true; // F2
+    bool help = false;   // H / F1
     // --print-widgets: print each widget's rectangle ("texel-view: widget KEY X Y W H") the first
     // time it is drawn: the parameters by their keys, "Scene header", "scene" (the picker).
     bool printWidgets = false;
     uint32_t selectedMesh = 0;
     std::string presentMode = "fifo"; // shown under the timings
-    DebugSource debug;     // G, the panel's "view", the script's "view"
-    DebugCatalog catalog;  // what the debug view can show (the viewer sets it each frame)
-    DrawCounts counts;     // the frame's draws and triangles (the viewer sets it each frame)
+    DebugSource debug;                // G, the panel's "view", the script's "view"
+    DebugCatalog catalog; // what the debug view can show (the viewer sets it each frame)
+    DrawCounts counts;    // the frame's draws and triangles (the viewer sets it each frame)
 
     // Draws the panel and help windows (between ImGui::NewFrame and ImGui::Render) for `scene`,
     // the renderer's current one; returns this frame's edits.
     PanelEdits draw(const Scene& scene);
+
+    // The part of the framebuffer (`extent`, ImGui's display scaled by `scale`) that the panel
+    // drawn last leaves visible, when it is opaque and docked to an edge (panel_cover.h);
+    // none when it is hidden, collapsed or floating.
+    std::optional<VkRect2D> visibleArea(VkExtent2D extent, float scaleX = 1,
+                                        float scaleY = 1) const;
+    // With printWidgets, prints the part of the window the frame draws when it changes
+    // ("texel-view: frame drawn in X Y W H", or "... drawn whole").
+    void printVisible(const std::optional<VkRect2D>& visible);
 
     // What the last batch did: a refused change's one line (shown in red until the next change),
     // or empty.
@@ -79,10 +89,16 @@ class ViewerPanel {
     std::deque<float> frameMs_; // the last frames' wall times, oldest first
     std::vector<PassTiming> passes_;
     bool resetCamera_ = false;
+    std::optional<CoverRect> cover_; // the panel window's rectangle (ImGui units), when drawn open
+    bool docked_ = false;            // at the left edge, the display's whole height
+    std::optional<std::string> visiblePrinted_; // printVisible's last line
+    float dockedWidth_ = 0, dockedHeight_ = 0;
 };
 
 // Prints the last ImGui item's rectangle under `key` (nothing for an empty key).
 void printRect(const std::string& key);
+// The same for a rectangle given (the panel window's: "panel").
+void printRect(const std::string& key, float x, float y, float w, float h);
 
 // The keys texel-view answers to, one "KEY  what" line each (the help window and --help).
 const std::vector<std::pair<std::string, std::string>>& viewerKeys();
