@@ -17,17 +17,6 @@ namespace {
 
 using namespace texel::test;
 
-// The text of the n-th "[camera]" table the viewer printed (C), up to its "far" line.
-std::string camera(const std::string& out, int n) {
-    size_t at = 0;
-    for (int i = 0; i <= n; ++i) {
-        at = out.find("[camera]", at);
-        if (at == std::string::npos) return {};
-        at += 8;
-    }
-    return out.substr(at, out.find("far = ", at) - at);
-}
-
 TEST(ViewerKeys, EveryListedKeyDoesWhatItSays) {
     if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
     const fs::path dir = testDir("keys");
@@ -47,7 +36,7 @@ TEST(ViewerKeys, EveryListedKeyDoesWhatItSays) {
     const std::string out = readText(dir / "texel-view.out");
     std::printf("[ measured ] %s", out.c_str());
 
-    const std::string before = camera(out, 0), dragged = camera(out, 1), reset = camera(out, 2);
+    const std::string before = cameraTable(out, 0), dragged = cameraTable(out, 1), reset = cameraTable(out, 2);
     ASSERT_FALSE(reset.empty()) << out;
     EXPECT_NE(dragged, before) << "the drag did not move the camera";
     EXPECT_EQ(reset, before) << "R did not put back the scene's camera";

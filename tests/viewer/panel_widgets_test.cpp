@@ -189,17 +189,6 @@ TEST_F(ViewerPanelWidgets, TheShadowCheckboxTurnsTheLightsShadowOff) {
     expectLikeSet(shot, " --set light.0.shadow=false", "shadow checkbox cleared");
 }
 
-// C's "[camera]" table from its n-th print.
-std::string cameraPrint(const std::string& out, int n) {
-    size_t at = 0;
-    for (int i = 0; i <= n; ++i) {
-        at = out.find("[camera]", at);
-        if (at == std::string::npos) return {};
-        at += 8;
-    }
-    return out.substr(at, out.find("far = ", at) - at);
-}
-
 // A drag turns the camera; the reset button puts back the scene file's camera exactly.
 TEST_F(ViewerPanelWidgets, TheResetButtonPutsBackTheScenesCamera) {
     const Rect reset = openWidget("reset camera");
@@ -209,8 +198,8 @@ TEST_F(ViewerPanelWidgets, TheResetButtonPutsBackTheScenesCamera) {
                                      click(5, reset.cx(), reset.cy()) +
                                      "7 key c\n7 key f2\n8 screenshot " + shot.string() + "\n",
                                  9);
-    const std::string before = cameraPrint(out, 0), dragged = cameraPrint(out, 1),
-                      back = cameraPrint(out, 2);
+    const std::string before = cameraTable(out, 0), dragged = cameraTable(out, 1),
+                      back = cameraTable(out, 2);
     ASSERT_FALSE(back.empty()) << out;
     EXPECT_NE(dragged, before) << "the drag did not move the camera";
     EXPECT_EQ(back, before) << "the reset button did not put back the scene's camera";

@@ -66,6 +66,18 @@ struct Rect {
     int cy() const { return y + h / 2; }
 };
 
+// The text of the n-th "[camera]" table the viewer printed (key C), up to its "far" line, or
+// empty.
+inline std::string cameraTable(const std::string& out, int n) {
+    size_t at = 0;
+    for (int i = 0; i <= n; ++i) {
+        at = out.find("[camera]", at);
+        if (at == std::string::npos) return {};
+        at += 8;
+    }
+    return out.substr(at, out.find("far = ", at) - at);
+}
+
 // The rectangle printed for `key` ("texel-view: widget KEY X Y W H") in `text`, or all zeros.
 inline Rect widgetIn(const std::string& text, const std::string& key) {
     std::istringstream in(after(text, "widget " + key + " ", "\n"));
