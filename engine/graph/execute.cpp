@@ -87,7 +87,8 @@ void RenderGraph::createTransients(Allocator& allocator) {
         PhysicalImage& p = physicalImages_[i];
         if (node.imported) {
             const ExternalImage& e = node.external;
-            p = {e.image, e.view, e.mipViews, e.layerViews, e.storageViews, e.storedBytesView};
+            p = {e.image,       e.view,         e.mipViews,       e.arrayView,
+                 e.layerViews, e.storageViews, e.storedBytesView};
             continue;
         }
         if (!node.versions.life.used() && !node.versions.exported)
@@ -100,6 +101,8 @@ void RenderGraph::createTransients(Allocator& allocator) {
         p.view = image.view();
         for (uint32_t m = 0; m < desc.mipLevels; ++m)
             p.mipViews.push_back(image.mipView(m));
+        if (desc.kind == ImageKind::Cube || desc.kind == ImageKind::Array2D)
+            p.arrayView = image.arrayView();
         if (image.hasLayerViews())
             for (uint32_t m = 0; m < desc.mipLevels; ++m)
                 for (uint32_t l = 0; l < desc.layers; ++l)

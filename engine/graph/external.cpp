@@ -9,6 +9,8 @@ ExternalImage external(const Image& image) {
     e.desc = image.desc(); // Image resolves mipLevels = 0 and cube layers at creation
     for (uint32_t m = 0; m < e.desc.mipLevels; ++m)
         e.mipViews.push_back(image.mipView(m));
+    if (e.desc.kind == ImageKind::Cube || e.desc.kind == ImageKind::Array2D)
+        e.arrayView = image.arrayView();
     if (image.hasLayerViews())
         for (uint32_t m = 0; m < e.desc.mipLevels; ++m)
             for (uint32_t l = 0; l < e.desc.layers; ++l)

@@ -68,6 +68,17 @@ VkImageView PassResources::mipView(ImageHandle h, uint32_t level) const {
     return views[level];
 }
 
+VkImageView PassResources::arrayView(ImageHandle h) const {
+    check(h, "arrayView");
+    const VkImageView view = graph_.physicalImages_.at(h.index).arrayView;
+    if (!view)
+        throw Error("render graph: pass '" + passName() + "' asks for the 2D-array view of '" +
+                    graph_.images_[h.index].name +
+                    "', which has none (made for cube and array images; an import needs "
+                    "ExternalImage::arrayView)");
+    return view;
+}
+
 VkImageView PassResources::storageView(ImageHandle h, uint32_t level) const {
     check(h, "storageView");
     const auto& views = graph_.physicalImages_.at(h.index).storageViews;

@@ -18,6 +18,8 @@ class PassResources {
     VkImage image(ImageHandle h) const;
     VkImageView view(ImageHandle h) const;
     VkImageView mipView(ImageHandle h, uint32_t level) const;
+    // Image::arrayView: a cube's faces (or an array's layers) as a 2D array, every mip.
+    VkImageView arrayView(ImageHandle h) const;
     // Image::storageView of a transient (made with the image, which has STORAGE usage when a
     // pass declares a storage access) or of an import whose ExternalImage carries it.
     VkImageView storageView(ImageHandle h, uint32_t level) const;

@@ -167,8 +167,9 @@ class RenderGraph {
         VkImage image = VK_NULL_HANDLE;
         VkImageView view = VK_NULL_HANDLE;
         std::vector<VkImageView> mipViews;
-        std::vector<VkImageView> layerViews;   // [mip * layers + layer]; owned by the Image
-        std::vector<VkImageView> storageViews; // [mip], in storageFormat(); owned by the Image
+        VkImageView arrayView = VK_NULL_HANDLE; // cube or array: Image::arrayView
+        std::vector<VkImageView> layerViews;    // [mip * layers + layer]; owned by the Image
+        std::vector<VkImageView> storageViews;  // [mip], in storageFormat(); owned by the Image
         VkImageView storedBytesView = VK_NULL_HANDLE;
     };
     struct PhysicalBuffer {

@@ -46,6 +46,8 @@ struct ExternalImage {
     VkImage image = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
     std::vector<VkImageView> mipViews;
+    // Every mip and layer as a 2D_ARRAY, for a cube or array (Image::arrayView).
+    VkImageView arrayView = VK_NULL_HANDLE;
     // 2D views of one layer of one mip, [mip * layers + layer] (Image::layerView).
     std::vector<VkImageView> layerViews;
     // Per-mip 2D_ARRAY storage views in storageFormat() (Image::storageView).

@@ -189,6 +189,12 @@ Image::Image(Allocator& allocator, const ImageDesc& descIn, const std::string& n
     ctx.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(view_), name);
     for (uint32_t m = 0; m < d.mipLevels; ++m)
         mipViews_.push_back(makeView(levelType, m, 1, 0, d.layers));
+    // A cube-compatible image may always be viewed as a 2D array of its faces (the background
+    // draws the faces themselves: passes/envmap/background_pass.h).
+    if (d.kind == ImageKind::Cube) {
+        cubeArrayView_ = makeView(VK_IMAGE_VIEW_TYPE_2D_ARRAY, 0, d.mipLevels, 0, d.layers);
+        ctx.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(cubeArrayView_), name + " faces");
+    }
     // Rendering into one layer (a shadow-map cascade, a cube face) needs a view of just that
     // layer. Made here, once, so no pass creates a view while recording (STYLE.md point 14).
     constexpr VkImageUsageFlags kAttachment =
@@ -229,6 +235,13 @@ VkImageView Image::storageView(uint32_t level) const {
     return storageViews_[level];
 }
 
+VkImageView Image::arrayView() const {
+    if (desc_.kind == ImageKind::Array2D) return view_;
+    if (!cubeArrayView_)
+        throw Error("image '" + name_ + "': no 2D-array view (made for cube and array images)");
+    return cubeArrayView_;
+}
+
 VkImageView Image::storedBytesView() const {
     if (!storedBytesView_)
         throw Error("image '" + name_ +
@@ -262,6 +275,7 @@ Image& Image::operator=(Image&& o) noexcept {
         image_ = std::exchange(o.image_, VK_NULL_HANDLE);
         view_ = std::exchange(o.view_, VK_NULL_HANDLE);
         mipViews_ = std::move(o.mipViews_);
+        cubeArrayView_ = std::exchange(o.cubeArrayView_, VK_NULL_HANDLE);
         layerViews_ = std::move(o.layerViews_);
         storageViews_ = std::move(o.storageViews_);
         storedBytesView_ = std::exchange(o.storedBytesView_, VK_NULL_HANDLE);
@@ -278,6 +292,8 @@ void Image::release() {
     for (VkImageView v : mipViews_)
         vkDestroyImageView(device, v, nullptr);
     mipViews_.clear();
+    if (cubeArrayView_) vkDestroyImageView(device, cubeArrayView_, nullptr);
+    cubeArrayView_ = VK_NULL_HANDLE;
     for (VkImageView v : layerViews_)
         vkDestroyImageView(device, v, nullptr);
     layerViews_.clear();

@@ -1,6 +1,7 @@
 #pragma once
 // A VkImage with its memory and views: one view of the whole image (2D, cube, 3D or array,
-// all mips), one view per mip level (so a compute pass can read level i and write i+1), and,
+// all mips), one view per mip level (so a compute pass can read level i and write i+1), a cube's
+// faces as a 2D array (every mip), and,
 // for a renderable array or cube, one 2D view per (mip, layer) to render into a single layer.
 // A storage image also has per-mip storage views in storageFormat() (an sRGB one is written
 // through its UNORM twin), and a mutable-format sRGB image a view that samples its stored bytes.
@@ -58,7 +59,11 @@ class Image {
 
     VkImage handle() const { return image_; }
     VkImageView view() const { return view_; }
+    // One mip level, every layer: 2D for a 2D image, 2D_ARRAY for a cube or array, 3D for 3D.
     VkImageView mipView(uint32_t level) const { return mipViews_.at(level); }
+    // Every mip and layer as a 2D_ARRAY: a cube's six faces as layers (the cube's own view() is
+    // a CUBE view), an array's view() itself. Made for cube and array images; Error otherwise.
+    VkImageView arrayView() const;
     // A 2D view of one layer (cube face) of one mip, for rendering into it. Made with the image
     // when it has several layers and an attachment usage; Error otherwise.
     VkImageView layerView(uint32_t level, uint32_t layer) const;
@@ -86,8 +91,9 @@ class Image {
     VkImage image_ = VK_NULL_HANDLE;
     VkImageView view_ = VK_NULL_HANDLE;
     std::vector<VkImageView> mipViews_;
-    std::vector<VkImageView> layerViews_;   // [level * layers + layer]
-    std::vector<VkImageView> storageViews_; // [level], in storageFormat()
+    VkImageView cubeArrayView_ = VK_NULL_HANDLE; // a cube's faces as a 2D array (arrayView)
+    std::vector<VkImageView> layerViews_;        // [level * layers + layer]
+    std::vector<VkImageView> storageViews_;      // [level], in storageFormat()
     VkImageView storedBytesView_ = VK_NULL_HANDLE;
     Allocation allocation_;
     ImageDesc desc_;

@@ -1,5 +1,6 @@
 #include "passes/envmap/background_pass.h"
 
+#include "passes/envmap/background_level.h"
 #include "passes/envmap/environment_map.h"
 #include "shaders/envmap/background.frag.h"
 #include "shaders/envmap/background.vert.h"
@@ -52,6 +53,10 @@ void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
     };
     const EnvironmentResources env = view.environment;
     const Pipeline* pipeline = &pipelines_.at(view.variant.colorFormat(), "environment background");
+    // Level 0 alone where this view magnifies the faces everywhere (the same picture, a cheaper
+    // tap: background_level.h), else every level.
+    const bool levelZero =
+        backgroundMagnified(view.camera.viewProj(), view.extent, env.faceSize, env.rotation);
     const Data& data = graph.addPass<Data>(
         view.passName("environment background"), PassKind::Graphics,
         [&](PassBuilder& b, Data& d) {
@@ -60,16 +65,16 @@ void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
             d.uniforms = b.read(view.uniforms, Access::UniformGraphics);
             readEnvironment(b, env);
         },
-        [pipeline, env](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+        [pipeline, env, levelZero](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             pipeline->bind(cmd);
             VkDescriptorBufferInfo frame{res.buffer(d.uniforms), 0, VK_WHOLE_SIZE};
             const EnvironmentWrites e(res, env);
             std::vector<VkWriteDescriptorSet> writes = {bufferWrite(0, &frame)};
             writes.insert(writes.end(), std::begin(e.writes), std::end(e.writes));
-            // The cube's faces as a 2D array: the image the graph tracks as env.cube (sampled
-            // in the fragment stage, readEnvironment), through EnvironmentMap's own view.
-            const VkDescriptorImageInfo faces{env.cubeSampler, env.cubeLayers,
-                                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            // The cube's faces as a 2D array (sampled in the fragment stage: readEnvironment).
+            const VkDescriptorImageInfo faces{
+                env.cubeSampler, levelZero ? res.mipView(env.cube, 0) : res.arrayView(env.cube),
+                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             writes.push_back(imageWrite(kCubeLayersBinding, &faces));
             pipeline->push(cmd, writes);
             vkCmdDraw(cmd, 36, 1, 0, 0); // six faces, two triangles each

@@ -2,7 +2,6 @@
 
 #include "engine/io/convert.h"
 #include "engine/render/environment_source.h"
-#include "engine/vk/check.h"
 #include "shaders/envmap/cube_to_map.comp.h"
 #include "shaders/envmap/latlong_to_cube.comp.h"
 #include "shaders/envmap/prefilter_ggx.comp.h"
@@ -139,7 +138,7 @@ EnvironmentWrites::EnvironmentWrites(const PassResources& res, const Environment
 
 EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache& samplers,
                                const Environment& env, const MipChainRecorder& mips)
-    : env_(env), device_(ctx.device()) {
+    : env_(env) {
     const EnvironmentSource source =
         loadEnvironmentSource(env, std::min(ctx.features().maxImageDimension2D,
                                             4 * ctx.features().maxImageDimensionCube));
@@ -238,21 +237,7 @@ EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache&
     uniforms_ = Buffer(allocator, sizeof(u), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                        MemoryUsage::Upload, "environment uniforms");
     uniforms_.write(&u, sizeof(u));
-    // Last, so that nothing after it can throw and leak it (the destructor does not run then).
-    {
-        // A cube-compatible image may always be viewed as a 2D array of its faces.
-        VkImageViewCreateInfo v{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-        v.image = cube_.handle();
-        v.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
-        v.format = cube_.desc().format;
-        v.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, cube_.desc().mipLevels, 0, 6};
-        TEXEL_VK(vkCreateImageView(ctx.device(), &v, nullptr, &cubeLayers_));
-        ctx.setName(VK_OBJECT_TYPE_IMAGE_VIEW, uint64_t(cubeLayers_), "environment cube layers");
-    }
-}
-
-EnvironmentMap::~EnvironmentMap() {
-    if (cubeLayers_ != VK_NULL_HANDLE) vkDestroyImageView(device_, cubeLayers_, nullptr);
+    uniformValues_ = u;
 }
 
 EnvironmentResources EnvironmentMap::import(RenderGraph& graph) const {
@@ -263,10 +248,11 @@ EnvironmentResources EnvironmentMap::import(RenderGraph& graph) const {
     r.prefiltered = importSampled(graph, prefiltered_);
     r.uniforms = graph.importBuffer(uniforms_.name(), uniforms_.handle(), uniforms_.size(),
                                     BufferState::after(Access::UniformGraphics));
-    r.cubeLayers = cubeLayers_;
     r.cubeSampler = cubeSampler_;
     r.mapSampler = mapSampler_;
     r.mipLevels = cube_.desc().mipLevels;
+    r.faceSize = cube_.desc().width;
+    r.rotation = glm::vec2(uniformValues_.rotation);
     r.background = env_.background;
     return r;
 }

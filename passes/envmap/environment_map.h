@@ -56,7 +56,6 @@ class EnvironmentMap {
     // Decodes the environment's files (InputError naming a bad one), runs the upload graphs.
     EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache& samplers,
                    const Environment& env, const MipChainRecorder& mips);
-    ~EnvironmentMap();
     EnvironmentMap(const EnvironmentMap&) = delete;
     EnvironmentMap& operator=(const EnvironmentMap&) = delete;
 
@@ -67,9 +66,6 @@ class EnvironmentMap {
     const Image& latLong() const { return latLong_; }
     const Image& sphereMap() const { return sphereMap_; }
     const Image& prefiltered() const { return prefiltered_; }
-    // The cube as a 2D array of its six faces, every mip (the background's faces:
-    // background_pass.h), made once with the cube.
-    VkImageView cubeLayersView() const { return cubeLayers_; }
     const Environment& environment() const { return env_; }
     // The GPU time of each pass that made the cube, maps, mips and prefiltered levels from the
     // uploaded texels (lat-long -> cube, its mips, ..., GGX level k), for the benchmarks.
@@ -77,10 +73,9 @@ class EnvironmentMap {
 
   private:
     Environment env_;
-    VkDevice device_ = VK_NULL_HANDLE;
     Image cube_, latLong_, sphereMap_, prefiltered_;
-    VkImageView cubeLayers_ = VK_NULL_HANDLE;
     Buffer uniforms_;
+    EnvironmentUniforms uniformValues_; // what uniforms_ holds
     VkSampler cubeSampler_ = VK_NULL_HANDLE, mapSampler_ = VK_NULL_HANDLE;
     std::vector<PassTiming> makeTimings_;
 };

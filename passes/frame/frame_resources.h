@@ -81,12 +81,11 @@ struct EnvironmentResources {
     ImageHandle cube, latLong, sphereMap; // sampled in their whole (every mip)
     ImageHandle prefiltered;              // GGX-prefiltered cube, a roughness per level
     BufferHandle uniforms;                // EnvironmentUniforms, std140
-    // `cube` viewed as a 2D array of its faces, every mip (made once by passes/envmap's
-    // EnvironmentMap): the background pass draws the faces themselves.
-    VkImageView cubeLayers = VK_NULL_HANDLE;
     VkSampler cubeSampler = VK_NULL_HANDLE, mapSampler = VK_NULL_HANDLE;
-    uint32_t mipLevels = 0;  // the cube's
-    bool background = false; // drawn behind everything (FrameStage::Background)
+    uint32_t mipLevels = 0;         // the cube's
+    uint32_t faceSize = 0;          // the cube's level 0 side, texels
+    glm::vec2 rotation{1.0f, 0.0f}; // cos, sin of the rotation about +y (EnvironmentUniforms)
+    bool background = false;        // drawn behind everything (FrameStage::Background)
     bool present() const { return cube.valid(); }
 };
 

@@ -4,7 +4,8 @@
 // infinity): the face's texel at the pixel's (s, t), trilinear by the implicit level of detail
 // of (s, t) on the face, times the intensity, written as the frame's output (frameOutput: HDR
 // radiance, or with direct display what the tonemap pass would make of it). The cube is read
-// as a 2D array of its six faces (binding 11, EnvironmentResources::cubeLayers): one 2D tap a
+// as a 2D array of its six faces (binding 11, Image::arrayView; level 0 alone where the view
+// magnifies every face: passes/envmap/background_level.h): one 2D tap a
 // pixel, where a cube lookup would select the face per pixel and filter across face edges.
 // Along a face's edge the bilinear footprint clamps to that face instead (half a texel of the
 // level read).
