@@ -85,6 +85,25 @@ texel_shader_variants(bench/pom_ablation.frag.glsl
     peer_march     "PEER_MARCH"
     peer_shading   "PEER_SHADING"
     peer           "PEER")
+# Measurement only: the background's and embm's fragment shaders with one part replaced at a
+# time (texel-bench-envmap's ablations; the macros are listed in the sources).
+texel_shader_variants(bench/background_ablation.frag.glsl
+    baseline       ""
+    lod0           "LOD0"
+    fetch          "FETCH"
+    constant       "CONSTANT"
+    no_output      "NO_OUTPUT")
+texel_shader_variants(bench/embm_ablation.frag.glsl
+    baseline       ""
+    smooth_n       "SMOOTH_N"
+    tap_const      "TAP_CONST"
+    tap_grad       "TAP_GRAD"
+    tap_lod0       "TAP_LOD0"
+    tap_lod4       "TAP_LOD4"
+    tap_bias2      "TAP_BIAS2"
+    smooth_const   "SMOOTH_N;TAP_CONST"
+    no_lights      "NO_LIGHTS"
+    no_fresnel     "NO_FRESNEL")
 # Level 0 of relief's max-mip quadtree (relief_accel = "quadtree"): from a height image or a
 # built-in function.
 texel_shader_variants(parallax/height_max.comp.glsl  image "IMAGE=1"  function "IMAGE=0")

@@ -85,7 +85,7 @@ target_link_libraries(texel-bench-solid PRIVATE texel_passes texel_reference tex
 set_target_properties(texel-bench-solid PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 # Environment mapping (issue 19): envmap and embm against forward, the background against the
 # trivial pass, making the cube and its prefiltered levels against the bandwidth bound.
-add_executable(texel-bench-envmap bench/envmap_bench.cpp)
+add_executable(texel-bench-envmap bench/envmap_bench.cpp bench/envmap_ablation.cpp)
 target_link_libraries(texel-bench-envmap PRIVATE texel_passes benchmark::benchmark)
 set_target_properties(texel-bench-envmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 

@@ -15,6 +15,7 @@
 #include "engine/core/image_data.h"
 #include "engine/io/save_image.h"
 #include "engine/scene/scene_loader.h"
+#include "envmap_ablation.h"
 #include "frame_cases.h"
 #include "passes/envmap/environment_map.h"
 #include "trivial_pass.h"
@@ -57,10 +58,24 @@ std::string environmentTable(bool background) {
            "\"\nbackground = " + (background ? "true" : "false") + "\n";
 }
 
-// texel-bench-techniques' scene, with the environment (not drawn behind: the meshes' own cost).
-std::string meshScene() {
-    return environmentTable(false) + std::string(bench::kFloorSphereTorusScene);
+} // namespace
+
+namespace bench {
+
+// The meshes' own cost: the environment is not drawn behind them.
+std::string envmapMeshScene() {
+    return environmentTable(false) + std::string(kFloorSphereTorusScene);
 }
+
+std::string envmapBackgroundScene(bool environment) {
+    return (environment ? environmentTable(true) : std::string()) +
+           "[camera]\nposition = [0.0, 0.0, 0.0]\ntarget = [0.3, 0.1, -1.0]\nfov = 60\n"
+           "[output]\nwidth = 1280\nheight = 720\n";
+}
+
+} // namespace bench
+
+namespace {
 
 struct TechniqueCase {
     std::string label;
@@ -83,13 +98,6 @@ std::vector<TechniqueCase> techniqueCases() {
     };
 }
 
-// The environment alone behind an empty scene, and the same scene without it (the clear).
-std::string backgroundScene(bool environment) {
-    return (environment ? environmentTable(true) : std::string()) +
-           "[camera]\nposition = [0.0, 0.0, 0.0]\ntarget = [0.3, 0.1, -1.0]\nfov = 60\n"
-           "[output]\nwidth = 1280\nheight = 720\n";
-}
-
 double frameMs(FrameRenderer& r) {
     RenderRequest request;
     request.timings = true;
@@ -102,7 +110,7 @@ void BM_Frames(benchmark::State& state) {
     // Shadows off: the technique's own cost (texel-bench-techniques' per-technique table).
     for (const TechniqueCase& t : techniqueCases()) {
         renderers.push_back(
-            bench::renderer(loadSceneText(meshScene(), "envmap_bench", ".", t.sets)));
+            bench::renderer(loadSceneText(bench::envmapMeshScene(), "envmap_bench", ".", t.sets)));
         FrameRenderer& r = *renderers.back();
         cases.push_back({t.label, [&r] { return frameMs(r); }});
     }
@@ -128,7 +136,8 @@ void BM_Background(benchmark::State& state) {
                             {"clear only, HDR + tonemap", false, false}};
     for (const auto& [key, environment, direct] : frames) {
         renderers.push_back(bench::renderer(
-            loadSceneText(backgroundScene(environment), "envmap_bench", "."), false, direct));
+            loadSceneText(bench::envmapBackgroundScene(environment), "envmap_bench", "."), false,
+            direct));
         FrameRenderer& r = *renderers.back();
         cases.push_back({key, [&r] { return frameMs(r); }});
     }
@@ -141,7 +150,7 @@ BENCHMARK(BM_Background)->Iterations(7)->UseManualTime()->Unit(benchmark::kMilli
 
 // EnvironmentMap's make graph, timed per pass, in a renderer made for each iteration.
 void BM_MakeEnvironment(benchmark::State& state) {
-    const Scene scene = loadSceneText(backgroundScene(true), "envmap_bench", ".");
+    const Scene scene = loadSceneText(bench::envmapBackgroundScene(true), "envmap_bench", ".");
     for (auto _ : state) {
         const std::unique_ptr<FrameRenderer> r = bench::renderer(scene);
         double total = 0;
@@ -186,9 +195,9 @@ void printTables() {
                     "| empty scene, HDR + tonemap | %.2f | %.2fx |\n"
                     "| environment background frame (HDR + tonemap) | %.2f | %.2fx |\n"
                     "| background pass, HDR (the frame less the empty HDR one) | %.2f | %.2fx |\n",
-                    trivial, clear, clear / trivial, bgDirect, bgDirect / trivial,
-                    bgDirect - clear, (bgDirect - clear) / trivial, clearHdr, clearHdr / trivial,
-                    bg, bg / trivial, bg - clearHdr, (bg - clearHdr) / trivial);
+                    trivial, clear, clear / trivial, bgDirect, bgDirect / trivial, bgDirect - clear,
+                    (bgDirect - clear) / trivial, clearHdr, clearHdr / trivial, bg, bg / trivial,
+                    bg - clearHdr, (bg - clearHdr) / trivial);
 
     // Bytes each stage must at least read and write (RGBA16F, 8 bytes a texel): the
     // conversion reads the lat-long level 0 once and writes the six faces; a mip chain reads
@@ -229,5 +238,6 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     texel::printTables();
+    texel::bench::printEnvmapAblations();
     return 0;
 }

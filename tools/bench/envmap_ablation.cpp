@@ -1,0 +1,182 @@
+// texel-bench-envmap's ablations (BENCHMARKS.md, "Environment mapping"): the background pass and
+// embm over the lit base, each rendered in one run with one part of its fragment shader
+// replaced at a time (shaders/bench/background_ablation.frag.glsl, embm_ablation.frag.glsl,
+// substituted for the built-in shader while each renderer makes its pipelines:
+// tools/bench/shader_ablation.h), beside the production frames they are read against.
+#include "envmap_ablation.h"
+
+#include "engine/render/pipeline.h"
+#include "shader_ablation.h"
+#include "shaders/bench/background_ablation_baseline.frag.h"
+#include "shaders/bench/background_ablation_constant.frag.h"
+#include "shaders/bench/background_ablation_fetch.frag.h"
+#include "shaders/bench/background_ablation_lod0.frag.h"
+#include "shaders/bench/background_ablation_no_output.frag.h"
+#include "shaders/bench/embm_ablation_baseline.frag.h"
+#include "shaders/bench/embm_ablation_no_fresnel.frag.h"
+#include "shaders/bench/embm_ablation_no_lights.frag.h"
+#include "shaders/bench/embm_ablation_smooth_n.frag.h"
+#include "shaders/bench/embm_ablation_tap_const.frag.h"
+#include "shaders/bench/embm_ablation_tap_grad.frag.h"
+#include "shaders/bench/embm_ablation_smooth_const.frag.h"
+#include "shaders/bench/embm_ablation_tap_bias2.frag.h"
+#include "shaders/bench/embm_ablation_tap_lod0.frag.h"
+#include "shaders/bench/embm_ablation_tap_lod4.frag.h"
+#include "shaders/envmap/background.frag.h"
+#include "shaders/envmap/embm.frag.h"
+#include "trivial_pass.h"
+
+#include <cstdio>
+#include <ctime>
+
+namespace texel::bench {
+namespace {
+
+// `renderer`'s frame as a case: its GPU ms; also records the process's CPU ms over the frame
+// (every llvmpipe thread's time, which other processes' load disturbs less than the wall
+// clock the timestamps read) under `label + " cpu"`.
+Case cpuAndGpuFrameCase(const std::string& label, FrameRenderer& renderer) {
+    return {label, [&renderer, label] {
+                timespec a{}, b{};
+                clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &a);
+                RenderRequest request;
+                request.timings = true;
+                const double gpu = totalMs(renderer.render(request).timings);
+                clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &b);
+                samples()[label + " cpu"].push_back((b.tv_sec - a.tv_sec) * 1e3 +
+                                                    (b.tv_nsec - a.tv_nsec) * 1e-6);
+                return gpu;
+            }};
+}
+
+struct Ablation {
+    std::string label;
+    std::span<const uint32_t> shader; // empty: the built-in shader
+    std::vector<std::string> sets;    // the scene's --set overrides (mesh cases)
+};
+
+// The background alone, direct display; "clear only" is the same frame without it.
+std::vector<Ablation> backgroundAblations() {
+    return {
+        {"background: production", {}},
+        {"background: ablation source, nothing replaced",
+         spirvOf(spv_bench_background_ablation_baseline_frag)},
+        {"background: textureLod 0 (no level of detail)",
+         spirvOf(spv_bench_background_ablation_lod0_frag)},
+        {"background: texelFetch level 0 (no filtering)",
+         spirvOf(spv_bench_background_ablation_fetch_frag)},
+        {"background: no tap (the face coordinate as a colour)",
+         spirvOf(spv_bench_background_ablation_constant_frag)},
+        {"background: the tap as it is (no intensity, exposure, clamp)",
+         spirvOf(spv_bench_background_ablation_no_output_frag)},
+        {"background: production (again)", {}},
+    };
+}
+
+const std::vector<std::string> kLit = {"material.fresnel=schlick", "material.f0=0.2"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+// embm sine over the lit base (Schlick, f0 0.2), beside forward, bump and envmap.
+std::vector<Ablation> embmAblations() {
+    const std::vector<std::string> embm = with({"technique=embm", "material.height=sine"}, kLit);
+    return {
+        {"ablation: forward", {}, {"technique=forward"}},
+        {"ablation: bump sine", {}, {"technique=bump", "material.height=sine"}},
+        {"ablation: envmap cube, Schlick over the lit base", {}, with({"technique=envmap"}, kLit)},
+        {"embm sine, Schlick over the lit base (production)", {}, embm},
+        {"embm: ablation source, nothing replaced", spirvOf(spv_bench_embm_ablation_baseline_frag),
+         embm},
+        {"embm: the interpolated normal instead of N~",
+         spirvOf(spv_bench_embm_ablation_smooth_n_frag), embm},
+        {"embm: no cube tap (a constant)", spirvOf(spv_bench_embm_ablation_tap_const_frag), embm},
+        {"embm: cube tap by textureGrad of the unperturbed R",
+         spirvOf(spv_bench_embm_ablation_tap_grad_frag), embm},
+        {"embm: cube tap at textureLod 0", spirvOf(spv_bench_embm_ablation_tap_lod0_frag), embm},
+        {"embm: cube tap at textureLod 4 (32^2 faces)",
+         spirvOf(spv_bench_embm_ablation_tap_lod4_frag), embm},
+        {"embm: cube tap, implicit level + 2", spirvOf(spv_bench_embm_ablation_tap_bias2_frag),
+         embm},
+        {"embm: the interpolated normal and no cube tap",
+         spirvOf(spv_bench_embm_ablation_smooth_const_frag), embm},
+        {"embm: no lights (albedo as the lit base)",
+         spirvOf(spv_bench_embm_ablation_no_lights_frag), embm},
+        {"embm: no Schlick term", spirvOf(spv_bench_embm_ablation_no_fresnel_frag), embm},
+    };
+}
+
+void BM_BackgroundAblation(benchmark::State& state) {
+    std::vector<std::unique_ptr<FrameRenderer>> renderers;
+    std::vector<Case> cases;
+    for (const Ablation& a : backgroundAblations()) {
+        renderers.push_back(rendererReplacing(envmapBackgroundScene(true), "envmap_ablation",
+                                              spirvOf(spv_envmap_background_frag), a.shader));
+        cases.push_back(cpuAndGpuFrameCase(a.label, *renderers.back()));
+    }
+    renderers.push_back(rendererReplacing(envmapBackgroundScene(false), "envmap_ablation",
+                                          spirvOf(spv_envmap_background_frag), {}));
+    cases.push_back(cpuAndGpuFrameCase("background ablation: clear only", *renderers.back()));
+    TrivialPass trivial(1280, 720);
+    cases.push_back({"background ablation: trivial", [&trivial] {
+                         timespec a{}, b{};
+                         clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &a);
+                         const double gpu = trivial.frame();
+                         clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &b);
+                         samples()["background ablation: trivial cpu"].push_back(
+                             (b.tv_sec - a.tv_sec) * 1e3 + (b.tv_nsec - a.tv_nsec) * 1e-6);
+                         return gpu;
+                     }});
+    runCases(state, cases);
+}
+
+BENCHMARK(BM_BackgroundAblation)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+void BM_EmbmAblation(benchmark::State& state) {
+    std::vector<std::unique_ptr<FrameRenderer>> renderers;
+    std::vector<Case> cases;
+    for (const Ablation& a : embmAblations()) {
+        renderers.push_back(rendererReplacing(envmapMeshScene(), "envmap_ablation",
+                                              spirvOf(spv_envmap_embm_frag), a.shader,
+                                              kDisplayFormat, false, a.sets));
+        cases.push_back(cpuAndGpuFrameCase(a.label, *renderers.back()));
+    }
+    runCases(state, cases);
+}
+
+BENCHMARK(BM_EmbmAblation)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+void printEnvmapAblations() {
+    const double trivial = median("background ablation: trivial"),
+                 clear = median("background ablation: clear only");
+    if (trivial > 0) {
+        const double clearCpu = median("background ablation: clear only cpu");
+        std::printf("\n| background alone, direct display, 1280x720: what is replaced | frame GPU "
+                    "ms | pass (frame - clear %.2f) / trivial %.2f | process CPU ms | pass CPU "
+                    "(frame - clear %.2f) / trivial CPU %.2f |\n|---|---|---|---|---|\n",
+                    clear, trivial, clearCpu, median("background ablation: trivial cpu"));
+        for (const Ablation& a : backgroundAblations()) {
+            const double ms = median(a.label), cpu = median(a.label + " cpu");
+            std::printf("| %s | %.2f | %.2fx | %.2f | %.2fx |\n", a.label.c_str(), ms,
+                        (ms - clear) / trivial, cpu,
+                        (cpu - clearCpu) / median("background ablation: trivial cpu"));
+        }
+    }
+    const double forward = median("ablation: forward");
+    if (median(embmAblations()[3].label) > 0 && forward > 0) {
+        const double forwardCpu = median("ablation: forward cpu");
+        std::printf("\n| 1280x720, shadows off, HDR: what is replaced | frame GPU ms | / forward "
+                    "| process CPU ms | / forward |\n|---|---|---|---|---|\n");
+        for (const Ablation& a : embmAblations()) {
+            const double ms = median(a.label), cpu = median(a.label + " cpu");
+            std::printf("| %s | %.2f | %.2fx | %.2f | %.2fx |\n", a.label.c_str(), ms, ms / forward,
+                        cpu, cpu / forwardCpu);
+        }
+    }
+}
+
+} // namespace texel::bench
