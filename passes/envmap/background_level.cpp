@@ -18,7 +18,7 @@ float backgroundTexelsPerPixel(const glm::mat4& viewProj, VkExtent2D extent, uin
     const glm::mat3 toCube(glm::vec3(cs, 0, -sn), glm::vec3(0, 1, 0), glm::vec3(-sn, 0, -cs));
     const float w = float(extent.width), h = float(extent.height);
     const uint32_t step = std::max<uint32_t>(
-        1, uint32_t(std::ceil(std::sqrt(double(extent.width) * extent.height / 16384.0))));
+        1, uint32_t(std::ceil(std::sqrt(double(extent.width) * extent.height / 4096.0))));
     const float half = 0.5f * float(faceSize); // texels per unit of the face's [-1, 1]
     float most = 0.0f;
     // The direction through pixel position (px, py) in the cube's frame: the one d with

@@ -109,7 +109,7 @@ TEST(BackgroundLevel, SampledEstimateOfLargeViewsHoldsTheMargin) {
             backgroundTexelsPerPixel(e.viewProj, e.extent, e.faceSize, e.rotation);
         worstOver = std::max(worstOver, e.largest() / estimate);
     }
-    std::printf("[ measured ] 640x360 views sampled every 4th pixel: exact / estimate at most "
+    std::printf("[ measured ] 640x360 views sampled every 8th pixel: exact / estimate at most "
                 "%.4f (the bound leaves %.2f)\n",
                 worstOver, 1.0f / kBackgroundMagnifiedBound);
     EXPECT_LT(worstOver, 1.0f / kBackgroundMagnifiedBound);
