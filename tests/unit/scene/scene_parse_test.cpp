@@ -226,6 +226,32 @@ TEST(SceneBuiltin, UnknownNameIsTreatedAsFile) {
     EXPECT_FALSE(builtinSceneText("default").empty());
 }
 
+// docs/scene.md's "Built-in scenes" table has a row for every scene compiled in (scenes/*.toml),
+// so a new scene cannot go undocumented, and the table lists no scene that does not exist.
+TEST(SceneBuiltin, DocListsEveryBuiltInScene) {
+    const char* source = std::getenv("TEXEL_SOURCE_DIR");
+    if (!source) GTEST_SKIP() << "TEXEL_SOURCE_DIR not set";
+    std::ifstream in(std::filesystem::path(source) / "docs/scene.md");
+    ASSERT_TRUE(in) << "docs/scene.md missing";
+    std::stringstream all;
+    all << in.rdbuf();
+    const std::string doc = all.str();
+    const size_t start = doc.find("## Built-in scenes");
+    ASSERT_NE(start, std::string::npos) << "no \"Built-in scenes\" section in docs/scene.md";
+    const std::string section = doc.substr(start, doc.find("\n## ", start + 1) - start);
+    const std::vector<std::string> names = builtinSceneNames();
+    for (const std::string& name : names)
+        EXPECT_NE(section.find("| `" + name + "` |"), std::string::npos)
+            << "docs/scene.md's built-in scenes table has no row for " << name;
+    std::istringstream lines(section);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("| `", 0) != 0) continue;
+        const std::string name = line.substr(3, line.find('`', 3) - 3);
+        EXPECT_NE(std::find(names.begin(), names.end(), name), names.end())
+            << "docs/scene.md lists a built-in scene that does not exist: " << name;
+    }
+}
+
 // The example in docs/scene.md must stay a valid scene.
 TEST(SceneParse, DocumentedExampleLoads) {
     const char* source = std::getenv("TEXEL_SOURCE_DIR");
