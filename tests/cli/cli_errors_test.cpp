@@ -127,6 +127,57 @@ TEST_F(CliErrors, EmbmNeedsEnvironmentAndUv) {
     expectInputError(scene.string(), "'mesh.0': technique 'embm' needs the mesh's uv");
 }
 
+// A bad environment (issue 19: faces of different sizes, a non-square face, a missing face, a
+// cross whose aspect is not 3:4 or 4:3, an unreadable file) is exit 2 with one line naming the
+// file, and no output. The scene's checks (a missing face) come before any device exists; the
+// images' sizes and texels are checked when the environment is decoded, on the renderer's way
+// up (engine/render/environment_source.cpp). The same messages are unit-tested in
+// tests/unit/render/environment_source_test.cpp; this is the tool's contract for them.
+TEST_F(CliErrors, BadEnvironmentNamesTheFile) {
+    const auto image = [&](const std::string& name, uint32_t w, uint32_t h) {
+        texel::saveImage(dir / name, texel::ImageData::make(w, h, 4, texel::PixelType::U8,
+                                                            texel::ColorSpace::SRGB));
+        return dir / name;
+    };
+    const auto scene = [&](const std::string& environment) {
+        return write("env.toml", "[environment]\n" + environment +
+                                     "\n[[mesh]]\nshape = \"sphere\"\n[mesh.material]\n"
+                                     "technique = \"envmap\"\n[output]\nwidth = 32\nheight = 32\n")
+            .string();
+    };
+    const auto faces = [&](const std::string& prefix, const std::array<uint32_t, 6>& widths,
+                           const std::array<uint32_t, 6>& heights) {
+        static const char* const names[6] = {"posx", "negx", "posy", "negy", "posz", "negz"};
+        for (size_t f = 0; f < 6; ++f)
+            image(prefix + names[f] + ".png", widths[f], heights[f]);
+        return "faces_from = \"" + (dir / prefix).string() + "\"";
+    };
+    // Faces of different sizes: the first that differs from +x is named.
+    expectInputError(scene(faces("sizes_", {8, 8, 8, 16, 8, 8}, {8, 8, 8, 16, 8, 8})),
+                     "sizes_negy.png: a cube face must have the size of the others");
+    // A face that is not square.
+    expectInputError(scene(faces("oblong_", {8, 8, 8, 8, 8, 8}, {8, 8, 6, 8, 8, 8})),
+                     "oblong_posy.png: a cube face must be square; this one is 8x6");
+    // A missing face: five of the six files.
+    for (const char* name : {"posx", "negx", "posy", "negy", "posz"})
+        image(std::string("five_") + name + ".png", 8, 8);
+    expectInputError(scene("faces_from = \"" + (dir / "five_").string() + "\""), "five_negz");
+    // A single image neither 2:1 nor a 4:3 / 3:4 cross.
+    expectInputError(scene("file = \"" + image("odd.png", 30, 24).string() + "\""),
+                     "odd.png: an environment image must be a 2:1 latitude-longitude map or a "
+                     "4:3 / 3:4 cross of square faces; this one is 30x24");
+    // A tall image that is not a 3:4 vertical cross (2:3).
+    expectInputError(scene("file = \"" + image("tall.png", 24, 36).string() + "\""),
+                     "tall.png: an environment image must be");
+    // An unreadable file: a PNG signature, then garbage; and one face of six unreadable.
+    const fs::path broken =
+        write("broken.png", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(200, 'x'));
+    expectInputError(scene("file = \"" + broken.string() + "\""), "broken.png");
+    faces("bad_", {8, 8, 8, 8, 8, 8}, {8, 8, 8, 8, 8, 8});
+    write("bad_posz.png", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(200, 'x'));
+    expectInputError(scene("faces_from = \"" + (dir / "bad_").string() + "\""), "bad_posz.png");
+}
+
 // A height image is checked like a texture: a missing file before any device exists, a corrupt
 // one when it is decoded, each one line naming the key or the file.
 TEST_F(CliErrors, BumpHeightImageMissingOrCorrupt) {
