@@ -39,6 +39,12 @@ glm::dvec3 solidTexture(const std::string& name, glm::dvec3 q, const SolidParams
         const double t = 0.5 + 0.5 * std::sin(2.0 * std::numbers::pi * phase);
         return glm::mix(srgb(58, 62, 78), srgb(236, 234, 228), std::pow(t, 0.3));
     }
+    if (name == "checker3d") {
+        // Cubes of side 1 / frequency; the one at the origin light (the 2D checker's greys).
+        const double parity = std::floor(n.x) + std::floor(n.y) + std::floor(n.z);
+        const bool light = std::fmod(std::abs(parity), 2.0) == 0.0;
+        return light ? srgb(230, 230, 230) : srgb(40, 40, 40);
+    }
     throw std::invalid_argument("not a solid texture: " + name);
 }
 

@@ -17,7 +17,7 @@ struct SolidParams {
     double marbleFrequency = 2.0, marbleTurbulence = 2.0;
 };
 
-// `name` is one of noise, fbm, turbulence, wood, marble.
+// `name` is one of noise, fbm, turbulence, wood, marble, checker3d.
 glm::dvec3 solidTexture(const std::string& name, glm::dvec3 q, const SolidParams& params);
 
 // The solid texture as a height (height = "solid"): noise, fbm, turbulence their grey value;

@@ -26,7 +26,8 @@ bool isBakedSolid(const Material& m) {
 bool isGreySolid(const Material& m) {
     const SolidTexture kind = solidTextureOf(m.texture);
     return kind == SolidTexture::Noise || kind == SolidTexture::Fbm ||
-           kind == SolidTexture::Turbulence || kind == SolidTexture::Spectral3d;
+           kind == SolidTexture::Turbulence || kind == SolidTexture::Spectral3d ||
+           kind == SolidTexture::Checker3d;
 }
 
 glm::mat4 solidFrameToObject(const Material& m) {
@@ -94,7 +95,8 @@ const std::vector<ParamDecl>& solidTextureParams() {
                     "by a compute pass, then sampled trilinearly"),
         integerParam("solid_resolution", 2, 256, 64,
                      "baked: texels per side of the 3D image (RGBA, 4 channels, for wood and "
-                     "marble; one grey channel for noise, fbm, turbulence and spectral3d)")
+                     "marble; one grey channel for noise, fbm, turbulence, spectral3d and "
+                     "checker3d)")
             .readWhen("solid_eval", {"baked"}),
         choiceParam("solid_precision", {"half", "byte"},
                     "baked: half, 16-bit floats (2 bytes a channel; steps <= 2^-11 below 1); "

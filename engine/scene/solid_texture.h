@@ -37,6 +37,11 @@
 //                            object-space cube of solid_bake_extent, sampled as a baked solid
 //                            texture (solid_eval must be "baked"; solid_resolution a power of
 //                            two). Of the noise keys it reads none.
+//   checker3d                a 3D checkerboard, the lecture's "checker3d": cubes of side
+//                            1 / solid_frequency in the solid frame, light where floor(f q.x) +
+//                            floor(f q.y) + floor(f q.z) is even (the cell at the frame's origin),
+//                            in the 2D checker's two greys. Point-sampled; piecewise constant, so
+//                            it is no height (height = "solid" refuses it).
 // solid_eval = "baked" evaluates the same function once per texel of a 3D image over an
 // object-space cube (passes/procedural/solid_volume.h), bound as the module's sampler3D.
 // Their parameters are declared once here (solidTextureParams) and checked for every technique
@@ -61,7 +66,8 @@ enum class SolidTexture : int {
     Sines,
     Spectral,
     Sweep,
-    Spectral3d
+    Spectral3d,
+    Checker3d
 };
 SolidTexture solidTextureOf(const std::string& texture);
 

@@ -91,8 +91,9 @@ void checkSolidHeight(const Material& m) {
         return;
     }
     // A sweep's profile is sampled per fragment: it has no height (solidHeight).
+    // checker3d is piecewise constant: its gradient is 0 wherever it is defined.
     if (kind == SolidTexture::None || kind == SolidTexture::Sweep ||
-        kind == SolidTexture::Spectral3d)
+        kind == SolidTexture::Spectral3d || kind == SolidTexture::Checker3d)
         throw InputError("material.height 'solid' is the material's solid texture: "
                          "material.texture must be noise, fbm, turbulence, wood, marble, sines "
                          "or spectral, got '" +

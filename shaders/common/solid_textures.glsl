@@ -29,6 +29,8 @@ vec4 sinesTexture(vec3 q) { return vec4(0.0); }
 // 7: spectral, an image texture (the mapped path), not a solid kind in the shader.
 // A sweep of a 2D profile (surface_material.glsl, materialSweep); revolved with the flag below.
 #define TEXEL_SOLID_SWEEP 8
+// 9: spectral3d, a volume made at upload, always sampled as TEXEL_SOLID_BAKED.
+#define TEXEL_SOLID_CHECKER3D 10
 // solid_eval = "baked": the material module samples its 3D image instead (surface_material.glsl).
 #define TEXEL_SOLID_BAKED 16
 // solid_space = "uv": a flag over the kind; the texture is read at (u, v, 0) instead of at the
@@ -137,6 +139,14 @@ vec4 solidHeight(int kind, vec3 p) {
     return vec4(h.x, g);
 }
 
+// A 3D checkerboard: cubes of side 1 / solid_frequency, the one at the frame's origin light, in
+// the 2D checker's greys (function_textures.glsl). Point-sampled, like the other solid textures.
+vec3 checker3dTexture(vec3 q) {
+    vec3 cell = floor(q * mapping.solidNoise.x);
+    bool light = mod(cell.x + cell.y + cell.z, 2.0) == 0.0;
+    return light ? srgbBytes(230.0, 230.0, 230.0) : srgbBytes(40.0, 40.0, 40.0);
+}
+
 // The linear colour of solid texture `kind` at object-space point p.
 vec3 solidTextureColor(int kind, vec3 p) {
     vec3 q = toSolidFrame(p);
@@ -146,6 +156,7 @@ vec3 solidTextureColor(int kind, vec3 p) {
     if (kind == TEXEL_SOLID_TURBULENCE) return vec3(solidTurbulence(q).x / solidAmplitude());
     if (kind == TEXEL_SOLID_WOOD) return woodTexture(q);
     if (kind == TEXEL_SOLID_SINES) return vec3(sinesTexture(q).x);
+    if (kind == TEXEL_SOLID_CHECKER3D) return checker3dTexture(q);
     return marbleTexture(q);
 }
 

@@ -202,6 +202,10 @@ TEST_F(CliErrors, SolidTextureParametersNameTheKey) {
                      "--set mesh.0.material.solid_resolution=4096",
                      "'mesh.0.material.solid_resolution'");
     expectInputError("wood-teapot --set mesh.1.material.height=solid", "'mesh.1.material.height'");
+    // checker3d is piecewise constant: no gradient, so no height.
+    expectInputError("quad --technique bump --set mesh.0.material.texture=checker3d "
+                     "--set mesh.0.material.height=solid",
+                     "material.height 'solid' is the material's solid texture");
     // The 1/f^beta fields: beta in [0, 5], a 2D field's side in 16..4096 (the device's 2D limit,
     // 16384 here, is checked at plan time too), a baked precision by name.
     expectInputError("fourier --set mesh.2.material.spectral_beta=5.5",

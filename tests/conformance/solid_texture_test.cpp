@@ -344,6 +344,68 @@ background = [0.0, 0.0, 0.0]
     }
 }
 
+// checker3d, the 3D checkerboard (issue 20's list of solid textures): at every interior pixel
+// the colour is the CPU's cell parity at the ray-cast object point, in the 2D checker's greys,
+// on the sphere and on the teapot (no uv read). Per fragment the cell is exact, so only pixels
+// within 1e-3 of a cell of a cell plane (where the rasterized and ray-cast points, ~1e-6 apart,
+// may fall on either side) are left out. Baked (64^3 over [-1, 1]^3, grey, through its 3D mips),
+// the trilinear taps blur the planes over a texel of the level read: with cubes of side 1 in the
+// solid frame, pixels within 0.15 of a cell of a plane (≈ 0.13-0.18 object units, 2-3 texels of
+// level 1) are left out, and the rest must be the same cell.
+TEST_F(SolidTextures, Checker3dIsTheCellParityAtTheObjectPoint) {
+    for (const char* shape : {"sphere", "teapot"})
+        for (const bool baked : {false, true}) {
+            const std::string extra =
+                baked ? "solid_frequency = 1.0\nsolid_eval = \"baked\"\nsolid_resolution = 64\n"
+                      : "solid_frequency = 3.0\n";
+            const Scene scene = solidScene(shape, "checker3d", "forward", extra);
+            FrameRenderer renderer(ctx(), allocator(), scene);
+            const ImageData gpu = renderer.render().display;
+            const MeshInstance& instance = scene.meshes[0];
+            const std::vector<Hit> hits = MeshRaycaster(meshOf(shape), instance.transform())
+                                              .castImage(scene.camera, kSize, kSize);
+            const glm::dmat4 toFrame =
+                glm::inverse(glm::dmat4(solidFrameToObject(instance.material)));
+            const ref::SolidParams params = solidParams(instance.material);
+            const double margin = baked ? 0.15 : 1e-3; // in cells
+            uint64_t compared = 0, light = 0, wrong = 0, nearPlane = 0;
+            int worst = 0;
+            for (uint32_t y = 0; y < kSize; ++y)
+                for (uint32_t x = 0; x < kSize; ++x) {
+                    if (!interiorPixel(hits, kSize, kSize, x, y)) continue;
+                    const glm::dvec3 q =
+                        glm::dvec3(toFrame * glm::dvec4(hits[y * kSize + x].position, 1.0));
+                    const glm::dvec3 c = q * params.frequency;
+                    const glm::dvec3 off =
+                        glm::abs(c - glm::floor(c + 0.5)); // to the nearest plane
+                    if (std::min({off.x, off.y, off.z}) < margin) {
+                        ++nearPlane;
+                        continue;
+                    }
+                    const glm::dvec3 want = ref::solidTexture("checker3d", q, params);
+                    const int wantByte = int(std::lround(255.0 * linearToSrgb(want.r)));
+                    const uint8_t* got = gpu.data<uint8_t>() + (size_t(y) * kSize + x) * 4;
+                    int d = 0;
+                    for (int ch = 0; ch < 3; ++ch)
+                        d = std::max(d, std::abs(int(got[ch]) - wantByte));
+                    worst = std::max(worst, d);
+                    wrong += d > 1;
+                    light += wantByte > 128;
+                    ++compared;
+                }
+            std::printf("[ measured ] checker3d on the %s, %s: %llu pixels compared (%llu light), "
+                        "%llu within %.3g of a cell of a plane left out; %llu off by more than one "
+                        "8-bit step, max %d\n",
+                        shape, baked ? "baked 64^3" : "per fragment", (unsigned long long)compared,
+                        (unsigned long long)light, (unsigned long long)nearPlane, margin,
+                        (unsigned long long)wrong, worst);
+            EXPECT_GT(compared, 500u) << shape;       // measured: 817 (the baked teapot) to 7,755
+            EXPECT_GT(light, compared / 10) << shape; // both colours are there
+            EXPECT_LT(light, compared - compared / 10) << shape;
+            EXPECT_EQ(wrong, 0u) << shape << (baked ? " baked" : "");
+        }
+}
+
 INSTANTIATE_TEST_SUITE_P(Kinds, SolidTextureCases,
                          ::testing::Values("noise", "fbm", "turbulence", "wood", "marble"));
 
