@@ -64,6 +64,27 @@ NoiseSample gradientNoise(glm::dvec3 p, uint32_t seed) {
     return out;
 }
 
+NoiseSample valueNoise(glm::dvec3 p, uint32_t seed) {
+    const glm::dvec3 cell = glm::floor(p), f = p - cell;
+    const glm::dvec3 s(fade(f.x), fade(f.y), fade(f.z));
+    const glm::dvec3 ds(fadeDerivative(f.x), fadeDerivative(f.y), fadeDerivative(f.z));
+    NoiseSample out;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::ivec3 c(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+        const uint32_t hash =
+            latticeHash(int32_t(cell.x) + c.x, int32_t(cell.y) + c.y, int32_t(cell.z) + c.z, seed);
+        const double r = double(hash >> 8) * (2.0 / 16777215.0) - 1.0;
+        glm::dvec3 w, dw;
+        for (int i = 0; i < 3; ++i) {
+            w[i] = c[i] ? s[i] : 1.0 - s[i];
+            dw[i] = c[i] ? ds[i] : -ds[i];
+        }
+        out.value += w.x * w.y * w.z * r;
+        out.gradient += r * glm::dvec3(dw.x * w.y * w.z, w.x * dw.y * w.z, w.x * w.y * dw.z);
+    }
+    return out;
+}
+
 NoiseSample fbm(glm::dvec3 p, const FbmParams& params) {
     NoiseSample out;
     double amplitude = 1.0, frequency = 1.0;

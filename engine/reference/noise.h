@@ -33,6 +33,9 @@ struct FbmParams {
 uint32_t latticeHash(int32_t x, int32_t y, int32_t z, uint32_t seed);
 
 NoiseSample gradientNoise(glm::dvec3 p, uint32_t seed);
+// Value noise: v(p) = sum_c W_c(f) r_c, r_c = (latticeHash(c, seed) >> 8) * 2 / (2^24 - 1) - 1 a
+// random value in [-1, 1] at each corner, W_c as above; its gradient analytic (sum r_c dW_c).
+NoiseSample valueNoise(glm::dvec3 p, uint32_t seed);
 NoiseSample fbm(glm::dvec3 p, const FbmParams& params);
 // Not differentiable where a term is 0; the gradient there is that of the other terms.
 NoiseSample turbulence(glm::dvec3 p, const FbmParams& params);

@@ -20,6 +20,7 @@ glm::dvec3 solidTexture(const std::string& name, glm::dvec3 q, const SolidParams
     const double amplitude = fbmAmplitude(p.noise);
     const glm::dvec3 n = q * p.frequency; // the noise's lattice coordinates
     if (name == "noise") return glm::dvec3(0.5 + 0.5 * gradientNoise(n, p.noise.seed).value);
+    if (name == "value-noise") return glm::dvec3(0.5 + 0.5 * valueNoise(n, p.noise.seed).value);
     if (name == "fbm") return glm::dvec3(0.5 + 0.5 * fbm(n, p.noise).value / amplitude);
     if (name == "turbulence") return glm::dvec3(turbulence(n, p.noise).value / amplitude);
     if (name == "wood") {
@@ -57,6 +58,7 @@ NoiseSample solidHeight(const std::string& name, glm::dvec3 q, const SolidParams
         return NoiseSample{a + b * s.value, d * s.gradient};
     };
     if (name == "noise") return scaled(gradientNoise(n, p.noise.seed), 0.5, 0.5, 0.5 * f);
+    if (name == "value-noise") return scaled(valueNoise(n, p.noise.seed), 0.5, 0.5, 0.5 * f);
     if (name == "fbm") {
         const NoiseSample s = fbm(n, p.noise);
         return scaled(s, 0.5, 0.5 / amplitude, 0.5 * f / amplitude);

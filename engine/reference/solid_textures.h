@@ -17,10 +17,11 @@ struct SolidParams {
     double marbleFrequency = 2.0, marbleTurbulence = 2.0;
 };
 
-// `name` is one of noise, fbm, turbulence, wood, marble, checker3d.
+// `name` is one of noise, value-noise, fbm, turbulence, wood, marble, checker3d.
 glm::dvec3 solidTexture(const std::string& name, glm::dvec3 q, const SolidParams& params);
 
-// The solid texture as a height (height = "solid"): noise, fbm, turbulence their grey value;
+// The solid texture as a height (height = "solid"): noise, value-noise, fbm, turbulence their
+// grey value;
 // wood the ring darkness (its colour's mix factor, clamped to [0, 1]); marble the vein ramp's
 // input 1/2 + 1/2 sin(2 pi phase). The gradient is d/dq, by the chain rule.
 NoiseSample solidHeight(const std::string& name, glm::dvec3 q, const SolidParams& params);

@@ -27,7 +27,7 @@ bool isGreySolid(const Material& m) {
     const SolidTexture kind = solidTextureOf(m.texture);
     return kind == SolidTexture::Noise || kind == SolidTexture::Fbm ||
            kind == SolidTexture::Turbulence || kind == SolidTexture::Spectral3d ||
-           kind == SolidTexture::Checker3d;
+           kind == SolidTexture::Checker3d || kind == SolidTexture::ValueNoise;
 }
 
 glm::mat4 solidFrameToObject(const Material& m) {
@@ -73,9 +73,10 @@ const std::vector<ParamDecl>& solidTextureParams() {
                         "sines: each term's phase phi_i in radians, one per frequency"),
         numberParam("sines_offset", -100, 100, 0.5,
                     "sines: the constant t_0 the sinusoids are added to (the grey level)"),
-        numberParam("spectral_beta", 0, 5, 2,
-                    "spectral, spectral3d: the exponent of the field's power spectrum 1/f^beta (0 white "
-                    "noise; 2 to 4 ever smoother, fractal-terrain-like fields)"),
+        numberParam(
+            "spectral_beta", 0, 5, 2,
+            "spectral, spectral3d: the exponent of the field's power spectrum 1/f^beta (0 white "
+            "noise; 2 to 4 ever smoother, fractal-terrain-like fields)"),
         integerParam("spectral_size", 16, 4096, 256,
                      "spectral: texels per side of the synthesized image, a power of two (the "
                      "inverse FFT's size)"),
@@ -95,8 +96,8 @@ const std::vector<ParamDecl>& solidTextureParams() {
                     "by a compute pass, then sampled trilinearly"),
         integerParam("solid_resolution", 2, 256, 64,
                      "baked: texels per side of the 3D image (RGBA, 4 channels, for wood and "
-                     "marble; one grey channel for noise, fbm, turbulence, spectral3d and "
-                     "checker3d)")
+                     "marble; one grey channel for noise, value-noise, fbm, turbulence, spectral3d "
+                     "and checker3d)")
             .readWhen("solid_eval", {"baked"}),
         choiceParam("solid_precision", {"half", "byte"},
                     "baked: half, 16-bit floats (2 bytes a channel; steps <= 2^-11 below 1); "

@@ -37,6 +37,10 @@
 //                            object-space cube of solid_bake_extent, sampled as a baked solid
 //                            texture (solid_eval must be "baked"; solid_resolution a power of
 //                            two). Of the noise keys it reads none.
+//   value-noise              grey 0.5 + 0.5 v of value noise at solid_frequency * q: a random
+//                            value in [-1, 1] at each lattice corner (from the same hash as the
+//                            gradient noise's), interpolated by Perlin's quintic fade, with its
+//                            analytic gradient (so a procedural height too)
 //   checker3d                a 3D checkerboard, the lecture's "checker3d": cubes of side
 //                            1 / solid_frequency in the solid frame, light where floor(f q.x) +
 //                            floor(f q.y) + floor(f q.z) is even (the cell at the frame's origin),
@@ -67,7 +71,8 @@ enum class SolidTexture : int {
     Spectral,
     Sweep,
     Spectral3d,
-    Checker3d
+    Checker3d,
+    ValueNoise
 };
 SolidTexture solidTextureOf(const std::string& texture);
 

@@ -26,8 +26,8 @@ std::vector<ParamDecl> heightFieldParams() {
                     "surface, not its slope, so a bump-mapped image does not change")};
     params[0].choices.push_back(kSolidHeight);
     params[0].doc +=
-        "; or solid: the material's solid texture (noise, fbm, turbulence, sines: its grey "
-        "value; wood: the ring darkness; marble: the vein ramp's input), which bump, embm and "
+        "; or solid: the material's solid texture (noise, value-noise, fbm, turbulence, sines: its "
+        "grey value; wood: the ring darkness; marble: the vein ramp's input), which bump, embm and "
         "displacement evaluate at the object point with its analytic gradient, and normal and "
         "the parallax family read baked once at upload into a height_resolution^2 image "
         "(height_space: its slice at (s, 0) over one tile of s, or its value at each texel's "
@@ -95,8 +95,8 @@ void checkSolidHeight(const Material& m) {
     if (kind == SolidTexture::None || kind == SolidTexture::Sweep ||
         kind == SolidTexture::Spectral3d || kind == SolidTexture::Checker3d)
         throw InputError("material.height 'solid' is the material's solid texture: "
-                         "material.texture must be noise, fbm, turbulence, wood, marble, sines "
-                         "or spectral, got '" +
+                         "material.texture must be noise, value-noise, fbm, turbulence, wood, "
+                         "marble, sines or spectral, got '" +
                          m.texture + "'");
     if (readsHeightOverUv(m.technique)) {
         if (isBakedSolid(m))

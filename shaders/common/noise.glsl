@@ -74,6 +74,37 @@ vec4 gradientNoise(vec3 p, uint seed) {
     return noiseLerp(y0, y1, s.z, ds.z, 2);
 }
 
+// Value noise (engine/reference/noise.h): a random value in [-1, 1] at each lattice corner, from
+// the corner's hash (its top 24 bits, exact in a float), interpolated by the same quintic fade,
+// with its analytic gradient: vec4(v, dv/dp).
+vec4 noiseValueCorner(uint hash) {
+    return vec4(float(hash >> 8u) * (2.0 / 16777215.0) - 1.0, 0.0, 0.0, 0.0);
+}
+
+vec4 valueNoise(vec3 p, uint seed) {
+    vec3 cellF = floor(p);
+    ivec3 cell = ivec3(cellF);
+    vec3 f = p - cellF;
+    vec3 s = f * f * f * (f * (f * 6.0 - 15.0) + 10.0);
+    vec3 ds = 30.0 * f * f * (f * (f - 2.0) + 1.0);
+    uint hs = noiseFmix32(seed);
+    uint hz0 = noiseFmix32(uint(cell.z) ^ hs), hz1 = noiseFmix32(uint(cell.z + 1) ^ hs);
+    uint h00 = noiseFmix32(uint(cell.y) ^ hz0), h10 = noiseFmix32(uint(cell.y + 1) ^ hz0);
+    uint h01 = noiseFmix32(uint(cell.y) ^ hz1), h11 = noiseFmix32(uint(cell.y + 1) ^ hz1);
+    uint x0 = uint(cell.x), x1 = uint(cell.x + 1);
+    vec4 x00 = noiseLerp(noiseValueCorner(noiseFmix32(x0 ^ h00)),
+                         noiseValueCorner(noiseFmix32(x1 ^ h00)), s.x, ds.x, 0);
+    vec4 x10 = noiseLerp(noiseValueCorner(noiseFmix32(x0 ^ h10)),
+                         noiseValueCorner(noiseFmix32(x1 ^ h10)), s.x, ds.x, 0);
+    vec4 x01 = noiseLerp(noiseValueCorner(noiseFmix32(x0 ^ h01)),
+                         noiseValueCorner(noiseFmix32(x1 ^ h01)), s.x, ds.x, 0);
+    vec4 x11 = noiseLerp(noiseValueCorner(noiseFmix32(x0 ^ h11)),
+                         noiseValueCorner(noiseFmix32(x1 ^ h11)), s.x, ds.x, 0);
+    vec4 y0 = noiseLerp(x00, x10, s.y, ds.y, 1);
+    vec4 y1 = noiseLerp(x01, x11, s.y, ds.y, 1);
+    return noiseLerp(y0, y1, s.z, ds.z, 2);
+}
+
 // sum_{i<octaves} gain^i n(lacunarity^i p), octave i with seed + i.
 vec4 fbmNoise(vec3 p, int octaves, float lacunarity, float gain, uint seed) {
     vec4 sum = vec4(0.0);

@@ -31,6 +31,7 @@ vec4 sinesTexture(vec3 q) { return vec4(0.0); }
 #define TEXEL_SOLID_SWEEP 8
 // 9: spectral3d, a volume made at upload, always sampled as TEXEL_SOLID_BAKED.
 #define TEXEL_SOLID_CHECKER3D 10
+#define TEXEL_SOLID_VALUE_NOISE 11
 // solid_eval = "baked": the material module samples its 3D image instead (surface_material.glsl).
 #define TEXEL_SOLID_BAKED 16
 // solid_space = "uv": a flag over the kind; the texture is read at (u, v, 0) instead of at the
@@ -121,6 +122,9 @@ vec4 solidHeight(int kind, vec3 p) {
     if (kind == TEXEL_SOLID_NOISE) {
         vec4 n = gradientNoise(q * f, solidSeed());
         h = vec4(0.5 + 0.5 * n.x, 0.5 * f * n.yzw);
+    } else if (kind == TEXEL_SOLID_VALUE_NOISE) {
+        vec4 n = valueNoise(q * f, solidSeed());
+        h = vec4(0.5 + 0.5 * n.x, 0.5 * f * n.yzw);
     } else if (kind == TEXEL_SOLID_FBM) {
         vec4 n = solidFbm(q) / solidAmplitude();
         h = vec4(0.5 + 0.5 * n.x, 0.5 * f * n.yzw);
@@ -157,6 +161,8 @@ vec3 solidTextureColor(int kind, vec3 p) {
     if (kind == TEXEL_SOLID_WOOD) return woodTexture(q);
     if (kind == TEXEL_SOLID_SINES) return vec3(sinesTexture(q).x);
     if (kind == TEXEL_SOLID_CHECKER3D) return checker3dTexture(q);
+    if (kind == TEXEL_SOLID_VALUE_NOISE)
+        return vec3(0.5 + 0.5 * valueNoise(q * mapping.solidNoise.x, solidSeed()).x);
     return marbleTexture(q);
 }
 

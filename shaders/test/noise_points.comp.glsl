@@ -1,8 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Evaluates noise.glsl at a list of points, so a test compares it with the CPU reference
-// (tests/conformance/noise_test.cpp): per point, gradient noise, fBm and turbulence, each
-// vec4(value, gradient).
+// (tests/conformance/noise_test.cpp): per point, gradient noise, fBm, turbulence and value
+// noise, each vec4(value, gradient).
 #include "../common/noise.glsl"
 
 layout(local_size_x = 64) in;
@@ -11,7 +11,7 @@ layout(set = 0, binding = 0) readonly buffer Points {
     vec4 points[];
 };
 layout(set = 0, binding = 1) writeonly buffer Results {
-    vec4 results[]; // 3 per point: noise, fbm, turbulence
+    vec4 results[]; // 4 per point: noise, fbm, turbulence, value noise
 };
 
 layout(push_constant) uniform Push {
@@ -24,7 +24,8 @@ void main() {
     if (i >= uint(pc.counts.x)) return;
     vec3 p = points[i].xyz;
     uint seed = uint(pc.counts.z);
-    results[3 * i + 0] = gradientNoise(p, seed);
-    results[3 * i + 1] = fbmNoise(p, pc.counts.y, pc.octave.x, pc.octave.y, seed);
-    results[3 * i + 2] = turbulenceNoise(p, pc.counts.y, pc.octave.x, pc.octave.y, seed);
+    results[4 * i + 0] = gradientNoise(p, seed);
+    results[4 * i + 1] = fbmNoise(p, pc.counts.y, pc.octave.x, pc.octave.y, seed);
+    results[4 * i + 2] = turbulenceNoise(p, pc.counts.y, pc.octave.x, pc.octave.y, seed);
+    results[4 * i + 3] = valueNoise(p, seed);
 }

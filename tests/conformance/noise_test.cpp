@@ -1,5 +1,6 @@
 // shaders/common/noise.glsl on lavapipe against the CPU reference (engine/reference/noise.h, in
-// double): gradient noise, fBm and turbulence with their analytic gradients at 12,000 points,
+// double): gradient noise, fBm, turbulence and value noise with their analytic gradients at
+// 12,000 points,
 // the GPU's gradient against central differences of its own values, and the same seed giving
 // the same bits in two runs while another seed gives another field.
 #include "engine/graph/render_graph.h"
@@ -28,7 +29,11 @@ struct Push {
     glm::vec4 octave;  // lacunarity, gain
 };
 
-// noise_points.comp at `points`: per point noise, fBm, turbulence as (value, gradient).
+// Results per point of noise_points.comp: noise, fBm, turbulence, value noise.
+constexpr size_t kPer = 4;
+
+// noise_points.comp at `points`: per point noise, fBm, turbulence, value noise as (value,
+// gradient).
 std::vector<glm::vec4> evaluateOnGpu(Context& ctx, Allocator& allocator,
                                      const std::vector<glm::vec4>& points,
                                      const ref::FbmParams& params) {
@@ -39,7 +44,7 @@ std::vector<glm::vec4> evaluateOnGpu(Context& ctx, Allocator& allocator,
                    {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
     cd.pushConstantBytes = sizeof(Push);
     const Pipeline pipeline = createComputePipeline(ctx, cd);
-    const VkDeviceSize inBytes = points.size() * sizeof(glm::vec4), outBytes = 3 * inBytes;
+    const VkDeviceSize inBytes = points.size() * sizeof(glm::vec4), outBytes = kPer * inBytes;
     Buffer in(allocator, inBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUsage::Upload,
               "noise points");
     std::memcpy(in.mapped(), points.data(), inBytes);
@@ -74,7 +79,7 @@ std::vector<glm::vec4> evaluateOnGpu(Context& ctx, Allocator& allocator,
     g.exportBuffer(pass.out, Access::HostRead);
     g.run(ctx, allocator);
     out.invalidate();
-    std::vector<glm::vec4> results(3 * points.size());
+    std::vector<glm::vec4> results(kPer * points.size());
     std::memcpy(results.data(), out.mapped(), outBytes);
     return results;
 }
@@ -97,26 +102,27 @@ TEST_F(Noise, GpuMatchesCpuReference) {
     const ref::FbmParams params{4, 2.0, 0.5, 1234};
     const std::vector<glm::vec4> points = randomPoints(12000, 1);
     const std::vector<glm::vec4> gpu = evaluateOnGpu(ctx(), allocator(), points, params);
-    Error errors[3];
+    Error errors[kPer];
     for (size_t i = 0; i < points.size(); ++i) {
         const glm::dvec3 p(points[i]);
-        const ref::NoiseSample cpu[3] = {ref::gradientNoise(p, params.seed), ref::fbm(p, params),
-                                         ref::turbulence(p, params)};
-        for (int f = 0; f < 3; ++f) {
-            const glm::dvec4 g(gpu[3 * i + f]);
+        const ref::NoiseSample cpu[kPer] = {ref::gradientNoise(p, params.seed), ref::fbm(p, params),
+                                            ref::turbulence(p, params),
+                                            ref::valueNoise(p, params.seed)};
+        for (size_t f = 0; f < kPer; ++f) {
+            const glm::dvec4 g(gpu[kPer * i + f]);
             errors[f].value = std::max(errors[f].value, std::abs(g.x - cpu[f].value));
             errors[f].gradient = std::max(errors[f].gradient,
                                           glm::length(glm::dvec3(g.y, g.z, g.w) - cpu[f].gradient));
         }
     }
-    const char* names[3] = {"noise", "fBm (4 octaves)", "turbulence (4 octaves)"};
-    for (int f = 0; f < 3; ++f)
+    const char* names[kPer] = {"noise", "fBm (4 octaves)", "turbulence (4 octaves)", "value noise"};
+    for (size_t f = 0; f < kPer; ++f)
         std::printf("[ measured ] %s, 12000 points: max |GPU - CPU| value %.3g, gradient %.3g\n",
                     names[f], errors[f].value, errors[f].gradient);
     // float against double: f = p - floor(p) loses ~1e-6 at |p| = 8, the top octave works at
     // 8x that; gradients carry the extra factor of the octave's frequency.
     // Measured ~1e-6 for values, ~4e-6 for gradients.
-    for (int f = 0; f < 3; ++f) {
+    for (size_t f = 0; f < kPer; ++f) {
         EXPECT_LT(errors[f].value, 1e-5) << names[f];
         EXPECT_LT(errors[f].gradient, 5e-5) << names[f];
     }
@@ -140,22 +146,24 @@ TEST_F(Noise, GpuGradientMatchesCentralDifferences) {
         }
     }
     const std::vector<glm::vec4> gpu = evaluateOnGpu(ctx(), allocator(), points, params);
-    double worst[2] = {0, 0};
+    double worst[3] = {0, 0, 0};
+    const size_t functions[3] = {0, 1, 3}; // noise, fBm, value noise
     for (size_t i = 0; i < centres.size(); ++i)
-        for (int f = 0; f < 2; ++f) { // noise, fBm
-            const size_t base = 7 * i;
+        for (int k = 0; k < 3; ++k) {
+            const size_t f = functions[k], base = 7 * i;
             for (int a = 0; a < 3; ++a) {
-                const double plus = gpu[3 * (base + 1 + 2 * a) + f].x;
-                const double minus = gpu[3 * (base + 2 + 2 * a) + f].x;
+                const double plus = gpu[kPer * (base + 1 + 2 * a) + f].x;
+                const double minus = gpu[kPer * (base + 2 + 2 * a) + f].x;
                 const double central = (plus - minus) / (2.0 * h);
-                worst[f] = std::max(worst[f], std::abs(central - gpu[3 * base + f][1 + a]));
+                worst[k] = std::max(worst[k], std::abs(central - gpu[kPer * base + f][1 + a]));
             }
         }
     std::printf("[ measured ] GPU analytic gradient vs central differences (h = 1/256), 2000 "
-                "points: noise %.3g, fBm (4 octaves) %.3g\n",
-                worst[0], worst[1]);
+                "points: noise %.3g, fBm (4 octaves) %.3g, value noise %.3g\n",
+                worst[0], worst[1], worst[2]);
     EXPECT_LT(worst[0], 2e-3);
     EXPECT_LT(worst[1], 5e-2);
+    EXPECT_LT(worst[2], 2e-3);
 }
 
 TEST_F(Noise, SameSeedSameBitsOtherSeedOtherField) {
@@ -167,7 +175,7 @@ TEST_F(Noise, SameSeedSameBitsOtherSeedOtherField) {
     EXPECT_EQ(std::memcmp(first.data(), again.data(), first.size() * sizeof(glm::vec4)), 0);
     double differ = 0;
     for (size_t i = 0; i < points.size(); ++i)
-        differ += std::abs(first[3 * i + 1].x - other[3 * i + 1].x);
+        differ += std::abs(first[kPer * i + 1].x - other[kPer * i + 1].x);
     std::printf("[ measured ] mean |fBm(seed 5) - fBm(seed 6)| over 4096 points: %.3f\n",
                 differ / double(points.size()));
     EXPECT_GT(differ / double(points.size()), 0.1);

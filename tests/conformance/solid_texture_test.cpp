@@ -290,8 +290,9 @@ TEST_F(SolidTextures, SeamlessInObjectSpaceSeamsThroughUv) {
 // (chordal) point with the sphere's exact Pu, Pv; the reference does the same (without that
 // offset the two differ by the tessellation's sag: 0.15 degrees mean).
 TEST_F(SolidTextures, ProceduralBumpNormalsMatchLectureFormula) {
-    // fbm's grey value, and marble's vein ramp input (a height that is not the colour).
-    for (const std::string texture : {"fbm", "marble"}) {
+    // fbm's grey value, marble's vein ramp input (a height that is not the colour), and value
+    // noise's grey value (its own analytic gradient).
+    for (const std::string texture : {"fbm", "marble", "value-noise"}) {
         const glm::dvec3 scale(1.2, 0.9, 1.0);
         const std::string text = R"(
 [camera]
@@ -407,7 +408,8 @@ TEST_F(SolidTextures, Checker3dIsTheCellParityAtTheObjectPoint) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, SolidTextureCases,
-                         ::testing::Values("noise", "fbm", "turbulence", "wood", "marble"));
+                         ::testing::Values("noise", "fbm", "turbulence", "wood", "marble",
+                                           "value-noise"));
 
 } // namespace
 } // namespace texel::test

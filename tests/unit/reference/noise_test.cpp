@@ -26,6 +26,9 @@ using NoiseFn = NoiseSample (*)(glm::dvec3, const FbmParams&);
 NoiseSample plainNoise(glm::dvec3 p, const FbmParams& params) {
     return gradientNoise(p, params.seed);
 }
+NoiseSample plainValueNoise(glm::dvec3 p, const FbmParams& params) {
+    return valueNoise(p, params.seed);
+}
 
 // Largest |analytic - central difference| over the gradient's components, h = 1e-5: the
 // difference's truncation error is h^2 |f'''| / 6 (a few 1e-9 here) plus rounding ~1e-11.
@@ -54,6 +57,41 @@ TEST(Noise, AnalyticGradientMatchesCentralDifferences) {
                 noise, sum);
     EXPECT_LT(noise, 1e-6);
     EXPECT_LT(sum, 1e-5);
+}
+
+// Value noise (texture = "value-noise"): its analytic gradient against central differences, its
+// values within [-1, 1] (a convex combination of the corners'), continuous across the lattice
+// planes (bounded by its gradient, |dW| summed: < 3 * 1.875 = 5.6), and its corner values are
+// the hash's: at a lattice point it is that corner's value exactly.
+TEST(Noise, ValueNoiseGradientRangeAndContinuity) {
+    const FbmParams params{1, 2.0, 0.5, 3};
+    const double derivative = derivativeError(plainValueNoise, params);
+    double lo = 1e9, hi = -1e9, jump = 0.0;
+    std::mt19937 rng(23);
+    std::uniform_int_distribution<int> cell(-5, 5), axis(0, 2);
+    for (const glm::dvec3& p : randomPoints(10000, 6.0, 29)) {
+        const double v = valueNoise(p, 3).value;
+        lo = std::min(lo, v), hi = std::max(hi, v);
+        glm::dvec3 q = p, e(0.0);
+        const int a = axis(rng);
+        q[a] = cell(rng);
+        e[a] = 1e-6;
+        jump = std::max(jump, std::abs(valueNoise(q + e, 3).value - valueNoise(q - e, 3).value));
+    }
+    std::printf("[ measured ] value noise at 10000 points: max |analytic - central difference| "
+                "%.3g; range [%.3f, %.3f]; largest difference across a lattice plane at distance "
+                "2e-6: %.3g (bound 5.6 * 2e-6)\n",
+                derivative, lo, hi, jump);
+    EXPECT_LT(derivative, 1e-6);
+    EXPECT_GE(lo, -1.0);
+    EXPECT_LE(hi, 1.0);
+    EXPECT_LT(lo, -0.5); // a field, not a constant
+    EXPECT_GT(hi, 0.5);
+    EXPECT_LT(jump, 5.6 * 2e-6);
+    const uint32_t h = latticeHash(2, -3, 4, 3);
+    EXPECT_DOUBLE_EQ(valueNoise({2.0, -3.0, 4.0}, 3).value,
+                     double(h >> 8) * (2.0 / 16777215.0) - 1.0);
+    EXPECT_NE(valueNoise({0.5, 0.5, 0.5}, 3).value, valueNoise({0.5, 0.5, 0.5}, 4).value);
 }
 
 // Points 1e-6 either side of a lattice plane (x, y or z an integer): a jump there would be of the
