@@ -14,6 +14,39 @@ texel_test(unit_reference unit unit/reference texel_reference texel_io)
 texel_test(unit_scene unit unit/scene texel_scene)
 texel_test(unit_memory conformance unit/memory texel_resources texel_validation_check)
 texel_test(gpu_conformance conformance conformance texel_passes texel_test_harness)
+# The sanitizer CI's GPU subset (tools/sanitize/ci_gpu_tests.txt, run by tools/texel.sh test
+# --sanitize-ci) needs a few of gpu_conformance's 72 files: gpu_conformance_ci is only those
+# holding a suite the list names, so that CI's cold instrumented build compiles ~15 of them,
+# not all. Its tests are named "ci.<suite>.<test>" and labelled sanitize_ci (not conformance,
+# which --sanitize runs whole from gpu_conformance).
+if(TEXEL_SANITIZE OR TEXEL_FUZZ)
+    set(ci_list "${PROJECT_SOURCE_DIR}/tools/sanitize/ci_gpu_tests.txt")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${ci_list}")
+    file(STRINGS "${ci_list}" ci_patterns REGEX "^[^#]")
+    set(ci_tests) # "Suite, *TestPrefix" of each line, as found in a TEST(Suite, Test) line
+    foreach(pattern IN LISTS ci_patterns)
+        string(REGEX MATCH "^([A-Za-z0-9_]+/)?([A-Za-z0-9_]+)\\\\\\.([A-Za-z0-9_]*)" ok "${pattern}")
+        if(ok)
+            list(APPEND ci_tests "${CMAKE_MATCH_2}, *${CMAKE_MATCH_3}")
+        endif()
+    endforeach()
+    file(GLOB conformance_sources CONFIGURE_DEPENDS conformance/*.cpp)
+    set(ci_sources)
+    foreach(src IN LISTS conformance_sources)
+        file(STRINGS "${src}" test_lines REGEX "^ *TEST(_F|_P)?\\(")
+        foreach(test IN LISTS ci_tests)
+            if(test_lines MATCHES "TEST(_F|_P)?\\(${test}")
+                list(APPEND ci_sources "${src}")
+                break()
+            endif()
+        endforeach()
+    endforeach()
+    add_executable(gpu_conformance_ci EXCLUDE_FROM_ALL ${ci_sources})
+    target_link_libraries(gpu_conformance_ci PRIVATE texel_passes texel_test_harness
+                          GTest::gtest GTest::gtest_main)
+    gtest_discover_tests(gpu_conformance_ci TEST_PREFIX "ci." PROPERTIES LABELS sanitize_ci
+        ENVIRONMENT "TEXEL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
+endif()
 texel_test(cli_errors unit cli texel_io texel_mip_layout_plan)
 if(TARGET cli_errors)
     # Preloaded into texel-render to make one rename of its output commit fail. Not

@@ -81,19 +81,12 @@ configure_and_build_only() {
 fuzz_targets=(scene_fuzzer obj_fuzzer image_fuzzer mip_layout_fuzzer gltf_fuzzer)
 # What --sanitize-ci builds and runs (README, "CI"): every device-free unit suite (the fuzz
 # targets' seeds and regressions among them), then a GPU subset on lavapipe: the whole GPU
-# suite under ASan is several times CI's budget. The subset: the graph and allocator suites,
-# one quick test per pass family, and CLI renders (texel-render and mip-layout).
+# suite under ASan is several times CI's budget. The subset, one ctest regular expression a
+# line, is tools/sanitize/ci_gpu_tests.txt; its conformance tests are in gpu_conformance_ci,
+# built from only the conformance files holding them (tests/CMakeLists.txt), named "ci.<test>".
 sanitize_ci_targets=(fuzzers unit_graph unit_io unit_mesh unit_reference unit_scene unit_mapping
-                     unit_render unit_techniques unit_memory gpu_graph gpu_conformance cli_errors)
-sanitize_ci_gpu_tests=(
-    'GpuGraph\.' 'AllocatorTest\.' 'GraphLayers\.' 'ForwardQuad\.' 'Bump\.CubeTopFace'
-    'Normal\.CubeTopFace' 'PipelineKinds\.Tessellated' 'Displacement\.GeneratedVertices'
-    'Shadows\.SphereAbovePlane' 'Decals\.ProjectedBoxMatchesTheCpuProjectionOnASphere'
-    'TracedDecals\.TracedDome' 'MipgenPaths\.' 'PatternImage\.' 'Compose\.OneShadowPass'
-    'ParallaxDepth\.' 'SatIntegerStripsLargeBuffer\.' 'Footprints/FilterSat\..*/magnified '
-    'Shapes/MappingProjection\..*/sphere_spherical '
-    'CliErrors\.GoodRender' 'MipLayout\.(Pyramid|Williams)'
-)
+                     unit_render unit_techniques unit_memory gpu_graph gpu_conformance_ci cli_errors)
+mapfile -t sanitize_ci_gpu_tests < <(grep -v -e '^#' -e '^$' "$root/tools/sanitize/ci_gpu_tests.txt")
 # The clang ASan + UBSan build in build-sanitize, which holds the test suites and the fuzz
 # targets alike; the arguments name the ninja targets (default: everything). A fresh one is
 # built at -O1 with line tables only, quicker to compile than -O2 -g; stack traces keep
@@ -143,6 +136,38 @@ run_fuzzer() {
         ${dict:+$( [ -f "$dict" ] && echo "-dict=$dict")} "$@" "$corpus" "$root/fuzz/corpus/$name"
 }
 
+# Every fuzz target for SECONDS each, one per core at a time: a libFuzzer process uses one core,
+# so on CI's 2 cores the 5 targets take 3 rounds (90 s) instead of 5 (150 s), each target still
+# fuzzing for its full SECONDS. Each one's output goes to build-sanitize/fuzz-logs/<name>.log and
+# is printed, in target order, once all have ended; the first failure is named last.
+fuzz_smoke() {
+    local seconds="$1" lanes="${TEXEL_FUZZ_LANES:-$(nproc)}" logs="$build/fuzz-logs"
+    mkdir -p "$logs"
+    rm -f "$logs"/*.log "$logs"/*.failed
+    local pids=() lane
+    for ((lane = 0; lane < lanes && lane < ${#fuzz_targets[@]}; lane++)); do
+        (
+            for ((i = lane; i < ${#fuzz_targets[@]}; i += lanes)); do
+                t="${fuzz_targets[i]}"
+                run_fuzzer "$t" -max_total_time="$seconds" -print_final_stats=1 \
+                    >"$logs/$t.log" 2>&1 || { echo "$t" >"$logs/$t.failed"; exit 1; }
+            done
+        ) &
+        pids+=($!)
+    done
+    local failed=0 pid
+    for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
+    for t in "${fuzz_targets[@]}"; do
+        [ -f "$logs/$t.log" ] && cat "$logs/$t.log"
+    done
+    if [ "$failed" -ne 0 ]; then
+        echo "texel: fuzz smoke failed: $(cat "$logs"/*.failed | tr '\n' ' ')(logs above and in $logs;" \
+             "crashes in $build/crashes/)" >&2
+        exit 1
+    fi
+    echo "texel: fuzz smoke: ${#fuzz_targets[@]} targets, ${seconds} s each ($lanes at a time), no crash"
+}
+
 command="${1:-}"
 [ $# -gt 0 ] && shift
 case "$command" in
@@ -166,7 +191,7 @@ test)
         ctest --output-on-failure --timeout 600 -j2 -L unit -E '^(CliErrors|MipLayout|CliOutputs)\.' \
             "$@"
         gpu_tests="$(IFS='|'; echo "${sanitize_ci_gpu_tests[*]}")"
-        exec ctest --output-on-failure --timeout 600 -j2 -R "^($gpu_tests)" "$@"
+        exec ctest --output-on-failure --timeout 600 -j2 -R "^(ci\.)?($gpu_tests)" "$@"
         ;;
     esac
     install_missing
@@ -179,11 +204,7 @@ fuzz)
     target="${1:-}"
     [ $# -gt 0 ] && shift
     if [ "$target" = smoke ]; then
-        seconds="${1:-30}"
-        for t in "${fuzz_targets[@]}"; do
-            run_fuzzer "$t" -max_total_time="$seconds" -print_final_stats=1
-        done
-        echo "texel: fuzz smoke: ${#fuzz_targets[@]} targets, ${seconds} s each, no crash"
+        fuzz_smoke "${1:-30}"
     elif [ -x "$build/fuzz/$target" ]; then
         run_fuzzer "$target" "$@"
     else
