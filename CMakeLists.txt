@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+# LLVM's lld (Debian lld, which tools/texel.sh installs) where it is there: it links texel-render
+# in 0.8 CPU s against GNU ld's 3.2 s, and a build links ~30 executables, never cached by ccache.
+find_program(TEXEL_LD_LLD ld.lld)
+option(TEXEL_USE_LLD "link with lld (-fuse-ld=lld) when ld.lld is installed" ON)
+if(TEXEL_USE_LLD AND TEXEL_LD_LLD)
+    add_link_options(-fuse-ld=lld)
+endif()
 # AddressSanitizer + UndefinedBehaviorSanitizer (tools/texel.sh test --sanitize; its own build
 # folder). Leaks from the Vulkan driver are suppressed by tools/sanitize/lsan.supp.
 option(TEXEL_SANITIZE "build with -fsanitize=address,undefined" OFF)

@@ -13,6 +13,19 @@ function(texel_module name dir)
     endif()
 endfunction()
 
+# TEXEL_PCH: a test executable of 6 or more files compiles GoogleTest and the common standard
+# headers once, as a precompiled header, instead of in every file (~1.3 s of a test file's
+# ~2.3 s parse). CI's fresh builds turn it on (tools/texel.sh, TEXEL_CI); off otherwise:
+# ccache does not cache a build that uses a precompiled header unless told to be sloppy, and
+# every file must keep compiling without it.
+option(TEXEL_PCH "precompile the larger test executables' common headers" OFF)
+function(texel_test_pch name)
+    if(TEXEL_PCH)
+        target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <algorithm> <cmath> <cstdio>
+                                  <cstring> <filesystem> <fstream> <string> <vector> ${ARGN})
+    endif()
+endfunction()
+
 # texel_test(NAME LABEL DIR DEPS...): one GoogleTest executable from every .cpp in DIR.
 function(texel_test name label dir)
     file(GLOB sources CONFIGURE_DEPENDS "${dir}/*.cpp")
@@ -21,6 +34,10 @@ function(texel_test name label dir)
     endif()
     add_executable(${name} ${sources})
     target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    list(LENGTH sources count)
+    if(count GREATER_EQUAL 6)
+        texel_test_pch(${name})
+    endif()
     # Suites named *Assets* use ../shared/assets: they are labelled `assets` instead.
     gtest_discover_tests(${name} TEST_FILTER "-*Assets*" PROPERTIES LABELS ${label}
         ENVIRONMENT "TEXEL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)

@@ -14,6 +14,13 @@ texel_test(unit_reference unit unit/reference texel_reference texel_io)
 texel_test(unit_scene unit unit/scene texel_scene)
 texel_test(unit_memory conformance unit/memory texel_resources texel_validation_check)
 texel_test(gpu_conformance conformance conformance texel_passes texel_test_harness)
+# What nearly every conformance file includes, precompiled too (TEXEL_PCH).
+set(conformance_pch "${PROJECT_SOURCE_DIR}/tests/harness/gpu_test.h"
+    "${PROJECT_SOURCE_DIR}/engine/scene/scene_loader.h"
+    "${PROJECT_SOURCE_DIR}/passes/frame/frame_renderer.h")
+if(TEXEL_PCH AND TARGET gpu_conformance)
+    target_precompile_headers(gpu_conformance PRIVATE ${conformance_pch})
+endif()
 # The sanitizer CI's GPU subset (tools/sanitize/ci_gpu_tests.txt, run by tools/texel.sh test
 # --sanitize-ci) needs a few of gpu_conformance's 72 files: gpu_conformance_ci is only those
 # holding a suite the list names, so that CI's cold instrumented build compiles ~15 of them,
@@ -44,6 +51,7 @@ if(TEXEL_SANITIZE OR TEXEL_FUZZ)
     add_executable(gpu_conformance_ci EXCLUDE_FROM_ALL ${ci_sources})
     target_link_libraries(gpu_conformance_ci PRIVATE texel_passes texel_test_harness
                           GTest::gtest GTest::gtest_main)
+    texel_test_pch(gpu_conformance_ci ${conformance_pch})
     gtest_discover_tests(gpu_conformance_ci TEST_PREFIX "ci." PROPERTIES LABELS sanitize_ci
         ENVIRONMENT "TEXEL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
 endif()

@@ -19,6 +19,7 @@ build="${TEXEL_BUILD_DIR:-$root/build}"
 
 packages=(
     cmake ninja-build g++ pkg-config
+    lld  # the linker (CMakeLists.txt): ~4x less link time than GNU ld
     libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
     libglm-dev libglfw3-dev libopenimageio-dev libtomlplusplus-dev libcli11-dev
     libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
@@ -62,9 +63,20 @@ check_imgui_backend() {
     exit 1
 }
 
+# TEXEL_CI=1 (.ci/run sets it): CI's build is made once, from scratch, with no compiler cache,
+# and nobody debugs it; it gets line tables only (-g1: file:line in backtraces, no variables),
+# which cuts the compile CPU by ~25 % against -g (BENCHMARKS.md, "CI build time").
+# Both its builds precompile the test executables' common headers (TEXEL_PCH, cmake/Modules.cmake).
+ci_cmake_args=() ci_sanitize_args=()
+if [ "${TEXEL_CI:-0}" = 1 ]; then
+    ci_cmake_args=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DTEXEL_PCH=ON)
+    ci_sanitize_args=(-DTEXEL_PCH=ON)
+fi
+
 configure_and_build() {
     if [ ! -f "$build/build.ninja" ]; then
-        cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
+        cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+            "${ci_cmake_args[@]}" "$@"
     fi
     cmake --build "$build" -j2
 }
@@ -112,7 +124,7 @@ use_sanitize_build() {
     if [ ! -f "$build/build.ninja" ]; then
         CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
             -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
-            -DTEXEL_SANITIZE=ON -DTEXEL_FUZZ=ON
+            -DTEXEL_SANITIZE=ON -DTEXEL_FUZZ=ON "${ci_sanitize_args[@]}"
     fi
     if [ $# -gt 0 ]; then
         cmake --build "$build" -j2 --target "$@"
