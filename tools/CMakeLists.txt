@@ -33,6 +33,11 @@ add_library(texel_imgui_glfw STATIC "${TEXEL_IMGUI_BACKENDS}/imgui_impl_glfw.cpp
 target_link_libraries(texel_imgui_glfw PUBLIC PkgConfig::IMGUI glfw)
 target_include_directories(texel_imgui_glfw PUBLIC "${IMGUI_INCLUDEDIR}/backends")
 target_compile_options(texel_imgui_glfw PRIVATE -w) # not texel's code: its warnings are not ours
+# The panel and its drawing, which texel-bench-panel uses too: compiled once for both.
+add_library(texel_view_panel STATIC texel-view/overlay_pass.cpp texel-view/param_widgets.cpp
+            texel-view/viewer_panel.cpp texel-view/technique_switch.cpp
+            texel-view/viewer_keys.cpp texel-view/debug_view_pass.cpp)
+target_link_libraries(texel_view_panel PUBLIC texel_passes PkgConfig::IMGUI glfw)
 add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp
                texel-view/viewer_window.cpp texel-view/viewer_input.cpp
                texel-view/viewer_session.cpp texel-view/window_presenter.cpp
@@ -41,15 +46,12 @@ add_executable(texel-view texel-view/main.cpp texel-view/viewer.cpp
                texel-view/hot_reload.cpp texel-view/viewer_screenshots.cpp
                texel-view/shadow_layers.cpp
                texel-view/orbit_camera.cpp texel-view/live_script.cpp
-               texel-view/overlay_pass.cpp texel-view/param_widgets.cpp
-               texel-view/viewer_panel.cpp texel-view/technique_switch.cpp
-               texel-view/scene_file_watch.cpp texel-view/viewer_keys.cpp
-               texel-view/debug_view_pass.cpp texel-view/shader_reload.cpp)
+               texel-view/scene_file_watch.cpp texel-view/shader_reload.cpp)
 # Shader hot reload compiles GLSL at run time with the glslang library (Debian glslang-dev);
 # its CMake package needs Threads found first.
 find_package(Threads REQUIRED)
 find_package(glslang CONFIG REQUIRED)
-target_link_libraries(texel-view PRIVATE texel_passes CLI11::CLI11 glfw texel_imgui_glfw
+target_link_libraries(texel-view PRIVATE texel_view_panel texel_passes CLI11::CLI11 glfw texel_imgui_glfw
                       glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 # The folder texel-view watches for shader edits by default: this source tree's shaders/.
 target_compile_definitions(texel-view PRIVATE
@@ -121,9 +123,6 @@ target_link_libraries(texel-bench-reflections PRIVATE texel_passes benchmark::be
 set_target_properties(texel-bench-reflections PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
 # The viewer's panel on the GPU without a window (issue 22: the panel's cost in the frame).
-add_executable(texel-bench-panel bench/panel_bench.cpp texel-view/overlay_pass.cpp
-               texel-view/viewer_panel.cpp texel-view/param_widgets.cpp
-               texel-view/viewer_keys.cpp texel-view/debug_view_pass.cpp
-               texel-view/technique_switch.cpp)
-target_link_libraries(texel-bench-panel PRIVATE texel_passes benchmark::benchmark PkgConfig::IMGUI glfw)
+add_executable(texel-bench-panel bench/panel_bench.cpp)
+target_link_libraries(texel-bench-panel PRIVATE texel_view_panel benchmark::benchmark)
 set_target_properties(texel-bench-panel PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
