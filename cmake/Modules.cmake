@@ -15,10 +15,11 @@ endfunction()
 
 # TEXEL_PCH: a test executable of 6 or more files compiles GoogleTest and the common standard
 # headers once, as a precompiled header, instead of in every file (~1.3 s of a test file's
-# ~2.3 s parse). CI's fresh builds turn it on (tools/texel.sh, TEXEL_CI); off otherwise:
+# ~2.3 s parse); texel_passes does the same with its own (passes/CMakeLists.txt). CI's fresh
+# builds turn it on (tools/texel.sh, TEXEL_CI); off otherwise:
 # ccache does not cache a build that uses a precompiled header unless told to be sloppy, and
 # every file must keep compiling without it.
-option(TEXEL_PCH "precompile the larger test executables' common headers" OFF)
+option(TEXEL_PCH "precompile the common headers of texel_passes and the larger test executables" OFF)
 function(texel_test_pch name)
     if(TEXEL_PCH)
         target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <algorithm> <cmath> <cstdio>
