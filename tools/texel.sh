@@ -65,7 +65,7 @@ check_imgui_backend() {
 
 # TEXEL_CI=1 (.ci/run sets it): CI's build is made once, from scratch, with no compiler cache,
 # and nobody debugs it; it gets line tables only (-g1: file:line in backtraces, no variables),
-# which cuts the compile CPU by ~25 % against -g (BENCHMARKS.md, "CI build time").
+# which cuts the compile CPU by 16-32 % against -g (BENCHMARKS.md, "CI build time").
 # Both its builds precompile the test executables' common headers (TEXEL_PCH, cmake/Modules.cmake).
 ci_cmake_args=() ci_sanitize_args=()
 if [ "${TEXEL_CI:-0}" = 1 ]; then
@@ -151,7 +151,7 @@ run_fuzzer() {
 # Every fuzz target for SECONDS each, one per core at a time: a libFuzzer process uses one core,
 # so on CI's 2 cores the 5 targets take 3 rounds (90 s) instead of 5 (150 s), each target still
 # fuzzing for its full SECONDS. Each one's output goes to build-sanitize/fuzz-logs/<name>.log and
-# is printed, in target order, once all have ended; the first failure is named last.
+# is printed, in target order, once all have ended; the targets that failed are named at the end.
 fuzz_smoke() {
     local seconds="$1" lanes="${TEXEL_FUZZ_LANES:-$(nproc)}" logs="$build/fuzz-logs"
     mkdir -p "$logs"
