@@ -13,13 +13,14 @@ function(texel_module name dir)
     endif()
 endfunction()
 
-# TEXEL_PCH: a test executable of 6 or more files compiles GoogleTest and the common standard
+# TEXEL_PCH: a test executable of 20 or more files compiles GoogleTest and the common standard
 # headers once, as a precompiled header, instead of in every file (~1.3 s of a test file's
-# ~2.3 s parse); texel_passes does the same with its own (passes/CMakeLists.txt). CI's fresh
+# ~2.3 s parse); texel_passes does the same with its own (passes/CMakeLists.txt). Smaller
+# targets gain nothing: the header costs 6-8 CPU s at -g1, a file saves ~0.7 s. CI's fresh
 # builds turn it on (tools/texel.sh, TEXEL_CI); off otherwise:
 # ccache does not cache a build that uses a precompiled header unless told to be sloppy, and
 # every file must keep compiling without it.
-option(TEXEL_PCH "precompile the common headers of texel_passes and the larger test executables" OFF)
+option(TEXEL_PCH "precompile the common headers of texel_passes and the conformance tests" OFF)
 function(texel_test_pch name)
     if(TEXEL_PCH)
         target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <algorithm> <cmath> <cstdio>
@@ -36,7 +37,7 @@ function(texel_test name label dir)
     add_executable(${name} ${sources})
     target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
     list(LENGTH sources count)
-    if(count GREATER_EQUAL 6)
+    if(count GREATER_EQUAL 20)
         texel_test_pch(${name})
     endif()
     # Suites named *Assets* use ../shared/assets: they are labelled `assets` instead.
