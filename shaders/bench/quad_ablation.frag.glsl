@@ -54,11 +54,7 @@ vec4 imageAnisotropic(vec2 uv, vec2 dx, vec2 dy) {
     return sum / float(k);
 }
 
-layout(location = 0) in vec3 worldPosition;
-layout(location = 1) in vec3 worldNormal;
-layout(location = 2) in vec2 uv;
-layout(location = 3) in vec3 objectPosition;
-layout(location = 4) in vec3 objectNormal;
+#include "../common/mesh_varyings.glsl"
 
 layout(location = 0) out vec4 outColor;
 

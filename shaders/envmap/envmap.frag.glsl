@@ -10,11 +10,7 @@
 #include "surface_material.glsl"
 #include "env_reflection.inc"
 
-layout(location = 0) in vec3 worldPosition;
-layout(location = 1) in vec3 worldNormal;
-layout(location = 2) in vec2 uv;
-layout(location = 3) in vec3 objectPosition;
-layout(location = 4) in vec3 objectNormal;
+#include "mesh_varyings.glsl"
 
 layout(location = 0) out vec4 outColor; // frameOutput: linear HDR radiance, or display
 

@@ -25,11 +25,7 @@ layout(set = 0, binding = 11, std140) uniform Probe {
     vec4 centre;         // xyz the capture centre; w the dynamic prefiltered cube's last level
 } probe;
 
-layout(location = 0) in vec3 worldPosition;
-layout(location = 1) in vec3 worldNormal;
-layout(location = 2) in vec2 uv;
-layout(location = 3) in vec3 objectPosition;
-layout(location = 4) in vec3 objectNormal;
+#include "mesh_varyings.glsl"
 
 layout(location = 0) out vec4 outColor;
 

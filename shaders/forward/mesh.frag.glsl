@@ -22,11 +22,7 @@ layout(constant_id = 4) const bool MIRRORED = false;
 layout(set = 0, binding = 6) uniform sampler2D occlusionMap; // red channel, linear
 layout(set = 0, binding = 7) uniform sampler2D emissiveMap;  // sRGB, decoded by the format
 
-layout(location = 0) in vec3 worldPosition;
-layout(location = 1) in vec3 worldNormal;
-layout(location = 2) in vec2 uv;
-layout(location = 3) in vec3 objectPosition;
-layout(location = 4) in vec3 objectNormal;
+#include "mesh_varyings.glsl"
 
 layout(location = 0) out vec4 outColor; // frameOutput: linear HDR radiance, or display
 
