@@ -16,6 +16,11 @@ struct MaxParams {
 
 } // namespace
 
+bool heightStoresDepth(const Material& m) {
+    return m.params.values().count("parallax_map") && m.params.isImage("height") &&
+           m.params.choice("parallax_map") == "depth";
+}
+
 bool wantsHeightMax(const Material& m) {
     return (m.technique == "relief" && m.params.choice("relief_accel") == "quadtree") ||
            (m.technique == "pom" && m.params.values().count("pom_accel") &&
@@ -31,7 +36,7 @@ HeightMaxChain::HeightMaxChain(Context& ctx, SamplerCache& samplers, MipGenerato
 std::optional<DerivedImage> HeightMaxChain::plan(const Material& material,
                                                  const Image* height) const {
     if (!wantsHeightMax(material)) return std::nullopt;
-    const bool depth = height && material.params.choice("parallax_map") == "depth";
+    const bool depth = heightStoresDepth(material);
     // The full path of an image (its file name alone could repeat), the name of a function;
     // the full chain, down to the tile's 1x1.
     return heightDerivedImage(
@@ -47,7 +52,7 @@ ImageHandle HeightMaxChain::record(RenderGraph& graph, const Material& material,
                                    ImageHandle target, const ImageDesc& desc) {
     const MaxParams params{
         {int32_t(desc.width), int32_t(desc.height)},
-        uint32_t(height.valid() && material.params.choice("parallax_map") == "depth")};
+        uint32_t(height.valid() && heightStoresDepth(material))};
     return pass_.record(graph, material, height, target, desc,
                         std::as_bytes(std::span(&params, 1)));
 }

@@ -24,6 +24,14 @@ constexpr uint32_t kFunctionMaxSize = 256;
 // max-mip start (pom_accel = max).
 bool wantsHeightMax(const Material& material);
 
+// Whether the parallax family reads its height image as depth, h = 1 - value (parallax_map =
+// "depth", Policarpo's relief maps): the convention of a height image file only. A height texel
+// bakes (height "solid", texture spectral's field too) is stored as height even when the
+// scene's parallax_map says depth: a --set that switches height away from the file lets the
+// file's parallax_map through unread (TechniqueParams::check), and it must stay unread. The
+// shader's DEPTH_MAP and the max chain's both come from here.
+bool heightStoresDepth(const Material& material);
+
 class HeightMaxChain {
   public:
     HeightMaxChain(Context& ctx, SamplerCache& samplers, MipGenerator& mips);

@@ -85,7 +85,8 @@ std::vector<ParamDecl> parallaxParams(ParallaxMethod method) {
     params.push_back(choiceParam("parallax_map", kStored,
                                  "what a height image stores: height (white high, as bump and "
                                  "displacement read it) or depth (white deep, Policarpo's relief "
-                                 "maps: h = 1 - value); built-in functions are heights either way")
+                                 "maps: h = 1 - value); built-in functions and baked solid heights "
+                                 "(texture spectral's field too) are texel's own heights")
                          .readWhenImageFile("height"));
     params.push_back(imageParam("normal_map", MapKind::Normal, {"height"},
                                 "the shading normal at the hit: height, bump's normal from the "
@@ -236,7 +237,7 @@ ParallaxTechnique::Key ParallaxTechnique::keyOf(const MeshInstance& mesh,
              int32_t(p.choiceIndex("parallax_view", kViews)), int32_t(method_),
              value("parallax_steps"), value("parallax_min_steps"),
              value("relief_refine") + value("pom_refine"), // REFINE: one of them is declared
-             int32_t(p.choiceIndex("parallax_map", kStored)), lodBits, int32_t(variant.shadows),
+             int32_t(heightStoresDepth(mesh.material)), lodBits, int32_t(variant.shadows),
              // NORMAL_MAP: 0 from the height field, 1 an opengl file, 2 a directx file.
              p.isImage("normal_map") ? 1 + p.choiceIndex("normal_green", kGreen) : 0,
              p.values().count("parallax_shadow") ? p.choiceIndex("parallax_shadow", kShadows) : 0,

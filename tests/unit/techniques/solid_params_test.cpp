@@ -4,7 +4,9 @@
 #include "engine/core/error.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/displacement/height_range.h"
+#include "passes/parallax/height_max.h"
 #include "passes/technique.h"
+#include "tests/unit/scene/scene_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -106,6 +108,58 @@ TEST(SolidParams, SpectralHeightTakesTessErrorBound) {
     expectError("technique = \"displacement\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
                 "tess_error_pixels = 1.0\ntess_error_bound = \"range\"\n",
                 "material.tess_error_bound does nothing here");
+}
+
+// parallax_map says how a height image file stores its field (height, or Policarpo's depth). A
+// height texel bakes itself is stored as height whatever the key would say: texture spectral's
+// field (an image like a file's, unlike tess_error_bound's case above the key does not tune how
+// it is read) and a baked solid slice both refuse it, naming it, rather than turn the field
+// inside out. Only a file takes it.
+TEST(SolidParams, SpectralHeightRefusesParallaxMap) {
+    const test::ScratchDir dir;
+    dir.write("relief.png", "x"); // the scene checks that it exists; nothing here decodes it
+    for (const char* technique : {"parallax", "steep", "pom", "relief"}) {
+        const std::string t = std::string("technique = \"") + technique + "\"\n";
+        EXPECT_EQ(errorOf(t + "texture = \"spectral\"\nheight = \"solid\"\n"), "") << technique;
+        for (const char* stored : {"height", "depth"}) {
+            const std::string key = std::string("parallax_map = \"") + stored + "\"\n";
+            expectError(t + "texture = \"spectral\"\nheight = \"solid\"\n" + key,
+                        "'mesh.0.material.parallax_map' does nothing here");
+            expectError(t + "texture = \"fbm\"\nsolid_space = \"uv\"\nheight = \"solid\"\n" + key,
+                        "reads it only when height is an image file, and height is 'solid'");
+            EXPECT_NO_THROW({
+                Scene s = loadSceneText("[[mesh]]\nshape = \"plane\"\n[mesh.material]\n" + t +
+                                            "height = \"relief.png\"\n" + key,
+                                        "test.toml", dir.path());
+                checkTechniques(s);
+            }) << technique << " " << stored;
+        }
+    }
+}
+
+// A --set that switches height from the file to texture spectral's field lets the file's
+// parallax_map through unread (the file cannot be changed from the command line), so it must
+// stay unread: the baked field is drawn as height, not turned inside out by the shader's
+// DEPTH_MAP or the max chain's (heightStoresDepth). It used to be read.
+TEST(SolidParams, ASwitchToASpectralHeightLeavesTheFilesParallaxMapUnread) {
+    const test::ScratchDir dir;
+    dir.write("relief.png", "x");
+    const std::string file = "[[mesh]]\nshape = \"plane\"\n[mesh.material]\ntechnique = "
+                             "\"relief\"\nrelief_accel = \"quadtree\"\nheight = "
+                             "\"relief.png\"\nparallax_map = \"depth\"\n";
+    Scene asWritten = loadSceneText(file, "test.toml", dir.path());
+    checkTechniques(asWritten);
+    EXPECT_TRUE(heightStoresDepth(asWritten.meshes[0].material));
+    for (const char* texture : {"spectral", "fbm"}) {
+        std::vector<std::string> sets = {"material.height=\"solid\"",
+                                         std::string("material.texture=\"") + texture + "\""};
+        if (std::string(texture) == "fbm") sets.push_back("material.solid_space=\"uv\"");
+        Scene switched = loadSceneText(file, "test.toml", dir.path(), sets);
+        ASSERT_NO_THROW(checkTechniques(switched)) << texture;
+        // The value is still the file's (what the shader's key and the max chain read before).
+        EXPECT_EQ(switched.meshes[0].material.params.choice("parallax_map"), "depth");
+        EXPECT_FALSE(heightStoresDepth(switched.meshes[0].material)) << texture;
+    }
 }
 
 // A baked volume's precision and mip chain are read only when it is baked, and checked.
