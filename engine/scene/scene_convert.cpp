@@ -4,6 +4,7 @@
 #include "engine/mesh/gltf_loader.h"
 #include "engine/scene/gltf_mesh.h"
 #include "engine/scene/model_images.h"
+#include "engine/scene/output_size.h"
 #include "engine/scene/scene_paths.h"
 #include "engine/scene/technique_params.h"
 #include "engine/scene/toml_reader.h"
@@ -400,10 +401,9 @@ Decal readDecal(const TableReader& r, size_t meshCount, const std::filesystem::p
 
 Output readOutput(const TableReader& r) {
     Output o;
-    constexpr uint32_t maxSize = 16384;
     for (auto [key, value] : {std::pair{"width", &o.width}, std::pair{"height", &o.height}})
-        if (r.integer(key, *value) && (*value == 0 || *value > maxSize))
-            r.fail(key, "must be between 1 and " + std::to_string(maxSize) + ", got " +
+        if (r.integer(key, *value) && (*value == 0 || *value > kMaxOutputSize))
+            r.fail(key, "must be between 1 and " + std::to_string(kMaxOutputSize) + ", got " +
                             std::to_string(*value));
     if (r.vec3("background", o.background) && !allAtLeast(o.background, 0))
         r.fail("background", "components must be >= 0");

@@ -282,6 +282,23 @@ TEST_F(CliErrors, NonRegularInputFiles) {
     expectInputError("/dev/zero", "/dev/zero: is not a regular file");
 }
 
+// --width and --height stand for output.width and output.height, but an error names the option
+// typed, not the --set it becomes (the scene's range is checked on the command line too).
+TEST_F(CliErrors, SizeOptionsNameTheOptionTyped) {
+    for (const char* option : {"--width", "--height"})
+        for (const char* value : {"100000", "16385", "99999999999"}) {
+            const std::string args = std::string("quad ") + option + " " + value;
+            expectInputError(args, std::string(option) + ": must be between 1 and 16384, got " +
+                                       value);
+            const CliRun r = runTexelRender(args + " -o " + out.string());
+            EXPECT_EQ(r.stderrText.find("--set"), std::string::npos) << r.stderrText;
+            EXPECT_EQ(r.stderrText.find("output."), std::string::npos) << r.stderrText;
+        }
+    // A --set of the same key keeps naming the --set.
+    expectInputError("quad --set output.width=100000",
+                     "--set output.width=100000: 'output.width' must be between 1 and 16384");
+}
+
 // The OBJ's text is checked before tinyobjloader reads it (which takes nan as 0).
 TEST_F(CliErrors, NonFiniteObjVertex) {
     write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
@@ -291,8 +308,8 @@ TEST_F(CliErrors, NonFiniteObjVertex) {
 
 // Options that used to be dropped without a word are input errors naming the option.
 TEST_F(CliErrors, OptionsAreNeverSilentlyIgnored) {
-    expectInputError("quad --width 0", "--width: must be at least 1");
-    expectInputError("quad --height 00", "--height: must be at least 1");
+    expectInputError("quad --width 0", "--width: must be between 1 and 16384, got 0");
+    expectInputError("quad --height 00", "--height: must be between 1 and 16384, got 00");
     expectInputError("quad --technique ''", "--technique");
     const fs::path empty = write("empty.toml", "[camera]\nfov = 40\n");
     expectInputError(empty.string() + " --set material.bogus=1",

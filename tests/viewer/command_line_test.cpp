@@ -1,6 +1,7 @@
 // texel-view's command line as a new user meets it (issue 22's "defects found"): --screenshot of
 // an EXR is refused (the window's pixels are 8-bit), --list works as texel-render's, a missing
-// display shows GLFW's own reason, and the wait while pipelines are made is announced.
+// display shows GLFW's own reason, the wait while pipelines are made is announced, and a size
+// out of range names --width or --height.
 #include "tests/viewer/window_run.h"
 
 #include <gtest/gtest.h>
@@ -40,6 +41,22 @@ TEST(ViewerCommandLine, ExrScreenshotsAreRefusedAndListWorks) {
     EXPECT_NE(list.out.find("built-in scenes"), std::string::npos);
     EXPECT_NE(list.out.find("forward"), std::string::npos);
     fs::remove_all(dir);
+}
+
+// texel-view shares texel-render's scene options (tools/common/scene_options.h): a size out of
+// the scene's range names the option typed, not the output.width override it stands for, and
+// is refused before any window or device exists.
+TEST(ViewerCommandLine, SizeOptionsNameTheOptionTyped) {
+    for (const char* option : {"--width", "--height"}) {
+        const ToolOutput r = run(std::string(TEXEL_VIEW_EXE " quad --frames 1 ") + option +
+                                 " 100000");
+        std::printf("[ message  ] %s", r.out.c_str());
+        EXPECT_EQ(r.code, 2);
+        EXPECT_NE(r.out.find(std::string(option) + ": must be between 1 and 16384, got 100000"),
+                  std::string::npos)
+            << r.out;
+        EXPECT_EQ(r.out.find("--set"), std::string::npos) << r.out;
+    }
 }
 
 TEST(ViewerCommandLine, NoDisplayShowsGlfwsReason) {

@@ -2,9 +2,11 @@
 // The command-line options texel-render and texel-view share: which scene, how to change it,
 // which device, validation. Both tools parse them the same way and report errors alike.
 #include "engine/core/error.h"
+#include "engine/scene/output_size.h"
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -45,17 +47,27 @@ inline void addSceneOptions(CLI::App& app, SceneOptions& o) {
            "scene TOML file, built-in scene name (see texel-render --list), or a glTF model "
            "(.gltf/.glb) rendered with a camera and key light made for it")
         ->capture_default_str();
-    // 0 and "" would mean "not given" below: refused here rather than silently ignored.
-    const CLI::Validator atLeastOne(
+    // The scene's range for output.width and output.height, checked here so that the error names
+    // the option typed: overrides() turns the value into output.width=N, whose own error would
+    // name that override instead. 0 would also mean "not given" below. Text that is not a
+    // number is left to CLI11's conversion error (which names the option too).
+    const CLI::Validator pixels(
         [](std::string& s) {
-            return s.find_first_not_of("0 ") == std::string::npos ? "must be at least 1, got " + s
-                                                                  : std::string();
+            const size_t first = s.find_first_not_of(' '), last = s.find_last_not_of(' ');
+            const std::string digits =
+                first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
+            if (!digits.empty() && digits.find_first_not_of("0123456789") != std::string::npos)
+                return std::string();
+            uint64_t n = 0; // stays 0 for "" (CLI11 would read it as 0: not given)
+            const std::errc ec = std::from_chars(digits.data(), digits.data() + digits.size(), n).ec;
+            if (ec == std::errc() && n >= 1 && n <= kMaxOutputSize) return std::string();
+            return "must be between 1 and " + std::to_string(kMaxOutputSize) + ", got " + digits;
         },
         "PIXELS");
     app.add_option("--width", o.width, "image width in pixels (overrides output.width)")
-        ->check(atLeastOne);
+        ->check(pixels);
     app.add_option("--height", o.height, "image height in pixels (overrides output.height)")
-        ->check(atLeastOne);
+        ->check(pixels);
     app.add_option("--technique", o.technique, "technique to render with (see texel-render --list)")
         ->check(CLI::Validator(
             [](std::string& s) { return s.empty() ? std::string("must not be empty") : ""; },
