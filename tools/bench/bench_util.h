@@ -52,6 +52,14 @@ inline void record(benchmark::State& state, const std::string& key, double ms) {
     samples()[key].push_back(ms);
 }
 
+// Whether the case `key` recorded any time in this run (--benchmark_filter may leave it out):
+// a table prints only the rows that ran, not a median of nothing.
+inline bool ran(const std::string& key) {
+    const auto it = samples().find(key);
+    return it != samples().end() && !it->second.empty();
+}
+
+// 0 for a case that did not run.
 inline double median(const std::string& key) {
     std::vector<double> v = samples()[key];
     if (v.empty()) return 0;

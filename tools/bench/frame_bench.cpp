@@ -38,6 +38,7 @@ using bench::runCases;
 using bench::timedFrame;
 using bench::TrivialPass;
 using bench::median;
+using bench::ran;
 using bench::samples;
 using Clock = std::chrono::steady_clock;
 
@@ -302,13 +303,9 @@ BENCHMARK(BM_FirstFrame)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 
-bool has(const std::string& key) {
-    return samples().count(key) && !samples()[key].empty();
-}
-
 void printTables() {
     std::printf("\nMedians of this run (GPU ms unless marked wall)\n");
-    if (has("default 1280x720 variants")) {
+    if (ran("default 1280x720 variants")) {
         const double v = median("default 1280x720 variants"), u = median("default 1280x720 uber"),
                      t = median("trivial 1280x720");
         std::printf(
@@ -325,7 +322,7 @@ void printTables() {
     int n = 0;
     for (auto [w, h] : sizes) {
         const std::string s = sizeName(w, h);
-        if (!has("size " + s + " frame")) continue;
+        if (!ran("size " + s + " frame")) continue;
         const double f = median("size " + s + " frame"), t = median("size " + s + " trivial");
         if (n == 0)
             std::printf("\n| default scene | frame GPU ms | trivial ms | frame / trivial |\n"
@@ -354,7 +351,7 @@ void printTables() {
             std::printf("| %s | %.3f |\n", key.c_str() + std::strlen(prefix), median(key));
         }
     }
-    if (has("compose shadows 2048")) {
+    if (ran("compose shadows 2048")) {
         const double f = median("compose forward-only shadows 2048"),
                      fn = median("compose forward-only no shadows");
         std::printf("\n| compose 1280x720 | median ms | / forward alone (same shadows) |\n"
@@ -369,7 +366,7 @@ void printTables() {
                     median("compose shadows 2048") - median("compose no shadows"),
                     median("compose shadows 1024") - median("compose no shadows"));
     }
-    if (has("views one frame")) {
+    if (ran("views one frame")) {
         const double one = median("views one frame"), two = median("views two frames in one graph"),
                      shared = median("views two views, shared shadows");
         std::printf("\n| views, default 1280x720 | median ms | / 2 separate frames |\n"
@@ -380,13 +377,13 @@ void printTables() {
         std::printf("second view's cost / a separate frame: %.3fx (own shadows), %.3fx (shared)\n",
                     (two - one) / one, (shared - one) / one);
     }
-    if (has("many_meshes CPU side"))
+    if (ran("many_meshes CPU side"))
         std::printf("\n100 meshes (wall ms): addFrame %.3f, compile %.3f, CPU side %.3f\n",
                     median("many_meshes addFrame"), median("many_meshes compile"),
                     median("many_meshes CPU side"));
     for (const char* k : {"first_frame variants", "first_frame uber"}) {
         const std::string key(k);
-        if (!has(key + " construct")) continue;
+        if (!ran(key + " construct")) continue;
         std::printf("%s (wall): construct %.0f ms, first render %.0f ms, steady render %.1f ms\n",
                     k, median(key + " construct"), median(key + " first render"),
                     median(key + " steady render"));

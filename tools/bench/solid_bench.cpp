@@ -32,7 +32,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include <sys/resource.h>
 
@@ -290,39 +292,82 @@ BENCHMARK(BM_CpuGenerate)->Iterations(2)->UseManualTime()->Unit(benchmark::kMill
 BENCHMARK(BM_QuadFrames)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RangeLevels)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
 
-void printTables() {
-    const double bytesPerMs = bench::readWriteBytesPerMs();
-    std::printf("\nmemcpy read+write: %.1f GB/s\n\n| bake | level 0 GPU ms | 3D mip chain ms | "
-                "written MiB | bandwidth bound ms | bake / bound |\n|---|---|---|---|---|---|\n",
-                bytesPerMs / 1e6);
+// Each table prints only the cases that ran: --benchmark_filter leaves whole benchmarks out, and
+// a median of nothing would print as 0 and its ratios as nan or inf. A table none of whose cases
+// ran is left out; a ratio whose reference did not run is "-".
+void printBakeTable() {
+    const bool memcpyRan = bench::ran("memcpy");
+    if (memcpyRan)
+        std::printf("\nmemcpy read+write: %.1f GB/s\n", bench::readWriteBytesPerMs() / 1e6);
+    bool header = false;
     for (const BakeCase& c : bakeCases()) {
+        if (!bench::ran(c.key + " level 0")) continue;
+        if (!header)
+            std::printf("\n| bake | level 0 GPU ms | 3D mip chain ms | written MiB | bandwidth "
+                        "bound ms | bake / bound |\n|---|---|---|---|---|---|\n");
+        header = true;
         const double n = c.resolution,
                      bytes = n * n * n * texelBytes(solidVolumeFormat(bakeMaterial(c))) * 8.0 / 7.0;
         const double l0 = median(c.key + " level 0"), chain = median(c.key + " chain");
-        const double bound = bytes / bytesPerMs;
-        std::printf("| %s %d^3 | %.2f | %.2f | %.1f | %.2f | %.0fx |\n", c.texture.c_str(),
-                    c.resolution, l0, chain, bytes / (1 << 20), bound, (l0 + chain) / bound);
+        std::printf("| %s %d^3 | %.2f | %.2f | %.1f | ", c.texture.c_str(), c.resolution, l0, chain,
+                    bytes / (1 << 20));
+        if (memcpyRan) {
+            const double bound = bytes / bench::readWriteBytesPerMs();
+            std::printf("%.2f | %.0fx |\n", bound, (l0 + chain) / bound);
+        } else {
+            std::printf("- | - |\n"); // the bound is this run's memcpy rate
+        }
     }
-    const double cpu = median("cpu fbm6 128"), bake = median("bake fbm6 128");
-    std::printf("\n128^3 6-octave fBm: GPU bake (with its chain) %.2f ms, CPU generation (one "
-                "thread, double) %.1f ms: bake / CPU = %.3f\n",
-                bake, cpu, bake / cpu);
-    const double image = median("quad image");
-    const double production = median("quad fbm6 baked 128");
-    const double productionCpu = median("quad fbm6 baked 128 cpu");
-    std::printf("\n| the peer's texture3d shape, 1280x720 | frame GPU ms | / image quad | / "
-                "production baked | process CPU ms a frame | / production's |\n"
-                "|---|---|---|---|---|---|\n");
-    for (const QuadCase& c : quadCases())
-        std::printf("| %s | %.2f | %.2fx | %.2fx | %.2f | %.2fx |\n", c.key.c_str(), median(c.key),
-                    median(c.key) / image, median(c.key) / production, median(c.key + " cpu"),
-                    median(c.key + " cpu") / productionCpu);
-    const double uniform = median("levels uniform 64");
-    std::printf(
-        "\n| displacement levels, 1024^2 fBm height, 1280x720 | frame GPU ms | / uniform 64 "
-        "|\n|---|---|---|\n");
-    for (const char* key : {"levels samples 0.5", "levels range 0.5", "levels uniform 64"})
-        std::printf("| %s | %.1f | %.2fx |\n", key, median(key), median(key) / uniform);
+    if (bench::ran("cpu fbm6 128") && bench::ran("bake fbm6 128")) {
+        const double cpu = median("cpu fbm6 128"), bake = median("bake fbm6 128");
+        std::printf("\n128^3 6-octave fBm: GPU bake (with its chain) %.2f ms, CPU generation (one "
+                    "thread, double) %.1f ms: bake / CPU = %.3f\n",
+                    bake, cpu, bake / cpu);
+    }
+}
+
+// "1.23x", or "-" when the reference case did not run.
+std::string ratioText(double value, const std::string& reference) {
+    if (!bench::ran(reference)) return "-";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2fx", value / median(reference));
+    return text;
+}
+
+void printQuadTable() {
+    bool header = false;
+    for (const QuadCase& c : quadCases()) {
+        if (!bench::ran(c.key)) continue;
+        if (!header)
+            std::printf("\n| the peer's texture3d shape, 1280x720 | frame GPU ms | / image quad | "
+                        "/ production baked | process CPU ms a frame | / production's |\n"
+                        "|---|---|---|---|---|---|\n");
+        header = true;
+        const double gpu = median(c.key), cpu = median(c.key + " cpu");
+        std::printf("| %s | %.2f | %s | %s | %.2f | %s |\n", c.key.c_str(), gpu,
+                    ratioText(gpu, "quad image").c_str(),
+                    ratioText(gpu, "quad fbm6 baked 128").c_str(), cpu,
+                    ratioText(cpu, "quad fbm6 baked 128 cpu").c_str());
+    }
+}
+
+void printLevelsTable() {
+    bool header = false;
+    for (const char* key : {"levels samples 0.5", "levels range 0.5", "levels uniform 64"}) {
+        if (!bench::ran(key)) continue;
+        if (!header)
+            std::printf("\n| displacement levels, 1024^2 fBm height, 1280x720 | frame GPU ms | / "
+                        "uniform 64 |\n|---|---|---|\n");
+        header = true;
+        std::printf("| %s | %.1f | %s |\n", key, median(key),
+                    ratioText(median(key), "levels uniform 64").c_str());
+    }
+}
+
+void printTables() {
+    printBakeTable();
+    printQuadTable();
+    printLevelsTable();
 }
 
 } // namespace
