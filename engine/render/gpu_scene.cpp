@@ -9,7 +9,6 @@
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
 #include "engine/render/builtin_textures.h"
-#include "engine/render/color_texture_storage.h"
 #include "engine/render/sampled_image.h"
 #include "engine/render/upload.h"
 #include "engine/scene/model_images.h"
@@ -21,17 +20,6 @@
 #include <cmath>
 
 namespace texel {
-
-namespace {
-ColorTextureStorage gColorTextureStorage = ColorTextureStorage::Auto;
-} // namespace
-
-void setColorTextureStorage(ColorTextureStorage storage) {
-    gColorTextureStorage = storage;
-}
-ColorTextureStorage colorTextureStorage() {
-    return gColorTextureStorage;
-}
 
 namespace {
 
@@ -77,19 +65,21 @@ ImageData modelImage(const Context& ctx, const MeshInstance& instance, const std
 
 // How a material's colour texture is stored (engine/render/color_texture_storage.h): filter =
 // anisotropic reads it as linear RGBA16F, every other filter as 8-bit sRGB; the function
-// textures' placeholder is always the 8-bit one.
-ColorTextureStorage storageOf(const Material& material, const std::string& texName) {
+// textures' placeholder is always the 8-bit one. `forced`: the renderer's override (Auto: none).
+ColorTextureStorage storageOf(const Material& material, const std::string& texName,
+                              ColorTextureStorage forced) {
     // sat builds its table from the 8-bit sRGB image (GpuScene::buildDraw looks it up by name).
     if (texName == kFunctionTexture || material.filter == "sat") return ColorTextureStorage::Srgb8;
-    if (gColorTextureStorage != ColorTextureStorage::Auto) return gColorTextureStorage;
+    if (forced != ColorTextureStorage::Auto) return forced;
     return material.filter == "anisotropic" ? ColorTextureStorage::LinearF16
                                             : ColorTextureStorage::Srgb8;
 }
 
 // The key of a material's colour texture among GpuScene's uploaded images: its name, and its
 // storage when that is not 8-bit sRGB (one file may be uploaded both ways).
-std::string textureKeyOf(const Material& material, const std::string& texName) {
-    switch (storageOf(material, texName)) {
+std::string textureKeyOf(const Material& material, const std::string& texName,
+                         ColorTextureStorage forced) {
+    switch (storageOf(material, texName, forced)) {
     case ColorTextureStorage::LinearF16:
         return texName + " (linear RGBA16F)";
     case ColorTextureStorage::LinearF32:
@@ -102,7 +92,7 @@ std::string textureKeyOf(const Material& material, const std::string& texName) {
 }
 
 ImageData loadMaterialTexture(const Context& ctx, const MeshInstance& instance,
-                              const std::string& texture) {
+                              const std::string& texture, ColorTextureStorage forced) {
     if (texture == kFunctionTexture) return makeBuiltinTexture("white", 1);
     ImageData image;
     if (isModelImageName(texture)) {
@@ -118,7 +108,7 @@ ImageData loadMaterialTexture(const Context& ctx, const MeshInstance& instance,
         options.maxDimension = ctx.features().maxImageDimension2D;
         image = loadImage(texture, options);
     }
-    switch (storageOf(instance.material, texture)) {
+    switch (storageOf(instance.material, texture, forced)) {
     case ColorTextureStorage::LinearF16:
         // Decoded here with the exact sRGB curve; half floats keep every decoded 8-bit value
         // within 2^-11 relative (the darkest, 1/255 / 12.92, is a normal half), and the mip
@@ -263,8 +253,9 @@ struct GpuScene::Upload {
 
 GpuScene::GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
                    const MipChainRecorder& mips, const SatRecorder& satRecorder,
-                   const std::vector<DerivedImageRecorder>& derivedRecorders)
-    : ctx_(ctx), allocator_(allocator), scene_(scene) {
+                   const std::vector<DerivedImageRecorder>& derivedRecorders,
+                   ColorTextureStorage colorStorage)
+    : ctx_(ctx), allocator_(allocator), colorStorage_(colorStorage), scene_(scene) {
     Upload up(allocator);
     // Every draw binds a SAT; draws that do not filter with one get this zero placeholder.
     noSat_ = makeSatBuffers(allocator, 16, "no");
@@ -303,9 +294,9 @@ void GpuScene::checkSatSize(const std::string& texName, uint32_t width, uint32_t
 
 void GpuScene::preload(const MeshInstance& instance, size_t index, Preloaded& out) const {
     const std::string& texName = textureNameOf(instance.material);
-    const std::string texKey = textureKeyOf(instance.material, texName);
+    const std::string texKey = textureKeyOf(instance.material, texName, colorStorage_);
     if (!textures_.count(texKey) && !out.textures.count(texKey))
-        out.textures[texKey] = loadMaterialTexture(ctx_, instance, texName);
+        out.textures[texKey] = loadMaterialTexture(ctx_, instance, texName, colorStorage_);
     for (const ParamImage& p : instance.material.params.images()) {
         const std::string key = paramImageKey(p);
         if (!paramImages_.count(key) && !out.params.count(key))
@@ -335,12 +326,12 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
 
     const std::string& texName = textureNameOf(instance.material);
     // A sat material's texture is 8-bit sRGB (storageOf), so its key is texName below.
-    const std::string texKey = textureKeyOf(instance.material, texName);
+    const std::string texKey = textureKeyOf(instance.material, texName, colorStorage_);
     if (!textures_.count(texKey)) {
         auto it = preloaded.textures.find(texKey);
         const ImageData data = it != preloaded.textures.end()
                                    ? std::move(it->second)
-                                   : loadMaterialTexture(ctx_, instance, texName);
+                                   : loadMaterialTexture(ctx_, instance, texName, colorStorage_);
         up.textures[texKey] = uploadSampledImage(allocator_, up.uploader, graph, mips, data, texKey,
                                                  textures_[texKey]);
         up.recorded = true;

@@ -8,6 +8,7 @@
 // parameters (height and normal maps); afterwards every resource is in its
 // sampled/vertex/storage-read state, and import() hands a frame's graph all of them at once.
 #include "engine/mesh/mesh.h"
+#include "engine/render/color_texture_storage.h"
 #include "engine/render/frame_data.h"
 #include "engine/render/upload.h"
 #include "engine/resources/buffer.h"
@@ -113,9 +114,12 @@ class GpuScene {
     // Image textures get their mip chains from `mips` where it takes them (the compute box chain
     // of passes/mipgen, from FrameRenderer), otherwise from vkCmdBlitImage. Textures of `sat`
     // materials get their tables from `sat` (required when a material filters with one).
+    // `colorStorage` other than Auto forces how every image colour texture is stored, now and
+    // in updateMeshes (measurement and tests only: color_texture_storage.h).
     GpuScene(Context& ctx, Allocator& allocator, const Scene& scene,
              const MipChainRecorder& mips = {}, const SatRecorder& sat = {},
-             const std::vector<DerivedImageRecorder>& derived = {});
+             const std::vector<DerivedImageRecorder>& derived = {},
+             ColorTextureStorage colorStorage = ColorTextureStorage::Auto);
 
     const Scene& scene() const { return scene_; }
 
@@ -164,6 +168,7 @@ class GpuScene {
 
     Context& ctx_;
     Allocator& allocator_;
+    const ColorTextureStorage colorStorage_;
     uint32_t uploadGraphs_ = 0;
     Scene scene_;
     std::map<std::string, std::unique_ptr<GpuMesh>> meshes_; // by shape name or file path

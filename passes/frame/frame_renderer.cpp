@@ -72,7 +72,8 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
                 spectralFields_->recorder()};
     duringStage("uploading the scene's meshes and textures", [&] {
         gpuScene_ =
-            std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_);
+            std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_,
+                                       options.colorTextureStorage);
     });
     if (scene.environment.present())
         duringStage("making the environment's cube map", [&] {

@@ -54,6 +54,9 @@ struct FrameRendererOptions {
     // renderer with it cannot read HDR back (RenderRequest::readHdr): texel-render sets it for
     // PNG output only.
     bool directDisplay = false;
+    // Measurement and tests only (texel-bench-peer's quad ablation): how every image colour
+    // texture is stored, instead of texel's choice (Auto; engine/render/color_texture_storage.h).
+    ColorTextureStorage colorTextureStorage = ColorTextureStorage::Auto;
 };
 
 // What one FrameRenderer::apply did.

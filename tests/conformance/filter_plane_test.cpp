@@ -307,12 +307,12 @@ TEST_F(FilterPlane, AnisotropicFromHalfFloatsIsAsCloseAsFromSrgb8) {
         FrameRenderer renderer(ctx(), allocator(), scene); // texel's choice: RGBA16F
         halfFloat = renderer.render().display;
     }
-    setColorTextureStorage(ColorTextureStorage::Srgb8);
     {
-        FrameRenderer renderer(ctx(), allocator(), scene);
+        FrameRendererOptions options;
+        options.colorTextureStorage = ColorTextureStorage::Srgb8;
+        FrameRenderer renderer(ctx(), allocator(), scene, kDisplayFormat, options);
         srgb8 = renderer.render().display;
     }
-    setColorTextureStorage(ColorTextureStorage::Auto);
     const ImageDiff f16 = compareImages(halfFloat, reference.display, 1.0, &reference.masks[1]);
     const ImageDiff s8 = compareImages(srgb8, reference.display, 1.0, &reference.masks[1]);
     const ImageDiff between = compareImages(halfFloat, srgb8, 1.0, &reference.masks[1]);
@@ -322,6 +322,9 @@ TEST_F(FilterPlane, AnisotropicFromHalfFloatsIsAsCloseAsFromSrgb8) {
                 f16.rmse, f16.maxAbs, s8.rmse, s8.maxAbs, between.maxAbs * 255.0,
                 between.rmse * 255.0);
     EXPECT_LE(f16.rmse, s8.rmse * 1.001);
+    // The renderer's option took effect (FrameRendererOptions::colorTextureStorage): the two
+    // storages' pictures are not the same picture.
+    EXPECT_GT(between.rmse, 0.0);
     EXPECT_LE(between.maxAbs, 2.0 / 255.0 + 1e-6);
     EXPECT_LE(between.rmse, 0.5 / 255.0);
 }

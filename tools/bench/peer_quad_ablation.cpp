@@ -97,11 +97,9 @@ void BM_PeerQuadAblation(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<bench::Case> frames;
     for (const QuadRow& row : rows()) {
-        setColorTextureStorage(row.storage);
-        renderers.push_back(bench::rendererReplacing(bench::peerQuadScene(row.degrees, row.filter),
-                                                     "peer_quad_ablation",
-                                                     spirvOf(spv_forward_mesh_frag), row.shader));
-        setColorTextureStorage(ColorTextureStorage::Auto);
+        renderers.push_back(bench::rendererReplacing(
+            bench::peerQuadScene(row.degrees, row.filter), "peer_quad_ablation",
+            spirvOf(spv_forward_mesh_frag), row.shader, kDisplayFormat, true, {}, row.storage));
         frames.push_back(bench::gpuFrameCase(row.label, *renderers.back()));
     }
     bench::runCases(state, frames);

@@ -16,11 +16,12 @@ namespace texel::bench {
 // A renderer of `sceneText` (named `name` in its errors, with `sets` applied as texel-render's
 // --set) whose pipelines use `replacement` wherever the built-in fragment shader `builtIn`
 // would be; an empty replacement changes nothing. The substitute is in force only while the
-// renderer makes its pipelines.
+// renderer makes its pipelines. `storage`: FrameRendererOptions::colorTextureStorage.
 inline std::unique_ptr<FrameRenderer>
 rendererReplacing(const std::string& sceneText, const char* name, std::span<const uint32_t> builtIn,
                   std::span<const uint32_t> replacement, VkFormat display = kDisplayFormat,
-                  bool directDisplay = true, const std::vector<std::string>& sets = {}) {
+                  bool directDisplay = true, const std::vector<std::string>& sets = {},
+                  ColorTextureStorage storage = ColorTextureStorage::Auto) {
     if (!replacement.empty())
         setShaderSubstitute([builtIn, replacement](std::span<const uint32_t> shader) {
             if (!std::equal(shader.begin(), shader.end(), builtIn.begin(), builtIn.end()))
@@ -29,6 +30,7 @@ rendererReplacing(const std::string& sceneText, const char* name, std::span<cons
         });
     FrameRendererOptions options;
     options.directDisplay = directDisplay;
+    options.colorTextureStorage = storage;
     auto renderer = std::make_unique<FrameRenderer>(device().ctx, device().allocator,
                                                     loadSceneText(sceneText, name, ".", sets),
                                                     display, options);
