@@ -4,6 +4,8 @@
 #include "passes/envmap/environment_map.h"
 #include "shaders/envmap/background.frag.h"
 #include "shaders/envmap/background.vert.h"
+#include "shaders/envmap/background_ray.frag.h"
+#include "shaders/envmap/background_ray.vert.h"
 
 namespace texel {
 namespace {
@@ -11,16 +13,27 @@ namespace {
 // background.frag.glsl's envCubeLayers, after the environment's bindings 6-10.
 constexpr uint32_t kCubeLayersBinding = 11;
 
+BackgroundMeasurement gMeasurement;
+
 } // namespace
 
-BackgroundPass::BackgroundPass(Context& ctx) : ctx_(ctx) {}
+void setBackgroundMeasurement(BackgroundMeasurement m) {
+    gMeasurement = m;
+}
 
-Pipeline BackgroundPass::createPipeline(const FrameVariant& variant) const {
+BackgroundPass::BackgroundPass(Context& ctx) : ctx_(ctx), measurement_(gMeasurement) {}
+
+Pipeline BackgroundPass::createPipeline(const FrameVariant& variant, bool ray) const {
     GraphicsPipelineDesc desc;
     const bool display = variant.display != VK_FORMAT_UNDEFINED;
-    desc.name = display ? "environment background (display)" : "environment background";
-    desc.shaders = {{spirvOf(spv_envmap_background_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                    {spirvOf(spv_envmap_background_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+    desc.name = std::string("environment background") + (ray ? " (rays)" : "") +
+                (display ? " (display)" : "");
+    if (ray)
+        desc.shaders = {{spirvOf(spv_envmap_background_ray_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                        {spirvOf(spv_envmap_background_ray_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+    else
+        desc.shaders = {{spirvOf(spv_envmap_background_vert), VK_SHADER_STAGE_VERTEX_BIT},
+                        {spirvOf(spv_envmap_background_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
     desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT}};
     // The environment's uniforms (the rotation) are read by the vertex stage too.
@@ -42,7 +55,9 @@ Pipeline BackgroundPass::createPipeline(const FrameVariant& variant) const {
 }
 
 void BackgroundPass::prepare(const FrameVariant& variant) {
-    pipelines_.prepare(variant.colorFormat(), [&] { return createPipeline(variant); });
+    facePipelines_.prepare(variant.colorFormat(), [&] { return createPipeline(variant, false); });
+    if (measurement_.rays)
+        rayPipelines_.prepare(variant.colorFormat(), [&] { return createPipeline(variant, true); });
 }
 
 void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
@@ -52,20 +67,24 @@ void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
         BufferHandle uniforms;
     };
     const EnvironmentResources env = view.environment;
-    const Pipeline* pipeline = &pipelines_.at(view.variant.colorFormat(), "environment background");
     // Level 0 alone where this view magnifies the faces everywhere (the same picture, a cheaper
     // tap: background_level.h), else every level.
     const bool levelZero =
         backgroundMagnified(view.camera.viewProj(), view.extent, env.faceSize, env.rotation);
+    const bool ray = levelZero && measurement_.rays;
+    const Pipeline* pipeline = &(ray ? rayPipelines_ : facePipelines_)
+                                    .at(view.variant.colorFormat(), "environment background");
     const Data& data = graph.addPass<Data>(
         view.passName("environment background"), PassKind::Graphics,
         [&](PassBuilder& b, Data& d) {
-            d.color = view.colorAttachment(b);
+            d.color =
+                measurement_.clear ? view.colorAttachment(b) : view.coveringColorAttachment(b);
             d.depth = view.depthAttachment(b);
             d.uniforms = b.read(view.uniforms, Access::UniformGraphics);
             readEnvironment(b, env);
         },
-        [pipeline, env, levelZero](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
+        [pipeline, env, levelZero, ray](const PassResources& res, const Data& d,
+                                        VkCommandBuffer cmd) {
             pipeline->bind(cmd);
             VkDescriptorBufferInfo frame{res.buffer(d.uniforms), 0, VK_WHOLE_SIZE};
             const EnvironmentWrites e(res, env);
@@ -77,7 +96,8 @@ void BackgroundPass::record(RenderGraph& graph, FrameResources& view) const {
                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             writes.push_back(imageWrite(kCubeLayersBinding, &faces));
             pipeline->push(cmd, writes);
-            vkCmdDraw(cmd, 36, 1, 0, 0); // six faces, two triangles each
+            // One triangle over the viewport, or six faces of two triangles each.
+            vkCmdDraw(cmd, ray ? 3 : 36, 1, 0, 0);
         });
     view.hdr = data.color;
     view.depth = data.depth;

@@ -3,15 +3,29 @@
 // cube's six faces as squares around the eye at infinity (depth 1), each pixel its face's
 // texel at the view ray's face coordinate, read from the cube as a 2D array of faces
 // (shaders/envmap/background.vert.glsl says why that is exact and cheaper than a cube lookup).
-// Where the scene has an environment with background = true it replaces the clear colour. It
-// writes the frame's output format (frame.glsl's frameOutput): HDR radiance, or with direct
-// display the tonemapped value itself, so a background does not take the frame off direct
-// display (tests/conformance/direct_display_test.cpp).
+// Where the scene has an environment with background = true it replaces the clear colour: as
+// the first pass of a view seen whole it writes every pixel, so it does not clear the colour
+// first (FrameResources::coveringColorAttachment). It writes the frame's output format
+// (frame.glsl's frameOutput): HDR radiance, or with direct display the tonemapped value itself,
+// so a background does not take the frame off direct display
+// (tests/conformance/direct_display_test.cpp).
 #include "engine/render/pipeline.h"
 #include "passes/frame/frame_resources.h"
 #include "passes/frame/pipeline_variants.h"
 
 namespace texel {
+
+// For measurement only (texel-bench-envmap's background ablation; BENCHMARKS.md): `rays`
+// draws, where the view magnifies every face, one triangle over the viewport whose corners
+// carry the view rays, each pixel selecting its face by the ray's major axis
+// (shaders/envmap/background_ray.*.glsl: the same texels and weights, no triangle edges across
+// the screen, a face selection a pixel; not faster in loaded runs, so not texel's choice);
+// `clear` clears the colour first, as the pass did before. Set it before the renderer whose
+// passes it is meant for is made.
+struct BackgroundMeasurement {
+    bool rays = false, clear = false;
+};
+void setBackgroundMeasurement(BackgroundMeasurement m);
 
 class BackgroundPass {
   public:
@@ -23,9 +37,11 @@ class BackgroundPass {
     void record(RenderGraph& graph, FrameResources& view) const;
 
   private:
-    Pipeline createPipeline(const FrameVariant& variant) const;
+    Pipeline createPipeline(const FrameVariant& variant, bool ray) const;
     Context& ctx_;
-    PipelineVariants<VkFormat> pipelines_; // by FrameVariant::colorFormat()
+    BackgroundMeasurement measurement_; // as set when the pass was made
+    // By FrameVariant::colorFormat(): the faces' geometry (and the rays' when measured).
+    PipelineVariants<VkFormat> facePipelines_, rayPipelines_;
 };
 
 } // namespace texel

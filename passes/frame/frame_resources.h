@@ -138,6 +138,15 @@ struct FrameResources {
         drawState(b);
         return b.colorAttachment(hdr, colorLoad(), 0, hdrLayer);
     }
+    // The colour attachment of a pass that writes every pixel of the view (the environment
+    // background): when it is the first to draw and the whole target is seen, it neither clears
+    // nor loads (nothing of the clear colour would survive it). Else colorAttachment's.
+    [[nodiscard]] ImageHandle coveringColorAttachment(PassBuilder& b) {
+        if (colorCleared_ || scissor) return colorAttachment(b);
+        colorCleared_ = true;
+        drawState(b);
+        return b.colorAttachment(hdr, AttachmentLoad::dontCare(), 0, hdrLayer);
+    }
     [[nodiscard]] ImageHandle depthAttachment(PassBuilder& b) {
         drawState(b);
         return b.depthAttachment(depth, depthLoad());
