@@ -107,6 +107,12 @@ texel_shader_variants(bench/background_ablation.frag.glsl
     fetch          "FETCH"
     constant       "CONSTANT"
     no_output      "NO_OUTPUT")
+texel_shader_variants(bench/background_ray_ablation.frag.glsl
+    baseline       ""
+    implicit       "IMPLICIT"
+    constant       "CONSTANT"
+    no_select      "NO_SELECT"
+    no_clamp       "NO_CLAMP")
 texel_shader_variants(bench/embm_ablation.frag.glsl
     baseline       ""
     smooth_n       "SMOOTH_N"

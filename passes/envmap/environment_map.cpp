@@ -105,7 +105,13 @@ ImageHandle importSampled(RenderGraph& graph, const Image& image) {
                              ImageState::after(Access::SampledFragment));
 }
 
+VkSamplerMipmapMode gFrameCubeMipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+
 } // namespace
+
+void setEnvironmentCubeMipmapMode(VkSamplerMipmapMode mode) {
+    gFrameCubeMipmapMode = mode;
+}
 
 std::vector<DescriptorBinding> environmentDescriptorBindings(VkShaderStageFlags stages,
                                                              uint32_t base) {
@@ -164,6 +170,8 @@ EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache&
     SamplerDesc cubeSampler;
     cubeSampler.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     cubeSampler_ = samplers.get(cubeSampler);
+    cubeSampler.mipmapMode = gFrameCubeMipmapMode;
+    frameCubeSampler_ = samplers.get(cubeSampler);
     mapSampler_ = samplers.get(SamplerDesc{}); // REPEAT: u wraps across the lat-long seam
 
     // The files' texels: the cube's faces, or the lat-long map, with their mips.
@@ -248,7 +256,7 @@ EnvironmentResources EnvironmentMap::import(RenderGraph& graph) const {
     r.prefiltered = importSampled(graph, prefiltered_);
     r.uniforms = graph.importBuffer(uniforms_.name(), uniforms_.handle(), uniforms_.size(),
                                     BufferState::after(Access::UniformGraphics));
-    r.cubeSampler = cubeSampler_;
+    r.cubeSampler = frameCubeSampler_;
     r.mapSampler = mapSampler_;
     r.mipLevels = cube_.desc().mipLevels;
     r.faceSize = cube_.desc().width;

@@ -6,27 +6,36 @@
 #include "envmap_ablation.h"
 
 #include "engine/render/pipeline.h"
+#include "passes/envmap/background_pass.h"
+#include "passes/envmap/environment_map.h"
 #include "shader_ablation.h"
 #include "shaders/bench/background_ablation_baseline.frag.h"
 #include "shaders/bench/background_ablation_constant.frag.h"
 #include "shaders/bench/background_ablation_fetch.frag.h"
 #include "shaders/bench/background_ablation_lod0.frag.h"
 #include "shaders/bench/background_ablation_no_output.frag.h"
+#include "shaders/bench/background_ray_ablation_baseline.frag.h"
+#include "shaders/bench/background_ray_ablation_constant.frag.h"
+#include "shaders/bench/background_ray_ablation_implicit.frag.h"
+#include "shaders/bench/background_ray_ablation_no_clamp.frag.h"
+#include "shaders/bench/background_ray_ablation_no_select.frag.h"
 #include "shaders/bench/embm_ablation_baseline.frag.h"
 #include "shaders/bench/embm_ablation_no_fresnel.frag.h"
 #include "shaders/bench/embm_ablation_no_lights.frag.h"
+#include "shaders/bench/embm_ablation_smooth_const.frag.h"
 #include "shaders/bench/embm_ablation_smooth_n.frag.h"
+#include "shaders/bench/embm_ablation_tap_bias2.frag.h"
 #include "shaders/bench/embm_ablation_tap_const.frag.h"
 #include "shaders/bench/embm_ablation_tap_grad.frag.h"
-#include "shaders/bench/embm_ablation_smooth_const.frag.h"
-#include "shaders/bench/embm_ablation_tap_bias2.frag.h"
 #include "shaders/bench/embm_ablation_tap_lod0.frag.h"
 #include "shaders/bench/embm_ablation_tap_lod4.frag.h"
 #include "shaders/envmap/background.frag.h"
+#include "shaders/envmap/background_ray.frag.h"
 #include "shaders/envmap/embm.frag.h"
 #include "trivial_pass.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 
 namespace texel::bench {
@@ -53,22 +62,63 @@ struct Ablation {
     std::string label;
     std::span<const uint32_t> shader; // empty: the built-in shader
     std::vector<std::string> sets;    // the scene's --set overrides (mesh cases)
+    // Background cases (setBackgroundMeasurement): `rays` the viewport's rays instead of the
+    // faces' geometry (`shader` then replaces background_ray.frag, else background.frag),
+    // `clear` the colour cleared first (as before).
+    bool rays = false, clear = false;
+    // Mesh cases: the mip filter of the cube sampler the frames read
+    // (setEnvironmentCubeMipmapMode; LINEAR is texel's).
+    VkSamplerMipmapMode cubeMip = VK_SAMPLER_MIPMAP_MODE_LINEAR;
 };
+
+// TEXEL_ABLATION_CASES="a|b": only the ablations whose label contains a or b (the production
+// frames, the trivial pass and the clear-only frame they are read against always run), for a
+// shorter run with more iterations of a few cases.
+bool selected(const Ablation& a) {
+    const char* only = std::getenv("TEXEL_ABLATION_CASES");
+    const bool production =
+        a.shader.empty() && !a.rays && !a.clear && a.cubeMip == VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    if (!only || !*only || production) return true;
+    std::string list = only;
+    for (size_t start = 0;;) {
+        const size_t bar = list.find('|', start);
+        const std::string part = list.substr(start, bar - start);
+        if (!part.empty() && a.label.find(part) != std::string::npos) return true;
+        if (bar == std::string::npos) return false;
+        start = bar + 1;
+    }
+}
+
+Ablation raysCase(const std::string& label, std::span<const uint32_t> shader, bool clear = false) {
+    Ablation a{label, shader};
+    a.rays = true;
+    a.clear = clear;
+    return a;
+}
 
 // The background alone, direct display; "clear only" is the same frame without it.
 std::vector<Ablation> backgroundAblations() {
     return {
-        {"background: production", {}},
-        {"background: ablation source, nothing replaced",
-         spirvOf(spv_bench_background_ablation_baseline_frag)},
-        {"background: textureLod 0 (no level of detail)",
-         spirvOf(spv_bench_background_ablation_lod0_frag)},
+        {"background: production (faces, level 0, no clear)", {}},
+        {"background: the colour cleared first (before)", {}, {}, false, true},
+        {"background: textureLod 0", spirvOf(spv_bench_background_ablation_lod0_frag)},
         {"background: texelFetch level 0 (no filtering)",
          spirvOf(spv_bench_background_ablation_fetch_frag)},
         {"background: no tap (the face coordinate as a colour)",
          spirvOf(spv_bench_background_ablation_constant_frag)},
         {"background: the tap as it is (no intensity, exposure, clamp)",
          spirvOf(spv_bench_background_ablation_no_output_frag)},
+        raysCase("background rays (one triangle, per-pixel face selection)", {}),
+        raysCase("background rays, the colour cleared first", {}, true),
+        raysCase("background rays: texture() instead of textureLod 0",
+                 spirvOf(spv_bench_background_ray_ablation_implicit_frag)),
+        raysCase("background rays: no clamp (the 8-bit attachment's conversion clamps)",
+                 spirvOf(spv_bench_background_ray_ablation_no_clamp_frag)),
+        raysCase("background rays: no tap (the face coordinate as a colour)",
+                 spirvOf(spv_bench_background_ray_ablation_constant_frag)),
+        raysCase("background rays: no face selection (one face's plane; not the picture)",
+                 spirvOf(spv_bench_background_ray_ablation_no_select_frag)),
+        {"background: the colour cleared first (before, again)", {}, {}, false, true},
         {"background: production (again)", {}},
     };
 }
@@ -105,6 +155,17 @@ std::vector<Ablation> embmAblations() {
         {"embm: no lights (albedo as the lit base)",
          spirvOf(spv_bench_embm_ablation_no_lights_frag), embm},
         {"embm: no Schlick term", spirvOf(spv_bench_embm_ablation_no_fresnel_frag), embm},
+        {"embm: cube sampler's mip filter NEAREST (one level a pixel)",
+         {},
+         embm,
+         false,
+         VK_SAMPLER_MIPMAP_MODE_NEAREST},
+        {"ablation: envmap cube, Schlick, mip filter NEAREST",
+         {},
+         with({"technique=envmap"}, kLit),
+         false,
+         VK_SAMPLER_MIPMAP_MODE_NEAREST},
+        {"embm sine, Schlick over the lit base (production, again)", {}, embm},
     };
 }
 
@@ -112,8 +173,13 @@ void BM_BackgroundAblation(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<Case> cases;
     for (const Ablation& a : backgroundAblations()) {
+        if (!selected(a)) continue;
+        setBackgroundMeasurement({a.rays, a.clear});
         renderers.push_back(rendererReplacing(envmapBackgroundScene(true), "envmap_ablation",
-                                              spirvOf(spv_envmap_background_frag), a.shader));
+                                              a.rays ? spirvOf(spv_envmap_background_ray_frag)
+                                                     : spirvOf(spv_envmap_background_frag),
+                                              a.shader));
+        setBackgroundMeasurement({});
         cases.push_back(cpuAndGpuFrameCase(a.label, *renderers.back()));
     }
     renderers.push_back(rendererReplacing(envmapBackgroundScene(false), "envmap_ablation",
@@ -138,9 +204,12 @@ void BM_EmbmAblation(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<Case> cases;
     for (const Ablation& a : embmAblations()) {
+        if (!selected(a)) continue;
+        setEnvironmentCubeMipmapMode(a.cubeMip);
         renderers.push_back(rendererReplacing(envmapMeshScene(), "envmap_ablation",
                                               spirvOf(spv_envmap_embm_frag), a.shader,
                                               kDisplayFormat, false, a.sets));
+        setEnvironmentCubeMipmapMode(VK_SAMPLER_MIPMAP_MODE_LINEAR);
         cases.push_back(cpuAndGpuFrameCase(a.label, *renderers.back()));
     }
     runCases(state, cases);
@@ -161,6 +230,7 @@ void printEnvmapAblations() {
                     clear, trivial, clearCpu, median("background ablation: trivial cpu"));
         for (const Ablation& a : backgroundAblations()) {
             const double ms = median(a.label), cpu = median(a.label + " cpu");
+            if (ms == 0) continue; // not run (TEXEL_ABLATION_CASES)
             std::printf("| %s | %.2f | %.2fx | %.2f | %.2fx |\n", a.label.c_str(), ms,
                         (ms - clear) / trivial, cpu,
                         (cpu - clearCpu) / median("background ablation: trivial cpu"));
@@ -173,6 +243,7 @@ void printEnvmapAblations() {
                     "| process CPU ms | / forward |\n|---|---|---|---|---|\n");
         for (const Ablation& a : embmAblations()) {
             const double ms = median(a.label), cpu = median(a.label + " cpu");
+            if (ms == 0) continue; // not run (TEXEL_ABLATION_CASES)
             std::printf("| %s | %.2f | %.2fx | %.2f | %.2fx |\n", a.label.c_str(), ms, ms / forward,
                         cpu, cpu / forwardCpu);
         }
