@@ -98,7 +98,16 @@ texel_shader_variants(bench/quad_ablation.frag.glsl
     shader_aniso_spec "SHADER_ANISO;SLACK0"
     shader_aniso_k1 "SHADER_ANISO;TEXEL_ANISO_K=1"
     shader_aniso_ku "SHADER_ANISO;TEXEL_ANISO_K=(1+int(draw.shading.w))"
-    constant       "CONSTANT")
+    constant       "CONSTANT"
+    light_copy     "LIGHT_COPY"
+    no_ambient     "NO_AMBIENT"
+    no_continue    "NO_CONTINUE"
+    dir_unit       "DIR_UNIT"
+    shininess_const "SHININESS_CONST"
+    shininess_squares "SHININESS_SQUARES"
+    view_vs        "VIEW_VS"
+    no_specular    "NO_SPECULAR"
+    light_all      "NO_CONTINUE;DIR_UNIT;SHININESS_SQUARES")
 # Measurement only: the background's and embm's fragment shaders with one part replaced at a
 # time (texel-bench-envmap's ablations; the macros are listed in the sources).
 texel_shader_variants(bench/background_ablation.frag.glsl

@@ -18,12 +18,34 @@
 //   SHADER_ANISO  imageAnisotropic below (probes along the major axis, the
 //               sampler trilinear); with SLACK0 its k = ceil(ratio) exactly (the spec's count)
 //   CONSTANT    a constant colour: the frame without the surface shader's work
+// Lighting (issues 24 and 20: texel's lighting is what the peer's shader does not pay), each on
+// a copy of lighting.glsl's blinnPhongUnit for the quad's one directional light without shadows
+// (ablatedBlinnPhong below; LIGHT_COPY alone is the copy's fidelity):
+//   LIGHT_COPY       the copy, nothing replaced
+//   NO_AMBIENT       without the ambient term (not texel's picture)
+//   NO_CONTINUE      the `continue` past unlit lights replaced by a select (the same picture)
+//   DIR_UNIT         the directional light's direction used as the CPU normalized it, not
+//                    normalized again per pixel
+//   SHININESS_CONST  pow(x, 32.0): the exponent a constant, as a specialization constant folds it
+//   SHININESS_SQUARES x^32 by five squarings (an integer exponent, constant: multiplies only)
+//   VIEW_VS          the vector to the eye interpolated from the vertex stage (location 5,
+//                    quad_ablation.vert.glsl) instead of eye - position per pixel
+//   NO_SPECULAR      no specular term at all (not texel's picture)
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #ifdef SLACK0
 #define TEXEL_ANISO_SLACK 0.0
 #endif
 #include "../common/lighting.glsl"
 #include "../common/surface_material.glsl"
+
+#if defined(NO_AMBIENT) || defined(NO_CONTINUE) || defined(DIR_UNIT) || \
+    defined(SHININESS_CONST) || defined(SHININESS_SQUARES) || defined(VIEW_VS) || \
+    defined(NO_SPECULAR)
+#define LIGHT_COPY
+#endif
+#ifdef VIEW_VS
+layout(location = 5) in vec3 toEye;
+#endif
 
 // filter = anisotropic on an image, in the shader: the footprint's longer derivative (in texels)
 // cut into k pieces along itself, each a trilinear probe of the piece's footprint (textureGrad
@@ -66,6 +88,57 @@ layout(location = 0) out vec4 outColor;
 #define PEER
 #endif
 
+#ifdef LIGHT_COPY
+// lighting.glsl's blinnPhongUnit as the quad compiles it (TEXEL_LIGHTS = 1, a directional
+// light, TEXEL_SHADOWS false), with one part replaced by the macros above.
+vec3 ablatedBlinnPhong(vec3 albedo, vec3 position, vec3 n, vec3 v) {
+#ifdef NO_AMBIENT
+    vec3 result = vec3(0.0);
+#else
+    vec3 result = draw.shading.x * albedo;
+#endif
+    int lights = TEXEL_LIGHTS >= 0 ? TEXEL_LIGHTS : frame.lightCount.x;
+    for (int i = 0; i < lights; ++i) {
+        float visibility = shadowVisibility(i, position);
+        vec3 l;
+        vec3 radiance = frame.lightColor[i].rgb;
+        if (!isPointLight(i)) {
+#ifdef DIR_UNIT
+            l = -frame.lightVector[i].xyz;
+#else
+            l = normalize(-frame.lightVector[i].xyz);
+#endif
+        } else {
+            vec3 d = frame.lightVector[i].xyz - position;
+            l = normalize(d);
+            radiance /= max(dot(d, d), 1e-4);
+        }
+        float nl = max(dot(n, l), 0.0);
+#ifndef NO_CONTINUE
+        if (nl <= 0.0) continue;
+#endif
+        radiance *= visibility;
+        vec3 h = normalize(l + v);
+        float c = max(dot(n, h), 0.0);
+#if defined(NO_SPECULAR)
+        float spec = 0.0;
+#elif defined(SHININESS_CONST)
+        float spec = draw.shading.y * pow(c, 32.0);
+#elif defined(SHININESS_SQUARES)
+        float c2 = c * c, c4 = c2 * c2, c8 = c4 * c4, c16 = c8 * c8;
+        float spec = draw.shading.y * (c16 * c16);
+#else
+        float spec = draw.shading.y * pow(c, draw.shading.z);
+#endif
+#ifdef NO_CONTINUE
+        spec = nl > 0.0 ? spec : 0.0;
+#endif
+        result += radiance * (albedo * nl + vec3(spec));
+    }
+    return result;
+}
+#endif
+
 vec4 baseSample(vec2 s) {
     float bias = draw.shading.w; // "unused": 0, but not known to the compiler
 #if defined(PEER_NOBIAS)
@@ -101,7 +174,14 @@ void main() {
     vec2 s = mat2(draw.uvTransform.xy, draw.uvTransform.zw) * uv;
     vec3 albedo = baseSample(s).rgb * draw.color.rgb;
     vec3 n = front ? worldNormal : -worldNormal;
+#if defined(VIEW_VS)
+    vec3 radiance = ablatedBlinnPhong(albedo, worldPosition, normalize(n), normalize(toEye));
+#elif defined(LIGHT_COPY)
+    vec3 radiance = ablatedBlinnPhong(albedo, worldPosition, normalize(n),
+                                      normalize(frame.cameraPosition.xyz - worldPosition));
+#else
     vec3 radiance = blinnPhong(albedo, worldPosition, n);
+#endif
     radiance += draw.technique.rgb;
     outColor = frameOutput(radiance);
 #endif

@@ -6,7 +6,8 @@
 // texel stores it, the same bytes as 8-bit UNORM, linear RGBA16F: engine/render/
 // color_texture_storage.h; texel's own is RGBA16F for anisotropic, sRGB8 otherwise) and the
 // fragment shader (shaders/bench/quad_ablation.frag.glsl: the sample with a bias argument as the
-// peer writes it, explicit derivatives, an explicit level, the peer's whole shader, a constant).
+// peer writes it, explicit derivatives, an explicit level, the peer's whole shader, a constant;
+// the lighting one part at a time, on a copy of lighting.glsl's blinnPhongUnit).
 #include "engine/render/color_texture_storage.h"
 #include "peer_scenes.h"
 #include "shader_ablation.h"
@@ -21,9 +22,22 @@
 #include "shaders/bench/quad_ablation_shader_aniso_k1.frag.h"
 #include "shaders/bench/quad_ablation_shader_aniso_ku.frag.h"
 #include "shaders/bench/quad_ablation_shader_aniso_spec.frag.h"
+#include "shaders/bench/quad_ablation_light_copy.frag.h"
+#include "shaders/bench/quad_ablation_no_ambient.frag.h"
+#include "shaders/bench/quad_ablation_no_continue.frag.h"
+#include "shaders/bench/quad_ablation_dir_unit.frag.h"
+#include "shaders/bench/quad_ablation_shininess_const.frag.h"
+#include "shaders/bench/quad_ablation_shininess_squares.frag.h"
+#include "shaders/bench/quad_ablation_view_vs.frag.h"
+#include "shaders/bench/quad_ablation_no_specular.frag.h"
+#include "shaders/bench/quad_ablation_light_all.frag.h"
+#include "shaders/bench/quad_ablation.vert.h"
 #include "shaders/forward/mesh.frag.h"
+#include "shaders/forward/mesh.vert.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <regex>
 
 namespace texel {
 namespace {
@@ -34,6 +48,7 @@ struct QuadRow {
     std::span<const uint32_t> shader;                        // empty: the built-in mesh.frag
     ColorTextureStorage storage = ColorTextureStorage::Auto; // texel's own choice
     double degrees = 15.0;                                   // the camera's turn about the quad
+    std::span<const uint32_t> vertex;                        // empty: the built-in mesh.vert
 };
 
 const char* kProduction = "production: 15 degrees, anisotropic 16x (linear RGBA16F)";
@@ -51,6 +66,15 @@ std::vector<QuadRow> rows() {
     const auto shaderAnisoSpec = spirvOf(spv_bench_quad_ablation_shader_aniso_spec_frag);
     const auto shaderAnisoK1 = spirvOf(spv_bench_quad_ablation_shader_aniso_k1_frag);
     const auto shaderAnisoKu = spirvOf(spv_bench_quad_ablation_shader_aniso_ku_frag);
+    const auto lightCopy = spirvOf(spv_bench_quad_ablation_light_copy_frag);
+    const auto noAmbient = spirvOf(spv_bench_quad_ablation_no_ambient_frag);
+    const auto noContinue = spirvOf(spv_bench_quad_ablation_no_continue_frag);
+    const auto dirUnit = spirvOf(spv_bench_quad_ablation_dir_unit_frag);
+    const auto shininessConst = spirvOf(spv_bench_quad_ablation_shininess_const_frag);
+    const auto shininessSquares = spirvOf(spv_bench_quad_ablation_shininess_squares_frag);
+    const auto viewVs = spirvOf(spv_bench_quad_ablation_view_vs_frag);
+    const auto noSpecular = spirvOf(spv_bench_quad_ablation_no_specular_frag);
+    const auto lightAll = spirvOf(spv_bench_quad_ablation_light_all_frag);
     return {
         {kProduction},
         {"anisotropic from 8-bit sRGB (texel before)", "anisotropic", {}, S::Srgb8},
@@ -90,19 +114,52 @@ std::vector<QuadRow> rows() {
         {"80 degrees, anisotropic sampler", "anisotropic", {}, S::Auto, 80.0},
         {"80 degrees, shader probes", "trilinear", shaderAniso, S::Auto, 80.0},
         {"constant colour (raster, depth, store, readback)", "trilinear", constant},
+        // Lighting, each on the copy of blinnPhongUnit in quad_ablation.frag.glsl.
+        {"lighting: the copy of blinnPhongUnit, nothing replaced", "anisotropic", lightCopy},
+        {"lighting: no ambient term (not texel's picture)", "anisotropic", noAmbient},
+        {"lighting: a select for the unlit light, not `continue`", "anisotropic", noContinue},
+        {"lighting: the directional light's direction as the CPU normalized it", "anisotropic",
+         dirUnit},
+        {"lighting: pow(x, 32.0), a constant exponent", "anisotropic", shininessConst},
+        {"lighting: x^32 by five squarings", "anisotropic", shininessSquares},
+        {"lighting: the vector to the eye from the vertex stage", "anisotropic", viewVs, S::Auto,
+         15.0, spirvOf(spv_bench_quad_ablation_vert)},
+        {"lighting: no specular term (not texel's picture)", "anisotropic", noSpecular},
+        {"lighting: select + CPU-normalized direction + squarings", "anisotropic", lightAll},
     };
+}
+
+// TEXEL_QUAD_ROWS=REGEX runs only the rows whose label it finds (and production, the table's
+// reference), so a part of the table can be re-measured in one short run.
+bool rowSelected(const QuadRow& row) {
+    const char* pattern = std::getenv("TEXEL_QUAD_ROWS");
+    return !pattern || row.label == kProduction || std::regex_search(row.label, std::regex(pattern));
 }
 
 void BM_PeerQuadAblation(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<bench::Case> frames;
     for (const QuadRow& row : rows()) {
+        if (!rowSelected(row)) continue;
         setColorTextureStorage(row.storage);
-        renderers.push_back(bench::rendererReplacing(bench::peerQuadScene(row.degrees, row.filter),
-                                                     "peer_quad_ablation",
-                                                     spirvOf(spv_forward_mesh_frag), row.shader));
+        renderers.push_back(bench::rendererSwapping(
+            bench::peerQuadScene(row.degrees, row.filter), "peer_quad_ablation",
+            {{spirvOf(spv_forward_mesh_frag), row.shader},
+             {spirvOf(spv_forward_mesh_vert), row.vertex}}));
         setColorTextureStorage(ColorTextureStorage::Auto);
-        frames.push_back(bench::gpuFrameCase(row.label, *renderers.back()));
+        // Beside the GPU time, the process's CPU time a frame (llvmpipe's threads): on a loaded
+        // machine it moves far less than the wall-clock timestamps (texel-bench-solid's quad).
+        FrameRenderer& r = *renderers.back();
+        const std::string key = row.label;
+        frames.push_back({key, [&r, key] {
+                              const double cpu0 = bench::processCpuMs();
+                              RenderRequest request;
+                              request.timings = true;
+                              const double gpu = bench::totalMs(r.render(request).timings);
+                              bench::samples()[key + " cpu"].push_back(bench::processCpuMs() -
+                                                                        cpu0);
+                              return gpu;
+                          }});
     }
     bench::runCases(state, frames);
 }
@@ -116,11 +173,15 @@ namespace bench {
 void printQuadAblation() {
     const double production = median(kProduction);
     if (production <= 0) return; // not run (--benchmark_filter)
-    std::printf("\n| the peer's quad, 1280x720, direct display | GPU ms | / production |"
-                "\n|---|---|---|\n");
+    const double productionCpu = median(std::string(kProduction) + " cpu");
+    std::printf("\n| the peer's quad, 1280x720, direct display | GPU ms | / production | "
+                "process CPU ms a frame | / production's |\n|---|---|---|---|---|\n");
     for (const QuadRow& row : rows()) {
+        if (!rowSelected(row)) continue;
         const double ms = median(row.label);
-        std::printf("| %s | %.2f | %.2fx |\n", row.label.c_str(), ms, ms / production);
+        const double cpu = median(row.label + " cpu");
+        std::printf("| %s | %.2f | %.2fx | %.2f | %.2fx |\n", row.label.c_str(), ms,
+                    ms / production, cpu, cpu / productionCpu);
     }
 }
 

@@ -10,22 +10,30 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace texel::bench {
 
+// One built-in shader and the bench shader used in its place (empty: none).
+struct ShaderSwap {
+    std::span<const uint32_t> builtIn, replacement;
+};
+
 // A renderer of `sceneText` (named `name` in its errors, with `sets` applied as texel-render's
-// --set) whose pipelines use `replacement` wherever the built-in fragment shader `builtIn`
-// would be; an empty replacement changes nothing. The substitute is in force only while the
-// renderer makes its pipelines.
+// --set) whose pipelines use each swap's replacement wherever its built-in shader would be; an
+// empty replacement changes nothing. The substitute is in force only while the renderer makes
+// its pipelines.
 inline std::unique_ptr<FrameRenderer>
-rendererReplacing(const std::string& sceneText, const char* name, std::span<const uint32_t> builtIn,
-                  std::span<const uint32_t> replacement, VkFormat display = kDisplayFormat,
-                  bool directDisplay = true, const std::vector<std::string>& sets = {}) {
-    if (!replacement.empty())
-        setShaderSubstitute([builtIn, replacement](std::span<const uint32_t> shader) {
-            if (!std::equal(shader.begin(), shader.end(), builtIn.begin(), builtIn.end()))
-                return std::vector<uint32_t>();
-            return std::vector<uint32_t>(replacement.begin(), replacement.end());
+rendererSwapping(const std::string& sceneText, const char* name, std::vector<ShaderSwap> swaps,
+                 VkFormat display = kDisplayFormat, bool directDisplay = true,
+                 const std::vector<std::string>& sets = {}) {
+    std::erase_if(swaps, [](const ShaderSwap& s) { return s.replacement.empty(); });
+    if (!swaps.empty())
+        setShaderSubstitute([swaps](std::span<const uint32_t> shader) {
+            for (const ShaderSwap& s : swaps)
+                if (std::equal(shader.begin(), shader.end(), s.builtIn.begin(), s.builtIn.end()))
+                    return std::vector<uint32_t>(s.replacement.begin(), s.replacement.end());
+            return std::vector<uint32_t>();
         });
     FrameRendererOptions options;
     options.directDisplay = directDisplay;
@@ -34,6 +42,15 @@ rendererReplacing(const std::string& sceneText, const char* name, std::span<cons
                                                     display, options);
     setShaderSubstitute({});
     return renderer;
+}
+
+// The same with one fragment (or other) shader replaced.
+inline std::unique_ptr<FrameRenderer>
+rendererReplacing(const std::string& sceneText, const char* name, std::span<const uint32_t> builtIn,
+                  std::span<const uint32_t> replacement, VkFormat display = kDisplayFormat,
+                  bool directDisplay = true, const std::vector<std::string>& sets = {}) {
+    return rendererSwapping(sceneText, name, {{builtIn, replacement}}, display, directDisplay,
+                            sets);
 }
 
 // `renderer`'s frame as a case: the sum of its GPU timestamps, ms.
