@@ -61,11 +61,13 @@ struct FrameVariant {
 };
 
 // lighting.glsl's TEXEL_SHADOWS, TEXEL_LIGHTS and TEXEL_POINT_LIGHTS, frame.glsl's TEXEL_DISPLAY; ids below 64
-// are the techniques' own.
+// are the techniques' own. lighting.glsl's TEXEL_SHININESS is per draw, not per frame: a
+// material's (MaterialKey::shininess, passes/material/surface_material.h).
 constexpr uint32_t kShadowsConstantId = 64;
 constexpr uint32_t kLightsConstantId = 65;
 constexpr uint32_t kDisplayConstantId = 66;
 constexpr uint32_t kPointLightsConstantId = 67;
+constexpr uint32_t kShininessConstantId = 68;
 inline void specializeLighting(SpecializationConstants& constants, const FrameVariant& variant) {
     constants.set(kShadowsConstantId, variant.shadows);
     constants.set(kLightsConstantId, variant.lights);

@@ -11,13 +11,13 @@ namespace texel {
 namespace {
 
 // The material keys every technique shares, by what a change of them costs. Constants and
-// mapping uniforms are written in place (GpuScene::updateMeshes); mapping, inverse, seam and
-// filter are the forward shader's specialization constants; a texture may be a new upload.
+// mapping uniforms are written in place (GpuScene::updateMeshes); mapping, inverse, seam,
+// filter and shininess (a whole exponent is lighting.glsl's TEXEL_SHININESS: MaterialKey) are
+// specialization constants; a texture may be a new upload.
 ChangeKind sharedMaterialKey(const std::string& key) {
     static const std::vector<std::string> values = {"color",
                                                     "ambient",
                                                     "specular",
-                                                    "shininess",
                                                     "uv_scale",
                                                     "uv_rotate",
                                                     "projection_axis",
@@ -30,7 +30,7 @@ ChangeKind sharedMaterialKey(const std::string& key) {
     if (std::find(values.begin(), values.end(), key) != values.end()) return ChangeKind::Value;
     if (key == "texture") return ChangeKind::Image;
     if (key == "technique") return ChangeKind::Technique;
-    return ChangeKind::Pipeline; // mapping, inverse, seam, filter
+    return ChangeKind::Pipeline; // mapping, inverse, seam, filter, shininess
 }
 
 ChangeKind paramKind(const std::string& technique, const std::string& key) {

@@ -5,6 +5,9 @@
 #include "engine/render/frame_data.h"
 #include "engine/scene/model_images.h"
 #include "engine/scene/solid_texture.h"
+#include "passes/frame/frame_resources.h"
+
+#include <cmath>
 
 namespace texel {
 namespace {
@@ -27,7 +30,16 @@ constexpr int kSolidGrey = 128;   // TEXEL_SOLID_GREY: a baked volume of one gre
 
 } // namespace
 
-MaterialKey MaterialKey::of(const Material& m, bool uber) {
+int shininessConstantOf(float shininess) {
+    return shininess >= 1.0f && shininess <= 4095.0f && shininess == std::floor(shininess)
+               ? int(shininess)
+               : 0;
+}
+
+namespace {
+
+// The base colour's choices of MaterialKey::of.
+MaterialKey textureKeyOf(const Material& m, bool uber) {
     // The spectral field is an image made at upload (GpuScene binds it as the base texture), so
     // it is mapped and filtered as one: the path below.
     if (const SolidTexture solid = solidTextureOf(m.texture);
@@ -77,6 +89,16 @@ MaterialKey MaterialKey::of(const Material& m, bool uber) {
     return k;
 }
 
+} // namespace
+
+MaterialKey MaterialKey::of(const Material& m, bool uber) {
+    MaterialKey k = textureKeyOf(m, uber);
+    // In uber mode too: it measures the material's run-time choices against their variants,
+    // and both must draw the same picture (ForwardVariants) through the same lighting.
+    k.shininess = shininessConstantOf(m.shininess);
+    return k;
+}
+
 void MaterialKey::specialize(SpecializationConstants& c) const {
     c.set(kUberId, uber);
     c.set(kMappingId, int32_t(mapping));
@@ -85,13 +107,15 @@ void MaterialKey::specialize(SpecializationConstants& c) const {
     c.set(kFunctionId, int32_t(function));
     c.set(kFilterId, int32_t(filter));
     c.set(kSolidId, int32_t(solid));
+    c.set(kShininessConstantId, int32_t(shininess));
 }
 
 std::string MaterialKey::name() const {
     return std::string(uber ? "uber " : "") + "map" + std::to_string(mapping) + " inv" +
            std::to_string(inverse) + " seam" + std::to_string(seam) + " fn" +
            std::to_string(function) + " filter" + std::to_string(filter) +
-           (solid ? " solid" + std::to_string(solid) : "");
+           (solid ? " solid" + std::to_string(solid) : "") +
+           (shininess ? " n" + std::to_string(shininess) : "");
 }
 
 std::vector<DescriptorBinding> materialDescriptorBindings() {

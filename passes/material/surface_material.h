@@ -40,16 +40,24 @@ struct MaterialKey {
     // Measurement only (FrameVariant::uber, forward): choices read from MappingUniforms at run
     // time; the key then keeps only the filter family.
     bool uber = false;
+    // lighting.glsl's TEXEL_SHININESS (kShininessConstantId): the material's shininess when it is
+    // a whole number 1..4095, whose power the shader then takes by multiplies; 0 for any other:
+    // pow with the pushed exponent. Not the base colour's, but a per-draw
+    // choice of the material that every lit technique's key already carries this way.
+    int shininess = 0;
     auto operator<=>(const MaterialKey&) const = default;
 
     // Draws that run the same code share a key (e.g. the seam is ignored for uv mapping, the
     // four sampler filters of an image are one key: the sampler filters).
     static MaterialKey of(const Material& material, bool uber = false);
-    // Sets constant ids 40..46.
+    // Sets constant ids 40..46 and lighting.glsl's shininess (kShininessConstantId).
     void specialize(SpecializationConstants& constants) const;
-    // For pipeline names: "map0 inv0 seam0 fn1 filter2".
+    // For pipeline names: "map0 inv0 seam0 fn1 filter2" (and " n32" for a whole shininess).
     std::string name() const;
 };
+
+// MaterialKey::shininess of a material's shininess: the whole exponents 1..4095, else 0.
+int shininessConstantOf(float shininess);
 
 // The module's bindings for a pipeline's layout (fragment stage).
 std::vector<DescriptorBinding> materialDescriptorBindings();

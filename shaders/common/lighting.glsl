@@ -76,6 +76,27 @@ float shadowVisibility(int i, vec3 position) {
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 
+// The material's shininess when it is a whole number 1..4095 (MaterialKey::shininess, the
+// pipeline variant of every technique whose key holds the material's key); 0: any other
+// exponent, or a technique without that key, reads draw.shading.z. Mesa 22.3's NIR turns only
+// pow(x, 1), pow(x, 2) and pow(x, 4) into multiplies and llvmpipe computes every other pow as
+// exp2(y * log2(x)), two polynomial approximations per pixel, a constant exponent or not; a
+// whole exponent known when the pipeline is made is a few multiplies (binary exponentiation:
+// the loop unrolls and the bits the exponent lacks fold away; 32 is five squarings), and more
+// accurate than the approximations.
+layout(constant_id = 68) const int TEXEL_SHININESS = 0;
+
+// c^shininess for c >= 0: the specular lobe of blinnPhongUnit.
+float specularPower(float c) {
+    if (TEXEL_SHININESS <= 0) return pow(c, draw.shading.z);
+    float result = 1.0, square = c;
+    for (int bit = 0; bit < 12; ++bit) {
+        if (((TEXEL_SHININESS >> bit) & 1) != 0) result *= square;
+        square *= square;
+    }
+    return result;
+}
+
 // With the unit normal n and unit direction to the viewer v already at hand (a reflecting
 // technique has both: shaders/envmap/env_reflection.inc), so they are not normalized twice.
 vec3 blinnPhongUnit(vec3 albedo, vec3 position, vec3 n, vec3 v) {
@@ -87,22 +108,28 @@ vec3 blinnPhongUnit(vec3 albedo, vec3 position, vec3 n, vec3 v) {
         vec3 l;
         vec3 radiance = frame.lightColor[i].rgb;
         if (!isPointLight(i)) {
-            l = normalize(-frame.lightVector[i].xyz);
+            // Unit already: makeLightUniforms normalizes it once on the CPU (llvmpipe would
+            // normalize a uniform for every pixel).
+            l = -frame.lightVector[i].xyz;
         } else {
             vec3 d = frame.lightVector[i].xyz - position;
             l = normalize(d);
             radiance /= max(dot(d, d), 1e-4);
         }
         float nl = max(dot(n, l), 0.0);
-        if (nl <= 0.0) continue;
 #ifdef TEXEL_LIGHT_VISIBILITY
         // A technique's own occlusion of light i (parallax self-shadowing), defined before the
-        // include as a function of (i, l).
+        // include as a function of (i, l): a march, so only where the light reaches the surface.
+        if (nl <= 0.0) continue;
         visibility *= TEXEL_LIGHT_VISIBILITY(i, l);
 #endif
         radiance *= visibility;
         vec3 h = normalize(l + v);
-        float spec = draw.shading.y * pow(max(dot(n, h), 0.0), draw.shading.z);
+        float spec = draw.shading.y * specularPower(max(dot(n, h), 0.0));
+        // No specular where the light is behind the surface: a select, not a branch past the
+        // light (llvmpipe runs a branch's both sides under lane masks, so a branch only adds
+        // the masks' work), the same picture.
+        spec = nl > 0.0 ? spec : 0.0;
         result += radiance * (albedo * nl + vec3(spec));
     }
     return result;

@@ -74,7 +74,9 @@ TEST_F(ForwardVariants, OnePipelinePerDistinctChoice) {
     pass.prepare(gpuScene, draws, FrameVariant{.shadows = false});
     EXPECT_EQ(pass.pipelineCount(), 6u);
     pass.prepare(gpuScene, draws, FrameVariant{.shadows = true, .uber = true});
-    EXPECT_EQ(pass.pipelineCount(), 7u); // one per filter family
+    // One per filter family and whole shininess (the sphere's 64, the others' 32: lighting.glsl's
+    // TEXEL_SHININESS is a variant in uber mode too).
+    EXPECT_EQ(pass.pipelineCount(), 8u);
 }
 
 } // namespace

@@ -138,6 +138,21 @@ TEST_F(LiveChanges, ASpecializationConstantCreatesItsPipelineDuringTheChange) {
     EXPECT_GE(accel.pipelinesCreated, 1u);
 }
 
+// A whole shininess is lighting.glsl's TEXEL_SHININESS (MaterialKey::shininess, its power by
+// multiplies): a change to another whole number is a new pipeline, one to a fraction the pow
+// path's (the exponent pushed); both equal a fresh renderer's frame.
+TEST_F(LiveChanges, ShininessIsAPipelineVariantWhenWhole) {
+    const ChangeResult whole =
+        expectSameAsFresh(ctx(), allocator(), {"mesh.0.material.shininess=8"});
+    EXPECT_EQ(whole.plan.kind, ChangeKind::Pipeline);
+    EXPECT_GE(whole.pipelinesCreated, 1u);
+    EXPECT_EQ(whole.uploadGraphs, 0u);
+    const ChangeResult fraction =
+        expectSameAsFresh(ctx(), allocator(), {"material.shininess=7.5"});
+    EXPECT_EQ(fraction.plan.kind, ChangeKind::Pipeline);
+    EXPECT_GE(fraction.pipelinesCreated, 1u);
+}
+
 // filter = anisotropic reads an image texture from linear RGBA16F, other filters from 8-bit sRGB
 // (engine/render/color_texture_storage.h): a filter change into anisotropic uploads that copy.
 TEST_F(LiveChanges, AnAnisotropicFilterUploadsItsHalfFloatTexture) {
