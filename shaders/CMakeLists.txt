@@ -94,6 +94,7 @@ texel_shader_variants(bench/quad_ablation.frag.glsl
     query_lod      "QUERY_LOD"
     peer           "PEER"
     peer_nobias    "PEER_NOBIAS"
+    peer_own_v     "PEER;PEER_OWN_V"
     shader_aniso   "SHADER_ANISO"
     shader_aniso_spec "SHADER_ANISO;SLACK0"
     shader_aniso_k1 "SHADER_ANISO;TEXEL_ANISO_K=1"

@@ -15,12 +15,17 @@
 //   PEER        the peer's texture.frag: texture(s, uv, bias), Lambert + (R.V)^16 * alpha, with a
 //               light at the camera (the peer's lies at its eye), no ambient
 //   PEER_NOBIAS the same without the bias argument
+//   PEER_OWN_V  with PEER: V normalized apart from L, from its own varying (toEye, location 5 of
+//               quad_ablation.vert.glsl), as the peer's texture.frag normalizes inViewVec and
+//               inLightVec separately (PEER alone takes V = L, one normalize fewer than the peer)
 //   SHADER_ANISO  imageAnisotropic below (probes along the major axis, the
 //               sampler trilinear); with SLACK0 its k = ceil(ratio) exactly (the spec's count)
 //   CONSTANT    a constant colour: the frame without the surface shader's work
 // Lighting (issues 24 and 20: texel's lighting is what the peer's shader does not pay), each on
-// a copy of lighting.glsl's blinnPhongUnit for the quad's one directional light without shadows
-// (ablatedBlinnPhong below; LIGHT_COPY alone is the copy's fidelity):
+// a copy of lighting.glsl's blinnPhongUnit as it was before these rows changed it (a normalize
+// of the directional light per pixel, a `continue` past an unlit light, pow with the pushed
+// exponent), for the quad's one directional light without shadows (ablatedBlinnPhong below;
+// LIGHT_COPY alone is the old code; production is now the last three replacements at once):
 //   LIGHT_COPY       the copy, nothing replaced
 //   NO_AMBIENT       without the ambient term (not texel's picture)
 //   NO_CONTINUE      the `continue` past unlit lights replaced by a select (the same picture)
@@ -43,7 +48,7 @@
     defined(NO_SPECULAR)
 #define LIGHT_COPY
 #endif
-#ifdef VIEW_VS
+#if defined(VIEW_VS) || defined(PEER_OWN_V)
 layout(location = 5) in vec3 toEye;
 #endif
 
@@ -89,7 +94,7 @@ layout(location = 0) out vec4 outColor;
 #endif
 
 #ifdef LIGHT_COPY
-// lighting.glsl's blinnPhongUnit as the quad compiles it (TEXEL_LIGHTS = 1, a directional
+// lighting.glsl's blinnPhongUnit before these rows, as the quad compiles it (TEXEL_LIGHTS = 1, a directional
 // light, TEXEL_SHADOWS false), with one part replaced by the macros above.
 vec3 ablatedBlinnPhong(vec3 albedo, vec3 position, vec3 n, vec3 v) {
 #ifdef NO_AMBIENT
@@ -164,7 +169,11 @@ void main() {
     vec4 color = baseSample(s);
     vec3 N = normalize(worldNormal);
     vec3 L = normalize(frame.cameraPosition.xyz - worldPosition);
+#ifdef PEER_OWN_V
+    vec3 V = normalize(toEye);
+#else
     vec3 V = L;
+#endif
     vec3 R = reflect(-L, N);
     vec3 diffuse = max(dot(N, L), 0.0) * vec3(1.0);
     float specular = pow(max(dot(R, V), 0.0), 16.0) * color.a;

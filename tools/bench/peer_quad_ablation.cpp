@@ -17,6 +17,7 @@
 #include "shaders/bench/quad_ablation_grad.frag.h"
 #include "shaders/bench/quad_ablation_peer.frag.h"
 #include "shaders/bench/quad_ablation_peer_nobias.frag.h"
+#include "shaders/bench/quad_ablation_peer_own_v.frag.h"
 #include "shaders/bench/quad_ablation_query_lod.frag.h"
 #include "shaders/bench/quad_ablation_shader_aniso.frag.h"
 #include "shaders/bench/quad_ablation_shader_aniso_k1.frag.h"
@@ -61,6 +62,8 @@ std::vector<QuadRow> rows() {
     const auto queryLod = spirvOf(spv_bench_quad_ablation_query_lod_frag);
     const auto peer = spirvOf(spv_bench_quad_ablation_peer_frag);
     const auto peerNoBias = spirvOf(spv_bench_quad_ablation_peer_nobias_frag);
+    const auto peerOwnV = spirvOf(spv_bench_quad_ablation_peer_own_v_frag);
+    const auto eyeVertex = spirvOf(spv_bench_quad_ablation_vert);
     const auto constant = spirvOf(spv_bench_quad_ablation_constant_frag);
     const auto shaderAniso = spirvOf(spv_bench_quad_ablation_shader_aniso_frag);
     const auto shaderAnisoSpec = spirvOf(spv_bench_quad_ablation_shader_aniso_spec_frag);
@@ -98,6 +101,8 @@ std::vector<QuadRow> rows() {
         {"anisotropic, the peer's shader, sRGB8", "anisotropic", peer, S::Srgb8},
         {"trilinear, the peer's shader", "trilinear", peer},
         {"anisotropic, the peer's shader without its bias", "anisotropic", peerNoBias},
+        {"anisotropic, the peer's shader with V normalized apart from L (as the peer's does)",
+         "anisotropic", peerOwnV, S::Auto, 15.0, eyeVertex},
         {"anisotropic, the peer's shader, UNORM8 (its format)", "anisotropic", peer, S::Unorm8Raw},
         {"trilinear, the peer's shader, UNORM8", "trilinear", peer, S::Unorm8Raw},
         {"shader probes along the major axis (k = ceil(ratio - 0.25)), trilinear sampler",
@@ -114,8 +119,10 @@ std::vector<QuadRow> rows() {
         {"80 degrees, anisotropic sampler", "anisotropic", {}, S::Auto, 80.0},
         {"80 degrees, shader probes", "trilinear", shaderAniso, S::Auto, 80.0},
         {"constant colour (raster, depth, store, readback)", "trilinear", constant},
-        // Lighting, each on the copy of blinnPhongUnit in quad_ablation.frag.glsl.
-        {"lighting: the copy of blinnPhongUnit, nothing replaced", "anisotropic", lightCopy},
+        // Lighting, each on the copy of blinnPhongUnit as it was (quad_ablation.frag.glsl);
+        // production has the last row's three since.
+        {"lighting: blinnPhongUnit before light6 (a copy), nothing replaced", "anisotropic",
+         lightCopy},
         {"lighting: no ambient term (not texel's picture)", "anisotropic", noAmbient},
         {"lighting: a select for the unlit light, not `continue`", "anisotropic", noContinue},
         {"lighting: the directional light's direction as the CPU normalized it", "anisotropic",
@@ -123,7 +130,7 @@ std::vector<QuadRow> rows() {
         {"lighting: pow(x, 32.0), a constant exponent", "anisotropic", shininessConst},
         {"lighting: x^32 by five squarings", "anisotropic", shininessSquares},
         {"lighting: the vector to the eye from the vertex stage", "anisotropic", viewVs, S::Auto,
-         15.0, spirvOf(spv_bench_quad_ablation_vert)},
+         15.0, eyeVertex},
         {"lighting: no specular term (not texel's picture)", "anisotropic", noSpecular},
         {"lighting: select + CPU-normalized direction + squarings", "anisotropic", lightAll},
     };
