@@ -10,23 +10,31 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace texel::bench {
 
+// One built-in shader and the bench shader used in its place (empty: none).
+struct ShaderSwap {
+    std::span<const uint32_t> builtIn, replacement;
+};
+
 // A renderer of `sceneText` (named `name` in its errors, with `sets` applied as texel-render's
-// --set) whose pipelines use `replacement` wherever the built-in fragment shader `builtIn`
-// would be; an empty replacement changes nothing. The substitute is in force only while the
-// renderer makes its pipelines. `storage`: FrameRendererOptions::colorTextureStorage.
+// --set) whose pipelines use each swap's replacement wherever its built-in shader would be; an
+// empty replacement changes nothing. The substitute is in force only while the renderer makes
+// its pipelines. `storage`: FrameRendererOptions::colorTextureStorage.
 inline std::unique_ptr<FrameRenderer>
-rendererReplacing(const std::string& sceneText, const char* name, std::span<const uint32_t> builtIn,
-                  std::span<const uint32_t> replacement, VkFormat display = kDisplayFormat,
-                  bool directDisplay = true, const std::vector<std::string>& sets = {},
-                  ColorTextureStorage storage = ColorTextureStorage::Auto) {
-    if (!replacement.empty())
-        setShaderSubstitute([builtIn, replacement](std::span<const uint32_t> shader) {
-            if (!std::equal(shader.begin(), shader.end(), builtIn.begin(), builtIn.end()))
-                return std::vector<uint32_t>();
-            return std::vector<uint32_t>(replacement.begin(), replacement.end());
+rendererSwapping(const std::string& sceneText, const char* name, std::vector<ShaderSwap> swaps,
+                 VkFormat display = kDisplayFormat, bool directDisplay = true,
+                 const std::vector<std::string>& sets = {},
+                 ColorTextureStorage storage = ColorTextureStorage::Auto) {
+    std::erase_if(swaps, [](const ShaderSwap& s) { return s.replacement.empty(); });
+    if (!swaps.empty())
+        setShaderSubstitute([swaps](std::span<const uint32_t> shader) {
+            for (const ShaderSwap& s : swaps)
+                if (std::equal(shader.begin(), shader.end(), s.builtIn.begin(), s.builtIn.end()))
+                    return std::vector<uint32_t>(s.replacement.begin(), s.replacement.end());
+            return std::vector<uint32_t>();
         });
     FrameRendererOptions options;
     options.directDisplay = directDisplay;
@@ -36,6 +44,16 @@ rendererReplacing(const std::string& sceneText, const char* name, std::span<cons
                                                     display, options);
     setShaderSubstitute({});
     return renderer;
+}
+
+// The same with one fragment (or other) shader replaced.
+inline std::unique_ptr<FrameRenderer>
+rendererReplacing(const std::string& sceneText, const char* name, std::span<const uint32_t> builtIn,
+                  std::span<const uint32_t> replacement, VkFormat display = kDisplayFormat,
+                  bool directDisplay = true, const std::vector<std::string>& sets = {},
+                  ColorTextureStorage storage = ColorTextureStorage::Auto) {
+    return rendererSwapping(sceneText, name, {{builtIn, replacement}}, display, directDisplay,
+                            sets, storage);
 }
 
 // `renderer`'s frame as a case: the sum of its GPU timestamps, ms.
