@@ -8,6 +8,7 @@
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/height/height_field.h"
+#include "passes/parallax/height_max.h"
 #include "shaders/parallax/parallax_caster.frag.h"
 #include "shaders/parallax/parallax_caster.vert.h"
 #include "shaders/parallax/parallax_depth.frag.h"
