@@ -66,7 +66,7 @@ TEST(SolidParams, KeysTheTextureDoesNotReadAreErrors) {
 TEST(SolidParams, SolidHeightNeedsAnAnalyticSolidTexture) {
     EXPECT_EQ(errorOf("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"), "");
     expectError("technique = \"bump\"\ntexture = \"checker\"\nheight = \"solid\"\n",
-                "must be noise, fbm, turbulence, wood, marble, sines or spectral");
+                "must be noise, value-noise, fbm, turbulence, wood, marble, sines or spectral");
     expectError("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
                 "solid_eval = \"baked\"\n",
                 "solid_eval 'analytic'");
