@@ -230,24 +230,31 @@ TEST_F(ViewerPanelWidgets, TheReloadButtonReadsTheSceneFileAgain) {
     EXPECT_GT(live.maxAbs, 0.0);
 }
 
-// The pixels of `r` in `image`, and how many of them are the graph's line: ImGui's dark style
-// draws PlotLines in grey (0.61, 0.61, 0.61) over the frame's dark blue.
+// The pixels of `r` in `image`, and how many of its columns the graph's line crosses: ImGui's
+// dark style draws PlotLines in grey (0.61, 0.61, 0.61) over the frame's dark blue. Columns, not
+// pixels: at frame 10 the line has only a few steep, antialiased segments, so its count of grey
+// pixels depends on the frame times (149 of 300 in one CI run), while a line drawn from the
+// graph's left edge to its right crosses every column whatever the times are.
 struct Crop {
     std::vector<uint8_t> rgb;
-    int line = 0;
+    int lineColumns = 0;
 };
 Crop crop(const texel::ImageData& image, const Rect& r) {
     Crop c;
+    std::vector<bool> crossed(size_t(r.w), false);
     for (int y = r.y; y < r.y + r.h; ++y)
         for (int x = r.x; x < r.x + r.w; ++x) {
             const uint8_t* p = image.data<uint8_t>() + (size_t(y) * image.width + x) * 4;
             c.rgb.insert(c.rgb.end(), p, p + 3);
-            if (p[0] > 100 && std::abs(p[0] - p[1]) < 8 && std::abs(p[0] - p[2]) < 8) ++c.line;
+            if (p[0] > 100 && std::abs(p[0] - p[1]) < 8 && std::abs(p[0] - p[2]) < 8)
+                crossed[size_t(x - r.x)] = true;
         }
+    for (bool b : crossed)
+        c.lineColumns += b;
     return c;
 }
 
-// The graph at frames 10 and 30: a line in it both times (grey pixels, at least one a column),
+// The graph at frames 10 and 30: a line across it both times (grey pixels in nine columns of ten),
 // and not the same pixels (it moves as frames come).
 TEST_F(ViewerPanelWidgets, TheFrameTimeGraphShowsAndMoves) {
     const Rect graph = closedWidget("frame-time graph");
@@ -259,11 +266,11 @@ TEST_F(ViewerPanelWidgets, TheFrameTimeGraphShowsAndMoves) {
     for (size_t i = 0; i < ca.rgb.size(); i += 3)
         differ += ca.rgb[i] != cb.rgb[i] || ca.rgb[i + 1] != cb.rgb[i + 1] ||
                   ca.rgb[i + 2] != cb.rgb[i + 2];
-    std::printf("[ measured ] frame-time graph (%dx%d at %d,%d): line pixels %d at frame 10, %d "
-                "at frame 30; %zu pixels differ\n",
-                graph.w, graph.h, graph.x, graph.y, ca.line, cb.line, differ);
-    EXPECT_GE(ca.line, graph.w / 2);
-    EXPECT_GE(cb.line, graph.w / 2);
+    std::printf("[ measured ] frame-time graph (%dx%d at %d,%d): columns the line crosses %d at "
+                "frame 10, %d at frame 30; %zu pixels differ\n",
+                graph.w, graph.h, graph.x, graph.y, ca.lineColumns, cb.lineColumns, differ);
+    EXPECT_GE(ca.lineColumns, graph.w * 9 / 10);
+    EXPECT_GE(cb.lineColumns, graph.w * 9 / 10);
     EXPECT_GT(differ, size_t(graph.w / 4));
 }
 
