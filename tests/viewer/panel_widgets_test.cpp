@@ -231,10 +231,11 @@ TEST_F(ViewerPanelWidgets, TheReloadButtonReadsTheSceneFileAgain) {
 }
 
 // The pixels of `r` in `image`, and how many of its columns the graph's line crosses: ImGui's
-// dark style draws PlotLines in grey (0.61, 0.61, 0.61) over the frame's dark blue. Columns, not
-// pixels: at frame 10 the line has only a few steep, antialiased segments, so its count of grey
-// pixels depends on the frame times (149 of 300 in one CI run), while a line drawn from the
-// graph's left edge to its right crosses every column whatever the times are.
+// dark style draws PlotLines in grey (0.61, 0.61, 0.61) over the frame's dark blue (32, 56, 92).
+// Columns, not pixels: how many pixels the antialiased line lights depends on the frame times
+// (149 of 300 grey ones in one CI run), while a line from the graph's left edge to its right
+// crosses every column but the frame padding's whatever the times are. A crossed column has a
+// pixel far redder than the blue: a line pixel half covered blends to (98, 104, 119), not grey.
 struct Crop {
     std::vector<uint8_t> rgb;
     int lineColumns = 0;
@@ -246,8 +247,7 @@ Crop crop(const texel::ImageData& image, const Rect& r) {
         for (int x = r.x; x < r.x + r.w; ++x) {
             const uint8_t* p = image.data<uint8_t>() + (size_t(y) * image.width + x) * 4;
             c.rgb.insert(c.rgb.end(), p, p + 3);
-            if (p[0] > 100 && std::abs(p[0] - p[1]) < 8 && std::abs(p[0] - p[2]) < 8)
-                crossed[size_t(x - r.x)] = true;
+            if (p[0] > 80) crossed[size_t(x - r.x)] = true;
         }
     for (bool b : crossed)
         c.lineColumns += b;
