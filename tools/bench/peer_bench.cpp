@@ -27,6 +27,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace texel {
@@ -165,6 +166,17 @@ std::vector<PeerCase> cases() {
     return list;
 }
 
+// TEXEL_PEER_CASES=REGEX keeps only the cases whose label it finds, so one case can be timed in
+// a short run beside the peer's (tools/bench/peer_pairs.sh alternates the two).
+std::vector<PeerCase> selectedCases() {
+    std::vector<PeerCase> list = cases();
+    if (const char* pattern = std::getenv("TEXEL_PEER_CASES")) {
+        const std::regex keep(pattern);
+        std::erase_if(list, [&](const PeerCase& c) { return !std::regex_search(c.label, keep); });
+    }
+    return list;
+}
+
 // The peer's median ms for `config` from TEXEL_PEER_RESULTS, or `fallback`.
 double peerMs(const std::string& config, double fallback, std::string& source) {
     const char* path = std::getenv("TEXEL_PEER_RESULTS");
@@ -186,7 +198,7 @@ double peerMs(const std::string& config, double fallback, std::string& source) {
 void BM_Peer(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<Case> frames;
-    for (const PeerCase& c : cases())
+    for (const PeerCase& c : selectedCases())
         for (const bool direct : {true, false}) {
             // Direct: texel-render's path for a PNG, straight into the display format; else
             // HDR then the tonemap pass (EXR output, the viewer).
@@ -205,11 +217,12 @@ void BM_Peer(benchmark::State& state) {
 BENCHMARK(BM_Peer)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 void printTable() {
-    if (median(cases().front().label) <= 0) return; // not run (--benchmark_filter)
+    const std::vector<PeerCase> ran = selectedCases();
+    if (ran.empty() || !bench::ran(ran.front().label)) return; // not run (--benchmark_filter)
     std::printf("\n| the same work, 1280x720 | peer ms (with present) | texel GPU ms | texel / peer "
                 "| texel HDR + tonemap ms | / peer |\n|---|---|---|---|---|---|\n");
     std::string source, fromFile;
-    for (const PeerCase& c : cases()) {
+    for (const PeerCase& c : ran) {
         const double peer = peerMs(c.peerConfig, c.peerMs, source);
         if (source != "../shared/LAVAPIPE.md") fromFile = source;
         const double texel = median(c.label), hdr = median(c.label + " hdr");
