@@ -77,13 +77,16 @@ double documentedTurn(double pixels, double width) {
 
 // texel-view on the quad at `width` x `height` (160x120 unless given), validation on, in x's
 // screen with `options` and `script` (which must write dir/ready.png at frame 1); once that
-// frame is shown, `xdotool` drives it, then the viewer is waited for.
+// frame is shown, `xdotool` drives it, dir/sent is created once the X server has taken all of
+// its input (a script may wait for it), then the viewer is waited for.
 DragRun runDrag(XvfbServer& x, const fs::path& dir, const std::vector<std::string>& options,
                 const std::string& script, const std::string& xdotool, int width = 160,
                 int height = 120) {
-    const fs::path ready = dir / "ready.png", out = dir / "out.txt", file = dir / "drag.txt";
+    const fs::path ready = dir / "ready.png", out = dir / "out.txt", file = dir / "drag.txt",
+                   sent = dir / "sent";
     std::ofstream(file) << script;
     fs::remove(ready);
+    fs::remove(sent);
     std::vector<std::string> args = {TEXEL_VIEW_EXE,        "quad",      "--width",
                                      std::to_string(width), "--height",  std::to_string(height),
                                      "--no-panel",          "--validate"};
@@ -96,20 +99,25 @@ DragRun runDrag(XvfbServer& x, const fs::path& dir, const std::vector<std::strin
         stop(view);
         return run;
     }
-    run.sent = runCommand(x.env() + " xdotool " + xdotool);
+    // getmouselocation last: its reply comes once the server has handled every request before
+    // it, so the events are on their way to the viewer (the server flushes them with the reply).
+    run.sent = runCommand(x.env() + " xdotool " + xdotool + " getmouselocation");
+    std::ofstream(sent) << "sent\n";
     run.code = exitCode(view);
     run.text = readText(out);
     return run;
 }
 
 // runDrag with the camera printed (C) before and after `xdotool`'s input: frame 0 prints it and
-// frame 1 shows dir/ready.png, the viewer waits 3 s at frame 2 for the input to arrive in one
-// event poll, and frame 4 prints the camera again and frame 5 is dir/after.png.
+// frame 1 shows dir/ready.png, the viewer waits at frame 2 until the input is sent (dir/sent),
+// so that it arrives in one event poll, and frame 4 prints the camera again and frame 5 is
+// dir/after.png.
 DragRun runCameraDrag(XvfbServer& x, const fs::path& dir, const std::string& xdotool,
                       int width = 160, int height = 120) {
     return runDrag(x, dir, {"--frames", "6"},
-                   "0 key c\n1 screenshot " + (dir / "ready.png").string() + "\n2 wait 3000\n" +
-                       "4 key c\n5 screenshot " + (dir / "after.png").string() + "\n",
+                   "0 key c\n1 screenshot " + (dir / "ready.png").string() + "\n2 wait 60000 " +
+                       (dir / "sent").string() + "\n" + "4 key c\n5 screenshot " +
+                       (dir / "after.png").string() + "\n",
                    xdotool, width, height);
 }
 

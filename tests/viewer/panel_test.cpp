@@ -148,7 +148,8 @@ TEST(ViewerPanel, SwitchingTechniqueDropsTheParametersTheNewOneDoesNotTake) {
     fs::remove_all(dir);
 }
 
-// The scene file edited while the viewer runs (the script waits at frame 3 for the edit): the
+// The scene file edited while the viewer runs (the script waits at frame 3 until the test says
+// the edit is saved, by creating a file: no margin of time to guess on a loaded machine): the
 // next frame is texel-render's picture of the edited file.
 TEST(ViewerPanel, AnEditedSceneFileIsReloaded) {
     if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
@@ -159,14 +160,15 @@ TEST(ViewerPanel, AnEditedSceneFileIsReloaded) {
     std::ofstream(scene) << before;
     std::ofstream(edited) << after;
     const std::string first = (dir / "first.png").string(), last = (dir / "last.png").string(),
-                      script = (dir / "reload.txt").string();
-    std::ofstream(script) << "2 screenshot " << first << "\n3 wait 4000\n4 screenshot " << last
-                          << "\n";
-    // The edit, from another thread, as soon as the first screenshot is there.
+                      script = (dir / "reload.txt").string(), saved = (dir / "saved").string();
+    std::ofstream(script) << "2 screenshot " << first << "\n3 wait 60000 " << saved
+                          << "\n4 screenshot " << last << "\n";
+    // The edit, from another thread, as soon as the first screenshot is there; then `saved`.
     std::thread editor([&] {
         for (int i = 0; i < 600 && !fs::exists(first); ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(100));
         std::ofstream(scene) << after;
+        std::ofstream(saved) << "saved\n";
     });
     const int code = runInWindow(dir, " " + scene.string() + " --width 96 --height 64 --no-panel "
                                                              "--validate --frames 5 --script " +
@@ -203,17 +205,22 @@ TEST(ViewerPanel, ABrokenSceneEditIsShownUntilTheFileIsFixed) {
     std::ofstream(scene) << good;
     std::ofstream(edited) << fixed;
     const fs::path before = dir / "before.png", broken = dir / "broken.png",
-                   after = dir / "after.png", script = dir / "edit.txt";
-    std::ofstream(script) << "2 screenshot " << before.string() << "\n3 wait 4000\n5 screenshot "
-                          << broken.string() << "\n6 wait 4000\n8 screenshot " << after.string()
-                          << "\n";
+                   after = dir / "after.png", script = dir / "edit.txt",
+                   brokenSaved = dir / "broken-saved", fixedSaved = dir / "fixed-saved";
+    // The script waits at frames 3 and 6 until the test says each edit is saved.
+    std::ofstream(script) << "2 screenshot " << before.string() << "\n3 wait 60000 "
+                          << brokenSaved.string() << "\n5 screenshot " << broken.string()
+                          << "\n6 wait 60000 " << fixedSaved.string() << "\n8 screenshot "
+                          << after.string() << "\n";
     std::thread editor([&] {
         for (int i = 0; i < 600 && !fs::exists(before); ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(100));
         std::ofstream(scene) << good << "shadow = [\n";
+        std::ofstream(brokenSaved) << "saved\n";
         for (int i = 0; i < 600 && !fs::exists(broken); ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(100));
         std::ofstream(scene) << fixed;
+        std::ofstream(fixedSaved) << "saved\n";
     });
     const int code = runInWindow(dir, " " + scene.string() +
                                           " --width 480 --height 160 --validate --frames 9 "

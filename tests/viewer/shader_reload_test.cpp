@@ -25,6 +25,12 @@ void saveAtomically(const fs::path& file, const std::string& text) {
     fs::rename(temporary, file);
 }
 
+// Tells the viewer's script ("FRAME wait MS FILE") that an edit is saved: it waits for this
+// file, not for a margin of time that a loaded machine might overrun.
+void markSaved(const fs::path& marker) {
+    std::ofstream(marker) << "saved\n";
+}
+
 void waitFor(const fs::path& file) {
     for (int i = 0; i < 600 && !fs::exists(file); ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -57,17 +63,21 @@ TEST(ViewerShaderReload, AnEditChangesTheFramesAndABrokenEditKeepsThePicture) {
     broken.replace(broken.find(signature), signature.size(), signature + "\n    not glsl;");
 
     const fs::path before = dir / "before.png", edited = dir / "edited.png",
-                   kept = dir / "kept.png", script = dir / "script.txt";
-    std::ofstream(script) << "2 screenshot " << before.string() << "\n3 wait 4000\n5 screenshot "
-                          << edited.string() << "\n6 wait 4000\n8 screenshot " << kept.string()
-                          << "\n";
+                   kept = dir / "kept.png", script = dir / "script.txt",
+                   redSaved = dir / "red-saved", brokenSaved = dir / "broken-saved";
+    std::ofstream(script) << "2 screenshot " << before.string() << "\n3 wait 60000 "
+                          << redSaved.string() << "\n5 screenshot " << edited.string()
+                          << "\n6 wait 60000 " << brokenSaved.string() << "\n8 screenshot "
+                          << kept.string() << "\n";
     // The edits, from another thread, each after the screenshot before it is written (the
-    // script waits at frames 3 and 6 for them).
+    // script waits at frames 3 and 6 until the test says the edit is saved).
     std::thread editor([&] {
         waitFor(before);
         saveAtomically(frameGlsl, red);
+        markSaved(redSaved);
         waitFor(edited);
         saveAtomically(frameGlsl, broken);
+        markSaved(brokenSaved);
     });
     const int code = runInWindow(dir, " quad --width 96 --height 64 --no-panel --validate "
                                       "--frames 9 --shaders " +
@@ -126,13 +136,14 @@ TEST(ViewerShaderReload, TheViewersOwnPipelinesFollowAnEdit) {
                  main + "\n    outColor = vec4(0.0, 0.0, 1.0, 1.0);\n    return;");
 
     const fs::path before = dir / "before.png", edited = dir / "edited.png",
-                   script = dir / "script.txt";
-    std::ofstream(script) << "1 view depth\n2 screenshot " << before.string()
-                          << "\n3 wait 4000\n5 screenshot " << edited.string() << "\n";
+                   script = dir / "script.txt", saved = dir / "saved";
+    std::ofstream(script) << "1 view depth\n2 screenshot " << before.string() << "\n3 wait 60000 "
+                          << saved.string() << "\n5 screenshot " << edited.string() << "\n";
     std::thread editor([&] {
         waitFor(before);
         saveAtomically(imgui, green);
         saveAtomically(debugView, blue);
+        markSaved(saved);
     });
     const int code = runInWindow(dir, " quad --width 480 --height 120 --validate --frames 6 "
                                       "--shaders " +
@@ -185,12 +196,13 @@ TEST(ViewerShaderReload, ABrokenEditShowsItsErrorInThePanel) {
     broken.replace(broken.find(signature), signature.size(), signature + "\n    not glsl;");
 
     const fs::path before = dir / "before.png", after = dir / "after.png",
-                   script = dir / "script.txt";
-    std::ofstream(script) << "2 screenshot " << before.string() << "\n3 wait 4000\n5 screenshot "
-                          << after.string() << "\n";
+                   script = dir / "script.txt", saved = dir / "saved";
+    std::ofstream(script) << "2 screenshot " << before.string() << "\n3 wait 60000 "
+                          << saved.string() << "\n5 screenshot " << after.string() << "\n";
     std::thread editor([&] {
         waitFor(before);
         saveAtomically(frameGlsl, broken);
+        markSaved(saved);
     });
     const int code = runInWindow(dir, " quad --width 480 --height 160 --validate --frames 6 "
                                       "--print-widgets --shaders " +

@@ -8,8 +8,8 @@
 
 namespace texel {
 
-bool reloadSceneFile(ViewerSession& s) {
-    std::optional<Scene> next = s.watch.changed(s.panel, s.renderer->camera());
+bool reloadSceneFile(ViewerSession& s, bool now) {
+    std::optional<Scene> next = s.watch.changed(s.panel, s.renderer->camera(), now);
     if (!next) return false;
     try {
         printChange("reload " + next->file.string(), s.renderer->applyScene(*next));

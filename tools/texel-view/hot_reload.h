@@ -10,8 +10,9 @@ namespace texel {
 
 // The scene file changed: live when it can be (the same meshes), else a new renderer; a file
 // that does not load keeps the scene shown, with its error. True when the file was read again
-// (the camera then follows the renderer's).
-bool reloadSceneFile(ViewerSession& s);
+// (the camera then follows the renderer's). `now`: look at the file now, not at the poll's
+// interval (the script waited at this frame for an edit).
+bool reloadSceneFile(ViewerSession& s, bool now);
 
 // Shader sources edited: all that read the file compiled again, then the renderer and the
 // viewer's own passes made again over them, keeping the camera; a compile error keeps them all

@@ -130,10 +130,11 @@ std::vector<ScriptStep> loadLiveScript(const std::filesystem::path& file, uint32
             noMore(words, where, command);
         } else if (command == "wait") {
             step.action = ScriptAction::Wait;
-            step.x = texel::number(words, where, "wait MS");
+            step.x = texel::number(words, where, "wait MS [FILE]");
             if (step.x < 0 || step.x > 60000)
                 throw InputError(where + ": wait " + numberText(step.x) +
                                  " ms is outside 0 to 60000");
+            if (std::string file; words >> file) step.file = file;
             noMore(words, where, "wait");
         } else if (command == "view") {
             step.action = ScriptAction::View;

@@ -25,6 +25,9 @@
 //                                     process's CPU time per frame since the last frametime
 //   FRAME wait MS                     wait MS milliseconds (0 to 60000) before that frame: time
 //                                     for something outside to happen (a scene file edited)
+//   FRAME wait MS FILE                wait until FILE exists, MS milliseconds at most: the
+//                                     outside says when it is done (a test creates FILE once
+//                                     its edit is saved), so no margin of time is guessed
 //   FRAME view final|hdr|depth        the debug view (debug_view_pass.h): the final picture, the
 //   FRAME view shadow LAYER           HDR target, depth; a shadow-map layer; a draw's image
 //   FRAME view image DRAW NAME LEVEL  ("texture" or an image parameter) at a mip level; a
@@ -54,7 +57,7 @@ struct ScriptStep {
     // Click: the position; Drag: the motion; Wait: x ms; Resize: the size; FrameTime: x frames.
     double x = 0, y = 0;
     double dx = 0, dy = 0;            // Click: the motion while held (0 0: a plain click)
-    std::filesystem::path file;       // Screenshot
+    std::filesystem::path file;       // Screenshot; Wait: the file waited for (or empty)
     DebugSource view;                 // View
     std::string where;                // "FILE:LINE", for messages
 };

@@ -32,11 +32,11 @@ std::optional<SceneFileWatch::Stamp> SceneFileWatch::stamp() const {
     return s;
 }
 
-std::optional<Scene> SceneFileWatch::changed(ViewerPanel& panel, const Camera& shown) {
+std::optional<Scene> SceneFileWatch::changed(ViewerPanel& panel, const Camera& shown, bool now) {
     if (file_.empty()) return std::nullopt;
-    const auto now = std::chrono::steady_clock::now();
-    if (now < nextPoll_) return std::nullopt;
-    nextPoll_ = now + std::chrono::milliseconds(500);
+    const auto clock = std::chrono::steady_clock::now();
+    if (!now && clock < nextPoll_) return std::nullopt;
+    nextPoll_ = clock + std::chrono::milliseconds(500);
     const std::optional<Stamp> s = stamp();
     if (!s || (last_ && *s == *last_)) return std::nullopt; // unchanged, or gone while saved
     last_ = s;

@@ -21,8 +21,9 @@ class SceneFileWatch {
     SceneFileWatch(const Scene& scene, std::vector<std::string> overrides);
 
     // The reloaded scene when the file changed since the last call, else empty. Its camera is
-    // `shown` (the user's orbit) unless the file's camera itself changed.
-    std::optional<Scene> changed(ViewerPanel& panel, const Camera& shown);
+    // `shown` (the user's orbit) unless the file's camera itself changed. `now`: look at the file
+    // now, not at the poll's interval (the script waited at this frame for an edit).
+    std::optional<Scene> changed(ViewerPanel& panel, const Camera& shown, bool now = false);
     // The next changed() reads the file whether or not it changed (the panel's reload).
     void force() { last_.reset(), nextPoll_ = {}; }
 

@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include <sys/resource.h>
@@ -128,9 +130,24 @@ void ScriptRunner::takeSteps(ViewerSession& s, uint32_t frame, FrameRequests& re
                             : "");
             std::fflush(stdout);
             break;
-        case ScriptAction::Wait:
-            std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(step.x));
+        case ScriptAction::Wait: {
+            const auto until = std::chrono::steady_clock::now() +
+                               std::chrono::duration<double, std::milli>(step.x);
+            if (step.file.empty()) {
+                std::this_thread::sleep_until(until);
+                break;
+            }
+            std::error_code ec;
+            while (!std::filesystem::exists(step.file, ec) &&
+                   std::chrono::steady_clock::now() < until)
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            if (!std::filesystem::exists(step.file, ec)) {
+                std::printf("texel-view: frame %u: wait: %s not there after %g ms\n", frame,
+                            step.file.string().c_str(), step.x);
+                std::fflush(stdout);
+            }
             break;
+        }
         }
     }
 }

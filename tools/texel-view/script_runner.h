@@ -33,7 +33,8 @@ class ScriptRunner {
     // after ImGui's GLFW backend has begun the frame (it reads the real cursor and buttons) and
     // before ImGui::NewFrame.
     void pressClick(uint32_t frame);
-    // Whether a step waits before `frame` (the shader watch then looks at once).
+    // Whether a step waits before `frame` (the scene file's and the shaders' watches then look
+    // at once).
     bool waitsAt(uint32_t frame) const;
 
   private:

@@ -77,8 +77,9 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             requests.stepOnce = requests.stepOnce || e.step;
             if (e.toggleVsync) s.setVsync(!s.presenter.vsync());
         }
-        if (reloadSceneFile(s)) requests.cameraChanged = true;
-        reloadShaders(s, frame, script.waitsAt(frame));
+        const bool waited = script.waitsAt(frame); // for an edit: the watches look at once
+        if (reloadSceneFile(s, waited)) requests.cameraChanged = true;
+        reloadShaders(s, frame, waited);
         // Paused: nothing is rendered, the last frame stays on screen (and in its screenshot's
         // file), and the script waits.
         if (paused && !requests.stepOnce) {
