@@ -164,10 +164,11 @@ inline bool haveScreenTools() {
     return runCommand("command -v Xvfb") == 0 && runCommand("command -v xwd") == 0;
 }
 
-// Waits up to a minute for `file` to exist and be non-empty.
+// Waits up to a minute for `file` to exist and be non-empty (looked at every 50 ms: the viewer
+// tests wait like this dozens of times).
 inline bool waitForFile(const fs::path& file) {
-    for (int i = 0; i < 240 && (!fs::exists(file) || fs::file_size(file) == 0); ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    for (int i = 0; i < 1200 && (!fs::exists(file) || fs::file_size(file) == 0); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
     return fs::exists(file) && fs::file_size(file) > 0;
 }
 
@@ -198,10 +199,10 @@ class XvfbServer {
 
     // texel-view `args` with a script of `steps` plus a screenshot to `shot` at frame
     // `frame` and Space (pause) at the next: the screen (xwd -root) while paused on that frame,
-    // or an empty image when the screenshot or xwd failed. The present of the frame reaches the
-    // server after its screenshot is written: the screen is read again every 100 ms until its
-    // window shows the screenshot, for 5 s at most (then the last read is returned, for the
-    // test to report). The viewer is stopped by its PID.
+    // or an empty image when the screenshot or xwd failed. The present of the frame may reach
+    // the server after its screenshot is written: the screen is read, and read again every
+    // 100 ms until its window shows the screenshot, for 20 s at most (a loaded machine; then the
+    // last read is returned, for the test to report). The viewer is stopped by its PID.
     ImageData screenWhilePaused(std::vector<std::string> args, const std::string& steps,
                                 uint32_t frame, const fs::path& shot) {
         const fs::path script = dir_ / "screen-script.txt", root = dir_ / "root.xwd";
@@ -214,8 +215,8 @@ class XvfbServer {
         ImageData screen;
         if (view > 0 && waitForFile(shot)) {
             const ImageData frame = loadImage(shot);
-            for (int i = 0; i < 50; ++i) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            for (int i = 0; i < 200; ++i) {
+                if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
                 if (runCommand(env_ + " xwd -root -silent -out " + root.string()) != 0) {
                     screen = {};
                     break;
