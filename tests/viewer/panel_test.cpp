@@ -381,8 +381,8 @@ TEST(ViewerPanel, ABadScriptLineIsOneErrorLineAndExit2) {
     const fs::path dir = testDir("bad");
     const std::string script = (dir / "bad.txt").string(), shot = (dir / "never.png").string();
     for (const char* line : {"1 jump 3", "1 key hyper", "1 click 10", "1 screenshot x.exr",
-                             "9 key h", "1 resize 0 10", "1 wait -1", "1 memory now",
-                             "1 frametime 0"}) {
+                             "9 key h", "1 resize 0 10", "1 wait -1", "1 wait 10 a b",
+                             "1 memory now", "1 frametime 0"}) {
         std::ofstream(script) << "# line 2 is wrong\n" << line << "\n";
         EXPECT_EQ(runInWindow(dir, " quad --frames 3 --script " + script + " --screenshot " + shot),
                   2)
