@@ -7,7 +7,6 @@
 set(texel_test_costs
     "Viewer.EveryBuiltInSceneReachesTheScreenAsTheOffscreenImage=220"
     "DirectDisplay.EveryBuiltInSceneGivesTheTonemappedPngWithin1Of255=157"
-    "ViewScissor.EveryBuiltInSceneDrawsOnlyTheVisiblePartAndTheSamePixelsThere=80"
     "Displacement.ClosedMeshesHaveNoCracksAtAnyLevel=78"
     "Fur.StrandChoicesArePipelineVariantsAndLengthsAreValues=38"
     "FilterPlane.RotatedFootprintsHurtSat=35"

@@ -4,18 +4,21 @@
 // path, HDR then the tonemap pass (whose own output is tested against CPU references across the
 // suite): the two PNGs must agree within 1/255 per channel, for every built-in scene. They differ
 // only where the HDR path's half-float rounding of radiance (a relative 2^-11) moves a value
-// across an 8-bit rounding boundary.
+// across an 8-bit rounding boundary. The every-scene test's renderers also serve the clipped
+// view's check (view_scissor_check.h) on both paths.
 #include "engine/io/color.h"
 #include "engine/io/save_image.h"
 #include "engine/scene/builtin_scenes.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
+#include "tests/conformance/view_scissor_check.h"
 #include "tests/harness/gpu_test.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace texel::test {
@@ -47,24 +50,36 @@ struct Frame {
     bool direct = false;
 };
 
-Frame render(Context& ctx, Allocator& allocator, const Scene& scene, bool direct) {
+std::unique_ptr<FrameRenderer> renderer(Context& ctx, Allocator& allocator, const Scene& scene,
+                                        bool direct) {
     FrameRendererOptions options;
     options.directDisplay = direct;
-    FrameRenderer renderer(ctx, allocator, scene, kDisplayFormat, options);
-    return {renderer.render(), renderer.drawsDisplayDirectly()};
+    return std::make_unique<FrameRenderer>(ctx, allocator, scene, kDisplayFormat, options);
+}
+
+Frame render(Context& ctx, Allocator& allocator, const Scene& scene, bool direct) {
+    const std::unique_ptr<FrameRenderer> r = renderer(ctx, allocator, scene, direct);
+    return {r->render(), r->drawsDisplayDirectly()};
 }
 
 bool hasTonemapPass(const RenderResult& r) { return r.graphDump.find("tonemap") != std::string::npos; }
 
-// Small frames: the comparison is per pixel, the size does not matter.
-const std::vector<std::string> kSmall = {"output.width=96", "output.height=64"};
+// Small frames: the comparison is per pixel, the size does not matter (the clipped view's check
+// is made on frames of this size too).
+const std::vector<std::string> kSmall = {"output.width=" + std::to_string(kScissorWidth),
+                                         "output.height=" + std::to_string(kScissorHeight)};
 
+// Each scene's two renderers (their pipelines are nearly all of this test's time) also draw the
+// view clipped to the part beside texel-view's panel: on the direct path where the scene
+// qualifies, and on the HDR path always.
 TEST_F(DirectDisplay, EveryBuiltInSceneGivesTheTonemappedPngWithin1Of255) {
     int direct = 0;
     for (const std::string& name : builtinSceneNames()) {
         const Scene scene = loadScene(name, kSmall);
-        const Frame hdr = render(ctx(), allocator(), scene, false);
-        const Frame display = render(ctx(), allocator(), scene, true);
+        const auto hdrRenderer = renderer(ctx(), allocator(), scene, false);
+        const auto displayRenderer = renderer(ctx(), allocator(), scene, true);
+        const Frame hdr{hdrRenderer->render(), hdrRenderer->drawsDisplayDirectly()};
+        const Frame display{displayRenderer->render(), displayRenderer->drawsDisplayDirectly()};
         ASSERT_FALSE(hdr.direct);
         ASSERT_TRUE(hasTonemapPass(hdr.result)) << name;
         const Difference d = compare(hdr.result.display, display.result.display);
@@ -76,6 +91,9 @@ TEST_F(DirectDisplay, EveryBuiltInSceneGivesTheTonemappedPngWithin1Of255) {
         // A scene that does not qualify renders exactly as without the option.
         if (!display.direct) EXPECT_EQ(d.pixels, 0u) << name;
         direct += display.direct;
+        // The clipped view: the HDR path, and the direct one where it is another path.
+        expectDrawsOnlyTheVisiblePart(*hdrRenderer, name);
+        if (display.direct) expectDrawsOnlyTheVisiblePart(*displayRenderer, name);
     }
     // Decals and blended techniques keep HDR (compose has decals); the rest qualify.
     EXPECT_GE(direct, 15);
