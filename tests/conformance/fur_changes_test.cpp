@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace texel::test {
 namespace {
@@ -21,32 +22,32 @@ TEST_F(Fur, RendersAreDeterministic) {
 
 // The strand function's numbers are specialization constants (a pipeline per combination, no
 // run-time branch on them); fur_length, fur_gravity and shells are push constants and the
-// instance count. Each change's frame equals a fresh renderer's.
+// instance count. One live renderer takes the changes in turn (each one's pipelines counted),
+// and after each its frame equals a fresh renderer's of the scene with every change so far: a
+// live renderer per change cost six more renderers' pipelines, most of this test's time.
 TEST_F(Fur, StrandChoicesArePipelineVariantsAndLengthsAreValues) {
-    const auto changed = [&](const std::string& change, uint64_t& created) {
-        FrameRenderer live(ctx(), allocator(), furScene(shadowScene(), "fur_live"));
-        live.render();
-        created = live.apply({change}).pipelinesCreated;
+    FrameRenderer live(ctx(), allocator(), furScene(shadowScene(), "fur_live"));
+    live.render();
+    std::vector<std::string> applied;
+    const auto change = [&](const std::string& c) {
+        const uint64_t created = live.apply({c}).pipelinesCreated;
+        applied.push_back(c);
         RenderRequest request;
         request.readHdr = true;
         const ImageData after = live.render(request).hdr;
         const ImageData fresh =
-            renderHdr(ctx(), allocator(), furScene(shadowScene(), "fur_live", {change}));
-        EXPECT_EQ(after.bytes, fresh.bytes) << change;
-        std::printf("[ measured ] %s: %llu pipelines created\n", change.c_str(),
+            renderHdr(ctx(), allocator(), furScene(shadowScene(), "fur_live", applied));
+        EXPECT_EQ(after.bytes, fresh.bytes) << c;
+        std::printf("[ measured ] %s: %llu pipelines created\n", c.c_str(),
                     (unsigned long long)created);
+        return created;
     };
-    uint64_t created = 0;
     for (const char* c : {"mesh.1.material.fur_taper=0.3", "mesh.1.material.fur_density=20",
-                          "mesh.1.material.fur_ao=0.1"}) {
-        changed(c, created);
-        EXPECT_GE(created, 1u) << c;
-    }
+                          "mesh.1.material.fur_ao=0.1"})
+        EXPECT_GE(change(c), 1u) << c;
     for (const char* c : {"mesh.1.material.fur_length=0.2", "mesh.1.material.shells=12",
-                          "mesh.1.material.fur_gravity=1"}) {
-        changed(c, created);
-        EXPECT_EQ(created, 0u) << c;
-    }
+                          "mesh.1.material.fur_gravity=1"})
+        EXPECT_EQ(change(c), 0u) << c;
 }
 
 TEST_F(Fur, BadParametersAreOneLineInputErrors) {
