@@ -95,8 +95,13 @@ DragRun runDrag(XvfbServer& x, const fs::path& dir, const std::vector<std::strin
     const pid_t view = spawn(args, x.env(), {}, out);
     DragRun run;
     run.started = waitForFile(ready);
-    if (!run.started) {
-        stop(view);
+    if (!run.started) { // what it printed, and whether it had ended, for the failure's message
+        int status = 0;
+        const bool ended = ::waitpid(view, &status, WNOHANG) == view;
+        if (!ended) stop(view);
+        run.text = readText(out) +
+                   (ended ? "(texel-view had ended, wait status " + std::to_string(status) + ")"
+                          : "(texel-view still running after a minute)");
         return run;
     }
     // getmouselocation last: its reply comes once the server has handled every request before
@@ -131,7 +136,7 @@ TEST(ViewerInput, AFastDragTurnsTheCameraByTheDocumentedAngle) {
     // Press, 60 pixels right, release: all while the viewer waits, so one poll gets them all.
     const DragRun run =
         runCameraDrag(x, dir, "mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1");
-    ASSERT_TRUE(run.started) << "texel-view did not start";
+    ASSERT_TRUE(run.started) << "texel-view did not start:\n" << run.text;
     ASSERT_EQ(run.sent, 0);
     ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
 
@@ -177,7 +182,7 @@ TEST(ViewerInput, ASlowDragTurnsTheCameraByTheSameAngle) {
                 "sleep 0.1 mousemove 70 60 sleep 0.1 mousemove 80 60 sleep 0.1 mousemove 90 60 "
                 "sleep 0.1 mousemove 100 60 sleep 0.1 mouseup 1 sleep 0.5 key c sleep 0.5 key "
                 "Escape");
-    ASSERT_TRUE(run.started) << "texel-view did not start";
+    ASSERT_TRUE(run.started) << "texel-view did not start:\n" << run.text;
     ASSERT_EQ(run.sent, 0);
     ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
     const std::string& text = run.text;
@@ -206,7 +211,7 @@ TEST(ViewerInput, TheSameFractionOfTheWindowTurnsTheSameAngleAtAnySize) {
                               " mousedown 1 mousemove " + std::to_string(to) + " " +
                               std::to_string(height / 2) + " mouseup 1 click 4",
                           width, height);
-        ASSERT_TRUE(run.started) << "texel-view did not start at " << width;
+        ASSERT_TRUE(run.started) << "texel-view did not start at " << width << ":\n" << run.text;
         ASSERT_EQ(run.sent, 0);
         ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
         const Orbit orbit = orbitOf(run.text);
@@ -240,7 +245,7 @@ TEST(ViewerInput, ARightDragPansAndTheWheelZooms) {
     const fs::path shot = dir / "after.png";
     const DragRun run =
         runCameraDrag(x, dir, "mousemove 40 60 mousedown 3 mousemove 100 60 mouseup 3 click 4");
-    ASSERT_TRUE(run.started) << "texel-view did not start";
+    ASSERT_TRUE(run.started) << "texel-view did not start:\n" << run.text;
     ASSERT_EQ(run.sent, 0);
     ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
 
