@@ -103,18 +103,29 @@ TEST_F(Displacement, ClosedMeshesHaveNoCracksAtAnyLevel) {
                             "tess_uniform_level = 5.0\n", "tess_uniform_level = 16.0\n",
                             "tess_edge_pixels = 3.0\n",   "tess_edge_pixels = 12.0\n",
                             "tess_error_pixels = 0.3\n"};
+    // The camera is a value of each frame (FrameRenderer::setCamera, as texel-view's orbit): one
+    // renderer culled and one not for each shape and level draw both views, the pipelines built
+    // once for both (they were most of this test's time).
+    RenderRequest request;
+    request.readHdr = true;
     for (const Shape& s : shapes)
-        for (const View& v : views)
-            for (const char* level : levels) {
-                std::string material = std::string(s.material) + level +
-                                       "displacement_view = \"facing\"\ntess_patches = 12\n";
-                const std::string camera = cameraText(v.position, v.target, v.fov);
-                const RenderResult culled = render(
-                    sceneText(camera, meshText(s.name, material), 128), "displacement_cracks");
-                const RenderResult unculled = render(
-                    sceneText(camera, meshText(s.name, material + "displacement_cull = false\n"),
-                              128),
-                    "displacement_cracks");
+        for (const char* level : levels) {
+            const std::string material = std::string(s.material) + level +
+                                         "displacement_view = \"facing\"\ntess_patches = 12\n";
+            const auto sceneOf = [&](const View& v, const std::string& more) {
+                return sceneFromText(sceneText(cameraText(v.position, v.target, v.fov),
+                                               meshText(s.name, material + more), 128),
+                                     "displacement_cracks");
+            };
+            FrameRenderer culledRenderer(ctx(), allocator(), sceneOf(views[0], ""));
+            FrameRenderer unculledRenderer(ctx(), allocator(),
+                                           sceneOf(views[0], "displacement_cull = false\n"));
+            for (const View& v : views) {
+                const Camera camera = sceneOf(v, "").camera;
+                culledRenderer.setCamera(camera);
+                unculledRenderer.setCamera(camera);
+                const RenderResult culled = culledRenderer.render(request),
+                                   unculled = unculledRenderer.render(request);
                 const Watertightness w = watertightness(culled.hdr);
                 std::string levelText(level);
                 levelText.pop_back();
@@ -130,6 +141,7 @@ TEST_F(Displacement, ClosedMeshesHaveNoCracksAtAnyLevel) {
                 EXPECT_EQ(culled.hdr.bytes, unculled.hdr.bytes)
                     << "culling changed the image: " << s.name << " " << v.name << " " << level;
             }
+        }
 }
 
 // The check above sees back faces: a plane seen from below is all back face. And the seams
