@@ -77,13 +77,16 @@ double documentedTurn(double pixels, double width) {
 
 // texel-view on the quad at `width` x `height` (160x120 unless given), validation on, in x's
 // screen with `options` and `script` (which must write dir/ready.png at frame 1); once that
-// frame is shown, `xdotool` drives it, then the viewer is waited for.
+// frame is shown, `xdotool` drives it, dir/sent is created once the X server has taken all of
+// its input (a script may wait for it), then the viewer is waited for.
 DragRun runDrag(XvfbServer& x, const fs::path& dir, const std::vector<std::string>& options,
                 const std::string& script, const std::string& xdotool, int width = 160,
                 int height = 120) {
-    const fs::path ready = dir / "ready.png", out = dir / "out.txt", file = dir / "drag.txt";
+    const fs::path ready = dir / "ready.png", out = dir / "out.txt", file = dir / "drag.txt",
+                   sent = dir / "sent";
     std::ofstream(file) << script;
     fs::remove(ready);
+    fs::remove(sent);
     std::vector<std::string> args = {TEXEL_VIEW_EXE,        "quad",      "--width",
                                      std::to_string(width), "--height",  std::to_string(height),
                                      "--no-panel",          "--validate"};
@@ -92,24 +95,34 @@ DragRun runDrag(XvfbServer& x, const fs::path& dir, const std::vector<std::strin
     const pid_t view = spawn(args, x.env(), {}, out);
     DragRun run;
     run.started = waitForFile(ready);
-    if (!run.started) {
-        stop(view);
+    if (!run.started) { // what it printed, and whether it had ended, for the failure's message
+        int status = 0;
+        const bool ended = ::waitpid(view, &status, WNOHANG) == view;
+        if (!ended) stop(view);
+        run.text = readText(out) +
+                   (ended ? "(texel-view had ended, wait status " + std::to_string(status) + ")"
+                          : "(texel-view still running after a minute)");
         return run;
     }
-    run.sent = runCommand(x.env() + " xdotool " + xdotool);
+    // getmouselocation last: its reply comes once the server has handled every request before
+    // it, so the events are on their way to the viewer (the server flushes them with the reply).
+    run.sent = runCommand(x.env() + " xdotool " + xdotool + " getmouselocation");
+    std::ofstream(sent) << "sent\n";
     run.code = exitCode(view);
     run.text = readText(out);
     return run;
 }
 
 // runDrag with the camera printed (C) before and after `xdotool`'s input: frame 0 prints it and
-// frame 1 shows dir/ready.png, the viewer waits 3 s at frame 2 for the input to arrive in one
-// event poll, and frame 4 prints the camera again and frame 5 is dir/after.png.
+// frame 1 shows dir/ready.png, the viewer waits at frame 2 until the input is sent (dir/sent),
+// so that it arrives in one event poll, and frame 4 prints the camera again and frame 5 is
+// dir/after.png.
 DragRun runCameraDrag(XvfbServer& x, const fs::path& dir, const std::string& xdotool,
                       int width = 160, int height = 120) {
     return runDrag(x, dir, {"--frames", "6"},
-                   "0 key c\n1 screenshot " + (dir / "ready.png").string() + "\n2 wait 3000\n" +
-                       "4 key c\n5 screenshot " + (dir / "after.png").string() + "\n",
+                   "0 key c\n1 screenshot " + (dir / "ready.png").string() + "\n2 wait 60000 " +
+                       (dir / "sent").string() + "\n" + "4 key c\n5 screenshot " +
+                       (dir / "after.png").string() + "\n",
                    xdotool, width, height);
 }
 
@@ -123,7 +136,7 @@ TEST(ViewerInput, AFastDragTurnsTheCameraByTheDocumentedAngle) {
     // Press, 60 pixels right, release: all while the viewer waits, so one poll gets them all.
     const DragRun run =
         runCameraDrag(x, dir, "mousemove 40 60 mousedown 1 mousemove 100 60 mouseup 1");
-    ASSERT_TRUE(run.started) << "texel-view did not start";
+    ASSERT_TRUE(run.started) << "texel-view did not start:\n" << run.text;
     ASSERT_EQ(run.sent, 0);
     ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
 
@@ -169,7 +182,7 @@ TEST(ViewerInput, ASlowDragTurnsTheCameraByTheSameAngle) {
                 "sleep 0.1 mousemove 70 60 sleep 0.1 mousemove 80 60 sleep 0.1 mousemove 90 60 "
                 "sleep 0.1 mousemove 100 60 sleep 0.1 mouseup 1 sleep 0.5 key c sleep 0.5 key "
                 "Escape");
-    ASSERT_TRUE(run.started) << "texel-view did not start";
+    ASSERT_TRUE(run.started) << "texel-view did not start:\n" << run.text;
     ASSERT_EQ(run.sent, 0);
     ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
     const std::string& text = run.text;
@@ -198,7 +211,7 @@ TEST(ViewerInput, TheSameFractionOfTheWindowTurnsTheSameAngleAtAnySize) {
                               " mousedown 1 mousemove " + std::to_string(to) + " " +
                               std::to_string(height / 2) + " mouseup 1 click 4",
                           width, height);
-        ASSERT_TRUE(run.started) << "texel-view did not start at " << width;
+        ASSERT_TRUE(run.started) << "texel-view did not start at " << width << ":\n" << run.text;
         ASSERT_EQ(run.sent, 0);
         ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
         const Orbit orbit = orbitOf(run.text);
@@ -232,7 +245,7 @@ TEST(ViewerInput, ARightDragPansAndTheWheelZooms) {
     const fs::path shot = dir / "after.png";
     const DragRun run =
         runCameraDrag(x, dir, "mousemove 40 60 mousedown 3 mousemove 100 60 mouseup 3 click 4");
-    ASSERT_TRUE(run.started) << "texel-view did not start";
+    ASSERT_TRUE(run.started) << "texel-view did not start:\n" << run.text;
     ASSERT_EQ(run.sent, 0);
     ASSERT_EQ(run.code, 0) << "texel-view failed or the validation layer reported something";
 
