@@ -48,8 +48,26 @@ vec4 noiseLerp(vec4 a, vec4 b, float s, float ds, int axis) {
     return r;
 }
 
-// Improved noise at p: vec4(n, dn/dp).
-vec4 gradientNoise(vec3 p, uint seed) {
+// Value noise's corner (engine/reference/noise.h): a random value in [-1, 1] from the corner's
+// hash (its top 24 bits, exact in a float), constant over the cell, so its own gradient is 0.
+vec4 noiseValueCorner(uint hash) {
+    return vec4(float(hash >> 8u) * (2.0 / 16777215.0) - 1.0, 0.0, 0.0, 0.0);
+}
+
+// The corner term latticeNoise interpolates: gradient noise's dot(g, f - c) or value noise's
+// random value, each with its gradient. `gradient` is a literal at every call: once Mesa
+// inlines the call (it inlines every function) the choice is folded away, so each noise runs
+// only its own corner code, with no branch at run time.
+vec4 latticeCorner(bool gradient, uint hash, vec3 f, vec3 c) {
+    if (gradient) return noiseCorner(hash, f, c);
+    return noiseValueCorner(hash);
+}
+
+// The lattice walk of both noises at p, vec4(n, dn/dp): the corners' terms at the cell's eight
+// corners, interpolated by the quintic fade s(t) = 6t^5 - 15t^4 + 10t^3 along x, then y, then z,
+// carrying the derivative (noiseLerp). A 2D noise would be the same walk over four corners,
+// with vec2 overloads of the corner functions.
+vec4 latticeNoise(vec3 p, uint seed, bool gradient) {
     vec3 cellF = floor(p);
     ivec3 cell = ivec3(cellF);
     vec3 f = p - cellF;
@@ -61,48 +79,32 @@ vec4 gradientNoise(vec3 p, uint seed) {
     uint h01 = noiseFmix32(uint(cell.y) ^ hz1), h11 = noiseFmix32(uint(cell.y + 1) ^ hz1);
     uint x0 = uint(cell.x), x1 = uint(cell.x + 1);
     // Corner (i, j, k)'s hash is noiseFmix32(x_i ^ h_jk).
-    vec4 x00 = noiseLerp(noiseCorner(noiseFmix32(x0 ^ h00), f, vec3(0, 0, 0)),
-                         noiseCorner(noiseFmix32(x1 ^ h00), f, vec3(1, 0, 0)), s.x, ds.x, 0);
-    vec4 x10 = noiseLerp(noiseCorner(noiseFmix32(x0 ^ h10), f, vec3(0, 1, 0)),
-                         noiseCorner(noiseFmix32(x1 ^ h10), f, vec3(1, 1, 0)), s.x, ds.x, 0);
-    vec4 x01 = noiseLerp(noiseCorner(noiseFmix32(x0 ^ h01), f, vec3(0, 0, 1)),
-                         noiseCorner(noiseFmix32(x1 ^ h01), f, vec3(1, 0, 1)), s.x, ds.x, 0);
-    vec4 x11 = noiseLerp(noiseCorner(noiseFmix32(x0 ^ h11), f, vec3(0, 1, 1)),
-                         noiseCorner(noiseFmix32(x1 ^ h11), f, vec3(1, 1, 1)), s.x, ds.x, 0);
+    vec4 x00 = noiseLerp(latticeCorner(gradient, noiseFmix32(x0 ^ h00), f, vec3(0, 0, 0)),
+                         latticeCorner(gradient, noiseFmix32(x1 ^ h00), f, vec3(1, 0, 0)), s.x,
+                         ds.x, 0);
+    vec4 x10 = noiseLerp(latticeCorner(gradient, noiseFmix32(x0 ^ h10), f, vec3(0, 1, 0)),
+                         latticeCorner(gradient, noiseFmix32(x1 ^ h10), f, vec3(1, 1, 0)), s.x,
+                         ds.x, 0);
+    vec4 x01 = noiseLerp(latticeCorner(gradient, noiseFmix32(x0 ^ h01), f, vec3(0, 0, 1)),
+                         latticeCorner(gradient, noiseFmix32(x1 ^ h01), f, vec3(1, 0, 1)), s.x,
+                         ds.x, 0);
+    vec4 x11 = noiseLerp(latticeCorner(gradient, noiseFmix32(x0 ^ h11), f, vec3(0, 1, 1)),
+                         latticeCorner(gradient, noiseFmix32(x1 ^ h11), f, vec3(1, 1, 1)), s.x,
+                         ds.x, 0);
     vec4 y0 = noiseLerp(x00, x10, s.y, ds.y, 1);
     vec4 y1 = noiseLerp(x01, x11, s.y, ds.y, 1);
     return noiseLerp(y0, y1, s.z, ds.z, 2);
 }
 
-// Value noise (engine/reference/noise.h): a random value in [-1, 1] at each lattice corner, from
-// the corner's hash (its top 24 bits, exact in a float), interpolated by the same quintic fade,
-// with its analytic gradient: vec4(v, dv/dp).
-vec4 noiseValueCorner(uint hash) {
-    return vec4(float(hash >> 8u) * (2.0 / 16777215.0) - 1.0, 0.0, 0.0, 0.0);
+// Improved noise at p: vec4(n, dn/dp).
+vec4 gradientNoise(vec3 p, uint seed) {
+    return latticeNoise(p, seed, true);
 }
 
+// Value noise (engine/reference/noise.h): the corners' random values interpolated by the same
+// quintic fade, with its analytic gradient: vec4(v, dv/dp).
 vec4 valueNoise(vec3 p, uint seed) {
-    vec3 cellF = floor(p);
-    ivec3 cell = ivec3(cellF);
-    vec3 f = p - cellF;
-    vec3 s = f * f * f * (f * (f * 6.0 - 15.0) + 10.0);
-    vec3 ds = 30.0 * f * f * (f * (f - 2.0) + 1.0);
-    uint hs = noiseFmix32(seed);
-    uint hz0 = noiseFmix32(uint(cell.z) ^ hs), hz1 = noiseFmix32(uint(cell.z + 1) ^ hs);
-    uint h00 = noiseFmix32(uint(cell.y) ^ hz0), h10 = noiseFmix32(uint(cell.y + 1) ^ hz0);
-    uint h01 = noiseFmix32(uint(cell.y) ^ hz1), h11 = noiseFmix32(uint(cell.y + 1) ^ hz1);
-    uint x0 = uint(cell.x), x1 = uint(cell.x + 1);
-    vec4 x00 = noiseLerp(noiseValueCorner(noiseFmix32(x0 ^ h00)),
-                         noiseValueCorner(noiseFmix32(x1 ^ h00)), s.x, ds.x, 0);
-    vec4 x10 = noiseLerp(noiseValueCorner(noiseFmix32(x0 ^ h10)),
-                         noiseValueCorner(noiseFmix32(x1 ^ h10)), s.x, ds.x, 0);
-    vec4 x01 = noiseLerp(noiseValueCorner(noiseFmix32(x0 ^ h01)),
-                         noiseValueCorner(noiseFmix32(x1 ^ h01)), s.x, ds.x, 0);
-    vec4 x11 = noiseLerp(noiseValueCorner(noiseFmix32(x0 ^ h11)),
-                         noiseValueCorner(noiseFmix32(x1 ^ h11)), s.x, ds.x, 0);
-    vec4 y0 = noiseLerp(x00, x10, s.y, ds.y, 1);
-    vec4 y1 = noiseLerp(x01, x11, s.y, ds.y, 1);
-    return noiseLerp(y0, y1, s.z, ds.z, 2);
+    return latticeNoise(p, seed, false);
 }
 
 // sum_{i<octaves} gain^i n(lacunarity^i p), octave i with seed + i.
