@@ -32,6 +32,55 @@ double fadeDerivative(double t) {
     return 30.0 * t * t * (t * (t - 2.0) + 1.0);
 }
 
+// The value and gradient of an N-dimensional lattice noise (N = 3: NoiseSample).
+template <int N> struct LatticeSample {
+    double value = 0.0;
+    glm::vec<N, double> gradient{0.0};
+};
+
+uint32_t cornerHash(glm::ivec3 c, uint32_t seed) {
+    return latticeHash(c.x, c.y, c.z, seed);
+}
+
+// The lattice walk of both noises (noise.h's corner sum): at each of the 2^N corners c of the
+// cell holding p, the corner's term a_c and its gradient, corner(hash of c, f - c), weighted by
+// W_c(f) = prod_k (c_k ? s(f_k) : 1 - s(f_k)); the gradient by the product rule,
+// sum_c W_c da_c + a_c dW_c. A 2D noise takes it with N = 2 and a cornerHash of an ivec2.
+template <int N, class Corner>
+LatticeSample<N> latticeNoise(glm::vec<N, double> p, uint32_t seed, Corner corner) {
+    using Vec = glm::vec<N, double>;
+    const Vec cell = glm::floor(p), f = p - cell;
+    Vec s, ds;
+    for (int k = 0; k < N; ++k) {
+        s[k] = fade(f[k]);
+        ds[k] = fadeDerivative(f[k]);
+    }
+    LatticeSample<N> out;
+    for (int i = 0; i < (1 << N); ++i) {
+        glm::vec<N, int32_t> c;
+        for (int k = 0; k < N; ++k)
+            c[k] = (i >> k) & 1;
+        const LatticeSample<N> a =
+            corner(cornerHash(glm::vec<N, int32_t>(cell) + c, seed), f - Vec(c));
+        // W = prod_k w_k with w_k = s_k or 1 - s_k; dW/df_k = +-ds_k times the other w_j.
+        double weight = 1.0;
+        Vec dWeight(1.0);
+        for (int k = 0; k < N; ++k) {
+            const double w = c[k] ? s[k] : 1.0 - s[k], dw = c[k] ? ds[k] : -ds[k];
+            weight *= w;
+            for (int j = 0; j < N; ++j)
+                dWeight[j] *= j == k ? dw : w;
+        }
+        out.value += weight * a.value;
+        out.gradient += weight * a.gradient + a.value * dWeight;
+    }
+    return out;
+}
+
+NoiseSample noiseSample(const LatticeSample<3>& s) {
+    return {s.value, s.gradient};
+}
+
 } // namespace
 
 uint32_t latticeHash(int32_t x, int32_t y, int32_t z, uint32_t seed) {
@@ -40,49 +89,19 @@ uint32_t latticeHash(int32_t x, int32_t y, int32_t z, uint32_t seed) {
     return fmix32(uint32_t(x) ^ h);
 }
 
+// Perlin's corner term: dot(g_c, f - c), gradient g_c.
 NoiseSample gradientNoise(glm::dvec3 p, uint32_t seed) {
-    const glm::dvec3 cell = glm::floor(p), f = p - cell;
-    const glm::dvec3 s(fade(f.x), fade(f.y), fade(f.z));
-    const glm::dvec3 ds(fadeDerivative(f.x), fadeDerivative(f.y), fadeDerivative(f.z));
-    NoiseSample out;
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::ivec3 c(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-        const glm::dvec3 g = cornerGradient(
-            latticeHash(int32_t(cell.x) + c.x, int32_t(cell.y) + c.y, int32_t(cell.z) + c.z, seed));
-        const double a = glm::dot(g, f - glm::dvec3(c));
-        // W = w0 w1 w2 with w_i = s_i or 1 - s_i; dW/df_i = +-ds_i times the other two.
-        glm::dvec3 w, dw;
-        for (int i = 0; i < 3; ++i) {
-            w[i] = c[i] ? s[i] : 1.0 - s[i];
-            dw[i] = c[i] ? ds[i] : -ds[i];
-        }
-        const double weight = w.x * w.y * w.z;
-        const glm::dvec3 dWeight(dw.x * w.y * w.z, w.x * dw.y * w.z, w.x * w.y * dw.z);
-        out.value += weight * a;
-        out.gradient += weight * g + a * dWeight;
-    }
-    return out;
+    return noiseSample(latticeNoise<3>(p, seed, [](uint32_t hash, glm::dvec3 offset) {
+        const glm::dvec3 g = cornerGradient(hash);
+        return LatticeSample<3>{glm::dot(g, offset), g};
+    }));
 }
 
+// Value noise's corner term: r_c, constant over the cell (gradient 0).
 NoiseSample valueNoise(glm::dvec3 p, uint32_t seed) {
-    const glm::dvec3 cell = glm::floor(p), f = p - cell;
-    const glm::dvec3 s(fade(f.x), fade(f.y), fade(f.z));
-    const glm::dvec3 ds(fadeDerivative(f.x), fadeDerivative(f.y), fadeDerivative(f.z));
-    NoiseSample out;
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::ivec3 c(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-        const uint32_t hash =
-            latticeHash(int32_t(cell.x) + c.x, int32_t(cell.y) + c.y, int32_t(cell.z) + c.z, seed);
-        const double r = double(hash >> 8) * (2.0 / 16777215.0) - 1.0;
-        glm::dvec3 w, dw;
-        for (int i = 0; i < 3; ++i) {
-            w[i] = c[i] ? s[i] : 1.0 - s[i];
-            dw[i] = c[i] ? ds[i] : -ds[i];
-        }
-        out.value += w.x * w.y * w.z * r;
-        out.gradient += r * glm::dvec3(dw.x * w.y * w.z, w.x * dw.y * w.z, w.x * w.y * dw.z);
-    }
-    return out;
+    return noiseSample(latticeNoise<3>(p, seed, [](uint32_t hash, glm::dvec3) {
+        return LatticeSample<3>{double(hash >> 8) * (2.0 / 16777215.0) - 1.0, glm::dvec3(0.0)};
+    }));
 }
 
 NoiseSample fbm(glm::dvec3 p, const FbmParams& params) {
