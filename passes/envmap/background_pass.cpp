@@ -13,15 +13,10 @@ namespace {
 // background.frag.glsl's envCubeLayers, after the environment's bindings 6-10.
 constexpr uint32_t kCubeLayersBinding = 11;
 
-BackgroundMeasurement gMeasurement;
-
 } // namespace
 
-void setBackgroundMeasurement(BackgroundMeasurement m) {
-    gMeasurement = m;
-}
-
-BackgroundPass::BackgroundPass(Context& ctx) : ctx_(ctx), measurement_(gMeasurement) {}
+BackgroundPass::BackgroundPass(Context& ctx, BackgroundMeasurement measurement)
+    : ctx_(ctx), measurement_(measurement) {}
 
 Pipeline BackgroundPass::createPipeline(const FrameVariant& variant, bool ray) const {
     GraphicsPipelineDesc desc;

@@ -10,26 +10,16 @@
 // so a background does not take the frame off direct display
 // (tests/conformance/direct_display_test.cpp).
 #include "engine/render/pipeline.h"
+#include "passes/envmap/background_measurement.h"
 #include "passes/frame/frame_resources.h"
 #include "passes/frame/pipeline_variants.h"
 
 namespace texel {
 
-// For measurement only (texel-bench-envmap's background ablation; BENCHMARKS.md): `rays`
-// draws, where the view magnifies every face, one triangle over the viewport whose corners
-// carry the view rays, each pixel selecting its face by the ray's major axis
-// (shaders/envmap/background_ray.*.glsl: the same texels and weights, no triangle edges across
-// the screen, a face selection a pixel; not faster in loaded runs, so not texel's choice);
-// `clear` clears the colour first, as the pass did before. Set it before the renderer whose
-// passes it is meant for is made.
-struct BackgroundMeasurement {
-    bool rays = false, clear = false;
-};
-void setBackgroundMeasurement(BackgroundMeasurement m);
-
 class BackgroundPass {
   public:
-    explicit BackgroundPass(Context& ctx);
+    // `measurement`: FrameRendererOptions::background (measurement only; the default is texel's).
+    BackgroundPass(Context& ctx, BackgroundMeasurement measurement);
     // The pipeline of the variant's colour format (HDR or display), before the frames that use
     // it.
     void prepare(const FrameVariant& variant);
@@ -39,7 +29,7 @@ class BackgroundPass {
   private:
     Pipeline createPipeline(const FrameVariant& variant, bool ray) const;
     Context& ctx_;
-    BackgroundMeasurement measurement_; // as set when the pass was made
+    BackgroundMeasurement measurement_;
     // By FrameVariant::colorFormat(): the faces' geometry (and the rays' when measured).
     PipelineVariants<VkFormat> facePipelines_, rayPipelines_;
 };

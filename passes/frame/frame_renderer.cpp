@@ -80,7 +80,7 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
             environment_ = std::make_unique<EnvironmentMap>(ctx, allocator, samplers_,
                                                             scene.environment, mips_);
             if (scene.environment.background) {
-                background_ = std::make_unique<BackgroundPass>(ctx);
+                background_ = std::make_unique<BackgroundPass>(ctx, options.background);
                 addStage(FrameStage::Background, "environment background",
                          [this](RenderGraph& g, FrameResources& v) { background_->record(g, v); });
             }

@@ -8,6 +8,7 @@
 #include "engine/graph/transient_cache.h"
 #include "engine/render/gpu_scene.h"
 #include "passes/decal/decal_renderer.h"
+#include "passes/envmap/background_measurement.h"
 #include "passes/frame/frame_stages.h"
 #include "passes/frame/view.h"
 #include "passes/frame/scene_change.h"
@@ -57,6 +58,9 @@ struct FrameRendererOptions {
     // Measurement and tests only (texel-bench-peer's quad ablation): how every image colour
     // texture is stored, instead of texel's choice (Auto; engine/render/color_texture_storage.h).
     ColorTextureStorage colorTextureStorage = ColorTextureStorage::Auto;
+    // Measurement only (texel-bench-envmap's background ablation): the environment background
+    // by the viewport's rays, or cleared first (passes/envmap/background_measurement.h).
+    BackgroundMeasurement background;
 };
 
 // What one FrameRenderer::apply did.

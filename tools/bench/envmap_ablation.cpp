@@ -62,8 +62,8 @@ struct Ablation {
     std::string label;
     std::span<const uint32_t> shader; // empty: the built-in shader
     std::vector<std::string> sets;    // the scene's --set overrides (mesh cases)
-    // Background cases (setBackgroundMeasurement): `rays` the viewport's rays instead of the
-    // faces' geometry (`shader` then replaces background_ray.frag, else background.frag),
+    // Background cases (FrameRendererOptions::background): `rays` the viewport's rays instead of
+    // the faces' geometry (`shader` then replaces background_ray.frag, else background.frag),
     // `clear` the colour cleared first (as before).
     bool rays = false, clear = false;
     // Mesh cases: the mip filter of the cube sampler the frames read
@@ -174,12 +174,13 @@ void BM_BackgroundAblation(benchmark::State& state) {
     std::vector<Case> cases;
     for (const Ablation& a : backgroundAblations()) {
         if (!selected(a)) continue;
-        setBackgroundMeasurement({a.rays, a.clear});
-        renderers.push_back(rendererReplacing(envmapBackgroundScene(true), "envmap_ablation",
-                                              a.rays ? spirvOf(spv_envmap_background_ray_frag)
-                                                     : spirvOf(spv_envmap_background_frag),
-                                              a.shader));
-        setBackgroundMeasurement({});
+        FrameRendererOptions options;
+        options.directDisplay = true;
+        options.background = {a.rays, a.clear};
+        const std::span<const uint32_t> builtIn =
+            a.rays ? spirvOf(spv_envmap_background_ray_frag) : spirvOf(spv_envmap_background_frag);
+        renderers.push_back(rendererSwapping(envmapBackgroundScene(true), "envmap_ablation",
+                                             {{builtIn, a.shader}}, kDisplayFormat, options));
         cases.push_back(cpuAndGpuFrameCase(a.label, *renderers.back()));
     }
     renderers.push_back(rendererReplacing(envmapBackgroundScene(false), "envmap_ablation",

@@ -20,14 +20,13 @@ struct ShaderSwap {
 };
 
 // A renderer of `sceneText` (named `name` in its errors, with `sets` applied as texel-render's
-// --set) whose pipelines use each swap's replacement wherever its built-in shader would be; an
-// empty replacement changes nothing. The substitute is in force only while the renderer makes
-// its pipelines. `storage`: FrameRendererOptions::colorTextureStorage.
+// --set) made with `options`, whose pipelines use each swap's replacement wherever its built-in
+// shader would be; an empty replacement changes nothing. The substitute is in force only while
+// the renderer makes its pipelines.
 inline std::unique_ptr<FrameRenderer>
 rendererSwapping(const std::string& sceneText, const char* name, std::vector<ShaderSwap> swaps,
-                 VkFormat display = kDisplayFormat, bool directDisplay = true,
-                 const std::vector<std::string>& sets = {},
-                 ColorTextureStorage storage = ColorTextureStorage::Auto) {
+                 VkFormat display, const FrameRendererOptions& options,
+                 const std::vector<std::string>& sets = {}) {
     std::erase_if(swaps, [](const ShaderSwap& s) { return s.replacement.empty(); });
     if (!swaps.empty())
         setShaderSubstitute([swaps](std::span<const uint32_t> shader) {
@@ -36,14 +35,24 @@ rendererSwapping(const std::string& sceneText, const char* name, std::vector<Sha
                     return std::vector<uint32_t>(s.replacement.begin(), s.replacement.end());
             return std::vector<uint32_t>();
         });
-    FrameRendererOptions options;
-    options.directDisplay = directDisplay;
-    options.colorTextureStorage = storage;
     auto renderer = std::make_unique<FrameRenderer>(device().ctx, device().allocator,
                                                     loadSceneText(sceneText, name, ".", sets),
                                                     display, options);
     setShaderSubstitute({});
     return renderer;
+}
+
+// The same with the options the ablations vary: FrameRendererOptions::directDisplay and
+// `storage`, FrameRendererOptions::colorTextureStorage.
+inline std::unique_ptr<FrameRenderer>
+rendererSwapping(const std::string& sceneText, const char* name, std::vector<ShaderSwap> swaps,
+                 VkFormat display = kDisplayFormat, bool directDisplay = true,
+                 const std::vector<std::string>& sets = {},
+                 ColorTextureStorage storage = ColorTextureStorage::Auto) {
+    FrameRendererOptions options;
+    options.directDisplay = directDisplay;
+    options.colorTextureStorage = storage;
+    return rendererSwapping(sceneText, name, std::move(swaps), display, options, sets);
 }
 
 // The same with one fragment (or other) shader replaced.
