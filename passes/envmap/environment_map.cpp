@@ -105,13 +105,7 @@ ImageHandle importSampled(RenderGraph& graph, const Image& image) {
                              ImageState::after(Access::SampledFragment));
 }
 
-VkSamplerMipmapMode gFrameCubeMipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-
 } // namespace
-
-void setEnvironmentCubeMipmapMode(VkSamplerMipmapMode mode) {
-    gFrameCubeMipmapMode = mode;
-}
 
 std::vector<DescriptorBinding> environmentDescriptorBindings(VkShaderStageFlags stages,
                                                              uint32_t base) {
@@ -143,7 +137,8 @@ EnvironmentWrites::EnvironmentWrites(const PassResources& res, const Environment
 }
 
 EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache& samplers,
-                               const Environment& env, const MipChainRecorder& mips)
+                               const Environment& env, const MipChainRecorder& mips,
+                               VkSamplerMipmapMode frameCubeMip)
     : env_(env) {
     const EnvironmentSource source =
         loadEnvironmentSource(env, std::min(ctx.features().maxImageDimension2D,
@@ -170,7 +165,7 @@ EnvironmentMap::EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache&
     SamplerDesc cubeSampler;
     cubeSampler.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     cubeSampler_ = samplers.get(cubeSampler);
-    cubeSampler.mipmapMode = gFrameCubeMipmapMode;
+    cubeSampler.mipmapMode = frameCubeMip;
     frameCubeSampler_ = samplers.get(cubeSampler);
     mapSampler_ = samplers.get(SamplerDesc{}); // REPEAT: u wraps across the lat-long seam
 

@@ -51,16 +51,15 @@ struct EnvironmentUniforms {
                                     // cube's last level
 };
 
-// The mip filter of the cube sampler the frames read (EnvironmentResources::cubeSampler), for
-// measurement only (texel-bench-envmap's embm ablation): LINEAR (trilinear) is texel's. Set it
-// before the renderer whose frames it is meant for is made.
-void setEnvironmentCubeMipmapMode(VkSamplerMipmapMode mode);
-
 class EnvironmentMap {
   public:
     // Decodes the environment's files (InputError naming a bad one), runs the upload graphs.
+    // `frameCubeMip`: the mip filter of the cube sampler the frames read
+    // (EnvironmentResources::cubeSampler; FrameRendererOptions::environmentCubeMipmapMode):
+    // LINEAR (trilinear) is texel's, another is for measurement only.
     EnvironmentMap(Context& ctx, Allocator& allocator, SamplerCache& samplers,
-                   const Environment& env, const MipChainRecorder& mips);
+                   const Environment& env, const MipChainRecorder& mips,
+                   VkSamplerMipmapMode frameCubeMip);
     EnvironmentMap(const EnvironmentMap&) = delete;
     EnvironmentMap& operator=(const EnvironmentMap&) = delete;
 
@@ -82,7 +81,7 @@ class EnvironmentMap {
     Buffer uniforms_;
     EnvironmentUniforms uniformValues_; // what uniforms_ holds
     VkSampler cubeSampler_ = VK_NULL_HANDLE, mapSampler_ = VK_NULL_HANDLE;
-    VkSampler frameCubeSampler_ = VK_NULL_HANDLE; // cubeSampler_ but for the measurement hook
+    VkSampler frameCubeSampler_ = VK_NULL_HANDLE; // cubeSampler_ with the frames' mip filter
     std::vector<PassTiming> makeTimings_;
 };
 

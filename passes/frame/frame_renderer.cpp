@@ -77,8 +77,9 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     });
     if (scene.environment.present())
         duringStage("making the environment's cube map", [&] {
-            environment_ = std::make_unique<EnvironmentMap>(ctx, allocator, samplers_,
-                                                            scene.environment, mips_);
+            environment_ = std::make_unique<EnvironmentMap>(
+                ctx, allocator, samplers_, scene.environment, mips_,
+                options.environmentCubeMipmapMode);
             if (scene.environment.background) {
                 background_ = std::make_unique<BackgroundPass>(ctx, options.background);
                 addStage(FrameStage::Background, "environment background",

@@ -61,6 +61,9 @@ struct FrameRendererOptions {
     // Measurement only (texel-bench-envmap's background ablation): the environment background
     // by the viewport's rays, or cleared first (passes/envmap/background_measurement.h).
     BackgroundMeasurement background;
+    // Measurement only (texel-bench-envmap's embm ablation): the mip filter of the environment
+    // cube's sampler the frames read; LINEAR (trilinear) is texel's.
+    VkSamplerMipmapMode environmentCubeMipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
 };
 
 // What one FrameRenderer::apply did.

@@ -67,7 +67,7 @@ struct Ablation {
     // `clear` the colour cleared first (as before).
     bool rays = false, clear = false;
     // Mesh cases: the mip filter of the cube sampler the frames read
-    // (setEnvironmentCubeMipmapMode; LINEAR is texel's).
+    // (FrameRendererOptions::environmentCubeMipmapMode; LINEAR is texel's).
     VkSamplerMipmapMode cubeMip = VK_SAMPLER_MIPMAP_MODE_LINEAR;
 };
 
@@ -206,11 +206,11 @@ void BM_EmbmAblation(benchmark::State& state) {
     std::vector<Case> cases;
     for (const Ablation& a : embmAblations()) {
         if (!selected(a)) continue;
-        setEnvironmentCubeMipmapMode(a.cubeMip);
-        renderers.push_back(rendererReplacing(envmapMeshScene(), "envmap_ablation",
-                                              spirvOf(spv_envmap_embm_frag), a.shader,
-                                              kDisplayFormat, false, a.sets));
-        setEnvironmentCubeMipmapMode(VK_SAMPLER_MIPMAP_MODE_LINEAR);
+        FrameRendererOptions options;
+        options.environmentCubeMipmapMode = a.cubeMip;
+        renderers.push_back(rendererSwapping(envmapMeshScene(), "envmap_ablation",
+                                             {{spirvOf(spv_envmap_embm_frag), a.shader}},
+                                             kDisplayFormat, options, a.sets));
         cases.push_back(cpuAndGpuFrameCase(a.label, *renderers.back()));
     }
     runCases(state, cases);
