@@ -5,10 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
-
 namespace texel {
 namespace {
 
@@ -20,15 +16,12 @@ Scene load(const ScratchDir& dir, const std::string& text) {
 }
 
 TEST(Environment, DocListsEveryKeyAsDeclared) {
-    const char* root = std::getenv("TEXEL_SOURCE_DIR");
-    std::ifstream in(std::string(root ? root : ".") + "/docs/scene.md");
-    std::stringstream text;
-    text << in.rdbuf();
-    ASSERT_FALSE(text.str().empty()) << "docs/scene.md not found (TEXEL_SOURCE_DIR)";
+    const std::string doc = test::sceneDocText();
+    ASSERT_FALSE(doc.empty()) << "docs/scene.md not found (TEXEL_SOURCE_DIR)";
     for (const EnvironmentKey& k : environmentKeys()) {
         const std::string row =
             "| `" + k.key + "` | " + k.type + " | " + k.defaultValue + " | " + k.doc + " |";
-        EXPECT_NE(text.str().find(row), std::string::npos) << "docs/scene.md should have\n" << row;
+        EXPECT_NE(doc.find(row), std::string::npos) << "docs/scene.md should have\n" << row;
     }
 }
 

@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -229,13 +228,8 @@ TEST(SceneBuiltin, UnknownNameIsTreatedAsFile) {
 // docs/scene.md's "Built-in scenes" table has a row for every scene compiled in (scenes/*.toml),
 // so a new scene cannot go undocumented, and the table lists no scene that does not exist.
 TEST(SceneBuiltin, DocListsEveryBuiltInScene) {
-    const char* source = std::getenv("TEXEL_SOURCE_DIR");
-    if (!source) GTEST_SKIP() << "TEXEL_SOURCE_DIR not set";
-    std::ifstream in(std::filesystem::path(source) / "docs/scene.md");
-    ASSERT_TRUE(in) << "docs/scene.md missing";
-    std::stringstream all;
-    all << in.rdbuf();
-    const std::string doc = all.str();
+    const std::string doc = test::sceneDocText();
+    ASSERT_FALSE(doc.empty()) << "docs/scene.md not found (TEXEL_SOURCE_DIR)";
     const size_t start = doc.find("## Built-in scenes");
     ASSERT_NE(start, std::string::npos) << "no \"Built-in scenes\" section in docs/scene.md";
     const std::string section = doc.substr(start, doc.find("\n## ", start + 1) - start);
@@ -254,13 +248,8 @@ TEST(SceneBuiltin, DocListsEveryBuiltInScene) {
 
 // The example in docs/scene.md must stay a valid scene.
 TEST(SceneParse, DocumentedExampleLoads) {
-    const char* source = std::getenv("TEXEL_SOURCE_DIR");
-    if (!source) GTEST_SKIP() << "TEXEL_SOURCE_DIR not set";
-    std::ifstream in(std::filesystem::path(source) / "docs/scene.md");
-    ASSERT_TRUE(in) << "docs/scene.md missing";
-    std::stringstream all;
-    all << in.rdbuf();
-    std::string doc = all.str();
+    const std::string doc = test::sceneDocText();
+    ASSERT_FALSE(doc.empty()) << "docs/scene.md not found (TEXEL_SOURCE_DIR)";
     size_t start = doc.find("```toml\n");
     ASSERT_NE(start, std::string::npos) << "no ```toml example in docs/scene.md";
     start += 8;

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 
@@ -42,6 +44,16 @@ class ScratchDir {
   private:
     std::filesystem::path path_;
 };
+
+// docs/scene.md's text, read from TEXEL_SOURCE_DIR (ctest sets it; else the working folder);
+// empty when it is not there. For the tests that check the doc against the code's declarations.
+inline std::string sceneDocText() {
+    const char* root = std::getenv("TEXEL_SOURCE_DIR");
+    std::ifstream in(std::filesystem::path(root ? root : ".") / "docs/scene.md");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
 
 // The message of the InputError `fn` throws; records a failure if it throws nothing or
 // something else, so a silent acceptance of bad input cannot pass.

@@ -2,26 +2,15 @@
 // (name, type/range/default as describeParam() words them, and its one line of doc).
 #include "engine/scene/solid_texture.h"
 #include "passes/technique.h"
+#include "tests/unit/scene/scene_test_util.h"
 
 #include <gtest/gtest.h>
-
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 namespace texel {
 namespace {
 
-std::string sceneDoc() {
-    const char* root = std::getenv("TEXEL_SOURCE_DIR");
-    std::ifstream in(std::string(root ? root : ".") + "/docs/scene.md");
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 TEST(TechniqueDocs, SceneDocListsEveryDeclaredParameter) {
-    const std::string doc = sceneDoc();
+    const std::string doc = test::sceneDocText();
     ASSERT_FALSE(doc.empty()) << "docs/scene.md not found (TEXEL_SOURCE_DIR)";
     for (const TechniqueInfo& t : techniques()) {
         EXPECT_NE(doc.find("| `" + t.name + "` |"), std::string::npos)
@@ -38,7 +27,7 @@ TEST(TechniqueDocs, SceneDocListsEveryDeclaredParameter) {
 // The solid textures' parameters are every technique's (engine/scene/solid_texture.h), listed
 // once in their own table as `solid` rows.
 TEST(TechniqueDocs, SceneDocListsEverySolidTextureParameter) {
-    const std::string doc = sceneDoc();
+    const std::string doc = test::sceneDocText();
     ASSERT_FALSE(doc.empty()) << "docs/scene.md not found (TEXEL_SOURCE_DIR)";
     for (const ParamDecl& p : solidTextureParams()) {
         const std::string row =
