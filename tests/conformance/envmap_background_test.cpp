@@ -7,6 +7,7 @@
 // GPU's face there is the rasterizer's, the model's the major axis: either clamps to its own
 // edge).
 #include "engine/io/save_image.h"
+#include "engine/render/pipeline_count.h"
 #include "engine/render/view_camera.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/envmap/background_level.h"
@@ -108,6 +109,62 @@ TEST_F(EnvmapBackground, MagnifiedFacesAreBilinearLevelZero) {
         EXPECT_LT(rmse, 1e-3);
         EXPECT_LT(worst, 4e-3);
     }
+}
+
+// FrameRendererOptions::background (measurement only: texel-bench-envmap's ablation) is a
+// renderer's own choice: asked for, the rays' pipeline is made beside the faces'
+// (BackgroundPass::prepare), and where the view magnifies every face the rays' frame shows the
+// faces' frame (the same texels and weights; only pixels on a face edge may take the other
+// face's clamped texel). A lat-long of 64x32 (16^2 faces), 96x96 at fov 40.
+TEST_F(EnvmapBackground, RaysAreARendererOptionAndDrawTheFacesFrame) {
+    const std::filesystem::path file = testOutputDir() / "envmap_background_rays.exr";
+    ImageData img = ImageData::make(64, 32, 4, PixelType::F32, ColorSpace::Linear);
+    for (uint32_t y = 0; y < 32; ++y)
+        for (uint32_t x = 0; x < 64; ++x) {
+            float* p = img.data<float>() + (size_t(y) * 64 + x) * 4;
+            p[0] = 0.5f + 0.4f * std::sin(0.4f * float(x));
+            p[1] = 0.5f + 0.4f * std::cos(0.3f * float(y));
+            p[2] = float(x + y) / 96.0f;
+            p[3] = 1.0f;
+        }
+    std::filesystem::create_directories(file.parent_path());
+    saveImage(file, img);
+    Scene scene = loadSceneText("[environment]\nfile = \"" + file.string() +
+                                    "\"\n[camera]\nposition = [0.0, 0.0, 0.0]\ntarget = [0.3, 0.2, "
+                                    "-1.0]\nfov = 40\n[output]\nwidth = 96\nheight = 96\n",
+                                "envmap_background_rays", file.parent_path());
+    // The rays are drawn only where the faces are magnified everywhere (else the faces are).
+    ASSERT_TRUE(backgroundMagnified(ViewCamera::of(scene.camera, 1.0f).viewProj(), {kSize, kSize},
+                                    64 / 4, {1, 0}));
+    uint64_t pipelines[2] = {0, 0};
+    ImageData frames[2];
+    for (const bool rays : {false, true}) {
+        FrameRendererOptions options;
+        options.background.rays = rays;
+        const uint64_t before = pipelinesCreated();
+        FrameRenderer renderer(ctx(), allocator(), scene, kDisplayFormat, options);
+        pipelines[rays] = pipelinesCreated() - before;
+        RenderRequest request;
+        request.readHdr = true;
+        frames[rays] = renderer.render(request).hdr;
+    }
+    EXPECT_EQ(pipelines[true], pipelines[false] + 1) << "the rays' pipeline was not made";
+    double sum = 0, worst = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const glm::dvec4 a = hdrTexel(frames[0], x, y), b = hdrTexel(frames[1], x, y);
+            for (int k = 0; k < 3; ++k) {
+                sum += (a[k] - b[k]) * (a[k] - b[k]);
+                worst = std::max(worst, std::abs(a[k] - b[k]));
+            }
+        }
+    const double rmse = std::sqrt(sum / (3.0 * kSize * kSize));
+    // Measured RMSE 1e-5, max 4.9e-4 (one RGBA16F step below 1, on face edges).
+    std::printf("[ measured ] background by rays vs by faces, 96x96: RMSE %.5f, max %.5f "
+                "(tolerance: RMSE 1e-4, max 2e-3)\n",
+                rmse, worst);
+    EXPECT_LT(rmse, 1e-4);
+    EXPECT_LT(worst, 2e-3);
 }
 
 } // namespace
