@@ -1,6 +1,7 @@
 #include "engine/reference/solid_textures.h"
 
 #include "engine/reference/mapping_textures.h"
+#include "engine/reference/noise2d.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,14 @@ glm::dvec3 srgb(double r, double g, double b) {
     return {srgbByteToLinear(r), srgbByteToLinear(g), srgbByteToLinear(b)};
 }
 
+glm::dvec3 srgb(glm::dvec3 codes) { return srgb(codes.r, codes.g, codes.b); }
+
+// The grain noise's lattice coordinates per unit of q: stretched along the y axis.
+glm::dvec3 grainFrequency(const SolidParams& p) {
+    const double f = p.woodGrainFrequency;
+    return {f, f / p.woodGrainStretch, f};
+}
+
 } // namespace
 
 glm::dvec3 solidTexture(const std::string& name, glm::dvec3 q, const SolidParams& p) {
@@ -21,6 +30,8 @@ glm::dvec3 solidTexture(const std::string& name, glm::dvec3 q, const SolidParams
     const glm::dvec3 n = q * p.frequency; // the noise's lattice coordinates
     if (name == "noise") return glm::dvec3(0.5 + 0.5 * gradientNoise(n, p.noise.seed).value);
     if (name == "value-noise") return glm::dvec3(0.5 + 0.5 * valueNoise(n, p.noise.seed).value);
+    if (name == "noise2d")
+        return glm::dvec3(0.5 + 0.5 * gradientNoise2d(glm::dvec2(n), p.noise.seed).value);
     if (name == "fbm") return glm::dvec3(0.5 + 0.5 * fbm(n, p.noise).value / amplitude);
     if (name == "turbulence") return glm::dvec3(turbulence(n, p.noise).value / amplitude);
     if (name == "wood") {
@@ -29,10 +40,9 @@ glm::dvec3 solidTexture(const std::string& name, glm::dvec3 q, const SolidParams
             p.woodRings * std::hypot(q.x, q.z) + p.woodTurbulence * fbm(n, p.noise).value;
         const double ring =
             std::pow(0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * r), p.woodSharpness);
-        const double grain =
-            gradientNoise(q * glm::dvec3(48.0, 3.0, 48.0), p.noise.seed + 101u).value;
+        const double grain = gradientNoise(q * grainFrequency(p), p.noise.seed + 101u).value;
         const double dark = std::clamp(ring + p.woodGrain * grain, 0.0, 1.0);
-        return glm::mix(srgb(224, 176, 118), srgb(128, 72, 34), dark);
+        return glm::mix(srgb(p.woodLight), srgb(p.woodDark), dark);
     }
     if (name == "marble") {
         const double phase =
@@ -59,6 +69,10 @@ NoiseSample solidHeight(const std::string& name, glm::dvec3 q, const SolidParams
     };
     if (name == "noise") return scaled(gradientNoise(n, p.noise.seed), 0.5, 0.5, 0.5 * f);
     if (name == "value-noise") return scaled(valueNoise(n, p.noise.seed), 0.5, 0.5, 0.5 * f);
+    if (name == "noise2d") {
+        const NoiseSample2d s = gradientNoise2d(glm::dvec2(n), p.noise.seed);
+        return {0.5 + 0.5 * s.value, 0.5 * f * glm::dvec3(s.gradient, 0.0)};
+    }
     if (name == "fbm") {
         const NoiseSample s = fbm(n, p.noise);
         return scaled(s, 0.5, 0.5 / amplitude, 0.5 * f / amplitude);
@@ -77,7 +91,7 @@ NoiseSample solidHeight(const std::string& name, glm::dvec3 q, const SolidParams
         const double ring = std::pow(c, p.woodSharpness);
         const double dring =
             p.woodSharpness * std::pow(c, p.woodSharpness - 1) * pi * std::sin(2 * pi * r);
-        const glm::dvec3 stretch(48.0, 3.0, 48.0);
+        const glm::dvec3 stretch = grainFrequency(p);
         const NoiseSample g = gradientNoise(q * stretch, p.noise.seed + 101u);
         const double dark = ring + p.woodGrain * g.value;
         if (dark <= 0.0 || dark >= 1.0) return {std::clamp(dark, 0.0, 1.0), glm::dvec3(0.0)};

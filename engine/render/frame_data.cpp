@@ -73,6 +73,22 @@ ProjectionBasis projectionBasis(glm::vec3 axis) {
 
 static_assert(kMaxSines == kMaxSineTerms && kMaxSines % 4 == 0);
 
+namespace {
+
+// function_textures.glsl's srgbBytes, in float with the same operations: sRGB codes 0-255 to
+// linear (the shader's constants were decoded there; decoded here, the defaults give the same
+// floats, so the pictures stay as they were).
+glm::vec3 srgbCodesToLinear(glm::vec3 codes) {
+    glm::vec3 l;
+    for (int i = 0; i < 3; ++i) {
+        const float c = codes[i] / 255.0f;
+        l[i] = c > 0.04045f ? std::pow((c + 0.055f) / 1.055f, 2.4f) : c / 12.92f;
+    }
+    return l;
+}
+
+} // namespace
+
 MappingUniforms makeMappingUniforms(const Material& m) {
     MappingUniforms u{};
     const ProjectionBasis b = projectionBasis(m.projectionAxis);
@@ -97,6 +113,11 @@ MappingUniforms makeMappingUniforms(const Material& m) {
                                 p.number("wood_sharpness"), p.number("wood_grain"));
         u.solidMarble = glm::vec4(p.number("marble_frequency"), p.number("marble_turbulence"),
                                   p.number("sines_offset"), 0);
+        const float grain = float(p.number("wood_grain_frequency"));
+        u.solidWoodGrain =
+            glm::vec4(grain, grain / float(p.number("wood_grain_stretch")), grain, 0.0f);
+        u.solidWoodLight = glm::vec4(srgbCodesToLinear(woodColorCodes(m, "wood_light")), 0.0f);
+        u.solidWoodDark = glm::vec4(srgbCodesToLinear(woodColorCodes(m, "wood_dark")), 0.0f);
         if (solidTextureOf(m.texture) == SolidTexture::Sines) {
             const SineTerms terms = sineTermsOf(m);
             u.solidInts.z = int(terms.size());

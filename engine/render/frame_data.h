@@ -59,6 +59,11 @@ struct MappingUniforms {
     glm::vec4 solidNoise;    // x solid_frequency, y solid_lacunarity, z solid_gain, w bake extent
     glm::vec4 solidWood;     // x wood_rings, y wood_turbulence, z wood_sharpness, w wood_grain
     glm::vec4 solidMarble;   // x marble_frequency, y marble_turbulence, z sines_offset
+    // Wood's grain noise frequency per axis of the solid frame (wood_grain_frequency across,
+    // divided by wood_grain_stretch along y); its two colours in linear RGB, decoded from the
+    // sRGB codes of wood_light and wood_dark as function_textures.glsl's srgbBytes decodes.
+    glm::vec4 solidWoodGrain;
+    glm::vec4 solidWoodLight, solidWoodDark;
     // texture = "sines" (Gardner's sum of sinusoids, engine/scene/solid_texture.h): term i's
     // frequency vector (xyz) and phase (w), its amplitude in component i % 4 of sinesAmplitude[i
     // / 4]; solidInts.z terms.

@@ -38,7 +38,7 @@ const std::vector<std::string>& solidTextureNames() {
     // shaders/common/solid_textures.glsl's TEXEL_SOLID_* order, from 1.
     static const std::vector<std::string> names{"noise",      "fbm",       "turbulence", "wood",
                                                 "marble",     "sines",     "spectral",   "sweep",
-                                                "spectral3d", "checker3d", "value-noise"};
+                                                "spectral3d", "checker3d", "value-noise", "noise2d"};
     return names;
 }
 

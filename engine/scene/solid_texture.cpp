@@ -27,7 +27,8 @@ bool isGreySolid(const Material& m) {
     const SolidTexture kind = solidTextureOf(m.texture);
     return kind == SolidTexture::Noise || kind == SolidTexture::Fbm ||
            kind == SolidTexture::Turbulence || kind == SolidTexture::Spectral3d ||
-           kind == SolidTexture::Checker3d || kind == SolidTexture::ValueNoise;
+           kind == SolidTexture::Checker3d || kind == SolidTexture::ValueNoise ||
+           kind == SolidTexture::Noise2d;
 }
 
 glm::mat4 solidFrameToObject(const Material& m) {
@@ -59,6 +60,19 @@ const std::vector<ParamDecl>& solidTextureParams() {
                     "thinner dark rings"),
         numberParam("wood_grain", 0, 1, 0.15,
                     "wood: amplitude of the fine grain, a noise stretched along the axis"),
+        numberParam("wood_grain_frequency", 0, 10000, 48,
+                    "wood: the grain noise's lattice cells per unit across the axis (in the "
+                    "frame's x and z)"),
+        numberParam("wood_grain_stretch", 0.01, 10000, 16,
+                    "wood: how many times longer a grain cell is along the axis than across it "
+                    "(its frequency along y is wood_grain_frequency / wood_grain_stretch)"),
+        numberListParam("wood_light", 1, 3, 0, 255, {{224, 176, 118}},
+                        "wood: the colour between the rings (ring darkness 0), as sRGB codes "
+                        "0-255, one number (a grey) or three (r, g, b); decoded to linear, where "
+                        "the profile mixes it with wood_dark"),
+        numberListParam("wood_dark", 1, 3, 0, 255, {{128, 72, 34}},
+                        "wood: the colour of the rings' dark middle (ring darkness 1), as sRGB "
+                        "codes 0-255, one number (a grey) or three (r, g, b)"),
         numberParam("marble_frequency", 0, 1000, 2,
                     "marble: veins per unit along the frame's x axis"),
         numberParam("marble_turbulence", 0, 100, 2,
@@ -96,7 +110,7 @@ const std::vector<ParamDecl>& solidTextureParams() {
                     "by a compute pass, then sampled trilinearly"),
         integerParam("solid_resolution", 2, 256, 64,
                      "baked: texels per side of the 3D image (RGBA, 4 channels, for wood and "
-                     "marble; one grey channel for noise, value-noise, fbm, turbulence, spectral3d "
+                     "marble; one grey channel for noise, noise2d, value-noise, fbm, turbulence, spectral3d "
                      "and checker3d)")
             .readWhen("solid_eval", {"baked"}),
         choiceParam("solid_precision", {"half", "byte"},
@@ -180,7 +194,18 @@ SineTerms sineTermsOf(const Material& m) {
     return terms;
 }
 
+glm::vec3 woodColorCodes(const Material& m, const std::string& key) {
+    const NumberList& c = m.params.numbers(key);
+    if (c.items() == 1) return glm::vec3(float(c.values[0]));
+    return glm::vec3(float(c.values.at(0)), float(c.values.at(1)), float(c.values.at(2)));
+}
+
 void checkSolidParams(const Material& m, const std::string& prefix) {
+    if (solidTextureOf(m.texture) == SolidTexture::Wood)
+        for (const char* key : {"wood_light", "wood_dark"})
+            if (m.params.numbers(key).items() == 2)
+                throw InputError("'" + prefix + "." + key +
+                                 "' must be one number (a grey) or three (r, g, b), got two");
     if (solidTextureOf(m.texture) == SolidTexture::Spectral) {
         const int n = m.params.integer("spectral_size");
         if ((n & (n - 1)) != 0)

@@ -8,8 +8,11 @@
 //                            of the noise at solid_frequency * q
 //   wood                     rings about the frame's y axis: r = wood_rings |q.xz| +
 //                            wood_turbulence fBm(solid_frequency q); ring darkness
-//                            (1/2 - 1/2 cos 2 pi r)^wood_sharpness plus wood_grain times a noise
-//                            stretched along the axis
+//                            d = (1/2 - 1/2 cos 2 pi r)^wood_sharpness plus wood_grain times a
+//                            noise at (g q.x, g q.y / wood_grain_stretch, g q.z), g =
+//                            wood_grain_frequency (stretched along the axis), clamped to [0, 1];
+//                            colour mix(wood_light, wood_dark, d) in linear RGB (the two keys
+//                            are sRGB codes 0-255)
 //   marble                   sin(2 pi (marble_frequency q.x + marble_turbulence
 //                            turbulence(solid_frequency q) / A)) through a white-to-vein ramp
 //   sines                    grey t(q) = sines_offset + sum_i a_i sin(2 pi f_i . q + phi_i):
@@ -41,6 +44,11 @@
 //                            value in [-1, 1] at each lattice corner (from the same hash as the
 //                            gradient noise's), interpolated by Perlin's quintic fade, with its
 //                            analytic gradient (so a procedural height too)
+//   noise2d                  grey 0.5 + 0.5 n of the true 2D gradient noise (noise2d.glsl: four
+//                            corners, 8 unit gradients 45 degrees apart) at solid_frequency *
+//                            (q.x, q.y): with solid_space = "uv" a 2D texture over uv, at the
+//                            object point the same noise extruded along the frame's z axis;
+//                            with its analytic gradient (a procedural height too)
 //   checker3d                a 3D checkerboard, the lecture's "checker3d": cubes of side
 //                            1 / solid_frequency in the solid frame, light where floor(f q.x) +
 //                            floor(f q.y) + floor(f q.z) is even (the cell at the frame's origin),
@@ -72,7 +80,8 @@ enum class SolidTexture : int {
     Sweep,
     Spectral3d,
     Checker3d,
-    ValueNoise
+    ValueNoise,
+    Noise2d
 };
 SolidTexture solidTextureOf(const std::string& texture);
 
@@ -107,6 +116,10 @@ struct SineTerm {
 using SineTerms = std::vector<SineTerm>;
 // The material's terms (after checkTechniques; texture = "sines").
 SineTerms sineTermsOf(const Material& material);
+
+// wood_light or wood_dark (`key`) as sRGB codes 0-255, a grey's one number in all three
+// (after checkTechniques; texture = "wood").
+glm::vec3 woodColorCodes(const Material& material, const std::string& key);
 
 // solid_* (every solid texture), wood_*, marble_*, sines_*: docs/scene.md's "solid" rows.
 const std::vector<ParamDecl>& solidTextureParams();

@@ -64,7 +64,7 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     heightMax_ = std::make_unique<HeightMaxChain>(ctx, samplers_, *mipGenerator_);
     // Its pipelines are made on the first synthesis (most scenes have no spectral texture).
     spectralFields_ = std::make_unique<SpectralFieldSynth>(ctx);
-    solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx, spectralFields_.get());
+    solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx, allocator, spectralFields_.get());
     // A baked procedural height first: the normal map and the quadtree derive from it.
     derived_ = {proceduralHeightRecorder(ctx, allocator, *mipGenerator_, *spectralFields_),
                 normalMaps_->recorder(), heightMax_->recorder(),

@@ -28,7 +28,8 @@ std::vector<ParamDecl> heightFieldParams() {
     params[0].doc +=
         "; or solid: the material's solid texture (noise, value-noise, fbm, turbulence, sines: its "
         "grey value; wood: the ring darkness; marble: the vein ramp's input), which bump, embm and "
-        "displacement evaluate at the object point with its analytic gradient, and normal and "
+        "displacement evaluate at the object point with its analytic gradient (spectral3d's "
+        "volume: bump and embm, by central differences of the volume), and normal and "
         "the parallax family read baked once at upload into a height_resolution^2 image "
         "(height_space: its slice at (s, 0) over one tile of s, or its value at each texel's "
         "object point over the mesh's uv); or texture spectral's 1/f^beta field image, for "
@@ -90,13 +91,25 @@ void checkSolidHeight(const Material& m) {
                                  "over s of spectral_size texels a side");
         return;
     }
+    // The 3D field is a baked volume (always solid_eval "baked"): bump and embm read it at the
+    // object point, its gradient by central differences (surface_material.glsl,
+    // materialBakedHeight). Displacement would read it where the vertices are made, and normal
+    // and the parallax family over uv: not yet.
+    if (kind == SolidTexture::Spectral3d) {
+        if (m.technique != "bump" && m.technique != "embm")
+            throw InputError("material.height 'solid' with texture 'spectral3d' (a baked "
+                             "volume) is read at the object point by techniques bump and embm "
+                             "only, and technique is '" +
+                             m.technique + "'");
+        return;
+    }
     // A sweep's profile is sampled per fragment: it has no height (solidHeight).
     // checker3d is piecewise constant: its gradient is 0 wherever it is defined.
     if (kind == SolidTexture::None || kind == SolidTexture::Sweep ||
-        kind == SolidTexture::Spectral3d || kind == SolidTexture::Checker3d)
+        kind == SolidTexture::Checker3d)
         throw InputError("material.height 'solid' is the material's solid texture: "
-                         "material.texture must be noise, value-noise, fbm, turbulence, wood, "
-                         "marble, sines or spectral, got '" +
+                         "material.texture must be noise, noise2d, value-noise, fbm, turbulence, wood, "
+                         "marble, sines, spectral or spectral3d, got '" +
                          m.texture + "'");
     if (readsHeightOverUv(m.technique)) {
         if (isBakedSolid(m))

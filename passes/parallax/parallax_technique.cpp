@@ -2,7 +2,6 @@
 
 #include "engine/core/error.h"
 #include "engine/render/builtin_textures.h"
-#include "engine/scene/solid_texture.h"
 #include "passes/frame/mesh_draw.h"
 #include "passes/frame/parametric_surface.h"
 #include "passes/frame/surface_draws.h"
@@ -192,15 +191,8 @@ void checkParallaxMesh(const MeshInstance& mesh) {
     if (m.mapping != Mapping::UV)
         throw InputError("technique '" + m.technique +
                          "' follows the view ray in the mesh's uv: material.mapping must be 'uv'");
-    // Its hit is a uv, not an object point: a solid texture is read at the hit's s, as its 2D
-    // slice (solid_space = "uv", analytic; albedo() in parallax.frag.glsl). Spectral is an image.
-    const SolidTexture solid = solidTextureOf(m.texture);
-    if (solid != SolidTexture::None && solid != SolidTexture::Spectral &&
-        (!isSolidAtUv(m) || isBakedSolid(m) || solid == SolidTexture::Sweep))
-        throw InputError("technique '" + m.technique +
-                         "' reads the base texture at a uv: " + "material.texture '" + m.texture +
-                         "' must be a solid texture with solid_space 'uv' and solid_eval "
-                         "'analytic' (not sweep)");
+    // A solid texture is read at the hit's object point (the march's hit mapped back through
+    // the tangent frame), or at (s, 0) with solid_space = "uv" (albedo() in parallax.frag.glsl).
     checkSolidHeight(m);
     silhouetteOf(mesh); // refuses a shape without a shell to march
     // A rotated normal map would need its tangent-space xy rotated into the mesh's T, B.

@@ -57,7 +57,10 @@ std::string bakedHeightKey(const Material& m) {
     add(&u.solidFrame[0].x, 12);
     key += " " + std::to_string(u.solidInts.x) + " " + std::to_string(u.solidInts.y) + " " +
            std::to_string(u.solidInts.z);
-    add(&u.solidNoise.x, 12);
+    // solidNoise, solidWood, solidMarble and solidWoodGrain (the colours are not the height).
+    static_assert(offsetof(MappingUniforms, solidWoodGrain) ==
+                  offsetof(MappingUniforms, solidNoise) + 3 * sizeof(glm::vec4));
+    add(&u.solidNoise.x, 16);
     add(&u.sinesWave[0].x, size_t(4 * u.solidInts.z));
     add(&u.sinesAmplitude[0].x, size_t(u.solidInts.z));
     return key;

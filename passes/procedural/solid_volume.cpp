@@ -15,31 +15,31 @@
 #include "shaders/procedural/downsample_volume_rgba8.comp.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 
 namespace texel {
 namespace {
 
-// bake_solid.comp.glsl's push constants: MappingUniforms' solid part.
-struct BakeParams {
-    glm::vec4 solidFrame[3];
-    glm::ivec4 solidInts;
-    glm::vec4 solidNoise;
-    glm::vec4 solidWood;
-    glm::vec4 solidMarble;
-};
-static_assert(sizeof(BakeParams) <= 128);
-
-BakeParams bakeParams(const Material& m) {
-    const MappingUniforms u = makeMappingUniforms(m);
-    BakeParams p;
-    std::memcpy(p.solidFrame, u.solidFrame, sizeof p.solidFrame);
-    p.solidInts = u.solidInts;
-    p.solidNoise = u.solidNoise;
-    p.solidWood = u.solidWood;
-    p.solidMarble = u.solidMarble;
-    return p;
+// Every number a solid texture's bake reads, as text: the key under which materials baking the
+// same function at the same size share one volume. The solid part of MappingUniforms, from the
+// frame to wood's colours (the sines terms are never baked: checkSolidParams).
+std::string bakeNumbers(const MappingUniforms& u) {
+    static_assert(offsetof(MappingUniforms, solidWoodDark) ==
+                  offsetof(MappingUniforms, solidFrame) + 9 * sizeof(glm::vec4));
+    const float* f = &u.solidFrame[0].x;
+    std::string key;
+    for (size_t i = 0; i < 10 * 4; ++i) {
+        char number[32];
+        // The ints of solidInts as ints (their bits are not floats).
+        if (i >= 12 && i < 16)
+            std::snprintf(number, sizeof number, " %d", u.solidInts[int(i - 12)]);
+        else
+            std::snprintf(number, sizeof number, " %.9g", f[i]);
+        key += number;
+    }
+    return key;
 }
 
 // The bake's and the chain's shaders for a volume format (shaders/CMakeLists.txt: VOLUME_FORMAT).
@@ -74,8 +74,8 @@ VkFormat solidVolumeFormat(const Material& m) {
     return byte ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R16G16B16A16_SFLOAT;
 }
 
-SolidVolumeBaker::SolidVolumeBaker(Context& ctx, SpectralFieldSynth* spectral)
-    : ctx_(ctx), spectral_(spectral) {
+SolidVolumeBaker::SolidVolumeBaker(Context& ctx, Allocator& allocator, SpectralFieldSynth* spectral)
+    : ctx_(ctx), allocator_(allocator), spectral_(spectral) {
     VkPhysicalDeviceFeatures features;
     vkGetPhysicalDeviceFeatures(ctx.physicalDevice(), &features);
     extendedFormats_ = features.shaderStorageImageExtendedFormats;
@@ -87,8 +87,9 @@ const Pipeline& SolidVolumeBaker::pipeline(int kind, VkFormat format) {
     ComputePipelineDesc d;
     d.name = "bake solid texture " + std::to_string(kind);
     d.shader = {volumeShaders(format).bake, VK_SHADER_STAGE_COMPUTE_BIT};
-    d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}};
-    d.pushConstantBytes = sizeof(BakeParams);
+    // Binding 2 is the Mapping uniform's binding in material.glsl.
+    d.bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                  {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
     d.specialization.set(0, int32_t(kind));
     return pipelines_.emplace(std::pair(kind, format), createComputePipeline(ctx_, d))
         .first->second;
@@ -127,7 +128,6 @@ std::optional<DerivedImage> SolidVolumeBaker::plan(const Material& m, const Imag
                     "' needs one-channel storage images "
                     "(shaderStorageImageExtendedFormats), which this device does not have");
     const bool mips = m.params.flag("solid_mips");
-    const BakeParams p = bakeParams(m);
     std::string key = "solid " + m.texture + " " + std::to_string(n) + " format " +
                       std::to_string(format) + (mips ? " mips" : " level 0");
     if (solidTextureOf(m.texture) == SolidTexture::Spectral3d) {
@@ -139,12 +139,7 @@ std::optional<DerivedImage> SolidVolumeBaker::plan(const Material& m, const Imag
                       m.params.number("solid_bake_extent"));
         key += numbers;
     } else {
-        const float* f = &p.solidFrame[0].x;
-        for (size_t i = 0; i < sizeof p / sizeof(float); ++i) {
-            char number[32];
-            std::snprintf(number, sizeof number, " %.9g", f[i]);
-            key += number;
-        }
+        key += bakeNumbers(makeMappingUniforms(m));
     }
     DerivedImage d;
     d.param = kSolidVolumeImage;
@@ -167,8 +162,16 @@ ImageHandle SolidVolumeBaker::record(RenderGraph& graph, const Material& m, Imag
         volume = spectral_->record(graph, spectralFieldOf(m), target);
     } else {
         const Pipeline* p = &pipeline(int(solidTextureOf(m.texture)), desc.format);
-        const BakeParams params = bakeParams(m);
+        // The material's Mapping uniform, host-visible and written now: the upload graph runs
+        // before this object goes.
+        const MappingUniforms u = makeMappingUniforms(m);
+        Buffer& uniform = uniforms_.emplace_back(allocator_, sizeof u,
+                                                 VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                                 MemoryUsage::Upload, graph.name(target) + " mapping");
+        uniform.write(&u, sizeof u);
+        const BufferHandle mapping = graph.importBuffer(uniform.name(), uniform.handle(), sizeof u);
         struct Data {
+            BufferHandle mapping;
             ImageHandle target;
         };
         volume =
@@ -176,16 +179,19 @@ ImageHandle SolidVolumeBaker::record(RenderGraph& graph, const Material& m, Imag
                 .addPass<Data>(
                     "bake " + graph.name(target), PassKind::Compute,
                     [&](PassBuilder& b, Data& d) {
+                        d.mapping = b.read(mapping, Access::UniformCompute);
                         d.target = b.storageWrite(target, Subresource::mip(0));
                     },
-                    [p, params, n](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
+                    [p, n](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
                         const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.mipView(d.target, 0),
                                                         VK_IMAGE_LAYOUT_GENERAL};
-                        const VkWriteDescriptorSet write =
-                            imageWrite(0, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+                        const VkDescriptorBufferInfo uniform{r.buffer(d.mapping), 0,
+                                                             VK_WHOLE_SIZE};
+                        const VkWriteDescriptorSet writes[] = {
+                            imageWrite(0, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
+                            bufferWrite(2, &uniform, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)};
                         p->bind(cmd);
-                        p->push(cmd, {&write, 1});
-                        p->pushConstants(cmd, params);
+                        p->push(cmd, writes);
                         const uint32_t groups = (n + 3) / 4;
                         vkCmdDispatch(cmd, groups, groups, groups);
                     })

@@ -3,7 +3,8 @@
 // per texel of a 3D image of solid_resolution^3 texels (solidVolumeFormat) over the object-space
 // cube
 // [-solid_bake_extent, +solid_bake_extent]^3, by one compute dispatch
-// (shaders/procedural/bake_solid.comp.glsl, the fragment shaders' own function) in GpuScene's
+// (shaders/procedural/bake_solid.comp.glsl, the fragment shaders' own function, reading the
+// material's Mapping uniform: the solid numbers are more than 128 bytes of push constants) in GpuScene's
 // upload (a DerivedImageRecorder FrameRenderer supplies). The material module samples it as
 // its sampler3D (kSolidVolumeImage), with the implicit level of detail: the volume has its
 // full 3D mip chain (solidVolumeLevels), each level a 2x2x2 box of the one below
@@ -13,6 +14,7 @@
 #include "engine/render/gpu_scene.h"
 #include "engine/render/pipeline.h"
 
+#include <deque>
 #include <map>
 #include <optional>
 
@@ -33,7 +35,7 @@ class SpectralFieldSynth;
 // chain.
 class SolidVolumeBaker {
   public:
-    explicit SolidVolumeBaker(Context& ctx, SpectralFieldSynth* spectral = nullptr);
+    SolidVolumeBaker(Context& ctx, Allocator& allocator, SpectralFieldSynth* spectral = nullptr);
     // The volume a baked solid material needs (nullopt otherwise); InputError naming
     // solid_resolution when the device cannot make a 3D image that large.
     std::optional<DerivedImage> plan(const Material& material, const Image* height) const;
@@ -48,10 +50,12 @@ class SolidVolumeBaker {
     const Pipeline& pipeline(int kind, VkFormat format);
     const Pipeline& downsamplePipeline(VkFormat format);
     Context& ctx_;
+    Allocator& allocator_;
     SpectralFieldSynth* spectral_;
     bool extendedFormats_ = false; // r16f / r8 storage images (the grey volumes)
     std::map<VkFormat, Pipeline> downsample_;
     std::map<std::pair<int, VkFormat>, Pipeline> pipelines_; // by TEXEL_SOLID_* and format
+    std::deque<Buffer> uniforms_; // each bake's MappingUniforms, alive past its upload
 };
 
 } // namespace texel

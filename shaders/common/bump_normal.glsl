@@ -118,9 +118,17 @@ vec3 bumpWorldNormal() {
     vec2 fuv;
     if (HEIGHT == TEXEL_HEIGHT_SOLID) {
         // Procedural bump: F = height_scale (h(P) + bias) of the material's solid texture, so
-        // Fu = grad F . Pu, Fv = grad F . Pv with the noise's analytic gradient.
-        vec3 g = draw.technique.x * solidHeight(MATERIAL_SOLID & (TEXEL_SOLID_AT_UV - 1),
-                                                objectPosition).yzw;
+        // Fu = grad F . Pu, Fv = grad F . Pv with the noise's analytic gradient (spectral3d, a
+        // baked volume: its central differences, materialBakedHeight).
+        int kind = MATERIAL_SOLID & (TEXEL_SOLID_AT_UV - 1);
+        vec3 g;
+        if (kind == TEXEL_SOLID_BAKED) {
+            vec3 s = objectPosition / mapping.solidNoise.w * 0.5 + 0.5;
+            g = materialBakedHeight(objectPosition, textureQueryLod(solidTexture, s).x).yzw;
+        } else {
+            g = solidHeight(kind, objectPosition).yzw;
+        }
+        g *= draw.technique.x;
         fuv = vec2(dot(g, f.pu), dot(g, f.pv));
     } else {
         fuv = heightGradient(uv);

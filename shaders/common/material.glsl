@@ -20,6 +20,8 @@ layout(set = 0, binding = 2, std140) uniform Mapping {
     vec4 solidNoise;  // x frequency, y lacunarity, z gain, w bake extent
     vec4 solidWood;   // x rings, y turbulence, z sharpness, w grain
     vec4 solidMarble; // x frequency, y turbulence, z sines offset
+    vec4 solidWoodGrain; // xyz the grain noise's frequency per axis
+    vec4 solidWoodLight, solidWoodDark; // rgb: linear
     // texture = "sines" (fourier_sines.glsl): term i's frequency (xyz) and phase (w), its
     // amplitude in sinesAmplitude[i / 4][i % 4]; solidInts.z terms.
     vec4 sinesWave[TEXEL_MAX_SINES];

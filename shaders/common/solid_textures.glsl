@@ -3,21 +3,16 @@
 // engine/reference/solid_textures.h). The point is first moved into the texture's own frame
 // (mapping.solidFrame: the inverse of solid_translate/rotate/scale). Which texture is a
 // specialization constant of surface_material.glsl (MATERIAL_SOLID); its numbers are in the
-// Mapping uniform. Point-sampled: no filtering over the pixel footprint yet. solid_eval =
+// Mapping uniform (every path reads the same block: the bake, bake_solid.comp.glsl, binds the
+// material's uniform too). Point-sampled: no filtering over the pixel footprint yet. solid_eval =
 // "baked" evaluates it once per texel of a 3D image instead (bake_solid.comp.glsl).
 #ifndef TEXEL_SOLID_TEXTURES_GLSL
 #define TEXEL_SOLID_TEXTURES_GLSL
 #include "function_textures.glsl"
 #include "noise.glsl"
-// The bake (shaders/procedural/bake_solid.comp.glsl) declares `mapping` as push constants.
-#ifndef TEXEL_SOLID_PARAMS_DECLARED
+#include "noise2d.glsl"
 #include "material.glsl"
 #include "fourier_sines.glsl"
-#else
-// The bake's push constants hold no sines terms: a "sines" texture is never baked
-// (checkSolidParams refuses solid_eval = "baked" for it).
-vec4 sinesTexture(vec3 q) { return vec4(0.0); }
-#endif
 
 #define TEXEL_SOLID_NONE 0
 #define TEXEL_SOLID_NOISE 1
@@ -32,6 +27,7 @@ vec4 sinesTexture(vec3 q) { return vec4(0.0); }
 // 9: spectral3d, a volume made at upload, always sampled as TEXEL_SOLID_BAKED.
 #define TEXEL_SOLID_CHECKER3D 10
 #define TEXEL_SOLID_VALUE_NOISE 11
+#define TEXEL_SOLID_NOISE2D 12
 // solid_eval = "baked": the material module samples its 3D image instead (surface_material.glsl).
 #define TEXEL_SOLID_BAKED 16
 // solid_space = "uv": a flag over the kind; the texture is read at (u, v, 0) instead of at the
@@ -60,14 +56,15 @@ vec4 solidTurbulence(vec3 q) {
                            mapping.solidNoise.z, solidSeed());
 }
 
-// Rings about the frame's y axis, perturbed by fBm, with a grain stretched along the axis.
+// Rings about the frame's y axis, perturbed by fBm, with a grain stretched along the axis
+// (wood_grain_frequency, wood_grain_stretch), from wood_light to wood_dark.
 vec3 woodTexture(vec3 q) {
     vec4 w = mapping.solidWood; // rings, turbulence, sharpness, grain
     float r = w.x * length(q.xz) + w.y * solidFbm(q).x;
     float ring = pow(0.5 - 0.5 * cos(6.28318530718 * r), w.z);
-    float grain = gradientNoise(q * vec3(48.0, 3.0, 48.0), solidSeed() + 101u).x;
+    float grain = gradientNoise(q * mapping.solidWoodGrain.xyz, solidSeed() + 101u).x;
     float dark = clamp(ring + w.w * grain, 0.0, 1.0);
-    return mix(srgbBytes(224.0, 176.0, 118.0), srgbBytes(128.0, 72.0, 34.0), dark);
+    return mix(mapping.solidWoodLight.rgb, mapping.solidWoodDark.rgb, dark);
 }
 
 // Perlin's marble: a sine of x whose phase turbulence shifts, through a white-to-vein ramp.
@@ -91,7 +88,7 @@ vec4 woodHeight(vec3 q) {
     float ring = pow(c, w.z);
     // d ring / dr = s c^(s-1) pi sin(2 pi r); c^(s-1) is kept finite where c = 0.
     float dring = w.z * pow(max(c, 1e-6), w.z - 1.0) * 3.14159265359 * sin(6.28318530718 * r);
-    vec3 scale = vec3(48.0, 3.0, 48.0);
+    vec3 scale = mapping.solidWoodGrain.xyz;
     vec4 g = gradientNoise(q * scale, solidSeed() + 101u);
     float dark = ring + w.w * g.x;
     vec3 grad = dring * dr + w.w * scale * g.yzw;
@@ -125,6 +122,9 @@ vec4 solidHeight(int kind, vec3 p) {
     } else if (kind == TEXEL_SOLID_VALUE_NOISE) {
         vec4 n = valueNoise(q * f, solidSeed());
         h = vec4(0.5 + 0.5 * n.x, 0.5 * f * n.yzw);
+    } else if (kind == TEXEL_SOLID_NOISE2D) {
+        vec3 n = gradientNoise2d(q.xy * f, solidSeed());
+        h = vec4(0.5 + 0.5 * n.x, 0.5 * f * n.yz, 0.0);
     } else if (kind == TEXEL_SOLID_FBM) {
         vec4 n = solidFbm(q) / solidAmplitude();
         h = vec4(0.5 + 0.5 * n.x, 0.5 * f * n.yzw);
@@ -163,6 +163,8 @@ vec3 solidTextureColor(int kind, vec3 p) {
     if (kind == TEXEL_SOLID_CHECKER3D) return checker3dTexture(q);
     if (kind == TEXEL_SOLID_VALUE_NOISE)
         return vec3(0.5 + 0.5 * valueNoise(q * mapping.solidNoise.x, solidSeed()).x);
+    if (kind == TEXEL_SOLID_NOISE2D)
+        return vec3(0.5 + 0.5 * gradientNoise2d(q.xy * mapping.solidNoise.x, solidSeed()).x);
     return marbleTexture(q);
 }
 

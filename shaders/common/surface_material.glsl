@@ -138,6 +138,31 @@ vec3 materialBakedSolid(vec3 p) {
     return t.rgb;
 }
 
+// texture = "spectral3d" as a height (height = "solid", bump and embm): the volume has no
+// formula to differentiate (it is an inverse FFT's output), so h is its trilinear value at the
+// object point p (as materialBakedSolid reads it) and dh/dp is by central differences one texel
+// of the level read apart along each axis, at that level (`lod`: the level trilinear filtering
+// reads, textureQueryLod's, as imageHeightGradient does for a height image), so a minified
+// volume is differentiated at the scale it is seen. Where p +- a texel leaves the box the taps
+// clamp to its outer texel centres (a one-sided difference there). vec4(h, dh/dp).
+vec4 materialBakedHeight(vec3 p, float lod) {
+    vec3 size = vec3(textureSize(solidTexture, 0));
+    vec3 lo = 0.5 / size, hi = 1.0 - 0.5 / size;
+    float e = mapping.solidNoise.w;
+    vec3 s = p / e * 0.5 + 0.5;
+    vec3 d = exp2(lod) / size; // one texel of level lod, in s
+    float h = textureLod(solidTexture, clamp(s, lo, hi), lod).r;
+    vec3 g;
+    for (int i = 0; i < 3; ++i) {
+        vec3 o = vec3(0.0);
+        o[i] = d[i];
+        g[i] = textureLod(solidTexture, clamp(s + o, lo, hi), lod).r -
+               textureLod(solidTexture, clamp(s - o, lo, hi), lod).r;
+    }
+    // ds/dp = 1 / (2 e).
+    return vec4(h, g / (2.0 * d) / (2.0 * e));
+}
+
 // texture = "sweep" (engine/scene/solid_texture.h): the 2D profile swept through the solid
 // frame, extruded along its y axis (s = q.xz) or revolved about it (s = (|q.xz|, q.y)); the
 // profile is a function texture (MATERIAL_FUNCTION, point-sampled) or the image at binding 1
@@ -151,19 +176,25 @@ vec3 materialSweep(vec3 p, bool revolve) {
     return texture(baseTexture, s).rgb;
 }
 
+// The material's solid texture (MATERIAL_SOLID != NONE) at x: the object-space point, or
+// (u, v, 0) with solid_space = "uv" (the caller picks: materialAlbedo; the parallax family's hit).
+vec3 materialSolidAt(vec3 x) {
+    int kind = MATERIAL_SOLID & (TEXEL_SOLID_AT_UV - 1);
+    if (kind == TEXEL_SOLID_BAKED) return materialBakedSolid(x);
+    if (kind == TEXEL_SOLID_SWEEP)
+        return materialSweep(x, (MATERIAL_SOLID & TEXEL_SOLID_REVOLVE) != 0);
+    return solidTextureColor(kind, x);
+}
+
 // The material's base colour at a surface point (before draw.color): the mapping picks the
 // texture coordinate, then materialTextureAt.
 vec3 materialAlbedo(SurfacePoint p) {
     // A solid texture needs no texture coordinate: the object point is its coordinate.
     if (MATERIAL_SOLID != TEXEL_SOLID_NONE) {
-        int kind = MATERIAL_SOLID & (TEXEL_SOLID_AT_UV - 1);
         // if/else, not a ternary over vectors of a constant (miscompiled: LAVAPIPE.md).
         vec3 x = p.objectPosition;
         if ((MATERIAL_SOLID & TEXEL_SOLID_AT_UV) != 0) x = vec3(p.uv, 0.0);
-        if (kind == TEXEL_SOLID_BAKED) return materialBakedSolid(x);
-        if (kind == TEXEL_SOLID_SWEEP)
-            return materialSweep(x, (MATERIAL_SOLID & TEXEL_SOLID_REVOLVE) != 0);
-        return solidTextureColor(kind, x);
+        return materialSolidAt(x);
     }
     int mode = materialMapping();
     bool lecture = materialInverse() == TEXEL_INVERSE_LECTURE;

@@ -313,11 +313,18 @@ float selfShadow(int light, vec3 l) {
 
 // The base colour at the hit: the material module's texture at s (uv mapping; s already
 // tiled and offset), with s0's derivatives (implicit ones after the march are undefined).
-// A solid texture (solid_space = "uv", analytic: checkParallaxMesh) is its slice at (s, 0),
-// the very function its baked height holds (passes/procedural/procedural_height.h).
-vec3 albedo(vec2 s, vec2 dsdx, vec2 dsdy) {
-    if (MATERIAL_SOLID != TEXEL_SOLID_NONE)
-        return solidTextureColor(MATERIAL_SOLID & (TEXEL_SOLID_AT_UV - 1), vec3(s, 0.0));
+// A solid texture is read at the hit's object point `objectHit` (P0 + d z / (d . N): the march's
+// hit, at height z above the tangent plane, mapped back to object space through the tangent
+// frame; the shell's own point with SILHOUETTE), so it lies in the relief, not on the mesh;
+// with solid_space = "uv" at (s, 0), the slice a baked height over uv holds
+// (passes/procedural/procedural_height.h).
+vec3 albedo(vec2 s, vec3 objectHit, vec2 dsdx, vec2 dsdy) {
+    if (MATERIAL_SOLID != TEXEL_SOLID_NONE) {
+        // if/else, not a ternary over vectors of a constant (miscompiled: LAVAPIPE.md).
+        vec3 x = objectHit;
+        if ((MATERIAL_SOLID & TEXEL_SOLID_AT_UV) != 0) x = vec3(s, 0.0);
+        return materialSolidAt(x);
+    }
     return materialTextureAt(s, dsdx, dsdy, false, worldPosition);
 }
 
@@ -428,7 +435,7 @@ void main() {
                                                : normalize(frame.lightVector[0].xyz - worldPosition);
         outColor = frameOutput(vec3(selfShadow(0, l), 0.0, 0.0));
     } else if (VIEW == 3) {
-        outColor = frameOutput(albedo(hit.s, dsdx, dsdy) * draw.color.rgb);
+        outColor = frameOutput(albedo(hit.s, objectHit, dsdx, dsdy) * draw.color.rgb);
     } else {
 #ifdef DEPTH_WRITE
         // The shadow maps hold the relief (SHADOW_CASTER): lit and shadowed at the hit.
@@ -439,7 +446,7 @@ void main() {
         // relief (which reaches above the inscribed mesh at its top): at the hit.
         vec3 litAt = SILHOUETTE != 0 ? worldHit : worldPosition;
 #endif
-        outColor = frameOutput(blinnPhong(albedo(hit.s, dsdx, dsdy) * draw.color.rgb, litAt, n));
+        outColor = frameOutput(blinnPhong(albedo(hit.s, objectHit, dsdx, dsdy) * draw.color.rgb, litAt, n));
     }
 #endif
 }

@@ -11,15 +11,9 @@ layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 
 layout(constant_id = 0) const int SOLID_KIND = 1; // TEXEL_SOLID_*
 
-// The solid part of MappingUniforms (material.glsl), as push constants under the same names.
-layout(push_constant) uniform SolidParams {
-    vec4 solidFrame[3];
-    ivec4 solidInts;
-    vec4 solidNoise; // w: the bake extent
-    vec4 solidWood;
-    vec4 solidMarble;
-} mapping;
-#define TEXEL_SOLID_PARAMS_DECLARED
+// The material's Mapping uniform (material.glsl, binding 2), the block the fragment shaders
+// read: the solid part (frame, noise, wood with its grain and colours, marble) outgrew the 128
+// bytes of push constants every device has.
 #include "../common/solid_textures.glsl"
 
 layout(set = 0, binding = 0, VOLUME_FORMAT) uniform writeonly image3D volume;

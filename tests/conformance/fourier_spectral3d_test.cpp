@@ -12,6 +12,8 @@
 #include "passes/procedural/spectral_field.h"
 #include "passes/technique.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/solid_bump_normals.h"
+#include "tests/harness/scene_render.h"
 #include "tests/conformance/spectral_readback.h"
 #include "tests/harness/gpu_test.h"
 
@@ -24,6 +26,26 @@ namespace texel::test {
 namespace {
 
 class FourierSpectral3d : public GpuTest {};
+
+// The volume's CPU twin (synthesizeField's n^3 values, x fastest) sampled as the material module
+// samples its level 0: trilinear at s = p / (2 e) + 1/2 in [0, 1]^3, texel centres at
+// (i + 1/2) / n, clamped at the faces.
+struct VolumeSampler {
+    const std::vector<double>& volume;
+    int n;
+    double texel(int x, int y, int z) const { return volume[(size_t(z) * n + y) * n + x]; }
+    double trilinear(glm::dvec3 s) const {
+        const glm::dvec3 u = s * double(n) - 0.5, i0 = glm::floor(u), w = u - i0;
+        double sum = 0;
+        for (int k = 0; k < 8; ++k) {
+            const glm::ivec3 o(k & 1, (k >> 1) & 1, k >> 2);
+            const glm::ivec3 i = glm::clamp(glm::ivec3(i0) + o, 0, n - 1);
+            const glm::dvec3 t = glm::mix(1.0 - w, w, glm::dvec3(o));
+            sum += t.x * t.y * t.z * texel(i.x, i.y, i.z);
+        }
+        return sum;
+    }
+};
 
 // A shell of radius r holds ~4 pi r^2 modes (a 2D ring ~2 pi r), each of power |F|^2 (1 + cos
 // theta) / 2 with a random theta: the shells' means scatter by ~1/(sqrt(2 pi) r), and the fit
@@ -132,19 +154,8 @@ background = [0.0, 0.0, 0.0]
     const SpectralField f = spectralFieldOf(scene.meshes[0].material);
     const std::vector<double> volume = synthesizeField(ctx(), allocator(), f);
     const ImageData hdr = renderHdr(ctx(), allocator(), scene);
-    const int n = int(f.size);
-    auto texel = [&](int x, int y, int z) { return volume[(size_t(z) * n + y) * n + x]; };
-    auto trilinear = [&](glm::dvec3 s) {
-        const glm::dvec3 u = s * double(n) - 0.5, i0 = glm::floor(u), w = u - i0;
-        double sum = 0;
-        for (int k = 0; k < 8; ++k) {
-            const glm::ivec3 o(k & 1, (k >> 1) & 1, k >> 2);
-            const glm::ivec3 i = glm::clamp(glm::ivec3(i0) + o, 0, n - 1);
-            const glm::dvec3 t = glm::mix(1.0 - w, w, glm::dvec3(o));
-            sum += t.x * t.y * t.z * texel(i.x, i.y, i.z);
-        }
-        return sum;
-    };
+    const VolumeSampler sampler{volume, int(f.size)};
+    auto trilinear = [&](glm::dvec3 s) { return sampler.trilinear(s); };
     // The camera's rays (fov vertical, image y down) into object space.
     const glm::dvec3 eye(scene.camera.position), ahead = glm::normalize(-eye);
     const glm::dvec3 right = glm::normalize(glm::cross(ahead, glm::dvec3(0, 1, 0)));
@@ -189,6 +200,73 @@ background = [0.0, 0.0, 0.0]
     EXPECT_LT(sum / double(std::max<size_t>(count, 1)), 5e-4);
 }
 
+// spectral3d as a bump height (height = "solid"): the volume has no formula to differentiate,
+// so the material module takes h as its trilinear value at the object point and dh/dp by central
+// differences one texel apart (surface_material.glsl, materialBakedHeight; level 0 here:
+// solid_mips = false). The CPU takes the same differences of the read-back volume's trilinear
+// twin at the rasterized point and applies the lecture's N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N)
+// with central differences of the sphere (solid_bump_normals.h). Tolerance: the sampler's
+// weights may be 8-bit fixed point (1/256 of a texel step in h, ~1e-4 in a difference of two
+// texels), the RGBA16F target rounds the normal to 2^-11: measured below.
+TEST_F(FourierSpectral3d, SolidHeightIsTheVolumesCentralDifferences) {
+    const double extent = 1.25;
+    const Scene scene = checkedSceneFromText(R"([camera]
+position = [0.6, 1.2, 3.6]
+target = [0.0, 0.0, 0.0]
+fov = 40
+[[mesh]]
+shape = "sphere"
+[mesh.material]
+technique = "bump"
+texture = "spectral3d"
+height = "solid"
+height_scale = 0.05
+bump_view = "normals"
+solid_eval = "baked"
+solid_resolution = 32
+solid_bake_extent = 1.25
+solid_mips = false
+spectral_beta = 3.0
+solid_seed = 9
+[output]
+width = 128
+height = 128
+background = [0.0, 0.0, 0.0]
+)",
+                                             "spectral3d-bump");
+    const SpectralField f = spectralFieldOf(scene.meshes[0].material);
+    const std::vector<double> volume = synthesizeField(ctx(), allocator(), f);
+    const VolumeSampler sampler{volume, int(f.size)};
+    const ImageData hdr = renderHdr(ctx(), allocator(), scene);
+    const double lo = 0.5 / f.size, hi = 1.0 - 0.5 / f.size, d = 1.0 / f.size;
+    auto sOf = [&](glm::dvec3 p) { return p / (2 * extent) + 0.5; };
+    auto value = [&](glm::dvec3 p) { return sampler.trilinear(glm::clamp(sOf(p), lo, hi)); };
+    auto gradient = [&](glm::dvec3 p) {
+        glm::dvec3 g;
+        for (int i = 0; i < 3; ++i) {
+            glm::dvec3 o(0.0);
+            o[i] = d;
+            g[i] = (sampler.trilinear(glm::clamp(sOf(p) + o, lo, hi)) -
+                    sampler.trilinear(glm::clamp(sOf(p) - o, lo, hi))) /
+                   (2 * d) / (2 * extent);
+        }
+        return g;
+    };
+    const SolidBumpErrors e =
+        solidBumpErrors(scene, hdr, 128, glm::dvec3(1.0), value, gradient);
+    std::printf("[ measured ] spectral3d 32^3 as a bump height on the sphere: GPU normal vs the "
+                "lecture's N~ from the CPU's central differences of the volume, %llu pixels: max "
+                "%.3f deg, mean %.4f deg (%llu over 0.25 deg); vs the flipped perturbation mean "
+                "%.2f deg; mean bump tilt %.2f deg\n",
+                (unsigned long long)e.lecture.pixels, e.lecture.max, e.lecture.mean(),
+                (unsigned long long)e.over, e.flipped.mean(), e.tilt.mean());
+    EXPECT_GT(e.lecture.pixels, 4000u);
+    EXPECT_LT(e.lecture.max, 0.25);
+    EXPECT_LT(e.lecture.mean(), 0.05);
+    EXPECT_GT(e.tilt.mean(), 1.0);                      // the volume bumps visibly
+    EXPECT_GT(e.flipped.mean(), 1.5 * e.tilt.mean()); // with the lecture's sign
+}
+
 TEST_F(FourierSpectral3d, BadParametersNameTheKey) {
     auto errorOf = [](const std::string& material) -> std::string {
         try {
@@ -200,6 +278,8 @@ TEST_F(FourierSpectral3d, BadParametersNameTheKey) {
         return {};
     };
     EXPECT_EQ(errorOf("solid_eval = \"baked\"\n"), "");
+    // A bump height (SolidHeightIsTheVolumesCentralDifferences).
+    EXPECT_EQ(errorOf("solid_eval = \"baked\"\nheight = \"solid\"\ntechnique = \"bump\"\n"), "");
     const struct {
         const char* material;
         const char* want;
@@ -213,7 +293,8 @@ TEST_F(FourierSpectral3d, BadParametersNameTheKey) {
          "'mesh.0.material.spectral_size' does nothing here"},
         {"solid_eval = \"baked\"\nsolid_octaves = 3\n",
          "'mesh.0.material.solid_octaves' does nothing here"},
-        {"solid_eval = \"baked\"\nheight = \"solid\"\ntechnique = \"bump\"\n", "material.height"},
+        {"solid_eval = \"baked\"\nheight = \"solid\"\ntechnique = \"displacement\"\n",
+         "material.height"},
     };
     for (const auto& c : cases) {
         const std::string e = errorOf(c.material);

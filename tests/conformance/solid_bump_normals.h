@@ -26,10 +26,13 @@ struct SolidBumpErrors {
 };
 
 // `hdr`: the size^2 frame of mesh 0 of `scene`, a sphere scaled by `scale`; `height`: h at a
-// point of the solid frame.
+// point of the solid frame. With `gradient` (a height whose gradient is not its own derivative:
+// a baked volume's central differences), h is linearized about each pixel's point q0, h(q0) +
+// gradient(q0) . (q - q0), so its uv derivatives are that gradient . Pu, Pv.
 inline SolidBumpErrors solidBumpErrors(const Scene& scene, const ImageData& hdr, uint32_t size,
                                        glm::dvec3 scale,
-                                       const std::function<double(glm::dvec3)>& height) {
+                                       const std::function<double(glm::dvec3)>& height,
+                                       const std::function<glm::dvec3(glm::dvec3)>& gradient = {}) {
     const Material& m = scene.meshes[0].material;
     const glm::dmat4 toFrame = glm::inverse(glm::dmat4(solidFrameToObject(m)));
     const bump::Surface sphere = bump::sphere();
@@ -47,9 +50,13 @@ inline SolidBumpErrors solidBumpErrors(const Scene& scene, const ImageData& hdr,
             // (chordal) point the GPU evaluates: its uv derivatives are grad h there . Pu, Pv.
             const glm::dvec3 offset = hit.position - sphere.point(hit.uv);
             bump::HeightField field{"solid", {1.0, 1.0}, m.params.number("height_scale"), 0.0};
+            const glm::dvec3 q0(toFrame * glm::dvec4(hit.position, 1.0));
+            const double h0 = gradient ? height(q0) : 0.0;
+            const glm::dvec3 g0 = gradient ? gradient(q0) : glm::dvec3(0.0);
             field.h = [&](glm::dvec2 uv) {
                 const glm::dvec3 p = sphere.point(uv) + offset;
-                return height(glm::dvec3(toFrame * glm::dvec4(p, 1.0)));
+                const glm::dvec3 q(toFrame * glm::dvec4(p, 1.0));
+                return gradient ? h0 + glm::dot(g0, q - q0) : height(q);
             };
             const bump::Normals want = bump::normalsAt(sphere, field, hit.uv);
             const double off = degreesBetween(*got, toWorld(want.lecture, scale));

@@ -19,6 +19,15 @@ inline ref::SolidParams solidParams(const Material& m) {
     s.woodTurbulence = p.number("wood_turbulence");
     s.woodSharpness = p.number("wood_sharpness");
     s.woodGrain = p.number("wood_grain");
+    s.woodGrainFrequency = p.number("wood_grain_frequency");
+    s.woodGrainStretch = p.number("wood_grain_stretch");
+    auto codes = [&](const char* key) {
+        const NumberList& c = p.numbers(key);
+        return c.items() == 1 ? glm::dvec3(c.values[0])
+                              : glm::dvec3(c.values[0], c.values[1], c.values[2]);
+    };
+    s.woodLight = codes("wood_light");
+    s.woodDark = codes("wood_dark");
     s.marbleFrequency = p.number("marble_frequency");
     s.marbleTurbulence = p.number("marble_turbulence");
     return s;

@@ -97,6 +97,52 @@ TEST_P(SolidTextureCases, SphereMatchesCpuReference) {
                &ref.mask);
 }
 
+// Wood's colours and grain are parameters (wood_light, wood_dark as sRGB codes, the grain's
+// frequency and stretch): with all four changed, the analytic sphere is the CPU reference of the
+// same wood function within the tolerance above, and the baked one (128^3, through its mips)
+// within its resolution's error (BakedErrorFallsWithResolution: RMSE ~5 8-bit steps), while
+// both are far from the reference with the default colours (so the parameters reach both
+// paths' shaders, the bake through the material's Mapping uniform).
+TEST_F(SolidTextures, WoodColoursAndGrainAreParameters) {
+    const std::string wood = "wood_light = [40, 90, 200]\nwood_dark = [250, 240, 10]\n"
+                             "wood_grain_frequency = 20\nwood_grain_stretch = 4\n"
+                             "wood_grain = 0.4\n";
+    const Scene analytic = solidScene("sphere", "wood", "forward", wood);
+    const Reference ref = solidReference(analytic);
+    Scene defaults = analytic;
+    defaults.meshes[0].material.params = solidScene("sphere", "wood", "forward").meshes[0].material.params;
+    const Reference plain = solidReference(defaults);
+    auto rmse = [&](const ImageData& a, const ImageData& b) {
+        double sum = 0;
+        for (uint32_t i = 0; i < kSize * kSize; ++i) {
+            if (ref.mask.data<uint8_t>()[i] == 0) continue;
+            for (int c = 0; c < 3; ++c) {
+                const double d = double(int(a.bytes[4 * i + c])) - double(int(b.bytes[4 * i + c]));
+                sum += d * d;
+            }
+        }
+        return std::sqrt(sum / double(3 * std::max<uint64_t>(ref.compared, 1)));
+    };
+    FrameRenderer analyticRenderer(ctx(), allocator(), analytic);
+    const ImageData gpu = analyticRenderer.render().display;
+    checkImage("solid_wood_colours", gpu, ref.image, Tolerance{1.5 / 255.0, 0.0, 1.0 / 255.0},
+               &ref.mask);
+    const Scene bakedScene = solidScene("sphere", "wood", "forward",
+                                        wood + "solid_eval = \"baked\"\nsolid_resolution = 128\n");
+    FrameRenderer bakedRenderer(ctx(), allocator(), bakedScene);
+    const ImageData baked = bakedRenderer.render().display;
+    const double a = rmse(gpu, ref.image), b = rmse(baked, ref.image);
+    const double aPlain = rmse(gpu, plain.image), bPlain = rmse(baked, plain.image);
+    std::printf("[ measured ] wood with its colours and grain changed, %llu pixels (8-bit sRGB "
+                "RMSE): analytic vs the CPU's wood with them %.2f, with the defaults %.1f; baked "
+                "128^3 %.2f and %.1f\n",
+                (unsigned long long)ref.compared, a, aPlain, b, bPlain);
+    EXPECT_GT(ref.compared, 5000u);
+    EXPECT_LT(b, 8.0);
+    EXPECT_GT(aPlain, 40.0);
+    EXPECT_GT(bPlain, 40.0);
+}
+
 // One seed is the same image, byte for byte, on every run (the lattice hash is integer
 // arithmetic); another seed is another field.
 TEST_F(SolidTextures, SeedIsDeterministic) {
@@ -290,9 +336,9 @@ TEST_F(SolidTextures, SeamlessInObjectSpaceSeamsThroughUv) {
 // (chordal) point with the sphere's exact Pu, Pv; the reference does the same (without that
 // offset the two differ by the tessellation's sag: 0.15 degrees mean).
 TEST_F(SolidTextures, ProceduralBumpNormalsMatchLectureFormula) {
-    // fbm's grey value, marble's vein ramp input (a height that is not the colour), and value
-    // noise's grey value (its own analytic gradient).
-    for (const std::string texture : {"fbm", "marble", "value-noise"}) {
+    // fbm's grey value, marble's vein ramp input (a height that is not the colour), value
+    // noise's and the 2D noise's grey values (their own analytic gradients).
+    for (const std::string texture : {"fbm", "marble", "value-noise", "noise2d"}) {
         const glm::dvec3 scale(1.2, 0.9, 1.0);
         const std::string text = R"(
 [camera]
@@ -409,7 +455,7 @@ TEST_F(SolidTextures, Checker3dIsTheCellParityAtTheObjectPoint) {
 
 INSTANTIATE_TEST_SUITE_P(Kinds, SolidTextureCases,
                          ::testing::Values("noise", "fbm", "turbulence", "wood", "marble",
-                                           "value-noise"));
+                                           "value-noise", "noise2d"));
 
 } // namespace
 } // namespace texel::test

@@ -82,7 +82,7 @@ solid_frequency = 3.0
                                 "solid_volume", testOutputDir());
     checkTechniques(scene);
     const Material& material = scene.meshes[0].material;
-    SolidVolumeBaker baker(ctx());
+    SolidVolumeBaker baker(ctx(), allocator());
     const std::optional<DerivedImage> plan = baker.plan(material, nullptr);
     ASSERT_TRUE(plan.has_value());
     ImageDesc desc = plan->desc;
@@ -171,7 +171,7 @@ TEST_F(SolidVolume, FormatFollowsTheTexturePrecisionAndMips) {
                                         material,
                                     "solid_volume", testOutputDir());
         checkTechniques(scene);
-        SolidVolumeBaker baker(ctx());
+        SolidVolumeBaker baker(ctx(), allocator());
         return baker.plan(scene.meshes[0].material, nullptr)->desc;
     };
     const struct {

@@ -125,7 +125,7 @@ BakeTimes bakeOnce(SolidVolumeBaker& baker, const Material& m) {
 }
 
 void BM_Bake(benchmark::State& state) {
-    SolidVolumeBaker baker(bench::device().ctx);
+    SolidVolumeBaker baker(bench::device().ctx, bench::device().allocator);
     std::vector<Case> cases;
     std::vector<Material> materials;
     for (const BakeCase& c : bakeCases())

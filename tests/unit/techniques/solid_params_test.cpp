@@ -63,10 +63,27 @@ TEST(SolidParams, KeysTheTextureDoesNotReadAreErrors) {
                 "'mesh.0.material.solid_resolution' does nothing here");
 }
 
+// Wood's colours are sRGB codes, one (a grey) or three; its grain's frequency and stretch are
+// numbers; all of them wood's only.
+TEST(SolidParams, WoodColoursAndGrainAreCheckedKeys) {
+    const std::string wood = "texture = \"wood\"\n";
+    EXPECT_EQ(errorOf(wood + "wood_light = [250, 200, 150]\nwood_dark = [40]\n"
+                             "wood_grain_frequency = 20\nwood_grain_stretch = 4\n"),
+              "");
+    expectError(wood + "wood_light = [250, 200]\n",
+                "'mesh.0.material.wood_light' must be one number (a grey) or three");
+    expectError(wood + "wood_dark = [10, 300, 10]\n", "'mesh.0.material.wood_dark'");
+    expectError(wood + "wood_dark = [1, 2, 3, 4]\n", "'mesh.0.material.wood_dark'");
+    expectError(wood + "wood_grain_stretch = 0\n", "'mesh.0.material.wood_grain_stretch'");
+    expectError("texture = \"marble\"\nwood_light = [1, 2, 3]\n",
+                "read only when texture is 'wood'");
+}
+
 TEST(SolidParams, SolidHeightNeedsAnAnalyticSolidTexture) {
     EXPECT_EQ(errorOf("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"), "");
     expectError("technique = \"bump\"\ntexture = \"checker\"\nheight = \"solid\"\n",
-                "must be noise, value-noise, fbm, turbulence, wood, marble, sines or spectral");
+                "must be noise, noise2d, value-noise, fbm, turbulence, wood, marble, sines, spectral or "
+                "spectral3d");
     expectError("technique = \"bump\"\ntexture = \"fbm\"\nheight = \"solid\"\n"
                 "solid_eval = \"baked\"\n",
                 "solid_eval 'analytic'");
@@ -86,6 +103,15 @@ TEST(SolidParams, SolidHeightNeedsAnAnalyticSolidTexture) {
               "");
     // The spectral field is an image: every technique's height.
     EXPECT_EQ(errorOf("technique = \"relief\"\ntexture = \"spectral\"\nheight = \"solid\"\n"), "");
+    // The 3D field is a baked volume: bump and embm read it at the object point (central
+    // differences), the techniques that displace or read over uv do not.
+    const std::string volume =
+        "texture = \"spectral3d\"\nheight = \"solid\"\nsolid_eval = \"baked\"\n";
+    EXPECT_EQ(errorOf("technique = \"bump\"\n" + volume), "");
+    for (const char* t : {"displacement", "normal"})
+        expectError("technique = \"" + std::string(t) + "\"\n" + volume,
+                    "with texture 'spectral3d' (a baked volume) is read at the object point by "
+                    "techniques bump and embm only");
 }
 
 // tess_error_bound on texture spectral's field: a height image like a file's, so both bounds
@@ -173,12 +199,15 @@ TEST(SolidParams, BakedVolumeKeys) {
                 "'mesh.0.material.solid_precision'");
 }
 
-// The parallax family reads the base texture at the hit's uv: a solid texture only as its 2D
-// slice there (solid_space = "uv", analytic).
-TEST(SolidParams, ParallaxFamilyTakesSolidTexturesAtUvOnly) {
-    expectError("technique = \"pom\"\ntexture = \"marble\"\n",
-                "must be a solid texture with solid_space 'uv'");
-    EXPECT_EQ(errorOf("technique = \"pom\"\ntexture = \"marble\"\nsolid_space = \"uv\"\n"), "");
+// The parallax family reads a solid texture at the hit's object point (or, solid_space = "uv",
+// its 2D slice at the hit's s), analytic or baked, a sweep too; the mapping stays uv.
+TEST(SolidParams, ParallaxFamilyTakesSolidTexturesAtTheHit) {
+    for (const char* extra : {"", "solid_space = \"uv\"\n", "solid_eval = \"baked\"\n"})
+        EXPECT_EQ(errorOf("technique = \"pom\"\ntexture = \"marble\"\n" + std::string(extra)), "")
+            << extra;
+    EXPECT_EQ(errorOf("technique = \"relief\"\ntexture = \"sweep\"\n"), "");
+    expectError("technique = \"pom\"\ntexture = \"checker\"\nmapping = \"planar\"\n",
+                "material.mapping must be 'uv'");
 }
 
 } // namespace
