@@ -238,8 +238,9 @@ TEST_F(ProceduralHeight, BadParametersNameTheKey) {
          "texture = \"wood\"\nsolid_space = \"uv\"\nsolid_eval = \"baked\"\nheight = \"solid\"\n",
          "solid_eval"},
         {"relief", "texture = \"checker\"\nheight = \"solid\"\n", "material.height 'solid'"},
+        // A sweep is a colour for the parallax family (at the hit), not a height.
         {"steep", "texture = \"sweep\"\nsolid_space = \"uv\"\nheight = \"solid\"\n",
-         "material.texture 'sweep'"},
+         "material.height 'solid' is the material's solid texture: material.texture must be"},
         {"relief",
          "texture = \"fbm\"\nsolid_space = \"uv\"\nsolid_octaves = 0\nheight = \"solid\"\n",
          "'mesh.0.material.solid_octaves'"},
