@@ -6,8 +6,12 @@
 namespace texel::ref {
 namespace {
 
-double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
-double fadeSlope(double t) { return 30 * t * t * (t * (t - 2) + 1); }
+double fade(double t) {
+    return t * t * t * (t * (t * 6 - 15) + 10);
+}
+double fadeSlope(double t) {
+    return 30 * t * t * (t * (t - 2) + 1);
+}
 
 glm::dvec2 gradient2d(uint32_t hash) {
     const double a = double(hash & 7u) * (std::numbers::pi / 4);
@@ -24,8 +28,8 @@ NoiseSample2d gradientNoise2d(glm::dvec2 p, uint32_t seed) {
     NoiseSample2d n;
     for (int corner = 0; corner < 4; ++corner) {
         const glm::dvec2 c(corner & 1, corner >> 1);
-        const uint32_t h = latticeHash(int32_t(cell.x) + int32_t(c.x), int32_t(cell.y) + int32_t(c.y),
-                                       0, seed);
+        const uint32_t h =
+            latticeHash(int32_t(cell.x) + int32_t(c.x), int32_t(cell.y) + int32_t(c.y), 0, seed);
         const glm::dvec2 g = gradient2d(h);
         const double linear = glm::dot(g, f - c);
         const glm::dvec2 w(c.x ? s.x : 1 - s.x, c.y ? s.y : 1 - s.y);

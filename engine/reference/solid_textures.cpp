@@ -15,7 +15,9 @@ glm::dvec3 srgb(double r, double g, double b) {
     return {srgbByteToLinear(r), srgbByteToLinear(g), srgbByteToLinear(b)};
 }
 
-glm::dvec3 srgb(glm::dvec3 codes) { return srgb(codes.r, codes.g, codes.b); }
+glm::dvec3 srgb(glm::dvec3 codes) {
+    return srgb(codes.r, codes.g, codes.b);
+}
 
 // The grain noise's lattice coordinates per unit of q: stretched along the y axis.
 glm::dvec3 grainFrequency(const SolidParams& p) {

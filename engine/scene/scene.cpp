@@ -36,9 +36,9 @@ bool isBakedTexture(const std::string& name) {
 
 const std::vector<std::string>& solidTextureNames() {
     // shaders/common/solid_textures.glsl's TEXEL_SOLID_* order, from 1.
-    static const std::vector<std::string> names{"noise",      "fbm",       "turbulence", "wood",
-                                                "marble",     "sines",     "spectral",   "sweep",
-                                                "spectral3d", "checker3d", "value-noise", "noise2d"};
+    static const std::vector<std::string> names{
+        "noise",    "fbm",   "turbulence", "wood",      "marble",      "sines",
+        "spectral", "sweep", "spectral3d", "checker3d", "value-noise", "noise2d"};
     return names;
 }
 

@@ -107,10 +107,11 @@ void checkSolidHeight(const Material& m) {
     // checker3d is piecewise constant: its gradient is 0 wherever it is defined.
     if (kind == SolidTexture::None || kind == SolidTexture::Sweep ||
         kind == SolidTexture::Checker3d)
-        throw InputError("material.height 'solid' is the material's solid texture: "
-                         "material.texture must be noise, noise2d, value-noise, fbm, turbulence, wood, "
-                         "marble, sines, spectral or spectral3d, got '" +
-                         m.texture + "'");
+        throw InputError(
+            "material.height 'solid' is the material's solid texture: "
+            "material.texture must be noise, noise2d, value-noise, fbm, turbulence, wood, "
+            "marble, sines, spectral or spectral3d, got '" +
+            m.texture + "'");
     if (readsHeightOverUv(m.technique)) {
         if (isBakedSolid(m))
             throw InputError("material.solid_eval must be 'analytic' for height 'solid' in "

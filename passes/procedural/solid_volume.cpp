@@ -165,9 +165,9 @@ ImageHandle SolidVolumeBaker::record(RenderGraph& graph, const Material& m, Imag
         // The material's Mapping uniform, host-visible and written now: the upload graph runs
         // before this object goes.
         const MappingUniforms u = makeMappingUniforms(m);
-        Buffer& uniform = uniforms_.emplace_back(allocator_, sizeof u,
-                                                 VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                                 MemoryUsage::Upload, graph.name(target) + " mapping");
+        Buffer& uniform =
+            uniforms_.emplace_back(allocator_, sizeof u, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                   MemoryUsage::Upload, graph.name(target) + " mapping");
         uniform.write(&u, sizeof u);
         const BufferHandle mapping = graph.importBuffer(uniform.name(), uniform.handle(), sizeof u);
         struct Data {
@@ -185,8 +185,7 @@ ImageHandle SolidVolumeBaker::record(RenderGraph& graph, const Material& m, Imag
                     [p, n](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
                         const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.mipView(d.target, 0),
                                                         VK_IMAGE_LAYOUT_GENERAL};
-                        const VkDescriptorBufferInfo uniform{r.buffer(d.mapping), 0,
-                                                             VK_WHOLE_SIZE};
+                        const VkDescriptorBufferInfo uniform{r.buffer(d.mapping), 0, VK_WHOLE_SIZE};
                         const VkWriteDescriptorSet writes[] = {
                             imageWrite(0, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
                             bufferWrite(2, &uniform, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)};

@@ -4,10 +4,10 @@
 // cube
 // [-solid_bake_extent, +solid_bake_extent]^3, by one compute dispatch
 // (shaders/procedural/bake_solid.comp.glsl, the fragment shaders' own function, reading the
-// material's Mapping uniform: the solid numbers are more than 128 bytes of push constants) in GpuScene's
-// upload (a DerivedImageRecorder FrameRenderer supplies). The material module samples it as
-// its sampler3D (kSolidVolumeImage), with the implicit level of detail: the volume has its
-// full 3D mip chain (solidVolumeLevels), each level a 2x2x2 box of the one below
+// material's Mapping uniform: the solid numbers are more than 128 bytes of push constants) in
+// GpuScene's upload (a DerivedImageRecorder FrameRenderer supplies). The material module samples it
+// as its sampler3D (kSolidVolumeImage), with the implicit level of detail: the volume has its full
+// 3D mip chain (solidVolumeLevels), each level a 2x2x2 box of the one below
 // (shaders/procedural/downsample_volume.comp.glsl, 3 taps along an odd side), so a minified
 // solid texture is filtered (the analytic path still point-samples); solid_mips = false keeps
 // level 0 only.

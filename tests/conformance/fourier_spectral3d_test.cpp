@@ -13,9 +13,9 @@
 #include "passes/technique.h"
 #include "tests/conformance/frame_readback.h"
 #include "tests/conformance/solid_bump_normals.h"
-#include "tests/harness/scene_render.h"
 #include "tests/conformance/spectral_readback.h"
 #include "tests/harness/gpu_test.h"
+#include "tests/harness/scene_render.h"
 
 #include <algorithm>
 #include <cmath>
@@ -252,8 +252,7 @@ background = [0.0, 0.0, 0.0]
         }
         return g;
     };
-    const SolidBumpErrors e =
-        solidBumpErrors(scene, hdr, 128, glm::dvec3(1.0), value, gradient);
+    const SolidBumpErrors e = solidBumpErrors(scene, hdr, 128, glm::dvec3(1.0), value, gradient);
     std::printf("[ measured ] spectral3d 32^3 as a bump height on the sphere: GPU normal vs the "
                 "lecture's N~ from the CPU's central differences of the volume, %llu pixels: max "
                 "%.3f deg, mean %.4f deg (%llu over 0.25 deg); vs the flipped perturbation mean "
@@ -263,7 +262,7 @@ background = [0.0, 0.0, 0.0]
     EXPECT_GT(e.lecture.pixels, 4000u);
     EXPECT_LT(e.lecture.max, 0.25);
     EXPECT_LT(e.lecture.mean(), 0.05);
-    EXPECT_GT(e.tilt.mean(), 1.0);                      // the volume bumps visibly
+    EXPECT_GT(e.tilt.mean(), 1.0);                    // the volume bumps visibly
     EXPECT_GT(e.flipped.mean(), 1.5 * e.tilt.mean()); // with the lecture's sign
 }
 

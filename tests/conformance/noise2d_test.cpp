@@ -91,8 +91,7 @@ TEST_F(Noise2d, GpuMatchesCpuReference) {
     for (size_t i = 0; i < points.size(); ++i) {
         const ref::NoiseSample2d cpu = ref::gradientNoise2d(glm::dvec2(points[i]), seed);
         value = std::max(value, std::abs(double(gpu[i].x) - cpu.value));
-        gradient = std::max(gradient,
-                            glm::length(glm::dvec2(gpu[i].y, gpu[i].z) - cpu.gradient));
+        gradient = std::max(gradient, glm::length(glm::dvec2(gpu[i].y, gpu[i].z) - cpu.gradient));
         range = std::max(range, std::abs(cpu.value));
     }
     std::printf("[ measured ] 2D gradient noise, 12000 points: max |GPU - CPU| value %.3g, "

@@ -37,7 +37,8 @@ shape = "cube"
 [mesh.material]
 technique = ")" +
            technique + R"("
-texture = ")" + texture +
+texture = ")" +
+           texture +
            R"("
 ambient = 1.0
 specular = 0.0
@@ -66,8 +67,8 @@ TEST_F(ParallaxSolid, ColourIsTheSolidTextureAtTheHitsObjectPoint) {
          "solid_mips = false\n"},
     };
     for (const auto& c : cases) {
-        const Scene hitScene =
-            checkedSceneFromText(cubeScene(c.technique, c.texture, "hit", c.extra), "parallax-solid");
+        const Scene hitScene = checkedSceneFromText(
+            cubeScene(c.technique, c.texture, "hit", c.extra), "parallax-solid");
         const Scene albedoScene = checkedSceneFromText(
             cubeScene(c.technique, c.texture, "albedo", c.extra), "parallax-solid");
         const ImageData hitView = renderHdr(ctx(), allocator(), hitScene);
@@ -111,7 +112,8 @@ TEST_F(ParallaxSolid, ColourIsTheSolidTextureAtTheHitsObjectPoint) {
                     "CPU's texture at the hit's object point: max %.2e, mean %.2e (linear); at "
                     "the mesh point instead: mean %.3f; mean |hit - mesh point| %.3f\n",
                     c.technique, c.texture, baked ? " baked 128^3" : "", n, worst, mean,
-                    atMesh / double(std::max<size_t>(n, 1)), offset / double(std::max<size_t>(n, 1)));
+                    atMesh / double(std::max<size_t>(n, 1)),
+                    offset / double(std::max<size_t>(n, 1)));
         EXPECT_GT(n, 3000u) << c.technique;
         // Analytic: float evaluation at the rasterized point, z through a half (<= 2.5e-5 of
         // object units here). Baked: trilinear interpolation of level 0 of 128^3 over
