@@ -186,8 +186,8 @@ std::vector<TechniqueInfo>& registry() {
         {"mirror",
          "a planar mirror by the virtual viewpoint: the whole frame recorded again for the camera "
          "reflected about the mirror's plane (oblique near plane at the mirror), read at the "
-         "mirror's own pixels; on the built-in plane",
-         mirrorParams(), make<MirrorTechnique>, checkMirrorMesh},
+         "mirror's own pixels; on any planar mesh (the plane found from its vertices)",
+         mirrorParams(), make<MirrorTechnique>},
         {"fur",
          "fur by shells (Lengyel et al. 2001): the base surface and `shells` instanced shells "
          "offset along the normal and bent by gravity, each showing a hashed strand density "

@@ -9,6 +9,7 @@
 #include "engine/mesh/shapes.h"
 #include "engine/mesh/teapot.h"
 #include "engine/render/builtin_textures.h"
+#include "engine/render/instance_mesh.h"
 #include "engine/render/sampled_image.h"
 #include "engine/render/upload.h"
 #include "engine/scene/model_images.h"
@@ -177,13 +178,10 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
           : instance.file.empty() ? "shape:" + instance.shape
                                   : "file:" + instance.file.string();
     if (meshes.count(key)) return *meshes.at(key);
-    // The teapot is built here rather than in makeShape: it is Newell's patch data, each patch
-    // with its own (u, v) as texture coordinates (engine/mesh/teapot.h).
+    // The teapot is Newell's patch data, each patch with its own (u, v) as texture coordinates
+    // (instanceMesh, engine/mesh/teapot.h); its control points are uploaded too.
     const bool teapot = instance.file.empty() && instance.shape == "teapot";
-    Mesh mesh = gltf                     ? instance.model->meshes.at(gltf->mesh)
-                : !instance.file.empty() ? loadObj(instance.file)
-                : teapot                 ? makeTeapot(kTeapotSegments, true)
-                                         : makeShape(instance.shape);
+    Mesh mesh = instanceMesh(instance);
     const std::string name = mesh.name.empty() ? instance.shape : mesh.name;
     auto gpu = std::make_unique<GpuMesh>();
     const VkDeviceSize vbytes = mesh.vertices.size() * sizeof(Vertex);

@@ -1,6 +1,8 @@
 #include "passes/mirror/mirror_technique.h"
 
 #include "engine/core/error.h"
+#include "engine/render/instance_mesh.h"
+#include "engine/scene/toml_reader.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
 #include "passes/frame/view_culling.h"
@@ -27,17 +29,25 @@ std::vector<ParamDecl> mirrorParams() {
                         "the mirror's reflectance, times the material's color")};
 }
 
-void checkMirrorMesh(const MeshInstance& mesh) {
-    if (!mesh.file.empty() || mesh.shape != "plane")
-        throw InputError("technique 'mirror' needs a planar mesh: shape = \"plane\"");
+MeshPlane checkMirrorPlane(const MeshPlane& plane, const glm::mat4& model, float worldSize,
+                           const std::string& meshName) {
+    const MeshPlane world = transformPlane(plane, model);
+    if (!world.valid())
+        throw InputError(meshName + ": technique 'mirror' needs a planar mesh with an area; this "
+                                    "one has none (or its transform flattens it)");
+    const float tolerance = kMirrorPlanarTolerance * worldSize;
+    if (!(world.deviation <= tolerance))
+        throw InputError(meshName + ": technique 'mirror' needs a planar mesh: its vertices lie up "
+                                    "to " +
+                         formatNumber(world.deviation) + " from their plane, more than " +
+                         formatNumber(tolerance) + " (" + formatNumber(kMirrorPlanarTolerance) +
+                         " of its size)");
+    return world;
 }
 
-std::optional<glm::vec4> mirrorPlane(const glm::mat4& model, glm::vec3 eye) {
-    // The built-in plane lies in y = 0 facing +y (engine/mesh/shapes.h).
-    glm::vec3 n =
-        glm::normalize(glm::transpose(glm::inverse(glm::mat3(model))) * glm::vec3(0, 1, 0));
-    const glm::vec3 p = glm::vec3(model * glm::vec4(0, 0, 0, 1));
-    float d = -glm::dot(n, p);
+std::optional<glm::vec4> mirrorPlane(const MeshPlane& plane, glm::vec3 eye) {
+    glm::vec3 n = plane.normal;
+    float d = -glm::dot(n, plane.point);
     const float side = glm::dot(n, eye) + d;
     if (std::abs(side) < 1e-6f) return std::nullopt;
     if (side < 0) n = -n, d = -d;
@@ -59,11 +69,44 @@ MirrorTechnique::MirrorTechnique(Context& ctx, SamplerCache& samplers) : ctx_(ct
     pipeline_ = createGraphicsPipeline(ctx, desc);
 }
 
+namespace {
+
+// The diagonal of the world bounds of `bounds` (object space) after `model`.
+float worldDiagonal(const Bounds& bounds, const glm::mat4& model) {
+    glm::vec3 low(INFINITY), high(-INFINITY);
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 c((corner & 1) ? bounds.max.x : bounds.min.x,
+                          (corner & 2) ? bounds.max.y : bounds.min.y,
+                          (corner & 4) ? bounds.max.z : bounds.min.z);
+        const glm::vec3 w(model * glm::vec4(c, 1.0f));
+        low = glm::min(low, w);
+        high = glm::max(high, w);
+    }
+    return glm::length(high - low);
+}
+
+std::string meshName(const MeshInstance& mesh, uint32_t i) {
+    return "'mesh." + std::to_string(i) + "' (" +
+           (mesh.file.empty() ? mesh.shape : mesh.file.filename().string()) + ")";
+}
+
+} // namespace
+
 void MirrorTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draws,
                               const FrameVariant&) const {
     for (uint32_t i : draws) {
-        const TechniqueParams& p = scene.draws()[i].instance->material.params;
-        resolved_.set(i, {float(p.number("mirror_resolution")), float(p.number("mirror_tint"))});
+        const GpuDraw& draw = scene.draws()[i];
+        const TechniqueParams& p = draw.instance->material.params;
+        // Planar under the draw's transform now; an affine transform keeps a plane a plane, so
+        // later transforms (live changes) need no new check.
+        auto plane = planes_.find(draw.mesh);
+        if (plane == planes_.end())
+            plane = planes_.emplace(draw.mesh, fitPlane(instanceMesh(*draw.instance))).first;
+        checkMirrorPlane(plane->second, draw.constants.model,
+                         worldDiagonal(draw.mesh->bounds, draw.constants.model),
+                         meshName(*draw.instance, i));
+        resolved_.set(i, {float(p.number("mirror_resolution")), float(p.number("mirror_tint")),
+                          plane->second});
     }
 }
 
@@ -73,7 +116,8 @@ void MirrorTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
     std::vector<SurfaceDraw> list;
     for (uint32_t i : draws) {
         const Resolved& s = resolved_.at(i, "mirror");
-        const auto plane = mirrorPlane(scene.draws()[i].constants.model, frame.camera.position);
+        const auto plane = mirrorPlane(transformPlane(s.plane, scene.draws()[i].constants.model),
+                                       frame.camera.position);
         if (!plane) continue; // seen edge-on from its own plane: nothing to reflect
         ViewDesc view;
         view.name = frame.passName("mirror " + std::to_string(i));

@@ -108,6 +108,19 @@ TEST_F(CliErrors, BumpOnObjWithoutUv) {
     expectInputError(scene.string(), "'mesh.0': technique 'bump' needs the mesh's uv");
 }
 
+// The planar mirror takes any planar mesh: a bent OBJ (one corner of a quad lifted) or a
+// built-in shape that is not flat is refused, naming the mesh and how far it strays.
+TEST_F(CliErrors, MirrorOnABentMesh) {
+    write("bent.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0.1\nv -1 1 0\nf 1 2 3\nf 1 3 4\n");
+    const fs::path scene = write("mirror.toml", "[[mesh]]\nfile = \"bent.obj\"\n[mesh.material]\n"
+                                                "technique = \"mirror\"\n[output]\nwidth = 32\n"
+                                                "height = 32\n");
+    expectInputError(scene.string(), "'mesh.0' (bent.obj): technique 'mirror' needs a planar "
+                                     "mesh: its vertices lie up to 0.02498");
+    expectInputError("quad --technique mirror --set mesh.0.shape=cube",
+                     "'mesh.0' (cube): technique 'mirror' needs a planar mesh");
+}
+
 // Environment map + bump map: the environment it reflects must be there, and (as for bump) the
 // mesh's uv.
 TEST_F(CliErrors, EmbmNeedsEnvironmentAndUv) {

@@ -5,6 +5,7 @@
 // Pixels within a pixel and a half of an outline are left out (rasterization and the 64 x 32
 // mesh decide those). And a green sphere behind the mirror (under the floor) must change
 // nothing: the oblique near plane keeps it out of the reflected view.
+#include "engine/core/error.h"
 #include "engine/io/save_image.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
@@ -14,6 +15,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 
 namespace texel::test {
 namespace {
@@ -24,7 +26,11 @@ const glm::vec3 kCenter(0, 0.6f, 0);
 constexpr float kRadius = 0.5f;
 const glm::vec3 kRed(1.0f, 0.2f, 0.1f);
 
-std::string sceneText(const std::filesystem::path& env, bool hiddenSphere) {
+// The mirror floor's [[mesh]] keys: the built-in plane scaled to the floor, by default.
+const char* kPlaneFloor = "shape = \"plane\"\nscale = [3, 1, 3]\n";
+
+std::string sceneText(const std::filesystem::path& env, bool hiddenSphere,
+                      const std::string& floor = kPlaneFloor) {
     std::string text = R"([camera]
 position = [0, 1.2, 3.5]
 target = [0, 0.2, 0]
@@ -33,9 +39,7 @@ fov = 45
 file = ")" + env.string() +
                        R"("
 [[mesh]]
-shape = "plane"
-scale = [3, 1, 3]
-[mesh.material]
+)" + floor + R"([mesh.material]
 technique = "mirror"
 [[mesh]]
 shape = "sphere"
@@ -154,6 +158,72 @@ TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
                 (unsigned long long)changed);
     EXPECT_EQ(changed, 0u);
     if (bad > checked / 200) saveImage(dir / "mirror.exr", hdr);
+}
+
+// A quad (two triangles) in the object's z = 0 plane, [-1, 1]^2, its corner (1, 1) lifted by
+// `lift` along z, as OBJ text.
+std::string quadObj(float lift) {
+    return "v -1 -1 0\nv 1 -1 0\nv 1 1 " + std::to_string(lift) +
+           "\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
+           "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+}
+
+std::filesystem::path writeFile(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+// Any planar mesh is a mirror about the plane its vertices lie in: an OBJ quad in its own
+// z = 0 plane, turned and scaled onto the floor (rotate -90 about x: z = 0 becomes y = 0), gives
+// the built-in plane's picture; a quad with one corner lifted is refused, naming the mesh and
+// how far it strays from its plane.
+TEST_F(Mirror, APlanarObjMirrorsAsThePlaneDoesAndABentOneIsRefused) {
+    const std::filesystem::path dir = testOutputDir() / "mirror_obj";
+    std::filesystem::create_directories(dir);
+    const ImageData env = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", env);
+    const std::filesystem::path quad = writeFile(dir / "quad.obj", quadObj(0));
+    const std::string objFloor =
+        "file = \"" + quad.string() + "\"\nscale = [3, 3, 1]\nrotate = [-90, 0, 0]\n";
+    const ImageData plane = renderHdr(
+        ctx(), allocator(), loadSceneText(sceneText(dir / "synthetic.exr", true), "mirror", dir));
+    const ImageData obj =
+        renderHdr(ctx(), allocator(),
+                  loadSceneText(sceneText(dir / "synthetic.exr", true, objFloor), "mirror", dir));
+    double most = 0;
+    uint64_t differ = 0;
+    for (uint32_t y = 0; y < kH; ++y)
+        for (uint32_t x = 0; x < kW; ++x) {
+            const double d = glm::length(glm::dvec3(hdrTexel(obj, x, y) - hdrTexel(plane, x, y)));
+            most = std::max(most, d);
+            differ += d > 1e-3;
+        }
+    std::printf("[ measured ] OBJ quad mirror against the built-in plane's: %llu of %u pixels "
+                "differ by more than 1e-3, largest difference %.2g\n",
+                (unsigned long long)differ, kW * kH, most);
+    // A few outline pixels may differ (the plane's grid and the quad's two triangles cover the
+    // same rectangle, but their edges are rasterized from different vertices); measured: none.
+    EXPECT_LE(differ, 16u) << "the OBJ mirror's picture is not the plane's";
+    if (differ > 16) saveImage(dir / "obj_mirror.exr", obj);
+
+    // One corner lifted by 0.1 (the scale leaves z alone): the fitted plane is 0.025 from every
+    // corner, against a tolerance of 1e-3 of the mirror's 8.5 diagonal.
+    const std::filesystem::path bent = writeFile(dir / "bent.obj", quadObj(0.1f));
+    const std::string bentFloor =
+        "file = \"" + bent.string() + "\"\nscale = [3, 3, 1]\nrotate = [-90, 0, 0]\n";
+    const Scene bentScene =
+        loadSceneText(sceneText(dir / "synthetic.exr", false, bentFloor), "mirror", dir);
+    try {
+        FrameRenderer renderer(ctx(), allocator(), bentScene, VK_FORMAT_R8G8B8A8_SRGB);
+        ADD_FAILURE() << "a bent mesh was accepted as a mirror";
+    } catch (const InputError& e) {
+        const std::string message = e.what();
+        std::printf("[ message  ] %s\n", message.c_str());
+        EXPECT_NE(message.find("'mesh.0' (bent.obj)"), std::string::npos) << message;
+        EXPECT_NE(message.find("needs a planar mesh"), std::string::npos) << message;
+        EXPECT_NE(message.find("up to 0.0"), std::string::npos) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
 }
 
 } // namespace
