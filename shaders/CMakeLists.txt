@@ -116,7 +116,9 @@ texel_shader_variants(bench/background_ablation.frag.glsl
     lod0           "LOD0"
     fetch          "FETCH"
     constant       "CONSTANT"
-    no_output      "NO_OUTPUT")
+    no_output      "NO_OUTPUT"
+    no_clamp       "NO_CLAMP"
+    one_scale      "ONE_SCALE")
 texel_shader_variants(bench/background_ray_ablation.frag.glsl
     baseline       ""
     implicit       "IMPLICIT"
@@ -133,7 +135,9 @@ texel_shader_variants(bench/embm_ablation.frag.glsl
     tap_bias2      "TAP_BIAS2"
     smooth_const   "SMOOTH_N;TAP_CONST"
     no_lights      "NO_LIGHTS"
-    no_fresnel     "NO_FRESNEL")
+    no_fresnel     "NO_FRESNEL"
+    no_trig        "NO_TRIG"
+    no_cofactor    "NO_COFACTOR")
 # Level 0 of relief's max-mip quadtree (relief_accel = "quadtree"): from a height image or a
 # built-in function.
 texel_shader_variants(parallax/height_max.comp.glsl  image "IMAGE=1"  function "IMAGE=0")

@@ -7,6 +7,9 @@
 //   FETCH     texelFetch of level 0 at the nearest texel: no filtering, no level of detail
 //   CONSTANT  no tap: the face coordinate as a colour
 //   NO_OUTPUT the tap written as it is (no intensity, exposure nor clamp)
+//   NO_CLAMP  intensity and exposure as in frameOutput, no clamp (the 8-bit UNORM attachment's
+//             conversion clamps)
+//   ONE_SCALE one factor (the exposure's uniform standing in for intensity x exposure), no clamp
 #define TEXEL_ENVIRONMENT_BINDINGS
 #include "environment.glsl"
 #include "frame.glsl"
@@ -29,8 +32,12 @@ void main() {
 #else
     vec3 c = texture(envCubeLayers, vec3(faceST, faceLayer)).rgb;
 #endif
-#ifdef NO_OUTPUT
+#if defined(NO_OUTPUT)
     outColor = vec4(c, 1.0);
+#elif defined(NO_CLAMP)
+    outColor = vec4(env.params.x * c * frame.display.x, 1.0);
+#elif defined(ONE_SCALE)
+    outColor = vec4(c * frame.display.x, 1.0);
 #else
     outColor = frameOutput(env.params.x * c);
 #endif

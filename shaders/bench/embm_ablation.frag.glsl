@@ -13,12 +13,24 @@
 //   TAP_BIAS2  the cube tap with the implicit level biased by +2 (coarser, still trilinear)
 //   NO_LIGHTS  the lit base colour is the albedo alone (no lights' loop)
 //   NO_FRESNEL the reflection's weight is env_mix (no Schlick term)
+//   NO_TRIG    every sin and cos replaced by a linear stand-in (the analytic frames' and the sine
+//              height's trigonometry: not the picture)
+//   NO_COFACTOR N~ to world by the model matrix's 3x3 itself (exact for the bench's uniform
+//              scales up to length, which the normalize removes): the cofactor's cost
+#ifdef NO_TRIG
+#define sin(x) (0.3 * (x))
+#define cos(x) (1.0 - 0.2 * (x))
+#endif
 #define TEXEL_DRAW_TECHNIQUE_VEC4
 #define TEXEL_ENVIRONMENT_BINDINGS
 #define TEXEL_ENVIRONMENT_BINDING 8
 #include "environment.glsl"
 #include "lighting.glsl"
 #include "surface_material.glsl"
+#ifdef NO_COFACTOR
+#include "parametric_surfaces.glsl"
+#define worldNormal(model, n) normalize(mat3(model) * (n))
+#endif
 #include "bump_normal.glsl"
 
 layout(location = 0) out vec4 outColor;

@@ -9,20 +9,24 @@
 #include "passes/envmap/background_pass.h"
 #include "passes/envmap/environment_map.h"
 #include "shader_ablation.h"
-#include "shaders/bench/background_ablation_baseline.frag.h"
 #include "shaders/bench/background_ablation_constant.frag.h"
 #include "shaders/bench/background_ablation_fetch.frag.h"
 #include "shaders/bench/background_ablation_lod0.frag.h"
+#include "shaders/bench/background_ablation_no_clamp.frag.h"
 #include "shaders/bench/background_ablation_no_output.frag.h"
+#include "shaders/bench/background_ablation_one_scale.frag.h"
+#include "shaders/bench/background_nothing.vert.h"
 #include "shaders/bench/background_ray_ablation_baseline.frag.h"
 #include "shaders/bench/background_ray_ablation_constant.frag.h"
 #include "shaders/bench/background_ray_ablation_implicit.frag.h"
 #include "shaders/bench/background_ray_ablation_no_clamp.frag.h"
 #include "shaders/bench/background_ray_ablation_no_select.frag.h"
 #include "shaders/bench/embm_ablation_baseline.frag.h"
+#include "shaders/bench/embm_ablation_no_cofactor.frag.h"
 #include "shaders/bench/embm_ablation_no_fresnel.frag.h"
 #include "shaders/bench/embm_ablation_no_lights.frag.h"
 #include "shaders/bench/embm_ablation_smooth_const.frag.h"
+#include "shaders/bench/embm_ablation_no_trig.frag.h"
 #include "shaders/bench/embm_ablation_smooth_n.frag.h"
 #include "shaders/bench/embm_ablation_tap_bias2.frag.h"
 #include "shaders/bench/embm_ablation_tap_const.frag.h"
@@ -30,6 +34,7 @@
 #include "shaders/bench/embm_ablation_tap_lod0.frag.h"
 #include "shaders/bench/embm_ablation_tap_lod4.frag.h"
 #include "shaders/envmap/background.frag.h"
+#include "shaders/envmap/background.vert.h"
 #include "shaders/envmap/background_ray.frag.h"
 #include "shaders/envmap/embm.frag.h"
 #include "trivial_pass.h"
@@ -96,7 +101,8 @@ Ablation raysCase(const std::string& label, std::span<const uint32_t> shader, bo
     return a;
 }
 
-// The background alone, direct display; "clear only" is the same frame without it.
+// The background alone, direct display; "drawing nothing" is the production frame with no
+// fragment drawn (its vertices outside the clip volume).
 std::vector<Ablation> backgroundAblations() {
     return {
         {"background: production (faces, level 0, no clear)", {}},
@@ -108,6 +114,9 @@ std::vector<Ablation> backgroundAblations() {
          spirvOf(spv_bench_background_ablation_constant_frag)},
         {"background: the tap as it is (no intensity, exposure, clamp)",
          spirvOf(spv_bench_background_ablation_no_output_frag)},
+        {"background: intensity and exposure, no clamp",
+         spirvOf(spv_bench_background_ablation_no_clamp_frag)},
+        {"background: one factor, no clamp", spirvOf(spv_bench_background_ablation_one_scale_frag)},
         raysCase("background rays (one triangle, per-pixel face selection)", {}),
         raysCase("background rays, the colour cleared first", {}, true),
         raysCase("background rays: texture() instead of textureLod 0",
@@ -155,6 +164,10 @@ std::vector<Ablation> embmAblations() {
         {"embm: no lights (albedo as the lit base)",
          spirvOf(spv_bench_embm_ablation_no_lights_frag), embm},
         {"embm: no Schlick term", spirvOf(spv_bench_embm_ablation_no_fresnel_frag), embm},
+        {"embm: no sin/cos (linear stand-ins: not the picture)",
+         spirvOf(spv_bench_embm_ablation_no_trig_frag), embm},
+        {"embm: N~ to world by the model's 3x3, not its cofactor",
+         spirvOf(spv_bench_embm_ablation_no_cofactor_frag), embm},
         {"embm: cube sampler's mip filter NEAREST (one level a pixel)",
          {},
          embm,
@@ -182,9 +195,12 @@ void BM_BackgroundAblation(benchmark::State& state) {
         setBackgroundMeasurement({});
         cases.push_back(cpuAndGpuFrameCase(a.label, *renderers.back()));
     }
-    renderers.push_back(rendererReplacing(envmapBackgroundScene(false), "envmap_ablation",
-                                          spirvOf(spv_envmap_background_frag), {}));
-    cases.push_back(cpuAndGpuFrameCase("background ablation: clear only", *renderers.back()));
+    // The reference each row is read against: the production frame drawing nothing (the same
+    // passes, loads and clears: envmap_bench.cpp's BM_Background).
+    renderers.push_back(rendererReplacing(envmapBackgroundScene(true), "envmap_ablation",
+                                          spirvOf(spv_envmap_background_vert),
+                                          spirvOf(spv_bench_background_nothing_vert)));
+    cases.push_back(cpuAndGpuFrameCase("background ablation: drawing nothing", *renderers.back()));
     TrivialPass trivial(1280, 720);
     cases.push_back({"background ablation: trivial", [&trivial] {
                          timespec a{}, b{};
@@ -221,12 +237,13 @@ BENCHMARK(BM_EmbmAblation)->Iterations(7)->UseManualTime()->Unit(benchmark::kMil
 
 void printEnvmapAblations() {
     const double trivial = median("background ablation: trivial"),
-                 clear = median("background ablation: clear only");
+                 clear = median("background ablation: drawing nothing");
     if (trivial > 0) {
-        const double clearCpu = median("background ablation: clear only cpu");
+        const double clearCpu = median("background ablation: drawing nothing cpu");
         std::printf("\n| background alone, direct display, 1280x720: what is replaced | frame GPU "
-                    "ms | pass (frame - clear %.2f) / trivial %.2f | process CPU ms | pass CPU "
-                    "(frame - clear %.2f) / trivial CPU %.2f |\n|---|---|---|---|---|\n",
+                    "ms | pass (frame - the frame drawing nothing %.2f) / trivial %.2f | process "
+                    "CPU ms | pass CPU (frame - drawing nothing %.2f) / trivial CPU %.2f "
+                    "|\n|---|---|---|---|---|\n",
                     clear, trivial, clearCpu, median("background ablation: trivial cpu"));
         for (const Ablation& a : backgroundAblations()) {
             const double ms = median(a.label), cpu = median(a.label + " cpu");

@@ -2,8 +2,9 @@
 // (BENCHMARKS.md, "Environment mapping"; issue 19's goals):
 //  - `envmap` and `embm` frames against the forward technique on the same meshes (a floor, a
 //    sphere and a torus at 1280x720, as texel-bench-techniques draws them), goal <= 1.3x;
-//  - the background pass (a frame with only the environment behind it, less the same empty
-//    frame without it: both HDR + tonemap) against the trivial full-screen pass, goal <= 2x;
+//  - the background pass (a frame with only the environment behind it, less the same frame
+//    drawing nothing: the same load and clear behaviour) against the trivial full-screen pass,
+//    goal <= 2x;
 //  - making a 2048x1024 lat-long map into the cube with its mips, the sphere map and the GGX
 //    prefiltered levels (EnvironmentMap's make graph, per-pass GPU timestamps: compute work,
 //    where lavapipe's timestamps are right) against the bandwidth bound (each pass's bytes read
@@ -18,6 +19,9 @@
 #include "envmap_ablation.h"
 #include "frame_cases.h"
 #include "passes/envmap/environment_map.h"
+#include "shader_ablation.h"
+#include "shaders/bench/background_nothing.vert.h"
+#include "shaders/envmap/background.vert.h"
 #include "trivial_pass.h"
 
 #include <cmath>
@@ -119,30 +123,36 @@ void BM_Frames(benchmark::State& state) {
 
 BENCHMARK(BM_Frames)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 
-// The background pass alone is a frame with only the environment behind it less the same
-// empty frame (its clear, and with HDR its tonemap pass): with direct display (the pass writes
-// the display format, as the trivial pass does) and, as before direct display took
-// backgrounds, HDR + tonemap.
+// The background pass: a frame with only the environment behind it, and the same frame with
+// the background's vertices moved outside the clip volume (shaders/bench/
+// background_nothing.vert.glsl): the same passes, attachments, loads and clears (the colour
+// neither cleared nor loaded where the background covers the view, the depth cleared for the
+// stages after it), uniforms and readback, no fragment drawn. Their difference is the drawing
+// alone; the trivial pass is timed whole (its clear and its draw) and without its draw. With
+// direct display (the pass writes the display format, as the trivial pass does) and HDR.
 void BM_Background(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<Case> cases;
     struct Frame {
         const char* key;
-        bool environment, direct;
+        bool nothing, direct;
     };
-    const Frame frames[] = {{"background, direct display", true, true},
-                            {"clear only", false, true},
-                            {"background", true, false},
-                            {"clear only, HDR + tonemap", false, false}};
-    for (const auto& [key, environment, direct] : frames) {
-        renderers.push_back(bench::renderer(
-            loadSceneText(bench::envmapBackgroundScene(environment), "envmap_bench", "."), false,
-            direct));
+    const Frame frames[] = {{"background, direct display", false, true},
+                            {"background drawing nothing, direct display", true, true},
+                            {"background, HDR + tonemap", false, false},
+                            {"background drawing nothing, HDR + tonemap", true, false}};
+    for (const auto& [key, nothing, direct] : frames) {
+        renderers.push_back(bench::rendererReplacing(
+            bench::envmapBackgroundScene(true), "envmap_bench",
+            spirvOf(spv_envmap_background_vert),
+            nothing ? spirvOf(spv_bench_background_nothing_vert) : std::span<const uint32_t>(),
+            kDisplayFormat, direct));
         FrameRenderer& r = *renderers.back();
         cases.push_back({key, [&r] { return frameMs(r); }});
     }
     bench::TrivialPass trivial(kWidth, kHeight);
     cases.push_back({"trivial", [&trivial] { return trivial.frame(); }});
+    cases.push_back({"trivial, clear only", [&trivial] { return trivial.frame(false); }});
     bench::runCases(state, cases);
 }
 
@@ -182,22 +192,32 @@ void printTables() {
             std::printf("| %s | %.2f | %.2fx |\n", t.label.c_str(), median(t.label),
                         median(t.label) / forward);
 
-    const double bg = median("background"), clearHdr = median("clear only, HDR + tonemap"),
-                 bgDirect = median("background, direct display"), clear = median("clear only"),
-                 trivial = median("trivial");
-    if (trivial > 0)
-        std::printf("\n| 1280x720 | GPU ms | / trivial |\n|---|---|---|\n"
-                    "| trivial full-screen pass (display format) | %.2f | 1 |\n"
-                    "| empty scene, direct display (a clear) | %.2f | %.2fx |\n"
-                    "| environment background frame, direct display | %.2f | %.2fx |\n"
-                    "| **background pass, direct** (the frame less the empty direct one) | %.2f | "
-                    "%.2fx |\n"
-                    "| empty scene, HDR + tonemap | %.2f | %.2fx |\n"
-                    "| environment background frame (HDR + tonemap) | %.2f | %.2fx |\n"
-                    "| background pass, HDR (the frame less the empty HDR one) | %.2f | %.2fx |\n",
-                    trivial, clear, clear / trivial, bgDirect, bgDirect / trivial, bgDirect - clear,
-                    (bgDirect - clear) / trivial, clearHdr, clearHdr / trivial, bg, bg / trivial,
-                    bg - clearHdr, (bg - clearHdr) / trivial);
+    // Each "pass" row is the frame less the same frame drawing nothing (BM_Background): both
+    // with the same load and clear behaviour, so the difference is the background's drawing.
+    const double trivial = median("trivial"), trivialClear = median("trivial, clear only");
+    const double trivialDraw = trivial - trivialClear;
+    if (trivial > 0 && trivialDraw > 0) {
+        std::printf("\n| 1280x720, BM_Background | GPU ms | / trivial pass | / trivial draw |\n"
+                    "|---|---|---|---|\n"
+                    "| trivial full-screen pass (its clear + one blended constant triangle, "
+                    "8-bit sRGB) | %.2f | 1 | |\n"
+                    "| trivial pass's draw (the pass less its clear alone, %.2f) | %.2f | %.2fx "
+                    "| 1 |\n",
+                    trivial, trivialClear, trivialDraw, trivialDraw / trivial);
+        for (const char* mode : {"direct display", "HDR + tonemap"}) {
+            const double frame = median(std::string("background, ") + mode),
+                         nothing = median(std::string("background drawing nothing, ") + mode);
+            std::printf("| background frame, %s (uniforms, the pass with the view's depth clear, "
+                        "%s readback) | %.2f | %.2fx | |\n"
+                        "| the same frame drawing nothing (same passes, loads, clears) | %.2f | "
+                        "%.2fx | |\n"
+                        "| **background pass, %s: its drawing** (frame less the frame drawing "
+                        "nothing) | %.2f | **%.2fx** | %.2fx |\n",
+                        mode, std::string(mode) == "direct display" ? "" : "tonemap,", frame,
+                        frame / trivial, nothing, nothing / trivial, mode, frame - nothing,
+                        (frame - nothing) / trivial, (frame - nothing) / trivialDraw);
+        }
+    }
 
     // Bytes each stage must at least read and write (RGBA16F, 8 bytes a texel): the
     // conversion reads the lat-long level 0 once and writes the six faces; a mip chain reads

@@ -1,7 +1,8 @@
 #pragma once
 // The benchmarks' floor (frame_bench, envmap_bench): one full-screen triangle writing a constant
 // colour, blended so llvmpipe cannot skip the shading (LAVAPIPE.md: opaque overdraw is dropped
-// per tile), timed by its GPU timestamps.
+// per tile), timed by its GPU timestamps. `frame(false)` is the same pass without its draw (its
+// clear alone), so the draw's own cost is the difference.
 #include "engine/graph/transient_cache.h"
 #include "engine/render/pipeline.h"
 #include "frame_cases.h"
@@ -25,7 +26,7 @@ class TrivialPass {
         desc.alphaBlend = true;
         pipeline_ = createGraphicsPipeline(device().ctx, desc);
     }
-    double frame() {
+    double frame(bool draw = true) {
         RenderGraph graph;
         graph.useTransientCache(cache_);
         ImageHandle image = graph.createImage("constant target", target_);
@@ -38,6 +39,7 @@ class TrivialPass {
                 out.out = b.colorAttachment(image, AttachmentLoad::clearColor(0, 0, 0, 1));
             },
             [&](const PassResources&, const Data&, VkCommandBuffer cmd) {
+                if (!draw) return;
                 pipeline_.bind(cmd);
                 vkCmdDraw(cmd, 3, 1, 0, 0);
             });
