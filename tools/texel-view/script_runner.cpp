@@ -37,6 +37,11 @@ bool ScriptRunner::waitsAt(uint32_t frame) const {
     });
 }
 
+bool ScriptRunner::timesFrames() const {
+    return std::any_of(steps_.begin(), steps_.end(),
+                       [](const ScriptStep& s) { return s.action == ScriptAction::FrameTime; });
+}
+
 void ScriptRunner::pressClick(uint32_t frame) {
     if (!click_) return;
     ImGuiIO& io = ImGui::GetIO();

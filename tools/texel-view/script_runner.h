@@ -35,6 +35,8 @@ class ScriptRunner {
     void pressClick(uint32_t frame);
     // Whether a step waits before `frame` (the shader watch then looks at once).
     bool waitsAt(uint32_t frame) const;
+    // Whether a step is a frametime (the presenter then splits each frame's wait off its present).
+    bool timesFrames() const;
 
   private:
     const std::vector<ScriptStep>& steps_;

@@ -34,6 +34,7 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
     if (!options.vsync) s.setVsync(false);
 
     ScriptRunner script(options.script);
+    s.presenter.setTimed(script.timesFrames());
     auto start = std::chrono::steady_clock::now();
     auto last = start;
     uint32_t frame = 0, framesThisSecond = 0;
@@ -56,9 +57,13 @@ void showFrames(const ViewerOptions& options, Window& window, Context& ctx) {
             latencyInput = 0;
         }
         const auto now = std::chrono::steady_clock::now();
-        if (submitted) // the frame before: its wall time and its passes' GPU times
+        if (submitted) { // the frame before: its wall time and its passes' GPU times
+            std::vector<PassTiming> passes = s.timer.results();
+            for (const PassTiming& p : passes)
+                s.presenter.split().gpu += p.ms;
             s.panel.addFrame(std::chrono::duration<double, std::milli>(now - last).count(),
-                             s.timer.results());
+                             std::move(passes));
+        }
         submitted = false;
         last = now;
 

@@ -90,6 +90,10 @@ void WindowPresenter::submitAndPresent(uint32_t image) {
     submit.pSignalSemaphoreInfos = &signal;
     TEXEL_VK(vkQueueSubmit2(ctx_.queue(), 1, &submit, sync_.fence));
     split_.lap(split_.submit);
+    if (timed_) {
+        waitForFrame();
+        split_.lap(split_.rendering);
+    }
 
     VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
     present.waitSemaphoreCount = 1;

@@ -42,6 +42,8 @@ class WindowPresenter {
     bool vsync() const { return vsync_; }
     // The frames' wall time by step since the last restart (the script's frametime).
     FrameSplit& split() { return split_; }
+    // While timed, each frame's fence is waited before its present (FrameSplit's "rendering").
+    void setTimed(bool timed) { timed_ = timed; }
 
   private:
     Context& ctx_;
@@ -51,6 +53,7 @@ class WindowPresenter {
     bool outOfDate_ = false; // an acquire or present said so: made again at the next ready()
     bool minimized_ = false; // waiting for a restore
     bool vsync_ = true;
+    bool timed_ = false;
     FrameSplit split_;
 };
 
