@@ -40,6 +40,32 @@ TEST(Viewer, PresentsTheSameFrameAsTheOffscreenRenderer) {
     fs::remove_all(dir);
 }
 
+// A script's frametime step splits a frame's wall time (issue 24): with a frametime in the
+// script the presenter waits for the frame's fence before presenting, so the split has the
+// rendering apart from the present, and the frame's own timestamps beside them.
+TEST(Viewer, FrameTimeSplitsTheRenderingOffThePresent) {
+    if (!haveXvfb()) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+    const fs::path dir = testDir("frametime");
+    const std::string script = (dir / "frametime.txt").string();
+    std::ofstream(script) << "4 frametime\n8 frametime 4\n";
+    ASSERT_EQ(runInWindow(dir, " quad --width 96 --height 64 --no-panel --validate --frames 9 "
+                               "--script " + script),
+              0)
+        << readText(dir / "texel-view.err");
+    const std::string out = readText(dir / "texel-view.out");
+    const std::string line = out.substr(out.rfind("a frame:"));
+    std::printf("[ measured ] %s", line.c_str());
+    double rendering = -1, present = -1, stamps = -1;
+    ASSERT_EQ(std::sscanf(after(line, "rendering ", ",").c_str(), "%lf", &rendering), 1) << line;
+    ASSERT_EQ(std::sscanf(after(line, "present ", " ").c_str(), "%lf", &present), 1) << line;
+    ASSERT_EQ(std::sscanf(after(line, "its timestamps ", " ").c_str(), "%lf", &stamps), 1)
+        << line;
+    EXPECT_GT(rendering, 0.0); // the fence was waited between submit and present
+    EXPECT_GT(present, 0.0);
+    EXPECT_GT(stamps, 0.0); // the frames' passes were timed
+    fs::remove_all(dir);
+}
+
 // Live changes through --script (FrameRenderer::apply): a material value before frame 1, a
 // technique before frame 2; the frame shown after them equals texel-render's frame of the scene
 // with the same --set options.
