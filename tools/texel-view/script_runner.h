@@ -36,6 +36,8 @@ class ScriptRunner {
     // Whether a step waits before `frame` (the scene file's and the shaders' watches then look
     // at once).
     bool waitsAt(uint32_t frame) const;
+    // Whether a step is a frametime (the presenter then splits each frame's wait off its present).
+    bool timesFrames() const;
 
   private:
     const std::vector<ScriptStep>& steps_;
