@@ -79,7 +79,7 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
         d.index = i;
         d.pipeline = s.pipeline;
         d.setConstants(BumpConstants{scene.draws()[i].constants, s.height});
-        d.bindings = materialBindings(r, s.baseSampler, sampler_);
+        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
         appendBumpSurfaceBindings(d.bindings, r, sampler_);
     }
     addSurfacePass(graph, frame, scene, "bump", std::move(list));

@@ -359,7 +359,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
         items.push_back({r.surface, r.wireframe,
                          constantsFrom(scene.draws()[i].constants, r, frame.extent, 0.0f),
                          &r.batches, resources, r.shape.tessellated,
-                         materialBindings(resources, r.baseSampler, sampler_)});
+                         materialBindings(resources, r.baseSampler, materialSamplers_.solid())});
     }
     const Data& data = graph.addPass<Data>(
         frame.passName("displacement"), PassKind::Graphics,

@@ -77,7 +77,7 @@ void EmbmTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
         d.index = i;
         d.pipeline = s.pipeline;
         d.setConstants(EmbmConstants{scene.draws()[i].constants, s.params});
-        d.bindings = materialBindings(r, s.baseSampler, sampler_);
+        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
         appendBumpSurfaceBindings(d.bindings, r, sampler_);
         appendEnvironmentBindings(d.bindings, frame.environment, kEmbmEnvironmentBinding);
     }

@@ -266,7 +266,7 @@ void EnvmapProbes::record(RenderGraph& graph, FrameResources& frame, const GpuSc
         d.index = i;
         d.pipeline = s.size > 0 && !dynamic ? s.nested : s.pipeline;
         d.setConstants(ProbeConstants{scene.draws()[i].constants, s.params});
-        d.bindings = materialBindings(r, s.baseSampler, sampler_);
+        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
         // The environment's bindings, the cube (and its prefiltered levels) the probe's.
         EnvironmentResources probeEnv = env;
         probeEnv.cube = cube;

@@ -78,7 +78,7 @@ void EnvmapTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
         d.index = i;
         d.pipeline = s.pipeline;
         d.setConstants(EnvmapConstants{scene.draws()[i].constants, s.params});
-        d.bindings = materialBindings(r, s.baseSampler, sampler_);
+        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
         appendEnvironmentBindings(d.bindings, frame.environment, kEnvironmentBinding);
     }
     if (!probes.empty()) probes_.record(graph, frame, scene, probes);

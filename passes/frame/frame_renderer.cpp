@@ -90,6 +90,7 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     duringStage("creating the techniques' pipelines", [&] {
         assignTechniques();
         variant_.uber = options.uberShaders;
+        variant_.solidLevelZeroWhenMagnified = options.solidLevelZeroWhenMagnified;
         planShadowMaps();
         fitVariant();
         for (const TechniqueDraws& t : techniques_)

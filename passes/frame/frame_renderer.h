@@ -57,6 +57,8 @@ struct FrameRendererOptions {
     // Measurement and tests only (texel-bench-peer's quad ablation): how every image colour
     // texture is stored, instead of texel's choice (Auto; engine/render/color_texture_storage.h).
     ColorTextureStorage colorTextureStorage = ColorTextureStorage::Auto;
+    // Measurement and tests only: FrameVariant::solidLevelZeroWhenMagnified.
+    bool solidLevelZeroWhenMagnified = true;
 };
 
 // What one FrameRenderer::apply did.

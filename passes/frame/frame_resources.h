@@ -54,6 +54,10 @@ struct FrameVariant {
     // FrameUniforms::display), which is what the separate tonemap pass would have made of the
     // HDR image; no HDR image and no tonemap pass then.
     VkFormat display = VK_FORMAT_UNDEFINED;
+    // A baked solid texture's volume is sampled at level 0 alone where it is provably magnified
+    // over its draw (solidVolumeMagnified: the same picture, cheaper on llvmpipe). False
+    // (measurement only, texel-bench-solid's "mip chain always" row): its whole chain always.
+    bool solidLevelZeroWhenMagnified = true;
 
     // The colour format of the view's target and of every surface pipeline.
     VkFormat colorFormat() const { return display == VK_FORMAT_UNDEFINED ? kHdrFormat : display; }

@@ -293,7 +293,7 @@ void FurTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuSc
         const Resolved& r = resolved_.at(i, "fur");
         SurfaceDraw d;
         d.index = i;
-        d.bindings = materialBindings(frame.scene.draws[i], r.baseSampler, sampler_);
+        d.bindings = materialBindings(frame.scene.draws[i], r.baseSampler, materialSamplers_.solid());
         d.bindings.push_back(lengthMapBinding(frame.scene.draws[i], sampler_));
         FurConstants c{scene.draws()[i].constants, r.fur};
         if (r.base) {

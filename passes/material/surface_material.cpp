@@ -127,8 +127,19 @@ std::vector<DescriptorBinding> materialDescriptorBindings() {
             {kSolidTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment}};
 }
 
+namespace {
+SamplerDesc solidVolumeSampler(bool levelZero) {
+    SamplerDesc s; // trilinear
+    s.addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    if (levelZero) s.maxLod = 0.0f;
+    return s;
+}
+} // namespace
+
 MaterialSamplers::MaterialSamplers(Context& ctx, SamplerCache& samplers)
-    : samplers_(samplers), maxAnisotropy_(ctx.features().samplerAnisotropy ? 16.0f : 1.0f) {}
+    : samplers_(samplers), maxAnisotropy_(ctx.features().samplerAnisotropy ? 16.0f : 1.0f),
+      solid_(samplers.get(solidVolumeSampler(false))),
+      solidLevelZero_(samplers.get(solidVolumeSampler(true))) {}
 
 VkSampler MaterialSamplers::of(const Material& m) const {
     SamplerDesc s; // trilinear, repeat

@@ -72,10 +72,18 @@ class MaterialSamplers {
     // parameter's value `image`): a glTF image's sampler filters (nearest, bilinear, else
     // trilinear) and wrap modes (withModelImageWrap); trilinear and REPEAT for an image file.
     VkSampler forImage(const std::string& image) const;
+    // A baked solid texture's volume (binding 5): trilinear through its mips, CLAMP_TO_EDGE, so
+    // outside the baked box it holds its faces' texels at every level with no clamp in the
+    // shader (surface_material.glsl's materialBakedSolid).
+    VkSampler solid() const { return solid_; }
+    // The same at level 0 only (maxLod 0), for a draw whose volume is magnified at every pixel
+    // (solidVolumeMagnified, passes/material/solid_magnification.h): the same picture there.
+    VkSampler solidLevelZero() const { return solidLevelZero_; }
 
   private:
     SamplerCache& samplers_;
     float maxAnisotropy_;
+    VkSampler solid_, solidLevelZero_;
 };
 
 // `s` with the wrap modes a model image name carries (engine/scene/model_images.h, "&wrap=S,T":

@@ -112,7 +112,7 @@ void NormalTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
         d.index = i;
         d.pipeline = s.pipeline;
         d.setConstants(NormalConstants{scene.draws()[i].constants, glm::vec4(0)});
-        d.bindings = materialBindings(r, s.baseSampler, sampler_);
+        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
         d.bindings.push_back(
             SurfaceBinding::sampled(6, r.images.at("normal_map"), s.normalSampler));
     }

@@ -49,7 +49,7 @@ class NormalTechnique : public Technique {
     };
     Pipeline createPipeline(const Key& key) const;
     Context& ctx_;
-    VkSampler sampler_; // a derived normal map's and the solid texture's (trilinear, repeat)
+    VkSampler sampler_; // a derived normal map's (trilinear, repeat)
     MaterialSamplers materialSamplers_;
     mutable PipelineVariants<Key> pipelines_;
     mutable ResolvedDraws<Resolved> resolved_;

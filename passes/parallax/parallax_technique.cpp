@@ -365,7 +365,7 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
         d.pipeline = s.pipeline;
         d.setConstants(
             ParallaxConstants{scene.draws()[i].constants, glm::vec4(s.field.x, s.field.y, 0, 0)});
-        d.bindings = materialBindings(r, s.baseSampler, sampler_);
+        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
         for (const SurfaceBinding& b : ownBindings(r, sampler_))
             d.bindings.push_back(b);
     }
@@ -397,7 +397,7 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
         Item item{caster->second,
                   {scene.draws()[i].constants,
                    glm::vec4(s.casterScale, s.field.y, float(target.layer), 0)},
-                  materialBindings(r, s.baseSampler, sampler_),
+                  materialBindings(r, s.baseSampler, materialSamplers_.solid()),
                   r};
         for (const SurfaceBinding& b : ownBindings(r, sampler_))
             item.bindings.push_back(b);

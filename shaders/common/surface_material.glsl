@@ -126,12 +126,14 @@ vec3 materialMappedAt(MappedUV m, bool implicitLod, vec3 worldPosition) {
 
 // solid_eval = "baked": the solid texture's 3D image over the object-space box [-e, e]^3 (e =
 // solid_bake_extent), sampled trilinearly through its 3D mip chain at the implicit level of
-// detail (a minified texture is filtered); outside the box it holds its faces' texels (the
-// coordinate is clamped to the outer texel centres, as the sampler may repeat).
+// detail (a minified texture is filtered); outside the box it holds its faces' texels, by the
+// sampler's CLAMP_TO_EDGE (MaterialSamplers::solid) at every level. (A clamp of the coordinate
+// to level 0's outer texel centres did the same at level 0 for a repeating sampler, at the price
+// of a size query and six comparisons a fragment, and at coarser levels blended in the opposite
+// face.) One division a fragment for the box's scale, not three.
 // A grey texture's volume has one channel (TEXEL_SOLID_GREY): its red is the grey.
 vec3 materialBakedSolid(vec3 p) {
-    vec3 size = vec3(textureSize(solidTexture, 0));
-    vec3 s = clamp(p / mapping.solidNoise.w * 0.5 + 0.5, 0.5 / size, 1.0 - 0.5 / size);
+    vec3 s = p * (0.5 / mapping.solidNoise.w) + 0.5;
     vec4 t = texture(solidTexture, s);
     // if/else, not a ternary over vectors of a constant (miscompiled: LAVAPIPE.md).
     if ((MATERIAL_SOLID & TEXEL_SOLID_GREY) != 0) return vec3(t.r);

@@ -6,6 +6,7 @@
 #include "engine/resources/buffer.h"
 #include "engine/resources/image.h"
 #include "engine/scene/scene_loader.h"
+#include "passes/frame/frame_renderer.h"
 #include "passes/procedural/solid_volume.h"
 #include "passes/technique.h"
 #include "tests/harness/gpu_test.h"
@@ -16,6 +17,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace texel::test {
@@ -196,3 +199,36 @@ TEST_F(SolidVolume, FormatFollowsTheTexturePrecisionAndMips) {
 
 } // namespace
 } // namespace texel::test
+
+// Where a view magnifies a baked volume over a whole plane (solidVolumeMagnified, passes/
+// material/solid_magnification.h), the forward pass samples it at level 0 alone (a maxLod 0
+// sampler): the same picture as the whole chain, which is what that sampler promises. The
+// texture3d quad of texel-bench-solid, small: a 16^3 volume (8 texels a unit) at 128^2 is at most
+// ~0.3 texels a pixel; a 64^3 one at 256^2 is minified at the far corner (the bound says no).
+TEST_F(SolidVolume, LevelZeroWhereMagnifiedDrawsTheChainsPicture) {
+    for (const auto& [resolution, pixels] : {std::pair{16, 128u}, std::pair{64, 256u}}) {
+        auto render = [&, resolution = resolution, pixels = pixels](bool levelZero) {
+            const std::string text =
+                "[camera]\nposition = [0.647, 0.0, 2.415]\ntarget = [0.0, 0.0, 0.0]\nfov = 60\n"
+                "[[light]]\ntype = \"directional\"\ndirection = [-0.4, -0.6, -0.7]\n"
+                "[[mesh]]\nshape = \"plane\"\nrotate = [90.0, 0.0, 0.0]\n[mesh.material]\n"
+                "texture = \"fbm\"\nsolid_octaves = 6\nsolid_frequency = 4.0\n"
+                "solid_eval = \"baked\"\nsolid_resolution = " +
+                std::to_string(resolution) + "\n[output]\nwidth = " + std::to_string(pixels) +
+                "\nheight = " + std::to_string(pixels) + "\n";
+            FrameRendererOptions options;
+            options.solidLevelZeroWhenMagnified = levelZero;
+            FrameRenderer renderer(ctx(), allocator(), loadSceneText(text, "level-zero", "."),
+                                   kDisplayFormat, options);
+            return renderer.render().display;
+        };
+        const ImageData chain = render(false), levelZero = render(true);
+        ASSERT_EQ(chain.bytes.size(), levelZero.bytes.size());
+        size_t differing = 0;
+        for (size_t i = 0; i < chain.bytes.size(); ++i)
+            differing += chain.bytes[i] != levelZero.bytes[i];
+        std::printf("[ measured ] %d^3 at %u^2: %zu of %zu bytes differ\n", resolution, pixels,
+                    differing, chain.bytes.size());
+        EXPECT_EQ(differing, 0u);
+    }
+}
