@@ -108,7 +108,8 @@ texel_shader_variants(bench/quad_ablation.frag.glsl
     shininess_squares "SHININESS_SQUARES"
     view_vs        "VIEW_VS"
     no_specular    "NO_SPECULAR"
-    light_all      "NO_CONTINUE;DIR_UNIT;SHININESS_SQUARES")
+    light_all      "NO_CONTINUE;DIR_UNIT;SHININESS_SQUARES"
+    unlit          "UNLIT")
 # Measurement only: the background's and embm's fragment shaders with one part replaced at a
 # time (texel-bench-envmap's ablations; the macros are listed in the sources).
 texel_shader_variants(bench/background_ablation.frag.glsl
@@ -152,7 +153,9 @@ texel_shader_variants(overlay/debug_image.frag.glsl  image "SOURCE=0"  array "SO
 texel_shader_variants(bench/solid_ablation.frag.glsl
     constant       "CONSTANT"
     unlit          "UNLIT"
-    peer_lighting  "PEER_LIGHTING")
+    peer_lighting  "PEER_LIGHTING"
+    peer_shader    "PEER_SHADER"
+    old_fetch      "OLD_FETCH")
 # A baked solid texture's volume, by its format (passes/procedural/solid_volume.h): RGBA for wood
 # and marble, one grey channel for the grey kinds; 16-bit float or 8-bit UNORM (solid_precision).
 texel_shader_variants(procedural/bake_solid.comp.glsl

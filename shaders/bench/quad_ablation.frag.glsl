@@ -21,6 +21,8 @@
 //   SHADER_ANISO  imageAnisotropic below (probes along the major axis, the
 //               sampler trilinear); with SLACK0 its k = ceil(ratio) exactly (the spec's count)
 //   CONSTANT    a constant colour: the frame without the surface shader's work
+//   UNLIT       the base colour's tap alone, no lighting (not texel's picture): the floor of any
+//               lighting, texel's or the peer's, around the same tap
 // Lighting (issues 24 and 20: texel's lighting is what the peer's shader does not pay), each on
 // a copy of lighting.glsl's blinnPhongUnit as it was before these rows changed it (a normalize
 // of the directional light per pixel, a `continue` past an unlit light, pow with the pushed
@@ -160,6 +162,9 @@ vec4 baseSample(vec2 s) {
 void main() {
 #ifdef CONSTANT
     outColor = frameOutput(vec3(0.5, 0.4, 0.3));
+#elif defined(UNLIT)
+    vec2 s = mat2(draw.uvTransform.xy, draw.uvTransform.zw) * uv;
+    outColor = frameOutput(baseSample(s).rgb * draw.color.rgb);
 #elif defined(PEER)
     vec2 s = mat2(draw.uvTransform.xy, draw.uvTransform.zw) * uv;
     vec4 color = baseSample(s);

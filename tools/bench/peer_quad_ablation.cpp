@@ -32,6 +32,7 @@
 #include "shaders/bench/quad_ablation_view_vs.frag.h"
 #include "shaders/bench/quad_ablation_no_specular.frag.h"
 #include "shaders/bench/quad_ablation_light_all.frag.h"
+#include "shaders/bench/quad_ablation_unlit.frag.h"
 #include "shaders/bench/quad_ablation.vert.h"
 #include "shaders/forward/mesh.frag.h"
 #include "shaders/forward/mesh.vert.h"
@@ -53,6 +54,8 @@ struct QuadRow {
 };
 
 const char* kProduction = "production: 15 degrees, anisotropic 16x (linear RGBA16F)";
+// The peer's texture.frag in texel's frame: the reference of issue 24's same-process goal.
+const char* kPeerShader = "anisotropic, the peer's shader";
 
 std::vector<QuadRow> rows() {
     using S = ColorTextureStorage;
@@ -78,6 +81,7 @@ std::vector<QuadRow> rows() {
     const auto viewVs = spirvOf(spv_bench_quad_ablation_view_vs_frag);
     const auto noSpecular = spirvOf(spv_bench_quad_ablation_no_specular_frag);
     const auto lightAll = spirvOf(spv_bench_quad_ablation_light_all_frag);
+    const auto unlit = spirvOf(spv_bench_quad_ablation_unlit_frag);
     return {
         {kProduction},
         {"anisotropic from 8-bit sRGB (texel before)", "anisotropic", {}, S::Srgb8},
@@ -97,7 +101,7 @@ std::vector<QuadRow> rows() {
         {"trilinear, texture(s, uv, bias)", "trilinear", bias},
         {"anisotropic, textureGrad", "anisotropic", grad},
         {"anisotropic, textureLod at textureQueryLod", "anisotropic", queryLod},
-        {"anisotropic, the peer's shader", "anisotropic", peer},
+        {kPeerShader, "anisotropic", peer},
         {"anisotropic, the peer's shader, sRGB8", "anisotropic", peer, S::Srgb8},
         {"trilinear, the peer's shader", "trilinear", peer},
         {"anisotropic, the peer's shader without its bias", "anisotropic", peerNoBias},
@@ -119,6 +123,10 @@ std::vector<QuadRow> rows() {
         {"80 degrees, anisotropic sampler", "anisotropic", {}, S::Auto, 80.0},
         {"80 degrees, shader probes", "trilinear", shaderAniso, S::Auto, 80.0},
         {"constant colour (raster, depth, store, readback)", "trilinear", constant},
+        // The floor of any lighting around the same tap (issue 24: production against the
+        // peer's shader cannot fall below unlit against the peer's shader).
+        {"unlit: the anisotropic tap alone (not texel's picture)", "anisotropic", unlit},
+        {"unlit: a trilinear tap alone (not texel's picture)", "trilinear", unlit},
         // Lighting, each on the copy of blinnPhongUnit as it was (quad_ablation.frag.glsl);
         // production has the last row's three since.
         {"lighting: blinnPhongUnit before light6 (a copy), nothing replaced", "anisotropic",
@@ -140,7 +148,8 @@ std::vector<QuadRow> rows() {
 // reference), so a part of the table can be re-measured in one short run.
 bool rowSelected(const QuadRow& row) {
     const char* pattern = std::getenv("TEXEL_QUAD_ROWS");
-    return !pattern || row.label == kProduction || std::regex_search(row.label, std::regex(pattern));
+    return !pattern || row.label == kProduction || row.label == kPeerShader ||
+           std::regex_search(row.label, std::regex(pattern));
 }
 
 void BM_PeerQuadAblation(benchmark::State& state) {
@@ -180,14 +189,16 @@ void printQuadAblation() {
     const double production = median(kProduction);
     if (production <= 0) return; // not run (--benchmark_filter)
     const double productionCpu = median(std::string(kProduction) + " cpu");
-    std::printf("\n| the peer's quad, 1280x720, direct display | GPU ms | / production | "
-                "process CPU ms a frame | / production's |\n|---|---|---|---|---|\n");
+    const double peer = median(kPeerShader), peerCpu = median(std::string(kPeerShader) + " cpu");
+    std::printf("\n| the peer's quad, 1280x720, direct display | GPU ms | / production | / the "
+                "peer's shader | process CPU ms a frame | / production's | / the peer's "
+                "shader's |\n|---|---|---|---|---|---|---|\n");
     for (const QuadRow& row : rows()) {
         if (!rowSelected(row)) continue;
         const double ms = median(row.label);
         const double cpu = median(row.label + " cpu");
-        std::printf("| %s | %.2f | %.2fx | %.2f | %.2fx |\n", row.label.c_str(), ms,
-                    ms / production, cpu, cpu / productionCpu);
+        std::printf("| %s | %.2f | %.2fx | %.2fx | %.2f | %.2fx | %.2fx |\n", row.label.c_str(),
+                    ms, ms / production, ms / peer, cpu, cpu / productionCpu, cpu / peerCpu);
     }
 }
 

@@ -22,12 +22,13 @@ struct ShaderSwap {
 // A renderer of `sceneText` (named `name` in its errors, with `sets` applied as texel-render's
 // --set) whose pipelines use each swap's replacement wherever its built-in shader would be; an
 // empty replacement changes nothing. The substitute is in force only while the renderer makes
-// its pipelines. `storage`: FrameRendererOptions::colorTextureStorage.
+// its pipelines. `storage`, `solidLevelZeroWhenMagnified`: FrameRendererOptions' fields.
 inline std::unique_ptr<FrameRenderer>
 rendererSwapping(const std::string& sceneText, const char* name, std::vector<ShaderSwap> swaps,
                  VkFormat display = kDisplayFormat, bool directDisplay = true,
                  const std::vector<std::string>& sets = {},
-                 ColorTextureStorage storage = ColorTextureStorage::Auto) {
+                 ColorTextureStorage storage = ColorTextureStorage::Auto,
+                 bool solidLevelZeroWhenMagnified = true) {
     std::erase_if(swaps, [](const ShaderSwap& s) { return s.replacement.empty(); });
     if (!swaps.empty())
         setShaderSubstitute([swaps](std::span<const uint32_t> shader) {
@@ -39,6 +40,7 @@ rendererSwapping(const std::string& sceneText, const char* name, std::vector<Sha
     FrameRendererOptions options;
     options.directDisplay = directDisplay;
     options.colorTextureStorage = storage;
+    options.solidLevelZeroWhenMagnified = solidLevelZeroWhenMagnified;
     auto renderer = std::make_unique<FrameRenderer>(device().ctx, device().allocator,
                                                     loadSceneText(sceneText, name, ".", sets),
                                                     display, options);

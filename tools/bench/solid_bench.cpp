@@ -27,13 +27,17 @@
 #include "shader_ablation.h"
 #include "shaders/bench/solid_ablation_constant.frag.h"
 #include "shaders/bench/solid_ablation_peer_lighting.frag.h"
+#include "shaders/bench/solid_ablation_peer_shader.frag.h"
+#include "shaders/bench/solid_ablation_old_fetch.frag.h"
 #include "shaders/bench/solid_ablation_unlit.frag.h"
 #include "shaders/forward/mesh.frag.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <string>
 
 #include <sys/resource.h>
@@ -178,6 +182,8 @@ double processCpuMs() {
 // One frame of the texture3d-shaped quad: its material, the forward shader or an ablation
 // variant of it (shaders/bench/solid_ablation.frag.glsl), facing the camera or turned 15 degrees
 // about y as the peer's camera is (camera.setRotation(0, 15, 0) at distance 2.5).
+const char* kPeerShader = "the peer's texture3d shader, R8 level 0 only, turned 15";
+
 struct QuadCase {
     std::string key, material;
     std::span<const uint32_t> shader; // empty: the built-in forward shader
@@ -185,6 +191,9 @@ struct QuadCase {
     // Measurement only: the peer's swapchain format, B8G8R8A8_UNORM, writes the clamped radiance
     // without the sRGB encode (R8G8B8A8_UNORM here, which readback takes; not texel's picture).
     VkFormat display = kDisplayFormat;
+    // Measurement only: the volume's whole mip chain even where the view provably magnifies it
+    // (FrameRendererOptions::solidLevelZeroWhenMagnified = false; texel before perf7).
+    bool chainAlways = false;
 };
 
 std::vector<QuadCase> quadCases() {
@@ -209,15 +218,40 @@ std::vector<QuadCase> quadCases() {
          {},
          false,
          VK_FORMAT_R8G8B8A8_UNORM},
+        // The peer's frame in texel's: its shader (texture3d.frag: the volume fetched at (uv,
+        // depth), its lighting) on its volume (R8, level 0 only) from its camera (turned 15),
+        // the reference of the rows below (issue 20: production <= 1.0x it, one process).
+        {kPeerShader, fbm + byte + level0, spirvOf(spv_bench_solid_ablation_peer_shader_frag),
+         true},
+        {"the peer's shader on production's volume (R16F, mips), turned 15", fbm,
+         spirvOf(spv_bench_solid_ablation_peer_shader_frag), true},
+        {"turned 15, level 0 only (solid_mips = false)", fbm + level0, {}, true},
+        {"turned 15, the mip chain always (no magnification bound)", fbm, {}, true,
+         kDisplayFormat, true},
+        {"turned 15, as before perf7 (the chain always, the old fetch)", fbm,
+         spirvOf(spv_bench_solid_ablation_old_fetch_frag), true, kDisplayFormat, true},
+        {"turned 15, the peer's lighting", fbm, spirvOf(spv_bench_solid_ablation_peer_lighting_frag),
+         true},
+        {"turned 15, the volume's fetch as it was (clamp, size query, 3 divisions)", fbm,
+         spirvOf(spv_bench_solid_ablation_old_fetch_frag), true},
         {"quad constant colour", fbm, spirvOf(spv_bench_solid_ablation_constant_frag)},
         {"quad fbm6 per fragment", fbmMaterial(0)},
     };
+}
+
+// TEXEL_SOLID_ROWS=REGEX renders only the quad cases whose key it finds, and the two references
+// (production and the peer's shader), so a part of the table can be re-measured in a short run.
+bool quadCaseSelected(const QuadCase& c) {
+    const char* pattern = std::getenv("TEXEL_SOLID_ROWS");
+    return !pattern || c.key == "quad fbm6 baked 128" || c.key == kPeerShader ||
+           std::regex_search(c.key, std::regex(pattern));
 }
 
 void BM_QuadFrames(benchmark::State& state) {
     std::vector<std::unique_ptr<FrameRenderer>> renderers;
     std::vector<Case> cases;
     for (const QuadCase& c : quadCases()) {
+        if (!quadCaseSelected(c)) continue;
         std::string text = std::string(kQuad) + c.material + kOutput;
         if (c.turned) {
             const double a = 15.0 * 3.14159265358979 / 180.0;
@@ -226,8 +260,9 @@ void BM_QuadFrames(benchmark::State& state) {
                          "position = [" + std::to_string(2.5 * std::sin(a)) + ", 0.0, " +
                              std::to_string(2.5 * std::cos(a)) + "]");
         }
-        renderers.push_back(bench::rendererReplacing(
-            text, "solid_bench", spirvOf(spv_forward_mesh_frag), c.shader, c.display));
+        renderers.push_back(bench::rendererSwapping(
+            text, "solid_bench", {{spirvOf(spv_forward_mesh_frag), c.shader}}, c.display, true, {},
+            ColorTextureStorage::Auto, !c.chainAlways));
         FrameRenderer& r = *renderers.back();
         const std::string key = c.key;
         cases.push_back({key, [&r, key] {
@@ -340,14 +375,17 @@ void printQuadTable() {
         if (!bench::ran(c.key)) continue;
         if (!header)
             std::printf("\n| the peer's texture3d shape, 1280x720 | frame GPU ms | / image quad | "
-                        "/ production baked | process CPU ms a frame | / production's |\n"
-                        "|---|---|---|---|---|---|\n");
+                        "/ production baked | / the peer's shader | process CPU ms a frame | / "
+                        "production's | / the peer's shader's |\n"
+                        "|---|---|---|---|---|---|---|---|\n");
         header = true;
         const double gpu = median(c.key), cpu = median(c.key + " cpu");
-        std::printf("| %s | %.2f | %s | %s | %.2f | %s |\n", c.key.c_str(), gpu,
+        std::printf("| %s | %.2f | %s | %s | %s | %.2f | %s | %s |\n", c.key.c_str(), gpu,
                     ratioText(gpu, "quad image").c_str(),
-                    ratioText(gpu, "quad fbm6 baked 128").c_str(), cpu,
-                    ratioText(cpu, "quad fbm6 baked 128 cpu").c_str());
+                    ratioText(gpu, "quad fbm6 baked 128").c_str(),
+                    ratioText(gpu, kPeerShader).c_str(), cpu,
+                    ratioText(cpu, "quad fbm6 baked 128 cpu").c_str(),
+                    ratioText(cpu, std::string(kPeerShader) + " cpu").c_str());
     }
 }
 
