@@ -48,8 +48,7 @@ void main() {
     float diffuse = max(dot(N, L), 0.0);
     float specular = pow(max(dot(R, V), 0.0), 16.0) * color.r;
     outColor = frameOutput(vec3(diffuse * color.r + specular));
-    return;
-#endif
+#else
     SurfacePoint p = SurfacePoint(uv, dFdx(uv), dFdy(uv), objectPosition, objectNormal,
                                   worldPosition, gl_FrontFacing);
 #if defined(CONSTANT)
@@ -75,4 +74,5 @@ void main() {
     outColor = frameOutput(max(dot(n, l), 0.0) * albedo + vec3(specular));
 #endif
 #endif
+#endif // PEER_SHADER
 }
