@@ -27,10 +27,15 @@ bool solidVolumeMagnified(const ViewCamera& view, VkExtent2D extent, const glm::
     const glm::dmat3 a(glm::mat3{model});
     if (!(std::abs(glm::determinant(a)) > 1e-12)) return false;
     const glm::dmat3 inverse = glm::inverse(a);
-    double frobenius = 0.0;
-    for (int c = 0; c < 3; ++c)
-        frobenius += glm::dot(inverse[c], inverse[c]);
-    frobenius = std::sqrt(frobenius);
+    // A world step within the plane, a A_i + b A_j (A's columns of the two in-plane axes), is
+    // the object step (a, b): its length is at most the world one over the smallest singular
+    // value of [A_i A_j], the root of its Gram matrix's smaller eigenvalue.
+    const glm::dvec3 ai = a[(flat + 1) % 3], aj = a[(flat + 2) % 3];
+    const double gii = glm::dot(ai, ai), gjj = glm::dot(aj, aj), gij = glm::dot(ai, aj);
+    const double trace = gii + gjj, det = gii * gjj - gij * gij;
+    const double smallest = 0.5 * (trace - std::sqrt(std::max(trace * trace - 4.0 * det, 0.0)));
+    if (!(smallest > 1e-24)) return false;
+    const double objectPerWorld = 1.0 / std::sqrt(smallest);
     // The plane in world space: through a corner, normal (A^-T) e_flat.
     glm::dvec3 objectNormal(0.0);
     objectNormal[flat] = 1.0;
@@ -47,7 +52,7 @@ bool solidVolumeMagnified(const ViewCamera& view, VkExtent2D extent, const glm::
         const glm::dvec3 d = glm::dvec3(model * glm::vec4(c, 1.0f)) - eye;
         farthest2 = std::max(farthest2, glm::dot(d, d));
     }
-    const double texels = farthest2 / h * pixelAngle * frobenius * texelsPerUnit;
+    const double texels = farthest2 / h * pixelAngle * objectPerWorld * texelsPerUnit;
     return texels <= 0.5;
 }
 

@@ -19,7 +19,8 @@ namespace texel {
 // meets it at cos theta = h / |p - eye|, and an angle d at distance r covers r d / cos theta
 // there), largest at a corner of the bounds; a pixel's angle is at most the projection's at the
 // view's centre (off-axis pixels subtend less). The object-space footprint is at most the world
-// one times |A^-1|_F (A the model's linear part), and in level-0 texels times `texelsPerUnit`
+// one over the smallest singular value of A's two in-plane columns (A the model's linear part:
+// the plane's own scale), and in level-0 texels times `texelsPerUnit`
 // (solid_resolution / (2 solid_bake_extent)). Magnified when that is at most half a texel (level
 // of detail <= -1: a margin for llvmpipe's differences across a 2x2 quad, whose helper pixels lie
 // just past the mesh). False for curved meshes (their silhouettes are grazing, so minified), for

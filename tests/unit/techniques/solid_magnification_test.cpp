@@ -61,7 +61,7 @@ double largestTexelsPerPixel(const ViewCamera& view, VkExtent2D e, const glm::ma
 
 TEST(SolidMagnification, NeverSaysMagnifiedWhereAPixelIsMinified) {
     std::mt19937 random(20);
-    std::uniform_real_distribution<float> unit(-1, 1), fov(25, 100), tpu(8, 256), scale(0.3f, 3);
+    std::uniform_real_distribution<float> unit(-1, 1), fov(25, 100), logTpu(-2, 5), scale(0.3f, 3);
     const VkExtent2D extent{160, 90};
     int magnified = 0, cases = 300;
     double worstMagnified = 0, loosest = 1e9;
@@ -73,7 +73,8 @@ TEST(SolidMagnification, NeverSaysMagnifiedWhereAPixelIsMinified) {
         glm::mat4 model = glm::rotate(glm::mat4(1.0f), 3.0f * unit(random),
                                       glm::normalize(glm::vec3(unit(random), unit(random), 1)));
         model = glm::scale(model, glm::vec3(scale(random), 1, scale(random)));
-        const float texels = tpu(random);
+        // Texels per unit 0.25..32: at 160x90 pixels the plane is magnified for the small ones.
+        const float texels = std::exp2(logTpu(random));
         const double exact = largestTexelsPerPixel(view, extent, model, texels);
         if (solidVolumeMagnified(view, extent, model, kPlane, texels)) {
             ++magnified;
