@@ -197,9 +197,6 @@ TEST_F(SolidVolume, FormatFollowsTheTexturePrecisionAndMips) {
     }
 }
 
-} // namespace
-} // namespace texel::test
-
 // Where a view magnifies a baked volume over a whole plane (solidVolumeMagnified, passes/
 // material/solid_magnification.h), the forward pass samples it at level 0 alone (a maxLod 0
 // sampler): the same picture as the whole chain, which is what that sampler promises. The
@@ -232,3 +229,6 @@ TEST_F(SolidVolume, LevelZeroWhereMagnifiedDrawsTheChainsPicture) {
         EXPECT_EQ(differing, 0u);
     }
 }
+
+} // namespace
+} // namespace texel::test
