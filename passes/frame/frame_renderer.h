@@ -64,6 +64,8 @@ struct FrameRendererOptions {
     // Measurement only (texel-bench-envmap's embm ablation): the mip filter of the environment
     // cube's sampler the frames read; LINEAR (trilinear) is texel's.
     VkSamplerMipmapMode environmentCubeMipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    // Measurement and tests only: FrameVariant::solidLevelZeroWhenMagnified.
+    bool solidLevelZeroWhenMagnified = true;
 };
 
 // What one FrameRenderer::apply did.

@@ -42,16 +42,18 @@ rendererSwapping(const std::string& sceneText, const char* name, std::vector<Sha
     return renderer;
 }
 
-// The same with the options the ablations vary: FrameRendererOptions::directDisplay and
-// `storage`, FrameRendererOptions::colorTextureStorage.
+// The same with the options the ablations vary: FrameRendererOptions::directDisplay, `storage`
+// (colorTextureStorage) and solidLevelZeroWhenMagnified.
 inline std::unique_ptr<FrameRenderer>
 rendererSwapping(const std::string& sceneText, const char* name, std::vector<ShaderSwap> swaps,
                  VkFormat display = kDisplayFormat, bool directDisplay = true,
                  const std::vector<std::string>& sets = {},
-                 ColorTextureStorage storage = ColorTextureStorage::Auto) {
+                 ColorTextureStorage storage = ColorTextureStorage::Auto,
+                 bool solidLevelZeroWhenMagnified = true) {
     FrameRendererOptions options;
     options.directDisplay = directDisplay;
     options.colorTextureStorage = storage;
+    options.solidLevelZeroWhenMagnified = solidLevelZeroWhenMagnified;
     return rendererSwapping(sceneText, name, std::move(swaps), display, options, sets);
 }
 
