@@ -11,6 +11,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/envmap_reference.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/harness/gltf_text.h"
 #include "tests/harness/gpu_test.h"
 
 #include <cstdio>
@@ -173,6 +174,45 @@ std::filesystem::path writeFile(const std::filesystem::path& path, const std::st
     return path;
 }
 
+// Pixels of `a` and `b` (two renders of the mirror scene) that differ by more than 1e-3, and the
+// largest difference.
+struct Difference {
+    uint64_t pixels = 0;
+    double most = 0;
+};
+Difference difference(const ImageData& a, const ImageData& b) {
+    Difference d;
+    for (uint32_t y = 0; y < kH; ++y)
+        for (uint32_t x = 0; x < kW; ++x) {
+            const double e = glm::length(glm::dvec3(hdrTexel(a, x, y) - hdrTexel(b, x, y)));
+            d.most = std::max(d.most, e);
+            d.pixels += e > 1e-3;
+        }
+    return d;
+}
+
+// A bent mesh as the mirror floor is refused with one line naming the mesh entry and its file,
+// and how far its vertices stray from their plane.
+void expectRefused(Context& ctx, Allocator& allocator, const Scene& scene,
+                   const std::string& file) {
+    try {
+        FrameRenderer renderer(ctx, allocator, scene, VK_FORMAT_R8G8B8A8_SRGB);
+        ADD_FAILURE() << "a bent mesh was accepted as a mirror";
+    } catch (const InputError& e) {
+        const std::string message = e.what();
+        std::printf("[ message  ] %s\n", message.c_str());
+        EXPECT_NE(message.find("'mesh.0' (" + file + ")"), std::string::npos) << message;
+        EXPECT_NE(message.find("needs a planar mesh"), std::string::npos) << message;
+        EXPECT_NE(message.find("up to 0.0"), std::string::npos) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+}
+
+// A few outline pixels may differ between a loaded floor's mirror and the built-in plane's (the
+// plane's grid and the quad's two triangles cover the same rectangle, but their edges are
+// rasterized from different vertices); measured: none.
+constexpr uint64_t kOutlinePixels = 16;
+
 // Any planar mesh is a mirror about the plane its vertices lie in: an OBJ quad in its own
 // z = 0 plane, turned and scaled onto the floor (rotate -90 about x: z = 0 becomes y = 0), gives
 // the built-in plane's picture; a quad with one corner lifted is refused, naming the mesh and
@@ -190,40 +230,64 @@ TEST_F(Mirror, APlanarObjMirrorsAsThePlaneDoesAndABentOneIsRefused) {
     const ImageData obj =
         renderHdr(ctx(), allocator(),
                   loadSceneText(sceneText(dir / "synthetic.exr", true, objFloor), "mirror", dir));
-    double most = 0;
-    uint64_t differ = 0;
-    for (uint32_t y = 0; y < kH; ++y)
-        for (uint32_t x = 0; x < kW; ++x) {
-            const double d = glm::length(glm::dvec3(hdrTexel(obj, x, y) - hdrTexel(plane, x, y)));
-            most = std::max(most, d);
-            differ += d > 1e-3;
-        }
+    const Difference d = difference(obj, plane);
     std::printf("[ measured ] OBJ quad mirror against the built-in plane's: %llu of %u pixels "
                 "differ by more than 1e-3, largest difference %.2g\n",
-                (unsigned long long)differ, kW * kH, most);
-    // A few outline pixels may differ (the plane's grid and the quad's two triangles cover the
-    // same rectangle, but their edges are rasterized from different vertices); measured: none.
-    EXPECT_LE(differ, 16u) << "the OBJ mirror's picture is not the plane's";
-    if (differ > 16) saveImage(dir / "obj_mirror.exr", obj);
+                (unsigned long long)d.pixels, kW * kH, d.most);
+    EXPECT_LE(d.pixels, kOutlinePixels) << "the OBJ mirror's picture is not the plane's";
+    if (d.pixels > kOutlinePixels) saveImage(dir / "obj_mirror.exr", obj);
 
     // One corner lifted by 0.1 (the scale leaves z alone): the fitted plane is 0.025 from every
     // corner, against a tolerance of 1e-3 of the mirror's 8.5 diagonal.
     const std::filesystem::path bent = writeFile(dir / "bent.obj", quadObj(0.1f));
     const std::string bentFloor =
         "file = \"" + bent.string() + "\"\nscale = [3, 3, 1]\nrotate = [-90, 0, 0]\n";
-    const Scene bentScene =
-        loadSceneText(sceneText(dir / "synthetic.exr", false, bentFloor), "mirror", dir);
-    try {
-        FrameRenderer renderer(ctx(), allocator(), bentScene, VK_FORMAT_R8G8B8A8_SRGB);
-        ADD_FAILURE() << "a bent mesh was accepted as a mirror";
-    } catch (const InputError& e) {
-        const std::string message = e.what();
-        std::printf("[ message  ] %s\n", message.c_str());
-        EXPECT_NE(message.find("'mesh.0' (bent.obj)"), std::string::npos) << message;
-        EXPECT_NE(message.find("needs a planar mesh"), std::string::npos) << message;
-        EXPECT_NE(message.find("up to 0.0"), std::string::npos) << message;
-        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    }
+    expectRefused(ctx(), allocator(),
+                  loadSceneText(sceneText(dir / "synthetic.exr", false, bentFloor), "mirror", dir),
+                  "bent.obj");
+}
+
+// The quad [0, 1]^2 in its z = 0 plane (normal +z), corner (1, 1) lifted by `lift` along z, as
+// a glTF primitive under a node that places it as [-1, 1]^2 in y = 0 facing +y: scale 2 (x, y),
+// rotation -90 degrees about x (z becomes y), translation (-1, 0, 1) (glTF's T * R * S).
+std::string quadGltf(float lift) {
+    const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, lift}, {0, 1, 0}};
+    const std::vector<glm::vec3> normals(4, glm::vec3(0, 0, 1));
+    return trianglesGltf(positions, normals, {0, 1, 2, 0, 2, 3},
+                         R"(,"scale":[2,2,1],"rotation":[-0.70710678,0,0,0.70710678],)"
+                         R"("translation":[-1,0,1])");
+}
+
+// The same on a glTF primitive: the mirror's plane is found in the primitive's own vertices and
+// carried to the world by the node's transform composed with the entry's (here the entry only
+// scales it onto the floor), so a planar primitive gives the built-in plane's picture and a bent
+// one is refused.
+TEST_F(Mirror, APlanarGltfPrimitiveMirrorsAsThePlaneDoesAndABentOneIsRefused) {
+    const std::filesystem::path dir = testOutputDir() / "mirror_gltf";
+    std::filesystem::create_directories(dir);
+    const ImageData env = syntheticLatLong(512, 256);
+    saveImage(dir / "synthetic.exr", env);
+    const std::filesystem::path quad = writeFile(dir / "quad.gltf", quadGltf(0));
+    const std::string gltfFloor = "file = \"" + quad.string() + "\"\nscale = [3, 1, 3]\n";
+    const ImageData plane = renderHdr(
+        ctx(), allocator(), loadSceneText(sceneText(dir / "synthetic.exr", true), "mirror", dir));
+    const ImageData gltf =
+        renderHdr(ctx(), allocator(),
+                  loadSceneText(sceneText(dir / "synthetic.exr", true, gltfFloor), "mirror", dir));
+    const Difference d = difference(gltf, plane);
+    std::printf("[ measured ] glTF quad mirror against the built-in plane's: %llu of %u pixels "
+                "differ by more than 1e-3, largest difference %.2g\n",
+                (unsigned long long)d.pixels, kW * kH, d.most);
+    EXPECT_LE(d.pixels, kOutlinePixels) << "the glTF mirror's picture is not the plane's";
+    if (d.pixels > kOutlinePixels) saveImage(dir / "gltf_mirror.exr", gltf);
+
+    // The corner lifted by 0.1 along the primitive's z, which the node turns into the world's y
+    // (the scales leave it alone): 0.025 from the fitted plane, as the OBJ's.
+    const std::filesystem::path bent = writeFile(dir / "bent.gltf", quadGltf(0.1f));
+    const std::string bentFloor = "file = \"" + bent.string() + "\"\nscale = [3, 1, 3]\n";
+    expectRefused(ctx(), allocator(),
+                  loadSceneText(sceneText(dir / "synthetic.exr", false, bentFloor), "mirror", dir),
+                  "bent.gltf");
 }
 
 } // namespace

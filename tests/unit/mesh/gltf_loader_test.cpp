@@ -6,6 +6,7 @@
 #include "engine/mesh/gltf_loader.h"
 #include "engine/mesh/gltf_primitive.h"
 #include "engine/mesh/tangents.h"
+#include "tests/harness/gltf_text.h"
 
 #include <gtest/gtest.h>
 
@@ -24,28 +25,8 @@ const std::filesystem::path kModels = "/usr/share/assimp/models/glTF2";
     GTEST_SKIP() << kModels.string()                                                               \
                  << " is absent: install Debian's assimp-testmodels (tools/texel.sh does)"
 
-std::string base64(const std::vector<unsigned char>& bytes) {
-    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < bytes.size(); i += 3) {
-        const uint32_t n = uint32_t(bytes[i]) << 16 |
-                           (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0) |
-                           (i + 2 < bytes.size() ? uint32_t(bytes[i + 2]) : 0);
-        out += table[n >> 18 & 63];
-        out += table[n >> 12 & 63];
-        out += i + 1 < bytes.size() ? table[n >> 6 & 63] : '=';
-        out += i + 2 < bytes.size() ? table[n & 63] : '=';
-    }
-    return out;
-}
-
-template <class T> void append(std::vector<unsigned char>& buf, std::initializer_list<T> values) {
-    for (T v : values) {
-        unsigned char b[sizeof(T)];
-        std::memcpy(b, &v, sizeof v);
-        buf.insert(buf.end(), b, b + sizeof v);
-    }
-}
+using test::append;
+using test::base64;
 
 // A one-mesh glTF whose buffer is a data: URI: a unit quad as 4 positions (bytes 0-47),
 // u16-normalized texcoords (48-63) and u8 indices (64-..), drawn in `mode` with `indices`.
