@@ -138,7 +138,14 @@ texel_shader_variants(bench/embm_ablation.frag.glsl
     no_lights      "NO_LIGHTS"
     no_fresnel     "NO_FRESNEL"
     no_trig        "NO_TRIG"
-    no_cofactor    "NO_COFACTOR")
+    no_cofactor    "NO_COFACTOR"
+    mirror         "MIRROR"
+    mirror_smooth  "MIRROR;SMOOTH_N"
+    mirror_one_face "MIRROR;ONE_FACE"
+    mirror_smooth_one_face "MIRROR;SMOOTH_N;ONE_FACE"
+    mirror_dir     "MIRROR;TAP_DIR"
+    mirror_smooth_dir "MIRROR;SMOOTH_N;TAP_DIR"
+    one_face       "ONE_FACE")
 # Level 0 of relief's max-mip quadtree (relief_accel = "quadtree"): from a height image or a
 # built-in function.
 texel_shader_variants(parallax/height_max.comp.glsl  image "IMAGE=1"  function "IMAGE=0")

@@ -5,6 +5,8 @@
 // makes its pipelines (tools/bench/shader_ablation.h). Macros (none: the production work):
 //   SMOOTH_N   the interpolated normal instead of bump's N~ (for the lighting and the reflection)
 //   TAP_CONST  the reflection's cube tap replaced by a constant radiance
+//   TAP_DIR    the cube tap replaced by the tap's vector as a colour (0.5 + 0.5 c: the reflection
+//              still computed, no tap)
 //   TAP_GRAD   the cube tap by textureGrad with the derivatives of the unperturbed reflection
 //              (the smooth surface's footprint: the level a mirror of the same shape reads)
 //   TAP_LOD0   the cube tap at textureLod(..., 0)
@@ -17,6 +19,12 @@
 //              height's trigonometry: not the picture)
 //   NO_COFACTOR N~ to world by the model matrix's 3x3 itself (exact for the bench's uniform
 //              scales up to length, which the normalize removes): the cofactor's cost
+//   MIRROR     the output is the reflection's radiance alone (no lit base: the tap's share of
+//              the frame is larger, so its differences stand out of the noise)
+//   ONE_FACE   the tap's vector squeezed onto the +X face, (1, 0.7 c.y, 0.7 c.z) (not the
+//              picture): the same per-pixel variation of the face coordinate (within 0.7-1.2x,
+//              so about the same level), but every lane on one face and no footprint on an
+//              edge: what face changes within a vector and the seamless edge path cost
 #ifdef NO_TRIG
 #define sin(x) (0.3 * (x))
 #define cos(x) (1.0 - 0.2 * (x))
@@ -48,8 +56,13 @@ void main() {
     vec3 v = normalize(frame.cameraPosition.xyz - worldPosition);
     vec3 r = reflect(-v, n);
     vec3 c = envCubeVector(envRotate(r, env.rotation.xy));
+#ifdef ONE_FACE
+    c = vec3(1.0, 0.7 * c.y, 0.7 * c.z);
+#endif
 #if defined(TAP_CONST)
     vec3 radiance = vec3(0.5);
+#elif defined(TAP_DIR)
+    vec3 radiance = 0.5 + 0.5 * c;
 #elif defined(TAP_GRAD)
     vec3 c0 = envCubeVector(envRotate(reflect(-v, n0), env.rotation.xy));
     vec3 radiance = env.params.x * textureGrad(envCube, c, dFdx(c0), dFdy(c0)).rgb;
@@ -72,5 +85,9 @@ void main() {
     float k = 1.0 - clamp(dot(n, v), 0.0, 1.0), k2 = k * k;
     f *= draw.technique.y + (1.0 - draw.technique.y) * (k2 * k2 * k);
 #endif
+#ifdef MIRROR
+    outColor = frameOutput(radiance);
+#else
     outColor = frameOutput(mix(lit, radiance, f));
+#endif
 }

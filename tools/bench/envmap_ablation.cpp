@@ -27,6 +27,13 @@
 #include "shaders/bench/embm_ablation_no_lights.frag.h"
 #include "shaders/bench/embm_ablation_smooth_const.frag.h"
 #include "shaders/bench/embm_ablation_no_trig.frag.h"
+#include "shaders/bench/embm_ablation_one_face.frag.h"
+#include "shaders/bench/embm_ablation_mirror.frag.h"
+#include "shaders/bench/embm_ablation_mirror_dir.frag.h"
+#include "shaders/bench/embm_ablation_mirror_one_face.frag.h"
+#include "shaders/bench/embm_ablation_mirror_smooth.frag.h"
+#include "shaders/bench/embm_ablation_mirror_smooth_dir.frag.h"
+#include "shaders/bench/embm_ablation_mirror_smooth_one_face.frag.h"
 #include "shaders/bench/embm_ablation_smooth_n.frag.h"
 #include "shaders/bench/embm_ablation_tap_bias2.frag.h"
 #include "shaders/bench/embm_ablation_tap_const.frag.h"
@@ -141,7 +148,8 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 
 // embm sine over the lit base (Schlick, f0 0.2), beside forward, bump and envmap.
 std::vector<Ablation> embmAblations() {
-    const std::vector<std::string> embm = with({"technique=embm", "material.height=sine"}, kLit);
+    const std::vector<std::string> mirror = {"technique=embm", "material.height=sine"};
+    const std::vector<std::string> embm = with(mirror, kLit);
     return {
         {"ablation: forward", {}, {"technique=forward"}},
         {"ablation: bump sine", {}, {"technique=bump", "material.height=sine"}},
@@ -178,6 +186,25 @@ std::vector<Ablation> embmAblations() {
          with({"technique=envmap"}, kLit),
          false,
          VK_SAMPLER_MIPMAP_MODE_NEAREST},
+        {"embm: the tap's vector on one face (not the picture)",
+         spirvOf(spv_bench_embm_ablation_one_face_frag), embm},
+        // The reflection alone (embm's mirror: the tap is a larger share of the frame).
+        {"embm mirror (production)", {}, mirror},
+        {"embm mirror: ablation source", spirvOf(spv_bench_embm_ablation_mirror_frag), mirror},
+        {"embm mirror: no tap (R as a colour)", spirvOf(spv_bench_embm_ablation_mirror_dir_frag),
+         mirror},
+        {"embm mirror: the smooth R", spirvOf(spv_bench_embm_ablation_mirror_smooth_frag), mirror},
+        {"embm mirror: the smooth R, no tap",
+         spirvOf(spv_bench_embm_ablation_mirror_smooth_dir_frag), mirror},
+        {"embm mirror: one face (not the picture)",
+         spirvOf(spv_bench_embm_ablation_mirror_one_face_frag), mirror},
+        {"embm mirror: the smooth R on one face (not the picture)",
+         spirvOf(spv_bench_embm_ablation_mirror_smooth_one_face_frag), mirror},
+        {"embm mirror: mip filter NEAREST", {}, mirror, false, VK_SAMPLER_MIPMAP_MODE_NEAREST},
+        {"embm mirror: the smooth R, mip filter NEAREST",
+         spirvOf(spv_bench_embm_ablation_mirror_smooth_frag), mirror, false,
+         VK_SAMPLER_MIPMAP_MODE_NEAREST},
+        {"ablation: envmap cube mirror", {}, {"technique=envmap"}},
         {"embm sine, Schlick over the lit base (production, again)", {}, embm},
     };
 }
