@@ -213,38 +213,44 @@ void expectRefused(Context& ctx, Allocator& allocator, const Scene& scene,
 // rasterized from different vertices); measured: none.
 constexpr uint64_t kOutlinePixels = 16;
 
+// A mesh file as the mirror floor (`kind` its format in messages): `planar`, written to the
+// test's folder as `planarName` and placed by the [[mesh]] keys `placement`, gives the built-in
+// plane's picture; `bent` (as `bentName`, placed alike) is refused, naming the file.
+void expectMirrorsAsThePlane(Context& ctx, Allocator& allocator, const std::string& kind,
+                             const std::string& planarName, const std::string& planar,
+                             const std::string& bentName, const std::string& bent,
+                             const std::string& placement) {
+    const std::filesystem::path dir = testOutputDir() / ("mirror_" + kind);
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path env = dir / "synthetic.exr";
+    saveImage(env, syntheticLatLong(512, 256));
+    auto floor = [&](const std::string& name, const std::string& text) {
+        return "file = \"" + writeFile(dir / name, text).string() + "\"\n" + placement;
+    };
+    const ImageData plane =
+        renderHdr(ctx, allocator, loadSceneText(sceneText(env, true), "mirror", dir));
+    const ImageData loaded = renderHdr(
+        ctx, allocator,
+        loadSceneText(sceneText(env, true, floor(planarName, planar)), "mirror", dir));
+    const Difference d = difference(loaded, plane);
+    std::printf("[ measured ] %s quad mirror against the built-in plane's: %llu of %u pixels "
+                "differ by more than 1e-3, largest difference %.2g\n",
+                kind.c_str(), (unsigned long long)d.pixels, kW * kH, d.most);
+    EXPECT_LE(d.pixels, kOutlinePixels) << "the " << kind << " mirror's picture is not the plane's";
+    if (d.pixels > kOutlinePixels) saveImage(dir / (kind + "_mirror.exr"), loaded);
+    expectRefused(ctx, allocator,
+                  loadSceneText(sceneText(env, false, floor(bentName, bent)), "mirror", dir),
+                  bentName);
+}
+
 // Any planar mesh is a mirror about the plane its vertices lie in: an OBJ quad in its own
 // z = 0 plane, turned and scaled onto the floor (rotate -90 about x: z = 0 becomes y = 0), gives
-// the built-in plane's picture; a quad with one corner lifted is refused, naming the mesh and
-// how far it strays from its plane.
+// the built-in plane's picture; a quad with one corner lifted by 0.1 (the scale leaves z alone:
+// the fitted plane is 0.025 from every corner, against a tolerance of 1e-3 of the mirror's 8.5
+// diagonal) is refused, naming the mesh and how far it strays from its plane.
 TEST_F(Mirror, APlanarObjMirrorsAsThePlaneDoesAndABentOneIsRefused) {
-    const std::filesystem::path dir = testOutputDir() / "mirror_obj";
-    std::filesystem::create_directories(dir);
-    const ImageData env = syntheticLatLong(512, 256);
-    saveImage(dir / "synthetic.exr", env);
-    const std::filesystem::path quad = writeFile(dir / "quad.obj", quadObj(0));
-    const std::string objFloor =
-        "file = \"" + quad.string() + "\"\nscale = [3, 3, 1]\nrotate = [-90, 0, 0]\n";
-    const ImageData plane = renderHdr(
-        ctx(), allocator(), loadSceneText(sceneText(dir / "synthetic.exr", true), "mirror", dir));
-    const ImageData obj =
-        renderHdr(ctx(), allocator(),
-                  loadSceneText(sceneText(dir / "synthetic.exr", true, objFloor), "mirror", dir));
-    const Difference d = difference(obj, plane);
-    std::printf("[ measured ] OBJ quad mirror against the built-in plane's: %llu of %u pixels "
-                "differ by more than 1e-3, largest difference %.2g\n",
-                (unsigned long long)d.pixels, kW * kH, d.most);
-    EXPECT_LE(d.pixels, kOutlinePixels) << "the OBJ mirror's picture is not the plane's";
-    if (d.pixels > kOutlinePixels) saveImage(dir / "obj_mirror.exr", obj);
-
-    // One corner lifted by 0.1 (the scale leaves z alone): the fitted plane is 0.025 from every
-    // corner, against a tolerance of 1e-3 of the mirror's 8.5 diagonal.
-    const std::filesystem::path bent = writeFile(dir / "bent.obj", quadObj(0.1f));
-    const std::string bentFloor =
-        "file = \"" + bent.string() + "\"\nscale = [3, 3, 1]\nrotate = [-90, 0, 0]\n";
-    expectRefused(ctx(), allocator(),
-                  loadSceneText(sceneText(dir / "synthetic.exr", false, bentFloor), "mirror", dir),
-                  "bent.obj");
+    expectMirrorsAsThePlane(ctx(), allocator(), "OBJ", "quad.obj", quadObj(0), "bent.obj",
+                            quadObj(0.1f), "scale = [3, 3, 1]\nrotate = [-90, 0, 0]\n");
 }
 
 // The quad [0, 1]^2 in its z = 0 plane (normal +z), corner (1, 1) lifted by `lift` along z, as
@@ -261,33 +267,11 @@ std::string quadGltf(float lift) {
 // The same on a glTF primitive: the mirror's plane is found in the primitive's own vertices and
 // carried to the world by the node's transform composed with the entry's (here the entry only
 // scales it onto the floor), so a planar primitive gives the built-in plane's picture and a bent
-// one is refused.
+// one (the corner's lift along the primitive's z, which the node turns into the world's y: 0.025
+// from the fitted plane, as the OBJ's) is refused.
 TEST_F(Mirror, APlanarGltfPrimitiveMirrorsAsThePlaneDoesAndABentOneIsRefused) {
-    const std::filesystem::path dir = testOutputDir() / "mirror_gltf";
-    std::filesystem::create_directories(dir);
-    const ImageData env = syntheticLatLong(512, 256);
-    saveImage(dir / "synthetic.exr", env);
-    const std::filesystem::path quad = writeFile(dir / "quad.gltf", quadGltf(0));
-    const std::string gltfFloor = "file = \"" + quad.string() + "\"\nscale = [3, 1, 3]\n";
-    const ImageData plane = renderHdr(
-        ctx(), allocator(), loadSceneText(sceneText(dir / "synthetic.exr", true), "mirror", dir));
-    const ImageData gltf =
-        renderHdr(ctx(), allocator(),
-                  loadSceneText(sceneText(dir / "synthetic.exr", true, gltfFloor), "mirror", dir));
-    const Difference d = difference(gltf, plane);
-    std::printf("[ measured ] glTF quad mirror against the built-in plane's: %llu of %u pixels "
-                "differ by more than 1e-3, largest difference %.2g\n",
-                (unsigned long long)d.pixels, kW * kH, d.most);
-    EXPECT_LE(d.pixels, kOutlinePixels) << "the glTF mirror's picture is not the plane's";
-    if (d.pixels > kOutlinePixels) saveImage(dir / "gltf_mirror.exr", gltf);
-
-    // The corner lifted by 0.1 along the primitive's z, which the node turns into the world's y
-    // (the scales leave it alone): 0.025 from the fitted plane, as the OBJ's.
-    const std::filesystem::path bent = writeFile(dir / "bent.gltf", quadGltf(0.1f));
-    const std::string bentFloor = "file = \"" + bent.string() + "\"\nscale = [3, 1, 3]\n";
-    expectRefused(ctx(), allocator(),
-                  loadSceneText(sceneText(dir / "synthetic.exr", false, bentFloor), "mirror", dir),
-                  "bent.gltf");
+    expectMirrorsAsThePlane(ctx(), allocator(), "glTF", "quad.gltf", quadGltf(0), "bent.gltf",
+                            quadGltf(0.1f), "scale = [3, 1, 3]\n");
 }
 
 } // namespace
