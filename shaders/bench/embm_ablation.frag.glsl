@@ -22,9 +22,10 @@
 //   MIRROR     the output is the reflection's radiance alone (no lit base: the tap's share of
 //              the frame is larger, so its differences stand out of the noise)
 //   ONE_FACE   the tap's vector squeezed onto the +X face, (1, 0.7 c.y, 0.7 c.z) (not the
-//              picture): the same per-pixel variation of the face coordinate (within 0.7-1.2x,
-//              so about the same level), but every lane on one face and no footprint on an
-//              edge: what face changes within a vector and the seamless edge path cost
+//              picture): the face coordinate varies 0.4-0.7 times as fast as the unit vector's
+//              (a level 0.5-1.3 finer, which if anything costs more), but every lane reads one
+//              face and no footprint reaches an edge: what face changes within a vector and the
+//              seamless edge path cost
 #ifdef NO_TRIG
 #define sin(x) (0.3 * (x))
 #define cos(x) (1.0 - 0.2 * (x))
