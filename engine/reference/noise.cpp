@@ -1,5 +1,7 @@
 #include "engine/reference/noise.h"
 
+#include "engine/reference/lattice_noise.h"
+
 #include <cmath>
 
 namespace texel::ref {
@@ -23,58 +25,6 @@ glm::dvec3 cornerGradient(uint32_t hash) {
     g[uAxis] += (h & 1u) ? -1.0 : 1.0;
     g[vAxis] += (h & 2u) ? -1.0 : 1.0;
     return g;
-}
-
-double fade(double t) {
-    return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
-}
-double fadeDerivative(double t) {
-    return 30.0 * t * t * (t * (t - 2.0) + 1.0);
-}
-
-// The value and gradient of an N-dimensional lattice noise (N = 3: NoiseSample).
-template <int N> struct LatticeSample {
-    double value = 0.0;
-    glm::vec<N, double> gradient{0.0};
-};
-
-uint32_t cornerHash(glm::ivec3 c, uint32_t seed) {
-    return latticeHash(c.x, c.y, c.z, seed);
-}
-
-// The lattice walk of both noises (noise.h's corner sum): at each of the 2^N corners c of the
-// cell holding p, the corner's term a_c and its gradient, corner(hash of c, f - c), weighted by
-// W_c(f) = prod_k (c_k ? s(f_k) : 1 - s(f_k)); the gradient by the product rule,
-// sum_c W_c da_c + a_c dW_c. A 2D noise takes it with N = 2 and a cornerHash of an ivec2.
-template <int N, class Corner>
-LatticeSample<N> latticeNoise(glm::vec<N, double> p, uint32_t seed, Corner corner) {
-    using Vec = glm::vec<N, double>;
-    const Vec cell = glm::floor(p), f = p - cell;
-    Vec s, ds;
-    for (int k = 0; k < N; ++k) {
-        s[k] = fade(f[k]);
-        ds[k] = fadeDerivative(f[k]);
-    }
-    LatticeSample<N> out;
-    for (int i = 0; i < (1 << N); ++i) {
-        glm::vec<N, int32_t> c;
-        for (int k = 0; k < N; ++k)
-            c[k] = (i >> k) & 1;
-        const LatticeSample<N> a =
-            corner(cornerHash(glm::vec<N, int32_t>(cell) + c, seed), f - Vec(c));
-        // W = prod_k w_k with w_k = s_k or 1 - s_k; dW/df_k = +-ds_k times the other w_j.
-        double weight = 1.0;
-        Vec dWeight(1.0);
-        for (int k = 0; k < N; ++k) {
-            const double w = c[k] ? s[k] : 1.0 - s[k], dw = c[k] ? ds[k] : -ds[k];
-            weight *= w;
-            for (int j = 0; j < N; ++j)
-                dWeight[j] *= j == k ? dw : w;
-        }
-        out.value += weight * a.value;
-        out.gradient += weight * a.gradient + a.value * dWeight;
-    }
-    return out;
 }
 
 NoiseSample noiseSample(const LatticeSample<3>& s) {

@@ -48,63 +48,95 @@ vec4 noiseLerp(vec4 a, vec4 b, float s, float ds, int axis) {
     return r;
 }
 
+// noise2d.glsl's gradient set: direction (hash & 7) * 45 degrees, unit length, by arithmetic
+// (no table: see noiseGradient).
+vec2 noiseGradient2d(uint hash) {
+    uint h = hash & 7u, k = h >> 1;
+    const float r = 0.70710678118654752; // 1 / sqrt 2
+    // Even h: the axes (1, 0), (0, 1), (-1, 0), (0, -1); odd h: the diagonals between them.
+    vec2 axis = vec2(float(k == 0u) - float(k == 2u), float(k == 1u) - float(k == 3u));
+    vec2 diagonal = r * vec2(k == 0u || k == 3u ? 1.0 : -1.0, k < 2u ? 1.0 : -1.0);
+    return mix(diagonal, axis, float((h & 1u) == 0u));
+}
+
+// A plane corner's linear term dot(g, f - c) and its gradient g (z: 0).
+vec4 noiseCorner2d(uint hash, vec2 f, vec2 c) {
+    vec2 g = noiseGradient2d(hash);
+    return vec4(dot(g, f - c), g, 0.0);
+}
+
 // Value noise's corner (engine/reference/noise.h): a random value in [-1, 1] from the corner's
 // hash (its top 24 bits, exact in a float), constant over the cell, so its own gradient is 0.
 vec4 noiseValueCorner(uint hash) {
     return vec4(float(hash >> 8u) * (2.0 / 16777215.0) - 1.0, 0.0, 0.0, 0.0);
 }
 
-// The corner term latticeNoise interpolates: gradient noise's dot(g, f - c) or value noise's
-// random value, each with its gradient. `gradient` is a literal at every call: once Mesa
-// inlines the call (it inlines every function) the choice is folded away, so each noise runs
-// only its own corner code, with no branch at run time.
-vec4 latticeCorner(bool gradient, uint hash, vec3 f, vec3 c) {
-    if (gradient) return noiseCorner(hash, f, c);
+// The corner terms the lattice walk interpolates. `corner` is a literal at every call: once
+// Mesa inlines the call (it inlines every function) the choice is folded away, so each noise
+// runs only its own corner code, with no branch at run time.
+const int LATTICE_GRADIENT = 0;    // gradient noise: dot(g, f - c), g from Perlin's 16
+const int LATTICE_GRADIENT_2D = 1; // 2D gradient noise: the same in the plane, g from 8
+const int LATTICE_VALUE = 2;       // value noise: a random value, gradient 0
+
+vec4 latticeCorner(int corner, uint hash, vec3 f, vec3 c) {
+    if (corner == LATTICE_GRADIENT) return noiseCorner(hash, f, c);
+    if (corner == LATTICE_GRADIENT_2D) return noiseCorner2d(hash, f.xy, c.xy);
     return noiseValueCorner(hash);
 }
 
-// The lattice walk of both noises at p, vec4(n, dn/dp): the corners' terms at the cell's eight
-// corners, interpolated by the quintic fade s(t) = 6t^5 - 15t^4 + 10t^3 along x, then y, then z,
-// carrying the derivative (noiseLerp). A 2D noise would be the same walk over four corners,
-// with vec2 overloads of the corner functions.
-vec4 latticeNoise(vec3 p, uint seed, bool gradient) {
-    vec3 cellF = floor(p);
-    ivec3 cell = ivec3(cellF);
-    vec3 f = p - cellF;
-    vec3 s = f * f * f * (f * (f * 6.0 - 15.0) + 10.0);
-    vec3 ds = 30.0 * f * f * (f * (f - 2.0) + 1.0);
+// The cell holding p: its lowest corner, f = p - corner and the quintic fade
+// s(t) = 6t^5 - 15t^4 + 10t^3 of f with its derivative ds.
+struct LatticeCell {
+    ivec3 corner;
+    vec3 f, s, ds;
+};
+
+LatticeCell latticeCell(vec3 p) {
+    vec3 cornerF = floor(p);
+    vec3 f = p - cornerF;
+    return LatticeCell(ivec3(cornerF), f, f * f * f * (f * (f * 6.0 - 15.0) + 10.0),
+                       30.0 * f * f * (f * (f - 2.0) + 1.0));
+}
+
+// The lattice walk, in three steps, carrying the derivative (noiseLerp). Corner (i, j, k)'s hash
+// is noiseFmix32(x_i ^ h_jk), h_jk = noiseFmix32(y_j ^ h_k), h_k = noiseFmix32(z_k ^
+// noiseFmix32(seed)) (latticeHash with the cell's shared prefixes: 1 + 2 + 4 + 8 rounds).
+// The x edge at (y_j, z_k) = c.yz, h_jk given: its two corners interpolated along x.
+vec4 latticeEdge(int corner, LatticeCell cell, uint hjk, vec2 c) {
+    uint x0 = uint(cell.corner.x), x1 = uint(cell.corner.x + 1);
+    return noiseLerp(latticeCorner(corner, noiseFmix32(x0 ^ hjk), cell.f, vec3(0.0, c)),
+                     latticeCorner(corner, noiseFmix32(x1 ^ hjk), cell.f, vec3(1.0, c)),
+                     cell.s.x, cell.ds.x, 0);
+}
+
+// The face at z_k (c = 0 or 1), h_k given: its two x edges interpolated along y. A 2D noise's
+// whole walk (noise2d.glsl, at z = 0).
+vec4 latticeFace(int corner, LatticeCell cell, uint hk, float c) {
+    uint h0k = noiseFmix32(uint(cell.corner.y) ^ hk);
+    uint h1k = noiseFmix32(uint(cell.corner.y + 1) ^ hk);
+    return noiseLerp(latticeEdge(corner, cell, h0k, vec2(0.0, c)),
+                     latticeEdge(corner, cell, h1k, vec2(1.0, c)), cell.s.y, cell.ds.y, 1);
+}
+
+// The 3D walk at p, vec4(n, dn/dp): the cell's two faces interpolated along z.
+vec4 latticeNoise(vec3 p, uint seed, int corner) {
+    LatticeCell cell = latticeCell(p);
     uint hs = noiseFmix32(seed);
-    uint hz0 = noiseFmix32(uint(cell.z) ^ hs), hz1 = noiseFmix32(uint(cell.z + 1) ^ hs);
-    uint h00 = noiseFmix32(uint(cell.y) ^ hz0), h10 = noiseFmix32(uint(cell.y + 1) ^ hz0);
-    uint h01 = noiseFmix32(uint(cell.y) ^ hz1), h11 = noiseFmix32(uint(cell.y + 1) ^ hz1);
-    uint x0 = uint(cell.x), x1 = uint(cell.x + 1);
-    // Corner (i, j, k)'s hash is noiseFmix32(x_i ^ h_jk).
-    vec4 x00 = noiseLerp(latticeCorner(gradient, noiseFmix32(x0 ^ h00), f, vec3(0, 0, 0)),
-                         latticeCorner(gradient, noiseFmix32(x1 ^ h00), f, vec3(1, 0, 0)), s.x,
-                         ds.x, 0);
-    vec4 x10 = noiseLerp(latticeCorner(gradient, noiseFmix32(x0 ^ h10), f, vec3(0, 1, 0)),
-                         latticeCorner(gradient, noiseFmix32(x1 ^ h10), f, vec3(1, 1, 0)), s.x,
-                         ds.x, 0);
-    vec4 x01 = noiseLerp(latticeCorner(gradient, noiseFmix32(x0 ^ h01), f, vec3(0, 0, 1)),
-                         latticeCorner(gradient, noiseFmix32(x1 ^ h01), f, vec3(1, 0, 1)), s.x,
-                         ds.x, 0);
-    vec4 x11 = noiseLerp(latticeCorner(gradient, noiseFmix32(x0 ^ h11), f, vec3(0, 1, 1)),
-                         latticeCorner(gradient, noiseFmix32(x1 ^ h11), f, vec3(1, 1, 1)), s.x,
-                         ds.x, 0);
-    vec4 y0 = noiseLerp(x00, x10, s.y, ds.y, 1);
-    vec4 y1 = noiseLerp(x01, x11, s.y, ds.y, 1);
-    return noiseLerp(y0, y1, s.z, ds.z, 2);
+    uint h0 = noiseFmix32(uint(cell.corner.z) ^ hs);
+    uint h1 = noiseFmix32(uint(cell.corner.z + 1) ^ hs);
+    return noiseLerp(latticeFace(corner, cell, h0, 0.0), latticeFace(corner, cell, h1, 1.0),
+                     cell.s.z, cell.ds.z, 2);
 }
 
 // Improved noise at p: vec4(n, dn/dp).
 vec4 gradientNoise(vec3 p, uint seed) {
-    return latticeNoise(p, seed, true);
+    return latticeNoise(p, seed, LATTICE_GRADIENT);
 }
 
 // Value noise (engine/reference/noise.h): the corners' random values interpolated by the same
 // quintic fade, with its analytic gradient: vec4(v, dv/dp).
 vec4 valueNoise(vec3 p, uint seed) {
-    return latticeNoise(p, seed, false);
+    return latticeNoise(p, seed, LATTICE_VALUE);
 }
 
 // sum_{i<octaves} gain^i n(lacunarity^i p), octave i with seed + i.
