@@ -3,6 +3,7 @@
 // it exists beside the 3D noise's z = 0 slice: its slopes along x and y have the same spread,
 // where the slice's (the 3D gradient set projected: 6 of 16 along y, 4 along x) do not.
 #include "engine/reference/noise2d.h"
+#include "tests/unit/reference/noise_checks.h"
 
 #include <gtest/gtest.h>
 
@@ -15,30 +16,14 @@
 namespace texel::ref {
 namespace {
 
-std::vector<glm::dvec2> randomPoints(size_t n, double extent, uint32_t seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-extent, extent);
-    std::vector<glm::dvec2> points(n);
-    for (glm::dvec2& p : points)
-        p = {u(rng), u(rng)};
-    return points;
-}
-
 // h = 1e-5: truncation h^2 |n'''| / 6, a few 1e-9; rounding ~1e-11.
 TEST(Noise2d, AnalyticGradientMatchesCentralDifferences) {
-    const double h = 1e-5;
-    double worst = 0.0, range = 0.0;
-    for (const glm::dvec2& p : randomPoints(10000, 6.0, 7)) {
-        const NoiseSample2d n = gradientNoise2d(p, 3);
-        range = std::max(range, std::abs(n.value));
-        for (int a = 0; a < 2; ++a) {
-            glm::dvec2 e(0.0);
-            e[a] = h;
-            const double central =
-                (gradientNoise2d(p + e, 3).value - gradientNoise2d(p - e, 3).value) / (2 * h);
-            worst = std::max(worst, std::abs(central - n.gradient[a]));
-        }
-    }
+    const std::vector<glm::dvec2> points = randomPoints<2>(10000, 6.0, 7);
+    const double worst =
+        worstCentralDifference(points, 1e-5, [](glm::dvec2 p) { return gradientNoise2d(p, 3); });
+    double range = 0.0;
+    for (const glm::dvec2& p : points)
+        range = std::max(range, std::abs(gradientNoise2d(p, 3).value));
     std::printf("[ measured ] 2D noise, 10000 points: max |analytic - central difference| %.3g; "
                 "max |n| %.3f\n",
                 worst, range);
@@ -69,7 +54,7 @@ TEST(Noise2d, ContinuousAcrossLatticeLines) {
 // y (measured 0.907 against 1.016).
 TEST(Noise2d, SlopesAreIsotropicUnlikeTheSliceOfThe3dNoise) {
     double x2 = 0, y2 = 0, sx2 = 0, sy2 = 0;
-    for (const glm::dvec2& p : randomPoints(200000, 50.0, 11)) {
+    for (const glm::dvec2& p : randomPoints<2>(200000, 50.0, 11)) {
         const NoiseSample2d n = gradientNoise2d(p, 4);
         x2 += n.gradient.x * n.gradient.x, y2 += n.gradient.y * n.gradient.y;
         const NoiseSample s = gradientNoise(glm::dvec3(p, 0.0), 4);

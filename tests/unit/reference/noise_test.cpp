@@ -2,6 +2,7 @@
 // gradient agrees with central differences, it is continuous across lattice cells, fBm keeps
 // its range and a mean near 0, and seeds are deterministic and distinct.
 #include "engine/reference/noise.h"
+#include "tests/unit/reference/noise_checks.h"
 
 #include <gtest/gtest.h>
 
@@ -9,18 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <vector>
 
 namespace texel::ref {
 namespace {
-
-std::vector<glm::dvec3> randomPoints(size_t n, double extent, uint32_t seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-extent, extent);
-    std::vector<glm::dvec3> points(n);
-    for (glm::dvec3& p : points)
-        p = {u(rng), u(rng), u(rng)};
-    return points;
-}
 
 using NoiseFn = NoiseSample (*)(glm::dvec3, const FbmParams&);
 NoiseSample plainNoise(glm::dvec3 p, const FbmParams& params) {
@@ -33,19 +26,12 @@ NoiseSample plainValueNoise(glm::dvec3 p, const FbmParams& params) {
 // Largest |analytic - central difference| over the gradient's components, h = 1e-5: the
 // difference's truncation error is h^2 |f'''| / 6 (a few 1e-9 here) plus rounding ~1e-11.
 double derivativeError(NoiseFn fn, const FbmParams& params) {
-    const double h = 1e-5;
-    double worst = 0.0;
-    for (const glm::dvec3& p : randomPoints(10000, 6.0, 7)) {
-        const NoiseSample n = fn(p, params);
-        if (fn == turbulence && std::abs(gradientNoise(p, params.seed).value) < 1e-3) continue;
-        for (int a = 0; a < 3; ++a) {
-            glm::dvec3 e(0.0);
-            e[a] = h;
-            const double central = (fn(p + e, params).value - fn(p - e, params).value) / (2 * h);
-            worst = std::max(worst, std::abs(central - n.gradient[a]));
-        }
-    }
-    return worst;
+    std::vector<glm::dvec3> points = randomPoints<3>(10000, 6.0, 7);
+    if (fn == turbulence) // not differentiable where the noise is 0
+        std::erase_if(points, [&](glm::dvec3 p) {
+            return std::abs(gradientNoise(p, params.seed).value) < 1e-3;
+        });
+    return worstCentralDifference(points, 1e-5, [&](glm::dvec3 p) { return fn(p, params); });
 }
 
 TEST(Noise, AnalyticGradientMatchesCentralDifferences) {
@@ -69,7 +55,7 @@ TEST(Noise, ValueNoiseGradientRangeAndContinuity) {
     double lo = 1e9, hi = -1e9, jump = 0.0;
     std::mt19937 rng(23);
     std::uniform_int_distribution<int> cell(-5, 5), axis(0, 2);
-    for (const glm::dvec3& p : randomPoints(10000, 6.0, 29)) {
+    for (const glm::dvec3& p : randomPoints<3>(10000, 6.0, 29)) {
         const double v = valueNoise(p, 3).value;
         lo = std::min(lo, v), hi = std::max(hi, v);
         glm::dvec3 q = p, e(0.0);
@@ -124,7 +110,7 @@ TEST(Noise, FbmRangeAndMean) {
     const FbmParams params{6, 2.0, 0.5, 9};
     const double bound = fbmAmplitude(params);
     double sum = 0, squares = 0, lo = 1e9, hi = -1e9, noiseMax = 0;
-    const std::vector<glm::dvec3> points = randomPoints(100000, 50.0, 13);
+    const std::vector<glm::dvec3> points = randomPoints<3>(100000, 50.0, 13);
     for (const glm::dvec3& p : points) {
         const double v = fbm(p, params).value;
         sum += v, squares += v * v, lo = std::min(lo, v), hi = std::max(hi, v);
@@ -145,7 +131,7 @@ TEST(Noise, FbmRangeAndMean) {
 
 TEST(Noise, TurbulenceIsNonNegativeAndBounded) {
     const FbmParams params{4, 2.0, 0.5, 2};
-    for (const glm::dvec3& p : randomPoints(10000, 20.0, 17)) {
+    for (const glm::dvec3& p : randomPoints<3>(10000, 20.0, 17)) {
         const double t = turbulence(p, params).value;
         ASSERT_GE(t, 0.0);
         ASSERT_LE(t, fbmAmplitude(params));
@@ -154,7 +140,7 @@ TEST(Noise, TurbulenceIsNonNegativeAndBounded) {
 
 TEST(Noise, SeedsAreDeterministicAndDistinct) {
     double differ = 0.0;
-    for (const glm::dvec3& p : randomPoints(1000, 10.0, 19)) {
+    for (const glm::dvec3& p : randomPoints<3>(1000, 10.0, 19)) {
         EXPECT_EQ(gradientNoise(p, 42).value, gradientNoise(p, 42).value);
         differ += std::abs(gradientNoise(p, 42).value - gradientNoise(p, 43).value);
     }
