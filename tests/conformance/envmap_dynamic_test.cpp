@@ -25,6 +25,7 @@
 #include "tests/conformance/envmap_reference.h"
 #include "tests/conformance/envmap_sphere_scene.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/synthetic_environment.h"
 #include "tests/harness/gpu_test.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -68,20 +69,17 @@ template <class Want> Rmse sphereRmse(const Scene& scene, const ImageData& hdr, 
 }
 
 TEST_F(EnvmapDynamic, CubeOfTheEnvironmentAloneMatchesTheReflectedLookup) {
-    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
-    std::filesystem::create_directories(dir);
-    const ImageData latLong = syntheticLatLong(512, 256);
-    saveImage(dir / "synthetic.exr", latLong);
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("envmap_dynamic");
     const glm::mat3 turn =
         glm::mat3(glm::rotate(glm::mat4(1), glm::radians(-kRotation), {0, 1, 0}));
     for (const uint32_t resolution : {64u, 128u}) {
-        const Scene scene = loadSceneText(
-            sphereScene(dir / "synthetic.exr",
-                        "dynamic = true\ndynamic_resolution = " + std::to_string(resolution)),
-            "envmap_dynamic", dir);
+        const Scene scene =
+            loadSceneText(sphereScene(sky.file, "dynamic = true\ndynamic_resolution = " +
+                                                    std::to_string(resolution)),
+                          "envmap_dynamic", sky.dir);
         const ImageData hdr = renderHdr(ctx(), allocator(), scene);
         const Rmse e = sphereRmse(scene, hdr, [&](const SphereReflection& h, uint32_t, uint32_t) {
-            return kIntensity * sampleLatLong(latLong, latLongUV(turn * h.reflected));
+            return kIntensity * sampleLatLong(sky.latLong, latLongUV(turn * h.reflected));
         });
         std::printf(
             "[ measured ] dynamic cube %u^2 of the environment alone vs the CPU "
@@ -92,21 +90,19 @@ TEST_F(EnvmapDynamic, CubeOfTheEnvironmentAloneMatchesTheReflectedLookup) {
         // -> the sphere), each bilinear, with mips over the footprint; a wrong face is > 0.1.
         EXPECT_LT(e.rmse, resolution == 64 ? 0.02 : 0.012) << resolution;
         if (e.rmse >= 0.012)
-            saveImage(dir / ("dynamic_" + std::to_string(resolution) + ".exr"), hdr);
+            saveImage(sky.dir / ("dynamic_" + std::to_string(resolution) + ".exr"), hdr);
     }
 }
 
 TEST_F(EnvmapDynamic, RoughDynamicCubeMatchesTheStaticPrefilter) {
-    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
-    std::filesystem::create_directories(dir);
-    saveImage(dir / "synthetic.exr", syntheticLatLong(512, 256));
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("envmap_dynamic");
     for (const double roughness : {0.3, 0.6}) {
         const std::string rough = "roughness = " + std::to_string(roughness) + "\n";
-        const Scene dynamicScene = loadSceneText(
-            sphereScene(dir / "synthetic.exr", rough + "dynamic = true\ndynamic_resolution = 128"),
-            "envmap_dynamic_rough", dir);
+        const Scene dynamicScene =
+            loadSceneText(sphereScene(sky.file, rough + "dynamic = true\ndynamic_resolution = 128"),
+                          "envmap_dynamic_rough", sky.dir);
         const Scene staticScene =
-            loadSceneText(sphereScene(dir / "synthetic.exr", rough), "envmap_static_rough", dir);
+            loadSceneText(sphereScene(sky.file, rough), "envmap_static_rough", sky.dir);
         const ImageData dyn = renderHdr(ctx(), allocator(), dynamicScene);
         const ImageData stat = renderHdr(ctx(), allocator(), staticScene);
         const Rmse e =
@@ -129,10 +125,7 @@ float boxExit(glm::vec3 p, glm::vec3 r, glm::vec3 lo, glm::vec3 hi) {
 }
 
 TEST_F(EnvmapDynamic, BoxProjectionOfTheEnvironmentFollowsTheBox) {
-    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
-    std::filesystem::create_directories(dir);
-    const ImageData latLong = syntheticLatLong(512, 256);
-    saveImage(dir / "synthetic.exr", latLong);
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("envmap_dynamic");
     const glm::mat3 turn =
         glm::mat3(glm::rotate(glm::mat4(1), glm::radians(-kRotation), {0, 1, 0}));
     // An off-centre box around the unit sphere: its walls 1.3 to 3 away.
@@ -142,14 +135,14 @@ TEST_F(EnvmapDynamic, BoxProjectionOfTheEnvironmentFollowsTheBox) {
                   "env_box = true\nenv_box_min_x = %g\nenv_box_min_y = %g\nenv_box_min_z = %g\n"
                   "env_box_max_x = %g\nenv_box_max_y = %g\nenv_box_max_z = %g\n",
                   lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
-    const Scene scene = loadSceneText(sphereScene(dir / "synthetic.exr", box), "envmap_box", dir);
+    const Scene scene = loadSceneText(sphereScene(sky.file, box), "envmap_box", sky.dir);
     const ImageData hdr = renderHdr(ctx(), allocator(), scene);
     const Rmse e = sphereRmse(scene, hdr, [&](const SphereReflection& h, uint32_t, uint32_t) {
         const glm::vec3 exit = h.point + boxExit(h.point, h.reflected, lo, hi) * h.reflected;
-        return kIntensity * sampleLatLong(latLong, latLongUV(turn * exit));
+        return kIntensity * sampleLatLong(sky.latLong, latLongUV(turn * exit));
     });
     const Rmse plain = sphereRmse(scene, hdr, [&](const SphereReflection& h, uint32_t, uint32_t) {
-        return kIntensity * sampleLatLong(latLong, latLongUV(turn * h.reflected));
+        return kIntensity * sampleLatLong(sky.latLong, latLongUV(turn * h.reflected));
     });
     std::printf("[ measured ] box projection of the environment vs the CPU box projection: RMSE "
                 "%.5f over %llu pixels (against the plain reflection: %.4f)\n",
@@ -159,10 +152,8 @@ TEST_F(EnvmapDynamic, BoxProjectionOfTheEnvironmentFollowsTheBox) {
 }
 
 TEST_F(EnvmapDynamic, LiveChangesMatchAFreshRenderer) {
-    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
-    std::filesystem::create_directories(dir);
-    saveImage(dir / "synthetic.exr", syntheticLatLong(512, 256));
-    std::string text = sphereScene(dir / "synthetic.exr", "");
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("envmap_dynamic");
+    std::string text = sphereScene(sky.file, "");
     text += "[[mesh]]\nshape = \"cube\"\ntranslate = [1.6, 0, 0.8]\nscale = [0.4, 0.4, 0.4]\n";
     const std::vector<std::vector<std::string>> steps = {
         {"mesh.0.material.dynamic=true", "mesh.0.material.dynamic_resolution=32"},
@@ -170,7 +161,7 @@ TEST_F(EnvmapDynamic, LiveChangesMatchAFreshRenderer) {
         {"mesh.0.material.env_box=true", "mesh.0.material.env_box_max_x=1.2"},
         {"mesh.0.material.env_box_max_x=1.5"},
     };
-    FrameRenderer live(ctx(), allocator(), loadSceneText(text, "envmap_dynamic_live", dir));
+    FrameRenderer live(ctx(), allocator(), loadSceneText(text, "envmap_dynamic_live", sky.dir));
     live.render();
     std::vector<std::string> all;
     for (const std::vector<std::string>& step : steps) {
@@ -180,7 +171,7 @@ TEST_F(EnvmapDynamic, LiveChangesMatchAFreshRenderer) {
         EXPECT_EQ(pipelinesCreated(), pipelines) << "a frame after the change made a pipeline";
         all.insert(all.end(), step.begin(), step.end());
         FrameRenderer fresh(ctx(), allocator(),
-                            loadSceneText(text, "envmap_dynamic_live", dir, all));
+                            loadSceneText(text, "envmap_dynamic_live", sky.dir, all));
         const ImageData want = fresh.render().display;
         std::printf("[ measured ] %s: kind %s, %llu pipelines, %.1f ms; identical to a fresh "
                     "renderer: %s\n",
@@ -192,11 +183,8 @@ TEST_F(EnvmapDynamic, LiveChangesMatchAFreshRenderer) {
 }
 
 TEST_F(EnvmapDynamic, InsideAMirrorsViewTheSphereReflectsTheEnvironment) {
-    const std::filesystem::path dir = testOutputDir() / "envmap_dynamic";
-    std::filesystem::create_directories(dir);
-    saveImage(dir / "synthetic.exr", syntheticLatLong(512, 256));
-    std::string text =
-        sphereScene(dir / "synthetic.exr", "dynamic = true\ndynamic_resolution = 32");
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("envmap_dynamic");
+    std::string text = sphereScene(sky.file, "dynamic = true\ndynamic_resolution = 32");
     text += R"(
 [[mesh]]
 shape = "plane"
@@ -209,12 +197,8 @@ shape = "cube"
 translate = [1.8, 0, 0]
 scale = [0.4, 0.4, 0.4]
 )";
-    const Scene scene = loadSceneText(text, "envmap_dynamic_mirror", dir);
-    FrameRenderer renderer(ctx(), allocator(), scene);
-    RenderRequest request;
-    request.readHdr = true;
-    request.timings = true;
-    const RenderResult result = renderer.render(request);
+    const Scene scene = loadSceneText(text, "envmap_dynamic_mirror", sky.dir);
+    const RenderResult result = renderWithTimings(ctx(), allocator(), scene);
     // Six cube views in the main view (a mirror inside another view is not drawn), of which
     // only the +X face draws the cube at +x (each face leaves out the draws outside its
     // frustum), and the mirror's view, in which the sphere reads the environment.

@@ -13,12 +13,12 @@
 #include "engine/io/save_image.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
-#include "tests/conformance/envmap_reference.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/mirror_reference.h"
+#include "tests/conformance/synthetic_environment.h"
 #include "tests/harness/gpu_test.h"
 
 #include <cstdio>
-#include <cstring>
 #include <set>
 
 namespace texel::test {
@@ -78,53 +78,19 @@ std::string mirrorFloor(double tint) {
            std::to_string(tint) + "\n";
 }
 
-ImageData flippedX(const ImageData& in) {
-    ImageData out = in;
-    const size_t px = in.pixelSize();
-    for (uint32_t y = 0; y < in.height; ++y)
-        for (uint32_t x = 0; x < in.width; ++x)
-            std::memcpy(out.bytes.data() + (size_t(y) * in.width + x) * px,
-                        in.bytes.data() + (size_t(y) * in.width + (in.width - 1 - x)) * px, px);
-    return out;
-}
-
-double maxDiff(glm::dvec4 a, glm::dvec4 b) {
-    const glm::dvec3 d = glm::abs(glm::dvec3(a) - glm::dvec3(b));
-    return std::max(std::max(d.x, d.y), d.z);
-}
-
 class MirrorTechniques : public GpuTest {};
 
 TEST_F(MirrorTechniques, ReflectionEqualsEachTechniquesRenderFromTheVirtualCamera) {
-    const std::filesystem::path dir = testOutputDir() / "mirror_techniques";
-    std::filesystem::create_directories(dir);
-    saveImage(dir / "synthetic.exr", syntheticLatLong(256, 128));
-    const std::filesystem::path env = dir / "synthetic.exr";
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("mirror_techniques", 256, 128);
+    const std::filesystem::path& dir = sky.dir;
+    const std::filesystem::path& env = sky.file;
     const ImageData full =
         renderHdr(ctx(), allocator(), loadSceneText(sceneText(env, mirrorFloor(1)), "m", dir));
     const ImageData dim =
         renderHdr(ctx(), allocator(), loadSceneText(sceneText(env, mirrorFloor(0.5)), "m", dir));
-
-    Scene virtualScene = loadSceneText(sceneText(env, ""), "m_virtual", dir);
-    Camera& c = virtualScene.camera;
-    c.position.y = -c.position.y;
-    c.target.y = -c.target.y;
-    c.up.y = -c.up.y;
-    const ImageData reference = flippedX(renderHdr(ctx(), allocator(), virtualScene));
-
-    uint32_t mirrorPixels = 0, off = 0;
-    double worst = 0, sum = 0;
-    for (uint32_t y = 0; y < kH; ++y)
-        for (uint32_t x = 0; x < kW; ++x) {
-            const glm::dvec4 a = hdrTexel(full, x, y);
-            if (maxDiff(a, hdrTexel(dim, x, y)) < 1e-3) continue; // not the mirror
-            ++mirrorPixels;
-            const glm::dvec4 want = hdrTexel(reference, x, y);
-            const double d = maxDiff(a, want);
-            worst = std::max(worst, d);
-            sum += d;
-            off += d > 0.02;
-        }
+    const ImageData reference = virtualCameraRender(
+        ctx(), allocator(), loadSceneText(sceneText(env, ""), "m_virtual", dir));
+    const MirrorComparison m = compareOnTheMirror(full, dim, reference);
     // The objects' share of the mirror (not vacuous): where a floor alone shows otherwise.
     uint32_t reflectedObjects = 0;
     {
@@ -146,13 +112,13 @@ file = ")" + env.string() + R"("
     std::printf("[ measured ] mirror floor vs the flipped render from the virtual camera: %u "
                 "mirror pixels (%u showing the bump sphere or the relief torus), max difference "
                 "%.4f, mean %.5f, %u above 0.02\n",
-                mirrorPixels, reflectedObjects, worst, sum / std::max(1u, mirrorPixels), off);
-    EXPECT_GT(mirrorPixels, 3000u);
+                m.pixels, reflectedObjects, m.worst, m.sum / std::max(1u, m.pixels), m.over);
+    EXPECT_GT(m.pixels, 3000u);
     EXPECT_GT(reflectedObjects, 400u);
     // Rasterization's tie rule is not symmetric under the flip, so an outline pixel may change
     // owner; everything else is the same shading of the same points along the same rays.
-    EXPECT_LE(off, mirrorPixels / 100);
-    if (off > mirrorPixels / 100) {
+    EXPECT_LE(m.over, m.pixels / 100);
+    if (m.over > m.pixels / 100) {
         saveImage(dir / "full.exr", full);
         saveImage(dir / "reference.exr", reference);
     }
@@ -217,16 +183,11 @@ technique = "pattern"
 }
 
 TEST_F(MirrorTechniques, MirrorViewRecordsOnlyTheDrawsItsFrustumCanShow) {
-    const std::filesystem::path dir = testOutputDir() / "mirror_culling";
-    std::filesystem::create_directories(dir);
-    saveImage(dir / "synthetic.exr", syntheticLatLong(256, 128));
-    const std::filesystem::path env = dir / "synthetic.exr";
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("mirror_culling", 256, 128);
+    const std::filesystem::path& dir = sky.dir;
+    const std::filesystem::path& env = sky.file;
     const Scene scene = loadSceneText(cullingScene(env, 1, true, true), "m_cull", dir);
-    FrameRenderer renderer(ctx(), allocator(), scene);
-    RenderRequest request;
-    request.readHdr = true;
-    request.timings = true;
-    const RenderResult result = renderer.render(request);
+    const RenderResult result = renderWithTimings(ctx(), allocator(), scene);
     std::set<std::string> mainPasses, mirrorPasses;
     for (const PassTiming& t : result.timings) {
         if (t.name.rfind("mirror 0: ", 0) == 0)
@@ -251,29 +212,16 @@ TEST_F(MirrorTechniques, MirrorViewRecordsOnlyTheDrawsItsFrustumCanShow) {
     const ImageData& full = result.hdr;
     const ImageData dim = renderHdr(
         ctx(), allocator(), loadSceneText(cullingScene(env, 0.5, true, true), "m_cull", dir));
-    Scene virtualScene = loadSceneText(cullingScene(env, 1, false, false), "m_cull_virtual", dir);
-    Camera& c = virtualScene.camera;
-    c.position.y = -c.position.y;
-    c.target.y = -c.target.y;
-    c.up.y = -c.up.y;
-    const ImageData reference = flippedX(renderHdr(ctx(), allocator(), virtualScene));
-    uint32_t mirrorPixels = 0, off = 0;
-    double worst = 0;
-    for (uint32_t y = 0; y < kH; ++y)
-        for (uint32_t x = 0; x < kW; ++x) {
-            const glm::dvec4 a = hdrTexel(full, x, y);
-            if (maxDiff(a, hdrTexel(dim, x, y)) < 1e-3) continue; // not the mirror
-            ++mirrorPixels;
-            const double d = maxDiff(a, hdrTexel(reference, x, y));
-            worst = std::max(worst, d);
-            off += d > 0.02;
-        }
+    const ImageData reference = virtualCameraRender(
+        ctx(), allocator(),
+        loadSceneText(cullingScene(env, 1, false, false), "m_cull_virtual", dir));
+    const MirrorComparison m = compareOnTheMirror(full, dim, reference);
     std::printf("[ measured ] culled mirror view vs the flipped virtual-camera render: %u mirror "
                 "pixels, max difference %.4f, %u above 0.02\n",
                 mirrorPixels, worst, off);
     EXPECT_GT(mirrorPixels, 3000u);
-    EXPECT_LE(off, mirrorPixels / 100);
-    if (off > mirrorPixels / 100) {
+    EXPECT_LE(m.over, m.pixels / 100);
+    if (m.over > m.pixels / 100) {
         saveImage(dir / "full.exr", full);
         saveImage(dir / "reference.exr", reference);
     }

@@ -11,6 +11,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/envmap_reference.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/synthetic_environment.h"
 #include "tests/harness/gpu_test.h"
 
 #include <cstdio>
@@ -106,11 +107,8 @@ glm::vec3 rayAt(const Camera& c, float px, float py) {
 class Mirror : public GpuTest {};
 
 TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
-    const std::filesystem::path dir = testOutputDir() / "mirror";
-    std::filesystem::create_directories(dir);
-    const ImageData env = syntheticLatLong(512, 256);
-    saveImage(dir / "synthetic.exr", env);
-    const Scene scene = loadSceneText(sceneText(dir / "synthetic.exr", false), "mirror", dir);
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("mirror");
+    const Scene scene = loadSceneText(sceneText(sky.file, false), "mirror", sky.dir);
     const ImageData hdr = renderHdr(ctx(), allocator(), scene);
 
     const char* names[4] = {"environment", "sphere", "mirror: environment", "mirror: sphere"};
@@ -118,13 +116,13 @@ TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
     uint64_t count[4] = {}, bad = 0, checked = 0;
     for (uint32_t y = 0; y < kH; ++y)
         for (uint32_t x = 0; x < kW; ++x) {
-            const Traced t = trace(env, scene.camera.position,
+            const Traced t = trace(sky.latLong, scene.camera.position,
                                    rayAt(scene.camera, float(x) + 0.5f, float(y) + 0.5f));
             bool edge = false;
             for (float dy : {-1.5f, 0.0f, 1.5f})
                 for (float dx : {-1.5f, 0.0f, 1.5f})
                     edge = edge ||
-                           trace(env, scene.camera.position,
+                           trace(sky.latLong, scene.camera.position,
                                  rayAt(scene.camera, float(x) + 0.5f + dx, float(y) + 0.5f + dy))
                                    .what != t.what;
             if (edge) continue;
@@ -149,7 +147,7 @@ TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
     EXPECT_LE(bad, checked / 200);
 
     // Behind the mirror: the green sphere under the floor changes no pixel.
-    const Scene hidden = loadSceneText(sceneText(dir / "synthetic.exr", true), "mirror", dir);
+    const Scene hidden = loadSceneText(sceneText(sky.file, true), "mirror", sky.dir);
     const ImageData withHidden = renderHdr(ctx(), allocator(), hidden);
     uint64_t changed = 0;
     for (size_t i = 0; i < hdr.bytes.size(); i += 8)
@@ -157,7 +155,7 @@ TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
     std::printf("[ measured ] a sphere behind the mirror changes %llu pixels\n",
                 (unsigned long long)changed);
     EXPECT_EQ(changed, 0u);
-    if (bad > checked / 200) saveImage(dir / "mirror.exr", hdr);
+    if (bad > checked / 200) saveImage(sky.dir / "mirror.exr", hdr);
 }
 
 // A quad (two triangles) in the object's z = 0 plane, [-1, 1]^2, its corner (1, 1) lifted by
@@ -178,18 +176,14 @@ std::filesystem::path writeFile(const std::filesystem::path& path, const std::st
 // the built-in plane's picture; a quad with one corner lifted is refused, naming the mesh and
 // how far it strays from its plane.
 TEST_F(Mirror, APlanarObjMirrorsAsThePlaneDoesAndABentOneIsRefused) {
-    const std::filesystem::path dir = testOutputDir() / "mirror_obj";
-    std::filesystem::create_directories(dir);
-    const ImageData env = syntheticLatLong(512, 256);
-    saveImage(dir / "synthetic.exr", env);
-    const std::filesystem::path quad = writeFile(dir / "quad.obj", quadObj(0));
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("mirror_obj");
+    const std::filesystem::path quad = writeFile(sky.dir / "quad.obj", quadObj(0));
     const std::string objFloor =
         "file = \"" + quad.string() + "\"\nscale = [3, 3, 1]\nrotate = [-90, 0, 0]\n";
-    const ImageData plane = renderHdr(
-        ctx(), allocator(), loadSceneText(sceneText(dir / "synthetic.exr", true), "mirror", dir));
-    const ImageData obj =
-        renderHdr(ctx(), allocator(),
-                  loadSceneText(sceneText(dir / "synthetic.exr", true, objFloor), "mirror", dir));
+    const ImageData plane =
+        renderHdr(ctx(), allocator(), loadSceneText(sceneText(sky.file, true), "mirror", sky.dir));
+    const ImageData obj = renderHdr(
+        ctx(), allocator(), loadSceneText(sceneText(sky.file, true, objFloor), "mirror", sky.dir));
     double most = 0;
     uint64_t differ = 0;
     for (uint32_t y = 0; y < kH; ++y)
@@ -204,15 +198,14 @@ TEST_F(Mirror, APlanarObjMirrorsAsThePlaneDoesAndABentOneIsRefused) {
     // A few outline pixels may differ (the plane's grid and the quad's two triangles cover the
     // same rectangle, but their edges are rasterized from different vertices); measured: none.
     EXPECT_LE(differ, 16u) << "the OBJ mirror's picture is not the plane's";
-    if (differ > 16) saveImage(dir / "obj_mirror.exr", obj);
+    if (differ > 16) saveImage(sky.dir / "obj_mirror.exr", obj);
 
     // One corner lifted by 0.1 (the scale leaves z alone): the fitted plane is 0.025 from every
     // corner, against a tolerance of 1e-3 of the mirror's 8.5 diagonal.
-    const std::filesystem::path bent = writeFile(dir / "bent.obj", quadObj(0.1f));
+    const std::filesystem::path bent = writeFile(sky.dir / "bent.obj", quadObj(0.1f));
     const std::string bentFloor =
         "file = \"" + bent.string() + "\"\nscale = [3, 3, 1]\nrotate = [-90, 0, 0]\n";
-    const Scene bentScene =
-        loadSceneText(sceneText(dir / "synthetic.exr", false, bentFloor), "mirror", dir);
+    const Scene bentScene = loadSceneText(sceneText(sky.file, false, bentFloor), "mirror", sky.dir);
     try {
         FrameRenderer renderer(ctx(), allocator(), bentScene, VK_FORMAT_R8G8B8A8_SRGB);
         ADD_FAILURE() << "a bent mesh was accepted as a mirror";

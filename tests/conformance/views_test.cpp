@@ -20,6 +20,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/camera_rays.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/mirror_reference.h"
 #include "tests/harness/gpu_test.h"
 
 #include <glm/glm.hpp>
@@ -27,7 +28,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
@@ -103,17 +103,6 @@ Camera secondCamera() {
 
 float aspectOf(const Scene& s) {
     return float(s.output.width) / float(s.output.height);
-}
-
-// Horizontal mirror image of an image.
-ImageData flippedX(const ImageData& in) {
-    ImageData out = in;
-    const size_t px = in.pixelSize();
-    for (uint32_t y = 0; y < in.height; ++y)
-        for (uint32_t x = 0; x < in.width; ++x)
-            std::memcpy(out.bytes.data() + (size_t(y) * in.width + x) * px,
-                        in.bytes.data() + (size_t(y) * in.width + (in.width - 1 - x)) * px, px);
-    return out;
 }
 
 struct Difference {

@@ -67,6 +67,16 @@ inline RenderResult renderWithDepth(Context& ctx, Allocator& allocator, const Sc
     return renderer.render(request);
 }
 
+// The frame with its HDR image and its passes' timings read back (RenderResult::timings: the
+// passes it recorded, by name).
+inline RenderResult renderWithTimings(Context& ctx, Allocator& allocator, const Scene& scene) {
+    FrameRenderer renderer(ctx, allocator, scene);
+    RenderRequest request;
+    request.readHdr = true;
+    request.timings = true;
+    return renderer.render(request);
+}
+
 // Pixel (x, y) of an RGBA16F read-back, y = 0 the top row.
 inline glm::dvec4 hdrTexel(const ImageData& hdr, uint32_t x, uint32_t y) {
     const uint16_t* p = hdr.data<uint16_t>() + (size_t(y) * hdr.width + x) * 4;
