@@ -8,9 +8,8 @@
 #include "engine/io/color.h"
 #include "engine/reference/fourier_spectrum.h"
 #include "engine/render/upload.h"
-#include "engine/scene/scene_loader.h"
 #include "passes/procedural/spectral_field.h"
-#include "passes/technique.h"
+#include "tests/conformance/camera_rays.h"
 #include "tests/conformance/frame_readback.h"
 #include "tests/conformance/solid_bump_normals.h"
 #include "tests/conformance/spectral_readback.h"
@@ -82,24 +81,19 @@ texture = "spectral3d"
 ambient = 1.0
 specular = 0.0
 )" + material +
-           R"(
-[output]
-width = 64
-height = 64
-background = [0.0, 0.0, 0.0]
-)";
+           "\n" + blackOutput(64, 64);
 }
 
 // As a solid texture: the sphere's pixels are the volume's grey, varying over the surface; one
 // seed renders byte-identical twice, another seed differently.
 TEST_F(FourierSpectral3d, SolidTextureRendersDeterministically) {
     auto render = [&](int seed) {
-        Scene scene = loadSceneText(sphereScene("solid_eval = \"baked\"\nsolid_resolution = "
-                                                "32\nspectral_beta = 2.5\nsolid_seed = " +
-                                                std::to_string(seed) + "\n"),
-                                    "spectral3d", testOutputDir());
-        checkTechniques(scene);
-        return renderHdr(ctx(), allocator(), scene);
+        return renderHdr(ctx(), allocator(),
+                         checkedSceneFromText(sphereScene("solid_eval = \"baked\"\n"
+                                                          "solid_resolution = 32\n"
+                                                          "spectral_beta = 2.5\nsolid_seed = " +
+                                                          std::to_string(seed) + "\n"),
+                                              "spectral3d"));
     };
     const ImageData a = render(3), b = render(3), c = render(4);
     double lo = 1e9, hi = -1e9;
@@ -128,7 +122,7 @@ TEST_F(FourierSpectral3d, SolidTextureRendersDeterministically) {
 // texel step, ~1e-3 here): max 4e-3, mean 5e-4.
 TEST_F(FourierSpectral3d, RenderSamplesTheVolumeAtTheObjectPoint) {
     const double extent = 1.25;
-    Scene scene = loadSceneText(R"([camera]
+    const Scene scene = checkedSceneFromText(R"([camera]
 position = [0.0, 0.0, 3.6]
 target = [0.0, 0.0, 0.0]
 fov = 45
@@ -144,32 +138,22 @@ solid_resolution = 16
 solid_bake_extent = 1.25
 spectral_beta = 2.0
 solid_seed = 9
-[output]
-width = 128
-height = 128
-background = [0.0, 0.0, 0.0]
-)",
-                                "spectral3d", testOutputDir());
-    checkTechniques(scene);
+)" + blackOutput(128, 128),
+                                             "spectral3d");
     const SpectralField f = spectralFieldOf(scene.meshes[0].material);
     const std::vector<double> volume = synthesizeField(ctx(), allocator(), f);
     const ImageData hdr = renderHdr(ctx(), allocator(), scene);
     const VolumeSampler sampler{volume, int(f.size)};
     auto trilinear = [&](glm::dvec3 s) { return sampler.trilinear(s); };
-    // The camera's rays (fov vertical, image y down) into object space.
-    const glm::dvec3 eye(scene.camera.position), ahead = glm::normalize(-eye);
-    const glm::dvec3 right = glm::normalize(glm::cross(ahead, glm::dvec3(0, 1, 0)));
-    const glm::dvec3 up = glm::cross(right, ahead);
-    const double tanHalf = std::tan(glm::radians(double(scene.camera.fov)) / 2);
+    // The camera's rays into object space.
     const glm::dmat4 toObject = glm::inverse(glm::dmat4(scene.meshes[0].transform()));
     double worst = 0, sum = 0;
     size_t count = 0;
     for (uint32_t y = 0; y < hdr.height; ++y)
         for (uint32_t x = 0; x < hdr.width; ++x) {
-            const double nx = (x + 0.5) / hdr.width * 2 - 1, ny = (y + 0.5) / hdr.height * 2 - 1;
-            const glm::dvec3 dir = ahead + nx * tanHalf * right - ny * tanHalf * up;
-            const glm::dvec3 o(toObject * glm::dvec4(eye, 1.0));
-            const glm::dvec3 d(toObject * glm::dvec4(dir, 0.0));
+            const Ray ray = pixelRay(scene.camera, hdr.width, hdr.height, x, y);
+            const glm::dvec3 o(toObject * glm::dvec4(glm::dvec3(ray.origin), 1.0));
+            const glm::dvec3 d(toObject * glm::dvec4(glm::dvec3(ray.direction), 0.0));
             // The nearest face of [-1, 1]^3 the ray enters (slabs).
             double tNear = -1e30, tFar = 1e30;
             int axis = -1;
@@ -228,11 +212,7 @@ solid_bake_extent = 1.25
 solid_mips = false
 spectral_beta = 3.0
 solid_seed = 9
-[output]
-width = 128
-height = 128
-background = [0.0, 0.0, 0.0]
-)",
+)" + blackOutput(128, 128),
                                              "spectral3d-bump");
     const SpectralField f = spectralFieldOf(scene.meshes[0].material);
     const std::vector<double> volume = synthesizeField(ctx(), allocator(), f);
@@ -269,8 +249,7 @@ background = [0.0, 0.0, 0.0]
 TEST_F(FourierSpectral3d, BadParametersNameTheKey) {
     auto errorOf = [](const std::string& material) -> std::string {
         try {
-            Scene scene = loadSceneText(sphereScene(material), "spectral3d", ".");
-            checkTechniques(scene);
+            checkedSceneFromText(sphereScene(material), "spectral3d");
         } catch (const InputError& e) {
             return e.what();
         }
