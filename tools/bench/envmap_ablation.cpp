@@ -198,9 +198,10 @@ void BM_BackgroundAblation(benchmark::State& state) {
     }
     // The reference each row is read against: the production frame drawing nothing (the same
     // passes, loads and clears: envmap_bench.cpp's BM_Background).
-    renderers.push_back(rendererReplacing(envmapBackgroundScene(true), "envmap_ablation",
-                                          spirvOf(spv_envmap_background_vert),
-                                          spirvOf(spv_bench_background_nothing_vert)));
+    renderers.push_back(rendererSwapping(
+        envmapBackgroundScene(true), "envmap_ablation",
+        {{spirvOf(spv_envmap_background_vert), spirvOf(spv_bench_background_nothing_vert)}},
+        kDisplayFormat, {.directDisplay = true}));
     cases.push_back(cpuAndGpuFrameCase("background ablation: drawing nothing", *renderers.back()));
     TrivialPass trivial(1280, 720);
     cases.push_back({"background ablation: trivial", [&trivial] {

@@ -142,11 +142,11 @@ void BM_Background(benchmark::State& state) {
                             {"background, HDR + tonemap", false, false},
                             {"background drawing nothing, HDR + tonemap", true, false}};
     for (const auto& [key, nothing, direct] : frames) {
-        renderers.push_back(bench::rendererReplacing(
+        renderers.push_back(bench::rendererSwapping(
             bench::envmapBackgroundScene(true), "envmap_bench",
-            spirvOf(spv_envmap_background_vert),
-            nothing ? spirvOf(spv_bench_background_nothing_vert) : std::span<const uint32_t>(),
-            kDisplayFormat, direct));
+            {{spirvOf(spv_envmap_background_vert),
+              nothing ? spirvOf(spv_bench_background_nothing_vert) : std::span<const uint32_t>()}},
+            kDisplayFormat, {.directDisplay = direct}));
         FrameRenderer& r = *renderers.back();
         cases.push_back({key, [&r] { return frameMs(r); }});
     }

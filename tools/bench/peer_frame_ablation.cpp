@@ -108,8 +108,9 @@ std::string withMagentaBackground(std::string scene) {
 }
 
 std::unique_ptr<FrameRenderer> makeRenderer(const FrameAblation& a, const std::string& scene) {
-    return bench::rendererReplacing(scene, "peer_frame_ablation", spirvOf(spv_normal_normal_frag),
-                                    a.shader, a.display, a.direct);
+    return bench::rendererSwapping(scene, "peer_frame_ablation",
+                                   {{spirvOf(spv_normal_normal_frag), a.shader}}, a.display,
+                                   {.directDisplay = a.direct});
 }
 
 // The share of the screen the floor covers in `framing`: pixels that are not the background.

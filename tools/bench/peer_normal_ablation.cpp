@@ -65,9 +65,9 @@ void BM_PeerNormalAblation(benchmark::State& state) {
     for (const Ablation& a : ablations()) {
         const std::string scene = a.technique == "normal" ? bench::peerNormalFloorScene()
                                                           : bench::peerFloorScene(a.technique, "");
-        renderers.push_back(bench::rendererReplacing(scene, "peer_normal_ablation",
-                                                     spirvOf(spv_normal_normal_frag), a.shader,
-                                                     a.display, a.direct));
+        renderers.push_back(bench::rendererSwapping(scene, "peer_normal_ablation",
+                                                    {{spirvOf(spv_normal_normal_frag), a.shader}},
+                                                    a.display, {.directDisplay = a.direct}));
         frames.push_back(bench::gpuFrameCase(a.label, *renderers.back()));
     }
     bench::runCases(state, frames);

@@ -71,8 +71,9 @@ void BM_PeerPomAblation(benchmark::State& state) {
             a.technique == "normal"
                 ? bench::peerNormalFloorScene()
                 : bench::peerPomFloorScene(a.steps, a.minSteps, a.refine, a.maxStart);
-        renderers.push_back(bench::rendererReplacing(
-            scene, "peer_pom_ablation", spirvOf(spv_parallax_parallax_plain_frag), a.shader));
+        renderers.push_back(bench::rendererSwapping(
+            scene, "peer_pom_ablation", {{spirvOf(spv_parallax_parallax_plain_frag), a.shader}},
+            kDisplayFormat, {.directDisplay = true}));
         frames.push_back(bench::gpuFrameCase(a.label, *renderers.back()));
     }
     bench::runCases(state, frames);

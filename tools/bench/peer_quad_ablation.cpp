@@ -161,7 +161,7 @@ void BM_PeerQuadAblation(benchmark::State& state) {
             bench::peerQuadScene(row.degrees, row.filter), "peer_quad_ablation",
             {{spirvOf(spv_forward_mesh_frag), row.shader},
              {spirvOf(spv_forward_mesh_vert), row.vertex}},
-            kDisplayFormat, true, {}, row.storage));
+            kDisplayFormat, {.directDisplay = true, .colorTextureStorage = row.storage}));
         // Beside the GPU time, the process's CPU time a frame (llvmpipe's threads): on a loaded
         // machine it moves far less than the wall-clock timestamps (texel-bench-solid's quad).
         FrameRenderer& r = *renderers.back();

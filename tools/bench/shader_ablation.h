@@ -1,7 +1,7 @@
 #pragma once
-// Shared by texel-bench-peer's ablations (peer_normal_ablation, peer_pom_ablation,
-// peer_frame_ablation): a frame renderer whose pipelines use a bench shader in place of one
-// built-in fragment shader, and a renderer's frame timed as one case of a benchmark.
+// Shared by the shader ablations (texel-bench-peer's, texel-bench-solid's, texel-bench-envmap's):
+// a frame renderer whose pipelines use bench shaders in place of built-in ones, and a
+// renderer's frame timed as one case of a benchmark.
 #include "engine/render/shader_substitute.h"
 #include "engine/scene/scene_loader.h"
 #include "frame_cases.h"
@@ -20,9 +20,10 @@ struct ShaderSwap {
 };
 
 // A renderer of `sceneText` (named `name` in its errors, with `sets` applied as texel-render's
-// --set) made with `options`, whose pipelines use each swap's replacement wherever its built-in
-// shader would be; an empty replacement changes nothing. The substitute is in force only while
-// the renderer makes its pipelines.
+// --set) made with `options` (the ablations vary directDisplay, colorTextureStorage, background,
+// environmentCubeMipmapMode, solidLevelZeroWhenMagnified), whose pipelines use each swap's
+// replacement wherever its built-in shader would be; an empty replacement changes nothing. The
+// substitute is in force only while the renderer makes its pipelines.
 inline std::unique_ptr<FrameRenderer>
 rendererSwapping(const std::string& sceneText, const char* name, std::vector<ShaderSwap> swaps,
                  VkFormat display, const FrameRendererOptions& options,
@@ -40,31 +41,6 @@ rendererSwapping(const std::string& sceneText, const char* name, std::vector<Sha
                                                     display, options);
     setShaderSubstitute({});
     return renderer;
-}
-
-// The same with the options the ablations vary: FrameRendererOptions::directDisplay, `storage`
-// (colorTextureStorage) and solidLevelZeroWhenMagnified.
-inline std::unique_ptr<FrameRenderer>
-rendererSwapping(const std::string& sceneText, const char* name, std::vector<ShaderSwap> swaps,
-                 VkFormat display = kDisplayFormat, bool directDisplay = true,
-                 const std::vector<std::string>& sets = {},
-                 ColorTextureStorage storage = ColorTextureStorage::Auto,
-                 bool solidLevelZeroWhenMagnified = true) {
-    FrameRendererOptions options;
-    options.directDisplay = directDisplay;
-    options.colorTextureStorage = storage;
-    options.solidLevelZeroWhenMagnified = solidLevelZeroWhenMagnified;
-    return rendererSwapping(sceneText, name, std::move(swaps), display, options, sets);
-}
-
-// The same with one fragment (or other) shader replaced.
-inline std::unique_ptr<FrameRenderer>
-rendererReplacing(const std::string& sceneText, const char* name, std::span<const uint32_t> builtIn,
-                  std::span<const uint32_t> replacement, VkFormat display = kDisplayFormat,
-                  bool directDisplay = true, const std::vector<std::string>& sets = {},
-                  ColorTextureStorage storage = ColorTextureStorage::Auto) {
-    return rendererSwapping(sceneText, name, {{builtIn, replacement}}, display, directDisplay,
-                            sets, storage);
 }
 
 // `renderer`'s frame as a case: the sum of its GPU timestamps, ms.

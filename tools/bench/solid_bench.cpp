@@ -261,8 +261,8 @@ void BM_QuadFrames(benchmark::State& state) {
                              std::to_string(2.5 * std::cos(a)) + "]");
         }
         renderers.push_back(bench::rendererSwapping(
-            text, "solid_bench", {{spirvOf(spv_forward_mesh_frag), c.shader}}, c.display, true, {},
-            ColorTextureStorage::Auto, !c.chainAlways));
+            text, "solid_bench", {{spirvOf(spv_forward_mesh_frag), c.shader}}, c.display,
+            {.directDisplay = true, .solidLevelZeroWhenMagnified = !c.chainAlways}));
         FrameRenderer& r = *renderers.back();
         const std::string key = c.key;
         cases.push_back({key, [&r, key] {
