@@ -53,6 +53,22 @@ std::string frameOfLine(const std::string& text, const std::string& what) {
     return after(text.substr(line, at - line + 1), "texel-view: frame ", ":");
 }
 
+// Waits up to 20 s for twm to manage the screen of `x`. twm selects SubstructureRedirect on the
+// root window, then makes its own windows there (its info and size windows): from a child of
+// the root on (the viewer is not started yet, so any is twm's), the viewer's map request and
+// its iconify message (WM_CHANGE_STATE, sent to the root) queue for twm. A viewer started
+// before would map its window unmanaged and iconify into nothing ("the window manager did not
+// iconify the window").
+bool waitForWindowManager(const XvfbServer& x) {
+    const std::string managed =
+        x.env() + " xwininfo -root -children | grep -Eq '[1-9][0-9]* child'";
+    for (int i = 0; i < 200; ++i) {
+        if (runCommand(managed) == 0) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+}
+
 // Ends a process this test started when the test ends, however it ends.
 struct StopAtEnd {
     pid_t pid;
@@ -61,9 +77,9 @@ struct StopAtEnd {
 
 TEST(ViewerMinimize, AMinimizedWindowWaitsAndItsRestoreRemakesTheSwapchain) {
     if (!haveScreenTools() || runCommand("command -v xdotool") != 0 ||
-        runCommand("command -v twm") != 0)
-        GTEST_SKIP() << "Xvfb, xwd, xdotool or twm not installed (Debian xvfb, x11-apps, "
-                        "xdotool, twm)";
+        runCommand("command -v twm") != 0 || runCommand("command -v xwininfo") != 0)
+        GTEST_SKIP() << "Xvfb, xwd, xdotool, twm or xwininfo not installed (Debian xvfb, x11-apps, "
+                        "xdotool, twm, x11-utils)";
     const fs::path dir = testDir("minimize");
     XvfbServer x(dir);
     ASSERT_TRUE(x.started()) << "Xvfb did not start";
@@ -76,6 +92,7 @@ TEST(ViewerMinimize, AMinimizedWindowWaitsAndItsRestoreRemakesTheSwapchain) {
         std::ofstream(twmrc, std::ios::app) << font << " \"fixed\"\n";
     const StopAtEnd twm{spawn({"twm", "-f", twmrc.string()}, x.env(), {})};
     ASSERT_GT(twm.pid, 0);
+    ASSERT_TRUE(waitForWindowManager(x)) << "twm did not start managing the screen";
 
     const fs::path ready = dir / "ready.png", shot = dir / "restored.png", out = dir / "out.txt",
                    script = dir / "minimize.txt";
