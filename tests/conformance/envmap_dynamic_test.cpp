@@ -198,7 +198,7 @@ translate = [1.8, 0, 0]
 scale = [0.4, 0.4, 0.4]
 )";
     const Scene scene = loadSceneText(text, "envmap_dynamic_mirror", sky.dir);
-    const RenderResult result = renderWithTimings(ctx(), allocator(), scene);
+    const RenderResult result = renderFrame(ctx(), allocator(), scene, {.timings = true});
     // Six cube views in the main view (a mirror inside another view is not drawn), of which
     // only the +X face draws the cube at +x (each face leaves out the draws outside its
     // frustum), and the mirror's view, in which the sphere reads the environment.

@@ -187,7 +187,7 @@ TEST_F(MirrorTechniques, MirrorViewRecordsOnlyTheDrawsItsFrustumCanShow) {
     const std::filesystem::path& dir = sky.dir;
     const std::filesystem::path& env = sky.file;
     const Scene scene = loadSceneText(cullingScene(env, 1, true, true), "m_cull", dir);
-    const RenderResult result = renderWithTimings(ctx(), allocator(), scene);
+    const RenderResult result = renderFrame(ctx(), allocator(), scene, {.timings = true});
     std::set<std::string> mainPasses, mirrorPasses;
     for (const PassTiming& t : result.timings) {
         if (t.name.rfind("mirror 0: ", 0) == 0)

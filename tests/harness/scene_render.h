@@ -38,10 +38,11 @@ inline Scene checkedSceneFromText(const std::string& text, const std::string& la
     return scene;
 }
 
-// The frame (its display image) with its linear HDR target read back.
-inline RenderResult renderFrame(Context& ctx, Allocator& allocator, const Scene& scene) {
+// The frame (its display image) with its linear HDR target read back, and whatever else
+// `request` asks for (readDepth, timings: the passes it recorded, by name).
+inline RenderResult renderFrame(Context& ctx, Allocator& allocator, const Scene& scene,
+                                RenderRequest request = {}) {
     FrameRenderer renderer(ctx, allocator, scene);
-    RenderRequest request;
     request.readHdr = true;
     return renderer.render(request);
 }
@@ -60,21 +61,7 @@ inline ImageData renderHdr(Context& ctx, Allocator& allocator, const std::string
 
 // The frame with its HDR image and depth buffer read back.
 inline RenderResult renderWithDepth(Context& ctx, Allocator& allocator, const Scene& scene) {
-    FrameRenderer renderer(ctx, allocator, scene);
-    RenderRequest request;
-    request.readHdr = true;
-    request.readDepth = true;
-    return renderer.render(request);
-}
-
-// The frame with its HDR image and its passes' timings read back (RenderResult::timings: the
-// passes it recorded, by name).
-inline RenderResult renderWithTimings(Context& ctx, Allocator& allocator, const Scene& scene) {
-    FrameRenderer renderer(ctx, allocator, scene);
-    RenderRequest request;
-    request.readHdr = true;
-    request.timings = true;
-    return renderer.render(request);
+    return renderFrame(ctx, allocator, scene, {.readDepth = true});
 }
 
 // Pixel (x, y) of an RGBA16F read-back, y = 0 the top row.
