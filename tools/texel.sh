@@ -29,6 +29,7 @@ packages=(
     glslang-dev   # texel-view's shader hot reload (GLSL compiled at run time)
     x11-apps xdotool  # the viewer tests read the X screen (xwd) and send real X input
     twm  # a window manager in the minimize test's Xvfb (Xvfb alone cannot iconify)
+    x11-utils  # xwininfo: the minimize test waits until twm manages the screen
 )
 # The sanitizer and fuzzing build (build-sanitize): clang with libFuzzer's runtime, and llvm-14
 # for llvm-symbolizer (without it ASan prints "invalid path to external symbolizer" and stack
