@@ -218,8 +218,8 @@ TEST_F(MirrorTechniques, MirrorViewRecordsOnlyTheDrawsItsFrustumCanShow) {
     const MirrorComparison m = compareOnTheMirror(full, dim, reference);
     std::printf("[ measured ] culled mirror view vs the flipped virtual-camera render: %u mirror "
                 "pixels, max difference %.4f, %u above 0.02\n",
-                mirrorPixels, worst, off);
-    EXPECT_GT(mirrorPixels, 3000u);
+                m.pixels, m.worst, m.over);
+    EXPECT_GT(m.pixels, 3000u);
     EXPECT_LE(m.over, m.pixels / 100);
     if (m.over > m.pixels / 100) {
         saveImage(dir / "full.exr", full);
