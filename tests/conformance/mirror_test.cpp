@@ -11,6 +11,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "tests/conformance/envmap_reference.h"
 #include "tests/conformance/frame_readback.h"
+#include "tests/conformance/synthetic_environment.h"
 #include "tests/harness/gltf_text.h"
 #include "tests/harness/gpu_test.h"
 
@@ -107,11 +108,8 @@ glm::vec3 rayAt(const Camera& c, float px, float py) {
 class Mirror : public GpuTest {};
 
 TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
-    const std::filesystem::path dir = testOutputDir() / "mirror";
-    std::filesystem::create_directories(dir);
-    const ImageData env = syntheticLatLong(512, 256);
-    saveImage(dir / "synthetic.exr", env);
-    const Scene scene = loadSceneText(sceneText(dir / "synthetic.exr", false), "mirror", dir);
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("mirror");
+    const Scene scene = loadSceneText(sceneText(sky.file, false), "mirror", sky.dir);
     const ImageData hdr = renderHdr(ctx(), allocator(), scene);
 
     const char* names[4] = {"environment", "sphere", "mirror: environment", "mirror: sphere"};
@@ -119,13 +117,13 @@ TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
     uint64_t count[4] = {}, bad = 0, checked = 0;
     for (uint32_t y = 0; y < kH; ++y)
         for (uint32_t x = 0; x < kW; ++x) {
-            const Traced t = trace(env, scene.camera.position,
+            const Traced t = trace(sky.latLong, scene.camera.position,
                                    rayAt(scene.camera, float(x) + 0.5f, float(y) + 0.5f));
             bool edge = false;
             for (float dy : {-1.5f, 0.0f, 1.5f})
                 for (float dx : {-1.5f, 0.0f, 1.5f})
                     edge = edge ||
-                           trace(env, scene.camera.position,
+                           trace(sky.latLong, scene.camera.position,
                                  rayAt(scene.camera, float(x) + 0.5f + dx, float(y) + 0.5f + dy))
                                    .what != t.what;
             if (edge) continue;
@@ -150,7 +148,7 @@ TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
     EXPECT_LE(bad, checked / 200);
 
     // Behind the mirror: the green sphere under the floor changes no pixel.
-    const Scene hidden = loadSceneText(sceneText(dir / "synthetic.exr", true), "mirror", dir);
+    const Scene hidden = loadSceneText(sceneText(sky.file, true), "mirror", sky.dir);
     const ImageData withHidden = renderHdr(ctx(), allocator(), hidden);
     uint64_t changed = 0;
     for (size_t i = 0; i < hdr.bytes.size(); i += 8)
@@ -158,7 +156,7 @@ TEST_F(Mirror, MatchesARayTracedMirrorAndHidesWhatIsBehindIt) {
     std::printf("[ measured ] a sphere behind the mirror changes %llu pixels\n",
                 (unsigned long long)changed);
     EXPECT_EQ(changed, 0u);
-    if (bad > checked / 200) saveImage(dir / "mirror.exr", hdr);
+    if (bad > checked / 200) saveImage(sky.dir / "mirror.exr", hdr);
 }
 
 // A quad (two triangles) in the object's z = 0 plane, [-1, 1]^2, its corner (1, 1) lifted by
@@ -220,10 +218,9 @@ void expectMirrorsAsThePlane(Context& ctx, Allocator& allocator, const std::stri
                              const std::string& planarName, const std::string& planar,
                              const std::string& bentName, const std::string& bent,
                              const std::string& placement) {
-    const std::filesystem::path dir = testOutputDir() / ("mirror_" + kind);
-    std::filesystem::create_directories(dir);
-    const std::filesystem::path env = dir / "synthetic.exr";
-    saveImage(env, syntheticLatLong(512, 256));
+    const SyntheticEnvironment sky = writeSyntheticEnvironment("mirror_" + kind);
+    const std::filesystem::path& dir = sky.dir;
+    const std::filesystem::path& env = sky.file;
     auto floor = [&](const std::string& name, const std::string& text) {
         return "file = \"" + writeFile(dir / name, text).string() + "\"\n" + placement;
     };
