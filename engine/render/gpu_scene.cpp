@@ -195,6 +195,7 @@ const GpuMesh& uploadMesh(std::map<std::string, std::unique_ptr<GpuMesh>>& meshe
     gpu->indexCount = uint32_t(mesh.indices.size());
     gpu->bounds = computeBounds(mesh);
     gpu->hasUVs = mesh.hasUVs;
+    gpu->planarUv = planarUvOf(mesh);
     handles.first = uploader.uploadBuffer(graph, gpu->vertices, mesh.vertices.data(), vbytes,
                                           Access::VertexBuffer);
     handles.second = uploader.uploadBuffer(graph, gpu->indices, mesh.indices.data(), ibytes,

@@ -8,6 +8,7 @@
 // parameters (height and normal maps); afterwards every resource is in its
 // sampled/vertex/storage-read state, and import() hands a frame's graph all of them at once.
 #include "engine/mesh/mesh.h"
+#include "engine/mesh/planar_uv.h"
 #include "engine/render/color_texture_storage.h"
 #include "engine/render/frame_data.h"
 #include "engine/render/upload.h"
@@ -30,6 +31,9 @@ struct GpuMesh {
     uint32_t indexCount = 0;
     Bounds bounds;      // object space
     bool hasUVs = true; // false: an OBJ without texture coordinates (uv is zero)
+    // A planar mesh's plane and affine uv map (engine/mesh/planar_uv.h), for the per-view bound
+    // on its footprints' anisotropy (passes/material/footprint_anisotropy.h); nothing otherwise.
+    std::optional<PlanarUv> planarUv;
     // The teapot only: its Bezier control points (teapotControlPoints(), storage buffer), and
     // how many consecutive vertices each patch has, so a shader finds a vertex's patch as
     // gl_VertexIndex / verticesPerPatch and can evaluate the exact surface there.

@@ -59,7 +59,7 @@ void BumpTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> dra
             Resolved r;
             r.pipeline = &pipelines_.prepare(
                 key, [&] { return createPipeline(key, heightFieldName(mesh.material)); });
-            r.baseSampler = materialSamplers_.of(mesh.material);
+            r.material = materialSamplers_.resolve(mesh.material, scene.draws()[i]);
             r.height =
                 glm::vec4(float(p.number("height_scale")), float(p.number("height_bias")), 0, 0);
             resolved_.set(i, r);
@@ -79,7 +79,7 @@ void BumpTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
         d.index = i;
         d.pipeline = s.pipeline;
         d.setConstants(BumpConstants{scene.draws()[i].constants, s.height});
-        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
+        d.bindings = materialSamplers_.bindings(frame, scene.draws()[i], r, s.material);
         appendBumpSurfaceBindings(d.bindings, r, sampler_);
     }
     addSurfacePass(graph, frame, scene, "bump", std::move(list));

@@ -50,7 +50,7 @@ class BumpTechnique : public Technique {
     // One draw's choices, resolved by prepare().
     struct Resolved {
         const Pipeline* pipeline = nullptr;
-        VkSampler baseSampler = VK_NULL_HANDLE;
+        MaterialSampling material;
         glm::vec4 height{0.0f}; // BumpConstants::height
     };
     static Key keyOf(const MeshInstance& mesh, const FrameVariant& variant);

@@ -306,7 +306,9 @@ void DisplacementTechnique::prepare(const GpuScene& scene, std::span<const uint3
                     &preparePipeline({s, Kind::Shadow, FrameVariant{}, slope, constant});
             r.batches = batchesOf(s);
             resolveNumbers(mesh.material.params, r);
-            r.baseSampler = materialSamplers_.of(mesh.material);
+            // The displaced surface is not the mesh's plane: no per-view choice.
+            r.material = materialSamplers_.resolve(mesh.material, scene.draws()[i],
+                                                   {.image = false, .solid = false});
             resolved_.set(i, std::move(r));
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
@@ -359,7 +361,7 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
         items.push_back({r.surface, r.wireframe,
                          constantsFrom(scene.draws()[i].constants, r, frame.extent, 0.0f),
                          &r.batches, resources, r.shape.tessellated,
-                         materialBindings(resources, r.baseSampler, materialSamplers_.solid())});
+                         materialSamplers_.bindings(frame, scene.draws()[i], resources, r.material)});
     }
     const Data& data = graph.addPass<Data>(
         frame.passName("displacement"), PassKind::Graphics,

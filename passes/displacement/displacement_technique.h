@@ -108,7 +108,7 @@ class DisplacementTechnique : public Technique {
         std::vector<PatchBatch> batches;
         glm::vec2 field{0.0f};  // height_scale, height_bias
         double levelTarget = 8; // tess_error_pixels if > 0, else tess_edge_pixels
-        VkSampler baseSampler = VK_NULL_HANDLE;
+        MaterialSampling material;
     };
     static DisplacementConstants constantsFrom(const DrawConstants& draw, const Resolved& r,
                                                VkExtent2D extent, float shadowLayer);

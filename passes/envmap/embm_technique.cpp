@@ -60,7 +60,7 @@ void EmbmTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> dra
         Resolved r;
         r.pipeline =
             &pipelines_.prepare(key, [&] { return createPipeline(key, heightFieldName(m)); });
-        r.baseSampler = materialSamplers_.of(m);
+        r.material = materialSamplers_.resolve(m, scene.draws()[i]);
         const EnvReflectionValues v = envReflectionValuesOf(m);
         r.params = glm::vec4(float(m.params.number("height_scale")), v.f0, v.envMix, v.roughness);
         resolved_.set(i, r);
@@ -77,7 +77,7 @@ void EmbmTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuS
         d.index = i;
         d.pipeline = s.pipeline;
         d.setConstants(EmbmConstants{scene.draws()[i].constants, s.params});
-        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
+        d.bindings = materialSamplers_.bindings(frame, scene.draws()[i], r, s.material);
         appendBumpSurfaceBindings(d.bindings, r, sampler_);
         appendEnvironmentBindings(d.bindings, frame.environment, kEmbmEnvironmentBinding);
     }

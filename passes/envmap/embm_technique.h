@@ -52,7 +52,7 @@ class EmbmTechnique : public Technique {
     };
     struct Resolved {
         const Pipeline* pipeline = nullptr;
-        VkSampler baseSampler = VK_NULL_HANDLE;
+        MaterialSampling material;
         glm::vec4 params{0}; // EmbmConstants::params
     };
     Pipeline createPipeline(const Key& key, const std::string& heightName) const;

@@ -158,7 +158,7 @@ void EnvmapProbes::prepare(const GpuScene& scene, uint32_t i, const FrameVariant
         const ImageDesc desc = cubeDesc(r.size, variant);
         mips_->record(warm, warm.createImage("warm-up", desc), desc, MipFilter::Box, "warm-up");
     }
-    r.baseSampler = materialSamplers_.of(m);
+    r.material = materialSamplers_.resolve(m, scene.draws()[i]);
     const EnvReflectionValues values = envReflectionValuesOf(m);
     r.params = glm::vec4(values.f0, values.envMix, values.roughness, 0);
     r.box = key.box;
@@ -266,7 +266,7 @@ void EnvmapProbes::record(RenderGraph& graph, FrameResources& frame, const GpuSc
         d.index = i;
         d.pipeline = s.size > 0 && !dynamic ? s.nested : s.pipeline;
         d.setConstants(ProbeConstants{scene.draws()[i].constants, s.params});
-        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
+        d.bindings = materialSamplers_.bindings(frame, scene.draws()[i], r, s.material);
         // The environment's bindings, the cube (and its prefiltered levels) the probe's.
         EnvironmentResources probeEnv = env;
         probeEnv.cube = cube;

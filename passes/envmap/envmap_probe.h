@@ -79,7 +79,7 @@ class EnvmapProbes {
     struct Resolved {
         const Pipeline* pipeline = nullptr; // reads the dynamic cube (or the environment)
         const Pipeline* nested = nullptr;   // a dynamic draw inside another view: the environment
-        VkSampler baseSampler = VK_NULL_HANDLE;
+        MaterialSampling material;
         glm::vec4 params{0}; // x f0, y env_mix, z roughness
         uint32_t size = 0;   // the dynamic cube's face size; 0 = not dynamic
         bool box = false;

@@ -56,7 +56,7 @@ void EnvmapTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
                       env.pure ? pureReflectionVariant(variant) : variant};
         Resolved r;
         r.pipeline = &pipelines_.prepare(key, [&] { return createPipeline(key); });
-        r.baseSampler = materialSamplers_.of(m);
+        r.material = materialSamplers_.resolve(m, scene.draws()[i]);
         const EnvReflectionValues v = envReflectionValuesOf(m);
         r.params = glm::vec4(v.f0, v.envMix, v.roughness, 0);
         resolved_.set(i, r);
@@ -78,7 +78,7 @@ void EnvmapTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
         d.index = i;
         d.pipeline = s.pipeline;
         d.setConstants(EnvmapConstants{scene.draws()[i].constants, s.params});
-        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
+        d.bindings = materialSamplers_.bindings(frame, scene.draws()[i], r, s.material);
         appendEnvironmentBindings(d.bindings, frame.environment, kEnvironmentBinding);
     }
     if (!probes.empty()) probes_.record(graph, frame, scene, probes);

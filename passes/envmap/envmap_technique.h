@@ -43,7 +43,7 @@ class EnvmapTechnique : public Technique {
     };
     struct Resolved {
         const Pipeline* pipeline = nullptr;
-        VkSampler baseSampler = VK_NULL_HANDLE;
+        MaterialSampling material;
         glm::vec4 params{0};
     };
     Pipeline createPipeline(const Key& key) const;

@@ -1,8 +1,6 @@
 #include "passes/forward/forward_pass.h"
 
 #include "engine/core/error.h"
-#include "engine/scene/solid_texture.h"
-#include "passes/material/solid_magnification.h"
 #include "passes/frame/surface_draws.h"
 #include "passes/frame/surface_pass.h"
 #include "shaders/forward/mesh.frag.h"
@@ -97,14 +95,9 @@ void ForwardPass::prepare(const GpuScene& scene, std::span<const uint32_t> draws
                 return m.params.isImage(param) ? materialSamplers_.forImage(m.params.choice(param))
                                                : solidSampler_;
             };
-            const float solidTexelsPerUnit =
-                isBakedSolid(m) && !isSolidAtUv(m)
-                    ? float(m.params.integer("solid_resolution") /
-                            (2.0 * m.params.number("solid_bake_extent")))
-                    : 0.0f;
             resolved_.set(i, {&pipelines_.prepare(v, [&] { return createPipeline(v); }),
-                              materialSamplers_.of(m), mapSampler("occlusion_map"),
-                              mapSampler("emissive_map"), f, solidTexelsPerUnit});
+                              materialSamplers_.resolve(m, scene.draws()[i]),
+                              mapSampler("occlusion_map"), mapSampler("emissive_map"), f});
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': technique 'forward': " + e.what());
         }
@@ -124,14 +117,7 @@ void ForwardPass::record(RenderGraph& graph, FrameResources& frame, const GpuSce
         c.draw.color.a = s.forward.opacity;
         d.setConstants(c);
         const DrawResources& r = frame.scene.draws[i];
-        // Level 0 alone where this view provably magnifies the volume: the same picture.
-        const GpuDraw& draw = scene.draws()[i];
-        const bool levelZero = s.solidTexelsPerUnit > 0.0f &&
-                               frame.variant.solidLevelZeroWhenMagnified &&
-                               solidVolumeMagnified(frame.camera, frame.extent, draw.constants.model,
-                                                    draw.mesh->bounds, s.solidTexelsPerUnit);
-        d.bindings = materialBindings(
-            r, s.sampler, levelZero ? materialSamplers_.solidLevelZero() : materialSamplers_.solid());
+        d.bindings = materialSamplers_.bindings(frame, scene.draws()[i], r, s.material);
         // Without a map the binding holds the base texture (not read: the constant is off).
         d.bindings.push_back(SurfaceBinding::sampled(
             kOcclusionBinding, imageOrTexture(r, "occlusion_map"), s.occlusionSampler));

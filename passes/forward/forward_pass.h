@@ -61,12 +61,9 @@ class ForwardPass : public Technique {
     // One draw's choices, resolved by prepare().
     struct Resolved {
         const Pipeline* pipeline = nullptr;
-        VkSampler sampler = VK_NULL_HANDLE;
+        MaterialSampling material;
         VkSampler occlusionSampler = VK_NULL_HANDLE, emissiveSampler = VK_NULL_HANDLE;
         ForwardMaterial forward;
-        // A baked solid volume at the object position: its level-0 texels per object-space
-        // unit (solid_resolution / (2 solid_bake_extent)), for solidVolumeMagnified; else 0.
-        float solidTexelsPerUnit = 0.0f;
     };
     Pipeline createPipeline(const Variant& variant) const;
     static std::vector<DescriptorBinding> forwardBindings();

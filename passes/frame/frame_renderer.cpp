@@ -92,6 +92,7 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
         assignTechniques();
         variant_.uber = options.uberShaders;
         variant_.solidLevelZeroWhenMagnified = options.solidLevelZeroWhenMagnified;
+        variant_.isotropicWhenRound = options.isotropicWhenRound;
         planShadowMaps();
         fitVariant();
         for (const TechniqueDraws& t : techniques_)

@@ -66,6 +66,8 @@ struct FrameRendererOptions {
     VkSamplerMipmapMode environmentCubeMipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
     // Measurement and tests only: FrameVariant::solidLevelZeroWhenMagnified.
     bool solidLevelZeroWhenMagnified = true;
+    // Measurement and tests only: FrameVariant::isotropicWhenRound.
+    bool isotropicWhenRound = true;
 };
 
 // What one FrameRenderer::apply did.

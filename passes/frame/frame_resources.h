@@ -58,6 +58,11 @@ struct FrameVariant {
     // over its draw (solidVolumeMagnified: the same picture, cheaper on llvmpipe). False
     // (measurement only, texel-bench-solid's "mip chain always" row): its whole chain always.
     bool solidLevelZeroWhenMagnified = true;
+    // An anisotropic image on a planar mesh is sampled trilinearly in a view whose footprints
+    // are provably at most kIsotropicRatio anisotropic (passes/material/footprint_anisotropy.h:
+    // as close to the exact footprint or closer, and cheaper on llvmpipe). False (measurement
+    // and tests only, BM_PeerQuadAblation's "anisotropic sampler always"): the anisotropic one.
+    bool isotropicWhenRound = true;
 
     // The colour format of the view's target and of every surface pipeline.
     VkFormat colorFormat() const { return display == VK_FORMAT_UNDEFINED ? kHdrFormat : display; }

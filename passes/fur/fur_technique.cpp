@@ -276,7 +276,8 @@ void FurTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> draw
             r.lodDistance = single == 0 ? float(p.number("fur_lod_distance")) : 0.0f;
             r.lodMinShells = float(std::min(shells, p.integer("fur_lod_min_shells")));
             r.casterStride = std::max(1, shells / std::min(shells, p.integer("fur_shadow_shells")));
-            r.baseSampler = materialSamplers_.of(m);
+            // Shells and fins are not the mesh's surface: no per-view choice.
+            r.material = materialSamplers_.resolve(m, scene.draws()[i], {.image = false, .solid = false});
             resolved_.set(i, std::move(r));
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
@@ -293,7 +294,7 @@ void FurTechnique::record(RenderGraph& graph, FrameResources& frame, const GpuSc
         const Resolved& r = resolved_.at(i, "fur");
         SurfaceDraw d;
         d.index = i;
-        d.bindings = materialBindings(frame.scene.draws[i], r.baseSampler, materialSamplers_.solid());
+        d.bindings = materialSamplers_.bindings(frame, scene.draws()[i], frame.scene.draws[i], r.material);
         d.bindings.push_back(lengthMapBinding(frame.scene.draws[i], sampler_));
         FurConstants c{scene.draws()[i].constants, r.fur};
         if (r.base) {

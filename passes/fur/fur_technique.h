@@ -99,7 +99,7 @@ class FurTechnique : public Technique {
         uint32_t shellDraws = 1;                                    // instances of the shell draw
         int casterStride = 1;                    // the shadow maps take every casterStride-th shell
         float lodDistance = 0, lodMinShells = 1; // fur_lod_distance (0: off), fur_lod_min_shells
-        VkSampler baseSampler = VK_NULL_HANDLE;
+        MaterialSampling material;
     };
     Context& ctx_;
     VkSampler sampler_;

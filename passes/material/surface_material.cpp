@@ -6,6 +6,10 @@
 #include "engine/scene/model_images.h"
 #include "engine/scene/solid_texture.h"
 #include "passes/frame/frame_resources.h"
+#include "passes/material/footprint_anisotropy.h"
+#include "passes/material/solid_magnification.h"
+
+#include <glm/trigonometric.hpp>
 
 #include <cmath>
 
@@ -163,6 +167,52 @@ VkSampler MaterialSamplers::of(const Material& m) const {
                          "reference)");
     }
     return samplers_.get(withModelImageWrap(s, m.texture));
+}
+
+MaterialSampling MaterialSamplers::resolve(const Material& m, const GpuDraw& draw,
+                                           MaterialFootprint footprint) const {
+    MaterialSampling s;
+    s.base = of(m);
+    // uv mapping of an image (the spectral field is one too) on a planar mesh whose uv is one
+    // affine map: the footprints are the plane's (footprint_anisotropy.h).
+    const SolidTexture solid = solidTextureOf(m.texture);
+    if (footprint.image && m.filter == "anisotropic" && m.mapping == Mapping::UV &&
+        functionTextureOf(m.texture) == FunctionTexture::Image &&
+        (solid == SolidTexture::None || solid == SolidTexture::Spectral) && draw.mesh &&
+        draw.mesh->planarUv && draw.texture) {
+        const VkExtent3D e = draw.texture->extent();
+        const double a = glm::radians(double(m.uvRotate)), c = std::cos(a), sn = std::sin(a);
+        // texel = diag(width, height) R(uv_rotate) diag(uv_scale) uv (frame_data.cpp).
+        const glm::dmat2 uvTransform(glm::dvec2(c, sn) * double(m.uvScale.x),
+                                     glm::dvec2(-sn, c) * double(m.uvScale.y));
+        s.texelsPerUv = glm::dmat2(double(e.width), 0.0, 0.0, double(e.height)) * uvTransform;
+        s.isotropic = samplers_.get(withModelImageWrap(SamplerDesc{}, m.texture)); // trilinear
+    }
+    if (footprint.solid && isBakedSolid(m) && !isSolidAtUv(m))
+        s.solidTexelsPerUnit = float(m.params.integer("solid_resolution") /
+                                     (2.0 * m.params.number("solid_bake_extent")));
+    return s;
+}
+
+std::vector<SurfaceBinding> MaterialSamplers::bindings(const FrameResources& frame,
+                                                       const GpuDraw& draw,
+                                                       const DrawResources& r,
+                                                       const MaterialSampling& s) const {
+    const glm::mat4& model = draw.constants.model;
+    // Trilinear where this view's footprints are provably all but round: as close to the exact
+    // footprint as llvmpipe's anisotropic filter, or closer, at a fraction of its reads.
+    const bool isotropic =
+        s.isotropic != VK_NULL_HANDLE && frame.variant.isotropicWhenRound &&
+        draw.mesh->planarUv &&
+        footprintAnisotropyBound(frame.camera, frame.extent, model, *draw.mesh->planarUv,
+                                 s.texelsPerUv) <= kIsotropicRatio;
+    // Level 0 alone where this view provably magnifies the volume: the same picture.
+    const bool levelZero = s.solidTexelsPerUnit > 0.0f &&
+                           frame.variant.solidLevelZeroWhenMagnified &&
+                           solidVolumeMagnified(frame.camera, frame.extent, model,
+                                                draw.mesh->bounds, s.solidTexelsPerUnit);
+    return materialBindings(r, isotropic ? s.isotropic : s.base,
+                            levelZero ? solidLevelZero_ : solid_);
 }
 
 VkSampler MaterialSamplers::forImage(const std::string& image) const {

@@ -13,11 +13,15 @@
 #include "engine/scene/scene.h"
 #include "passes/frame/surface_draws.h"
 
+#include <glm/mat2x2.hpp>
+
 #include <compare>
 #include <string>
 #include <vector>
 
 namespace texel {
+
+struct FrameResources;
 
 // The module's bindings (set 0); 0 is the frame's uniforms, 15 the shadow maps.
 constexpr uint32_t kBaseTextureBinding = 1;  // sampler2D
@@ -62,6 +66,30 @@ int shininessConstantOf(float shininess);
 // The module's bindings for a pipeline's layout (fragment stage).
 std::vector<DescriptorBinding> materialDescriptorBindings();
 
+// Which of a draw's texture reads happen at its own surface, where its mesh's footprints are the
+// sampled ones: then MaterialSamplers::bindings may choose a sampler per view from the mesh's
+// plane (footprint_anisotropy.h, solid_magnification.h). Parallax reads its image at the
+// surface's uv derivatives (s0's) but its solid at the relief's point; displacement and fur draw
+// other surfaces than the mesh.
+struct MaterialFootprint {
+    bool image = true; // the colour image is read with the surface uv's derivatives
+    bool solid = true; // a baked solid volume is read at the surface's object point
+};
+
+// A draw's material samplers, resolved once (MaterialSamplers::resolve), and what the per-view
+// choices of MaterialSamplers::bindings need.
+struct MaterialSampling {
+    VkSampler base = VK_NULL_HANDLE; // the material's filter (MaterialSamplers::of)
+    // An anisotropic image on a planar uv-mapped mesh: the trilinear sampler bound in a view
+    // whose footprints are at most kIsotropicRatio anisotropic, with texels per uv unit
+    // (the image's size times R(uv_rotate) diag(uv_scale)). Null otherwise.
+    VkSampler isotropic = VK_NULL_HANDLE;
+    glm::dmat2 texelsPerUv{0.0};
+    // A baked solid at the object point on a flat mesh: level-0 texels per object unit
+    // (solid_resolution / (2 solid_bake_extent)) for solidVolumeMagnified; 0 otherwise.
+    float solidTexelsPerUnit = 0.0f;
+};
+
 // The base texture's sampler for a material's filter: created once per filter (SamplerCache).
 class MaterialSamplers {
   public:
@@ -72,6 +100,17 @@ class MaterialSamplers {
     // parameter's value `image`): a glTF image's sampler filters (nearest, bilinear, else
     // trilinear) and wrap modes (withModelImageWrap); trilinear and REPEAT for an image file.
     VkSampler forImage(const std::string& image) const;
+    // A draw's samplers and what bindings() needs of its mesh and material.
+    MaterialSampling resolve(const Material& material, const GpuDraw& draw,
+                             MaterialFootprint footprint = {}) const;
+    // The draw's descriptors for the module's bindings in this view (frame.camera, extent):
+    // materialBindings with the sampler each view may choose for the same picture or a closer
+    // one -- trilinear for an anisotropic image whose footprints are all but round
+    // (footprintAnisotropyBound <= kIsotropicRatio), level 0 alone for a baked volume that is
+    // magnified at every pixel (solidVolumeMagnified). FrameVariant's switches turn either off.
+    std::vector<SurfaceBinding> bindings(const FrameResources& frame, const GpuDraw& draw,
+                                         const DrawResources& r,
+                                         const MaterialSampling& sampling) const;
     // A baked solid texture's volume (binding 5): trilinear through its mips, CLAMP_TO_EDGE, so
     // outside the baked box it holds its faces' texels at every level with no clamp in the
     // shader (surface_material.glsl's materialBakedSolid).

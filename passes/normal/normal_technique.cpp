@@ -94,7 +94,7 @@ void NormalTechnique::prepare(const GpuScene& scene, std::span<const uint32_t> d
             // A glTF normal texture's sampler wraps as the file says; a derived map repeats.
             resolved_.set(
                 i, {&pipelines_.prepare(key, [&] { return createPipeline(key); }),
-                    materialSamplers_.of(m),
+                    materialSamplers_.resolve(m, scene.draws()[i]),
                     file ? materialSamplers_.forImage(m.params.choice("normal_map")) : sampler_});
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
@@ -112,7 +112,7 @@ void NormalTechnique::record(RenderGraph& graph, FrameResources& frame, const Gp
         d.index = i;
         d.pipeline = s.pipeline;
         d.setConstants(NormalConstants{scene.draws()[i].constants, glm::vec4(0)});
-        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
+        d.bindings = materialSamplers_.bindings(frame, scene.draws()[i], r, s.material);
         d.bindings.push_back(
             SurfaceBinding::sampled(6, r.images.at("normal_map"), s.normalSampler));
     }

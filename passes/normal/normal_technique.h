@@ -44,7 +44,7 @@ class NormalTechnique : public Technique {
     };
     struct Resolved {
         const Pipeline* pipeline = nullptr;
-        VkSampler baseSampler = VK_NULL_HANDLE;
+        MaterialSampling material;
         VkSampler normalSampler = VK_NULL_HANDLE; // trilinear; a glTF map's wrap modes
     };
     Pipeline createPipeline(const Key& key) const;

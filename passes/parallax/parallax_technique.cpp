@@ -337,7 +337,9 @@ void ParallaxTechnique::prepare(const GpuScene& scene, std::span<const uint32_t>
                 p.flag("parallax_depth") || silhouetteOf(mesh) != ParametricSurface::MeshFrame
                     ? r.field.x
                     : 0.0f;
-            r.baseSampler = materialSamplers_.of(mesh.material);
+            // The image is read at s0's derivatives (the surface's), a solid at the relief's point.
+            r.material = materialSamplers_.resolve(mesh.material, scene.draws()[i],
+                                                   {.image = true, .solid = false});
             resolved_.set(i, std::move(r));
         } catch (const InputError& e) {
             throw InputError("'mesh." + std::to_string(i) + "': " + e.what());
@@ -357,7 +359,7 @@ void ParallaxTechnique::record(RenderGraph& graph, FrameResources& frame, const 
         d.pipeline = s.pipeline;
         d.setConstants(
             ParallaxConstants{scene.draws()[i].constants, glm::vec4(s.field.x, s.field.y, 0, 0)});
-        d.bindings = materialBindings(r, s.baseSampler, materialSamplers_.solid());
+        d.bindings = materialSamplers_.bindings(frame, scene.draws()[i], r, s.material);
         for (const SurfaceBinding& b : ownBindings(r, sampler_))
             d.bindings.push_back(b);
     }
@@ -389,7 +391,7 @@ void ParallaxTechnique::recordShadow(RenderGraph& graph, ShadowTarget& target,
         Item item{caster->second,
                   {scene.draws()[i].constants,
                    glm::vec4(s.casterScale, s.field.y, float(target.layer), 0)},
-                  materialBindings(r, s.baseSampler, materialSamplers_.solid()),
+                  materialBindings(r, s.material.base, materialSamplers_.solid()),
                   r};
         for (const SurfaceBinding& b : ownBindings(r, sampler_))
             item.bindings.push_back(b);

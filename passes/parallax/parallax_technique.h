@@ -74,7 +74,7 @@ class ParallaxTechnique : public Technique {
         std::map<std::pair<float, float>, const Pipeline*> casters;
         glm::vec2 field{0.0f};    // height_scale, height_bias
         float casterScale = 0.0f; // the height_scale the caster marches with (0: the mesh's)
-        VkSampler baseSampler = VK_NULL_HANDLE;
+        MaterialSampling material;
     };
     mutable PipelineVariants<CasterKey> casters_;
     Context& ctx_;

@@ -51,9 +51,14 @@ struct QuadRow {
     ColorTextureStorage storage = ColorTextureStorage::Auto; // texel's own choice
     double degrees = 15.0;                                   // the camera's turn about the quad
     std::span<const uint32_t> vertex;                        // empty: the built-in mesh.vert
+    // FrameRendererOptions::isotropicWhenRound: production binds trilinear where the quad's
+    // footprints are round (passes/material/footprint_anisotropy.h); the other rows keep the
+    // sampler they name.
+    bool isotropicWhenRound = false;
 };
 
-const char* kProduction = "production: 15 degrees, anisotropic 16x (linear RGBA16F)";
+const char* kProduction =
+    "production: 15 degrees, anisotropic 16x (linear RGBA16F), trilinear bound where round";
 // The peer's texture.frag in texel's frame: the reference of issue 24's same-process goal.
 const char* kPeerShader = "anisotropic, the peer's shader";
 
@@ -83,7 +88,8 @@ std::vector<QuadRow> rows() {
     const auto lightAll = spirvOf(spv_bench_quad_ablation_light_all_frag);
     const auto unlit = spirvOf(spv_bench_quad_ablation_unlit_frag);
     return {
-        {kProduction},
+        {kProduction, "anisotropic", {}, S::Auto, 15.0, {}, true},
+        {"production before quad8: the anisotropic sampler always", "anisotropic"},
         {"anisotropic from 8-bit sRGB (texel before)", "anisotropic", {}, S::Srgb8},
         {"trilinear", "trilinear"},
         {"facing the camera, anisotropic", "anisotropic", {}, S::Auto, 0.0},
@@ -157,11 +163,15 @@ void BM_PeerQuadAblation(benchmark::State& state) {
     std::vector<bench::Case> frames;
     for (const QuadRow& row : rows()) {
         if (!rowSelected(row)) continue;
+        FrameRendererOptions options;
+        options.directDisplay = true;
+        options.colorTextureStorage = row.storage;
+        options.isotropicWhenRound = row.isotropicWhenRound;
         renderers.push_back(bench::rendererSwapping(
             bench::peerQuadScene(row.degrees, row.filter), "peer_quad_ablation",
             {{spirvOf(spv_forward_mesh_frag), row.shader},
              {spirvOf(spv_forward_mesh_vert), row.vertex}},
-            kDisplayFormat, true, {}, row.storage));
+            kDisplayFormat, options));
         // Beside the GPU time, the process's CPU time a frame (llvmpipe's threads): on a loaded
         // machine it moves far less than the wall-clock timestamps (texel-bench-solid's quad).
         FrameRenderer& r = *renderers.back();
