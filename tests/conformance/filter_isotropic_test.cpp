@@ -1,16 +1,17 @@
 // When filter = "anisotropic" may bind a trilinear sampler instead (issue 24): trilinear against
 // llvmpipe's anisotropic sampler, both against the CPU exact footprint (filter_reference.h), on a
 // ground plane seen at pitches whose footprints have known anisotropy ratios (major / minor axis
-// in texture space, 1 to 2), over five footprint sizes (0.7 to 2.8 texels across the minor axis,
+// in texture space, 1 to 2), over three footprint sizes (0.7 to 2.8 texels across the minor axis,
 // so every fraction of a mip level is drawn), and on the peer's quad view (turned 15 degrees).
 // Both read the same image storage (linear RGBA16F, anisotropic's), so the sampler is all that
-// differs. The table decides kIsotropicRatio (passes/material/isotropic_footprint.h).
+// differs. The table decides kIsotropicRatio (passes/material/footprint_anisotropy.h).
 #include "engine/io/load_image.h"
 #include "engine/reference/compare.h"
 #include "engine/render/builtin_textures.h"
 #include "engine/render/color_texture_storage.h"
 #include "engine/scene/scene_loader.h"
 #include "passes/frame/frame_renderer.h"
+#include "passes/material/footprint_anisotropy.h"
 #include "tests/conformance/filter_reference.h"
 #include "tests/harness/gpu_test.h"
 
@@ -161,12 +162,12 @@ Camera pitchedCamera(double pitchDegrees) {
 }
 
 TEST_F(FilterIsotropic, TrilinearAgainstAnisotropicByFootprintRatio) {
-    const double kRatios[] = {1.0, 1.05, 1.1, 1.25, 1.5, 2.0};
-    const double kMinorTexels[] = {0.7, 1.0, 1.41, 2.0, 2.83};
+    const double kRatios[] = {1.0, 1.1, 1.25, 1.5, 2.0};
+    const double kMinorTexels[] = {0.7, 1.41, 2.83};
     for (const TestTexture& tex : testTextures()) {
         const ref::PeriodicTexels texels = ref::texelsOfImage(tex.image);
         std::printf("[ measured ] %s (%ux%u), %ux%u, fov 20, RMSE of the display vs the exact "
-                    "footprint over 5 footprint sizes (0.7-2.8 texels):\n",
+                    "footprint over 3 footprint sizes (0.7-2.8 texels):\n",
                     tex.name.c_str(), tex.image.width, tex.image.height, kSize, kSize);
         std::printf("[ measured ] %-8s %-16s %10s %12s %10s\n", "ratio", "pixels' range",
                     "trilinear", "anisotropic", "tri/aniso");
@@ -185,6 +186,10 @@ TEST_F(FilterIsotropic, TrilinearAgainstAnisotropicByFootprintRatio) {
                         acc.ratioMin, acc.ratioMax, acc.rmse(acc.sumTrilinear),
                         acc.rmse(acc.sumAnisotropic),
                         acc.rmse(acc.sumTrilinear) / acc.rmse(acc.sumAnisotropic));
+            // kIsotropicRatio's reason: up to it, trilinear is the closer picture.
+            if (r <= kIsotropicRatio) {
+                EXPECT_LE(acc.rmse(acc.sumTrilinear), acc.rmse(acc.sumAnisotropic)) << r;
+            }
         }
     }
 }

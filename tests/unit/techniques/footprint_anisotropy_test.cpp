@@ -9,6 +9,7 @@
 #include "engine/mesh/shapes.h"
 #include "engine/render/view_camera.h"
 #include "passes/material/footprint_anisotropy.h"
+#include "tests/unit/techniques/plane_hit.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -48,16 +49,10 @@ struct Plane {
     // The texel coordinates where pixel position (px, py) sees the plane y = 0 (its infinite
     // extension), and the object point, if in front.
     std::optional<glm::dvec2> texelAt(double px, double py, glm::dvec3* object = nullptr) const {
-        const double x = px / extent.width * 2 - 1, y = py / extent.height * 2 - 1;
-        const glm::dvec4 n = inverseViewProjModel * glm::dvec4(x, y, 0, 1);
-        const glm::dvec4 f = inverseViewProjModel * glm::dvec4(x, y, 1, 1);
-        const glm::dvec3 o = glm::dvec3(n) / n.w, d = glm::dvec3(f) / f.w - o;
-        if (std::abs(d.y) < 1e-15) return std::nullopt;
-        const double t = -o.y / d.y;
-        if (t <= 0) return std::nullopt;
-        const glm::dvec3 p = o + t * d;
-        if (object) *object = p;
-        return texelsPerUv * glm::dvec2((p.x + 1) / 2, (p.z + 1) / 2);
+        const std::optional<glm::dvec3> p = test::planeHit(inverseViewProjModel, extent, px, py);
+        if (!p) return std::nullopt;
+        if (object) *object = *p;
+        return texelsPerUv * glm::dvec2((p->x + 1) / 2, (p->z + 1) / 2);
     }
 };
 

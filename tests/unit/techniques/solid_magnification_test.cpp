@@ -6,6 +6,7 @@
 // lost where it matters.
 #include "engine/render/view_camera.h"
 #include "passes/material/solid_magnification.h"
+#include "tests/unit/techniques/plane_hit.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -29,18 +30,7 @@ ViewCamera camera(glm::vec3 eye, glm::vec3 target, float fovDegrees, float aspec
 // The plane shape's bounds: x, z in [-1, 1], y = 0.
 const Bounds kPlane{glm::vec3(-1, 0, -1), glm::vec3(1, 0, 1)};
 
-// The object-space point where pixel position (px, py) sees the plane y = 0, if in front.
-std::optional<glm::dvec3> hit(const glm::dmat4& inverseViewProjModel, VkExtent2D e, double px,
-                              double py) {
-    const double x = px / e.width * 2 - 1, y = py / e.height * 2 - 1;
-    const glm::dvec4 n = inverseViewProjModel * glm::dvec4(x, y, 0, 1);
-    const glm::dvec4 f = inverseViewProjModel * glm::dvec4(x, y, 1, 1);
-    const glm::dvec3 o = glm::dvec3(n) / n.w, d = glm::dvec3(f) / f.w - o;
-    if (std::abs(d.y) < 1e-15) return std::nullopt;
-    const double t = -o.y / d.y;
-    if (t <= 0) return std::nullopt;
-    return o + t * d;
-}
+using test::planeHit;
 
 // The largest one-pixel difference, in texels, at the pixels whose centre sees the plane inside
 // its bounds (the differences reach one pixel past it, as a 2x2 quad's helpers do).
@@ -50,10 +40,10 @@ double largestTexelsPerPixel(const ViewCamera& view, VkExtent2D e, const glm::ma
     double largest = 0;
     for (uint32_t py = 0; py < e.height; ++py)
         for (uint32_t px = 0; px < e.width; ++px) {
-            const auto c = hit(inverse, e, px + 0.5, py + 0.5);
+            const auto c = planeHit(inverse, e, px + 0.5, py + 0.5);
             if (!c || std::abs(c->x) > 1 || std::abs(c->z) > 1) continue;
-            for (const auto& n : {hit(inverse, e, px + 1.5, py + 0.5),
-                                  hit(inverse, e, px + 0.5, py + 1.5)})
+            for (const auto& n : {planeHit(inverse, e, px + 1.5, py + 0.5),
+                                  planeHit(inverse, e, px + 0.5, py + 1.5)})
                 if (n) largest = std::max(largest, glm::length(*n - *c) * texelsPerUnit);
         }
     return largest;
