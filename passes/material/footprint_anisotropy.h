@@ -14,12 +14,12 @@
 namespace texel {
 
 // Footprints at most this anisotropic (major / minor axis in texture space) are drawn by the
-// trilinear sampler: on planes whose footprints were 1.0-1.47 (views aimed at 1.0-1.25) it was
+// trilinear sampler: on planes whose footprints were 1.0-1.22 (views aimed at 1.0-1.1) it was
 // closer to the exact footprint than llvmpipe's anisotropic sampler on rockwall, uv-grid and a
-// checker image (0.36-0.99x its RMSE), and further from it from ~1.5 on
-// (FilterIsotropic.TrilinearAgainstAnisotropicByFootprintRatio; BENCHMARKS.md, "When
-// anisotropic binds trilinear"). The peer's quad reaches 1.18.
-inline constexpr double kIsotropicRatio = 1.25;
+// checker image (0.32-0.86x its RMSE), even over 1.1-1.47 (aimed at 1.25: 0.47-1.01x), and
+// further from it from ~1.5 on (FilterIsotropic.TrilinearAgainstAnisotropicByFootprintRatio;
+// BENCHMARKS.md, "When anisotropic binds trilinear"). The peer's quad reaches 1.18.
+inline constexpr double kIsotropicRatio = 1.2;
 
 // The supremum over the draw's screen region, dilated by two pixels for the 2x2 quads' helper
 // lanes and clipped to the viewport dilated as much, of sigma_max / sigma_min of d(texel) /
