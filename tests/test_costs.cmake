@@ -6,6 +6,8 @@
 # numbers are that run's; the order is what matters.
 set(texel_test_costs
     "Viewer.EveryBuiltInSceneReachesTheScreenAsTheOffscreenImage=220"
+    "FilterIsotropic.TrilinearAgainstAnisotropicByFootprintRatio=200"
+    "FilterIsotropic.WhereTheBoundFiresThePictureIsAsCloseAsAnisotropic=30"
     "DirectDisplay.EveryBuiltInSceneGivesTheTonemappedPngWithin1Of255=157"
     "Displacement.ClosedMeshesHaveNoCracksAtAnyLevel=78"
     "Fur.StrandChoicesArePipelineVariantsAndLengthsAreValues=38"
