@@ -159,6 +159,21 @@ texel_shader_variants(bench/solid_ablation.frag.glsl
     unlit          "UNLIT"
     peer_lighting  "PEER_LIGHTING"
     peer_shader    "PEER_SHADER"
+    peer_at_y      "PEER_SHADER;PEER_AT_Y"
+    peer_at_object "PEER_SHADER;PEER_AT_OBJECT"
+    at_z_slice     "AT_Z_SLICE"
+    replica        "REPLICA"
+    no_front       "REPLICA;NO_FRONT"
+    no_ambient     "REPLICA;NO_AMBIENT"
+    no_emission    "REPLICA;NO_EMISSION"
+    no_tint        "REPLICA;NO_TINT"
+    no_light_color "REPLICA;NO_LIGHT_COLOR"
+    no_spec_scale  "REPLICA;NO_SPECULAR_SCALE"
+    scalar_grey    "REPLICA;SCALAR_GREY"
+    grey_draw      "REPLICA;GREY_DRAW"
+    grey_light     "REPLICA;GREY_LIGHT"
+    grey_all       "REPLICA;GREY_DRAW;GREY_LIGHT"
+    none_of_them   "REPLICA;NO_FRONT;NO_AMBIENT;NO_EMISSION;NO_TINT;NO_LIGHT_COLOR;NO_SPECULAR_SCALE;SCALAR_GREY"
     old_fetch      "OLD_FETCH")
 # A baked solid texture's volume, by its format (passes/procedural/solid_volume.h): RGBA for wood
 # and marble, one grey channel for the grey kinds; 16-bit float or 8-bit UNORM (solid_precision).

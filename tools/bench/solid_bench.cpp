@@ -28,6 +28,21 @@
 #include "shaders/bench/solid_ablation_constant.frag.h"
 #include "shaders/bench/solid_ablation_peer_lighting.frag.h"
 #include "shaders/bench/solid_ablation_peer_shader.frag.h"
+#include "shaders/bench/solid_ablation_peer_at_y.frag.h"
+#include "shaders/bench/solid_ablation_peer_at_object.frag.h"
+#include "shaders/bench/solid_ablation_at_z_slice.frag.h"
+#include "shaders/bench/solid_ablation_replica.frag.h"
+#include "shaders/bench/solid_ablation_no_front.frag.h"
+#include "shaders/bench/solid_ablation_no_ambient.frag.h"
+#include "shaders/bench/solid_ablation_no_emission.frag.h"
+#include "shaders/bench/solid_ablation_no_tint.frag.h"
+#include "shaders/bench/solid_ablation_no_light_color.frag.h"
+#include "shaders/bench/solid_ablation_no_spec_scale.frag.h"
+#include "shaders/bench/solid_ablation_scalar_grey.frag.h"
+#include "shaders/bench/solid_ablation_none_of_them.frag.h"
+#include "shaders/bench/solid_ablation_grey_draw.frag.h"
+#include "shaders/bench/solid_ablation_grey_light.frag.h"
+#include "shaders/bench/solid_ablation_grey_all.frag.h"
 #include "shaders/bench/solid_ablation_old_fetch.frag.h"
 #include "shaders/bench/solid_ablation_unlit.frag.h"
 #include "shaders/forward/mesh.frag.h"
@@ -225,6 +240,40 @@ std::vector<QuadCase> quadCases() {
          true},
         {"the peer's shader on production's volume (R16F, mips), turned 15", fbm,
          spirvOf(spv_bench_solid_ablation_peer_shader_frag), true},
+        // Where the ~9 % between the two rows above goes: the volume's memory order (the
+        // plane's object y is constant, so production reads a y slice, texels 32 KiB apart
+        // along z; the peer reads a z slice, contiguous), the coordinate's transform.
+        {"turned 15, the peer's shader at a y slice (production's memory order)", fbm,
+         spirvOf(spv_bench_solid_ablation_peer_at_y_frag), true},
+        {"turned 15, the peer's shader at production's coordinate", fbm,
+         spirvOf(spv_bench_solid_ablation_peer_at_object_frag), true},
+        {"turned 15, production reading a z slice (the peer's memory order)", fbm,
+         spirvOf(spv_bench_solid_ablation_at_z_slice_frag), true},
+        // Production's shading written out, then without one piece each (not the picture).
+        {"turned 15, production written out", fbm, spirvOf(spv_bench_solid_ablation_replica_frag),
+         true},
+        {"turned 15, written out, no back-face flip", fbm,
+         spirvOf(spv_bench_solid_ablation_no_front_frag), true},
+        {"turned 15, written out, no ambient", fbm, spirvOf(spv_bench_solid_ablation_no_ambient_frag),
+         true},
+        {"turned 15, written out, no emission", fbm,
+         spirvOf(spv_bench_solid_ablation_no_emission_frag), true},
+        {"turned 15, written out, no draw colour", fbm, spirvOf(spv_bench_solid_ablation_no_tint_frag),
+         true},
+        {"turned 15, written out, no light colour", fbm,
+         spirvOf(spv_bench_solid_ablation_no_light_color_frag), true},
+        {"turned 15, written out, no specular scale", fbm,
+         spirvOf(spv_bench_solid_ablation_no_spec_scale_frag), true},
+        {"turned 15, written out, the grey as one float", fbm,
+         spirvOf(spv_bench_solid_ablation_scalar_grey_frag), true},
+        {"turned 15, written out, none of those pieces", fbm,
+         spirvOf(spv_bench_solid_ablation_none_of_them_frag), true},
+        {"turned 15, written out, the draw's colour and emission as grey", fbm,
+         spirvOf(spv_bench_solid_ablation_grey_draw_frag), true},
+        {"turned 15, written out, the light's colour as grey", fbm,
+         spirvOf(spv_bench_solid_ablation_grey_light_frag), true},
+        {"turned 15, written out, both as grey", fbm, spirvOf(spv_bench_solid_ablation_grey_all_frag),
+         true},
         {"turned 15, level 0 only (solid_mips = false)", fbm + level0, {}, true},
         {"turned 15, the mip chain always (no magnification bound)", fbm, {}, true,
          kDisplayFormat, true},
