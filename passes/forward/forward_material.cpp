@@ -1,6 +1,7 @@
 #include "passes/forward/forward_material.h"
 
 #include "engine/core/error.h"
+#include "passes/material/surface_material.h"
 
 namespace texel {
 namespace {
@@ -67,6 +68,8 @@ ForwardMaterial ForwardMaterial::of(const Material& m) {
     f.emissive = e.items() == 3 ? glm::vec3(e.values[0], e.values[1], e.values[2])
                                 : glm::vec3(float(e.values.at(0)));
     f.occlusionStrength = float(p.number("occlusion_strength"));
+    f.key.greyEmission = MaterialKey::of(m).grey && !f.key.emissiveMap &&
+                         f.emissive.r == f.emissive.g && f.emissive.g == f.emissive.b;
     return f;
 }
 

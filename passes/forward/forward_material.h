@@ -29,6 +29,9 @@ struct ForwardMaterial {
         float cutoff = 0.5f; // mask only (else 0.5, so equal keys share a pipeline)
         bool doubleSided = true;
         bool occlusionMap = false, emissiveMap = false;
+        // mesh.frag's GREY_EMISSION: a grey material (MaterialKey::grey) whose emissive is grey
+        // and has no map, read as .rrr (the same numbers; the channels stay one computation).
+        bool greyEmission = false;
         auto operator<=>(const Key&) const = default;
     };
     Key key;

@@ -30,7 +30,7 @@ std::string nameOf(const ForwardPass::Variant& v) {
 
 // mesh.frag.glsl's own constants (below the material module's 40).
 constexpr uint32_t kAlphaModeId = 0, kAlphaCutoffId = 1, kOcclusionMapId = 2, kEmissiveMapId = 3,
-                   kMirroredId = 4;
+                   kMirroredId = 4, kGreyEmissionId = 5;
 constexpr uint32_t kOcclusionBinding = 6, kEmissiveBinding = 7;
 
 // DrawConstants, then mesh.frag's TEXEL_DRAW_TECHNIQUE_VEC4: emissive rgb, occlusion strength.
@@ -74,6 +74,7 @@ Pipeline ForwardPass::createPipeline(const Variant& v) const {
     desc.specialization.set(kOcclusionMapId, f.occlusionMap);
     desc.specialization.set(kEmissiveMapId, f.emissiveMap);
     desc.specialization.set(kMirroredId, v.mirrored);
+    desc.specialization.set(kGreyEmissionId, f.greyEmission);
     // A mirrored draw's front faces wind clockwise in the view's terms: cull its front.
     if (!f.doubleSided) desc.cullMode = v.mirrored ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_BACK_BIT;
     if (f.alpha == ForwardMaterial::Alpha::Blend) {

@@ -295,8 +295,14 @@ void FrameRenderer::fitVariant() {
     const Scene& scene = gpuScene_->scene();
     variant_.lights = int32_t(std::min<size_t>(scene.lights.size(), kMaxLights));
     variant_.pointLights = 0;
-    for (int32_t i = 0; i < variant_.lights; ++i)
-        if (scene.lights[size_t(i)].type == Light::Type::Point) variant_.pointLights |= 1 << i;
+    variant_.greyLights = 0;
+    for (int32_t i = 0; i < variant_.lights; ++i) {
+        const Light& l = scene.lights[size_t(i)];
+        if (l.type == Light::Type::Point) variant_.pointLights |= 1 << i;
+        // As makeLightUniforms writes it: colour * intensity.
+        const glm::vec3 c = l.color * l.intensity;
+        if (c.r == c.g && c.g == c.b) variant_.greyLights |= 1 << i;
+    }
     // Decals blend; the environment's background pass writes either format. Blending over a
     // clamped display target is not blending HDR radiance then clamping.
     bool direct = options_.directDisplay && !stagesAdded_ && scene.decals.empty();

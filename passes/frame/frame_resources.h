@@ -48,6 +48,11 @@ struct FrameVariant {
     // Which of those lights are point lights (bit i: scene light i), so lighting.glsl's
     // unrolled loop runs only each light's own kind of code; -1: read from the uniforms.
     int32_t pointLights = -1;
+    // Which of those lights' colours (colour * intensity) are grey, r = g = b (bit i: light i),
+    // lighting.glsl's TEXEL_GREY_LIGHTS: read as .rrr, so a grey material's channels are one
+    // computation (the same picture). A colour edit that makes a grey light coloured, or back,
+    // makes the lit pipelines again (as a light appended does).
+    int32_t greyLights = 0;
     // Direct display output (FrameRendererOptions::directDisplay): when not UNDEFINED, the
     // view's colour target is this 8-bit sRGB format and every surface shader writes
     // clamp(radiance * exposure) itself (frame.glsl's frameOutput, the exposure from
@@ -72,11 +77,13 @@ constexpr uint32_t kLightsConstantId = 65;
 constexpr uint32_t kDisplayConstantId = 66;
 constexpr uint32_t kPointLightsConstantId = 67;
 constexpr uint32_t kShininessConstantId = 68;
+constexpr uint32_t kGreyLightsConstantId = 69;
 inline void specializeLighting(SpecializationConstants& constants, const FrameVariant& variant) {
     constants.set(kShadowsConstantId, variant.shadows);
     constants.set(kLightsConstantId, variant.lights);
     constants.set(kDisplayConstantId, variant.display != VK_FORMAT_UNDEFINED);
     constants.set(kPointLightsConstantId, variant.pointLights);
+    constants.set(kGreyLightsConstantId, variant.greyLights);
 }
 
 // The scene's environment as one frame's graph sees it (passes/envmap/environment_map.h,

@@ -21,8 +21,9 @@ enum : uint32_t {
     kFunctionId,
     kFilterId,
     kSolidId,
+    kGreyId,
 };
-static_assert(kSolidId <= kLastMaterialConstantId);
+static_assert(kGreyId <= kLastMaterialConstantId);
 constexpr int kSolidBaked = 16; // solid_textures.glsl's TEXEL_SOLID_BAKED
 constexpr int kSolidAtUv = 32;  // TEXEL_SOLID_AT_UV, a flag over the kind
 constexpr int kSolidRevolve = 64; // TEXEL_SOLID_REVOLVE: a sweep revolved, not extruded
@@ -96,6 +97,7 @@ MaterialKey MaterialKey::of(const Material& m, bool uber) {
     // In uber mode too: it measures the material's run-time choices against their variants,
     // and both must draw the same picture (ForwardVariants) through the same lighting.
     k.shininess = shininessConstantOf(m.shininess);
+    k.grey = (k.solid & kSolidGrey) != 0 && m.color.r == m.color.g && m.color.g == m.color.b;
     return k;
 }
 
@@ -107,6 +109,7 @@ void MaterialKey::specialize(SpecializationConstants& c) const {
     c.set(kFunctionId, int32_t(function));
     c.set(kFilterId, int32_t(filter));
     c.set(kSolidId, int32_t(solid));
+    c.set(kGreyId, grey);
     c.set(kShininessConstantId, int32_t(shininess));
 }
 
@@ -115,7 +118,7 @@ std::string MaterialKey::name() const {
            std::to_string(inverse) + " seam" + std::to_string(seam) + " fn" +
            std::to_string(function) + " filter" + std::to_string(filter) +
            (solid ? " solid" + std::to_string(solid) : "") +
-           (shininess ? " n" + std::to_string(shininess) : "");
+           (shininess ? " n" + std::to_string(shininess) : "") + (grey ? " grey" : "");
 }
 
 std::vector<DescriptorBinding> materialDescriptorBindings() {

@@ -45,12 +45,17 @@ struct MaterialKey {
     // pow with the pushed exponent. Not the base colour's, but a per-draw
     // choice of the material that every lit technique's key already carries this way.
     int shininess = 0;
+    // surface_material.glsl's MATERIAL_GREY: the base colour is a grey baked volume's one channel
+    // and the material's colour is grey (r = g = b), so the shader reads the colour as .rrr and
+    // every channel's shading is one computation (the same picture). Only such materials: a
+    // colour edit on any other stays a value.
+    bool grey = false;
     auto operator<=>(const MaterialKey&) const = default;
 
     // Draws that run the same code share a key (e.g. the seam is ignored for uv mapping, the
     // four sampler filters of an image are one key: the sampler filters).
     static MaterialKey of(const Material& material, bool uber = false);
-    // Sets constant ids 40..46 and lighting.glsl's shininess (kShininessConstantId).
+    // Sets constant ids 40..47 and lighting.glsl's shininess (kShininessConstantId).
     void specialize(SpecializationConstants& constants) const;
     // For pipeline names: "map0 inv0 seam0 fn1 filter2" (and " n32" for a whole shininess).
     std::string name() const;

@@ -22,6 +22,13 @@ layout(constant_id = 65) const int TEXEL_LIGHTS = -1;
 // uniform); -1 (or no constant count): the kind is read from lightVector[i].w.
 layout(constant_id = 67) const int TEXEL_POINT_LIGHTS = -1;
 
+// Which lights' colours are grey (FrameVariant::greyLights, bit i = light i: r = g = b of
+// colour * intensity): read as .rrr, the same numbers, so with a grey material (MATERIAL_GREY)
+// every channel's arithmetic is the same and the compiler does it once. 0: read as .rgb.
+layout(constant_id = 69) const int TEXEL_GREY_LIGHTS = 0;
+
+bool isGreyLight(int i) { return ((TEXEL_GREY_LIGHTS >> i) & 1) != 0; }
+
 bool isPointLight(int i) {
     if (TEXEL_LIGHTS >= 0 && TEXEL_POINT_LIGHTS >= 0) return ((TEXEL_POINT_LIGHTS >> i) & 1) != 0;
     return frame.lightVector[i].w != 0.0;
@@ -107,6 +114,7 @@ vec3 blinnPhongUnit(vec3 albedo, vec3 position, vec3 n, vec3 v) {
         float visibility = shadowVisibility(i, position);
         vec3 l;
         vec3 radiance = frame.lightColor[i].rgb;
+        if (isGreyLight(i)) radiance = frame.lightColor[i].rrr;
         if (!isPointLight(i)) {
             // Unit already: makeLightUniforms normalizes it once on the CPU (llvmpipe would
             // normalize a uniform for every pixel).

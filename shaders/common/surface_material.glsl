@@ -34,6 +34,12 @@ layout(constant_id = 44) const int MATERIAL_FUNCTION = TEXEL_FN_IMAGE;       // 
 layout(constant_id = 45) const int MATERIAL_FILTER = TEXEL_FILTER_TRILINEAR; // TEXEL_FILTER_*
 // A solid texture (solid_textures.glsl) replaces the mapped one: TEXEL_SOLID_* (NONE: mapped).
 layout(constant_id = 46) const int MATERIAL_SOLID = TEXEL_SOLID_NONE;
+// The base colour is one grey channel (a grey baked volume, TEXEL_SOLID_GREY) and the material's
+// colour is grey too (r = g = b; MaterialKey::grey): materialTint reads it as .rrr, the same
+// numbers, so every channel of the shading after it (ambient, each grey light, a grey emission,
+// the output) is the same arithmetic on the same values and lavapipe's compiler does it once,
+// not three times (texel-bench-solid: ~8 % of the texture3d quad's frame).
+layout(constant_id = 47) const bool MATERIAL_GREY = false;
 
 layout(set = 0, binding = 1) uniform sampler2D baseTexture;
 layout(set = 0, binding = 5) uniform sampler3D solidTexture;
@@ -186,6 +192,13 @@ vec3 materialSolidAt(vec3 x) {
     if (kind == TEXEL_SOLID_SWEEP)
         return materialSweep(x, (MATERIAL_SOLID & TEXEL_SOLID_REVOLVE) != 0);
     return solidTextureColor(kind, x);
+}
+
+// The draw's colour, which multiplies the material's base colour (materialAlbedo).
+vec3 materialTint() {
+    // if/else, not a ternary over vectors of a constant (miscompiled: LAVAPIPE.md).
+    if (MATERIAL_GREY) return draw.color.rrr;
+    return draw.color.rgb;
 }
 
 // The material's base colour at a surface point (before draw.color): the mapping picks the

@@ -62,7 +62,7 @@ vec3 environmentAlong(vec3 r, float roughness) {
 // (envmap_probe.frag.glsl), which find the radiance their own way.
 vec3 mixEnvironment(SurfacePoint p, vec3 n, vec3 v, EnvReflection m, vec3 radiance) {
     if (ENV_PURE) return radiance;
-    vec3 lit = blinnPhongUnit(materialAlbedo(p) * draw.color.rgb, p.worldPosition, n, v);
+    vec3 lit = blinnPhongUnit(materialAlbedo(p) * materialTint(), p.worldPosition, n, v);
     float f = 1.0;
     if (ENV_FRESNEL == 1) {
         // (1 - N.V)^5 by multiplications: llvmpipe makes pow() an exp2 of a log2, two

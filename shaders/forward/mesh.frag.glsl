@@ -18,6 +18,9 @@ layout(constant_id = 2) const bool OCCLUSION_MAP = false;
 layout(constant_id = 3) const bool EMISSIVE_MAP = false;
 // The draw's transform mirrors: its front faces wind clockwise, so gl_FrontFacing is inverted.
 layout(constant_id = 4) const bool MIRRORED = false;
+// A grey material (MATERIAL_GREY) whose emission is grey too, with no emissive map
+// (ForwardMaterial::Key::greyEmission): read as .rrr, so the channels stay one computation.
+layout(constant_id = 5) const bool GREY_EMISSION = false;
 
 layout(set = 0, binding = 6) uniform sampler2D occlusionMap; // red channel, linear
 layout(set = 0, binding = 7) uniform sampler2D emissiveMap;  // sRGB, decoded by the format
@@ -30,7 +33,7 @@ void main() {
     bool front = gl_FrontFacing != MIRRORED;
     SurfacePoint p = SurfacePoint(uv, dFdx(uv), dFdy(uv), objectPosition, objectNormal,
                                   worldPosition, front);
-    vec3 albedo = materialAlbedo(p) * draw.color.rgb;
+    vec3 albedo = materialAlbedo(p) * materialTint();
     vec3 n = front ? worldNormal : -worldNormal;
     vec3 radiance = blinnPhong(albedo, worldPosition, n);
     // The maps and the base image's alpha are read at the mesh uv after uv_scale / uv_rotate.
@@ -42,6 +45,7 @@ void main() {
         radiance += draw.shading.x * albedo * (draw.technique.w * (ao - 1.0));
     }
     vec3 emission = draw.technique.rgb;
+    if (GREY_EMISSION) emission = draw.technique.rrr;
     if (EMISSIVE_MAP) emission *= texture(emissiveMap, s).rgb;
     radiance += emission;
     outColor = frameOutput(radiance);

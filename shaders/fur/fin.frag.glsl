@@ -36,7 +36,7 @@ void main() {
     float alpha = r < 0.0 ? 0.0 : clamp(0.5 + (r - d) / footprint, 0.0, 1.0) * fade;
     if (alpha <= 0.0) discard;
     vec4 noTerms[2] = vec4[2](vec4(0.0), vec4(0.0)); // SHADING 1: evaluated here
-    vec3 albedo = materialAlbedo(p) * draw.color.rgb;
+    vec3 albedo = materialAlbedo(p) * materialTint();
     vec3 color = furLighting(albedo, worldPosition, normalize(strandTangent),
                              normalize(worldNormal), h, noTerms);
     outColor = vec4(color, alpha);

@@ -67,7 +67,7 @@ void main() {
     if (BASE && !gl_FrontFacing) n = -n;
     // The base surface has no strand direction: its normal stands in for the roots.
     vec3 t = BASE ? n : normalize(strandTangent);
-    vec3 albedo = materialAlbedo(p) * draw.color.rgb;
+    vec3 albedo = materialAlbedo(p) * materialTint();
     vec3 color = furLighting(albedo, worldPosition, t, n, BASE ? 0.0 : height, lightTerms);
     outColor = vec4(color, alpha);
 }

@@ -53,6 +53,6 @@ void main() {
     } else {
         SurfacePoint p = SurfacePoint(uv, duvdx, duvdy, objectPosition, objectNormal, worldPosition,
                                       gl_FrontFacing);
-        outColor = frameOutput(blinnPhong(materialAlbedo(p) * draw.color.rgb, worldPosition, n));
+        outColor = frameOutput(blinnPhong(materialAlbedo(p) * materialTint(), worldPosition, n));
     }
 }

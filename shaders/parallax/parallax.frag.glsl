@@ -435,7 +435,7 @@ void main() {
                                                : normalize(frame.lightVector[0].xyz - worldPosition);
         outColor = frameOutput(vec3(selfShadow(0, l), 0.0, 0.0));
     } else if (VIEW == 3) {
-        outColor = frameOutput(albedo(hit.s, objectHit, dsdx, dsdy) * draw.color.rgb);
+        outColor = frameOutput(albedo(hit.s, objectHit, dsdx, dsdy) * materialTint());
     } else {
 #ifdef DEPTH_WRITE
         // The shadow maps hold the relief (SHADOW_CASTER): lit and shadowed at the hit.
@@ -446,7 +446,7 @@ void main() {
         // relief (which reaches above the inscribed mesh at its top): at the hit.
         vec3 litAt = SILHOUETTE != 0 ? worldHit : worldPosition;
 #endif
-        outColor = frameOutput(blinnPhong(albedo(hit.s, objectHit, dsdx, dsdy) * draw.color.rgb, litAt, n));
+        outColor = frameOutput(blinnPhong(albedo(hit.s, objectHit, dsdx, dsdy) * materialTint(), litAt, n));
     }
 #endif
 }
