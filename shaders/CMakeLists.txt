@@ -170,5 +170,10 @@ texel_shader_variants(procedural/downsample_volume.comp.glsl
     rgba8 "VOLUME_FORMAT=rgba8"  r8 "VOLUME_FORMAT=r8")
 texel_shader_variants(procedural/spectral_volume.comp.glsl
     rgba16f "VOLUME_FORMAT=rgba16f"  r16f "VOLUME_FORMAT=r16f"  r8 "VOLUME_FORMAT=r8")
+# A solid height baked over uv (passes/procedural/procedural_height.h): a function of the point,
+# or texture spectral3d's volume (VOLUME=1: the only variant that declares binding 5).
+texel_shader_variants(procedural/bake_height.comp.glsl  function "VOLUME=0"  volume "VOLUME=1")
+texel_shader_variants(procedural/bake_height_object.frag.glsl
+    function "VOLUME=0"  volume "VOLUME=1")
 
 texel_compile_shaders(texel_shaders "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -359,7 +359,24 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
     // A DerivedImage whose param is "height" (a procedural height baked at upload by the first
     // recorder, passes/procedural/procedural_height.h) is the height image of the recorders
     // after it: they derive from it.
-    DerivedMesh derivedMesh{meshKey, &gpu, {}, {}};
+    // An image's handle in this graph: its upload's, or it is imported as an earlier graph left
+    // it.
+    auto handleOf = [&](const Image* image) {
+        auto it = up.params.find(image);
+        return it != up.params.end()
+                   ? it->second
+                   : up.params[image] = graph.importImage(
+                         image->name(), external(*image),
+                         ImageState::after(Access::SampledFragment));
+    };
+    DerivedMesh derivedMesh{meshKey, &gpu, {}, {}, {}};
+    derivedMesh.image = [&](const std::string& param) {
+        auto it = images.find(param);
+        if (it == images.end())
+            throw Error("GpuScene: a derived image reads the draw's '" + param +
+                        "' image, which no recorder before it made");
+        return handleOf(it->second);
+    };
     std::string heightKey; // a derived height's key: what the images derived from it depend on
     for (const DerivedImageRecorder& derived : derivedRecorders)
         if (std::optional<DerivedImage> d =
@@ -379,22 +396,13 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
                                                           BufferState::after(Access::IndexBuffer))};
                 derivedMesh.vertices = up.meshes.at(&gpu).first;
                 derivedMesh.indices = up.meshes.at(&gpu).second;
-                // A height image uploaded by an earlier graph is imported in its final state.
-                ImageHandle heightHandle;
-                if (heightImage) {
-                    auto it = up.params.find(heightImage);
-                    heightHandle = it != up.params.end()
-                                       ? it->second
-                                       : up.params[heightImage] = graph.importImage(
-                                             heightImage->name(), external(*heightImage),
-                                             ImageState::after(Access::SampledFragment));
-                }
+                const ImageHandle heightHandle = heightImage ? handleOf(heightImage) : ImageHandle{};
                 auto image = std::make_unique<Image>(allocator_, d->desc, d->name);
                 ImageHandle h = derived.record(graph, instance.material, heightHandle,
                                                graph.importImage(image->name(), external(*image)),
                                                d->desc, derivedMesh);
                 graph.exportImage(h, Access::SampledFragment);
-                if (d->param == "height") up.params[image.get()] = h;
+                up.params[image.get()] = h; // the recorders after this one may read it
                 derivedImages_[d->key] = std::move(image);
                 up.recorded = true;
             }

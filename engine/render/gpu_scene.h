@@ -76,11 +76,15 @@ struct DerivedImage {
 };
 // The draw's mesh, for an image baked over its uv (passes/procedural/procedural_height.h: a
 // solid height at the object point): its upload's key (equal keys are one upload) and buffers,
-// and in record() their handles in the upload graph.
+// and in record() their handles in the upload graph; and, in record(), the draw's images by
+// parameter name, those an earlier recorder derived included (a solid height baked from the
+// material's baked volume, kSolidVolumeImage), as handles of the upload graph.
 struct DerivedMesh {
     std::string key;
     const GpuMesh* mesh = nullptr;
     BufferHandle vertices, indices; // valid in record() only
+    // The draw's image `param` (imported on first use); Error if it has none. record() only.
+    std::function<ImageHandle(const std::string& param)> image;
 };
 struct DerivedImageRecorder {
     // The image `material` derives, or nullopt; `height` is its uploaded height image or null.

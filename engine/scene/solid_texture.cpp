@@ -28,7 +28,7 @@ bool isGreySolid(const Material& m) {
     return kind == SolidTexture::Noise || kind == SolidTexture::Fbm ||
            kind == SolidTexture::Turbulence || kind == SolidTexture::Spectral3d ||
            kind == SolidTexture::Checker3d || kind == SolidTexture::ValueNoise ||
-           kind == SolidTexture::Noise2d;
+           kind == SolidTexture::Noise2d || kind == SolidTexture::Sines;
 }
 
 glm::mat4 solidFrameToObject(const Material& m) {
@@ -110,13 +110,13 @@ const std::vector<ParamDecl>& solidTextureParams() {
                     "by a compute pass, then sampled trilinearly"),
         integerParam("solid_resolution", 2, 256, 64,
                      "baked: texels per side of the 3D image (RGBA, 4 channels, for wood and "
-                     "marble; one grey channel for noise, noise2d, value-noise, fbm, turbulence, spectral3d "
-                     "and checker3d)")
+                     "marble; one grey channel for noise, noise2d, value-noise, fbm, turbulence, "
+                     "sines, spectral3d and checker3d)")
             .readWhen("solid_eval", {"baked"}),
         choiceParam("solid_precision", {"half", "byte"},
                     "baked: half, 16-bit floats (2 bytes a channel; steps <= 2^-11 below 1); "
-                    "byte, 8-bit UNORM (1 byte a channel, steps of 1/255: the peer's "
-                    "texture3d R8 volume)")
+                    "byte, 8-bit UNORM (1 byte a channel, steps of 1/255, clamped to [0, 1]: "
+                    "the peer's texture3d R8 volume)")
             .readWhen("solid_eval", {"baked"}),
         boolParam("solid_mips", true,
                   "baked: the volume's full 3D mip chain (2x2x2 box levels), so a minified "
@@ -246,10 +246,6 @@ void checkSolidParams(const Material& m, const std::string& prefix) {
                              std::to_string(n) + " in sines_frequencies), got " +
                              std::to_string(k));
     }
-    if (isBakedSolid(m))
-        throw InputError("'" + prefix +
-                         ".solid_eval' 'baked' is not available for texture 'sines' (a sum of "
-                         "sinusoids is evaluated per fragment: use 'analytic')");
 }
 
 } // namespace texel

@@ -20,7 +20,9 @@
 //                            sinusoids with chosen frequency vectors f_i (sines_frequencies),
 //                            amplitudes a_i and phases phi_i in radians (sines_amplitudes,
 //                            sines_phases: one item per frequency). With solid_space = "uv" it is
-//                            the 2D texture t(u, v, 0). Analytic only (no solid_eval = "baked").
+//                            the 2D texture t(u, v, 0). Baked (solid_eval = "baked"), its
+//                            volume holds t in one grey channel (half floats keep t outside
+//                            [0, 1]; solid_precision = "byte" clamps it there).
 //   spectral                 not a function of q but a 2D image: a 1/f^spectral_beta random
 //                            field of spectral_size^2 texels, grey, centred on 1/2, made once at
 //                            upload by an inverse FFT of random phases from solid_seed
@@ -104,7 +106,8 @@ inline constexpr const char* kSweepProfileImage = "sweep_profile";
 bool isSolidAtUv(const Material& material);
 // Whether the material is a solid texture with solid_eval = "baked" (after checkTechniques).
 bool isBakedSolid(const Material& material);
-// Whether the solid texture is grey (noise, fbm, turbulence, spectral3d: r = g = b), so its
+// Whether the solid texture is grey (noise, noise2d, value-noise, fbm, turbulence, sines,
+// spectral3d, checker3d: r = g = b), so its
 // baked volume holds one channel (passes/procedural/solid_volume.h).
 bool isGreySolid(const Material& material);
 
@@ -130,7 +133,7 @@ const std::vector<ParamDecl>& solidTextureParams();
 std::vector<ParamDecl> solidParamsFor(const Material& material, const std::string& prefix);
 
 // What the declarations alone cannot say, after TechniqueParams::check: a "sines" texture's
-// sines_amplitudes and sines_phases have one item per frequency, and it is analytic only.
+// sines_amplitudes and sines_phases have one item per frequency.
 // InputError naming the key.
 void checkSolidParams(const Material& material, const std::string& prefix);
 

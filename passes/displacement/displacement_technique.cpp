@@ -73,6 +73,19 @@ ImageHandle readRange(PassBuilder& b, const DrawResources& r, bool tessellated) 
     return b.read(image, tessellated ? Access::SampledTessellationControl : Access::SampledVertex);
 }
 
+// The stages that make vertices, where a solid height's volume (binding 5) is read besides the
+// fragment shader's gradient.
+VkShaderStageFlags vertexStages(bool tessellated) {
+    return tessellated ? VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT |
+                             VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT
+                       : VK_SHADER_STAGE_VERTEX_BIT;
+}
+
+// Whether the shape's height is a solid volume (texture spectral3d) rather than a function.
+bool readsVolume(const DisplacementTechnique::Shape& s) {
+    return s.height == kSolidHeightKind && (s.solidKind & kSolidBaked);
+}
+
 } // namespace
 
 std::vector<ParamDecl> displacementParams() {
@@ -166,7 +179,8 @@ DisplacementTechnique::Shape DisplacementTechnique::shapeOf(const MeshInstance& 
         p.choice("displacement_path") == "tessellation" && ctx_.features().tessellationShader;
     s.height = heightFieldKind(m);
     s.material = MaterialKey::of(m);
-    // A solid height is the material's own solid texture (checkSolidHeight: analytic, object).
+    // A solid height is the material's own solid texture (checkSolidHeight: at the object
+    // point; analytic, or texture spectral3d's volume).
     if (s.height == kSolidHeightKind) s.solidKind = s.material.solid;
     s.view = p.choiceIndex("displacement_view", kViews);
     s.grid = s.tessellated ? p.integer("tess_patches") : p.integer("vertex_grid");
@@ -239,6 +253,8 @@ Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
         desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
                          {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                           VK_SHADER_STAGE_ALL_GRAPHICS},
+                         {kSolidTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                          VK_SHADER_STAGE_ALL_GRAPHICS},
                          {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                           VK_SHADER_STAGE_ALL_GRAPHICS},
                          {kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
@@ -252,9 +268,11 @@ Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
     } else {
         shaders.push_back({spirvOf(spv_displacement_displace_frag), VK_SHADER_STAGE_FRAGMENT_BIT});
         std::vector<DescriptorBinding> bindings = materialDescriptorBindings();
-        // A solid height reads the material's Mapping uniform where the vertices are made.
+        // A solid height reads the material's Mapping uniform (and a volume) where the
+        // vertices are made.
         for (DescriptorBinding& d : bindings)
-            if (d.binding == kMappingBinding) d.stages = VK_SHADER_STAGE_ALL_GRAPHICS;
+            if (d.binding == kMappingBinding || d.binding == kSolidTextureBinding)
+                d.stages = VK_SHADER_STAGE_ALL_GRAPHICS;
         bindings.push_back({kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                             VK_SHADER_STAGE_ALL_GRAPHICS});
         bindings.push_back({kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
@@ -360,6 +378,9 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
                          constantsFrom(scene.draws()[i].constants, r, frame.extent, 0.0f),
                          &r.batches, resources, r.shape.tessellated,
                          materialBindings(resources, r.baseSampler, materialSamplers_.solid())});
+        if (readsVolume(r.shape))
+            for (SurfaceBinding& b : items.back().material)
+                if (b.binding == kSolidTextureBinding) b.stages |= vertexStages(r.shape.tessellated);
     }
     const Data& data = graph.addPass<Data>(
         frame.passName("displacement"), PassKind::Graphics,
@@ -404,6 +425,8 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         const std::vector<PatchBatch>* batches;
         DrawResources resources;
         bool tessellated;
+        // A solid height's volume (binding 5; the placeholder for any other height).
+        std::vector<SurfaceBinding> volume;
     };
     struct Data {
         ImageHandle map;
@@ -417,10 +440,14 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         auto caster = r.shadow.find({target.slopeBias, target.constantBias});
         if (caster == r.shadow.end())
             throw Error("displacement: recordShadow() needs a caster prepare() did not make");
+        const DrawResources& resources = frame.scene.draws[i];
         items.push_back(
             {caster->second,
              constantsFrom(scene.draws()[i].constants, r, frame.extent, float(target.layer)),
-             &r.batches, frame.scene.draws[i], r.shape.tessellated});
+             &r.batches, resources, r.shape.tessellated,
+             {SurfaceBinding::sampled(kSolidTextureBinding, resources.solid,
+                                      materialSamplers_.solid(),
+                                      vertexStages(r.shape.tessellated))}});
     }
     const uint32_t layer = target.layer;
     const Data& data = graph.addPass<Data>(
@@ -432,6 +459,7 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
                 d.heights.push_back(readHeight(b, item.resources, item.tessellated));
                 d.ranges.push_back(readRange(b, item.resources, item.tessellated));
                 d.mappings.push_back(b.read(item.resources.mapping, Access::UniformGraphics));
+                readBindings(b, item.volume);
             }
         },
         [items, sampler = sampler_](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
@@ -444,12 +472,13 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
                                                sizeof(MappingUniforms)};
                 VkDescriptorImageInfo range{sampler, res.view(d.ranges[k]),
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet writes[] = {bufferWrite(0, &uniforms),
-                                                 bufferWrite(kMappingBinding, &mapping),
-                                                 imageWrite(kDisplacementHeightBinding, &height),
-                                                 imageWrite(kDisplacementRangeBinding, &range)};
+                BindingWrites writes(res, item.volume);
+                writes.add(bufferWrite(0, &uniforms));
+                writes.add(bufferWrite(kMappingBinding, &mapping));
+                writes.add(imageWrite(kDisplacementHeightBinding, &height));
+                writes.add(imageWrite(kDisplacementRangeBinding, &range));
                 item.pipeline->bind(cmd);
-                item.pipeline->push(cmd, writes);
+                item.pipeline->push(cmd, writes.writes());
                 item.pipeline->pushConstants(cmd, item.constants);
                 drawBatches(cmd, *item.batches);
             }

@@ -70,7 +70,9 @@ class DisplacementTechnique : public Technique {
         float maxLevel = 64, uniformLevel = 0;
         bool cull = true, cullBack = false, wireframe = false;
         bool errorLevels = false; // levels from screen-space error (tess_error_pixels)
-        int solidKind = 0;        // height = "solid": TEXEL_SOLID_* of the material's texture
+        // height = "solid": the material module's TEXEL_SOLID_* of its texture (BAKED with its
+        // flags for texture spectral3d's volume, read at binding 5 where the vertices are made)
+        int solidKind = 0;
         bool rangeLevels = false; // error levels bounded by the height image's min-max chain
         auto operator<=>(const Shape&) const = default;
     };

@@ -65,11 +65,13 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     // Its pipelines are made on the first synthesis (most scenes have no spectral texture).
     spectralFields_ = std::make_unique<SpectralFieldSynth>(ctx);
     solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx, allocator, spectralFields_.get());
-    // A baked procedural height first: the normal map and the quadtree derive from it.
-    derived_ = {proceduralHeightRecorder(ctx, allocator, *mipGenerator_, *spectralFields_),
+    // A baked solid volume first (texture spectral3d's height is baked from it), then a baked
+    // procedural height: the normal map and the quadtree derive from it.
+    derived_ = {solidVolumes_->recorder(),
+                proceduralHeightRecorder(ctx, allocator, samplers_, *mipGenerator_,
+                                         *spectralFields_),
                 normalMaps_->recorder(), heightMax_->recorder(),
-                heightRangeRecorder(ctx, samplers_, *mipGenerator_), solidVolumes_->recorder(),
-                spectralFields_->recorder()};
+                heightRangeRecorder(ctx, samplers_, *mipGenerator_), spectralFields_->recorder()};
     duringStage("uploading the scene's meshes and textures", [&] {
         gpuScene_ =
             std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_,

@@ -26,14 +26,14 @@ std::vector<ParamDecl> heightFieldParams() {
                     "surface, not its slope, so a bump-mapped image does not change")};
     params[0].choices.push_back(kSolidHeight);
     params[0].doc +=
-        "; or solid: the material's solid texture (noise, value-noise, fbm, turbulence, sines: its "
-        "grey value; wood: the ring darkness; marble: the vein ramp's input), which bump, embm and "
-        "displacement evaluate at the object point with its analytic gradient (spectral3d's "
-        "volume: bump and embm, by central differences of the volume), and normal and "
-        "the parallax family read baked once at upload into a height_resolution^2 image "
-        "(height_space: its slice at (s, 0) over one tile of s, or its value at each texel's "
-        "object point over the mesh's uv); or texture spectral's 1/f^beta field image, for "
-        "every technique";
+        "; or solid: the material's solid texture (noise, noise2d, value-noise, fbm, turbulence, "
+        "sines: its grey value; wood: the ring darkness; marble: the vein ramp's input; "
+        "spectral3d: its volume's value), which bump, embm and displacement evaluate at the "
+        "object point with its analytic gradient (spectral3d's by central differences of the "
+        "volume), and normal and the parallax family read baked once at upload into a "
+        "height_resolution^2 image (height_space: its slice at (s, 0) over one tile of s, or its "
+        "value at each texel's object point over the mesh's uv); or texture spectral's 1/f^beta "
+        "field image, for every technique";
     return params;
 }
 
@@ -91,18 +91,11 @@ void checkSolidHeight(const Material& m) {
                                  "over s of spectral_size texels a side");
         return;
     }
-    // The 3D field is a baked volume (always solid_eval "baked"): bump and embm read it at the
-    // object point, its gradient by central differences (surface_material.glsl,
-    // materialBakedHeight). Displacement would read it where the vertices are made, and normal
-    // and the parallax family over uv: not yet.
-    if (kind == SolidTexture::Spectral3d) {
-        if (m.technique != "bump" && m.technique != "embm")
-            throw InputError("material.height 'solid' with texture 'spectral3d' (a baked "
-                             "volume) is read at the object point by techniques bump and embm "
-                             "only, and technique is '" +
-                             m.technique + "'");
-        return;
-    }
+    // The 3D field is a baked volume (always solid_eval "baked"), a height like the functions
+    // of the point: bump, embm and displacement read it at the object point (its gradient by
+    // central differences, shaders/common/solid_volume.glsl), normal and the parallax family
+    // bake it over uv as they bake a function (passes/procedural/procedural_height.h).
+    const bool volume = kind == SolidTexture::Spectral3d;
     // A sweep's profile is sampled per fragment: it has no height (solidHeight).
     // checker3d is piecewise constant: its gradient is 0 wherever it is defined.
     if (kind == SolidTexture::None || kind == SolidTexture::Sweep ||
@@ -113,7 +106,7 @@ void checkSolidHeight(const Material& m) {
             "marble, sines, spectral or spectral3d, got '" +
             m.texture + "'");
     if (readsHeightOverUv(m.technique)) {
-        if (isBakedSolid(m))
+        if (isBakedSolid(m) && !volume)
             throw InputError("material.solid_eval must be 'analytic' for height 'solid' in "
                              "technique '" +
                              m.technique + "' (the height is baked over uv, not in 3D)");
@@ -134,7 +127,11 @@ void checkSolidHeight(const Material& m) {
                              "'object' bakes its value at the object point instead)");
         return;
     }
-    if (isSolidAtUv(m) || isBakedSolid(m))
+    if (volume && isSolidAtUv(m))
+        throw InputError("material.height 'solid' with texture 'spectral3d' needs solid_space "
+                         "'object' in technique '" +
+                         m.technique + "' (it reads the volume at the object point)");
+    if (!volume && (isSolidAtUv(m) || isBakedSolid(m)))
         throw InputError("material.height 'solid' needs solid_space 'object' and solid_eval "
                          "'analytic' (its gradient is the noise's own)");
 }

@@ -15,17 +15,20 @@
 
 namespace texel {
 
-// height = "solid": the material's solid texture (noise, fbm, turbulence, sines as their grey
-// value, wood's ring darkness, marble's vein ramp input; engine/scene/solid_texture.h) as h.
+// height = "solid": the material's solid texture (noise, noise2d, value-noise, fbm, turbulence,
+// sines as their grey value, wood's ring darkness, marble's vein ramp input, spectral3d's volume;
+// engine/scene/solid_texture.h) as h.
 //  - bump, embm, displacement evaluate it at the undisplaced object point with its analytic
 //    gradient (procedural bump, procedural displacement): TEXEL_HEIGHT_SOLID in
-//    height_fields.glsl.
+//    height_fields.glsl; texture spectral3d's baked volume is read there instead, its gradient
+//    by central differences (shaders/common/solid_volume.glsl).
 //  - normal and the parallax family read a height over uv (parallax marches in texture space,
 //    relief's quadtree needs a max-mip): it is baked once at upload into a height_resolution^2
 //    image (passes/procedural/procedural_height.h) and read as a height image. height_space
 //    says what is baked: "uv", the texture's 2D slice at (s, 0) over one tile of s (its colour
 //    with solid_space = "uv"); "object", t(x, y, z) at the object-space point of each texel of
 //    the mesh's uv square (the mesh rasterized over its uv), the surface's own solid height.
+//    Texture spectral3d's volume is baked the same way, from its trilinear value at level 0.
 //  - texture = "spectral" is an image already: its 1/f^beta field (with a mip chain) is the
 //    height image of every technique.
 inline constexpr const char* kSolidHeight = "solid";

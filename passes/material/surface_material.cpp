@@ -23,7 +23,6 @@ enum : uint32_t {
     kSolidId,
 };
 static_assert(kSolidId <= kLastMaterialConstantId);
-constexpr int kSolidBaked = 16; // solid_textures.glsl's TEXEL_SOLID_BAKED
 constexpr int kSolidAtUv = 32;  // TEXEL_SOLID_AT_UV, a flag over the kind
 constexpr int kSolidRevolve = 64; // TEXEL_SOLID_REVOLVE: a sweep revolved, not extruded
 constexpr int kSolidGrey = 128;   // TEXEL_SOLID_GREY: a baked volume of one grey channel

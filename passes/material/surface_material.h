@@ -31,6 +31,10 @@ constexpr uint32_t kFirstTechniqueBinding = 6, kLastTechniqueBinding = 14;
 // 44 FUNCTION, 45 FILTER, 46 SOLID; 47 reserved). A technique's own ids are below 40.
 constexpr uint32_t kFirstMaterialConstantId = 40, kLastMaterialConstantId = 47;
 
+// MaterialKey::solid's TEXEL_SOLID_BAKED (solid_textures.glsl): the module samples the
+// material's baked volume at binding 5, whatever function it holds.
+inline constexpr int kSolidBaked = 16;
+
 struct MaterialKey {
     // The shader's TEXEL_MAP_*, TEXEL_INVERSE_*, TEXEL_SEAM_*, TEXEL_FN_*, TEXEL_FILTER_* values.
     int mapping = 0, inverse = 0, seam = 0, function = 0, filter = 2;

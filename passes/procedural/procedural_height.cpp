@@ -5,9 +5,12 @@
 #include "engine/scene/solid_texture.h"
 #include "passes/height/height_field.h"
 #include "passes/height/height_image_pass.h"
+#include "passes/material/surface_material.h"
 #include "passes/procedural/spectral_field.h"
-#include "shaders/procedural/bake_height.comp.h"
-#include "shaders/procedural/bake_height_object.frag.h"
+#include "shaders/procedural/bake_height_function.comp.h"
+#include "shaders/procedural/bake_height_object_function.frag.h"
+#include "shaders/procedural/bake_height_object_volume.frag.h"
+#include "shaders/procedural/bake_height_volume.comp.h"
 #include "shaders/procedural/bake_height_object.vert.h"
 #include "shaders/procedural/dilate_height.comp.h"
 
@@ -29,6 +32,22 @@ struct DilateParams {
     int32_t radius;
 };
 
+// Whether the bake's kind (TEXEL_SOLID_*, SolidTexture) is read from the material's baked volume
+// (texture spectral3d: the bake shaders' VOLUME variant) rather than evaluated as a function.
+bool isVolumeKind(int kind) { return kind == int(SolidTexture::Spectral3d); }
+
+// Binding 5, the volume (solid_volume.glsl), in the VOLUME variants only.
+constexpr uint32_t kVolumeBinding = kSolidTextureBinding;
+
+// Appends binding 5's write for a volume height (`info` must outlive the push); nothing for a
+// function.
+void addVolumeWrite(std::vector<VkWriteDescriptorSet>& writes, VkDescriptorImageInfo& info,
+                    const PassResources& r, ImageHandle volume, VkSampler sampler) {
+    if (!volume.valid()) return;
+    info = {sampler, r.view(volume), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    writes.push_back(imageWrite(kVolumeBinding, &info));
+}
+
 } // namespace
 
 uint32_t bakedHeightSize(const Material& m) {
@@ -41,6 +60,16 @@ std::string bakedHeightKey(const Material& m) {
         const SpectralField f = spectralFieldOf(m);
         char key[96];
         std::snprintf(key, sizeof key, "spectral height %u %.9g %u", f.size, f.beta, f.seed);
+        return key;
+    }
+    if (isVolumeKind(int(solidTextureOf(m.texture)))) {
+        // Every number the volume is made from (SolidVolumeBaker's key) and its format.
+        const SpectralField f = spectralFieldOf(m);
+        char key[160];
+        std::snprintf(key, sizeof key, "volume height %s %u of %u^3 %.9g %u %.9g %s",
+                      m.params.choice("height_space").c_str(), bakedHeightSize(m), f.size, f.beta,
+                      f.seed, m.params.number("solid_bake_extent"),
+                      m.params.choice("solid_precision").c_str());
         return key;
     }
     // Every number solid_textures.glsl reads: the solid part of MappingUniforms.
@@ -66,19 +95,26 @@ std::string bakedHeightKey(const Material& m) {
     return key;
 }
 
-ProceduralHeightBaker::ProceduralHeightBaker(Context& ctx, Allocator& allocator, MipGenerator& mips,
+ProceduralHeightBaker::ProceduralHeightBaker(Context& ctx, Allocator& allocator,
+                                             SamplerCache& samplers, MipGenerator& mips,
                                              SpectralFieldSynth& spectral)
-    : ctx_(ctx), allocator_(allocator), mips_(mips), spectral_(spectral) {}
+    : ctx_(ctx), allocator_(allocator), mips_(mips), spectral_(spectral),
+      volumeSampler_(MaterialSamplers(ctx, samplers).solid()) {}
 
 const Pipeline& ProceduralHeightBaker::pipeline(int kind) {
     auto it = pipelines_.find(kind);
     if (it != pipelines_.end()) return it->second;
     ComputePipelineDesc d;
     d.name = "bake procedural height " + std::to_string(kind);
-    d.shader = {spirvOf(spv_procedural_bake_height_comp), VK_SHADER_STAGE_COMPUTE_BIT};
+    d.shader = {isVolumeKind(kind) ? spirvOf(spv_procedural_bake_height_volume_comp)
+                                   : spirvOf(spv_procedural_bake_height_function_comp),
+                VK_SHADER_STAGE_COMPUTE_BIT};
     // Binding 2 is the Mapping uniform's binding in material.glsl.
     d.bindings = {{1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                   {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
+    if (isVolumeKind(kind))
+        d.bindings.push_back(
+            {kVolumeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT});
     d.pushConstantBytes = sizeof(BakeSize);
     d.specialization.set(0, int32_t(kind));
     return pipelines_.emplace(kind, createComputePipeline(ctx_, d)).first->second;
@@ -90,8 +126,13 @@ const Pipeline& ProceduralHeightBaker::objectPipeline(int kind) {
     GraphicsPipelineDesc d;
     d.name = "bake procedural height at the object point " + std::to_string(kind);
     d.shaders = {{spirvOf(spv_procedural_bake_height_object_vert), VK_SHADER_STAGE_VERTEX_BIT},
-                 {spirvOf(spv_procedural_bake_height_object_frag), VK_SHADER_STAGE_FRAGMENT_BIT}};
+                 {isVolumeKind(kind) ? spirvOf(spv_procedural_bake_height_object_volume_frag)
+                                     : spirvOf(spv_procedural_bake_height_object_function_frag),
+                  VK_SHADER_STAGE_FRAGMENT_BIT}};
     d.bindings = {{2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    if (isVolumeKind(kind))
+        d.bindings.push_back({kVolumeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                              VK_SHADER_STAGE_FRAGMENT_BIT});
     d.specialization.set(0, int32_t(kind));
     // Position and uv of the mesh's Vertex, the only two the bake reads.
     d.vertices.stride = sizeof(Vertex);
@@ -149,8 +190,8 @@ std::optional<DerivedImage> ProceduralHeightBaker::plan(const Material& m, const
 }
 
 ImageHandle ProceduralHeightBaker::recordObjectSpace(RenderGraph& graph, BufferHandle mapping,
-                                                     int kind, ImageHandle target,
-                                                     const ImageDesc& desc,
+                                                     ImageHandle volume, int kind,
+                                                     ImageHandle target, const ImageDesc& desc,
                                                      const DerivedMesh& mesh) {
     const std::string name = graph.name(target);
     ImageDesc rasterDesc;
@@ -162,8 +203,9 @@ ImageHandle ProceduralHeightBaker::recordObjectSpace(RenderGraph& graph, BufferH
     const uint32_t indexCount = mesh.mesh->indexCount;
     struct Raster {
         BufferHandle mapping, vertices, indices;
-        ImageHandle raster;
+        ImageHandle volume, raster;
     };
+    const VkSampler sampler = volumeSampler_;
     const ImageHandle rasterized =
         graph
             .addPass<Raster>(
@@ -172,13 +214,17 @@ ImageHandle ProceduralHeightBaker::recordObjectSpace(RenderGraph& graph, BufferH
                     d.mapping = b.read(mapping, Access::UniformGraphics);
                     d.vertices = b.read(mesh.vertices, Access::VertexBuffer);
                     d.indices = b.read(mesh.indices, Access::IndexBuffer);
+                    if (volume.valid()) d.volume = b.read(volume, Access::SampledFragment);
                     // Alpha 0: no triangle covers the texel.
                     d.raster = b.colorAttachment(raster, AttachmentLoad::clearColor(0, 0, 0, 0));
                 },
-                [draw, indexCount](const PassResources& r, const Raster& d, VkCommandBuffer cmd) {
+                [draw, indexCount, sampler](const PassResources& r, const Raster& d,
+                                            VkCommandBuffer cmd) {
                     const VkDescriptorBufferInfo uniform{r.buffer(d.mapping), 0, VK_WHOLE_SIZE};
-                    const VkWriteDescriptorSet writes[] = {
+                    std::vector<VkWriteDescriptorSet> writes = {
                         bufferWrite(2, &uniform, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)};
+                    VkDescriptorImageInfo field{};
+                    addVolumeWrite(writes, field, r, d.volume, sampler);
                     draw->bind(cmd);
                     draw->push(cmd, writes);
                     const VkBuffer vb = r.buffer(d.vertices);
@@ -233,16 +279,20 @@ ImageHandle ProceduralHeightBaker::record(RenderGraph& graph, const Material& m,
                                MemoryUsage::Upload, name + " mapping");
     uniform.write(&u, sizeof u);
     const BufferHandle mapping = graph.importBuffer(uniform.name(), uniform.handle(), sizeof u);
+    // Texture spectral3d: its volume, which the recorder before this one baked.
+    const int kind = int(solidTextureOf(m.texture));
+    const ImageHandle volume = isVolumeKind(kind) ? mesh.image(kSolidVolumeImage) : ImageHandle{};
     if (isObjectSpaceHeight(m)) {
         const ImageHandle level0 =
-            recordObjectSpace(graph, mapping, int(solidTextureOf(m.texture)), target, desc, mesh);
+            recordObjectSpace(graph, mapping, volume, kind, target, desc, mesh);
         return mips_.record(graph, level0, desc, MipFilter::Box, name);
     }
-    const Pipeline* p = &pipeline(int(solidTextureOf(m.texture)));
+    const Pipeline* p = &pipeline(kind);
     const BakeSize size{{int32_t(desc.width), int32_t(desc.height)}};
+    const VkSampler sampler = volumeSampler_;
     struct Data {
         BufferHandle mapping;
-        ImageHandle target;
+        ImageHandle volume, target;
     };
     const ImageHandle level0 =
         graph
@@ -250,15 +300,18 @@ ImageHandle ProceduralHeightBaker::record(RenderGraph& graph, const Material& m,
                 "bake " + name, PassKind::Compute,
                 [&](PassBuilder& b, Data& d) {
                     d.mapping = b.read(mapping, Access::UniformCompute);
+                    if (volume.valid()) d.volume = b.read(volume, Access::SampledCompute);
                     d.target = b.storageWrite(target, Subresource::mip(0));
                 },
-                [p, size](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
+                [p, size, sampler](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
                     const VkDescriptorImageInfo out{VK_NULL_HANDLE, r.mipView(d.target, 0),
                                                     VK_IMAGE_LAYOUT_GENERAL};
                     const VkDescriptorBufferInfo uniform{r.buffer(d.mapping), 0, VK_WHOLE_SIZE};
-                    const VkWriteDescriptorSet writes[] = {
+                    std::vector<VkWriteDescriptorSet> writes = {
                         imageWrite(1, &out, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
                         bufferWrite(2, &uniform, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)};
+                    VkDescriptorImageInfo field{};
+                    addVolumeWrite(writes, field, r, d.volume, sampler);
                     p->bind(cmd);
                     p->push(cmd, writes);
                     p->pushConstants(cmd, size);
@@ -281,8 +334,9 @@ DerivedImageRecorder ProceduralHeightBaker::recorder() {
 }
 
 DerivedImageRecorder proceduralHeightRecorder(Context& ctx, Allocator& allocator,
-                                              MipGenerator& mips, SpectralFieldSynth& spectral) {
-    auto baker = std::make_shared<ProceduralHeightBaker>(ctx, allocator, mips, spectral);
+                                              SamplerCache& samplers, MipGenerator& mips,
+                                              SpectralFieldSynth& spectral) {
+    auto baker = std::make_shared<ProceduralHeightBaker>(ctx, allocator, samplers, mips, spectral);
     DerivedImageRecorder r;
     r.plan = [baker](const Material& m, const Image* height, const DerivedMesh& mesh) {
         return baker->plan(m, height, mesh);

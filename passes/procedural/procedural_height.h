@@ -5,9 +5,13 @@
 // 2D image over one tile of s, with its full mip chain (passes/mipgen, box), bound as the draw's
 // "height" image, so every height technique reads it through its existing image path (and the
 // images derived from a height, the normal map and relief's max-mip quadtree, derive from it).
-// It must come first among GpuScene's DerivedImageRecorders.
+// It must come before the recorders that derive from a height (the normal map, the quadtree, the
+// min-max chain) and after the solid volume's (texture spectral3d's height is baked from it).
 //   - a solid texture that is a function of the point (noise, fbm, turbulence, wood, marble,
-//     sines; analytic) into an RGBA32F image of height_resolution^2 texels, by height_space:
+//     sines; analytic), or texture spectral3d's volume (its trilinear value at level 0, the
+//     volume the solid volume recorder made: passes/procedural/solid_volume.h, read through
+//     shaders/common/solid_volume.glsl), into an RGBA32F image of height_resolution^2 texels, by
+//     height_space:
 //     "uv": h(s) = solidHeight(kind, (s, 0)) (the fragment shaders' own function,
 //       solid_textures.glsl) at the centre of each texel of one tile of s
 //       (shaders/procedural/bake_height.comp.glsl): the 2D procedural (parallax marches in
@@ -28,6 +32,7 @@
 //     FFT, seed and size as the colour) as a spectral_size^2 RGBA16F image with its mip chain.
 #include "engine/render/gpu_scene.h"
 #include "engine/render/pipeline.h"
+#include "engine/resources/sampler_cache.h"
 #include "passes/mipgen/mip_generator.h"
 
 #include <deque>
@@ -54,8 +59,8 @@ uint32_t bakedHeightSize(const Material& material);
 
 class ProceduralHeightBaker {
   public:
-    ProceduralHeightBaker(Context& ctx, Allocator& allocator, MipGenerator& mips,
-                          SpectralFieldSynth& spectral);
+    ProceduralHeightBaker(Context& ctx, Allocator& allocator, SamplerCache& samplers,
+                          MipGenerator& mips, SpectralFieldSynth& spectral);
     // The height image a material with isBakedHeight needs on `mesh` (nullopt otherwise);
     // InputError naming the key when the device cannot hold it.
     std::optional<DerivedImage> plan(const Material& material, const Image* height,
@@ -66,17 +71,20 @@ class ProceduralHeightBaker {
     DerivedImageRecorder recorder(); // `this` must outlive the upload
 
   private:
+    // By TEXEL_SOLID_* (texture spectral3d's: the VOLUME variant, reading binding 5).
     const Pipeline& pipeline(int kind);
-    const Pipeline& objectPipeline(int kind); // the mesh over its uv, by TEXEL_SOLID_*
+    const Pipeline& objectPipeline(int kind); // the mesh over its uv
     const Pipeline& dilatePipeline();
-    // Level 0 of `target` at the object points of the mesh over its uv, dilated.
-    ImageHandle recordObjectSpace(RenderGraph& graph, BufferHandle mapping, int kind,
-                                  ImageHandle target, const ImageDesc& desc,
+    // Level 0 of `target` at the object points of the mesh over its uv, dilated (`volume`:
+    // texture spectral3d's, else invalid).
+    ImageHandle recordObjectSpace(RenderGraph& graph, BufferHandle mapping, ImageHandle volume,
+                                  int kind, ImageHandle target, const ImageDesc& desc,
                                   const DerivedMesh& mesh);
     Context& ctx_;
     Allocator& allocator_;
     MipGenerator& mips_;
     SpectralFieldSynth& spectral_;
+    VkSampler volumeSampler_; // the material module's for a baked volume
     std::map<int, Pipeline> pipelines_;       // by TEXEL_SOLID_*
     std::map<int, Pipeline> objectPipelines_; // by TEXEL_SOLID_*
     Pipeline dilate_;
@@ -85,6 +93,7 @@ class ProceduralHeightBaker {
 
 // The recorder FrameRenderer puts first among its derived images, owning its baker.
 DerivedImageRecorder proceduralHeightRecorder(Context& ctx, Allocator& allocator,
-                                              MipGenerator& mips, SpectralFieldSynth& spectral);
+                                              SamplerCache& samplers, MipGenerator& mips,
+                                              SpectralFieldSynth& spectral);
 
 } // namespace texel

@@ -24,7 +24,7 @@ namespace {
 
 // Every number a solid texture's bake reads, as text: the key under which materials baking the
 // same function at the same size share one volume. The solid part of MappingUniforms, from the
-// frame to wood's colours (the sines terms are never baked: checkSolidParams).
+// frame to wood's colours, then the sines terms (solidInts.z of them: none for other textures).
 std::string bakeNumbers(const MappingUniforms& u) {
     static_assert(offsetof(MappingUniforms, solidWoodDark) ==
                   offsetof(MappingUniforms, solidFrame) + 9 * sizeof(glm::vec4));
@@ -38,6 +38,13 @@ std::string bakeNumbers(const MappingUniforms& u) {
         else
             std::snprintf(number, sizeof number, " %.9g", f[i]);
         key += number;
+    }
+    for (int i = 0; i < u.solidInts.z; ++i) {
+        char term[96];
+        const glm::vec4& w = u.sinesWave[i];
+        std::snprintf(term, sizeof term, " sine %.9g %.9g %.9g %.9g %.9g", w.x, w.y, w.z, w.w,
+                      u.sinesAmplitude[i / 4][i % 4]);
+        key += term;
     }
     return key;
 }

@@ -123,8 +123,7 @@ vec3 bumpWorldNormal() {
         int kind = MATERIAL_SOLID & (TEXEL_SOLID_AT_UV - 1);
         vec3 g;
         if (kind == TEXEL_SOLID_BAKED) {
-            vec3 s = objectPosition / mapping.solidNoise.w * 0.5 + 0.5;
-            g = materialBakedHeight(objectPosition, textureQueryLod(solidTexture, s).x).yzw;
+            g = materialBakedHeightSeen(objectPosition).yzw;
         } else {
             g = solidHeight(kind, objectPosition).yzw;
         }

@@ -10,10 +10,14 @@
 #include "height_fields.glsl"
 #include "parametric_surfaces.glsl"
 #include "solid_textures.glsl"
+#include "solid_volume.glsl"
 
-// HEIGHT == TEXEL_HEIGHT_SOLID (procedural height): which solid texture (TEXEL_SOLID_NOISE ..
-// MARBLE) is h, evaluated at the undisplaced object point P with the material's solid frame
-// and numbers (the Mapping uniform, binding 2, read by every stage that displaces).
+// HEIGHT == TEXEL_HEIGHT_SOLID (procedural height): which solid texture is h (the material
+// module's MATERIAL_SOLID: TEXEL_SOLID_NOISE .. NOISE2D, or TEXEL_SOLID_BAKED for texture
+// spectral3d's volume), evaluated at the undisplaced object point P with the material's solid
+// frame and numbers (the Mapping uniform, binding 2, read by every stage that displaces), or
+// read from the volume (binding 5, solid_volume.glsl) at the level whose texels are as far
+// apart as the generated vertices.
 layout(constant_id = 12) const int SOLID_KIND = TEXEL_SOLID_NOISE;
 
 // HEIGHT == TEXEL_HEIGHT_IMAGE: the height image (R32_SFLOAT with its mip chain), repeating
@@ -51,16 +55,29 @@ float maxHeightOffset() {
     return abs(draw.technique.x) * max(abs(draw.technique.y), abs(1.0 + draw.technique.y));
 }
 
-// F of a solid height at the undisplaced object point P (the bump technique's h(P)).
-float solidHeightOffset(vec3 p) {
-    return draw.technique.x * (solidHeight(SOLID_KIND, p).x + draw.technique.y);
+// F of a solid height at the undisplaced object point P (the bump technique's h(P)); `lod` is
+// read by a volume only.
+float solidHeightOffset(vec3 p, float lod) {
+    return draw.technique.x * (solidHeightValue(SOLID_KIND, p, lod) + draw.technique.y);
 }
 
-// P~(u, v) = P + F N in object space, evaluated with the seams closed.
-vec3 displacedPoint(int surface, int kind, vec2 uv, float lod) {
+// P~(u, v) = P + F N in object space, evaluated with the seams closed. `spacing`: how far apart
+// in (u, v) the generated vertices are, for the level a height image (heightLod) or a solid
+// volume (solidVolumeLod, over the frame's larger speed |Pu| or |Pv|) is read at; functions
+// ignore it. It depends on (u, v) and the spacing only, so a vertex shared by two patches reads
+// the same level from both.
+vec3 displacedPoint(int surface, int kind, vec2 uv, float spacing) {
     vec2 w = closeSeams(surface, uv);
     SurfaceFrame f = analyticFrame(surface, w);
-    float offset = kind == TEXEL_HEIGHT_SOLID ? solidHeightOffset(f.p) : heightOffset(kind, w, lod);
+    float offset;
+    if (kind == TEXEL_HEIGHT_SOLID) {
+        float lod = 0.0;
+        if (isVolumeHeight(SOLID_KIND))
+            lod = solidVolumeLod(spacing * max(length(f.pu), length(f.pv)));
+        offset = solidHeightOffset(f.p, lod);
+    } else {
+        offset = heightOffset(kind, w, heightLod(spacing));
+    }
     return f.p + offset * f.n;
 }
 

@@ -25,6 +25,7 @@
 #include "mapping.glsl"
 #include "material.glsl"
 #include "solid_textures.glsl"
+#include "solid_volume.glsl"
 
 layout(constant_id = 40) const bool MATERIAL_UBER = false;
 layout(constant_id = 41) const int MATERIAL_MAPPING = TEXEL_MAP_UV;          // TEXEL_MAP_*
@@ -36,7 +37,7 @@ layout(constant_id = 45) const int MATERIAL_FILTER = TEXEL_FILTER_TRILINEAR; // 
 layout(constant_id = 46) const int MATERIAL_SOLID = TEXEL_SOLID_NONE;
 
 layout(set = 0, binding = 1) uniform sampler2D baseTexture;
-layout(set = 0, binding = 5) uniform sampler3D solidTexture;
+// binding 5, solidTexture: solid_volume.glsl.
 
 // What the material may depend on at a fragment: the mesh's uv with its screen-space
 // derivatives, the object-space position and normal (projection mappings, and solid or
@@ -133,36 +134,18 @@ vec3 materialMappedAt(MappedUV m, bool implicitLod, vec3 worldPosition) {
 // face.) One division a fragment for the box's scale, not three.
 // A grey texture's volume has one channel (TEXEL_SOLID_GREY): its red is the grey.
 vec3 materialBakedSolid(vec3 p) {
-    vec3 s = p * (0.5 / mapping.solidNoise.w) + 0.5;
-    vec4 t = texture(solidTexture, s);
+    vec4 t = texture(solidTexture, solidVolumeCoord(p));
     // if/else, not a ternary over vectors of a constant (miscompiled: LAVAPIPE.md).
     if ((MATERIAL_SOLID & TEXEL_SOLID_GREY) != 0) return vec3(t.r);
     return t.rgb;
 }
 
-// texture = "spectral3d" as a height (height = "solid", bump and embm): the volume has no
-// formula to differentiate (it is an inverse FFT's output), so h is its trilinear value at the
-// object point p (as materialBakedSolid reads it) and dh/dp is by central differences one texel
-// of the level read apart along each axis, at that level (`lod`: the level trilinear filtering
-// reads, textureQueryLod's, as imageHeightGradient does for a height image), so a minified
-// volume is differentiated at the scale it is seen. Where p +- a texel leaves the box the taps
-// clamp to its outer texel centres (a one-sided difference there). vec4(h, dh/dp).
-vec4 materialBakedHeight(vec3 p, float lod) {
-    vec3 size = vec3(textureSize(solidTexture, 0));
-    vec3 lo = 0.5 / size, hi = 1.0 - 0.5 / size;
-    float e = mapping.solidNoise.w;
-    vec3 s = p / e * 0.5 + 0.5;
-    vec3 d = exp2(lod) / size; // one texel of level lod, in s
-    float h = textureLod(solidTexture, clamp(s, lo, hi), lod).r;
-    vec3 g;
-    for (int i = 0; i < 3; ++i) {
-        vec3 o = vec3(0.0);
-        o[i] = d[i];
-        g[i] = textureLod(solidTexture, clamp(s + o, lo, hi), lod).r -
-               textureLod(solidTexture, clamp(s - o, lo, hi), lod).r;
-    }
-    // ds/dp = 1 / (2 e).
-    return vec4(h, g / (2.0 * d) / (2.0 * e));
+// A volume as a height (texture spectral3d with height = "solid") where a fragment sees it:
+// materialBakedHeight (solid_volume.glsl) at the level trilinear filtering reads at object point p
+// (textureQueryLod's, as imageHeightGradient's callers do for a height image). Implicit
+// derivatives: call in uniform control flow.
+vec4 materialBakedHeightSeen(vec3 p) {
+    return materialBakedHeight(p, textureQueryLod(solidTexture, solidVolumeCoord(p)).x);
 }
 
 // texture = "sweep" (engine/scene/solid_texture.h): the 2D profile swept through the solid

@@ -43,8 +43,15 @@ void main() {
             (transpose(t) * imageHeightGradient(heightMap, s, textureQueryLod(heightMap, s).x));
     } else if (HEIGHT == TEXEL_HEIGHT_SOLID) {
         // Procedural height: Fu = grad F . Pu, Fv = grad F . Pv with the noise's analytic
-        // gradient at the undisplaced point (as bump.frag.glsl).
-        vec3 gp = draw.technique.x * solidHeight(SOLID_KIND, f.p).yzw;
+        // gradient at the undisplaced point (as bump.frag.glsl); a volume's by its central
+        // differences at the level it is seen at.
+        vec3 gp;
+        if (isVolumeHeight(SOLID_KIND)) {
+            gp = materialBakedHeightSeen(f.p).yzw;
+        } else {
+            gp = solidHeight(SOLID_KIND, f.p).yzw;
+        }
+        gp *= draw.technique.x;
         g = vec2(dot(gp, f.pu), dot(gp, f.pv));
     } else {
         g = heightOffsetGradient(HEIGHT, uv);

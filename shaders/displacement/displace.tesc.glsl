@@ -63,29 +63,32 @@ float edgeLevel(vec3 a, vec3 b, float scale) {
 // quarter of a patch can be missed.
 const float kQuarter[3] = float[3](0.25, 0.5, 0.75);
 
-vec3 surfaceAt(vec2 uv, float lod) { return toWorld(displacedPoint(SURFACE, HEIGHT, uv, lod)); }
+vec3 surfaceAt(vec2 uv, float spacing) {
+    return toWorld(displacedPoint(SURFACE, HEIGHT, uv, spacing));
+}
 
 float errorLevel(float worldError, vec3 at, float scale) {
     float d = max(distance(frame.cameraPosition.xyz, at), 1e-6);
     return clamp(sqrt(worldError * scale / d), 1.0, MAX_LEVEL);
 }
 
-float edgeErrorLevel(vec2 a, vec2 b, vec3 pa, vec3 pb, float scale, float lod) {
+float edgeErrorLevel(vec2 a, vec2 b, vec3 pa, vec3 pb, float scale, float spacing) {
     float e = 0.0;
     for (int i = 0; i < 3; ++i)
-        e = max(e, distance(surfaceAt(mix(a, b, kQuarter[i]), lod), mix(pa, pb, kQuarter[i])));
+        e = max(e,
+                distance(surfaceAt(mix(a, b, kQuarter[i]), spacing), mix(pa, pb, kQuarter[i])));
     return errorLevel(e, 0.5 * (pa + pb), scale);
 }
 
 // The inside: the 3 x 3 quarter points against the bilinear patch through the corners.
 float innerErrorLevel(vec2 c00, vec2 c11, vec3 p00, vec3 p10, vec3 p01, vec3 p11, float scale,
-                      float lod) {
+                      float spacing) {
     float e = 0.0;
     for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 3; ++i) {
             vec2 t = vec2(kQuarter[i], kQuarter[j]);
             vec3 bilinear = mix(mix(p00, p10, t.x), mix(p01, p11, t.x), t.y);
-            e = max(e, distance(surfaceAt(mix(c00, c11, t), lod), bilinear));
+            e = max(e, distance(surfaceAt(mix(c00, c11, t), spacing), bilinear));
         }
     return errorLevel(e, 0.25 * (p00 + p10 + p01 + p11), scale);
 }
@@ -225,11 +228,9 @@ void main() {
     vec2 c00 = gridPoint(cell, cells), c10 = gridPoint(cell + ivec2(1, 0), cells);
     vec2 c01 = gridPoint(cell + ivec2(0, 1), cells), c11 = gridPoint(cell + ivec2(1, 1), cells);
     // Corners are shared by four patches: read at one level for all (the finest edges').
-    float cornerLod = heightLod(1.0 / (float(GRID_U) * (UNIFORM_LEVEL > 0.0 ? UNIFORM_LEVEL : MAX_LEVEL)));
-    vec3 p00 = toWorld(displacedPoint(SURFACE, HEIGHT, c00, cornerLod));
-    vec3 p10 = toWorld(displacedPoint(SURFACE, HEIGHT, c10, cornerLod));
-    vec3 p01 = toWorld(displacedPoint(SURFACE, HEIGHT, c01, cornerLod));
-    vec3 p11 = toWorld(displacedPoint(SURFACE, HEIGHT, c11, cornerLod));
+    float corners = 1.0 / (float(GRID_U) * (UNIFORM_LEVEL > 0.0 ? UNIFORM_LEVEL : MAX_LEVEL));
+    vec3 p00 = surfaceAt(c00, corners), p10 = surfaceAt(c10, corners);
+    vec3 p01 = surfaceAt(c01, corners), p11 = surfaceAt(c11, corners);
 
     if (CULL) {
         // Around the undisplaced centre: the undisplaced corners' farthest, 10 % for the
@@ -266,12 +267,12 @@ void main() {
         outer = vec4(UNIFORM_LEVEL);
     } else if (ERROR_LEVELS) {
         float k = levelScale();
-        float lod = heightLod(0.25 / float(GRID_U)); // the samples' spacing
-        outer = vec4(edgeErrorLevel(c00, c01, p00, p01, k, lod),
-                     edgeErrorLevel(c00, c10, p00, p10, k, lod),
-                     edgeErrorLevel(c10, c11, p10, p11, k, lod),
-                     edgeErrorLevel(c01, c11, p01, p11, k, lod));
-        inside = innerErrorLevel(c00, c11, p00, p10, p01, p11, k, lod);
+        float spacing = 0.25 / float(GRID_U); // the samples'
+        outer = vec4(edgeErrorLevel(c00, c01, p00, p01, k, spacing),
+                     edgeErrorLevel(c00, c10, p00, p10, k, spacing),
+                     edgeErrorLevel(c10, c11, p10, p11, k, spacing),
+                     edgeErrorLevel(c01, c11, p01, p11, k, spacing));
+        inside = innerErrorLevel(c00, c11, p00, p10, p01, p11, k, spacing);
         if (RANGE_LEVELS) { // the bound, or the shape's own curvature where that needs more
             outer = max(outer, vec4(edgeRangeLevel(c00, c01, p00, p01, k),
                                     edgeRangeLevel(c00, c10, p00, p10, k),

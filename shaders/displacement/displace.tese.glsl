@@ -43,9 +43,9 @@ void main() {
     precise vec2 x = gl_TessCoord.xy;
     precise vec2 p = c0 * (1.0 - x) + c1 * x;
     uv = p;
-    // A height image's level from the spacing of the generated vertices, the same for every
-    // patch sharing a vertex: an edge's from that edge's level (the neighbour has the same),
-    // a corner's from the finest level (as the control shader's), the inside's from the
+    // A height image's or volume's level from the spacing of the generated vertices, the same
+    // for every patch sharing a vertex: an edge's from that edge's level (the neighbour has the
+    // same), a corner's from the finest level (as the control shader's), the inside's from the
     // inner levels.
     float level = max(gl_TessLevelInner[0], gl_TessLevelInner[1]);
     bool onU = x.x == 0.0 || x.x == 1.0, onV = x.y == 0.0 || x.y == 1.0;
@@ -56,8 +56,7 @@ void main() {
     } else if (onV) {
         level = x.y == 0.0 ? gl_TessLevelOuter[1] : gl_TessLevelOuter[3];
     }
-    float lod = heightLod(1.0 / (float(GRID_U) * level));
-    objectPosition = displacedPoint(SURFACE, HEIGHT, p, lod);
+    objectPosition = displacedPoint(SURFACE, HEIGHT, p, 1.0 / (float(GRID_U) * level));
     vec4 world = draw.model * vec4(objectPosition, 1.0);
     worldPosition = world.xyz;
     gl_Position = clipFromWorld(SHADOW) * world;

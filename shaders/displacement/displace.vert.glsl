@@ -39,8 +39,8 @@ void main() {
     ivec2 cell = ivec2(cellIndex % GRID_U, cellIndex / GRID_U);
     vec2 p = gridPoint(cell + kCorners[gl_VertexIndex % 6], ivec2(GRID_U, GRID_V));
     uv = p;
-    // A height image at the level whose texels are a cell apart.
-    objectPosition = displacedPoint(SURFACE, HEIGHT, p, heightLod(1.0 / float(GRID_U)));
+    // A height image or volume at the level whose texels are a cell apart.
+    objectPosition = displacedPoint(SURFACE, HEIGHT, p, 1.0 / float(GRID_U));
     vec4 world = draw.model * vec4(objectPosition, 1.0);
     worldPosition = world.xyz;
     gl_Position = clipFromWorld(SHADOW) * world;

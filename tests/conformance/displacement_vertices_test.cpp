@@ -2,7 +2,8 @@
 // from the documented formulas (displacement_reference.h): every vertex the evaluation (or
 // vertex) shader generates, captured in a storage buffer, is P + F N of its (u, v), for the
 // plane, sphere and torus, by both paths; and with height = "solid", P + F(h(q)) N with h the
-// solid texture's CPU reference at the object point.
+// solid texture's CPU reference at the object point, or (texture spectral3d) the CPU's trilinear
+// sample of the read-back volume there.
 #include "engine/reference/solid_textures.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/render/upload.h"
@@ -10,12 +11,15 @@
 #include "engine/scene/solid_texture.h"
 #include "passes/displacement/displacement_technique.h"
 #include "passes/frame/frame_resources.h"
+#include "passes/procedural/solid_volume.h"
+#include "passes/procedural/spectral_field.h"
 #include "shaders/displacement/displace.tesc.h"
 #include "shaders/displacement/displace_capture.tese.h"
 #include "shaders/displacement/displace_capture.vert.h"
 #include "shaders/displacement/patch.vert.h"
 #include "tests/conformance/displacement_reference.h"
 #include "tests/conformance/displacement_scenes.h"
+#include "tests/conformance/spectral_readback.h"
 
 #include <cmath>
 #include <cstdio>
@@ -37,9 +41,12 @@ struct Captured {
 
 // Draws mesh 0 of `scene` (a displacement draw) with the CAPTURE variant of its path's
 // vertex-generating stage, no fragment shader, and reads back every vertex it generated.
-Captured capture(Context& ctx, Allocator& allocator, Scene scene, uint32_t capacity = 1u << 19) {
+// `derived`: the scene's derived images (a solid volume), made in its upload.
+Captured capture(Context& ctx, Allocator& allocator, Scene scene,
+                 const std::vector<DerivedImageRecorder>& derived = {},
+                 uint32_t capacity = 1u << 19) {
     checkTechniques(scene);
-    const GpuScene gpu(ctx, allocator, scene);
+    const GpuScene gpu(ctx, allocator, scene, {}, {}, derived);
     const GpuDraw& draw = gpu.draws()[0];
     SamplerCache samplers(ctx);
     const DisplacementTechnique technique(ctx, samplers);
@@ -62,6 +69,8 @@ Captured capture(Context& ctx, Allocator& allocator, Scene scene, uint32_t capac
     desc.bindings = {
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
         {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
+        {kSolidTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+         VK_SHADER_STAGE_ALL_GRAPHICS},
         {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
          VK_SHADER_STAGE_ALL_GRAPHICS},
         {kDisplacementCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
@@ -100,8 +109,9 @@ Captured capture(Context& ctx, Allocator& allocator, Scene scene, uint32_t capac
     const ImageHandle rangeImage =
         scene0.images.count("height_range") ? scene0.images.at("height_range") : heightImage;
     const VkSampler sampler = samplers.get(SamplerDesc{});
+    const VkSampler volumeSampler = MaterialSamplers(ctx, samplers).solid();
     struct Data {
-        ImageHandle depth, height, range;
+        ImageHandle depth, height, range, volume;
         BufferHandle ubo, points, mapping;
     };
     const DisplacementConstants constants = DisplacementTechnique::constantsOf(draw, extent, 0.0f);
@@ -118,6 +128,11 @@ Captured capture(Context& ctx, Allocator& allocator, Scene scene, uint32_t capac
             if (shape.tessellated) b.read(heightImage, Access::SampledTessellationControl);
             d.range = b.read(rangeImage, shape.tessellated ? Access::SampledTessellationControl
                                                            : Access::SampledVertex);
+            // The solid volume (binding 5), or GpuScene's placeholder.
+            d.volume = b.read(scene0.solid, shape.tessellated
+                                                ? Access::SampledTessellationEvaluation
+                                                : Access::SampledVertex);
+            if (shape.tessellated) b.read(scene0.solid, Access::SampledTessellationControl);
         },
         [&](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
             VkDescriptorBufferInfo u{res.buffer(d.ubo), 0, sizeof(FrameUniforms)};
@@ -127,8 +142,11 @@ Captured capture(Context& ctx, Allocator& allocator, Scene scene, uint32_t capac
                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             VkDescriptorImageInfo r{sampler, res.view(d.range),
                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            VkDescriptorImageInfo v{volumeSampler, res.view(d.volume),
+                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             VkWriteDescriptorSet writes[] = {
                 bufferWrite(0, &u), bufferWrite(kMappingBinding, &m),
+                imageWrite(kSolidTextureBinding, &v),
                 imageWrite(kDisplacementRangeBinding, &r),
                 imageWrite(kDisplacementHeightBinding, &h),
                 bufferWrite(kDisplacementCaptureBinding, &p, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)};
@@ -256,6 +274,61 @@ TEST_F(Displacement, SolidHeightVerticesArePPlusHOfTheObjectPoint) {
                         hi);
             // Measured 2.6e-7 (noise) to 1.1e-6 (marble: its sine of turbulence is the steepest).
             EXPECT_LT(maxError, 5e-6) << texture << " " << path;
+            EXPECT_GT(hi - lo, 0.2) << "the surface should really move";
+        }
+}
+
+// height = "solid" with texture spectral3d: h is the baked volume's trilinear value at the
+// undisplaced object point P (shaders/common/solid_volume.glsl), so every generated vertex is
+// P + height_scale (h(P) + bias) N with h the CPU's trilinear sample of the same volume read back
+// (spectral_readback.h: the FFT's halves, which the R16F volume holds). solid_mips = false: the
+// volume has level 0 only, so the level the stage asks for (from its vertices' spacing) reads
+// it. Tolerance: the sampler's weights may be 8-bit fixed point (1/256 of a texel step, ~1e-3 of
+// h here) times height_scale 0.1: 1e-4.
+TEST_F(Displacement, SolidVolumeHeightVerticesArePPlusTheVolumeAtTheObjectPoint) {
+    if (!ctx().features().vertexPipelineStoresAndAtomics)
+        GTEST_SKIP() << "no vertexPipelineStoresAndAtomics: cannot capture vertices";
+    const glm::dvec3 offset(0.25, -0.5, 0.125); // the meshes' translate
+    const double extent = 1.25;
+    SpectralFieldSynth synth(ctx());
+    SolidVolumeBaker volumes(ctx(), allocator(), &synth);
+    for (const char* shape : {"sphere", "plane"})
+        for (const char* path : {"tessellation", "vertex"}) {
+            const bool tess = std::string(path) == "tessellation";
+            const std::string material =
+                std::string("height = \"solid\"\nheight_scale = 0.1\nheight_bias = -0.5\n") +
+                "displacement_path = \"" + path + "\"\n" +
+                (tess ? "tess_patches = 8\ntess_edge_pixels = 6.0\ndisplacement_cull = false\n"
+                      : "vertex_grid = 96\n") +
+                "solid_eval = \"baked\"\nsolid_resolution = 32\nsolid_bake_extent = 1.25\n"
+                "solid_mips = false\nspectral_beta = 2.5\nsolid_seed = 9\n";
+            std::string text = sceneText(cameraText({0.4f, 1.6f, 2.6f}, {0, -0.3f, 0}, 45),
+                                         meshText(shape, material,
+                                                  "translate = [0.25, -0.5, 0.125]\n"),
+                                         128);
+            text.replace(text.find("texture = \"white\""), 17, "texture = \"spectral3d\"");
+            const Scene scene = checkedSceneFromText(text, "displacement_spectral3d");
+            const SpectralField f = spectralFieldOf(scene.meshes[0].material);
+            const std::vector<double> volume = synthesizeField(ctx(), allocator(), f);
+            const VolumeSampler sampler{volume, int(f.size)};
+            const bump::Surface surface =
+                std::string(shape) == "sphere" ? bump::sphere() : bump::plane();
+            const Captured got = capture(ctx(), allocator(), scene, {volumes.recorder()});
+            ASSERT_GT(got.generated, 0u);
+            ASSERT_EQ(got.uv.size(), got.generated) << "capture buffer too small";
+            double maxError = 0, lo = 1e9, hi = -1e9;
+            for (size_t i = 0; i < got.uv.size(); ++i) {
+                const dvec3 p = surface.point(got.uv[i]);
+                const double h = sampler.trilinear(p / (2 * extent) + 0.5);
+                const dvec3 want = p + 0.1 * (h - 0.5) * surface.normal(got.uv[i]) + offset;
+                maxError = std::max(maxError, glm::length(got.world[i] - want));
+                lo = std::min(lo, h), hi = std::max(hi, h);
+            }
+            std::printf("[ measured ] spectral3d 32^3 height on the %s, %s: %u vertices, max |P~ - "
+                        "(P + F(h(P)) N)| = %.2e against the CPU's trilinear sample of the volume "
+                        "(h in [%.3f, %.3f])\n",
+                        shape, path, got.generated, maxError, lo, hi);
+            EXPECT_LT(maxError, 1e-4) << shape << " " << path;
             EXPECT_GT(hi - lo, 0.2) << "the surface should really move";
         }
 }

@@ -91,6 +91,38 @@ TEST_F(FourierSines, TwoDimensionalAtUvOnTheCubeMatchesCpuSum) {
     EXPECT_LT(e.max, 1e-3);
 }
 
+// solid_eval = "baked": the sum evaluated once per texel of a one-channel volume over [-1, 1]^3
+// (bake_solid.comp.glsl, the fragment shaders' own sinesTexture) and sampled trilinearly, against
+// the CPU sum at the ray-cast point as above. Level 0 alone (solid_mips = false) shows the bake's
+// own error, trilinear interpolation of texel-centre samples: ~h^2 |t''| / 8 with h = 2 / n and
+// |t''| <= sum (2 pi |f_i|)^2 |a_i| ~ 300 here, so ~4x less each doubling of solid_resolution;
+// the default mip chain adds the filtering where a pixel covers more than a texel (the analytic
+// texture point-samples, so neither is the other's truth there).
+TEST_F(FourierSines, BakedVolumeErrorFallsWithResolution) {
+    std::printf("[ measured ] sines on the sphere, baked vs the CPU sum (linear radiance):\n");
+    double previous = 1e9;
+    for (int n : {32, 64, 128, 256}) {
+        const Scene scene =
+            sinesScene("sphere", "forward",
+                       "solid_eval = \"baked\"\nsolid_mips = false\nsolid_resolution = " +
+                           std::to_string(n) + "\n");
+        const ErrorStats e = compareWithCpu(renderHdr(ctx(), allocator(), scene), scene, false);
+        std::printf("[ measured ]   %3d^3, level 0: max |error| %.2e, mean %.2e over %llu pixels\n",
+                    n, e.max, e.mean(), (unsigned long long)e.pixels);
+        EXPECT_GT(e.pixels, 5000u);
+        EXPECT_LT(e.mean(), previous) << n;
+        previous = e.mean();
+    }
+    // Measured means 2.5e-2, 7.1e-3, 1.9e-3, 6.2e-4 (3.5-3.8x a doubling); max at 256^3 3.3e-3.
+    EXPECT_LT(previous, 1e-3);
+    const Scene chain = sinesScene("sphere", "forward",
+                                   "solid_eval = \"baked\"\nsolid_resolution = 128\n");
+    const ErrorStats e = compareWithCpu(renderHdr(ctx(), allocator(), chain), chain, false);
+    std::printf("[ measured ]   128^3 with its mip chain: max |error| %.2e, mean %.2e\n", e.max,
+                e.mean());
+    EXPECT_LT(e.mean(), 8e-3); // measured 5.7e-3: the chain filters where pixels minify
+}
+
 // As a height: bump's height = "solid" takes F = height_scale t(P) with the exact gradient the
 // shader sums; the reference differentiates the CPU sum by central differences over the
 // sphere's uv and applies the lecture's N~ = Pu x Pv + Fu (N x Pv) + Fv (Pu x N)

@@ -27,26 +27,6 @@ namespace {
 
 class FourierSpectral3d : public GpuTest {};
 
-// The volume's CPU twin (synthesizeField's n^3 values, x fastest) sampled as the material module
-// samples its level 0: trilinear at s = p / (2 e) + 1/2 in [0, 1]^3, texel centres at
-// (i + 1/2) / n, clamped at the faces.
-struct VolumeSampler {
-    const std::vector<double>& volume;
-    int n;
-    double texel(int x, int y, int z) const { return volume[(size_t(z) * n + y) * n + x]; }
-    double trilinear(glm::dvec3 s) const {
-        const glm::dvec3 u = s * double(n) - 0.5, i0 = glm::floor(u), w = u - i0;
-        double sum = 0;
-        for (int k = 0; k < 8; ++k) {
-            const glm::ivec3 o(k & 1, (k >> 1) & 1, k >> 2);
-            const glm::ivec3 i = glm::clamp(glm::ivec3(i0) + o, 0, n - 1);
-            const glm::dvec3 t = glm::mix(1.0 - w, w, glm::dvec3(o));
-            sum += t.x * t.y * t.z * texel(i.x, i.y, i.z);
-        }
-        return sum;
-    }
-};
-
 // A shell of radius r holds ~4 pi r^2 modes (a 2D ring ~2 pi r), each of power |F|^2 (1 + cos
 // theta) / 2 with a random theta: the shells' means scatter by ~1/(sqrt(2 pi) r), and the fit
 // over r in [4, 16] of 64^3 is good to a few hundredths. Tolerance 0.1, as in 2D.
@@ -266,6 +246,70 @@ background = [0.0, 0.0, 0.0]
     EXPECT_GT(e.flipped.mean(), 1.5 * e.tilt.mean()); // with the lecture's sign
 }
 
+// Every height technique takes the volume as its height (height = "solid"): a sphere lit by a
+// shadow-casting directional light, so displacement's shadow caster reads the volume where it makes its
+// vertices too (binding 5 in every stage that displaces); validation on. The sphere's shading
+// varies (a constant would mean no height was read), and displacement moves the silhouette
+// (its coverage differs from bump's on the same volume). The values themselves are held by
+// Displacement.SolidVolumeHeightVerticesArePPlusTheVolumeAtTheObjectPoint and
+// ProceduralHeight.Spectral3dVolumeBakesAsTheHeightOverUv.
+TEST_F(FourierSpectral3d, VolumeIsEveryHeightTechniquesHeight) {
+    auto render = [&](const std::string& technique) {
+        const bool overUv = technique != "bump" && technique != "displacement";
+        Scene scene = checkedSceneFromText(
+            std::string(R"([camera]
+position = [0.0, 0.4, 3.2]
+target = [0.0, 0.0, 0.0]
+fov = 45
+[[light]]
+type = "directional"
+direction = [-0.45, -0.9, -0.75]
+shadow = true
+[[mesh]]
+shape = "sphere"
+[mesh.material]
+technique = ")") + technique + R"("
+texture = "spectral3d"
+solid_eval = "baked"
+solid_resolution = 32
+solid_bake_extent = 1.25
+spectral_beta = 2.5
+solid_seed = 9
+height = "solid"
+height_scale = 0.15
+height_bias = -0.5
+)" + (overUv ? "height_space = \"object\"\nheight_resolution = 256\n" : "") +
+                R"([output]
+width = 96
+height = 96
+background = [0.0, 0.0, 0.0]
+)",
+            "spectral3d-heights");
+        return renderHdr(ctx(), allocator(), scene);
+    };
+    size_t bumpCovered = 0;
+    for (const char* technique : {"bump", "displacement", "normal", "pom", "relief"}) {
+        const ImageData hdr = render(technique);
+        double lo = 1e9, hi = -1e9;
+        size_t covered = 0;
+        for (uint32_t y = 0; y < hdr.height; ++y)
+            for (uint32_t x = 0; x < hdr.width; ++x) {
+                const glm::dvec4 p = hdrTexel(hdr, x, y);
+                if (p.r + p.g + p.b <= 0.0) continue;
+                ++covered;
+                if (x >= 32 && x < 64 && y >= 32 && y < 64)
+                    lo = std::min(lo, p.g), hi = std::max(hi, p.g);
+            }
+        if (std::string(technique) == "bump") bumpCovered = covered;
+        std::printf("[ measured ] %s with the spectral3d height: centre radiance spans [%.3f, "
+                    "%.3f], %zu pixels covered\n",
+                    technique, lo, hi, covered);
+        EXPECT_GT(hi - lo, 0.05) << technique;
+        if (std::string(technique) == "displacement")
+            EXPECT_NE(covered, bumpCovered) << "the displaced silhouette should move";
+    }
+}
+
 TEST_F(FourierSpectral3d, BadParametersNameTheKey) {
     auto errorOf = [](const std::string& material) -> std::string {
         try {
@@ -277,8 +321,18 @@ TEST_F(FourierSpectral3d, BadParametersNameTheKey) {
         return {};
     };
     EXPECT_EQ(errorOf("solid_eval = \"baked\"\n"), "");
-    // A bump height (SolidHeightIsTheVolumesCentralDifferences).
-    EXPECT_EQ(errorOf("solid_eval = \"baked\"\nheight = \"solid\"\ntechnique = \"bump\"\n"), "");
+    // A bump height (SolidHeightIsTheVolumesCentralDifferences), and every other technique's.
+    for (const char* technique : {"bump", "embm", "displacement"})
+        EXPECT_EQ(errorOf(std::string("solid_eval = \"baked\"\nheight = \"solid\"\ntechnique = \"") +
+                          technique + "\"\n"),
+                  "")
+            << technique;
+    for (const char* technique : {"normal", "pom", "relief"})
+        EXPECT_EQ(errorOf(std::string("solid_eval = \"baked\"\nheight = \"solid\"\nsolid_space = "
+                                      "\"uv\"\ntechnique = \"") +
+                          technique + "\"\n"),
+                  "")
+            << technique;
     const struct {
         const char* material;
         const char* want;
@@ -292,8 +346,11 @@ TEST_F(FourierSpectral3d, BadParametersNameTheKey) {
          "'mesh.0.material.spectral_size' does nothing here"},
         {"solid_eval = \"baked\"\nsolid_octaves = 3\n",
          "'mesh.0.material.solid_octaves' does nothing here"},
-        {"solid_eval = \"baked\"\nheight = \"solid\"\ntechnique = \"displacement\"\n",
-         "material.height"},
+        // Every height technique takes the volume (SolidHeightDisplacesByTheVolume, ...), at the
+        // object point where it reads the height there.
+        {"solid_eval = \"baked\"\nheight = \"solid\"\ntechnique = \"displacement\"\n"
+         "solid_space = \"uv\"\n",
+         "material.height 'solid' with texture 'spectral3d' needs solid_space 'object'"},
     };
     for (const auto& c : cases) {
         const std::string e = errorOf(c.material);

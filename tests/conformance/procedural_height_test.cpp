@@ -20,6 +20,7 @@
 #include "tests/conformance/baked_height_scene.h"
 #include "tests/conformance/frame_readback.h"
 #include "tests/conformance/solid_reference_params.h"
+#include "tests/conformance/spectral_readback.h"
 #include "tests/harness/gpu_test.h"
 
 #include <algorithm>
@@ -113,6 +114,70 @@ TEST_F(ProceduralHeight, BakedImageMatchesCpuAtTexelCentres) {
                     sum / double(got.size()), lo, hi);
         EXPECT_LT(worst, 1e-4) << c.technique;
         EXPECT_GT(hi - lo, 0.2) << c.technique; // a field, not a constant
+    }
+}
+
+// Texture spectral3d as the height of the normal technique and the parallax family: its volume
+// (made at upload by the FFT, passes/procedural/solid_volume.h) is baked over uv as a function
+// is, read at level 0 where a function is evaluated (shaders/common/solid_volume.glsl):
+// height_space "uv" at (s, 0) for s the texel centres of one tile, "object" at the plane's point
+// of each texel's uv (the plane is flat, so the rasterized point is exact:
+// P = 2 (u - 1/2, 0, v - 1/2)). The CPU samples the read-back volume (the FFT's halves, which the
+// R16F volume holds) trilinearly at the same points. Tolerance: the sampler's weights may be
+// 8-bit fixed point (1/256 of a texel step of the volume, whose neighbours differ by ~0.1 at
+// beta 2): 2e-3 (lavapipe's are float: measured < 1e-6).
+TEST_F(ProceduralHeight, Spectral3dVolumeBakesAsTheHeightOverUv) {
+    const double extent = 1.25;
+    for (const char* space : {"uv", "object"}) {
+        for (const char* technique : {"normal", "relief"}) {
+            const bool object = std::string(space) == "object";
+            const std::string material =
+                std::string("texture = \"spectral3d\"\nsolid_eval = \"baked\"\n"
+                            "solid_resolution = 32\nsolid_bake_extent = 1.25\nspectral_beta = 2.0\n"
+                            "solid_seed = 4\nheight = \"solid\"\nheight_resolution = 128\n"
+                            "height_space = \"") +
+                space + "\"\n" + (object ? "" : "solid_space = \"uv\"\n");
+            const Scene scene = planeScene(technique, material);
+            FrameRenderer renderer(ctx(), allocator(), scene);
+            // The technique renders it (before the read-back, which leaves the image for copies).
+            RenderRequest request;
+            request.readHdr = true;
+            const ImageData hdr = renderer.render(request).hdr;
+            uint32_t n = 0;
+            const std::vector<double> got = heightImage(renderer, n);
+            ASSERT_EQ(n, 128u);
+            const SpectralField f = spectralFieldOf(scene.meshes[0].material);
+            const std::vector<double> volume = synthesizeField(ctx(), allocator(), f);
+            const VolumeSampler sampler{volume, int(f.size)};
+            double worst = 0, sum = 0, lo = 1e9, hi = -1e9;
+            for (uint32_t j = 0; j < n; ++j)
+                for (uint32_t i = 0; i < n; ++i) {
+                    const glm::dvec2 t = (glm::dvec2(i, j) + 0.5) / double(n);
+                    const glm::dvec3 p = object ? 2.0 * glm::dvec3(t.x - 0.5, 0.0, t.y - 0.5)
+                                                : glm::dvec3(t, 0.0);
+                    const double want = sampler.trilinear(p / (2 * extent) + 0.5);
+                    const double d = std::abs(got[size_t(j) * n + i] - want);
+                    worst = std::max(worst, d), sum += d;
+                    lo = std::min(lo, want), hi = std::max(hi, want);
+                }
+            std::printf("[ measured ] spectral3d 32^3 baked as %s's height over uv (height_space "
+                        "%s) %u^2: GPU vs the CPU's trilinear sample of the volume max |error| "
+                        "%.2e, mean %.2e (h spans [%.3f, %.3f])\n",
+                        technique, space, n, worst, sum / double(n * n), lo, hi);
+            EXPECT_LT(worst, 2e-3) << technique << " " << space;
+            EXPECT_GT(hi - lo, 0.1) << technique << " " << space; // a field, not a constant
+            // The plane's shading varies: the height was read.
+            double rlo = 1e9, rhi = -1e9;
+            for (uint32_t y = 32; y < 96; ++y)
+                for (uint32_t x = 32; x < 96; ++x) {
+                    const double v = hdrTexel(hdr, x, y).g;
+                    if (v <= 0.0) continue;
+                    rlo = std::min(rlo, v), rhi = std::max(rhi, v);
+                }
+            std::printf("[ measured ]   %s with it: centre radiance spans [%.3f, %.3f]\n",
+                        technique, rlo, rhi);
+            EXPECT_GT(rhi - rlo, 0.05) << technique << " " << space;
+        }
     }
 }
 

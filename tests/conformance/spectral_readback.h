@@ -6,6 +6,8 @@
 #include "engine/render/upload.h"
 #include "passes/procedural/spectral_field.h"
 
+#include <glm/glm.hpp>
+
 #include <vector>
 
 namespace texel::test {
@@ -34,5 +36,25 @@ inline std::vector<double> synthesizeField(Context& ctx, Allocator& allocator,
         field[i] = halfToFloat(p[4 * i]);
     return field;
 }
+
+// The volume's CPU twin (synthesizeField's n^3 values, x fastest) sampled as the material module
+// samples its level 0: trilinear at s = p / (2 e) + 1/2 in [0, 1]^3, texel centres at
+// (i + 1/2) / n, clamped at the faces.
+struct VolumeSampler {
+    const std::vector<double>& volume;
+    int n;
+    double texel(int x, int y, int z) const { return volume[(size_t(z) * n + y) * n + x]; }
+    double trilinear(glm::dvec3 s) const {
+        const glm::dvec3 u = s * double(n) - 0.5, i0 = glm::floor(u), w = u - i0;
+        double sum = 0;
+        for (int k = 0; k < 8; ++k) {
+            const glm::ivec3 o(k & 1, (k >> 1) & 1, k >> 2);
+            const glm::ivec3 i = glm::clamp(glm::ivec3(i0) + o, 0, n - 1);
+            const glm::dvec3 t = glm::mix(1.0 - w, w, glm::dvec3(o));
+            sum += t.x * t.y * t.z * texel(i.x, i.y, i.z);
+        }
+        return sum;
+    }
+};
 
 } // namespace texel::test

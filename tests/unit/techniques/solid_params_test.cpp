@@ -103,15 +103,19 @@ TEST(SolidParams, SolidHeightNeedsAnAnalyticSolidTexture) {
               "");
     // The spectral field is an image: every technique's height.
     EXPECT_EQ(errorOf("technique = \"relief\"\ntexture = \"spectral\"\nheight = \"solid\"\n"), "");
-    // The 3D field is a baked volume: bump and embm read it at the object point (central
-    // differences), the techniques that displace or read over uv do not.
+    // The 3D field is a baked volume, a height for every technique: bump, embm and displacement
+    // read it at the object point (central differences), normal and the parallax family bake
+    // its slice over uv (solid_space uv, as for a function) or its value at the object point.
     const std::string volume =
         "texture = \"spectral3d\"\nheight = \"solid\"\nsolid_eval = \"baked\"\n";
-    EXPECT_EQ(errorOf("technique = \"bump\"\n" + volume), "");
-    for (const char* t : {"displacement", "normal"})
-        expectError("technique = \"" + std::string(t) + "\"\n" + volume,
-                    "with texture 'spectral3d' (a baked volume) is read at the object point by "
-                    "techniques bump and embm only");
+    for (const char* t : {"bump", "embm", "displacement"}) {
+        EXPECT_EQ(errorOf("technique = \"" + std::string(t) + "\"\n" + volume), "") << t;
+        expectError("technique = \"" + std::string(t) + "\"\n" + volume + "solid_space = \"uv\"\n",
+                    "with texture 'spectral3d' needs solid_space 'object'");
+    }
+    EXPECT_EQ(errorOf("technique = \"normal\"\n" + volume + "solid_space = \"uv\"\n"), "");
+    EXPECT_EQ(errorOf("technique = \"relief\"\n" + volume + "height_space = \"object\"\n"), "");
+    expectError("technique = \"normal\"\n" + volume, "material.solid_space must be 'uv'");
 }
 
 // tess_error_bound on texture spectral's field: a height image like a file's, so both bounds
