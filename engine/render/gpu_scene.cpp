@@ -365,9 +365,9 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
         auto it = up.params.find(image);
         return it != up.params.end()
                    ? it->second
-                   : up.params[image] = graph.importImage(
-                         image->name(), external(*image),
-                         ImageState::after(Access::SampledFragment));
+                   : up.params[image] =
+                         graph.importImage(image->name(), external(*image),
+                                           ImageState::after(Access::SampledFragment));
     };
     DerivedMesh derivedMesh{meshKey, &gpu, {}, {}, {}};
     derivedMesh.image = [&](const std::string& param) {
@@ -396,7 +396,8 @@ void GpuScene::buildDraw(Upload& up, Preloaded& preloaded, size_t index, GpuDraw
                                                           BufferState::after(Access::IndexBuffer))};
                 derivedMesh.vertices = up.meshes.at(&gpu).first;
                 derivedMesh.indices = up.meshes.at(&gpu).second;
-                const ImageHandle heightHandle = heightImage ? handleOf(heightImage) : ImageHandle{};
+                const ImageHandle heightHandle =
+                    heightImage ? handleOf(heightImage) : ImageHandle{};
                 auto image = std::make_unique<Image>(allocator_, d->desc, d->name);
                 ImageHandle h = derived.record(graph, instance.material, heightHandle,
                                                graph.importImage(image->name(), external(*image)),

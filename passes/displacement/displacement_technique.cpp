@@ -250,15 +250,15 @@ Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
     if (key.kind == Kind::Shadow) {
         desc.name = name;
         desc.shaders = shaders;
-        desc.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
-                         {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                          VK_SHADER_STAGE_ALL_GRAPHICS},
-                         {kSolidTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                          VK_SHADER_STAGE_ALL_GRAPHICS},
-                         {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                          VK_SHADER_STAGE_ALL_GRAPHICS},
-                         {kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                          VK_SHADER_STAGE_ALL_GRAPHICS}};
+        desc.bindings = {
+            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
+            {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
+            {kSolidTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+             VK_SHADER_STAGE_ALL_GRAPHICS},
+            {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+             VK_SHADER_STAGE_ALL_GRAPHICS},
+            {kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+             VK_SHADER_STAGE_ALL_GRAPHICS}};
         desc.pushConstantBytes = sizeof(DisplacementConstants);
         desc.depthFormat = kDepthFormat;
         desc.cullMode = VK_CULL_MODE_NONE;
@@ -380,7 +380,8 @@ void DisplacementTechnique::record(RenderGraph& graph, FrameResources& frame, co
                          materialBindings(resources, r.baseSampler, materialSamplers_.solid())});
         if (readsVolume(r.shape))
             for (SurfaceBinding& b : items.back().material)
-                if (b.binding == kSolidTextureBinding) b.stages |= vertexStages(r.shape.tessellated);
+                if (b.binding == kSolidTextureBinding)
+                    b.stages |= vertexStages(r.shape.tessellated);
     }
     const Data& data = graph.addPass<Data>(
         frame.passName("displacement"), PassKind::Graphics,
@@ -444,7 +445,9 @@ void DisplacementTechnique::recordShadow(RenderGraph& graph, ShadowTarget& targe
         items.push_back(
             {caster->second,
              constantsFrom(scene.draws()[i].constants, r, frame.extent, float(target.layer)),
-             &r.batches, resources, r.shape.tessellated,
+             &r.batches,
+             resources,
+             r.shape.tessellated,
              {SurfaceBinding::sampled(kSolidTextureBinding, resources.solid,
                                       materialSamplers_.solid(),
                                       vertexStages(r.shape.tessellated))}});

@@ -67,11 +67,13 @@ FrameRenderer::FrameRenderer(Context& ctx, Allocator& allocator, const Scene& sc
     solidVolumes_ = std::make_unique<SolidVolumeBaker>(ctx, allocator, spectralFields_.get());
     // A baked solid volume first (texture spectral3d's height is baked from it), then a baked
     // procedural height: the normal map and the quadtree derive from it.
-    derived_ = {solidVolumes_->recorder(),
-                proceduralHeightRecorder(ctx, allocator, samplers_, *mipGenerator_,
-                                         *spectralFields_),
-                normalMaps_->recorder(), heightMax_->recorder(),
-                heightRangeRecorder(ctx, samplers_, *mipGenerator_), spectralFields_->recorder()};
+    derived_ = {
+        solidVolumes_->recorder(),
+        proceduralHeightRecorder(ctx, allocator, samplers_, *mipGenerator_, *spectralFields_),
+        normalMaps_->recorder(),
+        heightMax_->recorder(),
+        heightRangeRecorder(ctx, samplers_, *mipGenerator_),
+        spectralFields_->recorder()};
     duringStage("uploading the scene's meshes and textures", [&] {
         gpuScene_ =
             std::make_unique<GpuScene>(ctx, allocator, checked(scene), mips_, sat_, derived_,

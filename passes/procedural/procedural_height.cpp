@@ -8,10 +8,10 @@
 #include "passes/material/surface_material.h"
 #include "passes/procedural/spectral_field.h"
 #include "shaders/procedural/bake_height_function.comp.h"
+#include "shaders/procedural/bake_height_object.vert.h"
 #include "shaders/procedural/bake_height_object_function.frag.h"
 #include "shaders/procedural/bake_height_object_volume.frag.h"
 #include "shaders/procedural/bake_height_volume.comp.h"
-#include "shaders/procedural/bake_height_object.vert.h"
 #include "shaders/procedural/dilate_height.comp.h"
 
 #include <cstddef>
@@ -34,7 +34,9 @@ struct DilateParams {
 
 // Whether the bake's kind (TEXEL_SOLID_*, SolidTexture) is read from the material's baked volume
 // (texture spectral3d: the bake shaders' VOLUME variant) rather than evaluated as a function.
-bool isVolumeKind(int kind) { return kind == int(SolidTexture::Spectral3d); }
+bool isVolumeKind(int kind) {
+    return kind == int(SolidTexture::Spectral3d);
+}
 
 // Binding 5, the volume (solid_volume.glsl), in the VOLUME variants only.
 constexpr uint32_t kVolumeBinding = kSolidTextureBinding;
@@ -113,8 +115,8 @@ const Pipeline& ProceduralHeightBaker::pipeline(int kind) {
     d.bindings = {{1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                   {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
     if (isVolumeKind(kind))
-        d.bindings.push_back(
-            {kVolumeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT});
+        d.bindings.push_back({kVolumeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                              VK_SHADER_STAGE_COMPUTE_BIT});
     d.pushConstantBytes = sizeof(BakeSize);
     d.specialization.set(0, int32_t(kind));
     return pipelines_.emplace(kind, createComputePipeline(ctx_, d)).first->second;

@@ -84,7 +84,7 @@ class ProceduralHeightBaker {
     Allocator& allocator_;
     MipGenerator& mips_;
     SpectralFieldSynth& spectral_;
-    VkSampler volumeSampler_; // the material module's for a baked volume
+    VkSampler volumeSampler_;                 // the material module's for a baked volume
     std::map<int, Pipeline> pipelines_;       // by TEXEL_SOLID_*
     std::map<int, Pipeline> objectPipelines_; // by TEXEL_SOLID_*
     Pipeline dilate_;

@@ -129,9 +129,9 @@ Captured capture(Context& ctx, Allocator& allocator, Scene scene,
             d.range = b.read(rangeImage, shape.tessellated ? Access::SampledTessellationControl
                                                            : Access::SampledVertex);
             // The solid volume (binding 5), or GpuScene's placeholder.
-            d.volume = b.read(scene0.solid, shape.tessellated
-                                                ? Access::SampledTessellationEvaluation
-                                                : Access::SampledVertex);
+            d.volume =
+                b.read(scene0.solid, shape.tessellated ? Access::SampledTessellationEvaluation
+                                                       : Access::SampledVertex);
             if (shape.tessellated) b.read(scene0.solid, Access::SampledTessellationControl);
         },
         [&](const PassResources& res, const Data& d, VkCommandBuffer cmd) {
@@ -145,7 +145,8 @@ Captured capture(Context& ctx, Allocator& allocator, Scene scene,
             VkDescriptorImageInfo v{volumeSampler, res.view(d.volume),
                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             VkWriteDescriptorSet writes[] = {
-                bufferWrite(0, &u), bufferWrite(kMappingBinding, &m),
+                bufferWrite(0, &u),
+                bufferWrite(kMappingBinding, &m),
                 imageWrite(kSolidTextureBinding, &v),
                 imageWrite(kDisplacementRangeBinding, &r),
                 imageWrite(kDisplacementHeightBinding, &h),
@@ -302,10 +303,9 @@ TEST_F(Displacement, SolidVolumeHeightVerticesArePPlusTheVolumeAtTheObjectPoint)
                       : "vertex_grid = 96\n") +
                 "solid_eval = \"baked\"\nsolid_resolution = 32\nsolid_bake_extent = 1.25\n"
                 "solid_mips = false\nspectral_beta = 2.5\nsolid_seed = 9\n";
-            std::string text = sceneText(cameraText({0.4f, 1.6f, 2.6f}, {0, -0.3f, 0}, 45),
-                                         meshText(shape, material,
-                                                  "translate = [0.25, -0.5, 0.125]\n"),
-                                         128);
+            std::string text =
+                sceneText(cameraText({0.4f, 1.6f, 2.6f}, {0, -0.3f, 0}, 45),
+                          meshText(shape, material, "translate = [0.25, -0.5, 0.125]\n"), 128);
             text.replace(text.find("texture = \"white\""), 17, "texture = \"spectral3d\"");
             const Scene scene = checkedSceneFromText(text, "displacement_spectral3d");
             const SpectralField f = spectralFieldOf(scene.meshes[0].material);

@@ -102,10 +102,10 @@ TEST_F(FourierSines, BakedVolumeErrorFallsWithResolution) {
     std::printf("[ measured ] sines on the sphere, baked vs the CPU sum (linear radiance):\n");
     double previous = 1e9;
     for (int n : {32, 64, 128, 256}) {
-        const Scene scene =
-            sinesScene("sphere", "forward",
-                       "solid_eval = \"baked\"\nsolid_mips = false\nsolid_resolution = " +
-                           std::to_string(n) + "\n");
+        const Scene scene = sinesScene(
+            "sphere", "forward",
+            "solid_eval = \"baked\"\nsolid_mips = false\nsolid_resolution = " + std::to_string(n) +
+                "\n");
         const ErrorStats e = compareWithCpu(renderHdr(ctx(), allocator(), scene), scene, false);
         std::printf("[ measured ]   %3d^3, level 0: max |error| %.2e, mean %.2e over %llu pixels\n",
                     n, e.max, e.mean(), (unsigned long long)e.pixels);
@@ -115,8 +115,8 @@ TEST_F(FourierSines, BakedVolumeErrorFallsWithResolution) {
     }
     // Measured means 2.5e-2, 7.1e-3, 1.9e-3, 6.2e-4 (3.5-3.8x a doubling); max at 256^3 3.3e-3.
     EXPECT_LT(previous, 1e-3);
-    const Scene chain = sinesScene("sphere", "forward",
-                                   "solid_eval = \"baked\"\nsolid_resolution = 128\n");
+    const Scene chain =
+        sinesScene("sphere", "forward", "solid_eval = \"baked\"\nsolid_resolution = 128\n");
     const ErrorStats e = compareWithCpu(renderHdr(ctx(), allocator(), chain), chain, false);
     std::printf("[ measured ]   128^3 with its mip chain: max |error| %.2e, mean %.2e\n", e.max,
                 e.mean());

@@ -247,8 +247,8 @@ background = [0.0, 0.0, 0.0]
 }
 
 // Every height technique takes the volume as its height (height = "solid"): a sphere lit by a
-// shadow-casting directional light, so displacement's shadow caster reads the volume where it makes its
-// vertices too (binding 5 in every stage that displaces); validation on. The sphere's shading
+// shadow-casting directional light, so displacement's shadow caster reads the volume where it makes
+// its vertices too (binding 5 in every stage that displaces); validation on. The sphere's shading
 // varies (a constant would mean no height was read), and displacement moves the silhouette
 // (its coverage differs from bump's on the same volume). The values themselves are held by
 // Displacement.SolidVolumeHeightVerticesArePPlusTheVolumeAtTheObjectPoint and
@@ -256,8 +256,7 @@ background = [0.0, 0.0, 0.0]
 TEST_F(FourierSpectral3d, VolumeIsEveryHeightTechniquesHeight) {
     auto render = [&](const std::string& technique) {
         const bool overUv = technique != "bump" && technique != "displacement";
-        Scene scene = checkedSceneFromText(
-            std::string(R"([camera]
+        Scene scene = checkedSceneFromText(std::string(R"([camera]
 position = [0.0, 0.4, 3.2]
 target = [0.0, 0.0, 0.0]
 fov = 45
@@ -279,12 +278,12 @@ height = "solid"
 height_scale = 0.15
 height_bias = -0.5
 )" + (overUv ? "height_space = \"object\"\nheight_resolution = 256\n" : "") +
-                R"([output]
+                                               R"([output]
 width = 96
 height = 96
 background = [0.0, 0.0, 0.0]
 )",
-            "spectral3d-heights");
+                                           "spectral3d-heights");
         return renderHdr(ctx(), allocator(), scene);
     };
     size_t bumpCovered = 0;
@@ -323,9 +322,10 @@ TEST_F(FourierSpectral3d, BadParametersNameTheKey) {
     EXPECT_EQ(errorOf("solid_eval = \"baked\"\n"), "");
     // A bump height (SolidHeightIsTheVolumesCentralDifferences), and every other technique's.
     for (const char* technique : {"bump", "embm", "displacement"})
-        EXPECT_EQ(errorOf(std::string("solid_eval = \"baked\"\nheight = \"solid\"\ntechnique = \"") +
-                          technique + "\"\n"),
-                  "")
+        EXPECT_EQ(
+            errorOf(std::string("solid_eval = \"baked\"\nheight = \"solid\"\ntechnique = \"") +
+                    technique + "\"\n"),
+            "")
             << technique;
     for (const char* technique : {"normal", "pom", "relief"})
         EXPECT_EQ(errorOf(std::string("solid_eval = \"baked\"\nheight = \"solid\"\nsolid_space = "

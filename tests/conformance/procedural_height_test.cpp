@@ -153,8 +153,8 @@ TEST_F(ProceduralHeight, Spectral3dVolumeBakesAsTheHeightOverUv) {
             for (uint32_t j = 0; j < n; ++j)
                 for (uint32_t i = 0; i < n; ++i) {
                     const glm::dvec2 t = (glm::dvec2(i, j) + 0.5) / double(n);
-                    const glm::dvec3 p = object ? 2.0 * glm::dvec3(t.x - 0.5, 0.0, t.y - 0.5)
-                                                : glm::dvec3(t, 0.0);
+                    const glm::dvec3 p =
+                        object ? 2.0 * glm::dvec3(t.x - 0.5, 0.0, t.y - 0.5) : glm::dvec3(t, 0.0);
                     const double want = sampler.trilinear(p / (2 * extent) + 0.5);
                     const double d = std::abs(got[size_t(j) * n + i] - want);
                     worst = std::max(worst, d), sum += d;
