@@ -88,6 +88,15 @@ bool readsVolume(const DisplacementTechnique::Shape& s) {
 
 } // namespace
 
+std::vector<DescriptorBinding> displacementVertexBindings() {
+    const VkShaderStageFlags all = VK_SHADER_STAGE_ALL_GRAPHICS;
+    return {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, all},
+            {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, all},
+            {kSolidTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, all},
+            {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, all},
+            {kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, all}};
+}
+
 std::vector<ParamDecl> displacementParams() {
     std::vector<ParamDecl> out = heightFieldParams();
     out.push_back(
@@ -250,15 +259,7 @@ Pipeline DisplacementTechnique::createPipeline(const Key& key) const {
     if (key.kind == Kind::Shadow) {
         desc.name = name;
         desc.shaders = shaders;
-        desc.bindings = {
-            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
-            {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
-            {kSolidTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-             VK_SHADER_STAGE_ALL_GRAPHICS},
-            {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-             VK_SHADER_STAGE_ALL_GRAPHICS},
-            {kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-             VK_SHADER_STAGE_ALL_GRAPHICS}};
+        desc.bindings = displacementVertexBindings();
         desc.pushConstantBytes = sizeof(DisplacementConstants);
         desc.depthFormat = kDepthFormat;
         desc.cullMode = VK_CULL_MODE_NONE;

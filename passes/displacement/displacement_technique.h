@@ -42,6 +42,10 @@ void checkDisplacementMesh(const MeshInstance& mesh);
 constexpr uint32_t kDisplacementHeightBinding = 6, kDisplacementCaptureBinding = 7;
 // The control shader's min-max chain of the height image (range levels, height_range.h).
 constexpr uint32_t kDisplacementRangeBinding = 8;
+// What the stages that make vertices read (the frame's uniforms, the Mapping uniform, a solid
+// height's volume, the height image, the min-max chain), for every graphics stage: the shadow
+// caster's whole layout (the capture test's, with its buffer).
+std::vector<DescriptorBinding> displacementVertexBindings();
 
 // DrawConstants and the technique's vec4: x height_scale, y height_bias, z the focal length
 // in pixels over the target, tess_edge_pixels (edge level = world length * z / distance) or

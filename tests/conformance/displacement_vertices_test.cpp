@@ -66,17 +66,9 @@ Captured capture(Context& ctx, Allocator& allocator, Scene scene,
         desc.shaders = {
             {spirvOf(spv_displacement_displace_capture_vert), VK_SHADER_STAGE_VERTEX_BIT}};
     }
-    desc.bindings = {
-        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
-        {kMappingBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_ALL_GRAPHICS},
-        {kSolidTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-         VK_SHADER_STAGE_ALL_GRAPHICS},
-        {kDisplacementHeightBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-         VK_SHADER_STAGE_ALL_GRAPHICS},
-        {kDisplacementCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-         VK_SHADER_STAGE_ALL_GRAPHICS},
-        {kDisplacementRangeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-         VK_SHADER_STAGE_ALL_GRAPHICS}};
+    desc.bindings = displacementVertexBindings();
+    desc.bindings.push_back({kDisplacementCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                             VK_SHADER_STAGE_ALL_GRAPHICS});
     desc.pushConstantBytes = sizeof(DisplacementConstants);
     desc.depthFormat = kDepthFormat;
     desc.cullMode = VK_CULL_MODE_NONE;
