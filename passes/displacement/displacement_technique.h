@@ -42,6 +42,10 @@ void checkDisplacementMesh(const MeshInstance& mesh);
 constexpr uint32_t kDisplacementHeightBinding = 6, kDisplacementCaptureBinding = 7;
 // The control shader's min-max chain of the height image (range levels, height_range.h).
 constexpr uint32_t kDisplacementRangeBinding = 8;
+// What the stages that make vertices read (the frame's uniforms, the Mapping uniform, a solid
+// height's volume, the height image, the min-max chain), for every graphics stage: the shadow
+// caster's whole layout (the capture test's, with its buffer).
+std::vector<DescriptorBinding> displacementVertexBindings();
 
 // DrawConstants and the technique's vec4: x height_scale, y height_bias, z the focal length
 // in pixels over the target, tess_edge_pixels (edge level = world length * z / distance) or
@@ -70,7 +74,9 @@ class DisplacementTechnique : public Technique {
         float maxLevel = 64, uniformLevel = 0;
         bool cull = true, cullBack = false, wireframe = false;
         bool errorLevels = false; // levels from screen-space error (tess_error_pixels)
-        int solidKind = 0;        // height = "solid": TEXEL_SOLID_* of the material's texture
+        // height = "solid": the material module's TEXEL_SOLID_* of its texture (BAKED with its
+        // flags for texture spectral3d's volume, read at binding 5 where the vertices are made)
+        int solidKind = 0;
         bool rangeLevels = false; // error levels bounded by the height image's min-max chain
         auto operator<=>(const Shape&) const = default;
     };
