@@ -154,7 +154,10 @@ TEST(SceneBuiltin, AllLoadNeedingNoFilesButShared) {
         Scene s = loadScene(name, {});
         EXPECT_EQ(s.name, name);
         EXPECT_FALSE(s.meshes.empty()) << name;
-        const std::string shared = std::filesystem::absolute(assets).lexically_normal().string();
+        // Without the assets only the scenes that need none load: then nothing may come from them.
+        const std::string shared =
+            assets.empty() ? std::string(1, '\0')
+                           : std::filesystem::absolute(assets).lexically_normal().string();
         for (const MeshInstance& m : s.meshes) {
             // A mesh file only from the shared assets (marble-bunny's UV-less bunny).
             EXPECT_TRUE(m.file.empty() || m.file.string().rfind(shared, 0) == 0)

@@ -1,9 +1,11 @@
 // The scene a live change gives (changedScene on a checked scene, FrameRenderer::apply's first
 // step) is the scene a fresh load with the same --set options gives, for every built-in scene;
 // planSceneChange classifies each key by its cost and refuses what cannot change live.
+#include "engine/core/assets_folder.h"
 #include "engine/core/error.h"
 #include "engine/scene/builtin_scenes.h"
 #include "engine/scene/scene_loader.h"
+#include "engine/scene/scene_paths.h"
 #include "engine/scene/scene_write.h"
 #include "passes/frame/scene_change.h"
 #include "passes/technique.h"
@@ -26,7 +28,11 @@ Scene changed(const Scene& scene, const std::vector<std::string>& overrides) {
 }
 
 TEST(SceneChange, WritingACheckedSceneBackLosesNothing) {
+    const bool haveAssets = !existingAssetsFolder().empty();
     for (const std::string& name : builtinSceneNames()) {
+        // A scene naming the shared assets loads only where they are (SceneBuiltin says how).
+        if (!haveAssets && builtinSceneText(name).find(kAssetsPrefix) != std::string_view::npos)
+            continue;
         const Scene scene = checkedScene(name);
         EXPECT_EQ(sceneToToml(changed(scene, {})), sceneToToml(scene)) << name;
     }
